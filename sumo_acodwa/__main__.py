@@ -1,0 +1,3 @@
+from sumo_acodwa.cli import main
+
+raise SystemExit(main())

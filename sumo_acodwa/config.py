@@ -1,0 +1,346 @@
+"""Configuration: frozen dataclasses holding the paper's defaults; TOML in, TOML out.
+
+Every field carries its unit in its name (``_m``, ``_s``, ``_mps`` ...) and its
+valid range in its metadata. :func:`config_from_dict` rejects an unknown key or
+an out-of-range value with a :class:`~sumo_acodwa.errors.ConfigError` that names
+it (``dwa.predict_time_s = -1.0: must be > 0``).
+
+Sections (TOML tables): ``vehicle``, ``map``, ``aco``, ``dwa``, ``adapt``,
+``planner``, ``run``. Table references are to the paper (Tables 1 and 2).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import sys
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any, Mapping
+
+from sumo_acodwa.errors import ConfigError
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+
+def _f(default: Any, lo: float | None = None, hi: float | None = None, *,
+       lo_open: bool = False, choices: tuple | None = None, doc: str = "") -> Any:
+    """A dataclass field with its valid range (``lo``/``hi``) or its choices."""
+    return field(default=default, metadata={"lo": lo, "hi": hi, "lo_open": lo_open,
+                                            "choices": choices, "doc": doc})
+
+
+# Named fixed weight sets (heading l, clearance m, speed n) of classic DWA.
+# Each set is normalised to sum 1 before use (paper, step 6).
+WEIGHT_SETS: dict[str, tuple[float, float, float]] = {
+    # The project's classic default: heading-led, as in most DWA set-ups.
+    "default": (0.6, 0.25, 0.15),
+    # Paper Fig. 1: all weight coefficients large.
+    "fig1_high": (0.9, 0.9, 0.9),
+    # Paper Fig. 2: small angle (heading) weight.
+    "fig2_low_heading": (0.2, 0.9, 0.9),
+    # Paper Fig. 3: small distance and speed weights.
+    "fig3_low_dist_speed": (0.9, 0.2, 0.2),
+    # Clearance-led and speed-led sets, for sweeps.
+    "cautious": (0.4, 0.5, 0.1),
+    "fast": (0.5, 0.15, 0.35),
+}
+
+
+@dataclass(frozen=True)
+class VehicleConfig:
+    """Ego kinematic limits. Length and width come from the SUMO vType when run in SUMO."""
+
+    length_m: float = _f(4.5, 0.5, 30.0, doc="footprint length [m]")
+    width_m: float = _f(1.8, 0.3, 5.0, doc="footprint width [m]")
+    v_max_mps: float = _f(13.89, 0.1, 70.0, doc="u_amax of eq 4 [m/s] (50 km/h)")
+    accel_mps2: float = _f(2.5, 0.0, 20.0, lo_open=True, doc="max acceleration, upper edge of eq 6 [m/s^2]")
+    decel_mps2: float = _f(4.5, 0.0, 20.0, lo_open=True, doc="max deceleration, lower edge of eq 6 [m/s^2]")
+    brake_decel_mps2: float = _f(4.5, 0.0, 20.0, lo_open=True, doc="braking used in eq 5 [m/s^2]")
+    w_max_radps: float = _f(1.0, 0.0, 10.0, lo_open=True, doc="omega_rmax of eq 4 [rad/s]")
+    dw_max_radps2: float = _f(2.0, 0.0, 50.0, lo_open=True, doc="max yaw acceleration, eq 6 [rad/s^2]")
+    brake_yaw_decel_radps2: float = _f(2.0, 0.0, 50.0, lo_open=True, doc="yaw braking used in eq 5 [rad/s^2]")
+    curvature_limit: bool = _f(False, doc="also enforce |w| <= v tan(max_steer) / wheelbase")
+    max_steer_rad: float = _f(0.6, 0.0, 1.5, lo_open=True, doc="max steering angle [rad]")
+    wheelbase_m: float = _f(2.7, 0.1, 20.0, doc="wheelbase [m]")
+
+
+@dataclass(frozen=True)
+class MapConfig:
+    """Raster map (the paper's 'raster method')."""
+
+    puff_radius_m: float = _f(0.5, 0.0, 5.0, doc="Table 1 puffing radius: obstacle inflation [m]")
+    field_cell_m: float = _f(0.1, 0.02, 1.0, doc="cell of the fine clearance field used by DWA [m]")
+    route_cell_m: float = _f(0.5, 0.1, 10.0, doc="cell of the route grid used by ACO / A* [m]")
+    route_margin_m: float = _f(0.3, 0.0, 5.0, doc="extra inflation of the route grid, room to steer a long car through a gap [m]")
+    area_margin_m: float = _f(30.0, 0.0, 1000.0, doc="margin of the planning area around start and goal [m]")
+
+
+@dataclass(frozen=True)
+class ACOConfig:
+    """Ant colony global route (eqs 1-3), Table 2 defaults."""
+
+    iterations: int = _f(100, 1, 100000, doc="K, Table 2")
+    ants: int = _f(80, 1, 100000, doc="M, Table 2")
+    alpha: float = _f(2.0, 0.0, 20.0, doc="pheromone exponent, Table 2")
+    beta: float = _f(7.0, 0.0, 50.0, doc="heuristic exponent, Table 2")
+    rho: float = _f(0.2, 0.0, 1.0, doc="evaporation, Table 2")
+    q: float = _f(100.0, 0.0, 1e9, lo_open=True, doc="pheromone intensity Q, Table 2")
+    tau0: float = _f(0.0, 0.0, 1e12, doc="initial pheromone; 0 = auto: ants * Q / cell, a whole colony's deposit on one edge")
+    deposit: str = _f("ant-quantity", choices=("ant-quantity", "ant-cycle"),
+                      doc="eq 3: Q/D_ij per edge (ant-quantity, the paper's) or Q/L_k (ant-cycle)")
+    heuristic: str = _f("goal-distance", choices=("goal-distance", "edge-length"),
+                        doc="eq 2: 1/(distance to goal) (project reading) or 1/D_ij (literal)")
+    mmas: bool = _f(False, doc="MAX-MIN bounds on pheromone")
+    mmas_ratio: float = _f(50.0, 1.0, 1e6, doc="tau_max / tau_min under MMAS")
+    max_walk_factor: float = _f(4.0, 1.0, 100.0, doc="an ant gives up after this many x (free cells)^0.5 x 10 steps")
+
+
+@dataclass(frozen=True)
+class DWAConfig:
+    """Dynamic window approach (eqs 4-8), Table 1 defaults."""
+
+    v_res_mps: float = _f(0.02, 0.001, 5.0, doc="Table 1 linear speed resolution [m/s]")
+    w_res_radps: float = _f(math.radians(1.0), 1e-4, 1.0, doc="Table 1 angular resolution '1', read as 1 deg/s [rad/s]")
+    predict_time_s: float = _f(3.0, 0.0, 30.0, lo_open=True, doc="Table 1 prediction time '30', read as 3.0 s")
+    sample_dt_s: float = _f(0.5, 0.001, 5.0, doc="rollout sample spacing in time, upper bound [s]")
+    max_sample_spacing_m: float = _f(1.0, 0.05, 5.0, doc="largest move of any footprint point between rollout samples [m]")
+    footprint_spacing_m: float = _f(0.5, 0.05, 2.0, doc="spacing of the footprint's boundary samples [m]")
+    dist_threshold_m: float = _f(0.5, 0.0, 5.0, doc="Table 1 distance threshold: clearance a chosen trajectory keeps [m]")
+    dist_term: str = _f("free-distance", choices=("free-distance", "clearance"),
+                        doc="eq 8 dist: arc length before contact (Fox et al.) or smallest clearance along the rollout")
+    dist_cap_m: float = _f(50.0, 0.1, 500.0, doc="cap of the free-distance dist term [m]")
+    clearance_cap_m: float = _f(3.0, 0.1, 50.0, doc="cap of the clearance dist term, and of the clearance field [m]")
+    normalisation: str = _f("minmax", choices=("minmax", "max"), doc="eq 8 terms: min-max over the admissible set (with floors), or / max")
+    floor_heading_rad: float = _f(0.2, 0.0, 10.0, doc="smallest heading spread mapped onto [0, 1] [rad]")
+    floor_dist_m: float = _f(1.0, 0.0, 100.0, doc="smallest dist spread mapped onto [0, 1] [m]")
+    floor_speed_mps: float = _f(0.5, 0.0, 10.0, doc="smallest speed spread mapped onto [0, 1] [m/s]")
+    heading_time_s: float = _f(1.0, 0.0, 30.0, doc="the heading term is taken at the rollout pose this far ahead [s]")
+    lookahead_min_m: float = _f(8.0, 0.5, 200.0, doc="look-ahead target distance on the route, minimum [m]")
+    lookahead_time_s: float = _f(1.5, 0.0, 20.0, doc="look-ahead grows with speed by this time [s]")
+    lookahead_visible: bool = _f(True, doc="pull the look-ahead point back until the route grid sees it")
+    weights: str = _f("default", choices=tuple(WEIGHT_SETS), doc="fixed (l, m, n) set of classic DWA")
+    osc_window: int = _f(20, 4, 1000, doc="steps watched by the oscillation guard")
+    osc_sign_changes: int = _f(4, 2, 1000, doc="yaw-rate sign changes in the window that count as oscillation")
+    osc_progress_m: float = _f(1.0, 0.0, 100.0, doc="progress to target below which alternation is oscillation [m]")
+    osc_commit_steps: int = _f(15, 1, 1000, doc="steps the guard holds one turning direction")
+    verify_candidates: int = _f(32, 1, 100000, doc="best candidates checked with exact geometry before one is sent")
+    approach_decel_mps2: float = _f(1.5, 0.0, 20.0, doc="speed cap sqrt(2 a d) near the goal; 0 disables")
+
+
+@dataclass(frozen=True)
+class AdaptConfig:
+    """ACO adaptation of the DWA weights (eqs 9-12)."""
+
+    sensor_range_m: float = _f(20.0, 1.0, 500.0, doc="obstacles sensed within this range, forward half-plane [m]")
+    dense_threshold: int = _f(3, 1, 1000, doc="M above or at this count makes the area dense")
+    max_sensed: int = _f(12, 2, 200, doc="nearest obstacles kept for the gap pairs")
+    levels: tuple = _f((0.1, 0.3, 0.5, 0.7, 0.9), doc="discrete levels each weight takes, in (0, 1]")
+    ants: int = _f(10, 1, 1000, doc="ants per control step")
+    iterations: int = _f(2, 1, 100, doc="colony iterations per control step")
+    alpha: float = _f(2.0, 0.0, 20.0, doc="eq 1 exponent on pheromone over weight levels")
+    rho: float = _f(0.2, 0.0, 1.0, doc="evaporation per iteration")
+    tau0: float = _f(1.0, 0.0, 1e6, lo_open=True, doc="initial pheromone of every level")
+    tau_min: float = _f(0.05, 0.0, 1e6, lo_open=True, doc="lower pheromone bound")
+    tau_max: float = _f(5.0, 0.0, 1e6, lo_open=True, doc="upper pheromone bound")
+    sigma: float = _f(0.9, 0.0, 10.0, lo_open=True, doc="inflation influence coefficient of eqs 11-12")
+    a_coef_mps: float = _f(0.2, 0.0, 100.0, doc="a of eq 10 [m/s]")
+    b_coef_mps: float = _f(0.05, 0.0, 100.0, doc="b of eq 10 [m/s]")
+    epsilon_m: float = _f(0.5, 0.0, 100.0, doc="epsilon of eq 12 [m]")
+    route_gaps_only: bool = _f(True, doc="only gaps the global route passes through earn pheromone")
+    reward_max: float = _f(10.0, 0.0, 1e6, lo_open=True, doc="clip of the eq 12 deposit (guards its pole)")
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """Which planners run, and the goal tolerance."""
+
+    local_planner: str = _f("aco-dwa", choices=("aco-dwa", "dwa"), doc="local planner")
+    global_planner: str = _f("aco", choices=("aco", "astar"), doc="global planner")
+    goal_tolerance_m: float = _f(2.0, 0.0, 100.0, lo_open=True, doc="goal reached when the centre is this close [m]")
+    replan_deviation_m: float = _f(6.0, 0.5, 1000.0, doc="replan the route when the ego strays this far from it [m]")
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """Co-simulation settings (used by sim/, ignored by the planning core)."""
+
+    stuck_time_s: float = _f(30.0, 0.0, 1e6, lo_open=True, doc="end the run after this long without progress [s]")
+    stuck_progress_m: float = _f(1.0, 0.0, 1e6, doc="progress towards the goal that resets the stuck timer [m]")
+    context_radius_m: float = _f(60.0, 1.0, 5000.0, doc="radius of the context subscription for moving traffic [m]")
+    max_sim_time_s: float = _f(0.0, 0.0, 1e7, doc="extra time limit on the run; 0 = SUMO's end time only [s]")
+
+
+@dataclass(frozen=True)
+class Config:
+    """All parameters of a run."""
+
+    vehicle: VehicleConfig = field(default_factory=VehicleConfig)
+    map: MapConfig = field(default_factory=MapConfig)
+    aco: ACOConfig = field(default_factory=ACOConfig)
+    dwa: DWAConfig = field(default_factory=DWAConfig)
+    adapt: AdaptConfig = field(default_factory=AdaptConfig)
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    run: RunConfig = field(default_factory=RunConfig)
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            _validate_section(f.name, getattr(self, f.name))
+        if self.adapt.tau_min > self.adapt.tau_max:
+            raise ConfigError(f"adapt.tau_min = {self.adapt.tau_min} must not exceed adapt.tau_max = {self.adapt.tau_max}")
+        v = self.vehicle
+        if v.brake_decel_mps2 > v.decel_mps2:
+            raise ConfigError("vehicle.brake_decel_mps2 must not exceed vehicle.decel_mps2 (braking must stay in the window)")
+        if v.brake_yaw_decel_radps2 > v.dw_max_radps2:
+            raise ConfigError("vehicle.brake_yaw_decel_radps2 must not exceed vehicle.dw_max_radps2")
+        if self.dwa.dist_threshold_m >= self.dwa.clearance_cap_m:
+            raise ConfigError("dwa.dist_threshold_m must be below dwa.clearance_cap_m")
+
+    def with_overrides(self, overrides: Mapping[str, Any]) -> "Config":
+        """A copy with dotted-key overrides, e.g. ``{"dwa.predict_time_s": 2.0}``."""
+        data = config_to_dict(self)
+        for key, value in overrides.items():
+            section, _, name = key.partition(".")
+            if section not in data or not name:
+                raise ConfigError(f"unknown parameter {key!r}")
+            data[section] = dict(data[section])
+            if name not in data[section]:
+                raise ConfigError(f"unknown parameter {key!r}")
+            data[section][name] = value
+        return config_from_dict(data)
+
+
+SECTIONS: dict[str, type] = {f.name: f.default_factory for f in fields(Config)}  # type: ignore[misc]
+
+
+def _validate_section(section: str, obj: Any) -> None:
+    for f in fields(obj):
+        _check_value(f"{section}.{f.name}", getattr(obj, f.name), f)
+
+
+def _check_value(key: str, value: Any, f: dataclasses.Field) -> None:
+    meta = f.metadata
+    default = f.default
+    if isinstance(default, bool):
+        if not isinstance(value, bool):
+            raise ConfigError(f"{key} = {value!r}: must be true or false")
+        return
+    if isinstance(default, str):
+        if not isinstance(value, str):
+            raise ConfigError(f"{key} = {value!r}: must be a string")
+        if meta.get("choices") and value not in meta["choices"]:
+            raise ConfigError(f"{key} = {value!r}: must be one of {', '.join(meta['choices'])}")
+        return
+    if isinstance(default, tuple):
+        if not isinstance(value, tuple) or not value:
+            raise ConfigError(f"{key} = {value!r}: must be a non-empty list of numbers")
+        for v in value:
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not 0 < v <= 1:
+                raise ConfigError(f"{key} = {list(value)!r}: every level must be a number in (0, 1]")
+        return
+    if isinstance(default, int):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(f"{key} = {value!r}: must be an integer")
+    elif isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError(f"{key} = {value!r}: must be a number")
+    if not math.isfinite(value):
+        raise ConfigError(f"{key} = {value!r}: must be a finite number")
+    lo, hi = meta.get("lo"), meta.get("hi")
+    if lo is not None:
+        if meta.get("lo_open") and value <= lo:
+            raise ConfigError(f"{key} = {value!r}: must be > {lo}")
+        if not meta.get("lo_open") and value < lo:
+            raise ConfigError(f"{key} = {value!r}: must be >= {lo}")
+    if hi is not None and value > hi:
+        raise ConfigError(f"{key} = {value!r}: must be <= {hi}")
+
+
+def config_from_dict(data: Mapping[str, Any]) -> Config:
+    """Build a :class:`Config` from nested mappings; unknown keys raise ConfigError."""
+    if not isinstance(data, Mapping):
+        raise ConfigError("configuration must be a table of sections")
+    sections: dict[str, Any] = {}
+    for name, values in data.items():
+        if name not in SECTIONS:
+            raise ConfigError(f"unknown configuration section {name!r} (known: {', '.join(SECTIONS)})")
+        if not isinstance(values, Mapping):
+            raise ConfigError(f"configuration section {name!r} must be a table")
+        cls = SECTIONS[name]
+        known = {f.name: f for f in fields(cls)}
+        kwargs: dict[str, Any] = {}
+        for key, value in values.items():
+            if key not in known:
+                raise ConfigError(f"unknown parameter '{name}.{key}'")
+            if isinstance(known[key].default, tuple) and isinstance(value, list):
+                value = tuple(value)
+            if isinstance(known[key].default, float) and isinstance(value, int) and not isinstance(value, bool):
+                value = float(value)
+            kwargs[key] = value
+        for key, value in kwargs.items():
+            _check_value(f"{name}.{key}", value, known[key])
+        sections[name] = cls(**kwargs)
+    return Config(**sections)
+
+
+def config_to_dict(cfg: Config) -> dict[str, dict[str, Any]]:
+    """Nested plain dict of every parameter (tuples stay tuples)."""
+    return {f.name: {g.name: getattr(getattr(cfg, f.name), g.name) for g in fields(getattr(cfg, f.name))}
+            for f in fields(cfg)}
+
+
+def load_config(path: str | Path) -> Config:
+    """Read a TOML file; missing sections and keys take the defaults."""
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except FileNotFoundError:
+        raise ConfigError(f"config file not found: {p}") from None
+    except OSError as exc:
+        raise ConfigError(f"config file {p} cannot be read: {exc.strerror}") from None
+    try:
+        data = tomllib.loads(raw.decode("utf-8"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"config file {p} is not valid TOML: {exc}") from None
+    return config_from_dict(data)
+
+
+def _toml_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        return repr(v)
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, (tuple, list)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    raise TypeError(f"cannot write {type(v).__name__} to TOML")
+
+
+def dumps_toml(data: Mapping[str, Mapping[str, Any]], header: str = "") -> str:
+    """Write a two-level mapping (tables of scalars and lists) as TOML."""
+    lines = [f"# {line}" for line in header.splitlines()] if header else []
+    for section, values in data.items():
+        if lines:
+            lines.append("")
+        lines.append(f"[{section}]")
+        for key, value in values.items():
+            lines.append(f"{key} = {_toml_value(value)}")
+    return "\n".join(lines) + "\n"
+
+
+def save_config(cfg: Config, path: str | Path, header: str = "") -> None:
+    """Write every parameter (the resolved configuration) as TOML."""
+    Path(path).write_text(dumps_toml(config_to_dict(cfg), header), encoding="utf-8")
+
+
+def weight_set(name: str) -> tuple[float, float, float]:
+    """The named fixed (l, m, n), normalised to sum 1."""
+    try:
+        w = WEIGHT_SETS[name]
+    except KeyError:
+        raise ConfigError(f"unknown weight set {name!r} (known: {', '.join(WEIGHT_SETS)})") from None
+    s = sum(w)
+    return (w[0] / s, w[1] / s, w[2] / s)

@@ -1,0 +1,595 @@
+"""Shapes and exact geometry, vectorised over many poses and many obstacles.
+
+Obstacles are oriented rectangles (vehicles), polygons (SUMO polygons, convex
+or not, filled or open) and discs (POIs). A :class:`ShapeSet` stores them as
+*convex parts* (every polygon is split into convex pieces, an open polyline
+into segments, a rectangle is one part) padded to a common vertex count, plus
+discs, so one set of array operations handles all of them.
+
+The ego is an oriented rectangle. Against every obstacle this module gives:
+
+- exact overlap: the separating-axis test (rectangle against each convex
+  part) and the rectangle-disc box distance;
+- exact distance: the minimum over vertex-to-edge distances both ways
+  (zero where the shapes overlap).
+
+Units: metres and radians; yaw is ENU (0 = +x, counter-clockwise); a pose is
+the geometric centre. Moving obstacles carry a velocity [m/s] and can be
+evaluated at a time offset ``t`` [s] (constant-velocity prediction).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable, Sequence
+
+import numpy as np
+
+_EPS = 1e-12
+
+
+# ----------------------------------------------------------------------------- shapes
+
+
+@dataclass(frozen=True)
+class Rect:
+    """Oriented rectangle: centre [m], yaw [rad, ENU], length along yaw, width [m]."""
+
+    cx: float
+    cy: float
+    yaw: float
+    length: float
+    width: float
+    vx: float = 0.0
+    vy: float = 0.0
+    id: str = ""
+    kind: str = "vehicle"
+
+
+@dataclass(frozen=True)
+class Polygon:
+    """Polygon from (x, y) points [m]; ``filled=False`` is an open polyline (a wall)."""
+
+    points: tuple[tuple[float, float], ...]
+    filled: bool = True
+    vx: float = 0.0
+    vy: float = 0.0
+    id: str = ""
+    kind: str = "polygon"
+
+
+@dataclass(frozen=True)
+class Disc:
+    """Disc: centre and radius [m] (SUMO POIs)."""
+
+    cx: float
+    cy: float
+    radius: float
+    vx: float = 0.0
+    vy: float = 0.0
+    id: str = ""
+    kind: str = "poi"
+
+
+Shape = Rect | Polygon | Disc
+
+
+def rect_corners(x: np.ndarray | float, y: np.ndarray | float, yaw: np.ndarray | float,
+                 length: float, width: float) -> np.ndarray:
+    """Corners of oriented rectangles, counter-clockwise, shape ``(..., 4, 2)``."""
+    x, y, yaw = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float), np.asarray(yaw, float))
+    c, s = np.cos(yaw), np.sin(yaw)
+    hl, hw = 0.5 * length, 0.5 * width
+    lx = np.array([hl, -hl, -hl, hl])
+    ly = np.array([hw, hw, -hw, -hw])
+    # front-left, rear-left, rear-right, front-right: counter-clockwise
+    px = x[..., None] + c[..., None] * lx - s[..., None] * ly
+    py = y[..., None] + s[..., None] * lx + c[..., None] * ly
+    return np.stack([px, py], axis=-1)
+
+
+def _signed_area(pts: np.ndarray) -> float:
+    x, y = pts[:, 0], pts[:, 1]
+    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+
+
+def _clean_ring(points: Sequence[Sequence[float]]) -> np.ndarray:
+    pts = np.asarray(points, float).reshape(-1, 2)
+    if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
+        pts = pts[:-1]
+    keep = [0]
+    for i in range(1, len(pts)):
+        if not np.allclose(pts[i], pts[keep[-1]]):
+            keep.append(i)
+    return pts[keep]
+
+
+def _is_convex(ccw: np.ndarray) -> bool:
+    a = ccw
+    b = np.roll(ccw, -1, axis=0)
+    c = np.roll(ccw, -2, axis=0)
+    cross = (b[:, 0] - a[:, 0]) * (c[:, 1] - b[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - b[:, 0])
+    return bool(np.all(cross >= -1e-12))
+
+
+def triangulate(points: Sequence[Sequence[float]]) -> list[np.ndarray]:
+    """Split a simple polygon into convex parts (itself if convex, else ear-clipped triangles)."""
+    pts = _clean_ring(points)
+    if len(pts) < 3:
+        return [pts]
+    if _signed_area(pts) < 0:
+        pts = pts[::-1]
+    if _is_convex(pts):
+        return [pts]
+    idx = list(range(len(pts)))
+    tris: list[np.ndarray] = []
+    guard = 0
+    while len(idx) > 3 and guard < 10 * len(pts) ** 2:
+        guard += 1
+        n = len(idx)
+        for k in range(n):
+            i0, i1, i2 = idx[k - 1], idx[k], idx[(k + 1) % n]
+            a, b, c = pts[i0], pts[i1], pts[i2]
+            cross = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+            if cross <= 1e-12:
+                continue
+            tri = np.array([a, b, c])
+            others = [pts[j] for j in idx if j not in (i0, i1, i2)]
+            if others and np.any(_points_in_convex(np.array(others), tri) & ~_on_vertices(np.array(others), tri)):
+                continue
+            tris.append(tri)
+            idx.pop(k)
+            break
+        else:  # degenerate (collinear or self-touching) remainder: fan it
+            break
+    if len(idx) >= 3:
+        rest = pts[idx]
+        tris.extend(np.array([rest[0], rest[i], rest[i + 1]]) for i in range(1, len(rest) - 1))
+    return tris
+
+
+def _on_vertices(p: np.ndarray, poly: np.ndarray) -> np.ndarray:
+    return np.any(np.all(np.isclose(p[:, None, :], poly[None, :, :]), axis=-1), axis=1)
+
+
+def _points_in_convex(p: np.ndarray, poly: np.ndarray) -> np.ndarray:
+    a = poly
+    b = np.roll(poly, -1, axis=0)
+    cross = ((b[:, 0] - a[:, 0])[None] * (p[:, 1:2] - a[None, :, 1])
+             - (b[:, 1] - a[:, 1])[None] * (p[:, 0:1] - a[None, :, 0]))
+    return np.all(cross >= -1e-12, axis=1)
+
+
+def point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance from points ``p`` to segments ``a``-``b`` (all broadcast, last axis = 2)."""
+    ab = b - a
+    ap = p - a
+    denom = np.maximum(np.sum(ab * ab, axis=-1), _EPS)
+    t = np.clip(np.sum(ap * ab, axis=-1) / denom, 0.0, 1.0)
+    d = ap - t[..., None] * ab
+    return np.sqrt(np.sum(d * d, axis=-1))
+
+
+def _closest_on_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    ab = b - a
+    denom = np.maximum(np.sum(ab * ab, axis=-1), _EPS)
+    t = np.clip(np.sum((p - a) * ab, axis=-1) / denom, 0.0, 1.0)
+    return a + t[..., None] * ab
+
+
+# ----------------------------------------------------------------------------- shape set
+
+
+@dataclass(frozen=True)
+class ShapeSet:
+    """Obstacles as convex parts and discs, with a velocity per obstacle.
+
+    Attributes (``n`` obstacles, ``P`` convex parts of ``V`` vertices, ``D`` discs):
+    ``verts (P, V, 2)`` counter-clockwise, padded by repeating the last vertex;
+    ``part_owner (P,)`` and ``disc_owner (D,)`` map parts to obstacles;
+    ``vel (n, 2)`` [m/s]; ``centre (n, 2)`` and ``radius (n,)`` a bounding circle.
+    """
+
+    ids: tuple[str, ...]
+    kinds: tuple[str, ...]
+    vel: np.ndarray
+    verts: np.ndarray
+    part_owner: np.ndarray
+    part_area: np.ndarray
+    disc_c: np.ndarray
+    disc_r: np.ndarray
+    disc_owner: np.ndarray
+    centre: np.ndarray
+    radius: np.ndarray
+    _edge_ok: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
+
+    # -- construction --------------------------------------------------------
+    @staticmethod
+    def empty() -> "ShapeSet":
+        return ShapeSet.from_shapes([])
+
+    @staticmethod
+    def from_shapes(shapes: Iterable[Shape]) -> "ShapeSet":
+        """Build from :class:`Rect`, :class:`Polygon` and :class:`Disc` objects."""
+        ids: list[str] = []
+        kinds: list[str] = []
+        vel: list[tuple[float, float]] = []
+        parts: list[np.ndarray] = []
+        owner: list[int] = []
+        dc: list[tuple[float, float]] = []
+        dr: list[float] = []
+        downer: list[int] = []
+        centre: list[np.ndarray] = []
+        radius: list[float] = []
+        for k, s in enumerate(shapes):
+            ids.append(s.id or f"obstacle_{k}")
+            kinds.append(s.kind)
+            vel.append((float(s.vx), float(s.vy)))
+            if isinstance(s, Disc):
+                dc.append((float(s.cx), float(s.cy)))
+                dr.append(float(s.radius))
+                downer.append(k)
+                centre.append(np.array([s.cx, s.cy], float))
+                radius.append(float(s.radius))
+                continue
+            if isinstance(s, Rect):
+                pieces = [rect_corners(s.cx, s.cy, s.yaw, s.length, s.width)]
+            elif isinstance(s, Polygon):
+                ring = _clean_ring(s.points)
+                if s.filled and len(ring) >= 3:
+                    pieces = triangulate(ring)
+                else:
+                    pts = np.asarray(s.points, float).reshape(-1, 2)
+                    if len(pts) == 1:
+                        pieces = [pts]
+                    else:
+                        pieces = [pts[i:i + 2] for i in range(len(pts) - 1)]
+            else:  # pragma: no cover
+                raise TypeError(f"unknown shape {type(s).__name__}")
+            allpts = np.concatenate(pieces)
+            c = 0.5 * (allpts.min(axis=0) + allpts.max(axis=0))
+            centre.append(c)
+            radius.append(float(np.max(np.hypot(*(allpts - c).T))))
+            for piece in pieces:
+                parts.append(piece)
+                owner.append(k)
+        V = max((len(p) for p in parts), default=3)
+        V = max(V, 3)
+        verts = np.zeros((len(parts), V, 2))
+        area = np.zeros(len(parts))
+        for i, p in enumerate(parts):
+            if len(p) >= 3 and _signed_area(p) < 0:
+                p = p[::-1]
+            verts[i, : len(p)] = p
+            verts[i, len(p):] = p[-1]
+            area[i] = abs(_signed_area(p)) if len(p) >= 3 else 0.0
+        e = np.roll(verts, -1, axis=1) - verts
+        edge_ok = np.hypot(e[..., 0], e[..., 1]) > 1e-9
+        return ShapeSet(
+            ids=tuple(ids), kinds=tuple(kinds),
+            vel=np.asarray(vel, float).reshape(-1, 2),
+            verts=verts, part_owner=np.asarray(owner, int), part_area=area,
+            disc_c=np.asarray(dc, float).reshape(-1, 2), disc_r=np.asarray(dr, float),
+            disc_owner=np.asarray(downer, int),
+            centre=np.asarray(centre, float).reshape(-1, 2), radius=np.asarray(radius, float),
+            _edge_ok=edge_ok,
+        )
+
+    @property
+    def n(self) -> int:
+        return len(self.ids)
+
+    @property
+    def moving(self) -> np.ndarray:
+        """(n,) bool: obstacles with a non-zero velocity."""
+        return np.hypot(self.vel[:, 0], self.vel[:, 1]) > 1e-6
+
+    def subset(self, mask: np.ndarray) -> "ShapeSet":
+        """The obstacles where ``mask`` (n,) is true (or the given indices)."""
+        idx = np.flatnonzero(mask) if np.asarray(mask).dtype == bool else np.asarray(mask, int)
+        remap = -np.ones(self.n, int)
+        remap[idx] = np.arange(len(idx))
+        pk = remap[self.part_owner] >= 0 if len(self.part_owner) else np.zeros(0, bool)
+        dk = remap[self.disc_owner] >= 0 if len(self.disc_owner) else np.zeros(0, bool)
+        return ShapeSet(
+            ids=tuple(self.ids[i] for i in idx), kinds=tuple(self.kinds[i] for i in idx),
+            vel=self.vel[idx], verts=self.verts[pk], part_owner=remap[self.part_owner[pk]],
+            part_area=self.part_area[pk], disc_c=self.disc_c[dk], disc_r=self.disc_r[dk],
+            disc_owner=remap[self.disc_owner[dk]], centre=self.centre[idx], radius=self.radius[idx],
+            _edge_ok=self._edge_ok[pk],
+        )
+
+    def concat(self, other: "ShapeSet") -> "ShapeSet":
+        """Both sets in one (the other's obstacles numbered after this one's)."""
+        V = max(self.verts.shape[1], other.verts.shape[1])
+
+        def pad(v: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            if v.shape[1] == V:
+                return v, ok
+            extra = V - v.shape[1]
+            v2 = np.concatenate([v, np.repeat(v[:, -1:], extra, axis=1)], axis=1)
+            e = np.roll(v2, -1, axis=1) - v2
+            return v2, np.hypot(e[..., 0], e[..., 1]) > 1e-9
+
+        va, oka = pad(self.verts, self._edge_ok)
+        vb, okb = pad(other.verts, other._edge_ok)
+        return ShapeSet(
+            ids=self.ids + other.ids, kinds=self.kinds + other.kinds,
+            vel=np.concatenate([self.vel, other.vel]),
+            verts=np.concatenate([va, vb]),
+            part_owner=np.concatenate([self.part_owner, other.part_owner + self.n]).astype(int),
+            part_area=np.concatenate([self.part_area, other.part_area]),
+            disc_c=np.concatenate([self.disc_c, other.disc_c]),
+            disc_r=np.concatenate([self.disc_r, other.disc_r]),
+            disc_owner=np.concatenate([self.disc_owner, other.disc_owner + self.n]).astype(int),
+            centre=np.concatenate([self.centre, other.centre]),
+            radius=np.concatenate([self.radius, other.radius]),
+            _edge_ok=np.concatenate([oka, okb]),
+        )
+
+    def near(self, point: Sequence[float], reach_m: float) -> np.ndarray:
+        """(n,) bool: obstacles whose bounding circle comes within ``reach_m`` of ``point``."""
+        d = np.hypot(self.centre[:, 0] - point[0], self.centre[:, 1] - point[1]) - self.radius
+        return d <= reach_m
+
+    # -- queries -------------------------------------------------------------
+    def _verts_at(self, t: np.ndarray | None) -> np.ndarray:
+        """Part vertices, ``(P, V, 2)``, or ``(K, P, V, 2)`` at time offsets ``t (K,)``."""
+        if t is None:
+            return self.verts
+        shift = self.vel[self.part_owner]  # (P, 2)
+        return self.verts[None] + np.asarray(t, float)[:, None, None, None] * shift[None, :, None, :]
+
+    def _discs_at(self, t: np.ndarray | None) -> np.ndarray:
+        if t is None:
+            return self.disc_c
+        return self.disc_c[None] + np.asarray(t, float)[:, None, None] * self.vel[self.disc_owner][None]
+
+    def distance_to_points(self, points: np.ndarray) -> np.ndarray:
+        """Exact distance from points ``(Q, 2)`` to each obstacle, ``(Q, n)``; 0 inside."""
+        points = np.asarray(points, float).reshape(-1, 2)
+        out = np.full((len(points), self.n), np.inf)
+        if len(self.verts):
+            d = _points_parts_distance(points, self.verts, self.part_area)
+            _min_into(out, d, self.part_owner)
+        if len(self.disc_c):
+            dd = np.hypot(points[:, None, 0] - self.disc_c[None, :, 0],
+                          points[:, None, 1] - self.disc_c[None, :, 1]) - self.disc_r[None]
+            _min_into(out, np.maximum(dd, 0.0), self.disc_owner)
+        return out
+
+    def closest_points(self, point: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+        """For one point: the closest point on each obstacle ``(n, 2)`` and its distance ``(n,)``."""
+        p = np.asarray(point, float)
+        best_d = np.full(self.n, np.inf)
+        best_p = np.zeros((self.n, 2))
+        if len(self.verts):
+            a = self.verts
+            b = np.roll(self.verts, -1, axis=1)
+            q = _closest_on_segment(p[None, None], a, b)  # (P, V, 2)
+            dq = np.hypot(q[..., 0] - p[0], q[..., 1] - p[1])
+            k = np.argmin(dq, axis=1)
+            qp = q[np.arange(len(q)), k]
+            dp = dq[np.arange(len(q)), k]
+            inside = (self.part_area > 1e-12) & _points_in_convex_parts(p[None], self.verts)[0]
+            qp = np.where(inside[:, None], p[None], qp)
+            dp = np.where(inside, 0.0, dp)
+            for i, o in enumerate(self.part_owner):
+                if dp[i] < best_d[o]:
+                    best_d[o], best_p[o] = dp[i], qp[i]
+        if len(self.disc_c):
+            v = p[None] - self.disc_c
+            r = np.hypot(v[:, 0], v[:, 1])
+            u = v / np.maximum(r, _EPS)[:, None]
+            qd = np.where((r > self.disc_r)[:, None], self.disc_c + u * self.disc_r[:, None], p[None])
+            dd = np.maximum(r - self.disc_r, 0.0)
+            for i, o in enumerate(self.disc_owner):
+                if dd[i] < best_d[o]:
+                    best_d[o], best_p[o] = dd[i], qd[i]
+        return best_p, best_d
+
+    def rect_distance(self, poses: np.ndarray, length: float, width: float,
+                      t: np.ndarray | None = None) -> np.ndarray:
+        """Exact distance from ego rectangles at ``poses (K, 3)`` to each obstacle, ``(K, n)``.
+
+        Zero where they overlap. ``t (K,)``: time offset of each pose, for moving obstacles.
+        """
+        poses = np.atleast_2d(np.asarray(poses, float))
+        K = len(poses)
+        out = np.full((K, self.n), np.inf)
+        if self.n == 0:
+            return out
+        R = rect_corners(poses[:, 0], poses[:, 1], poses[:, 2], length, width)  # (K,4,2)
+        if len(self.verts):
+            Pv = self._verts_at(t)
+            ov = _sat_rect_parts(R, poses[:, 2], Pv, self._edge_ok)
+            d = _rect_parts_distance(R, Pv)
+            d = np.where(ov, 0.0, d)
+            _min_into(out, d, self.part_owner)
+        if len(self.disc_c):
+            dd = _rect_discs_signed(poses, length, width, self._discs_at(t), self.disc_r)
+            _min_into(out, np.maximum(dd, 0.0), self.disc_owner)
+        return out
+
+    def rect_overlaps(self, poses: np.ndarray, length: float, width: float,
+                      t: np.ndarray | None = None) -> np.ndarray:
+        """Exact overlap of ego rectangles at ``poses (K, 3)`` with each obstacle, ``(K, n)`` bool."""
+        poses = np.atleast_2d(np.asarray(poses, float))
+        free = np.ones((len(poses), self.n))  # 0 where some part overlaps
+        if self.n == 0:
+            return free < 0.5
+        if len(self.verts):
+            R = rect_corners(poses[:, 0], poses[:, 1], poses[:, 2], length, width)
+            ov = _sat_rect_parts(R, poses[:, 2], self._verts_at(t), self._edge_ok)
+            _min_into(free, (~ov).astype(float), self.part_owner)
+        if len(self.disc_c):
+            dd = _rect_discs_signed(poses, length, width, self._discs_at(t), self.disc_r)
+            _min_into(free, (dd >= 0.0).astype(float), self.disc_owner)
+        return free < 0.5
+
+    def bounds(self) -> tuple[float, float, float, float] | None:
+        """(xmin, ymin, xmax, ymax) of all obstacles, or None when empty."""
+        if self.n == 0:
+            return None
+        pts = [self.verts.reshape(-1, 2)]
+        if len(self.disc_c):
+            pts += [self.disc_c - self.disc_r[:, None], self.disc_c + self.disc_r[:, None]]
+        allp = np.concatenate(pts)
+        return (float(allp[:, 0].min()), float(allp[:, 1].min()),
+                float(allp[:, 0].max()), float(allp[:, 1].max()))
+
+
+def _min_into(out: np.ndarray, d: np.ndarray, owner: np.ndarray) -> None:
+    """out[:, owner[j]] = min(out[:, owner[j]], d[:, j]) for every column j."""
+    if d.shape[1] == 0:
+        return
+    if len(np.unique(owner)) == len(owner):
+        out[:, owner] = np.minimum(out[:, owner], d)
+        return
+    order = np.argsort(owner, kind="stable")
+    o = owner[order]
+    starts = np.flatnonzero(np.r_[True, o[1:] != o[:-1]])
+    red = np.minimum.reduceat(d[:, order], starts, axis=1)
+    cols = o[starts]
+    out[:, cols] = np.minimum(out[:, cols], red)
+
+
+def _points_in_convex_parts(p: np.ndarray, verts: np.ndarray) -> np.ndarray:
+    """(Q, P) bool: point q inside convex CCW part (boundary counts as inside)."""
+    a = verts  # (P,V,2)
+    b = np.roll(verts, -1, axis=1)
+    ex = (b[..., 0] - a[..., 0])[None]
+    ey = (b[..., 1] - a[..., 1])[None]
+    cross = ex * (p[:, None, None, 1] - a[None, ..., 1]) - ey * (p[:, None, None, 0] - a[None, ..., 0])
+    return np.all(cross >= -1e-12, axis=2)
+
+
+def _points_parts_distance(points: np.ndarray, verts: np.ndarray, area: np.ndarray) -> np.ndarray:
+    a = verts[None]
+    b = np.roll(verts, -1, axis=1)[None]
+    d = point_segment_distance(points[:, None, None, :], a, b).min(axis=2)
+    inside = _points_in_convex_parts(points, verts) & (area[None] > 1e-12)
+    return np.where(inside, 0.0, d)
+
+
+def _rect_parts_distance(R: np.ndarray, Pv: np.ndarray) -> np.ndarray:
+    """Min vertex-edge distance both ways between rectangles ``(K,4,2)`` and parts.
+
+    ``Pv`` is ``(P, V, 2)`` or ``(K, P, V, 2)``; result ``(K, P)``. Exact distance
+    when the shapes do not overlap.
+    """
+    if Pv.ndim == 3:
+        Pv = Pv[None]
+    Ra = R[:, None, :, None, :]                      # (K,1,4,1,2)
+    Rb = np.roll(R, -1, axis=1)[:, None, :, None, :]
+    Pa = Pv[:, :, None, :, :]                        # (K|1,P,1,V,2)
+    Pb = np.roll(Pv, -1, axis=2)[:, :, None, :, :]
+    d1 = point_segment_distance(Ra, Pa, Pb)          # rect vertices to part edges (K,P,4,V)
+    d2 = point_segment_distance(Pa, Ra, Rb)          # part vertices to rect edges
+    return np.minimum(d1.min(axis=(2, 3)), d2.min(axis=(2, 3)))
+
+
+def _sat_rect_parts(R: np.ndarray, yaw: np.ndarray, Pv: np.ndarray, edge_ok: np.ndarray) -> np.ndarray:
+    """Separating-axis overlap of rectangles ``(K,4,2)`` with convex parts; ``(K, P)`` bool.
+
+    Shapes that only touch (a zero-width interval overlap) do not overlap.
+    """
+    if Pv.ndim == 3:
+        Pv = Pv[None]
+    c, s = np.cos(yaw), np.sin(yaw)
+    axes_r = np.stack([np.stack([c, s], -1), np.stack([-s, c], -1)], axis=1)  # (K,2,2)
+    r_proj = np.einsum("kid,kad->kai", R, axes_r)                             # (K,2,4)
+    rmin, rmax = r_proj.min(-1), r_proj.max(-1)                               # (K,2)
+    p_proj = np.einsum("kpvd,kad->kpav", np.broadcast_to(Pv, (len(R),) + Pv.shape[1:]), axes_r)
+    pmin, pmax = p_proj.min(-1), p_proj.max(-1)                               # (K,P,2)
+    sep = np.any((pmax <= rmin[:, None] + 1e-12) | (pmin >= rmax[:, None] - 1e-12), axis=2)
+    e = np.roll(Pv, -1, axis=2) - Pv                                          # (K|1,P,V,2)
+    normals = np.stack([e[..., 1], -e[..., 0]], -1)
+    normals = normals / np.maximum(np.hypot(normals[..., 0], normals[..., 1]), _EPS)[..., None]
+    rp = np.einsum("kid,kpvd->kpvi", R, np.broadcast_to(normals, (len(R),) + normals.shape[1:]))
+    pp = np.einsum("kpwd,kpvd->kpvw", np.broadcast_to(Pv, (len(R),) + Pv.shape[1:]),
+                   np.broadcast_to(normals, (len(R),) + normals.shape[1:]))
+    sep2 = (rp.max(-1) <= pp.min(-1) + 1e-12) | (rp.min(-1) >= pp.max(-1) - 1e-12)
+    sep2 &= edge_ok[None]
+    return ~(sep | np.any(sep2, axis=2))
+
+
+def _rect_discs_signed(poses: np.ndarray, length: float, width: float,
+                       centres: np.ndarray, radii: np.ndarray) -> np.ndarray:
+    """Signed distance (negative = overlap) from rectangles to discs, ``(K, D)``."""
+    if centres.ndim == 2:
+        centres = centres[None]
+    dx = centres[..., 0] - poses[:, None, 0]
+    dy = centres[..., 1] - poses[:, None, 1]
+    c, s = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]
+    lx = np.abs(c * dx + s * dy) - 0.5 * length
+    ly = np.abs(-s * dx + c * dy) - 0.5 * width
+    outside = np.hypot(np.maximum(lx, 0.0), np.maximum(ly, 0.0))
+    inside = np.minimum(np.maximum(lx, ly), 0.0)
+    return outside + inside - radii[None]
+
+
+# ----------------------------------------------------------------------------- drivable area
+
+
+@dataclass(frozen=True)
+class DrivableArea:
+    """Union of lane strips (centreline segments buffered by a half width) and polygons.
+
+    ``segments (S, 2, 2)`` [m], ``half_widths (S,)`` [m], ``areas``: a ShapeSet of
+    extra filled polygons (plazas). Everything outside is road boundary.
+    """
+
+    segments: np.ndarray
+    half_widths: np.ndarray
+    areas: ShapeSet
+
+    @staticmethod
+    def from_lanes(lanes: Iterable[tuple[Sequence[Sequence[float]], float]],
+                   polygons: Iterable[Sequence[Sequence[float]]] = ()) -> "DrivableArea":
+        """From (centreline points, lane width) pairs and optional filled polygons."""
+        segs: list[np.ndarray] = []
+        hws: list[float] = []
+        for shape, w in lanes:
+            pts = np.asarray(shape, float).reshape(-1, 2)
+            for i in range(len(pts) - 1):
+                segs.append(pts[i:i + 2])
+                hws.append(0.5 * float(w))
+        areas = ShapeSet.from_shapes(Polygon(tuple(map(tuple, p))) for p in polygons)
+        return DrivableArea(np.asarray(segs, float).reshape(-1, 2, 2), np.asarray(hws, float), areas)
+
+    @staticmethod
+    def box(xmin: float, ymin: float, xmax: float, ymax: float) -> "DrivableArea":
+        """An axis-aligned rectangle (tests, kinematic fields)."""
+        return DrivableArea.from_lanes([], [((xmin, ymin), (xmax, ymin), (xmax, ymax), (xmin, ymax))])
+
+    def bounds(self) -> tuple[float, float, float, float]:
+        lo = np.full(2, np.inf)
+        hi = np.full(2, -np.inf)
+        if len(self.segments):
+            pts = self.segments.reshape(-1, 2)
+            hw = np.repeat(self.half_widths, 2)
+            lo = np.minimum(lo, (pts - hw[:, None]).min(axis=0))
+            hi = np.maximum(hi, (pts + hw[:, None]).max(axis=0))
+        b = self.areas.bounds()
+        if b is not None:
+            lo = np.minimum(lo, b[:2])
+            hi = np.maximum(hi, b[2:])
+        if not np.all(np.isfinite(lo)):
+            raise ValueError("empty drivable area")
+        return float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1])
+
+    def contains(self, points: np.ndarray, chunk: int = 65536) -> np.ndarray:
+        """(Q,) bool: points on the drivable area."""
+        points = np.asarray(points, float).reshape(-1, 2)
+        out = np.zeros(len(points), bool)
+        for i in range(0, len(points), chunk):
+            p = points[i:i + chunk]
+            inside = np.zeros(len(p), bool)
+            if len(self.segments):
+                d = point_segment_distance(p[:, None, :], self.segments[None, :, 0], self.segments[None, :, 1])
+                inside |= np.any(d <= self.half_widths[None], axis=1)
+            if self.areas.n:
+                inside |= np.any(_points_in_convex_parts(p, self.areas.verts), axis=1)
+            out[i:i + chunk] = inside
+        return out

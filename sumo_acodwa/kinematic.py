@@ -1,0 +1,169 @@
+"""A closed loop without SUMO: seeded dense fields and kinematic integration of commands.
+
+Used to compare planners on many fields quickly, for property tests and for
+the planning benchmarks. The ego follows each command exactly (the pose after
+one control period is the commanded one), which is also what ``moveToXY`` does
+in SUMO. Collisions and clearances are measured with exact geometry.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from sumo_acodwa.config import Config
+from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+from sumo_acodwa.planning.astar import astar
+from sumo_acodwa.planning.controller import Controller, planning_bbox
+from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
+from sumo_acodwa.planning.world import EgoState, Snapshot
+
+
+@dataclass(frozen=True)
+class Field:
+    """A test field: drivable area, static obstacles, start pose, goal, ego footprint."""
+
+    area: DrivableArea
+    static: ShapeSet
+    start: tuple[float, float, float]
+    goal: tuple[float, float]
+    seed: int
+    n_obstacles: int
+    moving: tuple[Rect, ...] = ()
+
+
+def passable(area: DrivableArea, static: ShapeSet, start: tuple[float, float], goal: tuple[float, float],
+             cfg: Config, width: float = 1.8) -> bool:
+    """Whether A* finds a route on the inflated raster the controller would build."""
+    m = cfg.map
+    infl = m.puff_radius_m + 0.5 * width + m.route_margin_m
+    cap = max(cfg.dwa.clearance_cap_m, infl) + 2 * m.field_cell_m
+    bbox = planning_bbox(area.bounds(), start, goal, m.area_margin_m)
+    field = ClearanceField.build(area, static, m.field_cell_m, cap, bbox)
+    grid = RouteGrid.from_field(field, m.route_cell_m, infl)
+    s = grid.nearest_free(tuple(grid.spec.to_cell(np.array(start))), 10)
+    g = grid.nearest_free(tuple(grid.spec.to_cell(np.array(goal))), 10)
+    if s is None or g is None:
+        return False
+    try:
+        astar(grid, s, g)
+    except NoPathError:
+        return False
+    return True
+
+
+def random_field(seed: int, n_obstacles: int, cfg: Config | None = None, length: float = 90.0,
+                 width: float = 14.0, n_moving: int = 0, max_tries: int = 200) -> Field:
+    """A seeded dense field on a straight road ``length x width`` [m] that A* proves passable.
+
+    Obstacles (parked cars, cones, barriers) are placed in the middle 60% of the
+    road; start and goal zones stay clear. Fields that A* finds blocked are
+    redrawn (from the same seed's generator), up to ``max_tries`` times.
+    """
+    cfg = cfg or Config()
+    rng = np.random.default_rng(seed)
+    area = DrivableArea.box(0.0, -0.5 * width, length, 0.5 * width)
+    start = (6.0, 0.0, 0.0)
+    goal = (length - 6.0, 0.0)
+    for _ in range(max_tries):
+        shapes = []
+        for k in range(n_obstacles):
+            kind = rng.choice(3, p=[0.5, 0.3, 0.2])
+            x = rng.uniform(0.2 * length, 0.8 * length)
+            y = rng.uniform(-0.5 * width + 0.5, 0.5 * width - 0.5)
+            if kind == 0:
+                yaw = rng.normal(0.0, 0.25) + (math.pi if rng.random() < 0.5 else 0.0)
+                shapes.append(Rect(x, y, yaw, 4.5, 1.8, id=f"car_{k}", kind="vehicle"))
+            elif kind == 1:
+                shapes.append(Disc(x, y, 0.3, id=f"cone_{k}", kind="poi"))
+            else:
+                yaw = rng.uniform(0, math.pi)
+                L = rng.uniform(2.0, 4.0)
+                c, s = math.cos(yaw), math.sin(yaw)
+                hl, hw = 0.5 * L, 0.25
+                pts = tuple((x + c * a - s * b, y + s * a + c * b) for a, b in ((hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)))
+                shapes.append(Polygon(pts, id=f"barrier_{k}", kind="polygon"))
+        static = ShapeSet.from_shapes(shapes)
+        if passable(area, static, start[:2], goal, cfg):
+            moving = []
+            for k in range(n_moving):
+                y = rng.uniform(-0.5 * width + 1.5, 0.5 * width - 1.5)
+                x = rng.uniform(0.3 * length, length)
+                v = rng.uniform(2.0, 6.0)
+                moving.append(Rect(x, y, math.pi, 4.5, 1.8, vx=-v, id=f"mover_{k}", kind="vehicle"))
+            return Field(area, static, start, goal, seed, n_obstacles, tuple(moving))
+    raise NoPathError(start[:2], goal, f"no passable field drawn in {max_tries} tries (seed {seed})")
+
+
+@dataclass
+class LoopResult:
+    """Metrics of one closed-loop run."""
+
+    reached: bool
+    collision: bool
+    collisions: int
+    steps: int
+    path_length_m: float
+    min_clearance_m: float
+    mean_compute_ms: float
+    oscillations: int
+    stuck: bool
+    route_length_m: float
+    poses: np.ndarray
+
+
+def run_closed_loop(field: Field, cfg: Config, seed: int = 0, max_steps: int = 1500, dt: float = 0.1,
+                    stuck_steps: int = 300) -> LoopResult:
+    """Drive the controller on a field with kinematic integration; measure with exact geometry."""
+    ctrl = Controller(cfg, np.random.default_rng(seed))
+    L, W = cfg.vehicle.length_m, cfg.vehicle.width_m
+    x, y, yaw = field.start
+    v, w, acc = 0.0, 0.0, 0.0
+    poses = [(x, y, yaw)]
+    min_clear = math.inf
+    collisions = 0
+    t_ms = []
+    best_d = math.inf
+    last_progress = 0
+    reached = stuck = False
+    steps = 0
+    for steps in range(1, max_steps + 1):
+        t = (steps - 1) * dt
+        moving_shapes = [replace(m, cx=m.cx + m.vx * t, cy=m.cy + m.vy * t) for m in field.moving]
+        moving = ShapeSet.from_shapes(moving_shapes)
+        snap = Snapshot(t, EgoState(x, y, yaw, v, w, acc, L, W), field.static, moving, field.area, field.goal, dt)
+        t0 = time.perf_counter()
+        cmd = ctrl.step(snap)
+        t_ms.append(1e3 * (time.perf_counter() - t0))
+        acc = (cmd.v - v) / dt
+        x, y, yaw, v, w = cmd.x, cmd.y, cmd.yaw, cmd.v, cmd.w
+        poses.append((x, y, yaw))
+        everything = field.static
+        if field.moving:
+            everything = everything.concat(ShapeSet.from_shapes(
+                [replace(m, cx=m.cx + m.vx * (t + dt), cy=m.cy + m.vy * (t + dt)) for m in field.moving]))
+        d = everything.rect_distance(np.array([[x, y, yaw]]), L, W)[0]
+        dmin = float(d.min()) if len(d) else math.inf
+        min_clear = min(min_clear, dmin)
+        if dmin <= 0.0:
+            collisions += 1
+        dg = math.hypot(field.goal[0] - x, field.goal[1] - y)
+        if dg <= cfg.planner.goal_tolerance_m:
+            reached = True
+            break
+        if dg < best_d - 0.5:
+            best_d, last_progress = dg, steps
+        elif steps - last_progress > stuck_steps:
+            stuck = True
+            break
+    p = np.asarray(poses)
+    return LoopResult(
+        reached=reached, collision=collisions > 0, collisions=collisions, steps=steps,
+        path_length_m=float(np.sum(np.hypot(*np.diff(p[:, :2], axis=0).T))),
+        min_clearance_m=min_clear, mean_compute_ms=float(np.mean(t_ms)), oscillations=ctrl.guard.events,
+        stuck=stuck, route_length_m=ctrl.route.length_m if ctrl.route else math.nan, poses=p,
+    )

@@ -1,0 +1,283 @@
+"""The controller: a world snapshot in, a command out.
+
+``Controller(cfg, rng).step(snapshot)`` runs, every control period:
+
+1. the raster map (clearance field and route grid), rebuilt when the static
+   obstacles change (``snapshot.static_version``);
+2. the global route (ACO by default, or A*), planned at the first step and
+   replanned when new obstacles block its rest or the ego strays from it;
+3. the local planner: the DWA over the dynamic window, with fixed weights
+   (``dwa``) or weights adapted by the ant colony in dense areas (``aco-dwa``);
+4. exact-geometry verification of the best candidates; maximum braking when
+   nothing admissible passes.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import numpy as np
+
+from sumo_acodwa.config import Config, weight_set
+from sumo_acodwa.errors import GoalError
+from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.planning import dwa
+from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
+from sumo_acodwa.planning.route import Route, plan_route
+from sumo_acodwa.planning.weights import WeightAdapter, sense
+from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
+
+log = logging.getLogger(__name__)
+
+
+def rect_dims(shapes: ShapeSet) -> np.ndarray:
+    """(yaw, length, width) ``(n, 3)`` of each obstacle: exact for rectangles, a bounding square otherwise."""
+    out = np.zeros((shapes.n, 3))
+    out[:, 1] = out[:, 2] = 2.0 * shapes.radius
+    for p, k in enumerate(shapes.part_owner):
+        v = shapes.verts[p]
+        if np.sum(shapes.part_owner == k) == 1 and len(np.unique(v.round(9), axis=0)) == 4:
+            fl, rl, rr = v[0], v[1], v[2]
+            out[k] = (math.atan2(fl[1] - rl[1], fl[0] - rl[0]), math.dist(fl, rl), math.dist(rl, rr))
+    return out
+
+
+def planning_bbox(area_bounds: tuple[float, float, float, float], start: tuple[float, float],
+                  goal: tuple[float, float], margin: float) -> tuple[float, float, float, float]:
+    """The drivable area's bounds cut to start and goal plus a margin [m]."""
+    x0 = max(area_bounds[0], min(start[0], goal[0]) - margin)
+    y0 = max(area_bounds[1], min(start[1], goal[1]) - margin)
+    x1 = min(area_bounds[2], max(start[0], goal[0]) + margin)
+    y1 = min(area_bounds[3], max(start[1], goal[1]) + margin)
+    return x0, y0, x1, y1
+
+
+class Controller:
+    """ACO route + (ACO-adapted) DWA. One instance per run; holds the route and pheromone."""
+
+    def __init__(self, cfg: Config, rng: np.random.Generator) -> None:
+        self.cfg = cfg
+        self.rng = rng
+        self.fixed = weight_set(cfg.dwa.weights)
+        self.field: ClearanceField | None = None
+        self.grid: RouteGrid | None = None
+        self.route: Route | None = None
+        self.routes_planned = 0
+        self._static_version: int | None = None
+        self._s = 0.0
+        self._veh = None
+        self.guard = dwa.OscillationGuard(cfg.dwa)
+        self.adapter: WeightAdapter | None = None
+
+    # -- map and route -------------------------------------------------------
+    def _vehicle(self, snap: Snapshot):
+        from dataclasses import replace
+        if self._veh is None or self._veh.length_m != snap.ego.length or self._veh.width_m != snap.ego.width:
+            self._veh = replace(self.cfg.vehicle, length_m=snap.ego.length, width_m=snap.ego.width)
+        return self._veh
+
+    @property
+    def inflation_m(self) -> float:
+        assert self._veh is not None
+        return self.cfg.map.puff_radius_m + 0.5 * self._veh.width_m + self.cfg.map.route_margin_m
+
+    def prepare(self, snap: Snapshot) -> Route:
+        """Validate the goal, build the raster map and plan the first route."""
+        veh = self._vehicle(snap)
+        gx, gy = snap.goal
+        if not bool(snap.area.contains(np.array([[gx, gy]]))[0]):
+            raise GoalError(f"goal ({gx:.2f}, {gy:.2f}) is off the drivable area")
+        if snap.static.n:
+            d = snap.static.distance_to_points(np.array([[gx, gy]]))[0]
+            k = int(np.argmin(d))
+            if d[k] <= 0.0:
+                raise GoalError(f"goal ({gx:.2f}, {gy:.2f}) is inside obstacle {snap.static.ids[k]}")
+        self._build_map(snap)
+        self.adapter = WeightAdapter(self.cfg.adapt, veh, self.cfg.map.puff_radius_m, self.fixed,
+                                     self.cfg.dwa.dist_threshold_m)
+        self._plan(snap)
+        assert self.route is not None
+        return self.route
+
+    def _build_map(self, snap: Snapshot) -> None:
+        m = self.cfg.map
+        cap = max(self.cfg.dwa.clearance_cap_m, self.inflation_m) + 2 * m.field_cell_m
+        bbox = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
+        self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, bbox)
+        self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m)
+        self._static_version = snap.static_version
+
+    def _plan(self, snap: Snapshot) -> None:
+        assert self.grid is not None
+        self.route = plan_route(self.grid, (snap.ego.x, snap.ego.y), snap.goal, self.cfg.planner.global_planner,
+                                self.cfg.aco, self.rng)
+        self.routes_planned += 1
+        self._s = 0.0
+
+    def _route_blocked(self) -> bool:
+        assert self.route is not None and self.grid is not None
+        cells = self.route.cells
+        return bool(self.grid.blocked[cells[:, 0], cells[:, 1]].any())
+
+    # -- one control step ----------------------------------------------------
+    def step(self, snap: Snapshot) -> Command:
+        cfg = self.cfg
+        if self.route is None:
+            self.prepare(snap)
+        veh = self._vehicle(snap)
+        ego = snap.ego
+        replanned = False
+        if snap.static_version != self._static_version:
+            self._build_map(snap)
+            if self._route_blocked():
+                self._plan(snap)
+                replanned = True
+        assert self.route is not None and self.field is not None and self.adapter is not None
+        s, dev = self.route.project((ego.x, ego.y), self._s)
+        if dev > cfg.planner.replan_deviation_m:
+            self._plan(snap)
+            replanned = True
+            s, dev = self.route.project((ego.x, ego.y), None)
+        self._s = max(self._s, s)
+        target = self._target(ego)
+
+        moving = snap.moving.subset(snap.moving.near((ego.x, ego.y), ego.v * cfg.dwa.predict_time_s + 60.0)) \
+            if snap.moving.n else snap.moving
+        mdims = rect_dims(moving)
+        L, W = ego.length, ego.width
+        fp, sp = dwa.footprint_points(L, W, cfg.dwa.footprint_spacing_m)
+        here = np.array([[[ego.x, ego.y, ego.yaw]]])
+        c_now = float(dwa.static_clearance(self.field, here, L, W, fp, sp, 0.0, np.inf, "all")[0, 0])
+        if moving.n:
+            c_now = min(c_now, float(dwa.moving_clearance(moving, mdims, here, np.zeros(1), L, W,
+                                                          cfg.dwa.clearance_cap_m)[0, 0]))
+        v_cap = None
+        if cfg.dwa.approach_decel_mps2 > 0:
+            dg = max(0.0, math.hypot(snap.goal[0] - ego.x, snap.goal[1] - ego.y) - cfg.planner.goal_tolerance_m)
+            v_cap = math.sqrt(2.0 * cfg.dwa.approach_decel_mps2 * dg) + 1.0
+        ev = dwa.evaluate(ego.x, ego.y, ego.yaw, ego.v, ego.w, L, W, self.field, moving, mdims, target,
+                          snap.dt, veh, cfg.dwa, cfg.dwa.heading_time_s, c_now, v_cap)
+        allowed = self.guard.allowed(ev.w)
+        if not (ev.admissible & allowed).any():
+            allowed = np.ones_like(allowed)
+        ev = ev.restricted(ev.admissible & allowed)
+
+        if cfg.planner.local_planner == "aco-dwa":
+            everything = snap.static.concat(moving) if moving.n else snap.static
+            sensed = sense(ego.x, ego.y, ego.yaw, everything, cfg.adapt)
+            ad = self.adapter.adapt(ev, sensed, ego.x, ego.y, ego.accel, self.rng,
+                                    self.route.polyline(self._s, self._s + cfg.adapt.sensor_range_m + 5.0))
+            weights = ad.weights
+        else:
+            ad = None
+            weights = np.asarray(self.fixed)
+
+        k = self._select(ev, weights, snap, moving, veh)
+        braking = k < 0
+        if braking:
+            v, w = self._emergency(ev, snap, moving, mdims, veh)
+        else:
+            v, w = float(ev.v[k]), float(ev.w[k])
+        x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, v, w, snap.dt)
+        osc = self.guard.record(w, self._s)
+        tau_levels, tau_max = self.adapter.summary()
+        trace = StepTrace(
+            dense=bool(ad.dense) if ad else False,
+            n_sensed=ad.n_sensed if ad else 0,
+            weights=tuple(float(x_) for x_ in weights),  # type: ignore[arg-type]
+            gap_m=ad.gap_m if ad else math.nan,
+            gap_passable=ad.gap_passable if ad else False,
+            reward=ad.reward if ad else 0.0,
+            tau_best_levels=tau_levels, tau_max=tau_max,
+            n_candidates=len(ev.v), n_admissible=int(ev.admissible.sum()),
+            braking=braking, oscillation=osc, replanned=replanned, target=target,
+            extra={"adapted": bool(ad.adapted) if ad else False, "route_s_m": self._s, "route_dev_m": dev},
+        )
+        return Command(v, w, x, y, yaw, trace)
+
+    def _target(self, ego) -> tuple[float, float]:
+        """The look-ahead point: the route point ``max(lookahead_min, v * lookahead_time)`` ahead,
+        pulled back along the route until the route grid shows a line of sight to it
+        (so at a sharp turn the car aims at the corner, not across the obstacle)."""
+        assert self.route is not None and self.grid is not None
+        cfg = self.cfg.dwa
+        la = max(cfg.lookahead_min_m, ego.v * cfg.lookahead_time_s)
+        s_t = min(self._s + la, self.route.length_m)
+        if not cfg.lookahead_visible:
+            return self.route.point_at(s_t)
+        here = tuple(int(v) for v in self.grid.spec.to_cell(np.array([ego.x, ego.y])))
+        step = max(self.grid.spec.cell, 0.5)
+        while s_t > self._s + 2.0:
+            p = self.route.point_at(s_t)
+            cell = tuple(int(v) for v in self.grid.spec.to_cell(np.array(p)))
+            if self.grid.line_of_sight(here, cell, ignore_start=True):
+                return p
+            s_t -= step
+        return self.route.point_at(max(s_t, self._s + 2.0))
+
+    def _emergency(self, ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.ndarray,
+                   veh) -> tuple[float, float]:
+        """Nothing admissible: brake at the full deceleration, steering along the arc that
+        keeps clear of every obstacle longest (the current arc when it never touches).
+
+        Against static obstacles the current arc is the one the last admissible command
+        proved free; against a car driving at the ego, braking straight does not help
+        and steering away can.
+        """
+        ego = snap.ego
+        vb, wb = dwa.braking_command(ego.v, ego.w, veh, snap.dt)
+        if ego.v < 1e-3:
+            return vb, wb
+        curv = np.unique(np.concatenate([[ego.w / ego.v], np.unique(ev.w) / ego.v]))
+        fp, sp = dwa.footprint_points(ego.length, ego.width, self.cfg.dwa.footprint_spacing_m)
+        poses = dwa.braking_rollouts(ego.x, ego.y, ego.yaw, ego.v, curv, ev.t, veh)
+        clear = dwa.static_clearance(self.field, poses, ego.length, ego.width, fp, sp, 0.0, 0.0)
+        if moving.n:
+            clear = np.minimum(clear, dwa.moving_clearance(moving, mdims, poses, ev.t, ego.length, ego.width,
+                                                           self.cfg.dwa.clearance_cap_m))
+        bad = clear <= 0.0
+        t_hit = np.where(bad.any(axis=1), ev.t[np.argmax(bad, axis=1)], np.inf)
+        cur = int(np.argmin(np.abs(curv - ego.w / ego.v)))
+        best = cur if t_hit[cur] >= t_hit.max() else int(np.argmax(t_hit))
+        w = float(curv[best] * vb)
+        lo = max(-veh.w_max_radps, ego.w - veh.dw_max_radps2 * snap.dt)
+        hi = min(veh.w_max_radps, ego.w + veh.dw_max_radps2 * snap.dt)
+        return vb, min(max(w, lo), hi)
+
+    def _select(self, ev: dwa.Evaluation, weights: np.ndarray, snap: Snapshot, moving: ShapeSet, veh) -> int:
+        """The best admissible candidate that exact geometry confirms, or -1."""
+        if not ev.admissible.any():
+            return -1
+        g = ev.scores(weights)
+        order = np.argsort(-g, kind="stable")[: self.cfg.dwa.verify_candidates]
+        order = order[np.isfinite(g[order])]
+        ego = snap.ego
+        reach = ego.v * self.cfg.dwa.predict_time_s + 2 * ego.length + 10.0
+        static = snap.static.subset(snap.static.near((ego.x, ego.y), reach)) if snap.static.n else snap.static
+        for batch in (order[:1], order[1:]):
+            if len(batch) == 0:
+                continue
+            ok = self._verify(ev, batch, snap, static, moving, veh)
+            if ok.any():
+                return int(batch[np.argmax(ok)])
+        return -1
+
+    def _verify(self, ev: dwa.Evaluation, idx: np.ndarray, snap: Snapshot, static: ShapeSet,
+                moving: ShapeSet, veh) -> np.ndarray:
+        """Exact check of candidates ``idx``: no overlap with any obstacle up to the stopping time."""
+        need = snap.dt + 0.5 * dwa.stop_time(ev.v[idx], ev.w[idx], veh)           # (K,)
+        t = np.unique(np.concatenate([[snap.dt], ev.t[ev.t <= float(need.max()) + ev.t[0]]]))
+        e = snap.ego
+        poses = dwa.rollout_poses(e.x, e.y, e.yaw, ev.v[idx], ev.w[idx], t)       # (K, T, 3)
+        relevant = t[None, :] <= need[:, None] + ev.t[0] + 1e-9
+        flat = poses.reshape(-1, 3)
+        tt = np.broadcast_to(t, poses.shape[:2]).reshape(-1)
+        hit = np.zeros(len(flat), bool)
+        if static.n:
+            hit |= (static.rect_distance(flat, e.length, e.width) <= 0.0).any(axis=1)
+        if moving.n:
+            hit |= (moving.rect_distance(flat, e.length, e.width, t=tt) <= 0.0).any(axis=1)
+        hit = hit.reshape(poses.shape[:2]) & relevant
+        return ~hit.any(axis=1)
+

@@ -1,0 +1,471 @@
+"""Dynamic window approach (paper eqs 4-8, Table 1), all rollouts at once.
+
+One control step:
+
+1. :func:`dynamic_window`: ``U_s`` (eq 4) intersected with ``U_d`` (eq 6): speeds
+   reachable within one control period ``dt`` from the current ``(v, w)``.
+2. :func:`sample_candidates`: the window sampled at the Table 1 resolutions.
+3. :func:`rollout_poses`: constant ``(v, w)`` unicycle arcs in closed form,
+   sampled every ``sample_dt_s`` (finer at speed: at most ``max_sample_spacing_m``
+   between samples) over ``predict_time_s``.
+4. :func:`static_clearance` and :func:`moving_clearance`: a lower bound on the
+   clearance of the ego's *rectangle* at every sample: boundary points of the
+   footprint looked up in the clearance field (static obstacles, road edge);
+   moving obstacles predicted at constant velocity to each sample time.
+5. :func:`admissibility`: eq 5. A candidate is admissible when, braking at the
+   limits after one control period, the car stops (along the same arc) before
+   the first sample whose clearance falls under the threshold.
+6. :func:`objective_terms` and :func:`normalise_terms`: eq 8's heading,
+   clearance and speed terms, each normalised to [0, 1] over the admissible set.
+
+:class:`DWAPlanner` combines them with the weights it is given, checks the best
+candidates against exact geometry, falls back to maximum braking when nothing
+is admissible, and guards against oscillation.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from sumo_acodwa.config import DWAConfig, VehicleConfig
+from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.planning.grid import ClearanceField
+
+
+@dataclass(frozen=True)
+class Window:
+    """The dynamic window ``U_s & U_d``: speed [m/s] and yaw-rate [rad/s] bounds."""
+
+    v_lo: float
+    v_hi: float
+    w_lo: float
+    w_hi: float
+
+
+def dynamic_window(v: float, w: float, veh: VehicleConfig, dt: float) -> Window:
+    """Eq 4 (``0 <= v <= v_max``, ``|w| <= w_max``) intersected with eq 6 (one period of accel)."""
+    v_lo = max(0.0, v - veh.decel_mps2 * dt)
+    v_hi = min(veh.v_max_mps, v + veh.accel_mps2 * dt)
+    w_lo = max(-veh.w_max_radps, w - veh.dw_max_radps2 * dt)
+    w_hi = min(veh.w_max_radps, w + veh.dw_max_radps2 * dt)
+    if v_hi < v_lo:  # v above v_max (e.g. SUMO start speed): brake towards it
+        v_hi = v_lo
+    if w_hi < w_lo:
+        w_hi = w_lo = min(max(w, -veh.w_max_radps), veh.w_max_radps)
+    return Window(v_lo, v_hi, w_lo, w_hi)
+
+
+def _axis(lo: float, hi: float, res: float) -> np.ndarray:
+    n = int(math.floor((hi - lo) / res + 1e-9)) + 1
+    vals = lo + res * np.arange(n)
+    if hi - vals[-1] > 1e-9:
+        vals = np.append(vals, hi)
+    return vals
+
+
+def sample_candidates(win: Window, dwa: DWAConfig, veh: VehicleConfig) -> tuple[np.ndarray, np.ndarray]:
+    """The window sampled at the Table 1 resolutions, both edges included; ``(C,)`` v and w."""
+    vs = _axis(win.v_lo, win.v_hi, dwa.v_res_mps)
+    ws = _axis(win.w_lo, win.w_hi, dwa.w_res_radps)
+    if win.w_lo < 0.0 < win.w_hi and not np.any(np.abs(ws) < 1e-12):
+        ws = np.sort(np.append(ws, 0.0))  # always offer driving straight
+    V, W = np.meshgrid(vs, ws, indexing="ij")
+    v, w = V.ravel(), W.ravel()
+    if veh.curvature_limit:
+        ok = np.abs(w) <= v * math.tan(veh.max_steer_rad) / veh.wheelbase_m + 1e-12
+        if ok.any():
+            v, w = v[ok], w[ok]
+    return v, w
+
+
+def sample_times(win: Window, dwa: DWAConfig, radius: float, dt_control: float) -> np.ndarray:
+    """Rollout sample times ``(S,)`` in (0, predict_time].
+
+    Spaced so that no footprint point moves more than ``max_sample_spacing_m``
+    between samples (speed plus yaw rate times the footprint's half diagonal
+    ``radius``), and at most ``sample_dt_s`` apart; the control period itself is
+    always a sample, so the pose actually commanded is checked.
+    """
+    rate = win.v_hi + max(abs(win.w_lo), abs(win.w_hi)) * radius
+    dt = dwa.sample_dt_s
+    if rate > 1e-9:
+        dt = min(dt, dwa.max_sample_spacing_m / rate)
+    n = max(1, int(math.ceil(dwa.predict_time_s / dt - 1e-9)))
+    t = np.linspace(dwa.predict_time_s / n, dwa.predict_time_s, n)
+    if dt_control < dwa.predict_time_s and not np.any(np.abs(t - dt_control) < 1e-9):
+        t = np.sort(np.append(t, dt_control))
+    return t
+
+
+def rollout_poses(x: float, y: float, yaw: float, v: np.ndarray, w: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Closed-form unicycle arcs: poses ``(C, S, 3)`` after ``t (S,)`` at constant ``(v, w) (C,)``.
+
+    The chord after time t has length ``v t sinc(w t / 2)`` and direction
+    ``yaw + w t / 2`` (exact, and continuous at w = 0).
+    """
+    wt = w[:, None] * t[None, :]
+    chord = v[:, None] * t[None, :] * np.sinc(wt / (2.0 * np.pi))
+    mid = yaw + 0.5 * wt
+    out = np.empty(wt.shape + (3,))
+    out[..., 0] = x + chord * np.cos(mid)
+    out[..., 1] = y + chord * np.sin(mid)
+    out[..., 2] = yaw + wt
+    return out
+
+
+def footprint_points(length: float, width: float, spacing: float) -> tuple[np.ndarray, float]:
+    """Points on the rectangle's boundary ``(F, 2)`` in the body frame, and their spacing [m].
+
+    Corners are included; each side is split evenly so no gap exceeds ``spacing``.
+    """
+    nl = max(1, int(math.ceil(length / spacing)))
+    nw = max(1, int(math.ceil(width / spacing)))
+    hl, hw = 0.5 * length, 0.5 * width
+    xs = np.linspace(-hl, hl, nl + 1)
+    ys = np.linspace(-hw, hw, nw + 1)
+    pts = np.concatenate([
+        np.stack([xs, np.full_like(xs, hw)], -1),
+        np.stack([xs, np.full_like(xs, -hw)], -1),
+        np.stack([np.full(nw - 1, hl), ys[1:-1]], -1),
+        np.stack([np.full(nw - 1, -hl), ys[1:-1]], -1),
+    ])
+    return pts, max(length / nl, width / nw)
+
+
+def _boundary_bound(field: ClearanceField, poses: np.ndarray, fp: np.ndarray, spacing: float) -> np.ndarray:
+    """Clearance lower bound from the footprint's boundary points, ``poses.shape[:-1]``.
+
+    With ``m`` the smallest field value over the boundary points, the nearest
+    obstacle point lies at least ``sqrt(m^2 - spacing^2 / 4)`` from the rectangle
+    (it is nearest to an edge point at most ``spacing / 2`` from a sample).
+    Negative values (a sample inside an obstacle) pass through.
+    """
+    c = np.cos(poses[..., 2])[..., None]
+    s = np.sin(poses[..., 2])[..., None]
+    px = poses[..., 0][..., None] + c * fp[:, 0] - s * fp[:, 1]
+    py = poses[..., 1][..., None] + s * fp[:, 0] + c * fp[:, 1]
+    m = field.lookup_xy(px, py).min(axis=-1)
+    q = 0.25 * spacing * spacing
+    return np.where(m > 0.0, np.sqrt(np.maximum(m * m - q, 0.0)), m)
+
+
+def centreline_cover(length: float, width: float) -> tuple[np.ndarray, float, float]:
+    """Points on the long axis for the cheap clearance bounds: offsets ``(n,)``, outer and inner radius.
+
+    The discs of the outer radius around the points cover the rectangle; the
+    rectangle contains the discs of the inner radius. So for field values
+    ``d_k`` at the points, ``min d_k - outer <= clearance <= min d_k - inner``.
+    ``n`` is chosen to make the two bounds closest (3 for a 4.5 x 1.8 m car).
+    """
+    best = None
+    for n in range(1, 9):
+        step = length / n
+        outer = math.hypot(0.5 * step, 0.5 * width)
+        inner = min(0.5 * width, 0.5 * step)
+        if best is None or outer - inner < best[2] - best[3] - 1e-12:
+            best = (n, step, outer, inner)
+    n, step, outer, inner = best  # type: ignore[misc]
+    return -0.5 * length + step * (np.arange(n) + 0.5), outer, inner
+
+
+def static_clearance(field: ClearanceField, poses: np.ndarray, length: float, width: float,
+                     fp: np.ndarray, spacing: float, threshold: float, exact_below: float,
+                     refine: str = "auto") -> np.ndarray:
+    """Lower bound [m] on the rectangle's clearance to static obstacles at each pose ``(C, S)``.
+
+    Two bounds: from a few points on the long axis (:func:`centreline_cover`),
+    ``lb0 = min d_k - outer``, always valid; and from the boundary points
+    (:func:`_boundary_bound`), valid only when no obstacle lies wholly inside
+    the rectangle, which ``lb0 > 0`` guarantees. The value is ``max(lb0, lb1)``
+    where ``lb0 > 0`` and ``lb0`` elsewhere (where ``lb0 <= 0`` the clearance is
+    below ``outer - inner``, 0.42 m for a 4.5 x 1.8 m car, so under the 0.5 m
+    threshold whichever bound is used). ``refine="all"`` computes the boundary
+    bound everywhere (the reference). ``"auto"`` computes it only where it can
+    matter -- where ``0 < lb0 < exact_below`` and the sample either could be the
+    candidate's minimum (``lb0`` not above the smallest upper bound
+    ``min d_k - inner`` along the rollout) or could fall either side of
+    ``threshold`` -- which gives the same per-candidate minimum below
+    ``exact_below`` and the same admissibility as ``"all"``.
+    """
+    offs, outer, inner = centreline_cover(length, width)
+    c = np.cos(poses[..., 2])[..., None]
+    s = np.sin(poses[..., 2])[..., None]
+    d0 = field.lookup_xy(poses[..., 0][..., None] + c * offs, poses[..., 1][..., None] + s * offs).min(axis=-1)
+    lb0 = d0 - outer
+    if refine == "all":
+        return np.where(lb0 > 0.0, np.maximum(lb0, _boundary_bound(field, poses, fp, spacing)), lb0)
+    ub0 = d0 - inner
+    need = (lb0 > 0.0) & (lb0 < exact_below) & (
+        (lb0 <= ub0.min(axis=1, keepdims=True)) | ((lb0 < threshold) & (ub0 >= threshold)))
+    out = lb0.copy()
+    if need.any():
+        ci, si = np.nonzero(need)
+        out[ci, si] = np.maximum(lb0[ci, si], _boundary_bound(field, poses[ci, si], fp, spacing))
+    return out
+
+
+def disc_cover(length: float, width: float) -> tuple[np.ndarray, float]:
+    """Discs along the long axis that cover a rectangle: centre offsets ``(n,)`` and radius [m]."""
+    n = max(1, int(math.ceil(length / width)) + 1)
+    step = length / n
+    offs = -0.5 * length + step * (np.arange(n) + 0.5)
+    return offs, math.hypot(0.5 * step, 0.5 * width)
+
+
+def moving_clearance(moving: ShapeSet, moving_dims: np.ndarray, poses: np.ndarray, t: np.ndarray,
+                     length: float, width: float, cap: float) -> np.ndarray:
+    """Lower bound [m] on the clearance to moving obstacles at each pose ``(C, S)``.
+
+    Each moving obstacle is a rectangle ``moving_dims (K, 3)`` = (yaw, length,
+    width) centred on ``moving.centre``, moved at its velocity to each sample
+    time. Both it and the ego are covered by discs along their long axes
+    (conservative by a few decimetres at the sides). Pairs farther apart
+    than ``cap`` plus both bounding radii are skipped.
+    """
+    C, S = poses.shape[:2]
+    out = np.full((C, S), cap)
+    if moving.n == 0:
+        return out
+    e_off, e_r = disc_cover(length, width)
+    e_R = math.hypot(0.5 * length, 0.5 * width)
+    for k in range(moving.n):
+        yaw_k, len_k, wid_k = moving_dims[k]
+        o_off, o_r = disc_cover(len_k, wid_k)
+        o_R = math.hypot(0.5 * len_k, 0.5 * wid_k)
+        ck = moving.centre[k][None, :] + t[:, None] * moving.vel[k][None, :]     # (S, 2)
+        dcen = np.hypot(poses[..., 0] - ck[None, :, 0], poses[..., 1] - ck[None, :, 1])
+        near = dcen - e_R - o_R < cap
+        if not near.any():
+            continue
+        ci, si = np.nonzero(near)
+        p = poses[ci, si]                                                        # (Q, 3)
+        ex = p[:, 0, None] + np.cos(p[:, 2])[:, None] * e_off[None]
+        ey = p[:, 1, None] + np.sin(p[:, 2])[:, None] * e_off[None]
+        ox = ck[si, 0, None] + math.cos(yaw_k) * o_off[None]
+        oy = ck[si, 1, None] + math.sin(yaw_k) * o_off[None]
+        d = np.hypot(ex[:, :, None] - ox[:, None, :], ey[:, :, None] - oy[:, None, :]).min(axis=(1, 2))
+        out[ci, si] = np.minimum(out[ci, si], d - e_r - o_r)
+    return out
+
+
+def stop_time(v: np.ndarray, w: np.ndarray, veh: VehicleConfig) -> np.ndarray:
+    """Time [s] to brake both speed and yaw rate to zero at their limits, together."""
+    return np.maximum(v / veh.brake_decel_mps2, np.abs(w) / veh.brake_yaw_decel_radps2)
+
+
+def admissibility(clear: np.ndarray, t: np.ndarray, v: np.ndarray, w: np.ndarray, threshold: float,
+                  dt: float, veh: VehicleConfig) -> tuple[np.ndarray, np.ndarray]:
+    """Eq 5 with a reaction period: ``(t_free (C,), admissible (C,))``.
+
+    ``t_free`` is the time of the last sample before the first one whose
+    clearance is under ``threshold`` (inf when none is). Driving one period at
+    ``(v, w)`` and then braking proportionally (the path stays on the arc) covers
+    the arc up to time ``dt + stop_time / 2``; the candidate is admissible when
+    that is no later than ``t_free`` -- for pure translation this is
+    ``v dt + v^2 / (2 b) <= dist(v, w)``, eq 5 plus the reaction distance.
+    """
+    bad = clear < threshold
+    first = np.where(bad.any(axis=1), bad.argmax(axis=1), -1)
+    t_prev = np.concatenate([[0.0], t])
+    t_free = np.where(first >= 0, t_prev[np.maximum(first, 0)], np.inf)
+    need = dt + 0.5 * stop_time(v, w, veh)
+    return t_free, need <= t_free + 1e-12
+
+
+def wrap_angle(a: np.ndarray | float) -> np.ndarray:
+    return (np.asarray(a) + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def objective_terms(poses: np.ndarray, t: np.ndarray, clear: np.ndarray, v: np.ndarray, t_free: np.ndarray,
+                    target: tuple[float, float], heading_time_s: float, dwa: DWAConfig) -> np.ndarray:
+    """Eq 8's raw terms ``(C, 3)``: heading, dist, speed.
+
+    heading = pi - |angle between the heading at ``heading_time_s`` and the bearing
+    from that pose to the target| [rad]. dist, by ``dwa.dist_term``:
+    ``"free-distance"`` (default, Fox et al.'s DWA): the arc length driven before
+    the clearance first falls under the threshold, ``v * t_free``, capped at
+    ``dist_cap_m`` (the cap when nothing is hit within the horizon);
+    ``"clearance"``: the smallest clearance along the rollout, capped at
+    ``clearance_cap_m``. speed = v [m/s].
+    """
+    k = int(np.clip(np.searchsorted(t, heading_time_s - 1e-9), 0, len(t) - 1))
+    ph = poses[:, k]
+    bearing = np.arctan2(target[1] - ph[:, 1], target[0] - ph[:, 0])
+    heading = np.pi - np.abs(wrap_angle(bearing - ph[:, 2]))
+    if dwa.dist_term == "clearance":
+        dist = np.clip(clear.min(axis=1), 0.0, dwa.clearance_cap_m)
+    else:
+        dist = np.where(np.isfinite(t_free), np.minimum(v * np.where(np.isfinite(t_free), t_free, 0.0),
+                                                        dwa.dist_cap_m), dwa.dist_cap_m)
+    return np.stack([heading, dist, v], axis=1)
+
+
+def normalise_terms(raw: np.ndarray, admissible: np.ndarray, mode: str = "minmax",
+                    floors: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> np.ndarray:
+    """Each term scaled into [0, 1] over the admissible candidates.
+
+    ``"minmax"`` (default) maps ``[min, min + max(range, floor)]`` of the
+    admissible values onto [0, 1]: the full range when it is physically
+    meaningful, but a spread smaller than the term's floor (e.g. clearances
+    that differ by centimetres) is not blown up to the full range -- pure
+    min-max normalisation (floors 0) stalls the car in front of obstacles,
+    where standing still wins the clearance term 1 to 0 (measured on the
+    kinematic fields). ``"max"`` divides each term by its admissible maximum.
+    Terms are >= 0.
+    """
+    out = np.zeros_like(raw)
+    if not admissible.any():
+        return out
+    hi = raw[admissible].max(axis=0)
+    if mode == "max":
+        ok = hi > 1e-12
+        out[:, ok] = np.clip(raw[:, ok] / hi[ok], 0.0, None)
+        return out
+    lo = raw[admissible].min(axis=0)
+    span = np.maximum(hi - lo, np.asarray(floors, float))
+    ok = span > 1e-12
+    out[:, ok] = np.clip((raw[:, ok] - lo[ok]) / span[ok], 0.0, 1.0)
+    return out
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """Every candidate of one step, scored and ready for any weight vector."""
+
+    v: np.ndarray            # (C,)
+    w: np.ndarray            # (C,)
+    t: np.ndarray            # (S,)
+    poses: np.ndarray        # (C, S, 3)
+    clear: np.ndarray        # (C, S) clearance lower bound [m]
+    admissible: np.ndarray   # (C,)
+    t_free: np.ndarray       # (C,)
+    raw: np.ndarray          # (C, 3)
+    terms: np.ndarray        # (C, 3) normalised
+    threshold: float
+    window: Window
+    normalisation: str = "minmax"
+    floors: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def restricted(self, admissible: np.ndarray) -> "Evaluation":
+        """The same candidates with a smaller admissible set (terms normalised over it)."""
+        if np.array_equal(admissible, self.admissible):
+            return self
+        return replace(self, admissible=admissible,
+                       terms=normalise_terms(self.raw, admissible, self.normalisation, self.floors))
+
+    def scores(self, weights: np.ndarray) -> np.ndarray:
+        """G for weight vectors ``(3,)`` -> ``(C,)`` or ``(A, 3)`` -> ``(C, A)``; -inf if inadmissible."""
+        g = self.terms @ np.asarray(weights, float).T
+        mask = self.admissible if g.ndim == 1 else self.admissible[:, None]
+        return np.where(mask, g, -np.inf)
+
+
+def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float, width: float,
+             field: ClearanceField, moving: ShapeSet, moving_dims: np.ndarray, target: tuple[float, float],
+             dt: float, veh: VehicleConfig, dwa: DWAConfig, heading_time_s: float,
+             current_clearance: float, v_cap: float | None = None, refine: str = "auto") -> Evaluation:
+    """Score every candidate of the dynamic window (the vectorised hot path)."""
+    win = dynamic_window(v0, w0, veh, dt)
+    if v_cap is not None and v_cap < win.v_hi:
+        win = Window(win.v_lo, max(win.v_lo, v_cap), win.w_lo, win.w_hi)
+    v, w = sample_candidates(win, dwa, veh)
+    t = sample_times(win, dwa, math.hypot(0.5 * length, 0.5 * width), dt)
+    poses = rollout_poses(x, y, yaw, v, w, t)
+    fp, sp = footprint_points(length, width, dwa.footprint_spacing_m)
+    # already closer than the threshold: do not get closer than now (less a margin)
+    threshold = min(dwa.dist_threshold_m, max(current_clearance - 0.02, 0.0))
+    # exact per-candidate minima are needed below the cap of the clearance term, else only near the threshold
+    exact_below = dwa.clearance_cap_m if dwa.dist_term == "clearance" else threshold
+    clear = static_clearance(field, poses, length, width, fp, sp, threshold, exact_below, refine)
+    if moving.n:
+        clear = np.minimum(clear, moving_clearance(moving, moving_dims, poses, t, length, width, dwa.clearance_cap_m))
+    t_free, adm = admissibility(clear, t, v, w, threshold, dt, veh)
+    raw = objective_terms(poses, t, clear, v, t_free, target, heading_time_s, dwa)
+    floors = (dwa.floor_heading_rad, dwa.floor_dist_m, dwa.floor_speed_mps)
+    return Evaluation(v, w, t, poses, clear, adm, t_free, raw, normalise_terms(raw, adm, dwa.normalisation, floors),
+                      threshold, win, dwa.normalisation, floors)
+
+
+def braking_command(v: float, w: float, veh: VehicleConfig, dt: float) -> tuple[float, float]:
+    """The strongest braking that stays on the current arc: ``(v, w)`` scaled down together.
+
+    Both reach zero after ``stop_time(v, w)`` (speed at ``brake_decel_mps2`` or
+    yaw rate at ``brake_yaw_decel_radps2``, whichever takes longer), so the car
+    follows the arc that the last admissible command proved free -- the
+    braking that eq 5's admissibility assumed. Going straight, this is
+    braking at the full ``brake_decel_mps2``.
+    """
+    T = float(stop_time(np.array(v), np.array(w), veh))
+    if T <= dt:
+        return 0.0, 0.0
+    k = 1.0 - dt / T
+    return max(0.0, v * k), w * k
+
+
+def braking_rollouts(x: float, y: float, yaw: float, v0: float, curvatures: np.ndarray, t: np.ndarray,
+                     veh: VehicleConfig) -> np.ndarray:
+    """Poses ``(K, S, 3)`` of emergency stops: full braking from ``v0`` along arcs of the given curvatures."""
+    b = veh.brake_decel_mps2
+    tt = np.minimum(t, v0 / b)
+    s = v0 * tt - 0.5 * b * tt * tt                              # (S,) distance travelled
+    ks = curvatures[:, None] * s[None, :]
+    chord = s[None, :] * np.sinc(ks / (2.0 * np.pi))
+    mid = yaw + 0.5 * ks
+    out = np.empty(ks.shape + (3,))
+    out[..., 0] = x + chord * np.cos(mid)
+    out[..., 1] = y + chord * np.sin(mid)
+    out[..., 2] = yaw + ks
+    return out
+
+
+def arc_pose(x: float, y: float, yaw: float, v: float, w: float, t: float) -> tuple[float, float, float]:
+    """The pose after ``t`` seconds at constant ``(v, w)``."""
+    p = rollout_poses(x, y, yaw, np.array([v]), np.array([w]), np.array([t]))[0, 0]
+    return float(p[0]), float(p[1]), float(p[2])
+
+
+class OscillationGuard:
+    """Detects yaw-rate sign alternation without progress and holds one turning direction.
+
+    When the last ``osc_window`` commands changed the sign of ``w`` at least
+    ``osc_sign_changes`` times while the progress along the route grew by less
+    than ``osc_progress_m``, the guard forbids turning the other way for
+    ``osc_commit_steps`` steps.
+    """
+
+    def __init__(self, cfg: DWAConfig) -> None:
+        self.cfg = cfg
+        self.signs: deque[int] = deque(maxlen=cfg.osc_window)
+        self.progress: deque[float] = deque(maxlen=cfg.osc_window)
+        self.commit_sign = 0
+        self.commit_left = 0
+        self.events = 0
+
+    def allowed(self, w: np.ndarray) -> np.ndarray:
+        if self.commit_left <= 0 or self.commit_sign == 0:
+            return np.ones(len(w), bool)
+        return w * self.commit_sign >= -1e-12
+
+    def record(self, w: float, progress_m: float) -> bool:
+        """Log a command; returns True when an oscillation was just detected."""
+        if self.commit_left > 0:
+            self.commit_left -= 1
+        s = 0 if abs(w) < 1e-3 else (1 if w > 0 else -1)
+        self.signs.append(s)
+        self.progress.append(progress_m)
+        if self.commit_left > 0 or len(self.signs) < self.signs.maxlen:
+            return False
+        nz = [x for x in self.signs if x != 0]
+        changes = sum(1 for a, b in zip(nz, nz[1:]) if a != b)
+        if changes >= self.cfg.osc_sign_changes and self.progress[-1] - self.progress[0] < self.cfg.osc_progress_m:
+            self.events += 1
+            self.commit_sign = s if s != 0 else (nz[-1] if nz else 1)
+            self.commit_left = self.cfg.osc_commit_steps
+            self.signs.clear()
+            self.progress.clear()
+            return True
+        return False

@@ -1,0 +1,415 @@
+"""Raster map: the fine clearance field (for DWA) and the route grid (for ACO and A*).
+
+The paper's "raster method". Two rasters share one construction:
+
+- :class:`ClearanceField`: a fine grid (``map.field_cell_m``, default 0.1 m) holding,
+  at each cell centre, the exact distance to the nearest static obstacle (computed
+  from the shapes, not from a rasterised mask) and a distance to the road
+  boundary (from a capped Euclidean distance transform of the off-road mask).
+  Values are capped. A lookup at any point returns a *lower bound* on the true
+  clearance of that point: ``d(c) - |p - c|`` for the nearest centre ``c``
+  (the distance function is 1-Lipschitz).
+- :class:`RouteGrid`: a coarse occupancy grid (``map.route_cell_m``); a cell is
+  blocked when its centre is closer than ``puff_radius_m + ego width / 2`` to an
+  obstacle or the road boundary (the paper's inflation by the puffing radius
+  plus the ego's half width), or lies outside the field.
+
+Cells are indexed ``(row, col) = (iy, ix)``; world points are ``(x, y)`` [m].
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sumo_acodwa.geometry import DrivableArea, ShapeSet, point_segment_distance, _points_in_convex_parts
+
+# 8-neighbourhood as (drow, dcol); the first four are the axis moves.
+MOVES = np.array([(0, 1), (1, 0), (0, -1), (-1, 0), (1, 1), (1, -1), (-1, -1), (-1, 1)], int)
+MOVE_LEN = np.hypot(MOVES[:, 0], MOVES[:, 1])
+
+
+@dataclass(frozen=True)
+class GridSpec:
+    """A regular grid: lower-left corner ``(x0, y0)`` [m], square cell [m], ``ny`` rows x ``nx`` cols."""
+
+    x0: float
+    y0: float
+    cell: float
+    nx: int
+    ny: int
+
+    @staticmethod
+    def covering(xmin: float, ymin: float, xmax: float, ymax: float, cell: float) -> "GridSpec":
+        nx = max(1, int(math.ceil((xmax - xmin) / cell)))
+        ny = max(1, int(math.ceil((ymax - ymin) / cell)))
+        return GridSpec(float(xmin), float(ymin), float(cell), nx, ny)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return (self.ny, self.nx)
+
+    def centres(self) -> tuple[np.ndarray, np.ndarray]:
+        """x of every column and y of every row, cell centres [m]."""
+        return (self.x0 + (np.arange(self.nx) + 0.5) * self.cell,
+                self.y0 + (np.arange(self.ny) + 0.5) * self.cell)
+
+    def to_cell(self, xy: np.ndarray) -> np.ndarray:
+        """World points ``(..., 2)`` to integer ``(row, col)`` ``(..., 2)`` (not clipped)."""
+        xy = np.asarray(xy, float)
+        col = np.floor((xy[..., 0] - self.x0) / self.cell).astype(int)
+        row = np.floor((xy[..., 1] - self.y0) / self.cell).astype(int)
+        return np.stack([row, col], axis=-1)
+
+    def to_world(self, rc: np.ndarray) -> np.ndarray:
+        """Cell ``(row, col)`` ``(..., 2)`` to its centre ``(x, y)`` [m]."""
+        rc = np.asarray(rc, float)
+        return np.stack([self.x0 + (rc[..., 1] + 0.5) * self.cell,
+                         self.y0 + (rc[..., 0] + 0.5) * self.cell], axis=-1)
+
+    def inside(self, rc: np.ndarray) -> np.ndarray:
+        rc = np.asarray(rc)
+        return (rc[..., 0] >= 0) & (rc[..., 0] < self.ny) & (rc[..., 1] >= 0) & (rc[..., 1] < self.nx)
+
+    def window(self, xmin: float, ymin: float, xmax: float, ymax: float) -> tuple[slice, slice]:
+        """Row and column slices of the cells whose centres may lie in a box."""
+        c0 = max(0, int(math.floor((xmin - self.x0) / self.cell)))
+        c1 = min(self.nx, int(math.ceil((xmax - self.x0) / self.cell)) + 1)
+        r0 = max(0, int(math.floor((ymin - self.y0) / self.cell)))
+        r1 = min(self.ny, int(math.ceil((ymax - self.y0) / self.cell)) + 1)
+        return slice(r0, max(r0, r1)), slice(c0, max(c0, c1))
+
+
+def capped_edt(blocked: np.ndarray, cap_cells: int) -> np.ndarray:
+    """Euclidean distance (in cells) from each cell centre to the nearest blocked centre.
+
+    Exact up to ``cap_cells``; larger distances are returned as ``cap_cells + 1``.
+    Separable brute force over the cap band (two passes of ``O(cap)`` array operations).
+    """
+    ny, nx = blocked.shape
+    big = cap_cells + 1
+    # vertical distance to the nearest blocked cell in the same column: two scans
+    g = np.empty((ny, nx), np.int32)
+    run = np.full(nx, big, np.int32)
+    for i in range(ny):
+        run = np.where(blocked[i], 0, np.minimum(run + 1, big))
+        g[i] = run
+    run = np.full(nx, big, np.int32)
+    for i in range(ny - 1, -1, -1):
+        run = np.where(blocked[i], 0, np.minimum(run + 1, big))
+        np.minimum(g[i], run, out=g[i])
+    g2 = g.astype(np.float64) ** 2
+    d2 = g2.copy()
+    for k in range(1, cap_cells + 1):
+        if k >= nx:
+            break
+        kk = float(k * k)
+        np.minimum(d2[:, :-k], g2[:, k:] + kk, out=d2[:, :-k])
+        np.minimum(d2[:, k:], g2[:, :-k] + kk, out=d2[:, k:])
+    return np.minimum(np.sqrt(d2), big)
+
+
+@dataclass(frozen=True)
+class ClearanceField:
+    """Distance [m] from each fine cell centre to static obstacles and the road boundary (capped)."""
+
+    spec: GridSpec
+    dist: np.ndarray      # (ny, nx) float, min of the two below
+    obstacle: np.ndarray  # (ny, nx) float, exact distance to the nearest static obstacle (capped)
+    cap_m: float
+
+    @staticmethod
+    def build(area: DrivableArea, obstacles: ShapeSet, cell_m: float, cap_m: float,
+              bbox: tuple[float, float, float, float] | None = None) -> "ClearanceField":
+        """Field over ``bbox`` (default: the drivable area's bounds) at ``cell_m``."""
+        if bbox is None:
+            bbox = area.bounds()
+        xmin, ymin, xmax, ymax = bbox
+        spec = GridSpec.covering(xmin - cell_m, ymin - cell_m, xmax + cell_m, ymax + cell_m, cell_m)
+        xs, ys = spec.centres()
+        obst = np.full(spec.shape, cap_m, dtype=np.float64)
+        for k in range(obstacles.n):
+            cx, cy = obstacles.centre[k]
+            reach = obstacles.radius[k] + cap_m
+            rs, cs = spec.window(cx - reach, cy - reach, cx + reach, cy + reach)
+            if rs.stop <= rs.start or cs.stop <= cs.start:
+                continue
+            gx, gy = np.meshgrid(xs[cs], ys[rs])
+            pts = np.stack([gx.ravel(), gy.ravel()], -1)
+            d = obstacles.subset(np.array([k])).distance_to_points(pts)[:, 0].reshape(gx.shape)
+            np.minimum(obst[rs, cs], d, out=obst[rs, cs])
+        inside = np.zeros(spec.shape, bool)
+        for s in range(len(area.segments)):
+            a, b = area.segments[s]
+            hw = area.half_widths[s]
+            rs, cs = spec.window(min(a[0], b[0]) - hw, min(a[1], b[1]) - hw,
+                                 max(a[0], b[0]) + hw, max(a[1], b[1]) + hw)
+            if rs.stop <= rs.start or cs.stop <= cs.start:
+                continue
+            gx, gy = np.meshgrid(xs[cs], ys[rs])
+            d = point_segment_distance(np.stack([gx, gy], -1), a, b)
+            inside[rs, cs] |= d <= hw
+        for p in range(len(area.areas.verts)):
+            v = area.areas.verts[p]
+            rs, cs = spec.window(v[:, 0].min(), v[:, 1].min(), v[:, 0].max(), v[:, 1].max())
+            if rs.stop <= rs.start or cs.stop <= cs.start:
+                continue
+            gx, gy = np.meshgrid(xs[cs], ys[rs])
+            pts = np.stack([gx.ravel(), gy.ravel()], -1)
+            inside[rs, cs] |= _points_in_convex_parts(pts, v[None])[:, 0].reshape(gx.shape)
+        cap_cells = int(math.ceil(cap_m / cell_m))
+        # distance to the nearest off-road centre, less half a cell: the road edge lies between
+        edge = capped_edt(~inside, cap_cells) * cell_m - 0.5 * cell_m
+        edge = np.where(inside, np.maximum(edge, 0.0), 0.0)
+        dist = np.minimum(np.minimum(obst, edge), cap_m)
+        dist[0, :] = dist[-1, :] = 0.0  # the border reads 0, so lookups off the field are blocked
+        dist[:, 0] = dist[:, -1] = 0.0
+        return ClearanceField(spec, dist.astype(np.float64), np.minimum(obst, cap_m), float(cap_m))
+
+    def lookup(self, xy: np.ndarray) -> np.ndarray:
+        """Lower bound [m] on the clearance of points ``(..., 2)``: ``d(c) - |p - c|``.
+
+        ``c`` is the centre of the cell holding ``p``; points outside the field
+        read the border cells, which are 0.
+        """
+        return self.lookup_xy(xy[..., 0], xy[..., 1])
+
+    def lookup_xy(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """:meth:`lookup` with the coordinates in two arrays."""
+        s = self.spec
+        inv = 1.0 / s.cell
+        fx = (x - s.x0) * inv
+        fy = (y - s.y0) * inv
+        ci = np.floor(fx).astype(np.intp)
+        ri = np.floor(fy).astype(np.intp)
+        np.clip(ci, 0, s.nx - 1, out=ci)
+        np.clip(ri, 0, s.ny - 1, out=ri)
+        dx = fx - ci - 0.5
+        dy = fy - ri - 0.5
+        return self._flat[ri * s.nx + ci] - np.sqrt(dx * dx + dy * dy) * s.cell
+
+    @property
+    def _flat(self) -> np.ndarray:
+        return self.dist.reshape(-1)
+
+
+@dataclass(frozen=True)
+class RouteGrid:
+    """Coarse occupancy grid for the global planners: ``blocked (ny, nx)`` bool."""
+
+    spec: GridSpec
+    blocked: np.ndarray
+    inflation_m: float
+
+    @staticmethod
+    def from_field(field: ClearanceField, cell_m: float, inflation_m: float) -> "RouteGrid":
+        """Blocked where the clearance at the coarse cell centre is below ``inflation_m``."""
+        f = field.spec
+        spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)
+        xs, ys = spec.centres()
+        gx, gy = np.meshgrid(xs, ys)
+        clear = field.lookup(np.stack([gx, gy], -1))
+        return RouteGrid(spec, clear < inflation_m, float(inflation_m))
+
+    @staticmethod
+    def from_array(blocked: np.ndarray, cell_m: float = 1.0, x0: float = 0.0, y0: float = 0.0) -> "RouteGrid":
+        """A grid given directly (tests, benchmarks): row 0 is at ``y0``."""
+        b = np.asarray(blocked, bool)
+        return RouteGrid(GridSpec(x0, y0, cell_m, b.shape[1], b.shape[0]), b, 0.0)
+
+    @property
+    def free(self) -> np.ndarray:
+        return ~self.blocked
+
+    def is_free(self, rc: tuple[int, int]) -> bool:
+        r, c = rc
+        return bool(0 <= r < self.spec.ny and 0 <= c < self.spec.nx and not self.blocked[r, c])
+
+    def neighbour_table(self) -> np.ndarray:
+        """``(ny, nx, 8)`` bool: move ``MOVES[k]`` from the cell is allowed.
+
+        The target must be free and inside; a diagonal move needs both side cells
+        free (no corner cutting).
+        """
+        ny, nx = self.blocked.shape
+        free = np.pad(~self.blocked, 1, constant_values=False)
+        ok = np.zeros((ny, nx, 8), bool)
+        for k, (dr, dc) in enumerate(MOVES):
+            tgt = free[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]
+            if dr != 0 and dc != 0:
+                tgt = tgt & free[1 + dr:1 + dr + ny, 1:1 + nx] & free[1:1 + ny, 1 + dc:1 + dc + nx]
+            ok[..., k] = tgt
+        ok &= ~self.blocked[..., None]
+        return ok
+
+    def nearest_free(self, rc: tuple[int, int], max_radius_cells: int) -> tuple[int, int] | None:
+        """The free cell nearest to ``rc`` (Euclidean, ties by row-major order), within a radius."""
+        r, c = rc
+        if self.is_free(rc):
+            return (int(r), int(c))
+        rs = slice(max(0, r - max_radius_cells), min(self.spec.ny, r + max_radius_cells + 1))
+        cs = slice(max(0, c - max_radius_cells), min(self.spec.nx, c + max_radius_cells + 1))
+        sub = ~self.blocked[rs, cs]
+        if not sub.any():
+            return None
+        rr, cc = np.nonzero(sub)
+        rr = rr + rs.start
+        cc = cc + cs.start
+        d = (rr - r) ** 2 + (cc - c) ** 2
+        k = int(np.argmin(d))
+        if d[k] > max_radius_cells ** 2:
+            return None
+        return (int(rr[k]), int(cc[k]))
+
+    def line_of_sight(self, a: tuple[int, int], b: tuple[int, int], ignore_start: bool = False) -> bool:
+        """True when the straight segment between two cell centres crosses only free cells.
+
+        The segment is sampled every 0.05 cell and every sample's cell is checked
+        (a blocked corner clipped by less than that may be missed; the grid is
+        already inflated by the puffing radius plus the ego's half width).
+        """
+        (r0, c0), (r1, c1) = a, b
+        n = int(math.hypot(r1 - r0, c1 - c0) * 20) + 2
+        t = np.linspace(0.0, 1.0, n)
+        rows = np.floor(r0 + (r1 - r0) * t + 0.5).astype(int)
+        cols = np.floor(c0 + (c1 - c0) * t + 0.5).astype(int)
+        if rows.min() < 0 or cols.min() < 0 or rows.max() >= self.spec.ny or cols.max() >= self.spec.nx:
+            return False
+        hit = self.blocked[rows, cols]
+        if ignore_start:  # a start inside the inflation: only what comes after leaving it counts
+            free = np.flatnonzero(~hit)
+            hit = hit[free[0]:] if len(free) else hit[:0]
+        return not bool(hit.any())
+
+
+def path_length_cells(path: np.ndarray) -> float:
+    """Length of a cell path ``(N, 2)`` in cells (1 per axis move, sqrt 2 per diagonal)."""
+    p = np.asarray(path, float)
+    if len(p) < 2:
+        return 0.0
+    return float(np.sum(np.hypot(*np.diff(p, axis=0).T)))
+
+
+def remove_loops(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
+    """Shortcut a cell path: from each cell jump to the furthest later cell that is a legal move.
+
+    Removes revisits and detours of one cell; the result is still a legal
+    8-connected path (free cells, no corner cutting) and never longer.
+    """
+    path = [tuple(map(int, p)) for p in np.asarray(path)]
+    if len(path) < 3:
+        return np.asarray(path, int).reshape(-1, 2)
+    table = grid.neighbour_table()
+    last = {}
+    for i, p in enumerate(path):
+        last[p] = i
+    out = [path[0]]
+    i = 0
+    while i < len(path) - 1:
+        r, c = path[i]
+        best = i + 1
+        # a repeated cell: jump to its last occurrence
+        if last[path[i]] > i:
+            i = last[path[i]]
+            continue
+        for k, (dr, dc) in enumerate(MOVES):
+            q = (r + int(dr), c + int(dc))
+            j = last.get(q, -1)
+            if j > best and table[r, c, k]:
+                best = j
+        i = best
+        out.append(path[i])
+    return np.asarray(out, int)
+
+
+def prune_line_of_sight(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
+    """Waypoints by string pulling: keep a cell only where the line from the last kept one breaks."""
+    path = np.asarray(path, int)
+    if len(path) <= 2:
+        return path
+    keep = [0]
+    anchor = 0
+    for j in range(2, len(path)):
+        if not grid.line_of_sight(tuple(path[anchor]), tuple(path[j])):
+            anchor = j - 1
+            keep.append(anchor)
+    keep.append(len(path) - 1)
+    return path[keep]
+
+
+def _octile_lines(a: tuple[int, int], b: tuple[int, int]) -> list[np.ndarray]:
+    """The three canonical shortest 8-connected cell lines from a to b (diagonal first,
+    axis first, evenly interleaved), each ``(n, 2)`` including both ends."""
+    dr, dc = b[0] - a[0], b[1] - a[1]
+    sr, sc = int(np.sign(dr)), int(np.sign(dc))
+    nd = min(abs(dr), abs(dc))
+    ns = max(abs(dr), abs(dc)) - nd
+    diag = (sr, sc)
+    axis = (sr, 0) if abs(dr) > abs(dc) else (0, sc)
+    n = nd + ns
+    orders = [[diag] * nd + [axis] * ns, [axis] * ns + [diag] * nd]
+    if nd and ns:
+        # interleave: the k-th diagonal goes where k/nd of the way is reached
+        k = np.floor((np.arange(1, n + 1) * nd) / n).astype(int)
+        is_diag = np.diff(np.r_[0, k]) > 0
+        orders.append([diag if d else axis for d in is_diag])
+    lines = []
+    for steps in orders:
+        s = np.asarray(steps, int).reshape(-1, 2)
+        lines.append(np.vstack([np.asarray(a, int)[None], np.asarray(a, int) + np.cumsum(s, axis=0)]))
+    return lines
+
+
+def _legal_line(line: np.ndarray, grid: RouteGrid, table: np.ndarray) -> bool:
+    if len(line) < 2:
+        return True
+    if not grid.spec.inside(line).all():
+        return False
+    d = np.diff(line, axis=0)
+    k = _MOVE_TABLE[d[:, 0] + 1, d[:, 1] + 1]
+    return bool(np.all(table[line[:-1, 0], line[:-1, 1], k]))
+
+
+def taut_path(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
+    """Local search on a legal cell path: replace sub-paths by shortest octile lines.
+
+    Greedy string pulling on the grid: from an anchor cell, extend to later
+    cells while one of the canonical shortest 8-connected lines to them is
+    legal; the result stays a legal grid path and is never longer.
+    """
+    path = np.asarray(path, int)
+    if len(path) < 3:
+        return path
+    table = grid.neighbour_table()
+    out = [path[:1]]
+    anchor = 0
+    best_line = path[0:2]
+    j = 2
+    while j <= len(path):
+        found = None
+        if j < len(path):
+            for line in _octile_lines(tuple(path[anchor]), tuple(path[j])):
+                if _legal_line(line, grid, table):
+                    found = line
+                    break
+        if found is not None:
+            best_line = found
+            j += 1
+            continue
+        out.append(best_line[1:])
+        anchor = j - 1
+        if anchor >= len(path) - 1:
+            break
+        best_line = path[anchor:anchor + 2]
+        j = anchor + 2
+    res = np.vstack(out)
+    if path_length_cells(res) > path_length_cells(path) + 1e-9:  # cannot happen; keep the safer one
+        return path
+    return res
+
+
+_MOVE_TABLE = np.full((3, 3), 0, int)
+for _k, (_dr, _dc) in enumerate(MOVES):
+    _MOVE_TABLE[_dr + 1, _dc + 1] = _k

@@ -1,0 +1,229 @@
+"""ACO adaptation of the DWA weights (paper eqs 9-12, steps 3-6): the paper's contribution.
+
+Per control step:
+
+- step 3, :func:`sense`: obstacles within ``sensor_range_m`` in the forward
+  half-plane; ``D_i`` is the distance from the ego's centre to the closest
+  point of obstacle i, ``theta_i`` that point's azimuth relative to the yaw.
+- step 4: the area is dense when their count ``M >= dense_threshold``;
+  otherwise the fixed classic weights are used.
+- eq 9, :func:`gaps`: ``D_ij = sqrt(D_i^2 + D_j^2 - 2 D_i D_j cos(theta_i - theta_j))``,
+  the distance between the two closest points (law of cosines; the paper
+  drops the 2). The segment between them is the gap.
+- eq 10, :func:`passing_number`: the width the car needs,
+  ``D_s = W + 2 r_puff + a theta_max / w_rmax + b u_amax / a_long``.
+- eq 11, :func:`passable`: ``sigma * D_ij >= D_s``.
+- eq 12, :func:`deposit`: the pheromone a gap earns, with
+  ``D_max, D_min`` the largest and smallest ``D_ij`` over the sensed pairs.
+- :class:`WeightAdapter`: a pheromone table ``tau[3, L]`` over ``L`` discrete
+  levels of (l, m, n), persistent across steps. Each dense step a small
+  colony picks a level per weight by eq 1 (``p ~ tau^alpha``), each ant's
+  normalised weights select the argmax of eq 8 over the already scored
+  candidates (one matrix product), and the ant earns eq 12's deposit for the
+  first gap its trajectory crosses -- zero if that gap fails eq 11 or the
+  trajectory comes under the distance threshold. The step's weights are the
+  best ant's; when no ant earns anything, the fixed weights stay.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sumo_acodwa.config import AdaptConfig, VehicleConfig
+from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.planning.dwa import Evaluation, wrap_angle
+
+
+@dataclass(frozen=True)
+class Sensed:
+    """Obstacles the sensor sees this step, nearest first."""
+
+    points: np.ndarray   # (M, 2) closest point of each obstacle [m]
+    dist: np.ndarray     # (M,) D_i [m]
+    theta: np.ndarray    # (M,) azimuth relative to the ego's yaw [rad]
+    index: np.ndarray    # (M,) obstacle index in the set sensed
+
+    @property
+    def count(self) -> int:
+        return len(self.dist)
+
+
+def sense(x: float, y: float, yaw: float, obstacles: ShapeSet, cfg: AdaptConfig) -> Sensed:
+    """Step 3: obstacles within range in the forward half-plane (at most ``max_sensed``)."""
+    near = np.flatnonzero(obstacles.near((x, y), cfg.sensor_range_m))
+    if len(near) == 0:
+        return Sensed(np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0, int))
+    pts, d = obstacles.subset(near).closest_points((x, y))
+    theta = wrap_angle(np.arctan2(pts[:, 1] - y, pts[:, 0] - x) - yaw)
+    keep = (d <= cfg.sensor_range_m) & (np.abs(theta) <= 0.5 * np.pi)
+    order = np.flatnonzero(keep)[np.argsort(d[keep], kind="stable")][: cfg.max_sensed]
+    return Sensed(pts[order], d[order], np.asarray(theta)[order], near[order])
+
+
+def gaps(s: Sensed) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eq 9 over every pair: ``(pairs (P, 2), D_ij (P,), segments (P, 2, 2))``."""
+    i, j = np.triu_indices(s.count, k=1)
+    dij = np.sqrt(np.maximum(s.dist[i] ** 2 + s.dist[j] ** 2
+                             - 2.0 * s.dist[i] * s.dist[j] * np.cos(s.theta[i] - s.theta[j]), 0.0))
+    segs = np.stack([s.points[i], s.points[j]], axis=1)
+    return np.stack([i, j], -1), dij, segs
+
+
+def passing_number(theta_max: float, accel: float, veh: VehicleConfig, puff_radius: float,
+                   cfg: AdaptConfig) -> float:
+    """Eq 10 read as the width [m] the car needs at its manoeuvre state.
+
+    ``W + 2 r_puff`` (the footprint and its inflation) plus
+    ``a * theta_max / w_rmax`` (grows with the azimuth spread of the obstacles,
+    shrinks with the yaw-rate limit) plus ``b * u_amax / a_long`` (grows with the
+    speed limit, shrinks with the current longitudinal acceleration, floored
+    at half the acceleration limit).
+    """
+    a_long = max(abs(accel), 0.5 * veh.accel_mps2)
+    return (veh.width_m + 2.0 * puff_radius + cfg.a_coef_mps * theta_max / veh.w_max_radps
+            + cfg.b_coef_mps * veh.v_max_mps / a_long)
+
+
+def passable(dij: np.ndarray, d_s: float, sigma: float) -> np.ndarray:
+    """Eq 11: the gap reduced by sigma is at least the width the car needs."""
+    return sigma * np.asarray(dij) >= d_s
+
+
+def deposit(dij: np.ndarray, d_min: float, d_max: float, cfg: AdaptConfig) -> np.ndarray:
+    """Eq 12: pheromone earned by passing a gap ``D_ij``, clipped to ``[0, reward_max]``.
+
+    ``delta = D_max - D_min``; for ``delta > epsilon`` the deposit is
+    ``(sigma D_max - D_ij) / (D_ij - sigma D_min)`` (narrow passable gaps earn
+    most: the car threads the cluster instead of detouring round it), else
+    ``(D_ij - sigma D_max) / (D_ij - sigma D_min)``. The pole at
+    ``D_ij = sigma D_min`` is guarded by the clip.
+    """
+    dij = np.asarray(dij, float)
+    sg = cfg.sigma
+    den = dij - sg * d_min
+    if d_max - d_min > cfg.epsilon_m:
+        num = sg * d_max - dij
+    else:
+        num = dij - sg * d_max
+    safe = np.abs(den) > 1e-9
+    val = np.where(safe, num / np.where(safe, den, 1.0), cfg.reward_max)
+    return np.clip(val, 0.0, cfg.reward_max)
+
+
+def first_crossing(path: np.ndarray, segs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For polylines ``(A, S, 2)``: the first gap segment each crosses and the polyline
+    segment where it does, ``(gap (A,), at (A,))``; -1 where none is crossed."""
+    A, S = path.shape[:2]
+    if len(segs) == 0 or S < 2:
+        return np.full(A, -1), np.full(A, -1)
+    p = path[:, :-1, None, :]                     # (A, S-1, 1, 2)
+    r = (path[:, 1:] - path[:, :-1])[:, :, None]  # (A, S-1, 1, 2)
+    q = segs[None, None, :, 0]                    # (1, 1, P, 2)
+    s = (segs[:, 1] - segs[:, 0])[None, None]
+    rxs = r[..., 0] * s[..., 1] - r[..., 1] * s[..., 0]
+    qp = q - p
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tt = (qp[..., 0] * s[..., 1] - qp[..., 1] * s[..., 0]) / rxs
+        uu = (qp[..., 0] * r[..., 1] - qp[..., 1] * r[..., 0]) / rxs
+    hit = (np.abs(rxs) > 1e-12) & (tt >= 0) & (tt <= 1) & (uu >= 0) & (uu <= 1)   # (A, S-1, P)
+    # first along the path; among gaps crossed on the same segment, the nearest crossing
+    key = np.where(hit, np.arange(S - 1)[None, :, None] + np.nan_to_num(tt, nan=0.0), np.inf)
+    flat = key.reshape(A, -1)
+    best = flat.argmin(axis=1)
+    found = np.isfinite(flat[np.arange(A), best])
+    return np.where(found, best % len(segs), -1), np.where(found, best // len(segs), -1)
+
+
+def _segments_cross(poly: np.ndarray, segs: np.ndarray) -> np.ndarray:
+    """(P,) bool: the gap segments that the polyline ``(R, 2)`` crosses."""
+    return np.array([first_crossing(poly[None], segs[k:k + 1])[0][0] >= 0 for k in range(len(segs))], bool)
+
+
+@dataclass(frozen=True)
+class Adaptation:
+    """The outcome of one adaptation step."""
+
+    weights: np.ndarray        # (3,) normalised l, m, n used this step
+    dense: bool
+    n_sensed: int
+    gap_m: float               # D_ij of the gap the chosen trajectory crosses (nan if none)
+    gap_passable: bool
+    reward: float
+    adapted: bool              # False when the fixed weights were kept
+
+
+class WeightAdapter:
+    """Pheromone table over weight levels, persistent across control steps."""
+
+    def __init__(self, cfg: AdaptConfig, veh: VehicleConfig, puff_radius: float,
+                 fixed: tuple[float, float, float], dist_threshold: float) -> None:
+        self.cfg = cfg
+        self.veh = veh
+        self.puff = puff_radius
+        self.fixed = np.asarray(fixed, float) / float(sum(fixed))
+        self.dist_threshold = dist_threshold
+        self.levels = np.asarray(cfg.levels, float)
+        self.tau = np.full((3, len(self.levels)), cfg.tau0)
+
+    def summary(self) -> tuple[tuple[float, float, float], float]:
+        """The level with the most pheromone for each weight, and the largest tau."""
+        best = self.levels[np.argmax(self.tau, axis=1)]
+        return (float(best[0]), float(best[1]), float(best[2])), float(self.tau.max())
+
+    def adapt(self, ev: Evaluation, sensed: Sensed, x: float, y: float, accel: float,
+              rng: np.random.Generator, route_ahead: np.ndarray | None = None) -> Adaptation:
+        """One dense-area step. ``route_ahead (R, 2)``: the global route's polyline ahead of the
+        ego; with ``route_gaps_only`` only the gaps it passes through earn pheromone."""
+        cfg = self.cfg
+        dense = sensed.count >= cfg.dense_threshold
+        if not dense or not ev.admissible.any():
+            return Adaptation(self.fixed, dense, sensed.count, math.nan, False, 0.0, False)
+        pairs, dij, segs = gaps(sensed)
+        if len(dij) == 0:
+            return Adaptation(self.fixed, dense, sensed.count, math.nan, False, 0.0, False)
+        d_s = passing_number(float(np.max(np.abs(sensed.theta))), accel, self.veh, self.puff, cfg)
+        ok_gap = passable(dij, d_s, cfg.sigma)
+        reward_gap = np.where(ok_gap, deposit(dij, float(dij.min()), float(dij.max()), cfg), 0.0)
+        if cfg.route_gaps_only and route_ahead is not None and len(route_ahead) >= 2:
+            # the passable gaps the global route goes through: a narrow gap off the route
+            # often leads into a pocket between obstacles (measured on the kinematic fields)
+            on_route = _segments_cross(route_ahead, segs)
+            reward_gap = np.where(on_route, reward_gap, 0.0)
+        # the rollout centre lines, from the current position
+        start = np.broadcast_to(np.array([x, y]), (len(ev.v), 1, 2))
+        lines = np.concatenate([start, ev.poses[..., :2]], axis=1)
+        t_line = np.concatenate([[0.0], ev.t])   # time at each polyline vertex
+
+        best_r, best_w, best_gap = -1.0, self.fixed, -1
+        L = len(self.levels)
+        for _ in range(cfg.iterations):
+            logits = cfg.alpha * np.log(self.tau)                                   # eq 1 over levels
+            pick = np.argmax(logits[None] + rng.gumbel(size=(cfg.ants, 3, L)), axis=2)  # (A, 3)
+            w = self.levels[pick]
+            w = w / w.sum(axis=1, keepdims=True)                                    # step 6
+            g = ev.scores(w)                                                        # (C, A)
+            chosen = np.argmax(g, axis=0)
+            uniq, inv = np.unique(chosen, return_inverse=True)
+            gap_u, at_u = first_crossing(lines[uniq], segs)
+            r_u = np.where(gap_u >= 0, reward_gap[np.maximum(gap_u, 0)], 0.0)
+            # the trajectory must keep the distance threshold until it is through the gap
+            through = t_line[np.minimum(at_u + 1, len(t_line) - 1)]
+            r_u = np.where(ev.t_free[uniq] >= through, r_u, 0.0)
+            r = r_u[inv]
+            gap = gap_u[inv]
+            self.tau *= 1.0 - cfg.rho
+            for k in range(3):
+                np.add.at(self.tau[k], pick[:, k], r)
+            np.clip(self.tau, cfg.tau_min, cfg.tau_max, out=self.tau)
+            a = int(np.argmax(r))
+            if r[a] > best_r:
+                best_r, best_w, best_gap = float(r[a]), w[a], int(gap[a])
+        if best_r <= 0.0:
+            return Adaptation(self.fixed, True, sensed.count,
+                              float(dij[best_gap]) if best_gap >= 0 else math.nan,
+                              bool(ok_gap[best_gap]) if best_gap >= 0 else False, 0.0, False)
+        return Adaptation(np.asarray(best_w), True, sensed.count, float(dij[best_gap]),
+                          bool(ok_gap[best_gap]), best_r, True)

@@ -1,0 +1,30 @@
+"""Shared fixtures: small seeded worlds for the planning core."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sumo_acodwa.config import Config
+from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+
+
+@pytest.fixture
+def cfg() -> Config:
+    return Config()
+
+
+@pytest.fixture
+def small_world():
+    """A 40 x 12 m road with a parked car, a cone and a barrier."""
+    area = DrivableArea.box(0.0, -6.0, 40.0, 6.0)
+    static = ShapeSet.from_shapes([
+        Rect(15.0, 2.5, 0.1, 4.5, 1.8, id="car"),
+        Disc(22.0, -2.0, 0.3, id="cone"),
+        Polygon(((28.0, 1.0), (29.0, 1.0), (29.0, 5.0), (28.0, 5.0)), id="barrier"),
+    ])
+    return area, static
+
+
+def rng(seed: int = 0) -> np.random.Generator:
+    return np.random.default_rng(seed)

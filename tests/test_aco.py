@@ -1,0 +1,94 @@
+"""ACO against the A* optimum on seeded random grids (the known-answer oracle)."""
+
+import numpy as np
+import pytest
+
+from sumo_acodwa.config import ACOConfig
+from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.planning.aco import aco_route
+from sumo_acodwa.planning.astar import astar, octile
+from sumo_acodwa.planning.grid import MOVES, RouteGrid, path_length_cells
+
+
+def _grids(n: int):
+    out, seed = [], 100
+    while len(out) < n:
+        rng = np.random.default_rng(seed)
+        seed += 1
+        size = 30 if len(out) % 2 == 0 else 60
+        b = rng.random((size, size)) < rng.uniform(0.2, 0.3)
+        s, g = (0, 0), (size - 1, size - 1)
+        b[s] = b[g] = False
+        grid = RouteGrid.from_array(b)
+        try:
+            _, L = astar(grid, s, g)
+        except NoPathError:
+            continue
+        out.append((grid, s, g, L, seed))
+    return out
+
+
+def assert_legal(path: np.ndarray, grid: RouteGrid, s, g):
+    assert tuple(path[0]) == tuple(s) and tuple(path[-1]) == tuple(g)
+    assert not grid.blocked[path[:, 0], path[:, 1]].any()
+    table = grid.neighbour_table()
+    moves = [tuple(m) for m in MOVES]
+    for a, b in zip(path[:-1], path[1:]):
+        assert tuple(b - a) in moves
+        assert table[a[0], a[1], moves.index(tuple(b - a))], "illegal move (corner cut)"
+
+
+GRIDS = _grids(20)
+
+
+def test_aco_paths_are_valid_and_near_optimal():
+    ratios = []
+    for grid, s, g, L, seed in GRIDS:
+        r = aco_route(grid, s, g, ACOConfig(), np.random.default_rng(seed))
+        assert_legal(r.path, grid, s, g)
+        assert r.length_cells == pytest.approx(path_length_cells(r.path))
+        assert r.length_cells >= L - 1e-9
+        assert 1 <= r.best_iteration <= 100
+        assert len(r.best_per_iteration) == 100 and np.all(np.diff(r.best_per_iteration[np.isfinite(r.best_per_iteration)]) <= 1e-9)
+        ratios.append(r.length_cells / L)
+    assert np.median(ratios) <= 1.05
+    assert max(ratios) <= 1.15
+
+
+@pytest.mark.parametrize("opts", [dict(deposit="ant-cycle"), dict(mmas=True, iterations=20),
+                                  dict(heuristic="edge-length", iterations=10, ants=20)])
+def test_aco_options_give_valid_paths(opts):
+    grid, s, g, L, seed = GRIDS[0]
+    r = aco_route(grid, s, g, ACOConfig(**opts), np.random.default_rng(1))
+    assert_legal(r.path, grid, s, g)
+    assert r.length_cells >= L - 1e-9
+
+
+def test_same_seed_same_route():
+    grid, s, g, L, seed = GRIDS[1]
+    a = aco_route(grid, s, g, ACOConfig(iterations=10), np.random.default_rng(5))
+    b = aco_route(grid, s, g, ACOConfig(iterations=10), np.random.default_rng(5))
+    assert np.array_equal(a.path, b.path) and a.best_iteration == b.best_iteration
+
+
+def test_no_path_names_start_and_goal():
+    b = np.zeros((10, 10), bool)
+    b[:, 5] = True
+    grid = RouteGrid.from_array(b, cell_m=1.0)
+    for fn in (lambda: astar(grid, (0, 0), (9, 9)),
+               lambda: aco_route(grid, (0, 0), (9, 9), ACOConfig(iterations=2), np.random.default_rng(0))):
+        with pytest.raises(NoPathError) as e:
+            fn()
+        msg = str(e.value)
+        assert "start (0.50, 0.50)" in msg and "goal (9.50, 9.50)" in msg
+
+
+def test_astar_known_answers():
+    g = RouteGrid.from_array(np.zeros((5, 8), bool))
+    _, L = astar(g, (0, 0), (4, 7))
+    assert L == pytest.approx(octile((0, 0), (4, 7)))
+    b = np.zeros((5, 5), bool)
+    b[1:, 2] = True  # a wall with a gap at row 0: the two moves through it cannot be diagonal
+    path, L = astar(RouteGrid.from_array(b), (4, 0), (4, 4))
+    assert L == pytest.approx(8 + 2 * np.sqrt(2))
+    assert (0, 2) in [tuple(p) for p in path]
