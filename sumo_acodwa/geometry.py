@@ -20,6 +20,7 @@ evaluated at a time offset ``t`` [s] (constant-velocity prediction).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
@@ -534,29 +535,32 @@ def _rect_discs_signed(poses: np.ndarray, length: float, width: float,
 
 @dataclass(frozen=True)
 class DrivableArea:
-    """Union of lane strips (centreline segments buffered by a half width) and polygons.
+    """The drivable area: a union of convex parts and discs (a :class:`ShapeSet`).
 
-    ``segments (S, 2, 2)`` [m], ``half_widths (S,)`` [m], ``areas``: a ShapeSet of
-    extra filled polygons (plazas). Everything outside is road boundary.
+    Lanes are centrelines buffered by half their width with flat ends, as SUMO
+    draws them: one rectangle per segment and a disc at each interior joint.
+    Filled polygons (plazas) may be added. Everything outside is road boundary.
     """
 
-    segments: np.ndarray
-    half_widths: np.ndarray
     areas: ShapeSet
 
     @staticmethod
     def from_lanes(lanes: Iterable[tuple[Sequence[Sequence[float]], float]],
                    polygons: Iterable[Sequence[Sequence[float]]] = ()) -> "DrivableArea":
         """From (centreline points, lane width) pairs and optional filled polygons."""
-        segs: list[np.ndarray] = []
-        hws: list[float] = []
+        shapes: list[Shape] = []
         for shape, w in lanes:
             pts = np.asarray(shape, float).reshape(-1, 2)
             for i in range(len(pts) - 1):
-                segs.append(pts[i:i + 2])
-                hws.append(0.5 * float(w))
-        areas = ShapeSet.from_shapes(Polygon(tuple(map(tuple, p))) for p in polygons)
-        return DrivableArea(np.asarray(segs, float).reshape(-1, 2, 2), np.asarray(hws, float), areas)
+                (x0, y0), (x1, y1) = pts[i], pts[i + 1]
+                L = math.hypot(x1 - x0, y1 - y0)
+                if L < 1e-9:
+                    continue
+                shapes.append(Rect(0.5 * (x0 + x1), 0.5 * (y0 + y1), math.atan2(y1 - y0, x1 - x0), L, float(w)))
+                if 0 < i:
+                    shapes.append(Disc(x0, y0, 0.5 * float(w)))
+        shapes.extend(Polygon(tuple(map(tuple, p))) for p in polygons)
+        return DrivableArea(ShapeSet.from_shapes(shapes))
 
     @staticmethod
     def box(xmin: float, ymin: float, xmax: float, ymax: float) -> "DrivableArea":
@@ -564,20 +568,10 @@ class DrivableArea:
         return DrivableArea.from_lanes([], [((xmin, ymin), (xmax, ymin), (xmax, ymax), (xmin, ymax))])
 
     def bounds(self) -> tuple[float, float, float, float]:
-        lo = np.full(2, np.inf)
-        hi = np.full(2, -np.inf)
-        if len(self.segments):
-            pts = self.segments.reshape(-1, 2)
-            hw = np.repeat(self.half_widths, 2)
-            lo = np.minimum(lo, (pts - hw[:, None]).min(axis=0))
-            hi = np.maximum(hi, (pts + hw[:, None]).max(axis=0))
         b = self.areas.bounds()
-        if b is not None:
-            lo = np.minimum(lo, b[:2])
-            hi = np.maximum(hi, b[2:])
-        if not np.all(np.isfinite(lo)):
+        if b is None:
             raise ValueError("empty drivable area")
-        return float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1])
+        return b
 
     def contains(self, points: np.ndarray, chunk: int = 65536) -> np.ndarray:
         """(Q,) bool: points on the drivable area."""
@@ -586,10 +580,10 @@ class DrivableArea:
         for i in range(0, len(points), chunk):
             p = points[i:i + chunk]
             inside = np.zeros(len(p), bool)
-            if len(self.segments):
-                d = point_segment_distance(p[:, None, :], self.segments[None, :, 0], self.segments[None, :, 1])
-                inside |= np.any(d <= self.half_widths[None], axis=1)
-            if self.areas.n:
-                inside |= np.any(_points_in_convex_parts(p, self.areas.verts), axis=1)
+            if len(self.areas.verts):
+                inside |= np.any(_points_in_convex_parts(p, self.areas.verts) & (self.areas.part_area > 1e-12)[None], axis=1)
+            if len(self.areas.disc_c):
+                inside |= np.any(np.hypot(p[:, None, 0] - self.areas.disc_c[None, :, 0],
+                                          p[:, None, 1] - self.areas.disc_c[None, :, 1]) <= self.areas.disc_r[None], axis=1)
             out[i:i + chunk] = inside
         return out

@@ -47,7 +47,7 @@ class ACOResult:
 
 
 def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cfg: ACOConfig,
-              rng: np.random.Generator, refine_top: int = 4) -> ACOResult:
+              rng: np.random.Generator, refine_top: int = 2) -> ACOResult:
     """Run the colony from ``start`` to ``goal`` (row, col cells); raise NoPathError if unreachable."""
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))
@@ -90,49 +90,50 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     arrived_count = np.zeros(cfg.iterations, int)
     tau_bounds: tuple[float, float] | None = None
 
+    vis_flat_len = M * N
     for it in range(cfg.iterations):
+        # eq 1 in log space, for every edge at once (tau is fixed within an iteration)
+        W = cfg.alpha * np.log(tau) + cfg.beta * log_eta
         pos = np.full(M, s_idx)
-        visited = np.zeros((M, N), bool)
-        visited[:, s_idx] = True
+        visited = np.zeros(vis_flat_len, bool)            # (M, N) flattened
+        visited[np.arange(M) * N + s_idx] = True
         stack = np.zeros((M, max_steps + 2), np.int64)
         stack[:, 0] = s_idx
         depth = np.ones(M, np.int64)                    # cells on the stack
         active = np.ones(M, bool)
         arrived = np.zeros(M, bool)
         half_done_step = None
-        ants = np.arange(M)
+        a = np.arange(M)
         for step in range(max_steps):
-            a = ants[active]
-            if len(a) == 0:
-                break
             p = pos[a]
             cand = nbr[p]                                 # (A, 8)
-            ok = table[p] & ~visited[a[:, None], cand]
-            has = ok.any(axis=1)
-            # eq 1 (log space): alpha log tau + beta log eta, sampled by Gumbel-max
-            logits = cfg.alpha * np.log(tau[p]) + cfg.beta * log_eta[p]
-            logits = np.where(ok, logits, -np.inf)
-            g = rng.gumbel(size=logits.shape)
-            k = np.argmax(logits + g, axis=1)
+            ok = table[p] & ~visited[(a * N)[:, None] + cand]
+            # Gumbel-max: an exact draw from p ~ tau^alpha eta^beta over the allowed moves
+            k = np.argmax(np.where(ok, W[p] - np.log(-np.log(rng.random(ok.shape))), -np.inf), axis=1)
+            has = ok[np.arange(len(a)), k]
             mv = a[has]
             nxt = cand[has, k[has]]
             pos[mv] = nxt
-            visited[mv, nxt] = True
+            visited[mv * N + nxt] = True
             stack[mv, depth[mv]] = nxt
             depth[mv] += 1
             # dead end: step back; the dead cell stays visited
             bt = a[~has]
-            depth[bt] -= 1
-            dead = bt[depth[bt] <= 0]
-            alive_bt = bt[depth[bt] > 0]
-            pos[alive_bt] = stack[alive_bt, depth[alive_bt] - 1]
-            active[dead] = False
+            if len(bt):
+                depth[bt] -= 1
+                dead = depth[bt] <= 0
+                active[bt[dead]] = False
+                alive_bt = bt[~dead]
+                pos[alive_bt] = stack[alive_bt, depth[alive_bt] - 1]
             hit = mv[nxt == g_idx]
-            arrived[hit] = True
-            active[hit] = False
-            done = M - int(active.sum())
-            if half_done_step is None and done * 2 >= M:
-                half_done_step = step + 1
+            if len(hit) or len(bt):
+                arrived[hit] = True
+                active[hit] = False
+                a = np.flatnonzero(active)
+                if len(a) == 0:
+                    break
+                if half_done_step is None and 2 * (M - len(a)) >= M:
+                    half_done_step = step + 1
             if half_done_step is not None and step + 1 >= 2 * half_done_step + ny + nx:
                 break  # stragglers: an iteration lasts at most about twice its median ant
         arrived_count[it] = int(arrived.sum())
@@ -141,26 +142,20 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
         tau *= (1.0 - cfg.rho)
         win = np.flatnonzero(arrived)
         if len(win):
-            lens_m = np.zeros(len(win))
-            src_all, mv_all, amt_all = [], [], []
-            for j, ant in enumerate(win):
-                cells = stack[ant, : depth[ant]]
-                src = cells[:-1]
-                dst = cells[1:]
-                dr = dst // nx - src // nx
-                dc = dst % nx - src % nx
-                kmove = _move_index(dr, dc)
-                seg = edge_len_m[kmove]
-                lens_m[j] = seg.sum()
-                src_all.append(src)
-                mv_all.append(kmove)
-                amt_all.append(cfg.q / seg if cfg.deposit == "ant-quantity" else np.full(len(seg), cfg.q / lens_m[j]))
-            np.add.at(tau, (np.concatenate(src_all), np.concatenate(mv_all)), np.concatenate(amt_all))
-            # best of this iteration, after shortcutting its few best walks
-            order = np.argsort(lens_m)[:refine_top]
-            for j in order:
-                ant = win[j]
-                cells = stack[ant, : depth[ant]]
+            st = stack[win]
+            dep = depth[win]
+            used = np.arange(st.shape[1] - 1)[None, :] < (dep - 1)[:, None]   # edges of each walk
+            src = st[:, :-1][used]
+            dst = st[:, 1:][used]
+            kmove = _move_index(dst // nx - src // nx, dst % nx - src % nx)
+            seg = edge_len_m[kmove]
+            owner = np.broadcast_to(np.arange(len(win))[:, None], used.shape)[used]
+            lens_m = np.bincount(owner, weights=seg, minlength=len(win))
+            amount = cfg.q / seg if cfg.deposit == "ant-quantity" else cfg.q / lens_m[owner]
+            np.add.at(tau, (src, kmove), amount)
+            # best of this iteration, after shortcutting its best walks
+            for j in np.argsort(lens_m, kind="stable")[:refine_top]:
+                cells = st[j, : dep[j]]
                 path = remove_loops(np.stack([cells // nx, cells % nx], -1), grid)
                 L = path_length_cells(path)
                 it_best[it] = min(it_best[it], L)

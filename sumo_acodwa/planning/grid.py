@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_acodwa.geometry import DrivableArea, ShapeSet, point_segment_distance, _points_in_convex_parts
+from sumo_acodwa.geometry import DrivableArea, ShapeSet, _points_in_convex_parts
 
 # 8-neighbourhood as (drow, dcol); the first four are the axis moves.
 MOVES = np.array([(0, 1), (1, 0), (0, -1), (-1, 0), (1, 1), (1, -1), (-1, -1), (-1, 1)], int)
@@ -141,24 +141,21 @@ class ClearanceField:
             d = obstacles.subset(np.array([k])).distance_to_points(pts)[:, 0].reshape(gx.shape)
             np.minimum(obst[rs, cs], d, out=obst[rs, cs])
         inside = np.zeros(spec.shape, bool)
-        for s in range(len(area.segments)):
-            a, b = area.segments[s]
-            hw = area.half_widths[s]
-            rs, cs = spec.window(min(a[0], b[0]) - hw, min(a[1], b[1]) - hw,
-                                 max(a[0], b[0]) + hw, max(a[1], b[1]) + hw)
-            if rs.stop <= rs.start or cs.stop <= cs.start:
-                continue
-            gx, gy = np.meshgrid(xs[cs], ys[rs])
-            d = point_segment_distance(np.stack([gx, gy], -1), a, b)
-            inside[rs, cs] |= d <= hw
-        for p in range(len(area.areas.verts)):
-            v = area.areas.verts[p]
+        parts = area.areas
+        for p in range(len(parts.verts)):
+            v = parts.verts[p]
             rs, cs = spec.window(v[:, 0].min(), v[:, 1].min(), v[:, 0].max(), v[:, 1].max())
-            if rs.stop <= rs.start or cs.stop <= cs.start:
+            if rs.stop <= rs.start or cs.stop <= cs.start or parts.part_area[p] <= 1e-12:
                 continue
             gx, gy = np.meshgrid(xs[cs], ys[rs])
             pts = np.stack([gx.ravel(), gy.ravel()], -1)
             inside[rs, cs] |= _points_in_convex_parts(pts, v[None])[:, 0].reshape(gx.shape)
+        for (cx, cy), r in zip(parts.disc_c, parts.disc_r):
+            rs, cs = spec.window(cx - r, cy - r, cx + r, cy + r)
+            if rs.stop <= rs.start or cs.stop <= cs.start:
+                continue
+            gx, gy = np.meshgrid(xs[cs], ys[rs])
+            inside[rs, cs] |= np.hypot(gx - cx, gy - cy) <= r
         cap_cells = int(math.ceil(cap_m / cell_m))
         # distance to the nearest off-road centre, less half a cell: the road edge lies between
         edge = capped_edt(~inside, cap_cells) * cell_m - 0.5 * cell_m

@@ -196,6 +196,7 @@ class WeightAdapter:
         start = np.broadcast_to(np.array([x, y]), (len(ev.v), 1, 2))
         lines = np.concatenate([start, ev.poses[..., :2]], axis=1)
         t_line = np.concatenate([[0.0], ev.t])   # time at each polyline vertex
+        k_fixed = int(np.argmax(ev.scores(self.fixed)))
 
         best_r, best_w, best_gap = -1.0, self.fixed, -1
         L = len(self.levels)
@@ -212,6 +213,8 @@ class WeightAdapter:
             # the trajectory must keep the distance threshold until it is through the gap
             through = t_line[np.minimum(at_u + 1, len(t_line) - 1)]
             r_u = np.where(ev.t_free[uniq] >= through, r_u, 0.0)
+            if cfg.gate:
+                r_u = np.where(self._keeps_up(ev, uniq, k_fixed), r_u, 0.0)
             r = r_u[inv]
             gap = gap_u[inv]
             self.tau *= 1.0 - cfg.rho
@@ -225,5 +228,31 @@ class WeightAdapter:
             return Adaptation(self.fixed, True, sensed.count,
                               float(dij[best_gap]) if best_gap >= 0 else math.nan,
                               bool(ok_gap[best_gap]) if best_gap >= 0 else False, 0.0, False)
-        return Adaptation(np.asarray(best_w), True, sensed.count, float(dij[best_gap]),
+        weights = np.asarray(best_w)
+        if cfg.weights_from == "pheromone":
+            weights = self.expected_weights()
+        if cfg.final_gate:
+            k = int(np.argmax(ev.scores(weights)))
+            if not self._keeps_up(ev, np.array([k]), k_fixed)[0]:
+                return Adaptation(self.fixed, True, sensed.count, float(dij[best_gap]),
+                                  bool(ok_gap[best_gap]), best_r, False)
+        return Adaptation(weights, True, sensed.count, float(dij[best_gap]),
                           bool(ok_gap[best_gap]), best_r, True)
+
+    def expected_weights(self) -> np.ndarray:
+        """The colony's weights: each weight's levels averaged with eq 1's probabilities
+        ``tau^alpha / sum tau^alpha``, then normalised (step 6)."""
+        p = self.tau ** self.cfg.alpha
+        p = p / p.sum(axis=1, keepdims=True)
+        w = p @ self.levels
+        return w / w.sum()
+
+    def _keeps_up(self, ev: Evaluation, idx: np.ndarray, k_fixed: int) -> np.ndarray:
+        """(len(idx),) bool: candidates whose heading term (raw, rad) is at most
+        ``gate_heading_rad`` below the fixed weights' choice and (``gate_free``) that keep the
+        distance threshold at least as long as it does (or over the whole horizon)."""
+        cfg = self.cfg
+        ok = ev.raw[idx, 0] >= ev.raw[k_fixed, 0] - cfg.gate_heading_rad
+        if cfg.gate_free:
+            ok &= ev.t_free[idx] >= min(ev.t_free[k_fixed], float(ev.t[-1]))
+        return ok

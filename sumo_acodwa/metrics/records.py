@@ -1,0 +1,148 @@
+"""Per-step records and the run summary, written as flat, unit-suffixed CSV.
+
+Rows are written and flushed one at a time (``os.fsync`` is left to the OS):
+a crash mid-run leaves every completed step on disk, and a row is never half
+written by this process (each is one ``write`` of a whole line).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Iterable
+
+import numpy as np
+
+from sumo_acodwa.errors import OutputError
+
+STEP_COLUMNS = [
+    "time_s", "x_m", "y_m", "yaw_rad", "speed_mps", "yaw_rate_radps",
+    "w_heading", "w_clearance", "w_speed", "dense", "n_obstacles", "min_clearance_m", "compute_ms",
+    "cmd_x_m", "cmd_y_m", "cmd_yaw_rad", "n_sensed", "gap_m", "gap_passable", "reward", "adapted",
+    "n_candidates", "n_admissible", "braking", "oscillation", "replanned", "n_moving",
+    "collision", "sumo_collision", "target_x_m", "target_y_m", "dist_to_goal_m",
+]
+
+SUMMARY_COLUMNS = [
+    "scenario", "planner", "global_planner", "weights", "seed", "reached_goal", "collision", "stuck",
+    "end_reason", "steps", "sim_time_s", "path_length_m", "min_clearance_m", "mean_clearance_m",
+    "oscillations", "mean_compute_ms", "p95_compute_ms", "route_length_m", "aco_best_iteration",
+    "sumo_collisions", "replans", "dense_fraction", "adapted_fraction", "mean_speed_mps", "wall_time_s",
+]
+
+
+def _fmt(v: Any) -> str:
+    if isinstance(v, bool):
+        return "1" if v else "0"
+    if isinstance(v, float):
+        if math.isnan(v):
+            return ""
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return repr(round(v, 9))
+    return str(v)
+
+
+def csv_line(values: Iterable[Any]) -> str:
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerow([_fmt(v) for v in values])
+    return buf.getvalue()
+
+
+class RowWriter:
+    """A CSV file written one flushed row at a time."""
+
+    def __init__(self, path: Path, columns: list[str]) -> None:
+        self.path = Path(path)
+        self.columns = columns
+        try:
+            self._fh = open(self.path, "w", encoding="utf-8", newline="")
+            self._write(csv_line(columns))
+        except OSError as exc:
+            raise OutputError(f"cannot write {self.path}: {exc.strerror or exc}") from None
+
+    def _write(self, line: str) -> None:
+        self._fh.write(line)
+        self._fh.flush()
+
+    def write(self, row: dict[str, Any]) -> None:
+        try:
+            self._write(csv_line(row.get(c, "") for c in self.columns))
+        except OSError as exc:
+            raise OutputError(f"cannot write {self.path}: {exc.strerror or exc}") from None
+
+    def close(self) -> None:
+        try:
+            self._fh.close()
+        except OSError:
+            pass
+
+
+def write_summary(path: Path, row: dict[str, Any]) -> None:
+    """The one-row summary, written to a temporary file and renamed (never half a row)."""
+    tmp = Path(str(path) + ".tmp")
+    try:
+        tmp.write_text(csv_line(SUMMARY_COLUMNS) + csv_line(row.get(c, "") for c in SUMMARY_COLUMNS), encoding="utf-8")
+        os.replace(tmp, path)
+    except OSError as exc:
+        try:
+            tmp.unlink()
+        except OSError:
+            pass
+        raise OutputError(f"cannot write {path}: {exc.strerror or exc}") from None
+
+
+@dataclass
+class RunStats:
+    """Accumulates what the summary needs, step by step."""
+
+    steps: int = 0
+    path_length_m: float = 0.0
+    min_clearance_m: float = math.inf
+    clear_sum: float = 0.0
+    clear_n: int = 0
+    dense: int = 0
+    adapted: int = 0
+    speed_sum: float = 0.0
+    sumo_collisions: int = 0
+    replans: int = 0
+
+    def __post_init__(self) -> None:
+        self.compute_ms: list[float] = []
+        self._last: tuple[float, float] | None = None
+
+    def add(self, x: float, y: float, clearance: float, compute_ms: float, dense: bool, adapted: bool,
+            speed: float, sumo_collision: bool, replanned: bool) -> None:
+        self.steps += 1
+        if self._last is not None:
+            self.path_length_m += math.hypot(x - self._last[0], y - self._last[1])
+        self._last = (x, y)
+        if math.isfinite(clearance):
+            self.min_clearance_m = min(self.min_clearance_m, clearance)
+            self.clear_sum += clearance
+            self.clear_n += 1
+        self.compute_ms.append(compute_ms)
+        self.dense += dense
+        self.adapted += adapted
+        self.speed_sum += speed
+        self.sumo_collisions += sumo_collision
+        self.replans += replanned
+
+    def start_at(self, x: float, y: float) -> None:
+        self._last = (x, y)
+
+    def summary(self) -> dict[str, Any]:
+        n = max(self.steps, 1)
+        cm = np.asarray(self.compute_ms) if self.compute_ms else np.array([math.nan])
+        return dict(
+            steps=self.steps, path_length_m=self.path_length_m,
+            min_clearance_m=self.min_clearance_m if math.isfinite(self.min_clearance_m) else math.nan,
+            mean_clearance_m=self.clear_sum / self.clear_n if self.clear_n else math.nan,
+            mean_compute_ms=float(np.mean(cm)), p95_compute_ms=float(np.percentile(cm, 95)),
+            dense_fraction=self.dense / n, adapted_fraction=self.adapted / n,
+            mean_speed_mps=self.speed_sum / n, sumo_collisions=self.sumo_collisions, replans=self.replans,
+        )

@@ -1,0 +1,152 @@
+"""Reading SUMO scenario files safely, before SUMO sees them.
+
+:func:`read_scenario` follows a ``.sumocfg`` to its net, route and additional
+files, refuses XML with entity or DOCTYPE declarations (an entity bomb would
+otherwise be expanded into memory), checks that every file exists and is
+well-formed XML, and finds the ego vehicle with its ``start`` and ``goal``
+params. Every problem is a :class:`~sumo_acodwa.errors.ScenarioError` whose
+message names the file (and line) at fault.
+"""
+
+from __future__ import annotations
+
+import re
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
+
+_DECL = re.compile(rb"<!\s*(ENTITY|DOCTYPE)", re.IGNORECASE)
+
+
+def parse_xml(path: Path, what: str) -> ET.Element:
+    """Parse a file after refusing entity/DOCTYPE declarations; errors name the file."""
+    try:
+        raw = path.read_bytes()
+    except FileNotFoundError:
+        raise ScenarioError(f"{what} not found: {path}") from None
+    except IsADirectoryError:
+        raise ScenarioError(f"{what} is a directory, not a file: {path}") from None
+    except OSError as exc:
+        raise ScenarioError(f"{what} {path} cannot be read: {exc.strerror}") from None
+    m = _DECL.search(raw)
+    if m:
+        line = raw.count(b"\n", 0, m.start()) + 1
+        raise ScenarioError(f"{what} {path} line {line}: XML {m.group(1).decode().upper()} declarations are refused "
+                            "(entity expansion is not allowed)")
+    try:
+        return ET.fromstring(raw)
+    except ET.ParseError as exc:
+        line, col = exc.position
+        raise ScenarioError(f"malformed XML in {what} {path}: line {line}, column {col}: {_reason(exc)}") from None
+
+
+def _reason(exc: ET.ParseError) -> str:
+    return str(exc).split(":")[0]
+
+
+@dataclass(frozen=True)
+class EgoSpec:
+    """The ego vehicle as the route file defines it."""
+
+    id: str
+    depart_s: float
+    params: dict[str, str]
+    route_file: Path
+
+    def point_param(self, key: str, n: int) -> tuple[float, ...] | None:
+        """A param of ``n`` (or ``n + 1``) comma-separated numbers, e.g. ``goal="X,Y"``."""
+        raw = self.params.get(key)
+        if raw is None:
+            return None
+        try:
+            vals = tuple(float(v) for v in raw.replace(" ", "").split(","))
+        except ValueError:
+            raise ScenarioError(f"ego {self.id!r}: param {key}={raw!r} in {self.route_file} is not a list of numbers") from None
+        if len(vals) not in (n, n + 1) or not all(v == v and abs(v) != float("inf") for v in vals):
+            raise ScenarioError(f"ego {self.id!r}: param {key}={raw!r} in {self.route_file} must be "
+                                f"{n} numbers" + (f" (or {n + 1})" if key == "start" else ""))
+        return vals
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """What a .sumocfg names."""
+
+    cfg: Path
+    name: str
+    net: Path
+    routes: tuple[Path, ...]
+    additionals: tuple[Path, ...]
+    begin_s: float
+    end_s: float | None
+    step_length_s: float
+    ego: EgoSpec
+    options: dict[str, str] = field(default_factory=dict)
+
+
+def _values(root: ET.Element, key: str) -> list[str]:
+    out = []
+    for el in root.iter(key):
+        v = el.get("value", el.text or "")
+        out.extend(x for x in re.split(r"[,\s]+", v.strip()) if x)
+    return out
+
+
+def _number(root: ET.Element, key: str, default: float | None, cfg: Path) -> float | None:
+    vals = _values(root, key)
+    if not vals:
+        return default
+    try:
+        return float(vals[0])
+    except ValueError:
+        raise ScenarioError(f"{cfg}: <{key}> value {vals[0]!r} is not a number") from None
+
+
+def read_scenario(cfg_path: str | Path, ego_id: str = "ego") -> Scenario:
+    """Check a scenario and everything it references; find the ego."""
+    cfg = Path(cfg_path)
+    if not cfg.exists():
+        raise ScenarioError(f"scenario file not found: {cfg}")
+    root = parse_xml(cfg, "scenario file")
+    if root.tag not in ("configuration", "sumoConfiguration"):
+        raise ScenarioError(f"{cfg} is not a SUMO configuration (root element <{root.tag}>)")
+    base = cfg.parent
+    nets = _values(root, "net-file")
+    if not nets:
+        raise ScenarioError(f"{cfg} names no net-file")
+    net = (base / nets[0]).resolve()
+    parse_xml(net, "net file")
+    routes = tuple((base / p).resolve() for p in _values(root, "route-files"))
+    adds = tuple((base / p).resolve() for p in _values(root, "additional-files"))
+    ego: EgoSpec | None = None
+    for r in routes:
+        rroot = parse_xml(r, "route file")
+        ego = ego or _find_ego(rroot, ego_id, r)
+    for a in adds:
+        aroot = parse_xml(a, "additional file")
+        ego = ego or _find_ego(aroot, ego_id, a)
+    if ego is None:
+        where = ", ".join(str(p) for p in routes + adds) or "(no route or additional files)"
+        raise EgoNotFoundError(f"no vehicle {ego_id!r} in {where}")
+    end = _number(root, "end", None, cfg)
+    step = _number(root, "step-length", 1.0, cfg)
+    begin = _number(root, "begin", 0.0, cfg)
+    if step is None or step <= 0:
+        raise ScenarioError(f"{cfg}: step-length must be > 0")
+    return Scenario(cfg.resolve(), cfg.stem, net, routes, adds, float(begin or 0.0), end, float(step), ego)
+
+
+def _find_ego(root: ET.Element, ego_id: str, path: Path) -> EgoSpec | None:
+    for tag in ("vehicle", "trip"):
+        for el in root.iter(tag):
+            if el.get("id") == ego_id:
+                dep = el.get("depart", "0")
+                try:
+                    depart = float(dep)
+                except ValueError:
+                    depart = 0.0  # "triggered" and friends: SUMO decides
+                params = {p.get("key", ""): p.get("value", "") for p in el.iter("param")}
+                return EgoSpec(ego_id, depart, params, path)
+    return None

@@ -1,0 +1,226 @@
+"""SUMO state -> world snapshot, and command -> moveToXY: the SUMO boundary.
+
+SUMO gives a vehicle's FRONT BUMPER position and its navigational angle in
+degrees (0 = north, clockwise); the planner works with centre poses and ENU
+yaw in radians. :func:`front_to_centre` and :func:`centre_to_front` are the
+only places that convert.
+
+Obstacles:
+
+- stopped and parked vehicles (``getStopState & 1``) are static; the set is
+  updated on SUMO's stop-starting / stop-ending / arrival events, and its
+  version number changes with it (the controller rebuilds its map then);
+- POIs (discs: radius = width / 2, else the ``radius`` param, else 0.5 m) and
+  polygons are static, read once;
+- every other vehicle near the ego comes through a context subscription of
+  radius ``run.context_radius_m`` with position, angle, speed and size, and is
+  predicted at constant velocity;
+- the drivable area is the union of the network's lanes that allow passenger
+  cars (internal lanes included), from sumolib.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
+from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+from sumo_acodwa.planning.world import Command, EgoState, Snapshot
+from sumo_acodwa.sim.backend import Backend
+
+log = logging.getLogger(__name__)
+
+# traci/libsumo variable ids (traci.constants)
+VAR_SPEED, VAR_POSITION, VAR_ANGLE, VAR_LENGTH, VAR_WIDTH = 0x40, 0x42, 0x43, 0x44, 0x4D
+CMD_GET_VEHICLE_VARIABLE = 0xA4
+SPEED_MODE_NO_CHECKS = 32
+LANE_CHANGE_MODE_NONE = 0
+KEEP_ROUTE_EXACT_OFFROAD = 2
+DEFAULT_POI_RADIUS_M = 0.5
+
+
+def front_to_centre(fx: float, fy: float, angle_deg: float, length: float) -> tuple[float, float, float]:
+    """SUMO front-bumper position and navigational degrees -> centre and ENU yaw [rad]."""
+    yaw = math.radians(90.0 - angle_deg)
+    yaw = (yaw + math.pi) % (2 * math.pi) - math.pi
+    return fx - 0.5 * length * math.cos(yaw), fy - 0.5 * length * math.sin(yaw), yaw
+
+
+def centre_to_front(cx: float, cy: float, yaw: float, length: float) -> tuple[float, float, float]:
+    """Centre and ENU yaw [rad] -> SUMO front-bumper position and navigational degrees."""
+    return cx + 0.5 * length * math.cos(yaw), cy + 0.5 * length * math.sin(yaw), (90.0 - math.degrees(yaw)) % 360.0
+
+
+def drivable_area(net_path: str, bbox: tuple[float, float, float, float] | None = None) -> DrivableArea:
+    """Union of the lanes (and internal lanes) that allow passenger cars, optionally within a box."""
+    import sumolib
+    try:
+        net = sumolib.net.readNet(str(net_path), withInternal=True)
+    except Exception as exc:  # noqa: BLE001 - sumolib raises many kinds
+        raise ScenarioError(f"net file {net_path} cannot be read: {exc}") from None
+    lanes = []
+    for edge in net.getEdges(withInternal=True):
+        for lane in edge.getLanes():
+            if not lane.allows("passenger"):
+                continue
+            shape = lane.getShape()
+            if bbox is not None:
+                xs = [p[0] for p in shape]
+                ys = [p[1] for p in shape]
+                w = lane.getWidth()
+                if min(xs) - w > bbox[2] or max(xs) + w < bbox[0] or min(ys) - w > bbox[3] or max(ys) + w < bbox[1]:
+                    continue
+            lanes.append((shape, lane.getWidth()))
+    if not lanes:
+        raise ScenarioError(f"net file {net_path} has no lane a passenger car may use")
+    return DrivableArea.from_lanes(lanes)
+
+
+@dataclass(frozen=True)
+class StaticVehicle:
+    rect: Rect
+
+
+class Scene:
+    """Reads the world around the ego from SUMO and writes the ego's commands back."""
+
+    def __init__(self, backend: Backend, ego_id: str, area: DrivableArea, context_radius_m: float) -> None:
+        self.b = backend
+        self.c = backend.conn
+        self.ego_id = ego_id
+        self.area = area
+        self.context_radius_m = context_radius_m
+        self.length = float(self.c.vehicle.getLength(ego_id))
+        self.width = float(self.c.vehicle.getWidth(ego_id))
+        self.static_vehicles: dict[str, Rect] = {}
+        self.static_version = 0
+        self._static_cache: ShapeSet | None = None
+        self.fixed = self._read_pois_polygons()
+        for vid in self.c.vehicle.getIDList():
+            if vid != ego_id and self.c.vehicle.getStopState(vid) & 1:
+                self.static_vehicles[vid] = self._vehicle_rect(vid)
+        self.c.vehicle.subscribeContext(ego_id, CMD_GET_VEHICLE_VARIABLE, context_radius_m,
+                                        [VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_LENGTH, VAR_WIDTH])
+        self.c.vehicle.setSpeedMode(ego_id, SPEED_MODE_NO_CHECKS)
+        self.c.vehicle.setLaneChangeMode(ego_id, LANE_CHANGE_MODE_NONE)
+
+    # -- reading -------------------------------------------------------------
+    def _read_pois_polygons(self) -> list:
+        shapes: list = []
+        for pid in self.c.poi.getIDList():
+            x, y = self.c.poi.getPosition(pid)
+            r = 0.5 * float(self.c.poi.getWidth(pid))
+            if r <= 0:
+                raw = self.c.poi.getParameter(pid, "radius")
+                r = float(raw) if raw else DEFAULT_POI_RADIUS_M
+            shapes.append(Disc(x, y, r, id=pid, kind="poi"))
+        for pid in self.c.polygon.getIDList():
+            pts = tuple((float(x), float(y)) for x, y in self.c.polygon.getShape(pid))
+            shapes.append(Polygon(pts, filled=bool(self.c.polygon.getFilled(pid)), id=pid, kind="polygon"))
+        return shapes
+
+    def _vehicle_rect(self, vid: str, vx: float = 0.0, vy: float = 0.0) -> Rect:
+        fx, fy = self.c.vehicle.getPosition(vid)
+        L = float(self.c.vehicle.getLength(vid))
+        cx, cy, yaw = front_to_centre(fx, fy, self.c.vehicle.getAngle(vid), L)
+        return Rect(cx, cy, yaw, L, float(self.c.vehicle.getWidth(vid)), vx, vy, id=vid, kind="vehicle")
+
+    def update_static(self) -> None:
+        """Apply SUMO's stop and arrival events of the last step to the static vehicles."""
+        sim = self.c.simulation
+        changed = False
+        for vid in sim.getStopStartingVehiclesIDList():
+            if vid != self.ego_id:
+                self.static_vehicles[vid] = self._vehicle_rect(vid)
+                changed = True
+        gone = set(sim.getStopEndingVehiclesIDList()) | set(sim.getArrivedIDList())
+        for vid in gone:
+            if self.static_vehicles.pop(vid, None) is not None:
+                changed = True
+        if changed:
+            self.static_version += 1
+            self._static_cache = None
+
+    def static(self) -> ShapeSet:
+        if self._static_cache is None:
+            self._static_cache = ShapeSet.from_shapes(list(self.static_vehicles.values()) + self.fixed)
+        return self._static_cache
+
+    def moving(self) -> ShapeSet:
+        """Vehicles near the ego that are not stopped, with their velocities."""
+        res = self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {}
+        rects = []
+        for vid, var in res.items():
+            if vid == self.ego_id or vid in self.static_vehicles:
+                continue
+            fx, fy = var[VAR_POSITION]
+            L = float(var[VAR_LENGTH])
+            cx, cy, yaw = front_to_centre(fx, fy, var[VAR_ANGLE], L)
+            v = float(var[VAR_SPEED])
+            rects.append(Rect(cx, cy, yaw, L, float(var[VAR_WIDTH]), v * math.cos(yaw), v * math.sin(yaw),
+                              id=vid, kind="vehicle"))
+        return ShapeSet.from_shapes(rects)
+
+    def ego_pose(self) -> tuple[float, float, float]:
+        """The ego's centre and ENU yaw as SUMO reports them."""
+        try:
+            fx, fy = self.c.vehicle.getPosition(self.ego_id)
+            ang = self.c.vehicle.getAngle(self.ego_id)
+        except self.b.error:  # type: ignore[misc]
+            raise EgoNotFoundError(f"the ego {self.ego_id!r} is no longer in the simulation") from None
+        if fx < -1e9:  # SUMO's INVALID_DOUBLE: the ego dropped out of the network
+            raise EgoNotFoundError(f"the ego {self.ego_id!r} dropped out of the network")
+        return front_to_centre(fx, fy, ang, self.length)
+
+    def snapshot(self, time_s: float, v: float, w: float, accel: float, goal: tuple[float, float],
+                 dt: float) -> Snapshot:
+        x, y, yaw = self.ego_pose()
+        ego = EgoState(x, y, yaw, v, w, accel, self.length, self.width)
+        return Snapshot(time_s, ego, self.static(), self.moving(), self.area, goal, dt, self.static_version)
+
+    # -- writing -------------------------------------------------------------
+    def place(self, x: float, y: float, yaw: float, v: float) -> None:
+        """Put the ego at a centre pose with a speed (takes effect at the next step)."""
+        fx, fy, ang = centre_to_front(x, y, yaw, self.length)
+        self.c.vehicle.setSpeed(self.ego_id, max(0.0, v))
+        self.c.vehicle.moveToXY(self.ego_id, "", -1, fx, fy, ang, keepRoute=KEEP_ROUTE_EXACT_OFFROAD)
+
+    def command(self, cmd: Command) -> None:
+        self.place(cmd.x, cmd.y, cmd.yaw, cmd.v)
+
+    def remove_ego(self) -> None:
+        try:
+            self.c.vehicle.remove(self.ego_id)
+        except self.b.error:  # type: ignore[misc]
+            pass
+
+    def sumo_collisions(self) -> list[str]:
+        """Ids of the vehicles SUMO itself reports colliding with the ego in the last step."""
+        out = []
+        for col in self.c.simulation.getCollisions():
+            if self.ego_id in (col.collider, col.victim):
+                out.append(col.victim if col.collider == self.ego_id else col.collider)
+        return out
+
+
+def exact_clearance(static: ShapeSet, moving: ShapeSet, pose: tuple[float, float, float], length: float,
+                    width: float) -> tuple[float, list[str]]:
+    """Exact clearance [m] of the ego rectangle to every obstacle, and the ids it overlaps."""
+    p = np.array([pose])
+    d_min, hits = math.inf, []
+    for s in (static, moving):
+        if s.n == 0:
+            continue
+        near = s.near(pose[:2], 50.0)
+        if not near.any():
+            continue
+        sub = s.subset(near)
+        d = sub.rect_distance(p, length, width)[0]
+        ov = sub.rect_overlaps(p, length, width)[0]
+        d_min = min(d_min, float(d.min()))
+        hits.extend(sub.ids[i] for i in np.flatnonzero(ov))
+    return d_min, hits
