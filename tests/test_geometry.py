@@ -106,6 +106,9 @@ def test_closest_points_and_subset():
 
 def test_drivable_area_from_lanes():
     a = DrivableArea.from_lanes([(((0, 0), (10, 0)), 3.0)])
-    inside = a.contains(np.array([[5, 1.4], [5, 1.6], [-0.5, 0], [10.5, 0]]))
-    assert inside.tolist() == [True, False, True, True]  # round caps at the ends
-    assert a.bounds() == pytest.approx((-1.5, -1.5, 11.5, 1.5))
+    inside = a.contains(np.array([[5, 1.4], [5, 1.6], [-0.1, 0], [10.1, 0], [0.1, 0]]))
+    assert inside.tolist() == [True, False, False, False, True]  # flat ends, as SUMO draws lanes
+    assert a.bounds() == pytest.approx((0.0, -1.5, 10.0, 1.5))
+    bent = DrivableArea.from_lanes([(((0, 0), (10, 0), (10, 10)), 2.0)])
+    # the outer corner of the bend is covered by the joint disc, the far corner is not
+    assert bent.contains(np.array([[10.6, -0.6], [10.9, -0.9]])).tolist() == [True, False]

@@ -63,6 +63,7 @@ class Controller:
         self.field: ClearanceField | None = None
         self.grid: RouteGrid | None = None
         self.route: Route | None = None
+        self.first_route: Route | None = None
         self.routes_planned = 0
         self._static_version: int | None = None
         self._s = 0.0
@@ -113,6 +114,8 @@ class Controller:
         self.route = plan_route(self.grid, (snap.ego.x, snap.ego.y), snap.goal, self.cfg.planner.global_planner,
                                 self.cfg.aco, self.rng)
         self.routes_planned += 1
+        if self.first_route is None:
+            self.first_route = self.route
         self._s = 0.0
 
     def _route_blocked(self) -> bool:
@@ -152,12 +155,13 @@ class Controller:
         if moving.n:
             c_now = min(c_now, float(dwa.moving_clearance(moving, mdims, here, np.zeros(1), L, W,
                                                           cfg.dwa.clearance_cap_m)[0, 0]))
-        v_cap = None
+        v_cap = self._corner_speed_cap(ego.v)
         if cfg.dwa.approach_decel_mps2 > 0:
             dg = max(0.0, math.hypot(snap.goal[0] - ego.x, snap.goal[1] - ego.y) - cfg.planner.goal_tolerance_m)
-            v_cap = math.sqrt(2.0 * cfg.dwa.approach_decel_mps2 * dg) + 1.0
+            v_cap = min(v_cap, math.sqrt(2.0 * cfg.dwa.approach_decel_mps2 * dg) + 1.0)
         ev = dwa.evaluate(ego.x, ego.y, ego.yaw, ego.v, ego.w, L, W, self.field, moving, mdims, target,
-                          snap.dt, veh, cfg.dwa, cfg.dwa.heading_time_s, c_now, v_cap)
+                          snap.dt, veh, cfg.dwa, cfg.dwa.heading_time_s, c_now,
+                          v_cap if math.isfinite(v_cap) else None)
         allowed = self.guard.allowed(ev.w)
         if not (ev.admissible & allowed).any():
             allowed = np.ones_like(allowed)
@@ -195,6 +199,35 @@ class Controller:
             extra={"adapted": bool(ad.adapted) if ad else False, "route_s_m": self._s, "route_dev_m": dev},
         )
         return Command(v, w, x, y, yaw, trace)
+
+    def _corner_speed_cap(self, v: float) -> float:
+        """Speed [m/s] from which the car can still brake, at ``corner_decel_mps2``, to the
+        speed each route corner ahead allows: ``w_max * corner_turn_m / turn angle``
+        (turning the corner's angle at the yaw-rate limit within ``corner_turn_m``).
+
+        Not in the paper: without it the car enters a sharp turn at 50 km/h, cannot
+        follow it (turning radius v / w_max = 14 m) and ends up against the road edge,
+        where a car that cannot reverse is stuck (measured on paper_3_fast).
+        """
+        cfg = self.cfg.dwa
+        veh = self._veh
+        assert self.route is not None and veh is not None
+        if cfg.corner_decel_mps2 <= 0 or len(self.route.waypoints) < 3:
+            return math.inf
+        wp, cum = self.route.waypoints, self.route.cum
+        reach = self._s + v * v / (2 * cfg.corner_decel_mps2) + 10.0
+        cap = math.inf
+        for k in range(1, len(wp) - 1):
+            if cum[k] <= self._s - 1.0 or cum[k] > reach:
+                continue
+            a, b = wp[k] - wp[k - 1], wp[k + 1] - wp[k]
+            turn = abs(math.atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]))
+            if turn < 1e-3:
+                continue
+            v_corner = veh.w_max_radps * cfg.corner_turn_m / turn
+            d = max(0.0, cum[k] - self._s)
+            cap = min(cap, math.sqrt(v_corner * v_corner + 2.0 * cfg.corner_decel_mps2 * d))
+        return cap
 
     def _target(self, ego) -> tuple[float, float]:
         """The look-ahead point: the route point ``max(lookahead_min, v * lookahead_time)`` ahead,

@@ -199,8 +199,9 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
             if hits:
                 reason = "collision"
                 log.warning("collision at t=%.1f s with %s", t, ", ".join(hits))
-                scene.place(e.x, e.y, e.yaw, 0.0)
-                v = 0.0
+                scene.place(e.x, e.y, e.yaw, 0.0)   # the ego stops where it is ...
+                be.step(b)                         # ... and the move is applied: libsumo keeps a move
+                v = 0.0                            # still pending at close into the next simulation
                 break
             d_now = math.hypot(goal[0] - e.x, goal[1] - e.y)
             if d_now < best_d - cfg.run.stuck_progress_m:
@@ -218,8 +219,9 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
         scenario=scn.name, planner=cfg.planner.local_planner, global_planner=cfg.planner.global_planner,
         weights=cfg.dwa.weights, seed=opts.seed, reached_goal=reason == "goal", collision=reason == "collision",
         stuck=reason == "stuck", end_reason=reason, sim_time_s=stats.steps * dt,
-        oscillations=ctrl.guard.events, route_length_m=ctrl.route.length_m if ctrl.route else math.nan,
-        aco_best_iteration=ctrl.route.best_iteration if ctrl.route else 0,
+        oscillations=ctrl.guard.events,
+        route_length_m=ctrl.first_route.length_m if ctrl.first_route else math.nan,
+        aco_best_iteration=ctrl.first_route.best_iteration if ctrl.first_route else 0,
         wall_time_s=time.perf_counter() - wall0, **s)
     try:
         write_summary(out / f"{pre}summary.csv", summary)
@@ -232,7 +234,7 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
                      + (f" ({cfg.dwa.weights} weights)" if cfg.planner.local_planner == "dwa" else "")
                      + f", {cfg.planner.global_planner} route, seed {opts.seed} -- {reason}, {stats.steps} steps")
             plot_run(out / f"{pre}trajectory.png", area, scene.static(), np.asarray(xy), np.asarray(speeds),
-                     ctrl.route.waypoints if ctrl.route else None, (sx, sy), goal, title, bbox)
+                     ctrl.first_route.waypoints if ctrl.first_route else None, (sx, sy), goal, title, bbox)
         except (OSError, ValueError) as exc:
             log.warning("trajectory.png not written: %s", exc)
     code = 0 if reason == "goal" else 1
