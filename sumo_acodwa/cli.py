@@ -108,6 +108,11 @@ def make_parser() -> argparse.ArgumentParser:
     b.add_argument("--scheduler", help="Dask scheduler address tcp://HOST:PORT (default: a LocalCluster)")
     b.add_argument("--retry-failed", action="store_true", help="run failed and timed-out runs again")
 
+    pv = sub.add_parser("preview", help="draw a scenario (field, start, goal, A* route) to a PNG")
+    pv.add_argument("scenario")
+    pv.add_argument("--out", required=True, help="PNG file to write")
+    pv.add_argument("--ego", default="ego")
+
     rep = sub.add_parser("report", help="tables and plots of a study directory")
     rep.add_argument("study_dir")
     return ap
@@ -137,6 +142,11 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "batch":
             from sumo_acodwa.study.runner import batch_cli
             return batch_cli(args)
+        if args.command == "preview":
+            from sumo_acodwa.sim.preview import preview
+            counts = preview(Path(args.scenario), Path(args.out), args.ego)
+            print(f"wrote {args.out}: {counts}")
+            return 0
         if args.command == "report":
             from sumo_acodwa.study.report import report_cli
             return report_cli(args)

@@ -52,7 +52,7 @@ def plot_run(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, s
     w = max(x1 - x0, 1.0)
     h = max(y1 - y0, 1.0)
     fig_w = 12.0
-    fig, ax = plt.subplots(figsize=(fig_w, max(3.0, min(10.0, fig_w * h / w + 1.5))))
+    fig, ax = plt.subplots(figsize=(fig_w, max(3.6, min(10.0, fig_w * h / w + 2.0))))
     draw_world(ax, area, static, (x0, y0, x1, y1))
     if route is not None and len(route) > 1:
         ax.plot(route[:, 0], route[:, 1], "--", color="#2e8b57", lw=1.2, label="global route", zorder=3)
@@ -65,8 +65,9 @@ def plot_run(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, s
         cb.set_label("speed [m/s]")
     ax.plot(*start, "o", color="black", ms=7, label="start", zorder=5)
     ax.plot(*goal, "*", color="red", ms=12, label="goal", zorder=5)
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=4, fontsize=8, frameon=False)
     ax.set_title(title)
-    fig.tight_layout()
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=7, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -66,6 +66,7 @@ class Controller:
         self.first_route: Route | None = None
         self.routes_planned = 0
         self._static_version: int | None = None
+        self._bbox: tuple[float, float, float, float] | None = None
         self._s = 0.0
         self._veh = None
         self.guard = dwa.OscillationGuard(cfg.dwa)
@@ -104,8 +105,9 @@ class Controller:
     def _build_map(self, snap: Snapshot) -> None:
         m = self.cfg.map
         cap = max(self.cfg.dwa.clearance_cap_m, self.inflation_m) + 2 * m.field_cell_m
-        bbox = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
-        self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, bbox)
+        if self._bbox is None:  # the planning area is fixed by the start and the goal
+            self._bbox = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
+        self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self._bbox)
         self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m)
         self._static_version = snap.static_version
 
@@ -119,9 +121,16 @@ class Controller:
         self._s = 0.0
 
     def _route_blocked(self) -> bool:
+        """Whether the rest of the route (beyond the ego's cell) now crosses a blocked cell."""
         assert self.route is not None and self.grid is not None
-        cells = self.route.cells
-        return bool(self.grid.blocked[cells[:, 0], cells[:, 1]].any())
+        step = 0.5 * self.grid.spec.cell
+        s = np.arange(self._s + 2.0 * self.grid.spec.cell, self.route.length_m - step, step)
+        if len(s) == 0:
+            return False
+        pts = np.array([self.route.point_at(float(v)) for v in s])
+        rc = self.grid.spec.to_cell(pts)
+        ok = self.grid.spec.inside(rc)
+        return bool((~ok).any() or self.grid.blocked[rc[ok, 0], rc[ok, 1]].any())
 
     # -- one control step ----------------------------------------------------
     def step(self, snap: Snapshot) -> Command:
