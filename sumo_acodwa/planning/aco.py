@@ -102,7 +102,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
         depth = np.ones(M, np.int64)                    # cells on the stack
         active = np.ones(M, bool)
         arrived = np.zeros(M, bool)
-        half_done_step = None
+        first_step = None
         a = np.arange(M)
         for step in range(max_steps):
             p = pos[a]
@@ -132,10 +132,10 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
                 a = np.flatnonzero(active)
                 if len(a) == 0:
                     break
-                if half_done_step is None and 2 * (M - len(a)) >= M:
-                    half_done_step = step + 1
-            if half_done_step is not None and step + 1 >= 2 * half_done_step + ny + nx:
-                break  # stragglers: an iteration lasts at most about twice its median ant
+                if first_step is None and len(hit):
+                    first_step = step + 1
+            if first_step is not None and step + 1 >= cfg.straggler_factor * first_step:
+                break  # stragglers: walks this much longer than the first arrival are abandoned
         arrived_count[it] = int(arrived.sum())
 
         # pheromone: evaporation, then the deposit of every arrived ant (eq 3)

@@ -201,7 +201,7 @@ def _barrier_points(o: Obstacle) -> tuple[tuple[float, float], ...]:
 
 
 def generate_scenario(network: str, density: str | float, seed: int, out_dir: Path | str,
-                      allow_blocked: bool = False, moving_vph: float = 0.0) -> Path:
+                      allow_blocked: bool = False, moving_vph: float = 0.0, max_draws: int = MAX_TRIES) -> Path:
     """Write a dense-field scenario; return its .sumocfg. Raises NoPathError if no passable draw."""
     import sumolib
 
@@ -224,12 +224,12 @@ def generate_scenario(network: str, density: str | float, seed: int, out_dir: Pa
     rng = np.random.default_rng(seed)
     cfg = Config()
     obs: list[Obstacle] = []
-    for attempt in range(MAX_TRIES):
+    for attempt in range(max_draws):
         obs = _draw(rng, n, lay, area, net, moving_vph > 0)
         if allow_blocked or passable(area, _shapes(obs), lay.start[:2], lay.goal, cfg):
             break
     else:
-        raise NoPathError(lay.start[:2], lay.goal, f"no passable field of {n} obstacles in {MAX_TRIES} draws "
+        raise NoPathError(lay.start[:2], lay.goal, f"no passable field of {n} obstacles in {max_draws} draws "
                           f"(seed {seed}); lower the density or use --allow-blocked")
     name = f"{net_name}_{str(density).replace('.', 'p')}_s{seed}"
     net_copy = out / f"{name}.net.xml"

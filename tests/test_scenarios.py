@@ -1,0 +1,125 @@
+"""Shipped scenarios and the generator, against real SUMO."""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sumo_acodwa.config import Config
+from sumo_acodwa.errors import InputError, NoPathError
+from sumo_acodwa.planning.controller import Controller
+from sumo_acodwa.scenario.files import read_scenario
+from sumo_acodwa.scenario.generate import generate_scenario
+from sumo_acodwa.sim import backend as be
+from sumo_acodwa.sim.cosim import RunOptions, run_scenario
+from sumo_acodwa.sim.scene import Scene, drivable_area
+
+pytestmark = pytest.mark.sumo
+
+ROOT = Path(__file__).resolve().parents[1]
+SHIPPED = sorted(p.name for p in (ROOT / "scenarios").iterdir() if (p / f"{p.name}.sumocfg").exists())
+
+
+def test_all_ten_scenarios_are_shipped():
+    assert {"paper_3", "paper_4", "paper_5", "paper_3_fast", "paper_4_fast", "paper_5_fast", "corridor_sparse",
+            "corridor_dense", "corridor_very_dense", "dynamic"} <= set(SHIPPED)
+
+
+def load(cfg: Path, settle_steps: int = 5):
+    """Start SUMO on a scenario, let parked vehicles settle, return (backend, scene, scenario)."""
+    scn = read_scenario(cfg)
+    b = be.start(["-c", str(scn.cfg), *be.SUMO_DEFAULTS])
+    while "ego" not in b.conn.vehicle.getIDList():
+        be.step(b)
+    for _ in range(settle_steps):
+        be.step(b)
+    return b, Scene(b, "ego", drivable_area(str(scn.net)), 60.0), scn
+
+
+def astar_passage(scene: Scene, scn) -> float:
+    """Length [m] of the A* route the controller plans on the scenario as SUMO placed it."""
+    from dataclasses import replace
+    start = scn.ego.point_param("start", 2)
+    goal = scn.ego.point_param("goal", 2)
+    snap = scene.snapshot(0.0, 0.0, 0.0, 0.0, (goal[0], goal[1]), 0.1)
+    snap = replace(snap, ego=replace(snap.ego, x=start[0], y=start[1], yaw=math.radians(90 - start[2])))
+    ctrl = Controller(Config().with_overrides({"planner.global_planner": "astar"}), np.random.default_rng(0))
+    return ctrl.prepare(snap).length_m
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_scenario_aco_dwa_reaches_goal(name, tmp_path):
+    res = run_scenario(RunOptions(ROOT / "scenarios" / name / f"{name}.sumocfg", tmp_path / "o", plot=False), Config())
+    s = res.summary
+    assert s["end_reason"] == "goal", f"{name}: {s['end_reason']} after {s['steps']} steps"
+    assert not s["collision"] and s["min_clearance_m"] > 0.3
+    assert s["planner"] == "aco-dwa" and s["global_planner"] == "aco"
+
+
+def test_scenario_obstacles_are_where_the_files_put_them():
+    b, scene, scn = load(ROOT / "scenarios" / "corridor_dense" / "corridor_dense.sumocfg")
+    try:
+        st = scene.static()
+        kinds = {k: st.kinds.count(k) for k in set(st.kinds)}
+        assert kinds == {"vehicle": 14, "poi": 5, "polygon": 8}
+        # every obstacle lies (at least partly) on the drivable area
+        assert scene.area.contains(st.centre).mean() > 0.8
+        assert astar_passage(scene, scn) > 200.0
+    finally:
+        b.close()
+
+
+DENSITIES = ("sparse", "dense", "very_dense")
+
+
+@pytest.mark.parametrize("density", DENSITIES)
+def test_generated_fields_are_valid_and_passable(density, tmp_path):
+    counts = []
+    for seed in range(20):
+        cfg = generate_scenario("corridor", density, seed, tmp_path / f"s{seed}")
+        b, scene, scn = load(cfg)
+        try:
+            st = scene.static()
+            counts.append(st.n)
+            assert st.n >= {"sparse": 8, "dense": 20, "very_dense": 35}[density]
+            assert astar_passage(scene, scn) > 200.0          # the passage A* promised, as SUMO placed it
+            assert set(st.kinds) <= {"vehicle", "poi", "polygon"}
+        finally:
+            b.close()
+    assert len(set(counts)) >= 1
+
+
+def test_same_seed_gives_byte_identical_files(tmp_path):
+    def digest(d: Path) -> dict[str, str]:
+        return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(d.iterdir())}
+    a = generate_scenario("corridor", "dense", 11, tmp_path / "a")
+    b = generate_scenario("corridor", "dense", 11, tmp_path / "b")
+    c = generate_scenario("corridor", "dense", 12, tmp_path / "c")
+    assert digest(a.parent) == digest(b.parent)
+    assert digest(a.parent) != digest(c.parent)
+    assert len(digest(a.parent)) == 4   # sumocfg, rou, add, and the network copied in
+
+
+def test_generator_errors(tmp_path):
+    with pytest.raises(InputError, match="unknown network 'nowhere'"):
+        generate_scenario("nowhere", "dense", 0, tmp_path / "x")
+    with pytest.raises(InputError, match="density 'thick'"):
+        generate_scenario("corridor", "thick", 0, tmp_path / "x")
+    with pytest.raises(NoPathError, match="no passable field of 270 obstacles in 3 draws"):
+        generate_scenario("corridor", 150.0, 0, tmp_path / "x", max_draws=3)
+    # a blocked field is written when asked for, and the run then reports no passage (exit 2)
+    cfg = generate_scenario("corridor", 150.0, 0, tmp_path / "blocked", allow_blocked=True)
+    with pytest.raises(NoPathError, match="no passage from start"):
+        run_scenario(RunOptions(cfg, tmp_path / "o", plot=False), Config())
+
+
+def test_generated_dynamic_field_runs(tmp_path):
+    cfg = generate_scenario("corridor", "dense", 3, tmp_path / "g", moving_vph=600)
+    res = run_scenario(RunOptions(cfg, tmp_path / "o", plot=False),
+                       Config().with_overrides({"planner.global_planner": "astar"}))
+    assert not res.summary["collision"]
+    assert res.summary["end_reason"] in ("goal", "stuck", "end_time")
