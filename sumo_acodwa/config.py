@@ -97,6 +97,7 @@ class ACOConfig:
     mmas: bool = _f(False, doc="MAX-MIN bounds on pheromone")
     mmas_ratio: float = _f(50.0, 1.0, 1e6, doc="tau_max / tau_min under MMAS")
     max_walk_factor: float = _f(4.0, 1.0, 100.0, doc="an ant gives up after this many x (free cells)^0.5 x 10 steps")
+    straggler_factor: float = _f(2.0, 1.0, 1000.0, doc="an iteration ends when its walks reach this many x the first arrival's steps")
 
 
 @dataclass(frozen=True)
