@@ -90,6 +90,7 @@ def make_parser() -> argparse.ArgumentParser:
     r.add_argument("--goal", help="goal X,Y in SUMO metres (default: the ego's goal param, else its route end)")
     r.add_argument("--ego", default="ego", help="id of the ego vehicle (default ego)")
     r.add_argument("--gui", action="store_true", help="run sumo-gui through traci")
+    r.add_argument("--traci", action="store_true", help="run SUMO as a separate process through traci (not libsumo)")
     r.add_argument("--no-plot", action="store_true", help="do not write trajectory.png")
 
     g = sub.add_parser("generate", help="write a dense-field scenario")
@@ -175,8 +176,8 @@ def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
         "planner.local_planner": args.planner, "dwa.weights": args.weights,
         "planner.global_planner": args.global_planner})
     opts = RunOptions(Path(cfg_path), Path(args.out) if args.out else None, args.ego,
-                      _parse_xy(args.goal, "--goal"), args.seed, args.gui, args.output_prefix, sumo_args,
-                      plot=not args.no_plot)
+                      _parse_xy(args.goal, "--goal"), args.seed, args.gui, args.traci, args.output_prefix,
+                      sumo_args, plot=not args.no_plot)
     res = run_scenario(opts, cfg)
     s = res.summary
     print(f"{s['scenario']}: {s['planner']} ({s['global_planner']} route), seed {s['seed']}: {s['end_reason']} "

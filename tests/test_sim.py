@@ -121,56 +121,6 @@ def test_same_seed_same_steps(tmp_path):
     assert ra.summary["aco_best_iteration"] == rb.summary["aco_best_iteration"]
 
 
-# ----------------------------------------------------------------------------- bad input: exit 2, one line
-
-
-def _one_line_error(r: subprocess.CompletedProcess, fragment: str) -> None:
-    assert r.returncode == 2, (r.returncode, r.stdout, r.stderr)
-    err = [line for line in r.stderr.splitlines() if line.strip()]
-    assert len(err) == 1, r.stderr
-    assert "Traceback" not in r.stderr
-    assert fragment in err[0], err[0]
-
-
-def test_missing_scenario(tmp_path):
-    _one_line_error(cli("run", str(tmp_path / "nope.sumocfg")), "scenario file not found")
-
-
-def test_malformed_cfg(tmp_path):
-    p = tmp_path / "bad.sumocfg"
-    p.write_text("<configuration><input>")
-    _one_line_error(cli("run", str(p)), "malformed XML in scenario file")
-
-
-def test_unknown_ego(tmp_path):
-    cfg = copy_scenario("paper_3", tmp_path)
-    _one_line_error(cli("run", str(cfg), "--ego", "ghost"), "no vehicle 'ghost'")
-
-
-def test_goal_off_the_area(tmp_path):
-    _one_line_error(cli("run", str(SCEN / "paper_3" / "paper_3.sumocfg"), "--goal", "80,80", "--out", str(tmp_path / "o")),
-                    "goal (80.00, 80.00) is off the drivable area")
-
-
-def test_goal_inside_an_obstacle(tmp_path):
-    _one_line_error(cli("run", str(SCEN / "paper_3" / "paper_3.sumocfg"), "--goal", "17,17", "--out", str(tmp_path / "o")),
-                    "inside obstacle barrier_1")
-
-
-def test_unknown_sumo_option(tmp_path):
-    _one_line_error(cli("run", str(SCEN / "paper_3" / "paper_3.sumocfg"), "--bogus-option", "1", "--out", str(tmp_path / "o")),
-                    "No option with the name 'bogus-option' exists")
-
-
-def test_unknown_parameter(tmp_path):
-    _one_line_error(cli("run", str(SCEN / "paper_3" / "paper_3.sumocfg"), "--set", "dwa.nope=1"),
-                    "unknown parameter 'dwa.nope'")
-
-
-def test_bad_planner_choice():
-    _one_line_error(cli("run", str(SCEN / "paper_3" / "paper_3.sumocfg"), "--planner", "rrt"), "invalid choice: 'rrt'")
-
-
 def test_run_seeds_style_invocation(tmp_path):
     # tools/runSeeds.py calls APP -c CFG --seed N --output-prefix N.
     r = cli("run", "-c", str(SCEN / "paper_3" / "paper_3.sumocfg"), "--seed", "3", "--output-prefix", "3.",

@@ -54,21 +54,44 @@ def sumo_binary(gui: bool) -> str:
     return sumolib.checkBinary("sumo-gui" if gui else "sumo")
 
 
-def start(args: list[str], gui: bool = False) -> Backend:
-    """Start SUMO with ``args`` (without the binary); libsumo, or traci + sumo-gui when ``gui``."""
+def start(args: list[str], gui: bool = False, use_traci: bool = False) -> Backend:
+    """Start SUMO with ``args`` (without the binary).
+
+    libsumo in this process by default; traci and a separate SUMO process when
+    ``use_traci`` (or ``gui``: sumo-gui needs traci).
+    """
     cmd = [sumo_binary(gui)] + args
-    if gui:
-        import traci
-        try:
-            traci.start(cmd)
-        except (traci.exceptions.FatalTraCIError, traci.TraCIException, OSError) as exc:
-            raise SumoStartError(f"sumo-gui could not start: {exc}") from None
-        return Backend(traci, (traci.TraCIException, traci.exceptions.FatalTraCIError), "traci")
+    if gui or use_traci:
+        return _start_traci(cmd, "sumo-gui" if gui else "sumo")
     import libsumo
     messages = _capture_stderr(lambda: libsumo.start(cmd), libsumo.TraCIException)
     if messages is not None:
         raise SumoStartError(f"SUMO could not load the scenario: {messages}")
     return Backend(libsumo, libsumo.TraCIException, "libsumo")
+
+
+def _start_traci(cmd: list[str], what: str) -> Backend:
+    """SUMO as a child process on a free port; its error text, if it quits, in one line."""
+    import subprocess
+
+    import traci
+    from sumolib.miscutils import getFreeSocketPort
+    port = getFreeSocketPort()
+    err = tempfile.TemporaryFile()
+    try:
+        proc = subprocess.Popen(cmd + ["--remote-port", str(port)], stdout=subprocess.DEVNULL, stderr=err)
+    except OSError as exc:
+        raise SumoStartError(f"{what} could not start: {exc}") from None
+    try:
+        traci.init(port, numRetries=60, proc=proc)
+    except (traci.TraCIException, traci.exceptions.FatalTraCIError) as exc:
+        proc.wait(timeout=30)
+        err.seek(0)
+        text = err.read().decode("utf-8", "replace")
+        raise SumoStartError(f"SUMO could not load the scenario: {_first_error(text) or exc}") from None
+    backend = Backend(traci, (traci.TraCIException, traci.exceptions.FatalTraCIError), "traci")
+    backend.process = proc  # type: ignore[attr-defined]
+    return backend
 
 
 def _capture_stderr(fn, exc_type) -> str | None:

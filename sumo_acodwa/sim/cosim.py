@@ -42,6 +42,7 @@ class RunOptions:
     goal: tuple[float, float] | None = None
     seed: int = 42
     gui: bool = False
+    traci: bool = False
     output_prefix: str = ""
     sumo_args: list[str] = field(default_factory=list)
     plot: bool = True
@@ -107,7 +108,7 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
     if pre:
         args += ["--output-prefix", pre]
     args += list(opts.sumo_args)
-    b = be.start(args, opts.gui)
+    b = be.start(args, opts.gui, opts.traci)
     try:
         return _run(b, scn, opts, cfg, out)
     finally:

@@ -1,0 +1,176 @@
+"""Bad input: each case exits with code 2 and one line on stderr naming the problem, no traceback."""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.sumo
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPER3 = ROOT / "scenarios" / "paper_3" / "paper_3.sumocfg"
+
+
+def cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "sumo_acodwa", *args], capture_output=True, text=True, cwd=ROOT,
+                          timeout=300)
+
+
+def one_line(r: subprocess.CompletedProcess, pattern: str) -> str:
+    assert r.returncode == 2, (r.returncode, r.stdout[-500:], r.stderr[-2000:])
+    assert "Traceback" not in r.stderr
+    lines = [x for x in r.stderr.splitlines() if x.strip()]
+    assert len(lines) == 1, r.stderr
+    assert re.search(pattern, lines[0]), lines[0]
+    return lines[0]
+
+
+@pytest.fixture
+def scen(tmp_path) -> Path:
+    """A private copy of paper_3 with the network beside it."""
+    d = tmp_path / "s"
+    shutil.copytree(PAPER3.parent, d)
+    shutil.copy(ROOT / "networks" / "plaza" / "plaza.net.xml", d / "plaza.net.xml")
+    cfg = d / "paper_3.sumocfg"
+    cfg.write_text(cfg.read_text().replace("../../networks/plaza/plaza.net.xml", "plaza.net.xml"))
+    return cfg
+
+
+def edit(path: Path, old: str, new: str) -> None:
+    text = path.read_text()
+    assert old in text, old
+    path.write_text(text.replace(old, new))
+
+
+def test_missing_sumocfg(tmp_path):
+    one_line(cli("run", str(tmp_path / "nope.sumocfg")), r"scenario file not found: .*nope\.sumocfg")
+
+
+def test_malformed_cfg(scen):
+    scen.write_text(scen.read_text().replace("</configuration>", ""))
+    one_line(cli("run", str(scen)), r"malformed XML in scenario file .*paper_3\.sumocfg: line \d+")
+
+
+def test_malformed_net(scen):
+    net = scen.parent / "plaza.net.xml"
+    net.write_text(net.read_text()[:-40])
+    one_line(cli("run", str(scen)), r"malformed XML in net file .*plaza\.net\.xml")
+
+
+def test_malformed_routes(scen):
+    edit(scen.parent / "paper_3.rou.xml", "</routes>", "<vehicle id=\"x\"</routes>")
+    one_line(cli("run", str(scen)), r"malformed XML in route file .*paper_3\.rou\.xml: line \d+")
+
+
+def test_malformed_additional(scen):
+    edit(scen.parent / "paper_3.add.xml", "</additional>", "<poly id=\"oops\" shape=\"1,1 2,2\"></additional>")
+    one_line(cli("run", str(scen)), r"malformed XML in additional file .*paper_3\.add\.xml")
+
+
+def test_net_named_but_missing(scen):
+    (scen.parent / "plaza.net.xml").unlink()
+    one_line(cli("run", str(scen)), r"net file not found: .*plaza\.net\.xml")
+
+
+def test_no_ego_vehicle(scen):
+    edit(scen.parent / "paper_3.rou.xml", 'id="ego"', 'id="someone"')
+    one_line(cli("run", str(scen)), r"no vehicle 'ego' in .*paper_3\.rou\.xml")
+
+
+def test_unknown_ego_option(scen):
+    one_line(cli("run", str(scen), "--ego", "ghost"), r"no vehicle 'ghost'")
+
+
+def test_goal_off_the_network(tmp_path):
+    one_line(cli("run", str(PAPER3), "--goal", "80,80", "--out", str(tmp_path / "o")),
+             r"goal \(80\.00, 80\.00\) is off the drivable area")
+
+
+def test_goal_param_off_the_network(scen, tmp_path):
+    edit(scen.parent / "paper_3.rou.xml", 'value="32.50,47.50"', 'value="-40,10"')
+    one_line(cli("run", str(scen), "--out", str(tmp_path / "o")), r"goal \(-40\.00, 10\.00\) is off the drivable area")
+
+
+def test_malformed_goal_param(scen):
+    edit(scen.parent / "paper_3.rou.xml", 'value="32.50,47.50"', 'value="north"')
+    one_line(cli("run", str(scen)), r"param goal='north' .* is not a list of numbers")
+
+
+def test_goal_inside_an_obstacle(tmp_path):
+    one_line(cli("run", str(PAPER3), "--goal", "17,17", "--out", str(tmp_path / "o")),
+             r"goal \(17\.00, 17\.00\) is inside obstacle barrier_1")
+
+
+def test_field_with_no_passage(scen, tmp_path):
+    # a wall of barriers across the whole plaza at y = 25
+    edit(scen.parent / "paper_3.add.xml", "</additional>",
+         '    <poly id="wall" type="barrier" shape="-1,24 51,24 51,26 -1,26" fill="1"/>\n</additional>')
+    one_line(cli("run", str(scen), "--out", str(tmp_path / "o")),
+             r"no passage from start \(12\.50, 2\.50\) to goal \(32\.50, 47\.50\)")
+
+
+@pytest.mark.parametrize("value, fragment", [("-1", r"dwa\.predict_time_s = -1\.0: must be > 0"),
+                                             ("nan", r"dwa\.predict_time_s = nan: must be a finite number")])
+def test_bad_parameter_values(value, fragment):
+    one_line(cli("run", str(PAPER3), "--set", f"dwa.predict_time_s={value}"), fragment)
+
+
+def test_unknown_parameter_key():
+    one_line(cli("run", str(PAPER3), "--set", "dwa.predict_time=2"), r"unknown parameter 'dwa\.predict_time'")
+
+
+def test_bad_config_file(tmp_path):
+    bad = tmp_path / "c.toml"
+    bad.write_text("[aco]\nants = -3\n")
+    one_line(cli("run", str(PAPER3), "--config", str(bad)), r"aco\.ants = -3: must be >= 1")
+    bad.write_text("[aco\n")
+    one_line(cli("run", str(PAPER3), "--config", str(bad)), r"is not valid TOML")
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root can write anywhere; a file stands in for the directory")
+def test_unwritable_out_readonly(tmp_path):
+    d = tmp_path / "ro"
+    d.mkdir()
+    d.chmod(0o500)
+    one_line(cli("run", str(PAPER3), "--out", str(d / "x")), r"output directory .* is not writable")
+
+
+def test_unwritable_out(tmp_path):
+    f = tmp_path / "a_file"
+    f.write_text("not a directory")
+    one_line(cli("run", str(PAPER3), "--out", str(f / "sub")), r"output directory .*a_file/sub is not writable")
+
+
+def test_invalid_sumo_option(tmp_path):
+    one_line(cli("run", str(PAPER3), "--out", str(tmp_path / "o"), "--bogus-option", "1"),
+             r"SUMO could not load the scenario: On processing option '--bogus-option': No option with the name")
+    one_line(cli("run", str(PAPER3), "--out", str(tmp_path / "o"), "--", "--step-length", "fast"),
+             r"SUMO could not load the scenario: Invalid Number Format \(double\) fast")
+
+
+def test_unknown_command_option():
+    one_line(cli("generate", "--network", "corridor", "--density", "dense", "--seed", "1", "--out", "x", "--frobnicate"),
+             r"unknown option\(s\) for generate: --frobnicate")
+
+
+def test_entity_bomb_is_refused(scen):
+    rou = scen.parent / "paper_3.rou.xml"
+    bomb = ('<?xml version="1.0"?>\n<!DOCTYPE lolz [<!ENTITY lol "lol">'
+            + "".join(f'<!ENTITY lol{i} "{"&lol%s;" % (i - 1 if i > 1 else "")}' * 10 + '">' for i in range(1, 10))
+            + ']>\n')
+    rou.write_text(bomb + rou.read_text().split("?>", 1)[1])
+    one_line(cli("run", str(scen)), r"route file .*paper_3\.rou\.xml line 2: XML DOCTYPE declarations are refused")
+
+
+def test_invalid_study_file(tmp_path):
+    st = tmp_path / "study.toml"
+    st.write_text('[study]\nname = "x"\nbogus_key = 1\n')
+    r = cli("batch", str(st), "--out", str(tmp_path / "o"))
+    one_line(r, r"bogus_key")
+    assert not (tmp_path / "o" / "runs").exists()
