@@ -70,6 +70,7 @@ class Controller:
         self._s = 0.0
         self._veh = None
         self.guard = dwa.OscillationGuard(cfg.dwa)
+        self.last_evaluation: tuple[dwa.Evaluation, np.ndarray] | None = None
         self.adapter: WeightAdapter | None = None
 
     # -- map and route -------------------------------------------------------
@@ -186,6 +187,7 @@ class Controller:
             ad = None
             weights = np.asarray(self.fixed)
 
+        self.last_evaluation = (ev, np.asarray(weights))   # for analysis (G over the window)
         k = self._select(ev, weights, snap, moving, veh)
         braking = k < 0
         if braking:
