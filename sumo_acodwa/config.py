@@ -155,11 +155,11 @@ class AdaptConfig:
     epsilon_m: float = _f(0.5, 0.0, 100.0, doc="epsilon of eq 12 [m]")
     route_gaps_only: bool = _f(True, doc="only gaps the global route passes through earn pheromone")
     reward_max: float = _f(10.0, 0.0, 1e6, lo_open=True, doc="clip of the eq 12 deposit (guards its pole)")
-    gate: bool = _f(False, doc="reward an ant only if its choice keeps up with the fixed weights' choice (heading, free time)")
+    gate: bool = _f(True, doc="reward an ant only if its choice keeps up with the fixed weights' choice (heading, free time)")
     gate_heading_rad: float = _f(0.3, 0.0, 10.0, doc="largest loss of the raw heading term against the fixed choice [rad]")
     gate_free: bool = _f(True, doc="with gate: the ant's choice must keep the distance threshold as long as the fixed choice")
-    weights_from: str = _f("best", choices=("best", "pheromone"), doc="step weights: the best ant's, or the pheromone-expected levels")
-    final_gate: bool = _f(False, doc="use the step's weights only if their choice passes the gate, else the fixed weights")
+    weights_from: str = _f("pheromone", choices=("best", "pheromone"), doc="step weights: the best ant's, or the pheromone-expected levels")
+    final_gate: bool = _f(True, doc="use the step's weights only if their choice passes the gate, else the fixed weights")
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,5 @@
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -98,3 +99,54 @@ def test_sparse_area_keeps_fixed_weights():
     out = ad.adapt(ev, few, 5, 0, 0.0, np.random.default_rng(0))
     assert not out.dense and not out.adapted
     assert out.weights == pytest.approx([0.6, 0.25, 0.15])
+
+
+def test_expected_weights_follow_the_pheromone():
+    cfg = Config().adapt
+    ad = WeightAdapter(cfg, Config().vehicle, 0.5, (0.6, 0.25, 0.15), 0.5)
+    # uniform pheromone: every weight is the mean level, so the normalised weights are equal
+    assert ad.expected_weights() == pytest.approx([1 / 3, 1 / 3, 1 / 3])
+    ad.tau[:] = cfg.tau_min
+    ad.tau[0, -1] = cfg.tau_max          # heading: almost surely the top level 0.9
+    w = ad.expected_weights()
+    p = np.array([cfg.tau_min] * 4 + [cfg.tau_max]) ** cfg.alpha
+    l = float(p @ np.asarray(cfg.levels) / p.sum())
+    p0 = np.full(5, cfg.tau_min) ** cfg.alpha
+    m = float(p0 @ np.asarray(cfg.levels) / p0.sum())          # 0.5, the mean level
+    assert l == pytest.approx(0.8998, abs=1e-3) and m == pytest.approx(0.5)
+    assert w == pytest.approx(np.array([l, m, m]) / (l + 2 * m))
+
+
+def test_gate_keeps_heading_and_free_time_of_the_fixed_choice():
+    cfg, static, ev = _dense_eval()
+    fixed = np.array([0.6, 0.25, 0.15])
+    k_f = int(np.argmax(ev.scores(fixed)))
+    # make every other candidate 1 rad worse on the raw heading the gate reads (the scores,
+    # from the normalised terms, stay as they are), and one of them short of free time
+    raw = ev.raw.copy()
+    raw[np.arange(len(raw)) != k_f, 0] -= 1.0
+    ev = replace(ev, raw=raw)
+    acfg = replace(cfg.adapt, gate=True, gate_heading_rad=0.5, final_gate=True, weights_from="pheromone")
+    ad = WeightAdapter(acfg, cfg.vehicle, 0.5, tuple(fixed), 0.5)
+    others = np.flatnonzero(ev.admissible & (np.arange(len(raw)) != k_f)
+                            & (ev.t_free >= min(ev.t_free[k_f], ev.t[-1])))[:3]
+    assert len(others) == 3
+    assert ad._keeps_up(ev, np.array([k_f]), k_f).tolist() == [True]
+    assert ad._keeps_up(ev, others, k_f).tolist() == [False, False, False]
+    wide = WeightAdapter(replace(acfg, gate_heading_rad=10.0), cfg.vehicle, 0.5, tuple(fixed), 0.5)
+    assert wide._keeps_up(ev, others, k_f).all()
+    tf = ev.t_free.copy()
+    tf[others[0]] = 0.5 * min(ev.t_free[k_f], ev.t[-1])
+    assert wide._keeps_up(replace(ev, t_free=tf), others, k_f).tolist() == [False, True, True]
+    no_free = WeightAdapter(replace(acfg, gate_heading_rad=10.0, gate_free=False), cfg.vehicle, 0.5, tuple(fixed), 0.5)
+    assert no_free._keeps_up(replace(ev, t_free=tf), others, k_f).all()
+    sensed = sense(5, 0, 0, static, acfg)
+    for seed in range(6):
+        out = ad.adapt(ev, sensed, 5, 0, 0.0, np.random.default_rng(seed))
+        k = int(np.argmax(ev.scores(out.weights)))
+        # whatever the colony does, the trajectory sent loses at most 0.5 rad of heading
+        assert ev.raw[k, 0] >= ev.raw[k_f, 0] - 0.5
+        if out.adapted:
+            assert out.weights == pytest.approx(ad.expected_weights())
+        else:
+            assert out.weights == pytest.approx(fixed / fixed.sum())

@@ -21,8 +21,30 @@ Per control step:
   normalised weights select the argmax of eq 8 over the already scored
   candidates (one matrix product), and the ant earns eq 12's deposit for the
   first gap its trajectory crosses -- zero if that gap fails eq 11 or the
-  trajectory comes under the distance threshold. The step's weights are the
-  best ant's; when no ant earns anything, the fixed weights stay.
+  trajectory comes under the distance threshold. When no ant earns anything,
+  the fixed weights stay.
+
+Three refinements of the reading in ALGORITHM.md section 5 (the paper leaves
+the reward, the pheromone-to-weight map and the fallback open); each is an
+``AdaptConfig`` switch, measured on 29 passable kinematic fields (seeds
+100-129, A* route) against classic DWA (29/29 reached):
+
+- ``gate`` (the reward): an ant earns eq 12's deposit only if its choice keeps
+  up with the choice of the fixed weights -- its raw heading term at most
+  ``gate_heading_rad`` lower and (``gate_free``) its time before the distance
+  threshold at least as long (or the whole horizon). Reason: eq 12 alone
+  rewards any trajectory through a narrow passable gap, and the weights that
+  win it (low heading, high dist or speed weight) steered the car, which cannot
+  reverse, into pockets behind the gap where it stalled. Measured: 13/29
+  reached without, 28/29 with.
+- ``weights_from="pheromone"`` (pheromone to weights): the step's weights are
+  each weight's levels averaged with eq 1's probabilities, not the best ant's.
+  Reason: the table persists across steps but the best ant of a ten-ant colony
+  jumps between levels from one step to the next; the colony's expectation
+  moves only as fast as the pheromone does.
+- ``final_gate`` (the fallback): the step's weights are used only if their own
+  choice passes the same gate, else the fixed weights. Reason: the expected
+  weights are not any ant's, so they were never checked. With both: 29/29.
 """
 
 from __future__ import annotations
