@@ -21,6 +21,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from sumo_acodwa.config import Config
+from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.kinematic import random_field, run_closed_loop
 
 FIXED = ["default", "fig1_high", "fig2_low_heading", "fig3_low_dist_speed"]
@@ -35,7 +36,11 @@ def planners() -> list[tuple[str, dict]]:
 def one_field(args: tuple[int, int, str, dict]) -> list[dict]:
     seed, n_obstacles, global_planner, overrides = args
     base = Config().with_overrides({"planner.global_planner": global_planner, **overrides})
-    field = random_field(seed, n_obstacles, base)
+    try:
+        field = random_field(seed, n_obstacles, base)
+    except NoPathError as exc:
+        print(f"seed {seed}: skipped, {exc}", file=sys.stderr)
+        return []
     rows = []
     for name, over in planners():
         r = run_closed_loop(field, base.with_overrides(over), seed)

@@ -128,6 +128,7 @@ class DWAConfig:
     osc_sign_changes: int = _f(4, 2, 1000, doc="yaw-rate sign changes in the window that count as oscillation")
     osc_progress_m: float = _f(1.0, 0.0, 100.0, doc="progress to target below which alternation is oscillation [m]")
     osc_commit_steps: int = _f(15, 1, 1000, doc="steps the guard holds one turning direction")
+    moving_hold_s: float = _f(3.0, 0.0, 30.0, doc="a rollout's end pose must stay clear of moving obstacles this much longer [s]")
     verify_candidates: int = _f(32, 1, 100000, doc="best candidates checked with exact geometry before one is sent")
     approach_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="speed cap sqrt(2 a d) + 1 m/s near the goal; 0 disables")
     corner_turn_m: float = _f(8.0, 0.1, 1000.0, doc="a route corner of angle phi is taken at w_max * this / phi [m]")

@@ -42,8 +42,12 @@ class NoPathError(InputError):
     def __init__(self, start: object, goal: object, detail: str = "") -> None:
         self.start = start
         self.goal = goal
+        self.detail = detail
         msg = f"no passage from start {_fmt(start)} to goal {_fmt(goal)}"
         super().__init__(msg + (f": {detail}" if detail else ""))
+
+    def __reduce__(self):  # picklable across worker processes
+        return (NoPathError, (self.start, self.goal, self.detail))
 
 
 class StudyError(InputError):

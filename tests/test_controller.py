@@ -22,15 +22,19 @@ def test_aco_dwa_reaches_goal_without_collision(seed):
     assert r.path_length_m >= np.hypot(f.goal[0] - f.start[0], f.goal[1] - f.start[1]) - 2.0
 
 
-def test_moving_obstacle_is_avoided():
-    area = DrivableArea.box(0, -7, 90, 7)
-    static = ShapeSet.empty()
-    cfg = Config().with_overrides({"planner.global_planner": "astar"})
+@pytest.mark.parametrize("mover", [
+    Rect(70.0, 3.5, np.pi, 4.5, 1.8, vx=-8.0, id="oncoming_next_lane"),
+    Rect(30.0, 0.0, 0.0, 4.5, 1.8, vx=2.0, id="slow_car_ahead"),     # to be overtaken
+    Rect(60.0, -5.0, np.pi / 2, 4.5, 1.8, vy=2.0, id="crossing"),
+])
+def test_moving_obstacle_is_avoided(mover):
     from sumo_acodwa.kinematic import Field
-    oncoming = (Rect(60.0, 0.0, np.pi, 4.5, 1.8, vx=-6.0, id="oncoming"),)
-    f = Field(area, static, (6.0, 0.0, 0.0), (84.0, 0.0), 0, 0, oncoming)
+    area = DrivableArea.box(0, -7, 90, 7)
+    cfg = Config().with_overrides({"planner.global_planner": "astar"})
+    f = Field(area, ShapeSet.empty(), (6.0, 0.0, 0.0), (84.0, 0.0), 0, 0, (mover,))
     r = run_closed_loop(f, cfg, 0)
-    assert r.collisions == 0 and r.reached
+    assert r.collisions == 0 and r.reached, (r.collisions, r.steps, r.stuck)
+    assert r.min_clearance_m > 0.3
 
 
 def _snap(goal, static):

@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from sumo_acodwa.config import Config, weight_set
-from sumo_acodwa.errors import GoalError
+from sumo_acodwa.errors import GoalError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
@@ -121,6 +121,18 @@ class Controller:
             self.first_route = self.route
         self._s = 0.0
 
+    def _replan(self, snap: Snapshot) -> bool:
+        """Plan again from where the ego is; keep the old route when no route is found from
+        there (the ego may sit inside the inflated raster; the local planner still works)."""
+        old, s_old = self.route, self._s
+        try:
+            self._plan(snap)
+        except NoPathError as exc:
+            log.info("replanning failed, keeping the route: %s", exc)
+            self.route, self._s = old, s_old
+            return False
+        return True
+
     def _route_blocked(self) -> bool:
         """Whether the rest of the route (beyond the ego's cell) now crosses a blocked cell."""
         assert self.route is not None and self.grid is not None
@@ -144,12 +156,10 @@ class Controller:
         if snap.static_version != self._static_version:
             self._build_map(snap)
             if self._route_blocked():
-                self._plan(snap)
-                replanned = True
+                replanned = self._replan(snap)
         assert self.route is not None and self.field is not None and self.adapter is not None
         s, dev = self.route.project((ego.x, ego.y), self._s)
-        if dev > cfg.planner.replan_deviation_m:
-            self._plan(snap)
+        if dev > cfg.planner.replan_deviation_m and self._replan(snap):
             replanned = True
             s, dev = self.route.project((ego.x, ego.y), None)
         self._s = max(self._s, s)
