@@ -175,9 +175,10 @@ def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
     cfg = build_config(args.config, parse_sets(args.set), **{
         "planner.local_planner": args.planner, "dwa.weights": args.weights,
         "planner.global_planner": args.global_planner})
-    opts = RunOptions(Path(cfg_path), Path(args.out) if args.out else None, args.ego,
-                      _parse_xy(args.goal, "--goal"), args.seed, args.gui, args.traci, args.output_prefix,
-                      sumo_args, plot=not args.no_plot)
+    opts = RunOptions(Path(cfg_path), out_dir=Path(args.out) if args.out else None, ego_id=args.ego,
+                      goal=_parse_xy(args.goal, "--goal"), seed=args.seed, gui=args.gui,
+                      output_prefix=args.output_prefix, sumo_args=sumo_args, plot=not args.no_plot,
+                      traci=args.traci)
     res = run_scenario(opts, cfg)
     s = res.summary
     print(f"{s['scenario']}: {s['planner']} ({s['global_planner']} route), seed {s['seed']}: {s['end_reason']} "

@@ -42,10 +42,10 @@ class RunOptions:
     goal: tuple[float, float] | None = None
     seed: int = 42
     gui: bool = False
-    traci: bool = False
     output_prefix: str = ""
     sumo_args: list[str] = field(default_factory=list)
     plot: bool = True
+    traci: bool = False
 
 
 @dataclass
