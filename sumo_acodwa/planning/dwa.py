@@ -107,13 +107,19 @@ def rollout_poses(x: float, y: float, yaw: float, v: np.ndarray, w: np.ndarray, 
     The chord after time t has length ``v t sinc(w t / 2)`` and direction
     ``yaw + w t / 2`` (exact, and continuous at w = 0).
     """
-    wt = w[:, None] * t[None, :]
-    chord = v[:, None] * t[None, :] * np.sinc(wt / (2.0 * np.pi))
-    mid = yaw + 0.5 * wt
-    out = np.empty(wt.shape + (3,))
+    return arc_poses(x, y, yaw, v[:, None] * t[None, :], w[:, None] * t[None, :])
+
+
+def arc_poses(x: float, y: float, yaw: float, length: np.ndarray, turn: np.ndarray) -> np.ndarray:
+    """Poses ``(..., 3)`` at the end of circular arcs from ``(x, y, yaw)`` of a given path
+    length [m] and heading change [rad]: the chord is ``length sinc(turn / 2)`` long, at
+    ``yaw + turn / 2``."""
+    chord = length * np.sinc(turn / (2.0 * np.pi))
+    mid = yaw + 0.5 * turn
+    out = np.empty(np.shape(turn) + (3,))
     out[..., 0] = x + chord * np.cos(mid)
     out[..., 1] = y + chord * np.sin(mid)
-    out[..., 2] = yaw + wt
+    out[..., 2] = yaw + turn
     return out
 
 
@@ -430,14 +436,7 @@ def braking_rollouts(x: float, y: float, yaw: float, v0: float, curvatures: np.n
     b = veh.brake_decel_mps2
     tt = np.minimum(t, v0 / b)
     s = v0 * tt - 0.5 * b * tt * tt                              # (S,) distance travelled
-    ks = curvatures[:, None] * s[None, :]
-    chord = s[None, :] * np.sinc(ks / (2.0 * np.pi))
-    mid = yaw + 0.5 * ks
-    out = np.empty(ks.shape + (3,))
-    out[..., 0] = x + chord * np.cos(mid)
-    out[..., 1] = y + chord * np.sin(mid)
-    out[..., 2] = yaw + ks
-    return out
+    return arc_poses(x, y, yaw, np.broadcast_to(s, (len(curvatures), len(s))), curvatures[:, None] * s[None, :])
 
 
 def arc_pose(x: float, y: float, yaw: float, v: float, w: float, t: float) -> tuple[float, float, float]:

@@ -135,12 +135,9 @@ def deposit(dij: np.ndarray, d_min: float, d_max: float, cfg: AdaptConfig) -> np
     return np.clip(val, 0.0, cfg.reward_max)
 
 
-def first_crossing(path: np.ndarray, segs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """For polylines ``(A, S, 2)``: the first gap segment each crosses and the polyline
-    segment where it does, ``(gap (A,), at (A,))``; -1 where none is crossed."""
-    A, S = path.shape[:2]
-    if len(segs) == 0 or S < 2:
-        return np.full(A, -1), np.full(A, -1)
+def _crossings(path: np.ndarray, segs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where polylines ``(A, S, 2)`` cross gap segments ``(P, 2, 2)``: ``hit (A, S-1, P)`` and the
+    parameter along each polyline segment."""
     p = path[:, :-1, None, :]                     # (A, S-1, 1, 2)
     r = (path[:, 1:] - path[:, :-1])[:, :, None]  # (A, S-1, 1, 2)
     q = segs[None, None, :, 0]                    # (1, 1, P, 2)
@@ -150,9 +147,19 @@ def first_crossing(path: np.ndarray, segs: np.ndarray) -> tuple[np.ndarray, np.n
     with np.errstate(divide="ignore", invalid="ignore"):
         tt = (qp[..., 0] * s[..., 1] - qp[..., 1] * s[..., 0]) / rxs
         uu = (qp[..., 0] * r[..., 1] - qp[..., 1] * r[..., 0]) / rxs
-    hit = (np.abs(rxs) > 1e-12) & (tt >= 0) & (tt <= 1) & (uu >= 0) & (uu <= 1)   # (A, S-1, P)
+    hit = (np.abs(rxs) > 1e-12) & (tt >= 0) & (tt <= 1) & (uu >= 0) & (uu <= 1)
+    return hit, np.nan_to_num(tt, nan=0.0)
+
+
+def first_crossing(path: np.ndarray, segs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For polylines ``(A, S, 2)``: the first gap segment each crosses and the polyline
+    segment where it does, ``(gap (A,), at (A,))``; -1 where none is crossed."""
+    A, S = path.shape[:2]
+    if len(segs) == 0 or S < 2:
+        return np.full(A, -1), np.full(A, -1)
+    hit, tt = _crossings(path, segs)
     # first along the path; among gaps crossed on the same segment, the nearest crossing
-    key = np.where(hit, np.arange(S - 1)[None, :, None] + np.nan_to_num(tt, nan=0.0), np.inf)
+    key = np.where(hit, np.arange(S - 1)[None, :, None] + tt, np.inf)
     flat = key.reshape(A, -1)
     best = flat.argmin(axis=1)
     found = np.isfinite(flat[np.arange(A), best])
@@ -161,7 +168,9 @@ def first_crossing(path: np.ndarray, segs: np.ndarray) -> tuple[np.ndarray, np.n
 
 def _segments_cross(poly: np.ndarray, segs: np.ndarray) -> np.ndarray:
     """(P,) bool: the gap segments that the polyline ``(R, 2)`` crosses."""
-    return np.array([first_crossing(poly[None], segs[k:k + 1])[0][0] >= 0 for k in range(len(segs))], bool)
+    if len(segs) == 0 or len(poly) < 2:
+        return np.zeros(len(segs), bool)
+    return _crossings(poly[None], segs)[0][0].any(axis=0)
 
 
 @dataclass(frozen=True)
