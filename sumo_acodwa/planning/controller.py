@@ -67,6 +67,7 @@ class Controller:
         self.routes_planned = 0
         self._static_version: int | None = None
         self._bbox: tuple[float, float, float, float] | None = None
+        self._field_cache: dict = {}   # road edge and per-obstacle patches, reused across rebuilds
         self._s = 0.0
         self._veh = None
         self.guard = dwa.OscillationGuard(cfg.dwa)
@@ -108,7 +109,7 @@ class Controller:
         cap = max(self.cfg.dwa.clearance_cap_m, self.inflation_m) + 2 * m.field_cell_m
         if self._bbox is None:  # the planning area is fixed by the start and the goal
             self._bbox = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
-        self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self._bbox)
+        self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self._bbox, self._field_cache)
         self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m)
         self._static_version = snap.static_version
 

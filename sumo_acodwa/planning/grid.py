@@ -111,6 +111,32 @@ def capped_edt(blocked: np.ndarray, cap_cells: int) -> np.ndarray:
     return np.minimum(np.sqrt(d2), big)
 
 
+def _edge_field(area: DrivableArea, spec: GridSpec, cap_m: float) -> np.ndarray:
+    """Distance [m] from each cell centre to the road edge (0 off the road), capped by the EDT."""
+    cell_m = spec.cell
+    xs, ys = spec.centres()
+    inside = np.zeros(spec.shape, bool)
+    parts = area.areas
+    for p in range(len(parts.verts)):
+        v = parts.verts[p]
+        rs, cs = spec.window(v[:, 0].min(), v[:, 1].min(), v[:, 0].max(), v[:, 1].max())
+        if rs.stop <= rs.start or cs.stop <= cs.start or parts.part_area[p] <= 1e-12:
+            continue
+        gx, gy = np.meshgrid(xs[cs], ys[rs])
+        pts = np.stack([gx.ravel(), gy.ravel()], -1)
+        inside[rs, cs] |= _points_in_convex_parts(pts, v[None])[:, 0].reshape(gx.shape)
+    for (cx, cy), r in zip(parts.disc_c, parts.disc_r):
+        rs, cs = spec.window(cx - r, cy - r, cx + r, cy + r)
+        if rs.stop <= rs.start or cs.stop <= cs.start:
+            continue
+        gx, gy = np.meshgrid(xs[cs], ys[rs])
+        inside[rs, cs] |= np.hypot(gx - cx, gy - cy) <= r
+    cap_cells = int(math.ceil(cap_m / cell_m))
+    # distance to the nearest off-road centre, less half a cell: the road edge lies between
+    edge = capped_edt(~inside, cap_cells) * cell_m - 0.5 * cell_m
+    return np.where(inside, np.maximum(edge, 0.0), 0.0)
+
+
 @dataclass(frozen=True)
 class ClearanceField:
     """Distance [m] from each fine cell centre to static obstacles and the road boundary (capped)."""
@@ -122,48 +148,47 @@ class ClearanceField:
 
     @staticmethod
     def build(area: DrivableArea, obstacles: ShapeSet, cell_m: float, cap_m: float,
-              bbox: tuple[float, float, float, float] | None = None) -> "ClearanceField":
-        """Field over ``bbox`` (default: the drivable area's bounds) at ``cell_m``."""
+              bbox: tuple[float, float, float, float] | None = None, cache: dict | None = None) -> "ClearanceField":
+        """Field over ``bbox`` (default: the drivable area's bounds) at ``cell_m``.
+
+        ``cache`` (a dict the caller keeps) holds the road-edge field and each obstacle's
+        distance patch, so rebuilding after a few obstacles changed recomputes only theirs.
+        """
         if bbox is None:
             bbox = area.bounds()
         xmin, ymin, xmax, ymax = bbox
         spec = GridSpec.covering(xmin - cell_m, ymin - cell_m, xmax + cell_m, ymax + cell_m, cell_m)
+        cache = {} if cache is None else cache
+        if cache.get("key") != (spec, cap_m, id(area)):
+            cache.clear()
+            cache.update(key=(spec, cap_m, id(area)), edge=_edge_field(area, spec, cap_m), patches={})
+        patches: dict = cache["patches"]
         xs, ys = spec.centres()
         obst = np.full(spec.shape, cap_m, dtype=np.float64)
+        used = set()
         for k in range(obstacles.n):
-            cx, cy = obstacles.centre[k]
-            reach = obstacles.radius[k] + cap_m
-            rs, cs = spec.window(cx - reach, cy - reach, cx + reach, cy + reach)
-            if rs.stop <= rs.start or cs.stop <= cs.start:
-                continue
-            gx, gy = np.meshgrid(xs[cs], ys[rs])
-            pts = np.stack([gx.ravel(), gy.ravel()], -1)
-            d = obstacles.subset(np.array([k])).distance_to_points(pts)[:, 0].reshape(gx.shape)
-            np.minimum(obst[rs, cs], d, out=obst[rs, cs])
-        inside = np.zeros(spec.shape, bool)
-        parts = area.areas
-        for p in range(len(parts.verts)):
-            v = parts.verts[p]
-            rs, cs = spec.window(v[:, 0].min(), v[:, 1].min(), v[:, 0].max(), v[:, 1].max())
-            if rs.stop <= rs.start or cs.stop <= cs.start or parts.part_area[p] <= 1e-12:
-                continue
-            gx, gy = np.meshgrid(xs[cs], ys[rs])
-            pts = np.stack([gx.ravel(), gy.ravel()], -1)
-            inside[rs, cs] |= _points_in_convex_parts(pts, v[None])[:, 0].reshape(gx.shape)
-        for (cx, cy), r in zip(parts.disc_c, parts.disc_r):
-            rs, cs = spec.window(cx - r, cy - r, cx + r, cy + r)
-            if rs.stop <= rs.start or cs.stop <= cs.start:
-                continue
-            gx, gy = np.meshgrid(xs[cs], ys[rs])
-            inside[rs, cs] |= np.hypot(gx - cx, gy - cy) <= r
-        cap_cells = int(math.ceil(cap_m / cell_m))
-        # distance to the nearest off-road centre, less half a cell: the road edge lies between
-        edge = capped_edt(~inside, cap_cells) * cell_m - 0.5 * cell_m
-        edge = np.where(inside, np.maximum(edge, 0.0), 0.0)
-        dist = np.minimum(np.minimum(obst, edge), cap_m)
+            one = obstacles.subset(np.array([k]))
+            key = (one.verts.tobytes(), one.disc_c.tobytes(), one.disc_r.tobytes())
+            used.add(key)
+            if key not in patches:
+                cx, cy = obstacles.centre[k]
+                reach = obstacles.radius[k] + cap_m
+                rs, cs = spec.window(cx - reach, cy - reach, cx + reach, cy + reach)
+                patch = None
+                if rs.stop > rs.start and cs.stop > cs.start:
+                    gx, gy = np.meshgrid(xs[cs], ys[rs])
+                    pts = np.stack([gx.ravel(), gy.ravel()], -1)
+                    patch = (rs, cs, one.distance_to_points(pts)[:, 0].reshape(gx.shape))
+                patches[key] = patch
+            if patches[key] is not None:
+                rs, cs, d = patches[key]
+                np.minimum(obst[rs, cs], d, out=obst[rs, cs])
+        for key in [k for k in patches if k not in used]:   # obstacles that have gone
+            del patches[key]
+        dist = np.minimum(np.minimum(obst, cache["edge"]), cap_m)
         dist[0, :] = dist[-1, :] = 0.0  # the border reads 0, so lookups off the field are blocked
         dist[:, 0] = dist[:, -1] = 0.0
-        return ClearanceField(spec, dist.astype(np.float64), np.minimum(obst, cap_m), float(cap_m))
+        return ClearanceField(spec, dist, np.minimum(obst, cap_m), float(cap_m))
 
     def lookup(self, xy: np.ndarray) -> np.ndarray:
         """Lower bound [m] on the clearance of points ``(..., 2)``: ``d(c) - |p - c|``.
