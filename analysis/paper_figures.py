@@ -44,7 +44,7 @@ def trajectories(study: Path, out: Path) -> list[Path]:
         if not sel:
             print(f"  {name}: no runs in {study}")
             continue
-        fig, ax = plt.subplots(figsize=(6.8, 6.8))
+        fig, ax = plt.subplots(figsize=(6.8, 8.2))
         ax.add_patch(MplPolygon([(0, 0), (50, 0), (50, 50), (0, 50)], facecolor="#eeeeee", edgecolor="#999999"))
         for p in polygons_of(cfg):
             ax.add_patch(MplPolygon(p, facecolor="#333333"))
@@ -65,7 +65,7 @@ def trajectories(study: Path, out: Path) -> list[Path]:
         ax.set_ylabel("y [m] (SUMO)")
         tag = FIG_NAME.get((name, kmh), "figs1-3")
         ax.set_title(f"{name}: {n_obs} obstacles, start {kmh} km/h -- trajectories ({tag} of the paper)", fontsize=9)
-        ax.legend(loc="upper left", fontsize=6.5, framealpha=0.9)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), fontsize=7, frameon=False)
         fig.tight_layout()
         path = out / f"trajectories_{name}.png"
         fig.savefig(path, dpi=120)
@@ -85,10 +85,13 @@ def capture_dense_instant(name: str, seed: int):
 
     def step(self, snap):
         cmd = orig(self, snap)
-        if "ev" not in captured and cmd.trace.dense and cmd.trace.extra.get("adapted"):
+        adapted = bool(cmd.trace.extra.get("adapted"))
+        # the first dense-area step where the colony's weights were used; else the first dense step
+        if cmd.trace.dense and ("ev" not in captured or (adapted and not captured["adapted"])):
             ev, w = self.last_evaluation
-            captured.update(ev=ev, weights=w, fixed=np.asarray(weight_set(self.cfg.dwa.weights)), t=snap.time_s,
-                            v=snap.ego.v, trace=cmd.trace)
+            colony = w if adapted else self.adapter.expected_weights()
+            captured.update(ev=ev, weights=colony, adapted=adapted, t=snap.time_s, v=snap.ego.v, trace=cmd.trace,
+                            fixed=np.asarray(weight_set(self.cfg.dwa.weights)))
         return cmd
 
     C.Controller.step = step
@@ -105,13 +108,14 @@ def capture_dense_instant(name: str, seed: int):
 def g_surface(name: str, kmh: int, seed: int, out: Path, fig_tag: str) -> Path | None:
     cap = capture_dense_instant(name, seed)
     if not cap:
-        print(f"  {name}: no dense-area step with adapted weights")
+        print(f"  {name}: no dense-area step")
         return None
     ev = cap["ev"]
     vs, ws = np.unique(ev.v), np.unique(ev.w)
     fig = plt.figure(figsize=(12, 5.2))
-    for k, (wts, label) in enumerate([(cap["fixed"], "classic DWA, default weights"),
-                                       (cap["weights"], "ACO-DWA, adapted weights")]):
+    right = ("ACO-DWA, the colony's weights (used)" if cap["adapted"] else
+             "ACO-DWA, the colony's weights (not used: the gate kept the fixed ones)")
+    for k, (wts, label) in enumerate([(cap["fixed"], "classic DWA, default weights"), (cap["weights"], right)]):
         g = ev.terms @ wts
         G = np.full((len(vs), len(ws)), np.nan)
         iv = np.searchsorted(vs, ev.v)
@@ -150,8 +154,8 @@ def main() -> None:
     for p in trajectories(study, out):
         print(f"wrote {p}")
     seed = int(next(r["seed"] for r in study_rows(study) if r["seed_index"] == "0"))
-    for name, kmh, tag in (("paper_3", 10, "Fig. 6 (10 km/h)"), ("paper_3_fast", 50, "Fig. 6"),
-                           ("paper_4_fast", 50, "Fig. 8")):
+    for name, kmh, tag in (("paper_3", 10, "Fig. 6 (at 10 km/h)"), ("paper_3_fast", 50, "Fig. 6"),
+                           ("paper_4_fast", 50, "Fig. 8"), ("paper_5", 10, "the denser case at 10 km/h")):
         p = g_surface(name, kmh, seed, out, tag)
         if p:
             print(f"wrote {p}")

@@ -34,6 +34,13 @@ def ci(m: float, lo: float, hi: float, d: int = 1) -> str:
     return f"{m:.{d}f} [{lo:.{d}f}, {hi:.{d}f}]"
 
 
+def value(r: dict, key: str) -> float:
+    """A summary value; ``compute_s`` is the planner's total computing time of the run [s]."""
+    if key == "compute_s":
+        return fnum(r, "mean_compute_ms") * fnum(r, "steps") / 1e3
+    return fnum(r, key)
+
+
 def paired(rows, a: str, b: str, key: str) -> tuple[float, float, float, int]:
     """Mean % change of ``key`` of planner a against b over runs both reached, paired by scenario+seed."""
     from sumo_acodwa.study.stats import mean_ci
@@ -43,10 +50,19 @@ def paired(rows, a: str, b: str, key: str) -> tuple[float, float, float, int]:
         if p != a or not reached(r):
             continue
         o = by.get((scn, seed, b))
-        if o is not None and reached(o) and fnum(o, key) > 0:
-            ch.append(100.0 * (fnum(r, key) - fnum(o, key)) / fnum(o, key))
+        if o is not None and reached(o) and value(o, key) > 0:
+            ch.append(100.0 * (value(r, key) - value(o, key)) / value(o, key))
     m, lo, hi, n = mean_ci(ch)
     return m, lo, hi, n
+
+
+def best_fixed(sel: list[dict]) -> str:
+    """The fixed set that reached the goal most often here, then with the fewest mean steps."""
+    def rank(q: str):
+        rr = [r for r in sel if r["planner"] == q]
+        ok = [fnum(r, "steps") for r in rr if reached(r)]
+        return (-len(ok) / max(len(rr), 1), stat(ok)[0] if ok else math.inf)
+    return min(FIXED, key=rank)
 
 
 def table(rows, speed: str) -> tuple[list[str], dict]:
@@ -70,19 +86,17 @@ def table(rows, speed: str) -> tuple[list[str], dict]:
             sr = success(rr)
             cells = [ci(*stat([fnum(r, k) for r in ok]), d=d) for k, d in
                      (("min_clearance_m", 3), ("steps", 0), ("sim_time_s", 1))]
-            comp = ci(*stat([fnum(r, "mean_compute_ms") * fnum(r, "steps") / 1e3 for r in ok]), d=2)
+            comp = ci(*stat([value(r, "compute_s") for r in ok]), d=2)
             dist = ci(*stat([fnum(r, "path_length_m") for r in ok]), d=1)
             lines.append(f"| {n} | {PLANNER_LABELS[planner]} | {len(ok)}/{len(rr)} ({sr[0]:.0%}) | {cells[0]} | "
                          f"{cells[1]} | {cells[2]} | {comp} | {dist} |")
         # headline: against the default set and against the best fixed set here (fewest mean steps)
-        best = min(FIXED, key=lambda q: stat([fnum(r, "steps") for r in sel if r["planner"] == q and reached(r)])[0]
-                   if any(r["planner"] == q and reached(r) for r in sel) else math.inf)
-        heads[name] = {"vs default": (paired(sel, "aco-dwa", "dwa-default", "steps"),
-                                      paired(sel, "aco-dwa", "dwa-default", "sim_time_s"),
-                                      paired(sel, "aco-dwa", "dwa-default", "path_length_m")),
-                       f"vs best fixed ({best})": (paired(sel, "aco-dwa", best, "steps"),
-                                                   paired(sel, "aco-dwa", best, "sim_time_s"),
-                                                   paired(sel, "aco-dwa", best, "path_length_m"))}
+        best = best_fixed(sel)
+        adapted = stat([fnum(r, "adapted_fraction") * 100 for r in sel if r["planner"] == "aco-dwa"])[0]
+        heads[name] = {"adapted": adapted}
+        for label, other in (("vs default", "dwa-default"), (f"vs best fixed ({best})", best)):
+            heads[name][label] = tuple(paired(sel, "aco-dwa", other, k)
+                                       for k in ("steps", "compute_s", "path_length_m", "min_clearance_m"))
     lines.append("")
     return lines, heads
 
@@ -105,10 +119,18 @@ def main() -> None:
     out += ["## Headline ratios (ACO-DWA against classic DWA, paired by scenario and seed)", "",
             "The paper: iteration steps -20.69 % and running time -16.78 % in its denser case, "
             "'more than 16 %' fewer iterations overall.", "",
-            "| scenario | against | steps | time | path length | pairs |", "|---|---|---|---|---|---|"]
+            "Steps = control steps to the goal (so also the simulated time, 0.1 s each); compute = the "
+            "planner's own computing time; 'adapted' = the share of ACO-DWA's steps where the colony's weights "
+            "replaced the fixed ones.", "",
+            "| scenario | adapted | against | steps | compute time | path length | min clearance | pairs |",
+            "|---|---|---|---|---|---|---|---|"]
     for name, hh in heads_all.items():
-        for against, (s, t, d) in hh.items():
-            out.append(f"| {name} | {against} | {ci(*s[:3])} % | {ci(*t[:3])} % | {ci(*d[:3])} % | {s[3]} |")
+        for against, vals in hh.items():
+            if against == "adapted":
+                continue
+            s_, t_, d_, c_ = vals
+            out.append(f"| {name} | {hh['adapted']:.0f} % | {against} | {ci(*s_[:3])} % | {ci(*t_[:3])} % | "
+                       f"{ci(*d_[:3])} % | {ci(*c_[:3])} % | {s_[3]} |")
     text = "\n".join(out) + "\n"
     Path(a.out).mkdir(parents=True, exist_ok=True)
     (Path(a.out) / "table5.md").write_text(text)
