@@ -15,7 +15,6 @@ classic G of the default weights at the same instant (replayed in SUMO).
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from pathlib import Path
 

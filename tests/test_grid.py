@@ -1,9 +1,7 @@
-import math
 
 import numpy as np
 import pytest
 
-from sumo_acodwa.geometry import Disc, DrivableArea, Rect, ShapeSet
 from sumo_acodwa.planning.grid import (ClearanceField, GridSpec, RouteGrid, capped_edt, path_length_cells,
                                        prune_line_of_sight, remove_loops, taut_path)
 
