@@ -83,13 +83,19 @@ def main() -> None:
             yerr = np.abs(np.vstack([vals[:, 0] - vals[:, 1], vals[:, 2] - vals[:, 0]]))
             ax.errorbar(x + off, vals[:, 0], yerr=np.nan_to_num(yerr), marker="o", ms=4, capsize=3,
                         color=PLANNER_COLOURS[p], label=PLANNER_LABELS[p])
+        if key != "succ":   # intervals of a handful of runs would swamp the axis: clip the view to the means
+            means = np.array([v[0] for p in planners for v in series[p][key]], float) * scale
+            means = means[np.isfinite(means)]
+            if len(means):
+                ax.set_ylim(0.8 * means.min(), 1.25 * means.max())
         ax.set_xlabel("obstacle density [obstacles per 100 m of corridor]")
         ax.set_ylabel(ylabel)
         ax.set_xticks(x)
         ax.set_xticklabels([f"{d}\n{PER_100M[d]}" for d in dens])
         ax.grid(alpha=0.3)
     axes[0].set_ylim(0, 105)
-    axes[1].set_title("generated corridor fields, 20 layouts per density, 95 % CIs", fontsize=10)
+    axes[1].set_title("generated corridor fields, 20 layouts per density, 95 % CIs\n"
+                      "(steps and path length over the runs that reached the goal)", fontsize=10)
     handles, labels = axes[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
     fig.tight_layout(rect=(0, 0.12, 1, 1))
