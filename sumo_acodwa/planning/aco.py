@@ -31,7 +31,8 @@ import numpy as np
 from sumo_acodwa.config import ACOConfig
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.planning.astar import reachable
-from sumo_acodwa.planning.grid import MOVE_LEN, MOVES, RouteGrid, path_length_cells, remove_loops, taut_path
+from sumo_acodwa.planning.grid import (MOVE_LEN, MOVES, RouteGrid, move_index, path_length_cells, remove_loops,
+                                       taut_path)
 
 
 @dataclass(frozen=True)
@@ -147,7 +148,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
             used = np.arange(st.shape[1] - 1)[None, :] < (dep - 1)[:, None]   # edges of each walk
             src = st[:, :-1][used]
             dst = st[:, 1:][used]
-            kmove = _move_index(dst // nx - src // nx, dst % nx - src % nx)
+            kmove = move_index(dst // nx - src // nx, dst % nx - src % nx)
             seg = edge_len_m[kmove]
             owner = np.broadcast_to(np.arange(len(win))[:, None], used.shape)[used]
             lens_m = np.bincount(owner, weights=seg, minlength=len(win))
@@ -185,13 +186,3 @@ def _pool_add(pool: list, length: float, path: np.ndarray, it: int, size: int) -
     pool.append((length, it, path))
     pool.sort(key=lambda x: (x[0], x[1]))
     del pool[size:]
-
-
-_MOVE_LOOKUP = {(int(dr), int(dc)): k for k, (dr, dc) in enumerate(MOVES)}
-_MOVE_TABLE = np.full((3, 3), -1, int)
-for (_dr, _dc), _k in _MOVE_LOOKUP.items():
-    _MOVE_TABLE[_dr + 1, _dc + 1] = _k
-
-
-def _move_index(dr: np.ndarray, dc: np.ndarray) -> np.ndarray:
-    return _MOVE_TABLE[dr + 1, dc + 1]

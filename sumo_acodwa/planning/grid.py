@@ -29,6 +29,14 @@ from sumo_acodwa.geometry import DrivableArea, ShapeSet, _points_in_convex_parts
 # 8-neighbourhood as (drow, dcol); the first four are the axis moves.
 MOVES = np.array([(0, 1), (1, 0), (0, -1), (-1, 0), (1, 1), (1, -1), (-1, -1), (-1, 1)], int)
 MOVE_LEN = np.hypot(MOVES[:, 0], MOVES[:, 1])
+_MOVE_TABLE = np.full((3, 3), -1, int)
+for _k, (_dr, _dc) in enumerate(MOVES):
+    _MOVE_TABLE[_dr + 1, _dc + 1] = _k
+
+
+def move_index(dr: np.ndarray, dc: np.ndarray) -> np.ndarray:
+    """Index into MOVES of unit steps ``(dr, dc)`` (-1 for (0, 0))."""
+    return _MOVE_TABLE[np.asarray(dr) + 1, np.asarray(dc) + 1]
 
 
 @dataclass(frozen=True)
@@ -390,7 +398,7 @@ def _legal_line(line: np.ndarray, grid: RouteGrid, table: np.ndarray) -> bool:
     if not grid.spec.inside(line).all():
         return False
     d = np.diff(line, axis=0)
-    k = _MOVE_TABLE[d[:, 0] + 1, d[:, 1] + 1]
+    k = move_index(d[:, 0], d[:, 1])
     return bool(np.all(table[line[:-1, 0], line[:-1, 1], k]))
 
 
@@ -430,8 +438,3 @@ def taut_path(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
     if path_length_cells(res) > path_length_cells(path) + 1e-9:  # cannot happen; keep the safer one
         return path
     return res
-
-
-_MOVE_TABLE = np.full((3, 3), 0, int)
-for _k, (_dr, _dc) in enumerate(MOVES):
-    _MOVE_TABLE[_dr + 1, _dc + 1] = _k
