@@ -308,7 +308,10 @@ class Controller:
         order = np.argsort(-g, kind="stable")[: self.cfg.dwa.verify_candidates]
         order = order[np.isfinite(g[order])]
         ego = snap.ego
-        reach = ego.v * self.cfg.dwa.predict_time_s + 2 * ego.length + 10.0
+        # as far as any candidate can get before it could stop, plus the car's own length
+        v_hi = float(ev.v[order].max()) if len(order) else ego.v
+        stop = max(v_hi / veh.brake_decel_mps2, veh.w_max_radps / veh.brake_yaw_decel_radps2)
+        reach = v_hi * (snap.dt + 0.5 * stop + ev.t[0]) + ego.length + 2.0
         static = snap.static.subset(snap.static.near((ego.x, ego.y), reach)) if snap.static.n else snap.static
         for batch in (order[:1], order[1:]):
             if len(batch) == 0:
@@ -330,9 +333,9 @@ class Controller:
         tt = np.broadcast_to(t, poses.shape[:2]).reshape(-1)
         hit = np.zeros(len(flat), bool)
         if static.n:
-            hit |= (static.rect_distance(flat, e.length, e.width) <= 0.0).any(axis=1)
+            hit |= static.rect_overlaps(flat, e.length, e.width).any(axis=1)
         if moving.n:
-            hit |= (moving.rect_distance(flat, e.length, e.width, t=tt) <= 0.0).any(axis=1)
+            hit |= moving.rect_overlaps(flat, e.length, e.width, t=tt).any(axis=1)
         hit = hit.reshape(poses.shape[:2]) & relevant
         return ~hit.any(axis=1)
 
