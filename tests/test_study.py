@@ -328,9 +328,16 @@ def test_raising_hanging_and_killed_runs_are_recorded_and_retried(tmp_path, monk
     assert len(results.read_rows(d / "summary.csv")) == 4
 
 
+def _default_sigint() -> None:
+    # pytest-xdist workers ignore SIGINT, and an ignored SIGINT is inherited (Python then keeps
+    # it ignored): give the batch the disposition it has under a terminal
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _batch(study: Path, d: Path, env: dict[str, str]) -> subprocess.Popen:
     return subprocess.Popen([sys.executable, "-m", "sumo_acodwa", "batch", str(study), "--out", str(d),
-                             "--workers", "2"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                             "--workers", "2"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_default_sigint)
 
 
 def _wait_rows(d: Path, n: int, proc: subprocess.Popen, limit_s: float = 60) -> int:
