@@ -35,6 +35,21 @@ def _rel(p: Path, base: Path) -> str:
     return Path(os.path.relpath(p, base)).as_posix()
 
 
+def _run_process(run_id: str, timeout_s: float):
+    """The first descendant process whose command line names `run_id`, once it exists (None on timeout)."""
+    import psutil
+    t_end = time.monotonic() + timeout_s
+    while time.monotonic() < t_end:
+        for p in psutil.Process().children(recursive=True):
+            try:
+                if any(run_id in a for a in p.cmdline()):
+                    return p
+            except psutil.Error:
+                pass
+        time.sleep(0.05)
+    return None
+
+
 def write_study(tmp: Path, *, scenarios=("paper_3", "paper_4"), repeats=3, timeout_s=120, extra_planner="",
                 name="t", extra_study="", overrides='"run.max_sim_time_s" = 20') -> Path:
     files = ", ".join(f'"{_rel(SCEN / s / (s + ".sumocfg"), tmp)}"' for s in scenarios)
@@ -291,17 +306,10 @@ def test_raising_hanging_and_killed_runs_are_recorded_and_retried(tmp_path, monk
     d = tmp_path / "out"
 
     def kill_worker():  # SIGKILL the run process of `killed` once it is running
-        import psutil
-        for _ in range(600):
-            for p in psutil.Process().children(recursive=True):
-                try:
-                    if any(killed in a for a in p.cmdline()):
-                        time.sleep(0.5)
-                        p.send_signal(signal.SIGKILL)
-                        return
-                except psutil.Error:
-                    pass
-            time.sleep(0.05)
+        p = _run_process(killed, timeout_s=30)
+        if p is not None:
+            time.sleep(0.5)
+            p.send_signal(signal.SIGKILL)
     t = threading.Thread(target=kill_worker)
     t.start()
     t0 = time.monotonic()
@@ -423,17 +431,14 @@ def test_sigkill_of_a_dask_worker_loses_nothing(tmp_path, monkeypatch):
     killed: list[int] = []
 
     def kill_worker():
-        for _ in range(1200):
-            for p in psutil.Process().children(recursive=True):
-                try:
-                    if any(victim in a for a in p.cmdline()) and not killed:
-                        worker = p.parent()
-                        killed.append(worker.pid)
-                        worker.send_signal(signal.SIGKILL)
-                        return
-                except psutil.Error:
-                    pass
-            time.sleep(0.05)
+        p = _run_process(victim, timeout_s=60)
+        if p is not None:
+            try:
+                worker = p.parent()
+                worker.send_signal(signal.SIGKILL)
+                killed.append(worker.pid)
+            except psutil.Error:
+                pass
     t = threading.Thread(target=kill_worker)
     t.start()
     res = run_study(study, out=tmp_path / "out", engine="dask", workers=2)
