@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
@@ -83,7 +83,6 @@ class Scenario:
     end_s: float | None
     step_length_s: float
     ego: EgoSpec
-    options: dict[str, str] = field(default_factory=dict)
 
 
 def _values(root: ET.Element, key: str) -> list[str]:

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -55,8 +54,8 @@ def centre_to_front(cx: float, cy: float, yaw: float, length: float) -> tuple[fl
     return cx + 0.5 * length * math.cos(yaw), cy + 0.5 * length * math.sin(yaw), (90.0 - math.degrees(yaw)) % 360.0
 
 
-def drivable_area(net_path: str, bbox: tuple[float, float, float, float] | None = None) -> DrivableArea:
-    """Union of the lanes (and internal lanes) that allow passenger cars, optionally within a box."""
+def drivable_area(net_path: str) -> DrivableArea:
+    """Union of the lanes (and internal lanes) that allow passenger cars."""
     import sumolib
     try:
         net = sumolib.net.readNet(str(net_path), withInternal=True)
@@ -67,22 +66,10 @@ def drivable_area(net_path: str, bbox: tuple[float, float, float, float] | None 
         for lane in edge.getLanes():
             if not lane.allows("passenger"):
                 continue
-            shape = lane.getShape()
-            if bbox is not None:
-                xs = [p[0] for p in shape]
-                ys = [p[1] for p in shape]
-                w = lane.getWidth()
-                if min(xs) - w > bbox[2] or max(xs) + w < bbox[0] or min(ys) - w > bbox[3] or max(ys) + w < bbox[1]:
-                    continue
-            lanes.append((shape, lane.getWidth()))
+            lanes.append((lane.getShape(), lane.getWidth()))
     if not lanes:
         raise ScenarioError(f"net file {net_path} has no lane a passenger car may use")
     return DrivableArea.from_lanes(lanes)
-
-
-@dataclass(frozen=True)
-class StaticVehicle:
-    rect: Rect
 
 
 class Scene:
