@@ -3,19 +3,17 @@
 from __future__ import annotations
 
 import hashlib
-import math
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import InputError, NoPathError
-from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.scenario.files import read_scenario
 from sumo_acodwa.scenario.generate import generate_scenario
 from sumo_acodwa.sim import backend as be
-from sumo_acodwa.sim.cosim import RunOptions, run_scenario
+from sumo_acodwa.sim.cosim import RunOptions, run_scenario, start_pose, wait_for_ego
+from sumo_acodwa.sim.preview import astar_route
 from sumo_acodwa.sim.scene import Scene, drivable_area
 
 pytestmark = pytest.mark.sumo
@@ -33,8 +31,7 @@ def load(cfg: Path, settle_steps: int = 5):
     """Start SUMO on a scenario, let parked vehicles settle, return (backend, scene, scenario)."""
     scn = read_scenario(cfg)
     b = be.start(["-c", str(scn.cfg), *be.SUMO_DEFAULTS])
-    while "ego" not in b.conn.vehicle.getIDList():
-        be.step(b)
+    wait_for_ego(b, scn, "ego")
     for _ in range(settle_steps):
         be.step(b)
     return b, Scene(b, "ego", drivable_area(str(scn.net)), 60.0), scn
@@ -42,13 +39,8 @@ def load(cfg: Path, settle_steps: int = 5):
 
 def astar_passage(scene: Scene, scn) -> float:
     """Length [m] of the A* route the controller plans on the scenario as SUMO placed it."""
-    from dataclasses import replace
-    start = scn.ego.point_param("start", 2)
     goal = scn.ego.point_param("goal", 2)
-    snap = scene.snapshot(0.0, 0.0, 0.0, 0.0, (goal[0], goal[1]), 0.1)
-    snap = replace(snap, ego=replace(snap.ego, x=start[0], y=start[1], yaw=math.radians(90 - start[2])))
-    ctrl = Controller(Config().with_overrides({"planner.global_planner": "astar"}), np.random.default_rng(0))
-    return ctrl.prepare(snap).length_m
+    return astar_route(scene, start_pose(scn, scene), (goal[0], goal[1])).length_m
 
 
 @pytest.mark.parametrize("name", SHIPPED)

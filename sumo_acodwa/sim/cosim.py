@@ -88,12 +88,22 @@ def route_end(conn: Any, net_path: Path, ego: str) -> tuple[float, float]:
     return tuple(shape[-1] - d / max(np.hypot(*d), 1e-9))  # type: ignore[return-value]
 
 
-def _wait_for_ego(b: be.Backend, scn: Scenario, ego: str) -> None:
+def wait_for_ego(b: be.Backend, scn: Scenario, ego: str) -> None:
+    """Step SUMO until the ego is in the simulation (an error if it never comes)."""
     limit = scn.ego.depart_s + 60.0
     while ego not in b.conn.vehicle.getIDList():
         if b.conn.simulation.getTime() > limit or b.conn.simulation.getMinExpectedNumber() == 0:
             raise EgoNotFoundError(f"vehicle {ego!r} never entered the simulation (depart {scn.ego.depart_s:g} s)")
         be.step(b)
+
+
+def start_pose(scn: Scenario, scene: Scene) -> tuple[float, float, float]:
+    """The ego's start: its ``start`` param (X,Y[,SUMO angle]), else where SUMO put it; yaw ENU [rad]."""
+    start = scn.ego.point_param("start", 2)
+    if start is None:
+        return scene.ego_pose()
+    yaw = math.radians(90.0 - start[2]) if len(start) == 3 else scene.ego_pose()[2]
+    return start[0], start[1], yaw
 
 
 def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
@@ -119,16 +129,11 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
     conn = b.conn
     pre = opts.output_prefix
     wall0 = time.perf_counter()
-    _wait_for_ego(b, scn, opts.ego_id)
+    wait_for_ego(b, scn, opts.ego_id)
     dt = float(conn.simulation.getDeltaT())
     area = drivable_area(str(scn.net))
     scene = Scene(b, opts.ego_id, area, cfg.run.context_radius_m)
-    start = scn.ego.point_param("start", 2)
-    if start is not None:
-        sx, sy = start[0], start[1]
-        syaw = math.radians(90.0 - start[2]) if len(start) == 3 else scene.ego_pose()[2]
-    else:
-        sx, sy, syaw = scene.ego_pose()
+    sx, sy, syaw = start_pose(scn, scene)
     if not bool(area.contains(np.array([[sx, sy]]))[0]):
         raise GoalError(f"start ({sx:.2f}, {sy:.2f}) of {opts.ego_id!r} is off the drivable area")
     goal = opts.goal or scn.ego.point_param("goal", 2)
