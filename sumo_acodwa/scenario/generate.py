@@ -257,6 +257,15 @@ def _nearest_lane(net, x: float, y: float):
     return lane, float(pos)
 
 
+def _stand(net, o: Obstacle):
+    """The lane a parked or stopped vehicle belongs to and the lane position of its front
+    bumper (its stop's end), or None off every lane."""
+    lane, pos = _nearest_lane(net, o.x, o.y)
+    if lane is None:
+        return None
+    return lane, min(max(pos + CAR_L / 2, CAR_L + 0.1), lane.getLength())
+
+
 def _routes_xml(net, obs: list[Obstacle], lay: Layout, name: str, moving_vph: float) -> str:
     sx, sy, sa = lay.start
     ego_lane, ego_pos = _nearest_lane(net, sx, sy)
@@ -270,38 +279,27 @@ def _routes_xml(net, obs: list[Obstacle], lay: Layout, name: str, moving_vph: fl
              '    <vType id="obstacle_car" length="4.5" width="1.8" vClass="passenger" color="0,120,255"/>',
              '    <vType id="traffic_car" length="4.5" width="1.8" vClass="passenger" color="200,200,200" '
              'lcStrategic="-1"/>']
+    stands = {k: st for k, o in enumerate(obs) if o.kind in ("parked", "stopped") and (st := _stand(net, o))}
     edges = sorted({ego_lane.getEdge().getID()} | {l.getEdge().getID() for o in obs
                                                     for l in [_nearest_lane(net, o.x, o.y)[0]] if l is not None})
     for e in edges:
         lines.append(f'    <route id="r_{e}" edges="{e}"/>')
-    vehicles = []
     ego_depart = min(max(ego_pos, CAR_L), ego_lane.getLength())
-    vehicles.append((0, "ego", f'    <vehicle id="ego" type="ego_type" route="r_{ego_lane.getEdge().getID()}" depart="0.00" '
-                            f'departLane="{ego_lane.getIndex()}" departPos="{ego_depart:.2f}" departSpeed="2.78">\n'
-                            f'        <param key="start" value="{sx:.2f},{sy:.2f},{sa:.2f}"/>\n'
-                            f'        <param key="goal" value="{lay.goal[0]:.2f},{lay.goal[1]:.2f}"/>\n'
-                            '    </vehicle>'))
-    for k, o in enumerate(obs):
-        if o.kind not in ("parked", "stopped"):
-            continue
-        lane, pos = _nearest_lane(net, o.x, o.y)
-        if lane is None:
-            continue
-        L = lane.getLength()
-        vid = f"{o.kind}_{k}"
-        if o.kind == "stopped":
+    lines.append(f'    <vehicle id="ego" type="ego_type" route="r_{ego_lane.getEdge().getID()}" depart="0.00" '
+                 f'departLane="{ego_lane.getIndex()}" departPos="{ego_depart:.2f}" departSpeed="2.78">\n'
+                 f'        <param key="start" value="{sx:.2f},{sy:.2f},{sa:.2f}"/>\n'
+                 f'        <param key="goal" value="{lay.goal[0]:.2f},{lay.goal[1]:.2f}"/>\n'
+                 '    </vehicle>')
+    for k, (lane, end) in stands.items():
+        vid = f"{obs[k].kind}_{k}"
+        if obs[k].kind == "stopped":
             # standing on its lane from the first step: its stop ends at its front bumper
-            end = min(max(pos + CAR_L / 2, CAR_L + 0.1), L)
-            vehicles.append((1, vid, f'    <vehicle id="{vid}" type="obstacle_car" route="r_{lane.getEdge().getID()}" '
-                                     f'depart="0.00" departLane="{lane.getIndex()}" departPos="{end:.2f}" departSpeed="0.00">\n'
-                                     f'        <stop lane="{lane.getID()}" startPos="{end - CAR_L:.2f}" endPos="{end:.2f}" '
-                                     'duration="100000"/>\n    </vehicle>'))
+            stop = f'<stop lane="{lane.getID()}" startPos="{end - CAR_L:.2f}" endPos="{end:.2f}" duration="100000"/>'
         else:
-            end = min(max(pos + CAR_L / 2, CAR_L + 0.1), L)
-            vehicles.append((1, vid, f'    <vehicle id="{vid}" type="obstacle_car" route="r_{lane.getEdge().getID()}" '
-                                     f'depart="0.00" departLane="{lane.getIndex()}" departPos="{end:.2f}" departSpeed="0.00">\n'
-                                     f'        <stop parkingArea="pa_{vid}" duration="100000"/>\n    </vehicle>'))
-    lines.extend(v for _, _, v in vehicles)
+            stop = f'<stop parkingArea="pa_{vid}" duration="100000"/>'
+        lines.append(f'    <vehicle id="{vid}" type="obstacle_car" route="r_{lane.getEdge().getID()}" '
+                     f'depart="0.00" departLane="{lane.getIndex()}" departPos="{end:.2f}" departSpeed="0.00">\n'
+                     f'        {stop}\n    </vehicle>')
     if moving_vph > 0 and lay.traffic_edge:
         lines.append(f'    <route id="r_traffic" edges="{lay.traffic_edge}"/>')
         lines.append(f'    <flow id="traffic" type="traffic_car" route="r_traffic" begin="0" end="100000" '
@@ -316,18 +314,16 @@ def _additional_xml(net, obs: list[Obstacle], name: str) -> str:
              "vehicle angle = 180 - space angle); cones are POIs (width = diameter); barriers are polygons -->",
              "<additional>"]
     for k, o in enumerate(obs):
-        vid = f"{o.kind}_{k}"
         if o.kind == "parked":
-            lane, pos = _nearest_lane(net, o.x, o.y)
-            if lane is None:
+            st = _stand(net, o)
+            if st is None:
                 continue
-            L = lane.getLength()
-            end = min(max(pos + CAR_L / 2, CAR_L + 0.1), L)
+            lane, end = st
             fx = o.x + 0.5 * CAR_L * math.cos(o.yaw)
             fy = o.y + 0.5 * CAR_L * math.sin(o.yaw)
             nav = (90.0 - math.degrees(o.yaw)) % 360.0
             space_angle = (180.0 - nav) % 360.0
-            lines.append(f'    <parkingArea id="pa_{vid}" lane="{lane.getID()}" startPos="{end - CAR_L:.2f}" '
+            lines.append(f'    <parkingArea id="pa_{o.kind}_{k}" lane="{lane.getID()}" startPos="{end - CAR_L:.2f}" '
                          f'endPos="{end:.2f}" roadsideCapacity="0">')
             lines.append(f'        <space x="{fx:.2f}" y="{fy:.2f}" angle="{space_angle:.2f}"/>')
             lines.append("    </parkingArea>")
