@@ -76,13 +76,13 @@ def test_generated_fields_are_valid_and_passable(density, tmp_path):
         b, scene, scn = load(cfg)
         try:
             st = scene.static()
-            counts.append(st.n)
+            counts.append(tuple(sorted(map(tuple, st.centre.round(1).tolist()))))
             assert st.n >= {"sparse": 8, "dense": 20, "very_dense": 35}[density]
             assert astar_passage(scene, scn) > 200.0          # the passage A* promised, as SUMO placed it
             assert set(st.kinds) <= {"vehicle", "poi", "polygon"}
         finally:
             b.close()
-    assert len(set(counts)) >= 1
+    assert len(set(counts)) == 20    # the placement follows the seed: no two layouts alike
 
 
 def test_same_seed_gives_byte_identical_files(tmp_path):
@@ -107,6 +107,19 @@ def test_generator_errors(tmp_path):
     cfg = generate_scenario("corridor", 150.0, 0, tmp_path / "blocked", allow_blocked=True)
     with pytest.raises(NoPathError, match="no passage from start"):
         run_scenario(RunOptions(cfg, tmp_path / "o", plot=False), Config())
+
+
+def test_generated_plaza_field_runs_to_the_goal(tmp_path):
+    """The plaza is one 50 m wide lane: its start lies 12.5 m from the lane's centreline."""
+    cfg = generate_scenario("plaza", "dense", 2, tmp_path / "g")
+    b, scene, scn = load(cfg)
+    try:
+        assert scene.static().n >= 3
+        assert 40.0 < astar_passage(scene, scn) < 60.0
+    finally:
+        b.close()
+    res = run_scenario(RunOptions(cfg, tmp_path / "o", plot=False), Config())
+    assert res.summary["end_reason"] == "goal" and not res.summary["collision"]
 
 
 def test_generated_dynamic_field_runs(tmp_path):

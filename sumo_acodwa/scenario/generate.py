@@ -246,10 +246,19 @@ def generate_scenario(network: str, density: str | float, seed: int, out_dir: Pa
 
 
 def _nearest_lane(net, x: float, y: float):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")   # sumolib: "rtree not available, brute-force fallback"
-        lanes = net.getNeighboringLanes(x, y, 10.0, includeJunctions=False)
-    lanes = [(l, d) for l, d in lanes if l.allows("passenger")]
+    """The passenger lane whose centreline is nearest to (x, y), and the lane position there.
+
+    Searched within 10 m, then (for wide lanes such as the plaza's 50 m one, whose
+    centreline may be far from a point on it) within 10 m beyond the widest lane's half width.
+    """
+    lanes: list = []
+    for radius in (10.0, 10.0 + 0.5 * _widest_lane(net)):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")   # sumolib: "rtree not available, brute-force fallback"
+            lanes = net.getNeighboringLanes(x, y, radius, includeJunctions=False)
+        lanes = [(l, d) for l, d in lanes if l.allows("passenger")]
+        if lanes:
+            break
     if not lanes:
         return None, 0.0
     lane, _ = min(lanes, key=lambda ld: (ld[1], ld[0].getID()))
@@ -264,6 +273,10 @@ def _stand(net, o: Obstacle):
     if lane is None:
         return None
     return lane, min(max(pos + CAR_L / 2, CAR_L + 0.1), lane.getLength())
+
+
+def _widest_lane(net) -> float:
+    return max((l.getWidth() for e in net.getEdges() for l in e.getLanes()), default=0.0)
 
 
 def _routes_xml(net, obs: list[Obstacle], lay: Layout, name: str, moving_vph: float) -> str:
