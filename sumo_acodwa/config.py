@@ -12,6 +12,7 @@ Sections (TOML tables): ``vehicle``, ``map``, ``aco``, ``dwa``, ``adapt``,
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 import sys
 from dataclasses import dataclass, field, fields
@@ -316,15 +317,18 @@ def load_config(path: str | Path) -> Config:
     return config_from_dict(data)
 
 
-def _toml_value(v: Any) -> str:
+def toml_value(v: Any) -> str:
+    """A TOML value: booleans, numbers (nan and inf included), strings, paths, lists, inline tables."""
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, (int, float)):
         return repr(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, (str, Path)):
+        return json.dumps(str(v))   # a JSON string is a TOML basic string
     if isinstance(v, (tuple, list)):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+        return "[" + ", ".join(toml_value(x) for x in v) + "]"
+    if isinstance(v, Mapping):
+        return "{" + ", ".join(f"{json.dumps(str(k))} = {toml_value(x)}" for k, x in v.items()) + "}"
     raise TypeError(f"cannot write {type(v).__name__} to TOML")
 
 
@@ -336,7 +340,7 @@ def dumps_toml(data: Mapping[str, Mapping[str, Any]], header: str = "") -> str:
             lines.append("")
         lines.append(f"[{section}]")
         for key, value in values.items():
-            lines.append(f"{key} = {_toml_value(value)}")
+            lines.append(f"{key} = {toml_value(value)}")
     return "\n".join(lines) + "\n"
 
 

@@ -50,7 +50,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from sumo_acodwa.config import WEIGHT_SETS, Config, tomllib
+from sumo_acodwa.config import WEIGHT_SETS, Config, toml_value, tomllib
 from sumo_acodwa.errors import ConfigError, ScenarioError, StudyError
 
 SEED_STRIDE = 1000
@@ -417,28 +417,6 @@ def _parse_planners(ctx: _Ctx, raw: Any) -> list[PlannerSetup]:
 
 # --- the resolved study, written to DIR/study.toml ---------------------------------------------
 
-def _tv(v: Any) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        if math.isnan(v):
-            return "nan"
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        return repr(v)
-    if isinstance(v, str):
-        return json.dumps(v)
-    if isinstance(v, (list, tuple)):
-        return "[" + ", ".join(_tv(x) for x in v) + "]"
-    if isinstance(v, Mapping):
-        return "{" + ", ".join(f"{json.dumps(str(k))} = {_tv(x)}" for k, x in v.items()) + "}"
-    if isinstance(v, Path):
-        return json.dumps(str(v))
-    raise TypeError(f"cannot write {type(v).__name__} to TOML")
-
-
 def resolved_toml(study: Study, out_dir: Path) -> str:
     """The expanded study: every planner, scenario and run with its id, seed and overrides."""
     lines = [f"# Resolved study {study.name!r}, written by sumo_acodwa batch from {study.path.resolve()}",
@@ -448,24 +426,24 @@ def resolved_toml(study: Study, out_dir: Path) -> str:
     for k, v in (("name", study.name), ("source", str(study.path.resolve())), ("out", str(out_dir.resolve())),
                  ("seed", study.seed), ("repeats", study.repeats), ("timeout_s", study.timeout_s),
                  ("plot", study.plot), ("description", study.description), ("runs", len(study.runs))):
-        lines.append(f"{k} = {_tv(v)}")
-    lines += ["", "[overrides]"] + [f"{json.dumps(k)} = {_tv(v)}" for k, v in study.overrides.items()]
+        lines.append(f"{k} = {toml_value(v)}")
+    lines += ["", "[overrides]"] + [f"{json.dumps(k)} = {toml_value(v)}" for k, v in study.overrides.items()]
     for p in study.planners:
-        lines += ["", "[[planners]]", f"name = {_tv(p.name)}", f"local_planner = {_tv(p.local_planner)}"]
+        lines += ["", "[[planners]]", f"name = {toml_value(p.name)}", f"local_planner = {toml_value(p.local_planner)}"]
         if p.weights is not None:
-            lines.append(f"weights = {_tv(p.weights)}")
+            lines.append(f"weights = {toml_value(p.weights)}")
         if p.global_planner is not None:
-            lines.append(f"global_planner = {_tv(p.global_planner)}")
-        lines.append(f"overrides = {_tv(dict(p.overrides))}")
+            lines.append(f"global_planner = {toml_value(p.global_planner)}")
+        lines.append(f"overrides = {toml_value(dict(p.overrides))}")
     for s in study.scenarios:
-        lines += ["", "[[scenarios]]", f"key = {_tv(s.key)}"]
+        lines += ["", "[[scenarios]]", f"key = {toml_value(s.key)}"]
         if s.file is not None:
-            lines.append(f"file = {_tv(str(s.file))}")
+            lines.append(f"file = {toml_value(str(s.file))}")
         if s.generated:
-            lines += [f"network = {_tv(s.network)}", f"density = {_tv(s.density)}",
-                      f"layout_seed = {_tv(s.layout_seed)}", f"allow_blocked = {_tv(s.allow_blocked)}"]
+            lines += [f"network = {toml_value(s.network)}", f"density = {toml_value(s.density)}",
+                      f"layout_seed = {toml_value(s.layout_seed)}", f"allow_blocked = {toml_value(s.allow_blocked)}"]
     for r in study.runs:
-        lines += ["", "[[runs]]", f"run_id = {_tv(r.run_id)}", f"scenario = {_tv(r.source.key)}",
-                  f"planner = {_tv(r.planner.name)}", f"seed_index = {r.seed_index}", f"seed = {r.seed}",
-                  f"overrides = {_tv(dict(sorted(r.overrides.items())))}"]
+        lines += ["", "[[runs]]", f"run_id = {toml_value(r.run_id)}", f"scenario = {toml_value(r.source.key)}",
+                  f"planner = {toml_value(r.planner.name)}", f"seed_index = {r.seed_index}", f"seed = {r.seed}",
+                  f"overrides = {toml_value(dict(sorted(r.overrides.items())))}"]
     return "\n".join(lines) + "\n"
