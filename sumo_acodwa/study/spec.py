@@ -264,15 +264,15 @@ def parse_study(data: Mapping[str, Any], path: Path, ctx: _Ctx | None = None) ->
 
     runs: list[RunSpec] = []
     seen: dict[str, str] = {}
+    merged_of: list[dict[str, Any]] = []   # every override of each planner's runs
     for pi, pl in enumerate(planners):
-        merged = {**overrides, **pl.config_overrides()}
+        merged_of.append({**overrides, **pl.config_overrides()})
         try:
-            Config().with_overrides(merged)
+            Config().with_overrides(merged_of[pi])
         except ConfigError as exc:
             raise ctx.error(f"planners[{pi}]", f"with the study's [overrides]: {exc}") from None
     for src in scenarios:
-        for pi, pl in enumerate(planners):
-            merged = {**overrides, **pl.config_overrides()}
+        for pi, (pl, merged) in enumerate(zip(planners, merged_of)):
             for k in range(repeats):
                 s = seed * SEED_STRIDE + k
                 rid = run_id(src, merged, s)
