@@ -46,6 +46,11 @@ def new_attempt() -> str:
     return uuid.uuid4().hex[:10]
 
 
+def failed(error: str, **extra: Any) -> dict[str, Any]:
+    """The result of a run that produced none of its own (it could not start, was lost or killed)."""
+    return {"status": "failed", "error": error, "exit_code": "", "summary": {}, **extra}
+
+
 class RunProcess:
     """One run's process: start it, poll it, kill it; its result when it ends."""
 
@@ -143,7 +148,7 @@ class RunProcess:
     def _record(self, status: str, error: str) -> dict[str, Any]:
         """A result the run could not write itself; its partial outputs go to the run dir."""
         self._close_log()
-        res = {"status": status, "error": error, "exit_code": "", "summary": {}, "attempt": self.task["attempt"]}
+        res = dict(failed(error, attempt=self.task["attempt"]), status=status)
         if self.work.exists():
             try:
                 write_json_atomic(self.work / "result.json", res)
@@ -160,7 +165,7 @@ def execute_run(task: dict[str, Any]) -> dict[str, Any]:
     try:
         rp.start()
     except OSError as exc:
-        return {"status": "failed", "error": f"cannot start the run process: {exc}", "exit_code": "", "summary": {}}
+        return failed(f"cannot start the run process: {exc}")
     try:
         while True:
             res = rp.poll()
@@ -188,8 +193,7 @@ class LocalEngine:
                 try:
                     rp.start()
                 except OSError as exc:
-                    yield rp.task, {"status": "failed", "error": f"cannot start the run process: {exc}",
-                                    "exit_code": "", "summary": {}}
+                    yield rp.task, failed(f"cannot start the run process: {exc}")
                     continue
                 self.active.append(rp)
             for rp in list(self.active):
@@ -239,8 +243,7 @@ class DaskEngine:
             try:
                 res = fut.result()
             except Exception as exc:  # noqa: BLE001 - a lost worker (KilledWorker) or a task error
-                res = {"status": "failed", "error": f"Dask task failed: {type(exc).__name__}: {exc}",
-                       "exit_code": "", "summary": {}}
+                res = failed(f"Dask task failed: {type(exc).__name__}: {exc}")
             yield t, res
 
     def close(self) -> None:
