@@ -82,17 +82,29 @@ class RowWriter:
             pass
 
 
-def write_summary(path: Path, row: dict[str, Any]) -> None:
-    """The one-row summary, written to a temporary file and renamed (never half a row)."""
+def write_text_atomic(path: Path, text: str) -> None:
+    """Write a file whole or not at all: a synced temporary file renamed over ``path``
+    (raises OSError; the temporary file does not stay behind)."""
     tmp = Path(str(path) + ".tmp")
     try:
-        tmp.write_text(csv_line(SUMMARY_COLUMNS) + csv_line(row.get(c, "") for c in SUMMARY_COLUMNS), encoding="utf-8")
+        with open(tmp, "w", encoding="utf-8", newline="") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
         os.replace(tmp, path)
-    except OSError as exc:
+    except OSError:
         try:
             tmp.unlink()
         except OSError:
             pass
+        raise
+
+
+def write_summary(path: Path, row: dict[str, Any]) -> None:
+    """The one-row summary, written atomically (never half a row)."""
+    try:
+        write_text_atomic(path, csv_line(SUMMARY_COLUMNS) + csv_line(row.get(c, "") for c in SUMMARY_COLUMNS))
+    except OSError as exc:
         raise OutputError(f"cannot write {path}: {exc.strerror or exc}") from None
 
 

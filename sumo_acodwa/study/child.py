@@ -37,12 +37,8 @@ PARENT_POLL_S = 0.2
 
 
 def write_json_atomic(path: Path, data: dict[str, Any]) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", encoding="utf-8") as fh:
-        json.dump(data, fh, indent=1, default=str)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    from sumo_acodwa.metrics.records import write_text_atomic
+    write_text_atomic(path, json.dumps(data, indent=1, default=str))
 
 
 def publish(work: Path, final: Path) -> None:

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.metrics.records import SUMMARY_COLUMNS, csv_line
+from sumo_acodwa.metrics.records import SUMMARY_COLUMNS, csv_line, write_text_atomic
 from sumo_acodwa.study.spec import RunSpec
 
 STATUSES = ("ok", "failed", "timeout")
@@ -99,14 +99,7 @@ def compact(path: Path, order: Iterable[str]) -> None:
         return
     ids = [i for i in order if i in latest]
     ids += [i for i in latest if i not in set(ids)]
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", encoding="utf-8", newline="") as fh:
-        fh.write(csv_line(COLUMNS))
-        for i in ids:
-            fh.write(csv_line(latest[i].get(c, "") for c in COLUMNS))
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    write_text_atomic(path, csv_line(COLUMNS) + "".join(csv_line(latest[i].get(c, "") for c in COLUMNS) for i in ids))
 
 
 def read_run_dir(run_dir: Path) -> dict[str, Any] | None:

@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from sumo_acodwa.errors import InputError, StudyError
+from sumo_acodwa.metrics.records import write_text_atomic
 from sumo_acodwa.study import results
 from sumo_acodwa.study.engines import WORK_PREFIX, make_engine, new_attempt
 from sumo_acodwa.study.progress import Progress
@@ -129,12 +130,6 @@ def _clean_stale(runs_dir: Path) -> None:
             shutil.rmtree(p, ignore_errors=True)
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
-
-
 def run_study(study_path: str | Path, out: str | Path | None = None, engine: str = "local",
               workers: int | None = None, scheduler: str | None = None, retry_failed: bool = False,
               progress: TextIO | None = None) -> BatchResult:
@@ -150,7 +145,7 @@ def run_study(study_path: str | Path, out: str | Path | None = None, engine: str
         raise InputError(f"study directory {d} cannot be created: {exc.strerror or exc}") from None
     with _Lock(d):
         files = _generate(study, d)
-        _write_atomic(d / "study.toml", resolved_toml(study, d))
+        write_text_atomic(d / "study.toml", resolved_toml(study, d))
         summary = d / "summary.csv"
         order = [r.run_id for r in study.runs]
         results.compact(summary, order)
