@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from sumo_acodwa.scenario.files import parse_xml, read_scenario
+from sumo_acodwa.study import results
 from sumo_acodwa.study.stats import mean_ci, wilson
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -28,12 +29,11 @@ PLANNER_COLOURS = {
 
 
 def study_rows(study_dir: Path) -> list[dict[str, str]]:
-    """The study's summary.csv, ok runs only."""
+    """The study's summary.csv (the last row of each run), ok runs only."""
     path = Path(study_dir) / "summary.csv"
     if not path.exists():
         raise SystemExit(f"{path} not found: run the study's batch command first")
-    with open(path, newline="") as fh:
-        return [r for r in csv.DictReader(fh) if r.get("status") == "ok"]
+    return [r for r in results.latest_rows(path).values() if r["status"] == "ok"]
 
 
 def steps_of(study_dir: Path, run_id: str) -> dict[str, np.ndarray]:
@@ -61,16 +61,12 @@ def fnum(row: dict[str, str], key: str) -> float:
 
 
 def stat(values: list[float]) -> tuple[float, float, float]:
-    """(mean, low, high) of a 95 % t interval; nan when empty."""
-    vals = [v for v in values if not math.isnan(v)]
-    if not vals:
-        return math.nan, math.nan, math.nan
-    return tuple(mean_ci(vals)[:3])  # type: ignore[return-value]
+    """(mean, low, high) of a 95 % t interval over the values that are not nan; nan when none."""
+    return mean_ci(values)[:3]
 
 
 def success(rows: list[dict[str, str]]) -> tuple[float, float, float]:
-    k = sum(r["reached_goal"] in ("1", "True", "true") for r in rows)
-    return wilson(k, len(rows))
+    return wilson(sum(map(reached, rows)), len(rows))
 
 
 def reached(r: dict[str, str]) -> bool:

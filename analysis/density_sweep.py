@@ -25,8 +25,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import PLANNER_COLOURS, PLANNER_LABELS, ROOT, fnum, reached, stat, study_rows, success  # noqa: E402
 from paper_table5 import ci, paired  # noqa: E402
 
-DENSITIES = ["sparse", "dense", "very_dense"]
-PER_100M = {"sparse": 6, "dense": 14, "very_dense": 25}
+from sumo_acodwa.scenario.generate import DENSITIES as PER_100M  # noqa: E402  obstacles per 100 m of each level
+from sumo_acodwa.study.spec import DENSITY_NAMES as DENSITIES  # noqa: E402
 
 
 def main() -> None:
@@ -52,7 +52,7 @@ def main() -> None:
             series[p]["succ"].append(sr)
             series[p]["steps"].append(st)
             series[p]["path"].append(pl)
-            lines.append(f"| {d} ({PER_100M[d]}/100 m) | {PLANNER_LABELS[p]} | {len(rr)} | "
+            lines.append(f"| {d} ({PER_100M[d]:g}/100 m) | {PLANNER_LABELS[p]} | {len(rr)} | "
                          f"{sr[0]:.0%} [{sr[1]:.0%}, {sr[2]:.0%}] | {coll} | {ci(*st, d=0)} | {ci(*pl, d=1)} | "
                          f"{ci(*mc, d=2)} |")
     lines += ["", "ACO-DWA against each, paired by layout, on the layouts both reached (negative = ACO-DWA less):",
@@ -91,7 +91,7 @@ def main() -> None:
         ax.set_xlabel("obstacle density [obstacles per 100 m of corridor]")
         ax.set_ylabel(ylabel)
         ax.set_xticks(x)
-        ax.set_xticklabels([f"{d}\n{PER_100M[d]}" for d in dens])
+        ax.set_xticklabels([f"{d}\n{PER_100M[d]:g}" for d in dens])
         ax.grid(alpha=0.3)
     axes[0].set_ylim(0, 105)
     axes[1].set_title("generated corridor fields, 20 layouts per density, 95 % CIs\n"
