@@ -387,20 +387,20 @@ def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float
     # exact per-candidate minima are needed below the cap of the clearance term, else only near the threshold
     exact_below = dwa.clearance_cap_m if dwa.dist_term == "clearance" else threshold
     clear = static_clearance(field, poses, length, width, fp, sp, threshold, exact_below, refine)
-    clear_m = None
+    clear_held = None
     if moving.n:
-        clear_m = moving_clearance(moving, moving_dims, poses, t, length, width, dwa.clearance_cap_m)
-        clear = np.minimum(clear, clear_m)
+        # moving obstacles over the rollout and, because a car that stops short is still hit,
+        # at its final pose held for dwa.moving_hold_s more (one pass over both)
+        hold_t = t[-1] + np.arange(1, int(math.ceil(dwa.moving_hold_s / 0.25)) + 1) * 0.25
+        all_t = np.concatenate([t, hold_t])
+        held = np.concatenate([poses, np.repeat(poses[:, -1:, :], len(hold_t), axis=1)], axis=1)
+        clear_held = moving_clearance(moving, moving_dims, held, all_t, length, width, dwa.clearance_cap_m)
+        clear = np.minimum(clear, clear_held[:, :len(t)])
     t_free, adm = admissibility(clear, t, v, w, threshold, dt, veh)
-    if clear_m is not None:
+    if clear_held is not None:
         # braking does not keep a car that drives at the ego away: where some candidates stay clear
         # of every moving obstacle's predicted path over the whole horizon, only those are admissible
-        # ... and a car that stops short is still hit: its final pose is held for dwa.moving_hold_s more
-        hold_t = t[-1] + np.arange(1, int(math.ceil(dwa.moving_hold_s / 0.25)) + 1) * 0.25
-        held = np.repeat(poses[:, -1:, :], len(hold_t), axis=1)
-        all_t = np.concatenate([t, hold_t])
-        hit = np.concatenate([clear_m, moving_clearance(moving, moving_dims, held, hold_t, length, width,
-                                                        dwa.clearance_cap_m)], axis=1) < threshold
+        hit = clear_held < threshold
         t_hit = np.where(hit.any(axis=1), all_t[np.argmax(hit, axis=1)], np.inf)
         if (adm & np.isinf(t_hit)).any():
             adm = adm & np.isinf(t_hit)
