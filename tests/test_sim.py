@@ -70,6 +70,19 @@ def test_ego_crosses_a_mixed_field_without_collision(tmp_path):
         assert (tmp_path / "o" / f).stat().st_size > 100
 
 
+def test_goal_defaults_to_the_end_of_the_egos_route(tmp_path):
+    cfg = copy_scenario("corridor_sparse", tmp_path)
+    rou = cfg.parent / "corridor_sparse.rou.xml"
+    text = rou.read_text()
+    assert '<param key="goal"' in text
+    rou.write_text("\n".join(line for line in text.splitlines() if '<param key="goal"' not in line) + "\n")
+    res = run_scenario(RunOptions(cfg, tmp_path / "o", plot=False), FAST)
+    assert res.summary["end_reason"] == "goal"
+    last = rows(tmp_path / "o" / "steps.csv")[-1]
+    # route "east", departLane 1: 1 m before the end of east_1 (x 250 m, y -8.75 m)
+    assert math.hypot(float(last["x_m"]) - 249.0, float(last["y_m"]) + 8.75) <= 2.0 + 1.5
+
+
 def test_fcd_positions_equal_commanded_poses(tmp_path):
     fcd = tmp_path / "fcd.xml"
     out = tmp_path / "o"

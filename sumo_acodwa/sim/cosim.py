@@ -27,7 +27,7 @@ from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats, write
 from sumo_acodwa.planning.controller import Controller, planning_bbox
 from sumo_acodwa.scenario.files import Scenario, read_scenario
 from sumo_acodwa.sim import backend as be
-from sumo_acodwa.sim.scene import Scene, drivable_area, exact_clearance
+from sumo_acodwa.sim.scene import Scene, drivable_area, exact_clearance, read_net
 
 log = logging.getLogger(__name__)
 
@@ -76,11 +76,10 @@ def prepare_out_dir(path: Path) -> None:
         raise InputError(f"output directory {path} is not writable: {exc.strerror or exc}") from None
 
 
-def route_end(conn: Any, net_path: Path, ego: str) -> tuple[float, float]:
-    """The end of the ego's route: 1 m before the end of its last edge, on the ego's lane index."""
-    import sumolib
+def route_end(conn: Any, net: Any, ego: str) -> tuple[float, float]:
+    """The end of the ego's route on ``net`` (sumolib): 1 m before the end of its last edge, on the
+    ego's lane index."""
     edges = conn.vehicle.getRoute(ego)
-    net = sumolib.net.readNet(str(net_path))
     lanes = net.getEdge(edges[-1]).getLanes()
     idx = min(max(int(conn.vehicle.getLaneIndex(ego)), 0), len(lanes) - 1)
     shape = np.asarray(lanes[idx].getShape(), float)
@@ -131,14 +130,15 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
     wall0 = time.perf_counter()
     wait_for_ego(b, scn, opts.ego_id)
     dt = float(conn.simulation.getDeltaT())
-    area = drivable_area(str(scn.net))
+    net = read_net(scn.net)
+    area = drivable_area(scn.net, net)
     scene = Scene(b, opts.ego_id, area, cfg.run.context_radius_m)
     sx, sy, syaw = start_pose(scn, scene)
     if not bool(area.contains(np.array([[sx, sy]]))[0]):
         raise GoalError(f"start ({sx:.2f}, {sy:.2f}) of {opts.ego_id!r} is off the drivable area")
     goal = opts.goal or scn.ego.point_param("goal", 2)
     if goal is None:
-        goal = route_end(conn, scn.net, opts.ego_id)
+        goal = route_end(conn, net, opts.ego_id)
     goal = (float(goal[0]), float(goal[1]))
     v = float(conn.vehicle.getSpeed(opts.ego_id))
     w = acc = 0.0

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import logging
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -54,13 +55,20 @@ def centre_to_front(cx: float, cy: float, yaw: float, length: float) -> tuple[fl
     return cx + 0.5 * length * math.cos(yaw), cy + 0.5 * length * math.sin(yaw), (90.0 - math.degrees(yaw)) % 360.0
 
 
-def drivable_area(net_path: str) -> DrivableArea:
-    """Union of the lanes (and internal lanes) that allow passenger cars."""
+def read_net(net_path: str | Path):
+    """The network (sumolib, internal lanes included); ScenarioError if it cannot be read."""
     import sumolib
     try:
-        net = sumolib.net.readNet(str(net_path), withInternal=True)
+        return sumolib.net.readNet(str(net_path), withInternal=True)
     except Exception as exc:  # noqa: BLE001 - sumolib raises many kinds
         raise ScenarioError(f"net file {net_path} cannot be read: {exc}") from None
+
+
+def drivable_area(net_path: str | Path, net=None) -> DrivableArea:
+    """Union of the lanes (and internal lanes) that allow passenger cars; ``net`` is the file's
+    network when the caller has already read it (:func:`read_net`)."""
+    if net is None:
+        net = read_net(net_path)
     lanes = []
     for edge in net.getEdges(withInternal=True):
         for lane in edge.getLanes():
