@@ -9,10 +9,15 @@ The paper's "raster method". Two rasters share one construction:
   Values are capped. A lookup at any point returns a *lower bound* on the true
   clearance of that point: ``d(c) - |p - c|`` for the nearest centre ``c``
   (the distance function is 1-Lipschitz).
-- :class:`RouteGrid`: a coarse occupancy grid (``map.route_cell_m``); a cell is
-  blocked when its centre is closer than ``puff_radius_m + ego width / 2`` to an
-  obstacle or the road boundary (the paper's inflation by the puffing radius
-  plus the ego's half width), or lies outside the field.
+- :class:`RouteGrid`: a coarse *graded costmap* (``map.route_cell_m``), Nav2's
+  inflation layer read for the paper's raster: a cell is lethal (blocked) only
+  where the ego's footprint would touch -- its centre closer than ``lethal_m``
+  (half the ego's width plus the hard minimum clearance) to an obstacle or the
+  road boundary -- and beyond that it carries a cost that decays with the
+  clearance until ``comfort_m`` (half width + the paper's puffing radius + the
+  route margin, the old hard inflation), where it is 0. Moving into a cell costs
+  its move length times ``1 + cost``; ACO (eqs 1 and 3) and A* both read
+  :meth:`RouteGrid.move_costs`, so they prefer wide gaps and still find narrow ones.
 
 Cells are indexed ``(row, col) = (iy, ix)``; world points are ``(x, y)`` [m].
 """
@@ -227,27 +232,86 @@ class ClearanceField:
 
 @dataclass(frozen=True)
 class RouteGrid:
-    """Coarse occupancy grid for the global planners: ``blocked (ny, nx)`` bool."""
+    """Coarse costmap for the global planners.
+
+    ``blocked (ny, nx)`` bool: lethal cells; ``cost (ny, nx)`` float >= 0: the extra cost
+    factor of entering a cell (0 = free space); ``clearance (ny, nx)``: the clearance
+    lower bound [m] at each cell centre the grid was built from (inf for grids given
+    directly). ``inflation_m`` is the lethal distance (kept under its old name).
+    """
 
     spec: GridSpec
     blocked: np.ndarray
     inflation_m: float
+    cost: np.ndarray | None = None
+    clearance: np.ndarray | None = None
+    comfort_m: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.cost is None:
+            object.__setattr__(self, "cost", np.zeros(self.blocked.shape))
+        if self.clearance is None:
+            object.__setattr__(self, "clearance", np.where(self.blocked, 0.0, np.inf))
 
     @staticmethod
-    def from_field(field: ClearanceField, cell_m: float, inflation_m: float) -> "RouteGrid":
-        """Blocked where the clearance at the coarse cell centre is below ``inflation_m``."""
+    def from_field(field: ClearanceField, cell_m: float, inflation_m: float, comfort_m: float | None = None,
+                   cost_scale: float = 0.0) -> "RouteGrid":
+        """Lethal where the clearance at the coarse cell centre is below ``inflation_m``.
+
+        Between ``inflation_m`` and ``comfort_m`` the cost falls linearly-squared from
+        ``cost_scale`` to 0: ``cost_scale * ((comfort - d) / (comfort - lethal))^2``
+        (steep near the footprint, flat towards free space, as Nav2's exponential
+        decay but reaching 0 at a finite distance).
+        """
         f = field.spec
         spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)
         xs, ys = spec.centres()
         gx, gy = np.meshgrid(xs, ys)
         clear = field.lookup(np.stack([gx, gy], -1))
-        return RouteGrid(spec, clear < inflation_m, float(inflation_m))
+        blocked = clear < inflation_m
+        comfort = inflation_m if comfort_m is None else max(float(comfort_m), inflation_m)
+        if cost_scale > 0 and comfort > inflation_m:
+            u = np.clip((comfort - clear) / (comfort - inflation_m), 0.0, 1.0)
+            cost = np.where(blocked, 0.0, cost_scale * u * u)
+        else:
+            cost = np.zeros(blocked.shape)
+        return RouteGrid(spec, blocked, float(inflation_m), cost, clear, float(comfort))
 
     @staticmethod
-    def from_array(blocked: np.ndarray, cell_m: float = 1.0, x0: float = 0.0, y0: float = 0.0) -> "RouteGrid":
+    def from_array(blocked: np.ndarray, cell_m: float = 1.0, x0: float = 0.0, y0: float = 0.0,
+                   cost: np.ndarray | None = None) -> "RouteGrid":
         """A grid given directly (tests, benchmarks): row 0 is at ``y0``."""
         b = np.asarray(blocked, bool)
-        return RouteGrid(GridSpec(x0, y0, cell_m, b.shape[1], b.shape[0]), b, 0.0)
+        c = None if cost is None else np.asarray(cost, float)
+        return RouteGrid(GridSpec(x0, y0, cell_m, b.shape[1], b.shape[0]), b, 0.0, c)
+
+    def move_costs(self) -> np.ndarray:
+        """``(ny, nx, 8)`` float: the cost [cells] of move ``MOVES[k]`` out of each cell.
+
+        ``MOVE_LEN[k] * (1 + mean of the two cells' costs)`` (the trapezoid rule along
+        the move), ``inf`` where the move is not allowed (:meth:`neighbour_table`).
+        Without costs this is the move length, so the optimum is the shortest path.
+        """
+        ny, nx = self.blocked.shape
+        ok = self.neighbour_table()
+        c = np.pad(np.asarray(self.cost, float), 1, constant_values=0.0)
+        out = np.full((ny, nx, 8), np.inf)
+        here = c[1:1 + ny, 1:1 + nx]
+        for k, (dr, dc) in enumerate(MOVES):
+            tgt = c[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]
+            out[..., k] = np.where(ok[..., k], MOVE_LEN[k] * (1.0 + 0.5 * (here + tgt)), np.inf)
+        return out
+
+    def path_cost(self, path: np.ndarray) -> float:
+        """Cost [cells] of a legal cell path ``(N, 2)`` under :meth:`move_costs` (its length without costs)."""
+        p = np.asarray(path, int).reshape(-1, 2)
+        if len(p) < 2:
+            return 0.0
+        d = np.diff(p, axis=0)
+        k = move_index(d[:, 0], d[:, 1])
+        a = self.cost[p[:-1, 0], p[:-1, 1]]
+        b = self.cost[p[1:, 0], p[1:, 1]]
+        return float(np.sum(MOVE_LEN[k] * (1.0 + 0.5 * (a + b))))
 
     @property
     def free(self) -> np.ndarray:
