@@ -64,7 +64,7 @@ class VehicleConfig:
     w_max_radps: float = _f(1.0, 0.0, 10.0, lo_open=True, doc="omega_rmax of eq 4 [rad/s]")
     dw_max_radps2: float = _f(2.0, 0.0, 50.0, lo_open=True, doc="max yaw acceleration, eq 6 [rad/s^2]")
     brake_yaw_decel_radps2: float = _f(2.0, 0.0, 50.0, lo_open=True, doc="yaw braking used in eq 5 [rad/s^2]")
-    curvature_limit: bool = _f(False, doc="also enforce |w| <= v tan(max_steer) / wheelbase")
+    curvature_limit: bool = _f(True, doc="enforce |w| <= v tan(max_steer) / wheelbase (a car cannot turn on the spot)")
     max_steer_rad: float = _f(0.6, 0.0, 1.5, lo_open=True, doc="max steering angle [rad]")
     wheelbase_m: float = _f(2.7, 0.1, 20.0, doc="wheelbase [m]")
 
@@ -78,6 +78,10 @@ class MapConfig:
     route_cell_m: float = _f(0.5, 0.1, 10.0, doc="cell of the route grid used by ACO / A* [m]")
     route_margin_m: float = _f(0.3, 0.0, 5.0, doc="extra inflation of the route grid, room to steer a long car through a gap [m]")
     area_margin_m: float = _f(30.0, 0.0, 1000.0, doc="margin of the planning area around start and goal [m]")
+    min_clearance_m: float = _f(0.2, 0.0, 2.0, doc="hard minimum clearance of the footprint: route cells are lethal "
+                                "within half the ego's width plus this, and the DWA creeps down to it [m]")
+    cost_scale: float = _f(3.0, 0.0, 1000.0, doc="route cost factor at the lethal edge, falling to 0 at half width + "
+                           "puff radius + route margin (the graded costmap; 0 = lethal zone only)")
 
 
 @dataclass(frozen=True)
@@ -112,6 +116,8 @@ class DWAConfig:
     max_sample_spacing_m: float = _f(1.0, 0.05, 5.0, doc="largest move of any footprint point between rollout samples [m]")
     footprint_spacing_m: float = _f(0.5, 0.05, 2.0, doc="spacing of the footprint's boundary samples [m]")
     dist_threshold_m: float = _f(0.5, 0.0, 5.0, doc="Table 1 distance threshold: clearance a chosen trajectory keeps [m]")
+    creep_speed_mps: float = _f(1.0, 0.0, 10.0, doc="at or below this speed a trajectory may keep only map.min_clearance_m "
+                                "(a driver squeezing past); the threshold grows linearly to dist_threshold_m at twice it [m/s]")
     dist_term: str = _f("free-distance", choices=("free-distance", "clearance"),
                         doc="eq 8 dist: arc length before contact (Fox et al.) or smallest clearance along the rollout")
     dist_cap_m: float = _f(50.0, 0.1, 500.0, doc="cap of the free-distance dist term [m]")

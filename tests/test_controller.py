@@ -17,7 +17,9 @@ def test_aco_dwa_reaches_goal_without_collision(seed):
     f = random_field(seed, 20, cfg)
     r = run_closed_loop(f, cfg, seed)
     assert r.collisions == 0
-    assert r.min_clearance_m > 0.3
+    # it may creep past an obstacle down to the hard minimum clearance, never closer
+    # (less the distance a footprint point moves between two rollout samples at creeping speed)
+    assert r.min_clearance_m >= cfg.map.min_clearance_m - 0.03
     assert r.reached, f"seed {seed}: stuck={r.stuck} after {r.steps} steps"
     assert r.path_length_m >= np.hypot(f.goal[0] - f.start[0], f.goal[1] - f.start[1]) - 2.0
 

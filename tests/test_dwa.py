@@ -45,7 +45,8 @@ def ref_clearance(field, px, py, pyaw, fp, spacing):
     return max(lb0, lb1)
 
 
-def ref_evaluate(field, x, y, yaw, v0, w0, target, dt, veh: VehicleConfig, cfg: DWAConfig, c_now):
+def ref_evaluate(field, x, y, yaw, v0, w0, target, dt, veh: VehicleConfig, cfg: DWAConfig, c_now,
+                 min_clearance=0.2):
     # eq 4 and eq 6
     v_lo, v_hi = max(0.0, v0 - veh.decel_mps2 * dt), min(veh.v_max_mps, v0 + veh.accel_mps2 * dt)
     w_lo, w_hi = max(-veh.w_max_radps, w0 - veh.dw_max_radps2 * dt), min(veh.w_max_radps, w0 + veh.dw_max_radps2 * dt)
@@ -62,29 +63,39 @@ def ref_evaluate(field, x, y, yaw, v0, w0, target, dt, veh: VehicleConfig, cfg: 
         ws.append(w_hi)
     if w_lo < 0 < w_hi and not any(abs(w) < 1e-12 for w in ws):
         ws = sorted(ws + [0.0])
+    pairs = [(v, w) for v in vs for w in ws]
+    if veh.curvature_limit:   # a car: |w| <= v tan(max_steer) / wheelbase, unless nothing in the window is
+        k = math.tan(veh.max_steer_rad) / veh.wheelbase_m
+        car = [(v, w) for v, w in pairs if abs(w) <= v * k + 1e-12]
+        pairs = car or pairs
     win = dwa.Window(v_lo, v_hi, w_lo, w_hi)
     times = dwa.sample_times(win, cfg, math.hypot(L / 2, W / 2), dt)
     fp, spacing = dwa.footprint_points(L, W, cfg.footprint_spacing_m)
-    thr = min(cfg.dist_threshold_m, max(c_now - 0.02, 0.0))
+    thr_hi = min(cfg.dist_threshold_m, max(c_now - 0.02, 0.0))
+    thr_lo = min(min_clearance, thr_hi)
     rows = []
-    for v in vs:
-        for w in ws:
-            poses = [ref_pose(x, y, yaw, v, w, t) for t in times]
-            clear = [ref_clearance(field, *p, fp, spacing) for p in poses]
-            t_free = math.inf
-            for k, cv in enumerate(clear):
-                if cv < thr:
-                    t_free = 0.0 if k == 0 else times[k - 1]
-                    break
-            stop = max(v / veh.brake_decel_mps2, abs(w) / veh.brake_yaw_decel_radps2)
-            adm = dt + 0.5 * stop <= t_free + 1e-12
-            kh = min(int(np.searchsorted(times, cfg.heading_time_s - 1e-9)), len(times) - 1)
-            hx, hy, hyaw = poses[kh]
-            diff = math.atan2(target[1] - hy, target[0] - hx) - hyaw
-            diff = (diff + math.pi) % (2 * math.pi) - math.pi
-            heading = math.pi - abs(diff)
-            dist = cfg.dist_cap_m if math.isinf(t_free) else min(v * t_free, cfg.dist_cap_m)
-            rows.append((v, w, poses, min(clear), t_free, adm, heading, dist))
+    for v, w in pairs:
+        # creeping: the minimum clearance at or below the creep speed, the threshold from twice it
+        u = min(max((v - cfg.creep_speed_mps) / cfg.creep_speed_mps, 0.0), 1.0)
+        thr = thr_lo + (thr_hi - thr_lo) * u
+        poses = [ref_pose(x, y, yaw, v, w, t) for t in times]
+        clear = [ref_clearance(field, *p, fp, spacing) for p in poses]
+        t_free = math.inf
+        for k, cv in enumerate(clear):
+            if cv < thr:
+                t_free = 0.0 if k == 0 else times[k - 1]
+                break
+        stop = max(v / veh.brake_decel_mps2, abs(w) / veh.brake_yaw_decel_radps2)
+        adm = dt + 0.5 * stop <= t_free + 1e-12
+        kh = min(int(np.searchsorted(times, cfg.heading_time_s - 1e-9)), len(times) - 1)
+        hx, hy, hyaw = poses[kh]
+        diff = math.atan2(target[1] - hy, target[0] - hx) - hyaw
+        diff = (diff + math.pi) % (2 * math.pi) - math.pi
+        heading = math.pi - abs(diff)
+        dist = cfg.dist_cap_m if math.isinf(t_free) else min(v * t_free, cfg.dist_cap_m)
+        if v < 1e-9:
+            dist = 0.0   # standing still has no free arc
+        rows.append((v, w, poses, min(clear), t_free, adm, heading, dist, thr))
     raw = np.array([[r[6], r[7], r[0]] for r in rows])
     adm = np.array([r[5] for r in rows])
     floors = (cfg.floor_heading_rad, cfg.floor_dist_m, cfg.floor_speed_mps)
@@ -119,7 +130,7 @@ def test_vectorised_rollouts_match_scalar_reference(seed):
     fp, sp = dwa.footprint_points(L, W, dc.footprint_spacing_m)
     c_now = float(dwa.static_clearance(field, np.array([[[x, y, yaw]]]), L, W, fp, sp, 0.0, np.inf, "all")[0, 0])
     ev = dwa.evaluate(x, y, yaw, v0, w0, L, W, field, ShapeSet.empty(), np.zeros((0, 3)), target, 0.1, veh, dc,
-                      dc.heading_time_s, c_now)
+                      dc.heading_time_s, c_now, min_clearance=0.2)
     rows, raw, adm, terms = ref_evaluate(field, x, y, yaw, v0, w0, target, 0.1, veh, dc, c_now)
     assert len(rows) == len(ev.v)
     assert ev.v == pytest.approx([r[0] for r in rows], abs=1e-12)
@@ -135,8 +146,10 @@ def test_vectorised_rollouts_match_scalar_reference(seed):
     assert np.max(np.abs(ev.terms - terms)) < 1e-9
     # the per-candidate minimum clearance is exact wherever it decides the threshold
     mins = np.array([r[3] for r in rows])
-    near = mins < ev.threshold
-    assert np.array_equal(ev.clear.min(axis=1) < ev.threshold, near)
+    thr = np.array([r[8] for r in rows])
+    assert ev.thresholds == pytest.approx(thr, abs=1e-12)
+    near = mins < thr
+    assert np.array_equal(ev.clear.min(axis=1) < ev.thresholds, near)
 
 
 def test_clearance_mode_minimum_is_exact_below_cap():

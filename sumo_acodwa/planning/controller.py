@@ -83,6 +83,14 @@ class Controller:
 
     @property
     def inflation_m(self) -> float:
+        """The lethal distance of the route grid [m]: half the ego's width plus the hard minimum clearance."""
+        assert self._veh is not None
+        return 0.5 * self._veh.width_m + self.cfg.map.min_clearance_m
+
+    @property
+    def comfort_m(self) -> float:
+        """Clearance [m] beyond which the route grid is free of cost: half width + puff radius + route margin
+        (the paper's inflation by the puffing radius, once a hard block, now the reach of the cost)."""
         assert self._veh is not None
         return self.cfg.map.puff_radius_m + 0.5 * self._veh.width_m + self.cfg.map.route_margin_m
 
@@ -106,11 +114,11 @@ class Controller:
 
     def _build_map(self, snap: Snapshot) -> None:
         m = self.cfg.map
-        cap = max(self.cfg.dwa.clearance_cap_m, self.inflation_m) + 2 * m.field_cell_m
+        cap = max(self.cfg.dwa.clearance_cap_m, self.comfort_m) + 2 * m.field_cell_m
         if self._bbox is None:  # the planning area is fixed by the start and the goal
             self._bbox = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
         self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self._bbox, self._field_cache)
-        self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m)
+        self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m, self.comfort_m, m.cost_scale)
         self._static_version = snap.static_version
 
     def _plan(self, snap: Snapshot) -> None:
@@ -172,7 +180,10 @@ class Controller:
         L, W = ego.length, ego.width
         fp, sp = dwa.footprint_points(L, W, cfg.dwa.footprint_spacing_m)
         here = np.array([[[ego.x, ego.y, ego.yaw]]])
-        c_now = float(dwa.static_clearance(self.field, here, L, W, fp, sp, 0.0, np.inf, "all")[0, 0])
+        # static obstacles the rollouts can reach, measured exactly where the raster bound is in doubt
+        reach = abs(ego.v) * cfg.dwa.predict_time_s + ego.length + cfg.dwa.clearance_cap_m + 5.0
+        near_static = snap.static.subset(snap.static.near((ego.x, ego.y), reach)) if snap.static.n else snap.static
+        c_now = float(dwa.exact_static_clearance(self.field, near_static, here[0], L, W)[0])
         if moving.n:
             c_now = min(c_now, float(dwa.moving_clearance(moving, mdims, here, np.zeros(1), L, W,
                                                           cfg.dwa.clearance_cap_m)[0, 0]))
@@ -182,7 +193,8 @@ class Controller:
             v_cap = min(v_cap, math.sqrt(2.0 * cfg.dwa.approach_decel_mps2 * dg) + 1.0)
         ev = dwa.evaluate(ego.x, ego.y, ego.yaw, ego.v, ego.w, L, W, self.field, moving, mdims, target,
                           snap.dt, veh, cfg.dwa, cfg.dwa.heading_time_s, c_now,
-                          v_cap if math.isfinite(v_cap) else None)
+                          v_cap if math.isfinite(v_cap) else None, min_clearance=cfg.map.min_clearance_m,
+                          obstacles=near_static)
         allowed = self.guard.allowed(ev.w)
         if not (ev.admissible & allowed).any():
             allowed = np.ones_like(allowed)

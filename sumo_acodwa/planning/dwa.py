@@ -28,6 +28,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass, replace
+from functools import lru_cache
 
 import numpy as np
 
@@ -123,6 +124,7 @@ def arc_poses(x: float, y: float, yaw: float, length: np.ndarray, turn: np.ndarr
     return out
 
 
+@lru_cache(maxsize=64)
 def footprint_points(length: float, width: float, spacing: float) -> tuple[np.ndarray, float]:
     """Points on the rectangle's boundary ``(F, 2)`` in the body frame, and their spacing [m].
 
@@ -139,6 +141,7 @@ def footprint_points(length: float, width: float, spacing: float) -> tuple[np.nd
         np.stack([np.full(nw - 1, hl), ys[1:-1]], -1),
         np.stack([np.full(nw - 1, -hl), ys[1:-1]], -1),
     ])
+    pts.setflags(write=False)   # shared by the cache
     return pts, max(length / nl, width / nw)
 
 
@@ -178,9 +181,25 @@ def centreline_cover(length: float, width: float) -> tuple[np.ndarray, float, fl
     return -0.5 * length + step * (np.arange(n) + 0.5), outer, inner
 
 
+def exact_static_clearance(field: ClearanceField, obstacles: ShapeSet, poses: np.ndarray, length: float,
+                           width: float, edge_spacing: float = 0.1) -> np.ndarray:
+    """Clearance [m] of the rectangle at ``poses (K, 3)``: exact to the obstacles, and to the road
+    edge a lower bound from boundary points ``edge_spacing`` apart on the edge-only raster
+    (within ``edge_spacing / 8 + cell / sqrt 2`` of exact). Capped at the field's cap."""
+    poses = np.asarray(poses, float).reshape(-1, 3)
+    out = np.full(len(poses), field.cap_m)
+    if obstacles.n and len(poses):
+        out = np.minimum(out, obstacles.rect_distance(poses, length, width).min(axis=1))
+    ef = field.edge_only()
+    fp, sp = footprint_points(length, width, edge_spacing)
+    edge = static_clearance(ef, poses[:, None, :], length, width, fp, sp, 0.0, np.inf, "all")[:, 0]
+    return np.minimum(out, edge)
+
+
 def static_clearance(field: ClearanceField, poses: np.ndarray, length: float, width: float,
-                     fp: np.ndarray, spacing: float, threshold: float, exact_below: float,
-                     refine: str = "auto") -> np.ndarray:
+                     fp: np.ndarray, spacing: float, threshold: float | np.ndarray,
+                     exact_below: float | np.ndarray,
+                     refine: str = "auto", obstacles: ShapeSet | None = None) -> np.ndarray:
     """Lower bound [m] on the rectangle's clearance to static obstacles at each pose ``(C, S)``.
 
     Two bounds: from a few points on the long axis (:func:`centreline_cover`),
@@ -211,7 +230,31 @@ def static_clearance(field: ClearanceField, poses: np.ndarray, length: float, wi
     if need.any():
         ci, si = np.nonzero(need)
         out[ci, si] = np.maximum(lb0[ci, si], _boundary_bound(field, poses[ci, si], fp, spacing))
+    if obstacles is not None:
+        _refine_exact(out, field, obstacles, poses, length, width, threshold)
     return out
+
+
+def _refine_exact(out: np.ndarray, field: ClearanceField, obstacles: ShapeSet, poses: np.ndarray,
+                  length: float, width: float, threshold: float | np.ndarray) -> None:
+    """Replace, in place, the bound by the exact clearance (:func:`exact_static_clearance`) at
+    the samples where the bound is under the candidate's threshold but the exact value may not
+    be, up to each candidate's first sample that is surely under it.
+
+    The raster bound loses up to ~0.3 m at small clearances (cell lookups, boundary-point
+    spacing): a car 0.35 m from a parked car read 0.16 m and stood in front of a gap it fits
+    through. Only samples up to the first sure violation can change eq 5's free time.
+    """
+    C, S = out.shape
+    thr = np.broadcast_to(np.reshape(threshold, (-1, 1)) if np.ndim(threshold) else threshold, (C, 1))
+    # the bound loses at most half the boundary-point spacing (0.25 m) plus a cell's half diagonal
+    sure = out < thr - (0.25 + field.spec.cell * 0.7072)
+    first_sure = np.where(sure.any(axis=1), sure.argmax(axis=1), S)
+    doubt = (out < thr) & ~sure & (np.arange(S)[None, :] < first_sure[:, None])
+    if not doubt.any():
+        return
+    ci, si = np.nonzero(doubt)
+    out[ci, si] = np.maximum(out[ci, si], exact_static_clearance(field, obstacles, poses[ci, si], length, width))
 
 
 def disc_cover(length: float, width: float) -> tuple[np.ndarray, float]:
@@ -263,7 +306,21 @@ def stop_time(v: np.ndarray, w: np.ndarray, veh: VehicleConfig) -> np.ndarray:
     return np.maximum(v / veh.brake_decel_mps2, np.abs(w) / veh.brake_yaw_decel_radps2)
 
 
-def admissibility(clear: np.ndarray, t: np.ndarray, v: np.ndarray, w: np.ndarray, threshold: float,
+def clearance_thresholds(v: np.ndarray, threshold: float, minimum: float, creep_mps: float) -> np.ndarray:
+    """The clearance [m] each candidate must keep, ``(C,)``: ``minimum`` at or below the creep
+    speed, ``threshold`` (Table 1's distance threshold) from twice the creep speed on, linear
+    between. A driver squeezes through a narrow gap at walking pace, not at speed; with
+    ``creep_mps = 0`` every candidate keeps ``threshold``.
+    """
+    v = np.abs(np.asarray(v, float))
+    lo = min(minimum, threshold)
+    if creep_mps <= 0.0:
+        return np.full(v.shape, threshold)
+    u = np.clip((v - creep_mps) / creep_mps, 0.0, 1.0)
+    return lo + (threshold - lo) * u
+
+
+def admissibility(clear: np.ndarray, t: np.ndarray, v: np.ndarray, w: np.ndarray, threshold: float | np.ndarray,
                   dt: float, veh: VehicleConfig) -> tuple[np.ndarray, np.ndarray]:
     """Eq 5 with a reaction period: ``(t_free (C,), admissible (C,))``.
 
@@ -274,7 +331,7 @@ def admissibility(clear: np.ndarray, t: np.ndarray, v: np.ndarray, w: np.ndarray
     that is no later than ``t_free`` -- for pure translation this is
     ``v dt + v^2 / (2 b) <= dist(v, w)``, eq 5 plus the reaction distance.
     """
-    bad = clear < threshold
+    bad = clear < np.reshape(threshold, (-1, 1))
     first = np.where(bad.any(axis=1), bad.argmax(axis=1), -1)
     t_prev = np.concatenate([[0.0], t])
     t_free = np.where(first >= 0, t_prev[np.maximum(first, 0)], np.inf)
@@ -294,7 +351,10 @@ def objective_terms(poses: np.ndarray, t: np.ndarray, clear: np.ndarray, v: np.n
     from that pose to the target| [rad]. dist, by ``dwa.dist_term``:
     ``"free-distance"`` (default, Fox et al.'s DWA): the arc length driven before
     the clearance first falls under the threshold, ``v * t_free``, capped at
-    ``dist_cap_m`` (the cap when nothing is hit within the horizon);
+    ``dist_cap_m`` (the cap when nothing is hit within the horizon; 0 for standing
+    still, which has no arc: scoring it the cap made standing the best choice in
+    front of every gap, the local minimum at v = 0 where the car stood with
+    hundreds of admissible candidates that made progress);
     ``"clearance"``: the smallest clearance along the rollout, capped at
     ``clearance_cap_m``. speed = v [m/s].
     """
@@ -305,8 +365,9 @@ def objective_terms(poses: np.ndarray, t: np.ndarray, clear: np.ndarray, v: np.n
     if dwa.dist_term == "clearance":
         dist = np.clip(clear.min(axis=1), 0.0, dwa.clearance_cap_m)
     else:
-        dist = np.where(np.isfinite(t_free), np.minimum(v * np.where(np.isfinite(t_free), t_free, 0.0),
+        dist = np.where(np.isfinite(t_free), np.minimum(np.abs(v) * np.where(np.isfinite(t_free), t_free, 0.0),
                                                         dwa.dist_cap_m), dwa.dist_cap_m)
+        dist = np.where(np.abs(v) < 1e-9, 0.0, dist)
     return np.stack([heading, dist, v], axis=1)
 
 
@@ -351,10 +412,11 @@ class Evaluation:
     t_free: np.ndarray       # (C,)
     raw: np.ndarray          # (C, 3)
     terms: np.ndarray        # (C, 3) normalised
-    threshold: float
+    threshold: float         # Table 1's distance threshold in force this step [m]
     window: Window
     normalisation: str = "minmax"
     floors: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    thresholds: np.ndarray | None = None   # (C,) clearance each candidate keeps (creeping) [m]
 
     def restricted(self, admissible: np.ndarray) -> "Evaluation":
         """The same candidates with a smaller admissible set (terms normalised over it)."""
@@ -373,8 +435,13 @@ class Evaluation:
 def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float, width: float,
              field: ClearanceField, moving: ShapeSet, moving_dims: np.ndarray, target: tuple[float, float],
              dt: float, veh: VehicleConfig, dwa: DWAConfig, heading_time_s: float,
-             current_clearance: float, v_cap: float | None = None, refine: str = "auto") -> Evaluation:
-    """Score every candidate of the dynamic window (the vectorised hot path)."""
+             current_clearance: float, v_cap: float | None = None, refine: str = "auto",
+             min_clearance: float | None = None, obstacles: ShapeSet | None = None) -> Evaluation:
+    """Score every candidate of the dynamic window (the vectorised hot path).
+
+    Each candidate keeps :func:`clearance_thresholds` of its speed: the distance threshold
+    at speed, down to ``min_clearance`` (default: the threshold, no creeping) when creeping.
+    """
     win = dynamic_window(v0, w0, veh, dt)
     if v_cap is not None and v_cap < win.v_hi:
         win = Window(win.v_lo, max(win.v_lo, v_cap), win.w_lo, win.w_hi)
@@ -384,9 +451,12 @@ def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float
     fp, sp = footprint_points(length, width, dwa.footprint_spacing_m)
     # already closer than the threshold: do not get closer than now (less a margin)
     threshold = min(dwa.dist_threshold_m, max(current_clearance - 0.02, 0.0))
+    lo = threshold if min_clearance is None else min(min_clearance, threshold)
+    thr = clearance_thresholds(v, threshold, lo, dwa.creep_speed_mps)[:, None]     # (C, 1)
     # exact per-candidate minima are needed below the cap of the clearance term, else only near the threshold
-    exact_below = dwa.clearance_cap_m if dwa.dist_term == "clearance" else threshold
-    clear = static_clearance(field, poses, length, width, fp, sp, threshold, exact_below, refine)
+    exact_below = dwa.clearance_cap_m if dwa.dist_term == "clearance" else thr
+    clear = static_clearance(field, poses, length, width, fp, sp, thr, exact_below, refine,
+                             obstacles if refine == "auto" else None)
     clear_held = None
     if moving.n:
         # moving obstacles over the rollout and, because a car that stops short is still hit,
@@ -396,11 +466,11 @@ def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float
         held = np.concatenate([poses, np.repeat(poses[:, -1:, :], len(hold_t), axis=1)], axis=1)
         clear_held = moving_clearance(moving, moving_dims, held, all_t, length, width, dwa.clearance_cap_m)
         clear = np.minimum(clear, clear_held[:, :len(t)])
-    t_free, adm = admissibility(clear, t, v, w, threshold, dt, veh)
+    t_free, adm = admissibility(clear, t, v, w, thr[:, 0], dt, veh)
     if clear_held is not None:
         # braking does not keep a car that drives at the ego away: where some candidates stay clear
         # of every moving obstacle's predicted path over the whole horizon, only those are admissible
-        hit = clear_held < threshold
+        hit = clear_held < thr
         t_hit = np.where(hit.any(axis=1), all_t[np.argmax(hit, axis=1)], np.inf)
         if (adm & np.isinf(t_hit)).any():
             adm = adm & np.isinf(t_hit)
@@ -411,7 +481,7 @@ def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float
     raw = objective_terms(poses, t, clear, v, t_free, target, heading_time_s, dwa)
     floors = (dwa.floor_heading_rad, dwa.floor_dist_m, dwa.floor_speed_mps)
     return Evaluation(v, w, t, poses, clear, adm, t_free, raw, normalise_terms(raw, adm, dwa.normalisation, floors),
-                      threshold, win, dwa.normalisation, floors)
+                      threshold, win, dwa.normalisation, floors, thr[:, 0])
 
 
 def braking_command(v: float, w: float, veh: VehicleConfig, dt: float) -> tuple[float, float]:

@@ -158,6 +158,13 @@ class ClearanceField:
     dist: np.ndarray      # (ny, nx) float, min of the two below
     obstacle: np.ndarray  # (ny, nx) float, exact distance to the nearest static obstacle (capped)
     cap_m: float
+    edge: np.ndarray | None = None   # (ny, nx) float, distance to the road edge (capped), None: not kept
+
+    def edge_only(self) -> "ClearanceField":
+        """The same field with the road edge alone (obstacles removed), for exact refinements:
+        obstacles are then measured exactly and only the edge comes from the raster."""
+        e = self.dist if self.edge is None else self.edge
+        return ClearanceField(self.spec, e, e, self.cap_m, e)
 
     @staticmethod
     def build(area: DrivableArea, obstacles: ShapeSet, cell_m: float, cap_m: float,
@@ -198,10 +205,12 @@ class ClearanceField:
                 np.minimum(obst[rs, cs], d, out=obst[rs, cs])
         for key in [k for k in patches if k not in used]:   # obstacles that have gone
             del patches[key]
-        dist = np.minimum(np.minimum(obst, cache["edge"]), cap_m)
-        dist[0, :] = dist[-1, :] = 0.0  # the border reads 0, so lookups off the field are blocked
-        dist[:, 0] = dist[:, -1] = 0.0
-        return ClearanceField(spec, dist, np.minimum(obst, cap_m), float(cap_m))
+        edge = np.minimum(cache["edge"], cap_m)
+        for a in (edge,):
+            a[0, :] = a[-1, :] = 0.0  # the border reads 0, so lookups off the field are blocked
+            a[:, 0] = a[:, -1] = 0.0
+        dist = np.minimum(obst, edge)
+        return ClearanceField(spec, dist, np.minimum(obst, cap_m), float(cap_m), edge)
 
     def lookup(self, xy: np.ndarray) -> np.ndarray:
         """Lower bound [m] on the clearance of points ``(..., 2)``: ``d(c) - |p - c|``.
