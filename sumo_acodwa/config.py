@@ -6,7 +6,7 @@ an out-of-range value with a :class:`~sumo_acodwa.errors.ConfigError` that names
 it (``dwa.predict_time_s = -1.0: must be > 0``).
 
 Sections (TOML tables): ``vehicle``, ``map``, ``aco``, ``dwa``, ``adapt``,
-``planner``, ``run``. Table references are to the paper (Tables 1 and 2).
+``planner``, ``hybrid``, ``run``. Table references are to the paper (Tables 1 and 2).
 """
 
 from __future__ import annotations
@@ -65,7 +65,9 @@ class VehicleConfig:
     dw_max_radps2: float = _f(2.0, 0.0, 50.0, lo_open=True, doc="max yaw acceleration, eq 6 [rad/s^2]")
     brake_yaw_decel_radps2: float = _f(2.0, 0.0, 50.0, lo_open=True, doc="yaw braking used in eq 5 [rad/s^2]")
     curvature_limit: bool = _f(False, doc="also enforce |w| <= v tan(max_steer) / wheelbase")
-    max_steer_rad: float = _f(0.6, 0.0, 1.5, lo_open=True, doc="max steering angle [rad]")
+    max_steer_rad: float = _f(0.5, 0.0, 1.5, lo_open=True,
+                              doc="max steering angle [rad]; turning radius R = wheelbase / tan(max_steer) = "
+                                  "4.94 m at the defaults, a passenger car's ~5 m")
     wheelbase_m: float = _f(2.7, 0.1, 20.0, doc="wheelbase [m]")
 
 
@@ -175,6 +177,33 @@ class PlannerConfig:
 
 
 @dataclass(frozen=True)
+class HybridConfig:
+    """Kinematic Hybrid A* over (x, y, heading) for the ego's rectangle (planning/hybrid_astar.py)."""
+
+    heading_bins: int = _f(72, 8, 720, doc="heading cells of the closed set (72 = 5 deg)")
+    xy_cell_m: float = _f(0.5, 0.05, 5.0, doc="position cell of the closed set [m]")
+    step_m: float = _f(1.5, 0.1, 10.0, doc="arc length of one motion primitive [m]")
+    steer_samples: int = _f(5, 2, 31, doc="curvatures per direction, evenly in [-1/R, 1/R] (odd: straight included)")
+    reverse: bool = _f(False, doc="allow reverse arcs (the caller may override per call)")
+    reverse_penalty: float = _f(2.0, 1.0, 100.0, doc="cost factor on reverse arc length")
+    direction_change_penalty_m: float = _f(5.0, 0.0, 1000.0, doc="cost of a cusp (forward <-> reverse) [m]")
+    steer_penalty: float = _f(0.1, 0.0, 100.0, doc="extra cost per metre at full steering, times |curvature| R")
+    steer_change_penalty: float = _f(0.1, 0.0, 100.0, doc="extra cost per metre of a change of curvature, times |dk| R")
+    clearance_weight: float = _f(1.0, 0.0, 100.0, doc="extra cost per metre driven with no clearance beyond the margin")
+    clearance_reach_m: float = _f(1.0, 0.0, 20.0, doc="beyond the margin, the clearance cost falls linearly to 0 here [m]")
+    analytic_every: int = _f(5, 1, 100000, doc="try the analytic (Dubins / Reeds-Shepp) expansion every N expansions")
+    analytic_near_m: float = _f(12.0, 0.0, 1000.0, doc="and at every expansion this close to the goal [m]")
+    max_expansions: int = _f(200000, 100, 100000000, doc="give up (NoPathError) after this many expansions")
+    margin_m: float = _f(0.2, 0.0, 5.0, doc="hard minimum clearance of the rectangle, the squeeze a driver accepts [m]")
+    heuristic_cell_m: float = _f(0.5, 0.05, 5.0, doc="cell of the 2D obstacle-aware cost-to-go grid [m]")
+    heuristic_weight: float = _f(1.5, 1.0, 10.0, doc="weighted A*: f = g + weight * h")
+    sample_spacing_m: float = _f(0.1, 0.01, 1.0, doc="largest move of any footprint point between checked samples [m]")
+    goal_heading_tol_rad: float = _f(0.1, 0.0, 3.2, doc="with a goal heading: a node within the position tolerance "
+                                     "ends the search when its heading is this close [rad]")
+    max_time_s: float = _f(0.0, 0.0, 1e6, doc="give up after this long; 0 = no limit [s]")
+
+
+@dataclass(frozen=True)
 class RunConfig:
     """Co-simulation settings (used by sim/, ignored by the planning core)."""
 
@@ -194,6 +223,7 @@ class Config:
     dwa: DWAConfig = field(default_factory=DWAConfig)
     adapt: AdaptConfig = field(default_factory=AdaptConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
+    hybrid: HybridConfig = field(default_factory=HybridConfig)
     run: RunConfig = field(default_factory=RunConfig)
 
     def __post_init__(self) -> None:

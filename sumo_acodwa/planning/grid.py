@@ -153,6 +153,7 @@ class ClearanceField:
     dist: np.ndarray      # (ny, nx) float, min of the two below
     obstacle: np.ndarray  # (ny, nx) float, exact distance to the nearest static obstacle (capped)
     cap_m: float
+    edge: np.ndarray | None = None  # (ny, nx) float, distance to the road edge (EDT, capped; border 0)
 
     @staticmethod
     def build(area: DrivableArea, obstacles: ShapeSet, cell_m: float, cap_m: float,
@@ -196,7 +197,10 @@ class ClearanceField:
         dist = np.minimum(np.minimum(obst, cache["edge"]), cap_m)
         dist[0, :] = dist[-1, :] = 0.0  # the border reads 0, so lookups off the field are blocked
         dist[:, 0] = dist[:, -1] = 0.0
-        return ClearanceField(spec, dist, np.minimum(obst, cap_m), float(cap_m))
+        edge = np.minimum(cache["edge"], cap_m)
+        edge[0, :] = edge[-1, :] = 0.0
+        edge[:, 0] = edge[:, -1] = 0.0
+        return ClearanceField(spec, dist, np.minimum(obst, cap_m), float(cap_m), edge)
 
     def lookup(self, xy: np.ndarray) -> np.ndarray:
         """Lower bound [m] on the clearance of points ``(..., 2)``: ``d(c) - |p - c|``.

@@ -1,0 +1,601 @@
+"""Kinematic Hybrid A* for the ego's rectangle (Dolgov, Thrun, Montemerlo, Diebel 2008/2010).
+
+A* over continuous poses ``(x, y, heading)`` whose closed set is a lattice of
+``xy_cell_m`` x ``xy_cell_m`` x ``heading_bins`` cells. Steps:
+
+1. :func:`cost_to_go_grid`: the 2D obstacle-aware heuristic, a Dijkstra from the
+   goal disc over a coarse grid whose cells are blocked only where no point can
+   hold a disc of ``width / 2 + margin`` (a necessary condition for the centre of
+   a car that keeps the margin). A start whose cell the goal never reaches is
+   refused before any search (that is what makes blocked fields fast).
+2. ``_search`` (numba): motion primitives are arcs of ``step_m`` at
+   ``steer_samples`` curvatures in ``[-1/R, 1/R]``, forward and (optionally)
+   reverse, ``R = wheelbase / tan(max_steer)``; the reference point is the
+   rectangle's centre, tangent to its heading (the project's unicycle model).
+   Every arc is checked at samples no footprint point moves more than
+   ``sample_spacing_m`` between, by ``_pose_free``. Every ``analytic_every``
+   expansions (and at every one near the goal) the shortest Dubins /
+   Reeds-Shepp curve to the goal (:mod:`~sumo_acodwa.planning.analytic`) is
+   tried; a free one ends the search.
+3. :func:`hybrid_astar` rebuilds the path at the check samples and verifies
+   it with exact geometry (``ShapeSet.rect_distance`` to the obstacles, the
+   field's road-edge part at the footprint boundary): ``min_clearance_m``.
+
+The pose check ``_pose_free`` (the clearance of the rectangle against the field,
+a lower bound, against ``margin``): ``n`` points on the long axis give
+``min d_k - outer`` (discs covering the rectangle): free if that is above the
+margin; blocked if ``min d_k - inner`` (discs inside the rectangle) plus the
+lookup error is below it; else the footprint's boundary points (0.1 m apart)
+decide, ``sqrt(m^2 - s^2/4) >= margin``, valid because ``min d_k > rho`` rules out
+an obstacle wholly inside the rectangle (every interior point farther than the
+margin from the boundary lies within ``rho = hypot(step / 2, w / 2 - margin)``
+of an axis point). Measured on ``scenarios/corridor_dense`` (see
+``benchmarks/bench_hybrid.py``); a per-heading C-space was not needed.
+"""
+
+from __future__ import annotations
+
+import heapq
+import logging
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, objmode
+
+from sumo_acodwa.config import HybridConfig, VehicleConfig
+from sumo_acodwa.errors import InputError, NoPathError
+from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.planning.analytic import advance, shortest_curve
+from sumo_acodwa.planning.dwa import footprint_points
+from sumo_acodwa.planning.grid import ClearanceField, GridSpec
+
+log = logging.getLogger(__name__)
+
+_LOOKUP_SLACK_M = 0.2   # true clearance - lower bound, at most (two half-diagonals of 0.1 m, edge EDT)
+
+
+@dataclass(frozen=True)
+class HybridPath:
+    """A drivable path of the ego's centre."""
+
+    poses: np.ndarray        # (N, 3) centre x, y [m], ENU yaw [rad], start to goal
+    direction: np.ndarray    # (N,) +1 forward / -1 reverse: the motion into each pose (the first repeats the second)
+    length_m: float          # driven length (reverse counted positive) [m]
+    min_clearance_m: float   # exact (obstacles) / road-edge field, over every pose of ``poses``
+    expansions: int
+    time_s: float
+
+    @property
+    def cusps(self) -> int:
+        """Changes of driving direction."""
+        return int(np.count_nonzero(np.diff(self.direction) != 0))
+
+
+def turning_radius(veh: VehicleConfig) -> float:
+    """R = wheelbase / tan(max_steer) [m]."""
+    return veh.wheelbase_m / math.tan(veh.max_steer_rad)
+
+
+@dataclass(frozen=True)
+class Footprint:
+    """The numbers ``_pose_free`` needs for a rectangle and a margin."""
+
+    offs: np.ndarray       # (n,) axis points [m] from the centre
+    outer: float           # discs of this radius at the axis points cover the rectangle [m]
+    inner: float           # ... and of this radius lie inside it [m]
+    rho: float             # no obstacle inside the rectangle when min d_k > rho [m]
+    boundary: np.ndarray   # (F, 2) body-frame boundary points
+    boundary_thr: float    # boundary points must read at least this [m]
+    margin: float
+    half_diag: float
+
+    @staticmethod
+    def of(length: float, width: float, margin: float) -> "Footprint":
+        n = max(1, int(math.ceil(2.0 * length / width)))
+        step = length / n
+        offs = -0.5 * length + step * (np.arange(n) + 0.5)
+        hw = 0.5 * width
+        fp, sp = footprint_points(length, width, 0.1)
+        return Footprint(offs, math.hypot(0.5 * step, hw), min(hw, 0.5 * step),
+                         math.hypot(0.5 * step, max(hw - margin, 0.0)), np.ascontiguousarray(fp),
+                         math.sqrt(margin * margin + 0.25 * sp * sp), float(margin),
+                         math.hypot(0.5 * length, hw))
+
+
+# ----------------------------------------------------------------------------- numba kernels
+
+
+@njit(cache=True)
+def _lookup(flat, g, px, py):
+    """Lower bound on the clearance of a point (as ClearanceField.lookup_xy); g = x0, y0, cell, nx, ny."""
+    cell = g[2]
+    nx = int(g[3])
+    ny = int(g[4])
+    fx = (px - g[0]) / cell
+    fy = (py - g[1]) / cell
+    ci = int(math.floor(fx))
+    ri = int(math.floor(fy))
+    ci = 0 if ci < 0 else (nx - 1 if ci > nx - 1 else ci)
+    ri = 0 if ri < 0 else (ny - 1 if ri > ny - 1 else ri)
+    dx = fx - ci - 0.5
+    dy = fy - ri - 0.5
+    return flat[ri * nx + ci] - math.sqrt(dx * dx + dy * dy) * cell
+
+
+@njit(cache=True)
+def _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th):
+    """(free, lb): whether the rectangle keeps ``margin`` (by lower bounds), and its axis-disc bound."""
+    c = math.cos(th)
+    s = math.sin(th)
+    D = 1e18
+    for k in range(offs.shape[0]):
+        d = _lookup(flat, g, x + c * offs[k], y + s * offs[k])
+        if d < D:
+            D = d
+    lb = D - outer
+    if lb >= margin:
+        return True, lb
+    if D - inner + 0.2 < margin or D <= rho:
+        return False, lb
+    for k in range(bnd.shape[0]):
+        bx = bnd[k, 0]
+        by = bnd[k, 1]
+        if _lookup(flat, g, x + c * bx - s * by, y + s * bx + c * by) < bthr:
+            return False, lb
+    return True, max(lb, margin)
+
+
+@njit(cache=True)
+def _in_mask(mask, g, x, y):
+    cell = g[2]
+    ci = int(math.floor((x - g[0]) / cell))
+    ri = int(math.floor((y - g[1]) / cell))
+    if ci < 0 or ri < 0 or ci >= int(g[3]) or ri >= int(g[4]):
+        return False
+    return mask[ri * int(g[3]) + ci] != 0
+
+
+@njit(cache=True)
+def _h_at(h, hg, x, y):
+    ci = int(math.floor((x - hg[0]) / hg[2]))
+    ri = int(math.floor((y - hg[1]) / hg[2]))
+    if ci < 0 or ri < 0 or ci >= int(hg[3]) or ri >= int(hg[4]):
+        return np.inf
+    return h[ri * int(hg[3]) + ci]
+
+
+@njit(cache=True)
+def _dijkstra(free, nx, ny, seeds, cell):
+    """8-connected cost-to-go [m] from the seed cells over the free cells (inf where unreached)."""
+    n = nx * ny
+    dist = np.full(n, np.inf)
+    heap = [(0.0, np.int64(0))]
+    heap.pop()
+    for i in range(seeds.shape[0]):
+        dist[seeds[i]] = 0.0
+        heap.append((0.0, np.int64(seeds[i])))
+    heapq.heapify(heap)
+    diag = math.sqrt(2.0) * cell
+    while len(heap) > 0:
+        d, k = heapq.heappop(heap)
+        if d > dist[k]:
+            continue
+        r = k // nx
+        c = k - r * nx
+        for dr in range(-1, 2):
+            for dc in range(-1, 2):
+                if dr == 0 and dc == 0:
+                    continue
+                rr = r + dr
+                cc = c + dc
+                if rr < 0 or cc < 0 or rr >= ny or cc >= nx:
+                    continue
+                kk = rr * nx + cc
+                if not free[kk]:
+                    continue
+                nd = d + (diag if dr != 0 and dc != 0 else cell)
+                if nd < dist[kk]:
+                    dist[kk] = nd
+                    heapq.heappush(heap, (nd, np.int64(kk)))
+    return dist
+
+
+@njit(cache=True)
+def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mask):
+    """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th)."""
+    offs = fpa[0]
+    outer, inner, rho, bthr, margin = fpa[1][0], fpa[1][1], fpa[1][2], fpa[1][3], fpa[1][4]
+    lbmin = 1e18
+    ex, ey, eth = x, y, th
+    for i in range(1, n_sub + 1):
+        ex, ey, eth = advance(x, y, th, kind, length * i / n_sub, R)
+        ok, lb = _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, ex, ey, eth)
+        if not ok:
+            return False, lbmin, ex, ey, eth
+        if use_mask and not _in_mask(mask, g, ex, ey):
+            return False, lbmin, ex, ey, eth
+        if lb < lbmin:
+            lbmin = lb
+    return True, lbmin, ex, ey, eth
+
+
+@njit(cache=True)
+def _grow(a, n):
+    out = np.empty((n,) + a.shape[1:], a.dtype)
+    out[:a.shape[0]] = a
+    return out
+
+
+@njit(cache=True)
+def _search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, tol, head_tol, R,
+            kappas, dirs, par, lat, max_exp, max_time):
+    """The Hybrid A* loop. par = step, ds, rev_pen, dir_pen, steer_pen, steer_chg_pen, clear_w, clear_reach,
+    h_weight, analytic_every, analytic_near, reverse; lat = x0, y0, cell, nx, ny, bins.
+
+    Returns (status, node, expansions, nodes (M, 6) = x, y, th, g, kappa, dir, parents (M,), curve types, lengths):
+    status 1 = goal by a primitive, 2 = by the analytic curve, 0 = exhausted, -1 = out of time/expansions.
+    """
+    step, ds, rev_pen, dir_pen = par[0], par[1], par[2], par[3]
+    steer_pen, chg_pen, clear_w, clear_reach = par[4], par[5], par[6], par[7]
+    hw_, an_every, an_near, reverse = par[8], int(par[9]), par[10], par[11] > 0.5
+    margin = fpa[1][4]
+    lx0, ly0, lcell, lnx, lny, lbins = lat[0], lat[1], lat[2], int(lat[3]), int(lat[4]), int(lat[5])
+    kmax = 1.0 / R
+    nkey = lnx * lny * lbins
+    best = np.full(nkey, np.inf)
+    closed = np.zeros(nkey, np.uint8)
+    cap = 4096
+    nodes = np.empty((cap, 6))
+    parents = np.empty(cap, np.int64)
+    ctypes = np.zeros(3, np.int64)
+    clens = np.zeros(3)
+    gx, gy, gth = goal[0], goal[1], goal[2]
+    nodes[0, 0], nodes[0, 1], nodes[0, 2] = start[0], start[1], start[2]
+    nodes[0, 3], nodes[0, 4], nodes[0, 5] = 0.0, 0.0, 1.0
+    parents[0] = -1
+    n_nodes = 1
+    heap = [(0.0, np.int64(0), np.int64(0))]
+    counter = 1
+    expansions = 0
+    n_sub = max(1, int(math.ceil(step / ds)))
+    t_start = 0.0
+    with objmode(t_start="float64"):
+        t_start = time.perf_counter()
+    while len(heap) > 0:
+        f, _, k = heapq.heappop(heap)
+        x, y, th = nodes[k, 0], nodes[k, 1], nodes[k, 2]
+        ix = int(math.floor((x - lx0) / lcell))
+        iy = int(math.floor((y - ly0) / lcell))
+        it = int(math.floor(((th % (2 * math.pi)) / (2 * math.pi)) * lbins)) % lbins
+        key = (it * lny + iy) * lnx + ix
+        if closed[key]:
+            continue
+        closed[key] = 1
+        expansions += 1
+        if expansions > max_exp:
+            return -1, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+        if max_time > 0.0 and expansions % 512 == 0:
+            now = 0.0
+            with objmode(now="float64"):
+                now = time.perf_counter()
+            if now - t_start > max_time:
+                return -1, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+        gk = nodes[k, 3]
+        # analytic expansion
+        dgoal = math.hypot(gx - x, gy - y)
+        if expansions % an_every == 0 or dgoal <= an_near:
+            tgt = gth if has_heading else math.atan2(gy - y, gx - x)
+            ok, ty, ln = shortest_curve(x, y, th, gx, gy, tgt, R, reverse)
+            if ok:
+                free = True
+                cx, cy, cth = x, y, th
+                for sgi in range(3):
+                    if ln[sgi] == 0.0:
+                        continue
+                    m = max(1, int(math.ceil(abs(ln[sgi]) / ds)))
+                    free, _, cx, cy, cth = _arc_free(flat, g, fpa, bnd, cx, cy, cth, ty[sgi], ln[sgi], R, m,
+                                                    mask, use_mask)
+                    if not free:
+                        break
+                if free:
+                    ctypes[:] = ty
+                    clens[:] = ln
+                    return 2, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+        kprev = nodes[k, 4]
+        dprev = nodes[k, 5]
+        for di in range(dirs.shape[0]):
+            d = dirs[di]
+            if d < 0 and not reverse:
+                continue
+            for ki in range(kappas.shape[0]):
+                kap = kappas[ki]
+                if abs(kap) < 1e-12:
+                    kind = 0
+                    Rk = R
+                else:
+                    kind = 1 if kap > 0 else -1
+                    Rk = 1.0 / abs(kap)
+                ok, lbmin, nx_, ny_, nth = _arc_free(flat, g, fpa, bnd, x, y, th, kind, d * step, Rk, n_sub,
+                                                     mask, use_mask)
+                if not ok:
+                    continue
+                jx = int(math.floor((nx_ - lx0) / lcell))
+                jy = int(math.floor((ny_ - ly0) / lcell))
+                if jx < 0 or jy < 0 or jx >= lnx or jy >= lny:
+                    continue
+                jt = int(math.floor(((nth % (2 * math.pi)) / (2 * math.pi)) * lbins)) % lbins
+                nkey_ = (jt * lny + jy) * lnx + jx
+                if closed[nkey_]:
+                    continue
+                hv = _h_at(h, hg, nx_, ny_)
+                if not math.isfinite(hv):
+                    continue
+                cost = step * (rev_pen if d < 0 else 1.0)
+                cost += step * steer_pen * abs(kap) / kmax + step * chg_pen * abs(kap - kprev) / kmax
+                if d != dprev and k != 0:
+                    cost += dir_pen
+                if clear_w > 0.0:
+                    room = lbmin - margin
+                    if clear_reach > 0.0 and room < clear_reach:
+                        cost += step * clear_w * (1.0 - max(room, 0.0) / clear_reach)
+                    elif clear_reach <= 0.0 and room <= 0.0:
+                        cost += step * clear_w
+                gn = gk + cost
+                if gn >= best[nkey_] - 1e-9:
+                    continue
+                best[nkey_] = gn
+                if n_nodes >= nodes.shape[0]:
+                    nodes = _grow(nodes, 2 * nodes.shape[0])
+                    parents = _grow(parents, 2 * parents.shape[0])
+                j = n_nodes
+                n_nodes += 1
+                nodes[j, 0], nodes[j, 1], nodes[j, 2] = nx_, ny_, nth
+                nodes[j, 3], nodes[j, 4], nodes[j, 5] = gn, kap, d
+                parents[j] = k
+                dg = math.hypot(gx - nx_, gy - ny_)
+                if dg <= tol:
+                    if not has_heading or abs((nth - gth + math.pi) % (2 * math.pi) - math.pi) <= head_tol:
+                        return 1, j, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+                eu = dg - tol if dg > tol else 0.0
+                heapq.heappush(heap, (gn + hw_ * max(hv, eu), np.int64(counter), np.int64(j)))
+                counter += 1
+    return 0, 0, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+
+
+# ----------------------------------------------------------------------------- Python side
+
+
+def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearance_m: float, cell_m: float,
+                    goal_tolerance_m: float, corridor: np.ndarray | None = None) -> tuple[GridSpec, np.ndarray]:
+    """The 2D heuristic: Dijkstra cost-to-go [m] to the goal disc on a coarse grid, ``(ny, nx)``, inf unreached.
+
+    A coarse cell is blocked only when no point of it can have clearance ``clearance_m``
+    (its centre's field value plus the lookup slack and its half diagonal falls short),
+    or (with a corridor mask over the fine grid) when none of its fine cells is in the corridor.
+    """
+    f = field.spec
+    spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)
+    xs, ys = spec.centres()
+    gx, gy = np.meshgrid(xs, ys)
+    up = field.lookup_xy(gx, gy) + _LOOKUP_SLACK_M + math.sqrt(0.5) * cell_m
+    free = up >= clearance_m
+    if corridor is not None:
+        rows = np.clip(((np.arange(f.ny) + 0.5) * f.cell // cell_m).astype(int), 0, spec.ny - 1)
+        cols = np.clip(((np.arange(f.nx) + 0.5) * f.cell // cell_m).astype(int), 0, spec.nx - 1)
+        any_in = np.zeros(spec.shape, bool)
+        rr, cc = np.nonzero(corridor)
+        any_in[rows[rr], cols[cc]] = True
+        free &= any_in
+    near = np.hypot(gx - goal_xy[0], gy - goal_xy[1]) <= max(goal_tolerance_m, 0.5 * cell_m)
+    seeds = np.flatnonzero((near & free).ravel())
+    if len(seeds) == 0:   # the goal cell itself, so the heuristic exists
+        rc = spec.to_cell(np.asarray(goal_xy, float))
+        if not spec.inside(rc):
+            return spec, np.full(spec.shape, np.inf)
+        seeds = np.array([rc[0] * spec.nx + rc[1]])
+        free.ravel()[seeds] = True
+    d = _dijkstra(free.ravel(), spec.nx, spec.ny, seeds.astype(np.int64), float(cell_m))
+    return spec, d.reshape(spec.shape)
+
+
+def corridor_mask(field: ClearanceField, corridor) -> np.ndarray | None:
+    """A boolean mask over the field's grid from ``corridor``: None, a ``(ny, nx)`` bool array, or
+    ``(points (K, 2), max_distance_m)`` -- the cells within that distance of the polyline through the points."""
+    if corridor is None:
+        return None
+    s = field.spec
+    if isinstance(corridor, np.ndarray) and corridor.dtype == bool:
+        if corridor.shape != s.shape:
+            raise InputError(f"corridor mask of shape {corridor.shape} does not match the field's {s.shape}")
+        return corridor
+    try:
+        pts, reach = corridor
+        pts = np.asarray(pts, float).reshape(-1, 2)
+        reach = float(reach)
+    except (TypeError, ValueError):
+        raise InputError("corridor: a boolean mask over the field or (points (K, 2), max_distance_m)") from None
+    from scipy.ndimage import distance_transform_edt
+    dense = [pts[:1]]
+    for a, b in zip(pts[:-1], pts[1:]):
+        n = max(1, int(math.ceil(np.hypot(*(b - a)) / (0.5 * s.cell))))
+        dense.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
+    dense = np.concatenate(dense)
+    rc = s.to_cell(dense)
+    rc = rc[s.inside(rc)]
+    seed = np.ones(s.shape, bool)
+    seed[rc[:, 0], rc[:, 1]] = False
+    if seed.all():
+        return np.zeros(s.shape, bool)
+    return distance_transform_edt(seed) * s.cell <= reach + 0.5 * s.cell
+
+
+def guide_cost_to_go(spec: GridSpec, guide: np.ndarray) -> np.ndarray:
+    """Along-guide distance to its end plus the distance to the guide, at every cell centre ``(ny, nx)`` [m]."""
+    g = np.asarray(guide, float).reshape(-1, 2)
+    xs, ys = spec.centres()
+    gx, gy = np.meshgrid(xs, ys)
+    p = np.stack([gx.ravel(), gy.ravel()], -1)
+    if len(g) == 1:
+        return np.hypot(p[:, 0] - g[0, 0], p[:, 1] - g[0, 1]).reshape(spec.shape)
+    a, b = g[:-1], g[1:]
+    seg = b - a
+    L = np.hypot(seg[:, 0], seg[:, 1])
+    rest = np.concatenate([np.cumsum(L[::-1])[::-1][1:], [0.0]])    # length after each segment's end
+    best = np.full(len(p), np.inf)
+    for i in range(len(a)):
+        if L[i] < 1e-12:
+            continue
+        t = np.clip(((p - a[i]) @ seg[i]) / (L[i] * L[i]), 0.0, 1.0)
+        q = a[i] + t[:, None] * seg[i]
+        val = np.hypot(*(p - q).T) + (1.0 - t) * L[i] + rest[i]
+        np.minimum(best, val, out=best)
+    return best.reshape(spec.shape)
+
+
+def _sample_path(nodes: np.ndarray, parents: np.ndarray, end: int, ctypes: np.ndarray, clens: np.ndarray,
+                 analytic: bool, step: float, ds: float, R: float) -> tuple[np.ndarray, np.ndarray]:
+    chain = []
+    k = end
+    while k >= 0:
+        chain.append(k)
+        k = int(parents[k])
+    chain.reverse()
+    poses = [tuple(nodes[chain[0], :3])]
+    dirs = [1.0]
+    n_sub = max(1, int(math.ceil(step / ds)))
+
+    def add(kind: int, length: float, r: float, m: int) -> None:
+        x, y, th = poses[-1]
+        for i in range(1, m + 1):
+            poses.append(advance(x, y, th, kind, length * i / m, r))
+            dirs.append(1.0 if length >= 0 else -1.0)
+
+    for j in chain[1:]:
+        kap, d = nodes[j, 4], nodes[j, 5]
+        kind = 0 if abs(kap) < 1e-12 else (1 if kap > 0 else -1)
+        add(kind, d * step, R if kind == 0 else 1.0 / abs(kap), n_sub)
+    if analytic:
+        for kind, ln in zip(ctypes, clens):
+            if ln != 0.0:
+                add(int(kind), float(ln), R, max(1, int(math.ceil(abs(ln) / ds))))
+    P = np.asarray(poses, float)
+    D = np.asarray(dirs, float)
+    if len(D) > 1:
+        D[0] = D[1]
+    return P, D
+
+
+def path_clearance(field: ClearanceField, poses: np.ndarray, length_m: float, width_m: float,
+                   obstacles: ShapeSet | None) -> np.ndarray:
+    """Clearance [m] of the rectangle at each pose ``(N,)``: exact to the obstacles (``rect_distance``),
+    and the road-edge field (``field.edge``, or the whole field without obstacles) at the boundary points."""
+    fp, sp = footprint_points(length_m, width_m, 0.1)
+    base = field.edge if (obstacles is not None and field.edge is not None) else field.dist
+    flat = base.reshape(-1)
+    s = field.spec
+    c = np.cos(poses[:, 2])[:, None]
+    sn = np.sin(poses[:, 2])[:, None]
+    px = poses[:, 0, None] + c * fp[:, 0] - sn * fp[:, 1]
+    py = poses[:, 1, None] + sn * fp[:, 0] + c * fp[:, 1]
+    fx, fy = (px - s.x0) / s.cell, (py - s.y0) / s.cell
+    ci = np.clip(np.floor(fx).astype(int), 0, s.nx - 1)
+    ri = np.clip(np.floor(fy).astype(int), 0, s.ny - 1)
+    m = (flat[ri * s.nx + ci] - np.hypot(fx - ci - 0.5, fy - ri - 0.5) * s.cell).min(axis=1)
+    edge = np.where(m > 0.0, np.sqrt(np.maximum(m * m - 0.25 * sp * sp, 0.0)), m)
+    if obstacles is None or obstacles.n == 0:
+        return edge
+    out = edge.copy()
+    reach = math.hypot(0.5 * length_m, 0.5 * width_m) + field.cap_m
+    for i0 in range(0, len(poses), 256):
+        P = poses[i0:i0 + 256]
+        lo, hi = P[:, :2].min(axis=0), P[:, :2].max(axis=0)
+        mid = 0.5 * (lo + hi)
+        near = obstacles.near(mid, reach + 0.5 * float(np.hypot(*(hi - lo))))
+        if near.any():
+            d = obstacles.subset(near).rect_distance(P, length_m, width_m).min(axis=1)
+            out[i0:i0 + 256] = np.minimum(out[i0:i0 + 256], d)
+    return out
+
+
+def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
+                 goal: tuple[float, float] | tuple[float, float, float], length_m: float, width_m: float,
+                 veh: VehicleConfig, cfg: HybridConfig, obstacles: ShapeSet | None = None,
+                 margin_m: float | None = None, reverse: bool | None = None, goal_tolerance_m: float = 2.0,
+                 corridor=None, guide: np.ndarray | None = None, max_time_s: float | None = None) -> HybridPath:
+    """A drivable path of the rectangle ``length_m x width_m`` from ``start`` (x, y, yaw) to ``goal``.
+
+    ``goal`` (x, y): reached when the centre is within ``goal_tolerance_m``; (x, y, yaw): the
+    analytic curve ends in that pose, a primitive within the tolerance and
+    ``cfg.goal_heading_tol_rad``. ``margin_m`` (default ``cfg.margin_m``): the clearance kept
+    everywhere; ``reverse`` (default ``cfg.reverse``). ``corridor``: a bool mask over the
+    field's grid, or ``(points (K, 2), max_distance_m)``; no pose leaves it. ``guide`` ``(K, 2)``: a
+    polyline whose along-distance to its end (plus the distance to it) joins the heuristic.
+    ``obstacles``: the field's static obstacles, for the exact clearance of the result.
+    Raises :class:`~sumo_acodwa.errors.NoPathError` when no path is found.
+    """
+    t0 = time.perf_counter()
+    margin = cfg.margin_m if margin_m is None else float(margin_m)
+    rev = cfg.reverse if reverse is None else bool(reverse)
+    limit = max_time_s if max_time_s is not None else cfg.max_time_s
+    if margin < 0 or goal_tolerance_m < 0 or length_m <= 0 or width_m <= 0:
+        raise InputError("hybrid_astar: margin, goal tolerance and the footprint must not be negative")
+    sx, sy, syaw = (float(v) for v in start)
+    has_heading = len(goal) == 3
+    gx, gy = float(goal[0]), float(goal[1])
+    gth = float(goal[2]) if has_heading else 0.0
+    R = turning_radius(veh)
+    fpr = Footprint.of(length_m, width_m, margin)
+    flat = np.ascontiguousarray(field.dist.reshape(-1))
+    s = field.spec
+    g = np.array([s.x0, s.y0, s.cell, s.nx, s.ny], float)
+    fpa = (fpr.offs, np.array([fpr.outer, fpr.inner, fpr.rho, fpr.boundary_thr, fpr.margin]))
+    mask = corridor_mask(field, corridor)
+    use_mask = mask is not None
+    mflat = np.ascontiguousarray(mask.reshape(-1).astype(np.uint8)) if use_mask else np.zeros(1, np.uint8)
+    ok, lb0 = _pose_free(flat, g, fpr.offs, fpr.outer, fpr.inner, fpr.rho, fpr.boundary, fpr.boundary_thr,
+                         margin, sx, sy, syaw)
+    if not ok:
+        raise NoPathError((sx, sy), (gx, gy), f"the start pose keeps less than the margin {margin:.2f} m")
+    if math.hypot(gx - sx, gy - sy) <= goal_tolerance_m and (
+            not has_heading or abs((syaw - gth + math.pi) % (2 * math.pi) - math.pi) <= cfg.goal_heading_tol_rad):
+        here = np.array([[sx, sy, syaw]])
+        mc = float(path_clearance(field, here, length_m, width_m, obstacles)[0])
+        return HybridPath(here, np.ones(1), 0.0, mc, 0, time.perf_counter() - t0)
+    hspec, h = cost_to_go_grid(field, (gx, gy), 0.5 * width_m + margin, cfg.heuristic_cell_m,
+                               goal_tolerance_m, mask)
+    if guide is not None:
+        h = np.where(np.isfinite(h), np.maximum(h, guide_cost_to_go(hspec, guide)), h)
+    hg = np.array([hspec.x0, hspec.y0, hspec.cell, hspec.nx, hspec.ny], float)
+    rc = hspec.to_cell(np.array([sx, sy]))
+    if not hspec.inside(rc) or not np.isfinite(h[rc[0], rc[1]]):
+        raise NoPathError((sx, sy), (gx, gy), f"no corridor {width_m / 2 + margin:.2f} m either side of the "
+                          "centre reaches the goal")
+    n = cfg.steer_samples
+    kappas = np.linspace(-1.0 / R, 1.0 / R, n)
+    if n % 2 == 1:
+        kappas[n // 2] = 0.0
+    kappas = kappas[np.argsort(np.abs(kappas), kind="stable")]
+    ds = cfg.sample_spacing_m / (1.0 + fpr.half_diag / R)
+    par = np.array([cfg.step_m, ds, cfg.reverse_penalty, cfg.direction_change_penalty_m, cfg.steer_penalty,
+                    cfg.steer_change_penalty, cfg.clearance_weight, cfg.clearance_reach_m, cfg.heuristic_weight,
+                    cfg.analytic_every, cfg.analytic_near_m, 1.0 if rev else 0.0])
+    lat_spec = GridSpec.covering(s.x0, s.y0, s.x0 + s.nx * s.cell, s.y0 + s.ny * s.cell, cfg.xy_cell_m)
+    lat = np.array([lat_spec.x0, lat_spec.y0, lat_spec.cell, lat_spec.nx, lat_spec.ny, cfg.heading_bins], float)
+    status, end, expansions, nodes, parents, ctypes, clens = _search(
+        flat, g, fpa, np.ascontiguousarray(fpr.boundary), mflat, use_mask, np.ascontiguousarray(h.reshape(-1)),
+        hg, np.array([sx, sy, syaw]), np.array([gx, gy, gth]), has_heading, float(goal_tolerance_m),
+        cfg.goal_heading_tol_rad, R, kappas, np.array([1.0, -1.0]), par, lat, cfg.max_expansions,
+        float(limit or 0.0))
+    if status <= 0:
+        why = "search space exhausted" if status == 0 else "expansion or time limit reached"
+        raise NoPathError((sx, sy), (gx, gy), f"hybrid A* ({why} after {expansions} expansions, "
+                          f"margin {margin:.2f} m, reverse {'on' if rev else 'off'})")
+    poses, dirs = _sample_path(nodes, parents, int(end), ctypes, clens, status == 2, cfg.step_m, ds, R)
+    clear = path_clearance(field, poses, length_m, width_m, obstacles)
+    mc = float(clear.min())
+    if mc < margin - 1e-6:   # the search's bounds are lower bounds: this is a bug, not a user error
+        raise RuntimeError(f"hybrid A* path keeps only {mc:.3f} m < margin {margin:.3f} m")
+    steps = np.hypot(*np.diff(poses[:, :2], axis=0).T)
+    return HybridPath(poses, dirs, float(steps.sum()), mc, int(expansions), time.perf_counter() - t0)
