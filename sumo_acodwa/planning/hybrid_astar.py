@@ -123,10 +123,110 @@ def _lookup(flat, g, px, py):
     dy = fy - ri - 0.5
     return flat[ri * nx + ci] - math.sqrt(dx * dx + dy * dy) * cell
 
+@njit(cache=True)
+def _seg_dist(px, py, ax, ay, bx, by):
+    ex = bx - ax
+    ey = by - ay
+    L2 = ex * ex + ey * ey
+    t = 0.0 if L2 < 1e-18 else ((px - ax) * ex + (py - ay) * ey) / L2
+    t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
+    dx = px - ax - t * ex
+    dy = py - ay - t * ey
+    return math.sqrt(dx * dx + dy * dy)
+
 
 @njit(cache=True)
-def _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th):
-    """(free, lb): whether the rectangle keeps ``margin`` (by lower bounds), and its axis-disc bound."""
+def _rect_part_dist(rc, c, s, pv, nv):
+    """Exact distance between a rectangle (corners rc (4, 2), axes cos/sin) and a convex part (pv[:nv]); 0 on overlap."""
+    sep = False
+    for a in range(2 + nv):
+        if a == 0:
+            nx_, ny_ = c, s
+        elif a == 1:
+            nx_, ny_ = -s, c
+        else:
+            i = a - 2
+            j = (i + 1) % nv
+            ex = pv[j, 0] - pv[i, 0]
+            ey = pv[j, 1] - pv[i, 1]
+            ln = math.sqrt(ex * ex + ey * ey)
+            if ln < 1e-9:
+                continue
+            nx_, ny_ = ey / ln, -ex / ln
+        rmin, rmax = 1e18, -1e18
+        for k in range(4):
+            v = rc[k, 0] * nx_ + rc[k, 1] * ny_
+            rmin = min(rmin, v)
+            rmax = max(rmax, v)
+        pmin, pmax = 1e18, -1e18
+        for k in range(nv):
+            v = pv[k, 0] * nx_ + pv[k, 1] * ny_
+            pmin = min(pmin, v)
+            pmax = max(pmax, v)
+        if pmax <= rmin or pmin >= rmax:
+            sep = True
+            break
+    if not sep:
+        return 0.0
+    d = 1e18
+    for k in range(4):
+        for i in range(nv):
+            j = (i + 1) % nv
+            d = min(d, _seg_dist(rc[k, 0], rc[k, 1], pv[i, 0], pv[i, 1], pv[j, 0], pv[j, 1]))
+    for i in range(nv):
+        for k in range(4):
+            kk = (k + 1) % 4
+            d = min(d, _seg_dist(pv[i, 0], pv[i, 1], rc[k, 0], rc[k, 1], rc[kk, 0], rc[kk, 1]))
+    return d
+
+
+@njit(cache=True)
+def _exact_clear(ex, x, y, th, hl, hw, margin):
+    """Whether the rectangle keeps ``margin`` from every obstacle part and disc, exactly (bucket grid ``ex``)."""
+    verts, nverts, discs, bg, bstart, bitems = ex
+    c = math.cos(th)
+    s = math.sin(th)
+    rc = np.empty((4, 2))
+    for k in range(4):
+        a = hl if (k == 0 or k == 3) else -hl
+        b = hw if k < 2 else -hw
+        rc[k, 0] = x + c * a - s * b
+        rc[k, 1] = y + s * a + c * b
+    ext = abs(c) * hl + abs(s) * hw + margin
+    eyt = abs(s) * hl + abs(c) * hw + margin
+    nbx = int(bg[3])
+    nby = int(bg[4])
+    c0 = max(0, int(math.floor((x - ext - bg[0]) / bg[2])))
+    c1 = min(nbx - 1, int(math.floor((x + ext - bg[0]) / bg[2])))
+    r0 = max(0, int(math.floor((y - eyt - bg[1]) / bg[2])))
+    r1 = min(nby - 1, int(math.floor((y + eyt - bg[1]) / bg[2])))
+    for r in range(r0, r1 + 1):
+        for cc in range(c0, c1 + 1):
+            b = r * nbx + cc
+            for q in range(bstart[b], bstart[b + 1]):
+                item = bitems[q]
+                if item >= 0:
+                    if _rect_part_dist(rc, c, s, verts[item], nverts[item]) < margin:
+                        return False
+                else:
+                    dd = discs[-item - 1]
+                    dx = dd[0] - x
+                    dy = dd[1] - y
+                    lx = abs(c * dx + s * dy) - hl
+                    ly = abs(-s * dx + c * dy) - hw
+                    out = math.hypot(max(lx, 0.0), max(ly, 0.0)) + min(max(lx, ly), 0.0)
+                    if out - dd[2] < margin:
+                        return False
+    return True
+
+
+@njit(cache=True)
+def _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th, use_exact, eflat, ex, hl, hw):
+    """(free, lb): whether the rectangle keeps ``margin``, and its axis-disc bound ``lb``.
+
+    With ``use_exact`` the ambiguous band is decided by the road-edge field ``eflat`` (bounds, as
+    below) and exact geometry against the obstacles; else by the boundary points on ``flat``.
+    """
     c = math.cos(th)
     s = math.sin(th)
     D = 1e18
@@ -137,7 +237,24 @@ def _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th):
     lb = D - outer
     if lb >= margin:
         return True, lb
-    if D - inner + 0.2 < margin or D <= rho:
+    if D - inner + 0.2 < margin:
+        return False, lb
+    if use_exact:
+        De = 1e18
+        for k in range(offs.shape[0]):
+            De = min(De, _lookup(eflat, g, x + c * offs[k], y + s * offs[k]))
+        if De - outer < margin:
+            if De <= rho:
+                return False, lb
+            for k in range(bnd.shape[0]):
+                bx = bnd[k, 0]
+                by = bnd[k, 1]
+                if _lookup(eflat, g, x + c * bx - s * by, y + s * bx + c * by) < bthr:
+                    return False, lb
+        if not _exact_clear(ex, x, y, th, hl, hw, margin):
+            return False, lb
+        return True, max(lb, margin)
+    if D <= rho:
         return False, lb
     for k in range(bnd.shape[0]):
         bx = bnd[k, 0]
@@ -203,15 +320,18 @@ def _dijkstra(free, nx, ny, seeds, cell):
 
 
 @njit(cache=True)
-def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mask):
+def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mask, xb):
     """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th)."""
     offs = fpa[0]
     outer, inner, rho, bthr, margin = fpa[1][0], fpa[1][1], fpa[1][2], fpa[1][3], fpa[1][4]
+    hl, hw = fpa[1][5], fpa[1][6]
+    use_exact, eflat, ex_ = xb
     lbmin = 1e18
     ex, ey, eth = x, y, th
     for i in range(1, n_sub + 1):
         ex, ey, eth = advance(x, y, th, kind, length * i / n_sub, R)
-        ok, lb = _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, ex, ey, eth)
+        ok, lb = _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, ex, ey, eth,
+                            use_exact, eflat, ex_, hl, hw)
         if not ok:
             return False, lbmin, ex, ey, eth
         if use_mask and not _in_mask(mask, g, ex, ey):
@@ -230,7 +350,7 @@ def _grow(a, n):
 
 @njit(cache=True)
 def _search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, tol, head_tol, R,
-            kappas, dirs, par, lat, max_exp, max_time):
+            kappas, dirs, par, lat, max_exp, max_time, xb):
     """The Hybrid A* loop. par = step, ds, rev_pen, dir_pen, steer_pen, steer_chg_pen, clear_w, clear_reach,
     h_weight, analytic_every, analytic_near, reverse; lat = x0, y0, cell, nx, ny, bins.
 
@@ -296,7 +416,7 @@ def _search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, 
                         continue
                     m = max(1, int(math.ceil(abs(ln[sgi]) / ds)))
                     free, _, cx, cy, cth = _arc_free(flat, g, fpa, bnd, cx, cy, cth, ty[sgi], ln[sgi], R, m,
-                                                    mask, use_mask)
+                                                    mask, use_mask, xb)
                     if not free:
                         break
                 if free:
@@ -318,7 +438,7 @@ def _search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, 
                     kind = 1 if kap > 0 else -1
                     Rk = 1.0 / abs(kap)
                 ok, lbmin, nx_, ny_, nth = _arc_free(flat, g, fpa, bnd, x, y, th, kind, d * step, Rk, n_sub,
-                                                     mask, use_mask)
+                                                     mask, use_mask, xb)
                 if not ok:
                     continue
                 jx = int(math.floor((nx_ - lx0) / lcell))
@@ -519,6 +639,41 @@ def path_clearance(field: ClearanceField, poses: np.ndarray, length_m: float, wi
     return out
 
 
+def exact_buckets(field: ClearanceField, obstacles: ShapeSet | None, bucket_m: float = 2.0) -> tuple:
+    """The static obstacles' convex parts and discs in a bucket grid over the field, for ``_exact_clear``.
+
+    Returns ``(verts (P, V, 2), nverts (P,), discs (D, 3), grid (5,), bucket starts, items)``; an item
+    ``>= 0`` is a part, ``< 0`` the disc ``-item - 1``.
+    """
+    s = field.spec
+    nbx = max(1, int(math.ceil(s.nx * s.cell / bucket_m)))
+    nby = max(1, int(math.ceil(s.ny * s.cell / bucket_m)))
+    bg = np.array([s.x0, s.y0, bucket_m, nbx, nby], float)
+    if obstacles is None or obstacles.n == 0:
+        return (np.zeros((0, 3, 2)), np.zeros(0, np.int64), np.zeros((0, 3)), bg,
+                np.zeros(nbx * nby + 1, np.int64), np.zeros(0, np.int64))
+    verts = np.ascontiguousarray(obstacles.verts, float)
+    discs = np.ascontiguousarray(np.column_stack([obstacles.disc_c, obstacles.disc_r]).reshape(-1, 3), float)
+    lo = np.concatenate([verts.min(axis=1), discs[:, :2] - discs[:, 2:]]) if len(verts) else discs[:, :2] - discs[:, 2:]
+    hi = np.concatenate([verts.max(axis=1), discs[:, :2] + discs[:, 2:]]) if len(verts) else discs[:, :2] + discs[:, 2:]
+    ids = np.concatenate([np.arange(len(verts)), -np.arange(len(discs)) - 1]).astype(np.int64)
+    c0 = np.clip(np.floor((lo[:, 0] - s.x0) / bucket_m).astype(int), 0, nbx - 1)
+    c1 = np.clip(np.floor((hi[:, 0] - s.x0) / bucket_m).astype(int), 0, nbx - 1)
+    r0 = np.clip(np.floor((lo[:, 1] - s.y0) / bucket_m).astype(int), 0, nby - 1)
+    r1 = np.clip(np.floor((hi[:, 1] - s.y0) / bucket_m).astype(int), 0, nby - 1)
+    keys, items = [], []
+    for i in range(len(ids)):
+        rr, cc = np.meshgrid(np.arange(r0[i], r1[i] + 1), np.arange(c0[i], c1[i] + 1), indexing="ij")
+        keys.append((rr * nbx + cc).ravel())
+        items.append(np.full(rr.size, ids[i]))
+    k = np.concatenate(keys)
+    it = np.concatenate(items)
+    order = np.argsort(k, kind="stable")
+    k, it = k[order], it[order]
+    start = np.searchsorted(k, np.arange(nbx * nby + 1)).astype(np.int64)
+    return (verts, np.full(len(verts), verts.shape[1], np.int64), discs, bg, start, it.astype(np.int64))
+
+
 def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
                  goal: tuple[float, float] | tuple[float, float, float], length_m: float, width_m: float,
                  veh: VehicleConfig, cfg: HybridConfig, obstacles: ShapeSet | None = None,
@@ -550,12 +705,17 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     flat = np.ascontiguousarray(field.dist.reshape(-1))
     s = field.spec
     g = np.array([s.x0, s.y0, s.cell, s.nx, s.ny], float)
-    fpa = (fpr.offs, np.array([fpr.outer, fpr.inner, fpr.rho, fpr.boundary_thr, fpr.margin]))
+    fpa = (fpr.offs, np.array([fpr.outer, fpr.inner, fpr.rho, fpr.boundary_thr, fpr.margin,
+                               0.5 * length_m, 0.5 * width_m]))
+    use_exact = obstacles is not None and field.edge is not None
+    eflat = np.ascontiguousarray(field.edge.reshape(-1)) if use_exact else flat
+    ex = exact_buckets(field, obstacles if use_exact else None)
+    xb = (use_exact, eflat, ex)
     mask = corridor_mask(field, corridor)
     use_mask = mask is not None
     mflat = np.ascontiguousarray(mask.reshape(-1).astype(np.uint8)) if use_mask else np.zeros(1, np.uint8)
     ok, lb0 = _pose_free(flat, g, fpr.offs, fpr.outer, fpr.inner, fpr.rho, fpr.boundary, fpr.boundary_thr,
-                         margin, sx, sy, syaw)
+                         margin, sx, sy, syaw, use_exact, eflat, ex, 0.5 * length_m, 0.5 * width_m)
     if not ok:
         raise NoPathError((sx, sy), (gx, gy), f"the start pose keeps less than the margin {margin:.2f} m")
     if math.hypot(gx - sx, gy - sy) <= goal_tolerance_m and (
@@ -587,7 +747,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
         flat, g, fpa, np.ascontiguousarray(fpr.boundary), mflat, use_mask, np.ascontiguousarray(h.reshape(-1)),
         hg, np.array([sx, sy, syaw]), np.array([gx, gy, gth]), has_heading, float(goal_tolerance_m),
         cfg.goal_heading_tol_rad, R, kappas, np.array([1.0, -1.0]), par, lat, cfg.max_expansions,
-        float(limit or 0.0))
+        float(limit or 0.0), xb)
     if status <= 0:
         why = "search space exhausted" if status == 0 else "expansion or time limit reached"
         raise NoPathError((sx, sy), (gx, gy), f"hybrid A* ({why} after {expansions} expansions, "
