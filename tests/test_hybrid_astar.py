@@ -1,0 +1,168 @@
+"""Hybrid A* (planning/hybrid_astar.py) and the passage classifier, on constructed fields."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from sumo_acodwa.config import Config, HybridConfig
+from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
+from sumo_acodwa.kinematic import random_field
+from sumo_acodwa.planning.analytic import advance, shortest_curve
+from sumo_acodwa.planning.grid import ClearanceField
+from sumo_acodwa.planning.hybrid_astar import hybrid_astar, turning_radius
+from sumo_acodwa.planning.passage import classify_passage
+
+CFG = Config()
+VEH = CFG.vehicle
+L, W = 4.5, 1.8
+
+
+def wall_field(gap: float, yc: float = 1.3):
+    """A 60 x 12 m road with a 1 m thick wall across it at x = 30, one gap of ``gap`` m centred at ``yc``."""
+    area = DrivableArea.box(0, -6, 60, 6)
+    lo, hi = yc - gap / 2, yc + gap / 2
+    walls = ShapeSet.from_shapes([Rect(30, (-6 + lo) / 2 - 1, 0, 1.0, lo + 6 + 2),
+                                  Rect(30, (hi + 6) / 2 + 1, 0, 1.0, 6 - hi + 2)])
+    return area, walls
+
+
+def build(area, static, cap=3.0):
+    return ClearanceField.build(area, static, 0.1, cap)
+
+
+def exact_clearance(path, static, area):
+    """Independent check: SAT overlap and exact distance to every obstacle at every pose, and the
+    footprint's corners on the drivable area."""
+    d = static.rect_distance(path.poses, L, W).min(axis=1)
+    over = static.rect_overlaps(path.poses, L, W).any(axis=1)
+    c, s = np.cos(path.poses[:, 2]), np.sin(path.poses[:, 2])
+    corners = np.concatenate([np.stack([path.poses[:, 0] + c * a - s * b, path.poses[:, 1] + s * a + c * b], -1)
+                              for a in (L / 2, -L / 2) for b in (W / 2, -W / 2)])
+    return d, over, area.contains(corners)
+
+
+def curvature(poses):
+    """|heading change| / chord between consecutive poses [1/m]."""
+    ds = np.hypot(*np.diff(poses[:, :2], axis=0).T)
+    dth = np.abs((np.diff(poses[:, 2]) + np.pi) % (2 * np.pi) - np.pi)
+    ok = ds > 1e-9
+    return dth[ok] / ds[ok]
+
+
+def test_turning_radius_default_is_a_passenger_cars():
+    assert VEH.max_steer_rad == 0.5
+    assert turning_radius(VEH) == pytest.approx(2.7 / math.tan(0.5)) and 4.9 < turning_radius(VEH) < 5.0
+
+
+def test_analytic_curves_end_in_the_goal_and_reverse_is_never_longer():
+    rng = np.random.default_rng(1)
+    for _ in range(200):
+        gx, gy = rng.uniform(-20, 20, 2)
+        gth = rng.uniform(-np.pi, np.pi)
+        for rev in (False, True):
+            ok, types, lens = shortest_curve(1.0, 2.0, 0.3, gx, gy, gth, 4.94, rev)
+            assert ok
+            if not rev:
+                assert (lens >= -1e-12).all()
+                dub = np.abs(lens).sum()
+            x, y, th = 1.0, 2.0, 0.3
+            for k, ln in zip(types, lens):
+                x, y, th = advance(x, y, th, int(k), float(ln), 4.94)
+            assert (x, y) == pytest.approx((gx, gy), abs=1e-5)
+            assert (th - gth + np.pi) % (2 * np.pi) - np.pi == pytest.approx(0.0, abs=1e-5)
+        assert np.abs(lens).sum() <= dub + 1e-9
+
+
+@pytest.mark.parametrize("seed", [0, 3])
+def test_paths_keep_the_margin_by_exact_geometry_and_the_turning_radius(seed):
+    f = random_field(seed, 14, CFG)
+    field = build(f.area, f.static)
+    for margin in (0.2, 0.4):
+        p = hybrid_astar(field, f.start, f.goal, L, W, VEH, CFG.hybrid, f.static, margin_m=margin)
+        d, over, on_road = exact_clearance(p, f.static, f.area)
+        assert not over.any() and d.min() >= margin - 1e-9
+        assert on_road.all()
+        assert p.min_clearance_m >= margin and p.min_clearance_m <= d.min() + 1e-9
+        assert curvature(p.poses).max() <= 1.0 / turning_radius(VEH) + 1e-3
+        assert np.hypot(*np.diff(p.poses[:, :2], axis=0).T).max() <= 0.5
+        assert math.hypot(p.poses[-1, 0] - f.goal[0], p.poses[-1, 1] - f.goal[1]) <= 2.0
+        assert tuple(p.poses[0]) == pytest.approx(f.start)
+        assert (p.direction == 1).all()
+
+
+@pytest.mark.parametrize("margin", [0.2, 0.4])
+def test_one_gap_found_when_the_car_fits_refused_when_not(margin):
+    need = W + 2 * margin
+    area, walls = wall_field(need + 0.12)
+    p = hybrid_astar(build(area, walls), (5, 0, 0), (55, 0), L, W, VEH, CFG.hybrid, walls, margin_m=margin)
+    d, over, _ = exact_clearance(p, walls, area)
+    assert not over.any() and d.min() >= margin
+    crossing = np.abs(p.poses[:, 0] - 30) < 0.5
+    assert crossing.any() and np.abs(p.poses[crossing, 1] - 1.3).max() < 0.06 + 1e-9   # through the gap
+    area, walls = wall_field(need - 0.02)
+    with pytest.raises(NoPathError, match="hybrid A"):
+        hybrid_astar(build(area, walls), (5, 0, 0), (55, 0), L, W, VEH, CFG.hybrid, walls, margin_m=margin)
+
+
+def test_goal_behind_in_a_narrow_dead_end_needs_reverse():
+    """A 6 m wide dead end: no forward U-turn fits (2R + W > 11 m); the goal lies behind the car."""
+    area = DrivableArea.box(0, -3, 30, 3)
+    static = ShapeSet.empty()
+    field = build(area, static)
+    p = hybrid_astar(field, (22, 0, 0), (6, 0), L, W, VEH, CFG.hybrid, static, margin_m=0.2, reverse=True)
+    assert (p.direction == -1).sum() > 0.8 * len(p.direction)
+    assert p.min_clearance_m >= 0.2 and curvature(p.poses).max() <= 1 / turning_radius(VEH) + 1e-3
+    with pytest.raises(NoPathError):
+        hybrid_astar(field, (22, 0, 0), (6, 0), L, W, VEH, CFG.hybrid, static, margin_m=0.2, reverse=False)
+
+
+def test_goal_heading_is_reached_exactly_by_the_analytic_curve():
+    area = DrivableArea.box(0, -20, 60, 20)
+    static = ShapeSet.from_shapes([Rect(25, 0, 0.3, 4.5, 1.8)])
+    p = hybrid_astar(build(area, static), (5, 0, 0), (45, 8, math.pi / 2), L, W, VEH, CFG.hybrid, static)
+    assert tuple(p.poses[-1]) == pytest.approx((45, 8, math.pi / 2), abs=1e-6)
+
+
+def test_classify_passage_comfortable_tight_blocked():
+    kinds = []
+    for gap in (W + 0.8 + 0.2, W + 0.4 + 0.2, W + 0.4 - 0.05):
+        area, walls = wall_field(gap)
+        ps = classify_passage(area, walls, (5, 0, 0), (55, 0))
+        kinds.append(ps.kind)
+        if ps.path is not None:
+            assert ps.path.min_clearance_m >= ps.margin_m
+    assert kinds == ["comfortable", "tight", "blocked"]
+
+
+def test_same_input_same_output():
+    f = random_field(5, 16, CFG)
+    field = build(f.area, f.static)
+    a = hybrid_astar(field, f.start, f.goal, L, W, VEH, CFG.hybrid, f.static)
+    b = hybrid_astar(field, f.start, f.goal, L, W, VEH, CFG.hybrid, f.static)
+    assert np.array_equal(a.poses, b.poses) and a.expansions == b.expansions and a.length_m == b.length_m
+
+
+def test_corridor_restricts_the_search():
+    """Two gaps; a corridor along the far one makes the planner take it."""
+    area = DrivableArea.box(0, -6, 60, 6)
+    walls = ShapeSet.from_shapes([Rect(30, -5.0, 0, 1.0, 2.0), Rect(30, 0.0, 0, 1.0, 2.0), Rect(30, 5.0, 0, 1.0, 2.0)])
+    field = build(area, walls)   # gaps at y = -2.5 and y = 2.5, 3.0 m wide
+    guide = np.array([[5, 0], [20, 2.5], [40, 2.5], [55, 0]])
+    for corridor in ((guide, 2.0), None):
+        p = hybrid_astar(field, (5, 0, 0), (55, 0), L, W, VEH, CFG.hybrid, walls, corridor=corridor, guide=guide)
+        y_at_wall = p.poses[np.argmin(np.abs(p.poses[:, 0] - 30)), 1]
+        assert y_at_wall == pytest.approx(2.5, abs=0.4)
+    with pytest.raises(NoPathError):   # a corridor through the wall itself holds no path
+        hybrid_astar(field, (5, 0, 0), (55, 0), L, W, VEH, CFG.hybrid, walls,
+                     corridor=(np.array([[5, 0], [55, 0]]), 1.0))
+
+
+def test_start_inside_the_margin_is_refused():
+    area = DrivableArea.box(0, -6, 60, 6)
+    static = ShapeSet.from_shapes([Rect(10, 1.2, 0, 4.5, 0.5)])
+    with pytest.raises(NoPathError, match="start pose keeps less"):
+        hybrid_astar(build(area, static), (10, 0, 0), (50, 0), L, W, VEH, HybridConfig(), static, margin_m=0.4)
