@@ -166,3 +166,36 @@ def test_start_inside_the_margin_is_refused():
     static = ShapeSet.from_shapes([Rect(10, 1.2, 0, 4.5, 0.5)])
     with pytest.raises(NoPathError, match="start pose keeps less"):
         hybrid_astar(build(area, static), (10, 0, 0), (50, 0), L, W, VEH, HybridConfig(), static, margin_m=0.4)
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("density,seed", [("dense", 3), ("very_dense", 1)])
+def test_generated_scenario_is_comfortable_and_the_ego_departs_at_its_start(density, seed, tmp_path, capfd):
+    from sumo_acodwa.scenario.files import read_scenario
+    from sumo_acodwa.scenario.generate import generate_scenario
+    from sumo_acodwa.sim import backend as be
+    from sumo_acodwa.sim.cosim import start_pose
+    from sumo_acodwa.sim.scene import Scene, drivable_area
+
+    cfg_path = generate_scenario("corridor", density, seed, tmp_path / "g")
+    scn = read_scenario(cfg_path)
+    b = be.start(["-c", str(scn.cfg), *be.SUMO_DEFAULTS])
+    try:
+        be.step(b)                                   # the ego departs in the first step
+        scene = Scene(b, "ego", drivable_area(str(scn.net)), 60.0)
+        x, y, yaw = scene.ego_pose()
+        start = start_pose(scn, scene)
+        assert (x, y) == pytest.approx(start[:2], abs=0.1) and yaw == pytest.approx(start[2], abs=1e-3)
+        scene.place(*start, 2.78)                    # what the co-simulation does next: no jump
+        be.step(b)
+        for _ in range(5):
+            be.step(b)
+        static = scene.static()
+        goal = tuple(scn.ego.point_param("goal", 2))[:2]
+    finally:
+        b.close()
+    assert "moved by TraCI" not in capfd.readouterr().err
+    ps = classify_passage(scene.area, static, start, goal)   # the field as SUMO placed it
+    assert ps.kind == "comfortable" and ps.path.min_clearance_m >= 0.4
+    d = static.rect_distance(ps.path.poses, L, W).min()
+    assert d >= 0.4

@@ -48,7 +48,8 @@ def classify_passage(area: DrivableArea, static: ShapeSet, start_pose: tuple[flo
 
     Builds the clearance field over the planning bbox (``area_margin_m`` around start and
     goal, cell ``field_cell_m``) unless ``field`` is given, then runs :func:`hybrid_astar` with
-    ``comfortable_m`` and, if that fails, with ``minimum_m``.
+    ``comfortable_m`` and, if that fails, with ``minimum_m`` (not again when they are equal:
+    a caller that only needs "comfortable or not" saves the second search).
     """
     if not 0.0 <= minimum_m <= comfortable_m:
         raise InputError(f"classify_passage: need 0 <= minimum_m ({minimum_m}) <= comfortable_m ({comfortable_m})")
@@ -60,7 +61,9 @@ def classify_passage(area: DrivableArea, static: ShapeSet, start_pose: tuple[flo
         field = passage_field(area, static, (start_pose[0], start_pose[1]), goal_xy, field_cell_m,
                               area_margin_m, cap)
     details = []
-    for kind, margin in (("comfortable", comfortable_m), ("tight", minimum_m)):
+    tries = (("comfortable", comfortable_m),) if minimum_m == comfortable_m else (
+        ("comfortable", comfortable_m), ("tight", minimum_m))
+    for kind, margin in tries:
         try:
             path = hybrid_astar(field, start_pose, goal_xy, length_m, width_m, veh, cfg, obstacles=static,
                                 margin_m=margin, reverse=reverse, goal_tolerance_m=goal_tolerance_m)

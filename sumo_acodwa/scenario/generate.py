@@ -6,8 +6,13 @@ of the network -- with the ego, its ``start`` and ``goal`` params, and a field
 of parked vehicles (parkingArea spaces), stopped vehicles (standing on their
 lane), cones (POIs) and barriers (polygons). The obstacle count follows from
 the density (obstacles per 100 m of field), the placement from the seed.
-Unless ``allow_blocked``, the field is redrawn until A* finds a passage on the
-inflated raster the controller builds. The same arguments give byte-identical
+Unless ``allow_blocked``, the field is redrawn until
+:func:`~sumo_acodwa.planning.passage.classify_passage` finds it "comfortable": a
+kinematic Hybrid A* path of the 4.5 x 1.8 m ego (turning radius 4.94 m, no
+reversing) from the start pose that keeps 0.4 m on every side. The ego departs
+where its ``start`` param puts it (departPos = the front bumper's lane position,
+departPosLat = the start's offset from the lane centre), so SUMO's first step
+and the co-simulation's placement agree. The same arguments give byte-identical
 files (no timestamps, fixed number formatting, the network copied in).
 """
 
@@ -32,6 +37,7 @@ DENSITIES = {"sparse": 6.0, "dense": 14.0, "very_dense": 25.0}   # obstacles per
 CAR_L, CAR_W = 4.5, 1.8
 KIND_P = {"parked": 0.25, "stopped": 0.30, "cone": 0.25, "barrier": 0.20}
 MAX_TRIES = 200
+COMFORTABLE_M = 0.4   # clearance [m] a generated field leaves the ego on every side, without reversing
 
 
 @dataclass(frozen=True)
@@ -205,7 +211,7 @@ def generate_scenario(network: str, density: str | float, seed: int, out_dir: Pa
     """Write a dense-field scenario; return its .sumocfg. Raises NoPathError if no passable draw."""
     import sumolib
 
-    from sumo_acodwa.kinematic import passable
+    from sumo_acodwa.planning.passage import classify_passage
     from sumo_acodwa.sim.scene import drivable_area
 
     net_path, net_name = resolve_network(network)
@@ -223,10 +229,14 @@ def generate_scenario(network: str, density: str | float, seed: int, out_dir: Pa
     n = int(round(per100 * lay.length_m / 100.0))
     rng = np.random.default_rng(seed)
     cfg = Config()
+    start_pose = (lay.start[0], lay.start[1], math.radians(90.0 - lay.start[2]))
     obs: list[Obstacle] = []
     for attempt in range(max_draws):
         obs = _draw(rng, n, lay, area, net, moving_vph > 0)
-        if allow_blocked or passable(area, _shapes(obs), lay.start[:2], lay.goal, cfg):
+        if allow_blocked or classify_passage(
+                area, _shapes(obs), start_pose, lay.goal, CAR_L, CAR_W, cfg.vehicle, COMFORTABLE_M, COMFORTABLE_M,
+                reverse=False, field_cell_m=cfg.map.field_cell_m, cfg=cfg.hybrid,
+                goal_tolerance_m=cfg.planner.goal_tolerance_m, area_margin_m=cfg.map.area_margin_m).kind == "comfortable":
             break
     else:
         raise NoPathError(lay.start[:2], lay.goal, f"no passable field of {n} obstacles in {max_draws} draws "
@@ -279,6 +289,18 @@ def _widest_lane(net) -> float:
     return max((l.getWidth() for e in net.getEdges() for l in e.getLanes()), default=0.0)
 
 
+def _depart_at(lane, centre_pos: float, x: float, y: float) -> tuple[float, float]:
+    """departPos (the front bumper's lane position) and departPosLat (left of the lane centre
+    positive) that put the ego's centre at (x, y) on ``lane``, ``centre_pos`` being its lane position."""
+    import sumolib
+    L = lane.getLength()
+    pos = min(max(centre_pos, 0.0), L)
+    cx, cy = sumolib.geomhelper.positionAtShapeOffset(lane.getShape(), pos)
+    ang = sumolib.geomhelper.rotationAtShapeOffset(lane.getShape(), pos)   # ENU radians
+    lat = -math.sin(ang) * (x - cx) + math.cos(ang) * (y - cy)
+    return min(max(pos + CAR_L / 2, CAR_L), L), lat
+
+
 def _routes_xml(net, obs: list[Obstacle], lay: Layout, name: str, moving_vph: float) -> str:
     sx, sy, sa = lay.start
     ego_lane, ego_pos = _nearest_lane(net, sx, sy)
@@ -297,9 +319,10 @@ def _routes_xml(net, obs: list[Obstacle], lay: Layout, name: str, moving_vph: fl
                                                     for l in [_nearest_lane(net, o.x, o.y)[0]] if l is not None})
     for e in edges:
         lines.append(f'    <route id="r_{e}" edges="{e}"/>')
-    ego_depart = min(max(ego_pos, CAR_L), ego_lane.getLength())
+    ego_depart, ego_lat = _depart_at(ego_lane, ego_pos, sx, sy)
     lines.append(f'    <vehicle id="ego" type="ego_type" route="r_{ego_lane.getEdge().getID()}" depart="0.00" '
-                 f'departLane="{ego_lane.getIndex()}" departPos="{ego_depart:.2f}" departSpeed="2.78">\n'
+                 f'departLane="{ego_lane.getIndex()}" departPos="{ego_depart:.2f}" departPosLat="{ego_lat:.2f}" '
+                 'departSpeed="2.78">\n'
                  f'        <param key="start" value="{sx:.2f},{sy:.2f},{sa:.2f}"/>\n'
                  f'        <param key="goal" value="{lay.goal[0]:.2f},{lay.goal[1]:.2f}"/>\n'
                  '    </vehicle>')
