@@ -206,9 +206,8 @@ class ClearanceField:
         for key in [k for k in patches if k not in used]:   # obstacles that have gone
             del patches[key]
         edge = np.minimum(cache["edge"], cap_m)
-        for a in (edge,):
-            a[0, :] = a[-1, :] = 0.0  # the border reads 0, so lookups off the field are blocked
-            a[:, 0] = a[:, -1] = 0.0
+        edge[0, :] = edge[-1, :] = 0.0  # the border reads 0, so lookups off the field are blocked
+        edge[:, 0] = edge[:, -1] = 0.0
         dist = np.minimum(obst, edge)
         return ClearanceField(spec, dist, np.minimum(obst, cap_m), float(cap_m), edge)
 
