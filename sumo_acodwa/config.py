@@ -177,7 +177,13 @@ class PlannerConfig:
     """Which planners run, and the goal tolerance."""
 
     local_planner: str = _f("aco-dwa", choices=("aco-dwa", "dwa"), doc="local planner")
-    global_planner: str = _f("aco", choices=("aco", "astar"), doc="global planner")
+    global_planner: str = _f("aco", choices=("aco", "astar", "hybrid-astar"),
+                             doc="global planner: the ant colony (the paper's), A*, or Hybrid A* alone")
+    refine: str = _f("hybrid", choices=("hybrid", "none"),
+                     doc="make the grid route drivable: Hybrid A* for the ego's rectangle and turning radius in a "
+                     "corridor around it (hybrid), or follow the grid route's waypoints as they are (none)")
+    refine_corridor_m: float = _f(4.0, 0.5, 100.0, doc="half width of the corridor around the grid route in which "
+                                  "the refinement searches [m]")
     goal_tolerance_m: float = _f(2.0, 0.0, 100.0, lo_open=True, doc="goal reached when the centre is this close [m]")
     replan_deviation_m: float = _f(6.0, 0.5, 1000.0, doc="replan the route when the ego strays this far from it [m]")
 

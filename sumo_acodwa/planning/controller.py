@@ -24,7 +24,7 @@ from sumo_acodwa.errors import GoalError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
-from sumo_acodwa.planning.route import Route, plan_route
+from sumo_acodwa.planning.route import Route, drivable_route, plan_route
 from sumo_acodwa.planning.weights import WeightAdapter, sense
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
@@ -121,14 +121,49 @@ class Controller:
         self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m, self.comfort_m, m.cost_scale)
         self._static_version = snap.static_version
 
-    def _plan(self, snap: Snapshot) -> None:
+    def _plan(self, snap: Snapshot, reverse: bool = False) -> None:
+        """The grid route (ACO or A*), made drivable by the Hybrid A* refinement (``planner.refine``);
+        ``planner.global_planner = "hybrid-astar"`` plans with the Hybrid A* alone."""
         assert self.grid is not None
-        self.route = plan_route(self.grid, (snap.ego.x, snap.ego.y), snap.goal, self.cfg.planner.global_planner,
-                                self.cfg.aco, self.rng)
+        pl = self.cfg.planner
+        ego = snap.ego
+        grid_route = None
+        if pl.global_planner != "hybrid-astar":
+            grid_route = plan_route(self.grid, (ego.x, ego.y), snap.goal, pl.global_planner, self.cfg.aco, self.rng)
+        route = grid_route
+        if pl.refine == "hybrid" or grid_route is None:
+            try:
+                route = self._drivable(snap, grid_route, reverse)
+            except NoPathError as exc:
+                if grid_route is None:
+                    raise
+                log.info("no drivable path along the grid route (%s); following its waypoints", exc)
+        assert route is not None
+        self.route = route
         self.routes_planned += 1
         if self.first_route is None:
             self.first_route = self.route
         self._s = 0.0
+
+    def _drivable(self, snap: Snapshot, grid_route: Route | None, reverse: bool) -> Route:
+        """Hybrid A* from the ego's pose and heading: in the grid route's corridor first, then (the
+        corridor may cut off the only way to line up with a gap) guided by it but unbounded."""
+        cfg, ego = self.cfg, snap.ego
+        assert self.field is not None
+        veh = self._vehicle(snap)
+        pose = (ego.x, ego.y, ego.yaw)
+        near = snap.static.subset(snap.static.near((ego.x, ego.y), 10.0)) if snap.static.n else snap.static
+        c_now = float(dwa.exact_static_clearance(self.field, near, np.array([pose]), ego.length, ego.width)[0])
+        # a car already closer than the margin (creeping) may keep what it has
+        margin = min(cfg.map.min_clearance_m, max(0.0, c_now - 0.02))
+        args = (self.field, snap.static, pose, snap.goal, ego.length, ego.width, veh, cfg.hybrid, margin,
+                cfg.planner.refine_corridor_m, cfg.planner.goal_tolerance_m, reverse)
+        if grid_route is not None:
+            try:
+                return drivable_route(grid_route, *args)
+            except NoPathError as exc:
+                log.info("no drivable path in the grid route's corridor (%s); Hybrid A* unbounded", exc)
+        return drivable_route(None, *args)
 
     def _replan(self, snap: Snapshot) -> bool:
         """Plan again from where the ego is; keep the old route when no route is found from
@@ -236,8 +271,10 @@ class Controller:
 
     def _corner_speed_cap(self, v: float) -> float:
         """Speed [m/s] from which the car can still brake, at ``corner_decel_mps2``, to the
-        speed each route corner ahead allows: ``w_max * corner_turn_m / turn angle``
-        (turning the corner's angle at the yaw-rate limit within ``corner_turn_m``).
+        speed each bend ahead allows: ``w_max * corner_turn_m / turn``, with ``turn`` the route's
+        heading change within ``corner_turn_m`` after the bend's start (turning it at the
+        yaw-rate limit within that distance). A sharp corner of the grid route is one vertex; a
+        drivable route's bend of radius R is spread over many, and the cap is then w_max * R.
 
         Not in the paper: without it the car enters a sharp turn at 50 km/h, cannot
         follow it (turning radius v / w_max = 14 m) and ends up against the road edge,
@@ -249,19 +286,19 @@ class Controller:
         if cfg.corner_decel_mps2 <= 0 or len(self.route.waypoints) < 3:
             return math.inf
         wp, cum = self.route.waypoints, self.route.cum
+        a, b = wp[1:-1] - wp[:-2], wp[2:] - wp[1:-1]
+        turn = np.abs(np.arctan2(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], np.sum(a * b, axis=1)))
+        s_v = cum[1:-1]
         reach = self._s + v * v / (2 * cfg.corner_decel_mps2) + 10.0
-        cap = math.inf
-        for k in range(1, len(wp) - 1):
-            if cum[k] <= self._s - 1.0 or cum[k] > reach:
-                continue
-            a, b = wp[k] - wp[k - 1], wp[k + 1] - wp[k]
-            turn = abs(math.atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]))
-            if turn < 1e-3:
-                continue
-            v_corner = veh.w_max_radps * cfg.corner_turn_m / turn
-            d = max(0.0, cum[k] - self._s)
-            cap = min(cap, math.sqrt(v_corner * v_corner + 2.0 * cfg.corner_decel_mps2 * d))
-        return cap
+        ahead = np.flatnonzero((s_v > self._s - 1.0) & (s_v <= reach) & (turn >= 1e-3))
+        if len(ahead) == 0:
+            return math.inf
+        ct = np.concatenate([[0.0], np.cumsum(turn)])
+        end = np.searchsorted(s_v, s_v[ahead] + cfg.corner_turn_m, side="left")
+        window_turn = ct[end] - ct[ahead]
+        v_corner = veh.w_max_radps * cfg.corner_turn_m / window_turn
+        d = np.maximum(0.0, s_v[ahead] - self._s)
+        return float(np.min(np.sqrt(v_corner * v_corner + 2.0 * cfg.corner_decel_mps2 * d)))
 
     def _target(self, ego) -> tuple[float, float]:
         """The look-ahead point: the route point ``max(lookahead_min, v * lookahead_time)`` ahead,

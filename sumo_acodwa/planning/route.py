@@ -14,11 +14,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from sumo_acodwa.config import ACOConfig
+from sumo_acodwa.config import ACOConfig, HybridConfig, VehicleConfig
 from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.aco import aco_route
 from sumo_acodwa.planning.astar import astar
-from sumo_acodwa.planning.grid import RouteGrid, path_length_cells, prune_line_of_sight, remove_loops
+from sumo_acodwa.planning.grid import ClearanceField, RouteGrid, path_length_cells, prune_line_of_sight, remove_loops
+from sumo_acodwa.planning.hybrid_astar import hybrid_astar
 
 log = logging.getLogger(__name__)
 
@@ -33,6 +35,7 @@ class Route:
     planner: str
     best_iteration: int = 0          # ACO: iteration of the best path (0 for A*)
     curve: np.ndarray = field(default_factory=lambda: np.zeros(0))  # ACO best length per iteration [m]
+    poses: np.ndarray | None = None  # (P, 3) the drivable path (x, y, yaw) when refined by Hybrid A*
     cum: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
@@ -119,3 +122,38 @@ def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[fl
     length = path_length_cells(cells) * grid.spec.cell
     log.info("%s route: %d cells, %.1f m, %d waypoints", planner, len(cells), length, len(pts))
     return Route(pts, cells, length, planner, best_it, curve)
+
+
+def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet, start_pose: tuple[float, float, float],
+                   goal_xy: tuple[float, float], length_m: float, width_m: float, veh: VehicleConfig,
+                   hcfg: HybridConfig, margin_m: float, corridor_m: float, goal_tolerance_m: float,
+                   reverse: bool = False, spacing_m: float = 0.5) -> Route:
+    """A route the car can follow: Hybrid A* for the ego's rectangle from its pose *and heading*.
+
+    With a grid ``route`` (ACO or A*) the search stays within ``corridor_m`` of it and is guided
+    by it, so the colony still chooses the gaps and the refinement only makes the way through
+    them drivable (turning radius, footprint, ``margin_m``); without one it is the Hybrid A*
+    global planner. The result ends within half the goal tolerance; its waypoints are the
+    path's centres about ``spacing_m`` apart, then the goal. Raises NoPathError.
+    """
+    corridor = guide = None
+    if route is not None:
+        guide = route.waypoints
+        corridor = (route.waypoints, corridor_m)
+    path = hybrid_astar(field, start_pose, goal_xy, length_m, width_m, veh, hcfg, obstacles=static,
+                        margin_m=margin_m, reverse=reverse, goal_tolerance_m=0.5 * goal_tolerance_m,
+                        corridor=corridor, guide=guide)
+    p = path.poses
+    step = np.hypot(*np.diff(p[:, :2], axis=0).T) if len(p) > 1 else np.zeros(0)
+    s = np.concatenate([[0.0], np.cumsum(step)])
+    keep = np.unique(np.concatenate([np.searchsorted(s, np.arange(0.0, s[-1], spacing_m)), [len(p) - 1]]))
+    # keep the cusps (direction changes) exactly
+    cusp = np.flatnonzero(np.diff(path.direction) != 0)
+    keep = np.unique(np.concatenate([keep, cusp, cusp + 1]))
+    pts = p[keep, :2]
+    if math.hypot(pts[-1, 0] - goal_xy[0], pts[-1, 1] - goal_xy[1]) > 1e-6:
+        pts = np.vstack([pts, np.asarray(goal_xy, float)[None]])
+    if route is None:
+        return Route(pts, np.zeros((0, 2), int), path.length_m, "hybrid-astar", poses=p)
+    return Route(pts, route.cells, route.grid_length_m, f"{route.planner}+hybrid", route.best_iteration,
+                 route.curve, poses=p)
