@@ -6,7 +6,7 @@ an out-of-range value with a :class:`~sumo_acodwa.errors.ConfigError` that names
 it (``dwa.predict_time_s = -1.0: must be > 0``).
 
 Sections (TOML tables): ``vehicle``, ``map``, ``aco``, ``dwa``, ``adapt``,
-``planner``, ``run``. Table references are to the paper (Tables 1 and 2).
+``planner``, ``run``, ``rules``. Table references are to the paper (Tables 1 and 2).
 """
 
 from __future__ import annotations
@@ -185,6 +185,26 @@ class RunConfig:
 
 
 @dataclass(frozen=True)
+class RulesConfig:
+    """Traffic rules for the ego on SUMO networks (sim/rules.py): speed limits, signals, yielding.
+
+    Not in the paper. The rules reach the planner only as a speed cap and as virtual
+    standing obstacles (stop lines), so the DWA brakes for them by its own admissibility.
+    """
+
+    enabled: bool = _f(True, doc="obey speed limits, traffic lights and right of way (false: measured only)")
+    limit_decel_mps2: float = _f(2.0, 0.0, 20.0, lo_open=True,
+                                 doc="braking assumed towards a slower lane ahead: cap sqrt(v_lane^2 + 2 a d) [m/s^2]")
+    yellow_decel_mps2: float = _f(3.0, 0.0, 20.0, lo_open=True,
+                                  doc="at yellow, stop if the stop line can be reached braking at most this [m/s^2]")
+    yield_gap_s: float = _f(1.5, 0.0, 60.0, doc="time gap kept to a priority foe's occupancy of the conflict area [s]")
+    foe_horizon_s: float = _f(10.0, 0.0, 120.0, lo_open=True, doc="foes reaching the conflict area later than this are ignored [s]")
+    conflict_margin_m: float = _f(1.0, 0.0, 20.0, doc="the conflict area of two junction lanes, grown by this on either side [m]")
+    stop_line_offset_m: float = _f(0.5, 0.0, 20.0, doc="the virtual stop line stands this far before the real one [m]")
+    lookahead_m: float = _f(150.0, 1.0, 5000.0, doc="signals and junctions are read up to this far ahead on the route [m]")
+
+
+@dataclass(frozen=True)
 class Config:
     """All parameters of a run."""
 
@@ -195,6 +215,7 @@ class Config:
     adapt: AdaptConfig = field(default_factory=AdaptConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     run: RunConfig = field(default_factory=RunConfig)
+    rules: RulesConfig = field(default_factory=RulesConfig)
 
     def __post_init__(self) -> None:
         for f in fields(self):

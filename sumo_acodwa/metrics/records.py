@@ -32,6 +32,7 @@ SUMMARY_COLUMNS = [
     "end_reason", "steps", "sim_time_s", "path_length_m", "min_clearance_m", "mean_clearance_m",
     "oscillations", "mean_compute_ms", "p95_compute_ms", "route_length_m", "aco_best_iteration",
     "sumo_collisions", "replans", "dense_fraction", "adapted_fraction", "mean_speed_mps", "wall_time_s",
+    "red_light_violations", "speed_excess_max_mps",
 ]
 
 

@@ -168,6 +168,8 @@ class Controller:
 
         moving = snap.moving.subset(snap.moving.near((ego.x, ego.y), ego.v * cfg.dwa.predict_time_s + 60.0)) \
             if snap.moving.n else snap.moving
+        if snap.virtual.n:   # rules hook: stop lines are standing obstacles to the local planner
+            moving = moving.concat(snap.virtual) if moving.n else snap.virtual
         mdims = rect_dims(moving)
         L, W = ego.length, ego.width
         fp, sp = dwa.footprint_points(L, W, cfg.dwa.footprint_spacing_m)
@@ -177,6 +179,7 @@ class Controller:
             c_now = min(c_now, float(dwa.moving_clearance(moving, mdims, here, np.zeros(1), L, W,
                                                           cfg.dwa.clearance_cap_m)[0, 0]))
         v_cap = self._corner_speed_cap(ego.v)
+        v_cap = min(v_cap, snap.speed_limit_mps)   # rules hook: the lane's speed limit
         if cfg.dwa.approach_decel_mps2 > 0:
             dg = max(0.0, math.hypot(snap.goal[0] - ego.x, snap.goal[1] - ego.y) - cfg.planner.goal_tolerance_m)
             v_cap = min(v_cap, math.sqrt(2.0 * cfg.dwa.approach_decel_mps2 * dg) + 1.0)

@@ -7,6 +7,7 @@ back. Poses are geometric centres with ENU yaw [rad]; speeds in m/s and rad/s.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -42,6 +43,12 @@ class Snapshot:
     ``static_version`` must change whenever ``static`` changes (the controller
     rebuilds its raster map and checks its route then). ``dt`` is the control
     period [s] (SUMO's step length).
+
+    Traffic rules (sim/rules.py) reach the planner through two fields:
+    ``speed_limit_mps`` caps the speed now (the lane's limit, already lowered ahead
+    of a slower lane), and ``virtual`` holds rule obstacles (stop lines at red lights
+    and before junctions where the ego must yield): standing, zero velocity, never
+    counted as collisions.
     """
 
     time_s: float
@@ -52,6 +59,8 @@ class Snapshot:
     goal: tuple[float, float]
     dt: float = 0.1
     static_version: int = 0
+    speed_limit_mps: float = math.inf
+    virtual: ShapeSet = field(default_factory=ShapeSet.empty)
 
 
 @dataclass(frozen=True)

@@ -27,6 +27,7 @@ from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats, write
 from sumo_acodwa.planning.controller import Controller, planning_bbox
 from sumo_acodwa.scenario.files import Scenario, read_scenario
 from sumo_acodwa.sim import backend as be
+from sumo_acodwa.sim.rules import Rules
 from sumo_acodwa.sim.scene import Scene, drivable_area, exact_clearance, read_net
 
 log = logging.getLogger(__name__)
@@ -133,6 +134,8 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
     net = read_net(scn.net)
     area = drivable_area(scn.net, net)
     scene = Scene(b, opts.ego_id, area, cfg.run.context_radius_m)
+    # rules hook: the route as SUMO has it now (moveToXY off the lanes may replace it later)
+    rules = Rules(conn, net, opts.ego_id, conn.vehicle.getRoute(opts.ego_id), cfg, scene.length)
     sx, sy, syaw = start_pose(scn, scene)
     if not bool(area.contains(np.array([[sx, sy]]))[0]):
         raise GoalError(f"start ({sx:.2f}, {sy:.2f}) of {opts.ego_id!r} is off the drivable area")
@@ -147,7 +150,9 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
     scene.update_static()
 
     ctrl = Controller(cfg, np.random.default_rng(opts.seed))
-    snap = scene.snapshot(conn.simulation.getTime() - dt, v, w, acc, goal, dt)
+    ro = rules.update(conn.simulation.getTime() - dt, *scene.ego_pose(), v)   # rules hook
+    snap = scene.snapshot(conn.simulation.getTime() - dt, v, w, acc, goal, dt, ro.speed_limit_mps, ro.virtual)
+    red_violations, speed_excess = 0, -math.inf   # rules hook: measured over the steps
     ctrl.prepare(snap)  # GoalError / NoPathError: bad input, nothing has run yet
     bbox = planning_bbox(area.bounds(), (sx, sy), goal, cfg.map.area_margin_m)
 
@@ -182,7 +187,10 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
             t = conn.simulation.getTime() - dt   # FCD's label for the state after the step
             acc = (cmd.v - v) / dt
             v, w = cmd.v, cmd.w
-            snap = scene.snapshot(t, v, w, acc, goal, dt)
+            ro = rules.update(t, *scene.ego_pose(), v)   # rules hook
+            snap = scene.snapshot(t, v, w, acc, goal, dt, ro.speed_limit_mps, ro.virtual)
+            red_violations += ro.red_crossings
+            speed_excess = max(speed_excess, v - ro.lane_limit_mps)
             e = snap.ego
             clear, hits = exact_clearance(snap.static, snap.moving, (e.x, e.y, e.yaw), e.length, e.width)
             sumo_hits = scene.sumo_collisions()
@@ -228,7 +236,8 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
         oscillations=ctrl.guard.events,
         route_length_m=ctrl.first_route.length_m if ctrl.first_route else math.nan,
         aco_best_iteration=ctrl.first_route.best_iteration if ctrl.first_route else 0,
-        wall_time_s=time.perf_counter() - wall0, **s)
+        wall_time_s=time.perf_counter() - wall0, red_light_violations=red_violations,
+        speed_excess_max_mps=speed_excess if math.isfinite(speed_excess) else math.nan, **s)
     try:
         write_summary(out / f"{pre}summary.csv", summary)
     except OutputError as exc:

@@ -172,10 +172,12 @@ class Scene:
         return front_to_centre(fx, fy, ang, self.length)
 
     def snapshot(self, time_s: float, v: float, w: float, accel: float, goal: tuple[float, float],
-                 dt: float) -> Snapshot:
+                 dt: float, speed_limit_mps: float = math.inf, virtual: ShapeSet | None = None) -> Snapshot:
+        """The world now; ``speed_limit_mps`` and ``virtual`` pass the traffic rules' output through."""
         x, y, yaw = self.ego_pose()
         ego = EgoState(x, y, yaw, v, w, accel, self.length, self.width)
-        return Snapshot(time_s, ego, self.static(), self.moving(), self.area, goal, dt, self.static_version)
+        return Snapshot(time_s, ego, self.static(), self.moving(), self.area, goal, dt, self.static_version,
+                        speed_limit_mps, virtual if virtual is not None else ShapeSet.empty())
 
     # -- writing -------------------------------------------------------------
     def place(self, x: float, y: float, yaw: float, v: float) -> None:

@@ -1,0 +1,533 @@
+"""Traffic rules for the ego on a SUMO network: speed limits, traffic lights, right of way.
+
+The ego is placed by ``moveToXY(keepRoute=2)`` every step, so SUMO's own bookkeeping for it
+cannot be trusted: off its lane SUMO maps it onto whatever lane is nearest and even replaces its
+route (measured with libsumo 1.28: an ego moved onto the far side of a crossroads got the route
+``N2C C2E``, and ``vehicle.getNextTLS`` then reports nothing or the wrong signal). So
+:class:`Rules` maps the ego onto the lanes of the route it had when it entered the network itself
+(nearest passenger lane among the next few route segments, monotone along the route) and reads
+only the network's static data (sumolib) and the live signal states, link foes and the other
+vehicles (SUMO) from SUMO.
+
+Each :meth:`Rules.update` gives a :class:`RuleOutput`:
+
+- ``speed_limit_mps``: the limit of the lane the ego is on, lowered ahead of every slower route
+  segment to ``sqrt(v_next^2 + 2 a d)`` (``rules.limit_decel_mps2``), so the ego is at the lower
+  limit when its front enters the slower lane;
+- ``virtual``: stop lines -- thin standing rectangles across the road at the end of the incoming
+  lanes, ``rules.stop_line_offset_m`` before the real line -- at red, at yellow when the ego can
+  still stop braking at most ``rules.yellow_decel_mps2``, and before a junction where a vehicle
+  with right of way (SUMO's ``lane.getFoes``) is predicted, along its own lanes at its current
+  speed, to be in the conflict area while the ego would be (with ``rules.yield_gap_s`` either side);
+- measurements that do not depend on the rules being obeyed: the limit of the lane the ego is on
+  and the stop lines its front crossed at red.
+
+With ``rules.enabled = false`` the output carries no cap and no stop lines, but the measurements.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from shapely.geometry import LineString, Point
+
+from sumo_acodwa.config import Config
+from sumo_acodwa.errors import ScenarioError
+from sumo_acodwa.geometry import Rect, ShapeSet
+
+log = logging.getLogger(__name__)
+
+STOP_LINE_DEPTH_M = 1.0      # [m] depth of a virtual stop line along the road
+STOP_LINE_MARGIN_M = 0.5     # [m] a stop line reaches this far beyond the road's outer lanes
+MIN_CONFLICT_AREA_M2 = 0.1   # [m^2] smaller overlaps of two junction lanes are touching, not crossing
+STANDING_MPS = 0.1           # [m/s] a foe slower than this is taken as standing
+RED = "rRu"                  # signal letters that mean stop (u: red-yellow)
+YELLOW = "yY"
+MAJOR = "MGO"                # letters of a link with right of way (O: signal off, major road)
+VEHICLE_CLASS = "passenger"
+
+
+@dataclass(frozen=True)
+class RuleOutput:
+    """What the rules decide at one step, and what they measure.
+
+    ``speed_limit_mps``: cap for the planner [m/s] (inf when the rules are off);
+    ``virtual``: stop lines, standing obstacles (empty when the rules are off);
+    ``lane_id`` / ``lane_limit_mps``: the route lane the ego's centre is mapped onto and its limit;
+    ``red_crossings``: stop lines the ego's front crossed at red since the last update;
+    ``holds``: why each stop line stands (``red:C``, ``yellow:C``, ``yield:C:foe``).
+    """
+
+    speed_limit_mps: float
+    virtual: ShapeSet
+    lane_id: str
+    lane_limit_mps: float
+    red_crossings: int = 0
+    holds: tuple[str, ...] = ()
+
+
+@dataclass
+class _Segment:
+    """A piece of the route: one edge (``junction`` False) or the internal lanes between two."""
+
+    lanes: list                   # sumolib lanes a passenger car may use
+    shapes: list[np.ndarray]
+    length_m: float               # representative length along the route [m]
+    limit_mps: float              # lowest limit over its lanes [m/s]
+    start_m: float = 0.0          # route coordinate of its start [m]
+    junction: bool = False
+
+
+@dataclass
+class _FoePath:
+    """A link with right of way over the ego's that crosses it: where, on which lanes."""
+
+    from_lane: str                # the lane foes come from (incoming, or internal waiting lane)
+    from_edge: str
+    to_edge: str
+    chain: list[str]              # internal lanes of the link, in order
+    chain_offset: dict[str, float]
+    f_in: float                   # conflict area along the foe's chain [m]
+    f_out: float
+    e_in: float                   # conflict area along the ego's chain [m]
+    e_out: float
+    tls_index: int = -1
+
+
+@dataclass
+class _Junction:
+    """The junction between route edges ``i`` and ``i + 1``."""
+
+    seg: int                      # its segment index
+    node: str
+    conns: list                   # sumolib connections edge i -> edge i+1 (passenger lanes)
+    tls: str
+    stop_rect: tuple[float, float, float, float, float]   # cx, cy, yaw, depth, width at offset 0
+    stop_point: np.ndarray
+    stop_dir: np.ndarray
+    foes: list[_FoePath] | None = None
+    committed: bool = False       # went at yellow: no stop line until the next green
+    prev_d_m: float = math.inf
+
+
+def _polyline_project(shape: np.ndarray, p: np.ndarray) -> tuple[float, float]:
+    """Arc position [m] of ``p``'s projection onto the polyline (extended beyond both ends) and
+    the distance [m] to it."""
+    a, b = shape[:-1], shape[1:]
+    d = b - a
+    seg_len = np.hypot(d[:, 0], d[:, 1])
+    ok = seg_len > 1e-9
+    if not ok.any():
+        return 0.0, float(np.hypot(*(p - shape[0])))
+    a, d, seg_len = a[ok], d[ok], seg_len[ok]
+    t = np.einsum("ij,ij->i", p - a, d) / (seg_len * seg_len)
+    lo = np.zeros(len(t))
+    hi = np.ones(len(t))
+    lo[0] = -np.inf                   # extend the first segment backwards ...
+    hi[-1] = np.inf                   # ... and the last one forwards
+    tc = np.clip(t, lo, hi)
+    q = a + tc[:, None] * d
+    dist = np.hypot(q[:, 0] - p[0], q[:, 1] - p[1])
+    k = int(np.argmin(dist))
+    cum = np.concatenate([[0.0], np.cumsum(seg_len)])
+    return float(cum[k] + tc[k] * seg_len[k]), float(dist[k])
+
+
+def _length(shape: np.ndarray) -> float:
+    return float(np.hypot(*np.diff(shape, axis=0).T).sum()) if len(shape) > 1 else 0.0
+
+
+def travel_time_s(dist_m: float, v0: float, accel: float, v_max: float) -> float:
+    """Time [s] to cover ``dist_m`` from speed ``v0`` accelerating at ``accel`` up to ``v_max``."""
+    if dist_m <= 0:
+        return 0.0
+    v0 = min(max(v0, 0.0), v_max)
+    d_acc = (v_max * v_max - v0 * v0) / (2 * accel)
+    if dist_m <= d_acc:
+        return (-v0 + math.sqrt(v0 * v0 + 2 * accel * dist_m)) / accel
+    return (v_max - v0) / accel + (dist_m - d_acc) / v_max
+
+
+class Rules:
+    """Speed limits, signals and right of way along the ego's route (see the module docstring).
+
+    ``conn`` is the libsumo/traci connection, ``net`` the sumolib network read with internal lanes
+    (:func:`sumo_acodwa.sim.scene.read_net`), ``route_edges`` the ego's route as SUMO had it when
+    the ego entered (before the first moveToXY).
+    """
+
+    def __init__(self, conn: Any, net: Any, ego_id: str, route_edges: list[str] | tuple[str, ...],
+                 cfg: Config | None = None, ego_length_m: float = 4.5) -> None:
+        self.c = conn
+        self.net = net
+        self.ego_id = ego_id
+        self.cfg = cfg or Config()
+        self.rc = self.cfg.rules
+        self.length = ego_length_m
+        self.dt = float(conn.simulation.getDeltaT())
+        edges = [e for e in route_edges if not e.startswith(":")]
+        if not edges:
+            raise ScenarioError(f"ego {ego_id!r} has an empty route")
+        self.route_edges = edges
+        self.segments: list[_Segment] = []
+        self.junctions: dict[int, _Junction] = {}
+        self._build(edges)
+        self.k: int | None = None        # current segment (monotone)
+        self.red_crossings = 0
+
+    # -- the route's lanes -----------------------------------------------------
+    def _build(self, edges: list[str]) -> None:
+        try:
+            objs = [self.net.getEdge(e) for e in edges]
+        except KeyError as exc:
+            raise ScenarioError(f"route edge {exc} of {self.ego_id!r} is not in the network") from None
+        s = 0.0
+        for i, e in enumerate(objs):
+            lanes = [ln for ln in e.getLanes() if ln.allows(VEHICLE_CLASS)] or list(e.getLanes())
+            self._add_segment(lanes, False, s)
+            s += self.segments[-1].length_m
+            if i + 1 == len(objs):
+                break
+            conns = [c for c in e.getOutgoing().get(objs[i + 1], []) if c.getFromLane().allows(VEHICLE_CLASS)]
+            if not conns:
+                raise ScenarioError(f"route of {self.ego_id!r}: no connection from {e.getID()} to {objs[i + 1].getID()}")
+            via = [self._chain(c) for c in conns]
+            vlanes = [ln for ch in via for ln in ch]
+            if vlanes:
+                self._add_segment(vlanes, True, s, length=float(np.mean([sum(ln.getLength() for ln in ch) or 0.0
+                                                                          for ch in via])))
+            else:   # a network without internal lanes: a zero-length junction
+                self.segments.append(_Segment([], [], 0.0, math.inf, s, True))
+            seg = len(self.segments) - 1
+            self.junctions[seg] = self._junction(seg, e, objs[i + 1], conns)
+            s += self.segments[-1].length_m
+
+    def _add_segment(self, lanes: list, junction: bool, start: float, length: float | None = None) -> None:
+        shapes = [np.asarray(ln.getShape(), float) for ln in lanes]
+        rep = length if length is not None else float(np.mean([_length(sh) for sh in shapes]))
+        self.segments.append(_Segment(lanes, shapes, rep, min(ln.getSpeed() for ln in lanes), start, junction))
+
+    def _chain(self, conn_: Any) -> list:
+        """The internal lanes a connection drives through (a left turn may have two)."""
+        out = []
+        vid = conn_.getViaLaneID()
+        seen = set()
+        while vid and vid.startswith(":") and vid not in seen:
+            seen.add(vid)
+            lane = self.net.getLane(vid)
+            out.append(lane)
+            nxt = lane.getOutgoing()
+            vid = nxt[0].getToLane().getID() if nxt else ""
+        return out
+
+    def _junction(self, seg: int, e_in: Any, e_out: Any, conns: list) -> _Junction:
+        ends = np.array([ln.getShape()[-1] for ln in e_in.getLanes()], float)
+        dirs = []
+        for ln in e_in.getLanes():
+            sh = np.asarray(ln.getShape(), float)
+            d = sh[-1] - sh[-2]
+            dirs.append(d / max(float(np.hypot(*d)), 1e-9))
+        u = np.mean(dirs, axis=0)
+        u /= max(float(np.hypot(*u)), 1e-9)
+        n = np.array([-u[1], u[0]])                        # left of travel
+        p0 = ends.mean(axis=0)
+        lat = [(float(np.dot(ln.getShape()[-1] - p0, n)), 0.5 * ln.getWidth()) for ln in e_in.getLanes()]
+        # the reverse edge's lanes start at the same junction border: the line closes the whole road
+        back = [e for e in e_in.getToNode().getOutgoing() if e.getToNode() == e_in.getFromNode()]
+        for e in back:
+            for ln in e.getLanes():
+                q = np.asarray(ln.getShape()[0], float)
+                if abs(float(np.dot(q - p0, u))) < 5.0:
+                    lat.append((float(np.dot(q - p0, n)), 0.5 * ln.getWidth()))
+        lo = min(a - w for a, w in lat) - STOP_LINE_MARGIN_M
+        hi = max(a + w for a, w in lat) + STOP_LINE_MARGIN_M
+        centre = p0 + n * 0.5 * (lo + hi)
+        tls = conns[0].getTLSID() or ""
+        return _Junction(seg, e_in.getToNode().getID(), conns, tls,
+                         (float(centre[0]), float(centre[1]), math.atan2(u[1], u[0]), STOP_LINE_DEPTH_M, hi - lo),
+                         p0, u)
+
+    # -- mapping the ego ---------------------------------------------------------
+    def _locate(self, cx: float, cy: float) -> tuple[int, int]:
+        """(segment, lane) nearest to the ego's centre, searching forward from the current segment."""
+        p = np.array([cx, cy])
+        rng = range(len(self.segments)) if self.k is None else range(self.k, min(self.k + 4, len(self.segments)))
+        best = (math.inf, self.k or 0, 0)
+        for j in rng:
+            seg = self.segments[j]
+            for li, sh in enumerate(seg.shapes):
+                s, d = _polyline_project(sh, p)
+                L = _length(sh)
+                if s < -0.5 or s > L + 0.5:   # beside the extension of the lane, not beside the lane
+                    d += min(abs(s), abs(s - L))
+                if d < best[0] - 1e-6:
+                    best = (d, j, li)
+        return best[1], best[2]
+
+    def _front_s(self, k: int, li: int, fx: float, fy: float) -> float:
+        """Route coordinate [m] of the ego's front."""
+        seg = self.segments[k]
+        if not seg.shapes:
+            return seg.start_m
+        sh = seg.shapes[li]
+        pos, _ = _polyline_project(sh, np.array([fx, fy]))
+        L = _length(sh)
+        return seg.start_m + pos * (seg.length_m / L if L > 1e-6 else 1.0)
+
+    # -- one step ----------------------------------------------------------------
+    def update(self, time_s: float, x: float, y: float, yaw: float, v: float) -> RuleOutput:
+        """The rules at the ego's centre pose ``(x, y, yaw)`` [m, rad] and speed ``v`` [m/s]."""
+        k, li = self._locate(x, y)
+        self.k = k if self.k is None else max(self.k, k)
+        if self.k != k:   # stayed on the later segment: use its nearest lane
+            k = self.k
+            p = np.array([x, y])
+            li = int(np.argmin([_polyline_project(sh, p)[1] for sh in self.segments[k].shapes])) \
+                if self.segments[k].shapes else 0
+        seg = self.segments[k]
+        lane = seg.lanes[li] if seg.lanes else None
+        lane_limit = float(lane.getSpeed()) if lane is not None else math.inf
+        fx, fy = x + 0.5 * self.length * math.cos(yaw), y + 0.5 * self.length * math.sin(yaw)
+        s_front = self._front_s(k, li, fx, fy)
+
+        cap = lane_limit
+        a = self.rc.limit_decel_mps2
+        for j in range(k + 1, len(self.segments)):
+            d = self.segments[j].start_m - s_front
+            if d > self.rc.lookahead_m:
+                break
+            lim = self.segments[j].limit_mps
+            if math.isfinite(lim):
+                d_eff = max(0.0, d - v * self.dt - 0.5)
+                cap = min(cap, math.sqrt(lim * lim + 2.0 * a * d_eff))
+
+        holds: list[str] = []
+        lines: list[Rect] = []
+        crossed = 0
+        for jseg, jn in self.junctions.items():
+            d_stop = self.segments[jseg].start_m - s_front
+            if jseg < k or d_stop > self.rc.lookahead_m:
+                jn.prev_d_m = d_stop
+                continue
+            from_lane = lane.getID() if (lane is not None and not seg.junction and jseg == k + 1) else ""
+            reason = self._junction_rule(jn, d_stop, v, from_lane, lane_limit)
+            if jn.tls and jn.prev_d_m > 0.0 >= d_stop and self._tls_letter(jn, from_lane, "measure") in RED:
+                crossed += 1
+                log.info("t=%.1f s: the ego crossed the stop line of %s at red", time_s, jn.node)
+            jn.prev_d_m = d_stop
+            if reason and d_stop > 0.0:
+                holds.append(reason)
+                lines.append(self._stop_line(jn, reason))
+        self.red_crossings += crossed
+        if not self.rc.enabled:
+            return RuleOutput(math.inf, ShapeSet.empty(), lane.getID() if lane else "", lane_limit, crossed, ())
+        return RuleOutput(cap, ShapeSet.from_shapes(lines), lane.getID() if lane else "", lane_limit, crossed,
+                          tuple(holds))
+
+    def _stop_line(self, jn: _Junction, reason: str) -> Rect:
+        cx, cy, yaw, depth, width = jn.stop_rect
+        shift = 0.5 * depth - self.rc.stop_line_offset_m
+        # the rectangle's length runs across the road: the planner covers obstacles by discs
+        # along their length axis, each as wide as the obstacle (dwa.disc_cover)
+        return Rect(cx + shift * math.cos(yaw), cy + shift * math.sin(yaw), yaw + 0.5 * math.pi, width, depth,
+                    0.0, 0.0, id=f"stop:{reason}", kind="virtual")
+
+    # -- signals -----------------------------------------------------------------
+    def _relevant(self, jn: _Junction, from_lane: str) -> list:
+        mine = [c for c in jn.conns if c.getFromLane().getID() == from_lane]
+        return mine or jn.conns
+
+    def _tls_letter(self, jn: _Junction, from_lane: str, mode: str) -> str:
+        """The signal letter for the ego: for deciding the most restrictive of the links it may
+        use; for measuring the link of its lane (all of them red when it has none)."""
+        state = self.c.trafficlight.getRedYellowGreenState(jn.tls)
+        letters = [state[c.getTLLinkIndex()] for c in self._relevant(jn, from_lane)
+                   if 0 <= c.getTLLinkIndex() < len(state)]
+        if not letters:
+            return "O"
+        if mode == "measure" and not from_lane:
+            return "r" if all(x in RED for x in letters) else "G"
+        for cls in (RED, YELLOW, "gso", "GO"):
+            for x in letters:
+                if x in cls:
+                    return x
+        return letters[0]
+
+    def _junction_rule(self, jn: _Junction, d_stop: float, v: float, from_lane: str, lane_limit: float) -> str:
+        """Why the ego must stop before this junction now ('' = it may go)."""
+        if d_stop <= 0.0:
+            return ""
+        d = d_stop - self.rc.stop_line_offset_m
+        if jn.tls:
+            x = self._tls_letter(jn, from_lane, "decide")
+            if x in "Gg" or x in "Oo":
+                jn.committed = False
+            if x in RED and not jn.committed:
+                return f"red:{jn.node}"
+            if x in YELLOW and not jn.committed:
+                if d > 0 and v * v / (2.0 * d) <= self.rc.yellow_decel_mps2:
+                    return f"yellow:{jn.node}"
+                jn.committed = True   # too close to stop comfortably: go
+                return ""
+            if x in "GO" or jn.committed:
+                return ""
+        else:
+            if all(c.getState() in MAJOR for c in self._relevant(jn, from_lane)):
+                return ""
+        return self._yield_rule(jn, d_stop, v, from_lane, lane_limit)
+
+    # -- right of way --------------------------------------------------------------
+    def _foe_paths(self, jn: _Junction) -> list[_FoePath]:
+        if jn.foes is not None:
+            return jn.foes
+        jn.foes = []
+        ego_chains = []
+        for c in jn.conns:
+            ch = self._chain(c)
+            if ch:
+                ego_chains.append((c, ch, LineString(np.concatenate([np.asarray(ln.getShape(), float) for ln in ch]))))
+        seen: set[tuple[str, str]] = set()
+        for c, ch, line in ego_chains:
+            try:
+                foe_lanes = set(self.c.lane.getFoes(c.getFromLane().getID(), c.getToLane().getID()))
+            except Exception:  # noqa: BLE001 - TraCIException of either backend: no such link
+                continue
+            ego_poly = line.buffer(0.5 * ch[0].getWidth(), cap_style="flat")
+            for fl in sorted(foe_lanes):
+                lane = self.net.getLane(fl)
+                if fl.startswith(":"):
+                    links = [(fl, [lane] + self._chain_from_internal(lane))]
+                else:
+                    links = [(fl, self._chain(fc)) for fc in lane.getOutgoing()]
+                for from_id, fch in links:
+                    if not fch:
+                        continue
+                    key = (from_id, fch[-1].getID())
+                    if key in seen:
+                        continue
+                    fline = LineString(np.concatenate([np.asarray(ln.getShape(), float) for ln in fch]))
+                    area = ego_poly.intersection(fline.buffer(0.5 * fch[0].getWidth(), cap_style="flat"))
+                    if area.area < MIN_CONFLICT_AREA_M2:
+                        continue
+                    seen.add(key)
+                    pts = np.asarray(area.exterior.coords if area.geom_type == "Polygon"
+                                     else np.concatenate([np.asarray(g.exterior.coords) for g in area.geoms]))
+                    ep = [line.project(Point(float(q[0]), float(q[1]))) for q in pts]
+                    fp = [fline.project(Point(float(q[0]), float(q[1]))) for q in pts]
+                    offs, acc = {}, 0.0
+                    for ln in fch:
+                        offs[ln.getID()] = acc
+                        acc += _length(np.asarray(ln.getShape(), float))
+                    last = fch[-1].getOutgoing()
+                    to_edge = last[0].getToLane().getEdge().getID() if last else ""
+                    fc_tls = -1
+                    if not fl.startswith(":"):
+                        for fc in lane.getOutgoing():
+                            if fc.getViaLaneID() == fch[0].getID():
+                                fc_tls = fc.getTLLinkIndex() if fc.getTLSID() else -1
+                    jn.foes.append(_FoePath(fl, lane.getEdge().getID(), to_edge, [ln.getID() for ln in fch], offs,
+                                            min(fp), max(fp), min(ep), max(ep), fc_tls))
+        log.debug("junction %s: %d foe paths with right of way", jn.node, len(jn.foes))
+        return jn.foes
+
+    def _chain_from_internal(self, lane: Any) -> list:
+        out, seen = [], {lane.getID()}
+        nxt = lane.getOutgoing()
+        while nxt:
+            to = nxt[0].getToLane()
+            if not to.getID().startswith(":") or to.getID() in seen:
+                break
+            seen.add(to.getID())
+            out.append(to)
+            nxt = to.getOutgoing()
+        return out
+
+    def _foe_front(self, vid: str, fp: _FoePath) -> float | None:
+        """Distance [m] the foe's front still has to the start of its link's chain (negative inside)."""
+        lane = self.c.vehicle.getLaneID(vid)
+        if lane in fp.chain_offset:
+            return -(fp.chain_offset[lane] + float(self.c.vehicle.getLanePosition(vid)))
+        if fp.from_lane.startswith(":"):
+            return None
+        route = self.c.vehicle.getRoute(vid)
+        ri = int(self.c.vehicle.getRouteIndex(vid))
+        rest = list(route[max(ri, 0):])
+        if fp.from_edge not in rest:
+            return None
+        i = rest.index(fp.from_edge)
+        if i + 1 >= len(rest) or (fp.to_edge and rest[i + 1] != fp.to_edge):
+            return None
+        fl = self.net.getLane(fp.from_lane)
+        d = float(self.c.vehicle.getDrivingDistance(vid, fp.from_edge, fl.getLength(), fl.getIndex()))
+        if d < -1e6 or d > 1e6:
+            return None
+        return d
+
+    def _foe_candidates(self, fp: _FoePath, reach_m: float) -> set[str]:
+        """Vehicles on the foe lane's chain, on its edge and on the edges before it within ``reach_m``."""
+        ids: set[str] = set()
+        for ln in fp.chain:
+            ids.update(self.c.lane.getLastStepVehicleIDs(ln))
+        if fp.from_lane.startswith(":"):
+            ids.update(self.c.lane.getLastStepVehicleIDs(fp.from_lane))
+            return ids
+        frontier = [(self.net.getEdge(fp.from_edge), 0.0)]
+        seen = set()
+        while frontier:
+            e, dist = frontier.pop()
+            if e.getID() in seen:
+                continue
+            seen.add(e.getID())
+            ids.update(self.c.edge.getLastStepVehicleIDs(e.getID()))
+            dist += e.getLength()
+            if dist < reach_m:
+                frontier.extend((pe, dist) for pe in e.getIncoming())
+        return ids
+
+    def _yield_rule(self, jn: _Junction, d_stop: float, v: float, from_lane: str, lane_limit: float) -> str:
+        """'yield:NODE:FOE' when a foe with right of way is predicted in the conflict area while the
+        ego would be (gap ``yield_gap_s`` either side) and the ego can still stop before the line."""
+        veh = self.cfg.vehicle
+        d = d_stop - self.rc.stop_line_offset_m
+        if v * v / (2.0 * veh.brake_decel_mps2) > d + 0.5:
+            return ""   # cannot stop before the line any more: the local planner handles the foe
+        v_max = min(veh.v_max_mps, max(lane_limit, 1.0), max(self.segments[jn.seg].limit_mps, 1.0))
+        tls_state = self.c.trafficlight.getRedYellowGreenState(jn.tls) if jn.tls else ""
+        m = self.rc.conflict_margin_m
+        H = self.rc.foe_horizon_s
+        for fp in self._foe_paths(jn):
+            if tls_state and 0 <= fp.tls_index < len(tls_state) and tls_state[fp.tls_index] not in "GgOo":
+                continue   # that foe has red
+            for vid in self._foe_candidates(fp, H * 20.0):
+                if vid == self.ego_id:
+                    continue
+                d0 = self._foe_front(vid, fp)
+                if d0 is None:
+                    continue
+                vf = float(self.c.vehicle.getSpeed(vid))
+                Lf = float(self.c.vehicle.getLength(vid))
+                front = -d0                               # along the foe's chain
+                if front - Lf > fp.f_out + m:
+                    continue                              # has passed
+                if vf < STANDING_MPS:
+                    if front < fp.f_in - m:
+                        continue                          # stands before the conflict area
+                    t_in, t_out = 0.0, math.inf           # stands in it
+                else:
+                    t_in = max(0.0, (fp.f_in - m - front) / vf)
+                    t_out = (fp.f_out + m + Lf - front) / vf
+                if t_in > H:
+                    continue
+                te_in = travel_time_s(d_stop + fp.e_in - m, v, veh.accel_mps2, v_max)
+                te_out = travel_time_s(d_stop + fp.e_out + m + self.length, v, veh.accel_mps2, v_max)
+                g = self.rc.yield_gap_s
+                if t_in - g < te_out and t_out + g > te_in:
+                    return f"yield:{jn.node}:{vid}"
+        return ""
+
+
+__all__ = ["Rules", "RuleOutput", "travel_time_s"]
