@@ -237,7 +237,7 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
         route_length_m=ctrl.first_route.length_m if ctrl.first_route else math.nan,
         aco_best_iteration=ctrl.first_route.best_iteration if ctrl.first_route else 0,
         wall_time_s=time.perf_counter() - wall0, red_light_violations=red_violations,
-        speed_excess_max_mps=speed_excess if math.isfinite(speed_excess) else math.nan, **s)
+        speed_excess_max_mps=max(speed_excess, 0.0) if math.isfinite(speed_excess) else math.nan, **s)
     try:
         write_summary(out / f"{pre}summary.csv", summary)
     except OutputError as exc:
