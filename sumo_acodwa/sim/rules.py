@@ -80,6 +80,7 @@ class _Segment:
     limit_mps: float              # lowest limit over its lanes [m/s]
     start_m: float = 0.0          # route coordinate of its start [m]
     junction: bool = False
+    geo: _Polylines | None = None
 
 
 @dataclass
@@ -114,27 +115,49 @@ class _Junction:
     prev_d_m: float = math.inf
 
 
-def _polyline_project(shape: np.ndarray, p: np.ndarray) -> tuple[float, float]:
-    """Arc position [m] of ``p``'s projection onto the polyline (extended beyond both ends) and
-    the distance [m] to it."""
-    a, b = shape[:-1], shape[1:]
-    d = b - a
-    seg_len = np.hypot(d[:, 0], d[:, 1])
-    ok = seg_len > 1e-9
-    if not ok.any():
-        return 0.0, float(np.hypot(*(p - shape[0])))
-    a, d, seg_len = a[ok], d[ok], seg_len[ok]
-    t = np.einsum("ij,ij->i", p - a, d) / (seg_len * seg_len)
-    lo = np.zeros(len(t))
-    hi = np.ones(len(t))
-    lo[0] = -np.inf                   # extend the first segment backwards ...
-    hi[-1] = np.inf                   # ... and the last one forwards
-    tc = np.clip(t, lo, hi)
-    q = a + tc[:, None] * d
-    dist = np.hypot(q[:, 0] - p[0], q[:, 1] - p[1])
-    k = int(np.argmin(dist))
-    cum = np.concatenate([[0.0], np.cumsum(seg_len)])
-    return float(cum[k] + tc[k] * seg_len[k]), float(dist[k])
+class _Polylines:
+    """Several polylines (a segment's lanes) stacked, for one vectorised projection per step."""
+
+    def __init__(self, shapes: list[np.ndarray]) -> None:
+        a, d, owner, first, last, cum = [], [], [], [], [], []
+        self.lengths = np.zeros(len(shapes))
+        for k, sh in enumerate(shapes):
+            sh = np.asarray(sh, float).reshape(-1, 2)
+            if len(sh) == 1:
+                sh = np.vstack([sh, sh])
+            seg = np.diff(sh, axis=0)
+            ln = np.hypot(seg[:, 0], seg[:, 1])
+            keep = ln > 1e-9
+            if not keep.any():   # a point: one zero-length piece
+                keep[0] = True
+            c = np.concatenate([[0.0], np.cumsum(ln)])[:-1]
+            a.append(sh[:-1][keep]); d.append(seg[keep]); cum.append(c[keep])
+            n = int(keep.sum())
+            owner.append(np.full(n, k))
+            f = np.zeros(n, bool); f[0] = True
+            la = np.zeros(n, bool); la[-1] = True
+            first.append(f); last.append(la)
+            self.lengths[k] = float(ln.sum())
+        self.a = np.concatenate(a); self.d = np.concatenate(d); self.cum = np.concatenate(cum)
+        self.owner = np.concatenate(owner)
+        self.len2 = np.maximum(np.einsum("ij,ij->i", self.d, self.d), 1e-18)
+        self.seglen = np.sqrt(self.len2)
+        self.lo = np.where(np.concatenate(first), -np.inf, 0.0)    # the first piece extends backwards ...
+        self.hi = np.where(np.concatenate(last), np.inf, 1.0)      # ... the last one forwards
+        self.n = len(shapes)
+
+    def project(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Arc position [m] of ``p``'s projection onto each polyline (extended beyond its ends)
+        and the distance [m] to it, each ``(n,)``."""
+        t = np.clip(np.einsum("ij,ij->i", p - self.a, self.d) / self.len2, self.lo, self.hi)
+        q = self.a + t[:, None] * self.d
+        dist = np.hypot(q[:, 0] - p[0], q[:, 1] - p[1])
+        best_d = np.full(self.n, np.inf)
+        np.minimum.at(best_d, self.owner, dist)
+        hit = dist <= best_d[self.owner]
+        pos = np.zeros(self.n)
+        pos[self.owner[hit]] = (self.cum + t * self.seglen)[hit]
+        return pos, best_d
 
 
 def _length(shape: np.ndarray) -> float:
@@ -209,7 +232,8 @@ class Rules:
     def _add_segment(self, lanes: list, junction: bool, start: float, length: float | None = None) -> None:
         shapes = [np.asarray(ln.getShape(), float) for ln in lanes]
         rep = length if length is not None else float(np.mean([_length(sh) for sh in shapes]))
-        self.segments.append(_Segment(lanes, shapes, rep, min(ln.getSpeed() for ln in lanes), start, junction))
+        self.segments.append(_Segment(lanes, shapes, rep, min(ln.getSpeed() for ln in lanes), start, junction,
+                                      _Polylines(shapes)))
 
     def _chain(self, conn_: Any) -> list:
         """The internal lanes a connection drives through (a left turn may have two)."""
@@ -258,24 +282,25 @@ class Rules:
         rng = range(len(self.segments)) if self.k is None else range(self.k, min(self.k + 4, len(self.segments)))
         best = (math.inf, self.k or 0, 0)
         for j in rng:
-            seg = self.segments[j]
-            for li, sh in enumerate(seg.shapes):
-                s, d = _polyline_project(sh, p)
-                L = _length(sh)
-                if s < -0.5 or s > L + 0.5:   # beside the extension of the lane, not beside the lane
-                    d += min(abs(s), abs(s - L))
-                if d < best[0] - 1e-6:
-                    best = (d, j, li)
+            geo = self.segments[j].geo
+            if geo is None:
+                continue
+            s, d = geo.project(p)
+            L = geo.lengths
+            beyond = (s < -0.5) | (s > L + 0.5)   # beside the extension of the lane, not beside the lane
+            d = d + np.where(beyond, np.minimum(np.abs(s), np.abs(s - L)), 0.0)
+            li = int(np.argmin(d))
+            if d[li] < best[0] - 1e-6:
+                best = (float(d[li]), j, li)
         return best[1], best[2]
 
     def _front_s(self, k: int, li: int, fx: float, fy: float) -> float:
         """Route coordinate [m] of the ego's front."""
         seg = self.segments[k]
-        if not seg.shapes:
+        if seg.geo is None:
             return seg.start_m
-        sh = seg.shapes[li]
-        pos, _ = _polyline_project(sh, np.array([fx, fy]))
-        L = _length(sh)
+        pos = float(seg.geo.project(np.array([fx, fy]))[0][li])
+        L = float(seg.geo.lengths[li])
         return seg.start_m + pos * (seg.length_m / L if L > 1e-6 else 1.0)
 
     # -- one step ----------------------------------------------------------------
@@ -286,8 +311,8 @@ class Rules:
         if self.k != k:   # stayed on the later segment: use its nearest lane
             k = self.k
             p = np.array([x, y])
-            li = int(np.argmin([_polyline_project(sh, p)[1] for sh in self.segments[k].shapes])) \
-                if self.segments[k].shapes else 0
+            geo = self.segments[k].geo
+            li = int(np.argmin(geo.project(p)[1])) if geo is not None else 0
         seg = self.segments[k]
         lane = seg.lanes[li] if seg.lanes else None
         lane_limit = float(lane.getSpeed()) if lane is not None else math.inf
@@ -496,9 +521,11 @@ class Rules:
         if v * v / (2.0 * veh.brake_decel_mps2) > d + 0.5:
             return ""   # cannot stop before the line any more: the local planner handles the foe
         v_max = min(veh.v_max_mps, max(lane_limit, 1.0), max(self.segments[jn.seg].limit_mps, 1.0))
-        tls_state = self.c.trafficlight.getRedYellowGreenState(jn.tls) if jn.tls else ""
         m = self.rc.conflict_margin_m
         H = self.rc.foe_horizon_s
+        if travel_time_s(d_stop - m, v, veh.accel_mps2, v_max) > H + self.rc.yield_gap_s:
+            return ""   # the ego cannot be at the conflict area within the foes' horizon
+        tls_state = self.c.trafficlight.getRedYellowGreenState(jn.tls) if jn.tls else ""
         for fp in self._foe_paths(jn):
             if tls_state and 0 <= fp.tls_index < len(tls_state) and tls_state[fp.tls_index] not in "GgOo":
                 continue   # that foe has red
