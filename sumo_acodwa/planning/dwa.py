@@ -283,6 +283,8 @@ def moving_clearance(moving: ShapeSet, moving_dims: np.ndarray, poses: np.ndarra
     e_R = math.hypot(0.5 * length, 0.5 * width)
     for k in range(moving.n):
         yaw_k, len_k, wid_k = moving_dims[k]
+        if wid_k > len_k:   # cover along the longer side (a stop line across the road is 1 m x 15 m)
+            yaw_k, len_k, wid_k = yaw_k + 0.5 * math.pi, wid_k, len_k
         o_off, o_r = disc_cover(len_k, wid_k)
         o_R = math.hypot(0.5 * len_k, 0.5 * wid_k)
         ck = moving.centre[k][None, :] + t[:, None] * moving.vel[k][None, :]     # (S, 2)
@@ -458,6 +460,14 @@ def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float
     clear = static_clearance(field, poses, length, width, fp, sp, thr, exact_below, refine,
                              obstacles if refine == "auto" else None)
     clear_held = None
+    if moving.n:
+        standing = np.hypot(moving.vel[:, 0], moving.vel[:, 1]) < 0.1
+        if standing.any():
+            # standing ones (a car waiting, a stop line) only need eq 5's braking check
+            st = np.flatnonzero(standing)
+            clear = np.minimum(clear, moving_clearance(moving.subset(standing), moving_dims[st], poses, t,
+                                                       length, width, dwa.clearance_cap_m))
+            moving, moving_dims = moving.subset(~standing), moving_dims[np.flatnonzero(~standing)]
     if moving.n:
         # moving obstacles over the rollout and, because a car that stops short is still hit,
         # at its final pose held for dwa.moving_hold_s more (one pass over both)
