@@ -6,7 +6,7 @@ an out-of-range value with a :class:`~sumo_acodwa.errors.ConfigError` that names
 it (``dwa.predict_time_s = -1.0: must be > 0``).
 
 Sections (TOML tables): ``vehicle``, ``map``, ``aco``, ``dwa``, ``adapt``,
-``planner``, ``hybrid``, ``run``, ``rules``. Table references are to the paper (Tables 1 and 2).
+``planner``, ``hybrid``, ``recovery``, ``run``, ``rules``. Table references are to the paper (Tables 1 and 2).
 """
 
 from __future__ import annotations
@@ -216,6 +216,19 @@ class HybridConfig:
 
 
 @dataclass(frozen=True)
+class RecoveryConfig:
+    """Recovery when the car makes no progress (planning/recovery.py; Nav2's replan -> back up -> wait)."""
+
+    enabled: bool = _f(True, doc="replan, back up and wait when stalled; false: stand until the run's stuck limit")
+    stall_s: float = _f(4.0, 0.1, 1000.0, doc="no progress along the route for this long counts as stalled [s]")
+    stall_progress_m: float = _f(0.5, 0.0, 100.0, doc="progress along the route that resets the stall timer [m]")
+    max_attempts: int = _f(4, 1, 100, doc="replan/back-up attempts before giving up")
+    backup_speed_mps: float = _f(1.0, 0.1, 5.0, doc="speed of a backing-up manoeuvre (reverse) [m/s]")
+    wait_near_m: float = _f(8.0, 0.0, 200.0, doc="with a moving vehicle this close, a stalled car waits first [m]")
+    max_wait_s: float = _f(10.0, 0.0, 1000.0, doc="longest wait for traffic before replanning anyway [s]")
+
+
+@dataclass(frozen=True)
 class RunConfig:
     """Co-simulation settings (used by sim/, ignored by the planning core)."""
 
@@ -256,6 +269,7 @@ class Config:
     adapt: AdaptConfig = field(default_factory=AdaptConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     hybrid: HybridConfig = field(default_factory=HybridConfig)
+    recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
     run: RunConfig = field(default_factory=RunConfig)
     rules: RulesConfig = field(default_factory=RulesConfig)
 

@@ -24,7 +24,9 @@ from sumo_acodwa.errors import GoalError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
-from sumo_acodwa.planning.route import Route, drivable_route, plan_route
+from sumo_acodwa.planning.recovery import BACKUP, WAIT, Recovery
+from sumo_acodwa.planning.astar import reachable
+from sumo_acodwa.planning.route import Route, drivable_route, narrowest_gap, plan_route, reverse_lead, snap_free
 from sumo_acodwa.planning.weights import WeightAdapter, sense
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
@@ -73,6 +75,8 @@ class Controller:
         self.guard = dwa.OscillationGuard(cfg.dwa)
         self.last_evaluation: tuple[dwa.Evaluation, np.ndarray] | None = None
         self.adapter: WeightAdapter | None = None
+        self.recovery = Recovery(cfg.recovery)
+        self._grid_route: Route | None = None
 
     # -- map and route -------------------------------------------------------
     def _vehicle(self, snap: Snapshot):
@@ -106,11 +110,40 @@ class Controller:
             if d[k] <= 0.0:
                 raise GoalError(f"goal ({gx:.2f}, {gy:.2f}) is inside obstacle {snap.static.ids[k]}")
         self._build_map(snap)
+        self._check_passage(snap)
         self.adapter = WeightAdapter(self.cfg.adapt, veh, self.cfg.map.puff_radius_m, self.fixed,
                                      self.cfg.dwa.dist_threshold_m)
         self._plan(snap)
         assert self.route is not None
         return self.route
+
+    def _check_passage(self, snap: Snapshot) -> None:
+        """Bad input when no way keeps the hard minimum clearance: say where the narrowest gap of the
+        best way is and what it leaves (a gap a car cannot pass is a property of the field)."""
+        assert self.grid is not None and self._veh is not None
+        try:
+            s = snap_free(self.grid, (snap.ego.x, snap.ego.y), 5.0, "start", (snap.ego.x, snap.ego.y), snap.goal)
+            g = snap_free(self.grid, snap.goal, 5.0, "goal", (snap.ego.x, snap.ego.y), snap.goal)
+            if reachable(self.grid, s, g):
+                return
+        except NoPathError:
+            pass
+        gap = narrowest_gap(self.grid, (snap.ego.x, snap.ego.y), snap.goal)
+        need = self.cfg.map.min_clearance_m
+        if gap is None:
+            detail = "start and goal are not joined by the drivable area"
+        else:
+            (x, y), _ = gap
+            assert self.field is not None
+            # the fine field (exact to the obstacles at its centres) near the coarse cell, whose
+            # centre may lie a quarter cell off the gap's middle
+            rs, cs = self.field.spec.window(x - 0.3, y - 0.3, x + 0.3, y + 0.3)
+            side = float(self.field.dist[rs, cs].max(initial=0.0)) - 0.5 * self._veh.width_m
+            room = (f"leaves about {side:.2f} m either side of the car" if side > 0.005 else
+                    "is narrower than the car")
+            detail = (f"the narrowest gap of the best way, at ({x:.1f}, {y:.1f}), {room} "
+                      f"({self._veh.width_m:.1f} m wide); passing needs map.min_clearance_m = {need:.2f} m")
+        raise NoPathError((snap.ego.x, snap.ego.y), snap.goal, detail)
 
     def _build_map(self, snap: Snapshot) -> None:
         m = self.cfg.map
@@ -139,7 +172,7 @@ class Controller:
                     raise
                 log.info("no drivable path along the grid route (%s); following its waypoints", exc)
         assert route is not None
-        self.route = route
+        self.route, self._grid_route = route, grid_route
         self.routes_planned += 1
         if self.first_route is None:
             self.first_route = self.route
@@ -214,6 +247,10 @@ class Controller:
         traffic = moving     # what the weight colony senses: vehicles, not the rules' stop lines
         if snap.virtual.n:   # rules hook: stop lines are standing obstacles to the local planner
             moving = moving.concat(snap.virtual) if moving.n else snap.virtual
+        if self._recover(snap, traffic):
+            replanned = True
+        if self.recovery.state == BACKUP:
+            return self._backup_step(snap, moving, replanned)
         mdims = rect_dims(moving)
         L, W = ego.length, ego.width
         fp, sp = dwa.footprint_points(L, W, cfg.dwa.footprint_spacing_m)
@@ -269,9 +306,61 @@ class Controller:
             tau_best_levels=tau_levels, tau_max=tau_max,
             n_candidates=len(ev.v), n_admissible=int(ev.admissible.sum()),
             braking=braking, oscillation=osc, replanned=replanned, target=target,
-            extra={"adapted": bool(ad.adapted) if ad else False, "route_s_m": self._s, "route_dev_m": dev},
+            extra={"adapted": bool(ad.adapted) if ad else False, "route_s_m": self._s, "route_dev_m": dev,
+                   "recovery": self.recovery.state},
         )
         return Command(v, w, x, y, yaw, trace)
+
+    # -- recovery --------------------------------------------------------------
+    def _recover(self, snap: Snapshot, traffic: ShapeSet) -> bool:
+        """Advance the recovery state machine (planning/recovery.py); True when it replanned."""
+        rec, ego = self.recovery, snap.ego
+        if rec.state == WAIT and snap.time_s - (rec._since or 0.0) >= rec.cfg.stall_s:
+            rec.resume(snap.time_s)
+        held = bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any())
+        if not rec.stalled(snap.time_s, self._s, ego.v, held):
+            return False
+        if traffic.n and traffic.near((ego.x, ego.y), rec.cfg.wait_near_m + ego.length).any() \
+                and rec.start_wait(snap.time_s, snap.dt):
+            log.info("t=%.1f s: stalled with traffic near: waiting", snap.time_s)
+            return False
+        if not rec.attempt():
+            rec.reason = rec.reason or "no progress"
+            log.info("t=%.1f s: recovery gave up after %d attempts (%s)", snap.time_s, rec.attempts, rec.reason)
+            return False
+        try:
+            route = self._drivable(snap, self._grid_route, reverse=True)
+        except NoPathError as exc:
+            rec.reason = f"no drivable path from the stalled pose, reverse allowed ({exc})"
+            rec.resume(snap.time_s)
+            return False
+        back, rest = reverse_lead(route)
+        self.route, self._s = (rest if rest is not None else route), 0.0
+        self.routes_planned += 1
+        log.info("t=%.1f s: recovery attempt %d: replanned from the pose (%.1f m in reverse first)",
+                 snap.time_s, rec.attempts, float(np.sum(np.hypot(*np.diff(back[:, :2], axis=0).T))) if len(back) > 1 else 0.0)
+        if len(back) > 1:
+            rec.start_backup(back)
+        else:
+            rec.resume(snap.time_s)
+        return True
+
+    def _backup_step(self, snap: Snapshot, moving: ShapeSet, replanned: bool) -> Command:
+        """One step of backing up along the recovery route's reverse poses (free of static obstacles
+        by construction); a moving vehicle in the way holds the car where it is."""
+        rec, ego, dt = self.recovery, snap.ego, snap.dt
+        x, y, yaw, last = rec.backup_pose(dt)
+        pose = np.array([[x, y, yaw]])
+        if moving.n and moving.rect_overlaps(pose, ego.length + 1.0, ego.width + 1.0, t=np.array([dt])).any():
+            rec.undo_backup_step(dt)
+            x, y, yaw, last = ego.x, ego.y, ego.yaw, False
+        if last:
+            rec.resume(snap.time_s)
+        d = math.hypot(x - ego.x, y - ego.y)
+        dyaw = (yaw - ego.yaw + math.pi) % (2 * math.pi) - math.pi
+        trace = StepTrace(weights=tuple(float(x_) for x_ in self.fixed), replanned=replanned,  # type: ignore[arg-type]
+                          target=(x, y), extra={"route_s_m": self._s, "route_dev_m": 0.0, "recovery": BACKUP})
+        return Command(-d / dt, dyaw / dt, x, y, yaw, trace)
 
     def _corner_speed_cap(self, v: float) -> float:
         """Speed [m/s] from which the car can still brake, at ``corner_decel_mps2``, to the

@@ -19,7 +19,8 @@ from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.aco import aco_route
 from sumo_acodwa.planning.astar import astar
-from sumo_acodwa.planning.grid import ClearanceField, RouteGrid, path_length_cells, prune_line_of_sight, remove_loops
+from sumo_acodwa.planning.grid import (MOVES, ClearanceField, RouteGrid, path_length_cells, prune_line_of_sight,
+                                       remove_loops)
 from sumo_acodwa.planning.hybrid_astar import hybrid_astar
 
 log = logging.getLogger(__name__)
@@ -36,6 +37,7 @@ class Route:
     best_iteration: int = 0          # ACO: iteration of the best path (0 for A*)
     curve: np.ndarray = field(default_factory=lambda: np.zeros(0))  # ACO best length per iteration [m]
     poses: np.ndarray | None = None  # (P, 3) the drivable path (x, y, yaw) when refined by Hybrid A*
+    directions: np.ndarray | None = None  # (P,) +1 / -1: forward or reverse motion into each pose
     cum: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
@@ -154,6 +156,108 @@ def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet,
     if math.hypot(pts[-1, 0] - goal_xy[0], pts[-1, 1] - goal_xy[1]) > 1e-6:
         pts = np.vstack([pts, np.asarray(goal_xy, float)[None]])
     if route is None:
-        return Route(pts, np.zeros((0, 2), int), path.length_m, "hybrid-astar", poses=p)
+        return Route(pts, np.zeros((0, 2), int), path.length_m, "hybrid-astar", poses=p, directions=path.direction)
     return Route(pts, route.cells, route.grid_length_m, f"{route.planner}+hybrid", route.best_iteration,
-                 route.curve, poses=p)
+                 route.curve, poses=p, directions=path.direction)
+
+
+def reverse_lead(route: Route) -> tuple[np.ndarray, Route | None]:
+    """Split a drivable route that starts in reverse: the reverse poses ``(R, 3)`` (start included)
+    and the rest of the route from the cusp on (None when the route never turns forward)."""
+    if route.poses is None or route.directions is None or len(route.poses) < 2 or route.directions[1] > 0:
+        return np.zeros((0, 3)), route
+    fwd = np.flatnonzero(route.directions[1:] > 0)
+    cusp = int(fwd[0]) if len(fwd) else len(route.poses) - 1   # index of the last reverse pose
+    back = route.poses[:cusp + 1]
+    if not len(fwd):
+        return back, None
+    rest = route.poses[cusp:]
+    d = route.directions[cusp:].copy()
+    d[0] = 1
+    # the forward rest as waypoints about 0.5 m apart, ending at the goal as the route did
+    step = np.hypot(*np.diff(rest[:, :2], axis=0).T)
+    s = np.concatenate([[0.0], np.cumsum(step)])
+    keep = np.unique(np.concatenate([np.searchsorted(s, np.arange(0.0, s[-1], 0.5)), [len(rest) - 1]]))
+    pts = np.vstack([rest[keep, :2], route.waypoints[-1:]])
+    return back, Route(pts, route.cells, route.grid_length_m, route.planner, route.best_iteration, route.curve,
+                       poses=rest, directions=d)
+
+
+def narrowest_gap(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[float, float],
+                  radius_m: float = 5.0) -> tuple[tuple[float, float], float] | None:
+    """Where the best way from start to goal is narrowest: ``((x, y), clearance of the centre [m])``.
+
+    The widest path's bottleneck (max over paths of the min clearance along them), found by
+    bisection on the clearance: the largest ``c`` for which the cells with clearance >= c join
+    start and goal (8-connected labelling). None when start and goal are not even joined
+    through cells of any positive clearance.
+    """
+    from scipy import ndimage
+    clear = np.where(np.isfinite(grid.clearance), grid.clearance, 1e9)
+    s = grid.spec.to_cell(np.asarray(start_xy, float))
+    g = grid.spec.to_cell(np.asarray(goal_xy, float))
+    if not (grid.spec.inside(s) and grid.spec.inside(g)):
+        return None
+    r = max(1, int(math.ceil(radius_m / grid.spec.cell)))
+    eight = np.ones((3, 3), bool)
+
+    def joined(c: float) -> bool:
+        lab, _ = ndimage.label(clear >= c, structure=eight)
+        ws = lab[max(0, s[0] - r):s[0] + r + 1, max(0, s[1] - r):s[1] + r + 1]
+        wg = lab[max(0, g[0] - r):g[0] + r + 1, max(0, g[1] - r):g[1] + r + 1]
+        common = np.intersect1d(ws[ws > 0], wg[wg > 0])
+        return len(common) > 0
+
+    levels = np.unique(clear[(clear > 0) & (clear < 1e9)])
+    if len(levels) == 0 or not joined(float(levels[0])):
+        return None
+    lo, hi = 0, len(levels) - 1          # joined(levels[lo]) holds
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        if joined(float(levels[mid])):
+            lo = mid
+        else:
+            hi = mid - 1
+    c = float(levels[lo])
+    path = _bfs_path(clear >= c, tuple(s), tuple(g), r)
+    if path is None:
+        return None
+    # the gap is where the way leaves, for the last time, the start's side of the cells wider than c
+    wider, _ = ndimage.label(clear > c, structure=eight)
+    own = wider[path[:, 0], path[:, 1]]
+    side = own[0]
+    k = 0 if side == 0 else int(np.flatnonzero(own == side).max()) + 1
+    k = min(k, len(path) - 1)
+    x, y = grid.spec.to_world(path[k])
+    return (float(x), float(y)), float(clear[path[k, 0], path[k, 1]])
+
+
+def _bfs_path(mask: np.ndarray, s: tuple[int, int], g: tuple[int, int], r: int) -> np.ndarray | None:
+    """A shortest 8-connected cell path within ``mask`` from a cell within ``r`` of ``s`` to one
+    within ``r`` of ``g`` (nearest ones first), or None."""
+    from collections import deque
+    ny, nx = mask.shape
+
+    def near(c: tuple[int, int]) -> list[tuple[int, int]]:
+        out = [(i, j) for i in range(max(0, c[0] - r), min(ny, c[0] + r + 1))
+               for j in range(max(0, c[1] - r), min(nx, c[1] + r + 1)) if mask[i, j]]
+        return sorted(out, key=lambda q: (q[0] - c[0]) ** 2 + (q[1] - c[1]) ** 2)
+
+    starts, goals = near(s), set(near(g))
+    if not starts or not goals:
+        return None
+    parent = {starts[0]: None}
+    queue = deque([starts[0]])
+    while queue:
+        cur = queue.popleft()
+        if cur in goals:
+            out = [cur]
+            while parent[out[-1]] is not None:
+                out.append(parent[out[-1]])
+            return np.asarray(out[::-1], int)
+        for dr, dc in MOVES:
+            q = (cur[0] + int(dr), cur[1] + int(dc))
+            if 0 <= q[0] < ny and 0 <= q[1] < nx and mask[q] and q not in parent:
+                parent[q] = cur
+                queue.append(q)
+    return None

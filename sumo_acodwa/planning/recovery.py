@@ -1,0 +1,103 @@
+"""Recovery when the car makes no progress: Nav2's behaviours (replan, back up, wait) for a car.
+
+A small state machine whose state appears in every step's trace:
+
+- ``follow``: the local planner follows the route. :meth:`Recovery.stalled` watches the
+  progress along the route; ``recovery.stall_s`` without ``stall_progress_m`` of progress at
+  standstill is a stall (a red light or a standing stop line is not: the rules hold the car
+  there on purpose).
+- on a stall with a moving vehicle within ``wait_near_m``: ``wait`` (up to ``max_wait_s`` in
+  all), because the way is likely to clear by itself;
+- otherwise an attempt: the controller replans from the current pose *and heading* with
+  reverse arcs allowed (Hybrid A*). A route that starts in reverse is driven as ``backup``:
+  the car follows its reverse poses at ``backup_speed_mps`` (the poses are collision-free by
+  exact geometry against the static obstacles; a moving vehicle in the way pauses it), then
+  ``follow`` resumes on the rest;
+- after ``max_attempts`` attempts: ``gave_up``, with the reason of the last failure.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sumo_acodwa.config import RecoveryConfig
+
+FOLLOW, WAIT, BACKUP, GAVE_UP = "follow", "wait", "backup", "gave_up"
+
+
+@dataclass
+class Recovery:
+    """The recovery state of one ego (held by the controller)."""
+
+    cfg: RecoveryConfig
+    state: str = FOLLOW
+    attempts: int = 0
+    waited_s: float = 0.0
+    reason: str = ""
+    _best_s: float = -math.inf
+    _since: float | None = None
+    _back: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    _back_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    _at: float = 0.0
+
+    def stalled(self, time_s: float, s_route: float, v: float, held_by_rules: bool) -> bool:
+        """Whether the car, following, has made no progress for ``stall_s`` (the timer restarts
+        with progress, with motion, and while the rules hold it)."""
+        if not self.cfg.enabled or self.state != FOLLOW:
+            return False
+        if self._since is None or s_route > self._best_s + self.cfg.stall_progress_m or abs(v) > 0.2 \
+                or held_by_rules:
+            self._best_s = max(self._best_s, s_route)
+            self._since = time_s
+            return False
+        return time_s - self._since >= self.cfg.stall_s
+
+    def restart_timer(self, time_s: float) -> None:
+        self._since = time_s
+
+    def start_wait(self, time_s: float, dt: float) -> bool:
+        """Wait for traffic instead of an attempt, while the wait budget lasts."""
+        if self.waited_s + self.cfg.stall_s > self.cfg.max_wait_s:
+            return False
+        self.waited_s += self.cfg.stall_s
+        self.state = WAIT
+        self._since = time_s
+        return True
+
+    def attempt(self) -> bool:
+        """Count an attempt; False (and ``gave_up``) when none is left."""
+        if self.attempts >= self.cfg.max_attempts:
+            self.state = GAVE_UP
+            return False
+        self.attempts += 1
+        return True
+
+    def start_backup(self, poses: np.ndarray) -> None:
+        """Drive the reverse poses ``(R, 3)`` (the first is where the car stands)."""
+        step = np.hypot(*np.diff(poses[:, :2], axis=0).T)
+        self._back = poses
+        self._back_s = np.concatenate([[0.0], np.cumsum(step)])
+        self._at = 0.0
+        self.state = BACKUP
+
+    def backup_pose(self, dt: float) -> tuple[float, float, float, bool]:
+        """The next pose of the backing-up manoeuvre and whether it is its last."""
+        self._at = min(self._at + self.cfg.backup_speed_mps * dt, float(self._back_s[-1]))
+        k = int(np.clip(np.searchsorted(self._back_s, self._at, side="right") - 1, 0, len(self._back) - 2))
+        seg = self._back_s[k + 1] - self._back_s[k]
+        u = 0.0 if seg <= 0 else (self._at - self._back_s[k]) / seg
+        a, b = self._back[k], self._back[k + 1]
+        dyaw = (b[2] - a[2] + math.pi) % (2 * math.pi) - math.pi
+        x, y, yaw = a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * dyaw
+        return float(x), float(y), float(yaw), self._at >= self._back_s[-1] - 1e-9
+
+    def undo_backup_step(self, dt: float) -> None:
+        """The step could not be taken (a moving vehicle in the way): stay."""
+        self._at = max(0.0, self._at - self.cfg.backup_speed_mps * dt)
+
+    def resume(self, time_s: float) -> None:
+        self.state = FOLLOW
+        self._since = time_s
