@@ -1,4 +1,8 @@
-"""Command line: ``python -m sumo_acodwa run|batch|generate|report``. Parsing only.
+"""Command line: ``python -m sumo_acodwa run|batch|generate|preview|report|params``. Parsing only.
+
+``sumo-acodwa-run`` (:func:`run_main`) is ``run`` as a SUMO-like binary: it takes the
+same arguments as ``run`` and writes into the current folder unless ``--out`` is
+given, so SUMO's ``tools/runSeeds.py -a sumo-acodwa-run`` can drive it.
 
 Exit codes: 0 success (for ``run``: the goal was reached), 1 the run ended
 otherwise (collision, stuck, end time) or failed mid-way, 2 bad input (one line
@@ -9,7 +13,11 @@ the traceback).
 from __future__ import annotations
 
 import argparse
+import difflib
+import functools
 import logging
+import re
+import subprocess
 import sys
 from pathlib import Path
 from typing import Any
@@ -65,9 +73,23 @@ def _parse_xy(raw: str | None, what: str) -> tuple[float, float] | None:
     return (x, y)
 
 
+SEED_MAX = 2**31 - 1   # SUMO's --seed is a C int; numpy's generator refuses negative seeds
+
+
+def check_seed(seed: int, what: str = "--seed") -> int:
+    if not 0 <= seed <= SEED_MAX:
+        raise InputError(f"{what} {seed}: must be an integer in 0..{SEED_MAX}")
+    return seed
+
+
 def _add_planner_options(p: argparse.ArgumentParser) -> None:
+    from sumo_acodwa.config import WEIGHT_SETS
     p.add_argument("--planner", choices=("aco-dwa", "dwa"), help="local planner (default aco-dwa)")
-    p.add_argument("--weights", help="fixed weight set of dwa (default, fig1_high, fig2_low_heading, fig3_low_dist_speed, ...)")
+    p.add_argument("--weights", choices=tuple(WEIGHT_SETS), metavar="NAME",
+                   help="the fixed (heading, clearance, speed) weight set. dwa: the weights of every step. aco-dwa: "
+                        "the weights where the area is not dense or the colony's weights fail its gate, and the "
+                        "gate's reference "
+                        f"(default 'default'; one of {', '.join(WEIGHT_SETS)})")
     p.add_argument("--global-planner", choices=("aco", "astar"), help="global planner (default aco)")
     p.add_argument("--config", help="TOML file with any parameters")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -77,22 +99,37 @@ def _add_planner_options(p: argparse.ArgumentParser) -> None:
 def make_parser() -> argparse.ArgumentParser:
     ap = _Parser(prog="sumo_acodwa", description="ACO route + ACO-adapted DWA for a self-driving ego in SUMO.")
     ap.add_argument("--debug", action="store_true", help="log more and show tracebacks of internal errors")
+    ap.add_argument("--version", action="store_true", help="print the version (and SUMO's) and exit")
     sub = ap.add_subparsers(dest="command", parser_class=_Parser)
 
     r = sub.add_parser("run", help="drive the ego through one scenario",
-                       description="Run one scenario. Unknown options, and anything after --, go to SUMO.")
+                       description="Run one scenario. Unknown options, and anything after --, go to SUMO; "
+                                   "relative SUMO output paths (--fcd-output fcd.xml ...) land in --out.")
+    add_run_arguments(r)
+    return _finish_parser(ap, sub)
+
+
+def add_run_arguments(r: argparse.ArgumentParser, default_out: str = "runs/<scenario>-<planner>-<seed>/") -> None:
+    """The arguments of ``run`` (and of ``sumo-acodwa-run``)."""
     r.add_argument("scenario", nargs="?", help="the .sumocfg (or give it with -c)")
     r.add_argument("-c", "--configuration-file", dest="cfg_opt", help="the .sumocfg (as SUMO's own -c)")
     _add_planner_options(r)
     r.add_argument("--seed", type=int, default=42, help="SUMO's --seed and the planner's random generator (default 42)")
-    r.add_argument("--out", help="output directory (default runs/<scenario>-<planner>-<seed>/)")
+    r.add_argument("--out", help=f"output directory (default {default_out}; other parameters that differ "
+                                 "from the defaults add a short hash)")
+    r.add_argument("--force", action="store_true", help="overwrite a finished run (a folder with summary.csv)")
     r.add_argument("--output-prefix", default="", help="prefix of every output file (as SUMO's own)")
     r.add_argument("--goal", help="goal X,Y in SUMO metres (default: the ego's goal param, else its route end)")
     r.add_argument("--ego", default="ego", help="id of the ego vehicle (default ego)")
     r.add_argument("--gui", action="store_true", help="run sumo-gui through traci")
     r.add_argument("--traci", action="store_true", help="run SUMO as a separate process through traci (not libsumo)")
     r.add_argument("--no-plot", action="store_true", help="do not write trajectory.png")
+    r.add_argument("--sumo-warnings", action="store_true",
+                   help="show SUMO's lane-based collision warnings about the ego (hidden by default: they are "
+                        "not contacts, see README)")
 
+
+def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentParser:
     g = sub.add_parser("generate", help="write a dense-field scenario")
     g.add_argument("--network", required=True, help="network name in networks/ (corridor, plaza, grid) or a .net.xml")
     g.add_argument("--density", required=True, help="sparse, dense, very_dense, or obstacles per 100 m of road")
@@ -113,10 +150,57 @@ def make_parser() -> argparse.ArgumentParser:
     pv.add_argument("scenario")
     pv.add_argument("--out", required=True, help="PNG file to write")
     pv.add_argument("--ego", default="ego")
+    pv.add_argument("--goal", help="goal X,Y in SUMO metres (default as run: the ego's goal param, else its route end)")
 
     rep = sub.add_parser("report", help="tables and plots of a study directory")
     rep.add_argument("study_dir")
+
+    sub.add_parser("params", help="list every parameter with its default, valid range and meaning")
     return ap
+
+
+def version_text() -> str:
+    """``sumo_acodwa 0.1.0 (Eclipse SUMO 1.28.0)``."""
+    from sumo_acodwa import __version__
+    return f"sumo_acodwa {__version__} (Eclipse SUMO {sumo_version()})"
+
+
+def sumo_version() -> str:
+    try:
+        from importlib.metadata import PackageNotFoundError, version
+        return version("eclipse-sumo")
+    except PackageNotFoundError:
+        from sumo_acodwa.sim.backend import sumo_binary
+        out = subprocess.run([sumo_binary(False), "--version"], capture_output=True, text=True, timeout=30).stdout
+        m = re.search(r"Version (\S+)", out)
+        return m.group(1) if m else "unknown"
+
+
+@functools.lru_cache(maxsize=1)
+def sumo_option_names() -> frozenset[str]:
+    """Every option SUMO knows (``--name`` and ``-x``), from ``sumo --help``."""
+    from sumo_acodwa.sim.backend import sumo_binary
+    try:
+        text = subprocess.run([sumo_binary(False), "--help"], capture_output=True, text=True, timeout=60).stdout
+    except (OSError, subprocess.SubprocessError):
+        return frozenset()
+    pairs = re.findall(r"(?m)^\s+(?:(-[A-Za-z]), )?(--[A-Za-z0-9.\-]+)", text)
+    return frozenset(n for pair in pairs for n in pair if n)
+
+
+def check_unknown_options(unknown: list[str], parser: argparse.ArgumentParser) -> None:
+    """Refuse a near-miss of one of the plugin's own options before SUMO sees it (SUMO would only
+    say 'No option with the name ... exists'); SUMO's own options pass."""
+    ours = sorted({o for a in parser._actions for o in a.option_strings if o.startswith("--")} | {"--debug"})
+    for tok in unknown:
+        if not re.match(r"^--?[A-Za-z]", tok):
+            continue
+        name = tok.split("=", 1)[0]
+        if name in sumo_option_names():
+            continue
+        close = difflib.get_close_matches(name if name.startswith("--") else "-" + name, ours, n=1, cutoff=0.75)
+        if close:
+            raise InputError(f"unknown option {name}: did you mean {close[0]}? (SUMO has no {name} either)")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -126,27 +210,48 @@ def main(argv: list[str] | None = None) -> int:
         k = argv.index("--")
         argv, passthrough = argv[:k], argv[k + 1:]
     debug = "--debug" in argv
+    argv = [a for a in argv if a != "--debug"]   # a global option, accepted after the subcommand too
     logging.basicConfig(level=logging.INFO if debug else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     try:
+        if "--version" in argv[:1] or argv == ["-V"]:
+            print(version_text())
+            return 0
         ap = make_parser()
         args, unknown = ap.parse_known_args(argv)
+        if args.version:
+            print(version_text())
+            return 0
         if args.command is None:
             ap.print_help()
             return 2
         if unknown and args.command != "run":
-            raise InputError(f"unknown option(s) for {args.command}: {' '.join(unknown)}")
+            sub = _subparser(ap, args.command)
+            hint = ""
+            ours = [o for a in sub._actions for o in a.option_strings if o.startswith("--")]
+            close = difflib.get_close_matches(unknown[0].split("=")[0], ours, n=1, cutoff=0.75)
+            if close:
+                hint = f" (did you mean {close[0]}?)"
+            raise InputError(f"unknown option(s) for {args.command}: {' '.join(unknown)}{hint}")
         if args.command == "run":
+            check_unknown_options(unknown, _subparser(ap, "run"))
             return _cmd_run(args, unknown + passthrough)
+        if args.command == "params":
+            from sumo_acodwa.paramdoc import params_text
+            sys.stdout.write(params_text())
+            return 0
         if args.command == "generate":
             from sumo_acodwa.scenario.generate import generate_cli
+            check_seed(args.seed)
             return generate_cli(args)
         if args.command == "batch":
             from sumo_acodwa.study.runner import batch_cli
             return batch_cli(args)
         if args.command == "preview":
-            from sumo_acodwa.sim.preview import preview
-            counts = preview(Path(args.scenario), Path(args.out), args.ego)
-            print(f"wrote {args.out}: {counts}")
+            from sumo_acodwa.sim.preview import preview, preview_sentence
+            png = Path(args.out)
+            _prepare_file(png, "preview --out")
+            info = preview(Path(args.scenario), png, args.ego, goal=_parse_xy(args.goal, "--goal"))
+            print(preview_sentence(info, png))
             return 0
         if args.command == "report":
             from sumo_acodwa.study.report import report_cli
@@ -165,8 +270,44 @@ def main(argv: list[str] | None = None) -> int:
         return 3
 
 
+def _subparser(ap: argparse.ArgumentParser, name: str) -> argparse.ArgumentParser:
+    for a in ap._actions:
+        if isinstance(a, argparse._SubParsersAction):
+            return a.choices[name]
+    raise KeyError(name)
+
+
+def _prepare_file(path: Path, what: str) -> None:
+    """Create the folder of an output file; bad input (exit 2) if that cannot be done."""
+    if path.is_dir():
+        raise InputError(f"{what} {path} is a folder; give a file name, e.g. {path / 'field.png'}")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"{what} {path}: folder {path.parent} cannot be created: {exc.strerror or exc}") from None
+
+
+def run_main(argv: list[str] | None = None) -> int:
+    """``sumo-acodwa-run``: ``run`` as a SUMO-like binary (default output folder: the current one)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    head = argv[:argv.index("--")] if "--" in argv else argv
+    if any(a in ("-h", "--help") for a in head):
+        r = _Parser(prog="sumo-acodwa-run", description="python -m sumo_acodwa run, as a SUMO-like binary: "
+                    "outputs go into the current folder (with --output-prefix) unless --out is given; unknown "
+                    "options go to SUMO, so tools/runSeeds.py -a sumo-acodwa-run drives it.")
+        add_run_arguments(r, default_out="the current folder")
+        r.print_help()
+        return 0
+    if "--version" in head:
+        return main(["--version"])
+    if not any(a == "--out" or a.startswith("--out=") for a in head):
+        argv = ["--out", "."] + argv
+    return main(["run", *argv])
+
+
 def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
-    from sumo_acodwa.sim.cosim import RunOptions, run_scenario
+    from sumo_acodwa.sim.cosim import RunOptions, planner_label, run_scenario
+    check_seed(args.seed)
     cfg_path = args.scenario or args.cfg_opt
     if args.scenario and args.cfg_opt:
         raise InputError("give the scenario once: as an argument or with -c, not both")
@@ -178,15 +319,21 @@ def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
     opts = RunOptions(Path(cfg_path), out_dir=Path(args.out) if args.out else None, ego_id=args.ego,
                       goal=_parse_xy(args.goal, "--goal"), seed=args.seed, gui=args.gui,
                       output_prefix=args.output_prefix, sumo_args=sumo_args, plot=not args.no_plot,
-                      traci=args.traci)
+                      traci=args.traci, force=args.force, sumo_warnings=args.sumo_warnings)
     res = run_scenario(opts, cfg)
     s = res.summary
-    print(f"{s['scenario']}: {s['planner']} ({s['global_planner']} route), seed {s['seed']}: {s['end_reason']} "
+    print(f"{s['scenario']}: {planner_label(cfg)}, seed {s['seed']}: {s['end_reason']} "
           f"after {s['steps']} steps ({s['sim_time_s']:.1f} s simulated)")
     print(f"  path {s['path_length_m']:.1f} m, route {s['route_length_m']:.1f} m, min clearance "
-          f"{s['min_clearance_m']:.2f} m, collisions: ours {int(s['collision'])}, SUMO's {s['sumo_collisions']}, "
-          f"compute {s['mean_compute_ms']:.1f} ms/step (p95 {s['p95_compute_ms']:.1f})")
-    print(f"  outputs in {res.out_dir}/")
+          f"{s['min_clearance_m']:.2f} m")
+    print(f"  contacts (exact geometry): {int(s['collision'])}; SUMO lane-based reports: {s['sumo_collisions']} "
+          "(not contacts, see README" + (f"; {res.hidden_sumo_warnings} such SUMO warning(s) hidden, --sumo-warnings shows them"
+                                         if res.hidden_sumo_warnings else "") + ")")
+    replans = (f"; {s['replans']} route replans, {s['replan_total_ms']:.0f} ms in all" if s['replans']
+               else "; no route replans")
+    print(f"  compute per control step {s['mean_compute_ms']:.1f} ms mean, p95 {s['p95_compute_ms']:.1f} ms"
+          f" (steps without a replan){replans}")
+    print(f"  outputs in {res.out_dir}/ (columns: docs/outputs.md)")
     if res.error:
         print(f"error: {res.error}", file=sys.stderr)
     return res.exit_code

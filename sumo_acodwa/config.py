@@ -215,12 +215,23 @@ class Config:
         for key, value in overrides.items():
             section, _, name = key.partition(".")
             if section not in data or not name:
-                raise ConfigError(f"unknown parameter {key!r}")
+                raise ConfigError(f"unknown parameter {key!r}{_did_you_mean(key, data)}")
             data[section] = dict(data[section])
             if name not in data[section]:
-                raise ConfigError(f"unknown parameter {key!r}")
+                raise ConfigError(f"unknown parameter {key!r}{_did_you_mean(key, data)}")
             data[section][name] = value
         return config_from_dict(data)
+
+
+def _did_you_mean(key: str, data: Mapping[str, Mapping[str, Any]]) -> str:
+    """``; did you mean 'dwa.predict_time_s'?`` for a near-miss of a known dotted key, else ''."""
+    import difflib
+    known = [f"{sec}.{name}" for sec, names in data.items() for name in names]
+    close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
+    if not close and "." not in key:   # a bare name: the section was left out
+        close = [k for k in known if k.endswith("." + key)][:1]
+    return f"; did you mean {close[0]!r}? (python -m sumo_acodwa params lists them all)" if close else \
+        " (python -m sumo_acodwa params lists them all)"
 
 
 SECTIONS: dict[str, type] = {f.name: f.default_factory for f in fields(Config)}  # type: ignore[misc]
@@ -283,7 +294,8 @@ def config_from_dict(data: Mapping[str, Any]) -> Config:
         kwargs: dict[str, Any] = {}
         for key, value in values.items():
             if key not in known:
-                raise ConfigError(f"unknown parameter '{name}.{key}'")
+                raise ConfigError(f"unknown parameter '{name}.{key}'"
+                                  f"{_did_you_mean(f'{name}.{key}', {name: dict.fromkeys(known)})}")
             if isinstance(known[key].default, tuple) and isinstance(value, list):
                 value = tuple(value)
             if isinstance(known[key].default, float) and isinstance(value, int) and not isinstance(value, bool):

@@ -45,29 +45,50 @@ def draw_world(ax, area: DrivableArea, static: ShapeSet, bbox: tuple[float, floa
 
 
 def plot_run(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, speed: np.ndarray,
-             route: np.ndarray | None, start: tuple[float, float], goal: tuple[float, float], title: str,
-             bbox: tuple[float, float, float, float] | None = None) -> None:
-    """trajectory.png: the world, the global route, the driven path coloured by speed, start, goal."""
+             routes: list[np.ndarray] | np.ndarray | None, start: tuple[float, float], goal: tuple[float, float],
+             title: str, bbox: tuple[float, float, float, float] | None = None,
+             tracks: dict[str, np.ndarray] | None = None) -> None:
+    """trajectory.png: the world, every global route (earlier ones thin, the last bold), the moving
+    vehicles' tracks, the driven path coloured by speed, start and goal."""
+    from mpl_toolkits.axes_grid1 import make_axes_locatable
+    if isinstance(routes, np.ndarray):
+        routes = [routes]
+    routes = [r for r in (routes or []) if r is not None and len(r) > 1]
     x0, y0, x1, y1 = bbox or area.bounds()
     w = max(x1 - x0, 1.0)
     h = max(y1 - y0, 1.0)
     fig_w = 12.0
-    fig, ax = plt.subplots(figsize=(fig_w, max(3.6, min(10.0, fig_w * h / w + 2.0))))
+    plot_w = fig_w - 1.6                                  # room for the y label and the colour bar
+    ax_h = min(9.0, max(1.2, plot_w * h / w))          # the plot's own aspect [in]
+    fig, ax = plt.subplots(figsize=(fig_w, ax_h + 1.2))
     draw_world(ax, area, static, (x0, y0, x1, y1))
-    if route is not None and len(route) > 1:
-        ax.plot(route[:, 0], route[:, 1], "--", color="#2e8b57", lw=1.2, label="global route", zorder=3)
+    for k, r in enumerate(routes):
+        last = k == len(routes) - 1
+        label = ("global route" if len(routes) == 1 else f"last of {len(routes)} routes") if last else (
+            "earlier routes (replanned)" if k == 0 else None)
+        ax.plot(r[:, 0], r[:, 1], "--" if last else ":", color="#2e8b57" if last else "#7fbf9f",
+                lw=2.0 if last else 1.0, label=label, zorder=3)
+    first_track = True
+    for t in (tracks or {}).values():
+        if len(t) > 1:
+            ax.plot(t[:, 0], t[:, 1], "-", color="#b07aa1", lw=0.8, alpha=0.7, zorder=3,
+                    label="moving vehicles (centre)" if first_track else None)
+            first_track = False
     if len(xy) > 1:
         seg = np.stack([xy[:-1], xy[1:]], axis=1)
         lc = LineCollection(seg, cmap="viridis", zorder=4, linewidths=2.0)
         lc.set_array(np.asarray(speed[1:], float))
         ax.add_collection(lc)
-        cb = fig.colorbar(lc, ax=ax, fraction=0.03, pad=0.01)
-        cb.set_label("speed [m/s]")
+        ax.plot([], [], "-", color=plt.get_cmap("viridis")(0.6), lw=2.0, label="ego path (centre)")
+        cax = make_axes_locatable(ax).append_axes("right", size="1.5%", pad=0.08)   # as tall as the plot
+        cb = fig.colorbar(lc, cax=cax)
+        cb.set_label("ego speed [m/s]")
     ax.plot(*start, "o", color="black", ms=7, label="start", zorder=5)
     ax.plot(*goal, "*", color="red", ms=12, label="goal", zorder=5)
-    ax.set_title(title)
+    ax.set_title(title, fontsize=10)
     handles, labels = ax.get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=7, fontsize=8, frameon=False)
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
-    fig.savefig(path, dpi=110)
+    # below the x label: the pad is in font sizes (8 pt), whatever the height of the plot
+    ax.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), borderaxespad=4.0,
+              ncol=min(len(labels), 5), fontsize=8, frameon=False)
+    fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.1)   # no empty margins
     plt.close(fig)

@@ -31,8 +31,11 @@ SUMMARY_COLUMNS = [
     "scenario", "planner", "global_planner", "weights", "seed", "reached_goal", "collision", "stuck",
     "end_reason", "steps", "sim_time_s", "path_length_m", "min_clearance_m", "mean_clearance_m",
     "oscillations", "mean_compute_ms", "p95_compute_ms", "route_length_m", "aco_best_iteration",
-    "sumo_collisions", "replans", "dense_fraction", "adapted_fraction", "mean_speed_mps", "wall_time_s",
+    "sumo_collisions", "replans", "replan_total_ms", "dense_fraction", "adapted_fraction", "mean_speed_mps", "wall_time_s",
 ]
+
+# Summary columns that measure time on this machine (they differ between repeats of a run).
+TIMING_SUMMARY_COLUMNS = ("wall_time_s", "mean_compute_ms", "p95_compute_ms", "replan_total_ms")
 
 
 def _fmt(v: Any) -> str:
@@ -124,7 +127,8 @@ class RunStats:
     replans: int = 0
 
     def __post_init__(self) -> None:
-        self.compute_ms: list[float] = []
+        self.compute_ms: list[float] = []   # control steps without a replan
+        self.replan_ms: list[float] = []    # steps that replanned the global route (blocking)
         self._last: tuple[float, float] | None = None
 
     def add(self, x: float, y: float, clearance: float, compute_ms: float, dense: bool, adapted: bool,
@@ -137,7 +141,7 @@ class RunStats:
             self.min_clearance_m = min(self.min_clearance_m, clearance)
             self.clear_sum += clearance
             self.clear_n += 1
-        self.compute_ms.append(compute_ms)
+        (self.replan_ms if replanned else self.compute_ms).append(compute_ms)
         self.dense += dense
         self.adapted += adapted
         self.speed_sum += speed
@@ -148,6 +152,8 @@ class RunStats:
         self._last = (x, y)
 
     def summary(self) -> dict[str, Any]:
+        """The per-run numbers; compute times of the control step exclude the steps that replanned
+        (a blocking route search is counted in ``replans`` and ``replan_total_ms``)."""
         n = max(self.steps, 1)
         cm = np.asarray(self.compute_ms) if self.compute_ms else np.array([math.nan])
         return dict(
@@ -155,6 +161,7 @@ class RunStats:
             min_clearance_m=self.min_clearance_m if math.isfinite(self.min_clearance_m) else math.nan,
             mean_clearance_m=self.clear_sum / self.clear_n if self.clear_n else math.nan,
             mean_compute_ms=float(np.mean(cm)), p95_compute_ms=float(np.percentile(cm, 95)),
+            replan_total_ms=float(sum(self.replan_ms)),
             dense_fraction=self.dense / n, adapted_fraction=self.adapted / n,
             mean_speed_mps=self.speed_sum / n, sumo_collisions=self.sumo_collisions, replans=self.replans,
         )

@@ -7,12 +7,16 @@ class (libsumo's TraCIException is not traci's).
 
 from __future__ import annotations
 
+import contextlib
+import io
 import logging
 import os
 import re
+import sys
 import tempfile
-from dataclasses import dataclass
-from typing import Any
+import threading
+from dataclasses import dataclass, field
+from typing import Any, Callable
 
 from sumo_acodwa.errors import InputError, SimulationError
 
@@ -33,6 +37,80 @@ class SumoStartError(InputError):
     """SUMO refused the scenario or an option (exit code 2)."""
 
 
+def lane_collision_warning(ego_id: str) -> Callable[[str], bool]:
+    """A predicate: is this stderr line SUMO's lane-based collision warning about ``ego_id``?
+
+    SUMO checks collisions along lanes; for an ego placed by moveToXY it reports
+    vehicles the ego passes beside as collisions (SUMO_NOTES, "Collisions"). The
+    project's exact geometry is the truth; these warnings are noise by default.
+    """
+    pat = re.compile(r"^Warning: .*collision with (vehicle|person) '[^']*'")
+    ego = f"'{ego_id}'"
+    return lambda line: bool(pat.match(line)) and ego in line
+
+
+class StderrPump:
+    """Copies SUMO's stderr lines from ``read_fd`` to ``dest_fd`` in a thread, dropping the lines
+    ``drop`` matches (counted in ``dropped``). With ``hold``, lines are kept back (in ``held``)
+    until :meth:`release`: a SUMO that fails to start is reported in one line, not its whole text."""
+
+    def __init__(self, read_fd: int, dest_fd: int, drop: Callable[[str], bool] | None, hold: bool = False) -> None:
+        self.read_fd, self.dest_fd, self.drop = read_fd, dest_fd, drop
+        self.dropped = 0
+        self.held: list[str] = []
+        self._hold = hold
+        self._lock = threading.Lock()
+        self._thread = threading.Thread(target=self._pump, name="sumo-stderr", daemon=True)
+        self._thread.start()
+
+    def _emit(self, line: str) -> None:
+        if self.drop is not None and self.drop(line):
+            self.dropped += 1
+            return
+        try:
+            os.write(self.dest_fd, line.encode("utf-8", "replace"))
+        except OSError:
+            pass
+
+    def _pump(self) -> None:
+        with io.open(self.read_fd, "r", encoding="utf-8", errors="replace", closefd=True) as fh:
+            for line in fh:
+                with self._lock:
+                    if self._hold:
+                        self.held.append(line)
+                    else:
+                        self._emit(line)
+
+    def release(self) -> None:
+        """Pass on what was held, and every later line."""
+        with self._lock:
+            self._hold = False
+            for line in self.held:
+                self._emit(line)
+            self.held = []
+
+    def join(self, timeout_s: float = 5.0) -> None:
+        self._thread.join(timeout_s)
+
+
+class _FilteredStderr:
+    """This process's stderr (fd 2, where libsumo writes) through a :class:`StderrPump`."""
+
+    def __init__(self, drop: Callable[[str], bool]) -> None:
+        sys.stderr.flush()
+        self.saved = os.dup(2)
+        r, w = os.pipe()
+        os.dup2(w, 2)
+        os.close(w)
+        self.pump = StderrPump(r, self.saved, drop)
+
+    def restore(self) -> None:
+        sys.stderr.flush()
+        os.dup2(self.saved, 2)     # the pipe's last write end closes: the pump reads to its end
+        self.pump.join()
+        os.close(self.saved)
+
+
 @dataclass
 class Backend:
     """A running SUMO: ``conn`` is the libsumo or traci module, ``error`` its exception class."""
@@ -40,12 +118,33 @@ class Backend:
     conn: Any
     error: type[BaseException]
     name: str
+    _filter: Any = field(default=None, repr=False)   # _FilteredStderr (libsumo) or StderrPump (traci)
+    _closed: bool = field(default=False, repr=False)
+
+    @property
+    def hidden_warnings(self) -> int:
+        """SUMO lane-based collision warnings about the ego that were not shown."""
+        f = self._filter
+        return 0 if f is None else (f.pump.dropped if isinstance(f, _FilteredStderr) else f.dropped)
 
     def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
         try:
             self.conn.close()
         except Exception:  # noqa: BLE001 - closing a dead SUMO must not mask the real error
             log.debug("closing SUMO failed", exc_info=True)
+        if isinstance(self._filter, _FilteredStderr):
+            self._filter.restore()
+        elif isinstance(self._filter, StderrPump):
+            proc = getattr(self, "process", None)
+            if proc is not None:
+                try:
+                    proc.wait(timeout=10)
+                except Exception:  # noqa: BLE001
+                    log.debug("SUMO did not exit", exc_info=True)
+            self._filter.join()
 
 
 def sumo_binary(gui: bool) -> str:
@@ -54,44 +153,71 @@ def sumo_binary(gui: bool) -> str:
     return sumolib.checkBinary("sumo-gui" if gui else "sumo")
 
 
-def start(args: list[str], gui: bool = False, use_traci: bool = False) -> Backend:
+def start(args: list[str], gui: bool = False, use_traci: bool = False, hide_collisions_of: str | None = None) -> Backend:
     """Start SUMO with ``args`` (without the binary).
 
     libsumo in this process by default; traci and a separate SUMO process when
-    ``use_traci`` (or ``gui``: sumo-gui needs traci).
+    ``use_traci`` (or ``gui``: sumo-gui needs traci). With ``hide_collisions_of``
+    (the ego's id), SUMO's lane-based collision warnings about that vehicle are
+    not shown (counted in ``Backend.hidden_warnings``); every other line is.
     """
+    drop = lane_collision_warning(hide_collisions_of) if hide_collisions_of else None
+    if gui:
+        check_display()
     cmd = [sumo_binary(gui)] + args
     if gui or use_traci:
-        return _start_traci(cmd, "sumo-gui" if gui else "sumo")
+        return _start_traci(cmd, "sumo-gui" if gui else "sumo", drop)
     import libsumo
     messages = _capture_stderr(lambda: libsumo.start(cmd), libsumo.TraCIException)
     if messages is not None:
         raise SumoStartError(f"SUMO could not load the scenario: {messages}")
-    return Backend(libsumo, libsumo.TraCIException, "libsumo")
+    return Backend(libsumo, libsumo.TraCIException, "libsumo", _FilteredStderr(drop) if drop else None)
 
 
-def _start_traci(cmd: list[str], what: str) -> Backend:
-    """SUMO as a child process on a free port; its error text, if it quits, in one line."""
+def check_display() -> None:
+    """sumo-gui needs a display; without one it quits before TraCI can say why."""
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise SumoStartError("--gui needs a display, and DISPLAY is not set (sumo-gui cannot open a window); "
+                             "run without --gui, or under xvfb-run")
+
+
+def _start_traci(cmd: list[str], what: str, drop: Callable[[str], bool] | None = None) -> Backend:
+    """SUMO as a child process on a free port; its error text, if it quits, in one line.
+
+    SUMO's stderr goes through a :class:`StderrPump`: held back until TraCI is
+    connected (so a failure is one line), then passed on with ``drop``'s lines removed.
+    """
     import subprocess
 
     import traci
     from sumolib.miscutils import getFreeSocketPort
     port = getFreeSocketPort()
-    err = tempfile.TemporaryFile()
     try:
-        proc = subprocess.Popen(cmd + ["--remote-port", str(port)], stdout=subprocess.DEVNULL, stderr=err)
+        proc = subprocess.Popen(cmd + ["--remote-port", str(port)], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE)
     except OSError as exc:
         raise SumoStartError(f"{what} could not start: {exc}") from None
+    pump = StderrPump(os.dup(proc.stderr.fileno()), 2, drop, hold=True)
+    proc.stderr.close()
     try:
-        traci.init(port, numRetries=60, proc=proc)
+        with contextlib.redirect_stdout(io.StringIO()):   # traci prints " Retrying in 1 seconds"
+            traci.init(port, numRetries=60, proc=proc)
     except (traci.TraCIException, traci.exceptions.FatalTraCIError) as exc:
         proc.wait(timeout=30)
-        err.seek(0)
-        text = err.read().decode("utf-8", "replace")
-        raise SumoStartError(f"SUMO could not load the scenario: {_first_error(text) or exc}") from None
-    backend = Backend(traci, (traci.TraCIException, traci.exceptions.FatalTraCIError), "traci")
+        pump.join()
+        text = "".join(pump.held)
+        raise SumoStartError(f"{what} could not load the scenario: {_first_error(text) or _last_line(text) or exc}") \
+            from None
+    pump.release()
+    backend = Backend(traci, (traci.TraCIException, traci.exceptions.FatalTraCIError), "traci", pump)
     backend.process = proc  # type: ignore[attr-defined]
     return backend
+
+
+def _last_line(text: str) -> str:
+    """The last non-empty line (sumo-gui's 'FXApp::openDisplay: unable to open display :0' has no 'Error:')."""
+    lines = [x.strip() for x in text.splitlines() if x.strip()]
+    return lines[-1] if lines else ""
 
 
 def _capture_stderr(fn, exc_type) -> str | None:

@@ -11,8 +11,11 @@ fails; whatever has been written stays.
 
 from __future__ import annotations
 
+import hashlib
+import json
 import logging
 import math
+import re
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,10 +23,11 @@ from typing import Any
 
 import numpy as np
 
-from sumo_acodwa.config import Config, save_config
+from sumo_acodwa.config import Config
 from sumo_acodwa.errors import EgoNotFoundError, GoalError, InputError, OutputError, SimulationError, SumoAcodwaError
 from sumo_acodwa.metrics.plot import plot_run
-from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats, write_summary
+from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats, write_summary, write_text_atomic
+from sumo_acodwa.paramdoc import differences, documented_toml
 from sumo_acodwa.planning.controller import Controller, planning_bbox
 from sumo_acodwa.scenario.files import Scenario, read_scenario
 from sumo_acodwa.sim import backend as be
@@ -46,6 +50,8 @@ class RunOptions:
     sumo_args: list[str] = field(default_factory=list)
     plot: bool = True
     traci: bool = False
+    force: bool = False            # overwrite a finished run (one with summary.csv)
+    sumo_warnings: bool = False    # show SUMO's lane-based collision warnings about the ego
 
 
 @dataclass
@@ -54,26 +60,94 @@ class RunResult:
     out_dir: Path
     exit_code: int
     error: str = ""
+    hidden_sumo_warnings: int = 0  # SUMO lane-based collision warnings about the ego not shown
 
 
-def default_out_dir(scn_name: str, cfg: Config, seed: int) -> Path:
+# The parts of the configuration the folder name spells out; any other difference is a hash.
+_NAMED = ("planner.local_planner", "planner.global_planner", "dwa.weights")
+
+
+def default_out_dir(scn_name: str, cfg: Config, seed: int, extra: dict[str, Any] | None = None) -> Path:
+    """``runs/<scenario>-<planner>[-<weights>][-<global planner>][-<hash>]-<seed>``.
+
+    The weight set is named for ``dwa`` always and for ``aco-dwa`` (its fallback) when
+    not the default; the global planner when not ``aco``. Every other parameter that
+    differs from the defaults, and ``extra`` (goal, ego, SUMO options), goes into an
+    8-digit hash, so runs that differ never share a folder.
+    """
     planner = cfg.planner.local_planner
-    if planner == "dwa":
-        planner = f"dwa-{cfg.dwa.weights}"
+    if planner == "dwa" or cfg.dwa.weights != "default":
+        planner += f"-{cfg.dwa.weights}"
     if cfg.planner.global_planner != "aco":
         planner += f"-{cfg.planner.global_planner}"
+    rest = {k: v for k, v in differences(cfg).items() if k not in _NAMED}
+    rest.update({k: v for k, v in (extra or {}).items() if v})
+    if rest:
+        blob = json.dumps(sorted((k, repr(v)) for k, v in rest.items()))
+        planner += "-" + hashlib.sha1(blob.encode()).hexdigest()[:8]
     return Path("runs") / f"{scn_name}-{planner}-{seed}"
 
 
-def prepare_out_dir(path: Path) -> None:
-    """Create the output directory and prove it is writable (bad input: exit 2)."""
+def prepare_out_dir(path: Path, prefix: str = "", force: bool = False) -> list[Path]:
+    """Create the output folder (and the folder an ``--output-prefix`` like ``sub/3.`` names) and
+    prove it writable; refuse a folder that holds a finished run unless ``force`` (bad input: exit 2).
+    Returns the folders it created, deepest first (to remove them if SUMO does not start)."""
+    if path.exists() and not path.is_dir():
+        raise InputError(f"output folder {path} is a file, not a folder; give --out a folder")
+    done = path / f"{prefix}summary.csv"
+    if done.exists() and not force:
+        raise InputError(f"{done} exists: {path} holds a finished run; add --force to overwrite it, "
+                         "or give another --out")
+    target = (path / f"{prefix}x").parent
+    created = [p for p in (target, *target.parents) if not p.exists()]
     try:
-        path.mkdir(parents=True, exist_ok=True)
-        probe = path / ".write-test"
+        target.mkdir(parents=True, exist_ok=True)
+        probe = target / ".write-test"
         probe.write_text("ok")
         probe.unlink()
     except OSError as exc:
         raise InputError(f"output directory {path} is not writable: {exc.strerror or exc}") from None
+    return created
+
+
+# SUMO options that name an output file (sumo --help: every *-output, *.output, netstate-dump, logs)
+_OUTPUT_OPTION = re.compile(r"^(--[a-z0-9.-]*(-output|\.output)|--netstate-dump|--log|-l|--message-log|--error-log)$")
+
+
+def place_sumo_outputs(args: list[str], out: Path, prefix: str = "") -> list[str]:
+    """``args`` with every relative SUMO output path moved into ``out`` (SUMO would write it into
+    the current folder); SUMO's ``--output-prefix`` then applies to the file name as usual. The
+    folder each output lands in is created (SUMO does not create folders)."""
+    res: list[str] = []
+    i = 0
+    while i < len(args):
+        name, eq, val = args[i].partition("=")
+        if _OUTPUT_OPTION.match(name) and (eq or i + 1 < len(args)):
+            raw = val if eq else args[i + 1]
+            placed = raw if raw.lower() in ("nul", "/dev/null") or Path(raw).is_absolute() else str(out / raw)
+            final = Path(placed).parent / f"{prefix}{Path(placed).name}"
+            if placed != raw or prefix:
+                try:
+                    final.parent.mkdir(parents=True, exist_ok=True)
+                except OSError as exc:
+                    raise InputError(f"{name} {raw}: folder {final.parent} cannot be created: "
+                                     f"{exc.strerror or exc}") from None
+            res += [f"{name}={placed}"] if eq else [name, placed]
+            i += 1 if eq else 2
+            continue
+        res.append(args[i])
+        i += 1
+    return res
+
+
+def planner_label(cfg: Config) -> str:
+    """``aco-dwa (aco route)``, ``dwa with weights fig1_high (astar route)``: what drove the ego."""
+    p = cfg.planner.local_planner
+    if p == "dwa":
+        p += f" with weights {cfg.dwa.weights}"
+    elif cfg.dwa.weights != "default":
+        p += f" (fallback weights {cfg.dwa.weights})"
+    return f"{p} ({cfg.planner.global_planner} route)"
 
 
 def route_end(conn: Any, net: Any, ego: str) -> tuple[float, float]:
@@ -106,22 +180,60 @@ def start_pose(scn: Scenario, scene: Scene) -> tuple[float, float, float]:
 
 
 def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
-    """Run one scenario end to end; raises InputError for bad input before anything runs."""
+    """Run one scenario end to end; raises InputError for bad input before anything runs.
+
+    ``config.toml`` is written once SUMO has started; if SUMO refuses the scenario,
+    or the run is refused before its first step, the folders and files this call
+    created are removed again (no half folder that looks like a run)."""
     scn = read_scenario(opts.scenario, opts.ego_id)
-    out = opts.out_dir or default_out_dir(scn.name, cfg, opts.seed)
-    prepare_out_dir(out)
+    extra = {"goal": opts.goal, "ego": opts.ego_id if opts.ego_id != "ego" else None, "sumo": opts.sumo_args}
+    out = opts.out_dir or default_out_dir(scn.name, cfg, opts.seed, extra)
     pre = opts.output_prefix
-    save_config(cfg, out / f"{pre}config.toml",
-                header=f"sumo_acodwa run of {scn.cfg}\nseed {opts.seed}; every parameter, resolved")
-    args = ["-c", str(scn.cfg), *be.SUMO_DEFAULTS, "--seed", str(opts.seed)]
-    if pre:
-        args += ["--output-prefix", pre]
-    args += list(opts.sumo_args)
-    b = be.start(args, opts.gui, opts.traci)
+    created = prepare_out_dir(out, pre, opts.force)
+    written: list[Path] = []
     try:
-        return _run(b, scn, opts, cfg, out)
+        args = ["-c", str(scn.cfg), *be.SUMO_DEFAULTS, "--seed", str(opts.seed)]
+        if pre:
+            args += ["--output-prefix", pre]
+        args += place_sumo_outputs(list(opts.sumo_args), out, pre)
+        b = be.start(args, opts.gui, opts.traci, hide_collisions_of=None if opts.sumo_warnings else opts.ego_id)
+    except InputError:
+        _remove(written, created)
+        raise
+    try:
+        old = out / f"{pre}summary.csv"
+        if old.exists():   # --force: the old run's summary must not outlive it
+            old.unlink()
+        written.append(out / f"{pre}config.toml")
+        try:
+            write_text_atomic(written[-1], documented_toml(
+                cfg, header=f"sumo_acodwa run of {scn.cfg}\nseed {opts.seed}; every parameter, resolved "
+                            "(the comment above each says what it is; python -m sumo_acodwa params lists them)"))
+        except OSError as exc:
+            raise OutputError(f"cannot write {written[-1]}: {exc.strerror or exc}") from None
+        res = _run(b, scn, opts, cfg, out)
+    except InputError:
+        if not (out / f"{pre}steps.csv").exists():
+            _remove(written, created)
+        raise
     finally:
         b.close()
+    res.hidden_sumo_warnings = b.hidden_warnings
+    return res
+
+
+def _remove(files: list[Path], folders: list[Path]) -> None:
+    """Remove what a refused run created: its files, then its folders if empty (deepest first)."""
+    for f in files:
+        try:
+            f.unlink()
+        except OSError:
+            pass
+    for d in folders:
+        try:
+            d.rmdir()
+        except OSError:
+            pass
 
 
 def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path) -> RunResult:
@@ -153,6 +265,8 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
 
     stats = RunStats()
     stats.start_at(snap.ego.x, snap.ego.y)
+    routes = [ctrl.route.waypoints] if ctrl.route is not None else []   # every route, for the plot
+    tracks: dict[str, list] = {}                                           # moving vehicles' centres
     xy = [(snap.ego.x, snap.ego.y)]
     speeds = [v]
     writer = RowWriter(out / f"{pre}steps.csv", STEP_COLUMNS)
@@ -191,6 +305,10 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
                       tr.replanned)
             xy.append((e.x, e.y))
             speeds.append(v)
+            if tr.replanned and ctrl.route is not None:
+                routes.append(ctrl.route.waypoints)
+            for vid, c in zip(snap.moving.ids, snap.moving.centre):
+                tracks.setdefault(vid, []).append(c)
             writer.write(dict(
                 time_s=t, x_m=e.x, y_m=e.y, yaw_rad=e.yaw, speed_mps=v, yaw_rate_radps=w,
                 w_heading=tr.weights[0], w_clearance=tr.weights[1], w_speed=tr.weights[2], dense=tr.dense,
@@ -236,11 +354,11 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
         reason = "error"
     if opts.plot:
         try:
-            title = (f"{scn.name}: {cfg.planner.local_planner}"
-                     + (f" ({cfg.dwa.weights} weights)" if cfg.planner.local_planner == "dwa" else "")
-                     + f", {cfg.planner.global_planner} route, seed {opts.seed} -- {reason}, {stats.steps} steps")
+            title = (f"{scn.name}: {planner_label(cfg)}, seed {opts.seed} -- {reason}, {stats.steps} steps"
+                     + (f", {len(routes) - 1} replans" if len(routes) > 1 else ""))
             plot_run(out / f"{pre}trajectory.png", area, scene.static(), np.asarray(xy), np.asarray(speeds),
-                     ctrl.first_route.waypoints if ctrl.first_route else None, (sx, sy), goal, title, bbox)
+                     routes, (sx, sy), goal, title, bbox,
+                     tracks={k: np.asarray(t) for k, t in tracks.items()})
         except (OSError, ValueError) as exc:
             log.warning("trajectory.png not written: %s", exc)
     code = 0 if reason == "goal" else 1

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.metrics.records import SUMMARY_COLUMNS, csv_line, write_text_atomic
+from sumo_acodwa.metrics.records import SUMMARY_COLUMNS, TIMING_SUMMARY_COLUMNS, csv_line, write_text_atomic
 from sumo_acodwa.study.spec import RunSpec
 
 STATUSES = ("ok", "failed", "timeout")
@@ -29,7 +29,7 @@ STUDY_COLUMNS = [
 _FROM_RUN = [c for c in SUMMARY_COLUMNS if c not in ("planner", "global_planner", "weights", "seed")]
 # The run's own "scenario" is its name (the .sumocfg stem); the study's "scenario" is its key.
 COLUMNS = STUDY_COLUMNS + ["scenario_name" if c == "scenario" else c for c in _FROM_RUN] + ["run_wall_s"]
-TIMING_COLUMNS = ("wall_time_s", "mean_compute_ms", "p95_compute_ms", "run_wall_s")
+TIMING_COLUMNS = (*TIMING_SUMMARY_COLUMNS, "run_wall_s")
 """Columns that measure time on this machine: they differ between repeated runs of one study."""
 
 
