@@ -213,7 +213,7 @@ def main(argv: list[str] | None = None) -> int:
     argv = [a for a in argv if a != "--debug"]   # a global option, accepted after the subcommand too
     logging.basicConfig(level=logging.INFO if debug else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     try:
-        if "--version" in argv[:1] or argv == ["-V"]:
+        if "--version" in argv or argv == ["-V"]:
             print(version_text())
             return 0
         ap = make_parser()
