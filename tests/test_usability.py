@@ -343,3 +343,24 @@ def test_preview_waits_for_parking_vehicles(tmp_path):
     # 4 parked + 4 stopped from the start, and parker_1, parker_2 once they reach their spaces (7.3 s, 11.9 s)
     assert info.counts["vehicle"] == 10 and info.settled_s > 11.0 and info.unsettled == 0
     assert info.goal == (230.0, -7.0) and info.goal_source == "goal param"
+
+
+@pytest.mark.sumo
+def test_own_scenario_walkthrough(tmp_path):
+    """docs/own-scenario.md as written: its files, its netconvert command, its preview."""
+    text = (ROOT / "docs" / "own-scenario.md").read_text()
+    files = re.findall(r"^`(myroad/[\w.]+)`:\n\n```xml\n(.*?)```", text, re.M | re.S)
+    assert len(files) == 5
+    for name, body in files:
+        (tmp_path / name).parent.mkdir(exist_ok=True)
+        (tmp_path / name).write_text(body)
+    cmd = re.search(r"^netconvert .*$", text, re.M).group(0).split()
+    from sumo_acodwa.sim.backend import sumo_binary
+    cmd[0] = str(Path(sumo_binary(False)).with_name("netconvert"))
+    subprocess.run(cmd, cwd=tmp_path, check=True, capture_output=True, timeout=60)
+    r = cli("preview", "myroad/myroad.sumocfg", "--out", "myroad/preview.png", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("wrote myroad/preview.png: myroad has 3 stopped or parked vehicles, 1 POIs and "
+                               "1 polygons as obstacles; the ego starts at (5.00, -3.50) heading 90.0 deg"), r.stdout
+    assert "an A* route of 107.2 m passes" in r.stdout
+    assert "1 of the stopped/parked vehicles stand off the road (parked_2)" in r.stdout
