@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_acodwa.geometry import DrivableArea, ShapeSet, _points_in_convex_parts
+from sumo_acodwa.geometry import DrivableArea, ShapeSet
 
 # 8-neighbourhood as (drow, dcol); the first four are the axis moves.
 MOVES = np.array([(0, 1), (1, 0), (0, -1), (-1, 0), (1, 1), (1, -1), (-1, -1), (-1, 1)], int)
@@ -120,25 +120,12 @@ def capped_edt(blocked: np.ndarray, cap_cells: int) -> np.ndarray:
 
 
 def _edge_field(area: DrivableArea, spec: GridSpec, cap_m: float) -> np.ndarray:
-    """Distance [m] from each cell centre to the road edge (0 off the road), capped by the EDT."""
+    """Distance [m] from each cell centre to the road edge (0 off the road), capped by the EDT.
+
+    The on-road mask is the area's scanline raster (:meth:`DrivableArea.rasterise`).
+    """
     cell_m = spec.cell
-    xs, ys = spec.centres()
-    inside = np.zeros(spec.shape, bool)
-    parts = area.areas
-    for p in range(len(parts.verts)):
-        v = parts.verts[p]
-        rs, cs = spec.window(v[:, 0].min(), v[:, 1].min(), v[:, 0].max(), v[:, 1].max())
-        if rs.stop <= rs.start or cs.stop <= cs.start or parts.part_area[p] <= 1e-12:
-            continue
-        gx, gy = np.meshgrid(xs[cs], ys[rs])
-        pts = np.stack([gx.ravel(), gy.ravel()], -1)
-        inside[rs, cs] |= _points_in_convex_parts(pts, v[None])[:, 0].reshape(gx.shape)
-    for (cx, cy), r in zip(parts.disc_c, parts.disc_r):
-        rs, cs = spec.window(cx - r, cy - r, cx + r, cy + r)
-        if rs.stop <= rs.start or cs.stop <= cs.start:
-            continue
-        gx, gy = np.meshgrid(xs[cs], ys[rs])
-        inside[rs, cs] |= np.hypot(gx - cx, gy - cy) <= r
+    inside = area.rasterise(spec.x0, spec.y0, cell_m, spec.nx, spec.ny)
     cap_cells = int(math.ceil(cap_m / cell_m))
     # distance to the nearest off-road centre, less half a cell: the road edge lies between
     edge = capped_edt(~inside, cap_cells) * cell_m - 0.5 * cell_m
