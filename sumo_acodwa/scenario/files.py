@@ -2,7 +2,8 @@
 
 :func:`read_scenario` follows a ``.sumocfg`` to its net, route and additional
 files, refuses XML with entity or DOCTYPE declarations (an entity bomb would
-otherwise be expanded into memory), checks that every file exists and is
+otherwise be expanded into memory), decompresses gzipped files (``.net.xml.gz``,
+as SUMO does; capped in size), checks that every file exists and is
 well-formed XML, and finds the ego vehicle with its ``start`` and ``goal``
 params. Every problem is a :class:`~sumo_acodwa.errors.ScenarioError` whose
 message names the file (and line) at fault.
@@ -12,12 +13,16 @@ from __future__ import annotations
 
 import re
 import xml.etree.ElementTree as ET
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
 
 _DECL = re.compile(rb"<!\s*(ENTITY|DOCTYPE)", re.IGNORECASE)
+_GZIP_MAGIC = b"\x1f\x8b"
+#: largest decompressed size [bytes] of a gzipped scenario file
+MAX_GUNZIP_BYTES = 2 << 30
 
 
 def parse_xml(path: Path, what: str) -> ET.Element:
@@ -30,6 +35,8 @@ def parse_xml(path: Path, what: str) -> ET.Element:
         raise ScenarioError(f"{what} is a directory, not a file: {path}") from None
     except OSError as exc:
         raise ScenarioError(f"{what} {path} cannot be read: {exc.strerror}") from None
+    if raw[:2] == _GZIP_MAGIC:  # SUMO reads gzipped files (.net.xml.gz) natively, whatever their name
+        raw = _gunzip(raw, path, what)
     m = _DECL.search(raw)
     if m:
         line = raw.count(b"\n", 0, m.start()) + 1
@@ -40,6 +47,23 @@ def parse_xml(path: Path, what: str) -> ET.Element:
     except ET.ParseError as exc:
         line, col = exc.position
         raise ScenarioError(f"malformed XML in {what} {path}: line {line}, column {col}: {_reason(exc)}") from None
+
+
+def _gunzip(raw: bytes, path: Path, what: str) -> bytes:
+    """Decompress, refusing more than ``MAX_GUNZIP_BYTES`` (a gzip bomb) and corrupt data."""
+    out, rest = bytearray(), raw
+    while rest:  # SUMO writes gzip files of several members
+        d = zlib.decompressobj(wbits=16 + zlib.MAX_WBITS)
+        try:
+            out += d.decompress(rest, MAX_GUNZIP_BYTES + 1 - len(out))
+        except zlib.error as exc:
+            raise ScenarioError(f"{what} {path} is not valid gzip data: {exc}") from None
+        if len(out) > MAX_GUNZIP_BYTES or d.unconsumed_tail:
+            raise ScenarioError(f"{what} {path} decompresses to more than {MAX_GUNZIP_BYTES >> 20} MiB; refused")
+        if not d.eof:
+            raise ScenarioError(f"{what} {path} is truncated gzip data")
+        rest = d.unused_data
+    return bytes(out)
 
 
 def _reason(exc: ET.ParseError) -> str:

@@ -15,8 +15,13 @@ Obstacles:
 - every other vehicle near the ego comes through a context subscription of
   radius ``run.context_radius_m`` with position, angle, speed and size, and is
   predicted at constant velocity;
-- the drivable area is the union of the network's lanes that allow passenger
-  cars (internal lanes included), from sumolib.
+- the drivable area (:func:`drivable_area`) is the union of the network's lanes
+  that allow passenger cars, their internal lanes and junction shapes, closed
+  against SUMO's rounding slivers, optionally restricted to a corridor around
+  the ego's route;
+- a stopped vehicle whose footprint lies mostly off that area (``parking="true"``
+  stops and roadside parkingArea spaces stand beside the lane) is no obstacle
+  to a car on the road: it is ignored, and a warning at load time says how many.
 """
 
 from __future__ import annotations
@@ -27,6 +32,11 @@ from pathlib import Path
 
 import numpy as np
 
+import shapely
+from shapely.geometry import Polygon as ShapelyPolygon
+from shapely.geometry.base import BaseGeometry
+
+from sumo_acodwa.drivable import DEFAULT_CLOSING_M, lane_polygon
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
 from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
@@ -64,20 +74,124 @@ def read_net(net_path: str | Path):
         raise ScenarioError(f"net file {net_path} cannot be read: {exc}") from None
 
 
-def drivable_area(net_path: str | Path, net=None) -> DrivableArea:
-    """Union of the lanes (and internal lanes) that allow passenger cars; ``net`` is the file's
-    network when the caller has already read it (:func:`read_net`)."""
+#: default half width [m] of the planning corridor around the ego's route lanes
+DEFAULT_CORRIDOR_MARGIN_M = 30.0
+#: a stopped vehicle is an obstacle when at least this share of its footprint is on the drivable area [-]
+ON_ROAD_SHARE = 0.5
+_FOOTPRINT_SAMPLES = (9, 5)  # points along x across the footprint for the on-road share
+
+
+def _passenger_lanes(edges) -> list:
+    return [ln for e in edges for ln in e.getLanes() if ln.allows("passenger")]
+
+
+def _junction_polygon(node, walking: dict) -> BaseGeometry | None:
+    """A junction's shape less its walking areas (pedestrian corners), or None without a shape."""
+    pts = node.getShape() or []
+    if len(pts) < 3:
+        return None
+    poly = shapely.make_valid(ShapelyPolygon([p[:2] for p in pts]))
+    corners = [w for w in walking.get(node.getID(), ()) if not w.is_empty]
+    return poly.difference(shapely.union_all(corners)) if corners else poly
+
+
+def _network_pieces(net, edges, nodes) -> list[BaseGeometry]:
+    """Lane polygons of the passenger lanes of ``edges``, of the internal lanes of ``nodes`` and the
+    junction shapes of ``nodes`` (less walking areas)."""
+    node_ids = {n.getID() for n in nodes}
+    walking: dict[str, list] = {}
+    internal = []
+    for e in net.getEdges(withInternal=True):
+        f = e.getFunction()
+        if f not in ("internal", "walkingarea") or e.getFromNode().getID() not in node_ids:
+            continue
+        if f == "internal":
+            internal.append(e)
+        else:
+            for ln in e.getLanes():
+                shape = ln.getShape()
+                if len(shape) >= 3:
+                    walking.setdefault(e.getFromNode().getID(), []).append(
+                        shapely.make_valid(ShapelyPolygon([p[:2] for p in shape])))
+    pieces = [lane_polygon(ln.getShape(), ln.getWidth()) for ln in _passenger_lanes(list(edges) + internal)]
+    pieces += [p for p in (_junction_polygon(n, walking) for n in nodes) if p is not None]
+    return [p for p in pieces if not p.is_empty]
+
+
+def _route_edge_objects(net, net_path, route_edges) -> list:
+    out = []
+    for eid in route_edges:
+        if eid.startswith(":"):
+            continue
+        if not net.hasEdge(eid):
+            raise ScenarioError(f"route edge {eid!r} is not in net file {net_path}")
+        out.append(net.getEdge(eid))
+    if not out:
+        raise ScenarioError(f"the route has no edge of net file {net_path}")
+    return out
+
+
+def route_corridor(net, edges, margin_m: float = DEFAULT_CORRIDOR_MARGIN_M) -> BaseGeometry:
+    """The lane centrelines of the route ``edges`` (ids or sumolib edges) and of the internal lanes that
+    join consecutive edges, buffered by ``margin_m`` [m]: the region a planner of this route needs."""
+    if margin_m <= 0:
+        raise ScenarioError(f"corridor margin must be > 0 m, got {margin_m}")
+    es = [net.getEdge(e) if isinstance(e, str) else e for e in edges]
+    lines = [ln.getShape() for e in es for ln in e.getLanes()]
+    for a, b in zip(es, es[1:]):
+        for c in a.getOutgoing().get(b, []):
+            try:
+                lines.append(net.getLane(c.getViaLaneID()).getShape())
+            except (KeyError, AttributeError):  # no via lane, or a net read without internal lanes
+                pass
+    geoms = [shapely.LineString([p[:2] for p in s]) if len(s) > 1 else shapely.Point(s[0][:2]) for s in lines if s]
+    return shapely.union_all(geoms).buffer(margin_m, quad_segs=8)
+
+
+def drivable_area(net_path: str | Path, net=None, route_edges=None, margin_m: float = DEFAULT_CORRIDOR_MARGIN_M,
+                  closing_m: float = DEFAULT_CLOSING_M) -> DrivableArea:
+    """The road a passenger car may use, closed where SUMO means it closed.
+
+    The union of the lanes that allow passenger cars, their internal lanes and the shapes
+    of the junctions they touch (less the junctions' walking areas), closed by a disc of
+    ``closing_m`` [m] so the slivers SUMO's 0.01 m rounding leaves between adjacent lanes
+    vanish. ``net`` is the file's network when the caller has already read it
+    (:func:`read_net`). With ``route_edges`` (the ego's route, edge ids) only the route's
+    edges, the edges sharing a junction with them, their internal lanes and junctions are
+    used, clipped to :func:`route_corridor` of ``margin_m``: memory in proportion to the
+    route's length, not the network's size.
+    """
     if net is None:
         net = read_net(net_path)
-    lanes = []
-    for edge in net.getEdges(withInternal=True):
-        for lane in edge.getLanes():
-            if not lane.allows("passenger"):
-                continue
-            lanes.append((lane.getShape(), lane.getWidth()))
-    if not lanes:
+    if route_edges is None:
+        edges = [e for e in net.getEdges(withInternal=False) if _passenger_lanes([e])]
+        corridor = None
+    else:
+        route = _route_edge_objects(net, net_path, route_edges)
+        hubs = {n.getID(): n for e in route for n in (e.getFromNode(), e.getToNode())}
+        edges = {e.getID(): e for n in hubs.values() for e in (*n.getIncoming(), *n.getOutgoing())}
+        edges.update((e.getID(), e) for e in route)
+        edges = [e for e in edges.values() if e.getFunction() == "" and _passenger_lanes([e])]
+        corridor = route_corridor(net, route, margin_m)
+    nodes = {n.getID(): n for e in edges for n in (e.getFromNode(), e.getToNode())}
+    pieces = _network_pieces(net, edges, nodes.values())
+    if not pieces:
         raise ScenarioError(f"net file {net_path} has no lane a passenger car may use")
-    return DrivableArea.from_lanes(lanes)
+    area = DrivableArea(shapely.union_all(pieces)).close(closing_m)
+    if corridor is not None:
+        area = area.clip(corridor)
+    return area
+
+
+def on_road_share(area: DrivableArea, rect: Rect) -> float:
+    """Share [-] of a rectangle's footprint on the drivable area (from a grid of sample points)."""
+    nu, nv = _FOOTPRINT_SAMPLES
+    u = (np.arange(nu) + 0.5) / nu - 0.5
+    v = (np.arange(nv) + 0.5) / nv - 0.5
+    gu, gv = (a.ravel() for a in np.meshgrid(u * rect.length, v * rect.width))
+    c, s = math.cos(rect.yaw), math.sin(rect.yaw)
+    pts = np.stack([rect.cx + c * gu - s * gv, rect.cy + s * gu + c * gv], -1)
+    return float(area.contains(pts).mean())
 
 
 class Scene:
@@ -92,12 +206,17 @@ class Scene:
         self.length = float(self.c.vehicle.getLength(ego_id))
         self.width = float(self.c.vehicle.getWidth(ego_id))
         self.static_vehicles: dict[str, Rect] = {}
+        self.off_road_stopped: set[str] = set()  # stopped vehicles beside the road: not obstacles
         self.static_version = 0
         self._static_cache: ShapeSet | None = None
         self.fixed = self._read_pois_polygons()
         for vid in self.c.vehicle.getIDList():
             if vid != ego_id and self.c.vehicle.getStopState(vid) & 1:
-                self.static_vehicles[vid] = self._vehicle_rect(vid)
+                self._add_stopped(vid)
+        if self.off_road_stopped:
+            log.warning("%d parked/stopped vehicles stand off the drivable area (less than %.0f%% of the footprint "
+                        "on a passenger lane or junction) and are ignored as obstacles",
+                        len(self.off_road_stopped), 100 * ON_ROAD_SHARE)
         self.c.vehicle.subscribeContext(ego_id, CMD_GET_VEHICLE_VARIABLE, context_radius_m,
                                         [VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_LENGTH, VAR_WIDTH])
         self.c.vehicle.setSpeedMode(ego_id, SPEED_MODE_NO_CHECKS)
@@ -124,16 +243,28 @@ class Scene:
         cx, cy, yaw = front_to_centre(fx, fy, self.c.vehicle.getAngle(vid), L)
         return Rect(cx, cy, yaw, L, float(self.c.vehicle.getWidth(vid)), vx, vy, id=vid, kind="vehicle")
 
+    def _add_stopped(self, vid: str) -> bool:
+        """Record a vehicle that has stopped; True when it is an obstacle (mostly on the drivable area)."""
+        rect = self._vehicle_rect(vid)
+        if on_road_share(self.area, rect) < ON_ROAD_SHARE:
+            self.off_road_stopped.add(vid)
+            if self.static_vehicles.pop(vid, None) is None:
+                return False
+            return True
+        self.off_road_stopped.discard(vid)
+        self.static_vehicles[vid] = rect
+        return True
+
     def update_static(self) -> None:
         """Apply SUMO's stop and arrival events of the last step to the static vehicles."""
         sim = self.c.simulation
         changed = False
         for vid in sim.getStopStartingVehiclesIDList():
             if vid != self.ego_id:
-                self.static_vehicles[vid] = self._vehicle_rect(vid)
-                changed = True
+                changed |= self._add_stopped(vid)
         gone = set(sim.getStopEndingVehiclesIDList()) | set(sim.getArrivedIDList())
         for vid in gone:
+            self.off_road_stopped.discard(vid)
             if self.static_vehicles.pop(vid, None) is not None:
                 changed = True
         if changed:
@@ -150,7 +281,7 @@ class Scene:
         res = self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {}
         rects = []
         for vid, var in res.items():
-            if vid == self.ego_id or vid in self.static_vehicles:
+            if vid == self.ego_id or vid in self.static_vehicles or vid in self.off_road_stopped:
                 continue
             fx, fy = var[VAR_POSITION]
             L = float(var[VAR_LENGTH])
