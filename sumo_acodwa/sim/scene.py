@@ -19,7 +19,7 @@ Obstacles:
   that allow passenger cars, their internal lanes and junction shapes, closed
   against SUMO's rounding slivers, optionally restricted to a corridor around
   the ego's route;
-- a stopped vehicle whose footprint lies mostly off that area (``parking="true"``
+- a stopped vehicle whose footprint lies (all but a sliver) off that area (``parking="true"``
   stops and roadside parkingArea spaces stand beside the lane) is no obstacle
   to a car on the road: it is ignored, and a warning at load time says how many.
 """
@@ -76,9 +76,12 @@ def read_net(net_path: str | Path):
 
 #: default half width [m] of the planning corridor around the ego's route lanes
 DEFAULT_CORRIDOR_MARGIN_M = 30.0
-#: a stopped vehicle is an obstacle when at least this share of its footprint is on the drivable area [-]
-ON_ROAD_SHARE = 0.5
-_FOOTPRINT_SAMPLES = (9, 5)  # points along x across the footprint for the on-road share
+#: a stopped vehicle is an obstacle when at least this share of its footprint is on the drivable area [-].
+#: SUMO puts parking="true" stops and roadside parkingArea spaces wholly beside the lane (share 0,
+#: checked with libsumo 1.28); a car standing 0.8 m of its 1.8 m into a lane (share 0.44) is an
+#: obstacle any driver must avoid, so only vehicles all but a sliver off the road are ignored.
+ON_ROAD_SHARE = 0.1
+_FOOTPRINT_SAMPLES = (16, 8)  # sample points along x across the footprint for the on-road share
 
 
 def _passenger_lanes(edges) -> list:
