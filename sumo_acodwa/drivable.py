@@ -178,10 +178,13 @@ class DrivableArea:
         c0 = np.clip(np.ceil((xa - x0) / cell_m - 0.5).astype(np.int64), 0, nx)
         c1 = np.clip(np.floor((xb - x0) / cell_m - 0.5).astype(np.int64) + 1, 0, nx)  # exclusive
         ok = c1 > c0
-        diff = np.zeros((ny, nx + 1), np.int32)
-        np.add.at(diff, (rs[ok], c0[ok]), 1)
-        np.add.at(diff, (rs[ok], c1[ok]), -1)
-        return np.cumsum(diff[:, :nx], axis=1) > 0
+        # spans of a row do not overlap (even-odd pairs of sorted crossings), so the starts are
+        # distinct, the ends are distinct, and every row's marks sum to 0: one flat cumulative sum
+        diff = np.zeros(ny * (nx + 1), np.int8)
+        base = rs[ok] * (nx + 1)
+        diff[base + c0[ok]] = 1
+        diff[base + c1[ok]] -= 1
+        return np.cumsum(diff, dtype=np.int8).reshape(ny, nx + 1)[:, :nx] > 0
 
     def polygons(self) -> list[ShapelyPolygon]:
         """The area's polygons (with their holes), e.g. for drawing."""
