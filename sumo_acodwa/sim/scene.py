@@ -143,9 +143,11 @@ def route_corridor(net, edges, margin_m: float = DEFAULT_CORRIDOR_MARGIN_M) -> B
     lines = [ln.getShape() for e in es for ln in e.getLanes()]
     for a, b in zip(es, es[1:]):
         for c in a.getOutgoing().get(b, []):
+            via = c.getViaLaneID()
             try:
-                lines.append(net.getLane(c.getViaLaneID()).getShape())
-            except (KeyError, AttributeError):  # no via lane, or a net read without internal lanes
+                if via:
+                    lines.append(net.getLane(via).getShape())
+            except (KeyError, ValueError):  # a net read without internal lanes
                 pass
     geoms = [shapely.LineString([p[:2] for p in s]) if len(s) > 1 else shapely.Point(s[0][:2]) for s in lines if s]
     return shapely.union_all(geoms).buffer(margin_m, quad_segs=8)
