@@ -19,7 +19,9 @@ from sumo_acodwa.sim.scene import Scene, drivable_area
 pytestmark = pytest.mark.sumo
 
 ROOT = Path(__file__).resolve().parents[1]
-SHIPPED = sorted(p.name for p in (ROOT / "scenarios").iterdir() if (p / f"{p.name}.sumocfg").exists())
+# the real-network scenarios have their own tests (tests/test_real_networks.py)
+SHIPPED = sorted(p.name for p in (ROOT / "scenarios").iterdir()
+                 if (p / f"{p.name}.sumocfg").exists() and not p.name.startswith("real_"))
 
 
 def test_all_ten_scenarios_are_shipped():

@@ -58,7 +58,11 @@ def planning_bbox(area_bounds: tuple[float, float, float, float], start: tuple[f
 class Controller:
     """ACO route + (ACO-adapted) DWA. One instance per run; holds the route and pheromone."""
 
-    def __init__(self, cfg: Config, rng: np.random.Generator) -> None:
+    def __init__(self, cfg: Config, rng: np.random.Generator,
+                 plan_box: tuple[float, float, float, float] | None = None) -> None:
+        """``plan_box``: the planning area (xmin, ymin, xmax, ymax) [m]; default the drivable area's
+        bounds cut to start and goal plus ``map.area_margin_m`` (the caller that has clipped the area
+        to the route's corridor passes its bounds)."""
         self.cfg = cfg
         self.rng = rng
         self.fixed = weight_set(cfg.dwa.weights)
@@ -68,7 +72,7 @@ class Controller:
         self.first_route: Route | None = None
         self.routes_planned = 0
         self._static_version: int | None = None
-        self._bbox: tuple[float, float, float, float] | None = None
+        self._bbox: tuple[float, float, float, float] | None = plan_box
         self._field_cache: dict = {}   # road edge and per-obstacle patches, reused across rebuilds
         self._s = 0.0
         self._veh = None
@@ -97,6 +101,11 @@ class Controller:
         (the paper's inflation by the puffing radius, once a hard block, now the reach of the cost)."""
         assert self._veh is not None
         return self.cfg.map.puff_radius_m + 0.5 * self._veh.width_m + self.cfg.map.route_margin_m
+
+    @property
+    def plan_box(self) -> tuple[float, float, float, float] | None:
+        """The planning area in force (set at the first map)."""
+        return self._bbox
 
     def prepare(self, snap: Snapshot) -> Route:
         """Validate the goal, build the raster map and plan the first route."""

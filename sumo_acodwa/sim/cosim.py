@@ -28,7 +28,7 @@ from sumo_acodwa.errors import EgoNotFoundError, GoalError, InputError, OutputEr
 from sumo_acodwa.metrics.plot import plot_run
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats, write_summary, write_text_atomic
 from sumo_acodwa.paramdoc import differences, documented_toml
-from sumo_acodwa.planning.controller import Controller, planning_bbox
+from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.scenario.files import Scenario, read_scenario
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.rules import Rules
@@ -171,6 +171,14 @@ def wait_for_ego(b: be.Backend, scn: Scenario, ego: str) -> None:
         be.step(b)
 
 
+def start_pose_param(scn: Scenario) -> tuple[float, float, float] | None:
+    """The ego's ``start`` param (X,Y[,SUMO angle]) as x, y [m] and ENU yaw [rad] (nan if no angle)."""
+    start = scn.ego.point_param("start", 2)
+    if start is None:
+        return None
+    return start[0], start[1], math.radians(90.0 - start[2]) if len(start) == 3 else math.nan
+
+
 def start_pose(scn: Scenario, scene: Scene) -> tuple[float, float, float]:
     """The ego's start: its ``start`` param (X,Y[,SUMO angle]), else where SUMO put it; yaw ENU [rad]."""
     start = scn.ego.point_param("start", 2)
@@ -244,29 +252,38 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
     wait_for_ego(b, scn, opts.ego_id)
     dt = float(conn.simulation.getDeltaT())
     net = read_net(scn.net)
-    area = drivable_area(scn.net, net)
-    scene = Scene(b, opts.ego_id, area, cfg.run.context_radius_m)
-    # rules hook: the route as SUMO has it now (moveToXY off the lanes may replace it later)
-    rules = Rules(conn, net, opts.ego_id, conn.vehicle.getRoute(opts.ego_id), cfg, scene.length)
-    sx, sy, syaw = start_pose(scn, scene)
-    if not bool(area.contains(np.array([[sx, sy]]))[0]):
-        raise GoalError(f"start ({sx:.2f}, {sy:.2f}) of {opts.ego_id!r} is off the drivable area")
+    route_edges = list(conn.vehicle.getRoute(opts.ego_id))
     goal = opts.goal or scn.ego.point_param("goal", 2)
     if goal is None:
         goal = route_end(conn, net, opts.ego_id)
     goal = (float(goal[0]), float(goal[1]))
+    # the planning area follows the ego's SUMO route (its edges, their neighbours, a margin), so a
+    # long city route costs in proportion to its length; the whole network if start or goal lie off it
+    area = drivable_area(scn.net, net, route_edges=route_edges, margin_m=cfg.map.area_margin_m)
+    plan_box: tuple[float, float, float, float] | None = area.bounds()
+    sx, sy, syaw = start_pose_param(scn) or (math.nan, math.nan, math.nan)
+    if not bool(area.contains(np.array([goal]))[0]) or (math.isfinite(sx) and
+                                                        not bool(area.contains(np.array([[sx, sy]]))[0])):
+        log.info("start or goal off the route's corridor: planning on the whole network")
+        area, plan_box = drivable_area(scn.net, net), None
+    scene = Scene(b, opts.ego_id, area, cfg.run.context_radius_m)
+    # rules hook: the route as SUMO has it now (moveToXY off the lanes may replace it later)
+    rules = Rules(conn, net, opts.ego_id, route_edges, cfg, scene.length)
+    sx, sy, syaw = start_pose(scn, scene)
+    if not bool(area.contains(np.array([[sx, sy]]))[0]):
+        raise GoalError(f"start ({sx:.2f}, {sy:.2f}) of {opts.ego_id!r} is off the drivable area")
     v = float(conn.vehicle.getSpeed(opts.ego_id))
     w = acc = 0.0
     scene.place(sx, sy, syaw, v)
     be.step(b)
     scene.update_static()
 
-    ctrl = Controller(cfg, np.random.default_rng(opts.seed))
+    ctrl = Controller(cfg, np.random.default_rng(opts.seed), plan_box)
     ro = rules.update(conn.simulation.getTime() - dt, *scene.ego_pose(), v)   # rules hook
     snap = scene.snapshot(conn.simulation.getTime() - dt, v, w, acc, goal, dt, ro.speed_limit_mps, ro.virtual)
     red_violations, speed_excess = 0, -math.inf   # rules hook: measured over the steps
     ctrl.prepare(snap)  # GoalError / NoPathError: bad input, nothing has run yet
-    bbox = planning_bbox(area.bounds(), (sx, sy), goal, cfg.map.area_margin_m)
+    bbox = ctrl.plan_box
 
     stats = RunStats()
     stats.start_at(snap.ego.x, snap.ego.y)
