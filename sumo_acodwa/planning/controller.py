@@ -389,15 +389,17 @@ class Controller:
             return math.inf
         wp, cum = self.route.waypoints, self.route.cum
         a, b = wp[1:-1] - wp[:-2], wp[2:] - wp[1:-1]
-        turn = np.abs(np.arctan2(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], np.sum(a * b, axis=1)))
+        turn = np.arctan2(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], np.sum(a * b, axis=1))   # signed
         s_v = cum[1:-1]
         reach = self._s + v * v / (2 * cfg.corner_decel_mps2) + 10.0
-        ahead = np.flatnonzero((s_v > self._s - 1.0) & (s_v <= reach) & (turn >= 1e-3))
+        ahead = np.flatnonzero((s_v > self._s - 1.0) & (s_v <= reach) & (np.abs(turn) >= 1e-3))
         if len(ahead) == 0:
             return math.inf
+        # the net heading change over the window: a drivable route's small alternating steering
+        # corrections cancel instead of adding up to a sharp corner
         ct = np.concatenate([[0.0], np.cumsum(turn)])
         end = np.searchsorted(s_v, s_v[ahead] + cfg.corner_turn_m, side="left")
-        window_turn = ct[end] - ct[ahead]
+        window_turn = np.maximum(np.abs(ct[end] - ct[ahead]), 1e-3)
         v_corner = veh.w_max_radps * cfg.corner_turn_m / window_turn
         d = np.maximum(0.0, s_v[ahead] - self._s)
         return float(np.min(np.sqrt(v_corner * v_corner + 2.0 * cfg.corner_decel_mps2 * d)))

@@ -189,7 +189,14 @@ def exact_static_clearance(field: ClearanceField, obstacles: ShapeSet, poses: np
     poses = np.asarray(poses, float).reshape(-1, 3)
     out = np.full(len(poses), field.cap_m)
     if obstacles.n and len(poses):
-        out = np.minimum(out, obstacles.rect_distance(poses, length, width).min(axis=1))
+        # only obstacles that can come within the cap of one of the poses
+        reach = 0.5 * math.hypot(length, width) + field.cap_m
+        lo, hi = poses[:, :2].min(axis=0) - reach, poses[:, :2].max(axis=0) + reach
+        c, r = obstacles.centre, obstacles.radius
+        near = np.all((c + r[:, None] >= lo) & (c - r[:, None] <= hi), axis=1)
+        if near.any():
+            sub = obstacles.subset(near)
+            out = np.minimum(out, sub.rect_distance(poses, length, width).min(axis=1))
     ef = field.edge_only()
     fp, sp = footprint_points(length, width, edge_spacing)
     edge = static_clearance(ef, poses[:, None, :], length, width, fp, sp, 0.0, np.inf, "all")[:, 0]
@@ -199,7 +206,8 @@ def exact_static_clearance(field: ClearanceField, obstacles: ShapeSet, poses: np
 def static_clearance(field: ClearanceField, poses: np.ndarray, length: float, width: float,
                      fp: np.ndarray, spacing: float, threshold: float | np.ndarray,
                      exact_below: float | np.ndarray,
-                     refine: str = "auto", obstacles: ShapeSet | None = None) -> np.ndarray:
+                     refine: str = "auto", obstacles: ShapeSet | None = None,
+                     relevant: np.ndarray | None = None) -> np.ndarray:
     """Lower bound [m] on the rectangle's clearance to static obstacles at each pose ``(C, S)``.
 
     Two bounds: from a few points on the long axis (:func:`centreline_cover`),
@@ -231,30 +239,51 @@ def static_clearance(field: ClearanceField, poses: np.ndarray, length: float, wi
         ci, si = np.nonzero(need)
         out[ci, si] = np.maximum(lb0[ci, si], _boundary_bound(field, poses[ci, si], fp, spacing))
     if obstacles is not None:
-        _refine_exact(out, field, obstacles, poses, length, width, threshold)
+        _refine_exact(out, field, obstacles, poses, length, width, threshold, relevant)
     return out
 
 
+FINE_SPACING_M = 0.1   # boundary-point spacing of the refinement's finer raster bound [m]
+
+
 def _refine_exact(out: np.ndarray, field: ClearanceField, obstacles: ShapeSet, poses: np.ndarray,
-                  length: float, width: float, threshold: float | np.ndarray) -> None:
+                  length: float, width: float, threshold: float | np.ndarray,
+                  relevant: np.ndarray | None = None) -> None:
     """Replace, in place, the bound by the exact clearance (:func:`exact_static_clearance`) at
     the samples where the bound is under the candidate's threshold but the exact value may not
     be, up to each candidate's first sample that is surely under it.
 
     The raster bound loses up to ~0.3 m at small clearances (cell lookups, boundary-point
     spacing): a car 0.35 m from a parked car read 0.16 m and stood in front of a gap it fits
-    through. Only samples up to the first sure violation can change eq 5's free time.
+    through. Only samples up to the first sure violation can change eq 5's free time, and
+    only those within ``relevant (C, S)`` are refined (the caller passes the samples up to each
+    candidate's stopping time: they decide admissibility; later ones only lengthen the free
+    distance, which the bound keeps conservative).
     """
     C, S = out.shape
     thr = np.broadcast_to(np.reshape(threshold, (-1, 1)) if np.ndim(threshold) else threshold, (C, 1))
-    # the bound loses at most half the boundary-point spacing (0.25 m) plus a cell's half diagonal
-    sure = out < thr - (0.25 + field.spec.cell * 0.7072)
-    first_sure = np.where(sure.any(axis=1), sure.argmax(axis=1), S)
-    doubt = (out < thr) & ~sure & (np.arange(S)[None, :] < first_sure[:, None])
-    if not doubt.any():
-        return
-    ci, si = np.nonzero(doubt)
-    out[ci, si] = np.maximum(out[ci, si], exact_static_clearance(field, obstacles, poses[ci, si], length, width))
+    cell_loss = field.spec.cell * 0.7072          # a lookup loses at most a cell's half diagonal
+    # what the bound in force may lose: half its boundary-point spacing plus the lookup's loss
+    loss = np.full((C, S), 0.25 + cell_loss)
+    for last in (False, True):
+        sure = out < thr - loss
+        first_sure = np.where(sure.any(axis=1), sure.argmax(axis=1), S)
+        doubt = (out < thr) & ~sure & (np.arange(S)[None, :] < first_sure[:, None])
+        if relevant is not None:
+            doubt &= relevant
+        if not doubt.any():
+            return
+        ci, si = np.nonzero(doubt)
+        if not last:
+            # first a finer boundary bound (cheap lookups), valid where no obstacle can lie wholly
+            # inside the footprint (out > 0 came from the centreline bound being positive)
+            pos = out[ci, si] > 0.0
+            ci, si = ci[pos], si[pos]
+            fp, sp = footprint_points(length, width, FINE_SPACING_M)
+            out[ci, si] = np.maximum(out[ci, si], _boundary_bound(field, poses[ci, si], fp, sp))
+            loss[ci, si] = 0.5 * sp + cell_loss
+            continue
+        out[ci, si] = np.maximum(out[ci, si], exact_static_clearance(field, obstacles, poses[ci, si], length, width))
 
 
 def disc_cover(length: float, width: float) -> tuple[np.ndarray, float]:
@@ -460,8 +489,10 @@ def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float
     thr = clearance_thresholds(v, threshold, lo, dwa.creep_speed_mps)[:, None]     # (C, 1)
     # exact per-candidate minima are needed below the cap of the clearance term, else only near the threshold
     exact_below = dwa.clearance_cap_m if dwa.dist_term == "clearance" else thr
+    # the samples that decide eq 5: up to one control period plus half the stopping time
+    relevant = t[None, :] <= (dt + 0.5 * stop_time(v, w, veh))[:, None] + t[0] + 1e-9
     clear = static_clearance(field, poses, length, width, fp, sp, thr, exact_below, refine,
-                             obstacles if refine == "auto" else None)
+                             obstacles if refine == "auto" else None, relevant)
     clear_held = None
     if moving.n:
         standing = np.hypot(moving.vel[:, 0], moving.vel[:, 1]) < 0.1

@@ -353,8 +353,9 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
                 v = 0.0                            # still pending at close into the next simulation
                 break
             d_now = math.hypot(goal[0] - e.x, goal[1] - e.y)
-            if d_now < best_d - cfg.run.stuck_progress_m:
-                best_d, best_t = d_now, t
+            if d_now < best_d - cfg.run.stuck_progress_m or ro.holds:
+                # waiting at a red light or for a car with priority is not being stuck
+                best_d, best_t = min(best_d, d_now), t
             elif t - best_t >= cfg.run.stuck_time_s or ctrl.recovery.state == "gave_up":
                 reason = "stuck"
                 break
