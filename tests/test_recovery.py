@@ -1,0 +1,93 @@
+"""Recovery (planning/recovery.py) and the no-passage message, in the kinematic closed loop (no SUMO)."""
+
+import numpy as np
+import pytest
+
+from sumo_acodwa.config import Config
+from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
+from sumo_acodwa.kinematic import Field, run_closed_loop
+from sumo_acodwa.planning.controller import Controller
+from sumo_acodwa.planning.world import EgoState, Snapshot
+
+FAST = {"planner.global_planner": "astar"}
+
+
+def _nose_to_wall(gap_m: float) -> Field:
+    """The car faces a wall ``gap_m`` ahead of its bumper; the goal lies behind it."""
+    area = DrivableArea.box(0.0, -6.0, 45.0, 6.0)
+    x_front = 34.0 + 2.25
+    wall = ShapeSet.from_shapes([Rect(x_front + gap_m + 0.5, 0.0, 0.0, 1.0, 12.0, id="wall")])
+    return Field(area, wall, (34.0, 0.0, 0.0), (8.0, 0.0), 0, 1)
+
+
+def test_stalled_car_backs_up_and_reaches_the_goal():
+    f = _nose_to_wall(0.3)
+    cfg = Config().with_overrides(FAST)
+    r = run_closed_loop(f, cfg, 0, max_steps=1500)
+    assert r.collisions == 0
+    assert r.reached, f"stuck={r.stuck} after {r.steps} steps at {r.poses[-1]}"
+    # it reversed: some step moved the centre backwards along its own heading
+    p = r.poses
+    back = np.sum(np.diff(p[:, :2], axis=0) * np.stack([np.cos(p[:-1, 2]), np.sin(p[:-1, 2])], -1), axis=1)
+    assert back.min() < -0.05
+    assert r.min_clearance_m >= cfg.map.min_clearance_m - 0.05
+
+
+def test_without_recovery_the_same_car_stays_stuck():
+    f = _nose_to_wall(0.3)
+    cfg = Config().with_overrides({**FAST, "recovery.enabled": False})
+    r = run_closed_loop(f, cfg, 0, max_steps=600)
+    assert not r.reached and r.collisions == 0
+
+
+def test_recovery_state_machine():
+    from sumo_acodwa.config import RecoveryConfig
+    from sumo_acodwa.planning.recovery import BACKUP, FOLLOW, GAVE_UP, WAIT, Recovery
+    rec = Recovery(RecoveryConfig(stall_s=4.0, max_attempts=2, max_wait_s=4.0, backup_speed_mps=1.0))
+    # progress or motion restarts the timer; a hold by the rules does too
+    assert not rec.stalled(0.0, 0.0, 0.0, False)
+    assert not rec.stalled(3.9, 0.3, 0.0, False)
+    assert rec.stalled(4.0, 0.3, 0.0, False)
+    assert not rec.stalled(5.0, 0.3, 0.0, True) and not rec.stalled(8.9, 0.3, 0.0, False)
+    assert rec.stalled(9.0, 0.3, 0.0, False)
+    # one wait fits the budget, a second does not
+    assert rec.start_wait(9.0, 0.1) and rec.state == WAIT
+    rec.resume(13.0)
+    assert not rec.start_wait(17.0, 0.1)
+    # attempts run out
+    assert rec.attempt() and rec.attempt() and not rec.attempt()
+    assert rec.state == GAVE_UP and rec.attempts == 2
+    # backing up follows the given poses at the backup speed and ends at the last
+    rec.state = FOLLOW
+    rec.start_backup(np.array([[0.0, 0.0, 0.0], [-1.0, 0.0, 0.1], [-2.0, 0.0, 0.2]]))
+    assert rec.state == BACKUP
+    x, y, yaw, last = rec.backup_pose(0.5)
+    assert (x, yaw, last) == (pytest.approx(-0.5), pytest.approx(0.05), False)
+    for _ in range(3):
+        x, y, yaw, last = rec.backup_pose(0.5)
+    assert last and x == pytest.approx(-2.0) and yaw == pytest.approx(0.2)
+
+
+@pytest.mark.parametrize("gap, fits", [(2.0, False), (2.3, False), (2.8, True)])
+def test_no_passage_names_the_narrowest_gap(gap, fits):
+    """A wall across a 12 m road with one gap: refused with where the gap is and what it leaves when
+    the car (1.8 m) cannot keep 0.2 m either side; planned through it otherwise."""
+    half = (12.0 - gap) / 2
+    wall = ShapeSet.from_shapes([Rect(30, -6 + half / 2 + 1, 0, 1.0, half, id="w1"),
+                                 Rect(30, 6 - half / 2 + 1, 0, 1.0, half, id="w2")])
+    snap = Snapshot(0.0, EgoState(5.0, 0.0, 0.0), wall, ShapeSet.empty(), DrivableArea.box(0, -6, 60, 6), (55.0, 0.0))
+    c = Controller(Config().with_overrides(FAST), np.random.default_rng(0))
+    if fits:
+        route = c.prepare(snap)
+        assert route.poses is not None   # drivable (Hybrid A*) through the gap
+        assert np.all(np.abs(route.poses[np.abs(route.poses[:, 0] - 30) < 0.5, 1] - 1.0) < 0.5)
+        return
+    with pytest.raises(NoPathError) as exc:
+        c.prepare(snap)
+    msg = str(exc.value)
+    assert "narrowest gap of the best way, at (29.6, 1.2)" in msg
+    side = (gap - 1.8) / 2
+    if side > 0.05:
+        left = float(msg.split("leaves about ")[1].split(" m")[0])
+        assert left == pytest.approx(side, abs=0.07)
