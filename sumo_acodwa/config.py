@@ -140,7 +140,8 @@ class DWAConfig:
     moving_hold_s: float = _f(3.0, 0.0, 30.0, doc="a rollout's end pose must stay clear of moving obstacles this much longer [s]")
     verify_candidates: int = _f(32, 1, 100000, doc="best candidates checked with exact geometry before one is sent")
     approach_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="speed cap sqrt(2 a d) + 1 m/s near the goal; 0 disables")
-    corner_turn_m: float = _f(8.0, 0.1, 1000.0, doc="a route corner of angle phi is taken at w_max * this / phi [m]")
+    corner_turn_m: float = _f(4.0, 0.1, 1000.0, doc="a bend turning by phi within this distance is taken at "
+                              "w_max * this / phi (w_max * R on a bend of radius R) [m]")
     corner_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="braking assumed ahead of route corners; 0 disables the corner cap")
 
 
@@ -234,7 +235,8 @@ class RunConfig:
 
     stuck_time_s: float = _f(30.0, 0.0, 1e6, lo_open=True, doc="end the run after this long without progress [s]")
     stuck_progress_m: float = _f(1.0, 0.0, 1e6, doc="progress towards the goal that resets the stuck timer [m]")
-    context_radius_m: float = _f(60.0, 1.0, 5000.0, doc="radius of the context subscription for moving traffic [m]")
+    context_radius_m: float = _f(100.0, 1.0, 5000.0, doc="radius of the context subscription for moving traffic "
+                                 "[m]; two cars closing at 2 x 13.9 m/s cover 60 m in the 3 s horizon and a stop")
     max_sim_time_s: float = _f(0.0, 0.0, 1e7, doc="extra time limit on the run; 0 = SUMO's end time only [s]")
 
 

@@ -198,14 +198,18 @@ class Controller:
         c_now = float(dwa.exact_static_clearance(self.field, near, np.array([pose]), ego.length, ego.width)[0])
         # a car already closer than the margin (creeping) may keep what it has
         margin = min(cfg.map.min_clearance_m, max(0.0, c_now - 0.02))
-        args = (self.field, snap.static, pose, snap.goal, ego.length, ego.width, veh, cfg.hybrid, margin,
-                cfg.planner.refine_corridor_m, cfg.planner.goal_tolerance_m, reverse)
-        if grid_route is not None:
-            try:
-                return drivable_route(grid_route, *args)
-            except NoPathError as exc:
-                log.info("no drivable path in the grid route's corridor (%s); Hybrid A* unbounded", exc)
-        return drivable_route(None, *args)
+        def plan(route: Route | None, corridor_m: float) -> Route:
+            return drivable_route(route, self.field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
+                                  cfg.hybrid, margin, corridor_m, cfg.planner.goal_tolerance_m, reverse)
+
+        if grid_route is None:
+            return plan(None, math.inf)
+        try:
+            return plan(grid_route, cfg.planner.refine_corridor_m)
+        except NoPathError as exc:
+            log.info("no drivable path in the grid route's corridor (%s); Hybrid A* guided by it", exc)
+        # the corridor may cut off the only way to line up with a gap: unbounded, still guided
+        return plan(grid_route, math.inf)
 
     def _replan(self, snap: Snapshot) -> bool:
         """Plan again from where the ego is; keep the old route when no route is found from

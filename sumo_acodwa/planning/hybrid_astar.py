@@ -755,7 +755,10 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     poses, dirs = _sample_path(nodes, parents, int(end), ctypes, clens, status == 2, cfg.step_m, ds, R)
     clear = path_clearance(field, poses, length_m, width_m, obstacles)
     mc = float(clear.min())
-    if mc < margin - 1e-6:   # the search's bounds are lower bounds: this is a bug, not a user error
+    # the search holds the margin at samples where no footprint point moves more than
+    # cfg.sample_spacing_m; between two of them the clearance can dip by half that move (a 1 mm
+    # dip was seen in a run); more than that would be a bug in the bounds, not a user error
+    if mc < margin - 0.5 * cfg.sample_spacing_m - 1e-6:
         raise RuntimeError(f"hybrid A* path keeps only {mc:.3f} m < margin {margin:.3f} m")
     steps = np.hypot(*np.diff(poses[:, :2], axis=0).T)
     return HybridPath(poses, dirs, float(steps.sum()), mc, int(expansions), time.perf_counter() - t0)

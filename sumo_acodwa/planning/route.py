@@ -132,16 +132,14 @@ def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet,
                    reverse: bool = False, spacing_m: float = 0.5) -> Route:
     """A route the car can follow: Hybrid A* for the ego's rectangle from its pose *and heading*.
 
-    With a grid ``route`` (ACO or A*) the search stays within ``corridor_m`` of it and is guided
-    by it, so the colony still chooses the gaps and the refinement only makes the way through
-    them drivable (turning radius, footprint, ``margin_m``); without one it is the Hybrid A*
-    global planner. The result ends within half the goal tolerance; its waypoints are the
+    With a grid ``route`` (ACO or A*) the search stays within ``corridor_m`` of it (unbounded
+    for ``inf``) and is guided by it, so the colony still chooses the gaps and the refinement
+    only makes the way through them drivable (turning radius, footprint, ``margin_m``); without
+    one it is the Hybrid A* global planner. The result ends within half the goal tolerance; its waypoints are the
     path's centres about ``spacing_m`` apart, then the goal. Raises NoPathError.
     """
-    corridor = guide = None
-    if route is not None:
-        guide = route.waypoints
-        corridor = (route.waypoints, corridor_m)
+    guide = None if route is None else route.waypoints
+    corridor = None if route is None or not math.isfinite(corridor_m) else (route.waypoints, corridor_m)
     path = hybrid_astar(field, start_pose, goal_xy, length_m, width_m, veh, hcfg, obstacles=static,
                         margin_m=margin_m, reverse=reverse, goal_tolerance_m=0.5 * goal_tolerance_m,
                         corridor=corridor, guide=guide)
@@ -157,6 +155,7 @@ def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet,
         pts = np.vstack([pts, np.asarray(goal_xy, float)[None]])
     if route is None:
         return Route(pts, np.zeros((0, 2), int), path.length_m, "hybrid-astar", poses=p, directions=path.direction)
+    # a grid route's cells and lengths stay: the colony's result is what the run reports
     return Route(pts, route.cells, route.grid_length_m, f"{route.planner}+hybrid", route.best_iteration,
                  route.curve, poses=p, directions=path.direction)
 
