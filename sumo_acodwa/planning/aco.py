@@ -1,24 +1,36 @@
-"""Ant colony global route on the route grid (paper eqs 1-3, Table 2).
+"""Ant colony global route on the route grid's costmap (paper eqs 1-3, Table 2).
 
-Dorigo's ant system on the 8-connected raster, as the paper uses it:
+Dorigo's ant system on the 8-connected raster, as the paper uses it, read on the
+graded costmap (:meth:`RouteGrid.move_costs`: ``c_ij``, the move's length times
+1 + the mean cost of its two cells; the move length ``D_ij`` where there is no cost):
 
 - eq 1: an ant at cell i moves to an unvisited allowed neighbour j with
-  probability proportional to ``tau_ij^alpha * eta_ij^beta`` (sampled with the
-  Gumbel-max trick, which draws exactly from that distribution, for all ants
-  at once);
-- eq 2: ``eta_j = 1 / (distance from j to the goal + 0.5 cell)`` (the project's
-  reading, ``aco.heuristic = "goal-distance"``) or the literal ``1 / D_ij``
-  (``"edge-length"``);
-- eq 3: ant-quantity deposit ``Q / D_ij`` on every edge of every ant that
-  reached the goal (the paper's AQS), or ant-cycle ``Q / L_k``; evaporation
-  ``tau <- (1 - rho) tau + sum(delta)``; optional MAX-MIN bounds.
+  probability proportional to ``tau_ij^alpha * eta_ij^beta`` (roulette wheel,
+  an exact draw from that distribution);
+- eq 2: ``eta_ij = 1 / ((distance from j to the goal + 0.5 cell) * c_ij / D_ij)``,
+  the goal-distance heuristic (the project's reading, ``aco.heuristic =
+  "goal-distance"``) penalised by the move's cost factor, or the literal
+  ``1 / c_ij`` (``"edge-length"``); without costs these are the plain
+  ``1 / (d_goal + 0.5)`` and ``1 / D_ij``;
+- eq 3: ant-quantity deposit ``Q / c_ij`` on every edge of every ant that
+  reached the goal (the paper's AQS), or ant-cycle ``Q / L_k`` with ``L_k`` the
+  cost of the ant's walk; evaporation ``tau <- (1 - rho) tau + sum(delta)``;
+  optional MAX-MIN bounds. Costs enter the deposit in metres (cells x cell size).
 
 Ants that reach a dead end step back along their own path (the dead cell stays
-visited, so forbidden to that ant) instead of dying. All ants of an iteration
-step together (vectorised over ants). Each iteration's best walks are
-shortcut by :func:`~sumo_acodwa.planning.grid.remove_loops`; the result is the
-shortest path found, its length, the best length per iteration and the
-iteration at which the best was first found.
+visited, so forbidden to that ant) instead of dying. An iteration ends when its
+walks reach ``straggler_factor`` x the steps of its first arrival; later
+arrivals are dropped. The walks of an iteration are one compiled kernel (numba):
+the ants walk one after another on the iteration's fixed pheromone, which
+draws the same distribution as stepping them together; its uniforms come from
+a seed drawn from the ``numpy.random.Generator`` passed in, so one seed gives
+one route. Each iteration's cheapest walks are shortcut by
+:func:`~sumo_acodwa.planning.grid.remove_loops`, the best distinct ones by
+:func:`~sumo_acodwa.planning.grid.taut_path` at the end; walks are compared by
+:meth:`RouteGrid.path_cost` (their length without costs). The result is the
+cheapest path found, its length and cost, the best cost per iteration, the
+iteration at which the best was first found, and the final pheromone (which a
+replan can pass back as ``tau_init`` to start from what this colony learnt).
 """
 
 from __future__ import annotations
@@ -31,25 +43,32 @@ import numpy as np
 from sumo_acodwa.config import ACOConfig
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.planning.astar import reachable
-from sumo_acodwa.planning.grid import (MOVE_LEN, MOVES, RouteGrid, move_index, path_length_cells, remove_loops,
-                                       taut_path)
+from sumo_acodwa.planning.grid import MOVE_LEN, MOVES, RouteGrid, path_length_cells, remove_loops, taut_path
+from sumo_acodwa.planning.jit import kernel
 
 
 @dataclass(frozen=True)
 class ACOResult:
-    """Outcome of one colony run. Lengths in cells of the route grid."""
+    """Outcome of one colony run. Lengths and costs in cells of the route grid."""
 
     path: np.ndarray                 # (N, 2) row, col; start to goal
     length_cells: float
-    best_per_iteration: np.ndarray   # (K,) best length so far after each iteration (inf before any)
-    iteration_best: np.ndarray       # (K,) best length found in that iteration (inf if none arrived)
+    best_per_iteration: np.ndarray   # (K,) best cost so far after each iteration (inf before any)
+    iteration_best: np.ndarray       # (K,) best cost found in that iteration (inf if none arrived)
     best_iteration: int              # 1-based iteration at which the final best was first found
-    arrived_per_iteration: np.ndarray  # (K,) ants that reached the goal
+    arrived_per_iteration: np.ndarray  # (K,) ants that reached the goal (and were not stragglers)
+    cost_cells: float = math.nan     # RouteGrid.path_cost of the path (its length without costs)
+    tau: np.ndarray | None = None    # (ny, nx, 8) the pheromone after the last iteration
 
 
 def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cfg: ACOConfig,
-              rng: np.random.Generator, refine_top: int = 2) -> ACOResult:
-    """Run the colony from ``start`` to ``goal`` (row, col cells); raise NoPathError if unreachable."""
+              rng: np.random.Generator, refine_top: int = 2, tau_init: np.ndarray | None = None) -> ACOResult:
+    """Run the colony from ``start`` to ``goal`` (row, col cells); raise NoPathError if unreachable.
+
+    ``tau_init`` ``(ny, nx, 8)``: the starting pheromone (e.g. a previous run's
+    ``ACOResult.tau`` on the same grid, to warm-start a replan); default: ``cfg.tau0``
+    everywhere (auto: one colony's deposit on an edge).
+    """
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))
     if not reachable(grid, start, goal):
@@ -57,7 +76,9 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
                           "the goal is not reachable on the inflated raster")
     ny, nx = grid.blocked.shape
     N = ny * nx
-    table = grid.neighbour_table().reshape(N, 8)
+    move_costs = grid.move_costs()
+    mc = np.ascontiguousarray(move_costs.reshape(N, 8))
+    table = np.isfinite(mc)
     flat = np.arange(N)
     rows, cols = flat // nx, flat % nx
     nbr = (rows[:, None] + MOVES[None, :, 0]) * nx + (cols[:, None] + MOVES[None, :, 1])
@@ -65,124 +86,190 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     s_idx = start[0] * nx + start[1]
     g_idx = goal[0] * nx + goal[1]
     cell_m = grid.spec.cell
+    mc_safe = np.where(table, mc, 1.0)
 
+    # eta^beta once per run (eq 2), normalised to 1 per cell: the draw only needs ratios
     if cfg.heuristic == "goal-distance":
         d_goal = np.hypot(rows - goal[0], cols - goal[1])
-        log_eta_cell = -np.log(d_goal + 0.5)
-        log_eta = log_eta_cell[nbr]                       # (N, 8) by target cell
+        log_eta = -np.log(d_goal[nbr] + 0.5) - np.log(mc_safe / MOVE_LEN)
     else:
-        log_eta = np.broadcast_to(-np.log(MOVE_LEN * cell_m), (N, 8)).copy()
-    log_eta = np.where(table, log_eta, -np.inf)
+        log_eta = -np.log(mc_safe * cell_m)
+    b = np.where(table, cfg.beta * log_eta, -np.inf)
+    top = b.max(axis=1, keepdims=True)
+    eta_b = np.where(table, np.exp(b - np.where(np.isfinite(top), top, 0.0)), 0.0)
 
     # an initial trail the size of one colony's deposit on an edge: with tau0 = 1 the
     # first iteration's walks swamp it and the colony stagnates (docs/algorithm.md)
     tau0 = float(cfg.tau0) if cfg.tau0 > 0 else cfg.ants * cfg.q / grid.spec.cell
-    tau = np.full((N, 8), tau0)
+    if tau_init is None:
+        tau = np.full((N, 8), tau0)
+    else:
+        tau = np.array(tau_init, np.float64).reshape(N, 8)
+        if tau.shape != (N, 8):
+            raise ValueError(f"tau_init has {tau.size} values, the grid needs {N * 8}")
     M = int(cfg.ants)
     free_cells = int((~grid.blocked).sum())
     max_steps = int(cfg.max_walk_factor * 10 * math.sqrt(max(free_cells, 1))) + 4 * (ny + nx)
-    edge_len_m = MOVE_LEN * cell_m
 
-    best_len = math.inf
-    pool: list[tuple[float, int, np.ndarray]] = []   # best distinct walks: (length, iteration, path)
+    best_cost = math.inf
+    pool: list[tuple[float, int, np.ndarray]] = []   # best distinct walks: (cost, iteration, path)
     pool_size = 8
     curve = np.full(cfg.iterations, math.inf)
     it_best = np.full(cfg.iterations, math.inf)
     arrived_count = np.zeros(cfg.iterations, int)
-    tau_bounds: tuple[float, float] | None = None
-
-    vis_flat_len = M * N
+    stack = np.zeros((M, max_steps + 2), np.int32)    # each ant's walk, cells
+    moves = np.zeros((M, max_steps + 2), np.int8)     # the move into each of those cells
+    depth = np.zeros(M, np.int64)
+    stamp = np.zeros(N, np.int64)                     # visited: == the ant's stamp
+    weights = np.empty((N, 8))
+    walk_cost = np.zeros(M)
     for it in range(cfg.iterations):
-        # eq 1 in log space, for every edge at once (tau is fixed within an iteration)
-        W = cfg.alpha * np.log(tau) + cfg.beta * log_eta
-        pos = np.full(M, s_idx)
-        visited = np.zeros(vis_flat_len, bool)            # (M, N) flattened
-        visited[np.arange(M) * N + s_idx] = True
-        stack = np.zeros((M, max_steps + 2), np.int64)
-        stack[:, 0] = s_idx
-        depth = np.ones(M, np.int64)                    # cells on the stack
-        active = np.ones(M, bool)
-        arrived = np.zeros(M, bool)
-        first_step = None
-        a = np.arange(M)
-        for step in range(max_steps):
-            p = pos[a]
-            cand = nbr[p]                                 # (A, 8)
-            ok = table[p] & ~visited[(a * N)[:, None] + cand]
-            # Gumbel-max: an exact draw from p ~ tau^alpha eta^beta over the allowed moves
-            k = np.argmax(np.where(ok, W[p] - np.log(-np.log(rng.random(ok.shape))), -np.inf), axis=1)
-            has = ok[np.arange(len(a)), k]
-            mv = a[has]
-            nxt = cand[has, k[has]]
-            pos[mv] = nxt
-            visited[mv * N + nxt] = True
-            stack[mv, depth[mv]] = nxt
-            depth[mv] += 1
-            # dead end: step back; the dead cell stays visited
-            bt = a[~has]
-            if len(bt):
-                depth[bt] -= 1
-                dead = depth[bt] <= 0
-                active[bt[dead]] = False
-                alive_bt = bt[~dead]
-                pos[alive_bt] = stack[alive_bt, depth[alive_bt] - 1]
-            hit = mv[nxt == g_idx]
-            if len(hit) or len(bt):
-                arrived[hit] = True
-                active[hit] = False
-                a = np.flatnonzero(active)
-                if len(a) == 0:
-                    break
-                if first_step is None and len(hit):
-                    first_step = step + 1
-            if first_step is not None and step + 1 >= cfg.straggler_factor * first_step:
-                break  # stragglers: walks this much longer than the first arrival are abandoned
+        _weights(tau, eta_b, float(cfg.alpha), weights)   # eq 1's numerator (tau is fixed within an iteration)
+        seed = int(rng.integers(0, 2**63 - 1))
+        arrived = _walk_colony(weights, table, nbr, s_idx, g_idx, M, max_steps, float(cfg.straggler_factor), seed,
+                               stack, moves, depth, stamp, it * M)
         arrived_count[it] = int(arrived.sum())
-
         # pheromone: evaporation, then the deposit of every arrived ant (eq 3)
         tau *= (1.0 - cfg.rho)
+        _deposit(tau, mc, stack, moves, depth, arrived, float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
+                 walk_cost)
         win = np.flatnonzero(arrived)
-        if len(win):
-            st = stack[win]
-            dep = depth[win]
-            used = np.arange(st.shape[1] - 1)[None, :] < (dep - 1)[:, None]   # edges of each walk
-            src = st[:, :-1][used]
-            dst = st[:, 1:][used]
-            kmove = move_index(dst // nx - src // nx, dst % nx - src % nx)
-            seg = edge_len_m[kmove]
-            owner = np.broadcast_to(np.arange(len(win))[:, None], used.shape)[used]
-            lens_m = np.bincount(owner, weights=seg, minlength=len(win))
-            amount = cfg.q / seg if cfg.deposit == "ant-quantity" else cfg.q / lens_m[owner]
-            np.add.at(tau, (src, kmove), amount)
-            # best of this iteration, after shortcutting its best walks
-            for j in np.argsort(lens_m, kind="stable")[:refine_top]:
-                cells = st[j, : dep[j]]
-                path = remove_loops(np.stack([cells // nx, cells % nx], -1), grid)
-                L = path_length_cells(path)
-                it_best[it] = min(it_best[it], L)
-                _pool_add(pool, L, path, it + 1, pool_size)
-                if L < best_len - 1e-9:
-                    best_len = L
-        if cfg.mmas and math.isfinite(best_len):
-            tmax = cfg.q / (cfg.rho * max(best_len * cell_m, 1e-9)) if cfg.rho > 0 else float(cfg.q)
-            tau_bounds = (tmax / cfg.mmas_ratio, tmax)
-            np.clip(tau, *tau_bounds, out=tau)
+        # best of this iteration, after shortcutting its cheapest walks
+        for j in win[np.argsort(walk_cost[win], kind="stable")[:refine_top]]:
+            cells = stack[j, : depth[j]].astype(np.int64)
+            path = remove_loops(np.stack([cells // nx, cells % nx], -1), grid, move_costs)
+            C = grid.path_cost(path)
+            it_best[it] = min(it_best[it], C)
+            _pool_add(pool, C, path, it + 1, pool_size)
+            if C < best_cost - 1e-9:
+                best_cost = C
+        if cfg.mmas and math.isfinite(best_cost):
+            tmax = cfg.q / (cfg.rho * max(best_cost * cell_m, 1e-9)) if cfg.rho > 0 else float(cfg.q)
+            np.clip(tau, tmax / cfg.mmas_ratio, tmax, out=tau)
         np.maximum(tau, 1e-300, out=tau)
-        curve[it] = best_len
+        curve[it] = best_cost
 
     if not pool:
         raise NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)),
                           f"no ant reached the goal in {cfg.iterations} iterations")
-    # local search on the best distinct walks; the shortest result is the route
-    best = min(((path_length_cells(t), it, t) for _, it, p in pool for t in [taut_path(p, grid)]),
+    # local search on the best distinct walks; the cheapest result is the route
+    best = min(((grid.path_cost(t), it, t) for _, it, p in pool for t in [taut_path(p, grid, move_costs)]),
                key=lambda x: (x[0], x[1]))
-    return ACOResult(best[2], float(best[0]), curve, it_best, int(best[1]), arrived_count)
+    return ACOResult(best[2], path_length_cells(best[2]), curve, it_best, int(best[1]), arrived_count,
+                     float(best[0]), tau.reshape(ny, nx, 8))
 
 
-def _pool_add(pool: list, length: float, path: np.ndarray, it: int, size: int) -> None:
-    for L, _, p in pool:
-        if abs(L - length) < 1e-9 and len(p) == len(path) and np.array_equal(p, path):
+def _pool_add(pool: list, cost: float, path: np.ndarray, it: int, size: int) -> None:
+    for C, _, p in pool:
+        if abs(C - cost) < 1e-9 and len(p) == len(path) and np.array_equal(p, path):
             return
-    pool.append((length, it, path))
+    pool.append((cost, it, path))
     pool.sort(key=lambda x: (x[0], x[1]))
     del pool[size:]
+
+
+@kernel
+def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) -> None:
+    """``out = tau^alpha * eta^beta`` (0 for illegal moves)."""
+    n, m = tau.shape
+    for i in range(n):
+        for k in range(m):
+            e = eta_b[i, k]
+            if e == 0.0:
+                out[i, k] = 0.0
+            elif alpha == 2.0:
+                out[i, k] = tau[i, k] * tau[i, k] * e
+            elif alpha == 1.0:
+                out[i, k] = tau[i, k] * e
+            else:
+                out[i, k] = tau[i, k] ** alpha * e
+
+
+@kernel
+def _walk_colony(w: np.ndarray, legal: np.ndarray, nbr: np.ndarray, s: int, g: int, n_ants: int, max_steps: int,
+                 straggler: float, seed: int, stack: np.ndarray, moves: np.ndarray, depth: np.ndarray,
+                 stamp: np.ndarray, stamp0: int) -> np.ndarray:
+    """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
+
+    ``w (N, 8)``: the move weights, ``legal (N, 8)``: the allowed moves; ``stamp (N,)``: a cell is visited by
+    ant a when it holds ``stamp0 + a + 1``. An ant that has moved (forward or back)
+    ``straggler * first`` times, ``first`` the fewest moves of an arrival, is dropped:
+    the same walks as stepping all ants together and stopping the iteration there.
+    """
+    np.random.seed(seed)
+    steps = np.zeros(n_ants, np.int64)   # moves to arrive (0: did not)
+    first = max_steps + 1
+    limit = max_steps
+    wk = np.empty(8)
+    for a in range(n_ants):
+        mark = stamp0 + a + 1
+        pos = s
+        stamp[s] = mark
+        stack[a, 0] = s
+        d = 1
+        for step in range(limit):
+            total = 0.0
+            n_ok = 0
+            for k in range(8):
+                if legal[pos, k] and stamp[nbr[pos, k]] != mark:
+                    wk[k] = w[pos, k]
+                    total += wk[k]
+                    n_ok += 1
+                else:
+                    wk[k] = -1.0
+            if n_ok == 0:      # dead end: step back; the dead cell stays visited
+                d -= 1
+                if d <= 0:
+                    break
+                pos = stack[a, d - 1]
+                continue
+            if not (0.0 < total < np.inf):   # every weight underflowed (or one overflowed):
+                for k in range(8):            # draw among the largest ones, uniformly
+                    if wk[k] >= 0.0:
+                        wk[k] = 1.0 if (total == 0.0 or wk[k] == np.inf) else 0.0
+                total = 0.0
+                for k in range(8):
+                    if wk[k] > 0.0:
+                        total += wk[k]
+            u = np.random.random() * total
+            pick = -1
+            for k in range(8):
+                if wk[k] > 0.0:
+                    pick = k
+                    u -= wk[k]
+                    if u < 0.0:
+                        break
+            nxt = nbr[pos, pick]
+            pos = nxt
+            stamp[nxt] = mark
+            stack[a, d] = nxt
+            moves[a, d] = pick
+            d += 1
+            if nxt == g:
+                steps[a] = step + 1
+                if step + 1 < first:
+                    first = step + 1
+                    limit = min(max_steps, int(math.ceil(straggler * first)))
+                break
+        depth[a] = d
+    arrived = np.zeros(n_ants, np.bool_)
+    for a in range(n_ants):
+        arrived[a] = steps[a] > 0 and steps[a] - 1 < straggler * first
+    return arrived
+
+
+@kernel
+def _deposit(tau: np.ndarray, mc: np.ndarray, stack: np.ndarray, moves: np.ndarray, depth: np.ndarray,
+             arrived: np.ndarray, q: float, cell_m: float, per_edge: bool, walk_cost: np.ndarray) -> None:
+    """eq 3: every arrived ant's deposit on its edges, ``Q / c_ij`` (ant-quantity) or ``Q / L_k``
+    (ant-cycle), costs in metres; ``walk_cost[a]``: the cost of ant a's walk [cells]."""
+    for a in range(len(arrived)):
+        if not arrived[a]:
+            continue
+        total = 0.0
+        for i in range(1, depth[a]):
+            total += mc[stack[a, i - 1], moves[a, i]]
+        walk_cost[a] = total
+        for i in range(1, depth[a]):
+            src, k = stack[a, i - 1], moves[a, i]
+            tau[src, k] += q / (mc[src, k] * cell_m) if per_edge else q / (total * cell_m)

@@ -1,7 +1,10 @@
-"""A* on the route grid (octile heuristic, the same move rules as the ant colony).
+"""A* on the route grid's costmap (octile heuristic, the same move rules and costs as the ant colony).
 
 The optimal baseline: the test oracle for ACO and a selectable global planner
-(``planner.global_planner = "astar"``).
+(``planner.global_planner = "astar"``). It minimises the sum of
+:meth:`RouteGrid.move_costs` (each move's length times 1 + the mean cost of its
+two cells); the octile distance stays admissible because no move costs less
+than its length. Without costs that is the shortest path.
 """
 
 from __future__ import annotations
@@ -10,11 +13,13 @@ import heapq
 import math
 
 import numpy as np
+from scipy.ndimage import label
 
 from sumo_acodwa.errors import NoPathError
-from sumo_acodwa.planning.grid import MOVE_LEN, MOVES, RouteGrid
+from sumo_acodwa.planning.grid import MOVES, RouteGrid
 
 _SQRT2 = math.sqrt(2.0)
+_FOUR = np.array([[0, 1, 0], [1, 1, 1], [0, 1, 0]], bool)
 
 
 def octile(a: tuple[int, int], b: tuple[int, int]) -> float:
@@ -23,53 +28,66 @@ def octile(a: tuple[int, int], b: tuple[int, int]) -> float:
     return (dr + dc) + (_SQRT2 - 2.0) * min(dr, dc)
 
 
+def _unreachable(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], why: str) -> NoPathError:
+    return NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)), why)
+
+
 def astar(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) -> tuple[np.ndarray, float]:
-    """Shortest 8-connected path without corner cutting.
+    """Cheapest 8-connected path without corner cutting under :meth:`RouteGrid.move_costs`.
 
     Returns the path ``(N, 2)`` of (row, col) cells from start to goal and its
-    length in cells. Raises :class:`NoPathError` when the goal is unreachable.
+    cost in cells (its length when the grid has no costs). Raises
+    :class:`NoPathError` when the goal is unreachable.
     """
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))
     for name, cell in (("start", start), ("goal", goal)):
         if not grid.is_free(cell):
-            raise NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)),
-                              f"the {name} cell {cell} is blocked")
-    table = grid.neighbour_table()
-    g = {start: 0.0}
-    parent: dict[tuple[int, int], tuple[int, int]] = {}
-    heap = [(octile(start, goal), 0.0, start)]
-    closed = set()
-    moves = [(int(dr), int(dc), float(l)) for (dr, dc), l in zip(MOVES, MOVE_LEN)]
+            raise _unreachable(grid, start, goal, f"the {name} cell {cell} is blocked")
+    ny, nx = grid.blocked.shape
+    mc = grid.move_costs().reshape(-1, 8)
+    rows, cols = np.divmod(np.arange(ny * nx), nx)
+    dr, dc = np.abs(rows - goal[0]), np.abs(cols - goal[1])
+    h = ((dr + dc) + (_SQRT2 - 2.0) * np.minimum(dr, dc)).tolist()
+    steps = (MOVES[:, 0] * nx + MOVES[:, 1]).tolist()
+    # per cell: the legal moves as (target offset, cost)
+    out_moves = [[(off, c) for off, c in zip(steps, row) if c != math.inf] for row in mc.tolist()]
+    s, t = start[0] * nx + start[1], goal[0] * nx + goal[1]
+    g = [math.inf] * (ny * nx)
+    parent = [-1] * (ny * nx)
+    closed = [False] * (ny * nx)
+    g[s] = 0.0
+    heap = [(h[s], 0.0, s)]   # (f, g, cell): row-major cell order breaks ties as (row, col) did
     while heap:
         _, gc, cur = heapq.heappop(heap)
-        if cur in closed:
+        if closed[cur]:
             continue
-        if cur == goal:
+        if cur == t:
             path = [cur]
-            while path[-1] != start:
+            while path[-1] != s:
                 path.append(parent[path[-1]])
-            return np.asarray(path[::-1], int), gc
-        closed.add(cur)
-        r, c = cur
-        ok = table[r, c]
-        for k, (dr, dc, step) in enumerate(moves):
-            if not ok[k]:
-                continue
-            nb = (r + dr, c + dc)
+            cells = np.asarray(path[::-1], int)
+            return np.stack([cells // nx, cells % nx], -1), gc
+        closed[cur] = True
+        for off, step in out_moves[cur]:
+            nb = cur + off
             ng = gc + step
-            if ng < g.get(nb, math.inf) - 1e-12:
+            if ng < g[nb] - 1e-12:
                 g[nb] = ng
                 parent[nb] = cur
-                heapq.heappush(heap, (ng + octile(nb, goal), ng, nb))
-    raise NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)),
-                      "the goal is not reachable on the inflated raster")
+                heapq.heappush(heap, (ng + h[nb], ng, nb))
+    raise _unreachable(grid, start, goal, "the goal is not reachable on the inflated raster")
 
 
 def reachable(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) -> bool:
-    """Whether any legal path joins start and goal."""
-    try:
-        astar(grid, start, goal)
-    except NoPathError:
+    """Whether any legal path joins start and goal.
+
+    Exact by 4-connected labelling of the free cells: a diagonal move is legal only
+    when both cells beside it are free (no corner cutting), so it can always be
+    replaced by two axis moves through free cells -- the 8-connected moves without
+    corner cutting join exactly the cells that axis moves join.
+    """
+    if not (grid.is_free(tuple(start)) and grid.is_free(tuple(goal))):
         return False
-    return True
+    lab, _ = label(~grid.blocked, structure=_FOUR)
+    return bool(lab[int(start[0]), int(start[1])] == lab[int(goal[0]), int(goal[1])])

@@ -28,8 +28,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.ndimage import distance_transform_edt
 
 from sumo_acodwa.geometry import DrivableArea, ShapeSet, _points_in_convex_parts
+from sumo_acodwa.planning.jit import kernel
 
 # 8-neighbourhood as (drow, dcol); the first four are the axis moves.
 MOVES = np.array([(0, 1), (1, 0), (0, -1), (-1, 0), (1, 1), (1, -1), (-1, -1), (-1, 1)], int)
@@ -37,6 +39,8 @@ MOVE_LEN = np.hypot(MOVES[:, 0], MOVES[:, 1])
 _MOVE_TABLE = np.full((3, 3), -1, int)
 for _k, (_dr, _dc) in enumerate(MOVES):
     _MOVE_TABLE[_dr + 1, _dc + 1] = _k
+_MOVES = MOVES.astype(np.int64)   # the kernels' copies (frozen into the compiled code)
+_MOVE_TABLE = _MOVE_TABLE.astype(np.int64)
 
 
 def move_index(dr: np.ndarray, dc: np.ndarray) -> np.ndarray:
@@ -98,30 +102,14 @@ class GridSpec:
 def capped_edt(blocked: np.ndarray, cap_cells: int) -> np.ndarray:
     """Euclidean distance (in cells) from each cell centre to the nearest blocked centre.
 
-    Exact up to ``cap_cells``; larger distances are returned as ``cap_cells + 1``.
-    Separable brute force over the cap band (two passes of ``O(cap)`` array operations).
+    Exact up to ``cap_cells + 1``; larger distances (and every distance when nothing
+    is blocked) are returned as ``cap_cells + 1``. scipy's exact transform.
     """
-    ny, nx = blocked.shape
-    big = cap_cells + 1
-    # vertical distance to the nearest blocked cell in the same column: two scans
-    g = np.empty((ny, nx), np.int32)
-    run = np.full(nx, big, np.int32)
-    for i in range(ny):
-        run = np.where(blocked[i], 0, np.minimum(run + 1, big))
-        g[i] = run
-    run = np.full(nx, big, np.int32)
-    for i in range(ny - 1, -1, -1):
-        run = np.where(blocked[i], 0, np.minimum(run + 1, big))
-        np.minimum(g[i], run, out=g[i])
-    g2 = g.astype(np.float64) ** 2
-    d2 = g2.copy()
-    for k in range(1, cap_cells + 1):
-        if k >= nx:
-            break
-        kk = float(k * k)
-        np.minimum(d2[:, :-k], g2[:, k:] + kk, out=d2[:, :-k])
-        np.minimum(d2[:, k:], g2[:, :-k] + kk, out=d2[:, k:])
-    return np.minimum(np.sqrt(d2), big)
+    big = float(cap_cells + 1)
+    blocked = np.asarray(blocked, bool)
+    if not blocked.any():
+        return np.full(blocked.shape, big)
+    return np.minimum(distance_transform_edt(~blocked), big)
 
 
 def _edge_field(area: DrivableArea, spec: GridSpec, cap_m: float) -> np.ndarray:
@@ -386,119 +374,224 @@ def path_length_cells(path: np.ndarray) -> float:
     return float(np.sum(np.hypot(*np.diff(p, axis=0).T)))
 
 
-def remove_loops(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
-    """Shortcut a cell path: from each cell jump to the furthest later cell that is a legal move.
+def _move_costs_flat(grid: RouteGrid, move_costs: np.ndarray | None) -> np.ndarray:
+    mc = grid.move_costs() if move_costs is None else move_costs
+    return np.ascontiguousarray(mc, np.float64).reshape(-1, 8)
 
-    Removes revisits and detours of one cell; the result is still a legal
-    8-connected path (free cells, no corner cutting) and never longer.
-    """
-    path = [tuple(map(int, p)) for p in np.asarray(path)]
-    if len(path) < 3:
-        return np.asarray(path, int).reshape(-1, 2)
-    table = grid.neighbour_table()
-    last = {}
-    for i, p in enumerate(path):
-        last[p] = i
-    out = [path[0]]
+
+def _flat(path: np.ndarray, nx: int) -> np.ndarray:
+    p = np.asarray(path, np.int64).reshape(-1, 2)
+    return p[:, 0] * nx + p[:, 1]
+
+
+def _unflat(cells: np.ndarray, nx: int) -> np.ndarray:
+    return np.stack([cells // nx, cells % nx], -1).astype(int)
+
+
+@kernel
+def _prefix_costs(cells: np.ndarray, mc: np.ndarray, nx: int) -> np.ndarray:
+    """Cost of the path up to each of its cells (mc[i, k]: move k out of cell i)."""
+    n = len(cells)
+    pre = np.zeros(n)
+    for i in range(1, n):
+        a, b = cells[i - 1], cells[i]
+        k = _MOVE_TABLE[b // nx - a // nx + 1, b % nx - a % nx + 1]
+        pre[i] = pre[i - 1] + mc[a, k]
+    return pre
+
+
+@kernel
+def _remove_loops_flat(cells: np.ndarray, mc: np.ndarray, nx: int) -> np.ndarray:
+    n = len(cells)
+    last = np.full(mc.shape[0], -1, np.int64)
+    for i in range(n):
+        last[cells[i]] = i
+    pre = _prefix_costs(cells, mc, nx)
+    out = np.empty(n, np.int64)
+    out[0] = cells[0]
+    m = 1
     i = 0
-    while i < len(path) - 1:
-        r, c = path[i]
-        best = i + 1
-        # a repeated cell: jump to its last occurrence
-        if last[path[i]] > i:
-            i = last[path[i]]
+    while i < n - 1:
+        c = cells[i]
+        if last[c] > i:          # a repeated cell: jump to its last occurrence (drops a loop)
+            i = last[c]
             continue
-        for k, (dr, dc) in enumerate(MOVES):
-            q = (r + int(dr), c + int(dc))
-            j = last.get(q, -1)
-            if j > best and table[r, c, k]:
+        best = i + 1
+        r, q = c // nx, c % nx
+        for k in range(8):
+            step = mc[c, k]
+            if not step < np.inf:
+                continue
+            j = last[(r + _MOVES[k, 0]) * nx + q + _MOVES[k, 1]]
+            if j > best and step <= pre[j] - pre[i]:
                 best = j
         i = best
-        out.append(path[i])
-    return np.asarray(out, int)
+        out[m] = cells[i]
+        m += 1
+    return out[:m]
+
+
+def remove_loops(path: np.ndarray, grid: RouteGrid, move_costs: np.ndarray | None = None) -> np.ndarray:
+    """Shortcut a cell path: from each cell jump to the furthest later cell that is a legal move
+    no dearer than the stretch of path it replaces.
+
+    Removes revisits and detours of one cell; the result is still a legal 8-connected
+    path (free cells, no corner cutting) and never dearer under :meth:`RouteGrid.path_cost`
+    (without costs: never longer). ``move_costs``: ``grid.move_costs()`` if the caller has it.
+    """
+    path = np.asarray(path, int).reshape(-1, 2)
+    if len(path) < 3:
+        return path
+    nx = grid.spec.nx
+    return _unflat(_remove_loops_flat(_flat(path, nx), _move_costs_flat(grid, move_costs), nx), nx)
+
+
+@kernel
+def _sight_cost(a: int, b: int, blocked: np.ndarray, cost: np.ndarray, nx: int, ny: int) -> float:
+    """Cost of the straight segment between two cell centres, sampled as RouteGrid.line_of_sight
+    samples it: ``length * (1 + mean sample cost)``; inf when a sample is blocked or outside."""
+    r0, c0, r1, c1 = a // nx, a % nx, b // nx, b % nx
+    length = math.hypot(r1 - r0, c1 - c0)
+    n = int(length * 20) + 2
+    step = 1.0 / (n - 1)           # the same samples as np.linspace(0, 1, n)
+    total = 0.0
+    for i in range(n):
+        t = 1.0 if i == n - 1 else i * step
+        r = int(math.floor(r0 + (r1 - r0) * t + 0.5))
+        c = int(math.floor(c0 + (c1 - c0) * t + 0.5))
+        if r < 0 or c < 0 or r >= ny or c >= nx or blocked[r * nx + c]:
+            return np.inf
+        total += cost[r * nx + c]
+    return length * (1.0 + total / n)
+
+
+@kernel
+def _prune_flat(cells: np.ndarray, blocked: np.ndarray, cost: np.ndarray, nx: int, ny: int) -> np.ndarray:
+    n = len(cells)
+    pre = np.zeros(n)   # the cell path's cost, any step length (trapezoid rule)
+    for i in range(1, n):
+        a, b = cells[i - 1], cells[i]
+        pre[i] = pre[i - 1] + math.hypot(b // nx - a // nx, b % nx - a % nx) * (1.0 + 0.5 * (cost[a] + cost[b]))
+    keep = np.empty(n, np.int64)
+    keep[0] = 0
+    m = 1
+    anchor = 0
+    for j in range(2, n):
+        if not _sight_cost(cells[anchor], cells[j], blocked, cost, nx, ny) <= pre[j] - pre[anchor] + 1e-9:
+            anchor = j - 1
+            keep[m] = anchor
+            m += 1
+    keep[m] = n - 1
+    return keep[:m + 1]
 
 
 def prune_line_of_sight(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
-    """Waypoints by string pulling: keep a cell only where the line from the last kept one breaks."""
+    """Waypoints by string pulling: keep a cell only where the line from the last kept one breaks
+    (a blocked sample, as :meth:`RouteGrid.line_of_sight` samples it) or would be dearer than the
+    cells it replaces (its length times 1 + the mean cost of its samples; without costs the
+    straight line is never dearer, so only sight counts)."""
     path = np.asarray(path, int)
     if len(path) <= 2:
         return path
-    keep = [0]
-    anchor = 0
-    for j in range(2, len(path)):
-        if not grid.line_of_sight(tuple(path[anchor]), tuple(path[j])):
-            anchor = j - 1
-            keep.append(anchor)
-    keep.append(len(path) - 1)
+    ny, nx = grid.blocked.shape
+    keep = _prune_flat(_flat(path, nx), np.ascontiguousarray(grid.blocked).reshape(-1),
+                       np.ascontiguousarray(grid.cost, np.float64).reshape(-1), nx, ny)
     return path[keep]
 
 
-def _octile_lines(a: tuple[int, int], b: tuple[int, int]) -> list[np.ndarray]:
-    """The three canonical shortest 8-connected cell lines from a to b (diagonal first,
-    axis first, evenly interleaved), each ``(n, 2)`` including both ends."""
-    dr, dc = b[0] - a[0], b[1] - a[1]
-    sr, sc = int(np.sign(dr)), int(np.sign(dc))
+@kernel
+def _octile_line(a: int, b: int, kind: int, mc: np.ndarray, nx: int, out: np.ndarray, m: int) -> tuple:
+    """One of the canonical shortest 8-connected cell lines from a to b: ``kind`` 0 diagonal
+    moves first, 1 axis moves first, 2 evenly interleaved. Returns (its cost or inf if a move
+    is illegal, m); with ``m >= 0`` writes its cells after ``a`` into ``out[m:]`` and returns
+    the new end."""
+    dr, dc = b // nx - a // nx, b % nx - a % nx
+    sr = (dr > 0) - (dr < 0)
+    sc = (dc > 0) - (dc < 0)
     nd = min(abs(dr), abs(dc))
     ns = max(abs(dr), abs(dc)) - nd
-    diag = (sr, sc)
-    axis = (sr, 0) if abs(dr) > abs(dc) else (0, sc)
     n = nd + ns
-    orders = [[diag] * nd + [axis] * ns, [axis] * ns + [diag] * nd]
-    if nd and ns:
-        # interleave: the k-th diagonal goes where k/nd of the way is reached
-        k = np.floor((np.arange(1, n + 1) * nd) / n).astype(int)
-        is_diag = np.diff(np.r_[0, k]) > 0
-        orders.append([diag if d else axis for d in is_diag])
-    lines = []
-    for steps in orders:
-        s = np.asarray(steps, int).reshape(-1, 2)
-        lines.append(np.vstack([np.asarray(a, int)[None], np.asarray(a, int) + np.cumsum(s, axis=0)]))
-    return lines
+    kd = _MOVE_TABLE[sr + 1, sc + 1]
+    ka = _MOVE_TABLE[sr + 1, 1] if abs(dr) > abs(dc) else _MOVE_TABLE[1, sc + 1]
+    cost = 0.0
+    cur = a
+    for t in range(1, n + 1):
+        if kind == 0:
+            diag = t <= nd
+        elif kind == 1:
+            diag = t > ns
+        else:   # the t-th step is diagonal where t / n of the way reaches the next diagonal
+            diag = (t * nd) // n - ((t - 1) * nd) // n > 0
+        k = kd if diag else ka
+        step = mc[cur, k]
+        if not step < np.inf:
+            return np.inf, m
+        cost += step
+        cur += _MOVES[k, 0] * nx + _MOVES[k, 1]
+        if m >= 0:
+            out[m] = cur
+            m += 1
+    return cost, m
 
 
-def _legal_line(line: np.ndarray, grid: RouteGrid, table: np.ndarray) -> bool:
-    if len(line) < 2:
-        return True
-    if not grid.spec.inside(line).all():
-        return False
-    d = np.diff(line, axis=0)
-    k = move_index(d[:, 0], d[:, 1])
-    return bool(np.all(table[line[:-1, 0], line[:-1, 1], k]))
-
-
-def taut_path(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
-    """Local search on a legal cell path: replace sub-paths by shortest octile lines.
-
-    Greedy string pulling on the grid: from an anchor cell, extend to later
-    cells while one of the canonical shortest 8-connected lines to them is
-    legal; the result stays a legal grid path and is never longer.
-    """
-    path = np.asarray(path, int)
-    if len(path) < 3:
-        return path
-    table = grid.neighbour_table()
-    out = [path[:1]]
+@kernel
+def _taut_flat(cells: np.ndarray, mc: np.ndarray, nx: int) -> np.ndarray:
+    n = len(cells)
+    pre = _prefix_costs(cells, mc, nx)
+    out = np.empty(n, np.int64)   # a line is never more cells than the path stretch it replaces
+    out[0] = cells[0]
+    m = 1
     anchor = 0
-    best_line = path[0:2]
+    best_kind = -1                # -1: the path's own move to anchor + 1
     j = 2
-    while j <= len(path):
-        found = None
-        if j < len(path):
-            for line in _octile_lines(tuple(path[anchor]), tuple(path[j])):
-                if _legal_line(line, grid, table):
-                    found = line
-                    break
-        if found is not None:
-            best_line = found
+    while j <= n:
+        found = -1
+        if j < n:
+            a, b = cells[anchor], cells[j]
+            dr, dc = abs(b // nx - a // nx), abs(b % nx - a % nx)
+            kinds = 3 if (dr != 0 and dc != 0 and dr != dc) else 2
+            best = np.inf
+            for kind in range(kinds):   # the cheapest legal line (the first on a tie) ...
+                c, _ = _octile_line(a, b, kind, mc, nx, out, -1)
+                if c < best - 1e-9:
+                    best, found = c, kind
+            if not best <= pre[j] - pre[anchor] + 1e-9:   # ... if no dearer than the path
+                found = -1
+        if found >= 0:
+            best_kind = found
             j += 1
             continue
-        out.append(best_line[1:])
+        if best_kind < 0:
+            out[m] = cells[anchor + 1]
+            m += 1
+        else:
+            _, m = _octile_line(cells[anchor], cells[j - 1], best_kind, mc, nx, out, m)
         anchor = j - 1
-        if anchor >= len(path) - 1:
+        if anchor >= n - 1:
             break
-        best_line = path[anchor:anchor + 2]
+        best_kind = -1
         j = anchor + 2
-    res = np.vstack(out)
-    if path_length_cells(res) > path_length_cells(path) + 1e-9:  # cannot happen; keep the safer one
+    return out[:m]
+
+
+def taut_path(path: np.ndarray, grid: RouteGrid, move_costs: np.ndarray | None = None) -> np.ndarray:
+    """Local search on a legal cell path: replace sub-paths by shortest octile lines.
+
+    Greedy string pulling on the grid: from an anchor cell, extend to later cells
+    while the cheapest of the canonical shortest 8-connected lines to them (diagonal
+    first, axis first, interleaved) is legal and no dearer than the path between;
+    the result stays a legal grid path and is never dearer under
+    :meth:`RouteGrid.path_cost` (without costs: never longer).
+    ``move_costs``: ``grid.move_costs()`` if the caller has it.
+    """
+    path = np.asarray(path, int).reshape(-1, 2)
+    if len(path) < 3:
         return path
-    return res
+    nx = grid.spec.nx
+    mc = _move_costs_flat(grid, move_costs)
+    cells = _flat(path, nx)
+    res = _taut_flat(cells, mc, nx)
+    pre = _prefix_costs(cells, mc, nx)
+    if _prefix_costs(res, mc, nx)[-1] > pre[-1] + 1e-9:  # cannot happen; keep the safer one
+        return path
+    return _unflat(res, nx)
