@@ -110,6 +110,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     M = int(cfg.ants)
     free_cells = int((~grid.blocked).sum())
     max_steps = int(cfg.max_walk_factor * 10 * math.sqrt(max(free_cells, 1))) + 4 * (ny + nx)
+    min_steps = max(abs(goal[0] - start[0]), abs(goal[1] - start[1]))   # no walk arrives in fewer
 
     best_cost = math.inf
     pool: list[tuple[float, int, np.ndarray]] = []   # best distinct walks: (cost, iteration, path)
@@ -120,19 +121,30 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     stack = np.zeros((M, max_steps + 2), np.int32)    # each ant's walk, cells
     moves = np.zeros((M, max_steps + 2), np.int8)     # the move into each of those cells
     depth = np.zeros(M, np.int64)
-    stamp = np.zeros(N, np.int64)                     # visited: == the ant's stamp
+    visited = np.zeros((M, (N + 63) // 64), np.uint64)   # one bit per cell and ant
+    legal = (table * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)   # bit k: move k allowed
+    offset = (MOVES[:, 0] * nx + MOVES[:, 1]).astype(np.int64)            # move k: cell index + offset[k]
+    alpha = float(cfg.alpha)
+    # tau_true = scale * tau: evaporation is one multiplication of the scale, and eq 1's weights
+    # tau^alpha eta^beta change only on the edges a deposit touched (the common factor
+    # scale^alpha cancels in the draw); tau is rescaled before it could overflow
+    scale = 1.0
     weights = np.empty((N, 8))
+    _weights(tau, eta_b, alpha, weights)
     walk_cost = np.zeros(M)
     for it in range(cfg.iterations):
-        _weights(tau, eta_b, float(cfg.alpha), weights)   # eq 1's numerator (tau is fixed within an iteration)
         seed = int(rng.integers(0, 2**63 - 1))
-        arrived = _walk_colony(weights, table, nbr, s_idx, g_idx, M, max_steps, float(cfg.straggler_factor), seed,
-                               stack, moves, depth, stamp, it * M)
+        arrived = _walk_colony(weights, legal, offset, s_idx, g_idx, M, max_steps, float(cfg.straggler_factor),
+                               min_steps, seed, stack, moves, depth, visited)
         arrived_count[it] = int(arrived.sum())
         # pheromone: evaporation, then the deposit of every arrived ant (eq 3)
-        tau *= (1.0 - cfg.rho)
-        _deposit(tau, mc, stack, moves, depth, arrived, float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
-                 walk_cost)
+        scale *= (1.0 - cfg.rho)
+        full = scale < 1e-6 or cfg.mmas
+        if full:
+            tau *= scale
+            scale = 1.0
+        _deposit(tau, weights, eta_b, alpha, mc, stack, moves, depth, arrived, float(cfg.q) / scale, cell_m,
+                 cfg.deposit == "ant-quantity", walk_cost)
         win = np.flatnonzero(arrived)
         # best of this iteration, after shortcutting its cheapest walks
         for j in win[np.argsort(walk_cost[win], kind="stable")[:refine_top]]:
@@ -143,11 +155,14 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
             _pool_add(pool, C, path, it + 1, pool_size)
             if C < best_cost - 1e-9:
                 best_cost = C
-        if cfg.mmas and math.isfinite(best_cost):
-            tmax = cfg.q / (cfg.rho * max(best_cost * cell_m, 1e-9)) if cfg.rho > 0 else float(cfg.q)
-            np.clip(tau, tmax / cfg.mmas_ratio, tmax, out=tau)
-        np.maximum(tau, 1e-300, out=tau)
+        if full:
+            if cfg.mmas and math.isfinite(best_cost):
+                tmax = cfg.q / (cfg.rho * max(best_cost * cell_m, 1e-9)) if cfg.rho > 0 else float(cfg.q)
+                np.clip(tau, tmax / cfg.mmas_ratio, tmax, out=tau)
+            np.maximum(tau, 1e-300, out=tau)
+            _weights(tau, eta_b, alpha, weights)
         curve[it] = best_cost
+    tau *= scale
 
     if not pool:
         raise NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)),
@@ -186,83 +201,110 @@ def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) 
 
 
 @kernel
-def _walk_colony(w: np.ndarray, legal: np.ndarray, nbr: np.ndarray, s: int, g: int, n_ants: int, max_steps: int,
-                 straggler: float, seed: int, stack: np.ndarray, moves: np.ndarray, depth: np.ndarray,
-                 stamp: np.ndarray, stamp0: int) -> np.ndarray:
+def _walk_colony(w: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g: int, n_ants: int, max_steps: int,
+                 straggler: float, min_steps: int, seed: int, stack: np.ndarray, moves: np.ndarray,
+                 depth: np.ndarray, visited: np.ndarray) -> np.ndarray:
     """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
 
-    ``w (N, 8)``: the move weights, ``legal (N, 8)``: the allowed moves; ``stamp (N,)``: a cell is visited by
-    ant a when it holds ``stamp0 + a + 1``. An ant that has moved (forward or back)
-    ``straggler * first`` times, ``first`` the fewest moves of an arrival, is dropped:
-    the same walks as stepping all ants together and stopping the iteration there.
+    ``w (N, 8)``: the move weights; ``legal (N,)``: bit k set where move k is allowed;
+    ``offset (8,)``: move k goes from cell i to i + offset[k]; ``visited (ants, N / 64)``: one bit per
+    cell and ant (cleared here). The iteration stops when ``straggler`` x the steps
+    (forward or back) of its first arrival have been walked: the walks of stepping
+    all ants together, computed ant by ant (each ant's cells stay in cache) in passes
+    to a growing step cap, starting from ``min_steps`` (no arrival can be quicker),
+    so that no ant walks past the stop.
     """
     np.random.seed(seed)
-    steps = np.zeros(n_ants, np.int64)   # moves to arrive (0: did not)
-    first = max_steps + 1
-    limit = max_steps
-    wk = np.empty(8)
+    visited[:] = 0
+    one = np.uint64(1)
+    taken = np.zeros(n_ants, np.int64)     # steps walked
+    state = np.zeros(n_ants, np.int64)     # 0 walking, 1 arrived, 2 dead
+    pos = np.full(n_ants, s)
     for a in range(n_ants):
-        mark = stamp0 + a + 1
-        pos = s
-        stamp[s] = mark
+        visited[a, s >> 6] |= one << np.uint64(s & 63)
         stack[a, 0] = s
-        d = 1
-        for step in range(limit):
-            total = 0.0
-            n_ok = 0
-            for k in range(8):
-                if legal[pos, k] and stamp[nbr[pos, k]] != mark:
-                    wk[k] = w[pos, k]
-                    total += wk[k]
-                    n_ok += 1
-                else:
-                    wk[k] = -1.0
-            if n_ok == 0:      # dead end: step back; the dead cell stays visited
-                d -= 1
-                if d <= 0:
-                    break
-                pos = stack[a, d - 1]
+        depth[a] = 1
+    first = -1
+    cap = max(1, min(min_steps, max_steps))
+    wk = np.empty(8)
+    while True:
+        for a in range(n_ants):
+            if state[a] != 0:
                 continue
-            if not (0.0 < total < np.inf):   # every weight underflowed (or one overflowed):
-                for k in range(8):            # draw among the largest ones, uniformly
-                    if wk[k] >= 0.0:
-                        wk[k] = 1.0 if (total == 0.0 or wk[k] == np.inf) else 0.0
+            p = pos[a]
+            d = depth[a]
+            t = taken[a]
+            while t < cap:
+                t += 1
                 total = 0.0
+                n_ok = 0
+                m = legal[p]
+                for k in range(8):
+                    wk[k] = -1.0
+                    if (m >> k) & 1:
+                        j = p + offset[k]
+                        if not (visited[a, j >> 6] >> np.uint64(j & 63)) & one:
+                            wk[k] = w[p, k]
+                            total += wk[k]
+                            n_ok += 1
+                if n_ok == 0:      # dead end: step back; the dead cell stays visited
+                    d -= 1
+                    if d <= 0:
+                        state[a] = 2
+                        break
+                    p = stack[a, d - 1]
+                    continue
+                if not (0.0 < total < np.inf):   # every weight underflowed (or one overflowed):
+                    for k in range(8):            # draw among the largest ones, uniformly
+                        if wk[k] >= 0.0:
+                            wk[k] = 1.0 if (total == 0.0 or wk[k] == np.inf) else 0.0
+                    total = 0.0
+                    for k in range(8):
+                        if wk[k] > 0.0:
+                            total += wk[k]
+                u = np.random.random() * total
+                pick = -1
                 for k in range(8):
                     if wk[k] > 0.0:
-                        total += wk[k]
-            u = np.random.random() * total
-            pick = -1
-            for k in range(8):
-                if wk[k] > 0.0:
-                    pick = k
-                    u -= wk[k]
-                    if u < 0.0:
-                        break
-            nxt = nbr[pos, pick]
-            pos = nxt
-            stamp[nxt] = mark
-            stack[a, d] = nxt
-            moves[a, d] = pick
-            d += 1
-            if nxt == g:
-                steps[a] = step + 1
-                if step + 1 < first:
-                    first = step + 1
-                    limit = min(max_steps, int(math.ceil(straggler * first)))
+                        pick = k
+                        u -= wk[k]
+                        if u < 0.0:
+                            break
+                p += offset[pick]
+                visited[a, p >> 6] |= one << np.uint64(p & 63)
+                stack[a, d] = p
+                moves[a, d] = pick
+                d += 1
+                if p == g:
+                    state[a] = 1
+                    if first < 0 or t < first:
+                        first = t
+                    break
+            pos[a] = p
+            depth[a] = d
+            taken[a] = t
+        if cap >= max_steps:
+            break
+        if first > 0:     # the stop: step counts below straggler x first
+            stop = min(max_steps, int(math.ceil(straggler * first)))
+            if stop <= cap:
                 break
-        depth[a] = d
+            cap = stop
+        else:
+            cap = min(max_steps, cap + max(1, cap // 4))
     arrived = np.zeros(n_ants, np.bool_)
     for a in range(n_ants):
-        arrived[a] = steps[a] > 0 and steps[a] - 1 < straggler * first
+        arrived[a] = state[a] == 1 and taken[a] - 1 < straggler * first
     return arrived
 
 
 @kernel
-def _deposit(tau: np.ndarray, mc: np.ndarray, stack: np.ndarray, moves: np.ndarray, depth: np.ndarray,
-             arrived: np.ndarray, q: float, cell_m: float, per_edge: bool, walk_cost: np.ndarray) -> None:
+def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc: np.ndarray, stack: np.ndarray,
+             moves: np.ndarray, depth: np.ndarray, arrived: np.ndarray, q: float, cell_m: float, per_edge: bool,
+             walk_cost: np.ndarray) -> None:
     """eq 3: every arrived ant's deposit on its edges, ``Q / c_ij`` (ant-quantity) or ``Q / L_k``
-    (ant-cycle), costs in metres; ``walk_cost[a]``: the cost of ant a's walk [cells]."""
+    (ant-cycle), costs in metres, and the new weights ``w = tau^alpha eta^beta`` of those edges;
+    ``walk_cost[a]``: the cost of ant a's walk [cells]."""
     for a in range(len(arrived)):
         if not arrived[a]:
             continue
@@ -273,3 +315,5 @@ def _deposit(tau: np.ndarray, mc: np.ndarray, stack: np.ndarray, moves: np.ndarr
         for i in range(1, depth[a]):
             src, k = stack[a, i - 1], moves[a, i]
             tau[src, k] += q / (mc[src, k] * cell_m) if per_edge else q / (total * cell_m)
+            t = tau[src, k]
+            w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]
