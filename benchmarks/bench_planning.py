@@ -5,17 +5,31 @@
    same candidates the way PythonRobotics' dynamic_window_approach.py evaluates
    them (integrate each trajectory step by step, then numpy over the obstacles
    for that trajectory).
-2. ACO against A* on the same grids: time ratio and length ratio.
+2. ACO against A* on the same grids (eight 60 x 60 random grids and corridor_dense's
+   route grid as the controller builds it): times, time ratio, lengths, each beside the
+   baseline's figure when ``--baseline`` names a checkout of the old code (both measured
+   in fresh processes, one after the other), and the numba kernels' first-call time.
+3. The graded costmap on corridor_dense, and the cost of a replan from the middle of its
+   route (cold, and warm-started from the first colony's pheromone).
 
-    python benchmarks/bench_planning.py [--repeat 20]
+    git worktree add /tmp/base cbf619d
+    python benchmarks/bench_planning.py [--repeat 20] [--seeds 20] [--baseline /tmp/base]
+                                        [--baseline-json base.json] [--only routes]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
+import os
+import pickle
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -26,7 +40,7 @@ from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.aco import aco_route
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.controller import Controller
-from sumo_acodwa.planning.grid import RouteGrid
+from sumo_acodwa.planning.grid import RouteGrid, path_length_cells
 from sumo_acodwa.planning.world import EgoState, Snapshot
 
 SIZE = 200.0   # the square field [m]
@@ -143,31 +157,223 @@ def grids(n: int):
     return out
 
 
-def bench_routes() -> None:
-    print("2. ACO (Table 2: K=100, M=80, alpha=2, beta=7, rho=0.2, Q=100) against A* on the same 60x60 grids")
-    print(f"   {'grid':>4s} {'A* ms':>7s} {'ACO ms':>8s} {'time ratio':>10s} {'length ratio':>12s} {'best iter':>9s}")
-    tr, lr = [], []
+# -- 2. routes: one worker measures the code on its sys.path (this checkout or a baseline's) --
+
+CORRIDOR = Path(__file__).resolve().parent.parent / "scenarios" / "corridor_dense" / "corridor_dense.sumocfg"
+
+
+def corridor_snapshot(cache: Path):
+    """corridor_dense's first snapshot as SUMO places it (the world the controller's first map is
+    built from), pickled in ``cache`` after the first SUMO run."""
+    if cache.exists():
+        return pickle.loads(cache.read_bytes())
+    from dataclasses import replace
+
+    from sumo_acodwa.scenario.files import read_scenario
+    from sumo_acodwa.sim import backend as be
+    from sumo_acodwa.sim.cosim import start_pose, wait_for_ego
+    from sumo_acodwa.sim.scene import Scene, drivable_area
+    scn = read_scenario(CORRIDOR, "ego")
+    b = be.start(["-c", str(scn.cfg), *be.SUMO_DEFAULTS])
+    try:
+        wait_for_ego(b, scn, "ego")
+        for _ in range(int(round(1.0 / b.conn.simulation.getDeltaT()))):
+            be.step(b)
+        scene = Scene(b, "ego", drivable_area(str(scn.net)), 60.0)
+        sx, sy, syaw = start_pose(scn, scene)
+        goal = scn.ego.point_param("goal", 2) or (sx, sy)
+        snap = scene.snapshot(0.0, 0.0, 0.0, 0.0, (goal[0], goal[1]), 0.1)
+        snap = replace(snap, ego=replace(snap.ego, x=sx, y=sy, yaw=syaw))
+    finally:
+        b.close()
+    cache.write_bytes(pickle.dumps(snap))
+    return snap
+
+
+def corridor_grid(snap, cost_scale: float = 0.0):
+    """The route grid the controller builds for the snapshot (``Controller._build_map``), with start and
+    goal cells; ``cost_scale > 0``: the same field read as a graded costmap (lethal at half the
+    ego's width + 0.2 m, cost falling to 0 at the controller's inflation)."""
+    from sumo_acodwa.config import Config
+    from sumo_acodwa.planning.route import snap_free
+    ctrl = Controller(Config(), np.random.default_rng(0))
+    ctrl._vehicle(snap)
+    ctrl._build_map(snap)
+    g = ctrl.grid
+    if cost_scale > 0:
+        g = RouteGrid.from_field(ctrl.field, g.spec.cell, 0.5 * snap.ego.width + 0.2, ctrl.inflation_m, cost_scale)
+    xy = (snap.ego.x, snap.ego.y)
+    s = snap_free(g, xy, 5.0, "start", xy, snap.goal)
+    t = snap_free(g, snap.goal, 5.0, "goal", xy, snap.goal)
+    return g, s, t
+
+
+def _timed(fn):
+    t0 = time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - t0
+
+
+def route_worker(seeds: int, grid_seeds: int, snapshot: Path) -> dict:
+    """ACO (Table 2) and A* times and lengths with the code on sys.path."""
+    out: dict = {"grids": [], "corridor": {}}
+    # one untimed colony first: a compiled implementation loads (or compiles) its kernels here
+    g0 = grids(1)[0]
+    _, out["first_call_s"] = _timed(lambda: aco_route(g0, (0, 0), (59, 59), ACOConfig(iterations=1),
+                                                      np.random.default_rng(0)))
     for k, g in enumerate(grids(8)):
         s, t = (0, 0), (59, 59)
-        t0 = time.perf_counter()
-        _, L = astar(g, s, t)
-        ta = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        r = aco_route(g, s, t, ACOConfig(), np.random.default_rng(k))
-        tc = time.perf_counter() - t0
-        tr.append(tc / ta)
-        lr.append(r.length_cells / L)
-        print(f"   {k:4d} {ta * 1e3:7.1f} {tc * 1e3:8.0f} {tc / ta:9.0f}x {r.length_cells / L:12.3f} {r.best_iteration:9d}")
-    print(f"   median: ACO takes {statistics.median(tr):.0f}x the time of A*, for {statistics.median(lr):.3f}x its length")
+        ta = min(_timed(lambda: astar(g, s, t))[1] for _ in range(3))
+        (_, L), _ = _timed(lambda: astar(g, s, t))
+        runs = []
+        for seed in range(grid_seeds):
+            r, tc = _timed(lambda: aco_route(g, s, t, ACOConfig(), np.random.default_rng(1000 * k + seed)))
+            runs.append((tc, r.length_cells, r.best_iteration))
+        out["grids"].append({"astar_s": ta, "astar_len": L, "aco": runs})
+    g, s, t = corridor_grid(corridor_snapshot(snapshot))
+    (_, L), ta = _timed(lambda: astar(g, s, t))
+    runs = []
+    for seed in range(seeds):
+        r, tc = _timed(lambda: aco_route(g, s, t, ACOConfig(), np.random.default_rng(seed)))
+        runs.append((tc, r.length_cells, r.best_iteration))
+    out["corridor"] = {"shape": list(g.blocked.shape), "astar_s": ta, "astar_len": L, "aco": runs}
+    return out
+
+
+def run_worker(pythonpath: Path, seeds: int, grid_seeds: int, snapshot: Path) -> dict:
+    """route_worker in a fresh process with ``pythonpath`` first on its path."""
+    env = dict(os.environ, PYTHONPATH=str(pythonpath))
+    with tempfile.TemporaryDirectory() as tmp:
+        res = Path(tmp) / "out.json"
+        subprocess.run([sys.executable, __file__, "--worker", str(res), "--seeds", str(seeds), "--grid-seeds", str(grid_seeds),
+                        "--snapshot", str(snapshot)], env=env, check=True)
+        return json.loads(res.read_text())
+
+
+def compile_times(snapshot: Path) -> tuple[float, float]:
+    """First colony call in a fresh process: with an empty numba cache (compiling) and with the cache filled."""
+    here = Path(__file__).resolve().parent.parent
+    code = ("import time, numpy as np; t0 = time.perf_counter(); from sumo_acodwa.config import ACOConfig; "
+            "from sumo_acodwa.planning.aco import aco_route; from sumo_acodwa.planning.grid import RouteGrid; "
+            "aco_route(RouteGrid.from_array(np.zeros((5, 5), bool)), (0, 0), (4, 4), ACOConfig(iterations=1), "
+            "np.random.default_rng(0)); print(time.perf_counter() - t0)")
+    out = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for _ in range(2):   # the first compiles into the empty cache, the second loads it
+            env = dict(os.environ, PYTHONPATH=str(here), NUMBA_CACHE_DIR=tmp)
+            r = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True)
+            out.append(float(r.stdout.strip().splitlines()[-1]))
+    return out[0], out[1]
+
+
+def _med(xs):
+    return statistics.median(xs)
+
+
+def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | None, baseline_json: Path | None) -> None:
+    print(f"2. ACO (Table 2: K=100, M=80, alpha=2, beta=7, rho=0.2, Q=100) against A* on the same grids")
+    print(f"   ({seeds} colony seeds on corridor_dense, {grid_seeds} on each of eight 60x60 grids; medians)")
+    here = Path(__file__).resolve().parent.parent
+    corridor_snapshot(snapshot)   # SUMO once, before any timing
+    new = run_worker(here, seeds, grid_seeds, snapshot)
+    base = None
+    if baseline_json is not None and baseline_json.exists():
+        base = json.loads(baseline_json.read_text())
+    elif baseline is not None:
+        base = run_worker(baseline, seeds, grid_seeds, snapshot)
+        if baseline_json is not None:
+            baseline_json.write_text(json.dumps(base))
+    cold, warm = compile_times(snapshot)
+    print(f"   numba kernels: first colony call in a fresh process {cold:.2f} s with an empty cache (compiling), "
+          f"{warm:.2f} s with the cache filled")
+
+    def summary(res):
+        gr = res["grids"]
+        t_aco = [_med([r[0] for r in g["aco"]]) for g in gr]
+        t_ratio = [_med([r[0] for r in g["aco"]]) / g["astar_s"] for g in gr]
+        l_ratio = [_med([r[1] for r in g["aco"]]) / g["astar_len"] for g in gr]
+        c = res["corridor"]
+        return dict(grid_aco_ms=_med(t_aco) * 1e3, grid_astar_ms=_med([g["astar_s"] for g in gr]) * 1e3,
+                    grid_time_ratio=_med(t_ratio), grid_len_ratio=_med(l_ratio),
+                    grid_len=_med([_med([r[1] for r in g["aco"]]) for g in gr]),
+                    cor_aco_s=_med([r[0] for r in c["aco"]]), cor_astar_s=c["astar_s"],
+                    cor_len=_med([r[1] for r in c["aco"]]), cor_len_ratio=_med([r[1] for r in c["aco"]]) / c["astar_len"],
+                    cor_best_it=_med([r[2] for r in c["aco"]]))
+    n = summary(new)
+    b = summary(base) if base else None
+    c = new["corridor"]
+    print(f"   corridor_dense route grid {c['shape'][0]} x {c['shape'][1]} (0.5 m cells, as Controller._build_map builds it)")
+    print(f"   {'':44s} {'this code':>12s} {'baseline':>12s} {'target':>22s}")
+
+    def row(name, key, fmt, target, better=None):
+        bv = "" if b is None else format(b[key], fmt)
+        print(f"   {name:44s} {format(n[key], fmt):>12s} {bv:>12s} {target:>22s}")
+    row("corridor_dense: ACO median time [s]", "cor_aco_s", ".3f", "<= 0.5 s")
+    if b:
+        print(f"   {'corridor_dense: speed-up over the baseline':44s} {b['cor_aco_s'] / n['cor_aco_s']:11.1f}x {'':>12s} {'>= 12x':>22s}")
+    row("corridor_dense: A* time [s]", "cor_astar_s", ".3f", "")
+    print(f"   {'corridor_dense: ACO time / A* time':44s} {n['cor_aco_s'] / n['cor_astar_s']:11.1f}x "
+          f"{'' if b is None else format(b['cor_aco_s'] / b['cor_astar_s'], '11.1f') + 'x':>12s}")
+    row("corridor_dense: median ACO length [cells]", "cor_len", ".2f", "within 1 % of baseline")
+    row("corridor_dense: median ACO length / A*", "cor_len_ratio", ".4f", "<= 1.05")
+    row("corridor_dense: median best iteration", "cor_best_it", ".0f", "")
+    row("60x60 grids: ACO median time [ms]", "grid_aco_ms", ".1f", "")
+    row("60x60 grids: A* median time [ms]", "grid_astar_ms", ".2f", "")
+    row("60x60 grids: median ACO time / A* time", "grid_time_ratio", ".1f", "<= 20x")
+    if b:
+        print(f"   {'60x60 grids: ACO time / the baseline A* time':44s} {n['grid_aco_ms'] / b['grid_astar_ms']:12.1f}")
+    row("60x60 grids: median ACO length [cells]", "grid_len", ".2f", "within 1 % of baseline")
+    row("60x60 grids: median ACO length / A*", "grid_len_ratio", ".4f", "<= 1.05")
+    if b:
+        for key, name in (("cor_len", "corridor_dense"), ("grid_len", "60x60 grids")):
+            print(f"   {name}: median length {100 * (n[key] / b[key] - 1):+.2f} % against the baseline (target within 1 %)")
+
+
+def bench_costmap_and_replan(snapshot: Path) -> None:
+    print("3. the graded costmap and a replan from the middle of corridor_dense (this code only)")
+    snap = corridor_snapshot(snapshot)
+    g, s, t = corridor_grid(snap, cost_scale=2.0)
+    (pa, ca), ta = _timed(lambda: astar(g, s, t))
+    r, tc = _timed(lambda: aco_route(g, s, t, ACOConfig(), np.random.default_rng(0)))
+    print(f"   costmap (lethal {g.inflation_m:.2f} m, cost 2 -> 0 at {g.comfort_m:.2f} m): {int(g.blocked.sum())} lethal "
+          f"cells, {int((g.cost > 0).sum())} costed")
+    print(f"   A*  {ta:6.3f} s: cost {ca:8.2f}, length {path_length_cells(pa):7.2f} cells")
+    print(f"   ACO {tc:6.3f} s: cost {r.cost_cells:8.2f} ({r.cost_cells / ca:.4f}x A*), "
+          f"length {r.length_cells:7.2f} cells, best at iteration {r.best_iteration}")
+    g, s, t = corridor_grid(snap)
+    first = aco_route(g, s, t, ACOConfig(), np.random.default_rng(0))
+    mid = tuple(int(v) for v in first.path[len(first.path) // 2])
+    (_, L), ta = _timed(lambda: astar(g, mid, t))
+    print(f"   replan from the route's middle cell {mid} to the goal (A* {ta:.3f} s, {L:.2f} cells):")
+    for name, cfg, tau in (("cold, K=100", ACOConfig(), None), ("warm (tau_init = first run's tau), K=100", ACOConfig(), first.tau),
+                           ("warm, K=20", ACOConfig(iterations=20), first.tau), ("cold, K=20", ACOConfig(iterations=20), None)):
+        r, tc = _timed(lambda: aco_route(g, mid, t, cfg, np.random.default_rng(1), tau_init=tau))
+        print(f"   {name:42s} {tc:6.3f} s, {r.length_cells:7.2f} cells ({r.length_cells / L:.4f}x A*), best at {r.best_iteration}")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeat", type=int, default=20)
+    ap.add_argument("--seeds", type=int, default=20, help="colony seeds on corridor_dense")
+    ap.add_argument("--grid-seeds", type=int, default=3, help="colony seeds on each 60x60 grid")
+    ap.add_argument("--snapshot", type=Path, default=Path(tempfile.gettempdir()) / "sumo_acodwa_corridor_dense.pkl",
+                    help="corridor_dense's snapshot, pickled after the first SUMO run")
+    ap.add_argument("--baseline", type=Path, help="a checkout of the baseline (git worktree add /tmp/base cbf619d)")
+    ap.add_argument("--baseline-json", type=Path, help="the baseline's measurements: read if present, else written")
+    ap.add_argument("--only", choices=("controller", "routes", "costmap"))
+    ap.add_argument("--worker", type=Path, help=argparse.SUPPRESS)
     a = ap.parse_args()
-    bench_controller(a.repeat)
-    print()
-    bench_routes()
+    if a.worker:
+        a.worker.write_text(json.dumps(route_worker(a.seeds, a.grid_seeds, a.snapshot)))
+        return
+    if a.only in (None, "controller"):
+        bench_controller(a.repeat)
+        print()
+    if a.only in (None, "routes"):
+        bench_routes(a.seeds, a.grid_seeds, a.snapshot, a.baseline, a.baseline_json)
+        print()
+    if a.only in (None, "costmap"):
+        bench_costmap_and_replan(a.snapshot)
 
 
 if __name__ == "__main__":

@@ -41,7 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_acodwa.config import ACOConfig
-from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import MOVE_LEN, MOVES, RouteGrid, path_length_cells, remove_loops, taut_path
 from sumo_acodwa.planning.jit import kernel
@@ -104,9 +104,10 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     if tau_init is None:
         tau = np.full((N, 8), tau0)
     else:
-        tau = np.array(tau_init, np.float64).reshape(N, 8)
-        if tau.shape != (N, 8):
-            raise ValueError(f"tau_init has {tau.size} values, the grid needs {N * 8}")
+        tau = np.array(tau_init, np.float64)
+        if tau.size != N * 8 or not np.all(tau > 0):
+            raise InputError(f"tau_init needs {ny} x {nx} x 8 positive values, got shape {tau.shape}")
+        tau = tau.reshape(N, 8)
     M = int(cfg.ants)
     free_cells = int((~grid.blocked).sum())
     max_steps = int(cfg.max_walk_factor * 10 * math.sqrt(max(free_cells, 1))) + 4 * (ny + nx)
