@@ -46,18 +46,14 @@ def astar(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) -> tup
             raise _unreachable(grid, start, goal, f"the {name} cell {cell} is blocked")
     ny, nx = grid.blocked.shape
     mc = grid.move_costs().reshape(-1, 8)
-    rows, cols = np.divmod(np.arange(ny * nx), nx)
-    dr, dc = np.abs(rows - goal[0]), np.abs(cols - goal[1])
-    h = ((dr + dc) + (_SQRT2 - 2.0) * np.minimum(dr, dc)).tolist()
-    steps = (MOVES[:, 0] * nx + MOVES[:, 1]).tolist()
-    # per cell: the legal moves as (target offset, cost)
-    out_moves = [[(off, c) for off, c in zip(steps, row) if c != math.inf] for row in mc.tolist()]
+    moves = [(int(dr) * nx + int(dc), int(dr), int(dc)) for dr, dc in MOVES]
+    gr, gcol = goal
     s, t = start[0] * nx + start[1], goal[0] * nx + goal[1]
     g = [math.inf] * (ny * nx)
     parent = [-1] * (ny * nx)
-    closed = [False] * (ny * nx)
+    closed = bytearray(ny * nx)
     g[s] = 0.0
-    heap = [(h[s], 0.0, s)]   # (f, g, cell): row-major cell order breaks ties as (row, col) did
+    heap = [(octile(start, goal), 0.0, s)]   # (f, g, cell): row-major cell order breaks ties as (row, col)
     while heap:
         _, gc, cur = heapq.heappop(heap)
         if closed[cur]:
@@ -68,14 +64,18 @@ def astar(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) -> tup
                 path.append(parent[path[-1]])
             cells = np.asarray(path[::-1], int)
             return np.stack([cells // nx, cells % nx], -1), gc
-        closed[cur] = True
-        for off, step in out_moves[cur]:
+        closed[cur] = 1
+        r, c = divmod(cur, nx)
+        for (off, dr, dc), step in zip(moves, mc[cur].tolist()):
+            if step == math.inf:
+                continue
             nb = cur + off
             ng = gc + step
             if ng < g[nb] - 1e-12:
                 g[nb] = ng
                 parent[nb] = cur
-                heapq.heappush(heap, (ng + h[nb], ng, nb))
+                hr, hc = abs(r + dr - gr), abs(c + dc - gcol)
+                heapq.heappush(heap, (ng + ((hr + hc) + (_SQRT2 - 2.0) * min(hr, hc)), ng, nb))
     raise _unreachable(grid, start, goal, "the goal is not reachable on the inflated raster")
 
 
