@@ -43,7 +43,8 @@ import numpy as np
 from sumo_acodwa.config import ACOConfig
 from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.planning.astar import reachable
-from sumo_acodwa.planning.grid import MOVE_LEN, MOVES, RouteGrid, path_length_cells, remove_loops, taut_path
+from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, path_length_cells,
+                                       taut_path)
 from sumo_acodwa.planning.jit import kernel
 
 
@@ -113,58 +114,33 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     max_steps = int(cfg.max_walk_factor * 10 * math.sqrt(max(free_cells, 1))) + 4 * (ny + nx)
     min_steps = max(abs(goal[0] - start[0]), abs(goal[1] - start[1]))   # no walk arrives in fewer
 
-    best_cost = math.inf
-    pool: list[tuple[float, int, np.ndarray]] = []   # best distinct walks: (cost, iteration, path)
-    pool_size = 8
-    curve = np.full(cfg.iterations, math.inf)
-    it_best = np.full(cfg.iterations, math.inf)
-    arrived_count = np.zeros(cfg.iterations, int)
+    K, R = int(cfg.iterations), max(0, int(refine_top))
     stack = np.zeros((M, max_steps + 2), np.int32)    # each ant's walk, cells
     moves = np.zeros((M, max_steps + 2), np.int8)     # the move into each of those cells
-    depth = np.zeros(M, np.int64)
-    visited = np.zeros((M, (N + 63) // 64), np.uint64)   # one bit per cell and ant
+    cand = np.zeros((K * R, max_steps + 2), np.int32)  # each iteration's cheapest walks, loops removed
+    cand_len = np.zeros(K * R, np.int64)
+    cand_cost = np.full(K * R, np.inf)
+    curve = np.full(K, math.inf)
+    it_best = np.full(K, math.inf)
+    arrived_count = np.zeros(K, np.int64)
     legal = (table * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)   # bit k: move k allowed
     offset = (MOVES[:, 0] * nx + MOVES[:, 1]).astype(np.int64)            # move k: cell index + offset[k]
-    alpha = float(cfg.alpha)
-    # tau_true = scale * tau: evaporation is one multiplication of the scale, and eq 1's weights
-    # tau^alpha eta^beta change only on the edges a deposit touched (the common factor
-    # scale^alpha cancels in the draw); tau is rescaled before it could overflow
-    scale = 1.0
-    weights = np.empty((N, 8))
-    _weights(tau, eta_b, alpha, weights)
-    walk_cost = np.zeros(M)
-    for it in range(cfg.iterations):
-        seed = int(rng.integers(0, 2**63 - 1))
-        arrived = _walk_colony(weights, legal, offset, s_idx, g_idx, M, max_steps, float(cfg.straggler_factor),
-                               min_steps, seed, stack, moves, depth, visited)
-        arrived_count[it] = int(arrived.sum())
-        # pheromone: evaporation, then the deposit of every arrived ant (eq 3)
-        scale *= (1.0 - cfg.rho)
-        full = scale < 1e-6 or cfg.mmas
-        if full:
-            tau *= scale
-            scale = 1.0
-        _deposit(tau, weights, eta_b, alpha, mc, stack, moves, depth, arrived, float(cfg.q) / scale, cell_m,
-                 cfg.deposit == "ant-quantity", walk_cost)
-        win = np.flatnonzero(arrived)
-        # best of this iteration, after shortcutting its cheapest walks
-        for j in win[np.argsort(walk_cost[win], kind="stable")[:refine_top]]:
-            cells = stack[j, : depth[j]].astype(np.int64)
-            path = remove_loops(np.stack([cells // nx, cells % nx], -1), grid, move_costs)
-            C = grid.path_cost(path)
-            it_best[it] = min(it_best[it], C)
-            _pool_add(pool, C, path, it + 1, pool_size)
-            if C < best_cost - 1e-9:
-                best_cost = C
-        if full:
-            if cfg.mmas and math.isfinite(best_cost):
-                tmax = cfg.q / (cfg.rho * max(best_cost * cell_m, 1e-9)) if cfg.rho > 0 else float(cfg.q)
-                np.clip(tau, tmax / cfg.mmas_ratio, tmax, out=tau)
-            np.maximum(tau, 1e-300, out=tau)
-            _weights(tau, eta_b, alpha, weights)
-        curve[it] = best_cost
+    seeds = rng.integers(0, 2**63 - 1, size=K)                            # one per iteration's walks
+    scale = _colony(tau, eta_b, mc, legal, offset, nx, s_idx, g_idx, M, max_steps, min_steps, seeds,
+                    float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
+                    float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
+                    stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count)
     tau *= scale
 
+    # the best distinct walks: (cost, iteration, path)
+    pool: list[tuple[float, int, np.ndarray]] = []
+    pool_size = 8
+    for c in np.argsort(cand_cost, kind="stable"):
+        if not math.isfinite(cand_cost[c]) or len(pool) >= pool_size:
+            break
+        cells = cand[c, : cand_len[c]].astype(np.int64)
+        path = np.stack([cells // nx, cells % nx], -1)
+        _pool_add(pool, grid.path_cost(path), path, int(c // R) + 1, pool_size)
     if not pool:
         raise NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)),
                           f"no ant reached the goal in {cfg.iterations} iterations")
@@ -182,6 +158,84 @@ def _pool_add(pool: list, cost: float, path: np.ndarray, it: int, size: int) -> 
     pool.append((cost, it, path))
     pool.sort(key=lambda x: (x[0], x[1]))
     del pool[size:]
+
+
+@kernel
+def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, min_steps, seeds, alpha, rho, q, cell_m,
+            per_edge, straggler, mmas, mmas_ratio, stack, moves, cand, cand_len, cand_cost, curve, it_best,
+            arrived_count):
+    """All iterations of the colony (eqs 1-3) on the pheromone ``tau (N, 8)`` (updated in place,
+    up to the returned scale: the trail is ``scale * tau``).
+
+    Each iteration's ``R = len(cand) / len(seeds)`` cheapest arrived walks, loops removed,
+    go to ``cand`` (cells), ``cand_len`` and ``cand_cost`` (RouteGrid.path_cost [cells]);
+    ``curve``, ``it_best`` and ``arrived_count`` per iteration as in ACOResult.
+
+    ``tau_true = scale * tau``: evaporation is one multiplication of the scale, and eq 1's
+    weights ``tau^alpha eta^beta`` change only on the edges a deposit touched (the common
+    factor ``scale^alpha`` cancels in the draw); tau is rescaled before it could overflow,
+    and under MAX-MIN every iteration (its bounds clip the true trail).
+    """
+    n_cells = tau.shape[0]
+    K = len(seeds)
+    R = len(cand) // K
+    depth = np.zeros(n_ants, np.int64)
+    visited = np.zeros((n_ants, (n_cells + 63) // 64), np.uint64)   # one bit per cell and ant
+    last = np.full(n_cells, -1, np.int64)
+    walk_cost = np.zeros(n_ants)
+    w = np.empty((n_cells, 8))
+    _weights(tau, eta_b, alpha, w)
+    scale = 1.0
+    best = np.inf
+    for it in range(K):
+        arrived = _walk_colony(w, legal, offset, s, g, n_ants, max_steps, straggler, min_steps, seeds[it],
+                               stack, moves, depth, visited)
+        n_arr = 0
+        for a in range(n_ants):
+            n_arr += arrived[a]
+        arrived_count[it] = n_arr
+        # pheromone: evaporation, then the deposit of every arrived ant (eq 3)
+        scale *= 1.0 - rho
+        full = scale < 1e-6 or mmas
+        if full:
+            for i in range(n_cells):
+                for k in range(8):
+                    tau[i, k] *= scale
+            scale = 1.0
+        _deposit(tau, w, eta_b, alpha, mc, stack, moves, depth, arrived, q / scale, cell_m, per_edge, walk_cost)
+        # this iteration's R cheapest walks (the first on a tie), loops removed
+        for r in range(R):
+            j = -1
+            for a in range(n_ants):
+                if arrived[a] and (j < 0 or walk_cost[a] < walk_cost[j]):
+                    j = a
+            if j < 0:
+                break
+            arrived[j] = False
+            path = _remove_loops_flat(stack[j, :depth[j]].astype(np.int64), mc, nx, last)
+            c = 0.0
+            for i in range(1, len(path)):
+                a0, b0 = path[i - 1], path[i]
+                c += mc[a0, _MOVE_TABLE[b0 // nx - a0 // nx + 1, b0 % nx - a0 % nx + 1]]
+            m = it * R + r
+            cand[m, :len(path)] = path
+            cand_len[m] = len(path)
+            cand_cost[m] = c
+            it_best[it] = min(it_best[it], c)
+            best = min(best, c)
+        if full:
+            if mmas and best < np.inf:
+                tmax = q / (rho * max(best * cell_m, 1e-9)) if rho > 0 else q
+                tmin = tmax / mmas_ratio
+                for i in range(n_cells):
+                    for k in range(8):
+                        tau[i, k] = min(max(tau[i, k], tmin), tmax)
+            for i in range(n_cells):
+                for k in range(8):
+                    tau[i, k] = max(tau[i, k], 1e-300)
+            _weights(tau, eta_b, alpha, w)
+        curve[it] = best
+    return scale
 
 
 @kernel

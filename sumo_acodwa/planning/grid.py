@@ -401,9 +401,9 @@ def _prefix_costs(cells: np.ndarray, mc: np.ndarray, nx: int) -> np.ndarray:
 
 
 @kernel
-def _remove_loops_flat(cells: np.ndarray, mc: np.ndarray, nx: int) -> np.ndarray:
+def _remove_loops_flat(cells: np.ndarray, mc: np.ndarray, nx: int, last: np.ndarray) -> np.ndarray:
+    """remove_loops on flat cell indices; ``last (N,)``: -1 everywhere (left so on return)."""
     n = len(cells)
-    last = np.full(mc.shape[0], -1, np.int64)
     for i in range(n):
         last[cells[i]] = i
     pre = _prefix_costs(cells, mc, nx)
@@ -428,6 +428,8 @@ def _remove_loops_flat(cells: np.ndarray, mc: np.ndarray, nx: int) -> np.ndarray
         i = best
         out[m] = cells[i]
         m += 1
+    for i in range(n):
+        last[cells[i]] = -1
     return out[:m]
 
 
@@ -443,7 +445,8 @@ def remove_loops(path: np.ndarray, grid: RouteGrid, move_costs: np.ndarray | Non
     if len(path) < 3:
         return path
     nx = grid.spec.nx
-    return _unflat(_remove_loops_flat(_flat(path, nx), _move_costs_flat(grid, move_costs), nx), nx)
+    mc = _move_costs_flat(grid, move_costs)
+    return _unflat(_remove_loops_flat(_flat(path, nx), mc, nx, np.full(mc.shape[0], -1, np.int64)), nx)
 
 
 @kernel
