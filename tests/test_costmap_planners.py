@@ -237,3 +237,23 @@ def test_warm_start_from_a_previous_colony():
     assert_legal(r.path, grid, (10, 10), (20, 38))
     with pytest.raises(InputError):
         aco_route(grid, (20, 2), (20, 38), ACOConfig(iterations=1), np.random.default_rng(0), tau_init=np.ones(5))
+
+
+def test_kernels_compile_without_a_writable_cache(tmp_path):
+    """A read-only install with no user cache directory: the kernels compile in memory, silently."""
+    import shutil
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    shutil.copytree(os.path.join(root, "sumo_acodwa"), tmp_path / "sumo_acodwa",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    for d in ("", "planning"):   # a file where numba would make its in-tree cache directory
+        (tmp_path / "sumo_acodwa" / d / "__pycache__").write_text("")
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    env.update(PYTHONPATH=str(tmp_path), XDG_CACHE_HOME=str(tmp_path / "sumo_acodwa" / "__init__.py"),
+               PYTHONDONTWRITEBYTECODE="1")
+    code = ("import numpy as np; from sumo_acodwa.planning import grid, aco; "
+            "g = grid.RouteGrid.from_array(np.zeros((3, 3), bool)); "
+            "print(type(aco._colony._cache).__name__, grid.remove_loops(np.array([(0, 0), (0, 1), (1, 1)]), g).tolist())")
+    r = subprocess.run([sys.executable, "-c", code], cwd=str(tmp_path), env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split(None, 1) == ["NullCache", "[[0, 0], [1, 1]]\n"]
+    assert r.stderr == ""

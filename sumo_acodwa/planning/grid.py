@@ -555,7 +555,7 @@ def _taut_flat(cells: np.ndarray, mc: np.ndarray, nx: int) -> np.ndarray:
             kinds = 3 if (dr != 0 and dc != 0 and dr != dc) else 2
             best = np.inf
             for kind in range(kinds):   # the cheapest legal line (the first on a tie) ...
-                c, _ = _octile_line(a, b, kind, mc, nx, out, -1)
+                c, _ = _octile_line(a, b, np.int64(kind), mc, nx, out, np.int64(-1))
                 if c < best - 1e-9:
                     best, found = c, kind
             if not best <= pre[j] - pre[anchor] + 1e-9:   # ... if no dearer than the path
@@ -568,7 +568,7 @@ def _taut_flat(cells: np.ndarray, mc: np.ndarray, nx: int) -> np.ndarray:
             out[m] = cells[anchor + 1]
             m += 1
         else:
-            _, m = _octile_line(cells[anchor], cells[j - 1], best_kind, mc, nx, out, m)
+            _, m = _octile_line(cells[anchor], cells[j - 1], np.int64(best_kind), mc, nx, out, np.int64(m))
         anchor = j - 1
         if anchor >= n - 1:
             break
