@@ -208,9 +208,13 @@ def corridor_grid(snap, cost_scale: float = 0.0):
     return g, s, t
 
 
-def _timed(fn):
-    t0 = time.perf_counter()
+def _timed(fn, cpu: list | None = None):
+    """fn's result and wall time [s]; its process CPU time [s] appended to ``cpu`` if given
+    (on a shared machine the CPU time is the steadier figure)."""
+    t0, c0 = time.perf_counter(), time.process_time()
     out = fn()
+    if cpu is not None:
+        cpu.append(time.process_time() - c0)
     return out, time.perf_counter() - t0
 
 
@@ -226,17 +230,23 @@ def route_worker(seeds: int, grid_seeds: int, snapshot: Path) -> dict:
         ta = min(_timed(lambda: astar(g, s, t))[1] for _ in range(3))
         (_, L), _ = _timed(lambda: astar(g, s, t))
         runs = []
+        cpu: list = []
+        for _ in range(3):
+            _timed(lambda: astar(g, s, t), cpu)
+        ta_cpu = min(cpu)
         for seed in range(grid_seeds):
-            r, tc = _timed(lambda: aco_route(g, s, t, ACOConfig(), np.random.default_rng(1000 * k + seed)))
-            runs.append((tc, r.length_cells, r.best_iteration))
-        out["grids"].append({"astar_s": ta, "astar_len": L, "aco": runs})
+            r, tc = _timed(lambda: aco_route(g, s, t, ACOConfig(), np.random.default_rng(1000 * k + seed)), cpu)
+            runs.append((tc, r.length_cells, r.best_iteration, cpu[-1]))
+        out["grids"].append({"astar_s": ta, "astar_len": L, "aco": runs, "astar_cpu_s": ta_cpu})
     g, s, t = corridor_grid(corridor_snapshot(snapshot))
-    (_, L), ta = _timed(lambda: astar(g, s, t))
+    cpu = []
+    (_, L), ta = _timed(lambda: astar(g, s, t), cpu)
     runs = []
     for seed in range(seeds):
-        r, tc = _timed(lambda: aco_route(g, s, t, ACOConfig(), np.random.default_rng(seed)))
-        runs.append((tc, r.length_cells, r.best_iteration))
-    out["corridor"] = {"shape": list(g.blocked.shape), "astar_s": ta, "astar_len": L, "aco": runs}
+        r, tc = _timed(lambda: aco_route(g, s, t, ACOConfig(), np.random.default_rng(seed)), cpu)
+        runs.append((tc, r.length_cells, r.best_iteration, cpu[-1]))
+    out["corridor"] = {"shape": list(g.blocked.shape), "astar_s": ta, "astar_len": L, "aco": runs,
+                       "astar_cpu_s": cpu[0]}
     return out
 
 
@@ -299,8 +309,16 @@ def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | N
                     cor_aco_s=_med([r[0] for r in c["aco"]]), cor_astar_s=c["astar_s"],
                     cor_len=_med([r[1] for r in c["aco"]]), cor_len_ratio=_med([r[1] for r in c["aco"]]) / c["astar_len"],
                     cor_best_it=_med([r[2] for r in c["aco"]]))
+    def cpu_summary(res):
+        gr, c = res["grids"], res["corridor"]
+        if "astar_cpu_s" not in c:
+            return None
+        return dict(cor_aco=_med([r[3] for r in c["aco"]]), cor_astar=c["astar_cpu_s"],
+                    grid_aco=_med([_med([r[3] for r in g["aco"]]) for g in gr]),
+                    grid_ratio=_med([_med([r[3] for r in g["aco"]]) / g["astar_cpu_s"] for g in gr]))
     n = summary(new)
     b = summary(base) if base else None
+    nc = cpu_summary(new)
     c = new["corridor"]
     print(f"   corridor_dense route grid {c['shape'][0]} x {c['shape'][1]} (0.5 m cells, as Controller._build_map builds it)")
     print(f"   {'':44s} {'this code':>12s} {'baseline':>12s} {'target':>22s}")
@@ -324,6 +342,10 @@ def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | N
         print(f"   {'60x60 grids: ACO time / the baseline A* time':44s} {n['grid_aco_ms'] / b['grid_astar_ms']:12.1f}")
     row("60x60 grids: median ACO length [cells]", "grid_len", ".2f", "within 1 % of baseline")
     row("60x60 grids: median ACO length / A*", "grid_len_ratio", ".4f", "<= 1.05")
+    if nc:
+        print(f"   this code in process CPU time: corridor_dense ACO {nc['cor_aco']:.3f} s, A* {nc['cor_astar']:.3f} s "
+              f"({nc['cor_aco'] / nc['cor_astar']:.1f}x); 60x60 ACO {nc['grid_aco'] * 1e3:.1f} ms, "
+              f"{nc['grid_ratio']:.1f}x A*")
     if b:
         for key, name in (("cor_len", "corridor_dense"), ("grid_len", "60x60 grids")):
             print(f"   {name}: median length {100 * (n[key] / b[key] - 1):+.2f} % against the baseline (target within 1 %)")
@@ -333,12 +355,13 @@ def bench_costmap_and_replan(snapshot: Path) -> None:
     print("3. the graded costmap and a replan from the middle of corridor_dense (this code only)")
     snap = corridor_snapshot(snapshot)
     g, s, t = corridor_grid(snap, cost_scale=2.0)
-    (pa, ca), ta = _timed(lambda: astar(g, s, t))
-    r, tc = _timed(lambda: aco_route(g, s, t, ACOConfig(), np.random.default_rng(0)))
+    cpu: list = []
+    (pa, ca), ta = _timed(lambda: astar(g, s, t), cpu)
+    r, tc = _timed(lambda: aco_route(g, s, t, ACOConfig(), np.random.default_rng(0)), cpu)
     print(f"   costmap (lethal {g.inflation_m:.2f} m, cost 2 -> 0 at {g.comfort_m:.2f} m): {int(g.blocked.sum())} lethal "
           f"cells, {int((g.cost > 0).sum())} costed")
-    print(f"   A*  {ta:6.3f} s: cost {ca:8.2f}, length {path_length_cells(pa):7.2f} cells")
-    print(f"   ACO {tc:6.3f} s: cost {r.cost_cells:8.2f} ({r.cost_cells / ca:.4f}x A*), "
+    print(f"   A*  {ta:6.3f} s ({cpu[0]:.3f} s CPU): cost {ca:8.2f}, length {path_length_cells(pa):7.2f} cells")
+    print(f"   ACO {tc:6.3f} s ({cpu[1]:.3f} s CPU): cost {r.cost_cells:8.2f} ({r.cost_cells / ca:.4f}x A*), "
           f"length {r.length_cells:7.2f} cells, best at iteration {r.best_iteration}")
     g, s, t = corridor_grid(snap)
     first = aco_route(g, s, t, ACOConfig(), np.random.default_rng(0))
@@ -347,8 +370,8 @@ def bench_costmap_and_replan(snapshot: Path) -> None:
     print(f"   replan from the route's middle cell {mid} to the goal (A* {ta:.3f} s, {L:.2f} cells):")
     for name, cfg, tau in (("cold, K=100", ACOConfig(), None), ("warm (tau_init = first run's tau), K=100", ACOConfig(), first.tau),
                            ("warm, K=20", ACOConfig(iterations=20), first.tau), ("cold, K=20", ACOConfig(iterations=20), None)):
-        r, tc = _timed(lambda: aco_route(g, mid, t, cfg, np.random.default_rng(1), tau_init=tau))
-        print(f"   {name:42s} {tc:6.3f} s, {r.length_cells:7.2f} cells ({r.length_cells / L:.4f}x A*), best at {r.best_iteration}")
+        r, tc = _timed(lambda: aco_route(g, mid, t, cfg, np.random.default_rng(1), tau_init=tau), cpu)
+        print(f"   {name:42s} {tc:6.3f} s ({cpu[-1]:.3f} s CPU), {r.length_cells:7.2f} cells ({r.length_cells / L:.4f}x A*), best at {r.best_iteration}")
 
 
 def main() -> None:
