@@ -112,7 +112,6 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     M = int(cfg.ants)
     free_cells = int((~grid.blocked).sum())
     max_steps = int(cfg.max_walk_factor * 10 * math.sqrt(max(free_cells, 1))) + 4 * (ny + nx)
-    min_steps = max(abs(goal[0] - start[0]), abs(goal[1] - start[1]))   # no walk arrives in fewer
 
     K, R = int(cfg.iterations), max(0, int(refine_top))
     stack = np.zeros((M, max_steps + 2), np.int32)    # each ant's walk, cells
@@ -126,7 +125,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     legal = (table * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)   # bit k: move k allowed
     offset = (MOVES[:, 0] * nx + MOVES[:, 1]).astype(np.int64)            # move k: cell index + offset[k]
     seeds = rng.integers(0, 2**63 - 1, size=K)                            # one per iteration's walks
-    scale = _colony(tau, eta_b, mc, legal, offset, nx, s_idx, g_idx, M, max_steps, min_steps, seeds,
+    scale = _colony(tau, eta_b, mc, legal, offset, nx, s_idx, g_idx, M, max_steps, seeds,
                     float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
                     float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
                     stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count)
@@ -161,7 +160,7 @@ def _pool_add(pool: list, cost: float, path: np.ndarray, it: int, size: int) -> 
 
 
 @kernel
-def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, min_steps, seeds, alpha, rho, q, cell_m,
+def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, alpha, rho, q, cell_m,
             per_edge, straggler, mmas, mmas_ratio, stack, moves, cand, cand_len, cand_cost, curve, it_best,
             arrived_count):
     """All iterations of the colony (eqs 1-3) on the pheromone ``tau (N, 8)`` (updated in place,
@@ -183,12 +182,13 @@ def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, min_step
     visited = np.zeros((n_ants, (n_cells + 63) // 64), np.uint64)   # one bit per cell and ant
     last = np.full(n_cells, -1, np.int64)
     walk_cost = np.zeros(n_ants)
+    to_goal = _moves_to_goal(legal, offset, g, max_steps + 1)
     w = np.empty((n_cells, 8))
     _weights(tau, eta_b, alpha, w)
     scale = 1.0
     best = np.inf
     for it in range(K):
-        arrived = _walk_colony(w, legal, offset, s, g, n_ants, max_steps, straggler, min_steps, seeds[it],
+        arrived = _walk_colony(w, legal, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
                                stack, moves, depth, visited)
         n_arr = 0
         for a in range(n_ants):
@@ -239,6 +239,29 @@ def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, min_step
 
 
 @kernel
+def _moves_to_goal(legal: np.ndarray, offset: np.ndarray, g: int, unreachable: int) -> np.ndarray:
+    """Fewest legal moves from each cell to g (breadth-first; moves are symmetric), ``unreachable`` where none."""
+    n = len(legal)
+    dist = np.full(n, unreachable, np.int64)
+    queue = np.empty(n, np.int64)
+    dist[g] = 0
+    queue[0] = g
+    head, tail = 0, 1
+    while head < tail:
+        c = queue[head]
+        head += 1
+        m = legal[c]
+        for k in range(8):
+            if (m >> k) & 1:
+                j = c + offset[k]
+                if dist[j] == unreachable:
+                    dist[j] = dist[c] + 1
+                    queue[tail] = j
+                    tail += 1
+    return dist
+
+
+@kernel
 def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) -> None:
     """``out = tau^alpha * eta^beta`` (0 for illegal moves)."""
     n, m = tau.shape
@@ -257,7 +280,7 @@ def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) 
 
 @kernel
 def _walk_colony(w: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g: int, n_ants: int, max_steps: int,
-                 straggler: float, min_steps: int, seed: int, stack: np.ndarray, moves: np.ndarray,
+                 straggler: float, to_goal: np.ndarray, seed: int, stack: np.ndarray, moves: np.ndarray,
                  depth: np.ndarray, visited: np.ndarray) -> np.ndarray:
     """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
 
@@ -266,21 +289,24 @@ def _walk_colony(w: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g
     cell and ant (cleared here). The iteration stops when ``straggler`` x the steps
     (forward or back) of its first arrival have been walked: the walks of stepping
     all ants together, computed ant by ant (each ant's cells stay in cache) in passes
-    to a growing step cap, starting from ``min_steps`` (no arrival can be quicker),
-    so that no ant walks past the stop.
+    to a growing step cap, starting from the fewest moves to the goal, so that no ant
+    walks past the stop. ``to_goal (N,)``: the fewest moves from each cell to g; an ant
+    that could no longer arrive before the stop (steps so far + its cell's fewest moves)
+    is left where it is: it could not have counted.
     """
     np.random.seed(seed)
     visited[:] = 0
     one = np.uint64(1)
     taken = np.zeros(n_ants, np.int64)     # steps walked
-    state = np.zeros(n_ants, np.int64)     # 0 walking, 1 arrived, 2 dead
+    state = np.zeros(n_ants, np.int64)     # 0 walking, 1 arrived, 2 dead, 3 too far to arrive in time
     pos = np.full(n_ants, s)
     for a in range(n_ants):
         visited[a, s >> 6] |= one << np.uint64(s & 63)
         stack[a, 0] = s
         depth[a] = 1
     first = -1
-    cap = max(1, min(min_steps, max_steps))
+    bound = max_steps                      # the last step an arrival may take (known once one arrived)
+    cap = max(1, min(to_goal[s], max_steps))
     wk = np.empty(8)
     while True:
         for a in range(n_ants):
@@ -290,6 +316,9 @@ def _walk_colony(w: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g
             d = depth[a]
             t = taken[a]
             while t < cap:
+                if t + to_goal[p] > bound:    # hopeless: cannot arrive before the stop
+                    state[a] = 3
+                    break
                 t += 1
                 total = 0.0
                 n_ok = 0
@@ -334,6 +363,7 @@ def _walk_colony(w: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g
                     state[a] = 1
                     if first < 0 or t < first:
                         first = t
+                        bound = min(max_steps, int(math.ceil(straggler * first)))
                     break
             pos[a] = p
             depth[a] = d
