@@ -328,7 +328,8 @@ def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | N
         print(f"   {name:44s} {format(n[key], fmt):>12s} {bv:>12s} {target:>22s}")
     row("corridor_dense: ACO median time [s]", "cor_aco_s", ".3f", "<= 0.5 s")
     if b:
-        print(f"   {'corridor_dense: speed-up over the baseline':44s} {b['cor_aco_s'] / n['cor_aco_s']:11.1f}x {'':>12s} {'>= 12x':>22s}")
+        print(f"   {'corridor_dense: speed-up over the baseline':44s} {b['cor_aco_s'] / n['cor_aco_s']:11.1f}x "
+              f"{'':>12s} {'>= 12x':>22s}")
     row("corridor_dense: A* time [s]", "cor_astar_s", ".3f", "")
     print(f"   {'corridor_dense: ACO time / A* time':44s} {n['cor_aco_s'] / n['cor_astar_s']:11.1f}x "
           f"{'' if b is None else format(b['cor_aco_s'] / b['cor_astar_s'], '11.1f') + 'x':>12s}")
@@ -368,10 +369,13 @@ def bench_costmap_and_replan(snapshot: Path) -> None:
     mid = tuple(int(v) for v in first.path[len(first.path) // 2])
     (_, L), ta = _timed(lambda: astar(g, mid, t))
     print(f"   replan from the route's middle cell {mid} to the goal (A* {ta:.3f} s, {L:.2f} cells):")
-    for name, cfg, tau in (("cold, K=100", ACOConfig(), None), ("warm (tau_init = first run's tau), K=100", ACOConfig(), first.tau),
-                           ("warm, K=20", ACOConfig(iterations=20), first.tau), ("cold, K=20", ACOConfig(iterations=20), None)):
+    for name, cfg, tau in (("cold, K=100", ACOConfig(), None),
+                           ("warm (tau_init = first run's tau), K=100", ACOConfig(), first.tau),
+                           ("warm, K=20", ACOConfig(iterations=20), first.tau),
+                           ("cold, K=20", ACOConfig(iterations=20), None)):
         r, tc = _timed(lambda: aco_route(g, mid, t, cfg, np.random.default_rng(1), tau_init=tau), cpu)
-        print(f"   {name:42s} {tc:6.3f} s ({cpu[-1]:.3f} s CPU), {r.length_cells:7.2f} cells ({r.length_cells / L:.4f}x A*), best at {r.best_iteration}")
+        print(f"   {name:42s} {tc:6.3f} s ({cpu[-1]:.3f} s CPU), {r.length_cells:7.2f} cells "
+              f"({r.length_cells / L:.4f}x A*), best at {r.best_iteration}")
 
 
 def main() -> None:

@@ -257,3 +257,16 @@ def test_kernels_compile_without_a_writable_cache(tmp_path):
     assert r.returncode == 0, r.stderr
     assert r.stdout.split(None, 1) == ["NullCache", "[[0, 0], [1, 1]]\n"]
     assert r.stderr == ""
+
+
+@pytest.mark.parametrize("opts", [dict(rho=1.0), dict(alpha=20.0, q=1e9), dict(rho=0.0), dict(beta=0.0)])
+def test_extreme_colony_parameters_give_legal_paths(opts):
+    """Trails that are wiped every iteration (rho = 1: the floor everywhere off the last walks),
+    that overflow tau^alpha, that never evaporate, or a colony without the heuristic."""
+    grid = random_costed(4, (20, 25))
+    free = np.argwhere(~grid.blocked)
+    s, g = tuple(free[0]), tuple(free[-1])
+    _, best = astar(grid, s, g)
+    r = aco_route(grid, s, g, ACOConfig(iterations=8, ants=20, **opts), np.random.default_rng(0))
+    assert_legal(r.path, grid, s, g)
+    assert r.cost_cells >= best - 1e-9 and np.all(r.arrived_per_iteration >= 1)

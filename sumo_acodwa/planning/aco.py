@@ -19,18 +19,24 @@ graded costmap (:meth:`RouteGrid.move_costs`: ``c_ij``, the move's length times
 
 Ants that reach a dead end step back along their own path (the dead cell stays
 visited, so forbidden to that ant) instead of dying. An iteration ends when its
-walks reach ``straggler_factor`` x the steps of its first arrival; later
-arrivals are dropped. The walks of an iteration are one compiled kernel (numba):
-the ants walk one after another on the iteration's fixed pheromone, which
-draws the same distribution as stepping them together; its uniforms come from
-a seed drawn from the ``numpy.random.Generator`` passed in, so one seed gives
-one route. Each iteration's cheapest walks are shortcut by
-:func:`~sumo_acodwa.planning.grid.remove_loops`, the best distinct ones by
-:func:`~sumo_acodwa.planning.grid.taut_path` at the end; walks are compared by
-:meth:`RouteGrid.path_cost` (their length without costs). The result is the
-cheapest path found, its length and cost, the best cost per iteration, the
-iteration at which the best was first found, and the final pheromone (which a
-replan can pass back as ``tau_init`` to start from what this colony learnt).
+walks reach ``straggler_factor`` x the steps (forward or back) of its first
+arrival; later arrivals are dropped. Each iteration's ``refine_top`` cheapest
+walks are shortcut by :func:`~sumo_acodwa.planning.grid.remove_loops`, the best
+distinct ones by :func:`~sumo_acodwa.planning.grid.taut_path` at the end; walks
+are compared by :meth:`RouteGrid.path_cost` (their length without costs). The
+result is the cheapest path found, its length and cost, the best cost per
+iteration, the iteration at which the best was first found, and the final
+pheromone (a replan can pass it back as ``tau_init`` to start from what this
+colony learnt).
+
+The whole colony is one compiled call (numba, cached on disk): the ants of an
+iteration walk one after another on its fixed pheromone, in passes to a growing
+step cap, which gives the walks of stepping them all together and stopping at
+the straggler limit (an ant that could no longer arrive in time is left where
+it is). The uniforms come from one seed per iteration drawn from the
+``numpy.random.Generator`` passed in: one seed, one route. The trail is kept as
+a scale times an array, so evaporation is one multiplication and eq 1's weights
+change only on the edges a deposit touched.
 """
 
 from __future__ import annotations
@@ -188,7 +194,7 @@ def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, a
     scale = 1.0
     best = np.inf
     for it in range(K):
-        arrived = _walk_colony(w, legal, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
+        arrived = _walk_colony(w, eta_b, legal, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
                                stack, moves, depth, visited)
         n_arr = 0
         for a in range(n_ants):
@@ -279,14 +285,14 @@ def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) 
 
 
 @kernel
-def _walk_colony(w: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g: int, n_ants: int, max_steps: int,
-                 straggler: float, to_goal: np.ndarray, seed: int, stack: np.ndarray, moves: np.ndarray,
-                 depth: np.ndarray, visited: np.ndarray) -> np.ndarray:
+def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g: int,
+                 n_ants: int, max_steps: int, straggler: float, to_goal: np.ndarray, seed: int,
+                 stack: np.ndarray, moves: np.ndarray, depth: np.ndarray, visited: np.ndarray) -> np.ndarray:
     """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
 
-    ``w (N, 8)``: the move weights; ``legal (N,)``: bit k set where move k is allowed;
-    ``offset (8,)``: move k goes from cell i to i + offset[k]; ``visited (ants, N / 64)``: one bit per
-    cell and ant (cleared here). The iteration stops when ``straggler`` x the steps
+    ``w (N, 8)``: the move weights, ``eta_b (N, 8)``: their heuristic part; ``legal (N,)``:
+    bit k set where move k is allowed; ``offset (8,)``: move k goes from cell i to i + offset[k];
+    ``visited (ants, N / 64)``: one bit per cell and ant (cleared here). The iteration stops when ``straggler`` x the steps
     (forward or back) of its first arrival have been walked: the walks of stepping
     all ants together, computed ant by ant (each ant's cells stay in cache) in passes
     to a growing step cap, starting from the fewest moves to the goal, so that no ant
@@ -338,14 +344,20 @@ def _walk_colony(w: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g
                         break
                     p = stack[a, d - 1]
                     continue
-                if not (0.0 < total < np.inf):   # every weight underflowed (or one overflowed):
-                    for k in range(8):            # draw among the largest ones, uniformly
-                        if wk[k] >= 0.0:
-                            wk[k] = 1.0 if (total == 0.0 or wk[k] == np.inf) else 0.0
+                if not (0.0 < total < np.inf):
+                    # every trail here at its floor (tau^alpha underflowed): the heuristic alone;
+                    # a trail that overflowed: among those, uniformly; nothing left: uniformly
+                    under = total == 0.0
                     total = 0.0
                     for k in range(8):
-                        if wk[k] > 0.0:
+                        if wk[k] >= 0.0:
+                            wk[k] = eta_b[p, k] if under else (1.0 if wk[k] == np.inf else 0.0)
                             total += wk[k]
+                    if not total > 0.0:
+                        for k in range(8):
+                            if wk[k] >= 0.0:
+                                wk[k] = 1.0
+                                total += 1.0
                 u = np.random.random() * total
                 pick = -1
                 for k in range(8):
