@@ -343,10 +343,15 @@ def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | N
         print(f"   {'60x60 grids: ACO time / the baseline A* time':44s} {n['grid_aco_ms'] / b['grid_astar_ms']:12.1f}")
     row("60x60 grids: median ACO length [cells]", "grid_len", ".2f", "within 1 % of baseline")
     row("60x60 grids: median ACO length / A*", "grid_len_ratio", ".4f", "<= 1.05")
-    if nc:
-        print(f"   this code in process CPU time: corridor_dense ACO {nc['cor_aco']:.3f} s, A* {nc['cor_astar']:.3f} s "
-              f"({nc['cor_aco'] / nc['cor_astar']:.1f}x); 60x60 ACO {nc['grid_aco'] * 1e3:.1f} ms, "
-              f"{nc['grid_ratio']:.1f}x A*")
+    bc = cpu_summary(base) if base else None
+    for who, x in (("this code", nc), ("baseline", bc)):
+        if x:
+            print(f"   {who} in process CPU time: corridor_dense ACO {x['cor_aco']:.3f} s, A* {x['cor_astar']:.3f} s "
+                  f"({x['cor_aco'] / x['cor_astar']:.1f}x); 60x60 ACO {x['grid_aco'] * 1e3:.1f} ms, "
+                  f"{x['grid_ratio']:.1f}x A*")
+    if nc and bc:
+        print(f"   speed-up over the baseline in CPU time: corridor_dense {bc['cor_aco'] / nc['cor_aco']:.1f}x, "
+              f"60x60 {bc['grid_aco'] / nc['grid_aco']:.1f}x")
     if b:
         for key, name in (("cor_len", "corridor_dense"), ("grid_len", "60x60 grids")):
             print(f"   {name}: median length {100 * (n[key] / b[key] - 1):+.2f} % against the baseline (target within 1 %)")
