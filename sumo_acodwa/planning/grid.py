@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.ndimage import distance_transform_edt
 
+from sumo_acodwa.errors import InputError
 from sumo_acodwa.geometry import DrivableArea, ShapeSet, _points_in_convex_parts
 from sumo_acodwa.planning.jit import kernel
 
@@ -380,7 +381,10 @@ def _move_costs_flat(grid: RouteGrid, move_costs: np.ndarray | None) -> np.ndarr
 
 
 def _flat(path: np.ndarray, nx: int) -> np.ndarray:
+    """Flat cell indices of an 8-connected cell path (each step a unit move)."""
     p = np.asarray(path, np.int64).reshape(-1, 2)
+    if len(p) > 1 and np.abs(np.diff(p, axis=0)).max() > 1:
+        raise InputError("not an 8-connected cell path: a step moves more than one cell")
     return p[:, 0] * nx + p[:, 1]
 
 
@@ -396,7 +400,7 @@ def _prefix_costs(cells: np.ndarray, mc: np.ndarray, nx: int) -> np.ndarray:
     for i in range(1, n):
         a, b = cells[i - 1], cells[i]
         k = _MOVE_TABLE[b // nx - a // nx + 1, b % nx - a % nx + 1]
-        pre[i] = pre[i - 1] + mc[a, k]
+        pre[i] = pre[i - 1] + (mc[a, k] if k >= 0 else 0.0)   # k < 0: the cell repeated
     return pre
 
 
@@ -497,7 +501,7 @@ def prune_line_of_sight(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
     if len(path) <= 2:
         return path
     ny, nx = grid.blocked.shape
-    keep = _prune_flat(_flat(path, nx), np.ascontiguousarray(grid.blocked).reshape(-1),
+    keep = _prune_flat(path[:, 0].astype(np.int64) * nx + path[:, 1], np.ascontiguousarray(grid.blocked).reshape(-1),
                        np.ascontiguousarray(grid.cost, np.float64).reshape(-1), nx, ny)
     return path[keep]
 
