@@ -152,10 +152,11 @@ def test_corridor_restricts_the_search():
     walls = ShapeSet.from_shapes([Rect(30, -5.0, 0, 1.0, 2.0), Rect(30, 0.0, 0, 1.0, 2.0), Rect(30, 5.0, 0, 1.0, 2.0)])
     field = build(area, walls)   # gaps at y = -2.5 and y = 2.5, 3.0 m wide
     guide = np.array([[5, 0], [20, 2.5], [40, 2.5], [55, 0]])
-    for corridor in ((guide, 2.0), None):
-        p = hybrid_astar(field, (5, 0, 0), (55, 0), L, W, VEH, CFG.hybrid, walls, corridor=corridor, guide=guide)
-        y_at_wall = p.poses[np.argmin(np.abs(p.poses[:, 0] - 30)), 1]
-        assert y_at_wall == pytest.approx(2.5, abs=0.4)
+    p = hybrid_astar(field, (5, 0, 0), (55, 0), L, W, VEH, CFG.hybrid, walls, corridor=(guide, 2.0), guide=guide)
+    assert p.poses[np.argmin(np.abs(p.poses[:, 0] - 30)), 1] == pytest.approx(2.5, abs=0.4)
+    # the guide alone is a heuristic, not a bound: the path takes one of the two gaps
+    p = hybrid_astar(field, (5, 0, 0), (55, 0), L, W, VEH, CFG.hybrid, walls, guide=guide)
+    assert abs(abs(p.poses[np.argmin(np.abs(p.poses[:, 0] - 30)), 1]) - 2.5) < 0.4
     with pytest.raises(NoPathError):   # a corridor through the wall itself holds no path
         hybrid_astar(field, (5, 0, 0), (55, 0), L, W, VEH, CFG.hybrid, walls,
                      corridor=(np.array([[5, 0], [55, 0]]), 1.0))
