@@ -131,12 +131,22 @@ def add_run_arguments(r: argparse.ArgumentParser, default_out: str = "runs/<scen
 
 def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentParser:
     g = sub.add_parser("generate", help="write a dense-field scenario")
-    g.add_argument("--network", required=True, help="network name in networks/ (corridor, plaza, grid) or a .net.xml")
-    g.add_argument("--density", required=True, help="sparse, dense, very_dense, or obstacles per 100 m of road")
+    g.add_argument("--network", help="network name in networks/ (corridor, plaza, grid) or a .net.xml")
+    g.add_argument("--net", help="any SUMO network file (.net.xml or .net.xml.gz); the field follows the route "
+                                 "--from EDGE --to EDGE")
+    g.add_argument("--from", dest="from_edge", metavar="EDGE", help="first edge of the ego's route (the ego departs "
+                                                                   "at its start)")
+    g.add_argument("--to", dest="to_edge", metavar="EDGE", help="last edge of the ego's route (the goal lies near "
+                                                               "its end)")
+    g.add_argument("--density", required=True, help="sparse, dense, very_dense (3, 6.5, 12), or obstacles per "
+                                                    "1000 m^2 of the field's road")
     g.add_argument("--seed", type=int, required=True)
     g.add_argument("--out", required=True, help="directory to write the scenario into")
     g.add_argument("--allow-blocked", action="store_true", help="do not insist on a passage")
-    g.add_argument("--moving", type=float, default=0.0, help="moving traffic in veh/h per free lane (default 0)")
+    g.add_argument("--moving", type=float, default=0.0, help="moving traffic in veh/h per free lane (default 0; "
+                                                             "corridor only)")
+    g.add_argument("--max-draws", type=int, default=200, metavar="N",
+                   help="fields drawn before giving up on a comfortable one (default 200)")
 
     b = sub.add_parser("batch", help="run a study (sweep) from a TOML file")
     b.add_argument("study", help="study .toml")
