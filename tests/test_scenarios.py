@@ -105,7 +105,7 @@ def test_generator_errors(tmp_path):
         generate_scenario("nowhere", "dense", 0, tmp_path / "x")
     with pytest.raises(InputError, match="density 'thick'"):
         generate_scenario("corridor", "thick", 0, tmp_path / "x")
-    with pytest.raises(NoPathError, match="no passable field of 270 obstacles in 3 draws"):
+    with pytest.raises(NoPathError, match="no passable field of 567 obstacles in 3 draws"):
         generate_scenario("corridor", 150.0, 0, tmp_path / "x", max_draws=3)
     # a blocked field is written when asked for, and the run then reports no passage (exit 2)
     cfg = generate_scenario("corridor", 150.0, 0, tmp_path / "blocked", allow_blocked=True)
