@@ -158,33 +158,37 @@ def write(spec: Spec) -> Path:
 
 
 SPECS: list[Spec] = [
+    # Each route is short (180-250 m: a run takes well under a minute) and does not loop back near
+    # its start: the global planner plans on the drivable area, not on SUMO's lanes, so a goal near
+    # the start of a loop would be reached by a shortcut across the junction against SUMO's route
+    # (the earlier Ingolstadt route did that and stood at the wrong signal). The ego starts at least
+    # 10 m into its first edge: a car whose rear is within ~0.5 m of a road's dead end (a cut's
+    # border) is not provably free for the Hybrid A* refinement.
     Spec("real_ingolstadt", "networks/real_ingolstadt/ingolstadt.net.xml.gz",
-         ["gneE9", "29119850", "29119850.76", "gneE12", "28639688#1", "28639688#2", "28639688#3",
-          "116687469#0", "248012815", "726514449"],
-         on_lane=[("29119850.76", 0, 30.0)], on_road_pa=[("28639688#2", 0, 38.0)],
+         ["737320747#4", "737320747#4.146", "28639688#1", "28639688#2", "28639688#3", "116687469#0",
+          "248012815", "726514449"],
+         on_lane=[("737320747#4", 1, 115.0)], on_road_pa=[("28639688#2", 0, 38.0)],
          parked=[("28639688#2", 20.0), ("726514449", 15.0)], roadside_pa=[("726514449", 32.0)],
-         cones=[("116687469#0", 1, 20.0, 0.0), ("29119850.76", 2, 40.0, -0.8)],
+         cones=[("116687469#0", 1, 20.0, 0.0), ("726514449", 1, 25.0, 0.0)],
          flows=[("29119849#1", "54169280#2"), ("737320747#3", "726514449"), ("137246371#1", "-32253508")],
-         ego_pos=2.0,
-         note="Ingolstadt (fkk_in game network, gzipped): 256 m through three signalised junctions."),
+         ego_pos=90.0, end_s=200.0,
+         note="Ingolstadt (fkk_in game network, gzipped): 220 m through two signalised junctions and their bends."),
     Spec("real_braunschweig", "networks/real_braunschweig/braunschweig.net.xml",
-         ["33049438#0", "33049438#1", "166445406", "166445405", "30425847#0", "-25363135#2", "-25363135#1",
-          "-25363135#0", "7745716#0", "7745716#1"],
-         on_lane=[("33049438#0", 0, 70.0)], on_road_pa=[("166445406", 1, 30.0)],
-         parked=[("33049438#1", 40.0)], roadside_pa=[("30425847#0", 60.0)],
-         cones=[("30425847#0", 1, 30.0, 0.0), ("7745716#1", 0, 40.0, 1.45)],
-         flows=[("4314834#3", "29136063#3"), ("61734682#3", "30425847#1")],
-         note="Braunschweig (bs3d game network, cut to the 410 m x 370 m around the route): 535 m, one signalised junction, bends.",
-         end_s=400.0),
+         ["166445406", "166445405", "30425847#0", "-25363135#2"],
+         on_lane=[("30425847#0", 0, 85.0)], on_road_pa=[("166445406", 1, 30.0)],
+         parked=[("166445405", 20.0)], roadside_pa=[("30425847#0", 60.0)],
+         cones=[("30425847#0", 1, 30.0, 0.0), ("-25363135#2", 0, 15.0, 1.0)],
+         flows=[("4314834#3", "29136063#3"), ("61734682#3", "30425847#1")], ego_pos=10.0, end_s=200.0,
+         note="Braunschweig (bs3d game network, cut to the 410 m x 370 m around the route, signal plans "
+              "rebuilt): 250 m, left at the signalised junction, left again into the side street."),
     Spec("real_berlin", "networks/real_berlin/berlin.net.xml.gz",
-         ["143308590#0", "143308542#0", "143308542#3", "143308542#4", "143308542#6", "143308542#7",
-          "143308542#8"],
-         on_lane=[("143308542#0", 0, 60.0), ("143308542#8", 1, 80.0)], on_road_pa=[("143308542#6", 0, 40.0)],
-         parked=[("143308542#0", 85.0), ("143308542#8", 40.0)], roadside_pa=[("143308542#8", 110.0)],
-         cones=[("143308542#3", 1, 20.0, 0.0), ("143308542#8", 0, 20.0, -1.2)],
-         flows=[("670062907#6", "143308542#11"), ("143308590#0", "143308542#11")],
-         note="Berlin (DRT game network from OpenStreetMap, cut 450 m x 400 m): 470 m, three signalised junctions.",
-         end_s=400.0),
+         ["143308590#0", "143308542#0", "143308542#3"],
+         on_lane=[("143308542#0", 0, 60.0)], on_road_pa=[("143308542#3", 0, 30.0)],
+         parked=[("143308542#0", 85.0), ("143308590#0", 70.0)], roadside_pa=[("143308542#3", 15.0)],
+         cones=[("143308542#0", 1, 30.0, 0.0), ("143308542#3", 1, 10.0, -1.0)],
+         flows=[("670062907#6", "143308542#11"), ("143308590#0", "143308542#11")], ego_pos=40.0, end_s=200.0,
+         note="Berlin (DRT game network from OpenStreetMap, cut 450 m x 400 m): 210 m, the bend and the "
+              "right turn at the signalised junction."),
 ]
 
 

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T04:28:47.454426+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:57:19.396610+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -17,6 +17,10 @@
         <geometry.max-grade.fix value="false"/>
         <offset.disable-normalization value="true"/>
     </processing>
+
+    <tls_building>
+        <tls.rebuild value="true"/>
+    </tls_building>
 
     <edge_removal>
         <keep-edges.explicit value="-121068757,-121068763,-121068764,-121068765,-122351619,-24396404,-25363135#0,-25363135#1,-25363135#2,-33070760#2,-33070760#3,-39085064,-47328513,-5724308#1,-5724308#2,-8034799#5,-8034799#6,121068757,121068763,121068764,121068765,122351619,166445405,166445406,166445407,166445412,23209601#3,24396404,25363135#0,25363135#1,25363135#2,29136063#0,29136063#1,29136063#2,29136063#3,30425847#0,30425847#1,33049438#0,33049438#1,33070760#2,33070760#3,39085064,4314834#3,47328513,5724308#1,5724308#2,61734682#3,7745711#0,7745711#1,7745711#2,7745716#0,7745716#1,8034799#5,8034799#6,9363503#0,9363503#1"/>
@@ -345,16 +349,13 @@
         <lane id=":cluster_104171179_28142770_28298581_28298587_2_0" index="0" speed="13.89" length="29.96" shape="682.76,648.83 675.36,645.03 670.99,639.84 669.64,633.26 671.31,625.29"/>
     </edge>
     <edge id=":cluster_104171179_28142770_28298581_28298587_3" function="internal">
-        <lane id=":cluster_104171179_28142770_28298581_28298587_3_0" index="0" speed="13.89" length="18.02" shape="680.37,628.62 676.65,635.61 671.11,640.11 668.24,640.89"/>
+        <lane id=":cluster_104171179_28142770_28298581_28298587_3_0" index="0" speed="13.89" length="31.88" shape="680.37,628.62 676.65,635.61 671.11,640.11 663.74,642.12 654.56,641.65"/>
     </edge>
     <edge id=":cluster_104171179_28142770_28298581_28298587_4" function="internal">
-        <lane id=":cluster_104171179_28142770_28298581_28298587_4_0" index="0" speed="13.89" length="10.73" shape="680.37,628.62 676.86,631.19 674.18,631.49 672.33,629.52 672.10,628.57"/>
+        <lane id=":cluster_104171179_28142770_28298581_28298587_4_0" index="0" speed="13.89" length="7.05" shape="680.37,628.62 676.86,631.19 674.18,631.49"/>
     </edge>
     <edge id=":cluster_104171179_28142770_28298581_28298587_10" function="internal">
-        <lane id=":cluster_104171179_28142770_28298581_28298587_10_0" index="0" speed="13.89" length="13.86" shape="668.24,640.89 663.74,642.12 654.56,641.65"/>
-    </edge>
-    <edge id=":cluster_104171179_28142770_28298581_28298587_11" function="internal">
-        <lane id=":cluster_104171179_28142770_28298581_28298587_11_0" index="0" speed="13.89" length="3.37" shape="672.10,628.57 671.31,625.29"/>
+        <lane id=":cluster_104171179_28142770_28298581_28298587_10_0" index="0" speed="13.89" length="7.05" shape="674.18,631.49 672.33,629.52 671.31,625.29"/>
     </edge>
     <edge id=":cluster_104171179_28142770_28298581_28298587_5" function="internal">
         <lane id=":cluster_104171179_28142770_28298581_28298587_5_0" index="0" speed="13.89" length="12.94" shape="656.88,628.02 661.20,628.20 664.54,627.62 666.91,626.28 668.30,624.19"/>
@@ -362,8 +363,8 @@
     <edge id=":cluster_104171179_28142770_28298581_28298587_6" function="internal">
         <lane id=":cluster_104171179_28142770_28298581_28298587_6_0" index="0" speed="13.89" length="12.14" shape="656.34,631.18 659.82,634.47 660.68,637.31 658.93,639.70 657.63,640.28"/>
     </edge>
-    <edge id=":cluster_104171179_28142770_28298581_28298587_12" function="internal">
-        <lane id=":cluster_104171179_28142770_28298581_28298587_12_0" index="0" speed="13.89" length="3.37" shape="657.63,640.28 654.56,641.65"/>
+    <edge id=":cluster_104171179_28142770_28298581_28298587_11" function="internal">
+        <lane id=":cluster_104171179_28142770_28298581_28298587_11_0" index="0" speed="13.89" length="3.37" shape="657.63,640.28 654.56,641.65"/>
     </edge>
     <edge id=":cluster_104171179_28142770_28298581_28298587_7" function="internal">
         <lane id=":cluster_104171179_28142770_28298581_28298587_7_0" index="0" speed="13.89" length="9.05" shape="657.87,651.35 658.37,648.86 657.89,646.93 656.44,645.58 654.02,644.80"/>
@@ -595,24 +596,36 @@
     </edge>
 
     <tlLogic id="cluster_104171179_28142770_28298581_28298587" type="static" programID="0" offset="0">
-        <phase duration="4"  state="rrryyuuuuurrryyuuuuu"/>
-        <phase duration="2"  state="rrrrruuuuurrrrruuuuu"/>
-        <phase duration="1000" state="rrrrrGGGggrrrrrGGGgg"/>
+        <phase duration="27" state="rrrrrrrGGG"/>
+        <phase duration="3"  state="rrrrrrryyy"/>
+        <phase duration="27" state="GGgrrGgrrr"/>
+        <phase duration="3"  state="yyyrrGyrrr"/>
+        <phase duration="27" state="rrrGgGrrrr"/>
+        <phase duration="3"  state="rrryyyrrrr"/>
     </tlLogic>
     <tlLogic id="cluster_104171179_28142770_28298581_28298587" type="static" programID="1" offset="0">
-        <phase duration="4"  state="rrrrryyyuurrrrryyyuu"/>
-        <phase duration="2"  state="rrrrrrrrrrrrrrrrrrrr"/>
-        <phase duration="1000" state="rrrrrrrrGGrrrrrrrrGG"/>
+        <phase duration="27" state="rrrrrrrGGG"/>
+        <phase duration="3"  state="rrrrrrryyy"/>
+        <phase duration="27" state="GGgrrGgrrr"/>
+        <phase duration="3"  state="yyyrrGyrrr"/>
+        <phase duration="27" state="rrrGgGrrrr"/>
+        <phase duration="3"  state="rrryyyrrrr"/>
     </tlLogic>
     <tlLogic id="cluster_104171179_28142770_28298581_28298587" type="static" programID="2" offset="0">
-        <phase duration="4"  state="uuuuurrryyuuuuurrryy"/>
-        <phase duration="2"  state="uuuuurrrrruuuuurrrrr"/>
-        <phase duration="1000" state="GGGggrrrrrGGGggrrrrr"/>
+        <phase duration="27" state="rrrrrrrGGG"/>
+        <phase duration="3"  state="rrrrrrryyy"/>
+        <phase duration="27" state="GGgrrGgrrr"/>
+        <phase duration="3"  state="yyyrrGyrrr"/>
+        <phase duration="27" state="rrrGgGrrrr"/>
+        <phase duration="3"  state="rrryyyrrrr"/>
     </tlLogic>
     <tlLogic id="cluster_104171179_28142770_28298581_28298587" type="static" programID="3" offset="0">
-        <phase duration="4"  state="yyyuurrrrryyyuurrrrr"/>
-        <phase duration="2"  state="rrruurrrrrrrruurrrrr"/>
-        <phase duration="1000" state="rrrGGrrrrrrrrGGrrrrr"/>
+        <phase duration="27" state="rrrrrrrGGG"/>
+        <phase duration="3"  state="rrrrrrryyy"/>
+        <phase duration="27" state="GGgrrGgrrr"/>
+        <phase duration="3"  state="yyyrrGyrrr"/>
+        <phase duration="27" state="rrrGgGrrrr"/>
+        <phase duration="3"  state="rrryyyrrrr"/>
     </tlLogic>
 
     <junction id="1356130726" type="priority" x="653.35" y="489.29" incLanes="121068765_0" intLanes=":1356130726_0_0" shape="653.35,489.29 652.98,492.47 653.35,489.29">
@@ -775,11 +788,11 @@
         <request index="4" response="000011" foes="000011" cont="0"/>
         <request index="5" response="000010" foes="000010" cont="0"/>
     </junction>
-    <junction id="cluster_104171179_28142770_28298581_28298587" type="traffic_light" x="671.02" y="639.20" incLanes="166445407_0 166445407_1 166445405_0 166445405_1 166445412_0 166445412_1 4314834#3_0 4314834#3_1" intLanes=":cluster_104171179_28142770_28298581_28298587_0_0 :cluster_104171179_28142770_28298581_28298587_0_1 :cluster_104171179_28142770_28298581_28298587_2_0 :cluster_104171179_28142770_28298581_28298587_10_0 :cluster_104171179_28142770_28298581_28298587_11_0 :cluster_104171179_28142770_28298581_28298587_5_0 :cluster_104171179_28142770_28298581_28298587_12_0 :cluster_104171179_28142770_28298581_28298587_7_0 :cluster_104171179_28142770_28298581_28298587_8_0 :cluster_104171179_28142770_28298581_28298587_8_1" shape="681.18,653.36 683.28,647.32 684.88,630.27 666.80,623.64 657.15,626.44 653.75,646.38 656.36,650.82 662.40,652.95">
+    <junction id="cluster_104171179_28142770_28298581_28298587" type="traffic_light" x="671.02" y="639.20" incLanes="166445407_0 166445407_1 166445405_0 166445405_1 166445412_0 166445412_1 4314834#3_0 4314834#3_1" intLanes=":cluster_104171179_28142770_28298581_28298587_0_0 :cluster_104171179_28142770_28298581_28298587_0_1 :cluster_104171179_28142770_28298581_28298587_2_0 :cluster_104171179_28142770_28298581_28298587_3_0 :cluster_104171179_28142770_28298581_28298587_10_0 :cluster_104171179_28142770_28298581_28298587_5_0 :cluster_104171179_28142770_28298581_28298587_11_0 :cluster_104171179_28142770_28298581_28298587_7_0 :cluster_104171179_28142770_28298581_28298587_8_0 :cluster_104171179_28142770_28298581_28298587_8_1" shape="681.18,653.36 683.28,647.32 684.88,630.27 666.80,623.64 657.15,626.44 653.75,646.38 656.36,650.82 662.40,652.95">
         <request index="0" response="1110001000" foes="1111001000" cont="0"/>
         <request index="1" response="1110001000" foes="1111001000" cont="0"/>
         <request index="2" response="1100001000" foes="1100011000" cont="0"/>
-        <request index="3" response="1100000000" foes="1101000111" cont="1"/>
+        <request index="3" response="1100000000" foes="1101000111" cont="0"/>
         <request index="4" response="1100000100" foes="1100000100" cont="1"/>
         <request index="5" response="1100000000" foes="1100000000" cont="0"/>
         <request index="6" response="0000001011" foes="0000001011" cont="1"/>
@@ -812,9 +825,8 @@
     <junction id=":467011002_9_0" type="internal" x="549.18" y="663.26" incLanes=":467011002_1_0 -8034799#6_0" intLanes=":467011002_4_0 :467011002_5_0 :467011002_6_0 :467011002_7_0"/>
     <junction id=":467011002_10_0" type="internal" x="549.42" y="665.31" incLanes=":467011002_2_0 -39085064_0 -8034799#6_0" intLanes=":467011002_3_0 :467011002_7_0"/>
     <junction id=":467011002_11_0" type="internal" x="550.76" y="658.22" incLanes=":467011002_8_0 -39085064_0 8034799#5_0" intLanes=":467011002_0_0 :467011002_4_0"/>
-    <junction id=":cluster_104171179_28142770_28298581_28298587_10_0" type="internal" x="668.24" y="640.89" incLanes=":cluster_104171179_28142770_28298581_28298587_3_0 4314834#3_0 4314834#3_1" intLanes=":cluster_104171179_28142770_28298581_28298587_0_0 :cluster_104171179_28142770_28298581_28298587_0_1 :cluster_104171179_28142770_28298581_28298587_2_0 :cluster_104171179_28142770_28298581_28298587_6_0 :cluster_104171179_28142770_28298581_28298587_7_0 :cluster_104171179_28142770_28298581_28298587_8_0 :cluster_104171179_28142770_28298581_28298587_8_1"/>
-    <junction id=":cluster_104171179_28142770_28298581_28298587_11_0" type="internal" x="672.10" y="628.57" incLanes=":cluster_104171179_28142770_28298581_28298587_4_0 166445407_1 166445412_0 4314834#3_0 4314834#3_1" intLanes=":cluster_104171179_28142770_28298581_28298587_2_0 :cluster_104171179_28142770_28298581_28298587_5_0 :cluster_104171179_28142770_28298581_28298587_8_0 :cluster_104171179_28142770_28298581_28298587_8_1"/>
-    <junction id=":cluster_104171179_28142770_28298581_28298587_12_0" type="internal" x="657.63" y="640.28" incLanes=":cluster_104171179_28142770_28298581_28298587_6_0 166445405_1 166445407_0 166445407_1 4314834#3_0" intLanes=":cluster_104171179_28142770_28298581_28298587_0_0 :cluster_104171179_28142770_28298581_28298587_0_1 :cluster_104171179_28142770_28298581_28298587_3_0 :cluster_104171179_28142770_28298581_28298587_7_0"/>
+    <junction id=":cluster_104171179_28142770_28298581_28298587_10_0" type="internal" x="674.18" y="631.49" incLanes=":cluster_104171179_28142770_28298581_28298587_4_0 166445407_1 166445412_0 4314834#3_0 4314834#3_1" intLanes=":cluster_104171179_28142770_28298581_28298587_2_0 :cluster_104171179_28142770_28298581_28298587_5_0 :cluster_104171179_28142770_28298581_28298587_8_0 :cluster_104171179_28142770_28298581_28298587_8_1"/>
+    <junction id=":cluster_104171179_28142770_28298581_28298587_11_0" type="internal" x="657.63" y="640.28" incLanes=":cluster_104171179_28142770_28298581_28298587_6_0 166445405_1 166445407_0 166445407_1 4314834#3_0" intLanes=":cluster_104171179_28142770_28298581_28298587_0_0 :cluster_104171179_28142770_28298581_28298587_0_1 :cluster_104171179_28142770_28298581_28298587_3_0 :cluster_104171179_28142770_28298581_28298587_7_0"/>
 
     <connection from="-121068757" to="-25363135#1" fromLane="0" toLane="0" via=":1356130757_6_0" dir="r" state="m"/>
     <connection from="-121068757" to="25363135#2" fromLane="0" toLane="0" via=":1356130757_7_0" dir="l" state="m"/>
@@ -860,15 +872,15 @@
     <connection from="121068764" to="-121068764" fromLane="0" toLane="0" via=":1356130749_0_0" dir="t" state="M"/>
     <connection from="121068765" to="-121068765" fromLane="0" toLane="0" via=":1356130726_0_0" dir="t" state="M"/>
     <connection from="122351619" to="-122351619" fromLane="0" toLane="0" via=":1367507446_0_0" dir="t" state="M"/>
-    <connection from="166445405" to="30425847#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_3_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="8" dir="l" state="o"/>
-    <connection from="166445405" to="29136063#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_4_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="9" dir="t" state="o"/>
+    <connection from="166445405" to="30425847#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_3_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="3" dir="l" state="o"/>
+    <connection from="166445405" to="29136063#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_4_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="4" dir="t" state="o"/>
     <connection from="166445406" to="166445405" fromLane="0" toLane="0" via=":1778997184_0_0" dir="s" state="M"/>
     <connection from="166445406" to="166445405" fromLane="1" toLane="1" via=":1778997184_0_1" dir="s" state="M"/>
-    <connection from="166445407" to="30425847#0" fromLane="0" toLane="0" via=":cluster_104171179_28142770_28298581_28298587_0_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="1" dir="s" state="o"/>
-    <connection from="166445407" to="30425847#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_0_1" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="2" dir="s" state="o"/>
-    <connection from="166445407" to="29136063#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_2_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="3" dir="l" state="o"/>
-    <connection from="166445412" to="29136063#0" fromLane="0" toLane="0" via=":cluster_104171179_28142770_28298581_28298587_5_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="10" dir="r" state="o"/>
-    <connection from="166445412" to="30425847#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_6_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="14" dir="t" state="o"/>
+    <connection from="166445407" to="30425847#0" fromLane="0" toLane="0" via=":cluster_104171179_28142770_28298581_28298587_0_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="0" dir="s" state="o"/>
+    <connection from="166445407" to="30425847#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_0_1" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="1" dir="s" state="o"/>
+    <connection from="166445407" to="29136063#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_2_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="2" dir="l" state="o"/>
+    <connection from="166445412" to="29136063#0" fromLane="0" toLane="0" via=":cluster_104171179_28142770_28298581_28298587_5_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="5" dir="r" state="o"/>
+    <connection from="166445412" to="30425847#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_6_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="6" dir="t" state="o"/>
     <connection from="23209601#3" to="121068764" fromLane="0" toLane="0" via=":1356130728_2_0" dir="r" state="M"/>
     <connection from="23209601#3" to="166445412" fromLane="0" toLane="0" via=":1356130728_3_0" dir="s" state="M"/>
     <connection from="23209601#3" to="166445412" fromLane="1" toLane="1" via=":1356130728_3_1" dir="s" state="M"/>
@@ -909,9 +921,9 @@
     <connection from="33070760#3" to="-33070760#3" fromLane="0" toLane="0" via=":35651461_5_0" dir="t" state="="/>
     <connection from="39085064" to="4314834#3" fromLane="0" toLane="0" via=":467011004_0_0" dir="r" state="M"/>
     <connection from="39085064" to="-39085064" fromLane="0" toLane="0" via=":467011004_1_0" dir="t" state="M"/>
-    <connection from="4314834#3" to="30425847#0" fromLane="0" toLane="0" via=":cluster_104171179_28142770_28298581_28298587_7_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="15" dir="r" state="O"/>
-    <connection from="4314834#3" to="29136063#0" fromLane="0" toLane="0" via=":cluster_104171179_28142770_28298581_28298587_8_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="16" dir="s" state="O"/>
-    <connection from="4314834#3" to="29136063#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_8_1" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="17" dir="s" state="O"/>
+    <connection from="4314834#3" to="30425847#0" fromLane="0" toLane="0" via=":cluster_104171179_28142770_28298581_28298587_7_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="7" dir="r" state="O"/>
+    <connection from="4314834#3" to="29136063#0" fromLane="0" toLane="0" via=":cluster_104171179_28142770_28298581_28298587_8_0" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="8" dir="s" state="O"/>
+    <connection from="4314834#3" to="29136063#0" fromLane="1" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_8_1" tl="cluster_104171179_28142770_28298581_28298587" linkIndex="9" dir="s" state="O"/>
     <connection from="47328513" to="-47328513" fromLane="0" toLane="0" via=":602783338_0_0" dir="t" state="M"/>
     <connection from="5724308#1" to="5724308#2" fromLane="0" toLane="0" via=":70936994_3_0" dir="s" state="M"/>
     <connection from="5724308#1" to="9363503#0" fromLane="0" toLane="0" via=":70936994_4_0" dir="l" state="="/>
@@ -1046,13 +1058,12 @@
     <connection from=":cluster_104171179_28142770_28298581_28298587_0" to="30425847#0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":cluster_104171179_28142770_28298581_28298587_0" to="30425847#0" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":cluster_104171179_28142770_28298581_28298587_2" to="29136063#0" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":cluster_104171179_28142770_28298581_28298587_3" to="30425847#0" fromLane="0" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_10_0" dir="l" state="m"/>
-    <connection from=":cluster_104171179_28142770_28298581_28298587_10" to="30425847#0" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":cluster_104171179_28142770_28298581_28298587_4" to="29136063#0" fromLane="0" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_11_0" dir="t" state="m"/>
-    <connection from=":cluster_104171179_28142770_28298581_28298587_11" to="29136063#0" fromLane="0" toLane="1" dir="t" state="M"/>
+    <connection from=":cluster_104171179_28142770_28298581_28298587_3" to="30425847#0" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":cluster_104171179_28142770_28298581_28298587_4" to="29136063#0" fromLane="0" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_10_0" dir="t" state="m"/>
+    <connection from=":cluster_104171179_28142770_28298581_28298587_10" to="29136063#0" fromLane="0" toLane="1" dir="t" state="M"/>
     <connection from=":cluster_104171179_28142770_28298581_28298587_5" to="29136063#0" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":cluster_104171179_28142770_28298581_28298587_6" to="30425847#0" fromLane="0" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_12_0" dir="t" state="m"/>
-    <connection from=":cluster_104171179_28142770_28298581_28298587_12" to="30425847#0" fromLane="0" toLane="1" dir="t" state="M"/>
+    <connection from=":cluster_104171179_28142770_28298581_28298587_6" to="30425847#0" fromLane="0" toLane="1" via=":cluster_104171179_28142770_28298581_28298587_11_0" dir="t" state="m"/>
+    <connection from=":cluster_104171179_28142770_28298581_28298587_11" to="30425847#0" fromLane="0" toLane="1" dir="t" state="M"/>
     <connection from=":cluster_104171179_28142770_28298581_28298587_7" to="30425847#0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":cluster_104171179_28142770_28298581_28298587_8" to="29136063#0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":cluster_104171179_28142770_28298581_28298587_8" to="29136063#0" fromLane="1" toLane="1" dir="s" state="M"/>

@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- real_berlin: parking areas and cones, written by scenarios/real_build.py -->
 <additional xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/additional_file.xsd">
-    <parkingArea id="pa_onroad_3" lane="143308542#6_1" startPos="34.00" endPos="40.00" roadsideCapacity="1" onRoad="true"/>
-    <parkingArea id="pa_side_3" lane="143308542#8_1" startPos="104.00" endPos="110.00" roadsideCapacity="1"/>
-    <poi id="cone_1" type="cone" x="1190.36" y="551.72" color="orange" width="0.60" height="0.60"/>
-    <poi id="cone_2" type="cone" x="1352.74" y="648.39" color="orange" width="0.60" height="0.60"/>
+    <parkingArea id="pa_onroad_2" lane="143308542#3_1" startPos="24.00" endPos="30.00" roadsideCapacity="1" onRoad="true"/>
+    <parkingArea id="pa_side_3" lane="143308542#3_1" startPos="9.00" endPos="15.00" roadsideCapacity="1"/>
+    <poi id="cone_1" type="cone" x="1085.69" y="519.31" color="orange" width="0.60" height="0.60"/>
+    <poi id="cone_2" type="cone" x="1181.42" y="547.14" color="orange" width="0.60" height="0.60"/>
 </additional>

@@ -343,7 +343,7 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
                 n_candidates=tr.n_candidates, n_admissible=tr.n_admissible, braking=tr.braking,
                 oscillation=tr.oscillation, replanned=tr.replanned, n_moving=snap.moving.n,
                 collision=";".join(hits), sumo_collision=";".join(sumo_hits),
-                target_x_m=tr.target[0], target_y_m=tr.target[1], recovery=tr.extra.get("recovery", ""),
+                target_x_m=tr.target[0], target_y_m=tr.target[1], recovery=tr.extra.get("recovery", ""), rule_holds=";".join(ro.holds),
                 dist_to_goal_m=math.hypot(goal[0] - e.x, goal[1] - e.y)))
             if hits:
                 reason = "collision"
