@@ -237,13 +237,25 @@ def test_parked_cars_off_the_road_are_ignored_with_one_warning_on_road_ones_are_
         b.close()
 
 
+# The DWA variants plan their global route with A* (the ACO colony's 100 iterations dominate a run's
+# time; the ACO-DWA variants keep it): each run is 20-35 s of CPU.
+PLANNERS = {
+    "aco-dwa": Config(),
+    "dwa": Config().with_overrides({"planner.local_planner": "dwa", "planner.global_planner": "astar"}),
+}
+
+
 @pytest.mark.sumo
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason="needs the graded costmap")
+@pytest.mark.parametrize("planner", list(PLANNERS))
 @pytest.mark.parametrize("name", REAL)
-def test_real_scenario_drives(name, tmp_path):
-    res = run_scenario(RunOptions(cfg_of(name), tmp_path / "o", plot=False), Config())
+def test_real_scenario_drives(name, planner, tmp_path):
+    res = run_scenario(RunOptions(cfg_of(name), tmp_path / "o", plot=False), PLANNERS[planner])
     s = res.summary
-    assert s["end_reason"] == "goal", f"{name}: {s['end_reason']} after {s['steps']} steps"
-    assert not s["collision"] and s["n_contacts"] == 0 if "n_contacts" in s else not s["collision"]
-    assert math.isfinite(s["min_clearance_m"]) and s["min_clearance_m"] > 0.0
+    where = f"{name} ({planner}): {s['end_reason']} after {s['steps']} steps, {s['recovery_detail']}"
+    assert s["end_reason"] == "goal" and s["reached_goal"], where
+    assert not s["collision"], where                                   # no contact by exact geometry
+    assert math.isfinite(s["min_clearance_m"]) and s["min_clearance_m"] > 0.0, where
+    assert s["red_light_violations"] == 0, where
+    assert s["speed_excess_max_mps"] <= 0.1, where
+    assert s["path_length_m"] > 150.0, where                           # it drove the route, not a shortcut

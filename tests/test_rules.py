@@ -223,3 +223,51 @@ def test_travel_time_known_answers():
     assert travel_time_s(9.0, 0.0, 2.0, 10.0) == pytest.approx(3.0)            # 9 = a t^2 / 2
     assert travel_time_s(25.0 + 50.0, 0.0, 2.0, 10.0) == pytest.approx(5.0 + 5.0)  # 25 m to reach 10 m/s, 50 m at it
     assert travel_time_s(30.0, 10.0, 2.0, 10.0) == pytest.approx(3.0)
+
+
+NO_GREEN_FOR_W2C = """<additional>
+    <tlLogic id="C" type="static" programID="nogreen" offset="0">
+        <phase duration="50" state="rrrrrrrrGGGGrrrr"/>
+        <phase duration="50" state="rrrrrrrrGGGGrrrr"/>
+    </tlLogic>
+</additional>
+"""
+
+
+def test_a_link_never_green_is_taken_as_unsignalised(tmp_path, caplog):
+    # a program that never shows the ego's links (W2C->C2E: 13, 14) green, as a network cut or a game's
+    # one-phase programs leave: the red would hold the ego forever; it is taken as unsignalised,
+    # so the links' own right of way ("o": yield) decides, and passing it is no red-light violation
+    import logging
+    import libsumo
+    add = tmp_path / "nogreen.add.xml"
+    add.write_text(NO_GREEN_FOR_W2C)
+    libsumo.start(["sumo", "-n", str(DATA / "tls.net.xml"), "-a", str(add), "--no-step-log", "true",
+                   "--no-warnings", "true", "--step-length", "0.1"])
+    c, net = libsumo, read_net(DATA / "tls.net.xml")
+    try:
+        c.route.add("r_ego", ["W2C", "C2E"])
+        c.vehicle.add("ego", "r_ego", departPos="20")
+        c.simulationStep()
+        assert c.trafficlight.getProgram("C") == "nogreen"
+        with caplog.at_level(logging.WARNING, logger="sumo_acodwa.sim.rules"):
+            rules = Rules(c, net, "ego", ["W2C", "C2E"], FAST)
+            assert rules.update(0.0, -60.0, -5.25, 0.0, 10.0).holds == ()
+            assert rules.update(0.1, -59.0, -5.25, 0.0, 10.0).holds == ()
+        warned = [r.getMessage() for r in caplog.records if r.levelno == logging.WARNING]
+        assert len(warned) == 1 and "never shows green for link(s) 13, 14 of the ego" in warned[0]
+        # the foe from the south has green and crosses the ego's path when the ego would: yield
+        c.route.add("r_foe", ["S2C", "C2N"])
+        c.vehicle.add("foe", "r_foe", departPos=str(150.0 - 11.0 - 40.0), departSpeed="13.89", departLane="0")
+        c.vehicle.setSpeedMode("foe", 0)
+        c.simulationStep()
+        assert rules.update(0.2, -11.0 - 20.0 - 2.25, -5.25, 0.0, 10.0).holds == ("yield:C:foe",)
+        for _ in range(60):   # the foe has passed
+            c.simulationStep()
+        assert c.vehicle.getRoadID("foe") == "C2N"
+        assert rules.update(0.3, -11.0 - 3.0 - 2.25, -5.25, 0.0, 5.0).holds == ()
+        # the front crossing the line is not counted as a red-light violation
+        assert rules.update(0.4, -12.0, -5.25, 0.0, 5.0).red_crossings == 0
+        assert rules.red_crossings == 0
+    finally:
+        c.close()

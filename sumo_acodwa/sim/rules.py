@@ -22,6 +22,13 @@ Each :meth:`Rules.update` gives a :class:`RuleOutput`:
 - measurements that do not depend on the rules being obeyed: the limit of the lane the ego is on
   and the stop lines its front crossed at red.
 
+A link of the ego whose signal's active program never shows it green (``G``/``g`` in no phase:
+a network cut that dropped the phases of removed links, or a game's one-phase programs that
+wait for a player to switch them) would hold the ego forever. Such links are left out of the
+signal's decision and measurement (a warning names them once per program); when every link the
+ego may use is one, the junction is taken as unsignalised: the links' own right of way
+(``O`` / ``o``, signal off) and the yield rule decide.
+
 With ``rules.enabled = false`` the output carries no cap and no stop lines, but the measurements.
 """
 
@@ -48,6 +55,7 @@ STANDING_MPS = 0.1           # [m/s] a foe slower than this is taken as standing
 RED = "rRu"                  # signal letters that mean stop (u: red-yellow)
 YELLOW = "yY"
 MAJOR = "MGO"                # letters of a link with right of way (O: signal off, major road)
+GREEN = "Gg"
 VEHICLE_CLASS = "passenger"
 
 
@@ -201,6 +209,7 @@ class Rules:
         self._build(edges)
         self.k: int | None = None        # current segment (monotone)
         self.red_crossings = 0
+        self._greens: dict[tuple[str, str], set[int]] = {}   # (tls, program) -> link indices ever green
 
     # -- the route's lanes -----------------------------------------------------
     def _build(self, edges: list[str]) -> None:
@@ -340,7 +349,7 @@ class Rules:
                 continue
             from_lane = lane.getID() if (lane is not None and not seg.junction and jseg == k + 1) else ""
             reason = self._junction_rule(jn, d_stop, v, from_lane, lane_limit)
-            if jn.tls and jn.prev_d_m > 0.0 >= d_stop and self._tls_letter(jn, from_lane, "measure") in RED:
+            if jn.tls and jn.prev_d_m > 0.0 >= d_stop and self._tls_letter(jn, from_lane, "measure") in tuple(RED):
                 crossed += 1
                 log.info("t=%.1f s: the ego crossed the stop line of %s at red", time_s, jn.node)
             jn.prev_d_m = d_stop
@@ -366,12 +375,39 @@ class Rules:
         mine = [c for c in jn.conns if c.getFromLane().getID() == from_lane]
         return mine or jn.conns
 
+    def _ever_green(self, tls: str) -> set[int]:
+        """Link indices the active program of ``tls`` shows green in some phase (cached per
+        program); warns once per program about the ego's links it never shows green."""
+        prog = self.c.trafficlight.getProgram(tls)
+        key = (tls, prog)
+        if key not in self._greens:
+            logic = next((lg for lg in self.c.trafficlight.getAllProgramLogics(tls) if lg.programID == prog), None)
+            # "online": a state set through TraCI, not a program; then (and without phases) trust the live state
+            if prog == "online" or logic is None or not logic.phases:
+                self._greens[key] = set(range(10_000))
+            else:
+                self._greens[key] = {i for ph in logic.phases for i, x in enumerate(ph.state) if x in GREEN}
+            never = sorted({c.getTLLinkIndex() for jn in self.junctions.values() if jn.tls == tls for c in jn.conns
+                            if c.getTLLinkIndex() >= 0} - self._greens[key])
+            if never:
+                log.warning("traffic light %s, program %s, never shows green for link(s) %s of the ego's route: "
+                            "those links are taken as unsignalised", tls, prog, ", ".join(map(str, never)))
+        return self._greens[key]
+
+    def _signalised(self, jn: _Junction, from_lane: str) -> list:
+        """The links the ego may use here whose signal ever shows them green."""
+        green = self._ever_green(jn.tls)
+        return [c for c in self._relevant(jn, from_lane) if c.getTLLinkIndex() in green]
+
     def _tls_letter(self, jn: _Junction, from_lane: str, mode: str) -> str:
         """The signal letter for the ego: for deciding the most restrictive of the links it may
-        use; for measuring the link of its lane (all of them red when it has none)."""
+        use; for measuring the link of its lane (all of them red when it has none). Links never
+        green are left out; ``""`` when none is left (the junction is taken as unsignalised)."""
+        conns = self._signalised(jn, from_lane)
+        if not conns:
+            return ""
         state = self.c.trafficlight.getRedYellowGreenState(jn.tls)
-        letters = [state[c.getTLLinkIndex()] for c in self._relevant(jn, from_lane)
-                   if 0 <= c.getTLLinkIndex() < len(state)]
+        letters = [state[c.getTLLinkIndex()] for c in conns if 0 <= c.getTLLinkIndex() < len(state)]
         if not letters:
             return "O"
         if mode == "measure" and not from_lane:
@@ -387,8 +423,8 @@ class Rules:
         if d_stop <= 0.0:
             return ""
         d = d_stop - self.rc.stop_line_offset_m
-        if jn.tls:
-            x = self._tls_letter(jn, from_lane, "decide")
+        x = self._tls_letter(jn, from_lane, "decide") if jn.tls else ""
+        if x:
             if x in "Gg" or x in "Oo":
                 jn.committed = False
             if x in RED and not jn.committed:
