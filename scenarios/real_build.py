@@ -39,6 +39,7 @@ class Spec:
     ego_lane: int = 0
     ego_pos: float = 5.0
     end_s: float = 300.0
+    depart_s: float = EGO_DEPART_S   # the ego's departure [s] (later: it meets the signal near its change)
     note: str = ""
 
 
@@ -79,7 +80,7 @@ def write(spec: Spec) -> Path:
     veh.append('    <vType id="traffic_car" length="4.5" width="1.8" vClass="passenger" color="200,200,200"/>')
     veh.append(f'    <route id="r_ego" edges="{" ".join(spec.route)}"/>')
     ego_lane = passenger_lanes(route_edges[0])[spec.ego_lane].getIndex()
-    ego = [f'    <vehicle id="ego" type="ego_type" route="r_ego" depart="{EGO_DEPART_S:.2f}" departLane="{ego_lane}" '
+    ego = [f'    <vehicle id="ego" type="ego_type" route="r_ego" depart="{spec.depart_s:.2f}" departLane="{ego_lane}" '
            f'departPos="{spec.ego_pos:.2f}" departSpeed="0.00">',
            f'        <param key="goal" value="{gx:.2f},{gy:.2f}"/>',
            '    </vehicle>']
@@ -133,7 +134,7 @@ def write(spec: Spec) -> Path:
                    f'departLane="best" departSpeed="max">')
         veh.append(f'        <route edges="{" ".join(e.getID() for e in fp)}"/>')
         veh.append('    </flow>')
-    veh += ego  # SUMO wants departures in order: the ego (t = 3 s) after everything that starts at 0
+    veh += ego  # SUMO wants departures in order: the ego (t >= 3 s) after everything that starts at 0
     head = '<?xml version="1.0" encoding="UTF-8"?>\n'
     (out / f"{spec.name}.rou.xml").write_text(
         head + f"<!-- {spec.name}: written by scenarios/real_build.py. {spec.note} -->\n"
@@ -172,22 +173,23 @@ SPECS: list[Spec] = [
          cones=[("116687469#0", 1, 20.0, 0.0), ("726514449", 1, 25.0, 0.0)],
          flows=[("29119849#1", "54169280#2"), ("737320747#3", "726514449"), ("137246371#1", "-32253508")],
          ego_pos=90.0, end_s=200.0,
-         note="Ingolstadt (fkk_in game network, gzipped): 220 m through two signalised junctions and their bends."),
+         note="Ingolstadt (fkk_in game network, gzipped): 310 m through two signalised junctions and their bends."),
     Spec("real_braunschweig", "networks/real_braunschweig/braunschweig.net.xml",
          ["166445406", "166445405", "30425847#0", "-25363135#2"],
          on_lane=[("30425847#0", 0, 85.0)], on_road_pa=[("166445406", 1, 30.0)],
          parked=[("166445405", 20.0)], roadside_pa=[("30425847#0", 60.0)],
          cones=[("30425847#0", 1, 30.0, 0.0), ("-25363135#2", 0, 15.0, 1.0)],
          flows=[("4314834#3", "29136063#3"), ("61734682#3", "30425847#1")], ego_pos=10.0, end_s=200.0,
+         depart_s=40.0,
          note="Braunschweig (bs3d game network, cut to the 410 m x 370 m around the route, signal plans "
-              "rebuilt): 250 m, left at the signalised junction, left again into the side street."),
+              "rebuilt): 265 m, left at the signalised junction, left again into the side street."),
     Spec("real_berlin", "networks/real_berlin/berlin.net.xml.gz",
          ["143308590#0", "143308542#0", "143308542#3"],
          on_lane=[("143308542#0", 0, 60.0)], on_road_pa=[("143308542#3", 0, 30.0)],
          parked=[("143308542#0", 85.0), ("143308590#0", 70.0)], roadside_pa=[("143308542#3", 15.0)],
          cones=[("143308542#0", 1, 30.0, 0.0), ("143308542#3", 1, 10.0, -1.0)],
          flows=[("670062907#6", "143308542#11"), ("143308590#0", "143308542#11")], ego_pos=40.0, end_s=200.0,
-         note="Berlin (DRT game network from OpenStreetMap, cut 450 m x 400 m): 210 m, the bend and the "
+         note="Berlin (DRT game network from OpenStreetMap, cut 450 m x 400 m): 205 m, the bend and the "
               "right turn at the signalised junction."),
 ]
 

@@ -271,3 +271,26 @@ def test_a_link_never_green_is_taken_as_unsignalised(tmp_path, caplog):
         assert rules.red_crossings == 0
     finally:
         c.close()
+
+
+def test_a_standing_foe_blocks_only_inside_the_conflict_area():
+    # a foe with right of way standing just short of the ego's path (waiting for a gap of its own)
+    # is not entering: it must not hold the ego forever; one standing in the conflict area holds it
+    c, net = _start("priority", ["S2C", "C2N"])
+    try:
+        rules = Rules(c, net, "ego", ["S2C", "C2N"], FAST)
+        jn = next(iter(rules.junctions.values()))
+        fp = next(f for f in rules._foe_paths(jn) if f.from_lane == "W2C_0")
+        assert fp.chain == [":C_13_0"] and fp.f_in == pytest.approx(14.5, abs=0.05)   # x = 3.5 on the foe's lane
+        c.route.add("r_main", ["W2C", "C2E"])
+        c.vehicle.add("foe", "r_main", departPos="120", departLane="0", departSpeed="0")
+        c.simulationStep()
+        ego = (5.25, -11.0 - 5.0 - 2.25, math.pi / 2, 0.0)    # standing, front 5 m before the line
+        for front, held in ((fp.f_in - 0.5, ()), (fp.f_in + 1.0, ("yield:C:foe",))):
+            c.vehicle.moveTo("foe", fp.chain[0], front)       # the lane position of a vehicle is its front
+            c.vehicle.setSpeed("foe", 0.0)
+            c.simulationStep()
+            assert c.vehicle.getSpeed("foe") == 0.0 and c.vehicle.getLanePosition("foe") == pytest.approx(front)
+            assert rules.update(0.0, *ego).holds == held
+    finally:
+        c.close()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- real_berlin: written by scenarios/real_build.py. Berlin (DRT game network from OpenStreetMap, cut 450 m x 400 m): 210 m, the bend and the right turn at the signalised junction. -->
+<!-- real_berlin: written by scenarios/real_build.py. Berlin (DRT game network from OpenStreetMap, cut 450 m x 400 m): 205 m, the bend and the right turn at the signalised junction. -->
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
     <vType id="ego_type" length="4.5" width="1.8" maxSpeed="13.89" accel="2.5" decel="4.5" vClass="passenger" color="0,200,0"/>
     <vType id="stopped_car" length="4.5" width="1.8" vClass="passenger" color="255,200,0"/>

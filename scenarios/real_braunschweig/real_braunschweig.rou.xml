@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- real_braunschweig: written by scenarios/real_build.py. Braunschweig (bs3d game network, cut to the 410 m x 370 m around the route, signal plans rebuilt): 250 m, left at the signalised junction, left again into the side street. -->
+<!-- real_braunschweig: written by scenarios/real_build.py. Braunschweig (bs3d game network, cut to the 410 m x 370 m around the route, signal plans rebuilt): 265 m, left at the signalised junction, left again into the side street. -->
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
     <vType id="ego_type" length="4.5" width="1.8" maxSpeed="13.89" accel="2.5" decel="4.5" vClass="passenger" color="0,200,0"/>
     <vType id="stopped_car" length="4.5" width="1.8" vClass="passenger" color="255,200,0"/>
@@ -28,7 +28,7 @@
     <flow id="traffic_2" type="traffic_car" begin="0" end="200" period="12" departLane="best" departSpeed="max">
         <route edges="61734682#3 166445407 30425847#0 30425847#1"/>
     </flow>
-    <vehicle id="ego" type="ego_type" route="r_ego" depart="3.00" departLane="0" departPos="10.00" departSpeed="0.00">
+    <vehicle id="ego" type="ego_type" route="r_ego" depart="40.00" departLane="0" departPos="10.00" departSpeed="0.00">
         <param key="goal" value="546.12,576.82"/>
     </vehicle>
 </routes>

@@ -18,7 +18,8 @@ Each :meth:`Rules.update` gives a :class:`RuleOutput`:
   lanes, ``rules.stop_line_offset_m`` before the real line -- at red, at yellow when the ego can
   still stop braking at most ``rules.yellow_decel_mps2``, and before a junction where a vehicle
   with right of way (SUMO's ``lane.getFoes``) is predicted, along its own lanes at its current
-  speed, to be in the conflict area while the ego would be (with ``rules.yield_gap_s`` either side);
+  speed, to be in the conflict area while the ego would be (with ``rules.yield_gap_s`` either side;
+  a standing foe only while it stands in the area itself);
 - measurements that do not depend on the rules being obeyed: the limit of the lane the ego is on
   and the stop lines its front crossed at red.
 
@@ -577,8 +578,12 @@ class Rules:
                 if front - Lf > fp.f_out + m:
                     continue                              # has passed
                 if vf < STANDING_MPS:
-                    if front < fp.f_in - m:
-                        continue                          # stands before the conflict area
+                    # a standing foe holds the ego only while its body is in the conflict area: one
+                    # waiting short of it (even within the margin) is not entering now, and when it
+                    # starts it is predicted from its speed (else a foe waiting for a gap of its own,
+                    # or for the ego, just before the ego's path holds the ego forever)
+                    if front < fp.f_in:
+                        continue
                     t_in, t_out = 0.0, math.inf           # stands in it
                 else:
                     t_in = max(0.0, (fp.f_in - m - front) / vf)
