@@ -42,11 +42,13 @@ class PreviewInfo:
     off_road: list[str]                  # stopped/parked vehicles entirely off the drivable area
 
 
-def astar_route(scene: Scene, start: tuple[float, float, float], goal: tuple[float, float]) -> Route:
-    """The A* route the controller plans from ``start`` on the field as SUMO placed it (NoPathError if none)."""
+def astar_route(scene: Scene, start: tuple[float, float, float], goal: tuple[float, float],
+                plan_box: tuple[float, float, float, float] | None = None) -> Route:
+    """The A* route the controller plans from ``start`` on the field as SUMO placed it (NoPathError if none);
+    ``plan_box`` as the run passes it (the route corridor's bounds; None: start and goal's box)."""
     snap = scene.snapshot(0.0, 0.0, 0.0, 0.0, goal, 0.1)
     snap = replace(snap, ego=replace(snap.ego, x=start[0], y=start[1], yaw=start[2]))
-    return Controller(PREVIEW_CONFIG, np.random.default_rng(0)).prepare(snap)
+    return Controller(PREVIEW_CONFIG, np.random.default_rng(0), plan_box).prepare(snap)
 
 
 def _on_the_way(c, ego_id: str) -> int:
@@ -68,6 +70,7 @@ def preview(scenario: Path, png: Path, ego_id: str = "ego", settle_s: float = 0.
         c = b.conn
         wait_for_ego(b, scn, ego_id)
         net = read_net(scn.net)
+        route_edges = list(c.vehicle.getRoute(ego_id))
         area = drivable_area(scn.net, net)
         first = Scene(b, ego_id, area, 60.0)
         sx, sy, syaw = start_pose(scn, first)      # before the ego could move
@@ -76,6 +79,12 @@ def preview(scenario: Path, png: Path, ego_id: str = "ego", settle_s: float = 0.
         if goal is None:
             goal, source = route_end(c, net, ego_id), "route end"
         goal = (float(goal[0]), float(goal[1]))
+        # as the run plans (sim/cosim.py _run): in the corridor of the ego's SUMO route when start
+        # and goal lie in it, else on the whole network
+        corridor = drivable_area(scn.net, net, route_edges=route_edges, margin_m=PREVIEW_CONFIG.map.area_margin_m)
+        plan_box = None
+        if bool(corridor.contains(np.array([goal, (sx, sy)])).all()):
+            area, plan_box = corridor, corridor.bounds()
         c.vehicle.setSpeedMode(ego_id, 0)          # the ego waits where it is while the field settles
         c.vehicle.setSpeed(ego_id, 0.0)
         t0 = c.simulation.getTime()
@@ -89,14 +98,14 @@ def preview(scenario: Path, png: Path, ego_id: str = "ego", settle_s: float = 0.
         static = scene.static()
         route = None
         try:
-            route = astar_route(scene, (sx, sy, syaw), goal)
+            route = astar_route(scene, (sx, sy, syaw), goal, plan_box)
         except NoPathError:
             pass
         counts = {k: static.kinds.count(k) for k in ("vehicle", "poi", "polygon")}
         off_road = off_road_vehicles(area, static)
         title = (f"{scn.name}: {counts['vehicle']} stopped/parked vehicles, {counts['poi']} POIs, "
                  f"{counts['polygon']} polygons; goal = {source}" + ("" if route is not None else " -- NO PASSAGE"))
-        bbox = planning_bbox(area.bounds(), (sx, sy), goal, PREVIEW_CONFIG.map.area_margin_m)
+        bbox = plan_box or planning_bbox(area.bounds(), (sx, sy), goal, PREVIEW_CONFIG.map.area_margin_m)
         plot_run(png, area, static, np.array([[sx, sy]]), np.zeros(1),
                  [route.waypoints] if route is not None else None, (sx, sy), goal, title, bbox)
         return PreviewInfo(scn.name, counts, (sx, sy, syaw), goal, source,
