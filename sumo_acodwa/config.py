@@ -186,6 +186,11 @@ class PlannerConfig:
                                   "the refinement searches [m]")
     goal_tolerance_m: float = _f(2.0, 0.0, 100.0, lo_open=True, doc="goal reached when the centre is this close [m]")
     replan_deviation_m: float = _f(6.0, 0.5, 1000.0, doc="replan the route when the ego strays this far from it [m]")
+    wrong_way_cost: float = _f(2.0, 0.0, 1000.0, doc="with a lane map (SUMO networks): extra route cost per metre "
+                               "driven against a lane's direction (heading more than ~107 deg off it), in metres of "
+                               "free road; allowed, to pass an obstacle, but dear; 0 = off [-]")
+    off_route_cost: float = _f(0.3, 0.0, 1000.0, doc="with a lane map: extra route cost per metre on lanes not of the "
+                               "ego's SUMO route edges (junctions free), so the route keeps to them; 0 = off [-]")
 
 
 @dataclass(frozen=True)

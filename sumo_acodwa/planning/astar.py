@@ -28,6 +28,10 @@ def astar(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) -> tup
 
     Returns the path ``(N, 2)`` of (row, col) cells from start to goal and its
     length in cells. Raises :class:`NoPathError` when the goal is unreachable.
+    On a grid with a lane map the path is the cheapest under
+    :meth:`RouteGrid.move_costs` (clearance cost and lane term; the octile
+    heuristic stays admissible, no move costs less than its length) and the
+    second value its cost.
     """
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))
@@ -36,6 +40,7 @@ def astar(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) -> tup
             raise NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)),
                               f"the {name} cell {cell} is blocked")
     table = grid.neighbour_table()
+    mc = grid.move_costs() if grid.lanes is not None else None
     g = {start: 0.0}
     parent: dict[tuple[int, int], tuple[int, int]] = {}
     heap = [(octile(start, goal), 0.0, start)]
@@ -57,7 +62,7 @@ def astar(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) -> tup
             if not ok[k]:
                 continue
             nb = (r + dr, c + dc)
-            ng = gc + step
+            ng = gc + (step if mc is None else float(mc[r, c, k]))
             if ng < g.get(nb, math.inf) - 1e-12:
                 g[nb] = ng
                 parent[nb] = cur

@@ -160,7 +160,9 @@ class Controller:
         if self._bbox is None:  # the planning area is fixed by the start and the goal
             self._bbox = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
         self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self._bbox, self._field_cache)
-        self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m, self.comfort_m, m.cost_scale)
+        pl = self.cfg.planner
+        self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m, self.comfort_m, m.cost_scale,
+                                         snap.lanes, pl.wrong_way_cost, pl.off_route_cost)
         self._static_version = snap.static_version
 
     def _plan(self, snap: Snapshot, reverse: bool = False) -> None:
@@ -200,12 +202,14 @@ class Controller:
         margin = min(cfg.map.min_clearance_m, max(0.0, c_now - 0.02))
         args = (self.field, snap.static, pose, snap.goal, ego.length, ego.width, veh, cfg.hybrid, margin,
                 cfg.planner.refine_corridor_m, cfg.planner.goal_tolerance_m, reverse)
+        lanes = dict(lanes=snap.lanes, wrong_way_cost=cfg.planner.wrong_way_cost,
+                     off_route_cost=cfg.planner.off_route_cost)
         if grid_route is not None:
             try:
-                return drivable_route(grid_route, *args)
+                return drivable_route(grid_route, *args, **lanes)
             except NoPathError as exc:
                 log.info("no drivable path in the grid route's corridor (%s); Hybrid A* unbounded", exc)
-        return drivable_route(None, *args)
+        return drivable_route(None, *args, **lanes)
 
     def _replan(self, snap: Snapshot) -> bool:
         """Plan again from where the ego is; keep the old route when no route is found from

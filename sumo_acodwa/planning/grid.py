@@ -18,6 +18,9 @@ The paper's "raster method". Two rasters share one construction:
   route margin, the old hard inflation), where it is 0. Moving into a cell costs
   its move length times ``1 + cost``; ACO (eqs 1 and 3) and A* both read
   :meth:`RouteGrid.move_costs`, so they prefer wide gaps and still find narrow ones.
+  With a :class:`~sumo_acodwa.planning.lanes.LaneMap` the move also pays the
+  lane term of :func:`~sumo_acodwa.planning.lanes.lane_cost` for its heading
+  (against the lane, off the route), trapezoid rule as the clearance cost.
 
 Cells are indexed ``(row, col) = (iy, ix)``; world points are ``(x, y)`` [m].
 """
@@ -26,14 +29,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from sumo_acodwa.geometry import DrivableArea, ShapeSet
 
+if TYPE_CHECKING:  # pragma: no cover
+    from sumo_acodwa.planning.lanes import LaneMap
+
 # 8-neighbourhood as (drow, dcol); the first four are the axis moves.
 MOVES = np.array([(0, 1), (1, 0), (0, -1), (-1, 0), (1, 1), (1, -1), (-1, -1), (-1, 1)], int)
 MOVE_LEN = np.hypot(MOVES[:, 0], MOVES[:, 1])
+MOVE_HEADING = np.arctan2(MOVES[:, 0], MOVES[:, 1])   # ENU heading [rad] of each move: (row, col) = (y, x)
 _MOVE_TABLE = np.full((3, 3), -1, int)
 for _k, (_dr, _dc) in enumerate(MOVES):
     _MOVE_TABLE[_dr + 1, _dc + 1] = _k
@@ -233,6 +241,9 @@ class RouteGrid:
     factor of entering a cell (0 = free space); ``clearance (ny, nx)``: the clearance
     lower bound [m] at each cell centre the grid was built from (inf for grids given
     directly). ``inflation_m`` is the lethal distance (kept under its old name).
+
+    ``lanes``: a lane map on this grid's spec (None: no lane term); ``wrong_way_cost`` and
+    ``off_route_cost`` [per metre] weigh it (:func:`~sumo_acodwa.planning.lanes.lane_cost`).
     """
 
     spec: GridSpec
@@ -241,22 +252,44 @@ class RouteGrid:
     cost: np.ndarray | None = None
     clearance: np.ndarray | None = None
     comfort_m: float = 0.0
+    lanes: "LaneMap | None" = None
+    wrong_way_cost: float = 0.0
+    off_route_cost: float = 0.0
 
     def __post_init__(self) -> None:
         if self.cost is None:
             object.__setattr__(self, "cost", np.zeros(self.blocked.shape))
         if self.clearance is None:
             object.__setattr__(self, "clearance", np.where(self.blocked, 0.0, np.inf))
+        if self.lanes is not None:
+            object.__setattr__(self, "lanes", self.lanes.resample(self.spec))
+
+    def lane_costs(self) -> np.ndarray | None:
+        """``(ny, nx, 8)`` float: the lane term [per cell length] of leaving or entering each cell by
+        move ``MOVES[k]`` (its heading :data:`MOVE_HEADING`), or None without a lane map."""
+        if self.lanes is None:
+            return None
+        cached = self.__dict__.get("_lane_costs")
+        if cached is None:
+            from sumo_acodwa.planning.lanes import lane_cost
+            ln = self.lanes
+            cached = lane_cost(ln.direction[..., None], ln.on_route[..., None], MOVE_HEADING,
+                               self.wrong_way_cost, self.off_route_cost)
+            object.__setattr__(self, "_lane_costs", cached)
+        return cached
 
     @staticmethod
     def from_field(field: ClearanceField, cell_m: float, inflation_m: float, comfort_m: float | None = None,
-                   cost_scale: float = 0.0) -> "RouteGrid":
+                   cost_scale: float = 0.0, lanes: "LaneMap | None" = None, wrong_way_cost: float = 0.0,
+                   off_route_cost: float = 0.0) -> "RouteGrid":
         """Lethal where the clearance at the coarse cell centre is below ``inflation_m``.
 
         Between ``inflation_m`` and ``comfort_m`` the cost falls linearly-squared from
         ``cost_scale`` to 0: ``cost_scale * ((comfort - d) / (comfort - lethal))^2``
         (steep near the footprint, flat towards free space, as Nav2's exponential
-        decay but reaching 0 at a finite distance).
+        decay but reaching 0 at a finite distance). ``lanes`` (any grid; resampled to
+        this one's cell centres) adds the lane term weighted by ``wrong_way_cost`` and
+        ``off_route_cost`` [per metre].
         """
         f = field.spec
         spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)
@@ -270,7 +303,8 @@ class RouteGrid:
             cost = np.where(blocked, 0.0, cost_scale * u * u)
         else:
             cost = np.zeros(blocked.shape)
-        return RouteGrid(spec, blocked, float(inflation_m), cost, clear, float(comfort))
+        return RouteGrid(spec, blocked, float(inflation_m), cost, clear, float(comfort), lanes,
+                         float(wrong_way_cost), float(off_route_cost))
 
     @staticmethod
     def from_array(blocked: np.ndarray, cell_m: float = 1.0, x0: float = 0.0, y0: float = 0.0,
@@ -286,15 +320,22 @@ class RouteGrid:
         ``MOVE_LEN[k] * (1 + mean of the two cells' costs)`` (the trapezoid rule along
         the move), ``inf`` where the move is not allowed (:meth:`neighbour_table`).
         Without costs this is the move length, so the optimum is the shortest path.
+        With a lane map, the mean of the two cells' lane terms for the move's heading
+        (:meth:`lane_costs`) joins the cells' costs.
         """
         ny, nx = self.blocked.shape
         ok = self.neighbour_table()
         c = np.pad(np.asarray(self.cost, float), 1, constant_values=0.0)
+        lc = self.lane_costs()
+        lp = None if lc is None else np.pad(lc, ((1, 1), (1, 1), (0, 0)), constant_values=0.0)
         out = np.full((ny, nx, 8), np.inf)
         here = c[1:1 + ny, 1:1 + nx]
         for k, (dr, dc) in enumerate(MOVES):
             tgt = c[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]
-            out[..., k] = np.where(ok[..., k], MOVE_LEN[k] * (1.0 + 0.5 * (here + tgt)), np.inf)
+            extra = here + tgt
+            if lp is not None:
+                extra = extra + lc[..., k] + lp[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx, k]
+            out[..., k] = np.where(ok[..., k], MOVE_LEN[k] * (1.0 + 0.5 * extra), np.inf)
         return out
 
     def path_cost(self, path: np.ndarray) -> float:
@@ -306,7 +347,41 @@ class RouteGrid:
         k = move_index(d[:, 0], d[:, 1])
         a = self.cost[p[:-1, 0], p[:-1, 1]]
         b = self.cost[p[1:, 0], p[1:, 1]]
+        lc = self.lane_costs()
+        if lc is not None:
+            a = a + lc[p[:-1, 0], p[:-1, 1], k]
+            b = b + lc[p[1:, 0], p[1:, 1], k]
         return float(np.sum(MOVE_LEN[k] * (1.0 + 0.5 * (a + b))))
+
+    def segment_lane_cost(self, a: tuple[int, int], b: tuple[int, int]) -> float:
+        """The lane term [cells] of the straight segment between two cell centres: its length times the
+        mean lane term of its heading at the samples :meth:`line_of_sight` checks (0 without a lane map)."""
+        if self.lanes is None:
+            return 0.0
+        from sumo_acodwa.planning.lanes import lane_cost
+        (r0, c0), (r1, c1) = a, b
+        length = math.hypot(r1 - r0, c1 - c0)
+        if length == 0.0:
+            return 0.0
+        n = int(length * 20) + 2
+        t = np.linspace(0.0, 1.0, n)
+        rows = np.clip(np.floor(r0 + (r1 - r0) * t + 0.5).astype(int), 0, self.spec.ny - 1)
+        cols = np.clip(np.floor(c0 + (c1 - c0) * t + 0.5).astype(int), 0, self.spec.nx - 1)
+        ln = self.lanes
+        rate = lane_cost(ln.direction[rows, cols], ln.on_route[rows, cols], math.atan2(r1 - r0, c1 - c0),
+                         self.wrong_way_cost, self.off_route_cost)
+        return float(length * rate.mean())
+
+    def path_lane_costs(self, path: np.ndarray) -> np.ndarray:
+        """Cumulative lane term [cells] along a legal cell path ``(N, 2)`` (``(N,)``, starting at 0)."""
+        p = np.asarray(path, int).reshape(-1, 2)
+        lc = self.lane_costs()
+        if lc is None or len(p) < 2:
+            return np.zeros(len(p))
+        d = np.diff(p, axis=0)
+        k = move_index(d[:, 0], d[:, 1])
+        step = MOVE_LEN[k] * 0.5 * (lc[p[:-1, 0], p[:-1, 1], k] + lc[p[1:, 0], p[1:, 1], k])
+        return np.concatenate([[0.0], np.cumsum(step)])
 
     @property
     def free(self) -> np.ndarray:
@@ -414,14 +489,22 @@ def remove_loops(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
 
 
 def prune_line_of_sight(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
-    """Waypoints by string pulling: keep a cell only where the line from the last kept one breaks."""
+    """Waypoints by string pulling: keep a cell only where the line from the last kept one breaks.
+
+    With a lane map the line must also pay no more lane term than the cells it replaces
+    (:meth:`RouteGrid.segment_lane_cost`), so a pulled string does not cut a corner across
+    the oncoming lane that the cell path kept to its own.
+    """
     path = np.asarray(path, int)
     if len(path) <= 2:
         return path
+    lanes = grid.lanes is not None
+    pre = grid.path_lane_costs(path) if lanes else None
     keep = [0]
     anchor = 0
     for j in range(2, len(path)):
-        if not grid.line_of_sight(tuple(path[anchor]), tuple(path[j])):
+        a, b = tuple(path[anchor]), tuple(path[j])
+        if not grid.line_of_sight(a, b) or (lanes and grid.segment_lane_cost(a, b) > pre[j] - pre[anchor] + 1e-9):
             anchor = j - 1
             keep.append(anchor)
     keep.append(len(path) - 1)

@@ -50,6 +50,7 @@ from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.analytic import advance, shortest_curve
 from sumo_acodwa.planning.dwa import footprint_points
 from sumo_acodwa.planning.grid import ClearanceField, GridSpec
+from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap
 
 log = logging.getLogger(__name__)
 
@@ -342,6 +343,38 @@ def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mas
 
 
 @njit(cache=True)
+def _lane_rate(lb, x, y, th):
+    """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost; 0 off the map)."""
+    use, ldir, lroute, lg, lw = lb
+    if not use:
+        return 0.0
+    ci = int(math.floor((x - lg[0]) / lg[2]))
+    ri = int(math.floor((y - lg[1]) / lg[2]))
+    if ci < 0 or ri < 0 or ci >= int(lg[3]) or ri >= int(lg[4]):
+        return 0.0
+    k = ri * int(lg[3]) + ci
+    d = ldir[k]
+    if not math.isfinite(d):
+        return 0.0
+    rate = 0.0
+    if math.cos(th - d) < lw[2]:
+        rate += lw[0]
+    if lroute[k] == 0:
+        rate += lw[1]
+    return rate
+
+
+@njit(cache=True)
+def _arc_lane(lb, x, y, th, kind, length, R, m):
+    """Mean lane term [per metre] over ``m`` samples of an arc (the sub-step end points)."""
+    tot = 0.0
+    for i in range(1, m + 1):
+        ex, ey, eth = advance(x, y, th, kind, length * i / m, R)
+        tot += _lane_rate(lb, ex, ey, eth)
+    return tot / m
+
+
+@njit(cache=True)
 def _grow(a, n):
     out = np.empty((n,) + a.shape[1:], a.dtype)
     out[:a.shape[0]] = a
@@ -350,9 +383,14 @@ def _grow(a, n):
 
 @njit(cache=True)
 def _search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, tol, head_tol, R,
-            kappas, dirs, par, lat, max_exp, max_time, xb):
+            kappas, dirs, par, lat, max_exp, max_time, xb, lb):
     """The Hybrid A* loop. par = step, ds, rev_pen, dir_pen, steer_pen, steer_chg_pen, clear_w, clear_reach,
-    h_weight, analytic_every, analytic_near, reverse; lat = x0, y0, cell, nx, ny, bins.
+    h_weight, analytic_every, analytic_near, reverse; lat = x0, y0, cell, nx, ny, bins; lb = the lane
+    raster (use, direction, on_route, grid, (wrong_way_cost, off_route_cost, WRONG_WAY_COS, samples per arc)).
+
+    With lanes, each arc pays its mean lane term times its length, and an analytic curve ends the
+    search only if no sample of it pays more lane term than the goal point does (the curve costs
+    nothing else, so it must not cut across the oncoming lane to the goal).
 
     Returns (status, node, expansions, nodes (M, 6) = x, y, th, g, kappa, dir, parents (M,), curve types, lengths):
     status 1 = goal by a primitive, 2 = by the analytic curve, 0 = exhausted, -1 = out of time/expansions.
@@ -380,6 +418,7 @@ def _search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, 
     counter = 1
     expansions = 0
     n_sub = max(1, int(math.ceil(step / ds)))
+    n_lane = max(1, int(math.ceil(step / lb[4][3])))
     t_start = 0.0
     with objmode(t_start="float64"):
         t_start = time.perf_counter()
@@ -419,6 +458,19 @@ def _search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, 
                                                     mask, use_mask, xb)
                     if not free:
                         break
+                if free and lb[0]:
+                    worst = _lane_rate(lb, gx, gy, cth) + 1e-9
+                    cx, cy, cth = x, y, th
+                    for sgi in range(3):
+                        if ln[sgi] == 0.0 or not free:
+                            continue
+                        m = max(1, int(math.ceil(abs(ln[sgi]) / lb[4][3])))
+                        for i in range(0, m + 1):
+                            px, py, pth = advance(cx, cy, cth, ty[sgi], ln[sgi] * i / m, R)
+                            if _lane_rate(lb, px, py, pth) > worst:
+                                free = False
+                                break
+                        cx, cy, cth = advance(cx, cy, cth, ty[sgi], ln[sgi], R)
                 if free:
                     ctypes[:] = ty
                     clens[:] = ln
@@ -456,6 +508,8 @@ def _search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, 
                 cost += step * steer_pen * abs(kap) / kmax + step * chg_pen * abs(kap - kprev) / kmax
                 if d != dprev and k != 0:
                     cost += dir_pen
+                if lb[0]:
+                    cost += step * _arc_lane(lb, x, y, th, kind, d * step, Rk, n_lane)
                 if clear_w > 0.0:
                     room = lbmin - margin
                     if clear_reach > 0.0 and room < clear_reach:
@@ -551,8 +605,11 @@ def corridor_mask(field: ClearanceField, corridor) -> np.ndarray | None:
     return distance_transform_edt(seed) * s.cell <= reach + 0.5 * s.cell
 
 
-def guide_cost_to_go(spec: GridSpec, guide: np.ndarray) -> np.ndarray:
-    """Along-guide distance to its end plus the distance to the guide, at every cell centre ``(ny, nx)`` [m]."""
+def guide_cost_to_go(spec: GridSpec, guide: np.ndarray, rate: np.ndarray | None = None) -> np.ndarray:
+    """Along-guide distance to its end plus the distance to the guide, at every cell centre ``(ny, nx)`` [m].
+
+    ``rate (K - 1,)``: an extra cost per metre of each guide segment (the lane term along it), so
+    the along-guide part is the guide's cost, not only its length."""
     g = np.asarray(guide, float).reshape(-1, 2)
     xs, ys = spec.centres()
     gx, gy = np.meshgrid(xs, ys)
@@ -562,12 +619,14 @@ def guide_cost_to_go(spec: GridSpec, guide: np.ndarray) -> np.ndarray:
     a, b = g[:-1], g[1:]
     seg = b - a
     L = np.hypot(seg[:, 0], seg[:, 1])
-    rest = np.concatenate([np.cumsum(L[::-1])[::-1][1:], [0.0]])    # length after each segment's end
+    if rate is not None:
+        L = L * (1.0 + np.asarray(rate, float))
+    rest = np.concatenate([np.cumsum(L[::-1])[::-1][1:], [0.0]])    # cost after each segment's end
     best = np.full(len(p), np.inf)
     for i in range(len(a)):
         if L[i] < 1e-12:
             continue
-        t = np.clip(((p - a[i]) @ seg[i]) / (L[i] * L[i]), 0.0, 1.0)
+        t = np.clip(((p - a[i]) @ seg[i]) / float(seg[i] @ seg[i]), 0.0, 1.0)
         q = a[i] + t[:, None] * seg[i]
         val = np.hypot(*(p - q).T) + (1.0 - t) * L[i] + rest[i]
         np.minimum(best, val, out=best)
@@ -639,6 +698,36 @@ def path_clearance(field: ClearanceField, poses: np.ndarray, length_m: float, wi
     return out
 
 
+#: lane samples per metre of arc are one per this [m] (the lane map's cell is 0.25-0.5 m)
+LANE_SAMPLE_M = 0.25
+
+
+def lane_kernel_args(lanes: LaneMap | None, wrong_way_cost: float, off_route_cost: float) -> tuple:
+    """The lane raster as ``_search`` reads it: (use, direction (N,), on_route (N,), grid (5,),
+    (wrong_way_cost, off_route_cost, WRONG_WAY_COS, sample spacing [m])); a dummy when unused."""
+    w = np.array([float(wrong_way_cost), float(off_route_cost), WRONG_WAY_COS, LANE_SAMPLE_M])
+    if lanes is None or (wrong_way_cost <= 0.0 and off_route_cost <= 0.0):
+        return (False, np.full(1, np.nan), np.zeros(1, np.uint8), np.array([0.0, 0.0, 1.0, 1.0, 1.0]), w)
+    d, r, lg = lanes.flat()
+    return (True, d, r, lg, w)
+
+
+def guide_lane_rates(guide: np.ndarray, lanes: LaneMap, wrong_way_cost: float, off_route_cost: float) -> np.ndarray:
+    """The mean lane term [per metre] of each segment of a guide polyline ``(K, 2)`` -> ``(K - 1,)``,
+    sampled every :data:`LANE_SAMPLE_M` with the segment's heading."""
+    g = np.asarray(guide, float).reshape(-1, 2)
+    out = np.zeros(max(len(g) - 1, 0))
+    for i, (a, b) in enumerate(zip(g[:-1], g[1:])):
+        L = float(np.hypot(*(b - a)))
+        if L < 1e-12:
+            continue
+        t = (np.arange(max(1, int(math.ceil(L / LANE_SAMPLE_M)))) + 0.5) / max(1, int(math.ceil(L / LANE_SAMPLE_M)))
+        pts = a + (b - a) * t[:, None]
+        out[i] = float(lanes.cost_at(pts, math.atan2(b[1] - a[1], b[0] - a[0]), wrong_way_cost,
+                                     off_route_cost).mean())
+    return out
+
+
 def exact_buckets(field: ClearanceField, obstacles: ShapeSet | None, bucket_m: float = 2.0) -> tuple:
     """The static obstacles' convex parts and discs in a bucket grid over the field, for ``_exact_clear``.
 
@@ -678,7 +767,8 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
                  goal: tuple[float, float] | tuple[float, float, float], length_m: float, width_m: float,
                  veh: VehicleConfig, cfg: HybridConfig, obstacles: ShapeSet | None = None,
                  margin_m: float | None = None, reverse: bool | None = None, goal_tolerance_m: float = 2.0,
-                 corridor=None, guide: np.ndarray | None = None, max_time_s: float | None = None) -> HybridPath:
+                 corridor=None, guide: np.ndarray | None = None, max_time_s: float | None = None,
+                 lanes: LaneMap | None = None, wrong_way_cost: float = 0.0, off_route_cost: float = 0.0) -> HybridPath:
     """A drivable path of the rectangle ``length_m x width_m`` from ``start`` (x, y, yaw) to ``goal``.
 
     ``goal`` (x, y): reached when the centre is within ``goal_tolerance_m``; (x, y, yaw): the
@@ -688,6 +778,9 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     field's grid, or ``(points (K, 2), max_distance_m)``; no pose leaves it. ``guide`` ``(K, 2)``: a
     polyline whose along-distance to its end (plus the distance to it) joins the heuristic.
     ``obstacles``: the field's static obstacles, for the exact clearance of the result.
+    ``lanes``: a lane map (any grid); each arc then pays
+    :func:`~sumo_acodwa.planning.lanes.lane_cost` of the car's heading (reverse arcs too) per
+    metre, weighted by ``wrong_way_cost`` and ``off_route_cost``; None: no lane term.
     Raises :class:`~sumo_acodwa.errors.NoPathError` when no path is found.
     """
     t0 = time.perf_counter()
@@ -726,7 +819,8 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     hspec, h = cost_to_go_grid(field, (gx, gy), 0.5 * width_m + margin, cfg.heuristic_cell_m,
                                goal_tolerance_m, mask)
     if guide is not None:
-        h = np.where(np.isfinite(h), np.maximum(h, guide_cost_to_go(hspec, guide)), h)
+        rate = guide_lane_rates(guide, lanes, wrong_way_cost, off_route_cost) if lanes is not None else None
+        h = np.where(np.isfinite(h), np.maximum(h, guide_cost_to_go(hspec, guide, rate)), h)
     hg = np.array([hspec.x0, hspec.y0, hspec.cell, hspec.nx, hspec.ny], float)
     rc = hspec.to_cell(np.array([sx, sy]))
     if not hspec.inside(rc) or not np.isfinite(h[rc[0], rc[1]]):
@@ -743,11 +837,12 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
                     cfg.analytic_every, cfg.analytic_near_m, 1.0 if rev else 0.0])
     lat_spec = GridSpec.covering(s.x0, s.y0, s.x0 + s.nx * s.cell, s.y0 + s.ny * s.cell, cfg.xy_cell_m)
     lat = np.array([lat_spec.x0, lat_spec.y0, lat_spec.cell, lat_spec.nx, lat_spec.ny, cfg.heading_bins], float)
+    lb = lane_kernel_args(lanes, wrong_way_cost, off_route_cost)
     status, end, expansions, nodes, parents, ctypes, clens = _search(
         flat, g, fpa, np.ascontiguousarray(fpr.boundary), mflat, use_mask, np.ascontiguousarray(h.reshape(-1)),
         hg, np.array([sx, sy, syaw]), np.array([gx, gy, gth]), has_heading, float(goal_tolerance_m),
         cfg.goal_heading_tol_rad, R, kappas, np.array([1.0, -1.0]), par, lat, cfg.max_expansions,
-        float(limit or 0.0), xb)
+        float(limit or 0.0), xb, lb)
     if status <= 0:
         why = "search space exhausted" if status == 0 else "expansion or time limit reached"
         raise NoPathError((sx, sy), (gx, gy), f"hybrid A* ({why} after {expansions} expansions, "

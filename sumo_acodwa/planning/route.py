@@ -22,6 +22,7 @@ from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.grid import (MOVES, ClearanceField, RouteGrid, path_length_cells, prune_line_of_sight,
                                        remove_loops)
 from sumo_acodwa.planning.hybrid_astar import hybrid_astar
+from sumo_acodwa.planning.lanes import LaneMap
 
 log = logging.getLogger(__name__)
 
@@ -129,14 +130,16 @@ def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[fl
 def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet, start_pose: tuple[float, float, float],
                    goal_xy: tuple[float, float], length_m: float, width_m: float, veh: VehicleConfig,
                    hcfg: HybridConfig, margin_m: float, corridor_m: float, goal_tolerance_m: float,
-                   reverse: bool = False, spacing_m: float = 0.5) -> Route:
+                   reverse: bool = False, spacing_m: float = 0.5, lanes: LaneMap | None = None,
+                   wrong_way_cost: float = 0.0, off_route_cost: float = 0.0) -> Route:
     """A route the car can follow: Hybrid A* for the ego's rectangle from its pose *and heading*.
 
     With a grid ``route`` (ACO or A*) the search stays within ``corridor_m`` of it and is guided
     by it, so the colony still chooses the gaps and the refinement only makes the way through
     them drivable (turning radius, footprint, ``margin_m``); without one it is the Hybrid A*
     global planner. The result ends within half the goal tolerance; its waypoints are the
-    path's centres about ``spacing_m`` apart, then the goal. Raises NoPathError.
+    path's centres about ``spacing_m`` apart, then the goal. ``lanes``, ``wrong_way_cost``,
+    ``off_route_cost``: the lane term of the arcs (:func:`hybrid_astar`). Raises NoPathError.
     """
     corridor = guide = None
     if route is not None:
@@ -144,7 +147,8 @@ def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet,
         corridor = (route.waypoints, corridor_m)
     path = hybrid_astar(field, start_pose, goal_xy, length_m, width_m, veh, hcfg, obstacles=static,
                         margin_m=margin_m, reverse=reverse, goal_tolerance_m=0.5 * goal_tolerance_m,
-                        corridor=corridor, guide=guide)
+                        corridor=corridor, guide=guide, lanes=lanes, wrong_way_cost=wrong_way_cost,
+                        off_route_cost=off_route_cost)
     p = path.poses
     step = np.hypot(*np.diff(p[:, :2], axis=0).T) if len(p) > 1 else np.zeros(0)
     s = np.concatenate([[0.0], np.cumsum(step)])

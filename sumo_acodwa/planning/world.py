@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from sumo_acodwa.geometry import DrivableArea, ShapeSet
+from sumo_acodwa.planning.lanes import LaneMap
 
 
 @dataclass(frozen=True)
@@ -49,6 +50,11 @@ class Snapshot:
     of a slower lane), and ``virtual`` holds rule obstacles (stop lines at red lights
     and before junctions where the ego must yield): standing, zero velocity, never
     counted as collisions.
+
+    ``lanes`` (optional): the lanes' travel directions and the ego's route edges
+    (:class:`~sumo_acodwa.planning.lanes.LaneMap`); the route planners then pay for
+    driving against a lane and off the route (``planner.wrong_way_cost``,
+    ``planner.off_route_cost``). None: free space, as in the paper.
     """
 
     time_s: float
@@ -61,6 +67,7 @@ class Snapshot:
     static_version: int = 0
     speed_limit_mps: float = math.inf
     virtual: ShapeSet = field(default_factory=ShapeSet.empty)
+    lanes: LaneMap | None = None
 
 
 @dataclass(frozen=True)

@@ -28,11 +28,12 @@ from sumo_acodwa.errors import EgoNotFoundError, GoalError, InputError, OutputEr
 from sumo_acodwa.metrics.plot import plot_run
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats, write_summary, write_text_atomic
 from sumo_acodwa.paramdoc import differences, documented_toml
-from sumo_acodwa.planning.controller import Controller
+from sumo_acodwa.planning.controller import Controller, planning_bbox
+from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.scenario.files import Scenario, read_scenario
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.rules import Rules
-from sumo_acodwa.sim.scene import Scene, drivable_area, exact_clearance, read_net
+from sumo_acodwa.sim.scene import Scene, drivable_area, exact_clearance, lane_map, read_net
 
 log = logging.getLogger(__name__)
 
@@ -231,6 +232,20 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
     return res
 
 
+def run_lane_map(net: Any, route_edges: list[str], area: Any, plan_box: tuple[float, float, float, float] | None,
+                 start: tuple[float, float], goal: tuple[float, float], cfg: Config) -> LaneMap | None:
+    """The lane map of the run's planning box (the controller's: ``plan_box``, else the area's bounds cut
+    to start and goal plus ``map.area_margin_m``), grown by a metre; None when both lane costs are 0."""
+    if cfg.planner.wrong_way_cost <= 0.0 and cfg.planner.off_route_cost <= 0.0:
+        return None
+    x0, y0, x1, y1 = plan_box or planning_bbox(area.bounds(), start, goal, cfg.map.area_margin_m)
+    t0 = time.perf_counter()
+    lanes = lane_map(net, route_edges, (x0 - 1.0, y0 - 1.0, x1 + 1.0, y1 + 1.0))
+    log.info("lane map %d x %d cells (%.0f%% on lanes) in %.2f s", lanes.spec.nx, lanes.spec.ny,
+             100.0 * float(lanes.lane.mean()), time.perf_counter() - t0)
+    return lanes
+
+
 def _remove(files: list[Path], folders: list[Path]) -> None:
     """Remove what a refused run created: its files, then its folders if empty (deepest first)."""
     for f in files:
@@ -272,6 +287,7 @@ def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path)
     sx, sy, syaw = start_pose(scn, scene)
     if not bool(area.contains(np.array([[sx, sy]]))[0]):
         raise GoalError(f"start ({sx:.2f}, {sy:.2f}) of {opts.ego_id!r} is off the drivable area")
+    scene.lanes = run_lane_map(net, route_edges, area, plan_box, (sx, sy), goal, cfg)
     v = float(conn.vehicle.getSpeed(opts.ego_id))
     w = acc = 0.0
     scene.place(sx, sy, syaw, v)

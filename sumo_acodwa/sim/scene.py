@@ -39,6 +39,8 @@ from shapely.geometry.base import BaseGeometry
 from sumo_acodwa.drivable import DEFAULT_CLOSING_M, lane_polygon
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
 from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+from sumo_acodwa.planning.grid import GridSpec
+from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
 from sumo_acodwa.sim.backend import Backend
 
@@ -188,6 +190,40 @@ def drivable_area(net_path: str | Path, net=None, route_edges=None, margin_m: fl
     return area
 
 
+#: cell of the lane map SUMO runs plan with [m]: half the default route cell, so the route grid's
+#: centres (0.5 m) each read the lane their centre lies on, and the Hybrid A* sees lane boundaries to 0.25 m
+DEFAULT_LANE_CELL_M = 0.25
+
+
+def lane_map(net, route_edges, bbox: tuple[float, float, float, float] | GridSpec,
+             cell_m: float = DEFAULT_LANE_CELL_M) -> LaneMap:
+    """The lanes' travel directions over ``bbox`` (xmin, ymin, xmax, ymax) [m] at ``cell_m``, or over a
+    given :class:`GridSpec`: every passenger lane of a normal edge of ``net`` (sumolib) that reaches the
+    box, the lanes of ``route_edges`` (edge ids; internal ones ignored) flagged as the route's.
+
+    Internal lanes are not drawn: junctions are cells without a direction (no lane term there).
+    """
+    spec = bbox if isinstance(bbox, GridSpec) else GridSpec.covering(*bbox, cell_m)
+    x0, y0 = spec.x0, spec.y0
+    x1, y1 = x0 + spec.nx * spec.cell, y0 + spec.ny * spec.cell
+    route = {e for e in (route_edges or ()) if not e.startswith(":")}
+    lanes = []
+    for e in net.getEdges(withInternal=False):
+        if e.getFunction() != "":
+            continue
+        on = e.getID() in route
+        for ln in e.getLanes():
+            if not ln.allows("passenger"):
+                continue
+            pts = np.asarray(ln.getShape(), float)[:, :2]
+            hw = 0.5 * float(ln.getWidth())
+            lo, hi = pts.min(axis=0) - hw, pts.max(axis=0) + hw
+            if hi[0] < x0 or hi[1] < y0 or lo[0] > x1 or lo[1] > y1 or len(pts) < 2:
+                continue
+            lanes.append((pts, 2.0 * hw, on))
+    return LaneMap.from_lanes(lanes, spec)
+
+
 def on_road_share(area: DrivableArea, rect: Rect) -> float:
     """Share [-] of a rectangle's footprint on the drivable area (from a grid of sample points)."""
     nu, nv = _FOOTPRINT_SAMPLES
@@ -214,6 +250,7 @@ class Scene:
         self.off_road_stopped: set[str] = set()  # stopped vehicles beside the road: not obstacles
         self.static_version = 0
         self._static_cache: ShapeSet | None = None
+        self.lanes: LaneMap | None = None   # the run's lane map, passed into every snapshot
         self.fixed = self._read_pois_polygons()
         for vid in self.c.vehicle.getIDList():
             if vid != ego_id and self.c.vehicle.getStopState(vid) & 1:
@@ -308,12 +345,15 @@ class Scene:
         return front_to_centre(fx, fy, ang, self.length)
 
     def snapshot(self, time_s: float, v: float, w: float, accel: float, goal: tuple[float, float],
-                 dt: float, speed_limit_mps: float = math.inf, virtual: ShapeSet | None = None) -> Snapshot:
-        """The world now; ``speed_limit_mps`` and ``virtual`` pass the traffic rules' output through."""
+                 dt: float, speed_limit_mps: float = math.inf, virtual: ShapeSet | None = None,
+                 lanes: LaneMap | None = None) -> Snapshot:
+        """The world now; ``speed_limit_mps`` and ``virtual`` pass the traffic rules' output through,
+        ``lanes`` a lane map (default the scene's ``lanes``, :func:`lane_map`)."""
         x, y, yaw = self.ego_pose()
         ego = EgoState(x, y, yaw, v, w, accel, self.length, self.width)
         return Snapshot(time_s, ego, self.static(), self.moving(), self.area, goal, dt, self.static_version,
-                        speed_limit_mps, virtual if virtual is not None else ShapeSet.empty())
+                        speed_limit_mps, virtual if virtual is not None else ShapeSet.empty(),
+                        lanes if lanes is not None else self.lanes)
 
     # -- writing -------------------------------------------------------------
     def place(self, x: float, y: float, yaw: float, v: float) -> None:
