@@ -1,24 +1,42 @@
-"""Ant colony global route on the route grid (paper eqs 1-3, Table 2).
+"""Ant colony global route on the route grid's costmap (paper eqs 1-3, Table 2).
 
-Dorigo's ant system on the 8-connected raster, as the paper uses it:
+Dorigo's ant system on the 8-connected raster, as the paper uses it, read on the
+graded costmap (:meth:`RouteGrid.move_costs`: ``c_ij``, the move's length times
+1 + the mean cost of its two cells; the move length ``D_ij`` where there is no cost):
 
 - eq 1: an ant at cell i moves to an unvisited allowed neighbour j with
-  probability proportional to ``tau_ij^alpha * eta_ij^beta`` (sampled with the
-  Gumbel-max trick, which draws exactly from that distribution, for all ants
-  at once);
-- eq 2: ``eta_j = 1 / (distance from j to the goal + 0.5 cell)`` (the project's
-  reading, ``aco.heuristic = "goal-distance"``) or the literal ``1 / D_ij``
-  (``"edge-length"``);
-- eq 3: ant-quantity deposit ``Q / D_ij`` on every edge of every ant that
-  reached the goal (the paper's AQS), or ant-cycle ``Q / L_k``; evaporation
-  ``tau <- (1 - rho) tau + sum(delta)``; optional MAX-MIN bounds.
+  probability proportional to ``tau_ij^alpha * eta_ij^beta`` (roulette wheel,
+  an exact draw from that distribution);
+- eq 2: ``eta_ij = 1 / ((distance from j to the goal + 0.5 cell) * c_ij / D_ij)``,
+  the goal-distance heuristic (the project's reading, ``aco.heuristic =
+  "goal-distance"``) penalised by the move's cost factor, or the literal
+  ``1 / c_ij`` (``"edge-length"``); without costs these are the plain
+  ``1 / (d_goal + 0.5)`` and ``1 / D_ij``;
+- eq 3: ant-quantity deposit ``Q / c_ij`` on every edge of every ant that
+  reached the goal (the paper's AQS), or ant-cycle ``Q / L_k`` with ``L_k`` the
+  cost of the ant's walk; evaporation ``tau <- (1 - rho) tau + sum(delta)``;
+  optional MAX-MIN bounds. Costs enter the deposit in metres (cells x cell size).
 
 Ants that reach a dead end step back along their own path (the dead cell stays
-visited, so forbidden to that ant) instead of dying. All ants of an iteration
-step together (vectorised over ants). Each iteration's best walks are
-shortcut by :func:`~sumo_acodwa.planning.grid.remove_loops`; the result is the
-shortest path found, its length, the best length per iteration and the
-iteration at which the best was first found.
+visited, so forbidden to that ant) instead of dying. An iteration ends when its
+walks reach ``straggler_factor`` x the steps (forward or back) of its first
+arrival; later arrivals are dropped. Each iteration's ``refine_top`` cheapest
+walks are shortcut by :func:`~sumo_acodwa.planning.grid.remove_loops`, the best
+distinct ones by :func:`~sumo_acodwa.planning.grid.taut_path` at the end; walks
+are compared by :meth:`RouteGrid.path_cost` (their length without costs). The
+result is the cheapest path found, its length and cost, the best cost per
+iteration, the iteration at which the best was first found, and the final
+pheromone (a replan can pass it back as ``tau_init`` to start from what this
+colony learnt).
+
+The whole colony is one compiled call (numba, cached on disk): the ants of an
+iteration walk one after another on its fixed pheromone, in passes to a growing
+step cap, which gives the walks of stepping them all together and stopping at
+the straggler limit (an ant that could no longer arrive in time is left where
+it is). The uniforms come from one seed per iteration drawn from the
+``numpy.random.Generator`` passed in: one seed, one route. The trail is kept as
+a scale times an array, so evaporation is one multiplication and eq 1's weights
+change only on the edges a deposit touched.
 """
 
 from __future__ import annotations
@@ -29,27 +47,35 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_acodwa.config import ACOConfig
-from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.planning.astar import reachable
-from sumo_acodwa.planning.grid import (MOVE_LEN, MOVES, RouteGrid, move_index, path_length_cells, remove_loops,
+from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, path_length_cells,
                                        taut_path)
+from sumo_acodwa.planning.jit import kernel
 
 
 @dataclass(frozen=True)
 class ACOResult:
-    """Outcome of one colony run. Lengths in cells of the route grid."""
+    """Outcome of one colony run. Lengths and costs in cells of the route grid."""
 
     path: np.ndarray                 # (N, 2) row, col; start to goal
     length_cells: float
-    best_per_iteration: np.ndarray   # (K,) best length so far after each iteration (inf before any)
-    iteration_best: np.ndarray       # (K,) best length found in that iteration (inf if none arrived)
+    best_per_iteration: np.ndarray   # (K,) best cost so far after each iteration (inf before any)
+    iteration_best: np.ndarray       # (K,) best cost found in that iteration (inf if none arrived)
     best_iteration: int              # 1-based iteration at which the final best was first found
-    arrived_per_iteration: np.ndarray  # (K,) ants that reached the goal
+    arrived_per_iteration: np.ndarray  # (K,) ants that reached the goal (and were not stragglers)
+    cost_cells: float = math.nan     # RouteGrid.path_cost of the path (its length without costs)
+    tau: np.ndarray | None = None    # (ny, nx, 8) the pheromone after the last iteration
 
 
 def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cfg: ACOConfig,
-              rng: np.random.Generator, refine_top: int = 2) -> ACOResult:
-    """Run the colony from ``start`` to ``goal`` (row, col cells); raise NoPathError if unreachable."""
+              rng: np.random.Generator, refine_top: int = 2, tau_init: np.ndarray | None = None) -> ACOResult:
+    """Run the colony from ``start`` to ``goal`` (row, col cells); raise NoPathError if unreachable.
+
+    ``tau_init`` ``(ny, nx, 8)``: the starting pheromone (e.g. a previous run's
+    ``ACOResult.tau`` on the same grid, to warm-start a replan); default: ``cfg.tau0``
+    everywhere (auto: one colony's deposit on an edge).
+    """
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))
     if not reachable(grid, start, goal):
@@ -57,7 +83,9 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
                           "the goal is not reachable on the inflated raster")
     ny, nx = grid.blocked.shape
     N = ny * nx
-    table = grid.neighbour_table().reshape(N, 8)
+    move_costs = grid.move_costs()
+    mc = np.ascontiguousarray(move_costs.reshape(N, 8))
+    table = np.isfinite(mc)
     flat = np.arange(N)
     rows, cols = flat // nx, flat % nx
     nbr = (rows[:, None] + MOVES[None, :, 0]) * nx + (cols[:, None] + MOVES[None, :, 1])
@@ -65,124 +93,324 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     s_idx = start[0] * nx + start[1]
     g_idx = goal[0] * nx + goal[1]
     cell_m = grid.spec.cell
+    mc_safe = np.where(table, mc, 1.0)
 
+    # eta^beta once per run (eq 2), normalised to 1 per cell: the draw only needs ratios
     if cfg.heuristic == "goal-distance":
         d_goal = np.hypot(rows - goal[0], cols - goal[1])
-        log_eta_cell = -np.log(d_goal + 0.5)
-        log_eta = log_eta_cell[nbr]                       # (N, 8) by target cell
+        log_eta = -np.log(d_goal[nbr] + 0.5) - np.log(mc_safe / MOVE_LEN)
     else:
-        log_eta = np.broadcast_to(-np.log(MOVE_LEN * cell_m), (N, 8)).copy()
-    log_eta = np.where(table, log_eta, -np.inf)
+        log_eta = -np.log(mc_safe * cell_m)
+    b = np.where(table, cfg.beta * log_eta, -np.inf)
+    top = b.max(axis=1, keepdims=True)
+    eta_b = np.where(table, np.exp(b - np.where(np.isfinite(top), top, 0.0)), 0.0)
 
     # an initial trail the size of one colony's deposit on an edge: with tau0 = 1 the
     # first iteration's walks swamp it and the colony stagnates (docs/algorithm.md)
     tau0 = float(cfg.tau0) if cfg.tau0 > 0 else cfg.ants * cfg.q / grid.spec.cell
-    tau = np.full((N, 8), tau0)
+    if tau_init is None:
+        tau = np.full((N, 8), tau0)
+    else:
+        tau = np.array(tau_init, np.float64)
+        if tau.size != N * 8 or not np.all(tau > 0):
+            raise InputError(f"tau_init needs {ny} x {nx} x 8 positive values, got shape {tau.shape}")
+        tau = tau.reshape(N, 8)
     M = int(cfg.ants)
     free_cells = int((~grid.blocked).sum())
     max_steps = int(cfg.max_walk_factor * 10 * math.sqrt(max(free_cells, 1))) + 4 * (ny + nx)
-    edge_len_m = MOVE_LEN * cell_m
 
-    best_len = math.inf
-    pool: list[tuple[float, int, np.ndarray]] = []   # best distinct walks: (length, iteration, path)
+    K, R = int(cfg.iterations), max(0, int(refine_top))
+    stack = np.zeros((M, max_steps + 2), np.int32)    # each ant's walk, cells
+    moves = np.zeros((M, max_steps + 2), np.int8)     # the move into each of those cells
+    cand = np.zeros((K * R, max_steps + 2), np.int32)  # each iteration's cheapest walks, loops removed
+    cand_len = np.zeros(K * R, np.int64)
+    cand_cost = np.full(K * R, np.inf)
+    curve = np.full(K, math.inf)
+    it_best = np.full(K, math.inf)
+    arrived_count = np.zeros(K, np.int64)
+    legal = (table * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)   # bit k: move k allowed
+    offset = (MOVES[:, 0] * nx + MOVES[:, 1]).astype(np.int64)            # move k: cell index + offset[k]
+    seeds = rng.integers(0, 2**63 - 1, size=K)                            # one per iteration's walks
+    scale = _colony(tau, eta_b, mc, legal, offset, nx, s_idx, g_idx, M, max_steps, seeds,
+                    float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
+                    float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
+                    stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count)
+    tau *= scale
+
+    # the best distinct walks: (cost, iteration, path)
+    pool: list[tuple[float, int, np.ndarray]] = []
     pool_size = 8
-    curve = np.full(cfg.iterations, math.inf)
-    it_best = np.full(cfg.iterations, math.inf)
-    arrived_count = np.zeros(cfg.iterations, int)
-    tau_bounds: tuple[float, float] | None = None
-
-    vis_flat_len = M * N
-    for it in range(cfg.iterations):
-        # eq 1 in log space, for every edge at once (tau is fixed within an iteration)
-        W = cfg.alpha * np.log(tau) + cfg.beta * log_eta
-        pos = np.full(M, s_idx)
-        visited = np.zeros(vis_flat_len, bool)            # (M, N) flattened
-        visited[np.arange(M) * N + s_idx] = True
-        stack = np.zeros((M, max_steps + 2), np.int64)
-        stack[:, 0] = s_idx
-        depth = np.ones(M, np.int64)                    # cells on the stack
-        active = np.ones(M, bool)
-        arrived = np.zeros(M, bool)
-        first_step = None
-        a = np.arange(M)
-        for step in range(max_steps):
-            p = pos[a]
-            cand = nbr[p]                                 # (A, 8)
-            ok = table[p] & ~visited[(a * N)[:, None] + cand]
-            # Gumbel-max: an exact draw from p ~ tau^alpha eta^beta over the allowed moves
-            k = np.argmax(np.where(ok, W[p] - np.log(-np.log(rng.random(ok.shape))), -np.inf), axis=1)
-            has = ok[np.arange(len(a)), k]
-            mv = a[has]
-            nxt = cand[has, k[has]]
-            pos[mv] = nxt
-            visited[mv * N + nxt] = True
-            stack[mv, depth[mv]] = nxt
-            depth[mv] += 1
-            # dead end: step back; the dead cell stays visited
-            bt = a[~has]
-            if len(bt):
-                depth[bt] -= 1
-                dead = depth[bt] <= 0
-                active[bt[dead]] = False
-                alive_bt = bt[~dead]
-                pos[alive_bt] = stack[alive_bt, depth[alive_bt] - 1]
-            hit = mv[nxt == g_idx]
-            if len(hit) or len(bt):
-                arrived[hit] = True
-                active[hit] = False
-                a = np.flatnonzero(active)
-                if len(a) == 0:
-                    break
-                if first_step is None and len(hit):
-                    first_step = step + 1
-            if first_step is not None and step + 1 >= cfg.straggler_factor * first_step:
-                break  # stragglers: walks this much longer than the first arrival are abandoned
-        arrived_count[it] = int(arrived.sum())
-
-        # pheromone: evaporation, then the deposit of every arrived ant (eq 3)
-        tau *= (1.0 - cfg.rho)
-        win = np.flatnonzero(arrived)
-        if len(win):
-            st = stack[win]
-            dep = depth[win]
-            used = np.arange(st.shape[1] - 1)[None, :] < (dep - 1)[:, None]   # edges of each walk
-            src = st[:, :-1][used]
-            dst = st[:, 1:][used]
-            kmove = move_index(dst // nx - src // nx, dst % nx - src % nx)
-            seg = edge_len_m[kmove]
-            owner = np.broadcast_to(np.arange(len(win))[:, None], used.shape)[used]
-            lens_m = np.bincount(owner, weights=seg, minlength=len(win))
-            amount = cfg.q / seg if cfg.deposit == "ant-quantity" else cfg.q / lens_m[owner]
-            np.add.at(tau, (src, kmove), amount)
-            # best of this iteration, after shortcutting its best walks
-            for j in np.argsort(lens_m, kind="stable")[:refine_top]:
-                cells = st[j, : dep[j]]
-                path = remove_loops(np.stack([cells // nx, cells % nx], -1), grid)
-                L = path_length_cells(path)
-                it_best[it] = min(it_best[it], L)
-                _pool_add(pool, L, path, it + 1, pool_size)
-                if L < best_len - 1e-9:
-                    best_len = L
-        if cfg.mmas and math.isfinite(best_len):
-            tmax = cfg.q / (cfg.rho * max(best_len * cell_m, 1e-9)) if cfg.rho > 0 else float(cfg.q)
-            tau_bounds = (tmax / cfg.mmas_ratio, tmax)
-            np.clip(tau, *tau_bounds, out=tau)
-        np.maximum(tau, 1e-300, out=tau)
-        curve[it] = best_len
-
+    for c in np.argsort(cand_cost, kind="stable"):
+        if not math.isfinite(cand_cost[c]) or len(pool) >= pool_size:
+            break
+        cells = cand[c, : cand_len[c]].astype(np.int64)
+        path = np.stack([cells // nx, cells % nx], -1)
+        _pool_add(pool, grid.path_cost(path), path, int(c // R) + 1, pool_size)
     if not pool:
         raise NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)),
                           f"no ant reached the goal in {cfg.iterations} iterations")
-    # local search on the best distinct walks; the shortest result is the route
-    best = min(((path_length_cells(t), it, t) for _, it, p in pool for t in [taut_path(p, grid)]),
+    # local search on the best distinct walks; the cheapest result is the route
+    best = min(((grid.path_cost(t), it, t) for _, it, p in pool for t in [taut_path(p, grid, move_costs)]),
                key=lambda x: (x[0], x[1]))
-    return ACOResult(best[2], float(best[0]), curve, it_best, int(best[1]), arrived_count)
+    return ACOResult(best[2], path_length_cells(best[2]), curve, it_best, int(best[1]), arrived_count,
+                     float(best[0]), tau.reshape(ny, nx, 8))
 
 
-def _pool_add(pool: list, length: float, path: np.ndarray, it: int, size: int) -> None:
-    for L, _, p in pool:
-        if abs(L - length) < 1e-9 and len(p) == len(path) and np.array_equal(p, path):
+def _pool_add(pool: list, cost: float, path: np.ndarray, it: int, size: int) -> None:
+    for C, _, p in pool:
+        if abs(C - cost) < 1e-9 and len(p) == len(path) and np.array_equal(p, path):
             return
-    pool.append((length, it, path))
+    pool.append((cost, it, path))
     pool.sort(key=lambda x: (x[0], x[1]))
     del pool[size:]
+
+
+@kernel
+def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, alpha, rho, q, cell_m,
+            per_edge, straggler, mmas, mmas_ratio, stack, moves, cand, cand_len, cand_cost, curve, it_best,
+            arrived_count):
+    """All iterations of the colony (eqs 1-3) on the pheromone ``tau (N, 8)`` (updated in place,
+    up to the returned scale: the trail is ``scale * tau``).
+
+    Each iteration's ``R = len(cand) / len(seeds)`` cheapest arrived walks, loops removed,
+    go to ``cand`` (cells), ``cand_len`` and ``cand_cost`` (RouteGrid.path_cost [cells]);
+    ``curve``, ``it_best`` and ``arrived_count`` per iteration as in ACOResult.
+
+    ``tau_true = scale * tau``: evaporation is one multiplication of the scale, and eq 1's
+    weights ``tau^alpha eta^beta`` change only on the edges a deposit touched (the common
+    factor ``scale^alpha`` cancels in the draw); tau is rescaled before it could overflow,
+    and under MAX-MIN every iteration (its bounds clip the true trail).
+    """
+    n_cells = tau.shape[0]
+    K = len(seeds)
+    R = len(cand) // K
+    depth = np.zeros(n_ants, np.int64)
+    visited = np.zeros((n_ants, (n_cells + 63) // 64), np.uint64)   # one bit per cell and ant
+    last = np.full(n_cells, -1, np.int64)
+    walk_cost = np.zeros(n_ants)
+    to_goal = _moves_to_goal(legal, offset, g, max_steps + 1)
+    w = np.empty((n_cells, 8))
+    _weights(tau, eta_b, alpha, w)
+    scale = 1.0
+    best = np.inf
+    for it in range(K):
+        arrived = _walk_colony(w, eta_b, legal, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
+                               stack, moves, depth, visited)
+        n_arr = 0
+        for a in range(n_ants):
+            n_arr += arrived[a]
+        arrived_count[it] = n_arr
+        # pheromone: evaporation, then the deposit of every arrived ant (eq 3)
+        scale *= 1.0 - rho
+        full = scale < 1e-6 or mmas
+        if full:
+            for i in range(n_cells):
+                for k in range(8):
+                    tau[i, k] *= scale
+            scale = 1.0
+        _deposit(tau, w, eta_b, alpha, mc, stack, moves, depth, arrived, q / scale, cell_m, per_edge, walk_cost)
+        # this iteration's R cheapest walks (the first on a tie), loops removed
+        for r in range(R):
+            j = -1
+            for a in range(n_ants):
+                if arrived[a] and (j < 0 or walk_cost[a] < walk_cost[j]):
+                    j = a
+            if j < 0:
+                break
+            arrived[j] = False
+            path = _remove_loops_flat(stack[j, :depth[j]].astype(np.int64), mc, nx, last)
+            c = 0.0
+            for i in range(1, len(path)):
+                a0, b0 = path[i - 1], path[i]
+                c += mc[a0, _MOVE_TABLE[b0 // nx - a0 // nx + 1, b0 % nx - a0 % nx + 1]]
+            m = it * R + r
+            cand[m, :len(path)] = path
+            cand_len[m] = len(path)
+            cand_cost[m] = c
+            it_best[it] = min(it_best[it], c)
+            best = min(best, c)
+        if full:
+            if mmas and best < np.inf:
+                tmax = q / (rho * max(best * cell_m, 1e-9)) if rho > 0 else q
+                tmin = tmax / mmas_ratio
+                for i in range(n_cells):
+                    for k in range(8):
+                        tau[i, k] = min(max(tau[i, k], tmin), tmax)
+            for i in range(n_cells):
+                for k in range(8):
+                    tau[i, k] = max(tau[i, k], 1e-300)
+            _weights(tau, eta_b, alpha, w)
+        curve[it] = best
+    return scale
+
+
+@kernel
+def _moves_to_goal(legal: np.ndarray, offset: np.ndarray, g: int, unreachable: int) -> np.ndarray:
+    """Fewest legal moves from each cell to g (breadth-first; moves are symmetric), ``unreachable`` where none."""
+    n = len(legal)
+    dist = np.full(n, unreachable, np.int64)
+    queue = np.empty(n, np.int64)
+    dist[g] = 0
+    queue[0] = g
+    head, tail = 0, 1
+    while head < tail:
+        c = queue[head]
+        head += 1
+        m = legal[c]
+        for k in range(8):
+            if (m >> k) & 1:
+                j = c + offset[k]
+                if dist[j] == unreachable:
+                    dist[j] = dist[c] + 1
+                    queue[tail] = j
+                    tail += 1
+    return dist
+
+
+@kernel
+def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) -> None:
+    """``out = tau^alpha * eta^beta`` (0 for illegal moves)."""
+    n, m = tau.shape
+    for i in range(n):
+        for k in range(m):
+            e = eta_b[i, k]
+            if e == 0.0:
+                out[i, k] = 0.0
+            elif alpha == 2.0:
+                out[i, k] = tau[i, k] * tau[i, k] * e
+            elif alpha == 1.0:
+                out[i, k] = tau[i, k] * e
+            else:
+                out[i, k] = tau[i, k] ** alpha * e
+
+
+@kernel
+def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g: int,
+                 n_ants: int, max_steps: int, straggler: float, to_goal: np.ndarray, seed: int,
+                 stack: np.ndarray, moves: np.ndarray, depth: np.ndarray, visited: np.ndarray) -> np.ndarray:
+    """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
+
+    ``w (N, 8)``: the move weights, ``eta_b (N, 8)``: their heuristic part; ``legal (N,)``:
+    bit k set where move k is allowed; ``offset (8,)``: move k goes from cell i to i + offset[k];
+    ``visited (ants, N / 64)``: one bit per cell and ant (cleared here). The iteration stops when ``straggler`` x the steps
+    (forward or back) of its first arrival have been walked: the walks of stepping
+    all ants together, computed ant by ant (each ant's cells stay in cache) in passes
+    to a growing step cap, starting from the fewest moves to the goal, so that no ant
+    walks past the stop. ``to_goal (N,)``: the fewest moves from each cell to g; an ant
+    that could no longer arrive before the stop (steps so far + its cell's fewest moves)
+    is left where it is: it could not have counted.
+    """
+    np.random.seed(seed)
+    visited[:] = 0
+    one = np.uint64(1)
+    taken = np.zeros(n_ants, np.int64)     # steps walked
+    state = np.zeros(n_ants, np.int64)     # 0 walking, 1 arrived, 2 dead, 3 too far to arrive in time
+    pos = np.full(n_ants, s)
+    for a in range(n_ants):
+        visited[a, s >> 6] |= one << np.uint64(s & 63)
+        stack[a, 0] = s
+        depth[a] = 1
+    first = -1
+    bound = max_steps                      # the last step an arrival may take (known once one arrived)
+    cap = max(1, min(to_goal[s], max_steps))
+    wk = np.empty(8)
+    while True:
+        for a in range(n_ants):
+            if state[a] != 0:
+                continue
+            p = pos[a]
+            d = depth[a]
+            t = taken[a]
+            while t < cap:
+                if t + to_goal[p] > bound:    # hopeless: cannot arrive before the stop
+                    state[a] = 3
+                    break
+                t += 1
+                total = 0.0
+                n_ok = 0
+                m = legal[p]
+                for k in range(8):
+                    wk[k] = -1.0
+                    if (m >> k) & 1:
+                        j = p + offset[k]
+                        if not (visited[a, j >> 6] >> np.uint64(j & 63)) & one:
+                            wk[k] = w[p, k]
+                            total += wk[k]
+                            n_ok += 1
+                if n_ok == 0:      # dead end: step back; the dead cell stays visited
+                    d -= 1
+                    if d <= 0:
+                        state[a] = 2
+                        break
+                    p = stack[a, d - 1]
+                    continue
+                if not (0.0 < total < np.inf):
+                    # every trail here at its floor (tau^alpha underflowed): the heuristic alone;
+                    # a trail that overflowed: among those, uniformly; nothing left: uniformly
+                    under = total == 0.0
+                    total = 0.0
+                    for k in range(8):
+                        if wk[k] >= 0.0:
+                            wk[k] = eta_b[p, k] if under else (1.0 if wk[k] == np.inf else 0.0)
+                            total += wk[k]
+                    if not total > 0.0:
+                        for k in range(8):
+                            if wk[k] >= 0.0:
+                                wk[k] = 1.0
+                                total += 1.0
+                u = np.random.random() * total
+                pick = -1
+                for k in range(8):
+                    if wk[k] > 0.0:
+                        pick = k
+                        u -= wk[k]
+                        if u < 0.0:
+                            break
+                p += offset[pick]
+                visited[a, p >> 6] |= one << np.uint64(p & 63)
+                stack[a, d] = p
+                moves[a, d] = pick
+                d += 1
+                if p == g:
+                    state[a] = 1
+                    if first < 0 or t < first:
+                        first = t
+                        bound = min(max_steps, int(math.ceil(straggler * first)))
+                    break
+            pos[a] = p
+            depth[a] = d
+            taken[a] = t
+        if cap >= max_steps:
+            break
+        if first > 0:     # the stop: step counts below straggler x first
+            stop = min(max_steps, int(math.ceil(straggler * first)))
+            if stop <= cap:
+                break
+            cap = stop
+        else:
+            cap = min(max_steps, cap + max(1, cap // 4))
+    arrived = np.zeros(n_ants, np.bool_)
+    for a in range(n_ants):
+        arrived[a] = state[a] == 1 and taken[a] - 1 < straggler * first
+    return arrived
+
+
+@kernel
+def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc: np.ndarray, stack: np.ndarray,
+             moves: np.ndarray, depth: np.ndarray, arrived: np.ndarray, q: float, cell_m: float, per_edge: bool,
+             walk_cost: np.ndarray) -> None:
+    """eq 3: every arrived ant's deposit on its edges, ``Q / c_ij`` (ant-quantity) or ``Q / L_k``
+    (ant-cycle), costs in metres, and the new weights ``w = tau^alpha eta^beta`` of those edges;
+    ``walk_cost[a]``: the cost of ant a's walk [cells]."""
+    for a in range(len(arrived)):
+        if not arrived[a]:
+            continue
+        total = 0.0
+        for i in range(1, depth[a]):
+            total += mc[stack[a, i - 1], moves[a, i]]
+        walk_cost[a] = total
+        for i in range(1, depth[a]):
+            src, k = stack[a, i - 1], moves[a, i]
+            tau[src, k] += q / (mc[src, k] * cell_m) if per_edge else q / (total * cell_m)
+            t = tau[src, k]
+            w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]

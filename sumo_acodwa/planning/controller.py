@@ -161,8 +161,10 @@ class Controller:
             self._bbox = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
         self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self._bbox, self._field_cache)
         pl = self.cfg.planner
+        # on a road with lanes, the road edge costs only within the distance threshold of the car's side
+        edge_comfort = None if snap.lanes is None else 0.5 * self._veh.width_m + self.cfg.dwa.dist_threshold_m
         self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m, self.comfort_m, m.cost_scale,
-                                         snap.lanes, pl.wrong_way_cost, pl.off_route_cost)
+                                         snap.lanes, pl.wrong_way_cost, pl.off_route_cost, edge_comfort)
         self._static_version = snap.static_version
 
     def _plan(self, snap: Snapshot, reverse: bool = False) -> None:
@@ -200,16 +202,28 @@ class Controller:
         c_now = float(dwa.exact_static_clearance(self.field, near, np.array([pose]), ego.length, ego.width)[0])
         # a car already closer than the margin (creeping) may keep what it has
         margin = min(cfg.map.min_clearance_m, max(0.0, c_now - 0.02))
-        args = (self.field, snap.static, pose, snap.goal, ego.length, ego.width, veh, cfg.hybrid, margin,
-                cfg.planner.refine_corridor_m, cfg.planner.goal_tolerance_m, reverse)
-        lanes = dict(lanes=snap.lanes, wrong_way_cost=cfg.planner.wrong_way_cost,
-                     off_route_cost=cfg.planner.off_route_cost)
-        if grid_route is not None:
-            try:
-                return drivable_route(grid_route, *args, **lanes)
-            except NoPathError as exc:
-                log.info("no drivable path in the grid route's corridor (%s); Hybrid A* unbounded", exc)
-        return drivable_route(None, *args, **lanes)
+        hcfg = cfg.hybrid
+        if snap.lanes is not None:
+            # on a road with lanes the clearance cost ends at the distance threshold: a car centred in
+            # a 3.2 m lane (0.7 m to the edge) is not pushed onto the centre line
+            from dataclasses import replace
+            hcfg = replace(hcfg, clearance_reach_m=min(hcfg.clearance_reach_m,
+                                                       max(cfg.dwa.dist_threshold_m - margin, 0.0)))
+
+        def plan(route: Route | None, corridor_m: float) -> Route:
+            return drivable_route(route, self.field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
+                                  hcfg, margin, corridor_m, cfg.planner.goal_tolerance_m, reverse,
+                                  lanes=snap.lanes, wrong_way_cost=cfg.planner.wrong_way_cost,
+                                  off_route_cost=cfg.planner.off_route_cost)
+
+        if grid_route is None:
+            return plan(None, math.inf)
+        try:
+            return plan(grid_route, cfg.planner.refine_corridor_m)
+        except NoPathError as exc:
+            log.info("no drivable path in the grid route's corridor (%s); Hybrid A* guided by it", exc)
+        # the corridor may cut off the only way to line up with a gap: unbounded, still guided
+        return plan(grid_route, math.inf)
 
     def _replan(self, snap: Snapshot) -> bool:
         """Plan again from where the ego is; keep the old route when no route is found from
