@@ -360,7 +360,8 @@ def test_own_scenario_walkthrough(tmp_path):
     subprocess.run(cmd, cwd=tmp_path, check=True, capture_output=True, timeout=60)
     r = cli("preview", "myroad/myroad.sumocfg", "--out", "myroad/preview.png", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.startswith("wrote myroad/preview.png: myroad has 3 stopped or parked vehicles, 1 POIs and "
+    assert r.stdout.startswith("wrote myroad/preview.png: myroad has 2 stopped or parked vehicles, 1 POIs and "
                                "1 polygons as obstacles; the ego starts at (5.00, -3.50) heading 90.0 deg"), r.stdout
-    assert "an A* route of 107.2 m passes" in r.stdout
-    assert "1 of the stopped/parked vehicles stand off the road (parked_2)" in r.stdout
+    assert "an A* route of 107.3 m passes" in r.stdout
+    # the roadside-parked car is no obstacle, and the load says so
+    assert "1 parked/stopped vehicles stand off the drivable area" in r.stderr
