@@ -358,8 +358,15 @@ class Controller:
         try:
             route = self._drivable(snap, self._grid_route, reverse=True)
         except NoPathError as exc:
-            rec.reason = f"no drivable path from the stalled pose, reverse allowed ({exc})"
-            rec.resume(snap.time_s)
+            # too close for the planner's conservative start check (it nearly touches): back up
+            # straight, if that is free by exact geometry, and try again from there
+            back = self._straight_backup(snap, traffic)
+            if back is None:
+                rec.reason = f"no drivable path from the stalled pose, reverse allowed, nor room to back up ({exc})"
+                rec.resume(snap.time_s)
+                return False
+            log.info("t=%.1f s: recovery attempt %d: backing up straight (%s)", snap.time_s, rec.attempts, exc)
+            rec.start_backup(back)
             return False
         back, rest = reverse_lead(route)
         self.route, self._s = (rest if rest is not None else route), 0.0
@@ -371,6 +378,23 @@ class Controller:
         else:
             rec.resume(snap.time_s)
         return True
+
+    def _straight_backup(self, snap: Snapshot, traffic: ShapeSet, length_m: float = 1.5) -> np.ndarray | None:
+        """Poses ``(K, 3)`` of backing up straight by up to ``length_m`` where no pose overlaps a static
+        obstacle, leaves the drivable area or gets closer to the obstacles than the car is now; None
+        when not even 0.3 m is free."""
+        ego = snap.ego
+        d = np.arange(0.0, length_m + 1e-9, 0.1)
+        poses = np.stack([ego.x - d * math.cos(ego.yaw), ego.y - d * math.sin(ego.yaw), np.full_like(d, ego.yaw)], -1)
+        near = snap.static.subset(snap.static.near((ego.x, ego.y), length_m + ego.length)) if snap.static.n \
+            else snap.static
+        assert self.field is not None
+        clear = dwa.exact_static_clearance(self.field, near, poses, ego.length, ego.width)
+        ok = (clear > 0.0) & (clear >= clear[0] - 1e-3)
+        if traffic.n:
+            ok &= ~traffic.rect_overlaps(poses, ego.length + 1.0, ego.width + 1.0).any(axis=1)
+        k = int(np.argmin(ok)) if not ok.all() else len(ok)
+        return poses[:k] if k >= 4 else None
 
     def _backup_step(self, snap: Snapshot, moving: ShapeSet, replanned: bool) -> Command:
         """One step of backing up along the recovery route's reverse poses (free of static obstacles

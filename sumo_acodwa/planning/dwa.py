@@ -483,9 +483,10 @@ def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float
     # already closer than the threshold: do not get closer than now (less a margin)
     threshold = min(dwa.dist_threshold_m, max(current_clearance - 0.02, 0.0))
     # creeping keeps the hard minimum; a car already under it (the samples are a few decimetres
-    # apart) may not lose more than 5 mm a step, where the threshold rule above allows 2 cm
+    # apart) may not get closer at all: allowing 5 mm a step let a creeping car (0.03 m/s) drift
+    # from 0.33 m onto a cone in 10 s; standing (or backing up in recovery) stays possible
     lo = threshold if min_clearance is None else min(min_clearance, threshold,
-                                                     max(current_clearance - 0.005, 0.0))
+                                                     max(current_clearance - 1e-4, 0.0))
     thr = clearance_thresholds(v, threshold, lo, dwa.creep_speed_mps)[:, None]     # (C, 1)
     # exact per-candidate minima are needed below the cap of the clearance term, else only near the threshold
     exact_below = dwa.clearance_cap_m if dwa.dist_term == "clearance" else thr
