@@ -1,0 +1,250 @@
+"""Passable fields: planners against the Hybrid A* oracle on generated fields of every kind (run by hand).
+
+Fields from ``generate_scenario(..., allow_blocked=True)`` on the corridor and the plaza,
+cycling through the densities (sparse to very dense), every fourth corridor field with
+moving traffic in the westbound lanes. Each field is classified by
+:func:`~sumo_acodwa.planning.passage.classify_passage` on the field *as SUMO loads it*
+(its own process: libsumo, the ego placed at its start, one step, the stopped and parked
+vehicles, POIs and polygons of the Scene) into "comfortable" (a kinematic path, no
+reversing, 0.4 m on every side), "tight" (only with >= 0.2 m) or "blocked". Then every
+planner runs it in SUMO (``python -m sumo_acodwa run``, its own process, a wall-time limit)
+and summary.csv is read.
+
+What must be shown (issue 11): reached >= 98 % on comfortable fields, 0 contacts by exact
+geometry, on tight fields reached or refused (exit 2), on blocked fields exit 2, and the
+driven path no longer than 1.15 x the Hybrid A* path.
+
+    python benchmarks/passable.py --fields 200 --workers 2 --planners aco-dwa,dwa --out DIR
+
+Writes ``DIR/runs.csv`` (one row per field x planner) and ``DIR/table.md``; prints the table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import subprocess
+import sys
+import tempfile
+import time
+from collections import defaultdict
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+DENSITIES = ["sparse", "dense", "very_dense", "10", "20"]
+NETWORKS = ["corridor", "plaza"]
+KINDS = ("comfortable", "tight", "blocked")
+COMFORTABLE_M, MINIMUM_M = 0.4, 0.2
+ROW_COLUMNS = ["network", "density", "seed", "moving_vph", "kind", "oracle_margin_m", "oracle_length_m",
+               "oracle_s", "planner", "status", "exit", "end_reason", "collision", "sumo_collisions",
+               "min_clearance_m", "path_length_m", "path_ratio", "steps", "sim_time_s", "wall_s", "message",
+               "scenario"]
+
+
+def field_spec(k: int) -> dict:
+    """Field k: networks alternate, densities cycle over each network's fields, every 4th corridor
+    field carries 600 veh/h of moving traffic."""
+    net = NETWORKS[k % 2]
+    j = k // 2
+    moving = 600.0 if net == "corridor" and j % 4 == 3 else 0.0
+    return {"network": net, "density": DENSITIES[j % len(DENSITIES)], "seed": 2000 + k, "moving_vph": moving}
+
+
+# ----------------------------------------------------------------------------- oracle (own process)
+
+def classify_scenario(cfg_path: Path, ego_id: str = "ego") -> dict:
+    """The oracle's verdict on the field as SUMO loads it (run in a fresh process: libsumo)."""
+    import numpy as np
+
+    from sumo_acodwa.config import Config
+    from sumo_acodwa.planning.passage import classify_passage
+    from sumo_acodwa.scenario.files import read_scenario
+    from sumo_acodwa.sim import backend as be
+    from sumo_acodwa.sim.cosim import start_pose, wait_for_ego
+    from sumo_acodwa.sim.scene import Scene, drivable_area, read_net
+
+    cfg = Config()
+    scn = read_scenario(cfg_path, ego_id)
+    b = be.start(["-c", str(scn.cfg), *be.SUMO_DEFAULTS])
+    try:
+        wait_for_ego(b, scn, ego_id)
+        area = drivable_area(scn.net, read_net(scn.net))
+        scene = Scene(b, ego_id, area, cfg.run.context_radius_m)
+        sx, sy, syaw = start_pose(scn, scene)
+        scene.place(sx, sy, syaw, 0.0)      # as the run does: placed, one step, the stop events applied
+        be.step(b)
+        scene.update_static()
+        static = scene.static()
+        goal = scn.ego.point_param("goal", 2)
+        goal = (float(goal[0]), float(goal[1]))
+    finally:
+        b.close()
+    t0 = time.perf_counter()
+    p = classify_passage(area, static, (sx, sy, syaw), goal, scene.length, scene.width, cfg.vehicle,
+                         COMFORTABLE_M, MINIMUM_M, reverse=False, field_cell_m=cfg.map.field_cell_m,
+                         cfg=cfg.hybrid, goal_tolerance_m=cfg.planner.goal_tolerance_m,
+                         area_margin_m=cfg.map.area_margin_m)
+    return {"kind": p.kind, "oracle_margin_m": p.margin_m,
+            "oracle_length_m": p.path.length_m if p.path is not None else math.nan,
+            "oracle_s": time.perf_counter() - t0, "n_static": int(static.n), "detail": p.detail[-300:],
+            "start": [sx, sy, syaw], "goal": list(goal), "n_checked": int(np.size(static.ids))}
+
+
+# ----------------------------------------------------------------------------- one field
+
+def run_planner(cfg_path: Path, out: Path, planner: str, seed: int, limit_s: float,
+                python: str, pythonpath: str | None) -> dict:
+    """One run in its own process; the row read from its summary.csv and its exit code."""
+    import os
+    env = dict(os.environ)
+    if pythonpath is not None:
+        env["PYTHONPATH"] = pythonpath
+    t0 = time.perf_counter()
+    try:
+        r = subprocess.run([python, "-m", "sumo_acodwa", "run", str(cfg_path), "--planner", planner,
+                            "--out", str(out), "--seed", str(seed)],
+                           capture_output=True, text=True, timeout=limit_s, env=env)
+    except subprocess.TimeoutExpired:
+        return {"status": "timeout", "wall_s": limit_s, "exit": ""}
+    row = {"wall_s": round(time.perf_counter() - t0, 1), "exit": r.returncode}
+    err = [ln for ln in r.stderr.strip().splitlines() if ln.startswith(("error", "internal error"))]
+    row["message"] = (err[-1] if err else "")[:300]
+    summ = out / "summary.csv"
+    if r.returncode == 2 or not summ.exists():
+        return {**row, "status": "refused" if r.returncode == 2 else "failed",
+                "message": row["message"] or r.stderr.strip()[-300:]}
+    s = next(csv.DictReader(open(summ)))
+    return {**row, "status": "ran", "end_reason": s["end_reason"], "collision": int(s["collision"] == "1"),
+            "sumo_collisions": int(s["sumo_collisions"] or 0),
+            "min_clearance_m": float(s["min_clearance_m"] or "nan"),
+            "path_length_m": float(s["path_length_m"] or "nan"), "steps": int(s["steps"]),
+            "sim_time_s": float(s["sim_time_s"] or "nan")}
+
+
+def run_field(spec: dict, root: Path, planners: list[str], limit_s: float) -> list[dict]:
+    from sumo_acodwa.scenario.generate import generate_scenario
+    d = root / f"{spec['network']}_{spec['density']}_s{spec['seed']}"
+    base = dict(spec)
+    try:
+        cfg = generate_scenario(spec["network"], spec["density"], spec["seed"], d / "scenario",
+                                allow_blocked=True, moving_vph=spec["moving_vph"])
+    except Exception as exc:  # noqa: BLE001 - recorded, the benchmark goes on
+        return [{**base, "planner": p, "status": "no-field", "message": str(exc)[:300]} for p in planners]
+    base["scenario"] = str(cfg)
+    here = Path(__file__).resolve().parents[1]
+    r = subprocess.run([sys.executable, str(Path(__file__).resolve()), "--classify", str(cfg)],
+                       capture_output=True, text=True, timeout=limit_s, cwd=str(here))
+    try:
+        verdict = json.loads(r.stdout.strip().splitlines()[-1])
+    except (IndexError, json.JSONDecodeError):
+        return [{**base, "planner": p, "status": "no-oracle", "message": r.stderr.strip()[-300:]} for p in planners]
+    (d / "oracle.json").write_text(json.dumps(verdict, indent=1))
+    base.update({k: verdict[k] for k in ("kind", "oracle_margin_m", "oracle_length_m", "oracle_s")})
+    rows = []
+    for p in planners:
+        row = {**base, "planner": p, **run_planner(cfg, d / f"run-{p}", p, spec["seed"], limit_s,
+                                                   sys.executable, None)}
+        if row.get("path_length_m") is not None and row.get("end_reason") == "goal" \
+                and math.isfinite(base["oracle_length_m"]):
+            row["path_ratio"] = row["path_length_m"] / base["oracle_length_m"]
+        rows.append(row)
+        print(f"  {spec['network']:8s} {spec['density']:>10s} s{spec['seed']} {base['kind']:11s} {p:7s} "
+              f"{row['status']}/{row.get('end_reason', '')} exit {row.get('exit')} {row.get('wall_s', '')} s",
+              flush=True)
+    return rows
+
+
+# ----------------------------------------------------------------------------- report
+
+def _pct(a: int, b: int) -> str:
+    return f"{a}/{b} ({100.0 * a / b:.0f} %)" if b else "-"
+
+
+def table(rows: list[dict]) -> str:
+    """Markdown: one line per network x density x planner."""
+    groups: dict[tuple, list[dict]] = defaultdict(list)
+    for r in rows:
+        groups[(r["network"], r["density"], r["planner"])].append(r)
+    head = ("| network | density | planner | fields c/t/b | comfortable: reached | contacts | tight: reached / "
+            "exit 2 / other | blocked: exit 2 / other | driven / HA* (median, max) |")
+    lines = [head, "|" + "---|" * 9]
+    order = {d: i for i, d in enumerate(DENSITIES)}
+    for (net, dens, pl), rs in sorted(groups.items(), key=lambda kv: (kv[0][0], order.get(kv[0][1], 99), kv[0][2])):
+        by = {k: [r for r in rs if r.get("kind") == k] for k in KINDS}
+        reached = lambda sub: sum(r.get("end_reason") == "goal" for r in sub)  # noqa: E731
+        refused = lambda sub: sum(r.get("exit") == 2 for r in sub)  # noqa: E731
+        t = by["tight"]
+        b = by["blocked"]
+        ratios = sorted(r["path_ratio"] for r in rs if isinstance(r.get("path_ratio"), float))
+        rt = f"{ratios[len(ratios) // 2]:.2f}, {ratios[-1]:.2f}" if ratios else "-"
+        lines.append(
+            f"| {net} | {dens} | {pl} | {len(by['comfortable'])}/{len(t)}/{len(b)} | "
+            f"{_pct(reached(by['comfortable']), len(by['comfortable']))} | "
+            f"{sum(int(r.get('collision') or 0) for r in rs)} | "
+            f"{reached(t)} / {refused(t)} / {len(t) - reached(t) - refused(t)} | "
+            f"{refused(b)} / {len(b) - refused(b)} | {rt} |")
+    tot: dict[str, list[dict]] = defaultdict(list)
+    for r in rows:
+        tot[r["planner"]].append(r)
+    lines.append("")
+    for pl, rs in tot.items():
+        c = [r for r in rs if r.get("kind") == "comfortable"]
+        ratios = [r["path_ratio"] for r in rs if isinstance(r.get("path_ratio"), float)]
+        lines.append(f"- **{pl}**: comfortable reached {_pct(sum(r.get('end_reason') == 'goal' for r in c), len(c))}; "
+                     f"contacts {sum(int(r.get('collision') or 0) for r in rs)}; runs with SUMO-reported collisions "
+                     f"{sum(int(r.get('sumo_collisions') or 0) > 0 for r in rs)}; timeouts "
+                     f"{sum(r.get('status') == 'timeout' for r in rs)}; driven <= 1.15 x HA* on "
+                     f"{sum(x <= 1.15 for x in ratios)}/{len(ratios)} reached runs")
+    return "\n".join(lines) + "\n"
+
+
+def failures(rows: list[dict]) -> str:
+    out = []
+    for r in rows:
+        bad = (r.get("kind") == "comfortable" and r.get("end_reason") != "goal") or int(r.get("collision") or 0) \
+            or (r.get("kind") == "blocked" and r.get("exit") != 2) \
+            or (r.get("kind") == "tight" and r.get("end_reason") != "goal" and r.get("exit") != 2)
+        if bad:
+            out.append(f"- {r['network']} {r['density']} seed {r['seed']} ({r.get('kind')}) {r['planner']}: "
+                       f"{r.get('status')} {r.get('end_reason', '')} exit {r.get('exit')} {r.get('message', '')}")
+    return "\n".join(out) + ("\n" if out else "")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fields", type=int, default=200)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--planners", default="aco-dwa,dwa", help="comma-separated local planners")
+    ap.add_argument("--first", type=int, default=0, help="index of the first field (fields first .. first+N-1)")
+    ap.add_argument("--limit-s", type=float, default=600.0, help="wall-time limit per run [s]")
+    ap.add_argument("--out", help="keep the fields, runs, runs.csv and table.md here (default: a temporary directory)")
+    ap.add_argument("--classify", help=argparse.SUPPRESS)   # internal: the oracle for one scenario, as JSON
+    a = ap.parse_args()
+    if a.classify:
+        print(json.dumps(classify_scenario(Path(a.classify))))
+        return
+    planners = [p.strip() for p in a.planners.split(",") if p.strip()]
+    root = Path(a.out) if a.out else Path(tempfile.mkdtemp(prefix="passable-"))
+    root.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(a.workers) as ex:   # each classification and run is its own process
+        per_field = list(ex.map(lambda k: run_field(field_spec(k), root, planners, a.limit_s),
+                                range(a.first, a.first + a.fields)))
+    rows = [r for rs in per_field for r in rs]
+    with open(root / "runs.csv", "w", newline="", encoding="utf-8") as fh:
+        w = csv.DictWriter(fh, ROW_COLUMNS, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    text = (f"{a.fields} generated fields (corridor and plaza; densities {', '.join(DENSITIES)}; every 4th corridor "
+            f"field with 600 veh/h moving), classified by Hybrid A* ({COMFORTABLE_M} / {MINIMUM_M} m, no reverse), "
+            f"planners {', '.join(planners)}; {time.perf_counter() - t0:.0f} s on {a.workers} workers\n\n"
+            + table(rows) + "\nFailures:\n" + (failures(rows) or "none\n"))
+    (root / "table.md").write_text(text, encoding="utf-8")
+    print(text)
+    print(f"rows in {root / 'runs.csv'}")
+
+
+if __name__ == "__main__":
+    main()
