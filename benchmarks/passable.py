@@ -16,7 +16,8 @@ driven path no longer than 1.15 x the Hybrid A* path.
 
     python benchmarks/passable.py --fields 200 --workers 2 --planners aco-dwa,dwa --out DIR
 
-Writes ``DIR/runs.csv`` (one row per field x planner) and ``DIR/table.md``; prints the table.
+Writes ``DIR/rows.jsonl`` as runs end, then ``DIR/runs.csv`` (one row per field x planner) and
+``DIR/table.md``; prints the table. ``--report`` rebuilds the last two from rows.jsonl (a run cut short).
 """
 
 from __future__ import annotations
@@ -105,7 +106,8 @@ def run_planner(cfg_path: Path, out: Path, planner: str, seed: int, limit_s: flo
     try:
         r = subprocess.run([python, "-m", "sumo_acodwa", "run", str(cfg_path), "--planner", planner,
                             "--out", str(out), "--seed", str(seed)],
-                           capture_output=True, text=True, timeout=limit_s, env=env)
+                           capture_output=True, text=True, timeout=limit_s, env=env,
+                           cwd=pythonpath or None)   # `-m` puts the cwd first on sys.path
     except subprocess.TimeoutExpired:
         return {"status": "timeout", "wall_s": limit_s, "exit": ""}
     row = {"wall_s": round(time.perf_counter() - t0, 1), "exit": r.returncode}
@@ -131,7 +133,7 @@ def run_field(spec: dict, root: Path, planners: list[str], limit_s: float) -> li
         cfg = generate_scenario(spec["network"], spec["density"], spec["seed"], d / "scenario",
                                 allow_blocked=True, moving_vph=spec["moving_vph"])
     except Exception as exc:  # noqa: BLE001 - recorded, the benchmark goes on
-        return [{**base, "planner": p, "status": "no-field", "message": str(exc)[:300]} for p in planners]
+        return [{**base, "planner": p, "status": "no-field", "kind": "", "message": str(exc)[:300]} for p in planners]
     base["scenario"] = str(cfg)
     here = Path(__file__).resolve().parents[1]
     r = subprocess.run([sys.executable, str(Path(__file__).resolve()), "--classify", str(cfg)],
@@ -139,7 +141,8 @@ def run_field(spec: dict, root: Path, planners: list[str], limit_s: float) -> li
     try:
         verdict = json.loads(r.stdout.strip().splitlines()[-1])
     except (IndexError, json.JSONDecodeError):
-        return [{**base, "planner": p, "status": "no-oracle", "message": r.stderr.strip()[-300:]} for p in planners]
+        return [{**base, "planner": p, "status": "no-oracle", "kind": "", "message": r.stderr.strip()[-300:]}
+                for p in planners]
     (d / "oracle.json").write_text(json.dumps(verdict, indent=1))
     base.update({k: verdict[k] for k in ("kind", "oracle_margin_m", "oracle_length_m", "oracle_s")})
     rows = []
@@ -150,6 +153,8 @@ def run_field(spec: dict, root: Path, planners: list[str], limit_s: float) -> li
                 and math.isfinite(base["oracle_length_m"]):
             row["path_ratio"] = row["path_length_m"] / base["oracle_length_m"]
         rows.append(row)
+        with open(root / "rows.jsonl", "a", encoding="utf-8") as fh:   # one line per run as it ends
+            fh.write(json.dumps(row) + "\n")
         print(f"  {spec['network']:8s} {spec['density']:>10s} s{spec['seed']} {base['kind']:11s} {p:7s} "
               f"{row['status']}/{row.get('end_reason', '')} exit {row.get('exit')} {row.get('wall_s', '')} s",
               flush=True)
@@ -220,6 +225,8 @@ def main() -> None:
     ap.add_argument("--first", type=int, default=0, help="index of the first field (fields first .. first+N-1)")
     ap.add_argument("--limit-s", type=float, default=600.0, help="wall-time limit per run [s]")
     ap.add_argument("--out", help="keep the fields, runs, runs.csv and table.md here (default: a temporary directory)")
+    ap.add_argument("--report", action="store_true",
+                    help="only write runs.csv and table.md again from the rows.jsonl already in --out")
     ap.add_argument("--classify", help=argparse.SUPPRESS)   # internal: the oracle for one scenario, as JSON
     a = ap.parse_args()
     if a.classify:
@@ -229,10 +236,15 @@ def main() -> None:
     root = Path(a.out) if a.out else Path(tempfile.mkdtemp(prefix="passable-"))
     root.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    with ThreadPoolExecutor(a.workers) as ex:   # each classification and run is its own process
-        per_field = list(ex.map(lambda k: run_field(field_spec(k), root, planners, a.limit_s),
-                                range(a.first, a.first + a.fields)))
-    rows = [r for rs in per_field for r in rs]
+    if a.report:
+        rows = [json.loads(ln) for ln in open(root / "rows.jsonl", encoding="utf-8") if ln.strip()]
+        a.fields = len({(r["network"], r["seed"]) for r in rows})
+        planners = sorted({r["planner"] for r in rows})
+    else:
+        with ThreadPoolExecutor(a.workers) as ex:   # each classification and run is its own process
+            per_field = list(ex.map(lambda k: run_field(field_spec(k), root, planners, a.limit_s),
+                                    range(a.first, a.first + a.fields)))
+        rows = [r for rs in per_field for r in rs]
     with open(root / "runs.csv", "w", newline="", encoding="utf-8") as fh:
         w = csv.DictWriter(fh, ROW_COLUMNS, extrasaction="ignore")
         w.writeheader()
