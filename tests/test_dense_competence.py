@@ -19,11 +19,15 @@ creeping DWA), run on the same files with the same seed
   222 m (Hybrid A* 232 m), min clearance 0.26 m.
 - corridor very_dense seed 34: refused, exit 2, the same message; now: goal, 341 steps,
   221 m (Hybrid A* 226 m), min clearance 0.22 m.
+- corridor very_dense seed 53: refused, exit 2, the same message; now: goal, 356 steps,
+  224 m (Hybrid A* 228 m), min clearance 0.44 m.
 
 Not here: corridor very_dense seed 1 (baseline stuck at (85.4, -1.7) after 79 m) is stuck
-with the current code too, its front corner crept onto cone_44 at (132.7, -10.1). No plaza
-field at dense or very dense (seeds 1-4 and 30-33 tried) failed with the baseline.
-Each field takes about 50 s of CPU (user time of one field's test, measured: 52 s).
+with the current code too, its front corner crept onto cone_44 at (132.7, -10.1). Of the
+corridor very dense seeds 30-54 only 30, 34 and 53 were refused by the baseline; no plaza field
+at dense or very dense (seeds 1-4 and 30-33) failed with it. One field's test takes about
+52 s of CPU (seed 34: user time 52 s); aco.iterations is not the cost (the per-step local
+planner is), so the default configuration is kept.
 """
 
 from __future__ import annotations
@@ -47,6 +51,7 @@ FIELDS = {
     ("corridor", "very_dense", 4): "refused, exit 2: no passage ... the goal is not reachable on the inflated raster",
     ("corridor", "very_dense", 30): "refused, exit 2: no passage ... the goal is not reachable on the inflated raster",
     ("corridor", "very_dense", 34): "refused, exit 2: no passage ... the goal is not reachable on the inflated raster",
+    ("corridor", "very_dense", 53): "refused, exit 2: no passage ... the goal is not reachable on the inflated raster",
 }
 
 
