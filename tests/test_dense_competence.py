@@ -27,7 +27,8 @@ with the current code too, its front corner crept onto cone_44 at (132.7, -10.1)
 corridor very dense seeds 30-54 only 30, 34 and 53 were refused by the baseline; no plaza field
 at dense or very dense (seeds 1-4 and 30-33) failed with it. One field's test takes about
 52 s of CPU (seed 34: user time 52 s); aco.iterations is not the cost (the per-step local
-planner is), so the default configuration is kept.
+planner is), so the default configuration is kept. The whole file: 4 passed in 194 s
+(182 s of CPU, one core, the machine otherwise lightly loaded).
 """
 
 from __future__ import annotations
