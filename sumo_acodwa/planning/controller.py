@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import logging
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -23,9 +24,9 @@ from sumo_acodwa.config import Config, weight_set
 from sumo_acodwa.errors import GoalError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa
-from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
-from sumo_acodwa.planning.recovery import BACKUP, WAIT, Recovery
 from sumo_acodwa.planning.astar import reachable
+from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
+from sumo_acodwa.planning.recovery import BACKUP, Recovery
 from sumo_acodwa.planning.route import Route, drivable_route, narrowest_gap, plan_route, reverse_lead, snap_free
 from sumo_acodwa.planning.weights import WeightAdapter, sense
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
@@ -84,7 +85,6 @@ class Controller:
 
     # -- map and route -------------------------------------------------------
     def _vehicle(self, snap: Snapshot):
-        from dataclasses import replace
         if self._veh is None or self._veh.length_m != snap.ego.length or self._veh.width_m != snap.ego.width:
             self._veh = replace(self.cfg.vehicle, length_m=snap.ego.length, width_m=snap.ego.width)
         return self._veh
@@ -206,7 +206,6 @@ class Controller:
         if snap.lanes is not None:
             # on a road with lanes the clearance cost ends at the distance threshold: a car centred in
             # a 3.2 m lane (0.7 m to the edge) is not pushed onto the centre line
-            from dataclasses import replace
             hcfg = replace(hcfg, clearance_reach_m=min(hcfg.clearance_reach_m,
                                                        max(cfg.dwa.dist_threshold_m - margin, 0.0)))
 
@@ -342,8 +341,7 @@ class Controller:
     def _recover(self, snap: Snapshot, traffic: ShapeSet) -> bool:
         """Advance the recovery state machine (planning/recovery.py); True when it replanned."""
         rec, ego = self.recovery, snap.ego
-        if rec.state == WAIT and snap.time_s - (rec._since or 0.0) >= rec.cfg.stall_s:
-            rec.resume(snap.time_s)
+        rec.end_wait(snap.time_s)
         held = bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any())
         if not rec.stalled(snap.time_s, self._s, ego.v, held):
             return False

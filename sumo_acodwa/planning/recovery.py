@@ -67,6 +67,11 @@ class Recovery:
         self._since = time_s
         return True
 
+    def end_wait(self, time_s: float) -> None:
+        """A wait lasts ``stall_s``; then the car follows (and may stall again) once more."""
+        if self.state == WAIT and time_s - (self._since or 0.0) >= self.cfg.stall_s:
+            self.resume(time_s)
+
     def attempt(self) -> bool:
         """Count an attempt; False (and ``gave_up``) when none is left."""
         if self.attempts >= self.cfg.max_attempts:
