@@ -26,7 +26,7 @@ from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
-from sumo_acodwa.planning.recovery import BACKUP, Recovery
+from sumo_acodwa.planning.recovery import BACKUP, TRACK, Recovery
 from sumo_acodwa.planning.route import Route, drivable_route, narrowest_gap, plan_route, reverse_lead, snap_free
 from sumo_acodwa.planning.weights import WeightAdapter, sense
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
@@ -275,7 +275,7 @@ class Controller:
             moving = moving.concat(snap.virtual) if moving.n else snap.virtual
         if self._recover(snap, traffic):
             replanned = True
-        if self.recovery.state == BACKUP:
+        if self.recovery.state in (BACKUP, TRACK):
             return self._backup_step(snap, moving, replanned)
         mdims = rect_dims(moving)
         L, W = ego.length, ego.width
@@ -371,8 +371,16 @@ class Controller:
         self.routes_planned += 1
         log.info("t=%.1f s: recovery attempt %d: replanned from the pose (%.1f m in reverse first)",
                  snap.time_s, rec.attempts, float(np.sum(np.hypot(*np.diff(back[:, :2], axis=0).T))) if len(back) > 1 else 0.0)
-        if len(back) > 1:
-            rec.start_backup(back)
+        # the manoeuvre: the reverse poses, then the first recovery.track_m of the forward ones
+        poses, dirs = back, -np.ones(len(back))
+        if rest is not None and rest.poses is not None and rec.cfg.track_m > 0:
+            fwd = rest.poses
+            s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(fwd[:, :2], axis=0).T))])
+            fwd = fwd[s <= rec.cfg.track_m]
+            poses = fwd if len(back) < 2 else np.vstack([back, fwd[1:]])
+            dirs = np.ones(len(fwd)) if len(back) < 2 else np.concatenate([-np.ones(len(back)), np.ones(len(fwd) - 1)])
+        if len(poses) > 1:
+            rec.start_backup(poses, dirs)
         else:
             rec.resume(snap.time_s)
         return True
@@ -395,10 +403,12 @@ class Controller:
         return poses[:k] if k >= 4 else None
 
     def _backup_step(self, snap: Snapshot, moving: ShapeSet, replanned: bool) -> Command:
-        """One step of backing up along the recovery route's reverse poses (free of static obstacles
-        by construction); a moving vehicle in the way holds the car where it is."""
+        """One step of the recovery manoeuvre along the recovery route's poses (free of static
+        obstacles by construction); a moving vehicle in the way holds the car where it is."""
         rec, ego, dt = self.recovery, snap.ego, snap.dt
         x, y, yaw, last = rec.backup_pose(dt)
+        sign = rec.direction()
+        state = rec.state
         pose = np.array([[x, y, yaw]])
         if moving.n and moving.rect_overlaps(pose, ego.length + 1.0, ego.width + 1.0, t=np.array([dt])).any():
             rec.undo_backup_step(dt)
@@ -408,8 +418,8 @@ class Controller:
         d = math.hypot(x - ego.x, y - ego.y)
         dyaw = (yaw - ego.yaw + math.pi) % (2 * math.pi) - math.pi
         trace = StepTrace(weights=tuple(float(x_) for x_ in self.fixed), replanned=replanned,  # type: ignore[arg-type]
-                          target=(x, y), extra={"route_s_m": self._s, "route_dev_m": 0.0, "recovery": BACKUP})
-        return Command(-d / dt, dyaw / dt, x, y, yaw, trace)
+                          target=(x, y), extra={"route_s_m": self._s, "route_dev_m": 0.0, "recovery": state})
+        return Command(sign * d / dt, dyaw / dt, x, y, yaw, trace)
 
     def _corner_speed_cap(self, v: float) -> float:
         """Speed [m/s] from which the car can still brake, at ``corner_decel_mps2``, to the

@@ -11,8 +11,10 @@ A small state machine whose state appears in every step's trace:
 - otherwise an attempt: the controller replans from the current pose *and heading* with
   reverse arcs allowed (Hybrid A*). A route that starts in reverse is driven as ``backup``:
   the car follows its reverse poses at ``backup_speed_mps`` (the poses are collision-free by
-  exact geometry against the static obstacles; a moving vehicle in the way pauses it), then
-  ``follow`` resumes on the rest;
+  exact geometry against the static obstacles; a moving vehicle in the way pauses it), and
+  then ``track``s the route's first ``recovery.track_m`` forward exactly as planned (the DWA,
+  which aims at a look-ahead point, cuts the corners of a path threaded through a narrow gap
+  and stalls there again); then ``follow`` resumes on the rest;
 - after ``max_attempts`` attempts: ``gave_up``, with the reason of the last failure.
 """
 
@@ -25,7 +27,7 @@ import numpy as np
 
 from sumo_acodwa.config import RecoveryConfig
 
-FOLLOW, WAIT, BACKUP, GAVE_UP = "follow", "wait", "backup", "gave_up"
+FOLLOW, WAIT, BACKUP, TRACK, GAVE_UP = "follow", "wait", "backup", "track", "gave_up"
 
 
 @dataclass
@@ -42,6 +44,7 @@ class Recovery:
     _back: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     _back_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
     _at: float = 0.0
+    _dir: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     def stalled(self, time_s: float, s_route: float, v: float, held_by_rules: bool) -> bool:
         """Whether the car, following, has made no progress for ``stall_s`` (the timer restarts
@@ -80,16 +83,23 @@ class Recovery:
         self.attempts += 1
         return True
 
-    def start_backup(self, poses: np.ndarray) -> None:
-        """Drive the reverse poses ``(R, 3)`` (the first is where the car stands)."""
+    def start_backup(self, poses: np.ndarray, directions: np.ndarray | None = None) -> None:
+        """Drive the poses ``(R, 3)`` (the first is where the car stands) exactly; ``directions (R,)``
+        +1 / -1 is the motion into each pose (default: all reverse)."""
         step = np.hypot(*np.diff(poses[:, :2], axis=0).T)
         self._back = poses
         self._back_s = np.concatenate([[0.0], np.cumsum(step)])
+        self._dir = -np.ones(len(poses)) if directions is None else np.asarray(directions, float)
         self._at = 0.0
-        self.state = BACKUP
+        self.state = BACKUP if self._dir[min(1, len(self._dir) - 1)] < 0 else TRACK
+
+    def direction(self) -> float:
+        """+1 / -1: the motion of the manoeuvre's current segment."""
+        k = int(np.clip(np.searchsorted(self._back_s, self._at, side="right"), 1, len(self._back) - 1))
+        return float(self._dir[k])
 
     def backup_pose(self, dt: float) -> tuple[float, float, float, bool]:
-        """The next pose of the backing-up manoeuvre and whether it is its last."""
+        """The next pose of the manoeuvre (backing up, then tracking) and whether it is its last."""
         self._at = min(self._at + self.cfg.backup_speed_mps * dt, float(self._back_s[-1]))
         k = int(np.clip(np.searchsorted(self._back_s, self._at, side="right") - 1, 0, len(self._back) - 2))
         seg = self._back_s[k + 1] - self._back_s[k]
@@ -97,6 +107,7 @@ class Recovery:
         a, b = self._back[k], self._back[k + 1]
         dyaw = (b[2] - a[2] + math.pi) % (2 * math.pi) - math.pi
         x, y, yaw = a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * dyaw
+        self.state = BACKUP if self._dir[k + 1] < 0 else TRACK
         return float(x), float(y), float(yaw), self._at >= self._back_s[-1] - 1e-9
 
     def undo_backup_step(self, dt: float) -> None:
