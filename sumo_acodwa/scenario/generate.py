@@ -699,13 +699,8 @@ def _additional_xml(net, obs: list[Obstacle], name: str) -> str:
                          f'endPos="{end:.2f}" roadsideCapacity="0">')
             lines.append(f'        <space x="{fx:.2f}" y="{fy:.2f}" angle="{space_angle:.2f}"/>')
             lines.append("    </parkingArea>")
-        elif o.kind == "cone":
-            lines.append(f'    <poi id="cone_{k}" type="cone" x="{o.x:.2f}" y="{o.y:.2f}" color="orange" '
-                         f'width="{2 * o.size:.2f}" height="{2 * o.size:.2f}"/>')
-        elif o.kind == "barrier":
-            pts = _barrier_points(o)
-            shape = " ".join(f"{x:.2f},{y:.2f}" for x, y in pts + pts[:1])
-            lines.append(f'    <poly id="barrier_{k}" type="barrier" shape="{shape}" fill="1" color="red"/>')
+        elif o.kind in ("cone", "barrier"):
+            lines.append(_shape_xml(k, o))
     lines.append("</additional>")
     return "\n".join(lines) + "\n"
 
@@ -751,15 +746,20 @@ def _route_additional_xml(obs: list[Obstacle], head: str) -> str:
             lines.append(f'    <parkingArea id="pa_parked_{k}" lane="{escape(o.lane)}" '
                          f'startPos="{o.end - CAR_L - OBSTACLE_MIN_GAP_M:.2f}" endPos="{o.end:.2f}" '
                          'roadsideCapacity="1" onRoad="true"/>')
-        elif o.kind == "cone":
-            lines.append(f'    <poi id="cone_{k}" type="cone" x="{o.x:.2f}" y="{o.y:.2f}" color="orange" '
-                         f'width="{2 * o.size:.2f}" height="{2 * o.size:.2f}"/>')
-        elif o.kind == "barrier":
-            pts = _barrier_points(o)
-            shape = " ".join(f"{x:.2f},{y:.2f}" for x, y in pts + pts[:1])
-            lines.append(f'    <poly id="barrier_{k}" type="barrier" shape="{shape}" fill="1" color="red"/>')
+        elif o.kind in ("cone", "barrier"):
+            lines.append(_shape_xml(k, o))
     lines.append("</additional>")
     return "\n".join(lines) + "\n"
+
+
+def _shape_xml(k: int, o) -> str:
+    """The additional-file line of a cone (a POI, width = diameter) or a barrier (a filled polygon)."""
+    if o.kind == "cone":
+        return (f'    <poi id="cone_{k}" type="cone" x="{o.x:.2f}" y="{o.y:.2f}" color="orange" '
+                f'width="{2 * o.size:.2f}" height="{2 * o.size:.2f}"/>')
+    pts = _barrier_points(o)
+    shape = " ".join(f"{x:.2f},{y:.2f}" for x, y in pts + pts[:1])
+    return f'    <poly id="barrier_{k}" type="barrier" shape="{shape}" fill="1" color="red"/>'
 
 
 def _cfg_xml(name: str, net_file: str | None = None) -> str:
