@@ -276,7 +276,9 @@ class Controller:
         if self._recover(snap, traffic):
             replanned = True
         if self.recovery.state in (BACKUP, TRACK):
-            return self._backup_step(snap, moving, replanned)
+            cmd = self._backup_step(snap, moving, replanned)
+            if cmd is not None:
+                return cmd
         mdims = rect_dims(moving)
         L, W = ego.length, ego.width
         fp, sp = dwa.footprint_points(L, W, cfg.dwa.footprint_spacing_m)
@@ -402,17 +404,21 @@ class Controller:
         k = int(np.argmin(ok)) if not ok.all() else len(ok)
         return poses[:k] if k >= 4 else None
 
-    def _backup_step(self, snap: Snapshot, moving: ShapeSet, replanned: bool) -> Command:
+    def _backup_step(self, snap: Snapshot, moving: ShapeSet, replanned: bool) -> Command | None:
         """One step of the recovery manoeuvre along the recovery route's poses (free of static
-        obstacles by construction); a moving vehicle in the way holds the car where it is."""
+        obstacles by construction). A moving vehicle predicted (constant velocity) to come within
+        0.5 m of the manoeuvre's next 3 s ends it: None, and the local planner, which has the
+        rules for moving obstacles, takes over (SUMO's traffic does not see the ego)."""
         rec, ego, dt = self.recovery, snap.ego, snap.dt
+        if moving.n:
+            t = np.arange(1, 13) * 0.25
+            if moving.rect_overlaps(rec.ahead(t), ego.length + 1.0, ego.width + 1.0, t=t).any():
+                log.info("t=%.1f s: traffic near the recovery manoeuvre: the local planner takes over", snap.time_s)
+                rec.resume(snap.time_s)
+                return None
         x, y, yaw, last = rec.backup_pose(dt)
         sign = rec.direction()
         state = rec.state
-        pose = np.array([[x, y, yaw]])
-        if moving.n and moving.rect_overlaps(pose, ego.length + 1.0, ego.width + 1.0, t=np.array([dt])).any():
-            rec.undo_backup_step(dt)
-            x, y, yaw, last = ego.x, ego.y, ego.yaw, False
         if last:
             rec.resume(snap.time_s)
         d = math.hypot(x - ego.x, y - ego.y)

@@ -11,7 +11,8 @@ A small state machine whose state appears in every step's trace:
 - otherwise an attempt: the controller replans from the current pose *and heading* with
   reverse arcs allowed (Hybrid A*). A route that starts in reverse is driven as ``backup``:
   the car follows its reverse poses at ``backup_speed_mps`` (the poses are collision-free by
-  exact geometry against the static obstacles; a moving vehicle in the way pauses it), and
+  exact geometry against the static obstacles; a moving vehicle predicted to come near it
+  within 3 s hands the car back to the local planner, which has the moving-obstacle rules), and
   then ``track``s the route's first ``recovery.track_m`` forward exactly as planned (the DWA,
   which aims at a look-ahead point, cuts the corners of a path threaded through a narrow gap
   and stalls there again); then ``follow`` resumes on the rest;
@@ -98,21 +99,25 @@ class Recovery:
         k = int(np.clip(np.searchsorted(self._back_s, self._at, side="right"), 1, len(self._back) - 1))
         return float(self._dir[k])
 
+    def _pose_at(self, at: float) -> tuple[float, float, float, int]:
+        k = int(np.clip(np.searchsorted(self._back_s, at, side="right") - 1, 0, len(self._back) - 2))
+        seg = self._back_s[k + 1] - self._back_s[k]
+        u = 0.0 if seg <= 0 else (at - self._back_s[k]) / seg
+        a, b = self._back[k], self._back[k + 1]
+        dyaw = (b[2] - a[2] + math.pi) % (2 * math.pi) - math.pi
+        return float(a[0] + u * (b[0] - a[0])), float(a[1] + u * (b[1] - a[1])), float(a[2] + u * dyaw), k
+
+    def ahead(self, times: np.ndarray) -> np.ndarray:
+        """The manoeuvre's poses ``(T, 3)`` after ``times`` [s] from now (the last pose held)."""
+        end = float(self._back_s[-1])
+        return np.array([self._pose_at(min(self._at + self.cfg.backup_speed_mps * t, end))[:3] for t in times])
+
     def backup_pose(self, dt: float) -> tuple[float, float, float, bool]:
         """The next pose of the manoeuvre (backing up, then tracking) and whether it is its last."""
         self._at = min(self._at + self.cfg.backup_speed_mps * dt, float(self._back_s[-1]))
-        k = int(np.clip(np.searchsorted(self._back_s, self._at, side="right") - 1, 0, len(self._back) - 2))
-        seg = self._back_s[k + 1] - self._back_s[k]
-        u = 0.0 if seg <= 0 else (self._at - self._back_s[k]) / seg
-        a, b = self._back[k], self._back[k + 1]
-        dyaw = (b[2] - a[2] + math.pi) % (2 * math.pi) - math.pi
-        x, y, yaw = a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * dyaw
+        x, y, yaw, k = self._pose_at(self._at)
         self.state = BACKUP if self._dir[k + 1] < 0 else TRACK
-        return float(x), float(y), float(yaw), self._at >= self._back_s[-1] - 1e-9
-
-    def undo_backup_step(self, dt: float) -> None:
-        """The step could not be taken (a moving vehicle in the way): stay."""
-        self._at = max(0.0, self._at - self.cfg.backup_speed_mps * dt)
+        return x, y, yaw, self._at >= self._back_s[-1] - 1e-9
 
     def resume(self, time_s: float) -> None:
         self.state = FOLLOW
