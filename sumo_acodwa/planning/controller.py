@@ -27,7 +27,8 @@ from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.recovery import BACKUP, TRACK, Recovery
-from sumo_acodwa.planning.route import Route, drivable_route, narrowest_gap, plan_route, reverse_lead, snap_free
+from sumo_acodwa.planning.route import (Route, arc_lengths, drivable_route, narrowest_gap, plan_route, reverse_lead,
+                                        snap_free)
 from sumo_acodwa.planning.weights import WeightAdapter, sense
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
@@ -372,13 +373,11 @@ class Controller:
         self.route, self._s = (rest if rest is not None else route), 0.0
         self.routes_planned += 1
         log.info("t=%.1f s: recovery attempt %d: replanned from the pose (%.1f m in reverse first)",
-                 snap.time_s, rec.attempts, float(np.sum(np.hypot(*np.diff(back[:, :2], axis=0).T))) if len(back) > 1 else 0.0)
+                 snap.time_s, rec.attempts, float(arc_lengths(back)[-1]) if len(back) else 0.0)
         # the manoeuvre: the reverse poses, then the first recovery.track_m of the forward ones
         poses, dirs = back, -np.ones(len(back))
         if rest is not None and rest.poses is not None and rec.cfg.track_m > 0:
-            fwd = rest.poses
-            s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(fwd[:, :2], axis=0).T))])
-            fwd = fwd[s <= rec.cfg.track_m]
+            fwd = rest.poses[arc_lengths(rest.poses) <= rec.cfg.track_m]
             poses = fwd if len(back) < 2 else np.vstack([back, fwd[1:]])
             dirs = np.ones(len(fwd)) if len(back) < 2 else np.concatenate([-np.ones(len(back)), np.ones(len(fwd) - 1)])
         if len(poses) > 1:

@@ -87,9 +87,8 @@ class Recovery:
     def start_backup(self, poses: np.ndarray, directions: np.ndarray | None = None) -> None:
         """Drive the poses ``(R, 3)`` (the first is where the car stands) exactly; ``directions (R,)``
         +1 / -1 is the motion into each pose (default: all reverse)."""
-        step = np.hypot(*np.diff(poses[:, :2], axis=0).T)
         self._back = poses
-        self._back_s = np.concatenate([[0.0], np.cumsum(step)])
+        self._back_s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(poses[:, :2], axis=0).T))])
         self._dir = -np.ones(len(poses)) if directions is None else np.asarray(directions, float)
         self._at = 0.0
         self.state = BACKUP if self._dir[min(1, len(self._dir) - 1)] < 0 else TRACK

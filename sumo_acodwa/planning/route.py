@@ -149,15 +149,7 @@ def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet,
                         corridor=corridor, guide=guide, lanes=lanes, wrong_way_cost=wrong_way_cost,
                         off_route_cost=off_route_cost)
     p = path.poses
-    step = np.hypot(*np.diff(p[:, :2], axis=0).T) if len(p) > 1 else np.zeros(0)
-    s = np.concatenate([[0.0], np.cumsum(step)])
-    keep = np.unique(np.concatenate([np.searchsorted(s, np.arange(0.0, s[-1], spacing_m)), [len(p) - 1]]))
-    # keep the cusps (direction changes) exactly
-    cusp = np.flatnonzero(np.diff(path.direction) != 0)
-    keep = np.unique(np.concatenate([keep, cusp, cusp + 1]))
-    pts = p[keep, :2]
-    if math.hypot(pts[-1, 0] - goal_xy[0], pts[-1, 1] - goal_xy[1]) > 1e-6:
-        pts = np.vstack([pts, np.asarray(goal_xy, float)[None]])
+    pts = _waypoints(p, path.direction, goal_xy, spacing_m)
     if route is None:
         return Route(pts, np.zeros((0, 2), int), path.length_m, "hybrid-astar", poses=p, directions=path.direction)
     # a grid route's cells and lengths stay: the colony's result is what the run reports
@@ -178,13 +170,28 @@ def reverse_lead(route: Route) -> tuple[np.ndarray, Route | None]:
     rest = route.poses[cusp:]
     d = route.directions[cusp:].copy()
     d[0] = 1
-    # the forward rest as waypoints about 0.5 m apart, ending at the goal as the route did
-    step = np.hypot(*np.diff(rest[:, :2], axis=0).T)
-    s = np.concatenate([[0.0], np.cumsum(step)])
-    keep = np.unique(np.concatenate([np.searchsorted(s, np.arange(0.0, s[-1], 0.5)), [len(rest) - 1]]))
-    pts = np.vstack([rest[keep, :2], route.waypoints[-1:]])
+    # the forward rest as waypoints, ending at the goal as the route did
+    pts = _waypoints(rest, d, tuple(route.waypoints[-1]), 0.5)
     return back, Route(pts, route.cells, route.grid_length_m, route.planner, route.best_iteration, route.curve,
                        poses=rest, directions=d)
+
+
+def arc_lengths(poses: np.ndarray) -> np.ndarray:
+    """Cumulative distance [m] along the centres of poses ``(P, >= 2)``, starting at 0."""
+    step = np.hypot(*np.diff(poses[:, :2], axis=0).T) if len(poses) > 1 else np.zeros(0)
+    return np.concatenate([[0.0], np.cumsum(step)])
+
+
+def _waypoints(poses: np.ndarray, directions: np.ndarray, goal_xy: tuple[float, float], spacing_m: float) -> np.ndarray:
+    """A path's centres about ``spacing_m`` apart, its cusps (direction changes) kept exactly, then the goal."""
+    s = arc_lengths(poses)
+    keep = np.unique(np.concatenate([np.searchsorted(s, np.arange(0.0, s[-1], spacing_m)), [len(poses) - 1]]))
+    cusp = np.flatnonzero(np.diff(directions) != 0)
+    keep = np.unique(np.concatenate([keep, cusp, cusp + 1]))
+    pts = poses[keep, :2]
+    if math.hypot(pts[-1, 0] - goal_xy[0], pts[-1, 1] - goal_xy[1]) > 1e-6:
+        pts = np.vstack([pts, np.asarray(goal_xy, float)[None]])
+    return pts
 
 
 def narrowest_gap(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[float, float],
