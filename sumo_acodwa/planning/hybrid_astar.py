@@ -222,6 +222,26 @@ def _exact_clear(ex, x, y, th, hl, hw, margin):
 
 
 @njit(cache=True)
+def _axis_min(flat, g, offs, x, y, c, s):
+    """The smallest field value at the points ``offs`` along the car's long axis."""
+    D = 1e18
+    for k in range(offs.shape[0]):
+        D = min(D, _lookup(flat, g, x + c * offs[k], y + s * offs[k]))
+    return D
+
+
+@njit(cache=True)
+def _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
+    """Whether every boundary point of the footprint reads at least ``bthr`` on the field."""
+    for k in range(bnd.shape[0]):
+        bx = bnd[k, 0]
+        by = bnd[k, 1]
+        if _lookup(flat, g, x + c * bx - s * by, y + s * bx + c * by) < bthr:
+            return False
+    return True
+
+
+@njit(cache=True)
 def _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th, use_exact, eflat, ex, hl, hw):
     """(free, lb): whether the rectangle keeps ``margin``, and its axis-disc bound ``lb``.
 
@@ -230,38 +250,21 @@ def _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th, us
     """
     c = math.cos(th)
     s = math.sin(th)
-    D = 1e18
-    for k in range(offs.shape[0]):
-        d = _lookup(flat, g, x + c * offs[k], y + s * offs[k])
-        if d < D:
-            D = d
+    D = _axis_min(flat, g, offs, x, y, c, s)
     lb = D - outer
     if lb >= margin:
         return True, lb
     if D - inner + 0.2 < margin:
         return False, lb
     if use_exact:
-        De = 1e18
-        for k in range(offs.shape[0]):
-            De = min(De, _lookup(eflat, g, x + c * offs[k], y + s * offs[k]))
-        if De - outer < margin:
-            if De <= rho:
-                return False, lb
-            for k in range(bnd.shape[0]):
-                bx = bnd[k, 0]
-                by = bnd[k, 1]
-                if _lookup(eflat, g, x + c * bx - s * by, y + s * bx + c * by) < bthr:
-                    return False, lb
+        De = _axis_min(eflat, g, offs, x, y, c, s)
+        if De - outer < margin and (De <= rho or not _boundary_clear(eflat, g, bnd, bthr, x, y, c, s)):
+            return False, lb
         if not _exact_clear(ex, x, y, th, hl, hw, margin):
             return False, lb
         return True, max(lb, margin)
-    if D <= rho:
+    if D <= rho or not _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
         return False, lb
-    for k in range(bnd.shape[0]):
-        bx = bnd[k, 0]
-        by = bnd[k, 1]
-        if _lookup(flat, g, x + c * bx - s * by, y + s * bx + c * by) < bthr:
-            return False, lb
     return True, max(lb, margin)
 
 
