@@ -35,9 +35,13 @@ def ci(m: float, lo: float, hi: float, d: int = 1) -> str:
 
 
 def value(r: dict, key: str) -> float:
-    """A summary value; ``compute_s`` is the planner's total computing time of the run [s]."""
+    """A summary value; ``compute_s`` is the planner's total computing time of the run [s]:
+    ``mean_compute_ms`` is the mean over the steps without a route replan, the replans' own time
+    is ``replan_total_ms`` (0 where the run had none; old summaries without the column count as 0)."""
     if key == "compute_s":
-        return fnum(r, "mean_compute_ms") * fnum(r, "steps") / 1e3
+        replans = fnum(r, "replans") if r.get("replans") not in (None, "") else 0.0
+        extra = fnum(r, "replan_total_ms") if r.get("replan_total_ms") not in (None, "") else 0.0
+        return (fnum(r, "mean_compute_ms") * (fnum(r, "steps") - replans) + extra) / 1e3
     return fnum(r, key)
 
 

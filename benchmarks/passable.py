@@ -38,19 +38,50 @@ DENSITIES = ["sparse", "dense", "very_dense", "10", "20"]
 NETWORKS = ["corridor", "plaza"]
 KINDS = ("comfortable", "tight", "blocked")
 COMFORTABLE_M, MINIMUM_M = 0.4, 0.2
-ROW_COLUMNS = ["network", "density", "seed", "moving_vph", "kind", "oracle_margin_m", "oracle_length_m",
+ROW_COLUMNS = ["network", "density", "seed", "moving_vph", "pinch_margin_m", "gate_gap_m", "kind", "oracle_margin_m", "oracle_length_m",
                "oracle_s", "planner", "status", "exit", "end_reason", "collision", "sumo_collisions",
                "min_clearance_m", "path_length_m", "path_ratio", "steps", "sim_time_s", "wall_s", "message",
                "scenario"]
 
 
+PINCH_MARGINS_M = (0.1, 0.3, 0.55, 0.25, 0.45)   # the gate's gap = ego width + 2 x this, cycled
+
+
 def field_spec(k: int) -> dict:
     """Field k: networks alternate, densities cycle over each network's fields, every 4th corridor
-    field carries 600 veh/h of moving traffic."""
+    field carries 600 veh/h of moving traffic, and the corridor fields between those get a gate
+    across the whole road (see :func:`add_gate`) whose gap leaves the ego a margin from
+    :data:`PINCH_MARGINS_M` per side -- so that some fields are tight or blocked."""
     net = NETWORKS[k % 2]
     j = k // 2
     moving = 600.0 if net == "corridor" and j % 4 == 3 else 0.0
-    return {"network": net, "density": DENSITIES[j % len(DENSITIES)], "seed": 2000 + k, "moving_vph": moving}
+    pinch = PINCH_MARGINS_M[(j // 4) % len(PINCH_MARGINS_M)] if net == "corridor" and j % 4 == 1 else None
+    return {"network": net, "density": DENSITIES[j % len(DENSITIES)], "seed": 2000 + k, "moving_vph": moving,
+            "pinch_margin_m": pinch}
+
+
+EGO_WIDTH_M = 1.8
+CORRIDOR_Y_M = (-14.0, 7.0)      # the corridor network's road edges (six 3.5 m lanes)
+
+
+def add_gate(add_file: Path, seed: int, margin_m: float, thickness_m: float = 0.5) -> dict:
+    """Close the corridor with two barrier polygons across the whole road at a random x in the
+    field's middle, leaving one gap of ego width + 2 x ``margin_m`` at a random lateral position
+    in the eastbound carriageway. The oracle then classifies the field as it is."""
+    import numpy as np
+    rng = np.random.default_rng(10_000 + seed)
+    x0 = float(rng.uniform(90.0, 150.0))
+    gap = EGO_WIDTH_M + 2.0 * margin_m
+    yc = float(rng.uniform(-12.0, -2.0))
+    lo, hi = CORRIDOR_Y_M
+    polys = []
+    for k, (ya, yb) in enumerate(((lo - 0.5, yc - gap / 2), (yc + gap / 2, hi + 0.5))):
+        pts = [(x0, ya), (x0 + thickness_m, ya), (x0 + thickness_m, yb), (x0, yb), (x0, ya)]
+        shape = " ".join(f"{x:.3f},{y:.3f}" for x, y in pts)
+        polys.append(f'    <poly id="gate_{k}" type="barrier" shape="{shape}" fill="1" color="red"/>')
+    text = add_file.read_text(encoding="utf-8")
+    add_file.write_text(text.replace("</additional>", "\n".join(polys) + "\n</additional>"), encoding="utf-8")
+    return {"gate_x_m": round(x0, 3), "gate_gap_m": round(gap, 3), "gate_y_m": round(yc, 3)}
 
 
 # ----------------------------------------------------------------------------- oracle (own process)
@@ -135,6 +166,8 @@ def run_field(spec: dict, root: Path, planners: list[str], limit_s: float) -> li
     except Exception as exc:  # noqa: BLE001 - recorded, the benchmark goes on
         return [{**base, "planner": p, "status": "no-field", "kind": "", "message": str(exc)[:300]} for p in planners]
     base["scenario"] = str(cfg)
+    if spec.get("pinch_margin_m") is not None:
+        base.update(add_gate(next(Path(cfg).parent.glob("*.add.xml")), spec["seed"], spec["pinch_margin_m"]))
     here = Path(__file__).resolve().parents[1]
     r = subprocess.run([sys.executable, str(Path(__file__).resolve()), "--classify", str(cfg)],
                        capture_output=True, text=True, timeout=limit_s, cwd=str(here))
@@ -223,6 +256,7 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--planners", default="aco-dwa,dwa", help="comma-separated local planners")
     ap.add_argument("--first", type=int, default=0, help="index of the first field (fields first .. first+N-1)")
+    ap.add_argument("--only", help="comma-separated field indices instead of --first/--fields")
     ap.add_argument("--limit-s", type=float, default=600.0, help="wall-time limit per run [s]")
     ap.add_argument("--out", help="keep the fields, runs, runs.csv and table.md here (default: a temporary directory)")
     ap.add_argument("--report", action="store_true",
@@ -242,8 +276,8 @@ def main() -> None:
         planners = sorted({r["planner"] for r in rows})
     else:
         with ThreadPoolExecutor(a.workers) as ex:   # each classification and run is its own process
-            per_field = list(ex.map(lambda k: run_field(field_spec(k), root, planners, a.limit_s),
-                                    range(a.first, a.first + a.fields)))
+            ks = [int(k) for k in a.only.split(",")] if a.only else range(a.first, a.first + a.fields)
+            per_field = list(ex.map(lambda k: run_field(field_spec(k), root, planners, a.limit_s), ks))
         rows = [r for rs in per_field for r in rs]
     with open(root / "runs.csv", "w", newline="", encoding="utf-8") as fh:
         w = csv.DictWriter(fh, ROW_COLUMNS, extrasaction="ignore")

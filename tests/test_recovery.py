@@ -86,7 +86,7 @@ def test_no_passage_names_the_narrowest_gap(gap, fits):
     with pytest.raises(NoPathError) as exc:
         c.prepare(snap)
     msg = str(exc.value)
-    assert "narrowest gap of the best way, at (29.6, 1.2)" in msg
+    assert "narrowest gap of the best way, at (29.6, 1.0)" in msg   # the gap's middle: y = 1
     side = (gap - 1.8) / 2
     if side > 0.05:
         left = float(msg.split("leaves about ")[1].split(" m")[0])

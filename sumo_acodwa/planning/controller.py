@@ -138,17 +138,13 @@ class Controller:
                 return
         except NoPathError:
             pass
-        gap = narrowest_gap(self.grid, (snap.ego.x, snap.ego.y), snap.goal)
+        gap = narrowest_gap(self.grid, (snap.ego.x, snap.ego.y), snap.goal, fine=self.field)
         need = self.cfg.map.min_clearance_m
         if gap is None:
             detail = "start and goal are not joined by the drivable area"
         else:
-            (x, y), _ = gap
-            assert self.field is not None
-            # the fine field (exact to the obstacles at its centres) near the coarse cell, whose
-            # centre may lie a quarter cell off the gap's middle
-            rs, cs = self.field.spec.window(x - 0.3, y - 0.3, x + 0.3, y + 0.3)
-            side = float(self.field.dist[rs, cs].max(initial=0.0)) - 0.5 * self._veh.width_m
+            (x, y), centre = gap          # the fine field's clearance at the gap's middle
+            side = centre - 0.5 * self._veh.width_m
             room = (f"leaves about {side:.2f} m either side of the car" if side > 0.005 else
                     "is narrower than the car")
             detail = (f"the narrowest gap of the best way, at ({x:.1f}, {y:.1f}), {room} "

@@ -195,29 +195,67 @@ def _waypoints(poses: np.ndarray, directions: np.ndarray, goal_xy: tuple[float, 
 
 
 def narrowest_gap(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[float, float],
-                  radius_m: float = 5.0) -> tuple[tuple[float, float], float] | None:
+                  radius_m: float = 5.0, fine: "ClearanceField | None" = None,
+                  fine_window_m: float = 2.5) -> tuple[tuple[float, float], float] | None:
     """Where the best way from start to goal is narrowest: ``((x, y), clearance of the centre [m])``.
 
     The widest path's bottleneck (max over paths of the min clearance along them), found by
     bisection on the clearance: the largest ``c`` for which the cells with clearance >= c join
     start and goal (8-connected labelling). None when start and goal are not even joined
-    through cells of any positive clearance.
+    through cells of any positive clearance. With ``fine`` (the controller's fine clearance
+    field) the bottleneck is found again on it, between the coarse way's points
+    ``fine_window_m`` before and after the coarse gap: a coarse cell's centre may miss a gap's
+    middle by most of a cell, and the fine field's clearance is the one a car would have.
     """
-    from scipy import ndimage
     clear = np.where(np.isfinite(grid.clearance), grid.clearance, 1e9)
     s = grid.spec.to_cell(np.asarray(start_xy, float))
     g = grid.spec.to_cell(np.asarray(goal_xy, float))
     if not (grid.spec.inside(s) and grid.spec.inside(g)):
         return None
     r = max(1, int(math.ceil(radius_m / grid.spec.cell)))
+    found = _widest(clear, tuple(s), tuple(g), r)
+    if found is None:
+        return None
+    (k_cell, c, path) = found
+    x, y = grid.spec.to_world(path[k_cell])
+    if fine is None:
+        return (float(x), float(y)), c
+    n = max(1, int(math.ceil(fine_window_m / grid.spec.cell)))
+    pa = grid.spec.to_world(path[max(0, k_cell - n)])
+    pb = grid.spec.to_world(path[min(len(path) - 1, k_cell + n)])
+    lo = np.minimum(pa, pb) - 1.0
+    hi = np.maximum(pa, pb) + 1.0
+    rs, cs = fine.spec.window(float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
+    sub = fine.dist[rs, cs]
+    off = np.array([rs.start, cs.start])
+    fa = fine.spec.to_cell(pa) - off
+    fb = fine.spec.to_cell(pb) - off
+    rf = max(1, int(math.ceil(0.5 * grid.spec.cell / fine.spec.cell)))
+    local = _widest(np.asarray(sub, float), tuple(fa), tuple(fb), rf)
+    if local is None:
+        return (float(x), float(y)), c
+    k, cf, lpath = local
+    fx, fy = fine.spec.to_world(lpath[k] + off)
+    return (float(fx), float(fy)), cf
+
+
+def _widest(clear: np.ndarray, s: tuple[int, int], g: tuple[int, int],
+            r: int) -> tuple[int, float, np.ndarray] | None:
+    """The widest way's bottleneck on a clearance raster between cells near ``s`` and ``g``
+    (within ``r``): ``(index of the gap on the way, its clearance, the way's cells)``, None when
+    no positive clearance joins them. The gap is where the way leaves, for the last time, the
+    start's side of the cells wider than the bottleneck."""
+    from scipy import ndimage
     eight = np.ones((3, 3), bool)
+    ny, nx = clear.shape
+
+    def near(c: tuple[int, int]) -> tuple[slice, slice]:
+        return slice(max(0, c[0] - r), min(ny, c[0] + r + 1)), slice(max(0, c[1] - r), min(nx, c[1] + r + 1))
 
     def joined(c: float) -> bool:
         lab, _ = ndimage.label(clear >= c, structure=eight)
-        ws = lab[max(0, s[0] - r):s[0] + r + 1, max(0, s[1] - r):s[1] + r + 1]
-        wg = lab[max(0, g[0] - r):g[0] + r + 1, max(0, g[1] - r):g[1] + r + 1]
-        common = np.intersect1d(ws[ws > 0], wg[wg > 0])
-        return len(common) > 0
+        ws, wg = lab[near(s)], lab[near(g)]
+        return len(np.intersect1d(ws[ws > 0], wg[wg > 0])) > 0
 
     levels = np.unique(clear[(clear > 0) & (clear < 1e9)])
     if len(levels) == 0 or not joined(float(levels[0])):
@@ -230,17 +268,15 @@ def narrowest_gap(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple
         else:
             hi = mid - 1
     c = float(levels[lo])
-    path = _bfs_path(clear >= c, tuple(s), tuple(g), r)
+    path = _bfs_path(clear >= c, s, g, r)
     if path is None:
         return None
-    # the gap is where the way leaves, for the last time, the start's side of the cells wider than c
     wider, _ = ndimage.label(clear > c, structure=eight)
     own = wider[path[:, 0], path[:, 1]]
     side = own[0]
     k = 0 if side == 0 else int(np.flatnonzero(own == side).max()) + 1
     k = min(k, len(path) - 1)
-    x, y = grid.spec.to_world(path[k])
-    return (float(x), float(y)), float(clear[path[k, 0], path[k, 1]])
+    return k, float(clear[path[k, 0], path[k, 1]]), path
 
 
 def _bfs_path(mask: np.ndarray, s: tuple[int, int], g: tuple[int, int], r: int) -> np.ndarray | None:
