@@ -2,7 +2,10 @@
 
 Fields from ``generate_scenario(..., allow_blocked=True)`` on the corridor and the plaza,
 cycling through the densities (sparse to very dense), every fourth corridor field with
-moving traffic in the westbound lanes. Each field is classified by
+moving traffic in the westbound lanes, and the corridor fields two after those closed by a gate
+across the whole road with one gap (:func:`add_gate`; ego width + 2 x 0.1 to 0.55 m), so that
+tight and blocked fields occur at all (the generator's own draws are nearly always
+comfortable). Each field is classified by
 :func:`~sumo_acodwa.planning.passage.classify_passage` on the field *as SUMO loads it*
 (its own process: libsumo, the ego placed at its start, one step, the stopped and parked
 vehicles, POIs and polygons of the Scene) into "comfortable" (a kinematic path, no
@@ -277,6 +280,7 @@ def main() -> None:
     else:
         with ThreadPoolExecutor(a.workers) as ex:   # each classification and run is its own process
             ks = [int(k) for k in a.only.split(",")] if a.only else range(a.first, a.first + a.fields)
+            a.fields = len(ks)
             per_field = list(ex.map(lambda k: run_field(field_spec(k), root, planners, a.limit_s), ks))
         rows = [r for rs in per_field for r in rs]
     with open(root / "runs.csv", "w", newline="", encoding="utf-8") as fh:
@@ -284,7 +288,7 @@ def main() -> None:
         w.writeheader()
         w.writerows(rows)
     text = (f"{a.fields} generated fields (corridor and plaza; densities {', '.join(DENSITIES)}; every 4th corridor "
-            f"field with 600 veh/h moving), classified by Hybrid A* ({COMFORTABLE_M} / {MINIMUM_M} m, no reverse), "
+            f"field with 600 veh/h moving, every other 4th a gate leaving ego width + 2 x {'/'.join(map(str, PINCH_MARGINS_M))} m), classified by Hybrid A* ({COMFORTABLE_M} / {MINIMUM_M} m, no reverse), "
             f"planners {', '.join(planners)}; {time.perf_counter() - t0:.0f} s on {a.workers} workers\n\n"
             + table(rows) + "\nFailures:\n" + (failures(rows) or "none\n"))
     (root / "table.md").write_text(text, encoding="utf-8")
