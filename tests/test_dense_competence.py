@@ -22,6 +22,11 @@ creeping DWA), run on the same files with the same seed
 - corridor very_dense seed 53: refused, exit 2, the same message; now: goal, 356 steps,
   224 m (Hybrid A* 228 m), min clearance 0.44 m.
 
+- corridor sparse seed 2010 with the gate of ``benchmarks/passable.py`` (field 10 of that
+  benchmark: a wall across the whole road at x = 105.9 m leaving one 2.4 m gap, 0.3 m either
+  side of the car; the oracle classifies it "tight"): refused, exit 2, the same message; now:
+  goal, creeping through the gap.
+
 Not here: corridor very_dense seed 1 (baseline stuck at (85.4, -1.7) after 79 m) is stuck
 with the current code too, its front corner crept onto cone_44 at (132.7, -10.1). Of the
 corridor very dense seeds 30-54 only 30, 34 and 53 were refused by the baseline; no plaza field
@@ -45,25 +50,32 @@ from sumo_acodwa.sim.cosim import RunOptions, run_scenario
 pytestmark = pytest.mark.sumo
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-from passable import classify_scenario  # noqa: E402
+from passable import add_gate, classify_scenario  # noqa: E402
 
-# (network, density, seed): what the baseline cbf619d did on the field
+REFUSED = "refused, exit 2: no passage ... the goal is not reachable on the inflated raster"
+# (network, density, seed, gate margin [m] or None, the oracle's kind): what the baseline cbf619d did
 FIELDS = {
-    ("corridor", "very_dense", 4): "refused, exit 2: no passage ... the goal is not reachable on the inflated raster",
-    ("corridor", "very_dense", 30): "refused, exit 2: no passage ... the goal is not reachable on the inflated raster",
-    ("corridor", "very_dense", 34): "refused, exit 2: no passage ... the goal is not reachable on the inflated raster",
-    ("corridor", "very_dense", 53): "refused, exit 2: no passage ... the goal is not reachable on the inflated raster",
+    ("corridor", "very_dense", 4, None, "comfortable"): REFUSED,
+    ("corridor", "very_dense", 30, None, "comfortable"): REFUSED,
+    ("corridor", "very_dense", 34, None, "comfortable"): REFUSED,
+    ("corridor", "very_dense", 53, None, "comfortable"): REFUSED,
+    ("corridor", "sparse", 2010, 0.3, "tight"): REFUSED,
 }
 
 
-@pytest.mark.parametrize("network,density,seed", list(FIELDS), ids=[f"{n}-{d}-s{s}" for n, d, s in FIELDS])
-def test_old_failure_is_reached_without_contact(network, density, seed, tmp_path):
+@pytest.mark.parametrize("network,density,seed,gate,kind", list(FIELDS),
+                         ids=[f"{n}-{d}-s{s}" + (f"-gate{g}" if g else "") for n, d, s, g, _ in FIELDS])
+def test_old_failure_is_reached_without_contact(network, density, seed, gate, kind, tmp_path):
     cfg_path = generate_scenario(network, density, seed, tmp_path / "field", allow_blocked=True)
+    if gate is not None:
+        add_gate(next(cfg_path.parent.glob("*.add.xml")), seed, gate)
     verdict = classify_scenario(cfg_path)
-    assert verdict["kind"] == "comfortable", verdict
+    assert verdict["kind"] == kind, verdict
     res = run_scenario(RunOptions(cfg_path, tmp_path / "run", plot=False), Config())
     s = res.summary
     assert s["end_reason"] == "goal", s
     assert res.exit_code == 0
     assert not s["collision"]
-    assert s["min_clearance_m"] > 0.0
+    # a tight field is taken by creeping down to the hard minimum (0.2 m), never below it by more than
+    # the raster's half cell
+    assert s["min_clearance_m"] > (Config().map.min_clearance_m - 0.05 if kind == "tight" else 0.0)
