@@ -69,10 +69,11 @@ def test_recovery_state_machine():
     assert last and x == pytest.approx(-2.0) and yaw == pytest.approx(0.2)
 
 
-@pytest.mark.parametrize("gap, fits", [(2.0, False), (2.3, False), (2.8, True)])
+@pytest.mark.parametrize("gap, fits", [(2.0, False), (2.1, False), (2.3, True), (2.8, True)])
 def test_no_passage_names_the_narrowest_gap(gap, fits):
     """A wall across a 12 m road with one gap: refused with where the gap is and what it leaves when
-    the car (1.8 m) cannot keep 0.2 m either side; planned through it otherwise."""
+    the car (1.8 m) cannot keep 0.2 m either side; planned through it otherwise -- also at 2.3 m
+    (0.25 m either side), which the 0.5 m route raster alone cannot resolve (the Hybrid A* plans it)."""
     half = (12.0 - gap) / 2
     wall = ShapeSet.from_shapes([Rect(30, -6 + half / 2 + 1, 0, 1.0, half, id="w1"),
                                  Rect(30, 6 - half / 2 + 1, 0, 1.0, half, id="w2")])

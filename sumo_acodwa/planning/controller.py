@@ -74,6 +74,8 @@ class Controller:
         self.first_route: Route | None = None
         self.routes_planned = 0
         self._static_version: int | None = None
+        self._blocked_at_plan: np.ndarray | None = None   # the route grid's lethal cells when the route was planned
+        self._grid_unresolved: str | None = None   # why the route raster alone found no way (see _check_passage)
         self._bbox: tuple[float, float, float, float] | None = plan_box
         self._field_cache: dict = {}   # road edge and per-obstacle patches, reused across rebuilds
         self._s = 0.0
@@ -129,8 +131,13 @@ class Controller:
 
     def _check_passage(self, snap: Snapshot) -> None:
         """Bad input when no way keeps the hard minimum clearance: say where the narrowest gap of the
-        best way is and what it leaves (a gap a car cannot pass is a property of the field)."""
+        best way is and what it leaves (a gap a car cannot pass is a property of the field).
+
+        The coarse route raster (0.5 m cells) cannot resolve a gap within about a cell of the
+        minimum; where it finds no way but the fine field's narrowest gap still leaves the minimum,
+        the route comes from the Hybrid A* alone (``self._grid_unresolved``) instead of a refusal."""
         assert self.grid is not None and self._veh is not None
+        self._grid_unresolved = None
         try:
             s = snap_free(self.grid, (snap.ego.x, snap.ego.y), 5.0, "start", (snap.ego.x, snap.ego.y), snap.goal)
             g = snap_free(self.grid, snap.goal, 5.0, "goal", (snap.ego.x, snap.ego.y), snap.goal)
@@ -149,6 +156,10 @@ class Controller:
                     "is narrower than the car")
             detail = (f"the narrowest gap of the best way, at ({x:.1f}, {y:.1f}), {room} "
                       f"({self._veh.width_m:.1f} m wide); passing needs map.min_clearance_m = {need:.2f} m")
+            if side >= need - 0.005:
+                self._grid_unresolved = detail
+                log.info("the route raster finds no way, the fine field does (%s): Hybrid A* route", detail)
+                return
         raise NoPathError((snap.ego.x, snap.ego.y), snap.goal, detail)
 
     def _build_map(self, snap: Snapshot) -> None:
@@ -172,17 +183,26 @@ class Controller:
         ego = snap.ego
         grid_route = None
         if pl.global_planner != "hybrid-astar":
-            grid_route = plan_route(self.grid, (ego.x, ego.y), snap.goal, pl.global_planner, self.cfg.aco, self.rng)
+            try:
+                grid_route = plan_route(self.grid, (ego.x, ego.y), snap.goal, pl.global_planner, self.cfg.aco,
+                                        self.rng)
+            except NoPathError:
+                if self._grid_unresolved is None:
+                    raise
         route = grid_route
         if pl.refine == "hybrid" or grid_route is None:
             try:
                 route = self._drivable(snap, grid_route, reverse)
             except NoPathError as exc:
                 if grid_route is None:
+                    if self._grid_unresolved is not None:   # the gap is wide enough, the car cannot line up
+                        raise NoPathError((ego.x, ego.y), snap.goal, self._grid_unresolved
+                                          + "; no kinematic path through it for the turning radius") from exc
                     raise
                 log.info("no drivable path along the grid route (%s); following its waypoints", exc)
         assert route is not None
         self.route, self._grid_route = route, grid_route
+        self._blocked_at_plan = self.grid.blocked.copy()
         self.routes_planned += 1
         if self.first_route is None:
             self.first_route = self.route
@@ -243,7 +263,13 @@ class Controller:
         pts = np.array([self.route.point_at(float(v)) for v in s])
         rc = self.grid.spec.to_cell(pts)
         ok = self.grid.spec.inside(rc)
-        return bool((~ok).any() or self.grid.blocked[rc[ok, 0], rc[ok, 1]].any())
+        blocked = self.grid.blocked
+        before = self._blocked_at_plan
+        if before is not None and before.shape == blocked.shape:
+            # only cells blocked since the route was planned: a drivable route may pass cells the coarse
+            # raster already called lethal (it was planned on the exact footprint)
+            blocked = blocked & ~before
+        return bool((~ok).any() or blocked[rc[ok, 0], rc[ok, 1]].any())
 
     # -- one control step ----------------------------------------------------
     def step(self, snap: Snapshot) -> Command:
