@@ -143,6 +143,8 @@ class DWAConfig:
     corner_turn_m: float = _f(4.0, 0.1, 1000.0, doc="a bend turning by phi within this distance is taken at "
                               "w_max * this / phi (w_max * R on a bend of radius R) [m]")
     corner_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="braking assumed ahead of route corners; 0 disables the corner cap")
+    passage_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="braking assumed ahead of narrow stretches of the route (clearance "
+                                   "below dist_threshold_m), which are approached down to creep_speed_mps; 0 disables")
 
 
 @dataclass(frozen=True)

@@ -313,7 +313,7 @@ class Controller:
         if moving.n:
             c_now = min(c_now, float(dwa.moving_clearance(moving, mdims, here, np.zeros(1), L, W,
                                                           cfg.dwa.clearance_cap_m)[0, 0]))
-        v_cap = self._corner_speed_cap(ego.v)
+        v_cap = min(self._corner_speed_cap(ego.v), self._passage_speed_cap(ego.v))
         v_cap = min(v_cap, snap.speed_limit_mps)   # rules hook: the lane's speed limit
         if cfg.dwa.approach_decel_mps2 > 0:
             dg = max(0.0, math.hypot(snap.goal[0] - ego.x, snap.goal[1] - ego.y) - cfg.planner.goal_tolerance_m)
@@ -481,6 +481,33 @@ class Controller:
         d = np.maximum(0.0, s_v[ahead] - self._s)
         return float(np.min(np.sqrt(v_corner * v_corner + 2.0 * cfg.corner_decel_mps2 * d)))
 
+    def _passage_speed_cap(self, v: float) -> float:
+        """Speed [m/s] from which the car can still brake, at ``passage_decel_mps2``, to
+        ``creep_speed_mps`` where the route ahead runs with less than ``dist_threshold_m`` to spare
+        either side (the fine field's clearance at the route point less half the car's width).
+
+        Not in the paper: the DWA sees a narrow gap only within its rollouts and its stopping
+        distance; at 50 km/h it found every arc into a 2.3 m gate inadmissible, braked on the
+        arc it had and ended beside the gap (measured on generated corridor fields 2222, 2226).
+        """
+        cfg = self.cfg.dwa
+        veh = self._veh
+        assert self.route is not None and veh is not None and self.field is not None
+        a = cfg.passage_decel_mps2
+        if a <= 0 or v <= cfg.creep_speed_mps:
+            return math.inf
+        reach = v * v / (2 * a) + 5.0
+        s = np.arange(max(self._s, 0.0), min(self._s + reach, self.route.length_m), 0.25)
+        if len(s) == 0:
+            return math.inf
+        pts = self.route.points_at(s)
+        side = self.field.lookup(pts) - 0.5 * veh.width_m
+        narrow = side < cfg.dist_threshold_m
+        if not narrow.any():
+            return math.inf
+        d = s[narrow] - self._s
+        return float(np.min(np.sqrt(cfg.creep_speed_mps ** 2 + 2.0 * a * d)))
+
     def _target(self, ego) -> tuple[float, float]:
         """The look-ahead point: the route point ``max(lookahead_min, v * lookahead_time)`` ahead,
         pulled back along the route until the route grid shows a line of sight to it
@@ -496,10 +523,21 @@ class Controller:
         while s_t > self._s + 2.0:
             p = self.route.point_at(s_t)
             cell = tuple(int(v) for v in self.grid.spec.to_cell(np.array(p)))
-            if self.grid.line_of_sight(here, cell, ignore_start=True):
+            if self.grid.line_of_sight(here, cell, ignore_start=True) or self._fine_sight((ego.x, ego.y), p):
                 return p
             s_t -= step
         return self.route.point_at(max(s_t, self._s + 2.0))
+
+    def _fine_sight(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
+        """Line of sight on the fine clearance field (the car's half width + ``map.min_clearance_m``
+        all along, less the lookup's half-diagonal bound): the coarse raster cannot see through a
+        gap within about a cell of the minimum, and then held the target in front of it."""
+        assert self.field is not None and self.grid is not None
+        n = max(2, int(math.hypot(b[0] - a[0], b[1] - a[1]) / (0.5 * self.field.spec.cell)) + 1)
+        u = np.linspace(0.0, 1.0, n)[1:]
+        pts = np.stack([a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])], axis=-1)
+        need = self.grid.inflation_m - 0.75 * self.field.spec.cell
+        return bool(np.all(self.field.lookup(pts) >= need))
 
     def _emergency(self, ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.ndarray,
                    veh) -> tuple[float, float]:

@@ -80,14 +80,18 @@ class Route:
 
     def point_at(self, s: float) -> tuple[float, float]:
         """The route point at arc length ``s`` (clipped to the ends)."""
-        s = min(max(s, 0.0), self.length_m)
-        k = int(np.clip(np.searchsorted(self.cum, s, side="right") - 1, 0, len(self.cum) - 2))
-        if len(self.cum) < 2:
-            return float(self.waypoints[0, 0]), float(self.waypoints[0, 1])
-        seg = self.cum[k + 1] - self.cum[k]
-        u = 0.0 if seg <= 0 else (s - self.cum[k]) / seg
-        p = self.waypoints[k] + u * (self.waypoints[k + 1] - self.waypoints[k])
+        p = self.points_at(np.array([s], float))[0]
         return float(p[0]), float(p[1])
+
+    def points_at(self, s: np.ndarray) -> np.ndarray:
+        """The route points ``(N, 2)`` at arc lengths ``s`` (clipped to the ends)."""
+        s = np.clip(np.asarray(s, float), 0.0, self.length_m)
+        if len(self.cum) < 2:
+            return np.repeat(self.waypoints[:1].astype(float), len(s), axis=0)
+        k = np.clip(np.searchsorted(self.cum, s, side="right") - 1, 0, len(self.cum) - 2)
+        seg = self.cum[k + 1] - self.cum[k]
+        u = np.where(seg > 0, (s - self.cum[k]) / np.where(seg > 0, seg, 1.0), 0.0)
+        return self.waypoints[k] + u[:, None] * (self.waypoints[k + 1] - self.waypoints[k])
 
 
 def snap_free(grid: RouteGrid, xy: tuple[float, float], radius_m: float, what: str,
