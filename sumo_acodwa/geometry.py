@@ -26,6 +26,8 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from sumo_acodwa.planning.jit import kernel
+
 _EPS = 1e-12
 
 
@@ -400,13 +402,8 @@ class ShapeSet:
         out = np.full((K, self.n), np.inf)
         if self.n == 0:
             return out
-        R = rect_corners(poses[:, 0], poses[:, 1], poses[:, 2], length, width)  # (K,4,2)
         if len(self.verts):
-            Pv = self._verts_at(t)
-            ov = _sat_rect_parts(R, poses[:, 2], Pv, self._edge_ok)
-            d = _rect_parts_distance(R, Pv)
-            d = np.where(ov, 0.0, d)
-            _min_into(out, d, self.part_owner)
+            _min_into(out, self._parts_kernel(poses, length, width, t, True), self.part_owner)
         if len(self.disc_c):
             dd = _rect_discs_signed(poses, length, width, self._discs_at(t), self.disc_r)
             _min_into(out, np.maximum(dd, 0.0), self.disc_owner)
@@ -420,13 +417,23 @@ class ShapeSet:
         if self.n == 0:
             return free < 0.5
         if len(self.verts):
-            R = rect_corners(poses[:, 0], poses[:, 1], poses[:, 2], length, width)
-            ov = _sat_rect_parts(R, poses[:, 2], self._verts_at(t), self._edge_ok)
-            _min_into(free, (~ov).astype(float), self.part_owner)
+            _min_into(free, self._parts_kernel(poses, length, width, t, False), self.part_owner)
         if len(self.disc_c):
             dd = _rect_discs_signed(poses, length, width, self._discs_at(t), self.disc_r)
             _min_into(free, (dd >= 0.0).astype(float), self.disc_owner)
         return free < 0.5
+
+    def _parts_kernel(self, poses: np.ndarray, length: float, width: float, t: np.ndarray | None,
+                      distance: bool) -> np.ndarray:
+        """``(K, P)``: each rectangle's exact distance to each convex part (0 where they overlap), or,
+        ``distance=False``, 0 where they overlap and 1 where not (:func:`rect_part_distance`)."""
+        shift = self.vel[self.part_owner] if t is not None else np.zeros((len(self.verts), 2))
+        tt = np.zeros(len(poses)) if t is None else np.broadcast_to(np.asarray(t, float), (len(poses),))
+        out = np.empty((len(poses), len(self.verts)))
+        _rect_parts(np.ascontiguousarray(poses[:, :3]), float(length), float(width),
+                    np.ascontiguousarray(self.verts, np.float64), np.ascontiguousarray(self._edge_ok),
+                    np.ascontiguousarray(shift, np.float64), np.ascontiguousarray(tt), distance, out)
+        return out
 
     def bounds(self) -> tuple[float, float, float, float] | None:
         """(xmin, ymin, xmax, ymax) of all obstacles, or None when empty."""
@@ -473,61 +480,140 @@ def _points_parts_distance(points: np.ndarray, verts: np.ndarray, area: np.ndarr
     return np.where(inside, 0.0, d)
 
 
-def _rect_parts_distance(R: np.ndarray, Pv: np.ndarray) -> np.ndarray:
-    """Min vertex-edge distance both ways between rectangles ``(K,4,2)`` and parts.
+@kernel
+def _seg_distance(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
+    """Distance from point ``p`` to segment ``a``-``b`` (:func:`point_segment_distance`, one pair)."""
+    abx = bx - ax
+    aby = by - ay
+    apx = px - ax
+    apy = py - ay
+    denom = max(abx * abx + aby * aby, _EPS)
+    u = min(max((apx * abx + apy * aby) / denom, 0.0), 1.0)
+    dx = apx - u * abx
+    dy = apy - u * aby
+    return math.sqrt(dx * dx + dy * dy)
 
-    ``Pv`` is ``(P, V, 2)`` or ``(K, P, V, 2)``; result ``(K, P)``. Exact distance
-    when the shapes do not overlap.
+
+@kernel
+def rect_corners_into(x: float, y: float, c: float, s: float, hl: float, hw: float, R: np.ndarray) -> None:
+    """The corners of one rectangle (as :func:`rect_corners`) into ``R (4, 2)``; ``c``, ``s``: cos and
+    sin of its yaw, ``hl``, ``hw``: half its length and width."""
+    for i in range(4):
+        lx = hl if i == 0 or i == 3 else -hl
+        ly = hw if i < 2 else -hw
+        R[i, 0] = x + c * lx - s * ly
+        R[i, 1] = y + s * lx + c * ly
+
+
+@kernel
+def rect_part_distance(R: np.ndarray, c: float, s: float, P: np.ndarray, ok: np.ndarray, dx: float,
+                       dy: float, distance: bool) -> float:
+    """One rectangle ``R (4, 2)`` (corners counter-clockwise, yaw with cos ``c`` and sin ``s``) against
+    one convex part ``P (V, 2)`` moved by ``(dx, dy)``; ``ok (V,)``: its edges of non-zero length.
+
+    Separating axes (the rectangle's two, the part's edge normals; shapes that only touch do not
+    overlap): 0 where they overlap; elsewhere, with ``distance``, the exact distance (the smallest
+    vertex-edge distance both ways), without, 1.
     """
-    if Pv.ndim == 3:
-        Pv = Pv[None]
-    Ra = R[:, None, :, None, :]                      # (K,1,4,1,2)
-    Rb = np.roll(R, -1, axis=1)[:, None, :, None, :]
-    Pa = Pv[:, :, None, :, :]                        # (K|1,P,1,V,2)
-    Pb = np.roll(Pv, -1, axis=2)[:, :, None, :, :]
-    d1 = point_segment_distance(Ra, Pa, Pb)          # rect vertices to part edges (K,P,4,V)
-    d2 = point_segment_distance(Pa, Ra, Rb)          # part vertices to rect edges
-    return np.minimum(d1.min(axis=(2, 3)), d2.min(axis=(2, 3)))
+    V = P.shape[0]
+    for a in range(2):   # the rectangle's own axes
+        ax = c if a == 0 else -s
+        ay = s if a == 0 else c
+        rmin, rmax = np.inf, -np.inf
+        for i in range(4):
+            r = R[i, 0] * ax + R[i, 1] * ay
+            rmin, rmax = min(rmin, r), max(rmax, r)
+        pmin, pmax = np.inf, -np.inf
+        for v in range(V):
+            p = (P[v, 0] + dx) * ax + (P[v, 1] + dy) * ay
+            pmin, pmax = min(pmin, p), max(pmax, p)
+        if pmax <= rmin + 1e-12 or pmin >= rmax - 1e-12:
+            return _separated(R, P, dx, dy, distance)
+    for v in range(V):   # the part's edge normals
+        if not ok[v]:
+            continue
+        w = v + 1 if v + 1 < V else 0
+        nx = (P[w, 1] + dy) - (P[v, 1] + dy)
+        ny = -((P[w, 0] + dx) - (P[v, 0] + dx))
+        h = max(math.hypot(nx, ny), _EPS)
+        nx, ny = nx / h, ny / h
+        rmin, rmax = np.inf, -np.inf
+        for i in range(4):
+            r = R[i, 0] * nx + R[i, 1] * ny
+            rmin, rmax = min(rmin, r), max(rmax, r)
+        pmin, pmax = np.inf, -np.inf
+        for u in range(V):
+            p = (P[u, 0] + dx) * nx + (P[u, 1] + dy) * ny
+            pmin, pmax = min(pmin, p), max(pmax, p)
+        if rmax <= pmin + 1e-12 or rmin >= pmax - 1e-12:
+            return _separated(R, P, dx, dy, distance)
+    return 0.0
 
 
-def _sat_rect_parts(R: np.ndarray, yaw: np.ndarray, Pv: np.ndarray, edge_ok: np.ndarray) -> np.ndarray:
-    """Separating-axis overlap of rectangles ``(K,4,2)`` with convex parts; ``(K, P)`` bool.
+@kernel
+def _separated(R: np.ndarray, P: np.ndarray, dx: float, dy: float, distance: bool) -> float:
+    """The distance of a rectangle and a part that do not overlap (1 without ``distance``)."""
+    if not distance:
+        return 1.0
+    V = P.shape[0]
+    d = np.inf
+    for v in range(V):
+        w = v + 1 if v + 1 < V else 0
+        ax, ay = P[v, 0] + dx, P[v, 1] + dy
+        bx, by = P[w, 0] + dx, P[w, 1] + dy
+        for i in range(4):
+            j = i + 1 if i < 3 else 0
+            d = min(d, _seg_distance(R[i, 0], R[i, 1], ax, ay, bx, by))             # corner to part edge
+            d = min(d, _seg_distance(ax, ay, R[i, 0], R[i, 1], R[j, 0], R[j, 1]))   # part vertex to side
+    return d
 
-    Shapes that only touch (a zero-width interval overlap) do not overlap.
-    """
-    if Pv.ndim == 3:
-        Pv = Pv[None]
-    c, s = np.cos(yaw), np.sin(yaw)
-    axes_r = np.stack([np.stack([c, s], -1), np.stack([-s, c], -1)], axis=1)  # (K,2,2)
-    r_proj = np.einsum("kid,kad->kai", R, axes_r)                             # (K,2,4)
-    rmin, rmax = r_proj.min(-1), r_proj.max(-1)                               # (K,2)
-    p_proj = np.einsum("kpvd,kad->kpav", np.broadcast_to(Pv, (len(R),) + Pv.shape[1:]), axes_r)
-    pmin, pmax = p_proj.min(-1), p_proj.max(-1)                               # (K,P,2)
-    sep = np.any((pmax <= rmin[:, None] + 1e-12) | (pmin >= rmax[:, None] - 1e-12), axis=2)
-    e = np.roll(Pv, -1, axis=2) - Pv                                          # (K|1,P,V,2)
-    normals = np.stack([e[..., 1], -e[..., 0]], -1)
-    normals = normals / np.maximum(np.hypot(normals[..., 0], normals[..., 1]), _EPS)[..., None]
-    rp = np.einsum("kid,kpvd->kpvi", R, np.broadcast_to(normals, (len(R),) + normals.shape[1:]))
-    pp = np.einsum("kpwd,kpvd->kpvw", np.broadcast_to(Pv, (len(R),) + Pv.shape[1:]),
-                   np.broadcast_to(normals, (len(R),) + normals.shape[1:]))
-    sep2 = (rp.max(-1) <= pp.min(-1) + 1e-12) | (rp.min(-1) >= pp.max(-1) - 1e-12)
-    sep2 &= edge_ok[None]
-    return ~(sep | np.any(sep2, axis=2))
+
+@kernel
+def _rect_parts(poses, length, width, verts, edge_ok, shift, t, distance, out):
+    """:func:`rect_part_distance` of every pose ``(K, 3)`` against every part, parts moved by
+    ``t[k] * shift[p]``, into ``out (K, P)``."""
+    R = np.empty((4, 2))
+    hl, hw = 0.5 * length, 0.5 * width
+    for k in range(poses.shape[0]):
+        c, s = math.cos(poses[k, 2]), math.sin(poses[k, 2])
+        rect_corners_into(poses[k, 0], poses[k, 1], c, s, hl, hw, R)
+        for p in range(verts.shape[0]):
+            out[k, p] = rect_part_distance(R, c, s, verts[p], edge_ok[p], t[k] * shift[p, 0],
+                                           t[k] * shift[p, 1], distance)
 
 
 def _rect_discs_signed(poses: np.ndarray, length: float, width: float,
                        centres: np.ndarray, radii: np.ndarray) -> np.ndarray:
-    """Signed distance (negative = overlap) from rectangles to discs, ``(K, D)``."""
-    if centres.ndim == 2:
-        centres = centres[None]
-    dx = centres[..., 0] - poses[:, None, 0]
-    dy = centres[..., 1] - poses[:, None, 1]
-    c, s = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]
-    lx = np.abs(c * dx + s * dy) - 0.5 * length
-    ly = np.abs(-s * dx + c * dy) - 0.5 * width
-    outside = np.hypot(np.maximum(lx, 0.0), np.maximum(ly, 0.0))
-    inside = np.minimum(np.maximum(lx, ly), 0.0)
-    return outside + inside - radii[None]
+    """Signed distance (negative = overlap) from rectangles to discs, ``(K, D)``; ``centres (D, 2)``
+    or, one set per pose, ``(K, D, 2)``."""
+    c3 = np.ascontiguousarray(centres[None] if centres.ndim == 2 else centres, np.float64)
+    out = np.empty((len(poses), c3.shape[1]))
+    _rect_discs(np.ascontiguousarray(poses[:, :3], np.float64), 0.5 * length, 0.5 * width, c3,
+                np.ascontiguousarray(radii, np.float64), out)
+    return out
+
+
+@kernel
+def rect_disc_signed(x: float, y: float, c: float, s: float, hl: float, hw: float, cx: float, cy: float,
+                     r: float) -> float:
+    """Signed distance (negative = overlap) from one rectangle (centre, cos and sin of its yaw, half
+    length and width) to one disc."""
+    dx = cx - x
+    dy = cy - y
+    lx = abs(c * dx + s * dy) - hl
+    ly = abs(-s * dx + c * dy) - hw
+    outside = math.hypot(max(lx, 0.0), max(ly, 0.0))
+    inside = min(max(lx, ly), 0.0)
+    return outside + inside - r
+
+
+@kernel
+def _rect_discs(poses, hl, hw, centres, radii, out):
+    for k in range(poses.shape[0]):
+        c, s = math.cos(poses[k, 2]), math.sin(poses[k, 2])
+        ck = centres[k if centres.shape[0] > 1 else 0]
+        for j in range(ck.shape[0]):
+            out[k, j] = rect_disc_signed(poses[k, 0], poses[k, 1], c, s, hl, hw, ck[j, 0], ck[j, 1], radii[j])
 
 
 # ----------------------------------------------------------------------------- drivable area

@@ -204,22 +204,49 @@ class ClearanceField:
         return self.lookup_xy(xy[..., 0], xy[..., 1])
 
     def lookup_xy(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """:meth:`lookup` with the coordinates in two arrays."""
+        """:meth:`lookup` with the coordinates in two arrays (broadcast together)."""
+        x, y = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(y, np.float64))
         s = self.spec
-        inv = 1.0 / s.cell
-        fx = (x - s.x0) * inv
-        fy = (y - s.y0) * inv
-        ci = np.floor(fx).astype(np.intp)
-        ri = np.floor(fy).astype(np.intp)
-        np.clip(ci, 0, s.nx - 1, out=ci)
-        np.clip(ri, 0, s.ny - 1, out=ri)
-        dx = fx - ci - 0.5
-        dy = fy - ri - 0.5
-        return self._flat[ri * s.nx + ci] - np.sqrt(dx * dx + dy * dy) * s.cell
+        out = np.empty(x.shape)
+        _lookup_many(self.flat, s.x0, s.y0, 1.0 / s.cell, s.cell, s.nx, s.ny, x.reshape(-1), y.reshape(-1),
+                     out.reshape(-1))
+        return out
 
     @property
-    def _flat(self) -> np.ndarray:
-        return self.dist.reshape(-1)
+    def flat(self) -> np.ndarray:
+        """``dist`` as one C-contiguous row (what the kernels read, see :func:`field_lookup`)."""
+        return _flat_view(self.dist)
+
+    @property
+    def edge_flat(self) -> np.ndarray:
+        """The road-edge field alone (``edge``, or ``dist`` when it is not kept) as one row."""
+        return _flat_view(self.dist if self.edge is None else self.edge)
+
+
+def _flat_view(a: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(a, np.float64).reshape(-1)
+
+
+@kernel
+def field_lookup(flat: np.ndarray, x0: float, y0: float, inv: float, cell: float, nx: int, ny: int,
+                 x: float, y: float) -> float:
+    """:meth:`ClearanceField.lookup` of one point in a compiled loop: ``flat`` the field's values as
+    one row, ``(x0, y0)`` its lower-left corner, ``inv = 1 / cell``; ``nx`` by ``ny`` cells."""
+    fx = (x - x0) * inv
+    fy = (y - y0) * inv
+    ci = int(math.floor(fx))
+    ri = int(math.floor(fy))
+    ci = 0 if ci < 0 else (nx - 1 if ci > nx - 1 else ci)
+    ri = 0 if ri < 0 else (ny - 1 if ri > ny - 1 else ri)
+    dx = fx - ci - 0.5
+    dy = fy - ri - 0.5
+    return flat[ri * nx + ci] - math.sqrt(dx * dx + dy * dy) * cell
+
+
+@kernel
+def _lookup_many(flat, x0, y0, inv, cell, nx, ny, xs, ys, out):
+    for i in range(len(xs)):
+        out[i] = field_lookup(flat, x0, y0, inv, cell, nx, ny, xs[i], ys[i])
 
 
 @dataclass(frozen=True)
