@@ -8,7 +8,7 @@ One control step:
 3. :func:`rollout_poses`: constant ``(v, w)`` unicycle arcs in closed form,
    sampled every ``sample_dt_s`` (finer at speed: at most ``max_sample_spacing_m``
    between samples) over ``predict_time_s``.
-4. :func:`static_clearance` and :func:`moving_clearance`: a lower bound on the
+4. :func:`static_clearance` (planning/clearance.py) and :func:`moving_clearance`: a lower bound on the
    clearance of the ego's *rectangle* at every sample: boundary points of the
    footprint looked up in the clearance field (static obstacles, road edge);
    moving obstacles predicted at constant velocity to each sample time.
@@ -28,12 +28,13 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass, replace
-from functools import lru_cache
 
 import numpy as np
 
 from sumo_acodwa.config import DWAConfig, VehicleConfig
 from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.planning.clearance import (FINE_SPACING_M, centreline_cover,  # noqa: F401  (re-exported)
+                                            exact_static_clearance, footprint_points, static_clearance)
 from sumo_acodwa.planning.grid import ClearanceField
 
 
@@ -106,9 +107,27 @@ def rollout_poses(x: float, y: float, yaw: float, v: np.ndarray, w: np.ndarray, 
     """Closed-form unicycle arcs: poses ``(C, S, 3)`` after ``t (S,)`` at constant ``(v, w) (C,)``.
 
     The chord after time t has length ``v t sinc(w t / 2)`` and direction
-    ``yaw + w t / 2`` (exact, and continuous at w = 0).
+    ``yaw + w t / 2`` (exact, and continuous at w = 0): :func:`arc_poses` of the arcs.
     """
-    return arc_poses(x, y, yaw, v[:, None] * t[None, :], w[:, None] * t[None, :])
+    return rollouts(x, y, yaw, v, w, t)[0]
+
+
+def rollouts(x: float, y: float, yaw: float, v: np.ndarray, w: np.ndarray,
+             t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`rollout_poses` and the cos and sin of each pose's yaw ``(C, S)``, with the trigonometry
+    done once per distinct yaw rate (the window's candidates share a few dozen): the values of
+    :func:`arc_poses`, bit for bit."""
+    uw, inv = np.unique(w, return_inverse=True)
+    turn = uw[:, None] * t[None, :]                     # (U, S), U distinct yaw rates
+    sinc = np.sinc(turn / (2.0 * np.pi))
+    mid = yaw + 0.5 * turn
+    heading = yaw + turn
+    chord = (v[:, None] * t[None, :]) * sinc[inv]
+    out = np.empty((len(v), len(t), 3))
+    out[..., 0] = x + chord * np.cos(mid)[inv]
+    out[..., 1] = y + chord * np.sin(mid)[inv]
+    out[..., 2] = heading[inv]
+    return out, np.cos(heading)[inv], np.sin(heading)[inv]
 
 
 def arc_poses(x: float, y: float, yaw: float, length: np.ndarray, turn: np.ndarray) -> np.ndarray:
@@ -122,168 +141,6 @@ def arc_poses(x: float, y: float, yaw: float, length: np.ndarray, turn: np.ndarr
     out[..., 1] = y + chord * np.sin(mid)
     out[..., 2] = yaw + turn
     return out
-
-
-@lru_cache(maxsize=64)
-def footprint_points(length: float, width: float, spacing: float) -> tuple[np.ndarray, float]:
-    """Points on the rectangle's boundary ``(F, 2)`` in the body frame, and their spacing [m].
-
-    Corners are included; each side is split evenly so no gap exceeds ``spacing``.
-    """
-    nl = max(1, int(math.ceil(length / spacing)))
-    nw = max(1, int(math.ceil(width / spacing)))
-    hl, hw = 0.5 * length, 0.5 * width
-    xs = np.linspace(-hl, hl, nl + 1)
-    ys = np.linspace(-hw, hw, nw + 1)
-    pts = np.concatenate([
-        np.stack([xs, np.full_like(xs, hw)], -1),
-        np.stack([xs, np.full_like(xs, -hw)], -1),
-        np.stack([np.full(nw - 1, hl), ys[1:-1]], -1),
-        np.stack([np.full(nw - 1, -hl), ys[1:-1]], -1),
-    ])
-    pts.setflags(write=False)   # shared by the cache
-    return pts, max(length / nl, width / nw)
-
-
-def _boundary_bound(field: ClearanceField, poses: np.ndarray, fp: np.ndarray, spacing: float) -> np.ndarray:
-    """Clearance lower bound from the footprint's boundary points, ``poses.shape[:-1]``.
-
-    With ``m`` the smallest field value over the boundary points, the nearest
-    obstacle point lies at least ``sqrt(m^2 - spacing^2 / 4)`` from the rectangle
-    (it is nearest to an edge point at most ``spacing / 2`` from a sample).
-    Negative values (a sample inside an obstacle) pass through.
-    """
-    c = np.cos(poses[..., 2])[..., None]
-    s = np.sin(poses[..., 2])[..., None]
-    px = poses[..., 0][..., None] + c * fp[:, 0] - s * fp[:, 1]
-    py = poses[..., 1][..., None] + s * fp[:, 0] + c * fp[:, 1]
-    m = field.lookup_xy(px, py).min(axis=-1)
-    q = 0.25 * spacing * spacing
-    return np.where(m > 0.0, np.sqrt(np.maximum(m * m - q, 0.0)), m)
-
-
-def centreline_cover(length: float, width: float) -> tuple[np.ndarray, float, float]:
-    """Points on the long axis for the cheap clearance bounds: offsets ``(n,)``, outer and inner radius.
-
-    The discs of the outer radius around the points cover the rectangle; the
-    rectangle contains the discs of the inner radius. So for field values
-    ``d_k`` at the points, ``min d_k - outer <= clearance <= min d_k - inner``.
-    ``n`` is chosen to make the two bounds closest (3 for a 4.5 x 1.8 m car).
-    """
-    best = None
-    for n in range(1, 9):
-        step = length / n
-        outer = math.hypot(0.5 * step, 0.5 * width)
-        inner = min(0.5 * width, 0.5 * step)
-        if best is None or outer - inner < best[2] - best[3] - 1e-12:
-            best = (n, step, outer, inner)
-    n, step, outer, inner = best  # type: ignore[misc]
-    return -0.5 * length + step * (np.arange(n) + 0.5), outer, inner
-
-
-def exact_static_clearance(field: ClearanceField, obstacles: ShapeSet, poses: np.ndarray, length: float,
-                           width: float, edge_spacing: float = 0.1) -> np.ndarray:
-    """Clearance [m] of the rectangle at ``poses (K, 3)``: exact to the obstacles, and to the road
-    edge a lower bound from boundary points ``edge_spacing`` apart on the edge-only raster
-    (within ``edge_spacing / 8 + cell / sqrt 2`` of exact). Capped at the field's cap."""
-    poses = np.asarray(poses, float).reshape(-1, 3)
-    out = np.full(len(poses), field.cap_m)
-    if obstacles.n and len(poses):
-        # only obstacles that can come within the cap of one of the poses
-        reach = 0.5 * math.hypot(length, width) + field.cap_m
-        lo, hi = poses[:, :2].min(axis=0) - reach, poses[:, :2].max(axis=0) + reach
-        c, r = obstacles.centre, obstacles.radius
-        near = np.all((c + r[:, None] >= lo) & (c - r[:, None] <= hi), axis=1)
-        if near.any():
-            sub = obstacles.subset(near)
-            out = np.minimum(out, sub.rect_distance(poses, length, width).min(axis=1))
-    ef = field.edge_only()
-    fp, sp = footprint_points(length, width, edge_spacing)
-    edge = static_clearance(ef, poses[:, None, :], length, width, fp, sp, 0.0, np.inf, "all")[:, 0]
-    return np.minimum(out, edge)
-
-
-def static_clearance(field: ClearanceField, poses: np.ndarray, length: float, width: float,
-                     fp: np.ndarray, spacing: float, threshold: float | np.ndarray,
-                     exact_below: float | np.ndarray,
-                     refine: str = "auto", obstacles: ShapeSet | None = None,
-                     relevant: np.ndarray | None = None) -> np.ndarray:
-    """Lower bound [m] on the rectangle's clearance to static obstacles at each pose ``(C, S)``.
-
-    Two bounds: from a few points on the long axis (:func:`centreline_cover`),
-    ``lb0 = min d_k - outer``, always valid; and from the boundary points
-    (:func:`_boundary_bound`), valid only when no obstacle lies wholly inside
-    the rectangle, which ``lb0 > 0`` guarantees. The value is ``max(lb0, lb1)``
-    where ``lb0 > 0`` and ``lb0`` elsewhere (where ``lb0 <= 0`` the clearance is
-    below ``outer - inner``, 0.42 m for a 4.5 x 1.8 m car, so under the 0.5 m
-    threshold whichever bound is used). ``refine="all"`` computes the boundary
-    bound everywhere (the reference). ``"auto"`` computes it only where it can
-    matter -- where ``0 < lb0 < exact_below`` and the sample either could be the
-    candidate's minimum (``lb0`` not above the smallest upper bound
-    ``min d_k - inner`` along the rollout) or could fall either side of
-    ``threshold`` -- which gives the same per-candidate minimum below
-    ``exact_below`` and the same admissibility as ``"all"``.
-    """
-    offs, outer, inner = centreline_cover(length, width)
-    c = np.cos(poses[..., 2])[..., None]
-    s = np.sin(poses[..., 2])[..., None]
-    d0 = field.lookup_xy(poses[..., 0][..., None] + c * offs, poses[..., 1][..., None] + s * offs).min(axis=-1)
-    lb0 = d0 - outer
-    if refine == "all":
-        return np.where(lb0 > 0.0, np.maximum(lb0, _boundary_bound(field, poses, fp, spacing)), lb0)
-    ub0 = d0 - inner
-    need = (lb0 > 0.0) & (lb0 < exact_below) & (
-        (lb0 <= ub0.min(axis=1, keepdims=True)) | ((lb0 < threshold) & (ub0 >= threshold)))
-    out = lb0.copy()
-    if need.any():
-        ci, si = np.nonzero(need)
-        out[ci, si] = np.maximum(lb0[ci, si], _boundary_bound(field, poses[ci, si], fp, spacing))
-    if obstacles is not None:
-        _refine_exact(out, field, obstacles, poses, length, width, threshold, relevant)
-    return out
-
-
-FINE_SPACING_M = 0.1   # boundary-point spacing of the refinement's finer raster bound [m]
-
-
-def _refine_exact(out: np.ndarray, field: ClearanceField, obstacles: ShapeSet, poses: np.ndarray,
-                  length: float, width: float, threshold: float | np.ndarray,
-                  relevant: np.ndarray | None = None) -> None:
-    """Replace, in place, the bound by the exact clearance (:func:`exact_static_clearance`) at
-    the samples where the bound is under the candidate's threshold but the exact value may not
-    be, up to each candidate's first sample that is surely under it.
-
-    The raster bound loses up to ~0.3 m at small clearances (cell lookups, boundary-point
-    spacing): a car 0.35 m from a parked car read 0.16 m and stood in front of a gap it fits
-    through. Only samples up to the first sure violation can change eq 5's free time, and
-    only those within ``relevant (C, S)`` are refined (the caller passes the samples up to each
-    candidate's stopping time: they decide admissibility; later ones only lengthen the free
-    distance, which the bound keeps conservative).
-    """
-    C, S = out.shape
-    thr = np.broadcast_to(np.reshape(threshold, (-1, 1)) if np.ndim(threshold) else threshold, (C, 1))
-    cell_loss = field.spec.cell * 0.7072          # a lookup loses at most a cell's half diagonal
-    # what the bound in force may lose: half its boundary-point spacing plus the lookup's loss
-    loss = np.full((C, S), 0.25 + cell_loss)
-    for last in (False, True):
-        sure = out < thr - loss
-        first_sure = np.where(sure.any(axis=1), sure.argmax(axis=1), S)
-        doubt = (out < thr) & ~sure & (np.arange(S)[None, :] < first_sure[:, None])
-        if relevant is not None:
-            doubt &= relevant
-        if not doubt.any():
-            return
-        ci, si = np.nonzero(doubt)
-        if not last:
-            # first a finer boundary bound (cheap lookups), valid where no obstacle can lie wholly
-            # inside the footprint (out > 0 came from the centreline bound being positive)
-            pos = out[ci, si] > 0.0
-            ci, si = ci[pos], si[pos]
-            fp, sp = footprint_points(length, width, FINE_SPACING_M)
-            out[ci, si] = np.maximum(out[ci, si], _boundary_bound(field, poses[ci, si], fp, sp))
-            loss[ci, si] = 0.5 * sp + cell_loss
-            continue
-        out[ci, si] = np.maximum(out[ci, si], exact_static_clearance(field, obstacles, poses[ci, si], length, width))
 
 
 def disc_cover(length: float, width: float) -> tuple[np.ndarray, float]:
@@ -478,7 +335,7 @@ def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float
         win = Window(win.v_lo, max(win.v_lo, v_cap), win.w_lo, win.w_hi)
     v, w = sample_candidates(win, dwa, veh)
     t = sample_times(win, dwa, math.hypot(0.5 * length, 0.5 * width), dt)
-    poses = rollout_poses(x, y, yaw, v, w, t)
+    poses, cos_yaw, sin_yaw = rollouts(x, y, yaw, v, w, t)
     fp, sp = footprint_points(length, width, dwa.footprint_spacing_m)
     # already closer than the threshold: do not get closer than now (less a margin)
     threshold = min(dwa.dist_threshold_m, max(current_clearance - 0.02, 0.0))
@@ -493,7 +350,7 @@ def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float
     # the samples that decide eq 5: up to one control period plus half the stopping time
     relevant = t[None, :] <= (dt + 0.5 * stop_time(v, w, veh))[:, None] + t[0] + 1e-9
     clear = static_clearance(field, poses, length, width, fp, sp, thr, exact_below, refine,
-                             obstacles if refine == "auto" else None, relevant)
+                             obstacles if refine == "auto" else None, relevant, (cos_yaw, sin_yaw))
     clear_held = None
     if moving.n:
         standing = np.hypot(moving.vel[:, 0], moving.vel[:, 1]) < 0.1
