@@ -53,6 +53,7 @@ def footprint_points(length: float, width: float, spacing: float) -> tuple[np.nd
     return pts, max(length / nl, width / nw)
 
 
+@lru_cache(maxsize=64)
 def centreline_cover(length: float, width: float) -> tuple[np.ndarray, float, float]:
     """Points on the long axis for the cheap clearance bounds: offsets ``(n,)``, outer and inner radius.
 
@@ -69,7 +70,9 @@ def centreline_cover(length: float, width: float) -> tuple[np.ndarray, float, fl
         if best is None or outer - inner < best[2] - best[3] - 1e-12:
             best = (n, step, outer, inner)
     n, step, outer, inner = best  # type: ignore[misc]
-    return -0.5 * length + step * (np.arange(n) + 0.5), outer, inner
+    offs = -0.5 * length + step * (np.arange(n) + 0.5)
+    offs.setflags(write=False)   # shared by the cache
+    return offs, outer, inner
 
 
 # ----------------------------------------------------------------------------- the python side
@@ -179,9 +182,8 @@ def static_clearance(field: ClearanceField, poses: np.ndarray, length: float, wi
     rel = np.ones((C, S), np.bool_) if relevant is None else np.ascontiguousarray(
         np.broadcast_to(relevant, (C, S)), np.bool_)
     out = np.empty((C, S))
-    _static_rows(np.ascontiguousarray(poses[..., 0]), np.ascontiguousarray(poses[..., 1]),
-                 np.ascontiguousarray(yaw_trig[0], np.float64), np.ascontiguousarray(yaw_trig[1], np.float64),
-                 thr, eb, rel, mode, out, *g.args())
+    _static_rows(np.ascontiguousarray(poses, np.float64), np.ascontiguousarray(yaw_trig[0], np.float64),
+                 np.ascontiguousarray(yaw_trig[1], np.float64), thr, eb, rel, mode, out, *g.args())
     return out
 
 
@@ -260,10 +262,11 @@ def _exact_many(poses, cs, sn, out, flat, edge, grid, cap, cell_loss, offs, oute
 
 
 @kernel
-def _static_rows(px, py, cs, sn, thr, exact_below, relevant, mode, out, flat, edge, grid, cap, cell_loss, offs,
+def _static_rows(poses, cs, sn, thr, exact_below, relevant, mode, out, flat, edge, grid, cap, cell_loss, offs,
                  outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok, part_c, part_r, disc_c, disc_r):
     """static_clearance, one candidate (row of samples) at a time."""
-    C, S = px.shape
+    C, S = cs.shape
+    px, py = poses[:, :, 0], poses[:, :, 1]
     ub0 = np.empty(S)
     loss = np.empty(S)
     R = np.empty((4, 2))

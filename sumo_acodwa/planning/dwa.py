@@ -36,6 +36,7 @@ from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.clearance import (FINE_SPACING_M, centreline_cover,  # noqa: F401  (re-exported)
                                             exact_static_clearance, footprint_points, static_clearance)
 from sumo_acodwa.planning.grid import ClearanceField
+from sumo_acodwa.planning.jit import kernel
 
 
 @dataclass(frozen=True)
@@ -117,17 +118,30 @@ def rollouts(x: float, y: float, yaw: float, v: np.ndarray, w: np.ndarray,
     """:func:`rollout_poses` and the cos and sin of each pose's yaw ``(C, S)``, with the trigonometry
     done once per distinct yaw rate (the window's candidates share a few dozen): the values of
     :func:`arc_poses`, bit for bit."""
+    v, t = np.ascontiguousarray(v, np.float64), np.ascontiguousarray(t, np.float64)
     uw, inv = np.unique(w, return_inverse=True)
     turn = uw[:, None] * t[None, :]                     # (U, S), U distinct yaw rates
-    sinc = np.sinc(turn / (2.0 * np.pi))
     mid = yaw + 0.5 * turn
     heading = yaw + turn
-    chord = (v[:, None] * t[None, :]) * sinc[inv]
-    out = np.empty((len(v), len(t), 3))
-    out[..., 0] = x + chord * np.cos(mid)[inv]
-    out[..., 1] = y + chord * np.sin(mid)[inv]
-    out[..., 2] = heading[inv]
-    return out, np.cos(heading)[inv], np.sin(heading)[inv]
+    poses = np.empty((len(v), len(t), 3))
+    cos_yaw, sin_yaw = np.empty((len(v), len(t))), np.empty((len(v), len(t)))
+    _arcs(x, y, v, inv.astype(np.int64), t, np.sinc(turn / (2.0 * np.pi)), np.cos(mid), np.sin(mid), heading,
+          np.cos(heading), np.sin(heading), poses, cos_yaw, sin_yaw)
+    return poses, cos_yaw, sin_yaw
+
+
+@kernel
+def _arcs(x, y, v, iw, t, sinc, cos_mid, sin_mid, heading, cos_h, sin_h, poses, cos_yaw, sin_yaw):
+    """The rollout poses from the per-yaw-rate tables ``(U, S)``; ``iw (C,)`` each candidate's row."""
+    for c in range(v.shape[0]):
+        u = iw[c]
+        for s in range(t.shape[0]):
+            chord = (v[c] * t[s]) * sinc[u, s]
+            poses[c, s, 0] = x + chord * cos_mid[u, s]
+            poses[c, s, 1] = y + chord * sin_mid[u, s]
+            poses[c, s, 2] = heading[u, s]
+            cos_yaw[c, s] = cos_h[u, s]
+            sin_yaw[c, s] = sin_h[u, s]
 
 
 def arc_poses(x: float, y: float, yaw: float, length: np.ndarray, turn: np.ndarray) -> np.ndarray:
