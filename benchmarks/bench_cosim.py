@@ -4,7 +4,14 @@ Both on the same scenario (default: the shipped corridor_dense): first plain SUM
 libsumo with the ego driven by SUMO's own model, then the co-simulation (ACO-DWA) for the
 same number of steps. Each in its own process (libsumo holds one simulation per process).
 
+With ``--baseline`` (a checkout of the code before a change, e.g. ``git worktree add /tmp/base
+ffd62c1``) the co-simulation also runs with the baseline's code, one after the other in this
+session, and issue 14's targets are printed beside both figures: the controller step (item 3:
+mean <= 3 ms) and the whole run (item 4: <= 4 s wall), with the process's peak memory (at most
+1.2x the baseline's). The machine is shared: ``--rounds`` repeats both and keeps each one's best.
+
     python benchmarks/bench_cosim.py [scenario.sumocfg] [--global-planner aco|astar]
+                                     [--baseline /tmp/base] [--rounds 2]
 """
 
 from __future__ import annotations
@@ -12,6 +19,8 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -33,35 +42,91 @@ libsumo.close()
 print(json.dumps({"steps": n, "seconds": dt}))
 """
 
+# the CLI in this process, then its peak resident memory (libsumo runs in-process, so SUMO's counts)
+RUN = r"""
+import resource, sys
+from sumo_acodwa.cli import main
+try:
+    rc = main(sys.argv[1:])
+finally:
+    print("PEAK_RSS_KB", resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)
+sys.exit(rc)
+"""
+
+
+def cosim(code: Path, scenario: str, planner: str, plot: bool) -> dict:
+    """One co-simulation run with ``code`` first on the path: per-step compute, wall times, peak RSS."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "run"
+        args = ["run", scenario, "--out", str(out), "--global-planner", planner] + ([] if plot else ["--no-plot"])
+        env = dict(os.environ, PYTHONPATH=str(code))
+        t0 = time.perf_counter()
+        r = subprocess.run([sys.executable, "-c", RUN, *args], capture_output=True, text=True, env=env, cwd=str(code))
+        total = time.perf_counter() - t0
+        if r.returncode not in (0, 1):
+            sys.exit(f"co-simulation with {code} failed: {r.stderr.strip()[-2000:]}")
+        rows = list(csv.DictReader(open(out / "steps.csv")))
+        summary = next(csv.DictReader(open(out / "summary.csv")))
+    peak = [int(line.split()[1]) for line in r.stderr.splitlines() if line.startswith("PEAK_RSS_KB")]
+    ms = sorted(float(x["compute_ms"]) for x in rows[1:])     # the first step plans the route
+    return {"steps": len(rows), "ctrl_ms": statistics.fmean(ms), "p95_ms": ms[int(0.95 * (len(ms) - 1))],
+            "first_ms": float(rows[0]["compute_ms"]), "loop_s": float(summary["wall_time_s"]), "process_s": total,
+            "rss_mb": peak[0] / 1024 if peak else float("nan"), "reached": summary["reached_goal"],
+            "min_clear": float(summary["min_clearance_m"])}
+
+
+def best(runs: list[dict]) -> dict:
+    """Each figure's best over the rounds (the least disturbed by the other work on the machine)."""
+    out = dict(runs[0])
+    for k in ("ctrl_ms", "p95_ms", "first_ms", "loop_s", "process_s", "rss_mb"):
+        out[k] = min(r[k] for r in runs)
+    return out
+
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", nargs="?", default=str(ROOT / "scenarios/corridor_dense/corridor_dense.sumocfg"))
     ap.add_argument("--global-planner", default="aco", choices=("aco", "astar"))
+    ap.add_argument("--baseline", type=Path, help="a checkout of the baseline (git worktree add /tmp/base ffd62c1)")
+    ap.add_argument("--rounds", type=int, default=1, help="runs of each code, alternating; the best figure counts")
+    ap.add_argument("--plot", action="store_true", help="write trajectory.png as a default run does")
     a = ap.parse_args()
-    with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp) / "run"
-        t0 = time.perf_counter()
-        r = subprocess.run([sys.executable, "-m", "sumo_acodwa", "run", a.scenario, "--out", str(out), "--no-plot",
-                            "--global-planner", a.global_planner], capture_output=True, text=True)
-        total = time.perf_counter() - t0
-        if r.returncode not in (0, 1):
-            sys.exit(f"co-simulation failed: {r.stderr.strip()}")
-        rows = list(csv.DictReader(open(out / "steps.csv")))
-        summary = next(csv.DictReader(open(out / "summary.csv")))
-        n = len(rows)
-        plain = json.loads(subprocess.run([sys.executable, "-c", PLAIN, a.scenario, str(n)], capture_output=True,
-                                          text=True, check=True).stdout)
-    ctrl_ms = sum(float(x["compute_ms"]) for x in rows) / n
-    loop_s = float(summary["wall_time_s"])
+    scenario = str(Path(a.scenario).resolve())
+    new_runs, base_runs = [], []
+    for _ in range(a.rounds):
+        new_runs.append(cosim(ROOT, scenario, a.global_planner, a.plot))
+        if a.baseline is not None:
+            base_runs.append(cosim(a.baseline.resolve(), scenario, a.global_planner, a.plot))
+    new = best(new_runs)
+    base = best(base_runs) if base_runs else None
+    n = new["steps"]
+    plain = json.loads(subprocess.run([sys.executable, "-c", PLAIN, scenario, str(n)], capture_output=True,
+                                      text=True, check=True).stdout)
     plain_ms = 1e3 * plain["seconds"] / n
-    print(f"scenario {Path(a.scenario).name}, {n} steps of 0.1 s, global planner {a.global_planner}")
+    print(f"scenario {Path(a.scenario).name}, {n} steps of 0.1 s, global planner {a.global_planner}"
+          + (f", best of {a.rounds} rounds" if a.rounds > 1 else ""))
     print(f"  plain SUMO (libsumo, SUMO drives the ego):   {plain_ms:8.3f} ms/step")
-    print(f"  co-simulation, controller only:              {ctrl_ms:8.3f} ms/step")
-    print(f"  co-simulation, whole run incl. start-up:     {1e3 * loop_s / n:8.3f} ms/step "
-          f"({loop_s:.1f} s; process wall time {total:.1f} s)")
-    print(f"  ratio co-simulation / plain SUMO: {1e3 * loop_s / n / plain_ms:.1f}x whole run, "
-          f"{(ctrl_ms + plain_ms) / plain_ms:.1f}x per step without start-up (target <= 5x)")
+    print(f"  co-simulation, controller only:              {new['ctrl_ms']:8.3f} ms/step")
+    print(f"  co-simulation, whole run incl. start-up:     {1e3 * new['loop_s'] / n:8.3f} ms/step "
+          f"({new['loop_s']:.1f} s; process wall time {new['process_s']:.1f} s)")
+    print(f"  ratio co-simulation / plain SUMO: {1e3 * new['loop_s'] / n / plain_ms:.1f}x whole run, "
+          f"{(new['ctrl_ms'] + plain_ms) / plain_ms:.1f}x per step without start-up (target <= 5x)")
+    if base is None:
+        return
+    print(f"  issue 14 targets, this code ({ROOT}) beside the baseline ({a.baseline}):")
+    print(f"  {'':52s} {'this code':>10s} {'baseline':>10s} {'ratio':>7s} {'target':>14s}")
+
+    def row(name: str, key: str, fmt: str, target: str) -> None:
+        r = new[key] / base[key] if base[key] else float("nan")
+        print(f"  {name:52s} {format(new[key], fmt):>10s} {format(base[key], fmt):>10s} {r:6.2f}x {target:>14s}")
+    row("item 3: controller step, mean [ms] (first step left out)", "ctrl_ms", ".2f", "<= 3 ms")
+    row("item 3: controller step, p95 [ms]", "p95_ms", ".2f", "")
+    row("first step (map, route) [ms]", "first_ms", ".0f", "")
+    row("item 4: whole run, the control loop's wall time [s]", "loop_s", ".2f", "")
+    row("item 4: whole run, process wall time [s]", "process_s", ".2f", "<= 4 s")
+    row("peak resident memory of the run [MB]", "rss_mb", ".0f", "<= 1.2x base")
+    print(f"  steps {new['steps']} / {base['steps']}, reached goal {new['reached']} / {base['reached']}, "
+          f"min clearance {new['min_clear']:.4f} / {base['min_clear']:.4f} m (this code / baseline)")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,9 @@
 """Planning-core speed, measured side by side in one run (run by hand, not in CI).
 
 1. The controller step (DWA over the whole window + ACO weight adaptation) at 10,
-   100 and 1000 obstacles, against a plain per-trajectory Python loop over the
+   100 and 1000 obstacles, beside the baseline's when ``--baseline`` names a checkout of the
+   old code (each in fresh processes, alternating ``--rounds`` times; issue 14 item 3's targets
+   printed with them), and against a plain per-trajectory Python loop over the
    same candidates the way PythonRobotics' dynamic_window_approach.py evaluates
    them (integrate each trajectory step by step, then numpy over the obstacles
    for that trajectory).
@@ -12,9 +14,10 @@
 3. The graded costmap on corridor_dense, and the cost of a replan from the middle of its
    route (cold, and warm-started from the first colony's pheromone).
 
-    git worktree add /tmp/base cbf619d
+    git worktree add /tmp/base ffd62c1
     python benchmarks/bench_planning.py [--repeat 20] [--seeds 20] [--baseline /tmp/base]
-                                        [--baseline-json base.json] [--only routes]
+                                        [--baseline-json base.json] [--only controller|routes|costmap]
+                                        [--rounds 2] [--no-loop]
 """
 
 from __future__ import annotations
@@ -104,40 +107,89 @@ def python_loop_step(ev: dwa.Evaluation, snap: Snapshot, obstacles: np.ndarray, 
     return best
 
 
-def bench_controller(repeat: int) -> None:
+def controller_worker(repeat: int) -> dict:
+    """Controller.step with the code on sys.path, at 10, 100 and 1000 obstacles: the median wall and
+    process CPU time of ``repeat`` steps on a prepared map (the machine is shared: CPU time is the
+    steadier figure), with the window's size."""
     cfg = Config().with_overrides({"planner.global_planner": "astar"})
-    print("1. controller step (DWA + weight adaptation) against a per-trajectory Python loop")
-    print("   (vectorised: the whole Controller.step on a prepared map; loop: PythonRobotics-style evaluation of the")
-    print("    same (v, w) candidates, 31 integration steps of 0.1 s each, obstacles as points)")
-    print(f"   {'obstacles':>9s} {'candidates':>10s} {'samples':>7s} {'vectorised ms':>13s} {'loop ms':>9s} {'speed-up':>8s}")
-    base = None
-    rows = []
+    out = {}
     for n in (10, 100, 1000):
         area, static = field(n)
         snap = snapshot(area, static)
         ctrl = Controller(cfg, np.random.default_rng(0))
         ctrl.prepare(snap)
         ctrl.step(snap)
-        t_vec = []
+        wall, cpu = [], []
         for _ in range(repeat):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             ctrl.step(snap)
-            t_vec.append(time.perf_counter() - t0)
-        # the same candidates and sample times as the controller's own evaluation
-        fp_ev = dwa.evaluate(100.0, 100.0, 0.0, 6.0, 0.0, 4.5, 1.8, ctrl.field, ShapeSet.empty(), np.zeros((0, 3)),
-                             (120.0, 100.0), 0.1, ctrl._veh, cfg.dwa, 1.0, 3.0)
-        obst = np.column_stack([static.centre, static.radius])
-        t_loop = []
-        for _ in range(max(2, repeat // 10)):
-            t0 = time.perf_counter()
-            python_loop_step(fp_ev, snap, obst)
-            t_loop.append(time.perf_counter() - t0)
-        mv, ml = statistics.median(t_vec) * 1e3, statistics.median(t_loop) * 1e3
-        base = base or mv
-        rows.append((n, mv, ml))
-        print(f"   {n:9d} {len(fp_ev.v):10d} {len(fp_ev.t):7d} {mv:13.2f} {ml:9.1f} {ml / mv:7.1f}x")
-    print(f"   growth of the vectorised step from 10 to 1000 obstacles: {rows[-1][1] / rows[0][1]:.2f}x"
-          f" (target <= 2x); speed-up at 100 obstacles {rows[1][2] / rows[1][1]:.0f}x (target >= 50x)")
+            wall.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
+        ev = ctrl.last_evaluation[0]
+        out[str(n)] = {"wall_ms": statistics.median(wall) * 1e3, "cpu_ms": statistics.median(cpu) * 1e3,
+                       "candidates": len(ev.v), "samples": len(ev.t)}
+    return out
+
+
+def run_controller_worker(pythonpath: Path, repeat: int) -> dict:
+    """controller_worker in a fresh process with ``pythonpath`` first on its path."""
+    env = dict(os.environ, PYTHONPATH=str(pythonpath))
+    with tempfile.TemporaryDirectory() as tmp:
+        res = Path(tmp) / "out.json"
+        subprocess.run([sys.executable, __file__, "--controller-worker", str(res), "--repeat", str(repeat)], env=env,
+                       check=True)
+        return json.loads(res.read_text())
+
+
+def bench_controller(repeat: int, baseline: Path | None = None, rounds: int = 1, loop: bool = True) -> None:
+    print("1. controller step (DWA + weight adaptation), this code beside the baseline, and against a per-trajectory")
+    print("   Python loop (vectorised: the whole Controller.step on a prepared map, each code in a fresh process,")
+    print("   alternating, best median of the rounds; loop: PythonRobotics-style evaluation of the same (v, w)")
+    print("   candidates, 31 integration steps of 0.1 s each, obstacles as points)")
+    here = Path(__file__).resolve().parent.parent
+    runs, base_runs = [], []
+    for _ in range(rounds):
+        runs.append(run_controller_worker(here, repeat))
+        if baseline is not None:
+            base_runs.append(run_controller_worker(baseline, repeat))
+
+    def best(rs: list[dict]) -> dict | None:
+        if not rs:
+            return None
+        return {n: {k: min(r[n][k] for r in rs) if k.endswith("_ms") else rs[0][n][k] for k in rs[0][n]}
+                for n in rs[0]}
+    new, base = best(runs), best(base_runs)
+    print(f"   {'obstacles':>9s} {'candidates':>10s} {'samples':>7s} {'wall ms':>8s} {'cpu ms':>7s} {'base wall':>9s} "
+          f"{'base cpu':>8s} {'speed-up wall/cpu':>17s} {'loop ms':>9s} {'vs loop':>7s}")
+    for n in ("10", "100", "1000"):
+        r = new[n]
+        b = base[n] if base else None
+        t_loop = math.nan
+        if loop:
+            area, static = field(int(n))
+            snap = snapshot(area, static)
+            ctrl = Controller(Config().with_overrides({"planner.global_planner": "astar"}), np.random.default_rng(0))
+            ctrl.prepare(snap)
+            # the same candidates and sample times as the controller's own evaluation
+            ev = dwa.evaluate(100.0, 100.0, 0.0, 6.0, 0.0, 4.5, 1.8, ctrl.field, ShapeSet.empty(), np.zeros((0, 3)),
+                              (120.0, 100.0), 0.1, ctrl._veh, ctrl.cfg.dwa, 1.0, 3.0)
+            obst = np.column_stack([static.centre, static.radius])
+            ts = []
+            for _ in range(max(2, repeat // 10)):
+                t0 = time.perf_counter()
+                python_loop_step(ev, snap, obst)
+                ts.append(time.perf_counter() - t0)
+            t_loop = statistics.median(ts) * 1e3
+        bw = f"{b['wall_ms']:9.2f} {b['cpu_ms']:8.2f} {b['wall_ms'] / r['wall_ms']:8.1f}x/{b['cpu_ms'] / r['cpu_ms']:.1f}x" \
+            if b else f"{'':9s} {'':8s} {'':17s}"
+        print(f"   {n:>9s} {r['candidates']:10d} {r['samples']:7d} {r['wall_ms']:8.2f} {r['cpu_ms']:7.2f} {bw:>36s} "
+              f"{t_loop:9.1f} {t_loop / r['wall_ms']:6.0f}x")
+    g_new = new["1000"]["cpu_ms"] / new["10"]["cpu_ms"]
+    print(f"   item 3 target: mean <= 3 ms at 900 candidates and 100 obstacles: this code {new['100']['wall_ms']:.2f} ms wall, "
+          f"{new['100']['cpu_ms']:.2f} ms CPU" + (f"; baseline {base['100']['wall_ms']:.2f} ms wall, {base['100']['cpu_ms']:.2f} "
+                                                   f"ms CPU (the issue measured 5.5 ms)" if base else ""))
+    print(f"   item 3 target: growth from 10 to 1000 obstacles <= 1.5x (CPU time): this code {g_new:.2f}x"
+          + (f", baseline {base['1000']['cpu_ms'] / base['10']['cpu_ms']:.2f}x (the issue measured 1.37x)" if base else ""))
 
 
 def grids(n: int):
@@ -393,13 +445,19 @@ def main() -> None:
     ap.add_argument("--baseline", type=Path, help="a checkout of the baseline (git worktree add /tmp/base cbf619d)")
     ap.add_argument("--baseline-json", type=Path, help="the baseline's measurements: read if present, else written")
     ap.add_argument("--only", choices=("controller", "routes", "costmap"))
+    ap.add_argument("--rounds", type=int, default=2, help="controller step: runs of each code, alternating")
+    ap.add_argument("--no-loop", action="store_true", help="controller step: leave out the Python-loop reference")
     ap.add_argument("--worker", type=Path, help=argparse.SUPPRESS)
+    ap.add_argument("--controller-worker", type=Path, help=argparse.SUPPRESS)
     a = ap.parse_args()
     if a.worker:
         a.worker.write_text(json.dumps(route_worker(a.seeds, a.grid_seeds, a.snapshot)))
         return
+    if a.controller_worker:
+        a.controller_worker.write_text(json.dumps(controller_worker(a.repeat)))
+        return
     if a.only in (None, "controller"):
-        bench_controller(a.repeat)
+        bench_controller(a.repeat, a.baseline, a.rounds, not a.no_loop)
         print()
     if a.only in (None, "routes"):
         bench_routes(a.seeds, a.grid_seeds, a.snapshot, a.baseline, a.baseline_json)
