@@ -181,26 +181,53 @@ def moving_clearance(moving: ShapeSet, moving_dims: np.ndarray, poses: np.ndarra
         return out
     e_off, e_r = disc_cover(length, width)
     e_R = math.hypot(0.5 * length, 0.5 * width)
+    covers = []
     for k in range(moving.n):
         yaw_k, len_k, wid_k = moving_dims[k]
         if wid_k > len_k:   # cover along the longer side (a stop line across the road is 1 m x 15 m)
             yaw_k, len_k, wid_k = yaw_k + 0.5 * math.pi, wid_k, len_k
         o_off, o_r = disc_cover(len_k, wid_k)
-        o_R = math.hypot(0.5 * len_k, 0.5 * wid_k)
-        ck = moving.centre[k][None, :] + t[:, None] * moving.vel[k][None, :]     # (S, 2)
-        dcen = np.hypot(poses[..., 0] - ck[None, :, 0], poses[..., 1] - ck[None, :, 1])
-        near = dcen - e_R - o_R < cap
-        if not near.any():
-            continue
-        ci, si = np.nonzero(near)
-        p = poses[ci, si]                                                        # (Q, 3)
-        ex = p[:, 0, None] + np.cos(p[:, 2])[:, None] * e_off[None]
-        ey = p[:, 1, None] + np.sin(p[:, 2])[:, None] * e_off[None]
-        ox = ck[si, 0, None] + math.cos(yaw_k) * o_off[None]
-        oy = ck[si, 1, None] + math.sin(yaw_k) * o_off[None]
-        d = np.hypot(ex[:, :, None] - ox[:, None, :], ey[:, :, None] - oy[:, None, :]).min(axis=(1, 2))
-        out[ci, si] = np.minimum(out[ci, si], d - e_r - o_r)
+        covers.append((o_off, o_r, math.hypot(0.5 * len_k, 0.5 * wid_k), math.cos(yaw_k), math.sin(yaw_k)))
+    n_max = max(len(c[0]) for c in covers)
+    o_offs = np.zeros((moving.n, n_max))
+    o_n = np.zeros(moving.n, np.int64)
+    o_par = np.zeros((moving.n, 4))     # o_r, o_R, cos and sin of the covering axis
+    for k, (o_off, o_r, o_R, c_k, s_k) in enumerate(covers):
+        o_offs[k, :len(o_off)], o_n[k] = o_off, len(o_off)
+        o_par[k] = (o_r, o_R, c_k, s_k)
+    _moving_pairs(np.ascontiguousarray(poses, np.float64), np.ascontiguousarray(t, np.float64),
+                  np.ascontiguousarray(moving.centre, np.float64), np.ascontiguousarray(moving.vel, np.float64),
+                  o_offs, o_n, o_par, np.ascontiguousarray(e_off, np.float64), e_r, e_R, float(cap), out)
     return out
+
+
+@kernel
+def _moving_pairs(poses, t, centre, vel, o_offs, o_n, o_par, e_off, e_r, e_R, cap, out):
+    """moving_clearance's pairs: each pose ``(C, S, 3)`` against each obstacle at the sample's time,
+    the disc covers' distance where the bounding circles come within ``cap``, into ``out``."""
+    C, S = out.shape
+    for c in range(C):
+        for s in range(S):
+            x, y = poses[c, s, 0], poses[c, s, 1]
+            trig = False
+            cy, sy = 0.0, 0.0
+            for k in range(centre.shape[0]):
+                ckx = centre[k, 0] + t[s] * vel[k, 0]
+                cky = centre[k, 1] + t[s] * vel[k, 1]
+                o_r, o_R, ok_c, ok_s = o_par[k, 0], o_par[k, 1], o_par[k, 2], o_par[k, 3]
+                # far on one axis (hypot is never below it; the margin covers its rounding), or far
+                if max(abs(x - ckx), abs(y - cky)) - e_R - o_R > cap + 1e-6 or \
+                        not math.hypot(x - ckx, y - cky) - e_R - o_R < cap:
+                    continue
+                if not trig:
+                    cy, sy, trig = math.cos(poses[c, s, 2]), math.sin(poses[c, s, 2]), True
+                d = np.inf
+                for i in range(e_off.shape[0]):
+                    ex = x + cy * e_off[i]
+                    ey = y + sy * e_off[i]
+                    for j in range(o_n[k]):
+                        d = min(d, math.hypot(ex - (ckx + ok_c * o_offs[k, j]), ey - (cky + ok_s * o_offs[k, j])))
+                out[c, s] = min(out[c, s], d - e_r - o_r)
 
 
 def stop_time(v: np.ndarray, w: np.ndarray, veh: VehicleConfig) -> np.ndarray:
