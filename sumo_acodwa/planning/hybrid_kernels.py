@@ -1,0 +1,468 @@
+"""The numba kernels of the Hybrid A* (:mod:`~sumo_acodwa.planning.hybrid_astar`): the pose check,
+the arc check, the 2D heuristic's Dijkstra, the lane term and the search loop.
+
+The pose check ``pose_free`` (the clearance of the rectangle against the field,
+a lower bound, against ``margin``): ``n`` points on the long axis give
+``min d_k - outer`` (discs covering the rectangle): free if that is above the
+margin; blocked if ``min d_k - inner`` (discs inside the rectangle) plus the
+lookup error is below it; else the footprint's boundary points (0.1 m apart)
+decide, ``sqrt(m^2 - s^2/4) >= margin``, valid because ``min d_k > rho`` rules out
+an obstacle wholly inside the rectangle (every interior point farther than the
+margin from the boundary lies within ``rho = hypot(step / 2, w / 2 - margin)``
+of an axis point). Measured on ``scenarios/corridor_dense`` (see
+``benchmarks/bench_hybrid.py``); a per-heading C-space was not needed.
+
+Every kernel is compiled with ``nogil=True``: a planner running in a worker thread does not hold
+up the control loop (see ``Controller``'s replan).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import time
+import warnings
+
+import numpy as np
+from numba import njit, objmode
+from numba.core.errors import NumbaWarning
+
+from sumo_acodwa.planning.analytic import advance, shortest_curve
+
+# ``search`` reads the clock in object mode (taking the GIL for that moment only): at its start and,
+# with a time limit, every 512 expansions; numba warns about it at compilation
+warnings.filterwarnings("ignore", message="Code running in object mode won't allow parallel", category=NumbaWarning)
+
+
+@njit(cache=True, nogil=True)
+def _lookup(flat, g, px, py):
+    """Lower bound on the clearance of a point (as ClearanceField.lookup_xy); g = x0, y0, cell, nx, ny."""
+    cell = g[2]
+    nx = int(g[3])
+    ny = int(g[4])
+    fx = (px - g[0]) / cell
+    fy = (py - g[1]) / cell
+    ci = int(math.floor(fx))
+    ri = int(math.floor(fy))
+    ci = 0 if ci < 0 else (nx - 1 if ci > nx - 1 else ci)
+    ri = 0 if ri < 0 else (ny - 1 if ri > ny - 1 else ri)
+    dx = fx - ci - 0.5
+    dy = fy - ri - 0.5
+    return flat[ri * nx + ci] - math.sqrt(dx * dx + dy * dy) * cell
+
+
+@njit(cache=True, nogil=True)
+def _seg_dist(px, py, ax, ay, bx, by):
+    ex = bx - ax
+    ey = by - ay
+    L2 = ex * ex + ey * ey
+    t = 0.0 if L2 < 1e-18 else ((px - ax) * ex + (py - ay) * ey) / L2
+    t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
+    dx = px - ax - t * ex
+    dy = py - ay - t * ey
+    return math.sqrt(dx * dx + dy * dy)
+
+
+@njit(cache=True, nogil=True)
+def _rect_part_dist(rc, c, s, pv, nv):
+    """Exact distance between a rectangle (corners rc (4, 2), axes cos/sin) and a convex part (pv[:nv]); 0 on overlap."""
+    sep = False
+    for a in range(2 + nv):
+        if a == 0:
+            nx_, ny_ = c, s
+        elif a == 1:
+            nx_, ny_ = -s, c
+        else:
+            i = a - 2
+            j = (i + 1) % nv
+            ex = pv[j, 0] - pv[i, 0]
+            ey = pv[j, 1] - pv[i, 1]
+            ln = math.sqrt(ex * ex + ey * ey)
+            if ln < 1e-9:
+                continue
+            nx_, ny_ = ey / ln, -ex / ln
+        rmin, rmax = 1e18, -1e18
+        for k in range(4):
+            v = rc[k, 0] * nx_ + rc[k, 1] * ny_
+            rmin = min(rmin, v)
+            rmax = max(rmax, v)
+        pmin, pmax = 1e18, -1e18
+        for k in range(nv):
+            v = pv[k, 0] * nx_ + pv[k, 1] * ny_
+            pmin = min(pmin, v)
+            pmax = max(pmax, v)
+        if pmax <= rmin or pmin >= rmax:
+            sep = True
+            break
+    if not sep:
+        return 0.0
+    d = 1e18
+    for k in range(4):
+        for i in range(nv):
+            j = (i + 1) % nv
+            d = min(d, _seg_dist(rc[k, 0], rc[k, 1], pv[i, 0], pv[i, 1], pv[j, 0], pv[j, 1]))
+    for i in range(nv):
+        for k in range(4):
+            kk = (k + 1) % 4
+            d = min(d, _seg_dist(pv[i, 0], pv[i, 1], rc[k, 0], rc[k, 1], rc[kk, 0], rc[kk, 1]))
+    return d
+
+
+@njit(cache=True, nogil=True)
+def _exact_clear(ex, x, y, th, hl, hw, margin):
+    """Whether the rectangle keeps ``margin`` from every obstacle part and disc, exactly (bucket grid ``ex``)."""
+    verts, nverts, discs, bg, bstart, bitems = ex
+    c = math.cos(th)
+    s = math.sin(th)
+    rc = np.empty((4, 2))
+    for k in range(4):
+        a = hl if (k == 0 or k == 3) else -hl
+        b = hw if k < 2 else -hw
+        rc[k, 0] = x + c * a - s * b
+        rc[k, 1] = y + s * a + c * b
+    ext = abs(c) * hl + abs(s) * hw + margin
+    eyt = abs(s) * hl + abs(c) * hw + margin
+    nbx = int(bg[3])
+    nby = int(bg[4])
+    c0 = max(0, int(math.floor((x - ext - bg[0]) / bg[2])))
+    c1 = min(nbx - 1, int(math.floor((x + ext - bg[0]) / bg[2])))
+    r0 = max(0, int(math.floor((y - eyt - bg[1]) / bg[2])))
+    r1 = min(nby - 1, int(math.floor((y + eyt - bg[1]) / bg[2])))
+    for r in range(r0, r1 + 1):
+        for cc in range(c0, c1 + 1):
+            b = r * nbx + cc
+            for q in range(bstart[b], bstart[b + 1]):
+                item = bitems[q]
+                if item >= 0:
+                    if _rect_part_dist(rc, c, s, verts[item], nverts[item]) < margin:
+                        return False
+                else:
+                    dd = discs[-item - 1]
+                    dx = dd[0] - x
+                    dy = dd[1] - y
+                    lx = abs(c * dx + s * dy) - hl
+                    ly = abs(-s * dx + c * dy) - hw
+                    out = math.hypot(max(lx, 0.0), max(ly, 0.0)) + min(max(lx, ly), 0.0)
+                    if out - dd[2] < margin:
+                        return False
+    return True
+
+
+@njit(cache=True, nogil=True)
+def _axis_min(flat, g, offs, x, y, c, s):
+    """The smallest field value at the points ``offs`` along the car's long axis."""
+    D = 1e18
+    for k in range(offs.shape[0]):
+        D = min(D, _lookup(flat, g, x + c * offs[k], y + s * offs[k]))
+    return D
+
+
+@njit(cache=True, nogil=True)
+def _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
+    """Whether every boundary point of the footprint reads at least ``bthr`` on the field."""
+    for k in range(bnd.shape[0]):
+        bx = bnd[k, 0]
+        by = bnd[k, 1]
+        if _lookup(flat, g, x + c * bx - s * by, y + s * bx + c * by) < bthr:
+            return False
+    return True
+
+
+@njit(cache=True, nogil=True)
+def pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th, use_exact, eflat, ex, hl, hw):
+    """(free, lb): whether the rectangle keeps ``margin``, and its axis-disc bound ``lb``.
+
+    With ``use_exact`` the ambiguous band is decided by the road-edge field ``eflat`` (bounds, as
+    below) and exact geometry against the obstacles; else by the boundary points on ``flat``.
+    """
+    c = math.cos(th)
+    s = math.sin(th)
+    D = _axis_min(flat, g, offs, x, y, c, s)
+    lb = D - outer
+    if lb >= margin:
+        return True, lb
+    if D - inner + 0.2 < margin:
+        return False, lb
+    if use_exact:
+        De = _axis_min(eflat, g, offs, x, y, c, s)
+        if De - outer < margin and (De <= rho or not _boundary_clear(eflat, g, bnd, bthr, x, y, c, s)):
+            return False, lb
+        if not _exact_clear(ex, x, y, th, hl, hw, margin):
+            return False, lb
+        return True, max(lb, margin)
+    if D <= rho or not _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
+        return False, lb
+    return True, max(lb, margin)
+
+
+@njit(cache=True, nogil=True)
+def _in_mask(mask, g, x, y):
+    cell = g[2]
+    ci = int(math.floor((x - g[0]) / cell))
+    ri = int(math.floor((y - g[1]) / cell))
+    if ci < 0 or ri < 0 or ci >= int(g[3]) or ri >= int(g[4]):
+        return False
+    return mask[ri * int(g[3]) + ci] != 0
+
+
+@njit(cache=True, nogil=True)
+def _h_at(h, hg, x, y):
+    ci = int(math.floor((x - hg[0]) / hg[2]))
+    ri = int(math.floor((y - hg[1]) / hg[2]))
+    if ci < 0 or ri < 0 or ci >= int(hg[3]) or ri >= int(hg[4]):
+        return np.inf
+    return h[ri * int(hg[3]) + ci]
+
+
+@njit(cache=True, nogil=True)
+def dijkstra(free, nx, ny, seeds, cell):
+    """8-connected cost-to-go [m] from the seed cells over the free cells (inf where unreached)."""
+    n = nx * ny
+    dist = np.full(n, np.inf)
+    heap = [(0.0, np.int64(0))]
+    heap.pop()
+    for i in range(seeds.shape[0]):
+        dist[seeds[i]] = 0.0
+        heap.append((0.0, np.int64(seeds[i])))
+    heapq.heapify(heap)
+    diag = math.sqrt(2.0) * cell
+    while len(heap) > 0:
+        d, k = heapq.heappop(heap)
+        if d > dist[k]:
+            continue
+        r = k // nx
+        c = k - r * nx
+        for dr in range(-1, 2):
+            for dc in range(-1, 2):
+                if dr == 0 and dc == 0:
+                    continue
+                rr = r + dr
+                cc = c + dc
+                if rr < 0 or cc < 0 or rr >= ny or cc >= nx:
+                    continue
+                kk = rr * nx + cc
+                if not free[kk]:
+                    continue
+                nd = d + (diag if dr != 0 and dc != 0 else cell)
+                if nd < dist[kk]:
+                    dist[kk] = nd
+                    heapq.heappush(heap, (nd, np.int64(kk)))
+    return dist
+
+
+@njit(cache=True, nogil=True)
+def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mask, xb):
+    """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th)."""
+    offs = fpa[0]
+    outer, inner, rho, bthr, margin = fpa[1][0], fpa[1][1], fpa[1][2], fpa[1][3], fpa[1][4]
+    hl, hw = fpa[1][5], fpa[1][6]
+    use_exact, eflat, ex_ = xb
+    lbmin = 1e18
+    ex, ey, eth = x, y, th
+    for i in range(1, n_sub + 1):
+        ex, ey, eth = advance(x, y, th, kind, length * i / n_sub, R)
+        ok, lb = pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, ex, ey, eth,
+                            use_exact, eflat, ex_, hl, hw)
+        if not ok:
+            return False, lbmin, ex, ey, eth
+        if use_mask and not _in_mask(mask, g, ex, ey):
+            return False, lbmin, ex, ey, eth
+        if lb < lbmin:
+            lbmin = lb
+    return True, lbmin, ex, ey, eth
+
+
+@njit(cache=True, nogil=True)
+def _lane_rate(lb, x, y, th):
+    """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost; 0 off the map)."""
+    use, ldir, lroute, lg, lw = lb
+    if not use:
+        return 0.0
+    ci = int(math.floor((x - lg[0]) / lg[2]))
+    ri = int(math.floor((y - lg[1]) / lg[2]))
+    if ci < 0 or ri < 0 or ci >= int(lg[3]) or ri >= int(lg[4]):
+        return 0.0
+    k = ri * int(lg[3]) + ci
+    d = ldir[k]
+    if not math.isfinite(d):
+        return 0.0
+    rate = 0.0
+    if math.cos(th - d) < lw[2]:
+        rate += lw[0]
+    if lroute[k] == 0:
+        rate += lw[1]
+    return rate
+
+
+@njit(cache=True, nogil=True)
+def _arc_lane(lb, x, y, th, kind, length, R, m):
+    """Mean lane term [per metre] over ``m`` samples of an arc (the sub-step end points)."""
+    tot = 0.0
+    for i in range(1, m + 1):
+        ex, ey, eth = advance(x, y, th, kind, length * i / m, R)
+        tot += _lane_rate(lb, ex, ey, eth)
+    return tot / m
+
+
+@njit(cache=True, nogil=True)
+def _grow(a, n):
+    out = np.empty((n,) + a.shape[1:], a.dtype)
+    out[:a.shape[0]] = a
+    return out
+
+
+@njit(cache=True, nogil=True)
+def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, tol, head_tol, R,
+            kappas, dirs, par, lat, max_exp, max_time, xb, lb):
+    """The Hybrid A* loop. par = step, ds, rev_pen, dir_pen, steer_pen, steer_chg_pen, clear_w, clear_reach,
+    h_weight, analytic_every, analytic_near, reverse; lat = x0, y0, cell, nx, ny, bins; lb = the lane
+    raster (use, direction, on_route, grid, (wrong_way_cost, off_route_cost, WRONG_WAY_COS, samples per arc)).
+
+    With lanes, each arc pays its mean lane term times its length, and an analytic curve ends the
+    search only if no sample of it pays more lane term than the goal point does (the curve costs
+    nothing else, so it must not cut across the oncoming lane to the goal).
+
+    Returns (status, node, expansions, nodes (M, 6) = x, y, th, g, kappa, dir, parents (M,), curve types, lengths):
+    status 1 = goal by a primitive, 2 = by the analytic curve, 0 = exhausted, -1 = out of time/expansions.
+    """
+    step, ds, rev_pen, dir_pen = par[0], par[1], par[2], par[3]
+    steer_pen, chg_pen, clear_w, clear_reach = par[4], par[5], par[6], par[7]
+    hw_, an_every, an_near, reverse = par[8], int(par[9]), par[10], par[11] > 0.5
+    margin = fpa[1][4]
+    lx0, ly0, lcell, lnx, lny, lbins = lat[0], lat[1], lat[2], int(lat[3]), int(lat[4]), int(lat[5])
+    kmax = 1.0 / R
+    nkey = lnx * lny * lbins
+    best = np.full(nkey, np.inf)
+    closed = np.zeros(nkey, np.uint8)
+    cap = 4096
+    nodes = np.empty((cap, 6))
+    parents = np.empty(cap, np.int64)
+    ctypes = np.zeros(3, np.int64)
+    clens = np.zeros(3)
+    gx, gy, gth = goal[0], goal[1], goal[2]
+    nodes[0, 0], nodes[0, 1], nodes[0, 2] = start[0], start[1], start[2]
+    nodes[0, 3], nodes[0, 4], nodes[0, 5] = 0.0, 0.0, 1.0
+    parents[0] = -1
+    n_nodes = 1
+    heap = [(0.0, np.int64(0), np.int64(0))]
+    counter = 1
+    expansions = 0
+    n_sub = max(1, int(math.ceil(step / ds)))
+    n_lane = max(1, int(math.ceil(step / lb[4][3])))
+    t_start = 0.0
+    with objmode(t_start="float64"):
+        t_start = time.perf_counter()
+    while len(heap) > 0:
+        f, _, k = heapq.heappop(heap)
+        x, y, th = nodes[k, 0], nodes[k, 1], nodes[k, 2]
+        ix = int(math.floor((x - lx0) / lcell))
+        iy = int(math.floor((y - ly0) / lcell))
+        it = int(math.floor(((th % (2 * math.pi)) / (2 * math.pi)) * lbins)) % lbins
+        key = (it * lny + iy) * lnx + ix
+        if closed[key]:
+            continue
+        closed[key] = 1
+        expansions += 1
+        if expansions > max_exp:
+            return -1, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+        if max_time > 0.0 and expansions % 512 == 0:
+            now = 0.0
+            with objmode(now="float64"):
+                now = time.perf_counter()
+            if now - t_start > max_time:
+                return -1, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+        gk = nodes[k, 3]
+        # analytic expansion
+        dgoal = math.hypot(gx - x, gy - y)
+        if expansions % an_every == 0 or dgoal <= an_near:
+            tgt = gth if has_heading else math.atan2(gy - y, gx - x)
+            ok, ty, ln = shortest_curve(x, y, th, gx, gy, tgt, R, reverse)
+            if ok:
+                free = True
+                cx, cy, cth = x, y, th
+                for sgi in range(3):
+                    if ln[sgi] == 0.0:
+                        continue
+                    m = max(1, int(math.ceil(abs(ln[sgi]) / ds)))
+                    free, _, cx, cy, cth = _arc_free(flat, g, fpa, bnd, cx, cy, cth, ty[sgi], ln[sgi], R, m,
+                                                    mask, use_mask, xb)
+                    if not free:
+                        break
+                if free and lb[0]:
+                    worst = _lane_rate(lb, gx, gy, cth) + 1e-9
+                    cx, cy, cth = x, y, th
+                    for sgi in range(3):
+                        if ln[sgi] == 0.0 or not free:
+                            continue
+                        m = max(1, int(math.ceil(abs(ln[sgi]) / lb[4][3])))
+                        for i in range(0, m + 1):
+                            px, py, pth = advance(cx, cy, cth, ty[sgi], ln[sgi] * i / m, R)
+                            if _lane_rate(lb, px, py, pth) > worst:
+                                free = False
+                                break
+                        cx, cy, cth = advance(cx, cy, cth, ty[sgi], ln[sgi], R)
+                if free:
+                    ctypes[:] = ty
+                    clens[:] = ln
+                    return 2, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+        kprev = nodes[k, 4]
+        dprev = nodes[k, 5]
+        for di in range(dirs.shape[0]):
+            d = dirs[di]
+            if d < 0 and not reverse:
+                continue
+            for ki in range(kappas.shape[0]):
+                kap = kappas[ki]
+                if abs(kap) < 1e-12:
+                    kind = 0
+                    Rk = R
+                else:
+                    kind = 1 if kap > 0 else -1
+                    Rk = 1.0 / abs(kap)
+                ok, lbmin, nx_, ny_, nth = _arc_free(flat, g, fpa, bnd, x, y, th, kind, d * step, Rk, n_sub,
+                                                     mask, use_mask, xb)
+                if not ok:
+                    continue
+                jx = int(math.floor((nx_ - lx0) / lcell))
+                jy = int(math.floor((ny_ - ly0) / lcell))
+                if jx < 0 or jy < 0 or jx >= lnx or jy >= lny:
+                    continue
+                jt = int(math.floor(((nth % (2 * math.pi)) / (2 * math.pi)) * lbins)) % lbins
+                nkey_ = (jt * lny + jy) * lnx + jx
+                if closed[nkey_]:
+                    continue
+                hv = _h_at(h, hg, nx_, ny_)
+                if not math.isfinite(hv):
+                    continue
+                cost = step * (rev_pen if d < 0 else 1.0)
+                cost += step * steer_pen * abs(kap) / kmax + step * chg_pen * abs(kap - kprev) / kmax
+                if d != dprev and k != 0:
+                    cost += dir_pen
+                if lb[0]:
+                    cost += step * _arc_lane(lb, x, y, th, kind, d * step, Rk, n_lane)
+                if clear_w > 0.0:
+                    room = lbmin - margin
+                    if clear_reach > 0.0 and room < clear_reach:
+                        cost += step * clear_w * (1.0 - max(room, 0.0) / clear_reach)
+                    elif clear_reach <= 0.0 and room <= 0.0:
+                        cost += step * clear_w
+                gn = gk + cost
+                if gn >= best[nkey_] - 1e-9:
+                    continue
+                best[nkey_] = gn
+                if n_nodes >= nodes.shape[0]:
+                    nodes = _grow(nodes, 2 * nodes.shape[0])
+                    parents = _grow(parents, 2 * parents.shape[0])
+                j = n_nodes
+                n_nodes += 1
+                nodes[j, 0], nodes[j, 1], nodes[j, 2] = nx_, ny_, nth
+                nodes[j, 3], nodes[j, 4], nodes[j, 5] = gn, kap, d
+                parents[j] = k
+                dg = math.hypot(gx - nx_, gy - ny_)
+                if dg <= tol:
+                    if not has_heading or abs((nth - gth + math.pi) % (2 * math.pi) - math.pi) <= head_tol:
+                        return 1, j, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+                eu = dg - tol if dg > tol else 0.0
+                heapq.heappush(heap, (gn + hw_ * max(hv, eu), np.int64(counter), np.int64(j)))
+                counter += 1
+    return 0, 0, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
