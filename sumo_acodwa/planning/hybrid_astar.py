@@ -39,7 +39,7 @@ from sumo_acodwa.planning.analytic import advance
 from sumo_acodwa.planning.dwa import footprint_points
 from sumo_acodwa.planning.grid import ClearanceField, GridSpec
 from sumo_acodwa.planning.hybrid_kernels import dijkstra, pose_free, search
-from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap
+from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap, lane_cost
 
 log = logging.getLogger(__name__)
 
@@ -96,12 +96,15 @@ class Footprint:
 
 
 def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearance_m: float, cell_m: float,
-                    goal_tolerance_m: float, corridor: np.ndarray | None = None) -> tuple[GridSpec, np.ndarray]:
+                    goal_tolerance_m: float, corridor: np.ndarray | None = None,
+                    lane_rate: tuple | None = None) -> tuple[GridSpec, np.ndarray]:
     """The 2D heuristic: Dijkstra cost-to-go [m] to the goal disc on a coarse grid, ``(ny, nx)``, inf unreached.
 
     A coarse cell is blocked only when no point of it can have clearance ``clearance_m``
     (its centre's field value plus the lookup slack and its half diagonal falls short),
     or (with a corridor mask over the fine grid) when none of its fine cells is in the corridor.
+    ``lane_rate``: ``(lanes, wrong_way_cost, off_route_cost, reverse_penalty or None)``: each move
+    also pays the lane term of the car driving it (:func:`lane_move_factors`).
     """
     f = field.spec
     spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)
@@ -124,8 +127,34 @@ def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearan
             return spec, np.full(spec.shape, np.inf)
         seeds = np.array([rc[0] * spec.nx + rc[1]])
         free.ravel()[seeds] = True
-    d = dijkstra(free.ravel(), spec.nx, spec.ny, seeds.astype(np.int64), float(cell_m))
+    rate = np.ones((9, 1)) if lane_rate is None else lane_move_factors(spec, *lane_rate)
+    d = dijkstra(free.ravel(), spec.nx, spec.ny, seeds.astype(np.int64), float(cell_m), rate)
     return spec, d.reshape(spec.shape)
+
+
+def lane_move_factors(spec: GridSpec, lanes: LaneMap, wrong_way_cost: float, off_route_cost: float,
+                      reverse_penalty: float | None) -> np.ndarray:
+    """The heuristic's cost factor ``(9, ny * nx)`` of each of the 8 moves at each cell of ``spec``:
+    ``1 +`` the lane term of driving forward in the move's direction, or (``reverse_penalty`` not
+    None) ``reverse_penalty * (1 +`` the lane term of the car heading the other way) if less.
+
+    Measured on ``corridor_dense``, whose ACO route passes a block on the oncoming lane: without
+    this term the heuristic sends the search into every pocket of the own lane short of the block,
+    120,865 expansions (6.8 s); with it 2-3 thousand (about a quarter second).
+    """
+    lm = lanes.resample(spec)
+    out = np.ones((9, spec.ny * spec.nx))
+    for dr in (-1, 0, 1):
+        for dc in (-1, 0, 1):
+            if dr == 0 and dc == 0:
+                continue
+            th = math.atan2(dr, dc)
+            fwd = 1.0 + lane_cost(lm.direction, lm.on_route, th, wrong_way_cost, off_route_cost)
+            if reverse_penalty is not None:
+                back = lane_cost(lm.direction, lm.on_route, th + math.pi, wrong_way_cost, off_route_cost)
+                fwd = np.minimum(fwd, reverse_penalty * (1.0 + back))
+            out[(dr + 1) * 3 + (dc + 1)] = fwd.ravel()
+    return out
 
 
 def corridor_mask(field: ClearanceField, corridor) -> np.ndarray | None:
@@ -160,10 +189,18 @@ def corridor_mask(field: ClearanceField, corridor) -> np.ndarray | None:
 
 
 def guide_cost_to_go(spec: GridSpec, guide: np.ndarray, rate: np.ndarray | None = None) -> np.ndarray:
-    """Along-guide distance to its end plus the distance to the guide, at every cell centre ``(ny, nx)`` [m].
+    """The distance to the guide plus the guide's cost from there to its end, at every cell centre
+    ``(ny, nx)`` [m], "there" being the nearest point of the guide.
 
     ``rate (K - 1,)``: an extra cost per metre of each guide segment (the lane term along it), so
-    the along-guide part is the guide's cost, not only its length."""
+    the along-guide part is the guide's cost, not only its length.
+
+    The nearest point, not the cheapest: with the cheapest point over all segments the heuristic of a
+    pose beside a dear stretch (the oncoming lane) is that of a later segment reached straight
+    across, and the search floods the whole corridor before it accepts the stretch (measured on
+    ``corridor_dense``: 120,275 expansions, 6.8 s, against 3,625, 0.65 s, for the nearest point,
+    whose path is also 4 % cheaper in lane term).
+    """
     g = np.asarray(guide, float).reshape(-1, 2)
     xs, ys = spec.centres()
     gx, gy = np.meshgrid(xs, ys)
@@ -173,17 +210,19 @@ def guide_cost_to_go(spec: GridSpec, guide: np.ndarray, rate: np.ndarray | None 
     a, b = g[:-1], g[1:]
     seg = b - a
     L = np.hypot(seg[:, 0], seg[:, 1])
-    if rate is not None:
-        L = L * (1.0 + np.asarray(rate, float))
-    rest = np.concatenate([np.cumsum(L[::-1])[::-1][1:], [0.0]])    # cost after each segment's end
+    C = L if rate is None else L * (1.0 + np.asarray(rate, float))
+    rest = np.concatenate([np.cumsum(C[::-1])[::-1][1:], [0.0]])    # cost after each segment's end
+    near = np.full(len(p), np.inf)
     best = np.full(len(p), np.inf)
     for i in range(len(a)):
         if L[i] < 1e-12:
             continue
         t = np.clip(((p - a[i]) @ seg[i]) / float(seg[i] @ seg[i]), 0.0, 1.0)
         q = a[i] + t[:, None] * seg[i]
-        val = np.hypot(*(p - q).T) + (1.0 - t) * L[i] + rest[i]
-        np.minimum(best, val, out=best)
+        d = np.hypot(*(p - q).T)
+        closer = d < near
+        near = np.where(closer, d, near)
+        best = np.where(closer, d + (1.0 - t) * C[i] + rest[i], best)
     return best.reshape(spec.shape)
 
 
@@ -352,8 +391,10 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     flat = np.ascontiguousarray(field.dist.reshape(-1))
     s = field.spec
     g = np.array([s.x0, s.y0, s.cell, s.nx, s.ny], float)
+    # the clearance cost's reach: samples farther than this beyond the margin cost nothing
+    reach = (max(cfg.clearance_reach_m, 0.0) if cfg.clearance_weight > 0.0 else 0.0) + 1e-9
     fpa = (fpr.offs, np.array([fpr.outer, fpr.inner, fpr.rho, fpr.boundary_thr, fpr.margin,
-                               0.5 * length_m, 0.5 * width_m]))
+                               0.5 * length_m, 0.5 * width_m, cfg.sample_spacing_m, reach]))
     use_exact = obstacles is not None and field.edge is not None
     eflat = np.ascontiguousarray(field.edge.reshape(-1)) if use_exact else flat
     ex = exact_buckets(field, obstacles if use_exact else None)
@@ -370,8 +411,10 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
         here = np.array([[sx, sy, syaw]])
         mc = float(path_clearance(field, here, length_m, width_m, obstacles)[0])
         return HybridPath(here, np.ones(1), 0.0, mc, 0, time.perf_counter() - t0)
+    use_lanes = lanes is not None and (wrong_way_cost > 0.0 or off_route_cost > 0.0)
+    lane_rate = (lanes, wrong_way_cost, off_route_cost, cfg.reverse_penalty if rev else None) if use_lanes else None
     hspec, h = cost_to_go_grid(field, (gx, gy), 0.5 * width_m + margin, cfg.heuristic_cell_m,
-                               goal_tolerance_m, mask)
+                               goal_tolerance_m, mask, lane_rate)
     if guide is not None:
         rate = guide_lane_rates(guide, lanes, wrong_way_cost, off_route_cost) if lanes is not None else None
         h = np.where(np.isfinite(h), np.maximum(h, guide_cost_to_go(hspec, guide, rate)), h)

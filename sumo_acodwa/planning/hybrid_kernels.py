@@ -12,8 +12,8 @@ margin from the boundary lies within ``rho = hypot(step / 2, w / 2 - margin)``
 of an axis point). Measured on ``scenarios/corridor_dense`` (see
 ``benchmarks/bench_hybrid.py``); a per-heading C-space was not needed.
 
-Every kernel is compiled with ``nogil=True``: a planner running in a worker thread does not hold
-up the control loop (see ``Controller``'s replan).
+Every kernel is a :func:`~sumo_acodwa.planning.jit.kernel` (cached, ``nogil``): a planner running
+in a worker thread does not hold up the control loop (:mod:`~sumo_acodwa.planning.replan`).
 """
 
 from __future__ import annotations
@@ -24,17 +24,18 @@ import time
 import warnings
 
 import numpy as np
-from numba import njit, objmode
+from numba import objmode
 from numba.core.errors import NumbaWarning
 
 from sumo_acodwa.planning.analytic import advance, shortest_curve
+from sumo_acodwa.planning.jit import kernel
 
 # ``search`` reads the clock in object mode (taking the GIL for that moment only): at its start and,
 # with a time limit, every 512 expansions; numba warns about it at compilation
 warnings.filterwarnings("ignore", message="Code running in object mode won't allow parallel", category=NumbaWarning)
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _lookup(flat, g, px, py):
     """Lower bound on the clearance of a point (as ClearanceField.lookup_xy); g = x0, y0, cell, nx, ny."""
     cell = g[2]
@@ -51,7 +52,7 @@ def _lookup(flat, g, px, py):
     return flat[ri * nx + ci] - math.sqrt(dx * dx + dy * dy) * cell
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _seg_dist(px, py, ax, ay, bx, by):
     ex = bx - ax
     ey = by - ay
@@ -63,7 +64,7 @@ def _seg_dist(px, py, ax, ay, bx, by):
     return math.sqrt(dx * dx + dy * dy)
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _rect_part_dist(rc, c, s, pv, nv):
     """Exact distance between a rectangle (corners rc (4, 2), axes cos/sin) and a convex part (pv[:nv]); 0 on overlap."""
     sep = False
@@ -108,7 +109,7 @@ def _rect_part_dist(rc, c, s, pv, nv):
     return d
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _exact_clear(ex, x, y, th, hl, hw, margin):
     """Whether the rectangle keeps ``margin`` from every obstacle part and disc, exactly (bucket grid ``ex``)."""
     verts, nverts, discs, bg, bstart, bitems = ex
@@ -148,7 +149,7 @@ def _exact_clear(ex, x, y, th, hl, hw, margin):
     return True
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _axis_min(flat, g, offs, x, y, c, s):
     """The smallest field value at the points ``offs`` along the car's long axis."""
     D = 1e18
@@ -157,7 +158,7 @@ def _axis_min(flat, g, offs, x, y, c, s):
     return D
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
     """Whether every boundary point of the footprint reads at least ``bthr`` on the field."""
     for k in range(bnd.shape[0]):
@@ -168,7 +169,7 @@ def _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
     return True
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th, use_exact, eflat, ex, hl, hw):
     """(free, lb): whether the rectangle keeps ``margin``, and its axis-disc bound ``lb``.
 
@@ -195,7 +196,7 @@ def pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th, use
     return True, max(lb, margin)
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _in_mask(mask, g, x, y):
     cell = g[2]
     ci = int(math.floor((x - g[0]) / cell))
@@ -205,7 +206,7 @@ def _in_mask(mask, g, x, y):
     return mask[ri * int(g[3]) + ci] != 0
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _h_at(h, hg, x, y):
     ci = int(math.floor((x - hg[0]) / hg[2]))
     ri = int(math.floor((y - hg[1]) / hg[2]))
@@ -214,10 +215,15 @@ def _h_at(h, hg, x, y):
     return h[ri * int(hg[3]) + ci]
 
 
-@njit(cache=True, nogil=True)
-def dijkstra(free, nx, ny, seeds, cell):
-    """8-connected cost-to-go [m] from the seed cells over the free cells (inf where unreached)."""
+@kernel
+def dijkstra(free, nx, ny, seeds, cell, rate):
+    """8-connected cost-to-go [m] from the seed cells over the free cells (inf where unreached).
+
+    ``rate (9, nx * ny)``: the cost factor (>= 1) of moving out of / into each cell in direction
+    ``(dr + 1) * 3 + (dc + 1)`` (row = y, column = x); a move pays its length times the mean of its two
+    cells' factors. A ``(9, 1)`` array: no factor (1 everywhere)."""
     n = nx * ny
+    use_rate = rate.shape[1] == n
     dist = np.full(n, np.inf)
     heap = [(0.0, np.int64(0))]
     heap.pop()
@@ -243,36 +249,56 @@ def dijkstra(free, nx, ny, seeds, cell):
                 kk = rr * nx + cc
                 if not free[kk]:
                     continue
-                nd = d + (diag if dr != 0 and dc != 0 else cell)
+                step = diag if dr != 0 and dc != 0 else cell
+                if use_rate:   # the car moves from kk to k: direction (-dr, -dc)
+                    j = (1 - dr) * 3 + (1 - dc)
+                    step *= 0.5 * (rate[j, kk] + rate[j, k])
+                nd = d + step
                 if nd < dist[kk]:
                     dist[kk] = nd
                     heapq.heappush(heap, (nd, np.int64(kk)))
     return dist
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mask, xb):
-    """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th)."""
+    """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th).
+
+    No footprint point moves more than ``spacing = fpa[1][7]`` between two samples, and the
+    rectangle's clearance is 1-Lipschitz in that move; so a sample whose bound ``lb`` exceeds
+    ``margin + reach + k * spacing`` proves the next ``k`` samples free and beyond the clearance
+    cost's reach ``fpa[1][8]`` (their bounds could not change the arc's cost): they are only checked
+    against the corridor mask. In the open that skips most samples."""
     offs = fpa[0]
     outer, inner, rho, bthr, margin = fpa[1][0], fpa[1][1], fpa[1][2], fpa[1][3], fpa[1][4]
-    hl, hw = fpa[1][5], fpa[1][6]
+    hl, hw, spacing, reach = fpa[1][5], fpa[1][6], fpa[1][7], fpa[1][8]
     use_exact, eflat, ex_ = xb
     lbmin = 1e18
     ex, ey, eth = x, y, th
-    for i in range(1, n_sub + 1):
+    i = 1
+    while i <= n_sub:
         ex, ey, eth = advance(x, y, th, kind, length * i / n_sub, R)
         ok, lb = pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, ex, ey, eth,
-                            use_exact, eflat, ex_, hl, hw)
+                           use_exact, eflat, ex_, hl, hw)
         if not ok:
             return False, lbmin, ex, ey, eth
         if use_mask and not _in_mask(mask, g, ex, ey):
             return False, lbmin, ex, ey, eth
         if lb < lbmin:
             lbmin = lb
+        spare = (lb - margin - reach) / spacing
+        k = int(spare) if spare > 0.0 else 0
+        if k > n_sub - i:
+            k = n_sub - i
+        for j in range(i + 1, i + k + 1):
+            ex, ey, eth = advance(x, y, th, kind, length * j / n_sub, R)
+            if use_mask and not _in_mask(mask, g, ex, ey):
+                return False, lbmin, ex, ey, eth
+        i += k + 1
     return True, lbmin, ex, ey, eth
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _lane_rate(lb, x, y, th):
     """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost; 0 off the map)."""
     use, ldir, lroute, lg, lw = lb
@@ -294,7 +320,7 @@ def _lane_rate(lb, x, y, th):
     return rate
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _arc_lane(lb, x, y, th, kind, length, R, m):
     """Mean lane term [per metre] over ``m`` samples of an arc (the sub-step end points)."""
     tot = 0.0
@@ -304,14 +330,14 @@ def _arc_lane(lb, x, y, th, kind, length, R, m):
     return tot / m
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def _grow(a, n):
     out = np.empty((n,) + a.shape[1:], a.dtype)
     out[:a.shape[0]] = a
     return out
 
 
-@njit(cache=True, nogil=True)
+@kernel
 def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, tol, head_tol, R,
             kappas, dirs, par, lat, max_exp, max_time, xb, lb):
     """The Hybrid A* loop. par = step, ds, rev_pen, dir_pen, steer_pen, steer_chg_pen, clear_w, clear_reach,
