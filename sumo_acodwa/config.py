@@ -187,6 +187,9 @@ class PlannerConfig:
                                   "the refinement searches [m]")
     goal_tolerance_m: float = _f(2.0, 0.0, 100.0, lo_open=True, doc="goal reached when the centre is this close [m]")
     replan_deviation_m: float = _f(6.0, 0.5, 1000.0, doc="replan the route when the ego strays this far from it [m]")
+    replan_latency_steps: int = _f(10, 0, 1000, doc="a replan runs in a worker thread while the car drives on (or, "
+                                   "stalled, holds still); its route is taken this many control steps after the "
+                                   "request (fixed, so runs repeat); 0 = inside the requesting step, blocking it")
     wrong_way_cost: float = _f(2.0, 0.0, 1000.0, doc="with a lane map (SUMO networks): extra route cost per metre "
                                "driven against a lane's direction (heading more than ~107 deg off it), in metres of "
                                "free road; allowed, to pass an obstacle, but dear; 0 = off [-]")

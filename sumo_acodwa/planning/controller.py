@@ -26,7 +26,8 @@ from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
-from sumo_acodwa.planning.recovery import BACKUP, TRACK, Recovery
+from sumo_acodwa.planning.recovery import BACKUP, PLAN, TRACK, Recovery
+from sumo_acodwa.planning.replan import Job, Replanner
 from sumo_acodwa.planning.route import (Route, arc_lengths, drivable_route, narrowest_gap, plan_route, reverse_lead,
                                         snap_free)
 from sumo_acodwa.planning.weights import WeightAdapter, sense
@@ -83,6 +84,8 @@ class Controller:
         self.adapter: WeightAdapter | None = None
         self.recovery = Recovery(cfg.recovery)
         self._grid_route: Route | None = None
+        self.replanner = Replanner(cfg.planner.replan_latency_steps)   # replans off the control loop
+        self._steps = 0                                                 # control steps so far
 
     # -- map and route -------------------------------------------------------
     def _vehicle(self, snap: Snapshot):
@@ -171,36 +174,49 @@ class Controller:
     def _plan(self, snap: Snapshot, reverse: bool = False) -> None:
         """The grid route (ACO or A*), made drivable by the Hybrid A* refinement (``planner.refine``);
         ``planner.global_planner = "hybrid-astar"`` plans with the Hybrid A* alone."""
-        assert self.grid is not None
-        pl = self.cfg.planner
-        ego = snap.ego
-        grid_route = None
-        if pl.global_planner != "hybrid-astar":
-            grid_route = plan_route(self.grid, (ego.x, ego.y), snap.goal, pl.global_planner, self.cfg.aco, self.rng)
-        route = grid_route
-        if pl.refine == "hybrid" or grid_route is None:
-            try:
-                route = self._drivable(snap, grid_route, reverse)
-            except NoPathError as exc:
-                if grid_route is None:
-                    raise
-                log.info("no drivable path along the grid route (%s); following its waypoints", exc)
-        assert route is not None
+        assert self.grid is not None and self.field is not None
+        self._adopt(*self._compute_plan(snap, self.field, self.grid, self._vehicle(snap), self.rng, None, reverse))
+
+    def _adopt(self, route: Route, grid_route: Route | None) -> None:
         self.route, self._grid_route = route, grid_route
         self.routes_planned += 1
         if self.first_route is None:
             self.first_route = self.route
         self._s = 0.0
 
-    def _drivable(self, snap: Snapshot, grid_route: Route | None, reverse: bool) -> Route:
+    def _compute_plan(self, snap: Snapshot, field: ClearanceField, grid: RouteGrid, veh, rng: np.random.Generator,
+                      tau: np.ndarray | None, reverse: bool) -> tuple[Route, Route | None]:
+        """``_plan``'s route and grid route from what it is given (no state read or written but the
+        config: a replan runs this in the worker thread); ``tau``: the colony's warm start."""
+        pl = self.cfg.planner
+        ego = snap.ego
+        grid_route = None
+        if pl.global_planner != "hybrid-astar":
+            grid_route = plan_route(grid, (ego.x, ego.y), snap.goal, pl.global_planner, self.cfg.aco, rng,
+                                    tau_init=tau)
+        route = grid_route
+        if pl.refine == "hybrid" or grid_route is None:
+            try:
+                route = self._drivable(snap, grid_route, reverse, field, veh)
+            except NoPathError as exc:
+                if grid_route is None:
+                    raise
+                log.info("no drivable path along the grid route (%s); following its waypoints", exc)
+        assert route is not None
+        return route, grid_route
+
+    def _drivable(self, snap: Snapshot, grid_route: Route | None, reverse: bool,
+                  field: ClearanceField | None = None, veh=None) -> Route:
         """Hybrid A* from the ego's pose and heading: in the grid route's corridor first, then (the
-        corridor may cut off the only way to line up with a gap) guided by it but unbounded."""
+        corridor may cut off the only way to line up with a gap) guided by it but unbounded.
+        ``field``, ``veh``: the map and vehicle to plan with (default the controller's own)."""
         cfg, ego = self.cfg, snap.ego
-        assert self.field is not None
-        veh = self._vehicle(snap)
+        field = self.field if field is None else field
+        assert field is not None
+        veh = self._vehicle(snap) if veh is None else veh
         pose = (ego.x, ego.y, ego.yaw)
         near = snap.static.subset(snap.static.near((ego.x, ego.y), 10.0)) if snap.static.n else snap.static
-        c_now = float(dwa.exact_static_clearance(self.field, near, np.array([pose]), ego.length, ego.width)[0])
+        c_now = float(dwa.exact_static_clearance(field, near, np.array([pose]), ego.length, ego.width)[0])
         # a car already closer than the margin (creeping) may keep what it has
         margin = min(cfg.map.min_clearance_m, max(0.0, c_now - 0.02))
         hcfg = cfg.hybrid
@@ -211,7 +227,7 @@ class Controller:
                                                        max(cfg.dwa.dist_threshold_m - margin, 0.0)))
 
         def plan(route: Route | None, corridor_m: float) -> Route:
-            return drivable_route(route, self.field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
+            return drivable_route(route, field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
                                   hcfg, margin, corridor_m, cfg.planner.goal_tolerance_m, reverse,
                                   lanes=snap.lanes, wrong_way_cost=cfg.planner.wrong_way_cost,
                                   off_route_cost=cfg.planner.off_route_cost)
@@ -225,16 +241,49 @@ class Controller:
         # the corridor may cut off the only way to line up with a gap: unbounded, still guided
         return plan(grid_route, math.inf)
 
+    def _request(self, snap: Snapshot, kind: str, reverse: bool) -> bool:
+        """Ask the replanner for a plan from the ego's pose (``kind`` "route": a new route,
+        "recovery": a drivable route with reverse along the grid route); False while one is pending.
+
+        The job gets the map, the snapshot and a random generator spawned from the run's (the
+        run's own stream is not consumed); the colony starts from the current grid route's
+        pheromone (measured on corridor_dense from the middle of its route: 0.09 s against 0.3 s cold)."""
+        if self.replanner.busy:
+            return False
+        assert self.field is not None and self.grid is not None
+        field, grid, veh, grid_route = self.field, self.grid, self._vehicle(snap), self._grid_route
+        rng = self.rng.spawn(1)[0]
+        tau = grid_route.tau if grid_route is not None else None
+        if kind == "recovery":
+            def job():
+                return self._drivable(snap, grid_route, True, field, veh)
+        else:
+            def job():
+                return self._compute_plan(snap, field, grid, veh, rng, tau, reverse)
+        return self.replanner.request(self._steps, kind, job, pose=(snap.ego.x, snap.ego.y, snap.ego.yaw),
+                                      static_version=snap.static_version)
+
     def _replan(self, snap: Snapshot) -> bool:
-        """Plan again from where the ego is; keep the old route when no route is found from
-        there (the ego may sit inside the inflated raster; the local planner still works)."""
-        old, s_old = self.route, self._s
+        """Ask for a route from where the ego is (:meth:`_request`); True when the route changed in
+        this step (only with ``planner.replan_latency_steps = 0``: else :meth:`_take_route` adopts it)."""
+        if not self._request(snap, "route", False):
+            return False
+        return self._take_route(snap)
+
+    def _take_route(self, snap: Snapshot) -> bool:
+        """Adopt a replanned route whose step has come; keep the old route when none was found
+        (the ego may sit inside the inflated raster; the local planner still works). True when
+        the route changed."""
+        job = self.replanner.due(self._steps, "route")
+        if job is None:
+            return False
         try:
-            self._plan(snap)
+            self._adopt(*self.replanner.result(job))
         except NoPathError as exc:
             log.info("replanning failed, keeping the route: %s", exc)
-            self.route, self._s = old, s_old
             return False
+        if job.info["static_version"] != self._static_version and self._route_blocked():
+            self._request(snap, "route", False)   # the map changed while it was planned
         return True
 
     def _route_blocked(self) -> bool:
@@ -256,7 +305,8 @@ class Controller:
             self.prepare(snap)
         veh = self._vehicle(snap)
         ego = snap.ego
-        replanned = False
+        self._steps += 1
+        replanned = self._take_route(snap)
         if snap.static_version != self._static_version:
             self._build_map(snap)
             if self._route_blocked():
@@ -278,6 +328,10 @@ class Controller:
             replanned = True
         if self.recovery.state in (BACKUP, TRACK):
             cmd = self._backup_step(snap, moving, replanned)
+            if cmd is not None:
+                return cmd
+        elif self.recovery.state == PLAN:
+            cmd = self._hold_step(snap, moving, replanned)
             if cmd is not None:
                 return cmd
         mdims = rect_dims(moving)
@@ -342,8 +396,14 @@ class Controller:
 
     # -- recovery --------------------------------------------------------------
     def _recover(self, snap: Snapshot, traffic: ShapeSet) -> bool:
-        """Advance the recovery state machine (planning/recovery.py); True when it replanned."""
+        """Advance the recovery state machine (planning/recovery.py); True when it replanned.
+
+        An attempt asks the replanner for a drivable route from the pose with reverse (the car
+        holds still, ``plan``, until it is adopted ``planner.replan_latency_steps`` later)."""
         rec, ego = self.recovery, snap.ego
+        job = self.replanner.due(self._steps, "recovery")
+        if job is not None:
+            return self._start_recovery(snap, traffic, job)
         rec.end_wait(snap.time_s)
         held = bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any())
         if not rec.stalled(snap.time_s, self._s, ego.v, held):
@@ -352,12 +412,33 @@ class Controller:
                 and rec.start_wait(snap.time_s, snap.dt):
             log.info("t=%.1f s: stalled with traffic near: waiting", snap.time_s)
             return False
+        if self.replanner.busy:     # a route replan is on its way: it may end the stall
+            return False
         if not rec.attempt():
             rec.reason = rec.reason or "no progress"
             log.info("t=%.1f s: recovery gave up after %d attempts (%s)", snap.time_s, rec.attempts, rec.reason)
             return False
+        self._request(snap, "recovery", True)
+        rec.start_plan()
+        job = self.replanner.due(self._steps, "recovery")   # latency 0: planned in this step
+        return self._start_recovery(snap, traffic, job) if job is not None else False
+
+    def _start_recovery(self, snap: Snapshot, traffic: ShapeSet, job: Job) -> bool:
+        """The recovery replan's result: start the manoeuvre (True: the route changed), or back up
+        straight, or resume following."""
+        rec, ego = self.recovery, snap.ego
+        x0, y0, yaw0 = job.info["pose"]
+        if rec.state != PLAN or math.hypot(ego.x - x0, ego.y - y0) > 0.05 or abs(ego.yaw - yaw0) > 0.01:
+            # the local planner took over meanwhile (traffic): the plan's start is gone
+            try:
+                self.replanner.result(job)
+            except NoPathError:
+                pass
+            if rec.state == PLAN:
+                rec.resume(snap.time_s)
+            return False
         try:
-            route = self._drivable(snap, self._grid_route, reverse=True)
+            route = self.replanner.result(job)
         except NoPathError as exc:
             # too close for the planner's conservative start check (it nearly touches): back up
             # straight, if that is free by exact geometry, and try again from there
@@ -385,6 +466,24 @@ class Controller:
         else:
             rec.resume(snap.time_s)
         return True
+
+    def _hold_step(self, snap: Snapshot, moving: ShapeSet, replanned: bool) -> Command | None:
+        """Stand still while the recovery replan is computed (the plan starts from this pose). A
+        moving vehicle predicted (constant velocity) to come within 0.5 m of the car in the next 3 s
+        hands it to the local planner (None), as in :meth:`_backup_step`."""
+        ego, rec = snap.ego, self.recovery
+        if moving.n:
+            t = np.arange(1, 13) * 0.25
+            here = np.tile([ego.x, ego.y, ego.yaw], (len(t), 1))
+            if moving.rect_overlaps(here, ego.length + 1.0, ego.width + 1.0, t=t).any():
+                log.info("t=%.1f s: traffic near the car waiting for its recovery plan: the local planner takes over",
+                         snap.time_s)
+                rec.resume(snap.time_s)
+                return None
+        trace = StepTrace(weights=tuple(float(x_) for x_ in self.fixed), replanned=replanned,  # type: ignore[arg-type]
+                          target=(ego.x, ego.y), extra={"route_s_m": self._s, "route_dev_m": 0.0,
+                                                        "recovery": rec.state})
+        return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
 
     def _straight_backup(self, snap: Snapshot, traffic: ShapeSet, length_m: float = 1.5) -> np.ndarray | None:
         """Poses ``(K, 3)`` of backing up straight by up to ``length_m`` where no pose overlaps a static

@@ -9,7 +9,8 @@ A small state machine whose state appears in every step's trace:
 - on a stall with a moving vehicle within ``wait_near_m``: ``wait`` (up to ``max_wait_s`` in
   all), because the way is likely to clear by itself;
 - otherwise an attempt: the controller replans from the current pose *and heading* with
-  reverse arcs allowed (Hybrid A*). A route that starts in reverse is driven as ``backup``:
+  reverse arcs allowed (Hybrid A*), in a worker thread while the car holds still (``plan``,
+  ``planner.replan_latency_steps`` control steps; see :mod:`~sumo_acodwa.planning.replan`). A route that starts in reverse is driven as ``backup``:
   the car follows its reverse poses at ``backup_speed_mps`` (the poses are collision-free by
   exact geometry against the static obstacles; a moving vehicle predicted to come near it
   within 3 s hands the car back to the local planner, which has the moving-obstacle rules), and
@@ -28,7 +29,7 @@ import numpy as np
 
 from sumo_acodwa.config import RecoveryConfig
 
-FOLLOW, WAIT, BACKUP, TRACK, GAVE_UP = "follow", "wait", "backup", "track", "gave_up"
+FOLLOW, WAIT, PLAN, BACKUP, TRACK, GAVE_UP = "follow", "wait", "plan", "backup", "track", "gave_up"
 
 
 @dataclass
@@ -83,6 +84,10 @@ class Recovery:
             return False
         self.attempts += 1
         return True
+
+    def start_plan(self) -> None:
+        """Hold still while the attempt's replan is computed."""
+        self.state = PLAN
 
     def start_backup(self, poses: np.ndarray, directions: np.ndarray | None = None) -> None:
         """Drive the poses ``(R, 3)`` (the first is where the car stands) exactly; ``directions (R,)``

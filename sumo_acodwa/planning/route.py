@@ -39,6 +39,7 @@ class Route:
     curve: np.ndarray = field(default_factory=lambda: np.zeros(0))  # ACO best length per iteration [m]
     poses: np.ndarray | None = None  # (P, 3) the drivable path (x, y, yaw) when refined by Hybrid A*
     directions: np.ndarray | None = None  # (P,) +1 / -1: forward or reverse motion into each pose
+    tau: np.ndarray | None = None    # ACO: the colony's final pheromone (ny, nx, 8), for a warm-started replan
     cum: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
@@ -101,17 +102,21 @@ def snap_free(grid: RouteGrid, xy: tuple[float, float], radius_m: float, what: s
 
 
 def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[float, float],
-               planner: str, aco_cfg: ACOConfig, rng: np.random.Generator, snap_radius_m: float = 5.0) -> Route:
-    """Plan on the grid from the start position to the goal; raise NoPathError if none exists."""
+               planner: str, aco_cfg: ACOConfig, rng: np.random.Generator, snap_radius_m: float = 5.0,
+               tau_init: np.ndarray | None = None) -> Route:
+    """Plan on the grid from the start position to the goal; raise NoPathError if none exists.
+
+    ``tau_init``: the colony's starting pheromone (a previous route's ``Route.tau`` on a grid of
+    the same shape: the warm start of a replan); ignored by A*."""
     s = snap_free(grid, start_xy, snap_radius_m, "start", start_xy, goal_xy)
     g = snap_free(grid, goal_xy, snap_radius_m, "goal", start_xy, goal_xy)
-    best_it, curve = 0, np.zeros(0)
+    best_it, curve, tau = 0, np.zeros(0), None
     try:
         if planner == "astar":
             cells, _ = astar(grid, s, g)
         elif planner == "aco":
-            res = aco_route(grid, s, g, aco_cfg, rng)
-            cells, best_it = res.path, res.best_iteration
+            res = aco_route(grid, s, g, aco_cfg, rng, tau_init=tau_init)
+            cells, best_it, tau = res.path, res.best_iteration, res.tau
             curve = res.best_per_iteration * grid.spec.cell
         else:
             raise ValueError(f"unknown global planner {planner!r}")
@@ -124,7 +129,7 @@ def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[fl
                      np.asarray(goal_xy, float)[None]])
     length = path_length_cells(cells) * grid.spec.cell
     log.info("%s route: %d cells, %.1f m, %d waypoints", planner, len(cells), length, len(pts))
-    return Route(pts, cells, length, planner, best_it, curve)
+    return Route(pts, cells, length, planner, best_it, curve, tau=tau)
 
 
 def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet, start_pose: tuple[float, float, float],
