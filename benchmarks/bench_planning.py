@@ -11,10 +11,18 @@
    in fresh processes, one after the other), and the numba kernels' first-call time.
 3. The graded costmap on corridor_dense, and the cost of a replan from the middle of its
    route (cold, and warm-started from the first colony's pheromone).
+4. Replans in the closed loop (kinematic, no SUMO), this code beside the baseline: on
+   corridor_dense a 2 m box appears on the route 40 m from its start at 2 s (a route-blocked
+   replan: ACO + Hybrid A*), and a car parked 0.3 m nose to a wall (a recovery replan from the
+   pose with reverse). Per step: the compute time of every control step, of the steps that
+   replanned (the baseline plans inside them; this code asks a worker thread in one step and
+   takes its route ``planner.replan_latency_steps`` later), the time the taking step waited for
+   the worker, and the worker's own time. ``--paced`` runs the loop in real time (0.1 s per
+   step, as a car would): the worker then has its latency's worth of time and nothing waits.
 
-    git worktree add /tmp/base cbf619d
+    git worktree add /tmp/base ffd62c1      (or: git archive ffd62c1 | tar -x -C /tmp/base)
     python benchmarks/bench_planning.py [--repeat 20] [--seeds 20] [--baseline /tmp/base]
-                                        [--baseline-json base.json] [--only routes]
+                                        [--baseline-json base.json] [--only routes|replan] [--paced]
 """
 
 from __future__ import annotations
@@ -383,6 +391,111 @@ def bench_costmap_and_replan(snapshot: Path) -> None:
               f"({r.length_cells / L:.4f}x A*), best at {r.best_iteration}")
 
 
+# -- 4. replans in the closed loop: one worker process per checkout ---------------------------
+
+
+def _box_on(route, s_m: float):
+    """A 2 m x 2 m box on the route at arc length ``s_m``."""
+    x, y = route.point_at(s_m)
+    x2, y2 = route.point_at(s_m + 1.0)
+    return Rect(x, y, math.atan2(y2 - y, x2 - x), 2.0, 2.0, id="new_box")
+
+
+def closed_loop(ctrl, snap, steps: int, paced: bool, event=None) -> list[dict]:
+    """Drive ``ctrl`` kinematically from ``snap`` (poses as commanded); ``event(k, snap)`` may
+    return a changed snapshot before step k. One record per step: compute ms, replanned, waits."""
+    from dataclasses import replace
+    out = []
+    rp = getattr(ctrl, "replanner", None)
+    for k in range(steps):
+        if event is not None:
+            snap = event(k, snap) or snap
+        busy = rp is not None and rp.busy
+        t0 = time.perf_counter()
+        cmd = ctrl.step(snap)
+        dt_s = time.perf_counter() - t0
+        rec = {"ms": 1e3 * dt_s, "replanned": bool(cmd.trace.replanned), "recovery": cmd.trace.extra.get("recovery")}
+        if rp is not None:
+            rec["asked"] = (not busy and rp.busy) or (rec["replanned"] and rp.latency_steps <= 0)
+            rec["wait_ms"] = 1e3 * rp.last_wait_s if rec["replanned"] or (busy and not rp.busy) else 0.0
+            rec["job_ms"] = 1e3 * rp.last_job_s if rec["replanned"] or (busy and not rp.busy) else 0.0
+        out.append(rec)
+        e = snap.ego
+        acc = (cmd.v - e.v) / snap.dt
+        snap = replace(snap, time_s=snap.time_s + snap.dt,
+                       ego=replace(e, x=cmd.x, y=cmd.y, yaw=cmd.yaw, v=cmd.v, w=cmd.w, accel=acc))
+        if math.hypot(snap.goal[0] - cmd.x, snap.goal[1] - cmd.y) <= ctrl.cfg.planner.goal_tolerance_m:
+            break
+        if paced:
+            time.sleep(max(0.0, snap.dt - (time.perf_counter() - t0)))
+    if rp is not None:
+        rp.close()
+    return out
+
+
+def replan_worker(snapshot: Path, paced: bool) -> dict:
+    """The two replan cases with the code on sys.path."""
+    from dataclasses import replace
+    cfg = Config()
+    snap = corridor_snapshot(snapshot)
+    ctrl = Controller(cfg, np.random.default_rng(7))
+    ctrl.prepare(snap)
+    route0 = ctrl.route
+
+    def add_box(k, s):
+        if k == 20:
+            box = ShapeSet.from_shapes([_box_on(route0, 40.0)])
+            return replace(s, static=s.static.concat(box), static_version=s.static_version + 1)
+        return None
+    blocked = closed_loop(ctrl, snap, 160, paced, add_box)
+    area = DrivableArea.box(0.0, -6.0, 45.0, 6.0)
+    wall = ShapeSet.from_shapes([Rect(34.0 + 2.25 + 0.3 + 0.5, 0.0, 0.0, 1.0, 12.0, id="wall")])
+    snap2 = Snapshot(0.0, EgoState(34.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.5, 1.8), wall, ShapeSet.empty(), area,
+                     (8.0, 0.0), 0.1)
+    ctrl2 = Controller(cfg, np.random.default_rng(0))
+    ctrl2.prepare(snap2)
+    nose = closed_loop(ctrl2, snap2, 260, paced)
+    return {"blocked": blocked, "nose": nose}
+
+
+def run_replan_worker(pythonpath: Path, snapshot: Path, paced: bool) -> dict:
+    env = dict(os.environ, PYTHONPATH=str(pythonpath))
+    with tempfile.TemporaryDirectory() as tmp:
+        res = Path(tmp) / "out.json"
+        subprocess.run([sys.executable, __file__, "--replan-worker", str(res), "--snapshot", str(snapshot)]
+                       + (["--paced"] if paced else []), env=env, check=True)
+        return json.loads(res.read_text())
+
+
+def bench_replan(snapshot: Path, baseline: Path | None, paced: bool) -> None:
+    print(f"4. replans in the closed loop (kinematic; {'paced to 0.1 s per step' if paced else 'as fast as it runs'})")
+    here = Path(__file__).resolve().parent.parent
+    corridor_snapshot(snapshot)
+    runs = {"this code": run_replan_worker(here, snapshot, paced)}
+    if baseline is not None:
+        runs["baseline"] = run_replan_worker(baseline, snapshot, paced)
+
+    def pct(xs, q):
+        return float(np.percentile(xs, q)) if len(xs) else math.nan
+    print(f"   {'case / code':34s} {'steps':>5s} {'p50 ms':>7s} {'p99 ms':>7s} {'max ms':>7s} | replan steps: "
+          f"{'n':>2s} {'p50 ms':>7s} {'max ms':>7s} {'waited ms':>9s} {'worker ms':>9s}")
+    for case in ("blocked", "nose"):
+        for who, res in runs.items():
+            recs = res[case]
+            ms = [r["ms"] for r in recs]
+            # the steps a replan costs: the baseline's planning steps; here the asking and the taking steps
+            rs = [r["ms"] for r in recs if r["replanned"] or r.get("asked")]
+            waits = [r.get("wait_ms", 0.0) for r in recs if r.get("wait_ms", 0.0) > 0]
+            jobs = [r.get("job_ms", 0.0) for r in recs if r.get("job_ms", 0.0) > 0]
+            print(f"   {case + ' / ' + who:34s} {len(ms):5d} {pct(ms, 50):7.1f} {pct(ms, 99):7.1f} {max(ms):7.1f} | "
+                  f"{'':13s} {len(rs):2d} {pct(rs, 50):7.1f} {max(rs, default=math.nan):7.1f} "
+                  f"{max(waits, default=0.0):9.1f} {max(jobs, default=math.nan):9.1f}")
+            wo = [r["ms"] - r.get("wait_ms", 0.0) for r in recs]
+            if waits:
+                print(f"   {'':34s} without the waits: p99 {pct(wo, 99):.1f} ms, max {max(wo):.1f} ms")
+    print("   targets: a replan's in-step cost <= 50 ms; every step p99 <= 30 ms, max <= 100 ms (the control period)")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeat", type=int, default=20)
@@ -392,11 +505,16 @@ def main() -> None:
                     help="corridor_dense's snapshot, pickled after the first SUMO run")
     ap.add_argument("--baseline", type=Path, help="a checkout of the baseline (git worktree add /tmp/base cbf619d)")
     ap.add_argument("--baseline-json", type=Path, help="the baseline's measurements: read if present, else written")
-    ap.add_argument("--only", choices=("controller", "routes", "costmap"))
+    ap.add_argument("--only", choices=("controller", "routes", "costmap", "replan"))
+    ap.add_argument("--paced", action="store_true", help="4.: run the closed loop in real time (0.1 s per step)")
     ap.add_argument("--worker", type=Path, help=argparse.SUPPRESS)
+    ap.add_argument("--replan-worker", type=Path, help=argparse.SUPPRESS)
     a = ap.parse_args()
     if a.worker:
         a.worker.write_text(json.dumps(route_worker(a.seeds, a.grid_seeds, a.snapshot)))
+        return
+    if a.replan_worker:
+        a.replan_worker.write_text(json.dumps(replan_worker(a.snapshot, a.paced)))
         return
     if a.only in (None, "controller"):
         bench_controller(a.repeat)
@@ -406,6 +524,9 @@ def main() -> None:
         print()
     if a.only in (None, "costmap"):
         bench_costmap_and_replan(a.snapshot)
+        print()
+    if a.only in (None, "replan"):
+        bench_replan(a.snapshot, a.baseline, a.paced)
 
 
 if __name__ == "__main__":
