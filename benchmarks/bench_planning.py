@@ -411,14 +411,17 @@ def closed_loop(ctrl, snap, steps: int, paced: bool, event=None) -> list[dict]:
         if event is not None:
             snap = event(k, snap) or snap
         busy = rp is not None and rp.busy
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         cmd = ctrl.step(snap)
         dt_s = time.perf_counter() - t0
-        rec = {"ms": 1e3 * dt_s, "replanned": bool(cmd.trace.replanned), "recovery": cmd.trace.extra.get("recovery")}
+        rec = {"ms": 1e3 * dt_s, "cpu_ms": 1e3 * (time.thread_time() - c0), "replanned": bool(cmd.trace.replanned),
+               "recovery": cmd.trace.extra.get("recovery")}
         if rp is not None:
+            took = rec["replanned"] or (busy and not rp.busy)
             rec["asked"] = (not busy and rp.busy) or (rec["replanned"] and rp.latency_steps <= 0)
-            rec["wait_ms"] = 1e3 * rp.last_wait_s if rec["replanned"] or (busy and not rp.busy) else 0.0
-            rec["job_ms"] = 1e3 * rp.last_job_s if rec["replanned"] or (busy and not rp.busy) else 0.0
+            rec["wait_ms"] = 1e3 * rp.last_wait_s if took else 0.0
+            rec["job_ms"] = 1e3 * rp.last_job_s if took else 0.0
+            rec["job_cpu_ms"] = 1e3 * getattr(rp, "last_job_cpu_s", math.nan) if took else 0.0
         out.append(rec)
         e = snap.ego
         acc = (cmd.v - e.v) / snap.dt
@@ -477,22 +480,28 @@ def bench_replan(snapshot: Path, baseline: Path | None, paced: bool) -> None:
 
     def pct(xs, q):
         return float(np.percentile(xs, q)) if len(xs) else math.nan
-    print(f"   {'case / code':34s} {'steps':>5s} {'p50 ms':>7s} {'p99 ms':>7s} {'max ms':>7s} | replan steps: "
-          f"{'n':>2s} {'p50 ms':>7s} {'max ms':>7s} {'waited ms':>9s} {'worker ms':>9s}")
+    print("   wall time of each control step; in brackets the control thread's CPU time (steadier on a shared"
+          " machine)")
+    print(f"   {'case / code':24s} {'steps':>5s} {'p50 ms':>12s} {'p99 ms':>12s} {'max ms':>14s} | replan steps: "
+          f"{'n':>2s} {'p50 ms':>13s} {'max ms':>14s} {'waited ms':>9s} {'worker ms (CPU)':>16s}")
     for case in ("blocked", "nose"):
         for who, res in runs.items():
             recs = res[case]
             ms = [r["ms"] for r in recs]
+            cpu = [r.get("cpu_ms", math.nan) for r in recs]
             # the steps a replan costs: the baseline's planning steps; here the asking and the taking steps
-            rs = [r["ms"] for r in recs if r["replanned"] or r.get("asked")]
+            sel = [r for r in recs if r["replanned"] or r.get("asked")]
+            rs, rc = [r["ms"] for r in sel], [r.get("cpu_ms", math.nan) for r in sel]
             waits = [r.get("wait_ms", 0.0) for r in recs if r.get("wait_ms", 0.0) > 0]
-            jobs = [r.get("job_ms", 0.0) for r in recs if r.get("job_ms", 0.0) > 0]
-            print(f"   {case + ' / ' + who:34s} {len(ms):5d} {pct(ms, 50):7.1f} {pct(ms, 99):7.1f} {max(ms):7.1f} | "
-                  f"{'':13s} {len(rs):2d} {pct(rs, 50):7.1f} {max(rs, default=math.nan):7.1f} "
-                  f"{max(waits, default=0.0):9.1f} {max(jobs, default=math.nan):9.1f}")
-            wo = [r["ms"] - r.get("wait_ms", 0.0) for r in recs]
+            jobs = [(r["job_ms"], r.get("job_cpu_ms", math.nan)) for r in recs if r.get("job_ms", 0.0) > 0]
+            job = max(jobs, default=(math.nan, math.nan))
+            print(f"   {case + ' / ' + who:24s} {len(ms):5d} {pct(ms, 50):5.1f} ({pct(cpu, 50):4.1f}) "
+                  f"{pct(ms, 99):5.1f} ({pct(cpu, 99):4.1f}) {max(ms):6.1f} ({max(cpu):5.1f}) | {'':13s} {len(rs):2d} "
+                  f"{pct(rs, 50):6.1f} ({pct(rc, 50):4.1f}) {max(rs, default=math.nan):6.1f} "
+                  f"({max(rc, default=math.nan):5.1f}) {max(waits, default=0.0):9.1f} {job[0]:7.1f} ({job[1]:6.1f})")
             if waits:
-                print(f"   {'':34s} without the waits: p99 {pct(wo, 99):.1f} ms, max {max(wo):.1f} ms")
+                wo = [r["ms"] - r.get("wait_ms", 0.0) for r in recs]
+                print(f"   {'':24s} wall without the waits for the worker: p99 {pct(wo, 99):.1f} ms, max {max(wo):.1f} ms")
     print("   targets: a replan's in-step cost <= 50 ms; every step p99 <= 30 ms, max <= 100 ms (the control period)")
 
 

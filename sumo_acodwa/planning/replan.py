@@ -40,12 +40,14 @@ class Job:
     info: dict             # the controller's own data, e.g. the pose the job plans from
 
 
-def _timed(fn: Callable[[], Any]) -> tuple[Any, float, BaseException | None]:
-    t0 = time.perf_counter()
+def _timed(fn: Callable[[], Any]) -> tuple[Any, float, float, BaseException | None]:
+    """fn's result, wall and thread CPU time [s], and its error (handed to the control loop at adoption)."""
+    t0, c0 = time.perf_counter(), time.thread_time()
     try:
-        return fn(), time.perf_counter() - t0, None
-    except Exception as exc:  # noqa: BLE001 - handed to the control loop at adoption
-        return None, time.perf_counter() - t0, exc
+        out, exc = fn(), None
+    except Exception as e:  # noqa: BLE001 - re-raised in the control loop
+        out, exc = None, e
+    return out, time.perf_counter() - t0, time.thread_time() - c0, exc
 
 
 class Replanner:
@@ -56,6 +58,7 @@ class Replanner:
         self.pending: Job | None = None
         self.last_wait_s = 0.0      # how long the last adoption waited for the worker [s]
         self.last_job_s = 0.0       # how long the last job computed [s]
+        self.last_job_cpu_s = 0.0   # ... in CPU time of the worker thread [s]
         self._pool: ThreadPoolExecutor | None = None
 
     @property
@@ -87,7 +90,7 @@ class Replanner:
     def result(self, job: Job) -> Any:
         """The job's plan, waiting for the worker if it is still computing; re-raises its error."""
         t0 = time.perf_counter()
-        value, self.last_job_s, exc = job.future.result()
+        value, self.last_job_s, self.last_job_cpu_s, exc = job.future.result()
         self.last_wait_s = time.perf_counter() - t0
         if exc is not None:
             raise exc
