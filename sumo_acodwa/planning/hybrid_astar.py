@@ -8,49 +8,38 @@ A* over continuous poses ``(x, y, heading)`` whose closed set is a lattice of
    hold a disc of ``width / 2 + margin`` (a necessary condition for the centre of
    a car that keeps the margin). A start whose cell the goal never reaches is
    refused before any search (that is what makes blocked fields fast).
-2. ``_search`` (numba): motion primitives are arcs of ``step_m`` at
+2. :func:`~sumo_acodwa.planning.hybrid_kernels.search` (numba): motion primitives are arcs of ``step_m`` at
    ``steer_samples`` curvatures in ``[-1/R, 1/R]``, forward and (optionally)
    reverse, ``R = wheelbase / tan(max_steer)``; the reference point is the
    rectangle's centre, tangent to its heading (the project's unicycle model).
    Every arc is checked at samples no footprint point moves more than
-   ``sample_spacing_m`` between, by ``_pose_free``. Every ``analytic_every``
+   ``sample_spacing_m`` between, by ``pose_free`` (the bounds are described in
+   :mod:`~sumo_acodwa.planning.hybrid_kernels`). Every ``analytic_every``
    expansions (and at every one near the goal) the shortest Dubins /
    Reeds-Shepp curve to the goal (:mod:`~sumo_acodwa.planning.analytic`) is
    tried; a free one ends the search.
 3. :func:`hybrid_astar` rebuilds the path at the check samples and verifies
    it with exact geometry (``ShapeSet.rect_distance`` to the obstacles, the
    field's road-edge part at the footprint boundary): ``min_clearance_m``.
-
-The pose check ``_pose_free`` (the clearance of the rectangle against the field,
-a lower bound, against ``margin``): ``n`` points on the long axis give
-``min d_k - outer`` (discs covering the rectangle): free if that is above the
-margin; blocked if ``min d_k - inner`` (discs inside the rectangle) plus the
-lookup error is below it; else the footprint's boundary points (0.1 m apart)
-decide, ``sqrt(m^2 - s^2/4) >= margin``, valid because ``min d_k > rho`` rules out
-an obstacle wholly inside the rectangle (every interior point farther than the
-margin from the boundary lies within ``rho = hypot(step / 2, w / 2 - margin)``
-of an axis point). Measured on ``scenarios/corridor_dense`` (see
-``benchmarks/bench_hybrid.py``); a per-heading C-space was not needed.
 """
 
 from __future__ import annotations
 
-import heapq
 import logging
 import math
 import time
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit, objmode
 
 from sumo_acodwa.config import HybridConfig, VehicleConfig
 from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.analytic import advance, shortest_curve
+from sumo_acodwa.planning.analytic import advance
 from sumo_acodwa.planning.dwa import footprint_points
 from sumo_acodwa.planning.grid import ClearanceField, GridSpec
-from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap
+from sumo_acodwa.planning.hybrid_kernels import dijkstra, pose_free, search
+from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap, lane_cost
 
 log = logging.getLogger(__name__)
 
@@ -81,7 +70,7 @@ def turning_radius(veh: VehicleConfig) -> float:
 
 @dataclass(frozen=True)
 class Footprint:
-    """The numbers ``_pose_free`` needs for a rectangle and a margin."""
+    """The numbers ``pose_free`` needs for a rectangle and a margin."""
 
     offs: np.ndarray       # (n,) axis points [m] from the centre
     outer: float           # discs of this radius at the axis points cover the rectangle [m]
@@ -105,452 +94,17 @@ class Footprint:
                          math.hypot(0.5 * length, hw))
 
 
-# ----------------------------------------------------------------------------- numba kernels
-
-
-@njit(cache=True)
-def _lookup(flat, g, px, py):
-    """Lower bound on the clearance of a point (as ClearanceField.lookup_xy); g = x0, y0, cell, nx, ny."""
-    cell = g[2]
-    nx = int(g[3])
-    ny = int(g[4])
-    fx = (px - g[0]) / cell
-    fy = (py - g[1]) / cell
-    ci = int(math.floor(fx))
-    ri = int(math.floor(fy))
-    ci = 0 if ci < 0 else (nx - 1 if ci > nx - 1 else ci)
-    ri = 0 if ri < 0 else (ny - 1 if ri > ny - 1 else ri)
-    dx = fx - ci - 0.5
-    dy = fy - ri - 0.5
-    return flat[ri * nx + ci] - math.sqrt(dx * dx + dy * dy) * cell
-
-@njit(cache=True)
-def _seg_dist(px, py, ax, ay, bx, by):
-    ex = bx - ax
-    ey = by - ay
-    L2 = ex * ex + ey * ey
-    t = 0.0 if L2 < 1e-18 else ((px - ax) * ex + (py - ay) * ey) / L2
-    t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
-    dx = px - ax - t * ex
-    dy = py - ay - t * ey
-    return math.sqrt(dx * dx + dy * dy)
-
-
-@njit(cache=True)
-def _rect_part_dist(rc, c, s, pv, nv):
-    """Exact distance between a rectangle (corners rc (4, 2), axes cos/sin) and a convex part (pv[:nv]); 0 on overlap."""
-    sep = False
-    for a in range(2 + nv):
-        if a == 0:
-            nx_, ny_ = c, s
-        elif a == 1:
-            nx_, ny_ = -s, c
-        else:
-            i = a - 2
-            j = (i + 1) % nv
-            ex = pv[j, 0] - pv[i, 0]
-            ey = pv[j, 1] - pv[i, 1]
-            ln = math.sqrt(ex * ex + ey * ey)
-            if ln < 1e-9:
-                continue
-            nx_, ny_ = ey / ln, -ex / ln
-        rmin, rmax = 1e18, -1e18
-        for k in range(4):
-            v = rc[k, 0] * nx_ + rc[k, 1] * ny_
-            rmin = min(rmin, v)
-            rmax = max(rmax, v)
-        pmin, pmax = 1e18, -1e18
-        for k in range(nv):
-            v = pv[k, 0] * nx_ + pv[k, 1] * ny_
-            pmin = min(pmin, v)
-            pmax = max(pmax, v)
-        if pmax <= rmin or pmin >= rmax:
-            sep = True
-            break
-    if not sep:
-        return 0.0
-    d = 1e18
-    for k in range(4):
-        for i in range(nv):
-            j = (i + 1) % nv
-            d = min(d, _seg_dist(rc[k, 0], rc[k, 1], pv[i, 0], pv[i, 1], pv[j, 0], pv[j, 1]))
-    for i in range(nv):
-        for k in range(4):
-            kk = (k + 1) % 4
-            d = min(d, _seg_dist(pv[i, 0], pv[i, 1], rc[k, 0], rc[k, 1], rc[kk, 0], rc[kk, 1]))
-    return d
-
-
-@njit(cache=True)
-def _exact_clear(ex, x, y, th, hl, hw, margin):
-    """Whether the rectangle keeps ``margin`` from every obstacle part and disc, exactly (bucket grid ``ex``)."""
-    verts, nverts, discs, bg, bstart, bitems = ex
-    c = math.cos(th)
-    s = math.sin(th)
-    rc = np.empty((4, 2))
-    for k in range(4):
-        a = hl if (k == 0 or k == 3) else -hl
-        b = hw if k < 2 else -hw
-        rc[k, 0] = x + c * a - s * b
-        rc[k, 1] = y + s * a + c * b
-    ext = abs(c) * hl + abs(s) * hw + margin
-    eyt = abs(s) * hl + abs(c) * hw + margin
-    nbx = int(bg[3])
-    nby = int(bg[4])
-    c0 = max(0, int(math.floor((x - ext - bg[0]) / bg[2])))
-    c1 = min(nbx - 1, int(math.floor((x + ext - bg[0]) / bg[2])))
-    r0 = max(0, int(math.floor((y - eyt - bg[1]) / bg[2])))
-    r1 = min(nby - 1, int(math.floor((y + eyt - bg[1]) / bg[2])))
-    for r in range(r0, r1 + 1):
-        for cc in range(c0, c1 + 1):
-            b = r * nbx + cc
-            for q in range(bstart[b], bstart[b + 1]):
-                item = bitems[q]
-                if item >= 0:
-                    if _rect_part_dist(rc, c, s, verts[item], nverts[item]) < margin:
-                        return False
-                else:
-                    dd = discs[-item - 1]
-                    dx = dd[0] - x
-                    dy = dd[1] - y
-                    lx = abs(c * dx + s * dy) - hl
-                    ly = abs(-s * dx + c * dy) - hw
-                    out = math.hypot(max(lx, 0.0), max(ly, 0.0)) + min(max(lx, ly), 0.0)
-                    if out - dd[2] < margin:
-                        return False
-    return True
-
-
-@njit(cache=True)
-def _axis_min(flat, g, offs, x, y, c, s):
-    """The smallest field value at the points ``offs`` along the car's long axis."""
-    D = 1e18
-    for k in range(offs.shape[0]):
-        D = min(D, _lookup(flat, g, x + c * offs[k], y + s * offs[k]))
-    return D
-
-
-@njit(cache=True)
-def _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
-    """Whether every boundary point of the footprint reads at least ``bthr`` on the field."""
-    for k in range(bnd.shape[0]):
-        bx = bnd[k, 0]
-        by = bnd[k, 1]
-        if _lookup(flat, g, x + c * bx - s * by, y + s * bx + c * by) < bthr:
-            return False
-    return True
-
-
-@njit(cache=True)
-def _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th, use_exact, eflat, ex, hl, hw):
-    """(free, lb): whether the rectangle keeps ``margin``, and its axis-disc bound ``lb``.
-
-    With ``use_exact`` the ambiguous band is decided by the road-edge field ``eflat`` (bounds, as
-    below) and exact geometry against the obstacles; else by the boundary points on ``flat``.
-    """
-    c = math.cos(th)
-    s = math.sin(th)
-    D = _axis_min(flat, g, offs, x, y, c, s)
-    lb = D - outer
-    if lb >= margin:
-        return True, lb
-    if D - inner + 0.2 < margin:
-        return False, lb
-    if use_exact:
-        De = _axis_min(eflat, g, offs, x, y, c, s)
-        if De - outer < margin and (De <= rho or not _boundary_clear(eflat, g, bnd, bthr, x, y, c, s)):
-            return False, lb
-        if not _exact_clear(ex, x, y, th, hl, hw, margin):
-            return False, lb
-        return True, max(lb, margin)
-    if D <= rho or not _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
-        return False, lb
-    return True, max(lb, margin)
-
-
-@njit(cache=True)
-def _in_mask(mask, g, x, y):
-    cell = g[2]
-    ci = int(math.floor((x - g[0]) / cell))
-    ri = int(math.floor((y - g[1]) / cell))
-    if ci < 0 or ri < 0 or ci >= int(g[3]) or ri >= int(g[4]):
-        return False
-    return mask[ri * int(g[3]) + ci] != 0
-
-
-@njit(cache=True)
-def _h_at(h, hg, x, y):
-    ci = int(math.floor((x - hg[0]) / hg[2]))
-    ri = int(math.floor((y - hg[1]) / hg[2]))
-    if ci < 0 or ri < 0 or ci >= int(hg[3]) or ri >= int(hg[4]):
-        return np.inf
-    return h[ri * int(hg[3]) + ci]
-
-
-@njit(cache=True)
-def _dijkstra(free, nx, ny, seeds, cell):
-    """8-connected cost-to-go [m] from the seed cells over the free cells (inf where unreached)."""
-    n = nx * ny
-    dist = np.full(n, np.inf)
-    heap = [(0.0, np.int64(0))]
-    heap.pop()
-    for i in range(seeds.shape[0]):
-        dist[seeds[i]] = 0.0
-        heap.append((0.0, np.int64(seeds[i])))
-    heapq.heapify(heap)
-    diag = math.sqrt(2.0) * cell
-    while len(heap) > 0:
-        d, k = heapq.heappop(heap)
-        if d > dist[k]:
-            continue
-        r = k // nx
-        c = k - r * nx
-        for dr in range(-1, 2):
-            for dc in range(-1, 2):
-                if dr == 0 and dc == 0:
-                    continue
-                rr = r + dr
-                cc = c + dc
-                if rr < 0 or cc < 0 or rr >= ny or cc >= nx:
-                    continue
-                kk = rr * nx + cc
-                if not free[kk]:
-                    continue
-                nd = d + (diag if dr != 0 and dc != 0 else cell)
-                if nd < dist[kk]:
-                    dist[kk] = nd
-                    heapq.heappush(heap, (nd, np.int64(kk)))
-    return dist
-
-
-@njit(cache=True)
-def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mask, xb):
-    """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th)."""
-    offs = fpa[0]
-    outer, inner, rho, bthr, margin = fpa[1][0], fpa[1][1], fpa[1][2], fpa[1][3], fpa[1][4]
-    hl, hw = fpa[1][5], fpa[1][6]
-    use_exact, eflat, ex_ = xb
-    lbmin = 1e18
-    ex, ey, eth = x, y, th
-    for i in range(1, n_sub + 1):
-        ex, ey, eth = advance(x, y, th, kind, length * i / n_sub, R)
-        ok, lb = _pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, ex, ey, eth,
-                            use_exact, eflat, ex_, hl, hw)
-        if not ok:
-            return False, lbmin, ex, ey, eth
-        if use_mask and not _in_mask(mask, g, ex, ey):
-            return False, lbmin, ex, ey, eth
-        if lb < lbmin:
-            lbmin = lb
-    return True, lbmin, ex, ey, eth
-
-
-@njit(cache=True)
-def _lane_rate(lb, x, y, th):
-    """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost; 0 off the map)."""
-    use, ldir, lroute, lg, lw = lb
-    if not use:
-        return 0.0
-    ci = int(math.floor((x - lg[0]) / lg[2]))
-    ri = int(math.floor((y - lg[1]) / lg[2]))
-    if ci < 0 or ri < 0 or ci >= int(lg[3]) or ri >= int(lg[4]):
-        return 0.0
-    k = ri * int(lg[3]) + ci
-    d = ldir[k]
-    if not math.isfinite(d):
-        return 0.0
-    rate = 0.0
-    if math.cos(th - d) < lw[2]:
-        rate += lw[0]
-    if lroute[k] == 0:
-        rate += lw[1]
-    return rate
-
-
-@njit(cache=True)
-def _arc_lane(lb, x, y, th, kind, length, R, m):
-    """Mean lane term [per metre] over ``m`` samples of an arc (the sub-step end points)."""
-    tot = 0.0
-    for i in range(1, m + 1):
-        ex, ey, eth = advance(x, y, th, kind, length * i / m, R)
-        tot += _lane_rate(lb, ex, ey, eth)
-    return tot / m
-
-
-@njit(cache=True)
-def _grow(a, n):
-    out = np.empty((n,) + a.shape[1:], a.dtype)
-    out[:a.shape[0]] = a
-    return out
-
-
-@njit(cache=True)
-def _search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, tol, head_tol, R,
-            kappas, dirs, par, lat, max_exp, max_time, xb, lb):
-    """The Hybrid A* loop. par = step, ds, rev_pen, dir_pen, steer_pen, steer_chg_pen, clear_w, clear_reach,
-    h_weight, analytic_every, analytic_near, reverse; lat = x0, y0, cell, nx, ny, bins; lb = the lane
-    raster (use, direction, on_route, grid, (wrong_way_cost, off_route_cost, WRONG_WAY_COS, samples per arc)).
-
-    With lanes, each arc pays its mean lane term times its length, and an analytic curve ends the
-    search only if no sample of it pays more lane term than the goal point does (the curve costs
-    nothing else, so it must not cut across the oncoming lane to the goal).
-
-    Returns (status, node, expansions, nodes (M, 6) = x, y, th, g, kappa, dir, parents (M,), curve types, lengths):
-    status 1 = goal by a primitive, 2 = by the analytic curve, 0 = exhausted, -1 = out of time/expansions.
-    """
-    step, ds, rev_pen, dir_pen = par[0], par[1], par[2], par[3]
-    steer_pen, chg_pen, clear_w, clear_reach = par[4], par[5], par[6], par[7]
-    hw_, an_every, an_near, reverse = par[8], int(par[9]), par[10], par[11] > 0.5
-    margin = fpa[1][4]
-    lx0, ly0, lcell, lnx, lny, lbins = lat[0], lat[1], lat[2], int(lat[3]), int(lat[4]), int(lat[5])
-    kmax = 1.0 / R
-    nkey = lnx * lny * lbins
-    best = np.full(nkey, np.inf)
-    closed = np.zeros(nkey, np.uint8)
-    cap = 4096
-    nodes = np.empty((cap, 6))
-    parents = np.empty(cap, np.int64)
-    ctypes = np.zeros(3, np.int64)
-    clens = np.zeros(3)
-    gx, gy, gth = goal[0], goal[1], goal[2]
-    nodes[0, 0], nodes[0, 1], nodes[0, 2] = start[0], start[1], start[2]
-    nodes[0, 3], nodes[0, 4], nodes[0, 5] = 0.0, 0.0, 1.0
-    parents[0] = -1
-    n_nodes = 1
-    heap = [(0.0, np.int64(0), np.int64(0))]
-    counter = 1
-    expansions = 0
-    n_sub = max(1, int(math.ceil(step / ds)))
-    n_lane = max(1, int(math.ceil(step / lb[4][3])))
-    t_start = 0.0
-    with objmode(t_start="float64"):
-        t_start = time.perf_counter()
-    while len(heap) > 0:
-        f, _, k = heapq.heappop(heap)
-        x, y, th = nodes[k, 0], nodes[k, 1], nodes[k, 2]
-        ix = int(math.floor((x - lx0) / lcell))
-        iy = int(math.floor((y - ly0) / lcell))
-        it = int(math.floor(((th % (2 * math.pi)) / (2 * math.pi)) * lbins)) % lbins
-        key = (it * lny + iy) * lnx + ix
-        if closed[key]:
-            continue
-        closed[key] = 1
-        expansions += 1
-        if expansions > max_exp:
-            return -1, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
-        if max_time > 0.0 and expansions % 512 == 0:
-            now = 0.0
-            with objmode(now="float64"):
-                now = time.perf_counter()
-            if now - t_start > max_time:
-                return -1, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
-        gk = nodes[k, 3]
-        # analytic expansion
-        dgoal = math.hypot(gx - x, gy - y)
-        if expansions % an_every == 0 or dgoal <= an_near:
-            tgt = gth if has_heading else math.atan2(gy - y, gx - x)
-            ok, ty, ln = shortest_curve(x, y, th, gx, gy, tgt, R, reverse)
-            if ok:
-                free = True
-                cx, cy, cth = x, y, th
-                for sgi in range(3):
-                    if ln[sgi] == 0.0:
-                        continue
-                    m = max(1, int(math.ceil(abs(ln[sgi]) / ds)))
-                    free, _, cx, cy, cth = _arc_free(flat, g, fpa, bnd, cx, cy, cth, ty[sgi], ln[sgi], R, m,
-                                                    mask, use_mask, xb)
-                    if not free:
-                        break
-                if free and lb[0]:
-                    worst = _lane_rate(lb, gx, gy, cth) + 1e-9
-                    cx, cy, cth = x, y, th
-                    for sgi in range(3):
-                        if ln[sgi] == 0.0 or not free:
-                            continue
-                        m = max(1, int(math.ceil(abs(ln[sgi]) / lb[4][3])))
-                        for i in range(0, m + 1):
-                            px, py, pth = advance(cx, cy, cth, ty[sgi], ln[sgi] * i / m, R)
-                            if _lane_rate(lb, px, py, pth) > worst:
-                                free = False
-                                break
-                        cx, cy, cth = advance(cx, cy, cth, ty[sgi], ln[sgi], R)
-                if free:
-                    ctypes[:] = ty
-                    clens[:] = ln
-                    return 2, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
-        kprev = nodes[k, 4]
-        dprev = nodes[k, 5]
-        for di in range(dirs.shape[0]):
-            d = dirs[di]
-            if d < 0 and not reverse:
-                continue
-            for ki in range(kappas.shape[0]):
-                kap = kappas[ki]
-                if abs(kap) < 1e-12:
-                    kind = 0
-                    Rk = R
-                else:
-                    kind = 1 if kap > 0 else -1
-                    Rk = 1.0 / abs(kap)
-                ok, lbmin, nx_, ny_, nth = _arc_free(flat, g, fpa, bnd, x, y, th, kind, d * step, Rk, n_sub,
-                                                     mask, use_mask, xb)
-                if not ok:
-                    continue
-                jx = int(math.floor((nx_ - lx0) / lcell))
-                jy = int(math.floor((ny_ - ly0) / lcell))
-                if jx < 0 or jy < 0 or jx >= lnx or jy >= lny:
-                    continue
-                jt = int(math.floor(((nth % (2 * math.pi)) / (2 * math.pi)) * lbins)) % lbins
-                nkey_ = (jt * lny + jy) * lnx + jx
-                if closed[nkey_]:
-                    continue
-                hv = _h_at(h, hg, nx_, ny_)
-                if not math.isfinite(hv):
-                    continue
-                cost = step * (rev_pen if d < 0 else 1.0)
-                cost += step * steer_pen * abs(kap) / kmax + step * chg_pen * abs(kap - kprev) / kmax
-                if d != dprev and k != 0:
-                    cost += dir_pen
-                if lb[0]:
-                    cost += step * _arc_lane(lb, x, y, th, kind, d * step, Rk, n_lane)
-                if clear_w > 0.0:
-                    room = lbmin - margin
-                    if clear_reach > 0.0 and room < clear_reach:
-                        cost += step * clear_w * (1.0 - max(room, 0.0) / clear_reach)
-                    elif clear_reach <= 0.0 and room <= 0.0:
-                        cost += step * clear_w
-                gn = gk + cost
-                if gn >= best[nkey_] - 1e-9:
-                    continue
-                best[nkey_] = gn
-                if n_nodes >= nodes.shape[0]:
-                    nodes = _grow(nodes, 2 * nodes.shape[0])
-                    parents = _grow(parents, 2 * parents.shape[0])
-                j = n_nodes
-                n_nodes += 1
-                nodes[j, 0], nodes[j, 1], nodes[j, 2] = nx_, ny_, nth
-                nodes[j, 3], nodes[j, 4], nodes[j, 5] = gn, kap, d
-                parents[j] = k
-                dg = math.hypot(gx - nx_, gy - ny_)
-                if dg <= tol:
-                    if not has_heading or abs((nth - gth + math.pi) % (2 * math.pi) - math.pi) <= head_tol:
-                        return 1, j, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
-                eu = dg - tol if dg > tol else 0.0
-                heapq.heappush(heap, (gn + hw_ * max(hv, eu), np.int64(counter), np.int64(j)))
-                counter += 1
-    return 0, 0, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
-
-
-# ----------------------------------------------------------------------------- Python side
-
 
 def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearance_m: float, cell_m: float,
-                    goal_tolerance_m: float, corridor: np.ndarray | None = None) -> tuple[GridSpec, np.ndarray]:
+                    goal_tolerance_m: float, corridor: np.ndarray | None = None,
+                    lane_rate: tuple | None = None) -> tuple[GridSpec, np.ndarray]:
     """The 2D heuristic: Dijkstra cost-to-go [m] to the goal disc on a coarse grid, ``(ny, nx)``, inf unreached.
 
     A coarse cell is blocked only when no point of it can have clearance ``clearance_m``
     (its centre's field value plus the lookup slack and its half diagonal falls short),
     or (with a corridor mask over the fine grid) when none of its fine cells is in the corridor.
+    ``lane_rate``: ``(lanes, wrong_way_cost, off_route_cost, reverse_penalty or None)``: each move
+    also pays the lane term of the car driving it (:func:`lane_move_factors`).
     """
     f = field.spec
     spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)
@@ -573,8 +127,34 @@ def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearan
             return spec, np.full(spec.shape, np.inf)
         seeds = np.array([rc[0] * spec.nx + rc[1]])
         free.ravel()[seeds] = True
-    d = _dijkstra(free.ravel(), spec.nx, spec.ny, seeds.astype(np.int64), float(cell_m))
+    rate = np.ones((9, 1)) if lane_rate is None else lane_move_factors(spec, *lane_rate)
+    d = dijkstra(free.ravel(), spec.nx, spec.ny, seeds.astype(np.int64), float(cell_m), rate)
     return spec, d.reshape(spec.shape)
+
+
+def lane_move_factors(spec: GridSpec, lanes: LaneMap, wrong_way_cost: float, off_route_cost: float,
+                      reverse_penalty: float | None) -> np.ndarray:
+    """The heuristic's cost factor ``(9, ny * nx)`` of each of the 8 moves at each cell of ``spec``:
+    ``1 +`` the lane term of driving forward in the move's direction, or (``reverse_penalty`` not
+    None) ``reverse_penalty * (1 +`` the lane term of the car heading the other way) if less.
+
+    Measured on ``corridor_dense``, whose ACO route passes a block on the oncoming lane: without
+    this term the heuristic sends the search into every pocket of the own lane short of the block,
+    120,865 expansions (6.8 s); with it 2-3 thousand (about a quarter second).
+    """
+    lm = lanes.resample(spec)
+    out = np.ones((9, spec.ny * spec.nx))
+    for dr in (-1, 0, 1):
+        for dc in (-1, 0, 1):
+            if dr == 0 and dc == 0:
+                continue
+            th = math.atan2(dr, dc)
+            fwd = 1.0 + lane_cost(lm.direction, lm.on_route, th, wrong_way_cost, off_route_cost)
+            if reverse_penalty is not None:
+                back = lane_cost(lm.direction, lm.on_route, th + math.pi, wrong_way_cost, off_route_cost)
+                fwd = np.minimum(fwd, reverse_penalty * (1.0 + back))
+            out[(dr + 1) * 3 + (dc + 1)] = fwd.ravel()
+    return out
 
 
 def corridor_mask(field: ClearanceField, corridor) -> np.ndarray | None:
@@ -609,10 +189,18 @@ def corridor_mask(field: ClearanceField, corridor) -> np.ndarray | None:
 
 
 def guide_cost_to_go(spec: GridSpec, guide: np.ndarray, rate: np.ndarray | None = None) -> np.ndarray:
-    """Along-guide distance to its end plus the distance to the guide, at every cell centre ``(ny, nx)`` [m].
+    """The distance to the guide plus the guide's cost from there to its end, at every cell centre
+    ``(ny, nx)`` [m], "there" being the nearest point of the guide.
 
     ``rate (K - 1,)``: an extra cost per metre of each guide segment (the lane term along it), so
-    the along-guide part is the guide's cost, not only its length."""
+    the along-guide part is the guide's cost, not only its length.
+
+    The nearest point, not the cheapest: with the cheapest point over all segments the heuristic of a
+    pose beside a dear stretch (the oncoming lane) is that of a later segment reached straight
+    across, and the search floods the whole corridor before it accepts the stretch (measured on
+    ``corridor_dense``: 120,275 expansions, 6.8 s, against 3,625, 0.65 s, for the nearest point,
+    whose path is also 4 % cheaper in lane term).
+    """
     g = np.asarray(guide, float).reshape(-1, 2)
     xs, ys = spec.centres()
     gx, gy = np.meshgrid(xs, ys)
@@ -622,17 +210,19 @@ def guide_cost_to_go(spec: GridSpec, guide: np.ndarray, rate: np.ndarray | None 
     a, b = g[:-1], g[1:]
     seg = b - a
     L = np.hypot(seg[:, 0], seg[:, 1])
-    if rate is not None:
-        L = L * (1.0 + np.asarray(rate, float))
-    rest = np.concatenate([np.cumsum(L[::-1])[::-1][1:], [0.0]])    # cost after each segment's end
+    C = L if rate is None else L * (1.0 + np.asarray(rate, float))
+    rest = np.concatenate([np.cumsum(C[::-1])[::-1][1:], [0.0]])    # cost after each segment's end
+    near = np.full(len(p), np.inf)
     best = np.full(len(p), np.inf)
     for i in range(len(a)):
         if L[i] < 1e-12:
             continue
         t = np.clip(((p - a[i]) @ seg[i]) / float(seg[i] @ seg[i]), 0.0, 1.0)
         q = a[i] + t[:, None] * seg[i]
-        val = np.hypot(*(p - q).T) + (1.0 - t) * L[i] + rest[i]
-        np.minimum(best, val, out=best)
+        d = np.hypot(*(p - q).T)
+        closer = d < near
+        near = np.where(closer, d, near)
+        best = np.where(closer, d + (1.0 - t) * C[i] + rest[i], best)
     return best.reshape(spec.shape)
 
 
@@ -706,7 +296,7 @@ LANE_SAMPLE_M = 0.25
 
 
 def lane_kernel_args(lanes: LaneMap | None, wrong_way_cost: float, off_route_cost: float) -> tuple:
-    """The lane raster as ``_search`` reads it: (use, direction (N,), on_route (N,), grid (5,),
+    """The lane raster as ``search`` reads it: (use, direction (N,), on_route (N,), grid (5,),
     (wrong_way_cost, off_route_cost, WRONG_WAY_COS, sample spacing [m])); a dummy when unused."""
     w = np.array([float(wrong_way_cost), float(off_route_cost), WRONG_WAY_COS, LANE_SAMPLE_M])
     if lanes is None or (wrong_way_cost <= 0.0 and off_route_cost <= 0.0):
@@ -801,8 +391,10 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     flat = np.ascontiguousarray(field.dist.reshape(-1))
     s = field.spec
     g = np.array([s.x0, s.y0, s.cell, s.nx, s.ny], float)
+    # the clearance cost's reach: samples farther than this beyond the margin cost nothing
+    reach = (max(cfg.clearance_reach_m, 0.0) if cfg.clearance_weight > 0.0 else 0.0) + 1e-9
     fpa = (fpr.offs, np.array([fpr.outer, fpr.inner, fpr.rho, fpr.boundary_thr, fpr.margin,
-                               0.5 * length_m, 0.5 * width_m]))
+                               0.5 * length_m, 0.5 * width_m, cfg.sample_spacing_m, reach]))
     use_exact = obstacles is not None and field.edge is not None
     eflat = np.ascontiguousarray(field.edge.reshape(-1)) if use_exact else flat
     ex = exact_buckets(field, obstacles if use_exact else None)
@@ -810,7 +402,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     mask = corridor_mask(field, corridor)
     use_mask = mask is not None
     mflat = np.ascontiguousarray(mask.reshape(-1).astype(np.uint8)) if use_mask else np.zeros(1, np.uint8)
-    ok, lb0 = _pose_free(flat, g, fpr.offs, fpr.outer, fpr.inner, fpr.rho, fpr.boundary, fpr.boundary_thr,
+    ok, lb0 = pose_free(flat, g, fpr.offs, fpr.outer, fpr.inner, fpr.rho, fpr.boundary, fpr.boundary_thr,
                          margin, sx, sy, syaw, use_exact, eflat, ex, 0.5 * length_m, 0.5 * width_m)
     if not ok:
         raise NoPathError((sx, sy), (gx, gy), f"the start pose keeps less than the margin {margin:.2f} m")
@@ -819,8 +411,10 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
         here = np.array([[sx, sy, syaw]])
         mc = float(path_clearance(field, here, length_m, width_m, obstacles)[0])
         return HybridPath(here, np.ones(1), 0.0, mc, 0, time.perf_counter() - t0)
+    use_lanes = lanes is not None and (wrong_way_cost > 0.0 or off_route_cost > 0.0)
+    lane_rate = (lanes, wrong_way_cost, off_route_cost, cfg.reverse_penalty if rev else None) if use_lanes else None
     hspec, h = cost_to_go_grid(field, (gx, gy), 0.5 * width_m + margin, cfg.heuristic_cell_m,
-                               goal_tolerance_m, mask)
+                               goal_tolerance_m, mask, lane_rate)
     if guide is not None:
         rate = guide_lane_rates(guide, lanes, wrong_way_cost, off_route_cost) if lanes is not None else None
         h = np.where(np.isfinite(h), np.maximum(h, guide_cost_to_go(hspec, guide, rate)), h)
@@ -841,7 +435,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     lat_spec = GridSpec.covering(s.x0, s.y0, s.x0 + s.nx * s.cell, s.y0 + s.ny * s.cell, cfg.xy_cell_m)
     lat = np.array([lat_spec.x0, lat_spec.y0, lat_spec.cell, lat_spec.nx, lat_spec.ny, cfg.heading_bins], float)
     lb = lane_kernel_args(lanes, wrong_way_cost, off_route_cost)
-    status, end, expansions, nodes, parents, ctypes, clens = _search(
+    status, end, expansions, nodes, parents, ctypes, clens = search(
         flat, g, fpa, np.ascontiguousarray(fpr.boundary), mflat, use_mask, np.ascontiguousarray(h.reshape(-1)),
         hg, np.array([sx, sy, syaw]), np.array([gx, gy, gth]), has_heading, float(goal_tolerance_m),
         cfg.goal_heading_tol_rad, R, kappas, np.array([1.0, -1.0]), par, lat, cfg.max_expansions,
