@@ -120,7 +120,9 @@ def add_run_arguments(r: argparse.ArgumentParser, default_out: str = "runs/<scen
     r.add_argument("--force", action="store_true", help="overwrite a finished run (a folder with summary.csv)")
     r.add_argument("--output-prefix", default="", help="prefix of every output file (as SUMO's own)")
     r.add_argument("--goal", help="goal X,Y in SUMO metres (default: the ego's goal param, else its route end)")
-    r.add_argument("--ego", default="ego", help="id of the ego vehicle (default ego)")
+    r.add_argument("--ego", default="", help="id of the ego vehicle, or several: a,b,c (one agent each; default "
+                                           "every vehicle with <param key=\"acodwa\" value=\"1\"/> on itself or its "
+                                           "vType, else ego)")
     r.add_argument("--gui", action="store_true", help="run sumo-gui through traci")
     r.add_argument("--traci", action="store_true", help="run SUMO as a separate process through traci (not libsumo)")
     r.add_argument("--no-plot", action="store_true", help="do not write trajectory.png")
@@ -331,18 +333,19 @@ def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
                       output_prefix=args.output_prefix, sumo_args=sumo_args, plot=not args.no_plot,
                       traci=args.traci, force=args.force, sumo_warnings=args.sumo_warnings)
     res = run_scenario(opts, cfg)
-    s = res.summary
-    print(f"{s['scenario']}: {planner_label(cfg)}, seed {s['seed']}: {s['end_reason']} "
-          f"after {s['steps']} steps ({s['sim_time_s']:.1f} s simulated)")
-    print(f"  path {s['path_length_m']:.1f} m, route {s['route_length_m']:.1f} m, min clearance "
-          f"{s['min_clearance_m']:.2f} m")
-    print(f"  contacts (exact geometry): {int(s['collision'])}; SUMO lane-based reports: {s['sumo_collisions']} "
-          "(not contacts, see README" + (f"; {res.hidden_sumo_warnings} such SUMO warning(s) hidden, --sumo-warnings shows them"
-                                         if res.hidden_sumo_warnings else "") + ")")
-    replans = (f"; {s['replans']} route replans, {s['replan_total_ms']:.0f} ms in all" if s['replans']
-               else "; no route replans")
-    print(f"  compute per control step {s['mean_compute_ms']:.1f} ms mean, p95 {s['p95_compute_ms']:.1f} ms"
-          f" (steps without a replan){replans}")
+    for s in res.summaries or [res.summary]:
+        who = f" ego {s['ego']}" if len(res.summaries) > 1 else ""
+        print(f"{s['scenario']}{who}: {planner_label(cfg)}, seed {s['seed']}: {s['end_reason']} "
+              f"after {s['steps']} steps ({s['sim_time_s']:.1f} s simulated)")
+        print(f"  path {s['path_length_m']:.1f} m, route {s['route_length_m']:.1f} m, min clearance "
+              f"{s['min_clearance_m']:.2f} m")
+        print(f"  contacts (exact geometry): {int(s['collision'])}; SUMO lane-based reports: {s['sumo_collisions']} "
+              "(not contacts, see README" + (f"; {res.hidden_sumo_warnings} such SUMO warning(s) hidden, --sumo-warnings "
+                                             "shows them" if res.hidden_sumo_warnings else "") + ")")
+        replans = (f"; {s['replans']} route replans, {s['replan_total_ms']:.0f} ms in all" if s['replans']
+                   else "; no route replans")
+        print(f"  compute per control step {s['mean_compute_ms']:.1f} ms mean, p95 {s['p95_compute_ms']:.1f} ms"
+              f" (steps without a replan){replans}")
     print(f"  outputs in {res.out_dir}/ (columns: docs/outputs.md)")
     if res.error:
         print(f"error: {res.error}", file=sys.stderr)

@@ -71,11 +71,11 @@ def test_disk_full_mid_run(tmp_path, monkeypatch):
                 raise OSError(errno.ENOSPC, "No space left on device")
         real_write(self, line)
 
-    def summary_full(path, row):
+    def summary_full(path, rows):
         raise OutputError(f"cannot write {path}: No space left on device")
 
     monkeypatch.setattr(records.RowWriter, "_write", write_until_full)
-    monkeypatch.setattr(cosim, "write_summary", summary_full)
+    monkeypatch.setattr(cosim, "write_summaries", summary_full)
     res = run_scenario(RunOptions(PAPER3, tmp_path / "o", plot=False), FAST)
     assert res.exit_code == 1 and res.summary["end_reason"] == "error"
     assert "No space left on device" in res.error

@@ -33,7 +33,7 @@ SUMMARY_COLUMNS = [
     "end_reason", "steps", "sim_time_s", "path_length_m", "min_clearance_m", "mean_clearance_m",
     "oscillations", "mean_compute_ms", "p95_compute_ms", "route_length_m", "aco_best_iteration",
     "sumo_collisions", "replans", "replan_total_ms", "dense_fraction", "adapted_fraction", "mean_speed_mps",
-    "wall_time_s", "red_light_violations", "speed_excess_max_mps", "recoveries", "recovery_detail",
+    "wall_time_s", "red_light_violations", "speed_excess_max_mps", "recoveries", "recovery_detail", "ego",
 ]
 
 # Summary columns that measure time on this machine (they differ between repeats of a run).
@@ -107,8 +107,14 @@ def write_text_atomic(path: Path, text: str) -> None:
 
 def write_summary(path: Path, row: dict[str, Any]) -> None:
     """The one-row summary, written atomically (never half a row)."""
+    write_summaries(path, [row])
+
+
+def write_summaries(path: Path, rows: list[dict[str, Any]]) -> None:
+    """The summary, one row per ego, written atomically (never half a row)."""
+    text = csv_line(SUMMARY_COLUMNS) + "".join(csv_line(r.get(c, "") for c in SUMMARY_COLUMNS) for r in rows)
     try:
-        write_text_atomic(path, csv_line(SUMMARY_COLUMNS) + csv_line(row.get(c, "") for c in SUMMARY_COLUMNS))
+        write_text_atomic(path, text)
     except OSError as exc:
         raise OutputError(f"cannot write {path}: {exc.strerror or exc}") from None
 

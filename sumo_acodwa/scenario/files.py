@@ -82,16 +82,20 @@ class EgoSpec:
     def point_param(self, key: str, n: int) -> tuple[float, ...] | None:
         """A param of ``n`` (or ``n + 1``) comma-separated numbers, e.g. ``goal="X,Y"``."""
         raw = self.params.get(key)
-        if raw is None:
-            return None
-        try:
-            vals = tuple(float(v) for v in raw.replace(" ", "").split(","))
-        except ValueError:
-            raise ScenarioError(f"ego {self.id!r}: param {key}={raw!r} in {self.route_file} is not a list of numbers") from None
-        if len(vals) not in (n, n + 1) or not all(v == v and abs(v) != float("inf") for v in vals):
-            raise ScenarioError(f"ego {self.id!r}: param {key}={raw!r} in {self.route_file} must be "
-                                f"{n} numbers" + (f" (or {n + 1})" if key == "start" else ""))
-        return vals
+        return None if raw is None else parse_point(raw, key, n, self.id, str(self.route_file))
+
+
+def parse_point(raw: str, key: str, n: int, ego_id: str, where: str) -> tuple[float, ...]:
+    """A param value of ``n`` (or, for ``start``, ``n + 1``) comma-separated finite numbers; ScenarioError
+    naming the ego and ``where`` the param stands otherwise."""
+    try:
+        vals = tuple(float(v) for v in raw.replace(" ", "").split(","))
+    except ValueError:
+        raise ScenarioError(f"ego {ego_id!r}: param {key}={raw!r} in {where} is not a list of numbers") from None
+    if len(vals) not in (n, n + 1) or not all(v == v and abs(v) != float("inf") for v in vals):
+        raise ScenarioError(f"ego {ego_id!r}: param {key}={raw!r} in {where} must be "
+                            f"{n} numbers" + (f" (or {n + 1})" if key == "start" else ""))
+    return vals
 
 
 @dataclass(frozen=True)
@@ -173,3 +177,22 @@ def _find_ego(root: ET.Element, ego_id: str, path: Path) -> EgoSpec | None:
                 params = {p.get("key", ""): p.get("value", "") for p in el.iter("param")}
                 return EgoSpec(ego_id, depart, params, path)
     return None
+
+
+def automated_vehicles(cfg_path: str | Path, key: str = "acodwa") -> list[str]:
+    """Ids of the vehicles (and trips) of a scenario's route and additional files marked for the planner:
+    the param ``key`` set to 1 (``<param key="acodwa" value="1"/>``) on the vehicle or on its vType;
+    in file order."""
+    scn_root = parse_xml(Path(cfg_path), "scenario file")
+    base = Path(cfg_path).parent
+
+    def marked(el: ET.Element) -> bool:
+        return any(q.get("key") == key and q.get("value", "").strip().lower() in ("1", "true")
+                   for q in el.findall("param"))
+
+    roots = [parse_xml((base / p).resolve(), "route file")
+             for p in [*_values(scn_root, "route-files"), *_values(scn_root, "additional-files")]]
+    types = {el.get("id") for r in roots for el in r.iter("vType") if marked(el)}
+    ids = [el.get("id", "") for r in roots for el in r.iter() if el.tag in ("vehicle", "trip")
+           and (marked(el) or el.get("type") in types)]
+    return [i for i in ids if i]

@@ -37,16 +37,17 @@ class SumoStartError(InputError):
     """SUMO refused the scenario or an option (exit code 2)."""
 
 
-def lane_collision_warning(ego_id: str) -> Callable[[str], bool]:
-    """A predicate: is this stderr line SUMO's lane-based collision warning about ``ego_id``?
+def lane_collision_warning(ego_id: str | list[str]) -> Callable[[str], bool]:
+    """A predicate: is this stderr line SUMO's lane-based collision warning about ``ego_id`` (or any
+    of a list of egos)?
 
     SUMO checks collisions along lanes; for an ego placed by moveToXY it reports
     vehicles the ego passes beside as collisions (SUMO_NOTES, "Collisions"). The
     project's exact geometry is the truth; these warnings are noise by default.
     """
     pat = re.compile(r"^Warning: .*collision with (vehicle|person) '[^']*'")
-    ego = f"'{ego_id}'"
-    return lambda line: bool(pat.match(line)) and ego in line
+    egos = [f"'{e}'" for e in ([ego_id] if isinstance(ego_id, str) else ego_id)]
+    return lambda line: bool(pat.match(line)) and any(e in line for e in egos)
 
 
 class StderrPump:
@@ -153,7 +154,8 @@ def sumo_binary(gui: bool) -> str:
     return sumolib.checkBinary("sumo-gui" if gui else "sumo")
 
 
-def start(args: list[str], gui: bool = False, use_traci: bool = False, hide_collisions_of: str | None = None) -> Backend:
+def start(args: list[str], gui: bool = False, use_traci: bool = False,
+          hide_collisions_of: str | list[str] | None = None) -> Backend:
     """Start SUMO with ``args`` (without the binary).
 
     libsumo in this process by default; traci and a separate SUMO process when

@@ -24,16 +24,14 @@ from typing import Any
 import numpy as np
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.errors import EgoNotFoundError, GoalError, InputError, OutputError, SimulationError, SumoAcodwaError
+from sumo_acodwa.errors import EgoNotFoundError, InputError, ScenarioError, OutputError, SimulationError, SumoAcodwaError
 from sumo_acodwa.metrics.plot import plot_run
-from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats, write_summary, write_text_atomic
+from sumo_acodwa.metrics.records import write_summaries, write_text_atomic
 from sumo_acodwa.paramdoc import differences, documented_toml
-from sumo_acodwa.planning.controller import Controller, planning_bbox
-from sumo_acodwa.planning.lanes import LaneMap
-from sumo_acodwa.scenario.files import Scenario, read_scenario
+from sumo_acodwa.scenario.files import EgoSpec, Scenario, automated_vehicles, read_scenario
 from sumo_acodwa.sim import backend as be
-from sumo_acodwa.sim.rules import Rules
-from sumo_acodwa.sim.scene import Scene, drivable_area, exact_clearance, lane_map, read_net
+from sumo_acodwa.sim.agent import EgoAgent, route_end, run_lane_map  # noqa: F401 - route_end, run_lane_map: API
+from sumo_acodwa.sim.scene import Scene
 
 log = logging.getLogger(__name__)
 
@@ -44,7 +42,7 @@ class RunOptions:
 
     scenario: Path
     out_dir: Path | None = None
-    ego_id: str = "ego"
+    ego_id: str = "ego"            # one id, or several separated by commas (one agent each)
     goal: tuple[float, float] | None = None
     seed: int = 42
     gui: bool = False
@@ -63,6 +61,7 @@ class RunResult:
     exit_code: int
     error: str = ""
     hidden_sumo_warnings: int = 0  # SUMO lane-based collision warnings about the ego not shown
+    summaries: list[dict[str, Any]] = field(default_factory=list)   # one per ego (summary: the first)
 
 
 # The parts of the configuration the folder name spells out; any other difference is a hash.
@@ -152,17 +151,6 @@ def planner_label(cfg: Config) -> str:
     return f"{p} ({cfg.planner.global_planner} route)"
 
 
-def route_end(conn: Any, net: Any, ego: str) -> tuple[float, float]:
-    """The end of the ego's route on ``net`` (sumolib): 1 m before the end of its last edge, on the
-    ego's lane index."""
-    edges = conn.vehicle.getRoute(ego)
-    lanes = net.getEdge(edges[-1]).getLanes()
-    idx = min(max(int(conn.vehicle.getLaneIndex(ego)), 0), len(lanes) - 1)
-    shape = np.asarray(lanes[idx].getShape(), float)
-    d = shape[-1] - shape[-2]
-    return tuple(shape[-1] - d / max(np.hypot(*d), 1e-9))  # type: ignore[return-value]
-
-
 def wait_for_ego(b: be.Backend, scn: Scenario, ego: str) -> None:
     """Step SUMO until the ego is in the simulation (an error if it never comes)."""
     limit = scn.ego.depart_s + 60.0
@@ -172,9 +160,9 @@ def wait_for_ego(b: be.Backend, scn: Scenario, ego: str) -> None:
         be.step(b)
 
 
-def start_pose_param(scn: Scenario) -> tuple[float, float, float] | None:
+def start_pose_param(scn: Scenario | EgoSpec) -> tuple[float, float, float] | None:
     """The ego's ``start`` param (X,Y[,SUMO angle]) as x, y [m] and ENU yaw [rad] (nan if no angle)."""
-    start = scn.ego.point_param("start", 2)
+    start = (scn.ego if isinstance(scn, Scenario) else scn).point_param("start", 2)
     if start is None:
         return None
     return start[0], start[1], math.radians(90.0 - start[2]) if len(start) == 3 else math.nan
@@ -189,14 +177,33 @@ def start_pose(scn: Scenario, scene: Scene) -> tuple[float, float, float]:
     return start[0], start[1], yaw
 
 
+def ego_ids(opts: RunOptions) -> list[str]:
+    """The egos of a run: ``opts.ego_id`` split at commas; "" means every vehicle of the scenario
+    marked ``<param key="acodwa" value="1"/>`` (itself or its vType), else the vehicle ``ego``."""
+    if not opts.ego_id.strip():
+        try:
+            return automated_vehicles(opts.scenario) or ["ego"]
+        except ScenarioError:
+            return ["ego"]       # read_scenario says what is wrong with the scenario
+    ids = [e.strip() for e in opts.ego_id.split(",")]
+    if not all(ids) or len(set(ids)) != len(ids):
+        raise InputError(f"--ego {opts.ego_id!r}: give distinct vehicle ids separated by commas")
+    return ids
+
+
 def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
     """Run one scenario end to end; raises InputError for bad input before anything runs.
 
     ``config.toml`` is written once SUMO has started; if SUMO refuses the scenario,
     or the run is refused before its first step, the folders and files this call
     created are removed again (no half folder that looks like a run)."""
-    scn = read_scenario(opts.scenario, opts.ego_id)
-    extra = {"goal": opts.goal, "ego": opts.ego_id if opts.ego_id != "ego" else None, "sumo": opts.sumo_args}
+    ids = ego_ids(opts)
+    scn = read_scenario(opts.scenario, ids[0])
+    egos = [scn.ego] + [read_scenario(opts.scenario, e).ego for e in ids[1:]]
+    if len(egos) > 1 and opts.goal is not None:
+        raise InputError(f"--goal names one goal, and there are {len(egos)} egos; give each its goal param")
+    ego_key = ",".join(ids)
+    extra = {"goal": opts.goal, "ego": ego_key if ego_key != "ego" else None, "sumo": opts.sumo_args}
     out = opts.out_dir or default_out_dir(scn.name, cfg, opts.seed, extra)
     pre = opts.output_prefix
     created = prepare_out_dir(out, pre, opts.force)
@@ -206,7 +213,7 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
         if pre:
             args += ["--output-prefix", pre]
         args += place_sumo_outputs(list(opts.sumo_args), out, pre)
-        b = be.start(args, opts.gui, opts.traci, hide_collisions_of=None if opts.sumo_warnings else opts.ego_id)
+        b = be.start(args, opts.gui, opts.traci, hide_collisions_of=None if opts.sumo_warnings else ids)
     except InputError:
         _remove(written, created)
         raise
@@ -221,29 +228,15 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
                             "(the comment above each says what it is; python -m sumo_acodwa params lists them)"))
         except OSError as exc:
             raise OutputError(f"cannot write {written[-1]}: {exc.strerror or exc}") from None
-        res = _run(b, scn, opts, cfg, out)
+        res = _run(b, scn, egos, opts, cfg, out)
     except InputError:
-        if not (out / f"{pre}steps.csv").exists():
+        if not any((out / f"{pre}steps.{e.id}.csv").exists() for e in egos) and not (out / f"{pre}steps.csv").exists():
             _remove(written, created)
         raise
     finally:
         b.close()
     res.hidden_sumo_warnings = b.hidden_warnings
     return res
-
-
-def run_lane_map(net: Any, route_edges: list[str], area: Any, plan_box: tuple[float, float, float, float] | None,
-                 start: tuple[float, float], goal: tuple[float, float], cfg: Config) -> LaneMap | None:
-    """The lane map of the run's planning box (the controller's: ``plan_box``, else the area's bounds cut
-    to start and goal plus ``map.area_margin_m``), grown by a metre; None when both lane costs are 0."""
-    if cfg.planner.wrong_way_cost <= 0.0 and cfg.planner.off_route_cost <= 0.0:
-        return None
-    x0, y0, x1, y1 = plan_box or planning_bbox(area.bounds(), start, goal, cfg.map.area_margin_m)
-    t0 = time.perf_counter()
-    lanes = lane_map(net, route_edges, (x0 - 1.0, y0 - 1.0, x1 + 1.0, y1 + 1.0))
-    log.info("lane map %d x %d cells (%.0f%% on lanes) in %.2f s", lanes.spec.nx, lanes.spec.ny,
-             100.0 * float(lanes.lane.mean()), time.perf_counter() - t0)
-    return lanes
 
 
 def _remove(files: list[Path], folders: list[Path]) -> None:
@@ -260,154 +253,65 @@ def _remove(files: list[Path], folders: list[Path]) -> None:
             pass
 
 
-def _run(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path) -> RunResult:
+def _run(b: be.Backend, scn: Scenario, egos: list[EgoSpec], opts: RunOptions, cfg: Config, out: Path) -> RunResult:
+    """The run's loop: every ego's :class:`EgoAgent` steps, then SUMO does, until every agent is done."""
     conn = b.conn
     pre = opts.output_prefix
-    wall0 = time.perf_counter()
-    wait_for_ego(b, scn, opts.ego_id)
-    dt = float(conn.simulation.getDeltaT())
-    net = read_net(scn.net)
-    route_edges = list(conn.vehicle.getRoute(opts.ego_id))
-    goal = opts.goal or scn.ego.point_param("goal", 2)
-    if goal is None:
-        goal = route_end(conn, net, opts.ego_id)
-    goal = (float(goal[0]), float(goal[1]))
-    # the planning area follows the ego's SUMO route (its edges, their neighbours, a margin), so a
-    # long city route costs in proportion to its length; the whole network if start or goal lie off it
-    area = drivable_area(scn.net, net, route_edges=route_edges, margin_m=cfg.map.area_margin_m)
-    plan_box: tuple[float, float, float, float] | None = area.bounds()
-    sx, sy, syaw = start_pose_param(scn) or (math.nan, math.nan, math.nan)
-    if not bool(area.contains(np.array([goal]))[0]) or (math.isfinite(sx) and
-                                                        not bool(area.contains(np.array([[sx, sy]]))[0])):
-        log.info("start or goal off the route's corridor: planning on the whole network")
-        area, plan_box = drivable_area(scn.net, net), None
-    scene = Scene(b, opts.ego_id, area, cfg.run.context_radius_m)
-    # rules hook: the route as SUMO has it now (moveToXY off the lanes may replace it later)
-    rules = Rules(conn, net, opts.ego_id, route_edges, cfg, scene.length)
-    sx, sy, syaw = start_pose(scn, scene)
-    if not bool(area.contains(np.array([[sx, sy]]))[0]):
-        raise GoalError(f"start ({sx:.2f}, {sy:.2f}) of {opts.ego_id!r} is off the drivable area")
-    scene.lanes = run_lane_map(net, route_edges, area, plan_box, (sx, sy), goal, cfg)
-    v = float(conn.vehicle.getSpeed(opts.ego_id))
-    w = acc = 0.0
-    scene.place(sx, sy, syaw, v)
-    be.step(b)
-    scene.update_static()
-
-    ctrl = Controller(cfg, np.random.default_rng(opts.seed), plan_box)
-    ro = rules.update(conn.simulation.getTime() - dt, *scene.ego_pose(), v)   # rules hook
-    snap = scene.snapshot(conn.simulation.getTime() - dt, v, w, acc, goal, dt, ro.speed_limit_mps, ro.virtual)
-    red_violations, speed_excess = 0, -math.inf   # rules hook: measured over the steps
-    ctrl.prepare(snap)  # GoalError / NoPathError: bad input, nothing has run yet
-    bbox = ctrl.plan_box
-
-    stats = RunStats()
-    stats.start_at(snap.ego.x, snap.ego.y)
-    routes = [ctrl.route.waypoints] if ctrl.route is not None else []   # every route, for the plot
-    tracks: dict[str, list] = {}                                           # moving vehicles' centres
-    xy = [(snap.ego.x, snap.ego.y)]
-    speeds = [v]
-    writer = RowWriter(out / f"{pre}steps.csv", STEP_COLUMNS)
-    reason, error = "end_time", ""
-    best_d = math.hypot(goal[0] - snap.ego.x, goal[1] - snap.ego.y)
-    best_t = snap.time_s
+    multi = len(egos) > 1
     end_s = scn.end_s if scn.end_s is not None else math.inf
-    if cfg.run.max_sim_time_s > 0:
-        end_s = min(end_s, snap.time_s + cfg.run.max_sim_time_s)
-    t = snap.time_s
+    agents = [EgoAgent(b, e.id, goal=opts.goal or e.point_param("goal", 2), config=cfg, seed=opts.seed,
+                       start=start_pose_param(e), end_time_s=end_s, scenario=scn.name, net_file=scn.net,
+                       steps_csv=out / (f"{pre}steps.{e.id}.csv" if multi else f"{pre}steps.csv"))
+              for e in egos]
     try:
         while True:
-            d_goal = math.hypot(goal[0] - snap.ego.x, goal[1] - snap.ego.y)
-            if d_goal <= cfg.planner.goal_tolerance_m:
-                reason = "goal"
-                scene.remove_ego()
+            for a in agents:
+                a.step()
+            if all(a.done for a in agents):
                 break
-            if t + dt > end_s + 1e-9:
-                reason = "end_time"
-                break
-            t0 = time.perf_counter()
-            cmd = ctrl.step(snap)
-            compute_ms = 1e3 * (time.perf_counter() - t0)
-            scene.command(cmd)
+            for a, e in zip(agents, egos):
+                if a.waiting and (conn.simulation.getTime() > e.depart_s + 60.0
+                                  or conn.simulation.getMinExpectedNumber() == 0):
+                    raise EgoNotFoundError(f"vehicle {e.id!r} never entered the simulation (depart {e.depart_s:g} s)")
             be.step(b)
-            scene.update_static()
-            t = conn.simulation.getTime() - dt   # FCD's label for the state after the step
-            acc = (cmd.v - v) / dt
-            v, w = cmd.v, cmd.w
-            ro = rules.update(t, *scene.ego_pose(), v)   # rules hook
-            snap = scene.snapshot(t, v, w, acc, goal, dt, ro.speed_limit_mps, ro.virtual)
-            red_violations += ro.red_crossings
-            speed_excess = max(speed_excess, v - ro.lane_limit_mps)
-            e = snap.ego
-            clear, hits = exact_clearance(snap.static, snap.moving, (e.x, e.y, e.yaw), e.length, e.width)
-            sumo_hits = scene.sumo_collisions()
-            tr = cmd.trace
-            stats.add(e.x, e.y, clear, compute_ms, tr.dense, bool(tr.extra.get("adapted")), v, bool(sumo_hits),
-                      tr.replanned)
-            xy.append((e.x, e.y))
-            speeds.append(v)
-            if tr.replanned and ctrl.route is not None:
-                routes.append(ctrl.route.waypoints)
-            for vid, c in zip(snap.moving.ids, snap.moving.centre):
-                tracks.setdefault(vid, []).append(c)
-            writer.write(dict(
-                time_s=t, x_m=e.x, y_m=e.y, yaw_rad=e.yaw, speed_mps=v, yaw_rate_radps=w,
-                w_heading=tr.weights[0], w_clearance=tr.weights[1], w_speed=tr.weights[2], dense=tr.dense,
-                n_obstacles=snap.static.n + snap.moving.n, min_clearance_m=clear, compute_ms=compute_ms,
-                cmd_x_m=cmd.x, cmd_y_m=cmd.y, cmd_yaw_rad=cmd.yaw, n_sensed=tr.n_sensed, gap_m=tr.gap_m,
-                gap_passable=tr.gap_passable, reward=tr.reward, adapted=bool(tr.extra.get("adapted")),
-                n_candidates=tr.n_candidates, n_admissible=tr.n_admissible, braking=tr.braking,
-                oscillation=tr.oscillation, replanned=tr.replanned, n_moving=snap.moving.n,
-                collision=";".join(hits), sumo_collision=";".join(sumo_hits),
-                target_x_m=tr.target[0], target_y_m=tr.target[1], recovery=tr.extra.get("recovery", ""), rule_holds=";".join(ro.holds),
-                dist_to_goal_m=math.hypot(goal[0] - e.x, goal[1] - e.y)))
-            if hits:
-                reason = "collision"
-                log.warning("collision at t=%.1f s with %s", t, ", ".join(hits))
-                scene.place(e.x, e.y, e.yaw, 0.0)   # the ego stops where it is ...
-                be.step(b)                         # ... and the move is applied: libsumo keeps a move
-                v = 0.0                            # still pending at close into the next simulation
-                break
-            d_now = math.hypot(goal[0] - e.x, goal[1] - e.y)
-            if d_now < best_d - cfg.run.stuck_progress_m or ro.holds:
-                # waiting at a red light or for a car with priority is not being stuck
-                best_d, best_t = min(best_d, d_now), t
-            elif t - best_t >= cfg.run.stuck_time_s or ctrl.recovery.state == "gave_up":
-                reason = "stuck"
-                break
-    except (SimulationError, OutputError, EgoNotFoundError) as exc:
-        reason, error = "error", str(exc)
+        if any(a.pending_move for a in agents):
+            be.step(b)   # the stopped egos' last move is applied: libsumo keeps a move still pending
+                         # at close into the next simulation
+    except SimulationError as exc:
+        for a in agents:
+            a.abort(str(exc))
     finally:
-        writer.close()
+        for a in agents:
+            a.close()
 
-    s = stats.summary()
-    summary = dict(
-        scenario=scn.name, planner=cfg.planner.local_planner, global_planner=cfg.planner.global_planner,
-        weights=cfg.dwa.weights, seed=opts.seed, reached_goal=reason == "goal", collision=reason == "collision",
-        stuck=reason == "stuck", end_reason=reason, sim_time_s=stats.steps * dt,
-        oscillations=ctrl.guard.events, recoveries=ctrl.recovery.attempts,
-        recovery_detail=(f"{ctrl.recovery.state}: {ctrl.recovery.reason}" if ctrl.recovery.reason
-                         else ctrl.recovery.state),
-        route_length_m=ctrl.first_route.length_m if ctrl.first_route else math.nan,
-        aco_best_iteration=ctrl.first_route.best_iteration if ctrl.first_route else 0,
-        wall_time_s=time.perf_counter() - wall0, red_light_violations=red_violations,
-        speed_excess_max_mps=max(speed_excess, 0.0) if math.isfinite(speed_excess) else math.nan, **s)
+    summaries = [a.summary() for a in agents]
+    error = next((a.error for a in agents if a.error), "")
     try:
-        write_summary(out / f"{pre}summary.csv", summary)
+        write_summaries(out / f"{pre}summary.csv", summaries)
     except OutputError as exc:
         error = error or str(exc)
-        reason = "error"
+        for s in summaries:
+            s["end_reason"] = "error"
     if opts.plot:
-        try:
-            title = (f"{scn.name}: {planner_label(cfg)}, seed {opts.seed} -- {reason}, {stats.steps} steps"
-                     + (f", {len(routes) - 1} replans" if len(routes) > 1 else ""))
-            plot_run(out / f"{pre}trajectory.png", area, scene.static(), np.asarray(xy), np.asarray(speeds),
-                     routes, (sx, sy), goal, title, bbox,
-                     tracks={k: np.asarray(t) for k, t in tracks.items()})
-        except (OSError, ValueError) as exc:
-            log.warning("trajectory.png not written: %s", exc)
-    code = 0 if reason == "goal" else 1
-    return RunResult(summary, out, code, error)
+        for a in agents:
+            _plot(a, out / (f"{pre}trajectory.{a.ego_id}.png" if multi else f"{pre}trajectory.png"), cfg, opts,
+                  scn.name + (f" {a.ego_id}" if multi else ""))
+    code = 0 if all(s["end_reason"] == "goal" for s in summaries) else 1
+    return RunResult(summaries[0], out, code, error, summaries=summaries)
+
+
+def _plot(a: EgoAgent, path: Path, cfg: Config, opts: RunOptions, name: str) -> None:
+    """One agent's trajectory.png (nothing for an agent that never planned)."""
+    if a.ctrl is None or a.scene is None or a.start is None or a.goal is None:
+        return
+    tr = a.track
+    try:
+        title = (f"{name}: {planner_label(cfg)}, seed {opts.seed} -- {a.end_reason}, {a.stats.steps} steps"
+                 + (f", {len(tr.routes) - 1} replans" if len(tr.routes) > 1 else ""))
+        plot_run(path, a.area, a.scene.static(), np.asarray(tr.xy), np.asarray(tr.speeds), tr.routes,
+                 a.start[:2], a.goal, title, a.ctrl.plan_box, tracks={k: np.asarray(t) for k, t in tr.others.items()})
+    except (OSError, ValueError) as exc:
+        log.warning("%s not written: %s", path.name, exc)
 
 
 __all__ = ["RunOptions", "RunResult", "run_scenario", "SumoAcodwaError"]

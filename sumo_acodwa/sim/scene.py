@@ -238,7 +238,10 @@ def on_road_share(area: DrivableArea, rect: Rect) -> float:
 class Scene:
     """Reads the world around the ego from SUMO and writes the ego's commands back."""
 
-    def __init__(self, backend: Backend, ego_id: str, area: DrivableArea, context_radius_m: float) -> None:
+    def __init__(self, backend: Backend, ego_id: str, area: DrivableArea, context_radius_m: float,
+                 fixed: list | None = None) -> None:
+        """``fixed``: the POIs and polygons as another scene of this simulation has read them
+        (:attr:`fixed`); read from SUMO when None."""
         self.b = backend
         self.c = backend.conn
         self.ego_id = ego_id
@@ -251,7 +254,7 @@ class Scene:
         self.static_version = 0
         self._static_cache: ShapeSet | None = None
         self.lanes: LaneMap | None = None   # the run's lane map, passed into every snapshot
-        self.fixed = self._read_pois_polygons()
+        self.fixed = self._read_pois_polygons() if fixed is None else fixed
         for vid in self.c.vehicle.getIDList():
             if vid != ego_id and self.c.vehicle.getStopState(vid) & 1:
                 self._add_stopped(vid)
@@ -366,6 +369,12 @@ class Scene:
         self.place(cmd.x, cmd.y, cmd.yaw, cmd.v)
 
     def remove_ego(self) -> None:
+        """Remove the ego from SUMO and its context subscription with it (SUMO fails the next
+        step on a subscription of a vehicle it no longer knows)."""
+        try:
+            self.c.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE, self.context_radius_m)
+        except self.b.error:  # type: ignore[misc]
+            pass
         try:
             self.c.vehicle.remove(self.ego_id)
         except self.b.error:  # type: ignore[misc]

@@ -1,0 +1,458 @@
+"""One ego driven by the planner inside a loop the user owns: :class:`EgoAgent`.
+
+::
+
+    import libsumo
+    from sumo_acodwa import EgoAgent
+
+    libsumo.start(["sumo", "-c", "my.sumocfg"])
+    agent = EgoAgent(libsumo, "ego", goal=(230.0, -7.0))
+    while not agent.done:
+        agent.step()              # read the surroundings, plan, moveToXY
+        libsumo.simulationStep()  # the user steps SUMO
+    print(agent.end_reason, agent.summary())
+
+``conn`` is the ``libsumo`` module, the ``traci`` module or a labelled traci
+connection (``traci.getConnection(label)``). Each :meth:`EgoAgent.step` does
+what one iteration of ``run``'s loop does for one ego: the first call after
+the vehicle has entered prepares the scene and places the ego on its start
+pose; the next one plans the route; every later one records the step the
+simulation just made (a ``steps.csv`` row when ``steps_csv`` is given, through
+the writer ``run`` uses), ends the episode at the goal, on a contact by exact
+geometry, when stuck or at ``end_time_s``, and otherwise writes the next
+command back with ``moveToXY``. The agent keeps the ego's own speed, yaw rate
+and acceleration.
+
+At its end the agent cleans up: the context subscription is removed, the CSV
+closed; at the goal the vehicle is removed, after a contact or when stuck it
+stands still where it is. A vehicle that leaves (removed by the user's
+script, or arrived) ends the agent with ``end_reason == "vehicle left"``;
+call :meth:`EgoAgent.step` (or :meth:`EgoAgent.close`) after removing a
+vehicle yourself, before the next ``simulationStep()``: SUMO fails a step
+that has a subscription on a vehicle it no longer knows.
+
+Several agents on one connection share one reading of the static world
+(:class:`SharedWorld`: the network, POIs and polygons, drivable areas); each
+sees the other egos as moving vehicles through its context subscription.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sumo_acodwa.config import Config
+from sumo_acodwa.errors import EgoNotFoundError, GoalError, OutputError, ScenarioError
+from sumo_acodwa.geometry import DrivableArea
+from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
+from sumo_acodwa.planning.controller import Controller, planning_bbox
+from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.world import Command, Snapshot
+from sumo_acodwa.scenario.files import parse_point
+from sumo_acodwa.sim import backend as be
+from sumo_acodwa.sim.rules import Rules
+from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, drivable_area, exact_clearance, lane_map, read_net
+
+log = logging.getLogger(__name__)
+
+#: ``end_reason`` of an agent whose vehicle is no longer in the simulation
+VEHICLE_LEFT = "vehicle left"
+#: the vehicle param that marks a vehicle for the planner (``run`` without ``--ego``)
+AUTOMATED_PARAM = "acodwa"
+
+
+def backend_of(conn: Any) -> be.Backend:
+    """The :class:`~sumo_acodwa.sim.backend.Backend` of a libsumo/traci module or traci connection."""
+    if isinstance(conn, be.Backend):
+        return conn
+    if getattr(conn, "__name__", "") == "libsumo":
+        return be.Backend(conn, conn.TraCIException, "libsumo")
+    import traci
+    return be.Backend(conn, (traci.TraCIException, traci.exceptions.FatalTraCIError), "traci")
+
+
+class SharedWorld:
+    """What every ego on one SUMO connection reads once: the network (sumolib), the drivable areas
+    (per route corridor) and the POIs and polygons (:meth:`Scene.fixed`)."""
+
+    def __init__(self, net_file: str | Path) -> None:
+        self.net_file = Path(net_file)
+        self.net = read_net(self.net_file)
+        self._areas: dict[tuple, DrivableArea] = {}
+        self.fixed: list | None = None   # POIs and polygons, read by the first Scene
+
+    def area(self, route_edges: list[str] | None, margin_m: float) -> DrivableArea:
+        key = (tuple(route_edges) if route_edges is not None else None, margin_m)
+        if key not in self._areas:
+            self._areas[key] = drivable_area(self.net_file, self.net, route_edges=route_edges, margin_m=margin_m)
+        return self._areas[key]
+
+
+_WORLDS: dict[int, tuple[Any, tuple, SharedWorld]] = {}
+
+
+def shared_world(b: be.Backend, net_file: str | Path | None = None) -> SharedWorld:
+    """The :class:`SharedWorld` of this connection (made on first use; a new one for a new
+    simulation: another network or other POIs and polygons)."""
+    c = b.conn
+    if net_file is None:
+        try:
+            net_file = c.simulation.getOption("net-file")
+        except b.error as exc:  # type: ignore[misc]
+            raise ScenarioError(f"SUMO does not name its net-file ({exc}); pass net_file=") from None
+    key = (str(Path(net_file).resolve()), tuple(c.poi.getIDList()), tuple(c.polygon.getIDList()))
+    hit = _WORLDS.get(id(c))
+    if hit is not None and hit[0] is c and hit[1] == key:
+        return hit[2]
+    world = SharedWorld(net_file)
+    _WORLDS[id(c)] = (c, key, world)
+    return world
+
+
+def route_end(conn: Any, net: Any, ego: str) -> tuple[float, float]:
+    """The end of the ego's route on ``net`` (sumolib): 1 m before the end of its last edge, on the
+    ego's lane index."""
+    edges = conn.vehicle.getRoute(ego)
+    lanes = net.getEdge(edges[-1]).getLanes()
+    idx = min(max(int(conn.vehicle.getLaneIndex(ego)), 0), len(lanes) - 1)
+    shape = np.asarray(lanes[idx].getShape(), float)
+    d = shape[-1] - shape[-2]
+    return tuple(shape[-1] - d / max(np.hypot(*d), 1e-9))  # type: ignore[return-value]
+
+
+def run_lane_map(net: Any, route_edges: list[str], area: Any, plan_box: tuple[float, float, float, float] | None,
+                 start: tuple[float, float], goal: tuple[float, float], cfg: Config) -> LaneMap | None:
+    """The lane map of the run's planning box (the controller's: ``plan_box``, else the area's bounds cut
+    to start and goal plus ``map.area_margin_m``), grown by a metre; None when both lane costs are 0."""
+    if cfg.planner.wrong_way_cost <= 0.0 and cfg.planner.off_route_cost <= 0.0:
+        return None
+    x0, y0, x1, y1 = plan_box or planning_bbox(area.bounds(), start, goal, cfg.map.area_margin_m)
+    t0 = time.perf_counter()
+    lanes = lane_map(net, route_edges, (x0 - 1.0, y0 - 1.0, x1 + 1.0, y1 + 1.0))
+    log.info("lane map %d x %d cells (%.0f%% on lanes) in %.2f s", lanes.spec.nx, lanes.spec.ny,
+             100.0 * float(lanes.lane.mean()), time.perf_counter() - t0)
+    return lanes
+
+
+@dataclass
+class Track:
+    """What an agent drove, for the trajectory plot: its centres, speeds, every route, the moving
+    vehicles' centres."""
+
+    xy: list = field(default_factory=list)
+    speeds: list = field(default_factory=list)
+    routes: list = field(default_factory=list)
+    others: dict[str, list] = field(default_factory=dict)
+
+
+class EgoAgent:
+    """The planner driving one SUMO vehicle, one :meth:`step` per simulation step (module doc)."""
+
+    def __init__(self, conn: Any, ego_id: str, goal: tuple[float, float] | None = None,
+                 config: Config | None = None, seed: int = 42, *, start: tuple[float, float, float] | None = None,
+                 end_time_s: float = math.inf, steps_csv: str | Path | None = None, scenario: str = "",
+                 net_file: str | Path | None = None) -> None:
+        """``goal`` (x, y) [m]: default the vehicle's ``goal`` param, else its route end. ``start``
+        (x, y, ENU yaw [rad], nan = SUMO's): default the ``start`` param (X,Y[,SUMO angle]), else
+        where SUMO puts the vehicle. ``end_time_s``: the episode ends there (``run.max_sim_time_s``
+        applies as well). ``steps_csv``: write one row per step there (columns: docs/outputs.md).
+        ``scenario``: the summary's scenario name (default the .sumocfg's stem). ``net_file``:
+        default SUMO's own ``net-file`` option."""
+        self.b = backend_of(conn)
+        self.conn = self.b.conn
+        self.ego_id = ego_id
+        self.cfg = config or Config()
+        self.seed = seed
+        self._goal_arg = None if goal is None else (float(goal[0]), float(goal[1]))
+        self._start_arg = start
+        self.end_time_s = end_time_s
+        self._steps_csv = Path(steps_csv) if steps_csv is not None else None
+        self._net_file = net_file
+        self.scenario = scenario or self._scenario_name()
+        self.done = False
+        self.end_reason = ""
+        self.error = ""
+        self.pending_move = False     # a last moveToXY (stop where it is) waits for the next simulation step
+        self.goal: tuple[float, float] | None = None
+        self.start: tuple[float, float, float] | None = None
+        self.area: DrivableArea | None = None
+        self.scene: Scene | None = None
+        self.ctrl: Controller | None = None
+        self.rules: Rules | None = None
+        self.snap: Snapshot | None = None
+        self.last_row: dict[str, Any] | None = None
+        self.stats = RunStats()
+        self.track = Track()
+        self.red_violations, self._speed_excess = 0, -math.inf
+        self._phase = "waiting"      # waiting -> placed -> driving
+        self._writer: RowWriter | None = None
+        self._subscribed = False
+        self._wall = 0.0
+        self._v = self._w = self._acc = 0.0
+        self._cmd: Command | None = None
+        self.dt_s = math.nan          # SUMO's step length [s], read when the vehicle enters
+        self._compute_ms = 0.0
+
+    @property
+    def waiting(self) -> bool:
+        """Whether the vehicle has not entered the simulation yet."""
+        return self._phase == "waiting" and not self.done
+
+    # -- the episode ------------------------------------------------------------
+    def step(self) -> None:
+        """One control step (module doc); does nothing once :attr:`done`."""
+        if self.done:
+            return
+        wall0 = time.perf_counter()
+        try:
+            if self._phase == "waiting":
+                if self.ego_id in self.conn.vehicle.getIDList():
+                    self._setup()
+            elif not self._present():
+                self._finish(VEHICLE_LEFT)
+            elif self._phase == "placed":
+                self._begin()
+                self._act()
+            else:
+                self._observe()
+                if not self.done:
+                    self._act()
+        except (OutputError, EgoNotFoundError) as exc:
+            self.abort(str(exc))
+        except BaseException:
+            self.close()
+            raise
+        finally:
+            self._wall += time.perf_counter() - wall0
+
+    def _present(self) -> bool:
+        """Whether the (departed) vehicle is still in the simulation."""
+        try:
+            self.conn.vehicle.getSpeed(self.ego_id)
+        except self.b.error:  # type: ignore[misc]
+            return False
+        return True
+
+    def _setup(self) -> None:
+        """The vehicle has entered: its goal, the drivable area, the scene, the rules, the lane map;
+        the ego is placed on its start pose (applied by the next simulation step)."""
+        c, cfg, ego = self.conn, self.cfg, self.ego_id
+        self.dt_s = float(c.simulation.getDeltaT())
+        world = shared_world(self.b, self._net_file)
+        net = world.net
+        route_edges = list(c.vehicle.getRoute(ego))
+        goal = self._goal_arg or self._point("goal", 2)
+        if goal is None:
+            goal = route_end(c, net, ego)
+        goal = (float(goal[0]), float(goal[1]))
+        # the planning area follows the ego's SUMO route (its edges, their neighbours, a margin), so a
+        # long city route costs in proportion to its length; the whole network if start or goal lie off it
+        area = world.area(route_edges, cfg.map.area_margin_m)
+        plan_box: tuple[float, float, float, float] | None = area.bounds()
+        start = self._start_arg
+        if start is None:
+            p = self._point("start", 2)
+            start = None if p is None else (p[0], p[1], math.radians(90.0 - p[2]) if len(p) == 3 else math.nan)
+        sx, sy, syaw = start or (math.nan, math.nan, math.nan)
+        if not bool(area.contains(np.array([goal]))[0]) or (math.isfinite(sx) and
+                                                            not bool(area.contains(np.array([[sx, sy]]))[0])):
+            log.info("start or goal off the route's corridor: planning on the whole network")
+            area, plan_box = world.area(None, cfg.map.area_margin_m), None
+        scene = Scene(self.b, ego, area, cfg.run.context_radius_m, fixed=world.fixed)
+        world.fixed = scene.fixed
+        self._subscribed = True
+        self.scene = scene
+        # rules hook: the route as SUMO has it now (moveToXY off the lanes may replace it later)
+        self.rules = Rules(c, net, ego, route_edges, cfg, scene.length)
+        if not (math.isfinite(sx) and math.isfinite(syaw)):
+            px, py, pyaw = scene.ego_pose()
+            sx, sy = (sx, sy) if math.isfinite(sx) else (px, py)
+            syaw = syaw if math.isfinite(syaw) else pyaw
+        if not bool(area.contains(np.array([[sx, sy]]))[0]):
+            raise GoalError(f"start ({sx:.2f}, {sy:.2f}) of {ego!r} is off the drivable area")
+        scene.lanes = run_lane_map(net, route_edges, area, plan_box, (sx, sy), goal, cfg)
+        self.goal, self.start, self.area, self._plan_box = goal, (sx, sy, syaw), area, plan_box
+        self._v = float(c.vehicle.getSpeed(ego))
+        self._w = self._acc = 0.0
+        scene.place(sx, sy, syaw, self._v)
+        self._phase = "placed"
+
+    def _point(self, key: str, n: int) -> tuple[float, ...] | None:
+        raw = self.conn.vehicle.getParameter(self.ego_id, key)
+        return parse_point(raw, key, n, self.ego_id, "its SUMO params") if raw else None
+
+    def _scenario_name(self) -> str:
+        try:
+            return Path(self.conn.simulation.getOption("configuration-file")).stem
+        except Exception:  # noqa: BLE001 - a name only
+            return ""
+
+    def _dt(self) -> float:
+        return self.dt_s
+
+    def _begin(self) -> None:
+        """The first snapshot after the placement: the controller plans the route."""
+        scene, c, dt = self.scene, self.conn, self._dt()
+        assert scene is not None and self.rules is not None and self.goal is not None
+        scene.update_static()
+        self.ctrl = Controller(self.cfg, np.random.default_rng(self.seed), self._plan_box)
+        t = c.simulation.getTime() - dt
+        ro = self.rules.update(t, *scene.ego_pose(), self._v)   # rules hook
+        snap = scene.snapshot(t, self._v, self._w, self._acc, self.goal, dt, ro.speed_limit_mps, ro.virtual)
+        self.ctrl.prepare(snap)  # GoalError / NoPathError: bad input, nothing has run yet
+        self.snap = snap
+        self.stats.start_at(snap.ego.x, snap.ego.y)
+        if self.ctrl.route is not None:
+            self.track.routes.append(self.ctrl.route.waypoints)
+        self.track.xy.append((snap.ego.x, snap.ego.y))
+        self.track.speeds.append(self._v)
+        if self._steps_csv is not None:
+            self._writer = RowWriter(self._steps_csv, STEP_COLUMNS)
+        self._best_d = math.hypot(self.goal[0] - snap.ego.x, self.goal[1] - snap.ego.y)
+        self._best_t = snap.time_s
+        self._end_s = self.end_time_s
+        if self.cfg.run.max_sim_time_s > 0:
+            self._end_s = min(self._end_s, snap.time_s + self.cfg.run.max_sim_time_s)
+        self._phase = "driving"
+
+    def _act(self) -> None:
+        """The goal and the end time, else the next command (moveToXY)."""
+        snap, ctrl, scene = self.snap, self.ctrl, self.scene
+        assert snap is not None and ctrl is not None and scene is not None and self.goal is not None
+        if math.hypot(self.goal[0] - snap.ego.x, self.goal[1] - snap.ego.y) <= self.cfg.planner.goal_tolerance_m:
+            self._finish("goal")
+            return
+        if snap.time_s + snap.dt > self._end_s + 1e-9:
+            self._finish("end_time")
+            return
+        t0 = time.perf_counter()
+        cmd = ctrl.step(snap)
+        self._compute_ms = 1e3 * (time.perf_counter() - t0)
+        scene.command(cmd)
+        self._cmd = cmd
+
+    def _observe(self) -> None:
+        """The step SUMO has just made: the snapshot, the row, a contact or being stuck."""
+        scene, ctrl, rules, cmd, goal = self.scene, self.ctrl, self.rules, self._cmd, self.goal
+        assert scene is not None and ctrl is not None and rules is not None and cmd is not None and goal is not None
+        dt = self._dt()
+        scene.update_static()
+        t = self.conn.simulation.getTime() - dt   # FCD's label for the state after the step
+        self._acc = (cmd.v - self._v) / dt
+        self._v, self._w = cmd.v, cmd.w
+        v = self._v
+        ro = rules.update(t, *scene.ego_pose(), v)   # rules hook
+        snap = scene.snapshot(t, v, self._w, self._acc, goal, dt, ro.speed_limit_mps, ro.virtual)
+        self.snap = snap
+        self.red_violations += ro.red_crossings
+        self._speed_excess = max(self._speed_excess, v - ro.lane_limit_mps)
+        e = snap.ego
+        clear, hits = exact_clearance(snap.static, snap.moving, (e.x, e.y, e.yaw), e.length, e.width)
+        sumo_hits = scene.sumo_collisions()
+        tr = cmd.trace
+        self.stats.add(e.x, e.y, clear, self._compute_ms, tr.dense, bool(tr.extra.get("adapted")), v,
+                       bool(sumo_hits), tr.replanned)
+        self.track.xy.append((e.x, e.y))
+        self.track.speeds.append(v)
+        if tr.replanned and ctrl.route is not None:
+            self.track.routes.append(ctrl.route.waypoints)
+        for vid, c in zip(snap.moving.ids, snap.moving.centre):
+            self.track.others.setdefault(vid, []).append(c)
+        row = dict(
+            time_s=t, x_m=e.x, y_m=e.y, yaw_rad=e.yaw, speed_mps=v, yaw_rate_radps=self._w,
+            w_heading=tr.weights[0], w_clearance=tr.weights[1], w_speed=tr.weights[2], dense=tr.dense,
+            n_obstacles=snap.static.n + snap.moving.n, min_clearance_m=clear, compute_ms=self._compute_ms,
+            cmd_x_m=cmd.x, cmd_y_m=cmd.y, cmd_yaw_rad=cmd.yaw, n_sensed=tr.n_sensed, gap_m=tr.gap_m,
+            gap_passable=tr.gap_passable, reward=tr.reward, adapted=bool(tr.extra.get("adapted")),
+            n_candidates=tr.n_candidates, n_admissible=tr.n_admissible, braking=tr.braking,
+            oscillation=tr.oscillation, replanned=tr.replanned, n_moving=snap.moving.n,
+            collision=";".join(hits), sumo_collision=";".join(sumo_hits),
+            target_x_m=tr.target[0], target_y_m=tr.target[1], recovery=tr.extra.get("recovery", ""),
+            rule_holds=";".join(ro.holds), dist_to_goal_m=math.hypot(goal[0] - e.x, goal[1] - e.y))
+        self.last_row = row
+        if self._writer is not None:
+            self._writer.write(row)
+        if hits:
+            log.warning("%s: collision at t=%.1f s with %s", self.ego_id, t, ", ".join(hits))
+            self._finish("collision")
+            return
+        d_now = math.hypot(goal[0] - e.x, goal[1] - e.y)
+        if d_now < self._best_d - self.cfg.run.stuck_progress_m or ro.holds:
+            # waiting at a red light or for a car with priority is not being stuck
+            self._best_d, self._best_t = min(self._best_d, d_now), t
+        elif t - self._best_t >= self.cfg.run.stuck_time_s or ctrl.recovery.state == "gave_up":
+            self._finish("stuck")
+
+    # -- the end ----------------------------------------------------------------
+    def _finish(self, reason: str) -> None:
+        """End the episode: at the goal the vehicle is removed, after a contact or when stuck it stops
+        where it is (applied by the next simulation step); then :meth:`close`."""
+        self.end_reason = reason
+        scene, snap = self.scene, self.snap
+        if scene is not None and reason != VEHICLE_LEFT:
+            self._unsubscribe()
+            if reason == "goal":
+                scene.remove_ego()
+            elif reason in ("collision", "stuck") and snap is not None:
+                e = snap.ego
+                scene.place(e.x, e.y, e.yaw, 0.0)
+                self._v = 0.0
+                self.pending_move = True
+        self.close()
+
+    def abort(self, error: str) -> None:
+        """End the episode with ``end_reason`` "error" (SUMO failed, a file cannot be written, ...)."""
+        if self.done:
+            return
+        self.end_reason, self.error = "error", error
+        self.close()
+
+    def _unsubscribe(self) -> None:
+        if self._subscribed and self.scene is not None:
+            self._subscribed = False
+            try:
+                self.conn.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE,
+                                                     self.scene.context_radius_m)
+            except self.b.error:  # type: ignore[misc]
+                log.debug("unsubscribing %s failed", self.ego_id, exc_info=True)
+
+    def close(self) -> None:
+        """Release the vehicle: remove the subscription, close the CSV; :attr:`done` from now on
+        (``end_reason`` "closed" unless the episode had ended)."""
+        self._unsubscribe()
+        if self._writer is not None:
+            self._writer.close()
+            self._writer = None
+        if not self.end_reason:
+            self.end_reason = "closed"
+        self.done = True
+
+    # -- results ----------------------------------------------------------------
+    def summary(self) -> dict[str, Any]:
+        """The episode so far, with the keys of a ``summary.csv`` row (docs/outputs.md)."""
+        ctrl, cfg = self.ctrl, self.cfg
+        reason = self.end_reason
+        rec = ctrl.recovery if ctrl is not None else None
+        first = ctrl.first_route if ctrl is not None else None
+        dt = self.dt_s
+        return dict(
+            scenario=self.scenario, ego=self.ego_id, planner=cfg.planner.local_planner,
+            global_planner=cfg.planner.global_planner, weights=cfg.dwa.weights, seed=self.seed,
+            reached_goal=reason == "goal", collision=reason == "collision", stuck=reason == "stuck",
+            end_reason=reason, sim_time_s=self.stats.steps * dt,
+            oscillations=ctrl.guard.events if ctrl else 0, recoveries=rec.attempts if rec else 0,
+            recovery_detail=(f"{rec.state}: {rec.reason}" if rec.reason else rec.state) if rec else "",
+            route_length_m=first.length_m if first else math.nan,
+            aco_best_iteration=first.best_iteration if first else 0,
+            wall_time_s=self._wall, red_light_violations=self.red_violations,
+            speed_excess_max_mps=max(self._speed_excess, 0.0) if math.isfinite(self._speed_excess) else math.nan,
+            **self.stats.summary())
+
+
+__all__ = ["EgoAgent", "SharedWorld", "VEHICLE_LEFT", "AUTOMATED_PARAM", "backend_of", "shared_world"]
