@@ -395,11 +395,12 @@ class EgoAgent:
         where it is (applied by the next simulation step); then :meth:`close`."""
         self.end_reason = reason
         scene, snap = self.scene, self.snap
-        if scene is not None and reason != VEHICLE_LEFT:
+        if scene is not None and reason == "goal":
+            self._subscribed = False
+            scene.remove_ego()          # its subscription with it
+        elif scene is not None and reason != VEHICLE_LEFT:
             self._unsubscribe()
-            if reason == "goal":
-                scene.remove_ego()
-            elif reason in ("collision", "stuck") and snap is not None:
+            if reason in ("collision", "stuck") and snap is not None:
                 e = snap.ego
                 scene.place(e.x, e.y, e.yaw, 0.0)
                 self._v = 0.0
