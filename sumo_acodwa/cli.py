@@ -84,13 +84,16 @@ def check_seed(seed: int, what: str = "--seed") -> int:
 
 def _add_planner_options(p: argparse.ArgumentParser) -> None:
     from sumo_acodwa.config import WEIGHT_SETS
-    p.add_argument("--planner", choices=("aco-dwa", "dwa"), help="local planner (default aco-dwa)")
+    from sumo_acodwa.planning import registry
+    p.add_argument("--planner", choices=registry.LOCAL_NAMES,
+                   help=f"local planner (default aco-dwa). {registry.help_text(registry.LOCAL_PLANNERS)}")
     p.add_argument("--weights", choices=tuple(WEIGHT_SETS), metavar="NAME",
                    help="the fixed (heading, clearance, speed) weight set. dwa: the weights of every step. aco-dwa: "
                         "the weights where the area is not dense or the colony's weights fail its gate, and the "
                         "gate's reference "
                         f"(default 'default'; one of {', '.join(WEIGHT_SETS)})")
-    p.add_argument("--global-planner", choices=("aco", "astar"), help="global planner (default aco)")
+    p.add_argument("--global-planner", choices=registry.GLOBAL_NAMES,
+                   help=f"global planner (default aco). {registry.help_text(registry.GLOBAL_PLANNERS)}")
     p.add_argument("--config", help="TOML file with any parameters")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override one parameter, e.g. --set dwa.predict_time_s=2.0 (repeatable)")

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from sumo_acodwa.errors import ConfigError
+from sumo_acodwa.planning import registry
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -177,9 +178,10 @@ class AdaptConfig:
 class PlannerConfig:
     """Which planners run, and the goal tolerance."""
 
-    local_planner: str = _f("aco-dwa", choices=("aco-dwa", "dwa"), doc="local planner")
-    global_planner: str = _f("aco", choices=("aco", "astar", "hybrid-astar"),
-                             doc="global planner: the ant colony (the paper's), A*, or Hybrid A* alone")
+    local_planner: str = _f("aco-dwa", choices=registry.LOCAL_NAMES,
+                            doc="local planner: " + registry.help_text(registry.LOCAL_PLANNERS))
+    global_planner: str = _f("aco", choices=registry.GLOBAL_NAMES,
+                             doc="global planner: " + registry.help_text(registry.GLOBAL_PLANNERS))
     refine: str = _f("hybrid", choices=("hybrid", "none"),
                      doc="make the grid route drivable: Hybrid A* for the ego's rectangle and turning radius in a "
                      "corridor around it (hybrid), or follow the grid route's waypoints as they are (none)")

@@ -6,10 +6,11 @@
    obstacles change (``snapshot.static_version``);
 2. the global route (ACO by default, or A*), planned at the first step and
    replanned when new obstacles block its rest or the ego strays from it;
-3. the local planner: the DWA over the dynamic window, with fixed weights
-   (``dwa``) or weights adapted by the ant colony in dense areas (``aco-dwa``);
-4. exact-geometry verification of the best candidates; maximum braking when
-   nothing admissible passes.
+3. the local planner (planning/local.py, named in planning/registry.py) scores the
+   candidates of the DWA's dynamic window: with fixed weights (``dwa``), weights adapted
+   by the ant colony in dense areas (``aco-dwa``), or by pure pursuit (``pure-pursuit``);
+4. the safety filter (planning/safety.py): exact-geometry verification of the best
+   candidates; maximum braking when nothing admissible passes.
 """
 
 from __future__ import annotations
@@ -23,13 +24,14 @@ import numpy as np
 from sumo_acodwa.config import Config, weight_set
 from sumo_acodwa.errors import GoalError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning import dwa
+from sumo_acodwa.planning import dwa, registry, safety
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.recovery import BACKUP, TRACK, Recovery
 from sumo_acodwa.planning.route import (Route, arc_lengths, drivable_route, narrowest_gap, plan_route, reverse_lead,
                                         snap_free)
-from sumo_acodwa.planning.weights import WeightAdapter, sense
+from sumo_acodwa.planning.local import LocalInput
+from sumo_acodwa.planning.weights import WeightAdapter
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
 log = logging.getLogger(__name__)
@@ -82,6 +84,7 @@ class Controller:
         self.last_evaluation: tuple[dwa.Evaluation, np.ndarray] | None = None
         self.adapter: WeightAdapter | None = None
         self.recovery = Recovery(cfg.recovery)
+        self.local = registry.local_planner(cfg.planner.local_planner, cfg)   # scores the window's candidates
         self._grid_route: Route | None = None
 
     # -- map and route -------------------------------------------------------
@@ -175,7 +178,7 @@ class Controller:
         pl = self.cfg.planner
         ego = snap.ego
         grid_route = None
-        if pl.global_planner != "hybrid-astar":
+        if registry.grid_planner(pl.global_planner):
             grid_route = plan_route(self.grid, (ego.x, ego.y), snap.goal, pl.global_planner, self.cfg.aco, self.rng)
         route = grid_route
         if pl.refine == "hybrid" or grid_route is None:
@@ -305,21 +308,14 @@ class Controller:
             allowed = np.ones_like(allowed)
         ev = ev.restricted(ev.admissible & allowed)
 
-        if cfg.planner.local_planner == "aco-dwa":
-            everything = snap.static.concat(traffic) if traffic.n else snap.static
-            sensed = sense(ego.x, ego.y, ego.yaw, everything, cfg.adapt)
-            ad = self.adapter.adapt(ev, sensed, ego.x, ego.y, ego.accel, self.rng,
-                                    self.route.polyline(self._s, self._s + cfg.adapt.sensor_range_m + 5.0))
-            weights = ad.weights
-        else:
-            ad = None
-            weights = np.asarray(self.fixed)
-
+        scored = self.local.score(LocalInput(snap, ev, traffic, self.route, self._s, target, np.asarray(self.fixed),
+                                             self.adapter, self.rng, cfg, veh))
+        ad, weights = scored.adaptation, scored.weights
         self.last_evaluation = (ev, np.asarray(weights))   # for analysis (G over the window)
-        k = self._select(ev, weights, snap, moving, veh)
+        k = safety.select(ev, scored.scores, snap, moving, veh, cfg.dwa.verify_candidates)
         braking = k < 0
         if braking:
-            v, w = self._emergency(ev, snap, moving, mdims, veh)
+            v, w = safety.emergency(ev, snap, moving, mdims, veh, self.field, cfg.dwa)
         else:
             v, w = float(ev.v[k]), float(ev.w[k])
         x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, v, w, snap.dt)
@@ -478,72 +474,3 @@ class Controller:
                 return p
             s_t -= step
         return self.route.point_at(max(s_t, self._s + 2.0))
-
-    def _emergency(self, ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.ndarray,
-                   veh) -> tuple[float, float]:
-        """Nothing admissible: brake at the full deceleration, steering along the arc that
-        keeps clear of every obstacle longest (the current arc when it never touches).
-
-        Against static obstacles the current arc is the one the last admissible command
-        proved free; against a car driving at the ego, braking straight does not help
-        and steering away can.
-        """
-        ego = snap.ego
-        vb, wb = dwa.braking_command(ego.v, ego.w, veh, snap.dt)
-        if ego.v < 1e-3:
-            return vb, wb
-        curv = np.unique(np.concatenate([[ego.w / ego.v], np.unique(ev.w) / ego.v]))
-        fp, sp = dwa.footprint_points(ego.length, ego.width, self.cfg.dwa.footprint_spacing_m)
-        poses = dwa.braking_rollouts(ego.x, ego.y, ego.yaw, ego.v, curv, ev.t, veh)
-        clear = dwa.static_clearance(self.field, poses, ego.length, ego.width, fp, sp, 0.0, 0.0)
-        if moving.n:
-            clear = np.minimum(clear, dwa.moving_clearance(moving, mdims, poses, ev.t, ego.length, ego.width,
-                                                           self.cfg.dwa.clearance_cap_m))
-        bad = clear <= 0.0
-        t_hit = np.where(bad.any(axis=1), ev.t[np.argmax(bad, axis=1)], np.inf)
-        cur = int(np.argmin(np.abs(curv - ego.w / ego.v)))
-        best = cur if t_hit[cur] >= t_hit.max() else int(np.argmax(t_hit))
-        w = float(curv[best] * vb)
-        lo = max(-veh.w_max_radps, ego.w - veh.dw_max_radps2 * snap.dt)
-        hi = min(veh.w_max_radps, ego.w + veh.dw_max_radps2 * snap.dt)
-        return vb, min(max(w, lo), hi)
-
-    def _select(self, ev: dwa.Evaluation, weights: np.ndarray, snap: Snapshot, moving: ShapeSet, veh) -> int:
-        """The best admissible candidate that exact geometry confirms, or -1."""
-        if not ev.admissible.any():
-            return -1
-        g = ev.scores(weights)
-        order = np.argsort(-g, kind="stable")[: self.cfg.dwa.verify_candidates]
-        order = order[np.isfinite(g[order])]
-        ego = snap.ego
-        # as far as any candidate can get before it could stop, plus the car's own length
-        v_hi = float(ev.v[order].max()) if len(order) else ego.v
-        stop = max(v_hi / veh.brake_decel_mps2, veh.w_max_radps / veh.brake_yaw_decel_radps2)
-        reach = v_hi * (snap.dt + 0.5 * stop + ev.t[0]) + ego.length + 2.0
-        static = snap.static.subset(snap.static.near((ego.x, ego.y), reach)) if snap.static.n else snap.static
-        for batch in (order[:1], order[1:]):
-            if len(batch) == 0:
-                continue
-            ok = self._verify(ev, batch, snap, static, moving, veh)
-            if ok.any():
-                return int(batch[np.argmax(ok)])
-        return -1
-
-    def _verify(self, ev: dwa.Evaluation, idx: np.ndarray, snap: Snapshot, static: ShapeSet,
-                moving: ShapeSet, veh) -> np.ndarray:
-        """Exact check of candidates ``idx``: no overlap with any obstacle up to the stopping time."""
-        need = snap.dt + 0.5 * dwa.stop_time(ev.v[idx], ev.w[idx], veh)           # (K,)
-        t = np.unique(np.concatenate([[snap.dt], ev.t[ev.t <= float(need.max()) + ev.t[0]]]))
-        e = snap.ego
-        poses = dwa.rollout_poses(e.x, e.y, e.yaw, ev.v[idx], ev.w[idx], t)       # (K, T, 3)
-        relevant = t[None, :] <= need[:, None] + ev.t[0] + 1e-9
-        flat = poses.reshape(-1, 3)
-        tt = np.broadcast_to(t, poses.shape[:2]).reshape(-1)
-        hit = np.zeros(len(flat), bool)
-        if static.n:
-            hit |= static.rect_overlaps(flat, e.length, e.width).any(axis=1)
-        if moving.n:
-            hit |= moving.rect_overlaps(flat, e.length, e.width, t=tt).any(axis=1)
-        hit = hit.reshape(poses.shape[:2]) & relevant
-        return ~hit.any(axis=1)
-

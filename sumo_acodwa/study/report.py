@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from sumo_acodwa.errors import StudyError
+from sumo_acodwa.planning import registry
 from sumo_acodwa.study import results
 from sumo_acodwa.study.spec import DENSITY_NAMES
 from sumo_acodwa.study.stats import mean_ci, wilson
@@ -110,8 +111,8 @@ def compare(df) -> list[dict[str, Any]]:
     """ACO-DWA against classic DWA, paired by scenario and seed on runs both reached."""
     out = []
     ok = df[(df["status"] == "ok") & df["reached_goal"]]
-    aco = list(dict.fromkeys(df.loc[df["local_planner"] == "aco-dwa", "planner"]))
-    dwa = list(dict.fromkeys(df.loc[df["local_planner"] == "dwa", "planner"]))
+    aco = list(dict.fromkeys(df.loc[df["local_planner"] == registry.PROPOSED, "planner"]))
+    dwa = list(dict.fromkeys(df.loc[df["local_planner"] == registry.BASELINE, "planner"]))
     for g, d in _groups(df):
         cell = ok[(ok["scenario_group"] == g) & (ok["density"] == d)]
         for a in aco:

@@ -22,8 +22,8 @@ A study is a TOML file::
 
     [[planners]]
     name = "aco-dwa"
-    local_planner = "aco-dwa"                # aco-dwa | dwa
-    global_planner = "astar"                 # optional: aco | astar
+    local_planner = "aco-dwa"                # a local planner of planning/registry.py: aco-dwa | dwa | ...
+    global_planner = "astar"                 # optional: aco | astar | hybrid-astar
     weights = "default"                      # optional: a fixed weight set
     overrides = { "dwa.predict_time_s" = 2.5 }
 
@@ -52,14 +52,15 @@ from typing import Any, Mapping
 
 from sumo_acodwa.config import WEIGHT_SETS, Config, toml_value, tomllib
 from sumo_acodwa.errors import ConfigError, ScenarioError, StudyError
+from sumo_acodwa.planning import registry
 
 SEED_STRIDE = 1000
 """Run seed = study seed * SEED_STRIDE + seed index; so at most this many seeds per combination."""
 MAX_STUDY_SEED = (2**31 - 1) // SEED_STRIDE - 1
 """SUMO's --seed is a 32-bit int."""
 DENSITY_NAMES = ("sparse", "dense", "very_dense")
-LOCAL_PLANNERS = ("aco-dwa", "dwa")
-GLOBAL_PLANNERS = ("aco", "astar")
+LOCAL_PLANNERS = registry.LOCAL_NAMES
+GLOBAL_PLANNERS = registry.GLOBAL_NAMES
 
 _STUDY_KEYS = {"name", "out", "seed", "timeout_s", "repeats", "seeds", "plot", "description", "scenarios"}
 _TOP_KEYS = {"study", "scenarios", "planners", "overrides"}
