@@ -42,7 +42,8 @@ class RunOptions:
 
     scenario: Path
     out_dir: Path | None = None
-    ego_id: str = "ego"            # one id, or several separated by commas (one agent each)
+    ego_id: str = ""               # one id, several separated by commas (one agent each), or "": the
+                                   # vehicles marked <param key="acodwa" value="1"/>, else "ego"
     goal: tuple[float, float] | None = None
     seed: int = 42
     gui: bool = False
