@@ -281,7 +281,7 @@ def _med(xs):
 
 
 def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | None, baseline_json: Path | None) -> None:
-    print(f"2. ACO (Table 2: K=100, M=80, alpha=2, beta=7, rho=0.2, Q=100) against A* on the same grids")
+    print("2. ACO (Table 2: K=100, M=80, alpha=2, beta=7, rho=0.2, Q=100) against A* on the same grids")
     print(f"   ({seeds} colony seeds on corridor_dense, {grid_seeds} on each of eight 60x60 grids; medians)")
     here = Path(__file__).resolve().parent.parent
     corridor_snapshot(snapshot)   # SUMO once, before any timing

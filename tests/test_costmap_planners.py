@@ -195,7 +195,7 @@ def old_capped_edt(blocked: np.ndarray, cap_cells: int) -> np.ndarray:
 
 def test_capped_edt_equals_the_old_brute_force_up_to_the_cap():
     rng = np.random.default_rng(3)
-    for trial in range(40):
+    for _ in range(40):
         shape = (int(rng.integers(1, 60)), int(rng.integers(1, 80)))
         b = rng.random(shape) < rng.choice([0.0, 0.002, 0.02, 0.2, 1.0])
         cap = int(rng.integers(1, 15))

@@ -18,7 +18,7 @@ from sumo_acodwa.errors import InputError
 from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.controller import Controller
-from sumo_acodwa.planning.grid import MOVE_LEN, MOVES, ClearanceField, GridSpec, RouteGrid
+from sumo_acodwa.planning.grid import MOVE_LEN, MOVES, ClearanceField, RouteGrid
 from sumo_acodwa.planning.lanes import LaneMap, lane_cost, wrong_way_length_m
 from sumo_acodwa.planning.world import EgoState, Snapshot
 

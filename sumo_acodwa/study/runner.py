@@ -83,7 +83,7 @@ def _generate(study: Study, d: Path) -> dict[str, Path]:
     """The .sumocfg of every scenario; generated layouts are written once into DIR/scenarios/."""
     files: dict[str, Path] = {}
     gen_dir = d / "scenarios"
-    for i, src in enumerate(study.scenarios):
+    for src in study.scenarios:
         if not src.generated:
             files[src.key] = src.file  # type: ignore[assignment]
             continue
