@@ -136,3 +136,36 @@ def test_own_loop_example_runs():
     assert any(x.startswith("ego_a: goal after") for x in lines)
     assert any(x.startswith("ego_b: goal after") for x in lines)
     assert sum("reached_goal=True" in x and "collision=False" in x for x in lines) == 2
+
+
+def test_draw_puts_route_and_trajectory_into_sumo_and_they_are_no_obstacles():
+    """draw=True (run --gui): the route and the chosen arc as SUMO polygons, the ego coloured by state;
+    the drawing is never read back as an obstacle, and goes when the agent ends."""
+    from sumo_acodwa.sim.agent import shared_world
+    from sumo_acodwa.sim.view import PREFIX, STATE_COLOURS
+    c = _start(PAPER3)
+    try:
+        agent = EgoAgent(c, "ego", config=Config().with_overrides({"planner.global_planner": "astar"}), draw=True)
+        for _ in range(20):
+            agent.step()
+            c.simulationStep()
+        drawn = sorted(p for p in c.polygon.getIDList() if p.startswith(PREFIX))
+        assert drawn == [f"{PREFIX}ego:route", f"{PREFIX}ego:trajectory"]
+        route = np.array(c.polygon.getShape(f"{PREFIX}ego:route"))
+        arc = np.array(c.polygon.getShape(f"{PREFIX}ego:trajectory"))
+        wp = agent.ctrl.route.waypoints
+        assert np.allclose(route[-1], wp[-1], atol=0.01)          # the route's rest, to the goal
+        e = agent.snap.ego
+        assert np.hypot(*(arc[0] - [e.x, e.y])) < 0.01               # the arc starts at the ego ...
+        assert 0.5 < np.hypot(*(arc[-1] - arc[0])) < 3.0 * 14.0      # ... and runs the horizon at its speed
+        assert tuple(c.vehicle.getColor("ego")) == STATE_COLOURS[agent.view.state]
+        # not obstacles: the scene's static set has no drawn id, the shared reading stays the same
+        assert not any(i.startswith(PREFIX) for i in agent.scene.static().ids)
+        assert shared_world(agent.b).fixed is agent.scene.fixed     # the reading made at the start
+        while not agent.done:
+            agent.step()
+            c.simulationStep()
+        assert agent.end_reason == "goal"
+        assert not any(p.startswith(PREFIX) for p in c.polygon.getIDList())
+    finally:
+        c.close()

@@ -58,6 +58,8 @@ from sumo_acodwa.scenario.files import parse_point
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.rules import Rules
 from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, drivable_area, exact_clearance, lane_map, read_net
+from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
+from sumo_acodwa.sim.view import GuiView
 
 log = logging.getLogger(__name__)
 
@@ -106,7 +108,8 @@ def shared_world(b: be.Backend, net_file: str | Path | None = None) -> SharedWor
             net_file = c.simulation.getOption("net-file")
         except b.error as exc:  # type: ignore[misc]
             raise ScenarioError(f"SUMO does not name its net-file ({exc}); pass net_file=") from None
-    key = (str(Path(net_file).resolve()), tuple(c.poi.getIDList()), tuple(c.polygon.getIDList()))
+    key = (str(Path(net_file).resolve()), tuple(c.poi.getIDList()),
+           tuple(p for p in c.polygon.getIDList() if not p.startswith(DRAWN_PREFIX)))
     hit = _WORLDS.get(id(c))
     if hit is not None and hit[0] is c and hit[1] == key:
         return hit[2]
@@ -157,13 +160,14 @@ class EgoAgent:
     def __init__(self, conn: Any, ego_id: str, goal: tuple[float, float] | None = None,
                  config: Config | None = None, seed: int = 42, *, start: tuple[float, float, float] | None = None,
                  end_time_s: float = math.inf, steps_csv: str | Path | None = None, scenario: str = "",
-                 net_file: str | Path | None = None) -> None:
+                 net_file: str | Path | None = None, draw: bool = False) -> None:
         """``goal`` (x, y) [m]: default the vehicle's ``goal`` param, else its route end. ``start``
         (x, y, ENU yaw [rad], nan = SUMO's): default the ``start`` param (X,Y[,SUMO angle]), else
         where SUMO puts the vehicle. ``end_time_s``: the episode ends there (``run.max_sim_time_s``
         applies as well). ``steps_csv``: write one row per step there (columns: docs/outputs.md).
         ``scenario``: the summary's scenario name (default the .sumocfg's stem). ``net_file``:
-        default SUMO's own ``net-file`` option."""
+        default SUMO's own ``net-file`` option. ``draw``: draw the route and the chosen trajectory
+        as SUMO polygons and colour the ego by state (sim/view.py; ``run --gui`` does)."""
         self.b = backend_of(conn)
         self.conn = self.b.conn
         self.ego_id = ego_id
@@ -197,6 +201,7 @@ class EgoAgent:
         self._v = self._w = self._acc = 0.0
         self._cmd: Command | None = None
         self.dt_s = math.nan          # SUMO's step length [s], read when the vehicle enters
+        self.view = GuiView(self.conn, self.b.error, ego_id, self.cfg.dwa.predict_time_s) if draw else None
         self._compute_ms = 0.0
 
     @property
@@ -336,6 +341,9 @@ class EgoAgent:
         self._compute_ms = 1e3 * (time.perf_counter() - t0)
         scene.command(cmd)
         self._cmd = cmd
+        if self.view is not None:
+            self.view.update(ctrl.route.waypoints if ctrl.route is not None else None,
+                             float(cmd.trace.extra.get("route_s_m", 0.0)), snap.ego, cmd)
 
     def _observe(self) -> None:
         """The step SUMO has just made: the snapshot, the row, a contact or being stuck."""
@@ -427,6 +435,8 @@ class EgoAgent:
         """Release the vehicle: remove the subscription, close the CSV; :attr:`done` from now on
         (``end_reason`` "closed" unless the episode had ended)."""
         self._unsubscribe()
+        if self.view is not None:
+            self.view.clear()
         if self._writer is not None:
             self._writer.close()
             self._writer = None

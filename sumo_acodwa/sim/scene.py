@@ -43,6 +43,7 @@ from sumo_acodwa.planning.grid import GridSpec
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
 from sumo_acodwa.sim.backend import Backend
+from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 
 log = logging.getLogger(__name__)
 
@@ -278,6 +279,8 @@ class Scene:
                 r = float(raw) if raw else DEFAULT_POI_RADIUS_M
             shapes.append(Disc(x, y, r, id=pid, kind="poi"))
         for pid in self.c.polygon.getIDList():
+            if pid.startswith(DRAWN_PREFIX):   # the planner's own drawing (sim/view.py)
+                continue
             pts = tuple((float(x), float(y)) for x, y in self.c.polygon.getShape(pid))
             shapes.append(Polygon(pts, filled=bool(self.c.polygon.getFilled(pid)), id=pid, kind="polygon"))
         return shapes
