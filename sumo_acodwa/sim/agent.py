@@ -43,7 +43,7 @@ import math
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -157,7 +157,7 @@ class Track:
 class EgoAgent:
     """The planner driving one SUMO vehicle, one :meth:`step` per simulation step (module doc)."""
 
-    def __init__(self, conn: Any, ego_id: str, goal: tuple[float, float] | None = None,
+    def __init__(self, conn: Any, ego_id: str, goal: Sequence[float] | None = None,
                  config: Config | None = None, seed: int = 42, *, start: tuple[float, float, float] | None = None,
                  end_time_s: float = math.inf, steps_csv: str | Path | None = None, scenario: str = "",
                  net_file: str | Path | None = None, draw: bool = False) -> None:

@@ -117,7 +117,7 @@ class Backend:
     """A running SUMO: ``conn`` is the libsumo or traci module, ``error`` its exception class."""
 
     conn: Any
-    error: type[BaseException]
+    error: type[BaseException] | tuple[type[BaseException], ...]
     name: str
     _filter: Any = field(default=None, repr=False)   # _FilteredStderr (libsumo) or StderrPump (traci)
     _closed: bool = field(default=False, repr=False)

@@ -260,8 +260,8 @@ def _run(b: be.Backend, scn: Scenario, egos: list[EgoSpec], opts: RunOptions, cf
     multi = len(egos) > 1
     end_s = scn.end_s if scn.end_s is not None else math.inf
     agents = [EgoAgent(b, e.id, goal=opts.goal or e.point_param("goal", 2), config=cfg, seed=opts.seed,
-                       start=start_pose_param(e), end_time_s=end_s, scenario=scn.name, net_file=scn.net, draw=opts.gui,
-                       steps_csv=out / (f"{pre}steps.{e.id}.csv" if multi else f"{pre}steps.csv"))
+                       start=start_pose_param(e), end_time_s=end_s, scenario=scn.name, net_file=scn.net,
+                       draw=opts.gui, steps_csv=out / (f"{pre}steps.{e.id}.csv" if multi else f"{pre}steps.csv"))
               for e in egos]
     try:
         while True:
@@ -302,7 +302,7 @@ def _run(b: be.Backend, scn: Scenario, egos: list[EgoSpec], opts: RunOptions, cf
 
 def _plot(a: EgoAgent, path: Path, cfg: Config, opts: RunOptions, name: str) -> None:
     """One agent's trajectory.png (nothing for an agent that never planned)."""
-    if a.ctrl is None or a.scene is None or a.start is None or a.goal is None:
+    if a.ctrl is None or a.scene is None or a.area is None or a.start is None or a.goal is None:
         return
     tr = a.track
     try:
