@@ -169,3 +169,37 @@ def test_draw_puts_route_and_trajectory_into_sumo_and_they_are_no_obstacles():
         assert not any(p.startswith(PREFIX) for p in c.polygon.getIDList())
     finally:
         c.close()
+
+
+def test_a_labelled_traci_connection_drives_the_same_rows(tmp_path, capfd):
+    """conn = traci.getConnection(label): the same rows as libsumo for the same seed, and a vehicle
+    removed mid-run ends the agent without traci printing a failed command."""
+    import sumolib
+    import traci
+    cfg = Config().with_overrides({"planner.global_planner": "astar"})
+    traci.start([sumolib.checkBinary("sumo"), "-c", str(PAPER3), *be.SUMO_DEFAULTS, "--seed", "42"],
+                label="api-test", stdout=subprocess.DEVNULL)
+    conn = traci.getConnection("api-test")
+    try:
+        agent = EgoAgent(conn, "ego", config=cfg, steps_csv=tmp_path / "traci.csv")
+        for _ in range(30):
+            agent.step()
+            conn.simulationStep()
+        conn.vehicle.remove("ego")
+        agent.step()
+        conn.simulationStep()
+        assert agent.end_reason == VEHICLE_LEFT
+    finally:
+        conn.close()
+    c = _start(PAPER3)
+    try:
+        ref = EgoAgent(c, "ego", config=cfg, steps_csv=tmp_path / "libsumo.csv")
+        for _ in range(30):
+            ref.step()
+            c.simulationStep()
+        ref.close()
+    finally:
+        c.close()
+    rows_t, rows_l = _rows(tmp_path / "traci.csv"), _rows(tmp_path / "libsumo.csv")
+    assert len(rows_t) >= 25 and rows_t == rows_l
+    assert "Error" not in capfd.readouterr().out

@@ -217,7 +217,7 @@ class EgoAgent:
         wall0 = time.perf_counter()
         try:
             if self._phase == "waiting":
-                if self.ego_id in self.conn.vehicle.getIDList():
+                if self._present():
                     self._setup()
             elif not self._present():
                 self._finish(VEHICLE_LEFT)
@@ -237,12 +237,9 @@ class EgoAgent:
             self._wall += time.perf_counter() - wall0
 
     def _present(self) -> bool:
-        """Whether the (departed) vehicle is still in the simulation."""
-        try:
-            self.conn.vehicle.getSpeed(self.ego_id)
-        except self.b.error:  # type: ignore[misc]
-            return False
-        return True
+        """Whether the vehicle is in the simulation (departed, not yet gone); asked through the id
+        list, not a failing query: traci prints every failed command."""
+        return self.ego_id in self.conn.vehicle.getIDList()
 
     def _setup(self) -> None:
         """The vehicle has entered: its goal, the drivable area, the scene, the rules, the lane map;
