@@ -117,7 +117,7 @@ def test_same_seed_same_rows_through_run_and_through_the_agent(tmp_path):
 def test_run_drives_every_marked_ego(tmp_path):
     """run without --ego drives both vehicles marked acodwa=1: one steps file and one summary row each."""
     r = subprocess.run([sys.executable, "-m", "sumo_acodwa", "run", str(TWO), "--out", str(tmp_path / "o"),
-                        "--no-plot"], capture_output=True, text=True, cwd=ROOT, timeout=120)
+                        "--no-plot", "--global-planner", "astar"], capture_output=True, text=True, cwd=ROOT, timeout=120)
     assert r.returncode == 0, r.stderr[-2000:]
     summary = list(csv.DictReader((tmp_path / "o" / "summary.csv").open()))
     assert [s["ego"] for s in summary] == ["ego_a", "ego_b"]
