@@ -108,9 +108,14 @@ def classify_scenario(cfg_path: Path, ego_id: str = "ego") -> dict:
         area = drivable_area(scn.net, read_net(scn.net))
         scene = Scene(b, ego_id, area, cfg.run.context_radius_m)
         sx, sy, syaw = start_pose(scn, scene)
-        scene.place(sx, sy, syaw, 0.0)      # as the run does: placed, one step, the stop events applied
-        be.step(b)
-        scene.update_static()
+        scene.place(sx, sy, syaw, 0.0)      # as the run does: placed, stepped until the stop events
+        for _ in range(1 + cfg.run.settle_steps):   # (parked cars moving into their spaces) settle
+            be.step(b)
+            before = scene.static_version
+            scene.update_static()
+            if scene.static_version == before:
+                break
+            scene.place(sx, sy, syaw, 0.0)
         static = scene.static()
         goal = scn.ego.point_param("goal", 2)
         goal = (float(goal[0]), float(goal[1]))

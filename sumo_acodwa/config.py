@@ -252,6 +252,8 @@ class RunConfig:
     context_radius_m: float = _f(100.0, 1.0, 5000.0, doc="radius of the context subscription for moving traffic "
                                  "[m]; two cars closing at 2 x 13.9 m/s cover 60 m in the 3 s horizon and a stop")
     max_sim_time_s: float = _f(0.0, 0.0, 1e7, doc="extra time limit on the run; 0 = SUMO's end time only [s]")
+    settle_steps: int = _f(5, 0, 1000, doc="before the first plan, hold the ego at its start while the static world still "
+                           "changes (vehicles reaching their stops and parking spaces), at most this many steps")
 
 
 @dataclass(frozen=True)

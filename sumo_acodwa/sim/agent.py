@@ -185,6 +185,7 @@ class EgoAgent:
         self.pending_move = False     # a last moveToXY (stop where it is) waits for the next simulation step
         self.goal: tuple[float, float] | None = None
         self.start: tuple[float, float, float] | None = None
+        self._settle_left = 0
         self.area: DrivableArea | None = None
         self.scene: Scene | None = None
         self.ctrl: Controller | None = None
@@ -222,8 +223,9 @@ class EgoAgent:
             elif not self._present():
                 self._finish(VEHICLE_LEFT)
             elif self._phase == "placed":
-                self._begin()
-                self._act()
+                if not self._settling():
+                    self._begin()
+                    self._act()
             else:
                 self._observe()
                 if not self.done:
@@ -283,6 +285,7 @@ class EgoAgent:
         self._v = float(c.vehicle.getSpeed(ego))
         self._w = self._acc = 0.0
         scene.place(sx, sy, syaw, self._v)
+        self._settle_left = cfg.run.settle_steps
         self._phase = "placed"
 
     def _point(self, key: str, n: int) -> tuple[float, ...] | None:
@@ -298,11 +301,26 @@ class EgoAgent:
     def _dt(self) -> float:
         return self.dt_s
 
+    def _settling(self) -> bool:
+        """Apply the last step's stop events; while they still change the static world (parked
+        vehicles move from their depart position into their space a step after their stop
+        begins), hold the ego at its start, at most ``run.settle_steps`` steps: the first route is
+        then planned on the field as it stays, not on where a parked car stood for 0.1 s."""
+        scene = self.scene
+        assert scene is not None and self.start is not None
+        before = scene.static_version
+        scene.update_static()
+        if scene.static_version == before or self._settle_left <= 0:
+            return False
+        self._settle_left -= 1
+        scene.place(*self.start, self._v)
+        return True
+
     def _begin(self) -> None:
-        """The first snapshot after the placement: the controller plans the route."""
+        """The first snapshot after the placement (the static world settled): the controller plans
+        the route."""
         scene, c, dt = self.scene, self.conn, self._dt()
         assert scene is not None and self.rules is not None and self.goal is not None
-        scene.update_static()
         self.ctrl = Controller(self.cfg, np.random.default_rng(self.seed), self._plan_box)
         t = c.simulation.getTime() - dt
         ro = self.rules.update(t, *scene.ego_pose(), self._v)   # rules hook
