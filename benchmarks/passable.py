@@ -144,7 +144,7 @@ def run_planner(cfg_path: Path, out: Path, planner: str, seed: int, limit_s: flo
     t0 = time.perf_counter()
     try:
         r = subprocess.run([python, "-m", "sumo_acodwa", "run", str(cfg_path), "--planner", planner,
-                            "--out", str(out), "--seed", str(seed)],
+                            "--out", str(out), "--seed", str(seed), "--no-plot"],
                            capture_output=True, text=True, timeout=limit_s, env=env,
                            cwd=pythonpath or None)   # `-m` puts the cwd first on sys.path
     except subprocess.TimeoutExpired:
