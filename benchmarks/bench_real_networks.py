@@ -1,38 +1,354 @@
-"""Drivable area on the shipped real networks: build time, point test and raster time, slivers, corridor size.
+"""Real SUMO networks: generated fields driven in SUMO, the map of a 2 km route, the drivable area.
 
-Run from the repository root: ``python benchmarks/bench_real_networks.py``. "before" is the
-former area (the union of passenger lanes only, as convex parts and discs, no junction shapes,
-no closing); sliver cells are cells of the 0.1 m raster inside the rounding-free lane union
-(tests/test_real_networks.py ``lanes_reference``) but off the area.
+Run from the repository root (each part by hand; on a shared machine with ``nice -n 10``):
+
+    python benchmarks/bench_real_networks.py fields --out DIR --workers 2   # generate + run every field
+    python benchmarks/bench_real_networks.py report --out DIR               # DIR/table.md from DIR/rows.jsonl
+    python benchmarks/bench_real_networks.py map                            # time and memory, 2 km route
+    python benchmarks/bench_real_networks.py area                           # the drivable area's numbers
+
+``fields``: :data:`ROUTES` on three networks cut from the eclipse-sumo wheel (Ingolstadt
+``tools/game/fkk_in``, Braunschweig ``tools/game/bs3d``, Berlin ``tools/game/DRT``; see
+``networks/real_*/README.md``), each route through at least one signalised junction and its
+bends. Field k is ``generate --net NET --from A --to B --density D --seed S --moving 300``
+(on-road parked and stopped cars, cones, barriers, background flows on the oncoming carriageway
+and across the route's junctions), the densities cycling sparse, dense, very_dense; then every
+planner runs it in SUMO (``python -m sumo_acodwa run``, its own process, a wall-time limit) and
+its summary.csv is read: reached, ``collision`` (exact geometry), ``red_light_violations``,
+``speed_excess_max_mps``. Rows land in ``DIR/rows.jsonl`` as runs end (a cut run keeps them;
+``fields`` skips finished ones), the table in ``DIR/table.md``.
+
+``map``: a route of about 2 km through the whole DRT game network (2.6 x 3.3 km, not cut): the
+time and the peak memory (tracemalloc: Python and numpy allocations) of what a run builds before
+it plans -- the route's corridor and its drivable area (``drivable_area(route_edges=...)``), the
+lane map, the clearance field and the route grid (``Controller._build_map``) -- each in a fresh
+process, for routes of 0.5, 1 and 2 km to show the growth.
+
+``area``: build time, point test and raster time, slivers and corridor size on the shipped
+scenarios ("before" is the former area: the union of passenger lanes only, as convex parts and
+discs, no junction shapes, no closing; sliver cells are cells of the 0.1 m raster inside the
+rounding-free lane union (tests/test_real_networks.py ``lanes_reference``) but off the area).
 """
 
 from __future__ import annotations
 
+import argparse
+import csv
+import json
+import os
+import subprocess
 import sys
 import time
-import xml.etree.ElementTree as ET
+from collections import defaultdict
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-import numpy as np
-
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests"))
-
-from test_real_networks import REAL, cfg_of, lanes_reference, passenger_lanes  # noqa: E402
-
-from sumo_acodwa.drivable import DrivableArea, bbox_cells  # noqa: E402
-from sumo_acodwa.planning.grid import GridSpec  # noqa: E402
-from sumo_acodwa.scenario.files import read_scenario  # noqa: E402
-from sumo_acodwa.sim.scene import drivable_area, read_net, route_corridor  # noqa: E402
-
 CELL_M = 0.1
 
+NETWORKS = {
+    "ingolstadt": ROOT / "networks" / "real_ingolstadt" / "ingolstadt.net.xml.gz",
+    "braunschweig": ROOT / "networks" / "real_braunschweig" / "braunschweig.net.xml",
+    "berlin": ROOT / "networks" / "real_berlin" / "berlin.net.xml.gz",
+}
+#: (network, from edge, to edge): 150-280 m, at least one signalised junction, 70-280 deg of turning
+ROUTES = [
+    ("ingolstadt", "737320747#4", "24890429#2"),
+    ("ingolstadt", "737320747#4", "-148050455#0"),
+    ("ingolstadt", "29119850.76", "-30399663#1"),
+    ("ingolstadt", "29119849#1", "-148050455#0"),
+    ("braunschweig", "4314834#3", "7745711#1"),
+    ("braunschweig", "4314834#3", "9363503#0"),
+    ("braunschweig", "166445406", "29136063#0"),
+    ("braunschweig", "25363135#1", "29136063#1"),
+    ("berlin", "-142575688#6", "-142575674#5"),
+    ("berlin", "143308546#9", "-71028777#2"),
+    ("berlin", "143308542#4", "143308546#3"),
+    ("berlin", "24733698#1", "670062902#2"),
+]
+DENSITIES = ["sparse", "dense", "very_dense"]
+MOVING_VPH = 300.0
+PLANNERS = ["aco-dwa", "dwa"]
+ROW_COLUMNS = ["field", "network", "from", "to", "density", "seed", "route_m", "obstacles", "road_margin_m",
+               "gen_s", "planner", "status", "exit", "end_reason", "reached", "collision", "sumo_collisions",
+               "red_light_violations", "speed_excess_max_mps", "min_clearance_m", "path_length_m", "sim_time_s",
+               "wall_s", "message"]
 
-def raster(area: DrivableArea, spec: GridSpec) -> np.ndarray:
-    return area.rasterise(spec.x0, spec.y0, spec.cell, spec.nx, spec.ny)
+
+def field_specs(n_fields: int) -> list[dict]:
+    """Field k: the routes in turn (networks interleaved), the densities cycling, seed 3000 + k."""
+    order = sorted(range(len(ROUTES)), key=lambda i: (i % 4, i))   # one route of each network in turn
+    out = []
+    for k in range(n_fields):
+        net, a, b = ROUTES[order[k % len(ROUTES)]]
+        dens = DENSITIES[(k + k // len(ROUTES)) % len(DENSITIES)]   # every route meets every density
+        out.append({"field": k, "network": net, "from": a, "to": b, "density": dens, "seed": 3000 + k})
+    return out
 
 
-def main() -> None:
+# ----------------------------------------------------------------------------- fields
+
+def _env() -> dict:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(ROOT)
+    return env
+
+
+def generate_field(spec: dict, d: Path, limit_s: float) -> dict:
+    """``generate --net`` in its own process; the scenario's .sumocfg, its obstacles and road margin."""
+    t0 = time.perf_counter()
+    cmd = [sys.executable, "-m", "sumo_acodwa", "generate", "--net", str(NETWORKS[spec["network"]]),
+           "--from", spec["from"], "--to", spec["to"], "--density", spec["density"], "--seed", str(spec["seed"]),
+           "--moving", f"{MOVING_VPH:g}", "--max-draws", "60", "--out", str(d / "scenario")]
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=limit_s, env=_env(), cwd=str(ROOT))
+    except subprocess.TimeoutExpired:
+        return {"status": "gen_timeout", "gen_s": limit_s}
+    row = {"gen_s": round(time.perf_counter() - t0, 1)}
+    if r.returncode != 0:
+        return {**row, "status": "gen_refused" if r.returncode == 2 else "gen_failed",
+                "message": r.stderr.strip().splitlines()[-1][:300] if r.stderr.strip() else ""}
+    cfg = Path(r.stdout.strip().split("wrote ", 1)[1])
+    rou = cfg.with_suffix(".rou.xml").read_text()
+    head = rou.split("<!--", 1)[1].split("-->", 1)[0]
+    import re
+    m = re.search(r"(\d+) edges, (\d+) m\), (\d+) obstacles", head)
+    road = re.search(r"keeps only ([0-9.]+) m from the road edge", r.stderr)
+    return {**row, "status": "generated", "cfg": str(cfg), "route_m": int(m.group(2)) if m else "",
+            "obstacles": int(m.group(3)) if m else "", "road_margin_m": float(road.group(1)) if road else 0.4}
+
+
+def run_planner(cfg: Path, out: Path, planner: str, seed: int, limit_s: float) -> dict:
+    """One run in its own process; the row from its summary.csv."""
+    t0 = time.perf_counter()
+    try:
+        r = subprocess.run([sys.executable, "-m", "sumo_acodwa", "run", str(cfg), "--planner", planner,
+                            "--out", str(out), "--seed", str(seed), "--force"],
+                           capture_output=True, text=True, timeout=limit_s, env=_env(), cwd=str(ROOT))
+    except subprocess.TimeoutExpired:
+        return {"status": "timeout", "wall_s": limit_s}
+    row = {"wall_s": round(time.perf_counter() - t0, 1), "exit": r.returncode}
+    err = [ln for ln in r.stderr.strip().splitlines() if ln.startswith(("error", "internal error"))]
+    row["message"] = (err[-1] if err else "")[:300]
+    summ = out / "summary.csv"
+    if r.returncode == 2 or not summ.exists():
+        return {**row, "status": "refused" if r.returncode == 2 else "failed",
+                "message": row["message"] or r.stderr.strip()[-300:]}
+    s = next(csv.DictReader(open(summ)))
+
+    def num(k: str, cast=float):
+        v = s.get(k, "")
+        return cast(v) if v not in ("", None) else ""
+
+    return {**row, "status": "ran", "end_reason": s["end_reason"], "reached": int(s["reached_goal"] == "1"),
+            "collision": int(s["collision"] == "1"), "sumo_collisions": num("sumo_collisions", int),
+            "red_light_violations": num("red_light_violations", int),
+            "speed_excess_max_mps": num("speed_excess_max_mps"), "min_clearance_m": num("min_clearance_m"),
+            "path_length_m": num("path_length_m"), "sim_time_s": num("sim_time_s")}
+
+
+def run_field(spec: dict, root: Path, planners: list[str], limit_s: float) -> list[dict]:
+    d = root / f"f{spec['field']:02d}_{spec['network']}_{spec['density']}_s{spec['seed']}"
+    g = generate_field(spec, d, limit_s)
+    base = {**spec, **{k: v for k, v in g.items() if k not in ("status", "cfg", "message")}}
+    if g["status"] != "generated":
+        return [{**base, "planner": p, "status": g["status"], "message": g.get("message", "")} for p in planners]
+    rows = []
+    for p in planners:
+        rows.append({**base, "planner": p, **run_planner(Path(g["cfg"]), d / p, p, 42, limit_s)})
+    return rows
+
+
+def fields_main(out: Path, n_fields: int, workers: int, planners: list[str], limit_s: float) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    rows_path = out / "rows.jsonl"
+    done = set()
+    if rows_path.exists():
+        done = {(r["field"], r["planner"]) for r in map(json.loads, rows_path.read_text().splitlines())}
+    todo = [s for s in field_specs(n_fields) if any((s["field"], p) not in done for p in planners)]
+    print(f"{len(todo)} fields to run ({len(done)} runs done) with {workers} workers", flush=True)
+
+    def one(spec: dict) -> None:
+        rows = run_field(spec, out, planners, limit_s)
+        with open(rows_path, "a") as f:
+            for r in rows:
+                f.write(json.dumps({k: r.get(k, "") for k in ROW_COLUMNS}) + "\n")
+        for r in rows:
+            print(f"field {r['field']:2d} {r['network']:12s} {r['density']:10s} {r['planner']:7s} {r['status']:10s} "
+                  f"{r.get('end_reason', '')} reached={r.get('reached', '')} collision={r.get('collision', '')} "
+                  f"red={r.get('red_light_violations', '')} excess={r.get('speed_excess_max_mps', '')} "
+                  f"wall={r.get('wall_s', '')} {r.get('message', '')[:120]}", flush=True)
+
+    with ThreadPoolExecutor(max_workers=workers) as ex:
+        list(ex.map(one, todo))
+    report_main(out)
+
+
+def _fmt(v, nd=2) -> str:
+    return "" if v == "" or v is None else (f"{v:.{nd}f}" if isinstance(v, float) else str(v))
+
+
+def report_main(out: Path) -> str:
+    rows = [json.loads(ln) for ln in (out / "rows.jsonl").read_text().splitlines() if ln.strip()]
+    last: dict = {}
+    for r in rows:                              # a field run again replaces its row
+        last[(r["field"], r["planner"])] = r
+    rows = sorted(last.values(), key=lambda r: (r["field"], r["planner"]))
+    with open(out / "runs.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, ROW_COLUMNS)
+        w.writeheader()
+        w.writerows(rows)
+    groups = defaultdict(list)
+    for r in rows:
+        groups[(r["network"], r["planner"])].append(r)
+    lines = ["| network | planner | fields | generated | reached | success | contacts (exact) | SUMO collisions "
+             "| red-light violations | max speed excess [m/s] | timeouts / failed |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    tot = defaultdict(int)
+    for net in NETWORKS:
+        for p in PLANNERS:
+            rs = groups.get((net, p), [])
+            if not rs:
+                continue
+            ran = [r for r in rs if r["status"] == "ran"]
+            gen = [r for r in rs if not str(r["status"]).startswith("gen_")]
+            reached = sum(int(r.get("reached") or 0) for r in ran)
+            contacts = sum(int(r.get("collision") or 0) for r in ran)
+            sumo_c = sum(int(r.get("sumo_collisions") or 0) > 0 for r in ran)
+            red = sum(int(r.get("red_light_violations") or 0) for r in ran)
+            exc = max([float(r["speed_excess_max_mps"]) for r in ran if r.get("speed_excess_max_mps") != ""],
+                      default=float("nan"))
+            bad = sum(r["status"] in ("timeout", "failed", "refused") for r in rs)
+            lines.append(f"| {net} | {p} | {len(rs)} | {len(gen)} | {reached} | "
+                         f"{100.0 * reached / max(len(gen), 1):.0f} % | {contacts} | {sumo_c} | {red} | {exc:.2f} | "
+                         f"{bad} |")
+            for k, v in (("fields", len(rs)), ("gen", len(gen)), ("reached", reached), ("contacts", contacts),
+                         ("red", red)):
+                tot[(p, k)] += v
+    detail = ["", "| field | network | route | density | obstacles | road margin [m] | planner | end | "
+                  "contacts | red | excess [m/s] | min clearance [m] | path [m] | sim [s] | wall [s] |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        detail.append(f"| {r['field']} | {r['network']} | {r['from']} -> {r['to']} ({r.get('route_m', '')} m) | "
+                      f"{r['density']} | {r.get('obstacles', '')} | {_fmt(r.get('road_margin_m'))} | {r['planner']} | "
+                      f"{r.get('end_reason') or r['status']} | {r.get('collision', '')} | "
+                      f"{r.get('red_light_violations', '')} | {_fmt(r.get('speed_excess_max_mps'))} | "
+                      f"{_fmt(r.get('min_clearance_m'))} | {_fmt(r.get('path_length_m'), 1)} | "
+                      f"{_fmt(r.get('sim_time_s'), 1)} | {_fmt(r.get('wall_s'), 0)} |")
+    text = "\n".join(lines + detail) + "\n"
+    (out / "table.md").write_text(text)
+    print(text)
+    return text
+
+
+# ----------------------------------------------------------------------------- map of a 2 km route
+
+DRT = "tools/game/DRT/osm.net.xml"
+
+
+def drt_path() -> Path:
+    import sumo
+    return Path(os.path.dirname(sumo.__file__)) / DRT
+
+
+def long_route(net, length_m: float) -> list:
+    """A deterministic passenger route of about ``length_m`` on ``net``: from the edge nearest the
+    network's south-west quarter point, the shortest path to the edge whose route is nearest in length."""
+    import math
+    edges = sorted((e for e in net.getEdges(withInternal=False) if any(ln.allows("passenger") for ln in e.getLanes())
+                    and e.getLength() > 30), key=lambda e: e.getID())
+    (x0, y0), (x1, y1) = net.getBBoxXY()
+    ax, ay = x0 + 0.3 * (x1 - x0), y0 + 0.3 * (y1 - y0)
+    a = min(edges, key=lambda e: math.dist(e.getShape()[0], (ax, ay)))
+    best, best_err = None, math.inf
+    for b in edges[::7]:
+        bx, by = b.getShape()[0]
+        if abs(math.dist((ax, ay), (bx, by)) - 0.8 * length_m) > 0.25 * length_m:
+            continue
+        p, _ = net.getShortestPath(a, b, vClass="passenger")
+        if not p:
+            continue
+        err = abs(sum(e.getLength() for e in p) - length_m)
+        if err < best_err:
+            best, best_err = list(p), err
+    return best
+
+
+def map_child(length_m: float) -> dict:
+    """In this process: the map a run builds for a route of about ``length_m`` on the whole DRT network."""
+    import tracemalloc
+
+    import numpy as np
+
+    from sumo_acodwa.config import Config
+    from sumo_acodwa.geometry import ShapeSet
+    from sumo_acodwa.planning.controller import Controller
+    from sumo_acodwa.planning.lanes import lane_map
+    from sumo_acodwa.planning.world import EgoState, Snapshot
+    from sumo_acodwa.sim.scene import drivable_area, read_net
+
+    path = drt_path()
+    net = read_net(path)
+    route = long_route(net, length_m)
+    ids = [e.getID() for e in route]
+    cfg = Config()
+    start = route[0].getLanes()[0].getShape()[0]
+    goal = route[-1].getLanes()[0].getShape()[-1]
+    tracemalloc.start()
+    t0 = time.perf_counter()
+    area = drivable_area(str(path), net, route_edges=ids, margin_m=cfg.map.area_margin_m)
+    t_area = time.perf_counter() - t0
+    _, peak_area = tracemalloc.get_traced_memory()
+    box = area.bounds()
+    t0 = time.perf_counter()
+    lanes = lane_map(net, ids, (box[0] - 1.0, box[1] - 1.0, box[2] + 1.0, box[3] + 1.0))
+    t_lanes = time.perf_counter() - t0
+    ctrl = Controller(cfg, np.random.default_rng(0), box)
+    snap = Snapshot(0.0, EgoState(float(start[0]), float(start[1]), 0.0), ShapeSet.empty(), ShapeSet.empty(), area,
+                    (float(goal[0]), float(goal[1])), lanes=lanes)
+    ctrl._vehicle(snap)
+    t0 = time.perf_counter()
+    ctrl._build_map(snap)
+    t_grids = time.perf_counter() - t0
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    import resource
+    f, gr = ctrl.field, ctrl.grid
+    return {"route_m": round(sum(e.getLength() for e in route)), "edges": len(ids),
+            "box_m": f"{box[2] - box[0]:.0f} x {box[3] - box[1]:.0f}", "field_cells_M": round(f.spec.nx * f.spec.ny / 1e6, 1),
+            "route_grid_cells_M": round(gr.spec.nx * gr.spec.ny / 1e6, 2) if hasattr(gr, "spec") else "",
+            "area_s": round(t_area, 2), "lane_map_s": round(t_lanes, 2), "grids_s": round(t_grids, 2),
+            "total_s": round(t_area + t_lanes + t_grids, 2), "peak_area_MB": round(peak_area / 1e6),
+            "peak_MB": round(peak / 1e6), "maxrss_MB": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3)}
+
+
+def map_main(lengths: list[float]) -> None:
+    for L in lengths:
+        r = subprocess.run([sys.executable, str(Path(__file__).resolve()), "map-child", str(L)], capture_output=True,
+                           text=True, env=_env(), cwd=str(ROOT))
+        if r.returncode != 0:
+            print(f"{L:.0f} m: failed: {r.stderr.strip()[-400:]}")
+            continue
+        print(r.stdout.strip().splitlines()[-1], flush=True)
+
+
+# ----------------------------------------------------------------------------- the drivable area
+
+def area_main() -> None:
+    import xml.etree.ElementTree as ET
+
+    import numpy as np
+    sys.path.insert(0, str(ROOT / "tests"))
+    from test_real_networks import REAL, cfg_of, lanes_reference, passenger_lanes
+
+    from sumo_acodwa.drivable import DrivableArea, bbox_cells
+    from sumo_acodwa.planning.grid import GridSpec
+    from sumo_acodwa.scenario.files import read_scenario
+    from sumo_acodwa.sim.scene import drivable_area, read_net, route_corridor
+
+    def raster(area: DrivableArea, spec: GridSpec) -> np.ndarray:
+        return area.rasterise(spec.x0, spec.y0, spec.cell, spec.nx, spec.ny)
+
     for name in REAL:
         scn = read_scenario(cfg_of(name))
         net = read_net(scn.net)
@@ -78,6 +394,35 @@ def main() -> None:
               f"route {route_len:.0f} m: corridor(30 m) area build {t_corr:.2f} s, bounds {cb[2] - cb[0]:.0f} x "
               f"{cb[3] - cb[1]:.0f} m, cells in corridor {corr_cells / 1e6:.1f} M vs its bbox "
               f"{bbox_cells(corr_poly.bounds, CELL_M) / 1e6:.1f} M")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    f = sub.add_parser("fields")
+    f.add_argument("--out", required=True, type=Path)
+    f.add_argument("--fields", type=int, default=36)
+    f.add_argument("--workers", type=int, default=1)
+    f.add_argument("--planners", default=",".join(PLANNERS))
+    f.add_argument("--limit-s", type=float, default=900.0, help="wall-time limit of one process [s]")
+    r = sub.add_parser("report")
+    r.add_argument("--out", required=True, type=Path)
+    m = sub.add_parser("map")
+    m.add_argument("--lengths", default="500,1000,2000")
+    c = sub.add_parser("map-child")
+    c.add_argument("length", type=float)
+    sub.add_parser("area")
+    a = ap.parse_args()
+    if a.cmd == "fields":
+        fields_main(a.out, a.fields, a.workers, a.planners.split(","), a.limit_s)
+    elif a.cmd == "report":
+        report_main(a.out)
+    elif a.cmd == "map":
+        map_main([float(x) for x in a.lengths.split(",")])
+    elif a.cmd == "map-child":
+        print(json.dumps(map_child(a.length)))
+    else:
+        area_main()
 
 
 if __name__ == "__main__":

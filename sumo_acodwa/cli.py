@@ -143,8 +143,9 @@ def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentPa
     g.add_argument("--seed", type=int, required=True)
     g.add_argument("--out", required=True, help="directory to write the scenario into")
     g.add_argument("--allow-blocked", action="store_true", help="do not insist on a passage")
-    g.add_argument("--moving", type=float, default=0.0, help="moving traffic in veh/h per free lane (default 0; "
-                                                             "corridor only)")
+    g.add_argument("--moving", type=float, default=0.0, help="moving traffic: on the corridor veh/h per free "
+                                                             "lane; with --net veh/h on each background route "
+                                                             "(oncoming, crossing; default 0)")
     g.add_argument("--max-draws", type=int, default=200, metavar="N",
                    help="fields drawn before giving up on a comfortable one (default 200)")
 

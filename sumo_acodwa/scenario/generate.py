@@ -69,6 +69,10 @@ END_GAP_M = 0.5       # route fields: an obstacle keeps this from either end of 
 #: route fields: a placement must leave a gap this wide [m] on one side, within the road
 #: (the ego's width + 2 x COMFORTABLE_M + 0.2); the classifier is still the judge of the whole field
 SIDE_GAP_M = CAR_W + 2 * COMFORTABLE_M + 0.2
+#: route fields: margins [m] tried on the empty road, largest first; the last is the run's hard
+#: minimum (map.min_clearance_m). A field's obstacles must keep COMFORTABLE_M from the path, the road
+#: edge the first of these the empty road allows (docs/real-networks.md, "The passage guarantee")
+ROAD_MARGINS_M = (COMFORTABLE_M, 0.3, 0.2)
 OBSTACLE_MIN_GAP_M = 0.5   # minGap of the obstacle cars: SUMO inserts them bumper to bumper at 1 m
 
 
@@ -205,6 +209,63 @@ class RouteLayout:
     depart_pos: float                       # the ego's front bumper [m] on ego_lane
     slots: tuple[Slot, ...]
     area_m2: float                          # the field the density refers to
+
+
+#: background traffic of a route field: at most this many crossing routes, each at most this long [m]
+MAX_CROSSING_FLOWS = 2
+MAX_FLOW_LENGTH_M = 600.0
+
+
+def background_routes(net, route: list) -> list[list[str]]:
+    """Background traffic of a route field (``--moving``): routes that use none of the route's edges
+    (its lanes carry the obstacles): the oncoming carriageway (from the edge opposite the route's
+    last edge to the one opposite its first, when both exist), and up to MAX_CROSSING_FLOWS routes
+    through the route's junctions (signalised first), from an edge entering the junction to an edge
+    leaving it, neither on the route nor opposite one of its edges. Deterministic: edges in id order."""
+    on = {e.getID() for e in route}
+
+    def opposite(e):
+        cand = [o for o in e.getToNode().getOutgoing() if o.getToNode() == e.getFromNode() and _passenger_lanes(o)]
+        return min(cand, key=lambda o: o.getID()) if cand else None
+
+    def path(a, b):
+        p, _ = net.getShortestPath(a, b, vClass="passenger")
+        if not p or any(e.getID() in on for e in p) or sum(e.getLength() for e in p) > MAX_FLOW_LENGTH_M:
+            return None
+        return [e.getID() for e in p]
+
+    out: list[list[str]] = []
+    back = {o.getID() for e in route if (o := opposite(e)) is not None}
+    oa, ob = opposite(route[-1]), opposite(route[0])
+    if oa is not None and ob is not None and (p := path(oa, ob)):
+        out.append(p)
+    nodes = []
+    for e in route[:-1]:
+        n = e.getToNode()
+        if n not in nodes:
+            nodes.append(n)
+    nodes.sort(key=lambda n: 0 if n.getType().startswith("traffic_light") else 1)   # stable: route order within
+    crossing = 0
+    for n in nodes:
+        if crossing >= MAX_CROSSING_FLOWS:
+            break
+        ins = sorted((e for e in n.getIncoming() if e.getID() not in on and e.getID() not in back
+                      and e.getFunction() != "internal" and _passenger_lanes(e)), key=lambda e: e.getID())
+        outs = sorted((e for e in n.getOutgoing() if e.getID() not in on and e.getID() not in back
+                       and e.getFunction() != "internal" and _passenger_lanes(e)), key=lambda e: e.getID())
+        done = False
+        for a in ins:
+            for b in outs:
+                if b.getToNode() == a.getFromNode():
+                    continue          # a U-turn, not a crossing
+                if (p := path(a, b)) and p not in out:
+                    out.append(p)
+                    crossing += 1
+                    done = True
+                    break
+            if done:
+                break
+    return out
 
 
 def _slot(lane) -> Slot:
@@ -477,10 +538,11 @@ def generate_scenario(network: str, density: str | float, seed: int, out_dir: Pa
     if lay is None:
         if from_edge is None:
             from_edge, to_edge = ROUTES.get(net_name) or (_longest_edge(net, net_path),) * 2
-        if moving_vph > 0:
-            raise InputError("--moving: moving traffic is only available on the corridor's box field")
+        if moving_vph > 0 and net_name == "grid" and not net_is_file:
+            raise InputError("--moving: on the project's networks moving traffic is only available on the "
+                             "corridor's box field")
         return _generate_route(net, net_path, name, find_route(net, net_path, from_edge, str(to_edge)), per1000,
-                               density, seed, out, allow_blocked, max_draws)
+                               density, seed, out, allow_blocked, max_draws, moving_vph)
     return _generate_box(net, net_path, net_name, name, lay, per1000, density, seed, out, allow_blocked,
                          moving_vph, max_draws)
 
@@ -507,19 +569,42 @@ def _longest_edge(net, net_path: Path) -> str:
 
 
 def _classify(area, obs: list[Obstacle], start: tuple[float, float, float], goal: tuple[float, float],
-              cfg: Config) -> bool:
+              cfg: Config, plan_box: tuple[float, float, float, float] | None = None,
+              cache: dict | None = None, road_margin_m: float | None = None) -> bool:
     from sumo_acodwa.planning.passage import classify_passage
     start_pose = (start[0], start[1], math.radians(90.0 - start[2]))
     try:
         return classify_passage(
             area, _shapes(obs), start_pose, goal, CAR_L, CAR_W, cfg.vehicle, COMFORTABLE_M, COMFORTABLE_M,
             reverse=False, field_cell_m=cfg.map.field_cell_m, cfg=cfg.hybrid,
-            goal_tolerance_m=cfg.planner.goal_tolerance_m, area_margin_m=cfg.map.area_margin_m).kind == "comfortable"
+            goal_tolerance_m=cfg.planner.goal_tolerance_m, area_margin_m=cfg.map.area_margin_m,
+            plan_box=plan_box, field_cache=cache, road_margin_m=road_margin_m).kind == "comfortable"
     except RuntimeError as exc:
         # hybrid_astar's exact check found the path it returned under the margin: that path is not
         # comfortable, so the draw is not (counted as a failed draw; see the log)
         log.warning("classify_passage: %s; the draw counts as not comfortable", exc)
         return False
+
+
+def _road_margin(area, lay: "RouteLayout", cfg: Config, plan_box, cache: dict) -> float:
+    """The empty route's own margin from the road edge: the first of ROAD_MARGINS_M at which a
+    forward Hybrid A* path exists without obstacles; a NoPathError (exit 2) when not even the
+    last (the run's hard minimum ``map.min_clearance_m``) does."""
+    from sumo_acodwa.planning.passage import road_margin
+    s = lay.start
+    ps = road_margin(area, (s[0], s[1], math.radians(90.0 - s[2])), lay.goal, ROAD_MARGINS_M,
+                     length_m=CAR_L, width_m=CAR_W, veh=cfg.vehicle, reverse=False,
+                     field_cell_m=cfg.map.field_cell_m, cfg=cfg.hybrid, goal_tolerance_m=cfg.planner.goal_tolerance_m,
+                     area_margin_m=cfg.map.area_margin_m, plan_box=plan_box, field_cache=cache)
+    if ps.path is None:
+        raise NoPathError(lay.start[:2], lay.goal, f"the route {lay.edges[0]} -> {lay.edges[-1]} itself, without "
+                          f"obstacles, leaves the ego no path keeping {ROAD_MARGINS_M[-1]} m from the road edge "
+                          "without reversing (a U-turn or a corner too sharp); choose other edges")
+    if ps.margin_m < COMFORTABLE_M:
+        log.warning("the route %s -> %s keeps only %.2f m from the road edge even without obstacles: the field's "
+                    "obstacles must leave %.2f m from themselves and %.2f m from the road", lay.edges[0],
+                    lay.edges[-1], ps.margin_m, COMFORTABLE_M, ps.margin_m)
+    return ps.margin_m
 
 
 def _no_draw(start, goal, n: int, max_draws: int, seed: int) -> NoPathError:
@@ -556,21 +641,21 @@ def _generate_box(net, net_path: Path, net_name: str, name: str, lay: Layout, pe
 
 
 def _generate_route(net, net_path: Path, name: str, route: list, per1000: float, density, seed: int, out: Path,
-                    allow_blocked: bool, max_draws: int) -> Path:
+                    allow_blocked: bool, max_draws: int, moving_vph: float = 0.0) -> Path:
     from sumo_acodwa.sim.scene import drivable_area
     lay = route_layout(net, route)
     cfg = Config()
     area = drivable_area(str(net_path), net, route_edges=list(lay.edges), margin_m=cfg.map.area_margin_m)
     n = obstacle_count(per1000, lay.area_m2)
-    if not allow_blocked and not _classify(area, [], lay.start, lay.goal, cfg):
-        raise NoPathError(lay.start[:2], lay.goal, f"the route {lay.edges[0]} -> {lay.edges[-1]} itself, without "
-                          f"obstacles, leaves the ego no path keeping {COMFORTABLE_M} m without reversing; "
-                          "choose other edges")
+    box, cache = area.bounds(), {}     # the run plans on the corridor's bounds (sim/cosim.py)
+    road_m = COMFORTABLE_M
+    if not allow_blocked:
+        road_m = _road_margin(area, lay, cfg, box, cache)
     rng = np.random.default_rng(seed)
     obs: list[Obstacle] = []
     for attempt in range(max_draws):
         obs = _draw_route(rng, n, lay, area.geom)
-        if allow_blocked or _classify(area, obs, lay.start, lay.goal, cfg):
+        if allow_blocked or _classify(area, obs, lay.start, lay.goal, cfg, box, cache, road_m):
             break
     else:
         raise _no_draw(lay.start, lay.goal, n, max_draws, seed)
@@ -580,7 +665,11 @@ def _generate_route(net, net_path: Path, name: str, route: list, per1000: float,
     head = (f"{name}: generated by sumo_acodwa generate on {escape(net_path.name)}, route {escape(lay.edges[0])} -> "
             f"{escape(lay.edges[-1])} ({len(lay.edges)} edges, {lay.length_m:.0f} m), {len(obs)} obstacles "
             f"({per1000:g} per 1000 m2 of {lay.area_m2:.0f} m2 of route lanes) from the seed").replace("--", "- -")
-    (out / f"{name}.rou.xml").write_text(_route_routes_xml(obs, lay, head), encoding="utf-8")
+    flows = background_routes(net, route) if moving_vph > 0 else []
+    if moving_vph > 0 and not flows:
+        raise InputError(f"--moving: the route {lay.edges[0]} -> {lay.edges[-1]} has no oncoming lanes and no "
+                         "crossing roads for background traffic")
+    (out / f"{name}.rou.xml").write_text(_route_routes_xml(obs, lay, head, flows, moving_vph), encoding="utf-8")
     (out / f"{name}.add.xml").write_text(_route_additional_xml(obs, head), encoding="utf-8")
     cfg_path = out / f"{name}.sumocfg"
     cfg_path.write_text(_cfg_xml(name, net_file), encoding="utf-8")
@@ -705,7 +794,8 @@ def _additional_xml(net, obs: list[Obstacle], name: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _route_routes_xml(obs: list[Obstacle], lay: RouteLayout, head: str) -> str:
+def _route_routes_xml(obs: list[Obstacle], lay: RouteLayout, head: str, flows: list[list[str]] | None = None,
+                      moving_vph: float = 0.0) -> str:
     ego = lay.ego_lane
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', f"<!-- {head} -->", "<routes>",
              '    <vType id="ego_type" length="4.5" width="1.8" maxSpeed="13.89" accel="2.5" decel="4.5" '
@@ -733,6 +823,12 @@ def _route_routes_xml(obs: list[Obstacle], lay: RouteLayout, head: str) -> str:
             stop = f'<stop parkingArea="pa_{vid}" duration="100000"/>'
         lines.append(f'    <vehicle id="{vid}" type="obstacle_car" route="r_{escape(edge)}" depart="0.00" '
                      f'departLane="{idx}" departPos="{o.end:.2f}" departSpeed="0.00">\n        {stop}\n    </vehicle>')
+    if flows:
+        lines.append('    <vType id="traffic_car" length="4.5" width="1.8" vClass="passenger" color="200,200,200"/>')
+    for i, edges in enumerate(flows or [], 1):
+        lines.append(f'    <flow id="traffic_{i}" type="traffic_car" begin="0" end="300" vehsPerHour="{moving_vph:.1f}" '
+                     f'departLane="best" departSpeed="max">\n        <route edges="{escape(" ".join(edges))}"/>\n'
+                     '    </flow>')
     lines.append("</routes>")
     return "\n".join(lines) + "\n"
 
