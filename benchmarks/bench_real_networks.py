@@ -98,7 +98,7 @@ def generate_field(spec: dict, d: Path, limit_s: float) -> dict:
     """``generate --net`` in its own process; the scenario's .sumocfg, its obstacles and road margin."""
     t0 = time.perf_counter()
     cmd = [sys.executable, "-m", "sumo_acodwa", "generate", "--net", str(NETWORKS[spec["network"]]),
-           "--from", spec["from"], "--to", spec["to"], "--density", spec["density"], "--seed", str(spec["seed"]),
+           f"--from={spec['from']}", f"--to={spec['to']}", "--density", spec["density"], "--seed", str(spec["seed"]),
            "--moving", f"{MOVING_VPH:g}", "--max-draws", "60", "--out", str(d / "scenario")]
     try:
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=limit_s, env=_env(), cwd=str(ROOT))
@@ -283,9 +283,8 @@ def map_child(length_m: float) -> dict:
     from sumo_acodwa.config import Config
     from sumo_acodwa.geometry import ShapeSet
     from sumo_acodwa.planning.controller import Controller
-    from sumo_acodwa.planning.lanes import lane_map
     from sumo_acodwa.planning.world import EgoState, Snapshot
-    from sumo_acodwa.sim.scene import drivable_area, read_net
+    from sumo_acodwa.sim.scene import drivable_area, lane_map, read_net
 
     path = drt_path()
     net = read_net(path)

@@ -193,3 +193,71 @@ def test_route_without_room_is_refused():
     net = g._read(p)
     with pytest.raises(InputError, match="too short|a field needs more than"):
         g.route_layout(net, g.find_route(net, p, "28639688#3", "28639688#3"))
+
+
+BERLIN = ROOT / "networks" / "real_berlin" / "berlin.net.xml.gz"   # cut of the wheel's tools/game/DRT
+BER_FROM, BER_TO = "143308546#9", "-71028777#2"    # 206 m, a signalised junction, a corner the road keeps 0.3 m at
+
+
+def test_obstacles_are_judged_against_the_empty_roads_own_margin():
+    """The corner of this Berlin route leaves the empty road 0.30 m, not 0.40 m: a field is accepted
+    when its obstacles keep 0.40 m from the path and the road edge 0.30 m, as the empty road does."""
+    from sumo_acodwa.config import Config
+    from sumo_acodwa.planning.hybrid_astar import path_clearance
+    from sumo_acodwa.planning.passage import passage_field, road_margin
+    from sumo_acodwa.sim.scene import drivable_area
+    net = g._read(BERLIN)
+    lay = g.route_layout(net, g.find_route(net, BERLIN, BER_FROM, BER_TO))
+    cfg = Config()
+    area = drivable_area(str(BERLIN), net, route_edges=list(lay.edges), margin_m=cfg.map.area_margin_m)
+    box, cache = area.bounds(), {}
+    start = (lay.start[0], lay.start[1], math.radians(90.0 - lay.start[2]))
+    kw = dict(length_m=L, width_m=W, veh=cfg.vehicle, reverse=False, cfg=cfg.hybrid,
+              goal_tolerance_m=cfg.planner.goal_tolerance_m, plan_box=box, field_cache=cache)
+    road = road_margin(area, start, lay.goal, g.ROAD_MARGINS_M, **kw)
+    assert road.margin_m == 0.3 and road.kind == "tight"          # 0.4 m was tried and failed
+    assert "0.40 m: hybrid A* (search space exhausted" in road.detail
+    assert 0.3 - 0.005 <= road.path.min_clearance_m < 0.4
+    obs = g._draw_route(np.random.default_rng(2), g.obstacle_count(g.DENSITIES["dense"], lay.area_m2), lay,
+                        area.geom)
+    static = g._shapes(obs)
+    assert static.n == 4
+    ps = classify_passage(area, static, start, lay.goal, comfortable_m=0.4, minimum_m=0.4,
+                          road_margin_m=road.margin_m, **kw)
+    assert ps.kind == "comfortable"
+    to_obstacles = static.rect_distance(ps.path.poses, L, W).min()
+    empty = passage_field(area, g._shapes([]), start[:2], lay.goal, cfg.map.field_cell_m, cap_m=3.0, plan_box=box)
+    to_road = path_clearance(empty, ps.path.poses, L, W, None).min()
+    assert to_obstacles >= 0.4 - 0.005                              # exact geometry
+    assert 0.3 - 0.005 <= to_road < 0.4                             # the corner: as narrow as the road, no narrower
+
+
+def test_relieve_road_moves_the_edge_on_the_road_only():
+    from sumo_acodwa.geometry import DrivableArea, Disc, ShapeSet
+    from sumo_acodwa.planning.grid import ClearanceField
+    from sumo_acodwa.planning.passage import relieve_road
+    area = DrivableArea.box(0.0, 0.0, 20.0, 6.0)
+    f = ClearanceField.build(area, ShapeSet.from_shapes([Disc(10.0, 3.0, 0.5)]), 0.1, 3.0, (-2.0, -2.0, 22.0, 8.0))
+    r = relieve_road(f, 0.25)
+    on = f.edge > 0
+    assert on.sum() > 10000 and (~on).sum() > 1000
+    assert np.allclose(r.edge[on], np.minimum(f.edge[on] + 0.25, 3.0)) and (r.edge[~on] == 0).all()
+    assert (r.obstacle == f.obstacle).all() and np.allclose(r.dist, np.minimum(r.obstacle, r.edge))
+    assert relieve_road(f, 0.0) is f
+    with pytest.raises(InputError):
+        relieve_road(f, -0.1)
+
+
+def test_background_routes_keep_off_the_route_lanes():
+    net = g._read(INGOLSTADT)
+    route = g.find_route(net, INGOLSTADT, "737320747#4", "24890429#2")
+    flows = g.background_routes(net, route)
+    on = {e.getID() for e in route}
+    nodes = {e.getToNode().getID() for e in route[:-1]}
+    assert flows == g.background_routes(net, route) and 1 <= len(flows) <= 1 + g.MAX_CROSSING_FLOWS
+    for edges in flows:
+        assert not on & set(edges)                                  # the obstacles' lanes stay free of traffic
+        es = [net.getEdge(e) for e in edges]
+        assert all(b in a.getOutgoing() for a, b in zip(es, es[1:]))   # a connected route SUMO can drive
+        assert sum(e.getLength() for e in es) <= g.MAX_FLOW_LENGTH_M
+    assert any(net.getEdge(e).getToNode().getID() in nodes for edges in flows for e in edges[:-1])

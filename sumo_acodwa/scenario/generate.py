@@ -31,8 +31,15 @@ Unless ``allow_blocked``, the field is redrawn until
 :func:`~sumo_acodwa.planning.passage.classify_passage` finds it "comfortable": a
 kinematic Hybrid A* path of the 4.5 x 1.8 m ego (turning radius 4.94 m, no
 reversing) from the start pose that keeps 0.4 m on every side, on the drivable area
-the run itself plans on (for a route field the route's corridor,
-:func:`~sumo_acodwa.sim.scene.drivable_area` with ``route_edges``). The ego departs
+and the planning box the run itself plans on (for a route field the route's corridor,
+:func:`~sumo_acodwa.sim.scene.drivable_area` with ``route_edges``, and its bounds).
+A route field is judged against the empty road: its obstacles must keep 0.4 m from
+the path, the road edge the margin the empty road itself allows (the first of
+:data:`ROAD_MARGINS_M` 0.4, 0.3, 0.2 m at which the route without obstacles has a path;
+a route that has none even at 0.2 m, the run's hard minimum, is refused). With
+``moving_vph`` a route field gets background flows (:func:`background_routes`: the
+oncoming carriageway and roads crossing the route's junctions, never the route's own
+lanes, which carry the obstacles), ``moving_vph`` vehicles per hour each. The ego departs
 where its ``start`` param puts it (departPos = the front bumper's lane position,
 departPosLat = the start's offset from the lane centre), so SUMO's first step
 and the co-simulation's placement agree. The same arguments give byte-identical
