@@ -545,9 +545,6 @@ def generate_scenario(network: str, density: str | float, seed: int, out_dir: Pa
     if lay is None:
         if from_edge is None:
             from_edge, to_edge = ROUTES.get(net_name) or (_longest_edge(net, net_path),) * 2
-        if moving_vph > 0 and net_name == "grid" and not net_is_file:
-            raise InputError("--moving: on the project's networks moving traffic is only available on the "
-                             "corridor's box field")
         return _generate_route(net, net_path, name, find_route(net, net_path, from_edge, str(to_edge)), per1000,
                                density, seed, out, allow_blocked, max_draws, moving_vph)
     return _generate_box(net, net_path, net_name, name, lay, per1000, density, seed, out, allow_blocked,
