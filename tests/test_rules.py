@@ -163,6 +163,30 @@ def test_red_and_yellow_stop_lines():
         c.close()
 
 
+def test_yellow_is_decided_once_and_a_held_signal_caps_the_approach():
+    """A car held at yellow keeps stopping while it can stop at all (field 8 of the real-network
+    benchmark drove on towards a yellow line, past the comfortable 3 m/s^2, then went and crossed at red)."""
+    c, net = _start("tls", ["W2C", "C2E"])
+    try:
+        rules = Rules(c, net, "ego", ["W2C", "C2E"], FAST)
+        c.trafficlight.setRedYellowGreenState("C", "y" * 16)
+        out = rules.update(0.0, -40.0, -5.25, 0.0, 10.0)            # 1.7 m/s^2 to the line: stop
+        d_line = W2C_STOP_X_M - (-40.0 + EGO_HALF_LENGTH_M) - 0.5
+        assert out.holds == ("yellow:C",)
+        assert out.speed_limit_mps == pytest.approx(math.sqrt(2 * 3.0 * d_line), abs=1e-6)
+        # 10 m/s, 11.25 m to the line: 4.4 m/s^2 -- more than the comfortable 3, within the car's 4.5
+        out = rules.update(0.1, -25.0, -5.25, 0.0, 10.0)
+        assert out.holds == ("yellow:C",) and out.speed_limit_mps < 10.0
+        c.trafficlight.setRedYellowGreenState("C", "r" * 16)
+        assert rules.update(0.2, -24.0, -5.25, 0.0, 8.0).holds == ("red:C",)
+        # a car that meets the yellow that close without having stopped for it goes
+        fresh = Rules(c, net, "ego", ["W2C", "C2E"], FAST)
+        c.trafficlight.setRedYellowGreenState("C", "y" * 16)
+        assert fresh.update(0.0, -25.0, -5.25, 0.0, 10.0).holds == ()
+    finally:
+        c.close()
+
+
 def test_speed_cap_ahead_of_the_slower_street_and_off_lane_mapping():
     c, net = _start("speed", ["fast", "slow"])
     try:

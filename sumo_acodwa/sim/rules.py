@@ -13,10 +13,12 @@ Each :meth:`Rules.update` gives a :class:`RuleOutput`:
 
 - ``speed_limit_mps``: the limit of the lane the ego is on, lowered ahead of every slower route
   segment to ``sqrt(v_next^2 + 2 a d)`` (``rules.limit_decel_mps2``), so the ego is at the lower
-  limit when its front enters the slower lane;
+  limit when its front enters the slower lane, and before a stop line held at red or yellow to
+  ``sqrt(2 a d)`` (``rules.yellow_decel_mps2``), so the ego does not speed up towards it;
 - ``virtual``: stop lines -- thin standing rectangles across the road at the end of the incoming
   lanes, ``rules.stop_line_offset_m`` before the real line -- at red, at yellow when the ego can
-  still stop braking at most ``rules.yellow_decel_mps2``, and before a junction where a vehicle
+  still stop braking at most ``rules.yellow_decel_mps2`` (decided once: a car already stopping
+  for the light keeps stopping while it can stop at all), and before a junction where a vehicle
   with right of way (SUMO's ``lane.getFoes``) is predicted, along its own lanes at its current
   speed, to be in the conflict area while the ego would be (with ``rules.yield_gap_s`` either side;
   a standing foe only while it stands in the area itself);
@@ -121,6 +123,7 @@ class _Junction:
     stop_dir: np.ndarray
     foes: list[_FoePath] | None = None
     committed: bool = False       # went at yellow: no stop line until the next green
+    stopping: bool = False        # held at red or yellow: stays held at yellow unless it cannot stop at all
     prev_d_m: float = math.inf
 
 
@@ -357,6 +360,9 @@ class Rules:
             if reason and d_stop > 0.0:
                 holds.append(reason)
                 lines.append(self._stop_line(jn, reason))
+                if reason.startswith(("red:", "yellow:")):   # approach a held signal braking gently
+                    d_line = max(d_stop - self.rc.stop_line_offset_m, 0.0)
+                    cap = min(cap, math.sqrt(2.0 * self.rc.yellow_decel_mps2 * d_line))
         self.red_crossings += crossed
         if not self.rc.enabled:
             return RuleOutput(math.inf, ShapeSet.empty(), lane.getID() if lane else "", lane_limit, crossed, ())
@@ -427,13 +433,19 @@ class Rules:
         x = self._tls_letter(jn, from_lane, "decide") if jn.tls else ""
         if x:
             if x in "Gg" or x in "Oo":
-                jn.committed = False
+                jn.committed = jn.stopping = False
             if x in RED and not jn.committed:
+                jn.stopping = True
                 return f"red:{jn.node}"
             if x in YELLOW and not jn.committed:
-                if d > 0 and v * v / (2.0 * d) <= self.rc.yellow_decel_mps2:
+                # stop or go is decided once: a car already stopping for this light keeps stopping
+                # while it can stop at all (the vehicle's full deceleration), so it does not drive
+                # on towards the line until a comfortable stop is out of reach and then go at red
+                limit = self.cfg.vehicle.decel_mps2 if jn.stopping else self.rc.yellow_decel_mps2
+                if d > 0 and v * v / (2.0 * d) <= limit:
+                    jn.stopping = True
                     return f"yellow:{jn.node}"
-                jn.committed = True   # too close to stop comfortably: go
+                jn.committed = True   # too close to stop: go
                 return ""
             if x in "GO" or jn.committed:
                 return ""
