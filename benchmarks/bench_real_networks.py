@@ -159,13 +159,16 @@ def run_field(spec: dict, root: Path, planners: list[str], limit_s: float) -> li
     return rows
 
 
-def fields_main(out: Path, n_fields: int, workers: int, planners: list[str], limit_s: float) -> None:
+def fields_main(out: Path, n_fields: int, workers: int, planners: list[str], limit_s: float,
+                only: list[int] | None = None) -> None:
     out.mkdir(parents=True, exist_ok=True)
     rows_path = out / "rows.jsonl"
     done = set()
     if rows_path.exists():
         done = {(r["field"], r["planner"]) for r in map(json.loads, rows_path.read_text().splitlines())}
     todo = [s for s in field_specs(n_fields) if any((s["field"], p) not in done for p in planners)]
+    if only:                                   # run these again (after a fix); the report keeps the last row
+        todo = [s for s in field_specs(max(only) + 1) if s["field"] in only]
     print(f"{len(todo)} fields to run ({len(done)} runs done) with {workers} workers", flush=True)
 
     def one(spec: dict) -> None:
@@ -404,6 +407,7 @@ def main() -> None:
     f.add_argument("--workers", type=int, default=1)
     f.add_argument("--planners", default=",".join(PLANNERS))
     f.add_argument("--limit-s", type=float, default=900.0, help="wall-time limit of one process [s]")
+    f.add_argument("--only", help="fields K,K,... to run again (after a fix)")
     r = sub.add_parser("report")
     r.add_argument("--out", required=True, type=Path)
     m = sub.add_parser("map")
@@ -413,7 +417,8 @@ def main() -> None:
     sub.add_parser("area")
     a = ap.parse_args()
     if a.cmd == "fields":
-        fields_main(a.out, a.fields, a.workers, a.planners.split(","), a.limit_s)
+        fields_main(a.out, a.fields, a.workers, a.planners.split(","), a.limit_s,
+                    [int(k) for k in a.only.split(",")] if a.only else None)
     elif a.cmd == "report":
         report_main(a.out)
     elif a.cmd == "map":
