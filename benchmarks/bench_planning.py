@@ -1,7 +1,9 @@
 """Planning-core speed, measured side by side in one run (run by hand, not in CI).
 
 1. The controller step (DWA over the whole window + ACO weight adaptation) at 10,
-   100 and 1000 obstacles, against a plain per-trajectory Python loop over the
+   100 and 1000 obstacles, beside the baseline's when ``--baseline`` names a checkout of the
+   old code (each in fresh processes, alternating ``--rounds`` times; issue 14 item 3's targets
+   printed with them), and against a plain per-trajectory Python loop over the
    same candidates the way PythonRobotics' dynamic_window_approach.py evaluates
    them (integrate each trajectory step by step, then numpy over the obstacles
    for that trajectory).
@@ -11,10 +13,19 @@
    in fresh processes, one after the other), and the numba kernels' first-call time.
 3. The graded costmap on corridor_dense, and the cost of a replan from the middle of its
    route (cold, and warm-started from the first colony's pheromone).
+4. Replans in the closed loop (kinematic, no SUMO), this code beside the baseline: on
+   corridor_dense a 2 m box appears on the route 40 m from its start at 2 s (a route-blocked
+   replan: ACO + Hybrid A*), and a car parked 0.3 m nose to a wall (a recovery replan from the
+   pose with reverse). Per step: the compute time of every control step, of the steps that
+   replanned (the baseline plans inside them; this code asks a worker thread in one step and
+   takes its route ``planner.replan_latency_steps`` later), the time the taking step waited for
+   the worker, and the worker's own time. ``--paced`` runs the loop in real time (0.1 s per
+   step, as a car would): the worker then has its latency's worth of time and nothing waits.
 
-    git worktree add /tmp/base cbf619d
+    git worktree add /tmp/base ffd62c1      (or: git archive ffd62c1 | tar -x -C /tmp/base)
     python benchmarks/bench_planning.py [--repeat 20] [--seeds 20] [--baseline /tmp/base]
-                                        [--baseline-json base.json] [--only routes]
+                                        [--baseline-json base.json] [--only controller|routes|costmap|replan]
+                                        [--rounds 2] [--no-loop] [--paced]
 """
 
 from __future__ import annotations
@@ -104,40 +115,89 @@ def python_loop_step(ev: dwa.Evaluation, snap: Snapshot, obstacles: np.ndarray, 
     return best
 
 
-def bench_controller(repeat: int) -> None:
+def controller_worker(repeat: int) -> dict:
+    """Controller.step with the code on sys.path, at 10, 100 and 1000 obstacles: the median wall and
+    process CPU time of ``repeat`` steps on a prepared map (the machine is shared: CPU time is the
+    steadier figure), with the window's size."""
     cfg = Config().with_overrides({"planner.global_planner": "astar"})
-    print("1. controller step (DWA + weight adaptation) against a per-trajectory Python loop")
-    print("   (vectorised: the whole Controller.step on a prepared map; loop: PythonRobotics-style evaluation of the")
-    print("    same (v, w) candidates, 31 integration steps of 0.1 s each, obstacles as points)")
-    print(f"   {'obstacles':>9s} {'candidates':>10s} {'samples':>7s} {'vectorised ms':>13s} {'loop ms':>9s} {'speed-up':>8s}")
-    base = None
-    rows = []
+    out = {}
     for n in (10, 100, 1000):
         area, static = field(n)
         snap = snapshot(area, static)
         ctrl = Controller(cfg, np.random.default_rng(0))
         ctrl.prepare(snap)
         ctrl.step(snap)
-        t_vec = []
+        wall, cpu = [], []
         for _ in range(repeat):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             ctrl.step(snap)
-            t_vec.append(time.perf_counter() - t0)
-        # the same candidates and sample times as the controller's own evaluation
-        fp_ev = dwa.evaluate(100.0, 100.0, 0.0, 6.0, 0.0, 4.5, 1.8, ctrl.field, ShapeSet.empty(), np.zeros((0, 3)),
-                             (120.0, 100.0), 0.1, ctrl._veh, cfg.dwa, 1.0, 3.0)
-        obst = np.column_stack([static.centre, static.radius])
-        t_loop = []
-        for _ in range(max(2, repeat // 10)):
-            t0 = time.perf_counter()
-            python_loop_step(fp_ev, snap, obst)
-            t_loop.append(time.perf_counter() - t0)
-        mv, ml = statistics.median(t_vec) * 1e3, statistics.median(t_loop) * 1e3
-        base = base or mv
-        rows.append((n, mv, ml))
-        print(f"   {n:9d} {len(fp_ev.v):10d} {len(fp_ev.t):7d} {mv:13.2f} {ml:9.1f} {ml / mv:7.1f}x")
-    print(f"   growth of the vectorised step from 10 to 1000 obstacles: {rows[-1][1] / rows[0][1]:.2f}x"
-          f" (target <= 2x); speed-up at 100 obstacles {rows[1][2] / rows[1][1]:.0f}x (target >= 50x)")
+            wall.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
+        ev = ctrl.last_evaluation[0]
+        out[str(n)] = {"wall_ms": statistics.median(wall) * 1e3, "cpu_ms": statistics.median(cpu) * 1e3,
+                       "candidates": len(ev.v), "samples": len(ev.t)}
+    return out
+
+
+def run_controller_worker(pythonpath: Path, repeat: int) -> dict:
+    """controller_worker in a fresh process with ``pythonpath`` first on its path."""
+    env = dict(os.environ, PYTHONPATH=str(pythonpath))
+    with tempfile.TemporaryDirectory() as tmp:
+        res = Path(tmp) / "out.json"
+        subprocess.run([sys.executable, __file__, "--controller-worker", str(res), "--repeat", str(repeat)], env=env,
+                       check=True)
+        return json.loads(res.read_text())
+
+
+def bench_controller(repeat: int, baseline: Path | None = None, rounds: int = 1, loop: bool = True) -> None:
+    print("1. controller step (DWA + weight adaptation), this code beside the baseline, and against a per-trajectory")
+    print("   Python loop (vectorised: the whole Controller.step on a prepared map, each code in a fresh process,")
+    print("   alternating, best median of the rounds; loop: PythonRobotics-style evaluation of the same (v, w)")
+    print("   candidates, 31 integration steps of 0.1 s each, obstacles as points)")
+    here = Path(__file__).resolve().parent.parent
+    runs, base_runs = [], []
+    for _ in range(rounds):
+        runs.append(run_controller_worker(here, repeat))
+        if baseline is not None:
+            base_runs.append(run_controller_worker(baseline, repeat))
+
+    def best(rs: list[dict]) -> dict | None:
+        if not rs:
+            return None
+        return {n: {k: min(r[n][k] for r in rs) if k.endswith("_ms") else rs[0][n][k] for k in rs[0][n]}
+                for n in rs[0]}
+    new, base = best(runs), best(base_runs)
+    print(f"   {'obstacles':>9s} {'candidates':>10s} {'samples':>7s} {'wall ms':>8s} {'cpu ms':>7s} {'base wall':>9s} "
+          f"{'base cpu':>8s} {'speed-up wall/cpu':>17s} {'loop ms':>9s} {'vs loop':>7s}")
+    for n in ("10", "100", "1000"):
+        r = new[n]
+        b = base[n] if base else None
+        t_loop = math.nan
+        if loop:
+            area, static = field(int(n))
+            snap = snapshot(area, static)
+            ctrl = Controller(Config().with_overrides({"planner.global_planner": "astar"}), np.random.default_rng(0))
+            ctrl.prepare(snap)
+            # the same candidates and sample times as the controller's own evaluation
+            ev = dwa.evaluate(100.0, 100.0, 0.0, 6.0, 0.0, 4.5, 1.8, ctrl.field, ShapeSet.empty(), np.zeros((0, 3)),
+                              (120.0, 100.0), 0.1, ctrl._veh, ctrl.cfg.dwa, 1.0, 3.0)
+            obst = np.column_stack([static.centre, static.radius])
+            ts = []
+            for _ in range(max(2, repeat // 10)):
+                t0 = time.perf_counter()
+                python_loop_step(ev, snap, obst)
+                ts.append(time.perf_counter() - t0)
+            t_loop = statistics.median(ts) * 1e3
+        bw = f"{b['wall_ms']:9.2f} {b['cpu_ms']:8.2f} {b['wall_ms'] / r['wall_ms']:8.1f}x/{b['cpu_ms'] / r['cpu_ms']:.1f}x" \
+            if b else f"{'':9s} {'':8s} {'':17s}"
+        print(f"   {n:>9s} {r['candidates']:10d} {r['samples']:7d} {r['wall_ms']:8.2f} {r['cpu_ms']:7.2f} {bw:>36s} "
+              f"{t_loop:9.1f} {t_loop / r['wall_ms']:6.0f}x")
+    g_new = new["1000"]["cpu_ms"] / new["10"]["cpu_ms"]
+    print(f"   item 3 target: mean <= 3 ms at 900 candidates and 100 obstacles: this code {new['100']['wall_ms']:.2f} ms wall, "
+          f"{new['100']['cpu_ms']:.2f} ms CPU" + (f"; baseline {base['100']['wall_ms']:.2f} ms wall, {base['100']['cpu_ms']:.2f} "
+                                                   f"ms CPU (the issue measured 5.5 ms)" if base else ""))
+    print(f"   item 3 target: growth from 10 to 1000 obstacles <= 1.5x (CPU time): this code {g_new:.2f}x"
+          + (f", baseline {base['1000']['cpu_ms'] / base['10']['cpu_ms']:.2f}x (the issue measured 1.37x)" if base else ""))
 
 
 def grids(n: int):
@@ -281,7 +341,7 @@ def _med(xs):
 
 
 def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | None, baseline_json: Path | None) -> None:
-    print(f"2. ACO (Table 2: K=100, M=80, alpha=2, beta=7, rho=0.2, Q=100) against A* on the same grids")
+    print("2. ACO (Table 2: K=100, M=80, alpha=2, beta=7, rho=0.2, Q=100) against A* on the same grids")
     print(f"   ({seeds} colony seeds on corridor_dense, {grid_seeds} on each of eight 60x60 grids; medians)")
     here = Path(__file__).resolve().parent.parent
     corridor_snapshot(snapshot)   # SUMO once, before any timing
@@ -383,6 +443,120 @@ def bench_costmap_and_replan(snapshot: Path) -> None:
               f"({r.length_cells / L:.4f}x A*), best at {r.best_iteration}")
 
 
+# -- 4. replans in the closed loop: one worker process per checkout ---------------------------
+
+
+def _box_on(route, s_m: float):
+    """A 2 m x 2 m box on the route at arc length ``s_m``."""
+    x, y = route.point_at(s_m)
+    x2, y2 = route.point_at(s_m + 1.0)
+    return Rect(x, y, math.atan2(y2 - y, x2 - x), 2.0, 2.0, id="new_box")
+
+
+def closed_loop(ctrl, snap, steps: int, paced: bool, event=None) -> list[dict]:
+    """Drive ``ctrl`` kinematically from ``snap`` (poses as commanded); ``event(k, snap)`` may
+    return a changed snapshot before step k. One record per step: compute ms, replanned, waits."""
+    from dataclasses import replace
+    out = []
+    rp = getattr(ctrl, "replanner", None)
+    for k in range(steps):
+        if event is not None:
+            snap = event(k, snap) or snap
+        busy = rp is not None and rp.busy
+        t0, c0 = time.perf_counter(), time.thread_time()
+        cmd = ctrl.step(snap)
+        dt_s = time.perf_counter() - t0
+        rec = {"ms": 1e3 * dt_s, "cpu_ms": 1e3 * (time.thread_time() - c0), "replanned": bool(cmd.trace.replanned),
+               "recovery": cmd.trace.extra.get("recovery")}
+        if rp is not None:
+            took = rec["replanned"] or (busy and not rp.busy)
+            rec["asked"] = (not busy and rp.busy) or (rec["replanned"] and rp.latency_steps <= 0)
+            rec["wait_ms"] = 1e3 * rp.last_wait_s if took else 0.0
+            rec["job_ms"] = 1e3 * rp.last_job_s if took else 0.0
+            rec["job_cpu_ms"] = 1e3 * getattr(rp, "last_job_cpu_s", math.nan) if took else 0.0
+        out.append(rec)
+        e = snap.ego
+        acc = (cmd.v - e.v) / snap.dt
+        snap = replace(snap, time_s=snap.time_s + snap.dt,
+                       ego=replace(e, x=cmd.x, y=cmd.y, yaw=cmd.yaw, v=cmd.v, w=cmd.w, accel=acc))
+        if math.hypot(snap.goal[0] - cmd.x, snap.goal[1] - cmd.y) <= ctrl.cfg.planner.goal_tolerance_m:
+            break
+        if paced:
+            time.sleep(max(0.0, snap.dt - (time.perf_counter() - t0)))
+    if rp is not None:
+        rp.close()
+    return out
+
+
+def replan_worker(snapshot: Path, paced: bool) -> dict:
+    """The two replan cases with the code on sys.path."""
+    from dataclasses import replace
+    cfg = Config()
+    snap = corridor_snapshot(snapshot)
+    ctrl = Controller(cfg, np.random.default_rng(7))
+    ctrl.prepare(snap)
+    route0 = ctrl.route
+
+    def add_box(k, s):
+        if k == 20:
+            box = ShapeSet.from_shapes([_box_on(route0, 40.0)])
+            return replace(s, static=s.static.concat(box), static_version=s.static_version + 1)
+        return None
+    blocked = closed_loop(ctrl, snap, 160, paced, add_box)
+    area = DrivableArea.box(0.0, -6.0, 45.0, 6.0)
+    wall = ShapeSet.from_shapes([Rect(34.0 + 2.25 + 0.3 + 0.5, 0.0, 0.0, 1.0, 12.0, id="wall")])
+    snap2 = Snapshot(0.0, EgoState(34.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.5, 1.8), wall, ShapeSet.empty(), area,
+                     (8.0, 0.0), 0.1)
+    ctrl2 = Controller(cfg, np.random.default_rng(0))
+    ctrl2.prepare(snap2)
+    nose = closed_loop(ctrl2, snap2, 260, paced)
+    return {"blocked": blocked, "nose": nose}
+
+
+def run_replan_worker(pythonpath: Path, snapshot: Path, paced: bool) -> dict:
+    env = dict(os.environ, PYTHONPATH=str(pythonpath))
+    with tempfile.TemporaryDirectory() as tmp:
+        res = Path(tmp) / "out.json"
+        subprocess.run([sys.executable, __file__, "--replan-worker", str(res), "--snapshot", str(snapshot)]
+                       + (["--paced"] if paced else []), env=env, check=True)
+        return json.loads(res.read_text())
+
+
+def bench_replan(snapshot: Path, baseline: Path | None, paced: bool) -> None:
+    print(f"4. replans in the closed loop (kinematic; {'paced to 0.1 s per step' if paced else 'as fast as it runs'})")
+    here = Path(__file__).resolve().parent.parent
+    corridor_snapshot(snapshot)
+    runs = {"this code": run_replan_worker(here, snapshot, paced)}
+    if baseline is not None:
+        runs["baseline"] = run_replan_worker(baseline, snapshot, paced)
+
+    def pct(xs, q):
+        return float(np.percentile(xs, q)) if len(xs) else math.nan
+    print("   wall time of each control step; in brackets the control thread's CPU time (steadier on a shared"
+          " machine)")
+    print(f"   {'case / code':24s} {'steps':>5s} {'p50 ms':>12s} {'p99 ms':>12s} {'max ms':>14s} | replan steps: "
+          f"{'n':>2s} {'p50 ms':>13s} {'max ms':>14s} {'waited ms':>9s} {'worker ms (CPU)':>16s}")
+    for case in ("blocked", "nose"):
+        for who, res in runs.items():
+            recs = res[case]
+            ms = [r["ms"] for r in recs]
+            cpu = [r.get("cpu_ms", math.nan) for r in recs]
+            # the steps a replan costs: the baseline's planning steps; here the asking and the taking steps
+            sel = [r for r in recs if r["replanned"] or r.get("asked")]
+            rs, rc = [r["ms"] for r in sel], [r.get("cpu_ms", math.nan) for r in sel]
+            waits = [r.get("wait_ms", 0.0) for r in recs if r.get("wait_ms", 0.0) > 0]
+            jobs = [(r["job_ms"], r.get("job_cpu_ms", math.nan)) for r in recs if r.get("job_ms", 0.0) > 0]
+            job = max(jobs, default=(math.nan, math.nan))
+            print(f"   {case + ' / ' + who:24s} {len(ms):5d} {pct(ms, 50):5.1f} ({pct(cpu, 50):4.1f}) "
+                  f"{pct(ms, 99):5.1f} ({pct(cpu, 99):4.1f}) {max(ms):6.1f} ({max(cpu):5.1f}) | {'':13s} {len(rs):2d} "
+                  f"{pct(rs, 50):6.1f} ({pct(rc, 50):4.1f}) {max(rs, default=math.nan):6.1f} "
+                  f"({max(rc, default=math.nan):5.1f}) {max(waits, default=0.0):9.1f} {job[0]:7.1f} ({job[1]:6.1f})")
+            if waits:
+                wo = [r["ms"] - r.get("wait_ms", 0.0) for r in recs]
+                print(f"   {'':24s} wall without the waits for the worker: p99 {pct(wo, 99):.1f} ms, max {max(wo):.1f} ms")
+    print("   targets: a replan's in-step cost <= 50 ms; every step p99 <= 30 ms, max <= 100 ms (the control period)")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeat", type=int, default=20)
@@ -392,20 +566,34 @@ def main() -> None:
                     help="corridor_dense's snapshot, pickled after the first SUMO run")
     ap.add_argument("--baseline", type=Path, help="a checkout of the baseline (git worktree add /tmp/base cbf619d)")
     ap.add_argument("--baseline-json", type=Path, help="the baseline's measurements: read if present, else written")
-    ap.add_argument("--only", choices=("controller", "routes", "costmap"))
+    ap.add_argument("--only", choices=("controller", "routes", "costmap", "replan"))
+    ap.add_argument("--rounds", type=int, default=2, help="controller step: runs of each code, alternating")
+    ap.add_argument("--no-loop", action="store_true", help="controller step: leave out the Python-loop reference")
+    ap.add_argument("--paced", action="store_true", help="4.: run the closed loop in real time (0.1 s per step)")
     ap.add_argument("--worker", type=Path, help=argparse.SUPPRESS)
+    ap.add_argument("--controller-worker", type=Path, help=argparse.SUPPRESS)
+    ap.add_argument("--replan-worker", type=Path, help=argparse.SUPPRESS)
     a = ap.parse_args()
     if a.worker:
         a.worker.write_text(json.dumps(route_worker(a.seeds, a.grid_seeds, a.snapshot)))
         return
+    if a.controller_worker:
+        a.controller_worker.write_text(json.dumps(controller_worker(a.repeat)))
+        return
+    if a.replan_worker:
+        a.replan_worker.write_text(json.dumps(replan_worker(a.snapshot, a.paced)))
+        return
     if a.only in (None, "controller"):
-        bench_controller(a.repeat)
+        bench_controller(a.repeat, a.baseline, a.rounds, not a.no_loop)
         print()
     if a.only in (None, "routes"):
         bench_routes(a.seeds, a.grid_seeds, a.snapshot, a.baseline, a.baseline_json)
         print()
     if a.only in (None, "costmap"):
         bench_costmap_and_replan(a.snapshot)
+        print()
+    if a.only in (None, "replan"):
+        bench_replan(a.snapshot, a.baseline, a.paced)
 
 
 if __name__ == "__main__":

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from sumo_acodwa.errors import ConfigError
+from sumo_acodwa.planning import registry
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -143,6 +144,8 @@ class DWAConfig:
     corner_turn_m: float = _f(4.0, 0.1, 1000.0, doc="a bend turning by phi within this distance is taken at "
                               "w_max * this / phi (w_max * R on a bend of radius R) [m]")
     corner_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="braking assumed ahead of route corners; 0 disables the corner cap")
+    passage_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="braking assumed ahead of narrow stretches of the route (clearance "
+                                   "below dist_threshold_m), which are approached down to creep_speed_mps; 0 disables")
 
 
 @dataclass(frozen=True)
@@ -177,9 +180,10 @@ class AdaptConfig:
 class PlannerConfig:
     """Which planners run, and the goal tolerance."""
 
-    local_planner: str = _f("aco-dwa", choices=("aco-dwa", "dwa"), doc="local planner")
-    global_planner: str = _f("aco", choices=("aco", "astar", "hybrid-astar"),
-                             doc="global planner: the ant colony (the paper's), A*, or Hybrid A* alone")
+    local_planner: str = _f("aco-dwa", choices=registry.LOCAL_NAMES,
+                            doc="local planner: " + registry.help_text(registry.LOCAL_PLANNERS))
+    global_planner: str = _f("aco", choices=registry.GLOBAL_NAMES,
+                             doc="global planner: " + registry.help_text(registry.GLOBAL_PLANNERS))
     refine: str = _f("hybrid", choices=("hybrid", "none"),
                      doc="make the grid route drivable: Hybrid A* for the ego's rectangle and turning radius in a "
                      "corridor around it (hybrid), or follow the grid route's waypoints as they are (none)")
@@ -187,6 +191,9 @@ class PlannerConfig:
                                   "the refinement searches [m]")
     goal_tolerance_m: float = _f(2.0, 0.0, 100.0, lo_open=True, doc="goal reached when the centre is this close [m]")
     replan_deviation_m: float = _f(6.0, 0.5, 1000.0, doc="replan the route when the ego strays this far from it [m]")
+    replan_latency_steps: int = _f(10, 0, 1000, doc="a replan runs in a worker thread while the car drives on (or, "
+                                   "stalled, holds still); its route is taken this many control steps after the "
+                                   "request (fixed, so runs repeat); 0 = inside the requesting step, blocking it")
     wrong_way_cost: float = _f(2.0, 0.0, 1000.0, doc="with a lane map (SUMO networks): extra route cost per metre "
                                "driven against a lane's direction (heading more than ~107 deg off it), in metres of "
                                "free road; allowed, to pass an obstacle, but dear; 0 = off [-]")
@@ -245,6 +252,8 @@ class RunConfig:
     context_radius_m: float = _f(100.0, 1.0, 5000.0, doc="radius of the context subscription for moving traffic "
                                  "[m]; two cars closing at 2 x 13.9 m/s cover 60 m in the 3 s horizon and a stop")
     max_sim_time_s: float = _f(0.0, 0.0, 1e7, doc="extra time limit on the run; 0 = SUMO's end time only [s]")
+    settle_steps: int = _f(5, 0, 1000, doc="before the first plan, hold the ego at its start while the static world still "
+                           "changes (vehicles reaching their stops and parking spaces), at most this many steps")
 
 
 @dataclass(frozen=True)

@@ -6,10 +6,11 @@
    obstacles change (``snapshot.static_version``);
 2. the global route (ACO by default, or A*), planned at the first step and
    replanned when new obstacles block its rest or the ego strays from it;
-3. the local planner: the DWA over the dynamic window, with fixed weights
-   (``dwa``) or weights adapted by the ant colony in dense areas (``aco-dwa``);
-4. exact-geometry verification of the best candidates; maximum braking when
-   nothing admissible passes.
+3. the local planner (planning/local.py, named in planning/registry.py) scores the
+   candidates of the DWA's dynamic window: with fixed weights (``dwa``), weights adapted
+   by the ant colony in dense areas (``aco-dwa``), or by pure pursuit (``pure-pursuit``);
+4. the safety filter (planning/safety.py): exact-geometry verification of the best
+   candidates; maximum braking when nothing admissible passes.
 """
 
 from __future__ import annotations
@@ -23,13 +24,15 @@ import numpy as np
 from sumo_acodwa.config import Config, weight_set
 from sumo_acodwa.errors import GoalError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning import dwa
+from sumo_acodwa.planning import dwa, registry, safety
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
-from sumo_acodwa.planning.recovery import BACKUP, TRACK, Recovery
+from sumo_acodwa.planning.recovery import BACKUP, PLAN, TRACK, Recovery
+from sumo_acodwa.planning.replan import Job, Replanner
 from sumo_acodwa.planning.route import (Route, arc_lengths, drivable_route, narrowest_gap, plan_route, reverse_lead,
                                         snap_free)
-from sumo_acodwa.planning.weights import WeightAdapter, sense
+from sumo_acodwa.planning.local import LocalInput
+from sumo_acodwa.planning.weights import WeightAdapter
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
 log = logging.getLogger(__name__)
@@ -84,7 +87,10 @@ class Controller:
         self.last_evaluation: tuple[dwa.Evaluation, np.ndarray] | None = None
         self.adapter: WeightAdapter | None = None
         self.recovery = Recovery(cfg.recovery)
+        self.local = registry.local_planner(cfg.planner.local_planner, cfg)   # scores the window's candidates
         self._grid_route: Route | None = None
+        self.replanner = Replanner(cfg.planner.replan_latency_steps)   # replans off the control loop
+        self._steps = 0                                                 # control steps so far
 
     # -- map and route -------------------------------------------------------
     def _vehicle(self, snap: Snapshot):
@@ -178,21 +184,38 @@ class Controller:
     def _plan(self, snap: Snapshot, reverse: bool = False) -> None:
         """The grid route (ACO or A*), made drivable by the Hybrid A* refinement (``planner.refine``);
         ``planner.global_planner = "hybrid-astar"`` plans with the Hybrid A* alone."""
-        assert self.grid is not None
+        assert self.grid is not None and self.field is not None
+        self._adopt(*self._compute_plan(snap, self.field, self.grid, self._vehicle(snap), self.rng, None, reverse),
+                    self.grid)
+
+    def _adopt(self, route: Route, grid_route: Route | None, grid: RouteGrid) -> None:
+        """Make ``route`` (planned on ``grid``) the one followed."""
+        self.route, self._grid_route = route, grid_route
+        self._blocked_at_plan = grid.blocked.copy()
+        self.routes_planned += 1
+        if self.first_route is None:
+            self.first_route = self.route
+        self._s = 0.0
+
+    def _compute_plan(self, snap: Snapshot, field: ClearanceField, grid: RouteGrid, veh, rng: np.random.Generator,
+                      tau: np.ndarray | None, reverse: bool) -> tuple[Route, Route | None]:
+        """``_plan``'s route and grid route from what it is given (no state written, none read but the
+        config and what ``prepare`` fixed: a replan runs this in the worker thread); ``tau``: the
+        colony's warm start."""
         pl = self.cfg.planner
         ego = snap.ego
         grid_route = None
-        if pl.global_planner != "hybrid-astar":
+        if registry.grid_planner(pl.global_planner):
             try:
-                grid_route = plan_route(self.grid, (ego.x, ego.y), snap.goal, pl.global_planner, self.cfg.aco,
-                                        self.rng)
+                grid_route = plan_route(grid, (ego.x, ego.y), snap.goal, pl.global_planner, self.cfg.aco, rng,
+                                        tau_init=tau)
             except NoPathError:
                 if self._grid_unresolved is None:
                     raise
         route = grid_route
         if pl.refine == "hybrid" or grid_route is None:
             try:
-                route = self._drivable(snap, grid_route, reverse)
+                route = self._drivable(snap, grid_route, reverse, field, veh)
             except NoPathError as exc:
                 if grid_route is None:
                     if self._grid_unresolved is not None:   # the gap is wide enough, the car cannot line up
@@ -201,22 +224,20 @@ class Controller:
                     raise
                 log.info("no drivable path along the grid route (%s); following its waypoints", exc)
         assert route is not None
-        self.route, self._grid_route = route, grid_route
-        self._blocked_at_plan = self.grid.blocked.copy()
-        self.routes_planned += 1
-        if self.first_route is None:
-            self.first_route = self.route
-        self._s = 0.0
+        return route, grid_route
 
-    def _drivable(self, snap: Snapshot, grid_route: Route | None, reverse: bool) -> Route:
+    def _drivable(self, snap: Snapshot, grid_route: Route | None, reverse: bool,
+                  field: ClearanceField | None = None, veh=None) -> Route:
         """Hybrid A* from the ego's pose and heading: in the grid route's corridor first, then (the
-        corridor may cut off the only way to line up with a gap) guided by it but unbounded."""
+        corridor may cut off the only way to line up with a gap) guided by it but unbounded.
+        ``field``, ``veh``: the map and vehicle to plan with (default the controller's own)."""
         cfg, ego = self.cfg, snap.ego
-        assert self.field is not None
-        veh = self._vehicle(snap)
+        field = self.field if field is None else field
+        assert field is not None
+        veh = self._vehicle(snap) if veh is None else veh
         pose = (ego.x, ego.y, ego.yaw)
         near = snap.static.subset(snap.static.near((ego.x, ego.y), 10.0)) if snap.static.n else snap.static
-        c_now = float(dwa.exact_static_clearance(self.field, near, np.array([pose]), ego.length, ego.width)[0])
+        c_now = float(dwa.exact_static_clearance(field, near, np.array([pose]), ego.length, ego.width)[0])
         # a car already closer than the margin (creeping) may keep what it has
         margin = min(cfg.map.min_clearance_m, max(0.0, c_now - 0.02))
         hcfg = cfg.hybrid
@@ -227,7 +248,7 @@ class Controller:
                                                        max(cfg.dwa.dist_threshold_m - margin, 0.0)))
 
         def plan(route: Route | None, corridor_m: float) -> Route:
-            return drivable_route(route, self.field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
+            return drivable_route(route, field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
                                   hcfg, margin, corridor_m, cfg.planner.goal_tolerance_m, reverse,
                                   lanes=snap.lanes, wrong_way_cost=cfg.planner.wrong_way_cost,
                                   off_route_cost=cfg.planner.off_route_cost)
@@ -241,16 +262,49 @@ class Controller:
         # the corridor may cut off the only way to line up with a gap: unbounded, still guided
         return plan(grid_route, math.inf)
 
+    def _request(self, snap: Snapshot, kind: str, reverse: bool) -> bool:
+        """Ask the replanner for a plan from the ego's pose (``kind`` "route": a new route,
+        "recovery": a drivable route with reverse along the grid route); False while one is pending.
+
+        The job gets the map, the snapshot and a random generator spawned from the run's (the
+        run's own stream is not consumed); the colony starts from the current grid route's
+        pheromone (measured on corridor_dense from the middle of its route: 0.09 s against 0.3 s cold)."""
+        if self.replanner.busy:
+            return False
+        assert self.field is not None and self.grid is not None
+        field, grid, veh, grid_route = self.field, self.grid, self._vehicle(snap), self._grid_route
+        rng = self.rng.spawn(1)[0]
+        tau = grid_route.tau if grid_route is not None else None
+        if kind == "recovery":
+            def job():
+                return self._drivable(snap, grid_route, True, field, veh)
+        else:
+            def job():
+                return self._compute_plan(snap, field, grid, veh, rng, tau, reverse)
+        return self.replanner.request(self._steps, kind, job, pose=(snap.ego.x, snap.ego.y, snap.ego.yaw),
+                                      static_version=snap.static_version, grid=grid)
+
     def _replan(self, snap: Snapshot) -> bool:
-        """Plan again from where the ego is; keep the old route when no route is found from
-        there (the ego may sit inside the inflated raster; the local planner still works)."""
-        old, s_old = self.route, self._s
+        """Ask for a route from where the ego is (:meth:`_request`); True when the route changed in
+        this step (only with ``planner.replan_latency_steps = 0``: else :meth:`_take_route` adopts it)."""
+        if not self._request(snap, "route", False):
+            return False
+        return self._take_route(snap)
+
+    def _take_route(self, snap: Snapshot) -> bool:
+        """Adopt a replanned route whose step has come; keep the old route when none was found
+        (the ego may sit inside the inflated raster; the local planner still works). True when
+        the route changed."""
+        job = self.replanner.due(self._steps, "route")
+        if job is None:
+            return False
         try:
-            self._plan(snap)
+            self._adopt(*self.replanner.result(job), job.info["grid"])
         except NoPathError as exc:
             log.info("replanning failed, keeping the route: %s", exc)
-            self.route, self._s = old, s_old
             return False
+        if job.info["static_version"] != self._static_version and self._route_blocked():
+            self._request(snap, "route", False)   # the map changed while it was planned
         return True
 
     def _route_blocked(self) -> bool:
@@ -278,7 +332,8 @@ class Controller:
             self.prepare(snap)
         veh = self._vehicle(snap)
         ego = snap.ego
-        replanned = False
+        self._steps += 1
+        replanned = self._take_route(snap)
         if snap.static_version != self._static_version:
             self._build_map(snap)
             if self._route_blocked():
@@ -302,6 +357,10 @@ class Controller:
             cmd = self._backup_step(snap, moving, replanned)
             if cmd is not None:
                 return cmd
+        elif self.recovery.state == PLAN:
+            cmd = self._hold_step(snap, moving, replanned)
+            if cmd is not None:
+                return cmd
         mdims = rect_dims(moving)
         L, W = ego.length, ego.width
         fp, sp = dwa.footprint_points(L, W, cfg.dwa.footprint_spacing_m)
@@ -313,7 +372,7 @@ class Controller:
         if moving.n:
             c_now = min(c_now, float(dwa.moving_clearance(moving, mdims, here, np.zeros(1), L, W,
                                                           cfg.dwa.clearance_cap_m)[0, 0]))
-        v_cap = self._corner_speed_cap(ego.v)
+        v_cap = min(self._corner_speed_cap(ego.v), self._passage_speed_cap(ego.v))
         v_cap = min(v_cap, snap.speed_limit_mps)   # rules hook: the lane's speed limit
         if cfg.dwa.approach_decel_mps2 > 0:
             dg = max(0.0, math.hypot(snap.goal[0] - ego.x, snap.goal[1] - ego.y) - cfg.planner.goal_tolerance_m)
@@ -327,21 +386,14 @@ class Controller:
             allowed = np.ones_like(allowed)
         ev = ev.restricted(ev.admissible & allowed)
 
-        if cfg.planner.local_planner == "aco-dwa":
-            everything = snap.static.concat(traffic) if traffic.n else snap.static
-            sensed = sense(ego.x, ego.y, ego.yaw, everything, cfg.adapt)
-            ad = self.adapter.adapt(ev, sensed, ego.x, ego.y, ego.accel, self.rng,
-                                    self.route.polyline(self._s, self._s + cfg.adapt.sensor_range_m + 5.0))
-            weights = ad.weights
-        else:
-            ad = None
-            weights = np.asarray(self.fixed)
-
+        scored = self.local.score(LocalInput(snap, ev, traffic, self.route, self._s, target, np.asarray(self.fixed),
+                                             self.adapter, self.rng, cfg, veh))
+        ad, weights = scored.adaptation, scored.weights
         self.last_evaluation = (ev, np.asarray(weights))   # for analysis (G over the window)
-        k = self._select(ev, weights, snap, moving, veh)
+        k = safety.select(ev, scored.scores, snap, moving, veh, cfg.dwa.verify_candidates)
         braking = k < 0
         if braking:
-            v, w = self._emergency(ev, snap, moving, mdims, veh)
+            v, w = safety.emergency(ev, snap, moving, mdims, veh, self.field, cfg.dwa)
         else:
             v, w = float(ev.v[k]), float(ev.w[k])
         x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, v, w, snap.dt)
@@ -364,8 +416,14 @@ class Controller:
 
     # -- recovery --------------------------------------------------------------
     def _recover(self, snap: Snapshot, traffic: ShapeSet) -> bool:
-        """Advance the recovery state machine (planning/recovery.py); True when it replanned."""
+        """Advance the recovery state machine (planning/recovery.py); True when it replanned.
+
+        An attempt asks the replanner for a drivable route from the pose with reverse (the car
+        holds still, ``plan``, until it is adopted ``planner.replan_latency_steps`` later)."""
         rec, ego = self.recovery, snap.ego
+        job = self.replanner.due(self._steps, "recovery")
+        if job is not None:
+            return self._start_recovery(snap, traffic, job)
         rec.end_wait(snap.time_s)
         held = bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any())
         if not rec.stalled(snap.time_s, self._s, ego.v, held):
@@ -374,12 +432,33 @@ class Controller:
                 and rec.start_wait(snap.time_s, snap.dt):
             log.info("t=%.1f s: stalled with traffic near: waiting", snap.time_s)
             return False
+        if self.replanner.busy:     # a route replan is on its way: it may end the stall
+            return False
         if not rec.attempt():
             rec.reason = rec.reason or "no progress"
             log.info("t=%.1f s: recovery gave up after %d attempts (%s)", snap.time_s, rec.attempts, rec.reason)
             return False
+        self._request(snap, "recovery", True)
+        rec.start_plan()
+        job = self.replanner.due(self._steps, "recovery")   # latency 0: planned in this step
+        return self._start_recovery(snap, traffic, job) if job is not None else False
+
+    def _start_recovery(self, snap: Snapshot, traffic: ShapeSet, job: Job) -> bool:
+        """The recovery replan's result: start the manoeuvre (True: the route changed), or back up
+        straight, or resume following."""
+        rec, ego = self.recovery, snap.ego
+        x0, y0, yaw0 = job.info["pose"]
+        if rec.state != PLAN or math.hypot(ego.x - x0, ego.y - y0) > 0.05 or abs(ego.yaw - yaw0) > 0.01:
+            # the local planner took over meanwhile (traffic): the plan's start is gone
+            try:
+                self.replanner.result(job)
+            except NoPathError:
+                pass
+            if rec.state == PLAN:
+                rec.resume(snap.time_s)
+            return False
         try:
-            route = self._drivable(snap, self._grid_route, reverse=True)
+            route = self.replanner.result(job)
         except NoPathError as exc:
             # too close for the planner's conservative start check (it nearly touches): back up
             # straight, if that is free by exact geometry, and try again from there
@@ -407,6 +486,24 @@ class Controller:
         else:
             rec.resume(snap.time_s)
         return True
+
+    def _hold_step(self, snap: Snapshot, moving: ShapeSet, replanned: bool) -> Command | None:
+        """Stand still while the recovery replan is computed (the plan starts from this pose). A
+        moving vehicle predicted (constant velocity) to come within 0.5 m of the car in the next 3 s
+        hands it to the local planner (None), as in :meth:`_backup_step`."""
+        ego, rec = snap.ego, self.recovery
+        if moving.n:
+            t = np.arange(1, 13) * 0.25
+            here = np.tile([ego.x, ego.y, ego.yaw], (len(t), 1))
+            if moving.rect_overlaps(here, ego.length + 1.0, ego.width + 1.0, t=t).any():
+                log.info("t=%.1f s: traffic near the car waiting for its recovery plan: the local planner takes over",
+                         snap.time_s)
+                rec.resume(snap.time_s)
+                return None
+        trace = StepTrace(weights=tuple(float(x_) for x_ in self.fixed), replanned=replanned,  # type: ignore[arg-type]
+                          target=(ego.x, ego.y), extra={"route_s_m": self._s, "route_dev_m": 0.0,
+                                                        "recovery": rec.state})
+        return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
 
     def _straight_backup(self, snap: Snapshot, traffic: ShapeSet, length_m: float = 1.5) -> np.ndarray | None:
         """Poses ``(K, 3)`` of backing up straight by up to ``length_m`` where no pose overlaps a static
@@ -481,6 +578,33 @@ class Controller:
         d = np.maximum(0.0, s_v[ahead] - self._s)
         return float(np.min(np.sqrt(v_corner * v_corner + 2.0 * cfg.corner_decel_mps2 * d)))
 
+    def _passage_speed_cap(self, v: float) -> float:
+        """Speed [m/s] from which the car can still brake, at ``passage_decel_mps2``, to
+        ``creep_speed_mps`` where the route ahead runs with less than ``dist_threshold_m`` to spare
+        either side (the fine field's clearance at the route point less half the car's width).
+
+        Not in the paper: the DWA sees a narrow gap only within its rollouts and its stopping
+        distance; at 50 km/h it found every arc into a 2.3 m gate inadmissible, braked on the
+        arc it had and ended beside the gap (measured on generated corridor fields 2222, 2226).
+        """
+        cfg = self.cfg.dwa
+        veh = self._veh
+        assert self.route is not None and veh is not None and self.field is not None
+        a = cfg.passage_decel_mps2
+        if a <= 0 or v <= cfg.creep_speed_mps:
+            return math.inf
+        reach = v * v / (2 * a) + 5.0
+        s = np.arange(max(self._s, 0.0), min(self._s + reach, self.route.length_m), 0.25)
+        if len(s) == 0:
+            return math.inf
+        pts = self.route.points_at(s)
+        side = self.field.lookup(pts) - 0.5 * veh.width_m
+        narrow = side < cfg.dist_threshold_m
+        if not narrow.any():
+            return math.inf
+        d = s[narrow] - self._s
+        return float(np.min(np.sqrt(cfg.creep_speed_mps ** 2 + 2.0 * a * d)))
+
     def _target(self, ego) -> tuple[float, float]:
         """The look-ahead point: the route point ``max(lookahead_min, v * lookahead_time)`` ahead,
         pulled back along the route until the route grid shows a line of sight to it
@@ -496,76 +620,18 @@ class Controller:
         while s_t > self._s + 2.0:
             p = self.route.point_at(s_t)
             cell = tuple(int(v) for v in self.grid.spec.to_cell(np.array(p)))
-            if self.grid.line_of_sight(here, cell, ignore_start=True):
+            if self.grid.line_of_sight(here, cell, ignore_start=True) or self._fine_sight((ego.x, ego.y), p):
                 return p
             s_t -= step
         return self.route.point_at(max(s_t, self._s + 2.0))
 
-    def _emergency(self, ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.ndarray,
-                   veh) -> tuple[float, float]:
-        """Nothing admissible: brake at the full deceleration, steering along the arc that
-        keeps clear of every obstacle longest (the current arc when it never touches).
-
-        Against static obstacles the current arc is the one the last admissible command
-        proved free; against a car driving at the ego, braking straight does not help
-        and steering away can.
-        """
-        ego = snap.ego
-        vb, wb = dwa.braking_command(ego.v, ego.w, veh, snap.dt)
-        if ego.v < 1e-3:
-            return vb, wb
-        curv = np.unique(np.concatenate([[ego.w / ego.v], np.unique(ev.w) / ego.v]))
-        fp, sp = dwa.footprint_points(ego.length, ego.width, self.cfg.dwa.footprint_spacing_m)
-        poses = dwa.braking_rollouts(ego.x, ego.y, ego.yaw, ego.v, curv, ev.t, veh)
-        clear = dwa.static_clearance(self.field, poses, ego.length, ego.width, fp, sp, 0.0, 0.0)
-        if moving.n:
-            clear = np.minimum(clear, dwa.moving_clearance(moving, mdims, poses, ev.t, ego.length, ego.width,
-                                                           self.cfg.dwa.clearance_cap_m))
-        bad = clear <= 0.0
-        t_hit = np.where(bad.any(axis=1), ev.t[np.argmax(bad, axis=1)], np.inf)
-        cur = int(np.argmin(np.abs(curv - ego.w / ego.v)))
-        best = cur if t_hit[cur] >= t_hit.max() else int(np.argmax(t_hit))
-        w = float(curv[best] * vb)
-        lo = max(-veh.w_max_radps, ego.w - veh.dw_max_radps2 * snap.dt)
-        hi = min(veh.w_max_radps, ego.w + veh.dw_max_radps2 * snap.dt)
-        return vb, min(max(w, lo), hi)
-
-    def _select(self, ev: dwa.Evaluation, weights: np.ndarray, snap: Snapshot, moving: ShapeSet, veh) -> int:
-        """The best admissible candidate that exact geometry confirms, or -1."""
-        if not ev.admissible.any():
-            return -1
-        g = ev.scores(weights)
-        order = np.argsort(-g, kind="stable")[: self.cfg.dwa.verify_candidates]
-        order = order[np.isfinite(g[order])]
-        ego = snap.ego
-        # as far as any candidate can get before it could stop, plus the car's own length
-        v_hi = float(ev.v[order].max()) if len(order) else ego.v
-        stop = max(v_hi / veh.brake_decel_mps2, veh.w_max_radps / veh.brake_yaw_decel_radps2)
-        reach = v_hi * (snap.dt + 0.5 * stop + ev.t[0]) + ego.length + 2.0
-        static = snap.static.subset(snap.static.near((ego.x, ego.y), reach)) if snap.static.n else snap.static
-        for batch in (order[:1], order[1:]):
-            if len(batch) == 0:
-                continue
-            ok = self._verify(ev, batch, snap, static, moving, veh)
-            if ok.any():
-                return int(batch[np.argmax(ok)])
-        return -1
-
-    def _verify(self, ev: dwa.Evaluation, idx: np.ndarray, snap: Snapshot, static: ShapeSet,
-                moving: ShapeSet, veh) -> np.ndarray:
-        """Exact check of candidates ``idx``: no overlap with any obstacle up to the stopping time."""
-        need = snap.dt + 0.5 * dwa.stop_time(ev.v[idx], ev.w[idx], veh)           # (K,)
-        t = np.unique(np.concatenate([[snap.dt], ev.t[ev.t <= float(need.max()) + ev.t[0]]]))
-        e = snap.ego
-        poses = dwa.rollout_poses(e.x, e.y, e.yaw, ev.v[idx], ev.w[idx], t)       # (K, T, 3)
-        relevant = t[None, :] <= need[:, None] + ev.t[0] + 1e-9
-        flat = poses.reshape(-1, 3)
-        tt = np.broadcast_to(t, poses.shape[:2]).reshape(-1)
-        hit = np.zeros(len(flat), bool)
-        if static.n:
-            hit |= static.rect_overlaps(flat, e.length, e.width).any(axis=1)
-        if moving.n:
-            hit |= moving.rect_overlaps(flat, e.length, e.width, t=tt).any(axis=1)
-        hit = hit.reshape(poses.shape[:2]) & relevant
-        return ~hit.any(axis=1)
-
+    def _fine_sight(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
+        """Line of sight on the fine clearance field (the car's half width + ``map.min_clearance_m``
+        all along, less the lookup's half-diagonal bound): the coarse raster cannot see through a
+        gap within about a cell of the minimum, and then held the target in front of it."""
+        assert self.field is not None and self.grid is not None
+        n = max(2, int(math.hypot(b[0] - a[0], b[1] - a[1]) / (0.5 * self.field.spec.cell)) + 1)
+        u = np.linspace(0.0, 1.0, n)[1:]
+        pts = np.stack([a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])], axis=-1)
+        need = self.grid.inflation_m - 0.75 * self.field.spec.cell
+        return bool(np.all(self.field.lookup(pts) >= need))

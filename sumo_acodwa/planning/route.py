@@ -39,6 +39,7 @@ class Route:
     curve: np.ndarray = field(default_factory=lambda: np.zeros(0))  # ACO best length per iteration [m]
     poses: np.ndarray | None = None  # (P, 3) the drivable path (x, y, yaw) when refined by Hybrid A*
     directions: np.ndarray | None = None  # (P,) +1 / -1: forward or reverse motion into each pose
+    tau: np.ndarray | None = None    # ACO: the colony's final pheromone (ny, nx, 8), for a warm-started replan
     cum: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
@@ -80,14 +81,18 @@ class Route:
 
     def point_at(self, s: float) -> tuple[float, float]:
         """The route point at arc length ``s`` (clipped to the ends)."""
-        s = min(max(s, 0.0), self.length_m)
-        k = int(np.clip(np.searchsorted(self.cum, s, side="right") - 1, 0, len(self.cum) - 2))
-        if len(self.cum) < 2:
-            return float(self.waypoints[0, 0]), float(self.waypoints[0, 1])
-        seg = self.cum[k + 1] - self.cum[k]
-        u = 0.0 if seg <= 0 else (s - self.cum[k]) / seg
-        p = self.waypoints[k] + u * (self.waypoints[k + 1] - self.waypoints[k])
+        p = self.points_at(np.array([s], float))[0]
         return float(p[0]), float(p[1])
+
+    def points_at(self, s: np.ndarray) -> np.ndarray:
+        """The route points ``(N, 2)`` at arc lengths ``s`` (clipped to the ends)."""
+        s = np.clip(np.asarray(s, float), 0.0, self.length_m)
+        if len(self.cum) < 2:
+            return np.repeat(self.waypoints[:1].astype(float), len(s), axis=0)
+        k = np.clip(np.searchsorted(self.cum, s, side="right") - 1, 0, len(self.cum) - 2)
+        seg = self.cum[k + 1] - self.cum[k]
+        u = np.where(seg > 0, (s - self.cum[k]) / np.where(seg > 0, seg, 1.0), 0.0)
+        return self.waypoints[k] + u[:, None] * (self.waypoints[k + 1] - self.waypoints[k])
 
 
 def snap_free(grid: RouteGrid, xy: tuple[float, float], radius_m: float, what: str,
@@ -101,17 +106,21 @@ def snap_free(grid: RouteGrid, xy: tuple[float, float], radius_m: float, what: s
 
 
 def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[float, float],
-               planner: str, aco_cfg: ACOConfig, rng: np.random.Generator, snap_radius_m: float = 5.0) -> Route:
-    """Plan on the grid from the start position to the goal; raise NoPathError if none exists."""
+               planner: str, aco_cfg: ACOConfig, rng: np.random.Generator, snap_radius_m: float = 5.0,
+               tau_init: np.ndarray | None = None) -> Route:
+    """Plan on the grid from the start position to the goal; raise NoPathError if none exists.
+
+    ``tau_init``: the colony's starting pheromone (a previous route's ``Route.tau`` on a grid of
+    the same shape: the warm start of a replan); ignored by A*."""
     s = snap_free(grid, start_xy, snap_radius_m, "start", start_xy, goal_xy)
     g = snap_free(grid, goal_xy, snap_radius_m, "goal", start_xy, goal_xy)
-    best_it, curve = 0, np.zeros(0)
+    best_it, curve, tau = 0, np.zeros(0), None
     try:
         if planner == "astar":
             cells, _ = astar(grid, s, g)
         elif planner == "aco":
-            res = aco_route(grid, s, g, aco_cfg, rng)
-            cells, best_it = res.path, res.best_iteration
+            res = aco_route(grid, s, g, aco_cfg, rng, tau_init=tau_init)
+            cells, best_it, tau = res.path, res.best_iteration, res.tau
             curve = res.best_per_iteration * grid.spec.cell
         else:
             raise ValueError(f"unknown global planner {planner!r}")
@@ -124,7 +133,7 @@ def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[fl
                      np.asarray(goal_xy, float)[None]])
     length = path_length_cells(cells) * grid.spec.cell
     log.info("%s route: %d cells, %.1f m, %d waypoints", planner, len(cells), length, len(pts))
-    return Route(pts, cells, length, planner, best_it, curve)
+    return Route(pts, cells, length, planner, best_it, curve, tau=tau)
 
 
 def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet, start_pose: tuple[float, float, float],
