@@ -4,7 +4,7 @@
     python analysis/density_sweep.py studies/density [--out docs/figures]
 
 ACO-DWA, classic DWA with each fixed weight set, and A* route + classic DWA, on generated
-corridor fields (20 layouts per density). Means with 95 % confidence intervals (Wilson
+corridor fields (20 layouts per density in density.toml, 10 in density10.toml). Means with 95 % confidence intervals (Wilson
 for the success rate; t intervals for steps and path length, over the runs that reached
 the goal), and paired comparisons of ACO-DWA against each on the layouts both finished.
 """
@@ -25,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import PLANNER_COLOURS, PLANNER_LABELS, ROOT, fnum, reached, stat, study_rows, success  # noqa: E402
 from paper_table5 import ci, paired  # noqa: E402
 
-from sumo_acodwa.scenario.generate import DENSITIES as PER_100M  # noqa: E402  obstacles per 100 m of each level
+from sumo_acodwa.scenario.generate import DENSITIES as PER_1000M2  # noqa: E402  obstacles per 1000 m^2 of field
 from sumo_acodwa.study.spec import DENSITY_NAMES as DENSITIES  # noqa: E402
 
 
@@ -52,7 +52,7 @@ def main() -> None:
             series[p]["succ"].append(sr)
             series[p]["steps"].append(st)
             series[p]["path"].append(pl)
-            lines.append(f"| {d} ({PER_100M[d]:g}/100 m) | {PLANNER_LABELS[p]} | {len(rr)} | "
+            lines.append(f"| {d} ({PER_1000M2[d]:g} per 1000 m2) | {PLANNER_LABELS[p]} | {len(rr)} | "
                          f"{sr[0]:.0%} [{sr[1]:.0%}, {sr[2]:.0%}] | {coll} | {ci(*st, d=0)} | {ci(*pl, d=1)} | "
                          f"{ci(*mc, d=2)} |")
     lines += ["", "ACO-DWA against each, paired by layout, on the layouts both reached (negative = ACO-DWA less):",
@@ -71,7 +71,7 @@ def main() -> None:
     (ROOT / "docs" / "tables" / "density_sweep.md").write_text(text)
     print(text)
 
-    x = np.array([PER_100M[d] for d in dens], float)
+    x = np.array([PER_1000M2[d] for d in dens], float)
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
     for k, (key, ylabel, scale) in enumerate((("succ", "success rate [%]", 100.0),
                                               ("steps", "control steps to the goal [0.1 s]", 1.0),
@@ -88,13 +88,14 @@ def main() -> None:
             means = means[np.isfinite(means)]
             if len(means):
                 ax.set_ylim(0.8 * means.min(), 1.25 * means.max())
-        ax.set_xlabel("obstacle density [obstacles per 100 m of corridor]")
+        ax.set_xlabel("obstacle density [obstacles per 1000 m2 of field]")
         ax.set_ylabel(ylabel)
         ax.set_xticks(x)
-        ax.set_xticklabels([f"{d}\n{PER_100M[d]:g}" for d in dens])
+        ax.set_xticklabels([f"{d}\n{PER_1000M2[d]:g}" for d in dens])
         ax.grid(alpha=0.3)
     axes[0].set_ylim(0, 105)
-    axes[1].set_title("generated corridor fields, 20 layouts per density, 95 % CIs\n"
+    n_layouts = len({r["scenario"] for r in rows if r.get("density") == dens[0]}) if dens else 0
+    axes[1].set_title(f"generated corridor fields, {n_layouts} layouts per density, 95 % CIs\n"
                       "(steps and path length over the runs that reached the goal)", fontsize=10)
     handles, labels = axes[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
