@@ -236,6 +236,8 @@ class RecoveryConfig:
     stall_s: float = _f(4.0, 0.1, 1000.0, doc="no progress along the route for this long counts as stalled [s]")
     stall_progress_m: float = _f(0.5, 0.0, 100.0, doc="progress along the route that resets the stall timer [m]")
     max_attempts: int = _f(4, 1, 100, doc="replan/back-up attempts before giving up")
+    reset_after_m: float = _f(20.0, 0.0, 1e6, lo_open=True, doc="driving this far after an attempt gives the attempts back: "
+                              "the budget is for one place, not for the whole field [m]")
     backup_speed_mps: float = _f(1.0, 0.1, 5.0, doc="speed of the recovery manoeuvre (backing up, then tracking) [m/s]")
     track_m: float = _f(15.0, 0.0, 500.0, doc="after a recovery replan, drive this much of the route forward exactly "
                         "as planned before the local planner takes over again [m]")

@@ -92,3 +92,27 @@ def test_no_passage_names_the_narrowest_gap(gap, fits):
     if side > 0.05:
         left = float(msg.split("leaves about ")[1].split(" m")[0])
         assert left == pytest.approx(side, abs=0.07)
+
+
+def test_attempts_come_back_after_the_car_got_on():
+    """The attempt budget is per narrow place: driving recovery.reset_after_m after an attempt gives
+    it back (a dense field stalled the car at four places in turn and it gave up 20 m from the goal)."""
+    from sumo_acodwa.config import RecoveryConfig
+    from sumo_acodwa.planning.recovery import FOLLOW, Recovery
+    rec = Recovery(RecoveryConfig(stall_s=4.0, max_attempts=2, reset_after_m=20.0))
+    assert rec.attempt() and rec.attempt()
+    rec.resume(0.0)
+    t = 0.0
+    for _ in range(190):                  # 19 m at 1 m/s: not yet
+        t += 0.1
+        rec.stalled(t, t, 1.0, False)
+    assert rec.attempts == 2
+    for _ in range(15):                   # past 20 m
+        t += 0.1
+        rec.stalled(t, t, 1.0, False)
+    assert rec.attempts == 0 and rec.state == FOLLOW
+    assert rec.attempt() and rec.attempts == 1
+    # a new route after a recovery starts its arc length at 0: a car inching on along it (1 m of
+    # progress every 3.3 s) is not stalled by the old route's progress (20 m)
+    rec.resume(t)
+    assert not any(rec.stalled(t + k, 0.3 * k, 0.15, False) for k in range(1, 16))

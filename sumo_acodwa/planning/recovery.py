@@ -17,7 +17,9 @@ A small state machine whose state appears in every step's trace:
   then ``track``s the route's first ``recovery.track_m`` forward exactly as planned (the DWA,
   which aims at a look-ahead point, cuts the corners of a path threaded through a narrow gap
   and stalls there again); then ``follow`` resumes on the rest;
-- after ``max_attempts`` attempts: ``gave_up``, with the reason of the last failure.
+- after ``max_attempts`` attempts: ``gave_up``, with the reason of the last failure. An
+  attempt that gets the car on (``reset_after_m`` driven after it) gives the budget back: a
+  field with several narrow places may need an attempt at each of them.
 """
 
 from __future__ import annotations
@@ -47,12 +49,21 @@ class Recovery:
     _back_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
     _at: float = 0.0
     _dir: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    _odo_m: float = 0.0          # distance driven while following [m]
+    _odo_at_attempt: float = 0.0
+    _last_t: float | None = None
 
     def stalled(self, time_s: float, s_route: float, v: float, held_by_rules: bool) -> bool:
         """Whether the car, following, has made no progress for ``stall_s`` (the timer restarts
         with progress, with motion, and while the rules hold it)."""
         if not self.cfg.enabled or self.state != FOLLOW:
+            self._last_t = None
             return False
+        if self._last_t is not None:
+            self._odo_m += abs(v) * max(0.0, time_s - self._last_t)
+        self._last_t = time_s
+        if self.attempts and self._odo_m - self._odo_at_attempt >= self.cfg.reset_after_m:
+            self.attempts = 0
         if self._since is None or s_route > self._best_s + self.cfg.stall_progress_m or abs(v) > 0.2 \
                 or held_by_rules:
             self._best_s = max(self._best_s, s_route)
@@ -83,6 +94,7 @@ class Recovery:
             self.state = GAVE_UP
             return False
         self.attempts += 1
+        self._odo_at_attempt = self._odo_m
         return True
 
     def start_plan(self) -> None:
@@ -124,5 +136,7 @@ class Recovery:
         return x, y, yaw, self._at >= self._back_s[-1] - 1e-9
 
     def resume(self, time_s: float) -> None:
+        """Follow again (a recovery's new route starts its arc length at 0 again)."""
         self.state = FOLLOW
         self._since = time_s
+        self._best_s = -math.inf
