@@ -32,6 +32,7 @@ import numpy as np
 from sumo_acodwa.config import RecoveryConfig
 
 FOLLOW, WAIT, PLAN, BACKUP, TRACK, GAVE_UP = "follow", "wait", "plan", "backup", "track", "gave_up"
+MANOEUVRE_STATES = (PLAN, BACKUP, TRACK)   # the car moves (or holds) on the recovery's orders, not the route's
 
 
 @dataclass

@@ -53,6 +53,7 @@ from sumo_acodwa.geometry import DrivableArea
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
 from sumo_acodwa.planning.controller import Controller, planning_bbox
 from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.recovery import MANOEUVRE_STATES
 from sumo_acodwa.planning.world import Command, Snapshot
 from sumo_acodwa.scenario.files import parse_point
 from sumo_acodwa.sim import backend as be
@@ -409,6 +410,10 @@ class EgoAgent:
         if d_now < self._best_d - self.cfg.run.stuck_progress_m or ro.holds:
             # waiting at a red light or for a car with priority is not being stuck
             self._best_d, self._best_t = min(self._best_d, d_now), t
+        elif ctrl.recovery.state in MANOEUVRE_STATES:
+            # a recovery manoeuvre (its replan, backing up, tracking the way out) moves away from the
+            # goal on purpose and is bounded by recovery.max_attempts: its time is not counted
+            self._best_t += self.dt_s
         elif t - self._best_t >= self.cfg.run.stuck_time_s or ctrl.recovery.state == "gave_up":
             self._finish("stuck")
 
