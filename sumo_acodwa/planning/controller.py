@@ -26,6 +26,7 @@ from sumo_acodwa.errors import GoalError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa, registry, safety
 from sumo_acodwa.planning.astar import reachable
+from sumo_acodwa.planning.follower import RouteFollower
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.recovery import BACKUP, PLAN, TRACK, Recovery
 from sumo_acodwa.planning.replan import Job, Replanner
@@ -73,7 +74,7 @@ class Controller:
         self.fixed = weight_set(cfg.dwa.weights)
         self.field: ClearanceField | None = None
         self.grid: RouteGrid | None = None
-        self.route: Route | None = None
+        self.follower = RouteFollower(cfg)   # the route being followed and the progress along it
         self.first_route: Route | None = None
         self.routes_planned = 0
         self._static_version: int | None = None
@@ -81,7 +82,6 @@ class Controller:
         self._grid_unresolved: str | None = None   # why the route raster alone found no way (see _check_passage)
         self._bbox: tuple[float, float, float, float] | None = plan_box
         self._field_cache: dict = {}   # road edge and per-obstacle patches, reused across rebuilds
-        self._s = 0.0
         self._veh = None
         self.guard = dwa.OscillationGuard(cfg.dwa)
         self.last_evaluation: tuple[dwa.Evaluation, np.ndarray] | None = None
@@ -110,6 +110,11 @@ class Controller:
         (the paper's inflation by the puffing radius, once a hard block, now the reach of the cost)."""
         assert self._veh is not None
         return self.cfg.map.puff_radius_m + 0.5 * self._veh.width_m + self.cfg.map.route_margin_m
+
+    @property
+    def route(self) -> Route | None:
+        """The route being followed (the follower's)."""
+        return self.follower.route
 
     @property
     def plan_box(self) -> tuple[float, float, float, float] | None:
@@ -190,12 +195,12 @@ class Controller:
 
     def _adopt(self, route: Route, grid_route: Route | None, grid: RouteGrid) -> None:
         """Make ``route`` (planned on ``grid``) the one followed."""
-        self.route, self._grid_route = route, grid_route
+        self.follower.follow(route)
+        self._grid_route = grid_route
         self._blocked_at_plan = grid.blocked.copy()
         self.routes_planned += 1
         if self.first_route is None:
-            self.first_route = self.route
-        self._s = 0.0
+            self.first_route = route
 
     def _compute_plan(self, snap: Snapshot, field: ClearanceField, grid: RouteGrid, veh, rng: np.random.Generator,
                       tau: np.ndarray | None, reverse: bool) -> tuple[Route, Route | None]:
@@ -311,7 +316,7 @@ class Controller:
         """Whether the rest of the route (beyond the ego's cell) now crosses a blocked cell."""
         assert self.route is not None and self.grid is not None
         step = 0.5 * self.grid.spec.cell
-        s = np.arange(self._s + 2.0 * self.grid.spec.cell, self.route.length_m - step, step)
+        s = np.arange(self.follower.s + 2.0 * self.grid.spec.cell, self.route.length_m - step, step)
         if len(s) == 0:
             return False
         pts = np.array([self.route.point_at(float(v)) for v in s])
@@ -339,12 +344,13 @@ class Controller:
             if self._route_blocked():
                 replanned = self._replan(snap)
         assert self.route is not None and self.field is not None and self.adapter is not None
-        s, dev = self.route.project((ego.x, ego.y), self._s)
+        fol = self.follower
+        s, dev = fol.project((ego.x, ego.y))
         if dev > cfg.planner.replan_deviation_m and self._replan(snap):
             replanned = True
-            s, dev = self.route.project((ego.x, ego.y), None)
-        self._s = max(self._s, s)
-        target = self._target(ego)
+            s, dev = fol.project((ego.x, ego.y), from_progress=False)
+        fol.advance(s)
+        target = fol.target(ego, self.grid, self.field)
 
         moving = snap.moving.subset(snap.moving.near((ego.x, ego.y), ego.v * cfg.dwa.predict_time_s + 60.0)) \
             if snap.moving.n else snap.moving
@@ -372,11 +378,8 @@ class Controller:
         if moving.n:
             c_now = min(c_now, float(dwa.moving_clearance(moving, mdims, here, np.zeros(1), L, W,
                                                           cfg.dwa.clearance_cap_m)[0, 0]))
-        v_cap = min(self._corner_speed_cap(ego.v), self._passage_speed_cap(ego.v))
-        v_cap = min(v_cap, snap.speed_limit_mps)   # rules hook: the lane's speed limit
-        if cfg.dwa.approach_decel_mps2 > 0:
-            dg = max(0.0, math.hypot(snap.goal[0] - ego.x, snap.goal[1] - ego.y) - cfg.planner.goal_tolerance_m)
-            v_cap = min(v_cap, math.sqrt(2.0 * cfg.dwa.approach_decel_mps2 * dg) + 1.0)
+        # the route's caps (bends, narrow passages, the goal) and the rules hook: the lane's speed limit
+        v_cap = min(fol.speed_cap(ego, snap.goal, veh, self.field), snap.speed_limit_mps)
         ev = dwa.evaluate(ego.x, ego.y, ego.yaw, ego.v, ego.w, L, W, self.field, moving, mdims, target,
                           snap.dt, veh, cfg.dwa, cfg.dwa.heading_time_s, c_now,
                           v_cap if math.isfinite(v_cap) else None, min_clearance=cfg.map.min_clearance_m,
@@ -386,7 +389,7 @@ class Controller:
             allowed = np.ones_like(allowed)
         ev = ev.restricted(ev.admissible & allowed)
 
-        scored = self.local.score(LocalInput(snap, ev, traffic, self.route, self._s, target, np.asarray(self.fixed),
+        scored = self.local.score(LocalInput(snap, ev, traffic, self.route, fol.s, target, np.asarray(self.fixed),
                                              self.adapter, self.rng, cfg, veh))
         ad, weights = scored.adaptation, scored.weights
         self.last_evaluation = (ev, np.asarray(weights))   # for analysis (G over the window)
@@ -397,7 +400,7 @@ class Controller:
         else:
             v, w = float(ev.v[k]), float(ev.w[k])
         x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, v, w, snap.dt)
-        osc = self.guard.record(w, self._s)
+        osc = self.guard.record(w, self.follower.s)
         tau_levels, tau_max = self.adapter.summary()
         trace = StepTrace(
             dense=bool(ad.dense) if ad else False,
@@ -409,7 +412,7 @@ class Controller:
             tau_best_levels=tau_levels, tau_max=tau_max,
             n_candidates=len(ev.v), n_admissible=int(ev.admissible.sum()),
             braking=braking, oscillation=osc, replanned=replanned, target=target,
-            extra={"adapted": bool(ad.adapted) if ad else False, "route_s_m": self._s, "route_dev_m": dev,
+            extra={"adapted": bool(ad.adapted) if ad else False, "route_s_m": self.follower.s, "route_dev_m": dev,
                    "recovery": self.recovery.state},
         )
         return Command(v, w, x, y, yaw, trace)
@@ -426,7 +429,7 @@ class Controller:
             return self._start_recovery(snap, traffic, job)
         rec.end_wait(snap.time_s)
         held = bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any())
-        if not rec.stalled(snap.time_s, self._s, ego.v, held):
+        if not rec.stalled(snap.time_s, self.follower.s, ego.v, held):
             return False
         if traffic.n and traffic.near((ego.x, ego.y), rec.cfg.wait_near_m + ego.length).any() \
                 and rec.start_wait(snap.time_s, snap.dt):
@@ -471,7 +474,7 @@ class Controller:
             rec.start_backup(back)
             return False
         back, rest = reverse_lead(route)
-        self.route, self._s = (rest if rest is not None else route), 0.0
+        self.follower.follow(rest if rest is not None else route)
         self.routes_planned += 1
         log.info("t=%.1f s: recovery attempt %d: replanned from the pose (%.1f m in reverse first)",
                  snap.time_s, rec.attempts, float(arc_lengths(back)[-1]) if len(back) else 0.0)
@@ -501,7 +504,7 @@ class Controller:
                 rec.resume(snap.time_s)
                 return None
         trace = StepTrace(weights=tuple(float(x_) for x_ in self.fixed), replanned=replanned,  # type: ignore[arg-type]
-                          target=(ego.x, ego.y), extra={"route_s_m": self._s, "route_dev_m": 0.0,
+                          target=(ego.x, ego.y), extra={"route_s_m": self.follower.s, "route_dev_m": 0.0,
                                                         "recovery": rec.state})
         return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
 
@@ -542,96 +545,5 @@ class Controller:
         d = math.hypot(x - ego.x, y - ego.y)
         dyaw = (yaw - ego.yaw + math.pi) % (2 * math.pi) - math.pi
         trace = StepTrace(weights=tuple(float(x_) for x_ in self.fixed), replanned=replanned,  # type: ignore[arg-type]
-                          target=(x, y), extra={"route_s_m": self._s, "route_dev_m": 0.0, "recovery": state})
+                          target=(x, y), extra={"route_s_m": self.follower.s, "route_dev_m": 0.0, "recovery": state})
         return Command(sign * d / dt, dyaw / dt, x, y, yaw, trace)
-
-    def _corner_speed_cap(self, v: float) -> float:
-        """Speed [m/s] from which the car can still brake, at ``corner_decel_mps2``, to the
-        speed each bend ahead allows: ``w_max * corner_turn_m / turn``, with ``turn`` the route's
-        heading change within ``corner_turn_m`` after the bend's start (turning it at the
-        yaw-rate limit within that distance). A sharp corner of the grid route is one vertex; a
-        drivable route's bend of radius R is spread over many, and the cap is then w_max * R.
-
-        Not in the paper: without it the car enters a sharp turn at 50 km/h, cannot
-        follow it (turning radius v / w_max = 14 m) and ends up against the road edge,
-        where a car that cannot reverse is stuck (measured on paper_3_fast).
-        """
-        cfg = self.cfg.dwa
-        veh = self._veh
-        assert self.route is not None and veh is not None
-        if cfg.corner_decel_mps2 <= 0 or len(self.route.waypoints) < 3:
-            return math.inf
-        wp, cum = self.route.waypoints, self.route.cum
-        a, b = wp[1:-1] - wp[:-2], wp[2:] - wp[1:-1]
-        turn = np.arctan2(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], np.sum(a * b, axis=1))   # signed
-        s_v = cum[1:-1]
-        reach = self._s + v * v / (2 * cfg.corner_decel_mps2) + 10.0
-        ahead = np.flatnonzero((s_v > self._s - 1.0) & (s_v <= reach) & (np.abs(turn) >= 1e-3))
-        if len(ahead) == 0:
-            return math.inf
-        # the net heading change over the window: a drivable route's small alternating steering
-        # corrections cancel instead of adding up to a sharp corner
-        ct = np.concatenate([[0.0], np.cumsum(turn)])
-        end = np.searchsorted(s_v, s_v[ahead] + cfg.corner_turn_m, side="left")
-        window_turn = np.maximum(np.abs(ct[end] - ct[ahead]), 1e-3)
-        v_corner = veh.w_max_radps * cfg.corner_turn_m / window_turn
-        d = np.maximum(0.0, s_v[ahead] - self._s)
-        return float(np.min(np.sqrt(v_corner * v_corner + 2.0 * cfg.corner_decel_mps2 * d)))
-
-    def _passage_speed_cap(self, v: float) -> float:
-        """Speed [m/s] from which the car can still brake, at ``passage_decel_mps2``, to
-        ``creep_speed_mps`` where the route ahead runs with less than ``dist_threshold_m`` to spare
-        either side (the fine field's clearance at the route point less half the car's width).
-
-        Not in the paper: the DWA sees a narrow gap only within its rollouts and its stopping
-        distance; at 50 km/h it found every arc into a 2.3 m gate inadmissible, braked on the
-        arc it had and ended beside the gap (measured on generated corridor fields 2222, 2226).
-        """
-        cfg = self.cfg.dwa
-        veh = self._veh
-        assert self.route is not None and veh is not None and self.field is not None
-        a = cfg.passage_decel_mps2
-        if a <= 0 or v <= cfg.creep_speed_mps:
-            return math.inf
-        reach = v * v / (2 * a) + 5.0
-        s = np.arange(max(self._s, 0.0), min(self._s + reach, self.route.length_m), 0.25)
-        if len(s) == 0:
-            return math.inf
-        pts = self.route.points_at(s)
-        side = self.field.lookup(pts) - 0.5 * veh.width_m
-        narrow = side < cfg.dist_threshold_m
-        if not narrow.any():
-            return math.inf
-        d = s[narrow] - self._s
-        return float(np.min(np.sqrt(cfg.creep_speed_mps ** 2 + 2.0 * a * d)))
-
-    def _target(self, ego) -> tuple[float, float]:
-        """The look-ahead point: the route point ``max(lookahead_min, v * lookahead_time)`` ahead,
-        pulled back along the route until the route grid shows a line of sight to it
-        (so at a sharp turn the car aims at the corner, not across the obstacle)."""
-        assert self.route is not None and self.grid is not None
-        cfg = self.cfg.dwa
-        la = max(cfg.lookahead_min_m, ego.v * cfg.lookahead_time_s)
-        s_t = min(self._s + la, self.route.length_m)
-        if not cfg.lookahead_visible:
-            return self.route.point_at(s_t)
-        here = tuple(int(v) for v in self.grid.spec.to_cell(np.array([ego.x, ego.y])))
-        step = max(self.grid.spec.cell, 0.5)
-        while s_t > self._s + 2.0:
-            p = self.route.point_at(s_t)
-            cell = tuple(int(v) for v in self.grid.spec.to_cell(np.array(p)))
-            if self.grid.line_of_sight(here, cell, ignore_start=True) or self._fine_sight((ego.x, ego.y), p):
-                return p
-            s_t -= step
-        return self.route.point_at(max(s_t, self._s + 2.0))
-
-    def _fine_sight(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
-        """Line of sight on the fine clearance field (the car's half width + ``map.min_clearance_m``
-        all along, less the lookup's half-diagonal bound): the coarse raster cannot see through a
-        gap within about a cell of the minimum, and then held the target in front of it."""
-        assert self.field is not None and self.grid is not None
-        n = max(2, int(math.hypot(b[0] - a[0], b[1] - a[1]) / (0.5 * self.field.spec.cell)) + 1)
-        u = np.linspace(0.0, 1.0, n)[1:]
-        pts = np.stack([a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])], axis=-1)
-        need = self.grid.inflation_m - 0.75 * self.field.spec.cell
-        return bool(np.all(self.field.lookup(pts) >= need))
