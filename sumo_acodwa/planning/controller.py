@@ -24,7 +24,7 @@ import numpy as np
 from sumo_acodwa.config import Config, weight_set
 from sumo_acodwa.errors import GoalError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning import dwa, registry, safety
+from sumo_acodwa.planning import dwa, recovery, registry, safety
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.follower import RouteFollower
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
@@ -359,12 +359,10 @@ class Controller:
             moving = moving.concat(snap.virtual) if moving.n else snap.virtual
         if self._recover(snap, traffic):
             replanned = True
-        if self.recovery.state in (BACKUP, TRACK):
-            cmd = self._backup_step(snap, moving, replanned)
-            if cmd is not None:
-                return cmd
-        elif self.recovery.state == PLAN:
-            cmd = self._hold_step(snap, moving, replanned)
+        if self.recovery.state in (BACKUP, TRACK, PLAN):
+            manoeuvre_step = recovery.hold_step if self.recovery.state == PLAN else recovery.backup_step
+            cmd = manoeuvre_step(self.recovery, snap, moving, tuple(float(x_) for x_ in self.fixed),  # type: ignore[arg-type]
+                                 fol.s, replanned)
             if cmd is not None:
                 return cmd
         mdims = rect_dims(moving)
@@ -465,7 +463,8 @@ class Controller:
         except NoPathError as exc:
             # too close for the planner's conservative start check (it nearly touches): back up
             # straight, if that is free by exact geometry, and try again from there
-            back = self._straight_backup(snap, traffic)
+            assert self.field is not None
+            back = recovery.straight_backup(snap, self.field, traffic)
             if back is None:
                 rec.reason = f"no drivable path from the stalled pose, reverse allowed, nor room to back up ({exc})"
                 rec.resume(snap.time_s)
@@ -479,71 +478,9 @@ class Controller:
         log.info("t=%.1f s: recovery attempt %d: replanned from the pose (%.1f m in reverse first)",
                  snap.time_s, rec.attempts, float(arc_lengths(back)[-1]) if len(back) else 0.0)
         # the manoeuvre: the reverse poses, then the first recovery.track_m of the forward ones
-        poses, dirs = back, -np.ones(len(back))
-        if rest is not None and rest.poses is not None and rec.cfg.track_m > 0:
-            fwd = rest.poses[arc_lengths(rest.poses) <= rec.cfg.track_m]
-            poses = fwd if len(back) < 2 else np.vstack([back, fwd[1:]])
-            dirs = np.ones(len(fwd)) if len(back) < 2 else np.concatenate([-np.ones(len(back)), np.ones(len(fwd) - 1)])
+        poses, dirs = recovery.manoeuvre(back, rest.poses if rest is not None else None, rec.cfg.track_m)
         if len(poses) > 1:
             rec.start_backup(poses, dirs)
         else:
             rec.resume(snap.time_s)
         return True
-
-    def _hold_step(self, snap: Snapshot, moving: ShapeSet, replanned: bool) -> Command | None:
-        """Stand still while the recovery replan is computed (the plan starts from this pose). A
-        moving vehicle predicted (constant velocity) to come within 0.5 m of the car in the next 3 s
-        hands it to the local planner (None), as in :meth:`_backup_step`."""
-        ego, rec = snap.ego, self.recovery
-        if moving.n:
-            t = np.arange(1, 13) * 0.25
-            here = np.tile([ego.x, ego.y, ego.yaw], (len(t), 1))
-            if moving.rect_overlaps(here, ego.length + 1.0, ego.width + 1.0, t=t).any():
-                log.info("t=%.1f s: traffic near the car waiting for its recovery plan: the local planner takes over",
-                         snap.time_s)
-                rec.resume(snap.time_s)
-                return None
-        trace = StepTrace(weights=tuple(float(x_) for x_ in self.fixed), replanned=replanned,  # type: ignore[arg-type]
-                          target=(ego.x, ego.y), extra={"route_s_m": self.follower.s, "route_dev_m": 0.0,
-                                                        "recovery": rec.state})
-        return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
-
-    def _straight_backup(self, snap: Snapshot, traffic: ShapeSet, length_m: float = 1.5) -> np.ndarray | None:
-        """Poses ``(K, 3)`` of backing up straight by up to ``length_m`` where no pose overlaps a static
-        obstacle, leaves the drivable area or gets closer to the obstacles than the car is now; None
-        when not even 0.3 m is free."""
-        ego = snap.ego
-        d = np.arange(0.0, length_m + 1e-9, 0.1)
-        poses = np.stack([ego.x - d * math.cos(ego.yaw), ego.y - d * math.sin(ego.yaw), np.full_like(d, ego.yaw)], -1)
-        near = snap.static.subset(snap.static.near((ego.x, ego.y), length_m + ego.length)) if snap.static.n \
-            else snap.static
-        assert self.field is not None
-        clear = dwa.exact_static_clearance(self.field, near, poses, ego.length, ego.width)
-        ok = (clear > 0.0) & (clear >= clear[0] - 1e-3)
-        if traffic.n:
-            ok &= ~traffic.rect_overlaps(poses, ego.length + 1.0, ego.width + 1.0).any(axis=1)
-        k = int(np.argmin(ok)) if not ok.all() else len(ok)
-        return poses[:k] if k >= 4 else None
-
-    def _backup_step(self, snap: Snapshot, moving: ShapeSet, replanned: bool) -> Command | None:
-        """One step of the recovery manoeuvre along the recovery route's poses (free of static
-        obstacles by construction). A moving vehicle predicted (constant velocity) to come within
-        0.5 m of the manoeuvre's next 3 s ends it: None, and the local planner, which has the
-        rules for moving obstacles, takes over (SUMO's traffic does not see the ego)."""
-        rec, ego, dt = self.recovery, snap.ego, snap.dt
-        if moving.n:
-            t = np.arange(1, 13) * 0.25
-            if moving.rect_overlaps(rec.ahead(t), ego.length + 1.0, ego.width + 1.0, t=t).any():
-                log.info("t=%.1f s: traffic near the recovery manoeuvre: the local planner takes over", snap.time_s)
-                rec.resume(snap.time_s)
-                return None
-        x, y, yaw, last = rec.backup_pose(dt)
-        sign = rec.direction()
-        state = rec.state
-        if last:
-            rec.resume(snap.time_s)
-        d = math.hypot(x - ego.x, y - ego.y)
-        dyaw = (yaw - ego.yaw + math.pi) % (2 * math.pi) - math.pi
-        trace = StepTrace(weights=tuple(float(x_) for x_ in self.fixed), replanned=replanned,  # type: ignore[arg-type]
-                          target=(x, y), extra={"route_s_m": self.follower.s, "route_dev_m": 0.0, "recovery": state})
-        return Command(sign * d / dt, dyaw / dt, x, y, yaw, trace)

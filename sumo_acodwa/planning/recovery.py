@@ -10,7 +10,8 @@ A small state machine whose state appears in every step's trace:
   all), because the way is likely to clear by itself;
 - otherwise an attempt: the controller replans from the current pose *and heading* with
   reverse arcs allowed (Hybrid A*), in a worker thread while the car holds still (``plan``,
-  ``planner.replan_latency_steps`` control steps; see :mod:`~sumo_acodwa.planning.replan`). A route that starts in reverse is driven as ``backup``:
+  ``planner.replan_latency_steps`` control steps; see :mod:`~sumo_acodwa.planning.replan`).
+  A route that starts in reverse is driven as ``backup``:
   the car follows its reverse poses at ``backup_speed_mps`` (the poses are collision-free by
   exact geometry against the static obstacles; a moving vehicle predicted to come near it
   within 3 s hands the car back to the local planner, which has the moving-obstacle rules), and
@@ -18,16 +19,27 @@ A small state machine whose state appears in every step's trace:
   which aims at a look-ahead point, cuts the corners of a path threaded through a narrow gap
   and stalls there again); then ``follow`` resumes on the rest;
 - after ``max_attempts`` attempts: ``gave_up``, with the reason of the last failure.
+
+The controller runs the machine (when to attempt, the replan); the manoeuvre's own steps
+(:func:`hold_step`, :func:`backup_step`, :func:`straight_backup`, :func:`manoeuvre`) are here.
 """
 
 from __future__ import annotations
 
+import logging
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from sumo_acodwa.config import RecoveryConfig
+from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.planning.dwa import exact_static_clearance
+from sumo_acodwa.planning.grid import ClearanceField
+from sumo_acodwa.planning.route import arc_lengths
+from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
+
+log = logging.getLogger(__name__)
 
 FOLLOW, WAIT, PLAN, BACKUP, TRACK, GAVE_UP = "follow", "wait", "plan", "backup", "track", "gave_up"
 
@@ -126,3 +138,84 @@ class Recovery:
     def resume(self, time_s: float) -> None:
         self.state = FOLLOW
         self._since = time_s
+
+
+# -- the manoeuvre's steps -------------------------------------------------------
+def _traffic_near(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float) -> bool:
+    """Whether a moving obstacle, at constant velocity, overlaps the car's rectangle grown by 1 m at
+    ``poses (T, 3)`` after ``t (T,)`` [s]."""
+    return bool(moving.rect_overlaps(poses, length_m + 1.0, width_m + 1.0, t=t).any())
+
+
+def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: tuple[float, float, float],
+              route_s: float, replanned: bool) -> Command | None:
+    """Stand still while the recovery replan is computed (the plan starts from this pose). A
+    moving vehicle predicted (constant velocity) to come within 0.5 m of the car in the next 3 s
+    hands it to the local planner (None), as in :func:`backup_step`."""
+    ego = snap.ego
+    if moving.n:
+        t = np.arange(1, 13) * 0.25
+        here = np.tile([ego.x, ego.y, ego.yaw], (len(t), 1))
+        if _traffic_near(moving, here, t, ego.length, ego.width):
+            log.info("t=%.1f s: traffic near the car waiting for its recovery plan: the local planner takes over",
+                     snap.time_s)
+            rec.resume(snap.time_s)
+            return None
+    trace = StepTrace(weights=weights, replanned=replanned, target=(ego.x, ego.y),
+                      extra={"route_s_m": route_s, "route_dev_m": 0.0, "recovery": rec.state})
+    return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
+
+
+def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: tuple[float, float, float],
+                route_s: float, replanned: bool) -> Command | None:
+    """One step of the recovery manoeuvre along the recovery route's poses (free of static
+    obstacles by construction). A moving vehicle predicted (constant velocity) to come within
+    0.5 m of the manoeuvre's next 3 s ends it: None, and the local planner, which has the
+    rules for moving obstacles, takes over (SUMO's traffic does not see the ego)."""
+    ego, dt = snap.ego, snap.dt
+    if moving.n:
+        t = np.arange(1, 13) * 0.25
+        if _traffic_near(moving, rec.ahead(t), t, ego.length, ego.width):
+            log.info("t=%.1f s: traffic near the recovery manoeuvre: the local planner takes over", snap.time_s)
+            rec.resume(snap.time_s)
+            return None
+    x, y, yaw, last = rec.backup_pose(dt)
+    sign = rec.direction()
+    state = rec.state
+    if last:
+        rec.resume(snap.time_s)
+    d = math.hypot(x - ego.x, y - ego.y)
+    dyaw = (yaw - ego.yaw + math.pi) % (2 * math.pi) - math.pi
+    trace = StepTrace(weights=weights, replanned=replanned, target=(x, y),
+                      extra={"route_s_m": route_s, "route_dev_m": 0.0, "recovery": state})
+    return Command(sign * d / dt, dyaw / dt, x, y, yaw, trace)
+
+
+def straight_backup(snap: Snapshot, field: ClearanceField, traffic: ShapeSet,
+                    length_m: float = 1.5) -> np.ndarray | None:
+    """Poses ``(K, 3)`` of backing up straight by up to ``length_m`` where no pose overlaps a static
+    obstacle, leaves the drivable area or gets closer to the obstacles than the car is now; None
+    when not even 0.3 m is free."""
+    ego = snap.ego
+    d = np.arange(0.0, length_m + 1e-9, 0.1)
+    poses = np.stack([ego.x - d * math.cos(ego.yaw), ego.y - d * math.sin(ego.yaw), np.full_like(d, ego.yaw)], -1)
+    near = snap.static.subset(snap.static.near((ego.x, ego.y), length_m + ego.length)) if snap.static.n \
+        else snap.static
+    clear = exact_static_clearance(field, near, poses, ego.length, ego.width)
+    ok = (clear > 0.0) & (clear >= clear[0] - 1e-3)
+    if traffic.n:
+        ok &= ~traffic.rect_overlaps(poses, ego.length + 1.0, ego.width + 1.0).any(axis=1)
+    k = int(np.argmin(ok)) if not ok.all() else len(ok)
+    return poses[:k] if k >= 4 else None
+
+
+def manoeuvre(back: np.ndarray, rest_poses: np.ndarray | None, track_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """The recovery manoeuvre's poses ``(R, 3)`` and directions ``(R,)``: the recovery route's reverse
+    lead ``back``, then the first ``track_m`` [m] of its forward poses ``rest_poses`` (None: no
+    forward part with poses)."""
+    poses, dirs = back, -np.ones(len(back))
+    if rest_poses is not None and track_m > 0:
+        fwd = rest_poses[arc_lengths(rest_poses) <= track_m]
+        poses = fwd if len(back) < 2 else np.vstack([back, fwd[1:]])
+        dirs = np.ones(len(fwd)) if len(back) < 2 else np.concatenate([-np.ones(len(back)), np.ones(len(fwd) - 1)])
+    return poses, dirs
