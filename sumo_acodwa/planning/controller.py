@@ -32,7 +32,7 @@ from sumo_acodwa.planning.recovery import BACKUP, PLAN, TRACK, Recovery
 from sumo_acodwa.planning.replan import Job, Replanner
 from sumo_acodwa.planning.route import (Route, arc_lengths, drivable_route, narrowest_gap, plan_route, reverse_lead,
                                         snap_free)
-from sumo_acodwa.planning.local import LocalInput
+from sumo_acodwa.planning.local import LocalInput, Scored
 from sumo_acodwa.planning.weights import WeightAdapter
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
@@ -332,42 +332,77 @@ class Controller:
 
     # -- one control step ----------------------------------------------------
     def step(self, snap: Snapshot) -> Command:
-        cfg = self.cfg
+        """One control period: keep the map and route current, then the recovery manoeuvre or the
+        local planner and its safety filter."""
         if self.route is None:
             self.prepare(snap)
         veh = self._vehicle(snap)
         ego = snap.ego
         self._steps += 1
+        replanned, dev = self._keep_route(snap)
+        assert self.field is not None and self.grid is not None and self.adapter is not None
+        fol = self.follower
+        target = fol.target(ego, self.grid, self.field)
+        moving, traffic = self._moving(snap)
+        if self._recover(snap, traffic):
+            replanned = True
+        if self.recovery.state in (BACKUP, TRACK, PLAN):
+            manoeuvre_step = recovery.hold_step if self.recovery.state == PLAN else recovery.backup_step
+            cmd = manoeuvre_step(self.recovery, snap, moving, self.fixed, fol.s, replanned)
+            if cmd is not None:
+                return cmd
+        mdims = rect_dims(moving)
+        ev = self._window(snap, moving, mdims, target, veh)
+        scored = self.local.score(LocalInput(snap, ev, traffic, fol.route, fol.s, target, np.asarray(self.fixed),
+                                             self.adapter, self.rng, self.cfg, veh))
+        self.last_evaluation = (ev, np.asarray(scored.weights))   # for analysis (G over the window)
+        k = safety.select(ev, scored.scores, snap, moving, veh, self.cfg.dwa.verify_candidates)
+        braking = k < 0
+        if braking:
+            v, w = safety.emergency(ev, snap, moving, mdims, veh, self.field, self.cfg.dwa)
+        else:
+            v, w = float(ev.v[k]), float(ev.w[k])
+        x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, v, w, snap.dt)
+        osc = self.guard.record(w, fol.s)
+        return Command(v, w, x, y, yaw, self._trace(ev, scored, braking, osc, replanned, target, dev))
+
+    def _keep_route(self, snap: Snapshot) -> tuple[bool, float]:
+        """Adopt a replanned route that is due, rebuild the map when the static obstacles changed
+        (replanning when they block the route), replan when the ego strayed from the route, and
+        advance the progress. Whether the route changed, and the ego's distance from it [m]."""
+        ego = snap.ego
         replanned = self._take_route(snap)
         if snap.static_version != self._static_version:
             self._build_map(snap)
             if self._route_blocked():
                 replanned = self._replan(snap)
-        assert self.route is not None and self.field is not None and self.adapter is not None
         fol = self.follower
         s, dev = fol.project((ego.x, ego.y))
-        if dev > cfg.planner.replan_deviation_m and self._replan(snap):
+        if dev > self.cfg.planner.replan_deviation_m and self._replan(snap):
             replanned = True
             s, dev = fol.project((ego.x, ego.y), from_progress=False)
         fol.advance(s)
-        target = fol.target(ego, self.grid, self.field)
+        return replanned, dev
 
-        moving = snap.moving.subset(snap.moving.near((ego.x, ego.y), ego.v * cfg.dwa.predict_time_s + 60.0)) \
+    def _moving(self, snap: Snapshot) -> tuple[ShapeSet, ShapeSet]:
+        """The moving obstacles the local planner sees (vehicles near enough to matter, and the
+        rules' stop lines as standing obstacles), and the vehicles alone (what the weight colony
+        senses and recovery waits for)."""
+        ego = snap.ego
+        moving = snap.moving.subset(snap.moving.near((ego.x, ego.y), ego.v * self.cfg.dwa.predict_time_s + 60.0)) \
             if snap.moving.n else snap.moving
-        traffic = moving     # what the weight colony senses: vehicles, not the rules' stop lines
+        traffic = moving
         if snap.virtual.n:   # rules hook: stop lines are standing obstacles to the local planner
             moving = moving.concat(snap.virtual) if moving.n else snap.virtual
-        if self._recover(snap, traffic):
-            replanned = True
-        if self.recovery.state in (BACKUP, TRACK, PLAN):
-            manoeuvre_step = recovery.hold_step if self.recovery.state == PLAN else recovery.backup_step
-            cmd = manoeuvre_step(self.recovery, snap, moving, tuple(float(x_) for x_ in self.fixed),  # type: ignore[arg-type]
-                                 fol.s, replanned)
-            if cmd is not None:
-                return cmd
-        mdims = rect_dims(moving)
+        return moving, traffic
+
+    def _window(self, snap: Snapshot, moving: ShapeSet, mdims: np.ndarray, target: tuple[float, float],
+                veh) -> dwa.Evaluation:
+        """The DWA's evaluation of the dynamic window under the route's speed caps, restricted to the
+        admissible candidates the oscillation guard allows (all admissible ones if it allows none)."""
+        cfg, ego = self.cfg, snap.ego
+        assert self.field is not None
         L, W = ego.length, ego.width
-        fp, sp = dwa.footprint_points(L, W, cfg.dwa.footprint_spacing_m)
         here = np.array([[[ego.x, ego.y, ego.yaw]]])
         # static obstacles the rollouts can reach, measured exactly where the raster bound is in doubt
         reach = abs(ego.v) * cfg.dwa.predict_time_s + ego.length + cfg.dwa.clearance_cap_m + 5.0
@@ -377,7 +412,7 @@ class Controller:
             c_now = min(c_now, float(dwa.moving_clearance(moving, mdims, here, np.zeros(1), L, W,
                                                           cfg.dwa.clearance_cap_m)[0, 0]))
         # the route's caps (bends, narrow passages, the goal) and the rules hook: the lane's speed limit
-        v_cap = min(fol.speed_cap(ego, snap.goal, veh, self.field), snap.speed_limit_mps)
+        v_cap = min(self.follower.speed_cap(ego, snap.goal, veh, self.field), snap.speed_limit_mps)
         ev = dwa.evaluate(ego.x, ego.y, ego.yaw, ego.v, ego.w, L, W, self.field, moving, mdims, target,
                           snap.dt, veh, cfg.dwa, cfg.dwa.heading_time_s, c_now,
                           v_cap if math.isfinite(v_cap) else None, min_clearance=cfg.map.min_clearance_m,
@@ -385,25 +420,18 @@ class Controller:
         allowed = self.guard.allowed(ev.w)
         if not (ev.admissible & allowed).any():
             allowed = np.ones_like(allowed)
-        ev = ev.restricted(ev.admissible & allowed)
+        return ev.restricted(ev.admissible & allowed)
 
-        scored = self.local.score(LocalInput(snap, ev, traffic, self.route, fol.s, target, np.asarray(self.fixed),
-                                             self.adapter, self.rng, cfg, veh))
-        ad, weights = scored.adaptation, scored.weights
-        self.last_evaluation = (ev, np.asarray(weights))   # for analysis (G over the window)
-        k = safety.select(ev, scored.scores, snap, moving, veh, cfg.dwa.verify_candidates)
-        braking = k < 0
-        if braking:
-            v, w = safety.emergency(ev, snap, moving, mdims, veh, self.field, cfg.dwa)
-        else:
-            v, w = float(ev.v[k]), float(ev.w[k])
-        x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, v, w, snap.dt)
-        osc = self.guard.record(w, self.follower.s)
+    def _trace(self, ev: dwa.Evaluation, scored: Scored, braking: bool, osc: bool, replanned: bool,
+               target: tuple[float, float], dev: float) -> StepTrace:
+        """The step's record: the colony's adaptation (when there was one), the window, the decision."""
+        assert self.adapter is not None
+        ad = scored.adaptation
         tau_levels, tau_max = self.adapter.summary()
-        trace = StepTrace(
+        return StepTrace(
             dense=bool(ad.dense) if ad else False,
             n_sensed=ad.n_sensed if ad else 0,
-            weights=tuple(float(x_) for x_ in weights),  # type: ignore[arg-type]
+            weights=tuple(float(x_) for x_ in scored.weights),  # type: ignore[arg-type]
             gap_m=ad.gap_m if ad else math.nan,
             gap_passable=ad.gap_passable if ad else False,
             reward=ad.reward if ad else 0.0,
@@ -413,7 +441,6 @@ class Controller:
             extra={"adapted": bool(ad.adapted) if ad else False, "route_s_m": self.follower.s, "route_dev_m": dev,
                    "recovery": self.recovery.state},
         )
-        return Command(v, w, x, y, yaw, trace)
 
     # -- recovery --------------------------------------------------------------
     def _recover(self, snap: Snapshot, traffic: ShapeSet) -> bool:

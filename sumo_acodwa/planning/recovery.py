@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -147,7 +148,7 @@ def _traffic_near(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: 
     return bool(moving.rect_overlaps(poses, length_m + 1.0, width_m + 1.0, t=t).any())
 
 
-def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: tuple[float, float, float],
+def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequence[float],
               route_s: float, replanned: bool) -> Command | None:
     """Stand still while the recovery replan is computed (the plan starts from this pose). A
     moving vehicle predicted (constant velocity) to come within 0.5 m of the car in the next 3 s
@@ -161,12 +162,13 @@ def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: tuple[fl
                      snap.time_s)
             rec.resume(snap.time_s)
             return None
-    trace = StepTrace(weights=weights, replanned=replanned, target=(ego.x, ego.y),
+    trace = StepTrace(weights=tuple(float(x) for x in weights),  # type: ignore[arg-type]
+                      replanned=replanned, target=(ego.x, ego.y),
                       extra={"route_s_m": route_s, "route_dev_m": 0.0, "recovery": rec.state})
     return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
 
 
-def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: tuple[float, float, float],
+def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequence[float],
                 route_s: float, replanned: bool) -> Command | None:
     """One step of the recovery manoeuvre along the recovery route's poses (free of static
     obstacles by construction). A moving vehicle predicted (constant velocity) to come within
@@ -186,7 +188,8 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: tuple[
         rec.resume(snap.time_s)
     d = math.hypot(x - ego.x, y - ego.y)
     dyaw = (yaw - ego.yaw + math.pi) % (2 * math.pi) - math.pi
-    trace = StepTrace(weights=weights, replanned=replanned, target=(x, y),
+    trace = StepTrace(weights=tuple(float(x) for x in weights),  # type: ignore[arg-type]
+                      replanned=replanned, target=(x, y),
                       extra={"route_s_m": route_s, "route_dev_m": 0.0, "recovery": state})
     return Command(sign * d / dt, dyaw / dt, x, y, yaw, trace)
 
