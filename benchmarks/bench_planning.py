@@ -179,8 +179,9 @@ def bench_controller(repeat: int, baseline: Path | None = None, rounds: int = 1,
             ctrl = Controller(Config().with_overrides({"planner.global_planner": "astar"}), np.random.default_rng(0))
             ctrl.prepare(snap)
             # the same candidates and sample times as the controller's own evaluation
-            ev = dwa.evaluate(100.0, 100.0, 0.0, 6.0, 0.0, 4.5, 1.8, ctrl.field, ShapeSet.empty(), np.zeros((0, 3)),
-                              (120.0, 100.0), 0.1, ctrl._veh, ctrl.cfg.dwa, 1.0, 3.0)
+            ego = EgoState(100.0, 100.0, 0.0, 6.0, 0.0, length=4.5, width=1.8)
+            ev = dwa.evaluate(ego, ctrl.field, ShapeSet.empty(), np.zeros((0, 3)), (120.0, 100.0), 0.1, ctrl._veh,
+                              ctrl.cfg.dwa, 1.0, 3.0)
             obst = np.column_stack([static.centre, static.radius])
             ts = []
             for _ in range(max(2, repeat // 10)):

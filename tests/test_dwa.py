@@ -11,6 +11,7 @@ from sumo_acodwa.config import Config, DWAConfig, VehicleConfig
 from sumo_acodwa.geometry import Disc, DrivableArea, Rect, ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.grid import ClearanceField
+from sumo_acodwa.planning.world import EgoState
 
 L, W = 4.5, 1.8
 
@@ -129,8 +130,8 @@ def test_vectorised_rollouts_match_scalar_reference(seed):
     target = (x + 15.0, rng.uniform(-5, 5))
     fp, sp = dwa.footprint_points(L, W, dc.footprint_spacing_m)
     c_now = float(dwa.static_clearance(field, np.array([[[x, y, yaw]]]), L, W, fp, sp, 0.0, np.inf, "all")[0, 0])
-    ev = dwa.evaluate(x, y, yaw, v0, w0, L, W, field, ShapeSet.empty(), np.zeros((0, 3)), target, 0.1, veh, dc,
-                      dc.heading_time_s, c_now, min_clearance=0.2)
+    ev = dwa.evaluate(EgoState(x, y, yaw, v0, w0, length=L, width=W), field, ShapeSet.empty(), np.zeros((0, 3)),
+                      target, 0.1, veh, dc, dc.heading_time_s, c_now, min_clearance=0.2)
     rows, raw, adm, terms = ref_evaluate(field, x, y, yaw, v0, w0, target, 0.1, veh, dc, c_now)
     assert len(rows) == len(ev.v)
     assert ev.v == pytest.approx([r[0] for r in rows], abs=1e-12)
@@ -155,8 +156,8 @@ def test_vectorised_rollouts_match_scalar_reference(seed):
 def test_clearance_mode_minimum_is_exact_below_cap():
     area, static, field = _world(3)
     cfg = Config().with_overrides({"dwa.dist_term": "clearance"})
-    ev = dwa.evaluate(10, 0, 0.2, 5.0, 0.1, L, W, field, ShapeSet.empty(), np.zeros((0, 3)), (30, 0), 0.1,
-                      cfg.vehicle, cfg.dwa, 1.0, 1.0)
+    ev = dwa.evaluate(EgoState(10, 0, 0.2, 5.0, 0.1, length=L, width=W), field, ShapeSet.empty(), np.zeros((0, 3)),
+                      (30, 0), 0.1, cfg.vehicle, cfg.dwa, 1.0, 1.0)
     fp, sp = dwa.footprint_points(L, W, cfg.dwa.footprint_spacing_m)
     full = dwa.static_clearance(field, ev.poses, L, W, fp, sp, ev.threshold, 3.0, "all")
     auto_min = np.minimum(ev.clear.min(axis=1), 3.0)
@@ -182,8 +183,8 @@ def test_commands_stay_in_the_window(seed):
     cfg = Config()
     veh = cfg.vehicle
     v0, w0, dt = rng.uniform(0, 14), rng.uniform(-1, 1), 0.1
-    ev = dwa.evaluate(rng.uniform(2, 30), rng.uniform(-4, 4), rng.uniform(-1, 1), v0, w0, L, W, field,
-                      ShapeSet.empty(), np.zeros((0, 3)), (40, 0), dt, veh, cfg.dwa, 1.0, 1.0)
+    ego = EgoState(rng.uniform(2, 30), rng.uniform(-4, 4), rng.uniform(-1, 1), v0, w0, length=L, width=W)
+    ev = dwa.evaluate(ego, field, ShapeSet.empty(), np.zeros((0, 3)), (40, 0), dt, veh, cfg.dwa, 1.0, 1.0)
     for v, w in zip(ev.v, ev.w):  # U_s (eq 4) and U_d (eq 6)
         assert 0 <= v <= veh.v_max_mps + 1e-12 and abs(w) <= veh.w_max_radps + 1e-12
         assert v0 - veh.decel_mps2 * dt - 1e-9 <= v <= max(v0 - veh.decel_mps2 * dt, v0 + veh.accel_mps2 * dt) + 1e-9
@@ -210,7 +211,7 @@ def test_obstacle_close_ahead_brakes_at_full_deceleration():
     static = ShapeSet.from_shapes([Rect(14.0, 0.0, 0.0, 4.5, 1.8)])
     cfg = Config()
     from sumo_acodwa.planning.controller import Controller
-    from sumo_acodwa.planning.world import EgoState, Snapshot
+    from sumo_acodwa.planning.world import Snapshot
     ctrl = Controller(cfg.with_overrides({"planner.global_planner": "astar", "planner.local_planner": "dwa"}),
                       np.random.default_rng(0))
     # 8 m/s with 7.25 m to the obstacle: stopping needs 0.8 + 7.1 m; nothing is admissible

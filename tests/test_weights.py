@@ -10,6 +10,7 @@ from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.grid import ClearanceField
 from sumo_acodwa.planning.weights import (Sensed, WeightAdapter, deposit, first_crossing, gaps, passable,
                                           passing_number, sense)
+from sumo_acodwa.planning.world import EgoState
 
 
 def test_sense_forward_half_plane_and_azimuth():
@@ -70,8 +71,8 @@ def _dense_eval():
                                    Rect(26, 0.0, 0, 4.5, 1.8), Disc(13, -6.5, 0.3)])
     field = ClearanceField.build(area, static, 0.1, 3.2)
     cfg = Config()
-    ev = dwa.evaluate(5, 0, 0, 4.0, 0.0, 4.5, 1.8, field, ShapeSet.empty(), np.zeros((0, 3)), (40, 0), 0.1,
-                      cfg.vehicle, cfg.dwa, 1.0, 3.0)
+    ev = dwa.evaluate(EgoState(5, 0, 0, 4.0, 0.0, length=4.5, width=1.8), field, ShapeSet.empty(), np.zeros((0, 3)),
+                      (40, 0), 0.1, cfg.vehicle, cfg.dwa, 1.0, 3.0)
     return cfg, static, ev
 
 

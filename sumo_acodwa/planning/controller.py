@@ -413,8 +413,7 @@ class Controller:
                                                           cfg.dwa.clearance_cap_m)[0, 0]))
         # the route's caps (bends, narrow passages, the goal) and the rules hook: the lane's speed limit
         v_cap = min(self.follower.speed_cap(ego, snap.goal, veh, self.field), snap.speed_limit_mps)
-        ev = dwa.evaluate(ego.x, ego.y, ego.yaw, ego.v, ego.w, L, W, self.field, moving, mdims, target,
-                          snap.dt, veh, cfg.dwa, cfg.dwa.heading_time_s, c_now,
+        ev = dwa.evaluate(ego, self.field, moving, mdims, target, snap.dt, veh, cfg.dwa, cfg.dwa.heading_time_s, c_now,
                           v_cap if math.isfinite(v_cap) else None, min_clearance=cfg.map.min_clearance_m,
                           obstacles=near_static)
         allowed = self.guard.allowed(ev.w)

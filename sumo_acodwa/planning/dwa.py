@@ -18,9 +18,10 @@ One control step:
 6. :func:`objective_terms` and :func:`normalise_terms`: eq 8's heading,
    clearance and speed terms, each normalised to [0, 1] over the admissible set.
 
-:class:`DWAPlanner` combines them with the weights it is given, checks the best
-candidates against exact geometry, falls back to maximum braking when nothing
-is admissible, and guards against oscillation.
+:func:`evaluate` runs steps 1-6 for one ego state. A local planner (planning/local.py)
+combines the terms with its weights; the safety filter (planning/safety.py) checks the
+best candidates against exact geometry and falls back to maximum braking when nothing
+is admissible; :class:`OscillationGuard` guards against oscillation.
 """
 
 from __future__ import annotations
@@ -37,6 +38,7 @@ from sumo_acodwa.planning.clearance import (FINE_SPACING_M, centreline_cover,  #
                                             exact_static_clearance, footprint_points, static_clearance)
 from sumo_acodwa.planning.grid import ClearanceField
 from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.planning.world import EgoState
 
 
 @dataclass(frozen=True)
@@ -361,16 +363,21 @@ class Evaluation:
         return np.where(mask, g, -np.inf)
 
 
-def evaluate(x: float, y: float, yaw: float, v0: float, w0: float, length: float, width: float,
-             field: ClearanceField, moving: ShapeSet, moving_dims: np.ndarray, target: tuple[float, float],
-             dt: float, veh: VehicleConfig, dwa: DWAConfig, heading_time_s: float,
+def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims: np.ndarray,
+             target: tuple[float, float], dt: float, veh: VehicleConfig, dwa: DWAConfig, heading_time_s: float,
              current_clearance: float, v_cap: float | None = None, refine: str = "auto",
              min_clearance: float | None = None, obstacles: ShapeSet | None = None) -> Evaluation:
     """Score every candidate of the dynamic window (the vectorised hot path).
 
+    ``ego``: the pose, speed, yaw rate and footprint the window starts from; ``moving``,
+    ``moving_dims``: the moving obstacles and their (yaw, length, width) ``(n, 3)``;
+    ``current_clearance``: the ego's clearance now [m]; ``v_cap``: a speed cap [m/s] on the
+    window; ``obstacles``: the static obstacles for the exact refinement (``refine="auto"``).
+
     Each candidate keeps :func:`clearance_thresholds` of its speed: the distance threshold
     at speed, down to ``min_clearance`` (default: the threshold, no creeping) when creeping.
     """
+    x, y, yaw, v0, w0, length, width = ego.x, ego.y, ego.yaw, ego.v, ego.w, ego.length, ego.width
     win = dynamic_window(v0, w0, veh, dt)
     if v_cap is not None and v_cap < win.v_hi:
         win = Window(win.v_lo, max(win.v_lo, v_cap), win.w_lo, win.w_hi)
