@@ -86,35 +86,11 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     move_costs = grid.move_costs()
     mc = np.ascontiguousarray(move_costs.reshape(N, 8))
     table = np.isfinite(mc)
-    flat = np.arange(N)
-    rows, cols = flat // nx, flat % nx
-    nbr = (rows[:, None] + MOVES[None, :, 0]) * nx + (cols[:, None] + MOVES[None, :, 1])
-    nbr = np.where(table, nbr, 0)
     s_idx = start[0] * nx + start[1]
     g_idx = goal[0] * nx + goal[1]
     cell_m = grid.spec.cell
-    mc_safe = np.where(table, mc, 1.0)
-
-    # eta^beta once per run (eq 2), normalised to 1 per cell: the draw only needs ratios
-    if cfg.heuristic == "goal-distance":
-        d_goal = np.hypot(rows - goal[0], cols - goal[1])
-        log_eta = -np.log(d_goal[nbr] + 0.5) - np.log(mc_safe / MOVE_LEN)
-    else:
-        log_eta = -np.log(mc_safe * cell_m)
-    b = np.where(table, cfg.beta * log_eta, -np.inf)
-    top = b.max(axis=1, keepdims=True)
-    eta_b = np.where(table, np.exp(b - np.where(np.isfinite(top), top, 0.0)), 0.0)
-
-    # an initial trail the size of one colony's deposit on an edge: with tau0 = 1 the
-    # first iteration's walks swamp it and the colony stagnates (docs/algorithm.md)
-    tau0 = float(cfg.tau0) if cfg.tau0 > 0 else cfg.ants * cfg.q / grid.spec.cell
-    if tau_init is None:
-        tau = np.full((N, 8), tau0)
-    else:
-        tau = np.array(tau_init, np.float64)
-        if tau.size != N * 8 or not np.all(tau > 0):
-            raise InputError(f"tau_init needs {ny} x {nx} x 8 positive values, got shape {tau.shape}")
-        tau = tau.reshape(N, 8)
+    eta_b = _heuristic(grid, mc, table, goal, cfg)
+    tau = _initial_tau(grid, cfg, tau_init)
     M = int(cfg.ants)
     free_cells = int((~grid.blocked).sum())
     max_steps = int(cfg.max_walk_factor * 10 * math.sqrt(max(free_cells, 1))) + 4 * (ny + nx)
@@ -137,23 +113,69 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
                     stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count)
     tau *= scale
 
-    # the best distinct walks: (cost, iteration, path)
-    pool: list[tuple[float, int, np.ndarray]] = []
+    cost, iteration, path = _best_route(grid, move_costs, cand, cand_len, cand_cost, R)
+    if path is None:
+        raise NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)),
+                          f"no ant reached the goal in {cfg.iterations} iterations")
+    return ACOResult(path, path_length_cells(path), curve, it_best, iteration, arrived_count, cost,
+                     tau.reshape(ny, nx, 8))
+
+
+def _heuristic(grid: RouteGrid, mc: np.ndarray, table: np.ndarray, goal: tuple[int, int],
+               cfg: ACOConfig) -> np.ndarray:
+    """eta^beta ``(N, 8)`` of every move (eq 2), normalised to 1 per cell (the draw only needs
+    ratios); 0 where the move is not allowed. ``mc``: the move costs ``(N, 8)``, ``table``: allowed."""
+    nx = grid.blocked.shape[1]
+    flat = np.arange(len(mc))
+    rows, cols = flat // nx, flat % nx
+    mc_safe = np.where(table, mc, 1.0)
+    if cfg.heuristic == "goal-distance":
+        nbr = (rows[:, None] + MOVES[None, :, 0]) * nx + (cols[:, None] + MOVES[None, :, 1])
+        nbr = np.where(table, nbr, 0)
+        d_goal = np.hypot(rows - goal[0], cols - goal[1])
+        log_eta = -np.log(d_goal[nbr] + 0.5) - np.log(mc_safe / MOVE_LEN)
+    else:
+        log_eta = -np.log(mc_safe * grid.spec.cell)
+    b = np.where(table, cfg.beta * log_eta, -np.inf)
+    top = b.max(axis=1, keepdims=True)
+    return np.where(table, np.exp(b - np.where(np.isfinite(top), top, 0.0)), 0.0)
+
+
+def _initial_tau(grid: RouteGrid, cfg: ACOConfig, tau_init: np.ndarray | None) -> np.ndarray:
+    """The starting pheromone ``(N, 8)``: ``tau_init`` checked, or ``cfg.tau0`` everywhere.
+
+    The automatic tau0 is an initial trail the size of one colony's deposit on an edge: with
+    tau0 = 1 the first iteration's walks swamp it and the colony stagnates (docs/algorithm.md)."""
+    ny, nx = grid.blocked.shape
+    N = ny * nx
+    tau0 = float(cfg.tau0) if cfg.tau0 > 0 else cfg.ants * cfg.q / grid.spec.cell
+    if tau_init is None:
+        return np.full((N, 8), tau0)
+    tau = np.array(tau_init, np.float64)
+    if tau.size != N * 8 or not np.all(tau > 0):
+        raise InputError(f"tau_init needs {ny} x {nx} x 8 positive values, got shape {tau.shape}")
+    return tau.reshape(N, 8)
+
+
+def _best_route(grid: RouteGrid, move_costs: np.ndarray, cand: np.ndarray, cand_len: np.ndarray,
+                cand_cost: np.ndarray, per_iteration: int) -> tuple[float, int, np.ndarray | None]:
+    """The route from the colony's candidate walks: the best distinct walks, each improved by local
+    search (:func:`taut_path`); the cheapest result's (cost, 1-based iteration, path ``(P, 2)``),
+    path None when no ant arrived."""
+    nx = grid.blocked.shape[1]
+    pool: list[tuple[float, int, np.ndarray]] = []   # the best distinct walks: (cost, iteration, path)
     pool_size = 8
     for c in np.argsort(cand_cost, kind="stable"):
         if not math.isfinite(cand_cost[c]) or len(pool) >= pool_size:
             break
         cells = cand[c, : cand_len[c]].astype(np.int64)
         path = np.stack([cells // nx, cells % nx], -1)
-        _pool_add(pool, grid.path_cost(path), path, int(c // R) + 1, pool_size)
+        _pool_add(pool, grid.path_cost(path), path, int(c // per_iteration) + 1, pool_size)
     if not pool:
-        raise NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)),
-                          f"no ant reached the goal in {cfg.iterations} iterations")
-    # local search on the best distinct walks; the cheapest result is the route
+        return math.inf, 0, None
     best = min(((grid.path_cost(t), it, t) for _, it, p in pool for t in [taut_path(p, grid, move_costs)]),
                key=lambda x: (x[0], x[1]))
-    return ACOResult(best[2], path_length_cells(best[2]), curve, it_best, int(best[1]), arrived_count,
-                     float(best[0]), tau.reshape(ny, nx, 8))
+    return float(best[0]), int(best[1]), best[2]
 
 
 def _pool_add(pool: list, cost: float, path: np.ndarray, it: int, size: int) -> None:
