@@ -215,6 +215,29 @@ class WeightAdapter:
         pairs, dij, segs = gaps(sensed)
         if len(dij) == 0:
             return Adaptation(self.fixed, dense, sensed.count, math.nan, False, 0.0, False)
+        ok_gap, reward_gap = self._gap_rewards(sensed, dij, segs, accel, route_ahead)
+        k_fixed = int(np.argmax(ev.scores(self.fixed)))
+        best_r, best_w, best_gap = self._search(ev, x, y, segs, reward_gap, k_fixed, rng)
+        if best_r <= 0.0:
+            return Adaptation(self.fixed, True, sensed.count,
+                              float(dij[best_gap]) if best_gap >= 0 else math.nan,
+                              bool(ok_gap[best_gap]) if best_gap >= 0 else False, 0.0, False)
+        weights = np.asarray(best_w)
+        if cfg.weights_from == "pheromone":
+            weights = self.expected_weights()
+        if cfg.final_gate:
+            k = int(np.argmax(ev.scores(weights)))
+            if not self._keeps_up(ev, np.array([k]), k_fixed)[0]:
+                return Adaptation(self.fixed, True, sensed.count, float(dij[best_gap]),
+                                  bool(ok_gap[best_gap]), best_r, False)
+        return Adaptation(weights, True, sensed.count, float(dij[best_gap]),
+                          bool(ok_gap[best_gap]), best_r, True)
+
+    def _gap_rewards(self, sensed: Sensed, dij: np.ndarray, segs: np.ndarray, accel: float,
+                     route_ahead: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+        """Which gaps ``(P,)`` are passable (eqs 10-11) and the pheromone each earns (eq 12; 0 for an
+        impassable one, and with ``route_gaps_only`` for one the route ahead does not go through)."""
+        cfg = self.cfg
         d_s = passing_number(float(np.max(np.abs(sensed.theta))), accel, self.veh, self.puff, cfg)
         ok_gap = passable(dij, d_s, cfg.sigma)
         reward_gap = np.where(ok_gap, deposit(dij, float(dij.min()), float(dij.max()), cfg), 0.0)
@@ -223,12 +246,17 @@ class WeightAdapter:
             # often leads into a pocket between obstacles (measured on the kinematic fields)
             on_route = _segments_cross(route_ahead, segs)
             reward_gap = np.where(on_route, reward_gap, 0.0)
+        return ok_gap, reward_gap
+
+    def _search(self, ev: Evaluation, x: float, y: float, segs: np.ndarray, reward_gap: np.ndarray,
+                k_fixed: int, rng: np.random.Generator) -> tuple[float, np.ndarray, int]:
+        """The colony's iterations over the weight levels (eq 1, step 6, eq 12's deposit), updating
+        the pheromone: the best reward, its weights and the gap its trajectory crosses (-1: none)."""
+        cfg = self.cfg
         # the rollout centre lines, from the current position
         start = np.broadcast_to(np.array([x, y]), (len(ev.v), 1, 2))
         lines = np.concatenate([start, ev.poses[..., :2]], axis=1)
         t_line = np.concatenate([[0.0], ev.t])   # time at each polyline vertex
-        k_fixed = int(np.argmax(ev.scores(self.fixed)))
-
         best_r, best_w, best_gap = -1.0, self.fixed, -1
         L = len(self.levels)
         for _ in range(cfg.iterations):
@@ -255,20 +283,7 @@ class WeightAdapter:
             a = int(np.argmax(r))
             if r[a] > best_r:
                 best_r, best_w, best_gap = float(r[a]), w[a], int(gap[a])
-        if best_r <= 0.0:
-            return Adaptation(self.fixed, True, sensed.count,
-                              float(dij[best_gap]) if best_gap >= 0 else math.nan,
-                              bool(ok_gap[best_gap]) if best_gap >= 0 else False, 0.0, False)
-        weights = np.asarray(best_w)
-        if cfg.weights_from == "pheromone":
-            weights = self.expected_weights()
-        if cfg.final_gate:
-            k = int(np.argmax(ev.scores(weights)))
-            if not self._keeps_up(ev, np.array([k]), k_fixed)[0]:
-                return Adaptation(self.fixed, True, sensed.count, float(dij[best_gap]),
-                                  bool(ok_gap[best_gap]), best_r, False)
-        return Adaptation(weights, True, sensed.count, float(dij[best_gap]),
-                          bool(ok_gap[best_gap]), best_r, True)
+        return best_r, best_w, best_gap
 
     def expected_weights(self) -> np.ndarray:
         """The colony's weights: each weight's levels averaged with eq 1's probabilities
