@@ -5,12 +5,15 @@
 1. the raster map (clearance field and route grid), rebuilt when the static
    obstacles change (``snapshot.static_version``);
 2. the global route (ACO by default, or A*), planned at the first step and
-   replanned when new obstacles block its rest or the ego strays from it;
+   replanned when new obstacles block its rest or the ego strays from it; the route
+   follower (planning/follower.py) tracks the progress along it and gives the look-ahead
+   target and the speed caps of the route ahead;
 3. the local planner (planning/local.py, named in planning/registry.py) scores the
    candidates of the DWA's dynamic window: with fixed weights (``dwa``), weights adapted
    by the ant colony in dense areas (``aco-dwa``), or by pure pursuit (``pure-pursuit``);
 4. the safety filter (planning/safety.py): exact-geometry verification of the best
-   candidates; maximum braking when nothing admissible passes.
+   candidates; maximum braking when nothing admissible passes;
+5. the recovery (planning/recovery.py) when the car stalls: its manoeuvre replaces 3-4.
 """
 
 from __future__ import annotations
