@@ -63,21 +63,20 @@ class Recovery:
     _back_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
     _at: float = 0.0
     _dir: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    _odo_m: float = 0.0          # distance driven while following [m]
+    _odo_m: float = 0.0          # distance driven forward [m]
     _odo_at_attempt: float = 0.0
     _last_t: float | None = None
 
     def stalled(self, time_s: float, s_route: float, v: float, held_by_rules: bool) -> bool:
         """Whether the car, following, has made no progress for ``stall_s`` (the timer restarts
         with progress, with motion, and while the rules hold it)."""
-        if not self.cfg.enabled or self.state != FOLLOW:
-            self._last_t = None
-            return False
-        if self._last_t is not None:
-            self._odo_m += abs(v) * max(0.0, time_s - self._last_t)
+        if self._last_t is not None:   # forward driving in any state (tracking the way out counts)
+            self._odo_m += max(v, 0.0) * max(0.0, time_s - self._last_t)
         self._last_t = time_s
-        if self.attempts and self._odo_m - self._odo_at_attempt >= self.cfg.reset_after_m:
+        if self.attempts and self.state == FOLLOW and self._odo_m - self._odo_at_attempt >= self.cfg.reset_after_m:
             self.attempts = 0
+        if not self.cfg.enabled or self.state != FOLLOW:
+            return False
         if self._since is None or s_route > self._best_s + self.cfg.stall_progress_m or abs(v) > 0.2 \
                 or held_by_rules:
             self._best_s = max(self._best_s, s_route)
