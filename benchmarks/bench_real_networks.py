@@ -44,6 +44,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))   # runlib beside this file
 CELL_M = 0.1
 
 NETWORKS = {
@@ -120,27 +121,16 @@ def generate_field(spec: dict, d: Path, limit_s: float) -> dict:
 
 def run_planner(cfg: Path, out: Path, planner: str, seed: int, limit_s: float) -> dict:
     """One run in its own process; the row from its summary.csv."""
-    t0 = time.perf_counter()
-    try:
-        r = subprocess.run([sys.executable, "-m", "sumo_acodwa", "run", str(cfg), "--planner", planner,
-                            "--out", str(out), "--seed", str(seed), "--force"],
-                           capture_output=True, text=True, timeout=limit_s, env=_env(), cwd=str(ROOT))
-    except subprocess.TimeoutExpired:
-        return {"status": "timeout", "wall_s": limit_s}
-    row = {"wall_s": round(time.perf_counter() - t0, 1), "exit": r.returncode}
-    err = [ln for ln in r.stderr.strip().splitlines() if ln.startswith(("error", "internal error"))]
-    row["message"] = (err[-1] if err else "")[:300]
-    summ = out / "summary.csv"
-    if r.returncode == 2 or not summ.exists():
-        return {**row, "status": "refused" if r.returncode == 2 else "failed",
-                "message": row["message"] or r.stderr.strip()[-300:]}
-    s = next(csv.DictReader(open(summ)))
+    from runlib import run_cli
+    row, s = run_cli(cfg, out, planner, seed, limit_s, ("--force",), env=_env(), cwd=str(ROOT))
+    if s is None:
+        return row
 
     def num(k: str, cast=float):
         v = s.get(k, "")
         return cast(v) if v not in ("", None) else ""
 
-    return {**row, "status": "ran", "end_reason": s["end_reason"], "reached": int(s["reached_goal"] == "1"),
+    return {**row, "end_reason": s["end_reason"], "reached": int(s["reached_goal"] == "1"),
             "collision": int(s["collision"] == "1"), "sumo_collisions": num("sumo_collisions", int),
             "red_light_violations": num("red_light_violations", int),
             "speed_excess_max_mps": num("speed_excess_max_mps"), "min_clearance_m": num("min_clearance_m"),

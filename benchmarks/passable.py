@@ -37,6 +37,8 @@ from collections import defaultdict
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))   # runlib beside this file
+
 DENSITIES = ["sparse", "dense", "very_dense", "10", "20"]
 NETWORKS = ["corridor", "plaza"]
 KINDS = ("comfortable", "tight", "blocked")
@@ -134,30 +136,13 @@ def classify_scenario(cfg_path: Path, ego_id: str = "ego") -> dict:
 
 # ----------------------------------------------------------------------------- one field
 
-def run_planner(cfg_path: Path, out: Path, planner: str, seed: int, limit_s: float,
-                python: str, pythonpath: str | None) -> dict:
+def run_planner(cfg_path: Path, out: Path, planner: str, seed: int, limit_s: float) -> dict:
     """One run in its own process; the row read from its summary.csv and its exit code."""
-    import os
-    env = dict(os.environ)
-    if pythonpath is not None:
-        env["PYTHONPATH"] = pythonpath
-    t0 = time.perf_counter()
-    try:
-        r = subprocess.run([python, "-m", "sumo_acodwa", "run", str(cfg_path), "--planner", planner,
-                            "--out", str(out), "--seed", str(seed), "--no-plot"],
-                           capture_output=True, text=True, timeout=limit_s, env=env,
-                           cwd=pythonpath or None)   # `-m` puts the cwd first on sys.path
-    except subprocess.TimeoutExpired:
-        return {"status": "timeout", "wall_s": limit_s, "exit": ""}
-    row = {"wall_s": round(time.perf_counter() - t0, 1), "exit": r.returncode}
-    err = [ln for ln in r.stderr.strip().splitlines() if ln.startswith(("error", "internal error"))]
-    row["message"] = (err[-1] if err else "")[:300]
-    summ = out / "summary.csv"
-    if r.returncode == 2 or not summ.exists():
-        return {**row, "status": "refused" if r.returncode == 2 else "failed",
-                "message": row["message"] or r.stderr.strip()[-300:]}
-    s = next(csv.DictReader(open(summ)))
-    return {**row, "status": "ran", "end_reason": s["end_reason"], "collision": int(s["collision"] == "1"),
+    from runlib import run_cli
+    row, s = run_cli(cfg_path, out, planner, seed, limit_s, ("--no-plot",))
+    if s is None:
+        return row
+    return {**row, "end_reason": s["end_reason"], "collision": int(s["collision"] == "1"),
             "sumo_collisions": int(s["sumo_collisions"] or 0),
             "min_clearance_m": float(s["min_clearance_m"] or "nan"),
             "path_length_m": float(s["path_length_m"] or "nan"), "steps": int(s["steps"]),
@@ -188,8 +173,7 @@ def run_field(spec: dict, root: Path, planners: list[str], limit_s: float) -> li
     base.update({k: verdict[k] for k in ("kind", "oracle_margin_m", "oracle_length_m", "oracle_s")})
     rows = []
     for p in planners:
-        row = {**base, "planner": p, **run_planner(cfg, d / f"run-{p}", p, spec["seed"], limit_s,
-                                                   sys.executable, None)}
+        row = {**base, "planner": p, **run_planner(cfg, d / f"run-{p}", p, spec["seed"], limit_s)}
         if row.get("path_length_m") is not None and row.get("end_reason") == "goal" \
                 and math.isfinite(base["oracle_length_m"]):
             row["path_ratio"] = row["path_length_m"] / base["oracle_length_m"]
