@@ -113,6 +113,10 @@ class RouteFollower:
         Not in the paper: the DWA sees a narrow gap only within its rollouts and its stopping
         distance; at 50 km/h it found every arc into a 2.3 m gate inadmissible, braked on the
         arc it had and ended beside the gap (measured on generated corridor fields 2222, 2226).
+        Known cost: the route point's clearance is a lower bound of what the car can have beside
+        it, so the cap also fires where the route merely passes close (corridor_very_dense: 602
+        steps with it, 310 without); the width of the passage across the route would be the
+        better trigger.
         """
         cfg = self.cfg.dwa
         assert self.route is not None
