@@ -519,14 +519,7 @@ def rect_part_distance(R: np.ndarray, c: float, s: float, P: np.ndarray, ok: np.
     for a in range(2):   # the rectangle's own axes
         ax = c if a == 0 else -s
         ay = s if a == 0 else c
-        rmin, rmax = np.inf, -np.inf
-        for i in range(4):
-            r = R[i, 0] * ax + R[i, 1] * ay
-            rmin, rmax = min(rmin, r), max(rmax, r)
-        pmin, pmax = np.inf, -np.inf
-        for v in range(V):
-            p = (P[v, 0] + dx) * ax + (P[v, 1] + dy) * ay
-            pmin, pmax = min(pmin, p), max(pmax, p)
+        rmin, rmax, pmin, pmax = _projections(R, P, dx, dy, ax, ay)
         if pmax <= rmin + 1e-12 or pmin >= rmax - 1e-12:
             return _separated(R, P, dx, dy, distance)
     for v in range(V):   # the part's edge normals
@@ -537,17 +530,26 @@ def rect_part_distance(R: np.ndarray, c: float, s: float, P: np.ndarray, ok: np.
         ny = -((P[w, 0] + dx) - (P[v, 0] + dx))
         h = max(math.hypot(nx, ny), _EPS)
         nx, ny = nx / h, ny / h
-        rmin, rmax = np.inf, -np.inf
-        for i in range(4):
-            r = R[i, 0] * nx + R[i, 1] * ny
-            rmin, rmax = min(rmin, r), max(rmax, r)
-        pmin, pmax = np.inf, -np.inf
-        for u in range(V):
-            p = (P[u, 0] + dx) * nx + (P[u, 1] + dy) * ny
-            pmin, pmax = min(pmin, p), max(pmax, p)
+        rmin, rmax, pmin, pmax = _projections(R, P, dx, dy, nx, ny)
         if rmax <= pmin + 1e-12 or rmin >= pmax - 1e-12:
             return _separated(R, P, dx, dy, distance)
     return 0.0
+
+
+@kernel
+def _projections(R: np.ndarray, P: np.ndarray, dx: float, dy: float, ax: float,
+                 ay: float) -> tuple[float, float, float, float]:
+    """The extents of rectangle ``R`` and part ``P`` moved by ``(dx, dy)`` on the axis ``(ax, ay)``:
+    ``(rmin, rmax, pmin, pmax)``."""
+    rmin, rmax = np.inf, -np.inf
+    for i in range(4):
+        r = R[i, 0] * ax + R[i, 1] * ay
+        rmin, rmax = min(rmin, r), max(rmax, r)
+    pmin, pmax = np.inf, -np.inf
+    for v in range(P.shape[0]):
+        p = (P[v, 0] + dx) * ax + (P[v, 1] + dy) * ay
+        pmin, pmax = min(pmin, p), max(pmax, p)
+    return rmin, rmax, pmin, pmax
 
 
 @kernel
