@@ -113,9 +113,7 @@ def classify_scenario(cfg_path: Path, ego_id: str = "ego") -> dict:
         scene.place(sx, sy, syaw, 0.0)      # as the run does: placed, stepped until the stop events
         for _ in range(1 + cfg.run.settle_steps):   # (parked cars moving into their spaces) settle
             be.step(b)
-            before = scene.static_version
-            scene.update_static()
-            if scene.static_version == before:
+            if not scene.update_static():
                 break
             scene.place(sx, sy, syaw, 0.0)
         static = scene.static()

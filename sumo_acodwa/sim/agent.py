@@ -309,9 +309,7 @@ class EgoAgent:
         then planned on the field as it stays, not on where a parked car stood for 0.1 s."""
         scene = self.scene
         assert scene is not None and self.start is not None
-        before = scene.static_version
-        scene.update_static()
-        if scene.static_version == before or self._settle_left <= 0:
+        if not scene.update_static() or self._settle_left <= 0:
             return False
         self._settle_left -= 1
         scene.place(*self.start, self._v)

@@ -303,8 +303,9 @@ class Scene:
         self.static_vehicles[vid] = rect
         return True
 
-    def update_static(self) -> None:
-        """Apply SUMO's stop and arrival events of the last step to the static vehicles."""
+    def update_static(self) -> bool:
+        """Apply SUMO's stop and arrival events of the last step to the static vehicles; whether
+        they changed the static world."""
         sim = self.c.simulation
         changed = False
         for vid in sim.getStopStartingVehiclesIDList():
@@ -318,6 +319,7 @@ class Scene:
         if changed:
             self.static_version += 1
             self._static_cache = None
+        return changed
 
     def static(self) -> ShapeSet:
         if self._static_cache is None:
