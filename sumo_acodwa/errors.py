@@ -7,6 +7,8 @@ properly (SUMO dying, the disk filling up) derive from :class:`RunError`.
 
 from __future__ import annotations
 
+from typing import Any
+
 
 class SumoAcodwaError(Exception):
     """Base class of every error this project raises on purpose."""
@@ -68,9 +70,9 @@ class OutputError(RunError):
     """Results could not be written (unwritable directory, disk full)."""
 
 
-def _fmt(p: object) -> str:
+def _fmt(p: Any) -> str:
     try:
-        x, y = p  # type: ignore[misc]
+        x, y = p
         return f"({float(x):.2f}, {float(y):.2f})"
     except (TypeError, ValueError):
         return str(p)

@@ -96,7 +96,7 @@ def _signed_area(pts: np.ndarray) -> float:
     return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
 
 
-def _clean_ring(points: Sequence[Sequence[float]]) -> np.ndarray:
+def _clean_ring(points: Sequence[Sequence[float]] | np.ndarray) -> np.ndarray:
     pts = np.asarray(points, float).reshape(-1, 2)
     if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
         pts = pts[:-1]
@@ -115,7 +115,7 @@ def _is_convex(ccw: np.ndarray) -> bool:
     return bool(np.all(cross >= -1e-12))
 
 
-def triangulate(points: Sequence[Sequence[float]]) -> list[np.ndarray]:
+def triangulate(points: Sequence[Sequence[float]] | np.ndarray) -> list[np.ndarray]:
     """Split a simple polygon into convex parts (itself if convex, else ear-clipped triangles)."""
     pts = _clean_ring(points)
     if len(pts) < 3:
@@ -204,7 +204,7 @@ class ShapeSet:
     disc_owner: np.ndarray
     centre: np.ndarray
     radius: np.ndarray
-    _edge_ok: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
+    _edge_ok: np.ndarray = field(repr=False)
 
     # -- construction --------------------------------------------------------
     @staticmethod

@@ -16,7 +16,7 @@ import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import NoPathError
-from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, Shape, ShapeSet
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.controller import Controller, planning_bbox
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
@@ -70,7 +70,7 @@ def random_field(seed: int, n_obstacles: int, cfg: Config | None = None, length:
     start = (6.0, 0.0, 0.0)
     goal = (length - 6.0, 0.0)
     for _ in range(max_tries):
-        shapes = []
+        shapes: list[Shape] = []
         for k in range(n_obstacles):
             kind = rng.choice(3, p=[0.5, 0.3, 0.2])
             x = rng.uniform(0.2 * length, 0.8 * length)

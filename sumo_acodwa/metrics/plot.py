@@ -25,9 +25,9 @@ def draw_world(ax, area: DrivableArea, static: ShapeSet, bbox: tuple[float, floa
                moving: ShapeSet | None = None) -> None:
     """Drivable area in light grey, static obstacles in dark colours by kind."""
     from matplotlib.collections import PatchCollection
-    from matplotlib.patches import Circle, Polygon as MplPolygon
+    from matplotlib.patches import Circle, Patch, Polygon as MplPolygon
     a = area.areas
-    road = [MplPolygon(a.verts[i], closed=True) for i in range(len(a.verts)) if a.part_area[i] > 1e-9]
+    road: list[Patch] = [MplPolygon(a.verts[i], closed=True) for i in range(len(a.verts)) if a.part_area[i] > 1e-9]
     road += [Circle(c, r) for c, r in zip(a.disc_c, a.disc_r)]
     ax.add_collection(PatchCollection(road, facecolor="#e6e6e6", edgecolor="none", zorder=0))
     colours = {"vehicle": "#2f4f8f", "poi": "#ff8c00", "polygon": "#b22222"}
@@ -36,7 +36,7 @@ def draw_world(ax, area: DrivableArea, static: ShapeSet, bbox: tuple[float, floa
         if not idx:
             continue
         sub = static.subset(np.array(idx))
-        patches = [MplPolygon(sub.verts[i], closed=True) for i in range(len(sub.verts))]
+        patches: list[Patch] = [MplPolygon(sub.verts[i], closed=True) for i in range(len(sub.verts))]
         patches += [Circle(c, r) for c, r in zip(sub.disc_c, sub.disc_r)]
         ax.add_collection(PatchCollection(patches, facecolor=colours[kind], edgecolor="none", zorder=2))
         ax.plot([], [], "s", color=colours[kind], label={"vehicle": "stopped/parked vehicle", "poi": "POI (cone)",
@@ -86,7 +86,8 @@ def plot_run(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, s
             first_track = False
     if len(xy) > 1:
         seg = np.stack([xy[:-1], xy[1:]], axis=1)
-        lc = LineCollection(seg, cmap="viridis", zorder=4, linewidths=2.0)
+        # matplotlib's stub asks for a Sequence; its documentation takes an (N, 2, 2) array
+        lc = LineCollection(seg, cmap="viridis", zorder=4, linewidths=2.0)  # type: ignore[arg-type]
         lc.set_array(np.asarray(speed[1:], float))
         ax.add_collection(lc)
         ax.plot([], [], "-", color=plt.get_cmap("viridis")(0.6), lw=2.0, label="ego path (centre)")

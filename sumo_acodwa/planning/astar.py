@@ -87,7 +87,7 @@ def reachable(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) ->
     replaced by two axis moves through free cells -- the 8-connected moves without
     corner cutting join exactly the cells that axis moves join.
     """
-    if not (grid.is_free(tuple(start)) and grid.is_free(tuple(goal))):
+    if not (grid.is_free(start) and grid.is_free(goal)):
         return False
     lab, _ = label(~grid.blocked, structure=_FOUR)
     return bool(lab[int(start[0]), int(start[1])] == lab[int(goal[0]), int(goal[1])])

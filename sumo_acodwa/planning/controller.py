@@ -24,7 +24,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from sumo_acodwa.config import Config, weight_set
+from sumo_acodwa.config import Config, VehicleConfig, weight_set
 from sumo_acodwa.errors import GoalError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa, recovery, registry, safety
@@ -85,7 +85,7 @@ class Controller:
         self._grid_unresolved: str | None = None   # why the route raster alone found no way (see _check_passage)
         self._bbox: tuple[float, float, float, float] | None = plan_box
         self._field_cache: dict = {}   # road edge and per-obstacle patches, reused across rebuilds
-        self._veh = None
+        self._veh: VehicleConfig | None = None
         self.guard = dwa.OscillationGuard(cfg.dwa)
         self.last_evaluation: tuple[dwa.Evaluation, np.ndarray] | None = None
         self.adapter: WeightAdapter | None = None
@@ -96,7 +96,7 @@ class Controller:
         self._steps = 0                                                 # control steps so far
 
     # -- map and route -------------------------------------------------------
-    def _vehicle(self, snap: Snapshot):
+    def _vehicle(self, snap: Snapshot) -> VehicleConfig:
         if self._veh is None or self._veh.length_m != snap.ego.length or self._veh.width_m != snap.ego.width:
             self._veh = replace(self.cfg.vehicle, length_m=snap.ego.length, width_m=snap.ego.width)
         return self._veh
@@ -184,7 +184,7 @@ class Controller:
         self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self._bbox, self._field_cache)
         pl = self.cfg.planner
         # on a road with lanes, the road edge costs only within the distance threshold of the car's side
-        edge_comfort = None if snap.lanes is None else 0.5 * self._veh.width_m + self.cfg.dwa.dist_threshold_m
+        edge_comfort = None if snap.lanes is None else 0.5 * self._vehicle(snap).width_m + self.cfg.dwa.dist_threshold_m
         self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m, self.comfort_m, m.cost_scale,
                                          snap.lanes, pl.wrong_way_cost, pl.off_route_cost, edge_comfort)
         self._static_version = snap.static_version
@@ -307,7 +307,8 @@ class Controller:
         if job is None:
             return False
         try:
-            self._adopt(*self.replanner.result(job), job.info["grid"])
+            route, grid_route = self.replanner.result(job)
+            self._adopt(route, grid_route, job.info["grid"])
         except NoPathError as exc:
             log.info("replanning failed, keeping the route: %s", exc)
             return False
@@ -345,6 +346,7 @@ class Controller:
         replanned, dev = self._keep_route(snap)
         assert self.field is not None and self.grid is not None and self.adapter is not None
         fol = self.follower
+        assert fol.route is not None   # prepare() planned one
         target = fol.target(ego, self.grid, self.field)
         moving, traffic = self._moving(snap)
         if self._recover(snap, traffic):

@@ -494,7 +494,7 @@ class OscillationGuard:
         s = 0 if abs(w) < 1e-3 else (1 if w > 0 else -1)
         self.signs.append(s)
         self.progress.append(progress_m)
-        if self.commit_left > 0 or len(self.signs) < self.signs.maxlen:
+        if self.commit_left > 0 or len(self.signs) < self.cfg.osc_window:
             return False
         nz = [x for x in self.signs if x != 0]
         changes = sum(1 for a, b in zip(nz, nz[1:]) if a != b)

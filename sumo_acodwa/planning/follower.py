@@ -56,11 +56,11 @@ class RouteFollower:
         s_t = min(self._s + la, self.route.length_m)
         if not cfg.lookahead_visible:
             return self.route.point_at(s_t)
-        here = tuple(int(v) for v in grid.spec.to_cell(np.array([ego.x, ego.y])))
+        here = _cell(grid, (ego.x, ego.y))
         step = max(grid.spec.cell, 0.5)
         while s_t > self._s + 2.0:
             p = self.route.point_at(s_t)
-            cell = tuple(int(v) for v in grid.spec.to_cell(np.array(p)))
+            cell = _cell(grid, p)
             if grid.line_of_sight(here, cell, ignore_start=True) or fine_sight((ego.x, ego.y), p, grid, field):
                 return p
             s_t -= step
@@ -143,6 +143,12 @@ class RouteFollower:
             return math.inf
         dg = max(0.0, math.hypot(goal[0] - ego.x, goal[1] - ego.y) - cfg.planner.goal_tolerance_m)
         return math.sqrt(2.0 * cfg.dwa.approach_decel_mps2 * dg) + 1.0
+
+
+def _cell(grid: RouteGrid, xy: tuple[float, float]) -> tuple[int, int]:
+    """The route cell (row, col) of a world point."""
+    r, c = grid.spec.to_cell(np.asarray(xy, float))
+    return int(r), int(c)
 
 
 def fine_sight(a: tuple[float, float], b: tuple[float, float], grid: RouteGrid, field: ClearanceField) -> bool:

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 from scipy.ndimage import distance_transform_edt
@@ -360,7 +360,7 @@ class RouteGrid:
         for k, (dr, dc) in enumerate(MOVES):
             tgt = c[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]
             extra = here + tgt
-            if lp is not None:
+            if lc is not None and lp is not None:
                 extra = extra + lc[..., k] + lp[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx, k]
             out[..., k] = np.where(ok[..., k], MOVE_LEN[k] * (1.0 + 0.5 * extra), np.inf)
         return out
@@ -372,8 +372,9 @@ class RouteGrid:
             return 0.0
         d = np.diff(p, axis=0)
         k = move_index(d[:, 0], d[:, 1])
-        a = self.cost[p[:-1, 0], p[:-1, 1]]
-        b = self.cost[p[1:, 0], p[1:, 1]]
+        cost = cast(np.ndarray, self.cost)   # set in __post_init__
+        a = cost[p[:-1, 0], p[:-1, 1]]
+        b = cost[p[1:, 0], p[1:, 1]]
         lc = self.lane_costs()
         if lc is not None:
             a = a + lc[p[:-1, 0], p[:-1, 1], k]

@@ -174,11 +174,11 @@ def corridor_mask(field: ClearanceField, corridor) -> np.ndarray | None:
     except (TypeError, ValueError):
         raise InputError("corridor: a boolean mask over the field or (points (K, 2), max_distance_m)") from None
     from scipy.ndimage import distance_transform_edt
-    dense = [pts[:1]]
+    pieces = [pts[:1]]
     for a, b in zip(pts[:-1], pts[1:]):
         n = max(1, int(math.ceil(np.hypot(*(b - a)) / (0.5 * s.cell))))
-        dense.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
-    dense = np.concatenate(dense)
+        pieces.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
+    dense = np.concatenate(pieces)
     rc = s.to_cell(dense)
     rc = rc[s.inside(rc)]
     seed = np.ones(s.shape, bool)
@@ -385,7 +385,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     sx, sy, syaw = (float(v) for v in start)
     has_heading = len(goal) == 3
     gx, gy = float(goal[0]), float(goal[1])
-    gth = float(goal[2]) if has_heading else 0.0
+    gth = float(goal[2]) if len(goal) == 3 else 0.0
     R = turning_radius(veh)
     fpr = Footprint.of(length_m, width_m, margin)
     flat = np.ascontiguousarray(field.dist.reshape(-1))
@@ -395,13 +395,14 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     reach = (max(cfg.clearance_reach_m, 0.0) if cfg.clearance_weight > 0.0 else 0.0) + 1e-9
     fpa = (fpr.offs, np.array([fpr.outer, fpr.inner, fpr.rho, fpr.boundary_thr, fpr.margin,
                                0.5 * length_m, 0.5 * width_m, cfg.sample_spacing_m, reach]))
-    use_exact = obstacles is not None and field.edge is not None
-    eflat = np.ascontiguousarray(field.edge.reshape(-1)) if use_exact else flat
+    edge = field.edge if obstacles is not None else None
+    use_exact = edge is not None
+    eflat = np.ascontiguousarray(edge.reshape(-1)) if edge is not None else flat
     ex = exact_buckets(field, obstacles if use_exact else None)
     xb = (use_exact, eflat, ex)
     mask = corridor_mask(field, corridor)
     use_mask = mask is not None
-    mflat = np.ascontiguousarray(mask.reshape(-1).astype(np.uint8)) if use_mask else np.zeros(1, np.uint8)
+    mflat = np.ascontiguousarray(mask.reshape(-1).astype(np.uint8)) if mask is not None else np.zeros(1, np.uint8)
     ok, lb0 = pose_free(flat, g, fpr.offs, fpr.outer, fpr.inner, fpr.rho, fpr.boundary, fpr.boundary_thr,
                          margin, sx, sy, syaw, use_exact, eflat, ex, 0.5 * length_m, 0.5 * width_m)
     if not ok:

@@ -39,7 +39,7 @@ from sumo_acodwa.planning.grid import GridSpec
 #: (more than ~107 deg off the lane's direction; a lane change at 45 deg is not)
 WRONG_WAY_COS = -0.3
 
-Lane = tuple[Sequence[Sequence[float]], float, bool]   # (centreline (K, 2) [m], width [m], on the route)
+Lane = tuple[Sequence[Sequence[float]] | np.ndarray, float, bool]   # (centreline (K, 2) [m], width [m], on the route)
 
 
 def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray | float,
@@ -89,8 +89,8 @@ class LaneMap:
         xs, ys = spec.centres()
         for lane in lanes:
             try:
-                pts, width, route = lane
-                pts = np.asarray(pts, float).reshape(-1, 2)
+                centreline, width, route = lane
+                pts = np.asarray(centreline, float).reshape(-1, 2)
                 hw = 0.5 * float(width)
             except (TypeError, ValueError):
                 raise InputError("lanes: a list of (centreline points (K, 2), width_m, on_route)") from None

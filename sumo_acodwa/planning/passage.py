@@ -76,7 +76,7 @@ def road_margin(area: DrivableArea, start_pose: tuple[float, float, float], goal
     if not margins or any(b > a for a, b in zip(margins, margins[1:])):
         raise InputError(f"road_margin: margins {margins} must be non-empty and decreasing")
     empty = ShapeSet.from_shapes([])
-    details = []
+    details: list[str] = []
     for m in margins:
         ps = classify_passage(area, empty, start_pose, goal_xy, comfortable_m=m, minimum_m=m, **kw)
         if ps.path is not None:

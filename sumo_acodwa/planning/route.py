@@ -11,6 +11,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass, field
+from typing import cast
 
 import numpy as np
 
@@ -98,7 +99,8 @@ class Route:
 def snap_free(grid: RouteGrid, xy: tuple[float, float], radius_m: float, what: str,
               start: tuple[float, float], goal: tuple[float, float]) -> tuple[int, int]:
     """The free route cell nearest to a world point, within ``radius_m``."""
-    rc = tuple(int(v) for v in grid.spec.to_cell(np.asarray(xy, float)))
+    i, j = (int(v) for v in grid.spec.to_cell(np.asarray(xy, float)))
+    rc = (i, j)
     r = grid.nearest_free(rc, max(1, int(math.ceil(radius_m / grid.spec.cell))))
     if r is None:
         raise NoPathError(start, goal, f"no free cell within {radius_m:.1f} m of the {what}")
@@ -216,7 +218,8 @@ def narrowest_gap(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple
     ``fine_window_m`` before and after the coarse gap: a coarse cell's centre may miss a gap's
     middle by most of a cell, and the fine field's clearance is the one a car would have.
     """
-    clear = np.where(np.isfinite(grid.clearance), grid.clearance, 1e9)
+    cl = cast(np.ndarray, grid.clearance)   # set in RouteGrid.__post_init__
+    clear = np.where(np.isfinite(cl), cl, 1e9)
     s = grid.spec.to_cell(np.asarray(start_xy, float))
     g = grid.spec.to_cell(np.asarray(goal_xy, float))
     if not (grid.spec.inside(s) and grid.spec.inside(g)):
@@ -302,14 +305,14 @@ def _bfs_path(mask: np.ndarray, s: tuple[int, int], g: tuple[int, int], r: int) 
     starts, goals = near(s), set(near(g))
     if not starts or not goals:
         return None
-    parent = {starts[0]: None}
+    parent: dict[tuple[int, int], tuple[int, int] | None] = {starts[0]: None}
     queue = deque([starts[0]])
     while queue:
         cur = queue.popleft()
         if cur in goals:
             out = [cur]
-            while parent[out[-1]] is not None:
-                out.append(parent[out[-1]])
+            while (prev := parent[out[-1]]) is not None:
+                out.append(prev)
             return np.asarray(out[::-1], int)
         for dr, dc in MOVES:
             q = (cur[0] + int(dr), cur[1] + int(dc))

@@ -114,7 +114,7 @@ class Scenario:
 
 
 def _values(root: ET.Element, key: str) -> list[str]:
-    out = []
+    out: list[str] = []
     for el in root.iter(key):
         v = el.get("value", el.text or "")
         out.extend(x for x in re.split(r"[,\s]+", v.strip()) if x)

@@ -60,7 +60,7 @@ import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import InputError, NoPathError, ScenarioError
-from sumo_acodwa.geometry import Disc, Polygon, Rect, ShapeSet
+from sumo_acodwa.geometry import Disc, Polygon, Rect, Shape, ShapeSet
 
 log = logging.getLogger(__name__)
 
@@ -500,7 +500,7 @@ def _draw_route(rng: np.random.Generator, n: int, lay: RouteLayout, road) -> lis
 
 
 def _shapes(obs: list[Obstacle]) -> ShapeSet:
-    shapes = []
+    shapes: list[Shape] = []
     for k, o in enumerate(obs):
         if o.kind in ("parked", "stopped"):
             shapes.append(Rect(o.x, o.y, o.yaw, CAR_L, CAR_W, id=f"{o.kind}_{k}"))
@@ -651,7 +651,8 @@ def _generate_route(net, net_path: Path, name: str, route: list, per1000: float,
     cfg = Config()
     area = drivable_area(str(net_path), net, route_edges=list(lay.edges), margin_m=cfg.map.area_margin_m)
     n = obstacle_count(per1000, lay.area_m2)
-    box, cache = area.bounds(), {}     # the run plans on the corridor's bounds (sim/cosim.py)
+    box = area.bounds()     # the run plans on the corridor's bounds (sim/cosim.py)
+    cache: dict = {}
     road_m = COMFORTABLE_M
     if not allow_blocked:
         road_m = _road_margin(area, lay, cfg, box, cache)

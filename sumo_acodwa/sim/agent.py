@@ -107,7 +107,7 @@ def shared_world(b: be.Backend, net_file: str | Path | None = None) -> SharedWor
     if net_file is None:
         try:
             net_file = c.simulation.getOption("net-file")
-        except b.error as exc:  # type: ignore[misc]
+        except b.error as exc:
             raise ScenarioError(f"SUMO does not name its net-file ({exc}); pass net_file=") from None
     key = (str(Path(net_file).resolve()), tuple(c.poi.getIDList()),
            tuple(p for p in c.polygon.getIDList() if not p.startswith(DRAWN_PREFIX)))
@@ -127,7 +127,7 @@ def route_end(conn: Any, net: Any, ego: str) -> tuple[float, float]:
     idx = min(max(int(conn.vehicle.getLaneIndex(ego)), 0), len(lanes) - 1)
     shape = np.asarray(lanes[idx].getShape(), float)
     d = shape[-1] - shape[-2]
-    return tuple(shape[-1] - d / max(np.hypot(*d), 1e-9))  # type: ignore[return-value]
+    return tuple(shape[-1] - d / max(np.hypot(*d), 1e-9))
 
 
 def run_lane_map(net: Any, route_edges: list[str], area: Any, plan_box: tuple[float, float, float, float] | None,
@@ -446,7 +446,7 @@ class EgoAgent:
             try:
                 self.conn.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE,
                                                      self.scene.context_radius_m)
-            except self.b.error:  # type: ignore[misc]
+            except self.b.error:
                 log.debug("unsubscribing %s failed", self.ego_id, exc_info=True)
 
     def close(self) -> None:

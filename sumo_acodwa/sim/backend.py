@@ -199,6 +199,7 @@ def _start_traci(cmd: list[str], what: str, drop: Callable[[str], bool] | None =
                                 stderr=subprocess.PIPE)
     except OSError as exc:
         raise SumoStartError(f"{what} could not start: {exc}") from None
+    assert proc.stderr is not None   # stderr=PIPE
     pump = StderrPump(os.dup(proc.stderr.fileno()), 2, drop, hold=True)
     proc.stderr.close()
     try:
@@ -231,7 +232,7 @@ def _capture_stderr(fn, exc_type) -> str | None:
         failed = None
         try:
             fn()
-        except exc_type as exc:  # type: ignore[misc]
+        except exc_type as exc:
             failed = str(exc)
         finally:
             os.dup2(saved, fd)
@@ -264,5 +265,5 @@ def step(backend: Backend) -> None:
     """One simulation step; SUMO failing or vanishing becomes a SimulationError."""
     try:
         backend.conn.simulationStep()
-    except backend.error as exc:  # type: ignore[misc]
+    except backend.error as exc:
         raise SimulationError(f"SUMO stopped during the run: {exc}") from None

@@ -75,10 +75,10 @@ def preview(scenario: Path, png: Path, ego_id: str = "ego", settle_s: float = 0.
         first = Scene(b, ego_id, area, 60.0)
         sx, sy, syaw = start_pose(scn, first)      # before the ego could move
         source = "--goal" if goal else "goal param"
-        goal = goal or scn.ego.point_param("goal", 2)
-        if goal is None:
-            goal, source = route_end(c, net, ego_id), "route end"
-        goal = (float(goal[0]), float(goal[1]))
+        point = goal or scn.ego.point_param("goal", 2)
+        if point is None:
+            point, source = route_end(c, net, ego_id), "route end"
+        goal = (float(point[0]), float(point[1]))
         # as the run plans (sim/cosim.py _run): in the corridor of the ego's SUMO route when start
         # and goal lie in it, else on the whole network
         corridor = drivable_area(scn.net, net, route_edges=route_edges, margin_m=PREVIEW_CONFIG.map.area_margin_m)

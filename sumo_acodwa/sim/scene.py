@@ -177,9 +177,9 @@ def drivable_area(net_path: str | Path, net=None, route_edges=None, margin_m: fl
     else:
         route = _route_edge_objects(net, net_path, route_edges)
         hubs = {n.getID(): n for e in route for n in (e.getFromNode(), e.getToNode())}
-        edges = {e.getID(): e for n in hubs.values() for e in (*n.getIncoming(), *n.getOutgoing())}
-        edges.update((e.getID(), e) for e in route)
-        edges = [e for e in edges.values() if e.getFunction() == "" and _passenger_lanes([e])]
+        by_id = {e.getID(): e for n in hubs.values() for e in (*n.getIncoming(), *n.getOutgoing())}
+        by_id.update((e.getID(), e) for e in route)
+        edges = [e for e in by_id.values() if e.getFunction() == "" and _passenger_lanes([e])]
         corridor = route_corridor(net, route, margin_m)
     nodes = {n.getID(): n for e in edges for n in (e.getFromNode(), e.getToNode())}
     pieces = _network_pieces(net, edges, nodes.values())
@@ -346,7 +346,7 @@ class Scene:
         try:
             fx, fy = self.c.vehicle.getPosition(self.ego_id)
             ang = self.c.vehicle.getAngle(self.ego_id)
-        except self.b.error:  # type: ignore[misc]
+        except self.b.error:
             raise EgoNotFoundError(f"the ego {self.ego_id!r} is no longer in the simulation") from None
         if fx < -1e9:  # SUMO's INVALID_DOUBLE: the ego dropped out of the network
             raise EgoNotFoundError(f"the ego {self.ego_id!r} dropped out of the network")
@@ -378,11 +378,11 @@ class Scene:
         step on a subscription of a vehicle it no longer knows)."""
         try:
             self.c.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE, self.context_radius_m)
-        except self.b.error:  # type: ignore[misc]
+        except self.b.error:
             pass
         try:
             self.c.vehicle.remove(self.ego_id)
-        except self.b.error:  # type: ignore[misc]
+        except self.b.error:
             pass
 
     def sumo_collisions(self) -> list[str]:
@@ -398,7 +398,7 @@ def exact_clearance(static: ShapeSet, moving: ShapeSet, pose: tuple[float, float
                     width: float) -> tuple[float, list[str]]:
     """Exact clearance [m] of the ego rectangle to every obstacle, and the ids it overlaps."""
     p = np.array([pose])
-    d_min, hits = math.inf, []
+    d_min, hits = math.inf, list[str]()
     for s in (static, moving):
         if s.n == 0:
             continue

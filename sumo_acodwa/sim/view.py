@@ -86,7 +86,7 @@ class GuiView:
         if state != self.state:
             try:
                 self.c.vehicle.setColor(self.ego_id, STATE_COLOURS[state])
-            except self.error:  # type: ignore[misc]
+            except self.error:
                 pass
             self.state = state
 
@@ -95,6 +95,6 @@ class GuiView:
         for pid in sorted(self._drawn):
             try:
                 self.c.polygon.remove(pid)
-            except self.error:  # type: ignore[misc]
+            except self.error:
                 pass
         self._drawn.clear()

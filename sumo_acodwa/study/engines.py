@@ -21,7 +21,7 @@ import time
 import uuid
 from collections import deque
 from pathlib import Path
-from typing import Any, Iterable, Iterator
+from typing import IO, Any, Iterable, Iterator
 
 from sumo_acodwa.errors import InputError
 from sumo_acodwa.study.child import publish, write_json_atomic
@@ -61,7 +61,7 @@ class RunProcess:
         self.work = self.run_dir.with_name(f"{WORK_PREFIX}{task['run_id']}-{self.task['attempt']}")
         self.proc: subprocess.Popen | None = None
         self.t0 = 0.0
-        self._log = None
+        self._log: IO[bytes] | None = None
 
     def start(self) -> None:
         import json

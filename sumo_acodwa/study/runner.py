@@ -99,6 +99,7 @@ def _generate(study: Study, d: Path) -> dict[str, Path]:
         tmp = gen_dir / f".tmp-{src.dir_name}-{new_attempt()}"
         tmp.mkdir(parents=True)
         try:
+            assert src.density is not None   # a generated source has one (spec.py)
             cfg = Path(generate_scenario(str(src.network), src.density, int(src.layout_seed or 0), tmp,
                                          allow_blocked=src.allow_blocked))
             rel = cfg.resolve().relative_to(tmp.resolve())
