@@ -3,7 +3,9 @@
 Used to compare planners on many fields quickly, for property tests and for
 the planning benchmarks. The ego follows each command exactly (the pose after
 one control period is the commanded one), which is also what ``moveToXY`` does
-in SUMO. Collisions and clearances are measured with exact geometry.
+in SUMO. Collisions and clearances are measured with exact geometry, and the
+episode ends by SUMO's rules (planning/episode.py): the same goal, contact,
+stuck and end-time tests, the same ``run.*`` parameters, the same step rows.
 """
 
 from __future__ import annotations
@@ -11,14 +13,17 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.controller import Controller, planning_bbox
+from sumo_acodwa.planning.episode import GOAL, STUCK, Termination, exact_clearance, step_row
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.world import EgoState, Snapshot
 
@@ -101,11 +106,11 @@ def random_field(seed: int, n_obstacles: int, cfg: Config | None = None, length:
 
 @dataclass
 class LoopResult:
-    """Metrics of one closed-loop run."""
+    """Metrics of one closed-loop run; ``end_reason`` is :class:`~sumo_acodwa.planning.episode.Termination`'s."""
 
     reached: bool
     collision: bool
-    collisions: int
+    collisions: int               # steps in contact (the episode ends at the first: 0 or 1)
     steps: int
     path_length_m: float
     min_clearance_m: float
@@ -114,56 +119,58 @@ class LoopResult:
     stuck: bool
     route_length_m: float
     poses: np.ndarray
+    end_reason: str = ""
+
+
+def field_snapshot(field: Field, time_s: float, ego: EgoState, dt: float) -> Snapshot:
+    """The field at ``time_s`` [s]: the moving obstacles advanced at their constant velocities."""
+    moving = ShapeSet.from_shapes([replace(m, cx=m.cx + m.vx * time_s, cy=m.cy + m.vy * time_s)
+                                   for m in field.moving])
+    return Snapshot(time_s, ego, field.static, moving, field.area, field.goal, dt)
 
 
 def run_closed_loop(field: Field, cfg: Config, seed: int = 0, max_steps: int = 1500, dt: float = 0.1,
-                    stuck_steps: int = 300) -> LoopResult:
-    """Drive the controller on a field with kinematic integration; measure with exact geometry."""
+                    steps_csv: str | Path | None = None) -> LoopResult:
+    """Drive the controller on a field with kinematic integration; measure with exact geometry.
+
+    The episode is SUMO's (:class:`~sumo_acodwa.planning.episode.Termination`): it ends at the
+    goal, at the first contact, when stuck (``run.stuck_time_s`` without ``run.stuck_progress_m``
+    of progress) or after ``max_steps`` commands. ``steps_csv``: one row per step there, through
+    the writer and with the columns of ``run``'s steps.csv."""
     ctrl = Controller(cfg, np.random.default_rng(seed))
     L, W = cfg.vehicle.length_m, cfg.vehicle.width_m
     x, y, yaw = field.start
-    v, w, acc = 0.0, 0.0, 0.0
+    snap = field_snapshot(field, 0.0, EgoState(x, y, yaw, 0.0, 0.0, 0.0, L, W), dt)
+    term = Termination(cfg, snap, end_time_s=max_steps * dt)
+    writer = RowWriter(Path(steps_csv), STEP_COLUMNS) if steps_csv is not None else None
     poses = [(x, y, yaw)]
     min_clear = math.inf
-    collisions = 0
-    t_ms = []
-    best_d = math.inf
-    last_progress = 0
-    reached = stuck = False
-    steps = 0
-    for steps in range(1, max_steps + 1):
-        t = (steps - 1) * dt
-        moving_shapes = [replace(m, cx=m.cx + m.vx * t, cy=m.cy + m.vy * t) for m in field.moving]
-        moving = ShapeSet.from_shapes(moving_shapes)
-        snap = Snapshot(t, EgoState(x, y, yaw, v, w, acc, L, W), field.static, moving, field.area, field.goal, dt)
-        t0 = time.perf_counter()
-        cmd = ctrl.step(snap)
-        t_ms.append(1e3 * (time.perf_counter() - t0))
-        acc = (cmd.v - v) / dt
-        x, y, yaw, v, w = cmd.x, cmd.y, cmd.yaw, cmd.v, cmd.w
-        poses.append((x, y, yaw))
-        everything = field.static
-        if field.moving:
-            everything = everything.concat(ShapeSet.from_shapes(
-                [replace(m, cx=m.cx + m.vx * (t + dt), cy=m.cy + m.vy * (t + dt)) for m in field.moving]))
-        d = everything.rect_distance(np.array([[x, y, yaw]]), L, W)[0]
-        dmin = float(d.min()) if len(d) else math.inf
-        min_clear = min(min_clear, dmin)
-        if dmin <= 0.0:
-            collisions += 1
-        dg = math.hypot(field.goal[0] - x, field.goal[1] - y)
-        if dg <= cfg.planner.goal_tolerance_m:
-            reached = True
-            break
-        if dg < best_d - 0.5:
-            best_d, last_progress = dg, steps
-        elif steps - last_progress > stuck_steps:
-            stuck = True
-            break
+    collisions = steps = 0
+    t_ms: list[float] = []
+    try:
+        while not term.before_command(snap):
+            t0 = time.perf_counter()
+            cmd = ctrl.step(snap)
+            t_ms.append(1e3 * (time.perf_counter() - t0))
+            steps += 1
+            ego = EgoState(cmd.x, cmd.y, cmd.yaw, cmd.v, cmd.w, (cmd.v - snap.ego.v) / dt, L, W)
+            snap = field_snapshot(field, steps * dt, ego, dt)
+            poses.append((cmd.x, cmd.y, cmd.yaw))
+            clear, hits = exact_clearance(snap.static, snap.moving, (cmd.x, cmd.y, cmd.yaw), L, W)
+            min_clear = min(min_clear, clear)
+            collisions += bool(hits)
+            if writer is not None:
+                writer.write(step_row(snap, cmd, t_ms[-1], clear, hits))
+            if term.after_step(snap, hits, (), ctrl.recovery.state):
+                break
+    finally:
+        if writer is not None:
+            writer.close()
     p = np.asarray(poses)
     return LoopResult(
-        reached=reached, collision=collisions > 0, collisions=collisions, steps=steps,
+        reached=term.reason == GOAL, collision=collisions > 0, collisions=collisions, steps=steps,
         path_length_m=float(np.sum(np.hypot(*np.diff(p[:, :2], axis=0).T))),
-        min_clearance_m=min_clear, mean_compute_ms=float(np.mean(t_ms)), oscillations=ctrl.guard.events,
-        stuck=stuck, route_length_m=ctrl.route.length_m if ctrl.route else math.nan, poses=p,
+        min_clearance_m=min_clear, mean_compute_ms=float(np.mean(t_ms)) if t_ms else math.nan,
+        oscillations=ctrl.guard.events, stuck=term.reason == STUCK,
+        route_length_m=ctrl.route.length_m if ctrl.route else math.nan, poses=p, end_reason=term.reason,
     )

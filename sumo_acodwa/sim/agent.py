@@ -53,12 +53,12 @@ from sumo_acodwa.geometry import DrivableArea
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
 from sumo_acodwa.planning.controller import Controller, planning_bbox
 from sumo_acodwa.planning.lanes import LaneMap
-from sumo_acodwa.planning.recovery import MANOEUVRE_STATES
+from sumo_acodwa.planning.episode import Termination, exact_clearance, step_row
 from sumo_acodwa.planning.world import Command, Snapshot
 from sumo_acodwa.scenario.files import parse_point
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.rules import Rules
-from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, drivable_area, exact_clearance, lane_map, read_net
+from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, drivable_area, lane_map, read_net
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 from sumo_acodwa.sim.view import GuiView
 
@@ -205,6 +205,7 @@ class EgoAgent:
         self.dt_s = math.nan          # SUMO's step length [s], read when the vehicle enters
         self.view = GuiView(self.conn, self.b.error, ego_id, self.cfg.dwa.predict_time_s) if draw else None
         self._compute_ms = 0.0
+        self.term: Termination | None = None   # the episode's end rule, from the first snapshot on
 
     @property
     def waiting(self) -> bool:
@@ -333,22 +334,16 @@ class EgoAgent:
         self.track.speeds.append(self._v)
         if self._steps_csv is not None:
             self._writer = RowWriter(self._steps_csv, STEP_COLUMNS)
-        self._best_d = math.hypot(self.goal[0] - snap.ego.x, self.goal[1] - snap.ego.y)
-        self._best_t = snap.time_s
-        self._end_s = self.end_time_s
-        if self.cfg.run.max_sim_time_s > 0:
-            self._end_s = min(self._end_s, snap.time_s + self.cfg.run.max_sim_time_s)
+        self.term = Termination(self.cfg, snap, self.end_time_s)
         self._phase = "driving"
 
     def _act(self) -> None:
         """The goal and the end time, else the next command (moveToXY)."""
         snap, ctrl, scene = self.snap, self.ctrl, self.scene
-        assert snap is not None and ctrl is not None and scene is not None and self.goal is not None
-        if math.hypot(self.goal[0] - snap.ego.x, self.goal[1] - snap.ego.y) <= self.cfg.planner.goal_tolerance_m:
-            self._finish("goal")
-            return
-        if snap.time_s + snap.dt > self._end_s + 1e-9:
-            self._finish("end_time")
+        assert snap is not None and ctrl is not None and scene is not None and self.term is not None
+        reason = self.term.before_command(snap)
+        if reason:
+            self._finish(reason)
             return
         t0 = time.perf_counter()
         cmd = ctrl.step(snap)
@@ -377,43 +372,29 @@ class EgoAgent:
         e = snap.ego
         clear, hits = exact_clearance(snap.static, snap.moving, (e.x, e.y, e.yaw), e.length, e.width)
         sumo_hits = scene.sumo_collisions()
-        tr = cmd.trace
-        self.stats.add(e.x, e.y, clear, self._compute_ms, tr.dense, bool(tr.extra.get("adapted")), v,
-                       bool(sumo_hits), tr.replanned)
-        self.track.xy.append((e.x, e.y))
-        self.track.speeds.append(v)
-        if tr.replanned and ctrl.route is not None:
-            self.track.routes.append(ctrl.route.waypoints)
-        for vid, c in zip(snap.moving.ids, snap.moving.centre):
-            self.track.others.setdefault(vid, []).append(c)
-        row = dict(
-            time_s=t, x_m=e.x, y_m=e.y, yaw_rad=e.yaw, speed_mps=v, yaw_rate_radps=self._w,
-            w_heading=tr.weights[0], w_clearance=tr.weights[1], w_speed=tr.weights[2], dense=tr.dense,
-            n_obstacles=snap.static.n + snap.moving.n, min_clearance_m=clear, compute_ms=self._compute_ms,
-            cmd_x_m=cmd.x, cmd_y_m=cmd.y, cmd_yaw_rad=cmd.yaw, n_sensed=tr.n_sensed, gap_m=tr.gap_m,
-            gap_passable=tr.gap_passable, reward=tr.reward, adapted=bool(tr.extra.get("adapted")),
-            n_candidates=tr.n_candidates, n_admissible=tr.n_admissible, braking=tr.braking,
-            oscillation=tr.oscillation, replanned=tr.replanned, n_moving=snap.moving.n,
-            collision=";".join(hits), sumo_collision=";".join(sumo_hits),
-            target_x_m=tr.target[0], target_y_m=tr.target[1], recovery=tr.extra.get("recovery", ""),
-            rule_holds=";".join(ro.holds), dist_to_goal_m=math.hypot(goal[0] - e.x, goal[1] - e.y))
+        self._record(snap, cmd, clear, bool(sumo_hits))
+        row = step_row(snap, cmd, self._compute_ms, clear, hits, sumo_hits, ro.holds)
         self.last_row = row
         if self._writer is not None:
             self._writer.write(row)
         if hits:
             log.warning("%s: collision at t=%.1f s with %s", self.ego_id, t, ", ".join(hits))
-            self._finish("collision")
-            return
-        d_now = math.hypot(goal[0] - e.x, goal[1] - e.y)
-        if d_now < self._best_d - self.cfg.run.stuck_progress_m or ro.holds:
-            # waiting at a red light or for a car with priority is not being stuck
-            self._best_d, self._best_t = min(self._best_d, d_now), t
-        elif ctrl.recovery.state in MANOEUVRE_STATES:
-            # a recovery manoeuvre (its replan, backing up, tracking the way out) moves away from the
-            # goal on purpose and is bounded by recovery.max_attempts: its time is not counted
-            self._best_t += self.dt_s
-        elif t - self._best_t >= self.cfg.run.stuck_time_s or ctrl.recovery.state == "gave_up":
-            self._finish("stuck")
+        assert self.term is not None
+        reason = self.term.after_step(snap, hits, ro.holds, ctrl.recovery.state)
+        if reason:
+            self._finish(reason)
+
+    def _record(self, snap: Snapshot, cmd: Command, clear: float, sumo_hit: bool) -> None:
+        """The step into the summary's statistics and the trajectory plot's track."""
+        e, tr, ctrl = snap.ego, cmd.trace, self.ctrl
+        self.stats.add(e.x, e.y, clear, self._compute_ms, tr.dense, bool(tr.extra.get("adapted")), e.v,
+                       sumo_hit, tr.replanned)
+        self.track.xy.append((e.x, e.y))
+        self.track.speeds.append(e.v)
+        if tr.replanned and ctrl is not None and ctrl.route is not None:
+            self.track.routes.append(ctrl.route.waypoints)
+        for vid, c in zip(snap.moving.ids, snap.moving.centre):
+            self.track.others.setdefault(vid, []).append(c)
 
     # -- the end ----------------------------------------------------------------
     def _finish(self, reason: str) -> None:

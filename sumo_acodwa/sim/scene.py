@@ -39,6 +39,7 @@ from shapely.geometry.base import BaseGeometry
 from sumo_acodwa.drivable import DEFAULT_CLOSING_M, lane_polygon
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
 from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+from sumo_acodwa.planning.episode import exact_clearance  # noqa: F401 - its home was here (tests, callers)
 from sumo_acodwa.planning.grid import GridSpec
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
@@ -392,22 +393,3 @@ class Scene:
             if self.ego_id in (col.collider, col.victim):
                 out.append(col.victim if col.collider == self.ego_id else col.collider)
         return out
-
-
-def exact_clearance(static: ShapeSet, moving: ShapeSet, pose: tuple[float, float, float], length: float,
-                    width: float) -> tuple[float, list[str]]:
-    """Exact clearance [m] of the ego rectangle to every obstacle, and the ids it overlaps."""
-    p = np.array([pose])
-    d_min, hits = math.inf, []
-    for s in (static, moving):
-        if s.n == 0:
-            continue
-        near = s.near(pose[:2], 50.0)
-        if not near.any():
-            continue
-        sub = s.subset(near)
-        d = sub.rect_distance(p, length, width)[0]
-        ov = sub.rect_overlaps(p, length, width)[0]
-        d_min = min(d_min, float(d.min()))
-        hits.extend(sub.ids[i] for i in np.flatnonzero(ov))
-    return d_min, hits
