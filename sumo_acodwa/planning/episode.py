@@ -41,7 +41,8 @@ def exact_clearance(static: ShapeSet, moving: ShapeSet, pose: tuple[float, float
     """Exact clearance [m] of the ego rectangle (centre pose, ENU yaw) to every obstacle within
     ``MEASURE_RADIUS_M``, and the ids it overlaps (inf and none when nothing is that near)."""
     p = np.array([pose])
-    d_min, hits = math.inf, []
+    d_min = math.inf
+    hits: list[str] = []
     for s in (static, moving):
         if s.n == 0:
             continue
