@@ -12,7 +12,7 @@ class Block(importlib.abc.MetaPathFinder):
         return None
 sys.meta_path.insert(0, Block())
 import sumo_acodwa.planning.controller, sumo_acodwa.planning.aco, sumo_acodwa.planning.weights
-import sumo_acodwa.geometry, sumo_acodwa.config, sumo_acodwa.kinematic
+import sumo_acodwa.geometry, sumo_acodwa.config, sumo_acodwa.kinematic, sumo_acodwa.planning.episode
 bad = [m for m in sys.modules if m.split('.')[0] in ('libsumo', 'traci', 'sumolib', 'sumo')]
 assert not bad, bad
 try:
