@@ -153,11 +153,27 @@ class DrivableArea:
         (it agrees with :meth:`contains` up to a centre exactly on a boundary).
         """
         mask = np.zeros((ny, nx), bool)
-        if self.geom.is_empty or nx <= 0 or ny <= 0:
+        rs, c0, c1 = self.spans(x0, y0, cell_m, nx, ny)
+        if len(rs) == 0:
             return mask
+        # spans of a row do not overlap (even-odd pairs of sorted crossings), so the starts are
+        # distinct, the ends are distinct, and every row's marks sum to 0: one flat cumulative sum
+        diff = np.zeros(ny * (nx + 1), np.int8)
+        base = rs * (nx + 1)
+        diff[base + c0] = 1
+        diff[base + c1] -= 1
+        return np.cumsum(diff, dtype=np.int8).reshape(ny, nx + 1)[:, :nx] > 0
+
+    def spans(self, x0: float, y0: float, cell_m: float, nx: int, ny: int) -> tuple[np.ndarray, np.ndarray,
+                                                                                    np.ndarray]:
+        """The :meth:`rasterise` mask as row spans ``(rows, c0, c1)`` (int64, ``c1`` exclusive, each non-empty;
+        the spans of a row do not overlap): cost ``O(perimeter / cell)``, no cell array."""
+        none = np.zeros(0, np.int64)
+        if self.geom.is_empty or nx <= 0 or ny <= 0:
+            return none, none, none
         a, b = _ring_edges(self.geom)
         if len(a) == 0:
-            return mask
+            return none, none, none
         # rows whose centre y_r = y0 + (r + 0.5) cell satisfies min(ya, yb) <= y_r < max(ya, yb)
         ylo = np.minimum(a[:, 1], b[:, 1])
         yhi = np.maximum(a[:, 1], b[:, 1])
@@ -165,7 +181,7 @@ class DrivableArea:
         r1 = np.minimum(np.ceil((yhi - y0) / cell_m - 0.5).astype(np.int64), ny)  # exclusive
         n = np.maximum(r1 - r0, 0)
         if n.sum() == 0:
-            return mask
+            return none, none, none
         e = np.repeat(np.arange(len(a)), n)
         rows = r0[e] + (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n))
         yr = y0 + (rows + 0.5) * cell_m
@@ -178,13 +194,7 @@ class DrivableArea:
         c0 = np.clip(np.ceil((xa - x0) / cell_m - 0.5).astype(np.int64), 0, nx)
         c1 = np.clip(np.floor((xb - x0) / cell_m - 0.5).astype(np.int64) + 1, 0, nx)  # exclusive
         ok = c1 > c0
-        # spans of a row do not overlap (even-odd pairs of sorted crossings), so the starts are
-        # distinct, the ends are distinct, and every row's marks sum to 0: one flat cumulative sum
-        diff = np.zeros(ny * (nx + 1), np.int8)
-        base = rs[ok] * (nx + 1)
-        diff[base + c0[ok]] = 1
-        diff[base + c1[ok]] -= 1
-        return np.cumsum(diff, dtype=np.int8).reshape(ny, nx + 1)[:, :nx] > 0
+        return rs[ok], c0[ok], c1[ok]
 
     def polygons(self) -> list[ShapelyPolygon]:
         """The area's polygons (with their holes), e.g. for drawing."""

@@ -25,7 +25,7 @@ def ref_lookup(field: ClearanceField, x: float, y: float) -> float:
     fy = (y - s.y0) / s.cell
     ci = min(max(math.floor(fx), 0), s.nx - 1)
     ri = min(max(math.floor(fy), 0), s.ny - 1)
-    return float(field.dist[ri, ci]) - math.hypot(fx - ci - 0.5, fy - ri - 0.5) * s.cell
+    return float(field.window(slice(ri, ri + 1), slice(ci, ci + 1))[0, 0]) - math.hypot(fx - ci - 0.5, fy - ri - 0.5) * s.cell
 
 
 def ref_pose(x, y, yaw, v, w, t):

@@ -87,7 +87,7 @@ class _Geometry:
     def __init__(self, field: ClearanceField, length: float, width: float, fp: np.ndarray, spacing: float,
                  obstacles: ShapeSet | None) -> None:
         s = field.spec
-        self.grid = (float(s.x0), float(s.y0), 1.0 / s.cell, float(s.cell), int(s.nx), int(s.ny))
+        self.grid = (float(s.x0), float(s.y0), 1.0 / s.cell, float(s.cell), int(s.nx), int(s.ny), field.tiles_flat)
         self.flat, self.edge = field.flat, field.edge_flat
         self.cap = float(field.cap_m)
         self.cell_loss = s.cell * 0.7072          # a lookup loses at most a cell's half diagonal
@@ -199,10 +199,10 @@ def _bound_value(m: float, q: float) -> float:
 @kernel
 def _centreline(flat, grid, x, y, c, s, offs) -> float:
     """The smallest field value at the long-axis points of the rectangle at ``(x, y)``."""
-    x0, y0, inv, cell, nx, ny = grid
+    x0, y0, inv, cell, nx, ny, tiles = grid
     d0 = np.inf
     for k in range(offs.shape[0]):
-        d0 = min(d0, field_lookup(flat, x0, y0, inv, cell, nx, ny, x + c * offs[k], y + s * offs[k]))
+        d0 = min(d0, field_lookup(flat, tiles, x0, y0, inv, cell, nx, ny, x + c * offs[k], y + s * offs[k]))
     return d0
 
 
@@ -210,10 +210,10 @@ def _centreline(flat, grid, x, y, c, s, offs) -> float:
 def _boundary_bound(flat, grid, x, y, c, s, fp, q, floor) -> float:
     """``max(floor, bound)`` for the boundary-point bound of the rectangle at ``(x, y)``: stops reading
     points once the smallest value so far gives a bound at or under ``floor`` (it only falls)."""
-    x0, y0, inv, cell, nx, ny = grid
+    x0, y0, inv, cell, nx, ny, tiles = grid
     m = np.inf
     for k in range(fp.shape[0]):
-        d = field_lookup(flat, x0, y0, inv, cell, nx, ny, x + c * fp[k, 0] - s * fp[k, 1], y + s * fp[k, 0] + c * fp[k, 1])
+        d = field_lookup(flat, tiles, x0, y0, inv, cell, nx, ny, x + c * fp[k, 0] - s * fp[k, 1], y + s * fp[k, 0] + c * fp[k, 1])
         if d < m:
             m = d
             if _bound_value(m, q) <= floor:

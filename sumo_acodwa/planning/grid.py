@@ -121,40 +121,258 @@ def capped_edt(blocked: np.ndarray, cap_cells: int) -> np.ndarray:
     return np.minimum(distance_transform_edt(~blocked), big)
 
 
-def _edge_field(area: DrivableArea, spec: GridSpec, cap_m: float) -> np.ndarray:
-    """Distance [m] from each cell centre to the road edge (0 off the road), capped by the EDT.
+# ----------------------------------------------------------------------------- tiles of the fine field
 
-    The on-road mask is the area's scanline raster (:meth:`DrivableArea.rasterise`).
+#: the fine field is stored in square tiles of TILE x TILE cells; only the tiles holding a cell centre of
+#: the drivable area are allocated (a 2 km route's corridor, not its bounding box)
+TILE_SHIFT = 5
+TILE = 1 << TILE_SHIFT
+TILE_MASK = TILE - 1
+TILE_CELLS = TILE * TILE
+
+
+def tile_counts(spec: GridSpec) -> tuple[int, int]:
+    """Tiles ``(rows, cols)`` of the tile index covering ``spec``."""
+    return (spec.ny + TILE_MASK) >> TILE_SHIFT, (spec.nx + TILE_MASK) >> TILE_SHIFT
+
+
+@kernel
+def tile_cell(tiles: np.ndarray, nx: int, r: int, c: int) -> int:
+    """Index into a tiled field's flat storage of cell ``(r, c)`` (in the field): its tile's slot (0, the
+    shared zero tile, when the tile is off the drivable area) times the tile's cells, plus the offset."""
+    ntx = (nx + TILE_MASK) >> TILE_SHIFT
+    return (tiles[(r >> TILE_SHIFT) * ntx + (c >> TILE_SHIFT)] * TILE_CELLS
+            + ((r & TILE_MASK) << TILE_SHIFT) + (c & TILE_MASK))
+
+
+def tile_cells(tiles: np.ndarray, nx: int, r: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """:func:`tile_cell` of arrays of rows and columns (numpy)."""
+    r = np.asarray(r, np.int64)
+    c = np.asarray(c, np.int64)
+    ntx = (nx + TILE_MASK) >> TILE_SHIFT
+    return (tiles.reshape(-1)[(r >> TILE_SHIFT) * ntx + (c >> TILE_SHIFT)].astype(np.int64) * TILE_CELLS
+            + ((r & TILE_MASK) << TILE_SHIFT) + (c & TILE_MASK))
+
+
+@kernel
+def _mark_tiles(rows, c0, c1, tiles, ntx):
+    """Give every tile a span touches a slot (1, 2, ... in row-major order of first touch); the count."""
+    n = 1
+    for k in range(len(rows)):
+        tr = rows[k] >> TILE_SHIFT
+        for tc in range(c0[k] >> TILE_SHIFT, ((c1[k] - 1) >> TILE_SHIFT) + 1):
+            if tiles[tr * ntx + tc] == 0:
+                tiles[tr * ntx + tc] = n
+                n += 1
+    return n
+
+
+@kernel
+def _fill_spans(rows, c0, c1, tiles, nx, flat):
+    for k in range(len(rows)):
+        for c in range(c0[k], c1[k]):
+            flat[tile_cell(tiles, nx, rows[k], c)] = 1
+
+
+def tiled_mask(area: DrivableArea, spec: GridSpec) -> tuple[np.ndarray, np.ndarray]:
+    """The area's raster (:meth:`DrivableArea.rasterise`) in tiles: ``(tiles (nty, ntx) int64, mask
+    (slots, TILE, TILE) uint8)``; slot 0 is the zero tile every tile without an on-road centre points to."""
+    rows, c0, c1 = area.spans(spec.x0, spec.y0, spec.cell, spec.nx, spec.ny)
+    nty, ntx = tile_counts(spec)
+    tiles = np.zeros(nty * ntx, np.int64)
+    n = _mark_tiles(rows, c0, c1, tiles, ntx) if len(rows) else 1
+    mask = np.zeros((n, TILE, TILE), np.uint8)
+    if len(rows):
+        _fill_spans(rows, c0, c1, tiles, spec.nx, mask.reshape(-1))
+    return tiles.reshape(nty, ntx), mask
+
+
+@kernel
+def _blocked(mask, tiles, nx, ny, r, c):
+    """An in-field cell off the road (a tile off the area is off the road); outside the field: not blocked."""
+    if r < 0 or c < 0 or r >= ny or c >= nx:
+        return False
+    return mask[tile_cell(tiles, nx, r, c)] == 0
+
+
+@kernel
+def _tiled_edt(mask, tiles, nx, ny, big, out):
+    """:func:`capped_edt` of the off-road cells, in tiles: ``out`` (slots * TILE^2) gets, at every
+    on-road cell of an allocated tile, the distance [cells] to the nearest off-road centre of the field,
+    capped at ``big``; 0 elsewhere. Exact (integer squared distances, one sqrt), so equal to scipy's."""
+    nty = (ny + TILE_MASK) >> TILE_SHIFT
+    ntx = (nx + TILE_MASK) >> TILE_SHIFT
+    g = np.zeros(out.shape[0], np.int64)     # per cell: the vertical distance to off-road, capped at big
+    for tr in range(nty):
+        for tc in range(ntx):
+            slot = tiles[tr * ntx + tc]
+            if slot == 0:
+                continue
+            for i in range(TILE):
+                r = (tr << TILE_SHIFT) + i
+                for j in range(TILE):
+                    c = (tc << TILE_SHIFT) + j
+                    k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
+                    if r >= ny or c >= nx or mask[k] == 0:
+                        continue
+                    d = big
+                    for t in range(1, big):
+                        if _blocked(mask, tiles, nx, ny, r - t, c) or _blocked(mask, tiles, nx, ny, r + t, c):
+                            d = t
+                            break
+                    g[k] = d
+    b2 = big * big
+    for tr in range(nty):
+        for tc in range(ntx):
+            slot = tiles[tr * ntx + tc]
+            if slot == 0:
+                continue
+            for i in range(TILE):
+                r = (tr << TILE_SHIFT) + i
+                for j in range(TILE):
+                    c = (tc << TILE_SHIFT) + j
+                    k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
+                    if r >= ny or c >= nx or mask[k] == 0:
+                        continue
+                    best = b2
+                    for t in range(big + 1):
+                        t2 = t * t
+                        if t2 >= best:
+                            break
+                        for cc in (c - t, c + t):
+                            if 0 <= cc < nx:
+                                gv = g[tile_cell(tiles, nx, r, cc)] if mask[tile_cell(tiles, nx, r, cc)] else 0
+                                v = t2 + gv * gv
+                                if v < best:
+                                    best = v
+                    out[k] = min(math.sqrt(best), float(big))
+
+
+@kernel
+def _zero_border(flat, tiles, nx, ny):
+    """The field's outermost rows and columns read 0 (so lookups off the field are blocked)."""
+    for c in range(nx):
+        flat[tile_cell(tiles, nx, 0, c)] = 0.0
+        flat[tile_cell(tiles, nx, ny - 1, c)] = 0.0
+    for r in range(ny):
+        flat[tile_cell(tiles, nx, r, 0)] = 0.0
+        flat[tile_cell(tiles, nx, r, nx - 1)] = 0.0
+
+
+def zero_border(a: np.ndarray, tiles: np.ndarray, spec: GridSpec) -> None:
+    """Set the border cells of a tiled field array to 0 in place (the zero tile stays 0)."""
+    _zero_border(a.reshape(-1), tiles.reshape(-1), spec.nx, spec.ny)
+
+
+def _edge_field(area: DrivableArea, spec: GridSpec, cap_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Distance [m] from each cell centre to the road edge (0 off the road), capped by the EDT; in tiles:
+    ``(tiles, edge (slots, TILE, TILE))``.
+
+    The on-road mask is the area's scanline raster (:meth:`DrivableArea.rasterise`); the
+    distance is scipy's capped EDT of it, computed only on the tiles that hold road.
     """
     cell_m = spec.cell
-    inside = area.rasterise(spec.x0, spec.y0, cell_m, spec.nx, spec.ny)
-    cap_cells = int(math.ceil(cap_m / cell_m))
+    tiles, mask = tiled_mask(area, spec)
+    big = int(math.ceil(cap_m / cell_m)) + 1
+    edt = np.zeros(mask.shape, np.float64)
+    _tiled_edt(mask.reshape(-1), tiles.reshape(-1), spec.nx, spec.ny, big, edt.reshape(-1))
     # distance to the nearest off-road centre, less half a cell: the road edge lies between
-    edge = capped_edt(~inside, cap_cells) * cell_m - 0.5 * cell_m
-    return np.where(inside, np.maximum(edge, 0.0), 0.0)
+    edge = edt * cell_m - 0.5 * cell_m
+    return tiles, np.where(mask != 0, np.maximum(edge, 0.0), 0.0)
+
+
+def _tile_windows(tiles: np.ndarray, rs: slice, cs: slice):
+    """``(slot, tile rows, tile cols, window rows, window cols)`` of every allocated tile a window meets."""
+    for tr in range(rs.start >> TILE_SHIFT, ((rs.stop - 1) >> TILE_SHIFT) + 1):
+        for tc in range(cs.start >> TILE_SHIFT, ((cs.stop - 1) >> TILE_SHIFT) + 1):
+            slot = int(tiles[tr, tc])
+            if slot == 0:
+                continue
+            r0, c0 = max(rs.start, tr << TILE_SHIFT), max(cs.start, tc << TILE_SHIFT)
+            r1, c1 = min(rs.stop, (tr + 1) << TILE_SHIFT), min(cs.stop, (tc + 1) << TILE_SHIFT)
+            yield (slot, slice(r0 & TILE_MASK, r0 - (tr << TILE_SHIFT) + (r1 - r0)),
+                   slice(c0 & TILE_MASK, c0 - (tc << TILE_SHIFT) + (c1 - c0)),
+                   slice(r0 - rs.start, r1 - rs.start), slice(c0 - cs.start, c1 - cs.start))
+
+
+def _tile_dense(a: np.ndarray, spec: GridSpec) -> tuple[np.ndarray, np.ndarray]:
+    """A dense ``(ny, nx)`` array as tiles, every tile allocated: ``(tiles, (1 + nty * ntx, TILE, TILE))``."""
+    nty, ntx = tile_counts(spec)
+    tiles = np.arange(1, 1 + nty * ntx, dtype=np.int64).reshape(nty, ntx)
+    out = np.zeros((1 + nty * ntx, TILE, TILE), np.float64)
+    pad = np.zeros((nty * TILE, ntx * TILE))
+    pad[:spec.ny, :spec.nx] = a
+    out[1:] = pad.reshape(nty, TILE, ntx, TILE).transpose(0, 2, 1, 3).reshape(-1, TILE, TILE)
+    return tiles, out
 
 
 @dataclass(frozen=True)
 class ClearanceField:
-    """Distance [m] from each fine cell centre to static obstacles and the road boundary (capped)."""
+    """Distance [m] from each fine cell centre to static obstacles and the road boundary (capped).
+
+    The arrays are stored in tiles of ``TILE x TILE`` cells, ``(slots, TILE, TILE)``: ``tiles (nty, ntx)``
+    gives each tile of the grid its slot, 0 for the shared zero tile (no cell centre of the drivable
+    area in it: everything there reads 0, blocked). So a field along a 2 km route holds the road's
+    cells, not its bounding box's. :meth:`dense` and :meth:`window` give ordinary ``(rows, cols)``
+    arrays; given ``(ny, nx)`` arrays and no ``tiles`` the field tiles them itself (every tile kept).
+    """
 
     spec: GridSpec
-    dist: np.ndarray      # (ny, nx) float, min of the two below
-    obstacle: np.ndarray  # (ny, nx) float, exact distance to the nearest static obstacle (capped)
+    dist: np.ndarray      # (slots, TILE, TILE) float, min of the two below
+    obstacle: np.ndarray  # (slots, TILE, TILE) float, exact distance to the nearest static obstacle (capped)
     cap_m: float
-    edge: np.ndarray | None = None   # (ny, nx) float, distance to the road edge (capped), None: not kept
+    edge: np.ndarray | None = None   # (slots, TILE, TILE) float, distance to the road edge (capped), None: not kept
+    tiles: np.ndarray | None = None  # (nty, ntx) int64: each tile's slot (0: the zero tile)
+
+    def __post_init__(self) -> None:
+        if self.tiles is None:   # dense (ny, nx) arrays: tile them, every tile allocated
+            for name in ("dist", "obstacle", "edge"):
+                a = getattr(self, name)
+                if a is not None:
+                    t, v = _tile_dense(np.asarray(a, np.float64), self.spec)
+                    object.__setattr__(self, name, v)
+            object.__setattr__(self, "tiles", t)
+
+    @property
+    def cells_allocated(self) -> int:
+        """Cells [-] held per array (the allocated tiles', the zero tile's included)."""
+        return int(self.dist.size)
+
+    def with_values(self, dist: np.ndarray, obstacle: np.ndarray, edge: np.ndarray | None) -> "ClearanceField":
+        """A field on the same grid and tiles with other values (arrays in this field's tiled layout)."""
+        return ClearanceField(self.spec, dist, obstacle, self.cap_m, edge, self.tiles)
 
     def edge_only(self) -> "ClearanceField":
         """The same field with the road edge alone (obstacles removed), for exact refinements:
         obstacles are then measured exactly and only the edge comes from the raster."""
         e = self.dist if self.edge is None else self.edge
-        return ClearanceField(self.spec, e, e, self.cap_m, e)
+        return self.with_values(e, e, e)
+
+    def window(self, rs: slice, cs: slice, which: str = "dist") -> np.ndarray:
+        """``(rows, cols)`` array of the cells in the row and column slices (within the field) of one of
+        the arrays (``"dist"``, ``"obstacle"``, ``"edge"``)."""
+        a = getattr(self, which)
+        out = np.zeros((max(rs.stop - rs.start, 0), max(cs.stop - cs.start, 0)))
+        if out.size:
+            for slot, tr, tc, wr, wc in _tile_windows(self.tiles, rs, cs):
+                out[wr, wc] = a[slot, tr, tc]
+        return out
+
+    def dense(self, which: str = "dist") -> np.ndarray:
+        """The whole ``(ny, nx)`` array of ``which`` (tests and small fields: this allocates the bounding box)."""
+        return self.window(slice(0, self.spec.ny), slice(0, self.spec.nx), which)
+
+    def cell_index(self, r: np.ndarray, c: np.ndarray) -> np.ndarray:
+        """Indices into the flat arrays (:attr:`flat`) of cells ``(r, c)`` (in the field)."""
+        return tile_cells(self.tiles, self.spec.nx, r, c)
 
     @staticmethod
     def build(area: DrivableArea, obstacles: ShapeSet, cell_m: float, cap_m: float,
               bbox: tuple[float, float, float, float] | None = None, cache: dict | None = None) -> "ClearanceField":
         """Field over ``bbox`` (default: the drivable area's bounds) at ``cell_m``.
 
+        Only the tiles holding a centre of the drivable area are computed and stored; the values
+        there are those of the whole box's raster and EDT, bit for bit.
         ``cache`` (a dict the caller keeps) holds the road-edge field and each obstacle's
         distance patch, so rebuilding after a few obstacles changed recomputes only theirs.
         """
@@ -165,10 +383,13 @@ class ClearanceField:
         cache = {} if cache is None else cache
         if cache.get("key") != (spec, cap_m, id(area)):
             cache.clear()
-            cache.update(key=(spec, cap_m, id(area)), edge=_edge_field(area, spec, cap_m), patches={})
+            tiles, edge = _edge_field(area, spec, cap_m)
+            cache.update(key=(spec, cap_m, id(area)), tiles=tiles, edge=edge, patches={})
         patches: dict = cache["patches"]
+        tiles = cache["tiles"]
         xs, ys = spec.centres()
-        obst = np.full(spec.shape, cap_m, dtype=np.float64)
+        obst = np.full(cache["edge"].shape, cap_m, dtype=np.float64)
+        obst[0] = 0.0                      # the zero tile: off the area, blocked
         used = set()
         for k in range(obstacles.n):
             one = obstacles.subset(np.array([k]))
@@ -179,21 +400,21 @@ class ClearanceField:
                 reach = obstacles.radius[k] + cap_m
                 rs, cs = spec.window(cx - reach, cy - reach, cx + reach, cy + reach)
                 patch = None
-                if rs.stop > rs.start and cs.stop > cs.start:
+                if rs.stop > rs.start and cs.stop > cs.start and any(True for _ in _tile_windows(tiles, rs, cs)):
                     gx, gy = np.meshgrid(xs[cs], ys[rs])
                     pts = np.stack([gx.ravel(), gy.ravel()], -1)
                     patch = (rs, cs, one.distance_to_points(pts)[:, 0].reshape(gx.shape))
                 patches[key] = patch
             if patches[key] is not None:
                 rs, cs, d = patches[key]
-                np.minimum(obst[rs, cs], d, out=obst[rs, cs])
+                for slot, tr, tc, wr, wc in _tile_windows(tiles, rs, cs):
+                    np.minimum(obst[slot, tr, tc], d[wr, wc], out=obst[slot, tr, tc])
         for key in [k for k in patches if k not in used]:   # obstacles that have gone
             del patches[key]
         edge = np.minimum(cache["edge"], cap_m)
-        edge[0, :] = edge[-1, :] = 0.0  # the border reads 0, so lookups off the field are blocked
-        edge[:, 0] = edge[:, -1] = 0.0
+        zero_border(edge, tiles, spec)     # the border reads 0, so lookups off the field are blocked
         dist = np.minimum(obst, edge)
-        return ClearanceField(spec, dist, np.minimum(obst, cap_m), float(cap_m), edge)
+        return ClearanceField(spec, dist, np.minimum(obst, cap_m), float(cap_m), edge, tiles)
 
     def lookup(self, xy: np.ndarray) -> np.ndarray:
         """Lower bound [m] on the clearance of points ``(..., 2)``: ``d(c) - |p - c|``.
@@ -208,8 +429,8 @@ class ClearanceField:
         x, y = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(y, np.float64))
         s = self.spec
         out = np.empty(x.shape)
-        _lookup_many(self.flat, s.x0, s.y0, 1.0 / s.cell, s.cell, s.nx, s.ny, x.reshape(-1), y.reshape(-1),
-                     out.reshape(-1))
+        _lookup_many(self.flat, self.tiles_flat, s.x0, s.y0, 1.0 / s.cell, s.cell, s.nx, s.ny, x.reshape(-1),
+                     y.reshape(-1), out.reshape(-1))
         return out
 
     @property
@@ -222,16 +443,22 @@ class ClearanceField:
         """The road-edge field alone (``edge``, or ``dist`` when it is not kept) as one row."""
         return _flat_view(self.dist if self.edge is None else self.edge)
 
+    @property
+    def tiles_flat(self) -> np.ndarray:
+        """The tile index as one C-contiguous int64 row (the kernels' ``tiles``)."""
+        return np.ascontiguousarray(self.tiles, np.int64).reshape(-1)
+
 
 def _flat_view(a: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(a, np.float64).reshape(-1)
 
 
 @kernel
-def field_lookup(flat: np.ndarray, x0: float, y0: float, inv: float, cell: float, nx: int, ny: int,
-                 x: float, y: float) -> float:
+def field_lookup(flat: np.ndarray, tiles: np.ndarray, x0: float, y0: float, inv: float, cell: float, nx: int,
+                 ny: int, x: float, y: float) -> float:
     """:meth:`ClearanceField.lookup` of one point in a compiled loop: ``flat`` the field's values as
-    one row, ``(x0, y0)`` its lower-left corner, ``inv = 1 / cell``; ``nx`` by ``ny`` cells."""
+    one row, ``tiles`` its tile index (:attr:`ClearanceField.tiles_flat`), ``(x0, y0)`` its lower-left
+    corner, ``inv = 1 / cell``; ``nx`` by ``ny`` cells."""
     fx = (x - x0) * inv
     fy = (y - y0) * inv
     ci = int(math.floor(fx))
@@ -240,13 +467,13 @@ def field_lookup(flat: np.ndarray, x0: float, y0: float, inv: float, cell: float
     ri = 0 if ri < 0 else (ny - 1 if ri > ny - 1 else ri)
     dx = fx - ci - 0.5
     dy = fy - ri - 0.5
-    return flat[ri * nx + ci] - math.sqrt(dx * dx + dy * dy) * cell
+    return flat[tile_cell(tiles, nx, ri, ci)] - math.sqrt(dx * dx + dy * dy) * cell
 
 
 @kernel
-def _lookup_many(flat, x0, y0, inv, cell, nx, ny, xs, ys, out):
+def _lookup_many(flat, tiles, x0, y0, inv, cell, nx, ny, xs, ys, out):
     for i in range(len(xs)):
-        out[i] = field_lookup(flat, x0, y0, inv, cell, nx, ny, xs[i], ys[i])
+        out[i] = field_lookup(flat, tiles, x0, y0, inv, cell, nx, ny, xs[i], ys[i])
 
 
 @dataclass(frozen=True)
@@ -322,8 +549,8 @@ class RouteGrid:
             if edge_comfort_m is not None and field.edge is not None:
                 # obstacles: cost to comfort; the road edge: to edge_comfort (the larger cost counts)
                 pts = np.stack([gx, gy], -1)
-                d_obst = ClearanceField(field.spec, field.obstacle, field.obstacle, field.cap_m).lookup(pts)
-                d_edge = ClearanceField(field.spec, field.edge, field.edge, field.cap_m).lookup(pts)
+                d_obst = field.with_values(field.obstacle, field.obstacle, field.obstacle).lookup(pts)
+                d_edge = field.with_values(field.edge, field.edge, field.edge).lookup(pts)
                 stretch = (comfort - inflation_m) / max(float(edge_comfort_m) - inflation_m, 1e-6)
                 d = np.minimum(d_obst, inflation_m + (d_edge - inflation_m) * stretch)
             u = np.clip((comfort - d) / (comfort - inflation_m), 0.0, 1.0)

@@ -274,7 +274,7 @@ def path_clearance(field: ClearanceField, poses: np.ndarray, length_m: float, wi
     fx, fy = (px - s.x0) / s.cell, (py - s.y0) / s.cell
     ci = np.clip(np.floor(fx).astype(int), 0, s.nx - 1)
     ri = np.clip(np.floor(fy).astype(int), 0, s.ny - 1)
-    m = (flat[ri * s.nx + ci] - np.hypot(fx - ci - 0.5, fy - ri - 0.5) * s.cell).min(axis=1)
+    m = (flat[field.cell_index(ri, ci)] - np.hypot(fx - ci - 0.5, fy - ri - 0.5) * s.cell).min(axis=1)
     edge = np.where(m > 0.0, np.sqrt(np.maximum(m * m - 0.25 * sp * sp, 0.0)), m)
     if obstacles is None or obstacles.n == 0:
         return edge
@@ -390,7 +390,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     fpr = Footprint.of(length_m, width_m, margin)
     flat = np.ascontiguousarray(field.dist.reshape(-1))
     s = field.spec
-    g = np.array([s.x0, s.y0, s.cell, s.nx, s.ny], float)
+    g = np.concatenate([[s.x0, s.y0, s.cell, s.nx, s.ny], field.tiles_flat]).astype(float)   # + the tile index
     # the clearance cost's reach: samples farther than this beyond the margin cost nothing
     reach = (max(cfg.clearance_reach_m, 0.0) if cfg.clearance_weight > 0.0 else 0.0) + 1e-9
     fpa = (fpr.offs, np.array([fpr.outer, fpr.inner, fpr.rho, fpr.boundary_thr, fpr.margin,

@@ -28,6 +28,7 @@ from numba import objmode
 from numba.core.errors import NumbaWarning
 
 from sumo_acodwa.planning.analytic import advance, shortest_curve
+from sumo_acodwa.planning.grid import TILE_CELLS, TILE_MASK, TILE_SHIFT
 from sumo_acodwa.planning.jit import kernel
 
 # ``search`` reads the clock in object mode (taking the GIL for that moment only): at its start and,
@@ -37,7 +38,8 @@ warnings.filterwarnings("ignore", message="Code running in object mode won't all
 
 @kernel
 def _lookup(flat, g, px, py):
-    """Lower bound on the clearance of a point (as ClearanceField.lookup_xy); g = x0, y0, cell, nx, ny."""
+    """Lower bound on the clearance of a point (as ClearanceField.lookup_xy); g = x0, y0, cell, nx, ny and
+    then the field's tile index (``ClearanceField.tiles_flat``, as floats)."""
     cell = g[2]
     nx = int(g[3])
     ny = int(g[4])
@@ -49,7 +51,10 @@ def _lookup(flat, g, px, py):
     ri = 0 if ri < 0 else (ny - 1 if ri > ny - 1 else ri)
     dx = fx - ci - 0.5
     dy = fy - ri - 0.5
-    return flat[ri * nx + ci] - math.sqrt(dx * dx + dy * dy) * cell
+    ntx = (nx + TILE_MASK) >> TILE_SHIFT
+    k = (int(g[5 + (ri >> TILE_SHIFT) * ntx + (ci >> TILE_SHIFT)]) * TILE_CELLS + ((ri & TILE_MASK) << TILE_SHIFT)
+         + (ci & TILE_MASK))
+    return flat[k] - math.sqrt(dx * dx + dy * dy) * cell
 
 
 @kernel

@@ -23,7 +23,7 @@ from sumo_acodwa.config import HybridConfig, VehicleConfig
 from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.geometry import DrivableArea, ShapeSet
 from sumo_acodwa.planning.controller import planning_bbox
-from sumo_acodwa.planning.grid import ClearanceField
+from sumo_acodwa.planning.grid import ClearanceField, zero_border
 from sumo_acodwa.planning.hybrid_astar import HybridPath, hybrid_astar
 
 KINDS = ("comfortable", "tight", "blocked")
@@ -63,9 +63,8 @@ def relieve_road(field: ClearanceField, relief_m: float) -> ClearanceField:
     if field.edge is None:
         raise InputError("relieve_road: the field keeps no separate road-edge part")
     edge = np.where(field.edge > 0.0, np.minimum(field.edge + relief_m, field.cap_m), 0.0)
-    edge[0, :] = edge[-1, :] = 0.0
-    edge[:, 0] = edge[:, -1] = 0.0
-    return ClearanceField(field.spec, np.minimum(field.obstacle, edge), field.obstacle, field.cap_m, edge)
+    zero_border(edge, field.tiles, field.spec)
+    return field.with_values(np.minimum(field.obstacle, edge), field.obstacle, edge)
 
 
 def road_margin(area: DrivableArea, start_pose: tuple[float, float, float], goal_xy: tuple[float, float],

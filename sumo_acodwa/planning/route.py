@@ -235,7 +235,7 @@ def narrowest_gap(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple
     lo = np.minimum(pa, pb) - 1.0
     hi = np.maximum(pa, pb) + 1.0
     rs, cs = fine.spec.window(float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
-    sub = fine.dist[rs, cs]
+    sub = fine.window(rs, cs)
     off = np.array([rs.start, cs.start])
     fa = fine.spec.to_cell(pa) - off
     fb = fine.spec.to_cell(pb) - off
