@@ -18,11 +18,15 @@ its summary.csv is read: reached, ``collision`` (exact geometry), ``red_light_vi
 ``speed_excess_max_mps``. Rows land in ``DIR/rows.jsonl`` as runs end (a cut run keeps them;
 ``fields`` skips finished ones), the table in ``DIR/table.md``.
 
-``map``: a route of about 2 km through the whole DRT game network (2.6 x 3.3 km, not cut): the
-time and the peak memory (tracemalloc: Python and numpy allocations) of what a run builds before
-it plans -- the route's corridor and its drivable area (``drivable_area(route_edges=...)``), the
-lane map, the clearance field and the route grid (``Controller._build_map``) -- each in a fresh
-process, for routes of 0.5, 1 and 2 km to show the growth.
+``map``: a route of about 2 km through the whole DRT game network (2.6 x 3.3 km, not cut) and its
+first half (about 1 km), side by side, and with ``--baseline DIR`` the 2 km route as another
+checkout (e.g. ``/work/main``) builds it: the time of each stage a run builds before it plans --
+the route's corridor and its drivable area (``drivable_area(route_edges=...)``), the lane map, the
+clearance field and the route grid (``Controller._build_map``) -- the peak RSS the map adds
+(``peak_MB``: the process's peak RSS less its RSS before the map; the kernels are loaded before)
+and the cells: the bounding box's, the field's allocated tiles', the corridor's (the route's lanes
+buffered by ``map.area_margin_m``) and the road's. Each in a fresh process; the ratios route / half
+show what grows with the route's length and what with its bounding box.
 
 ``area``: build time, point test and raster time, slivers and corridor size on the shipped
 scenarios ("before" is the former area: the union of passenger lanes only, as convex parts and
@@ -267,30 +271,57 @@ def long_route(net, length_m: float) -> list:
     return best
 
 
-def map_child(length_m: float) -> dict:
-    """In this process: the map a run builds for a route of about ``length_m`` on the whole DRT network."""
-    import tracemalloc
+def map_child(length_m: float, half: bool = False) -> dict:
+    """In this process: the map a run builds for a route of about ``length_m`` on the whole DRT network
+    (``half``: the first half of its edges), each stage timed (the field and the route grid inside
+    ``Controller._build_map``); ``PYTHONPATH`` may name another checkout (the baseline)."""
+    import resource
 
     import numpy as np
 
     from sumo_acodwa.config import Config
     from sumo_acodwa.geometry import ShapeSet
+    from sumo_acodwa.planning import grid as grid_mod
     from sumo_acodwa.planning.controller import Controller
     from sumo_acodwa.planning.world import EgoState, Snapshot
-    from sumo_acodwa.sim.scene import drivable_area, lane_map, read_net
+    from sumo_acodwa.sim.scene import drivable_area, lane_map, read_net, route_corridor
 
     path = drt_path()
     net = read_net(path)
     route = long_route(net, length_m)
+    if half:
+        route = route[:max(1, len(route) // 2)]
     ids = [e.getID() for e in route]
     cfg = Config()
     start = route[0].getLanes()[0].getShape()[0]
     goal = route[-1].getLanes()[0].getShape()[-1]
-    tracemalloc.start()
+    times: dict = {}
+
+    def timed(name: str, fn):
+        def run(*a, **k):
+            t = time.perf_counter()
+            out = fn(*a, **k)
+            times[name] = time.perf_counter() - t
+            return out
+        return run
+
+    from sumo_acodwa.geometry import DrivableArea
+    warm = DrivableArea.box(0.0, 0.0, 20.0, 6.0)     # load (or compile) the kernels outside the figures
+    wc = Controller(cfg, np.random.default_rng(0), warm.bounds())
+    ws = Snapshot(0.0, EgoState(2.0, 3.0, 0.0), ShapeSet.empty(), ShapeSet.empty(), warm, (18.0, 3.0))
+    wc._vehicle(ws)
+    wc._build_map(ws)
+    grid_mod.ClearanceField.build = staticmethod(timed("field_s", grid_mod.ClearanceField.build))
+    grid_mod.RouteGrid.from_field = staticmethod(timed("route_grid_s", grid_mod.RouteGrid.from_field))
+
+    def rss_mb() -> float:
+        with open("/proc/self/statm") as fh:
+            return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 1e6
+
+    rss0 = rss_mb()
     t0 = time.perf_counter()
     area = drivable_area(str(path), net, route_edges=ids, margin_m=cfg.map.area_margin_m)
     t_area = time.perf_counter() - t0
-    _, peak_area = tracemalloc.get_traced_memory()
     box = area.bounds()
     t0 = time.perf_counter()
     lanes = lane_map(net, ids, (box[0] - 1.0, box[1] - 1.0, box[2] + 1.0, box[3] + 1.0))
@@ -302,26 +333,56 @@ def map_child(length_m: float) -> dict:
     t0 = time.perf_counter()
     ctrl._build_map(snap)
     t_grids = time.perf_counter() - t0
-    _, peak = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
-    import resource
     f, gr = ctrl.field, ctrl.grid
+    cell2 = f.spec.cell ** 2
+    alloc = getattr(f, "cells_allocated", f.spec.nx * f.spec.ny)
     return {"route_m": round(sum(e.getLength() for e in route)), "edges": len(ids),
-            "box_m": f"{box[2] - box[0]:.0f} x {box[3] - box[1]:.0f}", "field_cells_M": round(f.spec.nx * f.spec.ny / 1e6, 1),
-            "route_grid_cells_M": round(gr.spec.nx * gr.spec.ny / 1e6, 2) if hasattr(gr, "spec") else "",
-            "area_s": round(t_area, 2), "lane_map_s": round(t_lanes, 2), "grids_s": round(t_grids, 2),
-            "total_s": round(t_area + t_lanes + t_grids, 2), "peak_area_MB": round(peak_area / 1e6),
-            "peak_MB": round(peak / 1e6), "maxrss_MB": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3)}
+            "box_m": f"{box[2] - box[0]:.0f} x {box[3] - box[1]:.0f}",
+            "bbox_cells_M": round(f.spec.nx * f.spec.ny / 1e6, 2), "field_cells_M": round(alloc / 1e6, 2),
+            "corridor_cells_M": round(route_corridor(net, ids, cfg.map.area_margin_m).area / cell2 / 1e6, 2),
+            "road_cells_M": round(area.area_m2 / cell2 / 1e6, 2),
+            "route_grid_cells_M": round(gr.spec.nx * gr.spec.ny / 1e6, 2), "lane_map_cells_M":
+            round(lanes.spec.nx * lanes.spec.ny / 1e6, 2), "area_s": round(t_area, 2), "lane_map_s": round(t_lanes, 2),
+            "field_s": round(times.get("field_s", 0.0), 2), "route_grid_s": round(times.get("route_grid_s", 0.0), 2),
+            "map_s": round(t_grids, 2), "total_s": round(t_area + t_lanes + t_grids, 2), "peak_MB": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3 - rss0),
+            "maxrss_MB": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3)}
 
 
-def map_main(lengths: list[float]) -> None:
-    for L in lengths:
-        r = subprocess.run([sys.executable, str(Path(__file__).resolve()), "map-child", str(L)], capture_output=True,
-                           text=True, env=_env(), cwd=str(ROOT))
+MAP_COLUMNS = ("route_m", "edges", "box_m", "bbox_cells_M", "field_cells_M", "corridor_cells_M", "road_cells_M",
+               "route_grid_cells_M", "lane_map_cells_M", "area_s", "lane_map_s", "field_s", "route_grid_s", "total_s",
+               "peak_MB", "maxrss_MB")
+
+
+def map_main(lengths: list[float], baseline: Path | None = None) -> None:
+    """Each length's route and its first half, side by side (and the baseline checkout's figures of the
+    full route): one child process each, so peak memory is each map's own."""
+    def child(L: float, half: bool, root: Path) -> dict | None:
+        env = _env()
+        env["PYTHONPATH"] = str(root)
+        args = [sys.executable, str(Path(__file__).resolve()), "map-child", str(L)] + (["--half"] if half else [])
+        r = subprocess.run(args, capture_output=True, text=True, env=env, cwd=str(root))
         if r.returncode != 0:
-            print(f"{L:.0f} m: failed: {r.stderr.strip()[-400:]}")
-            continue
-        print(r.stdout.strip().splitlines()[-1], flush=True)
+            print(f"{L:.0f} m{' (half)' if half else ''} at {root}: failed: {r.stderr.strip()[-400:]}")
+            return None
+        return json.loads(r.stdout.strip().splitlines()[-1])
+
+    rows = []
+    for L in lengths:
+        full, part = child(L, False, ROOT), child(L, True, ROOT)
+        base = child(L, False, baseline) if baseline is not None else None
+        for name, r in (("half route", part), ("route", full), (f"baseline {baseline}", base)):
+            if r is not None:
+                rows.append((name, r))
+        if full is not None and part is not None:
+            rows.append(("ratio route / half", {k: round(full[k] / part[k], 2) if isinstance(full[k], (int, float))
+                                                and part[k] else "" for k in MAP_COLUMNS}))
+        if full is not None and base is not None:
+            rows.append(("ratio route / baseline", {k: round(full[k] / base[k], 3) if isinstance(full[k], (int, float))
+                                                    and base[k] else "" for k in MAP_COLUMNS}))
+    print("| what | " + " | ".join(MAP_COLUMNS) + " |")
+    print("|---|" + "---|" * len(MAP_COLUMNS))
+    for name, r in rows:
+        print(f"| {name} | " + " | ".join(str(r.get(k, "")) for k in MAP_COLUMNS) + " |", flush=True)
 
 
 # ----------------------------------------------------------------------------- the drivable area
@@ -401,9 +462,11 @@ def main() -> None:
     r = sub.add_parser("report")
     r.add_argument("--out", required=True, type=Path)
     m = sub.add_parser("map")
-    m.add_argument("--lengths", default="500,1000,2000")
+    m.add_argument("--lengths", default="2000")
+    m.add_argument("--baseline", type=Path, help="a checkout of the baseline (e.g. /work/main) to measure beside")
     c = sub.add_parser("map-child")
     c.add_argument("length", type=float)
+    c.add_argument("--half", action="store_true")
     sub.add_parser("area")
     a = ap.parse_args()
     if a.cmd == "fields":
@@ -412,9 +475,9 @@ def main() -> None:
     elif a.cmd == "report":
         report_main(a.out)
     elif a.cmd == "map":
-        map_main([float(x) for x in a.lengths.split(",")])
+        map_main([float(x) for x in a.lengths.split(",")], a.baseline)
     elif a.cmd == "map-child":
-        print(json.dumps(map_child(a.length)))
+        print(json.dumps(map_child(a.length, a.half)))
     else:
         area_main()
 
