@@ -354,9 +354,15 @@ class ClearanceField:
         a = getattr(self, which)
         out = np.zeros((max(rs.stop - rs.start, 0), max(cs.stop - cs.start, 0)))
         if out.size:
-            for slot, tr, tc, wr, wc in _tile_windows(self.tiles, rs, cs):
+            for slot, tr, tc, wr, wc in _tile_windows(self.tile_slots, rs, cs):
                 out[wr, wc] = a[slot, tr, tc]
         return out
+
+    @property
+    def tile_slots(self) -> np.ndarray:
+        """``tiles`` as set by the constructor (never None once built)."""
+        assert self.tiles is not None
+        return self.tiles
 
     def dense(self, which: str = "dist") -> np.ndarray:
         """The whole ``(ny, nx)`` array of ``which`` (tests and small fields: this allocates the bounding box)."""
@@ -364,7 +370,7 @@ class ClearanceField:
 
     def cell_index(self, r: np.ndarray, c: np.ndarray) -> np.ndarray:
         """Indices into the flat arrays (:attr:`flat`) of cells ``(r, c)`` (in the field)."""
-        return tile_cells(self.tiles, self.spec.nx, r, c)
+        return tile_cells(self.tile_slots, self.spec.nx, r, c)
 
     @staticmethod
     def build(area: DrivableArea, obstacles: ShapeSet, cell_m: float, cap_m: float,

@@ -63,7 +63,7 @@ def relieve_road(field: ClearanceField, relief_m: float) -> ClearanceField:
     if field.edge is None:
         raise InputError("relieve_road: the field keeps no separate road-edge part")
     edge = np.where(field.edge > 0.0, np.minimum(field.edge + relief_m, field.cap_m), 0.0)
-    zero_border(edge, field.tiles, field.spec)
+    zero_border(edge, field.tile_slots, field.spec)
     return field.with_values(np.minimum(field.obstacle, edge), field.obstacle, edge)
 
 
