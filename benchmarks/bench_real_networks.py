@@ -348,6 +348,186 @@ def map_child(length_m: float, half: bool = False) -> dict:
             "maxrss_MB": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3)}
 
 
+def _hwm_mb() -> float:
+    with open("/proc/self/status") as fh:
+        for ln in fh:
+            if ln.startswith("VmHWM:"):
+                return int(ln.split()[1]) / 1e3
+    return 0.0
+
+
+def _reset_hwm() -> None:
+    """Reset the process's peak RSS to its RSS now (Linux ``clear_refs`` 5)."""
+    with open("/proc/self/clear_refs", "w") as fh:
+        fh.write("5")
+
+
+def _rss_now_mb() -> float:
+    with open("/proc/self/statm") as fh:
+        return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 1e6
+
+
+class _Stages:
+    """Wall time and peak RSS added [MB] of nested stages (functions wrapped in place)."""
+
+    def __init__(self) -> None:
+        self.times: dict = defaultdict(float)
+        self.peaks: dict = defaultdict(float)
+        self.open: list = []          # [name, rss at start, peak seen so far]
+        self.max_mb = 0.0             # the process's peak RSS over all stages [MB]
+
+    def _flush(self) -> None:
+        hwm = _hwm_mb()
+        self.max_mb = max(self.max_mb, hwm)
+        for fr in self.open:
+            fr[2] = max(fr[2], hwm)
+
+    def wrap(self, owner, attr: str, name: str) -> None:
+        fn = getattr(owner, attr)
+        stages = self
+        is_static = isinstance(owner, type) and isinstance(owner.__dict__.get(attr), staticmethod)
+
+        def run(*a, **k):
+            stages._flush()
+            _reset_hwm()
+            frame = [name, _rss_now_mb(), 0.0]
+            stages.open.append(frame)
+            t = time.perf_counter()
+            try:
+                return fn(*a, **k)
+            finally:
+                stages.times[name] += time.perf_counter() - t
+                stages._flush()
+                stages.open.pop()
+                stages.peaks[name] = max(stages.peaks[name], frame[2] - frame[1])
+                for fr in stages.open:
+                    fr[2] = max(fr[2], frame[2])
+        setattr(owner, attr, staticmethod(run) if is_static else run)
+
+
+def startup_child(length_m: float, half: bool = False) -> dict:  # noqa: PLR0915 - one measured script
+    """In this process: the whole start-up of a run on a route of about ``length_m`` on the DRT network
+    (``half``: its first half): the drivable area, the lane map, then ``Controller.prepare`` on the first
+    snapshot (the map, the passage check, the ACO route and its Hybrid A* refinement, as ``run`` does it
+    by default), each stage's time and the peak RSS it adds [MB]."""
+    import math
+
+    import numpy as np
+
+    from sumo_acodwa.config import Config
+    from sumo_acodwa.geometry import DrivableArea, ShapeSet
+    from sumo_acodwa.planning import controller as ctrl_mod
+    from sumo_acodwa.planning import grid as grid_mod
+    from sumo_acodwa.planning import hybrid_astar as ha
+    from sumo_acodwa.planning import route as route_mod
+    from sumo_acodwa.planning.controller import Controller
+    from sumo_acodwa.planning.world import EgoState, Snapshot
+    from sumo_acodwa.sim import scene as scene_mod
+    from sumo_acodwa.sim.scene import read_net
+
+    path = drt_path()
+    net = read_net(path)
+    route = long_route(net, length_m)
+    if half:
+        route = route[:max(1, len(route) // 2)]
+    ids = [e.getID() for e in route]
+    cfg = Config()
+    from sumolib.geomhelper import positionAtShapeOffset
+    lane0 = next(ln for ln in route[0].getLanes() if ln.allows("passenger")).getShape()   # the ego as SUMO inserts it: its centre half a car in, plus 3 m
+    sx, sy = positionAtShapeOffset(lane0, 5.25)
+    ax, ay = positionAtShapeOffset(lane0, 5.0)
+    bx, by = positionAtShapeOffset(lane0, 5.5)
+    yaw = math.atan2(by - ay, bx - ax)
+    laneg = next(ln for ln in route[-1].getLanes() if ln.allows("passenger"))
+    goal = positionAtShapeOffset(laneg.getShape(), max(0.0, laneg.getLength() - 10.0))   # 10 m before its end
+    # load (or compile) the kernels outside the figures: a whole prepare on a small box
+    warm = DrivableArea.box(0.0, 0.0, 40.0, 8.0)
+    ws = Snapshot(0.0, EgoState(3.0, 4.0, 0.0), ShapeSet.empty(), ShapeSet.empty(), warm, (36.0, 4.0))
+    Controller(cfg, np.random.default_rng(0), warm.bounds()).prepare(ws)
+    st = _Stages()
+    st.wrap(scene_mod, "drivable_area", "area")
+    st.wrap(scene_mod, "lane_map", "lane_map")
+    st.wrap(Controller, "prepare", "prepare")
+    st.wrap(Controller, "_build_map", "map")
+    st.wrap(grid_mod.ClearanceField, "build", "field")
+    st.wrap(grid_mod.RouteGrid, "from_field", "route_grid")
+    st.wrap(Controller, "_check_passage", "passage")
+    st.wrap(ctrl_mod, "plan_route", "aco")
+    st.wrap(Controller, "_drivable", "hybrid")
+    st.wrap(ha, "corridor_mask", "h_corridor")
+    st.wrap(ha, "cost_to_go_grid", "h_cost_to_go")
+    st.wrap(ha, "guide_cost_to_go", "h_guide")
+    st.wrap(ha, "search", "h_search")
+    _ = route_mod
+    st.wrap(sys.modules[__name__], "_startup_body", "total")
+    out = sys.modules[__name__]._startup_body(scene_mod, net, path, ids, cfg, (sx, sy, yaw), goal)
+    row = {"route_m": round(sum(e.getLength() for e in route)), "edges": len(ids)}
+    for k in STARTUP_STAGES:
+        row[f"{k}_s"] = round(st.times.get(k, 0.0), 2)
+        row[f"{k}_MB"] = round(st.peaks.get(k, 0.0))
+    row.update(out)
+    st._flush()
+    row["maxrss_MB"] = round(st.max_mb)
+    return row
+
+
+def _startup_body(scene_mod, net, path, ids, cfg, pose, goal) -> dict:
+    import numpy as np
+
+    from sumo_acodwa.geometry import ShapeSet
+    from sumo_acodwa.planning.controller import Controller
+    from sumo_acodwa.planning.world import EgoState, Snapshot
+    area = scene_mod.drivable_area(str(path), net, route_edges=ids, margin_m=cfg.map.area_margin_m)
+    box = area.bounds()
+    lanes = scene_mod.lane_map(net, ids, (box[0] - 1.0, box[1] - 1.0, box[2] + 1.0, box[3] + 1.0))
+    ctrl = Controller(cfg, np.random.default_rng(0), box)
+    snap = Snapshot(0.0, EgoState(*pose), ShapeSet.empty(), ShapeSet.empty(), area,
+                    (float(goal[0]), float(goal[1])), lanes=lanes)
+    r = ctrl.prepare(snap)
+    return {"box_m": f"{box[2] - box[0]:.0f} x {box[3] - box[1]:.0f}", "plan_m": round(r.length_m),
+            "planner": r.planner, "field_cells_M": round(ctrl.field.cells_allocated / 1e6, 2) if ctrl.field else "",
+            "route_grid_cells_M": round(ctrl.grid.spec.nx * ctrl.grid.spec.ny / 1e6, 2) if ctrl.grid else "",
+            "lane_cells_M": round(getattr(lanes, "cells_allocated", lanes.spec.nx * lanes.spec.ny) / 1e6, 2)}
+
+
+STARTUP_STAGES = ("total", "area", "lane_map", "prepare", "map", "field", "route_grid", "passage", "aco", "hybrid",
+                  "h_corridor", "h_cost_to_go", "h_guide", "h_search")
+
+
+def startup_main(lengths: list[float], baseline: Path | None = None) -> None:
+    """The start-up of each length's route and its first half (and the baseline's full route): one
+    child process each; a table per figure kind (time [s], peak RSS added [MB])."""
+    rows = []
+    for L in lengths:
+        got = {}
+        for name, half, root in (("half route", True, ROOT), ("route", False, ROOT),
+                                 (f"baseline {baseline}", False, baseline)):
+            if root is None:
+                continue
+            env = _env()
+            env["PYTHONPATH"] = str(root)
+            args = [sys.executable, str(Path(__file__).resolve()), "startup-child", str(L)] + (["--half"] if half else [])
+            r = subprocess.run(args, capture_output=True, text=True, env=env, cwd=str(ROOT))
+            if r.returncode != 0:
+                print(f"{name} {L:.0f} m: failed: {r.stderr.strip()[-600:]}")
+                continue
+            got[name] = json.loads(r.stdout.strip().splitlines()[-1])
+            rows.append((name, got[name]))
+        if "route" in got and "half route" in got:
+            a, b = got["route"], got["half route"]
+            rows.append(("ratio route / half", {k: round(a[k] / b[k], 2) if isinstance(a.get(k), (int, float))
+                                                and b.get(k) else "" for k in a}))
+    for unit in ("s", "MB"):
+        cols = ["route_m"] + [f"{k}_{unit}" for k in STARTUP_STAGES]
+        if unit == "MB":
+            cols += ["maxrss_MB", "field_cells_M", "route_grid_cells_M", "lane_cells_M", "box_m", "planner", "plan_m"]
+        print("| what | " + " | ".join(cols) + " |")
+        print("|---|" + "---|" * len(cols))
+        for name, r in rows:
+            print(f"| {name} | " + " | ".join(str(r.get(k, "")) for k in cols) + " |", flush=True)
+        print()
+
+
 MAP_COLUMNS = ("route_m", "edges", "box_m", "bbox_cells_M", "field_cells_M", "corridor_cells_M", "road_cells_M",
                "route_grid_cells_M", "lane_map_cells_M", "area_s", "lane_map_s", "field_s", "route_grid_s", "total_s",
                "peak_MB", "maxrss_MB")
@@ -467,6 +647,12 @@ def main() -> None:
     c = sub.add_parser("map-child")
     c.add_argument("length", type=float)
     c.add_argument("--half", action="store_true")
+    su = sub.add_parser("startup")
+    su.add_argument("--lengths", default="2000")
+    su.add_argument("--baseline", type=Path, help="a checkout of the baseline (e.g. /work/main) to measure beside")
+    sc = sub.add_parser("startup-child")
+    sc.add_argument("length", type=float)
+    sc.add_argument("--half", action="store_true")
     sub.add_parser("area")
     a = ap.parse_args()
     if a.cmd == "fields":
@@ -476,6 +662,12 @@ def main() -> None:
         report_main(a.out)
     elif a.cmd == "map":
         map_main([float(x) for x in a.lengths.split(",")], a.baseline)
+    elif a.cmd == "startup":
+        startup_main([float(x) for x in a.lengths.split(",")], a.baseline)
+    elif a.cmd == "startup-child":
+        import logging
+        logging.basicConfig(level=logging.INFO, stream=sys.stderr, format="%(name)s: %(message)s")
+        print(json.dumps(startup_child(a.length, a.half)))
     elif a.cmd == "map-child":
         print(json.dumps(map_child(a.length, a.half)))
     else:
