@@ -456,7 +456,7 @@ def startup_child(length_m: float, half: bool = False) -> dict:  # noqa: PLR0915
     st.wrap(Controller, "_drivable", "hybrid")
     st.wrap(ha, "corridor_mask", "h_corridor")
     st.wrap(ha, "cost_to_go_grid", "h_cost_to_go")
-    st.wrap(ha, "guide_cost_to_go", "h_guide")
+    st.wrap(ha, "guide_cost_at", "h_guide")
     st.wrap(ha, "search", "h_search")
     _ = route_mod
     st.wrap(sys.modules[__name__], "_startup_body", "total")

@@ -154,6 +154,76 @@ def tile_cells(tiles: np.ndarray, nx: int, r: np.ndarray, c: np.ndarray) -> np.n
             + ((r & TILE_MASK) << TILE_SHIFT) + (c & TILE_MASK))
 
 
+@dataclass(frozen=True, eq=False)
+class TiledArray:
+    """A ``(ny, nx)`` array of ``spec`` stored in tiles of ``TILE x TILE`` cells: ``tiles (nty, ntx)`` gives
+    each tile its slot in ``data (slots, TILE, TILE)``, 0 for the shared tile every unallocated tile reads
+    (it holds ``fill``). What the planners' per-cell arrays along a route use instead of the bounding box."""
+
+    spec: GridSpec
+    tiles: np.ndarray   # (nty, ntx) int64
+    data: np.ndarray    # (slots, TILE, TILE)
+
+    @staticmethod
+    def of_tiles(spec: GridSpec, keep: np.ndarray, dtype, fill) -> "TiledArray":
+        """Tiles where ``keep (nty, ntx)`` bool holds (slots in row-major order), every cell ``fill``."""
+        keep = np.asarray(keep, bool)
+        tiles = np.zeros(keep.shape, np.int64)
+        tiles[keep] = np.arange(1, int(keep.sum()) + 1)
+        return TiledArray(spec, tiles, np.full((1 + int(keep.sum()), TILE, TILE), fill, dtype))
+
+    @staticmethod
+    def of_dense(a: np.ndarray, spec: GridSpec, fill=0) -> "TiledArray":
+        """A dense ``(ny, nx)`` array, every tile allocated."""
+        a = np.asarray(a)
+        nty, ntx = tile_counts(spec)
+        t = TiledArray.of_tiles(spec, np.ones((nty, ntx), bool), a.dtype, fill)
+        pad = np.full((nty * TILE, ntx * TILE), fill, a.dtype)
+        pad[:spec.ny, :spec.nx] = a
+        t.data[1:] = pad.reshape(nty, TILE, ntx, TILE).transpose(0, 2, 1, 3).reshape(-1, TILE, TILE)
+        return t
+
+    @property
+    def cells_allocated(self) -> int:
+        return int(self.data.size)
+
+    @property
+    def flat(self) -> np.ndarray:
+        return self.data.reshape(-1)
+
+    @property
+    def geometry(self) -> np.ndarray:
+        """``(x0, y0, cell, nx, ny, tile slots...)`` as floats: what the kernels read."""
+        s = self.spec
+        return np.concatenate([[s.x0, s.y0, s.cell, s.nx, s.ny], self.tiles.reshape(-1)]).astype(float)
+
+    def index(self, r: np.ndarray, c: np.ndarray) -> np.ndarray:
+        """Flat indices into :attr:`flat` of in-grid cells ``(r, c)``."""
+        return tile_cells(self.tiles, self.spec.nx, r, c)
+
+    def at(self, r: np.ndarray, c: np.ndarray) -> np.ndarray:
+        return self.flat[self.index(r, c)]
+
+    def cells(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(rows, cols, flat index)`` of every cell of the allocated tiles that lies in the grid."""
+        slots = self.tiles.reshape(-1)
+        tid = np.flatnonzero(slots)
+        ntx = self.tiles.shape[1]
+        i, j = np.divmod(np.arange(TILE_CELLS), TILE)
+        r = ((tid // ntx)[:, None] << TILE_SHIFT) + i[None, :]
+        c = ((tid % ntx)[:, None] << TILE_SHIFT) + j[None, :]
+        k = slots[tid][:, None] * TILE_CELLS + np.arange(TILE_CELLS)[None, :]
+        ok = (r < self.spec.ny) & (c < self.spec.nx)
+        return r[ok], c[ok], k[ok]
+
+    def dense(self) -> np.ndarray:
+        """The whole ``(ny, nx)`` array (tests and small grids)."""
+        out = np.full(self.spec.shape, self.data[0, 0, 0] if len(self.data) else 0, self.data.dtype)
+        r, c, k = self.cells()
+        out[r, c] = self.flat[k]
+        return out
+
+
 @kernel
 def _mark_tiles(rows, c0, c1, tiles, ntx):
     """Give every tile a span touches a slot (1, 2, ... in row-major order of first touch); the count."""

@@ -37,8 +37,8 @@ from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.analytic import advance
 from sumo_acodwa.planning.dwa import footprint_points
-from sumo_acodwa.planning.grid import ClearanceField, GridSpec
-from sumo_acodwa.planning.hybrid_kernels import dijkstra, pose_free, search
+from sumo_acodwa.planning.grid import TILE, TILE_SHIFT, ClearanceField, GridSpec, TiledArray, tile_counts
+from sumo_acodwa.planning.hybrid_kernels import _mark_disc_tiles, _stamp, dijkstra, pose_free, search
 from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap, lane_cost
 
 log = logging.getLogger(__name__)
@@ -95,85 +95,152 @@ class Footprint:
 
 
 
+def _tiles_over(fine: GridSpec, tiles: np.ndarray, coarse: GridSpec) -> np.ndarray:
+    """``(nty, ntx)`` bool over ``coarse``'s tile index: the coarse tiles an allocated tile (``tiles``, the
+    tile index of ``fine``, same origin) overlaps."""
+    ctr, ctc = tile_counts(coarse)
+    keep = np.zeros((ctr, ctc), bool)
+    tr, tc = np.nonzero(tiles)
+    if len(tr) == 0:
+        return keep
+    span = TILE * fine.cell
+    r0 = np.clip(np.floor(tr * span / coarse.cell).astype(np.int64), 0, coarse.ny - 1) >> TILE_SHIFT
+    r1 = np.clip(np.floor(((tr + 1) * span) / coarse.cell).astype(np.int64), 0, coarse.ny - 1) >> TILE_SHIFT
+    c0 = np.clip(np.floor(tc * span / coarse.cell).astype(np.int64), 0, coarse.nx - 1) >> TILE_SHIFT
+    c1 = np.clip(np.floor(((tc + 1) * span) / coarse.cell).astype(np.int64), 0, coarse.nx - 1) >> TILE_SHIFT
+    for i in range(int((r1 - r0).max()) + 1):
+        for j in range(int((c1 - c0).max()) + 1):
+            ok = (r0 + i <= r1) & (c0 + j <= c1)
+            keep[(r0 + i)[ok], (c0 + j)[ok]] = True
+    return keep
+
+
 def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearance_m: float, cell_m: float,
-                    goal_tolerance_m: float, corridor: np.ndarray | None = None,
-                    lane_rate: tuple | None = None) -> tuple[GridSpec, np.ndarray]:
-    """The 2D heuristic: Dijkstra cost-to-go [m] to the goal disc on a coarse grid, ``(ny, nx)``, inf unreached.
+                    goal_tolerance_m: float, corridor: TiledArray | np.ndarray | None = None,
+                    lane_rate: tuple | None = None) -> tuple[GridSpec, TiledArray]:
+    """The 2D heuristic: Dijkstra cost-to-go [m] to the goal disc on a coarse grid, inf unreached; in
+    tiles (:class:`~sumo_acodwa.planning.grid.TiledArray`, ``.dense()`` for the ``(ny, nx)`` array).
 
     A coarse cell is blocked only when no point of it can have clearance ``clearance_m``
     (its centre's field value plus the lookup slack and its half diagonal falls short),
     or (with a corridor mask over the fine grid) when none of its fine cells is in the corridor.
     ``lane_rate``: ``(lanes, wrong_way_cost, off_route_cost, reverse_penalty or None)``: each move
     also pays the lane term of the car driving it (:func:`lane_move_factors`).
+
+    Only the coarse tiles that meet the field's allocated tiles (and the corridor's) are held: a coarse
+    centre elsewhere reads at most 0 on the field, so it is blocked whenever ``clearance_m`` exceeds the
+    slack and the half diagonal (any car); otherwise every tile is held.
     """
     f = field.spec
     spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)
+    mask = None if corridor is None else corridor_mask(field, corridor)
+    nty, ntx = tile_counts(spec)
+    if clearance_m > _LOOKUP_SLACK_M + math.sqrt(0.5) * cell_m:
+        keep = _tiles_over(f, field.tile_slots, spec)
+        if mask is not None:
+            keep &= _tiles_over(f, mask.tiles, spec)
+    else:
+        keep = np.ones((nty, ntx), bool)
+    grc = spec.to_cell(np.asarray(goal_xy, float))
+    goal_inside = bool(spec.inside(grc))
+    if goal_inside:
+        keep[grc[0] >> TILE_SHIFT, grc[1] >> TILE_SHIFT] = True
+    free_t = TiledArray.of_tiles(spec, keep, bool, False)
+    rows, cols, k = free_t.cells()
     xs, ys = spec.centres()
-    gx, gy = np.meshgrid(xs, ys)
-    up = field.lookup_xy(gx, gy) + _LOOKUP_SLACK_M + math.sqrt(0.5) * cell_m
+    cx, cy = xs[cols], ys[rows]
+    up = field.lookup_xy(cx, cy) + _LOOKUP_SLACK_M + math.sqrt(0.5) * cell_m
     free = up >= clearance_m
-    if corridor is not None:
-        rows = np.clip(((np.arange(f.ny) + 0.5) * f.cell // cell_m).astype(int), 0, spec.ny - 1)
-        cols = np.clip(((np.arange(f.nx) + 0.5) * f.cell // cell_m).astype(int), 0, spec.nx - 1)
-        any_in = np.zeros(spec.shape, bool)
-        rr, cc = np.nonzero(corridor)
-        any_in[rows[rr], cols[cc]] = True
-        free &= any_in
-    near = np.hypot(gx - goal_xy[0], gy - goal_xy[1]) <= max(goal_tolerance_m, 0.5 * cell_m)
-    seeds = np.flatnonzero((near & free).ravel())
+    if mask is not None:
+        any_in = np.zeros(free_t.flat.shape, bool)
+        mr, mc, mk = mask.cells()
+        on = mask.flat[mk] != 0
+        mr, mc = mr[on], mc[on]
+        cr = np.clip(((mr + 0.5) * f.cell // cell_m).astype(int), 0, spec.ny - 1)
+        cc = np.clip(((mc + 0.5) * f.cell // cell_m).astype(int), 0, spec.nx - 1)
+        held = free_t.tiles[cr >> TILE_SHIFT, cc >> TILE_SHIFT] != 0
+        any_in[free_t.index(cr[held], cc[held])] = True
+        free &= any_in[k]
+    near = np.hypot(cx - goal_xy[0], cy - goal_xy[1]) <= max(goal_tolerance_m, 0.5 * cell_m)
+    fl = free_t.flat
+    fl[k] = free
+    sel = near & free
+    order = np.argsort(rows[sel].astype(np.int64) * spec.nx + cols[sel], kind="stable")   # row-major as before
+    seeds = (rows[sel].astype(np.int64) * spec.nx + cols[sel])[order]
+    h = TiledArray(spec, free_t.tiles, np.full(free_t.data.shape, np.inf))
     if len(seeds) == 0:   # the goal cell itself, so the heuristic exists
-        rc = spec.to_cell(np.asarray(goal_xy, float))
-        if not spec.inside(rc):
-            return spec, np.full(spec.shape, np.inf)
-        seeds = np.array([rc[0] * spec.nx + rc[1]])
-        free.ravel()[seeds] = True
-    rate = np.ones((9, 1)) if lane_rate is None else lane_move_factors(spec, *lane_rate)
-    d = dijkstra(free.ravel(), spec.nx, spec.ny, seeds.astype(np.int64), float(cell_m), rate)
-    return spec, d.reshape(spec.shape)
+        if not goal_inside:
+            return spec, h
+        seeds = np.array([int(grc[0]) * spec.nx + int(grc[1])], np.int64)
+        fl[free_t.index(grc[0], grc[1])] = True
+    rate = np.ones((9, 1)) if lane_rate is None else lane_move_factors(spec, *lane_rate, cells=(rows, cols, k),
+                                                                       n=fl.shape[0])
+    d = dijkstra(fl, free_t.geometry, seeds, float(cell_m), rate)
+    return spec, TiledArray(spec, free_t.tiles, d.reshape(free_t.data.shape))
 
 
 def lane_move_factors(spec: GridSpec, lanes: LaneMap, wrong_way_cost: float, off_route_cost: float,
-                      reverse_penalty: float | None) -> np.ndarray:
+                      reverse_penalty: float | None, cells: tuple | None = None, n: int | None = None) -> np.ndarray:
     """The heuristic's cost factor ``(9, ny * nx)`` of each of the 8 moves at each cell of ``spec``:
     ``1 +`` the lane term of driving forward in the move's direction, or (``reverse_penalty`` not
     None) ``reverse_penalty * (1 +`` the lane term of the car heading the other way) if less.
+    ``cells``: ``(rows, cols, index)`` -- only these cells, written at ``index`` of ``(9, n)``
+    (a tiled grid's layout; the other columns 1).
 
     Measured on ``corridor_dense``, whose ACO route passes a block on the oncoming lane: without
     this term the heuristic sends the search into every pocket of the own lane short of the block,
     120,865 expansions (6.8 s); with it 2-3 thousand (about a quarter second).
     """
-    lm = lanes.resample(spec)
-    out = np.ones((9, spec.ny * spec.nx))
+    if cells is None:
+        xs, ys = spec.centres()
+        gx, gy = np.meshgrid(xs, ys)
+        idx = np.arange(spec.ny * spec.nx)
+        n = spec.ny * spec.nx
+    else:
+        rows, cols, idx = cells
+        xs, ys = spec.centres()
+        gx, gy = xs[cols], ys[rows]
+    ldir, lroute = lanes.cells_at(np.stack([gx, gy], -1))
+    ldir, lroute = ldir.reshape(-1), lroute.reshape(-1)
+    out = np.ones((9, int(n))) if n is not None else np.ones((9, len(idx)))
     for dr in (-1, 0, 1):
         for dc in (-1, 0, 1):
             if dr == 0 and dc == 0:
                 continue
             th = math.atan2(dr, dc)
-            fwd = 1.0 + lane_cost(lm.direction, lm.on_route, th, wrong_way_cost, off_route_cost)
+            fwd = 1.0 + lane_cost(ldir, lroute, th, wrong_way_cost, off_route_cost)
             if reverse_penalty is not None:
-                back = lane_cost(lm.direction, lm.on_route, th + math.pi, wrong_way_cost, off_route_cost)
+                back = lane_cost(ldir, lroute, th + math.pi, wrong_way_cost, off_route_cost)
                 fwd = np.minimum(fwd, reverse_penalty * (1.0 + back))
-            out[(dr + 1) * 3 + (dc + 1)] = fwd.ravel()
+            out[(dr + 1) * 3 + (dc + 1), idx] = fwd
     return out
 
 
-def corridor_mask(field: ClearanceField, corridor) -> np.ndarray | None:
-    """A boolean mask over the field's grid from ``corridor``: None, a ``(ny, nx)`` bool array, or
-    ``(points (K, 2), max_distance_m)`` -- the cells within that distance of the polyline through the points."""
+def corridor_mask(field: ClearanceField, corridor) -> TiledArray | None:
+    """A mask (uint8, 1 inside) over the field's grid from ``corridor``: None, a ``(ny, nx)`` bool array, a
+    :class:`~sumo_acodwa.planning.grid.TiledArray`, or ``(points (K, 2), max_distance_m)`` -- the cells
+    whose centres lie within that distance (plus half a cell) of the centre of a cell the polyline through
+    the points passes (sampled every half cell), as a Euclidean distance transform of those cells has it.
+
+    The polyline's mask is stamped, a disc around each cell it passes, into tiles of the field's grid
+    allocated only where a disc reaches: a 2 km route costs its corridor, not its bounding box."""
     if corridor is None:
         return None
     s = field.spec
+    if isinstance(corridor, TiledArray):
+        if corridor.spec != s:
+            raise InputError(f"corridor mask of grid {corridor.spec} does not match the field's {s}")
+        return corridor
     if isinstance(corridor, np.ndarray) and corridor.dtype == bool:
         if corridor.shape != s.shape:
             raise InputError(f"corridor mask of shape {corridor.shape} does not match the field's {s.shape}")
-        return corridor
+        return TiledArray.of_dense(corridor.astype(np.uint8), s)
     try:
         pts, reach = corridor
         pts = np.asarray(pts, float).reshape(-1, 2)
         reach = float(reach)
     except (TypeError, ValueError):
         raise InputError("corridor: a boolean mask over the field or (points (K, 2), max_distance_m)") from None
-    from scipy.ndimage import distance_transform_edt
     pieces = [pts[:1]]
     for a, b in zip(pts[:-1], pts[1:]):
         n = max(1, int(math.ceil(np.hypot(*(b - a)) / (0.5 * s.cell))))
@@ -181,11 +248,21 @@ def corridor_mask(field: ClearanceField, corridor) -> np.ndarray | None:
     dense = np.concatenate(pieces)
     rc = s.to_cell(dense)
     rc = rc[s.inside(rc)]
-    seed = np.ones(s.shape, bool)
-    seed[rc[:, 0], rc[:, 1]] = False
-    if seed.all():
-        return np.zeros(s.shape, bool)
-    return distance_transform_edt(seed) * s.cell <= reach + 0.5 * s.cell
+    nty, ntx = tile_counts(s)
+    if len(rc) == 0:
+        return TiledArray.of_tiles(s, np.zeros((nty, ntx), bool), np.uint8, 0)
+    key = np.unique(rc[:, 0].astype(np.int64) * s.nx + rc[:, 1])
+    sr, sc = key // s.nx, key % s.nx
+    thr = reach + 0.5 * s.cell
+    R = max(0, int(math.floor(thr / s.cell)) + 1)
+    dr, dc = np.meshgrid(np.arange(-R, R + 1), np.arange(-R, R + 1), indexing="ij")
+    disc = np.sqrt((dr * dr + dc * dc).astype(np.float64)) * s.cell <= thr   # as the EDT's distance is compared
+    keep = np.zeros(nty * ntx, bool)
+    _mark_disc_tiles(sr, sc, R, s.nx, s.ny, ntx, keep)
+    out = TiledArray.of_tiles(s, keep.reshape(nty, ntx), np.uint8, 0)
+    _stamp(sr, sc, dr[disc].astype(np.int64), dc[disc].astype(np.int64), out.tiles.reshape(-1), s.nx, s.ny,
+           out.flat)
+    return out
 
 
 def guide_cost_to_go(spec: GridSpec, guide: np.ndarray, rate: np.ndarray | None = None) -> np.ndarray:
@@ -201,12 +278,17 @@ def guide_cost_to_go(spec: GridSpec, guide: np.ndarray, rate: np.ndarray | None 
     ``corridor_dense``: 120,275 expansions, 6.8 s, against 3,625, 0.65 s, for the nearest point,
     whose path is also 4 % cheaper in lane term).
     """
-    g = np.asarray(guide, float).reshape(-1, 2)
     xs, ys = spec.centres()
     gx, gy = np.meshgrid(xs, ys)
-    p = np.stack([gx.ravel(), gy.ravel()], -1)
+    return guide_cost_at(np.stack([gx.ravel(), gy.ravel()], -1), guide, rate).reshape(spec.shape)
+
+
+def guide_cost_at(p: np.ndarray, guide: np.ndarray, rate: np.ndarray | None = None) -> np.ndarray:
+    """:func:`guide_cost_to_go` at points ``p (N, 2)`` -> ``(N,)`` [m]."""
+    g = np.asarray(guide, float).reshape(-1, 2)
+    p = np.asarray(p, float).reshape(-1, 2)
     if len(g) == 1:
-        return np.hypot(p[:, 0] - g[0, 0], p[:, 1] - g[0, 1]).reshape(spec.shape)
+        return np.hypot(p[:, 0] - g[0, 0], p[:, 1] - g[0, 1])
     a, b = g[:-1], g[1:]
     seg = b - a
     L = np.hypot(seg[:, 0], seg[:, 1])
@@ -223,7 +305,7 @@ def guide_cost_to_go(spec: GridSpec, guide: np.ndarray, rate: np.ndarray | None 
         closer = d < near
         near = np.where(closer, d, near)
         best = np.where(closer, d + (1.0 - t) * C[i] + rest[i], best)
-    return best.reshape(spec.shape)
+    return best
 
 
 def _sample_path(nodes: np.ndarray, parents: np.ndarray, end: int, ctypes: np.ndarray, clens: np.ndarray,
@@ -402,7 +484,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     xb = (use_exact, eflat, ex)
     mask = corridor_mask(field, corridor)
     use_mask = mask is not None
-    mflat = np.ascontiguousarray(mask.reshape(-1).astype(np.uint8)) if mask is not None else np.zeros(1, np.uint8)
+    mk = (mask.flat, mask.geometry) if mask is not None else (np.zeros(1, np.uint8), np.zeros(6))
     ok, lb0 = pose_free(flat, g, fpr.offs, fpr.outer, fpr.inner, fpr.rho, fpr.boundary, fpr.boundary_thr,
                          margin, sx, sy, syaw, use_exact, eflat, ex, 0.5 * length_m, 0.5 * width_m)
     if not ok:
@@ -418,10 +500,14 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
                                goal_tolerance_m, mask, lane_rate)
     if guide is not None:
         rate = guide_lane_rates(guide, lanes, wrong_way_cost, off_route_cost) if lanes is not None else None
-        h = np.where(np.isfinite(h), np.maximum(h, guide_cost_to_go(hspec, guide, rate)), h)
-    hg = np.array([hspec.x0, hspec.y0, hspec.cell, hspec.nx, hspec.ny], float)
+        hr, hc, hk = h.cells()
+        fin = np.isfinite(h.flat[hk])
+        hr, hc, hk = hr[fin], hc[fin], hk[fin]
+        xs, ys = hspec.centres()
+        h.flat[hk] = np.maximum(h.flat[hk], guide_cost_at(np.stack([xs[hc], ys[hr]], -1), guide, rate))
+    hg = h.geometry
     rc = hspec.to_cell(np.array([sx, sy]))
-    if not hspec.inside(rc) or not np.isfinite(h[rc[0], rc[1]]):
+    if not hspec.inside(rc) or not np.isfinite(h.at(rc[0], rc[1])):
         raise NoPathError((sx, sy), (gx, gy), f"no corridor {width_m / 2 + margin:.2f} m either side of the "
                           "centre reaches the goal")
     n = cfg.steer_samples
@@ -437,8 +523,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     lat = np.array([lat_spec.x0, lat_spec.y0, lat_spec.cell, lat_spec.nx, lat_spec.ny, cfg.heading_bins], float)
     lb = lane_kernel_args(lanes, wrong_way_cost, off_route_cost)
     status, end, expansions, nodes, parents, ctypes, clens = search(
-        flat, g, fpa, np.ascontiguousarray(fpr.boundary), mflat, use_mask, np.ascontiguousarray(h.reshape(-1)),
-        hg, np.array([sx, sy, syaw]), np.array([gx, gy, gth]), has_heading, float(goal_tolerance_m),
+        flat, g, fpa, np.ascontiguousarray(fpr.boundary), mk, use_mask, h.flat, hg, np.array([sx, sy, syaw]), np.array([gx, gy, gth]), has_heading, float(goal_tolerance_m),
         cfg.goal_heading_tol_rad, R, kappas, np.array([1.0, -1.0]), par, lat, cfg.max_expansions,
         float(limit or 0.0), xb, lb)
     if status <= 0:

@@ -28,7 +28,7 @@ from numba import objmode
 from numba.core.errors import NumbaWarning
 
 from sumo_acodwa.planning.analytic import advance, shortest_curve
-from sumo_acodwa.planning.grid import TILE_CELLS, TILE_MASK, TILE_SHIFT
+from sumo_acodwa.planning.grid import TILE_CELLS, TILE_MASK, TILE_SHIFT, tile_cell
 from sumo_acodwa.planning.jit import kernel
 
 # ``search`` reads the clock in object mode (taking the GIL for that moment only): at its start and,
@@ -202,47 +202,98 @@ def pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th, use
 
 
 @kernel
-def _in_mask(mask, g, x, y):
-    cell = g[2]
-    ci = int(math.floor((x - g[0]) / cell))
-    ri = int(math.floor((y - g[1]) / cell))
-    if ci < 0 or ri < 0 or ci >= int(g[3]) or ri >= int(g[4]):
+def _mark_disc_tiles(sr, sc, R, nx, ny, ntx, keep):
+    """Mark (``keep``, flat over the tile index) every tile the box of radius ``R`` cells around a seed meets."""
+    for k in range(sr.shape[0]):
+        r0 = max(0, sr[k] - R) >> TILE_SHIFT
+        r1 = min(ny - 1, sr[k] + R) >> TILE_SHIFT
+        c0 = max(0, sc[k] - R) >> TILE_SHIFT
+        c1 = min(nx - 1, sc[k] + R) >> TILE_SHIFT
+        for tr in range(r0, r1 + 1):
+            for tc in range(c0, c1 + 1):
+                keep[tr * ntx + tc] = True
+
+
+@kernel
+def _stamp(sr, sc, odr, odc, tiles, nx, ny, flat):
+    """Set (to 1) the cells at offsets ``(odr, odc)`` of every seed ``(sr, sc)`` in a tiled uint8 array."""
+    for k in range(sr.shape[0]):
+        for q in range(odr.shape[0]):
+            r = sr[k] + odr[q]
+            c = sc[k] + odc[q]
+            if r < 0 or c < 0 or r >= ny or c >= nx:
+                continue
+            flat[tile_cell(tiles, nx, r, c)] = 1
+
+
+@kernel
+def _tiled_index(tg, r, c):
+    """Flat index of in-grid cell ``(r, c)`` of a tiled array of geometry ``tg`` (see :func:`_tiled_at`)."""
+    ntx = (int(tg[3]) + TILE_MASK) >> TILE_SHIFT
+    return (int(tg[5 + (r >> TILE_SHIFT) * ntx + (c >> TILE_SHIFT)]) * TILE_CELLS + ((r & TILE_MASK) << TILE_SHIFT)
+            + (c & TILE_MASK))
+
+
+@kernel
+def _tiled_at(a, tg, r, c):
+    """The value of in-grid cell ``(r, c)`` of a tiled array (flat ``a``, geometry ``tg`` = x0, y0, cell, nx,
+    ny, tile slots... as :attr:`~sumo_acodwa.planning.grid.TiledArray.geometry`)."""
+    ntx = (int(tg[3]) + TILE_MASK) >> TILE_SHIFT
+    return a[int(tg[5 + (r >> TILE_SHIFT) * ntx + (c >> TILE_SHIFT)]) * TILE_CELLS + ((r & TILE_MASK) << TILE_SHIFT)
+             + (c & TILE_MASK)]
+
+
+@kernel
+def _in_mask(mask, mg, x, y):
+    """Whether the tiled mask (flat ``mask``, geometry ``mg``) holds the point (False off its grid)."""
+    cell = mg[2]
+    ci = int(math.floor((x - mg[0]) / cell))
+    ri = int(math.floor((y - mg[1]) / cell))
+    if ci < 0 or ri < 0 or ci >= int(mg[3]) or ri >= int(mg[4]):
         return False
-    return mask[ri * int(g[3]) + ci] != 0
+    return _tiled_at(mask, mg, ri, ci) != 0
 
 
 @kernel
 def _h_at(h, hg, x, y):
+    """The tiled heuristic (flat ``h``, geometry ``hg``) at a point (inf off its grid)."""
     ci = int(math.floor((x - hg[0]) / hg[2]))
     ri = int(math.floor((y - hg[1]) / hg[2]))
     if ci < 0 or ri < 0 or ci >= int(hg[3]) or ri >= int(hg[4]):
         return np.inf
-    return h[ri * int(hg[3]) + ci]
+    return _tiled_at(h, hg, ri, ci)
 
 
 @kernel
-def dijkstra(free, nx, ny, seeds, cell, rate):
-    """8-connected cost-to-go [m] from the seed cells over the free cells (inf where unreached).
+def dijkstra(free, hg, seeds, cell, rate):
+    """8-connected cost-to-go [m] from the seed cells over the free cells (inf where unreached), on a
+    tiled grid: ``free`` and the result flat in its tiled layout, ``hg`` its geometry (x0, y0, cell, nx,
+    ny, tile slots...; the unallocated tiles' shared slot 0 is never free). ``seeds``: cells as
+    ``row * nx + col``.
 
-    ``rate (9, nx * ny)``: the cost factor (>= 1) of moving out of / into each cell in direction
-    ``(dr + 1) * 3 + (dc + 1)`` (row = y, column = x); a move pays its length times the mean of its two
-    cells' factors. A ``(9, 1)`` array: no factor (1 everywhere)."""
-    n = nx * ny
+    ``rate (9, cells)``: the cost factor (>= 1) of moving out of / into each cell in direction
+    ``(dr + 1) * 3 + (dc + 1)`` (row = y, column = x), in the tiled layout; a move pays its length times
+    the mean of its two cells' factors. A ``(9, 1)`` array: no factor (1 everywhere)."""
+    nx = int(hg[3])
+    ny = int(hg[4])
+    n = free.shape[0]
     use_rate = rate.shape[1] == n
     dist = np.full(n, np.inf)
     heap = [(0.0, np.int64(0))]
     heap.pop()
     for i in range(seeds.shape[0]):
-        dist[seeds[i]] = 0.0
+        sr = seeds[i] // nx
+        dist[_tiled_index(hg, sr, seeds[i] - sr * nx)] = 0.0
         heap.append((0.0, np.int64(seeds[i])))
     heapq.heapify(heap)
     diag = math.sqrt(2.0) * cell
     while len(heap) > 0:
-        d, k = heapq.heappop(heap)
+        d, kb = heapq.heappop(heap)
+        r = kb // nx
+        c = kb - r * nx
+        k = _tiled_index(hg, r, c)
         if d > dist[k]:
             continue
-        r = k // nx
-        c = k - r * nx
         for dr in range(-1, 2):
             for dc in range(-1, 2):
                 if dr == 0 and dc == 0:
@@ -251,7 +302,7 @@ def dijkstra(free, nx, ny, seeds, cell, rate):
                 cc = c + dc
                 if rr < 0 or cc < 0 or rr >= ny or cc >= nx:
                     continue
-                kk = rr * nx + cc
+                kk = _tiled_index(hg, rr, cc)
                 if not free[kk]:
                     continue
                 step = diag if dr != 0 and dc != 0 else cell
@@ -261,13 +312,14 @@ def dijkstra(free, nx, ny, seeds, cell, rate):
                 nd = d + step
                 if nd < dist[kk]:
                     dist[kk] = nd
-                    heapq.heappush(heap, (nd, np.int64(kk)))
+                    heapq.heappush(heap, (nd, np.int64(rr * nx + cc)))
     return dist
 
 
 @kernel
 def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mask, xb):
-    """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th).
+    """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th). ``mask``: (flat tiled
+    corridor mask, its geometry), read when ``use_mask``.
 
     No footprint point moves more than ``spacing = fpa[1][7]`` between two samples, and the
     rectangle's clearance is 1-Lipschitz in that move; so a sample whose bound ``lb`` exceeds
@@ -287,7 +339,7 @@ def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mas
                            use_exact, eflat, ex_, hl, hw)
         if not ok:
             return False, lbmin, ex, ey, eth
-        if use_mask and not _in_mask(mask, g, ex, ey):
+        if use_mask and not _in_mask(mask[0], mask[1], ex, ey):
             return False, lbmin, ex, ey, eth
         if lb < lbmin:
             lbmin = lb
@@ -297,7 +349,7 @@ def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mas
             k = n_sub - i
         for j in range(i + 1, i + k + 1):
             ex, ey, eth = advance(x, y, th, kind, length * j / n_sub, R)
-            if use_mask and not _in_mask(mask, g, ex, ey):
+            if use_mask and not _in_mask(mask[0], mask[1], ex, ey):
                 return False, lbmin, ex, ey, eth
         i += k + 1
     return True, lbmin, ex, ey, eth
@@ -343,9 +395,25 @@ def _grow(a, n):
 
 
 @kernel
+def _grow_fill(a, n, v):
+    out = np.empty(n, a.dtype)
+    out[:a.shape[0]] = a
+    out[a.shape[0]:] = v
+    return out
+
+
+#: the closed set's lattice is allocated lazily in tiles of LAT_TILE x LAT_TILE position cells (all headings)
+LAT_SHIFT = 3
+LAT_TILE = 1 << LAT_SHIFT
+
+
+@kernel
 def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, tol, head_tol, R,
             kappas, dirs, par, lat, max_exp, max_time, xb, lb):
-    """The Hybrid A* loop. par = step, ds, rev_pen, dir_pen, steer_pen, steer_chg_pen, clear_w, clear_reach,
+    """The Hybrid A* loop. ``mask``: (flat tiled corridor mask, its geometry); ``h``, ``hg``: the tiled
+    heuristic and its geometry (:func:`_tiled_at`). The closed set and the best costs live in tiles of
+    the lattice allocated as the search reaches them (its cost is the explored area's, not the box's).
+    par = step, ds, rev_pen, dir_pen, steer_pen, steer_chg_pen, clear_w, clear_reach,
     h_weight, analytic_every, analytic_near, reverse; lat = x0, y0, cell, nx, ny, bins; lb = the lane
     raster (use, direction, on_route, grid, (wrong_way_cost, off_route_cost, WRONG_WAY_COS, samples per arc)).
 
@@ -362,9 +430,20 @@ def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, t
     margin = fpa[1][4]
     lx0, ly0, lcell, lnx, lny, lbins = lat[0], lat[1], lat[2], int(lat[3]), int(lat[4]), int(lat[5])
     kmax = 1.0 / R
-    nkey = lnx * lny * lbins
-    best = np.full(nkey, np.inf)
-    closed = np.zeros(nkey, np.uint8)
+    ltx = (lnx + LAT_TILE - 1) >> LAT_SHIFT
+    lty = (lny + LAT_TILE - 1) >> LAT_SHIFT
+    lmask = LAT_TILE - 1
+    per = LAT_TILE * LAT_TILE * lbins        # keys per lattice tile
+    tslot = np.full(ltx * lty, -1, np.int64)  # each lattice tile's slot, -1: not reached
+    lcap = 16
+    best = np.full(lcap * per, np.inf)
+    closed = np.zeros(lcap * per, np.uint8)
+    n_lt = 0
+    ix0 = int(math.floor((start[0] - lx0) / lcell))
+    iy0 = int(math.floor((start[1] - ly0) / lcell))
+    if 0 <= ix0 < lnx and 0 <= iy0 < lny:
+        tslot[(iy0 >> LAT_SHIFT) * ltx + (ix0 >> LAT_SHIFT)] = 0
+        n_lt = 1
     cap = 4096
     nodes = np.empty((cap, 6))
     parents = np.empty(cap, np.int64)
@@ -389,7 +468,8 @@ def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, t
         ix = int(math.floor((x - lx0) / lcell))
         iy = int(math.floor((y - ly0) / lcell))
         it = int(math.floor(((th % (2 * math.pi)) / (2 * math.pi)) * lbins)) % lbins
-        key = (it * lny + iy) * lnx + ix
+        key = (tslot[(iy >> LAT_SHIFT) * ltx + (ix >> LAT_SHIFT)] * per
+               + (it << (2 * LAT_SHIFT)) + ((iy & lmask) << LAT_SHIFT) + (ix & lmask))
         if closed[key]:
             continue
         closed[key] = 1
@@ -459,8 +539,10 @@ def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, t
                 if jx < 0 or jy < 0 or jx >= lnx or jy >= lny:
                     continue
                 jt = int(math.floor(((nth % (2 * math.pi)) / (2 * math.pi)) * lbins)) % lbins
-                nkey_ = (jt * lny + jy) * lnx + jx
-                if closed[nkey_]:
+                jtile = (jy >> LAT_SHIFT) * ltx + (jx >> LAT_SHIFT)
+                jslot = tslot[jtile]
+                jsub = (jt << (2 * LAT_SHIFT)) + ((jy & lmask) << LAT_SHIFT) + (jx & lmask)
+                if jslot >= 0 and closed[jslot * per + jsub]:
                     continue
                 hv = _h_at(h, hg, nx_, ny_)
                 if not math.isfinite(hv):
@@ -478,9 +560,17 @@ def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, t
                     elif clear_reach <= 0.0 and room <= 0.0:
                         cost += step * clear_w
                 gn = gk + cost
-                if gn >= best[nkey_] - 1e-9:
+                if jslot >= 0 and gn >= best[jslot * per + jsub] - 1e-9:
                     continue
-                best[nkey_] = gn
+                if jslot < 0:     # the first node in this lattice tile
+                    if n_lt >= lcap:
+                        lcap *= 2
+                        best = _grow_fill(best, lcap * per, np.inf)
+                        closed = _grow_fill(closed, lcap * per, np.uint8(0))
+                    jslot = n_lt
+                    tslot[jtile] = jslot
+                    n_lt += 1
+                best[jslot * per + jsub] = gn
                 if n_nodes >= nodes.shape[0]:
                     nodes = _grow(nodes, 2 * nodes.shape[0])
                     parents = _grow(parents, 2 * parents.shape[0])
