@@ -44,6 +44,7 @@ import subprocess
 import sys
 import time
 from collections import defaultdict
+from dataclasses import replace
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -383,7 +384,9 @@ class _Stages:
             fr[2] = max(fr[2], hwm)
 
     def wrap(self, owner, attr: str, name: str) -> None:
-        fn = getattr(owner, attr)
+        fn = getattr(owner, attr, None)
+        if fn is None:         # another checkout (the baseline) may not have it
+            return
         stages = self
         is_static = isinstance(owner, type) and isinstance(owner.__dict__.get(attr), staticmethod)
 
@@ -405,11 +408,11 @@ class _Stages:
         setattr(owner, attr, staticmethod(run) if is_static else run)
 
 
-def startup_child(length_m: float, half: bool = False) -> dict:  # noqa: PLR0915 - one measured script
+def startup_child(length_m: float, half: bool = False, planner: str = "aco") -> dict:  # noqa: PLR0915 - one measured script
     """In this process: the whole start-up of a run on a route of about ``length_m`` on the DRT network
     (``half``: its first half): the drivable area, the lane map, then ``Controller.prepare`` on the first
     snapshot (the map, the passage check, the ACO route and its Hybrid A* refinement, as ``run`` does it
-    by default), each stage's time and the peak RSS it adds [MB]."""
+    by default; ``planner``: ``planner.global_planner``), each stage's time and the peak RSS it adds [MB]."""
     import math
 
     import numpy as np
@@ -428,10 +431,15 @@ def startup_child(length_m: float, half: bool = False) -> dict:  # noqa: PLR0915
     path = drt_path()
     net = read_net(path)
     route = long_route(net, length_m)
+    # the shortest path starts with a U-turn at the end of its first edge (DRT: 190 m out and back); a
+    # run's planners turn on the spot, the Hybrid A* cannot (forward only, in a lane): start after it
+    while len(route) > 1 and route[1].getID().lstrip("-") == route[0].getID().lstrip("-"):
+        route = route[1:]
     if half:
         route = route[:max(1, len(route) // 2)]
     ids = [e.getID() for e in route]
     cfg = Config()
+    cfg = replace(cfg, planner=replace(cfg.planner, global_planner=planner))
     from sumolib.geomhelper import positionAtShapeOffset
     lane0 = next(ln for ln in route[0].getLanes() if ln.allows("passenger")).getShape()   # the ego as SUMO inserts it: its centre half a car in, plus 3 m
     sx, sy = positionAtShapeOffset(lane0, 5.25)
@@ -457,6 +465,7 @@ def startup_child(length_m: float, half: bool = False) -> dict:  # noqa: PLR0915
     st.wrap(ha, "corridor_mask", "h_corridor")
     st.wrap(ha, "cost_to_go_grid", "h_cost_to_go")
     st.wrap(ha, "guide_cost_at", "h_guide")
+    st.wrap(ha, "guide_cost_to_go", "h_guide")
     st.wrap(ha, "search", "h_search")
     _ = route_mod
     st.wrap(sys.modules[__name__], "_startup_body", "total")
@@ -494,7 +503,7 @@ STARTUP_STAGES = ("total", "area", "lane_map", "prepare", "map", "field", "route
                   "h_corridor", "h_cost_to_go", "h_guide", "h_search")
 
 
-def startup_main(lengths: list[float], baseline: Path | None = None) -> None:
+def startup_main(lengths: list[float], baseline: Path | None = None, planner: str = "aco") -> None:
     """The start-up of each length's route and its first half (and the baseline's full route): one
     child process each; a table per figure kind (time [s], peak RSS added [MB])."""
     rows = []
@@ -506,7 +515,8 @@ def startup_main(lengths: list[float], baseline: Path | None = None) -> None:
                 continue
             env = _env()
             env["PYTHONPATH"] = str(root)
-            args = [sys.executable, str(Path(__file__).resolve()), "startup-child", str(L)] + (["--half"] if half else [])
+            args = [sys.executable, str(Path(__file__).resolve()), "startup-child", str(L), "--planner", planner] + \
+                (["--half"] if half else [])
             r = subprocess.run(args, capture_output=True, text=True, env=env, cwd=str(ROOT))
             if r.returncode != 0:
                 print(f"{name} {L:.0f} m: failed: {r.stderr.strip()[-600:]}")
@@ -650,9 +660,11 @@ def main() -> None:
     su = sub.add_parser("startup")
     su.add_argument("--lengths", default="2000")
     su.add_argument("--baseline", type=Path, help="a checkout of the baseline (e.g. /work/main) to measure beside")
+    su.add_argument("--planner", default="aco", help="planner.global_planner (aco, astar, hybrid-astar)")
     sc = sub.add_parser("startup-child")
     sc.add_argument("length", type=float)
     sc.add_argument("--half", action="store_true")
+    sc.add_argument("--planner", default="aco")
     sub.add_parser("area")
     a = ap.parse_args()
     if a.cmd == "fields":
@@ -663,11 +675,11 @@ def main() -> None:
     elif a.cmd == "map":
         map_main([float(x) for x in a.lengths.split(",")], a.baseline)
     elif a.cmd == "startup":
-        startup_main([float(x) for x in a.lengths.split(",")], a.baseline)
+        startup_main([float(x) for x in a.lengths.split(",")], a.baseline, a.planner)
     elif a.cmd == "startup-child":
         import logging
         logging.basicConfig(level=logging.INFO, stream=sys.stderr, format="%(name)s: %(message)s")
-        print(json.dumps(startup_child(a.length, a.half)))
+        print(json.dumps(startup_child(a.length, a.half, a.planner)))
     elif a.cmd == "map-child":
         print(json.dumps(map_child(a.length, a.half)))
     else:
