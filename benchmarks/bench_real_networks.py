@@ -481,6 +481,8 @@ def startup_child(length_m: float, half: bool = False, planner: str = "aco") -> 
 
 
 def _startup_body(scene_mod, net, path, ids, cfg, pose, goal) -> dict:
+    import inspect
+
     import numpy as np
 
     from sumo_acodwa.geometry import ShapeSet
@@ -488,7 +490,8 @@ def _startup_body(scene_mod, net, path, ids, cfg, pose, goal) -> dict:
     from sumo_acodwa.planning.world import EgoState, Snapshot
     area = scene_mod.drivable_area(str(path), net, route_edges=ids, margin_m=cfg.map.area_margin_m)
     box = area.bounds()
-    lanes = scene_mod.lane_map(net, ids, (box[0] - 1.0, box[1] - 1.0, box[2] + 1.0, box[3] + 1.0))
+    lanes = scene_mod.lane_map(net, ids, (box[0] - 1.0, box[1] - 1.0, box[2] + 1.0, box[3] + 1.0),
+                               **({"area": area} if "area" in inspect.signature(scene_mod.lane_map).parameters else {}))
     ctrl = Controller(cfg, np.random.default_rng(0), box)
     snap = Snapshot(0.0, EgoState(*pose), ShapeSet.empty(), ShapeSet.empty(), area,
                     (float(goal[0]), float(goal[1])), lanes=lanes)

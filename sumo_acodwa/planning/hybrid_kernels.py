@@ -365,7 +365,7 @@ def _lane_rate(lb, x, y, th):
     ri = int(math.floor((y - lg[1]) / lg[2]))
     if ci < 0 or ri < 0 or ci >= int(lg[3]) or ri >= int(lg[4]):
         return 0.0
-    k = ri * int(lg[3]) + ci
+    k = _tiled_index(lg, ri, ci)
     d = ldir[k]
     if not math.isfinite(d):
         return 0.0

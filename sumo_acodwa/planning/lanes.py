@@ -33,7 +33,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from sumo_acodwa.errors import InputError
-from sumo_acodwa.planning.grid import GridSpec
+from sumo_acodwa.planning.grid import TILE, TILE_MASK, TILE_SHIFT, GridSpec, TiledArray, tile_cells, tile_counts
 
 #: a motion counts as against the lane when cos(heading - lane direction) is below this [-]
 #: (more than ~107 deg off the lane's direction; a lane change at 45 deg is not)
@@ -59,33 +59,61 @@ def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray |
 
 @dataclass(frozen=True, eq=False)
 class LaneMap:
-    """Per-cell lane direction ``(ny, nx)`` [rad, ENU; NaN: no lane] and route flag ``(ny, nx)`` bool."""
+    """Per-cell lane direction [rad, ENU; NaN: no lane] and route flag (bool) of a grid.
+
+    Dense ``(ny, nx)`` arrays, or (``tiles`` given, as :meth:`from_lanes` builds it) tiles of
+    ``TILE x TILE`` cells as the clearance field keeps them: ``direction`` and ``on_route`` are then
+    ``(slots, TILE, TILE)``, ``tiles (nty, ntx)`` each tile's slot, 0 for the shared tile without a lane
+    (NaN, False). So the lanes along a 2 km route cost their own cells, not the bounding box's.
+    Read it through :meth:`cells_at` (any layout), or :meth:`dense`.
+    """
 
     spec: GridSpec
     direction: np.ndarray
     on_route: np.ndarray
+    tiles: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         d = np.asarray(self.direction, float)
         r = np.asarray(self.on_route, bool)
-        if d.shape != self.spec.shape or r.shape != self.spec.shape:
-            raise InputError(f"lane map arrays {d.shape} / {r.shape} do not match the grid {self.spec.shape}")
+        if self.tiles is None:
+            want: tuple = self.spec.shape
+        else:
+            t = np.asarray(self.tiles, np.int64)
+            if t.shape != tile_counts(self.spec):
+                raise InputError(f"lane map tile index {t.shape} does not match the grid's {tile_counts(self.spec)}")
+            object.__setattr__(self, "tiles", t)
+            want = (max(int(t.max(initial=0)) + 1, 1), TILE, TILE)
+        if d.shape != want or r.shape != want:
+            raise InputError(f"lane map arrays {d.shape} / {r.shape} do not match the grid {want}")
         object.__setattr__(self, "direction", d)
         object.__setattr__(self, "on_route", r & np.isfinite(d))
 
+    @property
+    def cells_allocated(self) -> int:
+        """Cells [-] held per array."""
+        return int(self.direction.size)
+
     # -- construction --------------------------------------------------------
     @staticmethod
-    def from_lanes(lanes: Iterable[Lane], spec: GridSpec) -> "LaneMap":
+    def from_lanes(lanes: Iterable[Lane], spec: GridSpec, keep: np.ndarray | None = None) -> "LaneMap":
         """Rasterise lanes ``[(centreline (K, 2), width_m, on_route), ...]`` at the cell centres of ``spec``.
 
         A centre is on a lane when it lies within half the width of one of the
         centreline's segments (a rectangle per segment, flat ends, as SUMO draws
         lanes) or of an inner joint (the round joint of a bend). It takes the
         direction of the nearest such segment (of any lane).
+
+        The map is tiled: only tiles holding a lane cell are allocated, and with ``keep (nty, ntx)``
+        bool (e.g. the tiles of the drivable area, :func:`~sumo_acodwa.planning.grid.tiled_mask`) only
+        those of them; cells elsewhere read no lane. The values are those of a dense raster, cell for cell.
         """
-        best = np.full(spec.shape, np.inf)
-        direction = np.full(spec.shape, np.nan)
-        on_route = np.zeros(spec.shape, bool)
+        nty, ntx = tile_counts(spec)
+        tiles = np.zeros((nty, ntx), np.int64)
+        cap, n = 16, 1
+        best = np.full((cap, TILE, TILE), np.inf)
+        direction = np.full((cap, TILE, TILE), np.nan)
+        on_route = np.zeros((cap, TILE, TILE), bool)
         xs, ys = spec.centres()
         for lane in lanes:
             try:
@@ -96,13 +124,17 @@ class LaneMap:
                 raise InputError("lanes: a list of (centreline points (K, 2), width_m, on_route)") from None
             if not (hw > 0 and np.isfinite(pts).all()):
                 raise InputError(f"lane width must be > 0 and points finite, got width {2 * hw}")
-            keep = np.r_[True, np.any(np.abs(np.diff(pts, axis=0)) > 1e-9, axis=1)] if len(pts) else np.zeros(0, bool)
-            pts = pts[keep]
+            keep_pts = np.r_[True, np.any(np.abs(np.diff(pts, axis=0)) > 1e-9, axis=1)] if len(pts) else np.zeros(0, bool)
+            pts = pts[keep_pts]
             for i in range(len(pts) - 1):
                 a, b = pts[i], pts[i + 1]
                 lo, hi = np.minimum(a, b) - hw, np.maximum(a, b) + hw
                 rs, cs = spec.window(lo[0], lo[1], hi[0], hi[1])
                 if rs.stop <= rs.start or cs.stop <= cs.start:
+                    continue
+                tr0, tr1 = rs.start >> TILE_SHIFT, (rs.stop - 1) >> TILE_SHIFT
+                tc0, tc1 = cs.start >> TILE_SHIFT, (cs.stop - 1) >> TILE_SHIFT
+                if keep is not None and not keep[tr0:tr1 + 1, tc0:tc1 + 1].any():
                     continue
                 gx, gy = np.meshgrid(xs[cs], ys[rs])
                 ab = b - a
@@ -117,14 +149,38 @@ class LaneMap:
                     inside |= np.hypot(gx - a[0], gy - a[1]) <= hw
                 if i < len(pts) - 2:
                     inside |= np.hypot(gx - b[0], gy - b[1]) <= hw
-                sub = best[rs, cs]
-                win = inside & (dist < sub)
-                if not win.any():
-                    continue
-                sub[win] = dist[win]
-                direction[rs, cs][win] = math.atan2(ab[1], ab[0])
-                on_route[rs, cs][win] = bool(route)
-        return LaneMap(spec, direction, on_route)
+                heading = math.atan2(ab[1], ab[0])
+                for tr in range(tr0, tr1 + 1):
+                    r0, r1 = max(rs.start, tr << TILE_SHIFT), min(rs.stop, (tr + 1) << TILE_SHIFT)
+                    wr = slice(r0 - rs.start, r1 - rs.start)
+                    for tcol in range(tc0, tc1 + 1):
+                        if keep is not None and not keep[tr, tcol]:
+                            continue
+                        c0, c1 = max(cs.start, tcol << TILE_SHIFT), min(cs.stop, (tcol + 1) << TILE_SHIFT)
+                        wc = slice(c0 - cs.start, c1 - cs.start)
+                        ins = inside[wr, wc]
+                        if not ins.any():
+                            continue
+                        slot = int(tiles[tr, tcol])
+                        if slot == 0:        # the first lane cell of this tile
+                            if n >= cap:
+                                cap *= 2
+                                best = _grown(best, cap, np.inf)
+                                direction = _grown(direction, cap, np.nan)
+                                on_route = _grown(on_route, cap, False)
+                            slot, n = n, n + 1
+                            tiles[tr, tcol] = slot
+                        ir = slice(r0 & TILE_MASK, (r0 & TILE_MASK) + (r1 - r0))
+                        ic = slice(c0 & TILE_MASK, (c0 & TILE_MASK) + (c1 - c0))
+                        sub = best[slot, ir, ic]
+                        dd = dist[wr, wc]
+                        win = ins & (dd < sub)
+                        if not win.any():
+                            continue
+                        sub[win] = dd[win]
+                        direction[slot, ir, ic][win] = heading
+                        on_route[slot, ir, ic][win] = bool(route)
+        return LaneMap(spec, direction[:n].copy(), on_route[:n].copy(), tiles)
 
     @staticmethod
     def covering(lanes: Iterable[Lane], bbox: tuple[float, float, float, float], cell_m: float) -> "LaneMap":
@@ -134,10 +190,26 @@ class LaneMap:
         return LaneMap.from_lanes(lanes, GridSpec.covering(*bbox, cell_m))
 
     # -- queries -------------------------------------------------------------
+    def dense(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(direction, on_route)`` as ``(ny, nx)`` arrays (allocates the bounding box of a tiled map)."""
+        if self.tiles is None:
+            return self.direction, self.on_route
+        d = TiledArray(self.spec, self.tiles, self.direction).dense()
+        r = TiledArray(self.spec, self.tiles, self.on_route).dense()
+        return d, r
+
     @property
     def lane(self) -> np.ndarray:
         """``(ny, nx)`` bool: the cell centre lies on a lane."""
-        return np.isfinite(self.direction)
+        if self.tiles is None:
+            return np.isfinite(self.direction)
+        return TiledArray(self.spec, self.tiles, np.isfinite(self.direction)).dense()
+
+    @property
+    def lane_share(self) -> float:
+        """The share [-] of the grid's cells on a lane (without allocating the box)."""
+        return float(np.isfinite(self.direction[1:] if self.tiles is not None else self.direction).sum()
+                     / max(self.spec.nx * self.spec.ny, 1))
 
     def cells_at(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Lane direction and route flag at world points ``(..., 2)`` (the cell holding each; NaN/False outside)."""
@@ -145,7 +217,11 @@ class LaneMap:
         ok = self.spec.inside(rc)
         r = np.where(ok, rc[..., 0], 0)
         c = np.where(ok, rc[..., 1], 0)
-        return np.where(ok, self.direction[r, c], np.nan), np.where(ok, self.on_route[r, c], False)
+        if self.tiles is None:
+            return np.where(ok, self.direction[r, c], np.nan), np.where(ok, self.on_route[r, c], False)
+        k = tile_cells(self.tiles, self.spec.nx, r, c)
+        return (np.where(ok, self.direction.reshape(-1)[k], np.nan),
+                np.where(ok, self.on_route.reshape(-1)[k], False))
 
     def cost_at(self, xy: np.ndarray, heading: np.ndarray | float, wrong_way_cost: float,
                 off_route_cost: float) -> np.ndarray:
@@ -167,11 +243,15 @@ class LaneMap:
         return LaneMap(spec, d, r)
 
     def flat(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(direction (N,), on_route (N,) uint8, grid (x0, y0, cell, nx, ny))`` for the numba kernels."""
-        s = self.spec
+        """``(direction (N,), on_route (N,) uint8, geometry (x0, y0, cell, nx, ny, tile slots...))`` for the
+        numba kernels, tiled (a dense map is tiled here, every tile kept)."""
+        if self.tiles is None:
+            d = TiledArray.of_dense(self.direction, self.spec, np.nan)
+            r = TiledArray.of_dense(self.on_route.astype(np.uint8), self.spec, 0)
+            return np.ascontiguousarray(d.flat), np.ascontiguousarray(r.flat), d.geometry
+        t = TiledArray(self.spec, self.tiles, self.direction)
         return (np.ascontiguousarray(self.direction.reshape(-1)),
-                np.ascontiguousarray(self.on_route.reshape(-1).astype(np.uint8)),
-                np.array([s.x0, s.y0, s.cell, s.nx, s.ny], float))
+                np.ascontiguousarray(self.on_route.reshape(-1).astype(np.uint8)), t.geometry)
 
 
 def wrong_way_length_m(lanes: LaneMap, poses: np.ndarray) -> float:
@@ -185,3 +265,9 @@ def wrong_way_length_m(lanes: LaneMap, poses: np.ndarray) -> float:
         return 0.0
     step = np.hypot(*np.diff(p[:, :2], axis=0).T)
     return float(np.sum(step[lanes.wrong_way(p[:-1, :2], p[:-1, 2])]))
+
+
+def _grown(a: np.ndarray, n: int, fill) -> np.ndarray:
+    out = np.full((n,) + a.shape[1:], fill, a.dtype)
+    out[:len(a)] = a
+    return out

@@ -138,9 +138,9 @@ def run_lane_map(net: Any, route_edges: list[str], area: Any, plan_box: tuple[fl
         return None
     x0, y0, x1, y1 = plan_box or planning_bbox(area.bounds(), start, goal, cfg.map.area_margin_m)
     t0 = time.perf_counter()
-    lanes = lane_map(net, route_edges, (x0 - 1.0, y0 - 1.0, x1 + 1.0, y1 + 1.0))
+    lanes = lane_map(net, route_edges, (x0 - 1.0, y0 - 1.0, x1 + 1.0, y1 + 1.0), area=area)   # the area's tiles only
     log.info("lane map %d x %d cells (%.0f%% on lanes) in %.2f s", lanes.spec.nx, lanes.spec.ny,
-             100.0 * float(lanes.lane.mean()), time.perf_counter() - t0)
+             100.0 * lanes.lane_share, time.perf_counter() - t0)
     return lanes
 
 

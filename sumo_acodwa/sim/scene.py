@@ -40,7 +40,7 @@ from sumo_acodwa.drivable import DEFAULT_CLOSING_M, lane_polygon
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
 from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
 from sumo_acodwa.planning.episode import exact_clearance  # noqa: F401 - its home was here (tests, callers)
-from sumo_acodwa.planning.grid import GridSpec
+from sumo_acodwa.planning.grid import GridSpec, tiled_mask
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
 from sumo_acodwa.sim.backend import Backend
@@ -198,14 +198,18 @@ DEFAULT_LANE_CELL_M = 0.25
 
 
 def lane_map(net, route_edges, bbox: tuple[float, float, float, float] | GridSpec,
-             cell_m: float = DEFAULT_LANE_CELL_M) -> LaneMap:
+             cell_m: float = DEFAULT_LANE_CELL_M, area: DrivableArea | None = None) -> LaneMap:
     """The lanes' travel directions over ``bbox`` (xmin, ymin, xmax, ymax) [m] at ``cell_m``, or over a
     given :class:`GridSpec`: every passenger lane of a normal edge of ``net`` (sumolib) that reaches the
     box, the lanes of ``route_edges`` (edge ids; internal ones ignored) flagged as the route's.
 
     Internal lanes are not drawn: junctions are cells without a direction (no lane term there).
+    The map is tiled (:meth:`LaneMap.from_lanes`); with ``area`` (the run's drivable area) only the
+    tiles holding a cell centre of it are kept -- the planners read the lanes only where the car can
+    be -- so a 2 km route's map costs its corridor, not its bounding box (nor every street in it).
     """
     spec = bbox if isinstance(bbox, GridSpec) else GridSpec.covering(*bbox, cell_m)
+    keep = None if area is None else tiled_mask(area, spec)[0] != 0
     x0, y0 = spec.x0, spec.y0
     x1, y1 = x0 + spec.nx * spec.cell, y0 + spec.ny * spec.cell
     route = {e for e in (route_edges or ()) if not e.startswith(":")}
@@ -223,7 +227,7 @@ def lane_map(net, route_edges, bbox: tuple[float, float, float, float] | GridSpe
             if hi[0] < x0 or hi[1] < y0 or lo[0] > x1 or lo[1] > y1 or len(pts) < 2:
                 continue
             lanes.append((pts, 2.0 * hw, on))
-    return LaneMap.from_lanes(lanes, spec)
+    return LaneMap.from_lanes(lanes, spec, keep)
 
 
 def on_road_share(area: DrivableArea, rect: Rect) -> float:
