@@ -585,17 +585,24 @@ class RouteGrid:
 
     def lane_costs(self) -> np.ndarray | None:
         """``(ny, nx, 8)`` float: the lane term [per cell length] of leaving or entering each cell by
-        move ``MOVES[k]`` (its heading :data:`MOVE_HEADING`), or None without a lane map."""
+        move ``MOVES[k]`` (its heading :data:`MOVE_HEADING`), or None without a lane map.
+        (Allocates the whole array; the planners read :meth:`lane_move_cost` of the cells they need.)"""
         if self.lanes is None:
             return None
-        cached = self.__dict__.get("_lane_costs")
-        if cached is None:
-            from sumo_acodwa.planning.lanes import lane_cost
-            ln = self.lanes
-            cached = lane_cost(ln.direction[..., None], ln.on_route[..., None], MOVE_HEADING,
-                               self.wrong_way_cost, self.off_route_cost)
-            object.__setattr__(self, "_lane_costs", cached)
-        return cached
+        from sumo_acodwa.planning.lanes import lane_cost
+        ln = self.lanes
+        return lane_cost(ln.direction[..., None], ln.on_route[..., None], MOVE_HEADING,
+                         self.wrong_way_cost, self.off_route_cost)
+
+    def lane_move_cost(self, rows: np.ndarray | slice, cols: np.ndarray | slice, k: np.ndarray | int) -> np.ndarray:
+        """:meth:`lane_costs` at cells ``(rows, cols)`` (index arrays or slices) for moves ``k``, without
+        the whole array (0 without a lane map)."""
+        if self.lanes is None:
+            return np.zeros(np.broadcast(np.empty(0) if isinstance(rows, slice) else rows, np.asarray(k)).shape)
+        from sumo_acodwa.planning.lanes import lane_cost
+        ln = self.lanes
+        return lane_cost(ln.direction[rows, cols], ln.on_route[rows, cols], MOVE_HEADING[k],
+                         self.wrong_way_cost, self.off_route_cost)
 
     @staticmethod
     def from_field(field: ClearanceField, cell_m: float, inflation_m: float, comfort_m: float | None = None,
@@ -616,23 +623,33 @@ class RouteGrid:
         f = field.spec
         spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)
         xs, ys = spec.centres()
-        gx, gy = np.meshgrid(xs, ys)
-        clear = field.lookup(np.stack([gx, gy], -1))
-        blocked = clear < inflation_m
         comfort = inflation_m if comfort_m is None else max(float(comfort_m), inflation_m)
-        if cost_scale > 0 and comfort > inflation_m:
-            d = clear
-            if edge_comfort_m is not None and field.edge is not None:
-                # obstacles: cost to comfort; the road edge: to edge_comfort (the larger cost counts)
-                pts = np.stack([gx, gy], -1)
-                d_obst = field.with_values(field.obstacle, field.obstacle, field.obstacle).lookup(pts)
-                d_edge = field.with_values(field.edge, field.edge, field.edge).lookup(pts)
-                stretch = (comfort - inflation_m) / max(float(edge_comfort_m) - inflation_m, 1e-6)
-                d = np.minimum(d_obst, inflation_m + (d_edge - inflation_m) * stretch)
-            u = np.clip((comfort - d) / (comfort - inflation_m), 0.0, 1.0)
-            cost = np.where(blocked, 0.0, cost_scale * u * u)
-        else:
-            cost = np.zeros(blocked.shape)
+        clear = np.empty(spec.shape)
+        blocked = np.empty(spec.shape, bool)
+        cost = np.zeros(spec.shape)
+        graded = cost_scale > 0 and comfort > inflation_m
+        split = graded and edge_comfort_m is not None and field.edge is not None
+        if split:
+            f_obst = field.with_values(field.obstacle, field.obstacle, field.obstacle)
+            f_edge = field.with_values(field.edge, field.edge, field.edge)
+        step = max(1, (1 << 18) // spec.nx)   # rows at a time: no box-sized temporaries beyond the grid's own
+        for r0 in range(0, spec.ny, step):
+            rows = slice(r0, r0 + step)
+            gx, gy = np.meshgrid(xs, ys[rows])
+            c = field.lookup_xy(gx, gy)
+            clear[rows] = c
+            b = c < inflation_m
+            blocked[rows] = b
+            if graded:
+                d = c
+                if split:
+                    # obstacles: cost to comfort; the road edge: to edge_comfort (the larger cost counts)
+                    d_obst = f_obst.lookup_xy(gx, gy)
+                    d_edge = f_edge.lookup_xy(gx, gy)
+                    stretch = (comfort - inflation_m) / max(float(edge_comfort_m) - inflation_m, 1e-6)
+                    d = np.minimum(d_obst, inflation_m + (d_edge - inflation_m) * stretch)
+                u = np.clip((comfort - d) / (comfort - inflation_m), 0.0, 1.0)
+                cost[rows] = np.where(b, 0.0, cost_scale * u * u)
         return RouteGrid(spec, blocked, float(inflation_m), cost, clear, float(comfort), lanes,
                          float(wrong_way_cost), float(off_route_cost))
 
@@ -654,18 +671,24 @@ class RouteGrid:
         (:meth:`lane_costs`) joins the cells' costs.
         """
         ny, nx = self.blocked.shape
-        ok = self.neighbour_table()
+        free = np.pad(~self.blocked, 1, constant_values=False)
         c = np.pad(np.asarray(self.cost, float), 1, constant_values=0.0)
-        lc = self.lane_costs()
-        lp = None if lc is None else np.pad(lc, ((1, 1), (1, 1), (0, 0)), constant_values=0.0)
         out = np.full((ny, nx, 8), np.inf)
         here = c[1:1 + ny, 1:1 + nx]
-        for k, (dr, dc) in enumerate(MOVES):
+        for k, (dr, dc) in enumerate(MOVES):   # one move at a time: no (ny, nx, 8) temporaries
+            ok = free[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]      # as neighbour_table()
+            if dr != 0 and dc != 0:
+                ok = ok & free[1 + dr:1 + dr + ny, 1:1 + nx] & free[1:1 + ny, 1 + dc:1 + dc + nx]
+            ok = ok & ~self.blocked
             tgt = c[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]
             extra = here + tgt
-            if lc is not None and lp is not None:
-                extra = extra + lc[..., k] + lp[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx, k]
-            out[..., k] = np.where(ok[..., k], MOVE_LEN[k] * (1.0 + 0.5 * extra), np.inf)
+            if self.lanes is not None:
+                lk = self.lane_move_cost(slice(None), slice(None), k)
+                lt = np.zeros((ny, nx))         # the target cell's lane term, 0 beyond the grid
+                lt[max(0, -dr):ny - max(0, dr), max(0, -dc):nx - max(0, dc)] = \
+                    lk[max(0, dr):ny + min(0, dr), max(0, dc):nx + min(0, dc)]
+                extra = extra + lk + lt
+            out[..., k] = np.where(ok, MOVE_LEN[k] * (1.0 + 0.5 * extra), np.inf)
         return out
 
     def path_cost(self, path: np.ndarray) -> float:
@@ -678,10 +701,9 @@ class RouteGrid:
         cost = cast(np.ndarray, self.cost)   # set in __post_init__
         a = cost[p[:-1, 0], p[:-1, 1]]
         b = cost[p[1:, 0], p[1:, 1]]
-        lc = self.lane_costs()
-        if lc is not None:
-            a = a + lc[p[:-1, 0], p[:-1, 1], k]
-            b = b + lc[p[1:, 0], p[1:, 1], k]
+        if self.lanes is not None:
+            a = a + self.lane_move_cost(p[:-1, 0], p[:-1, 1], k)
+            b = b + self.lane_move_cost(p[1:, 0], p[1:, 1], k)
         return float(np.sum(MOVE_LEN[k] * (1.0 + 0.5 * (a + b))))
 
     def segment_lane_cost(self, a: tuple[int, int], b: tuple[int, int]) -> float:
@@ -706,12 +728,12 @@ class RouteGrid:
     def path_lane_costs(self, path: np.ndarray) -> np.ndarray:
         """Cumulative lane term [cells] along a legal cell path ``(N, 2)`` (``(N,)``, starting at 0)."""
         p = np.asarray(path, int).reshape(-1, 2)
-        lc = self.lane_costs()
-        if lc is None or len(p) < 2:
+        if self.lanes is None or len(p) < 2:
             return np.zeros(len(p))
         d = np.diff(p, axis=0)
         k = move_index(d[:, 0], d[:, 1])
-        step = MOVE_LEN[k] * 0.5 * (lc[p[:-1, 0], p[:-1, 1], k] + lc[p[1:, 0], p[1:, 1], k])
+        step = MOVE_LEN[k] * 0.5 * (self.lane_move_cost(p[:-1, 0], p[:-1, 1], k)
+                                    + self.lane_move_cost(p[1:, 0], p[1:, 1], k))
         return np.concatenate([[0.0], np.cumsum(step)])
 
     @property

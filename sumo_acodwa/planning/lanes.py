@@ -238,8 +238,12 @@ class LaneMap:
         if spec == self.spec:
             return self
         xs, ys = spec.centres()
-        gx, gy = np.meshgrid(xs, ys)
-        d, r = self.cells_at(np.stack([gx, gy], -1))
+        d = np.empty(spec.shape)
+        r = np.empty(spec.shape, bool)
+        step = max(1, (1 << 18) // max(spec.nx, 1))   # rows at a time: no box-sized temporaries
+        for r0 in range(0, spec.ny, step):
+            gx, gy = np.meshgrid(xs, ys[r0:r0 + step])
+            d[r0:r0 + step], r[r0:r0 + step] = self.cells_at(np.stack([gx, gy], -1))
         return LaneMap(spec, d, r)
 
     def flat(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
