@@ -467,6 +467,9 @@ def startup_child(length_m: float, half: bool = False, planner: str = "aco") -> 
     st.wrap(ha, "guide_cost_at", "h_guide")
     st.wrap(ha, "guide_cost_to_go", "h_guide")
     st.wrap(ha, "search", "h_search")
+    st.wrap(ha, "path_clearance", "h_verify")
+    st.wrap(ha, "exact_buckets", "h_buckets")
+    st.wrap(ha, "_sample_path", "h_sample")
     _ = route_mod
     st.wrap(sys.modules[__name__], "_startup_body", "total")
     out = sys.modules[__name__]._startup_body(scene_mod, net, path, ids, cfg, (sx, sy, yaw), goal)
@@ -503,7 +506,7 @@ def _startup_body(scene_mod, net, path, ids, cfg, pose, goal) -> dict:
 
 
 STARTUP_STAGES = ("total", "area", "lane_map", "prepare", "map", "field", "route_grid", "passage", "aco", "hybrid",
-                  "h_corridor", "h_cost_to_go", "h_guide", "h_search")
+                  "h_corridor", "h_cost_to_go", "h_guide", "h_search", "h_buckets", "h_sample", "h_verify")
 
 
 def startup_main(lengths: list[float], baseline: Path | None = None, planner: str = "aco") -> None:

@@ -38,7 +38,7 @@ from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.analytic import advance
 from sumo_acodwa.planning.dwa import footprint_points
 from sumo_acodwa.planning.grid import TILE, TILE_SHIFT, ClearanceField, GridSpec, TiledArray, tile_counts
-from sumo_acodwa.planning.hybrid_kernels import _mark_disc_tiles, _stamp, dijkstra, pose_free, search
+from sumo_acodwa.planning.hybrid_kernels import _coarse_any, _mark_disc_tiles, _stamp, dijkstra, pose_free, search
 from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap, lane_cost
 
 log = logging.getLogger(__name__)
@@ -152,15 +152,12 @@ def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearan
     up = field.lookup_xy(cx, cy) + _LOOKUP_SLACK_M + math.sqrt(0.5) * cell_m
     free = up >= clearance_m
     if mask is not None:
-        any_in = np.zeros(free_t.flat.shape, bool)
-        mr, mc, mk = mask.cells()
-        on = mask.flat[mk] != 0
-        mr, mc = mr[on], mc[on]
-        cr = np.clip(((mr + 0.5) * f.cell // cell_m).astype(int), 0, spec.ny - 1)
-        cc = np.clip(((mc + 0.5) * f.cell // cell_m).astype(int), 0, spec.nx - 1)
-        held = free_t.tiles[cr >> TILE_SHIFT, cc >> TILE_SHIFT] != 0
-        any_in[free_t.index(cr[held], cc[held])] = True
-        free &= any_in[k]
+        any_in = np.zeros(free_t.flat.shape, np.uint8)
+        crow = np.clip(((np.arange(f.ny) + 0.5) * f.cell // cell_m).astype(np.int64), 0, spec.ny - 1)
+        ccol = np.clip(((np.arange(f.nx) + 0.5) * f.cell // cell_m).astype(np.int64), 0, spec.nx - 1)
+        _coarse_any(mask.flat, mask.tiles.reshape(-1), f.nx, f.ny, crow, ccol, free_t.tiles.reshape(-1), spec.nx,
+                    any_in)
+        free &= any_in[k] != 0
     near = np.hypot(cx - goal_xy[0], cy - goal_xy[1]) <= max(goal_tolerance_m, 0.5 * cell_m)
     fl = free_t.flat
     fl[k] = free
@@ -349,14 +346,17 @@ def path_clearance(field: ClearanceField, poses: np.ndarray, length_m: float, wi
     base = field.edge if (obstacles is not None and field.edge is not None) else field.dist
     flat = base.reshape(-1)
     s = field.spec
-    c = np.cos(poses[:, 2])[:, None]
-    sn = np.sin(poses[:, 2])[:, None]
-    px = poses[:, 0, None] + c * fp[:, 0] - sn * fp[:, 1]
-    py = poses[:, 1, None] + sn * fp[:, 0] + c * fp[:, 1]
-    fx, fy = (px - s.x0) / s.cell, (py - s.y0) / s.cell
-    ci = np.clip(np.floor(fx).astype(int), 0, s.nx - 1)
-    ri = np.clip(np.floor(fy).astype(int), 0, s.ny - 1)
-    m = (flat[field.cell_index(ri, ci)] - np.hypot(fx - ci - 0.5, fy - ri - 0.5) * s.cell).min(axis=1)
+    m = np.empty(len(poses))
+    for i0 in range(0, len(poses), 1024):   # poses at a time: the footprint points of a 2 km path are many
+        P = poses[i0:i0 + 1024]
+        c = np.cos(P[:, 2])[:, None]
+        sn = np.sin(P[:, 2])[:, None]
+        px = P[:, 0, None] + c * fp[:, 0] - sn * fp[:, 1]
+        py = P[:, 1, None] + sn * fp[:, 0] + c * fp[:, 1]
+        fx, fy = (px - s.x0) / s.cell, (py - s.y0) / s.cell
+        ci = np.clip(np.floor(fx).astype(int), 0, s.nx - 1)
+        ri = np.clip(np.floor(fy).astype(int), 0, s.ny - 1)
+        m[i0:i0 + 1024] = (flat[field.cell_index(ri, ci)] - np.hypot(fx - ci - 0.5, fy - ri - 0.5) * s.cell).min(axis=1)
     edge = np.where(m > 0.0, np.sqrt(np.maximum(m * m - 0.25 * sp * sp, 0.0)), m)
     if obstacles is None or obstacles.n == 0:
         return edge

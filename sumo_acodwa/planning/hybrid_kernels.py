@@ -28,7 +28,7 @@ from numba import objmode
 from numba.core.errors import NumbaWarning
 
 from sumo_acodwa.planning.analytic import advance, shortest_curve
-from sumo_acodwa.planning.grid import TILE_CELLS, TILE_MASK, TILE_SHIFT, tile_cell
+from sumo_acodwa.planning.grid import TILE, TILE_CELLS, TILE_MASK, TILE_SHIFT, tile_cell
 from sumo_acodwa.planning.jit import kernel
 
 # ``search`` reads the clock in object mode (taking the GIL for that moment only): at its start and,
@@ -224,6 +224,32 @@ def _stamp(sr, sc, odr, odc, tiles, nx, ny, flat):
             if r < 0 or c < 0 or r >= ny or c >= nx:
                 continue
             flat[tile_cell(tiles, nx, r, c)] = 1
+
+
+@kernel
+def _coarse_any(mask, mtiles, nx, ny, crow, ccol, ctiles, cnx, out):
+    """``out`` (a coarse grid's tiled layout, uint8): 1 at every coarse cell (of an allocated coarse tile)
+    holding the centre of a fine cell set in the tiled ``mask`` (fine row r -> coarse row ``crow[r]``)."""
+    ntx = (nx + TILE_MASK) >> TILE_SHIFT
+    nty = (ny + TILE_MASK) >> TILE_SHIFT
+    for tr in range(nty):
+        for tc in range(ntx):
+            slot = mtiles[tr * ntx + tc]
+            if slot == 0:
+                continue
+            for i in range(TILE):
+                r = (tr << TILE_SHIFT) + i
+                if r >= ny:
+                    break
+                for j in range(TILE):
+                    c = (tc << TILE_SHIFT) + j
+                    if c >= nx:
+                        break
+                    if mask[slot * TILE_CELLS + (i << TILE_SHIFT) + j] == 0:
+                        continue
+                    k = tile_cell(ctiles, cnx, crow[r], ccol[c])
+                    if k >= TILE_CELLS:       # an allocated coarse tile
+                        out[k] = 1
 
 
 @kernel
