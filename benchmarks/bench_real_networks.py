@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import functools
 import json
 import os
 import subprocess
@@ -390,6 +391,7 @@ class _Stages:
         stages = self
         is_static = isinstance(owner, type) and isinstance(owner.__dict__.get(attr), staticmethod)
 
+        @functools.wraps(fn)
         def run(*a, **k):
             stages._flush()
             _reset_hwm()

@@ -136,20 +136,9 @@ class LaneMap:
                 tc0, tc1 = cs.start >> TILE_SHIFT, (cs.stop - 1) >> TILE_SHIFT
                 if keep is not None and not keep[tr0:tr1 + 1, tc0:tc1 + 1].any():
                     continue
-                gx, gy = np.meshgrid(xs[cs], ys[rs])
-                ab = b - a
-                L = float(np.hypot(*ab))
-                u = ab / L
-                t = (gx - a[0]) * u[0] + (gy - a[1]) * u[1]
-                tc = np.clip(t, 0.0, L)
-                dist = np.hypot(gx - a[0] - tc * u[0], gy - a[1] - tc * u[1])
-                inside = (t >= 0.0) & (t <= L) & (dist <= hw)
-                # round joints: the disc at an inner vertex (a bend's outer corner)
-                if i > 0:
-                    inside |= np.hypot(gx - a[0], gy - a[1]) <= hw
-                if i < len(pts) - 2:
-                    inside |= np.hypot(gx - b[0], gy - b[1]) <= hw
-                heading = math.atan2(ab[1], ab[0])
+                joints = (i > 0, i < len(pts) - 2)
+                whole = None if keep is not None else _segment_cells(xs[cs], ys[rs], a, b, hw, joints)
+                heading = math.atan2(b[1] - a[1], b[0] - a[0])
                 for tr in range(tr0, tr1 + 1):
                     r0, r1 = max(rs.start, tr << TILE_SHIFT), min(rs.stop, (tr + 1) << TILE_SHIFT)
                     wr = slice(r0 - rs.start, r1 - rs.start)
@@ -158,7 +147,10 @@ class LaneMap:
                             continue
                         c0, c1 = max(cs.start, tcol << TILE_SHIFT), min(cs.stop, (tcol + 1) << TILE_SHIFT)
                         wc = slice(c0 - cs.start, c1 - cs.start)
-                        ins = inside[wr, wc]
+                        if whole is None:   # only the kept tiles' cells (a long diagonal's box is large)
+                            dist_w, ins = _segment_cells(xs[c0:c1], ys[r0:r1], a, b, hw, joints)
+                        else:
+                            dist_w, ins = whole[0][wr, wc], whole[1][wr, wc]
                         if not ins.any():
                             continue
                         slot = int(tiles[tr, tcol])
@@ -173,7 +165,7 @@ class LaneMap:
                         ir = slice(r0 & TILE_MASK, (r0 & TILE_MASK) + (r1 - r0))
                         ic = slice(c0 & TILE_MASK, (c0 & TILE_MASK) + (c1 - c0))
                         sub = best[slot, ir, ic]
-                        dd = dist[wr, wc]
+                        dd = dist_w
                         win = ins & (dd < sub)
                         if not win.any():
                             continue
@@ -275,3 +267,23 @@ def _grown(a: np.ndarray, n: int, fill) -> np.ndarray:
     out = np.full((n,) + a.shape[1:], fill, a.dtype)
     out[:len(a)] = a
     return out
+
+
+def _segment_cells(xs: np.ndarray, ys: np.ndarray, a: np.ndarray, b: np.ndarray, hw: float,
+                   joints: tuple[bool, bool]) -> tuple[np.ndarray, np.ndarray]:
+    """``(distance to the segment a-b, on it)`` ``(len(ys), len(xs))`` of the cell centres: within ``hw``
+    of the segment's rectangle (flat ends), or of its inner joints (``joints``: at a, at b)."""
+    gx, gy = np.meshgrid(xs, ys)
+    ab = b - a
+    L = float(np.hypot(*ab))
+    u = ab / L
+    t = (gx - a[0]) * u[0] + (gy - a[1]) * u[1]
+    tc = np.clip(t, 0.0, L)
+    dist = np.hypot(gx - a[0] - tc * u[0], gy - a[1] - tc * u[1])
+    inside = (t >= 0.0) & (t <= L) & (dist <= hw)
+    # round joints: the disc at an inner vertex (a bend's outer corner)
+    if joints[0]:
+        inside |= np.hypot(gx - a[0], gy - a[1]) <= hw
+    if joints[1]:
+        inside |= np.hypot(gx - b[0], gy - b[1]) <= hw
+    return dist, inside
