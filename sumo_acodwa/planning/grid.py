@@ -628,10 +628,11 @@ class RouteGrid:
         blocked = np.empty(spec.shape, bool)
         cost = np.zeros(spec.shape)
         graded = cost_scale > 0 and comfort > inflation_m
-        split = graded and edge_comfort_m is not None and field.edge is not None
-        if split:
+        f_obst = f_edge = None
+        if graded and edge_comfort_m is not None and field.edge is not None:
             f_obst = field.with_values(field.obstacle, field.obstacle, field.obstacle)
             f_edge = field.with_values(field.edge, field.edge, field.edge)
+            stretch = (comfort - inflation_m) / max(float(edge_comfort_m) - inflation_m, 1e-6)
         step = max(1, (1 << 18) // spec.nx)   # rows at a time: no box-sized temporaries beyond the grid's own
         for r0 in range(0, spec.ny, step):
             rows = slice(r0, r0 + step)
@@ -642,11 +643,10 @@ class RouteGrid:
             blocked[rows] = b
             if graded:
                 d = c
-                if split:
+                if f_obst is not None and f_edge is not None:
                     # obstacles: cost to comfort; the road edge: to edge_comfort (the larger cost counts)
                     d_obst = f_obst.lookup_xy(gx, gy)
                     d_edge = f_edge.lookup_xy(gx, gy)
-                    stretch = (comfort - inflation_m) / max(float(edge_comfort_m) - inflation_m, 1e-6)
                     d = np.minimum(d_obst, inflation_m + (d_edge - inflation_m) * stretch)
                 u = np.clip((comfort - d) / (comfort - inflation_m), 0.0, 1.0)
                 cost[rows] = np.where(b, 0.0, cost_scale * u * u)

@@ -170,8 +170,11 @@ def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearan
             return spec, h
         seeds = np.array([int(grc[0]) * spec.nx + int(grc[1])], np.int64)
         fl[free_t.index(grc[0], grc[1])] = True
-    rate = np.ones((9, 1)) if lane_rate is None else lane_move_factors(spec, *lane_rate, cells=(rows, cols, k),
-                                                                       n=fl.shape[0])
+    if lane_rate is None:
+        rate = np.ones((9, 1))
+    else:
+        lanes, wrong, off, rev = lane_rate
+        rate = lane_move_factors(spec, lanes, wrong, off, rev, cells=(rows, cols, k), n=fl.shape[0])
     d = dijkstra(fl, free_t.geometry, seeds, float(cell_m), rate)
     return spec, TiledArray(spec, free_t.tiles, d.reshape(free_t.data.shape))
 
