@@ -256,6 +256,8 @@ class RunConfig:
     max_sim_time_s: float = _f(0.0, 0.0, 1e7, doc="extra time limit on the run; 0 = SUMO's end time only [s]")
     settle_steps: int = _f(5, 0, 1000, doc="before the first plan, hold the ego at its start while the static world still "
                            "changes (vehicles reaching their stops and parking spaces), at most this many steps")
+    traffic_sees_footprint: bool = _f(True, doc="SUMO vehicles on a lane the ego's body covers, other than the one SUMO "
+                                      "maps its front bumper to, brake for it as for a standing leader (sim/footprint.py)")
 
 
 @dataclass(frozen=True)

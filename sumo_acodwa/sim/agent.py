@@ -57,6 +57,7 @@ from sumo_acodwa.planning.episode import Termination, exact_clearance, step_row
 from sumo_acodwa.planning.world import Command, Snapshot
 from sumo_acodwa.scenario.files import parse_point
 from sumo_acodwa.sim import backend as be
+from sumo_acodwa.sim.footprint import FootprintLeader
 from sumo_acodwa.sim.rules import Rules
 from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, drivable_area, lane_map, read_net
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
@@ -89,6 +90,7 @@ class SharedWorld:
         self.net = read_net(self.net_file)
         self._areas: dict[tuple, DrivableArea] = {}
         self.fixed: list | None = None   # POIs and polygons, read by the first Scene
+        self.egos: set[str] = set()      # the vehicles the planner drives here (FootprintLeader leaves them alone)
 
     def area(self, route_edges: list[str] | None, margin_m: float) -> DrivableArea:
         key = (tuple(route_edges) if route_edges is not None else None, margin_m)
@@ -191,6 +193,7 @@ class EgoAgent:
         self.scene: Scene | None = None
         self.ctrl: Controller | None = None
         self.rules: Rules | None = None
+        self.footprint: FootprintLeader | None = None
         self.snap: Snapshot | None = None
         self.last_row: dict[str, Any] | None = None
         self.stats = RunStats()
@@ -274,6 +277,9 @@ class EgoAgent:
         world.fixed = scene.fixed
         self._subscribed = True
         self.scene = scene
+        world.egos.add(ego)
+        if cfg.run.traffic_sees_footprint:
+            self.footprint = FootprintLeader(c, self.b.error, ego, net, scene.length, scene.width, world.egos)
         # rules hook: the route as SUMO has it now (moveToXY off the lanes may replace it later)
         self.rules = Rules(c, net, ego, route_edges, cfg, scene.length)
         if not (math.isfinite(sx) and math.isfinite(syaw)):
@@ -349,6 +355,8 @@ class EgoAgent:
         cmd = ctrl.step(snap)
         self._compute_ms = 1e3 * (time.perf_counter() - t0)
         scene.command(cmd)
+        if self.footprint is not None:
+            self.footprint.update(cmd.x, cmd.y, cmd.yaw)
         self._cmd = cmd
         if self.view is not None:
             self.view.update(ctrl.route.waypoints if ctrl.route is not None else None,
@@ -434,6 +442,8 @@ class EgoAgent:
         """Release the vehicle: remove the subscription, close the CSV; :attr:`done` from now on
         (``end_reason`` "closed" unless the episode had ended)."""
         self._unsubscribe()
+        if self.footprint is not None:
+            self.footprint.release()
         if self.view is not None:
             self.view.clear()
         if self._writer is not None:

@@ -1,0 +1,99 @@
+"""SUMO's traffic brakes for the ego's whole body (sim/footprint.py), against real SUMO.
+
+The ego stands diagonally across the centre line of the corridor (front bumper in ``east_3``,
+rear 1.2 m into the oncoming ``west_1``); an oncoming car drives down ``west_1``. SUMO maps the
+ego to ``east_3`` only, so without the footprint hold the car drives into the ego's rear; with
+it the car stops before the ego's body and drives on once the ego has left its lane.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.sim import backend as be
+from sumo_acodwa.sim.footprint import FootprintLeader, footprint_points
+from sumo_acodwa.sim.scene import centre_to_front, front_to_centre, read_net
+
+pytestmark = pytest.mark.sumo
+
+ROOT = Path(__file__).resolve().parents[1]
+NET = ROOT / "networks" / "corridor" / "corridor.net.xml"
+EGO = (120.0, -0.6, -0.45)   # centre, ENU yaw: rear-left corner at y ~ +1.3 (west_1's centre line is y = 1.75)
+L, W = 4.5, 1.8
+
+
+def _scenario(tmp: Path) -> Path:
+    (tmp / "r.rou.xml").write_text(
+        '<routes><vType id="car" length="4.5" width="1.8"/>'
+        '<route id="e" edges="east"/><route id="w" edges="west"/>'
+        '<vehicle id="ego" type="car" route="e" depart="0" departPos="100" departLane="3"/>'
+        '<vehicle id="onc" type="car" route="w" depart="0" departLane="1" departSpeed="13.89"/>'
+        '</routes>')
+    cfg = tmp / "s.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{NET}"/><route-files value="r.rou.xml"/></input>'
+                   '<time><step-length value="0.1"/></time></configuration>')
+    return cfg
+
+
+def _drive(tmp: Path, hold: bool, leave_at_s: float = math.inf) -> dict:
+    """Stand the ego across the centre line (until ``leave_at_s``, then put it back in east_3) and
+    step 25 s; the oncoming car's least distance to the ego's body, its least speed, its distance
+    travelled."""
+    import libsumo
+    import sumolib
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(_scenario(tmp)), *be.SUMO_DEFAULTS])
+    try:
+        libsumo.simulationStep()
+        leader = FootprintLeader(libsumo, libsumo.TraCIException, "ego", read_net(NET), L, W)
+        libsumo.vehicle.setSpeedMode("ego", 32)
+        least_d, least_v, x0 = math.inf, math.inf, None
+        for k in range(250):
+            t = 0.1 * k
+            pose = EGO if t < leave_at_s else (EGO[0], -5.25, 0.0)
+            fx, fy, ang = centre_to_front(*pose, L)
+            libsumo.vehicle.moveToXY("ego", "", -1, fx, fy, ang, keepRoute=2)
+            if hold:
+                leader.update(*pose)
+            libsumo.simulationStep()
+            if "onc" not in libsumo.vehicle.getIDList():
+                break
+            ox, oy = libsumo.vehicle.getPosition("onc")
+            cx, cy, yaw = front_to_centre(ox, oy, libsumo.vehicle.getAngle("onc"), L)
+            x0 = cx if x0 is None else x0
+            d = ShapeSet.from_shapes([Rect(cx, cy, yaw, L, W)]).rect_distance(np.array([pose]), L, W)[0, 0]
+            if t < leave_at_s:
+                least_d = min(least_d, float(d))
+                least_v = min(least_v, float(libsumo.vehicle.getSpeed("onc")))
+        return dict(least_d=least_d, least_v=least_v, gone=x0 - cx, held=leader.held.copy(), events=leader.events)
+    finally:
+        libsumo.close()
+
+
+def test_the_ego_body_covers_the_oncoming_lane():
+    pts = footprint_points(*EGO, L, W)
+    assert pts.shape == (2 * 9 + 2 * 4 + 1, 2)      # the outline every <= 0.5 m, and the centre
+    assert np.hypot(*np.diff(pts[:-1], axis=0).T).max() <= 0.5 + 1e-9
+    assert pts[:, 1].max() == pytest.approx(-0.6 + 2.25 * math.sin(0.45) + 0.9 * math.cos(0.45), abs=1e-9)
+    assert pts[:, 1].max() > 1.75 - 0.9 - 0.3   # within the band a car on west_1 sweeps
+
+
+def test_without_the_hold_the_oncoming_car_drives_into_the_ego(tmp_path):
+    r = _drive(tmp_path, hold=False)
+    assert r["least_d"] <= 0.0          # SUMO's car does not see the ego's rear in its lane
+    assert r["least_v"] > 10.0          # and never brakes
+
+
+def test_with_the_hold_the_oncoming_car_stops_before_the_body_and_goes_on_after(tmp_path):
+    r = _drive(tmp_path, hold=True, leave_at_s=15.0)
+    assert r["least_v"] == pytest.approx(0.0, abs=0.05)   # it stopped for the ego
+    # clear of the body: its front stops min gap + 3 m along the lane before the ego's first point in
+    # its band; the least distance, diagonal to the ego's slanted side, is less (2.3 m measured)
+    assert 1.5 <= r["least_d"] <= 6.0
+    assert r["events"] > 0
+    assert r["held"] == {}                                   # released once the ego left west_1
+    assert r["gone"] > 100.0                                 # and it drove on
