@@ -1,5 +1,7 @@
 """Recovery (planning/recovery.py) and the no-passage message, in the kinematic closed loop (no SUMO)."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -116,3 +118,67 @@ def test_attempts_come_back_after_the_car_got_on():
     # progress every 3.3 s) is not stalled by the old route's progress (20 m)
     rec.resume(t)
     assert not any(rec.stalled(t + k, 0.3 * k, 0.15, False) for k in range(1, 16))
+
+
+def test_manoeuvre_tracks_a_three_point_turn_past_its_last_cusp():
+    from sumo_acodwa.planning.recovery import manoeuvre
+    # forward 4 m, back 3 m, forward 20 m (poses 0.5 m apart, along x for simplicity)
+    xs = np.concatenate([np.arange(0, 4.01, 0.5), np.arange(3.5, 0.99, -0.5), np.arange(1.5, 21.01, 0.5)])
+    dirs = np.concatenate([[1.0], np.ones(8), -np.ones(6), np.ones(len(xs) - 15)])
+    poses = np.stack([xs, np.zeros_like(xs), np.zeros_like(xs)], 1)
+    p, d = manoeuvre(np.zeros((0, 3)), poses, 5.0, dirs)   # the reverse leg starts within track_m
+    assert (d < 0).sum() == 6                               # and is driven in reverse
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(p[:, :2], axis=0).T))])
+    assert s[-1] == pytest.approx(4.0 + 3.0 + 5.0, abs=0.5)   # on to 5 m past its end
+    p1, d1 = manoeuvre(np.zeros((0, 3)), poses, 2.0, dirs)  # a reverse leg beyond track_m: a later attempt's
+    assert (d1 > 0).all() and len(p1) == 5
+    p2, d2 = manoeuvre(np.zeros((0, 3)), poses, 2.0)         # without directions: all forward, 2 m
+    assert (d2 > 0).all() and len(p2) == 5
+
+
+def test_a_standing_car_is_kept_clear_of_not_handed_over_for():
+    from sumo_acodwa.geometry import Rect, ShapeSet
+    from sumo_acodwa.planning.recovery import _traffic_near
+    poses = np.array([[0.0, 0.0, 0.0]] * 3)
+    t = np.array([0.25, 0.5, 0.75])
+    # a car 0.35 m beside the ego's side: within the 0.5 m for traffic in motion, clear of the 0.2 m
+    # kept from one standing still
+    side = 0.9 + 0.35 + 0.9
+    standing = ShapeSet.from_shapes([Rect(0.0, side, 0.0, 4.5, 1.8)])
+    rolling = ShapeSet.from_shapes([Rect(-3.0, side, 0.0, 4.5, 1.8, 4.0, 0.0)])
+    assert not _traffic_near(standing, poses, t, 4.5, 1.8)
+    assert _traffic_near(rolling, poses, t, 4.5, 1.8)
+    touching = ShapeSet.from_shapes([Rect(0.0, 0.9 + 0.15 + 0.9, 0.0, 4.5, 1.8)])
+    assert _traffic_near(touching, poses, t, 4.5, 1.8)
+
+
+def test_a_stalled_car_waits_only_for_traffic_moving_near_its_way():
+    from sumo_acodwa.planning.route import Route
+    ctrl = Controller(Config(), np.random.default_rng(0))
+    ctrl.follower.follow(Route(np.array([[0.0, 0.0], [60.0, 0.0]]), np.zeros((0, 2), int), 0.0, "test"))
+    snap = Snapshot(0.0, EgoState(5.0, 0.0, 0.0), ShapeSet.empty(), ShapeSet.empty(),
+                    DrivableArea.box(0, -6, 60, 6), (55.0, 0.0))
+
+    def one(x, y, vx):
+        return ShapeSet.from_shapes([Rect(x, y, math.pi, 4.5, 1.8, vx, 0.0)])
+    assert ctrl._traffic_in_the_way(snap, one(12.0, 0.5, -3.0))        # coming down the route
+    assert not ctrl._traffic_in_the_way(snap, one(12.0, 0.5, 0.0))     # standing: waiting will not clear it
+    assert not ctrl._traffic_in_the_way(snap, one(12.0, 6.5, -3.0))    # passing in a far lane
+    assert not ctrl._traffic_in_the_way(snap, one(40.0, 0.0, -3.0))    # beyond recovery.wait_near_m
+    assert not ctrl._traffic_in_the_way(snap, ShapeSet.empty())
+
+
+def test_a_car_stopped_on_the_manoeuvre_since_its_plan_ends_it():
+    from sumo_acodwa.planning.recovery import Recovery, backup_step
+    cfg = Config()
+    xs = np.arange(0.0, 10.01, 0.1)
+    poses = np.stack([xs, np.zeros_like(xs), np.zeros_like(xs)], 1)
+    area = DrivableArea.box(-10, -6, 30, 6)
+    for blocked, expect_none in ((False, False), (True, True)):
+        rec = Recovery(cfg.recovery)
+        rec.start_backup(poses, np.ones(len(poses)))
+        static = ShapeSet.from_shapes([Rect(4.5 if blocked else 20.0, 0.0, 0.0, 4.5, 1.8, id="stopped")])
+        snap = Snapshot(0.0, EgoState(0.0, 0.0, 0.0), static, ShapeSet.empty(), area, (25.0, 0.0))
+        cmd = backup_step(rec, snap, ShapeSet.empty(), (0.6, 0.25, 0.15), 0.0, False)
+        assert (cmd is None) == expect_none
+        assert rec.state == ("follow" if expect_none else "track")

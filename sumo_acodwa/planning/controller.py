@@ -460,8 +460,7 @@ class Controller:
         held = bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any())
         if not rec.stalled(snap.time_s, self.follower.s, ego.v, held):
             return False
-        if traffic.n and traffic.near((ego.x, ego.y), rec.cfg.wait_near_m + ego.length).any() \
-                and rec.start_wait(snap.time_s, snap.dt):
+        if self._traffic_in_the_way(snap, traffic) and rec.start_wait(snap.time_s, snap.dt):
             log.info("t=%.1f s: stalled with traffic near: waiting", snap.time_s)
             return False
         if self.replanner.busy:     # a route replan is on its way: it may end the stall
@@ -474,6 +473,27 @@ class Controller:
         rec.start_plan()
         job = self.replanner.due(self._steps, "recovery")   # latency 0: planned in this step
         return self._start_recovery(snap, traffic, job) if job is not None else False
+
+    def _traffic_in_the_way(self, snap: Snapshot, traffic: ShapeSet) -> bool:
+        """Whether waiting may clear the stall: a vehicle *moving* (over 0.5 m/s) within
+        ``recovery.wait_near_m`` of the car and within a car's width of the route's next
+        ``wait_near_m``. A car passing in a far lane does not block the way, and one standing
+        still (it may be waiting for the ego, SUMO's drivers brake for the ego's body:
+        sim/footprint.py) will not clear it by waiting: both only delayed the attempt."""
+        rec, ego = self.recovery, snap.ego
+        if not traffic.n:
+            return False
+        moving = (np.hypot(traffic.vel[:, 0], traffic.vel[:, 1]) > 0.5) & \
+            traffic.near((ego.x, ego.y), rec.cfg.wait_near_m + ego.length)
+        route = self.follower.route
+        if not moving.any() or route is None:
+            return bool(moving.any())
+        s0 = self.follower.s
+        ahead = route.points_at(np.clip(np.arange(s0 - ego.length, s0 + rec.cfg.wait_near_m + ego.length, 0.5),
+                                        0.0, route.length_m))
+        c = traffic.centre[moving]
+        d = np.min(np.hypot(c[:, None, 0] - ahead[None, :, 0], c[:, None, 1] - ahead[None, :, 1]), axis=1)
+        return bool((d - traffic.radius[moving] <= ego.width + 0.5).any())
 
     def _start_recovery(self, snap: Snapshot, traffic: ShapeSet, job: Job) -> bool:
         """The recovery replan's result: start the manoeuvre (True: the route changed), or back up
@@ -509,7 +529,8 @@ class Controller:
         log.info("t=%.1f s: recovery attempt %d: replanned from the pose (%.1f m in reverse first)",
                  snap.time_s, rec.attempts, float(arc_lengths(back)[-1]) if len(back) else 0.0)
         # the manoeuvre: the reverse poses, then the first recovery.track_m of the forward ones
-        poses, dirs = recovery.manoeuvre(back, rest.poses if rest is not None else None, rec.cfg.track_m)
+        poses, dirs = recovery.manoeuvre(back, rest.poses if rest is not None else None, rec.cfg.track_m,
+                                         rest.directions if rest is not None else None)
         if len(poses) > 1:
             rec.start_backup(poses, dirs)
         else:

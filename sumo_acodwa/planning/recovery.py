@@ -157,9 +157,20 @@ class Recovery:
 
 # -- the manoeuvre's steps -------------------------------------------------------
 def _traffic_near(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float) -> bool:
-    """Whether a moving obstacle, at constant velocity, overlaps the car's rectangle grown by 1 m at
-    ``poses (T, 3)`` after ``t (T,)`` [s]."""
-    return bool(moving.rect_overlaps(poses, length_m + 1.0, width_m + 1.0, t=t).any())
+    """Whether a moving obstacle, at constant velocity, overlaps the car's rectangle at ``poses (T, 3)``
+    after ``t (T,)`` [s], grown by 1 m (0.5 m a side) for a vehicle in motion and by 0.4 m for one
+    standing still (over 0.3 m/s counts as motion). A car standing still, waiting for the ego (SUMO's
+    drivers brake for the ego's body, sim/footprint.py), is an obstacle the manoeuvre keeps clear of,
+    not traffic to hand the car back for: the handover left both waiting for each other."""
+    if not moving.n:
+        return False
+    still = np.hypot(moving.vel[:, 0], moving.vel[:, 1]) <= 0.3
+    near = False
+    if (~still).any():
+        near = bool(moving.subset(~still).rect_overlaps(poses, length_m + 1.0, width_m + 1.0, t=t).any())
+    if not near and still.any():
+        near = bool(moving.subset(still).rect_overlaps(poses, length_m + 0.4, width_m + 0.4, t=t).any())
+    return near
 
 
 def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequence[float],
@@ -187,12 +198,22 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequen
     """One step of the recovery manoeuvre along the recovery route's poses (free of static
     obstacles by construction). A moving vehicle predicted (constant velocity) to come within
     0.5 m of the manoeuvre's next 3 s ends it: None, and the local planner, which has the
-    rules for moving obstacles, takes over (SUMO's traffic does not see the ego)."""
+    rules for moving obstacles, takes over (SUMO's traffic does not see the ego); so does a
+    static obstacle that has appeared on its next 1.5 s (a car stopped there since the plan)."""
     ego, dt = snap.ego, snap.dt
     if moving.n:
         t = np.arange(1, 13) * 0.25
         if _traffic_near(moving, rec.ahead(t), t, ego.length, ego.width):
             log.info("t=%.1f s: traffic near the recovery manoeuvre: the local planner takes over", snap.time_s)
+            rec.resume(snap.time_s)
+            return None
+    if snap.static.n:
+        # the poses were free when planned; a car that has stopped on them since (a new static
+        # obstacle) ends the manoeuvre too, checked exactly over its next 1.5 s
+        near = snap.static.near((ego.x, ego.y), 2.0 * rec.cfg.backup_speed_mps + ego.length)
+        if near.any() and snap.static.subset(near).rect_overlaps(rec.ahead(np.arange(1, 7) * 0.25),
+                                                                 ego.length, ego.width).any():
+            log.info("t=%.1f s: an obstacle on the recovery manoeuvre: the local planner takes over", snap.time_s)
             rec.resume(snap.time_s)
             return None
     x, y, yaw, last = rec.backup_pose(dt)
@@ -226,13 +247,27 @@ def straight_backup(snap: Snapshot, field: ClearanceField, traffic: ShapeSet,
     return poses[:k] if k >= 4 else None
 
 
-def manoeuvre(back: np.ndarray, rest_poses: np.ndarray | None, track_m: float) -> tuple[np.ndarray, np.ndarray]:
+def manoeuvre(back: np.ndarray, rest_poses: np.ndarray | None, track_m: float,
+              rest_dirs: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The recovery manoeuvre's poses ``(R, 3)`` and directions ``(R,)``: the recovery route's reverse
     lead ``back``, then the first ``track_m`` [m] of its forward poses ``rest_poses`` (None: no
-    forward part with poses)."""
+    forward part with poses) with their directions ``rest_dirs`` (default all forward). A reverse
+    leg that starts within the tracked part (forward, back, forward again: a three-point turn) is
+    tracked to 5 m past its end at least, the local planner driving forward only; one further on
+    is left to a later attempt (the manoeuvre is driven blind to moving traffic's intentions)."""
     poses, dirs = back, -np.ones(len(back))
     if rest_poses is not None and track_m > 0:
-        fwd = rest_poses[arc_lengths(rest_poses) <= track_m]
+        s = arc_lengths(rest_poses)
+        d = np.ones(len(rest_poses)) if rest_dirs is None else np.asarray(rest_dirs, float).copy()
+        d[0] = 1.0
+        end = track_m
+        rev = np.flatnonzero(d < 0)
+        while len(rev) and s[rev[0]] <= end:   # a reverse leg that starts within the tracked part
+            leg_end = rev[0] + int(np.argmax(d[rev[0]:] > 0)) if (d[rev[0]:] > 0).any() else len(d) - 1
+            end = max(end, float(s[leg_end]) + 5.0)
+            rev = rev[rev > leg_end]
+        keep = s <= end
+        fwd, fd = rest_poses[keep], d[keep]
         poses = fwd if len(back) < 2 else np.vstack([back, fwd[1:]])
-        dirs = np.ones(len(fwd)) if len(back) < 2 else np.concatenate([-np.ones(len(back)), np.ones(len(fwd) - 1)])
+        dirs = fd if len(back) < 2 else np.concatenate([-np.ones(len(back)), fd[1:]])
     return poses, dirs
