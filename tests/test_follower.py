@@ -77,14 +77,32 @@ def test_passage_cap_reaches_creep_speed_in_the_gate():
     fol = _follower(_route((0, 0), (60, 0)), cfg)
     fol.advance(10.0)
     cap = fol.passage_speed_cap(10.0, veh, field)
-    # less than 0.5 m either side (1.4 m from the gate's corner at x = 29.5) from x = 29.5 - 0.52:
-    # the first route sample (every 0.25 m) in it is x = 29, 19 m ahead
-    assert cap == pytest.approx(math.sqrt(d.creep_speed_mps ** 2 + 2 * d.passage_decel_mps2 * 19.0))
+    # the route point has less than 0.5 m to spare from x = 29.5 - 0.52 (1.4 m from the gate's
+    # corner), but the passage across the route is narrow only in the gate itself: from x = 29.5,
+    # 19.5 m ahead
+    assert cap == pytest.approx(math.sqrt(d.creep_speed_mps ** 2 + 2 * d.passage_decel_mps2 * 19.5))
     assert fol.passage_speed_cap(d.creep_speed_mps, veh, field) == math.inf   # already creeping
     # the combined cap is the least of the three
     ego = EgoState(10.0, 0.0, 0.0, 10.0)
     assert fol.speed_cap(ego, (60.0, 0.0), veh, field) == pytest.approx(
         min(cap, fol.corner_speed_cap(10.0, veh), fol.goal_speed_cap(ego, (60.0, 0.0))))
+
+
+def test_passage_width_and_no_cap_beside_a_single_obstacle():
+    from sumo_acodwa.planning.follower import passage_width
+    cfg = Config()
+    veh = cfg.vehicle
+    field = _gate_field()
+    width = passage_width(_route((0, 0), (60, 0)), np.array([10.0, 30.0]), field, 3.0)
+    assert width[0] == pytest.approx(6.0)             # open road: searched 3 m either side
+    assert width[1] == pytest.approx(2.6, abs=0.21)   # the gate's 2.6 m, on a 0.1 m lattice
+    # a route passing 0.3 m beside one block, the road open on its other side: not a passage
+    one = ClearanceField.build(DrivableArea.box(0, -6, 60, 6), ShapeSet.from_shapes([Rect(30, 2.2, 0, 1.0, 2.6)]),
+                               0.1, 3.2)
+    fol = _follower(_route((0, 0), (60, 0)), cfg)
+    fol.advance(20.0)
+    assert float(one.lookup(np.array([[30.0, 0.0]]))[0]) - 0.5 * veh.width_m < cfg.dwa.dist_threshold_m
+    assert fol.passage_speed_cap(10.0, veh, one) == math.inf
 
 
 def test_target_is_the_look_ahead_point_pulled_back_behind_a_wall():

@@ -113,10 +113,11 @@ class RouteFollower:
         Not in the paper: the DWA sees a narrow gap only within its rollouts and its stopping
         distance; at 50 km/h it found every arc into a 2.3 m gate inadmissible, braked on the
         arc it had and ended beside the gap (measured on generated corridor fields 2222, 2226).
-        Known cost: the route point's clearance is a lower bound of what the car can have beside
-        it, so the cap also fires where the route merely passes close (corridor_very_dense: 602
-        steps with it, 310 without); the width of the passage across the route would be the
-        better trigger.
+        The trigger is the passage's width across the route, not the route point's clearance
+        alone: where the route point has less than ``dist_threshold_m`` to spare, the free
+        stretch of the route's normal through it (:func:`passage_width`) decides, so a route
+        that merely passes close to one obstacle with room on its other side is not capped
+        (the point clearance alone capped corridor_very_dense to 602 steps, 310 without).
         """
         cfg = self.cfg.dwa
         assert self.route is not None
@@ -130,6 +131,10 @@ class RouteFollower:
         pts = self.route.points_at(s)
         side = field.lookup(pts) - 0.5 * veh.width_m
         narrow = side < cfg.dist_threshold_m
+        if narrow.any():
+            k = np.flatnonzero(narrow)
+            width = passage_width(self.route, s[k], field, veh.width_m + 2.0 * cfg.dist_threshold_m)
+            narrow[k] = 0.5 * (width - veh.width_m) < cfg.dist_threshold_m
         if not narrow.any():
             return math.inf
         d = s[narrow] - self._s
@@ -143,6 +148,33 @@ class RouteFollower:
             return math.inf
         dg = max(0.0, math.hypot(goal[0] - ego.x, goal[1] - ego.y) - cfg.planner.goal_tolerance_m)
         return math.sqrt(2.0 * cfg.dwa.approach_decel_mps2 * dg) + 1.0
+
+
+def passage_width(route: Route, s: np.ndarray, field: ClearanceField, enough_m: float,
+                  step_m: float = 0.1) -> np.ndarray:
+    """The free width [m] across the route at arc lengths ``s (K,)``: the stretch of the route's
+    normal through each point on which the fine field's cells are free (a car centre there would
+    not be inside an obstacle or off the road), sampled every ``step_m`` and searched up to
+    ``enough_m`` either side (a wider passage reads as ``2 enough_m``); within a sample of the
+    true width."""
+    pts = route.points_at(s)
+    ahead = route.points_at(np.minimum(s + 0.25, route.length_m))
+    behind = route.points_at(np.maximum(s - 0.25, 0.0))
+    t = ahead - behind
+    t /= np.maximum(np.hypot(t[:, 0], t[:, 1]), 1e-9)[:, None]
+    n = np.stack([-t[:, 1], t[:, 0]], axis=1)
+    off = np.arange(step_m, enough_m + 1e-9, step_m)
+    half_diag = 0.5 * math.sqrt(2.0) * field.spec.cell
+    width = np.zeros(len(s))
+    for sign in (1.0, -1.0):
+        q = pts[:, None, :] + sign * off[None, :, None] * n[:, None, :]
+        # the lookup is a lower bound (less the point's distance from its cell centre, up to half a
+        # cell's diagonal): free where the cell itself is free of obstacles
+        free = field.lookup(q.reshape(-1, 2)).reshape(len(s), len(off)) + half_diag > 0.0
+        first_blocked = np.where(free.all(axis=1), len(off), np.argmin(free, axis=1))
+        last_free = np.where(first_blocked > 0, off[np.maximum(first_blocked - 1, 0)] + 0.5 * step_m, 0.0)
+        width += np.where(first_blocked == len(off), enough_m, last_free)
+    return width
 
 
 def _cell(grid: RouteGrid, xy: tuple[float, float]) -> tuple[int, int]:
