@@ -30,13 +30,15 @@ pheromone (a replan can pass it back as ``tau_init`` to start from what this
 colony learnt).
 
 The whole colony is one compiled call (numba, cached on disk): the ants of an
-iteration walk one after another on its fixed pheromone, in passes to a growing
-step cap, which gives the walks of stepping them all together and stopping at
-the straggler limit (an ant that could no longer arrive in time is left where
-it is). The uniforms come from one seed per iteration drawn from the
-``numpy.random.Generator`` passed in: one seed, one route. The trail is kept as
-a scale times an array, so evaporation is one multiplication and eq 1's weights
-change only on the edges a deposit touched.
+iteration walk one after another on its fixed pheromone, each on its own random
+stream (splitmix64, from one seed per iteration drawn from the
+``numpy.random.Generator`` passed in, and the ant's number: one seed, one route),
+each to the straggler stop known so far, which gives the walks of stepping them
+all together and stopping at the straggler limit (an ant that could no longer
+arrive in time is left where it is). An ant's visited cells are one stamp array
+shared by all walks (the walk's number in each cell it visited: nothing to
+clear). The trail is kept as a scale times an array, so evaporation is one
+multiplication and eq 1's weights change only on the edges a deposit touched.
 """
 
 from __future__ import annotations
@@ -207,7 +209,8 @@ def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, a
     K = len(seeds)
     R = len(cand) // K
     depth = np.zeros(n_ants, np.int64)
-    visited = np.zeros((n_ants, (n_cells + 63) // 64), np.uint64)   # one bit per cell and ant
+    pad = nx + 1
+    seen = np.zeros(n_cells + 2 * pad, np.int64)   # the walk that last visited each cell (1, 2, ...)
     last = np.full(n_cells, -1, np.int64)
     walk_cost = np.zeros(n_ants)
     to_goal = _moves_to_goal(legal, offset, g, max_steps + 1)
@@ -217,7 +220,7 @@ def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, a
     best = np.inf
     for it in range(K):
         arrived = _walk_colony(w, eta_b, legal, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
-                               stack, moves, depth, visited)
+                               stack, moves, depth, seen, it * n_ants)
         n_arr = 0
         for a in range(n_ants):
             n_arr += arrived[a]
@@ -309,56 +312,65 @@ def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) 
 @kernel
 def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g: int,
                  n_ants: int, max_steps: int, straggler: float, to_goal: np.ndarray, seed: int,
-                 stack: np.ndarray, moves: np.ndarray, depth: np.ndarray, visited: np.ndarray) -> np.ndarray:
+                 stack: np.ndarray, moves: np.ndarray, depth: np.ndarray, seen: np.ndarray, stamp: int) -> np.ndarray:
     """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
 
-    ``w (N, 8)``: the move weights, ``eta_b (N, 8)``: their heuristic part; ``legal (N,)``:
-    bit k set where move k is allowed; ``offset (8,)``: move k goes from cell i to i + offset[k];
-    ``visited (ants, N / 64)``: one bit per cell and ant (cleared here). The iteration stops when ``straggler`` x the steps
-    (forward or back) of its first arrival have been walked: the walks of stepping
-    all ants together, computed ant by ant (each ant's cells stay in cache) in passes
-    to a growing step cap, starting from the fewest moves to the goal, so that no ant
-    walks past the stop. ``to_goal (N,)``: the fewest moves from each cell to g; an ant
-    that could no longer arrive before the stop (steps so far + its cell's fewest moves)
-    is left where it is: it could not have counted.
+    ``w (N, 8)``: the move weights, 0 where a move is not allowed; ``eta_b (N, 8)``: their
+    heuristic part; ``legal (N,)``: bit k set where move k is allowed; ``offset (8,)``: move k
+    goes from cell i to i + offset[k]. ``seen (N + 2 pad,)``: the stamp of the last walk that
+    visited each cell, read at ``cell + pad`` with ``pad = len(seen) - N >> 1`` (an illegal move
+    off the raster reads the padding); this iteration's ants take the stamps ``stamp + 1 ...
+    stamp + n_ants``, so no clearing between walks.
+
+    The iteration stops when ``straggler`` x the steps (forward or back) of its first
+    arrival have been walked, and later arrivals are dropped: each ant has its own random
+    stream (a splitmix64 sequence from ``seed`` and its number), so its walk does not depend
+    on the others, and the ants walk one after another, each to the stop known so far
+    (``straggler`` x the fewest steps of an arrival before it); an ant that could no longer
+    arrive before that stop (steps so far + its cell's fewest moves to g, ``to_goal (N,)``)
+    is left where it is: it could not have counted. That gives the walks of stepping all ants
+    together and stopping at the straggler limit.
     """
-    np.random.seed(seed)
-    visited[:] = 0
-    one = np.uint64(1)
-    taken = np.zeros(n_ants, np.int64)     # steps walked
-    state = np.zeros(n_ants, np.int64)     # 0 walking, 1 arrived, 2 dead, 3 too far to arrive in time
-    pos = np.full(n_ants, s)
-    for a in range(n_ants):
-        visited[a, s >> 6] |= one << np.uint64(s & 63)
-        stack[a, 0] = s
-        depth[a] = 1
+    n_cells = len(legal)
+    pad = (len(seen) - n_cells) >> 1
+    golden = np.uint64(0x9E3779B97F4A7C15)
+    m1 = np.uint64(0xBF58476D1CE4E5B9)
+    m2 = np.uint64(0x94D049BB133111EB)
+    s30, s27, s31, s11 = np.uint64(30), np.uint64(27), np.uint64(31), np.uint64(11)
+    taken = np.zeros(n_ants, np.int64)     # steps walked (forward or back)
+    state = np.zeros(n_ants, np.int64)     # 1 arrived, 2 dead, 3 too far to arrive in time / out of steps
     first = -1
     bound = max_steps                      # the last step an arrival may take (known once one arrived)
-    cap = max(1, min(to_goal[s], max_steps))
-    wk = np.empty(8)
-    while True:
-        for a in range(n_ants):
-            if state[a] != 0:
-                continue
-            p = pos[a]
-            d = depth[a]
-            t = taken[a]
-            while t < cap:
-                if t + to_goal[p] > bound:    # hopeless: cannot arrive before the stop
-                    state[a] = 3
-                    break
-                t += 1
-                total = 0.0
-                n_ok = 0
+    cum = np.empty(8)
+    for a in range(n_ants):
+        st = np.uint64(seed) ^ (np.uint64(a + 1) * m2)
+        mark = stamp + 1 + a
+        p = s
+        seen[p + pad] = mark
+        stack[a, 0] = s
+        d = 1
+        t = 0
+        state[a] = 3
+        while t < bound:
+            if t + to_goal[p] > bound:    # hopeless: cannot arrive before the stop
+                break
+            t += 1
+            total = 0.0
+            for k in range(8):
+                x = w[p, k]
+                if seen[p + offset[k] + pad] == mark:
+                    x = 0.0
+                total += x
+                cum[k] = total
+            if not (0.0 < total < np.inf):
+                # no move with weight: a dead end, or every trail here at its floor (tau^alpha
+                # underflowed: the heuristic alone), or a trail that overflowed (among those,
+                # uniformly); an allowed move left without weight at all: uniformly
                 m = legal[p]
+                n_ok = 0
                 for k in range(8):
-                    wk[k] = -1.0
-                    if (m >> k) & 1:
-                        j = p + offset[k]
-                        if not (visited[a, j >> 6] >> np.uint64(j & 63)) & one:
-                            wk[k] = w[p, k]
-                            total += wk[k]
-                            n_ok += 1
+                    if (m >> k) & 1 and seen[p + offset[k] + pad] != mark:
+                        n_ok += 1
                 if n_ok == 0:      # dead end: step back; the dead cell stays visited
                     d -= 1
                     if d <= 0:
@@ -366,51 +378,49 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np
                         break
                     p = stack[a, d - 1]
                     continue
-                if not (0.0 < total < np.inf):
-                    # every trail here at its floor (tau^alpha underflowed): the heuristic alone;
-                    # a trail that overflowed: among those, uniformly; nothing left: uniformly
-                    under = total == 0.0
+                under = total == 0.0
+                for rep in range(2):
                     total = 0.0
                     for k in range(8):
-                        if wk[k] >= 0.0:
-                            wk[k] = eta_b[p, k] if under else (1.0 if wk[k] == np.inf else 0.0)
-                            total += wk[k]
-                    if not total > 0.0:
-                        for k in range(8):
-                            if wk[k] >= 0.0:
-                                wk[k] = 1.0
-                                total += 1.0
-                u = np.random.random() * total
-                pick = -1
-                for k in range(8):
-                    if wk[k] > 0.0:
-                        pick = k
-                        u -= wk[k]
-                        if u < 0.0:
-                            break
-                p += offset[pick]
-                visited[a, p >> 6] |= one << np.uint64(p & 63)
-                stack[a, d] = p
-                moves[a, d] = pick
-                d += 1
-                if p == g:
-                    state[a] = 1
-                    if first < 0 or t < first:
-                        first = t
-                        bound = min(max_steps, int(math.ceil(straggler * first)))
-                    break
-            pos[a] = p
-            depth[a] = d
-            taken[a] = t
-        if cap >= max_steps:
-            break
-        if first > 0:     # the stop: step counts below straggler x first
-            stop = min(max_steps, int(math.ceil(straggler * first)))
-            if stop <= cap:
+                        x = 0.0
+                        if (m >> k) & 1 and seen[p + offset[k] + pad] != mark:
+                            if rep == 1:
+                                x = 1.0
+                            elif under:
+                                x = eta_b[p, k]
+                            else:
+                                x = 1.0 if w[p, k] == np.inf else 0.0
+                        total += x
+                        cum[k] = total
+                    if 0.0 < total < np.inf:
+                        break
+            # the ant's next uniform (splitmix64), then the roulette wheel on the cumulative weights
+            st += golden
+            z = st
+            z = (z ^ (z >> s30)) * m1
+            z = (z ^ (z >> s27)) * m2
+            z = z ^ (z >> s31)
+            u = float(z >> s11) * (1.0 / 9007199254740992.0) * total
+            pick = 0
+            for k in range(8):
+                pick += cum[k] <= u
+            if pick == 8:      # u rounded up to the total: the last move with weight
+                pick = 7
+                while pick > 0 and cum[pick] == cum[pick - 1]:
+                    pick -= 1
+            p += offset[pick]
+            seen[p + pad] = mark
+            stack[a, d] = p
+            moves[a, d] = pick
+            d += 1
+            if p == g:
+                state[a] = 1
+                if first < 0 or t < first:
+                    first = t
+                    bound = min(max_steps, int(math.ceil(straggler * first)))
                 break
-            cap = stop
-        else:
-            cap = min(max_steps, cap + max(1, cap // 4))
+        depth[a] = d
+        taken[a] = t
     arrived = np.zeros(n_ants, np.bool_)
     for a in range(n_ants):
         arrived[a] = state[a] == 1 and taken[a] - 1 < straggler * first
@@ -428,11 +438,21 @@ def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc
         if not arrived[a]:
             continue
         total = 0.0
-        for i in range(1, depth[a]):
-            total += mc[stack[a, i - 1], moves[a, i]]
+        if per_edge:         # one pass: the walk's cost and the deposit on its edges
+            for i in range(1, depth[a]):
+                src, k = stack[a, i - 1], moves[a, i]
+                c = mc[src, k]
+                total += c
+                t = tau[src, k] + q / (c * cell_m)
+                tau[src, k] = t
+                w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]
+        else:
+            for i in range(1, depth[a]):
+                total += mc[stack[a, i - 1], moves[a, i]]
+            d = q / (total * cell_m)
+            for i in range(1, depth[a]):
+                src, k = stack[a, i - 1], moves[a, i]
+                t = tau[src, k] + d
+                tau[src, k] = t
+                w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]
         walk_cost[a] = total
-        for i in range(1, depth[a]):
-            src, k = stack[a, i - 1], moves[a, i]
-            tau[src, k] += q / (mc[src, k] * cell_m) if per_edge else q / (total * cell_m)
-            t = tau[src, k]
-            w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]
