@@ -1,8 +1,15 @@
 """Wall time per simulation step: the co-simulation against plain SUMO, in one run (by hand).
 
-Both on the same scenario (default: the shipped corridor_dense): first plain SUMO through
-libsumo with the ego driven by SUMO's own model, then the co-simulation (ACO-DWA) for the
-same number of steps. Each in its own process (libsumo holds one simulation per process).
+Both on the same scenario (default: the shipped corridor_dense): the co-simulation (ACO-DWA),
+then plain SUMO through libsumo for the same number of steps, with the run's SUMO options and
+seed and the ego driven by SUMO's own model. Each in its own process (libsumo holds one
+simulation per process). Plain SUMO's figure is one ``simulationStep`` timed alone, over all
+steps and over the steps with the ego still in the network (under SUMO's model it reaches the
+end of its route after about half the steps); the co-simulation's SUMO step is timed the same
+way inside the run (``backend.step`` wrapped), beside the agent's own step (TraCI reads, the
+scene, the controller, the commands; the first step's route included). On corridor_dense (15
+vehicles, 14 of them parked or stopped) a SUMO step is a few tens of microseconds: the figure
+is small because the simulation is, not because nothing is timed.
 
 With ``--baseline`` (a checkout of the code before a change, e.g. ``git worktree add /tmp/base
 ffd62c1``) the co-simulation also runs with the baseline's code, one after the other in this
@@ -29,27 +36,44 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
+# plain SUMO: the same scenario with the co-simulation's SUMO options and seed, the ego driven by
+# SUMO's own model; each simulationStep timed alone, and whether the ego was in the simulation
+# (it leaves the network at the end of its route, after which SUMO steps only the other vehicles)
 PLAIN = r"""
 import json, sys, time, libsumo
-cfg, n = sys.argv[1], int(sys.argv[2])
-libsumo.start(["sumo", "-c", cfg, "--no-step-log", "true", "--seed", "42"])
-t0 = time.perf_counter()
+from sumo_acodwa.sim.backend import SUMO_DEFAULTS
+cfg, n, seed = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+libsumo.start(["sumo", "-c", cfg, *SUMO_DEFAULTS, "--seed", seed])
+step_s, ego = [], []
 for _ in range(n):
+    t0 = time.perf_counter()
     libsumo.simulationStep()
-    libsumo.vehicle.getPosition("ego") if "ego" in libsumo.vehicle.getIDList() else None
-dt = time.perf_counter() - t0
+    step_s.append(time.perf_counter() - t0)
+    ego.append("ego" in libsumo.vehicle.getIDList())
 libsumo.close()
-print(json.dumps({"steps": n, "seconds": dt}))
+print(json.dumps({"steps": n, "step_s": step_s, "ego": ego}))
 """
 
 # the CLI in this process, then its peak resident memory (libsumo runs in-process, so SUMO's counts)
+# and the time of SUMO's own simulation steps inside the run (backend.step wrapped)
 RUN = r"""
-import resource, sys
+import resource, sys, time
+from sumo_acodwa.sim import backend
 from sumo_acodwa.cli import main
+_step, _spent = backend.step, [0.0, 0]
+def _timed_step(b):
+    t0 = time.perf_counter()
+    try:
+        _step(b)
+    finally:
+        _spent[0] += time.perf_counter() - t0
+        _spent[1] += 1
+backend.step = _timed_step
 try:
     rc = main(sys.argv[1:])
 finally:
     print("PEAK_RSS_KB", resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)
+    print("SUMO_STEPS", _spent[1], _spent[0], file=sys.stderr)
 sys.exit(rc)
 """
 
@@ -68,17 +92,19 @@ def cosim(code: Path, scenario: str, planner: str, plot: bool) -> dict:
         rows = list(csv.DictReader(open(out / "steps.csv")))
         summary = next(csv.DictReader(open(out / "summary.csv")))
     peak = [int(line.split()[1]) for line in r.stderr.splitlines() if line.startswith("PEAK_RSS_KB")]
+    sumo = [line.split()[1:] for line in r.stderr.splitlines() if line.startswith("SUMO_STEPS")]
+    sumo_ms = 1e3 * float(sumo[0][1]) / max(int(sumo[0][0]), 1) if sumo else float("nan")
     ms = sorted(float(x["compute_ms"]) for x in rows[1:])     # the first step plans the route
     return {"steps": len(rows), "ctrl_ms": statistics.fmean(ms), "p95_ms": ms[int(0.95 * (len(ms) - 1))],
             "first_ms": float(rows[0]["compute_ms"]), "loop_s": float(summary["wall_time_s"]), "process_s": total,
-            "rss_mb": peak[0] / 1024 if peak else float("nan"), "reached": summary["reached_goal"],
+            "rss_mb": peak[0] / 1024 if peak else float("nan"), "reached": summary["reached_goal"], "sumo_ms": sumo_ms,
             "min_clear": float(summary["min_clearance_m"])}
 
 
 def best(runs: list[dict]) -> dict:
     """Each figure's best over the rounds (the least disturbed by the other work on the machine)."""
     out = dict(runs[0])
-    for k in ("ctrl_ms", "p95_ms", "first_ms", "loop_s", "process_s", "rss_mb"):
+    for k in ("ctrl_ms", "p95_ms", "first_ms", "loop_s", "process_s", "rss_mb", "sumo_ms"):
         out[k] = min(r[k] for r in runs)
     return out
 
@@ -100,17 +126,27 @@ def main() -> None:
     new = best(new_runs)
     base = best(base_runs) if base_runs else None
     n = new["steps"]
-    plain = json.loads(subprocess.run([sys.executable, "-c", PLAIN, scenario, str(n)], capture_output=True,
-                                      text=True, check=True).stdout)
-    plain_ms = 1e3 * plain["seconds"] / n
+    plain = json.loads(subprocess.run([sys.executable, "-c", PLAIN, scenario, str(n), "42"], capture_output=True,
+                                      text=True, check=True, env=dict(os.environ, PYTHONPATH=str(ROOT))).stdout)
+    step_ms = [1e3 * x for x in plain["step_s"]]
+    with_ego = [x for x, e in zip(step_ms, plain["ego"]) if e]
+    plain_ms = statistics.fmean(step_ms)
+    plain_ego_ms = statistics.fmean(with_ego) if with_ego else float("nan")
+    agent_ms = 1e3 * new["loop_s"] / n        # the agent's step: observe (TraCI, scene), controller, act
+    cosim_ms = agent_ms + new["sumo_ms"]      # and SUMO's step
     print(f"scenario {Path(a.scenario).name}, {n} steps of 0.1 s, global planner {a.global_planner}"
           + (f", best of {a.rounds} rounds" if a.rounds > 1 else ""))
-    print(f"  plain SUMO (libsumo, SUMO drives the ego):   {plain_ms:8.3f} ms/step")
+    print(f"  plain SUMO (libsumo, the run's options and seed, SUMO drives the ego), one simulationStep:")
+    print(f"    mean over the {n} steps:                 {plain_ms:8.3f} ms/step (median {statistics.median(step_ms):.3f})")
+    print(f"    mean over the {len(with_ego)} steps with the ego in:     {plain_ego_ms:8.3f} ms/step "
+          f"(the ego leaves the network at the end of its route; the rest step only parked/stopped cars)")
+    print(f"  co-simulation, SUMO's simulationStep:        {new['sumo_ms']:8.3f} ms/step (the ego placed by moveToXY)")
     print(f"  co-simulation, controller only:              {new['ctrl_ms']:8.3f} ms/step")
-    print(f"  co-simulation, whole run incl. start-up:     {1e3 * new['loop_s'] / n:8.3f} ms/step "
+    print(f"  co-simulation, agent step (TraCI reads, scene, controller, commands): {agent_ms:8.3f} ms/step "
           f"({new['loop_s']:.1f} s; process wall time {new['process_s']:.1f} s)")
-    print(f"  ratio co-simulation / plain SUMO: {1e3 * new['loop_s'] / n / plain_ms:.1f}x whole run, "
-          f"{(new['ctrl_ms'] + plain_ms) / plain_ms:.1f}x per step without start-up (target <= 5x)")
+    print(f"  co-simulation per step (agent + SUMO step):  {cosim_ms:8.3f} ms/step")
+    print(f"  ratio co-simulation / plain SUMO (with the ego in): {cosim_ms / plain_ego_ms:.0f}x per step "
+          f"(SUMO's step on this 15-vehicle scenario is tens of microseconds; the controller dominates)")
     if base is None:
         return
     print(f"  issue 14 targets, this code ({ROOT}) beside the baseline ({a.baseline}):")
@@ -122,6 +158,7 @@ def main() -> None:
     row("item 3: controller step, mean [ms] (first step left out)", "ctrl_ms", ".2f", "<= 3 ms")
     row("item 3: controller step, p95 [ms]", "p95_ms", ".2f", "")
     row("first step (map, route) [ms]", "first_ms", ".0f", "")
+    row("SUMO's simulationStep inside the run [ms]", "sumo_ms", ".3f", "")
     row("item 4: whole run, the control loop's wall time [s]", "loop_s", ".2f", "")
     row("item 4: whole run, process wall time [s]", "process_s", ".2f", "<= 4 s")
     row("peak resident memory of the run [MB]", "rss_mb", ".0f", "<= 1.2x base")

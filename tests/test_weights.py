@@ -65,6 +65,45 @@ def test_first_crossing():
     assert gap.tolist() == [1, -1] and at.tolist() == [0, -1]
 
 
+def _crossings_numpy(path, segs):
+    """The segment-segment crossing test, vectorised over every polyline segment and gap
+    (the reference the compiled scan in weights.py replaced)."""
+    p = path[:, :-1, None, :]
+    r = (path[:, 1:] - path[:, :-1])[:, :, None]
+    q = segs[None, None, :, 0]
+    s = (segs[:, 1] - segs[:, 0])[None, None]
+    rxs = r[..., 0] * s[..., 1] - r[..., 1] * s[..., 0]
+    qp = q - p
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tt = (qp[..., 0] * s[..., 1] - qp[..., 1] * s[..., 0]) / rxs
+        uu = (qp[..., 0] * r[..., 1] - qp[..., 1] * r[..., 0]) / rxs
+    hit = (np.abs(rxs) > 1e-12) & (tt >= 0) & (tt <= 1) & (uu >= 0) & (uu <= 1)
+    key = np.where(hit, np.arange(path.shape[1] - 1)[None, :, None] + tt, np.inf).reshape(len(path), -1)
+    best = key.argmin(axis=1)
+    found = np.isfinite(key[np.arange(len(path)), best])
+    return np.where(found, best % len(segs), -1), np.where(found, best // len(segs), -1), hit.any(axis=(0, 1))
+
+
+def test_first_crossing_matches_the_vectorised_test():
+    """The compiled pairwise scan against the vectorised formula on random polylines and gaps,
+    with collinear and shared-endpoint cases (grid coordinates) among them."""
+    from sumo_acodwa.planning.weights import _segments_cross
+    rng = np.random.default_rng(3)
+    n_found = 0
+    for trial in range(200):
+        A, S, P = rng.integers(1, 6), rng.integers(2, 9), rng.integers(1, 30)
+        if trial % 2:
+            lines, segs = rng.integers(0, 6, (A, S, 2)).astype(float), rng.integers(0, 6, (P, 2, 2)).astype(float)
+        else:
+            lines, segs = rng.uniform(0, 10, (A, S, 2)), rng.uniform(0, 10, (P, 2, 2))
+        gap, at, crossed = _crossings_numpy(lines, segs)
+        g2, a2 = first_crossing(lines, segs)
+        assert g2.tolist() == gap.tolist() and a2.tolist() == at.tolist()
+        assert _segments_cross(lines[0], segs).tolist() == _crossings_numpy(lines[:1], segs)[2].tolist()
+        n_found += int((gap >= 0).sum())
+    assert n_found > 100
+
+
 def _dense_eval():
     area = DrivableArea.box(0, -8, 60, 8)
     static = ShapeSet.from_shapes([Rect(14, 3.2, 0, 4.5, 1.8), Rect(14, -3.2, 0, 4.5, 1.8), Disc(16, 7, 0.3),

@@ -56,6 +56,7 @@ import numpy as np
 
 from sumo_acodwa.config import AdaptConfig, VehicleConfig
 from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.planning.jit import kernel
 from sumo_acodwa.planning.dwa import Evaluation, wrap_angle
 
 
@@ -135,20 +136,37 @@ def deposit(dij: np.ndarray, d_min: float, d_max: float, cfg: AdaptConfig) -> np
     return np.clip(val, 0.0, cfg.reward_max)
 
 
-def _crossings(path: np.ndarray, segs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Where polylines ``(A, S, 2)`` cross gap segments ``(P, 2, 2)``: ``hit (A, S-1, P)`` and the
-    parameter along each polyline segment."""
-    p = path[:, :-1, None, :]                     # (A, S-1, 1, 2)
-    r = (path[:, 1:] - path[:, :-1])[:, :, None]  # (A, S-1, 1, 2)
-    q = segs[None, None, :, 0]                    # (1, 1, P, 2)
-    s = (segs[:, 1] - segs[:, 0])[None, None]
-    rxs = r[..., 0] * s[..., 1] - r[..., 1] * s[..., 0]
-    qp = q - p
-    with np.errstate(divide="ignore", invalid="ignore"):
-        tt = (qp[..., 0] * s[..., 1] - qp[..., 1] * s[..., 0]) / rxs
-        uu = (qp[..., 0] * r[..., 1] - qp[..., 1] * r[..., 0]) / rxs
-    hit = (np.abs(rxs) > 1e-12) & (tt >= 0) & (tt <= 1) & (uu >= 0) & (uu <= 1)
-    return hit, np.nan_to_num(tt, nan=0.0)
+@kernel
+def _crossing_scan(path: np.ndarray, segs: np.ndarray, first: np.ndarray, at: np.ndarray,
+                   crossed: np.ndarray) -> None:
+    """Segment against segment, pair by pair: for each polyline ``a`` of ``path (A, S, 2)`` the
+    first gap segment of ``segs (P, 2, 2)`` it crosses (smallest ``segment index + t``, the first
+    on a tie) into ``first[a]`` and its polyline segment into ``at[a]`` (-1 where none), and
+    ``crossed[j]`` set for every gap any polyline crosses."""
+    A, S, P = path.shape[0], path.shape[1], segs.shape[0]
+    for a in range(A):
+        best = np.inf
+        bi = -1
+        bj = -1
+        for i in range(S - 1):
+            px, py = path[a, i, 0], path[a, i, 1]
+            rx, ry = path[a, i + 1, 0] - px, path[a, i + 1, 1] - py
+            for j in range(P):
+                qx, qy = segs[j, 0, 0], segs[j, 0, 1]
+                sx, sy = segs[j, 1, 0] - qx, segs[j, 1, 1] - qy
+                rxs = rx * sy - ry * sx
+                if not abs(rxs) > 1e-12:
+                    continue
+                qpx, qpy = qx - px, qy - py
+                tt = (qpx * sy - qpy * sx) / rxs
+                uu = (qpx * ry - qpy * rx) / rxs
+                if tt >= 0 and tt <= 1 and uu >= 0 and uu <= 1:
+                    crossed[j] = True
+                    key = i + tt
+                    if key < best:
+                        best, bi, bj = key, i, j
+        first[a] = bj
+        at[a] = bi
 
 
 def first_crossing(path: np.ndarray, segs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -157,20 +175,70 @@ def first_crossing(path: np.ndarray, segs: np.ndarray) -> tuple[np.ndarray, np.n
     A, S = path.shape[:2]
     if len(segs) == 0 or S < 2:
         return np.full(A, -1), np.full(A, -1)
-    hit, tt = _crossings(path, segs)
-    # first along the path; among gaps crossed on the same segment, the nearest crossing
-    key = np.where(hit, np.arange(S - 1)[None, :, None] + tt, np.inf)
-    flat = key.reshape(A, -1)
-    best = flat.argmin(axis=1)
-    found = np.isfinite(flat[np.arange(A), best])
-    return np.where(found, best % len(segs), -1), np.where(found, best // len(segs), -1)
+    gap, at = np.empty(A, np.int64), np.empty(A, np.int64)
+    _crossing_scan(np.ascontiguousarray(path, float), np.ascontiguousarray(segs, float), gap, at,
+                   np.zeros(len(segs), np.bool_))
+    return gap, at
 
 
 def _segments_cross(poly: np.ndarray, segs: np.ndarray) -> np.ndarray:
     """(P,) bool: the gap segments that the polyline ``(R, 2)`` crosses."""
     if len(segs) == 0 or len(poly) < 2:
         return np.zeros(len(segs), bool)
-    return _crossings(poly[None], segs)[0][0].any(axis=0)
+    crossed = np.zeros(len(segs), np.bool_)
+    _crossing_scan(np.ascontiguousarray(poly, float)[None], np.ascontiguousarray(segs, float), np.empty(1, np.int64),
+                   np.empty(1, np.int64), crossed)
+    return crossed
+
+
+@kernel
+def _reward_and_deposit(tau: np.ndarray, pick: np.ndarray, chosen: np.ndarray, lines: np.ndarray, segs: np.ndarray,
+                        t_line: np.ndarray, t_free: np.ndarray, heading: np.ndarray, reward_gap: np.ndarray,
+                        heading_needed: float, free_needed: float, keep: float, tau_min: float,
+                        tau_max: float) -> tuple[int, float, int]:
+    """One iteration of the weight colony after its draws: each ant's reward (eq 12's deposit of
+    the first gap its chosen trajectory ``chosen[a]`` crosses, if the trajectory keeps the distance
+    threshold, ``t_free``, until it is through and keeps up with the fixed weights' choice: raw
+    heading term at least ``heading_needed``, free time at least ``free_needed``), then the
+    pheromone ``tau (3, L)``: evaporation (x ``keep``), every ant's reward on its levels
+    ``pick (A, 3)`` in ant order, the clip to ``[tau_min, tau_max]``. Returns the first ant with
+    the largest reward, that reward and its gap (-1: none)."""
+    A = len(chosen)
+    n_t = len(t_line)
+    gap = np.empty(1, np.int64)
+    at = np.empty(1, np.int64)
+    crossed = np.zeros(len(segs), np.bool_)
+    r = np.zeros(A)
+    gaps_a = np.full(A, -1, np.int64)
+    for a in range(A):
+        c = chosen[a]
+        if len(segs) > 0 and lines.shape[1] >= 2:
+            _crossing_scan(lines[c:c + 1], segs, gap, at, crossed)
+        else:
+            gap[0] = -1
+            at[0] = -1
+        gaps_a[a] = gap[0]
+        x = reward_gap[gap[0]] if gap[0] >= 0 else 0.0
+        through = t_line[min(at[0] + 1, n_t - 1)]
+        if not t_free[c] >= through:
+            x = 0.0
+        if not (heading[c] >= heading_needed and t_free[c] >= free_needed):
+            x = 0.0
+        r[a] = x
+    for k in range(3):
+        for j in range(tau.shape[1]):
+            tau[k, j] *= keep
+    for a in range(A):
+        for k in range(3):
+            tau[k, pick[a, k]] += r[a]
+    for k in range(3):
+        for j in range(tau.shape[1]):
+            tau[k, j] = min(max(tau[k, j], tau_min), tau_max)
+    best = 0
+    for a in range(A):
+        if r[a] > r[best]:
+            best = a
+    return best, r[best], gaps_a[best]
 
 
 @dataclass(frozen=True)
@@ -259,30 +327,24 @@ class WeightAdapter:
         t_line = np.concatenate([[0.0], ev.t])   # time at each polyline vertex
         best_r, best_w, best_gap = -1.0, self.fixed, -1
         L = len(self.levels)
-        for _ in range(cfg.iterations):
+        lines = np.ascontiguousarray(lines, float)
+        segs = np.ascontiguousarray(segs, float)
+        t_free = np.ascontiguousarray(ev.t_free, float)
+        heading = np.ascontiguousarray(ev.raw[:, 0], float)
+        free_needed = min(ev.t_free[k_fixed], float(ev.t[-1])) if cfg.gate and cfg.gate_free else -np.inf
+        heading_needed = ev.raw[k_fixed, 0] - cfg.gate_heading_rad if cfg.gate else -np.inf
+        noise = rng.gumbel(size=(cfg.iterations, cfg.ants, 3, L))   # the same draws as one per iteration
+        for it in range(cfg.iterations):
             logits = cfg.alpha * np.log(self.tau)                                   # eq 1 over levels
-            pick = np.argmax(logits[None] + rng.gumbel(size=(cfg.ants, 3, L)), axis=2)  # (A, 3)
+            pick = np.argmax(logits[None] + noise[it], axis=2)                      # (A, 3)
             w = self.levels[pick]
             w = w / w.sum(axis=1, keepdims=True)                                    # step 6
-            g = ev.scores(w)                                                        # (C, A)
-            chosen = np.argmax(g, axis=0)
-            uniq, inv = np.unique(chosen, return_inverse=True)
-            gap_u, at_u = first_crossing(lines[uniq], segs)
-            r_u = np.where(gap_u >= 0, reward_gap[np.maximum(gap_u, 0)], 0.0)
-            # the trajectory must keep the distance threshold until it is through the gap
-            through = t_line[np.minimum(at_u + 1, len(t_line) - 1)]
-            r_u = np.where(ev.t_free[uniq] >= through, r_u, 0.0)
-            if cfg.gate:
-                r_u = np.where(self._keeps_up(ev, uniq, k_fixed), r_u, 0.0)
-            r = r_u[inv]
-            gap = gap_u[inv]
-            self.tau *= 1.0 - cfg.rho
-            for k in range(3):
-                np.add.at(self.tau[k], pick[:, k], r)
-            np.clip(self.tau, cfg.tau_min, cfg.tau_max, out=self.tau)
-            a = int(np.argmax(r))
-            if r[a] > best_r:
-                best_r, best_w, best_gap = float(r[a]), w[a], int(gap[a])
+            chosen = np.argmax(ev.scores(w), axis=0)                                # (A,)
+            a, r_a, gap_a = _reward_and_deposit(self.tau, pick, chosen, lines, segs, t_line, t_free, heading,
+                                                reward_gap, heading_needed, free_needed, 1.0 - cfg.rho,
+                                                cfg.tau_min, cfg.tau_max)
+            if r_a > best_r:
+                best_r, best_w, best_gap = r_a, w[a], gap_a
         return best_r, best_w, best_gap
 
     def expected_weights(self) -> np.ndarray:
