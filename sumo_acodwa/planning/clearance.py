@@ -222,23 +222,27 @@ def _boundary_bound(flat, grid, x, y, c, s, fp, q, floor) -> float:
 
 
 @kernel
-def _exact(x, y, c, s, floor, R, flat, edge, grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq,
-           verts, edge_ok, part_c, part_r, disc_c, disc_r) -> float:
+def _exact(x, y, c, s, floor, R, parts, n_parts, discs, n_discs, flat, edge, grid, cap, cell_loss, offs, outer, inner,
+           half, fp, q, ffp, fsp, fq, verts, edge_ok, part_c, part_r, disc_c, disc_r) -> float:
     """``max(floor, exact clearance)`` of the rectangle at ``(x, y)`` (cos ``c``, sin ``s`` of its yaw):
     the smallest of the cap, the exact distances to the parts and discs, and the road edge's fine
-    boundary bound; ``R (4, 2)`` scratch for the corners. Parts farther than the smallest distance
-    so far (by their bounding circles) are skipped, and it stops once that cannot exceed ``floor``."""
+    boundary bound; ``R (4, 2)`` scratch for the corners. Only the first ``n_parts`` parts listed in
+    ``parts`` and ``n_discs`` discs in ``discs`` are read (the caller leaves out ones beyond the cap
+    for every pose it asks about); parts farther than the smallest distance so far (by their
+    bounding circles) are skipped, and it stops once that cannot exceed ``floor``."""
     hl, hw, hd = half
     a = cap
-    if verts.shape[0]:
+    if n_parts:
         rect_corners_into(x, y, c, s, hl, hw, R)
-        for p in range(verts.shape[0]):
+        for i in range(n_parts):
+            p = parts[i]
             if math.hypot(part_c[p, 0] - x, part_c[p, 1] - y) - part_r[p] - hd > a + 1e-9:
                 continue
             a = min(a, rect_part_distance(R, c, s, verts[p], edge_ok[p], 0.0, 0.0, True))
             if a <= floor:
                 return floor
-    for j in range(disc_c.shape[0]):
+    for i in range(n_discs):
+        j = discs[i]
         if math.hypot(disc_c[j, 0] - x, disc_c[j, 1] - y) - disc_r[j] - hd > a + 1e-9:
             continue
         a = min(a, max(rect_disc_signed(x, y, c, s, hl, hw, disc_c[j, 0], disc_c[j, 1], disc_r[j]), 0.0))
@@ -256,9 +260,11 @@ def _exact(x, y, c, s, floor, R, flat, edge, grid, cap, cell_loss, offs, outer, 
 def _exact_many(poses, cs, sn, out, flat, edge, grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq,
                 verts, edge_ok, part_c, part_r, disc_c, disc_r):
     R = np.empty((4, 2))
+    parts, discs = np.arange(verts.shape[0]), np.arange(disc_c.shape[0])
     for k in range(poses.shape[0]):
-        out[k] = _exact(poses[k, 0], poses[k, 1], cs[k], sn[k], -np.inf, R, flat, edge, grid, cap, cell_loss, offs,
-                        outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok, part_c, part_r, disc_c, disc_r)
+        out[k] = _exact(poses[k, 0], poses[k, 1], cs[k], sn[k], -np.inf, R, parts, len(parts), discs, len(discs), flat,
+                        edge, grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok,
+                        part_c, part_r, disc_c, disc_r)
 
 
 @kernel
@@ -272,6 +278,9 @@ def _static_rows(poses, cs, sn, thr, exact_below, relevant, mode, out, flat, edg
     R = np.empty((4, 2))
     loss0 = 0.25 + cell_loss            # what the bound in force may lose: half its point spacing + a lookup's
     loss1 = 0.5 * fsp + cell_loss       # ... after the finer bound
+    hd = half[2]
+    parts = np.empty(verts.shape[0], np.int64)   # the obstacles one candidate's exact samples can reach
+    discs = np.empty(disc_c.shape[0], np.int64)
     for ci in range(C):
         row = out[ci]
         ub_min = np.inf
@@ -306,8 +315,31 @@ def _static_rows(poses, cs, sn, thr, exact_below, relevant, mode, out, flat, edg
             if row[si] < t - loss[si]:
                 first = si
                 break
+        # the parts and discs within the cap of the box round those samples (_exact skips the others
+        # anyway, by their bounding circles: the same values)
+        x_lo, x_hi, y_lo, y_hi = np.inf, -np.inf, np.inf, -np.inf
         for si in range(first):
             if row[si] < t and relevant[ci, si]:
-                row[si] = _exact(px[ci, si], py[ci, si], cs[ci, si], sn[ci, si], row[si], R, flat, edge, grid, cap,
-                                 cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok, part_c,
-                                 part_r, disc_c, disc_r)
+                x_lo, x_hi = min(x_lo, px[ci, si]), max(x_hi, px[ci, si])
+                y_lo, y_hi = min(y_lo, py[ci, si]), max(y_hi, py[ci, si])
+        if x_lo > x_hi:
+            continue
+        n_parts = 0
+        for p in range(verts.shape[0]):
+            dx = max(x_lo - part_c[p, 0], 0.0, part_c[p, 0] - x_hi)
+            dy = max(y_lo - part_c[p, 1], 0.0, part_c[p, 1] - y_hi)
+            if math.hypot(dx, dy) - part_r[p] - hd <= cap + 1e-6:
+                parts[n_parts] = p
+                n_parts += 1
+        n_discs = 0
+        for j in range(disc_c.shape[0]):
+            dx = max(x_lo - disc_c[j, 0], 0.0, disc_c[j, 0] - x_hi)
+            dy = max(y_lo - disc_c[j, 1], 0.0, disc_c[j, 1] - y_hi)
+            if math.hypot(dx, dy) - disc_r[j] - hd <= cap + 1e-6:
+                discs[n_discs] = j
+                n_discs += 1
+        for si in range(first):
+            if row[si] < t and relevant[ci, si]:
+                row[si] = _exact(px[ci, si], py[ci, si], cs[ci, si], sn[ci, si], row[si], R, parts, n_parts, discs,
+                                 n_discs, flat, edge, grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp,
+                                 fq, verts, edge_ok, part_c, part_r, disc_c, disc_r)
