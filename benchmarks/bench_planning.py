@@ -118,23 +118,30 @@ def python_loop_step(ev: dwa.Evaluation, snap: Snapshot, obstacles: np.ndarray, 
 def controller_worker(repeat: int) -> dict:
     """Controller.step with the code on sys.path, at 10, 100 and 1000 obstacles: the median wall and
     process CPU time of ``repeat`` steps on a prepared map (the machine is shared: CPU time is the
-    steadier figure), with the window's size."""
+    steadier figure), with the window's size. The three maps are stepped in turn (one step each,
+    ``repeat`` times), so that the load of the other work on the machine falls on all three alike
+    and their ratio (the growth target) holds still."""
     cfg = Config().with_overrides({"planner.global_planner": "astar"})
-    out = {}
+    ctrls = {}
     for n in (10, 100, 1000):
         area, static = field(n)
         snap = snapshot(area, static)
         ctrl = Controller(cfg, np.random.default_rng(0))
         ctrl.prepare(snap)
         ctrl.step(snap)
-        wall, cpu = [], []
-        for _ in range(repeat):
+        ctrls[n] = (ctrl, snap)
+    wall: dict = {n: [] for n in ctrls}
+    cpu: dict = {n: [] for n in ctrls}
+    for _ in range(repeat):
+        for n, (ctrl, snap) in ctrls.items():
             t0, c0 = time.perf_counter(), time.process_time()
             ctrl.step(snap)
-            wall.append(time.perf_counter() - t0)
-            cpu.append(time.process_time() - c0)
+            wall[n].append(time.perf_counter() - t0)
+            cpu[n].append(time.process_time() - c0)
+    out = {}
+    for n, (ctrl, _) in ctrls.items():
         ev = ctrl.last_evaluation[0]
-        out[str(n)] = {"wall_ms": statistics.median(wall) * 1e3, "cpu_ms": statistics.median(cpu) * 1e3,
+        out[str(n)] = {"wall_ms": statistics.median(wall[n]) * 1e3, "cpu_ms": statistics.median(cpu[n]) * 1e3,
                        "candidates": len(ev.v), "samples": len(ev.t)}
     return out
 
