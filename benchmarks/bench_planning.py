@@ -348,17 +348,36 @@ def _med(xs):
     return statistics.median(xs)
 
 
-def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | None, baseline_json: Path | None) -> None:
+def _fastest(runs: list[dict]) -> dict:
+    """Route workers' results combined: each colony's and A*'s times the least of the runs (the
+    least disturbed by the other work on the machine; lengths and iterations are the same in each)."""
+    out = json.loads(json.dumps(runs[0]))
+    for r in runs[1:]:
+        for g, h in zip(out["grids"] + [out["corridor"]], r["grids"] + [r["corridor"]]):
+            for k in ("astar_s", "astar_cpu_s"):
+                g[k] = min(g[k], h[k])
+            g["aco"] = [[min(a[0], b[0]), a[1], a[2], min(a[3], b[3])] for a, b in zip(g["aco"], h["aco"])]
+    return out
+
+
+def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | None, baseline_json: Path | None,
+                 rounds: int = 1) -> None:
     print("2. ACO (Table 2: K=100, M=80, alpha=2, beta=7, rho=0.2, Q=100) against A* on the same grids")
-    print(f"   ({seeds} colony seeds on corridor_dense, {grid_seeds} on each of eight 60x60 grids; medians)")
+    print(f"   ({seeds} colony seeds on corridor_dense, {grid_seeds} on each of eight 60x60 grids; medians; each colony's "
+          f"least time of {rounds} alternating rounds)")
     here = Path(__file__).resolve().parent.parent
     corridor_snapshot(snapshot)   # SUMO once, before any timing
-    new = run_worker(here, seeds, grid_seeds, snapshot)
     base = None
     if baseline_json is not None and baseline_json.exists():
         base = json.loads(baseline_json.read_text())
-    elif baseline is not None:
-        base = run_worker(baseline, seeds, grid_seeds, snapshot)
+    new_runs, base_runs = [], []
+    for _ in range(rounds):     # alternating with the baseline, each colony's least time counts
+        new_runs.append(run_worker(here, seeds, grid_seeds, snapshot))
+        if base is None and baseline is not None:
+            base_runs.append(run_worker(baseline, seeds, grid_seeds, snapshot))
+    new = _fastest(new_runs)
+    if base_runs:
+        base = _fastest(base_runs)
         if baseline_json is not None:
             baseline_json.write_text(json.dumps(base))
     cold, warm = compile_times(snapshot)
@@ -575,7 +594,7 @@ def main() -> None:
     ap.add_argument("--baseline", type=Path, help="a checkout of the baseline (git worktree add /tmp/base cbf619d)")
     ap.add_argument("--baseline-json", type=Path, help="the baseline's measurements: read if present, else written")
     ap.add_argument("--only", choices=("controller", "routes", "costmap", "replan"))
-    ap.add_argument("--rounds", type=int, default=2, help="controller step: runs of each code, alternating")
+    ap.add_argument("--rounds", type=int, default=2, help="controller step and routes: runs of each code, alternating")
     ap.add_argument("--no-loop", action="store_true", help="controller step: leave out the Python-loop reference")
     ap.add_argument("--paced", action="store_true", help="4.: run the closed loop in real time (0.1 s per step)")
     ap.add_argument("--worker", type=Path, help=argparse.SUPPRESS)
@@ -595,7 +614,7 @@ def main() -> None:
         bench_controller(a.repeat, a.baseline, a.rounds, not a.no_loop)
         print()
     if a.only in (None, "routes"):
-        bench_routes(a.seeds, a.grid_seeds, a.snapshot, a.baseline, a.baseline_json)
+        bench_routes(a.seeds, a.grid_seeds, a.snapshot, a.baseline, a.baseline_json, a.rounds)
         print()
     if a.only in (None, "costmap"):
         bench_costmap_and_replan(a.snapshot)
