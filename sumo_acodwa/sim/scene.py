@@ -39,6 +39,7 @@ from shapely.geometry.base import BaseGeometry
 from sumo_acodwa.drivable import DEFAULT_CLOSING_M, lane_polygon
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
 from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+from sumo_acodwa.planning.episode import exact_clearance  # noqa: F401 - its home was here (tests, callers)
 from sumo_acodwa.planning.grid import GridSpec
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
@@ -177,9 +178,9 @@ def drivable_area(net_path: str | Path, net=None, route_edges=None, margin_m: fl
     else:
         route = _route_edge_objects(net, net_path, route_edges)
         hubs = {n.getID(): n for e in route for n in (e.getFromNode(), e.getToNode())}
-        edges = {e.getID(): e for n in hubs.values() for e in (*n.getIncoming(), *n.getOutgoing())}
-        edges.update((e.getID(), e) for e in route)
-        edges = [e for e in edges.values() if e.getFunction() == "" and _passenger_lanes([e])]
+        by_id = {e.getID(): e for n in hubs.values() for e in (*n.getIncoming(), *n.getOutgoing())}
+        by_id.update((e.getID(), e) for e in route)
+        edges = [e for e in by_id.values() if e.getFunction() == "" and _passenger_lanes([e])]
         corridor = route_corridor(net, route, margin_m)
     nodes = {n.getID(): n for e in edges for n in (e.getFromNode(), e.getToNode())}
     pieces = _network_pieces(net, edges, nodes.values())
@@ -346,7 +347,7 @@ class Scene:
         try:
             fx, fy = self.c.vehicle.getPosition(self.ego_id)
             ang = self.c.vehicle.getAngle(self.ego_id)
-        except self.b.error:  # type: ignore[misc]
+        except self.b.error:
             raise EgoNotFoundError(f"the ego {self.ego_id!r} is no longer in the simulation") from None
         if fx < -1e9:  # SUMO's INVALID_DOUBLE: the ego dropped out of the network
             raise EgoNotFoundError(f"the ego {self.ego_id!r} dropped out of the network")
@@ -378,11 +379,11 @@ class Scene:
         step on a subscription of a vehicle it no longer knows)."""
         try:
             self.c.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE, self.context_radius_m)
-        except self.b.error:  # type: ignore[misc]
+        except self.b.error:
             pass
         try:
             self.c.vehicle.remove(self.ego_id)
-        except self.b.error:  # type: ignore[misc]
+        except self.b.error:
             pass
 
     def sumo_collisions(self) -> list[str]:
@@ -392,22 +393,3 @@ class Scene:
             if self.ego_id in (col.collider, col.victim):
                 out.append(col.victim if col.collider == self.ego_id else col.collider)
         return out
-
-
-def exact_clearance(static: ShapeSet, moving: ShapeSet, pose: tuple[float, float, float], length: float,
-                    width: float) -> tuple[float, list[str]]:
-    """Exact clearance [m] of the ego rectangle to every obstacle, and the ids it overlaps."""
-    p = np.array([pose])
-    d_min, hits = math.inf, []
-    for s in (static, moving):
-        if s.n == 0:
-            continue
-        near = s.near(pose[:2], 50.0)
-        if not near.any():
-            continue
-        sub = s.subset(near)
-        d = sub.rect_distance(p, length, width)[0]
-        ov = sub.rect_overlaps(p, length, width)[0]
-        d_min = min(d_min, float(d.min()))
-        hits.extend(sub.ids[i] for i in np.flatnonzero(ov))
-    return d_min, hits
