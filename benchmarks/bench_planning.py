@@ -118,23 +118,30 @@ def python_loop_step(ev: dwa.Evaluation, snap: Snapshot, obstacles: np.ndarray, 
 def controller_worker(repeat: int) -> dict:
     """Controller.step with the code on sys.path, at 10, 100 and 1000 obstacles: the median wall and
     process CPU time of ``repeat`` steps on a prepared map (the machine is shared: CPU time is the
-    steadier figure), with the window's size."""
+    steadier figure), with the window's size. The three maps are stepped in turn (one step each,
+    ``repeat`` times), so that the load of the other work on the machine falls on all three alike
+    and their ratio (the growth target) holds still."""
     cfg = Config().with_overrides({"planner.global_planner": "astar"})
-    out = {}
+    ctrls = {}
     for n in (10, 100, 1000):
         area, static = field(n)
         snap = snapshot(area, static)
         ctrl = Controller(cfg, np.random.default_rng(0))
         ctrl.prepare(snap)
         ctrl.step(snap)
-        wall, cpu = [], []
-        for _ in range(repeat):
+        ctrls[n] = (ctrl, snap)
+    wall: dict = {n: [] for n in ctrls}
+    cpu: dict = {n: [] for n in ctrls}
+    for _ in range(repeat):
+        for n, (ctrl, snap) in ctrls.items():
             t0, c0 = time.perf_counter(), time.process_time()
             ctrl.step(snap)
-            wall.append(time.perf_counter() - t0)
-            cpu.append(time.process_time() - c0)
+            wall[n].append(time.perf_counter() - t0)
+            cpu[n].append(time.process_time() - c0)
+    out = {}
+    for n, (ctrl, _) in ctrls.items():
         ev = ctrl.last_evaluation[0]
-        out[str(n)] = {"wall_ms": statistics.median(wall) * 1e3, "cpu_ms": statistics.median(cpu) * 1e3,
+        out[str(n)] = {"wall_ms": statistics.median(wall[n]) * 1e3, "cpu_ms": statistics.median(cpu[n]) * 1e3,
                        "candidates": len(ev.v), "samples": len(ev.t)}
     return out
 
@@ -341,17 +348,36 @@ def _med(xs):
     return statistics.median(xs)
 
 
-def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | None, baseline_json: Path | None) -> None:
+def _fastest(runs: list[dict]) -> dict:
+    """Route workers' results combined: each colony's and A*'s times the least of the runs (the
+    least disturbed by the other work on the machine; lengths and iterations are the same in each)."""
+    out = json.loads(json.dumps(runs[0]))
+    for r in runs[1:]:
+        for g, h in zip(out["grids"] + [out["corridor"]], r["grids"] + [r["corridor"]]):
+            for k in ("astar_s", "astar_cpu_s"):
+                g[k] = min(g[k], h[k])
+            g["aco"] = [[min(a[0], b[0]), a[1], a[2], min(a[3], b[3])] for a, b in zip(g["aco"], h["aco"])]
+    return out
+
+
+def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | None, baseline_json: Path | None,
+                 rounds: int = 1) -> None:
     print("2. ACO (Table 2: K=100, M=80, alpha=2, beta=7, rho=0.2, Q=100) against A* on the same grids")
-    print(f"   ({seeds} colony seeds on corridor_dense, {grid_seeds} on each of eight 60x60 grids; medians)")
+    print(f"   ({seeds} colony seeds on corridor_dense, {grid_seeds} on each of eight 60x60 grids; medians; each colony's "
+          f"least time of {rounds} alternating rounds)")
     here = Path(__file__).resolve().parent.parent
     corridor_snapshot(snapshot)   # SUMO once, before any timing
-    new = run_worker(here, seeds, grid_seeds, snapshot)
     base = None
     if baseline_json is not None and baseline_json.exists():
         base = json.loads(baseline_json.read_text())
-    elif baseline is not None:
-        base = run_worker(baseline, seeds, grid_seeds, snapshot)
+    new_runs, base_runs = [], []
+    for _ in range(rounds):     # alternating with the baseline, each colony's least time counts
+        new_runs.append(run_worker(here, seeds, grid_seeds, snapshot))
+        if base is None and baseline is not None:
+            base_runs.append(run_worker(baseline, seeds, grid_seeds, snapshot))
+    new = _fastest(new_runs)
+    if base_runs:
+        base = _fastest(base_runs)
         if baseline_json is not None:
             baseline_json.write_text(json.dumps(base))
     cold, warm = compile_times(snapshot)
@@ -568,7 +594,7 @@ def main() -> None:
     ap.add_argument("--baseline", type=Path, help="a checkout of the baseline (git worktree add /tmp/base cbf619d)")
     ap.add_argument("--baseline-json", type=Path, help="the baseline's measurements: read if present, else written")
     ap.add_argument("--only", choices=("controller", "routes", "costmap", "replan"))
-    ap.add_argument("--rounds", type=int, default=2, help="controller step: runs of each code, alternating")
+    ap.add_argument("--rounds", type=int, default=2, help="controller step and routes: runs of each code, alternating")
     ap.add_argument("--no-loop", action="store_true", help="controller step: leave out the Python-loop reference")
     ap.add_argument("--paced", action="store_true", help="4.: run the closed loop in real time (0.1 s per step)")
     ap.add_argument("--worker", type=Path, help=argparse.SUPPRESS)
@@ -588,7 +614,7 @@ def main() -> None:
         bench_controller(a.repeat, a.baseline, a.rounds, not a.no_loop)
         print()
     if a.only in (None, "routes"):
-        bench_routes(a.seeds, a.grid_seeds, a.snapshot, a.baseline, a.baseline_json)
+        bench_routes(a.seeds, a.grid_seeds, a.snapshot, a.baseline, a.baseline_json, a.rounds)
         print()
     if a.only in (None, "costmap"):
         bench_costmap_and_replan(a.snapshot)
