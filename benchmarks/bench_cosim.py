@@ -136,7 +136,7 @@ def main() -> None:
     cosim_ms = agent_ms + new["sumo_ms"]      # and SUMO's step
     print(f"scenario {Path(a.scenario).name}, {n} steps of 0.1 s, global planner {a.global_planner}"
           + (f", best of {a.rounds} rounds" if a.rounds > 1 else ""))
-    print(f"  plain SUMO (libsumo, the run's options and seed, SUMO drives the ego), one simulationStep:")
+    print("  plain SUMO (libsumo, the run's options and seed, SUMO drives the ego), one simulationStep:")
     print(f"    mean over the {n} steps:                 {plain_ms:8.3f} ms/step (median {statistics.median(step_ms):.3f})")
     print(f"    mean over the {len(with_ego)} steps with the ego in:     {plain_ego_ms:8.3f} ms/step "
           f"(the ego leaves the network at the end of its route; the rest step only parked/stopped cars)")
