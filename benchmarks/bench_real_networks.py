@@ -5,6 +5,7 @@ Run from the repository root (each part by hand; on a shared machine with ``nice
     python benchmarks/bench_real_networks.py fields --out DIR --workers 2   # generate + run every field
     python benchmarks/bench_real_networks.py report --out DIR               # DIR/table.md from DIR/rows.jsonl
     python benchmarks/bench_real_networks.py map                            # time and memory, 2 km route
+    python benchmarks/bench_real_networks.py startup [--planner astar]      # ... up to the first plan
     python benchmarks/bench_real_networks.py area                           # the drivable area's numbers
 
 ``fields``: :data:`ROUTES` on three networks cut from the eclipse-sumo wheel (Ingolstadt
@@ -27,6 +28,13 @@ clearance field and the route grid (``Controller._build_map``) -- the peak RSS t
 and the cells: the bounding box's, the field's allocated tiles', the corridor's (the route's lanes
 buffered by ``map.area_margin_m``) and the road's. Each in a fresh process; the ratios route / half
 show what grows with the route's length and what with its bounding box.
+
+``startup``: the whole start-up of a run on the same route and its half (and ``--baseline DIR``):
+the drivable area, the lane map, then ``Controller.prepare`` on the first snapshot (the map, the
+passage check, the global route -- ``--planner``, ACO by default -- and its Hybrid A* refinement),
+each stage's time and the peak RSS it adds (``_MB``: the process's peak during the stage less its
+RSS at the stage's start; VmHWM is reset at each stage's start), in a fresh process each. The route
+starts after the shortest path's opening U-turn (the DRT route's first edge runs 190 m out and back).
 
 ``area``: build time, point test and raster time, slivers and corridor size on the shipped
 scenarios ("before" is the former area: the union of passenger lanes only, as convex parts and
@@ -500,9 +508,14 @@ def _startup_body(scene_mod, net, path, ids, cfg, pose, goal) -> dict:
     ctrl = Controller(cfg, np.random.default_rng(0), box)
     snap = Snapshot(0.0, EgoState(*pose), ShapeSet.empty(), ShapeSet.empty(), area,
                     (float(goal[0]), float(goal[1])), lanes=lanes)
-    r = ctrl.prepare(snap)
-    return {"box_m": f"{box[2] - box[0]:.0f} x {box[3] - box[1]:.0f}", "plan_m": round(r.length_m),
-            "planner": r.planner, "field_cells_M": round(ctrl.field.cells_allocated / 1e6, 2) if ctrl.field else "",
+    from sumo_acodwa.errors import NoPathError
+    try:
+        r = ctrl.prepare(snap)
+        plan_m, planner = round(r.length_m), r.planner
+    except NoPathError as exc:      # recorded: the stages' figures up to the refusal stand
+        plan_m, planner = "", f"refused ({str(exc).split(': ')[-1][:60]})"
+    return {"box_m": f"{box[2] - box[0]:.0f} x {box[3] - box[1]:.0f}", "plan_m": plan_m,
+            "planner": planner, "field_cells_M": round(ctrl.field.cells_allocated / 1e6, 2) if ctrl.field else "",
             "route_grid_cells_M": round(ctrl.grid.spec.nx * ctrl.grid.spec.ny / 1e6, 2) if ctrl.grid else "",
             "lane_cells_M": round(getattr(lanes, "cells_allocated", lanes.spec.nx * lanes.spec.ny) / 1e6, 2)}
 
