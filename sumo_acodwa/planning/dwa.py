@@ -422,8 +422,15 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
         # of every moving obstacle's predicted path over the whole horizon, only those are admissible
         hit = clear_held < thr
         t_hit = np.where(hit.any(axis=1), all_t[np.argmax(hit, axis=1)], np.inf)
+        # the least clearance to the moving obstacles over the rollout and the held end pose
+        worst = clear_held.min(axis=1)
         if (adm & np.isinf(t_hit)).any():
             adm = adm & np.isinf(t_hit)
+        elif (adm & (worst >= lo)).any():
+            # none keeps the threshold, some keep the hard minimum: those, closer but no contact
+            # (a car creeping across a lane into an approaching car's path at 0.05 m/s kept its
+            # contact as late as standing did, and standing kept 0.38 m: dynamic, 2026-12-15)
+            adm = adm & (worst >= lo)
         elif adm.any():
             # no escape within one window: keep the candidates that put the contact off longest
             # (they turn away most), so the next windows can turn further
