@@ -399,7 +399,22 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
     relevant = t[None, :] <= (dt + 0.5 * stop_time(v, w, veh))[:, None] + t[0] + 1e-9
     clear = static_clearance(field, poses, length, width, fp, sp, thr, exact_below, refine,
                              obstacles if refine == "auto" else None, relevant, (cos_yaw, sin_yaw))
-    clear_held = None
+    clear, held = _moving_clearance(moving, moving_dims, poses, t, clear, length, width, dwa)
+    t_free, adm = admissibility(clear, t, v, w, thr[:, 0], dt, veh)
+    if held is not None:
+        adm = _escape_moving(adm, held[0], held[1], thr, lo)
+    raw = objective_terms(poses, t, clear, v, t_free, target, heading_time_s, dwa)
+    floors = (dwa.floor_heading_rad, dwa.floor_dist_m, dwa.floor_speed_mps)
+    return Evaluation(v, w, t, poses, clear, adm, t_free, raw, normalise_terms(raw, adm, dwa.normalisation, floors),
+                      threshold, win, dwa.normalisation, floors, thr[:, 0])
+
+
+def _moving_clearance(moving: ShapeSet, moving_dims: np.ndarray, poses: np.ndarray, t: np.ndarray,
+                      clear: np.ndarray, length: float, width: float,
+                      dwa: DWAConfig) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray] | None]:
+    """The static clearance ``clear (C, S)`` lowered by the moving obstacles', and the clearance to
+    the ones in motion over the rollout and its end pose held ``dwa.moving_hold_s`` longer with its
+    sample times (``(C, S + H)``, ``(S + H,)``; None without obstacles in motion)."""
     if moving.n:
         standing = np.hypot(moving.vel[:, 0], moving.vel[:, 1]) < 0.1
         if standing.any():
@@ -408,37 +423,40 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
             clear = np.minimum(clear, moving_clearance(moving.subset(standing), moving_dims[st], poses, t,
                                                        length, width, dwa.clearance_cap_m))
             moving, moving_dims = moving.subset(~standing), moving_dims[np.flatnonzero(~standing)]
-    if moving.n:
-        # moving obstacles over the rollout and, because a car that stops short is still hit,
-        # at its final pose held for dwa.moving_hold_s more (one pass over both)
-        hold_t = t[-1] + np.arange(1, int(math.ceil(dwa.moving_hold_s / 0.25)) + 1) * 0.25
-        all_t = np.concatenate([t, hold_t])
-        held = np.concatenate([poses, np.repeat(poses[:, -1:, :], len(hold_t), axis=1)], axis=1)
-        clear_held = moving_clearance(moving, moving_dims, held, all_t, length, width, dwa.clearance_cap_m)
-        clear = np.minimum(clear, clear_held[:, :len(t)])
-    t_free, adm = admissibility(clear, t, v, w, thr[:, 0], dt, veh)
-    if clear_held is not None:
-        # braking does not keep a car that drives at the ego away: where some candidates stay clear
-        # of every moving obstacle's predicted path over the whole horizon, only those are admissible
-        hit = clear_held < thr
-        t_hit = np.where(hit.any(axis=1), all_t[np.argmax(hit, axis=1)], np.inf)
-        # the least clearance to the moving obstacles over the rollout and the held end pose
-        worst = clear_held.min(axis=1)
-        if (adm & np.isinf(t_hit)).any():
-            adm = adm & np.isinf(t_hit)
-        elif (adm & (worst >= lo)).any():
-            # none keeps the threshold, some keep the hard minimum: those, closer but no contact
-            # (a car creeping across a lane into an approaching car's path at 0.05 m/s kept its
-            # contact as late as standing did, and standing kept 0.38 m: dynamic, 2026-12-15)
-            adm = adm & (worst >= lo)
-        elif adm.any():
-            # no escape within one window: keep the candidates that put the contact off longest
-            # (they turn away most), so the next windows can turn further
-            adm = adm & (t_hit >= t_hit[adm].max() - 0.25)
-    raw = objective_terms(poses, t, clear, v, t_free, target, heading_time_s, dwa)
-    floors = (dwa.floor_heading_rad, dwa.floor_dist_m, dwa.floor_speed_mps)
-    return Evaluation(v, w, t, poses, clear, adm, t_free, raw, normalise_terms(raw, adm, dwa.normalisation, floors),
-                      threshold, win, dwa.normalisation, floors, thr[:, 0])
+    if not moving.n:
+        return clear, None
+    # moving obstacles over the rollout and, because a car that stops short is still hit,
+    # at its final pose held for dwa.moving_hold_s more (one pass over both)
+    hold_t = t[-1] + np.arange(1, int(math.ceil(dwa.moving_hold_s / 0.25)) + 1) * 0.25
+    all_t = np.concatenate([t, hold_t])
+    held = np.concatenate([poses, np.repeat(poses[:, -1:, :], len(hold_t), axis=1)], axis=1)
+    clear_held = moving_clearance(moving, moving_dims, held, all_t, length, width, dwa.clearance_cap_m)
+    return np.minimum(clear, clear_held[:, :len(t)]), (clear_held, all_t)
+
+
+def _escape_moving(adm: np.ndarray, clear_held: np.ndarray, all_t: np.ndarray, thr: np.ndarray,
+                   lo: float) -> np.ndarray:
+    """Eq 5's admissible set ``adm (C,)`` restricted for the obstacles in motion (``clear_held``,
+    ``all_t`` of :func:`_moving_clearance`; ``thr (C, 1)`` each candidate's threshold, ``lo`` the
+    hard minimum): braking does not keep a car that drives at the ego away."""
+    hit = clear_held < thr
+    t_hit = np.where(hit.any(axis=1), all_t[np.argmax(hit, axis=1)], np.inf)
+    # the least clearance to the moving obstacles over the rollout and the held end pose
+    worst = clear_held.min(axis=1)
+    if (adm & np.isinf(t_hit)).any():
+        # some candidates stay clear of every moving obstacle's predicted path over the whole
+        # horizon: only those
+        return adm & np.isinf(t_hit)
+    if (adm & (worst >= lo)).any():
+        # none keeps the threshold, some keep the hard minimum: those, closer but no contact
+        # (a car creeping across a lane into an approaching car's path at 0.05 m/s kept its
+        # contact as late as standing did, and standing kept 0.38 m: dynamic, 2026-12-15)
+        return adm & (worst >= lo)
+    if adm.any():
+        # no escape within one window: keep the candidates that put the contact off longest
+        # (they turn away most), so the next windows can turn further
+        return adm & (t_hit >= t_hit[adm].max() - 0.25)
+    return adm
 
 
 def braking_command(v: float, w: float, veh: VehicleConfig, dt: float) -> tuple[float, float]:
