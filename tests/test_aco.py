@@ -92,3 +92,40 @@ def test_astar_known_answers():
     path, L = astar(RouteGrid.from_array(b), (4, 0), (4, 4))
     assert L == pytest.approx(8 + 2 * np.sqrt(2))
     assert (0, 2) in [tuple(p) for p in path]
+
+
+def test_trail_tau_lays_the_path_both_ways():
+    from sumo_acodwa.planning.aco import trail_tau
+    grid, s, g, _, _ = GRIDS[0]
+    cells, _ = astar(grid, s, g)
+    cfg = ACOConfig()
+    tau = trail_tau(grid, cells, cfg, boost=10.0)
+    base = tau.min()
+    moves = [tuple(m) for m in MOVES]
+    for a, b in zip(cells[:-1], cells[1:]):
+        assert tau[a[0], a[1], moves.index(tuple(b - a))] == pytest.approx(11.0 * base)
+        assert tau[b[0], b[1], moves.index(tuple(a - b))] == pytest.approx(11.0 * base)
+    assert (np.isclose(tau, 11.0 * base)).sum() == 2 * (len(cells) - 1)   # nothing else
+
+
+def test_a_colony_that_finds_nothing_runs_again_on_the_a_star_trail(monkeypatch):
+    # the goal is reachable but no ant arrives (as on a 1 km city route): plan_route runs the
+    # colony again with a trail along A*'s path, and its route is the colony's, legal
+    from sumo_acodwa.planning import route as route_mod
+    grid, s, g, L, _ = GRIDS[1]
+    calls = []
+    real = route_mod.aco_route
+
+    def flaky(grid_, s_, g_, cfg_, rng_, tau_init=None, **kw):
+        calls.append(tau_init)
+        if len(calls) == 1:
+            raise NoPathError(grid_.spec.to_world(np.array(s_)), grid_.spec.to_world(np.array(g_)),
+                              "no ant reached the goal in 100 iterations")
+        return real(grid_, s_, g_, cfg_, rng_, tau_init=tau_init, **kw)
+    monkeypatch.setattr(route_mod, "aco_route", flaky)
+    r = route_mod.plan_route(grid, tuple(grid.spec.to_world(np.array(s))), tuple(grid.spec.to_world(np.array(g))),
+                             "aco", ACOConfig(), np.random.default_rng(0))
+    assert len(calls) == 2 and calls[0] is None and calls[1] is not None
+    assert calls[1].max() > calls[1].min()                 # a trail was laid
+    assert r.planner == "aco" and r.length_m <= 1.1 * L * grid.spec.cell
+    assert_legal(r.cells, grid, s, g)

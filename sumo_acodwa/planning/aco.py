@@ -51,8 +51,8 @@ import numpy as np
 from sumo_acodwa.config import ACOConfig
 from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.planning.astar import reachable
-from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, path_length_cells,
-                                       taut_path)
+from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, move_index,
+                                       path_length_cells, taut_path)
 from sumo_acodwa.planning.jit import kernel
 
 
@@ -157,6 +157,25 @@ def _initial_tau(grid: RouteGrid, cfg: ACOConfig, tau_init: np.ndarray | None) -
     if tau.size != N * 8 or not np.all(tau > 0):
         raise InputError(f"tau_init needs {ny} x {nx} x 8 positive values, got shape {tau.shape}")
     return tau.reshape(N, 8)
+
+
+def trail_tau(grid: RouteGrid, cells: np.ndarray, cfg: ACOConfig, boost: float = 10.0) -> np.ndarray:
+    """A starting pheromone ``(ny, nx, 8)`` with a trail along a path of 8-connected cells
+    ``(P, 2)``: the automatic tau0 everywhere, ``(1 + boost)`` times that on the path's moves
+    (both ways). With eq 1's tau^alpha the colony's ants take the trail's moves about
+    ``(1 + boost)^alpha`` times as often as the others and still explore around it."""
+    ny, nx = grid.blocked.shape
+    tau = _initial_tau(grid, cfg, None).reshape(ny, nx, 8)
+    cells = np.asarray(cells, int)
+    if len(cells) > 1:
+        d = np.diff(cells, axis=0)
+        unit = np.abs(d).max(axis=1) == 1
+        a, d = cells[:-1][unit], d[unit]
+        k, back = move_index(d[:, 0], d[:, 1]), move_index(-d[:, 0], -d[:, 1])
+        b = a + d
+        tau[a[:, 0], a[:, 1], k] *= 1.0 + boost
+        tau[b[:, 0], b[:, 1], back] *= 1.0 + boost
+    return tau
 
 
 def _best_route(grid: RouteGrid, move_costs: np.ndarray, cand: np.ndarray, cand_len: np.ndarray,

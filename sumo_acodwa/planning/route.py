@@ -18,7 +18,7 @@ import numpy as np
 from sumo_acodwa.config import ACOConfig, HybridConfig, VehicleConfig
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.aco import aco_route
+from sumo_acodwa.planning.aco import aco_route, trail_tau
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.grid import (MOVES, ClearanceField, RouteGrid, path_length_cells, prune_line_of_sight,
                                        remove_loops)
@@ -121,7 +121,18 @@ def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[fl
         if planner == "astar":
             cells, _ = astar(grid, s, g)
         elif planner == "aco":
-            res = aco_route(grid, s, g, aco_cfg, rng, tau_init=tau_init)
+            try:
+                res = aco_route(grid, s, g, aco_cfg, rng, tau_init=tau_init)
+            except NoPathError as exc:
+                if "no ant reached" not in str(exc):
+                    raise
+                # the goal is reachable but no random walk found it (a city route of a kilometre
+                # and more on the 0.5 m grid): the colony again, on a trail laid along A*'s path
+                a_cells, _ = astar(grid, s, g)
+                log.warning("no ant reached the goal %.0f m away in %d iterations: the colony again on a "
+                            "pheromone trail along the A* route", path_length_cells(a_cells) * grid.spec.cell,
+                            aco_cfg.iterations)
+                res = aco_route(grid, s, g, aco_cfg, rng, tau_init=trail_tau(grid, a_cells, aco_cfg))
             cells, best_it, tau = res.path, res.best_iteration, res.tau
             curve = res.best_per_iteration * grid.spec.cell
         else:
