@@ -268,6 +268,20 @@ def _exact_many(poses, cs, sn, out, flat, edge, grid, cap, cell_loss, offs, oute
 
 
 @kernel
+def _within_box(centre, radius, x_lo, x_hi, y_lo, y_hi, hd, cap, out) -> int:
+    """Write into ``out`` the indices of the bounding circles ``(centre (n, 2), radius (n,))`` whose
+    distance from the box ``[x_lo, x_hi] x [y_lo, y_hi]``, less ``hd``, is within ``cap``; how many."""
+    n = 0
+    for j in range(centre.shape[0]):
+        dx = max(x_lo - centre[j, 0], 0.0, centre[j, 0] - x_hi)
+        dy = max(y_lo - centre[j, 1], 0.0, centre[j, 1] - y_hi)
+        if math.hypot(dx, dy) - radius[j] - hd <= cap + 1e-6:
+            out[n] = j
+            n += 1
+    return n
+
+
+@kernel
 def _static_rows(poses, cs, sn, thr, exact_below, relevant, mode, out, flat, edge, grid, cap, cell_loss, offs,
                  outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok, part_c, part_r, disc_c, disc_r):
     """static_clearance, one candidate (row of samples) at a time."""
@@ -324,20 +338,8 @@ def _static_rows(poses, cs, sn, thr, exact_below, relevant, mode, out, flat, edg
                 y_lo, y_hi = min(y_lo, py[ci, si]), max(y_hi, py[ci, si])
         if x_lo > x_hi:
             continue
-        n_parts = 0
-        for p in range(verts.shape[0]):
-            dx = max(x_lo - part_c[p, 0], 0.0, part_c[p, 0] - x_hi)
-            dy = max(y_lo - part_c[p, 1], 0.0, part_c[p, 1] - y_hi)
-            if math.hypot(dx, dy) - part_r[p] - hd <= cap + 1e-6:
-                parts[n_parts] = p
-                n_parts += 1
-        n_discs = 0
-        for j in range(disc_c.shape[0]):
-            dx = max(x_lo - disc_c[j, 0], 0.0, disc_c[j, 0] - x_hi)
-            dy = max(y_lo - disc_c[j, 1], 0.0, disc_c[j, 1] - y_hi)
-            if math.hypot(dx, dy) - disc_r[j] - hd <= cap + 1e-6:
-                discs[n_discs] = j
-                n_discs += 1
+        n_parts = _within_box(part_c, part_r, x_lo, x_hi, y_lo, y_hi, hd, cap, parts)
+        n_discs = _within_box(disc_c, disc_r, x_lo, x_hi, y_lo, y_hi, hd, cap, discs)
         for si in range(first):
             if row[si] < t and relevant[ci, si]:
                 row[si] = _exact(px[ci, si], py[ci, si], cs[ci, si], sn[ci, si], row[si], R, parts, n_parts, discs,
