@@ -198,7 +198,7 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequen
     """One step of the recovery manoeuvre along the recovery route's poses (free of static
     obstacles by construction). A moving vehicle predicted (constant velocity) to come within
     0.5 m of the manoeuvre's next 3 s ends it: None, and the local planner, which has the
-    rules for moving obstacles, takes over (SUMO's traffic does not see the ego); so does a
+    rules for moving obstacles, takes over; so does a
     static obstacle that has appeared on its next 1.5 s (a car stopped there since the plan)."""
     ego, dt = snap.ego, snap.dt
     if moving.n:
