@@ -273,49 +273,42 @@ def _tiled_edt(mask, tiles, nx, ny, big, out):
     nty = (ny + TILE_MASK) >> TILE_SHIFT
     ntx = (nx + TILE_MASK) >> TILE_SHIFT
     g = np.zeros(out.shape[0], np.int64)     # per cell: the vertical distance to off-road, capped at big
-    for tr in range(nty):
-        for tc in range(ntx):
-            slot = tiles[tr * ntx + tc]
-            if slot == 0:
-                continue
-            for i in range(TILE):
-                r = (tr << TILE_SHIFT) + i
-                for j in range(TILE):
-                    c = (tc << TILE_SHIFT) + j
-                    k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
-                    if r >= ny or c >= nx or mask[k] == 0:
-                        continue
-                    d = big
-                    for t in range(1, big):
-                        if _blocked(mask, tiles, nx, ny, r - t, c) or _blocked(mask, tiles, nx, ny, r + t, c):
-                            d = t
-                            break
-                    g[k] = d
     b2 = big * big
-    for tr in range(nty):
-        for tc in range(ntx):
-            slot = tiles[tr * ntx + tc]
-            if slot == 0:
-                continue
-            for i in range(TILE):
-                r = (tr << TILE_SHIFT) + i
-                for j in range(TILE):
-                    c = (tc << TILE_SHIFT) + j
-                    k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
-                    if r >= ny or c >= nx or mask[k] == 0:
-                        continue
-                    best = b2
-                    for t in range(big + 1):
-                        t2 = t * t
-                        if t2 >= best:
-                            break
-                        for cc in (c - t, c + t):
-                            if 0 <= cc < nx:
-                                gv = g[tile_cell(tiles, nx, r, cc)] if mask[tile_cell(tiles, nx, r, cc)] else 0
-                                v = t2 + gv * gv
-                                if v < best:
-                                    best = v
-                    out[k] = min(math.sqrt(best), float(big))
+    # two passes over the on-road cells of the allocated tiles: the vertical distances first (phase
+    # 0), then the nearest off-road centre from them (phase 1), which reads every g of the first
+    for phase in range(2):
+        for tr in range(nty):
+            for tc in range(ntx):
+                slot = tiles[tr * ntx + tc]
+                if slot == 0:
+                    continue
+                for i in range(TILE):
+                    r = (tr << TILE_SHIFT) + i
+                    for j in range(TILE):
+                        c = (tc << TILE_SHIFT) + j
+                        k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
+                        if r >= ny or c >= nx or mask[k] == 0:
+                            continue
+                        if phase == 0:
+                            d = big
+                            for t in range(1, big):
+                                if _blocked(mask, tiles, nx, ny, r - t, c) or _blocked(mask, tiles, nx, ny, r + t, c):
+                                    d = t
+                                    break
+                            g[k] = d
+                            continue
+                        best = b2
+                        for t in range(big + 1):
+                            t2 = t * t
+                            if t2 >= best:
+                                break
+                            for cc in (c - t, c + t):
+                                if 0 <= cc < nx:
+                                    gv = g[tile_cell(tiles, nx, r, cc)] if mask[tile_cell(tiles, nx, r, cc)] else 0
+                                    v = t2 + gv * gv
+                                    if v < best:
+                                        best = v
+                        out[k] = min(math.sqrt(best), float(big))
 
 
 @kernel
