@@ -144,6 +144,9 @@ class DWAConfig:
     corner_turn_m: float = _f(4.0, 0.1, 1000.0, doc="a bend turning by phi within this distance is taken at "
                               "w_max * this / phi (w_max * R on a bend of radius R) [m]")
     corner_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="braking assumed ahead of route corners; 0 disables the corner cap")
+    corner_lateral_accel_mps2: float = _f(6.0, 0.0, 20.0, doc="a bend of radius R = corner_turn_m / phi is also taken at "
+                                          "no more than sqrt(this * R), the lateral acceleration a driver accepts; "
+                                          "0: the yaw-rate limit alone [m/s^2]")
     passage_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="braking assumed ahead of narrow stretches of the route (clearance "
                                    "below dist_threshold_m), which are approached down to creep_speed_mps; 0 disables")
 

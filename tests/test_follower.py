@@ -50,6 +50,27 @@ def test_corner_cap_brakes_to_the_bend_speed():
     assert _follower(_route((0, 0), (100, 0), (200, 0)), cfg).corner_speed_cap(14.0, veh) == math.inf
 
 
+def test_corner_cap_holds_the_lateral_acceleration_on_gentle_bends():
+    """On a bend of radius 20 m the yaw-rate limit alone allowed w_max * R = 20 m/s, 20 m/s^2
+    sideways; the cap is sqrt(a_lat * R) (field 2726: a 12 m/s chicane the DWA could not follow)."""
+    cfg = Config()
+    d, veh = cfg.dwa, cfg.vehicle
+    R = 20.0
+    phi = np.linspace(0.0, math.pi / 2, 80)
+    bend = np.stack([R * np.sin(phi), R * (1 - np.cos(phi))], -1) + [30.0, 0.0]
+    fol = _follower(Route(np.vstack([[0.0, 0.0], bend]), np.zeros((0, 2), int), 0.0, "test"), cfg)
+    v_lat = math.sqrt(d.corner_lateral_accel_mps2 * R)
+    assert v_lat < veh.w_max_radps * R
+    # at the bend's start (s = 30, 10 m ahead of the car) the cap is the braking curve down to v_lat
+    fol.advance(20.0)
+    assert fol.corner_speed_cap(14.0, veh) == pytest.approx(math.sqrt(v_lat ** 2 + 2 * d.corner_decel_mps2 * 10.0),
+                                                            rel=0.03)
+    off = Config().with_overrides({"dwa.corner_lateral_accel_mps2": 0.0})
+    fol_off = _follower(fol.route, off)
+    fol_off.advance(20.0)
+    assert fol_off.corner_speed_cap(14.0, veh) > 17.0
+
+
 def test_goal_cap_and_its_switch():
     cfg = Config()
     fol = _follower(_route((0, 0), (100, 0)), cfg)

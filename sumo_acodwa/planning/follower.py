@@ -102,6 +102,8 @@ class RouteFollower:
         end = np.searchsorted(s_v, s_v[ahead] + cfg.corner_turn_m, side="left")
         window_turn = np.maximum(np.abs(ct[end] - ct[ahead]), 1e-3)
         v_corner = veh.w_max_radps * cfg.corner_turn_m / window_turn
+        if cfg.corner_lateral_accel_mps2 > 0:
+            v_corner = np.minimum(v_corner, np.sqrt(cfg.corner_lateral_accel_mps2 * cfg.corner_turn_m / window_turn))
         d = np.maximum(0.0, s_v[ahead] - self._s)
         return float(np.min(np.sqrt(v_corner * v_corner + 2.0 * cfg.corner_decel_mps2 * d)))
 
