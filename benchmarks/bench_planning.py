@@ -498,7 +498,9 @@ def closed_loop(ctrl, snap, steps: int, paced: bool, event=None) -> list[dict]:
         if rp is not None:
             took = rec["replanned"] or (busy and not rp.busy)
             rec["asked"] = (not busy and rp.busy) or (rec["replanned"] and rp.latency_steps <= 0)
-            rec["wait_ms"] = 1e3 * rp.last_wait_s if took else 0.0
+            # this step's wait for the worker (a baseline before the paced replanner: at adoption only)
+            rec["wait_ms"] = cmd.trace.extra["replan_wait_ms"] if "replan_wait_ms" in cmd.trace.extra else \
+                (1e3 * rp.last_wait_s if took else 0.0)
             rec["job_ms"] = 1e3 * rp.last_job_s if took else 0.0
             rec["job_cpu_ms"] = 1e3 * getattr(rp, "last_job_cpu_s", math.nan) if took else 0.0
         out.append(rec)

@@ -197,6 +197,11 @@ class PlannerConfig:
     replan_latency_steps: int = _f(10, 0, 1000, doc="a replan runs in a worker thread while the car drives on (or, "
                                    "stalled, holds still); its route is taken this many control steps after the "
                                    "request (fixed, so runs repeat); 0 = inside the requesting step, blocking it")
+    replan_budget_ms: float = _f(50.0, 0.0, 1e5, doc="computation a replan gets per control step: a job needing more "
+                                 "than replan_latency_steps of it is taken when it would have finished at this rate, "
+                                 "counted in planner work (Hybrid A* expansions, ant moves), not measured, so runs "
+                                 "repeat; the car follows the old route or holds still meanwhile. 0 = no limit: the "
+                                 "loop waits at replan_latency_steps for however long the job takes [ms]")
     wrong_way_cost: float = _f(2.0, 0.0, 1000.0, doc="with a lane map (SUMO networks): extra route cost per metre "
                                "driven against a lane's direction (heading more than ~107 deg off it), in metres of "
                                "free road; allowed, to pass an obstacle, but dear; 0 = off [-]")

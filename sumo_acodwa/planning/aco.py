@@ -54,6 +54,7 @@ from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, move_index,
                                        path_length_cells, taut_path)
 from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.planning.replan import meter
 
 
 @dataclass(frozen=True)
@@ -112,7 +113,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     scale = _colony(tau, eta_b, mc, legal, offset, nx, s_idx, g_idx, M, max_steps, seeds,
                     float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
                     float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
-                    stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count)
+                    stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count, meter())
     tau *= scale
 
     cost, iteration, path = _best_route(grid, move_costs, cand, cand_len, cand_cost, R)
@@ -211,7 +212,7 @@ def _pool_add(pool: list, cost: float, path: np.ndarray, it: int, size: int) -> 
 @kernel
 def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, alpha, rho, q, cell_m,
             per_edge, straggler, mmas, mmas_ratio, stack, moves, cand, cand_len, cand_cost, curve, it_best,
-            arrived_count):
+            arrived_count, meter):
     """All iterations of the colony (eqs 1-3) on the pheromone ``tau (N, 8)`` (updated in place,
     up to the returned scale: the trail is ``scale * tau``).
 
@@ -243,6 +244,7 @@ def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, a
         n_arr = 0
         for a in range(n_ants):
             n_arr += arrived[a]
+            meter[1] += depth[a]    # the ant moves of this iteration (planning/replan.py's work meter)
         arrived_count[it] = n_arr
         # pheromone: evaporation, then the deposit of every arrived ant (eq 3)
         scale *= 1.0 - rho

@@ -92,7 +92,8 @@ class Controller:
         self.recovery = Recovery(cfg.recovery)
         self.local = registry.local_planner(cfg.planner.local_planner, cfg)   # scores the window's candidates
         self._grid_route: Route | None = None
-        self.replanner = Replanner(cfg.planner.replan_latency_steps)   # replans off the control loop
+        # replans off the control loop
+        self.replanner = Replanner(cfg.planner.replan_latency_steps, 1000.0 * cfg.planner.replan_budget_ms)
         self._steps = 0                                                 # control steps so far
 
     # -- map and route -------------------------------------------------------
@@ -337,12 +338,20 @@ class Controller:
     # -- one control step ----------------------------------------------------
     def step(self, snap: Snapshot) -> Command:
         """One control period: keep the map and route current, then the recovery manoeuvre or the
-        local planner and its safety filter."""
+        local planner and its safety filter. The trace's ``replan_wait_ms``: how long the step
+        waited for the replan worker (:meth:`Replanner.pace`)."""
         if self.route is None:
             self.prepare(snap)
+        self._steps += 1
+        self.replanner.waited_s = 0.0
+        self.replanner.pace(self._steps)
+        cmd = self._step(snap)
+        cmd.trace.extra["replan_wait_ms"] = 1e3 * self.replanner.waited_s
+        return cmd
+
+    def _step(self, snap: Snapshot) -> Command:
         veh = self._vehicle(snap)
         ego = snap.ego
-        self._steps += 1
         replanned, dev = self._keep_route(snap)
         assert self.field is not None and self.grid is not None and self.adapter is not None
         fol = self.follower

@@ -131,7 +131,7 @@ def step_row(snap: Snapshot, cmd: Command, compute_ms: float, clearance_m: float
         oscillation=tr.oscillation, replanned=tr.replanned, n_moving=snap.moving.n,
         collision=";".join(hits), sumo_collision=";".join(sumo_hits),
         target_x_m=tr.target[0], target_y_m=tr.target[1], recovery=tr.extra.get("recovery", ""),
-        rule_holds=";".join(holds), dist_to_goal_m=math.hypot(snap.goal[0] - e.x, snap.goal[1] - e.y))
+        rule_holds=";".join(holds), replan_wait_ms=float(tr.extra.get("replan_wait_ms", 0.0)), dist_to_goal_m=math.hypot(snap.goal[0] - e.x, snap.goal[1] - e.y))
 
 
 __all__ = ["Termination", "step_row", "exact_clearance", "END_REASONS", "GOAL", "COLLISION", "STUCK", "END_TIME",

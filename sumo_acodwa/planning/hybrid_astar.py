@@ -40,6 +40,7 @@ from sumo_acodwa.planning.dwa import footprint_points
 from sumo_acodwa.planning.grid import TILE, TILE_SHIFT, ClearanceField, GridSpec, TiledArray, tile_counts
 from sumo_acodwa.planning.hybrid_kernels import _coarse_any, _mark_disc_tiles, _stamp, dijkstra, pose_free, search
 from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap, lane_cost
+from sumo_acodwa.planning.replan import HEURISTIC_CELLS, meter
 
 log = logging.getLogger(__name__)
 
@@ -176,6 +177,7 @@ def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearan
         lanes, wrong, off, rev = lane_rate
         rate = lane_move_factors(spec, lanes, wrong, off, rev, cells=(rows, cols, k), n=fl.shape[0])
     d = dijkstra(fl, free_t.geometry, seeds, float(cell_m), rate)
+    meter()[HEURISTIC_CELLS] += fl.shape[0]
     return spec, TiledArray(spec, free_t.tiles, d.reshape(free_t.data.shape))
 
 
@@ -528,7 +530,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     status, end, expansions, nodes, parents, ctypes, clens = search(
         flat, g, fpa, np.ascontiguousarray(fpr.boundary), mk, use_mask, h.flat, hg, np.array([sx, sy, syaw]), np.array([gx, gy, gth]), has_heading, float(goal_tolerance_m),
         cfg.goal_heading_tol_rad, R, kappas, np.array([1.0, -1.0]), par, lat, cfg.max_expansions,
-        float(limit or 0.0), xb, lb)
+        float(limit or 0.0), xb, lb, meter())
     if status <= 0:
         why = "search space exhausted" if status == 0 else "expansion or time limit reached"
         raise NoPathError((sx, sy), (gx, gy), f"hybrid A* ({why} after {expansions} expansions, "

@@ -435,7 +435,7 @@ LAT_TILE = 1 << LAT_SHIFT
 
 @kernel
 def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, tol, head_tol, R,
-            kappas, dirs, par, lat, max_exp, max_time, xb, lb):
+            kappas, dirs, par, lat, max_exp, max_time, xb, lb, meter):
     """The Hybrid A* loop. ``mask``: (flat tiled corridor mask, its geometry); ``h``, ``hg``: the tiled
     heuristic and its geometry (:func:`_tiled_at`). The closed set and the best costs live in tiles of
     the lattice allocated as the search reaches them (its cost is the explored area's, not the box's).
@@ -449,6 +449,7 @@ def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, t
 
     Returns (status, node, expansions, nodes (M, 6) = x, y, th, g, kappa, dir, parents (M,), curve types, lengths):
     status 1 = goal by a primitive, 2 = by the analytic curve, 0 = exhausted, -1 = out of time/expansions.
+    ``meter[0]`` counts the expansions as they happen (planning/replan.py's work meter).
     """
     step, ds, rev_pen, dir_pen = par[0], par[1], par[2], par[3]
     steer_pen, chg_pen, clear_w, clear_reach = par[4], par[5], par[6], par[7]
@@ -500,6 +501,7 @@ def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, t
             continue
         closed[key] = 1
         expansions += 1
+        meter[0] += 1
         if expansions > max_exp:
             return -1, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
         if max_time > 0.0 and expansions % 512 == 0:
