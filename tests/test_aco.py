@@ -99,8 +99,8 @@ def test_trail_tau_lays_the_path_both_ways():
     grid, s, g, _, _ = GRIDS[0]
     cells, _ = astar(grid, s, g)
     cfg = ACOConfig()
-    tau = trail_tau(grid, cells, cfg, boost=10.0)
-    base = tau.min()
+    trail = trail_tau(grid, cells, cfg, boost=10.0)
+    tau, base = trail.dense(), trail.values.min()
     moves = [tuple(m) for m in MOVES]
     for a, b in zip(cells[:-1], cells[1:]):
         assert tau[a[0], a[1], moves.index(tuple(b - a))] == pytest.approx(11.0 * base)
@@ -126,6 +126,6 @@ def test_a_colony_that_finds_nothing_runs_again_on_the_a_star_trail(monkeypatch)
     r = route_mod.plan_route(grid, tuple(grid.spec.to_world(np.array(s))), tuple(grid.spec.to_world(np.array(g))),
                              "aco", ACOConfig(), np.random.default_rng(0))
     assert len(calls) == 2 and calls[0] is None and calls[1] is not None
-    assert calls[1].max() > calls[1].min()                 # a trail was laid
+    assert calls[1].values.max() > calls[1].values.min()   # a trail was laid
     assert r.planner == "aco" and r.length_m <= 1.1 * L * grid.spec.cell
     assert_legal(r.cells, grid, s, g)

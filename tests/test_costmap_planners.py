@@ -12,7 +12,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from sumo_acodwa.config import ACOConfig
 from sumo_acodwa.errors import InputError, NoPathError
-from sumo_acodwa.planning.aco import aco_route
+from sumo_acodwa.planning.aco import Pheromone, aco_route
 from sumo_acodwa.planning.astar import astar, reachable
 from sumo_acodwa.planning.grid import MOVES, RouteGrid, capped_edt, path_length_cells, remove_loops, taut_path
 
@@ -215,7 +215,8 @@ def test_same_seed_same_colony_across_calls_and_processes():
     aco_route(grid, s, g, cfg, np.random.default_rng(6))          # another colony between
     b = aco_route(grid, s, g, cfg, np.random.default_rng(5))
     for x, y in ((a.path, b.path), (a.best_per_iteration, b.best_per_iteration),
-                 (a.arrived_per_iteration, b.arrived_per_iteration), (a.tau, b.tau)):
+                 (a.arrived_per_iteration, b.arrived_per_iteration), (a.tau.values, b.tau.values),
+                 (a.tau.cells, b.tau.cells)):
         assert np.array_equal(x, y)
     code = ("import numpy as np, sys; from tests.test_costmap_planners import random_costed; "
             "from sumo_acodwa.config import ACOConfig; from sumo_acodwa.planning.aco import aco_route; "
@@ -231,12 +232,17 @@ def test_same_seed_same_colony_across_calls_and_processes():
 def test_warm_start_from_a_previous_colony():
     grid = two_gaps(slice(23, 28))
     first = aco_route(grid, (20, 2), (20, 38), ACOConfig(iterations=30), np.random.default_rng(0))
-    assert first.tau.shape == (41, 41, 8) and np.all(first.tau > 0)
+    # the trail is held on the free cells only
+    assert first.tau.shape == (41, 41) and first.tau.values.shape == (int((~grid.blocked).sum()), 8)
+    assert np.all(first.tau.values > 0) and first.tau.dense().shape == (41, 41, 8)
     # the trail learnt from the start leads from the middle of the left half too
     r = aco_route(grid, (10, 10), (20, 38), ACOConfig(iterations=5), np.random.default_rng(1), tau_init=first.tau)
     assert_legal(r.path, grid, (10, 10), (20, 38))
     with pytest.raises(InputError):
         aco_route(grid, (20, 2), (20, 38), ACOConfig(iterations=1), np.random.default_rng(0), tau_init=np.ones(5))
+    with pytest.raises(InputError):   # a trail of another grid
+        aco_route(grid, (20, 2), (20, 38), ACOConfig(iterations=1), np.random.default_rng(0),
+                  tau_init=Pheromone((40, 41), first.tau.cells, first.tau.values))
 
 
 def test_kernels_compile_without_a_writable_cache(tmp_path):

@@ -39,6 +39,10 @@ arrive in time is left where it is). An ant's visited cells are one stamp array
 shared by all walks (the walk's number in each cell it visited: nothing to
 clear). The trail is kept as a scale times an array, so evaporation is one
 multiplication and eq 1's weights change only on the edges a deposit touched.
+
+The colony's arrays (pheromone, weights, heuristic, move costs, neighbours) hold the grid's
+free cells only (:class:`Pheromone`, ``cells``), so on a city route's corridor, whose
+bounding box is mostly blocked, they cost the corridor's area, not the box's.
 """
 
 from __future__ import annotations
@@ -58,6 +62,22 @@ from sumo_acodwa.planning.replan import meter
 
 
 @dataclass(frozen=True)
+class Pheromone:
+    """The colony's trail on the free cells of a route grid of ``shape`` (ny, nx): ``values (n, 8)``
+    on the moves out of ``cells (n,)`` (flat indices ``row * nx + col``, ascending)."""
+
+    shape: tuple[int, int]
+    cells: np.ndarray
+    values: np.ndarray
+
+    def dense(self) -> np.ndarray:
+        """``(ny, nx, 8)``, 0 off the free cells (for inspection of small grids)."""
+        out = np.zeros((self.shape[0] * self.shape[1], 8))
+        out[self.cells] = self.values
+        return out.reshape(self.shape[0], self.shape[1], 8)
+
+
+@dataclass(frozen=True)
 class ACOResult:
     """Outcome of one colony run. Lengths and costs in cells of the route grid."""
 
@@ -68,16 +88,16 @@ class ACOResult:
     best_iteration: int              # 1-based iteration at which the final best was first found
     arrived_per_iteration: np.ndarray  # (K,) ants that reached the goal (and were not stragglers)
     cost_cells: float = math.nan     # RouteGrid.path_cost of the path (its length without costs)
-    tau: np.ndarray | None = None    # (ny, nx, 8) the pheromone after the last iteration
+    tau: Pheromone | None = None     # the pheromone after the last iteration
 
 
 def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cfg: ACOConfig,
-              rng: np.random.Generator, refine_top: int = 2, tau_init: np.ndarray | None = None) -> ACOResult:
+              rng: np.random.Generator, refine_top: int = 2, tau_init: Pheromone | None = None) -> ACOResult:
     """Run the colony from ``start`` to ``goal`` (row, col cells); raise NoPathError if unreachable.
 
-    ``tau_init`` ``(ny, nx, 8)``: the starting pheromone (e.g. a previous run's
-    ``ACOResult.tau`` on the same grid, to warm-start a replan); default: ``cfg.tau0``
-    everywhere (auto: one colony's deposit on an edge).
+    ``tau_init``: the starting pheromone (e.g. a previous run's ``ACOResult.tau`` on a grid of
+    the same shape, to warm-start a replan; cells it does not hold start at tau0); default:
+    ``cfg.tau0`` everywhere (auto: one colony's deposit on an edge).
     """
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))
@@ -87,15 +107,21 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     ny, nx = grid.blocked.shape
     N = ny * nx
     move_costs = grid.move_costs()
-    mc = np.ascontiguousarray(move_costs.reshape(N, 8))
+    mc_dense = move_costs.reshape(N, 8)
+    cells = np.flatnonzero(~grid.blocked.reshape(-1))        # the colony's cells: compact index -> flat
+    inv = np.full(N, -1, np.int64)
+    inv[cells] = np.arange(len(cells))
+    mc = np.ascontiguousarray(mc_dense[cells])
     table = np.isfinite(mc)
-    s_idx = start[0] * nx + start[1]
-    g_idx = goal[0] * nx + goal[1]
+    offset = (MOVES[:, 0] * nx + MOVES[:, 1]).astype(np.int64)            # move k: flat index + offset[k]
+    nbr = np.where(table, inv[np.where(table, cells[:, None] + offset[None, :], 0)], -1).astype(np.int32)
+    s_idx = int(inv[start[0] * nx + start[1]])
+    g_idx = int(inv[goal[0] * nx + goal[1]])
     cell_m = grid.spec.cell
-    eta_b = _heuristic(grid, mc, table, goal, cfg)
-    tau = _initial_tau(grid, cfg, tau_init)
+    eta_b = _heuristic(grid, cells, mc, table, nbr, goal, cfg)
+    tau = _initial_tau(grid, cells, inv, cfg, tau_init)
     M = int(cfg.ants)
-    free_cells = int((~grid.blocked).sum())
+    free_cells = len(cells)
     max_steps = int(cfg.max_walk_factor * 10 * math.sqrt(max(free_cells, 1))) + 4 * (ny + nx)
 
     K, R = int(cfg.iterations), max(0, int(refine_top))
@@ -108,9 +134,8 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     it_best = np.full(K, math.inf)
     arrived_count = np.zeros(K, np.int64)
     legal = (table * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)   # bit k: move k allowed
-    offset = (MOVES[:, 0] * nx + MOVES[:, 1]).astype(np.int64)            # move k: cell index + offset[k]
     seeds = rng.integers(0, 2**63 - 1, size=K)                            # one per iteration's walks
-    scale = _colony(tau, eta_b, mc, legal, offset, nx, s_idx, g_idx, M, max_steps, seeds,
+    scale = _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s_idx, g_idx, M, max_steps, seeds,
                     float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
                     float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
                     stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count, meter())
@@ -121,22 +146,20 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
         raise NoPathError(grid.spec.to_world(np.array(start)), grid.spec.to_world(np.array(goal)),
                           f"no ant reached the goal in {cfg.iterations} iterations")
     return ACOResult(path, path_length_cells(path), curve, it_best, iteration, arrived_count, cost,
-                     tau.reshape(ny, nx, 8))
+                     Pheromone((ny, nx), cells, tau))
 
 
-def _heuristic(grid: RouteGrid, mc: np.ndarray, table: np.ndarray, goal: tuple[int, int],
-               cfg: ACOConfig) -> np.ndarray:
-    """eta^beta ``(N, 8)`` of every move (eq 2), normalised to 1 per cell (the draw only needs
-    ratios); 0 where the move is not allowed. ``mc``: the move costs ``(N, 8)``, ``table``: allowed."""
+def _heuristic(grid: RouteGrid, cells: np.ndarray, mc: np.ndarray, table: np.ndarray, nbr: np.ndarray,
+               goal: tuple[int, int], cfg: ACOConfig) -> np.ndarray:
+    """eta^beta ``(n, 8)`` of every move out of the colony's ``cells`` (eq 2), normalised to 1 per
+    cell (the draw only needs ratios); 0 where the move is not allowed. ``mc``: their move costs
+    ``(n, 8)``, ``table``: allowed, ``nbr``: the compact index each move leads to."""
     nx = grid.blocked.shape[1]
-    flat = np.arange(len(mc))
-    rows, cols = flat // nx, flat % nx
+    rows, cols = cells // nx, cells % nx
     mc_safe = np.where(table, mc, 1.0)
     if cfg.heuristic == "goal-distance":
-        nbr = (rows[:, None] + MOVES[None, :, 0]) * nx + (cols[:, None] + MOVES[None, :, 1])
-        nbr = np.where(table, nbr, 0)
         d_goal = np.hypot(rows - goal[0], cols - goal[1])
-        log_eta = -np.log(d_goal[nbr] + 0.5) - np.log(mc_safe / MOVE_LEN)
+        log_eta = -np.log(d_goal[np.where(table, nbr, 0)] + 0.5) - np.log(mc_safe / MOVE_LEN)
     else:
         log_eta = -np.log(mc_safe * grid.spec.cell)
     b = np.where(table, cfg.beta * log_eta, -np.inf)
@@ -144,39 +167,52 @@ def _heuristic(grid: RouteGrid, mc: np.ndarray, table: np.ndarray, goal: tuple[i
     return np.where(table, np.exp(b - np.where(np.isfinite(top), top, 0.0)), 0.0)
 
 
-def _initial_tau(grid: RouteGrid, cfg: ACOConfig, tau_init: np.ndarray | None) -> np.ndarray:
-    """The starting pheromone ``(N, 8)``: ``tau_init`` checked, or ``cfg.tau0`` everywhere.
+def _tau0(grid: RouteGrid, cfg: ACOConfig) -> float:
+    """The initial trail: ``cfg.tau0``, or automatically the size of one colony's deposit on an edge
+    (with tau0 = 1 the first iteration's walks swamp it and the colony stagnates: docs/algorithm.md)."""
+    return float(cfg.tau0) if cfg.tau0 > 0 else cfg.ants * cfg.q / grid.spec.cell
 
-    The automatic tau0 is an initial trail the size of one colony's deposit on an edge: with
-    tau0 = 1 the first iteration's walks swamp it and the colony stagnates (docs/algorithm.md)."""
-    ny, nx = grid.blocked.shape
-    N = ny * nx
-    tau0 = float(cfg.tau0) if cfg.tau0 > 0 else cfg.ants * cfg.q / grid.spec.cell
+
+def _initial_tau(grid: RouteGrid, cells: np.ndarray, inv: np.ndarray, cfg: ACOConfig,
+                 tau_init: Pheromone | None) -> np.ndarray:
+    """The starting pheromone ``(n, 8)`` on the colony's ``cells`` (``inv``: flat index -> compact, -1
+    off them): tau0, and ``tau_init``'s values on the cells it shares with them."""
+    tau = np.full((len(cells), 8), _tau0(grid, cfg))
     if tau_init is None:
-        return np.full((N, 8), tau0)
-    tau = np.array(tau_init, np.float64)
-    if tau.size != N * 8 or not np.all(tau > 0):
-        raise InputError(f"tau_init needs {ny} x {nx} x 8 positive values, got shape {tau.shape}")
-    return tau.reshape(N, 8)
+        return tau
+    if not isinstance(tau_init, Pheromone) or tuple(tau_init.shape) != grid.blocked.shape \
+            or tau_init.values.shape != (len(tau_init.cells), 8) or not np.all(tau_init.values > 0):
+        got = f"{tau_init.values.shape} values on a {tau_init.shape} grid" if isinstance(tau_init, Pheromone) \
+            else type(tau_init).__name__
+        raise InputError(f"tau_init needs a Pheromone of positive values on the {grid.blocked.shape[0]} x "
+                         f"{grid.blocked.shape[1]} grid, got {got}")
+    idx = inv[tau_init.cells]
+    ok = idx >= 0
+    tau[idx[ok]] = tau_init.values[ok]
+    return tau
 
 
-def trail_tau(grid: RouteGrid, cells: np.ndarray, cfg: ACOConfig, boost: float = 10.0) -> np.ndarray:
-    """A starting pheromone ``(ny, nx, 8)`` with a trail along a path of 8-connected cells
-    ``(P, 2)``: the automatic tau0 everywhere, ``(1 + boost)`` times that on the path's moves
-    (both ways). With eq 1's tau^alpha the colony's ants take the trail's moves about
-    ``(1 + boost)^alpha`` times as often as the others and still explore around it."""
+def trail_tau(grid: RouteGrid, cells: np.ndarray, cfg: ACOConfig, boost: float = 10.0) -> Pheromone:
+    """A starting pheromone with a trail along a path of 8-connected cells ``(P, 2)``: the
+    automatic tau0 on the path's cells, ``(1 + boost)`` times that on the path's moves (both ways),
+    tau0 on every other free cell (:func:`aco_route`'s default). With eq 1's tau^alpha the
+    colony's ants take the trail's moves about ``(1 + boost)^alpha`` times as often as the others
+    and still explore around it."""
     ny, nx = grid.blocked.shape
-    tau = _initial_tau(grid, cfg, None).reshape(ny, nx, 8)
-    cells = np.asarray(cells, int)
+    cells = np.asarray(cells, int).reshape(-1, 2)
+    flat = np.unique(cells[:, 0] * nx + cells[:, 1])
+    tau = np.full((len(flat), 8), _tau0(grid, cfg))
     if len(cells) > 1:
         d = np.diff(cells, axis=0)
         unit = np.abs(d).max(axis=1) == 1
         a, d = cells[:-1][unit], d[unit]
         k, back = move_index(d[:, 0], d[:, 1]), move_index(-d[:, 0], -d[:, 1])
         b = a + d
-        tau[a[:, 0], a[:, 1], k] *= 1.0 + boost
-        tau[b[:, 0], b[:, 1], back] *= 1.0 + boost
-    return tau
+        ia = np.searchsorted(flat, a[:, 0] * nx + a[:, 1])
+        ib = np.searchsorted(flat, b[:, 0] * nx + b[:, 1])
+        tau[ia, k] *= 1.0 + boost
+        tau[ib, back] *= 1.0 + boost
+    return Pheromone((ny, nx), flat, tau)
 
 
 def _best_route(grid: RouteGrid, move_costs: np.ndarray, cand: np.ndarray, cand_len: np.ndarray,
@@ -210,11 +246,14 @@ def _pool_add(pool: list, cost: float, path: np.ndarray, it: int, size: int) -> 
 
 
 @kernel
-def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, alpha, rho, q, cell_m,
+def _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s, g, n_ants, max_steps, seeds, alpha, rho, q, cell_m,
             per_edge, straggler, mmas, mmas_ratio, stack, moves, cand, cand_len, cand_cost, curve, it_best,
             arrived_count, meter):
-    """All iterations of the colony (eqs 1-3) on the pheromone ``tau (N, 8)`` (updated in place,
-    up to the returned scale: the trail is ``scale * tau``).
+    """All iterations of the colony (eqs 1-3) on the pheromone ``tau (n, 8)`` of the colony's
+    cells (updated in place, up to the returned scale: the trail is ``scale * tau``). ``mc``,
+    ``legal``, ``nbr``: the cells' move costs, allowed moves (bits) and the compact cell each
+    move leads to; ``cells``: their flat grid indices, ``mc_dense (ny * nx, 8)``: the grid's move
+    costs (the walks' loops are removed in flat indices). ``s``, ``g``: compact.
 
     Each iteration's ``R = len(cand) / len(seeds)`` cheapest arrived walks, loops removed,
     go to ``cand`` (cells), ``cand_len`` and ``cand_cost`` (RouteGrid.path_cost [cells]);
@@ -229,17 +268,16 @@ def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, a
     K = len(seeds)
     R = len(cand) // K
     depth = np.zeros(n_ants, np.int64)
-    pad = nx + 1
-    seen = np.zeros(n_cells + 2 * pad, np.int64)   # the walk that last visited each cell (1, 2, ...)
-    last = np.full(n_cells, -1, np.int64)
+    seen = np.zeros(n_cells + 1, np.int64)   # the walk that last visited each cell (1, 2, ...), at cell + 1
+    last = np.full(len(mc_dense), -1, np.int64)
     walk_cost = np.zeros(n_ants)
-    to_goal = _moves_to_goal(legal, offset, g, max_steps + 1)
+    to_goal = _moves_to_goal(legal, nbr, g, max_steps + 1)
     w = np.empty((n_cells, 8))
     _weights(tau, eta_b, alpha, w)
     scale = 1.0
     best = np.inf
     for it in range(K):
-        arrived = _walk_colony(w, eta_b, legal, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
+        arrived = _walk_colony(w, eta_b, legal, nbr, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
                                stack, moves, depth, seen, it * n_ants)
         n_arr = 0
         for a in range(n_ants):
@@ -264,11 +302,14 @@ def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, a
             if j < 0:
                 break
             arrived[j] = False
-            path = _remove_loops_flat(stack[j, :depth[j]].astype(np.int64), mc, nx, last)
+            walk = np.empty(depth[j], np.int64)
+            for i in range(depth[j]):
+                walk[i] = cells[stack[j, i]]
+            path = _remove_loops_flat(walk, mc_dense, nx, last)
             c = 0.0
             for i in range(1, len(path)):
                 a0, b0 = path[i - 1], path[i]
-                c += mc[a0, _MOVE_TABLE[b0 // nx - a0 // nx + 1, b0 % nx - a0 % nx + 1]]
+                c += mc_dense[a0, _MOVE_TABLE[b0 // nx - a0 // nx + 1, b0 % nx - a0 % nx + 1]]
             m = it * R + r
             cand[m, :len(path)] = path
             cand_len[m] = len(path)
@@ -291,8 +332,9 @@ def _colony(tau, eta_b, mc, legal, offset, nx, s, g, n_ants, max_steps, seeds, a
 
 
 @kernel
-def _moves_to_goal(legal: np.ndarray, offset: np.ndarray, g: int, unreachable: int) -> np.ndarray:
-    """Fewest legal moves from each cell to g (breadth-first; moves are symmetric), ``unreachable`` where none."""
+def _moves_to_goal(legal: np.ndarray, nbr: np.ndarray, g: int, unreachable: int) -> np.ndarray:
+    """Fewest legal moves from each cell to g (breadth-first; moves are symmetric), ``unreachable``
+    where none; ``nbr[c, k]``: the cell move k leads to."""
     n = len(legal)
     dist = np.full(n, unreachable, np.int64)
     queue = np.empty(n, np.int64)
@@ -305,7 +347,7 @@ def _moves_to_goal(legal: np.ndarray, offset: np.ndarray, g: int, unreachable: i
         m = legal[c]
         for k in range(8):
             if (m >> k) & 1:
-                j = c + offset[k]
+                j = nbr[c, k]
                 if dist[j] == unreachable:
                     dist[j] = dist[c] + 1
                     queue[tail] = j
@@ -331,17 +373,17 @@ def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) 
 
 
 @kernel
-def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np.ndarray, s: int, g: int,
+def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, nbr: np.ndarray, s: int, g: int,
                  n_ants: int, max_steps: int, straggler: float, to_goal: np.ndarray, seed: int,
                  stack: np.ndarray, moves: np.ndarray, depth: np.ndarray, seen: np.ndarray, stamp: int) -> np.ndarray:
     """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
 
     ``w (N, 8)``: the move weights, 0 where a move is not allowed; ``eta_b (N, 8)``: their
-    heuristic part; ``legal (N,)``: bit k set where move k is allowed; ``offset (8,)``: move k
-    goes from cell i to i + offset[k]. ``seen (N + 2 pad,)``: the stamp of the last walk that
-    visited each cell, read at ``cell + pad`` with ``pad = len(seen) - N >> 1`` (an illegal move
-    off the raster reads the padding); this iteration's ants take the stamps ``stamp + 1 ...
-    stamp + n_ants``, so no clearing between walks.
+    heuristic part; ``legal (N,)``: bit k set where move k is allowed; ``nbr (N, 8)``: move k
+    goes from cell i to nbr[i, k] (-1: not allowed). ``seen (N + 1,)``: the stamp of the last
+    walk that visited each cell, read at ``cell + 1`` (an illegal move reads ``seen[0]``, never
+    stamped); this iteration's ants take the stamps ``stamp + 1 ... stamp + n_ants``, so no
+    clearing between walks.
 
     The iteration stops when ``straggler`` x the steps (forward or back) of its first
     arrival have been walked, and later arrivals are dropped: each ant has its own random
@@ -352,8 +394,6 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np
     is left where it is: it could not have counted. That gives the walks of stepping all ants
     together and stopping at the straggler limit.
     """
-    n_cells = len(legal)
-    pad = (len(seen) - n_cells) >> 1
     golden = np.uint64(0x9E3779B97F4A7C15)
     m1 = np.uint64(0xBF58476D1CE4E5B9)
     m2 = np.uint64(0x94D049BB133111EB)
@@ -367,7 +407,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np
         st = np.uint64(seed) ^ (np.uint64(a + 1) * m2)
         mark = stamp + 1 + a
         p = s
-        seen[p + pad] = mark
+        seen[p + 1] = mark
         stack[a, 0] = s
         d = 1
         t = 0
@@ -379,7 +419,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np
             total = 0.0
             for k in range(8):
                 x = w[p, k]
-                if seen[p + offset[k] + pad] == mark:
+                if seen[nbr[p, k] + 1] == mark:
                     x = 0.0
                 total += x
                 cum[k] = total
@@ -390,7 +430,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np
                 m = legal[p]
                 n_ok = 0
                 for k in range(8):
-                    if (m >> k) & 1 and seen[p + offset[k] + pad] != mark:
+                    if (m >> k) & 1 and seen[nbr[p, k] + 1] != mark:
                         n_ok += 1
                 if n_ok == 0:      # dead end: step back; the dead cell stays visited
                     d -= 1
@@ -404,7 +444,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np
                     total = 0.0
                     for k in range(8):
                         x = 0.0
-                        if (m >> k) & 1 and seen[p + offset[k] + pad] != mark:
+                        if (m >> k) & 1 and seen[nbr[p, k] + 1] != mark:
                             if rep == 1:
                                 x = 1.0
                             elif under:
@@ -429,8 +469,8 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, offset: np
                 pick = 7
                 while pick > 0 and cum[pick] == cum[pick - 1]:
                     pick -= 1
-            p += offset[pick]
-            seen[p + pad] = mark
+            p = nbr[p, pick]
+            seen[p + 1] = mark
             stack[a, d] = p
             moves[a, d] = pick
             d += 1

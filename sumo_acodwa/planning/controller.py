@@ -28,6 +28,7 @@ from sumo_acodwa.config import Config, VehicleConfig, weight_set
 from sumo_acodwa.errors import GoalError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa, recovery, registry, safety
+from sumo_acodwa.planning.aco import Pheromone
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.follower import RouteFollower
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
@@ -207,7 +208,7 @@ class Controller:
             self.first_route = route
 
     def _compute_plan(self, snap: Snapshot, field: ClearanceField, grid: RouteGrid, veh, rng: np.random.Generator,
-                      tau: np.ndarray | None, reverse: bool) -> tuple[Route, Route | None]:
+                      tau: Pheromone | None, reverse: bool) -> tuple[Route, Route | None]:
         """``_plan``'s route and grid route from what it is given (no state written, none read but the
         config and what ``prepare`` fixed: a replan runs this in the worker thread); ``tau``: the
         colony's warm start."""

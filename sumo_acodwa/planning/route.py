@@ -18,7 +18,7 @@ import numpy as np
 from sumo_acodwa.config import ACOConfig, HybridConfig, VehicleConfig
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.aco import aco_route, trail_tau
+from sumo_acodwa.planning.aco import Pheromone, aco_route, trail_tau
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.grid import (MOVES, ClearanceField, RouteGrid, path_length_cells, prune_line_of_sight,
                                        remove_loops)
@@ -40,7 +40,7 @@ class Route:
     curve: np.ndarray = field(default_factory=lambda: np.zeros(0))  # ACO best length per iteration [m]
     poses: np.ndarray | None = None  # (P, 3) the drivable path (x, y, yaw) when refined by Hybrid A*
     directions: np.ndarray | None = None  # (P,) +1 / -1: forward or reverse motion into each pose
-    tau: np.ndarray | None = None    # ACO: the colony's final pheromone (ny, nx, 8), for a warm-started replan
+    tau: Pheromone | None = None     # ACO: the colony's final pheromone, for a warm-started replan
     cum: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
@@ -109,7 +109,7 @@ def snap_free(grid: RouteGrid, xy: tuple[float, float], radius_m: float, what: s
 
 def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[float, float],
                planner: str, aco_cfg: ACOConfig, rng: np.random.Generator, snap_radius_m: float = 5.0,
-               tau_init: np.ndarray | None = None) -> Route:
+               tau_init: Pheromone | None = None) -> Route:
     """Plan on the grid from the start position to the goal; raise NoPathError if none exists.
 
     ``tau_init``: the colony's starting pheromone (a previous route's ``Route.tau`` on a grid of
