@@ -268,7 +268,8 @@ def _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s, g, n_ants, max_s
     K = len(seeds)
     R = len(cand) // K
     depth = np.zeros(n_ants, np.int64)
-    seen = np.zeros(n_cells + 1, np.int64)   # the walk that last visited each cell (1, 2, ...), at cell + 1
+    seen = np.zeros(n_cells + 1, np.int32)   # the walk that last visited each cell (1, 2, ...), at cell + 1
+    stamp = 0
     last = np.full(len(mc_dense), -1, np.int64)
     walk_cost = np.zeros(n_ants)
     to_goal = _moves_to_goal(legal, nbr, g, max_steps + 1)
@@ -277,8 +278,12 @@ def _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s, g, n_ants, max_s
     scale = 1.0
     best = np.inf
     for it in range(K):
+        if stamp + n_ants >= 2147483647:   # the int32 stamps would overflow: start them again
+            seen[:] = 0
+            stamp = 0
         arrived = _walk_colony(w, eta_b, legal, nbr, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
-                               stack, moves, depth, seen, it * n_ants)
+                               stack, moves, depth, seen, stamp)
+        stamp += n_ants
         n_arr = 0
         for a in range(n_ants):
             n_arr += arrived[a]
@@ -336,7 +341,7 @@ def _moves_to_goal(legal: np.ndarray, nbr: np.ndarray, g: int, unreachable: int)
     """Fewest legal moves from each cell to g (breadth-first; moves are symmetric), ``unreachable``
     where none; ``nbr[c, k]``: the cell move k leads to."""
     n = len(legal)
-    dist = np.full(n, unreachable, np.int64)
+    dist = np.full(n, unreachable, np.int32)
     queue = np.empty(n, np.int64)
     dist[g] = 0
     queue[0] = g
