@@ -240,6 +240,37 @@ def failures(rows: list[dict]) -> str:
     return "\n".join(out) + ("\n" if out else "")
 
 
+def step_times(root: Path) -> str:
+    """Per-step compute [ms] over every run's steps.csv (the first step, which plans the first route, left
+    out): all steps; the steps with no replan pending or taken; and the step's own compute, without the
+    time it waited for the replan worker (``replan_wait_ms``; issue 14's p99 <= 30 ms, max <= 100 ms)."""
+    import numpy as np
+    by: dict[str, dict[str, list]] = defaultdict(lambda: defaultdict(list))
+    for f in sorted(root.glob("*/run-*/steps.csv")):
+        with open(f, newline="", encoding="utf-8") as fh:
+            rows = list(csv.DictReader(fh))[1:]
+        if not rows or "replan_wait_ms" not in rows[0]:
+            continue
+        c = np.array([float(r["compute_ms"]) for r in rows])
+        wt = np.array([float(r["replan_wait_ms"] or 0.0) for r in rows])
+        quiet = (wt == 0.0) & np.array([r["replanned"] in ("0", "False", "") for r in rows])
+        d = by[f.parent.name.removeprefix("run-")]
+        d["all steps"].append(c)
+        d["steps without a replan"].append(c[quiet])
+        d["own compute (less the wait for the worker)"].append(c - wt)
+        d["wait for the replan worker, steps with one"].append(wt[wt > 0.0])
+    if not by:
+        return ""
+    out = ["| planner | steps | n | p50 ms | p99 ms | max ms |", "|---|---|---|---|---|---|"]
+    for planner, d in sorted(by.items()):
+        for what, parts in d.items():
+            v = np.concatenate(parts)
+            if len(v):
+                out.append(f"| {planner} | {what} | {len(v)} | {np.percentile(v, 50):.2f} | {np.percentile(v, 99):.2f} "
+                           f"| {v.max():.1f} |")
+    return "\nPer-step compute (steps.csv):\n\n" + "\n".join(out) + "\n"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fields", type=int, default=200)
@@ -277,7 +308,7 @@ def main() -> None:
     text = (f"{a.fields} generated fields (corridor and plaza; densities {', '.join(DENSITIES)}; every 4th corridor "
             f"field with 600 veh/h moving, every other 4th a gate leaving ego width + 2 x {'/'.join(map(str, PINCH_MARGINS_M))} m), classified by Hybrid A* ({COMFORTABLE_M} / {MINIMUM_M} m, no reverse), "
             f"planners {', '.join(planners)}; {time.perf_counter() - t0:.0f} s on {a.workers} workers\n\n"
-            + table(rows) + "\nFailures:\n" + (failures(rows) or "none\n"))
+            + table(rows) + "\nFailures:\n" + (failures(rows) or "none\n") + step_times(root))
     (root / "table.md").write_text(text, encoding="utf-8")
     print(text)
     print(f"rows in {root / 'runs.csv'}")

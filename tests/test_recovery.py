@@ -182,3 +182,36 @@ def test_a_car_stopped_on_the_manoeuvre_since_its_plan_ends_it():
         cmd = backup_step(rec, snap, ShapeSet.empty(), (0.6, 0.25, 0.15), 0.0, False)
         assert (cmd is None) == expect_none
         assert rec.state == ("follow" if expect_none else "track")
+
+
+@pytest.mark.parametrize("budget_ms", [50.0, 0.2])
+def test_a_recovery_plan_is_taken_when_the_budget_would_have_finished_it(monkeypatch, tmp_path, budget_ms):
+    """The recovery replan of the car nose to a wall is taken max(latency, ceil(work / budget)) steps
+    after it was asked for; the car holds still until then (recovery "plan" in steps.csv), and
+    then drives the same manoeuvre, only later."""
+    from sumo_acodwa.planning import replan
+    taken = []
+    real = replan.Replanner.result
+
+    def result(self, job):
+        try:
+            return real(self, job)
+        finally:
+            taken.append((job.kind, job.asked_step, job.due_step, self.last_work_us, self.budget_us))
+    monkeypatch.setattr(replan.Replanner, "result", result)
+    cfg = Config().with_overrides({**FAST, "planner.replan_budget_ms": budget_ms})
+    csv_path = tmp_path / "steps.csv"
+    r = run_closed_loop(_nose_to_wall(0.3), cfg, 0, max_steps=1500, steps_csv=csv_path)
+    assert r.reached and r.collisions == 0
+    rec = [t for t in taken if t[0] == "recovery"]
+    assert len(rec) == 1
+    _, asked, due, work, budget = rec[0]
+    assert work > 0
+    assert due - asked == max(cfg.planner.replan_latency_steps, math.ceil(work / budget - 1e-9))
+    import csv
+    states = [row["recovery"] for row in csv.DictReader(open(csv_path))]
+    # step k (1-based) is row k - 1: the car holds from the asking step to the one before the taking one
+    assert states[asked - 1:due - 1] == ["plan"] * (due - asked)
+    assert states[due - 1] != "plan"
+    if budget_ms < 1.0:
+        assert due - asked > cfg.planner.replan_latency_steps   # the small budget made it wait longer
