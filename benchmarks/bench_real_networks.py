@@ -90,14 +90,14 @@ ROW_COLUMNS = ["field", "network", "from", "to", "density", "seed", "route_m", "
                "wall_s", "message"]
 
 
-def field_specs(n_fields: int) -> list[dict]:
-    """Field k: the routes in turn (networks interleaved), the densities cycling, seed 3000 + k."""
+def field_specs(n_fields: int, seed_base: int = 3000) -> list[dict]:
+    """Field k: the routes in turn (networks interleaved), the densities cycling, seed ``seed_base`` + k."""
     order = sorted(range(len(ROUTES)), key=lambda i: (i % 4, i))   # one route of each network in turn
     out = []
     for k in range(n_fields):
         net, a, b = ROUTES[order[k % len(ROUTES)]]
         dens = DENSITIES[(k + k // len(ROUTES)) % len(DENSITIES)]   # every route meets every density
-        out.append({"field": k, "network": net, "from": a, "to": b, "density": dens, "seed": 3000 + k})
+        out.append({"field": k, "network": net, "from": a, "to": b, "density": dens, "seed": seed_base + k})
     return out
 
 
@@ -164,15 +164,15 @@ def run_field(spec: dict, root: Path, planners: list[str], limit_s: float) -> li
 
 
 def fields_main(out: Path, n_fields: int, workers: int, planners: list[str], limit_s: float,
-                only: list[int] | None = None) -> None:
+                only: list[int] | None = None, seed_base: int = 3000) -> None:
     out.mkdir(parents=True, exist_ok=True)
     rows_path = out / "rows.jsonl"
     done = set()
     if rows_path.exists():
         done = {(r["field"], r["planner"]) for r in map(json.loads, rows_path.read_text().splitlines())}
-    todo = [s for s in field_specs(n_fields) if any((s["field"], p) not in done for p in planners)]
+    todo = [s for s in field_specs(n_fields, seed_base) if any((s["field"], p) not in done for p in planners)]
     if only:                                   # run these again (after a fix); the report keeps the last row
-        todo = [s for s in field_specs(max(only) + 1) if s["field"] in only]
+        todo = [s for s in field_specs(max(only) + 1, seed_base) if s["field"] in only]
     print(f"{len(todo)} fields to run ({len(done)} runs done) with {workers} workers", flush=True)
 
     def one(spec: dict) -> None:
@@ -670,6 +670,7 @@ def main() -> None:
     f.add_argument("--planners", default=",".join(PLANNERS))
     f.add_argument("--limit-s", type=float, default=900.0, help="wall-time limit of one process [s]")
     f.add_argument("--only", help="fields K,K,... to run again (after a fix)")
+    f.add_argument("--seed-base", type=int, default=3000, help="field k's seed is this + k (fresh fields: another base)")
     r = sub.add_parser("report")
     r.add_argument("--out", required=True, type=Path)
     m = sub.add_parser("map")
@@ -690,7 +691,7 @@ def main() -> None:
     a = ap.parse_args()
     if a.cmd == "fields":
         fields_main(a.out, a.fields, a.workers, a.planners.split(","), a.limit_s,
-                    [int(k) for k in a.only.split(",")] if a.only else None)
+                    [int(k) for k in a.only.split(",")] if a.only else None, a.seed_base)
     elif a.cmd == "report":
         report_main(a.out)
     elif a.cmd == "map":
