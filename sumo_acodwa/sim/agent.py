@@ -48,7 +48,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.errors import EgoNotFoundError, GoalError, OutputError, ScenarioError
+from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputError, ScenarioError
 from sumo_acodwa.geometry import DrivableArea
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
 from sumo_acodwa.planning.controller import Controller, planning_bbox
@@ -92,14 +92,19 @@ class SharedWorld:
         self.fixed: list | None = None   # POIs and polygons, read by the first Scene
         self.egos: set[str] = set()      # the vehicles the planner drives here (FootprintLeader leaves them alone)
 
-    def area(self, route_edges: list[str] | None, margin_m: float) -> DrivableArea:
-        key = (tuple(route_edges) if route_edges is not None else None, margin_m)
+    def area(self, route_edges: list[str] | None, margin_m: float, every_edge: bool = False) -> DrivableArea:
+        key = (tuple(route_edges) if route_edges is not None else None, margin_m, every_edge)
         if key not in self._areas:
-            self._areas[key] = drivable_area(self.net_file, self.net, route_edges=route_edges, margin_m=margin_m)
+            self._areas[key] = drivable_area(self.net_file, self.net, route_edges=route_edges, margin_m=margin_m,
+                                             every_edge=every_edge)
         return self._areas[key]
 
 
 _WORLDS: dict[int, tuple[Any, tuple, SharedWorld]] = {}
+
+#: when no route joins start and goal in the route's corridor, every street within this many times
+#: ``map.area_margin_m`` of the route is tried (``EgoAgent._widen``)
+WIDEN = 4.0
 
 
 def shared_world(b: be.Backend, net_file: str | Path | None = None) -> SharedWorld:
@@ -290,11 +295,25 @@ class EgoAgent:
             raise GoalError(f"start ({sx:.2f}, {sy:.2f}) of {ego!r} is off the drivable area")
         scene.lanes = run_lane_map(net, route_edges, area, plan_box, (sx, sy), goal, cfg)
         self.goal, self.start, self.area, self._plan_box = goal, (sx, sy, syaw), area, plan_box
+        self._world, self._route_edges = world, route_edges
         self._v = float(c.vehicle.getSpeed(ego))
         self._w = self._acc = 0.0
         scene.place(sx, sy, syaw, self._v)
         self._settle_left = cfg.run.settle_steps
         self._phase = "placed"
+
+    def _widen(self, margin_m: float) -> None:
+        """Plan on every street within ``margin_m`` of the route, all of its box: the way around what
+        blocks the route may run along a parallel street the corridor (the route's edges, their
+        neighbours, a margin) leaves out. The scene's area grows (stopped vehicles it called off-road
+        are judged again) and the lane map with it."""
+        scene = self.scene
+        assert scene is not None and self.start is not None and self.goal is not None
+        area = self._world.area(self._route_edges, margin_m, every_edge=True)
+        scene.set_area(area)
+        self.area, self._plan_box = area, area.bounds()
+        scene.lanes = run_lane_map(self._world.net, self._route_edges, area, self._plan_box,
+                                   (self.start[0], self.start[1]), self.goal, self.cfg)
 
     def _point(self, key: str, n: int) -> tuple[float, ...] | None:
         raw = self.conn.vehicle.getParameter(self.ego_id, key)
@@ -327,11 +346,24 @@ class EgoAgent:
         the route."""
         scene, c, dt = self.scene, self.conn, self._dt()
         assert scene is not None and self.rules is not None and self.goal is not None
-        self.ctrl = Controller(self.cfg, np.random.default_rng(self.seed), self._plan_box)
         t = c.simulation.getTime() - dt
         ro = self.rules.update(t, *scene.ego_pose(), self._v)   # rules hook
-        snap = scene.snapshot(t, self._v, self._w, self._acc, self.goal, dt, ro.speed_limit_mps, ro.virtual)
-        self.ctrl.prepare(snap)  # GoalError / NoPathError: bad input, nothing has run yet
+        # the route's corridor; then every street within WIDEN x its margin of the route (not the whole
+        # network: a city's would cost the city's map)
+        wider = [WIDEN * self.cfg.map.area_margin_m] if self._plan_box is not None else []
+        while True:
+            self.ctrl = Controller(self.cfg, np.random.default_rng(self.seed), self._plan_box)
+            snap = scene.snapshot(t, self._v, self._w, self._acc, self.goal, dt, ro.speed_limit_mps, ro.virtual)
+            try:
+                self.ctrl.prepare(snap)  # GoalError / NoPathError: bad input, nothing has run yet
+                break
+            except NoPathError as exc:
+                if not wider:
+                    raise
+                margin = wider.pop(0)
+                log.info("%s: no passage within the route's corridor (%s); planning on every street within "
+                         "%.0f m of the route", self.ego_id, str(exc).split(": ", 1)[-1], margin)
+                self._widen(margin)
         self.snap = snap
         self.stats.start_at(snap.ego.x, snap.ego.y)
         if self.ctrl.route is not None:

@@ -158,7 +158,7 @@ def route_corridor(net, edges, margin_m: float = DEFAULT_CORRIDOR_MARGIN_M) -> B
 
 
 def drivable_area(net_path: str | Path, net=None, route_edges=None, margin_m: float = DEFAULT_CORRIDOR_MARGIN_M,
-                  closing_m: float = DEFAULT_CLOSING_M) -> DrivableArea:
+                  closing_m: float = DEFAULT_CLOSING_M, every_edge: bool = False) -> DrivableArea:
     """The road a passenger car may use, closed where SUMO means it closed.
 
     The union of the lanes that allow passenger cars, their internal lanes and the shapes
@@ -168,7 +168,8 @@ def drivable_area(net_path: str | Path, net=None, route_edges=None, margin_m: fl
     (:func:`read_net`). With ``route_edges`` (the ego's route, edge ids) only the route's
     edges, the edges sharing a junction with them, their internal lanes and junctions are
     used, clipped to :func:`route_corridor` of ``margin_m``: memory in proportion to the
-    route's length, not the network's size.
+    route's length, not the network's size. ``every_edge``: every edge that reaches the corridor
+    is used, not only the route's neighbours (a detour along a parallel street).
     """
     if net is None:
         net = read_net(net_path)
@@ -180,8 +181,12 @@ def drivable_area(net_path: str | Path, net=None, route_edges=None, margin_m: fl
         hubs = {n.getID(): n for e in route for n in (e.getFromNode(), e.getToNode())}
         by_id = {e.getID(): e for n in hubs.values() for e in (*n.getIncoming(), *n.getOutgoing())}
         by_id.update((e.getID(), e) for e in route)
-        edges = [e for e in by_id.values() if e.getFunction() == "" and _passenger_lanes([e])]
         corridor = route_corridor(net, route, margin_m)
+        if every_edge:
+            lines = [shapely.LineString([p[:2] for p in e.getShape()]) for e in net.getEdges(withInternal=False)]
+            by_id.update((e.getID(), e) for e, hit in zip(net.getEdges(withInternal=False),
+                                                          shapely.intersects(corridor, lines)) if hit)
+        edges = [e for e in by_id.values() if e.getFunction() == "" and _passenger_lanes([e])]
     nodes = {n.getID(): n for e in edges for n in (e.getFromNode(), e.getToNode())}
     pieces = _network_pieces(net, edges, nodes.values())
     if not pieces:
@@ -307,6 +312,15 @@ class Scene:
         self.off_road_stopped.discard(vid)
         self.static_vehicles[vid] = rect
         return True
+
+    def set_area(self, area: DrivableArea) -> None:
+        """Plan on ``area`` from now on: the stopped vehicles are judged on it again (one the old area
+        left off-road may stand on the new one)."""
+        self.area = area
+        for vid in list(self.off_road_stopped):
+            self._add_stopped(vid)
+        self.static_version += 1
+        self._static_cache = None
 
     def update_static(self) -> bool:
         """Apply SUMO's stop and arrival events of the last step to the static vehicles; whether
