@@ -176,8 +176,8 @@ def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearan
     else:
         lanes, wrong, off, rev = lane_rate
         rate = lane_move_factors(spec, lanes, wrong, off, rev, cells=(rows, cols, k), n=fl.shape[0])
+    meter()[HEURISTIC_CELLS] += fl.shape[0]   # counted before the search: the loop need not wait through it
     d = dijkstra(fl, free_t.geometry, seeds, float(cell_m), rate)
-    meter()[HEURISTIC_CELLS] += fl.shape[0]
     return spec, TiledArray(spec, free_t.tiles, d.reshape(free_t.data.shape))
 
 

@@ -140,7 +140,10 @@ class Replanner:
     def pace(self, step: int) -> None:
         """Wait (into :attr:`waited_s`) until the pending job has finished or counted more than
         ``step``'s share of work, ``(step - asked) * budget_us``: the simulation, faster than real
-        time, keeps pace with the planner, at most about one budget per step."""
+        time, keeps pace with the planner, about one budget per step (more where the machine is
+        slower than :data:`WORK_US` says, or a phase is counted only after it ran). Not cut short
+        before the earliest adoption step either: a worker left behind there is waited for all at
+        once at that step (measured: 370 ms against 150)."""
         job = self.pending
         if job is None or not self._paced():
             return
