@@ -109,16 +109,15 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     move_costs = grid.move_costs()
     mc_dense = move_costs.reshape(N, 8)
     cells = np.flatnonzero(~grid.blocked.reshape(-1))        # the colony's cells: compact index -> flat
-    inv = np.full(N, -1, np.int64)
+    inv = np.full(N, -1, np.int32 if N < 2**31 else np.int64)   # flat index -> compact, -1 off the free cells
     inv[cells] = np.arange(len(cells))
     mc = np.ascontiguousarray(mc_dense[cells])
     table = np.isfinite(mc)
     offset = (MOVES[:, 0] * nx + MOVES[:, 1]).astype(np.int64)            # move k: flat index + offset[k]
-    nbr = np.where(table, inv[np.where(table, cells[:, None] + offset[None, :], 0)], -1).astype(np.int32)
-    s_idx = int(inv[start[0] * nx + start[1]])
-    g_idx = int(inv[goal[0] * nx + goal[1]])
+    s_idx = start[0] * nx + start[1]
+    g_idx = goal[0] * nx + goal[1]
     cell_m = grid.spec.cell
-    eta_b = _heuristic(grid, cells, mc, table, nbr, goal, cfg)
+    eta_b = _heuristic(grid, cells, mc, table, goal, cfg)
     tau = _initial_tau(grid, cells, inv, cfg, tau_init)
     M = int(cfg.ants)
     free_cells = len(cells)
@@ -135,7 +134,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     arrived_count = np.zeros(K, np.int64)
     legal = (table * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)   # bit k: move k allowed
     seeds = rng.integers(0, 2**63 - 1, size=K)                            # one per iteration's walks
-    scale = _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s_idx, g_idx, M, max_steps, seeds,
+    scale = _colony(tau, eta_b, mc, mc_dense, legal, inv, offset, nx, s_idx, g_idx, M, max_steps, seeds,
                     float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
                     float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
                     stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count, meter())
@@ -149,17 +148,18 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
                      Pheromone((ny, nx), cells, tau))
 
 
-def _heuristic(grid: RouteGrid, cells: np.ndarray, mc: np.ndarray, table: np.ndarray, nbr: np.ndarray,
+def _heuristic(grid: RouteGrid, cells: np.ndarray, mc: np.ndarray, table: np.ndarray,
                goal: tuple[int, int], cfg: ACOConfig) -> np.ndarray:
     """eta^beta ``(n, 8)`` of every move out of the colony's ``cells`` (eq 2), normalised to 1 per
     cell (the draw only needs ratios); 0 where the move is not allowed. ``mc``: their move costs
-    ``(n, 8)``, ``table``: allowed, ``nbr``: the compact index each move leads to."""
+    ``(n, 8)``, ``table``: allowed."""
     nx = grid.blocked.shape[1]
     rows, cols = cells // nx, cells % nx
     mc_safe = np.where(table, mc, 1.0)
     if cfg.heuristic == "goal-distance":
-        d_goal = np.hypot(rows - goal[0], cols - goal[1])
-        log_eta = -np.log(d_goal[np.where(table, nbr, 0)] + 0.5) - np.log(mc_safe / MOVE_LEN)
+        # the goal distance of the cell each move leads to
+        d_goal = np.hypot(rows[:, None] + MOVES[None, :, 0] - goal[0], cols[:, None] + MOVES[None, :, 1] - goal[1])
+        log_eta = -np.log(d_goal + 0.5) - np.log(mc_safe / MOVE_LEN)
     else:
         log_eta = -np.log(mc_safe * grid.spec.cell)
     b = np.where(table, cfg.beta * log_eta, -np.inf)
@@ -246,14 +246,15 @@ def _pool_add(pool: list, cost: float, path: np.ndarray, it: int, size: int) -> 
 
 
 @kernel
-def _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s, g, n_ants, max_steps, seeds, alpha, rho, q, cell_m,
+def _colony(tau, eta_b, mc, mc_dense, legal, inv, offset, nx, s, g, n_ants, max_steps, seeds, alpha, rho, q, cell_m,
             per_edge, straggler, mmas, mmas_ratio, stack, moves, cand, cand_len, cand_cost, curve, it_best,
             arrived_count, meter):
     """All iterations of the colony (eqs 1-3) on the pheromone ``tau (n, 8)`` of the colony's
     cells (updated in place, up to the returned scale: the trail is ``scale * tau``). ``mc``,
-    ``legal``, ``nbr``: the cells' move costs, allowed moves (bits) and the compact cell each
-    move leads to; ``cells``: their flat grid indices, ``mc_dense (ny * nx, 8)``: the grid's move
-    costs (the walks' loops are removed in flat indices). ``s``, ``g``: compact.
+    ``legal``: the cells' move costs and allowed moves (bits); ``inv (ny * nx,)``: each flat grid
+    index's compact cell (-1 off them); ``offset (8,)``: move k goes from flat index i to
+    i + offset[k]; ``mc_dense (ny * nx, 8)``: the grid's move costs. The ants walk in flat indices
+    (``s``, ``g``, the walks), the trail is read and laid on the compact cells.
 
     Each iteration's ``R = len(cand) / len(seeds)`` cheapest arrived walks, loops removed,
     go to ``cand`` (cells), ``cand_len`` and ``cand_cost`` (RouteGrid.path_cost [cells]);
@@ -268,11 +269,12 @@ def _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s, g, n_ants, max_s
     K = len(seeds)
     R = len(cand) // K
     depth = np.zeros(n_ants, np.int64)
-    seen = np.zeros(n_cells + 1, np.int32)   # the walk that last visited each cell (1, 2, ...), at cell + 1
+    pad = nx + 1
+    seen = np.zeros(len(inv) + 2 * pad, np.int32)   # the walk that last visited each flat cell (1, 2, ...)
     stamp = 0
     last = np.full(len(mc_dense), -1, np.int64)
     walk_cost = np.zeros(n_ants)
-    to_goal = _moves_to_goal(legal, nbr, g, max_steps + 1)
+    to_goal = _moves_to_goal(legal, inv, offset, g, n_cells, max_steps + 1)
     w = np.empty((n_cells, 8))
     _weights(tau, eta_b, alpha, w)
     scale = 1.0
@@ -281,7 +283,7 @@ def _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s, g, n_ants, max_s
         if stamp + n_ants >= 2147483647:   # the int32 stamps would overflow: start them again
             seen[:] = 0
             stamp = 0
-        arrived = _walk_colony(w, eta_b, legal, nbr, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
+        arrived = _walk_colony(w, eta_b, legal, inv, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
                                stack, moves, depth, seen, stamp)
         stamp += n_ants
         n_arr = 0
@@ -297,7 +299,7 @@ def _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s, g, n_ants, max_s
                 for k in range(8):
                     tau[i, k] *= scale
             scale = 1.0
-        _deposit(tau, w, eta_b, alpha, mc, stack, moves, depth, arrived, q / scale, cell_m, per_edge, walk_cost)
+        _deposit(tau, w, eta_b, alpha, mc, inv, stack, moves, depth, arrived, q / scale, cell_m, per_edge, walk_cost)
         # this iteration's R cheapest walks (the first on a tie), loops removed
         for r in range(R):
             j = -1
@@ -307,10 +309,7 @@ def _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s, g, n_ants, max_s
             if j < 0:
                 break
             arrived[j] = False
-            walk = np.empty(depth[j], np.int64)
-            for i in range(depth[j]):
-                walk[i] = cells[stack[j, i]]
-            path = _remove_loops_flat(walk, mc_dense, nx, last)
+            path = _remove_loops_flat(stack[j, :depth[j]].astype(np.int64), mc_dense, nx, last)
             c = 0.0
             for i in range(1, len(path)):
                 a0, b0 = path[i - 1], path[i]
@@ -337,24 +336,25 @@ def _colony(tau, eta_b, mc, mc_dense, legal, nbr, cells, nx, s, g, n_ants, max_s
 
 
 @kernel
-def _moves_to_goal(legal: np.ndarray, nbr: np.ndarray, g: int, unreachable: int) -> np.ndarray:
-    """Fewest legal moves from each cell to g (breadth-first; moves are symmetric), ``unreachable``
-    where none; ``nbr[c, k]``: the cell move k leads to."""
-    n = len(legal)
+def _moves_to_goal(legal: np.ndarray, inv: np.ndarray, offset: np.ndarray, g: int, n: int,
+                   unreachable: int) -> np.ndarray:
+    """Fewest legal moves from each of the ``n`` compact cells to the flat cell g (breadth-first;
+    moves are symmetric), ``unreachable`` where none; ``inv``, ``offset`` as in :func:`_colony`."""
     dist = np.full(n, unreachable, np.int32)
     queue = np.empty(n, np.int64)
-    dist[g] = 0
+    dist[inv[g]] = 0
     queue[0] = g
     head, tail = 0, 1
     while head < tail:
         c = queue[head]
         head += 1
-        m = legal[c]
+        dc = dist[inv[c]]
+        m = legal[inv[c]]
         for k in range(8):
             if (m >> k) & 1:
-                j = nbr[c, k]
-                if dist[j] == unreachable:
-                    dist[j] = dist[c] + 1
+                j = c + offset[k]
+                if dist[inv[j]] == unreachable:
+                    dist[inv[j]] = dc + 1
                     queue[tail] = j
                     tail += 1
     return dist
@@ -378,17 +378,19 @@ def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) 
 
 
 @kernel
-def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, nbr: np.ndarray, s: int, g: int,
+def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.ndarray, offset: np.ndarray,
+                 s: int, g: int,
                  n_ants: int, max_steps: int, straggler: float, to_goal: np.ndarray, seed: int,
                  stack: np.ndarray, moves: np.ndarray, depth: np.ndarray, seen: np.ndarray, stamp: int) -> np.ndarray:
     """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
 
-    ``w (N, 8)``: the move weights, 0 where a move is not allowed; ``eta_b (N, 8)``: their
-    heuristic part; ``legal (N,)``: bit k set where move k is allowed; ``nbr (N, 8)``: move k
-    goes from cell i to nbr[i, k] (-1: not allowed). ``seen (N + 1,)``: the stamp of the last
-    walk that visited each cell, read at ``cell + 1`` (an illegal move reads ``seen[0]``, never
-    stamped); this iteration's ants take the stamps ``stamp + 1 ... stamp + n_ants``, so no
-    clearing between walks.
+    Of the n compact cells: ``w (n, 8)``, the move weights, 0 where a move is not allowed;
+    ``eta_b (n, 8)``, their heuristic part; ``legal (n,)``, bit k set where move k is allowed.
+    ``inv (ny * nx,)``: a flat grid index's compact cell; ``offset (8,)``: move k goes from flat
+    index i to i + offset[k]. The ants walk in flat indices (``s``, ``g``, ``stack``). ``seen (ny * nx + 2
+    pad,)``: the stamp of the last walk that visited each flat cell, read at ``cell + pad`` with
+    ``pad = (len(seen) - ny * nx) >> 1`` (an illegal move off the raster reads the padding); this
+    iteration's ants take the stamps ``stamp + 1 ... stamp + n_ants``, so no clearing between walks.
 
     The iteration stops when ``straggler`` x the steps (forward or back) of its first
     arrival have been walked, and later arrivals are dropped: each ant has its own random
@@ -399,6 +401,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, nbr: np.nd
     is left where it is: it could not have counted. That gives the walks of stepping all ants
     together and stopping at the straggler limit.
     """
+    pad = (len(seen) - len(inv)) >> 1
     golden = np.uint64(0x9E3779B97F4A7C15)
     m1 = np.uint64(0xBF58476D1CE4E5B9)
     m2 = np.uint64(0x94D049BB133111EB)
@@ -412,19 +415,20 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, nbr: np.nd
         st = np.uint64(seed) ^ (np.uint64(a + 1) * m2)
         mark = stamp + 1 + a
         p = s
-        seen[p + 1] = mark
+        c = inv[p]
+        seen[p + pad] = mark
         stack[a, 0] = s
         d = 1
         t = 0
         state[a] = 3
         while t < bound:
-            if t + to_goal[p] > bound:    # hopeless: cannot arrive before the stop
+            if t + to_goal[c] > bound:    # hopeless: cannot arrive before the stop
                 break
             t += 1
             total = 0.0
             for k in range(8):
-                x = w[p, k]
-                if seen[nbr[p, k] + 1] == mark:
+                x = w[c, k]
+                if seen[p + offset[k] + pad] == mark:
                     x = 0.0
                 total += x
                 cum[k] = total
@@ -432,10 +436,10 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, nbr: np.nd
                 # no move with weight: a dead end, or every trail here at its floor (tau^alpha
                 # underflowed: the heuristic alone), or a trail that overflowed (among those,
                 # uniformly); an allowed move left without weight at all: uniformly
-                m = legal[p]
+                m = legal[c]
                 n_ok = 0
                 for k in range(8):
-                    if (m >> k) & 1 and seen[nbr[p, k] + 1] != mark:
+                    if (m >> k) & 1 and seen[p + offset[k] + pad] != mark:
                         n_ok += 1
                 if n_ok == 0:      # dead end: step back; the dead cell stays visited
                     d -= 1
@@ -443,19 +447,20 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, nbr: np.nd
                         state[a] = 2
                         break
                     p = stack[a, d - 1]
+                    c = inv[p]
                     continue
                 under = total == 0.0
                 for rep in range(2):
                     total = 0.0
                     for k in range(8):
                         x = 0.0
-                        if (m >> k) & 1 and seen[nbr[p, k] + 1] != mark:
+                        if (m >> k) & 1 and seen[p + offset[k] + pad] != mark:
                             if rep == 1:
                                 x = 1.0
                             elif under:
-                                x = eta_b[p, k]
+                                x = eta_b[c, k]
                             else:
-                                x = 1.0 if w[p, k] == np.inf else 0.0
+                                x = 1.0 if w[c, k] == np.inf else 0.0
                         total += x
                         cum[k] = total
                     if 0.0 < total < np.inf:
@@ -474,8 +479,9 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, nbr: np.nd
                 pick = 7
                 while pick > 0 and cum[pick] == cum[pick - 1]:
                     pick -= 1
-            p = nbr[p, pick]
-            seen[p + 1] = mark
+            p += offset[pick]
+            c = inv[p]
+            seen[p + pad] = mark
             stack[a, d] = p
             moves[a, d] = pick
             d += 1
@@ -494,7 +500,8 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, nbr: np.nd
 
 
 @kernel
-def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc: np.ndarray, stack: np.ndarray,
+def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc: np.ndarray, inv: np.ndarray,
+             stack: np.ndarray,
              moves: np.ndarray, depth: np.ndarray, arrived: np.ndarray, q: float, cell_m: float, per_edge: bool,
              walk_cost: np.ndarray) -> None:
     """eq 3: every arrived ant's deposit on its edges, ``Q / c_ij`` (ant-quantity) or ``Q / L_k``
@@ -506,7 +513,7 @@ def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc
         total = 0.0
         if per_edge:         # one pass: the walk's cost and the deposit on its edges
             for i in range(1, depth[a]):
-                src, k = stack[a, i - 1], moves[a, i]
+                src, k = inv[stack[a, i - 1]], moves[a, i]
                 c = mc[src, k]
                 total += c
                 t = tau[src, k] + q / (c * cell_m)
@@ -514,10 +521,10 @@ def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc
                 w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]
         else:
             for i in range(1, depth[a]):
-                total += mc[stack[a, i - 1], moves[a, i]]
+                total += mc[inv[stack[a, i - 1]], moves[a, i]]
             d = q / (total * cell_m)
             for i in range(1, depth[a]):
-                src, k = stack[a, i - 1], moves[a, i]
+                src, k = inv[stack[a, i - 1]], moves[a, i]
                 t = tau[src, k] + d
                 tau[src, k] = t
                 w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]
