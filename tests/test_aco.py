@@ -129,3 +129,24 @@ def test_a_colony_that_finds_nothing_runs_again_on_the_a_star_trail(monkeypatch)
     assert calls[1].values.max() > calls[1].values.min()   # a trail was laid
     assert r.planner == "aco" and r.length_m <= 1.1 * L * grid.spec.cell
     assert_legal(r.cells, grid, s, g)
+
+
+def test_the_compact_colony_walks_as_the_full_one(monkeypatch):
+    """On the free cells only (a city corridor's mostly blocked box) or on every cell, the same seed
+    gives the same walks: the same route, iteration curve and trail on the free cells."""
+    from sumo_acodwa.planning import aco
+    b = np.ones((40, 60), bool)
+    b[5:35, 2:58] = False                # a road in a blocked box: 70 % of the grid blocked
+    b[10:30, 20:24] = True               # with an obstacle in it
+    b[5:35, 2:58] |= np.random.default_rng(3).random((30, 56)) < 0.15   # and scattered blocked cells
+    s, g = (20, 2), (20, 57)
+    b[s] = b[g] = False
+    grid = RouteGrid.from_array(b)
+    out = {}
+    for share in (0.0, 1.01):            # never compact / always compact
+        monkeypatch.setattr(aco, "COMPACT_BELOW", share)
+        out[share] = aco.aco_route(grid, s, g, ACOConfig(iterations=20), np.random.default_rng(4))
+    a, c = out[0.0], out[1.01]
+    assert len(c.tau.cells) == int((~b).sum()) < len(a.tau.cells) == b.size
+    assert np.array_equal(a.path, c.path) and np.array_equal(a.best_per_iteration, c.best_per_iteration)
+    assert np.array_equal(a.tau.dense()[~b], c.tau.dense()[~b])

@@ -60,6 +60,10 @@ from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, 
 from sumo_acodwa.planning.jit import kernel
 from sumo_acodwa.planning.replan import meter
 
+#: the colony holds only the free cells when they are fewer than this share of the route grid (a city
+#: corridor's box); else every cell, and the walk reads the trail at the cell's own index
+COMPACT_BELOW = 0.5
+
 
 @dataclass(frozen=True)
 class Pheromone:
@@ -109,6 +113,9 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     move_costs = grid.move_costs()
     mc_dense = move_costs.reshape(N, 8)
     cells = np.flatnonzero(~grid.blocked.reshape(-1))        # the colony's cells: compact index -> flat
+    compact = len(cells) < COMPACT_BELOW * N
+    if not compact:             # mostly free: every cell, and the walk reads the trail at its own index
+        cells = np.arange(N)
     inv = np.full(N, -1, np.int32 if N < 2**31 else np.int64)   # flat index -> compact, -1 off the free cells
     inv[cells] = np.arange(len(cells))
     mc = np.ascontiguousarray(mc_dense[cells])
@@ -120,7 +127,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     eta_b = _heuristic(grid, cells, mc, table, goal, cfg)
     tau = _initial_tau(grid, cells, inv, cfg, tau_init)
     M = int(cfg.ants)
-    free_cells = len(cells)
+    free_cells = int((~grid.blocked).sum())
     max_steps = int(cfg.max_walk_factor * 10 * math.sqrt(max(free_cells, 1))) + 4 * (ny + nx)
 
     K, R = int(cfg.iterations), max(0, int(refine_top))
@@ -134,7 +141,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     arrived_count = np.zeros(K, np.int64)
     legal = (table * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)   # bit k: move k allowed
     seeds = rng.integers(0, 2**63 - 1, size=K)                            # one per iteration's walks
-    scale = _colony(tau, eta_b, mc, mc_dense, legal, inv, offset, nx, s_idx, g_idx, M, max_steps, seeds,
+    scale = _colony(tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s_idx, g_idx, M, max_steps, seeds,
                     float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
                     float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
                     stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count, meter())
@@ -246,13 +253,15 @@ def _pool_add(pool: list, cost: float, path: np.ndarray, it: int, size: int) -> 
 
 
 @kernel
-def _colony(tau, eta_b, mc, mc_dense, legal, inv, offset, nx, s, g, n_ants, max_steps, seeds, alpha, rho, q, cell_m,
+def _colony(tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s, g, n_ants, max_steps, seeds, alpha, rho,
+            q, cell_m,
             per_edge, straggler, mmas, mmas_ratio, stack, moves, cand, cand_len, cand_cost, curve, it_best,
             arrived_count, meter):
     """All iterations of the colony (eqs 1-3) on the pheromone ``tau (n, 8)`` of the colony's
     cells (updated in place, up to the returned scale: the trail is ``scale * tau``). ``mc``,
     ``legal``: the cells' move costs and allowed moves (bits); ``inv (ny * nx,)``: each flat grid
-    index's compact cell (-1 off them); ``offset (8,)``: move k goes from flat index i to
+    index's compact cell (-1 off them; ``compact`` False: the cells are all the grid's, ``inv`` the
+    identity, and the walk skips reading it); ``offset (8,)``: move k goes from flat index i to
     i + offset[k]; ``mc_dense (ny * nx, 8)``: the grid's move costs. The ants walk in flat indices
     (``s``, ``g``, the walks), the trail is read and laid on the compact cells.
 
@@ -283,7 +292,7 @@ def _colony(tau, eta_b, mc, mc_dense, legal, inv, offset, nx, s, g, n_ants, max_
         if stamp + n_ants >= 2147483647:   # the int32 stamps would overflow: start them again
             seen[:] = 0
             stamp = 0
-        arrived = _walk_colony(w, eta_b, legal, inv, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
+        arrived = _walk_colony(w, eta_b, legal, inv, compact, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
                                stack, moves, depth, seen, stamp)
         stamp += n_ants
         n_arr = 0
@@ -299,7 +308,7 @@ def _colony(tau, eta_b, mc, mc_dense, legal, inv, offset, nx, s, g, n_ants, max_
                 for k in range(8):
                     tau[i, k] *= scale
             scale = 1.0
-        _deposit(tau, w, eta_b, alpha, mc, inv, stack, moves, depth, arrived, q / scale, cell_m, per_edge, walk_cost)
+        _deposit(tau, w, eta_b, alpha, mc, inv, compact, stack, moves, depth, arrived, q / scale, cell_m, per_edge, walk_cost)
         # this iteration's R cheapest walks (the first on a tie), loops removed
         for r in range(R):
             j = -1
@@ -378,8 +387,8 @@ def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) 
 
 
 @kernel
-def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.ndarray, offset: np.ndarray,
-                 s: int, g: int,
+def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.ndarray, compact: bool,
+                 offset: np.ndarray, s: int, g: int,
                  n_ants: int, max_steps: int, straggler: float, to_goal: np.ndarray, seed: int,
                  stack: np.ndarray, moves: np.ndarray, depth: np.ndarray, seen: np.ndarray, stamp: int) -> np.ndarray:
     """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
@@ -415,7 +424,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
         st = np.uint64(seed) ^ (np.uint64(a + 1) * m2)
         mark = stamp + 1 + a
         p = s
-        c = inv[p]
+        c = inv[p] if compact else p
         seen[p + pad] = mark
         stack[a, 0] = s
         d = 1
@@ -447,7 +456,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
                         state[a] = 2
                         break
                     p = stack[a, d - 1]
-                    c = inv[p]
+                    c = inv[p] if compact else p
                     continue
                 under = total == 0.0
                 for rep in range(2):
@@ -480,7 +489,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
                 while pick > 0 and cum[pick] == cum[pick - 1]:
                     pick -= 1
             p += offset[pick]
-            c = inv[p]
+            c = inv[p] if compact else p
             seen[p + pad] = mark
             stack[a, d] = p
             moves[a, d] = pick
@@ -501,7 +510,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
 
 @kernel
 def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc: np.ndarray, inv: np.ndarray,
-             stack: np.ndarray,
+             compact: bool, stack: np.ndarray,
              moves: np.ndarray, depth: np.ndarray, arrived: np.ndarray, q: float, cell_m: float, per_edge: bool,
              walk_cost: np.ndarray) -> None:
     """eq 3: every arrived ant's deposit on its edges, ``Q / c_ij`` (ant-quantity) or ``Q / L_k``
@@ -513,7 +522,7 @@ def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc
         total = 0.0
         if per_edge:         # one pass: the walk's cost and the deposit on its edges
             for i in range(1, depth[a]):
-                src, k = inv[stack[a, i - 1]], moves[a, i]
+                src, k = (inv[stack[a, i - 1]] if compact else stack[a, i - 1]), moves[a, i]
                 c = mc[src, k]
                 total += c
                 t = tau[src, k] + q / (c * cell_m)
@@ -521,10 +530,10 @@ def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc
                 w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]
         else:
             for i in range(1, depth[a]):
-                total += mc[inv[stack[a, i - 1]], moves[a, i]]
+                total += mc[(inv[stack[a, i - 1]] if compact else stack[a, i - 1]), moves[a, i]]
             d = q / (total * cell_m)
             for i in range(1, depth[a]):
-                src, k = inv[stack[a, i - 1]], moves[a, i]
+                src, k = (inv[stack[a, i - 1]] if compact else stack[a, i - 1]), moves[a, i]
                 t = tau[src, k] + d
                 tau[src, k] = t
                 w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]
