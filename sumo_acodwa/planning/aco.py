@@ -40,9 +40,12 @@ shared by all walks (the walk's number in each cell it visited: nothing to
 clear). The trail is kept as a scale times an array, so evaporation is one
 multiplication and eq 1's weights change only on the edges a deposit touched.
 
-The colony's arrays (pheromone, weights, heuristic, move costs, neighbours) hold the grid's
-free cells only (:class:`Pheromone`, ``cells``), so on a city route's corridor, whose
-bounding box is mostly blocked, they cost the corridor's area, not the box's.
+Where the free cells are under half the route grid (:data:`COMPACT_BELOW`: a city route's
+corridor, whose bounding box is mostly blocked) the colony's arrays (pheromone, weights,
+heuristic, move costs) hold those cells only (:class:`Pheromone`), so they cost the corridor's
+area, not the box's; the ants still walk in the grid's flat indices and read the trail through a
+flat -> compact table. On a mostly free grid every cell is held and the walk skips the table.
+The routes are the same either way.
 """
 
 from __future__ import annotations
@@ -67,15 +70,16 @@ COMPACT_BELOW = 0.5
 
 @dataclass(frozen=True)
 class Pheromone:
-    """The colony's trail on the free cells of a route grid of ``shape`` (ny, nx): ``values (n, 8)``
-    on the moves out of ``cells (n,)`` (flat indices ``row * nx + col``, ascending)."""
+    """The colony's trail on cells of a route grid of ``shape`` (ny, nx) (its free cells, or all of
+    them on a mostly free grid, or a trail's cells): ``values (n, 8)`` on the moves out of ``cells
+    (n,)`` (flat indices ``row * nx + col``, ascending)."""
 
     shape: tuple[int, int]
     cells: np.ndarray
     values: np.ndarray
 
     def dense(self) -> np.ndarray:
-        """``(ny, nx, 8)``, 0 off the free cells (for inspection of small grids)."""
+        """``(ny, nx, 8)``, 0 off ``cells`` (for inspection of small grids)."""
         out = np.zeros((self.shape[0] * self.shape[1], 8))
         out[self.cells] = self.values
         return out.reshape(self.shape[0], self.shape[1], 8)
