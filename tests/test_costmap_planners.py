@@ -12,7 +12,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from sumo_acodwa.config import ACOConfig
 from sumo_acodwa.errors import InputError, NoPathError
-from sumo_acodwa.planning.aco import Pheromone, aco_route
+from sumo_acodwa.planning.aco import COMPACT_BELOW, Pheromone, aco_route
 from sumo_acodwa.planning.astar import astar, reachable
 from sumo_acodwa.planning.grid import MOVES, RouteGrid, capped_edt, path_length_cells, remove_loops, taut_path
 
@@ -232,8 +232,9 @@ def test_same_seed_same_colony_across_calls_and_processes():
 def test_warm_start_from_a_previous_colony():
     grid = two_gaps(slice(23, 28))
     first = aco_route(grid, (20, 2), (20, 38), ACOConfig(iterations=30), np.random.default_rng(0))
-    # the trail is held on the free cells only
-    assert first.tau.shape == (41, 41) and first.tau.values.shape == (int((~grid.blocked).sum()), 8)
+    # a mostly free grid: the trail is held on every cell (on the free cells only below aco.COMPACT_BELOW)
+    assert (~grid.blocked).mean() >= COMPACT_BELOW
+    assert first.tau.shape == (41, 41) and first.tau.values.shape == (41 * 41, 8)
     assert np.all(first.tau.values > 0) and first.tau.dense().shape == (41, 41, 8)
     # the trail learnt from the start leads from the middle of the left half too
     r = aco_route(grid, (10, 10), (20, 38), ACOConfig(iterations=5), np.random.default_rng(1), tau_init=first.tau)
