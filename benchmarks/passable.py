@@ -20,7 +20,8 @@ driven path no longer than 1.15 x the Hybrid A* path.
     python benchmarks/passable.py --fields 200 --workers 2 --planners aco-dwa,dwa --out DIR
 
 Writes ``DIR/rows.jsonl`` as runs end, then ``DIR/runs.csv`` (one row per field x planner) and
-``DIR/table.md``; prints the table. ``--report`` rebuilds the last two from rows.jsonl (a run cut short).
+``DIR/table.md`` (with the per-step compute times over every run's steps.csv: issue 14's p99 and
+max, with and without replans); prints the table. ``--report`` rebuilds the last two from rows.jsonl (a run cut short).
 """
 
 from __future__ import annotations
