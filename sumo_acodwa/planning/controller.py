@@ -26,7 +26,7 @@ import numpy as np
 
 from sumo_acodwa.config import Config, VehicleConfig, weight_set
 from sumo_acodwa.errors import GoalError, NoPathError
-from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning import dwa, recovery, registry, safety
 from sumo_acodwa.planning.aco import Pheromone
 from sumo_acodwa.planning.astar import reachable
@@ -178,12 +178,15 @@ class Controller:
                 return
         raise NoPathError((snap.ego.x, snap.ego.y), snap.goal, detail)
 
+    def _field_cap(self) -> float:
+        return max(self.cfg.dwa.clearance_cap_m, self.comfort_m) + 2 * self.cfg.map.field_cell_m
+
     def _build_map(self, snap: Snapshot) -> None:
         m = self.cfg.map
-        cap = max(self.cfg.dwa.clearance_cap_m, self.comfort_m) + 2 * m.field_cell_m
         if self._bbox is None:  # the planning area is fixed by the start and the goal
             self._bbox = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
-        self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self._bbox, self._field_cache)
+        self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, self._field_cap(), self._bbox,
+                                          self._field_cache)
         pl = self.cfg.planner
         # on a road with lanes, the road edge costs only within the distance threshold of the car's side
         edge_comfort = None if snap.lanes is None else 0.5 * self._vehicle(snap).width_m + self.cfg.dwa.dist_threshold_m
@@ -286,13 +289,38 @@ class Controller:
         rng = self.rng.spawn(1)[0]
         tau = grid_route.tau if grid_route is not None else None
         if kind == "recovery":
+            standing = self._standing_traffic(snap)
+            cache = dict(self._field_cache, patches=dict(self._field_cache.get("patches", {})))
+
             def job():
-                return self._drivable(snap, grid_route, True, field, veh)
+                if not standing.n:
+                    return self._drivable(snap, grid_route, True, field, veh)
+                # the vehicles standing next to the stalled car are obstacles to its way out (a car held
+                # nose to nose with it will not move while it is there): the map with them, on a copy
+                # of the field's cache (the control thread keeps its own)
+                s2 = replace(snap, static=snap.static.concat(standing))
+                f2 = ClearanceField.build(snap.area, s2.static, self.cfg.map.field_cell_m, self._field_cap(),
+                                          self._bbox, cache)
+                return self._drivable(s2, grid_route, True, f2, veh)
         else:
             def job():
                 return self._compute_plan(snap, field, grid, veh, rng, tau, reverse)
         return self.replanner.request(self._steps, kind, job, pose=(snap.ego.x, snap.ego.y, snap.ego.yaw),
                                       static_version=snap.static_version, grid=grid)
+
+    def _standing_traffic(self, snap: Snapshot) -> ShapeSet:
+        """The vehicles standing still (under 0.3 m/s) within 15 m of the ego, grown by 0.2 m a side:
+        with the plan's margin the way out keeps the 0.4 m the recovery keeps from a standing car
+        (recovery._traffic_near)."""
+        mv, ego = snap.moving, snap.ego
+        if not mv.n:
+            return mv
+        keep = (np.hypot(mv.vel[:, 0], mv.vel[:, 1]) <= 0.3) & mv.near((ego.x, ego.y), 15.0)
+        if not keep.any():
+            return mv.subset(keep)
+        rects = [Rect(float(c[0]), float(c[1]), float(d[0]), float(d[1]) + 0.4, float(d[2]) + 0.4, id=str(i))
+                 for i, c, d in zip(np.asarray(mv.ids)[keep], mv.centre[keep], rect_dims(mv.subset(keep)))]
+        return ShapeSet.from_shapes(rects)
 
     def _replan(self, snap: Snapshot) -> bool:
         """Ask for a route from where the ego is (:meth:`_request`); True when the route changed in
