@@ -215,3 +215,22 @@ def test_a_recovery_plan_is_taken_when_the_budget_would_have_finished_it(monkeyp
     assert states[due - 1] != "plan"
     if budget_ms < 1.0:
         assert due - asked > cfg.planner.replan_latency_steps   # the small budget made it wait longer
+
+
+def test_the_way_out_goes_round_a_car_standing_nose_to_nose():
+    """A car stands 1.2 m in front of the ego's bumper on a 9 m road (a car held nose to nose, as
+    sim/footprint.py holds one): the recovery plans around it (reversing first); its plan once
+    ignored standing traffic, drove at the car and was handed back, 4 attempts, stuck (measured with
+    Controller._standing_traffic returning nothing)."""
+    area = DrivableArea.box(0.0, -4.5, 60.0, 4.5)
+    x_front = 20.0 + 2.25
+    car = Rect(x_front + 1.2 + 2.25, 0.0, math.pi, 4.5, 1.8, 0.0, 0.0, id="held_car")
+    f = Field(area, ShapeSet.empty(), (20.0, 0.0, 0.0), (55.0, 0.0), 0, 1, moving=(car,))
+    cfg = Config().with_overrides(FAST)
+    r = run_closed_loop(f, cfg, 0, max_steps=2000)
+    assert r.collisions == 0
+    assert r.reached, f"{r.end_reason} after {r.steps} steps at {r.poses[-1]}"
+    p = r.poses
+    back = np.sum(np.diff(p[:, :2], axis=0) * np.stack([np.cos(p[:-1, 2]), np.sin(p[:-1, 2])], -1), axis=1)
+    assert back.min() < -0.05                         # it reversed to get round
+    assert np.abs(p[:, 1]).max() > 1.5                # and went round the car, not through it
