@@ -23,16 +23,19 @@ def _nose_to_wall(gap_m: float) -> Field:
     return Field(area, wall, (34.0, 0.0, 0.0), (8.0, 0.0), 0, 1)
 
 
+def _reversed(poses: np.ndarray) -> bool:
+    """Whether some step moved the centre backwards along its own heading (more than 5 cm)."""
+    step = np.diff(poses[:, :2], axis=0) * np.stack([np.cos(poses[:-1, 2]), np.sin(poses[:-1, 2])], -1)
+    return bool(np.sum(step, axis=1).min() < -0.05)
+
+
 def test_stalled_car_backs_up_and_reaches_the_goal():
     f = _nose_to_wall(0.3)
     cfg = Config().with_overrides(FAST)
     r = run_closed_loop(f, cfg, 0, max_steps=1500)
     assert r.collisions == 0
     assert r.reached, f"stuck={r.stuck} after {r.steps} steps at {r.poses[-1]}"
-    # it reversed: some step moved the centre backwards along its own heading
-    p = r.poses
-    back = np.sum(np.diff(p[:, :2], axis=0) * np.stack([np.cos(p[:-1, 2]), np.sin(p[:-1, 2])], -1), axis=1)
-    assert back.min() < -0.05
+    assert _reversed(r.poses)
     assert r.min_clearance_m >= cfg.map.min_clearance_m - 0.05
 
 
@@ -230,7 +233,5 @@ def test_the_way_out_goes_round_a_car_standing_nose_to_nose():
     r = run_closed_loop(f, cfg, 0, max_steps=2000)
     assert r.collisions == 0
     assert r.reached, f"{r.end_reason} after {r.steps} steps at {r.poses[-1]}"
-    p = r.poses
-    back = np.sum(np.diff(p[:, :2], axis=0) * np.stack([np.cos(p[:-1, 2]), np.sin(p[:-1, 2])], -1), axis=1)
-    assert back.min() < -0.05                         # it reversed to get round
-    assert np.abs(p[:, 1]).max() > 1.5                # and went round the car, not through it
+    assert _reversed(r.poses)                          # it reversed to get round
+    assert np.abs(r.poses[:, 1]).max() > 1.5           # and went round the car, not through it
