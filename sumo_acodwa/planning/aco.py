@@ -122,7 +122,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
         cells = np.arange(N)
     inv = np.full(N, -1, np.int32 if N < 2**31 else np.int64)   # flat index -> compact, -1 off the free cells
     inv[cells] = np.arange(len(cells))
-    mc = np.ascontiguousarray(mc_dense[cells])
+    mc = np.ascontiguousarray(mc_dense[cells]) if compact else mc_dense   # every cell: the grid's own array
     table = np.isfinite(mc)
     offset = (MOVES[:, 0] * nx + MOVES[:, 1]).astype(np.int64)            # move k: flat index + offset[k]
     s_idx = start[0] * nx + start[1]

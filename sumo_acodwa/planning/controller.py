@@ -290,14 +290,14 @@ class Controller:
         tau = grid_route.tau if grid_route is not None else None
         if kind == "recovery":
             standing = self._standing_traffic(snap)
-            cache = dict(self._field_cache, patches=dict(self._field_cache.get("patches", {})))
+            # the vehicles standing next to the stalled car are obstacles to its way out (a car held nose
+            # to nose with it will not move while it is there): the map with them, built by the job on a
+            # copy of the field's cache taken now (the control thread goes on using its own)
+            cache = dict(self._field_cache, patches=dict(self._field_cache.get("patches", {}))) if standing.n else {}
 
             def job():
                 if not standing.n:
                     return self._drivable(snap, grid_route, True, field, veh)
-                # the vehicles standing next to the stalled car are obstacles to its way out (a car held
-                # nose to nose with it will not move while it is there): the map with them, on a copy
-                # of the field's cache (the control thread keeps its own)
                 s2 = replace(snap, static=snap.static.concat(standing))
                 f2 = ClearanceField.build(snap.area, s2.static, self.cfg.map.field_cell_m, self._field_cap(),
                                           self._bbox, cache)
@@ -309,16 +309,17 @@ class Controller:
                                       static_version=snap.static_version, grid=grid)
 
     def _standing_traffic(self, snap: Snapshot) -> ShapeSet:
-        """The vehicles standing still (under 0.3 m/s) within 15 m of the ego, grown by 0.2 m a side:
-        with the plan's margin the way out keeps the 0.4 m the recovery keeps from a standing car
-        (recovery._traffic_near)."""
+        """The vehicles standing still (:func:`recovery.standing`) within 15 m of the ego, grown by
+        ``recovery.STANDING_SIDE_M`` a side: the way out planned around them keeps its margin beyond
+        the distance at which the manoeuvre would hand the car back for them (recovery._traffic_near)."""
         mv, ego = snap.moving, snap.ego
         if not mv.n:
             return mv
-        keep = (np.hypot(mv.vel[:, 0], mv.vel[:, 1]) <= 0.3) & mv.near((ego.x, ego.y), 15.0)
+        keep = recovery.standing(mv) & mv.near((ego.x, ego.y), 15.0)
         if not keep.any():
             return mv.subset(keep)
-        rects = [Rect(float(c[0]), float(c[1]), float(d[0]), float(d[1]) + 0.4, float(d[2]) + 0.4, id=str(i))
+        grow = 2.0 * recovery.STANDING_SIDE_M
+        rects = [Rect(float(c[0]), float(c[1]), float(d[0]), float(d[1]) + grow, float(d[2]) + grow, id=str(i))
                  for i, c, d in zip(np.asarray(mv.ids)[keep], mv.centre[keep], rect_dims(mv.subset(keep)))]
         return ShapeSet.from_shapes(rects)
 

@@ -46,6 +46,8 @@ log = logging.getLogger(__name__)
 
 FOLLOW, WAIT, PLAN, BACKUP, TRACK, GAVE_UP = "follow", "wait", "plan", "backup", "track", "gave_up"
 MANOEUVRE_STATES = (PLAN, BACKUP, TRACK)   # the car moves (or holds) on the recovery's orders, not the route's
+STILL_MPS = 0.3      # a vehicle at most this fast stands still (it may be waiting for the ego)
+STANDING_SIDE_M = 0.2   # the manoeuvre keeps this much from a standing vehicle on every side [m]
 
 
 @dataclass
@@ -156,20 +158,26 @@ class Recovery:
 
 
 # -- the manoeuvre's steps -------------------------------------------------------
+def standing(moving: ShapeSet) -> np.ndarray:
+    """(n,) bool: the vehicles standing still (at most :data:`STILL_MPS`)."""
+    return np.hypot(moving.vel[:, 0], moving.vel[:, 1]) <= STILL_MPS
+
+
 def _traffic_near(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float) -> bool:
     """Whether a moving obstacle, at constant velocity, overlaps the car's rectangle at ``poses (T, 3)``
-    after ``t (T,)`` [s], grown by 1 m (0.5 m a side) for a vehicle in motion and by 0.4 m for one
-    standing still (over 0.3 m/s counts as motion). A car standing still, waiting for the ego (SUMO's
+    after ``t (T,)`` [s], grown by 1 m (0.5 m a side) for a vehicle in motion and by
+    :data:`STANDING_SIDE_M` a side for one standing still (:func:`standing`). A car standing still, waiting for the ego (SUMO's
     drivers brake for the ego's body, sim/footprint.py), is an obstacle the manoeuvre keeps clear of,
     not traffic to hand the car back for: the handover left both waiting for each other."""
     if not moving.n:
         return False
-    still = np.hypot(moving.vel[:, 0], moving.vel[:, 1]) <= 0.3
+    still = standing(moving)
     near = False
     if (~still).any():
         near = bool(moving.subset(~still).rect_overlaps(poses, length_m + 1.0, width_m + 1.0, t=t).any())
     if not near and still.any():
-        near = bool(moving.subset(still).rect_overlaps(poses, length_m + 0.4, width_m + 0.4, t=t).any())
+        grow = 2.0 * STANDING_SIDE_M
+        near = bool(moving.subset(still).rect_overlaps(poses, length_m + grow, width_m + grow, t=t).any())
     return near
 
 
