@@ -161,7 +161,7 @@ def run_closed_loop(field: Field, cfg: Config, seed: int = 0, max_steps: int = 1
             collisions += bool(hits)
             if writer is not None:
                 writer.write(step_row(snap, cmd, t_ms[-1], clear, hits))
-            if term.after_step(snap, hits, (), ctrl.recovery.state):
+            if term.after_step(snap, hits, (), ctrl.recovery.state, ctrl.progress):
                 break
     finally:
         if writer is not None:

@@ -50,6 +50,22 @@ def test_holds_and_manoeuvres_stop_the_stuck_clock_and_giving_up_ends_at_once():
     assert term.after_step(_snap(0.1, 0.0), (), recovery_state=GAVE_UP) == STUCK
 
 
+
+def test_driving_along_the_route_away_from_the_goal_is_progress():
+    """A detour (a street round a block) leads away from the goal: 1 m along the followed route per
+    second is progress; a new route's progress counts from where it starts."""
+    cfg = Config().with_overrides({"run.stuck_time_s": 3.0, "run.stuck_progress_m": 1.0})
+    term = Termination(cfg, _snap(0.0, 0.0))
+    # x goes back (away from the goal) while the route's progress grows by 0.15 m a step: never stuck
+    assert not any(term.after_step(_snap(k * 0.1, -0.15 * k), (), along=(1, 0.15 * k)) for k in range(1, 200))
+    # the same without the route's progress: stuck after 3 s
+    term = Termination(cfg, _snap(0.0, 0.0))
+    assert next(k for k in range(1, 200) if term.after_step(_snap(k * 0.1, -0.15 * k), ())) == 30
+    # a new route every step restarts its progress: no progress is ever counted, stuck after 3 s
+    term = Termination(cfg, _snap(0.0, 0.0))
+    assert next(k for k in range(1, 200) if term.after_step(_snap(k * 0.1, -0.15 * k), (), along=(k, 5.0))) == 30
+
+
 def test_goal_end_time_and_contact():
     cfg = Config().with_overrides({"run.max_sim_time_s": 2.0})
     tol = cfg.planner.goal_tolerance_m

@@ -84,6 +84,9 @@ class Controller:
         self._static_version: int | None = None
         self._blocked_at_plan: np.ndarray | None = None   # the route grid's lethal cells when the route was planned
         self._grid_unresolved: str | None = None   # why the route raster alone found no way (see _check_passage)
+        #: why the latest replan failed when the map no longer joins the ego and the goal (a wall across
+        #: the route's corridor); the caller may grow the planning area (:meth:`set_plan_box`) and clear it
+        self.no_passage: str | None = None
         self._bbox: tuple[float, float, float, float] | None = plan_box
         self._field_cache: dict = {}   # road edge and per-obstacle patches, reused across rebuilds
         self._veh: VehicleConfig | None = None
@@ -122,9 +125,23 @@ class Controller:
         return self.follower.route
 
     @property
+    def progress(self) -> tuple[int, float]:
+        """The route being followed (its number: routes planned so far) and the ego's progress along it [m]."""
+        return self.routes_planned, self.follower.s
+
+    @property
     def plan_box(self) -> tuple[float, float, float, float] | None:
         """The planning area in force (set at the first map)."""
         return self._bbox
+
+    def set_plan_box(self, plan_box: tuple[float, float, float, float]) -> None:
+        """Plan on ``plan_box`` from the next snapshot on (the caller grew the drivable area: the
+        snapshot's area and static version change with it). The map is rebuilt on the new box and the
+        route, blocked on it, replanned; the colony starts cold (the trail lies on the old grid)."""
+        self._bbox = plan_box
+        self._field_cache = {}
+        self._static_version = None
+        self.no_passage = None
 
     def prepare(self, snap: Snapshot) -> Route:
         """Validate the goal, build the raster map and plan the first route."""
@@ -154,13 +171,8 @@ class Controller:
         the route comes from the Hybrid A* alone (``self._grid_unresolved``) instead of a refusal."""
         assert self.grid is not None and self._veh is not None
         self._grid_unresolved = None
-        try:
-            s = snap_free(self.grid, (snap.ego.x, snap.ego.y), 5.0, "start", (snap.ego.x, snap.ego.y), snap.goal)
-            g = snap_free(self.grid, snap.goal, 5.0, "goal", (snap.ego.x, snap.ego.y), snap.goal)
-            if reachable(self.grid, s, g):
-                return
-        except NoPathError:
-            pass
+        if self._joined(snap):
+            return
         gap = narrowest_gap(self.grid, (snap.ego.x, snap.ego.y), snap.goal, fine=self.field)
         need = self.cfg.map.min_clearance_m
         if gap is None:
@@ -177,6 +189,17 @@ class Controller:
                 log.info("the route raster finds no way, the fine field does (%s): Hybrid A* route", detail)
                 return
         raise NoPathError((snap.ego.x, snap.ego.y), snap.goal, detail)
+
+    def _joined(self, snap: Snapshot) -> bool:
+        """Whether the route grid joins the ego's cell (or a free one within 5 m) and the goal's."""
+        assert self.grid is not None
+        here = (snap.ego.x, snap.ego.y)
+        try:
+            s = snap_free(self.grid, here, 5.0, "start", here, snap.goal)
+            g = snap_free(self.grid, snap.goal, 5.0, "goal", here, snap.goal)
+        except NoPathError:
+            return False
+        return reachable(self.grid, s, g)
 
     def _field_cap(self) -> float:
         return max(self.cfg.dwa.clearance_cap_m, self.comfort_m) + 2 * self.cfg.map.field_cell_m
@@ -288,6 +311,8 @@ class Controller:
         field, grid, veh, grid_route = self.field, self.grid, self._vehicle(snap), self._grid_route
         rng = self.rng.spawn(1)[0]
         tau = grid_route.tau if grid_route is not None else None
+        if tau is not None and tuple(tau.shape) != grid.blocked.shape:
+            tau = None    # the route was planned on the map before the area grew
         if kind == "recovery":
             standing = self._standing_traffic(snap)
             # the vehicles standing next to the stalled car are obstacles to its way out (a car held nose
@@ -342,6 +367,8 @@ class Controller:
             self._adopt(route, grid_route, job.info["grid"])
         except NoPathError as exc:
             log.info("replanning failed, keeping the route: %s", exc)
+            if not self._joined(snap):
+                self.no_passage = str(exc)
             return False
         if job.info["static_version"] != self._static_version and self._route_blocked():
             self._request(snap, "route", False)   # the map changed while it was planned
@@ -419,7 +446,13 @@ class Controller:
         if snap.static_version != self._static_version:
             self._build_map(snap)
             if self._route_blocked():
-                replanned = self._replan(snap)
+                if self._grid_unresolved is None and registry.grid_planner(self.cfg.planner.global_planner) \
+                        and not self._joined(snap):
+                    # a grid route cannot be found on this map: say so now (the caller may grow the
+                    # area) rather than after a replan's search
+                    self.no_passage = "the goal is not reachable on the inflated raster"
+                else:
+                    replanned = self._replan(snap)
         fol = self.follower
         s, dev = fol.project((ego.x, ego.y))
         if dev > self.cfg.planner.replan_deviation_m and self._replan(snap):

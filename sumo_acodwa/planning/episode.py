@@ -64,8 +64,9 @@ class Termination:
     - end time: the next step would pass ``end_time_s`` or ``run.max_sim_time_s`` after the
       first snapshot (when > 0);
     - collision: the ego's rectangle overlaps an obstacle (exact geometry, :func:`exact_clearance`);
-    - stuck: ``run.stuck_time_s`` without coming ``run.stuck_progress_m`` closer to the goal; a hold
-      by the traffic rules (a red light, a car with priority) counts as progress, the steps of a
+    - stuck: ``run.stuck_time_s`` without coming ``run.stuck_progress_m`` closer to the goal, nor
+      driving that far along the route being followed (a detour round a blocked street leads away
+      from the goal for longer than that); a hold by the traffic rules (a red light, a car with priority) counts as progress, the steps of a
       recovery manoeuvre (its replan, backing up, tracking the way out: they move away from the
       goal on purpose and are bounded by ``recovery.max_attempts``) do not count, and a recovery
       that gave up ends the episode at once.
@@ -82,6 +83,7 @@ class Termination:
             self.end_s = min(self.end_s, first.time_s + cfg.run.max_sim_time_s)
         self.best_d_m = self.goal_distance(first)   # the closest the ego has come to the goal
         self.best_t_s = first.time_s                 # when it last made progress (stuck clock's zero)
+        self._along: tuple[int, float] = (-1, 0.0)   # the route followed (its number) and the furthest along it [m]
         self.reason = ""
 
     def goal_distance(self, snap: Snapshot) -> float:
@@ -97,15 +99,22 @@ class Termination:
         return self.reason
 
     def after_step(self, snap: Snapshot, hits: Sequence[str], holds: Sequence[str] = (),
-                   recovery_state: str = "") -> str:
+                   recovery_state: str = "", along: tuple[int, float] | None = None) -> str:
         """``collision`` or ``stuck`` when the step that led to ``snap`` ends the episode, else "".
         ``hits``: the obstacles the ego overlaps; ``holds``: the traffic rules holding the ego;
-        ``recovery_state``: the controller's (planning/recovery.py)."""
+        ``recovery_state``: the controller's (planning/recovery.py); ``along``: the number of the
+        route being followed and the ego's progress along it [m] (``Controller.progress``)."""
         if hits:
             self.reason = COLLISION
             return self.reason
         d_now, t = self.goal_distance(snap), snap.time_s
-        if d_now < self.best_d_m - self.stuck_progress_m or holds:
+        driven = False
+        if along is not None:
+            if along[0] != self._along[0]:
+                self._along = along                  # a new route: its progress counts from here
+            elif along[1] > self._along[1] + self.stuck_progress_m:
+                self._along, driven = along, True
+        if d_now < self.best_d_m - self.stuck_progress_m or holds or driven:
             self.best_d_m, self.best_t_s = min(self.best_d_m, d_now), t
         elif recovery_state in MANOEUVRE_STATES:
             self.best_t_s += snap.dt

@@ -102,8 +102,9 @@ class SharedWorld:
 
 _WORLDS: dict[int, tuple[Any, tuple, SharedWorld]] = {}
 
-#: when no route joins start and goal in the route's corridor, every street within this many times
-#: ``map.area_margin_m`` of the route is tried (``EgoAgent._widen``)
+#: when no route joins start and goal in the route's corridor (at start-up, or when a replan finds
+#: the map no longer joins them), every street within this many times ``map.area_margin_m`` of the
+#: route is tried (``EgoAgent._widen``), once per run
 WIDEN = 4.0
 
 
@@ -195,6 +196,8 @@ class EgoAgent:
         self.start: tuple[float, float, float] | None = None
         self._settle_left = 0
         self.area: DrivableArea | None = None
+        self._plan_box: tuple[float, float, float, float] | None = None
+        self._widened = False         # the area grew beyond the route's corridor (once per run)
         self.scene: Scene | None = None
         self.ctrl: Controller | None = None
         self.rules: Rules | None = None
@@ -302,18 +305,39 @@ class EgoAgent:
         self._settle_left = cfg.run.settle_steps
         self._phase = "placed"
 
-    def _widen(self, margin_m: float) -> None:
-        """Plan on every street within ``margin_m`` of the route, all of its box: the way around what
-        blocks the route may run along a parallel street the corridor (the route's edges, their
-        neighbours, a margin) leaves out. The scene's area grows (stopped vehicles it called off-road
-        are judged again) and the lane map with it."""
+    def _can_widen(self) -> bool:
+        """Whether the planning area is still the route's corridor (not yet widened, not the whole network)."""
+        return self._plan_box is not None and not self._widened
+
+    def _widen(self) -> None:
+        """Plan on every street within ``WIDEN`` x ``map.area_margin_m`` of the route, all of its box:
+        the way around what blocks the route may run along a parallel street the corridor (the route's
+        edges, their neighbours, a margin) leaves out. The scene's area grows (stopped vehicles it
+        called off-road are judged again) and the lane map with it."""
         scene = self.scene
         assert scene is not None and self.start is not None and self.goal is not None
+        self._widened = True
+        margin_m = WIDEN * self.cfg.map.area_margin_m
         area = self._world.area(self._route_edges, margin_m, every_edge=True)
         scene.set_area(area)
         self.area, self._plan_box = area, area.bounds()
         scene.lanes = run_lane_map(self._world.net, self._route_edges, area, self._plan_box,
                                    (self.start[0], self.start[1]), self.goal, self.cfg)
+
+    def _widen_during_run(self, snap: Snapshot, ctrl: Controller) -> None:
+        """A replan found the map no longer joins the ego and the goal (vehicles stopped across the
+        route's corridor since it was planned): widen once (:meth:`_widen`); the controller rebuilds
+        its map on the new box from the next snapshot and replans on it. Counted in this step's
+        compute time (a one-off: the area, the lane map)."""
+        why, ctrl.no_passage = ctrl.no_passage, None
+        if not self._can_widen():
+            return
+        log.info("%s: t=%.1f s: no passage within the route's corridor any more (%s); planning on every street "
+                 "within %.0f m of the route", self.ego_id, snap.time_s, str(why).split(": ", 1)[-1],
+                 WIDEN * self.cfg.map.area_margin_m)
+        self._widen()
+        assert self._plan_box is not None
+        ctrl.set_plan_box(self._plan_box)
 
     def _point(self, key: str, n: int) -> tuple[float, ...] | None:
         raw = self.conn.vehicle.getParameter(self.ego_id, key)
@@ -350,7 +374,6 @@ class EgoAgent:
         ro = self.rules.update(t, *scene.ego_pose(), self._v)   # rules hook
         # the route's corridor; then every street within WIDEN x its margin of the route (not the whole
         # network: a city's would cost the city's map)
-        wider = [WIDEN * self.cfg.map.area_margin_m] if self._plan_box is not None else []
         while True:
             self.ctrl = Controller(self.cfg, np.random.default_rng(self.seed), self._plan_box)
             snap = scene.snapshot(t, self._v, self._w, self._acc, self.goal, dt, ro.speed_limit_mps, ro.virtual)
@@ -358,12 +381,12 @@ class EgoAgent:
                 self.ctrl.prepare(snap)  # GoalError / NoPathError: bad input, nothing has run yet
                 break
             except NoPathError as exc:
-                if not wider:
+                if not self._can_widen():
                     raise
-                margin = wider.pop(0)
                 log.info("%s: no passage within the route's corridor (%s); planning on every street within "
-                         "%.0f m of the route", self.ego_id, str(exc).split(": ", 1)[-1], margin)
-                self._widen(margin)
+                         "%.0f m of the route", self.ego_id, str(exc).split(": ", 1)[-1],
+                         WIDEN * self.cfg.map.area_margin_m)
+                self._widen()
         self.snap = snap
         self.stats.start_at(snap.ego.x, snap.ego.y)
         if self.ctrl.route is not None:
@@ -385,6 +408,8 @@ class EgoAgent:
             return
         t0 = time.perf_counter()
         cmd = ctrl.step(snap)
+        if ctrl.no_passage is not None:
+            self._widen_during_run(snap, ctrl)
         self._compute_ms = 1e3 * (time.perf_counter() - t0)
         scene.command(cmd)
         if self.footprint is not None:
@@ -420,7 +445,7 @@ class EgoAgent:
         if hits:
             log.warning("%s: collision at t=%.1f s with %s", self.ego_id, t, ", ".join(hits))
         assert self.term is not None
-        reason = self.term.after_step(snap, hits, ro.holds, ctrl.recovery.state)
+        reason = self.term.after_step(snap, hits, ro.holds, ctrl.recovery.state, ctrl.progress)
         if reason:
             self._finish(reason)
 
