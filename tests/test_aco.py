@@ -150,3 +150,20 @@ def test_the_compact_colony_walks_as_the_full_one(monkeypatch):
     assert len(c.tau.cells) == int((~b).sum()) < len(a.tau.cells) == b.size
     assert np.array_equal(a.path, c.path) and np.array_equal(a.best_per_iteration, c.best_per_iteration)
     assert np.array_equal(a.tau.dense()[~b], c.tau.dense()[~b])
+
+
+def test_a_trail_beyond_the_weight_cap_still_walks_valid_routes():
+    """A warm start whose trail squared overflows a float (1e200 on the moves of a previous route,
+    both ways): the weights stop at W_MAX, so from a cell of that route the ants draw among its two
+    moves alike; the walks stay legal, reach the goal, and keep mostly to that route."""
+    from sumo_acodwa.planning import aco
+    grid, s, g, L, seed = GRIDS[0]
+    cfg = ACOConfig(iterations=5)
+    ref = aco_route(grid, s, g, cfg, np.random.default_rng(2))
+    tau = aco.trail_tau(grid, ref.path, cfg)
+    tau.values[tau.values > tau.values.min()] = 1e200
+    r = aco_route(grid, s, g, cfg, np.random.default_rng(3), tau_init=tau)
+    assert_legal(r.path, grid, s, g)
+    assert np.isfinite(r.length_cells) and r.length_cells >= L - 1e-9
+    on = np.isin(r.path[:, 0] * grid.blocked.shape[1] + r.path[:, 1], ref.path[:, 0] * grid.blocked.shape[1] + ref.path[:, 1])
+    assert on.mean() > 0.8, on.mean()

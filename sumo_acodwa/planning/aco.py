@@ -67,6 +67,12 @@ from sumo_acodwa.planning.replan import meter
 #: corridor's box); else every cell, and the walk reads the trail at the cell's own index
 COMPACT_BELOW = 0.5
 
+#: the move weights ``tau^alpha eta^beta`` are capped here: the eight of a cell then sum to a finite
+#: number, so the walk's draw needs no overflow test (a trail that would overflow: its moves weigh
+#: alike, and are drawn uniformly among them, as before the cap). Far above any real colony's
+#: weights (tau is rescaled before it could overflow), so the draws are those without it
+W_MAX = 1e300
+
 
 @dataclass(frozen=True)
 class Pheromone:
@@ -375,7 +381,7 @@ def _moves_to_goal(legal: np.ndarray, inv: np.ndarray, offset: np.ndarray, g: in
 
 @kernel
 def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) -> None:
-    """``out = tau^alpha * eta^beta`` (0 for illegal moves)."""
+    """``out = min(tau^alpha * eta^beta, W_MAX)`` (0 for illegal moves)."""
     n, m = tau.shape
     for i in range(n):
         for k in range(m):
@@ -383,11 +389,11 @@ def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) 
             if e == 0.0:
                 out[i, k] = 0.0
             elif alpha == 2.0:
-                out[i, k] = tau[i, k] * tau[i, k] * e
+                out[i, k] = min(tau[i, k] * tau[i, k] * e, W_MAX)
             elif alpha == 1.0:
-                out[i, k] = tau[i, k] * e
+                out[i, k] = min(tau[i, k] * e, W_MAX)
             else:
-                out[i, k] = tau[i, k] ** alpha * e
+                out[i, k] = min(tau[i, k] ** alpha * e, W_MAX)
 
 
 @kernel
@@ -445,10 +451,9 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
                     x = 0.0
                 total += x
                 cum[k] = total
-            if not (0.0 < total < np.inf):
+            if not total > 0.0:       # (the weights are finite, <= W_MAX: so is their sum)
                 # no move with weight: a dead end, or every trail here at its floor (tau^alpha
-                # underflowed: the heuristic alone), or a trail that overflowed (among those,
-                # uniformly); an allowed move left without weight at all: uniformly
+                # underflowed: the heuristic alone); an allowed move left without weight at all: uniformly
                 m = legal[c]
                 n_ok = 0
                 for k in range(8):
@@ -462,21 +467,15 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
                     p = stack[a, d - 1]
                     c = inv[p] if compact else p
                     continue
-                under = total == 0.0
                 for rep in range(2):
                     total = 0.0
                     for k in range(8):
                         x = 0.0
                         if (m >> k) & 1 and seen[p + offset[k] + pad] != mark:
-                            if rep == 1:
-                                x = 1.0
-                            elif under:
-                                x = eta_b[c, k]
-                            else:
-                                x = 1.0 if w[c, k] == np.inf else 0.0
+                            x = 1.0 if rep == 1 else eta_b[c, k]
                         total += x
                         cum[k] = total
-                    if 0.0 < total < np.inf:
+                    if total > 0.0:
                         break
             # the ant's next uniform (splitmix64), then the roulette wheel on the cumulative weights
             st += golden
@@ -531,7 +530,7 @@ def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc
                 total += c
                 t = tau[src, k] + q / (c * cell_m)
                 tau[src, k] = t
-                w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]
+                w[src, k] = min((t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k], W_MAX)
         else:
             for i in range(1, depth[a]):
                 total += mc[(inv[stack[a, i - 1]] if compact else stack[a, i - 1]), moves[a, i]]
@@ -540,5 +539,5 @@ def _deposit(tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float, mc
                 src, k = (inv[stack[a, i - 1]] if compact else stack[a, i - 1]), moves[a, i]
                 t = tau[src, k] + d
                 tau[src, k] = t
-                w[src, k] = (t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k]
+                w[src, k] = min((t * t if alpha == 2.0 else t ** alpha) * eta_b[src, k], W_MAX)
         walk_cost[a] = total
