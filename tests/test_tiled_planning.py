@@ -152,8 +152,8 @@ def test_lane_map_holds_the_area_and_equals_the_dense_raster(ingolstadt):
     assert int(road.sum()) <= kept.cells_allocated <= 4.0 * road.sum() + 4 * TILE * TILE
     assert kept.cells_allocated < full.cells_allocated < spec.nx * spec.ny
     # the kernels' flat view reads the same cells
-    fd, fr, g = kept.flat()
-    assert len(fd) == kept.cells_allocated and g[3] == spec.nx and g[4] == spec.ny
+    fd, fr, fk, g = kept.flat()
+    assert len(fd) == len(fk) == kept.cells_allocated and g[3] == spec.nx and g[4] == spec.ny
 
     # the route grid's move costs, one move at a time and the lane term per cell, equal the former
     # (ny, nx, 8) computation

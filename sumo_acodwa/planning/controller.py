@@ -214,7 +214,8 @@ class Controller:
         # on a road with lanes, the road edge costs only within the distance threshold of the car's side
         edge_comfort = None if snap.lanes is None else 0.5 * self._vehicle(snap).width_m + self.cfg.dwa.dist_threshold_m
         self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m, self.comfort_m, m.cost_scale,
-                                         snap.lanes, pl.wrong_way_cost, pl.off_route_cost, edge_comfort)
+                                         snap.lanes, pl.wrong_way_cost, pl.off_route_cost, edge_comfort,
+                                         0.5 * self._vehicle(snap).width_m)
         self._static_version = snap.static_version
 
     def _plan(self, snap: Snapshot, reverse: bool = False) -> None:

@@ -555,7 +555,8 @@ class RouteGrid:
     directly). ``inflation_m`` is the lethal distance (kept under its old name).
 
     ``lanes``: a lane map on this grid's spec (None: no lane term); ``wrong_way_cost`` and
-    ``off_route_cost`` [per metre] weigh it (:func:`~sumo_acodwa.planning.lanes.lane_cost`).
+    ``off_route_cost`` [per metre] weigh it (:func:`~sumo_acodwa.planning.lanes.lane_cost`);
+    ``body_half_m``: half the car's width [m], for the term of its body over its lane's edge (0: none).
     """
 
     spec: GridSpec
@@ -567,6 +568,7 @@ class RouteGrid:
     lanes: "LaneMap | None" = None
     wrong_way_cost: float = 0.0
     off_route_cost: float = 0.0
+    body_half_m: float = 0.0
 
     def __post_init__(self) -> None:
         if self.cost is None:
@@ -585,7 +587,8 @@ class RouteGrid:
         from sumo_acodwa.planning.lanes import lane_cost
         ln = self.lanes
         return lane_cost(ln.direction[..., None], ln.on_route[..., None], MOVE_HEADING,
-                         self.wrong_way_cost, self.off_route_cost)
+                         self.wrong_way_cost, self.off_route_cost,
+                         None if ln.slack is None else ln.slack[..., None], self.body_half_m)
 
     def lane_move_cost(self, rows: np.ndarray | slice, cols: np.ndarray | slice, k: np.ndarray | int) -> np.ndarray:
         """:meth:`lane_costs` at cells ``(rows, cols)`` (index arrays or slices) for moves ``k``, without
@@ -595,12 +598,14 @@ class RouteGrid:
         from sumo_acodwa.planning.lanes import lane_cost
         ln = self.lanes
         return lane_cost(ln.direction[rows, cols], ln.on_route[rows, cols], MOVE_HEADING[k],
-                         self.wrong_way_cost, self.off_route_cost)
+                         self.wrong_way_cost, self.off_route_cost,
+                         None if ln.slack is None else ln.slack[rows, cols], self.body_half_m)
 
     @staticmethod
     def from_field(field: ClearanceField, cell_m: float, inflation_m: float, comfort_m: float | None = None,
                    cost_scale: float = 0.0, lanes: "LaneMap | None" = None, wrong_way_cost: float = 0.0,
-                   off_route_cost: float = 0.0, edge_comfort_m: float | None = None) -> "RouteGrid":
+                   off_route_cost: float = 0.0, edge_comfort_m: float | None = None,
+                   body_half_m: float = 0.0) -> "RouteGrid":
         """Lethal where the clearance at the coarse cell centre is below ``inflation_m``.
 
         Between ``inflation_m`` and ``comfort_m`` the cost falls linearly-squared from
@@ -608,7 +613,8 @@ class RouteGrid:
         (steep near the footprint, flat towards free space, as Nav2's exponential
         decay but reaching 0 at a finite distance). ``lanes`` (any grid; resampled to
         this one's cell centres) adds the lane term weighted by ``wrong_way_cost`` and
-        ``off_route_cost`` [per metre]. ``edge_comfort_m``: the road edge's cost reaches 0 already
+        ``off_route_cost`` [per metre], and with ``body_half_m`` (half the car's width) the car's body
+        over its lane's edge (:mod:`~sumo_acodwa.planning.lanes`). ``edge_comfort_m``: the road edge's cost reaches 0 already
         there (obstacles keep ``comfort_m``): on a road with lanes the car keeps to its lane's
         centre, which a 3.2 m lane puts 1.6 m from the edge, instead of being pushed towards the
         centre line.
@@ -644,7 +650,7 @@ class RouteGrid:
                 u = np.clip((comfort - d) / (comfort - inflation_m), 0.0, 1.0)
                 cost[rows] = np.where(b, 0.0, cost_scale * u * u)
         return RouteGrid(spec, blocked, float(inflation_m), cost, clear, float(comfort), lanes,
-                         float(wrong_way_cost), float(off_route_cost))
+                         float(wrong_way_cost), float(off_route_cost), float(body_half_m))
 
     @staticmethod
     def from_array(blocked: np.ndarray, cell_m: float = 1.0, x0: float = 0.0, y0: float = 0.0,
@@ -715,7 +721,8 @@ class RouteGrid:
         cols = np.clip(np.floor(c0 + (c1 - c0) * t + 0.5).astype(int), 0, self.spec.nx - 1)
         ln = self.lanes
         rate = lane_cost(ln.direction[rows, cols], ln.on_route[rows, cols], math.atan2(r1 - r0, c1 - c0),
-                         self.wrong_way_cost, self.off_route_cost)
+                         self.wrong_way_cost, self.off_route_cost,
+                         None if ln.slack is None else ln.slack[rows, cols], self.body_half_m)
         return float(length * rate.mean())
 
     def path_lane_costs(self, path: np.ndarray) -> np.ndarray:

@@ -382,14 +382,18 @@ def path_clearance(field: ClearanceField, poses: np.ndarray, length_m: float, wi
 LANE_SAMPLE_M = 0.25
 
 
-def lane_kernel_args(lanes: LaneMap | None, wrong_way_cost: float, off_route_cost: float) -> tuple:
+def lane_kernel_args(lanes: LaneMap | None, wrong_way_cost: float, off_route_cost: float,
+                     half_width: float = 0.0) -> tuple:
     """The lane raster as ``search`` reads it: (use, direction (N,), on_route (N,), grid (5,),
-    (wrong_way_cost, off_route_cost, WRONG_WAY_COS, sample spacing [m])); a dummy when unused."""
-    w = np.array([float(wrong_way_cost), float(off_route_cost), WRONG_WAY_COS, LANE_SAMPLE_M])
+    (wrong_way_cost, off_route_cost, WRONG_WAY_COS, sample spacing [m], half the car's width [m]),
+    slack (N,)); a dummy when unused. ``half_width`` > 0: the car's body over its lane's edge pays
+    (:func:`~sumo_acodwa.planning.lanes.lane_cost`)."""
+    w = np.array([float(wrong_way_cost), float(off_route_cost), WRONG_WAY_COS, LANE_SAMPLE_M, float(half_width)])
     if lanes is None or (wrong_way_cost <= 0.0 and off_route_cost <= 0.0):
-        return (False, np.full(1, np.nan), np.zeros(1, np.uint8), np.array([0.0, 0.0, 1.0, 1.0, 1.0]), w)
-    d, r, lg = lanes.flat()
-    return (True, d, r, lg, w)
+        return (False, np.full(1, np.nan), np.zeros(1, np.uint8), np.array([0.0, 0.0, 1.0, 1.0, 1.0]), w,
+                np.full(1, np.nan))
+    d, r, k, lg = lanes.flat()
+    return (True, d, r, lg, w, k)
 
 
 def guide_lane_rates(guide: np.ndarray, lanes: LaneMap, wrong_way_cost: float, off_route_cost: float) -> np.ndarray:
@@ -526,7 +530,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
                     cfg.analytic_every, cfg.analytic_near_m, 1.0 if rev else 0.0])
     lat_spec = GridSpec.covering(s.x0, s.y0, s.x0 + s.nx * s.cell, s.y0 + s.ny * s.cell, cfg.xy_cell_m)
     lat = np.array([lat_spec.x0, lat_spec.y0, lat_spec.cell, lat_spec.nx, lat_spec.ny, cfg.heading_bins], float)
-    lb = lane_kernel_args(lanes, wrong_way_cost, off_route_cost)
+    lb = lane_kernel_args(lanes, wrong_way_cost, off_route_cost, 0.5 * width_m)
     status, end, expansions, nodes, parents, ctypes, clens = search(
         flat, g, fpa, np.ascontiguousarray(fpr.boundary), mk, use_mask, h.flat, hg, np.array([sx, sy, syaw]), np.array([gx, gy, gth]), has_heading, float(goal_tolerance_m),
         cfg.goal_heading_tol_rad, R, kappas, np.array([1.0, -1.0]), par, lat, cfg.max_expansions,

@@ -383,8 +383,9 @@ def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mas
 
 @kernel
 def _lane_rate(lb, x, y, th):
-    """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost; 0 off the map)."""
-    use, ldir, lroute, lg, lw = lb
+    """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost, its body term
+    included; 0 off the map)."""
+    use, ldir, lroute, lg, lw, lslack = lb
     if not use:
         return 0.0
     ci = int(math.floor((x - lg[0]) / lg[2]))
@@ -400,6 +401,10 @@ def _lane_rate(lb, x, y, th):
         rate += lw[0]
     if lroute[k] == 0:
         rate += lw[1]
+    hw = lw[4]
+    sl = lslack[k]
+    if hw > 0.0 and sl < hw:       # the body over the lane's edge: its share of the width (NaN: none)
+        rate += lw[0] * min((hw - sl) / (2.0 * hw), 1.0)
     return rate
 
 

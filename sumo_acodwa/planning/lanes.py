@@ -8,7 +8,9 @@ holds, per cell of a :class:`~sumo_acodwa.planning.grid.GridSpec`:
 - ``direction``: the travel direction of the lane the cell centre lies on (ENU
   [rad]; NaN where no lane: junctions, off-road); a centre covered by several
   lanes takes the lane whose centreline is nearest;
-- ``on_route``: the lane belongs to one of the ego's route edges.
+- ``on_route``: the lane belongs to one of the ego's route edges;
+- ``slack``: how far [m] the cell centre lies inside that lane's edge (half its
+  width less the distance to its centreline).
 
 :func:`lane_cost` turns that into an extra cost per metre of a motion with
 heading ``h`` (added to the route grid's move costs and to the Hybrid A*'s arcs):
@@ -17,8 +19,16 @@ lane: allowed, to pass an obstacle, but dear), plus ``off_route_cost`` on lane
 cells that are not on the route's edges (so the route keeps to the ego's SUMO
 route over an equally short parallel street). Junction cells cost nothing: a
 turn through a junction has no single lane direction. A crossing move (heading
-perpendicular to the lane) costs nothing, so changing lanes is free and only the
-distance driven against a lane is paid.
+perpendicular to the lane) costs nothing, so only the distance driven against a
+lane is paid.
+
+The car has a body: with ``half_width`` (half the car's width [m]) a centre closer
+than that to its lane's edge puts the body over the edge, onto the next lane (the
+oncoming one, on a two-way street) or the road's edge, and pays ``wrong_way_cost``
+times the share of the car's width over it, ``clamp((half_width - slack) /
+width, 0, 1)``: 0 for a car inside its lane, 0.5 with its centre on the lane line.
+Without it a centre anywhere in the lane cost alike, and the routes ran along the
+centre line, half the car in the oncoming lane.
 
 Built from plain data (:meth:`LaneMap.from_lanes`), so the planning core needs
 no SUMO; ``sim/scene.py`` reads the lanes from a SUMO network.
@@ -43,23 +53,37 @@ Lane = tuple[Sequence[Sequence[float]] | np.ndarray, float, bool]   # (centrelin
 
 
 def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray | float,
-              wrong_way_cost: float, off_route_cost: float) -> np.ndarray:
+              wrong_way_cost: float, off_route_cost: float, slack: np.ndarray | None = None,
+              half_width: float = 0.0) -> np.ndarray:
     """Extra cost [per metre] of moving with ``heading`` [rad] over cells of lane ``direction`` (NaN: no lane).
 
     ``wrong_way_cost`` where ``cos(heading - direction) < WRONG_WAY_COS``, plus
-    ``off_route_cost`` on lane cells not ``on_route``; 0 off the lanes. Broadcasts.
+    ``off_route_cost`` on lane cells not ``on_route``; 0 off the lanes; with ``slack`` and
+    ``half_width`` > 0, plus :func:`body_share` x ``wrong_way_cost`` (module doc). Broadcasts.
     """
     d = np.asarray(direction, float)
     lane = np.isfinite(d)
     with np.errstate(invalid="ignore"):
         wrong = lane & (np.cos(np.asarray(heading, float) - d) < WRONG_WAY_COS)
-    return np.where(wrong, float(wrong_way_cost), 0.0) + np.where(lane & ~np.asarray(on_route, bool),
-                                                                  float(off_route_cost), 0.0)
+    out = np.where(wrong, float(wrong_way_cost), 0.0) + np.where(lane & ~np.asarray(on_route, bool),
+                                                                 float(off_route_cost), 0.0)
+    if slack is not None and half_width > 0.0:
+        out = out + float(wrong_way_cost) * np.where(lane, body_share(slack, half_width), 0.0)
+    return out
+
+
+def body_share(slack: np.ndarray, half_width: float) -> np.ndarray:
+    """The share [0, 1] of a car's width (``2 half_width``) over its lane's edge, its centre ``slack`` [m]
+    inside it (NaN: no lane, 0)."""
+    with np.errstate(invalid="ignore"):
+        share = np.clip((half_width - np.asarray(slack, float)) / (2.0 * half_width), 0.0, 1.0)
+    return np.where(np.isfinite(share), share, 0.0)
 
 
 @dataclass(frozen=True, eq=False)
 class LaneMap:
-    """Per-cell lane direction [rad, ENU; NaN: no lane] and route flag (bool) of a grid.
+    """Per-cell lane direction [rad, ENU; NaN: no lane], route flag (bool) and slack [m; NaN: no lane,
+    or none given: no body term] of a grid.
 
     Dense ``(ny, nx)`` arrays, or (``tiles`` given, as :meth:`from_lanes` builds it) tiles of
     ``TILE x TILE`` cells as the clearance field keeps them: ``direction`` and ``on_route`` are then
@@ -72,6 +96,7 @@ class LaneMap:
     direction: np.ndarray
     on_route: np.ndarray
     tiles: np.ndarray | None = None
+    slack: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         d = np.asarray(self.direction, float)
@@ -88,6 +113,11 @@ class LaneMap:
             raise InputError(f"lane map arrays {d.shape} / {r.shape} do not match the grid {want}")
         object.__setattr__(self, "direction", d)
         object.__setattr__(self, "on_route", r & np.isfinite(d))
+        if self.slack is not None:
+            k = np.asarray(self.slack, float)
+            if k.shape != want:
+                raise InputError(f"lane map slack {k.shape} does not match the grid {want}")
+            object.__setattr__(self, "slack", np.where(np.isfinite(d), k, np.nan))
 
     @property
     def cells_allocated(self) -> int:
@@ -102,7 +132,8 @@ class LaneMap:
         A centre is on a lane when it lies within half the width of one of the
         centreline's segments (a rectangle per segment, flat ends, as SUMO draws
         lanes) or of an inner joint (the round joint of a bend). It takes the
-        direction of the nearest such segment (of any lane).
+        direction of the nearest such segment (of any lane), and its slack: that lane's half
+        width less the distance to the segment.
 
         The map is tiled: only tiles holding a lane cell are allocated, and with ``keep (nty, ntx)``
         bool (e.g. the tiles of the drivable area, :func:`~sumo_acodwa.planning.grid.tiled_mask`) only
@@ -114,6 +145,7 @@ class LaneMap:
         best = np.full((cap, TILE, TILE), np.inf)
         direction = np.full((cap, TILE, TILE), np.nan)
         on_route = np.zeros((cap, TILE, TILE), bool)
+        slack = np.full((cap, TILE, TILE), np.nan)
         xs, ys = spec.centres()
         for lane in lanes:
             try:
@@ -160,6 +192,7 @@ class LaneMap:
                                 best = _grown(best, cap, np.inf)
                                 direction = _grown(direction, cap, np.nan)
                                 on_route = _grown(on_route, cap, False)
+                                slack = _grown(slack, cap, np.nan)
                             slot, n = n, n + 1
                             tiles[tr, tcol] = slot
                         ir = slice(r0 & TILE_MASK, (r0 & TILE_MASK) + (r1 - r0))
@@ -172,7 +205,8 @@ class LaneMap:
                         sub[win] = dd[win]
                         direction[slot, ir, ic][win] = heading
                         on_route[slot, ir, ic][win] = bool(route)
-        return LaneMap(spec, direction[:n].copy(), on_route[:n].copy(), tiles)
+                        slack[slot, ir, ic][win] = hw - dd[win]
+        return LaneMap(spec, direction[:n].copy(), on_route[:n].copy(), tiles, slack[:n].copy())
 
     @staticmethod
     def covering(lanes: Iterable[Lane], bbox: tuple[float, float, float, float], cell_m: float) -> "LaneMap":
@@ -205,21 +239,35 @@ class LaneMap:
 
     def cells_at(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Lane direction and route flag at world points ``(..., 2)`` (the cell holding each; NaN/False outside)."""
-        rc = self.spec.to_cell(np.asarray(xy, float))
+        d, r, _ = self._at(np.asarray(xy, float), False)
+        return d, r
+
+    def slack_at(self, xy: np.ndarray) -> np.ndarray:
+        """The slack [m] at world points ``(..., 2)`` (NaN off the lanes, outside, or in a map without it)."""
+        return self._at(np.asarray(xy, float), True)[2]
+
+    def _at(self, xy: np.ndarray, want_slack: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        rc = self.spec.to_cell(xy)
         ok = self.spec.inside(rc)
         r = np.where(ok, rc[..., 0], 0)
         c = np.where(ok, rc[..., 1], 0)
+        none = np.full(ok.shape, np.nan)
         if self.tiles is None:
-            return np.where(ok, self.direction[r, c], np.nan), np.where(ok, self.on_route[r, c], False)
-        k = tile_cells(self.tiles, self.spec.nx, r, c)
-        return (np.where(ok, self.direction.reshape(-1)[k], np.nan),
-                np.where(ok, self.on_route.reshape(-1)[k], False))
+            k = (r, c)
+            d, rr = self.direction[k], self.on_route[k]
+            sl = self.slack[k] if want_slack and self.slack is not None else none
+        else:
+            kk = tile_cells(self.tiles, self.spec.nx, r, c)
+            d, rr = self.direction.reshape(-1)[kk], self.on_route.reshape(-1)[kk]
+            sl = self.slack.reshape(-1)[kk] if want_slack and self.slack is not None else none
+        return np.where(ok, d, np.nan), np.where(ok, rr, False), np.where(ok, sl, np.nan)
 
     def cost_at(self, xy: np.ndarray, heading: np.ndarray | float, wrong_way_cost: float,
-                off_route_cost: float) -> np.ndarray:
-        """:func:`lane_cost` [per metre] of moving with ``heading`` at world points ``(..., 2)``."""
-        d, r = self.cells_at(xy)
-        return lane_cost(d, r, heading, wrong_way_cost, off_route_cost)
+                off_route_cost: float, half_width: float = 0.0) -> np.ndarray:
+        """:func:`lane_cost` [per metre] of moving with ``heading`` at world points ``(..., 2)`` (with
+        ``half_width`` > 0: of a car that wide, its body over its lane's edge included)."""
+        d, r, sl = self._at(np.asarray(xy, float), half_width > 0.0)
+        return lane_cost(d, r, heading, wrong_way_cost, off_route_cost, sl, half_width)
 
     def wrong_way(self, xy: np.ndarray, heading: np.ndarray | float) -> np.ndarray:
         """Whether moving with ``heading`` at points ``(..., 2)`` is against the lane there (bool)."""
@@ -232,22 +280,30 @@ class LaneMap:
         xs, ys = spec.centres()
         d = np.empty(spec.shape)
         r = np.empty(spec.shape, bool)
+        sl = np.empty(spec.shape) if self.slack is not None else None
         step = max(1, (1 << 18) // max(spec.nx, 1))   # rows at a time: no box-sized temporaries
         for r0 in range(0, spec.ny, step):
             gx, gy = np.meshgrid(xs, ys[r0:r0 + step])
-            d[r0:r0 + step], r[r0:r0 + step] = self.cells_at(np.stack([gx, gy], -1))
-        return LaneMap(spec, d, r)
+            d[r0:r0 + step], r[r0:r0 + step], k = self._at(np.stack([gx, gy], -1), sl is not None)
+            if sl is not None:
+                sl[r0:r0 + step] = k
+        return LaneMap(spec, d, r, slack=sl)
 
-    def flat(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(direction (N,), on_route (N,) uint8, geometry (x0, y0, cell, nx, ny, tile slots...))`` for the
-        numba kernels, tiled (a dense map is tiled here, every tile kept)."""
+    def flat(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(direction (N,), on_route (N,) uint8, slack (N,), geometry (x0, y0, cell, nx, ny, tile
+        slots...))`` for the numba kernels, tiled (a dense map is tiled here, every tile kept); the
+        slack is NaN throughout in a map without it."""
+        slack = self.slack if self.slack is not None else np.full(self.direction.shape, np.nan)
         if self.tiles is None:
             d = TiledArray.of_dense(self.direction, self.spec, np.nan)
             r = TiledArray.of_dense(self.on_route.astype(np.uint8), self.spec, 0)
-            return np.ascontiguousarray(d.flat), np.ascontiguousarray(r.flat), d.geometry
+            k = TiledArray.of_dense(slack, self.spec, np.nan)
+            return (np.ascontiguousarray(d.flat), np.ascontiguousarray(r.flat), np.ascontiguousarray(k.flat),
+                    d.geometry)
         t = TiledArray(self.spec, self.tiles, self.direction)
         return (np.ascontiguousarray(self.direction.reshape(-1)),
-                np.ascontiguousarray(self.on_route.reshape(-1).astype(np.uint8)), t.geometry)
+                np.ascontiguousarray(self.on_route.reshape(-1).astype(np.uint8)),
+                np.ascontiguousarray(slack.reshape(-1)), t.geometry)
 
 
 def wrong_way_length_m(lanes: LaneMap, poses: np.ndarray) -> float:
