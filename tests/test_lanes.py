@@ -145,8 +145,9 @@ def bend_road() -> list:
 
 
 def test_the_body_over_the_lane_edge_pays_its_share_of_the_width():
-    """A 1.8 m car (half width 0.9 m) heading east: nothing with its centre at the lane centre or 0.9 m
-    inside the lane line, a quarter of the wrong-way cost 0.45 m inside it, half with the centre on it."""
+    """A 1.8 m car (half width 0.9 m) heading east beside the oncoming lane: nothing with its centre at
+    the lane centre or 0.9 m inside the centre line, a quarter of the wrong-way cost 0.45 m inside it,
+    half with the centre on it."""
     lm = LaneMap.covering(two_way(40.0), (-5.0, -4.0, 45.0, 4.0), 0.05)
     y = np.array([-1.75, -0.9, -0.45, -0.025])           # the eastbound lane; its line to the oncoming one at y = 0
     xy = np.stack([np.full(4, 10.0), y], -1)
@@ -156,6 +157,12 @@ def test_the_body_over_the_lane_edge_pays_its_share_of_the_width():
     assert lm.cost_at(xy, 0.0, 2.0, 0.0).tolist() == [0.0] * 4    # the centre alone: all in the lane
     # the other way the centre is in a lane against it: the full cost, plus the body's share
     assert lm.cost_at(xy, math.pi, 2.0, 0.0, half_width=0.9) == pytest.approx(2.0 + body, abs=1e-9)
+    # over a lane of the same direction (two eastbound lanes: a lane change) or the road's edge: nothing
+    one_way = LaneMap.covering([([(0.0, -1.75), (40.0, -1.75)], LANE_W, True),
+                                ([(0.0, 1.75), (40.0, 1.75)], LANE_W, True)], (-5.0, -4.0, 45.0, 4.0), 0.05)
+    assert one_way.cost_at(xy, 0.0, 2.0, 0.0, half_width=0.9).tolist() == [0.0] * 4
+    edge = np.array([[10.0, -3.3]])                         # 0.2 m inside the road's edge
+    assert one_way.cost_at(edge, 0.0, 2.0, 0.0, half_width=0.9).tolist() == [0.0]
 
 
 def test_a_route_started_on_the_lane_line_returns_into_its_lane(monkeypatch):

@@ -584,22 +584,39 @@ class RouteGrid:
         (Allocates the whole array; the planners read :meth:`lane_move_cost` of the cells they need.)"""
         if self.lanes is None:
             return None
-        from sumo_acodwa.planning.lanes import lane_cost
-        ln = self.lanes
-        return lane_cost(ln.direction[..., None], ln.on_route[..., None], MOVE_HEADING,
-                         self.wrong_way_cost, self.off_route_cost,
-                         None if ln.slack is None else ln.slack[..., None], self.body_half_m)
+        return np.stack([self.lane_move_cost(slice(None), slice(None), k) for k in range(len(MOVES))], -1)
 
     def lane_move_cost(self, rows: np.ndarray | slice, cols: np.ndarray | slice, k: np.ndarray | int) -> np.ndarray:
         """:meth:`lane_costs` at cells ``(rows, cols)`` (index arrays or slices) for moves ``k``, without
         the whole array (0 without a lane map)."""
         if self.lanes is None:
             return np.zeros(np.broadcast(np.empty(0) if isinstance(rows, slice) else rows, np.asarray(k)).shape)
+        return self._lane_rate(rows, cols, MOVE_HEADING[k])
+
+    def _lane_rate(self, rows: np.ndarray | slice, cols: np.ndarray | slice, heading: np.ndarray | float) -> np.ndarray:
+        """:func:`~sumo_acodwa.planning.lanes.lane_cost` at cells ``(rows, cols)`` for ``heading``: with
+        ``body_half_m`` the car's body over an oncoming lane, looked up only at the cells whose centre is
+        within that of its lane's edge."""
         from sumo_acodwa.planning.lanes import lane_cost
         ln = self.lanes
-        return lane_cost(ln.direction[rows, cols], ln.on_route[rows, cols], MOVE_HEADING[k],
-                         self.wrong_way_cost, self.off_route_cost,
-                         None if ln.slack is None else ln.slack[rows, cols], self.body_half_m)
+        assert ln is not None
+        d, r = ln.direction[rows, cols], ln.on_route[rows, cols]
+        if ln.slack is None or self.body_half_m <= 0.0:
+            return lane_cost(d, r, heading, self.wrong_way_cost, self.off_route_cost)
+        sl = ln.slack[rows, cols]
+        near = sl < self.body_half_m
+        h = np.broadcast_to(np.asarray(heading, float), np.shape(d))
+        opp = np.zeros(np.shape(d), bool)
+        if near.any():
+            xs, ys = self.spec.centres()
+            if isinstance(rows, slice) or isinstance(cols, slice):
+                rr, cc = np.nonzero(near)
+                px, py = xs[cols][cc], ys[rows][rr]
+            else:
+                px = xs[np.broadcast_to(np.asarray(cols), np.shape(d))[near]]
+                py = ys[np.broadcast_to(np.asarray(rows), np.shape(d))[near]]
+            opp[near] = ln.sides_opposed(np.stack([px, py], -1), h[near], self.body_half_m)
+        return lane_cost(d, r, h, self.wrong_way_cost, self.off_route_cost, sl, self.body_half_m, opp)
 
     @staticmethod
     def from_field(field: ClearanceField, cell_m: float, inflation_m: float, comfort_m: float | None = None,
@@ -710,7 +727,6 @@ class RouteGrid:
         mean lane term of its heading at the samples :meth:`line_of_sight` checks (0 without a lane map)."""
         if self.lanes is None:
             return 0.0
-        from sumo_acodwa.planning.lanes import lane_cost
         (r0, c0), (r1, c1) = a, b
         length = math.hypot(r1 - r0, c1 - c0)
         if length == 0.0:
@@ -719,10 +735,7 @@ class RouteGrid:
         t = np.linspace(0.0, 1.0, n)
         rows = np.clip(np.floor(r0 + (r1 - r0) * t + 0.5).astype(int), 0, self.spec.ny - 1)
         cols = np.clip(np.floor(c0 + (c1 - c0) * t + 0.5).astype(int), 0, self.spec.nx - 1)
-        ln = self.lanes
-        rate = lane_cost(ln.direction[rows, cols], ln.on_route[rows, cols], math.atan2(r1 - r0, c1 - c0),
-                         self.wrong_way_cost, self.off_route_cost,
-                         None if ln.slack is None else ln.slack[rows, cols], self.body_half_m)
+        rate = self._lane_rate(rows, cols, math.atan2(r1 - r0, c1 - c0))
         return float(length * rate.mean())
 
     def path_lane_costs(self, path: np.ndarray) -> np.ndarray:

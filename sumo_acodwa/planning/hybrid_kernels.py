@@ -383,8 +383,8 @@ def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mas
 
 @kernel
 def _lane_rate(lb, x, y, th):
-    """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost, its body term
-    included; 0 off the map)."""
+    """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost, its body over an
+    oncoming lane included; 0 off the map)."""
     use, ldir, lroute, lg, lw, lslack = lb
     if not use:
         return 0.0
@@ -403,9 +403,22 @@ def _lane_rate(lb, x, y, th):
         rate += lw[1]
     hw = lw[4]
     sl = lslack[k]
-    if hw > 0.0 and sl < hw:       # the body over the lane's edge: its share of the width (NaN: none)
+    if hw > 0.0 and sl < hw and (_side_opposed(lg, ldir, lw, x - hw * math.sin(th), y + hw * math.cos(th), th)
+                                 or _side_opposed(lg, ldir, lw, x + hw * math.sin(th), y - hw * math.cos(th), th)):
+        # the body over the lane's edge onto a lane against the heading: its share of the width (NaN slack: none)
         rate += lw[0] * min((hw - sl) / (2.0 * hw), 1.0)
     return rate
+
+
+@kernel
+def _side_opposed(lg, ldir, lw, x, y, th):
+    """Whether the point (x, y) lies on a lane against the heading ``th`` (lanes.LaneMap.sides_opposed)."""
+    ci = int(math.floor((x - lg[0]) / lg[2]))
+    ri = int(math.floor((y - lg[1]) / lg[2]))
+    if ci < 0 or ri < 0 or ci >= int(lg[3]) or ri >= int(lg[4]):
+        return False
+    d = ldir[_tiled_index(lg, ri, ci)]
+    return math.isfinite(d) and math.cos(th - d) < lw[2]
 
 
 @kernel

@@ -23,12 +23,15 @@ perpendicular to the lane) costs nothing, so only the distance driven against a
 lane is paid.
 
 The car has a body: with ``half_width`` (half the car's width [m]) a centre closer
-than that to its lane's edge puts the body over the edge, onto the next lane (the
-oncoming one, on a two-way street) or the road's edge, and pays ``wrong_way_cost``
-times the share of the car's width over it, ``clamp((half_width - slack) /
-width, 0, 1)``: 0 for a car inside its lane, 0.5 with its centre on the lane line.
-Without it a centre anywhere in the lane cost alike, and the routes ran along the
-centre line, half the car in the oncoming lane.
+than that to its lane's edge puts the body over the edge. Where a side of the car
+(the point ``half_width`` left or right of the centre) then lies on a lane against
+the heading -- the oncoming lane of a two-way street -- the motion pays
+``wrong_way_cost`` times the share of the car's width over the edge,
+``clamp((half_width - slack) / width, 0, 1)``: 0 for a car inside its lane, 0.5
+with its centre on the centre line. A side over a lane of the same direction (a
+lane change) or off the road pays nothing. Without it a centre anywhere in the
+lane cost alike, and the routes ran along the centre line, half the car in the
+oncoming lane.
 
 Built from plain data (:meth:`LaneMap.from_lanes`), so the planning core needs
 no SUMO; ``sim/scene.py`` reads the lanes from a SUMO network.
@@ -54,12 +57,14 @@ Lane = tuple[Sequence[Sequence[float]] | np.ndarray, float, bool]   # (centrelin
 
 def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray | float,
               wrong_way_cost: float, off_route_cost: float, slack: np.ndarray | None = None,
-              half_width: float = 0.0) -> np.ndarray:
+              half_width: float = 0.0, side_opposed: np.ndarray | None = None) -> np.ndarray:
     """Extra cost [per metre] of moving with ``heading`` [rad] over cells of lane ``direction`` (NaN: no lane).
 
     ``wrong_way_cost`` where ``cos(heading - direction) < WRONG_WAY_COS``, plus
-    ``off_route_cost`` on lane cells not ``on_route``; 0 off the lanes; with ``slack`` and
-    ``half_width`` > 0, plus :func:`body_share` x ``wrong_way_cost`` (module doc). Broadcasts.
+    ``off_route_cost`` on lane cells not ``on_route``; 0 off the lanes; with ``slack``,
+    ``half_width`` > 0 and ``side_opposed`` (a side of the car on a lane against ``heading``,
+    :meth:`LaneMap.sides_opposed`), plus :func:`body_share` x ``wrong_way_cost`` there (module doc).
+    Broadcasts.
     """
     d = np.asarray(direction, float)
     lane = np.isfinite(d)
@@ -67,8 +72,9 @@ def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray |
         wrong = lane & (np.cos(np.asarray(heading, float) - d) < WRONG_WAY_COS)
     out = np.where(wrong, float(wrong_way_cost), 0.0) + np.where(lane & ~np.asarray(on_route, bool),
                                                                  float(off_route_cost), 0.0)
-    if slack is not None and half_width > 0.0:
-        out = out + float(wrong_way_cost) * np.where(lane, body_share(slack, half_width), 0.0)
+    if slack is not None and half_width > 0.0 and side_opposed is not None:
+        out = out + float(wrong_way_cost) * np.where(lane & np.asarray(side_opposed, bool),
+                                                     body_share(slack, half_width), 0.0)
     return out
 
 
@@ -265,9 +271,24 @@ class LaneMap:
     def cost_at(self, xy: np.ndarray, heading: np.ndarray | float, wrong_way_cost: float,
                 off_route_cost: float, half_width: float = 0.0) -> np.ndarray:
         """:func:`lane_cost` [per metre] of moving with ``heading`` at world points ``(..., 2)`` (with
-        ``half_width`` > 0: of a car that wide, its body over its lane's edge included)."""
-        d, r, sl = self._at(np.asarray(xy, float), half_width > 0.0)
-        return lane_cost(d, r, heading, wrong_way_cost, off_route_cost, sl, half_width)
+        ``half_width`` > 0: of a car that wide, its body over an oncoming lane included)."""
+        xy = np.asarray(xy, float)
+        d, r, sl = self._at(xy, half_width > 0.0)
+        opp = self.sides_opposed(xy, heading, half_width) if half_width > 0.0 else None
+        return lane_cost(d, r, heading, wrong_way_cost, off_route_cost, sl, half_width, opp)
+
+    def sides_opposed(self, xy: np.ndarray, heading: np.ndarray | float, half_width: float) -> np.ndarray:
+        """Whether a car at ``xy (..., 2)`` heading ``heading`` has a side (``half_width`` [m] left or right
+        of its centre) on a lane against that heading (bool; False off the lanes)."""
+        xy = np.asarray(xy, float)
+        h = np.broadcast_to(np.asarray(heading, float), xy.shape[:-1])
+        n = np.stack([-np.sin(h), np.cos(h)], -1) * float(half_width)
+        out = np.zeros(xy.shape[:-1], bool)
+        for side in (xy + n, xy - n):
+            d, _ = self.cells_at(side)
+            with np.errstate(invalid="ignore"):
+                out |= np.isfinite(d) & (np.cos(h - d) < WRONG_WAY_COS)
+        return out
 
     def wrong_way(self, xy: np.ndarray, heading: np.ndarray | float) -> np.ndarray:
         """Whether moving with ``heading`` at points ``(..., 2)`` is against the lane there (bool)."""
