@@ -258,7 +258,7 @@ class RunConfig:
     """Co-simulation settings (used by sim/, ignored by the planning core)."""
 
     stuck_time_s: float = _f(30.0, 0.0, 1e6, lo_open=True, doc="end the run after this long without progress [s]")
-    stuck_progress_m: float = _f(1.0, 0.0, 1e6, doc="progress towards the goal that resets the stuck timer [m]")
+    stuck_progress_m: float = _f(1.0, 0.0, 1e6, doc="progress towards the goal, or along the route being followed, that resets the stuck timer [m]")
     context_radius_m: float = _f(100.0, 1.0, 5000.0, doc="radius of the context subscription for moving traffic "
                                  "[m]; two cars closing at 2 x 13.9 m/s cover 60 m in the 3 s horizon and a stop")
     max_sim_time_s: float = _f(0.0, 0.0, 1e7, doc="extra time limit on the run; 0 = SUMO's end time only [s]")

@@ -84,8 +84,9 @@ class Controller:
         self._static_version: int | None = None
         self._blocked_at_plan: np.ndarray | None = None   # the route grid's lethal cells when the route was planned
         self._grid_unresolved: str | None = None   # why the route raster alone found no way (see _check_passage)
-        #: why the latest replan failed when the map no longer joins the ego and the goal (a wall across
-        #: the route's corridor); the caller may grow the planning area (:meth:`set_plan_box`) and clear it
+        #: set when the map no longer joins the ego and the goal (vehicles stopped across the route's
+        #: corridor: found on a rebuilt map with the route blocked, or by a failed replan), with why; the
+        #: caller may grow the planning area (:meth:`set_plan_box`) and clears it
         self.no_passage: str | None = None
         self._bbox: tuple[float, float, float, float] | None = plan_box
         self._field_cache: dict = {}   # road edge and per-obstacle patches, reused across rebuilds

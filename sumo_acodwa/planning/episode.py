@@ -66,10 +66,10 @@ class Termination:
     - collision: the ego's rectangle overlaps an obstacle (exact geometry, :func:`exact_clearance`);
     - stuck: ``run.stuck_time_s`` without coming ``run.stuck_progress_m`` closer to the goal, nor
       driving that far along the route being followed (a detour round a blocked street leads away
-      from the goal for longer than that); a hold by the traffic rules (a red light, a car with priority) counts as progress, the steps of a
-      recovery manoeuvre (its replan, backing up, tracking the way out: they move away from the
-      goal on purpose and are bounded by ``recovery.max_attempts``) do not count, and a recovery
-      that gave up ends the episode at once.
+      from the goal for longer than that); a hold by the traffic rules (a red light, a car with
+      priority) counts as progress, the steps of a recovery manoeuvre (its replan, backing up,
+      tracking the way out: they move away from the goal on purpose and are bounded by
+      ``recovery.max_attempts``) do not count, and a recovery that gave up ends the episode at once.
     """
 
     def __init__(self, cfg: Config, first: Snapshot, end_time_s: float = math.inf) -> None:
