@@ -152,40 +152,35 @@ def test_the_body_over_the_lane_edge_pays_its_share_of_the_width():
     y = np.array([-1.75, -0.9, -0.45, -0.025])           # the eastbound lane; its line to the oncoming one at y = 0
     xy = np.stack([np.full(4, 10.0), y], -1)
     assert lm.slack_at(xy) == pytest.approx([1.75, 0.9, 0.45, 0.025], abs=0.03)
-    body = lm.cost_at(xy, 0.0, 2.0, 0.0, half_width=0.9)
+    body = lm.cost_at(xy, 0.0, 2.0, 0.0, half_width=0.9, body_cost=2.0)
     assert body == pytest.approx([0.0, 0.0, 0.5, 0.97], abs=0.04)
     assert lm.cost_at(xy, 0.0, 2.0, 0.0).tolist() == [0.0] * 4    # the centre alone: all in the lane
     # the other way the centre is in a lane against it: the full cost, plus the body's share
-    assert lm.cost_at(xy, math.pi, 2.0, 0.0, half_width=0.9) == pytest.approx(2.0 + body, abs=1e-9)
+    assert lm.cost_at(xy, math.pi, 2.0, 0.0, half_width=0.9, body_cost=2.0) == pytest.approx(2.0 + body, abs=1e-9)
     # over a lane of the same direction (two eastbound lanes: a lane change) or the road's edge: nothing
     one_way = LaneMap.covering([([(0.0, -1.75), (40.0, -1.75)], LANE_W, True),
                                 ([(0.0, 1.75), (40.0, 1.75)], LANE_W, True)], (-5.0, -4.0, 45.0, 4.0), 0.05)
-    assert one_way.cost_at(xy, 0.0, 2.0, 0.0, half_width=0.9).tolist() == [0.0] * 4
+    assert one_way.cost_at(xy, 0.0, 2.0, 0.0, half_width=0.9, body_cost=2.0).tolist() == [0.0] * 4
     edge = np.array([[10.0, -3.3]])                         # 0.2 m inside the road's edge
-    assert one_way.cost_at(edge, 0.0, 2.0, 0.0, half_width=0.9).tolist() == [0.0]
+    assert one_way.cost_at(edge, 0.0, 2.0, 0.0, half_width=0.9, body_cost=2.0).tolist() == [0.0]
 
 
-def test_a_route_started_on_the_lane_line_returns_into_its_lane(monkeypatch):
-    """The ego starts with its centre 0.3 m inside the line to the oncoming lane: the drivable route
-    pulls the whole car into its own lane (centre at least 0.9 m inside the line) within 30 m.
-    Without the body term (the whole lane costs alike) it drifts along the line (measured: up to
-    0.63 m from it, half the car over it)."""
-    from sumo_acodwa.planning import hybrid_astar, lanes as lanes_mod
+def test_a_route_started_on_the_lane_line_returns_into_its_lane():
+    """The ego starts with its centre 0.3 m inside the line to the oncoming lane: with
+    ``planner.lane_body_cost`` the drivable route pulls the whole car into its own lane (centre at
+    least 0.9 m inside the line) within 30 m. Without it (the default: the whole lane costs alike)
+    it drifts along the line (measured: up to 0.63 m from it, half the car over it)."""
     lanes = two_way(120.0)
     area = area_of(lanes)
     lm = LaneMap.covering(lanes, area.bounds(), 0.25)
 
-    def highest(route) -> float:
+    def highest(cfg: Config) -> float:
+        _, route = plan(area, ShapeSet.empty(), (5.0, -0.3, 0.0), (115.0, -1.75), lm, cfg)
         p = route.poses[:, :2]
         return float(p[(p[:, 0] > 35.0) & (p[:, 0] < 105.0), 1].max())
 
-    _, route = plan(area, ShapeSet.empty(), (5.0, -0.3, 0.0), (115.0, -1.75), lm)
-    assert highest(route) <= -0.85
-    orig = hybrid_astar.lane_kernel_args
-    monkeypatch.setattr(hybrid_astar, "lane_kernel_args", lambda ln, w, o, half_width=0.0: orig(ln, w, o, 0.0))
-    monkeypatch.setattr(lanes_mod, "body_share", lambda slack, hw: np.zeros(np.shape(slack)))
-    _, without = plan(area, ShapeSet.empty(), (5.0, -0.3, 0.0), (115.0, -1.75), lm)
-    assert highest(without) > -0.85
+    assert highest(ASTAR.with_overrides({"planner.lane_body_cost": 2.0})) <= -0.85
+    assert highest(ASTAR) > -0.85
 
 
 def test_without_an_obstacle_the_route_never_uses_the_oncoming_lane():

@@ -216,7 +216,7 @@ class Controller:
         edge_comfort = None if snap.lanes is None else 0.5 * self._vehicle(snap).width_m + self.cfg.dwa.dist_threshold_m
         self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m, self.comfort_m, m.cost_scale,
                                          snap.lanes, pl.wrong_way_cost, pl.off_route_cost, edge_comfort,
-                                         0.5 * self._vehicle(snap).width_m)
+                                         0.5 * self._vehicle(snap).width_m, pl.lane_body_cost)
         self._static_version = snap.static_version
 
     def _plan(self, snap: Snapshot, reverse: bool = False) -> None:
@@ -289,7 +289,8 @@ class Controller:
             return drivable_route(route, field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
                                   hcfg, margin, corridor_m, cfg.planner.goal_tolerance_m, reverse,
                                   lanes=snap.lanes, wrong_way_cost=cfg.planner.wrong_way_cost,
-                                  off_route_cost=cfg.planner.off_route_cost)
+                                  off_route_cost=cfg.planner.off_route_cost,
+                                  lane_body_cost=cfg.planner.lane_body_cost)
 
         if grid_route is None:
             return plan(None, math.inf)

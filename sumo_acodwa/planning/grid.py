@@ -556,7 +556,8 @@ class RouteGrid:
 
     ``lanes``: a lane map on this grid's spec (None: no lane term); ``wrong_way_cost`` and
     ``off_route_cost`` [per metre] weigh it (:func:`~sumo_acodwa.planning.lanes.lane_cost`);
-    ``body_half_m``: half the car's width [m], for the term of its body over its lane's edge (0: none).
+    ``body_half_m``, ``body_cost``: half the car's width [m] and the weight of its body over an oncoming
+    lane (``planner.lane_body_cost``; 0: none).
     """
 
     spec: GridSpec
@@ -569,6 +570,7 @@ class RouteGrid:
     wrong_way_cost: float = 0.0
     off_route_cost: float = 0.0
     body_half_m: float = 0.0
+    body_cost: float = 0.0
 
     def __post_init__(self) -> None:
         if self.cost is None:
@@ -601,7 +603,7 @@ class RouteGrid:
         ln = self.lanes
         assert ln is not None
         d, r = ln.direction[rows, cols], ln.on_route[rows, cols]
-        if ln.slack is None or self.body_half_m <= 0.0:
+        if ln.slack is None or self.body_half_m <= 0.0 or self.body_cost <= 0.0:
             return lane_cost(d, r, heading, self.wrong_way_cost, self.off_route_cost)
         sl = ln.slack[rows, cols]
         near = sl < self.body_half_m
@@ -616,13 +618,13 @@ class RouteGrid:
                 px = xs[np.broadcast_to(np.asarray(cols), np.shape(d))[near]]
                 py = ys[np.broadcast_to(np.asarray(rows), np.shape(d))[near]]
             opp[near] = ln.sides_opposed(np.stack([px, py], -1), h[near], self.body_half_m)
-        return lane_cost(d, r, h, self.wrong_way_cost, self.off_route_cost, sl, self.body_half_m, opp)
+        return lane_cost(d, r, h, self.wrong_way_cost, self.off_route_cost, sl, self.body_half_m, opp, self.body_cost)
 
     @staticmethod
     def from_field(field: ClearanceField, cell_m: float, inflation_m: float, comfort_m: float | None = None,
                    cost_scale: float = 0.0, lanes: "LaneMap | None" = None, wrong_way_cost: float = 0.0,
                    off_route_cost: float = 0.0, edge_comfort_m: float | None = None,
-                   body_half_m: float = 0.0) -> "RouteGrid":
+                   body_half_m: float = 0.0, body_cost: float = 0.0) -> "RouteGrid":
         """Lethal where the clearance at the coarse cell centre is below ``inflation_m``.
 
         Between ``inflation_m`` and ``comfort_m`` the cost falls linearly-squared from
@@ -630,8 +632,8 @@ class RouteGrid:
         (steep near the footprint, flat towards free space, as Nav2's exponential
         decay but reaching 0 at a finite distance). ``lanes`` (any grid; resampled to
         this one's cell centres) adds the lane term weighted by ``wrong_way_cost`` and
-        ``off_route_cost`` [per metre], and with ``body_half_m`` (half the car's width) the car's body
-        over its lane's edge (:mod:`~sumo_acodwa.planning.lanes`). ``edge_comfort_m``: the road edge's cost reaches 0 already
+        ``off_route_cost`` [per metre], and with ``body_half_m`` (half the car's width) and ``body_cost``
+        the car's body over an oncoming lane (:mod:`~sumo_acodwa.planning.lanes`). ``edge_comfort_m``: the road edge's cost reaches 0 already
         there (obstacles keep ``comfort_m``): on a road with lanes the car keeps to its lane's
         centre, which a 3.2 m lane puts 1.6 m from the edge, instead of being pushed towards the
         centre line.
@@ -667,7 +669,7 @@ class RouteGrid:
                 u = np.clip((comfort - d) / (comfort - inflation_m), 0.0, 1.0)
                 cost[rows] = np.where(b, 0.0, cost_scale * u * u)
         return RouteGrid(spec, blocked, float(inflation_m), cost, clear, float(comfort), lanes,
-                         float(wrong_way_cost), float(off_route_cost), float(body_half_m))
+                         float(wrong_way_cost), float(off_route_cost), float(body_half_m), float(body_cost))
 
     @staticmethod
     def from_array(blocked: np.ndarray, cell_m: float = 1.0, x0: float = 0.0, y0: float = 0.0,

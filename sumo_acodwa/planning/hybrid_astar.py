@@ -383,12 +383,13 @@ LANE_SAMPLE_M = 0.25
 
 
 def lane_kernel_args(lanes: LaneMap | None, wrong_way_cost: float, off_route_cost: float,
-                     half_width: float = 0.0) -> tuple:
+                     half_width: float = 0.0, body_cost: float = 0.0) -> tuple:
     """The lane raster as ``search`` reads it: (use, direction (N,), on_route (N,), grid (5,),
-    (wrong_way_cost, off_route_cost, WRONG_WAY_COS, sample spacing [m], half the car's width [m]),
-    slack (N,)); a dummy when unused. ``half_width`` > 0: the car's body over its lane's edge pays
-    (:func:`~sumo_acodwa.planning.lanes.lane_cost`)."""
-    w = np.array([float(wrong_way_cost), float(off_route_cost), WRONG_WAY_COS, LANE_SAMPLE_M, float(half_width)])
+    (wrong_way_cost, off_route_cost, WRONG_WAY_COS, sample spacing [m], half the car's width [m],
+    body_cost), slack (N,)); a dummy when unused. ``half_width`` and ``body_cost`` > 0: the car's body
+    over an oncoming lane pays (:func:`~sumo_acodwa.planning.lanes.lane_cost`)."""
+    w = np.array([float(wrong_way_cost), float(off_route_cost), WRONG_WAY_COS, LANE_SAMPLE_M,
+                  float(half_width) if body_cost > 0.0 else 0.0, float(body_cost)])
     if lanes is None or (wrong_way_cost <= 0.0 and off_route_cost <= 0.0):
         return (False, np.full(1, np.nan), np.zeros(1, np.uint8), np.array([0.0, 0.0, 1.0, 1.0, 1.0]), w,
                 np.full(1, np.nan))
@@ -452,7 +453,8 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
                  veh: VehicleConfig, cfg: HybridConfig, obstacles: ShapeSet | None = None,
                  margin_m: float | None = None, reverse: bool | None = None, goal_tolerance_m: float = 2.0,
                  corridor=None, guide: np.ndarray | None = None, max_time_s: float | None = None,
-                 lanes: LaneMap | None = None, wrong_way_cost: float = 0.0, off_route_cost: float = 0.0) -> HybridPath:
+                 lanes: LaneMap | None = None, wrong_way_cost: float = 0.0, off_route_cost: float = 0.0,
+                 lane_body_cost: float = 0.0) -> HybridPath:
     """A drivable path of the rectangle ``length_m x width_m`` from ``start`` (x, y, yaw) to ``goal``.
 
     ``goal`` (x, y): reached when the centre is within ``goal_tolerance_m``; (x, y, yaw): the
@@ -464,7 +466,8 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     ``obstacles``: the field's static obstacles, for the exact clearance of the result.
     ``lanes``: a lane map (any grid); each arc then pays
     :func:`~sumo_acodwa.planning.lanes.lane_cost` of the car's heading (reverse arcs too) per
-    metre, weighted by ``wrong_way_cost`` and ``off_route_cost``; None: no lane term.
+    metre, weighted by ``wrong_way_cost`` and ``off_route_cost`` (and ``lane_body_cost``: the body over an
+    oncoming lane); None: no lane term.
     Raises :class:`~sumo_acodwa.errors.NoPathError` when no path is found.
     """
     t0 = time.perf_counter()
@@ -530,7 +533,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
                     cfg.analytic_every, cfg.analytic_near_m, 1.0 if rev else 0.0])
     lat_spec = GridSpec.covering(s.x0, s.y0, s.x0 + s.nx * s.cell, s.y0 + s.ny * s.cell, cfg.xy_cell_m)
     lat = np.array([lat_spec.x0, lat_spec.y0, lat_spec.cell, lat_spec.nx, lat_spec.ny, cfg.heading_bins], float)
-    lb = lane_kernel_args(lanes, wrong_way_cost, off_route_cost, 0.5 * width_m)
+    lb = lane_kernel_args(lanes, wrong_way_cost, off_route_cost, 0.5 * width_m, lane_body_cost)
     status, end, expansions, nodes, parents, ctypes, clens = search(
         flat, g, fpa, np.ascontiguousarray(fpr.boundary), mk, use_mask, h.flat, hg, np.array([sx, sy, syaw]), np.array([gx, gy, gth]), has_heading, float(goal_tolerance_m),
         cfg.goal_heading_tol_rad, R, kappas, np.array([1.0, -1.0]), par, lat, cfg.max_expansions,

@@ -406,7 +406,7 @@ def _lane_rate(lb, x, y, th):
     if hw > 0.0 and sl < hw and (_side_opposed(lg, ldir, lw, x - hw * math.sin(th), y + hw * math.cos(th), th)
                                  or _side_opposed(lg, ldir, lw, x + hw * math.sin(th), y - hw * math.cos(th), th)):
         # the body over the lane's edge onto a lane against the heading: its share of the width (NaN slack: none)
-        rate += lw[0] * min((hw - sl) / (2.0 * hw), 1.0)
+        rate += lw[5] * min((hw - sl) / (2.0 * hw), 1.0)
     return rate
 
 

@@ -26,7 +26,7 @@ The car has a body: with ``half_width`` (half the car's width [m]) a centre clos
 than that to its lane's edge puts the body over the edge. Where a side of the car
 (the point ``half_width`` left or right of the centre) then lies on a lane against
 the heading -- the oncoming lane of a two-way street -- the motion pays
-``wrong_way_cost`` times the share of the car's width over the edge,
+``body_cost`` (``planner.lane_body_cost``, 0 = off by default) times the share of the car's width over the edge,
 ``clamp((half_width - slack) / width, 0, 1)``: 0 for a car inside its lane, 0.5
 with its centre on the centre line. A side over a lane of the same direction (a
 lane change) or off the road pays nothing. Without it a centre anywhere in the
@@ -57,13 +57,13 @@ Lane = tuple[Sequence[Sequence[float]] | np.ndarray, float, bool]   # (centrelin
 
 def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray | float,
               wrong_way_cost: float, off_route_cost: float, slack: np.ndarray | None = None,
-              half_width: float = 0.0, side_opposed: np.ndarray | None = None) -> np.ndarray:
+              half_width: float = 0.0, side_opposed: np.ndarray | None = None, body_cost: float = 0.0) -> np.ndarray:
     """Extra cost [per metre] of moving with ``heading`` [rad] over cells of lane ``direction`` (NaN: no lane).
 
     ``wrong_way_cost`` where ``cos(heading - direction) < WRONG_WAY_COS``, plus
     ``off_route_cost`` on lane cells not ``on_route``; 0 off the lanes; with ``slack``,
     ``half_width`` > 0 and ``side_opposed`` (a side of the car on a lane against ``heading``,
-    :meth:`LaneMap.sides_opposed`), plus :func:`body_share` x ``wrong_way_cost`` there (module doc).
+    :meth:`LaneMap.sides_opposed`), plus :func:`body_share` x ``body_cost`` there (module doc).
     Broadcasts.
     """
     d = np.asarray(direction, float)
@@ -72,8 +72,8 @@ def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray |
         wrong = lane & (np.cos(np.asarray(heading, float) - d) < WRONG_WAY_COS)
     out = np.where(wrong, float(wrong_way_cost), 0.0) + np.where(lane & ~np.asarray(on_route, bool),
                                                                  float(off_route_cost), 0.0)
-    if slack is not None and half_width > 0.0 and side_opposed is not None:
-        out = out + float(wrong_way_cost) * np.where(lane & np.asarray(side_opposed, bool),
+    if slack is not None and half_width > 0.0 and side_opposed is not None and body_cost > 0.0:
+        out = out + float(body_cost) * np.where(lane & np.asarray(side_opposed, bool),
                                                      body_share(slack, half_width), 0.0)
     return out
 
@@ -269,13 +269,14 @@ class LaneMap:
         return np.where(ok, d, np.nan), np.where(ok, rr, False), np.where(ok, sl, np.nan)
 
     def cost_at(self, xy: np.ndarray, heading: np.ndarray | float, wrong_way_cost: float,
-                off_route_cost: float, half_width: float = 0.0) -> np.ndarray:
+                off_route_cost: float, half_width: float = 0.0, body_cost: float = 0.0) -> np.ndarray:
         """:func:`lane_cost` [per metre] of moving with ``heading`` at world points ``(..., 2)`` (with
-        ``half_width`` > 0: of a car that wide, its body over an oncoming lane included)."""
+        ``half_width`` and ``body_cost`` > 0: of a car that wide, its body over an oncoming lane included)."""
         xy = np.asarray(xy, float)
-        d, r, sl = self._at(xy, half_width > 0.0)
-        opp = self.sides_opposed(xy, heading, half_width) if half_width > 0.0 else None
-        return lane_cost(d, r, heading, wrong_way_cost, off_route_cost, sl, half_width, opp)
+        body = half_width > 0.0 and body_cost > 0.0
+        d, r, sl = self._at(xy, body)
+        opp = self.sides_opposed(xy, heading, half_width) if body else None
+        return lane_cost(d, r, heading, wrong_way_cost, off_route_cost, sl, half_width, opp, body_cost)
 
     def sides_opposed(self, xy: np.ndarray, heading: np.ndarray | float, half_width: float) -> np.ndarray:
         """Whether a car at ``xy (..., 2)`` heading ``heading`` has a side (``half_width`` [m] left or right

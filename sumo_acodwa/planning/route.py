@@ -153,7 +153,7 @@ def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet,
                    goal_xy: tuple[float, float], length_m: float, width_m: float, veh: VehicleConfig,
                    hcfg: HybridConfig, margin_m: float, corridor_m: float, goal_tolerance_m: float,
                    reverse: bool = False, spacing_m: float = 0.5, lanes: LaneMap | None = None,
-                   wrong_way_cost: float = 0.0, off_route_cost: float = 0.0) -> Route:
+                   wrong_way_cost: float = 0.0, off_route_cost: float = 0.0, lane_body_cost: float = 0.0) -> Route:
     """A route the car can follow: Hybrid A* for the ego's rectangle from its pose *and heading*.
 
     With a grid ``route`` (ACO or A*) the search stays within ``corridor_m`` of it (unbounded
@@ -161,7 +161,7 @@ def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet,
     only makes the way through them drivable (turning radius, footprint, ``margin_m``); without
     one it is the Hybrid A* global planner. The result ends within half the goal tolerance; its
     waypoints are the path's centres about ``spacing_m`` apart, then the goal. ``lanes``,
-    ``wrong_way_cost``, ``off_route_cost``: the lane term of the arcs (:func:`hybrid_astar`).
+    ``wrong_way_cost``, ``off_route_cost``, ``lane_body_cost``: the lane term of the arcs (:func:`hybrid_astar`).
     Raises NoPathError.
     """
     guide = None if route is None else route.waypoints
@@ -169,7 +169,7 @@ def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet,
     path = hybrid_astar(field, start_pose, goal_xy, length_m, width_m, veh, hcfg, obstacles=static,
                         margin_m=margin_m, reverse=reverse, goal_tolerance_m=0.5 * goal_tolerance_m,
                         corridor=corridor, guide=guide, lanes=lanes, wrong_way_cost=wrong_way_cost,
-                        off_route_cost=off_route_cost)
+                        off_route_cost=off_route_cost, lane_body_cost=lane_body_cost)
     p = path.poses
     pts = _waypoints(p, path.direction, goal_xy, spacing_m)
     if route is None:
