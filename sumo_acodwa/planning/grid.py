@@ -633,10 +633,10 @@ class RouteGrid:
         decay but reaching 0 at a finite distance). ``lanes`` (any grid; resampled to
         this one's cell centres) adds the lane term weighted by ``wrong_way_cost`` and
         ``off_route_cost`` [per metre], and with ``body_half_m`` (half the car's width) and ``body_cost``
-        the car's body over an oncoming lane (:mod:`~sumo_acodwa.planning.lanes`). ``edge_comfort_m``: the road edge's cost reaches 0 already
-        there (obstacles keep ``comfort_m``): on a road with lanes the car keeps to its lane's
-        centre, which a 3.2 m lane puts 1.6 m from the edge, instead of being pushed towards the
-        centre line.
+        the car's body over an oncoming lane (:mod:`~sumo_acodwa.planning.lanes`). ``edge_comfort_m``: the
+        road edge's cost reaches 0 already there (obstacles keep ``comfort_m``): on a road with lanes the
+        car keeps to its lane's centre, which a 3.2 m lane puts 1.6 m from the edge, instead of being
+        pushed towards the centre line.
         """
         f = field.spec
         spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)

@@ -392,7 +392,7 @@ def lane_kernel_args(lanes: LaneMap | None, wrong_way_cost: float, off_route_cos
                   float(half_width) if body_cost > 0.0 else 0.0, float(body_cost)])
     if lanes is None or (wrong_way_cost <= 0.0 and off_route_cost <= 0.0):
         return (False, np.full(1, np.nan), np.zeros(1, np.uint8), np.array([0.0, 0.0, 1.0, 1.0, 1.0]), w,
-                np.full(1, np.nan))
+                np.full(1, np.nan, np.float32))
     d, r, k, lg = lanes.flat()
     return (True, d, r, lg, w, k)
 

@@ -26,12 +26,12 @@ The car has a body: with ``half_width`` (half the car's width [m]) a centre clos
 than that to its lane's edge puts the body over the edge. Where a side of the car
 (the point ``half_width`` left or right of the centre) then lies on a lane against
 the heading -- the oncoming lane of a two-way street -- the motion pays
-``body_cost`` (``planner.lane_body_cost``, 0 = off by default) times the share of the car's width over the edge,
-``clamp((half_width - slack) / width, 0, 1)``: 0 for a car inside its lane, 0.5
-with its centre on the centre line. A side over a lane of the same direction (a
-lane change) or off the road pays nothing. Without it a centre anywhere in the
-lane cost alike, and the routes ran along the centre line, half the car in the
-oncoming lane.
+``body_cost`` (``planner.lane_body_cost``; 0, off, by default) times the share of
+the car's width over the edge, ``clamp((half_width - slack) / width, 0, 1)``: 0
+for a car inside its lane, 0.5 with its centre on the centre line. A side over a
+lane of the same direction (a lane change) or off the road pays nothing. Without
+it a centre anywhere in the lane costs alike, and a route the start pose does not
+pin may run along the centre line, half the car in the oncoming lane.
 
 Built from plain data (:meth:`LaneMap.from_lanes`), so the planning core needs
 no SUMO; ``sim/scene.py`` reads the lanes from a SUMO network.
@@ -74,7 +74,7 @@ def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray |
                                                                  float(off_route_cost), 0.0)
     if slack is not None and half_width > 0.0 and side_opposed is not None and body_cost > 0.0:
         out = out + float(body_cost) * np.where(lane & np.asarray(side_opposed, bool),
-                                                     body_share(slack, half_width), 0.0)
+                                                body_share(slack, half_width), 0.0)
     return out
 
 
@@ -120,10 +120,10 @@ class LaneMap:
         object.__setattr__(self, "direction", d)
         object.__setattr__(self, "on_route", r & np.isfinite(d))
         if self.slack is not None:
-            k = np.asarray(self.slack, float)
+            k = np.asarray(self.slack, np.float32)   # metres to a few micrometres: half the memory
             if k.shape != want:
                 raise InputError(f"lane map slack {k.shape} does not match the grid {want}")
-            object.__setattr__(self, "slack", np.where(np.isfinite(d), k, np.nan))
+            object.__setattr__(self, "slack", np.where(np.isfinite(d), k, np.float32(np.nan)))
 
     @property
     def cells_allocated(self) -> int:
@@ -151,7 +151,7 @@ class LaneMap:
         best = np.full((cap, TILE, TILE), np.inf)
         direction = np.full((cap, TILE, TILE), np.nan)
         on_route = np.zeros((cap, TILE, TILE), bool)
-        slack = np.full((cap, TILE, TILE), np.nan)
+        slack = np.full((cap, TILE, TILE), np.nan, np.float32)
         xs, ys = spec.centres()
         for lane in lanes:
             try:
@@ -302,7 +302,7 @@ class LaneMap:
         xs, ys = spec.centres()
         d = np.empty(spec.shape)
         r = np.empty(spec.shape, bool)
-        sl = np.empty(spec.shape) if self.slack is not None else None
+        sl = np.empty(spec.shape, np.float32) if self.slack is not None else None
         step = max(1, (1 << 18) // max(spec.nx, 1))   # rows at a time: no box-sized temporaries
         for r0 in range(0, spec.ny, step):
             gx, gy = np.meshgrid(xs, ys[r0:r0 + step])
@@ -315,7 +315,7 @@ class LaneMap:
         """``(direction (N,), on_route (N,) uint8, slack (N,), geometry (x0, y0, cell, nx, ny, tile
         slots...))`` for the numba kernels, tiled (a dense map is tiled here, every tile kept); the
         slack is NaN throughout in a map without it."""
-        slack = self.slack if self.slack is not None else np.full(self.direction.shape, np.nan)
+        slack = self.slack if self.slack is not None else np.full(self.direction.shape, np.nan, np.float32)
         if self.tiles is None:
             d = TiledArray.of_dense(self.direction, self.spec, np.nan)
             r = TiledArray.of_dense(self.on_route.astype(np.uint8), self.spec, 0)
