@@ -577,8 +577,8 @@ class RouteGrid:
             object.__setattr__(self, "cost", np.zeros(self.blocked.shape))
         if self.clearance is None:
             object.__setattr__(self, "clearance", np.where(self.blocked, 0.0, np.inf))
-        if self.lanes is not None:
-            object.__setattr__(self, "lanes", self.lanes.resample(self.spec))
+        if self.lanes is not None:   # the slack only when the body term is charged
+            object.__setattr__(self, "lanes", self.lanes.resample(self.spec, self.body_half_m > 0.0 and self.body_cost > 0.0))
 
     def lane_costs(self) -> np.ndarray | None:
         """``(ny, nx, 8)`` float: the lane term [per cell length] of leaving or entering each cell by

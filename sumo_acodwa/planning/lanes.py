@@ -40,7 +40,7 @@ no SUMO; ``sim/scene.py`` reads the lanes from a SUMO network.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Iterable, Sequence
 
 import numpy as np
@@ -295,14 +295,15 @@ class LaneMap:
         """Whether moving with ``heading`` at points ``(..., 2)`` is against the lane there (bool)."""
         return self.cost_at(xy, heading, 1.0, 0.0) > 0.5
 
-    def resample(self, spec: GridSpec) -> "LaneMap":
-        """The map at the cell centres of another grid (the cell of this one holding each centre)."""
+    def resample(self, spec: GridSpec, slack: bool = True) -> "LaneMap":
+        """The map at the cell centres of another grid (the cell of this one holding each centre); with
+        ``slack`` False without the slack (a planner that does not charge the body)."""
         if spec == self.spec:
-            return self
+            return self if slack or self.slack is None else replace(self, slack=None)
         xs, ys = spec.centres()
         d = np.empty(spec.shape)
         r = np.empty(spec.shape, bool)
-        sl = np.empty(spec.shape, np.float32) if self.slack is not None else None
+        sl = np.empty(spec.shape, np.float32) if slack and self.slack is not None else None
         step = max(1, (1 << 18) // max(spec.nx, 1))   # rows at a time: no box-sized temporaries
         for r0 in range(0, spec.ny, step):
             gx, gy = np.meshgrid(xs, ys[r0:r0 + step])
