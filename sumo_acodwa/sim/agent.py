@@ -325,8 +325,8 @@ class EgoAgent:
                                    (self.start[0], self.start[1]), self.goal, self.cfg)
 
     def _widen_during_run(self, snap: Snapshot, ctrl: Controller) -> None:
-        """A replan found the map no longer joins the ego and the goal (vehicles stopped across the
-        route's corridor since it was planned): widen once (:meth:`_widen`); the controller rebuilds
+        """The controller found its map no longer joins the ego and the goal (vehicles stopped across
+        the route's corridor since it was planned: ``Controller.no_passage``): widen once (:meth:`_widen`); the controller rebuilds
         its map on the new box from the next snapshot and replans on it. Counted in this step's
         compute time (a one-off: the area, the lane map)."""
         why, ctrl.no_passage = ctrl.no_passage, None
