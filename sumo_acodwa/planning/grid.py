@@ -611,12 +611,10 @@ class RouteGrid:
         opp = np.zeros(np.shape(d), bool)
         if near.any():
             xs, ys = self.spec.centres()
-            if isinstance(rows, slice) or isinstance(cols, slice):
-                rr, cc = np.nonzero(near)
-                px, py = xs[cols][cc], ys[rows][rr]
-            else:
-                px = xs[np.broadcast_to(np.asarray(cols), np.shape(d))[near]]
-                py = ys[np.broadcast_to(np.asarray(rows), np.shape(d))[near]]
+            cx, cy = xs[cols], ys[rows]
+            if isinstance(rows, slice):      # the block of rows x cols: the rows' y down the first axis
+                cy = cy[:, None]
+            px, py = np.broadcast_to(cx, np.shape(d))[near], np.broadcast_to(cy, np.shape(d))[near]
             opp[near] = ln.sides_opposed(np.stack([px, py], -1), h[near], self.body_half_m)
         return lane_cost(d, r, h, self.wrong_way_cost, self.off_route_cost, sl, self.body_half_m, opp, self.body_cost)
 

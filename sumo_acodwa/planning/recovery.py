@@ -166,9 +166,10 @@ def standing(moving: ShapeSet) -> np.ndarray:
 def _traffic_near(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float) -> bool:
     """Whether a moving obstacle, at constant velocity, overlaps the car's rectangle at ``poses (T, 3)``
     after ``t (T,)`` [s], grown by 1 m (0.5 m a side) for a vehicle in motion and by
-    :data:`STANDING_SIDE_M` a side for one standing still (:func:`standing`). A car standing still, waiting for the ego (SUMO's
-    drivers brake for the ego's body, sim/footprint.py), is an obstacle the manoeuvre keeps clear of,
-    not traffic to hand the car back for: the handover left both waiting for each other."""
+    :data:`STANDING_SIDE_M` a side for one standing still (:func:`standing`). A car standing still,
+    waiting for the ego (SUMO's drivers brake for the ego's body, sim/footprint.py), is an obstacle
+    the manoeuvre keeps clear of, not traffic to hand the car back for: the handover left both
+    waiting for each other."""
     if not moving.n:
         return False
     still = standing(moving)

@@ -309,15 +309,18 @@ class EgoAgent:
         """Whether the planning area is still the route's corridor (not yet widened, not the whole network)."""
         return self._plan_box is not None and not self._widened
 
-    def _widen(self) -> None:
+    def _widen(self, what: str, why: str) -> None:
         """Plan on every street within ``WIDEN`` x ``map.area_margin_m`` of the route, all of its box:
         the way around what blocks the route may run along a parallel street the corridor (the route's
         edges, their neighbours, a margin) leaves out. The scene's area grows (stopped vehicles it
-        called off-road are judged again) and the lane map with it."""
+        called off-road are judged again) and the lane map with it. ``what``, ``why``: what the log
+        says happened, and the planner's reason (a NoPathError's message)."""
         scene = self.scene
         assert scene is not None and self.start is not None and self.goal is not None
         self._widened = True
         margin_m = WIDEN * self.cfg.map.area_margin_m
+        log.info("%s: %s (%s); planning on every street within %.0f m of the route", self.ego_id, what,
+                 why.split(": ", 1)[-1], margin_m)
         area = self._world.area(self._route_edges, margin_m, every_edge=True)
         scene.set_area(area)
         self.area, self._plan_box = area, area.bounds()
@@ -326,16 +329,13 @@ class EgoAgent:
 
     def _widen_during_run(self, snap: Snapshot, ctrl: Controller) -> None:
         """The controller found its map no longer joins the ego and the goal (vehicles stopped across
-        the route's corridor since it was planned: ``Controller.no_passage``): widen once (:meth:`_widen`); the controller rebuilds
-        its map on the new box from the next snapshot and replans on it. Counted in this step's
-        compute time (a one-off: the area, the lane map)."""
+        the route's corridor since it was planned: ``Controller.no_passage``): widen once
+        (:meth:`_widen`); the controller rebuilds its map on the new box from the next snapshot and
+        replans on it. Counted in this step's compute time (a one-off: the area, the lane map)."""
         why, ctrl.no_passage = ctrl.no_passage, None
         if not self._can_widen():
             return
-        log.info("%s: t=%.1f s: no passage within the route's corridor any more (%s); planning on every street "
-                 "within %.0f m of the route", self.ego_id, snap.time_s, str(why).split(": ", 1)[-1],
-                 WIDEN * self.cfg.map.area_margin_m)
-        self._widen()
+        self._widen(f"t={snap.time_s:.1f} s: no passage within the route's corridor any more", str(why))
         assert self._plan_box is not None
         ctrl.set_plan_box(self._plan_box)
 
@@ -383,10 +383,7 @@ class EgoAgent:
             except NoPathError as exc:
                 if not self._can_widen():
                     raise
-                log.info("%s: no passage within the route's corridor (%s); planning on every street within "
-                         "%.0f m of the route", self.ego_id, str(exc).split(": ", 1)[-1],
-                         WIDEN * self.cfg.map.area_margin_m)
-                self._widen()
+                self._widen("no passage within the route's corridor", str(exc))
         self.snap = snap
         self.stats.start_at(snap.ego.x, snap.ego.y)
         if self.ctrl.route is not None:
