@@ -361,34 +361,17 @@ class ShapeSet:
             _min_into(out, np.maximum(dd, 0.0), self.disc_owner)
         return out
 
-    def closest_points(self, point: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
-        """For one point: the closest point on each obstacle ``(n, 2)`` and its distance ``(n,)``."""
-        p = np.asarray(point, float)
-        best_d = np.full(self.n, np.inf)
+    def closest_points(self, point: Sequence[float], reach_m: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
+        """For one point: the closest point on each obstacle ``(n, 2)`` and its distance ``(n,)``
+        (the point itself and 0 inside). With ``reach_m``, only the obstacles :meth:`near` it are
+        measured; the others keep ``inf`` and the point ``(0, 0)``."""
         best_p = np.zeros((self.n, 2))
-        if len(self.verts):
-            a = self.verts
-            b = np.roll(self.verts, -1, axis=1)
-            q = _closest_on_segment(p[None, None], a, b)  # (P, V, 2)
-            dq = np.hypot(q[..., 0] - p[0], q[..., 1] - p[1])
-            k = np.argmin(dq, axis=1)
-            qp = q[np.arange(len(q)), k]
-            dp = dq[np.arange(len(q)), k]
-            inside = (self.part_area > 1e-12) & _points_in_convex_parts(p[None], self.verts)[0]
-            qp = np.where(inside[:, None], p[None], qp)
-            dp = np.where(inside, 0.0, dp)
-            for i, o in enumerate(self.part_owner):
-                if dp[i] < best_d[o]:
-                    best_d[o], best_p[o] = dp[i], qp[i]
-        if len(self.disc_c):
-            v = p[None] - self.disc_c
-            r = np.hypot(v[:, 0], v[:, 1])
-            u = v / np.maximum(r, _EPS)[:, None]
-            qd = np.where((r > self.disc_r)[:, None], self.disc_c + u * self.disc_r[:, None], p[None])
-            dd = np.maximum(r - self.disc_r, 0.0)
-            for i, o in enumerate(self.disc_owner):
-                if dd[i] < best_d[o]:
-                    best_d[o], best_p[o] = dd[i], qd[i]
+        best_d = np.full(self.n, np.inf)
+        f, i = np.float64, np.int64
+        _closest_points(float(point[0]), float(point[1]), float(reach_m), np.asarray(self.centre, f),
+                        np.asarray(self.radius, f), np.asarray(self.verts, f), np.asarray(self.part_owner, i),
+                        np.asarray(self.part_area, f), np.asarray(self.disc_c, f), np.asarray(self.disc_r, f),
+                        np.asarray(self.disc_owner, i), best_p, best_d)
         return best_p, best_d
 
     def rect_distance(self, poses: np.ndarray, length: float, width: float,
@@ -478,6 +461,56 @@ def _points_parts_distance(points: np.ndarray, verts: np.ndarray, area: np.ndarr
     d = point_segment_distance(points[:, None, None, :], a, b).min(axis=2)
     inside = _points_in_convex_parts(points, verts) & (area[None] > 1e-12)
     return np.where(inside, 0.0, d)
+
+
+@kernel
+def _closest_points(px: float, py: float, reach: float, centre: np.ndarray, radius: np.ndarray, verts: np.ndarray,
+                    part_owner: np.ndarray, part_area: np.ndarray, disc_c: np.ndarray, disc_r: np.ndarray,
+                    disc_owner: np.ndarray, best_p: np.ndarray, best_d: np.ndarray) -> None:
+    """ShapeSet.closest_points: for each obstacle whose bounding circle comes within ``reach`` of
+    ``(px, py)``, its closest point into ``best_p (n, 2)`` and distance into ``best_d (n,)``
+    (``inf`` on entry). Parts first, then discs, each in order; a later one replaces an earlier
+    only if strictly closer. Within a part, the first closest edge; a point inside a part of
+    positive area (boundary included) is its own closest point."""
+    n = centre.shape[0]
+    near = np.empty(n, np.bool_)
+    for o in range(n):
+        near[o] = math.hypot(centre[o, 0] - px, centre[o, 1] - py) - radius[o] <= reach
+    V = verts.shape[1]
+    for i in range(verts.shape[0]):
+        o = part_owner[i]
+        if not near[o]:
+            continue
+        qx, qy, dq, inside = 0.0, 0.0, np.inf, part_area[i] > 1e-12
+        for v in range(V):
+            ax, ay = verts[i, v, 0], verts[i, v, 1]
+            bx, by = verts[i, (v + 1) % V, 0], verts[i, (v + 1) % V, 1]
+            abx, aby = bx - ax, by - ay
+            t = min(max(((px - ax) * abx + (py - ay) * aby) / max(abx * abx + aby * aby, _EPS), 0.0), 1.0)
+            cx, cy = ax + t * abx, ay + t * aby
+            d = math.hypot(cx - px, cy - py)
+            if d < dq:
+                qx, qy, dq = cx, cy, d
+            if abx * (py - ay) - aby * (px - ax) < -1e-12:
+                inside = False
+        if inside:
+            qx, qy, dq = px, py, 0.0
+        if dq < best_d[o]:
+            best_d[o], best_p[o, 0], best_p[o, 1] = dq, qx, qy
+    for i in range(disc_c.shape[0]):
+        o = disc_owner[i]
+        if not near[o]:
+            continue
+        vx, vy = px - disc_c[i, 0], py - disc_c[i, 1]
+        r = math.hypot(vx, vy)
+        if r > disc_r[i]:
+            m = max(r, _EPS)
+            qx, qy = disc_c[i, 0] + vx / m * disc_r[i], disc_c[i, 1] + vy / m * disc_r[i]
+        else:
+            qx, qy = px, py
+        dd = max(r - disc_r[i], 0.0)
+        if dd < best_d[o]:
+            best_d[o], best_p[o, 0], best_p[o, 1] = dd, qx, qy
 
 
 @kernel

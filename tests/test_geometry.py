@@ -104,6 +104,28 @@ def test_closest_points_and_subset():
     assert sub.ids == ("b",) and sub.n == 1 and len(sub.verts) == 0
 
 
+def test_closest_points_are_at_the_exact_distance_and_only_within_reach():
+    """The compiled closest points against the exact point-to-obstacle distance, on random points
+    round rectangles, a polygon and discs (some points inside them); with a reach, the obstacles
+    beyond it are left at inf."""
+    from sumo_acodwa.geometry import Polygon
+    s = ShapeSet.from_shapes([Rect(5, 0, 0.4, 4.5, 1.8), Rect(12, 6, -1.0, 2, 2), Disc(0, 5, 1),
+                              Polygon(((20, 0), (24, 0), (24, 3), (22, 5), (20, 3))), Disc(-8, -8, 0.3)])
+    rng = np.random.default_rng(7)
+    inside = 0
+    for p in rng.uniform(-10, 25, (300, 2)):
+        q, d = s.closest_points(p)
+        assert d == pytest.approx(s.distance_to_points(p[None])[0], abs=1e-9)
+        assert np.hypot(*(q - p).T) == pytest.approx(d, abs=1e-9)      # the point is at that distance
+        inside += int((d == 0).sum())
+        reach = 6.0
+        q2, d2 = s.closest_points(p, reach)
+        near = s.near(p, reach)
+        assert np.array_equal(d2[near], d[near]) and np.array_equal(q2[near], q[near])
+        assert np.isinf(d2[~near]).all()
+    assert inside >= 5
+
+
 def test_drivable_area_from_lanes():
     a = DrivableArea.from_lanes([(((0, 0), (10, 0)), 3.0)])
     inside = a.contains(np.array([[5, 1.4], [5, 1.6], [-0.1, 0], [10.1, 0], [0.1, 0]]))

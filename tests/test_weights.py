@@ -190,3 +190,58 @@ def test_gate_keeps_heading_and_free_time_of_the_fixed_choice():
             assert out.weights == pytest.approx(ad.expected_weights())
         else:
             assert out.weights == pytest.approx(fixed / fixed.sum())
+
+
+def _colony_reference(ad, ev, x, y, segs, reward_gap, k_fixed, rng):
+    """The weight colony's iterations stated with numpy (eq 1 as a Gumbel-max draw over the levels,
+    step 6, eq 8 over the admissible candidates, eq 12's reward through the vectorised crossing
+    test), what the compiled ``_colony`` must reproduce."""
+    cfg = ad.cfg
+    lines = np.concatenate([np.broadcast_to([x, y], (len(ev.v), 1, 2)), ev.poses[..., :2]], axis=1)
+    t_line = np.concatenate([[0.0], ev.t])
+    free_needed = min(ev.t_free[k_fixed], float(ev.t[-1]))
+    heading_needed = ev.raw[k_fixed, 0] - cfg.gate_heading_rad
+    noise = rng.gumbel(size=(cfg.iterations, cfg.ants, 3, len(ad.levels)))
+    best = (-1.0, None, -1)
+    for it in range(cfg.iterations):
+        pick = np.argmax(cfg.alpha * np.log(ad.tau)[None] + noise[it], axis=2)
+        w = ad.levels[pick]
+        w = w / w.sum(axis=1, keepdims=True)
+        g = ev.terms[:, 0:1] * w[:, 0] + ev.terms[:, 1:2] * w[:, 1] + ev.terms[:, 2:3] * w[:, 2]   # (C, A)
+        chosen = np.argmax(np.where(ev.admissible[:, None], g, -np.inf), axis=0)
+        gap, at, _ = _crossings_numpy(lines[chosen], segs)
+        r = np.where(gap >= 0, reward_gap[gap], 0.0)
+        through = t_line[np.minimum(at + 1, len(t_line) - 1)]
+        r = np.where((ev.t_free[chosen] >= through) & (ev.raw[chosen, 0] >= heading_needed)
+                     & (ev.t_free[chosen] >= free_needed), r, 0.0)
+        ad.tau *= 1.0 - cfg.rho
+        for a in range(cfg.ants):
+            ad.tau[np.arange(3), pick[a]] += r[a]
+        np.clip(ad.tau, cfg.tau_min, cfg.tau_max, out=ad.tau)
+        a = int(np.argmax(r))
+        if r[a] > best[0]:
+            best = (float(r[a]), w[a], int(gap[a]))
+    return best
+
+
+def test_the_compiled_colony_matches_its_numpy_statement():
+    """The compiled weight colony against the same iterations in numpy: the best reward, its weights
+    and gap, and the pheromone, on a dense step from many pheromone tables and seeds."""
+    cfg, static, ev = _dense_eval()
+    sensed = sense(5, 0, 0, static, cfg.adapt)
+    _, dij, segs = gaps(sensed)
+    rewarded = 0
+    for seed in range(40):
+        tau = np.random.default_rng(100 + seed).uniform(0.05, 4.0, (3, len(cfg.adapt.levels)))
+        mine = WeightAdapter(cfg.adapt, cfg.vehicle, 0.5, (0.6, 0.25, 0.15), 0.5)
+        ref = WeightAdapter(cfg.adapt, cfg.vehicle, 0.5, (0.6, 0.25, 0.15), 0.5)
+        mine.tau[:], ref.tau[:] = tau, tau
+        _, reward_gap = mine._gap_rewards(sensed, dij, segs, 0.0, None)
+        k_fixed = int(np.argmax(ev.scores(mine.fixed)))
+        r, w, gap = mine._search(ev, 5, 0, segs, reward_gap, k_fixed, np.random.default_rng(seed))
+        r_ref, w_ref, gap_ref = _colony_reference(ref, ev, 5, 0, segs, reward_gap, k_fixed, np.random.default_rng(seed))
+        assert (r, gap) == (r_ref, gap_ref)
+        assert w.tolist() == w_ref.tolist()
+        assert mine.tau.tolist() == ref.tau.tolist()
+        rewarded += r > 0
+    assert rewarded >= 10          # the gate passes some ants: the reward path is exercised

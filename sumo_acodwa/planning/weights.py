@@ -76,12 +76,11 @@ class Sensed:
 
 def sense(x: float, y: float, yaw: float, obstacles: ShapeSet, cfg: AdaptConfig) -> Sensed:
     """Step 3: obstacles within range in the forward half-plane (at most ``max_sensed``)."""
-    near = np.flatnonzero(obstacles.near((x, y), cfg.sensor_range_m))
-    if len(near) == 0:
-        return Sensed(np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0, int))
-    pts, d = obstacles.subset(near).closest_points((x, y))
+    pts, d = obstacles.closest_points((x, y), cfg.sensor_range_m)   # inf beyond the range
+    near = np.flatnonzero(d <= cfg.sensor_range_m)
+    pts, d = pts[near], d[near]
     theta = wrap_angle(np.arctan2(pts[:, 1] - y, pts[:, 0] - x) - yaw)
-    keep = (d <= cfg.sensor_range_m) & (np.abs(theta) <= 0.5 * np.pi)
+    keep = np.abs(theta) <= 0.5 * np.pi
     order = np.flatnonzero(keep)[np.argsort(d[keep], kind="stable")][: cfg.max_sensed]
     return Sensed(pts[order], d[order], np.asarray(theta)[order], near[order])
 
@@ -192,9 +191,9 @@ def _segments_cross(poly: np.ndarray, segs: np.ndarray) -> np.ndarray:
 
 
 @kernel
-def _reward_and_deposit(tau: np.ndarray, pick: np.ndarray, chosen: np.ndarray, lines: np.ndarray, segs: np.ndarray,
-                        t_line: np.ndarray, t_free: np.ndarray, heading: np.ndarray, reward_gap: np.ndarray,
-                        heading_needed: float, free_needed: float, keep: float, tau_min: float,
+def _reward_and_deposit(tau: np.ndarray, pick: np.ndarray, chosen: np.ndarray, x: float, y: float,
+                        poses: np.ndarray, segs: np.ndarray, t_line: np.ndarray, t_free: np.ndarray,
+                        heading: np.ndarray, reward_gap: np.ndarray, heading_needed: float, free_needed: float, keep: float, tau_min: float,
                         tau_max: float) -> tuple[int, float, int]:
     """One iteration of the weight colony after its draws: each ant's reward (eq 12's deposit of
     the first gap its chosen trajectory ``chosen[a]`` crosses, if the trajectory keeps the distance
@@ -202,9 +201,13 @@ def _reward_and_deposit(tau: np.ndarray, pick: np.ndarray, chosen: np.ndarray, l
     heading term at least ``heading_needed``, free time at least ``free_needed``), then the
     pheromone ``tau (3, L)``: evaporation (x ``keep``), every ant's reward on its levels
     ``pick (A, 3)`` in ant order, the clip to ``[tau_min, tau_max]``. Returns the first ant with
-    the largest reward, that reward and its gap (-1: none)."""
+    the largest reward, that reward and its gap (-1: none). A trajectory's line runs from ``(x, y)``
+    through its rollout's positions ``poses (C, S, 3)``."""
     A = len(chosen)
     n_t = len(t_line)
+    S = poses.shape[1]
+    line = np.empty((1, S + 1, 2))
+    line[0, 0, 0], line[0, 0, 1] = x, y
     gap = np.empty(1, np.int64)
     at = np.empty(1, np.int64)
     crossed = np.zeros(len(segs), np.bool_)
@@ -212,19 +215,21 @@ def _reward_and_deposit(tau: np.ndarray, pick: np.ndarray, chosen: np.ndarray, l
     gaps_a = np.full(A, -1, np.int64)
     for a in range(A):
         c = chosen[a]
-        if len(segs) > 0 and lines.shape[1] >= 2:
-            _crossing_scan(lines[c:c + 1], segs, gap, at, crossed)
+        if len(segs) > 0 and S >= 1:
+            for i in range(S):
+                line[0, i + 1, 0], line[0, i + 1, 1] = poses[c, i, 0], poses[c, i, 1]
+            _crossing_scan(line, segs, gap, at, crossed)
         else:
             gap[0] = -1
             at[0] = -1
         gaps_a[a] = gap[0]
-        x = reward_gap[gap[0]] if gap[0] >= 0 else 0.0
+        rew = reward_gap[gap[0]] if gap[0] >= 0 else 0.0
         through = t_line[min(at[0] + 1, n_t - 1)]
         if not t_free[c] >= through:
-            x = 0.0
+            rew = 0.0
         if not (heading[c] >= heading_needed and t_free[c] >= free_needed):
-            x = 0.0
-        r[a] = x
+            rew = 0.0
+        r[a] = rew
     for k in range(3):
         for j in range(tau.shape[1]):
             tau[k, j] *= keep
@@ -239,6 +244,56 @@ def _reward_and_deposit(tau: np.ndarray, pick: np.ndarray, chosen: np.ndarray, l
         if r[a] > r[best]:
             best = a
     return best, r[best], gaps_a[best]
+
+
+@kernel
+def _colony(tau: np.ndarray, noise: np.ndarray, levels: np.ndarray, alpha: float, terms: np.ndarray,
+            admissible: np.ndarray, x: float, y: float, poses: np.ndarray, segs: np.ndarray, t_line: np.ndarray,
+            t_free: np.ndarray, heading: np.ndarray, reward_gap: np.ndarray, heading_needed: float, free_needed: float, keep: float,
+            tau_min: float, tau_max: float, best_w: np.ndarray) -> tuple[float, int]:
+    """The weight colony's iterations (``noise (K, A, 3, L)``: Gumbel draws), updating ``tau (3, L)``:
+    each ant picks a level per weight by eq 1 (``argmax alpha log tau + noise``: a draw with
+    probabilities ``tau^alpha / sum``), normalises its weights (step 6), chooses the admissible
+    candidate of largest ``terms @ w`` (eq 8; the first on a tie), and earns its reward
+    (:func:`_reward_and_deposit`). The best reward over the iterations (the first on a tie; -1 if
+    none), its gap, and its weights into ``best_w``."""
+    K, A, L = noise.shape[0], noise.shape[1], noise.shape[3]
+    C = terms.shape[0]
+    logits = np.empty((3, L))
+    pick = np.empty((A, 3), np.int64)
+    w = np.empty((A, 3))
+    chosen = np.empty(A, np.int64)
+    best_r, best_gap = -1.0, -1
+    for it in range(K):
+        for k in range(3):
+            for j in range(L):
+                logits[k, j] = alpha * math.log(tau[k, j])
+        for a in range(A):
+            for k in range(3):
+                jb, vb = 0, logits[k, 0] + noise[it, a, k, 0]
+                for j in range(1, L):
+                    val = logits[k, j] + noise[it, a, k, j]
+                    if val > vb:
+                        jb, vb = j, val
+                pick[a, k] = jb
+                w[a, k] = levels[jb]
+            tot = w[a, 0] + w[a, 1] + w[a, 2]
+            for k in range(3):
+                w[a, k] /= tot
+            cb, gb = 0, -np.inf
+            for c in range(C):
+                if admissible[c]:
+                    g = terms[c, 0] * w[a, 0] + terms[c, 1] * w[a, 1] + terms[c, 2] * w[a, 2]
+                    if g > gb:
+                        cb, gb = c, g
+            chosen[a] = cb
+        a_best, r_a, gap_a = _reward_and_deposit(tau, pick, chosen, x, y, poses, segs, t_line, t_free, heading,
+                                                 reward_gap, heading_needed, free_needed, keep, tau_min, tau_max)
+        if r_a > best_r:
+            best_r, best_gap = r_a, gap_a
+            for k in range(3):
+                best_w[k] = w[a_best, k]
+    return best_r, best_gap
 
 
 @dataclass(frozen=True)
@@ -321,31 +376,18 @@ class WeightAdapter:
         """The colony's iterations over the weight levels (eq 1, step 6, eq 12's deposit), updating
         the pheromone: the best reward, its weights and the gap its trajectory crosses (-1: none)."""
         cfg = self.cfg
-        # the rollout centre lines, from the current position
-        start = np.broadcast_to(np.array([x, y]), (len(ev.v), 1, 2))
-        lines = np.concatenate([start, ev.poses[..., :2]], axis=1)
         t_line = np.concatenate([[0.0], ev.t])   # time at each polyline vertex
-        best_r, best_w, best_gap = -1.0, self.fixed, -1
-        L = len(self.levels)
-        lines = np.ascontiguousarray(lines, float)
-        segs = np.ascontiguousarray(segs, float)
-        t_free = np.ascontiguousarray(ev.t_free, float)
-        heading = np.ascontiguousarray(ev.raw[:, 0], float)
         free_needed = min(ev.t_free[k_fixed], float(ev.t[-1])) if cfg.gate and cfg.gate_free else -np.inf
         heading_needed = ev.raw[k_fixed, 0] - cfg.gate_heading_rad if cfg.gate else -np.inf
-        noise = rng.gumbel(size=(cfg.iterations, cfg.ants, 3, L))   # the same draws as one per iteration
-        for it in range(cfg.iterations):
-            logits = cfg.alpha * np.log(self.tau)                                   # eq 1 over levels
-            pick = np.argmax(logits[None] + noise[it], axis=2)                      # (A, 3)
-            w = self.levels[pick]
-            w = w / w.sum(axis=1, keepdims=True)                                    # step 6
-            chosen = np.argmax(ev.scores(w), axis=0)                                # (A,)
-            a, r_a, gap_a = _reward_and_deposit(self.tau, pick, chosen, lines, segs, t_line, t_free, heading,
-                                                reward_gap, heading_needed, free_needed, 1.0 - cfg.rho,
-                                                cfg.tau_min, cfg.tau_max)
-            if r_a > best_r:
-                best_r, best_w, best_gap = r_a, w[a], gap_a
-        return best_r, best_w, best_gap
+        noise = rng.gumbel(size=(cfg.iterations, cfg.ants, 3, len(self.levels)))   # the same draws as one per iteration
+        best_w = np.empty(3)
+        best_r, best_gap = _colony(self.tau, noise, self.levels, cfg.alpha, np.ascontiguousarray(ev.terms, float),
+                                   np.ascontiguousarray(ev.admissible, np.bool_), x, y,
+                                   np.ascontiguousarray(ev.poses, float),
+                                   np.ascontiguousarray(segs, float), t_line, np.ascontiguousarray(ev.t_free, float),
+                                   np.ascontiguousarray(ev.raw[:, 0], float), reward_gap, heading_needed, free_needed,
+                                   1.0 - cfg.rho, cfg.tau_min, cfg.tau_max, best_w)
+        return best_r, (best_w if best_r > -1.0 else self.fixed), best_gap
 
     def expected_weights(self) -> np.ndarray:
         """The colony's weights: each weight's levels averaged with eq 1's probabilities
