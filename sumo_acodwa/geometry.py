@@ -163,23 +163,6 @@ def _points_in_convex(p: np.ndarray, poly: np.ndarray) -> np.ndarray:
     return np.all(cross >= -1e-12, axis=1)
 
 
-def point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distance from points ``p`` to segments ``a``-``b`` (all broadcast, last axis = 2)."""
-    ab = b - a
-    ap = p - a
-    denom = np.maximum(np.sum(ab * ab, axis=-1), _EPS)
-    t = np.clip(np.sum(ap * ab, axis=-1) / denom, 0.0, 1.0)
-    d = ap - t[..., None] * ab
-    return np.sqrt(np.sum(d * d, axis=-1))
-
-
-def _closest_on_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    ab = b - a
-    denom = np.maximum(np.sum(ab * ab, axis=-1), _EPS)
-    t = np.clip(np.sum((p - a) * ab, axis=-1) / denom, 0.0, 1.0)
-    return a + t[..., None] * ab
-
-
 # ----------------------------------------------------------------------------- shape set
 
 
@@ -445,22 +428,32 @@ def _min_into(out: np.ndarray, d: np.ndarray, owner: np.ndarray) -> None:
     out[:, cols] = np.minimum(out[:, cols], red)
 
 
-def _points_in_convex_parts(p: np.ndarray, verts: np.ndarray) -> np.ndarray:
-    """(Q, P) bool: point q inside convex CCW part (boundary counts as inside)."""
-    a = verts  # (P,V,2)
-    b = np.roll(verts, -1, axis=1)
-    ex = (b[..., 0] - a[..., 0])[None]
-    ey = (b[..., 1] - a[..., 1])[None]
-    cross = ex * (p[:, None, None, 1] - a[None, ..., 1]) - ey * (p[:, None, None, 0] - a[None, ..., 0])
-    return np.all(cross >= -1e-12, axis=2)
-
-
 def _points_parts_distance(points: np.ndarray, verts: np.ndarray, area: np.ndarray) -> np.ndarray:
-    a = verts[None]
-    b = np.roll(verts, -1, axis=1)[None]
-    d = point_segment_distance(points[:, None, None, :], a, b).min(axis=2)
-    inside = _points_in_convex_parts(points, verts) & (area[None] > 1e-12)
-    return np.where(inside, 0.0, d)
+    """(Q, P): distance from each point to each convex part (0 inside one of positive area)."""
+    out = np.empty((len(points), len(verts)))
+    _points_parts_kernel(np.ascontiguousarray(points, np.float64), np.ascontiguousarray(verts, np.float64),
+                         np.ascontiguousarray(area, np.float64), out)
+    return out
+
+
+@kernel
+def _points_parts_kernel(points: np.ndarray, verts: np.ndarray, area: np.ndarray, out: np.ndarray) -> None:
+    """:func:`_points_parts_distance` into ``out (Q, P)``: the smallest :func:`_seg_distance` over
+    the part's edges; inside (every edge's cross product at least -1e-12) and of area over
+    1e-12, 0."""
+    V = verts.shape[1]
+    for j in range(verts.shape[0]):
+        for q in range(points.shape[0]):
+            px, py = points[q, 0], points[q, 1]
+            best = np.inf
+            inside = area[j] > 1e-12
+            for v in range(V):
+                ax, ay = verts[j, v, 0], verts[j, v, 1]
+                bx, by = verts[j, (v + 1) % V, 0], verts[j, (v + 1) % V, 1]
+                best = min(best, _seg_distance(px, py, ax, ay, bx, by))
+                if (bx - ax) * (py - ay) - (by - ay) * (px - ax) < -1e-12:
+                    inside = False
+            out[q, j] = 0.0 if inside else best
 
 
 @kernel
@@ -515,7 +508,7 @@ def _closest_points(px: float, py: float, reach: float, centre: np.ndarray, radi
 
 @kernel
 def _seg_distance(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
-    """Distance from point ``p`` to segment ``a``-``b`` (:func:`point_segment_distance`, one pair)."""
+    """Distance from point ``p`` to segment ``a``-``b``: to the projection of ``p`` on the line, clamped to the ends."""
     abx = bx - ax
     aby = by - ay
     apx = px - ax
