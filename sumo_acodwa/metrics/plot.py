@@ -1,16 +1,32 @@
 """Pictures of a run or a scenario: network, obstacles, route, driven path coloured by speed.
 
 matplotlib is imported on the first picture, not with this module: a run imports it only when it
-draws (about 0.5 s and 30 MB of a run's start-up otherwise, measured on corridor_dense).
+draws (about 0.5 s and 30 MB of a run's start-up otherwise, measured on corridor_dense). A run
+draws in a helper process (:class:`Painter`, ``python -m sumo_acodwa.metrics.plot``) that imports
+matplotlib on the other core while the simulation runs, and draws in this process if the helper
+cannot. The drawing itself reads plain arrays (:func:`world_layers`), so the helper imports neither
+the planning code nor numba.
 """
 
 from __future__ import annotations
 
+import logging
+import os
+import pickle
+import subprocess
+import sys
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from sumo_acodwa.geometry import DrivableArea, ShapeSet
+if TYPE_CHECKING:
+    from sumo_acodwa.geometry import DrivableArea, ShapeSet
+
+log = logging.getLogger(__name__)
+
+KIND_COLOURS = {"vehicle": "#2f4f8f", "poi": "#ff8c00", "polygon": "#b22222"}
+KIND_LABELS = {"vehicle": "stopped/parked vehicle", "poi": "POI (cone)", "polygon": "polygon (barrier)"}
 
 
 def _pyplot():
@@ -21,30 +37,36 @@ def _pyplot():
     return plt
 
 
-def draw_world(ax, area: DrivableArea, static: ShapeSet, bbox: tuple[float, float, float, float] | None = None,
-               moving: ShapeSet | None = None) -> None:
+def world_layers(area: DrivableArea, static: ShapeSet) -> dict[str, Any]:
+    """What :func:`draw_run` draws of the world, as plain arrays: the drivable area's polygons and
+    discs, the static obstacles' by kind, and the area's bounds."""
+    a = area.areas
+    layers: dict[str, Any] = {
+        "road": ([a.verts[i] for i in range(len(a.verts)) if a.part_area[i] > 1e-9], np.asarray(a.disc_c),
+                 np.asarray(a.disc_r)),
+        "kinds": {}, "bounds": tuple(float(v) for v in area.bounds())}
+    for kind in KIND_COLOURS:
+        idx = [i for i, k in enumerate(static.kinds) if k == kind]
+        if idx:
+            sub = static.subset(np.array(idx))
+            layers["kinds"][kind] = ([sub.verts[i] for i in range(len(sub.verts))], sub.disc_c, sub.disc_r, len(idx))
+    return layers
+
+
+def _draw_world(ax, layers: dict[str, Any], bbox: tuple[float, float, float, float]) -> None:
     """Drivable area in light grey, static obstacles in dark colours by kind."""
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle, Patch, Polygon as MplPolygon
-    a = area.areas
-    road: list[Patch] = [MplPolygon(a.verts[i], closed=True) for i in range(len(a.verts)) if a.part_area[i] > 1e-9]
-    road += [Circle(c, r) for c, r in zip(a.disc_c, a.disc_r)]
+    polys, disc_c, disc_r = layers["road"]
+    road: list[Patch] = [MplPolygon(v, closed=True) for v in polys]
+    road += [Circle(c, r) for c, r in zip(disc_c, disc_r)]
     ax.add_collection(PatchCollection(road, facecolor="#e6e6e6", edgecolor="none", zorder=0))
-    colours = {"vehicle": "#2f4f8f", "poi": "#ff8c00", "polygon": "#b22222"}
-    for kind in ("vehicle", "poi", "polygon"):
-        idx = [i for i, k in enumerate(static.kinds) if k == kind]
-        if not idx:
-            continue
-        sub = static.subset(np.array(idx))
-        patches: list[Patch] = [MplPolygon(sub.verts[i], closed=True) for i in range(len(sub.verts))]
-        patches += [Circle(c, r) for c, r in zip(sub.disc_c, sub.disc_r)]
-        ax.add_collection(PatchCollection(patches, facecolor=colours[kind], edgecolor="none", zorder=2))
-        ax.plot([], [], "s", color=colours[kind], label={"vehicle": "stopped/parked vehicle", "poi": "POI (cone)",
-                                                         "polygon": "polygon (barrier)"}[kind] + f" x{len(idx)}")
-    if moving is not None and moving.n:
-        ax.add_collection(PatchCollection([MplPolygon(moving.verts[i]) for i in range(len(moving.verts))],
-                                          facecolor="none", edgecolor="#555555", zorder=2))
-    x0, y0, x1, y1 = bbox or area.bounds()
+    for kind, (polys, disc_c, disc_r, count) in layers["kinds"].items():
+        patches: list[Patch] = [MplPolygon(v, closed=True) for v in polys]
+        patches += [Circle(c, r) for c, r in zip(disc_c, disc_r)]
+        ax.add_collection(PatchCollection(patches, facecolor=KIND_COLOURS[kind], edgecolor="none", zorder=2))
+        ax.plot([], [], "s", color=KIND_COLOURS[kind], label=KIND_LABELS[kind] + f" x{count}")
+    x0, y0, x1, y1 = bbox
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
@@ -58,20 +80,39 @@ def plot_run(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, s
              tracks: dict[str, np.ndarray] | None = None) -> None:
     """trajectory.png: the world, every global route (earlier ones thin, the last bold), the moving
     vehicles' tracks, the driven path coloured by speed, start and goal."""
+    draw_run(**run_job(path, area, static, xy, speed, routes, start, goal, title, bbox, tracks))
+
+
+def run_job(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, speed: np.ndarray,
+            routes: list[np.ndarray] | np.ndarray | None, start: tuple[float, float], goal: tuple[float, float],
+            title: str, bbox: tuple[float, float, float, float] | None = None,
+            tracks: dict[str, np.ndarray] | None = None) -> dict[str, Any]:
+    """:func:`plot_run`'s arguments as :func:`draw_run` takes them (plain arrays, picklable)."""
+    if isinstance(routes, np.ndarray):
+        routes = [routes]
+    layers = world_layers(area, static)
+    return {"path": Path(path), "layers": layers, "xy": np.asarray(xy, float), "speed": np.asarray(speed, float),
+            "routes": [np.asarray(r, float) for r in (routes or []) if r is not None and len(r) > 1],
+            "start": tuple(start), "goal": tuple(goal), "title": title,
+            "bbox": tuple(bbox) if bbox is not None else layers["bounds"],
+            "tracks": {k: np.asarray(t, float) for k, t in (tracks or {}).items()}}
+
+
+def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarray, routes: list[np.ndarray],
+             start: tuple[float, float], goal: tuple[float, float], title: str,
+             bbox: tuple[float, float, float, float], tracks: dict[str, np.ndarray]) -> None:
+    """trajectory.png from :func:`run_job`'s arrays."""
     plt = _pyplot()
     from matplotlib.collections import LineCollection
     from mpl_toolkits.axes_grid1 import make_axes_locatable
-    if isinstance(routes, np.ndarray):
-        routes = [routes]
-    routes = [r for r in (routes or []) if r is not None and len(r) > 1]
-    x0, y0, x1, y1 = bbox or area.bounds()
+    x0, y0, x1, y1 = bbox
     w = max(x1 - x0, 1.0)
     h = max(y1 - y0, 1.0)
     fig_w = 12.0
     plot_w = fig_w - 1.6                                  # room for the y label and the colour bar
     ax_h = min(9.0, max(1.2, plot_w * h / w))          # the plot's own aspect [in]
     fig, ax = plt.subplots(figsize=(fig_w, ax_h + 1.2))
-    draw_world(ax, area, static, (x0, y0, x1, y1))
+    _draw_world(ax, layers, (x0, y0, x1, y1))
     for k, r in enumerate(routes):
         last = k == len(routes) - 1
         label = ("global route" if len(routes) == 1 else f"last of {len(routes)} routes") if last else (
@@ -79,7 +120,7 @@ def plot_run(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, s
         ax.plot(r[:, 0], r[:, 1], "--" if last else ":", color="#2e8b57" if last else "#7fbf9f",
                 lw=2.0 if last else 1.0, label=label, zorder=3)
     first_track = True
-    for t in (tracks or {}).values():
+    for t in tracks.values():
         if len(t) > 1:
             ax.plot(t[:, 0], t[:, 1], "-", color="#b07aa1", lw=0.8, alpha=0.7, zorder=3,
                     label="moving vehicles (centre)" if first_track else None)
@@ -103,3 +144,93 @@ def plot_run(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, s
               ncol=min(len(labels), 5), fontsize=8, frameon=False)
     fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.1)   # no empty margins
     plt.close(fig)
+
+
+class Painter:
+    """Draws a run's pictures in a helper process started with the run, which imports matplotlib
+    (half a second) on the other core while the simulation goes on; :meth:`draw` then only waits
+    for the drawing. Any picture the helper does not confirm is drawn in this process, so a helper
+    that fails to start, dies or hangs costs time, never a picture."""
+
+    TIMEOUT_S = 120.0
+
+    def __init__(self, proc: subprocess.Popen | None) -> None:
+        self.proc = proc
+
+    @classmethod
+    def start(cls) -> "Painter":
+        """A painter with its helper importing matplotlib (none if it cannot be started)."""
+        env = dict(os.environ)
+        # the helper imports this package from where this process has it, whatever sys.path says
+        root = str(Path(__file__).resolve().parents[2])
+        env["PYTHONPATH"] = root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+        if not sys.executable:
+            return cls(None)
+        try:
+            proc = subprocess.Popen([sys.executable, "-m", "sumo_acodwa.metrics.plot"], stdin=subprocess.PIPE,
+                                    stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+        except OSError as exc:
+            log.debug("no drawing helper (%s): drawing in this process", exc)
+            proc = None
+        return cls(proc)
+
+    def draw(self, jobs: list[dict[str, Any]]) -> None:
+        """Draw every job (:func:`run_job`'s dicts), in the helper where it can."""
+        done = self._in_helper(jobs) if jobs else set()
+        self.close()
+        for k, job in enumerate(jobs):
+            if k in done:
+                continue
+            try:
+                draw_run(**job)
+            except (OSError, ValueError) as exc:
+                log.warning("%s not written: %s", Path(job["path"]).name, exc)
+
+    def _in_helper(self, jobs: list[dict[str, Any]]) -> set[int]:
+        """The jobs the helper drew (their indices); the helper is gone afterwards."""
+        proc, self.proc = self.proc, None
+        if proc is None:
+            return set()
+        try:
+            out, err = proc.communicate(pickle.dumps(jobs), timeout=self.TIMEOUT_S)
+        except (OSError, subprocess.TimeoutExpired) as exc:
+            proc.kill()
+            proc.communicate()
+            log.warning("the drawing helper failed (%s): drawing in this process", exc)
+            return set()
+        done = {int(line.split()[1]) for line in out.decode(errors="replace").splitlines() if line.startswith("ok ")}
+        if len(done) < len(jobs):
+            why = (err.decode(errors="replace").strip().splitlines() or [f"exit code {proc.returncode}"])[-1]
+            log.warning("the drawing helper drew %d of %d pictures (%s): drawing the rest in this process",
+                        len(done), len(jobs), why)
+        return done
+
+    def close(self) -> None:
+        """Stop a helper that was not used (the run ended before its pictures)."""
+        if self.proc is not None:
+            self.proc.kill()
+            self.proc.communicate()
+            self.proc = None
+
+
+def _serve() -> int:
+    """The helper: import matplotlib, then draw the jobs the run sends on stdin (one pickled
+    list), answering ``ok K`` for each picture written; a failed picture is reported on stderr."""
+    _pyplot()
+    from matplotlib.collections import LineCollection, PatchCollection  # noqa: F401 - loaded before the jobs come
+    from mpl_toolkits.axes_grid1 import make_axes_locatable  # noqa: F401
+    data = sys.stdin.buffer.read()
+    if not data:
+        return 0          # the run ended without pictures
+    for k, job in enumerate(pickle.loads(data)):
+        try:
+            draw_run(**job)
+        except Exception as exc:  # noqa: BLE001 - reported; the run draws it itself
+            print(f"picture {k}: {type(exc).__name__}: {exc}", file=sys.stderr, flush=True)
+            continue
+        print(f"ok {k}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(_serve())

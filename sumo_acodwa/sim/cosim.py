@@ -24,7 +24,7 @@ import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import EgoNotFoundError, InputError, ScenarioError, OutputError, SimulationError, SumoAcodwaError
-from sumo_acodwa.metrics.plot import plot_run
+from sumo_acodwa.metrics.plot import Painter, run_job
 from sumo_acodwa.metrics.records import write_summaries, write_text_atomic
 from sumo_acodwa.paramdoc import differences, documented_toml
 from sumo_acodwa.scenario.files import EgoSpec, Scenario, automated_vehicles, read_scenario
@@ -254,8 +254,7 @@ def _remove(files: list[Path], folders: list[Path]) -> None:
 
 
 def _run(b: be.Backend, scn: Scenario, egos: list[EgoSpec], opts: RunOptions, cfg: Config, out: Path) -> RunResult:
-    """The run's loop: every ego's :class:`EgoAgent` steps, then SUMO does, until every agent is done."""
-    conn = b.conn
+    """The run: every ego's :class:`EgoAgent`, the loop, the summaries and pictures."""
     pre = opts.output_prefix
     multi = len(egos) > 1
     end_s = scn.end_s if scn.end_s is not None else math.inf
@@ -263,6 +262,21 @@ def _run(b: be.Backend, scn: Scenario, egos: list[EgoSpec], opts: RunOptions, cf
                        start=start_pose_param(e), end_time_s=end_s, scenario=scn.name, net_file=scn.net,
                        draw=opts.gui, steps_csv=out / (f"{pre}steps.{e.id}.csv" if multi else f"{pre}steps.csv"))
               for e in egos]
+    painter = Painter.start() if opts.plot else None   # imports matplotlib beside the run
+    try:
+        return _loop(b, agents, egos, opts, cfg, out, scn.name, painter)
+    finally:
+        if painter is not None:
+            painter.close()
+
+
+def _loop(b: be.Backend, agents: list[EgoAgent], egos: list[EgoSpec], opts: RunOptions, cfg: Config, out: Path,
+          name: str, painter: Painter | None) -> RunResult:
+    """Every ego's agent steps, then SUMO does, until every agent is done; then the summaries and
+    (``painter``) the pictures."""
+    conn = b.conn
+    pre = opts.output_prefix
+    multi = len(egos) > 1
     try:
         while True:
             for a in agents:
@@ -292,26 +306,23 @@ def _run(b: be.Backend, scn: Scenario, egos: list[EgoSpec], opts: RunOptions, cf
         error = error or str(exc)
         for s in summaries:
             s["end_reason"] = "error"
-    if opts.plot:
-        for a in agents:
-            _plot(a, out / (f"{pre}trajectory.{a.ego_id}.png" if multi else f"{pre}trajectory.png"), cfg, opts,
-                  scn.name + (f" {a.ego_id}" if multi else ""))
+    if painter is not None:
+        jobs = [_plot_job(a, out / (f"{pre}trajectory.{a.ego_id}.png" if multi else f"{pre}trajectory.png"), cfg,
+                          opts, name + (f" {a.ego_id}" if multi else "")) for a in agents]
+        painter.draw([j for j in jobs if j is not None])
     code = 0 if all(s["end_reason"] == "goal" for s in summaries) else 1
     return RunResult(summaries[0], out, code, error, summaries=summaries)
 
 
-def _plot(a: EgoAgent, path: Path, cfg: Config, opts: RunOptions, name: str) -> None:
-    """One agent's trajectory.png (nothing for an agent that never planned)."""
+def _plot_job(a: EgoAgent, path: Path, cfg: Config, opts: RunOptions, name: str) -> dict | None:
+    """One agent's trajectory.png, as the painter takes it (none for an agent that never planned)."""
     if a.ctrl is None or a.scene is None or a.area is None or a.start is None or a.goal is None:
-        return
+        return None
     tr = a.track
-    try:
-        title = (f"{name}: {planner_label(cfg)}, seed {opts.seed} -- {a.end_reason}, {a.stats.steps} steps"
-                 + (f", {len(tr.routes) - 1} replans" if len(tr.routes) > 1 else ""))
-        plot_run(path, a.area, a.scene.static(), np.asarray(tr.xy), np.asarray(tr.speeds), tr.routes,
-                 a.start[:2], a.goal, title, a.ctrl.plan_box, tracks={k: np.asarray(t) for k, t in tr.others.items()})
-    except (OSError, ValueError) as exc:
-        log.warning("%s not written: %s", path.name, exc)
+    title = (f"{name}: {planner_label(cfg)}, seed {opts.seed} -- {a.end_reason}, {a.stats.steps} steps"
+             + (f", {len(tr.routes) - 1} replans" if len(tr.routes) > 1 else ""))
+    return run_job(path, a.area, a.scene.static(), np.asarray(tr.xy), np.asarray(tr.speeds), tr.routes,
+                   a.start[:2], a.goal, title, a.ctrl.plan_box, tracks={k: np.asarray(t) for k, t in tr.others.items()})
 
 
 __all__ = ["RunOptions", "RunResult", "run_scenario", "SumoAcodwaError"]
