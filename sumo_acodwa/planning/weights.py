@@ -20,8 +20,9 @@ Per control step:
   colony picks a level per weight by eq 1 (``p ~ tau^alpha``), each ant's
   normalised weights select the argmax of eq 8 over the already scored
   candidates (every iteration in one compiled kernel, :func:`_colony`), and
-  the ant earns eq 12's deposit for the first gap its trajectory crosses -- zero if that gap fails eq 11 or the
-  trajectory comes under the distance threshold. When no ant earns anything,
+  the ant earns eq 12's deposit for the first gap its trajectory crosses --
+  zero if that gap fails eq 11 or the trajectory comes under the distance
+  threshold. When no ant earns anything,
   the fixed weights stay.
 
 Three refinements of the reading in ALGORITHM.md section 5 (the paper leaves
