@@ -508,7 +508,7 @@ def _closest_points(px: float, py: float, reach: float, centre: np.ndarray, radi
 
 @kernel
 def _seg_distance(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
-    """Distance from point ``p`` to segment ``a``-``b``: to the projection of ``p`` on the line, clamped to the ends."""
+    """Distance from point ``p`` to segment ``a``-``b`` (to ``p``'s projection on it, clamped to its ends)."""
     abx = bx - ax
     aby = by - ay
     apx = px - ax

@@ -160,12 +160,12 @@ class Painter:
     @classmethod
     def start(cls) -> "Painter":
         """A painter with its helper importing matplotlib (none if it cannot be started)."""
+        if not sys.executable:
+            return cls(None)
         env = dict(os.environ)
         # the helper imports this package from where this process has it, whatever sys.path says
         root = str(Path(__file__).resolve().parents[2])
         env["PYTHONPATH"] = root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
-        if not sys.executable:
-            return cls(None)
         try:
             proc = subprocess.Popen([sys.executable, "-m", "sumo_acodwa.metrics.plot"], stdin=subprocess.PIPE,
                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)

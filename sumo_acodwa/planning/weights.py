@@ -194,8 +194,8 @@ def _segments_cross(poly: np.ndarray, segs: np.ndarray) -> np.ndarray:
 @kernel
 def _reward_and_deposit(tau: np.ndarray, pick: np.ndarray, chosen: np.ndarray, x: float, y: float,
                         poses: np.ndarray, segs: np.ndarray, t_line: np.ndarray, t_free: np.ndarray,
-                        heading: np.ndarray, reward_gap: np.ndarray, heading_needed: float, free_needed: float, keep: float, tau_min: float,
-                        tau_max: float) -> tuple[int, float, int]:
+                        heading: np.ndarray, reward_gap: np.ndarray, heading_needed: float, free_needed: float,
+                        keep: float, tau_min: float, tau_max: float) -> tuple[int, float, int]:
     """One iteration of the weight colony after its draws: each ant's reward (eq 12's deposit of
     the first gap its chosen trajectory ``chosen[a]`` crosses, if the trajectory keeps the distance
     threshold, ``t_free``, until it is through and keeps up with the fixed weights' choice: raw
@@ -250,8 +250,8 @@ def _reward_and_deposit(tau: np.ndarray, pick: np.ndarray, chosen: np.ndarray, x
 @kernel
 def _colony(tau: np.ndarray, noise: np.ndarray, levels: np.ndarray, alpha: float, terms: np.ndarray,
             admissible: np.ndarray, x: float, y: float, poses: np.ndarray, segs: np.ndarray, t_line: np.ndarray,
-            t_free: np.ndarray, heading: np.ndarray, reward_gap: np.ndarray, heading_needed: float, free_needed: float, keep: float,
-            tau_min: float, tau_max: float, best_w: np.ndarray) -> tuple[float, int]:
+            t_free: np.ndarray, heading: np.ndarray, reward_gap: np.ndarray, heading_needed: float,
+            free_needed: float, keep: float, tau_min: float, tau_max: float, best_w: np.ndarray) -> tuple[float, int]:
     """The weight colony's iterations (``noise (K, A, 3, L)``: Gumbel draws), updating ``tau (3, L)``:
     each ant picks a level per weight by eq 1 (``argmax alpha log tau + noise``: a draw with
     probabilities ``tau^alpha / sum``), normalises its weights (step 6), chooses the admissible
@@ -380,7 +380,8 @@ class WeightAdapter:
         t_line = np.concatenate([[0.0], ev.t])   # time at each polyline vertex
         free_needed = min(ev.t_free[k_fixed], float(ev.t[-1])) if cfg.gate and cfg.gate_free else -np.inf
         heading_needed = ev.raw[k_fixed, 0] - cfg.gate_heading_rad if cfg.gate else -np.inf
-        noise = rng.gumbel(size=(cfg.iterations, cfg.ants, 3, len(self.levels)))   # the same draws as one per iteration
+        # the same draws as one call per iteration
+        noise = rng.gumbel(size=(cfg.iterations, cfg.ants, 3, len(self.levels)))
         best_w = np.empty(3)
         best_r, best_gap = _colony(self.tau, noise, self.levels, cfg.alpha, np.ascontiguousarray(ev.terms, float),
                                    np.ascontiguousarray(ev.admissible, np.bool_), x, y,
