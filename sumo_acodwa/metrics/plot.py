@@ -175,9 +175,12 @@ class Painter:
         return cls(proc)
 
     def draw(self, jobs: list[dict[str, Any]]) -> None:
-        """Draw every job (:func:`run_job`'s dicts), in the helper where it can."""
-        done = self._in_helper(jobs) if jobs else set()
-        self.close()
+        """Draw every job (:func:`run_job`'s dicts), in the helper where it can; the helper is gone
+        afterwards."""
+        if not jobs:
+            self.close()
+            return
+        done = self._in_helper(jobs)
         for k, job in enumerate(jobs):
             if k in done:
                 continue
