@@ -167,3 +167,39 @@ def test_a_trail_beyond_the_weight_cap_still_walks_valid_routes():
     assert np.isfinite(r.length_cells) and r.length_cells >= L - 1e-9
     on = np.isin(r.path[:, 0] * grid.blocked.shape[1] + r.path[:, 1], ref.path[:, 0] * grid.blocked.shape[1] + ref.path[:, 1])
     assert on.mean() > 0.8, on.mean()
+
+
+def test_a_walk_leaves_no_marks_and_repeats_itself():
+    """The walk marks each ant's visited cells in one shared byte array and clears them after the
+    ant: on return it is all zero again, so walking the same iteration again (same seed, the same
+    array) gives the same walks; a mark left behind would forbid that cell to the next ants."""
+    from sumo_acodwa.planning import aco
+    grid, s, g, L, seed = GRIDS[1]
+    ny, nx = grid.blocked.shape
+    mc = grid.move_costs().reshape(-1, 8)
+    table = np.isfinite(mc)
+    cells, inv = np.arange(ny * nx), np.arange(ny * nx, dtype=np.int32)
+    cfg = ACOConfig()
+    eta_b = aco._heuristic(grid, cells, mc, table, g, cfg)
+    w = np.empty_like(eta_b)
+    aco._weights(np.full_like(eta_b, 1.0), eta_b, 2.0, w)
+    legal = (table * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)
+    offset = (MOVES[:, 0] * nx + MOVES[:, 1]).astype(np.int64)
+    s_idx, g_idx, n_ants, max_steps = s[0] * nx + s[1], g[0] * nx + g[1], 40, 4000
+    to_goal = aco._moves_to_goal(legal, inv, offset, g_idx, len(cells), max_steps + 1)
+    seen = np.zeros(ny * nx + 2 * (nx + 1), np.uint8)
+    visits = np.empty(max_steps + 2, np.int64)
+    runs = []
+    for _ in range(2):
+        stack = np.zeros((n_ants, max_steps + 2), np.int32)
+        moves = np.zeros((n_ants, max_steps + 2), np.int8)
+        depth = np.zeros(n_ants, np.int64)
+        arrived = aco._walk_colony(w, eta_b, legal, inv, False, offset, s_idx, g_idx, n_ants, max_steps, 100.0,
+                                   to_goal, 12345, stack, moves, depth, seen, visits)
+        assert not seen.any()
+        runs.append((arrived, stack, depth))
+    (a0, s0, d0), (a1, s1, d1) = runs
+    assert a0.sum() >= n_ants // 2 and np.array_equal(a0, a1) and np.array_equal(d0, d1) and np.array_equal(s0, s1)
+    for a in np.flatnonzero(a0):       # an arrived walk: start to goal, each cell once (dead ends stepped back off)
+        walk = s0[a, :d0[a]]
+        assert walk[0] == s_idx and walk[-1] == g_idx and len(np.unique(walk)) == len(walk)

@@ -35,9 +35,12 @@ stream (splitmix64, from one seed per iteration drawn from the
 ``numpy.random.Generator`` passed in, and the ant's number: one seed, one route),
 each to the straggler stop known so far, which gives the walks of stepping them
 all together and stopping at the straggler limit (an ant that could no longer
-arrive in time is left where it is). An ant's visited cells are one stamp array
-shared by all walks (the walk's number in each cell it visited: nothing to
-clear). The trail is kept as a scale times an array, so evaporation is one
+arrive in time is left where it is). An ant's visited cells are marked in one
+byte array shared by all walks (small enough for the core's first cache), and
+cleared from a list of them after its walk; the draw multiplies each move's weight by
+its mark instead of branching on it (which neighbours an ant has visited is what a
+branch predictor cannot guess: the walk took a fifth longer with the branch,
+measured on corridor_dense). The trail is kept as a scale times an array, so evaporation is one
 multiplication and eq 1's weights change only on the edges a deposit touched.
 
 Where the free cells are under half the route grid (:data:`COMPACT_BELOW`: a city route's
@@ -289,8 +292,8 @@ def _colony(tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s, g, n_a
     R = len(cand) // K
     depth = np.zeros(n_ants, np.int64)
     pad = nx + 1
-    seen = np.zeros(len(inv) + 2 * pad, np.int32)   # the walk that last visited each flat cell (1, 2, ...)
-    stamp = 0
+    seen = np.zeros(len(inv) + 2 * pad, np.uint8)   # 1 on the cells the walking ant has visited
+    visits = np.empty(max_steps + 2, np.int64)       # those cells, to clear them after its walk
     last = np.full(len(mc_dense), -1, np.int64)
     walk_cost = np.zeros(n_ants)
     to_goal = _moves_to_goal(legal, inv, offset, g, n_cells, max_steps + 1)
@@ -299,12 +302,8 @@ def _colony(tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s, g, n_a
     scale = 1.0
     best = np.inf
     for it in range(K):
-        if stamp + n_ants >= 2147483647:   # the int32 stamps would overflow: start them again
-            seen[:] = 0
-            stamp = 0
         arrived = _walk_colony(w, eta_b, legal, inv, compact, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
-                               stack, moves, depth, seen, stamp)
-        stamp += n_ants
+                               stack, moves, depth, seen, visits)
         n_arr = 0
         for a in range(n_ants):
             n_arr += arrived[a]
@@ -400,16 +399,16 @@ def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) 
 def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.ndarray, compact: bool,
                  offset: np.ndarray, s: int, g: int,
                  n_ants: int, max_steps: int, straggler: float, to_goal: np.ndarray, seed: int,
-                 stack: np.ndarray, moves: np.ndarray, depth: np.ndarray, seen: np.ndarray, stamp: int) -> np.ndarray:
+                 stack: np.ndarray, moves: np.ndarray, depth: np.ndarray, seen: np.ndarray, visits: np.ndarray) -> np.ndarray:
     """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
 
     Of the n compact cells: ``w (n, 8)``, the move weights, 0 where a move is not allowed;
     ``eta_b (n, 8)``, their heuristic part; ``legal (n,)``, bit k set where move k is allowed.
     ``inv (ny * nx,)``: a flat grid index's compact cell; ``offset (8,)``: move k goes from flat
     index i to i + offset[k]. The ants walk in flat indices (``s``, ``g``, ``stack``). ``seen (ny * nx + 2
-    pad,)``: the stamp of the last walk that visited each flat cell, read at ``cell + pad`` with
-    ``pad = (len(seen) - ny * nx) >> 1`` (an illegal move off the raster reads the padding); this
-    iteration's ants take the stamps ``stamp + 1 ... stamp + n_ants``, so no clearing between walks.
+    pad,)``: 1 on the flat cells the walking ant has visited, 0 elsewhere (so on return), read at
+    ``cell + pad`` with ``pad = (len(seen) - ny * nx) >> 1`` (an illegal move off the raster reads
+    the padding); ``visits (max_steps + 2,)``: room for one ant's visited cells, to clear them.
 
     The iteration stops when ``straggler`` x the steps (forward or back) of its first
     arrival have been walked, and later arrivals are dropped: each ant has its own random
@@ -432,10 +431,11 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
     cum = np.empty(8)
     for a in range(n_ants):
         st = np.uint64(seed) ^ (np.uint64(a + 1) * m2)
-        mark = stamp + 1 + a
         p = s
         c = inv[p] if compact else p
-        seen[p + pad] = mark
+        seen[p + pad] = 1
+        visits[0] = p + pad
+        nv = 1
         stack[a, 0] = s
         d = 1
         t = 0
@@ -446,10 +446,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
             t += 1
             total = 0.0
             for k in range(8):
-                x = w[c, k]
-                if seen[p + offset[k] + pad] == mark:
-                    x = 0.0
-                total += x
+                total += w[c, k] * (1 - seen[p + offset[k] + pad])   # 0 if visited: a product, no branch
                 cum[k] = total
             if not total > 0.0:       # (the weights are finite, <= W_MAX: so is their sum)
                 # no move with weight: a dead end, or every trail here at its floor (tau^alpha
@@ -457,7 +454,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
                 m = legal[c]
                 n_ok = 0
                 for k in range(8):
-                    if (m >> k) & 1 and seen[p + offset[k] + pad] != mark:
+                    if (m >> k) & 1 and not seen[p + offset[k] + pad]:
                         n_ok += 1
                 if n_ok == 0:      # dead end: step back; the dead cell stays visited
                     d -= 1
@@ -471,7 +468,7 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
                     total = 0.0
                     for k in range(8):
                         x = 0.0
-                        if (m >> k) & 1 and seen[p + offset[k] + pad] != mark:
+                        if (m >> k) & 1 and not seen[p + offset[k] + pad]:
                             x = 1.0 if rep == 1 else eta_b[c, k]
                         total += x
                         cum[k] = total
@@ -493,7 +490,9 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
                     pick -= 1
             p += offset[pick]
             c = inv[p] if compact else p
-            seen[p + pad] = mark
+            seen[p + pad] = 1
+            visits[nv] = p + pad
+            nv += 1
             stack[a, d] = p
             moves[a, d] = pick
             d += 1
@@ -505,6 +504,8 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
                 break
         depth[a] = d
         taken[a] = t
+        for i in range(nv):
+            seen[visits[i]] = 0
     arrived = np.zeros(n_ants, np.bool_)
     for a in range(n_ants):
         arrived[a] = state[a] == 1 and taken[a] - 1 < straggler * first
