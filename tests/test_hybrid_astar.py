@@ -146,6 +146,17 @@ def test_same_input_same_output():
     assert np.array_equal(a.poses, b.poses) and a.expansions == b.expansions and a.length_m == b.length_m
 
 
+def test_a_time_limit_stops_the_search_and_none_leaves_it_alone():
+    """``max_time_s``: the search reads the clock every 512 expansions and gives up past the limit
+    (the same field without one is solved, in more than 512 expansions)."""
+    f = random_field(5, 16, CFG)
+    field = build(f.area, f.static)
+    free = hybrid_astar(field, f.start, f.goal, L, W, VEH, CFG.hybrid, f.static)
+    assert free.expansions > 512
+    with pytest.raises(NoPathError, match="expansion or time limit reached after 512 expansions"):
+        hybrid_astar(field, f.start, f.goal, L, W, VEH, CFG.hybrid, f.static, max_time_s=1e-9)
+
+
 def test_corridor_restricts_the_search():
     """Two gaps; a corridor along the far one makes the planner take it."""
     area = DrivableArea.box(0, -6, 60, 6)

@@ -505,8 +505,9 @@ def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, t
     n_sub = max(1, int(math.ceil(step / ds)))
     n_lane = max(1, int(math.ceil(step / lb[4][3])))
     t_start = 0.0
-    with objmode(t_start="float64"):
-        t_start = time.perf_counter()
+    if max_time > 0.0:     # only then: an objmode block is compiled in each process the first time it runs (0.1 s)
+        with objmode(t_start="float64"):
+            t_start = time.perf_counter()
     while len(heap) > 0:
         f, _, k = heapq.heappop(heap)
         x, y, th = nodes[k, 0], nodes[k, 1], nodes[k, 2]
