@@ -235,3 +235,42 @@ def test_the_way_out_goes_round_a_car_standing_nose_to_nose():
     assert r.reached, f"{r.end_reason} after {r.steps} steps at {r.poses[-1]}"
     assert _reversed(r.poses)                          # it reversed to get round
     assert np.abs(r.poses[:, 1]).max() > 1.5           # and went round the car, not through it
+
+
+def test_the_manoeuvre_waits_where_it_stands_clear_for_traffic_to_pass():
+    """Traffic predicted on the manoeuvre's next 6 s, none where the car stands: it waits there (the
+    same state, speed 0) and drives on once the car has passed; traffic it cannot stand clear of
+    within 3 s hands it to the local planner; a wait is bounded by recovery.max_wait_s."""
+    from sumo_acodwa.planning.recovery import Recovery, backup_step
+    cfg = Config()
+    xs = np.arange(0.0, 10.01, 0.1)
+    ys = np.minimum(xs, 4.0)                   # the way out turns up into the other lane (y = 3.5)
+    poses = np.stack([xs, ys, np.zeros_like(xs)], 1)
+    area = DrivableArea.box(-10, -6, 40, 8)
+
+    def step(rec, ego_x, car_x, car_y=3.5, dt=0.1):
+        car = ShapeSet.from_shapes([Rect(car_x, car_y, math.pi, 4.5, 1.8, -10.0, 0.0, id="car")])
+        snap = Snapshot(0.0, EgoState(ego_x, 0.0, 0.0), ShapeSet.empty(), car, area, (30.0, 0.0), dt)
+        return backup_step(rec, snap, car, (0.6, 0.25, 0.15), 0.0, False)
+
+    rec = Recovery(cfg.recovery)
+    rec.start_backup(poses, np.ones(len(poses)))
+    cmd = step(rec, 0.0, 45.0)                 # 10 m/s, 45 m off: meets the way out in about 4 s
+    assert cmd is not None and cmd.v == 0.0 and (cmd.x, cmd.y) == (0.0, 0.0) and rec.state == "track"
+    assert rec.yielded_s == pytest.approx(0.1)
+    cmd = step(rec, 0.0, -20.0)                # it has passed: on along the way out
+    assert cmd is not None and cmd.v > 0.0 and cmd.x > 0.0
+    # far beyond the look-ahead: no wait
+    rec = Recovery(cfg.recovery)
+    rec.start_backup(poses, np.ones(len(poses)))
+    assert step(rec, 0.0, 120.0).v > 0.0
+    # coming down the car's own lane within 3 s: it cannot stand clear, the local planner takes over
+    rec = Recovery(cfg.recovery)
+    rec.start_backup(poses, np.ones(len(poses)))
+    assert step(rec, 0.0, 20.0, car_y=0.0) is None and rec.state == "follow"
+    # the wait is bounded: past max_wait_s the manoeuvre goes on as before (the 4 s conflict is not
+    # within the handover's 3 s)
+    rec = Recovery(cfg.recovery)
+    rec.start_backup(poses, np.ones(len(poses)))
+    rec.yielded_s = cfg.recovery.max_wait_s
+    assert step(rec, 0.0, 45.0).v > 0.0

@@ -48,6 +48,13 @@ FOLLOW, WAIT, PLAN, BACKUP, TRACK, GAVE_UP = "follow", "wait", "plan", "backup",
 MANOEUVRE_STATES = (PLAN, BACKUP, TRACK)   # the car moves (or holds) on the recovery's orders, not the route's
 STILL_MPS = 0.3      # a vehicle at most this fast stands still (it may be waiting for the ego)
 STANDING_SIDE_M = 0.2   # the manoeuvre keeps this much from a standing vehicle on every side [m]
+#: the manoeuvre's next this many seconds are checked against moving traffic (constant velocity): a
+#: car predicted to meet them makes it wait where it stands, if it stands clear (an oncoming car at
+#: 15 m/s covers 90 m: more than it needs to stop for a car across its lane) [s]
+YIELD_LOOK_S = 6.0
+#: traffic predicted this soon on the manoeuvre, where the car cannot stand clear of it, hands the
+#: car to the local planner, which has the moving-obstacle rules [s]
+HANDOVER_S = 3.0
 
 
 @dataclass
@@ -68,6 +75,7 @@ class Recovery:
     _odo_m: float = 0.0          # distance driven forward [m]
     _odo_at_attempt: float = 0.0
     _last_t: float | None = None
+    yielded_s: float = 0.0       # this manoeuvre's waits for traffic to pass [s]
 
     def stalled(self, time_s: float, s_route: float, v: float, held_by_rules: bool) -> bool:
         """Whether the car, following, has made no progress for ``stall_s`` (the timer restarts
@@ -123,6 +131,7 @@ class Recovery:
         self._back_s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(poses[:, :2], axis=0).T))])
         self._dir = -np.ones(len(poses)) if directions is None else np.asarray(directions, float)
         self._at = 0.0
+        self.yielded_s = 0.0
         self.state = BACKUP if self._dir[min(1, len(self._dir) - 1)] < 0 else TRACK
 
     def direction(self) -> float:
@@ -163,23 +172,28 @@ def standing(moving: ShapeSet) -> np.ndarray:
     return np.hypot(moving.vel[:, 0], moving.vel[:, 1]) <= STILL_MPS
 
 
-def _traffic_near(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float) -> bool:
-    """Whether a moving obstacle, at constant velocity, overlaps the car's rectangle at ``poses (T, 3)``
-    after ``t (T,)`` [s], grown by 1 m (0.5 m a side) for a vehicle in motion and by
-    :data:`STANDING_SIDE_M` a side for one standing still (:func:`standing`). A car standing still,
-    waiting for the ego (SUMO's drivers brake for the ego's body, sim/footprint.py), is an obstacle
-    the manoeuvre keeps clear of, not traffic to hand the car back for: the handover left both
-    waiting for each other."""
+def _traffic_hits(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
+    """``(T,)``: whether a moving obstacle, at constant velocity, overlaps the car's rectangle at
+    each of ``poses (T, 3)`` after ``t (T,)`` [s], grown by 1 m (0.5 m a side) for a vehicle in
+    motion and by :data:`STANDING_SIDE_M` a side for one standing still (:func:`standing`). A car
+    standing still, waiting for the ego (SUMO's drivers brake for the ego's body,
+    sim/footprint.py), is an obstacle the manoeuvre keeps clear of, not traffic to hand the car
+    back for: the handover left both waiting for each other."""
+    hits = np.zeros(len(poses), bool)
     if not moving.n:
-        return False
+        return hits
     still = standing(moving)
-    near = False
     if (~still).any():
-        near = bool(moving.subset(~still).rect_overlaps(poses, length_m + 1.0, width_m + 1.0, t=t).any())
-    if not near and still.any():
+        hits |= moving.subset(~still).rect_overlaps(poses, length_m + 1.0, width_m + 1.0, t=t).any(axis=1)
+    if still.any():
         grow = 2.0 * STANDING_SIDE_M
-        near = bool(moving.subset(still).rect_overlaps(poses, length_m + grow, width_m + grow, t=t).any())
-    return near
+        hits |= moving.subset(still).rect_overlaps(poses, length_m + grow, width_m + grow, t=t).any(axis=1)
+    return hits
+
+
+def _traffic_near(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float) -> bool:
+    """Whether :func:`_traffic_hits` finds any."""
+    return bool(_traffic_hits(moving, poses, t, length_m, width_m).any())
 
 
 def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequence[float],
@@ -211,11 +225,25 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequen
     static obstacle that has appeared on its next 1.5 s (a car stopped there since the plan)."""
     ego, dt = snap.ego, snap.dt
     if moving.n:
-        t = np.arange(1, 13) * 0.25
-        if _traffic_near(moving, rec.ahead(t), t, ego.length, ego.width):
-            log.info("t=%.1f s: traffic near the recovery manoeuvre: the local planner takes over", snap.time_s)
-            rec.resume(snap.time_s)
-            return None
+        t = np.arange(1, int(round(YIELD_LOOK_S / 0.25)) + 1) * 0.25
+        hits = _traffic_hits(moving, rec.ahead(t), t, ego.length, ego.width)
+        if hits.any():
+            here = np.tile([ego.x, ego.y, ego.yaw], (len(t), 1))
+            if rec.yielded_s + dt <= rec.cfg.max_wait_s and not _traffic_near(moving, here, t, ego.length, ego.width):
+                # the way ahead meets traffic within YIELD_LOOK_S, where the car stands it does not:
+                # let it pass, then go on (the manoeuvre is the car's only way on; the local planner,
+                # handed a car half across an oncoming lane, squeezed on and was hit: passable 5238)
+                if rec.yielded_s == 0.0:
+                    log.info("t=%.1f s: the recovery manoeuvre waits for traffic to pass", snap.time_s)
+                rec.yielded_s += dt
+                trace = StepTrace(weights=tuple(float(x) for x in weights),  # type: ignore[arg-type]
+                                  replanned=replanned, target=(ego.x, ego.y),
+                                  extra={"route_s_m": route_s, "route_dev_m": 0.0, "recovery": rec.state})
+                return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
+            if t[np.argmax(hits)] <= HANDOVER_S:
+                log.info("t=%.1f s: traffic near the recovery manoeuvre: the local planner takes over", snap.time_s)
+                rec.resume(snap.time_s)
+                return None
     if snap.static.n:
         # the poses were free when planned; a car that has stopped on them since (a new static
         # obstacle) ends the manoeuvre too, checked exactly over its next 1.5 s
