@@ -13,8 +13,10 @@ A small state machine whose state appears in every step's trace:
   ``planner.replan_latency_steps`` control steps; see :mod:`~sumo_acodwa.planning.replan`).
   A route that starts in reverse is driven as ``backup``:
   the car follows its reverse poses at ``backup_speed_mps`` (the poses are collision-free by
-  exact geometry against the static obstacles; a moving vehicle predicted to come near it
-  within 3 s hands the car back to the local planner, which has the moving-obstacle rules), and
+  exact geometry against the static obstacles; a moving vehicle predicted on its next
+  :data:`YIELD_LOOK_S` makes the car wait where it stands, if it stands clear of it, until that
+  vehicle has passed; one predicted within :data:`HANDOVER_S` that it cannot stand clear of hands
+  the car back to the local planner, which has the moving-obstacle rules), and
   then ``track``s the route's first ``recovery.track_m`` forward exactly as planned (the DWA,
   which aims at a look-ahead point, cuts the corners of a path threaded through a narrow gap
   and stalls there again); then ``follow`` resumes on the rest;
@@ -220,7 +222,9 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequen
                 route_s: float, replanned: bool) -> Command | None:
     """One step of the recovery manoeuvre along the recovery route's poses (free of static
     obstacles by construction). A moving vehicle predicted (constant velocity) to come within
-    0.5 m of the manoeuvre's next 3 s ends it: None, and the local planner, which has the
+    0.5 m of the manoeuvre's next :data:`YIELD_LOOK_S` holds the car where it stands, if it is
+    clear of it there (at most ``max_wait_s`` per manoeuvre); else, predicted within
+    :data:`HANDOVER_S`, it ends the manoeuvre: None, and the local planner, which has the
     rules for moving obstacles, takes over; so does a
     static obstacle that has appeared on its next 1.5 s (a car stopped there since the plan)."""
     ego, dt = snap.ego, snap.dt
