@@ -212,6 +212,12 @@ def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequence
                      snap.time_s)
             rec.resume(snap.time_s)
             return None
+    return _stand(rec, snap, weights, route_s, replanned)
+
+
+def _stand(rec: Recovery, snap: Snapshot, weights: Sequence[float], route_s: float, replanned: bool) -> Command:
+    """Stand still where the car is, in the recovery's current state."""
+    ego = snap.ego
     trace = StepTrace(weights=tuple(float(x) for x in weights),  # type: ignore[arg-type]
                       replanned=replanned, target=(ego.x, ego.y),
                       extra={"route_s_m": route_s, "route_dev_m": 0.0, "recovery": rec.state})
@@ -240,10 +246,7 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequen
                 if rec.yielded_s == 0.0:
                     log.info("t=%.1f s: the recovery manoeuvre waits for traffic to pass", snap.time_s)
                 rec.yielded_s += dt
-                trace = StepTrace(weights=tuple(float(x) for x in weights),  # type: ignore[arg-type]
-                                  replanned=replanned, target=(ego.x, ego.y),
-                                  extra={"route_s_m": route_s, "route_dev_m": 0.0, "recovery": rec.state})
-                return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
+                return _stand(rec, snap, weights, route_s, replanned)
             if t[np.argmax(hits)] <= HANDOVER_S:
                 log.info("t=%.1f s: traffic near the recovery manoeuvre: the local planner takes over", snap.time_s)
                 rec.resume(snap.time_s)
