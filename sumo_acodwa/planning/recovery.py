@@ -198,20 +198,27 @@ def _traffic_near(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: 
     return bool(_traffic_hits(moving, poses, t, length_m, width_m).any())
 
 
+def _look_times(horizon_s: float) -> np.ndarray:
+    """The sample times of a look ahead for traffic: every 0.25 s up to ``horizon_s``."""
+    return np.arange(1, int(round(horizon_s / 0.25)) + 1) * 0.25
+
+
+def _traffic_where_it_stands(moving: ShapeSet, snap: Snapshot, t: np.ndarray) -> bool:
+    """Whether traffic comes near the car standing where it is (:func:`_traffic_hits`) at ``t``."""
+    ego = snap.ego
+    return _traffic_near(moving, np.tile([ego.x, ego.y, ego.yaw], (len(t), 1)), t, ego.length, ego.width)
+
+
 def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequence[float],
               route_s: float, replanned: bool) -> Command | None:
     """Stand still while the recovery replan is computed (the plan starts from this pose). A
-    moving vehicle predicted (constant velocity) to come within 0.5 m of the car in the next 3 s
-    hands it to the local planner (None), as in :func:`backup_step`."""
-    ego = snap.ego
-    if moving.n:
-        t = np.arange(1, 13) * 0.25
-        here = np.tile([ego.x, ego.y, ego.yaw], (len(t), 1))
-        if _traffic_near(moving, here, t, ego.length, ego.width):
-            log.info("t=%.1f s: traffic near the car waiting for its recovery plan: the local planner takes over",
-                     snap.time_s)
-            rec.resume(snap.time_s)
-            return None
+    moving vehicle predicted (constant velocity) to come within 0.5 m of the car in the next
+    :data:`HANDOVER_S` hands it to the local planner (None), as in :func:`backup_step`."""
+    if moving.n and _traffic_where_it_stands(moving, snap, _look_times(HANDOVER_S)):
+        log.info("t=%.1f s: traffic near the car waiting for its recovery plan: the local planner takes over",
+                 snap.time_s)
+        rec.resume(snap.time_s)
+        return None
     return _stand(rec, snap, weights, route_s, replanned)
 
 
@@ -235,11 +242,10 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequen
     static obstacle that has appeared on its next 1.5 s (a car stopped there since the plan)."""
     ego, dt = snap.ego, snap.dt
     if moving.n:
-        t = np.arange(1, int(round(YIELD_LOOK_S / 0.25)) + 1) * 0.25
+        t = _look_times(YIELD_LOOK_S)
         hits = _traffic_hits(moving, rec.ahead(t), t, ego.length, ego.width)
         if hits.any():
-            here = np.tile([ego.x, ego.y, ego.yaw], (len(t), 1))
-            if rec.yielded_s + dt <= rec.cfg.max_wait_s and not _traffic_near(moving, here, t, ego.length, ego.width):
+            if rec.yielded_s + dt <= rec.cfg.max_wait_s and not _traffic_where_it_stands(moving, snap, t):
                 # the way ahead meets traffic within YIELD_LOOK_S, where the car stands it does not:
                 # let it pass, then go on (the manoeuvre is the car's only way on; the local planner,
                 # handed a car half across an oncoming lane, squeezed on and was hit: passable 5238)
