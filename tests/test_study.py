@@ -21,6 +21,7 @@ from sumo_acodwa.cli import main
 from sumo_acodwa.errors import StudyError
 from sumo_acodwa.study import results
 from sumo_acodwa.study.child import TEST_HOOK_ENV
+from sumo_acodwa.study.engines import LocalEngine
 from sumo_acodwa.study.progress import Progress
 from sumo_acodwa.study.report import report
 from sumo_acodwa.study.runner import run_study
@@ -35,14 +36,21 @@ def _rel(p: Path, base: Path) -> str:
     return Path(os.path.relpath(p, base)).as_posix()
 
 
+def _is_run_of(p, token: str) -> bool:
+    """`p` is a run process whose task names `token` (a run id or a study directory): a fresh
+    interpreter names its task file on its command line; a forked run works in its task's directory."""
+    return any(token in a for a in p.cmdline() if "task.json" in a) or \
+        (token in p.cwd() and f"{os.sep}.work-" in p.cwd())
+
+
 def _run_process(run_id: str, timeout_s: float):
-    """The first descendant process whose command line names `run_id`, once it exists (None on timeout)."""
+    """The first descendant run process of `run_id`, once it exists (None on timeout)."""
     import psutil
     t_end = time.monotonic() + timeout_s
     while time.monotonic() < t_end:
         for p in psutil.Process().children(recursive=True):
             try:
-                if any(run_id in a for a in p.cmdline()):
+                if _is_run_of(p, run_id):
                     return p
             except psutil.Error:
                 pass
@@ -89,6 +97,11 @@ def rows_by_id(d: Path) -> dict[str, dict[str, str]]:
 
 def non_timing(rows: dict[str, dict[str, str]]) -> dict[str, dict[str, str]]:
     return {k: {c: v for c, v in r.items() if c not in results.TIMING_COLUMNS} for k, r in rows.items()}
+
+
+def run_parent(d: Path, run_id: str) -> int:
+    """The process that started a run (its task's parent_pid): the fork server, a Dask worker or the batch."""
+    return int(json.loads((d / "runs" / run_id / "task.json").read_text())["parent_pid"])
 
 
 def result_stamps(d: Path) -> dict[str, tuple[float, str]]:
@@ -263,15 +276,21 @@ def test_report_known_answer(tmp_path):
 
 @pytest.mark.sumo
 @pytest.mark.slow
-def test_local_and_dask_give_the_same_rows_and_resume(tmp_path):
+def test_local_and_dask_give_the_same_rows_and_resume(tmp_path, monkeypatch):
     study = write_study(tmp_path)
     loc, dsk = tmp_path / "local", tmp_path / "dask"
+    # Local: every run forked from the warmed-up server; Dask: every run a fresh interpreter.
+    monkeypatch.setattr(LocalEngine, "warm_wait_s", 300.0)
     r1 = run_study(study, out=loc, engine="local", workers=2)
     assert r1.all_ok and len(r1.ran) == 12
-    r2 = run_study(study, out=dsk, engine="dask", workers=2)
+    r2 = run_study(study, out=dsk, engine="dask", workers=2, fork=False)
     assert r2.all_ok and len(r2.ran) == 12
+    forked_from = {run_parent(loc, k) for k in r1.ran}
+    assert len(forked_from) == 1 and os.getpid() not in forked_from  # one fork server, not this process
+    assert _no_run_processes_left(loc)
+    assert len({run_parent(dsk, k) for k in r2.ran} & forked_from) == 0
     a, b = rows_by_id(loc), rows_by_id(dsk)
-    assert len(a) == 12 and non_timing(a) == non_timing(b)
+    assert len(a) == 12 and non_timing(a) == non_timing(b)  # forked runs drive as fresh ones
     # Deterministic and sensible: every run reached the goal, seeds as the study says.
     assert {r["status"] for r in a.values()} == {"ok"}
     assert {r["seed"] for r in a.values()} == {"4000", "4001", "4002"}
@@ -313,8 +332,10 @@ def test_raising_hanging_and_killed_runs_are_recorded_and_retried(tmp_path, monk
     t = threading.Thread(target=kill_worker)
     t.start()
     t0 = time.monotonic()
+    monkeypatch.setattr(LocalEngine, "warm_wait_s", 300.0)  # every run forked from the warmed-up server
     res = run_study(study, out=d, engine="local", workers=2)
     t.join()
+    assert os.getpid() not in {run_parent(d, r.run_id) for r in runs}
     rows = rows_by_id(d)
     assert {k: r["status"] for k, r in rows.items()} == {raiser: "failed", hanger: "timeout", killed: "failed",
                                                          normal: "ok"}
@@ -334,6 +355,56 @@ def test_raising_hanging_and_killed_runs_are_recorded_and_retried(tmp_path, monk
     assert sorted(res.ran) == sorted([raiser, hanger, killed]) and res.all_ok
     assert result_stamps(d)[normal] == stamp
     assert len(results.read_rows(d / "summary.csv")) == 4
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_a_dead_fork_server_fails_only_its_running_run_and_the_rest_start_fresh(tmp_path, monkeypatch):
+    study = write_study(tmp_path, scenarios=("paper_3",), repeats=2)
+    ids = [r.run_id for r in load_study(study).runs]
+    victim = ids[1]
+    monkeypatch.setenv(TEST_HOOK_ENV, f"{victim}:sleep=60")
+    monkeypatch.setattr(LocalEngine, "warm_wait_s", 300.0)
+    d = tmp_path / "out"
+    server: list[int] = []
+
+    def kill_server():  # SIGKILL the fork server while the victim's run sleeps
+        p = _run_process(victim, timeout_s=60)
+        if p is not None:
+            time.sleep(0.5)
+            server.append(p.ppid())
+            os.kill(p.ppid(), signal.SIGKILL)
+    t = threading.Thread(target=kill_server)
+    t.start()
+    t0 = time.monotonic()
+    res = run_study(study, out=d, engine="local", workers=1)
+    t.join()
+    assert server and server[0] != os.getpid()
+    assert res.counts == {"ok": 3, "failed": 1, "timeout": 0}
+    rows = rows_by_id(d)
+    assert {k: r["status"] for k, r in rows.items()} == {ids[0]: "ok", victim: "failed", ids[2]: "ok", ids[3]: "ok"}
+    assert "exited with code 70 without a result" in rows[victim]["error"]  # it ended with its server
+    assert time.monotonic() - t0 < 40  # not the victim's 60 s sleep
+    assert run_parent(d, ids[0]) == server[0]
+    assert run_parent(d, ids[2]) == run_parent(d, ids[3]) == os.getpid()  # fresh interpreters from here on
+    assert all(rows[k]["reached_goal"] == "1" for k in (ids[0], ids[2], ids[3]))
+    assert _no_run_processes_left(d)
+
+
+@pytest.mark.sumo
+def test_a_fork_server_that_does_not_warm_up_in_time_is_stopped_and_runs_start_fresh(tmp_path, monkeypatch,
+                                                                                      caplog):
+    from sumo_acodwa.study.engines import ForkServer
+    study = write_study(tmp_path, scenarios=("paper_3",), repeats=1)
+    monkeypatch.setattr(ForkServer, "READY_TIMEOUT_S", 0.0)
+    d = tmp_path / "out"
+    with caplog.at_level("WARNING", logger="sumo_acodwa.study.engines"):
+        res = run_study(study, out=d, engine="local", workers=1)
+    assert res.all_ok and len(res.ran) == 2
+    assert {run_parent(d, k) for k in res.ran} == {os.getpid()}
+    told = [r.getMessage() for r in caplog.records if "fork server" in r.getMessage()]
+    assert len(told) == 1 and "did not warm up within 0 s" in told[0], told
+    assert _no_run_processes_left(d)
 
 
 def _default_sigint() -> None:
@@ -360,13 +431,15 @@ def _wait_rows(d: Path, n: int, proc: subprocess.Popen, limit_s: float = 60) -> 
 
 
 def _no_run_processes_left(d: Path) -> bool:
+    """Neither a run of the study in `d` nor its fork server is alive (within 5 s)."""
     import psutil
     for _ in range(50):
         alive = []
         for p in psutil.process_iter(["cmdline"]):
             try:
-                if any("sumo_acodwa.study.child" in a for a in p.info["cmdline"] or []) and \
-                        any(str(d) in a for a in p.info["cmdline"]):
+                cmd = p.info["cmdline"] or []
+                server = any("sumo_acodwa.study.forkserver" in a for a in cmd) and any(str(d) in a for a in cmd)
+                if (server or _is_run_of(p, str(d))) and p.status() != psutil.STATUS_ZOMBIE:
                     alive.append(p)
             except psutil.Error:
                 pass
@@ -435,6 +508,8 @@ def test_sigkill_of_a_dask_worker_loses_nothing(tmp_path, monkeypatch):
         if p is not None:
             try:
                 worker = p.parent()
+                while any("sumo_acodwa.study.forkserver" in a for a in worker.cmdline()):
+                    worker = worker.parent()  # a forked run: its server's parent is the worker
                 worker.send_signal(signal.SIGKILL)
                 killed.append(worker.pid)
             except psutil.Error:

@@ -1,6 +1,9 @@
 """Engines that run a study's runs: local processes, or Dask.
 
-Every run is its own process (:mod:`sumo_acodwa.study.child`) watched by a
+Every run is its own process (:mod:`sumo_acodwa.study.child`), forked from a
+warmed-up :class:`ForkServer` (:mod:`sumo_acodwa.study.forkserver`; one per
+engine, or per Dask worker) or, with ``fork=False``, where fork is missing, or
+when the server cannot start, a fresh interpreter. It is watched by a
 :class:`RunProcess`, which kills it at the study's time limit (status
 ``timeout``) and turns a death without a result (a crash, SIGKILL) into status
 ``failed``. :class:`LocalEngine` keeps ``workers`` such processes going from
@@ -12,11 +15,14 @@ Both yield ``(task, result)`` pairs as runs finish.
 
 from __future__ import annotations
 
+import json
 import logging
 import os
 import signal
 import subprocess
 import sys
+import tempfile
+import threading
 import time
 import uuid
 from collections import deque
@@ -42,6 +48,183 @@ def _child_env() -> dict[str, str]:
     return env
 
 
+def fork_available() -> bool:
+    """Runs can be forked from a warmed-up process here (Linux; elsewhere fork is not safe with numba)."""
+    return hasattr(os, "fork") and sys.platform.startswith("linux")
+
+
+def server_log(task: dict[str, Any]) -> Path:
+    """Where a fork server of this task's study writes what it prints: ``<study>/forkserver.log``."""
+    return Path(task["run_dir"]).parent.parent / "forkserver.log"
+
+
+class ForkServer:
+    """The client of one :mod:`~sumo_acodwa.study.forkserver` process (thread-safe)."""
+
+    READY_TIMEOUT_S = 300.0
+    """How long the warm-up may take before the runs start as fresh interpreters instead [s]."""
+
+    def __init__(self, warm: list[dict[str, Any]], log_path: Path) -> None:
+        fd, warm_file = tempfile.mkstemp(prefix="sumo_acodwa-warm-", suffix=".json")
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            json.dump(warm, fh)
+        self._warm_file = warm_file
+        self._cv = threading.Condition()
+        self._pids: dict[int, int] = {}
+        self._exits: dict[int, int] = {}
+        self._next = 0
+        self.ready: bool | None = None
+        self.error = ""
+        self._told = False
+        self.log_path = log_path
+        self.t0 = time.monotonic()
+        with open(log_path, "ab") as log:
+            self.proc = subprocess.Popen(
+                [sys.executable, "-m", "sumo_acodwa.study.forkserver", str(log_path), warm_file],
+                stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=log, start_new_session=True,
+                cwd=str(log_path.parent), env=_child_env())
+        self.pid = self.proc.pid
+        threading.Thread(target=self._read, name="forkserver-reader", daemon=True).start()
+
+    def _read(self) -> None:
+        assert self.proc.stdout is not None
+        for line in self.proc.stdout:
+            try:
+                msg = json.loads(line)
+            except ValueError:
+                continue
+            with self._cv:
+                if "exit" in msg:
+                    self._exits[int(msg["exit"])] = int(msg["rc"])
+                elif "pid" in msg:
+                    self._pids[int(msg["id"])] = int(msg["pid"])
+                elif "ready" in msg:
+                    self.ready = True
+                elif "error" in msg:
+                    self.ready, self.error = False, str(msg["error"])
+                self._cv.notify_all()
+        with self._cv:
+            if self.ready is None:
+                self.ready, self.error = False, f"exited with code {self.proc.wait()} while warming up"
+            self._cv.notify_all()
+
+    def usable(self, wait_s: float = 0.0) -> bool:
+        """Warm and serving (waiting up to ``wait_s`` for the warm-up). While it warms up, runs start
+        as fresh interpreters; when the warm-up fails or takes longer than READY_TIMEOUT_S, the
+        server is stopped and that is said once."""
+        with self._cv:
+            if wait_s > 0:
+                self._cv.wait_for(lambda: self.ready is not None, timeout=wait_s)
+            state = self.ready
+            if state is None and time.monotonic() - self.t0 > self.READY_TIMEOUT_S:
+                self.ready = state = False
+                self.error = f"did not warm up within {self.READY_TIMEOUT_S:g} s"
+        if state is None:
+            return False
+        if self._warm_file:
+            try:
+                os.unlink(self._warm_file)
+            except OSError:
+                pass
+            self._warm_file = ""
+        if state and self.alive:
+            return True
+        if not self._told:
+            self._told = True
+            why = f"died (exit code {self.proc.poll()})" if state else self.error
+            log.warning("runs start as fresh interpreters: the fork server %s (see %s)", why, self.log_path)
+            if not state:
+                self.proc.kill()  # it has no runs yet
+                self.proc.wait()
+        return False
+
+    @property
+    def alive(self) -> bool:
+        return bool(self.ready) and self.proc.poll() is None
+
+    def spawn(self, task_path: Path, log_path: Path, cwd: Path) -> "ForkedProcess | None":
+        """Fork one run process (None when the server is gone)."""
+        with self._cv:
+            if not self.alive:
+                return None
+            self._next += 1
+            rid = self._next
+            req = json.dumps({"id": rid, "task": str(task_path), "log": str(log_path), "cwd": str(cwd)})
+            try:
+                assert self.proc.stdin is not None
+                self.proc.stdin.write((req + "\n").encode())
+                self.proc.stdin.flush()
+            except (OSError, ValueError):
+                return None
+            self._cv.wait_for(lambda: rid in self._pids or self.proc.poll() is not None, timeout=30)
+            pid = self._pids.pop(rid, None)
+        return None if pid is None else ForkedProcess(self, pid)
+
+    def returncode(self, pid: int) -> int | None:
+        with self._cv:
+            return self._exits.get(pid)
+
+    def close(self) -> None:
+        """Stop the server; it kills the runs it still has."""
+        try:
+            if self.proc.stdin is not None:
+                self.proc.stdin.close()
+        except OSError:
+            pass
+        try:
+            self.proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+
+
+def _gone(pid: int) -> bool:
+    """The process has ended (a zombie that nobody reaps counts as ended)."""
+    try:
+        with open(f"/proc/{pid}/stat", encoding="ascii", errors="replace") as fh:
+            return fh.read().rpartition(")")[2].split()[0] in ("Z", "X")
+    except (OSError, IndexError):
+        return True
+
+
+class ForkedProcess:
+    """A run process forked by a :class:`ForkServer`, with the part of Popen's interface RunProcess uses."""
+
+    LOST_RC = 70
+    """The exit code of a run whose server died before it (the run then exits by itself)."""
+
+    def __init__(self, server: ForkServer, pid: int) -> None:
+        self.server = server
+        self.pid = pid
+
+    def poll(self) -> int | None:
+        rc = self.server.returncode(self.pid)
+        if rc is None and self.server.proc.poll() is not None and _gone(self.pid):
+            return self.LOST_RC
+        return rc
+
+    def wait(self) -> int:
+        while (rc := self.poll()) is None:
+            time.sleep(0.01)
+        return rc
+
+    def kill(self) -> None:
+        try:
+            os.kill(self.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+
+def start_server(tasks: list[dict[str, Any]]) -> ForkServer | None:
+    """A fork server for these tasks, warming up in the background (None, said in the log, when it cannot start)."""
+    from sumo_acodwa.study.forkserver import warm_tasks
+    try:
+        return ForkServer(warm_tasks(tasks), server_log(tasks[0]))
+    except OSError as exc:
+        log.warning("runs start as fresh interpreters: cannot start the fork server: %s", exc)
+        return None
+
+
 def new_attempt() -> str:
     return uuid.uuid4().hex[:10]
 
@@ -54,22 +237,29 @@ def failed(error: str, **extra: Any) -> dict[str, Any]:
 class RunProcess:
     """One run's process: start it, poll it, kill it; its result when it ends."""
 
-    def __init__(self, task: dict[str, Any]) -> None:
+    def __init__(self, task: dict[str, Any], server: ForkServer | None = None) -> None:
         # A fresh attempt token per execution: Dask may execute one task twice (a lost worker).
         self.task = dict(task, attempt=new_attempt())
         self.run_dir = Path(task["run_dir"])
         self.work = self.run_dir.with_name(f"{WORK_PREFIX}{task['run_id']}-{self.task['attempt']}")
-        self.proc: subprocess.Popen | None = None
+        self.server = server
+        self.proc: subprocess.Popen | ForkedProcess | None = None
         self.t0 = 0.0
         self._log: IO[bytes] | None = None
 
     def start(self) -> None:
-        import json
         self.work.mkdir(parents=True, exist_ok=False)
+        self.t0 = time.monotonic()
+        if self.server is not None and self.server.alive:
+            task = dict(self.task, parent_pid=self.server.pid)
+            (self.work / "task.json").write_text(json.dumps(task, indent=1), encoding="utf-8")
+            self.proc = self.server.spawn(self.work / "task.json", self.work / "child.log", self.work)
+            if self.proc is not None:
+                return
+            log.warning("run %s: the fork server is gone; starting a fresh interpreter", self.task["run_id"])
         task = dict(self.task, parent_pid=os.getpid())
         (self.work / "task.json").write_text(json.dumps(task, indent=1), encoding="utf-8")
         self._log = open(self.work / "child.log", "wb")
-        self.t0 = time.monotonic()
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "sumo_acodwa.study.child", str(self.work / "task.json")],
             stdin=subprocess.DEVNULL, stdout=self._log, stderr=subprocess.STDOUT,
@@ -159,9 +349,24 @@ class RunProcess:
         return res
 
 
-def execute_run(task: dict[str, Any]) -> dict[str, Any]:
+_WORKER_SERVER: dict[str, ForkServer | None] = {}
+_WORKER_LOCK = threading.Lock()
+
+
+def _worker_server(task: dict[str, Any]) -> ForkServer | None:
+    """This (Dask worker) process's fork server, started and warmed up with its first task."""
+    with _WORKER_LOCK:
+        key = str(server_log(task))
+        server = _WORKER_SERVER.get(key)
+        if key not in _WORKER_SERVER or (server is not None and server.ready and not server.alive):
+            _WORKER_SERVER[key] = server = start_server([task])
+        return server
+
+
+def execute_run(task: dict[str, Any], fork: bool = False) -> dict[str, Any]:
     """Run one task to its end in a child process (blocking); the Dask task."""
-    rp = RunProcess(task)
+    server = _worker_server(task) if fork and fork_available() else None
+    rp = RunProcess(task, server if server is not None and server.usable() else None)
     try:
         rp.start()
     except OSError as exc:
@@ -180,16 +385,23 @@ class LocalEngine:
     """Up to ``workers`` run processes at a time, started from this process."""
 
     name = "local"
+    warm_wait_s = 0.0
+    """How long a run waits for the fork server's warm-up before it starts as a fresh interpreter [s]."""
 
-    def __init__(self, workers: int) -> None:
+    def __init__(self, workers: int, fork: bool = True) -> None:
         self.workers = max(1, int(workers))
+        self.fork = fork and fork_available()
         self.active: list[RunProcess] = []
+        self.server: ForkServer | None = None
 
     def run(self, tasks: Iterable[dict[str, Any]]) -> Iterator[tuple[dict[str, Any], dict[str, Any]]]:
         pending = deque(tasks)
+        if self.fork and pending and self.server is None:
+            self.server = start_server(list(pending))
         while pending or self.active:
             while pending and len(self.active) < self.workers:
-                rp = RunProcess(pending.popleft())
+                server = self.server if self.server is not None and self.server.usable(self.warm_wait_s) else None
+                rp = RunProcess(pending.popleft(), server)
                 try:
                     rp.start()
                 except OSError as exc:
@@ -208,6 +420,9 @@ class LocalEngine:
         for rp in self.active:
             rp.kill()
         self.active.clear()
+        if self.server is not None:
+            self.server.close()
+            self.server = None
 
 
 class DaskEngine:
@@ -215,8 +430,9 @@ class DaskEngine:
 
     name = "dask"
 
-    def __init__(self, workers: int, scheduler: str | None = None) -> None:
+    def __init__(self, workers: int, scheduler: str | None = None, fork: bool = True) -> None:
         from dask.distributed import Client, LocalCluster
+        self.fork = fork
         if not logging.getLogger().isEnabledFor(logging.INFO):  # the CLI without --debug
             logging.getLogger("distributed").setLevel(logging.WARNING)
         self.cluster = None
@@ -237,7 +453,7 @@ class DaskEngine:
         for t in tasks:
             key = f"run-{t['run_id']}-{new_attempt()}"
             by_key[key] = t
-            self._futures.append(self.client.submit(execute_run, t, key=key, pure=False))
+            self._futures.append(self.client.submit(execute_run, t, self.fork, key=key, pure=False))
         for fut in as_completed(self._futures):
             t = by_key[fut.key]
             try:
@@ -256,15 +472,16 @@ class DaskEngine:
                 self.cluster.close()
 
 
-def make_engine(name: str, workers: int, scheduler: str | None) -> LocalEngine | DaskEngine:
+def make_engine(name: str, workers: int, scheduler: str | None, fork: bool = True) -> LocalEngine | DaskEngine:
+    """``fork``: fork each run from a warmed-up process (where possible), else a fresh interpreter per run."""
     if name == "local":
         if scheduler:
             raise InputError("--scheduler needs --engine dask")
-        return LocalEngine(workers)
+        return LocalEngine(workers, fork)
     if name == "dask":
         try:
             import dask.distributed  # noqa: F401
         except ImportError:
             raise InputError("--engine dask needs dask[distributed] (pip install -e \".[dask]\")") from None
-        return DaskEngine(workers, scheduler)
+        return DaskEngine(workers, scheduler, fork)
     raise InputError(f"unknown engine {name!r} (local or dask)")

@@ -133,8 +133,11 @@ def _clean_stale(runs_dir: Path) -> None:
 
 def run_study(study_path: str | Path, out: str | Path | None = None, engine: str = "local",
               workers: int | None = None, scheduler: str | None = None, retry_failed: bool = False,
-              progress: TextIO | None = None) -> BatchResult:
-    """Run (or resume) a study; returns the statuses. Raises StudyError before anything runs."""
+              progress: TextIO | None = None, fork: bool = True) -> BatchResult:
+    """Run (or resume) a study; returns the statuses. Raises StudyError before anything runs.
+
+    ``fork``: fork each run from one warmed-up process (:mod:`sumo_acodwa.study.forkserver`)
+    instead of starting a fresh interpreter for it."""
     study = load_study(study_path)
     if workers is not None and workers < 1:
         raise InputError(f"--workers {workers}: must be at least 1")
@@ -160,7 +163,7 @@ def run_study(study_path: str | Path, out: str | Path | None = None, engine: str
         by_id = {r.run_id: r for r in todo}
         prog = Progress(len(tasks), progress)
         prog.start(res.skipped)
-        eng = make_engine(engine, n_workers, scheduler) if tasks else None
+        eng = make_engine(engine, n_workers, scheduler, fork) if tasks else None
         try:
             for task, result in (eng.run(tasks) if eng else ()):
                 run = by_id[task["run_id"]]
@@ -205,7 +208,8 @@ def batch_cli(args: argparse.Namespace) -> int:
     stream = sys.stderr
     try:
         res = run_study(args.study, out=args.out, engine=args.engine, workers=args.workers,
-                        scheduler=args.scheduler, retry_failed=args.retry_failed, progress=stream)
+                        scheduler=args.scheduler, retry_failed=args.retry_failed, progress=stream,
+                        fork=not args.fresh_interpreters)
     except KeyboardInterrupt:
         print("batch interrupted: finished runs are kept; run the same command again to resume", file=stream)
         raise
