@@ -49,7 +49,8 @@ def _child_env() -> dict[str, str]:
 
 
 def fork_available() -> bool:
-    """Runs can be forked from a warmed-up process here (Linux; elsewhere fork is not safe with numba)."""
+    """Runs can be forked from a warmed-up process here: Linux (Windows has no fork; macOS's is not
+    safe once some system libraries are loaded)."""
     return hasattr(os, "fork") and sys.platform.startswith("linux")
 
 
@@ -72,6 +73,7 @@ class ForkServer:
         self._cv = threading.Condition()
         self._pids: dict[int, int] = {}
         self._exits: dict[int, int] = {}
+        self._forked: list[int] = []
         self._next = 0
         self.ready: bool | None = None
         self.error = ""
@@ -158,7 +160,19 @@ class ForkServer:
                 return None
             self._cv.wait_for(lambda: rid in self._pids or self.proc.poll() is not None, timeout=30)
             pid = self._pids.pop(rid, None)
+            if pid is not None:
+                self._forked.append(pid)
+        if pid is None and self.proc.poll() is None:  # stuck: it must not fork this run later, beside its fresh start
+            log.warning("the fork server did not answer within 30 s; stopping it")
+            self.proc.kill()
+            self.proc.wait()
         return None if pid is None else ForkedProcess(self, pid)
+
+    @property
+    def busy(self) -> bool:
+        """Some run it forked has not ended yet."""
+        with self._cv:
+            return any(pid not in self._exits for pid in self._forked)
 
     def returncode(self, pid: int) -> int | None:
         with self._cv:
@@ -359,6 +373,10 @@ def _worker_server(task: dict[str, Any]) -> ForkServer | None:
         key = str(server_log(task))
         server = _WORKER_SERVER.get(key)
         if key not in _WORKER_SERVER or (server is not None and server.ready and not server.alive):
+            for k, old in list(_WORKER_SERVER.items()):   # another study's, idle: its memory back
+                if old is not None and old is not server and not old.busy:
+                    old.close()
+                    del _WORKER_SERVER[k]
             _WORKER_SERVER[key] = server = start_server([task])
         return server
 

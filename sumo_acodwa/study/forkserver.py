@@ -129,7 +129,9 @@ def serve(log_path: str, warm_path: str) -> int:
     try:
         import sumo_acodwa.sim.cosim  # noqa: F401 - the imports every run needs
         import sumo_acodwa.study.child  # noqa: F401
-        _warm_up(json.loads(Path(warm_path).read_text(encoding="utf-8")))
+        warm = json.loads(Path(warm_path).read_text(encoding="utf-8"))
+        os.unlink(warm_path)
+        _warm_up(warm)
         if threading.active_count() != 1:  # forking a process with threads is not safe
             raise RuntimeError(f"{threading.active_count()} threads after the warm-up; cannot fork")
     except BaseException as exc:  # noqa: BLE001 - the engine then starts fresh interpreters
