@@ -194,8 +194,10 @@ def test_a_walk_leaves_no_marks_and_repeats_itself():
         stack = np.zeros((n_ants, max_steps + 2), np.int32)
         moves = np.zeros((n_ants, max_steps + 2), np.int8)
         depth = np.zeros(n_ants, np.int64)
-        arrived = aco._walk_colony(w, eta_b, legal, inv, False, offset, s_idx, g_idx, n_ants, max_steps, 100.0,
-                                   to_goal, 12345, stack, moves, depth, seen, visits)
+        taken, state = np.zeros(n_ants, np.int64), np.zeros(n_ants, np.int64)
+        first = aco._walk_ants(w, eta_b, legal, inv, False, offset, s_idx, g_idx, 0, n_ants, max_steps, 100.0,
+                               to_goal, 12345, stack, moves, depth, seen, visits, taken, state)
+        arrived = aco._arrivals(taken, state, first, 100.0)
         assert not seen.any()
         runs.append((arrived, stack, depth))
     (a0, s0, d0), (a1, s1, d1) = runs
@@ -203,3 +205,38 @@ def test_a_walk_leaves_no_marks_and_repeats_itself():
     for a in np.flatnonzero(a0):       # an arrived walk: start to goal, each cell once (dead ends stepped back off)
         walk = s0[a, :d0[a]]
         assert walk[0] == s_idx and walk[-1] == g_idx and len(np.unique(walk)) == len(walk)
+
+
+def _colony_digest(res) -> tuple:
+    return (res.path.tobytes(), res.best_per_iteration.tobytes(), res.iteration_best.tobytes(),
+            res.arrived_per_iteration.tobytes(), res.best_iteration, res.tau.values.tobytes())
+
+
+def test_ants_walked_in_threads_give_the_colony_of_one_thread_bit_for_bit():
+    """Each iteration's ants walk in ranges at once, each range to the straggler stop its own
+    arrivals give: the arrivals in time, hence routes, curves and trail, are those of one range,
+    on the open grids and on a tight corridor (few ants arrive, the stop matters), with the
+    straggler factor at its tightest; a metered replan walks in one thread and counts the same work."""
+    from sumo_acodwa.planning import replan
+    blocked = np.zeros((24, 90), bool)
+    blocked[:, 20:22] = True
+    blocked[3:5, 20:22] = False       # two narrow gates: the ants' walks differ in length a lot
+    blocked[:, 60:62] = True
+    blocked[19:21, 60:62] = False
+    tight = (RouteGrid.from_array(blocked), (12, 2), (12, 87))
+    cases = [(grid, s, g, ACOConfig(iterations=12, ants=30)) for grid, s, g, _, _ in GRIDS[:2]]
+    cases += [(*tight, ACOConfig(iterations=20, ants=40, straggler_factor=1.0)), (*tight, ACOConfig(iterations=20))]
+    for grid, s, g, cfg in cases:
+        for seed in (0, 7):
+            one = aco_route(grid, s, g, cfg, np.random.default_rng(seed), threads=1)
+            assert one.arrived_per_iteration.sum() > 0
+            for threads in (2, 3, 7):
+                many = aco_route(grid, s, g, cfg, np.random.default_rng(seed), threads=threads)
+                assert _colony_digest(many) == _colony_digest(one), (threads, seed)
+            # in a replanning job: one thread whatever is asked, and the work metered as one thread counts it
+            counts = [np.zeros(len(replan.WORK_US), np.int64) for _ in range(2)]
+            (r1, *_), (r2, *_) = (replan._timed(lambda t=t: aco_route(grid, s, g, cfg, np.random.default_rng(seed),
+                                                                       threads=t), c)
+                                  for t, c in zip((1, 4), counts))
+            assert _colony_digest(r1) == _colony_digest(r2) == _colony_digest(one)
+            assert counts[0][replan.ANT_MOVES] == counts[1][replan.ANT_MOVES] > 0

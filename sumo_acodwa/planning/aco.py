@@ -29,14 +29,17 @@ iteration, the iteration at which the best was first found, and the final
 pheromone (a replan can pass it back as ``tau_init`` to start from what this
 colony learnt).
 
-The whole colony is one compiled call (numba, cached on disk): the ants of an
+The colony is compiled (numba, cached on disk): the ants of an
 iteration walk one after another on its fixed pheromone, each on its own random
 stream (splitmix64, from one seed per iteration drawn from the
 ``numpy.random.Generator`` passed in, and the ant's number: one seed, one route),
 each to the straggler stop known so far, which gives the walks of stepping them
 all together and stopping at the straggler limit (an ant that could no longer
-arrive in time is left where it is). An ant's visited cells are marked in one
-byte array shared by all walks (small enough for the core's first cache), and
+arrive in time is left where it is). A blocking plan walks each iteration's ants in
+ranges, one thread each (:func:`walk_threads`; the walk holds no GIL): each range
+walks to the stop its own arrivals give, and the arrivals in time are the same, so
+is the route, bit for bit. An ant's visited cells are marked in one
+byte array per walking thread (small enough for the core's first cache), and
 cleared from a list of them after its walk; the draw multiplies each move's weight by
 its mark instead of branching on it (which neighbours an ant has visited is what a
 branch predictor cannot guess: the walk took a fifth longer with the branch,
@@ -54,6 +57,8 @@ The routes are the same either way.
 from __future__ import annotations
 
 import math
+import os
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -64,7 +69,7 @@ from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, move_index,
                                        path_length_cells, taut_path)
 from sumo_acodwa.planning.jit import kernel
-from sumo_acodwa.planning.replan import meter
+from sumo_acodwa.planning.replan import in_job, meter
 
 #: the colony holds only the free cells when they are fewer than this share of the route grid (a city
 #: corridor's box); else every cell, and the walk reads the trail at the cell's own index
@@ -108,13 +113,35 @@ class ACOResult:
     tau: Pheromone | None = None     # the pheromone after the last iteration
 
 
+def walk_threads() -> int:
+    """Threads a blocking colony walks its ants in: ``SUMO_ACODWA_ACO_THREADS`` if set, else the
+    cores this process may use, at most 4."""
+    env = os.environ.get("SUMO_ACODWA_ACO_THREADS", "").strip()
+    if env:
+        try:
+            return max(1, int(env))
+        except ValueError:
+            raise InputError(f"SUMO_ACODWA_ACO_THREADS={env!r}: give a whole number of threads") from None
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(4, cores))
+
+
 def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cfg: ACOConfig,
-              rng: np.random.Generator, refine_top: int = 2, tau_init: Pheromone | None = None) -> ACOResult:
+              rng: np.random.Generator, refine_top: int = 2, tau_init: Pheromone | None = None,
+              threads: int | None = None) -> ACOResult:
     """Run the colony from ``start`` to ``goal`` (row, col cells); raise NoPathError if unreachable.
 
     ``tau_init``: the starting pheromone (e.g. a previous run's ``ACOResult.tau`` on a grid of
     the same shape, to warm-start a replan; cells it does not hold start at tau0); default:
     ``cfg.tau0`` everywhere (auto: one colony's deposit on an edge).
+
+    ``threads``: walk each iteration's ants in this many threads at once (default
+    :func:`walk_threads`), with the same result bit for bit. A replan in the worker thread
+    (:func:`~sumo_acodwa.planning.replan.in_job`) walks in one: its work is metered, and it
+    leaves the other cores to the control loop.
     """
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))
@@ -154,10 +181,12 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     arrived_count = np.zeros(K, np.int64)
     legal = (table * (1 << np.arange(8))).sum(axis=1).astype(np.uint8)   # bit k: move k allowed
     seeds = rng.integers(0, 2**63 - 1, size=K)                            # one per iteration's walks
-    scale = _colony(tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s_idx, g_idx, M, max_steps, seeds,
-                    float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
-                    float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
-                    stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count, meter())
+    args = (tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s_idx, g_idx, M, max_steps, seeds,
+            float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
+            float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
+            stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count, meter())
+    parts = min(walk_threads() if threads is None else max(1, int(threads)), M)
+    scale = _colony_parts(parts, *args) if parts > 1 and not in_job() else _colony(*args)
     tau *= scale
 
     cost, iteration, path = _best_route(grid, move_costs, cand, cand_len, cand_cost, R)
@@ -287,70 +316,152 @@ def _colony(tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s, g, n_a
     factor ``scale^alpha`` cancels in the draw); tau is rescaled before it could overflow,
     and under MAX-MIN every iteration (its bounds clip the true trail).
     """
+    depth, seen, visits, last, walk_cost, to_goal, w, taken, state = _colony_setup(
+        tau, eta_b, alpha, legal, inv, offset, g, n_ants, max_steps, nx, len(mc_dense))
+    scale, best = 1.0, np.inf
+    for it in range(len(seeds)):
+        first = _walk_ants(w, eta_b, legal, inv, compact, offset, s, g, 0, n_ants, max_steps, straggler, to_goal,
+                           seeds[it], stack, moves, depth, seen, visits, taken, state)
+        scale, best = _colony_update(it, _arrivals(taken, state, first, straggler), tau, w, eta_b, alpha, mc,
+                                     mc_dense, inv, compact, nx, rho, q, cell_m, per_edge, mmas, mmas_ratio, stack,
+                                     moves, depth, last, walk_cost, cand, cand_len, cand_cost, curve, it_best,
+                                     arrived_count, meter, scale, best)
+    return scale
+
+
+def _colony_parts(parts, tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s, g, n_ants, max_steps, seeds,
+                  alpha, rho, q, cell_m, per_edge, straggler, mmas, mmas_ratio, stack, moves, cand, cand_len,
+                  cand_cost, curve, it_best, arrived_count, meter):
+    """:func:`_colony` with each iteration's ants walked in ``parts`` ranges at once, one thread
+    each (the walk holds no GIL): the same arrivals, so the same routes, curves and trail bit for
+    bit (:func:`_walk_ants`). The ant moves counted into ``meter`` are those walked, a few more
+    than :func:`_colony` counts (ants left where they are later), so a metered replan walks in
+    one range (:func:`aco_route`)."""
+    depth, seen0, visits0, last, walk_cost, to_goal, w, taken, state = _colony_setup(
+        tau, eta_b, alpha, legal, inv, offset, g, n_ants, max_steps, nx, len(mc_dense))
+    seen = [seen0] + [np.zeros_like(seen0) for _ in range(parts - 1)]
+    visits = [visits0] + [np.empty_like(visits0) for _ in range(parts - 1)]
+    cut = [n_ants * j // parts for j in range(parts + 1)]
+    firsts = [-1] * parts
+    go, done = threading.Barrier(parts), threading.Barrier(parts)
+
+    def walk(j: int, it: int) -> None:
+        firsts[j] = _walk_ants(w, eta_b, legal, inv, compact, offset, s, g, cut[j], cut[j + 1], max_steps,
+                               straggler, to_goal, seeds[it], stack, moves, depth, seen[j], visits[j], taken, state)
+
+    def helper(j: int) -> None:
+        try:
+            for it in range(len(seeds)):
+                go.wait()
+                walk(j, it)
+                done.wait()
+        except threading.BrokenBarrierError:
+            pass
+        except BaseException:
+            go.abort()
+            done.abort()
+            raise
+
+    threads = [threading.Thread(target=helper, args=(j,), name=f"aco-walk-{j}", daemon=True)
+               for j in range(1, parts)]
+    for t in threads:
+        t.start()
+    scale, best = 1.0, np.inf
+    try:
+        for it in range(len(seeds)):
+            go.wait()
+            walk(0, it)
+            done.wait()
+            first = min((f for f in firsts if f >= 0), default=-1)
+            scale, best = _colony_update(it, _arrivals(taken, state, first, straggler), tau, w, eta_b, alpha, mc,
+                                         mc_dense, inv, compact, nx, rho, q, cell_m, per_edge, mmas, mmas_ratio,
+                                         stack, moves, depth, last, walk_cost, cand, cand_len, cand_cost, curve,
+                                         it_best, arrived_count, meter, scale, best)
+    finally:
+        go.abort()
+        done.abort()
+        for t in threads:
+            t.join()
+    return scale
+
+
+@kernel
+def _colony_setup(tau, eta_b, alpha, legal, inv, offset, g, n_ants, max_steps, nx, n_flat):
+    """The colony's working arrays: each ant's depth, the visited marks (padded: :func:`_walk_ants`)
+    and the list to clear them, loop removal's table, the walks' costs, the fewest moves to g, eq
+    1's weights, and each ant's steps and end state."""
     n_cells = tau.shape[0]
-    K = len(seeds)
-    R = len(cand) // K
     depth = np.zeros(n_ants, np.int64)
     pad = nx + 1
     seen = np.zeros(len(inv) + 2 * pad, np.uint8)   # 1 on the cells the walking ant has visited
     visits = np.empty(max_steps + 2, np.int64)       # those cells, to clear them after its walk
-    last = np.full(len(mc_dense), -1, np.int64)
+    last = np.full(n_flat, -1, np.int64)
     walk_cost = np.zeros(n_ants)
     to_goal = _moves_to_goal(legal, inv, offset, g, n_cells, max_steps + 1)
     w = np.empty((n_cells, 8))
     _weights(tau, eta_b, alpha, w)
-    scale = 1.0
-    best = np.inf
-    for it in range(K):
-        arrived = _walk_colony(w, eta_b, legal, inv, compact, offset, s, g, n_ants, max_steps, straggler, to_goal, seeds[it],
-                               stack, moves, depth, seen, visits)
-        n_arr = 0
+    taken = np.zeros(n_ants, np.int64)     # steps walked (forward or back)
+    state = np.zeros(n_ants, np.int64)     # 1 arrived, 2 dead, 3 too far to arrive in time / out of steps
+    return depth, seen, visits, last, walk_cost, to_goal, w, taken, state
+
+
+@kernel
+def _colony_update(it, arrived, tau, w, eta_b, alpha, mc, mc_dense, inv, compact, nx, rho, q, cell_m, per_edge,
+                   mmas, mmas_ratio, stack, moves, depth, last, walk_cost, cand, cand_len, cand_cost, curve,
+                   it_best, arrived_count, meter, scale, best):
+    """The rest of iteration ``it`` after its walks (``arrived``): evaporation and deposit (eq 3),
+    its cheapest walks to ``cand``, MAX-MIN bounds, the weights again; returns the trail's scale
+    and the best cost so far."""
+    n_cells = tau.shape[0]
+    n_ants = len(arrived)
+    R = len(cand) // len(curve)
+    n_arr = 0
+    for a in range(n_ants):
+        n_arr += arrived[a]
+        meter[1] += depth[a]    # the ant moves of this iteration (planning/replan.py's work meter)
+    arrived_count[it] = n_arr
+    # pheromone: evaporation, then the deposit of every arrived ant (eq 3)
+    scale *= 1.0 - rho
+    full = scale < 1e-6 or mmas
+    if full:
+        for i in range(n_cells):
+            for k in range(8):
+                tau[i, k] *= scale
+        scale = 1.0
+    _deposit(tau, w, eta_b, alpha, mc, inv, compact, stack, moves, depth, arrived, q / scale, cell_m, per_edge, walk_cost)
+    # this iteration's R cheapest walks (the first on a tie), loops removed
+    for r in range(R):
+        j = -1
         for a in range(n_ants):
-            n_arr += arrived[a]
-            meter[1] += depth[a]    # the ant moves of this iteration (planning/replan.py's work meter)
-        arrived_count[it] = n_arr
-        # pheromone: evaporation, then the deposit of every arrived ant (eq 3)
-        scale *= 1.0 - rho
-        full = scale < 1e-6 or mmas
-        if full:
+            if arrived[a] and (j < 0 or walk_cost[a] < walk_cost[j]):
+                j = a
+        if j < 0:
+            break
+        arrived[j] = False
+        path = _remove_loops_flat(stack[j, :depth[j]].astype(np.int64), mc_dense, nx, last)
+        c = 0.0
+        for i in range(1, len(path)):
+            a0, b0 = path[i - 1], path[i]
+            c += mc_dense[a0, _MOVE_TABLE[b0 // nx - a0 // nx + 1, b0 % nx - a0 % nx + 1]]
+        m = it * R + r
+        cand[m, :len(path)] = path
+        cand_len[m] = len(path)
+        cand_cost[m] = c
+        it_best[it] = min(it_best[it], c)
+        best = min(best, c)
+    if full:
+        if mmas and best < np.inf:
+            tmax = q / (rho * max(best * cell_m, 1e-9)) if rho > 0 else q
+            tmin = tmax / mmas_ratio
             for i in range(n_cells):
                 for k in range(8):
-                    tau[i, k] *= scale
-            scale = 1.0
-        _deposit(tau, w, eta_b, alpha, mc, inv, compact, stack, moves, depth, arrived, q / scale, cell_m, per_edge, walk_cost)
-        # this iteration's R cheapest walks (the first on a tie), loops removed
-        for r in range(R):
-            j = -1
-            for a in range(n_ants):
-                if arrived[a] and (j < 0 or walk_cost[a] < walk_cost[j]):
-                    j = a
-            if j < 0:
-                break
-            arrived[j] = False
-            path = _remove_loops_flat(stack[j, :depth[j]].astype(np.int64), mc_dense, nx, last)
-            c = 0.0
-            for i in range(1, len(path)):
-                a0, b0 = path[i - 1], path[i]
-                c += mc_dense[a0, _MOVE_TABLE[b0 // nx - a0 // nx + 1, b0 % nx - a0 % nx + 1]]
-            m = it * R + r
-            cand[m, :len(path)] = path
-            cand_len[m] = len(path)
-            cand_cost[m] = c
-            it_best[it] = min(it_best[it], c)
-            best = min(best, c)
-        if full:
-            if mmas and best < np.inf:
-                tmax = q / (rho * max(best * cell_m, 1e-9)) if rho > 0 else q
-                tmin = tmax / mmas_ratio
-                for i in range(n_cells):
-                    for k in range(8):
-                        tau[i, k] = min(max(tau[i, k], tmin), tmax)
-            for i in range(n_cells):
-                for k in range(8):
-                    tau[i, k] = max(tau[i, k], 1e-300)
-            _weights(tau, eta_b, alpha, w)
-        curve[it] = best
-    return scale
+                    tau[i, k] = min(max(tau[i, k], tmin), tmax)
+        for i in range(n_cells):
+            for k in range(8):
+                tau[i, k] = max(tau[i, k], 1e-300)
+        _weights(tau, eta_b, alpha, w)
+    curve[it] = best
+    return scale, best
 
 
 @kernel
@@ -396,11 +507,12 @@ def _weights(tau: np.ndarray, eta_b: np.ndarray, alpha: float, out: np.ndarray) 
 
 
 @kernel
-def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.ndarray, compact: bool,
-                 offset: np.ndarray, s: int, g: int,
-                 n_ants: int, max_steps: int, straggler: float, to_goal: np.ndarray, seed: int,
-                 stack: np.ndarray, moves: np.ndarray, depth: np.ndarray, seen: np.ndarray, visits: np.ndarray) -> np.ndarray:
-    """Walk every ant of one iteration from s towards g (eq 1); returns which arrived in time.
+def _walk_ants(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.ndarray, compact: bool,
+               offset: np.ndarray, s: int, g: int, a0: int, a1: int, max_steps: int, straggler: float,
+               to_goal: np.ndarray, seed: int, stack: np.ndarray, moves: np.ndarray, depth: np.ndarray,
+               seen: np.ndarray, visits: np.ndarray, taken: np.ndarray, state: np.ndarray) -> int:
+    """Walk the ants ``a0 .. a1 - 1`` of one iteration from s towards g (eq 1); returns the fewest
+    steps of their arrivals (-1: none arrived). :func:`_arrivals` then says which arrived in time.
 
     Of the n compact cells: ``w (n, 8)``, the move weights, 0 where a move is not allowed;
     ``eta_b (n, 8)``, their heuristic part; ``legal (n,)``, bit k set where move k is allowed.
@@ -418,18 +530,25 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
     arrive before that stop (steps so far + its cell's fewest moves to g, ``to_goal (N,)``)
     is left where it is: it could not have counted. That gives the walks of stepping all ants
     together and stopping at the straggler limit.
+
+    Ranges of ants walked apart (:func:`_colony_parts`, one per thread) therefore arrive in time
+    exactly as when walked in one range: an ant walked to a later stop than one range would have
+    given it (its range saw fewer arrivals) walks the same cells up to that stop, and an arrival
+    after it is dropped by :func:`_arrivals`. Only ``depth`` and ``taken`` of the ants that do not
+    arrive in time can differ (they walked further).
+    ``taken (n_ants,)``, ``state (n_ants,)``: each ant's steps (forward or back) and how its walk
+    ended (1 arrived, 2 dead, 3 too far to arrive in time or out of steps), written for a0 .. a1 - 1.
+    ``seen`` and ``visits`` are the walking thread's own.
     """
     pad = (len(seen) - len(inv)) >> 1
     golden = np.uint64(0x9E3779B97F4A7C15)
     m1 = np.uint64(0xBF58476D1CE4E5B9)
     m2 = np.uint64(0x94D049BB133111EB)
     s30, s27, s31, s11 = np.uint64(30), np.uint64(27), np.uint64(31), np.uint64(11)
-    taken = np.zeros(n_ants, np.int64)     # steps walked (forward or back)
-    state = np.zeros(n_ants, np.int64)     # 1 arrived, 2 dead, 3 too far to arrive in time / out of steps
     first = -1
     bound = max_steps                      # the last step an arrival may take (known once one arrived)
     cum = np.empty(8)
-    for a in range(n_ants):
+    for a in range(a0, a1):
         st = np.uint64(seed) ^ (np.uint64(a + 1) * m2)
         p = s
         c = inv[p] if compact else p
@@ -506,8 +625,14 @@ def _walk_colony(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.nd
         taken[a] = t
         for i in range(nv):
             seen[visits[i]] = 0
-    arrived = np.zeros(n_ants, np.bool_)
-    for a in range(n_ants):
+    return first
+
+
+@kernel
+def _arrivals(taken: np.ndarray, state: np.ndarray, first: int, straggler: float) -> np.ndarray:
+    """Which ants arrived in time: within ``straggler`` x the iteration's fewest steps ``first``."""
+    arrived = np.zeros(len(taken), np.bool_)
+    for a in range(len(taken)):
         arrived[a] = state[a] == 1 and taken[a] - 1 < straggler * first
     return arrived
 

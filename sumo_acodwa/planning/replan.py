@@ -63,6 +63,11 @@ def meter() -> np.ndarray:
     return m
 
 
+def in_job() -> bool:
+    """This thread is computing a replanning job (its work is metered: :func:`meter`)."""
+    return bool(getattr(_local, "in_job", False))
+
+
 def work_us(counts: np.ndarray) -> float:
     """The computation the counters stand for [us]."""
     return float(np.dot(counts, WORK_US))
@@ -83,15 +88,15 @@ class Job:
 def _timed(fn: Callable[[], Any], counts: np.ndarray) -> tuple[Any, float, float, BaseException | None]:
     """fn's result, wall and thread CPU time [s], and its error (handed to the control loop at
     adoption); the planners count fn's work into ``counts`` (:func:`meter`)."""
-    before = getattr(_local, "meter", None)
-    _local.meter = counts
+    before, was = getattr(_local, "meter", None), in_job()
+    _local.meter, _local.in_job = counts, True
     t0, c0 = time.perf_counter(), time.thread_time()
     try:
         out, exc = fn(), None
     except Exception as e:  # noqa: BLE001 - re-raised in the control loop
         out, exc = None, e
     finally:
-        _local.meter = before
+        _local.meter, _local.in_job = before, was
     return out, time.perf_counter() - t0, time.thread_time() - c0, exc
 
 
