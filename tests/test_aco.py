@@ -1,5 +1,7 @@
 """ACO against the A* optimum on seeded random grids (the known-answer oracle)."""
 
+import functools
+
 import numpy as np
 import pytest
 
@@ -234,9 +236,10 @@ def test_ants_walked_in_threads_give_the_colony_of_one_thread_bit_for_bit():
                 many = aco_route(grid, s, g, cfg, np.random.default_rng(seed), threads=threads)
                 assert _colony_digest(many) == _colony_digest(one), (threads, seed)
             # in a replanning job: one thread whatever is asked, and the work metered as one thread counts it
-            counts = [np.zeros(len(replan.WORK_US), np.int64) for _ in range(2)]
-            (r1, *_), (r2, *_) = (replan._timed(lambda t=t: aco_route(grid, s, g, cfg, np.random.default_rng(seed),
-                                                                       threads=t), c)
-                                  for t, c in zip((1, 4), counts))
-            assert _colony_digest(r1) == _colony_digest(r2) == _colony_digest(one)
-            assert counts[0][replan.ANT_MOVES] == counts[1][replan.ANT_MOVES] > 0
+            jobs = []
+            for threads in (1, 4):
+                counts = np.zeros(len(replan.WORK_US), np.int64)
+                res, *_ = replan._timed(functools.partial(aco_route, grid, s, g, cfg, np.random.default_rng(seed),
+                                                          threads=threads), counts)
+                jobs.append((_colony_digest(res), int(counts[replan.ANT_MOVES])))
+            assert jobs[0] == jobs[1] and jobs[0][0] == _colony_digest(one) and jobs[0][1] > 0

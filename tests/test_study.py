@@ -357,13 +357,18 @@ def test_raising_hanging_and_killed_runs_are_recorded_and_retried(tmp_path, monk
     assert len(results.read_rows(d / "summary.csv")) == 4
 
 
+def _victim_study(tmp_path: Path, monkeypatch, sleep_s: float) -> tuple[Path, list[str], str]:
+    """A 4-run study whose second run (the victim) sleeps ``sleep_s`` first: the study, its run ids, the victim."""
+    study = write_study(tmp_path, scenarios=("paper_3",), repeats=2)
+    ids = [r.run_id for r in load_study(study).runs]
+    monkeypatch.setenv(TEST_HOOK_ENV, f"{ids[1]}:sleep={sleep_s:g}")
+    return study, ids, ids[1]
+
+
 @pytest.mark.sumo
 @pytest.mark.slow
 def test_a_dead_fork_server_fails_only_its_running_run_and_the_rest_start_fresh(tmp_path, monkeypatch):
-    study = write_study(tmp_path, scenarios=("paper_3",), repeats=2)
-    ids = [r.run_id for r in load_study(study).runs]
-    victim = ids[1]
-    monkeypatch.setenv(TEST_HOOK_ENV, f"{victim}:sleep=60")
+    study, ids, victim = _victim_study(tmp_path, monkeypatch, sleep_s=60)
     monkeypatch.setattr(LocalEngine, "warm_wait_s", 300.0)
     d = tmp_path / "out"
     server: list[int] = []
@@ -497,10 +502,7 @@ def test_sigint_and_sigkill_of_the_batch_lose_no_finished_run(tmp_path):
 def test_sigkill_of_a_dask_worker_loses_nothing(tmp_path, monkeypatch):
     """Dask reschedules the lost worker's task; the run's orphaned process exits with its worker."""
     import psutil
-    study = write_study(tmp_path, scenarios=("paper_3",), repeats=2)
-    ids = [r.run_id for r in load_study(study).runs]
-    victim = ids[1]
-    monkeypatch.setenv(TEST_HOOK_ENV, f"{victim}:sleep=3")
+    study, ids, victim = _victim_study(tmp_path, monkeypatch, sleep_s=3)
     killed: list[int] = []
 
     def kill_worker():
