@@ -80,11 +80,15 @@ class ForkServer:
         self._told = False
         self.log_path = log_path
         self.t0 = time.monotonic()
-        with open(log_path, "ab") as log:
-            self.proc = subprocess.Popen(
-                [sys.executable, "-m", "sumo_acodwa.study.forkserver", str(log_path), warm_file],
-                stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=log, start_new_session=True,
-                cwd=str(log_path.parent), env=_child_env())
+        try:
+            with open(log_path, "ab") as log:
+                self.proc = subprocess.Popen(
+                    [sys.executable, "-m", "sumo_acodwa.study.forkserver", str(log_path), warm_file],
+                    stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=log, start_new_session=True,
+                    cwd=str(log_path.parent), env=_child_env())
+        except OSError:
+            os.unlink(warm_file)
+            raise
         self.pid = self.proc.pid
         threading.Thread(target=self._read, name="forkserver-reader", daemon=True).start()
 
