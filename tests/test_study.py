@@ -375,7 +375,7 @@ def test_a_dead_fork_server_fails_only_its_running_run_and_the_rest_start_fresh(
 
     def kill_server():  # SIGKILL the fork server while the victim's run sleeps
         p = _run_process(victim, timeout_s=60)
-        if p is not None:
+        if p is not None and p.ppid() != os.getpid():  # (a fresh interpreter's parent is this process)
             time.sleep(0.5)
             server.append(p.ppid())
             os.kill(p.ppid(), signal.SIGKILL)
