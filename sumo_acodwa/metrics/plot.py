@@ -236,4 +236,7 @@ def _serve() -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(_serve())
+    rc = _serve()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(rc)   # the pictures are written and closed: no interpreter teardown for the run to wait on
