@@ -109,6 +109,10 @@ class ForkServer:
                 elif "error" in msg:
                     self.ready, self.error = False, str(msg["error"])
                 self._cv.notify_all()
+        try:   # the server deletes it once read; not if it died before reading it
+            os.unlink(self._warm_file)
+        except FileNotFoundError:
+            pass
         with self._cv:
             if self.ready is None:
                 self.ready, self.error = False, f"exited with code {self.proc.wait()} while warming up"
@@ -127,12 +131,6 @@ class ForkServer:
                 self.error = f"did not warm up within {self.READY_TIMEOUT_S:g} s"
         if state is None:
             return False
-        if self._warm_file:
-            try:
-                os.unlink(self._warm_file)
-            except OSError:
-                pass
-            self._warm_file = ""
         if state and self.alive:
             return True
         if not self._told:
