@@ -13,13 +13,12 @@ import heapq
 import math
 
 import numpy as np
-from scipy.ndimage import label
 
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.planning.grid import MOVES, RouteGrid
+from sumo_acodwa.planning.jit import kernel
 
 _SQRT2 = math.sqrt(2.0)
-_FOUR = np.array([[0, 1, 0], [1, 1, 1], [0, 1, 0]], bool)
 
 
 def octile(a: tuple[int, int], b: tuple[int, int]) -> float:
@@ -82,12 +81,34 @@ def astar(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) -> tup
 def reachable(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) -> bool:
     """Whether any legal path joins start and goal.
 
-    Exact by 4-connected labelling of the free cells: a diagonal move is legal only
-    when both cells beside it are free (no corner cutting), so it can always be
-    replaced by two axis moves through free cells -- the 8-connected moves without
-    corner cutting join exactly the cells that axis moves join.
+    Exact by a 4-connected flood fill of the free cells from the start: a diagonal move is legal
+    only when both cells beside it are free (no corner cutting), so it can always be replaced by
+    two axis moves through free cells -- the 8-connected moves without corner cutting join
+    exactly the cells that axis moves join.
     """
     if not (grid.is_free(start) and grid.is_free(goal)):
         return False
-    lab, _ = label(~grid.blocked, structure=_FOUR)
-    return bool(lab[int(start[0]), int(start[1])] == lab[int(goal[0]), int(goal[1])])
+    ny, nx = grid.blocked.shape
+    return bool(_joined4(np.ascontiguousarray(grid.blocked).reshape(-1), ny, nx, int(start[0]) * nx + int(start[1]),
+                         int(goal[0]) * nx + int(goal[1])))
+
+
+@kernel
+def _joined4(blocked, ny, nx, s, g):
+    """Whether the free cell ``g`` is 4-connected to the free cell ``s`` (flat indices): a flood fill
+    from ``s`` that stops when it reaches ``g``."""
+    seen = np.zeros(ny * nx, np.uint8)
+    queue = np.empty(ny * nx, np.int64)
+    queue[0], seen[s], head, tail = s, 1, 0, 1
+    while head < tail:
+        cur = queue[head]
+        head += 1
+        if cur == g:
+            return True
+        r, c = cur // nx, cur % nx
+        for nb, ok in ((cur - nx, r > 0), (cur + nx, r < ny - 1), (cur - 1, c > 0), (cur + 1, c < nx - 1)):
+            if ok and not seen[nb] and not blocked[nb]:
+                seen[nb] = 1
+                queue[tail] = nb
+                tail += 1
+    return False

@@ -32,7 +32,6 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, cast
 
 import numpy as np
-from scipy.ndimage import distance_transform_edt
 
 from sumo_acodwa.errors import InputError
 from sumo_acodwa.geometry import DrivableArea, ShapeSet
@@ -112,8 +111,10 @@ def capped_edt(blocked: np.ndarray, cap_cells: int) -> np.ndarray:
     """Euclidean distance (in cells) from each cell centre to the nearest blocked centre.
 
     Exact up to ``cap_cells + 1``; larger distances (and every distance when nothing
-    is blocked) are returned as ``cap_cells + 1``. scipy's exact transform.
+    is blocked) are returned as ``cap_cells + 1``. scipy's exact transform (imported here: the
+    planners use the tiled transform, :func:`_tiled_edt`, and a run need not import scipy.ndimage).
     """
+    from scipy.ndimage import distance_transform_edt
     big = float(cap_cells + 1)
     blocked = np.asarray(blocked, bool)
     if not blocked.any():
