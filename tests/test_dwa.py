@@ -235,3 +235,40 @@ def test_oscillation_guard_holds_one_direction():
     assert fired[-1] and g.events == 1
     allowed = g.allowed(np.array([-0.2, 0.0, 0.2]))
     assert allowed.tolist() == [True, True, False]  # committed to the last sign (negative)
+
+
+def test_candidates_split_over_threads_give_the_clearance_of_one_thread_bit_for_bit(monkeypatch):
+    """static_clearance spreads its candidates (every parts-th row) over threads: the same values bit
+    for bit in every mode, with the exact refinement near the obstacles; a replanning job uses one."""
+    from sumo_acodwa.planning import clearance, replan
+    area, static, field = _world(2)
+    rng = np.random.default_rng(5)
+    C, S = 900, 30
+    start = np.column_stack([rng.uniform(4, 50, C), rng.uniform(-5, 5, C), rng.uniform(-0.8, 0.8, C)])
+    t = np.arange(S) * 0.2
+    v = rng.uniform(0.5, 6, C)[:, None]
+    poses = np.stack([start[:, :1] + v * t * np.cos(start[:, 2:]), start[:, 1:2] + v * t * np.sin(start[:, 2:]),
+                      np.broadcast_to(start[:, 2:], (C, S))], -1)
+    fp, sp = dwa.footprint_points(L, W, 0.5)
+    thr = rng.uniform(0.2, 0.8, (C, 1))
+    parts_used = []
+    real = clearance.in_threads
+    monkeypatch.setattr(clearance, "in_threads", lambda fn, parts: (parts_used.append(parts), real(fn, parts)))
+
+    def values(threads: int) -> list[bytes]:
+        monkeypatch.setenv("SUMO_ACODWA_THREADS", str(threads))
+        return [dwa.static_clearance(field, poses, L, W, fp, sp, thr, 3.0, refine, obstacles=obs).tobytes()
+                for refine, obs in (("all", None), ("auto", None), ("auto", static))]
+
+    one = values(1)
+    exact = dwa.static_clearance(field, poses, L, W, fp, sp, thr, 3.0, "auto", obstacles=static)
+    assert np.sum(exact < 3.2) > 1000 and np.sum(exact <= 0.0) > 100   # near obstacles and overlapping them
+    for threads in (2, 3, 5):
+        assert values(threads) == one, threads
+    assert parts_used[-3:] == [5, 5, 5]
+    # in a replanning job: one thread whatever is asked
+    parts_used.clear()
+    monkeypatch.setenv("SUMO_ACODWA_THREADS", "4")
+    out, *_ = replan._timed(lambda: dwa.static_clearance(field, poses, L, W, fp, sp, thr, 3.0, "auto",
+                                                         obstacles=static), np.zeros(len(replan.WORK_US), np.int64))
+    assert out.tobytes() == one[2] and parts_used == [1]

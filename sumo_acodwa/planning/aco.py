@@ -36,7 +36,7 @@ stream (splitmix64, from one seed per iteration drawn from the
 each to the straggler stop known so far, which gives the walks of stepping them
 all together and stopping at the straggler limit (an ant that could no longer
 arrive in time is left where it is). A blocking plan walks each iteration's ants in
-ranges, one thread each (:func:`walk_threads`; the walk holds no GIL): each range
+ranges, one thread each (:func:`~sumo_acodwa.planning.jit.threads`; the walk holds no GIL): each range
 walks to the stop its own arrivals give, and the arrivals in time are the same, so
 is the route, bit for bit. An ant's visited cells are marked in one
 byte array per walking thread (small enough for the core's first cache), and
@@ -57,8 +57,6 @@ The routes are the same either way.
 from __future__ import annotations
 
 import math
-import os
-import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -68,7 +66,8 @@ from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, move_index,
                                        path_length_cells, taut_path)
-from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.planning.jit import in_threads, kernel
+from sumo_acodwa.planning.jit import threads as kernel_threads
 from sumo_acodwa.planning.replan import in_job, meter
 
 #: the colony holds only the free cells when they are fewer than this share of the route grid (a city
@@ -113,22 +112,6 @@ class ACOResult:
     tau: Pheromone | None = None     # the pheromone after the last iteration
 
 
-def walk_threads() -> int:
-    """Threads a blocking colony walks its ants in: ``SUMO_ACODWA_ACO_THREADS`` if set, else the
-    cores this process may use, at most 4."""
-    env = os.environ.get("SUMO_ACODWA_ACO_THREADS", "").strip()
-    if env:
-        try:
-            return max(1, int(env))
-        except ValueError:
-            raise InputError(f"SUMO_ACODWA_ACO_THREADS={env!r}: give a whole number of threads") from None
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except AttributeError:  # not on Linux
-        cores = os.cpu_count() or 1
-    return max(1, min(4, cores))
-
-
 def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cfg: ACOConfig,
               rng: np.random.Generator, refine_top: int = 2, tau_init: Pheromone | None = None,
               threads: int | None = None) -> ACOResult:
@@ -139,7 +122,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     ``cfg.tau0`` everywhere (auto: one colony's deposit on an edge).
 
     ``threads``: walk each iteration's ants in this many threads at once (default
-    :func:`walk_threads`), with the same result bit for bit. A replan in the worker thread
+    :func:`~sumo_acodwa.planning.jit.threads`), with the same result bit for bit. A replan in the worker thread
     (:func:`~sumo_acodwa.planning.replan.in_job`) walks in one: its work is metered, and it
     leaves the other cores to the control loop.
     """
@@ -185,7 +168,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
             float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
             float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
             stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count, meter())
-    parts = min(walk_threads() if threads is None else max(1, int(threads)), M)
+    parts = min(kernel_threads() if threads is None else max(1, int(threads)), M)
     scale = _colony_parts(parts, *args) if parts > 1 and not in_job() else _colony(*args)
     tau *= scale
 
@@ -343,45 +326,18 @@ def _colony_parts(parts, tau, eta_b, mc, mc_dense, legal, inv, compact, offset, 
     visits = [visits0] + [np.empty_like(visits0) for _ in range(parts - 1)]
     cut = [n_ants * j // parts for j in range(parts + 1)]
     firsts = [-1] * parts
-    go, done = threading.Barrier(parts), threading.Barrier(parts)
-
-    def walk(j: int, it: int) -> None:
-        firsts[j] = _walk_ants(w, eta_b, legal, inv, compact, offset, s, g, cut[j], cut[j + 1], max_steps,
-                               straggler, to_goal, seeds[it], stack, moves, depth, seen[j], visits[j], taken, state)
-
-    def helper(j: int) -> None:
-        try:
-            for it in range(len(seeds)):
-                go.wait()
-                walk(j, it)
-                done.wait()
-        except threading.BrokenBarrierError:
-            pass
-        except BaseException:
-            go.abort()
-            done.abort()
-            raise
-
-    threads = [threading.Thread(target=helper, args=(j,), name=f"aco-walk-{j}", daemon=True)
-               for j in range(1, parts)]
-    for t in threads:
-        t.start()
     scale, best = 1.0, np.inf
-    try:
-        for it in range(len(seeds)):
-            go.wait()
-            walk(0, it)
-            done.wait()
-            first = min((f for f in firsts if f >= 0), default=-1)
-            scale, best = _colony_update(it, _arrivals(taken, state, first, straggler), tau, w, eta_b, alpha, mc,
-                                         mc_dense, inv, compact, nx, rho, q, cell_m, per_edge, mmas, mmas_ratio,
-                                         stack, moves, depth, last, walk_cost, cand, cand_len, cand_cost, curve,
-                                         it_best, arrived_count, meter, scale, best)
-    finally:
-        go.abort()
-        done.abort()
-        for t in threads:
-            t.join()
+    for it in range(len(seeds)):
+        def walk(j: int, it: int = it) -> None:
+            firsts[j] = _walk_ants(w, eta_b, legal, inv, compact, offset, s, g, cut[j], cut[j + 1], max_steps,
+                                   straggler, to_goal, seeds[it], stack, moves, depth, seen[j], visits[j], taken,
+                                   state)
+        in_threads(walk, parts)
+        first = min((f for f in firsts if f >= 0), default=-1)
+        scale, best = _colony_update(it, _arrivals(taken, state, first, straggler), tau, w, eta_b, alpha, mc,
+                                     mc_dense, inv, compact, nx, rho, q, cell_m, per_edge, mmas, mmas_ratio,
+                                     stack, moves, depth, last, walk_cost, cand, cand_len, cand_cost, curve,
+                                     it_best, arrived_count, meter, scale, best)
     return scale
 
 

@@ -21,15 +21,18 @@ distance found: both give the values of the full computation, bit for bit.
 from __future__ import annotations
 
 import math
-from functools import lru_cache
+from functools import lru_cache, partial
 
 import numpy as np
 
 from sumo_acodwa.geometry import ShapeSet, rect_corners_into, rect_disc_signed, rect_part_distance
 from sumo_acodwa.planning.grid import ClearanceField, field_lookup
-from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.planning.jit import in_threads, kernel, threads
+from sumo_acodwa.planning.replan import in_job
 
 FINE_SPACING_M = 0.1   # boundary-point spacing of the refinement's finer raster bound and of the road edge's [m]
+#: the fewest samples (candidates x rollout samples) worth a thread of their own in :func:`static_clearance`
+ROWS_SAMPLES_PER_THREAD = 4096
 
 
 @lru_cache(maxsize=64)
@@ -182,9 +185,16 @@ def static_clearance(field: ClearanceField, poses: np.ndarray, length: float, wi
     rel = np.ones((C, S), np.bool_) if relevant is None else np.ascontiguousarray(
         np.broadcast_to(relevant, (C, S)), np.bool_)
     out = np.empty((C, S))
-    _static_rows(np.ascontiguousarray(poses, np.float64), np.ascontiguousarray(yaw_trig[0], np.float64),
-                 np.ascontiguousarray(yaw_trig[1], np.float64), thr, eb, rel, mode, out, *g.args())
+    args = (np.ascontiguousarray(poses, np.float64), np.ascontiguousarray(yaw_trig[0], np.float64),
+            np.ascontiguousarray(yaw_trig[1], np.float64), thr, eb, rel, mode, out, *g.args())
+    # the candidates are independent: every parts-th row in each thread (neighbouring candidates cost alike)
+    parts = 1 if in_job() else max(1, min(threads(), C * S // ROWS_SAMPLES_PER_THREAD))
+    in_threads(partial(_static_rows_of, args, parts), parts)
     return out
+
+
+def _static_rows_of(args: tuple, parts: int, j: int) -> None:
+    _static_rows(j, parts, *args)
 
 
 # ----------------------------------------------------------------------------- kernels
@@ -282,9 +292,9 @@ def _within_box(centre, radius, x_lo, x_hi, y_lo, y_hi, hd, cap, out) -> int:
 
 
 @kernel
-def _static_rows(poses, cs, sn, thr, exact_below, relevant, mode, out, flat, edge, grid, cap, cell_loss, offs,
-                 outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok, part_c, part_r, disc_c, disc_r):
-    """static_clearance, one candidate (row of samples) at a time."""
+def _static_rows(r0, dr, poses, cs, sn, thr, exact_below, relevant, mode, out, flat, edge, grid, cap, cell_loss,
+                 offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok, part_c, part_r, disc_c, disc_r):
+    """static_clearance, one candidate (row of samples) at a time: rows ``r0, r0 + dr, ...``."""
     C, S = cs.shape
     px, py = poses[:, :, 0], poses[:, :, 1]
     ub0 = np.empty(S)
@@ -295,7 +305,7 @@ def _static_rows(poses, cs, sn, thr, exact_below, relevant, mode, out, flat, edg
     hd = half[2]
     parts = np.empty(verts.shape[0], np.int64)   # the obstacles one candidate's exact samples can reach
     discs = np.empty(disc_c.shape[0], np.int64)
-    for ci in range(C):
+    for ci in range(r0, C, dr):
         row = out[ci]
         ub_min = np.inf
         for si in range(S):

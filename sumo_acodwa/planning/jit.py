@@ -6,13 +6,21 @@ the source (or, for a read-only install, to numba's user-wide cache directory,
 ``NUMBA_CACHE_DIR`` if set), so the processes of a study load it instead of
 each compiling it again. When no cache location is writable, the kernel is
 compiled in memory, silently (each process then pays the compilation once).
+
+:func:`in_threads` spreads a kernel's independent parts over :func:`threads` threads (the
+colony's ants, the DWA's candidates), each part the same computation as in one thread.
 """
 
 from __future__ import annotations
 
+import os
+import threading
+from concurrent.futures import ThreadPoolExecutor
 from typing import Callable
 
 import numba
+
+from sumo_acodwa.errors import InputError
 
 
 def kernel(fn: Callable) -> Callable:
@@ -21,3 +29,50 @@ def kernel(fn: Callable) -> Callable:
         return numba.njit(cache=True, nogil=True)(fn)
     except RuntimeError:   # numba: "cannot cache function ...: no locator available"
         return numba.njit(nogil=True)(fn)
+
+
+def threads() -> int:
+    """Threads a blocking planner spreads its hot loop over: ``SUMO_ACODWA_THREADS`` if set (or
+    its older name ``SUMO_ACODWA_ACO_THREADS``), else the cores this process may use, at most 4."""
+    for name in ("SUMO_ACODWA_THREADS", "SUMO_ACODWA_ACO_THREADS"):
+        env = os.environ.get(name, "").strip()
+        if env:
+            try:
+                return max(1, int(env))
+            except ValueError:
+                raise InputError(f"{name}={env!r}: give a whole number of threads") from None
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(4, cores))
+
+
+_pool: tuple[int, int, ThreadPoolExecutor] | None = None   # (pid, workers, pool)
+_pool_lock = threading.Lock()
+
+
+def _helpers(n: int) -> ThreadPoolExecutor:
+    """The process's pool of at least ``n`` helper threads, made on first use and again in a forked
+    child (its threads stay in the parent)."""
+    global _pool
+    with _pool_lock:
+        if _pool is None or _pool[0] != os.getpid() or _pool[1] < n:
+            _pool = (os.getpid(), n, ThreadPoolExecutor(n, thread_name_prefix="kernel"))
+        return _pool[2]
+
+
+def in_threads(fn: Callable[[int], object], parts: int) -> None:
+    """``fn(j)`` for ``j`` in ``range(parts)`` at once: 0 in this thread, the others in helper
+    threads (a kernel in ``fn`` runs without the GIL); returns when all have, raising the first error."""
+    if parts <= 1:
+        fn(0)
+        return
+    futures = [_helpers(parts - 1).submit(fn, j) for j in range(1, parts)]
+    try:
+        fn(0)
+    finally:
+        errors = [f.exception() for f in futures]
+    for e in errors:
+        if e is not None:
+            raise e
