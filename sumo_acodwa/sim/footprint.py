@@ -9,9 +9,10 @@ would see a car standing across their lane and stop.
 
 :class:`FootprintLeader` gives SUMO's drivers that sight: every step it samples the ego's
 rectangle (its outline every 0.5 m and its centre), maps each point to the lane SUMO
-finds for it (``simulation.convertRoad``), and keeps the points that lie inside the band a
-vehicle driving on that lane's centre sweeps (half a car's width plus :data:`BAND_MARGIN_M`
-from the centre line). On every such lane, a vehicle behind the nearest covered point (on the
+finds for it (``simulation.convertRoad``'s answer; :class:`LaneLocator` computes it on the normal
+lanes, where SUMO's own search costs half a millisecond a point on a city network), and keeps the
+points that lie inside the band a vehicle driving on that lane's centre sweeps (half a car's width
+plus :data:`BAND_MARGIN_M` from the centre line). On every such lane, a vehicle behind the nearest covered point (on the
 lane itself, or on a lane leading into it) gets the speed from which it can still stop before
 that point at its own deceleration, less its minimum gap and :data:`HOLD_EXTRA_M`:
 ``setSpeed(sqrt(2 b (gap - minGap - 3 m)))``. SUMO's speed mode still bounds the command by the
@@ -28,6 +29,8 @@ from typing import Any
 
 import numpy as np
 
+from sumo_acodwa.planning.jit import kernel
+
 #: a point of the ego counts as in a lane when it is within half a car's width plus this of the
 #: lane's centre line (where a car driving on that lane sweeps) [m]
 BAND_MARGIN_M = 0.3
@@ -38,6 +41,9 @@ HOLD_EXTRA_M = 3.0
 CAR_WIDTH_M = 1.8
 #: spacing of the sampled points along the ego's outline [m]
 SAMPLE_SPACING_M = 0.5
+#: :class:`LaneLocator` indexes the lanes this much beyond the band, so that a point it calls far
+#: (no lane within the band and this) is far for SUMO too, whatever the rounding [m]
+LOCATOR_SLACK_M = 0.1
 
 
 def footprint_points(x: float, y: float, yaw: float, length: float, width: float,
@@ -54,6 +60,195 @@ def footprint_points(x: float, y: float, yaw: float, length: float, width: float
     return np.stack([x + lx * c - ly * s, y + lx * s + ly * c], axis=1)
 
 
+#: side of the cells of :class:`LaneLocator`'s index [m]
+LOCATOR_CELL_M = 10.0
+#: SUMO's POSITION_EPS: a lane's geometry factor divides by at least this shape length [m]
+_POSITION_EPS = 0.1
+#: what :meth:`LaneLocator.locate` says of a point: no lane within reach, the answer computed
+#: here, or SUMO must be asked (an internal lane is as near as the nearest)
+FAR, HERE, ASK = 0, 1, 2
+#: an internal lane this close to as near as the nearest lane may be SUMO's answer (a tie where
+#: a lane ends where the next begins, which rounding decides) [m]
+TIE_M = 1e-6
+
+
+class LaneLocator:
+    """``simulation.convertRoad(x, y, False, vclass)`` for the points near the road, computed here
+    where that gives SUMO's answer.
+
+    SUMO's answer is the lane ``vclass`` may use whose shape is nearest the point, and the lane
+    position of the nearest point of that shape. SUMO searches every lane within 1000 m for it:
+    0.56 ms a call on the Berlin network (1442 lanes), 4 s of a 10 s run at 27 calls a step, more
+    the larger the network. Only points within ``reach`` of some lane matter
+    (:meth:`FootprintLeader.covered` drops the others), so an index of the lanes by cells of
+    :data:`LOCATOR_CELL_M` (each lane in the cells its box grown by ``reach`` touches) holds every
+    lane that can be the answer. The distances and offsets follow SUMO's formulas
+    (``PositionVector::nearest_offset_to_point2D``, ``distance2D``, ``positionAtOffset``,
+    ``MSLane::interpolateGeometryPosToLanePos``).
+
+    Where the nearest lane is an internal (junction) lane, or an internal lane is as near, SUMO is
+    asked (:data:`ASK`): SUMO does not return some internal lanes a point lies on (measured on the
+    shipped Berlin network: 177 of its 445 internal lanes, among them lanes that overlap others
+    exactly, where SUMO's choice follows its objects' order in memory). On the normal lanes the
+    lane is SUMO's and the lane position within a few units of the last place of SUMO's (a
+    different order of the same operations): tests/test_footprint.py compares them on the shipped
+    real networks."""
+
+    def __init__(self, net: Any, reach: float, vclass: str = "passenger") -> None:
+        lanes = [ln for e in net.getEdges(withInternal=True) for ln in e.getLanes() if ln.allows(vclass)]
+        self.edges = [ln.getEdge().getID() for ln in lanes]
+        self.index = np.array([ln.getIndex() for ln in lanes], np.int64)
+        self.internal = np.array([ln.getEdge().getFunction() == "internal" for ln in lanes], np.bool_)
+        shapes = [np.asarray(ln.getShape3D(), float).reshape(-1, 3) for ln in lanes]
+        n = np.array([len(sh) for sh in shapes], np.int64)
+        self.start = np.concatenate([[0], np.cumsum(n)]).astype(np.int64)
+        self.pts = np.concatenate(shapes) if shapes else np.zeros((0, 3))
+        self.length = np.array([ln.getLength() for ln in lanes], float)
+        self.reach = float(reach)
+        # MSLane::myLengthGeometryFactor: the shape's length (3D, summed in order) over the lane's
+        shape_len = np.array([_length_3d(sh) for sh in shapes])
+        self.factor = np.maximum(_POSITION_EPS, shape_len) / np.where(self.length > 0, self.length, 1.0)
+        # the index: lane k in every cell its box grown by reach touches, in the network's order
+        self.cell = LOCATOR_CELL_M
+        self.x0 = self.y0 = 0.0
+        self.nx = self.ny = 1
+        c0 = c1 = np.zeros((0, 2), np.int64)
+        if lanes:
+            lo = np.array([sh[:, :2].min(axis=0) for sh in shapes]) - reach
+            hi = np.array([sh[:, :2].max(axis=0) for sh in shapes]) + reach
+            self.x0, self.y0 = float(lo[:, 0].min()), float(lo[:, 1].min())
+            c0 = np.floor((lo - (self.x0, self.y0)) / self.cell).astype(np.int64)
+            c1 = np.floor((hi - (self.x0, self.y0)) / self.cell).astype(np.int64)
+            self.nx, self.ny = int(c1[:, 0].max()) + 1, int(c1[:, 1].max()) + 1
+        cells = [np.add.outer(np.arange(a[1], b[1] + 1) * self.nx, np.arange(a[0], b[0] + 1)).ravel()
+                 for a, b in zip(c0, c1)]
+        counts = np.zeros(self.nx * self.ny + 1, np.int64)
+        for cs in cells:
+            counts[cs + 1] += 1
+        self.cell_start = np.cumsum(counts)
+        self.cell_lanes = np.empty(self.cell_start[-1], np.int64)
+        fill = self.cell_start[:-1].copy()
+        for k, cs in enumerate(cells):
+            self.cell_lanes[fill[cs]] = k
+            fill[cs] += 1
+
+    def locate(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """For each point ``(k, 2)``: what is known (:data:`FAR`, :data:`HERE`, :data:`ASK`); for
+        :data:`HERE` the lane (its number: :attr:`edges`, :attr:`index`), its lane position [m] and
+        the point ``(k, 2)`` SUMO's ``convert2D`` gives for it (NaN where SUMO would refuse that
+        position)."""
+        pts = np.ascontiguousarray(points, float).reshape(-1, 2)
+        status = np.empty(len(pts), np.int64)
+        lane = np.empty(len(pts), np.int64)
+        pos = np.empty(len(pts))
+        at = np.empty((len(pts), 2))
+        _locate(pts, self.pts, self.start, self.factor, self.length, self.internal, self.cell_start, self.cell_lanes,
+                self.x0, self.y0, self.cell, self.nx, self.ny, self.reach, status, lane, pos, at)
+        return status, lane, pos, at
+
+
+def _length_3d(sh: np.ndarray) -> float:
+    """PositionVector::length(): the 3D lengths of the segments added first to last."""
+    t = 0.0
+    for a, b in zip(sh[:-1].tolist(), sh[1:].tolist()):
+        dx, dy, dz = a[0] - b[0], a[1] - b[1], a[2] - b[2]
+        t += math.sqrt(dx * dx + dy * dy + dz * dz)
+    return t
+
+
+@kernel
+def _locate(points, pts, start, factor, length, internal, cell_start, cell_lanes, x0, y0, cell, nx, ny, reach,
+            status, lane_out, pos_out, at_out):
+    """:meth:`LaneLocator.locate`: SUMO's formulas step by step (see the class)."""
+    for k in range(points.shape[0]):
+        px, py = points[k, 0], points[k, 1]
+        status[k], lane_out[k], pos_out[k], at_out[k, 0], at_out[k, 1] = FAR, -1, 0.0, np.nan, np.nan
+        cx, cy = int(math.floor((px - x0) / cell)), int(math.floor((py - y0) / cell))
+        if cx < 0 or cy < 0 or cx >= nx or cy >= ny:
+            continue
+        c = cy * nx + cx
+        best, best_d, best_off, near_internal = -1, np.inf, 0.0, np.inf
+        for j in range(cell_start[c], cell_start[c + 1]):
+            ln = cell_lanes[j]
+            a, b = start[ln], start[ln + 1]
+            if b - a < 2:
+                continue
+            off = _nearest_offset(pts, a, b, px, py)
+            qx, qy = _at_offset_2d(pts, a, b, off)
+            d = math.sqrt((px - qx) * (px - qx) + (py - qy) * (py - qy))
+            if internal[ln]:
+                near_internal = min(near_internal, d)
+            if d < best_d:
+                best, best_d, best_off = ln, d, off
+        if best < 0 or best_d > reach:
+            continue                 # SUMO's lanes are among these: its nearest is no nearer
+        if near_internal <= best_d + TIE_M:
+            status[k] = ASK
+            continue
+        p = best_off / factor[best]                      # interpolateGeometryPosToLanePos
+        status[k], lane_out[k], pos_out[k] = HERE, best, p
+        if 0.0 <= p <= length[best]:                     # else convert2D refuses it ("Position on lane invalid")
+            at_out[k, 0], at_out[k, 1] = _at_offset_3d(pts, start[best], start[best + 1], p * factor[best])
+
+
+@kernel
+def _nearest_offset(pts, a, b, px, py):
+    """PositionVector::nearest_offset_to_point2D(p, perpendicular=false) of the shape pts[a:b]."""
+    min_d = 1.7976931348623157e308
+    nearest = -1.0
+    seen = 0.0
+    for i in range(a, b - 1):
+        x1, y1, x2, y2 = pts[i, 0], pts[i, 1], pts[i + 1, 0], pts[i + 1, 1]
+        seg = math.sqrt((x1 - x2) * (x1 - x2) + (y1 - y2) * (y1 - y2))
+        if seg == 0.0:
+            pos = 0.0
+        else:
+            u = ((px - x1) * (x2 - x1) + (py - y1) * (y2 - y1)) / (seg * seg)
+            pos = 0.0 if u < 0.0 else (seg if u > 1.0 else u * seg)
+        if pos == 0.0:
+            qx, qy = x1, y1
+        else:
+            qx, qy = x1 + (x2 - x1) * (pos / seg), y1 + (y2 - y1) * (pos / seg)
+        d = math.sqrt((px - qx) * (px - qx) + (py - qy) * (py - qy))
+        if d < min_d:
+            nearest = pos + seen
+            min_d = d
+        seen += seg
+    return nearest
+
+
+@kernel
+def _at_offset_2d(pts, a, b, pos):
+    """PositionVector::positionAtOffset2D(pos) of the shape pts[a:b] (x, y)."""
+    seen = 0.0
+    for i in range(a, b - 1):
+        x1, y1, x2, y2 = pts[i, 0], pts[i, 1], pts[i + 1, 0], pts[i + 1, 1]
+        nxt = math.sqrt((x1 - x2) * (x1 - x2) + (y1 - y2) * (y1 - y2))
+        if seen + nxt > pos:
+            q = pos - seen
+            if q == 0.0:
+                return x1, y1
+            return x1 + (x2 - x1) * (q / nxt), y1 + (y2 - y1) * (q / nxt)
+        seen += nxt
+    return pts[b - 1, 0], pts[b - 1, 1]
+
+
+@kernel
+def _at_offset_3d(pts, a, b, pos):
+    """PositionVector::positionAtOffset(pos) of the shape pts[a:b] (x, y; lengths in 3D)."""
+    seen = 0.0
+    for i in range(a, b - 1):
+        dx, dy, dz = pts[i, 0] - pts[i + 1, 0], pts[i, 1] - pts[i + 1, 1], pts[i, 2] - pts[i + 1, 2]
+        nxt = math.sqrt(dx * dx + dy * dy + dz * dz)
+        if seen + nxt > pos:
+            q = pos - seen
+            if q == 0.0:
+                return pts[i, 0], pts[i, 1]
+            return pts[i, 0] + (pts[i + 1, 0] - pts[i, 0]) * (q / nxt), pts[i, 1] + (pts[i + 1, 1] - pts[i, 1]) * (q / nxt)
+        seen += nxt
+    return pts[b - 1, 0], pts[b - 1, 1]
+
+
 class FootprintLeader:
     """Holds the SUMO vehicles that would drive into the ego's body on a lane SUMO does not put
     it on (module doc); one per ego, :meth:`update` once per step after the ego's command."""
@@ -67,18 +262,31 @@ class FootprintLeader:
         self.egos = egos if egos is not None else {ego_id}
         self.dt_s = float(conn.simulation.getDeltaT())
         self.held: dict[str, float] = {}   # vehicle id -> the speed it is held to [m/s]
+        self.locator: LaneLocator | None = None   # made on the first step (the network's lanes)
         self.events = 0                      # steps in which some vehicle was held
 
     def covered(self, x: float, y: float, yaw: float) -> dict[str, float]:
         """Lane id -> the lane position [m] of the first point of the ego's body in that lane's band."""
         out: dict[str, float] = {}
         band = 0.5 * CAR_WIDTH_M + BAND_MARGIN_M
-        for px, py in footprint_points(x, y, yaw, self.length, self.width):
-            try:
-                edge, pos, idx = self.c.simulation.convertRoad(float(px), float(py), False, "passenger")
-                cx, cy = self.c.simulation.convert2D(edge, pos, idx)
-            except self.error:
+        pts = footprint_points(x, y, yaw, self.length, self.width)
+        if self.locator is None:
+            self.locator = LaneLocator(self.net, band + LOCATOR_SLACK_M)
+        status, lanes, poss, ats = self.locator.locate(pts)
+        for (px, py), st, k, pos, (cx, cy) in zip(pts.tolist(), status.tolist(), lanes.tolist(), poss.tolist(),
+                                                  ats.tolist()):
+            if st == FAR:
                 continue
+            if st == HERE:
+                if math.isnan(cx):
+                    continue
+                edge, idx = self.locator.edges[k], int(self.locator.index[k])
+            else:
+                try:
+                    edge, pos, idx = self.c.simulation.convertRoad(float(px), float(py), False, "passenger")
+                    cx, cy = self.c.simulation.convert2D(edge, pos, idx)
+                except self.error:
+                    continue
             if math.hypot(px - cx, py - cy) > band:
                 continue
             lane = f"{edge}_{idx}"
