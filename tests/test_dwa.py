@@ -239,7 +239,8 @@ def test_oscillation_guard_holds_one_direction():
 
 def test_candidates_split_over_threads_give_the_clearance_of_one_thread_bit_for_bit(monkeypatch):
     """static_clearance spreads its candidates (every parts-th row) over threads: the same values bit
-    for bit in every mode, with the exact refinement near the obstacles; a replanning job uses one."""
+    for bit in every mode, with the exact refinement near the obstacles; a replanning job, and the
+    control loop while one computes, use one."""
     from sumo_acodwa.planning import clearance, replan
     area, static, field = _world(2)
     rng = np.random.default_rng(5)
@@ -272,3 +273,16 @@ def test_candidates_split_over_threads_give_the_clearance_of_one_thread_bit_for_
     out, *_ = replan._timed(lambda: dwa.static_clearance(field, poses, L, W, fp, sp, thr, 3.0, "auto",
                                                          obstacles=static), np.zeros(len(replan.WORK_US), np.int64))
     assert out.tobytes() == one[2] and parts_used == [1]
+    # beside a job computing in the replanner's worker: one thread too (the worker has the other core)
+    import threading
+    started, release = threading.Event(), threading.Event()
+    r = replan.Replanner(latency_steps=5)
+    r.request(0, "route", lambda: (started.set(), release.wait(30)))
+    try:
+        assert started.wait(30) and replan.working()
+        beside = dwa.static_clearance(field, poses, L, W, fp, sp, thr, 3.0, "auto", obstacles=static)
+    finally:
+        release.set()
+        r.close()
+    assert beside.tobytes() == one[2] and parts_used == [1, 1] and not replan.working()
+    assert values(4) == one and parts_used[-1] == 4      # and spread again once it is done

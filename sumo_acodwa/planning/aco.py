@@ -68,7 +68,7 @@ from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, 
                                        path_length_cells, taut_path)
 from sumo_acodwa.planning.jit import in_threads, kernel
 from sumo_acodwa.planning.jit import threads as kernel_threads
-from sumo_acodwa.planning.replan import in_job, meter
+from sumo_acodwa.planning.replan import in_job, meter, working
 
 #: the colony holds only the free cells when they are fewer than this share of the route grid (a city
 #: corridor's box); else every cell, and the walk reads the trail at the cell's own index
@@ -124,7 +124,8 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     ``threads``: walk each iteration's ants in this many threads at once (default
     :func:`~sumo_acodwa.planning.jit.threads`), with the same result bit for bit. A replan in the worker thread
     (:func:`~sumo_acodwa.planning.replan.in_job`) walks in one: its work is metered, and it
-    leaves the other cores to the control loop.
+    leaves the other cores to the control loop; so does a colony beside a running replan
+    (:func:`~sumo_acodwa.planning.replan.working`).
     """
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))
@@ -169,7 +170,7 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
             float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
             stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count, meter())
     parts = min(kernel_threads() if threads is None else max(1, int(threads)), M)
-    scale = _colony_parts(parts, *args) if parts > 1 and not in_job() else _colony(*args)
+    scale = _colony_parts(parts, *args) if parts > 1 and not (in_job() or working()) else _colony(*args)
     tau *= scale
 
     cost, iteration, path = _best_route(grid, move_costs, cand, cand_len, cand_cost, R)

@@ -68,6 +68,18 @@ def in_job() -> bool:
     return bool(getattr(_local, "in_job", False))
 
 
+_working = [0]                  # the jobs computing now, in any thread of this process
+_working_lock = threading.Lock()
+
+
+def working() -> bool:
+    """A replanning job is computing now, in some thread of this process. The control loop then
+    keeps its kernels to one thread (:func:`~sumo_acodwa.planning.jit.in_threads`): the worker has
+    the other core, and a kernel thread beside it would slow the job, which the loop then waits for
+    (:meth:`Replanner.pace`)."""
+    return _working[0] > 0
+
+
 def work_us(counts: np.ndarray) -> float:
     """The computation the counters stand for [us]."""
     return float(np.dot(counts, WORK_US))
@@ -90,6 +102,8 @@ def _timed(fn: Callable[[], Any], counts: np.ndarray) -> tuple[Any, float, float
     adoption); the planners count fn's work into ``counts`` (:func:`meter`)."""
     before, was = getattr(_local, "meter", None), in_job()
     _local.meter, _local.in_job = counts, True
+    with _working_lock:
+        _working[0] += 1
     t0, c0 = time.perf_counter(), time.thread_time()
     try:
         out, exc = fn(), None
@@ -97,6 +111,8 @@ def _timed(fn: Callable[[], Any], counts: np.ndarray) -> tuple[Any, float, float
         out, exc = None, e
     finally:
         _local.meter, _local.in_job = before, was
+        with _working_lock:
+            _working[0] -= 1
     return out, time.perf_counter() - t0, time.thread_time() - c0, exc
 
 
