@@ -270,46 +270,64 @@ def _blocked(mask, tiles, nx, ny, r, c):
 def _tiled_edt(mask, tiles, nx, ny, big, out):
     """:func:`capped_edt` of the off-road cells, in tiles: ``out`` (slots * TILE^2) gets, at every
     on-road cell of an allocated tile, the distance [cells] to the nearest off-road centre of the field,
-    capped at ``big``; 0 elsewhere. Exact (integer squared distances, one sqrt), so equal to scipy's."""
+    capped at ``big``; 0 elsewhere. Exact (integer squared distances, one sqrt), so equal to scipy's.
+
+    First the vertical distance to off-road of every on-road cell, capped at ``big``: one sweep down
+    and one up each column (a tile off the road is off-road throughout; beyond the field is not),
+    which gives what stepping out from each cell gave (``t`` = 1, 2, ... until off-road), in time
+    linear in the cells. Then, from those, the nearest off-road centre of each cell."""
     nty = (ny + TILE_MASK) >> TILE_SHIFT
     ntx = (nx + TILE_MASK) >> TILE_SHIFT
     g = np.zeros(out.shape[0], np.int64)     # per cell: the vertical distance to off-road, capped at big
     b2 = big * big
-    # two passes over the on-road cells of the allocated tiles: the vertical distances first (phase
-    # 0), then the nearest off-road centre from them (phase 1), which reads every g of the first
-    for phase in range(2):
-        for tr in range(nty):
-            for tc in range(ntx):
-                slot = tiles[tr * ntx + tc]
-                if slot == 0:
-                    continue
-                for i in range(TILE):
-                    r = (tr << TILE_SHIFT) + i
-                    for j in range(TILE):
-                        c = (tc << TILE_SHIFT) + j
+    for tc in range(ntx):
+        for j in range(TILE):
+            c = (tc << TILE_SHIFT) + j
+            if c >= nx:
+                break
+            for down in (True, False):
+                run = big                    # rows since the last off-road one (beyond the field: none)
+                for q in range(nty):
+                    tr = q if down else nty - 1 - q
+                    slot = tiles[tr * ntx + tc]
+                    if slot == 0:            # off the road throughout
+                        run = 0
+                        continue
+                    for i0 in range(TILE):
+                        i = i0 if down else TILE - 1 - i0
+                        r = (tr << TILE_SHIFT) + i
+                        if r >= ny:
+                            continue
                         k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
-                        if r >= ny or c >= nx or mask[k] == 0:
+                        if mask[k] == 0:
+                            run = 0
                             continue
-                        if phase == 0:
-                            d = big
-                            for t in range(1, big):
-                                if _blocked(mask, tiles, nx, ny, r - t, c) or _blocked(mask, tiles, nx, ny, r + t, c):
-                                    d = t
-                                    break
-                            g[k] = d
-                            continue
-                        best = b2
-                        for t in range(big + 1):
-                            t2 = t * t
-                            if t2 >= best:
-                                break
-                            for cc in (c - t, c + t):
-                                if 0 <= cc < nx:
-                                    gv = g[tile_cell(tiles, nx, r, cc)] if mask[tile_cell(tiles, nx, r, cc)] else 0
-                                    v = t2 + gv * gv
-                                    if v < best:
-                                        best = v
-                        out[k] = min(math.sqrt(best), float(big))
+                        run = min(run + 1, big)
+                        g[k] = run if down else min(g[k], run)
+    for tr in range(nty):
+        for tc in range(ntx):
+            slot = tiles[tr * ntx + tc]
+            if slot == 0:
+                continue
+            for i in range(TILE):
+                r = (tr << TILE_SHIFT) + i
+                for j in range(TILE):
+                    c = (tc << TILE_SHIFT) + j
+                    k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
+                    if r >= ny or c >= nx or mask[k] == 0:
+                        continue
+                    best = b2
+                    for t in range(big + 1):
+                        t2 = t * t
+                        if t2 >= best:
+                            break
+                        for cc in (c - t, c + t):
+                            if 0 <= cc < nx:
+                                gv = g[tile_cell(tiles, nx, r, cc)] if mask[tile_cell(tiles, nx, r, cc)] else 0
+                                v = t2 + gv * gv
+                                if v < best:
+                                    best = v
+                    out[k] = min(math.sqrt(best), float(big))
 
 
 @kernel
