@@ -58,8 +58,21 @@ def _helpers(n: int) -> ThreadPoolExecutor:
     global _pool
     with _pool_lock:
         if _pool is None or _pool[0] != os.getpid() or _pool[1] < n:
+            if _pool is not None and _pool[0] == os.getpid():
+                _pool[2].shutdown(wait=False)      # a larger one replaces it
             _pool = (os.getpid(), n, ThreadPoolExecutor(n, thread_name_prefix="kernel"))
         return _pool[2]
+
+
+def _forget_pool() -> None:
+    """In a forked child: the parent's pool and its lock (which a parent's thread may have held)
+    are not this process's."""
+    global _pool, _pool_lock
+    _pool, _pool_lock = None, threading.Lock()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_pool)
 
 
 def in_threads(fn: Callable[[int], object], parts: int) -> None:
