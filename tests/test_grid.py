@@ -81,3 +81,45 @@ def test_grid_spec_round_trip():
     rc = s.to_cell(np.array([[-3.0 + 0.26, 2.0 + 4.9]]))
     assert rc.tolist() == [[9, 0]]
     assert s.to_world(rc)[0] == pytest.approx([-2.75, 6.75])
+
+
+def _tiled(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A dense on-road raster as tiles the way tiled_mask lays them out (tiles without road: slot 0)."""
+    from sumo_acodwa.planning.grid import TILE
+    ny, nx = inside.shape
+    nty, ntx = -(-ny // TILE), -(-nx // TILE)
+    pad = np.zeros((nty * TILE, ntx * TILE), np.uint8)
+    pad[:ny, :nx] = inside
+    blocks = pad.reshape(nty, TILE, ntx, TILE).transpose(0, 2, 1, 3).reshape(nty * ntx, TILE, TILE)
+    tiles = np.zeros(nty * ntx, np.int64)
+    used = np.flatnonzero(blocks.reshape(nty * ntx, -1).any(axis=1))
+    tiles[used] = np.arange(1, len(used) + 1)
+    mask = np.zeros((len(used) + 1, TILE, TILE), np.uint8)
+    mask[1:] = blocks[used]
+    return tiles, mask
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_the_tiled_road_edge_transform_is_scipys_capped_edt(seed):
+    """grid._tiled_edt (column sweeps, then the rows' lower envelopes, on the allocated tiles only)
+    against scipy's exact transform of the dense raster: roads of random width with gaps, tiles
+    without road inside the field, fields not a whole number of tiles, caps below and above a tile."""
+    from sumo_acodwa.planning.grid import TILE, _tiled_edt, tile_cells
+    rng = np.random.default_rng(seed)
+    ny, nx = int(rng.integers(20, 150)), int(rng.integers(100, 260))
+    rr, cc = np.mgrid[0:ny, 0:nx]
+    inside = np.zeros((ny, nx), bool)
+    for _ in range(int(rng.integers(1, 5))):           # straight and slanted road bands
+        r0, slope, half = rng.uniform(0, ny), rng.uniform(-0.6, 0.6), rng.uniform(2, 25)
+        inside |= np.abs(rr - (r0 + slope * cc)) <= half
+    inside &= rng.random((ny, nx)) > 0.02               # scattered off-road cells (obstacle footprints)
+    inside[:, int(rng.integers(0, nx)):][:, :int(rng.integers(0, 40))] = False   # a cut across
+    inside[:, TILE:2 * TILE] = False                    # a column of tiles without road inside the field
+    big = int(rng.choice([3, 17, 33, 45]))
+    tiles, mask = _tiled(inside)
+    assert (tiles.reshape(-1, -(-nx // TILE))[:, 1] == 0).all() and len(mask) > 2
+    out = np.zeros(mask.size)
+    _tiled_edt(mask.reshape(-1), tiles, nx, ny, big, out)
+    ref = np.where(inside, capped_edt(~inside, big), 0.0)
+    got = out[tile_cells(tiles.reshape(-(-ny // TILE), -1), nx, rr, cc)]
+    assert np.array_equal(got, np.minimum(ref, float(big))), np.argwhere(got != np.minimum(ref, float(big)))[:5]

@@ -275,7 +275,10 @@ def _tiled_edt(mask, tiles, nx, ny, big, out):
     First the vertical distance to off-road of every on-road cell, capped at ``big``: one sweep down
     and one up each column (a tile off the road is off-road throughout; beyond the field is not),
     which gives what stepping out from each cell gave (``t`` = 1, 2, ... until off-road), in time
-    linear in the cells. Then, from those, the nearest off-road centre of each cell."""
+    linear in the cells. Then, from those, the nearest off-road centre of each cell: along each row,
+    the least ``(c - q)^2 + g(q)^2`` over the columns ``q`` (Felzenszwalb and Huttenlocher's lower
+    envelope of parabolas, linear too; integer values, so exact), capped at ``big^2``, which is what
+    scanning ``q = c -+ 1, 2, ...`` up to ``big`` gave."""
     nty = (ny + TILE_MASK) >> TILE_SHIFT
     ntx = (nx + TILE_MASK) >> TILE_SHIFT
     g = np.zeros(out.shape[0], np.int64)     # per cell: the vertical distance to off-road, capped at big
@@ -304,30 +307,60 @@ def _tiled_edt(mask, tiles, nx, ny, big, out):
                             continue
                         run = min(run + 1, big)
                         g[k] = run if down else min(g[k], run)
+    # each row of each run of allocated tiles: the lower envelope of the parabolas (c - q)^2 + f(q),
+    # f = g^2 on the road and 0 off it, over the run's columns and the off-road column either side
+    # (a tile off the road; no farther column can be nearer), evaluated at the run's road cells
+    v = np.empty(nx + 2, np.int64)           # the envelope's parabolas (their columns)
+    z = np.empty(nx + 3)                     # where each takes over
+    fq = np.empty(nx + 2, np.int64)          # f at the domain's columns
     for tr in range(nty):
-        for tc in range(ntx):
-            slot = tiles[tr * ntx + tc]
-            if slot == 0:
+        tc = 0
+        while tc < ntx:
+            if tiles[tr * ntx + tc] == 0:
+                tc += 1
                 continue
+            ta = tc
+            while tc < ntx and tiles[tr * ntx + tc] != 0:
+                tc += 1
+            lo = max((ta << TILE_SHIFT) - 1, 0)              # the off-road column left of the run
+            hi = min(tc << TILE_SHIFT, nx - 1)               # ... right of it (or the field's last)
             for i in range(TILE):
                 r = (tr << TILE_SHIFT) + i
-                for j in range(TILE):
-                    c = (tc << TILE_SHIFT) + j
-                    k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
-                    if r >= ny or c >= nx or mask[k] == 0:
+                if r >= ny:
+                    break
+                n = hi - lo + 1
+                for q in range(lo, hi + 1):
+                    kq = tile_cell(tiles, nx, r, q)
+                    fq[q - lo] = g[kq] * g[kq] if mask[kq] else 0
+                m = 0
+                v[0], z[0], z[1] = 0, -np.inf, np.inf
+                for q in range(1, n):
+                    sx = _crossing(fq, v[m], q, lo)
+                    while sx <= z[m]:                        # z[0] = -inf ends it
+                        m -= 1
+                        sx = _crossing(fq, v[m], q, lo)
+                    m += 1
+                    v[m], z[m], z[m + 1] = q, sx, np.inf
+                m = 0
+                for q in range(n):
+                    c = q + lo
+                    while z[m + 1] < c:
+                        m += 1
+                    if c < (ta << TILE_SHIFT) or c >= (tc << TILE_SHIFT):
+                        continue                             # outside the run: not written
+                    k = tile_cell(tiles, nx, r, c)
+                    if mask[k] == 0:
                         continue
-                    best = b2
-                    for t in range(big + 1):
-                        t2 = t * t
-                        if t2 >= best:
-                            break
-                        for cc in (c - t, c + t):
-                            if 0 <= cc < nx:
-                                gv = g[tile_cell(tiles, nx, r, cc)] if mask[tile_cell(tiles, nx, r, cc)] else 0
-                                v = t2 + gv * gv
-                                if v < best:
-                                    best = v
+                    d = c - (v[m] + lo)
+                    best = min(d * d + fq[v[m]], b2)
                     out[k] = min(math.sqrt(best), float(big))
+
+
+@kernel
+def _crossing(fq, p, q, lo):
+    """Where the parabolas of the domain's columns ``p < q`` cross (a column of the field)."""
+    a, b = p + lo, q + lo
+    return ((fq[q] + b * b) - (fq[p] + a * a)) / (2.0 * (b - a))
 
 
 @kernel
