@@ -31,10 +31,14 @@ def kernel(fn: Callable) -> Callable:
         return numba.njit(nogil=True)(fn)
 
 
+#: the environment variables that choose :func:`threads`, the first set wins
+THREAD_VARIABLES = ("SUMO_ACODWA_THREADS", "SUMO_ACODWA_ACO_THREADS")
+
+
 def threads() -> int:
     """Threads a blocking planner spreads its hot loop over: ``SUMO_ACODWA_THREADS`` if set (or
     its older name ``SUMO_ACODWA_ACO_THREADS``), else the cores this process may use, at most 4."""
-    for name in ("SUMO_ACODWA_THREADS", "SUMO_ACODWA_ACO_THREADS"):
+    for name in THREAD_VARIABLES:
         env = os.environ.get(name, "").strip()
         if env:
             try:
@@ -62,6 +66,16 @@ def _helpers(n: int) -> ThreadPoolExecutor:
                 _pool[2].shutdown(wait=False)      # a larger one replaces it
             _pool = (os.getpid(), n, ThreadPoolExecutor(n, thread_name_prefix="kernel"))
         return _pool[2]
+
+
+def stop_helpers() -> None:
+    """End the helper threads (they are made again when needed): a process about to fork children
+    has only its own thread (the study's fork server)."""
+    global _pool
+    with _pool_lock:
+        if _pool is not None and _pool[0] == os.getpid():
+            _pool[2].shutdown(wait=True)
+        _pool = None
 
 
 def _forget_pool() -> None:
