@@ -259,14 +259,6 @@ def tiled_mask(area: DrivableArea, spec: GridSpec) -> tuple[np.ndarray, np.ndarr
 
 
 @kernel
-def _blocked(mask, tiles, nx, ny, r, c):
-    """An in-field cell off the road (a tile off the area is off the road); outside the field: not blocked."""
-    if r < 0 or c < 0 or r >= ny or c >= nx:
-        return False
-    return mask[tile_cell(tiles, nx, r, c)] == 0
-
-
-@kernel
 def _tiled_edt(mask, tiles, nx, ny, big, out):
     """:func:`capped_edt` of the off-road cells, in tiles: ``out`` (slots * TILE^2) gets, at every
     on-road cell of an allocated tile, the distance [cells] to the nearest off-road centre of the field,
