@@ -66,9 +66,8 @@ from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, move_index,
                                        path_length_cells, taut_path)
-from sumo_acodwa.planning.jit import in_threads, kernel
-from sumo_acodwa.planning.jit import threads as kernel_threads
-from sumo_acodwa.planning.replan import in_job, meter, working
+from sumo_acodwa.planning.jit import in_threads, kernel, kernel_parts
+from sumo_acodwa.planning.replan import meter
 
 #: the colony holds only the free cells when they are fewer than this share of the route grid (a city
 #: corridor's box); else every cell, and the walk reads the trail at the cell's own index
@@ -122,10 +121,10 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     ``cfg.tau0`` everywhere (auto: one colony's deposit on an edge).
 
     ``threads``: walk each iteration's ants in this many threads at once (default
-    :func:`~sumo_acodwa.planning.jit.threads`), with the same result bit for bit. A replan in the worker thread
-    (:func:`~sumo_acodwa.planning.replan.in_job`) walks in one: its work is metered, and it
-    leaves the other cores to the control loop; so does a colony beside a running replan
-    (:func:`~sumo_acodwa.planning.replan.working`).
+    :func:`~sumo_acodwa.planning.jit.threads`), with the same result bit for bit. A replan walks
+    in one (its work is metered as one thread walks it, and it leaves the other cores to the
+    control loop), and so does a colony beside a running replan
+    (:func:`~sumo_acodwa.planning.jit.kernel_parts`).
     """
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))
@@ -169,8 +168,8 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
             float(cfg.alpha), float(cfg.rho), float(cfg.q), cell_m, cfg.deposit == "ant-quantity",
             float(cfg.straggler_factor), bool(cfg.mmas), float(cfg.mmas_ratio),
             stack, moves, cand, cand_len, cand_cost, curve, it_best, arrived_count, meter())
-    parts = min(kernel_threads() if threads is None else max(1, int(threads)), M)
-    scale = _colony_parts(parts, *args) if parts > 1 and not (in_job() or working()) else _colony(*args)
+    parts = kernel_parts(M, threads)
+    scale = _colony_parts(parts, *args) if parts > 1 else _colony(*args)
     tau *= scale
 
     cost, iteration, path = _best_route(grid, move_costs, cand, cand_len, cand_cost, R)

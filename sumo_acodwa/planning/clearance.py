@@ -27,8 +27,7 @@ import numpy as np
 
 from sumo_acodwa.geometry import ShapeSet, rect_corners_into, rect_disc_signed, rect_part_distance
 from sumo_acodwa.planning.grid import ClearanceField, field_lookup
-from sumo_acodwa.planning.jit import in_threads, kernel, threads
-from sumo_acodwa.planning.replan import in_job, working
+from sumo_acodwa.planning.jit import in_threads, kernel, kernel_parts
 
 FINE_SPACING_M = 0.1   # boundary-point spacing of the refinement's finer raster bound and of the road edge's [m]
 #: the fewest samples (candidates x rollout samples) worth a thread of their own in :func:`static_clearance`
@@ -187,9 +186,8 @@ def static_clearance(field: ClearanceField, poses: np.ndarray, length: float, wi
     out = np.empty((C, S))
     args = (np.ascontiguousarray(poses, np.float64), np.ascontiguousarray(yaw_trig[0], np.float64),
             np.ascontiguousarray(yaw_trig[1], np.float64), thr, eb, rel, mode, out, *g.args())
-    # the candidates are independent: every parts-th row in each thread (neighbouring candidates cost alike);
-    # one thread in a replanning job, or beside one (replan.working)
-    parts = 1 if in_job() or working() else max(1, min(threads(), C * S // ROWS_SAMPLES_PER_THREAD))
+    # the candidates are independent: every parts-th row in each thread (neighbouring candidates cost alike)
+    parts = kernel_parts(C * S // ROWS_SAMPLES_PER_THREAD)
     in_threads(partial(_static_rows_of, args, parts), parts)
     return out
 

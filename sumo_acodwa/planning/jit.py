@@ -21,6 +21,7 @@ from typing import Callable
 import numba
 
 from sumo_acodwa.errors import InputError
+from sumo_acodwa.planning.replan import working
 
 
 def kernel(fn: Callable) -> Callable:
@@ -50,6 +51,15 @@ def threads() -> int:
     except AttributeError:  # not on Linux
         cores = os.cpu_count() or 1
     return max(1, min(4, cores))
+
+
+def kernel_parts(most: int, asked: int | None = None) -> int:
+    """How many threads a kernel's independent parts go to: ``asked`` (default :func:`threads`), at
+    most ``most``; one while a replanning job computes in this process
+    (:func:`~sumo_acodwa.planning.replan.working`)."""
+    if working():
+        return 1
+    return max(1, min(threads() if asked is None else max(1, int(asked)), int(most)))
 
 
 _pool: tuple[int, int, ThreadPoolExecutor] | None = None   # (pid, workers, pool)

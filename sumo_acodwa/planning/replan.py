@@ -63,20 +63,16 @@ def meter() -> np.ndarray:
     return m
 
 
-def in_job() -> bool:
-    """This thread is computing a replanning job (its work is metered: :func:`meter`)."""
-    return bool(getattr(_local, "in_job", False))
-
-
 _working = [0]                  # the jobs computing now, in any thread of this process
 _working_lock = threading.Lock()
 
 
 def working() -> bool:
-    """A replanning job is computing now, in some thread of this process. The control loop then
-    keeps its kernels to one thread (:func:`~sumo_acodwa.planning.jit.in_threads`): the worker has
-    the other core, and a kernel thread beside it would slow the job, which the loop then waits for
-    (:meth:`Replanner.pace`)."""
+    """A replanning job is computing now, in some thread of this process (this one included: its
+    work is metered, :func:`meter`). The kernels then keep to one thread
+    (:func:`~sumo_acodwa.planning.jit.kernel_parts`): the job's work is counted as one thread walks
+    it, and beside it the worker has the other core; a kernel thread there would slow the job, which
+    the loop then waits for (:meth:`Replanner.pace`)."""
     return _working[0] > 0
 
 
@@ -100,8 +96,8 @@ class Job:
 def _timed(fn: Callable[[], Any], counts: np.ndarray) -> tuple[Any, float, float, BaseException | None]:
     """fn's result, wall and thread CPU time [s], and its error (handed to the control loop at
     adoption); the planners count fn's work into ``counts`` (:func:`meter`)."""
-    before, was = getattr(_local, "meter", None), in_job()
-    _local.meter, _local.in_job = counts, True
+    before = getattr(_local, "meter", None)
+    _local.meter = counts
     with _working_lock:
         _working[0] += 1
     t0, c0 = time.perf_counter(), time.thread_time()
@@ -110,7 +106,7 @@ def _timed(fn: Callable[[], Any], counts: np.ndarray) -> tuple[Any, float, float
     except Exception as e:  # noqa: BLE001 - re-raised in the control loop
         out, exc = None, e
     finally:
-        _local.meter, _local.in_job = before, was
+        _local.meter = before
         with _working_lock:
             _working[0] -= 1
     return out, time.perf_counter() - t0, time.thread_time() - c0, exc
