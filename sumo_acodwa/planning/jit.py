@@ -62,20 +62,20 @@ def kernel_parts(most: int, asked: int | None = None) -> int:
     return max(1, min(threads() if asked is None else max(1, int(asked)), int(most)))
 
 
-_pool: tuple[int, int, ThreadPoolExecutor] | None = None   # (pid, workers, pool)
+_pool: tuple[int, ThreadPoolExecutor] | None = None   # (workers, pool)
 _pool_lock = threading.Lock()
 
 
 def _helpers(n: int) -> ThreadPoolExecutor:
-    """The process's pool of at least ``n`` helper threads, made on first use and again in a forked
-    child (its threads stay in the parent)."""
+    """The process's pool of at least ``n`` helper threads, made on first use (and in a forked child:
+    :func:`_forget_pool`)."""
     global _pool
     with _pool_lock:
-        if _pool is None or _pool[0] != os.getpid() or _pool[1] < n:
-            if _pool is not None and _pool[0] == os.getpid():
-                _pool[2].shutdown(wait=False)      # a larger one replaces it
-            _pool = (os.getpid(), n, ThreadPoolExecutor(n, thread_name_prefix="kernel"))
-        return _pool[2]
+        if _pool is None or _pool[0] < n:
+            if _pool is not None:
+                _pool[1].shutdown(wait=False)      # a larger one replaces it
+            _pool = (n, ThreadPoolExecutor(n, thread_name_prefix="kernel"))
+        return _pool[1]
 
 
 def stop_helpers() -> None:
@@ -83,19 +83,19 @@ def stop_helpers() -> None:
     has only its own thread (the study's fork server)."""
     global _pool
     with _pool_lock:
-        if _pool is not None and _pool[0] == os.getpid():
-            _pool[2].shutdown(wait=True)
+        if _pool is not None:
+            _pool[1].shutdown(wait=True)
         _pool = None
 
 
 def _forget_pool() -> None:
-    """In a forked child: the parent's pool and its lock (which a parent's thread may have held)
-    are not this process's."""
+    """In a forked child: the parent's pool (its threads stay in the parent) and its lock (which a
+    parent's thread may have held) are not this process's."""
     global _pool, _pool_lock
     _pool, _pool_lock = None, threading.Lock()
 
 
-if hasattr(os, "register_at_fork"):
+if hasattr(os, "register_at_fork"):    # no fork, no child to mind (Windows)
     os.register_at_fork(after_in_child=_forget_pool)
 
 
