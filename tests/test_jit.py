@@ -71,3 +71,38 @@ def test_a_forked_child_runs_its_parts_in_its_own_pool():
         p.kill()
         p.join()
     assert p.exitcode == 0 and q.get(timeout=5) == [0, 1]
+
+
+_NO_BLAS_PROBE = r"""
+import sys
+import numpy as np
+from sumo_acodwa.planning import astar, jit
+blocked = np.zeros((20, 30), bool)
+blocked[:, 15] = True
+blocked[10, 15] = False                               # one gap in the wall
+assert astar._joined4(blocked.reshape(-1), 20, 30, 2 * 30 + 2, 17 * 30 + 27)    # a compiled kernel ran
+blocked[10, 15] = True
+assert not astar._joined4(blocked.reshape(-1), 20, 30, 2 * 30 + 2, 17 * 30 + 27)
+print("linalg before", "scipy.linalg" in sys.modules)
+import numba
+@numba.njit
+def f(a, b):
+    return np.dot(a, b), np.convolve(a, b)
+a, b = np.arange(5.0), np.linspace(1.0, 2.0, 5)
+d, c = f(a, b)
+assert d == np.dot(a, b) and np.allclose(c, np.convolve(a, b)), (d, c)
+import scipy.linalg
+assert abs(scipy.linalg.det(np.eye(3) * 2.0) - 8.0) < 1e-12
+print("linalg after", "scipy.linalg" in sys.modules)
+"""
+
+
+def test_the_kernels_load_without_scipy_linalg_and_numba_blas_still_works():
+    """numba's first dispatch would import all of scipy.linalg for its BLAS probe; the kernels load
+    without it, and numba's np.dot (BLAS, through scipy), np.convolve and scipy.linalg itself still
+    work afterwards in the same process."""
+    import subprocess
+    import sys
+    out = subprocess.run([sys.executable, "-c", _NO_BLAS_PROBE], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split("\n")[:2] == ["linalg before False", "linalg after True"], out.stdout

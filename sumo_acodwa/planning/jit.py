@@ -14,6 +14,7 @@ colony's ants, the DWA's candidates), each part the same computation as in one t
 from __future__ import annotations
 
 import os
+import sys
 import threading
 from concurrent.futures import ThreadPoolExecutor
 from typing import Callable
@@ -22,6 +23,33 @@ import numba
 
 from sumo_acodwa.errors import InputError
 from sumo_acodwa.planning.replan import working
+
+#: the module numba's BLAS probe imports (with all of ``scipy.linalg``)
+_BLAS_PROBE = "scipy.linalg.cython_blas"
+
+
+def _numpy_support_without_blas_probe() -> None:
+    """Load numba's numpy implementations (which its first dispatch in a process would load) without
+    their BLAS probe, which imports the whole of ``scipy.linalg`` (0.15-0.19 s and 13-16 MB of a
+    run's start-up, measured on corridor_dense) to decide one thing: whether numba's
+    ``np.convolve``/``np.correlate`` call BLAS or a plain loop. The kernels here use neither, nor
+    any BLAS. Not done when ``scipy.linalg`` is already imported (the probe then costs nothing).
+    numba's ``np.dot`` and ``np.linalg`` import scipy when a function using them compiles, so
+    they work as before in this process; only ``np.convolve``/``np.correlate`` in numba code
+    compiled here take the loop."""
+    if "numba.np.arraymath" in sys.modules or _BLAS_PROBE in sys.modules:
+        return
+    sys.modules[_BLAS_PROBE] = None      # type: ignore[assignment]  # the import fails at once, parents unloaded
+    try:
+        import numba.np.arraymath  # noqa: F401
+    except ImportError:                  # another numba: its first dispatch does what it does
+        pass
+    finally:
+        if sys.modules.get(_BLAS_PROBE, False) is None:
+            del sys.modules[_BLAS_PROBE]
+
+
+_numpy_support_without_blas_probe()
 
 
 def kernel(fn: Callable) -> Callable:
