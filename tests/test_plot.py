@@ -48,3 +48,50 @@ def test_an_unused_helper_is_stopped(tmp_path):
     assert proc.poll() is not None and painter.proc is None
     painter.draw([_job(tmp_path / "c.png")])          # after close: drawn here
     assert (tmp_path / "c.png").stat().st_size > 5000
+
+
+def _aligned_difference(a: np.ndarray, b: np.ndarray) -> float:
+    """The fraction of pixels that differ clearly (by more than 40 of 255 in a channel) between two
+    pictures, at the best of the offsets up to 2 pixels between them."""
+    best = 1.0
+    for dy in range(-2, 3):
+        for dx in range(-2, 3):
+            a_ = a[max(dy, 0):, max(dx, 0):]
+            b_ = b[max(-dy, 0):, max(-dx, 0):]
+            h, w = min(a_.shape[0], b_.shape[0]), min(a_.shape[1], b_.shape[1])
+            best = min(best, float((np.abs(a_[:h, :w] - b_[:h, :w]).max(axis=2) > 40).mean()))
+    return best
+
+
+def test_one_drawing_gives_the_tight_picture_savefig_draws_twice_for(tmp_path, monkeypatch):
+    import matplotlib.figure
+    import matplotlib.image
+
+    import sumo_acodwa.metrics.plot as plot
+    one, two = tmp_path / "one.png", tmp_path / "two.png"
+    saved: list = []
+    savefig = matplotlib.figure.Figure.savefig
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", lambda fig, *a, **k: saved.append(a) or savefig(fig, *a, **k))
+    draw_run(**_job(one))
+    assert saved == []                                   # one drawing, no savefig
+    monkeypatch.setattr(plot, "_save_tight", lambda fig, path, dpi, pad_inches: savefig(
+        fig, path, dpi=dpi, bbox_inches="tight", pad_inches=pad_inches))
+    draw_run(**_job(two))                                # savefig's own tight box
+    a, b = (matplotlib.image.imread(p)[..., :3] * 255.0 for p in (one, two))
+    assert abs(a.shape[0] - b.shape[0]) <= 2 and abs(a.shape[1] - b.shape[1]) <= 2, (a.shape, b.shape)
+    assert (a.min(axis=2) < 250).mean() > 0.1            # a picture, not a blank
+    assert _aligned_difference(a, b) < 0.03             # 0.016 (edges a fraction of a pixel apart); 6 px off: 0.06
+
+
+def test_a_picture_beyond_the_margin_is_left_to_savefig(tmp_path, monkeypatch):
+    import matplotlib.figure
+    import matplotlib.image
+
+    import sumo_acodwa.metrics.plot as plot
+    monkeypatch.setattr(plot, "MARGIN_IN", 0.0)          # the legend under the x label leaves the canvas
+    saved: list = []
+    savefig = matplotlib.figure.Figure.savefig
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", lambda fig, *a, **k: saved.append(k) or savefig(fig, *a, **k))
+    draw_run(**_job(tmp_path / "t.png"))
+    assert [k.get("bbox_inches") for k in saved] == ["tight"]
+    assert matplotlib.image.imread(tmp_path / "t.png").shape[0] > 100

@@ -111,7 +111,7 @@ def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarr
     fig_w = 12.0
     plot_w = fig_w - 1.6                                  # room for the y label and the colour bar
     ax_h = min(9.0, max(1.2, plot_w * h / w))          # the plot's own aspect [in]
-    fig, ax = plt.subplots(figsize=(fig_w, ax_h + 1.2))
+    fig, ax = _figure(plt, fig_w, ax_h + 1.2)
     _draw_world(ax, layers, (x0, y0, x1, y1))
     for k, r in enumerate(routes):
         last = k == len(routes) - 1
@@ -142,8 +142,44 @@ def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarr
     # below the x label: the pad is in font sizes (8 pt), whatever the height of the plot
     ax.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), borderaxespad=4.0,
               ncol=min(len(labels), 5), fontsize=8, frameon=False)
-    fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.1)   # no empty margins
+    _save_tight(fig, path, dpi=110, pad_inches=0.1)   # no empty margins
     plt.close(fig)
+
+
+#: blank canvas around a picture's figure [in]: what the tight box reaches beyond the figure (the
+#: legend under the x label) is drawn on it, and cut out with the rest (:func:`_save_tight`)
+MARGIN_IN = 1.0
+
+
+def _figure(plt, w: float, h: float):
+    """A ``w x h`` inch figure with one axes where matplotlib's default subplot parameters put it,
+    on a canvas :data:`MARGIN_IN` larger on every side."""
+    m = MARGIN_IN
+    sp = plt.rcParams
+    fig, ax = plt.subplots(figsize=(w + 2 * m, h + 2 * m))
+    fig.subplots_adjust(left=(sp["figure.subplot.left"] * w + m) / (w + 2 * m),
+                        right=1 - ((1 - sp["figure.subplot.right"]) * w + m) / (w + 2 * m),
+                        bottom=(sp["figure.subplot.bottom"] * h + m) / (h + 2 * m),
+                        top=1 - ((1 - sp["figure.subplot.top"]) * h + m) / (h + 2 * m))
+    return fig, ax
+
+
+def _save_tight(fig, path, dpi: float, pad_inches: float) -> None:
+    """``fig.savefig(path, dpi=dpi, bbox_inches="tight", pad_inches=pad_inches)`` in one drawing
+    instead of two (savefig draws once to find the tight box, then again to write it): drawn once,
+    the tight box, padded, is cut out of the pixels. Where the box reaches beyond the canvas
+    (:func:`_figure`'s margin), savefig does it."""
+    fig.set_dpi(dpi)
+    fig.canvas.draw()
+    box = fig.get_tightbbox(fig.canvas.get_renderer()).padded(pad_inches)
+    W, H = fig.get_size_inches()
+    if box.x0 < 0 or box.y0 < 0 or box.x1 > W or box.y1 > H:
+        fig.savefig(path, dpi=dpi, bbox_inches="tight", pad_inches=pad_inches)
+        return
+    img = np.asarray(fig.canvas.buffer_rgba())
+    x0, x1 = int(np.floor(box.x0 * dpi)), int(np.ceil(box.x1 * dpi))
+    y0, y1 = int(np.floor((H - box.y1) * dpi)), int(np.ceil((H - box.y0) * dpi))
+    _pyplot().imsave(path, img[y0:y1, x0:x1], dpi=dpi)
 
 
 class Painter:
