@@ -15,7 +15,8 @@ With ``--baseline`` (a checkout of the code before a change, e.g. ``git worktree
 ffd62c1``) the co-simulation also runs with the baseline's code, one after the other in this
 session, and issue 14's targets are printed beside both figures: the controller step (item 3:
 mean <= 3 ms) and the whole run (item 4: <= 4 s wall), with the process's peak memory (at most
-1.2x the baseline's). The machine is shared: ``--rounds`` repeats both and keeps each one's best.
+1.2x the baseline's). The machine is shared: ``--rounds`` repeats both, alternating which runs first, and keeps each
+one's best; the medians of the whole run's figures follow the table.
 
     python benchmarks/bench_cosim.py [scenario.sumocfg] [--global-planner aco|astar]
                                      [--baseline /tmp/base] [--rounds 2]
@@ -119,10 +120,11 @@ def main() -> None:
     a = ap.parse_args()
     scenario = str(Path(a.scenario).resolve())
     new_runs, base_runs = [], []
-    for _ in range(a.rounds):
-        new_runs.append(cosim(ROOT, scenario, a.global_planner, a.plot))
-        if a.baseline is not None:
-            base_runs.append(cosim(a.baseline.resolve(), scenario, a.global_planner, a.plot))
+    for k in range(a.rounds):
+        # alternating which runs first, so that a drift of the machine's speed favours neither
+        order = [(ROOT, new_runs)] + ([(a.baseline.resolve(), base_runs)] if a.baseline is not None else [])
+        for code, runs in (order if k % 2 == 0 else order[::-1]):
+            runs.append(cosim(code, scenario, a.global_planner, a.plot))
     new = best(new_runs)
     base = best(base_runs) if base_runs else None
     n = new["steps"]
@@ -162,6 +164,13 @@ def main() -> None:
     row("item 4: whole run, the control loop's wall time [s]", "loop_s", ".2f", "")
     row("item 4: whole run, process wall time [s]", "process_s", ".2f", "<= 4 s")
     row("peak resident memory of the run [MB]", "rss_mb", ".0f", "<= 1.2x base")
+    if a.rounds > 1:
+        def med(runs: list[dict], key: str) -> float:
+            return statistics.median(r[key] for r in runs)
+        print(f"  medians of the {a.rounds} rounds (this code / baseline): process wall "
+              f"{med(new_runs, 'process_s'):.2f} / {med(base_runs, 'process_s'):.2f} s, control loop "
+              f"{med(new_runs, 'loop_s'):.2f} / {med(base_runs, 'loop_s'):.2f} s, controller step "
+              f"{med(new_runs, 'ctrl_ms'):.2f} / {med(base_runs, 'ctrl_ms'):.2f} ms")
     print(f"  steps {new['steps']} / {base['steps']}, reached goal {new['reached']} / {base['reached']}, "
           f"min clearance {new['min_clear']:.4f} / {base['min_clear']:.4f} m (this code / baseline)")
 
