@@ -99,6 +99,52 @@ def test_with_the_hold_the_oncoming_car_stops_before_the_body_and_goes_on_after(
     assert r["gone"] > 100.0                                 # and it drove on
 
 
+def _head_on(tmp: Path, tell_speed: bool, v0: float = 13.9, brake_at_m: float = 55.0) -> dict:
+    """The ego drives east down the middle of the westbound ``west_1`` at ``v0`` towards the oncoming
+    car and brakes at 4.5 m/s^2 to a stop once the car is ``brake_at_m`` ahead; the hold is told
+    the ego's speed (``tell_speed``) or not. The least distance between the two bodies, the car's
+    least speed."""
+    import libsumo
+    import sumolib
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(_scenario(tmp)), *be.SUMO_DEFAULTS])
+    try:
+        libsumo.simulationStep()
+        leader = FootprintLeader(libsumo, libsumo.TraCIException, "ego", read_net(NET), L, W, ego_decel_mps2=4.5)
+        libsumo.vehicle.setSpeedMode("ego", 32)
+        x, v, braking, least_d, least_v = 60.0, v0, False, math.inf, math.inf
+        for _ in range(300):
+            ox, oy = libsumo.vehicle.getPosition("onc")
+            cx, cy, yaw = front_to_centre(ox, oy, libsumo.vehicle.getAngle("onc"), L)
+            braking = braking or cx - x < brake_at_m
+            v = max(0.0, v - 4.5 * 0.1) if braking else v
+            x += 0.1 * v
+            pose = (x, 1.75, 0.0)
+            libsumo.vehicle.moveToXY("ego", "", -1, *centre_to_front(*pose, L), keepRoute=2)
+            leader.update(*pose, v if tell_speed else 0.0)
+            libsumo.simulationStep()
+            if "onc" not in libsumo.vehicle.getIDList():
+                break
+            ox, oy = libsumo.vehicle.getPosition("onc")
+            cx, cy, yaw = front_to_centre(ox, oy, libsumo.vehicle.getAngle("onc"), L)
+            least_d = min(least_d, float(ShapeSet.from_shapes([Rect(cx, cy, yaw, L, W)]).rect_distance(
+                np.array([pose]), L, W)[0, 0]))
+            least_v = min(least_v, float(libsumo.vehicle.getSpeed("onc")))
+        return dict(least_d=least_d, least_v=least_v, stood_at=x)
+    finally:
+        libsumo.close()
+
+
+def test_a_car_the_ego_drives_at_in_its_lane_brakes_for_the_way_the_ego_still_covers(tmp_path):
+    # SUMO takes the ego for a leader driving west, away from the car: told only where the ego is,
+    # the hold brakes the car for a standing ego, too late for one still coming at it
+    blind = _head_on(tmp_path, tell_speed=False)
+    assert blind["least_d"] <= 0.0
+    told = _head_on(tmp_path, tell_speed=True)
+    assert told["least_d"] >= 1.0                 # both stopped, apart (1.7 m measured)
+    assert told["least_v"] == pytest.approx(0.0, abs=0.05)
+    assert told["stood_at"] == pytest.approx(blind["stood_at"], abs=0.5)    # the ego drove the same
+
+
 @pytest.mark.parametrize("scenario", ["real_berlin", "real_braunschweig", "real_ingolstadt", "corridor_dense"])
 def test_the_lane_locator_gives_sumos_convert_road_on_the_normal_lanes(scenario):
     """LaneLocator answers convertRoad itself on the normal lanes and asks SUMO where an internal

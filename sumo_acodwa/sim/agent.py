@@ -287,7 +287,8 @@ class EgoAgent:
         self.scene = scene
         world.egos.add(ego)
         if cfg.run.traffic_sees_footprint:
-            self.footprint = FootprintLeader(c, self.b.error, ego, net, scene.length, scene.width, world.egos)
+            self.footprint = FootprintLeader(c, self.b.error, ego, net, scene.length, scene.width, world.egos,
+                                             cfg.vehicle.brake_decel_mps2)
         # rules hook: the route as SUMO has it now (moveToXY off the lanes may replace it later)
         self.rules = Rules(c, net, ego, route_edges, cfg, scene.length)
         if not (math.isfinite(sx) and math.isfinite(syaw)):
@@ -410,7 +411,7 @@ class EgoAgent:
         self._compute_ms = 1e3 * (time.perf_counter() - t0)
         scene.command(cmd)
         if self.footprint is not None:
-            self.footprint.update(cmd.x, cmd.y, cmd.yaw)
+            self.footprint.update(cmd.x, cmd.y, cmd.yaw, cmd.v)
         self._cmd = cmd
         if self.view is not None:
             self.view.update(ctrl.route.waypoints if ctrl.route is not None else None,

@@ -15,7 +15,9 @@ points that lie inside the band a vehicle driving on that lane's centre sweeps (
 plus :data:`BAND_MARGIN_M` from the centre line). On every such lane, a vehicle behind the nearest covered point (on the
 lane itself, or on a lane leading into it) gets the speed from which it can still stop before
 that point at its own deceleration, less its minimum gap and :data:`HOLD_EXTRA_M`:
-``setSpeed(sqrt(2 b (gap - minGap - 3 m)))``. SUMO's speed mode still bounds the command by the
+``setSpeed(sqrt(2 b (gap - minGap - 3 m)))``, the gap less the ego's own way to a stop where it
+drives against that lane, towards the vehicle (SUMO takes it for a leader driving away from them).
+SUMO's speed mode still bounds the command by the
 vehicle's own car-following and deceleration, so it only ever slows the car
 down, never harder than the car can brake. The hold is released (``setSpeed(-1)``) as soon as
 the ego's body leaves that lane. ``run.traffic_sees_footprint = false`` switches it off (a
@@ -254,11 +256,13 @@ class FootprintLeader:
     it on (module doc); one per ego, :meth:`update` once per step after the ego's command."""
 
     def __init__(self, conn: Any, error: Any, ego_id: str, net: Any, length: float, width: float,
-                 egos: set[str] | None = None) -> None:
+                 egos: set[str] | None = None, ego_decel_mps2: float = 4.5) -> None:
         """``net``: the sumolib network (lanes leading into a lane); ``egos``: the vehicles the
-        planner drives (never held: their speed is the planner's)."""
+        planner drives (never held: their speed is the planner's); ``ego_decel_mps2``: the ego's
+        braking, for the way it still covers towards the held vehicles (:meth:`update`)."""
         self.c, self.error, self.ego_id, self.net = conn, error, ego_id, net
         self.length, self.width = length, width
+        self.ego_decel_mps2 = float(ego_decel_mps2)
         self.egos = egos if egos is not None else {ego_id}
         self.dt_s = float(conn.simulation.getDeltaT())
         self.held: dict[str, float] = {}   # vehicle id -> the speed it is held to [m/s]
@@ -311,19 +315,28 @@ class FootprintLeader:
                 found.append((vid, pos + up_len - float(self.c.vehicle.getLanePosition(vid))))
         return found
 
-    def update(self, x: float, y: float, yaw: float) -> int:
+    def update(self, x: float, y: float, yaw: float, v: float = 0.0) -> int:
         """Hold the vehicles that would reach the ego's body at the centre pose (x, y, yaw) [m, rad]
         (where the ego stands after the next simulation step), release the others; how many are held.
         A vehicle is held only while the hold binds (it would otherwise be faster than the speed
-        from which it stops before the ego's body within the next step); on the lane SUMO maps the
-        ego to, SUMO's own car-following is stricter than the hold, which then never binds."""
+        from which it stops before the ego's body within the next step).
+
+        ``v``: the ego's speed [m/s]. Where it drives against a covered lane, towards the vehicles
+        behind its body there, its way until it can stop (one step, then braking at
+        ``ego_decel_mps2``) comes off their room: both brake, as a driver does for a car coming
+        at them in their own lane. SUMO itself takes a ``moveToXY``'d ego on its lane for a leader
+        driving the lane's way at ``v``, away from them (stress field 1199: the ego drove against
+        the oncoming lane its route used, the car braked only for where the ego was, and hit it
+        when the ego had stopped in front of it)."""
         veh = self.c.vehicle
         want: dict[str, float] = {}
         for lane, pos in self.covered(x, y, yaw).items():
+            closing = self._closing(lane, pos, yaw, v)
+            ego_way = closing * self.dt_s + closing * closing / (2.0 * self.ego_decel_mps2)
             for vid, gap in self._behind(lane, pos):
                 if vid in self.egos:
                     continue
-                free = gap - float(veh.getMinGap(vid)) - HOLD_EXTRA_M
+                free = gap - float(veh.getMinGap(vid)) - HOLD_EXTRA_M - ego_way
                 v_safe = math.sqrt(2.0 * float(veh.getDecel(vid)) * max(free, 0.0))
                 if v_safe < float(veh.getSpeed(vid)) + float(veh.getAccel(vid)) * self.dt_s:
                     want[vid] = min(want.get(vid, math.inf), v_safe)
@@ -336,6 +349,16 @@ class FootprintLeader:
             self.held[vid] = v
         self.events += bool(want)
         return len(want)
+
+    def _closing(self, lane: str, pos: float, yaw: float, v: float) -> float:
+        """How fast [m/s] the ego drives against ``lane``'s direction at ``pos`` (0 along it)."""
+        if v <= 0.0:
+            return 0.0
+        try:
+            heading = math.radians(90.0 - float(self.c.lane.getAngle(lane, pos)))   # SUMO's degrees -> ENU
+        except self.error:
+            return 0.0
+        return max(0.0, -v * math.cos(yaw - heading))
 
     def release(self) -> None:
         """Give every held vehicle back to SUMO's own driving."""
