@@ -5,7 +5,8 @@ not hold up the control loop): the machine code is written next to
 the source (or, for a read-only install, to numba's user-wide cache directory,
 ``NUMBA_CACHE_DIR`` if set), so the processes of a study load it instead of
 each compiling it again. When no cache location is writable, the kernel is
-compiled in memory, silently (each process then pays the compilation once).
+compiled in memory, silently (each process then pays the compilation once). A cold cache is
+filled before a run starts, on every core, by :mod:`sumo_acodwa.kernels`.
 
 :func:`in_threads` spreads a kernel's independent parts over :func:`threads` threads (the
 colony's ants, the DWA's candidates), each part the same computation as in one thread.

@@ -16,6 +16,7 @@ import json
 import logging
 import math
 import re
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -24,6 +25,7 @@ import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import EgoNotFoundError, InputError, ScenarioError, OutputError, SimulationError, SumoAcodwaError
+from sumo_acodwa.kernels import ensure_compiled
 from sumo_acodwa.metrics.plot import Painter, run_job
 from sumo_acodwa.metrics.records import write_summaries, write_text_atomic
 from sumo_acodwa.paramdoc import differences, documented_toml
@@ -207,6 +209,8 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
     out = opts.out_dir or default_out_dir(scn.name, cfg, opts.seed, extra)
     pre = opts.output_prefix
     created = prepare_out_dir(out, pre, opts.force)
+    # the input is good: on a cold numba cache, compile the kernels now, on every core, not mid-run
+    ensure_compiled(say=lambda line: print(line, file=sys.stderr, flush=True))
     written: list[Path] = []
     try:
         args = ["-c", str(scn.cfg), *be.SUMO_DEFAULTS, "--seed", str(opts.seed)]

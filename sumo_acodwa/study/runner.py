@@ -22,6 +22,7 @@ import fcntl
 import logging
 import os
 import shutil
+import subprocess
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -161,6 +162,8 @@ def run_study(study_path: str | Path, out: str | Path | None = None, engine: str
             log.warning("%s holds %d runs that are not in this study; they stay in summary.csv", d, len(extra))
         tasks = [_task(r, files[r.source.key], d, study) for r in todo]
         by_id = {r.run_id: r for r in todo}
+        if tasks and scheduler is None:     # this machine's workers: compile a cold cache once, not in each run
+            _compile_kernels(progress)
         prog = Progress(len(tasks), progress)
         prog.start(res.skipped)
         eng = make_engine(engine, n_workers, scheduler, fork) if tasks else None
@@ -180,6 +183,20 @@ def run_study(study_path: str | Path, out: str | Path | None = None, engine: str
         res.reached_goal = sum(1 for r in results.latest_rows(summary).values()
                                if r["run_id"] in ids and r["status"] == "ok" and r.get("reached_goal") == "1")
     return res
+
+
+def _compile_kernels(progress: TextIO | None) -> None:
+    """Compile the kernels numba's cache lacks (:func:`sumo_acodwa.kernels.ensure_compiled`) before
+    the runs start, in a helper process (this one does not load the planners); its notes go to
+    ``progress`` as they come. Never raises: the runs compile what is left."""
+    try:
+        with subprocess.Popen([sys.executable, "-m", "sumo_acodwa.kernels", "--quiet"], stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, text=True) as proc:
+            for line in proc.stdout or ():
+                if progress is not None:
+                    print(line.rstrip(), file=progress, flush=True)
+    except OSError as exc:
+        log.debug("kernels not compiled ahead: %s", exc)
 
 
 def _plan(study: Study, d: Path, summary: Path, retry: bool, res: BatchResult) -> list[RunSpec]:
