@@ -4,13 +4,13 @@ run starts, on every core.
 numba compiles a kernel for the argument types of its first call and writes the machine code to
 its cache (:mod:`sumo_acodwa.planning.jit`); a later process loads it in a fraction of a second.
 On a new install, after a change of the code, or on another kind of CPU, the cache holds nothing
-that fits, and the first run compiles everything it calls: corridor_dense's run took 60 s instead
-of 3.6 s (2-core machine), with control steps of 1.4-2.6 s wherever a kernel was first called.
+that fits, and the first run compiles everything it calls: corridor_dense's run took 49-60 s
+instead of 3.6 s (2-core machine), with control steps of 1.4-2.6 s wherever a kernel was first called.
 
 :func:`ensure_compiled` compiles, before the run, every kernel for the argument types recorded in
-:mod:`sumo_acodwa.kernel_signatures` (those the runs, tests and benchmarks call them with), one
-share of the kernels per process on :func:`~sumo_acodwa.planning.jit.threads` processes, into
-numba's cache, which the run then loads. A call with types the record lacks still compiles on
+:mod:`sumo_acodwa.kernel_signatures` (those the runs, tests and benchmarks call them with), into
+numba's cache, which the run then loads: one share of whole modules per process
+(:func:`shares`), on :func:`~sumo_acodwa.planning.jit.threads` processes. A call with types the record lacks still compiles on
 that call, as before. ``python -m sumo_acodwa.kernels --record`` writes the record anew from the
 cache (after running what should be in it); ``python -m sumo_acodwa.kernels`` compiles what is
 missing and says how long it took.
@@ -93,8 +93,9 @@ def _cache_of(d: Any) -> Any | None:
 
 def cached(d: Any) -> set[str] | None:
     """The argument types numba's cache holds machine code of ``d`` for, fit for this code on this
-    CPU, as recorded (the ``repr`` of their tuple); None when ``d`` has no file cache. Reads numba's cache index (``Cache._cache_file``,
-    ``Cache._index_key``: numba 0.58-0.68); None too where that is not what numba has."""
+    CPU, as recorded (the ``repr`` of their tuple); None when ``d`` has no file cache. Reads numba's
+    cache index (``Cache._cache_file``, ``Cache._index_key``: numba 0.68's layout); None too where
+    another numba has another."""
     cache = _cache_of(d)
     if cache is None:
         return None
@@ -121,15 +122,21 @@ def missing() -> dict[str, list[str]]:
     return out
 
 
-def compile_kernels(todo: dict[str, list[str]]) -> dict[str, float]:
+def compile_kernels(todo: dict[str, list[str]], errors: list[str] | None = None) -> dict[str, float]:
     """Compile each kernel for each of its signatures in this process (numba writes the cache); the
-    seconds each kernel took."""
+    seconds each kernel took. A signature that does not compile (a record older than the code) is
+    skipped, with a line in ``errors`` if given, else raised."""
     ds, names = dispatchers(), _type_names()
     took: dict[str, float] = {}
     for qual, sigs in todo.items():
         t0 = time.perf_counter()
         for s in sigs:
-            ds[qual].compile(parse(s, names))
+            try:
+                ds[qual].compile(parse(s, names))
+            except Exception as exc:
+                if errors is None:
+                    raise
+                errors.append(f"{qual}: {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}")
         took[qual] = time.perf_counter() - t0
     return took
 
@@ -277,8 +284,11 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if a.only is not None:
         todo = missing()
-        compile_kernels({q: todo[q] for q in a.only.split(",") if q in todo})
-        return 0
+        errors: list[str] = []
+        compile_kernels({q: todo[q] for q in a.only.split(",") if q in todo}, errors)
+        for e in errors:
+            print(e, file=sys.stderr)
+        return 1 if errors else 0
     dt = ensure_compiled(say=lambda line: print(line, flush=True))
     if not dt and not a.quiet:
         print("every recorded kernel is in numba's cache")

@@ -49,6 +49,16 @@ def test_shares_keep_each_module_whole_in_order_and_balance_the_compile_time():
     assert kernels.shares({}, 2) == []
 
 
+def test_a_signature_the_code_no_longer_takes_is_skipped_and_named():
+    qual = "sumo_acodwa.geometry._seg_distance"          # six floats
+    errors: list[str] = []
+    took = kernels.compile_kernels({qual: ["(Array(bool, 2, 'C', False, aligned=True),) * 6"]}, errors)
+    assert list(took) == [qual] and len(errors) == 1
+    assert errors[0].startswith(f"{qual}: TypingError")
+    with pytest.raises(Exception, match="(?i)typing"):
+        kernels.compile_kernels({qual: ["(Array(bool, 2, 'C', False, aligned=True),) * 6"]})
+
+
 @pytest.mark.sumo
 @pytest.mark.slow
 def test_a_run_on_a_cold_cache_compiles_ahead_and_then_nothing_itself(tmp_path):
