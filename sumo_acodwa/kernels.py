@@ -10,7 +10,8 @@ instead of 3.6 s (2-core machine), with control steps of 1.4-2.6 s wherever a ke
 :func:`ensure_compiled` compiles, before the run, every kernel for the argument types recorded in
 :mod:`sumo_acodwa.kernel_signatures` (those the runs, tests and benchmarks call them with), into
 numba's cache, which the run then loads: one share of whole modules per process
-(:func:`shares`), on :func:`~sumo_acodwa.planning.jit.threads` processes. A call with types the record lacks still compiles on
+(:func:`shares`), on :func:`~sumo_acodwa.planning.jit.threads` processes. ``run`` does it before
+SUMO starts, ``batch`` before its local workers do, an ``EgoAgent`` when it is made. A call with types the record lacks still compiles on
 that call, as before. ``python -m sumo_acodwa.kernels --record`` writes the record anew from the
 cache (after running what should be in it); ``python -m sumo_acodwa.kernels`` compiles what is
 missing and says how long it took.
@@ -168,11 +169,18 @@ def shares(todo: dict[str, list[str]], parts: int, cost: dict[str, float] | None
     return [s for s in out if s]
 
 
+_ensured = [False]      # this process (or the one it was forked from) has checked the cache already
+
+
 def ensure_compiled(processes: int | None = None, say: Callable[[str], None] | None = None) -> float:
     """Compile the recorded kernels numba's cache lacks, one share per process (default
     :func:`~sumo_acodwa.planning.jit.threads`), and wait for them; the seconds it took (0.0 when
-    nothing was missing). ``say`` gets one line before and one after. Never raises: what could not
-    be compiled ahead compiles when the run calls it."""
+    nothing was missing, and on every call after the first in a process: the cache only grows).
+    ``say`` gets one line before and one after. Never raises: what could not be compiled ahead
+    compiles when the run calls it."""
+    if _ensured[0]:
+        return 0.0
+    _ensured[0] = True
     try:
         if not missing():
             return 0.0

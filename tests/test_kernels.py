@@ -59,6 +59,16 @@ def test_a_signature_the_code_no_longer_takes_is_skipped_and_named():
         kernels.compile_kernels({qual: ["(Array(bool, 2, 'C', False, aligned=True),) * 6"]})
 
 
+def test_a_process_checks_the_cache_once(monkeypatch):
+    kernels.ensure_compiled()
+
+    def no_second_look() -> dict:
+        raise AssertionError("the cache was looked at again")
+
+    monkeypatch.setattr(kernels, "missing", no_second_look)
+    assert kernels.ensure_compiled() == 0.0
+
+
 @pytest.mark.sumo
 @pytest.mark.slow
 def test_a_run_on_a_cold_cache_compiles_ahead_and_then_nothing_itself(tmp_path):

@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import logging
 import math
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -50,6 +51,7 @@ import numpy as np
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputError, ScenarioError
 from sumo_acodwa.geometry import DrivableArea
+from sumo_acodwa.kernels import ensure_compiled
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
 from sumo_acodwa.planning.controller import Controller, planning_bbox
 from sumo_acodwa.planning.lanes import LaneMap
@@ -217,6 +219,8 @@ class EgoAgent:
         self.view = GuiView(self.conn, self.b.error, ego_id, self.cfg.dwa.predict_time_s) if draw else None
         self._compute_ms = 0.0
         self.term: Termination | None = None   # the episode's end rule, from the first snapshot on
+        # on a cold numba cache the kernels compile now, before the caller's loop steps (sumo_acodwa.kernels)
+        ensure_compiled(say=lambda line: print(line, file=sys.stderr, flush=True))
 
     @property
     def waiting(self) -> bool:
