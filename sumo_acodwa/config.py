@@ -6,7 +6,7 @@ an out-of-range value with a :class:`~sumo_acodwa.errors.ConfigError` that names
 it (``dwa.predict_time_s = -1.0: must be > 0``).
 
 Sections (TOML tables): ``vehicle``, ``map``, ``aco``, ``dwa``, ``adapt``,
-``planner``, ``hybrid``, ``recovery``, ``run``, ``rules``. Table references are to the paper (Tables 1 and 2).
+``planner``, ``hybrid``, ``recovery``, ``run``, ``rules``, ``traffic``. Table references are to the paper (Tables 1 and 2).
 """
 
 from __future__ import annotations
@@ -263,8 +263,9 @@ class RunConfig:
 
     stuck_time_s: float = _f(30.0, 0.0, 1e6, lo_open=True, doc="end the run after this long without progress [s]")
     stuck_progress_m: float = _f(1.0, 0.0, 1e6, doc="progress towards the goal, or along the route being followed, that resets the stuck timer [m]")
-    context_radius_m: float = _f(100.0, 1.0, 5000.0, doc="radius of the context subscription for moving traffic "
-                                 "[m]; two cars closing at 2 x 13.9 m/s cover 60 m in the 3 s horizon and a stop")
+    context_radius_m: float = _f(250.0, 1.0, 5000.0, doc="radius of the context subscription for moving traffic "
+                                 "[m]: the gap keeper's sight (traffic.sight_m); an oncoming car at 13.9 m/s covers "
+                                 "140 m while the ego passes a row of parked cars from a stand and needs 25 m more to stop")
     max_sim_time_s: float = _f(0.0, 0.0, 1e7, doc="extra time limit on the run; 0 = SUMO's end time only [s]")
     settle_steps: int = _f(5, 0, 1000, doc="before the first plan, hold the ego at its start while the static world still "
                            "changes (vehicles reaching their stops and parking spaces), at most this many steps")
@@ -293,6 +294,41 @@ class RulesConfig:
 
 
 @dataclass(frozen=True)
+class TrafficConfig:
+    """The ego as a road user among oncoming traffic (planning/oncoming.py): before the route takes
+    the car's body over a lane of the opposite direction (to pass parked cars on a two-way street),
+    it waits, wholly in its own lane, until the oncoming traffic leaves a gap to finish the pass.
+
+    Not in the paper. Works on SUMO networks (it needs the lane map's directions)."""
+
+    gap_acceptance: bool = _f(True, doc="wait behind a blockage until the oncoming lane is free for the whole "
+                              "pass (false: enter the oncoming lane whenever the local planner finds room)")
+    gap_margin_s: float = _f(1.5, 0.0, 60.0, doc="time an oncoming vehicle must still need to reach the end of the "
+                             "pass when the ego has finished it [s]")
+    pass_speed_mps: float = _f(6.0, 0.5, 40.0, doc="the speed assumed for a pass through the oncoming lane "
+                               "(the lane's limit if lower) [m/s]")
+    pass_accel_mps2: float = _f(2.0, 0.1, 10.0, doc="the acceleration assumed from the wait to the pass speed [m/s^2]")
+    wait_decel_mps2: float = _f(3.0, 0.1, 20.0, doc="the ego waits before a pass only if it can stop before it "
+                                "braking at most this; closer, it is committed [m/s^2]")
+    exit_buffer_m: float = _f(6.0, 0.0, 100.0, doc="room kept between the end of the pass and an oncoming "
+                              "vehicle's front, beyond the way it needs to stop [m]")
+    oncoming_decel_mps2: float = _f(4.0, 0.1, 20.0, doc="an oncoming vehicle is left the way to a stop at this "
+                                    "deceleration beyond the end of the pass (SUMO's drivers brake for the ego's "
+                                    "body over their lane: sim/footprint.py) [m/s^2]")
+    merge_gap_m: float = _f(12.0, 0.0, 200.0, doc="stretches in the oncoming lane closer than this are passed as one "
+                            "(a row of parked cars with short gaps between them) [m]")
+    sight_m: float = _f(250.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego "
+                        "(at most run.context_radius_m, where SUMO's vehicles come into view), driving at the lane's "
+                        "limit: one not yet seen may be there [m]")
+    lateral_reach_m: float = _f(7.0, 0.5, 50.0, doc="vehicles within this of the route count as on the ego's street [m]")
+    pass_moving_hold_s: float = _f(0.5, 0.0, 30.0, doc="during a pass the gap keeper has let the ego into, a "
+                                   "rollout's end pose is held clear of moving vehicles this long (dwa.moving_hold_s "
+                                   "elsewhere) [s]")
+    gap_wait_max_s: float = _f(240.0, 0.0, 1e6, lo_open=True, doc="end the run (end_reason 'gap wait') after waiting "
+                               "this long in all for a gap in the oncoming traffic [s]")
+
+
+@dataclass(frozen=True)
 class Config:
     """All parameters of a run."""
 
@@ -306,6 +342,7 @@ class Config:
     recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
     run: RunConfig = field(default_factory=RunConfig)
     rules: RulesConfig = field(default_factory=RulesConfig)
+    traffic: TrafficConfig = field(default_factory=TrafficConfig)
 
     def __post_init__(self) -> None:
         for f in fields(self):

@@ -25,7 +25,7 @@ STEP_COLUMNS = [
     "cmd_x_m", "cmd_y_m", "cmd_yaw_rad", "n_sensed", "gap_m", "gap_passable", "reward", "adapted",
     "n_candidates", "n_admissible", "braking", "oscillation", "replanned", "n_moving",
     "collision", "sumo_collision", "target_x_m", "target_y_m", "dist_to_goal_m", "recovery",
-    "rule_holds", "replan_wait_ms",
+    "rule_holds", "replan_wait_ms", "wait",
 ]
 
 SUMMARY_COLUMNS = [

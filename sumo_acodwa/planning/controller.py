@@ -37,6 +37,7 @@ from sumo_acodwa.planning.replan import Job, Replanner
 from sumo_acodwa.planning.route import (Route, arc_lengths, drivable_route, narrowest_gap, plan_route, reverse_lead,
                                         snap_free)
 from sumo_acodwa.planning.local import LocalInput, Scored
+from sumo_acodwa.planning.oncoming import GapKeeper
 from sumo_acodwa.planning.weights import WeightAdapter
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
@@ -95,6 +96,7 @@ class Controller:
         self.last_evaluation: tuple[dwa.Evaluation, np.ndarray] | None = None
         self.adapter: WeightAdapter | None = None
         self.recovery = Recovery(cfg.recovery)
+        self.gaps = GapKeeper(cfg.traffic)   # waits before a pass through the oncoming lane
         self.local = registry.local_planner(cfg.planner.local_planner, cfg)   # scores the window's candidates
         self._grid_route: Route | None = None
         # replans off the control loop
@@ -417,6 +419,12 @@ class Controller:
         fol = self.follower
         assert fol.route is not None   # prepare() planned one
         target = fol.target(ego, self.grid, self.field)
+        snap = self._gap_hold(snap)
+        if self.gaps.decision is not None and self.gaps.decision.wait:
+            # held before a pass: aim at the wait point in the own lane, not round the blockage
+            target = fol.route.point_at(max(self.gaps.hold_s() - 1.0, fol.s))
+        elif self.gaps.current is not None and fol.s >= self.gaps.current.s_in - 2.0 * ego.length:
+            target = self._pass_target(ego, target)
         moving, traffic = self._moving(snap)
         if self._recover(snap, traffic):
             replanned = True
@@ -439,6 +447,37 @@ class Controller:
         x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, v, w, snap.dt)
         osc = self.guard.record(w, fol.s)
         return Command(v, w, x, y, yaw, self._trace(ev, scored, braking, osc, replanned, target, dev))
+
+    def _gap_hold(self, snap: Snapshot) -> Snapshot:
+        """The snapshot with the gap keeper's hold (planning/oncoming.py) among its virtual obstacles:
+        before a pass through the oncoming lane without a gap in the oncoming traffic, the ego
+        stands in its own lane as at a stop line (the recovery then does not count it as stalled)."""
+        ego, fol = snap.ego, self.follower
+        assert fol.route is not None
+        line = self.gaps.hold(fol.route, snap.lanes, snap.moving, fol.s, ego.v, ego.length, 0.5 * ego.width,
+                              snap.speed_limit_mps, snap.dt,
+                              sight_m=min(self.cfg.traffic.sight_m, self.cfg.run.context_radius_m))
+        if line is None:
+            return snap
+        held = ShapeSet.from_shapes([line])
+        return replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held,
+                       speed_limit_mps=min(snap.speed_limit_mps, max(self.gaps.speed_cap(fol.s, ego.length), 1.0)))
+
+    def _pass_target(self, ego, target: tuple[float, float]) -> tuple[float, float]:
+        """The look-ahead point during a pass through the oncoming lane, pulled back along the route
+        until the straight line to it keeps ``dwa.dist_threshold_m`` beside the car: aiming past the
+        parked car's corner made the DWA cut it and creep by it at 0.3 m, while the oncoming car came."""
+        assert self.field is not None and self.route is not None and self._veh is not None
+        need = 0.5 * self._veh.width_m + self.cfg.dwa.dist_threshold_m + 0.05
+        s_t, _ = self.route.project(target, self.follower.s)
+        u = np.linspace(0.0, 1.0, 24)[1:]
+        while s_t > self.follower.s + 3.0:
+            px, py = self.route.point_at(s_t)
+            chord = np.stack([ego.x + u * (px - ego.x), ego.y + u * (py - ego.y)], -1)
+            if float(self.field.lookup(chord).min()) >= need:
+                return px, py
+            s_t -= 0.5
+        return self.route.point_at(s_t)
 
     def _keep_route(self, snap: Snapshot) -> tuple[bool, float]:
         """Adopt a replanned route that is due, rebuild the map when the static obstacles changed
@@ -493,7 +532,13 @@ class Controller:
                                                           cfg.dwa.clearance_cap_m)[0, 0]))
         # the route's caps (bends, narrow passages, the goal) and the rules hook: the lane's speed limit
         v_cap = min(self.follower.speed_cap(ego, snap.goal, veh, self.field), snap.speed_limit_mps)
-        ev = dwa.evaluate(ego, self.field, moving, mdims, target, snap.dt, veh, cfg.dwa, cfg.dwa.heading_time_s, c_now,
+        dcfg = cfg.dwa
+        if self.gaps.passing(self.follower.s, ego.length):
+            # in a pass the gap keeper has found the time to finish: a rollout's end pose held still for
+            # moving_hold_s in the oncoming lane is a stop the car will not make, and holding it made every
+            # fast candidate inadmissible against an oncoming car 60 m off, so the car crept in its lane
+            dcfg = replace(dcfg, moving_hold_s=min(dcfg.moving_hold_s, cfg.traffic.pass_moving_hold_s))
+        ev = dwa.evaluate(ego, self.field, moving, mdims, target, snap.dt, veh, dcfg, cfg.dwa.heading_time_s, c_now,
                           v_cap if math.isfinite(v_cap) else None, min_clearance=cfg.map.min_clearance_m,
                           obstacles=near_static)
         allowed = self.guard.allowed(ev.w)
@@ -518,8 +563,13 @@ class Controller:
             n_candidates=len(ev.v), n_admissible=int(ev.admissible.sum()),
             braking=braking, oscillation=osc, replanned=replanned, target=target,
             extra={"adapted": bool(ad.adapted) if ad else False, "route_s_m": self.follower.s, "route_dev_m": dev,
-                   "recovery": self.recovery.state},
+                   "recovery": self.recovery.state, "wait": self._wait_reason()},
         )
+
+    def _wait_reason(self) -> str:
+        """``gap:<vehicle>`` while the gap keeper holds the ego for that oncoming vehicle, else ""."""
+        dec = self.gaps.decision
+        return f"gap:{dec.blocker or 'oncoming'}" if dec is not None and dec.wait else ""
 
     # -- recovery --------------------------------------------------------------
     def _recover(self, snap: Snapshot, traffic: ShapeSet) -> bool:

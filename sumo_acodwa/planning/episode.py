@@ -26,9 +26,9 @@ from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.recovery import GAVE_UP, MANOEUVRE_STATES
 from sumo_acodwa.planning.world import Command, Snapshot
 
-GOAL, COLLISION, STUCK, END_TIME = "goal", "collision", "stuck", "end_time"
+GOAL, COLLISION, STUCK, END_TIME, GAP_WAIT = "goal", "collision", "stuck", "end_time", "gap_wait"
 #: every ``end_reason`` :class:`Termination` gives
-END_REASONS = (GOAL, COLLISION, STUCK, END_TIME)
+END_REASONS = (GOAL, COLLISION, STUCK, END_TIME, GAP_WAIT)
 
 #: obstacles farther than this from the ego's centre [m] are not measured (a car is 4.5 m long)
 MEASURE_RADIUS_M = 50.0
@@ -69,7 +69,10 @@ class Termination:
       from the goal for longer than that); a hold by the traffic rules (a red light, a car with
       priority) counts as progress, the steps of a recovery manoeuvre (its replan, backing up,
       tracking the way out: they move away from the goal on purpose and are bounded by
-      ``recovery.max_attempts``) do not count, and a recovery that gave up ends the episode at once.
+      ``recovery.max_attempts``) do not count, and a recovery that gave up ends the episode at once;
+    - gap wait: a wait before a pass through the oncoming lane for a gap in the oncoming traffic
+      (planning/oncoming.py) counts as progress, but ``traffic.gap_wait_max_s`` of such waits in all
+      end the episode.
     """
 
     def __init__(self, cfg: Config, first: Snapshot, end_time_s: float = math.inf) -> None:
@@ -84,6 +87,8 @@ class Termination:
         self.best_d_m = self.goal_distance(first)   # the closest the ego has come to the goal
         self.best_t_s = first.time_s                 # when it last made progress (stuck clock's zero)
         self._along: tuple[int, float] = (-1, 0.0)   # the route followed (its number) and the furthest along it [m]
+        self.gap_wait_max_s = cfg.traffic.gap_wait_max_s
+        self.gap_wait_s = 0.0   # time spent waiting for a gap in the oncoming traffic [s]
         self.reason = ""
 
     def goal_distance(self, snap: Snapshot) -> float:
@@ -99,11 +104,12 @@ class Termination:
         return self.reason
 
     def after_step(self, snap: Snapshot, hits: Sequence[str], holds: Sequence[str] = (),
-                   recovery_state: str = "", along: tuple[int, float] | None = None) -> str:
+                   recovery_state: str = "", along: tuple[int, float] | None = None, wait: str = "") -> str:
         """``collision`` or ``stuck`` when the step that led to ``snap`` ends the episode, else "".
         ``hits``: the obstacles the ego overlaps; ``holds``: the traffic rules holding the ego;
         ``recovery_state``: the controller's (planning/recovery.py); ``along``: the number of the
-        route being followed and the ego's progress along it [m] (``Controller.progress``)."""
+        route being followed and the ego's progress along it [m] (``Controller.progress``); ``wait``: the
+        controller's wait reason (``gap:VEHICLE`` while it waits for a gap in the oncoming traffic)."""
         if hits:
             self.reason = COLLISION
             return self.reason
@@ -114,7 +120,12 @@ class Termination:
                 self._along = along                  # a new route: its progress counts from here
             elif along[1] > self._along[1] + self.stuck_progress_m:
                 self._along, driven = along, True
-        if d_now < self.best_d_m - self.stuck_progress_m or holds or driven:
+        if wait:
+            self.gap_wait_s += snap.dt
+            if self.gap_wait_s > self.gap_wait_max_s + _TIME_EPS_S:
+                self.reason = GAP_WAIT
+                return self.reason
+        if d_now < self.best_d_m - self.stuck_progress_m or holds or driven or wait:
             self.best_d_m, self.best_t_s = min(self.best_d_m, d_now), t
         elif recovery_state in MANOEUVRE_STATES:
             self.best_t_s += snap.dt
@@ -140,8 +151,8 @@ def step_row(snap: Snapshot, cmd: Command, compute_ms: float, clearance_m: float
         oscillation=tr.oscillation, replanned=tr.replanned, n_moving=snap.moving.n,
         collision=";".join(hits), sumo_collision=";".join(sumo_hits),
         target_x_m=tr.target[0], target_y_m=tr.target[1], recovery=tr.extra.get("recovery", ""),
-        rule_holds=";".join(holds), replan_wait_ms=float(tr.extra.get("replan_wait_ms", 0.0)), dist_to_goal_m=math.hypot(snap.goal[0] - e.x, snap.goal[1] - e.y))
+        rule_holds=";".join(holds), wait=str(tr.extra.get("wait", "")), replan_wait_ms=float(tr.extra.get("replan_wait_ms", 0.0)), dist_to_goal_m=math.hypot(snap.goal[0] - e.x, snap.goal[1] - e.y))
 
 
-__all__ = ["Termination", "step_row", "exact_clearance", "END_REASONS", "GOAL", "COLLISION", "STUCK", "END_TIME",
+__all__ = ["Termination", "step_row", "exact_clearance", "END_REASONS", "GOAL", "COLLISION", "STUCK", "END_TIME", "GAP_WAIT",
            "MEASURE_RADIUS_M"]

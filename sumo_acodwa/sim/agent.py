@@ -447,7 +447,8 @@ class EgoAgent:
         if hits:
             log.warning("%s: collision at t=%.1f s with %s", self.ego_id, t, ", ".join(hits))
         assert self.term is not None
-        reason = self.term.after_step(snap, hits, ro.holds, ctrl.recovery.state, ctrl.progress)
+        reason = self.term.after_step(snap, hits, ro.holds, ctrl.recovery.state, ctrl.progress,
+                                      str(cmd.trace.extra.get("wait", "")))
         if reason:
             self._finish(reason)
 

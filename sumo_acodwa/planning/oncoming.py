@@ -1,0 +1,278 @@
+"""Gap acceptance before a pass through the oncoming lane (a two-way street with parked cars).
+
+On a two-way street a row of parked cars in the ego's lane is passed through the
+oncoming lane. Entering that lane when an oncoming car will arrive before the pass
+is over ends with both cars nose to nose: the oncoming driver brakes for the ego,
+the ego cannot finish the pass nor get back. A driver waits behind the parked cars,
+wholly in the own lane, until the oncoming traffic leaves a gap long enough for the
+whole pass (Autoware's obstacle avoidance checks the oncoming lane the same way).
+
+The route ahead is read against the lane map (:class:`~sumo_acodwa.planning.lanes.LaneMap`):
+a **stretch** is a run of route arc lengths where a side of the car, at the route's
+heading, lies on a lane of the opposite direction (:meth:`LaneMap.sides_opposed`);
+stretches closer than ``traffic.merge_gap_m`` are one pass. Before the next stretch
+the ego needs the time to drive from where it is to the stretch's end plus half
+its length, starting at its speed, accelerating at ``traffic.pass_accel_mps2`` to
+``traffic.pass_speed_mps``. Every vehicle near the route (within
+``traffic.lateral_reach_m``) is projected onto the route -- its position and speed
+measured along the road, so a car on a curve is followed round it rather than on a
+straight line -- and an oncoming one (heading against the route) must still need
+``traffic.gap_margin_s`` more than that to bring its front to the stretch's end plus
+``traffic.exit_buffer_m`` plus its own way to a stop at ``traffic.oncoming_decel_mps2``
+(a driver meeting a car still half in their lane brakes for it). A vehicle standing in
+the stretch (a queue) blocks it. The ego's way is timed on the route's own speed
+profile: ``traffic.pass_speed_mps``, lower where the route passes an obstacle closer than
+the DWA's distance threshold (it creeps there).
+
+When the gap is not there, :meth:`GapKeeper.hold` returns a virtual standing obstacle
+across the road at the stretch's entry (as the traffic rules' stop lines are), so the
+local planner brings the car to a stand before it, in its own lane, and goes when the
+obstacle is lifted. The hold is lifted for good (the ego is committed) once the car
+can no longer stop before the entry braking at ``traffic.wait_decel_mps2``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from sumo_acodwa.config import TrafficConfig
+from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.route import Route
+
+#: the speed [m/s] of the oncoming vehicle assumed beyond sight where the lane's limit is not known (50 km/h)
+PHANTOM_MPS = 13.9
+#: sample spacing of the route ahead [m]
+STEP_M = 0.5
+#: an oncoming vehicle's heading is within this of the route's reversed tangent (cos) [-]
+ONCOMING_COS = -0.5
+#: below this along-road speed [m/s] a vehicle counts as standing
+STANDING_MPS = 0.5
+#: depth [m] of the virtual obstacle along the road and its reach across it from the route [m]
+HOLD_DEPTH_M, HOLD_HALF_SPAN_M = 1.0, 6.0
+#: the virtual obstacle stands this far [m] before the stretch: a car turning out towards the
+#: look-ahead point swings its front corner over the centre line before its centre's side reaches it
+HOLD_BACK_M = 2.0
+#: a side of the car within this [m] of an oncoming lane counts as over it: the pass begins where the
+#: route starts to leave its lane centre (a 1.8 m car centred in a 3.2 m lane keeps 0.7 m), so the
+#: wait leaves the room to pull out round the blockage
+SIDE_MARGIN_M = 0.6
+
+
+@dataclass(frozen=True)
+class Stretch:
+    """Route arc lengths [m] where the car's body lies over an oncoming lane: from ``s_in`` to ``s_out``."""
+
+    s_in: float
+    s_out: float
+
+
+def stretches(route: Route, lanes: LaneMap, half_width: float, s0: float, s1: float,
+              merge_gap_m: float) -> list[Stretch]:
+    """The stretches of ``route`` between arc lengths ``s0`` and ``s1`` [m] where a side of a car
+    ``2 half_width`` wide, at the route's heading, lies on a lane against it; runs closer than
+    ``merge_gap_m`` merged."""
+    s1 = min(s1, route.length_m)
+    if s1 - s0 < STEP_M:
+        return []
+    s = np.arange(s0, s1, STEP_M)
+    pts = route.points_at(s)
+    ahead = route.points_at(s + STEP_M)
+    heading = np.arctan2(ahead[:, 1] - pts[:, 1], ahead[:, 0] - pts[:, 0])
+    opp = lanes.sides_opposed(pts, heading, half_width)
+    if not opp.any():
+        return []
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], opp.astype(np.int8), [0]])))
+    runs = [(float(s[a]), float(s[b - 1])) for a, b in zip(edges[::2], edges[1::2])]
+    out = [list(runs[0])]
+    for a, b in runs[1:]:
+        if a - out[-1][1] <= merge_gap_m:
+            out[-1][1] = b
+        else:
+            out.append([a, b])
+    return [Stretch(a, b) for a, b in out]
+
+
+def along_route(route: Route, xy: np.ndarray, yaw: np.ndarray, s0: float, s1: float,
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Project points ``xy (K, 2)`` with headings ``yaw (K,)`` onto the route between ``s0`` and ``s1``:
+    their arc length [m], distance from the route [m] and the cosine of their heading against the
+    route's tangent there [-]."""
+    s0, s1 = max(s0, 0.0), min(s1, route.length_m)
+    k = len(xy)
+    if k == 0 or s1 <= s0:
+        return np.zeros(k), np.full(k, np.inf), np.zeros(k)
+    s = np.arange(s0, s1 + STEP_M, STEP_M)
+    a = route.points_at(s[:-1])
+    b = route.points_at(s[1:])
+    ab = b - a
+    seg = np.maximum(np.hypot(ab[:, 0], ab[:, 1]), 1e-9)
+    u = np.clip(((xy[:, None, 0] - a[None, :, 0]) * ab[None, :, 0]
+                 + (xy[:, None, 1] - a[None, :, 1]) * ab[None, :, 1]) / seg[None] ** 2, 0.0, 1.0)
+    qx = a[None, :, 0] + u * ab[None, :, 0]
+    qy = a[None, :, 1] + u * ab[None, :, 1]
+    d = np.hypot(xy[:, None, 0] - qx, xy[:, None, 1] - qy)
+    j = np.argmin(d, axis=1)
+    rows = np.arange(k)
+    tangent = np.arctan2(ab[j, 1], ab[j, 0])
+    return s[j] + u[rows, j] * seg[j], d[rows, j], np.cos(yaw - tangent)
+
+
+def time_to_cover(v_allowed: np.ndarray, step_m: float, v0: float, accel: float) -> float:
+    """Time [s] to drive samples ``step_m`` [m] apart whose speeds are capped at ``v_allowed (N,)`` [m/s],
+    from speed ``v0`` accelerating at ``accel`` [m/s^2] (no braking ahead of a lower cap: a lower bound
+    only where the caps fall)."""
+    if len(v_allowed) == 0:
+        return 0.0
+    v = max(v0, 0.0)
+    t = 0.0
+    for cap in np.maximum(np.asarray(v_allowed, float), 0.1):
+        v1 = min(cap, math.sqrt(v * v + 2.0 * accel * step_m))
+        t += 2.0 * step_m / (min(v, cap) + v1)
+        v = v1
+    return t
+
+
+@dataclass(frozen=True)
+class GapDecision:
+    """The gap check of the next stretch: ``wait`` with the vehicle that closes the gap (its id and
+    the time [s] it needs to the stretch's end) against the ego's ``t_clear`` [s]."""
+
+    stretch: Stretch
+    wait: bool
+    t_clear: float
+    blocker: str = ""
+    t_blocker: float = math.inf
+
+
+def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_ego: float, ego_length: float,
+           v_limit: float, cfg: TrafficConfig, margin_s: float | None = None,
+           speed_at: Callable[[np.ndarray], np.ndarray] | None = None, sight_m: float = math.inf) -> GapDecision:
+    """Whether the ego, at arc length ``s_ego`` [m] and speed ``v_ego`` [m/s], must wait before
+    ``stretch`` for the vehicles of ``traffic`` (module doc); ``margin_s`` [s] the time kept to the
+    first oncoming vehicle (default ``cfg.gap_margin_s``); ``speed_at``: the speed [m/s] the local
+    planner will allow at route arc lengths (a creep past a parked car), default no cap; ``sight_m``
+    [m]: how far along the road vehicles are seen (beyond it one is assumed at the lane's limit, at
+    most :data:`PHANTOM_MPS`)."""
+    margin_s = cfg.gap_margin_s if margin_s is None else margin_s
+    exit_s = stretch.s_out + 0.5 * ego_length
+    s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
+    v_way = np.full(len(s_way), max(min(cfg.pass_speed_mps, v_limit), 0.5))
+    if speed_at is not None and len(s_way):
+        v_way = np.minimum(v_way, speed_at(s_way))
+    t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
+    yaw = np.arctan2(traffic.vel[:, 1], traffic.vel[:, 0])
+    speed = np.hypot(traffic.vel[:, 0], traffic.vel[:, 1])
+    s_k, d_k, cos_k = along_route(route, traffic.centre, yaw, s_ego - 5.0, math.inf)
+    near = (d_k <= cfg.lateral_reach_m) & (s_k > stretch.s_in - ego_length)
+    reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
+    worst, who = math.inf, ""
+    if math.isfinite(sight_m):
+        # the first vehicle not yet in sight, at the lane's limit
+        u = min(v_limit, PHANTOM_MPS) if math.isfinite(v_limit) else PHANTOM_MPS
+        worst = (s_ego + sight_m - exit_s - cfg.exit_buffer_m - u * u / (2.0 * cfg.oncoming_decel_mps2)) / u
+        who = "unseen"
+    for k in np.flatnonzero(near):
+        front = float(s_k[k] - reach_back[k])
+        standing = speed[k] < STANDING_MPS
+        if standing:
+            if front <= exit_s + cfg.exit_buffer_m and float(s_k[k] + reach_back[k]) >= stretch.s_in - 0.5 * ego_length \
+                    and cos_k[k] <= ONCOMING_COS:   # waiting in the oncoming lane, not queued behind the ego
+                return GapDecision(stretch, True, t_clear, str(traffic.ids[k]), 0.0)
+            continue
+        if cos_k[k] > ONCOMING_COS:
+            continue   # driving with the ego, or across
+        u = float(-cos_k[k] * speed[k])   # its speed towards the ego along the road
+        room = cfg.exit_buffer_m + u * u / (2.0 * cfg.oncoming_decel_mps2)
+        t_k = (front - exit_s - room) / max(u, 1e-6)
+        if t_k < worst:
+            worst, who = t_k, str(traffic.ids[k])
+    wait = worst < t_clear + margin_s
+    return GapDecision(stretch, wait, t_clear, who if wait else "", worst)
+
+
+def hold_obstacle(route: Route, s: float, what: str) -> Rect:
+    """A standing virtual obstacle across the road at route arc length ``s`` [m]."""
+    x, y = route.point_at(s)
+    x2, y2 = route.point_at(s + STEP_M)
+    yaw = math.atan2(y2 - y, x2 - x)
+    # the rectangle's length runs across the road: the planner covers obstacles by discs along
+    # their length axis (dwa.disc_cover)
+    return Rect(x, y, yaw + 0.5 * math.pi, 2.0 * HOLD_HALF_SPAN_M, HOLD_DEPTH_M, 0.0, 0.0,
+                id=f"gap:{what}", kind="virtual")
+
+
+class GapKeeper:
+    """Holds the ego before the next stretch in the oncoming lane until the gap is there (module doc).
+
+    One per controller; :meth:`hold` every step. ``decision``: the last check (None: no stretch
+    ahead within reach, or committed to it)."""
+
+    def __init__(self, cfg: TrafficConfig) -> None:
+        self.cfg = cfg
+        self.decision: GapDecision | None = None
+        self._committed: Stretch | None = None
+        self.current: Stretch | None = None   # the next stretch, or the one the ego is in
+        self.waited_s = 0.0   # time held in all [s]
+
+    def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
+             ego_length: float, half_width: float, v_limit: float, dt: float,
+             speed_at: Callable[[np.ndarray], np.ndarray] | None = None, sight_m: float = math.inf) -> Rect | None:
+        """The virtual obstacle that holds the ego this step, or None (``speed_at``, ``sight_m``: :func:`decide`'s)."""
+        last, self.decision = self.decision, None
+        if not self.cfg.gap_acceptance or lanes is None:
+            return None
+        # look as far as the stop before a stretch can matter: the braking distance and a pass
+        look = max(v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2), 0.0) + 0.5 * ego_length + 40.0
+        found = stretches(route, lanes, half_width + SIDE_MARGIN_M, max(s_ego - 0.5 * ego_length, 0.0),
+                          s_ego + look, self.cfg.merge_gap_m)
+        if not found:
+            self.current = None
+            return None
+        st = self.current = found[0]
+        if self._committed is not None and abs(self._committed.s_in - st.s_in) < 2.0:
+            return None
+        if st.s_in <= s_ego:
+            self._committed = st   # already in it (the route was planned into it from where the ego stands)
+            return None
+        # a pass once begun keeps going unless a vehicle would now meet it (no margin): else a gap
+        # taken at the margin's edge flips back to a wait a step later, the car half turned out
+        going = last is not None and not last.wait and abs(last.stretch.s_in - st.s_in) < 2.0
+        dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
+                     margin_s=0.0 if going else self.cfg.gap_margin_s, speed_at=speed_at, sight_m=sight_m)
+        stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
+        if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
+            self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
+            return None
+        self._committed = None
+        self.decision = dec
+        if not dec.wait:
+            return None
+        self.waited_s += dt
+        return hold_obstacle(route, self.hold_s(), dec.blocker or "oncoming")
+
+    def hold_s(self) -> float:
+        """The route arc length [m] of the hold's virtual obstacle (nan without a hold)."""
+        dec = self.decision
+        return dec.stretch.s_in - HOLD_BACK_M if dec is not None and dec.wait else math.nan
+
+    def passing(self, s_ego: float, ego_length: float) -> bool:
+        """Whether the ego, at arc length ``s_ego`` [m], is in a stretch it has been let into (its
+        front past the entry, its rear not yet past the end)."""
+        st = self.current
+        if st is None or (self.decision is not None and self.decision.wait):
+            return False
+        return st.s_in - 0.5 * ego_length <= s_ego <= st.s_out + 0.5 * ego_length
+
+    def speed_cap(self, s_ego: float, ego_length: float) -> float:
+        """The speed [m/s] from which the ego still stops before a held stretch braking at
+        ``traffic.wait_decel_mps2`` (inf without a hold), as a driver slows towards a blockage."""
+        dec = self.decision
+        if dec is None or not dec.wait:
+            return math.inf
+        d = self.hold_s() - (s_ego + 0.5 * ego_length) - 0.5 * HOLD_DEPTH_M - 1.0
+        return math.sqrt(2.0 * self.cfg.wait_decel_mps2 * max(d, 0.0))

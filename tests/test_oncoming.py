@@ -1,0 +1,169 @@
+"""Gap acceptance before a pass through the oncoming lane (planning/oncoming.py), and its run in SUMO."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sumo_acodwa.config import Config, TrafficConfig
+from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.planning.episode import GAP_WAIT, Termination
+from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.oncoming import (HOLD_BACK_M, GapKeeper, along_route, decide, stretches,
+                                           time_to_cover)
+from sumo_acodwa.planning.route import Route
+from sumo_acodwa.planning.grid import GridSpec
+from sumo_acodwa.planning.world import EgoState, Snapshot
+from sumo_acodwa.geometry import DrivableArea
+
+DATA = Path(__file__).resolve().parent / "data" / "oncoming"
+LANE_W, HW, L = 3.2, 0.9, 4.5
+CFG = TrafficConfig()
+
+
+def street_lanes(length: float = 200.0) -> LaneMap:
+    """Eastbound lane (the ego's) centred on y = -1.6, westbound on y = +1.6."""
+    lanes = [([(0.0, -1.6), (length, -1.6)], LANE_W, True), ([(length, 1.6), (0.0, 1.6)], LANE_W, False)]
+    return LaneMap.from_lanes(lanes, GridSpec.covering(-1.0, -4.0, length + 1.0, 4.0, 0.25))
+
+
+def swerve_route(x_out: float = 60.0, x_back: float = 90.0, y_pass: float = 1.2) -> Route:
+    """A route along the eastbound lane that swings into the westbound one between ``x_out`` and
+    ``x_back`` (10 m ramps either side)."""
+    x = np.arange(0.0, 200.0, 0.5)
+    up = np.clip((x - (x_out - 10.0)) / 10.0, 0.0, 1.0)
+    down = np.clip(((x_back + 10.0) - x) / 10.0, 0.0, 1.0)
+    y = -1.6 + (y_pass + 1.6) * np.minimum(up, down)
+    return Route(np.column_stack([x, y]), np.zeros((0, 2)), 200.0, "test")
+
+
+def car(vid: str, x: float, y: float, speed: float, yaw: float = math.pi) -> Rect:
+    return Rect(x, y, yaw, L, 1.8, speed * math.cos(yaw), speed * math.sin(yaw), id=vid, kind="vehicle")
+
+
+def test_stretches_cover_the_swerve_and_merge_close_runs():
+    lanes, route = street_lanes(), swerve_route()
+    found = stretches(route, lanes, HW, 0.0, 200.0, merge_gap_m=12.0)
+    assert len(found) == 1
+    st = found[0]
+    # the body's side reaches the centre line once the centre is 0.7 m above the lane centre (y = -0.9)
+    assert 50.0 + 10.0 * 0.7 / 2.8 - 1.0 < st.s_in < 55.0
+    assert 95.0 < st.s_out < 100.0 - 10.0 * 0.7 / 2.8 + 1.0
+    assert stretches(route, lanes, HW, 120.0, 200.0, 12.0) == []
+    # two swerves 8 m apart are one pass; 30 m apart, two
+    two = Route(np.vstack([swerve_route(40, 50).waypoints[:150], swerve_route(88, 100).waypoints[150:]]),
+                np.zeros((0, 2)), 200.0, "test")
+    assert len(stretches(two, lanes, HW, 0.0, 200.0, merge_gap_m=40.0)) == 1
+    assert len(stretches(two, lanes, HW, 0.0, 200.0, merge_gap_m=5.0)) == 2
+
+
+def test_time_to_cover_accelerates_to_the_cap():
+    # 40 m from a stand at 2 m/s^2 to 6 m/s: 3 s and 9 m, then 31 m at 6 m/s
+    t = time_to_cover(np.full(80, 6.0), 0.5, 0.0, 2.0)
+    assert t == pytest.approx(3.0 + 31.0 / 6.0, abs=0.1)
+    # a creep: 0.5 s to 1 m/s over 0.25 m, 9.75 m at 1 m/s (the first sample is timed at its mean speed)
+    assert time_to_cover(np.full(20, 1.0), 0.5, 0.0, 2.0) == pytest.approx(10.25, abs=0.3)
+    assert time_to_cover(np.zeros(0), 0.5, 3.0, 2.0) == 0.0
+
+
+def test_an_oncoming_car_too_near_makes_the_ego_wait_a_far_one_does_not():
+    route = swerve_route()
+    st = stretches(route, street_lanes(), HW, 0.0, 200.0, 12.0)[0]
+    ego_s = st.s_in - 5.0
+    none = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG)
+    assert not none.wait and none.t_clear == pytest.approx(time_to_cover(
+        np.full(len(np.arange(ego_s, st.s_out + 0.5 * L, 0.5)), CFG.pass_speed_mps), 0.5, 0.0, CFG.pass_accel_mps2))
+    near = decide(st, route, ShapeSet.from_shapes([car("near", st.s_out + 60.0, 1.6, 13.9)]), ego_s, 0.0, L, 13.89, CFG)
+    assert near.wait and near.blocker == "near" and near.t_blocker < near.t_clear
+    far = decide(st, route, ShapeSet.from_shapes([car("far", st.s_out + 190.0, 1.6, 13.9)]), ego_s, 0.0, L, 13.89, CFG)
+    assert not far.wait and far.t_blocker > far.t_clear + CFG.gap_margin_s
+    # a car with the ego (behind it, or ahead in its lane) is not oncoming; a car already behind the ego is gone
+    same = ShapeSet.from_shapes([car("behind", ego_s - 20.0, -1.6, 13.9, 0.0), car("passed", ego_s - 10.0, 1.6, 13.9)])
+    assert not decide(st, route, same, ego_s, 0.0, L, 13.89, CFG).wait
+    # a car standing in the oncoming lane within the stretch (a queue) blocks it
+    queue = ShapeSet.from_shapes([car("queued", 0.5 * (st.s_in + st.s_out), 1.6, 0.0)])
+    assert decide(st, route, queue, ego_s, 0.0, L, 13.89, CFG).blocker == "queued"
+
+
+def test_beyond_sight_an_unseen_car_is_assumed():
+    route = swerve_route()
+    st = stretches(route, street_lanes(), HW, 0.0, 200.0, 12.0)[0]
+    ego_s = st.s_in - 5.0
+    assert not decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG, sight_m=250.0).wait
+    short = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG, sight_m=80.0)
+    assert short.wait and short.blocker == "unseen"
+
+
+def test_a_car_on_a_curve_is_measured_along_the_road():
+    """On an arc of radius 60 m, an oncoming car 70 m round the bend is 70 m away along the road; on a
+    straight line from its heading it would drift off the ego's street and not count at all."""
+    R, s = 60.0, np.arange(0.0, 150.0, 0.5)
+    centre = np.column_stack([R * np.sin(s / R), R - R * np.cos(s / R)])   # the route, bending left
+    route = Route(centre, np.zeros((0, 2)), 150.0, "test")
+    s_car = 100.0
+    xy = np.array([[R * np.sin(s_car / R) - 3.2 * np.sin(s_car / R), R - (R - 3.2) * np.cos(s_car / R)]])
+    yaw = np.array([s_car / R + math.pi])      # driving back along the arc
+    sk, dk, ck = along_route(route, xy, yaw, 0.0, 150.0)
+    assert sk[0] == pytest.approx(s_car, abs=0.6) and dk[0] == pytest.approx(3.2, abs=0.05) and ck[0] < -0.99
+
+
+def test_the_keeper_holds_before_the_stretch_then_lets_go_for_good():
+    lanes, route = street_lanes(), swerve_route()
+    st = stretches(route, lanes, HW + 0.6, 0.0, 200.0, 12.0)[0]
+    keeper = GapKeeper(CFG)
+    oncoming = ShapeSet.from_shapes([car("onc", st.s_out + 40.0, 1.6, 13.9)])
+    line = keeper.hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89, 0.1)
+    assert line is not None and line.kind == "virtual" and line.id == "gap:onc"
+    assert line.cx == pytest.approx(st.s_in - HOLD_BACK_M, abs=0.6) and keeper.waited_s == pytest.approx(0.1)
+    assert keeper.speed_cap(st.s_in - 20.0, L) < math.sqrt(2.0 * CFG.wait_decel_mps2 * 20.0)
+    # the way clear: no hold, and once too close to stop gently the ego is committed to the pass
+    assert keeper.hold(route, lanes, ShapeSet.empty(), st.s_in - 20.0, 5.0, L, HW, 13.89, 0.1) is None
+    assert keeper.hold(route, lanes, ShapeSet.empty(), st.s_in - 3.0, 5.0, L, HW, 13.89, 0.1) is None
+    assert keeper.hold(route, lanes, oncoming, st.s_in - 2.5, 5.0, L, HW, 13.89, 0.1) is None
+    assert keeper.passing(st.s_in + 1.0, L)
+    # without a lane map (free space, the paper's fields) there is nothing to keep
+    assert GapKeeper(CFG).hold(route, None, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89, 0.1) is None
+
+
+def test_a_gap_wait_is_progress_until_its_limit():
+    cfg = Config().with_overrides({"traffic.gap_wait_max_s": 2.0, "run.stuck_time_s": 1.0})
+    area = DrivableArea.from_lanes([([(0.0, 0.0), (100.0, 0.0)], 6.0)])
+
+    def snap(t: float) -> Snapshot:
+        return Snapshot(t, EgoState(10.0, 0.0, 0.0), ShapeSet.empty(), ShapeSet.empty(), area, (90.0, 0.0))
+
+    term = Termination(cfg, snap(0.0))
+    reasons = [term.after_step(snap(0.1 * k), (), wait="gap:onc") for k in range(1, 25)]
+    assert reasons[:20] == [""] * 20 and reasons[20] == GAP_WAIT     # 2.0 s of waits, then the end
+    term = Termination(cfg, snap(0.0))
+    assert [term.after_step(snap(0.1 * k), ()) for k in range(1, 12)][-1] == "stuck"   # without: stuck after 1 s
+
+
+@pytest.mark.sumo
+def test_sumo_waits_behind_parked_cars_for_the_oncoming_car_then_passes(tmp_path):
+    """The ego meets an oncoming car at a row of parked cars: it holds back with its whole body in its own
+    lane while the car passes, then passes in the gap behind it and reaches the goal (no contact). Without
+    gap acceptance it squeezes past the oncoming car (measured: 2.3 m between the two centres)."""
+    from sumo_acodwa.sim.cosim import RunOptions, run_scenario
+
+    out = tmp_path / "street"
+    res = run_scenario(RunOptions(DATA / "street.sumocfg", out, plot=False), Config())
+    assert res.summary["end_reason"] == "goal" and not res.summary["collision"]
+    with open(out / "steps.csv", newline="") as fh:
+        steps = list(csv.DictReader(fh))
+    waits = [r for r in steps if r["wait"]]
+    assert waits and {r["wait"] for r in waits} == {"gap:onc.0"}
+    assert 5.0 <= 0.1 * len(waits) <= 20.0            # measured 10.3 s: until onc.0 has gone by
+    for r in waits:
+        x, y, yaw = float(r["x_m"]), float(r["y_m"]), float(r["yaw_rad"])
+        assert x < 70.5 - 0.5 * L                      # behind the first parked car
+        corners_y = y + np.array([1, 1, -1, -1]) * 0.5 * L * math.sin(yaw) + np.array([1, -1, 1, -1]) * HW * math.cos(yaw)
+        assert corners_y.max() <= 0.0                  # the whole body in the own lane (the centre line at y = 0)
+    # it slows towards the wait point as to a stop line (measured: 6.0 m/s down to 0.54 m/s when onc.0 went by)
+    assert min(float(r["speed_mps"]) for r in waits) < 1.0
+    moved_after = [r for r in steps if float(r["time_s"]) > float(waits[-1]["time_s"]) and float(r["y_m"]) > 0.0]
+    assert moved_after                                  # the pass through the oncoming lane came after the wait
