@@ -138,14 +138,16 @@ def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentPa
     g = sub.add_parser("generate", help="write a dense-field scenario")
     g.add_argument("--network", help="network name in networks/ (corridor, plaza, grid) or a .net.xml")
     g.add_argument("--net", help="any SUMO network file (.net.xml or .net.xml.gz); the field follows the route "
-                                 "--from EDGE --to EDGE")
+                                 "--from EDGE --to EDGE (without them: along the network's longest passenger "
+                                 "edge, the ego driving it from its start to its end)")
     g.add_argument("--from", dest="from_edge", metavar="EDGE", help="first edge of the ego's route (the ego departs "
                                                                    "at its start)")
     g.add_argument("--to", dest="to_edge", metavar="EDGE", help="last edge of the ego's route (the goal lies near "
                                                                "its end)")
     g.add_argument("--density", required=True, help="sparse, dense, very_dense (3, 6.5, 12), or obstacles per "
                                                     "1000 m^2 of the field's road")
-    g.add_argument("--seed", type=int, required=True)
+    g.add_argument("--seed", type=int, required=True, help="seed of the field's random draw (0..2^31-1): the same "
+                                                           "seed and options write the same scenario")
     g.add_argument("--out", required=True, help="directory to write the scenario into")
     g.add_argument("--allow-blocked", action="store_true", help="do not insist on a passage")
     g.add_argument("--moving", type=float, default=0.0, help="moving traffic: on the corridor veh/h per free "
@@ -168,7 +170,8 @@ def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentPa
     pv = sub.add_parser("preview", help="draw a scenario (field, start, goal, A* route) to a PNG")
     pv.add_argument("scenario")
     pv.add_argument("--out", required=True, help="PNG file to write")
-    pv.add_argument("--ego", default="ego")
+    pv.add_argument("--ego", default="ego", help="id of the vehicle whose start, goal and route are drawn "
+                                                 "(default ego)")
     pv.add_argument("--goal", help="goal X,Y in SUMO metres (default as run: the ego's goal param, else its route end)")
 
     rep = sub.add_parser("report", help="tables and plots of a study directory")
@@ -228,6 +231,7 @@ def main(argv: list[str] | None = None) -> int:
     if "--" in argv:
         k = argv.index("--")
         argv, passthrough = argv[:k], argv[k + 1:]
+    argv = join_negative_values(argv)
     debug = "--debug" in argv
     argv = [a for a in argv if a != "--debug"]   # a global option, accepted after the subcommand too
     logging.basicConfig(level=logging.INFO if debug else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
@@ -261,15 +265,36 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "generate":
             from sumo_acodwa.scenario.generate import generate_cli
             check_seed(args.seed)
-            return generate_cli(args)
+            if not 0.0 <= args.moving < 1e6:
+                raise InputError(f"generate --moving {args.moving:g}: must be a flow of 0 or more vehicles per hour")
+            out = Path(args.out)
+            created = [p for p in (out, *out.parents) if not p.exists()]
+            try:
+                code = generate_cli(args)
+            except BaseException:
+                _remove_folders(created)   # a refused generate leaves no empty folder behind
+                raise
+            if args.net and args.from_edge is None:
+                print("note: no --from/--to: the field follows the network's longest passenger edge")
+            return code
         if args.command == "batch":
             from sumo_acodwa.study.runner import batch_cli
             return batch_cli(args)
         if args.command == "preview":
             from sumo_acodwa.sim.preview import preview, preview_sentence
             png = Path(args.out)
-            _prepare_file(png, "preview --out")
-            info = preview(Path(args.scenario), png, args.ego, goal=_parse_xy(args.goal, "--goal"))
+            goal = _parse_xy(args.goal, "--goal")
+            if png.suffix.lower() != ".png":
+                raise InputError(f"preview --out {png}: the picture is a PNG; give a file name ending in .png, "
+                                 f"e.g. {png.with_suffix('.png')}")
+            created = _prepare_file(png, "preview --out")
+            try:
+                info = preview(Path(args.scenario), png, args.ego, goal=goal)
+            except (SumoAcodwaError, OSError) as exc:
+                _remove_folders(created)
+                if isinstance(exc, OSError):
+                    raise InputError(f"preview --out {png}: cannot be written: {exc.strerror or exc}") from None
+                raise
             print(preview_sentence(info, png))
             return 0
         if args.command == "report":
@@ -289,6 +314,26 @@ def main(argv: list[str] | None = None) -> int:
         return 3
 
 
+#: options whose value is X,Y in SUMO metres, often negative (``--goal -10,-3.5``)
+_XY_OPTIONS = ("--goal",)
+_NUMBERS = re.compile(r"^-[0-9.]+(,\s*-?[0-9.]+)*$")
+
+
+def join_negative_values(argv: list[str]) -> list[str]:
+    """``--goal -10,-3.5`` as ``--goal=-10,-3.5``: argparse takes a value starting with ``-`` that is
+    not a plain number (``-10,-3.5`` is not) for an option and says "expected one argument"."""
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        if argv[i] in _XY_OPTIONS and i + 1 < len(argv) and _NUMBERS.match(argv[i + 1]):
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(argv[i])
+        i += 1
+    return out
+
+
 def _subparser(ap: argparse.ArgumentParser, name: str) -> argparse.ArgumentParser:
     for a in ap._actions:
         if isinstance(a, argparse._SubParsersAction):
@@ -296,14 +341,38 @@ def _subparser(ap: argparse.ArgumentParser, name: str) -> argparse.ArgumentParse
     raise KeyError(name)
 
 
-def _prepare_file(path: Path, what: str) -> None:
-    """Create the folder of an output file; bad input (exit 2) if that cannot be done."""
+def _prepare_file(path: Path, what: str) -> list[Path]:
+    """Create the folder of an output file and prove the file writable; bad input (exit 2) if that
+    cannot be done. Returns the folders it created, deepest first (:func:`_remove_folders`)."""
     if path.is_dir():
         raise InputError(f"{what} {path} is a folder; give a file name, e.g. {path / 'field.png'}")
+    created = [p for p in path.parents if not p.exists()]
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
+        _remove_folders(created)
         raise InputError(f"{what} {path}: folder {path.parent} cannot be created: {exc.strerror or exc}") from None
+    probe = path.parent / f".{path.name}.write-test"
+    try:
+        if path.exists():
+            with open(path, "ab"):   # appending nothing: the file stays as it is
+                pass
+        else:
+            probe.write_bytes(b"")
+            probe.unlink()
+    except OSError as exc:
+        _remove_folders(created)
+        raise InputError(f"{what} {path} cannot be written: {exc.strerror or exc}") from None
+    return created
+
+
+def _remove_folders(folders: list[Path]) -> None:
+    """Remove the folders a refused command created, deepest first, where they are still empty."""
+    for d in folders:
+        try:
+            d.rmdir()
+        except OSError:
+            pass
 
 
 def run_main(argv: list[str] | None = None) -> int:

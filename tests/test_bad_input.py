@@ -144,7 +144,7 @@ def test_unwritable_out_readonly(tmp_path):
 def test_unwritable_out(tmp_path):
     f = tmp_path / "a_file"
     f.write_text("not a directory")
-    one_line(cli("run", str(PAPER3), "--out", str(f / "sub")), r"output directory .*a_file/sub is not writable")
+    one_line(cli("run", str(PAPER3), "--out", str(f / "sub")), r"error: \S*a_file is a file, not a folder")
 
 
 def test_invalid_sumo_option(tmp_path):
@@ -174,3 +174,60 @@ def test_invalid_study_file(tmp_path):
     r = cli("batch", str(st), "--out", str(tmp_path / "o"))
     one_line(r, r"bogus_key")
     assert not (tmp_path / "o" / "runs").exists()
+
+
+@pytest.mark.parametrize("name, pattern", [("p.txt", r"preview --out \S*p\.txt: the picture is a PNG; give a file name "
+                                                     r"ending in \.png, e\.g\. \S*p\.png"),
+                                           ("pimg", r"preview --out \S*pimg: .* e\.g\. \S*pimg\.png")])
+def test_preview_out_not_a_png(tmp_path, name, pattern):
+    one_line(cli("preview", str(PAPER3), "--out", str(tmp_path / "new" / name)), pattern)
+    assert not (tmp_path / "new").exists()
+
+
+def test_preview_out_unwritable(tmp_path):
+    # /proc takes no new files, for root too (a read-only folder would not stop root)
+    one_line(cli("preview", str(PAPER3), "--out", "/proc/field.png"), r"preview --out /proc/field\.png cannot be written")
+    f = tmp_path / "afile"
+    f.write_text("x")
+    one_line(cli("preview", str(PAPER3), "--out", str(f / "sub" / "p.png")),
+             r"folder \S*afile/sub cannot be created: Not a directory")
+
+
+def test_generate_refusals_leave_no_folder(tmp_path):
+    out = tmp_path / "g" / "deep"
+    one_line(cli("generate", "--net", str(ROOT / "networks/corridor/corridor.net.xml"), "--from", "ZZZ", "--to", "ZZZ",
+                 "--density", "dense", "--seed", "1", "--out", str(out)), r"--from 'ZZZ': no such edge")
+    one_line(cli("generate", "--network", "corridor", "--density", "dense", "--seed", "1", "--moving", "-3",
+                 "--out", str(out)), r"generate --moving -3: must be a flow of 0 or more vehicles per hour")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_output_prefix_through_a_file_blames_the_file(tmp_path):
+    (tmp_path / "afile").write_text("x")
+    r = subprocess.run([sys.executable, "-m", "sumo_acodwa", "run", str(PAPER3), "--out", "okout",
+                        "--output-prefix", "../afile/x."], capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    one_line(r, r"--output-prefix '\.\./afile/x\.': afile is a file, not a folder")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["afile"]
+
+
+def test_dask_scheduler_unreachable_leaves_nothing(tmp_path):
+    pytest.importorskip("dask.distributed")
+    st = tmp_path / "study.toml"
+    st.write_text('[study]\nname = "x"\nscenarios = ["%s"]\n[[planners]]\nname = "a"\nlocal_planner = "dwa"\n'
+                  % PAPER3)
+    one_line(cli("batch", str(st), "--out", str(tmp_path / "o"), "--engine", "dask", "--scheduler", "tcp://127.0.0.1:1"),
+             r"cannot connect to the Dask scheduler tcp://127\.0\.0\.1:1")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["study.toml"]
+    (tmp_path / "o").mkdir()      # an existing study folder keeps what it had, and gets nothing new
+    (tmp_path / "o" / "notes.txt").write_text("mine")
+    one_line(cli("batch", str(st), "--out", str(tmp_path / "o"), "--scheduler", "tcp://127.0.0.1:1"),
+             r"--scheduler needs --engine dask")
+    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["notes.txt"]
+
+
+def test_negative_goal_coordinates_are_a_value(tmp_path):
+    # argparse alone reads "-10,-3.5" as an option ("expected one argument"); the goal is parsed, and judged
+    one_line(cli("run", str(PAPER3), "--goal", "-10,-3.5", "--out", str(tmp_path / "o")),
+             r"goal \(-10\.00, -3\.50\) is off the drivable area")
+    one_line(cli("preview", str(PAPER3), "--goal", "-10,-3.5", "--out", str(tmp_path / "p.png")),
+             r"goal \(-10\.00, -3\.50\) is off the drivable area")

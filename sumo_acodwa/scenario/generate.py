@@ -532,6 +532,8 @@ def generate_scenario(network: str, density: str | float, seed: int, out_dir: Pa
         raise InputError("give both --from and --to (the route's first and last edge), or neither")
     if max_draws < 1:
         raise InputError(f"max draws {max_draws}: must be at least 1")
+    if not 0.0 <= moving_vph < 1e6:
+        raise InputError(f"moving traffic {moving_vph:g} veh/h: must be 0 or more")
     net_path, net_name = resolve_network(network, net_is_file)
     per1000 = density_per_1000m2(density)
     net = _read(net_path)

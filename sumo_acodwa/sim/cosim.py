@@ -15,6 +15,7 @@ import hashlib
 import json
 import logging
 import math
+import os
 import re
 import sys
 from dataclasses import dataclass, field
@@ -101,15 +102,23 @@ def prepare_out_dir(path: Path, prefix: str = "", force: bool = False) -> list[P
     if done.exists() and not force:
         raise InputError(f"{done} exists: {path} holds a finished run; add --force to overwrite it, "
                          "or give another --out")
-    target = (path / f"{prefix}x").parent
-    created = [p for p in (target, *target.parents) if not p.exists()]
+    # the prefix's folder, ".." resolved as the system will (``okout/../sub`` needs okout too)
+    target = Path(os.path.normpath(path / f"{prefix}x")).parent
+    folders = (Path(os.path.normpath(path)), target)
+    created = sorted({p for f in folders for p in (f, *f.parents) if not p.exists()}, key=lambda p: -len(p.parts))
     try:
-        target.mkdir(parents=True, exist_ok=True)
+        for f in folders:
+            f.mkdir(parents=True, exist_ok=True)
         probe = target / ".write-test"
         probe.write_text("ok")
         probe.unlink()
     except OSError as exc:
-        raise InputError(f"output directory {path} is not writable: {exc.strerror or exc}") from None
+        _remove([], created)    # a refused run leaves no empty folder behind
+        what = f"--output-prefix {prefix!r}: " if prefix and target != folders[0] else ""
+        blocker = next((p for f in folders for p in (f, *f.parents) if p.exists() and not p.is_dir()), None)
+        if blocker is not None:
+            raise InputError(f"{what}{blocker} is a file, not a folder") from None
+        raise InputError(f"{what}output directory {target} is not writable: {exc.strerror or exc}") from None
     return created
 
 

@@ -144,10 +144,39 @@ def run_study(study_path: str | Path, out: str | Path | None = None, engine: str
         raise InputError(f"--workers {workers}: must be at least 1")
     n_workers = workers or os.cpu_count() or 1
     d = study_dir(study, out)
+    fresh = [p for p in (d / "runs", *(d / "runs").parents) if not p.exists()]   # deepest first
+    new_files = [f for f in (d / ".lock", d / "study.toml") if not f.exists()]
     try:
         (d / "runs").mkdir(parents=True, exist_ok=True)
     except OSError as exc:
+        _unmake(d, fresh, [])
         raise InputError(f"study directory {d} cannot be created: {exc.strerror or exc}") from None
+    try:
+        return _run_locked(study, d, n_workers, engine, scheduler, retry_failed, progress, fork)
+    except InputError:
+        if not (d / "summary.csv").exists():   # refused before any run: leave nothing behind
+            _unmake(d, fresh, new_files)
+        raise
+
+
+def _unmake(d: Path, fresh: list[Path], new_files: list[Path]) -> None:
+    """Remove what a refused batch made: the study directory if this batch created it, else the
+    files and (empty) folders it added."""
+    if d in fresh:
+        shutil.rmtree(d, ignore_errors=True)
+    else:
+        for f in new_files:
+            f.unlink(missing_ok=True)
+    for p in fresh:
+        try:
+            p.rmdir()
+        except OSError:
+            pass
+
+
+def _run_locked(study: Study, d: Path, n_workers: int, engine: str, scheduler: str | None, retry_failed: bool,
+                progress: TextIO | None, fork: bool) -> BatchResult:
+    """:func:`run_study` in its directory ``d``, holding the lock."""
     with _Lock(d):
         files = _generate(study, d)
         write_text_atomic(d / "study.toml", resolved_toml(study, d))
@@ -164,9 +193,9 @@ def run_study(study_path: str | Path, out: str | Path | None = None, engine: str
         by_id = {r.run_id: r for r in todo}
         if tasks and scheduler is None:     # this machine's workers: compile a cold cache once, not in each run
             _compile_kernels(progress)
+        eng = make_engine(engine, n_workers, scheduler, fork) if tasks else None   # InputError: no scheduler
         prog = Progress(len(tasks), progress)
         prog.start(res.skipped)
-        eng = make_engine(engine, n_workers, scheduler, fork) if tasks else None
         try:
             for task, result in (eng.run(tasks) if eng else ()):
                 run = by_id[task["run_id"]]
