@@ -365,3 +365,90 @@ def test_own_scenario_walkthrough(tmp_path):
     assert "an A* route of 107.3 m passes" in r.stdout
     # the roadside-parked car is no obstacle, and the load says so
     assert "1 parked/stopped vehicles stand off the drivable area" in r.stderr
+
+
+# -- the API of your own loop (docs/api.md) -----------------------------------------------------------
+
+def _libsumo(cfg_path: Path):
+    import libsumo
+    import sumolib
+
+    from sumo_acodwa.sim import backend as be
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(cfg_path), *be.SUMO_DEFAULTS])
+    return libsumo
+
+
+@pytest.mark.sumo
+def test_agent_for_a_vehicle_that_never_comes_ends_with_an_error():
+    """A mistyped id (ego_A for ego_a) must not keep the README's loop waiting forever: the agent
+    ends (done, "never entered") and step() raises EgoNotFoundError after enter_timeout_s."""
+    from sumo_acodwa import EgoAgent, EgoNotFoundError
+    c = _libsumo(SCN / "two_egos" / "two_egos.sumocfg")
+    try:
+        agents = [EgoAgent(c, "ego_a"), EgoAgent(c, "ego_A", enter_timeout_s=3.0)]
+        with pytest.raises(EgoNotFoundError, match=r"vehicle 'ego_A' never entered the simulation \(the scenario's "
+                                                   r"route files do not define it; waited until t=3\.1 s\)"):
+            while not all(a.done for a in agents):
+                for a in agents:
+                    a.step()
+                c.simulationStep()
+        assert agents[1].done and agents[1].end_reason == "never entered" and not agents[1].waiting
+        assert c.simulation.getTime() == pytest.approx(3.1)
+        agents[0].close()
+        c.simulationStep()    # ego_a's last moveToXY is applied: libsumo would carry it into the next simulation
+    finally:
+        c.close()
+
+
+@pytest.mark.sumo
+def test_agent_waits_for_a_late_depart_from_the_route_file(tmp_path):
+    """A vehicle that departs at 8 s (its route file says so) is waited for past a 3 s timeout."""
+    from sumo_acodwa import EgoAgent
+    d = tmp_path / "s"
+    shutil.copytree(SCN / "two_egos", d)
+    rou = d / "two_egos.rou.xml"
+    text = rou.read_text()
+    rou.write_text(text.replace('<vehicle id="ego_b" type="ego_type" route="r_plaza" depart="0.00"',
+                                '<vehicle id="ego_b" type="ego_type" route="r_plaza" depart="8.00"'))
+    cfg = d / "two_egos.sumocfg"
+    cfg.write_text(cfg.read_text().replace("../../networks/", str(ROOT / "networks") + "/"))
+    c = _libsumo(cfg)
+    try:
+        a = EgoAgent(c, "ego_b", enter_timeout_s=3.0)
+        while a.waiting:
+            a.step()
+            c.simulationStep()
+        assert not a.done and c.simulation.getTime() == pytest.approx(8.2)
+        a.close()
+        c.simulationStep()    # the placement is applied (libsumo would carry it into the next simulation)
+    finally:
+        c.close()
+
+
+@pytest.mark.sumo
+def test_agent_takes_a_mapping_and_refuses_a_goal_off_the_network_up_front():
+    import sumo_acodwa
+    from sumo_acodwa import ConfigError, EgoAgent, GoalError
+    assert {"EgoAgent", "Config", "InputError", "GoalError", "EgoNotFoundError", "ConfigError"} <= set(sumo_acodwa.__all__)
+    c = _libsumo(SCN / "paper_3" / "paper_3.sumocfg")
+    try:
+        with pytest.raises(GoalError, match=r"goal \(80\.00, 80\.00\) is off the drivable area: outside the network's "
+                                            r"bounds x -25\.0\.\.75\.0, y -25\.0\.\.75\.0"):
+            EgoAgent(c, "ego", goal=(80.0, 80.0))
+        with pytest.raises(ConfigError, match=r"unknown parameter 'dwa\.predict_tme_s'"):
+            EgoAgent(c, "ego", config={"dwa.predict_tme_s": 2.0})
+        a = EgoAgent(c, "ego", config={"dwa.predict_time_s": 2.5})
+        assert a.cfg == Config().with_overrides({"dwa.predict_time_s": 2.5}) != Config()
+        assert EgoAgent(c, "ego", config=a.cfg).cfg is a.cfg
+    finally:
+        c.close()
+
+
+def test_sumo_release_is_pinned_whole():
+    """eclipse-sumo and libsumo 1.28.0 require sumo-data>=1.28.0 only: pyproject pins it, and what is
+    installed is one release."""
+    from importlib.metadata import version
+    deps = (ROOT / "pyproject.toml").read_text()
+    for pkg in ("eclipse-sumo", "sumo-data", "libsumo", "sumolib", "traci"):
+        assert f'"{pkg}==1.28.0"' in deps, pkg
+        assert version(pkg) == "1.28.0", pkg

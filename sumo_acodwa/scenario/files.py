@@ -165,6 +165,11 @@ def read_scenario(cfg_path: str | Path, ego_id: str = "ego") -> Scenario:
     return Scenario(cfg.resolve(), cfg.stem, net, routes, adds, float(begin or 0.0), end, float(step), ego)
 
 
+def find_vehicle(path: Path, vehicle_id: str) -> EgoSpec | None:
+    """The vehicle (or trip) ``vehicle_id`` as the route or additional file ``path`` defines it, or None."""
+    return _find_ego(parse_xml(path, "route file"), vehicle_id, path)
+
+
 def _find_ego(root: ET.Element, ego_id: str, path: Path) -> EgoSpec | None:
     for tag in ("vehicle", "trip"):
         for el in root.iter(tag):

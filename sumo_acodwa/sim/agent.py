@@ -44,7 +44,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
@@ -57,7 +57,7 @@ from sumo_acodwa.planning.controller import Controller, planning_bbox
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.episode import Termination, exact_clearance, step_row
 from sumo_acodwa.planning.world import Command, Snapshot
-from sumo_acodwa.scenario.files import parse_point
+from sumo_acodwa.scenario.files import find_vehicle, parse_point
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.footprint import FootprintLeader
 from sumo_acodwa.sim.rules import Rules
@@ -71,6 +71,8 @@ log = logging.getLogger(__name__)
 VEHICLE_LEFT = "vehicle left"
 #: the vehicle param that marks a vehicle for the planner (``run`` without ``--ego``)
 AUTOMATED_PARAM = "acodwa"
+#: ``end_reason`` of an agent whose vehicle did not enter within ``enter_timeout_s`` (EgoNotFoundError)
+NEVER_ENTERED = "never entered"
 
 
 def backend_of(conn: Any) -> be.Backend:
@@ -93,6 +95,23 @@ class SharedWorld:
         self._areas: dict[tuple, DrivableArea] = {}
         self.fixed: list | None = None   # POIs and polygons, read by the first Scene
         self.egos: set[str] = set()      # the vehicles the planner drives here (FootprintLeader leaves them alone)
+        self._bounds: tuple[float, float, float, float] | None = None
+
+    def road_bounds(self) -> tuple[float, float, float, float]:
+        """x0, y0, x1, y1 [m] of every lane's (at its width) and junction's shape: no drivable point lies
+        outside (SUMO's own network bounds hold the node positions only, not the lanes' extent)."""
+        if self._bounds is None:
+            pts, pad = [], 0.0
+            for e in self.net.getEdges(withInternal=True):
+                for lane in e.getLanes():
+                    pts.extend(lane.getShape())
+                    pad = max(pad, 0.5 * float(lane.getWidth()))
+            for j in self.net.getNodes():
+                pts.extend(j.getShape() or [j.getCoord()[:2]])
+            a = np.asarray(pts, float)[:, :2]
+            self._bounds = (float(a[:, 0].min() - pad), float(a[:, 1].min() - pad),
+                            float(a[:, 0].max() + pad), float(a[:, 1].max() + pad))
+        return self._bounds
 
     def area(self, route_edges: list[str] | None, margin_m: float, every_edge: bool = False) -> DrivableArea:
         key = (tuple(route_edges) if route_edges is not None else None, margin_m, every_edge)
@@ -169,22 +188,31 @@ class EgoAgent:
     """The planner driving one SUMO vehicle, one :meth:`step` per simulation step (module doc)."""
 
     def __init__(self, conn: Any, ego_id: str, goal: Sequence[float] | None = None,
-                 config: Config | None = None, seed: int = 42, *, start: tuple[float, float, float] | None = None,
+                 config: Config | Mapping[str, Any] | None = None, seed: int = 42, *, start: tuple[float, float, float] | None = None,
                  end_time_s: float = math.inf, steps_csv: str | Path | None = None, scenario: str = "",
-                 net_file: str | Path | None = None, draw: bool = False) -> None:
-        """``goal`` (x, y) [m]: default the vehicle's ``goal`` param, else its route end. ``start``
+                 net_file: str | Path | None = None, draw: bool = False, enter_timeout_s: float = 60.0) -> None:
+        """``config``: a :class:`~sumo_acodwa.config.Config`, or a mapping of dotted overrides of the
+        defaults (``{"dwa.predict_time_s": 2.5}``; ConfigError for an unknown key or a bad value).
+        ``goal`` (x, y) [m]: default the vehicle's ``goal`` param, else its route end; one outside the
+        network's bounds raises GoalError here. ``start``
         (x, y, ENU yaw [rad], nan = SUMO's): default the ``start`` param (X,Y[,SUMO angle]), else
         where SUMO puts the vehicle. ``end_time_s``: the episode ends there (``run.max_sim_time_s``
         applies as well). ``steps_csv``: write one row per step there (columns: docs/outputs.md).
         ``scenario``: the summary's scenario name (default the .sumocfg's stem). ``net_file``:
         default SUMO's own ``net-file`` option. ``draw``: draw the route and the chosen trajectory
-        as SUMO polygons and colour the ego by state (sim/view.py; ``run --gui`` does)."""
+        as SUMO polygons and colour the ego by state (sim/view.py; ``run --gui`` does).
+        ``enter_timeout_s``: simulated seconds :meth:`step` waits for the vehicle past its depart time
+        (from the scenario's route files; for a vehicle they do not define, from the first step) before
+        it raises :class:`~sumo_acodwa.errors.EgoNotFoundError` (also as soon as SUMO expects no more
+        vehicles)."""
         self.b = backend_of(conn)
         self.conn = self.b.conn
         self.ego_id = ego_id
-        self.cfg = config or Config()
+        self.cfg = config if isinstance(config, Config) else Config().with_overrides(dict(config or {}))
         self.seed = seed
         self._goal_arg = None if goal is None else (float(goal[0]), float(goal[1]))
+        if self._goal_arg is not None:
+            self._check_goal_on_network(self._goal_arg, net_file)
         self._start_arg = start
         self.end_time_s = end_time_s
         self._steps_csv = Path(steps_csv) if steps_csv is not None else None
@@ -219,8 +247,23 @@ class EgoAgent:
         self.view = GuiView(self.conn, self.b.error, ego_id, self.cfg.dwa.predict_time_s) if draw else None
         self._compute_ms = 0.0
         self.term: Termination | None = None   # the episode's end rule, from the first snapshot on
+        self.enter_timeout_s = float(enter_timeout_s)
+        self._enter_by: float | None = None    # the simulation time [s] the vehicle must have entered by
+        self._depart_s: float | None = None    # its depart time [s] in the route files (None: not there)
         # on a cold numba cache the kernels compile now, before the caller's loop steps (sumo_acodwa.kernels)
         ensure_compiled(say=lambda line: print(line, file=sys.stderr, flush=True))
+
+    def _check_goal_on_network(self, goal: tuple[float, float], net_file: str | Path | None) -> None:
+        """GoalError for a goal outside the network's bounds (or not finite). Whether it lies on the
+        drivable area and clear of obstacles is known once the vehicle has entered (the step that
+        plans the first route raises GoalError then)."""
+        x, y = goal
+        if not (math.isfinite(x) and math.isfinite(y)):
+            raise GoalError(f"goal ({x}, {y}) of {self.ego_id!r} is not a finite position")
+        x0, y0, x1, y1 = shared_world(self.b, net_file).road_bounds()
+        if not (x0 <= x <= x1 and y0 <= y <= y1):
+            raise GoalError(f"goal ({x:.2f}, {y:.2f}) is off the drivable area: outside the network's bounds "
+                            f"x {x0:.1f}..{x1:.1f}, y {y0:.1f}..{y1:.1f}")
 
     @property
     def waiting(self) -> bool:
@@ -232,11 +275,13 @@ class EgoAgent:
         """One control step (module doc); does nothing once :attr:`done`."""
         if self.done:
             return
+        if self._phase == "waiting" and not self._present():
+            self._await_entry()
+            return
         wall0 = time.perf_counter()
         try:
             if self._phase == "waiting":
-                if self._present():
-                    self._setup()
+                self._setup()
             elif not self._present():
                 self._finish(VEHICLE_LEFT)
             elif self._phase == "placed":
@@ -259,6 +304,40 @@ class EgoAgent:
         """Whether the vehicle is in the simulation (departed, not yet gone); asked through the id
         list, not a failing query: traci prints every failed command."""
         return self.ego_id in self.conn.vehicle.getIDList()
+
+    def _await_entry(self) -> None:
+        """The vehicle has not entered yet: end the agent (:data:`NEVER_ENTERED`) and raise
+        EgoNotFoundError once ``enter_timeout_s`` has passed since its depart time, or SUMO will
+        insert no more vehicles (a mistyped id would otherwise keep the caller's loop waiting)."""
+        c = self.conn
+        now = float(c.simulation.getTime())
+        if self._enter_by is None:
+            self._depart_s = self._depart_time()
+            self._enter_by = (now if self._depart_s is None else self._depart_s) + self.enter_timeout_s
+        none_left = c.simulation.getMinExpectedNumber() == 0
+        if not (none_left or now > self._enter_by):
+            return
+        where = (f"depart {self._depart_s:g} s" if self._depart_s is not None
+                 else "the scenario's route files do not define it")
+        why = "SUMO expects no more vehicles" if none_left else f"waited until t={now:g} s"
+        self.end_reason = NEVER_ENTERED
+        self.error = f"vehicle {self.ego_id!r} never entered the simulation ({where}; {why})"
+        self.close()
+        raise EgoNotFoundError(self.error)
+
+    def _depart_time(self) -> float | None:
+        """The vehicle's depart time [s] from the route and additional files SUMO loaded (None if they do
+        not define it, or cannot be read)."""
+        try:
+            files = [f for opt in ("route-files", "additional-files")
+                     for f in self.conn.simulation.getOption(opt).split(",") if f.strip()]
+            for f in files:
+                spec = find_vehicle(Path(f.strip()), self.ego_id)
+                if spec is not None:
+                    return spec.depart_s
+        except (ScenarioError, self.b.error):
+            pass
+        return None
 
     def _setup(self) -> None:
         """The vehicle has entered: its goal, the drivable area, the scene, the rules, the lane map;
@@ -534,4 +613,4 @@ class EgoAgent:
             **self.stats.summary())
 
 
-__all__ = ["EgoAgent", "SharedWorld", "VEHICLE_LEFT", "AUTOMATED_PARAM", "backend_of", "shared_world"]
+__all__ = ["EgoAgent", "SharedWorld", "VEHICLE_LEFT", "NEVER_ENTERED", "AUTOMATED_PARAM", "backend_of", "shared_world"]
