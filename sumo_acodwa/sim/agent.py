@@ -335,7 +335,9 @@ class EgoAgent:
                 spec = find_vehicle(Path(f.strip()), self.ego_id)
                 if spec is not None:
                     return spec.depart_s
-        except (ScenarioError, self.b.error):
+        except ScenarioError:
+            pass
+        except self.b.error:
             pass
         return None
 
