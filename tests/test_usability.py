@@ -19,7 +19,7 @@ import pytest
 from sumo_acodwa.config import Config, load_config
 from sumo_acodwa.metrics.records import STEP_COLUMNS, SUMMARY_COLUMNS, RunStats
 from sumo_acodwa.paramdoc import documented_toml, parameters, params_text
-from sumo_acodwa.sim.cosim import default_out_dir, place_sumo_outputs
+from sumo_acodwa.sim.cosim import default_out_dir, hash_note, place_sumo_outputs
 
 ROOT = Path(__file__).resolve().parents[1]
 SCN = ROOT / "scenarios"
@@ -452,3 +452,17 @@ def test_sumo_release_is_pinned_whole():
     for pkg in ("eclipse-sumo", "sumo-data", "libsumo", "sumolib", "traci"):
         assert f'"{pkg}==1.28.0"' in deps, pkg
         assert version(pkg) == "1.28.0", pkg
+
+
+@pytest.mark.sumo
+def test_config_toml_says_what_the_folder_hash_stands_for(tmp_path):
+    r = cli("run", str(SCN / "two_egos" / "two_egos.sumocfg"), *SHORT, cwd=tmp_path)
+    assert r.returncode in (0, 1), r.stderr[-2000:]
+    (folder,) = (tmp_path / "runs").iterdir()
+    m = re.fullmatch(r"two_egos-aco-dwa-astar-([0-9a-f]{8})-42", folder.name)
+    assert m, folder.name
+    text = (folder / "config.toml").read_text()
+    assert (f"# folder hash {m.group(1)} (in the default folder name) stands for what differs from the defaults: "
+            "egos ego_a,ego_b; run.max_sim_time_s = 1.0\n") in text
+    assert load_config(folder / "config.toml").run.max_sim_time_s == 1.0
+    assert hash_note(Config()).startswith("folder hash: none")

@@ -84,12 +84,41 @@ def default_out_dir(scn_name: str, cfg: Config, seed: int, extra: dict[str, Any]
         planner += f"-{cfg.dwa.weights}"
     if cfg.planner.global_planner != "aco":
         planner += f"-{cfg.planner.global_planner}"
+    digest = folder_hash(cfg, extra)[1]
+    if digest:
+        planner += "-" + digest
+    return Path("runs") / f"{scn_name}-{planner}-{seed}"
+
+
+def folder_hash(cfg: Config, extra: dict[str, Any] | None = None) -> tuple[dict[str, Any], str]:
+    """What the default folder's hash stands for (every parameter that differs from the defaults but
+    those the name spells out, and ``extra``'s set values) and the 8-digit hash ("" when nothing does)."""
     rest = {k: v for k, v in differences(cfg).items() if k not in _NAMED}
     rest.update({k: v for k, v in (extra or {}).items() if v})
-    if rest:
-        blob = json.dumps(sorted((k, repr(v)) for k, v in rest.items()))
-        planner += "-" + hashlib.sha1(blob.encode()).hexdigest()[:8]
-    return Path("runs") / f"{scn_name}-{planner}-{seed}"
+    if not rest:
+        return rest, ""
+    blob = json.dumps(sorted((k, repr(v)) for k, v in rest.items()))
+    return rest, hashlib.sha1(blob.encode()).hexdigest()[:8]
+
+
+def hash_note(cfg: Config, extra: dict[str, Any] | None = None) -> str:
+    """config.toml's line on the folder hash: which settings differ from the defaults beyond the planner
+    names the folder spells out (``--goal``, ``--ego`` or several marked egos, SUMO options, parameters)."""
+    rest, digest = folder_hash(cfg, extra)
+    if not digest:
+        return "folder hash: none (no setting beyond the planner names in the folder differs from the defaults)"
+
+    def show(key: str, value: Any) -> str:
+        if key == "goal":
+            return f"--goal {value[0]:g},{value[1]:g}"
+        if key == "ego":
+            return f"egos {value}"
+        if key == "sumo":
+            return "SUMO options " + " ".join(map(str, value))
+        return f"{key} = {value!r}"
+
+    what = "; ".join(show(k, v) for k, v in sorted(rest.items()))
+    return f"folder hash {digest} (in the default folder name) stands for what differs from the defaults: {what}"
 
 
 def prepare_out_dir(path: Path, prefix: str = "", force: bool = False) -> list[Path]:
@@ -238,7 +267,8 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
         try:
             write_text_atomic(written[-1], documented_toml(
                 cfg, header=f"sumo_acodwa run of {scn.cfg}\nseed {opts.seed}; every parameter, resolved "
-                            "(the comment above each says what it is; python -m sumo_acodwa params lists them)"))
+                            "(the comment above each says what it is; python -m sumo_acodwa params lists them)\n"
+                            + hash_note(cfg, extra)))
         except OSError as exc:
             raise OutputError(f"cannot write {written[-1]}: {exc.strerror or exc}") from None
         res = _run(b, scn, egos, opts, cfg, out)
