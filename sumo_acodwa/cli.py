@@ -393,6 +393,19 @@ def run_main(argv: list[str] | None = None) -> int:
     return main(["run", *argv])
 
 
+def sumo_collision_words(steps: int, hidden: int) -> str:
+    """What SUMO's own collision check said about the ego, and what to make of it: the contacts by
+    exact geometry are the check; SUMO's lane-based one flags the cars a moveToXY'd ego passes beside."""
+    if not steps and not hidden:
+        return "SUMO's lane-based collision check flagged nothing"
+    text = (f"SUMO's lane-based collision check flagged the ego in {steps} step(s): not contacts, nothing to act on "
+            "(SUMO places a moveToXY'd car on one lane and flags the cars it passes beside; the exact-geometry "
+            "contacts are the check, README 'Collisions')")
+    if hidden:
+        text += f"; {hidden} SUMO warning line(s) about it hidden, --sumo-warnings shows them"
+    return text
+
+
 def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
     from sumo_acodwa.sim.cosim import RunOptions, planner_label, run_scenario
     check_seed(args.seed)
@@ -415,9 +428,8 @@ def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
               f"after {s['steps']} steps ({s['sim_time_s']:.1f} s simulated)")
         print(f"  path {s['path_length_m']:.1f} m, route {s['route_length_m']:.1f} m, min clearance "
               f"{s['min_clearance_m']:.2f} m")
-        print(f"  contacts (exact geometry): {int(s['collision'])}; SUMO lane-based reports: {s['sumo_collisions']} "
-              "(not contacts, see README" + (f"; {res.hidden_sumo_warnings} such SUMO warning(s) hidden, --sumo-warnings "
-                                             "shows them" if res.hidden_sumo_warnings else "") + ")")
+        sumo_words = sumo_collision_words(s["sumo_collisions"], res.hidden_sumo_warnings)
+        print(f"  contacts (exact geometry): {int(s['collision'])}; {sumo_words}")
         replans = (f"; {s['replans']} route replans, {s['replan_total_ms']:.0f} ms in all" if s['replans']
                    else "; no route replans")
         print(f"  compute per control step {s['mean_compute_ms']:.1f} ms mean, p95 {s['p95_compute_ms']:.1f} ms"

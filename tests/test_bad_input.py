@@ -231,3 +231,11 @@ def test_negative_goal_coordinates_are_a_value(tmp_path):
              r"goal \(-10\.00, -3\.50\) is off the drivable area")
     one_line(cli("preview", str(PAPER3), "--goal", "-10,-3.5", "--out", str(tmp_path / "p.png")),
              r"goal \(-10\.00, -3\.50\) is off the drivable area")
+
+
+def test_goal_at_the_start_is_one_line(tmp_path):
+    # the colony cannot route to where it stands: one line saying so, not two WARNINGs and "no ant reached the goal"
+    one_line(cli("run", str(PAPER3), "--goal", "12.5,3", "--out", str(tmp_path / "o")),
+             r"goal \(12\.50, 3\.00\) is 0\.50 m from the start \(12\.50, 2\.50\) of 'ego', within "
+             r"planner\.goal_tolerance_m = 2 m: nothing to drive")
+    assert not (tmp_path / "o").exists()

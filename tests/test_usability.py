@@ -363,8 +363,19 @@ def test_own_scenario_walkthrough(tmp_path):
     assert r.stdout.startswith("wrote myroad/preview.png: myroad has 2 stopped or parked vehicles, 1 POIs and "
                                "1 polygons as obstacles; the ego starts at (5.00, -3.50) heading 90.0 deg"), r.stdout
     assert "an A* route of 107.3 m passes" in r.stdout
-    # the roadside-parked car is no obstacle, and the load says so
-    assert "1 parked/stopped vehicles stand off the drivable area" in r.stderr
+    # the roadside-parked car is no obstacle, and preview and run say so, naming it, as the doc shows
+    warning = re.search(r"^WARNING sumo_acodwa\.sim\.scene: .*$", text, re.M).group(0)
+    assert warning in r.stderr.splitlines() and warning.endswith(
+        "are ignored as obstacles: parked_2 (a roadsideCapacity parkingArea or a parking=\"true\" stop puts cars "
+        "beside the lanes; docs/own-scenario.md)")
+    # the run prints what the doc shows (every line but its "..."), so the doc's numbers cannot drift
+    run = cli("run", "myroad/myroad.sumocfg", "--no-plot", cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert warning in run.stderr.splitlines()
+    block = re.search(r"^python -m sumo_acodwa run myroad/myroad\.sumocfg\n```\n\n```\n(.*?)```", text, re.M | re.S)
+    shown = [line for line in block.group(1).splitlines() if line.strip() != "..."]
+    assert len(shown) == 4 and "goal after" in shown[0]
+    assert [line for line in run.stdout.splitlines() if line in shown] == shown, run.stdout
 
 
 # -- the API of your own loop (docs/api.md) -----------------------------------------------------------
@@ -466,3 +477,42 @@ def test_config_toml_says_what_the_folder_hash_stands_for(tmp_path):
             "egos ego_a,ego_b; run.max_sim_time_s = 1.0\n") in text
     assert load_config(folder / "config.toml").run.max_sim_time_s == 1.0
     assert hash_note(Config()).startswith("folder hash: none")
+
+
+def test_sumo_collision_line_says_what_to_make_of_it():
+    from sumo_acodwa.cli import sumo_collision_words
+    assert sumo_collision_words(0, 0) == "SUMO's lane-based collision check flagged nothing"
+    text = sumo_collision_words(443, 1)
+    assert text.startswith("SUMO's lane-based collision check flagged the ego in 443 step(s): not contacts, "
+                           "nothing to act on (SUMO places a moveToXY'd car on one lane")
+    assert text.endswith("; 1 SUMO warning line(s) about it hidden, --sumo-warnings shows them")
+
+
+def test_objmode_clock_warning_is_not_shown_by_the_tests(request):
+    """hybrid_kernels.search reads the clock in objmode inside a nogil kernel; numba warns when it compiles
+    one. The module's own filter, set at import, holds in the main test process (conftest imports the
+    kernels before pytest's warning capture) but not in a pytest-xdist worker (``-n 2``), which imports
+    them while collecting, after which pytest restores the filters: pyproject's filterwarnings holds there."""
+    import warnings
+
+    import numba
+    from _pytest.config import parse_warning_filter
+    from numba import objmode
+
+    def compile_and_catch(filters: list[str]) -> list[str]:
+        @numba.njit(nogil=True)
+        def clock(x):
+            with objmode(t="float64"):
+                t = 0.0
+            return x + t
+
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.resetwarnings()          # as a worker that imported the module while collecting
+            warnings.simplefilter("always")
+            for f in filters:
+                warnings.filterwarnings(*parse_warning_filter(f, escape=False))
+            assert clock(1.0) == 1.0
+        return [str(w.message) for w in seen if "object mode" in str(w.message)]
+
+    assert compile_and_catch([])              # numba does warn
+    assert compile_and_catch(request.config.getini("filterwarnings")) == []

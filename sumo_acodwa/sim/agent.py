@@ -382,6 +382,11 @@ class EgoAgent:
             syaw = syaw if math.isfinite(syaw) else pyaw
         if not bool(area.contains(np.array([[sx, sy]]))[0]):
             raise GoalError(f"start ({sx:.2f}, {sy:.2f}) of {ego!r} is off the drivable area")
+        gap_m = math.hypot(goal[0] - sx, goal[1] - sy)
+        if gap_m <= cfg.planner.goal_tolerance_m:
+            raise GoalError(f"goal ({goal[0]:.2f}, {goal[1]:.2f}) is {gap_m:.2f} m from the start ({sx:.2f}, {sy:.2f}) "
+                            f"of {ego!r}, within planner.goal_tolerance_m = {cfg.planner.goal_tolerance_m:g} m: "
+                            "nothing to drive; give a goal farther away")
         scene.lanes = run_lane_map(net, route_edges, area, plan_box, (sx, sy), goal, cfg)
         self.goal, self.start, self.area, self._plan_box = goal, (sx, sy, syaw), area, plan_box
         self._world, self._route_edges = world, route_edges

@@ -246,6 +246,10 @@ def on_road_share(area: DrivableArea, rect: Rect) -> float:
     return float(area.contains(pts).mean())
 
 
+#: the off-road parked vehicles a warning names (the rest are counted)
+OFF_ROAD_NAMED = 5
+
+
 class Scene:
     """Reads the world around the ego from SUMO and writes the ego's commands back."""
 
@@ -269,10 +273,8 @@ class Scene:
         for vid in self.c.vehicle.getIDList():
             if vid != ego_id and self.c.vehicle.getStopState(vid) & 1:
                 self._add_stopped(vid)
-        if self.off_road_stopped:
-            log.warning("%d parked/stopped vehicles stand off the drivable area (less than %.0f%% of the footprint "
-                        "on a passenger lane or junction) and are ignored as obstacles",
-                        len(self.off_road_stopped), 100 * ON_ROAD_SHARE)
+        self._reported_off_road: set[str] = set()
+        self._report_off_road()
         self.c.vehicle.subscribeContext(ego_id, CMD_GET_VEHICLE_VARIABLE, context_radius_m,
                                         [VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_LENGTH, VAR_WIDTH])
         self.c.vehicle.setSpeedMode(ego_id, SPEED_MODE_NO_CHECKS)
@@ -313,6 +315,21 @@ class Scene:
         self.static_vehicles[vid] = rect
         return True
 
+    def _report_off_road(self) -> None:
+        """One warning naming the stopped vehicles found off the drivable area since the last one (at
+        the start, and when cars reach their parking spaces later, e.g. a step after the ego entered)."""
+        new = sorted(self.off_road_stopped - self._reported_off_road)
+        if not new:
+            return
+        self._reported_off_road.update(new)
+        more = "" if not self._reported_off_road - set(new) else " more"
+        names = ", ".join(new[:OFF_ROAD_NAMED]) + (f" and {len(new) - OFF_ROAD_NAMED} more"
+                                                   if len(new) > OFF_ROAD_NAMED else "")
+        log.warning("%d%s parked/stopped vehicle(s) stand off the drivable area (less than %.0f%% of the footprint "
+                    "on a passenger lane or junction) and are ignored as obstacles: %s (a roadsideCapacity "
+                    "parkingArea or a parking=\"true\" stop puts cars beside the lanes; docs/own-scenario.md)",
+                    len(new), more, 100 * ON_ROAD_SHARE, names)
+
     def set_area(self, area: DrivableArea) -> None:
         """Plan on ``area`` from now on: the stopped vehicles are judged on it again (one the old area
         left off-road may stand on the new one)."""
@@ -335,6 +352,7 @@ class Scene:
             self.off_road_stopped.discard(vid)
             if self.static_vehicles.pop(vid, None) is not None:
                 changed = True
+        self._report_off_road()
         if changed:
             self.static_version += 1
             self._static_cache = None
