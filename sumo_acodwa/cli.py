@@ -159,7 +159,8 @@ def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentPa
     b = sub.add_parser("batch", help="run a study (sweep) from a TOML file")
     b.add_argument("study", help="study .toml")
     b.add_argument("--out", help="study directory (default: the study file's [study].out, else studies/<name>)")
-    b.add_argument("--engine", choices=("local", "dask"), default="local")
+    b.add_argument("--engine", choices=("local", "dask"), default="local",
+                   help="where the runs go: local processes (default) or Dask (a LocalCluster, or --scheduler)")
     b.add_argument("--workers", type=int, help="worker processes (default: the number of cores)")
     b.add_argument("--scheduler", help="Dask scheduler address tcp://HOST:PORT (default: a LocalCluster)")
     b.add_argument("--retry-failed", action="store_true", help="run failed and timed-out runs again")

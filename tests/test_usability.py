@@ -516,3 +516,44 @@ def test_objmode_clock_warning_is_not_shown_by_the_tests(request):
 
     assert compile_and_catch([])              # numba does warn
     assert compile_and_catch(request.config.getini("filterwarnings")) == []
+
+
+def test_readme_run_usage_lists_every_option_and_planner():
+    """The README's `run` usage is checked against the parser and the planner registry, so it cannot
+    fall behind them (it lacked pure-pursuit and --no-plot)."""
+    from sumo_acodwa.cli import _subparser, make_parser
+    from sumo_acodwa.planning import registry
+    readme = (ROOT / "README.md").read_text()
+    usage = re.search(r"^python -m sumo_acodwa run SCENARIO\.sumocfg (.*?)```", readme, re.M | re.S).group(1)
+    run = _subparser(make_parser(), "run")
+    options = {o for a in run._actions for o in a.option_strings if o.startswith("--")} - {"--help",
+                                                                                          "--configuration-file"}
+    assert options and not [o for o in options if not re.search(rf"\[{re.escape(o)}[ \]]", usage)]
+    assert f"[--planner {'|'.join(registry.LOCAL_NAMES)}]" in usage
+    assert f"[--global-planner {'|'.join(registry.GLOBAL_NAMES)}]" in usage
+    outputs = (ROOT / "docs" / "outputs.md").read_text()
+    for column, names in (("planner", registry.LOCAL_NAMES), ("global_planner", registry.GLOBAL_NAMES)):
+        row = re.search(rf"^\| `{column}` \|.*$", outputs, re.M).group(0)
+        assert all(f"`{n}`" in row for n in names), row
+
+
+def test_readme_own_loop_writes_into_an_ignored_folder():
+    readme = (ROOT / "README.md").read_text()
+    paths = re.findall(r'steps_csv="([^"]+)"', readme)
+    assert paths
+    for p in paths:
+        r = subprocess.run(["git", "check-ignore", "-q", p], cwd=ROOT)
+        assert r.returncode == 0, f"{p} would be written into the repository, not ignored by git"
+    assert subprocess.run(["git", "check-ignore", "-q", "steps.ego_b.csv"], cwd=ROOT).returncode == 0
+
+
+def test_every_option_of_every_command_has_help():
+    import argparse
+
+    from sumo_acodwa.cli import make_parser
+    ap = make_parser()
+    sub = next(a for a in ap._actions if isinstance(a, argparse._SubParsersAction))
+    bare = [f"{name} {a.option_strings[0] if a.option_strings else a.dest}"
+            for name, p in sub.choices.items() for a in p._actions
+            if not a.help and a.dest not in ("help", "scenario", "study", "study_dir")]
+    assert bare == []

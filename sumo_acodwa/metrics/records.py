@@ -59,12 +59,13 @@ def csv_line(values: Iterable[Any]) -> str:
 
 
 class RowWriter:
-    """A CSV file written one flushed row at a time."""
+    """A CSV file written one flushed row at a time (its folder is made if missing)."""
 
     def __init__(self, path: Path, columns: list[str]) -> None:
         self.path = Path(path)
         self.columns = columns
         try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
             self._fh = open(self.path, "w", encoding="utf-8", newline="")
             self._write(csv_line(columns))
         except OSError as exc:
