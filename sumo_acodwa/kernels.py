@@ -30,6 +30,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -123,10 +124,12 @@ def missing() -> dict[str, list[str]]:
     return out
 
 
-def compile_kernels(todo: dict[str, list[str]], errors: list[str] | None = None) -> dict[str, float]:
+def compile_kernels(todo: dict[str, list[str]], errors: list[str] | None = None,
+                    done: Callable[[str], None] | None = None) -> dict[str, float]:
     """Compile each kernel for each of its signatures in this process (numba writes the cache); the
     seconds each kernel took. A signature that does not compile (a record older than the code) is
-    skipped, with a line in ``errors`` if given, else raised."""
+    skipped, with a line in ``errors`` if given, else raised. ``done`` is called with each kernel's
+    name when it is compiled."""
     ds, names = dispatchers(), _type_names()
     took: dict[str, float] = {}
     for qual, sigs in todo.items():
@@ -139,6 +142,8 @@ def compile_kernels(todo: dict[str, list[str]], errors: list[str] | None = None)
                     raise
                 errors.append(f"{qual}: {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}")
         took[qual] = time.perf_counter() - t0
+        if done is not None:
+            done(qual)
     return took
 
 
@@ -220,14 +225,50 @@ def _compile(todo: dict[str, list[str]], processes: int | None, say: Callable[[s
             f"process{'es' if len(parts) > 1 else ''}; once, later runs load them")
     t0 = time.perf_counter()
     procs = [subprocess.Popen([sys.executable, "-m", "sumo_acodwa.kernels", "--only", ",".join(p)],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True) for p in parts]
-    errors = [p.communicate()[1].strip() for p in procs]
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for p in parts]
+    progress = _Progress(len(todo), t0, say)
+    readers = [threading.Thread(target=progress.read, args=(p.stdout,), daemon=True) for p in procs]
+    for r in readers:
+        r.start()
+    errors = [(p.stderr.read() if p.stderr is not None else "").strip() for p in procs]
+    for p, r in zip(procs, readers):
+        p.wait()
+        r.join()
     dt = time.perf_counter() - t0
     failed = [e.splitlines()[-1] for p, e in zip(procs, errors) if p.returncode != 0 and e]
     if say is not None:
         say(f"note: compiled in {dt:.0f} s" + (f"; not all ({failed[0]}): the rest compiles when called"
                                                if failed else ""))
     return dt
+
+
+#: the compile says how far it is each time another this share of the kernels is done
+PROGRESS_STEP = 0.25
+#: how a compiling process names a kernel it has compiled, one a line on its stdout
+DONE_MARK = "compiled: "
+
+
+class _Progress:
+    """Counts the kernels the compiling processes report (one name a line on their stdout) and says
+    ``note: compiled k of N kernels (t s)`` each time another :data:`PROGRESS_STEP` of them is done."""
+
+    def __init__(self, total: int, t0: float, say: Callable[[str], None] | None) -> None:
+        self.total, self.t0, self.say = total, t0, say
+        self.count = 0
+        self._next = PROGRESS_STEP
+        self._lock = threading.Lock()
+
+    def read(self, stream: Any) -> None:
+        for line in stream:
+            if not line.startswith(DONE_MARK):   # numba's own lines (NUMBA_DEBUG_CACHE=1 ...)
+                continue
+            with self._lock:
+                self.count += 1
+                if self.say is not None and self.count < self.total and self.count >= self._next * self.total:
+                    while self._next * self.total <= self.count:
+                        self._next += PROGRESS_STEP
+                    self.say(f"note: compiled {self.count} of {self.total} kernels "
+                             f"({time.perf_counter() - self.t0:.0f} s)")
 
 
 def record(path: Path = RECORD) -> int:
@@ -293,7 +334,8 @@ def main(argv: list[str] | None = None) -> int:
     if a.only is not None:
         todo = missing()
         errors: list[str] = []
-        compile_kernels({q: todo[q] for q in a.only.split(",") if q in todo}, errors)
+        compile_kernels({q: todo[q] for q in a.only.split(",") if q in todo}, errors,
+                        done=lambda q: print(f"{DONE_MARK}{q}", flush=True))   # the parent counts them (_Progress)
         for e in errors:
             print(e, file=sys.stderr)
         return 1 if errors else 0

@@ -104,3 +104,28 @@ def test_a_study_passes_the_compile_notes_on_and_says_nothing_on_a_warm_cache(tm
     runner._compile_kernels(notes)
     assert notes.getvalue() == ("note: compiling 3 of the planner's kernels (-m sumo_acodwa.kernels --quiet)\n"
                                 "note: compiled in 9 s\n")
+
+
+def test_the_compile_says_how_far_it_is(tmp_path, monkeypatch):
+    """A cold cache takes 35-80 s: between its first and last line the compile says how many kernels
+    are done, each quarter of them."""
+    fake = tmp_path / "python"       # a stand-in compiling process: names each kernel of its --only share
+    fake.write_text("#!/bin/sh\necho '[cache] numba says something'\necho \"$4\" | tr , '\\n' | sed 's/^/compiled: /'\n")
+    fake.chmod(0o755)
+    monkeypatch.setattr(sys, "executable", str(fake))
+    todo = {f"mod{i % 2}.k{i}": ["sig"] for i in range(8)}
+    lines: list[str] = []
+    kernels._compile(todo, 2, lines.append)
+    assert lines[0].startswith("note: compiling 8 of the planner's kernels") and "on 2 processes" in lines[0]
+    assert [re.sub(r" \(\d+ s\)$", "", x) for x in lines[1:-1]] == [
+        "note: compiled 2 of 8 kernels", "note: compiled 4 of 8 kernels", "note: compiled 6 of 8 kernels"]
+    assert re.fullmatch(r"note: compiled in \d+ s", lines[-1])
+
+
+def test_a_compiling_process_names_each_kernel_it_compiled(tmp_path):
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"))
+    r = subprocess.run([sys.executable, "-m", "sumo_acodwa.kernels", "--only", "sumo_acodwa.planning.grid.tile_cell"],
+                       capture_output=True, text=True, env=env, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert [x for x in r.stdout.splitlines() if x.startswith(kernels.DONE_MARK)] == [
+        "compiled: sumo_acodwa.planning.grid.tile_cell"]
