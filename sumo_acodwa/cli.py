@@ -394,6 +394,14 @@ def run_main(argv: list[str] | None = None) -> int:
     return main(["run", *argv])
 
 
+def _is_terminal(stream: Any) -> bool:
+    """Whether ``stream`` is a terminal (asked before SUMO starts: the run's stderr filter makes it a pipe)."""
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError):
+        return False
+
+
 def sumo_collision_words(steps: int, hidden: int) -> str:
     """What SUMO's own collision check said about the ego, and what to make of it: the contacts by
     exact geometry are the check; SUMO's lane-based one flags the cars a moveToXY'd ego passes beside."""
@@ -421,7 +429,8 @@ def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
     opts = RunOptions(Path(cfg_path), out_dir=Path(args.out) if args.out else None, ego_id=args.ego,
                       goal=_parse_xy(args.goal, "--goal"), seed=args.seed, gui=args.gui,
                       output_prefix=args.output_prefix, sumo_args=sumo_args, plot=not args.no_plot,
-                      traci=args.traci, force=args.force, sumo_warnings=args.sumo_warnings)
+                      traci=args.traci, force=args.force, sumo_warnings=args.sumo_warnings,
+                      progress=_is_terminal(sys.stderr))
     res = run_scenario(opts, cfg)
     for s in res.summaries or [res.summary]:
         who = f" ego {s['ego']}" if len(res.summaries) > 1 else ""

@@ -557,3 +557,41 @@ def test_every_option_of_every_command_has_help():
             for name, p in sub.choices.items() for a in p._actions
             if not a.help and a.dest not in ("help", "scenario", "study", "study_dir")]
     assert bare == []
+
+
+def _run_on_a_terminal(args: list[str], cwd: Path) -> tuple[int, str, str]:
+    """The CLI with stderr on a pseudo-terminal: exit code, stdout, what the terminal showed."""
+    import pty
+    master, slave = pty.openpty()
+    p = subprocess.Popen([sys.executable, "-m", "sumo_acodwa", *args], stdout=subprocess.PIPE, stderr=slave,
+                         cwd=cwd, env=env())
+    os.close(slave)
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(master, 65536)
+        except OSError:       # the terminal's other end closed
+            break
+        if not chunk:
+            break
+        shown += chunk
+    os.close(master)
+    out = p.stdout.read().decode() if p.stdout else ""
+    return p.wait(timeout=300), out, shown.decode().replace("\r\n", "\n")
+
+
+@pytest.mark.sumo
+def test_long_run_shows_its_progress_on_a_terminal_only(tmp_path):
+    """On a terminal, a status line every 5 simulated seconds (time, distance to the goal, speed,
+    what the ego does); with stderr not a terminal, nothing more than before."""
+    args = ["run", str(SCN / "paper_3" / "paper_3.sumocfg"), "--no-plot", "--out"]
+    code, out, shown = _run_on_a_terminal([*args, str(tmp_path / "tty")], tmp_path)
+    assert code == 0 and "goal after 107 steps (10.7 s simulated)" in out, (out, shown)
+    status = [line for line in shown.splitlines() if line.startswith("t=")]
+    assert [s.split("  ")[0] for s in status] == ["t=5 s", "t=10 s"], shown
+    assert all(re.fullmatch(r"t=\d+ s  ego: \d+\.\d m to the goal, \d+\.\d m/s, (following|adapting|braking|"
+                            r"recovering \(\w+\))(, holding for .*)?", s) for s in status), status
+    dists = [float(re.search(r"ego: ([\d.]+) m", s).group(1)) for s in status]
+    assert dists[0] > dists[1] > 0.0
+    piped = cli(*args, str(tmp_path / "pipe"))
+    assert piped.returncode == 0 and piped.stderr == "", piped.stderr

@@ -34,6 +34,7 @@ from sumo_acodwa.scenario.files import EgoSpec, Scenario, automated_vehicles, re
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.agent import EgoAgent, route_end, run_lane_map  # noqa: F401 - route_end, run_lane_map: API
 from sumo_acodwa.sim.scene import Scene
+from sumo_acodwa.sim.status import StatusLine
 
 log = logging.getLogger(__name__)
 
@@ -55,6 +56,7 @@ class RunOptions:
     traci: bool = False
     force: bool = False            # overwrite a finished run (one with summary.csv)
     sumo_warnings: bool = False    # show SUMO's lane-based collision warnings about the ego
+    progress: bool = False         # a status line every few simulated seconds on stderr (sim/status.py)
 
 
 @dataclass
@@ -320,6 +322,7 @@ def _loop(b: be.Backend, agents: list[EgoAgent], egos: list[EgoSpec], opts: RunO
     conn = b.conn
     pre = opts.output_prefix
     multi = len(egos) > 1
+    status = StatusLine(enabled=opts.progress)
     try:
         while True:
             for a in agents:
@@ -331,6 +334,7 @@ def _loop(b: be.Backend, agents: list[EgoAgent], egos: list[EgoSpec], opts: RunO
                                   or conn.simulation.getMinExpectedNumber() == 0):
                     raise EgoNotFoundError(f"vehicle {e.id!r} never entered the simulation (depart {e.depart_s:g} s)")
             be.step(b)
+            status.update(conn.simulation.getTime(), agents)
         if any(a.pending_move for a in agents):
             be.step(b)   # the stopped egos' last move is applied: libsumo keeps a move still pending
                          # at close into the next simulation
