@@ -595,3 +595,17 @@ def test_long_run_shows_its_progress_on_a_terminal_only(tmp_path):
     assert dists[0] > dists[1] > 0.0
     piped = cli(*args, str(tmp_path / "pipe"))
     assert piped.returncode == 0 and piped.stderr == "", piped.stderr
+
+
+def test_api_page_documents_every_argument_and_export():
+    import inspect
+
+    import sumo_acodwa
+    from sumo_acodwa.sim.agent import EgoAgent
+    page = (ROOT / "docs" / "api.md").read_text()
+    args = [p for p in inspect.signature(EgoAgent.__init__).parameters if p != "self"]
+    assert [a for a in args if f"| `{a}` |" not in page] == []
+    head = re.search(r"^from sumo_acodwa import (.*)$", page, re.M).group(1).split(", ")
+    assert set(head) <= set(sumo_acodwa.__all__) and all(hasattr(sumo_acodwa, n) for n in sumo_acodwa.__all__)
+    for name in ("ConfigError", "GoalError", "EgoNotFoundError", "NoPathError", "ScenarioError"):
+        assert f"`{name}`" in page, name
