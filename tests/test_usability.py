@@ -609,3 +609,12 @@ def test_api_page_documents_every_argument_and_export():
     assert set(head) <= set(sumo_acodwa.__all__) and all(hasattr(sumo_acodwa, n) for n in sumo_acodwa.__all__)
     for name in ("ConfigError", "GoalError", "EgoNotFoundError", "NoPathError", "ScenarioError"):
         assert f"`{name}`" in page, name
+
+
+def test_generate_on_a_network_without_route_edges_says_which_it_took(tmp_path):
+    r = cli("generate", "--help")
+    assert "without them: along the network's longest passenger edge" in " ".join(r.stdout.split())
+    r = cli("generate", "--net", str(ROOT / "networks" / "corridor" / "corridor.net.xml"), "--density", "sparse",
+            "--seed", "1", "--out", str(tmp_path / "g"))
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines()[-1] == "note: no --from/--to: the field follows the network's longest passenger edge"

@@ -314,7 +314,10 @@ class EgoAgent:
         if self._enter_by is None:
             self._depart_s = self._depart_time()
             self._enter_by = (now if self._depart_s is None else self._depart_s) + self.enter_timeout_s
-        none_left = c.simulation.getMinExpectedNumber() == 0
+        # SUMO's count leaves out the vehicles of route files it has not read yet (it reads ahead by
+        # --route-steps): trusted only once the vehicle's own depart time has come
+        none_left = ((self._depart_s is None or now >= self._depart_s)
+                     and c.simulation.getMinExpectedNumber() == 0)
         if not (none_left or now > self._enter_by):
             return
         where = (f"depart {self._depart_s:g} s" if self._depart_s is not None
