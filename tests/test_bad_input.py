@@ -186,7 +186,8 @@ def test_preview_out_not_a_png(tmp_path, name, pattern):
 
 def test_preview_out_unwritable(tmp_path):
     # /proc takes no new files, for root too (a read-only folder would not stop root)
-    one_line(cli("preview", str(PAPER3), "--out", "/proc/field.png"), r"preview --out /proc/field\.png cannot be written")
+    one_line(cli("preview", str(PAPER3), "--out", "/proc/field.png"),
+             r"preview --out /proc/field\.png cannot be written")
     f = tmp_path / "afile"
     f.write_text("x")
     one_line(cli("preview", str(PAPER3), "--out", str(f / "sub" / "p.png")),
@@ -215,7 +216,8 @@ def test_dask_scheduler_unreachable_leaves_nothing(tmp_path):
     st = tmp_path / "study.toml"
     st.write_text('[study]\nname = "x"\nscenarios = ["%s"]\n[[planners]]\nname = "a"\nlocal_planner = "dwa"\n'
                   % PAPER3)
-    one_line(cli("batch", str(st), "--out", str(tmp_path / "o"), "--engine", "dask", "--scheduler", "tcp://127.0.0.1:1"),
+    one_line(cli("batch", str(st), "--out", str(tmp_path / "o"), "--engine", "dask",
+                 "--scheduler", "tcp://127.0.0.1:1"),
              r"cannot connect to the Dask scheduler tcp://127\.0\.0\.1:1")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["study.toml"]
     (tmp_path / "o").mkdir()      # an existing study folder keeps what it had, and gets nothing new

@@ -110,7 +110,8 @@ def test_the_compile_says_how_far_it_is(tmp_path, monkeypatch):
     """A cold cache takes 35-80 s: between its first and last line the compile says how many kernels
     are done, each quarter of them."""
     fake = tmp_path / "python"       # a stand-in compiling process: names each kernel of its --only share
-    fake.write_text("#!/bin/sh\necho '[cache] numba says something'\necho \"$4\" | tr , '\\n' | sed 's/^/compiled: /'\n")
+    fake.write_text("#!/bin/sh\necho '[cache] numba says something'\n"
+                    "echo \"$4\" | tr , '\\n' | sed 's/^/compiled: /'\n")
     fake.chmod(0o755)
     monkeypatch.setattr(sys, "executable", str(fake))
     todo = {f"mod{i % 2}.k{i}": ["sig"] for i in range(8)}

@@ -440,7 +440,8 @@ def test_agent_waits_for_a_late_depart_from_the_route_file(tmp_path):
 def test_agent_takes_a_mapping_and_refuses_a_goal_off_the_network_up_front():
     import sumo_acodwa
     from sumo_acodwa import ConfigError, EgoAgent, GoalError
-    assert {"EgoAgent", "Config", "InputError", "GoalError", "EgoNotFoundError", "ConfigError"} <= set(sumo_acodwa.__all__)
+    exported = set(sumo_acodwa.__all__)
+    assert {"EgoAgent", "Config", "InputError", "GoalError", "EgoNotFoundError", "ConfigError"} <= exported
     c = _libsumo(SCN / "paper_3" / "paper_3.sumocfg")
     try:
         with pytest.raises(GoalError, match=r"goal \(80\.00, 80\.00\) is off the drivable area: outside the network's "

@@ -188,7 +188,8 @@ class EgoAgent:
     """The planner driving one SUMO vehicle, one :meth:`step` per simulation step (module doc)."""
 
     def __init__(self, conn: Any, ego_id: str, goal: Sequence[float] | None = None,
-                 config: Config | Mapping[str, Any] | None = None, seed: int = 42, *, start: tuple[float, float, float] | None = None,
+                 config: Config | Mapping[str, Any] | None = None, seed: int = 42, *,
+                 start: tuple[float, float, float] | None = None,
                  end_time_s: float = math.inf, steps_csv: str | Path | None = None, scenario: str = "",
                  net_file: str | Path | None = None, draw: bool = False, enter_timeout_s: float = 60.0) -> None:
         """``config``: a :class:`~sumo_acodwa.config.Config`, or a mapping of dotted overrides of the
