@@ -266,8 +266,6 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "generate":
             from sumo_acodwa.scenario.generate import generate_cli
             check_seed(args.seed)
-            if not 0.0 <= args.moving < 1e6:
-                raise InputError(f"generate --moving {args.moving:g}: must be a flow of 0 or more vehicles per hour")
             out = Path(args.out)
             created = [p for p in (out, *out.parents) if not p.exists()]
             try:

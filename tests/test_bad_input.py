@@ -199,7 +199,7 @@ def test_generate_refusals_leave_no_folder(tmp_path):
     one_line(cli("generate", "--net", str(ROOT / "networks/corridor/corridor.net.xml"), "--from", "ZZZ", "--to", "ZZZ",
                  "--density", "dense", "--seed", "1", "--out", str(out)), r"--from 'ZZZ': no such edge")
     one_line(cli("generate", "--network", "corridor", "--density", "dense", "--seed", "1", "--moving", "-3",
-                 "--out", str(out)), r"generate --moving -3: must be a flow of 0 or more vehicles per hour")
+                 "--out", str(out)), r"error: --moving -3: must be a flow of 0 or more vehicles per hour")
     assert list(tmp_path.iterdir()) == []
 
 

@@ -533,7 +533,7 @@ def generate_scenario(network: str, density: str | float, seed: int, out_dir: Pa
     if max_draws < 1:
         raise InputError(f"max draws {max_draws}: must be at least 1")
     if not 0.0 <= moving_vph < 1e6:
-        raise InputError(f"moving traffic {moving_vph:g} veh/h: must be 0 or more")
+        raise InputError(f"--moving {moving_vph:g}: must be a flow of 0 or more vehicles per hour")
     net_path, net_name = resolve_network(network, net_is_file)
     per1000 = density_per_1000m2(density)
     net = _read(net_path)
