@@ -19,7 +19,7 @@ import pytest
 from sumo_acodwa.config import Config, load_config
 from sumo_acodwa.metrics.records import STEP_COLUMNS, SUMMARY_COLUMNS, RunStats
 from sumo_acodwa.paramdoc import documented_toml, parameters, params_text
-from sumo_acodwa.sim.cosim import default_out_dir, place_sumo_outputs
+from sumo_acodwa.sim.cosim import default_out_dir, hash_note, place_sumo_outputs
 
 ROOT = Path(__file__).resolve().parents[1]
 SCN = ROOT / "scenarios"
@@ -363,5 +363,259 @@ def test_own_scenario_walkthrough(tmp_path):
     assert r.stdout.startswith("wrote myroad/preview.png: myroad has 2 stopped or parked vehicles, 1 POIs and "
                                "1 polygons as obstacles; the ego starts at (5.00, -3.50) heading 90.0 deg"), r.stdout
     assert "an A* route of 107.3 m passes" in r.stdout
-    # the roadside-parked car is no obstacle, and the load says so
-    assert "1 parked/stopped vehicles stand off the drivable area" in r.stderr
+    # the roadside-parked car is no obstacle, and preview and run say so, naming it, as the doc shows
+    warning = re.search(r"^WARNING sumo_acodwa\.sim\.scene: .*$", text, re.M).group(0)
+    assert warning in r.stderr.splitlines() and warning.endswith(
+        "are ignored as obstacles: parked_2 (a roadsideCapacity parkingArea or a parking=\"true\" stop puts cars "
+        "beside the lanes; docs/own-scenario.md)")
+    # the run prints what the doc shows (every line but its "..."), so the doc's numbers cannot drift
+    run = cli("run", "myroad/myroad.sumocfg", "--no-plot", cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert warning in run.stderr.splitlines()
+    block = re.search(r"^python -m sumo_acodwa run myroad/myroad\.sumocfg\n```\n\n```\n(.*?)```", text, re.M | re.S)
+    shown = [line for line in block.group(1).splitlines() if line.strip() != "..."]
+    assert len(shown) == 4 and "goal after" in shown[0]
+    assert [line for line in run.stdout.splitlines() if line in shown] == shown, run.stdout
+
+
+# -- the API of your own loop (docs/api.md) -----------------------------------------------------------
+
+def _libsumo(cfg_path: Path):
+    import libsumo
+    import sumolib
+
+    from sumo_acodwa.sim import backend as be
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(cfg_path), *be.SUMO_DEFAULTS])
+    return libsumo
+
+
+@pytest.mark.sumo
+def test_agent_for_a_vehicle_that_never_comes_ends_with_an_error():
+    """A mistyped id (ego_A for ego_a) must not keep the README's loop waiting forever: the agent
+    ends (done, "never entered") and step() raises EgoNotFoundError after enter_timeout_s."""
+    from sumo_acodwa import EgoAgent, EgoNotFoundError
+    c = _libsumo(SCN / "two_egos" / "two_egos.sumocfg")
+    try:
+        agents = [EgoAgent(c, "ego_a"), EgoAgent(c, "ego_A", enter_timeout_s=3.0)]
+        with pytest.raises(EgoNotFoundError, match=r"vehicle 'ego_A' never entered the simulation \(the scenario's "
+                                                   r"route files do not define it; waited until t=3\.1 s\)"):
+            while not all(a.done for a in agents):
+                for a in agents:
+                    a.step()
+                c.simulationStep()
+        assert agents[1].done and agents[1].end_reason == "never entered" and not agents[1].waiting
+        assert c.simulation.getTime() == pytest.approx(3.1)
+        agents[0].close()
+        c.simulationStep()    # ego_a's last moveToXY is applied: libsumo would carry it into the next simulation
+    finally:
+        c.close()
+
+
+@pytest.mark.sumo
+def test_agent_waits_for_a_late_depart_from_the_route_file(tmp_path):
+    """A vehicle that departs at 8 s (its route file says so) is waited for past a 3 s timeout."""
+    from sumo_acodwa import EgoAgent
+    d = tmp_path / "s"
+    shutil.copytree(SCN / "two_egos", d)
+    rou = d / "two_egos.rou.xml"
+    text = rou.read_text()
+    rou.write_text(text.replace('<vehicle id="ego_b" type="ego_type" route="r_plaza" depart="0.00"',
+                                '<vehicle id="ego_b" type="ego_type" route="r_plaza" depart="8.00"'))
+    cfg = d / "two_egos.sumocfg"
+    cfg.write_text(cfg.read_text().replace("../../networks/", str(ROOT / "networks") + "/"))
+    c = _libsumo(cfg)
+    try:
+        a = EgoAgent(c, "ego_b", enter_timeout_s=3.0)
+        while a.waiting:
+            a.step()
+            c.simulationStep()
+        assert not a.done and c.simulation.getTime() == pytest.approx(8.2)
+        a.close()
+        c.simulationStep()    # the placement is applied (libsumo would carry it into the next simulation)
+    finally:
+        c.close()
+
+
+@pytest.mark.sumo
+def test_agent_takes_a_mapping_and_refuses_a_goal_off_the_network_up_front():
+    import sumo_acodwa
+    from sumo_acodwa import ConfigError, EgoAgent, GoalError
+    exported = set(sumo_acodwa.__all__)
+    assert {"EgoAgent", "Config", "InputError", "GoalError", "EgoNotFoundError", "ConfigError"} <= exported
+    c = _libsumo(SCN / "paper_3" / "paper_3.sumocfg")
+    try:
+        with pytest.raises(GoalError, match=r"goal \(80\.00, 80\.00\) is off the drivable area: outside the network's "
+                                            r"bounds x -25\.0\.\.75\.0, y -25\.0\.\.75\.0"):
+            EgoAgent(c, "ego", goal=(80.0, 80.0))
+        with pytest.raises(ConfigError, match=r"unknown parameter 'dwa\.predict_tme_s'"):
+            EgoAgent(c, "ego", config={"dwa.predict_tme_s": 2.0})
+        a = EgoAgent(c, "ego", config={"dwa.predict_time_s": 2.5})
+        assert a.cfg == Config().with_overrides({"dwa.predict_time_s": 2.5}) != Config()
+        assert EgoAgent(c, "ego", config=a.cfg).cfg is a.cfg
+    finally:
+        c.close()
+
+
+def test_sumo_release_is_pinned_whole():
+    """eclipse-sumo and libsumo 1.28.0 require sumo-data>=1.28.0 only: pyproject pins it, and what is
+    installed is one release."""
+    from importlib.metadata import version
+    deps = (ROOT / "pyproject.toml").read_text()
+    for pkg in ("eclipse-sumo", "sumo-data", "libsumo", "sumolib", "traci"):
+        assert f'"{pkg}==1.28.0"' in deps, pkg
+        assert version(pkg) == "1.28.0", pkg
+
+
+@pytest.mark.sumo
+def test_config_toml_says_what_the_folder_hash_stands_for(tmp_path):
+    r = cli("run", str(SCN / "two_egos" / "two_egos.sumocfg"), *SHORT, cwd=tmp_path)
+    assert r.returncode in (0, 1), r.stderr[-2000:]
+    (folder,) = (tmp_path / "runs").iterdir()
+    m = re.fullmatch(r"two_egos-aco-dwa-astar-([0-9a-f]{8})-42", folder.name)
+    assert m, folder.name
+    text = (folder / "config.toml").read_text()
+    assert (f"# folder hash {m.group(1)} (in the default folder name) stands for what differs from the defaults: "
+            "egos ego_a,ego_b; run.max_sim_time_s = 1.0\n") in text
+    assert load_config(folder / "config.toml").run.max_sim_time_s == 1.0
+    assert hash_note(Config()).startswith("folder hash: none")
+
+
+def test_sumo_collision_line_says_what_to_make_of_it():
+    from sumo_acodwa.cli import sumo_collision_words
+    assert sumo_collision_words(0, 0) == "SUMO's lane-based collision check flagged nothing"
+    text = sumo_collision_words(443, 1)
+    assert text.startswith("SUMO's lane-based collision check flagged the ego in 443 step(s): not contacts, "
+                           "nothing to act on (SUMO places a moveToXY'd car on one lane")
+    assert text.endswith("; 1 SUMO warning line(s) about it hidden, --sumo-warnings shows them")
+
+
+def test_objmode_clock_warning_is_not_shown_by_the_tests(request):
+    """hybrid_kernels.search reads the clock in objmode inside a nogil kernel; numba warns when it compiles
+    one. The module's own filter, set at import, holds in the main test process (conftest imports the
+    kernels before pytest's warning capture) but not in a pytest-xdist worker (``-n 2``), which imports
+    them while collecting, after which pytest restores the filters: pyproject's filterwarnings holds there."""
+    import warnings
+
+    import numba
+    from _pytest.config import parse_warning_filter
+    from numba import objmode
+
+    def compile_and_catch(filters: list[str]) -> list[str]:
+        @numba.njit(nogil=True)
+        def clock(x):
+            with objmode(t="float64"):
+                t = 0.0
+            return x + t
+
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.resetwarnings()          # as a worker that imported the module while collecting
+            warnings.simplefilter("always")
+            for f in filters:
+                warnings.filterwarnings(*parse_warning_filter(f, escape=False))
+            assert clock(1.0) == 1.0
+        return [str(w.message) for w in seen if "object mode" in str(w.message)]
+
+    assert compile_and_catch([])              # numba does warn
+    assert compile_and_catch(request.config.getini("filterwarnings")) == []
+
+
+def test_readme_run_usage_lists_every_option_and_planner():
+    """The README's `run` usage is checked against the parser and the planner registry, so it cannot
+    fall behind them (it lacked pure-pursuit and --no-plot)."""
+    from sumo_acodwa.cli import _subparser, make_parser
+    from sumo_acodwa.planning import registry
+    readme = (ROOT / "README.md").read_text()
+    usage = re.search(r"^python -m sumo_acodwa run SCENARIO\.sumocfg (.*?)```", readme, re.M | re.S).group(1)
+    run = _subparser(make_parser(), "run")
+    options = {o for a in run._actions for o in a.option_strings if o.startswith("--")} - {"--help",
+                                                                                          "--configuration-file"}
+    assert options and not [o for o in options if not re.search(rf"\[{re.escape(o)}[ \]]", usage)]
+    assert f"[--planner {'|'.join(registry.LOCAL_NAMES)}]" in usage
+    assert f"[--global-planner {'|'.join(registry.GLOBAL_NAMES)}]" in usage
+    outputs = (ROOT / "docs" / "outputs.md").read_text()
+    for column, names in (("planner", registry.LOCAL_NAMES), ("global_planner", registry.GLOBAL_NAMES)):
+        row = re.search(rf"^\| `{column}` \|.*$", outputs, re.M).group(0)
+        assert all(f"`{n}`" in row for n in names), row
+
+
+def test_readme_own_loop_writes_into_an_ignored_folder():
+    readme = (ROOT / "README.md").read_text()
+    paths = re.findall(r'steps_csv="([^"]+)"', readme)
+    assert paths
+    for p in paths:
+        r = subprocess.run(["git", "check-ignore", "-q", p], cwd=ROOT)
+        assert r.returncode == 0, f"{p} would be written into the repository, not ignored by git"
+    assert subprocess.run(["git", "check-ignore", "-q", "steps.ego_b.csv"], cwd=ROOT).returncode == 0
+
+
+def test_every_option_of_every_command_has_help():
+    import argparse
+
+    from sumo_acodwa.cli import make_parser
+    ap = make_parser()
+    sub = next(a for a in ap._actions if isinstance(a, argparse._SubParsersAction))
+    bare = [f"{name} {a.option_strings[0] if a.option_strings else a.dest}"
+            for name, p in sub.choices.items() for a in p._actions
+            if not a.help and a.dest not in ("help", "scenario", "study", "study_dir")]
+    assert bare == []
+
+
+def _run_on_a_terminal(args: list[str], cwd: Path) -> tuple[int, str, str]:
+    """The CLI with stderr on a pseudo-terminal: exit code, stdout, what the terminal showed."""
+    import pty
+    master, slave = pty.openpty()
+    p = subprocess.Popen([sys.executable, "-m", "sumo_acodwa", *args], stdout=subprocess.PIPE, stderr=slave,
+                         cwd=cwd, env=env())
+    os.close(slave)
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(master, 65536)
+        except OSError:       # the terminal's other end closed
+            break
+        if not chunk:
+            break
+        shown += chunk
+    os.close(master)
+    out = p.stdout.read().decode() if p.stdout else ""
+    return p.wait(timeout=300), out, shown.decode().replace("\r\n", "\n")
+
+
+@pytest.mark.sumo
+def test_long_run_shows_its_progress_on_a_terminal_only(tmp_path):
+    """On a terminal, a status line every 5 simulated seconds (time, distance to the goal, speed,
+    what the ego does); with stderr not a terminal, nothing more than before."""
+    args = ["run", str(SCN / "paper_3" / "paper_3.sumocfg"), "--no-plot", "--out"]
+    code, out, shown = _run_on_a_terminal([*args, str(tmp_path / "tty")], tmp_path)
+    assert code == 0 and "goal after 107 steps (10.7 s simulated)" in out, (out, shown)
+    status = [line for line in shown.splitlines() if line.startswith("t=")]
+    assert [s.split("  ")[0] for s in status] == ["t=5 s", "t=10 s"], shown
+    assert all(re.fullmatch(r"t=\d+ s  ego: \d+\.\d m to the goal, \d+\.\d m/s, (following|adapting|braking|"
+                            r"recovering \(\w+\))(, holding for .*)?", s) for s in status), status
+    dists = [float(re.search(r"ego: ([\d.]+) m", s).group(1)) for s in status]
+    assert dists[0] > dists[1] > 0.0
+    piped = cli(*args, str(tmp_path / "pipe"))
+    assert piped.returncode == 0 and piped.stderr == "", piped.stderr
+
+
+def test_api_page_documents_every_argument_and_export():
+    import inspect
+
+    import sumo_acodwa
+    from sumo_acodwa.sim.agent import EgoAgent
+    page = (ROOT / "docs" / "api.md").read_text()
+    args = [p for p in inspect.signature(EgoAgent.__init__).parameters if p != "self"]
+    assert [a for a in args if f"| `{a}` |" not in page] == []
+    head = re.search(r"^from sumo_acodwa import (.*)$", page, re.M).group(1).split(", ")
+    assert set(head) <= set(sumo_acodwa.__all__) and all(hasattr(sumo_acodwa, n) for n in sumo_acodwa.__all__)
+    for name in ("ConfigError", "GoalError", "EgoNotFoundError", "NoPathError", "ScenarioError"):
+        assert f"`{name}`" in page, name
+
+
+def test_generate_on_a_network_without_route_edges_says_which_it_took(tmp_path):
+    r = cli("generate", "--help")
+    assert "without them: along the network's longest passenger edge" in " ".join(r.stdout.split())
+    r = cli("generate", "--net", str(ROOT / "networks" / "corridor" / "corridor.net.xml"), "--density", "sparse",
+            "--seed", "1", "--out", str(tmp_path / "g"))
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines()[-1] == "note: no --from/--to: the field follows the network's longest passenger edge"
