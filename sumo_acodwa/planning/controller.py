@@ -464,18 +464,28 @@ class Controller:
                        speed_limit_mps=min(snap.speed_limit_mps, max(self.gaps.speed_cap(fol.s, ego.length), 1.0)))
 
     def _pass_target(self, ego, target: tuple[float, float]) -> tuple[float, float]:
-        """The look-ahead point during a pass through the oncoming lane, pulled back along the route
-        until the straight line to it keeps ``dwa.dist_threshold_m`` beside the car: aiming past the
-        parked car's corner made the DWA cut it and creep by it at 0.3 m, while the oncoming car came."""
+        """The look-ahead point during a pass through the oncoming lane: the farthest route point (up to
+        the follower's) to which the straight line keeps ``dwa.dist_threshold_m`` beside the car, the point
+        shifted across the route by up to 1.5 m where that finds one (a lateral offset from the route, as
+        Autoware's avoidance shifts its lane-following path). Aiming past the parked car's corner made the
+        DWA cut it and creep by at 0.3 m; the route itself, pulled towards the own lane by the lane costs,
+        passes the first parked car's corner with as little as 0.24 m."""
         assert self.field is not None and self.route is not None and self._veh is not None
         need = 0.5 * self._veh.width_m + self.cfg.dwa.dist_threshold_m + 0.05
         s_t, _ = self.route.project(target, self.follower.s)
         u = np.linspace(0.0, 1.0, 24)[1:]
+        shifts = np.array([0.0, 0.25, -0.25, 0.5, -0.5, 0.75, -0.75, 1.0, -1.0, 1.5, -1.5])
         while s_t > self.follower.s + 3.0:
-            px, py = self.route.point_at(s_t)
-            chord = np.stack([ego.x + u * (px - ego.x), ego.y + u * (py - ego.y)], -1)
-            if float(self.field.lookup(chord).min()) >= need:
-                return px, py
+            a = np.asarray(self.route.point_at(s_t))
+            b = np.asarray(self.route.point_at(s_t + 0.5))
+            t = (b - a) / max(float(np.hypot(*(b - a))), 1e-9)
+            pts = a[None, :] + shifts[:, None] * np.array([-t[1], t[0]])[None, :]         # (O, 2)
+            chords = np.stack([ego.x + u[None, :] * (pts[:, None, 0] - ego.x),
+                               ego.y + u[None, :] * (pts[:, None, 1] - ego.y)], -1)      # (O, U, 2)
+            ok = self.field.lookup(chords).min(axis=1) >= need
+            if ok.any():
+                px, py = pts[int(np.argmax(ok))]
+                return float(px), float(py)
             s_t -= 0.5
         return self.route.point_at(s_t)
 
