@@ -136,21 +136,30 @@ def add_run_arguments(r: argparse.ArgumentParser, default_out: str = "runs/<scen
 
 def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentParser:
     g = sub.add_parser("generate", help="write a dense-field scenario")
-    g.add_argument("--network", help="network name in networks/ (corridor, plaza, grid) or a .net.xml")
+    g.add_argument("--network", help="network name in networks/ (corridor, plaza, grid) or a .net.xml; street: "
+                                     "a two-way street built for the scenario (--lanes, --curved, --moving, "
+                                     "--following, --mix)")
     g.add_argument("--net", help="any SUMO network file (.net.xml or .net.xml.gz); the field follows the route "
                                  "--from EDGE --to EDGE")
     g.add_argument("--from", dest="from_edge", metavar="EDGE", help="first edge of the ego's route (the ego departs "
                                                                    "at its start)")
     g.add_argument("--to", dest="to_edge", metavar="EDGE", help="last edge of the ego's route (the goal lies near "
                                                                "its end)")
-    g.add_argument("--density", required=True, help="sparse, dense, very_dense (3, 6.5, 12), or obstacles per "
-                                                    "1000 m^2 of the field's road")
+    g.add_argument("--density", help="sparse, dense, very_dense (3, 6.5, 12), or obstacles per 1000 m^2 of the "
+                                     "field's road (required, except for --network street)")
     g.add_argument("--seed", type=int, required=True)
     g.add_argument("--out", required=True, help="directory to write the scenario into")
     g.add_argument("--allow-blocked", action="store_true", help="do not insist on a passage")
     g.add_argument("--moving", type=float, default=0.0, help="moving traffic: on the corridor veh/h per free "
                                                              "lane; with --net veh/h on each background route "
                                                              "(oncoming, crossing; default 0)")
+    g.add_argument("--lanes", type=int, default=1, help="street: lanes each way, 1 or 2 (default 1)")
+    g.add_argument("--curved", action="store_true", help="street: one gentle arc (radius 150-300 m from the seed)")
+    g.add_argument("--following", type=float, default=0.0, help="street: veh/h behind the ego in its direction "
+                                                                "(default 0)")
+    g.add_argument("--mix", default="parked,stopped,van,cones", help="street: obstacle kinds to draw from "
+                                                                     "(default parked,stopped,van,cones)")
+    g.add_argument("--bottlenecks", type=int, help="street: number of obstacle groups (default 2-4 from the seed)")
     g.add_argument("--max-draws", type=int, default=200, metavar="N",
                    help="fields drawn before giving up on a comfortable one (default 200)")
 
