@@ -19,9 +19,10 @@ from sumo_acodwa.sim.scene import Scene, drivable_area
 pytestmark = pytest.mark.sumo
 
 ROOT = Path(__file__).resolve().parents[1]
-# the real-network scenarios have their own tests (tests/test_real_networks.py)
+# the real-network scenarios have their own tests (tests/test_real_networks.py), the two-way streets
+# theirs (tests/test_street.py; whether the ego passes with oncoming traffic is issue 27's to measure)
 SHIPPED = sorted(p.name for p in (ROOT / "scenarios").iterdir()
-                 if (p / f"{p.name}.sumocfg").exists() and not p.name.startswith("real_"))
+                 if (p / f"{p.name}.sumocfg").exists() and not p.name.startswith(("real_", "street_")))
 
 
 def test_all_ten_scenarios_are_shipped():
