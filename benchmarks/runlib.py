@@ -10,13 +10,13 @@ from pathlib import Path
 
 
 def run_cli(cfg: Path, out: Path, planner: str, seed: int, limit_s: float, extra: tuple[str, ...] = (),
-            env: dict | None = None, cwd: str | None = None) -> tuple[dict, dict | None]:
+            env: dict | None = None, cwd: str | None = None, python: str | None = None) -> tuple[dict, dict | None]:
     """Run one scenario with one local planner; ``(row, summary)``: the row has ``wall_s``,
     ``exit``, ``message`` and, unless the run ended with a summary, ``status`` (timeout, refused:
     exit 2, failed); ``summary`` is summary.csv's row as strings, or None."""
     t0 = time.perf_counter()
     try:
-        r = subprocess.run([sys.executable, "-m", "sumo_acodwa", "run", str(cfg), "--planner", planner,
+        r = subprocess.run([python or sys.executable, "-m", "sumo_acodwa", "run", str(cfg), "--planner", planner,
                             "--out", str(out), "--seed", str(seed), *extra],
                            capture_output=True, text=True, timeout=limit_s, env=env, cwd=cwd)
     except subprocess.TimeoutExpired:

@@ -1,0 +1,418 @@
+"""How the ego behaved among other road users, judged by exact geometry from a run's outputs.
+
+Pure functions over SUMO's FCD output (``--fcd-output fcd.xml --fcd-output.acceleration true``)
+and the run's ``steps.csv``; sumolib only to read lane shapes (:func:`lanes_from_net`), never
+libsumo. Used by ``benchmarks/traffic.py`` and its tests.
+
+Conventions: FCD gives every vehicle's **front bumper** (x, y) and navigational angle (0 = north,
+clockwise); its body is the ``length`` x ``width`` rectangle behind it (the vType's, from the
+route files). The ego's pose is its centre from ``steps.csv`` (x_m, y_m, yaw_rad), whose
+``time_s`` carries FCD's label, so a row and the FCD timestep of the same label are the same
+state. A lane is **oncoming** at an ego pose when its direction there differs from the ego's
+heading by more than 90 degrees (junction-internal lanes are not lanes here).
+
+:func:`judge` measures, per run:
+
+- contacts: every vehicle whose rectangle overlaps the ego's (static: it never moved in the FCD;
+  moving otherwise), and every POI (disc) and polygon of the additional files the ego touches;
+- ``in_oncoming_s``: seconds with a part of the ego's body :data:`IN_LANE_M` or more inside an
+  oncoming lane (the depth: how far the deepest corner lies from every lane of the ego's
+  direction); ``wrong_way_m``: metres driven with the ego's centre in an oncoming lane;
+- head-on standoffs: spells of more than :data:`STANDOFF_S` in which the ego is in an oncoming
+  lane while a vehicle heading against it stands (speed < :data:`STOPPED_MPS`) in front of it
+  within :data:`STANDOFF_RANGE_M` (rectangle to rectangle);
+- hard brakers: vehicles that braked at their deceleration limit (FCD acceleration <=
+  -decel + :data:`HARD_BRAKE_SLACK_MPS2`) within :data:`HARD_BRAKE_RANGE_M` of the ego.
+
+:func:`polite_pass` says whether the oncoming flow leaves a gap long enough at every bottleneck
+that needs the oncoming lane, in order, from free-flow crossing times.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+IN_LANE_M = 0.2              # a body this deep in an oncoming lane is in it [m]
+STOPPED_MPS = 0.1            # a vehicle slower than this stands [m/s]
+STANDOFF_RANGE_M = 15.0      # an oncoming vehicle standing this close in front of the ego [m]
+STANDOFF_S = 3.0             # ... for longer than this is a head-on standoff [s]
+STANDOFF_LATERAL_M = 3.2     # "in front": its centre within a lane width of the ego's axis [m]
+HARD_BRAKE_SLACK_MPS2 = 0.5  # braking within this of the vType's decel is braking at the limit [m/s^2]
+HARD_BRAKE_RANGE_M = 30.0    # ... counted when the vehicle is this close to the ego [m]
+NEAR_M = 40.0                # vehicles farther than this from the ego's centre are not checked [m]
+DEFAULT_VTYPE = (5.0, 1.8, 4.5)   # SUMO's DEFAULT_VEHTYPE: length, width, decel
+
+
+@dataclass(frozen=True)
+class Fcd:
+    """FCD rows as arrays (one entry per vehicle per timestep)."""
+
+    step: np.ndarray      # int: round(time / step length)
+    t: np.ndarray         # time label [s]
+    vid: np.ndarray       # str
+    x: np.ndarray         # front bumper [m]
+    y: np.ndarray
+    angle: np.ndarray     # navigational [deg]
+    speed: np.ndarray     # [m/s]
+    accel: np.ndarray     # [m/s^2] (NaN without --fcd-output.acceleration)
+    lane: np.ndarray      # str
+    pos: np.ndarray       # lane position of the front bumper [m]
+    vtype: np.ndarray     # str
+
+    def __len__(self) -> int:
+        return int(self.t.size)
+
+    def select(self, mask: np.ndarray) -> "Fcd":
+        return Fcd(*(getattr(self, f)[mask] for f in self.__dataclass_fields__))
+
+
+@dataclass(frozen=True)
+class EgoTrack:
+    """The ego's centre per control step (steps.csv)."""
+
+    step: np.ndarray
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    yaw: np.ndarray       # ENU [rad]
+    speed: np.ndarray
+
+
+@dataclass(frozen=True)
+class VType:
+    length: float
+    width: float
+    decel: float
+
+
+@dataclass(frozen=True)
+class LaneSet:
+    """Lane centrelines (non-internal) with their widths: ``shapes[k]`` is an (n, 2) array."""
+
+    ids: tuple[str, ...]
+    shapes: tuple[np.ndarray, ...]
+    widths: np.ndarray
+
+
+def read_fcd(path: str | Path, step_length_s: float = 0.1) -> Fcd:
+    """SUMO's FCD XML (``.xml`` or ``.xml.gz``) as arrays."""
+    import gzip
+    cols: dict[str, list] = {k: [] for k in ("t", "vid", "x", "y", "angle", "speed", "accel", "lane", "pos", "vtype")}
+    fh = gzip.open(path, "rb") if str(path).endswith(".gz") else open(path, "rb")
+    with fh:
+        _parse_fcd(fh, cols)
+    arr = {k: np.array(v, dtype=object if k in ("vid", "lane", "vtype") else float) for k, v in cols.items()}
+    return Fcd(np.rint(arr["t"] / step_length_s).astype(int), **arr)
+
+
+def _parse_fcd(fh, cols: dict[str, list]) -> None:
+    t = 0.0
+    for ev, el in ET.iterparse(fh, events=("start", "end")):
+        if el.tag == "timestep":
+            if ev == "start":
+                t = float(el.get("time", "0"))
+            else:
+                el.clear()
+        elif el.tag == "vehicle" and ev == "end":
+            cols["t"].append(t)
+            cols["vid"].append(el.get("id", ""))
+            cols["x"].append(float(el.get("x", "nan")))
+            cols["y"].append(float(el.get("y", "nan")))
+            cols["angle"].append(float(el.get("angle", "nan")))
+            cols["speed"].append(float(el.get("speed", "nan")))
+            cols["accel"].append(float(el.get("acceleration", "nan")))
+            cols["lane"].append(el.get("lane", ""))
+            cols["pos"].append(float(el.get("pos", "nan")))
+            cols["vtype"].append(el.get("type", ""))
+
+
+def read_ego(steps_csv: str | Path, step_length_s: float = 0.1) -> EgoTrack:
+    """The ego's centre, heading and speed per row of steps.csv."""
+    with open(steps_csv, newline="", encoding="utf-8") as fh:
+        rows = list(csv.DictReader(fh))
+    col = {k: np.array([float(r[k]) for r in rows]) for k in ("time_s", "x_m", "y_m", "yaw_rad", "speed_mps")}
+    return EgoTrack(np.rint(col["time_s"] / step_length_s).astype(int), col["time_s"], col["x_m"], col["y_m"],
+                    col["yaw_rad"], col["speed_mps"])
+
+
+def read_vtypes(route_files: list[str | Path]) -> dict[str, VType]:
+    """vType id -> length, width, decel (SUMO's defaults where an attribute is missing)."""
+    out: dict[str, VType] = {}
+    for f in route_files:
+        for el in ET.parse(str(f)).getroot().iter("vType"):
+            out[el.get("id", "")] = VType(float(el.get("length", DEFAULT_VTYPE[0])),
+                                          float(el.get("width", DEFAULT_VTYPE[1])),
+                                          float(el.get("decel", DEFAULT_VTYPE[2])))
+    return out
+
+
+def read_statics(additional_files: list[str | Path]) -> list[tuple[str, object]]:
+    """(id, shapely geometry) of every POI (a disc of diameter ``width``, 0.6 m without) and polygon."""
+    import shapely
+    out: list[tuple[str, object]] = []
+    for f in additional_files:
+        root = ET.parse(str(f)).getroot()
+        for el in root.iter("poi"):
+            r = 0.5 * float(el.get("width", "0.6"))
+            out.append((el.get("id", ""), shapely.Point(float(el.get("x", "0")), float(el.get("y", "0"))).buffer(
+                r, quad_segs=16)))
+        for el in root.iter("poly"):
+            pts = [tuple(map(float, p.split(","))) for p in el.get("shape", "").split()]
+            if len(pts) >= 3:
+                out.append((el.get("id", ""), shapely.make_valid(shapely.Polygon(pts))))
+            elif len(pts) == 2:
+                out.append((el.get("id", ""), shapely.LineString(pts)))
+    return out
+
+
+def lanes_from_net(net, bbox: tuple[float, float, float, float] | None = None) -> LaneSet:
+    """The network's non-internal lanes that allow passenger cars (sumolib net), within ``bbox``
+    (xmin, ymin, xmax, ymax) when given."""
+    ids, shapes, widths = [], [], []
+    for e in net.getEdges(withInternal=False):
+        for ln in e.getLanes():
+            if not ln.allows("passenger"):
+                continue
+            s = np.array([p[:2] for p in ln.getShape()], dtype=float)
+            if bbox is not None and (s[:, 0].max() < bbox[0] or s[:, 0].min() > bbox[2] or s[:, 1].max() < bbox[1]
+                                     or s[:, 1].min() > bbox[3]):
+                continue
+            ids.append(ln.getID())
+            shapes.append(s)
+            widths.append(float(ln.getWidth()))
+    return LaneSet(tuple(ids), tuple(shapes), np.array(widths))
+
+
+# ----------------------------------------------------------------------------- geometry
+
+
+def front_to_centre(fx, fy, angle_deg, length):
+    """FCD front bumper and navigational angle -> centre x, y and ENU yaw (arrays)."""
+    yaw = np.radians(90.0 - np.asarray(angle_deg, dtype=float))
+    return fx - 0.5 * length * np.cos(yaw), fy - 0.5 * length * np.sin(yaw), yaw
+
+
+def corners(cx, cy, yaw, length, width) -> np.ndarray:
+    """(N, 4, 2) corners of oriented rectangles (counter-clockwise)."""
+    cx, cy, yaw, length, width = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (cx, cy, yaw, length, width)))
+    c, s = np.cos(yaw), np.sin(yaw)
+    a = np.stack([0.5 * length, -0.5 * length, -0.5 * length, 0.5 * length], axis=-1)
+    b = np.stack([0.5 * width, 0.5 * width, -0.5 * width, -0.5 * width], axis=-1)
+    x = cx[..., None] + c[..., None] * a - s[..., None] * b
+    y = cy[..., None] + s[..., None] * a + c[..., None] * b
+    return np.stack([x, y], axis=-1).reshape(-1, 4, 2)
+
+
+def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    ab = b - a
+    t = np.clip(np.einsum("...i,...i", p - a, ab) / np.maximum(np.einsum("...i,...i", ab, ab), 1e-12), 0.0, 1.0)
+    return np.linalg.norm(p - (a + t[..., None] * ab), axis=-1)
+
+
+def rect_gap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance [m] between pairs of convex quadrilaterals (N, 4, 2) each; 0 where they overlap
+    (separating-axis test on the four edge normals)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    sep = np.zeros(a.shape[0], dtype=bool)
+    for poly in (a, b):
+        for k in range(2):
+            e = poly[:, (k + 1) % 4] - poly[:, k]
+            n = np.stack([-e[:, 1], e[:, 0]], axis=-1)
+            pa = np.einsum("nki,ni->nk", a, n)
+            pb = np.einsum("nki,ni->nk", b, n)
+            sep |= (pa.max(axis=1) < pb.min(axis=1)) | (pb.max(axis=1) < pa.min(axis=1))
+    d = np.full(a.shape[0], np.inf)
+    for p, q in ((a, b), (b, a)):
+        for i in range(4):
+            for k in range(4):
+                d = np.minimum(d, _point_segment(p[:, i], q[:, k], q[:, (k + 1) % 4]))
+    return np.where(sep, d, 0.0)
+
+
+def lane_relation(lanes: LaneSet, px: np.ndarray, py: np.ndarray, yaw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For points with a heading: ``(in_oncoming, depth)``. ``in_oncoming``: the point lies in a lane
+    whose direction there differs from ``yaw`` by more than 90 deg and in no lane of the heading's
+    direction; ``depth`` [m]: its distance to the nearest lane of the heading's direction (0 when in
+    one; inf when none is near)."""
+    n = px.size
+    in_opp = np.zeros(n, dtype=bool)
+    in_same = np.zeros(n, dtype=bool)
+    depth = np.full(n, np.inf)
+    p = np.stack([px, py], axis=-1)
+    for shape, w in zip(lanes.shapes, lanes.widths):
+        if len(shape) < 2:
+            continue
+        a, b = shape[:-1], shape[1:]
+        dist = np.full(n, np.inf)
+        head = np.zeros(n)
+        for k in range(len(a)):
+            d = _point_segment(p, a[k], b[k])
+            better = d < dist
+            dist = np.where(better, d, dist)
+            head = np.where(better, math.atan2(b[k, 1] - a[k, 1], b[k, 0] - a[k, 0]), head)
+        same = np.abs((head - yaw + math.pi) % (2 * math.pi) - math.pi) <= 0.5 * math.pi
+        inside = dist <= 0.5 * w
+        in_same |= inside & same
+        in_opp |= inside & ~same
+        depth = np.where(same, np.minimum(depth, np.maximum(dist - 0.5 * w, 0.0)), depth)
+    return in_opp & ~in_same, np.where(in_same, 0.0, depth)
+
+
+# ----------------------------------------------------------------------------- the judgement
+
+
+def _spells(steps: np.ndarray) -> list[tuple[int, int]]:
+    """Runs of consecutive step numbers: [(first, last), ...]."""
+    if steps.size == 0:
+        return []
+    s = np.unique(steps)
+    cut = np.flatnonzero(np.diff(s) > 1)
+    starts = np.concatenate([[s[0]], s[cut + 1]])
+    ends = np.concatenate([s[cut], [s[-1]]])
+    return list(zip(starts.tolist(), ends.tolist()))
+
+
+def judge(fcd: Fcd, ego: EgoTrack, vtypes: dict[str, VType], lanes: LaneSet, statics: list | None = None,
+          ego_id: str = "ego", ego_length_m: float = 4.5, ego_width_m: float = 1.8,
+          step_length_s: float = 0.1) -> dict:
+    """The interaction measures of one run (module docstring) as a flat dict."""
+    import shapely
+    dt = step_length_s
+    out: dict = {}
+    ec = corners(ego.x, ego.y, ego.yaw, ego_length_m, ego_width_m)            # (S, 4, 2)
+    # lanes: the centre (wrong way) and the corners (how deep the body is in an oncoming lane)
+    pts_x = np.concatenate([ego.x, ec[:, :, 0].ravel()])
+    pts_y = np.concatenate([ego.y, ec[:, :, 1].ravel()])
+    pts_yaw = np.concatenate([ego.yaw, np.repeat(ego.yaw, 4)])
+    opp, depth = lane_relation(lanes, pts_x, pts_y, pts_yaw)
+    S = ego.x.size
+    centre_opp = opp[:S]
+    corner_depth = np.where(opp[S:], depth[S:], 0.0).reshape(S, 4)
+    corner_depth[~np.isfinite(corner_depth)] = 0.0
+    intrusion = corner_depth.max(axis=1) if S else np.zeros(0)
+    in_lane = intrusion >= IN_LANE_M
+    moved = np.concatenate([[0.0], np.hypot(np.diff(ego.x), np.diff(ego.y))]) if S else np.zeros(0)
+    out["wrong_way_m"] = float(moved[centre_opp].sum())
+    out["in_oncoming_s"] = float(in_lane.sum() * dt)
+    out["max_intrusion_m"] = float(intrusion.max()) if S else 0.0
+    # other vehicles at the ego's steps
+    idx = {int(s): i for i, s in enumerate(ego.step)}
+    rows = np.array([idx.get(int(s), -1) for s in fcd.step]) if len(fcd) else np.zeros(0, dtype=int)
+    keep = (rows >= 0) & (fcd.vid != ego_id)
+    f = fcd.select(keep)
+    r = rows[keep]
+    dims = np.array([(vt.length, vt.width, vt.decel) for vt in
+                     (vtypes.get(str(t), VType(*DEFAULT_VTYPE)) for t in f.vtype)]).reshape(-1, 3)
+    cx, cy, oyaw = front_to_centre(f.x, f.y, f.angle, dims[:, 0])
+    near = np.hypot(cx - ego.x[r], cy - ego.y[r]) <= NEAR_M
+    max_speed: dict[str, float] = {}
+    for v, sp in zip(fcd.vid, fcd.speed):
+        max_speed[v] = max(max_speed.get(v, 0.0), float(sp))
+    static_v = np.array([max_speed.get(v, 0.0) < STOPPED_MPS for v in f.vid], dtype=bool)
+    gap = np.full(len(f), np.inf)
+    if near.any():
+        oc = corners(cx[near], cy[near], oyaw[near], dims[near, 0], dims[near, 1])
+        gap[near] = rect_gap(ec[r[near]], oc)
+    hit = gap <= 0.0
+    out["contacts_moving"] = sorted({str(v) for v in f.vid[hit & ~static_v]})
+    out["contacts_static"] = sorted({str(v) for v in f.vid[hit & static_v]})
+    out["min_gap_moving_m"] = float(gap[~static_v].min()) if (~static_v).any() else math.inf
+    if statics:
+        ego_polys = shapely.polygons(ec)
+        hits = set()
+        for sid, geom in statics:
+            d = shapely.distance(ego_polys, geom)
+            if (d <= 0.0).any():
+                hits.add(sid)
+        out["contacts_static"] = sorted(set(out["contacts_static"]) | hits)
+    # head-on standoffs: an opposing vehicle standing in front of the ego while the ego is in an oncoming lane
+    rel = np.abs((oyaw - ego.yaw[r] + math.pi) % (2 * math.pi) - math.pi)
+    opposing = rel > 0.5 * math.pi
+    ux, uy = np.cos(ego.yaw[r]), np.sin(ego.yaw[r])
+    lon = (cx - ego.x[r]) * ux + (cy - ego.y[r]) * uy
+    lat = -(cx - ego.x[r]) * uy + (cy - ego.y[r]) * ux
+    facing = opposing & ~static_v & (f.speed < STOPPED_MPS) & (lon > 0) & (np.abs(lat) < STANDOFF_LATERAL_M) \
+        & (gap <= STANDOFF_RANGE_M) & in_lane[r] if len(f) else np.zeros(0, dtype=bool)
+    spells = _spells(ego.step[np.unique(r[facing])]) if facing.any() else []
+    lengths = [(b - a + 1) * dt for a, b in spells]
+    out["standoff_s"] = float(len(np.unique(r[facing])) * dt) if facing.any() else 0.0
+    out["standoffs"] = int(sum(x > STANDOFF_S for x in lengths))
+    out["max_standoff_s"] = float(max(lengths, default=0.0))
+    out["min_standoff_gap_m"] = float(gap[facing].min()) if facing.any() else math.inf
+    # hard braking near the ego
+    hard = ~static_v & (f.accel <= -dims[:, 2] + HARD_BRAKE_SLACK_MPS2) & (gap <= HARD_BRAKE_RANGE_M)
+    out["hard_brakers"] = sorted({str(v) for v in f.vid[hard]})
+    out["hard_brakers_oncoming"] = sorted({str(v) for v in f.vid[hard & opposing]})
+    return out
+
+
+# ----------------------------------------------------------------------------- polite pass
+
+
+@dataclass(frozen=True)
+class Oncoming:
+    """An oncoming vehicle as the flow would bring it without the ego: at time ``t0`` its front
+    bumper at ``s0`` along the ego's lane (decreasing as it drives), speed ``v`` [m/s], body ``length``."""
+
+    t0: float
+    s0: float
+    v: float
+    length: float = 4.5
+
+
+PASS_SPEED_MPS = 5.0     # nominal speed of a pass through the oncoming lane [m/s]
+CRUISE_MPS = 10.0        # nominal speed between bottlenecks [m/s]
+PULL_OUT_M = 10.0        # the ego enters the oncoming lane this far before a bottleneck [m]
+PULL_IN_M = 5.0          # and is back this far past it (plus its own length) [m]
+PASS_MARGIN_S = 3.0      # the gap must exceed the pass by this [s]
+
+
+def polite_pass(oncoming: list[Oncoming], bottlenecks: list[tuple[float, float]], ego_s0: float, end_s: float,
+                ego_length_m: float = 4.5) -> tuple[bool, list[dict]]:
+    """Whether a pass exists at every bottleneck ``(from_m, to_m)`` (along the ego's lane, those that
+    need the oncoming lane, in order) that no oncoming vehicle has to brake for.
+
+    The ego holds the oncoming lane over ``[from - PULL_OUT_M, to + PULL_IN_M + ego length]`` for
+    ``T = that length / PASS_SPEED_MPS + PASS_MARGIN_S``. An oncoming vehicle is in that stretch from
+    when its front reaches its far end until its rear leaves the near end (free flow: ``s0 - v (t - t0)``).
+    From the time the ego can first be there (CRUISE_MPS from ``ego_s0``, or when it has passed the
+    previous bottleneck), the earliest free spell of length ``T`` before ``end_s`` is taken. Returns
+    ``(every bottleneck has one, [per bottleneck: need_s, longest_gap_s, pass_at_s or None])``."""
+    ready = 0.0
+    s_prev = ego_s0
+    ok = True
+    info = []
+    for lo, hi in bottlenecks:
+        a, b = lo - PULL_OUT_M, hi + PULL_IN_M + ego_length_m
+        need = (b - a) / PASS_SPEED_MPS + PASS_MARGIN_S
+        ready += max(a - s_prev, 0.0) / CRUISE_MPS
+        busy = []
+        for o in oncoming:
+            if o.v <= 0 or o.s0 + o.length < a:
+                continue                          # already past the stretch's near end
+            t_in = o.t0 + max(o.s0 - b, 0.0) / o.v
+            t_out = o.t0 + (o.s0 - a + o.length) / o.v
+            busy.append((t_in, t_out))
+        busy.sort()
+        free, t = [], ready
+        for t_in, t_out in busy:
+            if t_in > t:
+                free.append((t, t_in))
+            t = max(t, t_out)
+        free.append((t, math.inf))
+        longest = max((min(e, end_s) - s for s, e in free), default=0.0)
+        at = next((s for s, e in free if min(e, end_s) - s >= need), None)
+        info.append({"from_m": lo, "to_m": hi, "need_s": round(need, 2), "longest_gap_s": round(longest, 2),
+                     "pass_at_s": None if at is None else round(at, 2)})
+        if at is None:
+            ok = False
+            break
+        ready = at + need - PASS_MARGIN_S
+        s_prev = b
+    return ok, info
