@@ -1,0 +1,145 @@
+"""metrics/interaction.py on small hand-made FCD tables: contacts, standoffs, hard brakers, lanes, polite pass."""
+
+from __future__ import annotations
+
+import gzip
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+
+from sumo_acodwa.metrics import interaction as ia
+
+ROOT = Path(__file__).resolve().parents[1]
+CAR = ia.VType(4.5, 1.8, 4.5)
+
+# a straight two-way street along x: the ego's lane y in [-3.2, 0] eastbound, the oncoming one y in [0, 3.2]
+STREET = ia.LaneSet(("fwd_0", "back_0"), (np.array([[0.0, -1.6], [200.0, -1.6]]), np.array([[200.0, 1.6], [0.0, 1.6]])),
+                    np.array([3.2, 3.2]))
+
+
+def rect(cx, cy, yaw, L=4.5, W=1.8):
+    return ia.corners(cx, cy, yaw, L, W)
+
+
+def test_rect_gap_is_the_exact_distance_and_zero_on_overlap():
+    a = rect(0.0, 0.0, 0.0)
+    assert ia.rect_gap(a, rect(5.5, 0.0, 0.0))[0] == pytest.approx(1.0)            # 4.5 m cars, 1 m apart
+    assert ia.rect_gap(a, rect(4.4, 0.0, 0.0))[0] == 0.0                            # 0.1 m overlap
+    assert ia.rect_gap(a, rect(0.0, 3.8, 0.0))[0] == pytest.approx(2.0)             # side by side
+    # a car turned 90 deg in front: its side (x = 6.35 - 0.9) faces the first one's front (x = 2.25)
+    assert ia.rect_gap(a, rect(6.35, 0.0, math.pi / 2))[0] == pytest.approx(3.2)
+    # corner to corner on the diagonal: (2.25, 0.9) to (3.25, 1.9)
+    assert ia.rect_gap(a, rect(5.5, 2.8, 0.0))[0] == pytest.approx(math.sqrt(2.0))
+    # a diamond whose tip pokes 0.05 m into the side: an overlap no axis of the first car's separates
+    d = rect(0.0, 0.9 + 0.5 * math.sqrt(2) * 1.0 - 0.05, math.pi / 4, 1.0, 1.0)
+    assert ia.rect_gap(a, d)[0] == 0.0
+
+
+def test_lane_relation_on_a_two_way_street():
+    px = np.array([50.0, 50.0, 50.0, 50.0, 50.0])
+    py = np.array([-1.6, 1.6, 0.5, 1.6, -1.6])
+    yaw = np.array([0.0, 0.0, 0.0, math.pi, math.pi])
+    opp, depth = ia.lane_relation(STREET, px, py, yaw)
+    assert opp.tolist() == [False, True, True, False, True]
+    assert depth[:3] == pytest.approx([0.0, 1.6, 0.5])     # how far into the oncoming lane, from the own lane
+    assert depth[4] == pytest.approx(1.6)                  # heading west, the eastbound lane is the oncoming one
+
+
+def fcd(rows: list[tuple]) -> ia.Fcd:
+    """rows: (step, id, front x, front y, angle, speed, accel, type)."""
+    c = list(zip(*rows))
+    n = len(rows)
+    return ia.Fcd(np.array(c[0]), np.array(c[0]) * 0.1, np.array(c[1], dtype=object), np.array(c[2], float),
+                  np.array(c[3], float), np.array(c[4], float), np.array(c[5], float), np.array(c[6], float),
+                  np.array([""] * n, dtype=object), np.zeros(n), np.array(c[7], dtype=object))
+
+
+def ego_track() -> ia.EgoTrack:
+    """50 steps of 0.1 s: 5 in its own lane at 10 m/s (x = 0..4), then out into the oncoming lane
+    (y = 1.0), on to x = 14 and standing there to the end."""
+    i = np.arange(50)
+    x = np.minimum(i, 14).astype(float)
+    y = np.where(i < 5, -1.6, 1.0)
+    return ia.EgoTrack(i, i * 0.1, x, y, np.zeros(50), np.where((i >= 5) & (i < 15), 10.0, 0.0))
+
+
+def test_judge_counts_wrong_way_standoff_brakers_and_contacts():
+    ego = ego_track()
+    rows = []
+    for k in range(50):
+        # an oncoming car comes to a stand facing the ego, its front bumper at x = 22 (body x in [22, 26.5])
+        rows.append((k, "onc", 22.0, 1.6, 270.0, 5.0 if k < 2 else 0.0, -4.2 if k == 3 else 0.0, "car"))
+        # a car braking as hard, 100 m away: not because of the ego
+        rows.append((k, "far", 120.0, -1.6, 90.0, 8.0, -4.5, "car"))
+        # a parked car that never moves, clear of the ego
+        rows.append((k, "parked", 40.0, -2.2, 90.0, 0.0, 0.0, "car"))
+        rows.append((k, "ego", float(ego.x[k]) + 2.25, float(ego.y[k]), 90.0, 0.0, 0.0, "ego_type"))
+    # a following car whose front bumper is 0.1 m into the ego's rear at step 2 (ego centre x = 2, rear x = -0.25)
+    rows.append((2, "fol", -0.15, -1.6, 90.0, 3.0, 0.0, "car"))
+    cone = ("cone_1", shapely.Point(14.0, 2.1).buffer(0.3))        # touched by the standing ego (top y = 1.9)
+    out = ia.judge(fcd(rows), ego, {"car": CAR}, STREET, [cone, ("cone_2", shapely.Point(60.0, 0.0).buffer(0.3))])
+    assert out["wrong_way_m"] == pytest.approx(math.hypot(1.0, 2.6) + 9.0)   # centre in the oncoming lane: rows 5-49
+    assert out["in_oncoming_s"] == pytest.approx(4.5)                        # 45 rows with 1.9 m of the body in it
+    assert out["max_intrusion_m"] == pytest.approx(1.9)
+    assert out["contacts_moving"] == ["fol"] and out["contacts_static"] == ["cone_1"]
+    assert out["min_gap_moving_m"] == 0.0
+    # the oncoming car stands 5.75 m (22 - 16.25) in front while the ego is in its lane, rows 5-49: 4.5 s
+    assert out["standoffs"] == 1 and out["max_standoff_s"] == pytest.approx(4.5)
+    assert out["standoff_s"] == pytest.approx(4.5) and out["min_standoff_gap_m"] == pytest.approx(5.75)
+    assert out["hard_brakers"] == ["onc"] and out["hard_brakers_oncoming"] == ["onc"]
+
+
+def test_judge_a_short_stand_is_no_standoff_and_own_lane_is_no_wrong_way():
+    ego = ego_track()
+    ego = ia.EgoTrack(ego.step, ego.t, ego.x, np.where(ego.step < 20, ego.y, -1.6), ego.yaw, ego.speed)
+    rows = [(k, "onc", 22.0, 1.6, 270.0, 5.0 if k < 2 else 0.0, -3.9, "car") for k in range(50)]
+    out = ia.judge(fcd(rows), ego, {"car": CAR}, STREET)
+    assert out["max_standoff_s"] == pytest.approx(1.5) and out["standoffs"] == 0     # rows 5-19 only
+    assert out["in_oncoming_s"] == pytest.approx(1.5) and out["hard_brakers"] == []   # -3.9 > -4.5 + 0.5
+    assert out["wrong_way_m"] == pytest.approx(math.hypot(1.0, 2.6) + 9.0)
+    assert out["contacts_moving"] == [] and out["contacts_static"] == []
+
+
+def test_read_fcd_gz_and_front_bumper_to_centre(tmp_path):
+    xml = ('<fcd-export>\n<timestep time="0.00">\n'
+           '<vehicle id="a" x="10.00" y="5.00" angle="180.00" type="car" speed="1.50" pos="3.00" lane="e_0" '
+           'acceleration="-0.50"/>\n</timestep>\n<timestep time="0.10">\n'
+           '<vehicle id="a" x="10.00" y="4.85" angle="180.00" type="car" speed="1.50" pos="3.15" lane="e_0"/>\n'
+           '</timestep>\n</fcd-export>\n')
+    p = tmp_path / "fcd.xml.gz"
+    with gzip.open(p, "wt") as fh:
+        fh.write(xml)
+    f = ia.read_fcd(p)
+    assert f.step.tolist() == [0, 1] and f.vid.tolist() == ["a", "a"] and f.lane.tolist() == ["e_0", "e_0"]
+    assert f.accel[0] == -0.5 and math.isnan(f.accel[1]) and f.pos.tolist() == [3.0, 3.15]
+    cx, cy, yaw = ia.front_to_centre(f.x, f.y, f.angle, 4.5)
+    assert cx[0] == pytest.approx(10.0) and cy[0] == pytest.approx(7.25) and yaw[0] == pytest.approx(-math.pi / 2)
+
+
+def test_lanes_and_vtypes_of_a_shipped_street():
+    import sumolib
+    d = ROOT / "scenarios" / "street_two_lane_curved"
+    lanes = ia.lanes_from_net(sumolib.net.readNet(str(d / "street_two_lane_curved.net.xml")))
+    assert sorted(lanes.ids) == ["back_0", "back_1", "fwd_0", "fwd_1"] and lanes.widths.tolist() == [3.2] * 4
+    vt = ia.read_vtypes([d / "street_two_lane_curved.rou.xml"])
+    assert (vt["obstacle_van"].length, vt["obstacle_van"].width) == (6.0, 2.1) and vt["oncoming_car"].decel == 4.5
+
+
+def test_polite_pass_takes_the_first_gap_long_enough():
+    # bottleneck 50-70 m: the ego holds the oncoming lane over [40, 79.5] for 39.5 / 5 + 3 = 10.9 s, and can
+    # be there at 3.0 s (30 m at 10 m/s from its start at 10 m)
+    a = ia.Oncoming(0.0, 100.0, 10.0)      # in the stretch 2.05-6.45 s
+    b = ia.Oncoming(10.0, 250.0, 10.0)     # 27.05-31.45 s
+    ok, info = ia.polite_pass([a, b], [(50.0, 70.0)], 10.0, 300.0)
+    assert ok and info[0]["need_s"] == pytest.approx(10.9) and info[0]["pass_at_s"] == pytest.approx(6.45)
+    c = ia.Oncoming(5.0, 200.0, 10.0)      # 17.05-21.45 s: the spells left are 10.6 and 5.6 s, then after 31.45 s
+    ok, info = ia.polite_pass([a, b, c], [(50.0, 70.0)], 10.0, 40.0)
+    assert not ok and info[0]["pass_at_s"] is None and info[0]["longest_gap_s"] == pytest.approx(10.6)
+    ok, info = ia.polite_pass([a, b, c], [(50.0, 70.0)], 10.0, 300.0)
+    assert ok and info[0]["pass_at_s"] == pytest.approx(31.45)
+    # two bottlenecks in order: the second from when the first is passed (10.9 - 3 s) plus 30.5 m at 10 m/s
+    ok, info = ia.polite_pass([], [(50.0, 70.0), (120.0, 130.0)], 10.0, 300.0)
+    assert ok and [i["pass_at_s"] for i in info] == pytest.approx([3.0, 13.95])
