@@ -8,11 +8,12 @@ field (``--seeds-from``). Every planner (``--planners``) runs every field in its
 and each run is judged by exact geometry against SUMO's FCD output
 (:func:`sumo_acodwa.metrics.interaction.judge`): contacts with moving and static vehicles, cones and
 polygons; head-on standoffs; oncoming vehicles braking at their limit near the ego; wrong-way
-metres; seconds in an oncoming lane. Per run, whether a polite pass exists
-(:func:`~sumo_acodwa.metrics.interaction.polite_pass`: a gap in the free-flowing oncoming lane
-next to the ego's long enough at every bottleneck that needs it, from the oncoming vehicles'
-first FCD rows, i.e. their departures; judged per run since the departures are drawn by SUMO's
-``--seed``, the field's seed for every planner, from a random stream the ego may disturb).
+metres; seconds in an oncoming lane. Per field, whether a polite pass exists
+(:func:`~sumo_acodwa.metrics.interaction.polite_pass`: a gap in the oncoming lane next to the
+ego's long enough at every bottleneck that needs it, within the scenario's end time), judged on
+SUMO's own run of the field without the ego (:func:`free_flow_fcd`, the same ``--seed`` as the
+runs): a run that ends early shows no traffic after its end, and an ego that holds traffic up
+would make its own gaps.
 
 ``--real`` adds the real-network scenarios with traffic (scenarios/real_*) as extra rows (no polite
 pass: "n/a"). ``--base-rev REV`` also runs REV's code (``git archive`` into a temporary folder,
@@ -69,8 +70,8 @@ def field_spec(k: int, seeds_from: int) -> dict:
 # ----------------------------------------------------------------------------- judging one run
 
 
-def judge_run(scenario: Path, run_dir: Path, street: dict | None) -> dict:
-    """The interaction measures of one finished run (and the field's polite pass, if a street)."""
+def judge_run(scenario: Path, run_dir: Path) -> dict:
+    """The interaction measures of one finished run."""
     import sumolib
 
     from sumo_acodwa.metrics import interaction as ia
@@ -84,9 +85,27 @@ def judge_run(scenario: Path, run_dir: Path, street: dict | None) -> dict:
         if ego.x.size else None
     out = ia.judge(fcd, ego, ia.read_vtypes(list(scn.routes)), ia.lanes_from_net(net, bbox),
                    ia.read_statics(list(scn.additionals)), step_length_s=scn.step_length_s)
-    if street is not None:
-        out["polite_pass"], out["pass_detail"] = street_polite_pass(fcd, street, net)
     return out
+
+
+def free_flow_fcd(cfg: Path, seed: int, out: Path) -> Path:
+    """SUMO alone on the field without the ego (its ``<vehicle id="ego">`` left out of the route file),
+    the same ``--seed``, to the scenario's end: the oncoming flow as it runs when nobody disturbs it.
+    SUMO draws the flows' departures from its parsing stream, so they are the runs' departures too."""
+    import re
+
+    import sumolib
+    rou = next(cfg.parent.glob("*.rou.xml"))
+    text = re.sub(r'\s*<vehicle id="ego".*?</vehicle>', "", rou.read_text(encoding="utf-8"), count=1, flags=re.S)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "no_ego.rou.xml").write_text(text, encoding="utf-8")
+    fcd = out / "fcd.xml.gz"
+    r = subprocess.run([sumolib.checkBinary("sumo"), "-c", str(cfg), "-r", str(out / "no_ego.rou.xml"),
+                        "--seed", str(seed), "--fcd-output", str(fcd), "--no-step-log", "true", "--no-warnings", "true"],
+                       capture_output=True, text=True, timeout=600)
+    if r.returncode != 0:
+        raise RuntimeError(f"free-flow SUMO run failed: {r.stderr.strip()[-300:]}")
+    return fcd
 
 
 def street_polite_pass(fcd, street: dict, net) -> tuple[bool, list[dict]]:
@@ -108,8 +127,8 @@ def street_polite_pass(fcd, street: dict, net) -> tuple[bool, list[dict]]:
     return ia.polite_pass(onc, need, DEPART_POS_M, float(street["end_s"]))
 
 
-def run_and_judge(cfg: Path, out: Path, planner: str, seed: int, limit_s: float, street: dict | None,
-                  python: str | None, code_dir: Path | None) -> dict:
+def run_and_judge(cfg: Path, out: Path, planner: str, seed: int, limit_s: float, python: str | None,
+                  code_dir: Path | None) -> dict:
     from runlib import run_cli
     env = None
     if code_dir is not None:
@@ -123,16 +142,12 @@ def run_and_judge(cfg: Path, out: Path, planner: str, seed: int, limit_s: float,
                sim_time_s=float(s["sim_time_s"] or "nan"), summary_collision=int(s["collision"] == "1"),
                min_clearance_m=float(s["min_clearance_m"] or "nan"))
     try:
-        j = judge_run(cfg, out, street)
+        j = judge_run(cfg, out)
     except Exception as exc:  # noqa: BLE001 - recorded, the benchmark goes on
         row.update(status="unjudged", message=f"{type(exc).__name__}: {exc}"[:300])
         return row
     for k in ("contacts_moving", "contacts_static", "hard_brakers", "hard_brakers_oncoming"):
         j[k] = ";".join(j[k])
-    if "pass_detail" in j:
-        (out / "polite_pass.json").write_text(json.dumps({"polite_pass": j["polite_pass"],
-                                                          "bottlenecks": j.pop("pass_detail")}, indent=1))
-        j["polite_pass"] = int(j["polite_pass"])
     row.update(j)
     with open(out / "interaction.csv", "w", newline="", encoding="utf-8") as fh:
         w = csv.DictWriter(fh, list(j))
@@ -158,14 +173,32 @@ def run_field(spec: dict, root: Path, planners: list[str], codes: list[tuple[str
     street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
     base.update(scenario=str(cfg), bottlenecks=len(street["bottlenecks"]),
                 needs_oncoming=sum(b["needs_oncoming"] for b in street["bottlenecks"]))
+    try:
+        base["polite_pass"] = int(field_polite_pass(cfg, spec["seed"], street, d / "free_flow"))
+    except Exception as exc:  # noqa: BLE001 - recorded, the runs go on
+        base.update(polite_pass="", message=f"polite pass: {type(exc).__name__}: {exc}"[:300])
     rows = []
     for code, python, code_dir in codes:
         for p in planners:
             row = {**base, "planner": p, "code": code,
-                   **run_and_judge(cfg, d / f"run-{p}-{code}", p, spec["seed"], limit_s, street, python, code_dir)}
+                   **run_and_judge(cfg, d / f"run-{p}-{code}", p, spec["seed"], limit_s, python, code_dir)}
             rows.append(row)
             _print(row)
     return _write(rows, root)
+
+
+def field_polite_pass(cfg: Path, seed: int, street: dict, out: Path) -> bool:
+    """Whether a polite pass exists on the field (:func:`street_polite_pass` on :func:`free_flow_fcd`);
+    the bottlenecks' verdicts in ``out/polite_pass.json``."""
+    import sumolib
+
+    from sumo_acodwa.metrics import interaction as ia
+    from sumo_acodwa.scenario.files import read_scenario
+    scn = read_scenario(cfg)
+    fcd = ia.read_fcd(free_flow_fcd(cfg, seed, out), scn.step_length_s)
+    ok, detail = street_polite_pass(fcd, street, sumolib.net.readNet(str(scn.net)))
+    (out / "polite_pass.json").write_text(json.dumps({"polite_pass": ok, "bottlenecks": detail}, indent=1))
+    return ok
 
 
 def rejudge(row: dict) -> dict:
@@ -175,16 +208,15 @@ def rejudge(row: dict) -> dict:
     out = Path(row["run_dir"])
     cfg = Path(row["scenario"])
     sj = list(cfg.parent.glob("*.street.json"))
-    street = json.loads(sj[0].read_text()) if sj else None
     try:
-        j = judge_run(cfg, out, street)
+        j = judge_run(cfg, out)
+        if sj:
+            j["polite_pass"] = int(field_polite_pass(cfg, int(row["seed"]), json.loads(sj[0].read_text()),
+                                                     out.parent / "free_flow"))
     except Exception as exc:  # noqa: BLE001
         return {**row, "status": "unjudged", "message": f"{type(exc).__name__}: {exc}"[:300]}
     for k in ("contacts_moving", "contacts_static", "hard_brakers", "hard_brakers_oncoming"):
         j[k] = ";".join(j[k])
-    j.pop("pass_detail", None)
-    if "polite_pass" in j:
-        j["polite_pass"] = int(j["polite_pass"])
     return {**row, **j, "status": "ran"}
 
 
@@ -195,7 +227,7 @@ def run_real(name: str, root: Path, planners: list[str], codes, limit_s: float) 
         for p in planners:
             row = {"field": name, "lanes": "real", "curved": "", "flow_vph": "real", "mix": "", "seed": 42,
                    "polite_pass": "n/a", "planner": p, "code": code, "scenario": str(cfg),
-                   **run_and_judge(cfg, root / name / f"run-{p}-{code}", p, 42, limit_s, None, python, code_dir)}
+                   **run_and_judge(cfg, root / name / f"run-{p}-{code}", p, 42, limit_s, python, code_dir)}
             rows.append(row)
             _print(row)
     return _write(rows, root)
