@@ -298,8 +298,9 @@ def table(rows: list[dict]) -> str:
         reached = sum(r.get("end_reason") == "goal" for r in ran)
         pol = [r for r in ran if str(r.get("polite_pass")) == "1"]
         imp = [r for r in ran if str(r.get("polite_pass")) == "0"]
-        ww = sorted(_num(r, "wrong_way_m") for r in ran)
-        io = sorted(_num(r, "in_oncoming_s") for r in ran)
+        ww = sorted(v for r in ran if not math.isnan(v := _num(r, "wrong_way_m")))
+        io = sorted(v for r in ran if not math.isnan(v := _num(r, "in_oncoming_s")))
+        so = [v for r in ran if not math.isnan(v := _num(r, "max_standoff_s"))]
         med = lambda v: f"{v[len(v) // 2]:.0f} / {v[-1]:.0f}" if v else "-"  # noqa: E731
         reasons = defaultdict(int)
         for r in rs:
@@ -311,7 +312,7 @@ def table(rows: list[dict]) -> str:
             f"{sum(r.get('end_reason') not in ('goal', 'stuck') for r in imp)} | "
             f"{sum(_n(r, 'contacts_moving') for r in ran)} / {sum(_n(r, 'contacts_static') for r in ran)} | "
             f"{sum(_n(r, 'standoffs') for r in ran)} ({sum(_n(r, 'standoffs') > 0 for r in ran)}) | "
-            f"{max((_num(r, 'max_standoff_s') for r in ran), default=0.0):.1f} | "
+            f"{max(so, default=0.0):.1f} | "
             f"{sum(_n(r, 'hard_brakers') for r in ran)} ({sum(_n(r, 'hard_brakers_oncoming') for r in ran)}) | "
             f"{med(ww)} | {med(io)} | {', '.join(f'{k} {v}' for k, v in sorted(reasons.items()))} |")
     return "\n".join(lines) + "\n"
