@@ -234,8 +234,9 @@ def run_real(name: str, root: Path, planners: list[str], codes, limit_s: float) 
 
 
 def _print(r: dict) -> None:
-    print(f"  {str(r['field']):>16s} {str(r['lanes'])}x {'curved' if r.get('curved') is True else 'straight':8s} "
-          f"{r.get('flow_vph')!s:>5s} {r['planner']:7s} {r['code']:8s} {r.get('status')}/{r.get('end_reason', '')} "
+    what = "real network" if r["lanes"] == "real" else \
+        f"{r['lanes']}x{r['lanes']} {'curved' if r.get('curved') is True else 'straight'} {r.get('flow_vph')!s:>5s}"
+    print(f"  {str(r['field']):>17s} {what:19s} {r['planner']:7s} {r['code']:8s} {r.get('status')}/{r.get('end_reason', '')} "
           f"contacts {r.get('contacts_moving', '')}|{r.get('contacts_static', '')} standoffs {r.get('standoffs', '')} "
           f"wrong-way {r.get('wrong_way_m', float('nan')):.0f} m {r.get('wall_s', '')} s", flush=True)
 
