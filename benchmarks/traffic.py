@@ -325,9 +325,10 @@ def failures(rows: list[dict]) -> str:
         bad = r.get("status") != "ran" or _n(r, "contacts_moving") or _n(r, "contacts_static") or _n(r, "standoffs") \
             or _n(r, "hard_brakers") or (str(r.get("polite_pass")) == "1" and r.get("end_reason") != "goal")
         if bad:
-            out.append(f"- field {r['field']} ({r['lanes']}x{' curved' if r.get('curved') is True else ''}, "
-                       f"{r['flow_vph']} veh/h, mix {r.get('mix')}, seed {r['seed']}, polite pass "
-                       f"{r.get('polite_pass')}) {r['planner']} {r['code']}: {r.get('status')} {r.get('end_reason', '')}"
+            what = "real network" if r["lanes"] == "real" else \
+                f"{r['lanes']}x{r['lanes']}{' curved' if r.get('curved') is True else ''}, {r['flow_vph']} veh/h, " \
+                f"mix {r.get('mix')}"
+            out.append(f"- field {r['field']} ({what}, seed {r['seed']}, polite pass {r.get('polite_pass')}) {r['planner']} {r['code']}: {r.get('status')} {r.get('end_reason', '')}"
                        f"; contacts {r.get('contacts_moving', '')}|{r.get('contacts_static', '')}; standoffs "
                        f"{r.get('standoffs', '')} (max {r.get('max_standoff_s', '')} s); hard brakers "
                        f"{r.get('hard_brakers', '')} {r.get('message', '')}")
