@@ -116,3 +116,7 @@ def test_bad_street_options_exit_2_with_one_line(tmp_path):
     one(cli("--moving", "-5", *out), r"oncoming veh/h\) -5: must be between 0 and 2000")
     one(cli("--bottlenecks", "12", *out), r"--bottlenecks 12: must be between 0 and 8")
     assert not (tmp_path / "o").exists()
+    # --density is optional only for the street
+    one(subprocess.run([sys.executable, "-m", "sumo_acodwa", "generate", "--network", "corridor", *out],
+                       capture_output=True, text=True, cwd=ROOT, timeout=120),
+        r"^error: generate: --density is required \(sparse, dense, very_dense or obstacles per 1000 m\^2\)$")
