@@ -8,7 +8,8 @@ field (``--seeds-from``). Every planner (``--planners``) runs every field in its
 and each run is judged by exact geometry against SUMO's FCD output
 (:func:`sumo_acodwa.metrics.interaction.judge`): contacts with moving and static vehicles, cones and
 polygons; head-on standoffs; oncoming vehicles braking at their limit near the ego; wrong-way
-metres; seconds in an oncoming lane. Per field, whether a polite pass exists
+metres (in all, and beyond 10 m before and after the bottlenecks that block every own lane);
+seconds in an oncoming lane. Per field, whether a polite pass exists
 (:func:`~sumo_acodwa.metrics.interaction.polite_pass`: a gap in the oncoming lane next to the
 ego's long enough at every bottleneck that needs it, within the scenario's end time), judged on
 SUMO's own run of the field without the ego (:func:`free_flow_fcd`, the same ``--seed`` as the
@@ -54,7 +55,7 @@ SUMO_OUT = ("--", "--fcd-output", "fcd.xml.gz", "--fcd-output.acceleration", "tr
 COLUMNS = ["field", "lanes", "curved", "flow_vph", "mix", "seed", "bottlenecks", "needs_oncoming", "polite_pass",
            "planner", "code", "status", "exit", "end_reason", "reached", "steps", "sim_time_s", "contacts_moving",
            "contacts_static", "summary_collision", "standoffs", "max_standoff_s", "standoff_s", "min_standoff_gap_m",
-           "hard_brakers", "hard_brakers_oncoming", "wrong_way_m", "in_oncoming_s", "max_intrusion_m",
+           "hard_brakers", "hard_brakers_oncoming", "wrong_way_m", "wrong_way_excess_m", "in_oncoming_s", "max_intrusion_m",
            "min_gap_moving_m", "min_clearance_m", "wall_s", "message", "scenario", "run_dir"]
 
 
@@ -83,9 +84,16 @@ def judge_run(scenario: Path, run_dir: Path) -> dict:
     pad = 50.0
     bbox = (float(ego.x.min()) - pad, float(ego.y.min()) - pad, float(ego.x.max()) + pad, float(ego.y.max()) + pad) \
         if ego.x.size else None
-    out = ia.judge(fcd, ego, ia.read_vtypes(list(scn.routes)), ia.lanes_from_net(net, bbox),
-                   ia.read_statics(list(scn.additionals)), step_length_s=scn.step_length_s)
-    return out
+    ref, allowed = None, None
+    sj = list(scenario.parent.glob("*.street.json"))
+    if sj:   # a street: the ego's kerb lane and the bottlenecks that block all its own lanes
+        import numpy as np
+        street = json.loads(sj[0].read_text())
+        ref = np.array([p[:2] for p in net.getLane(f"{street['ego_edge']}_0").getShape()])
+        allowed = [(b["from_m"], b["to_m"]) for b in street["bottlenecks"] if b["needs_oncoming"]]
+    return ia.judge(fcd, ego, ia.read_vtypes(list(scn.routes)), ia.lanes_from_net(net, bbox),
+                    ia.read_statics(list(scn.additionals)), step_length_s=scn.step_length_s, ref_line=ref,
+                    allowed=allowed)
 
 
 def free_flow_fcd(cfg: Path, seed: int, out: Path) -> Path:
@@ -288,8 +296,9 @@ def table(rows: list[dict]) -> str:
         groups[(str(r["lanes"]), str(r["flow_vph"]), r["planner"], r["code"])].append(r)
     head = ("| lanes each way | oncoming veh/h | planner | code | runs | reached | polite pass: reached | no polite "
             "pass: reached / stuck / other | contacts moving / static | standoffs (runs) | max standoff s | "
-            "hard brakers (oncoming) | wrong-way m median / max | in oncoming lane s median / max | end reasons |")
-    lines = [head, "|" + "---|" * 15]
+            "hard brakers (oncoming) | wrong-way m median / max | beyond blocked stretches +-10 m: median / max | "
+            "in oncoming lane s median / max | end reasons |")
+    lines = [head, "|" + "---|" * 16]
 
     def key(kv):
         lanes, flow, pl, code = kv[0]
@@ -301,6 +310,7 @@ def table(rows: list[dict]) -> str:
         imp = [r for r in ran if str(r.get("polite_pass")) == "0"]
         ww = sorted(v for r in ran if not math.isnan(v := _num(r, "wrong_way_m")))
         io = sorted(v for r in ran if not math.isnan(v := _num(r, "in_oncoming_s")))
+        wx = sorted(v for r in ran if not math.isnan(v := _num(r, "wrong_way_excess_m")))
         so = [v for r in ran if not math.isnan(v := _num(r, "max_standoff_s"))]
         med = lambda v: f"{v[len(v) // 2]:.0f} / {v[-1]:.0f}" if v else "-"  # noqa: E731
         reasons = defaultdict(int)
@@ -315,7 +325,7 @@ def table(rows: list[dict]) -> str:
             f"{sum(_n(r, 'standoffs') for r in ran)} ({sum(_n(r, 'standoffs') > 0 for r in ran)}) | "
             f"{max(so, default=0.0):.1f} | "
             f"{sum(_n(r, 'hard_brakers') for r in ran)} ({sum(_n(r, 'hard_brakers_oncoming') for r in ran)}) | "
-            f"{med(ww)} | {med(io)} | {', '.join(f'{k} {v}' for k, v in sorted(reasons.items()))} |")
+            f"{med(ww)} | {med(wx)} | {med(io)} | {', '.join(f'{k} {v}' for k, v in sorted(reasons.items()))} |")
     return "\n".join(lines) + "\n"
 
 

@@ -50,7 +50,7 @@ def test_lane_relation_on_a_two_way_street():
 
 def fcd(rows: list[tuple]) -> ia.Fcd:
     """rows: (step, id, front x, front y, angle, speed, accel, type)."""
-    c = list(zip(*rows))
+    c = list(zip(*rows)) or [()] * 8
     n = len(rows)
     return ia.Fcd(np.array(c[0]), np.array(c[0]) * 0.1, np.array(c[1], dtype=object), np.array(c[2], float),
                   np.array(c[3], float), np.array(c[4], float), np.array(c[5], float), np.array(c[6], float),
@@ -90,6 +90,21 @@ def test_judge_counts_wrong_way_standoff_brakers_and_contacts():
     assert out["standoffs"] == 1 and out["max_standoff_s"] == pytest.approx(4.5)
     assert out["standoff_s"] == pytest.approx(4.5) and out["min_standoff_gap_m"] == pytest.approx(5.75)
     assert out["hard_brakers"] == ["onc"] and out["hard_brakers_oncoming"] == ["onc"]
+
+
+def test_wrong_way_beyond_the_blocked_stretches():
+    ego = ego_track()      # centre in the oncoming lane from x = 5 on (rows 5-14 move it 2.786 + 9 m)
+    line = np.array([[0.0, -1.6], [200.0, -1.6]])
+    kw = dict(ref_line=line)
+    assert ia.judge(fcd([]), ego, {}, STREET, **kw)["wrong_way_excess_m"] == pytest.approx(math.hypot(1.0, 2.6) + 9.0)
+    # a blocked stretch 15-30 m: wrong way from 5 m on is within its 10 m allowance, the whole of it
+    assert ia.judge(fcd([]), ego, {}, STREET, allowed=[(15.0, 30.0)], **kw)["wrong_way_excess_m"] == 0.0
+    # 17-30 m: allowed from 7 m on; rows 5 and 6 (2.786 + 1 m) are beyond it
+    out = ia.judge(fcd([]), ego, {}, STREET, allowed=[(17.0, 30.0)], **kw)
+    assert out["wrong_way_excess_m"] == pytest.approx(math.hypot(1.0, 2.6) + 1.0)
+    assert out["wrong_way_m"] == pytest.approx(math.hypot(1.0, 2.6) + 9.0)
+    assert ia.along(np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]]), np.array([3.0, 12.0, 9.0]),
+                    np.array([1.0, 4.0, 9.5])) == pytest.approx([3.0, 14.0, 19.5])
 
 
 def test_judge_a_short_stand_is_no_standoff_and_own_lane_is_no_wrong_way():

@@ -40,7 +40,7 @@ def test_polite_pass_on_the_free_flow_of_a_shipped_street(tmp_path):
 def test_table_counts_reached_where_a_polite_pass_exists():
     base = {"lanes": 1, "flow_vph": 350.0, "planner": "aco-dwa", "code": "head", "status": "ran", "seed": 7, "mix": "parked"}
     rows = [{**base, "field": 0, "polite_pass": 1, "end_reason": "goal", "contacts_moving": "", "standoffs": 0,
-             "wrong_way_m": 20.0, "in_oncoming_s": 4.0},
+             "wrong_way_m": 20.0, "wrong_way_excess_m": 3.0, "in_oncoming_s": 4.0},
             {**base, "field": 1, "polite_pass": 1, "end_reason": "stuck", "contacts_moving": "", "standoffs": 2,
              "max_standoff_s": 11.5, "wrong_way_m": 5.0, "in_oncoming_s": 40.0, "hard_brakers": "a;b",
              "hard_brakers_oncoming": "a"},
@@ -48,5 +48,5 @@ def test_table_counts_reached_where_a_polite_pass_exists():
              "in_oncoming_s": 2.0}]
     line = T.table(rows).splitlines()[2]
     assert line == ("| 1 | 350.0 | aco-dwa | head | 3 | 1/3 | 1/2 | 0 / 1 / 0 | 1 / 0 | 2 (1) | 11.5 | 2 (1) | "
-                    "5 / 20 | 4 / 40 | goal 1, stuck 2 |")
+                    "5 / 20 | 3 / 3 | 4 / 40 | goal 1, stuck 2 |")
     assert len(T.failures(rows).splitlines()) == 2

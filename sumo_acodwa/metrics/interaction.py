@@ -17,7 +17,8 @@ heading by more than 90 degrees (junction-internal lanes are not lanes here).
   moving otherwise), and every POI (disc) and polygon of the additional files the ego touches;
 - ``in_oncoming_s``: seconds with a part of the ego's body :data:`IN_LANE_M` or more inside an
   oncoming lane (the depth: how far the deepest corner lies from every lane of the ego's
-  direction); ``wrong_way_m``: metres driven with the ego's centre in an oncoming lane;
+  direction); ``wrong_way_m``: metres driven with the ego's centre in an oncoming lane (and, given
+  the stretches where the ego's own lanes are blocked, ``wrong_way_excess_m``: those outside them);
 - head-on standoffs: spells of more than :data:`STANDOFF_S` in which the ego is in an oncoming
   lane while a vehicle heading against it stands (speed < :data:`STOPPED_MPS`) in front of it
   within :data:`STANDOFF_RANGE_M` (rectangle to rectangle);
@@ -45,6 +46,7 @@ STANDOFF_S = 3.0             # ... for longer than this is a head-on standoff [s
 STANDOFF_LATERAL_M = 3.2     # "in front": its centre within a lane width of the ego's axis [m]
 HARD_BRAKE_SLACK_MPS2 = 0.5  # braking within this of the vType's decel is braking at the limit [m/s^2]
 HARD_BRAKE_RANGE_M = 30.0    # ... counted when the vehicle is this close to the ego [m]
+WRONG_WAY_ALLOWANCE_M = 10.0  # wrong way within this before and after a blocked stretch is allowed [m]
 NEAR_M = 40.0                # vehicles farther than this from the ego's centre are not checked [m]
 DEFAULT_VTYPE = (5.0, 1.8, 4.5)   # SUMO's DEFAULT_VEHTYPE: length, width, decel
 
@@ -278,10 +280,33 @@ def _spells(steps: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(starts.tolist(), ends.tolist()))
 
 
+def along(line: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+    """Arc length [m] along the polyline ``line`` (n, 2) of the points' nearest points on it."""
+    p = np.stack([np.asarray(px, float), np.asarray(py, float)], axis=-1)
+    best = np.full(p.shape[0], np.inf)
+    s_out = np.zeros(p.shape[0])
+    s0 = 0.0
+    for a, b in zip(line[:-1], line[1:]):
+        ab = b - a
+        L = float(np.hypot(*ab))
+        t = np.clip(((p - a) @ ab) / max(L * L, 1e-12), 0.0, 1.0)
+        d = np.hypot(*(p - (a + t[:, None] * ab)).T)
+        better = d < best
+        best = np.where(better, d, best)
+        s_out = np.where(better, s0 + t * L, s_out)
+        s0 += L
+    return s_out
+
+
 def judge(fcd: Fcd, ego: EgoTrack, vtypes: dict[str, VType], lanes: LaneSet, statics: list | None = None,
           ego_id: str = "ego", ego_length_m: float = 4.5, ego_width_m: float = 1.8,
-          step_length_s: float = 0.1) -> dict:
-    """The interaction measures of one run (module docstring) as a flat dict."""
+          step_length_s: float = 0.1, ref_line: np.ndarray | None = None,
+          allowed: list[tuple[float, float]] | None = None) -> dict:
+    """The interaction measures of one run (module docstring) as a flat dict. With ``ref_line`` (the
+    ego's lane, (n, 2)) and ``allowed`` (stretches along it where its own lanes are blocked, from, to [m]),
+    also ``wrong_way_excess_m``: the wrong-way metres driven with the centre outside every allowed
+    stretch widened by :data:`WRONG_WAY_ALLOWANCE_M` on either side (a bottleneck's length plus
+    about 20 m, issue 27)."""
     import shapely
     dt = step_length_s
     out: dict = {}
@@ -299,6 +324,12 @@ def judge(fcd: Fcd, ego: EgoTrack, vtypes: dict[str, VType], lanes: LaneSet, sta
     in_lane = intrusion >= IN_LANE_M
     moved = np.concatenate([[0.0], np.hypot(np.diff(ego.x), np.diff(ego.y))]) if S else np.zeros(0)
     out["wrong_way_m"] = float(moved[centre_opp].sum())
+    if ref_line is not None:
+        s_ego = along(ref_line, ego.x, ego.y)
+        ok = np.zeros(S, dtype=bool)
+        for lo, hi in allowed or []:
+            ok |= (s_ego >= lo - WRONG_WAY_ALLOWANCE_M) & (s_ego <= hi + WRONG_WAY_ALLOWANCE_M)
+        out["wrong_way_excess_m"] = float(moved[centre_opp & ~ok].sum())
     out["in_oncoming_s"] = float(in_lane.sum() * dt)
     out["max_intrusion_m"] = float(intrusion.max()) if S else 0.0
     # other vehicles at the ego's steps
