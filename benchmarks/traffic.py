@@ -21,6 +21,9 @@ pass: "n/a"). ``--base-rev REV`` also runs REV's code (``git archive`` into a te
 run with ``--python``, default this interpreter) on the same files, rows marked ``code=REV``.
 
     python benchmarks/traffic.py --fields 200 --jobs 2 --planners aco-dwa,dwa --out DIR [--real]
+    python -m sumo_acodwa run scenarios/street_one_lane_parked/street_one_lane_parked.sumocfg --out R \
+        -- --fcd-output fcd.xml.gz --fcd-output.acceleration true
+    python benchmarks/traffic.py --judge R        # one run's measures as JSON
 
 Writes ``DIR/rows.jsonl`` as runs end, each run's ``interaction.csv`` beside its steps.csv,
 ``DIR/runs.csv`` (one row per run) and ``DIR/table.md`` (one line per lanes each way x flow x
@@ -209,6 +212,22 @@ def field_polite_pass(cfg: Path, seed: int, street: dict, out: Path) -> bool:
     return ok
 
 
+def judge_folder(run_dir: Path) -> dict:
+    """:func:`judge_run` on a run folder; its scenario from the first line of its config.toml; on a street,
+    with the field's polite pass (SUMO without the ego, the run's seed, in ``run_dir/free_flow``)."""
+    import re
+    head = (run_dir / "config.toml").read_text(encoding="utf-8").splitlines()[:2]
+    cfg = Path(head[0].removeprefix("# sumo_acodwa run of ").strip())
+    m = re.search(r"seed (\d+)", head[1])
+    out = judge_run(cfg, run_dir)
+    sj = list(cfg.parent.glob("*.street.json"))
+    if sj and m:
+        out["polite_pass"] = field_polite_pass(cfg, int(m.group(1)), json.loads(sj[0].read_text()),
+                                               run_dir / "free_flow")
+        out["pass_detail"] = json.loads((run_dir / "free_flow" / "polite_pass.json").read_text())["bottlenecks"]
+    return out
+
+
 def rejudge(row: dict) -> dict:
     """A row of rows.jsonl with its run judged again from the outputs on disk."""
     if row.get("status") not in ("ran", "unjudged") or not row.get("run_dir"):
@@ -371,7 +390,12 @@ def main() -> None:
     ap.add_argument("--out", help="fields, runs, runs.csv and table.md here (default: a temporary directory)")
     ap.add_argument("--report", action="store_true", help="only rebuild runs.csv and table.md from --out's rows.jsonl")
     ap.add_argument("--rejudge", action="store_true", help="with --report: judge every finished run's outputs again")
+    ap.add_argument("--judge", metavar="RUN_DIR", help="only judge one run folder (a run with SUMO's "
+                    "--fcd-output fcd.xml.gz --fcd-output.acceleration true) and print the measures as JSON")
     a = ap.parse_args()
+    if a.judge:
+        print(json.dumps(judge_folder(Path(a.judge)), indent=1, default=str))
+        return
     planners = [p.strip() for p in a.planners.split(",") if p.strip()]
     root = (Path(a.out) if a.out else Path(tempfile.mkdtemp(prefix="traffic-"))).resolve()
     root.mkdir(parents=True, exist_ok=True)
