@@ -152,7 +152,8 @@ def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentPa
     g.add_argument("--allow-blocked", action="store_true", help="do not insist on a passage")
     g.add_argument("--moving", type=float, default=0.0, help="moving traffic: on the corridor veh/h per free "
                                                              "lane; with --net veh/h on each background route "
-                                                             "(oncoming, crossing; default 0)")
+                                                             "(oncoming, crossing); street: oncoming veh/h "
+                                                             "(default 0)")
     g.add_argument("--lanes", type=int, default=1, help="street: lanes each way, 1 or 2 (default 1)")
     g.add_argument("--curved", action="store_true", help="street: one gentle arc (radius 150-300 m from the seed)")
     g.add_argument("--following", type=float, default=0.0, help="street: veh/h behind the ego in its direction "
