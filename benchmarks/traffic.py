@@ -102,7 +102,8 @@ def judge_run(scenario: Path, run_dir: Path) -> dict:
 def free_flow_fcd(cfg: Path, seed: int, out: Path) -> Path:
     """SUMO alone on the field without the ego (its ``<vehicle id="ego">`` left out of the route file),
     the same ``--seed``, to the scenario's end: the oncoming flow as it runs when nobody disturbs it.
-    SUMO draws the flows' departures from its parsing stream, so they are the runs' departures too."""
+    The departures are the runs' too (checked on four fields' 40 oncoming vehicles: the same vehicles,
+    on the same lanes, at the same times but two 0.1 s later or earlier)."""
     import re
 
     import sumolib
