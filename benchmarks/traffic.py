@@ -9,7 +9,7 @@ and each run is judged by exact geometry against SUMO's FCD output
 (:func:`sumo_acodwa.metrics.interaction.judge`): contacts with moving and static vehicles, cones and
 polygons; head-on standoffs; oncoming vehicles braking at their limit near the ego; wrong-way
 metres (in all, and beyond 10 m before and after the bottlenecks that block every own lane);
-seconds in an oncoming lane. Per field, whether a polite pass exists
+seconds in an oncoming lane; junction entries from a lane without a connection to the edge entered. Per field, whether a polite pass exists
 (:func:`~sumo_acodwa.metrics.interaction.polite_pass`: a gap in the oncoming lane next to the
 ego's long enough at every bottleneck that needs it, within the scenario's end time), judged on
 SUMO's own run of the field without the ego (:func:`free_flow_fcd`, the same ``--seed`` as the
@@ -58,7 +58,7 @@ SUMO_OUT = ("--", "--fcd-output", "fcd.xml.gz", "--fcd-output.acceleration", "tr
 COLUMNS = ["field", "lanes", "curved", "flow_vph", "mix", "seed", "bottlenecks", "needs_oncoming", "polite_pass",
            "planner", "code", "status", "exit", "end_reason", "reached", "steps", "sim_time_s", "contacts_moving",
            "contacts_static", "summary_collision", "standoffs", "max_standoff_s", "standoff_s", "min_standoff_gap_m",
-           "hard_brakers", "hard_brakers_oncoming", "wrong_way_m", "wrong_way_excess_m", "in_oncoming_s", "max_intrusion_m",
+           "hard_brakers", "hard_brakers_oncoming", "wrong_way_m", "wrong_way_excess_m", "unconnected_entries", "in_oncoming_s", "max_intrusion_m",
            "min_gap_moving_m", "min_clearance_m", "wall_s", "message", "scenario", "run_dir"]
 
 
@@ -158,7 +158,7 @@ def run_and_judge(cfg: Path, out: Path, planner: str, seed: int, limit_s: float,
     except Exception as exc:  # noqa: BLE001 - recorded, the benchmark goes on
         row.update(status="unjudged", message=f"{type(exc).__name__}: {exc}"[:300])
         return row
-    for k in ("contacts_moving", "contacts_static", "hard_brakers", "hard_brakers_oncoming"):
+    for k in ("contacts_moving", "contacts_static", "hard_brakers", "hard_brakers_oncoming", "unconnected_entries"):
         j[k] = ";".join(j[k])
     row.update(j)
     with open(out / "interaction.csv", "w", newline="", encoding="utf-8") as fh:
@@ -243,7 +243,7 @@ def rejudge(row: dict) -> dict:
                                                      out.parent / "free_flow"))
     except Exception as exc:  # noqa: BLE001
         return {**row, "status": "unjudged", "message": f"{type(exc).__name__}: {exc}"[:300]}
-    for k in ("contacts_moving", "contacts_static", "hard_brakers", "hard_brakers_oncoming"):
+    for k in ("contacts_moving", "contacts_static", "hard_brakers", "hard_brakers_oncoming", "unconnected_entries"):
         j[k] = ";".join(j[k])
     return {**row, **j, "status": "ran"}
 
@@ -317,8 +317,8 @@ def table(rows: list[dict]) -> str:
     head = ("| lanes each way | oncoming veh/h | planner | code | runs | reached | polite pass: reached | no polite "
             "pass: reached / stuck / other | contacts moving / static | standoffs (runs) | max standoff s | "
             "hard brakers (oncoming) | wrong-way m median / max | beyond blocked stretches +-10 m: median / max | "
-            "in oncoming lane s median / max | end reasons |")
-    lines = [head, "|" + "---|" * 16]
+            "in oncoming lane s median / max | unconnected junction entries | end reasons |")
+    lines = [head, "|" + "---|" * 17]
 
     def key(kv):
         lanes, flow, pl, code = kv[0]
@@ -345,7 +345,7 @@ def table(rows: list[dict]) -> str:
             f"{sum(_n(r, 'standoffs') for r in ran)} ({sum(_n(r, 'standoffs') > 0 for r in ran)}) | "
             f"{max(so, default=0.0):.1f} | "
             f"{sum(_n(r, 'hard_brakers') for r in ran)} ({sum(_n(r, 'hard_brakers_oncoming') for r in ran)}) | "
-            f"{med(ww)} | {med(wx)} | {med(io)} | {', '.join(f'{k} {v}' for k, v in sorted(reasons.items()))} |")
+            f"{med(ww)} | {med(wx)} | {med(io)} | {sum(_n(r, 'unconnected_entries') for r in ran)} | {', '.join(f'{k} {v}' for k, v in sorted(reasons.items()))} |")
     return "\n".join(lines) + "\n"
 
 

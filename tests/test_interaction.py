@@ -158,3 +158,23 @@ def test_polite_pass_takes_the_first_gap_long_enough():
     # two bottlenecks in order: the second from when the first is passed (10.9 - 3 s) plus 30.5 m at 10 m/s
     ok, info = ia.polite_pass([], [(50.0, 70.0), (120.0, 130.0)], 10.0, 300.0)
     assert ok and [i["pass_at_s"] for i in info] == pytest.approx([3.0, 13.95])
+
+
+def test_unconnected_junction_entries():
+    # eastbound e1 (kerb lane 0 at y = -4.8 turns off elsewhere; lane 1 at y = -1.6 leads on), a 10 m
+    # junction, then e2 (one lane at y = -1.6)
+    lanes = ia.LaneSet(("e1_0", "e1_1", "e2_0"),
+                       (np.array([[0.0, -4.8], [50.0, -4.8]]), np.array([[0.0, -1.6], [50.0, -1.6]]),
+                        np.array([[60.0, -1.6], [100.0, -1.6]])), np.array([3.2, 3.2, 3.2]),
+                       {"e1_0": frozenset({"e3_0"}), "e1_1": frozenset({"s_0"}), "s_0": frozenset({"e2_0"}),
+                        "e2_0": frozenset()})     # e1_1 reaches e2 over a short edge s the ego never samples
+    x = np.arange(0.0, 80.0, 1.0)
+    straight_on = np.where(x < 50, -4.8, np.where(x < 60, -4.8 + 3.2 * (x - 50) / 10, -1.6))
+    seq = ia.lane_of(lanes, x, straight_on, np.zeros(x.size))
+    assert seq[10] == "e1_0" and seq[55] == "" and seq[59] == "" and seq[60] == "e2_0"   # flat lane ends
+    assert ia.unconnected_entries(seq, lanes.links) == [(60, "e1_0", "e2")]
+    assert ia.unconnected_entries(seq, {**lanes.links, "e1_0": frozenset({"s_0"})}) == []
+    changed_first = np.where(x < 30, -4.8, -1.6)          # into lane 1 on e1, then straight on
+    assert ia.unconnected_entries(ia.lane_of(lanes, x, changed_first, np.zeros(x.size)), lanes.links) == []
+    ego = ia.EgoTrack(np.arange(x.size), np.arange(x.size) * 0.1, x, straight_on, np.zeros(x.size), np.full(x.size, 10.0))
+    assert ia.judge(fcd([]), ego, {}, lanes)["unconnected_entries"] == ["e1_0->e2@6.0"]

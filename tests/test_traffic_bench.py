@@ -48,5 +48,5 @@ def test_table_counts_reached_where_a_polite_pass_exists():
              "in_oncoming_s": 2.0}]
     line = T.table(rows).splitlines()[2]
     assert line == ("| 1 | 350.0 | aco-dwa | head | 3 | 1/3 | 1/2 | 0 / 1 / 0 | 1 / 0 | 2 (1) | 11.5 | 2 (1) | "
-                    "5 / 20 | 3 / 3 | 4 / 40 | goal 1, stuck 2 |")
+                    "5 / 20 | 3 / 3 | 4 / 40 | 0 | goal 1, stuck 2 |")
     assert len(T.failures(rows).splitlines()) == 2

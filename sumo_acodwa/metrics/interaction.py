@@ -22,6 +22,8 @@ heading by more than 90 degrees (junction-internal lanes are not lanes here).
 - head-on standoffs: spells of more than :data:`STANDOFF_S` in which the ego is in an oncoming
   lane while a vehicle heading against it stands (speed < :data:`STOPPED_MPS`) in front of it
   within :data:`STANDOFF_RANGE_M` (rectangle to rectangle);
+- unconnected entries: where the ego's centre passed from a lane of one edge to another edge the
+  lane does not lead to (``lane->edge@time``; lanes of the ego's heading; junction areas skipped);
 - hard brakers: vehicles that braked at their deceleration limit (FCD acceleration <=
   -decel + :data:`HARD_BRAKE_SLACK_MPS2`) within :data:`HARD_BRAKE_RANGE_M` of the ego.
 
@@ -34,7 +36,7 @@ from __future__ import annotations
 import csv
 import math
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -95,11 +97,13 @@ class VType:
 
 @dataclass(frozen=True)
 class LaneSet:
-    """Lane centrelines (non-internal) with their widths: ``shapes[k]`` is an (n, 2) array."""
+    """Lane centrelines (non-internal) with their widths: ``shapes[k]`` is an (n, 2) array; ``links``:
+    lane id -> the lanes its connections lead to (empty: not known)."""
 
     ids: tuple[str, ...]
     shapes: tuple[np.ndarray, ...]
     widths: np.ndarray
+    links: dict[str, frozenset[str]] = field(default_factory=dict)
 
 
 def read_fcd(path: str | Path, step_length_s: float = 0.1) -> Fcd:
@@ -176,7 +180,7 @@ def read_statics(additional_files: list[str | Path]) -> list[tuple[str, object]]
 def lanes_from_net(net, bbox: tuple[float, float, float, float] | None = None) -> LaneSet:
     """The network's non-internal lanes that allow passenger cars (sumolib net), within ``bbox``
     (xmin, ymin, xmax, ymax) when given."""
-    ids, shapes, widths = [], [], []
+    ids, shapes, widths, links = [], [], [], {}
     for e in net.getEdges(withInternal=False):
         for ln in e.getLanes():
             if not ln.allows("passenger"):
@@ -188,7 +192,8 @@ def lanes_from_net(net, bbox: tuple[float, float, float, float] | None = None) -
             ids.append(ln.getID())
             shapes.append(s)
             widths.append(float(ln.getWidth()))
-    return LaneSet(tuple(ids), tuple(shapes), np.array(widths))
+            links[ln.getID()] = frozenset(c.getToLane().getID() for c in ln.getOutgoing())
+    return LaneSet(tuple(ids), tuple(shapes), np.array(widths), links)
 
 
 # ----------------------------------------------------------------------------- geometry
@@ -237,33 +242,77 @@ def rect_gap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.where(sep, d, 0.0)
 
 
+def _lane_fields(lanes: LaneSet, px: np.ndarray, py: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(lanes, points) distance [m] of each point to each lane's centreline and the lane's heading [rad]
+    at the nearest point; inf for points before the lane's start or beyond its end (flat ends)."""
+    n = px.size
+    p = np.stack([px, py], axis=-1)
+    D = np.full((len(lanes.shapes), n), np.inf)
+    H = np.zeros((len(lanes.shapes), n))
+    for i, shape in enumerate(lanes.shapes):
+        for a, b in zip(shape[:-1], shape[1:]):
+            d = _point_segment(p, a, b)
+            better = d < D[i]
+            D[i] = np.where(better, d, D[i])
+            H[i] = np.where(better, math.atan2(b[1] - a[1], b[0] - a[0]), H[i])
+        if len(shape) >= 2:
+            for end, nxt in ((shape[0], shape[1]), (shape[-1], shape[-2])):
+                out_dir = end - nxt            # pointing out of the lane at this end
+                beyond = (p - end) @ out_dir > 0.0
+                at_end = np.isclose(D[i], np.hypot(*(p - end).T))
+                D[i] = np.where(beyond & at_end, np.inf, D[i])
+    return D, H
+
+
 def lane_relation(lanes: LaneSet, px: np.ndarray, py: np.ndarray, yaw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For points with a heading: ``(in_oncoming, depth)``. ``in_oncoming``: the point lies in a lane
     whose direction there differs from ``yaw`` by more than 90 deg and in no lane of the heading's
     direction; ``depth`` [m]: its distance to the nearest lane of the heading's direction (0 when in
     one; inf when none is near)."""
-    n = px.size
-    in_opp = np.zeros(n, dtype=bool)
-    in_same = np.zeros(n, dtype=bool)
-    depth = np.full(n, np.inf)
-    p = np.stack([px, py], axis=-1)
-    for shape, w in zip(lanes.shapes, lanes.widths):
-        if len(shape) < 2:
-            continue
-        a, b = shape[:-1], shape[1:]
-        dist = np.full(n, np.inf)
-        head = np.zeros(n)
-        for k in range(len(a)):
-            d = _point_segment(p, a[k], b[k])
-            better = d < dist
-            dist = np.where(better, d, dist)
-            head = np.where(better, math.atan2(b[k, 1] - a[k, 1], b[k, 0] - a[k, 0]), head)
-        same = np.abs((head - yaw + math.pi) % (2 * math.pi) - math.pi) <= 0.5 * math.pi
-        inside = dist <= 0.5 * w
-        in_same |= inside & same
-        in_opp |= inside & ~same
-        depth = np.where(same, np.minimum(depth, np.maximum(dist - 0.5 * w, 0.0)), depth)
+    D, H = _lane_fields(lanes, px, py)
+    same = np.abs((H - yaw + math.pi) % (2 * math.pi) - math.pi) <= 0.5 * math.pi
+    inside = D <= 0.5 * lanes.widths[:, None]
+    in_same = (inside & same).any(axis=0)
+    in_opp = (inside & ~same).any(axis=0)
+    depth = np.where(same, np.maximum(D - 0.5 * lanes.widths[:, None], 0.0), np.inf).min(axis=0, initial=np.inf)
     return in_opp & ~in_same, np.where(in_same, 0.0, depth)
+
+
+def lane_of(lanes: LaneSet, px: np.ndarray, py: np.ndarray, yaw: np.ndarray) -> np.ndarray:
+    """The lane of the heading's direction each point lies in (the nearest centreline of those), "" in none."""
+    D, H = _lane_fields(lanes, px, py)
+    same = np.abs((H - yaw + math.pi) % (2 * math.pi) - math.pi) <= 0.5 * math.pi
+    ok = same & (D <= 0.5 * lanes.widths[:, None])
+    best = np.where(ok, D, np.inf).argmin(axis=0) if len(lanes.ids) else np.zeros(px.size, dtype=int)
+    ids = np.array(lanes.ids + ("",), dtype=object)
+    return np.where(ok.any(axis=0), ids[best] if len(lanes.ids) else "", "")
+
+
+def _edge(lane_id: str) -> str:
+    return lane_id.rsplit("_", 1)[0]
+
+
+def unconnected_entries(lane_seq: np.ndarray, links: dict[str, frozenset[str]], hops: int = 2
+                        ) -> list[tuple[int, str, str]]:
+    """Where the ego went from one edge to another that the lane it left does not lead to: ``[(row, lane
+    left, edge entered), ...]``. ``links``: lane -> the lanes its connections lead to; an edge reached
+    through up to ``hops`` connections counts as led to (an edge of 0.2 m between two junction
+    halves is over in one step). Rows with no lane (inside a junction) are skipped; a change of lane
+    within an edge is no entry."""
+    out = []
+    last = ""
+    for i, lane in enumerate(lane_seq):
+        if not lane:
+            continue
+        if last and _edge(lane) != _edge(last) and links.get(last) is not None:
+            reach, front = set(), {last}
+            for _ in range(hops):
+                front = {nxt for ln in front for nxt in links.get(ln, ())}
+                reach |= {_edge(ln) for ln in front}
+            if _edge(lane) not in reach:
+                out.append((i, last, _edge(lane)))
+        last = lane
+    return out
 
 
 # ----------------------------------------------------------------------------- the judgement
@@ -324,6 +373,8 @@ def judge(fcd: Fcd, ego: EgoTrack, vtypes: dict[str, VType], lanes: LaneSet, sta
     in_lane = intrusion >= IN_LANE_M
     moved = np.concatenate([[0.0], np.hypot(np.diff(ego.x), np.diff(ego.y))]) if S else np.zeros(0)
     out["wrong_way_m"] = float(moved[centre_opp].sum())
+    bad = unconnected_entries(lane_of(lanes, ego.x, ego.y, ego.yaw), lanes.links) if lanes.links else []
+    out["unconnected_entries"] = [f"{a}->{b}@{ego.t[i]:.1f}" for i, a, b in bad]
     if ref_line is not None:
         s_ego = along(ref_line, ego.x, ego.y)
         ok = np.zeros(S, dtype=bool)
