@@ -116,17 +116,17 @@ def test_the_keeper_holds_before_the_stretch_then_lets_go_for_good():
     st = stretches(route, lanes, HW + 0.6, 0.0, 200.0, 12.0)[0]
     keeper = GapKeeper(CFG)
     oncoming = ShapeSet.from_shapes([car("onc", st.s_out + 40.0, 1.6, 13.9)])
-    line = keeper.hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89, 0.1)
+    line = keeper.hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89)
     assert line is not None and line.kind == "virtual" and line.id == "gap:onc"
-    assert line.cx == pytest.approx(st.s_in - HOLD_BACK_M, abs=0.6) and keeper.waited_s == pytest.approx(0.1)
+    assert line.cx == pytest.approx(st.s_in - HOLD_BACK_M, abs=0.6)
     assert keeper.speed_cap(st.s_in - 20.0, L) < math.sqrt(2.0 * CFG.wait_decel_mps2 * 20.0)
     # the way clear: no hold, and once too close to stop gently the ego is committed to the pass
-    assert keeper.hold(route, lanes, ShapeSet.empty(), st.s_in - 20.0, 5.0, L, HW, 13.89, 0.1) is None
-    assert keeper.hold(route, lanes, ShapeSet.empty(), st.s_in - 3.0, 5.0, L, HW, 13.89, 0.1) is None
-    assert keeper.hold(route, lanes, oncoming, st.s_in - 2.5, 5.0, L, HW, 13.89, 0.1) is None
+    assert keeper.hold(route, lanes, ShapeSet.empty(), st.s_in - 20.0, 5.0, L, HW, 13.89) is None
+    assert keeper.hold(route, lanes, ShapeSet.empty(), st.s_in - 3.0, 5.0, L, HW, 13.89) is None
+    assert keeper.hold(route, lanes, oncoming, st.s_in - 2.5, 5.0, L, HW, 13.89) is None
     assert keeper.passing(st.s_in + 1.0, L)
     # without a lane map (free space, the paper's fields) there is nothing to keep
-    assert GapKeeper(CFG).hold(route, None, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89, 0.1) is None
+    assert GapKeeper(CFG).hold(route, None, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89) is None
 
 
 def test_a_gap_wait_is_progress_until_its_limit():

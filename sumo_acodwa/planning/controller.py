@@ -455,8 +455,7 @@ class Controller:
         ego, fol = snap.ego, self.follower
         assert fol.route is not None
         line = self.gaps.hold(fol.route, snap.lanes, snap.moving, fol.s, ego.v, ego.length, 0.5 * ego.width,
-                              snap.speed_limit_mps, snap.dt,
-                              sight_m=min(self.cfg.traffic.sight_m, self.cfg.run.context_radius_m))
+                              snap.speed_limit_mps, min(self.cfg.traffic.sight_m, self.cfg.run.context_radius_m))
         if line is None:
             return snap
         held = ShapeSet.from_shapes([line])

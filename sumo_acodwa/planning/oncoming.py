@@ -20,9 +20,7 @@ straight line -- and an oncoming one (heading against the route) must still need
 ``traffic.gap_margin_s`` more than that to bring its front to the stretch's end plus
 ``traffic.exit_buffer_m`` plus its own way to a stop at ``traffic.oncoming_decel_mps2``
 (a driver meeting a car still half in their lane brakes for it). A vehicle standing in
-the stretch (a queue) blocks it. The ego's way is timed on the route's own speed
-profile: ``traffic.pass_speed_mps``, lower where the route passes an obstacle closer than
-the DWA's distance threshold (it creeps there).
+the stretch (a queue) blocks it.
 
 When the gap is not there, :meth:`GapKeeper.hold` returns a virtual standing obstacle
 across the road at the stretch's entry (as the traffic rules' stop lines are), so the
@@ -35,7 +33,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
@@ -150,20 +147,15 @@ class GapDecision:
 
 
 def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_ego: float, ego_length: float,
-           v_limit: float, cfg: TrafficConfig, margin_s: float | None = None,
-           speed_at: Callable[[np.ndarray], np.ndarray] | None = None, sight_m: float = math.inf) -> GapDecision:
+           v_limit: float, cfg: TrafficConfig, margin_s: float | None = None, sight_m: float = math.inf) -> GapDecision:
     """Whether the ego, at arc length ``s_ego`` [m] and speed ``v_ego`` [m/s], must wait before
     ``stretch`` for the vehicles of ``traffic`` (module doc); ``margin_s`` [s] the time kept to the
-    first oncoming vehicle (default ``cfg.gap_margin_s``); ``speed_at``: the speed [m/s] the local
-    planner will allow at route arc lengths (a creep past a parked car), default no cap; ``sight_m``
-    [m]: how far along the road vehicles are seen (beyond it one is assumed at the lane's limit, at
-    most :data:`PHANTOM_MPS`)."""
+    first oncoming vehicle (default ``cfg.gap_margin_s``); ``sight_m`` [m]: how far along the road
+    vehicles are seen (beyond it one is assumed at the lane's limit, at most :data:`PHANTOM_MPS`)."""
     margin_s = cfg.gap_margin_s if margin_s is None else margin_s
     exit_s = stretch.s_out + 0.5 * ego_length
     s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
     v_way = np.full(len(s_way), max(min(cfg.pass_speed_mps, v_limit), 0.5))
-    if speed_at is not None and len(s_way):
-        v_way = np.minimum(v_way, speed_at(s_way))
     t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
     yaw = np.arctan2(traffic.vel[:, 1], traffic.vel[:, 0])
     speed = np.hypot(traffic.vel[:, 0], traffic.vel[:, 1])
@@ -217,12 +209,10 @@ class GapKeeper:
         self.decision: GapDecision | None = None
         self._committed: Stretch | None = None
         self.current: Stretch | None = None   # the next stretch, or the one the ego is in
-        self.waited_s = 0.0   # time held in all [s]
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
-             ego_length: float, half_width: float, v_limit: float, dt: float,
-             speed_at: Callable[[np.ndarray], np.ndarray] | None = None, sight_m: float = math.inf) -> Rect | None:
-        """The virtual obstacle that holds the ego this step, or None (``speed_at``, ``sight_m``: :func:`decide`'s)."""
+             ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf) -> Rect | None:
+        """The virtual obstacle that holds the ego this step, or None (``sight_m``: :func:`decide`'s)."""
         last, self.decision = self.decision, None
         if not self.cfg.gap_acceptance or lanes is None:
             return None
@@ -243,7 +233,7 @@ class GapKeeper:
         # taken at the margin's edge flips back to a wait a step later, the car half turned out
         going = last is not None and not last.wait and abs(last.stretch.s_in - st.s_in) < 2.0
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
-                     margin_s=0.0 if going else self.cfg.gap_margin_s, speed_at=speed_at, sight_m=sight_m)
+                     margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m)
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
@@ -252,7 +242,6 @@ class GapKeeper:
         self.decision = dec
         if not dec.wait:
             return None
-        self.waited_s += dt
         return hold_obstacle(route, self.hold_s(), dec.blocker or "oncoming")
 
     def hold_s(self) -> float:
