@@ -113,12 +113,14 @@ def test_a_car_on_a_curve_is_measured_along_the_road():
 
 def test_the_keeper_holds_before_the_stretch_then_lets_go_for_good():
     lanes, route = street_lanes(), swerve_route()
-    st = stretches(route, lanes, HW + 0.6, 0.0, 200.0, 12.0)[0]
+    st = stretches(route, lanes, HW + 0.2, 0.0, 200.0, 12.0)[0]
     keeper = GapKeeper(CFG)
     oncoming = ShapeSet.from_shapes([car("onc", st.s_out + 40.0, 1.6, 13.9)])
     line = keeper.hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89)
     assert line is not None and line.kind == "virtual" and line.id == "gap:onc"
-    assert line.cx == pytest.approx(st.s_in - HOLD_BACK_M, abs=0.6)
+    # where the route starts to leave its lane's centre (a side within 0.6 m of the centre line: y = -1.5,
+    # x = 50.4), less HOLD_BACK_M
+    assert line.cx == pytest.approx(50.0 + 10.0 * 0.1 / 2.8 - HOLD_BACK_M, abs=0.6)
     assert keeper.speed_cap(st.s_in - 20.0, L) < math.sqrt(2.0 * CFG.wait_decel_mps2 * 20.0)
     # the way clear: no hold, and once too close to stop gently the ego is committed to the pass
     assert keeper.hold(route, lanes, ShapeSet.empty(), st.s_in - 20.0, 5.0, L, HW, 13.89) is None

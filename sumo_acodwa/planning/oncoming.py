@@ -9,7 +9,8 @@ whole pass (Autoware's obstacle avoidance checks the oncoming lane the same way)
 
 The route ahead is read against the lane map (:class:`~sumo_acodwa.planning.lanes.LaneMap`):
 a **stretch** is a run of route arc lengths where a side of the car, at the route's
-heading, lies on a lane of the opposite direction (:meth:`LaneMap.sides_opposed`);
+heading, comes within ``SIDE_MARGIN_M`` of a lane of the opposite direction
+(:meth:`LaneMap.sides_opposed`);
 stretches closer than ``traffic.merge_gap_m`` are one pass. Before the next stretch
 the ego needs the time to drive from where it is to the stretch's end plus half
 its length, starting at its speed, accelerating at ``traffic.pass_accel_mps2`` to
@@ -23,7 +24,8 @@ straight line -- and an oncoming one (heading against the route) must still need
 the stretch (a queue) blocks it.
 
 When the gap is not there, :meth:`GapKeeper.hold` returns a virtual standing obstacle
-across the road at the stretch's entry (as the traffic rules' stop lines are), so the
+across the road ``HOLD_BACK_M`` before the point where the route starts to leave its lane's
+centre for the stretch (as the traffic rules' stop lines are), so the
 local planner brings the car to a stand before it, in its own lane, and goes when the
 obstacle is lifted. The hold is lifted for good (the ego is committed) once the car
 can no longer stop before the entry braking at ``traffic.wait_decel_mps2``.
@@ -43,6 +45,8 @@ from sumo_acodwa.planning.route import Route
 
 #: the speed [m/s] of the oncoming vehicle assumed beyond sight where the lane's limit is not known (50 km/h)
 PHANTOM_MPS = 13.9
+#: a stretch is read this far [m] beyond the look-ahead for its end
+MAX_STRETCH_M = 300.0
 #: sample spacing of the route ahead [m]
 STEP_M = 0.5
 #: an oncoming vehicle's heading is within this of the route's reversed tangent (cos) [-]
@@ -51,13 +55,15 @@ ONCOMING_COS = -0.5
 STANDING_MPS = 0.5
 #: depth [m] of the virtual obstacle along the road and its reach across it from the route [m]
 HOLD_DEPTH_M, HOLD_HALF_SPAN_M = 1.0, 6.0
-#: the virtual obstacle stands this far [m] before the stretch: a car turning out towards the
-#: look-ahead point swings its front corner over the centre line before its centre's side reaches it
+#: the virtual obstacle stands this far [m] before where the route starts to leave its lane's centre
+#: for the stretch: a car turning out towards the look-ahead point swings its front corner over the
+#: centre line before its centre's side reaches it, and from a stand it needs room to pull out
 HOLD_BACK_M = 2.0
-#: a side of the car within this [m] of an oncoming lane counts as over it: the pass begins where the
-#: route starts to leave its lane centre (a 1.8 m car centred in a 3.2 m lane keeps 0.7 m), so the
-#: wait leaves the room to pull out round the blockage
-SIDE_MARGIN_M = 0.6
+#: a side of the car within this [m] of an oncoming lane counts as over it (the corners' swing)
+SIDE_MARGIN_M = 0.2
+#: the route leaves its lane's centre where a side comes within this [m] of an oncoming lane (a 1.8 m
+#: car centred in a 3.2 m lane keeps 0.7 m); the wait point is looked for at most PULL_OUT_M before the stretch
+CENTRE_MARGIN_M, PULL_OUT_M = 0.6, 15.0
 
 
 @dataclass(frozen=True)
@@ -209,21 +215,31 @@ class GapKeeper:
         self.decision: GapDecision | None = None
         self._committed: Stretch | None = None
         self.current: Stretch | None = None   # the next stretch, or the one the ego is in
+        self._pull_out = math.nan              # where the route leaves its lane's centre for it [m]
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
-             ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf) -> Rect | None:
-        """The virtual obstacle that holds the ego this step, or None (``sight_m``: :func:`decide`'s)."""
+             ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
+             pose: tuple[float, float, float] | None = None) -> Rect | None:
+        """The virtual obstacle that holds the ego this step, or None (``sight_m``: :func:`decide`'s).
+        ``pose``: the ego's (x, y, yaw); a car whose body is over an oncoming lane now is never held
+        (it would wait there, in the oncoming traffic's way)."""
         last, self.decision = self.decision, None
         if not self.cfg.gap_acceptance or lanes is None:
             return None
+        if pose is not None and bool(lanes.sides_opposed(np.array(pose[:2]), pose[2], half_width)):
+            return None
         # look as far as the stop before a stretch can matter: the braking distance and a pass
         look = max(v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2), 0.0) + 0.5 * ego_length + 40.0
+        # the stretch is read to its end (up to MAX_STRETCH_M): cut at the look-ahead, the pass's length
+        # was underestimated and a gap too short for it accepted
         found = stretches(route, lanes, half_width + SIDE_MARGIN_M, max(s_ego - 0.5 * ego_length, 0.0),
-                          s_ego + look, self.cfg.merge_gap_m)
+                          s_ego + look + MAX_STRETCH_M, self.cfg.merge_gap_m)
+        found = [st for st in found if st.s_in <= s_ego + look]
         if not found:
             self.current = None
             return None
         st = self.current = found[0]
+        self._pull_out = self._pull_out_s(route, lanes, st, half_width)
         if self._committed is not None and abs(self._committed.s_in - st.s_in) < 2.0:
             return None
         if st.s_in <= s_ego:
@@ -244,10 +260,24 @@ class GapKeeper:
             return None
         return hold_obstacle(route, self.hold_s(), dec.blocker or "oncoming")
 
+    @staticmethod
+    def _pull_out_s(route: Route, lanes: LaneMap, st: Stretch, half_width: float) -> float:
+        """Where [m] the route starts to leave its lane's centre for ``st``: the last arc length before
+        ``st.s_in`` (at most :data:`PULL_OUT_M` before) where both sides keep :data:`CENTRE_MARGIN_M`
+        from the oncoming lane."""
+        s = np.arange(st.s_in, max(st.s_in - PULL_OUT_M, 0.0), -STEP_M)
+        if len(s) < 2:
+            return st.s_in
+        pts = route.points_at(s)
+        ahead = route.points_at(s + STEP_M)
+        heading = np.arctan2(ahead[:, 1] - pts[:, 1], ahead[:, 0] - pts[:, 0])
+        clear = ~lanes.sides_opposed(pts, heading, half_width + CENTRE_MARGIN_M)
+        return float(s[np.argmax(clear)]) if clear.any() else float(s[-1])
+
     def hold_s(self) -> float:
         """The route arc length [m] of the hold's virtual obstacle (nan without a hold)."""
         dec = self.decision
-        return dec.stretch.s_in - HOLD_BACK_M if dec is not None and dec.wait else math.nan
+        return self._pull_out - HOLD_BACK_M if dec is not None and dec.wait else math.nan
 
     def passing(self, s_ego: float, ego_length: float) -> bool:
         """Whether the ego, at arc length ``s_ego`` [m], is in a stretch it has been let into (its
