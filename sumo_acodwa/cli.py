@@ -126,6 +126,9 @@ def add_run_arguments(r: argparse.ArgumentParser, default_out: str = "runs/<scen
     r.add_argument("--ego", default="", help="id of the ego vehicle, or several: a,b,c (one agent each; default "
                                            "every vehicle with <param key=\"acodwa\" value=\"1\"/> on itself or its "
                                            "vType, else ego)")
+    r.add_argument("--automate", action="append", default=[], metavar="TYPE[=SHARE]",
+                   help="hand this share (default 1; 0.25 or 25%%) of the vehicles of vType TYPE to the planner as "
+                        "they depart, chosen by --seed (repeatable; a fleet run: docs/outputs.md)")
     r.add_argument("--gui", action="store_true", help="run sumo-gui through traci")
     r.add_argument("--traci", action="store_true", help="run SUMO as a separate process through traci (not libsumo)")
     r.add_argument("--no-plot", action="store_true", help="do not write trajectory.png")
@@ -324,8 +327,23 @@ def run_main(argv: list[str] | None = None) -> int:
     return main(["run", *argv])
 
 
+def _print_fleet(res: Any) -> int:
+    """A fleet run's report: how many egos ended how, and their contacts."""
+    from collections import Counter
+    ends = Counter(s["end_reason"] for s in res.summaries)
+    contacts = sum(int(s["collision"]) for s in res.summaries)
+    print(f"fleet: {len(res.summaries)} automated vehicles: "
+          + (", ".join(f"{n} {r}" for r, n in ends.most_common()) or "none departed")
+          + f"; contacts (exact geometry): {contacts}")
+    print(f"  outputs in {res.out_dir}/ (steps.csv, summary.csv, traffic.csv; columns: docs/outputs.md)")
+    if res.error:
+        print(f"error: {res.error}", file=sys.stderr)
+    return res.exit_code
+
+
 def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
-    from sumo_acodwa.sim.cosim import RunOptions, planner_label, run_scenario
+    from sumo_acodwa.sim.cosim import RunOptions, fleet_run, planner_label, run_scenario
+    from sumo_acodwa.sim.fleet import parse_automate
     check_seed(args.seed)
     cfg_path = args.scenario or args.cfg_opt
     if args.scenario and args.cfg_opt:
@@ -338,8 +356,11 @@ def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
     opts = RunOptions(Path(cfg_path), out_dir=Path(args.out) if args.out else None, ego_id=args.ego,
                       goal=_parse_xy(args.goal, "--goal"), seed=args.seed, gui=args.gui,
                       output_prefix=args.output_prefix, sumo_args=sumo_args, plot=not args.no_plot,
-                      traci=args.traci, force=args.force, sumo_warnings=args.sumo_warnings)
+                      traci=args.traci, force=args.force, sumo_warnings=args.sumo_warnings,
+                      automate=parse_automate(args.automate))
     res = run_scenario(opts, cfg)
+    if fleet_run(opts):
+        return _print_fleet(res)
     for s in res.summaries or [res.summary]:
         who = f" ego {s['ego']}" if len(res.summaries) > 1 else ""
         print(f"{s['scenario']}{who}: {planner_label(cfg)}, seed {s['seed']}: {s['end_reason']} "

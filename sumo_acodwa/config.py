@@ -270,6 +270,8 @@ class RunConfig:
                            "changes (vehicles reaching their stops and parking spaces), at most this many steps")
     traffic_sees_footprint: bool = _f(True, doc="SUMO vehicles on a lane the ego's body covers, other than the one SUMO "
                                       "maps its front bumper to, brake for it as for a standing leader (sim/footprint.py)")
+    at_goal: str = _f("remove", choices=("remove", "release"), doc="at its goal the ego leaves the network "
+                      "(remove), or is handed back to SUMO's driver and drives on along its route (release)")
 
 
 @dataclass(frozen=True)

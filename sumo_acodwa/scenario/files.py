@@ -131,8 +131,9 @@ def _number(root: ET.Element, key: str, default: float | None, cfg: Path) -> flo
         raise ScenarioError(f"{cfg}: <{key}> value {vals[0]!r} is not a number") from None
 
 
-def read_scenario(cfg_path: str | Path, ego_id: str = "ego") -> Scenario:
-    """Check a scenario and everything it references; find the ego."""
+def read_scenario(cfg_path: str | Path, ego_id: str | None = "ego") -> Scenario:
+    """Check a scenario and everything it references; find the ego (``None``: no ego is looked for,
+    the egos come from a fleet as they depart; ``Scenario.ego`` is then an empty placeholder)."""
     cfg = Path(cfg_path)
     if not cfg.exists():
         raise ScenarioError(f"scenario file not found: {cfg}")
@@ -150,10 +151,12 @@ def read_scenario(cfg_path: str | Path, ego_id: str = "ego") -> Scenario:
     ego: EgoSpec | None = None
     for r in routes:
         rroot = parse_xml(r, "route file")
-        ego = ego or _find_ego(rroot, ego_id, r)
+        ego = ego or (_find_ego(rroot, ego_id, r) if ego_id is not None else None)
     for a in adds:
         aroot = parse_xml(a, "additional file")
-        ego = ego or _find_ego(aroot, ego_id, a)
+        ego = ego or (_find_ego(aroot, ego_id, a) if ego_id is not None else None)
+    if ego is None and ego_id is None:
+        ego = EgoSpec("", 0.0, {}, cfg)
     if ego is None:
         where = ", ".join(str(p) for p in routes + adds) or "(no route or additional files)"
         raise EgoNotFoundError(f"no vehicle {ego_id!r} in {where}")
@@ -196,3 +199,23 @@ def automated_vehicles(cfg_path: str | Path, key: str = "acodwa") -> list[str]:
     ids = [el.get("id", "") for r in roots for el in r.iter() if el.tag in ("vehicle", "trip")
            and (marked(el) or el.get("type") in types)]
     return [i for i in ids if i]
+
+
+def fleet_sources(cfg_path: str | Path, key: str = "acodwa") -> tuple[list[str], set[str]]:
+    """The flows of a scenario's route and additional files whose vehicles are marked for the planner
+    (the param ``key`` set to 1 on the flow or on its vType), and the ids of every vType the files
+    define (with SUMO's ``DEFAULT_VEHTYPE``)."""
+    scn_root = parse_xml(Path(cfg_path), "scenario file")
+    base = Path(cfg_path).parent
+
+    def marked(el: ET.Element) -> bool:
+        return any(q.get("key") == key and q.get("value", "").strip().lower() in ("1", "true")
+                   for q in el.findall("param"))
+
+    roots = [parse_xml((base / p).resolve(), "route file")
+             for p in [*_values(scn_root, "route-files"), *_values(scn_root, "additional-files")]]
+    types = {el.get("id", "") for r in roots for el in r.iter("vType")} | {"DEFAULT_VEHTYPE"}
+    marked_types = {el.get("id") for r in roots for el in r.iter("vType") if marked(el)}
+    flows = [el.get("id", "") for r in roots for el in r.iter("flow")
+             if marked(el) or el.get("type") in marked_types]
+    return [f for f in flows if f], types

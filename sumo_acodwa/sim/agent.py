@@ -24,9 +24,11 @@ command back with ``moveToXY``. The agent keeps the ego's own speed, yaw rate
 and acceleration.
 
 At its end the agent cleans up: the context subscription is removed, the CSV
-closed; at the goal the vehicle is removed, after a contact or when stuck it
+closed; at the goal the vehicle is removed (``run.at_goal = "remove"``) or
+handed back to SUMO's driver (``"release"``), after a contact or when stuck it
 stands still where it is. A vehicle that leaves (removed by the user's
-script, or arrived) ends the agent with ``end_reason == "vehicle left"``;
+script or by SUMO, teleported, or arrived) ends the agent with ``end_reason ==
+"vehicle left"`` and says how in :attr:`EgoAgent.end_detail`;
 call :meth:`EgoAgent.step` (or :meth:`EgoAgent.close`) after removing a
 vehicle yourself, before the next ``simulationStep()``: SUMO fails a step
 that has a subscription on a vehicle it no longer knows.
@@ -34,6 +36,8 @@ that has a subscription on a vehicle it no longer knows.
 Several agents on one connection share one reading of the static world
 (:class:`SharedWorld`: the network, POIs and polygons, drivable areas); each
 sees the other egos as moving vehicles through its context subscription.
+:class:`~sumo_acodwa.sim.fleet.Fleet` makes and ends the agents of every
+automated vehicle as it departs and leaves.
 """
 
 from __future__ import annotations
@@ -44,7 +48,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Callable, Container, Sequence
 
 import numpy as np
 
@@ -131,13 +135,16 @@ def shared_world(b: be.Backend, net_file: str | Path | None = None) -> SharedWor
 
 def route_end(conn: Any, net: Any, ego: str) -> tuple[float, float]:
     """The end of the ego's route on ``net`` (sumolib): 1 m before the end of its last edge, on the
-    ego's lane index."""
+    ego's lane index; where the edge ends in a dead end (no edge goes on), 1 m plus half the
+    vehicle's length before it, so that the whole vehicle stands on the road there."""
     edges = conn.vehicle.getRoute(ego)
-    lanes = net.getEdge(edges[-1]).getLanes()
+    edge = net.getEdge(edges[-1])
+    lanes = edge.getLanes()
     idx = min(max(int(conn.vehicle.getLaneIndex(ego)), 0), len(lanes) - 1)
     shape = np.asarray(lanes[idx].getShape(), float)
     d = shape[-1] - shape[-2]
-    return tuple(shape[-1] - d / max(np.hypot(*d), 1e-9))
+    back = 1.0 if edge.getOutgoing() else 1.0 + 0.5 * float(conn.vehicle.getLength(ego))
+    return tuple(shape[-1] - back * d / max(np.hypot(*d), 1e-9))
 
 
 def run_lane_map(net: Any, route_edges: list[str], area: Any, plan_box: tuple[float, float, float, float] | None,
@@ -171,14 +178,17 @@ class EgoAgent:
     def __init__(self, conn: Any, ego_id: str, goal: Sequence[float] | None = None,
                  config: Config | None = None, seed: int = 42, *, start: tuple[float, float, float] | None = None,
                  end_time_s: float = math.inf, steps_csv: str | Path | None = None, scenario: str = "",
-                 net_file: str | Path | None = None, draw: bool = False) -> None:
+                 net_file: str | Path | None = None, draw: bool = False,
+                 steps_writer: RowWriter | None = None) -> None:
         """``goal`` (x, y) [m]: default the vehicle's ``goal`` param, else its route end. ``start``
         (x, y, ENU yaw [rad], nan = SUMO's): default the ``start`` param (X,Y[,SUMO angle]), else
         where SUMO puts the vehicle. ``end_time_s``: the episode ends there (``run.max_sim_time_s``
         applies as well). ``steps_csv``: write one row per step there (columns: docs/outputs.md).
         ``scenario``: the summary's scenario name (default the .sumocfg's stem). ``net_file``:
         default SUMO's own ``net-file`` option. ``draw``: draw the route and the chosen trajectory
-        as SUMO polygons and colour the ego by state (sim/view.py; ``run --gui`` does)."""
+        as SUMO polygons and colour the ego by state (sim/view.py; ``run --gui`` does).
+        ``steps_writer``: a writer several agents share (a :class:`Fleet`'s long ``steps.csv``, whose
+        ``ego_id`` column says whose row it is); the agent writes into it and leaves it open."""
         self.b = backend_of(conn)
         self.conn = self.b.conn
         self.ego_id = ego_id
@@ -211,6 +221,10 @@ class EgoAgent:
         self.red_violations, self._speed_excess = 0, -math.inf
         self._phase = "waiting"      # waiting -> placed -> driving
         self._writer: RowWriter | None = None
+        self._shared_writer = steps_writer
+        self.end_detail = ""          # how the vehicle left ("arrived", "removed", ...), or "released" at the goal
+        #: the ids of the vehicles in the simulation now (a Fleet reads them once per step for all its agents)
+        self.present_ids: Callable[[], Container[str]] | None = None
         self._subscribed = False
         self._wall = 0.0
         self._v = self._w = self._acc = 0.0
@@ -238,6 +252,7 @@ class EgoAgent:
                 if self._present():
                     self._setup()
             elif not self._present():
+                self.end_detail = self._how_left()
                 self._finish(VEHICLE_LEFT)
             elif self._phase == "placed":
                 if not self._settling():
@@ -258,7 +273,24 @@ class EgoAgent:
     def _present(self) -> bool:
         """Whether the vehicle is in the simulation (departed, not yet gone); asked through the id
         list, not a failing query: traci prints every failed command."""
-        return self.ego_id in self.conn.vehicle.getIDList()
+        ids = self.present_ids() if self.present_ids is not None else self.conn.vehicle.getIDList()
+        return self.ego_id in ids
+
+    def _how_left(self) -> str:
+        """How the vehicle left in the step SUMO has just made: ``arrived`` (at its route's end),
+        ``teleported``, ``collision`` (removed by SUMO's collision action), else ``removed`` (by a
+        script, or in a way SUMO does not list)."""
+        sim, vid = self.conn.simulation, self.ego_id
+        try:
+            if vid in sim.getStartingTeleportIDList():
+                return "teleported"
+            if vid in sim.getCollidingVehiclesIDList():
+                return "collision"
+            if vid in sim.getArrivedIDList():
+                return "arrived"
+        except self.b.error:
+            pass
+        return "removed"
 
     def _setup(self) -> None:
         """The vehicle has entered: its goal, the drivable area, the scene, the rules, the lane map;
@@ -442,8 +474,11 @@ class EgoAgent:
         self._record(snap, cmd, clear, bool(sumo_hits))
         row = step_row(snap, cmd, self._compute_ms, clear, hits, sumo_hits, ro.holds)
         self.last_row = row
+        row["ego_id"] = self.ego_id
         if self._writer is not None:
             self._writer.write(row)
+        elif self._shared_writer is not None:
+            self._shared_writer.write(row)
         if hits:
             log.warning("%s: collision at t=%.1f s with %s", self.ego_id, t, ", ".join(hits))
         assert self.term is not None
@@ -465,13 +500,20 @@ class EgoAgent:
 
     # -- the end ----------------------------------------------------------------
     def _finish(self, reason: str) -> None:
-        """End the episode: at the goal the vehicle is removed, after a contact or when stuck it stops
-        where it is (applied by the next simulation step); then :meth:`close`."""
+        """End the episode: at the goal the vehicle is removed (or handed back to SUMO:
+        ``run.at_goal``), after a contact or when stuck it stops where it is (applied by the next
+        simulation step); then :meth:`close`."""
         self.end_reason = reason
         scene, snap = self.scene, self.snap
-        if scene is not None and reason == "goal":
+        if scene is not None and reason == "goal" and self.cfg.run.at_goal == "release":
+            self._unsubscribe()
+            self.hand_back()
+            self.end_detail = "released"
+        elif scene is not None and reason == "goal":
             self._subscribed = False
             scene.remove_ego()          # its subscription with it
+        if reason in ("goal", VEHICLE_LEFT) and hasattr(self, "_world"):
+            self._world.egos.discard(self.ego_id)   # gone, or SUMO's again: other egos' footprints may hold it
         elif scene is not None and reason != VEHICLE_LEFT:
             self._unsubscribe()
             if reason in ("collision", "stuck") and snap is not None:
@@ -487,6 +529,16 @@ class EgoAgent:
             return
         self.end_reason, self.error = "error", error
         self.close()
+
+    def hand_back(self) -> None:
+        """Give the vehicle back to SUMO's driver: its own speed, SUMO's safe speed and lane-change
+        modes (SUMO's defaults 31 and 1621); it drives on along its route from where it stands."""
+        try:
+            self.conn.vehicle.setSpeed(self.ego_id, -1.0)
+            self.conn.vehicle.setSpeedMode(self.ego_id, 31)
+            self.conn.vehicle.setLaneChangeMode(self.ego_id, 1621)
+        except self.b.error:
+            log.debug("handing %s back to SUMO failed", self.ego_id, exc_info=True)
 
     def _unsubscribe(self) -> None:
         if self._subscribed and self.scene is not None:
@@ -531,6 +583,7 @@ class EgoAgent:
             aco_best_iteration=first.best_iteration if first else 0,
             wall_time_s=self._wall, red_light_violations=self.red_violations,
             speed_excess_max_mps=max(self._speed_excess, 0.0) if math.isfinite(self._speed_excess) else math.nan,
+            end_detail=self.end_detail,
             **self.stats.summary())
 
 

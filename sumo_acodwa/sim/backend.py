@@ -37,15 +37,18 @@ class SumoStartError(InputError):
     """SUMO refused the scenario or an option (exit code 2)."""
 
 
-def lane_collision_warning(ego_id: str | list[str]) -> Callable[[str], bool]:
+def lane_collision_warning(ego_id: str | list[str] | set[str]) -> Callable[[str], bool]:
     """A predicate: is this stderr line SUMO's lane-based collision warning about ``ego_id`` (or any
-    of a list of egos)?
+    of a list of egos; a set is read as the line comes, so a fleet's egos are added as they depart)?
 
     SUMO checks collisions along lanes; for an ego placed by moveToXY it reports
     vehicles the ego passes beside as collisions (SUMO_NOTES, "Collisions"). The
     project's exact geometry is the truth; these warnings are noise by default.
     """
     pat = re.compile(r"^Warning: .*collision with (vehicle|person) '[^']*'")
+    if isinstance(ego_id, set):
+        live = ego_id
+        return lambda line: bool(pat.match(line)) and any(n in live for n in re.findall(r"'([^']*)'", line))
     egos = [f"'{e}'" for e in ([ego_id] if isinstance(ego_id, str) else ego_id)]
     return lambda line: bool(pat.match(line)) and any(e in line for e in egos)
 
@@ -155,7 +158,7 @@ def sumo_binary(gui: bool) -> str:
 
 
 def start(args: list[str], gui: bool = False, use_traci: bool = False,
-          hide_collisions_of: str | list[str] | None = None) -> Backend:
+          hide_collisions_of: str | list[str] | set[str] | None = None) -> Backend:
     """Start SUMO with ``args`` (without the binary).
 
     libsumo in this process by default; traci and a separate SUMO process when
@@ -163,7 +166,7 @@ def start(args: list[str], gui: bool = False, use_traci: bool = False,
     (the ego's id), SUMO's lane-based collision warnings about that vehicle are
     not shown (counted in ``Backend.hidden_warnings``); every other line is.
     """
-    drop = lane_collision_warning(hide_collisions_of) if hide_collisions_of else None
+    drop = lane_collision_warning(hide_collisions_of) if hide_collisions_of or isinstance(hide_collisions_of, set) else None
     if gui:
         check_display()
     cmd = [sumo_binary(gui)] + args

@@ -7,6 +7,13 @@ directory: ``config.toml`` (the resolved parameters, first), ``steps.csv``
 collision by the project's exact geometry (the ego is stopped), when stuck
 (no progress for ``run.stuck_time_s``), at SUMO's end time, or when SUMO
 fails; whatever has been written stays.
+
+With a fleet (``--automate TYPE[=SHARE]``, or a ``<flow>`` whose vehicles are marked
+``<param key="acodwa" value="1"/>`` on the flow or its vType; sim/fleet.py) every automated
+vehicle gets its agent as it departs, the run goes on to the scenario's end (SUMO's end time, or
+no vehicle left), and the outputs are long: one ``steps.csv`` with an ``ego_id`` column, one
+``summary.csv`` row per agent, ``traffic.csv`` (every vehicle's trip from SUMO's tripinfo output,
+``tripinfo.xml`` in the run folder) and no trajectory pictures.
 """
 
 from __future__ import annotations
@@ -17,6 +24,7 @@ import logging
 import math
 import re
 import sys
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -29,9 +37,11 @@ from sumo_acodwa.kernels import ensure_compiled
 from sumo_acodwa.metrics.plot import Painter, run_job
 from sumo_acodwa.metrics.records import write_summaries, write_text_atomic
 from sumo_acodwa.paramdoc import differences, documented_toml
-from sumo_acodwa.scenario.files import EgoSpec, Scenario, automated_vehicles, read_scenario
+from sumo_acodwa.metrics.records import RowWriter
+from sumo_acodwa.scenario.files import EgoSpec, Scenario, automated_vehicles, fleet_sources, read_scenario
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.agent import EgoAgent, route_end, run_lane_map  # noqa: F401 - route_end, run_lane_map: API
+from sumo_acodwa.sim.fleet import Fleet
 from sumo_acodwa.sim.scene import Scene
 
 log = logging.getLogger(__name__)
@@ -54,6 +64,7 @@ class RunOptions:
     traci: bool = False
     force: bool = False            # overwrite a finished run (one with summary.csv)
     sumo_warnings: bool = False    # show SUMO's lane-based collision warnings about the ego
+    automate: dict[str, float] = field(default_factory=dict)   # --automate: {vType: share} (a fleet run)
 
 
 @dataclass
@@ -64,6 +75,7 @@ class RunResult:
     error: str = ""
     hidden_sumo_warnings: int = 0  # SUMO lane-based collision warnings about the ego not shown
     summaries: list[dict[str, Any]] = field(default_factory=list)   # one per ego (summary: the first)
+    vclass: dict[str, str] = field(default_factory=dict)   # a fleet run: {vType: vClass} of the vehicles seen
 
 
 # The parts of the configuration the folder name spells out; any other difference is a hash.
@@ -193,19 +205,48 @@ def ego_ids(opts: RunOptions) -> list[str]:
     return ids
 
 
+def fleet_run(opts: RunOptions) -> bool:
+    """Whether the run's egos come from a fleet (sim/fleet.py): ``--automate``, or (without ``--ego``)
+    a flow whose vehicles are marked for the planner."""
+    if opts.automate:
+        return True
+    if opts.ego_id.strip():
+        return False
+    try:
+        return bool(fleet_sources(opts.scenario)[0])
+    except ScenarioError:
+        return False     # read_scenario says what is wrong with the scenario
+
+
 def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
     """Run one scenario end to end; raises InputError for bad input before anything runs.
 
     ``config.toml`` is written once SUMO has started; if SUMO refuses the scenario,
     or the run is refused before its first step, the folders and files this call
     created are removed again (no half folder that looks like a run)."""
-    ids = ego_ids(opts)
-    scn = read_scenario(opts.scenario, ids[0])
-    egos = [scn.ego] + [read_scenario(opts.scenario, e).ego for e in ids[1:]]
+    fleet = fleet_run(opts)
+    if fleet:
+        if opts.ego_id.strip():
+            raise InputError("--ego and --automate: a fleet's egos are the vehicles it automates; give one of them")
+        if opts.goal is not None:
+            raise InputError("--goal names one goal, and a fleet has many egos; give each its goal param")
+        scn = read_scenario(opts.scenario, None)
+        types = fleet_sources(opts.scenario)[1]
+        unknown = sorted(set(opts.automate) - types)
+        if unknown:
+            raise InputError(f"--automate {unknown[0]}: no vType {unknown[0]!r} in the scenario's route and "
+                             f"additional files (vTypes: {', '.join(sorted(types))})")
+        ids: list[str] = []
+        egos: list[EgoSpec] = []
+    else:
+        ids = ego_ids(opts)
+        scn = read_scenario(opts.scenario, ids[0])
+        egos = [scn.ego] + [read_scenario(opts.scenario, e).ego for e in ids[1:]]
     if len(egos) > 1 and opts.goal is not None:
         raise InputError(f"--goal names one goal, and there are {len(egos)} egos; give each its goal param")
     ego_key = ",".join(ids)
-    extra = {"goal": opts.goal, "ego": ego_key if ego_key != "ego" else None, "sumo": opts.sumo_args}
+    extra = {"goal": opts.goal, "ego": ego_key if ego_key != "ego" else None, "sumo": opts.sumo_args,
+             "automate": sorted(opts.automate.items())}
     out = opts.out_dir or default_out_dir(scn.name, cfg, opts.seed, extra)
     pre = opts.output_prefix
     created = prepare_out_dir(out, pre, opts.force)
@@ -216,8 +257,12 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
         args = ["-c", str(scn.cfg), *be.SUMO_DEFAULTS, "--seed", str(opts.seed)]
         if pre:
             args += ["--output-prefix", pre]
-        args += place_sumo_outputs(list(opts.sumo_args), out, pre)
-        b = be.start(args, opts.gui, opts.traci, hide_collisions_of=None if opts.sumo_warnings else ids)
+        sumo_args = list(opts.sumo_args)
+        if fleet and not any(a.split("=")[0] == "--tripinfo-output" for a in sumo_args):
+            sumo_args += ["--tripinfo-output", TRIPINFO, "--tripinfo-output.write-unfinished", "true"]
+        args += place_sumo_outputs(sumo_args, out, pre)
+        hide: list[str] | set[str] = set() if fleet else ids
+        b = be.start(args, opts.gui, opts.traci, hide_collisions_of=None if opts.sumo_warnings else hide)
     except InputError:
         _remove(written, created)
         raise
@@ -232,7 +277,7 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
                             "(the comment above each says what it is; python -m sumo_acodwa params lists them)"))
         except OSError as exc:
             raise OutputError(f"cannot write {written[-1]}: {exc.strerror or exc}") from None
-        res = _run(b, scn, egos, opts, cfg, out)
+        res = _run_fleet(b, scn, opts, cfg, out, hide) if fleet else _run(b, scn, egos, opts, cfg, out)
     except InputError:
         if not any((out / f"{pre}steps.{e.id}.csv").exists() for e in egos) and not (out / f"{pre}steps.csv").exists():
             _remove(written, created)
@@ -240,6 +285,8 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
     finally:
         b.close()
     res.hidden_sumo_warnings = b.hidden_warnings
+    if fleet:
+        _write_traffic(res, opts, out)
     return res
 
 
@@ -316,6 +363,90 @@ def _loop(b: be.Backend, agents: list[EgoAgent], egos: list[EgoSpec], opts: RunO
         painter.draw([j for j in jobs if j is not None])
     code = 0 if all(s["end_reason"] == "goal" for s in summaries) else 1
     return RunResult(summaries[0], out, code, error, summaries=summaries)
+
+
+#: SUMO's tripinfo output of a fleet run, in the run folder (unless the run names its own)
+TRIPINFO = "tripinfo.xml"
+
+#: traffic.csv: one row per vehicle, from SUMO's tripinfo output (docs/outputs.md)
+TRAFFIC_COLUMNS = ["id", "vtype", "vclass", "automated", "depart_s", "arrival_s", "finished", "route_length_m",
+                   "duration_s", "time_loss_s", "waiting_time_s", "waiting_count", "stop_time_s", "vaporized"]
+
+
+def _run_fleet(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out: Path,
+               hide: list[str] | set[str]) -> RunResult:
+    """A fleet run: agents as automated vehicles depart, until the scenario's end (SUMO's end time,
+    or no vehicle left); one long steps.csv, one summary row per agent."""
+    pre = opts.output_prefix
+    conn = b.conn
+    end_s = scn.end_s if scn.end_s is not None else math.inf
+    fleet = Fleet(b, cfg, opts.seed, automate=opts.automate, end_time_s=end_s, steps_csv=out / f"{pre}steps.csv",
+                  scenario=scn.name, net_file=scn.net, draw=opts.gui)
+    try:
+        while True:
+            fleet.step()
+            if isinstance(hide, set):
+                hide.update(fleet.active)
+            if fleet.done or conn.simulation.getTime() >= end_s - 1e-9:
+                break
+            be.step(b)
+        if fleet.pending_move:
+            be.step(b)
+    except SimulationError as exc:
+        fleet.abort(str(exc))
+    finally:
+        fleet.close()
+    summaries = fleet.summaries()
+    error = next((a.error for a in fleet.agents if a.error), "")
+    try:
+        write_summaries(out / f"{pre}summary.csv", summaries)
+    except OutputError as exc:
+        error = error or str(exc)
+    code = 0 if all(s["end_reason"] == "goal" for s in summaries) and not error else 1
+    first = summaries[0] if summaries else {"scenario": scn.name, "ego": "", "end_reason": "no automated vehicle",
+                                            "seed": opts.seed, "steps": 0, "sim_time_s": 0.0}
+    return RunResult(first, out, code, error, summaries=summaries, vclass=fleet.vclass)
+
+
+def tripinfo_rows(path: Path, automated: set[str], vclass: dict[str, str] | None = None) -> list[dict[str, Any]]:
+    """SUMO's tripinfo output as traffic.csv rows (TRAFFIC_COLUMNS); ``automated``: the fleet's egos;
+    ``vclass``: {vType: vClass} (tripinfo does not say)."""
+    rows = []
+    for el in ET.parse(path).getroot().iter("tripinfo"):
+        g = el.get
+        arrival = float(g("arrival", "-1"))
+        rows.append(dict(
+            id=g("id", ""), vtype=g("vType", ""), vclass=(vclass or {}).get(g("vType", ""), ""),
+            automated=g("id", "") in automated, depart_s=float(g("depart", "nan")),
+            arrival_s=arrival if arrival >= 0 else math.nan, finished=arrival >= 0,
+            route_length_m=float(g("routeLength", "nan")), duration_s=float(g("duration", "nan")),
+            time_loss_s=float(g("timeLoss", "nan")), waiting_time_s=float(g("waitingTime", "nan")),
+            waiting_count=int(float(g("waitingCount", "0"))), stop_time_s=float(g("stopTime", "nan")),
+            vaporized=g("vaporized", "")))
+    return rows
+
+
+def _write_traffic(res: RunResult, opts: RunOptions, out: Path) -> None:
+    """traffic.csv from the run's tripinfo output (SUMO writes it when it closes)."""
+    pre = opts.output_prefix
+    a = opts.sumo_args
+    named = [x.split("=", 1)[1] if "=" in x else a[i + 1] for i, x in enumerate(a)
+             if x.split("=")[0] == "--tripinfo-output" and ("=" in x or i + 1 < len(a))]
+    src = Path(named[0]) if named else Path(TRIPINFO)
+    src = src if src.is_absolute() else out / src
+    src = src.parent / f"{pre}{src.name}"
+    try:
+        rows = tripinfo_rows(src, {s["ego"] for s in res.summaries}, res.vclass)
+        w = RowWriter(out / f"{pre}traffic.csv", TRAFFIC_COLUMNS)
+        for r in rows:
+            w.write(r)
+        w.close()
+    except (OSError, ET.ParseError) as exc:
+        res.error = res.error or f"cannot write traffic.csv from {src}: {exc}"
+        res.exit_code = max(res.exit_code, 1)
+    except OutputError as exc:
+        res.error = res.error or str(exc)
+        res.exit_code = max(res.exit_code, 1)
 
 
 def _plot_job(a: EgoAgent, path: Path, cfg: Config, opts: RunOptions, name: str) -> dict | None:
