@@ -321,16 +321,19 @@ def test_preview_route_end_goal_and_missing_folder(tmp_path):
     assert png.exists() and png.stat().st_size > 10000
     m = re.search(r"drives to \(([-\d.]+), ([-\d.]+)\) \(route end\)", r.stdout)
     assert m, r.stdout
-    # the run's goal: 1 m before the end of the ego's last edge, on its lane
+    # the run's goal: 1 m before the end of the ego's last edge, on its lane (where the edge ends in a
+    # dead end, as here, 1 m plus half the ego's 4.5 m)
     import sumolib
     net = sumolib.net.readNet(str(tmp_path / "corridor" / "corridor.net.xml"))
     edges = ET.parse(rou).getroot().find(".//vehicle[@id='ego']")
     route = edges.get("route")
     route_edges = (ET.parse(rou).getroot().find(f".//route[@id='{route}']").get("edges").split()
                    if route else edges.find("route").get("edges").split())
-    ends = [np.asarray(ln.getShape()[-1]) - (np.asarray(ln.getShape()[-1]) - np.asarray(ln.getShape()[-2]))
+    last = net.getEdge(route_edges[-1])
+    back = 1.0 if last.getOutgoing() else 1.0 + 0.5 * 4.5
+    ends = [np.asarray(ln.getShape()[-1]) - back * (np.asarray(ln.getShape()[-1]) - np.asarray(ln.getShape()[-2]))
             / np.hypot(*(np.asarray(ln.getShape()[-1]) - np.asarray(ln.getShape()[-2])))
-            for ln in net.getEdge(route_edges[-1]).getLanes()]
+            for ln in last.getLanes()]
     got = np.array([float(m.group(1)), float(m.group(2))])
     assert min(np.hypot(*(got - e)) for e in ends) < 0.01
     assert float(m.group(1)) > 200          # the end of the corridor, not the start (x = 10)

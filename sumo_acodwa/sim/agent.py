@@ -222,6 +222,7 @@ class EgoAgent:
         self._phase = "waiting"      # waiting -> placed -> driving
         self._writer: RowWriter | None = None
         self._shared_writer = steps_writer
+        self._route_end: tuple[float, float] | None = None
         self.end_detail = ""          # how the vehicle left ("arrived", "removed", ...), or "released" at the goal
         #: the ids of the vehicles in the simulation now (a Fleet reads them once per step for all its agents)
         self.present_ids: Callable[[], Container[str]] | None = None
@@ -277,17 +278,20 @@ class EgoAgent:
         return self.ego_id in ids
 
     def _how_left(self) -> str:
-        """How the vehicle left in the step SUMO has just made: ``arrived`` (at its route's end),
-        ``teleported``, ``collision`` (removed by SUMO's collision action), else ``removed`` (by a
-        script, or in a way SUMO does not list)."""
+        """How the vehicle left in the step SUMO has just made: ``teleported``, ``collision`` (removed
+        by SUMO's collision action), ``arrived`` (SUMO lists it as arrived, and it was last seen
+        within its length + 5 m of its route's end), else ``removed`` (by a script, which SUMO lists
+        as arrived too, or in a way SUMO does not list)."""
         sim, vid = self.conn.simulation, self.ego_id
         try:
             if vid in sim.getStartingTeleportIDList():
                 return "teleported"
             if vid in sim.getCollidingVehiclesIDList():
                 return "collision"
-            if vid in sim.getArrivedIDList():
-                return "arrived"
+            if vid in sim.getArrivedIDList() and self._route_end is not None and self.snap is not None:
+                e = self.snap.ego
+                if math.hypot(e.x - self._route_end[0], e.y - self._route_end[1]) < e.length + 5.0:
+                    return "arrived"
         except self.b.error:
             pass
         return "removed"
@@ -301,8 +305,9 @@ class EgoAgent:
         net = world.net
         route_edges = list(c.vehicle.getRoute(ego))
         goal = self._goal_arg or self._point("goal", 2)
+        self._route_end = route_end(c, net, ego)
         if goal is None:
-            goal = route_end(c, net, ego)
+            goal = self._route_end
         goal = (float(goal[0]), float(goal[1]))
         # the planning area follows the ego's SUMO route (its edges, their neighbours, a margin), so a
         # long city route costs in proportion to its length; the whole network if start or goal lie off it

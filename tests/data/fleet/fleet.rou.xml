@@ -6,10 +6,10 @@
         <param key="acodwa" value="1"/>
     </vType>
     <vType id="car" length="4.5" width="1.8" maxSpeed="13.89" vClass="passenger" speedFactor="1" color="200,200,200"/>
-    <flow id="auto" type="auto" begin="0" period="4" number="3" departLane="0" departPos="10" departSpeed="8">
+    <flow id="auto" type="auto" begin="0" period="3" number="3" departLane="0" departPos="110" departSpeed="8">
         <route edges="AB"/>
     </flow>
-    <flow id="human" type="car" begin="1" period="4" number="3" departLane="0" departPos="10" departSpeed="8">
+    <flow id="human" type="car" begin="1" period="3" number="3" departLane="0" departPos="110" departSpeed="8">
         <route edges="BA"/>
     </flow>
 </routes>

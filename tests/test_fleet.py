@@ -1,0 +1,152 @@
+"""Automated vehicles as traffic (issue 29): Fleet makes an agent for every automated vehicle as it
+departs, against real SUMO; a fleet run's long outputs match docs/outputs.md."""
+
+from __future__ import annotations
+
+import csv
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sumo_acodwa import Fleet
+from sumo_acodwa.config import Config
+from sumo_acodwa.errors import InputError
+from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.metrics.records import STEP_COLUMNS, SUMMARY_COLUMNS
+from sumo_acodwa.sim import backend as be
+from sumo_acodwa.sim.agent import VEHICLE_LEFT
+from sumo_acodwa.sim.cosim import TRAFFIC_COLUMNS, RunOptions, run_scenario
+from sumo_acodwa.sim.fleet import FLEET_STEP_COLUMNS, parse_automate, share_pick
+
+ROOT = Path(__file__).resolve().parent.parent
+DATA = ROOT / "tests" / "data" / "fleet"
+FLEET = DATA / "fleet.sumocfg"
+HEADON = DATA / "headon.sumocfg"
+
+
+def _start(cfg_path: Path, seed: int = 42):
+    import libsumo
+    import sumolib
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(cfg_path), *be.SUMO_DEFAULTS, "--seed", str(seed)])
+    return libsumo
+
+
+def _documented(section: str) -> list[str]:
+    """The column names of one table of docs/outputs.md (the table under ``## section``)."""
+    text = (ROOT / "docs" / "outputs.md").read_text()
+    body = text.split(f"## {section}\n", 1)[1].split("\n## ", 1)[0]
+    return re.findall(r"^\| `([a-z_0-9]+)` \|", body, flags=re.M)
+
+
+def test_share_pick_is_reproducible_and_nested():
+    """The pick of (seed, id) is fixed, uniform-looking, and differs with the seed: a share automates
+    a superset of every smaller share's vehicles."""
+    ids = [f"car.{i}" for i in range(2000)]
+    picks = np.array([share_pick(7, v) for v in ids])
+    assert picks.tolist() == [share_pick(7, v) for v in ids]
+    assert 0.0 <= picks.min() and picks.max() < 1.0
+    assert abs(float((picks < 0.25).mean()) - 0.25) < 0.03
+    assert picks.tolist() != [share_pick(8, v) for v in ids]
+    assert set(np.flatnonzero(picks < 0.1)) <= set(np.flatnonzero(picks < 0.3))
+    assert parse_automate(["car=0.25", "bus=40%", "truck"]) == {"car": 0.25, "bus": 0.4, "truck": 1.0}
+    for bad in (["car=2"], ["=0.5"], ["car=x"], ["car", "car=0.5"]):
+        with pytest.raises(InputError):
+            parse_automate(bad)
+
+
+@pytest.mark.sumo
+def test_marked_flow_and_automate_share_are_driven_and_arrive(tmp_path):
+    """run on fleet.sumocfg with --automate car=0.25: the marked flow's 3 vehicles and the cars whose
+    pick is below 0.25 (human.0 and human.2 at seed 42, not human.1) get agents as they depart; each
+    drives to the end of its route (the goal) and leaves. One long steps.csv (ego_id first), one
+    summary row per ego, traffic.csv with every vehicle, columns as docs/outputs.md lists them."""
+    picked = {f"human.{i}" for i in range(3) if share_pick(42, f"human.{i}") < 0.25}
+    assert picked == {"human.0", "human.2"}          # the share splits the flow
+    res = run_scenario(RunOptions(FLEET, tmp_path / "o", plot=False, automate={"car": 0.25}), Config())
+    assert res.exit_code == 0, res.error
+    egos = {"auto.0", "auto.1", "auto.2"} | picked
+    assert {s["ego"] for s in res.summaries} == egos
+    assert all(s["end_reason"] == "goal" and not s["collision"] for s in res.summaries)
+    summary = list(csv.DictReader((tmp_path / "o" / "summary.csv").open()))
+    assert list(summary[0]) == SUMMARY_COLUMNS == _documented("summary.csv")
+    assert {r["ego"] for r in summary} == egos
+    steps = list(csv.DictReader((tmp_path / "o" / "steps.csv").open()))
+    assert list(steps[0]) == FLEET_STEP_COLUMNS == ["ego_id", *STEP_COLUMNS]
+    assert _documented("steps.csv") == STEP_COLUMNS
+    assert "the column `ego_id` (the vehicle the row is about) first" in (ROOT / "docs" / "outputs.md").read_text()
+    for s in res.summaries:   # every ego's rows, as many as its steps, and it ends at its route's end
+        mine = [r for r in steps if r["ego_id"] == s["ego"]]
+        assert len(mine) == s["steps"] > 20
+        x_end = float(mine[-1]["x_m"])
+        assert (x_end > 190.0) if s["ego"].startswith("auto") else (x_end < 10.0)
+    traffic = list(csv.DictReader((tmp_path / "o" / "traffic.csv").open()))
+    assert list(traffic[0]) == TRAFFIC_COLUMNS == _documented("traffic.csv")
+    assert {r["id"]: r["automated"] for r in traffic} == {
+        **{v: "1" for v in egos}, "human.1": "0"}
+    assert all(r["finished"] == "1" and r["vclass"] == "passenger" for r in traffic)
+    human = next(r for r in traffic if r["id"] == "human.1")
+    assert 5.0 < float(human["duration_s"]) < 15.0 and float(human["route_length_m"]) == pytest.approx(90.0)
+
+
+@pytest.mark.sumo
+def test_removed_vehicle_ends_its_agent_and_release_hands_back():
+    """In the user's own loop: a driven vehicle that TraCI removes ends its agent with "vehicle left",
+    end_detail "removed", and SUMO steps on; with run.at_goal = "release" a vehicle at its goal is
+    SUMO's again: it stays in the network and then arrives at its route's end."""
+    c = _start(FLEET)
+    try:
+        fleet = Fleet(c, _release_config())
+        removed, released_seen = False, False
+        while not fleet.done and c.simulation.getTime() < 40.0:
+            fleet.step()
+            a0 = fleet.agents[0] if fleet.agents else None
+            if a0 is not None and a0.end_reason == "goal" and "auto.0" in c.vehicle.getIDList():
+                released_seen = True     # at its goal, and still in the network: SUMO drives it
+            a1 = fleet.active.get("auto.1")
+            if not removed and a1 is not None and a1.stats.steps >= 10:
+                c.vehicle.remove("auto.1")
+                removed = True
+                fleet.step()          # ends the agent before SUMO steps (its subscription goes)
+                assert a1.done and a1.end_reason == VEHICLE_LEFT and a1.end_detail == "removed"
+            c.simulationStep()
+        fleet.close()
+        ends = {a.ego_id: (a.end_reason, a.end_detail) for a in fleet.agents}
+        assert ends == {"auto.0": ("goal", "released"), "auto.1": (VEHICLE_LEFT, "removed"),
+                        "auto.2": ("goal", "released")}
+        assert released_seen and fleet.done   # the released vehicles arrived: SUMO expects no more
+    finally:
+        c.close()
+
+
+def _release_config() -> Config:
+    from dataclasses import replace
+    cfg = Config()
+    return replace(cfg, run=replace(cfg.run, at_goal="release"))
+
+
+@pytest.mark.sumo
+def test_two_automated_vehicles_head_on_do_not_touch(tmp_path):
+    """headon.sumocfg: east must pass the parked car over west's lane while west comes towards it;
+    both reach their goals, and after every step the two rectangles (exact geometry) keep apart,
+    though they come within a car's width of each other."""
+    c = _start(HEADON)
+    try:
+        fleet = Fleet(c, steps_csv=tmp_path / "steps.csv")
+        min_pair = math.inf
+        while not fleet.done and c.simulation.getTime() < 60.0:
+            fleet.step()
+            live = [a for a in fleet.active.values() if a.snap is not None and a.last_row is not None]
+            if len(live) == 2:
+                e0, e1 = (a.snap.ego for a in live)
+                other = ShapeSet.from_shapes([Rect(e1.x, e1.y, e1.yaw, e1.length, e1.width, id="other")])
+                d = other.rect_distance(np.array([[e0.x, e0.y, e0.yaw]]), e0.length, e0.width)[0, 0]
+                min_pair = min(min_pair, float(d))
+            c.simulationStep()
+        fleet.close()
+    finally:
+        c.close()
+    assert {a.ego_id: a.end_reason for a in fleet.agents} == {"east": "goal", "west": "goal"}
+    assert 0.0 < min_pair < 1.5     # measured 0.82 m
