@@ -135,12 +135,16 @@ def shared_world(b: be.Backend, net_file: str | Path | None = None) -> SharedWor
 
 def route_end(conn: Any, net: Any, ego: str) -> tuple[float, float]:
     """The end of the ego's route on ``net`` (sumolib): 1 m before the end of its last edge, on the
-    ego's lane index; where the edge ends in a dead end (no edge goes on), 1 m plus half the
+    ego's lane index (or the nearest lane of that edge its vClass may use); where the edge ends in a dead end (no edge goes on), 1 m plus half the
     vehicle's length before it, so that the whole vehicle stands on the road there."""
     edges = conn.vehicle.getRoute(ego)
     edge = net.getEdge(edges[-1])
     lanes = edge.getLanes()
     idx = min(max(int(conn.vehicle.getLaneIndex(ego)), 0), len(lanes) - 1)
+    vclass = conn.vehicle.getVehicleClass(ego)
+    allowed = [i for i, ln in enumerate(lanes) if ln.allows(vclass)]
+    if allowed and idx not in allowed:    # e.g. lane 0 a sidewalk: the nearest lane the vehicle may use
+        idx = min(allowed, key=lambda i: abs(i - idx))
     shape = np.asarray(lanes[idx].getShape(), float)
     d = shape[-1] - shape[-2]
     back = 1.0 if edge.getOutgoing() else 1.0 + 0.5 * float(conn.vehicle.getLength(ego))

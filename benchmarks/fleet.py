@@ -1,0 +1,193 @@
+"""Many egos at once in a city: simulated seconds per wall second, controller compute per ego step, peak RSS.
+
+Run from the repository root (on a shared machine with ``nice -n 10``):
+
+    python benchmarks/fleet.py --egos 1 10 50 100 --sim-s 10            # the table (markdown) on stdout
+    python benchmarks/fleet.py --egos 10 --profile prof.out              # cProfile of one run
+    PYTHONPATH=/tmp/main python benchmarks/fleet.py --egos 1 10 --agents # another checkout (no Fleet)
+
+The scenario is the shipped ``scenarios/real_berlin`` (its parked and stopped cars, cones and
+background flows on the Berlin DRT network) with N extra vehicles of a vType ``bench_auto``, each
+on its own route of 300 to 900 m between random passenger edges (fixed by ``--seed``), departing
+in the first 2 s from 0 m/s. ``Fleet(conn, automate={"bench_auto": 1.0})`` drives them
+(``--agents``: one ``EgoAgent`` per vehicle id in a plain loop, as any checkout can). Each N runs
+in its own process (its own peak RSS). Two phases are timed: ``setup`` -- from the start until
+every ego has planned its first route (the drivable areas, lane maps, first ACO routes); then
+``--sim-s`` simulated seconds of driving, in which are measured
+
+- ``rtf``: simulated seconds per wall second of the whole loop (the egos' steps and SUMO's);
+- ``egos``: the mean number of egos driving (an ego that reaches its goal leaves);
+- ``mean_ms``, ``p99_ms``, ``max_ms``: the controller's compute per ego step (``compute_ms`` of
+  steps.csv, replanning steps included);
+- ``agent_ms``: the wall time of all agents' steps per simulation step, ``sumo_ms`` SUMO's;
+- ``rss_mb``: the process's peak resident memory (numba and SUMO included).
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import json
+import math
+import random
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENARIO = ROOT / "scenarios" / "real_berlin" / "real_berlin.sumocfg"
+NET = ROOT / "networks" / "real_berlin" / "berlin.net.xml.gz"
+TYPE = "bench_auto"
+
+
+def routes(n: int, seed: int) -> list[list[str]]:
+    """``n`` routes of 300 to 900 m between random passenger edges of the Berlin network, each
+    starting on another edge (so that the egos do not queue at one insertion point)."""
+    import sumolib
+    net = sumolib.net.readNet(str(NET))
+    edges = [e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 40.0 and e.getFunction() == ""]
+    rng = random.Random(seed)
+    out: list[list[str]] = []
+    used: set[str] = set()
+    tries = 0
+    while len(out) < n and tries < 200 * n:
+        tries += 1
+        a, b = rng.choice(edges), rng.choice(edges)
+        if a.getID() in used or a is b:
+            continue
+        path, cost = net.getShortestPath(a, b, vClass="passenger")
+        if path and 300.0 <= cost <= 900.0:
+            out.append([e.getID() for e in path])
+            used.add(a.getID())
+    if len(out) < n:
+        raise SystemExit(f"only {len(out)} routes of 300-900 m found for {n} egos")
+    return out
+
+
+def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | None) -> dict:
+    """One N: the run as the module doc says; returns its row."""
+    import libsumo
+    import sumolib
+
+    from sumo_acodwa.sim import backend as be
+    from sumo_acodwa.sim.agent import EgoAgent
+
+    rts = routes(n, seed)
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(SCENARIO), *be.SUMO_DEFAULTS, "--seed", str(seed),
+                   "--no-warnings", "true"])
+    c = libsumo
+    c.vehicletype.copy("DEFAULT_VEHTYPE", TYPE)
+    c.vehicletype.setLength(TYPE, 4.5)
+    c.vehicletype.setWidth(TYPE, 1.8)
+    c.vehicletype.setMaxSpeed(TYPE, 13.89)
+    ids = []
+    for i, r in enumerate(rts):
+        vid = f"auto_{i}"
+        c.route.add(f"r_{vid}", r)
+        c.vehicle.add(vid, f"r_{vid}", typeID=TYPE, depart=f"{2.0 * i / max(n, 1):.1f}", departLane="best",
+                      departPos="base", departSpeed="0")
+        ids.append(vid)
+    if agents_mode:
+        agent_list = [EgoAgent(c, vid) for vid in ids]
+
+        def step_all() -> None:
+            for a in agent_list:
+                a.step()
+
+        def all_agents() -> list:
+            return agent_list
+    else:
+        from sumo_acodwa.sim.fleet import Fleet
+        fleet = Fleet(c, automate={TYPE: 1.0}, seed=seed)
+        step_all = fleet.step
+
+        def all_agents() -> list:
+            return fleet.agents
+
+    prof = cProfile.Profile() if profile else None
+    t0 = time.perf_counter()
+    # setup: until every ego drives (or has ended), at most 60 simulated seconds
+    while c.simulation.getTime() < 60.0:
+        step_all()
+        ags = all_agents()
+        if len(ags) == n and all(a.done or a._phase == "driving" for a in ags):
+            break
+        c.simulationStep()
+    setup_s = time.perf_counter() - t0
+    t_start = c.simulation.getTime()
+    compute: list[float] = []
+    driving: list[int] = []
+    agent_s = sumo_s = 0.0
+    seen = {id(a): len(a.stats.compute_ms) + len(a.stats.replan_ms) for a in all_agents()}
+    if prof is not None:
+        prof.enable()
+    t1 = time.perf_counter()
+    while c.simulation.getTime() < t_start + sim_s - 1e-9:
+        s0 = time.perf_counter()
+        c.simulationStep()
+        s1 = time.perf_counter()
+        step_all()
+        agent_s += time.perf_counter() - s1
+        sumo_s += s1 - s0
+        live = [a for a in all_agents() if not a.done]
+        driving.append(len(live))
+        for a in live:
+            if a.last_row is not None and len(a.stats.compute_ms) + len(a.stats.replan_ms) > seen.get(id(a), 0):
+                compute.append(float(a.last_row["compute_ms"]))
+                seen[id(a)] = len(a.stats.compute_ms) + len(a.stats.replan_ms)
+    wall = time.perf_counter() - t1
+    if prof is not None:
+        prof.disable()
+        prof.dump_stats(profile)
+    steps = max(len(driving), 1)
+    ends: dict[str, int] = {}
+    for a in all_agents():
+        ends[a.end_reason or "driving"] = ends.get(a.end_reason or "driving", 0) + 1
+    libsumo.close()
+    cs = sorted(compute)
+    return dict(n=n, mode="agents" if agents_mode else "fleet", setup_s=round(setup_s, 1),
+                sim_s=round(len(driving) * 0.1, 1), wall_s=round(wall, 2), rtf=round(len(driving) * 0.1 / wall, 2),
+                egos=round(sum(driving) / steps, 1),
+                mean_ms=round(sum(cs) / len(cs), 2) if cs else math.nan,
+                p99_ms=round(cs[min(len(cs) - 1, int(0.99 * len(cs)))], 2) if cs else math.nan,
+                max_ms=round(cs[-1], 1) if cs else math.nan,
+                agent_ms=round(1e3 * agent_s / steps, 1), sumo_ms=round(1e3 * sumo_s / steps, 1),
+                rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024), ends=ends)
+
+
+COLUMNS = ("n", "mode", "setup_s", "sim_s", "wall_s", "rtf", "egos", "mean_ms", "p99_ms", "max_ms", "agent_ms",
+           "sumo_ms", "rss_mb", "ends")
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
+    ap.add_argument("--egos", type=int, nargs="+", default=[1, 10, 50, 100])
+    ap.add_argument("--sim-s", type=float, default=10.0, help="simulated seconds measured after the setup")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--agents", action="store_true", help="a plain loop of EgoAgents (no Fleet)")
+    ap.add_argument("--profile", help="cProfile the measured phase into this file (one N)")
+    ap.add_argument("--child", type=int, help=argparse.SUPPRESS)
+    args = ap.parse_args(argv)
+    if args.child is not None:
+        print("ROW " + json.dumps(child(args.child, args.sim_s, args.seed, args.agents, args.profile)))
+        return 0
+    print("| " + " | ".join(COLUMNS) + " |")
+    print("|" + "---|" * len(COLUMNS))
+    for n in args.egos:
+        cmd = [sys.executable, __file__, "--child", str(n), "--sim-s", str(args.sim_s), "--seed", str(args.seed)]
+        cmd += ["--agents"] if args.agents else []
+        cmd += ["--profile", args.profile] if args.profile else []
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        rows = [ln[4:] for ln in r.stdout.splitlines() if ln.startswith("ROW ")]
+        if not rows:
+            print(f"| {n} | failed: {r.stderr.strip()[-300:]} |")
+            continue
+        row = json.loads(rows[0])
+        print("| " + " | ".join(str(row[k]) for k in COLUMNS) + " |", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
