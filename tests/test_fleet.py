@@ -6,6 +6,8 @@ from __future__ import annotations
 import csv
 import math
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -150,3 +152,18 @@ def test_two_automated_vehicles_head_on_do_not_touch(tmp_path):
         c.close()
     assert {a.ego_id: a.end_reason for a in fleet.agents} == {"east": "goal", "west": "goal"}
     assert 0.0 < min_pair < 1.5     # measured 0.82 m
+
+
+@pytest.mark.parametrize("args, pattern", [
+    (["--automate", "bus"], r"^error: --automate bus: no vType 'bus' in the scenario's route and additional files"),
+    (["--automate", "car=1.5"], r"^error: --automate 'car=1.5': the share must be a number in \[0, 1\]"),
+    (["--automate", "car", "--ego", "auto.0"], r"^error: --ego and --automate: "),
+])
+def test_bad_automate_is_one_line_exit_2(tmp_path, args, pattern):
+    """A bad --automate is refused in one line with exit code 2, before SUMO starts: no run folder."""
+    r = subprocess.run([sys.executable, "-m", "sumo_acodwa", "run", str(FLEET), "--out", str(tmp_path / "o"),
+                        *args], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 2, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and re.match(pattern, lines[0]), r.stderr
+    assert not (tmp_path / "o").exists()
