@@ -135,8 +135,9 @@ def shared_world(b: be.Backend, net_file: str | Path | None = None) -> SharedWor
 
 def route_end(conn: Any, net: Any, ego: str) -> tuple[float, float]:
     """The end of the ego's route on ``net`` (sumolib): 1 m before the end of its last edge, on the
-    ego's lane index (or the nearest lane of that edge its vClass may use); where the edge ends in a dead end (no edge goes on), 1 m plus half the
-    vehicle's length before it, so that the whole vehicle stands on the road there."""
+    ego's lane index (or the nearest lane of that edge its vClass may use); where the edge ends in
+    a dead end (no edge goes on), 1 m plus half the vehicle's length before it, so that the whole
+    vehicle stands on the road there."""
     edges = conn.vehicle.getRoute(ego)
     edge = net.getEdge(edges[-1])
     lanes = edge.getLanes()
