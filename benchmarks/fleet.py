@@ -7,9 +7,9 @@ Run from the repository root (on a shared machine with ``nice -n 10``):
     PYTHONPATH=/tmp/main python benchmarks/fleet.py --egos 1 10 --agents # another checkout (no Fleet)
 
 The scenario is the shipped ``scenarios/real_berlin`` (its parked and stopped cars, cones and
-background flows on the Berlin DRT network) with N extra vehicles of a vType ``bench_auto``, each
-on its own route of 300 to 900 m between random passenger edges (fixed by ``--seed``), departing
-in the first 2 s from 0 m/s. ``Fleet(conn, automate={"bench_auto": 1.0})`` drives them
+background flows on the Berlin DRT network, a cut of 550 x 490 m) with N extra vehicles of a vType
+``bench_auto``, each on its own route of 150 to 700 m between random passenger edges (fixed by
+``--seed``; the egos on one start edge 20 m apart), departing in the first 2 s from 0 m/s. ``Fleet(conn, automate={"bench_auto": 1.0})`` drives them
 (``--agents``: one ``EgoAgent`` per vehicle id in a plain loop, as any checkout can). Each N runs
 in its own process (its own peak RSS). Two phases are timed: ``setup`` -- from the start until
 every ego has planned its first route (the drivable areas, lane maps, first ACO routes); then
@@ -42,27 +42,30 @@ NET = ROOT / "networks" / "real_berlin" / "berlin.net.xml.gz"
 TYPE = "bench_auto"
 
 
-def routes(n: int, seed: int) -> list[list[str]]:
-    """``n`` routes of 300 to 900 m between random passenger edges of the Berlin network, each
-    starting on another edge (so that the egos do not queue at one insertion point)."""
+def routes(n: int, seed: int) -> list[tuple[list[str], float]]:
+    """``n`` routes of 150 to 700 m between random passenger edges of the Berlin network (a cut of
+    550 x 490 m), with their depart positions: the egos on one start edge 20 m apart, so that they
+    do not queue at one insertion point."""
     import sumolib
     net = sumolib.net.readNet(str(NET))
     edges = [e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 40.0 and e.getFunction() == ""]
     rng = random.Random(seed)
-    out: list[list[str]] = []
-    used: set[str] = set()
+    out: list[tuple[list[str], float]] = []
+    taken: dict[str, int] = {}
     tries = 0
-    while len(out) < n and tries < 200 * n:
+    while len(out) < n and tries < 500 * n:
         tries += 1
         a, b = rng.choice(edges), rng.choice(edges)
-        if a.getID() in used or a is b:
+        k = taken.get(a.getID(), 0)
+        pos = 10.0 + 20.0 * k
+        if a is b or pos > a.getLength() - 10.0:
             continue
         path, cost = net.getShortestPath(a, b, vClass="passenger")
-        if path and 300.0 <= cost <= 900.0:
-            out.append([e.getID() for e in path])
-            used.add(a.getID())
+        if path and 150.0 <= cost <= 700.0:
+            out.append(([e.getID() for e in path], pos))
+            taken[a.getID()] = k + 1
     if len(out) < n:
-        raise SystemExit(f"only {len(out)} routes of 300-900 m found for {n} egos")
+        raise SystemExit(f"only {len(out)} routes of 150-700 m found for {n} egos")
     return out
 
 
@@ -83,11 +86,11 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
     c.vehicletype.setWidth(TYPE, 1.8)
     c.vehicletype.setMaxSpeed(TYPE, 13.89)
     ids = []
-    for i, r in enumerate(rts):
+    for i, (r, pos) in enumerate(rts):
         vid = f"auto_{i}"
         c.route.add(f"r_{vid}", r)
         c.vehicle.add(vid, f"r_{vid}", typeID=TYPE, depart=f"{2.0 * i / max(n, 1):.1f}", departLane="best",
-                      departPos="base", departSpeed="0")
+                      departPos=f"{pos:.1f}", departSpeed="0")
         ids.append(vid)
     if agents_mode:
         agent_list = [EgoAgent(c, vid) for vid in ids]
