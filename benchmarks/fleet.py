@@ -20,7 +20,9 @@ every ego has planned its first route (the drivable areas, lane maps, first ACO 
 - ``mean_ms``, ``p99_ms``, ``max_ms``: the controller's compute per ego step (``compute_ms`` of
   steps.csv, replanning steps included);
 - ``agent_ms``: the wall time of all agents' steps per simulation step, ``sumo_ms`` SUMO's;
-- ``rss_mb``: the process's peak resident memory (numba and SUMO included).
+- ``rss_mb``: the process's peak resident memory (numba and SUMO included);
+- ``ends``: how the egos' episodes stand at the end, ``contacts``: ``ego:what it touched`` of those
+  that ended on a contact (exact geometry).
 """
 
 from __future__ import annotations
@@ -148,6 +150,8 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
     ends: dict[str, int] = {}
     for a in all_agents():
         ends[a.end_reason or "driving"] = ends.get(a.end_reason or "driving", 0) + 1
+    hits = [f"{a.ego_id}:{a.last_row.get('collision', '')}" for a in all_agents()
+            if a.end_reason == "collision" and a.last_row is not None]
     libsumo.close()
     cs = sorted(compute)
     return dict(n=n, mode="agents" if agents_mode else "fleet", setup_s=round(setup_s, 1),
@@ -157,11 +161,12 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
                 p99_ms=round(cs[min(len(cs) - 1, int(0.99 * len(cs)))], 2) if cs else math.nan,
                 max_ms=round(cs[-1], 1) if cs else math.nan,
                 agent_ms=round(1e3 * agent_s / steps, 1), sumo_ms=round(1e3 * sumo_s / steps, 1),
-                rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024), ends=ends)
+                rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024), ends=ends,
+                contacts=" ".join(hits))
 
 
 COLUMNS = ("n", "mode", "setup_s", "sim_s", "wall_s", "rtf", "egos", "mean_ms", "p99_ms", "max_ms", "agent_ms",
-           "sumo_ms", "rss_mb", "ends")
+           "sumo_ms", "rss_mb", "ends", "contacts")
 
 
 def main(argv: list[str] | None = None) -> int:
