@@ -79,8 +79,9 @@ def test_goal_defaults_to_the_end_of_the_egos_route(tmp_path):
     res = run_scenario(RunOptions(cfg, tmp_path / "o", plot=False), FAST)
     assert res.summary["end_reason"] == "goal"
     last = rows(tmp_path / "o" / "steps.csv")[-1]
-    # route "east", departLane 1: 1 m before the end of east_1 (x 250 m, y -8.75 m)
-    assert math.hypot(float(last["x_m"]) - 249.0, float(last["y_m"]) + 8.75) <= 2.0 + 1.5
+    # route "east", departLane 1: east_1 ends in a dead end (x 250 m, y -8.75 m): 1 m plus half the
+    # ego's 4.5 m before it
+    assert math.hypot(float(last["x_m"]) - 246.75, float(last["y_m"]) + 8.75) <= 2.0 + 1.5
 
 
 def test_fcd_positions_equal_commanded_poses(tmp_path):
