@@ -4,7 +4,8 @@ What a user's own TraCI/libsumo loop needs, from the package itself (docs/api.md
 
     from sumo_acodwa import EgoAgent, Config, GoalError, InputError
 
-:class:`EgoAgent` drives one SUMO vehicle (:mod:`sumo_acodwa.sim.agent`); :class:`Config` holds
+:class:`EgoAgent` drives one SUMO vehicle (:mod:`sumo_acodwa.sim.agent`), :class:`Fleet` every
+automated vehicle as it departs (:mod:`sumo_acodwa.sim.fleet`); :class:`Config` holds
 every parameter (``python -m sumo_acodwa params``); the errors are those of
 :mod:`sumo_acodwa.errors` (:class:`InputError` and its subclasses: bad input; :class:`RunError`: a
 run that could not finish). The planning core (:mod:`sumo_acodwa.planning`,
@@ -19,15 +20,18 @@ from sumo_acodwa.errors import (ConfigError, EgoNotFoundError, GoalError, InputE
 
 __version__ = "0.1.0"
 
-__all__ = ["EgoAgent", "Config", "load_config", "SumoAcodwaError", "InputError", "ConfigError", "ScenarioError",
+__all__ = ["EgoAgent", "Fleet", "Config", "load_config", "SumoAcodwaError", "InputError", "ConfigError", "ScenarioError",
            "EgoNotFoundError", "GoalError", "NoPathError", "StudyError", "RunError", "SimulationError", "OutputError",
            "__version__"]
 
 
 def __getattr__(name: str):
-    """``EgoAgent`` (sumo_acodwa.sim.agent), imported on first use: importing the planning core
-    alone never loads the SUMO side."""
+    """``EgoAgent`` (sumo_acodwa.sim.agent) and ``Fleet`` (sumo_acodwa.sim.fleet), imported on first
+    use: importing the planning core alone never loads the SUMO side."""
     if name == "EgoAgent":
         from sumo_acodwa.sim.agent import EgoAgent
         return EgoAgent
+    if name == "Fleet":
+        from sumo_acodwa.sim.fleet import Fleet
+        return Fleet
     raise AttributeError(f"module 'sumo_acodwa' has no attribute {name!r}")
