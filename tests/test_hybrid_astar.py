@@ -211,3 +211,29 @@ def test_generated_scenario_is_comfortable_and_the_ego_departs_at_its_start(dens
     assert ps.kind == "comfortable" and ps.path.min_clearance_m >= 0.4
     d = static.rect_distance(ps.path.poses, L, W).min()
     assert d >= 0.4
+
+
+@pytest.mark.parametrize("gap_top", [-1.5, -2.6])
+def test_a_planning_box_that_cuts_the_road_is_a_wall_to_the_body_not_only_the_centre(gap_top):
+    """The field's box cuts a 20 m wide road at y = 0 (the road goes on beyond it, as where a run plans
+    on a box around start and goal of a whole network); a block leaves a way between its top
+    ``gap_top`` and the box. 1.5 m is narrower than the car: refused, not a path with the body
+    beyond the box (the start-up crash of issue 27: "path keeps only -0.9 m < margin"); 2.6 m: a
+    path whose every corner stays 0.2 m inside the box."""
+    area = DrivableArea.box(0, -10, 60, 10)
+    static = ShapeSet.from_shapes([Rect(30, (gap_top - 10) / 2, 0, 4.5, gap_top + 10)])
+    f = ClearanceField.build(area, static, 0.1, 3.0, bbox=(0, -10, 60, 0))
+    top = f.spec.y0 + f.spec.ny * f.spec.cell                       # the field's upper border [m]
+    # the road-edge part falls to 0 at the box as at a road edge, 1-Lipschitz in y
+    e = f.dense("edge")[:, 300]
+    assert e[-1] == 0.0 and np.all(np.abs(np.diff(e)) <= f.spec.cell + 1e-9)
+    if gap_top == -1.5:
+        with pytest.raises(NoPathError, match="search space exhausted"):
+            hybrid_astar(f, (5, -1.5, 0.0), (55, -1.5), L, W, VEH, CFG.hybrid, obstacles=static, margin_m=0.2)
+        return
+    p = hybrid_astar(f, (5, -1.3, 0.0), (55, -1.3), L, W, VEH, CFG.hybrid, obstacles=static, margin_m=0.2)
+    d, over, on_road = exact_clearance(p, static, area)
+    assert d.min() >= 0.2 - 1e-6 and not over.any() and on_road.all()
+    c, s = np.cos(p.poses[:, 2]), np.sin(p.poses[:, 2])
+    ys = np.concatenate([p.poses[:, 1] + s * a + c * b for a in (L / 2, -L / 2) for b in (W / 2, -W / 2)])
+    assert ys.max() <= top - 0.2 + 0.1 and p.min_clearance_m >= 0.2 - 0.05

@@ -377,9 +377,20 @@ def _edge_field(area: DrivableArea, spec: GridSpec, cap_m: float) -> tuple[np.nd
 
     The on-road mask is the area's scanline raster (:meth:`DrivableArea.rasterise`); the
     distance is scipy's capped EDT of it, computed only on the tiles that hold road.
+
+    The field's outermost rows and columns count as off the road: lookups beyond the field read them
+    (:meth:`ClearanceField.lookup`), so where the planning box cuts a road the edge field falls to 0
+    at the box as it does at a road edge. The field stays 1-Lipschitz, which the lookups' lower bounds
+    (and the Hybrid A*'s disc test) rely on: were the border zeroed after the distance transform, a road
+    running on across it would read its full width a cell inside the box, and a car whose axis lies
+    there would pass the disc test with its body beyond the box.
     """
     cell_m = spec.cell
     tiles, mask = tiled_mask(area, spec)
+    ny, nx = spec.ny, spec.nx
+    br = np.concatenate([np.zeros(nx, np.int64), np.full(nx, ny - 1), np.arange(ny), np.arange(ny)])
+    bc = np.concatenate([np.arange(nx), np.arange(nx), np.zeros(ny, np.int64), np.full(ny, nx - 1)])
+    mask.reshape(-1)[tile_cells(tiles, nx, br, bc)] = 0
     big = int(math.ceil(cap_m / cell_m)) + 1
     edt = np.zeros(mask.shape, np.float64)
     _tiled_edt(mask.reshape(-1), tiles.reshape(-1), spec.nx, spec.ny, big, edt.reshape(-1))
