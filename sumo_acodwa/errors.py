@@ -52,6 +52,23 @@ class NoPathError(InputError):
         return (NoPathError, (self.start, self.goal, self.detail))
 
 
+class SearchLimitError(NoPathError):
+    """A search stopped at its expansion or time limit: it proved nothing about the field, so it is
+    not bad input. Exit code 1 (the run could not plan). A :class:`NoPathError` still, so a caller
+    that tries another way (a wider corridor, keeping the old route) does so."""
+
+    exit_code = 1
+
+    def __init__(self, start: object, goal: object, detail: str = "") -> None:
+        super().__init__(start, goal, detail)
+        self.args = (f"no path found from start {_fmt(start)} to goal {_fmt(goal)} within the planner's limits "
+                     "(the field is not proven blocked; hybrid.max_expansions and hybrid.max_time_s set them)"
+                     + (f": {detail}" if detail else ""),)
+
+    def __reduce__(self):
+        return (SearchLimitError, (self.start, self.goal, self.detail))
+
+
 class StudyError(InputError):
     """An invalid batch study file."""
 

@@ -25,7 +25,7 @@ from dataclasses import replace
 import numpy as np
 
 from sumo_acodwa.config import Config, VehicleConfig, weight_set
-from sumo_acodwa.errors import GoalError, NoPathError
+from sumo_acodwa.errors import GoalError, NoPathError, SearchLimitError
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning import dwa, recovery, registry, safety
 from sumo_acodwa.planning.aco import Pheromone
@@ -253,10 +253,11 @@ class Controller:
         route = grid_route
         if pl.refine == "hybrid" or grid_route is None:
             try:
-                route = self._drivable(snap, grid_route, reverse, field, veh)
+                route = self._drivable(snap, grid_route, reverse, field, veh, grid)
             except NoPathError as exc:
                 if grid_route is None:
-                    if self._grid_unresolved is not None:   # the gap is wide enough, the car cannot line up
+                    if self._grid_unresolved is not None and not isinstance(exc, SearchLimitError):
+                        # the gap is wide enough, the car cannot line up
                         raise NoPathError((ego.x, ego.y), snap.goal, self._grid_unresolved
                                           + "; no kinematic path through it for the turning radius") from exc
                     raise
@@ -265,12 +266,18 @@ class Controller:
         return route, grid_route
 
     def _drivable(self, snap: Snapshot, grid_route: Route | None, reverse: bool,
-                  field: ClearanceField | None = None, veh=None) -> Route:
+                  field: ClearanceField | None = None, veh=None, grid: RouteGrid | None = None) -> Route:
         """Hybrid A* from the ego's pose and heading: in the grid route's corridor first, then (the
         corridor may cut off the only way to line up with a gap) guided by it but unbounded.
-        ``field``, ``veh``: the map and vehicle to plan with (default the controller's own)."""
+        ``field``, ``veh``, ``grid``: the map and vehicle to plan with (default the controller's own).
+
+        Without a grid route (the Hybrid A* global planner) the grid A* route on ``grid`` guides the
+        heuristic without bounding the search: the 2D heuristic alone sends the search into every
+        pocket of a dense field (measured on ``corridor_dense``: 200,000 expansions, the limit,
+        without a path; guided, 42,200 and 3 s on a loaded machine)."""
         cfg, ego = self.cfg, snap.ego
         field = self.field if field is None else field
+        grid = self.grid if grid is None else grid
         assert field is not None
         veh = self._vehicle(snap) if veh is None else veh
         pose = (ego.x, ego.y, ego.yaw)
@@ -285,15 +292,21 @@ class Controller:
             hcfg = replace(hcfg, clearance_reach_m=min(hcfg.clearance_reach_m,
                                                        max(cfg.dwa.dist_threshold_m - margin, 0.0)))
 
-        def plan(route: Route | None, corridor_m: float) -> Route:
+        def plan(route: Route | None, corridor_m: float, guide: np.ndarray | None = None) -> Route:
             return drivable_route(route, field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
                                   hcfg, margin, corridor_m, cfg.planner.goal_tolerance_m, reverse,
                                   lanes=snap.lanes, wrong_way_cost=cfg.planner.wrong_way_cost,
                                   off_route_cost=cfg.planner.off_route_cost,
-                                  lane_body_cost=cfg.planner.lane_body_cost)
+                                  lane_body_cost=cfg.planner.lane_body_cost, guide=guide)
 
         if grid_route is None:
-            return plan(None, math.inf)
+            guide = None
+            if grid is not None and self._grid_unresolved is None:
+                try:
+                    guide = plan_route(grid, (ego.x, ego.y), snap.goal, "astar", cfg.aco, self.rng).waypoints
+                except NoPathError:
+                    pass
+            return plan(None, math.inf, guide)
         try:
             return plan(grid_route, cfg.planner.refine_corridor_m)
         except NoPathError as exc:
@@ -325,11 +338,11 @@ class Controller:
 
             def job():
                 if not standing.n:
-                    return self._drivable(snap, grid_route, True, field, veh)
+                    return self._drivable(snap, grid_route, True, field, veh, grid)
                 s2 = replace(snap, static=snap.static.concat(standing))
                 f2 = ClearanceField.build(snap.area, s2.static, self.cfg.map.field_cell_m, self._field_cap(),
                                           self._bbox, cache)
-                return self._drivable(s2, grid_route, True, f2, veh)
+                return self._drivable(s2, grid_route, True, f2, veh, grid)
         else:
             def job():
                 return self._compute_plan(snap, field, grid, veh, rng, tau, reverse)

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_acodwa.config import HybridConfig, VehicleConfig
-from sumo_acodwa.errors import InputError, NoPathError
+from sumo_acodwa.errors import InputError, NoPathError, SearchLimitError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.analytic import advance
 from sumo_acodwa.planning.dwa import footprint_points
@@ -468,7 +468,8 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     :func:`~sumo_acodwa.planning.lanes.lane_cost` of the car's heading (reverse arcs too) per
     metre, weighted by ``wrong_way_cost`` and ``off_route_cost`` (and ``lane_body_cost``: the body over an
     oncoming lane); None: no lane term.
-    Raises :class:`~sumo_acodwa.errors.NoPathError` when no path is found.
+    Raises :class:`~sumo_acodwa.errors.NoPathError` when the search space is exhausted, its
+    :class:`~sumo_acodwa.errors.SearchLimitError` when the expansion or time limit stops it first.
     """
     t0 = time.perf_counter()
     margin = cfg.margin_m if margin_m is None else float(margin_m)
@@ -540,8 +541,9 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
         float(limit or 0.0), xb, lb, meter())
     if status <= 0:
         why = "search space exhausted" if status == 0 else "expansion or time limit reached"
-        raise NoPathError((sx, sy), (gx, gy), f"hybrid A* ({why} after {expansions} expansions, "
-                          f"margin {margin:.2f} m, reverse {'on' if rev else 'off'})")
+        err = NoPathError if status == 0 else SearchLimitError
+        raise err((sx, sy), (gx, gy), f"hybrid A* ({why} after {expansions} expansions, "
+                  f"margin {margin:.2f} m, reverse {'on' if rev else 'off'})")
     poses, dirs = _sample_path(nodes, parents, int(end), ctypes, clens, status == 2, cfg.step_m, ds, R)
     clear = path_clearance(field, poses, length_m, width_m, obstacles)
     mc = float(clear.min())

@@ -153,18 +153,20 @@ def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet,
                    goal_xy: tuple[float, float], length_m: float, width_m: float, veh: VehicleConfig,
                    hcfg: HybridConfig, margin_m: float, corridor_m: float, goal_tolerance_m: float,
                    reverse: bool = False, spacing_m: float = 0.5, lanes: LaneMap | None = None,
-                   wrong_way_cost: float = 0.0, off_route_cost: float = 0.0, lane_body_cost: float = 0.0) -> Route:
+                   wrong_way_cost: float = 0.0, off_route_cost: float = 0.0, lane_body_cost: float = 0.0,
+                   guide: np.ndarray | None = None) -> Route:
     """A route the car can follow: Hybrid A* for the ego's rectangle from its pose *and heading*.
 
     With a grid ``route`` (ACO or A*) the search stays within ``corridor_m`` of it (unbounded
     for ``inf``) and is guided by it, so the colony still chooses the gaps and the refinement
     only makes the way through them drivable (turning radius, footprint, ``margin_m``); without
-    one it is the Hybrid A* global planner. The result ends within half the goal tolerance; its
+    one it is the Hybrid A* global planner, whose heuristic ``guide`` (a polyline ``(K, 2)``, e.g. the
+    grid A* route) joins without bounding the search. The result ends within half the goal tolerance; its
     waypoints are the path's centres about ``spacing_m`` apart, then the goal. ``lanes``,
     ``wrong_way_cost``, ``off_route_cost``, ``lane_body_cost``: the lane term of the arcs (:func:`hybrid_astar`).
-    Raises NoPathError.
+    Raises NoPathError (SearchLimitError at the search's limit).
     """
-    guide = None if route is None else route.waypoints
+    guide = guide if route is None else route.waypoints
     corridor = None if route is None or not math.isfinite(corridor_m) else (route.waypoints, corridor_m)
     path = hybrid_astar(field, start_pose, goal_xy, length_m, width_m, veh, hcfg, obstacles=static,
                         margin_m=margin_m, reverse=reverse, goal_tolerance_m=0.5 * goal_tolerance_m,
