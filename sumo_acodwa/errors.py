@@ -35,7 +35,7 @@ class EgoNotFoundError(ScenarioError):
 
 
 class GoalError(InputError):
-    """The goal is off the drivable area or inside an obstacle."""
+    """The start or the goal (the car's body there) is off the drivable area or inside an obstacle."""
 
 
 class NoPathError(InputError):

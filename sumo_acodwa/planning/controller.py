@@ -29,6 +29,7 @@ from sumo_acodwa.errors import GoalError, NoPathError, SearchLimitError
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning import dwa, recovery, registry, safety
 from sumo_acodwa.planning.aco import Pheromone
+from sumo_acodwa.planning.endpoints import check_start, fit_goal
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.follower import RouteFollower
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
@@ -97,6 +98,9 @@ class Controller:
         self.recovery = Recovery(cfg.recovery)
         self.local = registry.local_planner(cfg.planner.local_planner, cfg)   # scores the window's candidates
         self._grid_route: Route | None = None
+        #: the goal the run drives to, set by prepare: the snapshot's, or the nearest spot within the
+        #: goal tolerance where the car's body fits (the caller's later snapshots should carry it)
+        self.goal: tuple[float, float] | None = None
         # replans off the control loop
         self.replanner = Replanner(cfg.planner.replan_latency_steps, 1000.0 * cfg.planner.replan_budget_ms)
         self._steps = 0                                                 # control steps so far
@@ -155,6 +159,7 @@ class Controller:
             k = int(np.argmin(d))
             if d[k] <= 0.0:
                 raise GoalError(f"goal ({gx:.2f}, {gy:.2f}) is inside obstacle {snap.static.ids[k]}")
+        snap = self._fit_endpoints(snap)
         self._build_map(snap)
         self._check_passage(snap)
         self.adapter = WeightAdapter(self.cfg.adapt, veh, self.cfg.map.puff_radius_m, self.fixed,
@@ -162,6 +167,23 @@ class Controller:
         self._plan(snap)
         assert self.route is not None
         return self.route
+
+    def _fit_endpoints(self, snap: Snapshot) -> Snapshot:
+        """The car's body, not only its centre, at the start (GoalError when it overlaps an obstacle or
+        leaves the road) and at the goal (the nearest spot within the goal tolerance where it fits with
+        the hard minimum clearance, said in one line; GoalError when none): the snapshot with that goal,
+        kept in ``self.goal`` for the run (:mod:`~sumo_acodwa.planning.endpoints`)."""
+        ego = snap.ego
+        check_start(snap.area, snap.static, (ego.x, ego.y, ego.yaw), ego.length, ego.width)
+        goal, _, why = fit_goal(snap.area, snap.static, snap.goal, ego.length, ego.width,
+                                self.cfg.planner.goal_tolerance_m, self.cfg.map.min_clearance_m, snap.lanes)
+        if why:
+            log.warning("goal (%.2f, %.2f): the car's body does not fit there (%s); driving to (%.2f, %.2f), "
+                        "%.2f m from it, the nearest spot within the goal tolerance where it fits", *snap.goal,
+                        why, *goal, math.dist(goal, snap.goal))
+            snap = replace(snap, goal=goal)
+        self.goal = goal
+        return snap
 
     def _check_passage(self, snap: Snapshot) -> None:
         """Bad input when no way keeps the hard minimum clearance: say where the narrowest gap of the

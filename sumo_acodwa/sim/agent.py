@@ -42,7 +42,7 @@ import logging
 import math
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -389,6 +389,9 @@ class EgoAgent:
                 if not self._can_widen():
                     raise
                 self._widen("no passage within the route's corridor", str(exc))
+        if self.ctrl.goal is not None and tuple(self.ctrl.goal) != tuple(self.goal):
+            self.goal = self.ctrl.goal   # the nearest spot where the car's body fits (prepare said so)
+            snap = replace(snap, goal=self.goal)
         self.snap = snap
         self.stats.start_at(snap.ego.x, snap.ego.y)
         if self.ctrl.route is not None:

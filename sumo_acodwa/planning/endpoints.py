@@ -1,0 +1,128 @@
+"""Start and goal checked against the car's body, not its centre.
+
+:func:`check_start` refuses (:class:`~sumo_acodwa.errors.GoalError`, exit code 2) a start pose whose
+rectangle overlaps a static obstacle or leaves the drivable area. :func:`fit_goal` finds, for a goal
+point, the nearest centre within the goal tolerance where the rectangle fits with the hard minimum
+clearance, at the lane's heading there or any heading (every 10 degrees); the goal itself when it
+fits there, a refusal when it fits nowhere.
+
+The measure is exact: the obstacles' distance to the rectangle (``ShapeSet.rect_distance``) and the
+distance of the rectangle's boundary points (0.1 m apart) to the drivable area's edge, negative
+beyond it; no raster.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+
+from sumo_acodwa.errors import GoalError
+from sumo_acodwa.geometry import DrivableArea, ShapeSet
+from sumo_acodwa.planning.clearance import footprint_points
+from sumo_acodwa.planning.lanes import LaneMap
+
+#: a start's body may stand this far beyond the area's edge [m] (the edge of a lane SUMO put the car on)
+START_EDGE_SLACK_M = 0.02
+#: the candidate centres of a goal lie on rings this far apart, and this far apart along each ring [m]
+GOAL_STEP_M = 0.1
+GOAL_HEADINGS = 36
+
+
+def _local(area: DrivableArea, xy: tuple[float, float], reach: float) -> shapely.Geometry:
+    x, y = xy
+    return area.clip((x - reach, y - reach, x + reach, y + reach)).geom
+
+
+def body_clearance(area: shapely.Geometry, static: ShapeSet, poses: np.ndarray, length_m: float,
+                   width_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For rectangles at ``poses (N, 3)``: ``(clearance, edge, obstacle)`` [m], each ``(N,)``: the
+    rectangle's distance to the area's edge (negative: its farthest boundary point beyond the edge by
+    that much), to the nearest static obstacle (0 on contact; inf without any), and the least of both.
+    ``area``: a shapely geometry (the drivable area, or its part near the poses)."""
+    poses = np.asarray(poses, float).reshape(-1, 3)
+    fp, _ = footprint_points(length_m, width_m, 0.1)
+    c, s = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]
+    px = poses[:, 0, None] + c * fp[:, 0] - s * fp[:, 1]
+    py = poses[:, 1, None] + s * fp[:, 0] + c * fp[:, 1]
+    inside = shapely.contains_xy(area, px, py)
+    d = shapely.distance(area.boundary, shapely.points(px, py))
+    edge = np.where(inside, d, -d).min(axis=1)
+    obst = static.rect_distance(poses, length_m, width_m).min(axis=1) if static.n else np.full(len(poses), np.inf)
+    return np.minimum(edge, obst), edge, obst
+
+
+def check_start(area: DrivableArea, static: ShapeSet, pose: tuple[float, float, float], length_m: float,
+                width_m: float) -> None:
+    """Raise GoalError when the car's rectangle at the start ``pose`` (x, y, ENU yaw) overlaps a static
+    obstacle or leaves the drivable area (by more than :data:`START_EDGE_SLACK_M`), saying which and
+    where."""
+    x, y, yaw = pose
+    where = f"start ({x:.2f}, {y:.2f}, heading {math.degrees(yaw) % 360.0:.0f} deg ENU)"
+    local = _local(area, (x, y), math.hypot(length_m, width_m) + 1.0)
+    _, edge, _ = body_clearance(local, static, np.array([pose]), length_m, width_m)
+    if static.n:
+        d = static.rect_distance(np.array([pose], float), length_m, width_m)[0]
+        hit = [str(static.ids[k]) for k in np.flatnonzero(d <= 0.0)]
+        if hit:
+            raise GoalError(f"{where}: the car's body ({length_m:.1f} x {width_m:.1f} m) overlaps obstacle "
+                            f"{', '.join(hit[:3])}{' ...' if len(hit) > 3 else ''}")
+    if edge[0] < -START_EDGE_SLACK_M:
+        raise GoalError(f"{where}: the car's body ({length_m:.1f} x {width_m:.1f} m) stands up to "
+                        f"{-edge[0]:.2f} m beyond the drivable area's edge")
+
+
+def fit_goal(area: DrivableArea, static: ShapeSet, goal: tuple[float, float], length_m: float, width_m: float,
+             tolerance_m: float, clearance_m: float,
+             lanes: LaneMap | None = None) -> tuple[tuple[float, float], float, str]:
+    """The goal the car can reach: ``((x, y), heading [rad], why)`` -- ``goal`` itself when the car's
+    rectangle fits there (keeps ``clearance_m`` from the obstacles and the area's edge) at the lane's
+    heading or any other, else the nearest centre within ``tolerance_m`` where it fits (``why`` says
+    what did not fit at the goal; empty when the goal fits). Raises GoalError when it fits nowhere
+    within the tolerance."""
+    gx, gy = float(goal[0]), float(goal[1])
+    hl = 0.5 * math.hypot(length_m, width_m)
+    local = _local(area, (gx, gy), tolerance_m + hl + clearance_m + 1.0)
+    base = np.arange(GOAL_HEADINGS) * (2.0 * math.pi / GOAL_HEADINGS)
+    first = None
+
+    def headings(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """(K, H) headings to try at each centre: the lane's (if any) first, then every 10 degrees."""
+        h = np.broadcast_to(base, (len(x), len(base)))
+        if lanes is None:
+            return h
+        d, _ = lanes.cells_at(np.stack([x, y], -1))
+        lane = np.where(np.isfinite(d), d, base[0])
+        return np.concatenate([lane[:, None], h], axis=1)
+
+    for r in np.arange(0.0, tolerance_m + 1e-9, GOAL_STEP_M):
+        n = 1 if r == 0.0 else max(6, int(math.ceil(2.0 * math.pi * r / GOAL_STEP_M)))
+        a = np.arange(n) * (2.0 * math.pi / n)
+        x, y = gx + r * np.cos(a), gy + r * np.sin(a)
+        # a centre nearer than half the width plus the clearance to the edge or an obstacle cannot fit
+        keep = shapely.contains_xy(local, x, y)
+        keep &= shapely.distance(local.boundary, shapely.points(x, y)) >= 0.5 * width_m + clearance_m
+        if static.n:
+            keep &= static.distance_to_points(np.stack([x, y], -1)).min(axis=1) >= 0.5 * width_m + clearance_m
+        if not keep.any():
+            if first is None:
+                first = "its centre is closer than half the car's width to the road edge or an obstacle"
+            continue
+        x, y = x[keep], y[keep]
+        H = headings(x, y)
+        P = np.stack([np.repeat(x, H.shape[1]), np.repeat(y, H.shape[1]), H.reshape(-1)], -1)
+        cl, edge, obst = body_clearance(local, static, P, length_m, width_m)
+        ok = cl >= clearance_m
+        if ok.any():
+            k = int(np.flatnonzero(ok)[0])
+            if r == 0.0:
+                return (gx, gy), float(P[k, 2]), ""
+            return (float(P[k, 0]), float(P[k, 1])), float(P[k, 2]), first or ""
+        if first is None:
+            k = int(np.argmax(cl))
+            first = (f"at best the body keeps {cl[k]:.2f} m from the "
+                     + ("road edge" if edge[k] <= obst[k] else "nearest obstacle"))
+    raise GoalError(f"goal ({gx:.2f}, {gy:.2f}): the car's body ({length_m:.1f} x {width_m:.1f} m) fits nowhere "
+                    f"within the goal tolerance {tolerance_m:.1f} m keeping map.min_clearance_m = {clearance_m:.2f} m"
+                    + (f" ({first} at the goal)" if first else ""))
