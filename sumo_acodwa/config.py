@@ -54,10 +54,12 @@ WEIGHT_SETS: dict[str, tuple[float, float, float]] = {
 
 @dataclass(frozen=True)
 class VehicleConfig:
-    """Ego kinematic limits. Length and width come from the SUMO vType when run in SUMO."""
+    """Ego kinematic limits (length and width in SUMO: the ego's vType's unless set here, see them)."""
 
-    length_m: float = _f(4.5, 0.5, 30.0, doc="footprint length [m]")
-    width_m: float = _f(1.8, 0.3, 5.0, doc="footprint width [m]")
+    length_m: float = _f(4.5, 0.5, 30.0, doc="footprint length [m]; in SUMO the ego's vType length, unless set "
+                         "here to other than 4.5 (the SUMO vehicle is then given it)")
+    width_m: float = _f(1.8, 0.3, 5.0, doc="footprint width [m]; in SUMO the ego's vType width, unless set "
+                        "here to other than 1.8 (the SUMO vehicle is then given it)")
     v_max_mps: float = _f(13.89, 0.1, 70.0, doc="u_amax of eq 4 [m/s] (50 km/h)")
     accel_mps2: float = _f(2.5, 0.0, 20.0, lo_open=True, doc="max acceleration, upper edge of eq 6 [m/s^2]")
     decel_mps2: float = _f(4.5, 0.0, 20.0, lo_open=True, doc="max deceleration, lower edge of eq 6 [m/s^2]")

@@ -48,7 +48,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from sumo_acodwa.config import Config
+from sumo_acodwa.config import Config, VehicleConfig
 from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputError, ScenarioError
 from sumo_acodwa.geometry import DrivableArea
 from sumo_acodwa.kernels import ensure_compiled
@@ -163,6 +163,17 @@ class Track:
     speeds: list = field(default_factory=list)
     routes: list = field(default_factory=list)
     others: dict[str, list] = field(default_factory=dict)
+
+
+def resize_ego(conn, ego: str, cfg: Config) -> None:
+    """Give the SUMO vehicle ``vehicle.length_m`` / ``vehicle.width_m`` where the config sets them to
+    other than their defaults (``setLength`` / ``setWidth``), so the size the config records is the
+    one that ran, in SUMO and in the planner alike; at their defaults the vType's size stays."""
+    veh, dflt = cfg.vehicle, VehicleConfig()
+    if veh.length_m != dflt.length_m:
+        conn.vehicle.setLength(ego, float(veh.length_m))
+    if veh.width_m != dflt.width_m:
+        conn.vehicle.setWidth(ego, float(veh.width_m))
 
 
 class EgoAgent:
@@ -285,6 +296,7 @@ class EgoAgent:
                                                             not bool(area.contains(np.array([[sx, sy]]))[0])):
             log.info("start or goal off the route's corridor: planning on the whole network")
             area, plan_box = world.area(None, cfg.map.area_margin_m), None
+        resize_ego(c, ego, cfg)
         scene = Scene(self.b, ego, area, cfg.run.context_radius_m, fixed=world.fixed)
         world.fixed = scene.fixed
         self._subscribed = True
