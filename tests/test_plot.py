@@ -95,3 +95,26 @@ def test_a_picture_beyond_the_margin_is_left_to_savefig(tmp_path, monkeypatch):
     draw_run(**_job(tmp_path / "t.png"))
     assert [k.get("bbox_inches") for k in saved] == ["tight"]
     assert matplotlib.image.imread(tmp_path / "t.png").shape[0] > 100
+
+
+def test_a_corridor_picture_gets_insets_of_its_tight_places_and_marks_where_the_ego_stood(tmp_path):
+    """A 200 x 10 m strip (a metre 1.3 mm wide in the overview): the two places nearest an obstacle (a car 1.4 m beside the path at x = 40, a
+    cone 2.5 m beside it at x = 150) become insets, nearest first; a 15-step stand and 5 reversing
+    steps are found; the insets' row makes the picture taller than the same strip without them."""
+    import matplotlib.image as mpimg
+    area = DrivableArea.box(0, -5, 200, 5)
+    static = ShapeSet.from_shapes([Rect(40, 1.4 + 0.9, 0, 4.5, 1.8, kind="vehicle"),
+                                   Disc(150, -2.5 - 0.3, 0.3, kind="poi")])
+    xs = np.concatenate([np.linspace(2, 100, 100), np.full(15, 100.0), np.linspace(100, 99, 5), np.linspace(99, 190, 90)])
+    xy = np.stack([xs, np.zeros_like(xs)], -1)
+    v = np.concatenate([np.full(100, 8.0), np.zeros(15), np.full(5, -1.0), np.full(90, 8.0)])
+    job = run_job(tmp_path / "t.png", area, static, xy, v, [xy[::20]], (2, 0), (190, 0), "strip")
+    (ax1, ay1, d1), (ax2, ay2, d2) = job["tight"]     # nothing else within 3 m of the path
+    assert abs(ax1 - 40) <= 2.25 and abs(d1 - 1.4) < 1e-6 and abs(ax2 - 150) < 1.0 and abs(d2 - 2.5) < 0.01
+    st = job["stops"]["stood"]
+    assert st.shape == (1, 3) and st[0, 0] == 100.0 and st[0, 2] == 15
+    assert len(job["stops"]["reverse"]) == 5
+    draw_run(**job)
+    draw_run(**dict(job, path=tmp_path / "plain.png", tight=[]))
+    with_insets, plain = mpimg.imread(tmp_path / "t.png"), mpimg.imread(tmp_path / "plain.png")
+    assert with_insets.shape[1] == plain.shape[1] and with_insets.shape[0] > plain.shape[0] + 150

@@ -53,7 +53,7 @@ def world_layers(area: DrivableArea, static: ShapeSet) -> dict[str, Any]:
     return layers
 
 
-def _draw_world(ax, layers: dict[str, Any], bbox: tuple[float, float, float, float]) -> None:
+def _draw_world(ax, layers: dict[str, Any], bbox: tuple[float, float, float, float], labels: bool = True) -> None:
     """Drivable area in light grey, static obstacles in dark colours by kind."""
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle, Patch, Polygon as MplPolygon
@@ -65,7 +65,8 @@ def _draw_world(ax, layers: dict[str, Any], bbox: tuple[float, float, float, flo
         patches: list[Patch] = [MplPolygon(v, closed=True) for v in polys]
         patches += [Circle(c, r) for c, r in zip(disc_c, disc_r)]
         ax.add_collection(PatchCollection(patches, facecolor=KIND_COLOURS[kind], edgecolor="none", zorder=2))
-        ax.plot([], [], "s", color=KIND_COLOURS[kind], label=KIND_LABELS[kind] + f" x{count}")
+        if labels:
+            ax.plot([], [], "s", color=KIND_COLOURS[kind], label=KIND_LABELS[kind] + f" x{count}")
     x0, y0, x1, y1 = bbox
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
@@ -91,19 +92,73 @@ def run_job(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, sp
     if isinstance(routes, np.ndarray):
         routes = [routes]
     layers = world_layers(area, static)
-    return {"path": Path(path), "layers": layers, "xy": np.asarray(xy, float), "speed": np.asarray(speed, float),
+    xy = np.asarray(xy, float).reshape(-1, 2)
+    speed = np.asarray(speed, float)
+    return {"path": Path(path), "layers": layers, "xy": xy, "speed": speed,
             "routes": [np.asarray(r, float) for r in (routes or []) if r is not None and len(r) > 1],
             "start": tuple(start), "goal": tuple(goal), "title": title,
             "bbox": tuple(bbox) if bbox is not None else layers["bounds"],
-            "tracks": {k: np.asarray(t, float) for k, t in (tracks or {}).items()}}
+            "tracks": {k: np.asarray(t, float) for k, t in (tracks or {}).items()},
+            "tight": tight_places(xy, static), "stops": stops(xy, speed)}
+
+
+#: an inset's window [m]: wide along the path, high across it
+INSET_M = (20.0, 14.0)
+#: a picture whose overview draws a metre smaller than this [in] (2 mm: a 0.3 m gap is a hairline)
+#: gets insets of its tight places
+INSET_BELOW_IN_PER_M = 0.08
+
+
+def tight_places(xy: np.ndarray, static: ShapeSet, n: int = 3, apart_m: float = INSET_M[0],
+                 within_m: float = 3.0) -> list[tuple]:
+    """Up to ``n`` places of the driven path nearest to a static obstacle, at least ``apart_m`` apart and
+    within ``within_m`` of one: ``(x, y, centre distance [m])``, nearest first (the ego's centre, so the
+    body's clearance is this less about half its width)."""
+    if static.n == 0 or len(xy) < 2:
+        return []
+    d = np.full(len(xy), np.inf)
+    for i0 in range(0, len(xy), 512):
+        d[i0:i0 + 512] = static.distance_to_points(xy[i0:i0 + 512]).min(axis=1)
+    out: list[tuple] = []
+    for k in np.argsort(d, kind="stable"):
+        if d[k] > within_m or len(out) >= n:
+            break
+        if all(np.hypot(xy[k, 0] - x, xy[k, 1] - y) >= apart_m for x, y, _ in out):
+            out.append((float(xy[k, 0]), float(xy[k, 1]), float(d[k])))
+    return out
+
+
+def stops(xy: np.ndarray, speed: np.ndarray, min_samples: int = 10) -> dict[str, np.ndarray]:
+    """Where the ego stood (``|speed| < 0.05`` m/s for ``min_samples`` samples or more, a step each:
+    ``"stood" (K, 3)`` = x, y, samples) and where it drove backwards (``"reverse" (R, 2)``)."""
+    n = min(len(xy), len(speed))
+    still = np.abs(speed[:n]) < 0.05
+    runs = []
+    k = 0
+    while k < n:
+        if still[k]:
+            j = k
+            while j < n and still[j]:
+                j += 1
+            if j - k >= min_samples:
+                runs.append((xy[k, 0], xy[k, 1], j - k))
+            k = j
+        else:
+            k += 1
+    return {"stood": np.asarray(runs, float).reshape(-1, 3), "reverse": xy[:n][speed[:n] < -0.05]}
 
 
 def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarray, routes: list[np.ndarray],
              start: tuple[float, float], goal: tuple[float, float], title: str,
-             bbox: tuple[float, float, float, float], tracks: dict[str, np.ndarray]) -> None:
-    """trajectory.png from :func:`run_job`'s arrays."""
+             bbox: tuple[float, float, float, float], tracks: dict[str, np.ndarray],
+             tight: list[tuple] | None = None, stops: dict[str, np.ndarray] | None = None) -> None:
+    """trajectory.png from :func:`run_job`'s arrays: the whole area and, where that draws a metre
+    smaller than :data:`INSET_BELOW_IN_PER_M` (a 250 m corridor), below it zoomed insets of the path's
+    tight places (``tight``), each marked on the overview; where the ego stood and drove backwards
+    (``stops``) on both."""
     plt = _pyplot()
-    from matplotlib.collections import LineCollection
+    from matplotlib.colors import Normalize
+    from matplotlib.patches import Rectangle
     from mpl_toolkits.axes_grid1 import make_axes_locatable
     x0, y0, x1, y1 = bbox
     w = max(x1 - x0, 1.0)
@@ -111,39 +166,103 @@ def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarr
     fig_w = 12.0
     plot_w = fig_w - 1.6                                  # room for the y label and the colour bar
     ax_h = min(9.0, max(1.2, plot_w * h / w))          # the plot's own aspect [in]
-    fig, ax = _figure(plt, fig_w, ax_h + 1.2)
-    _draw_world(ax, layers, (x0, y0, x1, y1))
+    tight = list(tight or []) if min(plot_w / w, 9.0 / h) < INSET_BELOW_IN_PER_M else []
+    win = (min(INSET_M[0], w), min(INSET_M[1], h))       # an inset's window [m]
+    # each inset as high as its window at the insets' scale (equal aspect leaves no gap around it)
+    inset_h = (plot_w - 0.5 * (len(tight) - 1)) / len(tight) * win[1] / win[0] if tight else 0.0
+    if tight:
+        ax_h = min(9.0, plot_w * h / w)                 # the strip as high as it draws: no gap above the insets
+    fig, ax = _figure(plt, fig_w, ax_h + 1.2 + (inset_h + 1.6 if tight else 0.0))
+    if tight:   # the overview on top, the insets' row below it
+        pos = ax.get_position()
+        H = fig.get_size_inches()[1]
+        ax.set_position([pos.x0, pos.y1 - ax_h / H, pos.width, ax_h / H])
+        ax.set_anchor("S")      # the strip at the bottom of its box, next to the insets
+    norm = Normalize(float(np.min(speed)) if len(speed) else 0.0, float(np.max(speed)) if len(speed) else 1.0)
+    lc = _draw_content(ax, layers, (x0, y0, x1, y1), xy, speed, routes, start, goal, tracks, stops, norm, True)
+    if lc is not None:
+        cax = make_axes_locatable(ax).append_axes("right", size="1.5%", pad=0.08)   # as tall as the plot
+        cb = fig.colorbar(lc, cax=cax)
+        cb.set_label("ego speed [m/s]")
+    ax.set_title(title, fontsize=10)
+    handles, labels = ax.get_legend_handles_labels()
+    if not tight:
+        # below the x label: the pad is in font sizes (8 pt), whatever the height of the plot
+        ax.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), borderaxespad=4.0,
+                  ncol=min(len(labels), 5), fontsize=8, frameon=False)
+    else:
+        pos = ax.get_position()
+        W, H = fig.get_size_inches()
+        gap = 0.5 / W
+        iw = (pos.width - gap * (len(tight) - 1)) / len(tight)
+        bottom = pos.y0 - (0.9 + inset_h) / H
+        for k, (tx, ty, d) in enumerate(tight):
+            name = "ABC"[k] if k < 3 else str(k + 1)
+            wx, wy = win
+            bx0, by0 = max(x0, tx - wx / 2), max(y0, ty - wy / 2)
+            bx1, by1 = min(x1, bx0 + wx), min(y1, by0 + wy)
+            bx0, by0 = max(x0, bx1 - wx), max(y0, by1 - wy)
+            ax.add_patch(Rectangle((bx0, by0), bx1 - bx0, by1 - by0, fill=False, edgecolor="black", lw=0.8,
+                                   zorder=6))
+            ax.text(bx0, by1, f" {name}", va="top", ha="left", fontsize=8, fontweight="bold", zorder=7)
+            iax = fig.add_axes([pos.x0 + k * (iw + gap), bottom, iw, inset_h / H])
+            _draw_content(iax, layers, (bx0, by0, bx1, by1), xy, speed, routes, start, goal, tracks, stops, norm,
+                          False)
+            iax.plot(tx, ty, "o", mfc="none", mec="black", ms=9, zorder=6)
+            iax.set_title(f"{name}: the path's centre {d:.2f} m from the nearest obstacle", fontsize=8)
+            iax.tick_params(labelsize=7)
+            iax.xaxis.label.set_size(7)
+            iax.yaxis.label.set_size(7)
+            if k:
+                iax.set_ylabel("")
+        fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, bottom - 0.45 / H),
+                   ncol=min(len(labels), 5), fontsize=8, frameon=False)
+    _save_tight(fig, path, dpi=110, pad_inches=0.1)   # no empty margins
+    plt.close(fig)
+
+
+def _draw_content(ax, layers: dict[str, Any], bbox: tuple[float, float, float, float], xy: np.ndarray,
+                  speed: np.ndarray, routes: list[np.ndarray], start: tuple[float, float], goal: tuple[float, float],
+                  tracks: dict[str, np.ndarray], stops: dict[str, np.ndarray] | None, norm, labels: bool):
+    """The world, the routes, the moving vehicles' tracks, the ego's path coloured by speed (``norm``),
+    where it stood or reversed, start and goal, on ``ax`` over ``bbox``; legend labels when ``labels``.
+    Returns the path's LineCollection (None without a path)."""
+    from matplotlib.collections import LineCollection
+
+    def lab(text: str | None) -> str | None:
+        return text if labels else None
+
+    _draw_world(ax, layers, bbox, labels)
     for k, r in enumerate(routes):
         last = k == len(routes) - 1
         label = ("global route" if len(routes) == 1 else f"last of {len(routes)} routes") if last else (
             "earlier routes (replanned)" if k == 0 else None)
         ax.plot(r[:, 0], r[:, 1], "--" if last else ":", color="#2e8b57" if last else "#7fbf9f",
-                lw=2.0 if last else 1.0, label=label, zorder=3)
+                lw=2.0 if last else 1.0, label=lab(label), zorder=3)
     first_track = True
     for t in tracks.values():
         if len(t) > 1:
             ax.plot(t[:, 0], t[:, 1], "-", color="#b07aa1", lw=0.8, alpha=0.7, zorder=3,
-                    label="moving vehicles (centre)" if first_track else None)
+                    label=lab("moving vehicles (centre)") if first_track else None)
             first_track = False
+    lc = None
     if len(xy) > 1:
         seg = np.stack([xy[:-1], xy[1:]], axis=1)
         # matplotlib's stub asks for a Sequence; its documentation takes an (N, 2, 2) array
-        lc = LineCollection(seg, cmap="viridis", zorder=4, linewidths=2.0)  # type: ignore[arg-type]
+        lc = LineCollection(seg, cmap="viridis", norm=norm, zorder=4, linewidths=2.0)  # type: ignore[arg-type]
         lc.set_array(np.asarray(speed[1:], float))
         ax.add_collection(lc)
-        ax.plot([], [], "-", color=plt.get_cmap("viridis")(0.6), lw=2.0, label="ego path (centre)")
-        cax = make_axes_locatable(ax).append_axes("right", size="1.5%", pad=0.08)   # as tall as the plot
-        cb = fig.colorbar(lc, cax=cax)
-        cb.set_label("ego speed [m/s]")
-    ax.plot(*start, "o", color="black", ms=7, label="start", zorder=5)
-    ax.plot(*goal, "*", color="red", ms=12, label="goal", zorder=5)
-    ax.set_title(title, fontsize=10)
-    handles, labels = ax.get_legend_handles_labels()
-    # below the x label: the pad is in font sizes (8 pt), whatever the height of the plot
-    ax.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), borderaxespad=4.0,
-              ncol=min(len(labels), 5), fontsize=8, frameon=False)
-    _save_tight(fig, path, dpi=110, pad_inches=0.1)   # no empty margins
-    plt.close(fig)
+        ax.plot([], [], "-", color="#21918c", lw=2.0, label=lab("ego path (centre)"))
+    if stops is not None:
+        st, rv = stops["stood"], stops["reverse"]
+        if len(rv):
+            ax.plot(rv[:, 0], rv[:, 1], ".", color="#d62728", ms=3, zorder=5, label=lab("ego reversing"))
+        if len(st):
+            ax.plot(st[:, 0], st[:, 1], "X", color="#ff7f0e", mec="black", mew=0.5, ms=8, zorder=5,
+                    label=lab(f"ego stood still, 10+ steps (x{len(st)})"))
+    ax.plot(*start, "o", color="black", ms=7, label=lab("start"), zorder=5)
+    ax.plot(*goal, "*", color="red", ms=12, label=lab("goal"), zorder=5)
+    return lc
 
 
 #: blank canvas around a picture's figure [in]: what the tight box reaches beyond the figure (the
