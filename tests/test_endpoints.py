@@ -3,6 +3,7 @@ on the dense corridor in SUMO (road y in [-14, 7] m; stopped_2 stands at (45, -1
 
 from __future__ import annotations
 
+import itertools
 import logging
 import math
 import subprocess
@@ -22,6 +23,26 @@ pytestmark = pytest.mark.sumo
 ROOT = Path(__file__).resolve().parent.parent
 SRC = ROOT / "scenarios" / "corridor_dense"
 
+
+def start_sumo(cfg_path):
+    """SUMO as its own process, through traci (each test its own: a libsumo session after another in
+    this process has crashed SUMO in its first steps)."""
+    import sumolib
+    import traci
+    label = f"{__name__}-{next(_labels)}"
+    traci.start([sumolib.checkBinary("sumo"), "-c", str(cfg_path), *be.SUMO_DEFAULTS], label=label)
+    return traci.getConnection(label)
+
+
+_labels = itertools.count()
+
+
+def end_agent(agent: EgoAgent, conn) -> None:
+    """End an agent left mid-run before its session closes (remove its vehicle, one step: "vehicle
+    left"), so its threads and subscriptions are gone when its session closes."""
+    if not agent.done and agent.ego_id in conn.vehicle.getIDList():
+        conn.vehicle.remove(agent.ego_id)
+        agent.step()
 
 def scenario(tmp_path: Path, start: str | None = None, goal: str | None = None) -> Path:
     """corridor_dense with the ego's start (x,y,SUMO angle) and goal params replaced."""
@@ -64,19 +85,17 @@ def test_a_start_with_the_body_half_off_the_road_is_refused_saying_by_how_much(t
 
 
 def test_a_goal_at_the_road_edge_moves_to_the_nearest_spot_where_the_body_fits(tmp_path, caplog):
-    import libsumo
-    import sumolib
     cfg = Config().with_overrides({"planner.global_planner": "astar"})
-    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(scenario(tmp_path, goal="230.00,-13.90")),
-                   *be.SUMO_DEFAULTS])
+    conn = start_sumo(scenario(tmp_path, goal="230.00,-13.90"))
+    agent = None
     try:
-        agent = EgoAgent(libsumo, "ego", config=cfg)
+        agent = EgoAgent(conn, "ego", config=cfg)
         with caplog.at_level(logging.WARNING, logger="sumo_acodwa.planning.controller"):
             for _ in range(200):
                 agent.step()
                 if agent.ctrl is not None and agent.ctrl.route is not None:
                     break
-                libsumo.simulationStep()
+                conn.simulationStep()
         assert agent.ctrl is not None and agent.ctrl.route is not None
         said = [r.getMessage() for r in caplog.records if "does not fit there" in r.getMessage()]
         assert len(said) == 1 and said[0].startswith("goal (230.00, -13.90): the car's body does not fit there"), said
@@ -93,4 +112,6 @@ def test_a_goal_at_the_road_edge_moves_to_the_nearest_spot_where_the_body_fits(t
         end = agent.ctrl.route.poses[-1]
         assert math.hypot(end[0] - gx, end[1] - gy) <= 0.5 * cfg.planner.goal_tolerance_m
     finally:
-        libsumo.close()
+        if agent is not None:
+            end_agent(agent, conn)
+        conn.close()

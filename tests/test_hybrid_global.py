@@ -4,6 +4,7 @@ scenario, in SUMO: it gets through, and where a search stops at its limit it say
 
 from __future__ import annotations
 
+import itertools
 import math
 import subprocess
 import sys
@@ -23,18 +24,37 @@ ROOT = Path(__file__).resolve().parent.parent
 DENSE = ROOT / "scenarios" / "corridor_dense" / "corridor_dense.sumocfg"
 
 
-def test_hybrid_astar_plans_the_dense_corridor_guided_by_the_grid_route():
-    import libsumo
+def start_sumo(cfg_path):
+    """SUMO as its own process, through traci (each test its own: a libsumo session after another in
+    this process has crashed SUMO in its first steps)."""
     import sumolib
-    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(DENSE), *be.SUMO_DEFAULTS])
+    import traci
+    label = f"{__name__}-{next(_labels)}"
+    traci.start([sumolib.checkBinary("sumo"), "-c", str(cfg_path), *be.SUMO_DEFAULTS], label=label)
+    return traci.getConnection(label)
+
+
+_labels = itertools.count()
+
+
+def end_agent(agent: EgoAgent, conn) -> None:
+    """End an agent left mid-run before its session closes (remove its vehicle, one step: "vehicle
+    left"), so its threads and subscriptions are gone when its session closes."""
+    if not agent.done and agent.ego_id in conn.vehicle.getIDList():
+        conn.vehicle.remove(agent.ego_id)
+        agent.step()
+
+def test_hybrid_astar_plans_the_dense_corridor_guided_by_the_grid_route():
+    conn = start_sumo(DENSE)
+    agent = None
     try:
         cfg = Config().with_overrides({"planner.global_planner": "hybrid-astar"})
-        agent = EgoAgent(libsumo, "ego", config=cfg)
+        agent = EgoAgent(conn, "ego", config=cfg)
         for _ in range(200):
             agent.step()
             if agent.ctrl is not None and agent.ctrl.route is not None:
                 break
-            libsumo.simulationStep()
+            conn.simulationStep()
         ctrl = agent.ctrl
         assert ctrl is not None and ctrl.route is not None
         r = ctrl.route
@@ -53,7 +73,9 @@ def test_hybrid_astar_plans_the_dense_corridor_guided_by_the_grid_route():
         R = cfg.vehicle.wheelbase_m / math.tan(cfg.vehicle.max_steer_rad)
         assert (dth[ds > 1e-9] / ds[ds > 1e-9]).max() <= 1.001 / R     # chord, not arc: 0.1 % slack
     finally:
-        libsumo.close()
+        if agent is not None:
+            end_agent(agent, conn)
+        conn.close()
 
 
 def test_a_search_stopped_at_its_limit_is_not_bad_input(tmp_path):

@@ -108,7 +108,14 @@ def test_a_corridor_picture_gets_insets_of_its_tight_places_and_marks_where_the_
     xs = np.concatenate([np.linspace(2, 100, 100), np.full(15, 100.0), np.linspace(100, 99, 5), np.linspace(99, 190, 90)])
     xy = np.stack([xs, np.zeros_like(xs)], -1)
     v = np.concatenate([np.full(100, 8.0), np.zeros(15), np.full(5, -1.0), np.full(90, 8.0)])
-    job = run_job(tmp_path / "t.png", area, static, xy, v, [xy[::20]], (2, 0), (190, 0), "strip")
+    class Lanes:        # eastbound below y = 0, westbound above it (a lane map's cells_at)
+        def cells_at(self, pts):
+            return np.where(pts[:, 1] > 0, np.pi, 0.0), np.ones(len(pts), bool)
+
+    job = run_job(tmp_path / "t.png", area, static, xy, v, [xy[::20]], (2, 0), (190, 0), "strip", lanes=Lanes())
+    arrows = job["arrows"]
+    assert len(arrows) == 25 * 6 and np.all(np.sign(arrows[:, 2]) == np.where(arrows[:, 1] > 0, -1, 1))
+    assert np.allclose(np.abs(arrows[:, 2]), 4.0) and np.allclose(arrows[:, 3], 0.0, atol=1e-9)   # 8 m apart
     (ax1, ay1, d1), (ax2, ay2, d2) = job["tight"]     # nothing else within 3 m of the path
     assert abs(ax1 - 40) <= 2.25 and abs(d1 - 1.4) < 1e-6 and abs(ax2 - 150) < 1.0 and abs(d2 - 2.5) < 0.01
     st = job["stops"]["stood"]

@@ -3,6 +3,7 @@ ego is given them, and the planner plans with them; at their defaults the vType'
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 
 import pytest
@@ -19,18 +20,40 @@ ROOT = Path(__file__).resolve().parent.parent
 PAPER3 = ROOT / "scenarios" / "paper_3" / "paper_3.sumocfg"
 
 
-def planned(cfg: Config) -> tuple[EgoAgent, object]:
-    import libsumo
+def start_sumo(cfg_path):
+    """SUMO as its own process, through traci (each test its own: a libsumo session after another in
+    this process has crashed SUMO in its first steps)."""
     import sumolib
-    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(PAPER3), *be.SUMO_DEFAULTS])
-    agent = EgoAgent(libsumo, "ego", config=cfg)
+    import traci
+    label = f"{__name__}-{next(_labels)}"
+    traci.start([sumolib.checkBinary("sumo"), "-c", str(cfg_path), *be.SUMO_DEFAULTS], label=label)
+    return traci.getConnection(label)
+
+
+_labels = itertools.count()
+
+
+def end_agent(agent: EgoAgent, conn) -> None:
+    """End an agent left mid-run before its session closes (remove its vehicle, one step: "vehicle
+    left"), so its threads and subscriptions are gone when its session closes."""
+    if not agent.done and agent.ego_id in conn.vehicle.getIDList():
+        conn.vehicle.remove(agent.ego_id)
+        agent.step()
+
+
+def planned(cfg: Config) -> tuple[EgoAgent, object]:
+    conn = start_sumo(PAPER3)
+    agent = EgoAgent(conn, "ego", config=cfg)
     for _ in range(100):
         agent.step()
         if agent.ctrl is not None and agent.ctrl.route is not None:
             break
-        libsumo.simulationStep()
-    assert agent.ctrl is not None and agent.ctrl.route is not None
-    return agent, libsumo
+        conn.simulationStep()
+    if agent.ctrl is None or agent.ctrl.route is None:
+        end_agent(agent, conn)
+        conn.close()
+        pytest.fail("the agent planned no route in 100 steps")
+    return agent, conn
 
 
 def test_a_width_and_length_set_in_the_config_are_given_to_the_sumo_ego_and_planned_with():
@@ -43,6 +66,7 @@ def test_a_width_and_length_set_in_the_config_are_given_to_the_sumo_ego_and_plan
         assert (agent.snap.ego.width, agent.snap.ego.length) == (2.2, 4.8)
         assert agent.ctrl.inflation_m == pytest.approx(0.5 * 2.2 + cfg.map.min_clearance_m)
     finally:
+        end_agent(agent, c)
         c.close()
     # config.toml records them as changed and says what that does
     toml = documented_toml(cfg)
@@ -50,7 +74,7 @@ def test_a_width_and_length_set_in_the_config_are_given_to_the_sumo_ego_and_plan
 
 
 def test_at_the_defaults_the_vtypes_size_stays():
-    """(Without SUMO: a second libsumo session in this process would share the first one's world.)"""
+    """(Without SUMO: this needs no simulation.)"""
     calls = []
 
     class Vehicle:

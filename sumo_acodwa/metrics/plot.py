@@ -87,8 +87,10 @@ def plot_run(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, s
 def run_job(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, speed: np.ndarray,
             routes: list[np.ndarray] | np.ndarray | None, start: tuple[float, float], goal: tuple[float, float],
             title: str, bbox: tuple[float, float, float, float] | None = None,
-            tracks: dict[str, np.ndarray] | None = None) -> dict[str, Any]:
-    """:func:`plot_run`'s arguments as :func:`draw_run` takes them (plain arrays, picklable)."""
+            tracks: dict[str, np.ndarray] | None = None, lanes: Any = None) -> dict[str, Any]:
+    """:func:`plot_run`'s arguments as :func:`draw_run` takes them (plain arrays, picklable).
+    ``lanes``: the run's lane map (:class:`~sumo_acodwa.planning.lanes.LaneMap`), drawn as arrows
+    of the lanes' directions."""
     if isinstance(routes, np.ndarray):
         routes = [routes]
     layers = world_layers(area, static)
@@ -99,7 +101,23 @@ def run_job(path: Path, area: DrivableArea, static: ShapeSet, xy: np.ndarray, sp
             "start": tuple(start), "goal": tuple(goal), "title": title,
             "bbox": tuple(bbox) if bbox is not None else layers["bounds"],
             "tracks": {k: np.asarray(t, float) for k, t in (tracks or {}).items()},
-            "tight": tight_places(xy, static), "stops": stops(xy, speed)}
+            "tight": tight_places(xy, static), "stops": stops(xy, speed),
+            "arrows": lane_arrows(lanes, bbox if bbox is not None else layers["bounds"])}
+
+
+def lane_arrows(lanes: Any, bbox: tuple[float, float, float, float], n: int = 25) -> np.ndarray:
+    """Arrows of the lanes' directions ``(K, 4)`` = x, y and the arrow [m] (half the spacing long): rows
+    ``max(1.6 m, height / 60)`` apart (a row or two in every lane of a street), ``max(4 m, width / n)``
+    along them, where the lane map has a lane; none without a map."""
+    if lanes is None:
+        return np.zeros((0, 4))
+    x0, y0, x1, y1 = bbox
+    sx, sy = max(4.0, (x1 - x0) / n), max(1.6, (y1 - y0) / 60.0)
+    gx, gy = np.meshgrid(np.arange(x0 + sx / 2, x1, sx), np.arange(y0 + sy / 2, y1, sy))
+    pts = np.stack([gx.ravel(), gy.ravel()], -1)
+    d, _ = lanes.cells_at(pts)
+    ok = np.isfinite(d)
+    return np.column_stack([pts[ok], 0.5 * sx * np.cos(d[ok]), 0.5 * sx * np.sin(d[ok])])
 
 
 #: an inset's window [m]: wide along the path, high across it
@@ -151,7 +169,8 @@ def stops(xy: np.ndarray, speed: np.ndarray, min_samples: int = 10) -> dict[str,
 def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarray, routes: list[np.ndarray],
              start: tuple[float, float], goal: tuple[float, float], title: str,
              bbox: tuple[float, float, float, float], tracks: dict[str, np.ndarray],
-             tight: list[tuple] | None = None, stops: dict[str, np.ndarray] | None = None) -> None:
+             tight: list[tuple] | None = None, stops: dict[str, np.ndarray] | None = None,
+             arrows: np.ndarray | None = None) -> None:
     """trajectory.png from :func:`run_job`'s arrays: the whole area and, where that draws a metre
     smaller than :data:`INSET_BELOW_IN_PER_M` (a 250 m corridor), below it zoomed insets of the path's
     tight places (``tight``), each marked on the overview; where the ego stood and drove backwards
@@ -179,7 +198,8 @@ def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarr
         ax.set_position([pos.x0, pos.y1 - ax_h / H, pos.width, ax_h / H])
         ax.set_anchor("S")      # the strip at the bottom of its box, next to the insets
     norm = Normalize(float(np.min(speed)) if len(speed) else 0.0, float(np.max(speed)) if len(speed) else 1.0)
-    lc = _draw_content(ax, layers, (x0, y0, x1, y1), xy, speed, routes, start, goal, tracks, stops, norm, True)
+    lc = _draw_content(ax, layers, (x0, y0, x1, y1), xy, speed, routes, start, goal, tracks, stops, arrows, norm,
+                       True)
     if lc is not None:
         cax = make_axes_locatable(ax).append_axes("right", size="1.5%", pad=0.08)   # as tall as the plot
         cb = fig.colorbar(lc, cax=cax)
@@ -206,8 +226,8 @@ def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarr
                                    zorder=6))
             ax.text(bx0, by1, f" {name}", va="top", ha="left", fontsize=8, fontweight="bold", zorder=7)
             iax = fig.add_axes([pos.x0 + k * (iw + gap), bottom, iw, inset_h / H])
-            _draw_content(iax, layers, (bx0, by0, bx1, by1), xy, speed, routes, start, goal, tracks, stops, norm,
-                          False)
+            _draw_content(iax, layers, (bx0, by0, bx1, by1), xy, speed, routes, start, goal, tracks, stops, arrows,
+                          norm, False)
             iax.plot(tx, ty, "o", mfc="none", mec="black", ms=9, zorder=6)
             iax.set_title(f"{name}: the path's centre {d:.2f} m from the nearest obstacle", fontsize=8)
             iax.tick_params(labelsize=7)
@@ -223,16 +243,21 @@ def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarr
 
 def _draw_content(ax, layers: dict[str, Any], bbox: tuple[float, float, float, float], xy: np.ndarray,
                   speed: np.ndarray, routes: list[np.ndarray], start: tuple[float, float], goal: tuple[float, float],
-                  tracks: dict[str, np.ndarray], stops: dict[str, np.ndarray] | None, norm, labels: bool):
-    """The world, the routes, the moving vehicles' tracks, the ego's path coloured by speed (``norm``),
-    where it stood or reversed, start and goal, on ``ax`` over ``bbox``; legend labels when ``labels``.
-    Returns the path's LineCollection (None without a path)."""
+                  tracks: dict[str, np.ndarray], stops: dict[str, np.ndarray] | None, arrows: np.ndarray | None,
+                  norm, labels: bool):
+    """The world, the lanes' directions (``arrows``), the routes, the moving vehicles' tracks, the ego's
+    path coloured by speed (``norm``), where it stood or reversed, start and goal, on ``ax`` over
+    ``bbox``; legend labels when ``labels``. Returns the path's LineCollection (None without a path)."""
     from matplotlib.collections import LineCollection
 
     def lab(text: str | None) -> str | None:
         return text if labels else None
 
     _draw_world(ax, layers, bbox, labels)
+    if arrows is not None and len(arrows):
+        ax.quiver(arrows[:, 0], arrows[:, 1], arrows[:, 2], arrows[:, 3], color="#a0a0a0", angles="xy",
+                  scale_units="xy", scale=1.0, pivot="middle", units="dots", width=1.2, headwidth=5,
+                  headlength=6, headaxislength=5, zorder=1, label=lab("lane direction"))
     for k, r in enumerate(routes):
         last = k == len(routes) - 1
         label = ("global route" if len(routes) == 1 else f"last of {len(routes)} routes") if last else (

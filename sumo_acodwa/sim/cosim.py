@@ -326,7 +326,8 @@ def _plot_job(a: EgoAgent, path: Path, cfg: Config, opts: RunOptions, name: str)
     title = (f"{name}: {planner_label(cfg)}, seed {opts.seed} -- {a.end_reason}, {a.stats.steps} steps"
              + (f", {len(tr.routes) - 1} replans" if len(tr.routes) > 1 else ""))
     return run_job(path, a.area, a.scene.static(), np.asarray(tr.xy), np.asarray(tr.speeds), tr.routes,
-                   a.start[:2], a.goal, title, a.ctrl.plan_box, tracks={k: np.asarray(t) for k, t in tr.others.items()})
+                   a.start[:2], a.goal, title, a.ctrl.plan_box, tracks={k: np.asarray(t) for k, t in tr.others.items()},
+                   lanes=a.scene.lanes)
 
 
 __all__ = ["RunOptions", "RunResult", "run_scenario", "SumoAcodwaError"]
