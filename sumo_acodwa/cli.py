@@ -136,28 +136,41 @@ def add_run_arguments(r: argparse.ArgumentParser, default_out: str = "runs/<scen
 
 def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentParser:
     g = sub.add_parser("generate", help="write a dense-field scenario")
-    g.add_argument("--network", help="network name in networks/ (corridor, plaza, grid) or a .net.xml")
+    g.add_argument("--network", help="network name in networks/ (corridor, plaza, grid) or a .net.xml; street: "
+                                     "a two-way street built for the scenario (--lanes, --curved, --moving, "
+                                     "--following, --mix)")
     g.add_argument("--net", help="any SUMO network file (.net.xml or .net.xml.gz); the field follows the route "
-                                 "--from EDGE --to EDGE")
+                                 "--from EDGE --to EDGE (without them: along the network's longest passenger "
+                                 "edge, the ego driving it from its start to its end)")
     g.add_argument("--from", dest="from_edge", metavar="EDGE", help="first edge of the ego's route (the ego departs "
                                                                    "at its start)")
     g.add_argument("--to", dest="to_edge", metavar="EDGE", help="last edge of the ego's route (the goal lies near "
                                                                "its end)")
-    g.add_argument("--density", required=True, help="sparse, dense, very_dense (3, 6.5, 12), or obstacles per "
-                                                    "1000 m^2 of the field's road")
-    g.add_argument("--seed", type=int, required=True)
+    g.add_argument("--density", help="sparse, dense, very_dense (3, 6.5, 12), or obstacles per 1000 m^2 of the "
+                                     "field's road (required, except for --network street)")
+    g.add_argument("--seed", type=int, required=True, help="seed of the field's random draw (0..2^31-1): the same "
+                                                           "seed and options write the same scenario")
     g.add_argument("--out", required=True, help="directory to write the scenario into")
     g.add_argument("--allow-blocked", action="store_true", help="do not insist on a passage")
     g.add_argument("--moving", type=float, default=0.0, help="moving traffic: on the corridor veh/h per free "
                                                              "lane; with --net veh/h on each background route "
-                                                             "(oncoming, crossing; default 0)")
+                                                             "(oncoming, crossing); street: oncoming veh/h "
+                                                             "(default 0)")
+    g.add_argument("--lanes", type=int, default=1, help="street: lanes each way, 1 or 2 (default 1)")
+    g.add_argument("--curved", action="store_true", help="street: one gentle arc (radius 150-300 m from the seed)")
+    g.add_argument("--following", type=float, default=0.0, help="street: veh/h behind the ego in its direction "
+                                                                "(default 0)")
+    g.add_argument("--mix", default="parked,stopped,van,cones", help="street: obstacle kinds to draw from "
+                                                                     "(default parked,stopped,van,cones)")
+    g.add_argument("--bottlenecks", type=int, help="street: number of obstacle groups (default 2-4 from the seed)")
     g.add_argument("--max-draws", type=int, default=200, metavar="N",
                    help="fields drawn before giving up on a comfortable one (default 200)")
 
     b = sub.add_parser("batch", help="run a study (sweep) from a TOML file")
     b.add_argument("study", help="study .toml")
     b.add_argument("--out", help="study directory (default: the study file's [study].out, else studies/<name>)")
-    b.add_argument("--engine", choices=("local", "dask"), default="local")
+    b.add_argument("--engine", choices=("local", "dask"), default="local",
+                   help="where the runs go: local processes (default) or Dask (a LocalCluster, or --scheduler)")
     b.add_argument("--workers", type=int, help="worker processes (default: the number of cores)")
     b.add_argument("--scheduler", help="Dask scheduler address tcp://HOST:PORT (default: a LocalCluster)")
     b.add_argument("--retry-failed", action="store_true", help="run failed and timed-out runs again")
@@ -168,7 +181,8 @@ def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentPa
     pv = sub.add_parser("preview", help="draw a scenario (field, start, goal, A* route) to a PNG")
     pv.add_argument("scenario")
     pv.add_argument("--out", required=True, help="PNG file to write")
-    pv.add_argument("--ego", default="ego")
+    pv.add_argument("--ego", default="ego", help="id of the vehicle whose start, goal and route are drawn "
+                                                 "(default ego)")
     pv.add_argument("--goal", help="goal X,Y in SUMO metres (default as run: the ego's goal param, else its route end)")
 
     rep = sub.add_parser("report", help="tables and plots of a study directory")
@@ -228,6 +242,7 @@ def main(argv: list[str] | None = None) -> int:
     if "--" in argv:
         k = argv.index("--")
         argv, passthrough = argv[:k], argv[k + 1:]
+    argv = join_negative_values(argv)
     debug = "--debug" in argv
     argv = [a for a in argv if a != "--debug"]   # a global option, accepted after the subcommand too
     logging.basicConfig(level=logging.INFO if debug else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
@@ -261,15 +276,34 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "generate":
             from sumo_acodwa.scenario.generate import generate_cli
             check_seed(args.seed)
-            return generate_cli(args)
+            out = Path(args.out)
+            created = [p for p in (out, *out.parents) if not p.exists()]
+            try:
+                code = generate_cli(args)
+            except BaseException:
+                _remove_folders(created)   # a refused generate leaves no empty folder behind
+                raise
+            if args.net and args.from_edge is None:
+                print("note: no --from/--to: the field follows the network's longest passenger edge")
+            return code
         if args.command == "batch":
             from sumo_acodwa.study.runner import batch_cli
             return batch_cli(args)
         if args.command == "preview":
             from sumo_acodwa.sim.preview import preview, preview_sentence
             png = Path(args.out)
-            _prepare_file(png, "preview --out")
-            info = preview(Path(args.scenario), png, args.ego, goal=_parse_xy(args.goal, "--goal"))
+            goal = _parse_xy(args.goal, "--goal")
+            if png.suffix.lower() != ".png":
+                raise InputError(f"preview --out {png}: the picture is a PNG; give a file name ending in .png, "
+                                 f"e.g. {png.with_suffix('.png')}")
+            created = _prepare_file(png, "preview --out")
+            try:
+                info = preview(Path(args.scenario), png, args.ego, goal=goal)
+            except (SumoAcodwaError, OSError) as exc:
+                _remove_folders(created)
+                if isinstance(exc, OSError):
+                    raise InputError(f"preview --out {png}: cannot be written: {exc.strerror or exc}") from None
+                raise
             print(preview_sentence(info, png))
             return 0
         if args.command == "report":
@@ -289,6 +323,26 @@ def main(argv: list[str] | None = None) -> int:
         return 3
 
 
+#: options whose value is X,Y in SUMO metres, often negative (``--goal -10,-3.5``)
+_XY_OPTIONS = ("--goal",)
+_NUMBERS = re.compile(r"^-[0-9.]+(,\s*-?[0-9.]+)*$")
+
+
+def join_negative_values(argv: list[str]) -> list[str]:
+    """``--goal -10,-3.5`` as ``--goal=-10,-3.5``: argparse takes a value starting with ``-`` that is
+    not a plain number (``-10,-3.5`` is not) for an option and says "expected one argument"."""
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        if argv[i] in _XY_OPTIONS and i + 1 < len(argv) and _NUMBERS.match(argv[i + 1]):
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(argv[i])
+        i += 1
+    return out
+
+
 def _subparser(ap: argparse.ArgumentParser, name: str) -> argparse.ArgumentParser:
     for a in ap._actions:
         if isinstance(a, argparse._SubParsersAction):
@@ -296,14 +350,38 @@ def _subparser(ap: argparse.ArgumentParser, name: str) -> argparse.ArgumentParse
     raise KeyError(name)
 
 
-def _prepare_file(path: Path, what: str) -> None:
-    """Create the folder of an output file; bad input (exit 2) if that cannot be done."""
+def _prepare_file(path: Path, what: str) -> list[Path]:
+    """Create the folder of an output file and prove the file writable; bad input (exit 2) if that
+    cannot be done. Returns the folders it created, deepest first (:func:`_remove_folders`)."""
     if path.is_dir():
         raise InputError(f"{what} {path} is a folder; give a file name, e.g. {path / 'field.png'}")
+    created = [p for p in path.parents if not p.exists()]
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
+        _remove_folders(created)
         raise InputError(f"{what} {path}: folder {path.parent} cannot be created: {exc.strerror or exc}") from None
+    probe = path.parent / f".{path.name}.write-test"
+    try:
+        if path.exists():
+            with open(path, "ab"):   # appending nothing: the file stays as it is
+                pass
+        else:
+            probe.write_bytes(b"")
+            probe.unlink()
+    except OSError as exc:
+        _remove_folders(created)
+        raise InputError(f"{what} {path} cannot be written: {exc.strerror or exc}") from None
+    return created
+
+
+def _remove_folders(folders: list[Path]) -> None:
+    """Remove the folders a refused command created, deepest first, where they are still empty."""
+    for d in folders:
+        try:
+            d.rmdir()
+        except OSError:
+            pass
 
 
 def run_main(argv: list[str] | None = None) -> int:
@@ -324,6 +402,27 @@ def run_main(argv: list[str] | None = None) -> int:
     return main(["run", *argv])
 
 
+def _is_terminal(stream: Any) -> bool:
+    """Whether ``stream`` is a terminal (asked before SUMO starts: the run's stderr filter makes it a pipe)."""
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError):
+        return False
+
+
+def sumo_collision_words(steps: int, hidden: int) -> str:
+    """What SUMO's own collision check said about the ego, and what to make of it: the contacts by
+    exact geometry are the check; SUMO's lane-based one flags the cars a moveToXY'd ego passes beside."""
+    if not steps and not hidden:
+        return "SUMO's lane-based collision check flagged nothing"
+    text = (f"SUMO's lane-based collision check flagged the ego in {steps} step(s): not contacts, nothing to act on "
+            "(SUMO places a moveToXY'd car on one lane and flags the cars it passes beside; the exact-geometry "
+            "contacts are the check, README 'Collisions')")
+    if hidden:
+        text += f"; {hidden} SUMO warning line(s) about it hidden, --sumo-warnings shows them"
+    return text
+
+
 def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
     from sumo_acodwa.sim.cosim import RunOptions, planner_label, run_scenario
     check_seed(args.seed)
@@ -338,7 +437,8 @@ def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
     opts = RunOptions(Path(cfg_path), out_dir=Path(args.out) if args.out else None, ego_id=args.ego,
                       goal=_parse_xy(args.goal, "--goal"), seed=args.seed, gui=args.gui,
                       output_prefix=args.output_prefix, sumo_args=sumo_args, plot=not args.no_plot,
-                      traci=args.traci, force=args.force, sumo_warnings=args.sumo_warnings)
+                      traci=args.traci, force=args.force, sumo_warnings=args.sumo_warnings,
+                      progress=_is_terminal(sys.stderr))
     res = run_scenario(opts, cfg)
     for s in res.summaries or [res.summary]:
         who = f" ego {s['ego']}" if len(res.summaries) > 1 else ""
@@ -346,9 +446,8 @@ def _cmd_run(args: argparse.Namespace, sumo_args: list[str]) -> int:
               f"after {s['steps']} steps ({s['sim_time_s']:.1f} s simulated)")
         print(f"  path {s['path_length_m']:.1f} m, route {s['route_length_m']:.1f} m, min clearance "
               f"{s['min_clearance_m']:.2f} m")
-        print(f"  contacts (exact geometry): {int(s['collision'])}; SUMO lane-based reports: {s['sumo_collisions']} "
-              "(not contacts, see README" + (f"; {res.hidden_sumo_warnings} such SUMO warning(s) hidden, --sumo-warnings "
-                                             "shows them" if res.hidden_sumo_warnings else "") + ")")
+        sumo_words = sumo_collision_words(s["sumo_collisions"], res.hidden_sumo_warnings)
+        print(f"  contacts (exact geometry): {int(s['collision'])}; {sumo_words}")
         replans = (f"; {s['replans']} route replans, {s['replan_total_ms']:.0f} ms in all" if s['replans']
                    else "; no route replans")
         print(f"  compute per control step {s['mean_compute_ms']:.1f} ms mean, p95 {s['p95_compute_ms']:.1f} ms"

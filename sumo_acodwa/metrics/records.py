@@ -25,7 +25,7 @@ STEP_COLUMNS = [
     "cmd_x_m", "cmd_y_m", "cmd_yaw_rad", "n_sensed", "gap_m", "gap_passable", "reward", "adapted",
     "n_candidates", "n_admissible", "braking", "oscillation", "replanned", "n_moving",
     "collision", "sumo_collision", "target_x_m", "target_y_m", "dist_to_goal_m", "recovery",
-    "rule_holds", "replan_wait_ms",
+    "rule_holds", "replan_wait_ms", "wait",
 ]
 
 SUMMARY_COLUMNS = [
@@ -59,12 +59,13 @@ def csv_line(values: Iterable[Any]) -> str:
 
 
 class RowWriter:
-    """A CSV file written one flushed row at a time."""
+    """A CSV file written one flushed row at a time (its folder is made if missing)."""
 
     def __init__(self, path: Path, columns: list[str]) -> None:
         self.path = Path(path)
         self.columns = columns
         try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
             self._fh = open(self.path, "w", encoding="utf-8", newline="")
             self._write(csv_line(columns))
         except OSError as exc:

@@ -38,6 +38,7 @@ from sumo_acodwa.planning.replan import Job, Replanner
 from sumo_acodwa.planning.route import (Route, arc_lengths, drivable_route, narrowest_gap, plan_route, reverse_lead,
                                         snap_free)
 from sumo_acodwa.planning.local import LocalInput, Scored
+from sumo_acodwa.planning.oncoming import GapKeeper
 from sumo_acodwa.planning.weights import WeightAdapter
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
@@ -96,6 +97,7 @@ class Controller:
         self.last_evaluation: tuple[dwa.Evaluation, np.ndarray] | None = None
         self.adapter: WeightAdapter | None = None
         self.recovery = Recovery(cfg.recovery)
+        self.gaps = GapKeeper(cfg.traffic)   # waits before a pass through the oncoming lane
         self.local = registry.local_planner(cfg.planner.local_planner, cfg)   # scores the window's candidates
         self._grid_route: Route | None = None
         #: the goal the run drives to, set by prepare: the snapshot's, or the nearest spot within the
@@ -452,6 +454,12 @@ class Controller:
         fol = self.follower
         assert fol.route is not None   # prepare() planned one
         target = fol.target(ego, self.grid, self.field)
+        snap = self._gap_hold(snap)
+        if self.gaps.decision is not None and self.gaps.decision.wait:
+            # held before a pass: aim at the wait point in the own lane, not round the blockage
+            target = fol.route.point_at(max(self.gaps.hold_s() - 1.0, fol.s))
+        elif self.gaps.current is not None and fol.s >= self.gaps.current.s_in - 2.0 * ego.length:
+            target = self._pass_target(ego, target)
         moving, traffic = self._moving(snap)
         if self._recover(snap, traffic):
             replanned = True
@@ -474,6 +482,46 @@ class Controller:
         x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, v, w, snap.dt)
         osc = self.guard.record(w, fol.s)
         return Command(v, w, x, y, yaw, self._trace(ev, scored, braking, osc, replanned, target, dev))
+
+    def _gap_hold(self, snap: Snapshot) -> Snapshot:
+        """The snapshot with the gap keeper's hold (planning/oncoming.py) among its virtual obstacles:
+        before a pass through the oncoming lane without a gap in the oncoming traffic, the ego
+        stands in its own lane as at a stop line (the recovery then does not count it as stalled)."""
+        ego, fol = snap.ego, self.follower
+        assert fol.route is not None
+        line = self.gaps.hold(fol.route, snap.lanes, snap.moving, fol.s, ego.v, ego.length, 0.5 * ego.width,
+                              snap.speed_limit_mps, min(self.cfg.traffic.sight_m, self.cfg.run.context_radius_m))
+        if line is None:
+            return snap
+        held = ShapeSet.from_shapes([line])
+        return replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held,
+                       speed_limit_mps=min(snap.speed_limit_mps, max(self.gaps.speed_cap(fol.s, ego.length), 1.0)))
+
+    def _pass_target(self, ego, target: tuple[float, float]) -> tuple[float, float]:
+        """The look-ahead point during a pass through the oncoming lane: the farthest route point (up to
+        the follower's) to which the straight line keeps ``dwa.dist_threshold_m`` beside the car, the point
+        shifted across the route by up to 1.5 m where that finds one (a lateral offset from the route, as
+        Autoware's avoidance shifts its lane-following path). Aiming past the parked car's corner made the
+        DWA cut it and creep by at 0.3 m; the route itself, pulled towards the own lane by the lane costs,
+        passes the first parked car's corner with as little as 0.24 m."""
+        assert self.field is not None and self.route is not None and self._veh is not None
+        need = 0.5 * self._veh.width_m + self.cfg.dwa.dist_threshold_m + 0.05
+        s_t, _ = self.route.project(target, self.follower.s)
+        u = np.linspace(0.0, 1.0, 24)[1:]
+        shifts = np.array([0.0, 0.25, -0.25, 0.5, -0.5, 0.75, -0.75, 1.0, -1.0, 1.5, -1.5])
+        while s_t > self.follower.s + 3.0:
+            a = np.asarray(self.route.point_at(s_t))
+            b = np.asarray(self.route.point_at(s_t + 0.5))
+            t = (b - a) / max(float(np.hypot(*(b - a))), 1e-9)
+            pts = a[None, :] + shifts[:, None] * np.array([-t[1], t[0]])[None, :]         # (O, 2)
+            chords = np.stack([ego.x + u[None, :] * (pts[:, None, 0] - ego.x),
+                               ego.y + u[None, :] * (pts[:, None, 1] - ego.y)], -1)      # (O, U, 2)
+            ok = self.field.lookup(chords).min(axis=1) >= need
+            if ok.any():
+                px, py = pts[int(np.argmax(ok))]
+                return float(px), float(py)
+            s_t -= 0.5
+        return self.route.point_at(s_t)
 
     def _keep_route(self, snap: Snapshot) -> tuple[bool, float]:
         """Adopt a replanned route that is due, rebuild the map when the static obstacles changed
@@ -528,7 +576,13 @@ class Controller:
                                                           cfg.dwa.clearance_cap_m)[0, 0]))
         # the route's caps (bends, narrow passages, the goal) and the rules hook: the lane's speed limit
         v_cap = min(self.follower.speed_cap(ego, snap.goal, veh, self.field), snap.speed_limit_mps)
-        ev = dwa.evaluate(ego, self.field, moving, mdims, target, snap.dt, veh, cfg.dwa, cfg.dwa.heading_time_s, c_now,
+        dcfg = cfg.dwa
+        if self.gaps.passing(self.follower.s, ego.length):
+            # in a pass the gap keeper has found the time to finish: a rollout's end pose held still for
+            # moving_hold_s in the oncoming lane is a stop the car will not make, and holding it made every
+            # fast candidate inadmissible against an oncoming car 60 m off, so the car crept in its lane
+            dcfg = replace(dcfg, moving_hold_s=min(dcfg.moving_hold_s, cfg.traffic.pass_moving_hold_s))
+        ev = dwa.evaluate(ego, self.field, moving, mdims, target, snap.dt, veh, dcfg, cfg.dwa.heading_time_s, c_now,
                           v_cap if math.isfinite(v_cap) else None, min_clearance=cfg.map.min_clearance_m,
                           obstacles=near_static)
         allowed = self.guard.allowed(ev.w)
@@ -553,8 +607,13 @@ class Controller:
             n_candidates=len(ev.v), n_admissible=int(ev.admissible.sum()),
             braking=braking, oscillation=osc, replanned=replanned, target=target,
             extra={"adapted": bool(ad.adapted) if ad else False, "route_s_m": self.follower.s, "route_dev_m": dev,
-                   "recovery": self.recovery.state},
+                   "recovery": self.recovery.state, "wait": self._wait_reason()},
         )
+
+    def _wait_reason(self) -> str:
+        """``gap:<vehicle>`` while the gap keeper holds the ego for that oncoming vehicle, else ""."""
+        dec = self.gaps.decision
+        return f"gap:{dec.blocker or 'oncoming'}" if dec is not None and dec.wait else ""
 
     # -- recovery --------------------------------------------------------------
     def _recover(self, snap: Snapshot, traffic: ShapeSet) -> bool:

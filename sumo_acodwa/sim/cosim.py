@@ -15,6 +15,7 @@ import hashlib
 import json
 import logging
 import math
+import os
 import re
 import sys
 from dataclasses import dataclass, field
@@ -33,6 +34,7 @@ from sumo_acodwa.scenario.files import EgoSpec, Scenario, automated_vehicles, re
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.agent import EgoAgent, route_end, run_lane_map  # noqa: F401 - route_end, run_lane_map: API
 from sumo_acodwa.sim.scene import Scene
+from sumo_acodwa.sim.status import StatusLine
 
 log = logging.getLogger(__name__)
 
@@ -54,6 +56,7 @@ class RunOptions:
     traci: bool = False
     force: bool = False            # overwrite a finished run (one with summary.csv)
     sumo_warnings: bool = False    # show SUMO's lane-based collision warnings about the ego
+    progress: bool = False         # a status line every few simulated seconds on stderr (sim/status.py)
 
 
 @dataclass
@@ -83,12 +86,41 @@ def default_out_dir(scn_name: str, cfg: Config, seed: int, extra: dict[str, Any]
         planner += f"-{cfg.dwa.weights}"
     if cfg.planner.global_planner != "aco":
         planner += f"-{cfg.planner.global_planner}"
+    digest = folder_hash(cfg, extra)[1]
+    if digest:
+        planner += "-" + digest
+    return Path("runs") / f"{scn_name}-{planner}-{seed}"
+
+
+def folder_hash(cfg: Config, extra: dict[str, Any] | None = None) -> tuple[dict[str, Any], str]:
+    """What the default folder's hash stands for (every parameter that differs from the defaults but
+    those the name spells out, and ``extra``'s set values) and the 8-digit hash ("" when nothing does)."""
     rest = {k: v for k, v in differences(cfg).items() if k not in _NAMED}
     rest.update({k: v for k, v in (extra or {}).items() if v})
-    if rest:
-        blob = json.dumps(sorted((k, repr(v)) for k, v in rest.items()))
-        planner += "-" + hashlib.sha1(blob.encode()).hexdigest()[:8]
-    return Path("runs") / f"{scn_name}-{planner}-{seed}"
+    if not rest:
+        return rest, ""
+    blob = json.dumps(sorted((k, repr(v)) for k, v in rest.items()))
+    return rest, hashlib.sha1(blob.encode()).hexdigest()[:8]
+
+
+def hash_note(cfg: Config, extra: dict[str, Any] | None = None) -> str:
+    """config.toml's line on the folder hash: which settings differ from the defaults beyond the planner
+    names the folder spells out (``--goal``, ``--ego`` or several marked egos, SUMO options, parameters)."""
+    rest, digest = folder_hash(cfg, extra)
+    if not digest:
+        return "folder hash: none (no setting beyond the planner names in the folder differs from the defaults)"
+
+    def show(key: str, value: Any) -> str:
+        if key == "goal":
+            return f"--goal {value[0]:g},{value[1]:g}"
+        if key == "ego":
+            return f"egos {value}"
+        if key == "sumo":
+            return "SUMO options " + " ".join(map(str, value))
+        return f"{key} = {value!r}"
+
+    what = "; ".join(show(k, v) for k, v in sorted(rest.items()))
+    return f"folder hash {digest} (in the default folder name) stands for what differs from the defaults: {what}"
 
 
 def prepare_out_dir(path: Path, prefix: str = "", force: bool = False) -> list[Path]:
@@ -101,15 +133,23 @@ def prepare_out_dir(path: Path, prefix: str = "", force: bool = False) -> list[P
     if done.exists() and not force:
         raise InputError(f"{done} exists: {path} holds a finished run; add --force to overwrite it, "
                          "or give another --out")
-    target = (path / f"{prefix}x").parent
-    created = [p for p in (target, *target.parents) if not p.exists()]
+    # the prefix's folder, ".." resolved as the system will (``okout/../sub`` needs okout too)
+    target = Path(os.path.normpath(path / f"{prefix}x")).parent
+    folders = (Path(os.path.normpath(path)), target)
+    created = sorted({p for f in folders for p in (f, *f.parents) if not p.exists()}, key=lambda p: -len(p.parts))
     try:
-        target.mkdir(parents=True, exist_ok=True)
+        for f in folders:
+            f.mkdir(parents=True, exist_ok=True)
         probe = target / ".write-test"
         probe.write_text("ok")
         probe.unlink()
     except OSError as exc:
-        raise InputError(f"output directory {path} is not writable: {exc.strerror or exc}") from None
+        _remove([], created)    # a refused run leaves no empty folder behind
+        what = f"--output-prefix {prefix!r}: " if prefix and target != folders[0] else ""
+        blocker = next((p for f in folders for p in (f, *f.parents) if p.exists() and not p.is_dir()), None)
+        if blocker is not None:
+            raise InputError(f"{what}{blocker} is a file, not a folder") from None
+        raise InputError(f"{what}output directory {target} is not writable: {exc.strerror or exc}") from None
     return created
 
 
@@ -229,7 +269,8 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
         try:
             write_text_atomic(written[-1], documented_toml(
                 cfg, header=f"sumo_acodwa run of {scn.cfg}\nseed {opts.seed}; every parameter, resolved "
-                            "(the comment above each says what it is; python -m sumo_acodwa params lists them)"))
+                            "(the comment above each says what it is; python -m sumo_acodwa params lists them)\n"
+                            + hash_note(cfg, extra)))
         except OSError as exc:
             raise OutputError(f"cannot write {written[-1]}: {exc.strerror or exc}") from None
         res = _run(b, scn, egos, opts, cfg, out)
@@ -281,6 +322,7 @@ def _loop(b: be.Backend, agents: list[EgoAgent], egos: list[EgoSpec], opts: RunO
     conn = b.conn
     pre = opts.output_prefix
     multi = len(egos) > 1
+    status = StatusLine(enabled=opts.progress)
     try:
         while True:
             for a in agents:
@@ -292,6 +334,7 @@ def _loop(b: be.Backend, agents: list[EgoAgent], egos: list[EgoSpec], opts: RunO
                                   or conn.simulation.getMinExpectedNumber() == 0):
                     raise EgoNotFoundError(f"vehicle {e.id!r} never entered the simulation (depart {e.depart_s:g} s)")
             be.step(b)
+            status.update(conn.simulation.getTime(), agents)
         if any(a.pending_move for a in agents):
             be.step(b)   # the stopped egos' last move is applied: libsumo keeps a move still pending
                          # at close into the next simulation
