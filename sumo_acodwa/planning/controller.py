@@ -25,10 +25,11 @@ from dataclasses import replace
 import numpy as np
 
 from sumo_acodwa.config import Config, VehicleConfig, weight_set
-from sumo_acodwa.errors import GoalError, NoPathError
+from sumo_acodwa.errors import GoalError, NoPathError, SearchLimitError
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning import dwa, recovery, registry, safety
 from sumo_acodwa.planning.aco import Pheromone
+from sumo_acodwa.planning.endpoints import check_start, fit_goal
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.follower import RouteFollower
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
@@ -99,6 +100,9 @@ class Controller:
         self.gaps = GapKeeper(cfg.traffic)   # waits before a pass through the oncoming lane
         self.local = registry.local_planner(cfg.planner.local_planner, cfg)   # scores the window's candidates
         self._grid_route: Route | None = None
+        #: the goal the run drives to, set by prepare: the snapshot's, or the nearest spot within the
+        #: goal tolerance where the car's body fits (the caller's later snapshots should carry it)
+        self.goal: tuple[float, float] | None = None
         # replans off the control loop
         self.replanner = Replanner(cfg.planner.replan_latency_steps, 1000.0 * cfg.planner.replan_budget_ms)
         self._steps = 0                                                 # control steps so far
@@ -157,6 +161,7 @@ class Controller:
             k = int(np.argmin(d))
             if d[k] <= 0.0:
                 raise GoalError(f"goal ({gx:.2f}, {gy:.2f}) is inside obstacle {snap.static.ids[k]}")
+        snap = self._fit_endpoints(snap)
         self._build_map(snap)
         self._check_passage(snap)
         self.adapter = WeightAdapter(self.cfg.adapt, veh, self.cfg.map.puff_radius_m, self.fixed,
@@ -164,6 +169,23 @@ class Controller:
         self._plan(snap)
         assert self.route is not None
         return self.route
+
+    def _fit_endpoints(self, snap: Snapshot) -> Snapshot:
+        """The car's body, not only its centre, at the start (GoalError when it overlaps an obstacle or
+        leaves the road) and at the goal (the nearest spot within the goal tolerance where it fits with
+        the hard minimum clearance, said in one line; GoalError when none): the snapshot with that goal,
+        kept in ``self.goal`` for the run (:mod:`~sumo_acodwa.planning.endpoints`)."""
+        ego = snap.ego
+        check_start(snap.area, snap.static, (ego.x, ego.y, ego.yaw), ego.length, ego.width)
+        goal, _, why = fit_goal(snap.area, snap.static, snap.goal, ego.length, ego.width,
+                                self.cfg.planner.goal_tolerance_m, self.cfg.map.min_clearance_m, snap.lanes)
+        if why:
+            log.warning("goal (%.2f, %.2f): the car's body does not fit there (%s); driving to (%.2f, %.2f), "
+                        "%.2f m from it, the nearest spot within the goal tolerance where it fits", *snap.goal,
+                        why, *goal, math.dist(goal, snap.goal))
+            snap = replace(snap, goal=goal)
+        self.goal = goal
+        return snap
 
     def _check_passage(self, snap: Snapshot) -> None:
         """Bad input when no way keeps the hard minimum clearance: say where the narrowest gap of the
@@ -255,10 +277,11 @@ class Controller:
         route = grid_route
         if pl.refine == "hybrid" or grid_route is None:
             try:
-                route = self._drivable(snap, grid_route, reverse, field, veh)
+                route = self._drivable(snap, grid_route, reverse, field, veh, grid)
             except NoPathError as exc:
                 if grid_route is None:
-                    if self._grid_unresolved is not None:   # the gap is wide enough, the car cannot line up
+                    if self._grid_unresolved is not None and not isinstance(exc, SearchLimitError):
+                        # the gap is wide enough, the car cannot line up
                         raise NoPathError((ego.x, ego.y), snap.goal, self._grid_unresolved
                                           + "; no kinematic path through it for the turning radius") from exc
                     raise
@@ -267,12 +290,18 @@ class Controller:
         return route, grid_route
 
     def _drivable(self, snap: Snapshot, grid_route: Route | None, reverse: bool,
-                  field: ClearanceField | None = None, veh=None) -> Route:
+                  field: ClearanceField | None = None, veh=None, grid: RouteGrid | None = None) -> Route:
         """Hybrid A* from the ego's pose and heading: in the grid route's corridor first, then (the
         corridor may cut off the only way to line up with a gap) guided by it but unbounded.
-        ``field``, ``veh``: the map and vehicle to plan with (default the controller's own)."""
+        ``field``, ``veh``, ``grid``: the map and vehicle to plan with (default the controller's own).
+
+        Without a grid route (the Hybrid A* global planner) the grid A* route on ``grid`` guides the
+        heuristic without bounding the search: the 2D heuristic alone sends the search into every
+        pocket of a dense field (measured on ``corridor_dense``: 200,000 expansions, the limit,
+        without a path; guided, 42,200 and 3 s on a loaded machine)."""
         cfg, ego = self.cfg, snap.ego
         field = self.field if field is None else field
+        grid = self.grid if grid is None else grid
         assert field is not None
         veh = self._vehicle(snap) if veh is None else veh
         pose = (ego.x, ego.y, ego.yaw)
@@ -287,15 +316,21 @@ class Controller:
             hcfg = replace(hcfg, clearance_reach_m=min(hcfg.clearance_reach_m,
                                                        max(cfg.dwa.dist_threshold_m - margin, 0.0)))
 
-        def plan(route: Route | None, corridor_m: float) -> Route:
+        def plan(route: Route | None, corridor_m: float, guide: np.ndarray | None = None) -> Route:
             return drivable_route(route, field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
                                   hcfg, margin, corridor_m, cfg.planner.goal_tolerance_m, reverse,
                                   lanes=snap.lanes, wrong_way_cost=cfg.planner.wrong_way_cost,
                                   off_route_cost=cfg.planner.off_route_cost,
-                                  lane_body_cost=cfg.planner.lane_body_cost)
+                                  lane_body_cost=cfg.planner.lane_body_cost, guide=guide)
 
         if grid_route is None:
-            return plan(None, math.inf)
+            guide = None
+            if grid is not None and self._grid_unresolved is None:
+                try:
+                    guide = plan_route(grid, (ego.x, ego.y), snap.goal, "astar", cfg.aco, self.rng).waypoints
+                except NoPathError:
+                    pass
+            return plan(None, math.inf, guide)
         try:
             return plan(grid_route, cfg.planner.refine_corridor_m)
         except NoPathError as exc:
@@ -327,11 +362,11 @@ class Controller:
 
             def job():
                 if not standing.n:
-                    return self._drivable(snap, grid_route, True, field, veh)
+                    return self._drivable(snap, grid_route, True, field, veh, grid)
                 s2 = replace(snap, static=snap.static.concat(standing))
                 f2 = ClearanceField.build(snap.area, s2.static, self.cfg.map.field_cell_m, self._field_cap(),
                                           self._bbox, cache)
-                return self._drivable(s2, grid_route, True, f2, veh)
+                return self._drivable(s2, grid_route, True, f2, veh, grid)
         else:
             def job():
                 return self._compute_plan(snap, field, grid, veh, rng, tau, reverse)
