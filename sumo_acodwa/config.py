@@ -209,11 +209,11 @@ class PlannerConfig:
                                "free road; allowed, to pass an obstacle, but dear; 0 = off [-]")
     off_route_cost: float = _f(0.3, 0.0, 1000.0, doc="with a lane map: extra route cost per metre on lanes not of the "
                                "ego's SUMO route edges (junctions free), so the route keeps to them; 0 = off [-]")
-    lane_body_cost: float = _f(2.0, 0.0, 1000.0, doc="with a lane map: extra route cost per metre, times the share of "
+    lane_body_cost: float = _f(0.0, 0.0, 1000.0, doc="with a lane map: extra route cost per metre, times the share of "
                                "the car's width over its lane's edge, where that side lies on a lane against the "
-                               "heading (the body over the oncoming lane; docs/algorithm.md). It keeps the route's "
-                               "passes through the oncoming lane as short as the blockage, which the gap keeper "
-                               "(traffic.*) needs: without it a route along the centre line is one long pass [-]")
+                               "heading (the body over the oncoming lane; docs/algorithm.md). 0 = off, the default: "
+                               "at 2.0 the passes through the oncoming lane are as short as the blockages, but the "
+                               "main scenario takes 369 steps instead of 285 [-]")
 
 
 @dataclass(frozen=True)

@@ -113,7 +113,7 @@ def test_a_car_on_a_curve_is_measured_along_the_road():
 
 def test_the_keeper_holds_before_the_stretch_then_lets_go_for_good():
     lanes, route = street_lanes(), swerve_route()
-    st = stretches(route, lanes, HW + 0.2, 0.0, 200.0, 12.0)[0]
+    st = stretches(route, lanes, HW - 0.3, 0.0, 200.0, 12.0)[0]
     keeper = GapKeeper(CFG)
     oncoming = ShapeSet.from_shapes([car("onc", st.s_out + 40.0, 1.6, 13.9)])
     line = keeper.hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89)
@@ -127,6 +127,12 @@ def test_the_keeper_holds_before_the_stretch_then_lets_go_for_good():
     assert keeper.hold(route, lanes, ShapeSet.empty(), st.s_in - 3.0, 5.0, L, HW, 13.89) is None
     assert keeper.hold(route, lanes, oncoming, st.s_in - 2.5, 5.0, L, HW, 13.89) is None
     assert keeper.passing(st.s_in + 1.0, L)
+    # a stretch with nothing beside it (a route drifting along the centre line) is no pass; one beside a
+    # parked car is
+    parked = ShapeSet.from_shapes([Rect(75.0, -1.6, 0.0, L, 1.8, id="parked", kind="vehicle")])
+    far = ShapeSet.from_shapes([Rect(150.0, -1.6, 0.0, L, 1.8, id="far", kind="vehicle")])
+    assert GapKeeper(CFG).hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89, static=far) is None
+    assert GapKeeper(CFG).hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89, static=parked) is not None
     # without a lane map (free space, the paper's fields) there is nothing to keep
     assert GapKeeper(CFG).hold(route, None, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89) is None
 

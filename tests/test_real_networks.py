@@ -218,7 +218,7 @@ def test_parked_cars_off_the_road_are_ignored_with_one_warning_on_road_ones_are_
         with caplog.at_level(logging.WARNING, logger="sumo_acodwa.sim.scene"):
             scene = Scene(b, "ego", area, 60.0)
         warnings = [r for r in caplog.records if r.levelno == logging.WARNING]
-        assert len(warnings) == 1 and warnings[0].getMessage().startswith("3 parked/stopped vehicles stand off")
+        assert len(warnings) == 1 and warnings[0].getMessage().startswith("3 parked/stopped vehicle(s) stand off")
         # SUMO: parking="true" and roadside parkingArea cars leave the lane; onRoad and lane stops stay on it
         assert {v: c.vehicle.getLaneID(v) for v in sorted(scene.off_road_stopped)} == \
             {"parked_1": "", "parked_2": "", "parked_3": ""}

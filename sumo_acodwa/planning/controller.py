@@ -491,7 +491,7 @@ class Controller:
         assert fol.route is not None
         line = self.gaps.hold(fol.route, snap.lanes, snap.moving, fol.s, ego.v, ego.length, 0.5 * ego.width,
                               snap.speed_limit_mps, min(self.cfg.traffic.sight_m, self.cfg.run.context_radius_m),
-                              (ego.x, ego.y, ego.yaw))
+                              (ego.x, ego.y, ego.yaw), snap.static)
         if line is None:
             return snap
         held = ShapeSet.from_shapes([line])

@@ -9,12 +9,12 @@ whole pass (Autoware's obstacle avoidance checks the oncoming lane the same way)
 
 The route ahead is read against the lane map (:class:`~sumo_acodwa.planning.lanes.LaneMap`):
 a **stretch** is a run of route arc lengths where a side of the car, at the route's
-heading, comes within ``SIDE_MARGIN_M`` of a lane of the opposite direction
+heading, lies ``-SIDE_MARGIN_M`` deep in a lane of the opposite direction
 (:meth:`LaneMap.sides_opposed`);
 stretches closer than ``traffic.merge_gap_m`` are one pass. Before the next stretch
 the ego needs the time to drive from where it is to the stretch's end plus half
-its length, starting at its speed, accelerating at ``traffic.pass_accel_mps2`` to
-``traffic.pass_speed_mps``. Every vehicle near the route (within
+its length: up to the stretch at its speed, in it at ``traffic.pass_speed_mps``, accelerating at
+``traffic.pass_accel_mps2``. Every vehicle near the route (within
 ``traffic.lateral_reach_m``) is projected onto the route -- its position and speed
 measured along the road, so a car on a curve is followed round it rather than on a
 straight line -- and an oncoming one (heading against the route) must still need
@@ -45,6 +45,8 @@ from sumo_acodwa.planning.route import Route
 
 #: the speed [m/s] of the oncoming vehicle assumed beyond sight where the lane's limit is not known (50 km/h)
 PHANTOM_MPS = 13.9
+#: a stretch is a pass when a static obstacle comes within this [m] of the car's side in it
+BLOCKAGE_REACH_M = 1.5
 #: a stretch is read this far [m] beyond the look-ahead for its end
 MAX_STRETCH_M = 300.0
 #: sample spacing of the route ahead [m]
@@ -59,8 +61,11 @@ HOLD_DEPTH_M, HOLD_HALF_SPAN_M = 1.0, 6.0
 #: for the stretch: a car turning out towards the look-ahead point swings its front corner over the
 #: centre line before its centre's side reaches it, and from a stand it needs room to pull out
 HOLD_BACK_M = 2.0
-#: a side of the car within this [m] of an oncoming lane counts as over it (the corners' swing)
-SIDE_MARGIN_M = 0.2
+#: a side of the car this far [m] short of the oncoming lane counts as over it; negative: the side must
+#: reach that far into it. A route brushing the centre line, as the lane costs leave it free to, is no
+#: pass: with +0.2 m a route 0.5 m left of its lane's centre was taken for a 66 m pass on the grid city's
+#: two-way street, with 0 one 0.65 m left of it for a 42 m one, and the car waited for good
+SIDE_MARGIN_M = -0.3
 #: the route leaves its lane's centre where a side comes within this [m] of an oncoming lane (a 1.8 m
 #: car centred in a 3.2 m lane keeps 0.7 m); the wait point is looked for at most PULL_OUT_M before the stretch
 CENTRE_MARGIN_M, PULL_OUT_M = 0.6, 15.0
@@ -161,7 +166,9 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     margin_s = cfg.gap_margin_s if margin_s is None else margin_s
     exit_s = stretch.s_out + 0.5 * ego_length
     s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
-    v_way = np.full(len(s_way), max(min(cfg.pass_speed_mps, v_limit), 0.5))
+    # up to the stretch at the speed it has (it need not slow down before the pass), in it at the pass speed
+    v_pass = max(min(cfg.pass_speed_mps, v_limit), 0.5)
+    v_way = np.where(s_way < stretch.s_in, max(min(v_ego, v_limit), v_pass), v_pass)
     t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
     yaw = np.arctan2(traffic.vel[:, 1], traffic.vel[:, 0])
     speed = np.hypot(traffic.vel[:, 0], traffic.vel[:, 1])
@@ -170,9 +177,11 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
     worst, who = math.inf, ""
     if math.isfinite(sight_m):
-        # the first vehicle not yet in sight, at the lane's limit
+        # the first vehicle not yet in sight, at the lane's limit: a worst case already, so it is given
+        # no margin on top (with one, a 32 m pass on an empty street waited for good)
         u = min(v_limit, PHANTOM_MPS) if math.isfinite(v_limit) else PHANTOM_MPS
         worst = (s_ego + sight_m - exit_s - cfg.exit_buffer_m - u * u / (2.0 * cfg.oncoming_decel_mps2)) / u
+        worst += margin_s
         who = "unseen"
     for k in np.flatnonzero(near):
         front = float(s_k[k] - reach_back[k])
@@ -191,6 +200,19 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
             worst, who = t_k, str(traffic.ids[k])
     wait = worst < t_clear + margin_s
     return GapDecision(stretch, wait, t_clear, who if wait else "", worst)
+
+
+def _beside_obstacle(route: Route, st: Stretch, static: ShapeSet, reach_m: float) -> bool:
+    """Whether a static obstacle lies within ``reach_m`` [m] of the route's centre somewhere in ``st``."""
+    if not static.n:
+        return False
+    pts = route.points_at(np.arange(st.s_in, st.s_out + STEP_M, STEP_M))
+    mid = pts[len(pts) // 2]
+    half = 0.5 * float(np.hypot(*(pts[-1] - pts[0]))) + reach_m + 5.0
+    near = static.near((float(mid[0]), float(mid[1])), half)
+    if not near.any():
+        return False
+    return bool(static.subset(near).distance_to_points(pts).min() <= reach_m)
 
 
 def hold_obstacle(route: Route, s: float, what: str) -> Rect:
@@ -219,10 +241,12 @@ class GapKeeper:
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
-             pose: tuple[float, float, float] | None = None) -> Rect | None:
+             pose: tuple[float, float, float] | None = None, static: ShapeSet | None = None) -> Rect | None:
         """The virtual obstacle that holds the ego this step, or None (``sight_m``: :func:`decide`'s).
         ``pose``: the ego's (x, y, yaw); a car whose body is over an oncoming lane now is never held
-        (it would wait there, in the oncoming traffic's way)."""
+        (it would wait there, in the oncoming traffic's way). ``static``: the static obstacles; with
+        them, only a stretch that passes one (within :data:`BLOCKAGE_REACH_M` of the car's side) is a
+        pass: a route drifting along the centre line with nothing beside it is not held."""
         last, self.decision = self.decision, None
         if not self.cfg.gap_acceptance or lanes is None:
             return None
@@ -234,7 +258,8 @@ class GapKeeper:
         # was underestimated and a gap too short for it accepted
         found = stretches(route, lanes, half_width + SIDE_MARGIN_M, max(s_ego - 0.5 * ego_length, 0.0),
                           s_ego + look + MAX_STRETCH_M, self.cfg.merge_gap_m)
-        found = [st for st in found if st.s_in <= s_ego + look]
+        found = [st for st in found if st.s_in <= s_ego + look and (static is None or _beside_obstacle(
+            route, st, static, half_width + BLOCKAGE_REACH_M))]
         if not found:
             self.current = None
             return None
