@@ -622,3 +622,18 @@ def test_generate_on_a_network_without_route_edges_says_which_it_took(tmp_path):
             "--seed", "1", "--out", str(tmp_path / "g"))
     assert r.returncode == 0, r.stderr
     assert r.stdout.splitlines()[-1] == "note: no --from/--to: the field follows the network's longest passenger edge"
+
+
+def test_the_networks_own_traffic_light_warnings_are_one_line():
+    """Issue 30 item 9: an OSM network's load-time warnings about its traffic-light programs (21 on the
+    shipped Ingolstadt cut) are one note; other warnings pass as they are."""
+    from sumo_acodwa.sim.backend import fold_network_warnings
+    text = "".join(f"Warning: Missing green phase in tlLogic '33', program '{k}' for tl-index 12.\n" for k in range(21))
+    text += "Warning: Vehicle 'x' has no route.\n"
+    out = fold_network_warnings(text).splitlines()
+    assert out[0] == "Warning: Vehicle 'x' has no route."
+    assert out[1].startswith("note: SUMO warned 21 times about the network's own traffic-light programs (first: "
+                             "Missing green phase in tlLogic '33', program '0'")
+    assert len(out) == 2
+    assert fold_network_warnings("Warning: Missing green phase in tlLogic 'a'.\n") == \
+        "Warning: Missing green phase in tlLogic 'a'.\n"

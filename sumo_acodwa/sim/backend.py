@@ -173,7 +173,7 @@ def start(args: list[str], gui: bool = False, use_traci: bool = False,
     if gui or use_traci:
         return _start_traci(cmd, "sumo-gui" if gui else "sumo", drop)
     import libsumo
-    messages = _capture_stderr(lambda: libsumo.start(cmd), libsumo.TraCIException)
+    messages = _capture_stderr(lambda: libsumo.start(cmd), libsumo.TraCIException, fold_network=drop is not None)
     if messages is not None:
         raise SumoStartError(f"SUMO could not load the scenario: {messages}")
     return Backend(libsumo, libsumo.TraCIException, "libsumo", _FilteredStderr(drop) if drop else None)
@@ -226,8 +226,27 @@ def _last_line(text: str) -> str:
     return lines[-1] if lines else ""
 
 
-def _capture_stderr(fn, exc_type) -> str | None:
-    """Run ``fn`` with the process's stderr captured; on ``exc_type`` return SUMO's error text."""
+#: SUMO's load-time warnings about the network's own traffic-light programs (OSM imports have them by
+#: the dozen): facts of the source network, not of the run
+NETWORK_TLS_WARNING = re.compile(r"^Warning: .*(tlLogic|traffic light)", re.I)
+
+
+def fold_network_warnings(text: str) -> str:
+    """``text`` with SUMO's warnings about the network's traffic-light programs folded into one line."""
+    lines = text.splitlines(keepends=True)
+    tls = [x for x in lines if NETWORK_TLS_WARNING.match(x)]
+    if len(tls) < 2:
+        return text
+    kept = [x for x in lines if not NETWORK_TLS_WARNING.match(x)]
+    first = tls[0].strip()[len("Warning: "):]
+    return "".join(kept) + (f"note: SUMO warned {len(tls)} times about the network's own traffic-light programs "
+                            f"(first: {first}): a property of the network file, not of this run; "
+                            "--sumo-warnings shows them all\n")
+
+
+def _capture_stderr(fn, exc_type, fold_network: bool = False) -> str | None:
+    """Run ``fn`` with the process's stderr captured; on ``exc_type`` return SUMO's error text. With
+    ``fold_network``, its warnings about the network's traffic-light programs are one line."""
     fd = 2
     saved = os.dup(fd)
     with tempfile.TemporaryFile() as tmp:
@@ -243,6 +262,8 @@ def _capture_stderr(fn, exc_type) -> str | None:
         tmp.seek(0)
         text = tmp.read().decode("utf-8", "replace")
     if failed is None:
+        if fold_network:
+            text = fold_network_warnings(text)
         if text.strip():
             os.write(fd, text.encode())  # warnings: pass them on
         return None
