@@ -266,9 +266,9 @@ class RunConfig:
 
     stuck_time_s: float = _f(30.0, 0.0, 1e6, lo_open=True, doc="end the run after this long without progress [s]")
     stuck_progress_m: float = _f(1.0, 0.0, 1e6, doc="progress towards the goal, or along the route being followed, that resets the stuck timer [m]")
-    context_radius_m: float = _f(250.0, 1.0, 5000.0, doc="radius of the context subscription for moving traffic "
-                                 "[m]: the gap keeper's sight (traffic.sight_m); an oncoming car at 13.9 m/s covers "
-                                 "140 m while the ego passes a row of parked cars from a stand and needs 25 m more to stop")
+    context_radius_m: float = _f(100.0, 1.0, 5000.0, doc="radius of the context subscription for moving traffic "
+                                 "[m]; two cars closing at 2 x 13.9 m/s cover 60 m in the 3 s horizon and a stop "
+                                 "(with traffic.gap_acceptance, at least traffic.sight_m)")
     max_sim_time_s: float = _f(0.0, 0.0, 1e7, doc="extra time limit on the run; 0 = SUMO's end time only [s]")
     settle_steps: int = _f(5, 0, 1000, doc="before the first plan, hold the ego at its start while the static world still "
                            "changes (vehicles reaching their stops and parking spaces), at most this many steps")
@@ -306,8 +306,9 @@ class TrafficConfig:
 
     Not in the paper. Works on SUMO networks (it needs the lane map's directions)."""
 
-    gap_acceptance: bool = _f(True, doc="wait behind a blockage until the oncoming lane is free for the whole "
-                              "pass (false: enter the oncoming lane whenever the local planner finds room)")
+    gap_acceptance: bool = _f(False, doc="wait behind a blockage until the oncoming lane is free for the whole "
+                              "pass (false, the default: enter the oncoming lane whenever the local planner finds "
+                              "room; on, it is not yet better on every street: docs/results.md section 7)")
     gap_margin_s: float = _f(1.5, 0.0, 60.0, doc="time an oncoming vehicle must still need to reach the end of the "
                              "pass when the ego has finished it [s]")
     pass_speed_mps: float = _f(6.0, 0.5, 40.0, doc="the speed assumed for a pass through the oncoming lane "
@@ -322,9 +323,9 @@ class TrafficConfig:
                                     "body over their lane: sim/footprint.py) [m/s^2]")
     merge_gap_m: float = _f(12.0, 0.0, 200.0, doc="stretches in the oncoming lane closer than this are passed as one "
                             "(a row of parked cars with short gaps between them) [m]")
-    sight_m: float = _f(250.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego "
-                        "(at most run.context_radius_m, where SUMO's vehicles come into view), driving at the lane's "
-                        "limit: one not yet seen may be there [m]")
+    sight_m: float = _f(250.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego, "
+                        "driving at the lane's limit: one not yet seen may be there; the context subscription reaches "
+                        "this far [m]")
     lateral_reach_m: float = _f(7.0, 0.5, 50.0, doc="vehicles within this of the route count as on the ego's street [m]")
     pass_moving_hold_s: float = _f(0.5, 0.0, 30.0, doc="during a pass the gap keeper has let the ego into, a "
                                    "rollout's end pose is held clear of moving vehicles this long (dwa.moving_hold_s "

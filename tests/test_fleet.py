@@ -151,8 +151,7 @@ def test_two_automated_vehicles_head_on_do_not_touch(tmp_path):
     finally:
         c.close()
     assert {a.ego_id: a.end_reason for a in fleet.agents} == {"east": "goal", "west": "goal"}
-    # measured 1.63 m: east waits for west behind the parked car (the gap keeper); 0.82 m without it
-    assert 0.0 < min_pair < 2.0
+    assert 0.0 < min_pair < 1.5     # measured 0.82 m (1.63 m with traffic.gap_acceptance: east waits for west)
 
 
 @pytest.mark.parametrize("args, pattern", [

@@ -22,7 +22,7 @@ from sumo_acodwa.geometry import DrivableArea
 
 DATA = Path(__file__).resolve().parent / "data" / "oncoming"
 LANE_W, HW, L = 3.2, 0.9, 4.5
-CFG = TrafficConfig()
+CFG = TrafficConfig(gap_acceptance=True)
 
 
 def street_lanes(length: float = 200.0) -> LaneMap:
@@ -133,12 +133,14 @@ def test_the_keeper_holds_before_the_stretch_then_lets_go_for_good():
     far = ShapeSet.from_shapes([Rect(150.0, -1.6, 0.0, L, 1.8, id="far", kind="vehicle")])
     assert GapKeeper(CFG).hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89, static=far) is None
     assert GapKeeper(CFG).hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89, static=parked) is not None
-    # without a lane map (free space, the paper's fields) there is nothing to keep
+    # without a lane map (free space, the paper's fields) there is nothing to keep; off (the default), nothing
     assert GapKeeper(CFG).hold(route, None, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89) is None
+    assert GapKeeper(TrafficConfig()).hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89) is None
 
 
 def test_a_gap_wait_is_progress_until_its_limit():
-    cfg = Config().with_overrides({"traffic.gap_wait_max_s": 2.0, "run.stuck_time_s": 1.0})
+    cfg = Config().with_overrides({"traffic.gap_acceptance": True, "traffic.gap_wait_max_s": 2.0,
+                                   "run.stuck_time_s": 1.0})
     area = DrivableArea.from_lanes([([(0.0, 0.0), (100.0, 0.0)], 6.0)])
 
     def snap(t: float) -> Snapshot:
@@ -159,7 +161,8 @@ def test_sumo_waits_behind_parked_cars_for_the_oncoming_car_then_passes(tmp_path
     from sumo_acodwa.sim.cosim import RunOptions, run_scenario
 
     out = tmp_path / "street"
-    res = run_scenario(RunOptions(DATA / "street.sumocfg", out, plot=False), Config())
+    res = run_scenario(RunOptions(DATA / "street.sumocfg", out, plot=False),
+                       Config().with_overrides({"traffic.gap_acceptance": True}))
     assert res.summary["end_reason"] == "goal" and not res.summary["collision"]
     with open(out / "steps.csv", newline="") as fh:
         steps = list(csv.DictReader(fh))

@@ -490,7 +490,7 @@ class Controller:
         ego, fol = snap.ego, self.follower
         assert fol.route is not None
         line = self.gaps.hold(fol.route, snap.lanes, snap.moving, fol.s, ego.v, ego.length, 0.5 * ego.width,
-                              snap.speed_limit_mps, min(self.cfg.traffic.sight_m, self.cfg.run.context_radius_m),
+                              snap.speed_limit_mps, self.cfg.traffic.sight_m,
                               (ego.x, ego.y, ego.yaw), snap.static)
         if line is None:
             return snap

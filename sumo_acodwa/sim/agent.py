@@ -152,6 +152,13 @@ def shared_world(b: be.Backend, net_file: str | Path | None = None) -> SharedWor
     return world
 
 
+def context_radius(cfg: Config) -> float:
+    """The radius [m] of the ego's context subscription: ``run.context_radius_m``, and with the gap keeper
+    on as far as its sight (``traffic.sight_m``: an oncoming car is seen before the ego commits to a pass)."""
+    r = cfg.run.context_radius_m
+    return max(r, cfg.traffic.sight_m) if cfg.traffic.gap_acceptance else r
+
+
 def route_end(conn: Any, net: Any, ego: str) -> tuple[float, float]:
     """The end of the ego's route on ``net`` (sumolib): 1 m before the end of its last edge, on the
     ego's lane index (or the nearest lane of that edge its vClass may use); where the edge ends in
@@ -424,7 +431,7 @@ class EgoAgent:
             log.info("start or goal off the route's corridor: planning on the whole network")
             area, plan_box = world.area(None, cfg.map.area_margin_m), None
         resize_ego(c, ego, cfg)
-        scene = Scene(self.b, ego, area, cfg.run.context_radius_m, fixed=world.fixed)
+        scene = Scene(self.b, ego, area, context_radius(cfg), fixed=world.fixed)
         world.fixed = scene.fixed
         self._subscribed = True
         self.scene = scene
