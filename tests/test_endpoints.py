@@ -3,7 +3,6 @@ on the dense corridor in SUMO (road y in [-14, 7] m; stopped_2 stands at (45, -1
 
 from __future__ import annotations
 
-import itertools
 import logging
 import math
 import subprocess
@@ -16,33 +15,13 @@ import pytest
 from sumo_acodwa import EgoAgent
 from sumo_acodwa.config import Config
 from sumo_acodwa.planning.endpoints import body_clearance
-from sumo_acodwa.sim import backend as be
+from traci_session import end_agent, start_sumo
 
 pytestmark = pytest.mark.sumo
 
 ROOT = Path(__file__).resolve().parent.parent
 SRC = ROOT / "scenarios" / "corridor_dense"
 
-
-def start_sumo(cfg_path):
-    """SUMO as its own process, through traci (each test its own: a libsumo session after another in
-    this process has crashed SUMO in its first steps)."""
-    import sumolib
-    import traci
-    label = f"{__name__}-{next(_labels)}"
-    traci.start([sumolib.checkBinary("sumo"), "-c", str(cfg_path), *be.SUMO_DEFAULTS], label=label)
-    return traci.getConnection(label)
-
-
-_labels = itertools.count()
-
-
-def end_agent(agent: EgoAgent, conn) -> None:
-    """End an agent left mid-run before its session closes (remove its vehicle, one step: "vehicle
-    left"), so its threads and subscriptions are gone when its session closes."""
-    if not agent.done and agent.ego_id in conn.vehicle.getIDList():
-        conn.vehicle.remove(agent.ego_id)
-        agent.step()
 
 def scenario(tmp_path: Path, start: str | None = None, goal: str | None = None) -> Path:
     """corridor_dense with the ego's start (x,y,SUMO angle) and goal params replaced."""

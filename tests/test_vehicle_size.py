@@ -3,7 +3,6 @@ ego is given them, and the planner plans with them; at their defaults the vType'
 
 from __future__ import annotations
 
-import itertools
 from pathlib import Path
 
 import pytest
@@ -11,34 +10,13 @@ import pytest
 from sumo_acodwa import EgoAgent
 from sumo_acodwa.config import Config
 from sumo_acodwa.paramdoc import documented_toml
-from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.agent import resize_ego
+from traci_session import end_agent, start_sumo
 
 pytestmark = pytest.mark.sumo
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER3 = ROOT / "scenarios" / "paper_3" / "paper_3.sumocfg"
-
-
-def start_sumo(cfg_path):
-    """SUMO as its own process, through traci (each test its own: a libsumo session after another in
-    this process has crashed SUMO in its first steps)."""
-    import sumolib
-    import traci
-    label = f"{__name__}-{next(_labels)}"
-    traci.start([sumolib.checkBinary("sumo"), "-c", str(cfg_path), *be.SUMO_DEFAULTS], label=label)
-    return traci.getConnection(label)
-
-
-_labels = itertools.count()
-
-
-def end_agent(agent: EgoAgent, conn) -> None:
-    """End an agent left mid-run before its session closes (remove its vehicle, one step: "vehicle
-    left"), so its threads and subscriptions are gone when its session closes."""
-    if not agent.done and agent.ego_id in conn.vehicle.getIDList():
-        conn.vehicle.remove(agent.ego_id)
-        agent.step()
 
 
 def planned(cfg: Config) -> tuple[EgoAgent, object]:
