@@ -187,22 +187,27 @@ def _find_ego(root: ET.Element, ego_id: str, path: Path) -> EgoSpec | None:
     return None
 
 
+def _route_roots(cfg_path: str | Path) -> list[ET.Element]:
+    """The parsed route and additional files of a scenario, in the order SUMO reads them."""
+    scn_root = parse_xml(Path(cfg_path), "scenario file")
+    base = Path(cfg_path).parent
+    return [parse_xml((base / p).resolve(), "route file")
+            for p in [*_values(scn_root, "route-files"), *_values(scn_root, "additional-files")]]
+
+
+def _marked(el: ET.Element, key: str) -> bool:
+    """Whether ``el`` carries ``<param key=KEY value="1"/>`` (or true)."""
+    return any(q.get("key") == key and q.get("value", "").strip().lower() in ("1", "true") for q in el.findall("param"))
+
+
 def automated_vehicles(cfg_path: str | Path, key: str = "acodwa") -> list[str]:
     """Ids of the vehicles (and trips) of a scenario's route and additional files marked for the planner:
     the param ``key`` set to 1 (``<param key="acodwa" value="1"/>``) on the vehicle or on its vType;
     in file order."""
-    scn_root = parse_xml(Path(cfg_path), "scenario file")
-    base = Path(cfg_path).parent
-
-    def marked(el: ET.Element) -> bool:
-        return any(q.get("key") == key and q.get("value", "").strip().lower() in ("1", "true")
-                   for q in el.findall("param"))
-
-    roots = [parse_xml((base / p).resolve(), "route file")
-             for p in [*_values(scn_root, "route-files"), *_values(scn_root, "additional-files")]]
-    types = {el.get("id") for r in roots for el in r.iter("vType") if marked(el)}
+    roots = _route_roots(cfg_path)
+    types = {el.get("id") for r in roots for el in r.iter("vType") if _marked(el, key)}
     ids = [el.get("id", "") for r in roots for el in r.iter() if el.tag in ("vehicle", "trip")
-           and (marked(el) or el.get("type") in types)]
+           and (_marked(el, key) or el.get("type") in types)]
     return [i for i in ids if i]
 
 
@@ -210,17 +215,9 @@ def fleet_sources(cfg_path: str | Path, key: str = "acodwa") -> tuple[list[str],
     """The flows of a scenario's route and additional files whose vehicles are marked for the planner
     (the param ``key`` set to 1 on the flow or on its vType), and the ids of every vType the files
     define (with SUMO's ``DEFAULT_VEHTYPE``)."""
-    scn_root = parse_xml(Path(cfg_path), "scenario file")
-    base = Path(cfg_path).parent
-
-    def marked(el: ET.Element) -> bool:
-        return any(q.get("key") == key and q.get("value", "").strip().lower() in ("1", "true")
-                   for q in el.findall("param"))
-
-    roots = [parse_xml((base / p).resolve(), "route file")
-             for p in [*_values(scn_root, "route-files"), *_values(scn_root, "additional-files")]]
+    roots = _route_roots(cfg_path)
     types = {el.get("id", "") for r in roots for el in r.iter("vType")} | {"DEFAULT_VEHTYPE"}
-    marked_types = {el.get("id") for r in roots for el in r.iter("vType") if marked(el)}
+    marked_types = {el.get("id") for r in roots for el in r.iter("vType") if _marked(el, key)}
     flows = [el.get("id", "") for r in roots for el in r.iter("flow")
-             if marked(el) or el.get("type") in marked_types]
+             if _marked(el, key) or el.get("type") in marked_types]
     return [f for f in flows if f], types
