@@ -9,8 +9,9 @@ whole pass (Autoware's obstacle avoidance checks the oncoming lane the same way)
 
 The route ahead is read against the lane map (:class:`~sumo_acodwa.planning.lanes.LaneMap`):
 a **stretch** is a run of route arc lengths where a side of the car, at the route's
-heading, lies ``-SIDE_MARGIN_M`` deep in a lane of the opposite direction
-(:meth:`LaneMap.sides_opposed`);
+heading, lies 0.3 m (``-SIDE_MARGIN_M``) deep in a lane of the opposite direction
+(:meth:`LaneMap.sides_opposed`) with a static obstacle within :data:`BLOCKAGE_REACH_M` of
+the car's side (a route drifting along the centre line with nothing beside it is no pass);
 stretches closer than ``traffic.merge_gap_m`` are one pass. Before the next stretch
 the ego needs the time to drive from where it is to the stretch's end plus half
 its length: up to the stretch at its speed, in it at ``traffic.pass_speed_mps``, accelerating at
@@ -27,8 +28,10 @@ When the gap is not there, :meth:`GapKeeper.hold` returns a virtual standing obs
 across the road ``HOLD_BACK_M`` before the point where the route starts to leave its lane's
 centre for the stretch (as the traffic rules' stop lines are), so the
 local planner brings the car to a stand before it, in its own lane, and goes when the
-obstacle is lifted. The hold is lifted for good (the ego is committed) once the car
-can no longer stop before the entry braking at ``traffic.wait_decel_mps2``.
+obstacle is lifted. Once the gap is there and the car can no longer stop before the
+entry braking at ``traffic.wait_decel_mps2``, it is committed to the pass; a car whose body
+is already over an oncoming lane is never held. Off by default (``traffic.gap_acceptance``):
+docs/results.md section 7 says why.
 """
 
 from __future__ import annotations
