@@ -46,7 +46,8 @@ import numpy as np
 
 from sumo_acodwa.config import ACOConfig, Config
 from sumo_acodwa.errors import NoPathError
-from sumo_acodwa.geometry import Disc, DrivableArea, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Disc, Rect, ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.aco import aco_route
 from sumo_acodwa.planning.astar import astar

@@ -315,7 +315,7 @@ def map_child(length_m: float, half: bool = False) -> dict:
             return out
         return run
 
-    from sumo_acodwa.geometry import DrivableArea
+    from sumo_acodwa.drivable import DrivableArea
     warm = DrivableArea.box(0.0, 0.0, 20.0, 6.0)     # load (or compile) the kernels outside the figures
     wc = Controller(cfg, np.random.default_rng(0), warm.bounds())
     ws = Snapshot(0.0, EgoState(2.0, 3.0, 0.0), ShapeSet.empty(), ShapeSet.empty(), warm, (18.0, 3.0))
@@ -428,7 +428,8 @@ def startup_child(length_m: float, half: bool = False, planner: str = "aco") -> 
     import numpy as np
 
     from sumo_acodwa.config import Config
-    from sumo_acodwa.geometry import DrivableArea, ShapeSet
+    from sumo_acodwa.drivable import DrivableArea
+    from sumo_acodwa.geometry import ShapeSet
     from sumo_acodwa.planning import controller as ctrl_mod
     from sumo_acodwa.planning import grid as grid_mod
     from sumo_acodwa.planning import hybrid_astar as ha

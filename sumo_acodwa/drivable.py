@@ -25,7 +25,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cached_property
-from typing import TYPE_CHECKING, Iterable, Sequence
+from typing import Iterable, Sequence
 
 import numpy as np
 import shapely
@@ -33,8 +33,7 @@ from shapely.geometry import LineString, MultiPolygon
 from shapely.geometry import Polygon as ShapelyPolygon
 from shapely.geometry.base import BaseGeometry
 
-if TYPE_CHECKING:  # pragma: no cover
-    from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.geometry import Polygon, ShapeSet
 
 #: segments per quarter circle of the round joints and of the closing [-]:
 #: the chord error is r (1 - cos(pi / 64)) = 1.2e-3 r, 2 mm for a 3.2 m lane
@@ -83,12 +82,6 @@ class DrivableArea:
         shapely.prepare(self.geom)
 
     # -- construction --------------------------------------------------------
-    @staticmethod
-    def from_geometry(geom: BaseGeometry) -> "DrivableArea":
-        """From any shapely geometry; only its polygon parts count, made valid."""
-        g = _as_polygonal(shapely.make_valid(geom) if not geom.is_valid else geom)
-        return DrivableArea(g)
-
     @staticmethod
     def from_lanes(lanes: Iterable[tuple[Sequence[Sequence[float]], float]],
                    polygons: Iterable[Sequence[Sequence[float]]] = ()) -> "DrivableArea":
@@ -203,13 +196,12 @@ class DrivableArea:
         return list(self.geom.geoms) if hasattr(self.geom, "geoms") else [self.geom]
 
     @cached_property
-    def areas(self) -> "ShapeSet":
+    def areas(self) -> ShapeSet:
         """The area as convex parts (constrained Delaunay triangles) in a :class:`ShapeSet`.
 
-        Kept for drawing code written for the former parts-based area; planning
-        code should use :meth:`contains` and :meth:`rasterise`.
+        For drawing code that takes convex parts; planning code uses :meth:`contains` and
+        :meth:`rasterise`.
         """
-        from sumo_acodwa.geometry import Polygon, ShapeSet
         tris = []
         for poly in self.polygons():
             tris.extend(shapely.constrained_delaunay_triangles(poly).geoms)

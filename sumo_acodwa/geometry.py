@@ -319,13 +319,6 @@ class ShapeSet:
         return d <= reach_m
 
     # -- queries -------------------------------------------------------------
-    def _verts_at(self, t: np.ndarray | None) -> np.ndarray:
-        """Part vertices, ``(P, V, 2)``, or ``(K, P, V, 2)`` at time offsets ``t (K,)``."""
-        if t is None:
-            return self.verts
-        shift = self.vel[self.part_owner]  # (P, 2)
-        return self.verts[None] + np.asarray(t, float)[:, None, None, None] * shift[None, :, None, :]
-
     def _discs_at(self, t: np.ndarray | None) -> np.ndarray:
         if t is None:
             return self.disc_c
@@ -643,8 +636,3 @@ def _rect_discs(poses, hl, hw, centres, radii, out):
         for j in range(ck.shape[0]):
             out[k, j] = rect_disc_signed(poses[k, 0], poses[k, 1], c, s, hl, hw, ck[j, 0], ck[j, 1], radii[j])
 
-
-# ----------------------------------------------------------------------------- drivable area
-
-# The drivable area is a shapely geometry in its own module; re-exported here for existing imports.
-from sumo_acodwa.drivable import DrivableArea  # noqa: E402,F401

@@ -19,7 +19,8 @@ import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import NoPathError
-from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, Shape, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Disc, Polygon, Rect, Shape, ShapeSet
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.controller import Controller, planning_bbox

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Disc, Polygon, Rect, ShapeSet
 
 
 @pytest.fixture

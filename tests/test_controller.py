@@ -5,7 +5,8 @@ import pytest
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import GoalError, NoPathError
-from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.kinematic import random_field, run_closed_loop
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.world import EgoState, Snapshot

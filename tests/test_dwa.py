@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from sumo_acodwa.config import Config, DWAConfig, VehicleConfig
-from sumo_acodwa.geometry import Disc, DrivableArea, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Disc, Rect, ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.grid import ClearanceField
 from sumo_acodwa.planning.world import EgoState

@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.kinematic import Field, run_closed_loop
 from sumo_acodwa.metrics.records import STEP_COLUMNS
 from sumo_acodwa.planning.episode import COLLISION, END_TIME, GOAL, STUCK, Termination, exact_clearance, step_row

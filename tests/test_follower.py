@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.follower import RouteFollower
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.route import Route

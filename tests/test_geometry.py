@@ -3,7 +3,8 @@ import math
 import numpy as np
 import pytest
 
-from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet, rect_corners, triangulate
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Disc, Polygon, Rect, ShapeSet, rect_corners, triangulate
 
 
 def _boundary_samples(pts: np.ndarray, n: int = 400) -> np.ndarray:

@@ -9,7 +9,8 @@ import pytest
 
 from sumo_acodwa.config import Config, HybridConfig
 from sumo_acodwa.errors import NoPathError
-from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.kinematic import random_field
 from sumo_acodwa.planning.analytic import advance, shortest_curve
 from sumo_acodwa.planning.grid import ClearanceField

@@ -15,7 +15,8 @@ import pytest
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import InputError
-from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.grid import MOVE_LEN, MOVES, ClearanceField, RouteGrid

@@ -18,7 +18,7 @@ from sumo_acodwa.planning.oncoming import (HOLD_BACK_M, GapKeeper, along_route, 
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.grid import GridSpec
 from sumo_acodwa.planning.world import EgoState, Snapshot
-from sumo_acodwa.geometry import DrivableArea
+from sumo_acodwa.drivable import DrivableArea
 
 DATA = Path(__file__).resolve().parent / "data" / "oncoming"
 LANE_W, HW, L = 3.2, 0.9, 4.5

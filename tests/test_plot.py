@@ -6,7 +6,8 @@ import sys
 
 import numpy as np
 
-from sumo_acodwa.geometry import Disc, DrivableArea, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Disc, Rect, ShapeSet
 from sumo_acodwa.metrics.plot import Painter, draw_run, run_job
 
 

@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import NoPathError
-from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Disc, Polygon, Rect, ShapeSet
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.world import EgoState, Snapshot
 

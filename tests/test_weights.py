@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from sumo_acodwa.config import AdaptConfig, Config, VehicleConfig
-from sumo_acodwa.geometry import Disc, DrivableArea, Rect, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Disc, Rect, ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.grid import ClearanceField
 from sumo_acodwa.planning.weights import (Sensed, WeightAdapter, deposit, first_crossing, gaps, passable,

@@ -21,7 +21,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
-    from sumo_acodwa.geometry import DrivableArea, ShapeSet
+    from sumo_acodwa.drivable import DrivableArea
+    from sumo_acodwa.geometry import ShapeSet
 
 log = logging.getLogger(__name__)
 

@@ -107,11 +107,6 @@ def write_text_atomic(path: Path, text: str) -> None:
         raise
 
 
-def write_summary(path: Path, row: dict[str, Any]) -> None:
-    """The one-row summary, written atomically (never half a row)."""
-    write_summaries(path, [row])
-
-
 def write_summaries(path: Path, rows: list[dict[str, Any]]) -> None:
     """The summary, one row per ego, written atomically (never half a row)."""
     text = csv_line(SUMMARY_COLUMNS) + "".join(csv_line(r.get(c, "") for c in SUMMARY_COLUMNS) for r in rows)

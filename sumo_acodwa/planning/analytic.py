@@ -221,8 +221,3 @@ def shortest_curve(x: float, y: float, th: float, gx: float, gy: float, gth: flo
     if reverse:
         _rs_words(lx, ly, lth, bt, bl, best)
     return bool(np.isfinite(best[0])), bt, bl * R
-
-
-def curve_length(lengths: np.ndarray) -> float:
-    """Driven length [m] of a curve: the sum of the absolute segment lengths."""
-    return float(np.sum(np.abs(lengths)))

@@ -19,7 +19,8 @@ import numpy as np
 import shapely
 
 from sumo_acodwa.errors import GoalError
-from sumo_acodwa.geometry import DrivableArea, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.clearance import footprint_points
 from sumo_acodwa.planning.lanes import LaneMap
 

@@ -34,7 +34,8 @@ from typing import TYPE_CHECKING, cast
 import numpy as np
 
 from sumo_acodwa.errors import InputError
-from sumo_acodwa.geometry import DrivableArea, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.jit import kernel
 
 if TYPE_CHECKING:  # pragma: no cover

@@ -96,9 +96,6 @@ class Recovery:
             return False
         return time_s - self._since >= self.cfg.stall_s
 
-    def restart_timer(self, time_s: float) -> None:
-        self._since = time_s
-
     def start_wait(self, time_s: float, dt: float) -> bool:
         """Wait for traffic instead of an attempt, while the wait budget lasts."""
         if self.waited_s + self.cfg.stall_s > self.cfg.max_wait_s:

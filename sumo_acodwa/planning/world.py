@@ -13,7 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from sumo_acodwa.geometry import DrivableArea, ShapeSet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.lanes import LaneMap
 
 

@@ -54,7 +54,7 @@ import numpy as np
 
 from sumo_acodwa.config import Config, VehicleConfig
 from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputError, ScenarioError
-from sumo_acodwa.geometry import DrivableArea
+from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.kernels import ensure_compiled
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
 from sumo_acodwa.planning.controller import Controller, planning_bbox

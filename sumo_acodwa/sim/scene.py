@@ -36,9 +36,9 @@ import shapely
 from shapely.geometry import Polygon as ShapelyPolygon
 from shapely.geometry.base import BaseGeometry
 
-from sumo_acodwa.drivable import DEFAULT_CLOSING_M, lane_polygon
+from sumo_acodwa.drivable import DEFAULT_CLOSING_M, DrivableArea, lane_polygon
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
-from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, ShapeSet
+from sumo_acodwa.geometry import Disc, Polygon, Rect, ShapeSet
 from sumo_acodwa.planning.episode import exact_clearance  # noqa: F401 - its home was here (tests, callers)
 from sumo_acodwa.planning.grid import GridSpec, tiled_mask
 from sumo_acodwa.planning.lanes import LaneMap
