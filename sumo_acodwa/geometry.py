@@ -26,7 +26,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.jit import kernel
 
 _EPS = 1e-12
 

@@ -2,7 +2,7 @@
 run starts, on every core.
 
 numba compiles a kernel for the argument types of its first call and writes the machine code to
-its cache (:mod:`sumo_acodwa.planning.jit`); a later process loads it in a fraction of a second.
+its cache (:mod:`sumo_acodwa.jit`); a later process loads it in a fraction of a second.
 On a new install, after a change of the code, or on another kind of CPU, the cache holds nothing
 that fits, and the first run compiles everything it calls: corridor_dense's run took 49-60 s
 instead of 3.6 s (2-core machine), with control steps of 1.4-2.6 s wherever a kernel was first called.
@@ -10,7 +10,7 @@ instead of 3.6 s (2-core machine), with control steps of 1.4-2.6 s wherever a ke
 :func:`ensure_compiled` compiles, before the run, every kernel for the argument types recorded in
 :mod:`sumo_acodwa.kernel_signatures` (those the runs, tests and benchmarks call them with), into
 numba's cache, which the run then loads: one share of whole modules per process
-(:func:`shares`), on :func:`~sumo_acodwa.planning.jit.threads` processes. ``run`` does it before
+(:func:`shares`), on :func:`~sumo_acodwa.jit.threads` processes. ``run`` does it before
 SUMO starts, ``batch`` before its local workers do, an ``EgoAgent`` when it is made. A call with types the record lacks still compiles on
 that call, as before. ``python -m sumo_acodwa.kernels --record`` writes the record anew from the
 cache (after running what should be in it); ``python -m sumo_acodwa.kernels`` compiles what is
@@ -179,7 +179,7 @@ _ensured = [False]      # this process (or the one it was forked from) has check
 
 def ensure_compiled(processes: int | None = None, say: Callable[[str], None] | None = None) -> float:
     """Compile the recorded kernels numba's cache lacks, one share per process (default
-    :func:`~sumo_acodwa.planning.jit.threads`), and wait for them; the seconds it took (0.0 when
+    :func:`~sumo_acodwa.jit.threads`), and wait for them; the seconds it took (0.0 when
     nothing was missing, and on every call after the first in a process: the cache only grows).
     ``say`` gets one line before and one after. Never raises: what could not be compiled ahead
     compiles when the run calls it."""
@@ -216,7 +216,7 @@ def _machine_lock() -> Iterator[None]:
 
 def _compile(todo: dict[str, list[str]], processes: int | None, say: Callable[[str], None] | None) -> float:
     from sumo_acodwa.kernel_signatures import COMPILE_S
-    from sumo_acodwa.planning.jit import threads
+    from sumo_acodwa.jit import threads
     parts = shares(todo, processes if processes is not None else threads(), COMPILE_S)
     n_sigs = sum(len(v) for v in todo.values())
     if say is not None:

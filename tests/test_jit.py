@@ -10,7 +10,7 @@ import time
 import pytest
 
 from sumo_acodwa.errors import InputError
-from sumo_acodwa.planning import jit
+from sumo_acodwa import jit
 
 
 def test_threads_come_from_the_environment_or_the_cores(monkeypatch):
@@ -76,7 +76,8 @@ def test_a_forked_child_runs_its_parts_in_its_own_pool():
 _NO_BLAS_PROBE = r"""
 import sys
 import numpy as np
-from sumo_acodwa.planning import astar, jit
+from sumo_acodwa import jit
+from sumo_acodwa.planning import astar
 blocked = np.zeros((20, 30), bool)
 blocked[:, 15] = True
 blocked[10, 15] = False                               # one gap in the wall

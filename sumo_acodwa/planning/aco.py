@@ -36,7 +36,7 @@ stream (splitmix64, from one seed per iteration drawn from the
 each to the straggler stop known so far, which gives the walks of stepping them
 all together and stopping at the straggler limit (an ant that could no longer
 arrive in time is left where it is). A blocking plan walks each iteration's ants in
-ranges, one thread each (:func:`~sumo_acodwa.planning.jit.threads`; the walk holds no GIL): each range
+ranges, one thread each (:func:`~sumo_acodwa.jit.threads`; the walk holds no GIL): each range
 walks to the stop its own arrivals give, and the arrivals in time are the same, so
 is the route, bit for bit. An ant's visited cells are marked in one
 byte array per walking thread (small enough for the core's first cache), and
@@ -66,7 +66,7 @@ from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, move_index,
                                        path_length_cells, taut_path)
-from sumo_acodwa.planning.jit import in_threads, kernel, kernel_parts
+from sumo_acodwa.jit import in_threads, kernel, kernel_parts
 from sumo_acodwa.planning.replan import meter
 
 #: the colony holds only the free cells when they are fewer than this share of the route grid (a city
@@ -121,10 +121,10 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     ``cfg.tau0`` everywhere (auto: one colony's deposit on an edge).
 
     ``threads``: walk each iteration's ants in this many threads at once (default
-    :func:`~sumo_acodwa.planning.jit.threads`), with the same result bit for bit. A replan walks
+    :func:`~sumo_acodwa.jit.threads`), with the same result bit for bit. A replan walks
     in one (its work is metered as one thread walks it, and it leaves the other cores to the
     control loop), and so does a colony beside a running replan
-    (:func:`~sumo_acodwa.planning.jit.kernel_parts`).
+    (:func:`~sumo_acodwa.jit.kernel_parts`).
     """
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))

@@ -16,7 +16,7 @@ import numpy as np
 
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.planning.grid import MOVES, RouteGrid
-from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.jit import kernel
 
 _SQRT2 = math.sqrt(2.0)
 

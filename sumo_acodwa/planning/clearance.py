@@ -27,7 +27,7 @@ import numpy as np
 
 from sumo_acodwa.geometry import ShapeSet, rect_corners_into, rect_disc_signed, rect_part_distance
 from sumo_acodwa.planning.grid import ClearanceField, field_lookup
-from sumo_acodwa.planning.jit import in_threads, kernel, kernel_parts
+from sumo_acodwa.jit import in_threads, kernel, kernel_parts
 
 FINE_SPACING_M = 0.1   # boundary-point spacing of the refinement's finer raster bound and of the road edge's [m]
 #: the fewest samples (candidates x rollout samples) worth a thread of their own in :func:`static_clearance`

@@ -37,7 +37,7 @@ from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.clearance import (FINE_SPACING_M, centreline_cover,  # noqa: F401  (re-exported)
                                             exact_static_clearance, footprint_points, static_clearance)
 from sumo_acodwa.planning.grid import ClearanceField
-from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.jit import kernel
 from sumo_acodwa.planning.world import EgoState
 
 

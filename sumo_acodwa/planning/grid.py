@@ -36,7 +36,7 @@ import numpy as np
 from sumo_acodwa.errors import InputError
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.jit import kernel
 
 if TYPE_CHECKING:  # pragma: no cover
     from sumo_acodwa.planning.lanes import LaneMap

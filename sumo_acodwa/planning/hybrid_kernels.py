@@ -12,7 +12,7 @@ margin from the boundary lies within ``rho = hypot(step / 2, w / 2 - margin)``
 of an axis point). Measured on ``scenarios/corridor_dense`` (see
 ``benchmarks/bench_hybrid.py``); a per-heading C-space was not needed.
 
-Every kernel is a :func:`~sumo_acodwa.planning.jit.kernel` (cached, ``nogil``): a planner running
+Every kernel is a :func:`~sumo_acodwa.jit.kernel` (cached, ``nogil``): a planner running
 in a worker thread does not hold up the control loop (:mod:`~sumo_acodwa.planning.replan`).
 """
 
@@ -29,7 +29,7 @@ from numba.core.errors import NumbaWarning
 
 from sumo_acodwa.planning.analytic import advance, shortest_curve
 from sumo_acodwa.planning.grid import TILE, TILE_CELLS, TILE_MASK, TILE_SHIFT, tile_cell
-from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.jit import kernel
 
 # ``search`` reads the clock in object mode (taking the GIL for that moment only): at its start and,
 # with a time limit, every 512 expansions; numba warns about it at compilation

@@ -42,6 +42,8 @@ from typing import Any
 
 import numpy as np
 
+from sumo_acodwa.jit import one_thread, one_thread_held
+
 log = logging.getLogger(__name__)
 
 #: the work counters (:func:`meter`): Hybrid A* expansions, ant moves of the colony, heuristic cells
@@ -63,17 +65,13 @@ def meter() -> np.ndarray:
     return m
 
 
-_working = [0]                  # the jobs computing now, in any thread of this process
-_working_lock = threading.Lock()
-
-
 def working() -> bool:
     """A replanning job is computing now, in some thread of this process (this one included: its
-    work is metered, :func:`meter`). The kernels then keep to one thread
-    (:func:`~sumo_acodwa.planning.jit.kernel_parts`): the job's work is counted as one thread walks
-    it, and beside it the worker has the other core; a kernel thread there would slow the job, which
-    the loop then waits for (:meth:`Replanner.pace`)."""
-    return _working[0] > 0
+    work is metered, :func:`meter`). A job computes inside :func:`~sumo_acodwa.jit.one_thread`, so
+    the kernels then keep to one thread (:func:`~sumo_acodwa.jit.kernel_parts`): the job's work is
+    counted as one thread walks it, and beside it the worker has the other core; a kernel thread
+    there would slow the job, which the loop then waits for (:meth:`Replanner.pace`)."""
+    return one_thread_held()
 
 
 def work_us(counts: np.ndarray) -> float:
@@ -98,17 +96,14 @@ def _timed(fn: Callable[[], Any], counts: np.ndarray) -> tuple[Any, float, float
     adoption); the planners count fn's work into ``counts`` (:func:`meter`)."""
     before = getattr(_local, "meter", None)
     _local.meter = counts
-    with _working_lock:
-        _working[0] += 1
     t0, c0 = time.perf_counter(), time.thread_time()
     try:
-        out, exc = fn(), None
+        with one_thread():
+            out, exc = fn(), None
     except Exception as e:  # noqa: BLE001 - re-raised in the control loop
         out, exc = None, e
     finally:
         _local.meter = before
-        with _working_lock:
-            _working[0] -= 1
     return out, time.perf_counter() - t0, time.thread_time() - c0, exc
 
 

@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.jit import kernel
 
 #: a point of the ego counts as in a lane when it is within half a car's width plus this of the
 #: lane's centre line (where a car driving on that lane sweeps) [m]

@@ -132,7 +132,7 @@ def serve(log_path: str, warm_path: str) -> int:
         warm = json.loads(Path(warm_path).read_text(encoding="utf-8"))
         os.unlink(warm_path)
         _warm_up(warm)
-        from sumo_acodwa.planning.jit import stop_helpers
+        from sumo_acodwa.jit import stop_helpers
         stop_helpers()                     # the kernels' helper threads the warm-up started
         if threading.active_count() != 1:  # forking a process with threads is not safe
             raise RuntimeError(f"{threading.active_count()} threads after the warm-up; cannot fork")

@@ -1,4 +1,4 @@
-"""Compiled kernels: one decorator for the planners' numba hot loops.
+"""Compiled kernels: one decorator for the package's numba hot loops, and the threads they spread over.
 
 ``@kernel`` is ``numba.njit(cache=True, nogil=True)`` (a planner in a worker thread does
 not hold up the control loop): the machine code is written next to
@@ -6,24 +6,29 @@ the source (or, for a read-only install, to numba's user-wide cache directory,
 ``NUMBA_CACHE_DIR`` if set), so the processes of a study load it instead of
 each compiling it again. When no cache location is writable, the kernel is
 compiled in memory, silently (each process then pays the compilation once). A cold cache is
-filled before a run starts, on every core, by :mod:`sumo_acodwa.kernels`.
+filled before a run starts, on every core, by :mod:`sumo_acodwa.warmup`.
 
 :func:`in_threads` spreads a kernel's independent parts over :func:`threads` threads (the
-colony's ants, the DWA's candidates), each part the same computation as in one thread.
+colony's ants, the DWA's candidates), each part the same computation as in one thread; while a
+thread of the process is inside :func:`one_thread` (a replanning job computing), every kernel keeps
+to one.
+
+The bottom floor: this module imports nothing of the package but its errors, so geometry, the
+planners, the SUMO side and the replanning worker all import it, and it imports none of them.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 import threading
+from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
-from typing import Callable
 
 import numba
 
 from sumo_acodwa.errors import InputError
-from sumo_acodwa.planning.replan import working
 
 #: the module numba's BLAS probe imports (with all of ``scipy.linalg``)
 _BLAS_PROBE = "scipy.linalg.cython_blas"
@@ -82,11 +87,34 @@ def threads() -> int:
     return max(1, min(4, cores))
 
 
+_one_thread = [0]              # the threads of this process inside one_thread() now
+_one_thread_lock = threading.Lock()
+
+
+@contextlib.contextmanager
+def one_thread() -> Iterator[None]:
+    """While any thread of this process is inside, every kernel keeps its parts to one thread
+    (:func:`kernel_parts`). A replanning job holds it while it computes
+    (:func:`~sumo_acodwa.planning.replan.working`): its work is counted as one thread walks it, and
+    beside it the worker has the other core."""
+    with _one_thread_lock:
+        _one_thread[0] += 1
+    try:
+        yield
+    finally:
+        with _one_thread_lock:
+            _one_thread[0] -= 1
+
+
+def one_thread_held() -> bool:
+    """Some thread of this process (this one included) is inside :func:`one_thread`."""
+    return _one_thread[0] > 0
+
+
 def kernel_parts(most: int, asked: int | None = None) -> int:
     """How many threads a kernel's independent parts go to: ``asked`` (default :func:`threads`), at
-    most ``most``; one while a replanning job computes in this process
-    (:func:`~sumo_acodwa.planning.replan.working`)."""
-    if working():
+    most ``most``; one while a thread of this process is inside :func:`one_thread`."""
+    if one_thread_held():
         return 1
     return max(1, min(threads() if asked is None else max(1, int(asked)), int(most)))
 
