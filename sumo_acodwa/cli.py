@@ -84,7 +84,7 @@ def check_seed(seed: int, what: str = "--seed") -> int:
 
 def _add_planner_options(p: argparse.ArgumentParser) -> None:
     from sumo_acodwa.config import WEIGHT_SETS
-    from sumo_acodwa.planning import registry
+    from sumo_acodwa import registry
     p.add_argument("--planner", choices=registry.LOCAL_NAMES,
                    help=f"local planner (default aco-dwa). {registry.help_text(registry.LOCAL_PLANNERS)}")
     p.add_argument("--weights", choices=tuple(WEIGHT_SETS), metavar="NAME",

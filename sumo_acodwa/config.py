@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from sumo_acodwa.errors import ConfigError
-from sumo_acodwa.planning import registry
+from sumo_acodwa import registry
 
 if sys.version_info >= (3, 11):
     import tomllib

@@ -14,7 +14,7 @@ import pytest
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import ConfigError, StudyError
-from sumo_acodwa.planning import registry
+from sumo_acodwa import registry
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.pursuit import PurePursuit
 from sumo_acodwa.study.spec import load_study

@@ -526,7 +526,7 @@ def test_readme_run_usage_lists_every_option_and_planner():
     """The README's `run` usage is checked against the parser and the planner registry, so it cannot
     fall behind them (it lacked pure-pursuit and --no-plot)."""
     from sumo_acodwa.cli import _subparser, make_parser
-    from sumo_acodwa.planning import registry
+    from sumo_acodwa import registry
     readme = (ROOT / "README.md").read_text()
     usage = re.search(r"^python -m sumo_acodwa run SCENARIO\.sumocfg (.*?)```", readme, re.M | re.S).group(1)
     run = _subparser(make_parser(), "run")

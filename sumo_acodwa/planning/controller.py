@@ -27,7 +27,8 @@ import numpy as np
 from sumo_acodwa.config import Config, VehicleConfig, weight_set
 from sumo_acodwa.errors import GoalError, NoPathError, SearchLimitError
 from sumo_acodwa.geometry import Rect, ShapeSet
-from sumo_acodwa.planning import dwa, recovery, registry, safety
+from sumo_acodwa import registry
+from sumo_acodwa.planning import dwa, recovery, safety
 from sumo_acodwa.planning.aco import Pheromone
 from sumo_acodwa.planning.endpoints import check_start, fit_goal
 from sumo_acodwa.planning.astar import reachable

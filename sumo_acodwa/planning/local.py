@@ -5,7 +5,7 @@ evaluated (:class:`~sumo_acodwa.planning.dwa.Evaluation`: arcs, admissibility, t
 heading/clearance/speed terms); the safety filter (:mod:`sumo_acodwa.planning.safety`)
 then takes the best-scored candidate that exact geometry confirms, or brakes. A new
 local planner is a class with :meth:`LocalPlanner.score` in a file of its own and one
-line in :mod:`sumo_acodwa.planning.registry`.
+line in :mod:`sumo_acodwa.registry`.
 """
 
 from __future__ import annotations

@@ -22,7 +22,7 @@ A study is a TOML file::
 
     [[planners]]
     name = "aco-dwa"
-    local_planner = "aco-dwa"                # a local planner of planning/registry.py: aco-dwa | dwa | ...
+    local_planner = "aco-dwa"                # a local planner of registry.py: aco-dwa | dwa | ...
     global_planner = "astar"                 # optional: aco | astar | hybrid-astar
     weights = "default"                      # optional: a fixed weight set
     overrides = { "dwa.predict_time_s" = 2.5 }
@@ -52,7 +52,7 @@ from typing import Any, Mapping
 
 from sumo_acodwa.config import WEIGHT_SETS, Config, toml_value, tomllib
 from sumo_acodwa.errors import ConfigError, ScenarioError, StudyError
-from sumo_acodwa.planning import registry
+from sumo_acodwa import registry
 
 SEED_STRIDE = 1000
 """Run seed = study seed * SEED_STRIDE + seed index; so at most this many seeds per combination."""
