@@ -230,3 +230,13 @@ def bbox_cells(bounds: tuple[float, float, float, float], cell_m: float) -> int:
     """Cells [-] of a grid of ``cell_m`` covering ``bounds``."""
     x0, y0, x1, y1 = bounds
     return int(math.ceil((x1 - x0) / cell_m)) * int(math.ceil((y1 - y0) / cell_m))
+
+
+def planning_bbox(area_bounds: tuple[float, float, float, float], start: tuple[float, float],
+                  goal: tuple[float, float], margin: float) -> tuple[float, float, float, float]:
+    """The drivable area's bounds cut to start and goal plus a margin [m]."""
+    x0 = max(area_bounds[0], min(start[0], goal[0]) - margin)
+    y0 = max(area_bounds[1], min(start[1], goal[1]) - margin)
+    x1 = min(area_bounds[2], max(start[0], goal[0]) + margin)
+    y1 = min(area_bounds[3], max(start[1], goal[1]) + margin)
+    return x0, y0, x1, y1

@@ -406,6 +406,18 @@ class ShapeSet:
                 float(allp[:, 0].max()), float(allp[:, 1].max()))
 
 
+def rect_dims(shapes: ShapeSet) -> np.ndarray:
+    """(yaw, length, width) ``(n, 3)`` of each obstacle: exact for rectangles, a bounding square otherwise."""
+    out = np.zeros((shapes.n, 3))
+    out[:, 1] = out[:, 2] = 2.0 * shapes.radius
+    for p, k in enumerate(shapes.part_owner):
+        v = shapes.verts[p]
+        if np.sum(shapes.part_owner == k) == 1 and len(np.unique(v.round(9), axis=0)) == 4:
+            fl, rl, rr = v[0], v[1], v[2]
+            out[k] = (math.atan2(fl[1] - rl[1], fl[0] - rl[0]), math.dist(fl, rl), math.dist(rl, rr))
+    return out
+
+
 def _min_into(out: np.ndarray, d: np.ndarray, owner: np.ndarray) -> None:
     """out[:, owner[j]] = min(out[:, owner[j]], d[:, j]) for every column j."""
     if d.shape[1] == 0:
@@ -635,4 +647,3 @@ def _rect_discs(poses, hl, hw, centres, radii, out):
         ck = centres[k if centres.shape[0] > 1 else 0]
         for j in range(ck.shape[0]):
             out[k, j] = rect_disc_signed(poses[k, 0], poses[k, 1], c, s, hl, hw, ck[j, 0], ck[j, 1], radii[j])
-

@@ -19,11 +19,11 @@ import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import NoPathError
-from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.drivable import DrivableArea, planning_bbox
 from sumo_acodwa.geometry import Disc, Polygon, Rect, Shape, ShapeSet
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter
 from sumo_acodwa.planning.astar import astar
-from sumo_acodwa.planning.controller import Controller, planning_bbox
+from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.episode import GOAL, STUCK, Termination, exact_clearance, step_row
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.world import EgoState, Snapshot

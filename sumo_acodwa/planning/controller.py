@@ -24,10 +24,11 @@ from dataclasses import replace
 
 import numpy as np
 
-from sumo_acodwa.config import Config, VehicleConfig, weight_set
-from sumo_acodwa.errors import GoalError, NoPathError, SearchLimitError
-from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa import registry
+from sumo_acodwa.config import Config, VehicleConfig, weight_set
+from sumo_acodwa.drivable import planning_bbox
+from sumo_acodwa.errors import GoalError, NoPathError, SearchLimitError
+from sumo_acodwa.geometry import Rect, ShapeSet, rect_dims
 from sumo_acodwa.planning import dwa, recovery, safety
 from sumo_acodwa.planning.aco import Pheromone
 from sumo_acodwa.planning.endpoints import check_start, fit_goal
@@ -44,28 +45,6 @@ from sumo_acodwa.planning.weights import WeightAdapter
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
 log = logging.getLogger(__name__)
-
-
-def rect_dims(shapes: ShapeSet) -> np.ndarray:
-    """(yaw, length, width) ``(n, 3)`` of each obstacle: exact for rectangles, a bounding square otherwise."""
-    out = np.zeros((shapes.n, 3))
-    out[:, 1] = out[:, 2] = 2.0 * shapes.radius
-    for p, k in enumerate(shapes.part_owner):
-        v = shapes.verts[p]
-        if np.sum(shapes.part_owner == k) == 1 and len(np.unique(v.round(9), axis=0)) == 4:
-            fl, rl, rr = v[0], v[1], v[2]
-            out[k] = (math.atan2(fl[1] - rl[1], fl[0] - rl[0]), math.dist(fl, rl), math.dist(rl, rr))
-    return out
-
-
-def planning_bbox(area_bounds: tuple[float, float, float, float], start: tuple[float, float],
-                  goal: tuple[float, float], margin: float) -> tuple[float, float, float, float]:
-    """The drivable area's bounds cut to start and goal plus a margin [m]."""
-    x0 = max(area_bounds[0], min(start[0], goal[0]) - margin)
-    y0 = max(area_bounds[1], min(start[1], goal[1]) - margin)
-    x1 = min(area_bounds[2], max(start[0], goal[0]) + margin)
-    y1 = min(area_bounds[3], max(start[1], goal[1]) + margin)
-    return x0, y0, x1, y1
 
 
 class Controller:

@@ -54,10 +54,10 @@ import numpy as np
 
 from sumo_acodwa.config import Config, VehicleConfig
 from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputError, ScenarioError
-from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.drivable import DrivableArea, planning_bbox
 from sumo_acodwa.kernels import ensure_compiled
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
-from sumo_acodwa.planning.controller import Controller, planning_bbox
+from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.episode import Termination, exact_clearance, step_row
 from sumo_acodwa.planning.world import Command, Snapshot
