@@ -52,7 +52,8 @@ from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.aco import aco_route
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.controller import Controller
-from sumo_acodwa.planning.grid import RouteGrid, path_length_cells
+from sumo_acodwa.planning.paths import path_length_cells
+from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.world import EgoState, Snapshot
 
 SIZE = 200.0   # the square field [m]
@@ -333,7 +334,7 @@ def compile_times(snapshot: Path) -> tuple[float, float]:
     """First colony call in a fresh process: with an empty numba cache (compiling) and with the cache filled."""
     here = Path(__file__).resolve().parent.parent
     code = ("import time, numpy as np; t0 = time.perf_counter(); from sumo_acodwa.config import ACOConfig; "
-            "from sumo_acodwa.planning.aco import aco_route; from sumo_acodwa.planning.grid import RouteGrid; "
+            "from sumo_acodwa.planning.aco import aco_route; from sumo_acodwa.planning.route_grid import RouteGrid; "
             "aco_route(RouteGrid.from_array(np.zeros((5, 5), bool)), (0, 0), (4, 4), ACOConfig(iterations=1), "
             "np.random.default_rng(0)); print(time.perf_counter() - t0)")
     out = []

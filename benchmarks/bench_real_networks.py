@@ -291,7 +291,8 @@ def map_child(length_m: float, half: bool = False) -> dict:
 
     from sumo_acodwa.config import Config
     from sumo_acodwa.geometry import ShapeSet
-    from sumo_acodwa.planning import grid as grid_mod
+    from sumo_acodwa.planning.clearance_field import ClearanceField
+    from sumo_acodwa.planning.route_grid import RouteGrid
     from sumo_acodwa.planning.controller import Controller
     from sumo_acodwa.planning.world import EgoState, Snapshot
     from sumo_acodwa.sim.scene import drivable_area, lane_map, read_net, route_corridor
@@ -321,8 +322,8 @@ def map_child(length_m: float, half: bool = False) -> dict:
     ws = Snapshot(0.0, EgoState(2.0, 3.0, 0.0), ShapeSet.empty(), ShapeSet.empty(), warm, (18.0, 3.0))
     wc._vehicle(ws)
     wc._build_map(ws)
-    grid_mod.ClearanceField.build = staticmethod(timed("field_s", grid_mod.ClearanceField.build))
-    grid_mod.RouteGrid.from_field = staticmethod(timed("route_grid_s", grid_mod.RouteGrid.from_field))
+    ClearanceField.build = staticmethod(timed("field_s", ClearanceField.build))
+    RouteGrid.from_field = staticmethod(timed("route_grid_s", RouteGrid.from_field))
 
     def rss_mb() -> float:
         with open("/proc/self/statm") as fh:
@@ -431,7 +432,8 @@ def startup_child(length_m: float, half: bool = False, planner: str = "aco") -> 
     from sumo_acodwa.drivable import DrivableArea
     from sumo_acodwa.geometry import ShapeSet
     from sumo_acodwa.planning import controller as ctrl_mod
-    from sumo_acodwa.planning import grid as grid_mod
+    from sumo_acodwa.planning.clearance_field import ClearanceField
+    from sumo_acodwa.planning.route_grid import RouteGrid
     from sumo_acodwa.planning import hybrid_astar as ha
     from sumo_acodwa.planning import route as route_mod
     from sumo_acodwa.planning.controller import Controller
@@ -468,8 +470,8 @@ def startup_child(length_m: float, half: bool = False, planner: str = "aco") -> 
     st.wrap(scene_mod, "lane_map", "lane_map")
     st.wrap(Controller, "prepare", "prepare")
     st.wrap(Controller, "_build_map", "map")
-    st.wrap(grid_mod.ClearanceField, "build", "field")
-    st.wrap(grid_mod.RouteGrid, "from_field", "route_grid")
+    st.wrap(ClearanceField, "build", "field")
+    st.wrap(RouteGrid, "from_field", "route_grid")
     st.wrap(Controller, "_check_passage", "passage")
     st.wrap(ctrl_mod, "plan_route", "aco")
     st.wrap(Controller, "_drivable", "hybrid")
@@ -607,7 +609,7 @@ def area_main() -> None:
     from test_real_networks import REAL, cfg_of, lanes_reference, passenger_lanes
 
     from sumo_acodwa.drivable import DrivableArea, bbox_cells
-    from sumo_acodwa.planning.grid import GridSpec
+    from sumo_acodwa.planning.raster import GridSpec
     from sumo_acodwa.scenario.files import read_scenario
     from sumo_acodwa.sim.scene import drivable_area, read_net, route_corridor
 

@@ -1,6 +1,6 @@
 """The argument types each compiled kernel is called with, and how long it takes to compile
-(2-core machine), for compiling them ahead of a run (:mod:`sumo_acodwa.kernels`). Written by
-``python -m sumo_acodwa.kernels --record`` from numba's cache after the tests, the shipped
+(2-core machine), for compiling them ahead of a run (:mod:`sumo_acodwa.warmup`). Written by
+``python -m sumo_acodwa.warmup --record`` from numba's cache after the tests, the shipped
 scenarios and the benchmarks ran; do not edit by hand."""
 
 SIGNATURES: dict[str, tuple[str, ...]] = {
@@ -35,47 +35,47 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.geometry._rect_discs': (
         "(Array(float64, 2, 'C', False, aligned=True), float64, float64, Array(float64, 3, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True))",
     ),
-    'sumo_acodwa.planning.grid.tile_cell': (
+    'sumo_acodwa.planning.raster.tile_cell': (
         "(Array(int64, 1, 'C', False, aligned=True), int64, int64, int64)",
     ),
-    'sumo_acodwa.planning.grid._mark_tiles': (
+    'sumo_acodwa.planning.raster._mark_tiles': (
         "(Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64)",
     ),
-    'sumo_acodwa.planning.grid._fill_spans': (
+    'sumo_acodwa.planning.raster._fill_spans': (
         "(Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, Array(uint8, 1, 'C', False, aligned=True))",
     ),
-    'sumo_acodwa.planning.grid._tiled_edt': (
-        "(Array(uint8, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, int64, int64, Array(float64, 1, 'C', False, aligned=True))",
-    ),
-    'sumo_acodwa.planning.grid._crossing': (
-        "(Array(int64, 1, 'C', False, aligned=True), int64, int64, int64)",
-    ),
-    'sumo_acodwa.planning.grid._zero_border': (
+    'sumo_acodwa.planning.raster._zero_border': (
         "(Array(float64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, int64)",
     ),
-    'sumo_acodwa.planning.grid.field_lookup': (
+    'sumo_acodwa.planning.clearance_field._tiled_edt': (
+        "(Array(uint8, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, int64, int64, Array(float64, 1, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.planning.clearance_field._crossing': (
+        "(Array(int64, 1, 'C', False, aligned=True), int64, int64, int64)",
+    ),
+    'sumo_acodwa.planning.clearance_field.field_lookup': (
         "(Array(float64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), float64, float64, float64, float64, int64, int64, float64, float64)",
     ),
-    'sumo_acodwa.planning.grid._lookup_many': (
+    'sumo_acodwa.planning.clearance_field._lookup_many': (
         "(Array(float64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), float64, float64, float64, float64, int64, int64, Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
         "(Array(float64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), float64, float64, float64, float64, int64, int64, Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
     ),
-    'sumo_acodwa.planning.grid._prefix_costs': (
+    'sumo_acodwa.planning.paths._prefix_costs': (
         "(Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), int64)",
     ),
-    'sumo_acodwa.planning.grid._remove_loops_flat': (
+    'sumo_acodwa.planning.paths._remove_loops_flat': (
         "(Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), int64, Array(int64, 1, 'C', False, aligned=True))",
     ),
-    'sumo_acodwa.planning.grid._sight_cost': (
+    'sumo_acodwa.planning.paths._sight_cost': (
         "(int64, int64, Array(bool, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), int64, int64)",
     ),
-    'sumo_acodwa.planning.grid._prune_flat': (
+    'sumo_acodwa.planning.paths._prune_flat': (
         "(Array(int64, 1, 'C', False, aligned=True), Array(bool, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), int64, int64)",
     ),
-    'sumo_acodwa.planning.grid._octile_line': (
+    'sumo_acodwa.planning.paths._octile_line': (
         "(int64, int64, int64, Array(float64, 2, 'C', False, aligned=True), int64, Array(int64, 1, 'C', False, aligned=True), int64)",
     ),
-    'sumo_acodwa.planning.grid._taut_flat': (
+    'sumo_acodwa.planning.paths._taut_flat': (
         "(Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), int64)",
     ),
     'sumo_acodwa.planning.astar._joined4': (
@@ -203,25 +203,25 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.planning.hybrid_kernels.search': (
         "(Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), UniTuple(Array(float64, 1, 'C', False, aligned=True), 2), Array(float64, 2, 'C', True, aligned=True), Tuple((Array(uint8, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))), bool, Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), bool, float64, float64, float64, Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), int64, float64, Tuple((bool, Array(float64, 1, 'C', False, aligned=True), Tuple((Array(float64, 3, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True))))), Tuple((bool, Array(float64, 1, 'C', False, aligned=True), Array(uint8, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float32, 1, 'C', False, aligned=True))), Array(int64, 1, 'C', False, aligned=True))",
     ),
-    'sumo_acodwa.planning.clearance._bound_value': (
+    'sumo_acodwa.planning.footprint_clearance._bound_value': (
         '(float64, float64)',
     ),
-    'sumo_acodwa.planning.clearance._centreline': (
+    'sumo_acodwa.planning.footprint_clearance._centreline': (
         "(Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), float64, float64, float64, float64, Array(float64, 1, 'C', True, aligned=True))",
     ),
-    'sumo_acodwa.planning.clearance._boundary_bound': (
+    'sumo_acodwa.planning.footprint_clearance._boundary_bound': (
         "(Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), float64, float64, float64, float64, Array(float64, 2, 'C', True, aligned=True), float64, float64)",
     ),
-    'sumo_acodwa.planning.clearance._exact': (
+    'sumo_acodwa.planning.footprint_clearance._exact': (
         "(float64, float64, float64, float64, float64, Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, Array(int64, 1, 'C', False, aligned=True), int64, Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), float64, float64, Array(float64, 1, 'C', True, aligned=True), float64, float64, UniTuple(float64, 3), Array(float64, 2, 'C', True, aligned=True), float64, Array(float64, 2, 'C', True, aligned=True), float64, float64, Array(float64, 3, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
     ),
-    'sumo_acodwa.planning.clearance._exact_many': (
+    'sumo_acodwa.planning.footprint_clearance._exact_many': (
         "(Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), float64, float64, Array(float64, 1, 'C', True, aligned=True), float64, float64, UniTuple(float64, 3), Array(float64, 2, 'C', True, aligned=True), float64, Array(float64, 2, 'C', True, aligned=True), float64, float64, Array(float64, 3, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
     ),
-    'sumo_acodwa.planning.clearance._within_box': (
+    'sumo_acodwa.planning.footprint_clearance._within_box': (
         "(Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, float64, float64, float64, float64, float64, Array(int64, 1, 'C', False, aligned=True))",
     ),
-    'sumo_acodwa.planning.clearance._static_rows': (
+    'sumo_acodwa.planning.footprint_clearance._static_rows': (
         "(int64, int64, Array(float64, 3, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), int64, Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), float64, float64, Array(float64, 1, 'C', True, aligned=True), float64, float64, UniTuple(float64, 3), Array(float64, 2, 'C', True, aligned=True), float64, Array(float64, 2, 'C', True, aligned=True), float64, float64, Array(float64, 3, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
         "(int64, int64, Array(float64, 3, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', True, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), int64, Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), float64, float64, Array(float64, 1, 'C', True, aligned=True), float64, float64, UniTuple(float64, 3), Array(float64, 2, 'C', True, aligned=True), float64, Array(float64, 2, 'C', True, aligned=True), float64, float64, Array(float64, 3, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
         "(int64, int64, Array(float64, 3, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', True, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(bool, 2, 'C', True, aligned=True), int64, Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), float64, float64, Array(float64, 1, 'C', True, aligned=True), float64, float64, UniTuple(float64, 3), Array(float64, 2, 'C', True, aligned=True), float64, Array(float64, 2, 'C', True, aligned=True), float64, float64, Array(float64, 3, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
@@ -272,20 +272,20 @@ COMPILE_S: dict[str, float] = {
     'sumo_acodwa.geometry._rect_parts': 0.58,
     'sumo_acodwa.geometry.rect_disc_signed': 0.09,
     'sumo_acodwa.geometry._rect_discs': 0.18,
-    'sumo_acodwa.planning.grid.tile_cell': 0.07,
-    'sumo_acodwa.planning.grid._mark_tiles': 0.15,
-    'sumo_acodwa.planning.grid._fill_spans': 0.13,
-    'sumo_acodwa.planning.grid._tiled_edt': 1.28,
-    'sumo_acodwa.planning.grid._crossing': 0.0,
-    'sumo_acodwa.planning.grid._zero_border': 0.29,
-    'sumo_acodwa.planning.grid.field_lookup': 0.16,
-    'sumo_acodwa.planning.grid._lookup_many': 0.27,
-    'sumo_acodwa.planning.grid._prefix_costs': 0.44,
-    'sumo_acodwa.planning.grid._remove_loops_flat': 0.41,
-    'sumo_acodwa.planning.grid._sight_cost': 0.23,
-    'sumo_acodwa.planning.grid._prune_flat': 0.29,
-    'sumo_acodwa.planning.grid._octile_line': 0.27,
-    'sumo_acodwa.planning.grid._taut_flat': 0.51,
+    'sumo_acodwa.planning.raster.tile_cell': 0.07,
+    'sumo_acodwa.planning.raster._mark_tiles': 0.15,
+    'sumo_acodwa.planning.raster._fill_spans': 0.13,
+    'sumo_acodwa.planning.raster._zero_border': 0.29,
+    'sumo_acodwa.planning.clearance_field._tiled_edt': 1.28,
+    'sumo_acodwa.planning.clearance_field._crossing': 0.0,
+    'sumo_acodwa.planning.clearance_field.field_lookup': 0.16,
+    'sumo_acodwa.planning.clearance_field._lookup_many': 0.27,
+    'sumo_acodwa.planning.paths._prefix_costs': 0.44,
+    'sumo_acodwa.planning.paths._remove_loops_flat': 0.41,
+    'sumo_acodwa.planning.paths._sight_cost': 0.23,
+    'sumo_acodwa.planning.paths._prune_flat': 0.29,
+    'sumo_acodwa.planning.paths._octile_line': 0.27,
+    'sumo_acodwa.planning.paths._taut_flat': 0.51,
     'sumo_acodwa.planning.astar._joined4': 0.4,
     'sumo_acodwa.planning.aco._colony': 8.5,
     'sumo_acodwa.planning.aco._colony_setup': 0.0,
@@ -326,13 +326,13 @@ COMPILE_S: dict[str, float] = {
     'sumo_acodwa.planning.hybrid_kernels._grow': 2.06,
     'sumo_acodwa.planning.hybrid_kernels._grow_fill': 0.66,
     'sumo_acodwa.planning.hybrid_kernels.search': 6.0,
-    'sumo_acodwa.planning.clearance._bound_value': 0.29,
-    'sumo_acodwa.planning.clearance._centreline': 0.15,
-    'sumo_acodwa.planning.clearance._boundary_bound': 0.19,
-    'sumo_acodwa.planning.clearance._exact': 1.03,
-    'sumo_acodwa.planning.clearance._exact_many': 0.85,
-    'sumo_acodwa.planning.clearance._within_box': 0.21,
-    'sumo_acodwa.planning.clearance._static_rows': 6.22,
+    'sumo_acodwa.planning.footprint_clearance._bound_value': 0.29,
+    'sumo_acodwa.planning.footprint_clearance._centreline': 0.15,
+    'sumo_acodwa.planning.footprint_clearance._boundary_bound': 0.19,
+    'sumo_acodwa.planning.footprint_clearance._exact': 1.03,
+    'sumo_acodwa.planning.footprint_clearance._exact_many': 0.85,
+    'sumo_acodwa.planning.footprint_clearance._within_box': 0.21,
+    'sumo_acodwa.planning.footprint_clearance._static_rows': 6.22,
     'sumo_acodwa.planning.dwa._arcs': 0.48,
     'sumo_acodwa.planning.dwa._moving_pairs': 0.45,
     'sumo_acodwa.planning.weights._crossing_scan': 0.35,

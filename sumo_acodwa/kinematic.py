@@ -25,7 +25,8 @@ from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.episode import GOAL, STUCK, Termination, exact_clearance, step_row
-from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
+from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.world import EgoState, Snapshot
 
 

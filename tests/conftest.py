@@ -33,8 +33,8 @@ def rng(seed: int = 0) -> np.random.Generator:
 
 def pytest_configure(config) -> None:
     """On a cold numba cache (a fresh checkout), compile the kernels once, on every core, before the
-    tests start (:mod:`sumo_acodwa.kernels`), instead of in each test worker as its tests call them."""
+    tests start (:mod:`sumo_acodwa.warmup`), instead of in each test worker as its tests call them."""
     if hasattr(config, "workerinput"):      # a pytest-xdist worker: the controller did it
         return
-    from sumo_acodwa.kernels import ensure_compiled
+    from sumo_acodwa.warmup import ensure_compiled
     ensure_compiled()

@@ -9,7 +9,8 @@ from sumo_acodwa.config import ACOConfig
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.planning.aco import aco_route
 from sumo_acodwa.planning.astar import astar, octile
-from sumo_acodwa.planning.grid import MOVES, RouteGrid, path_length_cells
+from sumo_acodwa.planning.paths import path_length_cells
+from sumo_acodwa.planning.route_grid import MOVES, RouteGrid
 
 
 def _grids(n: int):

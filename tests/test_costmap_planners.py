@@ -14,7 +14,9 @@ from sumo_acodwa.config import ACOConfig
 from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.planning.aco import COMPACT_BELOW, Pheromone, aco_route
 from sumo_acodwa.planning.astar import astar, reachable
-from sumo_acodwa.planning.grid import MOVES, RouteGrid, capped_edt, path_length_cells, remove_loops, taut_path
+from sumo_acodwa.planning.clearance_field import capped_edt
+from sumo_acodwa.planning.paths import path_length_cells, remove_loops, taut_path
+from sumo_acodwa.planning.route_grid import MOVES, RouteGrid
 
 
 def two_gaps(wide_rows: slice, gap_cost: float = 2.0) -> RouteGrid:
@@ -257,9 +259,9 @@ def test_kernels_compile_without_a_writable_cache(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
     env.update(PYTHONPATH=str(tmp_path), XDG_CACHE_HOME=str(tmp_path / "sumo_acodwa" / "__init__.py"),
                PYTHONDONTWRITEBYTECODE="1")
-    code = ("import numpy as np; from sumo_acodwa.planning import grid, aco; "
-            "g = grid.RouteGrid.from_array(np.zeros((3, 3), bool)); "
-            "print(type(aco._colony._cache).__name__, grid.remove_loops(np.array([(0, 0), (0, 1), (1, 1)]), g).tolist())")
+    code = ("import numpy as np; from sumo_acodwa.planning import aco, paths, route_grid; "
+            "g = route_grid.RouteGrid.from_array(np.zeros((3, 3), bool)); "
+            "print(type(aco._colony._cache).__name__, paths.remove_loops(np.array([(0, 0), (0, 1), (1, 1)]), g).tolist())")
     r = subprocess.run([sys.executable, "-c", code], cwd=str(tmp_path), env=env, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert r.stdout.split(None, 1) == ["NullCache", "[[0, 0], [1, 1]]\n"]

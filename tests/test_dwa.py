@@ -11,7 +11,7 @@ from sumo_acodwa.config import Config, DWAConfig, VehicleConfig
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Disc, Rect, ShapeSet
 from sumo_acodwa.planning import dwa
-from sumo_acodwa.planning.grid import ClearanceField
+from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.world import EgoState
 
 L, W = 4.5, 1.8
@@ -242,7 +242,8 @@ def test_candidates_split_over_threads_give_the_clearance_of_one_thread_bit_for_
     """static_clearance spreads its candidates (every parts-th row) over threads: the same values bit
     for bit in every mode, with the exact refinement near the obstacles; a replanning job, and the
     control loop while one computes, use one."""
-    from sumo_acodwa.planning import clearance, replan
+    from sumo_acodwa.planning import footprint_clearance as clearance
+    from sumo_acodwa.planning import replan
     area, static, field = _world(2)
     rng = np.random.default_rng(5)
     C, S = 900, 30

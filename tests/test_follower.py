@@ -11,7 +11,8 @@ from sumo_acodwa.config import Config
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.follower import RouteFollower
-from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
+from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.world import EgoState
 

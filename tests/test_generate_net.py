@@ -237,7 +237,7 @@ def test_obstacles_are_judged_against_the_empty_roads_own_margin():
 def test_relieve_road_moves_the_edge_on_the_road_only():
     from sumo_acodwa.drivable import DrivableArea
     from sumo_acodwa.geometry import Disc, ShapeSet
-    from sumo_acodwa.planning.grid import ClearanceField
+    from sumo_acodwa.planning.clearance_field import ClearanceField
     from sumo_acodwa.planning.passage import relieve_road
     area = DrivableArea.box(0.0, 0.0, 20.0, 6.0)
     f = ClearanceField.build(area, ShapeSet.from_shapes([Disc(10.0, 3.0, 0.5)]), 0.1, 3.0, (-2.0, -2.0, 22.0, 8.0))

@@ -2,8 +2,10 @@
 import numpy as np
 import pytest
 
-from sumo_acodwa.planning.grid import (ClearanceField, GridSpec, RouteGrid, capped_edt, path_length_cells,
-                                       prune_line_of_sight, remove_loops, taut_path)
+from sumo_acodwa.planning.clearance_field import ClearanceField, capped_edt
+from sumo_acodwa.planning.paths import path_length_cells, prune_line_of_sight, remove_loops, taut_path
+from sumo_acodwa.planning.raster import GridSpec
+from sumo_acodwa.planning.route_grid import RouteGrid
 
 
 def test_capped_edt_matches_brute_force():
@@ -85,7 +87,7 @@ def test_grid_spec_round_trip():
 
 def _tiled(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """A dense on-road raster as tiles the way tiled_mask lays them out (tiles without road: slot 0)."""
-    from sumo_acodwa.planning.grid import TILE
+    from sumo_acodwa.planning.raster import TILE
     ny, nx = inside.shape
     nty, ntx = -(-ny // TILE), -(-nx // TILE)
     pad = np.zeros((nty * TILE, ntx * TILE), np.uint8)
@@ -104,7 +106,8 @@ def test_the_tiled_road_edge_transform_is_scipys_capped_edt(seed):
     """grid._tiled_edt (column sweeps, then the rows' lower envelopes, on the allocated tiles only)
     against scipy's exact transform of the dense raster: roads of random width with gaps, tiles
     without road inside the field, fields not a whole number of tiles, caps below and above a tile."""
-    from sumo_acodwa.planning.grid import TILE, _tiled_edt, tile_cells
+    from sumo_acodwa.planning.clearance_field import _tiled_edt
+    from sumo_acodwa.planning.raster import TILE, tile_cells
     rng = np.random.default_rng(seed)
     ny, nx = int(rng.integers(20, 150)), int(rng.integers(100, 260))
     rr, cc = np.mgrid[0:ny, 0:nx]

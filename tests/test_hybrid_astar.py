@@ -13,7 +13,7 @@ from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.kinematic import random_field
 from sumo_acodwa.planning.analytic import advance, shortest_curve
-from sumo_acodwa.planning.grid import ClearanceField
+from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.hybrid_astar import hybrid_astar, turning_radius
 from sumo_acodwa.planning.passage import classify_passage
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from sumo_acodwa import kernels
+from sumo_acodwa import warmup as kernels
 from sumo_acodwa.kernel_signatures import SIGNATURES
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -102,7 +102,7 @@ def test_a_study_passes_the_compile_notes_on_and_says_nothing_on_a_warm_cache(tm
     monkeypatch.setattr(sys, "executable", str(fake))
     notes = StringIO()
     runner._compile_kernels(notes)
-    assert notes.getvalue() == ("note: compiling 3 of the planner's kernels (-m sumo_acodwa.kernels --quiet)\n"
+    assert notes.getvalue() == ("note: compiling 3 of the planner's kernels (-m sumo_acodwa.warmup --quiet)\n"
                                 "note: compiled in 9 s\n")
 
 
@@ -125,8 +125,8 @@ def test_the_compile_says_how_far_it_is(tmp_path, monkeypatch):
 
 def test_a_compiling_process_names_each_kernel_it_compiled(tmp_path):
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"))
-    r = subprocess.run([sys.executable, "-m", "sumo_acodwa.kernels", "--only", "sumo_acodwa.planning.grid.tile_cell"],
+    r = subprocess.run([sys.executable, "-m", "sumo_acodwa.warmup", "--only", "sumo_acodwa.planning.raster.tile_cell"],
                        capture_output=True, text=True, env=env, timeout=300)
     assert r.returncode == 0, r.stderr
     assert [x for x in r.stdout.splitlines() if x.startswith(kernels.DONE_MARK)] == [
-        "compiled: sumo_acodwa.planning.grid.tile_cell"]
+        "compiled: sumo_acodwa.planning.raster.tile_cell"]

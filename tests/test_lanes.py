@@ -19,7 +19,8 @@ from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.astar import astar
 from sumo_acodwa.planning.controller import Controller
-from sumo_acodwa.planning.grid import MOVE_LEN, MOVES, ClearanceField, RouteGrid
+from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.route_grid import MOVES, MOVE_LEN, RouteGrid
 from sumo_acodwa.planning.lanes import LaneMap, lane_cost, wrong_way_length_m
 from sumo_acodwa.planning.world import EgoState, Snapshot
 

@@ -16,7 +16,7 @@ from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.oncoming import (HOLD_BACK_M, GapKeeper, along_route, decide, stretches,
                                            time_to_cover)
 from sumo_acodwa.planning.route import Route
-from sumo_acodwa.planning.grid import GridSpec
+from sumo_acodwa.planning.raster import GridSpec
 from sumo_acodwa.planning.world import EgoState, Snapshot
 from sumo_acodwa.drivable import DrivableArea
 

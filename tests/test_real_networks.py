@@ -16,7 +16,7 @@ from sumo_acodwa.config import Config
 from sumo_acodwa.drivable import DrivableArea, lane_polygon
 from sumo_acodwa.errors import ScenarioError
 from sumo_acodwa.geometry import Rect
-from sumo_acodwa.planning.grid import GridSpec
+from sumo_acodwa.planning.raster import GridSpec
 from sumo_acodwa.scenario import files
 from sumo_acodwa.scenario.files import read_scenario
 from sumo_acodwa.sim import backend as be

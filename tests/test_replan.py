@@ -13,7 +13,7 @@ import pytest
 from sumo_acodwa.config import Config
 from sumo_acodwa.planning import replan
 from sumo_acodwa.planning.aco import aco_route
-from sumo_acodwa.planning.grid import RouteGrid
+from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.replan import EXPANSIONS, WORK_US, Replanner, meter, work_us
 
 

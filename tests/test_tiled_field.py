@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from sumo_acodwa.geometry import Disc, ShapeSet
-from sumo_acodwa.planning.grid import TILE, ClearanceField, GridSpec, capped_edt
+from sumo_acodwa.planning.clearance_field import ClearanceField, capped_edt
+from sumo_acodwa.planning.raster import TILE, GridSpec
 from sumo_acodwa.scenario.files import read_scenario
 from sumo_acodwa.sim.scene import drivable_area, read_net, route_corridor
 

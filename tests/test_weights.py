@@ -8,7 +8,7 @@ from sumo_acodwa.config import AdaptConfig, Config, VehicleConfig
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Disc, Rect, ShapeSet
 from sumo_acodwa.planning import dwa
-from sumo_acodwa.planning.grid import ClearanceField
+from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.weights import (Sensed, WeightAdapter, deposit, first_crossing, gaps, passable,
                                           passing_number, sense)
 from sumo_acodwa.planning.world import EgoState

@@ -21,8 +21,8 @@ Ants that reach a dead end step back along their own path (the dead cell stays
 visited, so forbidden to that ant) instead of dying. An iteration ends when its
 walks reach ``straggler_factor`` x the steps (forward or back) of its first
 arrival; later arrivals are dropped. Each iteration's ``refine_top`` cheapest
-walks are shortcut by :func:`~sumo_acodwa.planning.grid.remove_loops`, the best
-distinct ones by :func:`~sumo_acodwa.planning.grid.taut_path` at the end; walks
+walks are shortcut by :func:`~sumo_acodwa.planning.paths.remove_loops`, the best
+distinct ones by :func:`~sumo_acodwa.planning.paths.taut_path` at the end; walks
 are compared by :meth:`RouteGrid.path_cost` (their length without costs). The
 result is the cheapest path found, its length and cost, the best cost per
 iteration, the iteration at which the best was first found, and the final
@@ -61,12 +61,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sumo_acodwa.jit import in_threads, kernel, kernel_parts
 from sumo_acodwa.config import ACOConfig
 from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.planning.astar import reachable
-from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, move_index,
-                                       path_length_cells, taut_path)
-from sumo_acodwa.jit import in_threads, kernel, kernel_parts
+from sumo_acodwa.planning.paths import _remove_loops_flat, path_length_cells, taut_path
+from sumo_acodwa.planning.route_grid import MOVES, MOVE_LEN, _MOVE_TABLE, RouteGrid, move_index
 from sumo_acodwa.planning.replan import meter
 
 #: the colony holds only the free cells when they are fewer than this share of the route grid (a city

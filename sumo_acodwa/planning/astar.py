@@ -14,9 +14,9 @@ import math
 
 import numpy as np
 
-from sumo_acodwa.errors import NoPathError
-from sumo_acodwa.planning.grid import MOVES, RouteGrid
 from sumo_acodwa.jit import kernel
+from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.planning.route_grid import MOVES, RouteGrid
 
 _SQRT2 = math.sqrt(2.0)
 

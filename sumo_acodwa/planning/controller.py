@@ -34,7 +34,8 @@ from sumo_acodwa.planning.aco import Pheromone
 from sumo_acodwa.planning.endpoints import check_start, fit_goal
 from sumo_acodwa.planning.astar import reachable
 from sumo_acodwa.planning.follower import RouteFollower
-from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
+from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.recovery import BACKUP, PLAN, TRACK, Recovery
 from sumo_acodwa.planning.replan import Job, Replanner
 from sumo_acodwa.planning.route import (Route, arc_lengths, drivable_route, narrowest_gap, plan_route, reverse_lead,

@@ -8,7 +8,7 @@ One control step:
 3. :func:`rollout_poses`: constant ``(v, w)`` unicycle arcs in closed form,
    sampled every ``sample_dt_s`` (finer at speed: at most ``max_sample_spacing_m``
    between samples) over ``predict_time_s``.
-4. :func:`static_clearance` (planning/clearance.py) and :func:`moving_clearance`: a lower bound on the
+4. :func:`static_clearance` (planning/footprint_clearance.py) and :func:`moving_clearance`: a lower bound on the
    clearance of the ego's *rectangle* at every sample: boundary points of the
    footprint looked up in the clearance field (static obstacles, road edge);
    moving obstacles predicted at constant velocity to each sample time.
@@ -32,12 +32,12 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from sumo_acodwa.jit import kernel
 from sumo_acodwa.config import DWAConfig, VehicleConfig
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.clearance import (FINE_SPACING_M, centreline_cover,  # noqa: F401  (re-exported)
-                                            exact_static_clearance, footprint_points, static_clearance)
-from sumo_acodwa.planning.grid import ClearanceField
-from sumo_acodwa.jit import kernel
+from sumo_acodwa.planning.footprint_clearance import (FINE_SPACING_M, centreline_cover,  # noqa: F401  (re-exported)
+                                                      exact_static_clearance, footprint_points, static_clearance)
+from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.world import EgoState
 
 

@@ -21,7 +21,7 @@ import shapely
 from sumo_acodwa.errors import GoalError
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.clearance import footprint_points
+from sumo_acodwa.planning.footprint_clearance import footprint_points
 from sumo_acodwa.planning.lanes import LaneMap
 
 #: a start's body may stand this far beyond the area's edge [m] (the edge of a lane SUMO put the car on)

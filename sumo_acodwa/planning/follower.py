@@ -14,7 +14,8 @@ import math
 import numpy as np
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
+from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.route import Route
 
 

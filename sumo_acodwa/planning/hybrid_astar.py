@@ -36,8 +36,9 @@ from sumo_acodwa.config import HybridConfig, VehicleConfig
 from sumo_acodwa.errors import InputError, NoPathError, SearchLimitError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.analytic import advance
-from sumo_acodwa.planning.dwa import footprint_points
-from sumo_acodwa.planning.grid import TILE, TILE_SHIFT, ClearanceField, GridSpec, TiledArray, tile_counts
+from sumo_acodwa.planning.footprint_clearance import footprint_points
+from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.raster import TILE, TILE_SHIFT, GridSpec, TiledArray, tile_counts
 from sumo_acodwa.planning.hybrid_kernels import _coarse_any, _mark_disc_tiles, _stamp, dijkstra, pose_free, search
 from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap, lane_cost
 from sumo_acodwa.planning.replan import HEURISTIC_CELLS, meter
@@ -120,7 +121,7 @@ def cost_to_go_grid(field: ClearanceField, goal_xy: tuple[float, float], clearan
                     goal_tolerance_m: float, corridor: TiledArray | np.ndarray | None = None,
                     lane_rate: tuple | None = None) -> tuple[GridSpec, TiledArray]:
     """The 2D heuristic: Dijkstra cost-to-go [m] to the goal disc on a coarse grid, inf unreached; in
-    tiles (:class:`~sumo_acodwa.planning.grid.TiledArray`, ``.dense()`` for the ``(ny, nx)`` array).
+    tiles (:class:`~sumo_acodwa.planning.raster.TiledArray`, ``.dense()`` for the ``(ny, nx)`` array).
 
     A coarse cell is blocked only when no point of it can have clearance ``clearance_m``
     (its centre's field value plus the lookup slack and its half diagonal falls short),
@@ -220,7 +221,7 @@ def lane_move_factors(spec: GridSpec, lanes: LaneMap, wrong_way_cost: float, off
 
 def corridor_mask(field: ClearanceField, corridor) -> TiledArray | None:
     """A mask (uint8, 1 inside) over the field's grid from ``corridor``: None, a ``(ny, nx)`` bool array, a
-    :class:`~sumo_acodwa.planning.grid.TiledArray`, or ``(points (K, 2), max_distance_m)`` -- the cells
+    :class:`~sumo_acodwa.planning.raster.TiledArray`, or ``(points (K, 2), max_distance_m)`` -- the cells
     whose centres lie within that distance (plus half a cell) of the centre of a cell the polyline through
     the points passes (sampled every half cell), as a Euclidean distance transform of those cells has it.
 

@@ -27,9 +27,9 @@ import numpy as np
 from numba import objmode
 from numba.core.errors import NumbaWarning
 
-from sumo_acodwa.planning.analytic import advance, shortest_curve
-from sumo_acodwa.planning.grid import TILE, TILE_CELLS, TILE_MASK, TILE_SHIFT, tile_cell
 from sumo_acodwa.jit import kernel
+from sumo_acodwa.planning.analytic import advance, shortest_curve
+from sumo_acodwa.planning.raster import TILE, TILE_CELLS, TILE_MASK, TILE_SHIFT, tile_cell
 
 # ``search`` reads the clock in object mode (taking the GIL for that moment only): at its start and,
 # with a time limit, every 512 expansions; numba warns about it at compilation
@@ -263,7 +263,7 @@ def _tiled_index(tg, r, c):
 @kernel
 def _tiled_at(a, tg, r, c):
     """The value of in-grid cell ``(r, c)`` of a tiled array (flat ``a``, geometry ``tg`` = x0, y0, cell, nx,
-    ny, tile slots... as :attr:`~sumo_acodwa.planning.grid.TiledArray.geometry`)."""
+    ny, tile slots... as :attr:`~sumo_acodwa.planning.raster.TiledArray.geometry`)."""
     ntx = (int(tg[3]) + TILE_MASK) >> TILE_SHIFT
     return a[int(tg[5 + (r >> TILE_SHIFT) * ntx + (c >> TILE_SHIFT)]) * TILE_CELLS + ((r & TILE_MASK) << TILE_SHIFT)
              + (c & TILE_MASK)]

@@ -3,7 +3,7 @@
 A free-space planner on the drivable area sees a two-way road as one wide
 strip: on real networks its routes used the oncoming lane (and even the
 opposite carriageway), which meets SUMO traffic head on. :class:`LaneMap`
-holds, per cell of a :class:`~sumo_acodwa.planning.grid.GridSpec`:
+holds, per cell of a :class:`~sumo_acodwa.planning.raster.GridSpec`:
 
 - ``direction``: the travel direction of the lane the cell centre lies on (ENU
   [rad]; NaN where no lane: junctions, off-road); a centre covered by several
@@ -46,7 +46,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from sumo_acodwa.errors import InputError
-from sumo_acodwa.planning.grid import TILE, TILE_MASK, TILE_SHIFT, GridSpec, TiledArray, tile_cells, tile_counts
+from sumo_acodwa.planning.raster import TILE, TILE_MASK, TILE_SHIFT, GridSpec, TiledArray, tile_cells, tile_counts
 
 #: a motion counts as against the lane when cos(heading - lane direction) is below this [-]
 #: (more than ~107 deg off the lane's direction; a lane change at 45 deg is not)
@@ -142,7 +142,7 @@ class LaneMap:
         width less the distance to the segment.
 
         The map is tiled: only tiles holding a lane cell are allocated, and with ``keep (nty, ntx)``
-        bool (e.g. the tiles of the drivable area, :func:`~sumo_acodwa.planning.grid.tiled_mask`) only
+        bool (e.g. the tiles of the drivable area, :func:`~sumo_acodwa.planning.raster.tiled_mask`) only
         those of them; cells elsewhere read no lane. The values are those of a dense raster, cell for cell.
         """
         nty, ntx = tile_counts(spec)

@@ -20,11 +20,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_acodwa.config import HybridConfig, VehicleConfig
-from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.drivable import DrivableArea, planning_bbox
+from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.grid import ClearanceField, zero_border
+from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.hybrid_astar import HybridPath, hybrid_astar
+from sumo_acodwa.planning.raster import zero_border
 
 KINDS = ("comfortable", "tight", "blocked")
 

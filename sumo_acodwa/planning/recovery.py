@@ -39,8 +39,8 @@ import numpy as np
 
 from sumo_acodwa.config import RecoveryConfig
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.dwa import exact_static_clearance
-from sumo_acodwa.planning.grid import ClearanceField
+from sumo_acodwa.planning.footprint_clearance import exact_static_clearance
+from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.route import arc_lengths
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 

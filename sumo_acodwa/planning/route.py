@@ -20,8 +20,9 @@ from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.aco import Pheromone, aco_route, trail_tau
 from sumo_acodwa.planning.astar import astar
-from sumo_acodwa.planning.grid import (MOVES, ClearanceField, RouteGrid, path_length_cells, prune_line_of_sight,
-                                       remove_loops)
+from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.paths import path_length_cells, prune_line_of_sight, remove_loops
+from sumo_acodwa.planning.route_grid import MOVES, RouteGrid
 from sumo_acodwa.planning.hybrid_astar import hybrid_astar
 from sumo_acodwa.planning.lanes import LaneMap
 

@@ -14,7 +14,7 @@ import numpy as np
 from sumo_acodwa.config import DWAConfig
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa
-from sumo_acodwa.planning.grid import ClearanceField
+from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.world import Snapshot
 
 

@@ -55,9 +55,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sumo_acodwa.jit import kernel
 from sumo_acodwa.config import AdaptConfig, VehicleConfig
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.jit import kernel
 from sumo_acodwa.planning.dwa import Evaluation, wrap_angle
 
 

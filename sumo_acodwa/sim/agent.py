@@ -55,7 +55,7 @@ import numpy as np
 from sumo_acodwa.config import Config, VehicleConfig
 from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputError, ScenarioError
 from sumo_acodwa.drivable import DrivableArea, planning_bbox
-from sumo_acodwa.kernels import ensure_compiled
+from sumo_acodwa.warmup import ensure_compiled
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.lanes import LaneMap
@@ -289,7 +289,7 @@ class EgoAgent:
         self.enter_timeout_s = float(enter_timeout_s)
         self._enter_by: float | None = None    # the simulation time [s] the vehicle must have entered by
         self._depart_s: float | None = None    # its depart time [s] in the route files (None: not there)
-        # on a cold numba cache the kernels compile now, before the caller's loop steps (sumo_acodwa.kernels)
+        # on a cold numba cache the kernels compile now, before the caller's loop steps (sumo_acodwa.warmup)
         ensure_compiled(say=lambda line: print(line, file=sys.stderr, flush=True))
 
     def _check_goal_on_network(self, goal: tuple[float, float], net_file: str | Path | None) -> None:

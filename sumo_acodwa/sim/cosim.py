@@ -34,7 +34,7 @@ import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import EgoNotFoundError, InputError, ScenarioError, OutputError, SimulationError, SumoAcodwaError
-from sumo_acodwa.kernels import ensure_compiled
+from sumo_acodwa.warmup import ensure_compiled
 from sumo_acodwa.metrics.plot import Painter, run_job
 from sumo_acodwa.metrics.records import write_summaries, write_text_atomic
 from sumo_acodwa.paramdoc import differences, documented_toml

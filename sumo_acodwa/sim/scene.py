@@ -40,7 +40,7 @@ from sumo_acodwa.drivable import DEFAULT_CLOSING_M, DrivableArea, lane_polygon
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
 from sumo_acodwa.geometry import Disc, Polygon, Rect, ShapeSet
 from sumo_acodwa.planning.episode import exact_clearance  # noqa: F401 - its home was here (tests, callers)
-from sumo_acodwa.planning.grid import GridSpec, tiled_mask
+from sumo_acodwa.planning.raster import GridSpec, tiled_mask
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
 from sumo_acodwa.sim.backend import Backend

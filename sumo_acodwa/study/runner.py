@@ -215,11 +215,11 @@ def _run_locked(study: Study, d: Path, n_workers: int, engine: str, scheduler: s
 
 
 def _compile_kernels(progress: TextIO | None) -> None:
-    """Compile the kernels numba's cache lacks (:func:`sumo_acodwa.kernels.ensure_compiled`) before
+    """Compile the kernels numba's cache lacks (:func:`sumo_acodwa.warmup.ensure_compiled`) before
     the runs start, in a helper process (this one does not load the planners); its notes go to
     ``progress`` as they come. Never raises: the runs compile what is left."""
     try:
-        with subprocess.Popen([sys.executable, "-m", "sumo_acodwa.kernels", "--quiet"], stdout=subprocess.PIPE,
+        with subprocess.Popen([sys.executable, "-m", "sumo_acodwa.warmup", "--quiet"], stdout=subprocess.PIPE,
                               stderr=subprocess.DEVNULL, text=True) as proc:
             for line in proc.stdout or ():
                 if progress is not None:

@@ -1,5 +1,6 @@
-"""Clearance of the ego's rectangle to static obstacles along the rollouts: raster bounds, refined
-exactly where they are in doubt.
+"""Clearance of the ego's rectangle (its footprint) to static obstacles along the rollouts: bounds
+read from the clearance field (:mod:`~sumo_acodwa.planning.clearance_field`), refined exactly where
+they are in doubt.
 
 Per pose, in one compiled pass over each candidate's samples:
 
@@ -26,8 +27,8 @@ from functools import lru_cache, partial
 import numpy as np
 
 from sumo_acodwa.geometry import ShapeSet, rect_corners_into, rect_disc_signed, rect_part_distance
-from sumo_acodwa.planning.grid import ClearanceField, field_lookup
 from sumo_acodwa.jit import in_threads, kernel, kernel_parts
+from sumo_acodwa.planning.clearance_field import ClearanceField, field_lookup
 
 FINE_SPACING_M = 0.1   # boundary-point spacing of the refinement's finer raster bound and of the road edge's [m]
 #: the fewest samples (candidates x rollout samples) worth a thread of their own in :func:`static_clearance`

@@ -12,8 +12,8 @@ instead of 3.6 s (2-core machine), with control steps of 1.4-2.6 s wherever a ke
 numba's cache, which the run then loads: one share of whole modules per process
 (:func:`shares`), on :func:`~sumo_acodwa.jit.threads` processes. ``run`` does it before
 SUMO starts, ``batch`` before its local workers do, an ``EgoAgent`` when it is made. A call with types the record lacks still compiles on
-that call, as before. ``python -m sumo_acodwa.kernels --record`` writes the record anew from the
-cache (after running what should be in it); ``python -m sumo_acodwa.kernels`` compiles what is
+that call, as before. ``python -m sumo_acodwa.warmup --record`` writes the record anew from the
+cache (after running what should be in it); ``python -m sumo_acodwa.warmup`` compiles what is
 missing and says how long it took.
 """
 
@@ -41,12 +41,14 @@ log = logging.getLogger(__name__)
 #: the modules that define kernels (numba dispatchers), in the package's import order
 MODULES = (
     "sumo_acodwa.geometry",
-    "sumo_acodwa.planning.grid",
+    "sumo_acodwa.planning.raster",
+    "sumo_acodwa.planning.clearance_field",
+    "sumo_acodwa.planning.paths",
     "sumo_acodwa.planning.astar",
     "sumo_acodwa.planning.aco",
     "sumo_acodwa.planning.analytic",
     "sumo_acodwa.planning.hybrid_kernels",
-    "sumo_acodwa.planning.clearance",
+    "sumo_acodwa.planning.footprint_clearance",
     "sumo_acodwa.planning.dwa",
     "sumo_acodwa.planning.weights",
     "sumo_acodwa.sim.footprint",
@@ -224,7 +226,7 @@ def _compile(todo: dict[str, list[str]], processes: int | None, say: Callable[[s
             f"numba's cache lacks: a new install, changed code or another CPU), on {len(parts)} "
             f"process{'es' if len(parts) > 1 else ''}; once, later runs load them")
     t0 = time.perf_counter()
-    procs = [subprocess.Popen([sys.executable, "-m", "sumo_acodwa.kernels", "--only", ",".join(p)],
+    procs = [subprocess.Popen([sys.executable, "-m", "sumo_acodwa.warmup", "--only", ",".join(p)],
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for p in parts]
     progress = _Progress(len(todo), t0, say)
     readers = [threading.Thread(target=progress.read, args=(p.stdout,), daemon=True) for p in procs]
@@ -293,7 +295,7 @@ def record(path: Path = RECORD) -> int:
                             | {s for s in SIGNATURES.get(qual, ()) if len(parse(s, names)) == n_args})
     _write_record(path, sigs, COMPILE_S)
     with tempfile.TemporaryDirectory() as cache_dir:
-        out = subprocess.run([sys.executable, "-m", "sumo_acodwa.kernels", "--time-all"], capture_output=True,
+        out = subprocess.run([sys.executable, "-m", "sumo_acodwa.warmup", "--time-all"], capture_output=True,
                              text=True, check=True, env=dict(os.environ, NUMBA_CACHE_DIR=cache_dir))
     _write_record(path, sigs, json.loads(out.stdout.strip().splitlines()[-1]))
     return sum(len(v) for v in sigs.values())
@@ -301,8 +303,8 @@ def record(path: Path = RECORD) -> int:
 
 def _write_record(path: Path, sigs: dict[str, list[str]], seconds: dict[str, float]) -> None:
     lines = ['"""The argument types each compiled kernel is called with, and how long it takes to compile',
-             "(2-core machine), for compiling them ahead of a run (:mod:`sumo_acodwa.kernels`). Written by",
-             "``python -m sumo_acodwa.kernels --record`` from numba's cache after the tests, the shipped",
+             "(2-core machine), for compiling them ahead of a run (:mod:`sumo_acodwa.warmup`). Written by",
+             "``python -m sumo_acodwa.warmup --record`` from numba's cache after the tests, the shipped",
              'scenarios and the benchmarks ran; do not edit by hand."""',
              "", "SIGNATURES: dict[str, tuple[str, ...]] = {"]
     for qual, ss in sigs.items():
@@ -317,7 +319,7 @@ def _write_record(path: Path, sigs: dict[str, list[str]], seconds: dict[str, flo
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m sumo_acodwa.kernels", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m sumo_acodwa.warmup", description=__doc__.split("\n\n")[0])
     ap.add_argument("--record", action="store_true", help=f"write {RECORD.name} from numba's cache")
     ap.add_argument("--only", help="compile these kernels' missing signatures in this process (comma-separated)")
     ap.add_argument("--quiet", action="store_true", help="print nothing when nothing is missing")

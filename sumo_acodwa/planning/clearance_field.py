@@ -1,0 +1,361 @@
+"""The fine clearance field (for DWA): the distance to static obstacles and the road edge.
+
+The paper's "raster method", at ``map.field_cell_m`` (default 0.1 m). :class:`ClearanceField`
+holds, at each cell centre, the exact distance to the nearest static obstacle (computed from
+the shapes, not from a rasterised mask) and a distance to the road boundary (from a capped
+Euclidean distance transform of the off-road mask, :func:`_tiled_edt`, equal to scipy's
+:func:`capped_edt`). Values are capped. A lookup at any point returns a *lower bound* on the
+true clearance of that point: ``d(c) - |p - c|`` for the nearest centre ``c`` (the distance
+function is 1-Lipschitz). The arrays are stored in tiles (:mod:`~sumo_acodwa.planning.raster`).
+
+The clearance of the ego's rectangle along the rollouts, read from this field and refined
+exactly, is :mod:`~sumo_acodwa.planning.footprint_clearance`'s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.jit import kernel
+from sumo_acodwa.planning.raster import (TILE, TILE_CELLS, TILE_MASK, TILE_SHIFT, GridSpec, tile_cell, tile_cells,
+                                         tile_counts, tiled_mask, zero_border)
+
+
+def capped_edt(blocked: np.ndarray, cap_cells: int) -> np.ndarray:
+    """Euclidean distance (in cells) from each cell centre to the nearest blocked centre.
+
+    Exact up to ``cap_cells + 1``; larger distances (and every distance when nothing
+    is blocked) are returned as ``cap_cells + 1``. scipy's exact transform (imported here: the
+    planners use the tiled transform, :func:`_tiled_edt`, and a run need not import scipy.ndimage).
+    """
+    from scipy.ndimage import distance_transform_edt
+    big = float(cap_cells + 1)
+    blocked = np.asarray(blocked, bool)
+    if not blocked.any():
+        return np.full(blocked.shape, big)
+    return np.minimum(distance_transform_edt(~blocked), big)
+
+
+@kernel
+def _tiled_edt(mask, tiles, nx, ny, big, out):
+    """:func:`capped_edt` of the off-road cells, in tiles: ``out`` (slots * TILE^2) gets, at every
+    on-road cell of an allocated tile, the distance [cells] to the nearest off-road centre of the field,
+    capped at ``big``; 0 elsewhere. Exact (integer squared distances, one sqrt), so equal to scipy's.
+
+    First the vertical distance to off-road of every on-road cell, capped at ``big``: one sweep down
+    and one up each column (a tile off the road is off-road throughout; beyond the field is not),
+    which gives what stepping out from each cell gave (``t`` = 1, 2, ... until off-road), in time
+    linear in the cells. Then, from those, the nearest off-road centre of each cell: along each row,
+    the least ``(c - q)^2 + g(q)^2`` over the columns ``q`` (Felzenszwalb and Huttenlocher's lower
+    envelope of parabolas, linear too; integer values, so exact), capped at ``big^2``, which is what
+    scanning ``q = c -+ 1, 2, ...`` up to ``big`` gave."""
+    nty = (ny + TILE_MASK) >> TILE_SHIFT
+    ntx = (nx + TILE_MASK) >> TILE_SHIFT
+    g = np.zeros(out.shape[0], np.int64)     # per cell: the vertical distance to off-road, capped at big
+    b2 = big * big
+    for tc in range(ntx):
+        for j in range(TILE):
+            c = (tc << TILE_SHIFT) + j
+            if c >= nx:
+                break
+            for down in (True, False):
+                run = big                    # rows since the last off-road one (beyond the field: none)
+                for q in range(nty):
+                    tr = q if down else nty - 1 - q
+                    slot = tiles[tr * ntx + tc]
+                    if slot == 0:            # off the road throughout
+                        run = 0
+                        continue
+                    for i0 in range(TILE):
+                        i = i0 if down else TILE - 1 - i0
+                        r = (tr << TILE_SHIFT) + i
+                        if r >= ny:
+                            continue
+                        k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
+                        if mask[k] == 0:
+                            run = 0
+                            continue
+                        run = min(run + 1, big)
+                        g[k] = run if down else min(g[k], run)
+    # each row of each run of allocated tiles: the lower envelope of the parabolas (c - q)^2 + f(q),
+    # f = g^2 on the road and 0 off it, over the run's columns and the off-road column either side
+    # (a tile off the road; no farther column can be nearer), evaluated at the run's road cells
+    v = np.empty(nx + 2, np.int64)           # the envelope's parabolas (their columns)
+    z = np.empty(nx + 3)                     # where each takes over
+    fq = np.empty(nx + 2, np.int64)          # f at the domain's columns
+    for tr in range(nty):
+        tc = 0
+        while tc < ntx:
+            if tiles[tr * ntx + tc] == 0:
+                tc += 1
+                continue
+            ta = tc
+            while tc < ntx and tiles[tr * ntx + tc] != 0:
+                tc += 1
+            lo = max((ta << TILE_SHIFT) - 1, 0)              # the off-road column left of the run
+            hi = min(tc << TILE_SHIFT, nx - 1)               # ... right of it (or the field's last)
+            for i in range(TILE):
+                r = (tr << TILE_SHIFT) + i
+                if r >= ny:
+                    break
+                n = hi - lo + 1
+                for q in range(lo, hi + 1):
+                    kq = tile_cell(tiles, nx, r, q)
+                    fq[q - lo] = g[kq] * g[kq] if mask[kq] else 0
+                m = 0
+                v[0], z[0], z[1] = 0, -np.inf, np.inf
+                for q in range(1, n):
+                    sx = _crossing(fq, v[m], q, lo)
+                    while sx <= z[m]:                        # z[0] = -inf ends it
+                        m -= 1
+                        sx = _crossing(fq, v[m], q, lo)
+                    m += 1
+                    v[m], z[m], z[m + 1] = q, sx, np.inf
+                m = 0
+                for q in range(n):
+                    c = q + lo
+                    while z[m + 1] < c:
+                        m += 1
+                    if c < (ta << TILE_SHIFT) or c >= (tc << TILE_SHIFT):
+                        continue                             # outside the run: not written
+                    k = tile_cell(tiles, nx, r, c)
+                    if mask[k] == 0:
+                        continue
+                    d = c - (v[m] + lo)
+                    best = min(d * d + fq[v[m]], b2)
+                    out[k] = min(math.sqrt(best), float(big))
+
+
+@kernel
+def _crossing(fq, p, q, lo):
+    """Where the parabolas of the domain's columns ``p < q`` cross (a column of the field)."""
+    a, b = p + lo, q + lo
+    return ((fq[q] + b * b) - (fq[p] + a * a)) / (2.0 * (b - a))
+
+
+def _edge_field(area: DrivableArea, spec: GridSpec, cap_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Distance [m] from each cell centre to the road edge (0 off the road), capped by the EDT; in tiles:
+    ``(tiles, edge (slots, TILE, TILE))``.
+
+    The on-road mask is the area's scanline raster (:meth:`DrivableArea.rasterise`); the
+    distance is scipy's capped EDT of it, computed only on the tiles that hold road.
+
+    The field's outermost rows and columns count as off the road: lookups beyond the field read them
+    (:meth:`ClearanceField.lookup`), so where the planning box cuts a road the edge field falls to 0
+    at the box as it does at a road edge. The field stays 1-Lipschitz, which the lookups' lower bounds
+    (and the Hybrid A*'s disc test) rely on: were the border zeroed after the distance transform, a road
+    running on across it would read its full width a cell inside the box, and a car whose axis lies
+    there would pass the disc test with its body beyond the box.
+    """
+    cell_m = spec.cell
+    tiles, mask = tiled_mask(area, spec)
+    ny, nx = spec.ny, spec.nx
+    br = np.concatenate([np.zeros(nx, np.int64), np.full(nx, ny - 1), np.arange(ny), np.arange(ny)])
+    bc = np.concatenate([np.arange(nx), np.arange(nx), np.zeros(ny, np.int64), np.full(ny, nx - 1)])
+    mask.reshape(-1)[tile_cells(tiles, nx, br, bc)] = 0
+    big = int(math.ceil(cap_m / cell_m)) + 1
+    edt = np.zeros(mask.shape, np.float64)
+    _tiled_edt(mask.reshape(-1), tiles.reshape(-1), spec.nx, spec.ny, big, edt.reshape(-1))
+    # distance to the nearest off-road centre, less half a cell: the road edge lies between
+    edge = edt * cell_m - 0.5 * cell_m
+    return tiles, np.where(mask != 0, np.maximum(edge, 0.0), 0.0)
+
+
+def _tile_windows(tiles: np.ndarray, rs: slice, cs: slice):
+    """``(slot, tile rows, tile cols, window rows, window cols)`` of every allocated tile a window meets."""
+    for tr in range(rs.start >> TILE_SHIFT, ((rs.stop - 1) >> TILE_SHIFT) + 1):
+        for tc in range(cs.start >> TILE_SHIFT, ((cs.stop - 1) >> TILE_SHIFT) + 1):
+            slot = int(tiles[tr, tc])
+            if slot == 0:
+                continue
+            r0, c0 = max(rs.start, tr << TILE_SHIFT), max(cs.start, tc << TILE_SHIFT)
+            r1, c1 = min(rs.stop, (tr + 1) << TILE_SHIFT), min(cs.stop, (tc + 1) << TILE_SHIFT)
+            yield (slot, slice(r0 & TILE_MASK, r0 - (tr << TILE_SHIFT) + (r1 - r0)),
+                   slice(c0 & TILE_MASK, c0 - (tc << TILE_SHIFT) + (c1 - c0)),
+                   slice(r0 - rs.start, r1 - rs.start), slice(c0 - cs.start, c1 - cs.start))
+
+
+def _tile_dense(a: np.ndarray, spec: GridSpec) -> tuple[np.ndarray, np.ndarray]:
+    """A dense ``(ny, nx)`` array as tiles, every tile allocated: ``(tiles, (1 + nty * ntx, TILE, TILE))``."""
+    nty, ntx = tile_counts(spec)
+    tiles = np.arange(1, 1 + nty * ntx, dtype=np.int64).reshape(nty, ntx)
+    out = np.zeros((1 + nty * ntx, TILE, TILE), np.float64)
+    pad = np.zeros((nty * TILE, ntx * TILE))
+    pad[:spec.ny, :spec.nx] = a
+    out[1:] = pad.reshape(nty, TILE, ntx, TILE).transpose(0, 2, 1, 3).reshape(-1, TILE, TILE)
+    return tiles, out
+
+
+@dataclass(frozen=True)
+class ClearanceField:
+    """Distance [m] from each fine cell centre to static obstacles and the road boundary (capped).
+
+    The arrays are stored in tiles of ``TILE x TILE`` cells, ``(slots, TILE, TILE)``: ``tiles (nty, ntx)``
+    gives each tile of the grid its slot, 0 for the shared zero tile (no cell centre of the drivable
+    area in it: everything there reads 0, blocked). So a field along a 2 km route holds the road's
+    cells, not its bounding box's. :meth:`dense` and :meth:`window` give ordinary ``(rows, cols)``
+    arrays; given ``(ny, nx)`` arrays and no ``tiles`` the field tiles them itself (every tile kept).
+    """
+
+    spec: GridSpec
+    dist: np.ndarray      # (slots, TILE, TILE) float, min of the two below
+    obstacle: np.ndarray  # (slots, TILE, TILE) float, exact distance to the nearest static obstacle (capped)
+    cap_m: float
+    edge: np.ndarray | None = None   # (slots, TILE, TILE) float, distance to the road edge (capped), None: not kept
+    tiles: np.ndarray | None = None  # (nty, ntx) int64: each tile's slot (0: the zero tile)
+
+    def __post_init__(self) -> None:
+        if self.tiles is None:   # dense (ny, nx) arrays: tile them, every tile allocated
+            for name in ("dist", "obstacle", "edge"):
+                a = getattr(self, name)
+                if a is not None:
+                    t, v = _tile_dense(np.asarray(a, np.float64), self.spec)
+                    object.__setattr__(self, name, v)
+            object.__setattr__(self, "tiles", t)
+
+    @property
+    def cells_allocated(self) -> int:
+        """Cells [-] held per array (the allocated tiles', the zero tile's included)."""
+        return int(self.dist.size)
+
+    def with_values(self, dist: np.ndarray, obstacle: np.ndarray, edge: np.ndarray | None) -> "ClearanceField":
+        """A field on the same grid and tiles with other values (arrays in this field's tiled layout)."""
+        return ClearanceField(self.spec, dist, obstacle, self.cap_m, edge, self.tiles)
+
+    def window(self, rs: slice, cs: slice, which: str = "dist") -> np.ndarray:
+        """``(rows, cols)`` array of the cells in the row and column slices (within the field) of one of
+        the arrays (``"dist"``, ``"obstacle"``, ``"edge"``)."""
+        a = getattr(self, which)
+        out = np.zeros((max(rs.stop - rs.start, 0), max(cs.stop - cs.start, 0)))
+        if out.size:
+            for slot, tr, tc, wr, wc in _tile_windows(self.tile_slots, rs, cs):
+                out[wr, wc] = a[slot, tr, tc]
+        return out
+
+    @property
+    def tile_slots(self) -> np.ndarray:
+        """``tiles`` as set by the constructor (never None once built)."""
+        assert self.tiles is not None
+        return self.tiles
+
+    def dense(self, which: str = "dist") -> np.ndarray:
+        """The whole ``(ny, nx)`` array of ``which`` (tests and small fields: this allocates the bounding box)."""
+        return self.window(slice(0, self.spec.ny), slice(0, self.spec.nx), which)
+
+    def cell_index(self, r: np.ndarray, c: np.ndarray) -> np.ndarray:
+        """Indices into the flat arrays (:attr:`flat`) of cells ``(r, c)`` (in the field)."""
+        return tile_cells(self.tile_slots, self.spec.nx, r, c)
+
+    @staticmethod
+    def build(area: DrivableArea, obstacles: ShapeSet, cell_m: float, cap_m: float,
+              bbox: tuple[float, float, float, float] | None = None, cache: dict | None = None) -> "ClearanceField":
+        """Field over ``bbox`` (default: the drivable area's bounds) at ``cell_m``.
+
+        Only the tiles holding a centre of the drivable area are computed and stored; the values
+        there are those of the whole box's raster and EDT, bit for bit.
+        ``cache`` (a dict the caller keeps) holds the road-edge field and each obstacle's
+        distance patch, so rebuilding after a few obstacles changed recomputes only theirs.
+        """
+        if bbox is None:
+            bbox = area.bounds()
+        xmin, ymin, xmax, ymax = bbox
+        spec = GridSpec.covering(xmin - cell_m, ymin - cell_m, xmax + cell_m, ymax + cell_m, cell_m)
+        cache = {} if cache is None else cache
+        if cache.get("key") != (spec, cap_m, id(area)):
+            cache.clear()
+            tiles, edge = _edge_field(area, spec, cap_m)
+            cache.update(key=(spec, cap_m, id(area)), tiles=tiles, edge=edge, patches={})
+        patches: dict = cache["patches"]
+        tiles = cache["tiles"]
+        xs, ys = spec.centres()
+        obst = np.full(cache["edge"].shape, cap_m, dtype=np.float64)
+        obst[0] = 0.0                      # the zero tile: off the area, blocked
+        used = set()
+        for k in range(obstacles.n):
+            one = obstacles.subset(np.array([k]))
+            key = (one.verts.tobytes(), one.disc_c.tobytes(), one.disc_r.tobytes())
+            used.add(key)
+            if key not in patches:
+                cx, cy = obstacles.centre[k]
+                reach = obstacles.radius[k] + cap_m
+                rs, cs = spec.window(cx - reach, cy - reach, cx + reach, cy + reach)
+                patch = None
+                if rs.stop > rs.start and cs.stop > cs.start and any(True for _ in _tile_windows(tiles, rs, cs)):
+                    gx, gy = np.meshgrid(xs[cs], ys[rs])
+                    pts = np.stack([gx.ravel(), gy.ravel()], -1)
+                    patch = (rs, cs, one.distance_to_points(pts)[:, 0].reshape(gx.shape))
+                patches[key] = patch
+            if patches[key] is not None:
+                rs, cs, d = patches[key]
+                for slot, tr, tc, wr, wc in _tile_windows(tiles, rs, cs):
+                    np.minimum(obst[slot, tr, tc], d[wr, wc], out=obst[slot, tr, tc])
+        for key in [k for k in patches if k not in used]:   # obstacles that have gone
+            del patches[key]
+        edge = np.minimum(cache["edge"], cap_m)
+        zero_border(edge, tiles, spec)     # the border reads 0, so lookups off the field are blocked
+        dist = np.minimum(obst, edge)
+        return ClearanceField(spec, dist, np.minimum(obst, cap_m), float(cap_m), edge, tiles)
+
+    def lookup(self, xy: np.ndarray) -> np.ndarray:
+        """Lower bound [m] on the clearance of points ``(..., 2)``: ``d(c) - |p - c|``.
+
+        ``c`` is the centre of the cell holding ``p``; points outside the field
+        read the border cells, which are 0.
+        """
+        return self.lookup_xy(xy[..., 0], xy[..., 1])
+
+    def lookup_xy(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """:meth:`lookup` with the coordinates in two arrays (broadcast together)."""
+        x, y = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(y, np.float64))
+        s = self.spec
+        out = np.empty(x.shape)
+        _lookup_many(self.flat, self.tiles_flat, s.x0, s.y0, 1.0 / s.cell, s.cell, s.nx, s.ny, x.reshape(-1),
+                     y.reshape(-1), out.reshape(-1))
+        return out
+
+    @property
+    def flat(self) -> np.ndarray:
+        """``dist`` as one C-contiguous row (what the kernels read, see :func:`field_lookup`)."""
+        return _flat_view(self.dist)
+
+    @property
+    def edge_flat(self) -> np.ndarray:
+        """The road-edge field alone (``edge``, or ``dist`` when it is not kept) as one row."""
+        return _flat_view(self.dist if self.edge is None else self.edge)
+
+    @property
+    def tiles_flat(self) -> np.ndarray:
+        """The tile index as one C-contiguous int64 row (the kernels' ``tiles``)."""
+        return np.ascontiguousarray(self.tiles, np.int64).reshape(-1)
+
+
+def _flat_view(a: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(a, np.float64).reshape(-1)
+
+
+@kernel
+def field_lookup(flat: np.ndarray, tiles: np.ndarray, x0: float, y0: float, inv: float, cell: float, nx: int,
+                 ny: int, x: float, y: float) -> float:
+    """:meth:`ClearanceField.lookup` of one point in a compiled loop: ``flat`` the field's values as
+    one row, ``tiles`` its tile index (:attr:`ClearanceField.tiles_flat`), ``(x0, y0)`` its lower-left
+    corner, ``inv = 1 / cell``; ``nx`` by ``ny`` cells."""
+    fx = (x - x0) * inv
+    fy = (y - y0) * inv
+    ci = int(math.floor(fx))
+    ri = int(math.floor(fy))
+    ci = 0 if ci < 0 else (nx - 1 if ci > nx - 1 else ci)
+    ri = 0 if ri < 0 else (ny - 1 if ri > ny - 1 else ri)
+    dx = fx - ci - 0.5
+    dy = fy - ri - 0.5
+    return flat[tile_cell(tiles, nx, ri, ci)] - math.sqrt(dx * dx + dy * dy) * cell
+
+
+@kernel
+def _lookup_many(flat, tiles, x0, y0, inv, cell, nx, ny, xs, ys, out):
+    for i in range(len(xs)):
+        out[i] = field_lookup(flat, tiles, x0, y0, inv, cell, nx, ny, xs[i], ys[i])
