@@ -19,8 +19,8 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any, Mapping
 
-from sumo_acodwa.errors import ConfigError
 from sumo_acodwa import registry
+from sumo_acodwa.errors import ConfigError
 
 if sys.version_info >= (3, 11):
     import tomllib

@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from sumo_acodwa import registry
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import ConfigError, StudyError
-from sumo_acodwa import registry
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.pursuit import PurePursuit
 from sumo_acodwa.study.spec import load_study

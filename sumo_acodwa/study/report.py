@@ -23,8 +23,8 @@ import math
 from pathlib import Path
 from typing import Any
 
-from sumo_acodwa.errors import StudyError
 from sumo_acodwa import registry
+from sumo_acodwa.errors import StudyError
 from sumo_acodwa.study import results
 from sumo_acodwa.study.spec import DENSITY_NAMES
 from sumo_acodwa.study.stats import mean_ci, wilson

@@ -50,9 +50,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
+from sumo_acodwa import registry
 from sumo_acodwa.config import WEIGHT_SETS, Config, toml_value, tomllib
 from sumo_acodwa.errors import ConfigError, ScenarioError, StudyError
-from sumo_acodwa import registry
 
 SEED_STRIDE = 1000
 """Run seed = study seed * SEED_STRIDE + seed index; so at most this many seeds per combination."""
