@@ -103,7 +103,7 @@ def _tiled(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 @pytest.mark.parametrize("seed", range(8))
 def test_the_tiled_road_edge_transform_is_scipys_capped_edt(seed):
-    """grid._tiled_edt (column sweeps, then the rows' lower envelopes, on the allocated tiles only)
+    """clearance_field._tiled_edt (column sweeps, then the rows' lower envelopes, on the allocated tiles only)
     against scipy's exact transform of the dense raster: roads of random width with gaps, tiles
     without road inside the field, fields not a whole number of tiles, caps below and above a tile."""
     from sumo_acodwa.planning.clearance_field import _tiled_edt
