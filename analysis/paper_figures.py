@@ -84,11 +84,11 @@ def capture_dense_instant(name: str, seed: int):
 
     def step(self, snap):
         cmd = orig(self, snap)
-        adapted = bool(cmd.trace.extra.get("adapted"))
+        adapted = cmd.trace.adapted
         # the first dense-area step where the colony's weights were used; else the first dense step
         if cmd.trace.dense and ("ev" not in captured or (adapted and not captured["adapted"])):
-            ev, w = self.last_evaluation
-            colony = w if adapted else self.adapter.expected_weights()
+            ev, w = self.local.last_evaluation
+            colony = w if adapted else self.local.scorer.adapter.expected_weights()
             captured.update(ev=ev, weights=colony, adapted=adapted, t=snap.time_s, v=snap.ego.v, trace=cmd.trace,
                             fixed=np.asarray(weight_set(self.cfg.dwa.weights)))
         return cmd

@@ -140,7 +140,7 @@ def controller_worker(repeat: int) -> dict:
             cpu[n].append(time.process_time() - c0)
     out = {}
     for n, (ctrl, _) in ctrls.items():
-        ev = ctrl.last_evaluation[0]
+        ev = ctrl.local.last_evaluation[0]
         out[str(n)] = {"wall_ms": statistics.median(wall[n]) * 1e3, "cpu_ms": statistics.median(cpu[n]) * 1e3,
                        "candidates": len(ev.v), "samples": len(ev.t)}
     return out
@@ -187,7 +187,7 @@ def bench_controller(repeat: int, baseline: Path | None = None, rounds: int = 1,
             ctrl.prepare(snap)
             # the same candidates and sample times as the controller's own evaluation
             ego = EgoState(100.0, 100.0, 0.0, 6.0, 0.0, length=4.5, width=1.8)
-            ev = dwa.evaluate(ego, ctrl.field, ShapeSet.empty(), np.zeros((0, 3)), (120.0, 100.0), 0.1, ctrl._veh,
+            ev = dwa.evaluate(ego, ctrl.field, ShapeSet.empty(), np.zeros((0, 3)), (120.0, 100.0), 0.1, ctrl.vehicle(snap),
                               ctrl.cfg.dwa, 1.0, 3.0)
             obst = np.column_stack([static.centre, static.radius])
             ts = []
@@ -259,17 +259,17 @@ def corridor_snapshot(cache: Path):
 
 
 def corridor_grid(snap, cost_scale: float = 0.0):
-    """The route grid the controller builds for the snapshot (``Controller._build_map``), with start and
+    """The route grid the controller builds for the snapshot (``Costmap.build``), with start and
     goal cells; ``cost_scale > 0``: the same field read as a graded costmap (lethal at half the
     ego's width + 0.2 m, cost falling to 0 at the controller's inflation)."""
     from sumo_acodwa.config import Config
     from sumo_acodwa.planning.route import snap_free
     ctrl = Controller(Config(), np.random.default_rng(0))
-    ctrl._vehicle(snap)
-    ctrl._build_map(snap)
+    ctrl.costmap.build(snap, ctrl.vehicle(snap))
     g = ctrl.grid
     if cost_scale > 0:
-        g = RouteGrid.from_field(ctrl.field, g.spec.cell, 0.5 * snap.ego.width + 0.2, ctrl.inflation_m, cost_scale)
+        g = RouteGrid.from_field(ctrl.field, g.spec.cell, 0.5 * snap.ego.width + 0.2,
+                                 ctrl.costmap.inflation_m(ctrl.vehicle(snap)), cost_scale)
     xy = (snap.ego.x, snap.ego.y)
     s = snap_free(g, xy, 5.0, "start", xy, snap.goal)
     t = snap_free(g, snap.goal, 5.0, "goal", xy, snap.goal)
@@ -407,7 +407,7 @@ def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | N
     b = summary(base) if base else None
     nc = cpu_summary(new)
     c = new["corridor"]
-    print(f"   corridor_dense route grid {c['shape'][0]} x {c['shape'][1]} (0.5 m cells, as Controller._build_map builds it)")
+    print(f"   corridor_dense route grid {c['shape'][0]} x {c['shape'][1]} (0.5 m cells, as the costmap builds it)")
     print(f"   {'':44s} {'this code':>12s} {'baseline':>12s} {'target':>22s}")
 
     def row(name, key, fmt, target, better=None):
@@ -494,12 +494,12 @@ def closed_loop(ctrl, snap, steps: int, paced: bool, event=None) -> list[dict]:
         cmd = ctrl.step(snap)
         dt_s = time.perf_counter() - t0
         rec = {"ms": 1e3 * dt_s, "cpu_ms": 1e3 * (time.thread_time() - c0), "replanned": bool(cmd.trace.replanned),
-               "recovery": cmd.trace.extra.get("recovery")}
+               "recovery": cmd.trace.recovery}
         if rp is not None:
             took = rec["replanned"] or (busy and not rp.busy)
             rec["asked"] = (not busy and rp.busy) or (rec["replanned"] and rp.latency_steps <= 0)
             # this step's wait for the worker (a baseline before the paced replanner: at adoption only)
-            rec["wait_ms"] = cmd.trace.extra["replan_wait_ms"] if "replan_wait_ms" in cmd.trace.extra else \
+            rec["wait_ms"] = cmd.trace.replan_wait_ms if hasattr(cmd.trace, "replan_wait_ms") else \
                 (1e3 * rp.last_wait_s if took else 0.0)
             rec["job_ms"] = 1e3 * rp.last_job_s if took else 0.0
             rec["job_cpu_ms"] = 1e3 * getattr(rp, "last_job_cpu_s", math.nan) if took else 0.0

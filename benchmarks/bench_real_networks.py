@@ -23,7 +23,7 @@ its summary.csv is read: reached, ``collision`` (exact geometry), ``red_light_vi
 first half (about 1 km), side by side, and with ``--baseline DIR`` the 2 km route as another
 checkout (e.g. ``/work/main``) builds it: the time of each stage a run builds before it plans --
 the route's corridor and its drivable area (``drivable_area(route_edges=...)``), the lane map, the
-clearance field and the route grid (``Controller._build_map``) -- the peak RSS the map adds
+clearance field and the route grid (``Costmap.build``) -- the peak RSS the map adds
 (``peak_MB``: the process's peak RSS less its RSS before the map; the kernels are loaded before)
 and the cells: the bounding box's, the field's allocated tiles', the corridor's (the route's lanes
 buffered by ``map.area_margin_m``) and the road's. Each in a fresh process; the ratios route / half
@@ -284,7 +284,7 @@ def long_route(net, length_m: float) -> list:
 def map_child(length_m: float, half: bool = False) -> dict:
     """In this process: the map a run builds for a route of about ``length_m`` on the whole DRT network
     (``half``: the first half of its edges), each stage timed (the field and the route grid inside
-    ``Controller._build_map``); ``PYTHONPATH`` may name another checkout (the baseline)."""
+    ``Costmap.build``); ``PYTHONPATH`` may name another checkout (the baseline)."""
     import resource
 
     import numpy as np
@@ -319,8 +319,7 @@ def map_child(length_m: float, half: bool = False) -> dict:
     warm = DrivableArea.box(0.0, 0.0, 20.0, 6.0)     # load (or compile) the kernels outside the figures
     wc = Controller(cfg, np.random.default_rng(0), warm.bounds())
     ws = Snapshot(0.0, EgoState(2.0, 3.0, 0.0), ShapeSet.empty(), ShapeSet.empty(), warm, (18.0, 3.0))
-    wc._vehicle(ws)
-    wc._build_map(ws)
+    wc.costmap.build(ws, wc.vehicle(ws))
     grid_mod.ClearanceField.build = staticmethod(timed("field_s", grid_mod.ClearanceField.build))
     grid_mod.RouteGrid.from_field = staticmethod(timed("route_grid_s", grid_mod.RouteGrid.from_field))
 
@@ -339,9 +338,9 @@ def map_child(length_m: float, half: bool = False) -> dict:
     ctrl = Controller(cfg, np.random.default_rng(0), box)
     snap = Snapshot(0.0, EgoState(float(start[0]), float(start[1]), 0.0), ShapeSet.empty(), ShapeSet.empty(), area,
                     (float(goal[0]), float(goal[1])), lanes=lanes)
-    ctrl._vehicle(snap)
+    veh = ctrl.vehicle(snap)
     t0 = time.perf_counter()
-    ctrl._build_map(snap)
+    ctrl.costmap.build(snap, veh)
     t_grids = time.perf_counter() - t0
     f, gr = ctrl.field, ctrl.grid
     cell2 = f.spec.cell ** 2
@@ -429,7 +428,9 @@ def startup_child(length_m: float, half: bool = False, planner: str = "aco") -> 
 
     from sumo_acodwa.config import Config
     from sumo_acodwa.geometry import DrivableArea, ShapeSet
-    from sumo_acodwa.planning import controller as ctrl_mod
+    from sumo_acodwa.planning import planners as planners_mod
+    from sumo_acodwa.planning.costmap import Costmap
+    from sumo_acodwa.planning.planners import PlannerServer, Refiner
     from sumo_acodwa.planning import grid as grid_mod
     from sumo_acodwa.planning import hybrid_astar as ha
     from sumo_acodwa.planning import route as route_mod
@@ -466,12 +467,12 @@ def startup_child(length_m: float, half: bool = False, planner: str = "aco") -> 
     st.wrap(scene_mod, "drivable_area", "area")
     st.wrap(scene_mod, "lane_map", "lane_map")
     st.wrap(Controller, "prepare", "prepare")
-    st.wrap(Controller, "_build_map", "map")
+    st.wrap(Costmap, "build", "map")
     st.wrap(grid_mod.ClearanceField, "build", "field")
     st.wrap(grid_mod.RouteGrid, "from_field", "route_grid")
-    st.wrap(Controller, "_check_passage", "passage")
-    st.wrap(ctrl_mod, "plan_route", "aco")
-    st.wrap(Controller, "_drivable", "hybrid")
+    st.wrap(PlannerServer, "check_passage", "passage")
+    st.wrap(planners_mod, "plan_route", "aco")
+    st.wrap(Refiner, "drivable", "hybrid")
     st.wrap(ha, "corridor_mask", "h_corridor")
     st.wrap(ha, "cost_to_go_grid", "h_cost_to_go")
     st.wrap(ha, "guide_cost_at", "h_guide")

@@ -91,6 +91,18 @@ def rect_corners(x: np.ndarray | float, y: np.ndarray | float, yaw: np.ndarray |
     return np.stack([px, py], axis=-1)
 
 
+def rect_dims(shapes: ShapeSet) -> np.ndarray:
+    """(yaw, length, width) ``(n, 3)`` of each obstacle: exact for rectangles, a bounding square otherwise."""
+    out = np.zeros((shapes.n, 3))
+    out[:, 1] = out[:, 2] = 2.0 * shapes.radius
+    for p, k in enumerate(shapes.part_owner):
+        v = shapes.verts[p]
+        if np.sum(shapes.part_owner == k) == 1 and len(np.unique(v.round(9), axis=0)) == 4:
+            fl, rl, rr = v[0], v[1], v[2]
+            out[k] = (math.atan2(fl[1] - rl[1], fl[0] - rl[0]), math.dist(fl, rl), math.dist(rl, rr))
+    return out
+
+
 def _signed_area(pts: np.ndarray) -> float:
     x, y = pts[:, 0], pts[:, 1]
     return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
@@ -648,3 +660,4 @@ def _rect_discs(poses, hl, hw, centres, radii, out):
 
 # The drivable area is a shapely geometry in its own module; re-exported here for existing imports.
 from sumo_acodwa.drivable import DrivableArea  # noqa: E402,F401
+

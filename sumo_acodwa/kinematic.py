@@ -22,7 +22,8 @@ from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, Shape, ShapeSet
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter
 from sumo_acodwa.planning.astar import astar
-from sumo_acodwa.planning.controller import Controller, planning_bbox
+from sumo_acodwa.planning.controller import Controller
+from sumo_acodwa.planning.costmap import planning_bbox
 from sumo_acodwa.planning.episode import GOAL, STUCK, Termination, exact_clearance, step_row
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.world import EgoState, Snapshot
@@ -171,6 +172,6 @@ def run_closed_loop(field: Field, cfg: Config, seed: int = 0, max_steps: int = 1
         reached=term.reason == GOAL, collision=collisions > 0, collisions=collisions, steps=steps,
         path_length_m=float(np.sum(np.hypot(*np.diff(p[:, :2], axis=0).T))),
         min_clearance_m=min_clear, mean_compute_ms=float(np.mean(t_ms)) if t_ms else math.nan,
-        oscillations=ctrl.guard.events, stuck=term.reason == STUCK,
+        oscillations=ctrl.oscillations, stuck=term.reason == STUCK,
         route_length_m=ctrl.route.length_m if ctrl.route else math.nan, poses=p, end_reason=term.reason,
     )

@@ -111,12 +111,13 @@ def test_trail_tau_lays_the_path_both_ways():
 
 
 def test_a_colony_that_finds_nothing_runs_again_on_the_a_star_trail(monkeypatch):
-    # the goal is reachable but no ant arrives (as on a 1 km city route): plan_route runs the
+    # the goal is reachable but no ant arrives (as on a 1 km city route): the colony search runs the
     # colony again with a trail along A*'s path, and its route is the colony's, legal
+    from sumo_acodwa.planning import planners
     from sumo_acodwa.planning import route as route_mod
     grid, s, g, L, _ = GRIDS[1]
     calls = []
-    real = route_mod.aco_route
+    real = planners.aco_route
 
     def flaky(grid_, s_, g_, cfg_, rng_, tau_init=None, **kw):
         calls.append(tau_init)
@@ -124,9 +125,9 @@ def test_a_colony_that_finds_nothing_runs_again_on_the_a_star_trail(monkeypatch)
             raise NoPathError(grid_.spec.to_world(np.array(s_)), grid_.spec.to_world(np.array(g_)),
                               "no ant reached the goal in 100 iterations")
         return real(grid_, s_, g_, cfg_, rng_, tau_init=tau_init, **kw)
-    monkeypatch.setattr(route_mod, "aco_route", flaky)
+    monkeypatch.setattr(planners, "aco_route", flaky)
     r = route_mod.plan_route(grid, tuple(grid.spec.to_world(np.array(s))), tuple(grid.spec.to_world(np.array(g))),
-                             "aco", ACOConfig(), np.random.default_rng(0))
+                             planners.ColonySearch(ACOConfig()), np.random.default_rng(0))
     assert len(calls) == 2 and calls[0] is None and calls[1] is not None
     assert calls[1].values.max() > calls[1].values.min()   # a trail was laid
     assert r.planner == "aco" and r.length_m <= 1.1 * L * grid.spec.cell

@@ -6,14 +6,17 @@ import csv
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
 from sumo_acodwa.kinematic import Field, run_closed_loop
 from sumo_acodwa.metrics.records import STEP_COLUMNS
+from sumo_acodwa.planning.dwa_control import DWARecord
 from sumo_acodwa.planning.episode import COLLISION, END_TIME, GOAL, STUCK, Termination, exact_clearance, step_row
 from sumo_acodwa.planning.recovery import BACKUP, GAVE_UP
+from sumo_acodwa.planning.weights import Adaptation
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot, StepTrace
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -89,11 +92,15 @@ def test_exact_clearance_and_the_row():
     d, hits = exact_clearance(static, ShapeSet.empty(), (8.0, 0.5, 0.0), 4.5, 1.8)
     assert d <= 0.0 and hits == ["car"]
     snap = _snap(1.5, 8.0)
-    cmd = Command(1.0, 0.1, 8.1, 0.0, 0.01, StepTrace(weights=(0.1, 0.2, 0.3), extra={"adapted": True}))
+    ad = Adaptation(np.array([0.1, 0.2, 0.3]), True, 5, 2.4, True, 0.5, True)
+    cmd = Command(1.0, 0.1, 8.1, 0.0, 0.01, StepTrace(DWARecord((0.1, 0.2, 0.3), 40, 12, False, ad)))
     row = step_row(snap, cmd, 3.5, d, hits, holds=("red", "yield"))
     assert set(row) == set(STEP_COLUMNS)
     assert (row["time_s"], row["x_m"], row["speed_mps"], row["w_speed"], row["compute_ms"]) == (1.5, 8.0, 1.0, 0.3, 3.5)
     assert row["collision"] == "car" and row["rule_holds"] == "red;yield" and row["adapted"] is True
+    assert (row["dense"], row["n_candidates"], row["n_admissible"]) == (True, 40, 12)
+    rec = step_row(snap, Command(0.0, 0.0, 8.0, 0.0, 0.0, StepTrace(recovery="backup")), 0.1, d, hits)
+    assert rec["recovery"] == "backup" and math.isnan(rec["w_heading"]) and rec["n_candidates"] == 0
     assert row["dist_to_goal_m"] == pytest.approx(92.0)
 
 

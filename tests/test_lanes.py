@@ -42,8 +42,8 @@ def plan(area, static, start, goal, lanes: LaneMap | None, cfg: Config = ASTAR):
     snap = Snapshot(0.0, EgoState(*start), static, ShapeSet.empty(), area, goal, lanes=lanes)
     ctrl = Controller(cfg, np.random.default_rng(0))
     ctrl.prepare(snap)
-    assert ctrl._grid_route is not None and ctrl.route is not None and ctrl.route.poses is not None
-    return ctrl._grid_route, ctrl.route
+    assert ctrl.server.grid_route is not None and ctrl.route is not None and ctrl.route.poses is not None
+    return ctrl.server.grid_route, ctrl.route
 
 
 def polyline_poses(points: np.ndarray, spacing_m: float = 0.1) -> np.ndarray:

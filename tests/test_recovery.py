@@ -156,6 +156,7 @@ def test_a_standing_car_is_kept_clear_of_not_handed_over_for():
 
 
 def test_a_stalled_car_waits_only_for_traffic_moving_near_its_way():
+    from sumo_acodwa.planning.recovery import traffic_in_the_way
     from sumo_acodwa.planning.route import Route
     ctrl = Controller(Config(), np.random.default_rng(0))
     ctrl.follower.follow(Route(np.array([[0.0, 0.0], [60.0, 0.0]]), np.zeros((0, 2), int), 0.0, "test"))
@@ -164,11 +165,14 @@ def test_a_stalled_car_waits_only_for_traffic_moving_near_its_way():
 
     def one(x, y, vx):
         return ShapeSet.from_shapes([Rect(x, y, math.pi, 4.5, 1.8, vx, 0.0)])
-    assert ctrl._traffic_in_the_way(snap, one(12.0, 0.5, -3.0))        # coming down the route
-    assert not ctrl._traffic_in_the_way(snap, one(12.0, 0.5, 0.0))     # standing: waiting will not clear it
-    assert not ctrl._traffic_in_the_way(snap, one(12.0, 6.5, -3.0))    # passing in a far lane
-    assert not ctrl._traffic_in_the_way(snap, one(40.0, 0.0, -3.0))    # beyond recovery.wait_near_m
-    assert not ctrl._traffic_in_the_way(snap, ShapeSet.empty())
+
+    def in_the_way(traffic):
+        return traffic_in_the_way(snap, traffic, ctrl.follower, ctrl.cfg.recovery.wait_near_m)
+    assert in_the_way(one(12.0, 0.5, -3.0))        # coming down the route
+    assert not in_the_way(one(12.0, 0.5, 0.0))     # standing: waiting will not clear it
+    assert not in_the_way(one(12.0, 6.5, -3.0))    # passing in a far lane
+    assert not in_the_way(one(40.0, 0.0, -3.0))    # beyond recovery.wait_near_m
+    assert not in_the_way(ShapeSet.empty())
 
 
 def test_a_car_stopped_on_the_manoeuvre_since_its_plan_ends_it():
@@ -182,7 +186,7 @@ def test_a_car_stopped_on_the_manoeuvre_since_its_plan_ends_it():
         rec.start_backup(poses, np.ones(len(poses)))
         static = ShapeSet.from_shapes([Rect(4.5 if blocked else 20.0, 0.0, 0.0, 4.5, 1.8, id="stopped")])
         snap = Snapshot(0.0, EgoState(0.0, 0.0, 0.0), static, ShapeSet.empty(), area, (25.0, 0.0))
-        cmd = backup_step(rec, snap, ShapeSet.empty(), (0.6, 0.25, 0.15), 0.0, False)
+        cmd = backup_step(rec, snap, ShapeSet.empty(), 0.0, False)
         assert (cmd is None) == expect_none
         assert rec.state == ("follow" if expect_none else "track")
 
@@ -251,7 +255,7 @@ def test_the_manoeuvre_waits_where_it_stands_clear_for_traffic_to_pass():
     def step(rec, ego_x, car_x, car_y=3.5, dt=0.1):
         car = ShapeSet.from_shapes([Rect(car_x, car_y, math.pi, 4.5, 1.8, -10.0, 0.0, id="car")])
         snap = Snapshot(0.0, EgoState(ego_x, 0.0, 0.0), ShapeSet.empty(), car, area, (30.0, 0.0), dt)
-        return backup_step(rec, snap, car, (0.6, 0.25, 0.15), 0.0, False)
+        return backup_step(rec, snap, car, 0.0, False)
 
     rec = Recovery(cfg.recovery)
     rec.start_backup(poses, np.ones(len(poses)))

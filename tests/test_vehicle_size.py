@@ -42,7 +42,7 @@ def test_a_width_and_length_set_in_the_config_are_given_to_the_sumo_ego_and_plan
         assert c.vehicle.getWidth("ego") == 2.2 and c.vehicle.getLength("ego") == 4.8
         assert (agent.scene.width, agent.scene.length) == (2.2, 4.8)
         assert (agent.snap.ego.width, agent.snap.ego.length) == (2.2, 4.8)
-        assert agent.ctrl.inflation_m == pytest.approx(0.5 * 2.2 + cfg.map.min_clearance_m)
+        assert agent.ctrl.costmap.inflation_m(agent.ctrl.vehicle(agent.snap)) == pytest.approx(0.5 * 2.2 + cfg.map.min_clearance_m)
     finally:
         end_agent(agent, c)
         c.close()

@@ -24,7 +24,7 @@ import numpy as np
 from sumo_acodwa.config import Config
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.recovery import GAVE_UP, MANOEUVRE_STATES
-from sumo_acodwa.planning.world import Command, Snapshot
+from sumo_acodwa.planning.world import Command, Snapshot, empty_row
 
 GOAL, COLLISION, STUCK, END_TIME, GAP_WAIT = "goal", "collision", "stuck", "end_time", "gap_wait"
 #: every ``end_reason`` :class:`Termination` gives
@@ -140,18 +140,19 @@ def step_row(snap: Snapshot, cmd: Command, compute_ms: float, clearance_m: float
     to ``snap``; ``clearance_m`` and ``hits`` are :func:`exact_clearance` at ``snap``, ``sumo_hits``
     SUMO's own collision list, ``holds`` the traffic rules holding the ego (keys: STEP_COLUMNS)."""
     e, tr = snap.ego, cmd.trace
-    adapted = bool(tr.extra.get("adapted"))
+    own = tr.control.row() if tr.control is not None else empty_row()
     return dict(
         time_s=snap.time_s, x_m=e.x, y_m=e.y, yaw_rad=e.yaw, speed_mps=e.v, yaw_rate_radps=e.w,
-        w_heading=tr.weights[0], w_clearance=tr.weights[1], w_speed=tr.weights[2], dense=tr.dense,
+        w_heading=own["w_heading"], w_clearance=own["w_clearance"], w_speed=own["w_speed"], dense=own["dense"],
         n_obstacles=snap.static.n + snap.moving.n, min_clearance_m=clearance_m, compute_ms=compute_ms,
-        cmd_x_m=cmd.x, cmd_y_m=cmd.y, cmd_yaw_rad=cmd.yaw, n_sensed=tr.n_sensed, gap_m=tr.gap_m,
-        gap_passable=tr.gap_passable, reward=tr.reward, adapted=adapted,
-        n_candidates=tr.n_candidates, n_admissible=tr.n_admissible, braking=tr.braking,
-        oscillation=tr.oscillation, replanned=tr.replanned, n_moving=snap.moving.n,
+        cmd_x_m=cmd.x, cmd_y_m=cmd.y, cmd_yaw_rad=cmd.yaw, n_sensed=own["n_sensed"], gap_m=own["gap_m"],
+        gap_passable=own["gap_passable"], reward=own["reward"], adapted=own["adapted"],
+        n_candidates=own["n_candidates"], n_admissible=own["n_admissible"], braking=tr.braking,
+        oscillation=own["oscillation"], replanned=tr.replanned, n_moving=snap.moving.n,
         collision=";".join(hits), sumo_collision=";".join(sumo_hits),
-        target_x_m=tr.target[0], target_y_m=tr.target[1], recovery=tr.extra.get("recovery", ""),
-        rule_holds=";".join(holds), wait=str(tr.extra.get("wait", "")), replan_wait_ms=float(tr.extra.get("replan_wait_ms", 0.0)), dist_to_goal_m=math.hypot(snap.goal[0] - e.x, snap.goal[1] - e.y))
+        target_x_m=tr.target[0], target_y_m=tr.target[1], recovery=tr.recovery,
+        rule_holds=";".join(holds), wait=tr.wait, replan_wait_ms=tr.replan_wait_ms,
+        dist_to_goal_m=math.hypot(snap.goal[0] - e.x, snap.goal[1] - e.y))
 
 
 __all__ = ["Termination", "step_row", "exact_clearance", "END_REASONS", "GOAL", "COLLISION", "STUCK", "END_TIME", "GAP_WAIT",

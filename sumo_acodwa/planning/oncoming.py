@@ -43,6 +43,7 @@ import numpy as np
 
 from sumo_acodwa.config import TrafficConfig
 from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.planning.grid import ClearanceField
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.route import Route
 
@@ -323,3 +324,31 @@ class GapKeeper:
             return math.inf
         d = self.hold_s() - (s_ego + 0.5 * ego_length) - 0.5 * HOLD_DEPTH_M - 1.0
         return math.sqrt(2.0 * self.cfg.wait_decel_mps2 * max(d, 0.0))
+
+
+def pass_target(route: Route, s_ego: float, target: tuple[float, float], ego_xy: tuple[float, float],
+                field: ClearanceField, need_m: float) -> tuple[float, float]:
+    """The look-ahead point during a pass through the oncoming lane: the farthest route point (up to
+    the follower's ``target``) to which the straight line from the car keeps ``need_m`` of clearance
+    (half the car's width plus the distance threshold), the point shifted across the route by up to
+    1.5 m where that finds one (a lateral offset from the route, as Autoware's avoidance shifts its
+    lane-following path). Aiming past the parked car's corner makes the DWA cut it and creep by; the
+    route itself, pulled towards the own lane by the lane costs, passes close to the first parked
+    car's corner."""
+    ex, ey = ego_xy
+    s_t, _ = route.project(target, s_ego)
+    u = np.linspace(0.0, 1.0, 24)[1:]
+    shifts = np.array([0.0, 0.25, -0.25, 0.5, -0.5, 0.75, -0.75, 1.0, -1.0, 1.5, -1.5])
+    while s_t > s_ego + 3.0:
+        a = np.asarray(route.point_at(s_t))
+        b = np.asarray(route.point_at(s_t + 0.5))
+        t = (b - a) / max(float(np.hypot(*(b - a))), 1e-9)
+        pts = a[None, :] + shifts[:, None] * np.array([-t[1], t[0]])[None, :]         # (O, 2)
+        chords = np.stack([ex + u[None, :] * (pts[:, None, 0] - ex),
+                           ey + u[None, :] * (pts[:, None, 1] - ey)], -1)            # (O, U, 2)
+        ok = field.lookup(chords).min(axis=1) >= need_m
+        if ok.any():
+            px, py = pts[int(np.argmax(ok))]
+            return float(px), float(py)
+        s_t -= 0.5
+    return route.point_at(s_t)

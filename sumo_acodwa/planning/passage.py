@@ -22,7 +22,7 @@ import numpy as np
 from sumo_acodwa.config import HybridConfig, VehicleConfig
 from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.geometry import DrivableArea, ShapeSet
-from sumo_acodwa.planning.controller import planning_bbox
+from sumo_acodwa.planning.costmap import planning_bbox
 from sumo_acodwa.planning.grid import ClearanceField, zero_border
 from sumo_acodwa.planning.hybrid_astar import HybridPath, hybrid_astar
 

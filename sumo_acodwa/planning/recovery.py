@@ -24,24 +24,30 @@ A small state machine whose state appears in every step's trace:
   attempt that gets the car on (``reset_after_m`` driven after it) gives the budget back: a
   field with several narrow places may need an attempt at each of them.
 
-The controller runs the machine (when to attempt, the replan); the manoeuvre's own steps
-(:func:`hold_step`, :func:`backup_step`, :func:`straight_backup`, :func:`manoeuvre`) are here.
+:class:`RecoveryBehaviour` runs the machine for the controller (when to wait, when to attempt,
+the replan, the manoeuvre's steps: :func:`hold_step`, :func:`backup_step`, :func:`straight_backup`,
+:func:`manoeuvre`).
 """
 
 from __future__ import annotations
 
 import logging
 import math
-from collections.abc import Sequence
-from dataclasses import dataclass, field
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from sumo_acodwa.config import RecoveryConfig
-from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.config import RecoveryConfig, VehicleConfig
+from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.geometry import Rect, ShapeSet, rect_dims
+from sumo_acodwa.planning.costmap import Costmap
 from sumo_acodwa.planning.dwa import exact_static_clearance
+from sumo_acodwa.planning.follower import RouteFollower
 from sumo_acodwa.planning.grid import ClearanceField
-from sumo_acodwa.planning.route import arc_lengths
+from sumo_acodwa.planning.planners import PlannerServer, PlanRequest
+from sumo_acodwa.planning.replan import Job
+from sumo_acodwa.planning.route import Route, arc_lengths, reverse_lead
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
 log = logging.getLogger(__name__)
@@ -95,9 +101,6 @@ class Recovery:
             self._since = time_s
             return False
         return time_s - self._since >= self.cfg.stall_s
-
-    def restart_timer(self, time_s: float) -> None:
-        self._since = time_s
 
     def start_wait(self, time_s: float, dt: float) -> bool:
         """Wait for traffic instead of an attempt, while the wait budget lasts."""
@@ -209,8 +212,7 @@ def _traffic_where_it_stands(moving: ShapeSet, snap: Snapshot, t: np.ndarray) ->
     return _traffic_near(moving, np.tile([ego.x, ego.y, ego.yaw], (len(t), 1)), t, ego.length, ego.width)
 
 
-def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequence[float],
-              route_s: float, replanned: bool) -> Command | None:
+def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float, replanned: bool) -> Command | None:
     """Stand still while the recovery replan is computed (the plan starts from this pose). A
     moving vehicle predicted (constant velocity) to come within 0.5 m of the car in the next
     :data:`HANDOVER_S` hands it to the local planner (None), as in :func:`backup_step`."""
@@ -219,20 +221,17 @@ def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequence
                  snap.time_s)
         rec.resume(snap.time_s)
         return None
-    return _stand(rec, snap, weights, route_s, replanned)
+    return _stand(rec, snap, route_s, replanned)
 
 
-def _stand(rec: Recovery, snap: Snapshot, weights: Sequence[float], route_s: float, replanned: bool) -> Command:
+def _stand(rec: Recovery, snap: Snapshot, route_s: float, replanned: bool) -> Command:
     """Stand still where the car is, in the recovery's current state."""
     ego = snap.ego
-    trace = StepTrace(weights=tuple(float(x) for x in weights),  # type: ignore[arg-type]
-                      replanned=replanned, target=(ego.x, ego.y),
-                      extra={"route_s_m": route_s, "route_dev_m": 0.0, "recovery": rec.state})
+    trace = StepTrace(replanned=replanned, target=(ego.x, ego.y), route_s_m=route_s, recovery=rec.state)
     return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
 
 
-def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequence[float],
-                route_s: float, replanned: bool) -> Command | None:
+def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float, replanned: bool) -> Command | None:
     """One step of the recovery manoeuvre along the recovery route's poses (free of static
     obstacles by construction). A moving vehicle predicted (constant velocity) to come within
     0.5 m of the manoeuvre's next :data:`YIELD_LOOK_S` holds the car where it stands, if it is
@@ -252,7 +251,7 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequen
                 if rec.yielded_s == 0.0:
                     log.info("t=%.1f s: the recovery manoeuvre waits for traffic to pass", snap.time_s)
                 rec.yielded_s += dt
-                return _stand(rec, snap, weights, route_s, replanned)
+                return _stand(rec, snap, route_s, replanned)
             if t[np.argmax(hits)] <= HANDOVER_S:
                 log.info("t=%.1f s: traffic near the recovery manoeuvre: the local planner takes over", snap.time_s)
                 rec.resume(snap.time_s)
@@ -273,9 +272,7 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, weights: Sequen
         rec.resume(snap.time_s)
     d = math.hypot(x - ego.x, y - ego.y)
     dyaw = (yaw - ego.yaw + math.pi) % (2 * math.pi) - math.pi
-    trace = StepTrace(weights=tuple(float(x) for x in weights),  # type: ignore[arg-type]
-                      replanned=replanned, target=(x, y),
-                      extra={"route_s_m": route_s, "route_dev_m": 0.0, "recovery": state})
+    trace = StepTrace(replanned=replanned, target=(x, y), route_s_m=route_s, recovery=state)
     return Command(sign * d / dt, dyaw / dt, x, y, yaw, trace)
 
 
@@ -321,3 +318,168 @@ def manoeuvre(back: np.ndarray, rest_poses: np.ndarray | None, track_m: float,
         poses = fwd if len(back) < 2 else np.vstack([back, fwd[1:]])
         dirs = fd if len(back) < 2 else np.concatenate([-np.ones(len(back)), fd[1:]])
     return poses, dirs
+
+
+# -- the behaviour ---------------------------------------------------------------
+class RecoveryBehaviour:
+    """Nav2's recovery behaviour for one ego: it watches for a stall and, on one, waits for traffic
+    or replans from the pose with reverse allowed and drives the manoeuvre (module doc).
+
+    :meth:`step` returns the manoeuvre's command, or None when the local controller is to command;
+    ``route_changed``: whether this step's recovery plan changed the route followed (adopted through
+    ``on_route``, the controller's)."""
+
+    def __init__(self, cfg: RecoveryConfig, server: PlannerServer, costmap: Costmap,
+                 on_route: Callable[[Route], None]) -> None:
+        self.rec = Recovery(cfg)
+        self.server = server
+        self.costmap = costmap
+        self.on_route = on_route
+        self.route_changed = False
+
+    @property
+    def state(self) -> str:
+        return self.rec.state
+
+    def step(self, snap: Snapshot, moving: ShapeSet, traffic: ShapeSet, follower: RouteFollower, step_no: int,
+             veh: VehicleConfig, rng: np.random.Generator, replanned: bool) -> Command | None:
+        """Advance the state machine; the manoeuvre's command while one is in command."""
+        self.route_changed = self._advance(snap, traffic, follower, step_no, veh, rng)
+        rec = self.rec
+        if rec.state not in MANOEUVRE_STATES:
+            return None
+        manoeuvre_step = hold_step if rec.state == PLAN else backup_step
+        return manoeuvre_step(rec, snap, moving, follower.s, replanned or self.route_changed)
+
+    def _advance(self, snap: Snapshot, traffic: ShapeSet, follower: RouteFollower, step_no: int,
+                 veh: VehicleConfig, rng: np.random.Generator) -> bool:
+        """The state machine's step; True when a recovery plan changed the route.
+
+        An attempt asks the replanner for a drivable route from the pose with reverse (the car
+        holds still, ``plan``, until it is adopted ``planner.replan_latency_steps`` later)."""
+        rec, ego = self.rec, snap.ego
+        job = self.server.due(step_no, "recovery")
+        if job is not None:
+            return self._start(snap, traffic, job)
+        rec.end_wait(snap.time_s)
+        held = bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any())
+        if not rec.stalled(snap.time_s, follower.s, ego.v, held):
+            return False
+        if traffic_in_the_way(snap, traffic, follower, rec.cfg.wait_near_m) and rec.start_wait(snap.time_s, snap.dt):
+            log.info("t=%.1f s: stalled with traffic near: waiting", snap.time_s)
+            return False
+        if self.server.busy:     # a route replan is on its way: it may end the stall
+            return False
+        if not rec.attempt():
+            rec.reason = rec.reason or "no progress"
+            log.info("t=%.1f s: recovery gave up after %d attempts (%s)", snap.time_s, rec.attempts, rec.reason)
+            return False
+        self._request(snap, step_no, veh, rng)
+        rec.start_plan()
+        job = self.server.due(step_no, "recovery")   # latency 0: planned in this step
+        return self._start(snap, traffic, job) if job is not None else False
+
+    def _request(self, snap: Snapshot, step_no: int, veh: VehicleConfig, rng: np.random.Generator) -> bool:
+        """Ask the replanner for a drivable route from the pose with reverse along the grid route.
+
+        The vehicles standing next to the stalled car are obstacles to its way out (a car held nose
+        to nose with it will not move while it is there): the map with them, built by the job on a
+        copy of the static layer's cache taken now."""
+        if self.server.busy:
+            return False
+        cm = self.costmap
+        assert cm.field is not None and cm.grid is not None
+        field, grid, grid_route = cm.field, cm.grid, self.server.grid_route
+        # a child stream per request, as a route replan takes one: the run's later streams do not
+        # depend on which kind of replan came first
+        job_rng = rng.spawn(1)[0]
+        standing = standing_traffic(snap)
+        cache = cm.cache_copy() if standing.n else {}
+        req = PlanRequest(snap, field, grid, veh, job_rng, reverse=True, unresolved=self.server.unresolved)
+        refiner = self.server.refiner
+
+        def job() -> Route:
+            if not standing.n:
+                return refiner.drivable(req, grid_route)
+            s2 = replace(snap, static=snap.static.concat(standing))
+            f2 = cm.static_with(snap, veh, s2.static, cache)
+            return refiner.drivable(replace(req, snap=s2, field=f2), grid_route)
+        return self.server.request(step_no, "recovery", job, snap, grid)
+
+    def _start(self, snap: Snapshot, traffic: ShapeSet, job: Job) -> bool:
+        """The recovery replan's result: start the manoeuvre (True: the route changed), or back up
+        straight, or resume following."""
+        rec, ego = self.rec, snap.ego
+        x0, y0, yaw0 = job.info["pose"]
+        if rec.state != PLAN or math.hypot(ego.x - x0, ego.y - y0) > 0.05 or abs(ego.yaw - yaw0) > 0.01:
+            # the local planner took over meanwhile (traffic): the plan's start is gone
+            try:
+                self.server.result(job)
+            except NoPathError:
+                pass
+            if rec.state == PLAN:
+                rec.resume(snap.time_s)
+            return False
+        try:
+            route = self.server.result(job)
+        except NoPathError as exc:
+            # too close for the planner's conservative start check (it nearly touches): back up
+            # straight, if that is free by exact geometry, and try again from there
+            assert self.costmap.field is not None
+            back = straight_backup(snap, self.costmap.field, traffic)
+            if back is None:
+                rec.reason = f"no drivable path from the stalled pose, reverse allowed, nor room to back up ({exc})"
+                rec.resume(snap.time_s)
+                return False
+            log.info("t=%.1f s: recovery attempt %d: backing up straight (%s)", snap.time_s, rec.attempts, exc)
+            rec.start_backup(back)
+            return False
+        back, rest = reverse_lead(route)
+        self.on_route(rest if rest is not None else route)
+        log.info("t=%.1f s: recovery attempt %d: replanned from the pose (%.1f m in reverse first)",
+                 snap.time_s, rec.attempts, float(arc_lengths(back)[-1]) if len(back) else 0.0)
+        # the manoeuvre: the reverse poses, then the first recovery.track_m of the forward ones
+        poses, dirs = manoeuvre(back, rest.poses if rest is not None else None, rec.cfg.track_m,
+                                rest.directions if rest is not None else None)
+        if len(poses) > 1:
+            rec.start_backup(poses, dirs)
+        else:
+            rec.resume(snap.time_s)
+        return True
+
+
+def traffic_in_the_way(snap: Snapshot, traffic: ShapeSet, follower: RouteFollower, wait_near_m: float) -> bool:
+    """Whether waiting may clear a stall: a vehicle *moving* (over 0.5 m/s) within ``wait_near_m`` of
+    the car and within a car's width of the route's next ``wait_near_m``. A car passing in a far lane
+    does not block the way, and one standing still (it may be waiting for the ego, SUMO's drivers brake
+    for the ego's body: sim/footprint.py) will not clear it by waiting: both only delay the attempt."""
+    ego = snap.ego
+    if not traffic.n:
+        return False
+    moving = (np.hypot(traffic.vel[:, 0], traffic.vel[:, 1]) > 0.5) & \
+        traffic.near((ego.x, ego.y), wait_near_m + ego.length)
+    route = follower.route
+    if not moving.any() or route is None:
+        return bool(moving.any())
+    s0 = follower.s
+    ahead = route.points_at(np.clip(np.arange(s0 - ego.length, s0 + wait_near_m + ego.length, 0.5),
+                                    0.0, route.length_m))
+    c = traffic.centre[moving]
+    d = np.min(np.hypot(c[:, None, 0] - ahead[None, :, 0], c[:, None, 1] - ahead[None, :, 1]), axis=1)
+    return bool((d - traffic.radius[moving] <= ego.width + 0.5).any())
+
+
+def standing_traffic(snap: Snapshot) -> ShapeSet:
+    """The vehicles standing still (:func:`standing`) within 15 m of the ego, grown by
+    :data:`STANDING_SIDE_M` a side: the way out planned around them keeps its margin beyond the
+    distance at which the manoeuvre would hand the car back for them (:func:`_traffic_near`)."""
+    mv, ego = snap.moving, snap.ego
+    if not mv.n:
+        return mv
+    keep = standing(mv) & mv.near((ego.x, ego.y), 15.0)
+    if not keep.any():
+        return mv.subset(keep)
+    grow = 2.0 * STANDING_SIDE_M
+    rects = [Rect(float(c[0]), float(c[1]), float(d[0]), float(d[1]) + grow, float(d[2]) + grow, id=str(i))
+             for i, c, d in zip(np.asarray(mv.ids)[keep], mv.centre[keep], rect_dims(mv.subset(keep)))]
+    return ShapeSet.from_shapes(rects)

@@ -1,9 +1,10 @@
 """The one list of planners: config validation, the CLI's choices and ``--help``, the study
 file's planner names, the controller and the report's comparison take their names from here.
 
-A local planner is a class ``Name(cfg)`` with ``score(LocalInput) -> Scored``
-(:class:`sumo_acodwa.planning.local.LocalPlanner`), named here by ``module:class`` so this
-module imports nothing (config.py reads it). A new one is one file and one line below.
+A local planner is a controller (:class:`sumo_acodwa.planning.control.LocalController`: ``compute(ControlInput)
+-> ControlResult``) made by a factory ``make(cfg: Config)`` that hands it its config sections, named here
+by ``module:factory`` so this module imports nothing (config.py reads it). A new one is one file and
+one line below.
 """
 
 from __future__ import annotations
@@ -15,28 +16,31 @@ from typing import Any
 
 @dataclass(frozen=True)
 class PlannerSpec:
-    """A planner's name, where it lives (``module:attribute``; "" for a planner the controller
-    runs itself) and its one-line description."""
+    """A planner's name, its factory (``module:attribute``), its one-line description, and for a
+    global planner whether it plans on the route grid."""
 
     name: str
     target: str
     doc: str
+    grid: bool = True
 
 
 LOCAL_PLANNERS: dict[str, PlannerSpec] = {p.name: p for p in (
-    PlannerSpec("aco-dwa", "sumo_acodwa.planning.local:ColonyWeightDWA",
+    PlannerSpec("aco-dwa", "sumo_acodwa.planning.dwa_control:colony_dwa",
                 "DWA with weights adapted by the ant colony in dense areas (the paper's)"),
-    PlannerSpec("dwa", "sumo_acodwa.planning.local:FixedWeightDWA", "classic DWA with a fixed weight set"),
-    PlannerSpec("pure-pursuit", "sumo_acodwa.planning.pursuit:PurePursuit",
+    PlannerSpec("dwa", "sumo_acodwa.planning.dwa_control:fixed_dwa", "classic DWA with a fixed weight set"),
+    PlannerSpec("pure-pursuit", "sumo_acodwa.planning.pursuit:pure_pursuit",
                 "pure pursuit of the route's look-ahead point, through the same safety filter"),
 )}
 
-#: global planners: ``target`` "grid" for a planner on the route grid (planning/route.py ``plan_route``
-#: runs it, the Hybrid A* refines its route), "" for the Hybrid A* alone
+#: global planners (planning/planners.py: ``plan(PlanRequest) -> Plan``), each made by a factory
+#: ``make(cfg: Config)``; ``grid``: whether it plans on the route grid (its failure there means the
+#: raster does not join start and goal)
 GLOBAL_PLANNERS: dict[str, PlannerSpec] = {p.name: p for p in (
-    PlannerSpec("aco", "grid", "the ant colony on the route grid (the paper's)"),
-    PlannerSpec("astar", "grid", "A* on the route grid"),
-    PlannerSpec("hybrid-astar", "", "Hybrid A* alone, for the car's rectangle and turning radius"),
+    PlannerSpec("aco", "sumo_acodwa.planning.planners:colony_planner", "the ant colony on the route grid (the paper's)"),
+    PlannerSpec("astar", "sumo_acodwa.planning.planners:astar_planner", "A* on the route grid"),
+    PlannerSpec("hybrid-astar", "sumo_acodwa.planning.planners:hybrid_planner",
+                "Hybrid A* alone, for the car's rectangle and turning radius", grid=False),
 )}
 
 #: the paper's comparison (study report): the proposed local planner against its baseline
@@ -53,13 +57,18 @@ def resolve(spec: PlannerSpec) -> Any:
 
 
 def local_planner(name: str, cfg: Any) -> Any:
-    """A new local planner ``name`` for ``cfg`` (KeyError for an unknown name: config validates names)."""
+    """A new local controller ``name`` for ``cfg`` (KeyError for an unknown name: config validates names)."""
     return resolve(LOCAL_PLANNERS[name])(cfg)
+
+
+def global_planner(name: str, cfg: Any) -> Any:
+    """A new global planner ``name`` for ``cfg`` (KeyError for an unknown name: config validates names)."""
+    return resolve(GLOBAL_PLANNERS[name])(cfg)
 
 
 def grid_planner(name: str) -> bool:
     """Whether global planner ``name`` plans on the route grid (else: the Hybrid A* alone)."""
-    return GLOBAL_PLANNERS[name].target == "grid"
+    return GLOBAL_PLANNERS[name].grid
 
 
 def help_text(specs: dict[str, PlannerSpec]) -> str:

@@ -1,9 +1,10 @@
-"""Global route: grid planning (ACO or A*), waypoints, and look-ahead targets.
+"""Global route: the route on the grid, its waypoints, the drivable route, and look-ahead targets.
 
-:func:`plan_route` snaps start and goal to free cells of the route grid, runs
-the selected planner, shortcuts the cell path (loop removal), prunes it into
-line-of-sight waypoints, and returns a :class:`Route` whose polyline the local
-planner follows through a look-ahead point.
+:func:`plan_route` snaps start and goal to free cells of the route grid, runs a grid search
+(the colony or A*: planning/planners.py), shortcuts the cell path (loop removal), prunes it
+into line-of-sight waypoints, and returns a :class:`Route` whose polyline the local
+controller follows through a look-ahead point; :func:`drivable_route` refines it with the
+Hybrid A* for the car's rectangle and turning radius.
 """
 
 from __future__ import annotations
@@ -11,15 +12,14 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass, field
-from typing import cast
+from typing import Protocol, cast
 
 import numpy as np
 
-from sumo_acodwa.config import ACOConfig, HybridConfig, VehicleConfig
+from sumo_acodwa.config import HybridConfig, VehicleConfig
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.aco import Pheromone, aco_route, trail_tau
-from sumo_acodwa.planning.astar import astar
+from sumo_acodwa.planning.aco import Pheromone
 from sumo_acodwa.planning.grid import (MOVES, ClearanceField, RouteGrid, path_length_cells, prune_line_of_sight,
                                        remove_loops)
 from sumo_acodwa.planning.hybrid_astar import hybrid_astar
@@ -107,46 +107,45 @@ def snap_free(grid: RouteGrid, xy: tuple[float, float], radius_m: float, what: s
     return r
 
 
-def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[float, float],
-               planner: str, aco_cfg: ACOConfig, rng: np.random.Generator, snap_radius_m: float = 5.0,
-               tau_init: Pheromone | None = None) -> Route:
-    """Plan on the grid from the start position to the goal; raise NoPathError if none exists.
+@dataclass(frozen=True)
+class CellPath:
+    """A grid search's answer: the cell path ``(N, 2)`` from start to goal, and for the colony the
+    iteration that found it, the best length per iteration [m] and the pheromone it ended with."""
 
-    ``tau_init``: the colony's starting pheromone (a previous route's ``Route.tau`` on a grid of
-    the same shape: the warm start of a replan); ignored by A*."""
+    cells: np.ndarray
+    best_iteration: int = 0
+    best_per_iteration_m: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    tau: Pheromone | None = None
+
+
+class GridSearch(Protocol):
+    """A search on the route grid between two free cells (planning/planners.py holds the colony's and
+    A*'s); ``warm``: the state the search left with its last path (None: cold), which it may ignore."""
+
+    name: str
+
+    def cells(self, grid: RouteGrid, s: tuple[int, int], g: tuple[int, int], rng: np.random.Generator,
+              warm: Pheromone | None) -> CellPath: ...
+
+
+def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[float, float], search: GridSearch,
+               rng: np.random.Generator, snap_radius_m: float = 5.0, warm: Pheromone | None = None) -> Route:
+    """Plan on the grid from the start position to the goal with ``search``; raise NoPathError if none
+    exists. The cell path is cut of loops and pruned into line-of-sight waypoints."""
     s = snap_free(grid, start_xy, snap_radius_m, "start", start_xy, goal_xy)
     g = snap_free(grid, goal_xy, snap_radius_m, "goal", start_xy, goal_xy)
-    best_it, curve, tau = 0, np.zeros(0), None
     try:
-        if planner == "astar":
-            cells, _ = astar(grid, s, g)
-        elif planner == "aco":
-            try:
-                res = aco_route(grid, s, g, aco_cfg, rng, tau_init=tau_init)
-            except NoPathError as exc:
-                if "no ant reached" not in str(exc):
-                    raise
-                # the goal is reachable but no random walk found it (a city route of a kilometre
-                # and more on the 0.5 m grid): the colony again, on a trail laid along A*'s path
-                a_cells, _ = astar(grid, s, g)
-                log.warning("no ant reached the goal %.0f m away in %d iterations: the colony again on a "
-                            "pheromone trail along the A* route", path_length_cells(a_cells) * grid.spec.cell,
-                            aco_cfg.iterations)
-                res = aco_route(grid, s, g, aco_cfg, rng, tau_init=trail_tau(grid, a_cells, aco_cfg))
-            cells, best_it, tau = res.path, res.best_iteration, res.tau
-            curve = res.best_per_iteration * grid.spec.cell
-        else:
-            raise ValueError(f"unknown global planner {planner!r}")
+        found = search.cells(grid, s, g, rng, warm)
     except NoPathError as exc:
         raise NoPathError(start_xy, goal_xy, str(exc).split(": ", 1)[-1]) from None
-    cells = remove_loops(cells, grid)
+    cells = remove_loops(found.cells, grid)
     pruned = prune_line_of_sight(cells, grid)
     mid = grid.spec.to_world(pruned)
     pts = np.vstack([np.asarray(start_xy, float)[None], mid[1:-1] if len(mid) > 2 else np.zeros((0, 2)),
                      np.asarray(goal_xy, float)[None]])
     length = path_length_cells(cells) * grid.spec.cell
-    log.info("%s route: %d cells, %.1f m, %d waypoints", planner, len(cells), length, len(pts))
-    return Route(pts, cells, length, planner, best_it, curve, tau=tau)
+    log.info("%s route: %d cells, %.1f m, %d waypoints", search.name, len(cells), length, len(pts))
+    return Route(pts, cells, length, search.name, found.best_iteration, found.best_per_iteration_m, tau=found.tau)
 
 
 def drivable_route(route: Route | None, field: ClearanceField, static: ShapeSet, start_pose: tuple[float, float, float],

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -70,25 +70,63 @@ class Snapshot:
     lanes: LaneMap | None = None
 
 
+#: the steps.csv columns a controller's record fills (docs/outputs.md); a controller without a
+#: notion of one leaves it at its default (``nan``, 0 or False)
+RECORD_COLUMNS = ("w_heading", "w_clearance", "w_speed", "dense", "n_sensed", "gap_m", "gap_passable",
+                  "reward", "adapted", "n_candidates", "n_admissible", "oscillation")
+
+
+class ControlRecord(Protocol):
+    """A controller's own account of one step: ``row()`` gives its steps.csv columns
+    (:data:`RECORD_COLUMNS`; any it has no notion of keep :func:`empty_row`'s value); ``dense`` and
+    ``adapted``: whether the weight colony saw a dense area and changed the weights (False for a
+    controller without the colony)."""
+
+    @property
+    def dense(self) -> bool: ...
+
+    @property
+    def adapted(self) -> bool: ...
+
+    def row(self) -> dict[str, Any]: ...
+
+
+def empty_row() -> dict[str, Any]:
+    """:data:`RECORD_COLUMNS` at their defaults: a step no controller commanded (the recovery manoeuvre)."""
+    return dict(w_heading=math.nan, w_clearance=math.nan, w_speed=math.nan, dense=False, n_sensed=0, gap_m=math.nan,
+                gap_passable=False, reward=0.0, adapted=False, n_candidates=0, n_admissible=0, oscillation=False)
+
+
 @dataclass(frozen=True)
 class StepTrace:
-    """What one control step decided and why (logged per step)."""
+    """What one control step decided and why (logged per step, steps.csv).
 
-    dense: bool = False
-    n_sensed: int = 0
-    weights: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    gap_m: float = float("nan")
-    gap_passable: bool = False
-    reward: float = 0.0
-    tau_best_levels: tuple[float, float, float] = (float("nan"),) * 3
-    tau_max: float = float("nan")
-    n_candidates: int = 0
-    n_admissible: int = 0
+    ``control``: the local controller's own record (:class:`ControlRecord`), None on a step the
+    recovery manoeuvre commanded; ``braking``: no candidate passed the safety check; ``target``: the
+    point the step aimed at; ``route_s_m``/``route_dev_m``: the ego's progress along the route and
+    its distance from it [m]; ``recovery``: the recovery state (planning/recovery.py); ``wait``: why
+    the ego waits (``gap:<vehicle>`` for a gap in the oncoming traffic, planning/oncoming.py) or "";
+    ``replan_wait_ms``: how long the step waited for the replan worker."""
+
+    control: ControlRecord | None = None
     braking: bool = False
-    oscillation: bool = False
     replanned: bool = False
     target: tuple[float, float] = (float("nan"), float("nan"))
-    extra: dict[str, Any] = field(default_factory=dict)
+    route_s_m: float = 0.0
+    route_dev_m: float = 0.0
+    recovery: str = ""
+    wait: str = ""
+    replan_wait_ms: float = 0.0
+
+    @property
+    def dense(self) -> bool:
+        """Whether the weight colony saw a dense area at this step."""
+        return bool(self.control is not None and self.control.dense)
+
+    @property
+    def adapted(self) -> bool:
+        """Whether the weight colony changed the weights at this step."""
+        return bool(self.control is not None and self.control.adapted)
 
 
 @dataclass(frozen=True)

@@ -57,7 +57,8 @@ from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputE
 from sumo_acodwa.geometry import DrivableArea
 from sumo_acodwa.kernels import ensure_compiled
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
-from sumo_acodwa.planning.controller import Controller, planning_bbox
+from sumo_acodwa.planning.controller import Controller
+from sumo_acodwa.planning.costmap import planning_bbox
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.episode import Termination, exact_clearance, step_row
 from sumo_acodwa.planning.world import Command, Snapshot
@@ -573,7 +574,7 @@ class EgoAgent:
         self._cmd = cmd
         if self.view is not None:
             self.view.update(ctrl.route.waypoints if ctrl.route is not None else None,
-                             float(cmd.trace.extra.get("route_s_m", 0.0)), snap.ego, cmd)
+                             cmd.trace.route_s_m, snap.ego, cmd)
 
     def _observe(self) -> None:
         """The step SUMO has just made: the snapshot, the row, a contact or being stuck."""
@@ -605,14 +606,14 @@ class EgoAgent:
             log.warning("%s: collision at t=%.1f s with %s", self.ego_id, t, ", ".join(hits))
         assert self.term is not None
         reason = self.term.after_step(snap, hits, ro.holds, ctrl.recovery.state, ctrl.progress,
-                                      str(cmd.trace.extra.get("wait", "")))
+                                      cmd.trace.wait)
         if reason:
             self._finish(reason)
 
     def _record(self, snap: Snapshot, cmd: Command, clear: float, sumo_hit: bool) -> None:
         """The step into the summary's statistics and the trajectory plot's track."""
         e, tr, ctrl = snap.ego, cmd.trace, self.ctrl
-        self.stats.add(e.x, e.y, clear, self._compute_ms, tr.dense, bool(tr.extra.get("adapted")), e.v,
+        self.stats.add(e.x, e.y, clear, self._compute_ms, tr.dense, tr.adapted, e.v,
                        sumo_hit, tr.replanned)
         self.track.xy.append((e.x, e.y))
         self.track.speeds.append(e.v)
@@ -700,7 +701,7 @@ class EgoAgent:
             global_planner=cfg.planner.global_planner, weights=cfg.dwa.weights, seed=self.seed,
             reached_goal=reason == "goal", collision=reason == "collision", stuck=reason == "stuck",
             end_reason=reason, sim_time_s=self.stats.steps * dt,
-            oscillations=ctrl.guard.events if ctrl else 0, recoveries=rec.attempts if rec else 0,
+            oscillations=ctrl.oscillations if ctrl else 0, recoveries=rec.attempts if rec else 0,
             recovery_detail=(f"{rec.state}: {rec.reason}" if rec.reason else rec.state) if rec else "",
             route_length_m=first.length_m if first else math.nan,
             aco_best_iteration=first.best_iteration if first else 0,

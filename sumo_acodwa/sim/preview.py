@@ -16,7 +16,8 @@ import numpy as np
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.metrics.plot import plot_run
-from sumo_acodwa.planning.controller import Controller, planning_bbox
+from sumo_acodwa.planning.controller import Controller
+from sumo_acodwa.planning.costmap import planning_bbox
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.scenario.files import read_scenario
 from sumo_acodwa.sim import backend as be

@@ -36,9 +36,9 @@ def state_of(cmd: Command) -> str:
     tr = cmd.trace
     if tr.braking:
         return "braking"
-    if tr.extra.get("recovery", "follow") not in ("follow", ""):
+    if tr.recovery not in ("follow", ""):
         return "recovering"
-    if tr.extra.get("adapted"):
+    if tr.adapted:
         return "adapting"
     return "following"
 

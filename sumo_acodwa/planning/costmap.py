@@ -1,0 +1,145 @@
+"""The costmap: the layers the planners read, kept current with the snapshot's static obstacles.
+
+Nav2's layered costmap is the model; here the layers are:
+
+- **static**: the clearance field of the drivable area's edge and the static obstacles (parked
+  and stopped vehicles, POIs, polygons) on the planning area, fine cells
+  (:class:`~sumo_acodwa.planning.grid.ClearanceField`); the local controllers read it, exact
+  geometry near the car (``near_static``) where its bound is in doubt;
+- **inflation**: the route grid's lethal cells (half the car's width plus ``map.min_clearance_m``)
+  and the cost that falls off to ``comfort_m`` (:class:`~sumo_acodwa.planning.grid.RouteGrid`);
+- **lanes** (:class:`LaneLayer`, on a network with lanes): the cost of driving against a lane, off
+  the route's edges, with the body across a lane line, and a road edge that costs only within the
+  distance threshold of the car's side.
+
+Moving obstacles are not rasterised: the local controllers predict them (their keep-out is the
+rollouts' clearance). The layers are rebuilt when ``snapshot.static_version`` changes; the
+per-obstacle patches of the static layer are cached across rebuilds.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from sumo_acodwa.config import Config, VehicleConfig
+from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
+from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.route import Route
+from sumo_acodwa.planning.world import Snapshot
+
+
+def planning_bbox(area_bounds: tuple[float, float, float, float], start: tuple[float, float],
+                  goal: tuple[float, float], margin: float) -> tuple[float, float, float, float]:
+    """The drivable area's bounds cut to start and goal plus a margin [m]."""
+    x0 = max(area_bounds[0], min(start[0], goal[0]) - margin)
+    y0 = max(area_bounds[1], min(start[1], goal[1]) - margin)
+    x1 = min(area_bounds[2], max(start[0], goal[0]) + margin)
+    y1 = min(area_bounds[3], max(start[1], goal[1]) + margin)
+    return x0, y0, x1, y1
+
+
+@dataclass(frozen=True)
+class LaneLayer:
+    """The lane costs of the route grid (``planner.wrong_way_cost``, ``off_route_cost``,
+    ``lane_body_cost``) for a car ``half_width_m`` wide; ``edge_comfort_m``: the road edge costs only
+    within this distance of the car's centre [m]."""
+
+    lanes: LaneMap
+    wrong_way_cost: float
+    off_route_cost: float
+    body_cost: float
+    half_width_m: float
+    edge_comfort_m: float
+
+
+class Costmap:
+    """The layers of one ego's planning area (module doc)."""
+
+    def __init__(self, cfg: Config, plan_box: tuple[float, float, float, float] | None = None) -> None:
+        """``plan_box``: the planning area (xmin, ymin, xmax, ymax) [m]; default the drivable area's bounds
+        cut to start and goal plus ``map.area_margin_m``, fixed at the first build."""
+        self.map = cfg.map
+        self.planner = cfg.planner
+        self.clearance_cap_m = cfg.dwa.clearance_cap_m
+        self.dist_threshold_m = cfg.dwa.dist_threshold_m
+        self.box = plan_box
+        self.field: ClearanceField | None = None
+        self.grid: RouteGrid | None = None
+        self.version: int | None = None          # the static version the layers were built for
+        self._cache: dict = {}                    # the static layer's road edge and per-obstacle patches
+
+    def inflation_m(self, veh: VehicleConfig) -> float:
+        """The lethal distance of the route grid [m]: half the car's width plus the hard minimum clearance."""
+        return 0.5 * veh.width_m + self.map.min_clearance_m
+
+    def comfort_m(self, veh: VehicleConfig) -> float:
+        """Clearance [m] beyond which the route grid is free of cost: half width + puff radius + route margin
+        (the paper's inflation by the puffing radius, as the reach of the cost)."""
+        return self.map.puff_radius_m + 0.5 * veh.width_m + self.map.route_margin_m
+
+    def field_cap(self, veh: VehicleConfig) -> float:
+        """How far the static layer measures clearance [m]: what the DWA and the route grid read, two cells more."""
+        return max(self.clearance_cap_m, self.comfort_m(veh)) + 2 * self.map.field_cell_m
+
+    def set_box(self, plan_box: tuple[float, float, float, float]) -> None:
+        """Build on ``plan_box`` from the next update on (the caller grew the drivable area)."""
+        self.box = plan_box
+        self._cache = {}
+        self.version = None
+
+    def stale(self, snap: Snapshot) -> bool:
+        """Whether the layers were built for other static obstacles than ``snap``'s."""
+        return snap.static_version != self.version
+
+    def build(self, snap: Snapshot, veh: VehicleConfig) -> None:
+        """All layers for ``snap``'s static obstacles and lanes."""
+        m = self.map
+        if self.box is None:
+            self.box = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
+        self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, self.field_cap(veh), self.box,
+                                          self._cache)
+        lanes, pl = self.lane_layer(snap, veh), self.planner
+        self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m(veh), self.comfort_m(veh),
+                                         m.cost_scale, snap.lanes, pl.wrong_way_cost, pl.off_route_cost,
+                                         lanes.edge_comfort_m if lanes is not None else None, 0.5 * veh.width_m,
+                                         pl.lane_body_cost)
+        self.version = snap.static_version
+
+    def lane_layer(self, snap: Snapshot, veh: VehicleConfig) -> LaneLayer | None:
+        """The lane costs on a network with lanes (None in free space, as in the paper)."""
+        if snap.lanes is None:
+            return None
+        pl = self.planner
+        return LaneLayer(snap.lanes, pl.wrong_way_cost, pl.off_route_cost, pl.lane_body_cost, 0.5 * veh.width_m,
+                         0.5 * veh.width_m + self.dist_threshold_m)
+
+    def cache_copy(self) -> dict:
+        """A copy of the static layer's patch cache, for a build in a worker thread (:meth:`static_with`)
+        while the control thread goes on using its own."""
+        return dict(self._cache, patches=dict(self._cache.get("patches", {})))
+
+    def static_with(self, snap: Snapshot, veh: VehicleConfig, static: ShapeSet, cache: dict) -> ClearanceField:
+        """A static layer of the obstacles ``static`` on this box, built on ``cache`` (:meth:`cache_copy`)."""
+        assert self.box is not None
+        return ClearanceField.build(snap.area, static, self.map.field_cell_m, self.field_cap(veh), self.box, cache)
+
+    def route_blocked(self, route: Route, s_from: float, blocked_at_plan: np.ndarray | None) -> bool:
+        """Whether ``route`` beyond ``s_from`` (and the car's cell) crosses a cell of the route grid
+        blocked since ``blocked_at_plan`` (the grid's lethal cells when the route was planned: a
+        drivable route may pass cells the coarse raster calls lethal, it was planned on the exact
+        footprint), or leaves the grid."""
+        assert self.grid is not None
+        step = 0.5 * self.grid.spec.cell
+        s = np.arange(s_from + 2.0 * self.grid.spec.cell, route.length_m - step, step)
+        if len(s) == 0:
+            return False
+        pts = np.array([route.point_at(float(v)) for v in s])
+        rc = self.grid.spec.to_cell(pts)
+        ok = self.grid.spec.inside(rc)
+        blocked = self.grid.blocked
+        if blocked_at_plan is not None and blocked_at_plan.shape == blocked.shape:
+            blocked = blocked & ~blocked_at_plan
+        return bool((~ok).any() or blocked[rc[ok, 0], rc[ok, 1]].any())

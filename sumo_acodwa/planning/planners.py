@@ -1,0 +1,306 @@
+"""Global planners behind one signature, and the planner server that runs them.
+
+A global planner has ``plan(PlanRequest) -> Plan``: given the snapshot, the costmap's layers
+and the car, a drivable route to the goal, and the state it would warm-start from next time
+(opaque to everyone else: the colony's pheromone). Three are named in
+:mod:`sumo_acodwa.planning.registry`:
+
+- ``aco`` and ``astar``: a route on the route grid (:class:`ColonySearch`, the paper's eqs 1-3;
+  :class:`AStarSearch`), refined into a drivable route by the Hybrid A* in its corridor
+  (``planner.refine``, :class:`Refiner`);
+- ``hybrid-astar``: the Hybrid A* alone, its heuristic guided by the grid A* route.
+
+The :class:`PlannerServer` (Nav2's planner server) plans the first route in the control
+thread and replans off it (planning/replan.py: the job runs in a worker thread, its result is
+adopted ``planner.replan_latency_steps`` steps later), and says when the map does not join
+the ego and the goal.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from typing import Any, Protocol
+
+import numpy as np
+
+from sumo_acodwa.config import ACOConfig, Config, VehicleConfig
+from sumo_acodwa.errors import NoPathError, SearchLimitError
+from sumo_acodwa.planning import dwa
+from sumo_acodwa.planning.aco import Pheromone, aco_route, trail_tau
+from sumo_acodwa.planning.astar import astar, reachable
+from sumo_acodwa.planning.grid import ClearanceField, RouteGrid, path_length_cells
+from sumo_acodwa.planning.replan import Job, Replanner
+from sumo_acodwa.planning.route import CellPath, Route, drivable_route, narrowest_gap, plan_route, snap_free
+from sumo_acodwa.planning.world import Snapshot
+
+log = logging.getLogger(__name__)
+
+
+# -- grid searches ------------------------------------------------------------------
+class AStarSearch:
+    """A* on the route grid (the optimal path for its costs)."""
+
+    name = "astar"
+
+    def cells(self, grid: RouteGrid, s: tuple[int, int], g: tuple[int, int], rng: np.random.Generator,
+              warm: Pheromone | None) -> CellPath:
+        return CellPath(astar(grid, s, g)[0])
+
+
+class ColonySearch:
+    """The ant colony on the route grid (planning/aco.py), warm-started from ``warm`` (the pheromone
+    of the last route, on a grid of the same shape). Where the goal is reachable but no random walk
+    found it (a city route of a kilometre and more on the 0.5 m grid), the colony runs again on a
+    pheromone trail laid along A*'s path."""
+
+    name = "aco"
+
+    def __init__(self, cfg: ACOConfig) -> None:
+        self.cfg = cfg
+
+    def cells(self, grid: RouteGrid, s: tuple[int, int], g: tuple[int, int], rng: np.random.Generator,
+              warm: Pheromone | None) -> CellPath:
+        if warm is not None and tuple(warm.shape) != grid.blocked.shape:
+            warm = None    # laid on the map before the area grew
+        try:
+            res = aco_route(grid, s, g, self.cfg, rng, tau_init=warm)
+        except NoPathError as exc:
+            if "no ant reached" not in str(exc):
+                raise
+            a_cells, _ = astar(grid, s, g)
+            log.warning("no ant reached the goal %.0f m away in %d iterations: the colony again on a "
+                        "pheromone trail along the A* route", path_length_cells(a_cells) * grid.spec.cell,
+                        self.cfg.iterations)
+            res = aco_route(grid, s, g, self.cfg, rng, tau_init=trail_tau(grid, a_cells, self.cfg))
+        return CellPath(res.path, res.best_iteration, res.best_per_iteration * grid.spec.cell, res.tau)
+
+
+# -- the planners' one signature ------------------------------------------------------
+@dataclass(frozen=True)
+class PlanRequest:
+    """What a global planner gets: the snapshot (the ego's pose is the start), the costmap's static
+    layer ``field`` and route grid ``grid``, the car, a random stream, whether reverse arcs are
+    allowed, its own warm-start state from its last plan, and ``unresolved``: why the route raster
+    finds no way where the fine field does (then only the Hybrid A* can find it), else None."""
+
+    snap: Snapshot
+    field: ClearanceField
+    grid: RouteGrid
+    veh: VehicleConfig
+    rng: np.random.Generator
+    reverse: bool = False
+    warm: Any = None
+    unresolved: str | None = None
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A global planner's answer: the route to follow, the grid route it was refined from (None for the
+    Hybrid A* alone), and the state to warm-start the next plan from."""
+
+    route: Route
+    grid_route: Route | None = None
+    warm: Any = None
+
+
+class GlobalPlanner(Protocol):
+    def plan(self, req: PlanRequest) -> Plan: ...
+
+
+class Refiner:
+    """The Hybrid A* from the ego's pose and heading (planning/hybrid_astar.py), for the car's
+    rectangle and turning radius: along a grid route (in its corridor first, then unbounded and
+    guided by it: the corridor may cut off the only way to line up with a gap), or guided by the grid
+    A* route alone (the 2D heuristic alone sends the search into every pocket of a dense field)."""
+
+    def __init__(self, cfg: Config) -> None:
+        self.hybrid = cfg.hybrid
+        self.planner = cfg.planner
+        self.min_clearance_m = cfg.map.min_clearance_m
+        self.dist_threshold_m = cfg.dwa.dist_threshold_m
+
+    def drivable(self, req: PlanRequest, grid_route: Route | None) -> Route:
+        """A drivable route for ``req`` along ``grid_route`` (None: guided by the grid A* route)."""
+        snap, field, veh = req.snap, req.field, req.veh
+        ego = snap.ego
+        pose = (ego.x, ego.y, ego.yaw)
+        near = snap.static.subset(snap.static.near((ego.x, ego.y), 10.0)) if snap.static.n else snap.static
+        c_now = float(dwa.exact_static_clearance(field, near, np.array([pose]), ego.length, ego.width)[0])
+        # a car already closer than the margin (creeping) may keep what it has
+        margin = min(self.min_clearance_m, max(0.0, c_now - 0.02))
+        hcfg, pl = self.hybrid, self.planner
+        if snap.lanes is not None:
+            # on a road with lanes the clearance cost ends at the distance threshold: a car centred in
+            # a 3.2 m lane (0.7 m to the edge) is not pushed onto the centre line
+            hcfg = replace(hcfg, clearance_reach_m=min(hcfg.clearance_reach_m,
+                                                       max(self.dist_threshold_m - margin, 0.0)))
+
+        def plan(route: Route | None, corridor_m: float, guide: np.ndarray | None = None) -> Route:
+            return drivable_route(route, field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
+                                  hcfg, margin, corridor_m, pl.goal_tolerance_m, req.reverse,
+                                  lanes=snap.lanes, wrong_way_cost=pl.wrong_way_cost,
+                                  off_route_cost=pl.off_route_cost, lane_body_cost=pl.lane_body_cost, guide=guide)
+
+        if grid_route is None:
+            guide = None
+            if req.unresolved is None:
+                try:
+                    guide = plan_route(req.grid, (ego.x, ego.y), snap.goal, AStarSearch(), req.rng).waypoints
+                except NoPathError:
+                    pass
+            return plan(None, math.inf, guide)
+        try:
+            return plan(grid_route, pl.refine_corridor_m)
+        except NoPathError as exc:
+            log.info("no drivable path in the grid route's corridor (%s); Hybrid A* guided by it", exc)
+        return plan(grid_route, math.inf)
+
+    def alone(self, req: PlanRequest) -> Route:
+        """The Hybrid A* without a grid route; where the raster could not resolve the gap, a failure says
+        that the gap is wide enough but the car cannot line up with it."""
+        try:
+            return self.drivable(req, None)
+        except NoPathError as exc:
+            if req.unresolved is not None and not isinstance(exc, SearchLimitError):
+                ego = req.snap.ego
+                raise NoPathError((ego.x, ego.y), req.snap.goal, req.unresolved
+                                  + "; no kinematic path through it for the turning radius") from exc
+            raise
+
+
+class GridPlanner:
+    """A route on the route grid by ``search``, refined by the Hybrid A* (``planner.refine = "hybrid"``)
+    or followed by its waypoints; the Hybrid A* alone where the raster cannot resolve a gap."""
+
+    def __init__(self, search: Any, refiner: Refiner, refine: str) -> None:
+        self.search = search
+        self.refiner = refiner
+        self.refine = refine
+
+    def plan(self, req: PlanRequest) -> Plan:
+        ego = req.snap.ego
+        grid_route = None
+        try:
+            grid_route = plan_route(req.grid, (ego.x, ego.y), req.snap.goal, self.search, req.rng, warm=req.warm)
+        except NoPathError:
+            if req.unresolved is None:
+                raise
+        if grid_route is None:
+            return Plan(self.refiner.alone(req))
+        route = grid_route
+        if self.refine == "hybrid":
+            try:
+                route = self.refiner.drivable(req, grid_route)
+            except NoPathError as exc:
+                log.info("no drivable path along the grid route (%s); following its waypoints", exc)
+        return Plan(route, grid_route, grid_route.tau)
+
+
+class HybridPlanner:
+    """The Hybrid A* alone, guided by the grid A* route."""
+
+    def __init__(self, refiner: Refiner) -> None:
+        self.refiner = refiner
+
+    def plan(self, req: PlanRequest) -> Plan:
+        return Plan(self.refiner.alone(req))
+
+
+def colony_planner(cfg: Config) -> GridPlanner:
+    """``aco``: the colony on the route grid (``aco.*``), refined (``planner.refine``)."""
+    return GridPlanner(ColonySearch(cfg.aco), Refiner(cfg), cfg.planner.refine)
+
+
+def astar_planner(cfg: Config) -> GridPlanner:
+    """``astar``: A* on the route grid, refined (``planner.refine``)."""
+    return GridPlanner(AStarSearch(), Refiner(cfg), cfg.planner.refine)
+
+
+def hybrid_planner(cfg: Config) -> HybridPlanner:
+    """``hybrid-astar``: the Hybrid A* alone."""
+    return HybridPlanner(Refiner(cfg))
+
+
+# -- the planner server ------------------------------------------------------------------
+class PlannerServer:
+    """Plans, replans off the control loop and keeps the warm start (module doc)."""
+
+    def __init__(self, cfg: Config, planner: GlobalPlanner) -> None:
+        self.planner = planner
+        self.refiner = Refiner(cfg)
+        self.replanner = Replanner(cfg.planner.replan_latency_steps, 1000.0 * cfg.planner.replan_budget_ms)
+        self.min_clearance_m = cfg.map.min_clearance_m
+        self.warm: Any = None                  # the planner's state from the route followed
+        self.grid_route: Route | None = None   # the grid route of the route followed
+        #: why the route raster alone found no way where the fine field does (:meth:`check_passage`)
+        self.unresolved: str | None = None
+
+    @property
+    def busy(self) -> bool:
+        return self.replanner.busy
+
+    def joined(self, snap: Snapshot, grid: RouteGrid) -> bool:
+        """Whether the route grid joins the ego's cell (or a free one within 5 m) and the goal's."""
+        here = (snap.ego.x, snap.ego.y)
+        try:
+            s = snap_free(grid, here, 5.0, "start", here, snap.goal)
+            g = snap_free(grid, snap.goal, 5.0, "goal", here, snap.goal)
+        except NoPathError:
+            return False
+        return reachable(grid, s, g)
+
+    def check_passage(self, snap: Snapshot, field: ClearanceField, grid: RouteGrid, veh: VehicleConfig) -> None:
+        """Bad input (NoPathError) when no way keeps the hard minimum clearance: say where the narrowest
+        gap of the best way is and what it leaves (a gap a car cannot pass is a property of the field).
+
+        The coarse route raster (0.5 m cells) cannot resolve a gap within about a cell of the
+        minimum; where it finds no way but the fine field's narrowest gap still leaves the minimum,
+        the route comes from the Hybrid A* alone (``self.unresolved``) instead of a refusal."""
+        self.unresolved = None
+        if self.joined(snap, grid):
+            return
+        gap = narrowest_gap(grid, (snap.ego.x, snap.ego.y), snap.goal, fine=field)
+        need = self.min_clearance_m
+        if gap is None:
+            detail = "start and goal are not joined by the drivable area"
+        else:
+            (x, y), centre = gap          # the fine field's clearance at the gap's middle
+            side = centre - 0.5 * veh.width_m
+            room = (f"leaves about {side:.2f} m either side of the car" if side > 0.005 else
+                    "is narrower than the car")
+            detail = (f"the narrowest gap of the best way, at ({x:.1f}, {y:.1f}), {room} "
+                      f"({veh.width_m:.1f} m wide); passing needs map.min_clearance_m = {need:.2f} m")
+            if side >= need - 0.005:
+                self.unresolved = detail
+                log.info("the route raster finds no way, the fine field does (%s): Hybrid A* route", detail)
+                return
+        raise NoPathError((snap.ego.x, snap.ego.y), snap.goal, detail)
+
+    def plan(self, req: PlanRequest) -> Plan:
+        """A plan in the control thread, with the server's warm start and passage finding."""
+        return self.planner.plan(replace(req, warm=self.warm, unresolved=self.unresolved))
+
+    def adopt(self, plan: Plan) -> None:
+        """The plan is the one followed: keep its warm start."""
+        self.grid_route, self.warm = plan.grid_route, plan.warm
+
+    def request(self, step: int, kind: str, job: Callable[[], Any], snap: Snapshot, grid: RouteGrid) -> bool:
+        """Hand ``job`` to the replan worker (``kind`` "route" or "recovery"); False while one is pending."""
+        return self.replanner.request(step, kind, job, pose=(snap.ego.x, snap.ego.y, snap.ego.yaw),
+                                      static_version=snap.static_version, grid=grid)
+
+    def request_route(self, step: int, req: PlanRequest) -> bool:
+        """Ask for a new route from the request's pose, off the control loop; False while one is pending."""
+        if self.replanner.busy:
+            return False
+        job_req = replace(req, warm=self.warm, unresolved=self.unresolved)
+        return self.request(step, "route", lambda: self.planner.plan(job_req), req.snap, req.grid)
+
+    def due(self, step: int, kind: str) -> Job | None:
+        return self.replanner.due(step, kind)
+
+    def result(self, job: Job) -> Any:
+        return self.replanner.result(job)
