@@ -217,7 +217,7 @@ def test_obstacle_close_ahead_brakes_at_full_deceleration():
     # 8 m/s with 7.25 m to the obstacle: stopping needs 0.8 + 7.1 m; nothing is admissible
     snap = Snapshot(0.0, EgoState(5.0, 0.0, 0.0, 8.0, 0.0), static, ShapeSet.empty(), area, (50.0, 0.0))
     cmd = ctrl.step(snap)
-    assert cmd.trace.braking and cmd.trace.n_admissible == 0
+    assert cmd.trace.braking and cmd.trace.control is not None and cmd.trace.control.row()["n_admissible"] == 0
     assert cmd.v == pytest.approx(8.0 - cfg.vehicle.brake_decel_mps2 * 0.1)
     assert cmd.w == 0.0
 

@@ -21,21 +21,20 @@
 from __future__ import annotations
 
 import logging
-import math
 from dataclasses import replace
 
 import numpy as np
 
 from sumo_acodwa.config import Config, VehicleConfig
-from sumo_acodwa.errors import GoalError, NoPathError
+from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import ShapeSet, rect_dims
 from sumo_acodwa.planning import dwa, registry
 from sumo_acodwa.planning.control import ControlInput, LocalController
 from sumo_acodwa.planning.costmap import Costmap
-from sumo_acodwa.planning.endpoints import check_start, fit_goal
+from sumo_acodwa.planning.endpoints import fit_endpoints
 from sumo_acodwa.planning.follower import RouteFollower
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
-from sumo_acodwa.planning.oncoming import GapKeeper, pass_target
+from sumo_acodwa.planning.oncoming import GapKeeper
 from sumo_acodwa.planning.planners import Plan, PlannerServer, PlanRequest
 from sumo_acodwa.planning.recovery import Recovery, RecoveryBehaviour
 from sumo_acodwa.planning.route import Route
@@ -124,40 +123,17 @@ class Controller:
 
     # -- the first step ------------------------------------------------------------
     def prepare(self, snap: Snapshot) -> Route:
-        """Validate the goal, build the costmap and plan the first route."""
+        """Check the endpoints (planning/endpoints.py: the goal may move to where the car's body fits),
+        build the costmap and plan the first route."""
         veh = self.vehicle(snap)
-        gx, gy = snap.goal
-        if not bool(snap.area.contains(np.array([[gx, gy]]))[0]):
-            raise GoalError(f"goal ({gx:.2f}, {gy:.2f}) is off the drivable area")
-        if snap.static.n:
-            d = snap.static.distance_to_points(np.array([[gx, gy]]))[0]
-            k = int(np.argmin(d))
-            if d[k] <= 0.0:
-                raise GoalError(f"goal ({gx:.2f}, {gy:.2f}) is inside obstacle {snap.static.ids[k]}")
-        snap = self._fit_endpoints(snap)
+        snap = fit_endpoints(snap, self.cfg.planner.goal_tolerance_m, self.cfg.map.min_clearance_m)
+        self.goal = snap.goal
         self.costmap.build(snap, veh)
         assert self.field is not None and self.grid is not None
         self.server.check_passage(snap, self.field, self.grid, veh)
         self._adopt(self.server.plan(PlanRequest(snap, self.field, self.grid, veh, self.rng)), self.grid)
         assert self.route is not None
         return self.route
-
-    def _fit_endpoints(self, snap: Snapshot) -> Snapshot:
-        """The car's body, not only its centre, at the start (GoalError when it overlaps an obstacle or
-        leaves the road) and at the goal (the nearest spot within the goal tolerance where it fits with
-        the hard minimum clearance, said in one line; GoalError when none): the snapshot with that goal,
-        kept in ``self.goal`` for the run (:mod:`~sumo_acodwa.planning.endpoints`)."""
-        ego = snap.ego
-        check_start(snap.area, snap.static, (ego.x, ego.y, ego.yaw), ego.length, ego.width)
-        goal, _, why = fit_goal(snap.area, snap.static, snap.goal, ego.length, ego.width,
-                                self.cfg.planner.goal_tolerance_m, self.cfg.map.min_clearance_m, snap.lanes)
-        if why:
-            log.warning("goal (%.2f, %.2f): the car's body does not fit there (%s); driving to (%.2f, %.2f), "
-                        "%.2f m from it, the nearest spot within the goal tolerance where it fits", *snap.goal,
-                        why, *goal, math.dist(goal, snap.goal))
-            snap = replace(snap, goal=goal)
-        self.goal = goal
-        return snap
 
     def _adopt(self, plan: Plan, grid: RouteGrid) -> None:
         """Make ``plan`` (planned on ``grid``) the one followed."""
@@ -192,14 +168,8 @@ class Controller:
         ego, fol = snap.ego, self.follower
         replanned, dev = self._keep_route(snap, veh)
         assert self.field is not None and self.grid is not None and fol.route is not None
-        target = fol.target(ego, self.grid, self.field)
-        snap = self._gap_hold(snap)
-        if self.gaps.decision is not None and self.gaps.decision.wait:
-            # held before a pass: aim at the wait point in the own lane, not round the blockage
-            target = fol.route.point_at(max(self.gaps.hold_s() - 1.0, fol.s))
-        elif self.gaps.current is not None and fol.s >= self.gaps.current.s_in - 2.0 * ego.length:
-            need = 0.5 * veh.width_m + self.cfg.dwa.dist_threshold_m + 0.05
-            target = pass_target(fol.route, fol.s, target, (ego.x, ego.y), self.field, need)
+        need = 0.5 * veh.width_m + self.cfg.dwa.dist_threshold_m + 0.05   # the pass's line keeps the threshold
+        snap, target = self.gaps.step(snap, fol.route, fol.s, fol.target(ego, self.grid, self.field), self.field, need)
         moving, traffic = self._moving(snap)
         cmd = self.behaviour.step(snap, moving, traffic, fol, self._steps, veh, self.rng, replanned)
         replanned |= self.behaviour.route_changed
@@ -215,7 +185,7 @@ class Controller:
                                               veh, self.rng))
         x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, res.v, res.w, snap.dt)
         return Command(res.v, res.w, x, y, yaw, StepTrace(res.record, res.braking, replanned, target, fol.s, dev,
-                                                          self.behaviour.state, self._wait_reason()))
+                                                          self.behaviour.state, self.gaps.wait_reason()))
 
     def _keep_route(self, snap: Snapshot, veh: VehicleConfig) -> tuple[bool, float]:
         """Adopt a replanned route that is due, rebuild the costmap when the static obstacles changed
@@ -277,25 +247,6 @@ class Controller:
                 self.costmap.route_blocked(self.route, self.follower.s, self._blocked_at_plan):
             self._request(snap, self.vehicle(snap))   # the map changed while it was planned
         return True
-
-    def _gap_hold(self, snap: Snapshot) -> Snapshot:
-        """The snapshot with the gap keeper's hold (planning/oncoming.py) among its virtual obstacles:
-        before a pass through the oncoming lane without a gap in the oncoming traffic, the ego
-        stands in its own lane as at a stop line (the recovery then does not count it as stalled)."""
-        ego, fol = snap.ego, self.follower
-        assert fol.route is not None
-        line = self.gaps.hold(fol.route, snap.lanes, snap.moving, fol.s, ego.v, ego.length, 0.5 * ego.width,
-                              snap.speed_limit_mps, self.cfg.traffic.sight_m, (ego.x, ego.y, ego.yaw), snap.static)
-        if line is None:
-            return snap
-        held = ShapeSet.from_shapes([line])
-        return replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held,
-                       speed_limit_mps=min(snap.speed_limit_mps, max(self.gaps.speed_cap(fol.s, ego.length), 1.0)))
-
-    def _wait_reason(self) -> str:
-        """``gap:<vehicle>`` while the gap keeper holds the ego for that oncoming vehicle, else ""."""
-        dec = self.gaps.decision
-        return f"gap:{dec.blocker or 'oncoming'}" if dec is not None and dec.wait else ""
 
     def _moving(self, snap: Snapshot) -> tuple[ShapeSet, ShapeSet]:
         """The moving obstacles the local controller sees (vehicles near enough to matter, and the

@@ -18,8 +18,8 @@ One control step:
 6. :func:`objective_terms` and :func:`normalise_terms`: eq 8's heading,
    clearance and speed terms, each normalised to [0, 1] over the admissible set.
 
-:func:`evaluate` runs steps 1-6 for one ego state. A local planner (planning/local.py)
-combines the terms with its weights; the safety filter (planning/safety.py) checks the
+:func:`evaluate` runs steps 1-6 for one ego state. The DWA controller's scorer
+(planning/dwa_control.py) combines the terms with its weights; the safety filter (planning/safety.py) checks the
 best candidates against exact geometry and falls back to maximum braking when nothing
 is admissible; :class:`OscillationGuard` guards against oscillation.
 """

@@ -13,7 +13,9 @@ beyond it; no raster.
 
 from __future__ import annotations
 
+import logging
 import math
+from dataclasses import replace
 
 import numpy as np
 import shapely
@@ -22,6 +24,9 @@ from sumo_acodwa.errors import GoalError
 from sumo_acodwa.geometry import DrivableArea, ShapeSet
 from sumo_acodwa.planning.clearance import footprint_points
 from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.world import Snapshot
+
+log = logging.getLogger(__name__)
 
 #: a start's body may stand this far beyond the area's edge [m] (the edge of a lane SUMO put the car on)
 START_EDGE_SLACK_M = 0.02
@@ -126,3 +131,29 @@ def fit_goal(area: DrivableArea, static: ShapeSet, goal: tuple[float, float], le
     raise GoalError(f"goal ({gx:.2f}, {gy:.2f}): the car's body ({length_m:.1f} x {width_m:.1f} m) fits nowhere "
                     f"within the goal tolerance {tolerance_m:.1f} m keeping map.min_clearance_m = {clearance_m:.2f} m"
                     + (f" ({first} at the goal)" if first else ""))
+
+
+def fit_endpoints(snap: Snapshot, goal_tolerance_m: float, min_clearance_m: float) -> Snapshot:
+    """The run's endpoints checked before the first plan: GoalError for a goal off the drivable area or
+    inside an obstacle, or a start where the car's body overlaps an obstacle or leaves the road
+    (:func:`check_start`); a goal where the body does not fit moves to the nearest spot within the goal
+    tolerance where it fits with the hard minimum clearance, said in one line (:func:`fit_goal`). The
+    snapshot with that goal."""
+    gx, gy = snap.goal
+    if not bool(snap.area.contains(np.array([[gx, gy]]))[0]):
+        raise GoalError(f"goal ({gx:.2f}, {gy:.2f}) is off the drivable area")
+    if snap.static.n:
+        d = snap.static.distance_to_points(np.array([[gx, gy]]))[0]
+        k = int(np.argmin(d))
+        if d[k] <= 0.0:
+            raise GoalError(f"goal ({gx:.2f}, {gy:.2f}) is inside obstacle {snap.static.ids[k]}")
+    ego = snap.ego
+    check_start(snap.area, snap.static, (ego.x, ego.y, ego.yaw), ego.length, ego.width)
+    goal, _, why = fit_goal(snap.area, snap.static, snap.goal, ego.length, ego.width, goal_tolerance_m,
+                            min_clearance_m, snap.lanes)
+    if not why:
+        return snap
+    log.warning("goal (%.2f, %.2f): the car's body does not fit there (%s); driving to (%.2f, %.2f), "
+                "%.2f m from it, the nearest spot within the goal tolerance where it fits", *snap.goal,
+                why, *goal, math.dist(goal, snap.goal))
+    return replace(snap, goal=goal)

@@ -37,7 +37,7 @@ docs/results.md section 7 says why.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -46,6 +46,7 @@ from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.grid import ClearanceField
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.route import Route
+from sumo_acodwa.planning.world import Snapshot
 
 #: the speed [m/s] of the oncoming vehicle assumed beyond sight where the lane's limit is not known (50 km/h)
 PHANTOM_MPS = 13.9
@@ -302,6 +303,31 @@ class GapKeeper:
         heading = np.arctan2(ahead[:, 1] - pts[:, 1], ahead[:, 0] - pts[:, 0])
         clear = ~lanes.sides_opposed(pts, heading, half_width + CENTRE_MARGIN_M)
         return float(s[np.argmax(clear)]) if clear.any() else float(s[-1])
+
+    def step(self, snap: Snapshot, route: Route, s_ego: float, target: tuple[float, float], field: ClearanceField,
+             need_m: float) -> tuple[Snapshot, tuple[float, float]]:
+        """The gap keeper's part of a control step: the snapshot with its hold among the virtual obstacles
+        (before a pass without a gap in the oncoming traffic the ego stands in its own lane as at a stop
+        line, and slows towards it; the recovery then does not count it as stalled), and the look-ahead
+        point: the wait point in the own lane while held, :func:`pass_target` (``need_m``: the clearance
+        its line keeps) near and in a pass, else ``target``."""
+        ego = snap.ego
+        line = self.hold(route, snap.lanes, snap.moving, s_ego, ego.v, ego.length, 0.5 * ego.width,
+                         snap.speed_limit_mps, self.cfg.sight_m, (ego.x, ego.y, ego.yaw), snap.static)
+        if line is not None:
+            held = ShapeSet.from_shapes([line])
+            snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held,
+                           speed_limit_mps=min(snap.speed_limit_mps, max(self.speed_cap(s_ego, ego.length), 1.0)))
+        if self.decision is not None and self.decision.wait:
+            target = route.point_at(max(self.hold_s() - 1.0, s_ego))
+        elif self.current is not None and s_ego >= self.current.s_in - 2.0 * ego.length:
+            target = pass_target(route, s_ego, target, (ego.x, ego.y), field, need_m)
+        return snap, target
+
+    def wait_reason(self) -> str:
+        """``gap:<vehicle>`` while the ego is held for that oncoming vehicle, else ""."""
+        dec = self.decision
+        return f"gap:{dec.blocker or 'oncoming'}" if dec is not None and dec.wait else ""
 
     def hold_s(self) -> float:
         """The route arc length [m] of the hold's virtual obstacle (nan without a hold)."""

@@ -1,7 +1,7 @@
-"""The safety filter any local planner's scored candidates go through.
+"""The safety filter every local controller's command goes through.
 
-A local planner (:mod:`sumo_acodwa.planning.local`) scores the candidates of the dynamic
-window; :func:`select` takes the best-scored ones that exact geometry confirms free
+A local controller (:mod:`sumo_acodwa.planning.control`) scores candidate commands (the DWA
+and pure pursuit: the dynamic window's); :func:`select` takes the best-scored ones that exact geometry confirms free
 (:func:`verify`: no overlap with any obstacle up to the stopping time), and when none is,
 the caller brakes with :func:`emergency` (full deceleration along the arc that stays clear
 longest).
