@@ -132,9 +132,6 @@ class DWAConfig:
     floor_dist_m: float = _f(1.0, 0.0, 100.0, doc="smallest dist spread mapped onto [0, 1] [m]")
     floor_speed_mps: float = _f(0.5, 0.0, 10.0, doc="smallest speed spread mapped onto [0, 1] [m/s]")
     heading_time_s: float = _f(1.0, 0.0, 30.0, doc="the heading term is taken at the rollout pose this far ahead [s]")
-    lookahead_min_m: float = _f(8.0, 0.5, 200.0, doc="look-ahead target distance on the route, minimum [m]")
-    lookahead_time_s: float = _f(1.5, 0.0, 20.0, doc="look-ahead grows with speed by this time [s]")
-    lookahead_visible: bool = _f(True, doc="pull the look-ahead point back until the route grid sees it")
     weights: str = _f("default", choices=tuple(WEIGHT_SETS), doc="fixed (l, m, n) set of classic DWA")
     osc_window: int = _f(20, 4, 1000, doc="steps watched by the oscillation guard")
     osc_sign_changes: int = _f(4, 2, 1000, doc="yaw-rate sign changes in the window that count as oscillation")
@@ -142,6 +139,15 @@ class DWAConfig:
     osc_commit_steps: int = _f(15, 1, 1000, doc="steps the guard holds one turning direction")
     moving_hold_s: float = _f(3.0, 0.0, 30.0, doc="a rollout's end pose must stay clear of moving obstacles this much longer [s]")
     verify_candidates: int = _f(32, 1, 100000, doc="best candidates checked with exact geometry before one is sent")
+
+
+@dataclass(frozen=True)
+class FollowerConfig:
+    """Route following (planning/follower.py): the look-ahead point and the speed caps of the route ahead."""
+
+    lookahead_min_m: float = _f(8.0, 0.5, 200.0, doc="look-ahead target distance on the route, minimum [m]")
+    lookahead_time_s: float = _f(1.5, 0.0, 20.0, doc="look-ahead grows with speed by this time [s]")
+    lookahead_visible: bool = _f(True, doc="pull the look-ahead point back until the route grid sees it")
     approach_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="speed cap sqrt(2 a d) + 1 m/s near the goal; 0 disables")
     corner_turn_m: float = _f(4.0, 0.1, 1000.0, doc="a bend turning by phi within this distance is taken at "
                               "w_max * this / phi (w_max * R on a bend of radius R) [m]")
@@ -150,7 +156,7 @@ class DWAConfig:
                                           "no more than sqrt(this * R), the lateral acceleration a driver accepts; "
                                           "0: the yaw-rate limit alone [m/s^2]")
     passage_decel_mps2: float = _f(2.0, 0.0, 20.0, doc="braking assumed ahead of narrow stretches of the route (clearance "
-                                   "below dist_threshold_m), which are approached down to creep_speed_mps; 0 disables")
+                                   "below dwa.dist_threshold_m), which are approached down to dwa.creep_speed_mps; 0 disables")
 
 
 @dataclass(frozen=True)
@@ -342,6 +348,7 @@ class Config:
     map: MapConfig = field(default_factory=MapConfig)
     aco: ACOConfig = field(default_factory=ACOConfig)
     dwa: DWAConfig = field(default_factory=DWAConfig)
+    follower: FollowerConfig = field(default_factory=FollowerConfig)
     adapt: AdaptConfig = field(default_factory=AdaptConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     hybrid: HybridConfig = field(default_factory=HybridConfig)
@@ -448,8 +455,10 @@ def config_from_dict(data: Mapping[str, Any]) -> Config:
         kwargs: dict[str, Any] = {}
         for key, value in values.items():
             if key not in known:
-                raise ConfigError(f"unknown parameter '{name}.{key}'"
-                                  f"{_did_you_mean(f'{name}.{key}', {name: dict.fromkeys(known)})}")
+                elsewhere = [f"{sec}.{key}" for sec, c in SECTIONS.items() if key in {g.name for g in fields(c)}]
+                hint = (f"; did you mean {elsewhere[0]!r}? (python -m sumo_acodwa params lists them all)"
+                        if elsewhere else _did_you_mean(f"{name}.{key}", {name: dict.fromkeys(known)}))
+                raise ConfigError(f"unknown parameter '{name}.{key}'{hint}")
             if isinstance(known[key].default, tuple) and isinstance(value, list):
                 value = tuple(value)
             if isinstance(known[key].default, float) and isinstance(value, int) and not isinstance(value, bool):

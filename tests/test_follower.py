@@ -9,7 +9,7 @@ import pytest
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
-from sumo_acodwa.planning.follower import RouteFollower
+from sumo_acodwa.planning.follower import RouteFollower, route_follower
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.world import EgoState
@@ -20,7 +20,7 @@ def _route(*pts) -> Route:
 
 
 def _follower(route: Route, cfg: Config | None = None) -> RouteFollower:
-    fol = RouteFollower(cfg or Config())
+    fol = route_follower(cfg or Config())
     fol.follow(route)
     return fol
 
@@ -38,7 +38,7 @@ def test_progress_never_goes_back_and_restarts_with_a_new_route():
 
 def test_corner_cap_brakes_to_the_bend_speed():
     cfg = Config()
-    d = cfg.dwa
+    d = cfg.follower
     veh = cfg.vehicle
     fol = _follower(_route((0, 0), (50, 0), (50, 50)), cfg)
     fol.advance(20.0)
@@ -54,7 +54,7 @@ def test_corner_cap_holds_the_lateral_acceleration_on_gentle_bends():
     """On a bend of radius 20 m the yaw-rate limit alone allowed w_max * R = 20 m/s, 20 m/s^2
     sideways; the cap is sqrt(a_lat * R) (field 2726: a 12 m/s chicane the DWA could not follow)."""
     cfg = Config()
-    d, veh = cfg.dwa, cfg.vehicle
+    d, veh = cfg.follower, cfg.vehicle
     R = 20.0
     phi = np.linspace(0.0, math.pi / 2, 80)
     bend = np.stack([R * np.sin(phi), R * (1 - np.cos(phi))], -1) + [30.0, 0.0]
@@ -65,7 +65,7 @@ def test_corner_cap_holds_the_lateral_acceleration_on_gentle_bends():
     fol.advance(20.0)
     assert fol.corner_speed_cap(14.0, veh) == pytest.approx(math.sqrt(v_lat ** 2 + 2 * d.corner_decel_mps2 * 10.0),
                                                             rel=0.03)
-    off = Config().with_overrides({"dwa.corner_lateral_accel_mps2": 0.0})
+    off = Config().with_overrides({"follower.corner_lateral_accel_mps2": 0.0})
     fol_off = _follower(fol.route, off)
     fol_off.advance(20.0)
     assert fol_off.corner_speed_cap(14.0, veh) > 17.0
@@ -76,8 +76,8 @@ def test_goal_cap_and_its_switch():
     fol = _follower(_route((0, 0), (100, 0)), cfg)
     ego = EgoState(60.0, 0.0, 0.0, 10.0)
     dg = 40.0 - cfg.planner.goal_tolerance_m
-    assert fol.goal_speed_cap(ego, (100.0, 0.0)) == pytest.approx(math.sqrt(2 * cfg.dwa.approach_decel_mps2 * dg) + 1)
-    off = Config().with_overrides({"dwa.approach_decel_mps2": 0.0})
+    assert fol.goal_speed_cap(ego, (100.0, 0.0)) == pytest.approx(math.sqrt(2 * cfg.follower.approach_decel_mps2 * dg) + 1)
+    off = Config().with_overrides({"follower.approach_decel_mps2": 0.0})
     assert _follower(_route((0, 0), (100, 0)), off).goal_speed_cap(ego, (100.0, 0.0)) == math.inf
 
 
@@ -90,7 +90,7 @@ def _gate_field():
 
 def test_passage_cap_reaches_creep_speed_in_the_gate():
     cfg = Config()
-    d, veh = cfg.dwa, cfg.vehicle
+    f, d, veh = cfg.follower, cfg.dwa, cfg.vehicle
     field = _gate_field()
     fol = _follower(_route((0, 0), (60, 0)), cfg)
     fol.advance(30.0)                      # in the gate: 0.4 m either side < dist_threshold_m
@@ -101,7 +101,7 @@ def test_passage_cap_reaches_creep_speed_in_the_gate():
     # the route point has less than 0.5 m to spare from x = 29.5 - 0.52 (1.4 m from the gate's
     # corner), but the passage across the route is narrow only in the gate itself: from x = 29.5,
     # 19.5 m ahead
-    assert cap == pytest.approx(math.sqrt(d.creep_speed_mps ** 2 + 2 * d.passage_decel_mps2 * 19.5))
+    assert cap == pytest.approx(math.sqrt(d.creep_speed_mps ** 2 + 2 * f.passage_decel_mps2 * 19.5))
     assert fol.passage_speed_cap(d.creep_speed_mps, veh, field) == math.inf   # already creeping
     # the combined cap is the least of the three
     ego = EgoState(10.0, 0.0, 0.0, 10.0)
@@ -135,13 +135,13 @@ def test_target_is_the_look_ahead_point_pulled_back_behind_a_wall():
     ego = EgoState(20.0, -3.0, 0.0, 10.0)
     fol = _follower(_route((0, -3), (43, -3), (43, 40)), cfg)
     fol.advance(20.0)
-    la = max(cfg.dwa.lookahead_min_m, 10.0 * cfg.dwa.lookahead_time_s)    # 15 m: (35, -3), in sight
+    la = max(cfg.follower.lookahead_min_m, 10.0 * cfg.follower.lookahead_time_s)    # 15 m: (35, -3), in sight
     assert fol.target(ego, grid, field) == pytest.approx((20.0 + la, -3.0))
     ego = EgoState(35.0, -3.0, 0.0, 10.0)
     fol.advance(35.0)                          # 15 m ahead is (43, 4): behind the wall's corner
     tx, ty = fol.target(ego, grid, field)
     assert tx == pytest.approx(43.0) and -3.0 <= ty < 4.0
-    blind = Config().with_overrides({"dwa.lookahead_visible": False})
+    blind = Config().with_overrides({"follower.lookahead_visible": False})
     fol_b = _follower(_route((0, -3), (43, -3), (43, 40)), blind)
     fol_b.advance(35.0)
     assert fol_b.target(ego, grid, field) == pytest.approx((43.0, 4.0))

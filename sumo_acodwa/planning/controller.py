@@ -32,7 +32,7 @@ from sumo_acodwa.planning import dwa, registry
 from sumo_acodwa.planning.control import ControlInput, LocalController
 from sumo_acodwa.planning.costmap import Costmap
 from sumo_acodwa.planning.endpoints import fit_endpoints
-from sumo_acodwa.planning.follower import RouteFollower
+from sumo_acodwa.planning.follower import route_follower
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.oncoming import GapKeeper
 from sumo_acodwa.planning.planners import Plan, PlannerServer, PlanRequest
@@ -55,7 +55,7 @@ class Controller:
         self.rng = rng
         self.costmap = Costmap(cfg, plan_box)
         self.server = PlannerServer(cfg, registry.global_planner(cfg.planner.global_planner, cfg))
-        self.follower = RouteFollower(cfg)   # the route being followed and the progress along it
+        self.follower = route_follower(cfg)   # the route being followed and the progress along it
         self.gaps = GapKeeper(cfg.traffic)   # waits before a pass through the oncoming lane
         self.behaviour = RecoveryBehaviour(cfg.recovery, self.server, self.costmap, self._follow_recovery)
         self.local: LocalController = registry.local_planner(cfg.planner.local_planner, cfg)

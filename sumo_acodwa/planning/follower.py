@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from sumo_acodwa.config import Config
+from sumo_acodwa.config import Config, FollowerConfig
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.route import Route
 
@@ -21,8 +21,14 @@ from sumo_acodwa.planning.route import Route
 class RouteFollower:
     """The route being followed and the ego's progress ``s`` [m] along it."""
 
-    def __init__(self, cfg: Config) -> None:
+    def __init__(self, cfg: FollowerConfig, creep_speed_mps: float, dist_threshold_m: float,
+                 goal_tolerance_m: float) -> None:
+        """``cfg``: the ``follower`` section; ``creep_speed_mps`` and ``dist_threshold_m``: the DWA's (a
+        narrow passage is one the DWA passes at creep speed), ``goal_tolerance_m``: the planner's."""
         self.cfg = cfg
+        self.creep_speed_mps = creep_speed_mps
+        self.dist_threshold_m = dist_threshold_m
+        self.goal_tolerance_m = goal_tolerance_m
         self.route: Route | None = None
         self._s = 0.0
 
@@ -51,7 +57,7 @@ class RouteFollower:
         pulled back along the route until the route grid shows a line of sight to it
         (so at a sharp turn the car aims at the corner, not across the obstacle)."""
         assert self.route is not None
-        cfg = self.cfg.dwa
+        cfg = self.cfg
         la = max(cfg.lookahead_min_m, ego.v * cfg.lookahead_time_s)
         s_t = min(self._s + la, self.route.length_m)
         if not cfg.lookahead_visible:
@@ -84,7 +90,7 @@ class RouteFollower:
         follow it (turning radius v / w_max = 14 m) and ends up against the road edge,
         where a car that cannot reverse is stuck (measured on paper_3_fast).
         """
-        cfg = self.cfg.dwa
+        cfg = self.cfg
         assert self.route is not None
         if cfg.corner_decel_mps2 <= 0 or len(self.route.waypoints) < 3:
             return math.inf
@@ -121,10 +127,9 @@ class RouteFollower:
         that merely passes close to one obstacle with room on its other side is not capped
         (the point clearance alone capped corridor_very_dense to 602 steps, 310 without).
         """
-        cfg = self.cfg.dwa
         assert self.route is not None
-        a = cfg.passage_decel_mps2
-        if a <= 0 or v <= cfg.creep_speed_mps:
+        a, creep, thr = self.cfg.passage_decel_mps2, self.creep_speed_mps, self.dist_threshold_m
+        if a <= 0 or v <= creep:
             return math.inf
         reach = v * v / (2 * a) + 5.0
         s = np.arange(max(self._s, 0.0), min(self._s + reach, self.route.length_m), 0.25)
@@ -132,24 +137,29 @@ class RouteFollower:
             return math.inf
         pts = self.route.points_at(s)
         side = field.lookup(pts) - 0.5 * veh.width_m
-        narrow = side < cfg.dist_threshold_m
+        narrow = side < thr
         if narrow.any():
             k = np.flatnonzero(narrow)
-            width = passage_width(self.route, s[k], field, veh.width_m + 2.0 * cfg.dist_threshold_m)
-            narrow[k] = 0.5 * (width - veh.width_m) < cfg.dist_threshold_m
+            width = passage_width(self.route, s[k], field, veh.width_m + 2.0 * thr)
+            narrow[k] = 0.5 * (width - veh.width_m) < thr
         if not narrow.any():
             return math.inf
         d = s[narrow] - self._s
-        return float(np.min(np.sqrt(cfg.creep_speed_mps ** 2 + 2.0 * a * d)))
+        return float(np.min(np.sqrt(creep ** 2 + 2.0 * a * d)))
 
     def goal_speed_cap(self, ego, goal: tuple[float, float]) -> float:
         """The goal-approach cap [m/s]: ``sqrt(2 a d) + 1``, ``a`` = ``approach_decel_mps2`` and ``d``
         the distance to the goal tolerance's edge (inf when ``a`` is 0)."""
-        cfg = self.cfg
-        if cfg.dwa.approach_decel_mps2 <= 0:
+        a = self.cfg.approach_decel_mps2
+        if a <= 0:
             return math.inf
-        dg = max(0.0, math.hypot(goal[0] - ego.x, goal[1] - ego.y) - cfg.planner.goal_tolerance_m)
-        return math.sqrt(2.0 * cfg.dwa.approach_decel_mps2 * dg) + 1.0
+        dg = max(0.0, math.hypot(goal[0] - ego.x, goal[1] - ego.y) - self.goal_tolerance_m)
+        return math.sqrt(2.0 * a * dg) + 1.0
+
+
+def route_follower(cfg: Config) -> RouteFollower:
+    """A follower with ``cfg``'s sections."""
+    return RouteFollower(cfg.follower, cfg.dwa.creep_speed_mps, cfg.dwa.dist_threshold_m, cfg.planner.goal_tolerance_m)
 
 
 def passage_width(route: Route, s: np.ndarray, field: ClearanceField, enough_m: float,
