@@ -46,7 +46,7 @@ import logging
 import math
 import sys
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, Callable, Container, Mapping, Sequence
 
@@ -57,6 +57,7 @@ from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputE
 from sumo_acodwa.geometry import DrivableArea
 from sumo_acodwa.kernels import ensure_compiled
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
+from sumo_acodwa.metrics.run_log import RunLog, Track
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.costmap import planning_bbox
 from sumo_acodwa.planning.lanes import LaneMap
@@ -193,17 +194,6 @@ def run_lane_map(net: Any, route_edges: list[str], area: Any, plan_box: tuple[fl
     return lanes
 
 
-@dataclass
-class Track:
-    """What an agent drove, for the trajectory plot: its centres, speeds, every route, the moving
-    vehicles' centres."""
-
-    xy: list = field(default_factory=list)
-    speeds: list = field(default_factory=list)
-    routes: list = field(default_factory=list)
-    others: dict[str, list] = field(default_factory=dict)
-
-
 def resize_ego(conn, ego: str, cfg: Config) -> None:
     """Give the SUMO vehicle ``vehicle.length_m`` / ``vehicle.width_m`` where the config sets them to
     other than their defaults (``setLength`` / ``setWidth``), so the size the config records is the
@@ -269,9 +259,7 @@ class EgoAgent:
         self.footprint: FootprintLeader | None = None
         self.snap: Snapshot | None = None
         self.last_row: dict[str, Any] | None = None
-        self.stats = RunStats()
-        self.track = Track()
-        self.red_violations, self._speed_excess = 0, -math.inf
+        self.log = RunLog()            # the summary's statistics and the plot's track
         self._phase = "waiting"      # waiting -> placed -> driving
         self._writer: RowWriter | None = None
         self._shared_writer = steps_writer
@@ -545,11 +533,7 @@ class EgoAgent:
             self.goal = self.ctrl.goal   # the nearest spot where the car's body fits (prepare said so)
             snap = replace(snap, goal=self.goal)
         self.snap = snap
-        self.stats.start_at(snap.ego.x, snap.ego.y)
-        if self.ctrl.route is not None:
-            self.track.routes.append(self.ctrl.route.waypoints)
-        self.track.xy.append((snap.ego.x, snap.ego.y))
-        self.track.speeds.append(self._v)
+        self.log.begin(snap, self._v, self.ctrl.route.waypoints if self.ctrl.route is not None else None)
         if self._steps_csv is not None:
             self._writer = RowWriter(self._steps_csv, STEP_COLUMNS)
         self.term = Termination(self.cfg, snap, self.end_time_s)
@@ -589,12 +573,12 @@ class EgoAgent:
         ro = rules.update(t, *scene.ego_pose(), v)   # rules hook
         snap = scene.snapshot(t, v, self._w, self._acc, goal, dt, ro.speed_limit_mps, ro.virtual)
         self.snap = snap
-        self.red_violations += ro.red_crossings
-        self._speed_excess = max(self._speed_excess, v - ro.lane_limit_mps)
+        self.log.rules(ro.red_crossings, v, ro.lane_limit_mps)
         e = snap.ego
         clear, hits = exact_clearance(snap.static, snap.moving, (e.x, e.y, e.yaw), e.length, e.width)
         sumo_hits = scene.sumo_collisions()
-        self._record(snap, cmd, clear, bool(sumo_hits))
+        self.log.record(snap, cmd, clear, self._compute_ms, bool(sumo_hits),
+                        ctrl.route.waypoints if ctrl.route is not None else None)
         row = step_row(snap, cmd, self._compute_ms, clear, hits, sumo_hits, ro.holds)
         self.last_row = row
         row["ego_id"] = self.ego_id
@@ -609,18 +593,6 @@ class EgoAgent:
                                       cmd.trace.wait)
         if reason:
             self._finish(reason)
-
-    def _record(self, snap: Snapshot, cmd: Command, clear: float, sumo_hit: bool) -> None:
-        """The step into the summary's statistics and the trajectory plot's track."""
-        e, tr, ctrl = snap.ego, cmd.trace, self.ctrl
-        self.stats.add(e.x, e.y, clear, self._compute_ms, tr.dense, tr.adapted, e.v,
-                       sumo_hit, tr.replanned)
-        self.track.xy.append((e.x, e.y))
-        self.track.speeds.append(e.v)
-        if tr.replanned and ctrl is not None and ctrl.route is not None:
-            self.track.routes.append(ctrl.route.waypoints)
-        for vid, c in zip(snap.moving.ids, snap.moving.centre):
-            self.track.others.setdefault(vid, []).append(c)
 
     # -- the end ----------------------------------------------------------------
     def _finish(self, reason: str) -> None:
@@ -689,26 +661,17 @@ class EgoAgent:
         self.done = True
 
     # -- results ----------------------------------------------------------------
+    @property
+    def stats(self) -> RunStats:
+        """The run's statistics so far (:class:`~sumo_acodwa.metrics.records.RunStats`)."""
+        return self.log.stats
+
+    @property
+    def track(self) -> Track:
+        """What the agent drove, for the trajectory plot."""
+        return self.log.track
+
     def summary(self) -> dict[str, Any]:
         """The episode so far, with the keys of a ``summary.csv`` row (docs/outputs.md)."""
-        ctrl, cfg = self.ctrl, self.cfg
-        reason = self.end_reason
-        rec = ctrl.recovery if ctrl is not None else None
-        first = ctrl.first_route if ctrl is not None else None
-        dt = self.dt_s
-        return dict(
-            scenario=self.scenario, ego=self.ego_id, planner=cfg.planner.local_planner,
-            global_planner=cfg.planner.global_planner, weights=cfg.dwa.weights, seed=self.seed,
-            reached_goal=reason == "goal", collision=reason == "collision", stuck=reason == "stuck",
-            end_reason=reason, sim_time_s=self.stats.steps * dt,
-            oscillations=ctrl.oscillations if ctrl else 0, recoveries=rec.attempts if rec else 0,
-            recovery_detail=(f"{rec.state}: {rec.reason}" if rec.reason else rec.state) if rec else "",
-            route_length_m=first.length_m if first else math.nan,
-            aco_best_iteration=first.best_iteration if first else 0,
-            wall_time_s=self._wall, red_light_violations=self.red_violations,
-            speed_excess_max_mps=max(self._speed_excess, 0.0) if math.isfinite(self._speed_excess) else math.nan,
-            end_detail=self.end_detail,
-            **self.stats.summary())
-
-
-__all__ = ["EgoAgent", "SharedWorld", "VEHICLE_LEFT", "NEVER_ENTERED", "AUTOMATED_PARAM", "backend_of", "shared_world"]
+        return self.log.summary(self.cfg, self.ctrl, scenario=self.scenario, ego=self.ego_id, seed=self.seed,
+                                reason=self.end_reason, dt_s=self.dt_s, wall_s=self._wall, end_detail=self.end_detail)

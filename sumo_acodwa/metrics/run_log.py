@@ -1,0 +1,85 @@
+"""What one ego's run did, step by step: its summary row and its trajectory plot's track (no SUMO).
+
+The SUMO agent (sim/agent.py) and the fleet feed it one step at a time; :meth:`RunLog.summary`
+gives the ``summary.csv`` row (docs/outputs.md).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from sumo_acodwa.config import Config
+from sumo_acodwa.metrics.records import RunStats
+from sumo_acodwa.planning.controller import Controller
+from sumo_acodwa.planning.world import Command, Snapshot
+
+
+@dataclass
+class Track:
+    """What an agent drove, for the trajectory plot: its centres, speeds, every route, the moving
+    vehicles' centres."""
+
+    xy: list = field(default_factory=list)
+    speeds: list = field(default_factory=list)
+    routes: list = field(default_factory=list)
+    others: dict[str, list] = field(default_factory=dict)
+
+
+class RunLog:
+    """One run's statistics (:class:`~sumo_acodwa.metrics.records.RunStats`), track and rule counts."""
+
+    def __init__(self) -> None:
+        self.stats = RunStats()
+        self.track = Track()
+        self.red_violations = 0
+        self._speed_excess = -math.inf
+
+    def begin(self, snap: Snapshot, v: float, route: np.ndarray | None) -> None:
+        """The first snapshot: where the run starts, at speed ``v``, and its first route's waypoints."""
+        self.stats.start_at(snap.ego.x, snap.ego.y)
+        if route is not None:
+            self.track.routes.append(route)
+        self.track.xy.append((snap.ego.x, snap.ego.y))
+        self.track.speeds.append(v)
+
+    def rules(self, red_crossings: int, v: float, lane_limit_mps: float) -> None:
+        """The traffic rules' count of the step: red lights crossed, the speed against the lane's limit."""
+        self.red_violations += red_crossings
+        self._speed_excess = max(self._speed_excess, v - lane_limit_mps)
+
+    def record(self, snap: Snapshot, cmd: Command, clear: float, compute_ms: float, sumo_hit: bool,
+               route: np.ndarray | None) -> None:
+        """The step that led to ``snap`` (commanded by ``cmd``, ``clear`` the exact clearance after it);
+        ``route``: the waypoints of the route followed (recorded when the step replanned)."""
+        e, tr = snap.ego, cmd.trace
+        self.stats.add(e.x, e.y, clear, compute_ms, tr.dense, tr.adapted, e.v, sumo_hit, tr.replanned)
+        self.track.xy.append((e.x, e.y))
+        self.track.speeds.append(e.v)
+        if tr.replanned and route is not None:
+            self.track.routes.append(route)
+        for vid, c in zip(snap.moving.ids, snap.moving.centre):
+            self.track.others.setdefault(vid, []).append(c)
+
+    def summary(self, cfg: Config, ctrl: Controller | None, *, scenario: str, ego: str, seed: int, reason: str,
+                dt_s: float, wall_s: float, end_detail: str) -> dict[str, Any]:
+        """The run's ``summary.csv`` row (docs/outputs.md)."""
+        rec = ctrl.recovery if ctrl is not None else None
+        first = ctrl.first_route if ctrl is not None else None
+        excess = self._speed_excess
+        return dict(
+            scenario=scenario, ego=ego, planner=cfg.planner.local_planner,
+            global_planner=cfg.planner.global_planner, weights=cfg.dwa.weights, seed=seed,
+            reached_goal=reason == "goal", collision=reason == "collision", stuck=reason == "stuck",
+            end_reason=reason, sim_time_s=self.stats.steps * dt_s,
+            oscillations=ctrl.oscillations if ctrl else 0, recoveries=rec.attempts if rec else 0,
+            recovery_detail=(f"{rec.state}: {rec.reason}" if rec.reason else rec.state) if rec else "",
+            route_length_m=first.length_m if first else math.nan,
+            aco_best_iteration=first.best_iteration if first else 0,
+            wall_time_s=wall_s, red_light_violations=self.red_violations,
+            speed_excess_max_mps=max(excess, 0.0) if math.isfinite(excess) else math.nan,
+            end_detail=end_detail,
+            **self.stats.summary())
