@@ -311,8 +311,7 @@ def normalise_terms(raw: np.ndarray, admissible: np.ndarray, mode: str = "minmax
     meaningful, but a spread smaller than the term's floor (e.g. clearances
     that differ by centimetres) is not blown up to the full range -- pure
     min-max normalisation (floors 0) stalls the car in front of obstacles,
-    where standing still wins the clearance term 1 to 0 (measured on the
-    kinematic fields). ``"max"`` divides each term by its admissible maximum.
+    where standing still wins the clearance term 1 to 0. ``"max"`` divides each term by its admissible maximum.
     Terms are >= 0.
     """
     out = np.zeros_like(raw)

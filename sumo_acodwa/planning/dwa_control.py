@@ -130,8 +130,8 @@ def window(inp: ControlInput, cfg: DWAConfig, min_clearance_m: float, pass_movin
     dcfg = cfg
     if inp.passing:
         # in a pass the gap keeper has found the time to finish: a rollout's end pose held still for
-        # moving_hold_s in the oncoming lane is a stop the car will not make, and holding it made every
-        # fast candidate inadmissible against an oncoming car far off, so the car crept in its lane
+        # moving_hold_s in the oncoming lane is a stop the car will not make, and holding it makes every
+        # fast candidate inadmissible against an oncoming car far off, so the car would creep
         dcfg = replace(dcfg, moving_hold_s=min(dcfg.moving_hold_s, pass_moving_hold_s))
     return dwa.evaluate(ego, inp.field, inp.moving, inp.moving_dims, inp.target, snap.dt, inp.veh, dcfg,
                         cfg.heading_time_s, c_now, inp.v_cap if math.isfinite(inp.v_cap) else None,

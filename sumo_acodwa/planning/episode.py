@@ -6,8 +6,7 @@ HighwayEnv's ``step()`` template: each control step the caller asks
 world has moved; :func:`step_row` makes the ``steps.csv`` row of that step
 (columns: ``metrics.records.STEP_COLUMNS``, docs/outputs.md). Both loops share
 these, so a field ends the same way, after the same number of steps, in SUMO and
-without it (the kinematic loop once had its own stuck rule: 300 steps without
-0.5 m of progress, and it drove on through contacts).
+without it.
 
 No SUMO here: SUMO's own collision list and the traffic rules' holds come in as
 plain strings.

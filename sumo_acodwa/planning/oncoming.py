@@ -68,8 +68,8 @@ HOLD_DEPTH_M, HOLD_HALF_SPAN_M = 1.0, 6.0
 HOLD_BACK_M = 2.0
 #: a side of the car this far [m] short of the oncoming lane counts as over it; negative: the side must
 #: reach that far into it. A route brushing the centre line, as the lane costs leave it free to, is no
-#: pass: with +0.2 m a route 0.5 m left of its lane's centre was taken for a 66 m pass on the grid city's
-#: two-way street, with 0 one 0.65 m left of it for a 42 m one, and the car waited for good
+#: pass: a margin of 0 or more takes a route a little off its lane's centre for a long pass, and the
+#: car waits for a gap it does not need
 SIDE_MARGIN_M = -0.3
 #: the route leaves its lane's centre where a side comes within this [m] of an oncoming lane (a 1.8 m
 #: car centred in a 3.2 m lane keeps 0.7 m); the wait point is looked for at most PULL_OUT_M before the stretch
@@ -260,7 +260,7 @@ class GapKeeper:
         # look as far as the stop before a stretch can matter: the braking distance and a pass
         look = max(v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2), 0.0) + 0.5 * ego_length + 40.0
         # the stretch is read to its end (up to MAX_STRETCH_M): cut at the look-ahead, the pass's length
-        # was underestimated and a gap too short for it accepted
+        # would be underestimated and a gap too short for it accepted
         found = stretches(route, lanes, half_width + SIDE_MARGIN_M, max(s_ego - 0.5 * ego_length, 0.0),
                           s_ego + look + MAX_STRETCH_M, self.cfg.merge_gap_m)
         found = [st for st in found if st.s_in <= s_ego + look and (static is None or _beside_obstacle(

@@ -183,7 +183,7 @@ def _traffic_hits(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: 
     motion and by :data:`STANDING_SIDE_M` a side for one standing still (:func:`standing`). A car
     standing still, waiting for the ego (SUMO's drivers brake for the ego's body,
     sim/footprint.py), is an obstacle the manoeuvre keeps clear of, not traffic to hand the car
-    back for: the handover left both waiting for each other."""
+    back for: a handover would leave both waiting for each other."""
     hits = np.zeros(len(poses), bool)
     if not moving.n:
         return hits
@@ -247,7 +247,7 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float,
             if rec.yielded_s + dt <= rec.cfg.max_wait_s and not _traffic_where_it_stands(moving, snap, t):
                 # the way ahead meets traffic within YIELD_LOOK_S, where the car stands it does not:
                 # let it pass, then go on (the manoeuvre is the car's only way on; the local planner,
-                # handed a car half across an oncoming lane, squeezed on and was hit: passable 5238)
+                # handed a car half across an oncoming lane, may squeeze on into the traffic)
                 if rec.yielded_s == 0.0:
                     log.info("t=%.1f s: the recovery manoeuvre waits for traffic to pass", snap.time_s)
                 rec.yielded_s += dt
