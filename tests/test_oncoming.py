@@ -178,3 +178,16 @@ def test_sumo_waits_behind_parked_cars_for_the_oncoming_car_then_passes(tmp_path
     assert min(float(r["speed_mps"]) for r in waits) < 1.0
     moved_after = [r for r in steps if float(r["time_s"]) > float(waits[-1]["time_s"]) and float(r["y_m"]) > 0.0]
     assert moved_after                                  # the pass through the oncoming lane came after the wait
+    # the outputs say where it drove: never over the oncoming lane while it waited, over it in the pass,
+    # on SUMO's lanes throughout, and the summary adds the time and distance up
+    assert all(r["in_oncoming"] == "0" and r["wrong_way"] == "0" for r in waits)
+    over = [r for r in steps if r["in_oncoming"] == "1"]
+    assert over and all(float(r["time_s"]) > float(waits[-1]["time_s"]) for r in over)
+    assert res.summary["in_oncoming_s"] == pytest.approx(0.1 * len(over))
+    assert 0.0 < res.summary["wrong_way_m"] < 80.0
+    assert res.summary["gap_wait_s"] == pytest.approx(0.1 * len(waits))
+    lanes = [r["lane"] for r in steps]
+    assert set(lanes) - {""} <= {"east_0", "west_0"} and lanes.count("east_0") > 0.6 * len(lanes)
+    # SUMO maps the ego onto the oncoming lane where its centre is over it: the pass, our lane map agrees
+    west = [r for r in steps if r["lane"] == "west_0"]
+    assert west and sum(r["in_oncoming"] == "1" for r in west) >= 0.95 * len(west)

@@ -25,7 +25,7 @@ STEP_COLUMNS = [
     "cmd_x_m", "cmd_y_m", "cmd_yaw_rad", "n_sensed", "gap_m", "gap_passable", "reward", "adapted",
     "n_candidates", "n_admissible", "braking", "oscillation", "replanned", "n_moving",
     "collision", "sumo_collision", "target_x_m", "target_y_m", "dist_to_goal_m", "recovery",
-    "rule_holds", "replan_wait_ms", "wait",
+    "rule_holds", "replan_wait_ms", "wait", "lane", "wrong_way", "in_oncoming",
 ]
 
 SUMMARY_COLUMNS = [
@@ -34,7 +34,7 @@ SUMMARY_COLUMNS = [
     "oscillations", "mean_compute_ms", "p95_compute_ms", "route_length_m", "aco_best_iteration",
     "sumo_collisions", "replans", "replan_total_ms", "dense_fraction", "adapted_fraction", "mean_speed_mps",
     "wall_time_s", "red_light_violations", "speed_excess_max_mps", "recoveries", "recovery_detail", "ego",
-    "end_detail",
+    "end_detail", "wrong_way_m", "in_oncoming_s", "gap_wait_s",
 ]
 
 # Summary columns that measure time on this machine (they differ between repeats of a run).

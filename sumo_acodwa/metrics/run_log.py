@@ -37,6 +37,10 @@ class RunLog:
         self.track = Track()
         self.red_violations = 0
         self._speed_excess = -math.inf
+        self.wrong_way_m = 0.0     # driven with the centre on a lane against the heading [m]
+        self.in_oncoming_s = 0.0   # with a side of the body over such a lane [s]
+        self.gap_wait_s = 0.0      # held for a gap in the oncoming traffic [s]
+        self._last_xy: tuple[float, float] | None = None
 
     def begin(self, snap: Snapshot, v: float, route: np.ndarray | None) -> None:
         """The first snapshot: where the run starts, at speed ``v``, and its first route's waypoints."""
@@ -45,6 +49,7 @@ class RunLog:
             self.track.routes.append(route)
         self.track.xy.append((snap.ego.x, snap.ego.y))
         self.track.speeds.append(v)
+        self._last_xy = (snap.ego.x, snap.ego.y)
 
     def rules(self, red_crossings: int, v: float, lane_limit_mps: float) -> None:
         """The traffic rules' count of the step: red lights crossed, the speed against the lane's limit."""
@@ -52,10 +57,16 @@ class RunLog:
         self._speed_excess = max(self._speed_excess, v - lane_limit_mps)
 
     def record(self, snap: Snapshot, cmd: Command, clear: float, compute_ms: float, sumo_hit: bool,
-               route: np.ndarray | None) -> None:
-        """The step that led to ``snap`` (commanded by ``cmd``, ``clear`` the exact clearance after it);
-        ``route``: the waypoints of the route followed (recorded when the step replanned)."""
+               route: np.ndarray | None, row: dict[str, Any]) -> None:
+        """The step that led to ``snap`` (commanded by ``cmd``, ``clear`` the exact clearance after it;
+        ``row`` its steps.csv row); ``route``: the waypoints of the route followed (recorded when the
+        step replanned)."""
         e, tr = snap.ego, cmd.trace
+        if self._last_xy is not None and row.get("wrong_way"):
+            self.wrong_way_m += math.hypot(e.x - self._last_xy[0], e.y - self._last_xy[1])
+        self._last_xy = (e.x, e.y)
+        self.in_oncoming_s += snap.dt if row.get("in_oncoming") else 0.0
+        self.gap_wait_s += snap.dt if row.get("wait") else 0.0
         self.stats.add(e.x, e.y, clear, compute_ms, tr.dense, tr.adapted, e.v, sumo_hit, tr.replanned)
         self.track.xy.append((e.x, e.y))
         self.track.speeds.append(e.v)
@@ -81,5 +92,6 @@ class RunLog:
             aco_best_iteration=first.best_iteration if first else 0,
             wall_time_s=wall_s, red_light_violations=self.red_violations,
             speed_excess_max_mps=max(excess, 0.0) if math.isfinite(excess) else math.nan,
-            end_detail=end_detail,
+            end_detail=end_detail, wrong_way_m=self.wrong_way_m, in_oncoming_s=self.in_oncoming_s,
+            gap_wait_s=self.gap_wait_s,
             **self.stats.summary())

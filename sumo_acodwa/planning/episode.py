@@ -133,13 +133,25 @@ class Termination:
         return self.reason
 
 
+def lane_relation(snap: Snapshot) -> tuple[bool, bool]:
+    """Whether the ego's centre is on a lane against its heading (``wrong_way``) and whether a side of
+    its body is over such a lane (``in_oncoming``); both False without lanes or off them."""
+    e = snap.ego
+    if snap.lanes is None:
+        return False, False
+    xy = np.array([e.x, e.y])
+    return bool(snap.lanes.wrong_way(xy, e.yaw)), bool(snap.lanes.sides_opposed(xy, e.yaw, 0.5 * e.width))
+
+
 def step_row(snap: Snapshot, cmd: Command, compute_ms: float, clearance_m: float, hits: Sequence[str],
-             sumo_hits: Sequence[str] = (), holds: Sequence[str] = ()) -> dict[str, Any]:
+             sumo_hits: Sequence[str] = (), holds: Sequence[str] = (), lane_id: str = "") -> dict[str, Any]:
     """The ``steps.csv`` row of one step: ``cmd`` was planned ``compute_ms`` [ms] before the world moved
     to ``snap``; ``clearance_m`` and ``hits`` are :func:`exact_clearance` at ``snap``, ``sumo_hits``
-    SUMO's own collision list, ``holds`` the traffic rules holding the ego (keys: STEP_COLUMNS)."""
+    SUMO's own collision list, ``holds`` the traffic rules holding the ego, ``lane_id`` the lane SUMO
+    has the ego on (keys: STEP_COLUMNS)."""
     e, tr = snap.ego, cmd.trace
     own = tr.control.row() if tr.control is not None else empty_row()
+    wrong_way, in_oncoming = lane_relation(snap)
     return dict(
         time_s=snap.time_s, x_m=e.x, y_m=e.y, yaw_rad=e.yaw, speed_mps=e.v, yaw_rate_radps=e.w,
         w_heading=own["w_heading"], w_clearance=own["w_clearance"], w_speed=own["w_speed"], dense=own["dense"],
@@ -151,7 +163,8 @@ def step_row(snap: Snapshot, cmd: Command, compute_ms: float, clearance_m: float
         collision=";".join(hits), sumo_collision=";".join(sumo_hits),
         target_x_m=tr.target[0], target_y_m=tr.target[1], recovery=tr.recovery,
         rule_holds=";".join(holds), wait=tr.wait, replan_wait_ms=tr.replan_wait_ms,
-        dist_to_goal_m=math.hypot(snap.goal[0] - e.x, snap.goal[1] - e.y))
+        dist_to_goal_m=math.hypot(snap.goal[0] - e.x, snap.goal[1] - e.y), lane=lane_id, wrong_way=wrong_way,
+        in_oncoming=in_oncoming)
 
 
 __all__ = ["Termination", "step_row", "exact_clearance", "END_REASONS", "GOAL", "COLLISION", "STUCK", "END_TIME", "GAP_WAIT",

@@ -577,9 +577,9 @@ class EgoAgent:
         e = snap.ego
         clear, hits = exact_clearance(snap.static, snap.moving, (e.x, e.y, e.yaw), e.length, e.width)
         sumo_hits = scene.sumo_collisions()
+        row = step_row(snap, cmd, self._compute_ms, clear, hits, sumo_hits, ro.holds, self._lane_id())
         self.log.record(snap, cmd, clear, self._compute_ms, bool(sumo_hits),
-                        ctrl.route.waypoints if ctrl.route is not None else None)
-        row = step_row(snap, cmd, self._compute_ms, clear, hits, sumo_hits, ro.holds)
+                        ctrl.route.waypoints if ctrl.route is not None else None, row)
         self.last_row = row
         row["ego_id"] = self.ego_id
         if self._writer is not None:
@@ -593,6 +593,13 @@ class EgoAgent:
                                       cmd.trace.wait)
         if reason:
             self._finish(reason)
+
+    def _lane_id(self) -> str:
+        """The lane SUMO has the ego on ("" between lanes or inside a junction it has not mapped)."""
+        try:
+            return str(self.conn.vehicle.getLaneID(self.ego_id))
+        except self.b.error:
+            return ""
 
     # -- the end ----------------------------------------------------------------
     def _finish(self, reason: str) -> None:
