@@ -257,3 +257,33 @@ def test_sumo_two_way_street_passes_the_stopped_car_briefly_on_the_oncoming_lane
     assert CAR_L < wrong < 35.0
     parked_x = 100.0 - CAR_L / 2                               # the stopped car's centre (front at 100 m)
     assert (poses[np.abs(poses[:, 0] - parked_x) > 25.0, 1] < 0.0).all()   # own lane away from it
+
+
+def test_an_emergency_stop_prefers_to_end_with_the_body_in_the_own_lane():
+    """Braking with nothing in the way, a car whose left side is over the oncoming lane steers its
+    stopping arc back into its own lane (a car stopped over the centre line blocks the traffic it is to
+    let by); without lanes it brakes along its current (straight) arc."""
+    from sumo_acodwa.planning import dwa, safety
+    from sumo_acodwa.planning.grid import ClearanceField
+    from sumo_acodwa.planning.world import EgoState, Snapshot
+    cfg = Config()
+    lanes = two_way(80.0)
+    area = area_of(lanes)
+    lm = LaneMap.covering(lanes, area.bounds(), 0.25)
+    field = ClearanceField.build(area, ShapeSet.empty(), 0.1, 3.2)
+    ego = EgoState(20.0, -0.2, 0.0, 10.0, 0.0)            # the left side 0.7 m over the centre line
+    ev = dwa.evaluate(ego, field, ShapeSet.empty(), np.zeros((0, 3)), (40.0, -0.2), 0.1, cfg.vehicle, cfg.dwa,
+                      1.0, 3.0)
+    for with_lanes in (False, True):
+        snap = Snapshot(0.0, ego, ShapeSet.empty(), ShapeSet.empty(), area, (70.0, -1.75),
+                        lanes=lm if with_lanes else None)
+        v, w = safety.emergency(ev, snap, ShapeSet.empty(), np.zeros((0, 3)), cfg.vehicle, field, cfg.dwa)
+        assert v < ego.v
+        if not with_lanes:
+            assert w == pytest.approx(0.0)
+            continue
+        assert w < -0.05                                   # to the right, towards its own lane
+        # braking on that curvature to a stop leaves no side over the oncoming lane
+        stop = dwa.braking_rollouts(ego.x, ego.y, ego.yaw, ego.v, np.array([w / v if v else 0.0]),
+                                    np.linspace(0.0, 3.0, 31), cfg.vehicle)[0, -1]
+        assert not lm.sides_opposed(stop[None, :2], stop[2], 0.9).any()

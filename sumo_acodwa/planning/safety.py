@@ -68,7 +68,9 @@ def emergency(ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.nd
 
     Against static obstacles the current arc is the one the last admissible command
     proved free; against a car driving at the ego, braking straight does not help
-    and steering away can.
+    and steering away can. On a road with lanes, among the arcs that touch nothing the car
+    prefers one that stops with its whole body in lanes of its own direction: a car stopped
+    over the oncoming lane blocks the traffic it is meant to let by.
     """
     ego = snap.ego
     vb, wb = dwa.braking_command(ego.v, ego.w, veh, snap.dt)
@@ -85,7 +87,22 @@ def emergency(ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.nd
     t_hit = np.where(bad.any(axis=1), ev.t[np.argmax(bad, axis=1)], np.inf)
     cur = int(np.argmin(np.abs(curv - ego.w / ego.v)))
     best = cur if t_hit[cur] >= t_hit.max() else int(np.argmax(t_hit))
+    if snap.lanes is not None and np.isinf(t_hit[best]):
+        best = _own_lane_stop(snap, poses, t_hit, curv, best)
     w = float(curv[best] * vb)
     lo = max(-veh.w_max_radps, ego.w - veh.dw_max_radps2 * snap.dt)
     hi = min(veh.w_max_radps, ego.w + veh.dw_max_radps2 * snap.dt)
     return vb, min(max(w, lo), hi)
+
+
+def _own_lane_stop(snap: Snapshot, poses: np.ndarray, t_hit: np.ndarray, curv: np.ndarray, best: int) -> int:
+    """Among the braking arcs ``poses (K, S, 3)`` that touch nothing (``t_hit`` inf), the one closest in
+    curvature to ``best`` whose stopping pose has no side over a lane against its heading; ``best``
+    when it has none, or none does."""
+    assert snap.lanes is not None
+    end = poses[:, -1]
+    own = ~snap.lanes.sides_opposed(end[:, :2], end[:, 2], 0.5 * snap.ego.width)
+    if own[best]:
+        return best
+    ok = np.flatnonzero(np.isinf(t_hit) & own)
+    return int(ok[np.argmin(np.abs(curv[ok] - curv[best]))]) if len(ok) else best
