@@ -173,6 +173,6 @@ def run_closed_loop(field: Field, cfg: Config, seed: int = 0, max_steps: int = 1
         reached=term.reason == GOAL, collision=collisions > 0, collisions=collisions, steps=steps,
         path_length_m=float(np.sum(np.hypot(*np.diff(p[:, :2], axis=0).T))),
         min_clearance_m=min_clear, mean_compute_ms=float(np.mean(t_ms)) if t_ms else math.nan,
-        oscillations=ctrl.guard.events, stuck=term.reason == STUCK,
+        oscillations=ctrl.oscillations, stuck=term.reason == STUCK,
         route_length_m=ctrl.route.length_m if ctrl.route else math.nan, poses=p, end_reason=term.reason,
     )

@@ -37,14 +37,16 @@ docs/results.md section 7 says why.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from sumo_acodwa.config import TrafficConfig
 from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.route import Route
+from sumo_acodwa.planning.world import Snapshot
 
 #: the speed [m/s] of the oncoming vehicle assumed beyond sight where the lane's limit is not known (50 km/h)
 PHANTOM_MPS = 13.9
@@ -66,8 +68,8 @@ HOLD_DEPTH_M, HOLD_HALF_SPAN_M = 1.0, 6.0
 HOLD_BACK_M = 2.0
 #: a side of the car this far [m] short of the oncoming lane counts as over it; negative: the side must
 #: reach that far into it. A route brushing the centre line, as the lane costs leave it free to, is no
-#: pass: with +0.2 m a route 0.5 m left of its lane's centre was taken for a 66 m pass on the grid city's
-#: two-way street, with 0 one 0.65 m left of it for a 42 m one, and the car waited for good
+#: pass: a margin of 0 or more takes a route a little off its lane's centre for a long pass, and the
+#: car waits for a gap it does not need
 SIDE_MARGIN_M = -0.3
 #: the route leaves its lane's centre where a side comes within this [m] of an oncoming lane (a 1.8 m
 #: car centred in a 3.2 m lane keeps 0.7 m); the wait point is looked for at most PULL_OUT_M before the stretch
@@ -258,7 +260,7 @@ class GapKeeper:
         # look as far as the stop before a stretch can matter: the braking distance and a pass
         look = max(v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2), 0.0) + 0.5 * ego_length + 40.0
         # the stretch is read to its end (up to MAX_STRETCH_M): cut at the look-ahead, the pass's length
-        # was underestimated and a gap too short for it accepted
+        # would be underestimated and a gap too short for it accepted
         found = stretches(route, lanes, half_width + SIDE_MARGIN_M, max(s_ego - 0.5 * ego_length, 0.0),
                           s_ego + look + MAX_STRETCH_M, self.cfg.merge_gap_m)
         found = [st for st in found if st.s_in <= s_ego + look and (static is None or _beside_obstacle(
@@ -302,6 +304,31 @@ class GapKeeper:
         clear = ~lanes.sides_opposed(pts, heading, half_width + CENTRE_MARGIN_M)
         return float(s[np.argmax(clear)]) if clear.any() else float(s[-1])
 
+    def step(self, snap: Snapshot, route: Route, s_ego: float, target: tuple[float, float], field: ClearanceField,
+             need_m: float) -> tuple[Snapshot, tuple[float, float]]:
+        """The gap keeper's part of a control step: the snapshot with its hold among the virtual obstacles
+        (before a pass without a gap in the oncoming traffic the ego stands in its own lane as at a stop
+        line, and slows towards it; the recovery then does not count it as stalled), and the look-ahead
+        point: the wait point in the own lane while held, :func:`pass_target` (``need_m``: the clearance
+        its line keeps) near and in a pass, else ``target``."""
+        ego = snap.ego
+        line = self.hold(route, snap.lanes, snap.moving, s_ego, ego.v, ego.length, 0.5 * ego.width,
+                         snap.speed_limit_mps, self.cfg.sight_m, (ego.x, ego.y, ego.yaw), snap.static)
+        if line is not None:
+            held = ShapeSet.from_shapes([line])
+            snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held,
+                           speed_limit_mps=min(snap.speed_limit_mps, max(self.speed_cap(s_ego, ego.length), 1.0)))
+        if self.decision is not None and self.decision.wait:
+            target = route.point_at(max(self.hold_s() - 1.0, s_ego))
+        elif self.current is not None and s_ego >= self.current.s_in - 2.0 * ego.length:
+            target = pass_target(route, s_ego, target, (ego.x, ego.y), field, need_m)
+        return snap, target
+
+    def wait_reason(self) -> str:
+        """``gap:<vehicle>`` while the ego is held for that oncoming vehicle, else ""."""
+        dec = self.decision
+        return f"gap:{dec.blocker or 'oncoming'}" if dec is not None and dec.wait else ""
+
     def hold_s(self) -> float:
         """The route arc length [m] of the hold's virtual obstacle (nan without a hold)."""
         dec = self.decision
@@ -323,3 +350,31 @@ class GapKeeper:
             return math.inf
         d = self.hold_s() - (s_ego + 0.5 * ego_length) - 0.5 * HOLD_DEPTH_M - 1.0
         return math.sqrt(2.0 * self.cfg.wait_decel_mps2 * max(d, 0.0))
+
+
+def pass_target(route: Route, s_ego: float, target: tuple[float, float], ego_xy: tuple[float, float],
+                field: ClearanceField, need_m: float) -> tuple[float, float]:
+    """The look-ahead point during a pass through the oncoming lane: the farthest route point (up to
+    the follower's ``target``) to which the straight line from the car keeps ``need_m`` of clearance
+    (half the car's width plus the distance threshold), the point shifted across the route by up to
+    1.5 m where that finds one (a lateral offset from the route, as Autoware's avoidance shifts its
+    lane-following path). Aiming past the parked car's corner makes the DWA cut it and creep by; the
+    route itself, pulled towards the own lane by the lane costs, passes close to the first parked
+    car's corner."""
+    ex, ey = ego_xy
+    s_t, _ = route.project(target, s_ego)
+    u = np.linspace(0.0, 1.0, 24)[1:]
+    shifts = np.array([0.0, 0.25, -0.25, 0.5, -0.5, 0.75, -0.75, 1.0, -1.0, 1.5, -1.5])
+    while s_t > s_ego + 3.0:
+        a = np.asarray(route.point_at(s_t))
+        b = np.asarray(route.point_at(s_t + 0.5))
+        t = (b - a) / max(float(np.hypot(*(b - a))), 1e-9)
+        pts = a[None, :] + shifts[:, None] * np.array([-t[1], t[0]])[None, :]         # (O, 2)
+        chords = np.stack([ex + u[None, :] * (pts[:, None, 0] - ex),
+                           ey + u[None, :] * (pts[:, None, 1] - ey)], -1)            # (O, U, 2)
+        ok = field.lookup(chords).min(axis=1) >= need_m
+        if ok.any():
+            px, py = pts[int(np.argmax(ok))]
+            return float(px), float(py)
+        s_t -= 0.5
+    return route.point_at(s_t)
