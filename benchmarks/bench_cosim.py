@@ -90,8 +90,10 @@ def cosim(code: Path, scenario: str, planner: str, plot: bool) -> dict:
         total = time.perf_counter() - t0
         if r.returncode not in (0, 1):
             sys.exit(f"co-simulation with {code} failed: {r.stderr.strip()[-2000:]}")
-        rows = list(csv.DictReader(open(out / "steps.csv")))
-        summary = next(csv.DictReader(open(out / "summary.csv")))
+        with open(out / "steps.csv") as fh:
+            rows = list(csv.DictReader(fh))
+        with open(out / "summary.csv") as fh:
+            summary = next(csv.DictReader(fh))
     peak = [int(line.split()[1]) for line in r.stderr.splitlines() if line.startswith("PEAK_RSS_KB")]
     sumo = [line.split()[1:] for line in r.stderr.splitlines() if line.startswith("SUMO_STEPS")]
     sumo_ms = 1e3 * float(sumo[0][1]) / max(int(sumo[0][0]), 1) if sumo else float("nan")

@@ -12,6 +12,7 @@ numba kernels (cached on disk afterwards); it is run once before timing.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import statistics
 import time
 from pathlib import Path
@@ -56,10 +57,8 @@ def main() -> None:
         print(f"{name}: {static.n} obstacles, field {field.spec.nx}x{field.spec.ny} built in {t_field:.2f} s")
         for margin in (0.2, 0.4):
             for rev in (False, True):
-                try:
+                with contextlib.suppress(NoPathError):
                     hybrid_astar(field, start, goal, 4.5, 1.8, cfg.vehicle, cfg.hybrid, static, margin, rev)
-                except NoPathError:
-                    pass
                 times = []
                 res = "no path"
                 for _ in range(args.repeat):

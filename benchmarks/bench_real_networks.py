@@ -53,8 +53,8 @@ import subprocess
 import sys
 import time
 from collections import defaultdict
-from dataclasses import replace
 from concurrent.futures import ThreadPoolExecutor
+from dataclasses import replace
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -47,7 +47,8 @@ def run_one(spec: dict, root: Path, global_planner: str, limit_s: float) -> dict
     summ = d / "run" / "summary.csv"
     if not summ.exists():
         return {**row, "status": "failed", "error": r.stderr.strip()[-300:]}
-    s = next(csv.DictReader(open(summ)))
+    with open(summ) as fh:
+        s = next(csv.DictReader(fh))
     return {**row, "status": "ok", "end_reason": s["end_reason"], "collision": s["collision"] == "1",
             "steps": int(s["steps"]), "min_clearance_m": float(s["min_clearance_m"] or "nan"),
             "sumo_collisions": int(s["sumo_collisions"]), "exit": r.returncode}

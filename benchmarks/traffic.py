@@ -402,7 +402,8 @@ def main() -> None:
     root.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     if a.report:
-        rows = [json.loads(ln) for ln in open(root / "rows.jsonl", encoding="utf-8") if ln.strip()]
+        with open(root / "rows.jsonl", encoding="utf-8") as fh:
+            rows = [json.loads(ln) for ln in fh if ln.strip()]
         if a.rejudge:
             rows = [rejudge(r) for r in rows]
     else:

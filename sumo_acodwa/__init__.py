@@ -15,8 +15,19 @@ importing the package alone does not load the SUMO side.
 """
 
 from sumo_acodwa.config import Config, load_config
-from sumo_acodwa.errors import (ConfigError, EgoNotFoundError, GoalError, InputError, NoPathError, OutputError,
-                                RunError, ScenarioError, SimulationError, StudyError, SumoAcodwaError)
+from sumo_acodwa.errors import (
+    ConfigError,
+    EgoNotFoundError,
+    GoalError,
+    InputError,
+    NoPathError,
+    OutputError,
+    RunError,
+    ScenarioError,
+    SimulationError,
+    StudyError,
+    SumoAcodwaError,
+)
 
 __version__ = "0.1.0"
 

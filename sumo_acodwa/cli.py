@@ -13,6 +13,7 @@ the traceback).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import difflib
 import functools
 import logging
@@ -381,10 +382,8 @@ def _prepare_file(path: Path, what: str) -> list[Path]:
 def _remove_folders(folders: list[Path]) -> None:
     """Remove the folders a refused command created, deepest first, where they are still empty."""
     for d in folders:
-        try:
+        with contextlib.suppress(OSError):
             d.rmdir()
-        except OSError:
-            pass
 
 
 def run_main(argv: list[str] | None = None) -> int:

@@ -3,8 +3,9 @@ writes, and ``python -m sumo_acodwa params``. Reads the ``doc``/range metadata o
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import fields
-from typing import Any, Iterator
+from typing import Any
 
 from sumo_acodwa.config import Config, toml_value
 

@@ -214,8 +214,7 @@ def test_output_prefix_through_a_file_blames_the_file(tmp_path):
 def test_dask_scheduler_unreachable_leaves_nothing(tmp_path):
     pytest.importorskip("dask.distributed")
     st = tmp_path / "study.toml"
-    st.write_text('[study]\nname = "x"\nscenarios = ["%s"]\n[[planners]]\nname = "a"\nlocal_planner = "dwa"\n'
-                  % PAPER3)
+    st.write_text(f'[study]\nname = "x"\nscenarios = ["{PAPER3}"]\n[[planners]]\nname = "a"\nlocal_planner = "dwa"\n')
     one_line(cli("batch", str(st), "--out", str(tmp_path / "o"), "--engine", "dask",
                  "--scheduler", "tcp://127.0.0.1:1"),
              r"cannot connect to the Dask scheduler tcp://127\.0\.0\.1:1")

@@ -11,11 +11,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from traci_session import end_agent, start_sumo
 
 from sumo_acodwa import EgoAgent
 from sumo_acodwa.config import Config
 from sumo_acodwa.planning.endpoints import body_clearance
-from traci_session import end_agent, start_sumo
 
 pytestmark = pytest.mark.sumo
 

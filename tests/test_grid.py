@@ -2,8 +2,16 @@
 import numpy as np
 import pytest
 
-from sumo_acodwa.planning.grid import (ClearanceField, GridSpec, RouteGrid, capped_edt, path_length_cells,
-                                       prune_line_of_sight, remove_loops, taut_path)
+from sumo_acodwa.planning.grid import (
+    ClearanceField,
+    GridSpec,
+    RouteGrid,
+    capped_edt,
+    path_length_cells,
+    prune_line_of_sight,
+    remove_loops,
+    taut_path,
+)
 
 
 def test_capped_edt_matches_brute_force():

@@ -10,7 +10,6 @@ from pathlib import Path
 
 import pytest
 
-
 pytestmark = pytest.mark.sumo
 
 ROOT = Path(__file__).resolve().parent.parent

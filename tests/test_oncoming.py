@@ -10,15 +10,13 @@ import numpy as np
 import pytest
 
 from sumo_acodwa.config import Config, TrafficConfig
-from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.geometry import DrivableArea, Rect, ShapeSet
 from sumo_acodwa.planning.episode import GAP_WAIT, Termination
-from sumo_acodwa.planning.lanes import LaneMap
-from sumo_acodwa.planning.oncoming import (HOLD_BACK_M, GapKeeper, along_route, decide, stretches,
-                                           time_to_cover)
-from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.grid import GridSpec
+from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.oncoming import HOLD_BACK_M, GapKeeper, along_route, decide, stretches, time_to_cover
+from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.world import EgoState, Snapshot
-from sumo_acodwa.geometry import DrivableArea
 
 DATA = Path(__file__).resolve().parent / "data" / "oncoming"
 LANE_W, HW, L = 3.2, 0.9, 4.5

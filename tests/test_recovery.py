@@ -212,7 +212,8 @@ def test_a_recovery_plan_is_taken_when_the_budget_would_have_finished_it(monkeyp
     assert work > 0
     assert due - asked == max(cfg.planner.replan_latency_steps, math.ceil(work / budget - 1e-9))
     import csv
-    states = [row["recovery"] for row in csv.DictReader(open(csv_path))]
+    with open(csv_path) as fh:
+        states = [row["recovery"] for row in csv.DictReader(fh)]
     # step k (1-based) is row k - 1: the car holds from the asking step to the one before the taking one
     assert states[asked - 1:due - 1] == ["plan"] * (due - asked)
     assert states[due - 1] != "plan"

@@ -263,6 +263,7 @@ def test_a_link_never_green_is_taken_as_unsignalised(tmp_path, caplog):
     # one-phase programs leave: the red would hold the ego forever; it is taken as unsignalised,
     # so the links' own right of way ("o": yield) decides, and passing it is no red-light violation
     import logging
+
     import libsumo
     add = tmp_path / "nogreen.add.xml"
     add.write_text(NO_GREEN_FOR_W2C)

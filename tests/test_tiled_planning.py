@@ -14,8 +14,16 @@ from scipy.ndimage import distance_transform_edt
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.grid import MOVE_HEADING, MOVE_LEN, MOVES, TILE, ClearanceField, GridSpec, RouteGrid, \
-    TiledArray
+from sumo_acodwa.planning.grid import (
+    MOVE_HEADING,
+    MOVE_LEN,
+    MOVES,
+    TILE,
+    ClearanceField,
+    GridSpec,
+    RouteGrid,
+    TiledArray,
+)
 from sumo_acodwa.planning.hybrid_astar import _LOOKUP_SLACK_M, corridor_mask, cost_to_go_grid
 from sumo_acodwa.planning.hybrid_kernels import dijkstra
 from sumo_acodwa.planning.lanes import LaneMap, lane_cost

@@ -6,12 +6,12 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from traci_session import end_agent, start_sumo
 
 from sumo_acodwa import EgoAgent
 from sumo_acodwa.config import Config
 from sumo_acodwa.paramdoc import documented_toml
 from sumo_acodwa.sim.agent import resize_ego
-from traci_session import end_agent, start_sumo
 
 pytestmark = pytest.mark.sumo
 

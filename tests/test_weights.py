@@ -8,8 +8,16 @@ from sumo_acodwa.config import AdaptConfig, Config, VehicleConfig
 from sumo_acodwa.geometry import Disc, DrivableArea, Rect, ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.grid import ClearanceField
-from sumo_acodwa.planning.weights import (Sensed, WeightAdapter, deposit, first_crossing, gaps, passable,
-                                          passing_number, sense)
+from sumo_acodwa.planning.weights import (
+    Sensed,
+    WeightAdapter,
+    deposit,
+    first_crossing,
+    gaps,
+    passable,
+    passing_number,
+    sense,
+)
 from sumo_acodwa.planning.world import EgoState
 
 

@@ -72,7 +72,7 @@ class Fcd:
     def __len__(self) -> int:
         return int(self.t.size)
 
-    def select(self, mask: np.ndarray) -> "Fcd":
+    def select(self, mask: np.ndarray) -> Fcd:
         return Fcd(*(getattr(self, f)[mask] for f in self.__dataclass_fields__))
 
 
@@ -110,8 +110,7 @@ def read_fcd(path: str | Path, step_length_s: float = 0.1) -> Fcd:
     """SUMO's FCD XML (``.xml`` or ``.xml.gz``) as arrays."""
     import gzip
     cols: dict[str, list] = {k: [] for k in ("t", "vid", "x", "y", "angle", "speed", "accel", "lane", "pos", "vtype")}
-    fh = gzip.open(path, "rb") if str(path).endswith(".gz") else open(path, "rb")
-    with fh:
+    with (gzip.open(path, "rb") if str(path).endswith(".gz") else open(path, "rb")) as fh:
         _parse_fcd(fh, cols)
     arr = {k: np.array(v, dtype=object if k in ("vid", "lane", "vtype") else float) for k, v in cols.items()}
     return Fcd(np.rint(arr["t"] / step_length_s).astype(int), **arr)

@@ -56,7 +56,8 @@ def world_layers(area: DrivableArea, static: ShapeSet) -> dict[str, Any]:
 def _draw_world(ax, layers: dict[str, Any], bbox: tuple[float, float, float, float], labels: bool = True) -> None:
     """Drivable area in light grey, static obstacles in dark colours by kind."""
     from matplotlib.collections import PatchCollection
-    from matplotlib.patches import Circle, Patch, Polygon as MplPolygon
+    from matplotlib.patches import Circle, Patch
+    from matplotlib.patches import Polygon as MplPolygon
     polys, disc_c, disc_r = layers["road"]
     road: list[Patch] = [MplPolygon(v, closed=True) for v in polys]
     road += [Circle(c, r) for c, r in zip(disc_c, disc_r)]
@@ -338,7 +339,7 @@ class Painter:
         self.proc = proc
 
     @classmethod
-    def start(cls) -> "Painter":
+    def start(cls) -> Painter:
         """A painter with its helper importing matplotlib (none if it cannot be started)."""
         if not sys.executable:
             return cls(None)

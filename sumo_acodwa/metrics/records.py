@@ -7,13 +7,15 @@ written by this process (each is one ``write`` of a whole line).
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import math
 import os
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 import numpy as np
 
@@ -67,7 +69,7 @@ class RowWriter:
         self.columns = columns
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._fh = open(self.path, "w", encoding="utf-8", newline="")
+            self._fh = open(self.path, "w", encoding="utf-8", newline="")  # noqa: SIM115 - held across rows; close() closes it
             self._write(csv_line(columns))
         except OSError as exc:
             raise OutputError(f"cannot write {self.path}: {exc.strerror or exc}") from None
@@ -83,10 +85,8 @@ class RowWriter:
             raise OutputError(f"cannot write {self.path}: {exc.strerror or exc}") from None
 
     def close(self) -> None:
-        try:
+        with contextlib.suppress(OSError):
             self._fh.close()
-        except OSError:
-            pass
 
 
 def write_text_atomic(path: Path, text: str) -> None:
@@ -100,10 +100,8 @@ def write_text_atomic(path: Path, text: str) -> None:
             os.fsync(fh.fileno())
         os.replace(tmp, path)
     except OSError:
-        try:
+        with contextlib.suppress(OSError):
             tmp.unlink()
-        except OSError:
-            pass
         raise
 
 

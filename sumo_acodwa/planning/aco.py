@@ -64,8 +64,16 @@ import numpy as np
 from sumo_acodwa.config import ACOConfig
 from sumo_acodwa.errors import InputError, NoPathError
 from sumo_acodwa.planning.astar import reachable
-from sumo_acodwa.planning.grid import (_MOVE_TABLE, MOVE_LEN, MOVES, RouteGrid, _remove_loops_flat, move_index,
-                                       path_length_cells, taut_path)
+from sumo_acodwa.planning.grid import (
+    _MOVE_TABLE,
+    MOVE_LEN,
+    MOVES,
+    RouteGrid,
+    _remove_loops_flat,
+    move_index,
+    path_length_cells,
+    taut_path,
+)
 from sumo_acodwa.planning.jit import in_threads, kernel, kernel_parts
 from sumo_acodwa.planning.replan import meter
 

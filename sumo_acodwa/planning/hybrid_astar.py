@@ -83,7 +83,7 @@ class Footprint:
     half_diag: float
 
     @staticmethod
-    def of(length: float, width: float, margin: float) -> "Footprint":
+    def of(length: float, width: float, margin: float) -> Footprint:
         n = max(1, int(math.ceil(2.0 * length / width)))
         step = length / n
         offs = -0.5 * length + step * (np.arange(n) + 0.5)

@@ -20,8 +20,14 @@ from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.aco import Pheromone, aco_route, trail_tau
 from sumo_acodwa.planning.astar import astar
-from sumo_acodwa.planning.grid import (MOVES, ClearanceField, RouteGrid, path_length_cells, prune_line_of_sight,
-                                       remove_loops)
+from sumo_acodwa.planning.grid import (
+    MOVES,
+    ClearanceField,
+    RouteGrid,
+    path_length_cells,
+    prune_line_of_sight,
+    remove_loops,
+)
 from sumo_acodwa.planning.hybrid_astar import hybrid_astar
 from sumo_acodwa.planning.lanes import LaneMap
 
@@ -219,7 +225,7 @@ def _waypoints(poses: np.ndarray, directions: np.ndarray, goal_xy: tuple[float, 
 
 
 def narrowest_gap(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[float, float],
-                  radius_m: float = 5.0, fine: "ClearanceField | None" = None,
+                  radius_m: float = 5.0, fine: ClearanceField | None = None,
                   fine_window_m: float = 2.5) -> tuple[tuple[float, float], float] | None:
     """Where the best way from start to goal is narrowest: ``((x, y), clearance of the centre [m])``.
 

@@ -57,8 +57,8 @@ import numpy as np
 
 from sumo_acodwa.config import AdaptConfig, VehicleConfig
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.jit import kernel
 from sumo_acodwa.planning.dwa import Evaluation, wrap_angle
+from sumo_acodwa.planning.jit import kernel
 
 
 @dataclass(frozen=True)
@@ -127,10 +127,7 @@ def deposit(dij: np.ndarray, d_min: float, d_max: float, cfg: AdaptConfig) -> np
     dij = np.asarray(dij, float)
     sg = cfg.sigma
     den = dij - sg * d_min
-    if d_max - d_min > cfg.epsilon_m:
-        num = sg * d_max - dij
-    else:
-        num = dij - sg * d_max
+    num = sg * d_max - dij if d_max - d_min > cfg.epsilon_m else dij - sg * d_max
     safe = np.abs(den) > 1e-9
     val = np.where(safe, num / np.where(safe, den, 1.0), cfg.reward_max)
     return np.clip(val, 0.0, cfg.reward_max)

@@ -157,7 +157,7 @@ def obstacle_count(per_1000m2: float, area_m2: float) -> int:
     return int(round(per_1000m2 * area_m2 / 1000.0))
 
 
-def field_area_m2(area, lay: "Layout") -> float:
+def field_area_m2(area, lay: Layout) -> float:
     """The box field's area the density refers to [m^2]: the drivable area in ``lay.region``
     less the clear discs around the start and the goal."""
     import shapely
@@ -592,7 +592,7 @@ def _classify(area, obs: list[Obstacle], start: tuple[float, float, float], goal
         return False
 
 
-def _road_margin(area, lay: "RouteLayout", cfg: Config, plan_box, cache: dict) -> float:
+def _road_margin(area, lay: RouteLayout, cfg: Config, plan_box, cache: dict) -> float:
     """The empty route's own margin from the road edge: the first of ROAD_MARGINS_M at which a
     forward Hybrid A* path exists without obstacles; a NoPathError (exit 2) when not even the
     last (the run's hard minimum ``map.min_clearance_m``) does."""

@@ -46,9 +46,10 @@ import logging
 import math
 import sys
 import time
+from collections.abc import Callable, Container, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Callable, Container, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -58,8 +59,8 @@ from sumo_acodwa.geometry import DrivableArea
 from sumo_acodwa.kernels import ensure_compiled
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
 from sumo_acodwa.planning.controller import Controller, planning_bbox
-from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.episode import Termination, exact_clearance, step_row
+from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, Snapshot
 from sumo_acodwa.scenario.files import find_vehicle, parse_point
 from sumo_acodwa.sim import backend as be

@@ -15,8 +15,9 @@ import re
 import sys
 import tempfile
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 from sumo_acodwa.errors import InputError, SimulationError
 
@@ -71,13 +72,11 @@ class StderrPump:
         if self.drop is not None and self.drop(line):
             self.dropped += 1
             return
-        try:
+        with contextlib.suppress(OSError):
             os.write(self.dest_fd, line.encode("utf-8", "replace"))
-        except OSError:
-            pass
 
     def _pump(self) -> None:
-        with io.open(self.read_fd, "r", encoding="utf-8", errors="replace", closefd=True) as fh:
+        with open(self.read_fd, encoding="utf-8", errors="replace", closefd=True) as fh:
             for line in fh:
                 with self._lock:
                     if self._hold:

@@ -18,6 +18,7 @@ no vehicle left), and the outputs are long: one ``steps.csv`` with an ``ego_id``
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import logging
@@ -33,12 +34,18 @@ from typing import Any
 import numpy as np
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.errors import EgoNotFoundError, InputError, ScenarioError, OutputError, SimulationError, SumoAcodwaError
+from sumo_acodwa.errors import (
+    EgoNotFoundError,
+    InputError,
+    OutputError,
+    ScenarioError,
+    SimulationError,
+    SumoAcodwaError,
+)
 from sumo_acodwa.kernels import ensure_compiled
 from sumo_acodwa.metrics.plot import Painter, run_job
-from sumo_acodwa.metrics.records import write_summaries, write_text_atomic
+from sumo_acodwa.metrics.records import RowWriter, write_summaries, write_text_atomic
 from sumo_acodwa.paramdoc import differences, documented_toml
-from sumo_acodwa.metrics.records import RowWriter
 from sumo_acodwa.scenario.files import EgoSpec, Scenario, automated_vehicles, fleet_sources, read_scenario
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.agent import EgoAgent, route_end, run_lane_map  # noqa: F401 - route_end, run_lane_map: API
@@ -334,15 +341,11 @@ def run_scenario(opts: RunOptions, cfg: Config) -> RunResult:
 def _remove(files: list[Path], folders: list[Path]) -> None:
     """Remove what a refused run created: its files, then its folders if empty (deepest first)."""
     for f in files:
-        try:
+        with contextlib.suppress(OSError):
             f.unlink()
-        except OSError:
-            pass
     for d in folders:
-        try:
+        with contextlib.suppress(OSError):
             d.rmdir()
-        except OSError:
-            pass
 
 
 def _run(b: be.Backend, scn: Scenario, egos: list[EgoSpec], opts: RunOptions, cfg: Config, out: Path) -> RunResult:

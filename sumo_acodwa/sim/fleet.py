@@ -37,8 +37,9 @@ from __future__ import annotations
 import hashlib
 import logging
 import math
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import InputError

@@ -26,6 +26,7 @@ vehicle the user's script commands by ``setSpeed`` would otherwise lose its spee
 
 from __future__ import annotations
 
+import contextlib
 import math
 from typing import Any
 
@@ -367,7 +368,5 @@ class FootprintLeader:
         self.held.clear()
 
     def _set(self, vid: str, v: float) -> None:
-        try:
+        with contextlib.suppress(self.error):   # the vehicle has left
             self.c.vehicle.setSpeed(vid, v)
-        except self.error:
-            pass   # the vehicle has left

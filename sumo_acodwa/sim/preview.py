@@ -7,6 +7,7 @@ stop (a parkingArea space, a breakdown) has arrived there.
 
 from __future__ import annotations
 
+import contextlib
 import math
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -97,10 +98,8 @@ def preview(scenario: Path, png: Path, ego_id: str = "ego", settle_s: float = 0.
         scene = Scene(b, ego_id, area, 60.0)
         static = scene.static()
         route = None
-        try:
+        with contextlib.suppress(NoPathError):
             route = astar_route(scene, (sx, sy, syaw), goal, plan_box)
-        except NoPathError:
-            pass
         counts = {k: static.kinds.count(k) for k in ("vehicle", "poi", "polygon")}
         off_road = off_road_vehicles(area, static)
         title = (f"{scn.name}: {counts['vehicle']} stopped/parked vehicles, {counts['poi']} POIs, "

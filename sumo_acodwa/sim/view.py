@@ -8,6 +8,7 @@ command drives over ``dwa.predict_time_s``. The ego is coloured by its state
 
 from __future__ import annotations
 
+import contextlib
 import math
 from typing import Any
 
@@ -84,17 +85,13 @@ class GuiView:
             self._draw(self.trajectory_id, _thin(arc), TRAJECTORY_COLOUR, 0.2)
         state = state_of(cmd)
         if state != self.state:
-            try:
+            with contextlib.suppress(self.error):
                 self.c.vehicle.setColor(self.ego_id, STATE_COLOURS[state])
-            except self.error:
-                pass
             self.state = state
 
     def clear(self) -> None:
         """Remove what this view has drawn."""
         for pid in sorted(self._drawn):
-            try:
+            with contextlib.suppress(self.error):
                 self.c.polygon.remove(pid)
-            except self.error:
-                pass
         self._drawn.clear()

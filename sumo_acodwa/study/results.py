@@ -14,8 +14,9 @@ import csv
 import io
 import json
 import os
+from collections.abc import Iterable, Mapping
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.metrics.records import SUMMARY_COLUMNS, TIMING_SUMMARY_COLUMNS, csv_line, write_text_atomic

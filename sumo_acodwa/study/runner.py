@@ -18,6 +18,7 @@ Only one batch at a time works in a directory (an ``flock`` on DIR/.lock).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import fcntl
 import logging
 import os
@@ -67,7 +68,7 @@ class _Lock:
         self.path = d / ".lock"
         self.fd = -1
 
-    def __enter__(self) -> "_Lock":
+    def __enter__(self) -> _Lock:
         self.fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
         try:
             fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -168,10 +169,8 @@ def _unmake(d: Path, fresh: list[Path], new_files: list[Path]) -> None:
         for f in new_files:
             f.unlink(missing_ok=True)
     for p in fresh:
-        try:
+        with contextlib.suppress(OSError):
             p.rmdir()
-        except OSError:
-            pass
 
 
 def _run_locked(study: Study, d: Path, n_workers: int, engine: str, scheduler: str | None, retry_failed: bool,

@@ -46,9 +46,10 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from sumo_acodwa.config import WEIGHT_SETS, Config, toml_value, tomllib
 from sumo_acodwa.errors import ConfigError, ScenarioError, StudyError

@@ -8,8 +8,8 @@ bisection: exact to about 1e-10, e.g. ``t_quantile(0.975, 1) = 12.7062``.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from statistics import NormalDist
-from typing import Iterable
 
 Z95 = NormalDist().inv_cdf(0.975)
 """1.959964: the normal 97.5 % quantile."""
