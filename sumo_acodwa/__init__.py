@@ -36,7 +36,7 @@ __all__ = ["EgoAgent", "Fleet", "Config", "load_config", "SumoAcodwaError", "Inp
            "__version__"]
 
 
-def __getattr__(name: str):
+def __getattr__(name: str) -> type:
     """``EgoAgent`` (sumo_acodwa.sim.agent) and ``Fleet`` (sumo_acodwa.sim.fleet), imported on first
     use: importing the planning core alone never loads the SUMO side."""
     if name == "EgoAgent":

@@ -21,9 +21,12 @@ import re
 import subprocess
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from sumo_acodwa.errors import ConfigError, InputError, SumoAcodwaError
+
+if TYPE_CHECKING:
+    from sumo_acodwa.config import Config
 
 log = logging.getLogger("sumo_acodwa")
 
@@ -54,7 +57,7 @@ def parse_sets(items: list[str]) -> dict[str, Any]:
     return out
 
 
-def build_config(config_file: str | None, sets: dict[str, Any], **direct: Any):
+def build_config(config_file: str | None, sets: dict[str, Any], **direct: Any) -> Config:
     from sumo_acodwa.config import Config, load_config
     cfg = load_config(config_file) if config_file else Config()
     over = {k: v for k, v in direct.items() if v is not None}

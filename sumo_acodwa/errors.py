@@ -48,7 +48,7 @@ class NoPathError(InputError):
         msg = f"no passage from start {_fmt(start)} to goal {_fmt(goal)}"
         super().__init__(msg + (f": {detail}" if detail else ""))
 
-    def __reduce__(self):  # picklable across worker processes
+    def __reduce__(self) -> tuple[type[NoPathError], tuple[object, object, str]]:  # picklable across worker processes
         return (NoPathError, (self.start, self.goal, self.detail))
 
 
@@ -65,7 +65,7 @@ class SearchLimitError(NoPathError):
                      "(the field is not proven blocked; hybrid.max_expansions and hybrid.max_time_s set them)"
                      + (f": {detail}" if detail else ""),)
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[type[NoPathError], tuple[object, object, str]]:
         return (SearchLimitError, (self.start, self.goal, self.detail))
 
 

@@ -34,12 +34,15 @@ that needs the oncoming lane, in order, from free-flow crossing times.
 from __future__ import annotations
 
 import csv
+import io
 import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 IN_LANE_M = 0.2              # a body this deep in an oncoming lane is in it [m]
 STOPPED_MPS = 0.1            # a vehicle slower than this stands [m/s]
@@ -116,7 +119,7 @@ def read_fcd(path: str | Path, step_length_s: float = 0.1) -> Fcd:
     return Fcd(np.rint(arr["t"] / step_length_s).astype(int), **arr)
 
 
-def _parse_fcd(fh, cols: dict[str, list]) -> None:
+def _parse_fcd(fh: io.BufferedIOBase, cols: dict[str, list]) -> None:
     t = 0.0
     for ev, el in ET.iterparse(fh, events=("start", "end")):
         if el.tag == "timestep":
@@ -176,7 +179,7 @@ def read_statics(additional_files: list[str | Path]) -> list[tuple[str, object]]
     return out
 
 
-def lanes_from_net(net, bbox: tuple[float, float, float, float] | None = None) -> LaneSet:
+def lanes_from_net(net: Any, bbox: tuple[float, float, float, float] | None = None) -> LaneSet:
     """The network's non-internal lanes that allow passenger cars (sumolib net), within ``bbox``
     (xmin, ymin, xmax, ymax) when given."""
     ids, shapes, widths, links = [], [], [], {}
@@ -198,13 +201,15 @@ def lanes_from_net(net, bbox: tuple[float, float, float, float] | None = None) -
 # ----------------------------------------------------------------------------- geometry
 
 
-def front_to_centre(fx, fy, angle_deg, length):
+def front_to_centre(fx: np.ndarray, fy: np.ndarray, angle_deg: np.ndarray,
+                    length: np.ndarray | float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """FCD front bumper and navigational angle -> centre x, y and ENU yaw (arrays)."""
     yaw = np.radians(90.0 - np.asarray(angle_deg, dtype=float))
     return fx - 0.5 * length * np.cos(yaw), fy - 0.5 * length * np.sin(yaw), yaw
 
 
-def corners(cx, cy, yaw, length, width) -> np.ndarray:
+def corners(cx: npt.ArrayLike, cy: npt.ArrayLike, yaw: npt.ArrayLike, length: npt.ArrayLike,
+            width: npt.ArrayLike) -> np.ndarray:
     """(N, 4, 2) corners of oriented rectangles (counter-clockwise)."""
     cx, cy, yaw, length, width = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (cx, cy, yaw, length, width)))
     c, s = np.cos(yaw), np.sin(yaw)

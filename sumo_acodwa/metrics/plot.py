@@ -16,11 +16,19 @@ import pickle
 import subprocess
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
 if TYPE_CHECKING:
+    from types import ModuleType
+
+    from matplotlib.axes import Axes
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.collections import LineCollection
+    from matplotlib.colors import Normalize
+    from matplotlib.figure import Figure
+
     from sumo_acodwa.geometry import DrivableArea, ShapeSet
 
 log = logging.getLogger(__name__)
@@ -29,7 +37,7 @@ KIND_COLOURS = {"vehicle": "#2f4f8f", "poi": "#ff8c00", "polygon": "#b22222"}
 KIND_LABELS = {"vehicle": "stopped/parked vehicle", "poi": "POI (cone)", "polygon": "polygon (barrier)"}
 
 
-def _pyplot():
+def _pyplot() -> ModuleType:
     """matplotlib's pyplot on the file-only Agg backend."""
     import matplotlib
     matplotlib.use("Agg")
@@ -53,7 +61,7 @@ def world_layers(area: DrivableArea, static: ShapeSet) -> dict[str, Any]:
     return layers
 
 
-def _draw_world(ax, layers: dict[str, Any], bbox: tuple[float, float, float, float], labels: bool = True) -> None:
+def _draw_world(ax: Axes, layers: dict[str, Any], bbox: tuple[float, float, float, float], labels: bool = True) -> None:
     """Drivable area in light grey, static obstacles in dark colours by kind."""
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle, Patch
@@ -196,7 +204,7 @@ def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarr
     if tight:   # the overview on top, the insets' row below it
         pos = ax.get_position()
         H = fig.get_size_inches()[1]
-        ax.set_position([pos.x0, pos.y1 - ax_h / H, pos.width, ax_h / H])
+        ax.set_position((pos.x0, pos.y1 - ax_h / H, pos.width, ax_h / H))
         ax.set_anchor("S")      # the strip at the bottom of its box, next to the insets
     norm = Normalize(float(np.min(speed)) if len(speed) else 0.0, float(np.max(speed)) if len(speed) else 1.0)
     lc = _draw_content(ax, layers, (x0, y0, x1, y1), xy, speed, routes, start, goal, tracks, stops, arrows, norm,
@@ -226,14 +234,14 @@ def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarr
             ax.add_patch(Rectangle((bx0, by0), bx1 - bx0, by1 - by0, fill=False, edgecolor="black", lw=0.8,
                                    zorder=6))
             ax.text(bx0, by1, f" {name}", va="top", ha="left", fontsize=8, fontweight="bold", zorder=7)
-            iax = fig.add_axes([pos.x0 + k * (iw + gap), bottom, iw, inset_h / H])
+            iax = fig.add_axes((pos.x0 + k * (iw + gap), bottom, iw, inset_h / H))
             _draw_content(iax, layers, (bx0, by0, bx1, by1), xy, speed, routes, start, goal, tracks, stops, arrows,
                           norm, False)
             iax.plot(tx, ty, "o", mfc="none", mec="black", ms=9, zorder=6)
             iax.set_title(f"{name}: the path's centre {d:.2f} m from the nearest obstacle", fontsize=8)
             iax.tick_params(labelsize=7)
-            iax.xaxis.label.set_size(7)
-            iax.yaxis.label.set_size(7)
+            iax.xaxis.label.set_fontsize(7)
+            iax.yaxis.label.set_fontsize(7)
             if k:
                 iax.set_ylabel("")
         fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, bottom - 0.45 / H),
@@ -242,10 +250,10 @@ def draw_run(path: Path, layers: dict[str, Any], xy: np.ndarray, speed: np.ndarr
     plt.close(fig)
 
 
-def _draw_content(ax, layers: dict[str, Any], bbox: tuple[float, float, float, float], xy: np.ndarray,
+def _draw_content(ax: Axes, layers: dict[str, Any], bbox: tuple[float, float, float, float], xy: np.ndarray,
                   speed: np.ndarray, routes: list[np.ndarray], start: tuple[float, float], goal: tuple[float, float],
                   tracks: dict[str, np.ndarray], stops: dict[str, np.ndarray] | None, arrows: np.ndarray | None,
-                  norm, labels: bool):
+                  norm: Normalize, labels: bool) -> LineCollection | None:
     """The world, the lanes' directions (``arrows``), the routes, the moving vehicles' tracks, the ego's
     path coloured by speed (``norm``), where it stood or reversed, start and goal, on ``ax`` over
     ``bbox``; legend labels when ``labels``. Returns the path's LineCollection (None without a path)."""
@@ -296,7 +304,7 @@ def _draw_content(ax, layers: dict[str, Any], bbox: tuple[float, float, float, f
 MARGIN_IN = 1.0
 
 
-def _figure(plt, w: float, h: float):
+def _figure(plt: ModuleType, w: float, h: float) -> tuple[Figure, Axes]:
     """A ``w x h`` inch figure with one axes where matplotlib's default subplot parameters put it,
     on a canvas :data:`MARGIN_IN` larger on every side."""
     m = MARGIN_IN
@@ -309,19 +317,20 @@ def _figure(plt, w: float, h: float):
     return fig, ax
 
 
-def _save_tight(fig, path, dpi: float, pad_inches: float) -> None:
+def _save_tight(fig: Figure, path: str | Path, dpi: float, pad_inches: float) -> None:
     """``fig.savefig(path, dpi=dpi, bbox_inches="tight", pad_inches=pad_inches)`` in one drawing
     instead of two (savefig draws once to find the tight box, then again to write it): drawn once,
     the tight box, padded, is cut out of the pixels. Where the box reaches beyond the canvas
     (:func:`_figure`'s margin), savefig does it."""
+    canvas = cast("FigureCanvasAgg", fig.canvas)     # the Agg backend's (:func:`_pyplot`)
     fig.set_dpi(dpi)
-    fig.canvas.draw()
-    box = fig.get_tightbbox(fig.canvas.get_renderer()).padded(pad_inches)
+    canvas.draw()
+    box = fig.get_tightbbox(canvas.get_renderer()).padded(pad_inches)
     W, H = fig.get_size_inches()
     if box.x0 < 0 or box.y0 < 0 or box.x1 > W or box.y1 > H:
         fig.savefig(path, dpi=dpi, bbox_inches="tight", pad_inches=pad_inches)
         return
-    img = np.asarray(fig.canvas.buffer_rgba())
+    img = np.asarray(canvas.buffer_rgba())
     x0, x1 = int(np.floor(box.x0 * dpi)), int(np.ceil(box.x1 * dpi))
     y0, y1 = int(np.floor((H - box.y1) * dpi)), int(np.ceil((H - box.y0) * dpi))
     _pyplot().imsave(path, img[y0:y1, x0:x1], dpi=dpi)

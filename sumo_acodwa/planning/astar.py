@@ -94,7 +94,7 @@ def reachable(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int]) ->
 
 
 @kernel
-def _joined4(blocked, ny, nx, s, g):
+def _joined4(blocked: np.ndarray, ny: int, nx: int, s: int, g: int) -> bool:
     """Whether the free cell ``g`` is 4-connected to the free cell ``s`` (flat indices): a flood fill
     from ``s`` that stops when it reaches ``g``."""
     seen = np.zeros(ny * nx, np.uint8)

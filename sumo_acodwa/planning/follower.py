@@ -13,9 +13,10 @@ import math
 
 import numpy as np
 
-from sumo_acodwa.config import Config
+from sumo_acodwa.config import Config, VehicleConfig
 from sumo_acodwa.planning.grid import ClearanceField, RouteGrid
 from sumo_acodwa.planning.route import Route
+from sumo_acodwa.planning.world import EgoState
 
 
 class RouteFollower:
@@ -46,7 +47,7 @@ class RouteFollower:
         self._s = max(self._s, s)
 
     # -- the look-ahead target -------------------------------------------------
-    def target(self, ego, grid: RouteGrid, field: ClearanceField) -> tuple[float, float]:
+    def target(self, ego: EgoState, grid: RouteGrid, field: ClearanceField) -> tuple[float, float]:
         """The look-ahead point: the route point ``max(lookahead_min, v * lookahead_time)`` ahead,
         pulled back along the route until the route grid shows a line of sight to it
         (so at a sharp turn the car aims at the corner, not across the obstacle)."""
@@ -67,13 +68,13 @@ class RouteFollower:
         return self.route.point_at(max(s_t, self._s + 2.0))
 
     # -- speed caps --------------------------------------------------------------
-    def speed_cap(self, ego, goal: tuple[float, float], veh, field: ClearanceField) -> float:
+    def speed_cap(self, ego: EgoState, goal: tuple[float, float], veh: VehicleConfig, field: ClearanceField) -> float:
         """The speed [m/s] the route ahead allows (inf: no cap): the least of the corner, passage
         and goal-approach caps."""
         v_cap = min(self.corner_speed_cap(ego.v, veh), self.passage_speed_cap(ego.v, veh, field))
         return min(v_cap, self.goal_speed_cap(ego, goal))
 
-    def corner_speed_cap(self, v: float, veh) -> float:
+    def corner_speed_cap(self, v: float, veh: VehicleConfig) -> float:
         """Speed [m/s] from which the car can still brake, at ``corner_decel_mps2``, to the
         speed each bend ahead allows: ``w_max * corner_turn_m / turn``, with ``turn`` the route's
         heading change within ``corner_turn_m`` after the bend's start (turning it at the
@@ -107,7 +108,7 @@ class RouteFollower:
         d = np.maximum(0.0, s_v[ahead] - self._s)
         return float(np.min(np.sqrt(v_corner * v_corner + 2.0 * cfg.corner_decel_mps2 * d)))
 
-    def passage_speed_cap(self, v: float, veh, field: ClearanceField) -> float:
+    def passage_speed_cap(self, v: float, veh: VehicleConfig, field: ClearanceField) -> float:
         """Speed [m/s] from which the car can still brake, at ``passage_decel_mps2``, to
         ``creep_speed_mps`` where the route ahead runs with less than ``dist_threshold_m`` to spare
         either side (the fine field's clearance at the route point less half the car's width).
@@ -142,7 +143,7 @@ class RouteFollower:
         d = s[narrow] - self._s
         return float(np.min(np.sqrt(cfg.creep_speed_mps ** 2 + 2.0 * a * d)))
 
-    def goal_speed_cap(self, ego, goal: tuple[float, float]) -> float:
+    def goal_speed_cap(self, ego: EgoState, goal: tuple[float, float]) -> float:
         """The goal-approach cap [m/s]: ``sqrt(2 a d) + 1``, ``a`` = ``approach_decel_mps2`` and ``d``
         the distance to the goal tolerance's edge (inf when ``a`` is 0)."""
         cfg = self.cfg

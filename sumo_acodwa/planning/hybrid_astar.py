@@ -29,8 +29,10 @@ import logging
 import math
 import time
 from dataclasses import dataclass
+from typing import TypeAlias
 
 import numpy as np
+import numpy.typing as npt
 
 from sumo_acodwa.config import HybridConfig, VehicleConfig
 from sumo_acodwa.errors import InputError, NoPathError, SearchLimitError
@@ -43,6 +45,10 @@ from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap, lane_cost
 from sumo_acodwa.planning.replan import HEURISTIC_CELLS, meter
 
 log = logging.getLogger(__name__)
+
+#: where a search may go (:func:`corridor_mask`): a mask over the field's grid (uint8 tiles or a dense bool
+#: array), or (points (K, 2), max_distance_m) around a polyline; None: anywhere
+Corridor: TypeAlias = "TiledArray | np.ndarray | tuple[npt.ArrayLike, float] | None"
 
 _LOOKUP_SLACK_M = 0.2   # true clearance - lower bound, at most (two half-diagonals of 0.1 m, edge EDT)
 
@@ -218,7 +224,7 @@ def lane_move_factors(spec: GridSpec, lanes: LaneMap, wrong_way_cost: float, off
     return out
 
 
-def corridor_mask(field: ClearanceField, corridor) -> TiledArray | None:
+def corridor_mask(field: ClearanceField, corridor: Corridor) -> TiledArray | None:
     """A mask (uint8, 1 inside) over the field's grid from ``corridor``: None, a ``(ny, nx)`` bool array, a
     :class:`~sumo_acodwa.planning.grid.TiledArray`, or ``(points (K, 2), max_distance_m)`` -- the cells
     whose centres lie within that distance (plus half a cell) of the centre of a cell the polyline through
@@ -452,7 +458,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
                  goal: tuple[float, float] | tuple[float, float, float], length_m: float, width_m: float,
                  veh: VehicleConfig, cfg: HybridConfig, obstacles: ShapeSet | None = None,
                  margin_m: float | None = None, reverse: bool | None = None, goal_tolerance_m: float = 2.0,
-                 corridor=None, guide: np.ndarray | None = None, max_time_s: float | None = None,
+                 corridor: Corridor = None, guide: np.ndarray | None = None, max_time_s: float | None = None,
                  lanes: LaneMap | None = None, wrong_way_cost: float = 0.0, off_route_cost: float = 0.0,
                  lane_body_cost: float = 0.0) -> HybridPath:
     """A drivable path of the rectangle ``length_m x width_m`` from ``start`` (x, y, yaw) to ``goal``.

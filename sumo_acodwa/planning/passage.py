@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -68,7 +69,7 @@ def relieve_road(field: ClearanceField, relief_m: float) -> ClearanceField:
 
 
 def road_margin(area: DrivableArea, start_pose: tuple[float, float, float], goal_xy: tuple[float, float],
-                margins: tuple[float, ...] = (0.4, 0.3, 0.2), **kw) -> Passage:
+                margins: tuple[float, ...] = (0.4, 0.3, 0.2), **kw: Any) -> Passage:
     """The empty road's own margin: the first of ``margins`` (largest first) at which
     :func:`classify_passage` finds a path with no obstacles; ``kind`` "blocked" when none does
     (``margin_m`` is then the last tried). ``kw`` go to :func:`classify_passage`."""

@@ -55,12 +55,13 @@ import subprocess
 import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import InputError, NoPathError, ScenarioError
-from sumo_acodwa.geometry import Disc, Rect, Shape, ShapeSet
+from sumo_acodwa.geometry import Disc, DrivableArea, Rect, Shape, ShapeSet
 from sumo_acodwa.scenario import generate as g
 
 log = logging.getLogger(__name__)
@@ -412,7 +413,7 @@ def generate_street(seed: int, out_dir: Path | str, lanes: int = 1, curved: bool
     return cfg_path
 
 
-def _layout(net) -> g.RouteLayout:
+def _layout(net: Any) -> g.RouteLayout:
     """The route fields' layout on ``fwd``, the ego's front bumper at DEPART_POS_M: from a start
     1 m from the dead end (the route fields' 5.5 m) Hybrid A* finds no comfortable path past
     obstacles on these streets although one exists (measured: search space exhausted after
@@ -424,7 +425,8 @@ def _layout(net) -> g.RouteLayout:
                    depart_pos=DEPART_POS_M)
 
 
-def _comfortable(area, pieces: list[Piece], slots, lay, cfg: Config, box, cache: dict) -> bool:
+def _comfortable(area: DrivableArea, pieces: list[Piece], slots: dict[int, g.Slot], lay: g.RouteLayout, cfg: Config,
+                 box: tuple[float, float, float, float], cache: dict) -> bool:
     from sumo_acodwa.planning.passage import classify_passage
     s = lay.start
     try:

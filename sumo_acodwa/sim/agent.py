@@ -204,7 +204,7 @@ class Track:
     others: dict[str, list] = field(default_factory=dict)
 
 
-def resize_ego(conn, ego: str, cfg: Config) -> None:
+def resize_ego(conn: Any, ego: str, cfg: Config) -> None:
     """Give the SUMO vehicle ``vehicle.length_m`` / ``vehicle.width_m`` where the config sets them to
     other than their defaults (``setLength`` / ``setWidth``), so the size the config records is the
     one that ran, in SUMO and in the planner alike; at their defaults the vType's size stays."""

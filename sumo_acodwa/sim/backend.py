@@ -243,7 +243,7 @@ def fold_network_warnings(text: str) -> str:
                             "--sumo-warnings shows them all\n")
 
 
-def _capture_stderr(fn, exc_type, fold_network: bool = False) -> str | None:
+def _capture_stderr(fn: Callable[[], object], exc_type: type[BaseException], fold_network: bool = False) -> str | None:
     """Run ``fn`` with the process's stderr captured; on ``exc_type`` return SUMO's error text. With
     ``fold_network``, its warnings about the network's traffic-light programs are one line."""
     fd = 2

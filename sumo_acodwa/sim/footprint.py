@@ -160,8 +160,10 @@ def _length_3d(sh: np.ndarray) -> float:
 
 
 @kernel
-def _locate(points, pts, start, factor, length, internal, cell_start, cell_lanes, x0, y0, cell, nx, ny, reach,
-            status, lane_out, pos_out, at_out):
+def _locate(points: np.ndarray, pts: np.ndarray, start: np.ndarray, factor: np.ndarray, length: np.ndarray,
+            internal: np.ndarray, cell_start: np.ndarray, cell_lanes: np.ndarray, x0: float, y0: float, cell: float,
+            nx: int, ny: int, reach: float, status: np.ndarray, lane_out: np.ndarray, pos_out: np.ndarray,
+            at_out: np.ndarray) -> None:
     """:meth:`LaneLocator.locate`: SUMO's formulas step by step (see the class)."""
     for k in range(points.shape[0]):
         px, py = points[k, 0], points[k, 1]
@@ -195,7 +197,7 @@ def _locate(points, pts, start, factor, length, internal, cell_start, cell_lanes
 
 
 @kernel
-def _nearest_offset(pts, a, b, px, py):
+def _nearest_offset(pts: np.ndarray, a: int, b: int, px: float, py: float) -> float:
     """PositionVector::nearest_offset_to_point2D(p, perpendicular=false) of the shape pts[a:b]."""
     min_d = 1.7976931348623157e308
     nearest = -1.0
@@ -221,7 +223,7 @@ def _nearest_offset(pts, a, b, px, py):
 
 
 @kernel
-def _at_offset_2d(pts, a, b, pos):
+def _at_offset_2d(pts: np.ndarray, a: int, b: int, pos: float) -> tuple[float, float]:
     """PositionVector::positionAtOffset2D(pos) of the shape pts[a:b] (x, y)."""
     seen = 0.0
     for i in range(a, b - 1):
@@ -237,7 +239,7 @@ def _at_offset_2d(pts, a, b, pos):
 
 
 @kernel
-def _at_offset_3d(pts, a, b, pos):
+def _at_offset_3d(pts: np.ndarray, a: int, b: int, pos: float) -> tuple[float, float]:
     """PositionVector::positionAtOffset(pos) of the shape pts[a:b] (x, y; lengths in 3D)."""
     seen = 0.0
     for i in range(a, b - 1):

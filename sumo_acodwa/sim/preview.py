@@ -11,11 +11,13 @@ import contextlib
 import math
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.geometry import DrivableArea, ShapeSet
 from sumo_acodwa.metrics.plot import plot_run
 from sumo_acodwa.planning.controller import Controller, planning_bbox
 from sumo_acodwa.planning.route import Route
@@ -52,7 +54,7 @@ def astar_route(scene: Scene, start: tuple[float, float, float], goal: tuple[flo
     return Controller(PREVIEW_CONFIG, np.random.default_rng(0), plan_box).prepare(snap)
 
 
-def _on_the_way(c, ego_id: str) -> int:
+def _on_the_way(c: Any, ego_id: str) -> int:
     """Vehicles (not the ego) that have a stop ahead and are not stopped yet."""
     n = 0
     for vid in c.vehicle.getIDList():
@@ -114,7 +116,7 @@ def preview(scenario: Path, png: Path, ego_id: str = "ego", settle_s: float = 0.
         b.close()
 
 
-def off_road_vehicles(area, static) -> list[str]:
+def off_road_vehicles(area: DrivableArea, static: ShapeSet) -> list[str]:
     """Ids of the static vehicles no corner (nor the centre) of which is on the drivable area."""
     out = []
     for i, kind in enumerate(static.kinds):

@@ -21,13 +21,16 @@ import argparse
 import logging
 import math
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from sumo_acodwa.errors import StudyError
 from sumo_acodwa.planning import registry
 from sumo_acodwa.study import results
 from sumo_acodwa.study.spec import DENSITY_NAMES
 from sumo_acodwa.study.stats import mean_ci, wilson
+
+if TYPE_CHECKING:
+    import pandas as pd  # imported where a report is made
 
 log = logging.getLogger(__name__)
 
@@ -40,7 +43,7 @@ MEANS = [  # (column, over which runs, label with unit)
 ]
 
 
-def load_runs(study_dir: Path):
+def load_runs(study_dir: Path) -> pd.DataFrame:
     """The study's runs (last row of each) as a DataFrame with numeric columns."""
     import pandas as pd
     path = study_dir / "summary.csv"
@@ -70,7 +73,7 @@ def _density_key(d: str) -> tuple[int, float, str]:
         return (3, 0.0, d)
 
 
-def _groups(df) -> list[tuple[str, str]]:
+def _groups(df: pd.DataFrame) -> list[tuple[str, str]]:
     seen: list[tuple[str, str]] = []
     for g, d in zip(df["scenario_group"], df["density"]):
         if (g, d) not in seen:
@@ -80,7 +83,7 @@ def _groups(df) -> list[tuple[str, str]]:
     return sorted(seen, key=lambda gd: (gd[1] != "", first[gd[0]], _density_key(gd[1])))
 
 
-def summarise(df) -> list[dict[str, Any]]:
+def summarise(df: pd.DataFrame) -> list[dict[str, Any]]:
     """One dict per scenario group x density x planner (see the module docstring)."""
     out = []
     planners = list(dict.fromkeys(df["planner"]))
@@ -107,7 +110,7 @@ def summarise(df) -> list[dict[str, Any]]:
     return out
 
 
-def compare(df) -> list[dict[str, Any]]:
+def compare(df: pd.DataFrame) -> list[dict[str, Any]]:
     """ACO-DWA against classic DWA, paired by scenario and seed on runs both reached."""
     out = []
     ok = df[(df["status"] == "ok") & df["reached_goal"]]
@@ -155,7 +158,7 @@ def _study_name(study_dir: Path) -> str:
         return study_dir.name
 
 
-def _markdown(study_dir: Path, df, summ: list[dict[str, Any]], comp: list[dict[str, Any]], plots: list[str]) -> str:
+def _markdown(study_dir: Path, df: pd.DataFrame, summ: list[dict[str, Any]], comp: list[dict[str, Any]], plots: list[str]) -> str:
     n = len(df)
     st = df["status"].value_counts().to_dict()
     lines = [f"# Study report: {_study_name(study_dir)}", "", f"Study directory: `{study_dir}`", "",
