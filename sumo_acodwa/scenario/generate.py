@@ -48,19 +48,24 @@ files (no timestamps, fixed number formatting, the network copied in).
 
 from __future__ import annotations
 
+import argparse
 import logging
 import math
 import shutil
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 from xml.sax.saxutils import escape
 
 import numpy as np
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import InputError, NoPathError, ScenarioError
-from sumo_acodwa.geometry import Disc, Polygon, Rect, Shape, ShapeSet
+from sumo_acodwa.geometry import Disc, DrivableArea, Polygon, Rect, Shape, ShapeSet
+
+if TYPE_CHECKING:
+    from shapely.geometry.base import BaseGeometry
 
 log = logging.getLogger(__name__)
 
@@ -157,7 +162,7 @@ def obstacle_count(per_1000m2: float, area_m2: float) -> int:
     return int(round(per_1000m2 * area_m2 / 1000.0))
 
 
-def field_area_m2(area, lay: Layout) -> float:
+def field_area_m2(area: DrivableArea, lay: Layout) -> float:
     """The box field's area the density refers to [m^2]: the drivable area in ``lay.region``
     less the clear discs around the start and the goal."""
     import shapely
@@ -223,7 +228,7 @@ MAX_CROSSING_FLOWS = 2
 MAX_FLOW_LENGTH_M = 600.0
 
 
-def background_routes(net, route: list) -> list[list[str]]:
+def background_routes(net: Any, route: list[Any]) -> list[list[str]]:
     """Background traffic of a route field (``--moving``): routes that use none of the route's edges
     (its lanes carry the obstacles): the oncoming carriageway (from the edge opposite the route's
     last edge to the one opposite its first, when both exist), and up to MAX_CROSSING_FLOWS routes
@@ -231,11 +236,11 @@ def background_routes(net, route: list) -> list[list[str]]:
     leaving it, neither on the route nor opposite one of its edges. Deterministic: edges in id order."""
     on = {e.getID() for e in route}
 
-    def opposite(e):
+    def opposite(e: Any) -> Any | None:
         cand = [o for o in e.getToNode().getOutgoing() if o.getToNode() == e.getFromNode() and _passenger_lanes(o)]
         return min(cand, key=lambda o: o.getID()) if cand else None
 
-    def path(a, b):
+    def path(a: Any, b: Any) -> list[str] | None:
         p, _ = net.getShortestPath(a, b, vClass="passenger")
         if not p or any(e.getID() in on for e in p) or sum(e.getLength() for e in p) > MAX_FLOW_LENGTH_M:
             return None
@@ -275,7 +280,7 @@ def background_routes(net, route: list) -> list[list[str]]:
     return out
 
 
-def _slot(lane) -> Slot:
+def _slot(lane: Any) -> Slot:
     import sumolib
     shape = tuple((float(x), float(y)) for x, y, *_ in lane.getShape())
     L = float(lane.getLength())
@@ -284,11 +289,11 @@ def _slot(lane) -> Slot:
                 float(lane.getWidth()))
 
 
-def _passenger_lanes(edge) -> list:
+def _passenger_lanes(edge: Any) -> list[Any]:
     return [ln for ln in edge.getLanes() if ln.allows("passenger")]
 
 
-def find_route(net, net_path: Path, from_edge: str, to_edge: str) -> list:
+def find_route(net: Any, net_path: Path, from_edge: str, to_edge: str) -> list[Any]:
     """The passenger route (sumolib edges) from ``from_edge`` to ``to_edge``; InputError naming the
     problem for an unknown edge, an edge without a passenger lane or no route."""
     ends = []
@@ -305,7 +310,7 @@ def find_route(net, net_path: Path, from_edge: str, to_edge: str) -> list:
     return list(path)
 
 
-def route_layout(net, route: list) -> RouteLayout:
+def route_layout(net: Any, route: list[Any]) -> RouteLayout:
     """The ego's departure at the start of the first edge (on a lane that continues along the
     route, its front bumper at ROUTE_DEPART_POS_M), the goal ROUTE_GOAL_BEFORE_END_M before the
     end of the last edge's rightmost passenger lane, the route's lanes and the field's area."""
@@ -356,7 +361,7 @@ class Obstacle:
     end: float = 0.0     # route fields: its front bumper's lane position [m]
 
 
-def _on_lane(net, x: float, y: float) -> tuple[float, float, float] | None:
+def _on_lane(net: Any, x: float, y: float) -> tuple[float, float, float] | None:
     """A stopped vehicle stands on the lane centre: the centre and heading nearest to (x, y)."""
     import sumolib
     lane, pos = _nearest_lane(net, x, y)
@@ -370,7 +375,8 @@ def _on_lane(net, x: float, y: float) -> tuple[float, float, float] | None:
     return float(cx), float(cy), float(ang)
 
 
-def _draw(rng: np.random.Generator, n: int, lay: Layout, area, net, keep_traffic_lanes: bool) -> list[Obstacle]:
+def _draw(rng: np.random.Generator, n: int, lay: Layout, area: DrivableArea, net: Any,
+          keep_traffic_lanes: bool) -> list[Obstacle]:
     kinds = list(KIND_P)
     p = np.array([KIND_P[k] for k in kinds])
     out: list[Obstacle] = []
@@ -411,7 +417,7 @@ def _draw(rng: np.random.Generator, n: int, lay: Layout, area, net, keep_traffic
     return out
 
 
-def _side_gap_ok(road, slot: Slot, pos: float, lat: float, half_w: float) -> bool:
+def _side_gap_ok(road: BaseGeometry, slot: Slot, pos: float, lat: float, half_w: float) -> bool:
     """Whether the road (a shapely geometry) leaves SIDE_GAP_M on at least one side of an obstacle
     that spans ``lat +- half_w`` across ``slot`` at ``pos``: a cheap test that keeps hopeless
     placements (a car filling a one-lane road) out of the draws."""
@@ -433,7 +439,7 @@ def _side_gap_ok(road, slot: Slot, pos: float, lat: float, half_w: float) -> boo
     return False
 
 
-def _draw_route(rng: np.random.Generator, n: int, lay: RouteLayout, road) -> list[Obstacle]:
+def _draw_route(rng: np.random.Generator, n: int, lay: RouteLayout, road: BaseGeometry) -> list[Obstacle]:
     """``n`` obstacles on the route's lanes: wholly on their lane, END_GAP_M from its ends (no
     junction), their footprint ROUTE_CLEAR_M from start and goal, 0.4 m apart, cars on one lane
     at least a car length + 1 m apart (SUMO inserts them all)."""
@@ -553,7 +559,7 @@ def generate_scenario(network: str, density: str | float, seed: int, out_dir: Pa
                          moving_vph, max_draws)
 
 
-def _read(net_path: Path):
+def _read(net_path: Path) -> Any:
     """The network with internal lanes; a one-line InputError if it cannot be read."""
     from sumo_acodwa.sim.scene import read_net
     try:
@@ -567,14 +573,14 @@ def _read(net_path: Path):
     return net
 
 
-def _longest_edge(net, net_path: Path) -> str:
+def _longest_edge(net: Any, net_path: Path) -> str:
     edges = [e for e in net.getEdges(withInternal=False) if _passenger_lanes(e)]
     if not edges:
         raise ScenarioError(f"net file {net_path} has no edge for passenger cars")
     return max(edges, key=lambda e: (e.getLength(), e.getID())).getID()
 
 
-def _classify(area, obs: list[Obstacle], start: tuple[float, float, float], goal: tuple[float, float],
+def _classify(area: DrivableArea, obs: list[Obstacle], start: tuple[float, float, float], goal: tuple[float, float],
               cfg: Config, plan_box: tuple[float, float, float, float] | None = None,
               cache: dict | None = None, road_margin_m: float | None = None) -> bool:
     from sumo_acodwa.planning.passage import classify_passage
@@ -592,7 +598,8 @@ def _classify(area, obs: list[Obstacle], start: tuple[float, float, float], goal
         return False
 
 
-def _road_margin(area, lay: RouteLayout, cfg: Config, plan_box, cache: dict) -> float:
+def _road_margin(area: DrivableArea, lay: RouteLayout, cfg: Config, plan_box: tuple[float, float, float, float] | None,
+                 cache: dict) -> float:
     """The empty route's own margin from the road edge: the first of ROAD_MARGINS_M at which a
     forward Hybrid A* path exists without obstacles; a NoPathError (exit 2) when not even the
     last (the run's hard minimum ``map.min_clearance_m``) does."""
@@ -613,12 +620,13 @@ def _road_margin(area, lay: RouteLayout, cfg: Config, plan_box, cache: dict) -> 
     return ps.margin_m
 
 
-def _no_draw(start, goal, n: int, max_draws: int, seed: int) -> NoPathError:
+def _no_draw(start: tuple[float, ...], goal: tuple[float, float], n: int, max_draws: int, seed: int) -> NoPathError:
     return NoPathError(start[:2], goal, f"no passable field of {n} obstacles in {max_draws} draws "
                        f"(seed {seed}); lower the density or use --allow-blocked")
 
 
-def _generate_box(net, net_path: Path, net_name: str, name: str, lay: Layout, per1000: float, density, seed: int,
+def _generate_box(net: Any, net_path: Path, net_name: str, name: str, lay: Layout, per1000: float, density: str | float,
+                  seed: int,
                   out: Path, allow_blocked: bool, moving_vph: float, max_draws: int) -> Path:
     import sumolib
 
@@ -646,7 +654,8 @@ def _generate_box(net, net_path: Path, net_name: str, name: str, lay: Layout, pe
     return cfg_path
 
 
-def _generate_route(net, net_path: Path, name: str, route: list, per1000: float, density, seed: int, out: Path,
+def _generate_route(net: Any, net_path: Path, name: str, route: list[Any], per1000: float, density: str | float, seed: int,
+                    out: Path,
                     allow_blocked: bool, max_draws: int, moving_vph: float = 0.0) -> Path:
     from sumo_acodwa.sim.scene import drivable_area
     lay = route_layout(net, route)
@@ -687,7 +696,7 @@ def _generate_route(net, net_path: Path, name: str, route: list, per1000: float,
 # ----------------------------------------------------------------------------- XML
 
 
-def _nearest_lane(net, x: float, y: float):
+def _nearest_lane(net: Any, x: float, y: float) -> tuple[Any | None, float]:
     """The passenger lane whose centreline is nearest to (x, y), and the lane position there.
 
     Searched within 10 m, then (for wide lanes such as the plaza's 50 m one, whose
@@ -708,7 +717,7 @@ def _nearest_lane(net, x: float, y: float):
     return lane, float(pos)
 
 
-def _stand(net, o: Obstacle):
+def _stand(net: Any, o: Obstacle) -> tuple[Any, float] | None:
     """The lane a parked or stopped vehicle belongs to and the lane position of its front
     bumper (its stop's end), or None off every lane."""
     lane, pos = _nearest_lane(net, o.x, o.y)
@@ -717,11 +726,11 @@ def _stand(net, o: Obstacle):
     return lane, min(max(pos + CAR_L / 2, CAR_L + 0.1), lane.getLength())
 
 
-def _widest_lane(net) -> float:
+def _widest_lane(net: Any) -> float:
     return max((l.getWidth() for e in net.getEdges() for l in e.getLanes()), default=0.0)
 
 
-def _depart_at(lane, centre_pos: float, x: float, y: float) -> tuple[float, float]:
+def _depart_at(lane: Any, centre_pos: float, x: float, y: float) -> tuple[float, float]:
     """departPos (the front bumper's lane position) and departPosLat (left of the lane centre
     positive) that put the ego's centre at (x, y) on ``lane``, ``centre_pos`` being its lane position."""
     import sumolib
@@ -733,7 +742,7 @@ def _depart_at(lane, centre_pos: float, x: float, y: float) -> tuple[float, floa
     return min(max(pos + CAR_L / 2, CAR_L), L), lat
 
 
-def _routes_xml(net, obs: list[Obstacle], lay: Layout, name: str, moving_vph: float) -> str:
+def _routes_xml(net: Any, obs: list[Obstacle], lay: Layout, name: str, moving_vph: float) -> str:
     sx, sy, sa = lay.start
     ego_lane, ego_pos = _nearest_lane(net, sx, sy)
     if ego_lane is None:
@@ -776,7 +785,7 @@ def _routes_xml(net, obs: list[Obstacle], lay: Layout, name: str, moving_vph: fl
     return "\n".join(lines) + "\n"
 
 
-def _additional_xml(net, obs: list[Obstacle], name: str) -> str:
+def _additional_xml(net: Any, obs: list[Obstacle], name: str) -> str:
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f"<!-- {name}: parked vehicles stand in their parkingArea's explicit space (front bumper x,y; "
              "vehicle angle = 180 - space angle); cones are POIs (width = diameter); barriers are polygons -->",
@@ -855,7 +864,7 @@ def _route_additional_xml(obs: list[Obstacle], head: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _shape_xml(k: int, o) -> str:
+def _shape_xml(k: int, o: Obstacle) -> str:
     """The additional-file line of a cone (a POI, width = diameter) or a barrier (a filled polygon)."""
     if o.kind == "cone":
         return (f'    <poi id="cone_{k}" type="cone" x="{o.x:.2f}" y="{o.y:.2f}" color="orange" '
@@ -885,7 +894,7 @@ def _cfg_xml(name: str, net_file: str | None = None) -> str:
 """
 
 
-def generate_cli(args) -> int:
+def generate_cli(args: argparse.Namespace) -> int:
     if (args.network is None) == (args.net is None):
         raise InputError("generate: give the network once: --network NAME_OR_FILE or --net FILE")
     if args.network == "street":
