@@ -286,10 +286,12 @@ def _pool_add(pool: list, cost: float, path: np.ndarray, it: int, size: int) -> 
 
 
 @kernel
-def _colony(tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s, g, n_ants, max_steps, seeds, alpha, rho,
-            q, cell_m,
-            per_edge, straggler, mmas, mmas_ratio, stack, moves, cand, cand_len, cand_cost, curve, it_best,
-            arrived_count, meter):
+def _colony(tau: np.ndarray, eta_b: np.ndarray, mc: np.ndarray, mc_dense: np.ndarray, legal: np.ndarray,
+            inv: np.ndarray, compact: bool, offset: np.ndarray, nx: int, s: int, g: int, n_ants: int, max_steps: int,
+            seeds: np.ndarray, alpha: float, rho: float, q: float, cell_m: float, per_edge: bool, straggler: float,
+            mmas: bool, mmas_ratio: float, stack: np.ndarray, moves: np.ndarray, cand: np.ndarray,
+            cand_len: np.ndarray, cand_cost: np.ndarray, curve: np.ndarray, it_best: np.ndarray,
+            arrived_count: np.ndarray, meter: np.ndarray) -> float:
     """All iterations of the colony (eqs 1-3) on the pheromone ``tau (n, 8)`` of the colony's
     cells (updated in place, up to the returned scale: the trail is ``scale * tau``). ``mc``,
     ``legal``: the cells' move costs and allowed moves (bits); ``inv (ny * nx,)``: each flat grid
@@ -320,9 +322,12 @@ def _colony(tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s, g, n_a
     return scale
 
 
-def _colony_parts(parts, tau, eta_b, mc, mc_dense, legal, inv, compact, offset, nx, s, g, n_ants, max_steps, seeds,
-                  alpha, rho, q, cell_m, per_edge, straggler, mmas, mmas_ratio, stack, moves, cand, cand_len,
-                  cand_cost, curve, it_best, arrived_count, meter):
+def _colony_parts(parts: int, tau: np.ndarray, eta_b: np.ndarray, mc: np.ndarray, mc_dense: np.ndarray,
+                  legal: np.ndarray, inv: np.ndarray, compact: bool, offset: np.ndarray, nx: int, s: int, g: int,
+                  n_ants: int, max_steps: int, seeds: np.ndarray, alpha: float, rho: float, q: float, cell_m: float,
+                  per_edge: bool, straggler: float, mmas: bool, mmas_ratio: float, stack: np.ndarray,
+                  moves: np.ndarray, cand: np.ndarray, cand_len: np.ndarray, cand_cost: np.ndarray,
+                  curve: np.ndarray, it_best: np.ndarray, arrived_count: np.ndarray, meter: np.ndarray) -> float:
     """:func:`_colony` with each iteration's ants walked in ``parts`` ranges at once, one thread
     each (the walk holds no GIL): the same arrivals, so the same routes, curves and trail bit for
     bit (:func:`_walk_ants`). The ant moves counted into ``meter`` are those walked, a few more
@@ -350,7 +355,10 @@ def _colony_parts(parts, tau, eta_b, mc, mc_dense, legal, inv, compact, offset, 
 
 
 @kernel
-def _colony_setup(tau, eta_b, alpha, legal, inv, offset, g, n_ants, max_steps, nx, n_flat):
+def _colony_setup(tau: np.ndarray, eta_b: np.ndarray, alpha: float, legal: np.ndarray, inv: np.ndarray,
+                  offset: np.ndarray, g: int, n_ants: int, max_steps: int, nx: int, n_flat: int
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                             np.ndarray, np.ndarray]:
     """The colony's working arrays: each ant's depth, the visited marks (padded: :func:`_walk_ants`)
     and the list to clear them, loop removal's table, the walks' costs, the fewest moves to g, eq
     1's weights, and each ant's steps and end state."""
@@ -370,9 +378,12 @@ def _colony_setup(tau, eta_b, alpha, legal, inv, offset, g, n_ants, max_steps, n
 
 
 @kernel
-def _colony_update(it, arrived, tau, w, eta_b, alpha, mc, mc_dense, inv, compact, nx, rho, q, cell_m, per_edge,
-                   mmas, mmas_ratio, stack, moves, depth, last, walk_cost, cand, cand_len, cand_cost, curve,
-                   it_best, arrived_count, meter, scale, best):
+def _colony_update(it: int, arrived: np.ndarray, tau: np.ndarray, w: np.ndarray, eta_b: np.ndarray, alpha: float,
+                   mc: np.ndarray, mc_dense: np.ndarray, inv: np.ndarray, compact: bool, nx: int, rho: float, q: float,
+                   cell_m: float, per_edge: bool, mmas: bool, mmas_ratio: float, stack: np.ndarray,
+                   moves: np.ndarray, depth: np.ndarray, last: np.ndarray, walk_cost: np.ndarray, cand: np.ndarray,
+                   cand_len: np.ndarray, cand_cost: np.ndarray, curve: np.ndarray, it_best: np.ndarray,
+                   arrived_count: np.ndarray, meter: np.ndarray, scale: float, best: float) -> tuple[float, float]:
     """The rest of iteration ``it`` after its walks (``arrived``): evaporation and deposit (eq 3),
     its cheapest walks to ``cand``, MAX-MIN bounds, the weights again; returns the trail's scale
     and the best cost so far."""
@@ -393,7 +404,31 @@ def _colony_update(it, arrived, tau, w, eta_b, alpha, mc, mc_dense, inv, compact
                 tau[i, k] *= scale
         scale = 1.0
     _deposit(tau, w, eta_b, alpha, mc, inv, compact, stack, moves, depth, arrived, q / scale, cell_m, per_edge, walk_cost)
-    # this iteration's R cheapest walks (the first on a tie), loops removed
+    best = _keep_cheapest(it, R, arrived, stack, depth, walk_cost, mc_dense, nx, last, cand, cand_len, cand_cost, it_best,
+                          best)
+    if full:
+        if mmas and best < np.inf:
+            tmax = q / (rho * max(best * cell_m, 1e-9)) if rho > 0 else q
+            tmin = tmax / mmas_ratio
+            for i in range(n_cells):
+                for k in range(8):
+                    tau[i, k] = min(max(tau[i, k], tmin), tmax)
+        for i in range(n_cells):
+            for k in range(8):
+                tau[i, k] = max(tau[i, k], 1e-300)
+        _weights(tau, eta_b, alpha, w)
+    curve[it] = best
+    return scale, best
+
+
+@kernel
+def _keep_cheapest(it: int, R: int, arrived: np.ndarray, stack: np.ndarray, depth: np.ndarray, walk_cost: np.ndarray,
+                   mc_dense: np.ndarray, nx: int, last: np.ndarray, cand: np.ndarray, cand_len: np.ndarray,
+                   cand_cost: np.ndarray, it_best: np.ndarray, best: float) -> float:
+    """Iteration ``it``'s ``R`` cheapest arrived walks (the first on a tie; taken off ``arrived``), loops
+    removed, into rows ``it * R ..`` of ``cand`` with their lengths and costs [cells]; ``it_best[it]``
+    their least cost; returns the best cost so far (``best`` or less)."""
+    n_ants = len(arrived)
     for r in range(R):
         j = -1
         for a in range(n_ants):
@@ -413,19 +448,7 @@ def _colony_update(it, arrived, tau, w, eta_b, alpha, mc, mc_dense, inv, compact
         cand_cost[m] = c
         it_best[it] = min(it_best[it], c)
         best = min(best, c)
-    if full:
-        if mmas and best < np.inf:
-            tmax = q / (rho * max(best * cell_m, 1e-9)) if rho > 0 else q
-            tmin = tmax / mmas_ratio
-            for i in range(n_cells):
-                for k in range(8):
-                    tau[i, k] = min(max(tau[i, k], tmin), tmax)
-        for i in range(n_cells):
-            for k in range(8):
-                tau[i, k] = max(tau[i, k], 1e-300)
-        _weights(tau, eta_b, alpha, w)
-    curve[it] = best
-    return scale, best
+    return best
 
 
 @kernel
@@ -532,14 +555,8 @@ def _walk_ants(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.ndar
                 total += w[c, k] * (1 - seen[p + offset[k] + pad])   # 0 if visited: a product, no branch
                 cum[k] = total
             if not total > 0.0:       # (the weights are finite, <= W_MAX: so is their sum)
-                # no move with weight: a dead end, or every trail here at its floor (tau^alpha
-                # underflowed: the heuristic alone); an allowed move left without weight at all: uniformly
-                m = legal[c]
-                n_ok = 0
-                for k in range(8):
-                    if (m >> k) & 1 and not seen[p + offset[k] + pad]:
-                        n_ok += 1
-                if n_ok == 0:      # dead end: step back; the dead cell stays visited
+                total = _weightless_draw(legal[c], eta_b, c, seen, p, pad, offset, cum)
+                if not total > 0.0:      # dead end: step back; the dead cell stays visited
                     d -= 1
                     if d <= 0:
                         state[a] = 2
@@ -547,16 +564,6 @@ def _walk_ants(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.ndar
                     p = stack[a, d - 1]
                     c = inv[p] if compact else p
                     continue
-                for rep in range(2):
-                    total = 0.0
-                    for k in range(8):
-                        x = 0.0
-                        if (m >> k) & 1 and not seen[p + offset[k] + pad]:
-                            x = 1.0 if rep == 1 else eta_b[c, k]
-                        total += x
-                        cum[k] = total
-                    if total > 0.0:
-                        break
             # the ant's next uniform (splitmix64), then the roulette wheel on the cumulative weights
             st += golden
             z = st
@@ -590,6 +597,27 @@ def _walk_ants(w: np.ndarray, eta_b: np.ndarray, legal: np.ndarray, inv: np.ndar
         for i in range(nv):
             seen[visits[i]] = 0
     return first
+
+
+@kernel
+def _weightless_draw(m: int, eta_b: np.ndarray, c: int, seen: np.ndarray, p: int, pad: int, offset: np.ndarray,
+                     cum: np.ndarray) -> float:
+    """The cumulative weights ``cum (8,)`` of an ant's draw at flat cell ``p`` (compact cell ``c``, allowed
+    moves ``m``) where no move has weight: a dead end, or every trail here at its floor (tau^alpha
+    underflowed: the heuristic ``eta_b`` alone); an allowed unvisited move left without weight at all:
+    uniformly. Returns their total, 0 at a dead end (no allowed unvisited move)."""
+    total = 0.0
+    for rep in range(2):
+        total = 0.0
+        for k in range(8):
+            x = 0.0
+            if (m >> k) & 1 and not seen[p + offset[k] + pad]:
+                x = 1.0 if rep == 1 else eta_b[c, k]
+            total += x
+            cum[k] = total
+        if total > 0.0:
+            break
+    return total
 
 
 @kernel

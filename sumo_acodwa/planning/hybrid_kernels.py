@@ -22,6 +22,7 @@ import heapq
 import math
 import time
 import warnings
+from typing import TypeAlias
 
 import numpy as np
 from numba import objmode
@@ -35,9 +36,24 @@ from sumo_acodwa.planning.jit import kernel
 # with a time limit, every 512 expansions; numba warns about it at compilation
 warnings.filterwarnings("ignore", message="Code running in object mode won't allow parallel", category=NumbaWarning)
 
+#: a tiled array as the kernels read it: its flat values and its geometry (x0, y0, cell, nx, ny, tile slots...,
+#: :attr:`~sumo_acodwa.planning.grid.TiledArray.geometry`)
+Tiled: TypeAlias = "tuple[np.ndarray, np.ndarray]"
+#: the pose check's footprint: the axis points' offsets (n,) and (outer, inner, rho, boundary threshold, margin,
+#: half length, half width, sample spacing, clearance reach)
+Footprint: TypeAlias = "tuple[np.ndarray, np.ndarray]"
+#: the obstacles in a bucket grid (:func:`~sumo_acodwa.planning.hybrid_astar.exact_buckets`): verts (P, V, 2),
+#: nverts (P,), discs (D, 3), the bucket grid (5,), bucket starts, items
+Buckets: TypeAlias = "tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]"
+#: the exact check: (whether it decides, the road-edge field (flat), the obstacles' buckets)
+Exact: TypeAlias = "tuple[bool, np.ndarray, Buckets]"
+#: the lane raster (:func:`~sumo_acodwa.planning.hybrid_astar.lane_kernel_args`): use, direction (N,),
+#: on_route (N,), its grid, the weights, the slack (N,)
+Lanes: TypeAlias = "tuple[bool, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]"
+
 
 @kernel
-def _lookup(flat, g, px, py):
+def _lookup(flat: np.ndarray, g: np.ndarray, px: float, py: float) -> float:
     """Lower bound on the clearance of a point (as ClearanceField.lookup_xy); g = x0, y0, cell, nx, ny and
     then the field's tile index (``ClearanceField.tiles_flat``, as floats)."""
     cell = g[2]
@@ -58,7 +74,7 @@ def _lookup(flat, g, px, py):
 
 
 @kernel
-def _seg_dist(px, py, ax, ay, bx, by):
+def _seg_dist(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
     ex = bx - ax
     ey = by - ay
     L2 = ex * ex + ey * ey
@@ -70,7 +86,7 @@ def _seg_dist(px, py, ax, ay, bx, by):
 
 
 @kernel
-def _rect_part_dist(rc, c, s, pv, nv):
+def _rect_part_dist(rc: np.ndarray, c: float, s: float, pv: np.ndarray, nv: int) -> float:
     """Exact distance between a rectangle (corners rc (4, 2), axes cos/sin) and a convex part (pv[:nv]); 0 on overlap."""
     sep = False
     for a in range(2 + nv):
@@ -115,7 +131,7 @@ def _rect_part_dist(rc, c, s, pv, nv):
 
 
 @kernel
-def _exact_clear(ex, x, y, th, hl, hw, margin):
+def _exact_clear(ex: Buckets, x: float, y: float, th: float, hl: float, hw: float, margin: float) -> bool:
     """Whether the rectangle keeps ``margin`` from every obstacle part and disc, exactly (bucket grid ``ex``)."""
     verts, nverts, discs, bg, bstart, bitems = ex
     c = math.cos(th)
@@ -155,7 +171,7 @@ def _exact_clear(ex, x, y, th, hl, hw, margin):
 
 
 @kernel
-def _axis_min(flat, g, offs, x, y, c, s):
+def _axis_min(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, x: float, y: float, c: float, s: float) -> float:
     """The smallest field value at the points ``offs`` along the car's long axis."""
     D = 1e18
     for k in range(offs.shape[0]):
@@ -164,7 +180,8 @@ def _axis_min(flat, g, offs, x, y, c, s):
 
 
 @kernel
-def _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
+def _boundary_clear(flat: np.ndarray, g: np.ndarray, bnd: np.ndarray, bthr: float, x: float, y: float, c: float,
+                    s: float) -> bool:
     """Whether every boundary point of the footprint reads at least ``bthr`` on the field."""
     for k in range(bnd.shape[0]):
         bx = bnd[k, 0]
@@ -175,7 +192,9 @@ def _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
 
 
 @kernel
-def pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th, use_exact, eflat, ex, hl, hw):
+def pose_free(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, outer: float, inner: float, rho: float, bnd: np.ndarray,
+              bthr: float, margin: float, x: float, y: float, th: float, use_exact: bool, eflat: np.ndarray, ex: Buckets,
+              hl: float, hw: float) -> tuple[bool, float]:
     """(free, lb): whether the rectangle keeps ``margin``, and its axis-disc bound ``lb``.
 
     With ``use_exact`` the ambiguous band is decided by the road-edge field ``eflat`` (bounds, as
@@ -202,7 +221,7 @@ def pose_free(flat, g, offs, outer, inner, rho, bnd, bthr, margin, x, y, th, use
 
 
 @kernel
-def _mark_disc_tiles(sr, sc, R, nx, ny, ntx, keep):
+def _mark_disc_tiles(sr: np.ndarray, sc: np.ndarray, R: int, nx: int, ny: int, ntx: int, keep: np.ndarray) -> None:
     """Mark (``keep``, flat over the tile index) every tile the box of radius ``R`` cells around a seed meets."""
     for k in range(sr.shape[0]):
         r0 = max(0, sr[k] - R) >> TILE_SHIFT
@@ -215,7 +234,8 @@ def _mark_disc_tiles(sr, sc, R, nx, ny, ntx, keep):
 
 
 @kernel
-def _stamp(sr, sc, odr, odc, tiles, nx, ny, flat):
+def _stamp(sr: np.ndarray, sc: np.ndarray, odr: np.ndarray, odc: np.ndarray, tiles: np.ndarray, nx: int, ny: int,
+           flat: np.ndarray) -> None:
     """Set (to 1) the cells at offsets ``(odr, odc)`` of every seed ``(sr, sc)`` in a tiled uint8 array."""
     for k in range(sr.shape[0]):
         for q in range(odr.shape[0]):
@@ -227,7 +247,8 @@ def _stamp(sr, sc, odr, odc, tiles, nx, ny, flat):
 
 
 @kernel
-def _coarse_any(mask, mtiles, nx, ny, crow, ccol, ctiles, cnx, out):
+def _coarse_any(mask: np.ndarray, mtiles: np.ndarray, nx: int, ny: int, crow: np.ndarray, ccol: np.ndarray,
+                ctiles: np.ndarray, cnx: int, out: np.ndarray) -> None:
     """``out`` (a coarse grid's tiled layout, uint8): 1 at every coarse cell (of an allocated coarse tile)
     holding the centre of a fine cell set in the tiled ``mask`` (fine row r -> coarse row ``crow[r]``)."""
     ntx = (nx + TILE_MASK) >> TILE_SHIFT
@@ -253,7 +274,7 @@ def _coarse_any(mask, mtiles, nx, ny, crow, ccol, ctiles, cnx, out):
 
 
 @kernel
-def _tiled_index(tg, r, c):
+def _tiled_index(tg: np.ndarray, r: int, c: int) -> int:
     """Flat index of in-grid cell ``(r, c)`` of a tiled array of geometry ``tg`` (see :func:`_tiled_at`)."""
     ntx = (int(tg[3]) + TILE_MASK) >> TILE_SHIFT
     return (int(tg[5 + (r >> TILE_SHIFT) * ntx + (c >> TILE_SHIFT)]) * TILE_CELLS + ((r & TILE_MASK) << TILE_SHIFT)
@@ -261,7 +282,7 @@ def _tiled_index(tg, r, c):
 
 
 @kernel
-def _tiled_at(a, tg, r, c):
+def _tiled_at(a: np.ndarray, tg: np.ndarray, r: int, c: int) -> float:
     """The value of in-grid cell ``(r, c)`` of a tiled array (flat ``a``, geometry ``tg`` = x0, y0, cell, nx,
     ny, tile slots... as :attr:`~sumo_acodwa.planning.grid.TiledArray.geometry`)."""
     ntx = (int(tg[3]) + TILE_MASK) >> TILE_SHIFT
@@ -270,7 +291,7 @@ def _tiled_at(a, tg, r, c):
 
 
 @kernel
-def _in_mask(mask, mg, x, y):
+def _in_mask(mask: np.ndarray, mg: np.ndarray, x: float, y: float) -> bool:
     """Whether the tiled mask (flat ``mask``, geometry ``mg``) holds the point (False off its grid)."""
     cell = mg[2]
     ci = int(math.floor((x - mg[0]) / cell))
@@ -281,7 +302,7 @@ def _in_mask(mask, mg, x, y):
 
 
 @kernel
-def _h_at(h, hg, x, y):
+def _h_at(h: np.ndarray, hg: np.ndarray, x: float, y: float) -> float:
     """The tiled heuristic (flat ``h``, geometry ``hg``) at a point (inf off its grid)."""
     ci = int(math.floor((x - hg[0]) / hg[2]))
     ri = int(math.floor((y - hg[1]) / hg[2]))
@@ -291,7 +312,7 @@ def _h_at(h, hg, x, y):
 
 
 @kernel
-def dijkstra(free, hg, seeds, cell, rate):
+def dijkstra(free: np.ndarray, hg: np.ndarray, seeds: np.ndarray, cell: float, rate: np.ndarray) -> np.ndarray:
     """8-connected cost-to-go [m] from the seed cells over the free cells (inf where unreached), on a
     tiled grid: ``free`` and the result flat in its tiled layout, ``hg`` its geometry (x0, y0, cell, nx,
     ny, tile slots...; the unallocated tiles' shared slot 0 is never free). ``seeds``: cells as
@@ -343,7 +364,9 @@ def dijkstra(free, hg, seeds, cell, rate):
 
 
 @kernel
-def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mask, xb):
+def _arc_free(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, x: float, y: float, th: float, kind: int,
+              length: float, R: float, n_sub: int, mask: Tiled, use_mask: bool,
+              xb: Exact) -> tuple[bool, float, float, float, float]:
     """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th). ``mask``: (flat tiled
     corridor mask, its geometry), read when ``use_mask``.
 
@@ -382,7 +405,7 @@ def _arc_free(flat, g, fpa, bnd, x, y, th, kind, length, R, n_sub, mask, use_mas
 
 
 @kernel
-def _lane_rate(lb, x, y, th):
+def _lane_rate(lb: Lanes, x: float, y: float, th: float) -> float:
     """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost, its body over an
     oncoming lane included; 0 off the map)."""
     use, ldir, lroute, lg, lw, lslack = lb
@@ -411,7 +434,7 @@ def _lane_rate(lb, x, y, th):
 
 
 @kernel
-def _side_opposed(lg, ldir, lw, x, y, th):
+def _side_opposed(lg: np.ndarray, ldir: np.ndarray, lw: np.ndarray, x: float, y: float, th: float) -> bool:
     """Whether the point (x, y) lies on a lane against the heading ``th`` (lanes.LaneMap.sides_opposed)."""
     ci = int(math.floor((x - lg[0]) / lg[2]))
     ri = int(math.floor((y - lg[1]) / lg[2]))
@@ -422,7 +445,7 @@ def _side_opposed(lg, ldir, lw, x, y, th):
 
 
 @kernel
-def _arc_lane(lb, x, y, th, kind, length, R, m):
+def _arc_lane(lb: Lanes, x: float, y: float, th: float, kind: int, length: float, R: float, m: int) -> float:
     """Mean lane term [per metre] over ``m`` samples of an arc (the sub-step end points)."""
     tot = 0.0
     for i in range(1, m + 1):
@@ -432,14 +455,14 @@ def _arc_lane(lb, x, y, th, kind, length, R, m):
 
 
 @kernel
-def _grow(a, n):
+def _grow(a: np.ndarray, n: int) -> np.ndarray:
     out = np.empty((n,) + a.shape[1:], a.dtype)
     out[:a.shape[0]] = a
     return out
 
 
 @kernel
-def _grow_fill(a, n, v):
+def _grow_fill(a: np.ndarray, n: int, v: float) -> np.ndarray:
     out = np.empty(n, a.dtype)
     out[:a.shape[0]] = a
     out[a.shape[0]:] = v
@@ -452,8 +475,151 @@ LAT_TILE = 1 << LAT_SHIFT
 
 
 @kernel
-def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, tol, head_tol, R,
-            kappas, dirs, par, lat, max_exp, max_time, xb, lb, meter):
+def _analytic_end(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, mask: Tiled, use_mask: bool,
+                  xb: Exact, lb: Lanes, x: float, y: float, th: float, goal: np.ndarray, has_heading: bool, R: float,
+                  reverse: bool, ds: float, ctypes: np.ndarray, clens: np.ndarray) -> bool:
+    """The analytic expansion from (x, y, th): whether the shortest curve to the goal (to its heading when
+    ``has_heading``, else heading from here to it) is free and in the corridor, and, with lanes, pays
+    at none of its samples more lane term than the goal point does (the curve costs nothing else, so
+    it must not cut across the oncoming lane to the goal); if so, its segments' types and lengths
+    are written to ``ctypes`` and ``clens``."""
+    gx, gy, gth = goal[0], goal[1], goal[2]
+    tgt = gth if has_heading else math.atan2(gy - y, gx - x)
+    ok, ty, ln = shortest_curve(x, y, th, gx, gy, tgt, R, reverse)
+    if not ok:
+        return False
+    free = True
+    cx, cy, cth = x, y, th
+    for sgi in range(3):
+        if ln[sgi] == 0.0:
+            continue
+        m = max(1, int(math.ceil(abs(ln[sgi]) / ds)))
+        free, _, cx, cy, cth = _arc_free(flat, g, fpa, bnd, cx, cy, cth, ty[sgi], ln[sgi], R, m,
+                                        mask, use_mask, xb)
+        if not free:
+            break
+    if free and lb[0]:
+        worst = _lane_rate(lb, gx, gy, cth) + 1e-9
+        cx, cy, cth = x, y, th
+        for sgi in range(3):
+            if ln[sgi] == 0.0 or not free:
+                continue
+            m = max(1, int(math.ceil(abs(ln[sgi]) / lb[4][3])))
+            for i in range(0, m + 1):
+                px, py, pth = advance(cx, cy, cth, ty[sgi], ln[sgi] * i / m, R)
+                if _lane_rate(lb, px, py, pth) > worst:
+                    free = False
+                    break
+            cx, cy, cth = advance(cx, cy, cth, ty[sgi], ln[sgi], R)
+    if free:
+        ctypes[:] = ty
+        clens[:] = ln
+    return free
+
+
+@kernel
+def _lattice_cell(lat: np.ndarray, ltx: int, x: float, y: float, th: float) -> tuple[int, int]:
+    """The lattice cell of the pose (x, y, th) (``lat`` as in :func:`search`, ``ltx`` tiles across):
+    its tile's number and its key within the tile; tile -1 off the lattice."""
+    lx0, ly0, lcell, lnx, lny, lbins = lat[0], lat[1], lat[2], int(lat[3]), int(lat[4]), int(lat[5])
+    jx = int(math.floor((x - lx0) / lcell))
+    jy = int(math.floor((y - ly0) / lcell))
+    if jx < 0 or jy < 0 or jx >= lnx or jy >= lny:
+        return -1, 0
+    lmask = LAT_TILE - 1
+    jt = int(math.floor(((th % (2 * math.pi)) / (2 * math.pi)) * lbins)) % lbins
+    return (jy >> LAT_SHIFT) * ltx + (jx >> LAT_SHIFT), (jt << (2 * LAT_SHIFT)) + ((jy & lmask) << LAT_SHIFT) + (jx & lmask)
+
+
+@kernel
+def _room_for_tile(best: np.ndarray, closed: np.ndarray, n_lt: int, lcap: int,
+                   per: int) -> tuple[np.ndarray, np.ndarray, int]:
+    """``best`` and ``closed`` with room for lattice tile ``n_lt`` (twice the tiles when full, ``per`` keys
+    each) and how many tiles they hold."""
+    if n_lt >= lcap:
+        lcap *= 2
+        best = _grow_fill(best, lcap * per, np.inf)
+        closed = _grow_fill(closed, lcap * per, np.uint8(0))
+    return best, closed, lcap
+
+
+@kernel
+def _arc_cost(par: np.ndarray, lb: Lanes, x: float, y: float, th: float, kind: int, d: float, Rk: float,
+              kap: float, kprev: float, turned: bool, lbmin: float, margin: float, kmax: float,
+              n_lane: int) -> float:
+    """The cost of the primitive from (x, y, th) in direction ``d`` (1 forward, -1 back) at curvature
+    ``kap`` (segment type ``kind``, radius ``Rk``): its length (times the reverse penalty backwards),
+    the steering and steering-change penalties (from ``kprev``), the direction change's (when
+    ``turned``), the lane term over ``n_lane`` samples, and the clearance term of its least bound
+    ``lbmin`` (``par`` as in :func:`search`)."""
+    step, rev_pen, dir_pen = par[0], par[2], par[3]
+    steer_pen, chg_pen, clear_w, clear_reach = par[4], par[5], par[6], par[7]
+    cost = step * (rev_pen if d < 0 else 1.0)
+    cost += step * steer_pen * abs(kap) / kmax + step * chg_pen * abs(kap - kprev) / kmax
+    if turned:
+        cost += dir_pen
+    if lb[0]:
+        cost += step * _arc_lane(lb, x, y, th, kind, d * step, Rk, n_lane)
+    if clear_w > 0.0:
+        room = lbmin - margin
+        if clear_reach > 0.0 and room < clear_reach:
+            cost += step * clear_w * (1.0 - max(room, 0.0) / clear_reach)
+        elif clear_reach <= 0.0 and room <= 0.0:
+            cost += step * clear_w
+    return cost
+
+
+@kernel
+def _successor(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, mask: Tiled, use_mask: bool,
+               xb: Exact, lb: Lanes, h: np.ndarray, hg: np.ndarray, par: np.ndarray, lat: np.ndarray, ltx: int,
+               tslot: np.ndarray, closed: np.ndarray, best: np.ndarray, per: int, R: float, n_sub: int, n_lane: int,
+               x: float, y: float, th: float, gk: float, d: float, kap: float, kprev: float, turned: bool
+               ) -> tuple[bool, int, int, float, float, float, float, float]:
+    """The primitive from the node at (x, y, th) with cost ``gk`` in direction ``d`` at curvature ``kap``
+    (``kprev``, ``turned``: the node's own curvature and whether ``d`` changes its direction; the
+    arrays as in :func:`search`): (worth a node, lattice tile, key in it, end x, y, th, heuristic
+    there, cost). Not worth one when the arc is not free, ends off the lattice, in a closed cell, where
+    the heuristic does not reach, or costs no less than the cell's best."""
+    if abs(kap) < 1e-12:
+        kind = 0
+        Rk = R
+    else:
+        kind = 1 if kap > 0 else -1
+        Rk = 1.0 / abs(kap)
+    step = par[0]
+    ok, lbmin, nx_, ny_, nth = _arc_free(flat, g, fpa, bnd, x, y, th, kind, d * step, Rk, n_sub, mask, use_mask, xb)
+    if not ok:
+        return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
+    jtile, jsub = _lattice_cell(lat, ltx, nx_, ny_, nth)
+    if jtile < 0:
+        return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
+    jslot = tslot[jtile]
+    if jslot >= 0 and closed[jslot * per + jsub]:
+        return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
+    hv = _h_at(h, hg, nx_, ny_)
+    if not math.isfinite(hv):
+        return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
+    gn = gk + _arc_cost(par, lb, x, y, th, kind, d, Rk, kap, kprev, turned, lbmin, fpa[1][4], 1.0 / R, n_lane)
+    if jslot >= 0 and gn >= best[jslot * per + jsub] - 1e-9:
+        return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
+    return True, jtile, jsub, nx_, ny_, nth, hv, gn
+
+
+@kernel
+def _room_for_node(nodes: np.ndarray, parents: np.ndarray, n_nodes: int) -> tuple[np.ndarray, np.ndarray]:
+    """``nodes`` and ``parents`` with room for node ``n_nodes`` (twice the rows when full)."""
+    if n_nodes >= nodes.shape[0]:
+        nodes = _grow(nodes, 2 * nodes.shape[0])
+        parents = _grow(parents, 2 * parents.shape[0])
+    return nodes, parents
+
+
+@kernel
+def search(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, mask: Tiled, use_mask: bool,
+           h: np.ndarray, hg: np.ndarray, start: np.ndarray, goal: np.ndarray, has_heading: bool, tol: float,
+           head_tol: float, R: float, kappas: np.ndarray, dirs: np.ndarray, par: np.ndarray, lat: np.ndarray,
+           max_exp: int, max_time: float, xb: Exact, lb: Lanes, meter: np.ndarray
+           ) -> tuple[int, int, int, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The Hybrid A* loop. ``mask``: (flat tiled corridor mask, its geometry); ``h``, ``hg``: the tiled
     heuristic and its geometry (:func:`_tiled_at`). The closed set and the best costs live in tiles of
     the lattice allocated as the search reaches them (its cost is the explored area's, not the box's).
@@ -461,20 +627,17 @@ def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, t
     h_weight, analytic_every, analytic_near, reverse; lat = x0, y0, cell, nx, ny, bins; lb = the lane
     raster (use, direction, on_route, grid, (wrong_way_cost, off_route_cost, WRONG_WAY_COS, samples per arc)).
 
-    With lanes, each arc pays its mean lane term times its length, and an analytic curve ends the
-    search only if no sample of it pays more lane term than the goal point does (the curve costs
-    nothing else, so it must not cut across the oncoming lane to the goal).
+    With lanes, each arc pays its mean lane term times its length (:func:`_arc_cost`), and an analytic
+    curve ends the search only if no sample of it pays more lane term than the goal point does
+    (:func:`_curve_free`).
 
     Returns (status, node, expansions, nodes (M, 6) = x, y, th, g, kappa, dir, parents (M,), curve types, lengths):
     status 1 = goal by a primitive, 2 = by the analytic curve, 0 = exhausted, -1 = out of time/expansions.
     ``meter[0]`` counts the expansions as they happen (planning/replan.py's work meter).
     """
-    step, ds, rev_pen, dir_pen = par[0], par[1], par[2], par[3]
-    steer_pen, chg_pen, clear_w, clear_reach = par[4], par[5], par[6], par[7]
+    step, ds = par[0], par[1]
     hw_, an_every, an_near, reverse = par[8], int(par[9]), par[10], par[11] > 0.5
-    margin = fpa[1][4]
     lx0, ly0, lcell, lnx, lny, lbins = lat[0], lat[1], lat[2], int(lat[3]), int(lat[4]), int(lat[5])
-    kmax = 1.0 / R
     ltx = (lnx + LAT_TILE - 1) >> LAT_SHIFT
     lty = (lny + LAT_TILE - 1) >> LAT_SHIFT
     lmask = LAT_TILE - 1
@@ -532,37 +695,9 @@ def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, t
         gk = nodes[k, 3]
         # analytic expansion
         dgoal = math.hypot(gx - x, gy - y)
-        if expansions % an_every == 0 or dgoal <= an_near:
-            tgt = gth if has_heading else math.atan2(gy - y, gx - x)
-            ok, ty, ln = shortest_curve(x, y, th, gx, gy, tgt, R, reverse)
-            if ok:
-                free = True
-                cx, cy, cth = x, y, th
-                for sgi in range(3):
-                    if ln[sgi] == 0.0:
-                        continue
-                    m = max(1, int(math.ceil(abs(ln[sgi]) / ds)))
-                    free, _, cx, cy, cth = _arc_free(flat, g, fpa, bnd, cx, cy, cth, ty[sgi], ln[sgi], R, m,
-                                                    mask, use_mask, xb)
-                    if not free:
-                        break
-                if free and lb[0]:
-                    worst = _lane_rate(lb, gx, gy, cth) + 1e-9
-                    cx, cy, cth = x, y, th
-                    for sgi in range(3):
-                        if ln[sgi] == 0.0 or not free:
-                            continue
-                        m = max(1, int(math.ceil(abs(ln[sgi]) / lb[4][3])))
-                        for i in range(0, m + 1):
-                            px, py, pth = advance(cx, cy, cth, ty[sgi], ln[sgi] * i / m, R)
-                            if _lane_rate(lb, px, py, pth) > worst:
-                                free = False
-                                break
-                        cx, cy, cth = advance(cx, cy, cth, ty[sgi], ln[sgi], R)
-                if free:
-                    ctypes[:] = ty
-                    clens[:] = ln
-                    return 2, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+        if (expansions % an_every == 0 or dgoal <= an_near) and _analytic_end(
+                flat, g, fpa, bnd, mask, use_mask, xb, lb, x, y, th, goal, has_heading, R, reverse, ds, ctypes, clens):
+            return 2, k, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
         kprev = nodes[k, 4]
         dprev = nodes[k, 5]
         for di in range(dirs.shape[0]):
@@ -571,65 +706,28 @@ def search(flat, g, fpa, bnd, mask, use_mask, h, hg, start, goal, has_heading, t
                 continue
             for ki in range(kappas.shape[0]):
                 kap = kappas[ki]
-                if abs(kap) < 1e-12:
-                    kind = 0
-                    Rk = R
-                else:
-                    kind = 1 if kap > 0 else -1
-                    Rk = 1.0 / abs(kap)
-                ok, lbmin, nx_, ny_, nth = _arc_free(flat, g, fpa, bnd, x, y, th, kind, d * step, Rk, n_sub,
-                                                     mask, use_mask, xb)
+                ok, jtile, jsub, nx_, ny_, nth, hv, gn = _successor(
+                    flat, g, fpa, bnd, mask, use_mask, xb, lb, h, hg, par, lat, ltx, tslot, closed, best, per, R,
+                    n_sub, n_lane, x, y, th, gk, d, kap, kprev, d != dprev and k != 0)
                 if not ok:
                     continue
-                jx = int(math.floor((nx_ - lx0) / lcell))
-                jy = int(math.floor((ny_ - ly0) / lcell))
-                if jx < 0 or jy < 0 or jx >= lnx or jy >= lny:
-                    continue
-                jt = int(math.floor(((nth % (2 * math.pi)) / (2 * math.pi)) * lbins)) % lbins
-                jtile = (jy >> LAT_SHIFT) * ltx + (jx >> LAT_SHIFT)
                 jslot = tslot[jtile]
-                jsub = (jt << (2 * LAT_SHIFT)) + ((jy & lmask) << LAT_SHIFT) + (jx & lmask)
-                if jslot >= 0 and closed[jslot * per + jsub]:
-                    continue
-                hv = _h_at(h, hg, nx_, ny_)
-                if not math.isfinite(hv):
-                    continue
-                cost = step * (rev_pen if d < 0 else 1.0)
-                cost += step * steer_pen * abs(kap) / kmax + step * chg_pen * abs(kap - kprev) / kmax
-                if d != dprev and k != 0:
-                    cost += dir_pen
-                if lb[0]:
-                    cost += step * _arc_lane(lb, x, y, th, kind, d * step, Rk, n_lane)
-                if clear_w > 0.0:
-                    room = lbmin - margin
-                    if clear_reach > 0.0 and room < clear_reach:
-                        cost += step * clear_w * (1.0 - max(room, 0.0) / clear_reach)
-                    elif clear_reach <= 0.0 and room <= 0.0:
-                        cost += step * clear_w
-                gn = gk + cost
-                if jslot >= 0 and gn >= best[jslot * per + jsub] - 1e-9:
-                    continue
                 if jslot < 0:     # the first node in this lattice tile
-                    if n_lt >= lcap:
-                        lcap *= 2
-                        best = _grow_fill(best, lcap * per, np.inf)
-                        closed = _grow_fill(closed, lcap * per, np.uint8(0))
+                    best, closed, lcap = _room_for_tile(best, closed, n_lt, lcap, per)
                     jslot = n_lt
                     tslot[jtile] = jslot
                     n_lt += 1
                 best[jslot * per + jsub] = gn
-                if n_nodes >= nodes.shape[0]:
-                    nodes = _grow(nodes, 2 * nodes.shape[0])
-                    parents = _grow(parents, 2 * parents.shape[0])
+                nodes, parents = _room_for_node(nodes, parents, n_nodes)
                 j = n_nodes
                 n_nodes += 1
                 nodes[j, 0], nodes[j, 1], nodes[j, 2] = nx_, ny_, nth
                 nodes[j, 3], nodes[j, 4], nodes[j, 5] = gn, kap, d
                 parents[j] = k
                 dg = math.hypot(gx - nx_, gy - ny_)
-                if dg <= tol:
-                    if not has_heading or abs((nth - gth + math.pi) % (2 * math.pi) - math.pi) <= head_tol:
-                        return 1, j, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
+                if dg <= tol and (not has_heading
+                                  or abs((nth - gth + math.pi) % (2 * math.pi) - math.pi) <= head_tol):
+                    return 1, j, expansions, nodes[:n_nodes], parents[:n_nodes], ctypes, clens
                 eu = dg - tol if dg > tol else 0.0
                 heapq.heappush(heap, (gn + hw_ * max(hv, eu), np.int64(counter), np.int64(j)))
                 counter += 1
