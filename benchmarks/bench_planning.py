@@ -360,6 +360,43 @@ def _fastest(runs: list[dict]) -> dict:
     return out
 
 
+def _route_summary(res: dict) -> dict:
+    """The medians :func:`bench_routes` prints, of one worker's result (:func:`_fastest`)."""
+    gr = res["grids"]
+    t_aco = [_med([r[0] for r in g["aco"]]) for g in gr]
+    t_ratio = [_med([r[0] for r in g["aco"]]) / g["astar_s"] for g in gr]
+    l_ratio = [_med([r[1] for r in g["aco"]]) / g["astar_len"] for g in gr]
+    c = res["corridor"]
+    return dict(grid_aco_ms=_med(t_aco) * 1e3, grid_astar_ms=_med([g["astar_s"] for g in gr]) * 1e3,
+                grid_time_ratio=_med(t_ratio), grid_len_ratio=_med(l_ratio),
+                grid_len=_med([_med([r[1] for r in g["aco"]]) for g in gr]),
+                cor_aco_s=_med([r[0] for r in c["aco"]]), cor_astar_s=c["astar_s"],
+                cor_len=_med([r[1] for r in c["aco"]]), cor_len_ratio=_med([r[1] for r in c["aco"]]) / c["astar_len"],
+                cor_best_it=_med([r[2] for r in c["aco"]]))
+
+
+def _route_cpu_summary(res: dict) -> dict | None:
+    """The CPU-time medians of one worker's result; None when it measured none (an older baseline)."""
+    gr, c = res["grids"], res["corridor"]
+    if "astar_cpu_s" not in c:
+        return None
+    return dict(cor_aco=_med([r[3] for r in c["aco"]]), cor_astar=c["astar_cpu_s"],
+                grid_aco=_med([_med([r[3] for r in g["aco"]]) for g in gr]),
+                grid_ratio=_med([_med([r[3] for r in g["aco"]]) / g["astar_cpu_s"] for g in gr]))
+
+
+def _print_cpu_times(nc: dict | None, bc: dict | None) -> None:
+    """This code's and the baseline's CPU times (:func:`_route_cpu_summary`), and the speed-up when both exist."""
+    for who, x in (("this code", nc), ("baseline", bc)):
+        if x:
+            print(f"   {who} in process CPU time: corridor_dense ACO {x['cor_aco']:.3f} s, A* {x['cor_astar']:.3f} s "
+                  f"({x['cor_aco'] / x['cor_astar']:.1f}x); 60x60 ACO {x['grid_aco'] * 1e3:.1f} ms, "
+                  f"{x['grid_ratio']:.1f}x A*")
+    if nc and bc:
+        print(f"   speed-up over the baseline in CPU time: corridor_dense {bc['cor_aco'] / nc['cor_aco']:.1f}x, "
+              f"60x60 {bc['grid_aco'] / nc['grid_aco']:.1f}x")
+
+
 def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | None, baseline_json: Path | None,
                  rounds: int = 1) -> None:
     print("2. ACO (Table 2: K=100, M=80, alpha=2, beta=7, rho=0.2, Q=100) against A* on the same grids")
@@ -383,29 +420,9 @@ def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | N
     cold, warm = compile_times(snapshot)
     print(f"   numba kernels: first colony call in a fresh process {cold:.2f} s with an empty cache (compiling), "
           f"{warm:.2f} s with the cache filled")
-
-    def summary(res):
-        gr = res["grids"]
-        t_aco = [_med([r[0] for r in g["aco"]]) for g in gr]
-        t_ratio = [_med([r[0] for r in g["aco"]]) / g["astar_s"] for g in gr]
-        l_ratio = [_med([r[1] for r in g["aco"]]) / g["astar_len"] for g in gr]
-        c = res["corridor"]
-        return dict(grid_aco_ms=_med(t_aco) * 1e3, grid_astar_ms=_med([g["astar_s"] for g in gr]) * 1e3,
-                    grid_time_ratio=_med(t_ratio), grid_len_ratio=_med(l_ratio),
-                    grid_len=_med([_med([r[1] for r in g["aco"]]) for g in gr]),
-                    cor_aco_s=_med([r[0] for r in c["aco"]]), cor_astar_s=c["astar_s"],
-                    cor_len=_med([r[1] for r in c["aco"]]), cor_len_ratio=_med([r[1] for r in c["aco"]]) / c["astar_len"],
-                    cor_best_it=_med([r[2] for r in c["aco"]]))
-    def cpu_summary(res):
-        gr, c = res["grids"], res["corridor"]
-        if "astar_cpu_s" not in c:
-            return None
-        return dict(cor_aco=_med([r[3] for r in c["aco"]]), cor_astar=c["astar_cpu_s"],
-                    grid_aco=_med([_med([r[3] for r in g["aco"]]) for g in gr]),
-                    grid_ratio=_med([_med([r[3] for r in g["aco"]]) / g["astar_cpu_s"] for g in gr]))
-    n = summary(new)
-    b = summary(base) if base else None
-    nc = cpu_summary(new)
+    n = _route_summary(new)
+    b = _route_summary(base) if base else None
+    nc = _route_cpu_summary(new)
     c = new["corridor"]
     print(f"   corridor_dense route grid {c['shape'][0]} x {c['shape'][1]} (0.5 m cells, as Controller._build_map builds it)")
     print(f"   {'':44s} {'this code':>12s} {'baseline':>12s} {'target':>22s}")
@@ -430,15 +447,7 @@ def bench_routes(seeds: int, grid_seeds: int, snapshot: Path, baseline: Path | N
         print(f"   {'60x60 grids: ACO time / the baseline A* time':44s} {n['grid_aco_ms'] / b['grid_astar_ms']:12.1f}")
     row("60x60 grids: median ACO length [cells]", "grid_len", ".2f", "within 1 % of baseline")
     row("60x60 grids: median ACO length / A*", "grid_len_ratio", ".4f", "<= 1.05")
-    bc = cpu_summary(base) if base else None
-    for who, x in (("this code", nc), ("baseline", bc)):
-        if x:
-            print(f"   {who} in process CPU time: corridor_dense ACO {x['cor_aco']:.3f} s, A* {x['cor_astar']:.3f} s "
-                  f"({x['cor_aco'] / x['cor_astar']:.1f}x); 60x60 ACO {x['grid_aco'] * 1e3:.1f} ms, "
-                  f"{x['grid_ratio']:.1f}x A*")
-    if nc and bc:
-        print(f"   speed-up over the baseline in CPU time: corridor_dense {bc['cor_aco'] / nc['cor_aco']:.1f}x, "
-              f"60x60 {bc['grid_aco'] / nc['grid_aco']:.1f}x")
+    _print_cpu_times(nc, _route_cpu_summary(base) if base else None)
     if b:
         for key, name in (("cor_len", "corridor_dense"), ("grid_len", "60x60 grids")):
             print(f"   {name}: median length {100 * (n[key] / b[key] - 1):+.2f} % against the baseline (target within 1 %)")

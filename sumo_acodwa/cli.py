@@ -21,7 +21,7 @@ import re
 import subprocess
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NoReturn
 
 from sumo_acodwa.errors import ConfigError, InputError, SumoAcodwaError
 
@@ -254,69 +254,7 @@ def main(argv: list[str] | None = None) -> int:
     argv = [a for a in argv if a != "--debug"]   # a global option, accepted after the subcommand too
     logging.basicConfig(level=logging.INFO if debug else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     try:
-        if "--version" in argv or argv == ["-V"]:
-            print(version_text())
-            return 0
-        ap = make_parser()
-        args, unknown = ap.parse_known_args(argv)
-        if args.version:
-            print(version_text())
-            return 0
-        if args.command is None:
-            ap.print_help()
-            return 2
-        if unknown and args.command != "run":
-            sub = _subparser(ap, args.command)
-            hint = ""
-            ours = [o for a in sub._actions for o in a.option_strings if o.startswith("--")]
-            close = difflib.get_close_matches(unknown[0].split("=")[0], ours, n=1, cutoff=0.75)
-            if close:
-                hint = f" (did you mean {close[0]}?)"
-            raise InputError(f"unknown option(s) for {args.command}: {' '.join(unknown)}{hint}")
-        if args.command == "run":
-            check_unknown_options(unknown, _subparser(ap, "run"))
-            return _cmd_run(args, unknown + passthrough)
-        if args.command == "params":
-            from sumo_acodwa.paramdoc import params_text
-            sys.stdout.write(params_text())
-            return 0
-        if args.command == "generate":
-            from sumo_acodwa.scenario.generate import generate_cli
-            check_seed(args.seed)
-            out = Path(args.out)
-            created = [p for p in (out, *out.parents) if not p.exists()]
-            try:
-                code = generate_cli(args)
-            except BaseException:
-                _remove_folders(created)   # a refused generate leaves no empty folder behind
-                raise
-            if args.net and args.from_edge is None:
-                print("note: no --from/--to: the field follows the network's longest passenger edge")
-            return code
-        if args.command == "batch":
-            from sumo_acodwa.study.runner import batch_cli
-            return batch_cli(args)
-        if args.command == "preview":
-            from sumo_acodwa.sim.preview import preview, preview_sentence
-            png = Path(args.out)
-            goal = _parse_xy(args.goal, "--goal")
-            if png.suffix.lower() != ".png":
-                raise InputError(f"preview --out {png}: the picture is a PNG; give a file name ending in .png, "
-                                 f"e.g. {png.with_suffix('.png')}")
-            created = _prepare_file(png, "preview --out")
-            try:
-                info = preview(Path(args.scenario), png, args.ego, goal=goal)
-            except (SumoAcodwaError, OSError) as exc:
-                _remove_folders(created)
-                if isinstance(exc, OSError):
-                    raise InputError(f"preview --out {png}: cannot be written: {exc.strerror or exc}") from None
-                raise
-            print(preview_sentence(info, png))
-            return 0
-        if args.command == "report":
-            from sumo_acodwa.study.report import report_cli
-            return report_cli(args)
-        return 2
+        return _command(argv, passthrough)
     except SumoAcodwaError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return exc.exit_code
@@ -328,6 +266,87 @@ def main(argv: list[str] | None = None) -> int:
             raise
         print(f"internal error: {type(exc).__name__}: {exc} (run with --debug for the traceback)", file=sys.stderr)
         return 3
+
+
+def _command(argv: list[str], passthrough: list[str]) -> int:
+    """Parse ``argv`` (``passthrough``: the arguments after ``--``, for SUMO) and run the command; its
+    exit code."""
+    if "--version" in argv or argv == ["-V"]:
+        print(version_text())
+        return 0
+    ap = make_parser()
+    args, unknown = ap.parse_known_args(argv)
+    if args.version:
+        print(version_text())
+        return 0
+    if args.command is None:
+        ap.print_help()
+        return 2
+    if unknown and args.command != "run":
+        _refuse_unknown(ap, args.command, unknown)
+    if args.command == "run":
+        check_unknown_options(unknown, _subparser(ap, "run"))
+        return _cmd_run(args, unknown + passthrough)
+    if args.command == "params":
+        from sumo_acodwa.paramdoc import params_text
+        sys.stdout.write(params_text())
+        return 0
+    if args.command == "generate":
+        return _cmd_generate(args)
+    if args.command == "batch":
+        from sumo_acodwa.study.runner import batch_cli
+        return batch_cli(args)
+    if args.command == "preview":
+        return _cmd_preview(args)
+    if args.command == "report":
+        from sumo_acodwa.study.report import report_cli
+        return report_cli(args)
+    return 2
+
+
+def _refuse_unknown(ap: argparse.ArgumentParser, command: str, unknown: list[str]) -> NoReturn:
+    """Raise the InputError naming the options ``command`` does not take, with the closest of its own."""
+    sub = _subparser(ap, command)
+    hint = ""
+    ours = [o for a in sub._actions for o in a.option_strings if o.startswith("--")]
+    close = difflib.get_close_matches(unknown[0].split("=")[0], ours, n=1, cutoff=0.75)
+    if close:
+        hint = f" (did you mean {close[0]}?)"
+    raise InputError(f"unknown option(s) for {command}: {' '.join(unknown)}{hint}")
+
+
+def _cmd_generate(args: argparse.Namespace) -> int:
+    from sumo_acodwa.scenario.generate import generate_cli
+    check_seed(args.seed)
+    out = Path(args.out)
+    created = [p for p in (out, *out.parents) if not p.exists()]
+    try:
+        code = generate_cli(args)
+    except BaseException:
+        _remove_folders(created)   # a refused generate leaves no empty folder behind
+        raise
+    if args.net and args.from_edge is None:
+        print("note: no --from/--to: the field follows the network's longest passenger edge")
+    return code
+
+
+def _cmd_preview(args: argparse.Namespace) -> int:
+    from sumo_acodwa.sim.preview import preview, preview_sentence
+    png = Path(args.out)
+    goal = _parse_xy(args.goal, "--goal")
+    if png.suffix.lower() != ".png":
+        raise InputError(f"preview --out {png}: the picture is a PNG; give a file name ending in .png, "
+                         f"e.g. {png.with_suffix('.png')}")
+    created = _prepare_file(png, "preview --out")
+    try:
+        info = preview(Path(args.scenario), png, args.ego, goal=goal)
+    except (SumoAcodwaError, OSError) as exc:
+        _remove_folders(created)
+        if isinstance(exc, OSError):
+            raise InputError(f"preview --out {png}: cannot be written: {exc.strerror or exc}") from None
+        raise
+    print(preview_sentence(info, png))
+    return 0
 
 
 #: options whose value is X,Y in SUMO metres, often negative (``--goal -10,-3.5``)

@@ -488,25 +488,33 @@ class Rules:
                     if area.area < MIN_CONFLICT_AREA_M2:
                         continue
                     seen.add(key)
-                    pts = np.asarray(area.exterior.coords if area.geom_type == "Polygon"
-                                     else np.concatenate([np.asarray(g.exterior.coords) for g in area.geoms]))
-                    ep = [line.project(Point(float(q[0]), float(q[1]))) for q in pts]
-                    fp = [fline.project(Point(float(q[0]), float(q[1]))) for q in pts]
-                    offs, acc = {}, 0.0
-                    for ln in fch:
-                        offs[ln.getID()] = acc
-                        acc += _length(np.asarray(ln.getShape(), float))
-                    last = fch[-1].getOutgoing()
-                    to_edge = last[0].getToLane().getEdge().getID() if last else ""
-                    fc_tls = -1
-                    if not fl.startswith(":"):
-                        for fc in lane.getOutgoing():
-                            if fc.getViaLaneID() == fch[0].getID():
-                                fc_tls = fc.getTLLinkIndex() if fc.getTLSID() else -1
-                    jn.foes.append(_FoePath(fl, lane.getEdge().getID(), to_edge, [ln.getID() for ln in fch], offs,
-                                            min(fp), max(fp), min(ep), max(ep), fc_tls))
+                    jn.foes.append(self._conflict(fl, lane, fch, line, fline, area))
         log.debug("junction %s: %d foe paths with right of way", jn.node, len(jn.foes))
         return jn.foes
+
+    @staticmethod
+    def _conflict(fl: str, lane: Any, fch: list, line: LineString, fline: LineString, area: Any) -> _FoePath:
+        """The foe path from lane ``fl`` (sumolib ``lane``) along the lanes ``fch`` (centreline ``fline``)
+        whose conflict ``area`` (a shapely polygon or multipolygon) with the ego's link (centreline
+        ``line``) is given: where that area lies along either centreline, each foe lane's offset along
+        the chain, where the chain leads, and its traffic-light link index (-1: none)."""
+        pts = np.asarray(area.exterior.coords if area.geom_type == "Polygon"
+                         else np.concatenate([np.asarray(g.exterior.coords) for g in area.geoms]))
+        ep = [line.project(Point(float(q[0]), float(q[1]))) for q in pts]
+        fp = [fline.project(Point(float(q[0]), float(q[1]))) for q in pts]
+        offs, acc = {}, 0.0
+        for ln in fch:
+            offs[ln.getID()] = acc
+            acc += _length(np.asarray(ln.getShape(), float))
+        last = fch[-1].getOutgoing()
+        to_edge = last[0].getToLane().getEdge().getID() if last else ""
+        fc_tls = -1
+        if not fl.startswith(":"):
+            for fc in lane.getOutgoing():
+                if fc.getViaLaneID() == fch[0].getID():
+                    fc_tls = fc.getTLLinkIndex() if fc.getTLSID() else -1
+        return _FoePath(fl, lane.getEdge().getID(), to_edge, [ln.getID() for ln in fch], offs,
+                        min(fp), max(fp), min(ep), max(ep), fc_tls)
 
     def _chain_from_internal(self, lane: Any) -> list:
         out, seen = [], {lane.getID()}
