@@ -182,7 +182,7 @@ def _finish_parser(ap: argparse.ArgumentParser, sub: Any) -> argparse.ArgumentPa
     b.add_argument("--scheduler", help="Dask scheduler address tcp://HOST:PORT (default: a LocalCluster)")
     b.add_argument("--retry-failed", action="store_true", help="run failed and timed-out runs again")
     b.add_argument("--fresh-interpreters", action="store_true",
-                   help="start every run in a fresh Python interpreter (about 1.3 s slower a run) instead of "
+                   help="start every run in a fresh Python interpreter (slower: each run pays the start-up) instead of "
                         "forking it from one warmed-up process")
 
     pv = sub.add_parser("preview", help="draw a scenario (field, start, goal, A* route) to a PNG")

@@ -1,7 +1,7 @@
 """Pictures of a run or a scenario: network, obstacles, route, driven path coloured by speed.
 
 matplotlib is imported on the first picture, not with this module: a run imports it only when it
-draws (about 0.5 s and 30 MB of a run's start-up otherwise, measured on corridor_dense). A run
+draws (otherwise it is a large share of a run's start-up time and memory). A run
 draws in a helper process (:class:`Painter`, ``python -m sumo_acodwa.metrics.plot``) that imports
 matplotlib on the other core while the simulation runs, and draws in this process if the helper
 cannot. The drawing itself reads plain arrays (:func:`world_layers`), so the helper imports neither

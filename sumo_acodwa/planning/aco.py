@@ -42,8 +42,8 @@ is the route, bit for bit. An ant's visited cells are marked in one
 byte array per walking thread (small enough for the core's first cache), and
 cleared from a list of them after its walk; the draw multiplies each move's weight by
 its mark instead of branching on it (which neighbours an ant has visited is what a
-branch predictor cannot guess: the walk took a fifth longer with the branch,
-measured on corridor_dense). The trail is kept as a scale times an array, so evaporation is one
+branch predictor cannot guess, so the branch costs more time than the multiplication).
+The trail is kept as a scale times an array, so evaporation is one
 multiplication and eq 1's weights change only on the edges a deposit touched.
 
 Where the free cells are under half the route grid (:data:`COMPACT_BELOW`: a city route's

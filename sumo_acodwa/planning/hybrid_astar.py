@@ -282,9 +282,9 @@ def guide_cost_to_go(spec: GridSpec, guide: np.ndarray, rate: np.ndarray | None 
 
     The nearest point, not the cheapest: with the cheapest point over all segments the heuristic of a
     pose beside a dear stretch (the oncoming lane) is that of a later segment reached straight
-    across, and the search floods the whole corridor before it accepts the stretch (measured on
-    ``corridor_dense``: 120,275 expansions, 6.8 s, against 3,625, 0.65 s, for the nearest point,
-    whose path is also 4 % cheaper in lane term).
+    across, and the search floods the whole corridor before it accepts the stretch (on
+    ``corridor_dense`` it expands tens of times the nodes the nearest point does, and its path
+    pays more lane term).
     """
     xs, ys = spec.centres()
     gx, gy = np.meshgrid(xs, ys)
@@ -554,8 +554,8 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     clear = path_clearance(field, poses, length_m, width_m, obstacles)
     mc = float(clear.min())
     # the search holds the margin at samples where no footprint point moves more than
-    # cfg.sample_spacing_m; between two of them the clearance can dip by half that move (a 1 mm
-    # dip was seen in a run); more than that would be a bug in the bounds, not a user error
+    # cfg.sample_spacing_m; between two of them the clearance can dip by half that move (runs show
+    # dips of about a millimetre); more than that would be a bug in the bounds, not a user error
     if mc < margin - 0.5 * cfg.sample_spacing_m - 1e-6:
         raise RuntimeError(f"hybrid A* path keeps only {mc:.3f} m < margin {margin:.3f} m")
     steps = np.hypot(*np.diff(poses[:, :2], axis=0).T)

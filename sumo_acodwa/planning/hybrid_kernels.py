@@ -9,8 +9,8 @@ lookup error is below it; else the footprint's boundary points (0.1 m apart)
 decide, ``sqrt(m^2 - s^2/4) >= margin``, valid because ``min d_k > rho`` rules out
 an obstacle wholly inside the rectangle (every interior point farther than the
 margin from the boundary lies within ``rho = hypot(step / 2, w / 2 - margin)``
-of an axis point). Measured on ``scenarios/corridor_dense`` (see
-``benchmarks/bench_hybrid.py``); a per-heading C-space was not needed.
+of an axis point). ``benchmarks/bench_hybrid.py`` times it on ``scenarios/corridor_dense``;
+it makes a per-heading C-space unnecessary.
 
 Every kernel is a :func:`~sumo_acodwa.planning.jit.kernel` (cached, ``nogil``): a planner running
 in a worker thread does not hold up the control loop (:mod:`~sumo_acodwa.planning.replan`).
@@ -668,7 +668,7 @@ def search(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, mas
     n_sub = max(1, int(math.ceil(step / ds)))
     n_lane = max(1, int(math.ceil(step / lb[4][3])))
     t_start = 0.0
-    if max_time > 0.0:     # only then: an objmode block is compiled in each process the first time it runs (0.1 s)
+    if max_time > 0.0:     # only then: an objmode block is compiled in each process the first time it runs
         with objmode(t_start="float64"):
             t_start = time.perf_counter()
     while len(heap) > 0:

@@ -45,7 +45,7 @@ the reward, the pheromone-to-weight map and the fallback open); each is an
   moves only as fast as the pheromone does.
 - ``final_gate`` (the fallback): the step's weights are used only if their own
   choice passes the same gate, else the fixed weights. Reason: the expected
-  weights are not any ant's, so they were never checked. With both: 29/29.
+  weights are not any ant's, so no gate has checked them. With both: 29/29.
 """
 
 from __future__ import annotations

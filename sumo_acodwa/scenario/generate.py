@@ -104,7 +104,7 @@ class Layout:
 
 LAYOUTS = {
     # 4 eastbound lanes y in [-14, 0], 2 westbound y in [0, 7]; the field is x in [30, 210] across
-    # the whole road: 180 m x 21 m = 3780 m^2 (11 / 25 / 45 obstacles, as before densities were areal)
+    # the whole road: 180 m x 21 m = 3780 m^2 (11 / 25 / 45 obstacles sparse / dense / very_dense)
     "corridor": Layout((10.0, -7.0, 90.0), (230.0, -7.0), (30.0, -13.2, 210.0, 6.2), (30.0, -14.0, 210.0, 7.0),
                        "west", 0.0),
     # the paper's 10x10 raster with 5 m cells; start and target of its Table 3. The ego starts facing

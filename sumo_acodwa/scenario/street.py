@@ -416,8 +416,8 @@ def generate_street(seed: int, out_dir: Path | str, lanes: int = 1, curved: bool
 def _layout(net: Any) -> g.RouteLayout:
     """The route fields' layout on ``fwd``, the ego's front bumper at DEPART_POS_M: from a start
     1 m from the dead end (the route fields' 5.5 m) Hybrid A* finds no comfortable path past
-    obstacles on these streets although one exists (measured: search space exhausted after
-    29-92 expansions; from 2.75 m on it is found)."""
+    obstacles on these streets although one exists (it reports "search space exhausted" after few
+    expansions); from 2.75 m on it finds one."""
     from dataclasses import replace
     lay = g.route_layout(net, [net.getEdge("fwd")])
     sx, sy, syaw = lay.ego_lane.vehicle(DEPART_POS_M)

@@ -4,7 +4,7 @@ SUMO places a ``moveToXY``'d vehicle on one lane (the one its front bumper maps 
 car-following model sees it only there. An ego that stands or squeezes diagonally across the
 centre line, front in its own lane and rear 1-2 m over the line, is invisible to the oncoming
 cars whose lane its rear covers: they drive into it at full speed (docs/results.md sections 0
-and 4: every contact with traffic in the passable-field benchmark was of this kind). A driver
+and 4: without this, every contact with traffic in the passable-field benchmark is of this kind). A driver
 would see a car standing across their lane and stop.
 
 :class:`FootprintLeader` gives SUMO's drivers that sight: every step it samples the ego's
