@@ -120,7 +120,7 @@ class RouteFollower:
         alone: where the route point has less than ``dist_threshold_m`` to spare, the free
         stretch of the route's normal through it (:func:`passage_width`) decides, so a route
         that merely passes close to one obstacle with room on its other side is not capped
-        (the point clearance alone capped corridor_very_dense to 602 steps, 310 without).
+        (capped on the point clearance alone, corridor_very_dense took about twice as long to its goal).
         """
         cfg = self.cfg.dwa
         assert self.route is not None

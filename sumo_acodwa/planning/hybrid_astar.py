@@ -195,9 +195,9 @@ def lane_move_factors(spec: GridSpec, lanes: LaneMap, wrong_way_cost: float, off
     ``cells``: ``(rows, cols, index)`` -- only these cells, written at ``index`` of ``(9, n)``
     (a tiled grid's layout; the other columns 1).
 
-    Measured on ``corridor_dense``, whose ACO route passes a block on the oncoming lane: without
-    this term the heuristic sends the search into every pocket of the own lane short of the block,
-    120,865 expansions (6.8 s); with it 2-3 thousand (about a quarter second).
+    On ``corridor_dense``, whose ACO route passes a block on the oncoming lane, this term is what keeps
+    the search fast: without it the heuristic sends the search into every pocket of the own lane
+    short of the block, with it the search expands a small fraction of those nodes.
     """
     if cells is None:
         xs, ys = spec.centres()

@@ -80,9 +80,9 @@ class LaneLocator:
     where that gives SUMO's answer.
 
     SUMO's answer is the lane ``vclass`` may use whose shape is nearest the point, and the lane
-    position of the nearest point of that shape. SUMO searches every lane within 1000 m for it:
-    0.56 ms a call on the Berlin network (1442 lanes), 4 s of a 10 s run at 27 calls a step, more
-    the larger the network. Only points within ``reach`` of some lane matter
+    position of the nearest point of that shape. SUMO searches every lane within 1000 m for it: on
+    a city network such as the shipped Berlin one, at a call per sampled point each step, that is a
+    large share of a run's time, more the larger the network. Only points within ``reach`` of some lane matter
     (:meth:`FootprintLeader.covered` drops the others), so an index of the lanes by cells of
     :data:`LOCATOR_CELL_M` (each lane in the cells its box grown by ``reach`` touches) holds every
     lane that can be the answer. The distances and offsets follow SUMO's formulas
