@@ -397,26 +397,41 @@ def _validate_section(section: str, obj: Any) -> None:
 
 
 def _check_value(key: str, value: Any, f: dataclasses.Field) -> None:
-    meta = f.metadata
+    """ConfigError unless ``value`` fits the field ``f`` (of ``key``): its default's type, and its
+    choices or range."""
     default = f.default
     if isinstance(default, bool):
         if not isinstance(value, bool):
             raise ConfigError(f"{key} = {value!r}: must be true or false")
-        return
-    if isinstance(default, str):
-        if not isinstance(value, str):
-            raise ConfigError(f"{key} = {value!r}: must be a string")
-        if meta.get("choices") and value not in meta["choices"]:
-            raise ConfigError(f"{key} = {value!r}: must be one of {', '.join(meta['choices'])}")
-        return
-    if isinstance(default, tuple):
-        if not isinstance(value, tuple) or not value:
-            raise ConfigError(f"{key} = {value!r}: must be a non-empty list of numbers")
-        for v in value:
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not 0 < v <= 1:
-                raise ConfigError(f"{key} = {list(value)!r}: every level must be a number in (0, 1]")
-        return
-    if isinstance(default, int):
+    elif isinstance(default, str):
+        _check_choice(key, value, f.metadata)
+    elif isinstance(default, tuple):
+        _check_levels(key, value)
+    else:
+        _check_number(key, value, isinstance(default, int), f.metadata)
+
+
+def _check_choice(key: str, value: Any, meta: Mapping[str, Any]) -> None:
+    """A string field: a string, one of ``meta["choices"]`` when it has them."""
+    if not isinstance(value, str):
+        raise ConfigError(f"{key} = {value!r}: must be a string")
+    if meta.get("choices") and value not in meta["choices"]:
+        raise ConfigError(f"{key} = {value!r}: must be one of {', '.join(meta['choices'])}")
+
+
+def _check_levels(key: str, value: Any) -> None:
+    """A tuple field (the weight levels): a non-empty tuple of numbers in (0, 1]."""
+    if not isinstance(value, tuple) or not value:
+        raise ConfigError(f"{key} = {value!r}: must be a non-empty list of numbers")
+    for v in value:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not 0 < v <= 1:
+            raise ConfigError(f"{key} = {list(value)!r}: every level must be a number in (0, 1]")
+
+
+def _check_number(key: str, value: Any, integer: bool, meta: Mapping[str, Any]) -> None:
+    """A number field (an integer one when ``integer``): finite, within ``meta``'s ``lo`` (open when
+    ``lo_open``) and ``hi``."""
+    if integer:
         if isinstance(value, bool) or not isinstance(value, int):
             raise ConfigError(f"{key} = {value!r}: must be an integer")
     elif isinstance(value, bool) or not isinstance(value, (int, float)):
