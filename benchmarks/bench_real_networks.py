@@ -53,8 +53,8 @@ import subprocess
 import sys
 import time
 from collections import defaultdict
-from dataclasses import replace
 from concurrent.futures import ThreadPoolExecutor
+from dataclasses import replace
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -292,8 +292,8 @@ def map_child(length_m: float, half: bool = False) -> dict:
     from sumo_acodwa.config import Config
     from sumo_acodwa.geometry import ShapeSet
     from sumo_acodwa.planning.clearance_field import ClearanceField
-    from sumo_acodwa.planning.route_grid import RouteGrid
     from sumo_acodwa.planning.controller import Controller
+    from sumo_acodwa.planning.route_grid import RouteGrid
     from sumo_acodwa.planning.world import EgoState, Snapshot
     from sumo_acodwa.sim.scene import drivable_area, lane_map, read_net, route_corridor
 
@@ -430,14 +430,14 @@ def startup_child(length_m: float, half: bool = False, planner: str = "aco") -> 
     from sumo_acodwa.config import Config
     from sumo_acodwa.drivable import DrivableArea
     from sumo_acodwa.geometry import ShapeSet
+    from sumo_acodwa.planning import hybrid_astar as ha
     from sumo_acodwa.planning import planners as planners_mod
+    from sumo_acodwa.planning import route as route_mod
     from sumo_acodwa.planning.clearance_field import ClearanceField
+    from sumo_acodwa.planning.controller import Controller
     from sumo_acodwa.planning.costmap import Costmap
     from sumo_acodwa.planning.planners import PlannerServer, Refiner
     from sumo_acodwa.planning.route_grid import RouteGrid
-    from sumo_acodwa.planning import hybrid_astar as ha
-    from sumo_acodwa.planning import route as route_mod
-    from sumo_acodwa.planning.controller import Controller
     from sumo_acodwa.planning.world import EgoState, Snapshot
     from sumo_acodwa.sim import scene as scene_mod
     from sumo_acodwa.sim.scene import read_net

@@ -15,8 +15,19 @@ importing the package alone does not load the SUMO side.
 """
 
 from sumo_acodwa.config import Config, load_config
-from sumo_acodwa.errors import (ConfigError, EgoNotFoundError, GoalError, InputError, NoPathError, OutputError,
-                                RunError, ScenarioError, SimulationError, StudyError, SumoAcodwaError)
+from sumo_acodwa.errors import (
+    ConfigError,
+    EgoNotFoundError,
+    GoalError,
+    InputError,
+    NoPathError,
+    OutputError,
+    RunError,
+    ScenarioError,
+    SimulationError,
+    StudyError,
+    SumoAcodwaError,
+)
 
 __version__ = "0.1.0"
 
@@ -25,7 +36,7 @@ __all__ = ["EgoAgent", "Fleet", "Config", "load_config", "SumoAcodwaError", "Inp
            "__version__"]
 
 
-def __getattr__(name: str):
+def __getattr__(name: str) -> type:
     """``EgoAgent`` (sumo_acodwa.sim.agent) and ``Fleet`` (sumo_acodwa.sim.fleet), imported on first
     use: importing the planning core alone never loads the SUMO side."""
     if name == "EgoAgent":

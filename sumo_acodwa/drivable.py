@@ -23,9 +23,9 @@ Units: metres.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Iterable, Sequence
 
 import numpy as np
 import shapely
@@ -84,7 +84,7 @@ class DrivableArea:
     # -- construction --------------------------------------------------------
     @staticmethod
     def from_lanes(lanes: Iterable[tuple[Sequence[Sequence[float]], float]],
-                   polygons: Iterable[Sequence[Sequence[float]]] = ()) -> "DrivableArea":
+                   polygons: Iterable[Sequence[Sequence[float]]] = ()) -> DrivableArea:
         """From (centreline points, lane width) pairs and optional filled polygons (plazas, junctions).
 
         Lanes have flat ends, as SUMO draws them, and round joints (the outer
@@ -96,11 +96,11 @@ class DrivableArea:
         return DrivableArea(_as_polygonal(shapely.union_all(pieces)) if pieces else ShapelyPolygon())
 
     @staticmethod
-    def box(xmin: float, ymin: float, xmax: float, ymax: float) -> "DrivableArea":
+    def box(xmin: float, ymin: float, xmax: float, ymax: float) -> DrivableArea:
         """An axis-aligned rectangle (tests, kinematic fields)."""
         return DrivableArea(shapely.box(xmin, ymin, xmax, ymax))
 
-    def close(self, radius_m: float = DEFAULT_CLOSING_M) -> "DrivableArea":
+    def close(self, radius_m: float = DEFAULT_CLOSING_M) -> DrivableArea:
         """Morphological closing by a disc of ``radius_m``: fills gaps and holes narrower than ``2 radius_m``.
 
         Convex corners are kept (to the round-joint chord error); concave corners get a fillet of ``radius_m``.
@@ -110,7 +110,7 @@ class DrivableArea:
         g = self.geom.buffer(radius_m, quad_segs=QUAD_SEGS).buffer(-radius_m, quad_segs=QUAD_SEGS)
         return DrivableArea(_as_polygonal(g))
 
-    def clip(self, region: BaseGeometry | tuple[float, float, float, float]) -> "DrivableArea":
+    def clip(self, region: BaseGeometry | tuple[float, float, float, float]) -> DrivableArea:
         """The area inside ``region``: a shapely polygon (a planning corridor) or a bbox (xmin, ymin, xmax, ymax)."""
         if not isinstance(region, BaseGeometry):
             region = shapely.box(*region)

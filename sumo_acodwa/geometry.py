@@ -21,8 +21,8 @@ evaluated at a time offset ``t`` [s] (constant-velocity prediction).
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Iterable, Sequence
 
 import numpy as np
 
@@ -191,11 +191,11 @@ class ShapeSet:
 
     # -- construction --------------------------------------------------------
     @staticmethod
-    def empty() -> "ShapeSet":
+    def empty() -> ShapeSet:
         return ShapeSet.from_shapes([])
 
     @staticmethod
-    def from_shapes(shapes: Iterable[Shape]) -> "ShapeSet":
+    def from_shapes(shapes: Iterable[Shape]) -> ShapeSet:
         """Build from :class:`Rect`, :class:`Polygon` and :class:`Disc` objects."""
         ids: list[str] = []
         kinds: list[str] = []
@@ -226,10 +226,7 @@ class ShapeSet:
                     pieces = triangulate(ring)
                 else:
                     pts = np.asarray(s.points, float).reshape(-1, 2)
-                    if len(pts) == 1:
-                        pieces = [pts]
-                    else:
-                        pieces = [pts[i:i + 2] for i in range(len(pts) - 1)]
+                    pieces = [pts] if len(pts) == 1 else [pts[i:i + 2] for i in range(len(pts) - 1)]
             else:  # pragma: no cover
                 raise TypeError(f"unknown shape {type(s).__name__}")
             allpts = np.concatenate(pieces)
@@ -270,7 +267,7 @@ class ShapeSet:
         """(n,) bool: obstacles with a non-zero velocity."""
         return np.hypot(self.vel[:, 0], self.vel[:, 1]) > 1e-6
 
-    def subset(self, mask: np.ndarray) -> "ShapeSet":
+    def subset(self, mask: np.ndarray) -> ShapeSet:
         """The obstacles where ``mask`` (n,) is true (or the given indices)."""
         idx = np.flatnonzero(mask) if np.asarray(mask).dtype == bool else np.asarray(mask, int)
         remap = -np.ones(self.n, int)
@@ -285,7 +282,7 @@ class ShapeSet:
             _edge_ok=self._edge_ok[pk],
         )
 
-    def concat(self, other: "ShapeSet") -> "ShapeSet":
+    def concat(self, other: ShapeSet) -> ShapeSet:
         """Both sets in one (the other's obstacles numbered after this one's)."""
         V = max(self.verts.shape[1], other.verts.shape[1])
 

@@ -217,8 +217,8 @@ def _machine_lock() -> Iterator[None]:
 
 
 def _compile(todo: dict[str, list[str]], processes: int | None, say: Callable[[str], None] | None) -> float:
-    from sumo_acodwa.kernel_signatures import COMPILE_S
     from sumo_acodwa.jit import threads
+    from sumo_acodwa.kernel_signatures import COMPILE_S
     parts = shares(todo, processes if processes is not None else threads(), COMPILE_S)
     n_sigs = sum(len(v) for v in todo.values())
     if say is not None:

@@ -9,8 +9,8 @@ import time
 
 import pytest
 
-from sumo_acodwa.errors import InputError
 from sumo_acodwa import jit
+from sumo_acodwa.errors import InputError
 
 
 def test_threads_come_from_the_environment_or_the_cores(monkeypatch):

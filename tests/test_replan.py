@@ -13,8 +13,8 @@ import pytest
 from sumo_acodwa.config import Config
 from sumo_acodwa.planning import replan
 from sumo_acodwa.planning.aco import aco_route
-from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.replan import EXPANSIONS, WORK_US, Replanner, meter, work_us
+from sumo_acodwa.planning.route_grid import RouteGrid
 
 
 def _job(units: int, chunks: int = 10, pause_s: float = 0.0, gate: threading.Event | None = None):

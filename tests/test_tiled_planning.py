@@ -15,11 +15,11 @@ from scipy.ndimage import distance_transform_edt
 from sumo_acodwa.config import Config
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.clearance_field import ClearanceField
-from sumo_acodwa.planning.raster import TILE, GridSpec, TiledArray
-from sumo_acodwa.planning.route_grid import MOVES, MOVE_HEADING, MOVE_LEN, RouteGrid
 from sumo_acodwa.planning.hybrid_astar import _LOOKUP_SLACK_M, corridor_mask, cost_to_go_grid
 from sumo_acodwa.planning.hybrid_kernels import dijkstra
 from sumo_acodwa.planning.lanes import LaneMap, lane_cost
+from sumo_acodwa.planning.raster import TILE, GridSpec, TiledArray
+from sumo_acodwa.planning.route_grid import MOVE_HEADING, MOVE_LEN, MOVES, RouteGrid
 from sumo_acodwa.scenario.files import read_scenario
 from sumo_acodwa.sim.scene import drivable_area, lane_map, read_net
 

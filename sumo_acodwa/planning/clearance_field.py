@@ -22,8 +22,18 @@ import numpy as np
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.jit import kernel
-from sumo_acodwa.planning.raster import (TILE, TILE_CELLS, TILE_MASK, TILE_SHIFT, GridSpec, tile_cell, tile_cells,
-                                         tile_counts, tiled_mask, zero_border)
+from sumo_acodwa.planning.raster import (
+    TILE,
+    TILE_CELLS,
+    TILE_MASK,
+    TILE_SHIFT,
+    GridSpec,
+    tile_cell,
+    tile_cells,
+    tile_counts,
+    tiled_mask,
+    zero_border,
+)
 
 
 def capped_edt(blocked: np.ndarray, cap_cells: int) -> np.ndarray:
@@ -223,7 +233,7 @@ class ClearanceField:
         """Cells [-] held per array (the allocated tiles', the zero tile's included)."""
         return int(self.dist.size)
 
-    def with_values(self, dist: np.ndarray, obstacle: np.ndarray, edge: np.ndarray | None) -> "ClearanceField":
+    def with_values(self, dist: np.ndarray, obstacle: np.ndarray, edge: np.ndarray | None) -> ClearanceField:
         """A field on the same grid and tiles with other values (arrays in this field's tiled layout)."""
         return ClearanceField(self.spec, dist, obstacle, self.cap_m, edge, self.tiles)
 
@@ -253,7 +263,7 @@ class ClearanceField:
 
     @staticmethod
     def build(area: DrivableArea, obstacles: ShapeSet, cell_m: float, cap_m: float,
-              bbox: tuple[float, float, float, float] | None = None, cache: dict | None = None) -> "ClearanceField":
+              bbox: tuple[float, float, float, float] | None = None, cache: dict | None = None) -> ClearanceField:
         """Field over ``bbox`` (default: the drivable area's bounds) at ``cell_m``.
 
         Only the tiles holding a centre of the drivable area are computed and stored; the values

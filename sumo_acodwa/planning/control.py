@@ -36,6 +36,7 @@ from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.world import ControlRecord, Snapshot
 
+
 @dataclass(frozen=True)
 class ControlInput:
     """What a local controller sees at one control step.

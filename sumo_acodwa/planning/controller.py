@@ -25,21 +25,21 @@ from dataclasses import replace
 
 import numpy as np
 
+from sumo_acodwa import registry
 from sumo_acodwa.config import Config, VehicleConfig
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import ShapeSet, rect_dims
-from sumo_acodwa import registry
 from sumo_acodwa.planning import dwa
+from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.control import ControlInput, LocalController
 from sumo_acodwa.planning.costmap import Costmap
 from sumo_acodwa.planning.endpoints import fit_endpoints
 from sumo_acodwa.planning.follower import route_follower
-from sumo_acodwa.planning.clearance_field import ClearanceField
-from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.oncoming import GapKeeper
 from sumo_acodwa.planning.planners import Plan, PlannerServer, PlanRequest
 from sumo_acodwa.planning.recovery import Recovery, RecoveryBehaviour
 from sumo_acodwa.planning.route import Route
+from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 
 log = logging.getLogger(__name__)

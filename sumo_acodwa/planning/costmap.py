@@ -27,9 +27,9 @@ from sumo_acodwa.config import Config, VehicleConfig
 from sumo_acodwa.drivable import planning_bbox
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.clearance_field import ClearanceField
-from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.route import Route
+from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.world import Snapshot
 
 

@@ -32,12 +32,17 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from sumo_acodwa.jit import kernel
 from sumo_acodwa.config import DWAConfig, VehicleConfig
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.footprint_clearance import (FINE_SPACING_M, centreline_cover,  # noqa: F401  (re-exported)
-                                                      exact_static_clearance, footprint_points, static_clearance)
+from sumo_acodwa.jit import kernel
 from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.footprint_clearance import (  # noqa: F401  (re-exported)
+    FINE_SPACING_M,
+    centreline_cover,
+    exact_static_clearance,
+    footprint_points,
+    static_clearance,
+)
 from sumo_acodwa.planning.world import EgoState
 
 
@@ -348,7 +353,7 @@ class Evaluation:
     floors: tuple[float, float, float] = (0.0, 0.0, 0.0)
     thresholds: np.ndarray | None = None   # (C,) clearance each candidate keeps (creeping) [m]
 
-    def restricted(self, admissible: np.ndarray) -> "Evaluation":
+    def restricted(self, admissible: np.ndarray) -> Evaluation:
         """The same candidates with a smaller admissible set (terms normalised over it)."""
         if np.array_equal(admissible, self.admissible):
             return self

@@ -20,8 +20,8 @@ from dataclasses import replace
 import numpy as np
 import shapely
 
-from sumo_acodwa.errors import GoalError
 from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.errors import GoalError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.footprint_clearance import footprint_points
 from sumo_acodwa.planning.lanes import LaneMap

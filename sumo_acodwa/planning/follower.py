@@ -13,10 +13,11 @@ import math
 
 import numpy as np
 
-from sumo_acodwa.config import Config, FollowerConfig
+from sumo_acodwa.config import Config, FollowerConfig, VehicleConfig
 from sumo_acodwa.planning.clearance_field import ClearanceField
-from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.route import Route
+from sumo_acodwa.planning.route_grid import RouteGrid
+from sumo_acodwa.planning.world import EgoState
 
 
 class RouteFollower:
@@ -53,7 +54,7 @@ class RouteFollower:
         self._s = max(self._s, s)
 
     # -- the look-ahead target -------------------------------------------------
-    def target(self, ego, grid: RouteGrid, field: ClearanceField) -> tuple[float, float]:
+    def target(self, ego: EgoState, grid: RouteGrid, field: ClearanceField) -> tuple[float, float]:
         """The look-ahead point: the route point ``max(lookahead_min, v * lookahead_time)`` ahead,
         pulled back along the route until the route grid shows a line of sight to it
         (so at a sharp turn the car aims at the corner, not across the obstacle)."""
@@ -74,13 +75,13 @@ class RouteFollower:
         return self.route.point_at(max(s_t, self._s + 2.0))
 
     # -- speed caps --------------------------------------------------------------
-    def speed_cap(self, ego, goal: tuple[float, float], veh, field: ClearanceField) -> float:
+    def speed_cap(self, ego: EgoState, goal: tuple[float, float], veh: VehicleConfig, field: ClearanceField) -> float:
         """The speed [m/s] the route ahead allows (inf: no cap): the least of the corner, passage
         and goal-approach caps."""
         v_cap = min(self.corner_speed_cap(ego.v, veh), self.passage_speed_cap(ego.v, veh, field))
         return min(v_cap, self.goal_speed_cap(ego, goal))
 
-    def corner_speed_cap(self, v: float, veh) -> float:
+    def corner_speed_cap(self, v: float, veh: VehicleConfig) -> float:
         """Speed [m/s] from which the car can still brake, at ``corner_decel_mps2``, to the
         speed each bend ahead allows: ``w_max * corner_turn_m / turn``, with ``turn`` the route's
         heading change within ``corner_turn_m`` after the bend's start (turning it at the
@@ -114,7 +115,7 @@ class RouteFollower:
         d = np.maximum(0.0, s_v[ahead] - self._s)
         return float(np.min(np.sqrt(v_corner * v_corner + 2.0 * cfg.corner_decel_mps2 * d)))
 
-    def passage_speed_cap(self, v: float, veh, field: ClearanceField) -> float:
+    def passage_speed_cap(self, v: float, veh: VehicleConfig, field: ClearanceField) -> float:
         """Speed [m/s] from which the car can still brake, at ``passage_decel_mps2``, to
         ``creep_speed_mps`` where the route ahead runs with less than ``dist_threshold_m`` to spare
         either side (the fine field's clearance at the route point less half the car's width).
@@ -126,7 +127,7 @@ class RouteFollower:
         alone: where the route point has less than ``dist_threshold_m`` to spare, the free
         stretch of the route's normal through it (:func:`passage_width`) decides, so a route
         that merely passes close to one obstacle with room on its other side is not capped
-        (the point clearance alone capped corridor_very_dense to 602 steps, 310 without).
+        (capped on the point clearance alone, corridor_very_dense took about twice as long to its goal).
         """
         assert self.route is not None
         a, creep, thr = self.cfg.passage_decel_mps2, self.creep_speed_mps, self.dist_threshold_m
@@ -148,7 +149,7 @@ class RouteFollower:
         d = s[narrow] - self._s
         return float(np.min(np.sqrt(creep ** 2 + 2.0 * a * d)))
 
-    def goal_speed_cap(self, ego, goal: tuple[float, float]) -> float:
+    def goal_speed_cap(self, ego: EgoState, goal: tuple[float, float]) -> float:
         """The goal-approach cap [m/s]: ``sqrt(2 a d) + 1``, ``a`` = ``approach_decel_mps2`` and ``d``
         the distance to the goal tolerance's edge (inf when ``a`` is 0)."""
         a = self.cfg.approach_decel_mps2

@@ -29,21 +29,27 @@ import logging
 import math
 import time
 from dataclasses import dataclass
+from typing import TypeAlias
 
 import numpy as np
+import numpy.typing as npt
 
 from sumo_acodwa.config import HybridConfig, VehicleConfig
 from sumo_acodwa.errors import InputError, NoPathError, SearchLimitError
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.analytic import advance
-from sumo_acodwa.planning.footprint_clearance import footprint_points
 from sumo_acodwa.planning.clearance_field import ClearanceField
-from sumo_acodwa.planning.raster import TILE, TILE_SHIFT, GridSpec, TiledArray, tile_counts
+from sumo_acodwa.planning.footprint_clearance import footprint_points
 from sumo_acodwa.planning.hybrid_kernels import _coarse_any, _mark_disc_tiles, _stamp, dijkstra, pose_free, search
 from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap, lane_cost
+from sumo_acodwa.planning.raster import TILE, TILE_SHIFT, GridSpec, TiledArray, tile_counts
 from sumo_acodwa.planning.replan import HEURISTIC_CELLS, meter
 
 log = logging.getLogger(__name__)
+
+#: where a search may go (:func:`corridor_mask`): a mask over the field's grid (uint8 tiles or a dense bool
+#: array), or (points (K, 2), max_distance_m) around a polyline; None: anywhere
+Corridor: TypeAlias = "TiledArray | np.ndarray | tuple[npt.ArrayLike, float] | None"
 
 _LOOKUP_SLACK_M = 0.2   # true clearance - lower bound, at most (two half-diagonals of 0.1 m, edge EDT)
 
@@ -84,7 +90,7 @@ class Footprint:
     half_diag: float
 
     @staticmethod
-    def of(length: float, width: float, margin: float) -> "Footprint":
+    def of(length: float, width: float, margin: float) -> Footprint:
         n = max(1, int(math.ceil(2.0 * length / width)))
         step = length / n
         offs = -0.5 * length + step * (np.arange(n) + 0.5)
@@ -190,9 +196,9 @@ def lane_move_factors(spec: GridSpec, lanes: LaneMap, wrong_way_cost: float, off
     ``cells``: ``(rows, cols, index)`` -- only these cells, written at ``index`` of ``(9, n)``
     (a tiled grid's layout; the other columns 1).
 
-    Measured on ``corridor_dense``, whose ACO route passes a block on the oncoming lane: without
-    this term the heuristic sends the search into every pocket of the own lane short of the block,
-    120,865 expansions (6.8 s); with it 2-3 thousand (about a quarter second).
+    On ``corridor_dense``, whose ACO route passes a block on the oncoming lane, this term is what keeps
+    the search fast: without it the heuristic sends the search into every pocket of the own lane
+    short of the block, with it the search expands a small fraction of those nodes.
     """
     if cells is None:
         xs, ys = spec.centres()
@@ -219,7 +225,7 @@ def lane_move_factors(spec: GridSpec, lanes: LaneMap, wrong_way_cost: float, off
     return out
 
 
-def corridor_mask(field: ClearanceField, corridor) -> TiledArray | None:
+def corridor_mask(field: ClearanceField, corridor: Corridor) -> TiledArray | None:
     """A mask (uint8, 1 inside) over the field's grid from ``corridor``: None, a ``(ny, nx)`` bool array, a
     :class:`~sumo_acodwa.planning.raster.TiledArray`, or ``(points (K, 2), max_distance_m)`` -- the cells
     whose centres lie within that distance (plus half a cell) of the centre of a cell the polyline through
@@ -277,9 +283,9 @@ def guide_cost_to_go(spec: GridSpec, guide: np.ndarray, rate: np.ndarray | None 
 
     The nearest point, not the cheapest: with the cheapest point over all segments the heuristic of a
     pose beside a dear stretch (the oncoming lane) is that of a later segment reached straight
-    across, and the search floods the whole corridor before it accepts the stretch (measured on
-    ``corridor_dense``: 120,275 expansions, 6.8 s, against 3,625, 0.65 s, for the nearest point,
-    whose path is also 4 % cheaper in lane term).
+    across, and the search floods the whole corridor before it accepts the stretch (on
+    ``corridor_dense`` it expands tens of times the nodes the nearest point does, and its path
+    pays more lane term).
     """
     xs, ys = spec.centres()
     gx, gy = np.meshgrid(xs, ys)
@@ -453,7 +459,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
                  goal: tuple[float, float] | tuple[float, float, float], length_m: float, width_m: float,
                  veh: VehicleConfig, cfg: HybridConfig, obstacles: ShapeSet | None = None,
                  margin_m: float | None = None, reverse: bool | None = None, goal_tolerance_m: float = 2.0,
-                 corridor=None, guide: np.ndarray | None = None, max_time_s: float | None = None,
+                 corridor: Corridor = None, guide: np.ndarray | None = None, max_time_s: float | None = None,
                  lanes: LaneMap | None = None, wrong_way_cost: float = 0.0, off_route_cost: float = 0.0,
                  lane_body_cost: float = 0.0) -> HybridPath:
     """A drivable path of the rectangle ``length_m x width_m`` from ``start`` (x, y, yaw) to ``goal``.
@@ -549,8 +555,8 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     clear = path_clearance(field, poses, length_m, width_m, obstacles)
     mc = float(clear.min())
     # the search holds the margin at samples where no footprint point moves more than
-    # cfg.sample_spacing_m; between two of them the clearance can dip by half that move (a 1 mm
-    # dip was seen in a run); more than that would be a bug in the bounds, not a user error
+    # cfg.sample_spacing_m; between two of them the clearance can dip by half that move (runs show
+    # dips of about a millimetre); more than that would be a bug in the bounds, not a user error
     if mc < margin - 0.5 * cfg.sample_spacing_m - 1e-6:
         raise RuntimeError(f"hybrid A* path keeps only {mc:.3f} m < margin {margin:.3f} m")
     steps = np.hypot(*np.diff(poses[:, :2], axis=0).T)

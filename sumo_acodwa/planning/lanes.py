@@ -40,8 +40,8 @@ no SUMO; ``sim/scene.py`` reads the lanes from a SUMO network.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
-from typing import Iterable, Sequence
 
 import numpy as np
 
@@ -132,7 +132,7 @@ class LaneMap:
 
     # -- construction --------------------------------------------------------
     @staticmethod
-    def from_lanes(lanes: Iterable[Lane], spec: GridSpec, keep: np.ndarray | None = None) -> "LaneMap":
+    def from_lanes(lanes: Iterable[Lane], spec: GridSpec, keep: np.ndarray | None = None) -> LaneMap:
         """Rasterise lanes ``[(centreline (K, 2), width_m, on_route), ...]`` at the cell centres of ``spec``.
 
         A centre is on a lane when it lies within half the width of one of the
@@ -215,7 +215,7 @@ class LaneMap:
         return LaneMap(spec, direction[:n].copy(), on_route[:n].copy(), tiles, slack[:n].copy())
 
     @staticmethod
-    def covering(lanes: Iterable[Lane], bbox: tuple[float, float, float, float], cell_m: float) -> "LaneMap":
+    def covering(lanes: Iterable[Lane], bbox: tuple[float, float, float, float], cell_m: float) -> LaneMap:
         """:meth:`from_lanes` over a grid of ``cell_m`` [m] covering ``bbox`` (xmin, ymin, xmax, ymax)."""
         if not cell_m > 0:
             raise InputError(f"lane map cell must be > 0 m, got {cell_m}")
@@ -295,7 +295,7 @@ class LaneMap:
         """Whether moving with ``heading`` at points ``(..., 2)`` is against the lane there (bool)."""
         return self.cost_at(xy, heading, 1.0, 0.0) > 0.5
 
-    def resample(self, spec: GridSpec, slack: bool = True) -> "LaneMap":
+    def resample(self, spec: GridSpec, slack: bool = True) -> LaneMap:
         """The map at the cell centres of another grid (the cell of this one holding each centre); with
         ``slack`` False without the slack (a planner that does not charge the body)."""
         if spec == self.spec:

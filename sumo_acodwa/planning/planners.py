@@ -18,6 +18,7 @@ the ego and the goal.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import math
 from collections.abc import Callable
@@ -33,9 +34,9 @@ from sumo_acodwa.planning.aco import Pheromone, aco_route, trail_tau
 from sumo_acodwa.planning.astar import astar, reachable
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.paths import path_length_cells
-from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.replan import Job, Replanner
 from sumo_acodwa.planning.route import CellPath, Route, drivable_route, narrowest_gap, plan_route, snap_free
+from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.world import Snapshot
 
 log = logging.getLogger(__name__)
@@ -149,10 +150,8 @@ class Refiner:
         if grid_route is None:
             guide = None
             if req.unresolved is None:
-                try:
+                with contextlib.suppress(NoPathError):   # no grid route: the Hybrid A* unguided
                     guide = plan_route(req.grid, (ego.x, ego.y), snap.goal, AStarSearch(), req.rng).waypoints
-                except NoPathError:
-                    pass
             return plan(None, math.inf, guide)
         try:
             return plan(grid_route, pl.refine_corridor_m)

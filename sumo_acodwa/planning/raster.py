@@ -32,7 +32,7 @@ class GridSpec:
     ny: int
 
     @staticmethod
-    def covering(xmin: float, ymin: float, xmax: float, ymax: float, cell: float) -> "GridSpec":
+    def covering(xmin: float, ymin: float, xmax: float, ymax: float, cell: float) -> GridSpec:
         nx = max(1, int(math.ceil((xmax - xmin) / cell)))
         ny = max(1, int(math.ceil((ymax - ymin) / cell)))
         return GridSpec(float(xmin), float(ymin), float(cell), nx, ny)
@@ -116,7 +116,7 @@ class TiledArray:
     data: np.ndarray    # (slots, TILE, TILE)
 
     @staticmethod
-    def of_tiles(spec: GridSpec, keep: np.ndarray, dtype, fill) -> "TiledArray":
+    def of_tiles(spec: GridSpec, keep: np.ndarray, dtype, fill) -> TiledArray:
         """Tiles where ``keep (nty, ntx)`` bool holds (slots in row-major order), every cell ``fill``."""
         keep = np.asarray(keep, bool)
         tiles = np.zeros(keep.shape, np.int64)
@@ -124,7 +124,7 @@ class TiledArray:
         return TiledArray(spec, tiles, np.full((1 + int(keep.sum()), TILE, TILE), fill, dtype))
 
     @staticmethod
-    def of_dense(a: np.ndarray, spec: GridSpec, fill=0) -> "TiledArray":
+    def of_dense(a: np.ndarray, spec: GridSpec, fill=0) -> TiledArray:
         """A dense ``(ny, nx)`` array, every tile allocated."""
         a = np.asarray(a)
         nty, ntx = tile_counts(spec)

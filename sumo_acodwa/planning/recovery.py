@@ -31,6 +31,7 @@ the replan, the manoeuvre's steps: :func:`hold_step`, :func:`backup_step`, :func
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import math
 from collections.abc import Callable
@@ -413,10 +414,8 @@ class RecoveryBehaviour:
         x0, y0, yaw0 = job.info["pose"]
         if rec.state != PLAN or math.hypot(ego.x - x0, ego.y - y0) > 0.05 or abs(ego.yaw - yaw0) > 0.01:
             # the local planner took over meanwhile (traffic): the plan's start is gone
-            try:
+            with contextlib.suppress(NoPathError):   # its result is not wanted, found or not
                 self.server.result(job)
-            except NoPathError:
-                pass
             if rec.state == PLAN:
                 rec.resume(snap.time_s)
             return False

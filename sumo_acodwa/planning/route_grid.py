@@ -29,7 +29,6 @@ from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.lanes import LaneMap, lane_cost
 from sumo_acodwa.planning.raster import GridSpec
 
-
 # 8-neighbourhood as (drow, dcol); the first four are the axis moves.
 MOVES = np.array([(0, 1), (1, 0), (0, -1), (-1, 0), (1, 1), (1, -1), (-1, -1), (-1, 1)], int)
 MOVE_LEN = np.hypot(MOVES[:, 0], MOVES[:, 1])
@@ -122,7 +121,7 @@ class RouteGrid:
     def from_field(field: ClearanceField, cell_m: float, inflation_m: float, comfort_m: float | None = None,
                    cost_scale: float = 0.0, lanes: LaneMap | None = None, wrong_way_cost: float = 0.0,
                    off_route_cost: float = 0.0, edge_comfort_m: float | None = None,
-                   body_half_m: float = 0.0, body_cost: float = 0.0) -> "RouteGrid":
+                   body_half_m: float = 0.0, body_cost: float = 0.0) -> RouteGrid:
         """Lethal where the clearance at the coarse cell centre is below ``inflation_m``.
 
         Between ``inflation_m`` and ``comfort_m`` the cost falls linearly-squared from
@@ -171,7 +170,7 @@ class RouteGrid:
 
     @staticmethod
     def from_array(blocked: np.ndarray, cell_m: float = 1.0, x0: float = 0.0, y0: float = 0.0,
-                   cost: np.ndarray | None = None) -> "RouteGrid":
+                   cost: np.ndarray | None = None) -> RouteGrid:
         """A grid given directly (tests, benchmarks): row 0 is at ``y0``."""
         b = np.asarray(blocked, bool)
         c = None if cost is None else np.asarray(cost, float)

@@ -46,21 +46,21 @@ import logging
 import math
 import sys
 import time
+from collections.abc import Callable, Container, Mapping, Sequence
 from dataclasses import replace
 from pathlib import Path
-from typing import Any, Callable, Container, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from sumo_acodwa.config import Config, VehicleConfig
-from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputError, ScenarioError
 from sumo_acodwa.drivable import DrivableArea, planning_bbox
-from sumo_acodwa.warmup import ensure_compiled
+from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputError, ScenarioError
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
 from sumo_acodwa.metrics.run_log import RunLog, Track
 from sumo_acodwa.planning.controller import Controller
-from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.episode import Termination, exact_clearance, step_row
+from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, Snapshot
 from sumo_acodwa.scenario.files import find_vehicle, parse_point
 from sumo_acodwa.sim import backend as be
@@ -69,6 +69,7 @@ from sumo_acodwa.sim.rules import Rules
 from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, drivable_area, lane_map, read_net
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 from sumo_acodwa.sim.view import GuiView
+from sumo_acodwa.warmup import ensure_compiled
 
 log = logging.getLogger(__name__)
 
@@ -193,7 +194,7 @@ def run_lane_map(net: Any, route_edges: list[str], area: Any, plan_box: tuple[fl
     return lanes
 
 
-def resize_ego(conn, ego: str, cfg: Config) -> None:
+def resize_ego(conn: Any, ego: str, cfg: Config) -> None:
     """Give the SUMO vehicle ``vehicle.length_m`` / ``vehicle.width_m`` where the config sets them to
     other than their defaults (``setLength`` / ``setWidth``), so the size the config records is the
     one that ran, in SUMO and in the planner alike; at their defaults the vType's size stays."""

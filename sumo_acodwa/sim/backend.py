@@ -15,8 +15,9 @@ import re
 import sys
 import tempfile
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 from sumo_acodwa.errors import InputError, SimulationError
 
@@ -71,13 +72,11 @@ class StderrPump:
         if self.drop is not None and self.drop(line):
             self.dropped += 1
             return
-        try:
+        with contextlib.suppress(OSError):
             os.write(self.dest_fd, line.encode("utf-8", "replace"))
-        except OSError:
-            pass
 
     def _pump(self) -> None:
-        with io.open(self.read_fd, "r", encoding="utf-8", errors="replace", closefd=True) as fh:
+        with open(self.read_fd, encoding="utf-8", errors="replace", closefd=True) as fh:
             for line in fh:
                 with self._lock:
                     if self._hold:
@@ -244,7 +243,7 @@ def fold_network_warnings(text: str) -> str:
                             "--sumo-warnings shows them all\n")
 
 
-def _capture_stderr(fn, exc_type, fold_network: bool = False) -> str | None:
+def _capture_stderr(fn: Callable[[], object], exc_type: type[BaseException], fold_network: bool = False) -> str | None:
     """Run ``fn`` with the process's stderr captured; on ``exc_type`` return SUMO's error text. With
     ``fold_network``, its warnings about the network's traffic-light programs are one line."""
     fd = 2

@@ -4,7 +4,7 @@ SUMO places a ``moveToXY``'d vehicle on one lane (the one its front bumper maps 
 car-following model sees it only there. An ego that stands or squeezes diagonally across the
 centre line, front in its own lane and rear 1-2 m over the line, is invisible to the oncoming
 cars whose lane its rear covers: they drive into it at full speed (docs/results.md sections 0
-and 4: every contact with traffic in the passable-field benchmark was of this kind). A driver
+and 4: without this, every contact with traffic in the passable-field benchmark is of this kind). A driver
 would see a car standing across their lane and stop.
 
 :class:`FootprintLeader` gives SUMO's drivers that sight: every step it samples the ego's
@@ -26,6 +26,7 @@ vehicle the user's script commands by ``setSpeed`` would otherwise lose its spee
 
 from __future__ import annotations
 
+import contextlib
 import math
 from typing import Any
 
@@ -79,9 +80,9 @@ class LaneLocator:
     where that gives SUMO's answer.
 
     SUMO's answer is the lane ``vclass`` may use whose shape is nearest the point, and the lane
-    position of the nearest point of that shape. SUMO searches every lane within 1000 m for it:
-    0.56 ms a call on the Berlin network (1442 lanes), 4 s of a 10 s run at 27 calls a step, more
-    the larger the network. Only points within ``reach`` of some lane matter
+    position of the nearest point of that shape. SUMO searches every lane within 1000 m for it: on
+    a city network such as the shipped Berlin one, at a call per sampled point each step, that is a
+    large share of a run's time, more the larger the network. Only points within ``reach`` of some lane matter
     (:meth:`FootprintLeader.covered` drops the others), so an index of the lanes by cells of
     :data:`LOCATOR_CELL_M` (each lane in the cells its box grown by ``reach`` touches) holds every
     lane that can be the answer. The distances and offsets follow SUMO's formulas
@@ -159,8 +160,10 @@ def _length_3d(sh: np.ndarray) -> float:
 
 
 @kernel
-def _locate(points, pts, start, factor, length, internal, cell_start, cell_lanes, x0, y0, cell, nx, ny, reach,
-            status, lane_out, pos_out, at_out):
+def _locate(points: np.ndarray, pts: np.ndarray, start: np.ndarray, factor: np.ndarray, length: np.ndarray,
+            internal: np.ndarray, cell_start: np.ndarray, cell_lanes: np.ndarray, x0: float, y0: float, cell: float,
+            nx: int, ny: int, reach: float, status: np.ndarray, lane_out: np.ndarray, pos_out: np.ndarray,
+            at_out: np.ndarray) -> None:
     """:meth:`LaneLocator.locate`: SUMO's formulas step by step (see the class)."""
     for k in range(points.shape[0]):
         px, py = points[k, 0], points[k, 1]
@@ -194,7 +197,7 @@ def _locate(points, pts, start, factor, length, internal, cell_start, cell_lanes
 
 
 @kernel
-def _nearest_offset(pts, a, b, px, py):
+def _nearest_offset(pts: np.ndarray, a: int, b: int, px: float, py: float) -> float:
     """PositionVector::nearest_offset_to_point2D(p, perpendicular=false) of the shape pts[a:b]."""
     min_d = 1.7976931348623157e308
     nearest = -1.0
@@ -220,7 +223,7 @@ def _nearest_offset(pts, a, b, px, py):
 
 
 @kernel
-def _at_offset_2d(pts, a, b, pos):
+def _at_offset_2d(pts: np.ndarray, a: int, b: int, pos: float) -> tuple[float, float]:
     """PositionVector::positionAtOffset2D(pos) of the shape pts[a:b] (x, y)."""
     seen = 0.0
     for i in range(a, b - 1):
@@ -236,7 +239,7 @@ def _at_offset_2d(pts, a, b, pos):
 
 
 @kernel
-def _at_offset_3d(pts, a, b, pos):
+def _at_offset_3d(pts: np.ndarray, a: int, b: int, pos: float) -> tuple[float, float]:
     """PositionVector::positionAtOffset(pos) of the shape pts[a:b] (x, y; lengths in 3D)."""
     seen = 0.0
     for i in range(a, b - 1):
@@ -367,7 +370,5 @@ class FootprintLeader:
         self.held.clear()
 
     def _set(self, vid: str, v: float) -> None:
-        try:
+        with contextlib.suppress(self.error):   # the vehicle has left
             self.c.vehicle.setSpeed(vid, v)
-        except self.error:
-            pass   # the vehicle has left

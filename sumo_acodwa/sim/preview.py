@@ -7,15 +7,18 @@ stop (a parkingArea space, a breakdown) has arrived there.
 
 from __future__ import annotations
 
+import contextlib
 import math
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.drivable import planning_bbox
+from sumo_acodwa.drivable import DrivableArea, planning_bbox
 from sumo_acodwa.errors import NoPathError
+from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.metrics.plot import plot_run
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.route import Route
@@ -52,7 +55,7 @@ def astar_route(scene: Scene, start: tuple[float, float, float], goal: tuple[flo
     return Controller(PREVIEW_CONFIG, np.random.default_rng(0), plan_box).prepare(snap)
 
 
-def _on_the_way(c, ego_id: str) -> int:
+def _on_the_way(c: Any, ego_id: str) -> int:
     """Vehicles (not the ego) that have a stop ahead and are not stopped yet."""
     n = 0
     for vid in c.vehicle.getIDList():
@@ -98,10 +101,8 @@ def preview(scenario: Path, png: Path, ego_id: str = "ego", settle_s: float = 0.
         scene = Scene(b, ego_id, area, 60.0)
         static = scene.static()
         route = None
-        try:
+        with contextlib.suppress(NoPathError):
             route = astar_route(scene, (sx, sy, syaw), goal, plan_box)
-        except NoPathError:
-            pass
         counts = {k: static.kinds.count(k) for k in ("vehicle", "poi", "polygon")}
         off_road = off_road_vehicles(area, static)
         title = (f"{scn.name}: {counts['vehicle']} stopped/parked vehicles, {counts['poi']} POIs, "
@@ -116,7 +117,7 @@ def preview(scenario: Path, png: Path, ego_id: str = "ego", settle_s: float = 0.
         b.close()
 
 
-def off_road_vehicles(area, static) -> list[str]:
+def off_road_vehicles(area: DrivableArea, static: ShapeSet) -> list[str]:
     """Ids of the static vehicles no corner (nor the centre) of which is on the drivable area."""
     out = []
     for i, kind in enumerate(static.kinds):

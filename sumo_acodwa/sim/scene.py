@@ -31,7 +31,6 @@ import math
 from pathlib import Path
 
 import numpy as np
-
 import shapely
 from shapely.geometry import Polygon as ShapelyPolygon
 from shapely.geometry.base import BaseGeometry
@@ -40,8 +39,8 @@ from sumo_acodwa.drivable import DEFAULT_CLOSING_M, DrivableArea, lane_polygon
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
 from sumo_acodwa.geometry import Disc, Polygon, Rect, ShapeSet
 from sumo_acodwa.planning.episode import exact_clearance  # noqa: F401 - its home was here (tests, callers)
-from sumo_acodwa.planning.raster import GridSpec, tiled_mask
 from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.raster import GridSpec, tiled_mask
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
 from sumo_acodwa.sim.backend import Backend
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX

@@ -26,8 +26,9 @@ import threading
 import time
 import uuid
 from collections import deque
+from collections.abc import Iterable, Iterator
 from pathlib import Path
-from typing import IO, Any, Iterable, Iterator
+from typing import IO, Any
 
 from sumo_acodwa.errors import InputError
 from sumo_acodwa.study.child import publish, write_json_atomic
@@ -146,7 +147,7 @@ class ForkServer:
     def alive(self) -> bool:
         return bool(self.ready) and self.proc.poll() is None
 
-    def spawn(self, task_path: Path, log_path: Path, cwd: Path) -> "ForkedProcess | None":
+    def spawn(self, task_path: Path, log_path: Path, cwd: Path) -> ForkedProcess | None:
         """Fork one run process (None when the server is gone)."""
         with self._cv:
             if not self.alive:
