@@ -104,6 +104,11 @@ def run_parent(d: Path, run_id: str) -> int:
     return int(json.loads((d / "runs" / run_id / "task.json").read_text())["parent_pid"])
 
 
+def startup_s(d: Path, run_ids: list[str]) -> list[float]:
+    """Each run's start-up: from the engine starting it to its run_scenario [s] (its result.json)."""
+    return [float(json.loads((d / "runs" / k / "result.json").read_text())["startup_s"]) for k in run_ids]
+
+
 def result_stamps(d: Path) -> dict[str, tuple[float, str]]:
     """run_id -> (mtime, attempt) of every published result.json: changes iff a run was redone."""
     out = {}
@@ -289,6 +294,9 @@ def test_local_and_dask_give_the_same_rows_and_resume(tmp_path, monkeypatch):
     assert len(forked_from) == 1 and os.getpid() not in forked_from  # one fork server, not this process
     assert _no_run_processes_left(loc)
     assert len({run_parent(dsk, k) for k in r2.ran} & forked_from) == 0
+    # A forked run enters run_scenario with everything imported: well before a fresh interpreter does.
+    forked_s, fresh_s = startup_s(loc, r1.ran), startup_s(dsk, r2.ran)
+    assert min(forked_s) > 0 and max(forked_s) < 0.25 * min(fresh_s), (forked_s, fresh_s)
     a, b = rows_by_id(loc), rows_by_id(dsk)
     assert len(a) == 12 and non_timing(a) == non_timing(b)  # forked runs drive as fresh ones
     # Deterministic and sensible: every run reached the goal, seeds as the study says.
@@ -443,7 +451,7 @@ def _no_run_processes_left(d: Path) -> bool:
         for p in psutil.process_iter(["cmdline"]):
             try:
                 cmd = p.info["cmdline"] or []
-                server = any("sumo_acodwa.study.forkserver" in a for a in cmd) and any(str(d) in a for a in cmd)
+                server = any("sumo_acodwa.study.forkserver" in a for a in cmd) and Path(p.cwd()) == d.resolve()
                 if (server or _is_run_of(p, str(d))) and p.status() != psutil.STATUS_ZOMBIE:
                     alive.append(p)
             except psutil.Error:

@@ -1,9 +1,13 @@
 """Engines that run a study's runs: local processes, or Dask.
 
 Every run is its own process (:mod:`sumo_acodwa.study.child`), forked from a
-warmed-up :class:`ForkServer` (:mod:`sumo_acodwa.study.forkserver`; one per
-engine, or per Dask worker) or, with ``fork=False``, where fork is missing, or
-when the server cannot start, a fresh interpreter. It is watched by a
+warmed-up :class:`ForkServer` (multiprocessing's ``forkserver`` start method,
+preloaded with the warm-up of :mod:`sumo_acodwa.study.forkserver`; one per
+engine, or per Dask worker) or, with ``fork=False``, where fork is missing,
+when the server cannot start, or in a daemonic Dask worker (which may not
+start children; the LocalCluster's workers are not daemonic, remote ones are
+unless started with ``DASK_DISTRIBUTED__WORKER__DAEMON=False``), a fresh
+interpreter. It is watched by a
 :class:`RunProcess`, which kills it at the study's time limit (status
 ``timeout``) and turns a death without a result (a crash, SIGKILL) into status
 ``failed``. :class:`LocalEngine` keeps ``workers`` such processes going from
@@ -18,6 +22,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -59,139 +64,160 @@ def server_log(task: dict[str, Any]) -> Path:
     return Path(task["run_dir"]).parent.parent / "forkserver.log"
 
 
+_MP_LOCK = threading.Lock()
+"""Starting and stopping this process's multiprocessing fork server (there is one per process)."""
+_OWNER: list[ForkServer | None] = [None]
+"""The ForkServer that started the running server: the one that stops it."""
+
+
+def _mp_server_pid() -> int | None:
+    """The pid of this process's multiprocessing fork server, if it started one (a private attribute:
+    multiprocessing tells it nowhere else)."""
+    import multiprocessing.forkserver as mpfs
+    return mpfs._forkserver._forkserver_pid  # type: ignore[attr-defined]
+
+
+def _stop_mp_server() -> None:
+    """Stop this process's multiprocessing fork server, if any (SIGKILL: it may be warming up, and it
+    exits only once every child it forked has; a run whose server dies exits by itself)."""
+    import multiprocessing.forkserver as mpfs
+    pid = _mp_server_pid()
+    if pid is None:
+        return
+    try:
+        os.kill(pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    try:
+        mpfs._forkserver._stop()  # type: ignore[attr-defined]  # close its pipe, reap it, forget it
+    except ChildProcessError:
+        mpfs._forkserver._forkserver_pid = None  # type: ignore[attr-defined]
+
+
 class ForkServer:
-    """The client of one :mod:`~sumo_acodwa.study.forkserver` process (thread-safe)."""
+    """This process's :mod:`multiprocessing` fork server, warmed up for a study (thread-safe).
+
+    multiprocessing's ``forkserver`` start method keeps one server per process, which imports the
+    modules given to ``set_forkserver_preload`` and then forks a child per ``Process.start()``.
+    This class starts it (stopping one that is running) with :mod:`sumo_acodwa.study.forkserver`
+    preloaded, whose import does the warm-up and leaves a file ``ready`` (or ``error``) in this
+    server's temporary directory, and stops it on :meth:`close`. Its output goes to ``log_path``."""
 
     READY_TIMEOUT_S = 300.0
     """How long the warm-up may take before the runs start as fresh interpreters instead [s]."""
 
     def __init__(self, warm: list[dict[str, Any]], log_path: Path) -> None:
-        fd, warm_file = tempfile.mkstemp(prefix="sumo_acodwa-warm-", suffix=".json")
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            json.dump(warm, fh)
-        self._warm_file = warm_file
-        self._cv = threading.Condition()
-        self._pids: dict[int, int] = {}
-        self._exits: dict[int, int] = {}
-        self._forked: list[int] = []
-        self._next = 0
+        import multiprocessing
+        import multiprocessing.forkserver as mpfs
+        from sumo_acodwa.study.forkserver import PRELOAD_ENV, PRELOAD_MODULE
+        self.ctx = multiprocessing.get_context("forkserver")
+        self.dir = Path(tempfile.mkdtemp(prefix="sumo_acodwa-forkserver-"))
+        self.log_path = log_path
         self.ready: bool | None = None
         self.error = ""
         self._told = False
-        self.log_path = log_path
-        self.t0 = time.monotonic()
-        try:
-            with open(log_path, "ab") as log:
-                self.proc = subprocess.Popen(
-                    [sys.executable, "-m", "sumo_acodwa.study.forkserver", str(log_path), warm_file],
-                    stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=log, start_new_session=True,
-                    cwd=str(log_path.parent), env=_child_env())
-        except OSError:
-            os.unlink(warm_file)
-            raise
-        self.pid = self.proc.pid
-        threading.Thread(target=self._read, name="forkserver-reader", daemon=True).start()
-
-    def _read(self) -> None:
-        assert self.proc.stdout is not None
-        for line in self.proc.stdout:
+        self._runs: list[ForkedProcess] = []
+        self._lock = threading.Lock()
+        saved = {k: os.environ.get(k) for k in (PRELOAD_ENV, "PYTHONPATH")}
+        with _MP_LOCK:
             try:
-                msg = json.loads(line)
-            except ValueError:
-                continue
-            with self._cv:
-                if "exit" in msg:
-                    self._exits[int(msg["exit"])] = int(msg["rc"])
-                elif "pid" in msg:
-                    self._pids[int(msg["id"])] = int(msg["pid"])
-                elif "ready" in msg:
-                    self.ready = True
-                elif "error" in msg:
-                    self.ready, self.error = False, str(msg["error"])
-                self._cv.notify_all()
-        try:   # the server deletes it once read; not if it died before reading it
-            os.unlink(self._warm_file)
-        except FileNotFoundError:
-            pass
-        with self._cv:
-            if self.ready is None:
-                self.ready, self.error = False, f"exited with code {self.proc.wait()} while warming up"
-            self._cv.notify_all()
+                (self.dir / "warm.json").write_text(json.dumps(warm), encoding="utf-8")
+                _stop_mp_server()
+                self.ctx.set_forkserver_preload([PRELOAD_MODULE])
+                # The server is started with this environment: what to warm up, and the package
+                # importable (multiprocessing gives the server none of this process's sys.path).
+                os.environ[PRELOAD_ENV] = json.dumps({"dir": str(self.dir), "log": str(log_path)})
+                os.environ["PYTHONPATH"] = _child_env()["PYTHONPATH"]
+                mpfs.ensure_running()
+                _OWNER[0] = self
+            except OSError:
+                shutil.rmtree(self.dir, ignore_errors=True)
+                raise
+            finally:
+                for k, v in saved.items():
+                    if v is None:
+                        os.environ.pop(k, None)
+                    else:
+                        os.environ[k] = v
+            self.pid = int(_mp_server_pid() or 0)
+        self.t0 = time.monotonic()
+
+    def _state(self, wait_s: float) -> bool | None:
+        """The warm-up's outcome, waiting up to ``wait_s`` for it (None: not done yet)."""
+        t_end = time.monotonic() + wait_s
+        while self.ready is None:
+            if (self.dir / "ready").exists():
+                self.ready = True
+            elif (self.dir / "error").exists():
+                self.ready = False
+                self.error = (self.dir / "error").read_text(encoding="utf-8", errors="replace").strip()
+            elif _gone(self.pid):
+                self.ready, self.error = False, "exited while warming up"
+            elif time.monotonic() - self.t0 > self.READY_TIMEOUT_S:
+                self.ready, self.error = False, f"did not warm up within {self.READY_TIMEOUT_S:g} s"
+            elif time.monotonic() < t_end:
+                time.sleep(0.02)
+            else:
+                break
+        return self.ready
 
     def usable(self, wait_s: float = 0.0) -> bool:
         """Warm and serving (waiting up to ``wait_s`` for the warm-up). While it warms up, runs start
         as fresh interpreters; when the warm-up fails or takes longer than READY_TIMEOUT_S, the
         server is stopped and that is said once."""
-        with self._cv:
-            if wait_s > 0:
-                self._cv.wait_for(lambda: self.ready is not None, timeout=wait_s)
-            state = self.ready
-            if state is None and time.monotonic() - self.t0 > self.READY_TIMEOUT_S:
-                self.ready = state = False
-                self.error = f"did not warm up within {self.READY_TIMEOUT_S:g} s"
-        if state is None:
-            return False
-        if state and self.alive:
-            return True
-        if not self._told:
-            self._told = True
-            why = f"died (exit code {self.proc.poll()})" if state else self.error
-            log.warning("runs start as fresh interpreters: the fork server %s (see %s)", why, self.log_path)
-            if not state:
-                self.proc.kill()  # it has no runs yet
-                self.proc.wait()
+        with self._lock:
+            state = self._state(wait_s)
+            if state is None:
+                return False
+            if state and self.alive:
+                return True
+            if not self._told:
+                self._told = True
+                why = "died" if state else self.error
+                log.warning("runs start as fresh interpreters: the fork server %s (see %s)", why, self.log_path)
+                if not state:  # it has no runs yet
+                    self._stop()
         return False
 
     @property
     def alive(self) -> bool:
-        return bool(self.ready) and self.proc.poll() is None
+        return bool(self.ready) and not _gone(self.pid)
 
     def spawn(self, task_path: Path, log_path: Path, cwd: Path) -> "ForkedProcess | None":
-        """Fork one run process (None when the server is gone)."""
-        with self._cv:
-            if not self.alive:
-                return None
-            self._next += 1
-            rid = self._next
-            req = json.dumps({"id": rid, "task": str(task_path), "log": str(log_path), "cwd": str(cwd)})
-            try:
-                assert self.proc.stdin is not None
-                self.proc.stdin.write((req + "\n").encode())
-                self.proc.stdin.flush()
-            except (OSError, ValueError):
-                return None
-            self._cv.wait_for(lambda: rid in self._pids or self.proc.poll() is not None, timeout=30)
-            pid = self._pids.pop(rid, None)
-            if pid is not None:
-                self._forked.append(pid)
-        if pid is None and self.proc.poll() is None:  # stuck: it must not fork this run later, beside its fresh start
-            log.warning("the fork server did not answer within 30 s; stopping it")
-            self.proc.kill()
-            self.proc.wait()
-        return None if pid is None else ForkedProcess(self, pid)
+        """Fork one run process (None when the server is gone, or this process may not have children:
+        a daemonic Dask worker)."""
+        from sumo_acodwa.study.child import run_forked
+        if not self.alive:
+            return None
+        proc = self.ctx.Process(target=run_forked, name=f"run-{cwd.name}",
+                                args=(str(task_path), str(log_path), str(cwd), dict(os.environ)))
+        try:
+            proc.start()
+        except (OSError, EOFError, AssertionError) as exc:
+            log.debug("the fork server did not fork: %r", exc)
+            return None
+        run = ForkedProcess(self, proc)
+        with self._lock:
+            self._runs = [r for r in self._runs if r.poll() is None] + [run]
+        return run
 
     @property
     def busy(self) -> bool:
         """Some run it forked has not ended yet."""
-        with self._cv:
-            return any(pid not in self._exits for pid in self._forked)
+        with self._lock:
+            return any(r.poll() is None for r in self._runs)
 
-    def returncode(self, pid: int) -> int | None:
-        with self._cv:
-            return self._exits.get(pid)
+    def _stop(self) -> None:
+        with _MP_LOCK:
+            if _OWNER[0] is self:   # (multiprocessing starts it again when a fork finds it dead)
+                _stop_mp_server()
+                _OWNER[0] = None
+        shutil.rmtree(self.dir, ignore_errors=True)
 
     def close(self) -> None:
-        """Stop the server; it kills the runs it still has."""
-        try:
-            if self.proc.stdin is not None:
-                self.proc.stdin.close()
-        except OSError:
-            pass
-        try:
-            self.proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait()
+        """Stop the server; runs it still has exit by themselves."""
+        with self._lock:
+            self._stop()
 
 
 def _gone(pid: int) -> bool:
@@ -209,14 +235,17 @@ class ForkedProcess:
     LOST_RC = 70
     """The exit code of a run whose server died before it (the run then exits by itself)."""
 
-    def __init__(self, server: ForkServer, pid: int) -> None:
+    def __init__(self, server: ForkServer, proc: Any) -> None:
         self.server = server
-        self.pid = pid
+        self.proc = proc
+        self.pid = int(proc.pid)
 
     def poll(self) -> int | None:
-        rc = self.server.returncode(self.pid)
-        if rc is None and self.server.proc.poll() is not None and _gone(self.pid):
-            return self.LOST_RC
+        rc: int | None = self.proc.exitcode
+        # multiprocessing reads the exit code from the server; a dead server gives 255 at once,
+        # while the run, no longer anyone's child, is still ending
+        if rc == 255 and _gone(self.server.pid):
+            return self.LOST_RC if _gone(self.pid) else None
         return rc
 
     def wait(self) -> int:
@@ -265,7 +294,7 @@ class RunProcess:
 
     def start(self) -> None:
         self.work.mkdir(parents=True, exist_ok=False)
-        self.t0 = time.monotonic()
+        self.t0 = self.task["submitted_s"] = time.monotonic()   # the run's startup_s counts from here
         if self.server is not None and self.server.alive:
             task = dict(self.task, parent_pid=self.server.pid)
             (self.work / "task.json").write_text(json.dumps(task, indent=1), encoding="utf-8")
@@ -365,27 +394,29 @@ class RunProcess:
         return res
 
 
-_WORKER_SERVER: dict[str, ForkServer | None] = {}
+_WORKER_SERVER: list[ForkServer | None] = [None]
 _WORKER_LOCK = threading.Lock()
 
 
 def _worker_server(task: dict[str, Any]) -> ForkServer | None:
-    """This (Dask worker) process's fork server, started and warmed up with its first task."""
+    """This (Dask worker) process's fork server, started and warmed up with its first task; a task of
+    another study replaces it once it has no runs (its memory back, its log in that study)."""
     with _WORKER_LOCK:
-        key = str(server_log(task))
-        server = _WORKER_SERVER.get(key)
-        if key not in _WORKER_SERVER or (server is not None and server.ready and not server.alive):
-            for k, old in list(_WORKER_SERVER.items()):   # another study's, idle: its memory back
-                if old is not None and old is not server and not old.busy:
-                    old.close()
-                    del _WORKER_SERVER[k]
-            _WORKER_SERVER[key] = server = start_server([task])
+        server = _WORKER_SERVER[0]
+        stale = server is not None and server.log_path != server_log(task) and not server.busy
+        if server is None or (server.ready and not server.alive) or stale:
+            if server is not None:
+                server.close()
+            _WORKER_SERVER[0] = server = start_server([task])
         return server
 
 
 def execute_run(task: dict[str, Any], fork: bool = False) -> dict[str, Any]:
     """Run one task to its end in a child process (blocking); the Dask task."""
-    server = _worker_server(task) if fork and fork_available() else None
+    import multiprocessing
+    # a daemonic process may not start multiprocessing children: such workers start fresh interpreters
+    fork = fork and fork_available() and not multiprocessing.current_process().daemon
+    server = _worker_server(task) if fork else None
     rp = RunProcess(task, server if server is not None and server.usable() else None)
     try:
         rp.start()
@@ -462,8 +493,10 @@ class DaskEngine:
             except (OSError, TimeoutError, ValueError) as exc:
                 raise InputError(f"cannot connect to the Dask scheduler {scheduler}: {exc}") from None
         else:
-            self.cluster = LocalCluster(n_workers=max(1, int(workers)), threads_per_worker=1, processes=True,
-                                        dashboard_address=None, silence_logs=logging.ERROR)
+            import dask
+            with dask.config.set({"distributed.worker.daemon": False}):  # so that they may fork runs
+                self.cluster = LocalCluster(n_workers=max(1, int(workers)), threads_per_worker=1, processes=True,
+                                            dashboard_address=None, silence_logs=logging.ERROR)
             self.client = Client(self.cluster)
         self._futures: list[Any] = []
 
