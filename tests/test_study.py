@@ -420,6 +420,23 @@ def test_a_fork_server_that_does_not_warm_up_in_time_is_stopped_and_runs_start_f
     assert _no_run_processes_left(d)
 
 
+@pytest.mark.sumo
+def test_a_stuck_fork_server_is_stopped_and_forks_nothing(tmp_path, monkeypatch):
+    from sumo_acodwa.study.engines import ForkServer
+    monkeypatch.setattr(ForkServer, "FORK_TIMEOUT_S", 1.0)
+    server = ForkServer([], tmp_path / "forkserver.log")   # no warm-up runs: the imports only
+    try:
+        assert server.usable(wait_s=120) and server.pid != os.getpid()
+        os.kill(server.pid, signal.SIGSTOP)
+        t0 = time.monotonic()
+        assert server.spawn(tmp_path / "task.json", tmp_path / "child.log", tmp_path) is None
+        assert time.monotonic() - t0 < 10   # the fork timeout, not for good
+        assert not server.alive and not server.usable()
+    finally:
+        server.close()
+    assert not (tmp_path / "child.log").exists()   # no run was forked
+
+
 def _default_sigint() -> None:
     # pytest-xdist workers ignore SIGINT, and an ignored SIGINT is inherited (Python then keeps
     # it ignored): give the batch the disposition it has under a terminal

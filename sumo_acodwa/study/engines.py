@@ -105,6 +105,8 @@ class ForkServer:
 
     READY_TIMEOUT_S = 300.0
     """How long the warm-up may take before the runs start as fresh interpreters instead [s]."""
+    FORK_TIMEOUT_S = 30.0
+    """How long a warm server may take to fork a run before it is stopped [s]."""
 
     def __init__(self, warm: list[dict[str, Any]], log_path: Path) -> None:
         import multiprocessing
@@ -115,6 +117,7 @@ class ForkServer:
         self.log_path = log_path
         self.ready: bool | None = None
         self.error = ""
+        self.stuck = False
         self._told = False
         self._runs: list[ForkedProcess] = []
         self._lock = threading.Lock()
@@ -181,7 +184,7 @@ class ForkServer:
 
     @property
     def alive(self) -> bool:
-        return bool(self.ready) and not _gone(self.pid)
+        return bool(self.ready) and not self.stuck and not _gone(self.pid)
 
     def spawn(self, task_path: Path, log_path: Path, cwd: Path) -> "ForkedProcess | None":
         """Fork one run process (None when the server is gone, or this process may not have children:
@@ -191,11 +194,17 @@ class ForkServer:
             return None
         proc = self.ctx.Process(target=run_forked, name=f"run-{cwd.name}",
                                 args=(str(task_path), str(log_path), str(cwd), dict(os.environ)))
+        # A stuck server would block start() for good: it is killed, start() fails, the run starts
+        # fresh (and a child forked in that moment exits at once, its server gone).
+        guard = threading.Timer(self.FORK_TIMEOUT_S, self._kill_stuck)
+        guard.start()
         try:
             proc.start()
         except (OSError, EOFError, AssertionError) as exc:
             log.debug("the fork server did not fork: %r", exc)
             return None
+        finally:
+            guard.cancel()
         run = ForkedProcess(self, proc)
         with self._lock:
             self._runs = [r for r in self._runs if r.poll() is None] + [run]
@@ -206,6 +215,14 @@ class ForkServer:
         """Some run it forked has not ended yet."""
         with self._lock:
             return any(r.poll() is None for r in self._runs)
+
+    def _kill_stuck(self) -> None:
+        self.stuck = True
+        log.warning("the fork server did not fork within %g s; stopping it", self.FORK_TIMEOUT_S)
+        try:
+            os.kill(self.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
 
     def _stop(self) -> None:
         with _MP_LOCK:
