@@ -15,18 +15,21 @@ The ego is an oriented rectangle. Against every obstacle this module gives:
 
 Units: metres and radians; yaw is ENU (0 = +x, counter-clockwise); a pose is
 the geometric centre. Moving obstacles carry a velocity [m/s] and can be
-evaluated at a time offset ``t`` [s] (constant-velocity prediction).
+evaluated at a time offset ``t`` [s]: at constant velocity, or, for the obstacles with a
+path ahead (:class:`~sumo_acodwa.prediction.PathPrediction`, a vehicle along its lanes),
+moved and turned rigidly about their centres as the path says.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Iterable, Sequence
 
 import numpy as np
 
 from sumo_acodwa.planning.jit import kernel
+from sumo_acodwa.prediction import PathPrediction
 
 _EPS = 1e-12
 
@@ -173,7 +176,8 @@ class ShapeSet:
     Attributes (``n`` obstacles, ``P`` convex parts of ``V`` vertices, ``D`` discs):
     ``verts (P, V, 2)`` counter-clockwise, padded by repeating the last vertex;
     ``part_owner (P,)`` and ``disc_owner (D,)`` map parts to obstacles;
-    ``vel (n, 2)`` [m/s]; ``centre (n, 2)`` and ``radius (n,)`` a bounding circle.
+    ``vel (n, 2)`` [m/s]; ``centre (n, 2)`` and ``radius (n,)`` a bounding circle;
+    ``paths``: the obstacles' paths ahead (None: every obstacle at constant velocity).
     """
 
     ids: tuple[str, ...]
@@ -188,6 +192,7 @@ class ShapeSet:
     centre: np.ndarray
     radius: np.ndarray
     _edge_ok: np.ndarray = field(repr=False)
+    paths: PathPrediction | None = field(default=None, repr=False)
 
     # -- construction --------------------------------------------------------
     @staticmethod
@@ -282,7 +287,7 @@ class ShapeSet:
             vel=self.vel[idx], verts=self.verts[pk], part_owner=remap[self.part_owner[pk]],
             part_area=self.part_area[pk], disc_c=self.disc_c[dk], disc_r=self.disc_r[dk],
             disc_owner=remap[self.disc_owner[dk]], centre=self.centre[idx], radius=self.radius[idx],
-            _edge_ok=self._edge_ok[pk],
+            _edge_ok=self._edge_ok[pk], paths=None if self.paths is None else self.paths.subset(idx),
         )
 
     def concat(self, other: "ShapeSet") -> "ShapeSet":
@@ -311,6 +316,8 @@ class ShapeSet:
             centre=np.concatenate([self.centre, other.centre]),
             radius=np.concatenate([self.radius, other.radius]),
             _edge_ok=np.concatenate([oka, okb]),
+            paths=None if self.paths is None and other.paths is None else
+            (self.paths or PathPrediction.none(self.n)).concat(other.paths or PathPrediction.none(other.n)),
         )
 
     def near(self, point: Sequence[float], reach_m: float) -> np.ndarray:
@@ -326,9 +333,53 @@ class ShapeSet:
         shift = self.vel[self.part_owner]  # (P, 2)
         return self.verts[None] + np.asarray(t, float)[:, None, None, None] * shift[None, :, None, :]
 
+    def with_paths(self, paths: PathPrediction) -> "ShapeSet":
+        """The set with paths ahead (one row per obstacle)."""
+        if paths.n != self.n:
+            raise ValueError(f"{paths.n} paths for {self.n} obstacles")
+        return replace(self, paths=paths)
+
+    @property
+    def on_paths(self) -> bool:
+        """Whether some obstacle moves along a path (else all at constant velocity)."""
+        return self.paths is not None and bool(self.paths.has.any())
+
+    def motion(self, t: np.ndarray) -> np.ndarray:
+        """Each obstacle's rigid motion after ``t (T,)`` [s], ``(n, T, 3)``: the displacement of its
+        centre [m] and its yaw change [rad] (constant velocity: ``vel * t`` and 0)."""
+        t = np.asarray(t, float).reshape(-1)
+        out = np.zeros((self.n, len(t), 3))
+        out[..., :2] = t[None, :, None] * self.vel[:, None, :]
+        if self.on_paths:
+            assert self.paths is not None
+            out[self.paths.has] = self.paths.motion(t)
+        return out
+
+    def _posed(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Part vertices ``(U, P, V, 2)`` and disc centres ``(U, D, 2)`` at the distinct times of ``t``
+        (each obstacle moved and turned about its centre by :meth:`motion`), and each time's row ``(K,)``."""
+        tu, iu = np.unique(np.asarray(t, float), return_inverse=True)
+        mo = self.motion(tu)                                              # (n, U, 3)
+        c, s = np.cos(mo[..., 2]), np.sin(mo[..., 2])
+
+        def move(p: np.ndarray, owner: np.ndarray) -> np.ndarray:
+            """Points ``(Q, M, 2)`` of obstacles ``owner (Q,)`` at each time: ``(U, Q, M, 2)``."""
+            rel = (p - self.centre[owner][:, None, :])[None]                        # (1, Q, M, 2)
+            cu, su = c[owner].T[:, :, None], s[owner].T[:, :, None]                 # (U, Q, 1)
+            base = self.centre[owner][None] + mo[owner, :, :2].transpose(1, 0, 2)   # (U, Q, 2)
+            out = np.empty((len(tu),) + p.shape)
+            out[..., 0] = base[:, :, None, 0] + cu * rel[..., 0] - su * rel[..., 1]
+            out[..., 1] = base[:, :, None, 1] + su * rel[..., 0] + cu * rel[..., 1]
+            return out
+
+        return move(self.verts, self.part_owner), move(self.disc_c[:, None], self.disc_owner)[:, :, 0], iu
+
     def _discs_at(self, t: np.ndarray | None) -> np.ndarray:
         if t is None:
             return self.disc_c
+        if self.on_paths:
+            _, discs, iu = self._posed(t)
+            return discs[iu]
         return self.disc_c[None] + np.asarray(t, float)[:, None, None] * self.vel[self.disc_owner][None]
 
     def distance_to_points(self, points: np.ndarray) -> np.ndarray:
@@ -393,6 +444,13 @@ class ShapeSet:
                       distance: bool) -> np.ndarray:
         """``(K, P)``: each rectangle's exact distance to each convex part (0 where they overlap), or,
         ``distance=False``, 0 where they overlap and 1 where not (:func:`rect_part_distance`)."""
+        if t is not None and self.on_paths:
+            verts_u, _, iu = self._posed(np.broadcast_to(np.asarray(t, float), (len(poses),)))
+            out = np.empty((len(poses), len(self.verts)))
+            _rect_parts_posed(np.ascontiguousarray(poses[:, :3]), float(length), float(width),
+                              np.ascontiguousarray(verts_u, np.float64), np.ascontiguousarray(self._edge_ok),
+                              np.ascontiguousarray(iu, np.int64), distance, out)
+            return out
         shift = self.vel[self.part_owner] if t is not None else np.zeros((len(self.verts), 2))
         tt = np.zeros(len(poses)) if t is None else np.broadcast_to(np.asarray(t, float), (len(poses),))
         out = np.empty((len(poses), len(self.verts)))
@@ -608,6 +666,20 @@ def _rect_parts(poses, length, width, verts, edge_ok, shift, t, distance, out):
         for p in range(verts.shape[0]):
             out[k, p] = rect_part_distance(R, c, s, verts[p], edge_ok[p], t[k] * shift[p, 0],
                                            t[k] * shift[p, 1], distance)
+
+
+@kernel
+def _rect_parts_posed(poses, length, width, verts_u, edge_ok, iu, distance, out):
+    """:func:`rect_part_distance` of every pose ``(K, 3)`` against every part as it stands at the
+    pose's time, ``verts_u[iu[k]] (P, V, 2)``, into ``out (K, P)``."""
+    R = np.empty((4, 2))
+    hl, hw = 0.5 * length, 0.5 * width
+    for k in range(poses.shape[0]):
+        c, s = math.cos(poses[k, 2]), math.sin(poses[k, 2])
+        rect_corners_into(poses[k, 0], poses[k, 1], c, s, hl, hw, R)
+        vk = verts_u[iu[k]]
+        for p in range(vk.shape[0]):
+            out[k, p] = rect_part_distance(R, c, s, vk[p], edge_ok[p], 0.0, 0.0, distance)
 
 
 def _rect_discs_signed(poses: np.ndarray, length: float, width: float,

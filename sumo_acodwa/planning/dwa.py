@@ -11,7 +11,8 @@ One control step:
 4. :func:`static_clearance` (planning/clearance.py) and :func:`moving_clearance`: a lower bound on the
    clearance of the ego's *rectangle* at every sample: boundary points of the
    footprint looked up in the clearance field (static obstacles, road edge);
-   moving obstacles predicted at constant velocity to each sample time.
+   moving obstacles predicted to each sample time (along their paths ahead, else at
+   constant velocity: :meth:`ShapeSet.motion <sumo_acodwa.geometry.ShapeSet.motion>`).
 5. :func:`admissibility`: eq 5. A candidate is admissible when, braking at the
    limits after one control period, the car stops (along the same arc) before
    the first sample whose clearance falls under the threshold.
@@ -172,8 +173,9 @@ def moving_clearance(moving: ShapeSet, moving_dims: np.ndarray, poses: np.ndarra
     """Lower bound [m] on the clearance to moving obstacles at each pose ``(C, S)``.
 
     Each moving obstacle is a rectangle ``moving_dims (K, 3)`` = (yaw, length,
-    width) centred on ``moving.centre``, moved at its velocity to each sample
-    time. Both it and the ego are covered by discs along their long axes
+    width) centred on ``moving.centre``, moved to each sample time as
+    :meth:`ShapeSet.motion` says (along its path ahead, turning with it, or at its velocity).
+    Both it and the ego are covered by discs along their long axes
     (conservative by a few decimetres at the sides). Pairs farther apart
     than ``cap`` plus both bounding radii are skipped.
     """
@@ -197,6 +199,16 @@ def moving_clearance(moving: ShapeSet, moving_dims: np.ndarray, poses: np.ndarra
     for k, (o_off, o_r, o_R, c_k, s_k) in enumerate(covers):
         o_offs[k, :len(o_off)], o_n[k] = o_off, len(o_off)
         o_par[k] = (o_r, o_R, c_k, s_k)
+    if moving.on_paths:
+        mo = moving.motion(t)                                                   # (K, S, 3)
+        cen = moving.centre[:, None, :] + mo[..., :2]
+        dc, ds = np.cos(mo[..., 2]), np.sin(mo[..., 2])
+        axc = o_par[:, 2:3] * dc - o_par[:, 3:4] * ds
+        axs = o_par[:, 3:4] * dc + o_par[:, 2:3] * ds
+        _moving_pairs_posed(np.ascontiguousarray(poses, np.float64), np.ascontiguousarray(cen), axc, axs, o_offs,
+                            o_n, np.ascontiguousarray(o_par[:, :2]), np.ascontiguousarray(e_off, np.float64),
+                            e_r, e_R, float(cap), out)
+        return out
     _moving_pairs(np.ascontiguousarray(poses, np.float64), np.ascontiguousarray(t, np.float64),
                   np.ascontiguousarray(moving.centre, np.float64), np.ascontiguousarray(moving.vel, np.float64),
                   o_offs, o_n, o_par, np.ascontiguousarray(e_off, np.float64), e_r, e_R, float(cap), out)
@@ -218,6 +230,33 @@ def _moving_pairs(poses, t, centre, vel, o_offs, o_n, o_par, e_off, e_r, e_R, ca
                 cky = centre[k, 1] + t[s] * vel[k, 1]
                 o_r, o_R, ok_c, ok_s = o_par[k, 0], o_par[k, 1], o_par[k, 2], o_par[k, 3]
                 # far on one axis (hypot is never below it; the margin covers its rounding), or far
+                if max(abs(x - ckx), abs(y - cky)) - e_R - o_R > cap + 1e-6 or \
+                        not math.hypot(x - ckx, y - cky) - e_R - o_R < cap:
+                    continue
+                if not trig:
+                    cy, sy, trig = math.cos(poses[c, s, 2]), math.sin(poses[c, s, 2]), True
+                d = np.inf
+                for i in range(e_off.shape[0]):
+                    ex = x + cy * e_off[i]
+                    ey = y + sy * e_off[i]
+                    for j in range(o_n[k]):
+                        d = min(d, math.hypot(ex - (ckx + ok_c * o_offs[k, j]), ey - (cky + ok_s * o_offs[k, j])))
+                out[c, s] = min(out[c, s], d - e_r - o_r)
+
+
+@kernel
+def _moving_pairs_posed(poses, cen, axc, axs, o_offs, o_n, o_rR, e_off, e_r, e_R, cap, out):
+    """:func:`_moving_pairs` with each obstacle's centre ``cen (K, S, 2)`` and covering axis (cos
+    ``axc``, sin ``axs``, ``(K, S)``) given at every sample."""
+    C, S = out.shape
+    for c in range(C):
+        for s in range(S):
+            x, y = poses[c, s, 0], poses[c, s, 1]
+            trig = False
+            cy, sy = 0.0, 0.0
+            for k in range(cen.shape[0]):
+                ckx, cky = cen[k, s, 0], cen[k, s, 1]
+                o_r, o_R, ok_c, ok_s = o_rR[k, 0], o_rR[k, 1], axc[k, s], axs[k, s]
                 if max(abs(x - ckx), abs(y - cky)) - e_R - o_R > cap + 1e-6 or \
                         not math.hypot(x - ckx, y - cky) - e_R - o_R < cap:
                     continue

@@ -12,9 +12,15 @@ Obstacles:
   version number changes with it (the controller rebuilds its map then);
 - POIs (discs: radius = width / 2, else the ``radius`` param, else 0.5 m) and
   polygons are static, read once;
-- every other vehicle near the ego comes through a context subscription of
-  radius ``run.context_radius_m`` with position, angle, speed and size, and is
-  predicted at constant velocity;
+- every other vehicle near the ego (the other automated vehicles of a fleet among
+  them) comes through a context subscription of radius ``run.context_radius_m``
+  with position, angle, speed, size, lane, lane position, acceleration and allowed
+  speed, and is predicted along its lanes (:class:`LanePaths`: its lane's shape
+  from where it is, then the lanes SUMO's driver will take, internal junction
+  lanes included) at its speed and acceleration, its speed held within
+  ``[0, allowed speed]``, front and rear on the path as SUMO puts them
+  (:class:`~sumo_acodwa.prediction.PathPrediction`); a
+  vehicle off the lanes (a moveToXY'd car off the road) at constant velocity;
 - the drivable area (:func:`drivable_area`) is the union of the network's lanes
   that allow passenger cars, their internal lanes and junction shapes, closed
   against SUMO's rounding slivers, optionally restricted to a corridor around
@@ -29,6 +35,7 @@ from __future__ import annotations
 import logging
 import math
 from pathlib import Path
+from typing import Iterator
 
 import numpy as np
 
@@ -43,6 +50,7 @@ from sumo_acodwa.planning.episode import exact_clearance  # noqa: F401 - its hom
 from sumo_acodwa.planning.grid import GridSpec, tiled_mask
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
+from sumo_acodwa.prediction import PathPrediction
 from sumo_acodwa.sim.backend import Backend
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 
@@ -50,6 +58,10 @@ log = logging.getLogger(__name__)
 
 # traci/libsumo variable ids (traci.constants)
 VAR_SPEED, VAR_POSITION, VAR_ANGLE, VAR_LENGTH, VAR_WIDTH = 0x40, 0x42, 0x43, 0x44, 0x4D
+VAR_LANE_ID, VAR_LANEPOSITION, VAR_ACCELERATION, VAR_ALLOWED_SPEED = 0x51, 0x56, 0x72, 0xB7
+#: the variables of the context subscription for the vehicles around the ego
+CONTEXT_VARS = [VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_LENGTH, VAR_WIDTH, VAR_LANE_ID, VAR_LANEPOSITION,
+                VAR_ACCELERATION, VAR_ALLOWED_SPEED]
 CMD_GET_VEHICLE_VARIABLE = 0xA4
 SPEED_MODE_NO_CHECKS = 32
 LANE_CHANGE_MODE_NONE = 0
@@ -249,6 +261,122 @@ def on_road_share(area: DrivableArea, rect: Rect) -> float:
 #: the off-road parked vehicles a warning names (the rest are counted)
 OFF_ROAD_NAMED = 5
 
+#: how long [s] a moving vehicle's path along its lanes lasts at its speed (or its allowed speed, if
+#: higher): the DWA's rollouts with their end poses held (``dwa.predict_time_s`` plus
+#: ``dwa.moving_hold_s`` at the defaults), the safety check and the recovery's look-ahead, with room
+#: to spare; beyond its end a vehicle goes on straight
+PATH_AHEAD_S = 8.0
+#: a path reaches at least this far [m] beyond the vehicle's front (a car standing at a light)
+PATH_MIN_M = 30.0
+#: a path starts this far [m] behind the vehicle's rear, so its centre lies on the path's first metres
+PATH_BACK_M = 5.0
+
+
+class LanePaths:
+    """Moving vehicles' paths ahead along their lanes, ENU polylines [m], read from SUMO.
+
+    A vehicle's path is its lane's shape from :data:`PATH_BACK_M` behind its rear on, then the
+    lanes of ``vehicle.getNextLinks`` (its best lanes' continuation along its route: each link's
+    internal lane, then the lane it leads to). Lane shapes are cached by lane id, a vehicle's
+    joined lanes by (vehicle, lane): SUMO is asked again only when a vehicle enters another lane.
+    Lane positions are SUMO's (along the lane's length) and scaled to the shape's own length.
+    """
+
+    def __init__(self, conn, error: type[BaseException] | tuple[type[BaseException], ...]) -> None:
+        self.c = conn
+        self.error = error
+        self._shapes: dict[str, tuple[np.ndarray, float]] = {}
+        self._joined: dict[str, tuple[str, np.ndarray, np.ndarray, float, bool]] = {}
+
+    def _shape(self, lane: str) -> tuple[np.ndarray, float]:
+        """A lane's shape ``(N, 2)`` and the scale [-] from SUMO's lane positions to its shape's length."""
+        got = self._shapes.get(lane)
+        if got is None:
+            pts = np.asarray(self.c.lane.getShape(lane), float).reshape(-1, 2)
+            geo = float(np.sum(np.hypot(*np.diff(pts, axis=0).T))) if len(pts) > 1 else 0.0
+            length = float(self.c.lane.getLength(lane))
+            got = self._shapes[lane] = (pts, geo / length if length > 1e-9 else 1.0)
+        return got
+
+    def _join(self, vid: str, lane: str, reach_m: float) -> tuple[np.ndarray, np.ndarray, float]:
+        """The vehicle's lane and the lanes after it, joined: points ``(N, 2)``, arc lengths ``(N,)``
+        from the lane's start [m] and the lane's scale; at least ``reach_m`` [m] of them where the
+        route goes on that far."""
+        got = self._joined.get(vid)
+        if got is not None and got[0] == lane and (got[2][-1] >= reach_m or got[4]):
+            return got[1], got[2], got[3]
+        pts, scale = self._shape(lane)
+        parts = [pts]
+        total = float(np.sum(np.hypot(*np.diff(pts, axis=0).T))) if len(pts) > 1 else 0.0
+        complete = True     # every lane to the end of the continuation joined
+        for link in self._links(vid, lane):
+            if total >= reach_m:
+                complete = False
+                break
+            for nxt in link:
+                if nxt:
+                    p, _ = self._shape(nxt)
+                    parts.append(p)
+                    total += float(np.sum(np.hypot(*np.diff(np.vstack([parts[-2][-1:], p]), axis=0).T)))
+        joined = np.vstack(parts)
+        keep = np.r_[True, np.hypot(*np.diff(joined, axis=0).T) > 1e-6]
+        joined = joined[keep]
+        s = np.r_[0.0, np.cumsum(np.hypot(*np.diff(joined, axis=0).T))]
+        self._joined[vid] = (lane, joined, s, scale, complete)
+        return joined, s, scale
+
+    def _links(self, vid: str, lane: str) -> Iterator[tuple[str, str]]:
+        """(internal lane, lane after it) of each junction the vehicle on ``lane`` will cross, in turn:
+        on a normal lane ``vehicle.getNextLinks``; inside a junction (where SUMO lists none) the
+        internal lane's own links, then along the vehicle's route the first link of each lane to the
+        route's next edge."""
+        if not lane.startswith(":"):
+            for link in self.c.vehicle.getNextLinks(vid):
+                yield str(link[4]), str(link[0])
+            return
+        cur = lane
+        while cur.startswith(":"):          # an internal lane leads on to another (internal junctions) or out
+            links = self.c.lane.getLinks(cur)
+            if not links:
+                return
+            via, cur = str(links[0][4]), str(links[0][0])
+            yield via, cur
+        route = list(self.c.vehicle.getRoute(vid))
+        edge = self.c.lane.getEdgeID(cur)
+        k = max(int(self.c.vehicle.getRouteIndex(vid)), 0)
+        if edge not in route[k:]:
+            return
+        for nxt_edge in route[route.index(edge, k) + 1:]:
+            to = [ln for ln in self.c.lane.getLinks(cur) if self.c.lane.getEdgeID(ln[0]) == nxt_edge]
+            if not to:
+                return
+            via, cur = str(to[0][4]), str(to[0][0])
+            yield via, cur
+
+    def path(self, vid: str, lane: str, lane_pos_m: float, length_m: float, ahead_m: float) -> np.ndarray | None:
+        """The path ``(N, 2)`` of vehicle ``vid`` whose front is at ``lane_pos_m`` on ``lane``: from
+        :data:`PATH_BACK_M` behind its rear to ``ahead_m`` [m] beyond its front (or the route's end);
+        None off the lanes."""
+        if not lane:
+            return None
+        try:
+            pts, s, scale = self._join(vid, lane, self._shape(lane)[1] * lane_pos_m + ahead_m)
+        except self.error:
+            return None
+        if len(pts) < 2:
+            return None
+        front = scale * lane_pos_m
+        q0 = min(max(front - length_m - PATH_BACK_M, 0.0), float(s[-1]))
+        q1 = min(front + ahead_m, float(s[-1]))
+        inner = (s > q0) & (s < q1)
+        q = np.concatenate([[q0], s[inner], [q1]])
+        return np.stack([np.interp(q, s, pts[:, 0]), np.interp(q, s, pts[:, 1])], -1)
+
+    def forget(self, keep: set[str]) -> None:
+        """Drop the joined lanes of the vehicles not in ``keep``."""
+        for vid in [v for v in self._joined if v not in keep]:
+            del self._joined[vid]
+
 
 class Scene:
     """Reads the world around the ego from SUMO and writes the ego's commands back."""
@@ -275,8 +403,8 @@ class Scene:
                 self._add_stopped(vid)
         self._reported_off_road: set[str] = set()
         self._report_off_road()
-        self.c.vehicle.subscribeContext(ego_id, CMD_GET_VEHICLE_VARIABLE, context_radius_m,
-                                        [VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_LENGTH, VAR_WIDTH])
+        self.paths = LanePaths(self.c, self.b.error)
+        self.c.vehicle.subscribeContext(ego_id, CMD_GET_VEHICLE_VARIABLE, context_radius_m, CONTEXT_VARS)
         self.c.vehicle.setSpeedMode(ego_id, SPEED_MODE_NO_CHECKS)
         self.c.vehicle.setLaneChangeMode(ego_id, LANE_CHANGE_MODE_NONE)
 
@@ -364,9 +492,9 @@ class Scene:
         return self._static_cache
 
     def moving(self) -> ShapeSet:
-        """Vehicles near the ego that are not stopped, with their velocities."""
+        """Vehicles near the ego that are not stopped, with their velocities and paths ahead."""
         res = self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {}
-        rects = []
+        rects, paths, speed, accel, v_max = [], [], [], [], []
         for vid, var in res.items():
             if vid == self.ego_id or vid in self.static_vehicles or vid in self.off_road_stopped:
                 continue
@@ -376,7 +504,18 @@ class Scene:
             v = float(var[VAR_SPEED])
             rects.append(Rect(cx, cy, yaw, L, float(var[VAR_WIDTH]), v * math.cos(yaw), v * math.sin(yaw),
                               id=vid, kind="vehicle"))
-        return ShapeSet.from_shapes(rects)
+            allowed = float(var[VAR_ALLOWED_SPEED])
+            ahead = max(v, allowed) * PATH_AHEAD_S + PATH_MIN_M
+            paths.append(self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead))
+            speed.append(v)
+            accel.append(float(var[VAR_ACCELERATION]))
+            v_max.append(allowed)
+        self.paths.forget(set(res))
+        shapes = ShapeSet.from_shapes(rects)
+        if not any(p is not None for p in paths):
+            return shapes
+        return shapes.with_paths(PathPrediction.build(shapes.centre, paths, speed, accel, v_max,
+                                                      [r.yaw for r in rects], [r.length for r in rects]))
 
     def ego_pose(self) -> tuple[float, float, float]:
         """The ego's centre and ENU yaw as SUMO reports them."""
