@@ -359,6 +359,7 @@ class ShapeSet:
         """Part vertices ``(U, P, V, 2)`` and disc centres ``(U, D, 2)`` at the distinct times of ``t``
         (each obstacle moved and turned about its centre by :meth:`motion`), and each time's row ``(K,)``."""
         assert self.paths is not None
+        has = self.paths.has
         tu, iu = np.unique(np.asarray(t, float), return_inverse=True)
         mo = self.motion(tu)                                              # (n, U, 3)
         c, s = np.cos(mo[..., 2]), np.sin(mo[..., 2])
@@ -371,7 +372,7 @@ class ShapeSet:
             out = np.empty((len(tu),) + p.shape)
             out[..., 0] = base[:, :, None, 0] + cu * rel[..., 0] - su * rel[..., 1]
             out[..., 1] = base[:, :, None, 1] + su * rel[..., 0] + cu * rel[..., 1]
-            still = ~self.paths.has[owner]          # at constant velocity: shifted only, as without paths
+            still = ~has[owner]                     # at constant velocity: shifted only, as without paths
             out[:, still] = p[still][None] + mo[owner[still], :, None, :2].transpose(1, 0, 2, 3)
             return out
 
