@@ -28,10 +28,13 @@ Obstacles without a path move at constant velocity (parked cars: zero; POIs). Pu
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
+
+from sumo_acodwa.planning.jit import kernel
 
 #: how far along a path [m] its start the obstacle's centre is searched (a path that comes back near
 #: its start, a U-turn, must not catch the projection)
@@ -55,47 +58,30 @@ def travel(t: np.ndarray, speed: np.ndarray, accel: np.ndarray, v_max: np.ndarra
     return s + v_end * (t - tc)
 
 
-def _headings(pts: np.ndarray) -> np.ndarray:
-    """Heading [rad] at each vertex of a polyline ``(N, 2)``, unwrapped along it: the circular mean of
-    the two segments that meet there (the end vertices: their one segment's)."""
-    seg = np.diff(pts, axis=0)
-    h = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
-    out = np.empty(len(pts))
-    out[0], out[-1] = h[0], h[-1]
-    out[1:-1] = 0.5 * (h[:-1] + h[1:])
-    return out
-
-
-def _clean_path(path: np.ndarray) -> np.ndarray:
-    """The polyline without repeated points; at least two points."""
-    p = np.asarray(path, float).reshape(-1, 2)
-    if len(p) > 1:
-        keep = np.r_[True, np.hypot(*np.diff(p, axis=0).T) > 1e-6]
-        p = p[keep]
-    return p
-
-
 @dataclass(frozen=True)
 class PathPrediction:
     """Paths ahead of ``n`` obstacles (``has`` false: none, constant velocity).
 
     Attributes: ``has (n,)``; ``pts (n, N, 2)`` the polylines padded by repeating the last point;
     ``s (n, N)`` arc length along each from its first point [m]; ``head (n, N)`` the heading at
-    each point [rad] (unwrapped); ``chord (n,)`` [m] (module doc; 0: none); ``s0 (n,)`` the arc
+    each point [rad] (unwrapped); ``npts (n,)`` the points of each before the padding; ``chord (n,)`` [m] (module doc; 0: none); ``s0 (n,)`` the arc
     position of the obstacle's centre, or with a chord of its front, and ``lat (n,)`` the centre's
-    signed offset (left positive) [m]; ``speed``, ``accel``, ``v_max (n,)`` [m/s, m/s^2, m/s].
+    signed offset (left positive) [m]; ``speed``, ``accel``, ``v_max (n,)`` [m/s, m/s^2, m/s];
+    ``base (n, 3)`` the pose the path gives now (centre [m], yaw [rad]).
     """
 
     has: np.ndarray
     pts: np.ndarray
     s: np.ndarray
     head: np.ndarray
+    npts: np.ndarray
     chord: np.ndarray
     s0: np.ndarray
     lat: np.ndarray
     speed: np.ndarray
     accel: np.ndarray
     v_max: np.ndarray
+    base: np.ndarray
 
     @property
     def n(self) -> int:
@@ -106,7 +92,8 @@ class PathPrediction:
         """``n`` obstacles without a path."""
         z = np.zeros(n)
         return PathPrediction(np.zeros(n, bool), np.zeros((n, 2, 2)), np.zeros((n, 2)), np.zeros((n, 2)),
-                              z, z.copy(), z.copy(), z.copy(), z.copy(), z.copy())
+                              np.full(n, 2, np.int64), z, z.copy(), z.copy(), z.copy(), z.copy(), z.copy(),
+                              np.zeros((n, 3)))
 
     @staticmethod
     def build(centres: np.ndarray, paths: Sequence[np.ndarray | None], speed: Sequence[float],
@@ -120,38 +107,29 @@ class PathPrediction:
         n = len(centres)
         chord = np.zeros(n) if chords is None else np.asarray(chords, float).reshape(n)
         yaw = np.zeros(n) if yaws is None else np.asarray(yaws, float).reshape(n)
-        clean = [None if p is None else _clean_path(p) for p in paths]
-        clean = [p if p is not None and len(p) >= 2 else None for p in clean]
-        N = max([2] + [len(p) for p in clean if p is not None])
-        out = PathPrediction.none(n)
+        raw = [np.zeros((0, 2)) if p is None else np.asarray(p, float).reshape(-1, 2) for p in paths]
+        if len(raw) != n:
+            raise ValueError(f"{len(raw)} paths for {n} obstacles")
+        offs = np.r_[0, np.cumsum([len(p) for p in raw])].astype(np.int64)
+        N = max([2] + [len(p) for p in raw])
         pts, s, head = np.zeros((n, N, 2)), np.zeros((n, N)), np.zeros((n, N))
-        has, s0, lat = out.has.copy(), out.s0.copy(), out.lat.copy()
-        for k, p in enumerate(clean):
-            if p is None:
-                continue
-            sk = np.r_[0.0, np.cumsum(np.hypot(*np.diff(p, axis=0).T))]
-            hk = _headings(p)
-            m = len(p)
-            pts[k, :m], pts[k, m:] = p, p[-1]
-            s[k, :m], s[k, m:] = sk, sk[-1]
-            head[k, :m], head[k, m:] = hk, hk[-1]
-            has[k] = True
-            if chord[k] <= 0.0:
-                s0[k], lat[k] = _project(p, sk, centres[k])
-                continue
-            front = centres[k] + 0.5 * chord[k] * np.array([np.cos(yaw[k]), np.sin(yaw[k])])
-            s0[k], _ = _project(p, sk, front)
-            mid, h = _chord_pose(pts[k:k + 1], s[k:k + 1], head[k:k + 1], np.array([[s0[k]]]), chord[k:k + 1])
-            d = centres[k] - mid[0, 0]
-            lat[k] = float(np.cos(h[0, 0]) * d[1] - np.sin(h[0, 0]) * d[0])
-        return PathPrediction(has, pts, s, head, chord, s0, lat, np.asarray(speed, float).reshape(n),
-                              np.asarray(accel, float).reshape(n), np.asarray(v_max, float).reshape(n))
+        npts, has = np.full(n, 2, np.int64), np.zeros(n, bool)
+        s0, lat = np.zeros(n), np.zeros(n)
+        ref = centres.copy()       # the point projected on the path: the centre, or with a chord the front
+        ref += 0.5 * chord[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], -1)
+        flat = np.concatenate(raw) if n else np.zeros((0, 2))
+        _prepare(np.ascontiguousarray(flat, np.float64), offs, np.ascontiguousarray(centres), ref, chord,
+                 PROJECT_SEARCH_M, pts, s, head, npts, has, s0, lat)
+        return PathPrediction(has, pts, s, head, npts, chord, s0, lat, np.asarray(speed, float).reshape(n),
+                              np.asarray(accel, float).reshape(n), np.asarray(v_max, float).reshape(n),
+                              _offset_pose(pts, s, head, npts, s0[:, None], chord, lat)[:, 0])
 
     def subset(self, idx: np.ndarray) -> "PathPrediction":
         """The rows ``idx`` (indices)."""
         idx = np.asarray(idx, int)
-        return PathPrediction(self.has[idx], self.pts[idx], self.s[idx], self.head[idx], self.chord[idx], self.s0[idx],
-                              self.lat[idx], self.speed[idx], self.accel[idx], self.v_max[idx])
+        return PathPrediction(self.has[idx], self.pts[idx], self.s[idx], self.head[idx], self.npts[idx],
+                              self.chord[idx], self.s0[idx],
+                              self.lat[idx], self.speed[idx], self.accel[idx], self.v_max[idx], self.base[idx])
 
     def concat(self, other: "PathPrediction") -> "PathPrediction":
         """Both in one, ``other``'s rows after these (polylines padded to one length)."""
@@ -164,8 +142,9 @@ class PathPrediction:
         return PathPrediction(
             np.concatenate([self.has, other.has]), np.concatenate([pad(self.pts), pad(other.pts)]),
             np.concatenate([pad(self.s), pad(other.s)]), np.concatenate([pad(self.head), pad(other.head)]),
+            np.concatenate([self.npts, other.npts]),
             *(np.concatenate([getattr(self, f), getattr(other, f)])
-              for f in ("chord", "s0", "lat", "speed", "accel", "v_max")))
+              for f in ("chord", "s0", "lat", "speed", "accel", "v_max", "base")))
 
     def motion(self, t: np.ndarray) -> np.ndarray:
         """Rigid motion of the obstacles with a path after ``t (T,)`` [s]: ``(m, T, 3)`` the centre's
@@ -177,70 +156,127 @@ class PathPrediction:
         out = np.zeros((m, T, 3))
         if m == 0 or T == 0:
             return out
-        pts, s, head, chord = self.pts[rows], self.s[rows], self.head[rows], self.chord[rows]
-        s0, lat = self.s0[rows], self.lat[rows]
         ds = travel(t, self.speed[rows], self.accel[rows], self.v_max[rows])        # (m, T)
-        p1, h1 = _chord_pose(pts, s, head, s0[:, None] + ds, chord)
-        p0, h0 = _chord_pose(pts, s, head, s0[:, None], chord)
-        out[..., 0] = (p1[..., 0] - lat[:, None] * np.sin(h1)) - (p0[..., 0] - lat[:, None] * np.sin(h0))
-        out[..., 1] = (p1[..., 1] + lat[:, None] * np.cos(h1)) - (p0[..., 1] + lat[:, None] * np.cos(h0))
-        out[..., 2] = (h1 - h0 + np.pi) % (2.0 * np.pi) - np.pi
+        pose = _offset_pose(self.pts[rows], self.s[rows], self.head[rows], self.npts[rows],
+                            self.s0[rows, None] + ds, self.chord[rows], self.lat[rows])
+        out = pose - self.base[rows, None, :]
+        out[..., 2] = (out[..., 2] + np.pi) % (2.0 * np.pi) - np.pi
         return out
 
 
-def _chord_pose(pts: np.ndarray, s: np.ndarray, head: np.ndarray, q: np.ndarray,
+def _offset_pose(pts: np.ndarray, s: np.ndarray, head: np.ndarray, npts: np.ndarray, q: np.ndarray,
+                 chord: np.ndarray, lat: np.ndarray) -> np.ndarray:
+    """:func:`_chord_pose` at ``q (m, T)`` with the centre moved ``lat (m,)`` [m] to the left: ``(m, T, 3)``."""
+    p, h = _chord_pose(pts, s, head, npts, q, chord)
+    out = np.empty(q.shape + (3,))
+    out[..., 0] = p[..., 0] - lat[:, None] * np.sin(h)
+    out[..., 1] = p[..., 1] + lat[:, None] * np.cos(h)
+    out[..., 2] = h
+    return out
+
+
+def _chord_pose(pts: np.ndarray, s: np.ndarray, head: np.ndarray, npts: np.ndarray, q: np.ndarray,
                 chord: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The pose at arc positions ``q (m, T)`` of paths ``(m, N, ...)``: centre ``(m, T, 2)`` and yaw
-    ``(m, T)`` [rad]; rows with ``chord (m,)`` above 0 from front (at ``q``) and rear on the path, the
-    others on the path (module doc)."""
-    x, y, h = _along(pts, s, head, q)
-    on = chord > 0.0
-    if on.any():
-        xb, yb, _ = _along(pts, s, head, q - chord[:, None])
-        cx, cy = 0.5 * (x + xb), 0.5 * (y + yb)
-        hc = np.arctan2(y - yb, x - xb)
-        x, y, h = (np.where(on[:, None], a, b) for a, b in ((cx, x), (cy, y), (hc, h)))
-    return np.stack([x, y], -1), h
+    """The pose at arc positions ``q (m, T)`` of paths ``(m, N, ...)`` of ``npts (m,)`` points each:
+    centre ``(m, T, 2)`` and yaw ``(m, T)`` [rad]; rows with ``chord (m,)`` above 0 from front (at ``q``)
+    and rear on the path, the others on the path (module doc)."""
+    out = np.empty(q.shape + (3,))
+    _poses(np.ascontiguousarray(pts, np.float64), np.ascontiguousarray(s, np.float64),
+           np.ascontiguousarray(head, np.float64), np.ascontiguousarray(npts, np.int64),
+           np.ascontiguousarray(chord, np.float64), np.ascontiguousarray(q, np.float64), out)
+    return out[..., :2], out[..., 2]
 
 
-def _project(p: np.ndarray, s: np.ndarray, c: np.ndarray) -> tuple[float, float]:
-    """Arc position [m] and signed lateral offset (left positive) [m] of point ``c`` on polyline ``p``
-    (segments starting within :data:`PROJECT_SEARCH_M` of its start; before the start or past the end,
-    on the end segments' extensions)."""
-    a, b = p[:-1], p[1:]
-    ab = b - a
-    L = np.maximum(np.hypot(ab[:, 0], ab[:, 1]), 1e-12)
-    u = ((c[0] - a[:, 0]) * ab[:, 0] + (c[1] - a[:, 1]) * ab[:, 1]) / L
-    lo = np.where(np.arange(len(a)) == 0, -np.inf, 0.0)
-    hi = np.where(np.arange(len(a)) == len(a) - 1, np.inf, L)
-    uc = np.clip(u, lo, hi)
-    fx, fy = a[:, 0] + uc * ab[:, 0] / L, a[:, 1] + uc * ab[:, 1] / L
-    d = np.hypot(c[0] - fx, c[1] - fy)
-    d = np.where(s[:-1] <= PROJECT_SEARCH_M, d, np.inf)
-    i = int(np.argmin(d))
-    side = (ab[i, 0] * (c[1] - a[i, 1]) - ab[i, 1] * (c[0] - a[i, 0])) / L[i]
-    return float(s[i] + uc[i]), float(side)
+@kernel
+def _along(pts, s, head, n, r, q):
+    """Position and heading at arc position ``q`` on path ``r`` of ``n`` points: linear between its
+    vertices, straight on along the end segments beyond either end."""
+    i = 0
+    if q >= s[r, n - 1]:
+        i = n - 2
+    elif q > s[r, 0]:
+        lo, hi = 0, n - 2
+        while lo < hi:
+            mid = (lo + hi + 1) // 2
+            if s[r, mid] <= q:
+                lo = mid
+            else:
+                hi = mid - 1
+        i = lo
+    u = (q - s[r, i]) / max(s[r, i + 1] - s[r, i], 1e-12)
+    x = pts[r, i, 0] + u * (pts[r, i + 1, 0] - pts[r, i, 0])
+    y = pts[r, i, 1] + u * (pts[r, i + 1, 1] - pts[r, i, 1])
+    uh = min(max(u, 0.0), 1.0)
+    return x, y, head[r, i] + uh * (head[r, i + 1] - head[r, i])
 
 
-def _along(pts: np.ndarray, s: np.ndarray, head: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Position and heading at arc positions ``q (m, T)`` on the padded polylines ``(m, N, ...)``:
-    linear between vertices, straight on along the end segments beyond either end."""
-    m, N = s.shape
-    # one sorted array over all rows: row r's arc lengths offset by r * (the longest path + 1)
-    stride = float(s[:, -1].max()) + 1.0
-    off = np.arange(m)[:, None] * stride
-    qc = np.clip(q, 0.0, s[:, -1:])
-    last = np.array([int(np.searchsorted(r, r[-1], "left")) for r in s])     # index of each path's end
-    seg = np.searchsorted((s + off).ravel(), (qc + off).ravel(), "right").reshape(q.shape) - 1 \
-        - np.arange(m)[:, None] * N
-    seg = np.clip(seg, 0, np.maximum(last - 1, 0)[:, None])
-    r = np.arange(m)[:, None]
-    sa, sb = s[r, seg], s[r, seg + 1]
-    pa, pb = pts[r, seg], pts[r, seg + 1]
-    span = np.maximum(sb - sa, 1e-12)
-    u = (q - sa) / span                          # beyond the ends: <0 or >1, extrapolated on the segment
-    x = pa[..., 0] + u * (pb[..., 0] - pa[..., 0])
-    y = pa[..., 1] + u * (pb[..., 1] - pa[..., 1])
-    uh = np.clip(u, 0.0, 1.0)
-    h = head[r, seg] + uh * (head[r, seg + 1] - head[r, seg])
-    return x, y, h
+@kernel
+def _poses(pts, s, head, npts, chord, q, out):
+    """:func:`_chord_pose` into ``out (m, T, 3)``."""
+    for r in range(q.shape[0]):
+        n = npts[r]
+        for j in range(q.shape[1]):
+            x, y, h = _along(pts, s, head, n, r, q[r, j])
+            if chord[r] > 0.0:
+                xb, yb, _ = _along(pts, s, head, n, r, q[r, j] - chord[r])
+                h = math.atan2(y - yb, x - xb)
+                x, y = 0.5 * (x + xb), 0.5 * (y + yb)
+            out[r, j, 0] = x
+            out[r, j, 1] = y
+            out[r, j, 2] = h
+
+
+@kernel
+def _prepare(flat, offs, centres, ref, chord, search_m, pts, s, head, npts, has, s0, lat):
+    """:meth:`PathPrediction.build`'s rows: path ``k`` is ``flat[offs[k]:offs[k + 1]]``; repeated points
+    dropped, the rest padded into ``pts``, ``s``, ``head`` (:class:`PathPrediction`); ``ref (n, 2)``
+    projected on it (segments starting within ``search_m``; the end segments extended) gives ``s0``,
+    and the centre's offset from the pose there ``lat``; ``has`` where two distinct points remain."""
+    N = pts.shape[1]
+    for k in range(offs.shape[0] - 1):
+        m = 0
+        for i in range(offs[k], offs[k + 1]):
+            if m == 0 or math.hypot(flat[i, 0] - pts[k, m - 1, 0], flat[i, 1] - pts[k, m - 1, 1]) > 1e-6:
+                pts[k, m, 0], pts[k, m, 1] = flat[i, 0], flat[i, 1]
+                m += 1
+        if m < 2:
+            continue
+        has[k] = True
+        npts[k] = m
+        prev = 0.0
+        for i in range(m - 1):     # segment headings, unwrapped along the path, into head[i] for now
+            h = math.atan2(pts[k, i + 1, 1] - pts[k, i, 1], pts[k, i + 1, 0] - pts[k, i, 0])
+            if i > 0:
+                h += 2.0 * math.pi * round((prev - h) / (2.0 * math.pi))
+            head[k, i], prev = h, h
+            s[k, i + 1] = s[k, i] + math.hypot(pts[k, i + 1, 0] - pts[k, i, 0], pts[k, i + 1, 1] - pts[k, i, 1])
+        last = head[k, m - 2]
+        for i in range(m - 2, 0, -1):   # each vertex: the mean of the segments that meet there
+            head[k, i] = 0.5 * (head[k, i - 1] + head[k, i])
+        head[k, m - 1] = last
+        for i in range(m, N):
+            pts[k, i, 0], pts[k, i, 1], s[k, i], head[k, i] = pts[k, m - 1, 0], pts[k, m - 1, 1], s[k, m - 1], last
+        best, best_q, best_side = np.inf, 0.0, 0.0
+        for i in range(m - 1):
+            if s[k, i] > search_m:
+                break
+            ax, ay = pts[k, i, 0], pts[k, i, 1]
+            bx, by = pts[k, i + 1, 0] - ax, pts[k, i + 1, 1] - ay
+            L = max(math.hypot(bx, by), 1e-12)
+            u = ((ref[k, 0] - ax) * bx + (ref[k, 1] - ay) * by) / L
+            if i > 0:
+                u = max(u, 0.0)
+            if i < m - 2:
+                u = min(u, L)
+            d = math.hypot(ref[k, 0] - (ax + u * bx / L), ref[k, 1] - (ay + u * by / L))
+            if d < best:
+                best, best_q = d, s[k, i] + u
+                best_side = (bx * (ref[k, 1] - ay) - by * (ref[k, 0] - ax)) / L
+        s0[k] = best_q
+        if chord[k] <= 0.0:
+            lat[k] = best_side
+            continue
+        x, y, _ = _along(pts, s, head, m, k, best_q)
+        xb, yb, _ = _along(pts, s, head, m, k, best_q - chord[k])
+        h = math.atan2(y - yb, x - xb)
+        lat[k] = math.cos(h) * (centres[k, 1] - 0.5 * (y + yb)) - math.sin(h) * (centres[k, 0] - 0.5 * (x + xb))
