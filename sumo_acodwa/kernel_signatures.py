@@ -4,6 +4,15 @@
 scenarios and the benchmarks ran; do not edit by hand."""
 
 SIGNATURES: dict[str, tuple[str, ...]] = {
+    'sumo_acodwa.prediction._along': (
+        "(Array(float64, 3, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), int64, int64, float64)",
+    ),
+    'sumo_acodwa.prediction._poses': (
+        "(Array(float64, 3, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 3, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.prediction._prepare': (
+        "(Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, Array(float64, 3, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(bool, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
+    ),
     'sumo_acodwa.geometry._points_parts_kernel': (
         "(Array(float64, 2, 'C', False, aligned=True), Array(float64, 3, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True))",
     ),
@@ -28,6 +37,9 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.geometry._rect_parts': (
         "(Array(float64, 2, 'C', False, aligned=True), float64, float64, Array(float64, 3, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), bool, Array(float64, 2, 'C', False, aligned=True))",
         "(Array(float64, 2, 'C', False, aligned=True), float64, float64, Array(float64, 3, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', True, aligned=True), bool, Array(float64, 2, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.geometry._rect_parts_posed': (
+        "(Array(float64, 2, 'C', False, aligned=True), float64, float64, Array(float64, 4, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), bool, Array(float64, 2, 'C', False, aligned=True))",
     ),
     'sumo_acodwa.geometry.rect_disc_signed': (
         '(float64, float64, float64, float64, float64, float64, float64, float64, float64)',
@@ -235,6 +247,9 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.planning.dwa._moving_pairs': (
         "(Array(float64, 3, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, float64, float64, Array(float64, 2, 'C', False, aligned=True))",
     ),
+    'sumo_acodwa.planning.dwa._moving_pairs_posed': (
+        "(Array(float64, 3, 'C', False, aligned=True), Array(float64, 3, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, float64, float64, Array(float64, 2, 'C', False, aligned=True))",
+    ),
     'sumo_acodwa.planning.weights._crossing_scan': (
         "(Array(float64, 3, 'C', False, aligned=True), Array(float64, 3, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(bool, 1, 'C', False, aligned=True))",
     ),
@@ -262,6 +277,9 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
 
 #: seconds to compile each kernel's signatures (an empty cache, the kernels in the order above)
 COMPILE_S: dict[str, float] = {
+    'sumo_acodwa.prediction._along': 0.48,
+    'sumo_acodwa.prediction._poses': 0.25,
+    'sumo_acodwa.prediction._prepare': 1.3,
     'sumo_acodwa.geometry._points_parts_kernel': 0.53,
     'sumo_acodwa.geometry._closest_points': 0.57,
     'sumo_acodwa.geometry._seg_distance': 0.0,
@@ -270,6 +288,7 @@ COMPILE_S: dict[str, float] = {
     'sumo_acodwa.geometry._projections': 0.0,
     'sumo_acodwa.geometry._separated': 0.0,
     'sumo_acodwa.geometry._rect_parts': 0.58,
+    'sumo_acodwa.geometry._rect_parts_posed': 0.3,
     'sumo_acodwa.geometry.rect_disc_signed': 0.09,
     'sumo_acodwa.geometry._rect_discs': 0.18,
     'sumo_acodwa.planning.grid.tile_cell': 0.07,
@@ -335,6 +354,7 @@ COMPILE_S: dict[str, float] = {
     'sumo_acodwa.planning.clearance._static_rows': 6.22,
     'sumo_acodwa.planning.dwa._arcs': 0.48,
     'sumo_acodwa.planning.dwa._moving_pairs': 0.45,
+    'sumo_acodwa.planning.dwa._moving_pairs_posed': 0.34,
     'sumo_acodwa.planning.weights._crossing_scan': 0.35,
     'sumo_acodwa.planning.weights._reward_and_deposit': 1.6,
     'sumo_acodwa.planning.weights._colony': 1.9,

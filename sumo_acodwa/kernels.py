@@ -40,6 +40,7 @@ log = logging.getLogger(__name__)
 
 #: the modules that define kernels (numba dispatchers), in the package's import order
 MODULES = (
+    "sumo_acodwa.prediction",
     "sumo_acodwa.geometry",
     "sumo_acodwa.planning.grid",
     "sumo_acodwa.planning.astar",
