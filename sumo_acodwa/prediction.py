@@ -12,7 +12,11 @@ an arc turns; its footprint rotates about its centre).
 The motion along a path:
 
 - distance ``s(t)`` from the speed ``v`` and acceleration ``a``, the speed clamped to
-  ``[0, v_max]`` (a braking car stops and stays, an accelerating one cruises at ``v_max``);
+  ``[0, v_max]`` (a braking car stops and stays, an accelerating one cruises at ``v_max``),
+  the acceleration held for ``accel_s`` at most and the speed then kept (a driver's
+  acceleration is a reaction that changes within a second: SUMO's drivers braking at their
+  limit for the ego accelerate again half a second later, and an oncoming car predicted to
+  brake to a stop is one the ego would drive around into its path);
 - an obstacle with a ``chord`` (a vehicle's length) is placed as SUMO places a vehicle: its
   front on the path, its rear ``chord`` metres behind along the path, its yaw the direction
   from rear to front, its centre half way (on a tight junction turn that centre lies well
@@ -41,20 +45,23 @@ from sumo_acodwa.planning.jit import kernel
 PROJECT_SEARCH_M = 30.0
 
 
-def travel(t: np.ndarray, speed: np.ndarray, accel: np.ndarray, v_max: np.ndarray) -> np.ndarray:
-    """Distance [m] driven after ``t (T,)`` [s] from ``speed (m,)`` [m/s] at ``accel (m,)`` [m/s^2],
-    the speed held in ``[0, v_max (m,)]``, ``(m, T)``. ``v_max`` below the speed is read as the speed
-    (a car does not brake to a limit it already exceeds unless ``accel`` says so)."""
+def travel(t: np.ndarray, speed: np.ndarray, accel: np.ndarray, v_max: np.ndarray,
+           accel_s: np.ndarray | float = math.inf) -> np.ndarray:
+    """Distance [m] driven after ``t (T,)`` [s] from ``speed (m,)`` [m/s] at ``accel (m,)`` [m/s^2]
+    for ``accel_s`` [s] at most (then at the speed reached), the speed held in ``[0, v_max (m,)]``,
+    ``(m, T)``. ``v_max`` below the speed is read as the speed (a car does not brake to a limit it
+    already exceeds unless ``accel`` says so)."""
     t = np.asarray(t, float)[None, :]
     v = np.maximum(np.asarray(speed, float), 0.0)[:, None]
     a = np.asarray(accel, float)[:, None]
     vm = np.maximum(np.asarray(v_max, float)[:, None], v)
-    # the time the speed reaches its bound (0 when braking, v_max when accelerating)
+    # how long the speed changes: until it reaches its bound (0 braking, v_max accelerating), or accel_s
     with np.errstate(divide="ignore", invalid="ignore"):
         t_b = np.where(a < 0.0, v / -a, np.where(a > 0.0, (vm - v) / a, np.inf))
+    t_b = np.minimum(t_b, np.reshape(accel_s, (-1, 1)))
     tc = np.minimum(t, t_b)
     s = v * tc + 0.5 * a * tc * tc
-    v_end = np.where(a < 0.0, 0.0, np.where(a > 0.0, vm, v))
+    v_end = np.clip(v + a * np.where(np.isfinite(t_b), t_b, 0.0), 0.0, vm)    # (t_b is infinite only at a = 0)
     return s + v_end * (t - tc)
 
 
@@ -66,7 +73,8 @@ class PathPrediction:
     ``s (n, N)`` arc length along each from its first point [m]; ``head (n, N)`` the heading at
     each point [rad] (unwrapped); ``npts (n,)`` the points of each before the padding; ``chord (n,)`` [m] (module doc; 0: none); ``s0 (n,)`` the arc
     position of the obstacle's centre, or with a chord of its front, and ``lat (n,)`` the centre's
-    signed offset (left positive) [m]; ``speed``, ``accel``, ``v_max (n,)`` [m/s, m/s^2, m/s];
+    signed offset (left positive) [m]; ``speed``, ``accel``, ``v_max (n,)`` [m/s, m/s^2, m/s]
+    and ``accel_s (n,)`` how long the acceleration holds [s];
     ``base (n, 3)`` the pose the path gives now (centre [m], yaw [rad]).
     """
 
@@ -80,6 +88,7 @@ class PathPrediction:
     lat: np.ndarray
     speed: np.ndarray
     accel: np.ndarray
+    accel_s: np.ndarray
     v_max: np.ndarray
     base: np.ndarray
 
@@ -93,15 +102,16 @@ class PathPrediction:
         z = np.zeros(n)
         return PathPrediction(np.zeros(n, bool), np.zeros((n, 2, 2)), np.zeros((n, 2)), np.zeros((n, 2)),
                               np.full(n, 2, np.int64), z, z.copy(), z.copy(), z.copy(), z.copy(), z.copy(),
-                              np.zeros((n, 3)))
+                              z.copy(), np.zeros((n, 3)))
 
     @staticmethod
     def build(centres: np.ndarray, paths: Sequence[np.ndarray | None], speed: Sequence[float],
               accel: Sequence[float], v_max: Sequence[float], yaws: Sequence[float] | None = None,
-              chords: Sequence[float] | None = None) -> "PathPrediction":
+              chords: Sequence[float] | None = None, accel_s: float = math.inf) -> "PathPrediction":
         """Paths for obstacles with centres ``(n, 2)`` now: ``paths[k]`` a polyline ``(N_k, 2)`` [m]
         that passes by the centre within its first :data:`PROJECT_SEARCH_M` metres (None, or fewer
-        than two distinct points: constant velocity), with the speed, acceleration and top speed;
+        than two distinct points: constant velocity), with the speed, acceleration (held ``accel_s`` [s]
+        at most) and top speed;
         ``chords`` (with ``yaws`` [rad], the obstacles' yaw now): the vehicles' lengths [m]."""
         centres = np.asarray(centres, float).reshape(-1, 2)
         n = len(centres)
@@ -121,15 +131,16 @@ class PathPrediction:
         _prepare(np.ascontiguousarray(flat, np.float64), offs, np.ascontiguousarray(centres), ref, chord,
                  PROJECT_SEARCH_M, pts, s, head, npts, has, s0, lat)
         return PathPrediction(has, pts, s, head, npts, chord, s0, lat, np.asarray(speed, float).reshape(n),
-                              np.asarray(accel, float).reshape(n), np.asarray(v_max, float).reshape(n),
-                              _offset_pose(pts, s, head, npts, s0[:, None], chord, lat)[:, 0])
+                              np.asarray(accel, float).reshape(n), np.full(n, float(accel_s)),
+                              np.asarray(v_max, float).reshape(n), _offset_pose(pts, s, head, npts, s0[:, None], chord, lat)[:, 0])
 
     def subset(self, idx: np.ndarray) -> "PathPrediction":
         """The rows ``idx`` (indices)."""
         idx = np.asarray(idx, int)
         return PathPrediction(self.has[idx], self.pts[idx], self.s[idx], self.head[idx], self.npts[idx],
                               self.chord[idx], self.s0[idx],
-                              self.lat[idx], self.speed[idx], self.accel[idx], self.v_max[idx], self.base[idx])
+                              self.lat[idx], self.speed[idx], self.accel[idx], self.accel_s[idx],
+                              self.v_max[idx], self.base[idx])
 
     def concat(self, other: "PathPrediction") -> "PathPrediction":
         """Both in one, ``other``'s rows after these (polylines padded to one length)."""
@@ -144,7 +155,7 @@ class PathPrediction:
             np.concatenate([pad(self.s), pad(other.s)]), np.concatenate([pad(self.head), pad(other.head)]),
             np.concatenate([self.npts, other.npts]),
             *(np.concatenate([getattr(self, f), getattr(other, f)])
-              for f in ("chord", "s0", "lat", "speed", "accel", "v_max", "base")))
+              for f in ("chord", "s0", "lat", "speed", "accel", "accel_s", "v_max", "base")))
 
     def motion(self, t: np.ndarray) -> np.ndarray:
         """Rigid motion of the obstacles with a path after ``t (T,)`` [s]: ``(m, T, 3)`` the centre's
@@ -156,7 +167,7 @@ class PathPrediction:
         out = np.zeros((m, T, 3))
         if m == 0 or T == 0:
             return out
-        ds = travel(t, self.speed[rows], self.accel[rows], self.v_max[rows])        # (m, T)
+        ds = travel(t, self.speed[rows], self.accel[rows], self.v_max[rows], self.accel_s[rows])    # (m, T)
         pose = _offset_pose(self.pts[rows], self.s[rows], self.head[rows], self.npts[rows],
                             self.s0[rows, None] + ds, self.chord[rows], self.lat[rows])
         out = pose - self.base[rows, None, :]

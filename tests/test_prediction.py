@@ -48,6 +48,10 @@ def test_travel_holds_the_speed_between_zero_and_the_top_speed():
     assert s[1] == pytest.approx([0.0, 11.0, 24.0, 66.0])    # 14 m/s after 2 s, then cruises
     assert s[2] == pytest.approx([0.0, 10.0, 20.0, 50.0])
     assert s[3] == pytest.approx([0.0, 16.0, 32.0, 80.0])    # over the top speed already: holds its own
+    # the acceleration held 1 s, then the speed reached
+    s = travel(t, np.array([10.0, 10.0]), np.array([-4.0, 2.0]), np.full(2, 14.0), 1.0)
+    assert s[0] == pytest.approx([0.0, 8.0, 14.0, 32.0])
+    assert s[1] == pytest.approx([0.0, 11.0, 23.0, 59.0])
 
 
 @pytest.mark.parametrize("chord", [0.0, L])

@@ -17,10 +17,10 @@ Obstacles:
   with position, angle, speed, size, lane, lane position, acceleration and allowed
   speed, and is predicted along its lanes (:class:`LanePaths`: its lane's shape
   from where it is, then the lanes SUMO's driver will take, internal junction
-  lanes included) at its speed and acceleration, its speed held within
-  ``[0, allowed speed]``, front and rear on the path as SUMO puts them
-  (:class:`~sumo_acodwa.prediction.PathPrediction`); a
-  vehicle off the lanes (a moveToXY'd car off the road) at constant velocity;
+  lanes included) at its speed and acceleration (for :data:`ACCEL_HOLD_S`), its
+  speed held within ``[0, allowed speed]``, front and rear on the path as SUMO
+  puts them (:class:`~sumo_acodwa.prediction.PathPrediction`); a vehicle off the
+  lanes (a moveToXY'd car off the road) at constant velocity;
 - the drivable area (:func:`drivable_area`) is the union of the network's lanes
   that allow passenger cars, their internal lanes and junction shapes, closed
   against SUMO's rounding slivers, optionally restricted to a corridor around
@@ -270,6 +270,10 @@ PATH_AHEAD_S = 8.0
 PATH_MIN_M = 30.0
 #: a path starts this far [m] behind the vehicle's rear, so its centre lies on the path's first metres
 PATH_BACK_M = 5.0
+#: how long [s] a vehicle's acceleration is taken to hold, its speed then kept: SUMO's drivers brake at
+#: their limit for the ego's body and accelerate again half a second later; an oncoming car taken to brake
+#: to a stop over the whole horizon is a car the ego plans to drive around, into its path
+ACCEL_HOLD_S = 1.0
 
 
 class LanePaths:
@@ -515,7 +519,8 @@ class Scene:
         if not any(p is not None for p in paths):
             return shapes
         return shapes.with_paths(PathPrediction.build(shapes.centre, paths, speed, accel, v_max,
-                                                      [r.yaw for r in rects], [r.length for r in rects]))
+                                                      [r.yaw for r in rects], [r.length for r in rects],
+                                                      ACCEL_HOLD_S))
 
     def ego_pose(self) -> tuple[float, float, float]:
         """The ego's centre and ENU yaw as SUMO reports them."""
