@@ -43,6 +43,10 @@ from sumo_acodwa.planning.jit import kernel
 #: how far along a path [m] its start the obstacle's centre is searched (a path that comes back near
 #: its start, a U-turn, must not catch the projection)
 PROJECT_SEARCH_M = 30.0
+#: an obstacle whose yaw differs more than this [rad] from its path's heading does not follow the path
+#: (an automated car passing through the oncoming lane, which SUMO reports on that lane): it keeps its
+#: velocity
+MAX_YAW_OFF_RAD = math.radians(60.0)
 
 
 def travel(t: np.ndarray, speed: np.ndarray, accel: np.ndarray, v_max: np.ndarray,
@@ -111,8 +115,9 @@ class PathPrediction:
         """Paths for obstacles with centres ``(n, 2)`` now: ``paths[k]`` a polyline ``(N_k, 2)`` [m]
         that passes by the centre within its first :data:`PROJECT_SEARCH_M` metres (None, or fewer
         than two distinct points: constant velocity), with the speed, acceleration (held ``accel_s`` [s]
-        at most) and top speed;
-        ``chords`` (with ``yaws`` [rad], the obstacles' yaw now): the vehicles' lengths [m]."""
+        at most) and top speed; ``yaws`` [rad]: the obstacles' yaw now (one more than
+        :data:`MAX_YAW_OFF_RAD` off its path's heading keeps its velocity); ``chords`` (with ``yaws``):
+        the vehicles' lengths [m]."""
         centres = np.asarray(centres, float).reshape(-1, 2)
         n = len(centres)
         chord = np.zeros(n) if chords is None else np.asarray(chords, float).reshape(n)
@@ -130,9 +135,12 @@ class PathPrediction:
         flat = np.concatenate(raw) if n else np.zeros((0, 2))
         _prepare(np.ascontiguousarray(flat, np.float64), offs, np.ascontiguousarray(centres), ref, chord,
                  PROJECT_SEARCH_M, pts, s, head, npts, has, s0, lat)
+        base = _offset_pose(pts, s, head, npts, s0[:, None], chord, lat)[:, 0]
+        if yaws is not None:
+            has &= np.abs((yaw - base[:, 2] + np.pi) % (2.0 * np.pi) - np.pi) <= MAX_YAW_OFF_RAD
         return PathPrediction(has, pts, s, head, npts, chord, s0, lat, np.asarray(speed, float).reshape(n),
                               np.asarray(accel, float).reshape(n), np.full(n, float(accel_s)),
-                              np.asarray(v_max, float).reshape(n), _offset_pose(pts, s, head, npts, s0[:, None], chord, lat)[:, 0])
+                              np.asarray(v_max, float).reshape(n), base)
 
     def subset(self, idx: np.ndarray) -> "PathPrediction":
         """The rows ``idx`` (indices)."""

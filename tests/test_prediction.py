@@ -99,6 +99,17 @@ def test_beyond_its_end_a_path_goes_on_straight():
     assert car.motion(np.array([3.0]))[0, 0] == pytest.approx([30.0, 0.0, 0.0])
 
 
+def test_a_car_driving_against_its_path_keeps_its_velocity():
+    # an automated car passing through the oncoming lane: SUMO reports it on that lane
+    car = ShapeSet.from_shapes([Rect(0.0, 0.0, math.pi, L, W, -10.0, 0.0)])
+    lane = np.array([[-20.0, 0.0], [80.0, 0.0]])
+    p = PathPrediction.build(car.centre, [lane], [10.0], [0.0], [14.0], [math.pi], [L])
+    assert not p.has[0]
+    assert car.with_paths(p).motion(np.array([2.0]))[0, 0] == pytest.approx([-20.0, 0.0, 0.0])
+    ok = PathPrediction.build(car.centre, [lane], [10.0], [0.0], [14.0], [math.radians(50.0)], [L])
+    assert ok.has[0]
+
+
 def mixed() -> ShapeSet:
     return ShapeSet.from_shapes([
         Rect(10.0, 2.0, 0.3, 4.5, 1.8, 5.0, 1.0, id="a"),
