@@ -15,8 +15,8 @@ The motion along a path:
   ``[0, v_max]`` (a braking car stops and stays, an accelerating one cruises at ``v_max``),
   the acceleration held for ``accel_s`` at most and the speed then kept (a driver's
   acceleration is a reaction that changes within a second: SUMO's drivers braking at their
-  limit for the ego accelerate again half a second later, and an oncoming car predicted to
-  brake to a stop is one the ego would drive around into its path);
+  limit for the ego accelerate again soon after, and an oncoming car predicted to brake to a
+  stop is one the ego would drive around, into its path);
 - an obstacle with a ``chord`` (a vehicle's length) is placed as SUMO places a vehicle: its
   front on the path, its rear ``chord`` metres behind along the path, its yaw the direction
   from rear to front, its centre half way (on a tight junction turn that centre lies well
@@ -27,7 +27,8 @@ The motion along a path:
   lanes stays between them);
 - beyond the path's ends the path goes on straight along its end segments.
 
-Obstacles without a path move at constant velocity (parked cars: zero; POIs). Pure numpy.
+Obstacles without a path move at constant velocity (parked cars: zero; POIs). numpy and
+compiled kernels; no SUMO (sim/scene.py reads the lanes).
 """
 
 from __future__ import annotations
@@ -75,11 +76,12 @@ class PathPrediction:
 
     Attributes: ``has (n,)``; ``pts (n, N, 2)`` the polylines padded by repeating the last point;
     ``s (n, N)`` arc length along each from its first point [m]; ``head (n, N)`` the heading at
-    each point [rad] (unwrapped); ``npts (n,)`` the points of each before the padding; ``chord (n,)`` [m] (module doc; 0: none); ``s0 (n,)`` the arc
-    position of the obstacle's centre, or with a chord of its front, and ``lat (n,)`` the centre's
-    signed offset (left positive) [m]; ``speed``, ``accel``, ``v_max (n,)`` [m/s, m/s^2, m/s]
-    and ``accel_s (n,)`` how long the acceleration holds [s];
-    ``base (n, 3)`` the pose the path gives now (centre [m], yaw [rad]).
+    each point [rad] (unwrapped); ``npts (n,)`` the points of each before the padding;
+    ``chord (n,)`` [m] (module doc; 0: none); ``s0 (n,)`` the arc position of the obstacle's
+    centre, or with a chord of its front, and ``lat (n,)`` the centre's signed offset (left
+    positive) [m]; ``speed``, ``accel``, ``v_max (n,)`` [m/s, m/s^2, m/s] and ``accel_s (n,)``
+    how long the acceleration holds [s]; ``base (n, 3)`` the pose the path gives now (centre
+    [m], yaw [rad]).
     """
 
     has: np.ndarray
