@@ -273,6 +273,30 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.sim.footprint._at_offset_3d': (
         "(Array(float64, 2, 'C', False, aligned=True), int64, int64, float64)",
     ),
+    'sumo_acodwa.planning.aco._keep_cheapest': (
+        "(int64, int64, Array(bool, 1, 'C', False, aligned=True), Array(int32, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), int64, Array(int64, 1, 'C', False, aligned=True), Array(int32, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64)",
+    ),
+    'sumo_acodwa.planning.aco._weightless_draw': (
+        "(uint8, Array(float64, 2, 'C', False, aligned=True), int64, Array(uint8, 1, 'C', False, aligned=True), int64, int64, Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.planning.hybrid_kernels._analytic_end': (
+        "(Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), UniTuple(Array(float64, 1, 'C', False, aligned=True), 2), Array(float64, 2, 'C', True, aligned=True), Tuple((Array(uint8, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))), bool, Tuple((bool, Array(float64, 1, 'C', False, aligned=True), Tuple((Array(float64, 3, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True))))), Tuple((bool, Array(float64, 1, 'C', False, aligned=True), Array(uint8, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float32, 1, 'C', False, aligned=True))), float64, float64, float64, Array(float64, 1, 'C', False, aligned=True), bool, float64, bool, float64, Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.planning.hybrid_kernels._lattice_cell': (
+        "(Array(float64, 1, 'C', False, aligned=True), int64, float64, float64, float64)",
+    ),
+    'sumo_acodwa.planning.hybrid_kernels._room_for_tile': (
+        "(Array(float64, 1, 'C', False, aligned=True), Array(uint8, 1, 'C', False, aligned=True), int64, int64, int64)",
+    ),
+    'sumo_acodwa.planning.hybrid_kernels._arc_cost': (
+        "(Array(float64, 1, 'C', False, aligned=True), Tuple((bool, Array(float64, 1, 'C', False, aligned=True), Array(uint8, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float32, 1, 'C', False, aligned=True))), float64, float64, float64, int64, float64, float64, float64, float64, bool, float64, float64, float64, int64)",
+    ),
+    'sumo_acodwa.planning.hybrid_kernels._successor': (
+        "(Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), UniTuple(Array(float64, 1, 'C', False, aligned=True), 2), Array(float64, 2, 'C', True, aligned=True), Tuple((Array(uint8, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))), bool, Tuple((bool, Array(float64, 1, 'C', False, aligned=True), Tuple((Array(float64, 3, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True))))), Tuple((bool, Array(float64, 1, 'C', False, aligned=True), Array(uint8, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float32, 1, 'C', False, aligned=True))), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), int64, Array(int64, 1, 'C', False, aligned=True), Array(uint8, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), int64, float64, int64, int64, float64, float64, float64, float64, float64, float64, float64, bool)",
+    ),
+    'sumo_acodwa.planning.hybrid_kernels._room_for_node': (
+        "(Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64)",
+    ),
 }
 
 #: seconds to compile each kernel's signatures (an empty cache, the kernels in the order above)
