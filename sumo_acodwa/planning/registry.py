@@ -31,6 +31,8 @@ LOCAL_PLANNERS: dict[str, PlannerSpec] = {p.name: p for p in (
     PlannerSpec("dwa", "sumo_acodwa.planning.dwa_control:fixed_dwa", "classic DWA with a fixed weight set"),
     PlannerSpec("pure-pursuit", "sumo_acodwa.planning.pursuit:pure_pursuit",
                 "pure pursuit of the route's look-ahead point, through the same safety filter"),
+    PlannerSpec("mppi", "sumo_acodwa.planning.mppi:mppi",
+                "model-predictive path integral control (Nav2's MPPI), through the same safety filter"),
 )}
 
 #: global planners (planning/planners.py: ``plan(PlanRequest) -> Plan``), each made by a factory
