@@ -343,20 +343,20 @@ class MPPIConfig:
     horizon_steps: int = _f(30, 2, 1000, doc="T: steps of each sequence")
     model_dt_s: float = _f(0.1, 0.01, 1.0, doc="length of one step of a sequence [s]; T x model_dt is the horizon")
     v_std_mps: float = _f(1.0, 0.0, 20.0, doc="standard deviation of the speed noise [m/s]")
-    w_std_radps: float = _f(0.3, 0.0, 10.0, doc="standard deviation of the yaw-rate noise [rad/s]")
+    w_std_radps: float = _f(0.2, 0.0, 10.0, doc="standard deviation of the yaw-rate noise [rad/s]")
     noise_correlation: float = _f(0.8, 0.0, 0.99, doc="correlation of the noise from one step to the next [-]")
-    temperature: float = _f(0.3, 0.0, 1000.0, lo_open=True, doc="lambda of the softmax over the sequences' costs")
+    temperature: float = _f(0.02, 0.0, 1000.0, lo_open=True, doc="lambda of the softmax over the sequences' costs")
     path_weight: float = _f(4.0, 0.0, 1e6, doc="critic: mean distance of the poses from the route [1/m]")
     progress_weight: float = _f(6.0, 0.0, 1e6, doc="critic: progress along the route at the horizon's end, "
                                 "per v_max x horizon [-]")
     heading_weight: float = _f(1.0, 0.0, 1e6, doc="critic: angle off the bearing to the look-ahead point at "
                                "dwa.heading_time_s [1/rad]")
-    obstacle_weight: float = _f(3.0, 0.0, 1e6, doc="critic: the static layer's cost, 1 at the lethal edge "
+    obstacle_weight: float = _f(1.0, 0.0, 1e6, doc="critic: the static layer's cost, 1 at the lethal edge "
                                 "falling to 0 at obstacle_reach_m, averaged over the poses [-]")
     obstacle_reach_m: float = _f(1.0, 0.0, 20.0, lo_open=True, doc="clearance of the car's sides beyond which "
                                  "the obstacle critics cost nothing [m]")
     moving_weight: float = _f(6.0, 0.0, 1e6, doc="critic: the same cost against the predicted moving obstacles [-]")
-    speed_weight: float = _f(1.0, 0.0, 1e6, doc="critic: mean squared shortfall below the speed cap, per v_max^2 [-]")
+    speed_weight: float = _f(1.0, 0.0, 1e6, doc="critic: mean squared shortfall below the speed cap, as a share of it [-]")
     smooth_weight: float = _f(0.5, 0.0, 1e6, doc="critic: mean squared change of the controls per step, per "
                               "the step's limits [-]")
     collision_cost: float = _f(1000.0, 0.0, 1e9, lo_open=True, doc="cost of a sequence with a pose under the "

@@ -8,8 +8,9 @@ Nav2's MPPI controller (``nav2_mppi_controller``) is the model. Every step:
    around the last step's optimal sequence shifted by one step (the warm start), then made
    feasible step by step: speed in ``[0, min(v_max, v_cap)]`` within one step's acceleration and
    braking of the last, yaw rate within ``w_max``, the curvature limit and one step's ``dw_max``
-   (the limits of planning/dwa.py's dynamic window, at every step of the horizon). Two
-   sequences are not random: the warm start itself and braking at the limit.
+   (the limits of planning/dwa.py's dynamic window, at every step of the horizon). Four
+   sequences are not random: the warm start itself, braking at the limit, and the pure-pursuit
+   arc to the route follower's look-ahead point at full acceleration and at the speed of now.
 2. :func:`rollout_sequences`: the unicycle's exact arcs step by step, all sequences at once.
 3. The critics, each a small function of the rollouts with a weight in ``[mppi]``: the route
    (:func:`path_critic`, :func:`progress_critic`, :func:`heading_critic`), the static layer of
@@ -113,18 +114,32 @@ def feasible(v_raw: np.ndarray, w_raw: np.ndarray, v0: float, w0: float, veh: Ve
     return v, w
 
 
+def pursuit_curvature(inp: ControlInput) -> float:
+    """Curvature [1/m] of the arc from the ego through the look-ahead point (pure pursuit)."""
+    ego = inp.snap.ego
+    dx, dy = inp.target[0] - ego.x, inp.target[1] - ego.y
+    return 2.0 * math.sin(math.atan2(dy, dx) - ego.yaw) / max(math.hypot(dx, dy), 1e-6)
+
+
 def sample_sequences(u: np.ndarray, inp: ControlInput, cfg: MPPIConfig, v_top: float) -> tuple[np.ndarray, np.ndarray]:
     """``cfg.samples`` feasible sequences ``(K, T)`` of v and w around the warm start ``u (T, 2)``
-    (module doc, step 1): the first is ``u`` itself, the second braking at the limit."""
+    (module doc, step 1). The first four are not random: ``u`` itself, braking at the limit, and
+    the pure-pursuit arc to the look-ahead point at full acceleration to the cap and at the
+    speed of now. Around a standing warm start the noisy speeds clip at 0 and rarely exceed
+    a walking pace, so without the pursuit arcs the mean never left 0 (field 1: the car stood
+    in front of a gap with 225 of 256 sequences free)."""
     K, T = cfg.samples, cfg.horizon_steps
     rho = cfg.noise_correlation
     v_raw = u[None, :, 0] + correlated_noise(inp.rng, K, T, cfg.v_std_mps, rho)
     w_raw = u[None, :, 1] + correlated_noise(inp.rng, K, T, cfg.w_std_radps, rho)
-    v_raw[0], w_raw[0] = u[:, 0], u[:, 1]
-    if K > 1:
-        v_raw[1], w_raw[1] = 0.0, 0.0
-    ego = inp.snap.ego
-    return feasible(v_raw, w_raw, ego.v, ego.w, inp.veh, cfg.model_dt_s, v_top)
+    ego, veh, dt = inp.snap.ego, inp.veh, cfg.model_dt_s
+    kappa = pursuit_curvature(inp)
+    fast = np.minimum(v_top, ego.v + veh.accel_mps2 * dt * np.arange(1, T + 1))
+    fixed = [(u[:, 0], u[:, 1]), (np.zeros(T), np.zeros(T)), (fast, kappa * fast),
+             (np.full(T, min(ego.v, v_top)), np.full(T, kappa * min(ego.v, v_top)))]
+    for i, (vs, ws) in enumerate(fixed[:K]):
+        v_raw[i], w_raw[i] = vs, ws
+    return feasible(v_raw, w_raw, ego.v, ego.w, veh, dt, v_top)
 
 
 def rollout_sequences(x: float, y: float, yaw: float, v: np.ndarray, w: np.ndarray, dt: float) -> np.ndarray:
@@ -225,9 +240,10 @@ def moving_critic(clear: np.ndarray, lethal: np.ndarray, reach_m: float) -> np.n
     return falloff(clear, lethal, reach_m)
 
 
-def speed_critic(v: np.ndarray, v_top: float, v_max: float) -> np.ndarray:
-    """Mean squared shortfall of the speed below the cap, per ``v_max^2``."""
-    return (((v_top - v) / v_max) ** 2).mean(axis=1)
+def speed_critic(v: np.ndarray, v_top: float) -> np.ndarray:
+    """Mean squared shortfall of the speed below the cap ``v_top``, as a share of it: standing costs
+    1 whatever the cap (per ``v_max`` a car capped to creep past an obstacle found standing free)."""
+    return (((v_top - v) / max(v_top, 0.1)) ** 2).mean(axis=1)
 
 
 def smooth_critic(v: np.ndarray, w: np.ndarray, v0: float, w0: float, dv_step: float, dw_step: float) -> np.ndarray:
@@ -297,7 +313,7 @@ class MPPIController:
                 + cfg.heading_weight * heading_critic(poses, inp.target,
                                                       min(T - 1, max(0, int(round(dcfg.heading_time_s / dt)) - 1)))
                 + cfg.obstacle_weight * obstacle_critic(clear, lethal, cfg.obstacle_reach_m)
-                + cfg.speed_weight * speed_critic(v, v_top, veh.v_max_mps)
+                + cfg.speed_weight * speed_critic(v, v_top)
                 + cfg.smooth_weight * smooth_critic(v, w, ego.v, ego.w, (veh.accel_mps2 + veh.decel_mps2) * dt,
                                                     2.0 * veh.dw_max_radps2 * dt))
         if inp.moving.n:
