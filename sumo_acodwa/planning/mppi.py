@@ -258,10 +258,10 @@ def collision_critic(clear: np.ndarray, lethal: np.ndarray) -> tuple[np.ndarray,
     the horizon still ahead at the first pose that does not (earlier contacts cost more); and
     whether it keeps it."""
     bad = clear < lethal
-    hit = bad.any(axis=1)
+    hit = np.asarray(bad.any(axis=1))
     T = clear.shape[1]
     first = np.where(hit, bad.argmax(axis=1), T)
-    return np.where(hit, 1.0 + (T - first) / T, 0.0), ~hit
+    return np.where(hit, 1.0 + (T - first) / T, 0.0), np.logical_not(hit)
 
 
 def softmax_weights(costs: np.ndarray, temperature: float) -> np.ndarray:
