@@ -15,9 +15,10 @@ Nav2's MPPI controller (``nav2_mppi_controller``) is the model. Every step:
 3. The critics, each a small function of the rollouts with a weight in ``[mppi]``: the route
    (:func:`path_critic`, :func:`progress_critic`, :func:`heading_critic`), the static layer of
    the costmap (:func:`obstacle_critic` on the clearance field), the moving obstacles with their
-   constant-velocity prediction (:func:`moving_critic`), the speed cap (:func:`speed_critic`) and
+   constant-velocity prediction, each end pose held as the DWA's ``dwa.moving_hold_s``
+   (:func:`moving_critic`), the speed cap (:func:`speed_critic`) and
    the change of the controls (:func:`smooth_critic`). A pose under the lethal clearance costs
-   ``mppi.collision_cost``, earlier contacts more.
+   ``mppi.collision_cost`` (:func:`collision_critic`).
 4. :func:`softmax_weights` with temperature ``mppi.temperature``: the new optimal sequence is the
    weighted mean of the sequences (a convex combination: it keeps the linear limits); its first
    control is the command MPPI wants.
@@ -55,6 +56,8 @@ ROUTE_SPACING_M = 0.5
 AXIS_SPACING_M = 0.5
 #: the path critics read every this many steps of the rollouts
 PATH_STRIDE = 3
+#: spacing of the held end pose's samples against the moving obstacles [s]
+HOLD_SPACING_S = 0.25
 
 
 @dataclass(frozen=True)
@@ -254,14 +257,27 @@ def smooth_critic(v: np.ndarray, w: np.ndarray, v0: float, w0: float, dv_step: f
 
 
 def collision_critic(clear: np.ndarray, lethal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """For each rollout: 0 when every pose keeps the lethal clearance, else 1 plus the share of
-    the horizon still ahead at the first pose that does not (earlier contacts cost more); and
-    whether it keeps it."""
+    """For each rollout: 1 when a pose is under the lethal clearance, else 0 (Nav2's fixed
+    collision cost); and whether it keeps it. With every sequence lethal the route's critics
+    choose among them and the safety rule decides what is sent."""
     bad = clear < lethal
     hit = np.asarray(bad.any(axis=1))
-    T = clear.shape[1]
-    first = np.where(hit, bad.argmax(axis=1), T)
-    return np.where(hit, 1.0 + (T - first) / T, 0.0), np.logical_not(hit)
+    return hit.astype(float), np.logical_not(hit)
+
+
+def held_rollouts(poses: np.ndarray, lethal: np.ndarray, dt: float, min_clearance_m: float,
+                  hold_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The rollouts ``(K, T, 3)`` with each end pose held ``hold_s`` longer (every
+    :data:`HOLD_SPACING_S`), their sample times ``(T + H,)`` and lethal clearances ``(K, T + H)``
+    (the held pose stands: ``min_clearance_m``). As the DWA's ``dwa.moving_hold_s``: a car that
+    stops at the end of its horizon in the path of an oncoming one is still hit."""
+    T = poses.shape[1]
+    hold = dt * T + HOLD_SPACING_S * np.arange(1, int(math.ceil(hold_s / HOLD_SPACING_S - 1e-9)) + 1)
+    t = np.concatenate([dt * np.arange(1, T + 1), hold])
+    held = np.concatenate([poses, np.repeat(poses[:, -1:, :], len(hold), axis=1)], axis=1)
+    standing = min(min_clearance_m, float(lethal.min(initial=min_clearance_m)))
+    lethal = np.concatenate([lethal, np.full((len(poses), len(hold)), standing)], axis=1)
+    return held, t, lethal
 
 
 def softmax_weights(costs: np.ndarray, temperature: float) -> np.ndarray:
@@ -317,11 +333,12 @@ class MPPIController:
                 + cfg.smooth_weight * smooth_critic(v, w, ego.v, ego.w, (veh.accel_mps2 + veh.decel_mps2) * dt,
                                                     2.0 * veh.dw_max_radps2 * dt))
         if inp.moving.n:
-            t = dt * np.arange(1, T + 1)
-            mclear = dwa.moving_clearance(inp.moving, inp.moving_dims, poses, t, ego.length, ego.width,
+            held, t, held_lethal = held_rollouts(poses, lethal, dt, self.min_clearance_m,
+                                                 self.pass_moving_hold_s if inp.passing else dcfg.moving_hold_s)
+            mclear = dwa.moving_clearance(inp.moving, inp.moving_dims, held, t, ego.length, ego.width,
                                           cfg.obstacle_reach_m + 1.0)
-            mcol, mfree = collision_critic(mclear, lethal)
-            cost = cost + cfg.moving_weight * moving_critic(mclear, lethal, cfg.obstacle_reach_m)
+            mcol, mfree = collision_critic(mclear, held_lethal)
+            cost = cost + cfg.moving_weight * moving_critic(mclear, held_lethal, cfg.obstacle_reach_m)
             col, free = np.maximum(col, mcol), free & mfree
         return cost + cfg.collision_cost * col, free
 
