@@ -24,8 +24,13 @@ Nav2's MPPI controller (``nav2_mppi_controller``) is the model. Every step:
    control is the command MPPI wants.
 
 The lethal clearance beside the car is the DWA's (``dwa.clearance_thresholds``): the hard
-``map.min_clearance_m`` at creeping speed, ``dwa.dist_threshold_m`` at speed, so that the
-sequences MPPI prefers are the ones the safety rule admits. The static clearance of a pose is
+``map.min_clearance_m`` at creeping speed, ``dwa.dist_threshold_m`` at speed, and from every
+few steps of a sequence the car must be able to stop clear of the static layer along the arc
+it drives (:func:`stopping_poses`, eq 5 along the sequence), so that the sequences MPPI
+prefers are the ones the safety rule admits at each step. The rule knows constant arcs only:
+without the stop a sequence that steers later round a blockage was free for MPPI, the rule then
+admitted only the sharpest arcs away from it, and the car spiralled across the road (the
+dynamic scenario, into the oncoming lanes). The static clearance of a pose is
 read at points along the car's long axis, less half its width: exact at the sides, where the car
 passes obstacles, and conservative by half the width beyond the bumpers.
 
@@ -232,6 +237,23 @@ def axis_clearance(inp: ControlInput, poses: np.ndarray) -> np.ndarray:
     return d.min(axis=-1) - 0.5 * ego.width
 
 
+def stopping_poses(poses: np.ndarray, v: np.ndarray, w: np.ndarray, veh: VehicleConfig, dt: float) -> np.ndarray:
+    """Where the car stands ``(K, S, 2, 3)`` if, from each pose ``(K, S, 3)`` at ``(v, w) (K, S)``, it
+    drove one more control period and then braked at ``vehicle.brake_decel_mps2`` along the same
+    arc (eq 5's stop), and halfway there."""
+    length = v * dt + v * v / (2.0 * veh.brake_decel_mps2)
+    kappa = np.where(v > 1e-6, w / np.maximum(v, 1e-6), 0.0)
+    s = length[..., None] * np.array([0.5, 1.0])                        # (K, S, 2)
+    turn = kappa[..., None] * s
+    chord = s * np.sinc(turn / (2.0 * np.pi))
+    mid = poses[..., 2, None] + 0.5 * turn
+    out = np.empty(s.shape + (3,))
+    out[..., 0] = poses[..., 0, None] + chord * np.cos(mid)
+    out[..., 1] = poses[..., 1, None] + chord * np.sin(mid)
+    out[..., 2] = poses[..., 2, None] + turn
+    return out
+
+
 def obstacle_critic(clear: np.ndarray, lethal: np.ndarray, reach_m: float) -> np.ndarray:
     """The static layer's cost of each rollout (Nav2's CostCritic on the inflation layer)."""
     return falloff(clear, lethal, reach_m)
@@ -256,7 +278,7 @@ def smooth_critic(v: np.ndarray, w: np.ndarray, v0: float, w0: float, dv_step: f
     return (dv * dv + dw * dw).mean(axis=1)
 
 
-def collision_critic(clear: np.ndarray, lethal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def collision_critic(clear: np.ndarray, lethal: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
     """For each rollout: 1 when a pose is under the lethal clearance, else 0 (Nav2's fixed
     collision cost); and whether it keeps it. With every sequence lethal the route's critics
     choose among them and the safety rule decides what is sent."""
@@ -324,6 +346,11 @@ class MPPIController:
         lethal = dwa.clearance_thresholds(v, dcfg.dist_threshold_m, self.min_clearance_m, dcfg.creep_speed_mps)
         clear = axis_clearance(inp, poses)
         col, free = collision_critic(clear, lethal)
+        # eq 5 along the sequence: from every few steps the car can still stop clear of the static layer
+        j = slice(0, None, PATH_STRIDE)
+        stops = stopping_poses(poses[:, j], v[:, j], w[:, j], veh, inp.snap.dt)
+        scol, sfree = collision_critic(axis_clearance(inp, stops).reshape(len(v), -1), self.min_clearance_m)
+        col, free = np.maximum(col, scol), free & sfree
         cost = (cfg.path_weight * path_critic(dist)
                 + cfg.progress_weight * progress_critic(route, k_end, inp.route_s, horizon_m)
                 + cfg.heading_weight * heading_critic(poses, inp.target,
