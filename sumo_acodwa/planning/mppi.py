@@ -30,7 +30,10 @@ it drives (:func:`stopping_poses`, eq 5 along the sequence), so that the sequenc
 prefers are the ones the safety rule admits at each step. The rule knows constant arcs only:
 without the stop a sequence that steers later round a blockage was free for MPPI, the rule then
 admitted only the sharpest arcs away from it, and the car spiralled across the road (the
-dynamic scenario, into the oncoming lanes). The static clearance of a pose is
+dynamic scenario, into the oncoming lanes). To the moving obstacles the lethal clearance is the
+hard minimum at every speed: their disc covers are conservative by decimetres at the sides, and
+with the threshold of speed the cars in the next lane made the route lethal (the dynamic
+scenario: a stand at every pass, and a contact standing; with the minimum, the goal). The static clearance of a pose is
 read at points along the car's long axis, less half its width: exact at the sides, where the car
 passes obstacles, and conservative by half the width beyond the bumpers.
 
@@ -360,7 +363,7 @@ class MPPIController:
                 + cfg.smooth_weight * smooth_critic(v, w, ego.v, ego.w, (veh.accel_mps2 + veh.decel_mps2) * dt,
                                                     2.0 * veh.dw_max_radps2 * dt))
         if inp.moving.n:
-            held, t, held_lethal = held_rollouts(poses, lethal, dt, self.min_clearance_m,
+            held, t, held_lethal = held_rollouts(poses, np.full_like(lethal, self.min_clearance_m), dt, self.min_clearance_m,
                                                  self.pass_moving_hold_s if inp.passing else dcfg.moving_hold_s)
             mclear = dwa.moving_clearance(inp.moving, inp.moving_dims, held, t, ego.length, ego.width,
                                           cfg.obstacle_reach_m + 1.0)
