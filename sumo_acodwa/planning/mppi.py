@@ -33,9 +33,10 @@ admitted only the sharpest arcs away from it, and the car spiralled across the r
 dynamic scenario, into the oncoming lanes). To the moving obstacles the lethal clearance is the
 hard minimum at every speed: their disc covers are conservative by decimetres at the sides, and
 with the threshold of speed the cars in the next lane made the route lethal (the dynamic
-scenario: a stand at every pass, and a contact standing; with the minimum, the goal). The static clearance of a pose is
-read at points along the car's long axis, less half its width: exact at the sides, where the car
-passes obstacles, and conservative by half the width beyond the bumpers.
+scenario: a stand at every pass, and a contact standing; with the minimum, the goal). The
+static clearance of a pose is read at points along the car's long axis, less half its width:
+exact at the sides, where the car passes obstacles, and conservative by half the width beyond
+the bumpers.
 
 The command then goes through the DWA's safety rule unchanged: of the dynamic window's
 admissible candidates (:func:`~sumo_acodwa.planning.dwa_control.window`, eq 5 with the moving
