@@ -181,7 +181,7 @@ class RouteAhead:
     heading: np.ndarray
 
     @staticmethod
-    def of(inp: ControlInput, reach_m: float) -> "RouteAhead":
+    def of(inp: ControlInput, reach_m: float) -> RouteAhead:
         route = inp.route
         s0 = max(0.0, inp.route_s - 2.0)
         s1 = min(route.length_m, inp.route_s + reach_m)
