@@ -162,6 +162,8 @@ class ForkServer:
                 time.sleep(0.02)
             else:
                 break
+            if self.ready is not None:   # its files have been read (a Dask worker's server is never closed)
+                shutil.rmtree(self.dir, ignore_errors=True)
         return self.ready
 
     def usable(self, wait_s: float = 0.0) -> bool:

@@ -13,9 +13,10 @@ nothing else with it, and its state starts from the same point as every other ru
 ``python benchmarks/forkserver.py`` measures forked against fresh runs side by side.
 
 Imported with the environment variable ``SUMO_ACODWA_PRELOAD`` = ``{"dir": DIR, "log":
-LOG}`` (JSON), the import reads the warm-up tasks from ``DIR/warm.json``, sends what it and
-SUMO print to LOG, leaves the terminal's session (a Ctrl-C is the batch's to handle), warms
-up, and writes ``DIR/ready`` (or ``DIR/error``, the reason); the engine waits for either.
+LOG}`` (JSON), the import reads (and deletes) the warm-up tasks of ``DIR/warm.json``, sends
+what it and SUMO print to LOG, leaves the terminal's session (a Ctrl-C is the batch's to
+handle), warms up, and writes ``DIR/ready`` (or ``DIR/error``, the reason); the engine waits
+for either, then removes DIR.
 Imported without it (anywhere else) it does nothing but define :func:`warm_tasks`.
 """
 
@@ -84,7 +85,9 @@ def preload(spec: str) -> None:
         os.chdir(Path(cfg["log"]).parent)
         import sumo_acodwa.sim.cosim  # noqa: F401 - the imports every run needs
         import sumo_acodwa.study.child  # noqa: F401
-        _warm_up(json.loads((out / "warm.json").read_text(encoding="utf-8")))
+        warm = json.loads((out / "warm.json").read_text(encoding="utf-8"))
+        (out / "warm.json").unlink()
+        _warm_up(warm)
         from sumo_acodwa.planning.jit import stop_helpers
         stop_helpers()                     # the kernels' helper threads the warm-up started
         if threading.active_count() != 1:  # forking a process with threads is not safe
