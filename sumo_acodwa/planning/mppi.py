@@ -138,8 +138,8 @@ def sample_sequences(u: np.ndarray, inp: ControlInput, cfg: MPPIConfig, v_top: f
     (module doc, step 1). The first four are not random: ``u`` itself, braking at the limit, and
     the pure-pursuit arc to the look-ahead point at full acceleration to the cap and at the
     speed of now. Around a standing warm start the noisy speeds clip at 0 and rarely exceed
-    a walking pace, so without the pursuit arcs the mean never left 0 (field 1: the car stood
-    in front of a gap with 225 of 256 sequences free)."""
+    a walking pace, so without the pursuit arcs the mean never left 0 (kinematic field 1: the car
+    stood in front of a gap with most of its sequences free)."""
     K, T = cfg.samples, cfg.horizon_steps
     rho = cfg.noise_correlation
     v_raw = u[None, :, 0] + correlated_noise(inp.rng, K, T, cfg.v_std_mps, rho)
