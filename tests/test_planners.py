@@ -16,7 +16,9 @@ from sumo_acodwa import registry
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import ConfigError, StudyError
 from sumo_acodwa.planning.controller import Controller
-from sumo_acodwa.planning.pursuit import PurePursuit
+from sumo_acodwa.planning.dwa_control import ColonyWeights, DWAController
+from sumo_acodwa.planning.mppi import MPPIController
+from sumo_acodwa.planning.pursuit import PurePursuitController
 from sumo_acodwa.study.spec import load_study
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -24,17 +26,17 @@ PAPER3 = ROOT / "scenarios" / "paper_3" / "paper_3.sumocfg"
 
 
 def test_registry_names_feed_config_cli_and_study(tmp_path):
-    assert registry.LOCAL_NAMES == ("aco-dwa", "dwa", "pure-pursuit")
+    assert registry.LOCAL_NAMES == ("aco-dwa", "dwa", "pure-pursuit", "mppi")
     assert registry.GLOBAL_NAMES == ("aco", "astar", "hybrid-astar")
     # config validation: every registered name is accepted, anything else refused with the list
     for name in registry.LOCAL_NAMES:
         assert Config().with_overrides({"planner.local_planner": name}).planner.local_planner == name
-    with pytest.raises(ConfigError, match="aco-dwa, dwa, pure-pursuit"):
-        Config().with_overrides({"planner.local_planner": "mppi"})
+    with pytest.raises(ConfigError, match="aco-dwa, dwa, pure-pursuit, mppi"):
+        Config().with_overrides({"planner.local_planner": "teb"})
     # the CLI's choices and --help
     out = subprocess.run([sys.executable, "-m", "sumo_acodwa", "run", "--help"], capture_output=True, text=True,
                          cwd=ROOT, timeout=60).stdout
-    assert "{aco-dwa,dwa,pure-pursuit}" in out and "{aco,astar,hybrid-astar}" in out
+    assert "{aco-dwa,dwa,pure-pursuit,mppi}" in out and "{aco,astar,hybrid-astar}" in out
     assert "pure pursuit of the route's look-ahead point" in " ".join(out.split())
     # the study file's planner list
     text = f"""
@@ -50,15 +52,18 @@ global_planner = "hybrid-astar"
     (tmp_path / "s.toml").write_text(text)
     study = load_study(tmp_path / "s.toml")
     assert [p.local_planner for p in study.planners] == ["pure-pursuit"]
-    (tmp_path / "s.toml").write_text(text.replace('"pure-pursuit"', '"mppi"'))
+    (tmp_path / "s.toml").write_text(text.replace('"pure-pursuit"', '"teb"'))
     with pytest.raises(StudyError, match="pure-pursuit"):
         load_study(tmp_path / "s.toml")
 
 
-def test_the_controller_takes_its_local_planner_from_the_registry():
-    ctrl = Controller(Config().with_overrides({"planner.local_planner": "pure-pursuit"}), np.random.default_rng(0))
-    assert isinstance(ctrl.local, PurePursuit)
-    assert type(Controller(Config(), np.random.default_rng(0)).local).__name__ == "ColonyWeightDWA"
+def test_the_controller_takes_its_local_controller_from_the_registry():
+    def local(name):
+        return Controller(Config().with_overrides({"planner.local_planner": name}), np.random.default_rng(0)).local
+    assert isinstance(local("pure-pursuit"), PurePursuitController)
+    assert isinstance(local("mppi"), MPPIController)
+    dflt = Controller(Config(), np.random.default_rng(0)).local
+    assert isinstance(dflt, DWAController) and isinstance(dflt.scorer, ColonyWeights)
 
 
 @pytest.mark.sumo
