@@ -57,7 +57,7 @@ FOLLOW, WAIT, PLAN, BACKUP, TRACK, GAVE_UP = "follow", "wait", "plan", "backup",
 MANOEUVRE_STATES = (PLAN, BACKUP, TRACK)   # the car moves (or holds) on the recovery's orders, not the route's
 STILL_MPS = 0.3      # a vehicle at most this fast stands still (it may be waiting for the ego)
 STANDING_SIDE_M = 0.2   # the manoeuvre keeps this much from a standing vehicle on every side [m]
-#: the manoeuvre's next this many seconds are checked against moving traffic (constant velocity): a
+#: the manoeuvre's next this many seconds are checked against moving traffic (its prediction): a
 #: car predicted to meet them makes it wait where it stands, if it stands clear (an oncoming car at
 #: 15 m/s covers 90 m: more than it needs to stop for a car across its lane) [s]
 YIELD_LOOK_S = 6.0
@@ -179,8 +179,8 @@ def standing(moving: ShapeSet) -> np.ndarray:
 
 
 def _traffic_hits(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
-    """``(T,)``: whether a moving obstacle, at constant velocity, overlaps the car's rectangle at
-    each of ``poses (T, 3)`` after ``t (T,)`` [s], grown by 1 m (0.5 m a side) for a vehicle in
+    """``(T,)``: whether a moving obstacle, as predicted (along its lanes, else at constant velocity),
+    overlaps the car's rectangle at each of ``poses (T, 3)`` after ``t (T,)`` [s], grown by 1 m (0.5 m a side) for a vehicle in
     motion and by :data:`STANDING_SIDE_M` a side for one standing still (:func:`standing`). A car
     standing still, waiting for the ego (SUMO's drivers brake for the ego's body,
     sim/footprint.py), is an obstacle the manoeuvre keeps clear of, not traffic to hand the car
@@ -215,7 +215,7 @@ def _traffic_where_it_stands(moving: ShapeSet, snap: Snapshot, t: np.ndarray) ->
 
 def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float, replanned: bool) -> Command | None:
     """Stand still while the recovery replan is computed (the plan starts from this pose). A
-    moving vehicle predicted (constant velocity) to come within 0.5 m of the car in the next
+    moving vehicle predicted to come within 0.5 m of the car in the next
     :data:`HANDOVER_S` hands it to the local planner (None), as in :func:`backup_step`."""
     if moving.n and _traffic_where_it_stands(moving, snap, _look_times(HANDOVER_S)):
         log.info("t=%.1f s: traffic near the car waiting for its recovery plan: the local planner takes over",
@@ -234,7 +234,7 @@ def _stand(rec: Recovery, snap: Snapshot, route_s: float, replanned: bool) -> Co
 
 def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float, replanned: bool) -> Command | None:
     """One step of the recovery manoeuvre along the recovery route's poses (free of static
-    obstacles by construction). A moving vehicle predicted (constant velocity) to come within
+    obstacles by construction). A moving vehicle predicted to come within
     0.5 m of the manoeuvre's next :data:`YIELD_LOOK_S` holds the car where it stands, if it is
     clear of it there (at most ``max_wait_s`` per manoeuvre); else, predicted within
     :data:`HANDOVER_S`, it ends the manoeuvre: None, and the local planner, which has the

@@ -17,7 +17,7 @@ Obstacles:
   with position, angle, speed, size, lane, lane position, acceleration and allowed
   speed, and is predicted along its lanes (:class:`LanePaths`: its lane's shape
   from where it is, then the lanes SUMO's driver will take, internal junction
-  lanes included) at its speed and acceleration (for :data:`ACCEL_HOLD_S`), its
+  lanes included) at its speed (its acceleration for :data:`ACCEL_HOLD_S`), its
   speed held within ``[0, allowed speed]``, front and rear on the path as SUMO
   puts them (:class:`~sumo_acodwa.prediction.PathPrediction`); a vehicle off the
   lanes (a moveToXY'd car off the road) at constant velocity;
@@ -269,10 +269,12 @@ PATH_AHEAD_S = 8.0
 PATH_MIN_M = 30.0
 #: a path starts this far [m] behind the vehicle's rear, so its centre lies on the path's first metres
 PATH_BACK_M = 5.0
-#: how long [s] a vehicle's acceleration is taken to hold, its speed then kept: SUMO's drivers brake at
-#: their limit for the ego's body and accelerate again half a second later; an oncoming car taken to brake
-#: to a stop over the whole horizon is a car the ego plans to drive around, into its path
-ACCEL_HOLD_S = 1.0
+#: how long [s] a vehicle's acceleration is taken to hold, its speed then kept. 0: each vehicle keeps its
+#: speed along its lanes. SUMO's drivers brake at their limit for the ego's body and pull away again a
+#: moment later: a car pulling away behind the ego, its acceleration held, is predicted into the ego,
+#: and one braking, held to a stop, is a car the ego plans to drive around into its path; both made the
+#: ego stand aside for cars that were not coming (docs/results.md, section 7)
+ACCEL_HOLD_S = 0.0
 
 
 class LanePaths:
