@@ -315,13 +315,22 @@ def _refuse_unknown(ap: argparse.ArgumentParser, command: str, unknown: list[str
     raise InputError(f"unknown option(s) for {command}: {' '.join(unknown)}{hint}")
 
 
+def _generate_street(args: argparse.Namespace) -> int:
+    from sumo_acodwa.scenario.street import generate_street
+    path = generate_street(args.seed, Path(args.out), args.lanes, args.curved, args.moving, args.following,
+                           tuple(k.strip() for k in args.mix.split(",") if k.strip()), args.bottlenecks,
+                           args.allow_blocked, args.max_draws)
+    print(f"wrote {path}")
+    return 0
+
+
 def _cmd_generate(args: argparse.Namespace) -> int:
     from sumo_acodwa.scenario.generate import generate_cli
     check_seed(args.seed)
     out = Path(args.out)
     created = [p for p in (out, *out.parents) if not p.exists()]
     try:
-        code = generate_cli(args)
+        code = _generate_street(args) if args.network == "street" and args.net is None else generate_cli(args)
     except BaseException:
         _remove_folders(created)   # a refused generate leaves no empty folder behind
         raise

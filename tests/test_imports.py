@@ -11,7 +11,7 @@ kernel modules).
 
 Floors (:data:`FLOORS`, the longest prefix of a module's name decides): a module imports only
 modules of its own floor or below. Bottom to top: the errors, the compiled-kernel helpers and
-the planner names; shapes, the drivable area and the configuration; the planning core; the
+the planner names; shapes, the moving obstacles' predicted paths, the drivable area and the configuration; the planning core; the
 records and route files; the SUMO side (and the kinematic loop that stands in for it);
 scenario generation; studies; the command line and the package's public face.
 """
@@ -28,7 +28,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "sumo_acodwa"
 #: floor of each module, by the longest prefix of its dotted name (below the package name)
 FLOORS: dict[str, int] = {
     "errors": 0, "jit": 0, "kernel_signatures": 0, "registry": 0,
-    "geometry": 1, "drivable": 1, "config": 1, "paramdoc": 1,
+    "geometry": 1, "prediction": 1, "drivable": 1, "config": 1, "paramdoc": 1,
     "planning": 2,
     "metrics": 3, "scenario.files": 3,
     "sim": 4, "kinematic": 4, "warmup": 4,
@@ -39,12 +39,9 @@ FLOORS: dict[str, int] = {
 #: SUMO's Python packages: only the SUMO side and the scenario writer (sumolib reads and writes networks) import them
 SUMO = {"libsumo", "traci", "sumolib"}
 SUMO_ALLOWED = ("sim", "scenario.generate", "scenario.street")
-#: cycles the graph still holds, each with why; the test fails when one is gone (take it out) or another appears
-KNOWN_CYCLES: dict[frozenset[str], str] = {
-    frozenset({"scenario.generate", "scenario.street"}):
-        "street.py uses generate's drawing helpers; generate_cli (generate.py) hands --network street to "
-        "street.generate_street inside the function",
-}
+#: cycles the graph may hold, each with why (none: the test fails on any cycle, and on one listed here
+#: that is gone)
+KNOWN_CYCLES: dict[frozenset[str], str] = {}
 
 
 def modules(root: Path) -> dict[str, Path]:

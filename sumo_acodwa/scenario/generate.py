@@ -896,15 +896,9 @@ def _cfg_xml(name: str, net_file: str | None = None) -> str:
 
 
 def generate_cli(args: argparse.Namespace) -> int:
+    """``generate`` on a dense-field network (``--network street`` is scenario/street.py's)."""
     if (args.network is None) == (args.net is None):
         raise InputError("generate: give the network once: --network NAME_OR_FILE or --net FILE")
-    if args.network == "street":
-        from sumo_acodwa.scenario.street import generate_street
-        path = generate_street(args.seed, Path(args.out), args.lanes, args.curved, args.moving, args.following,
-                               tuple(k.strip() for k in args.mix.split(",") if k.strip()), args.bottlenecks,
-                               args.allow_blocked, args.max_draws)
-        print(f"wrote {path}")
-        return 0
     if args.density is None:
         raise InputError("generate: --density is required (sparse, dense, very_dense or obstacles per 1000 m^2)")
     path = generate_scenario(args.net or args.network, args.density, args.seed, Path(args.out), args.allow_blocked,
