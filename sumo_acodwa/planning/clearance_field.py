@@ -15,6 +15,7 @@ exactly, is :mod:`~sumo_acodwa.planning.footprint_clearance`'s.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -52,7 +53,7 @@ def capped_edt(blocked: np.ndarray, cap_cells: int) -> np.ndarray:
 
 
 @kernel
-def _tiled_edt(mask, tiles, nx, ny, big, out):
+def _tiled_edt(mask: np.ndarray, tiles: np.ndarray, nx: int, ny: int, big: int, out: np.ndarray) -> None:
     """:func:`capped_edt` of the off-road cells, in tiles: ``out`` (slots * TILE^2) gets, at every
     on-road cell of an allocated tile, the distance [cells] to the nearest off-road centre of the field,
     capped at ``big``; 0 elsewhere. Exact (integer squared distances, one sqrt), so equal to scipy's.
@@ -64,37 +65,57 @@ def _tiled_edt(mask, tiles, nx, ny, big, out):
     the least ``(c - q)^2 + g(q)^2`` over the columns ``q`` (Felzenszwalb and Huttenlocher's lower
     envelope of parabolas, linear too; integer values, so exact), capped at ``big^2``, which is what
     scanning ``q = c -+ 1, 2, ...`` up to ``big`` gave."""
+    g = np.zeros(out.shape[0], np.int64)     # per cell: the vertical distance to off-road, capped at big
+    _column_distances(mask, tiles, nx, ny, big, g)
+    _row_envelopes(mask, tiles, nx, ny, big, g, out)
+
+
+@kernel
+def _column_distances(mask: np.ndarray, tiles: np.ndarray, nx: int, ny: int, big: int, g: np.ndarray) -> None:
+    """:func:`_tiled_edt`'s first step: into ``g`` (slots * TILE^2), at every on-road cell, the vertical
+    distance [cells] to off-road, capped at ``big``: one sweep down and one up each column."""
     nty = (ny + TILE_MASK) >> TILE_SHIFT
     ntx = (nx + TILE_MASK) >> TILE_SHIFT
-    g = np.zeros(out.shape[0], np.int64)     # per cell: the vertical distance to off-road, capped at big
-    b2 = big * big
     for tc in range(ntx):
         for j in range(TILE):
             c = (tc << TILE_SHIFT) + j
             if c >= nx:
                 break
-            for down in (True, False):
-                run = big                    # rows since the last off-road one (beyond the field: none)
-                for q in range(nty):
-                    tr = q if down else nty - 1 - q
-                    slot = tiles[tr * ntx + tc]
-                    if slot == 0:            # off the road throughout
-                        run = 0
-                        continue
-                    for i0 in range(TILE):
-                        i = i0 if down else TILE - 1 - i0
-                        r = (tr << TILE_SHIFT) + i
-                        if r >= ny:
-                            continue
-                        k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
-                        if mask[k] == 0:
-                            run = 0
-                            continue
-                        run = min(run + 1, big)
-                        g[k] = run if down else min(g[k], run)
-    # each row of each run of allocated tiles: the lower envelope of the parabolas (c - q)^2 + f(q),
-    # f = g^2 on the road and 0 off it, over the run's columns and the off-road column either side
-    # (a tile off the road; no farther column can be nearer), evaluated at the run's road cells
+            _sweep_column(mask, tiles, ntx, nty, ny, tc, j, big, True, g)
+            _sweep_column(mask, tiles, ntx, nty, ny, tc, j, big, False, g)
+
+
+@kernel
+def _sweep_column(mask: np.ndarray, tiles: np.ndarray, ntx: int, nty: int, ny: int, tc: int, j: int, big: int,
+                  down: bool, g: np.ndarray) -> None:
+    """One sweep (``down`` or up) of column ``j`` of the tile column ``tc``: the rows since the last
+    off-road one, capped at ``big``, into ``g`` (going up: the least of both sweeps)."""
+    run = big                    # rows since the last off-road one (beyond the field: none)
+    for q in range(nty):
+        tr = q if down else nty - 1 - q
+        slot = tiles[tr * ntx + tc]
+        if slot == 0:            # off the road throughout
+            run = 0
+            continue
+        for i0 in range(TILE):
+            i = i0 if down else TILE - 1 - i0
+            r = (tr << TILE_SHIFT) + i
+            if r >= ny:
+                continue
+            k = slot * TILE_CELLS + (i << TILE_SHIFT) + j
+            if mask[k] == 0:
+                run = 0
+                continue
+            run = min(run + 1, big)
+            g[k] = run if down else min(g[k], run)
+
+
+@kernel
+def _row_envelopes(mask: np.ndarray, tiles: np.ndarray, nx: int, ny: int, big: int, g: np.ndarray,
+                   out: np.ndarray) -> None:
+    """:func:`_tiled_edt`'s second step: each row of each run of allocated tiles, :func:`_envelope_row`."""
+    nty = (ny + TILE_MASK) >> TILE_SHIFT
+    ntx = (nx + TILE_MASK) >> TILE_SHIFT
     v = np.empty(nx + 2, np.int64)           # the envelope's parabolas (their columns)
     z = np.empty(nx + 3)                     # where each takes over
     fq = np.empty(nx + 2, np.int64)          # f at the domain's columns
@@ -107,42 +128,61 @@ def _tiled_edt(mask, tiles, nx, ny, big, out):
             ta = tc
             while tc < ntx and tiles[tr * ntx + tc] != 0:
                 tc += 1
-            lo = max((ta << TILE_SHIFT) - 1, 0)              # the off-road column left of the run
-            hi = min(tc << TILE_SHIFT, nx - 1)               # ... right of it (or the field's last)
             for i in range(TILE):
                 r = (tr << TILE_SHIFT) + i
                 if r >= ny:
                     break
-                n = hi - lo + 1
-                for q in range(lo, hi + 1):
-                    kq = tile_cell(tiles, nx, r, q)
-                    fq[q - lo] = g[kq] * g[kq] if mask[kq] else 0
-                m = 0
-                v[0], z[0], z[1] = 0, -np.inf, np.inf
-                for q in range(1, n):
-                    sx = _crossing(fq, v[m], q, lo)
-                    while sx <= z[m]:                        # z[0] = -inf ends it
-                        m -= 1
-                        sx = _crossing(fq, v[m], q, lo)
-                    m += 1
-                    v[m], z[m], z[m + 1] = q, sx, np.inf
-                m = 0
-                for q in range(n):
-                    c = q + lo
-                    while z[m + 1] < c:
-                        m += 1
-                    if c < (ta << TILE_SHIFT) or c >= (tc << TILE_SHIFT):
-                        continue                             # outside the run: not written
-                    k = tile_cell(tiles, nx, r, c)
-                    if mask[k] == 0:
-                        continue
-                    d = c - (v[m] + lo)
-                    best = min(d * d + fq[v[m]], b2)
-                    out[k] = min(math.sqrt(best), float(big))
+                _envelope_row(mask, tiles, nx, r, ta << TILE_SHIFT, tc << TILE_SHIFT, big, g, v, z, fq, out)
 
 
 @kernel
-def _crossing(fq, p, q, lo):
+def _envelope_row(mask: np.ndarray, tiles: np.ndarray, nx: int, r: int, c0: int, c1: int, big: int, g: np.ndarray,
+                  v: np.ndarray, z: np.ndarray, fq: np.ndarray, out: np.ndarray) -> None:
+    """Row ``r`` of the run of allocated tiles over columns ``c0 <= c < c1``: the lower envelope of the
+    parabolas (c - q)^2 + f(q), f = g^2 on the road and 0 off it, over the run's columns and the off-road
+    column either side (a tile off the road; no farther column can be nearer), evaluated at the run's
+    road cells, capped at ``big``, into ``out``; ``v``, ``z``, ``fq`` scratch (:func:`_lower_envelope`)."""
+    b2 = big * big
+    lo = max(c0 - 1, 0)                      # the off-road column left of the run
+    hi = min(c1, nx - 1)                     # ... right of it (or the field's last)
+    n = hi - lo + 1
+    for q in range(lo, hi + 1):
+        kq = tile_cell(tiles, nx, r, q)
+        fq[q - lo] = g[kq] * g[kq] if mask[kq] else 0
+    _lower_envelope(fq, n, lo, v, z)
+    m = 0
+    for q in range(n):
+        c = q + lo
+        while z[m + 1] < c:
+            m += 1
+        if c < c0 or c >= c1:
+            continue                         # outside the run: not written
+        k = tile_cell(tiles, nx, r, c)
+        if mask[k] == 0:
+            continue
+        d = c - (v[m] + lo)
+        best = min(d * d + fq[v[m]], b2)
+        out[k] = min(math.sqrt(best), float(big))
+
+
+@kernel
+def _lower_envelope(fq: np.ndarray, n: int, lo: int, v: np.ndarray, z: np.ndarray) -> None:
+    """Felzenszwalb and Huttenlocher's lower envelope of the parabolas of the domain's ``n`` columns
+    (f at them ``fq``, the first ``lo``): into ``v`` the parabolas on it (their columns, from 0), into ``z``
+    where each takes over (``z[0]`` = -inf, after the last inf)."""
+    m = 0
+    v[0], z[0], z[1] = 0, -np.inf, np.inf
+    for q in range(1, n):
+        sx = _crossing(fq, v[m], q, lo)
+        while sx <= z[m]:                    # z[0] = -inf ends it
+            m -= 1
+            sx = _crossing(fq, v[m], q, lo)
+        m += 1
+        v[m], z[m], z[m + 1] = q, sx, np.inf
+
+
+@kernel
+def _crossing(fq: np.ndarray, p: int, q: int, lo: int) -> float:
     """Where the parabolas of the domain's columns ``p < q`` cross (a column of the field)."""
     a, b = p + lo, q + lo
     return ((fq[q] + b * b) - (fq[p] + a * a)) / (2.0 * (b - a))
@@ -176,7 +216,7 @@ def _edge_field(area: DrivableArea, spec: GridSpec, cap_m: float) -> tuple[np.nd
     return tiles, np.where(mask != 0, np.maximum(edge, 0.0), 0.0)
 
 
-def _tile_windows(tiles: np.ndarray, rs: slice, cs: slice):
+def _tile_windows(tiles: np.ndarray, rs: slice, cs: slice) -> Iterator[tuple[int, slice, slice, slice, slice]]:
     """``(slot, tile rows, tile cols, window rows, window cols)`` of every allocated tile a window meets."""
     for tr in range(rs.start >> TILE_SHIFT, ((rs.stop - 1) >> TILE_SHIFT) + 1):
         for tc in range(cs.start >> TILE_SHIFT, ((cs.stop - 1) >> TILE_SHIFT) + 1):
@@ -366,6 +406,8 @@ def field_lookup(flat: np.ndarray, tiles: np.ndarray, x0: float, y0: float, inv:
 
 
 @kernel
-def _lookup_many(flat, tiles, x0, y0, inv, cell, nx, ny, xs, ys, out):
+def _lookup_many(flat: np.ndarray, tiles: np.ndarray, x0: float, y0: float, inv: float, cell: float, nx: int, ny: int,
+                 xs: np.ndarray, ys: np.ndarray, out: np.ndarray) -> None:
+    """:func:`field_lookup` of every point ``(xs[i], ys[i])`` into ``out[i]``."""
     for i in range(len(xs)):
         out[i] = field_lookup(flat, tiles, x0, y0, inv, cell, nx, ny, xs[i], ys[i])

@@ -34,6 +34,11 @@ FINE_SPACING_M = 0.1   # boundary-point spacing of the refinement's finer raster
 #: the fewest samples (candidates x rollout samples) worth a thread of their own in :func:`static_clearance`
 ROWS_SAMPLES_PER_THREAD = 4096
 
+#: a field as the kernels read it: lower-left corner x0, y0 [m], 1 / cell [1/m], cell [m], nx, ny, tile index
+Grid = tuple[float, float, float, float, int, int, np.ndarray]
+#: the rectangle's half length, half width and half diagonal [m]
+Half = tuple[float, float, float]
+
 
 @lru_cache(maxsize=64)
 def footprint_points(length: float, width: float, spacing: float) -> tuple[np.ndarray, float]:
@@ -207,7 +212,7 @@ def _bound_value(m: float, q: float) -> float:
 
 
 @kernel
-def _centreline(flat, grid, x, y, c, s, offs) -> float:
+def _centreline(flat: np.ndarray, grid: Grid, x: float, y: float, c: float, s: float, offs: np.ndarray) -> float:
     """The smallest field value at the long-axis points of the rectangle at ``(x, y)``."""
     x0, y0, inv, cell, nx, ny, tiles = grid
     d0 = np.inf
@@ -217,7 +222,8 @@ def _centreline(flat, grid, x, y, c, s, offs) -> float:
 
 
 @kernel
-def _boundary_bound(flat, grid, x, y, c, s, fp, q, floor) -> float:
+def _boundary_bound(flat: np.ndarray, grid: Grid, x: float, y: float, c: float, s: float, fp: np.ndarray, q: float,
+                    floor: float) -> float:
     """``max(floor, bound)`` for the boundary-point bound of the rectangle at ``(x, y)``: stops reading
     points once the smallest value so far gives a bound at or under ``floor`` (it only falls)."""
     x0, y0, inv, cell, nx, ny, tiles = grid
@@ -232,8 +238,11 @@ def _boundary_bound(flat, grid, x, y, c, s, fp, q, floor) -> float:
 
 
 @kernel
-def _exact(x, y, c, s, floor, R, parts, n_parts, discs, n_discs, flat, edge, grid, cap, cell_loss, offs, outer, inner,
-           half, fp, q, ffp, fsp, fq, verts, edge_ok, part_c, part_r, disc_c, disc_r) -> float:
+def _exact(x: float, y: float, c: float, s: float, floor: float, R: np.ndarray, parts: np.ndarray, n_parts: int,
+           discs: np.ndarray, n_discs: int, flat: np.ndarray, edge: np.ndarray, grid: Grid, cap: float,
+           cell_loss: float, offs: np.ndarray, outer: float, inner: float, half: Half, fp: np.ndarray, q: float,
+           ffp: np.ndarray, fsp: float, fq: float, verts: np.ndarray, edge_ok: np.ndarray, part_c: np.ndarray,
+           part_r: np.ndarray, disc_c: np.ndarray, disc_r: np.ndarray) -> float:
     """``max(floor, exact clearance)`` of the rectangle at ``(x, y)`` (cos ``c``, sin ``s`` of its yaw):
     the smallest of the cap, the exact distances to the parts and discs, and the road edge's fine
     boundary bound; ``R (4, 2)`` scratch for the corners. Only the first ``n_parts`` parts listed in
@@ -267,8 +276,12 @@ def _exact(x, y, c, s, floor, R, parts, n_parts, discs, n_discs, flat, edge, gri
 
 
 @kernel
-def _exact_many(poses, cs, sn, out, flat, edge, grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq,
-                verts, edge_ok, part_c, part_r, disc_c, disc_r):
+def _exact_many(poses: np.ndarray, cs: np.ndarray, sn: np.ndarray, out: np.ndarray, flat: np.ndarray, edge: np.ndarray,
+                grid: Grid, cap: float, cell_loss: float, offs: np.ndarray, outer: float, inner: float, half: Half,
+                fp: np.ndarray, q: float, ffp: np.ndarray, fsp: float, fq: float, verts: np.ndarray,
+                edge_ok: np.ndarray, part_c: np.ndarray, part_r: np.ndarray, disc_c: np.ndarray,
+                disc_r: np.ndarray) -> None:
+    """:func:`_exact` of every pose ``(K, 3)`` (cos ``cs``, sin ``sn`` of its yaw) against every obstacle, into ``out``."""
     R = np.empty((4, 2))
     parts, discs = np.arange(verts.shape[0]), np.arange(disc_c.shape[0])
     for k in range(poses.shape[0]):
@@ -278,7 +291,8 @@ def _exact_many(poses, cs, sn, out, flat, edge, grid, cap, cell_loss, offs, oute
 
 
 @kernel
-def _within_box(centre, radius, x_lo, x_hi, y_lo, y_hi, hd, cap, out) -> int:
+def _within_box(centre: np.ndarray, radius: np.ndarray, x_lo: float, x_hi: float, y_lo: float, y_hi: float, hd: float,
+                cap: float, out: np.ndarray) -> int:
     """Write into ``out`` the indices of the bounding circles ``(centre (n, 2), radius (n,))`` whose
     distance from the box ``[x_lo, x_hi] x [y_lo, y_hi]``, less ``hd``, is within ``cap``; how many."""
     n = 0
@@ -292,9 +306,15 @@ def _within_box(centre, radius, x_lo, x_hi, y_lo, y_hi, hd, cap, out) -> int:
 
 
 @kernel
-def _static_rows(r0, dr, poses, cs, sn, thr, exact_below, relevant, mode, out, flat, edge, grid, cap, cell_loss,
-                 offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok, part_c, part_r, disc_c, disc_r):
-    """static_clearance, one candidate (row of samples) at a time: rows ``r0, r0 + dr, ...``."""
+def _static_rows(r0: int, dr: int, poses: np.ndarray, cs: np.ndarray, sn: np.ndarray, thr: np.ndarray,
+                 exact_below: np.ndarray, relevant: np.ndarray, mode: int, out: np.ndarray, flat: np.ndarray,
+                 edge: np.ndarray, grid: Grid, cap: float, cell_loss: float, offs: np.ndarray, outer: float,
+                 inner: float, half: Half, fp: np.ndarray, q: float, ffp: np.ndarray, fsp: float, fq: float,
+                 verts: np.ndarray, edge_ok: np.ndarray, part_c: np.ndarray, part_r: np.ndarray, disc_c: np.ndarray,
+                 disc_r: np.ndarray) -> None:
+    """static_clearance, one candidate (row of samples) at a time: rows ``r0, r0 + dr, ...``: the raster
+    bounds (:func:`_bounded_row`), then, with the obstacles, the samples in doubt refined
+    (:func:`_refine_in_doubt`, :func:`_exact_in_doubt`)."""
     C, S = cs.shape
     px, py = poses[:, :, 0], poses[:, :, 1]
     ub0 = np.empty(S)
@@ -302,56 +322,92 @@ def _static_rows(r0, dr, poses, cs, sn, thr, exact_below, relevant, mode, out, f
     R = np.empty((4, 2))
     loss0 = 0.25 + cell_loss            # what the bound in force may lose: half its point spacing + a lookup's
     loss1 = 0.5 * fsp + cell_loss       # ... after the finer bound
-    hd = half[2]
     parts = np.empty(verts.shape[0], np.int64)   # the obstacles one candidate's exact samples can reach
     discs = np.empty(disc_c.shape[0], np.int64)
     for ci in range(r0, C, dr):
         row = out[ci]
-        ub_min = np.inf
-        for si in range(S):
-            d0 = _centreline(flat, grid, px[ci, si], py[ci, si], cs[ci, si], sn[ci, si], offs)
-            row[si] = d0 - outer
-            ub0[si] = d0 - inner
-            ub_min = min(ub_min, ub0[si])
-        t = thr[ci]
-        for si in range(S):
-            lb0 = row[si]
-            if lb0 <= 0.0:
-                continue
-            if mode == _ALL or (lb0 < exact_below[ci] and (lb0 <= ub_min or (lb0 < t and ub0[si] >= t))):
-                row[si] = _boundary_bound(flat, grid, px[ci, si], py[ci, si], cs[ci, si], sn[ci, si], fp, q, lb0)
+        _bounded_row(row, ub0, px[ci], py[ci], cs[ci], sn[ci], thr[ci], exact_below[ci], mode, flat, grid, offs,
+                     outer, inner, fp, q)
         if mode != _REFINE:
             continue
-        # the samples in doubt: under the threshold, but not surely (the bound may lose loss), before
-        # the first sure violation and deciding eq 5
-        first = S
-        for si in range(S):
-            loss[si] = loss0
-            if row[si] < t - loss0:
-                first = si
-                break
-        for si in range(first):
-            if row[si] < t and relevant[ci, si] and row[si] > 0.0:
-                row[si] = _boundary_bound(flat, grid, px[ci, si], py[ci, si], cs[ci, si], sn[ci, si], ffp, fq,
-                                          row[si])
-                loss[si] = loss1
-        for si in range(first):
-            if row[si] < t - loss[si]:
-                first = si
-                break
-        # the parts and discs within the cap of the box round those samples (_exact skips the others
-        # anyway, by their bounding circles: the same values)
-        x_lo, x_hi, y_lo, y_hi = np.inf, -np.inf, np.inf, -np.inf
-        for si in range(first):
-            if row[si] < t and relevant[ci, si]:
-                x_lo, x_hi = min(x_lo, px[ci, si]), max(x_hi, px[ci, si])
-                y_lo, y_hi = min(y_lo, py[ci, si]), max(y_hi, py[ci, si])
-        if x_lo > x_hi:
+        first = _refine_in_doubt(row, loss, loss0, loss1, px[ci], py[ci], cs[ci], sn[ci], thr[ci], relevant[ci],
+                                 flat, grid, ffp, fq)
+        _exact_in_doubt(row, first, px[ci], py[ci], cs[ci], sn[ci], thr[ci], relevant[ci], R, parts, discs, flat,
+                        edge, grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok,
+                        part_c, part_r, disc_c, disc_r)
+
+
+@kernel
+def _bounded_row(row: np.ndarray, ub0: np.ndarray, px: np.ndarray, py: np.ndarray, cs: np.ndarray, sn: np.ndarray,
+                 t: float, exact_below: float, mode: int, flat: np.ndarray, grid: Grid, offs: np.ndarray,
+                 outer: float, inner: float, fp: np.ndarray, q: float) -> None:
+    """One candidate's samples (``px``, ``py``, cos ``cs``, sin ``sn`` of the yaw): the long-axis bound
+    into ``row`` (the upper bound into ``ub0``), lifted by the boundary-point bound where it can matter
+    (:func:`static_clearance`; threshold ``t``) or, in mode ``_ALL``, wherever positive."""
+    S = row.shape[0]
+    ub_min = np.inf
+    for si in range(S):
+        d0 = _centreline(flat, grid, px[si], py[si], cs[si], sn[si], offs)
+        row[si] = d0 - outer
+        ub0[si] = d0 - inner
+        ub_min = min(ub_min, ub0[si])
+    for si in range(S):
+        lb0 = row[si]
+        if lb0 <= 0.0:
             continue
-        n_parts = _within_box(part_c, part_r, x_lo, x_hi, y_lo, y_hi, hd, cap, parts)
-        n_discs = _within_box(disc_c, disc_r, x_lo, x_hi, y_lo, y_hi, hd, cap, discs)
-        for si in range(first):
-            if row[si] < t and relevant[ci, si]:
-                row[si] = _exact(px[ci, si], py[ci, si], cs[ci, si], sn[ci, si], row[si], R, parts, n_parts, discs,
-                                 n_discs, flat, edge, grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp,
-                                 fq, verts, edge_ok, part_c, part_r, disc_c, disc_r)
+        if mode == _ALL or (lb0 < exact_below and (lb0 <= ub_min or (lb0 < t and ub0[si] >= t))):
+            row[si] = _boundary_bound(flat, grid, px[si], py[si], cs[si], sn[si], fp, q, lb0)
+
+
+@kernel
+def _refine_in_doubt(row: np.ndarray, loss: np.ndarray, loss0: float, loss1: float, px: np.ndarray, py: np.ndarray,
+                     cs: np.ndarray, sn: np.ndarray, t: float, relevant: np.ndarray, flat: np.ndarray, grid: Grid,
+                     ffp: np.ndarray, fq: float) -> int:
+    """The samples in doubt: under the threshold ``t``, but not surely (the bound may lose ``loss``),
+    before the first sure violation and deciding eq 5. Those ``relevant`` get the finer boundary
+    bound (``ffp``; their loss then ``loss1``, else ``loss0``); returns the first sample surely under
+    ``t`` after that (the row's length if none)."""
+    S = row.shape[0]
+    first = S
+    for si in range(S):
+        loss[si] = loss0
+        if row[si] < t - loss0:
+            first = si
+            break
+    for si in range(first):
+        if row[si] < t and relevant[si] and row[si] > 0.0:
+            row[si] = _boundary_bound(flat, grid, px[si], py[si], cs[si], sn[si], ffp, fq, row[si])
+            loss[si] = loss1
+    for si in range(first):
+        if row[si] < t - loss[si]:
+            first = si
+            break
+    return first
+
+
+@kernel
+def _exact_in_doubt(row: np.ndarray, first: int, px: np.ndarray, py: np.ndarray, cs: np.ndarray, sn: np.ndarray,
+                    t: float, relevant: np.ndarray, R: np.ndarray, parts: np.ndarray, discs: np.ndarray,
+                    flat: np.ndarray, edge: np.ndarray, grid: Grid, cap: float, cell_loss: float, offs: np.ndarray,
+                    outer: float, inner: float, half: Half, fp: np.ndarray, q: float, ffp: np.ndarray, fsp: float,
+                    fq: float, verts: np.ndarray, edge_ok: np.ndarray, part_c: np.ndarray, part_r: np.ndarray,
+                    disc_c: np.ndarray, disc_r: np.ndarray) -> None:
+    """The samples before ``first`` still under ``t`` and ``relevant``: their exact clearance
+    (:func:`_exact`) into ``row``, against the parts and discs within the cap of the box round those
+    samples (``parts``, ``discs`` scratch; :func:`_exact` skips the others anyway, by their bounding
+    circles: the same values)."""
+    x_lo, x_hi, y_lo, y_hi = np.inf, -np.inf, np.inf, -np.inf
+    for si in range(first):
+        if row[si] < t and relevant[si]:
+            x_lo, x_hi = min(x_lo, px[si]), max(x_hi, px[si])
+            y_lo, y_hi = min(y_lo, py[si]), max(y_hi, py[si])
+    if x_lo > x_hi:
+        return
+    hd = half[2]
+    n_parts = _within_box(part_c, part_r, x_lo, x_hi, y_lo, y_hi, hd, cap, parts)
+    n_discs = _within_box(disc_c, disc_r, x_lo, x_hi, y_lo, y_hi, hd, cap, discs)
+    for si in range(first):
+        if row[si] < t and relevant[si]:
+            row[si] = _exact(px[si], py[si], cs[si], sn[si], row[si], R, parts, n_parts, discs, n_discs, flat, edge,
+                             grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok,
+                             part_c, part_r, disc_c, disc_r)
