@@ -661,7 +661,8 @@ def _separated(R: np.ndarray, P: np.ndarray, dx: float, dy: float, distance: boo
 
 
 @kernel
-def _rect_parts(poses, length, width, verts, edge_ok, shift, t, distance, out):
+def _rect_parts(poses: np.ndarray, length: float, width: float, verts: np.ndarray, edge_ok: np.ndarray, shift: np.ndarray,
+                t: np.ndarray, distance: bool, out: np.ndarray) -> None:
     """:func:`rect_part_distance` of every pose ``(K, 3)`` against every part, parts moved by
     ``t[k] * shift[p]``, into ``out (K, P)``."""
     R = np.empty((4, 2))
@@ -675,7 +676,8 @@ def _rect_parts(poses, length, width, verts, edge_ok, shift, t, distance, out):
 
 
 @kernel
-def _rect_parts_posed(poses, length, width, verts_u, edge_ok, iu, distance, out):
+def _rect_parts_posed(poses: np.ndarray, length: float, width: float, verts_u: np.ndarray, edge_ok: np.ndarray,
+                      iu: np.ndarray, distance: bool, out: np.ndarray) -> None:
     """:func:`rect_part_distance` of every pose ``(K, 3)`` against every part as it stands at the
     pose's time, ``verts_u[iu[k]] (P, V, 2)``, into ``out (K, P)``."""
     R = np.empty((4, 2))
@@ -714,7 +716,8 @@ def rect_disc_signed(x: float, y: float, c: float, s: float, hl: float, hw: floa
 
 
 @kernel
-def _rect_discs(poses, hl, hw, centres, radii, out):
+def _rect_discs(poses: np.ndarray, hl: float, hw: float, centres: np.ndarray, radii: np.ndarray, out: np.ndarray) -> None:
+    """:func:`rect_disc_signed` of every pose ``(K, 3)`` against every disc (``centres (1 or K, D, 2)``), into ``out (K, D)``."""
     for k in range(poses.shape[0]):
         c, s = math.cos(poses[k, 2]), math.sin(poses[k, 2])
         ck = centres[k if centres.shape[0] > 1 else 0]

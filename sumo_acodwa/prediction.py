@@ -209,7 +209,7 @@ def _chord_pose(pts: np.ndarray, s: np.ndarray, head: np.ndarray, npts: np.ndarr
 
 
 @kernel
-def _along(pts, s, head, n, r, q):
+def _along(pts: np.ndarray, s: np.ndarray, head: np.ndarray, n: int, r: int, q: float) -> tuple[float, float, float]:
     """Position and heading at arc position ``q`` on path ``r`` of ``n`` points: linear between its
     vertices, straight on along the end segments beyond either end."""
     i = 0
@@ -232,7 +232,8 @@ def _along(pts, s, head, n, r, q):
 
 
 @kernel
-def _poses(pts, s, head, npts, chord, q, out):
+def _poses(pts: np.ndarray, s: np.ndarray, head: np.ndarray, npts: np.ndarray, chord: np.ndarray, q: np.ndarray,
+           out: np.ndarray) -> None:
     """:func:`_chord_pose` into ``out (m, T, 3)``."""
     for r in range(q.shape[0]):
         n = npts[r]
@@ -248,7 +249,9 @@ def _poses(pts, s, head, npts, chord, q, out):
 
 
 @kernel
-def _prepare(flat, offs, centres, ref, chord, search_m, pts, s, head, npts, has, s0, lat):
+def _prepare(flat: np.ndarray, offs: np.ndarray, centres: np.ndarray, ref: np.ndarray, chord: np.ndarray,
+             search_m: float, pts: np.ndarray, s: np.ndarray, head: np.ndarray, npts: np.ndarray, has: np.ndarray,
+             s0: np.ndarray, lat: np.ndarray) -> None:
     """:meth:`PathPrediction.build`'s rows: path ``k`` is ``flat[offs[k]:offs[k + 1]]``; repeated points
     dropped, the rest padded into ``pts``, ``s``, ``head`` (:class:`PathPrediction`); ``ref (n, 2)``
     projected on it (segments starting within ``search_m``; the end segments extended) gives ``s0``,

@@ -139,7 +139,9 @@ def rollouts(x: float, y: float, yaw: float, v: np.ndarray, w: np.ndarray,
 
 
 @kernel
-def _arcs(x, y, v, iw, t, sinc, cos_mid, sin_mid, heading, cos_h, sin_h, poses, cos_yaw, sin_yaw):
+def _arcs(x: float, y: float, v: np.ndarray, iw: np.ndarray, t: np.ndarray, sinc: np.ndarray, cos_mid: np.ndarray,
+          sin_mid: np.ndarray, heading: np.ndarray, cos_h: np.ndarray, sin_h: np.ndarray, poses: np.ndarray,
+          cos_yaw: np.ndarray, sin_yaw: np.ndarray) -> None:
     """The rollout poses from the per-yaw-rate tables ``(U, S)``; ``iw (C,)`` each candidate's row."""
     for c in range(v.shape[0]):
         u = iw[c]
@@ -221,7 +223,9 @@ def moving_clearance(moving: ShapeSet, moving_dims: np.ndarray, poses: np.ndarra
 
 
 @kernel
-def _moving_pairs(poses, t, centre, vel, o_offs, o_n, o_par, e_off, e_r, e_R, cap, out):
+def _moving_pairs(poses: np.ndarray, t: np.ndarray, centre: np.ndarray, vel: np.ndarray, o_offs: np.ndarray,
+                  o_n: np.ndarray, o_par: np.ndarray, e_off: np.ndarray, e_r: float, e_R: float, cap: float,
+                  out: np.ndarray) -> None:
     """moving_clearance's pairs: each pose ``(C, S, 3)`` against each obstacle at the sample's time,
     the disc covers' distance where the bounding circles come within ``cap``, into ``out``."""
     C, S = out.shape
@@ -250,7 +254,9 @@ def _moving_pairs(poses, t, centre, vel, o_offs, o_n, o_par, e_off, e_r, e_R, ca
 
 
 @kernel
-def _moving_pairs_posed(poses, cen, axc, axs, o_offs, o_n, o_rR, e_off, e_r, e_R, cap, out):
+def _moving_pairs_posed(poses: np.ndarray, cen: np.ndarray, axc: np.ndarray, axs: np.ndarray, o_offs: np.ndarray,
+                        o_n: np.ndarray, o_rR: np.ndarray, e_off: np.ndarray, e_r: float, e_R: float, cap: float,
+                        out: np.ndarray) -> None:
     """:func:`_moving_pairs` with each obstacle's centre ``cen (K, S, 2)`` and covering axis (cos
     ``axc``, sin ``axs``, ``(K, S)``) given at every sample."""
     C, S = out.shape

@@ -342,7 +342,8 @@ def wrong_way_length_m(lanes: LaneMap, poses: np.ndarray) -> float:
     return float(np.sum(step[lanes.wrong_way(p[:-1, :2], p[:-1, 2])]))
 
 
-def _grown(a: np.ndarray, n: int, fill) -> np.ndarray:
+def _grown(a: np.ndarray, n: int, fill: float | bool) -> np.ndarray:
+    """``a`` grown to ``n`` rows, the new ones ``fill``."""
     out = np.full((n,) + a.shape[1:], fill, a.dtype)
     out[:len(a)] = a
     return out

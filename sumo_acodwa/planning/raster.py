@@ -16,6 +16,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.jit import kernel
@@ -116,7 +117,7 @@ class TiledArray:
     data: np.ndarray    # (slots, TILE, TILE)
 
     @staticmethod
-    def of_tiles(spec: GridSpec, keep: np.ndarray, dtype, fill) -> TiledArray:
+    def of_tiles(spec: GridSpec, keep: np.ndarray, dtype: npt.DTypeLike, fill: float | bool) -> TiledArray:
         """Tiles where ``keep (nty, ntx)`` bool holds (slots in row-major order), every cell ``fill``."""
         keep = np.asarray(keep, bool)
         tiles = np.zeros(keep.shape, np.int64)
@@ -124,7 +125,7 @@ class TiledArray:
         return TiledArray(spec, tiles, np.full((1 + int(keep.sum()), TILE, TILE), fill, dtype))
 
     @staticmethod
-    def of_dense(a: np.ndarray, spec: GridSpec, fill=0) -> TiledArray:
+    def of_dense(a: np.ndarray, spec: GridSpec, fill: float | bool = 0) -> TiledArray:
         """A dense ``(ny, nx)`` array, every tile allocated."""
         a = np.asarray(a)
         nty, ntx = tile_counts(spec)
@@ -176,7 +177,7 @@ class TiledArray:
 
 
 @kernel
-def _mark_tiles(rows, c0, c1, tiles, ntx):
+def _mark_tiles(rows: np.ndarray, c0: np.ndarray, c1: np.ndarray, tiles: np.ndarray, ntx: int) -> int:
     """Give every tile a span touches a slot (1, 2, ... in row-major order of first touch); the count."""
     n = 1
     for k in range(len(rows)):
@@ -189,7 +190,8 @@ def _mark_tiles(rows, c0, c1, tiles, ntx):
 
 
 @kernel
-def _fill_spans(rows, c0, c1, tiles, nx, flat):
+def _fill_spans(rows: np.ndarray, c0: np.ndarray, c1: np.ndarray, tiles: np.ndarray, nx: int, flat: np.ndarray) -> None:
+    """Set the cells of the spans (row ``rows[k]``, columns ``c0[k] <= c < c1[k]``) to 1 in the tiled ``flat``."""
     for k in range(len(rows)):
         for c in range(c0[k], c1[k]):
             flat[tile_cell(tiles, nx, rows[k], c)] = 1
@@ -209,7 +211,7 @@ def tiled_mask(area: DrivableArea, spec: GridSpec) -> tuple[np.ndarray, np.ndarr
 
 
 @kernel
-def _zero_border(flat, tiles, nx, ny):
+def _zero_border(flat: np.ndarray, tiles: np.ndarray, nx: int, ny: int) -> None:
     """The field's outermost rows and columns read 0 (so lookups off the field are blocked)."""
     for c in range(nx):
         flat[tile_cell(tiles, nx, 0, c)] = 0.0

@@ -11,14 +11,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from sumo_acodwa.config import DWAConfig
+from sumo_acodwa.config import DWAConfig, VehicleConfig
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.world import Snapshot
 
 
-def select(ev: dwa.Evaluation, scores: np.ndarray, snap: Snapshot, moving: ShapeSet, veh,
+def select(ev: dwa.Evaluation, scores: np.ndarray, snap: Snapshot, moving: ShapeSet, veh: VehicleConfig,
            verify_candidates: int) -> int:
     """The best-scored admissible candidate (``scores`` per candidate of ``ev``; -inf: excluded)
     that exact geometry confirms, among the ``verify_candidates`` best; -1 if none."""
@@ -43,7 +43,7 @@ def select(ev: dwa.Evaluation, scores: np.ndarray, snap: Snapshot, moving: Shape
 
 
 def verify(ev: dwa.Evaluation, idx: np.ndarray, snap: Snapshot, static: ShapeSet, moving: ShapeSet,
-           veh) -> np.ndarray:
+           veh: VehicleConfig) -> np.ndarray:
     """Exact check of candidates ``idx``: no overlap with any obstacle up to the stopping time."""
     need = snap.dt + 0.5 * dwa.stop_time(ev.v[idx], ev.w[idx], veh)           # (K,)
     t = np.unique(np.concatenate([[snap.dt], ev.t[ev.t <= float(need.max()) + ev.t[0]]]))
@@ -61,7 +61,7 @@ def verify(ev: dwa.Evaluation, idx: np.ndarray, snap: Snapshot, static: ShapeSet
     return ~hit.any(axis=1)
 
 
-def emergency(ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.ndarray, veh,
+def emergency(ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.ndarray, veh: VehicleConfig,
               field: ClearanceField, cfg: DWAConfig) -> tuple[float, float]:
     """Nothing admissible: brake at the full deceleration, steering along the arc that
     keeps clear of every obstacle longest (the current arc when it never touches).
