@@ -34,8 +34,9 @@ from __future__ import annotations
 
 import logging
 import math
-from collections.abc import Iterator
+from collections.abc import Collection, Iterable, Iterator
 from pathlib import Path
+from typing import Any, TypeAlias
 
 import numpy as np
 import shapely
@@ -52,6 +53,15 @@ from sumo_acodwa.planning.world import Command, EgoState, Snapshot
 from sumo_acodwa.prediction import PathPrediction
 from sumo_acodwa.sim.backend import Backend
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
+
+#: sumolib ships no type information: a network read by :func:`read_net` (``sumolib.net.Net``) and its
+#: edges, nodes and lanes (``sumolib.net.edge.Edge``, ``.node.Node``, ``.lane.Lane``)
+SumoNet: TypeAlias = Any
+SumoEdge: TypeAlias = Any
+SumoNode: TypeAlias = Any
+SumoLane: TypeAlias = Any
+#: a connection to a running SUMO: the libsumo or traci module (:attr:`Backend.conn`), untyped too
+Connection: TypeAlias = Any
 
 log = logging.getLogger(__name__)
 
@@ -80,7 +90,7 @@ def centre_to_front(cx: float, cy: float, yaw: float, length: float) -> tuple[fl
     return cx + 0.5 * length * math.cos(yaw), cy + 0.5 * length * math.sin(yaw), (90.0 - math.degrees(yaw)) % 360.0
 
 
-def read_net(net_path: str | Path):
+def read_net(net_path: str | Path) -> SumoNet:
     """The network (sumolib, internal lanes included); ScenarioError if it cannot be read."""
     import sumolib
     try:
@@ -99,11 +109,12 @@ ON_ROAD_SHARE = 0.1
 _FOOTPRINT_SAMPLES = (16, 8)  # sample points along x across the footprint for the on-road share
 
 
-def _passenger_lanes(edges) -> list:
+def _passenger_lanes(edges: Iterable[SumoEdge]) -> list[SumoLane]:
+    """The lanes of ``edges`` that allow passenger cars."""
     return [ln for e in edges for ln in e.getLanes() if ln.allows("passenger")]
 
 
-def _junction_polygon(node, walking: dict) -> BaseGeometry | None:
+def _junction_polygon(node: SumoNode, walking: dict[str, list[BaseGeometry]]) -> BaseGeometry | None:
     """A junction's shape less its walking areas (pedestrian corners), or None without a shape."""
     pts = node.getShape() or []
     if len(pts) < 3:
@@ -113,11 +124,11 @@ def _junction_polygon(node, walking: dict) -> BaseGeometry | None:
     return poly.difference(shapely.union_all(corners)) if corners else poly
 
 
-def _network_pieces(net, edges, nodes) -> list[BaseGeometry]:
+def _network_pieces(net: SumoNet, edges: Iterable[SumoEdge], nodes: Collection[SumoNode]) -> list[BaseGeometry]:
     """Lane polygons of the passenger lanes of ``edges``, of the internal lanes of ``nodes`` and the
     junction shapes of ``nodes`` (less walking areas)."""
     node_ids = {n.getID() for n in nodes}
-    walking: dict[str, list] = {}
+    walking: dict[str, list[BaseGeometry]] = {}
     internal = []
     for e in net.getEdges(withInternal=True):
         f = e.getFunction()
@@ -136,7 +147,9 @@ def _network_pieces(net, edges, nodes) -> list[BaseGeometry]:
     return [p for p in pieces if not p.is_empty]
 
 
-def _route_edge_objects(net, net_path, route_edges) -> list:
+def _route_edge_objects(net: SumoNet, net_path: str | Path, route_edges: Iterable[str]) -> list[SumoEdge]:
+    """The net's edges of the route ``route_edges`` (ids; internal ones skipped); ScenarioError if one is
+    not in the net or none is left."""
     out = []
     for eid in route_edges:
         if eid.startswith(":"):
@@ -149,7 +162,7 @@ def _route_edge_objects(net, net_path, route_edges) -> list:
     return out
 
 
-def route_corridor(net, edges, margin_m: float = DEFAULT_CORRIDOR_MARGIN_M) -> BaseGeometry:
+def route_corridor(net: SumoNet, edges: Iterable[str | SumoEdge], margin_m: float = DEFAULT_CORRIDOR_MARGIN_M) -> BaseGeometry:
     """The lane centrelines of the route ``edges`` (ids or sumolib edges) and of the internal lanes that
     join consecutive edges, buffered by ``margin_m`` [m]: the region a planner of this route needs."""
     if margin_m <= 0:
@@ -168,7 +181,8 @@ def route_corridor(net, edges, margin_m: float = DEFAULT_CORRIDOR_MARGIN_M) -> B
     return shapely.union_all(geoms).buffer(margin_m, quad_segs=8)
 
 
-def drivable_area(net_path: str | Path, net=None, route_edges=None, margin_m: float = DEFAULT_CORRIDOR_MARGIN_M,
+def drivable_area(net_path: str | Path, net: SumoNet | None = None, route_edges: Iterable[str] | None = None,
+                  margin_m: float = DEFAULT_CORRIDOR_MARGIN_M,
                   closing_m: float = DEFAULT_CLOSING_M, every_edge: bool = False) -> DrivableArea:
     """The road a passenger car may use, closed where SUMO means it closed.
 
@@ -213,7 +227,7 @@ def drivable_area(net_path: str | Path, net=None, route_edges=None, margin_m: fl
 DEFAULT_LANE_CELL_M = 0.25
 
 
-def lane_map(net, route_edges, bbox: tuple[float, float, float, float] | GridSpec,
+def lane_map(net: SumoNet, route_edges: Iterable[str] | None, bbox: tuple[float, float, float, float] | GridSpec,
              cell_m: float = DEFAULT_LANE_CELL_M, area: DrivableArea | None = None) -> LaneMap:
     """The lanes' travel directions over ``bbox`` (xmin, ymin, xmax, ymax) [m] at ``cell_m``, or over a
     given :class:`GridSpec`: every passenger lane of a normal edge of ``net`` (sumolib) that reaches the
@@ -285,7 +299,7 @@ class LanePaths:
     Lane positions are SUMO's (along the lane's length) and scaled to the shape's own length.
     """
 
-    def __init__(self, conn, error: type[BaseException] | tuple[type[BaseException], ...]) -> None:
+    def __init__(self, conn: Connection, error: type[BaseException] | tuple[type[BaseException], ...]) -> None:
         self.c = conn
         self.error = error
         self._shapes: dict[str, tuple[np.ndarray, float]] = {}
