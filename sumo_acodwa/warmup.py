@@ -205,7 +205,7 @@ def _machine_lock() -> Iterator[None]:
     """One compiling process tree on this machine at a time (a lock file in the temporary folder;
     none where it cannot be opened)."""
     try:
-        f = open(Path(tempfile.gettempdir()) / "sumo_acodwa-kernels.lock", "a")
+        f = open(Path(tempfile.gettempdir()) / "sumo_acodwa-kernels.lock", "a")  # noqa: SIM115 - the with below closes it; open's OSError alone means no lock
     except OSError:
         yield
         return

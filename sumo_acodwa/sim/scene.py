@@ -32,6 +32,7 @@ Obstacles:
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import math
 from collections.abc import Collection, Iterable, Iterator
@@ -453,9 +454,7 @@ class Scene:
         rect = self._vehicle_rect(vid)
         if on_road_share(self.area, rect) < ON_ROAD_SHARE:
             self.off_road_stopped.add(vid)
-            if self.static_vehicles.pop(vid, None) is None:
-                return False
-            return True
+            return self.static_vehicles.pop(vid, None) is not None   # it was one until now
         self.off_road_stopped.discard(vid)
         self.static_vehicles[vid] = rect
         return True
@@ -570,14 +569,11 @@ class Scene:
     def remove_ego(self) -> None:
         """Remove the ego from SUMO and its context subscription with it (SUMO fails the next
         step on a subscription of a vehicle it no longer knows)."""
-        try:
+        errors = self.b.error if isinstance(self.b.error, tuple) else (self.b.error,)
+        with contextlib.suppress(*errors):
             self.c.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE, self.context_radius_m)
-        except self.b.error:
-            pass
-        try:
+        with contextlib.suppress(*errors):
             self.c.vehicle.remove(self.ego_id)
-        except self.b.error:
-            pass
 
     def sumo_collisions(self) -> list[str]:
         """Ids of the vehicles SUMO itself reports colliding with the ego in the last step."""

@@ -19,6 +19,7 @@ Both yield ``(task, result)`` pairs as runs finish.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import os
@@ -85,10 +86,8 @@ def _stop_mp_server() -> None:
     pid = _mp_server_pid()
     if pid is None:
         return
-    try:
+    with contextlib.suppress(ProcessLookupError):
         os.kill(pid, signal.SIGKILL)
-    except ProcessLookupError:
-        pass
     try:
         mpfs._forkserver._stop()  # type: ignore[attr-defined]  # close its pipe, reap it, forget it
     except ChildProcessError:
@@ -221,10 +220,8 @@ class ForkServer:
     def _kill_stuck(self) -> None:
         self.stuck = True
         log.warning("the fork server did not fork within %g s; stopping it", self.FORK_TIMEOUT_S)
-        try:
+        with contextlib.suppress(ProcessLookupError):
             os.kill(self.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
 
     def _stop(self) -> None:
         with _MP_LOCK:
@@ -273,10 +270,8 @@ class ForkedProcess:
         return rc
 
     def kill(self) -> None:
-        try:
+        with contextlib.suppress(ProcessLookupError):
             os.kill(self.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
 
 
 def start_server(tasks: list[dict[str, Any]]) -> ForkServer | None:
@@ -323,7 +318,7 @@ class RunProcess:
             log.warning("run %s: the fork server is gone; starting a fresh interpreter", self.task["run_id"])
         task = dict(self.task, parent_pid=os.getpid())
         (self.work / "task.json").write_text(json.dumps(task, indent=1), encoding="utf-8")
-        self._log = open(self.work / "child.log", "wb")
+        self._log = open(self.work / "child.log", "wb")  # noqa: SIM115 - the child's stdout until it ends; _close_log closes it
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "sumo_acodwa.study.child", str(self.work / "task.json")],
             stdin=subprocess.DEVNULL, stdout=self._log, stderr=subprocess.STDOUT,

@@ -21,6 +21,7 @@ Imported without it (anywhere else) it does nothing but define :func:`warm_tasks
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -92,10 +93,8 @@ def preload(spec: str) -> None:
         (out / "ready").write_text(str(os.getpid()), encoding="utf-8")
     except BaseException as exc:  # noqa: BLE001 - the engine then starts fresh interpreters
         traceback.print_exc()
-        try:
+        with contextlib.suppress(OSError):
             (out / "error").write_text(f"{type(exc).__name__}: {exc}", encoding="utf-8")
-        except OSError:
-            pass
     finally:
         sys.stdout.flush()
         sys.stderr.flush()
