@@ -81,8 +81,8 @@ def _column_distances(mask: np.ndarray, tiles: np.ndarray, nx: int, ny: int, big
             c = (tc << TILE_SHIFT) + j
             if c >= nx:
                 break
-            _sweep_column(mask, tiles, ntx, nty, ny, tc, j, big, True, g)
-            _sweep_column(mask, tiles, ntx, nty, ny, tc, j, big, False, g)
+            for down in (True, False):       # (a loop: a bool, not two literal types, to compile and record)
+                _sweep_column(mask, tiles, ntx, nty, ny, tc, j, big, down, g)
 
 
 @kernel
