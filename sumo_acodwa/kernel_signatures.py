@@ -297,6 +297,32 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.planning.hybrid_kernels._room_for_node': (
         "(Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64)",
     ),
+    'sumo_acodwa.planning.clearance_field._column_distances': (
+        "(Array(uint8, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, int64, int64, Array(int64, 1, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.planning.clearance_field._sweep_column': (
+        "(Array(uint8, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, int64, int64, int64, int64, int64, bool, Array(int64, 1, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.planning.clearance_field._row_envelopes': (
+        "(Array(uint8, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, int64, int64, Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.planning.clearance_field._envelope_row': (
+        "(Array(uint8, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, int64, int64, int64, int64, Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.planning.clearance_field._lower_envelope': (
+        "(Array(int64, 1, 'C', False, aligned=True), int64, int64, Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.planning.footprint_clearance._bounded_row': (
+        "(Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, float64, int64, Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), Array(float64, 1, 'C', True, aligned=True), float64, float64, Array(float64, 2, 'C', True, aligned=True), float64)",
+    ),
+    'sumo_acodwa.planning.footprint_clearance._refine_in_doubt': (
+        "(Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, float64, Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, Array(bool, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), Array(float64, 2, 'C', True, aligned=True), float64)",
+        "(Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, float64, Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, Array(bool, 1, 'C', True, aligned=True), Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), Array(float64, 2, 'C', True, aligned=True), float64)",
+    ),
+    'sumo_acodwa.planning.footprint_clearance._exact_in_doubt': (
+        "(Array(float64, 1, 'C', False, aligned=True), int64, Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, Array(bool, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), float64, float64, Array(float64, 1, 'C', True, aligned=True), float64, float64, UniTuple(float64, 3), Array(float64, 2, 'C', True, aligned=True), float64, Array(float64, 2, 'C', True, aligned=True), float64, float64, Array(float64, 3, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
+        "(Array(float64, 1, 'C', False, aligned=True), int64, Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'A', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, Array(bool, 1, 'C', True, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Tuple((float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True))), float64, float64, Array(float64, 1, 'C', True, aligned=True), float64, float64, UniTuple(float64, 3), Array(float64, 2, 'C', True, aligned=True), float64, Array(float64, 2, 'C', True, aligned=True), float64, float64, Array(float64, 3, 'C', False, aligned=True), Array(bool, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
+    ),
 }
 
 #: seconds to compile each kernel's signatures (an empty cache, the kernels in the order above)
@@ -386,4 +412,12 @@ COMPILE_S: dict[str, float] = {
     'sumo_acodwa.sim.footprint._nearest_offset': 0.0,
     'sumo_acodwa.sim.footprint._at_offset_2d': 0.0,
     'sumo_acodwa.sim.footprint._at_offset_3d': 0.0,
+    'sumo_acodwa.planning.clearance_field._column_distances': 0.0,
+    'sumo_acodwa.planning.clearance_field._sweep_column': 0.0,
+    'sumo_acodwa.planning.clearance_field._row_envelopes': 0.0,
+    'sumo_acodwa.planning.clearance_field._envelope_row': 0.0,
+    'sumo_acodwa.planning.clearance_field._lower_envelope': 0.0,
+    'sumo_acodwa.planning.footprint_clearance._bounded_row': 0.0,
+    'sumo_acodwa.planning.footprint_clearance._refine_in_doubt': 0.0,
+    'sumo_acodwa.planning.footprint_clearance._exact_in_doubt': 0.0,
 }
