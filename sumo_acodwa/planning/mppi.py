@@ -15,7 +15,7 @@ Nav2's MPPI controller (``nav2_mppi_controller``) is the model. Every step:
 3. The critics, each a small function of the rollouts with a weight in ``[mppi]``: the route
    (:func:`path_critic`, :func:`progress_critic`, :func:`heading_critic`), the static layer of
    the costmap (:func:`obstacle_critic` on the clearance field), the moving obstacles with their
-   constant-velocity prediction, each end pose held as the DWA's ``dwa.moving_hold_s``
+   prediction (along their lanes), each end pose held as the DWA's ``dwa.moving_hold_s``
    (:func:`moving_critic`), the speed cap (:func:`speed_critic`) and
    the change of the controls (:func:`smooth_critic`). A pose under the lethal clearance costs
    ``mppi.collision_cost`` (:func:`collision_critic`).
@@ -28,12 +28,11 @@ The lethal clearance beside the car is the DWA's (``dwa.clearance_thresholds``):
 few steps of a sequence the car must be able to stop clear of the static layer along the arc
 it drives (:func:`stopping_poses`, eq 5 along the sequence), so that the sequences MPPI
 prefers are the ones the safety rule admits at each step. The rule knows constant arcs only:
-without the stop a sequence that steers later round a blockage was free for MPPI, the rule then
-admitted only the sharpest arcs away from it, and the car spiralled across the road (the
-dynamic scenario, into the oncoming lanes). To the moving obstacles the lethal clearance is the
-hard minimum at every speed: their disc covers are conservative by decimetres at the sides, and
-with the threshold of speed the cars in the next lane made the route lethal (the dynamic
-scenario: a stand at every pass, and a contact standing; with the minimum, the goal). The
+without the stop a sequence that steers late round a blockage is free for MPPI, the rule then
+admits only the sharpest arcs away from it, and the car can spiral across the road. To the
+moving obstacles the lethal clearance is the hard minimum at every speed: their disc covers are
+conservative by decimetres at the sides, and with the threshold of speed the cars in the next
+lane make the route lethal, so the car stands at every pass. The
 static clearance of a pose is read at points along the car's long axis, less half its width:
 exact at the sides, where the car passes obstacles, and conservative by half the width beyond
 the bumpers.
