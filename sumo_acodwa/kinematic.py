@@ -143,7 +143,7 @@ def run_closed_loop(field: Field, cfg: Config, seed: int = 0, max_steps: int = 1
     L, W = cfg.vehicle.length_m, cfg.vehicle.width_m
     x, y, yaw = field.start
     snap = field_snapshot(field, 0.0, EgoState(x, y, yaw, 0.0, 0.0, 0.0, L, W), dt)
-    term = Termination(cfg, snap, end_time_s=max_steps * dt)
+    term = Termination.of(cfg, snap, end_time_s=max_steps * dt)
     writer = RowWriter(Path(steps_csv), STEP_COLUMNS) if steps_csv is not None else None
     poses = [(x, y, yaw)]
     min_clear = math.inf

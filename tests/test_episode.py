@@ -31,10 +31,10 @@ def _snap(t: float, x: float, goal=(100.0, 0.0), dt: float = 0.1) -> Snapshot:
 
 def test_stuck_is_run_stuck_time_without_run_stuck_progress():
     cfg = Config().with_overrides({"run.stuck_time_s": 3.0, "run.stuck_progress_m": 1.0})
-    term = Termination(cfg, _snap(0.0, 0.0))
+    term = Termination.of(cfg, _snap(0.0, 0.0))
     # 0.05 m a step: 1 m of progress every 20 steps (2 s < 3 s) restarts the clock; never stuck
     assert not any(term.after_step(_snap(k * 0.1, 0.05 * k), ()) for k in range(1, 200)) and term.reason == ""
-    term = Termination(cfg, _snap(0.0, 0.0))
+    term = Termination.of(cfg, _snap(0.0, 0.0))
     k_end = next(k for k in range(1, 100) if term.after_step(_snap(k * 0.1, 0.02 * k), ()))
     # 0.02 m a step: 1 m of progress takes 50 steps (5 s) > 3 s: stuck after exactly 30 steps (3 s / 0.1 s)
     assert k_end == 30 and term.reason == STUCK
@@ -42,15 +42,15 @@ def test_stuck_is_run_stuck_time_without_run_stuck_progress():
 
 def test_holds_and_manoeuvres_stop_the_stuck_clock_and_giving_up_ends_at_once():
     cfg = Config().with_overrides({"run.stuck_time_s": 2.0})
-    term = Termination(cfg, _snap(0.0, 0.0))
+    term = Termination.of(cfg, _snap(0.0, 0.0))
     # held by a red light for 5 s: not stuck; then 2 s more without progress: stuck
     assert not any(term.after_step(_snap(k * 0.1, 0.0), (), holds=("red",)) for k in range(1, 51))
     assert next(k for k in range(51, 200) if term.after_step(_snap(k * 0.1, 0.0), ())) == 70
     # 1 s of backing up does not count: 2 s after the start plus 1 s
-    term = Termination(cfg, _snap(0.0, 0.0))
+    term = Termination.of(cfg, _snap(0.0, 0.0))
     assert not any(term.after_step(_snap(k * 0.1, 0.0), (), recovery_state=BACKUP) for k in range(1, 11))
     assert next(k for k in range(11, 200) if term.after_step(_snap(k * 0.1, 0.0), ())) == 30
-    term = Termination(cfg, _snap(0.0, 0.0))
+    term = Termination.of(cfg, _snap(0.0, 0.0))
     assert term.after_step(_snap(0.1, 0.0), (), recovery_state=GAVE_UP) == STUCK
 
 
@@ -59,30 +59,30 @@ def test_driving_along_the_route_away_from_the_goal_is_progress():
     """A detour (a street round a block) leads away from the goal: 1 m along the followed route per
     second is progress; a new route's progress counts from where it starts."""
     cfg = Config().with_overrides({"run.stuck_time_s": 3.0, "run.stuck_progress_m": 1.0})
-    term = Termination(cfg, _snap(0.0, 0.0))
+    term = Termination.of(cfg, _snap(0.0, 0.0))
     # x goes back (away from the goal) while the route's progress grows by 0.15 m a step: never stuck
     assert not any(term.after_step(_snap(k * 0.1, -0.15 * k), (), along=(1, 0.15 * k)) for k in range(1, 200))
     # the same without the route's progress: stuck after 3 s
-    term = Termination(cfg, _snap(0.0, 0.0))
+    term = Termination.of(cfg, _snap(0.0, 0.0))
     assert next(k for k in range(1, 200) if term.after_step(_snap(k * 0.1, -0.15 * k), ())) == 30
     # a new route every step restarts its progress: no progress is ever counted, stuck after 3 s
-    term = Termination(cfg, _snap(0.0, 0.0))
+    term = Termination.of(cfg, _snap(0.0, 0.0))
     assert next(k for k in range(1, 200) if term.after_step(_snap(k * 0.1, -0.15 * k), (), along=(k, 5.0))) == 30
 
 
 def test_goal_end_time_and_contact():
     cfg = Config().with_overrides({"run.max_sim_time_s": 2.0})
     tol = cfg.planner.goal_tolerance_m
-    term = Termination(cfg, _snap(10.0, 0.0), end_time_s=50.0)
+    term = Termination.of(cfg, _snap(10.0, 0.0), end_time_s=50.0)
     assert term.before_command(_snap(10.0, 100.0 - tol - 1e-3)) == ""
     assert term.before_command(_snap(10.0, 100.0 - tol + 1e-6)) == GOAL
-    term = Termination(cfg, _snap(10.0, 0.0), end_time_s=50.0)
+    term = Termination.of(cfg, _snap(10.0, 0.0), end_time_s=50.0)
     # max_sim_time_s after the first snapshot is earlier than the end time: the 20th command is the last
     assert term.before_command(_snap(10.0 + 1.9, 0.0)) == ""
     assert term.before_command(_snap(10.0 + 2.0, 0.0)) == END_TIME
-    term = Termination(Config(), _snap(0.0, 0.0), end_time_s=0.5)
+    term = Termination.of(Config(), _snap(0.0, 0.0), end_time_s=0.5)
     assert [term.before_command(_snap(k * 0.1, 0.0)) for k in range(6)] == [""] * 5 + [END_TIME]
-    term = Termination(Config(), _snap(0.0, 0.0))
+    term = Termination.of(Config(), _snap(0.0, 0.0))
     assert term.after_step(_snap(0.1, 0.0), ["parked_3"]) == COLLISION
 
 

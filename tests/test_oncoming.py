@@ -145,10 +145,10 @@ def test_a_gap_wait_is_progress_until_its_limit():
     def snap(t: float) -> Snapshot:
         return Snapshot(t, EgoState(10.0, 0.0, 0.0), ShapeSet.empty(), ShapeSet.empty(), area, (90.0, 0.0))
 
-    term = Termination(cfg, snap(0.0))
+    term = Termination.of(cfg, snap(0.0))
     reasons = [term.after_step(snap(0.1 * k), (), wait="gap:onc") for k in range(1, 25)]
     assert reasons[:20] == [""] * 20 and reasons[20] == GAP_WAIT     # 2.0 s of waits, then the end
-    term = Termination(cfg, snap(0.0))
+    term = Termination.of(cfg, snap(0.0))
     assert [term.after_step(snap(0.1 * k), ()) for k in range(1, 12)][-1] == "stuck"   # without: stuck after 1 s
 
 

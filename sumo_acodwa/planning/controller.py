@@ -55,8 +55,8 @@ class Controller:
         to the route's corridor passes its bounds)."""
         self.cfg = cfg
         self.rng = rng
-        self.costmap = Costmap(cfg, plan_box)
-        self.server = PlannerServer(cfg, registry.global_planner(cfg.planner.global_planner, cfg))
+        self.costmap = Costmap.of(cfg, plan_box)
+        self.server = PlannerServer.of(cfg, registry.global_planner(cfg.planner.global_planner, cfg))
         self.follower = route_follower(cfg)   # the route being followed and the progress along it
         self.gaps = GapKeeper(cfg.traffic)   # waits before a pass through the oncoming lane
         self.behaviour = RecoveryBehaviour(cfg.recovery, self.server, self.costmap, self._follow_recovery)

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_acodwa.config import Config, VehicleConfig
+from sumo_acodwa.config import Config, MapConfig, PlannerConfig, VehicleConfig
 from sumo_acodwa.drivable import planning_bbox
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.clearance_field import ClearanceField
@@ -50,18 +50,27 @@ class LaneLayer:
 class Costmap:
     """The layers of one ego's planning area (module doc)."""
 
-    def __init__(self, cfg: Config, plan_box: tuple[float, float, float, float] | None = None) -> None:
-        """``plan_box``: the planning area (xmin, ymin, xmax, ymax) [m]; default the drivable area's bounds
-        cut to start and goal plus ``map.area_margin_m``, fixed at the first build."""
-        self.map = cfg.map
-        self.planner = cfg.planner
-        self.clearance_cap_m = cfg.dwa.clearance_cap_m
-        self.dist_threshold_m = cfg.dwa.dist_threshold_m
+    def __init__(self, map_cfg: MapConfig, planner: PlannerConfig, clearance_cap_m: float, dist_threshold_m: float,
+                 plan_box: tuple[float, float, float, float] | None = None) -> None:
+        """``map_cfg``: the ``map`` section; ``planner``: the lane costs' section; ``clearance_cap_m`` and
+        ``dist_threshold_m``: the DWA's (the static layer measures as far as the DWA reads, the road edge
+        costs within the threshold). ``plan_box``: the planning area (xmin, ymin, xmax, ymax) [m]; default
+        the drivable area's bounds cut to start and goal plus ``map.area_margin_m``, fixed at the first
+        build."""
+        self.map = map_cfg
+        self.planner = planner
+        self.clearance_cap_m = clearance_cap_m
+        self.dist_threshold_m = dist_threshold_m
         self.box = plan_box
         self.field: ClearanceField | None = None
         self.grid: RouteGrid | None = None
         self.version: int | None = None          # the static version the layers were built for
         self._cache: dict = {}                    # the static layer's road edge and per-obstacle patches
+
+    @classmethod
+    def of(cls, cfg: Config, plan_box: tuple[float, float, float, float] | None = None) -> Costmap:
+        """A costmap with ``cfg``'s sections."""
+        return cls(cfg.map, cfg.planner, cfg.dwa.clearance_cap_m, cfg.dwa.dist_threshold_m, plan_box)
 
     def inflation_m(self, veh: VehicleConfig) -> float:
         """The lethal distance of the route grid [m]: half the car's width plus the hard minimum clearance."""

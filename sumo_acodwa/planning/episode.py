@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from sumo_acodwa.config import Config
+from sumo_acodwa.config import Config, RunConfig
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.recovery import GAVE_UP, MANOEUVRE_STATES
 from sumo_acodwa.planning.world import Command, Snapshot, empty_row
@@ -74,21 +74,29 @@ class Termination:
       end the episode.
     """
 
-    def __init__(self, cfg: Config, first: Snapshot, end_time_s: float = math.inf) -> None:
-        """``first``: the snapshot the episode starts from (the one the route is planned on)."""
+    def __init__(self, run: RunConfig, goal_tolerance_m: float, gap_wait_max_s: float, first: Snapshot,
+                 end_time_s: float = math.inf) -> None:
+        """``run``: the ``run`` section (the stuck rule, ``max_sim_time_s``); ``goal_tolerance_m``: the
+        planner's; ``gap_wait_max_s``: the traffic section's; ``first``: the snapshot the episode starts
+        from (the one the route is planned on)."""
         self.goal = first.goal
-        self.goal_tolerance_m = cfg.planner.goal_tolerance_m
-        self.stuck_time_s = cfg.run.stuck_time_s
-        self.stuck_progress_m = cfg.run.stuck_progress_m
+        self.goal_tolerance_m = goal_tolerance_m
+        self.stuck_time_s = run.stuck_time_s
+        self.stuck_progress_m = run.stuck_progress_m
         self.end_s = end_time_s
-        if cfg.run.max_sim_time_s > 0:
-            self.end_s = min(self.end_s, first.time_s + cfg.run.max_sim_time_s)
+        if run.max_sim_time_s > 0:
+            self.end_s = min(self.end_s, first.time_s + run.max_sim_time_s)
         self.best_d_m = self.goal_distance(first)   # the closest the ego has come to the goal
         self.best_t_s = first.time_s                 # when it last made progress (stuck clock's zero)
         self._along: tuple[int, float] = (-1, 0.0)   # the route followed (its number) and the furthest along it [m]
-        self.gap_wait_max_s = cfg.traffic.gap_wait_max_s
+        self.gap_wait_max_s = gap_wait_max_s
         self.gap_wait_s = 0.0   # time spent waiting for a gap in the oncoming traffic [s]
         self.reason = ""
+
+    @classmethod
+    def of(cls, cfg: Config, first: Snapshot, end_time_s: float = math.inf) -> Termination:
+        """The episode's rules from ``cfg``'s sections."""
+        return cls(cfg.run, cfg.planner.goal_tolerance_m, cfg.traffic.gap_wait_max_s, first, end_time_s)
 
     def goal_distance(self, snap: Snapshot) -> float:
         """The ego's centre's distance to the goal [m]."""

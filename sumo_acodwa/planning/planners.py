@@ -27,7 +27,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from sumo_acodwa.config import ACOConfig, Config, VehicleConfig
+from sumo_acodwa.config import ACOConfig, Config, HybridConfig, PlannerConfig, VehicleConfig
 from sumo_acodwa.errors import NoPathError, SearchLimitError
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.aco import Pheromone, aco_route, trail_tau
@@ -119,11 +119,19 @@ class Refiner:
     guided by it: the corridor may cut off the only way to line up with a gap), or guided by the grid
     A* route alone (the 2D heuristic alone sends the search into every pocket of a dense field)."""
 
-    def __init__(self, cfg: Config) -> None:
-        self.hybrid = cfg.hybrid
-        self.planner = cfg.planner
-        self.min_clearance_m = cfg.map.min_clearance_m
-        self.dist_threshold_m = cfg.dwa.dist_threshold_m
+    def __init__(self, hybrid: HybridConfig, planner: PlannerConfig, min_clearance_m: float,
+                 dist_threshold_m: float) -> None:
+        """``hybrid``, ``planner``: the sections; ``min_clearance_m``: the map's hard minimum;
+        ``dist_threshold_m``: the DWA's threshold (on a road with lanes the clearance cost ends there)."""
+        self.hybrid = hybrid
+        self.planner = planner
+        self.min_clearance_m = min_clearance_m
+        self.dist_threshold_m = dist_threshold_m
+
+    @classmethod
+    def of(cls, cfg: Config) -> Refiner:
+        """A refiner with ``cfg``'s sections."""
+        return cls(cfg.hybrid, cfg.planner, cfg.map.min_clearance_m, cfg.dwa.dist_threshold_m)
 
     def drivable(self, req: PlanRequest, grid_route: Route | None) -> Route:
         """A drivable route for ``req`` along ``grid_route`` (None: guided by the grid A* route)."""
@@ -212,32 +220,39 @@ class HybridPlanner:
 
 def colony_planner(cfg: Config) -> GridPlanner:
     """``aco``: the colony on the route grid (``aco.*``), refined (``planner.refine``)."""
-    return GridPlanner(ColonySearch(cfg.aco), Refiner(cfg), cfg.planner.refine)
+    return GridPlanner(ColonySearch(cfg.aco), Refiner.of(cfg), cfg.planner.refine)
 
 
 def astar_planner(cfg: Config) -> GridPlanner:
     """``astar``: A* on the route grid, refined (``planner.refine``)."""
-    return GridPlanner(AStarSearch(), Refiner(cfg), cfg.planner.refine)
+    return GridPlanner(AStarSearch(), Refiner.of(cfg), cfg.planner.refine)
 
 
 def hybrid_planner(cfg: Config) -> HybridPlanner:
     """``hybrid-astar``: the Hybrid A* alone."""
-    return HybridPlanner(Refiner(cfg))
+    return HybridPlanner(Refiner.of(cfg))
 
 
 # -- the planner server ------------------------------------------------------------------
 class PlannerServer:
     """Plans, replans off the control loop and keeps the warm start (module doc)."""
 
-    def __init__(self, cfg: Config, planner: GlobalPlanner) -> None:
+    def __init__(self, cfg: PlannerConfig, planner: GlobalPlanner, refiner: Refiner, min_clearance_m: float) -> None:
+        """``cfg``: the ``planner`` section; ``planner``: the global planner; ``refiner``: the Hybrid A*
+        for the recovery's plans; ``min_clearance_m``: the map's hard minimum (the passage check)."""
         self.planner = planner
-        self.refiner = Refiner(cfg)
-        self.replanner = Replanner(cfg.planner.replan_latency_steps, 1000.0 * cfg.planner.replan_budget_ms)
-        self.min_clearance_m = cfg.map.min_clearance_m
+        self.refiner = refiner
+        self.replanner = Replanner(cfg.replan_latency_steps, 1000.0 * cfg.replan_budget_ms)
+        self.min_clearance_m = min_clearance_m
         self.warm: Any = None                  # the planner's state from the route followed
         self.grid_route: Route | None = None   # the grid route of the route followed
         #: why the route raster alone found no way where the fine field does (:meth:`check_passage`)
         self.unresolved: str | None = None
+
+    @classmethod
+    def of(cls, cfg: Config, planner: GlobalPlanner) -> PlannerServer:
+        """A server for ``planner`` with ``cfg``'s sections."""
+        return cls(cfg.planner, planner, Refiner.of(cfg), cfg.map.min_clearance_m)
 
     @property
     def busy(self) -> bool:

@@ -536,7 +536,7 @@ class EgoAgent:
         self.log.begin(snap, self._v, self.ctrl.route.waypoints if self.ctrl.route is not None else None)
         if self._steps_csv is not None:
             self._writer = RowWriter(self._steps_csv, STEP_COLUMNS)
-        self.term = Termination(self.cfg, snap, self.end_time_s)
+        self.term = Termination.of(self.cfg, snap, self.end_time_s)
         self._phase = "driving"
 
     def _act(self) -> None:
