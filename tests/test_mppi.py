@@ -13,12 +13,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from sumo_acodwa import registry
 from sumo_acodwa.config import Config
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.errors import ConfigError
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.kinematic import Field, passable, random_field, run_closed_loop
-from sumo_acodwa.planning import dwa, mppi, registry
+from sumo_acodwa.planning import dwa, mppi
 from sumo_acodwa.planning.episode import GOAL
 
 ROOT = Path(__file__).resolve().parent.parent
