@@ -20,7 +20,7 @@ would make its own gaps.
 pass: "n/a"). ``--base-rev REV`` also runs REV's code (``git archive`` into a temporary folder,
 run with ``--python``, default this interpreter) on the same files, rows marked ``code=REV``.
 
-    python benchmarks/traffic.py --fields 200 --jobs 2 --planners aco-dwa,dwa --out DIR [--real]
+    python benchmarks/traffic.py --fields 200 --jobs 2 --planners aco-dwa,dwa --out DIR [--real] [--set KEY=VALUE]
     python -m sumo_acodwa run scenarios/street_one_lane_parked/street_one_lane_parked.sumocfg --out R \
         -- --fcd-output fcd.xml.gz --fcd-output.acceleration true
     python benchmarks/traffic.py --judge R        # one run's measures as JSON
@@ -55,6 +55,8 @@ FLOWS = (0.0, 150.0, 350.0, 700.0)
 MIXES = ("parked,stopped,van,cones", "parked", "van,stopped", "parked,cones")
 FOLLOWING_VPH = 150.0           # behind the ego, on two lanes each way
 SUMO_OUT = ("--", "--fcd-output", "fcd.xml.gz", "--fcd-output.acceleration", "true")
+#: ``--set KEY=VALUE`` pairs given to every run (from the benchmark's own ``--set``)
+RUN_SETS: list[str] = []
 COLUMNS = ["field", "lanes", "curved", "flow_vph", "mix", "seed", "bottlenecks", "needs_oncoming", "polite_pass",
            "planner", "code", "status", "exit", "end_reason", "reached", "steps", "sim_time_s", "contacts_moving",
            "contacts_static", "summary_collision", "standoffs", "max_standoff_s", "standoff_s", "min_standoff_gap_m",
@@ -145,7 +147,7 @@ def run_and_judge(cfg: Path, out: Path, planner: str, seed: int, limit_s: float,
     env = None
     if code_dir is not None:
         env = {**os.environ, "PYTHONPATH": str(code_dir)}
-    row, s = run_cli(cfg, out, planner, seed, limit_s, ("--no-plot", "--force", *SUMO_OUT), env=env,
+    row, s = run_cli(cfg, out, planner, seed, limit_s, ("--no-plot", "--force", *RUN_SETS, *SUMO_OUT), env=env,
                      cwd=str(code_dir) if code_dir else None, python=python)
     row["run_dir"] = str(out)
     if s is None:
@@ -391,9 +393,20 @@ def main() -> None:
     ap.add_argument("--out", help="fields, runs, runs.csv and table.md here (default: a temporary directory)")
     ap.add_argument("--report", action="store_true", help="only rebuild runs.csv and table.md from --out's rows.jsonl")
     ap.add_argument("--rejudge", action="store_true", help="with --report: judge every finished run's outputs again")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a parameter for every run, as run's --set (repeatable; e.g. traffic.gap_acceptance=true)")
     ap.add_argument("--judge", metavar="RUN_DIR", help="only judge one run folder (a run with SUMO's "
                     "--fcd-output fcd.xml.gz --fcd-output.acceleration true) and print the measures as JSON")
     a = ap.parse_args()
+    from sumo_acodwa.cli import parse_sets
+    from sumo_acodwa.config import Config
+    from sumo_acodwa.errors import SumoAcodwaError
+    try:
+        Config().with_overrides(parse_sets(a.set))
+    except SumoAcodwaError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)
+    RUN_SETS[:] = [x for kv in a.set for x in ("--set", kv)]
     if a.judge:
         print(json.dumps(judge_folder(Path(a.judge)), indent=1, default=str))
         return
