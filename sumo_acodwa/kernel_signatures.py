@@ -247,6 +247,9 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.planning.dwa._moving_pairs': (
         "(Array(float64, 3, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, float64, float64, Array(float64, 2, 'C', False, aligned=True))",
     ),
+    'sumo_acodwa.planning.dwa._covers_distance': (
+        "(float64, float64, float64, float64, Array(float64, 1, 'C', False, aligned=True), float64, float64, float64, float64, Array(float64, 2, 'C', False, aligned=True), int64, int64)",
+    ),
     'sumo_acodwa.planning.dwa._moving_pairs_posed': (
         "(Array(float64, 3, 'C', False, aligned=True), Array(float64, 3, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, float64, float64, Array(float64, 2, 'C', False, aligned=True))",
     ),
@@ -404,6 +407,7 @@ COMPILE_S: dict[str, float] = {
     'sumo_acodwa.planning.footprint_clearance._static_rows': 6.22,
     'sumo_acodwa.planning.dwa._arcs': 0.48,
     'sumo_acodwa.planning.dwa._moving_pairs': 0.45,
+    'sumo_acodwa.planning.dwa._covers_distance': 0.0,
     'sumo_acodwa.planning.dwa._moving_pairs_posed': 0.34,
     'sumo_acodwa.planning.weights._crossing_scan': 0.35,
     'sumo_acodwa.planning.weights._reward_and_deposit': 1.6,

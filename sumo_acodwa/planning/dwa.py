@@ -223,6 +223,21 @@ def moving_clearance(moving: ShapeSet, moving_dims: np.ndarray, poses: np.ndarra
 
 
 @kernel
+def _covers_distance(x: float, y: float, cy: float, sy: float, e_off: np.ndarray, ckx: float, cky: float,
+                     ok_c: float, ok_s: float, o_offs: np.ndarray, k: int, n: int) -> float:
+    """The least distance between the disc centres of the ego's cover (at ``(x, y)``, axis ``(cy, sy)``,
+    offsets ``e_off``) and obstacle ``k``'s (at ``(ckx, cky)``, axis ``(ok_c, ok_s)``, its first ``n``
+    offsets of ``o_offs``): the discs' radii are the caller's to subtract."""
+    d = np.inf
+    for i in range(e_off.shape[0]):
+        ex = x + cy * e_off[i]
+        ey = y + sy * e_off[i]
+        for j in range(n):
+            d = min(d, math.hypot(ex - (ckx + ok_c * o_offs[k, j]), ey - (cky + ok_s * o_offs[k, j])))
+    return d
+
+
+@kernel
 def _moving_pairs(poses: np.ndarray, t: np.ndarray, centre: np.ndarray, vel: np.ndarray, o_offs: np.ndarray,
                   o_n: np.ndarray, o_par: np.ndarray, e_off: np.ndarray, e_r: float, e_R: float, cap: float,
                   out: np.ndarray) -> None:
@@ -244,12 +259,7 @@ def _moving_pairs(poses: np.ndarray, t: np.ndarray, centre: np.ndarray, vel: np.
                     continue
                 if not trig:
                     cy, sy, trig = math.cos(poses[c, s, 2]), math.sin(poses[c, s, 2]), True
-                d = np.inf
-                for i in range(e_off.shape[0]):
-                    ex = x + cy * e_off[i]
-                    ey = y + sy * e_off[i]
-                    for j in range(o_n[k]):
-                        d = min(d, math.hypot(ex - (ckx + ok_c * o_offs[k, j]), ey - (cky + ok_s * o_offs[k, j])))
+                d = _covers_distance(x, y, cy, sy, e_off, ckx, cky, ok_c, ok_s, o_offs, k, o_n[k])
                 out[c, s] = min(out[c, s], d - e_r - o_r)
 
 
@@ -273,12 +283,7 @@ def _moving_pairs_posed(poses: np.ndarray, cen: np.ndarray, axc: np.ndarray, axs
                     continue
                 if not trig:
                     cy, sy, trig = math.cos(poses[c, s, 2]), math.sin(poses[c, s, 2]), True
-                d = np.inf
-                for i in range(e_off.shape[0]):
-                    ex = x + cy * e_off[i]
-                    ey = y + sy * e_off[i]
-                    for j in range(o_n[k]):
-                        d = min(d, math.hypot(ex - (ckx + ok_c * o_offs[k, j]), ey - (cky + ok_s * o_offs[k, j])))
+                d = _covers_distance(x, y, cy, sy, e_off, ckx, cky, ok_c, ok_s, o_offs, k, o_n[k])
                 out[c, s] = min(out[c, s], d - e_r - o_r)
 
 
