@@ -14,7 +14,8 @@ from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.episode import GAP_WAIT, Termination
 from sumo_acodwa.planning.lanes import LaneMap
-from sumo_acodwa.planning.oncoming import HOLD_BACK_M, GapKeeper, along_route, decide, stretches, time_to_cover
+from sumo_acodwa.planning.oncoming import (
+    HOLD_BACK_M, STAND_MARGIN_M, STAND_SIDE_M, GapKeeper, along_route, decide, stretches, time_to_cover)
 from sumo_acodwa.planning.raster import GridSpec
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.world import EgoState, Snapshot
@@ -135,6 +136,40 @@ def test_the_keeper_holds_before_the_stretch_then_lets_go_for_good():
     # without a lane map (free space, the paper's fields) there is nothing to keep; off (the default), nothing
     assert GapKeeper(CFG).hold(route, None, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89) is None
     assert GapKeeper(TrafficConfig()).hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89) is None
+
+
+def test_two_passes_without_room_to_stand_between_them_are_one():
+    """Between two passes the car must be able to stand wholly in its own lane (its length, HOLD_BACK_M and
+    STAND_MARGIN_M with both sides off the centre line), or it would wait with its nose over the line."""
+    lanes = street_lanes()
+    # back in lane (y = -1.6) for 20 m between the two swerves: room to stand, two passes
+    roomy = Route(np.vstack([swerve_route(40, 50).waypoints[:150], swerve_route(100, 110).waypoints[150:]]),
+                  np.zeros((0, 2)), 200.0, "test")
+    kw = dict(merge_gap_m=5.0, stand_m=L + HOLD_BACK_M + STAND_MARGIN_M, centre_half_width=HW + STAND_SIDE_M)
+    assert len(stretches(roomy, lanes, HW - 0.3, 0.0, 200.0, **kw)) == 2
+    # between the swerves the route only comes back to y = -0.8 (a side 0.1 m over the line): one pass
+    x = np.arange(0.0, 200.0, 0.5)
+    y = np.where((x > 40) & (x < 110), np.where((x > 62) & (x < 88), -0.8, 1.2), -1.6)
+    shallow = Route(np.column_stack([x, np.convolve(y, np.ones(9) / 9, mode="same")]), np.zeros((0, 2)), 200.0, "t")
+    assert len(stretches(shallow, lanes, HW - 0.3, 0.0, 190.0, merge_gap_m=5.0)) == 2
+    assert len(stretches(shallow, lanes, HW - 0.3, 0.0, 190.0, **kw)) == 1
+
+
+def test_a_car_back_from_a_pass_with_its_side_over_the_line_slows_for_the_next_wait():
+    """Coming out of one pass with a side still over the centre line, the ego is not held by a line (it would
+    stand there in the oncoming lane) but it is told to wait and slowed so that it can stop at the next wait
+    point in its own lane, not committed to the next pass by its speed."""
+    lanes, route = street_lanes(), swerve_route(100, 130)
+    parked = ShapeSet.from_shapes([Rect(115.0, -1.6, 0.0, L, 1.8, id="parked", kind="vehicle")])
+    oncoming = ShapeSet.from_shapes([car("onc", 180.0, 1.6, 13.9)])
+    keeper = GapKeeper(CFG)
+    s_ego, v = 70.0, 12.0                       # 20 m before the pass's wait point, at 12 m/s
+    line = keeper.hold(route, lanes, oncoming, s_ego, v, L, HW, 13.89, pose=(s_ego, -0.4, 0.0), static=parked)
+    assert line is None and keeper.decision is not None and keeper.decision.wait
+    assert keeper.speed_cap(s_ego, L) < v       # it brakes for the wait point ahead
+    # wholly back in its lane it gets the line
+    line = keeper.hold(route, lanes, oncoming, s_ego, v, L, HW, 13.89, pose=(s_ego, -1.6, 0.0), static=parked)
+    assert line is not None
 
 
 def test_a_gap_wait_is_progress_until_its_limit():

@@ -29,9 +29,13 @@ across the road ``HOLD_BACK_M`` before the point where the route starts to leave
 centre for the stretch (as the traffic rules' stop lines are), so the
 local planner brings the car to a stand before it, in its own lane, and goes when the
 obstacle is lifted. Once the gap is there and the car can no longer stop before the
-entry braking at ``traffic.wait_decel_mps2``, it is committed to the pass; a car whose body
-is already over an oncoming lane is never held. Off by default (``traffic.gap_acceptance``):
-docs/results.md section 7 says why.
+entry braking at ``traffic.wait_decel_mps2``, it is committed to the pass. A car with a side
+well over an oncoming lane (back from the last pass) gets no line -- it would stand there, in the
+oncoming traffic's way -- but the same decision, and while it says wait the speed cap slows the
+car for the wait point ahead, so that it reaches its own lane able to stop there rather than
+committed by its speed. Two passes between which the route does not keep the car wholly in its
+own lane for its length and a little more are one pass: between them is no place to wait. Off by
+default (``traffic.gap_acceptance``): docs/results.md section 7 says why.
 """
 
 from __future__ import annotations
@@ -74,6 +78,11 @@ SIDE_MARGIN_M = -0.3
 #: the route leaves its lane's centre where a side comes within this [m] of an oncoming lane (a 1.8 m
 #: car centred in a 3.2 m lane keeps 0.7 m); the wait point is looked for at most PULL_OUT_M before the stretch
 CENTRE_MARGIN_M, PULL_OUT_M = 0.6, 15.0
+#: between two passes the route must keep both sides STAND_SIDE_M [m] off the oncoming lane for the car's
+#: length, HOLD_BACK_M and STAND_MARGIN_M [m] on end, or the two are one pass: with less there is no place
+#: to wait wholly in the own lane (the car stands turned, its nose over the centre line, and the oncoming
+#: car stops for it)
+STAND_SIDE_M, STAND_MARGIN_M = 0.0, 2.0
 
 
 @dataclass(frozen=True)
@@ -85,10 +94,12 @@ class Stretch:
 
 
 def stretches(route: Route, lanes: LaneMap, half_width: float, s0: float, s1: float,
-              merge_gap_m: float) -> list[Stretch]:
+              merge_gap_m: float, stand_m: float = 0.0, centre_half_width: float | None = None) -> list[Stretch]:
     """The stretches of ``route`` between arc lengths ``s0`` and ``s1`` [m] where a side of a car
     ``2 half_width`` wide, at the route's heading, lies on a lane against it; runs closer than
-    ``merge_gap_m`` merged."""
+    ``merge_gap_m`` merged, and runs between which the route does not stay ``stand_m`` [m] on end
+    with both sides of a car ``2 centre_half_width`` wide off the oncoming lanes (no room to stand
+    wholly in the own lane between the two passes, so no wait between them)."""
     s1 = min(s1, route.length_m)
     if s1 - s0 < STEP_M:
         return []
@@ -100,14 +111,28 @@ def stretches(route: Route, lanes: LaneMap, half_width: float, s0: float, s1: fl
     if not opp.any():
         return []
     edges = np.flatnonzero(np.diff(np.concatenate([[0], opp.astype(np.int8), [0]])))
-    runs = [(float(s[a]), float(s[b - 1])) for a, b in zip(edges[::2], edges[1::2])]
-    out = [list(runs[0])]
-    for a, b in runs[1:]:
-        if a - out[-1][1] <= merge_gap_m:
-            out[-1][1] = b
+    runs = [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2])]
+    centred = None
+    if stand_m > 0.0 and centre_half_width is not None:
+        centred = ~lanes.sides_opposed(pts, heading, centre_half_width)
+    out = [[float(s[runs[0][0]]), float(s[runs[0][1] - 1])]]
+    for k, (a, b) in enumerate(runs[1:]):
+        merge = float(s[a]) - out[-1][1] <= merge_gap_m
+        if not merge and centred is not None:
+            merge = _longest_run(centred[runs[k][1]:a]) * STEP_M < stand_m
+        if merge:
+            out[-1][1] = float(s[b - 1])
         else:
-            out.append([a, b])
+            out.append([float(s[a]), float(s[b - 1])])
     return [Stretch(a, b) for a, b in out]
+
+
+def _longest_run(flags: np.ndarray) -> int:
+    """The length of the longest run of True in ``flags``."""
+    if not flags.any():
+        return 0
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], flags.astype(np.int8), [0]])))
+    return int((edges[1::2] - edges[::2]).max())
 
 
 def along_route(route: Route, xy: np.ndarray, yaw: np.ndarray, s0: float, s1: float,
@@ -255,14 +280,13 @@ class GapKeeper:
         last, self.decision = self.decision, None
         if not self.cfg.gap_acceptance or lanes is None:
             return None
-        if pose is not None and bool(lanes.sides_opposed(np.array(pose[:2]), pose[2], half_width)):
-            return None
         # look as far as the stop before a stretch can matter: the braking distance and a pass
         look = max(v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2), 0.0) + 0.5 * ego_length + 40.0
         # the stretch is read to its end (up to MAX_STRETCH_M): cut at the look-ahead, the pass's length
         # would be underestimated and a gap too short for it accepted
         found = stretches(route, lanes, half_width + SIDE_MARGIN_M, max(s_ego - 0.5 * ego_length, 0.0),
-                          s_ego + look + MAX_STRETCH_M, self.cfg.merge_gap_m)
+                          s_ego + look + MAX_STRETCH_M, self.cfg.merge_gap_m,
+                          stand_m=ego_length + HOLD_BACK_M + STAND_MARGIN_M, centre_half_width=half_width + STAND_SIDE_M)
         found = [st for st in found if st.s_in <= s_ego + look and (static is None or _beside_obstacle(
             route, st, static, half_width + BLOCKAGE_REACH_M))]
         if not found:
@@ -287,6 +311,10 @@ class GapKeeper:
         self._committed = None
         self.decision = dec
         if not dec.wait:
+            return None
+        if pose is not None and bool(lanes.sides_opposed(np.array(pose[:2]), pose[2], half_width + SIDE_MARGIN_M)):
+            # a side well over an oncoming lane (back from the last pass): no line to stand at there, it
+            # would wait in that lane; the speed cap (:meth:`speed_cap`) slows it for the line ahead
             return None
         return hold_obstacle(route, self.hold_s(), dec.blocker or "oncoming")
 
@@ -316,8 +344,9 @@ class GapKeeper:
                          snap.speed_limit_mps, self.cfg.sight_m, (ego.x, ego.y, ego.yaw), snap.static)
         if line is not None:
             held = ShapeSet.from_shapes([line])
-            snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held,
-                           speed_limit_mps=min(snap.speed_limit_mps, max(self.speed_cap(s_ego, ego.length), 1.0)))
+            snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
+        if self.decision is not None and self.decision.wait:
+            snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, max(self.speed_cap(s_ego, ego.length), 1.0)))
         if self.decision is not None and self.decision.wait:
             target = route.point_at(max(self.hold_s() - 1.0, s_ego))
         elif self.current is not None and s_ego >= self.current.s_in - 2.0 * ego.length:
