@@ -15,7 +15,15 @@ from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.episode import GAP_WAIT, Termination
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.oncoming import (
-    HOLD_BACK_M, STAND_MARGIN_M, STAND_SIDE_M, GapKeeper, along_route, decide, stretches, time_to_cover)
+    HOLD_BACK_M,
+    STAND_MARGIN_M,
+    STAND_SIDE_M,
+    GapKeeper,
+    along_route,
+    decide,
+    stretches,
+    time_to_cover,
+)
 from sumo_acodwa.planning.raster import GridSpec
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.world import EgoState, Snapshot
