@@ -25,7 +25,16 @@ heading by more than 90 degrees (junction-internal lanes are not lanes here).
 - unconnected entries: where the ego's centre passed from a lane of one edge to another edge the
   lane does not lead to (``lane->edge@time``; lanes of the ego's heading; junction areas skipped);
 - hard brakers: vehicles that braked at their deceleration limit (FCD acceleration <=
-  -decel + :data:`HARD_BRAKE_SLACK_MPS2`) within :data:`HARD_BRAKE_RANGE_M` of the ego.
+  -decel + :data:`HARD_BRAKE_SLACK_MPS2`, :func:`braking_at_limit`) within :data:`HARD_BRAKE_RANGE_M` of
+  the ego (``hard_brakers``), and of those the ones that braked **because of the ego**
+  (``hard_brakers_by_ego``, :func:`ego_in_path`): the ego's body lay in the strip the vehicle was about
+  to drive through, its own width plus :data:`PATH_MARGIN_M` either side, from its front bumper
+  :data:`HARD_BRAKE_RANGE_M` straight ahead along its heading (the ego was its leader, or stood or drove
+  across its lane in front of it).
+
+The per-step tests (:func:`standing_in_front`, :func:`braking_at_limit`, :func:`ego_in_path`,
+:func:`body_in_oncoming`) take arrays of one step or of many; ``sim/watch.py`` applies the same ones
+to what SUMO gives during a run, so a run's ``summary.csv`` and this judgement of its FCD agree.
 
 :func:`polite_pass` says whether the oncoming flow leaves a gap long enough at every bottleneck
 that needs the oncoming lane, in order, from free-flow crossing times.
@@ -51,6 +60,7 @@ STANDOFF_S = 3.0             # ... for longer than this is a head-on standoff [s
 STANDOFF_LATERAL_M = 3.2     # "in front": its centre within a lane width of the ego's axis [m]
 HARD_BRAKE_SLACK_MPS2 = 0.5  # braking within this of the vType's decel is braking at the limit [m/s^2]
 HARD_BRAKE_RANGE_M = 30.0    # ... counted when the vehicle is this close to the ego [m]
+PATH_MARGIN_M = 0.3          # the strip a vehicle drives through: its width plus this either side [m]
 WRONG_WAY_ALLOWANCE_M = 10.0  # wrong way within this before and after a blocked stretch is allowed [m]
 NEAR_M = 40.0                # vehicles farther than this from the ego's centre are not checked [m]
 DEFAULT_VTYPE = (5.0, 1.8, 4.5)   # SUMO's DEFAULT_VEHTYPE: length, width, decel
@@ -319,6 +329,59 @@ def unconnected_entries(lane_seq: np.ndarray, links: dict[str, frozenset[str]], 
     return out
 
 
+# ----------------------------------------------------------------------------- per-step tests
+
+
+def body_in_oncoming(lanes: LaneSet, x: np.ndarray, y: np.ndarray, yaw: np.ndarray, length_m: float,
+                     width_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """For ego centre poses (S,): ``(centre_opp, intrusion)``: the centre lies in an oncoming lane
+    (:func:`lane_relation`), and how deep [m] the body's deepest corner lies in one, measured from the
+    nearest lane of the heading's direction (0 with none near). The body is in an oncoming lane when
+    ``intrusion >= IN_LANE_M``."""
+    x, y, yaw = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (x, y, yaw))
+    ec = corners(x, y, yaw, length_m, width_m)
+    S = x.size
+    opp, depth = lane_relation(lanes, np.concatenate([x, ec[:, :, 0].ravel()]),
+                               np.concatenate([y, ec[:, :, 1].ravel()]), np.concatenate([yaw, np.repeat(yaw, 4)]))
+    corner_depth = np.where(opp[S:], depth[S:], 0.0).reshape(S, 4)
+    corner_depth[~np.isfinite(corner_depth)] = 0.0
+    return opp[:S], (corner_depth.max(axis=1) if S else np.zeros(0))
+
+
+def standing_in_front(ex: npt.ArrayLike, ey: npt.ArrayLike, eyaw: npt.ArrayLike, cx: np.ndarray, cy: np.ndarray,
+                      oyaw: np.ndarray, speed: np.ndarray) -> np.ndarray:
+    """Which vehicles (centres ``cx, cy``, ENU yaw, speed; the ego's centre and yaw at the same step,
+    broadcast) head against the ego (more than 90 deg apart), stand (slower than :data:`STOPPED_MPS`)
+    and have their centre ahead of the ego's and within :data:`STANDOFF_LATERAL_M` of its axis. A
+    head-on standoff step adds: their rectangle within :data:`STANDOFF_RANGE_M` of the ego's
+    (:func:`rect_gap`) and the ego's body in an oncoming lane (:func:`body_in_oncoming`)."""
+    ex, ey, eyaw = (np.asarray(v, dtype=float) for v in (ex, ey, eyaw))
+    rel = np.abs((oyaw - eyaw + math.pi) % (2 * math.pi) - math.pi)
+    ux, uy = np.cos(eyaw), np.sin(eyaw)
+    lon = (cx - ex) * ux + (cy - ey) * uy
+    lat = -(cx - ex) * uy + (cy - ey) * ux
+    return (rel > 0.5 * math.pi) & (speed < STOPPED_MPS) & (lon > 0) & (np.abs(lat) < STANDOFF_LATERAL_M)
+
+
+def braking_at_limit(accel: np.ndarray, decel: np.ndarray) -> np.ndarray:
+    """Which vehicles brake at their deceleration limit: acceleration [m/s^2] at most ``-decel`` (their
+    vType's) plus :data:`HARD_BRAKE_SLACK_MPS2` (harder braking, up to their emergencyDecel, counts too)."""
+    return np.asarray(accel, dtype=float) <= -np.asarray(decel, dtype=float) + HARD_BRAKE_SLACK_MPS2
+
+
+def ego_in_path(ego_corners: np.ndarray, cx: np.ndarray, cy: np.ndarray, oyaw: np.ndarray, length: np.ndarray,
+                width: np.ndarray) -> np.ndarray:
+    """Whether the ego's rectangle (corners (N, 4, 2), one per vehicle) overlaps the strip each vehicle
+    (centre, ENU yaw, length, width) is about to drive through: from its front bumper
+    :data:`HARD_BRAKE_RANGE_M` straight ahead, its width plus :data:`PATH_MARGIN_M` either side."""
+    cx, cy, oyaw, length, width = np.broadcast_arrays(*(np.atleast_1d(np.asarray(v, dtype=float))
+                                                        for v in (cx, cy, oyaw, length, width)))
+    reach = 0.5 * length + 0.5 * HARD_BRAKE_RANGE_M       # centre to the strip's middle
+    strip = corners(cx + reach * np.cos(oyaw), cy + reach * np.sin(oyaw), oyaw, HARD_BRAKE_RANGE_M,
+                    width + 2.0 * PATH_MARGIN_M)
+    return rect_gap(np.asarray(ego_corners, dtype=float).reshape(-1, 4, 2), strip) <= 0.0
+
+
 # ----------------------------------------------------------------------------- the judgement
 
 
@@ -365,15 +428,8 @@ def judge(fcd: Fcd, ego: EgoTrack, vtypes: dict[str, VType], lanes: LaneSet, sta
     out: dict = {}
     ec = corners(ego.x, ego.y, ego.yaw, ego_length_m, ego_width_m)            # (S, 4, 2)
     # lanes: the centre (wrong way) and the corners (how deep the body is in an oncoming lane)
-    pts_x = np.concatenate([ego.x, ec[:, :, 0].ravel()])
-    pts_y = np.concatenate([ego.y, ec[:, :, 1].ravel()])
-    pts_yaw = np.concatenate([ego.yaw, np.repeat(ego.yaw, 4)])
-    opp, depth = lane_relation(lanes, pts_x, pts_y, pts_yaw)
     S = ego.x.size
-    centre_opp = opp[:S]
-    corner_depth = np.where(opp[S:], depth[S:], 0.0).reshape(S, 4)
-    corner_depth[~np.isfinite(corner_depth)] = 0.0
-    intrusion = corner_depth.max(axis=1) if S else np.zeros(0)
+    centre_opp, intrusion = body_in_oncoming(lanes, ego.x, ego.y, ego.yaw, ego_length_m, ego_width_m)
     in_lane = intrusion >= IN_LANE_M
     moved = np.concatenate([[0.0], np.hypot(np.diff(ego.x), np.diff(ego.y))]) if S else np.zeros(0)
     out["wrong_way_m"] = float(moved[centre_opp].sum())
@@ -420,10 +476,7 @@ def judge(fcd: Fcd, ego: EgoTrack, vtypes: dict[str, VType], lanes: LaneSet, sta
     # head-on standoffs: an opposing vehicle standing in front of the ego while the ego is in an oncoming lane
     rel = np.abs((oyaw - ego.yaw[r] + math.pi) % (2 * math.pi) - math.pi)
     opposing = rel > 0.5 * math.pi
-    ux, uy = np.cos(ego.yaw[r]), np.sin(ego.yaw[r])
-    lon = (cx - ego.x[r]) * ux + (cy - ego.y[r]) * uy
-    lat = -(cx - ego.x[r]) * uy + (cy - ego.y[r]) * ux
-    facing = opposing & ~static_v & (f.speed < STOPPED_MPS) & (lon > 0) & (np.abs(lat) < STANDOFF_LATERAL_M) \
+    facing = standing_in_front(ego.x[r], ego.y[r], ego.yaw[r], cx, cy, oyaw, f.speed) & ~static_v \
         & (gap <= STANDOFF_RANGE_M) & in_lane[r] if len(f) else np.zeros(0, dtype=bool)
     spells = _spells(ego.step[np.unique(r[facing])]) if facing.any() else []
     lengths = [(b - a + 1) * dt for a, b in spells]
@@ -432,9 +485,13 @@ def judge(fcd: Fcd, ego: EgoTrack, vtypes: dict[str, VType], lanes: LaneSet, sta
     out["max_standoff_s"] = float(max(lengths, default=0.0))
     out["min_standoff_gap_m"] = float(gap[facing].min()) if facing.any() else math.inf
     # hard braking near the ego
-    hard = ~static_v & (f.accel <= -dims[:, 2] + HARD_BRAKE_SLACK_MPS2) & (gap <= HARD_BRAKE_RANGE_M)
+    hard = ~static_v & braking_at_limit(f.accel, dims[:, 2]) & (gap <= HARD_BRAKE_RANGE_M)
     out["hard_brakers"] = sorted({str(v) for v in f.vid[hard]})
     out["hard_brakers_oncoming"] = sorted({str(v) for v in f.vid[hard & opposing]})
+    by_ego = np.zeros(len(f), dtype=bool)
+    if hard.any():
+        by_ego[hard] = ego_in_path(ec[r[hard]], cx[hard], cy[hard], oyaw[hard], dims[hard, 0], dims[hard, 1])
+    out["hard_brakers_by_ego"] = sorted({str(v) for v in f.vid[by_ego]})
     return out
 
 

@@ -1,18 +1,24 @@
 """What one ego's run did, step by step: its summary row and its trajectory plot's track (no SUMO).
 
 The SUMO agent (sim/agent.py) and the fleet feed it one step at a time; :meth:`RunLog.summary`
-gives the ``summary.csv`` row (docs/outputs.md).
+gives the ``summary.csv`` row (docs/outputs.md). :meth:`RunLog.meet` counts what ``sim/watch.py``
+saw of the traffic in a step: head-on standoffs in spells (a spell longer than
+:data:`~sumo_acodwa.metrics.interaction.STANDOFF_S` is a standoff, its length counted in steps times
+the step length, as the FCD judge counts it), the distinct vehicles that braked at their limit
+because of the ego, and the junction entries from an unconnected lane.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from sumo_acodwa.config import Config
+from sumo_acodwa.metrics.interaction import STANDOFF_S
 from sumo_acodwa.metrics.records import RunStats
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.world import Command, Snapshot
@@ -41,6 +47,12 @@ class RunLog:
         self.in_oncoming_s = 0.0   # with a side of the body over such a lane [s]
         self.gap_wait_s = 0.0      # held for a gap in the oncoming traffic [s]
         self._last_xy: tuple[float, float] | None = None
+        self.standoff_steps = 0    # steps in which an oncoming vehicle stood in front of the ego in its lane
+        self._spells: list[int] = []   # their spells of consecutive steps, the last one possibly still running
+        self._spell_open = False
+        self.hard_brakers: set[str] = set()   # vehicles that braked at their limit because of the ego
+        self.unconnected: list[str] = []      # junction entries from a lane not leading there (lane->edge@time)
+        self._dt = 0.0
 
     def begin(self, snap: Snapshot, v: float, route: np.ndarray | None) -> None:
         """The first snapshot: where the run starts, at speed ``v``, and its first route's waypoints."""
@@ -75,6 +87,29 @@ class RunLog:
         for vid, c in zip(snap.moving.ids, snap.moving.centre):
             self.track.others.setdefault(vid, []).append(c)
 
+    def meet(self, standoff: bool, hard_brakers: Iterable[str], entry: str, time_s: float, dt_s: float) -> None:
+        """What the ego's watch saw in the step that led to ``time_s`` (sim/watch.py): a standoff step,
+        the vehicles braking at their limit because of the ego, an unconnected entry (``lane->edge``
+        or "")."""
+        self._dt = dt_s
+        if standoff:
+            self.standoff_steps += 1
+            if self._spell_open:
+                self._spells[-1] += 1
+            else:
+                self._spells.append(1)
+        self._spell_open = standoff
+        self.hard_brakers.update(hard_brakers)
+        if entry:
+            self.unconnected.append(f"{entry}@{time_s:.1f}")
+
+    def interaction(self) -> dict[str, Any]:
+        """The interaction columns of the summary (docs/outputs.md)."""
+        lengths = [n * self._dt for n in self._spells]
+        return dict(standoff_s=self.standoff_steps * self._dt, standoffs=sum(x > STANDOFF_S for x in lengths),
+                    max_standoff_s=max(lengths, default=0.0), hard_brakers=len(self.hard_brakers),
+                    unconnected_entries=len(self.unconnected))
+
     def summary(self, cfg: Config, ctrl: Controller | None, *, scenario: str, ego: str, seed: int, reason: str,
                 dt_s: float, wall_s: float, end_detail: str) -> dict[str, Any]:
         """The run's ``summary.csv`` row (docs/outputs.md)."""
@@ -93,5 +128,5 @@ class RunLog:
             wall_time_s=wall_s, red_light_violations=self.red_violations,
             speed_excess_max_mps=max(excess, 0.0) if math.isfinite(excess) else math.nan,
             end_detail=end_detail, wrong_way_m=self.wrong_way_m, in_oncoming_s=self.in_oncoming_s,
-            gap_wait_s=self.gap_wait_s,
+            gap_wait_s=self.gap_wait_s, **self.interaction(),
             **self.stats.summary())

@@ -69,6 +69,7 @@ from sumo_acodwa.sim.rules import Rules
 from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, drivable_area, lane_map, read_net
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 from sumo_acodwa.sim.view import GuiView
+from sumo_acodwa.sim.watch import Watch
 from sumo_acodwa.warmup import ensure_compiled
 
 log = logging.getLogger(__name__)
@@ -257,6 +258,7 @@ class EgoAgent:
         self.ctrl: Controller | None = None
         self.rules: Rules | None = None
         self.footprint: FootprintLeader | None = None
+        self.watch: Watch | None = None
         self.snap: Snapshot | None = None
         self.last_row: dict[str, Any] | None = None
         self.log = RunLog()            # the summary's statistics and the plot's track
@@ -424,6 +426,7 @@ class EgoAgent:
         world.fixed = scene.fixed
         self._subscribed = True
         self.scene = scene
+        self.watch = Watch(scene, net)     # interaction with the traffic, per step (sim/watch.py)
         world.egos.add(ego)
         if cfg.run.traffic_sees_footprint:
             self.footprint = FootprintLeader(c, self.b.error, ego, net, scene.length, scene.width, world.egos,
@@ -580,6 +583,9 @@ class EgoAgent:
         row = step_row(snap, cmd, self._compute_ms, clear, hits, sumo_hits, ro.holds, self._lane_id())
         self.log.record(snap, cmd, clear, self._compute_ms, bool(sumo_hits),
                         ctrl.route.waypoints if ctrl.route is not None else None, row)
+        if self.watch is not None:    # interaction hook: standoffs, hard brakers, junction entries
+            seen = self.watch.observe(e.x, e.y, e.yaw, row["lane"])
+            self.log.meet(seen.standoff, seen.hard_brakers, seen.entry, t, dt)
         self.last_row = row
         row["ego_id"] = self.ego_id
         if self._writer is not None:
