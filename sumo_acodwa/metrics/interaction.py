@@ -363,6 +363,12 @@ def standing_in_front(ex: npt.ArrayLike, ey: npt.ArrayLike, eyaw: npt.ArrayLike,
     return (rel > 0.5 * math.pi) & (speed < STOPPED_MPS) & (lon > 0) & (np.abs(lat) < STANDOFF_LATERAL_M)
 
 
+def standoff_count(lengths_s: list[float]) -> int:
+    """How many spells of standoff steps (their lengths [s]: steps times the step length) last longer than
+    :data:`STANDOFF_S` (30 steps of 0.1 s are 3 s, not more, whatever the rounding of 30 x 0.1)."""
+    return int(sum(x > STANDOFF_S + 1e-9 for x in lengths_s))
+
+
 def braking_at_limit(accel: np.ndarray, decel: np.ndarray) -> np.ndarray:
     """Which vehicles brake at their deceleration limit: acceleration [m/s^2] at most ``-decel`` (their
     vType's) plus :data:`HARD_BRAKE_SLACK_MPS2` (harder braking, up to their emergencyDecel, counts too)."""
@@ -481,7 +487,7 @@ def judge(fcd: Fcd, ego: EgoTrack, vtypes: dict[str, VType], lanes: LaneSet, sta
     spells = _spells(ego.step[np.unique(r[facing])]) if facing.any() else []
     lengths = [(b - a + 1) * dt for a, b in spells]
     out["standoff_s"] = float(len(np.unique(r[facing])) * dt) if facing.any() else 0.0
-    out["standoffs"] = int(sum(x > STANDOFF_S for x in lengths))
+    out["standoffs"] = standoff_count(lengths)
     out["max_standoff_s"] = float(max(lengths, default=0.0))
     out["min_standoff_gap_m"] = float(gap[facing].min()) if facing.any() else math.inf
     # hard braking near the ego

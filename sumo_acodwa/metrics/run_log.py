@@ -4,8 +4,9 @@ The SUMO agent (sim/agent.py) and the fleet feed it one step at a time; :meth:`R
 gives the ``summary.csv`` row (docs/outputs.md). :meth:`RunLog.meet` counts what ``sim/watch.py``
 saw of the traffic in a step: head-on standoffs in spells (a spell longer than
 :data:`~sumo_acodwa.metrics.interaction.STANDOFF_S` is a standoff, its length counted in steps times
-the step length, as the FCD judge counts it), the distinct vehicles that braked at their limit
-because of the ego, and the junction entries from an unconnected lane.
+the step length, as the FCD judge counts it: :func:`~sumo_acodwa.metrics.interaction.standoff_count`),
+the distinct vehicles that braked at their limit because of the ego, and the junction entries from an
+unconnected lane.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from sumo_acodwa.config import Config
-from sumo_acodwa.metrics.interaction import STANDOFF_S
+from sumo_acodwa.metrics.interaction import standoff_count
 from sumo_acodwa.metrics.records import RunStats
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.world import Command, Snapshot
@@ -106,7 +107,7 @@ class RunLog:
     def interaction(self) -> dict[str, Any]:
         """The interaction columns of the summary (docs/outputs.md)."""
         lengths = [n * self._dt for n in self._spells]
-        return dict(standoff_s=self.standoff_steps * self._dt, standoffs=sum(x > STANDOFF_S for x in lengths),
+        return dict(standoff_s=self.standoff_steps * self._dt, standoffs=standoff_count(lengths),
                     max_standoff_s=max(lengths, default=0.0), hard_brakers=len(self.hard_brakers),
                     unconnected_entries=len(self.unconnected))
 
