@@ -33,6 +33,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from sumo_acodwa.metrics import interaction as ia
 from sumo_acodwa.sim.scene import (
@@ -63,6 +64,11 @@ def network_lanes(net: Any) -> tuple[ia.LaneSet, np.ndarray]:
                            s[:, 1].max() + 0.5 * w) for s, w in zip(lanes.shapes, lanes.widths)]).reshape(-1, 4)
         hit = _LANES[id(net)] = (net, lanes, boxes)
     return hit[1], hit[2]
+
+
+def _half_diagonal(length: npt.ArrayLike, width: npt.ArrayLike) -> np.ndarray:
+    """Half the diagonal [m] of rectangles: no point of one lies farther from its centre."""
+    return 0.5 * np.hypot(length, width)
 
 
 @dataclass(frozen=True)
@@ -110,10 +116,10 @@ class Watch:
         if k is None:
             return ""
         shape = self.lanes.shapes[k]
-        p = np.array([[x, y]])
-        d = np.array([ia._point_segment(p, a, b)[0] for a, b in zip(shape[:-1], shape[1:])])
-        a, b = shape[int(np.argmin(d))], shape[int(np.argmin(d)) + 1]
-        rel = abs((math.atan2(b[1] - a[1], b[0] - a[0]) - yaw + math.pi) % (2 * math.pi) - math.pi)
+        a, b = shape[:-1], shape[1:]
+        d = ia._point_segment(np.array([x, y]), a, b)           # to each segment
+        i = int(np.argmin(d))
+        rel = abs((math.atan2(b[i, 1] - a[i, 1], b[i, 0] - a[i, 0]) - yaw + math.pi) % (2 * math.pi) - math.pi)
         return lane_id if rel <= 0.5 * math.pi else ""
 
     def _entry(self, lane: str) -> str:
@@ -131,7 +137,9 @@ class Watch:
         entry = self._entry(self._own_lane(lane_id, x, y, yaw))
         res = sc.c.vehicle.getContextSubscriptionResults(sc.ego_id) or {}
         skip = sc.static_vehicles.keys() | sc.off_road_stopped
-        ids = [v for v in res if v != sc.ego_id and v not in skip]
+        # only a vehicle that stands or brakes can be either (most steps have none)
+        ids = [v for v, w in res.items() if (w[VAR_SPEED] < ia.STOPPED_MPS or w[VAR_ACCELERATION] < 0.0)
+               and v != sc.ego_id and v not in skip]
         if not ids:
             return Seen(entry=entry)
         var = [res[v] for v in ids]
@@ -144,7 +152,9 @@ class Watch:
         cx, cy, oyaw = ia.front_to_centre(fx, fy, np.array([float(w[VAR_ANGLE]) for w in var]), length)
         ego = ia.corners(x, y, yaw, sc.length, sc.width)
         standoff = False
-        front = np.flatnonzero(ia.standing_in_front(x, y, yaw, cx, cy, oyaw, speed))
+        front = np.flatnonzero(ia.standing_in_front(x, y, yaw, cx, cy, oyaw, speed)
+                               & (np.hypot(cx - x, cy - y) <= ia.STANDOFF_RANGE_M + _half_diagonal(sc.length, sc.width)
+                                  + _half_diagonal(length, width)))      # a bound of the exact gap below
         if front.size:
             gap = ia.rect_gap(np.repeat(ego, front.size, axis=0), ia.corners(cx[front], cy[front], oyaw[front],
                                                                              length[front], width[front]))
