@@ -139,8 +139,8 @@ def run_and_judge(cfg: Path, out: Path) -> tuple[dict, dict]:
 def test_a_standoff_on_a_one_lane_street_agrees_with_the_fcd_judge(tmp_path):
     """One lane each way, 700 veh/h oncoming, vans and a row of parked cars (generate --network street
     --lanes 1 --moving 700 --mix parked,van --seed 11): the ego stands in the oncoming lane while an
-    oncoming car stands in front of it (measured 7.2 s online, 7.1 s by the judge: one step, at the
-    0.01 m of FCD's positions)."""
+    oncoming car stands in front of it (measured 7.2 s online, 7.1 s by the judge: in the first step the
+    oncoming car's speed is below 0.1 m/s to SUMO and 0.10 m/s in the FCD's two decimals)."""
     s, j = run_and_judge(ROOT / "tests" / "data" / "standoff" / "street_1x1_straight_s11.sumocfg", tmp_path / "run")
     assert s["standoffs"] >= 1 and s["standoffs"] == j["standoffs"]
     assert s["standoff_s"] > ia.STANDOFF_S
