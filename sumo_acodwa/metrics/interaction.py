@@ -236,9 +236,9 @@ def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.linalg.norm(p - (a + t[..., None] * ab), axis=-1)
 
 
-def rect_gap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distance [m] between pairs of convex quadrilaterals (N, 4, 2) each; 0 where they overlap
-    (separating-axis test on the four edge normals)."""
+def rects_separated(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Whether pairs of rectangles (N, 4, 2) each are apart: the separating-axis test on their edge
+    normals (False: they overlap or touch)."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     sep = np.zeros(a.shape[0], dtype=bool)
     for poly in (a, b):
@@ -248,6 +248,14 @@ def rect_gap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
             pa = np.einsum("nki,ni->nk", a, n)
             pb = np.einsum("nki,ni->nk", b, n)
             sep |= (pa.max(axis=1) < pb.min(axis=1)) | (pb.max(axis=1) < pa.min(axis=1))
+    return sep
+
+
+def rect_gap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance [m] between pairs of convex quadrilaterals (N, 4, 2) each; 0 where they overlap
+    (:func:`rects_separated`)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    sep = rects_separated(a, b)
     d = np.full(a.shape[0], np.inf)
     for p, q in ((a, b), (b, a)):
         for i in range(4):
@@ -385,7 +393,7 @@ def ego_in_path(ego_corners: np.ndarray, cx: np.ndarray, cy: np.ndarray, oyaw: n
     reach = 0.5 * length + 0.5 * HARD_BRAKE_RANGE_M       # centre to the strip's middle
     strip = corners(cx + reach * np.cos(oyaw), cy + reach * np.sin(oyaw), oyaw, HARD_BRAKE_RANGE_M,
                     width + 2.0 * PATH_MARGIN_M)
-    return rect_gap(np.asarray(ego_corners, dtype=float).reshape(-1, 4, 2), strip) <= 0.0
+    return ~rects_separated(np.asarray(ego_corners, dtype=float).reshape(-1, 4, 2), strip)
 
 
 # ----------------------------------------------------------------------------- the judgement

@@ -150,12 +150,14 @@ class Watch:
         speed = np.array([float(w[VAR_SPEED]) for w in var])
         accel = np.array([float(w[VAR_ACCELERATION]) for w in var])
         cx, cy, oyaw = ia.front_to_centre(fx, fy, np.array([float(w[VAR_ANGLE]) for w in var]), length)
-        ego = ia.corners(x, y, yaw, sc.length, sc.width)
+        dist = np.hypot(cx - x, cy - y)
         standoff = False
         front = np.flatnonzero(ia.standing_in_front(x, y, yaw, cx, cy, oyaw, speed)
-                               & (np.hypot(cx - x, cy - y) <= ia.STANDOFF_RANGE_M + _half_diagonal(sc.length, sc.width)
+                               & (dist <= ia.STANDOFF_RANGE_M + _half_diagonal(sc.length, sc.width)
                                   + _half_diagonal(length, width)))      # a bound of the exact gap below
+        ego = None
         if front.size:
+            ego = ia.corners(x, y, yaw, sc.length, sc.width)
             gap = ia.rect_gap(np.repeat(ego, front.size, axis=0), ia.corners(cx[front], cy[front], oyaw[front],
                                                                              length[front], width[front]))
             if (gap <= ia.STANDOFF_RANGE_M).any():
@@ -163,11 +165,16 @@ class Watch:
                                                sc.length, sc.width)
                 standoff = bool(depth[0] >= ia.IN_LANE_M)
         brakers: tuple[str, ...] = ()
-        cand = np.flatnonzero(accel < 0.0)
+        # the ego can lie in a vehicle's strip only ahead of its centre and within the strip's reach (bounds)
+        ahead = (x - cx) * np.cos(oyaw) + (y - cy) * np.sin(oyaw) > -_half_diagonal(sc.length, sc.width)
+        reach = 0.5 * length + ia.HARD_BRAKE_RANGE_M + 0.5 * width + ia.PATH_MARGIN_M + _half_diagonal(sc.length,
+                                                                                                      sc.width)
+        cand = np.flatnonzero((accel < 0.0) & ahead & (dist <= reach))
         if cand.size:
             decel = np.array([self._decel_of(ids[i]) for i in cand])
             hard = cand[ia.braking_at_limit(accel[cand], decel)]
             if hard.size:
+                ego = ia.corners(x, y, yaw, sc.length, sc.width) if ego is None else ego
                 hit = ia.ego_in_path(np.repeat(ego, hard.size, axis=0), cx[hard], cy[hard], oyaw[hard], length[hard],
                                      width[hard])
                 brakers = tuple(ids[i] for i in hard[hit])
