@@ -387,7 +387,10 @@ def ego_in_path(ego_corners: np.ndarray, cx: np.ndarray, cy: np.ndarray, oyaw: n
                 width: np.ndarray) -> np.ndarray:
     """Whether the ego's rectangle (corners (N, 4, 2), one per vehicle) overlaps the strip each vehicle
     (centre, ENU yaw, length, width) is about to drive through: from its front bumper
-    :data:`HARD_BRAKE_RANGE_M` straight ahead, its width plus :data:`PATH_MARGIN_M` either side."""
+    :data:`HARD_BRAKE_RANGE_M` straight ahead, its width plus :data:`PATH_MARGIN_M` either side. The strip
+    is straight: on a bend of radius R its far end lies ``30^2 / (2 R)`` off the lane's centre (3 m at
+    R = 150 m), so there a vehicle braking for the ego farther than about ``sqrt(2 R x 2.1 m)`` ahead (the
+    strip's and the ego's half widths; 25 m at R = 150 m) is not counted."""
     cx, cy, oyaw, length, width = np.broadcast_arrays(*(np.atleast_1d(np.asarray(v, dtype=float))
                                                         for v in (cx, cy, oyaw, length, width)))
     reach = 0.5 * length + 0.5 * HARD_BRAKE_RANGE_M       # centre to the strip's middle
