@@ -245,6 +245,14 @@ def _beside_obstacle(route: Route, st: Stretch, static: ShapeSet, reach_m: float
     return bool(static.subset(near).distance_to_points(pts).min() <= reach_m)
 
 
+def _body_over(lanes: LaneMap, pose: tuple[float, float, float], length: float, half_width: float) -> bool:
+    """Whether a side of the car at ``pose`` (x, y, yaw), at its centre or its front, lies
+    ``-SIDE_MARGIN_M`` deep in an oncoming lane (a car turning out swings its front over first)."""
+    x, y, yaw = pose
+    pts = np.array([[x, y], [x + 0.5 * length * math.cos(yaw), y + 0.5 * length * math.sin(yaw)]])
+    return bool(lanes.sides_opposed(pts, np.array([yaw, yaw]), half_width + SIDE_MARGIN_M).any())
+
+
 def hold_obstacle(route: Route, s: float, what: str) -> Rect:
     """A standing virtual obstacle across the road at route arc length ``s`` [m]."""
     x, y = route.point_at(s)
@@ -302,6 +310,10 @@ class GapKeeper:
         # a pass once begun keeps going unless a vehicle would now meet it (no margin): else a gap
         # taken at the margin's edge flips back to a wait a step later, the car half turned out
         going = last is not None and not last.wait and abs(last.stretch.s_in - st.s_in) < 2.0
+        over = pose is not None and _body_over(lanes, pose, ego_length, half_width)
+        if over and (going or s_ego >= self._pull_out - HOLD_BACK_M):
+            self._committed = st   # pulling out for this stretch, a side well over the line: a wait now stands there
+            return None
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m)
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
@@ -312,7 +324,7 @@ class GapKeeper:
         self.decision = dec
         if not dec.wait:
             return None
-        if pose is not None and bool(lanes.sides_opposed(np.array(pose[:2]), pose[2], half_width + SIDE_MARGIN_M)):
+        if over:
             # a side well over an oncoming lane (back from the last pass): no line to stand at there, it
             # would wait in that lane; the speed cap (:meth:`speed_cap`) slows it for the line ahead
             return None
