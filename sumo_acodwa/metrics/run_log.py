@@ -2,6 +2,12 @@
 
 The SUMO agent (sim/agent.py) and the fleet feed it one step at a time; :meth:`RunLog.summary`
 gives the ``summary.csv`` row (docs/outputs.md).
+
+Junction entries from an unconnected lane are read from the lane SUMO has the ego on (steps.csv's
+``lane``) and the run's lane map (:attr:`~sumo_acodwa.planning.lanes.LaneMap.unconnected`: the route's
+lanes that do not lead on to the route's next edge): one entry each time that lane passes, internal
+junction lanes skipped, from such a lane onto that next edge. SUMO itself would have no connection to
+drive there ("no connection to the next edge").
 """
 
 from __future__ import annotations
@@ -40,6 +46,8 @@ class RunLog:
         self.wrong_way_m = 0.0     # driven with the centre on a lane against the heading [m]
         self.in_oncoming_s = 0.0   # with a side of the body over such a lane [s]
         self.gap_wait_s = 0.0      # held for a gap in the oncoming traffic [s]
+        self.unconnected_entries = 0   # the route's next edge entered from a lane without a connection to it
+        self._edge_lane = ""           # the last lane of a normal edge SUMO had the ego on
         self._last_xy: tuple[float, float] | None = None
 
     def begin(self, snap: Snapshot, v: float, route: np.ndarray | None) -> None:
@@ -67,6 +75,7 @@ class RunLog:
         self._last_xy = (e.x, e.y)
         self.in_oncoming_s += snap.dt if row.get("in_oncoming") else 0.0
         self.gap_wait_s += snap.dt if row.get("wait") else 0.0
+        self._entry(str(row.get("lane") or ""), snap)
         self.stats.add(e.x, e.y, clear, compute_ms, tr.dense, tr.adapted, e.v, sumo_hit, tr.replanned)
         self.track.xy.append((e.x, e.y))
         self.track.speeds.append(e.v)
@@ -74,6 +83,15 @@ class RunLog:
             self.track.routes.append(route)
         for vid, c in zip(snap.moving.ids, snap.moving.centre):
             self.track.others.setdefault(vid, []).append(c)
+
+    def _entry(self, lane: str, snap: Snapshot) -> None:
+        """Count a junction entry from an unconnected lane: SUMO's ``lane`` of the ego (a normal edge's;
+        "" and internal lanes are skipped) is on the route's next edge the last one does not lead to."""
+        if not lane or lane.startswith(":"):
+            return
+        last, self._edge_lane = self._edge_lane, lane
+        if last and snap.lanes is not None and snap.lanes.unconnected.get(last) == lane.rsplit("_", 1)[0]:
+            self.unconnected_entries += 1
 
     def summary(self, cfg: Config, ctrl: Controller | None, *, scenario: str, ego: str, seed: int, reason: str,
                 dt_s: float, wall_s: float, end_detail: str) -> dict[str, Any]:
@@ -93,5 +111,5 @@ class RunLog:
             wall_time_s=wall_s, red_light_violations=self.red_violations,
             speed_excess_max_mps=max(excess, 0.0) if math.isfinite(excess) else math.nan,
             end_detail=end_detail, wrong_way_m=self.wrong_way_m, in_oncoming_s=self.in_oncoming_s,
-            gap_wait_s=self.gap_wait_s,
+            gap_wait_s=self.gap_wait_s, unconnected_entries=self.unconnected_entries,
             **self.stats.summary())

@@ -48,7 +48,7 @@ Buckets: TypeAlias = "tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.n
 #: the exact check: (whether it decides, the road-edge field (flat), the obstacles' buckets)
 Exact: TypeAlias = "tuple[bool, np.ndarray, Buckets]"
 #: the lane raster (:func:`~sumo_acodwa.planning.hybrid_astar.lane_kernel_args`): use, direction (N,),
-#: on_route (N,), its grid, the weights, the slack (N,)
+#: on_route (N,) (the route state, lanes.OFF_ROUTE / ON_ROUTE / ROUTE_END), its grid, the weights, the slack (N,)
 Lanes: TypeAlias = "tuple[bool, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]"
 
 
@@ -406,8 +406,8 @@ def _arc_free(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, 
 
 @kernel
 def _lane_rate(lb: Lanes, x: float, y: float, th: float) -> float:
-    """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost, its body over an
-    oncoming lane included; 0 off the map)."""
+    """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost: the route state's
+    term, its body over an oncoming lane included; 0 off the map)."""
     use, ldir, lroute, lg, lw, lslack = lb
     if not use:
         return 0.0
@@ -422,8 +422,10 @@ def _lane_rate(lb: Lanes, x: float, y: float, th: float) -> float:
     rate = 0.0
     if math.cos(th - d) < lw[2]:
         rate += lw[0]
-    if lroute[k] == 0:
+    if lroute[k] == 0:      # lanes.OFF_ROUTE
         rate += lw[1]
+    elif lroute[k] == 2:    # lanes.ROUTE_END: a lane that does not lead on, before the junction
+        rate += lw[0]
     hw = lw[4]
     sl = lslack[k]
     if hw > 0.0 and sl < hw and (_side_opposed(lg, ldir, lw, x - hw * math.sin(th), y + hw * math.cos(th), th)

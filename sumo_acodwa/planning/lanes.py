@@ -8,7 +8,9 @@ holds, per cell of a :class:`~sumo_acodwa.planning.raster.GridSpec`:
 - ``direction``: the travel direction of the lane the cell centre lies on (ENU
   [rad]; NaN where no lane: junctions, off-road); a centre covered by several
   lanes takes the lane whose centreline is nearest;
-- ``on_route``: the lane belongs to one of the ego's route edges;
+- ``on_route``: the lane's state on the ego's route (uint8): :data:`OFF_ROUTE` (0), the lane is not of
+  a route edge; :data:`ON_ROUTE` (1), it is; :data:`ROUTE_END` (2), it is, but it does not lead on to the
+  route's next edge, and the cell lies on its last stretch before the junction;
 - ``slack``: how far [m] the cell centre lies inside that lane's edge (half its
   width less the distance to its centreline).
 
@@ -17,7 +19,14 @@ heading ``h`` (added to the route grid's move costs and to the Hybrid A*'s arcs)
 ``wrong_way_cost`` where ``cos(h - d) < WRONG_WAY_COS`` (driving against the
 lane: allowed, to pass an obstacle, but dear), plus ``off_route_cost`` on lane
 cells that are not on the route's edges (so the route keeps to the ego's SUMO
-route over an equally short parallel street). Junction cells cost nothing: a
+route over an equally short parallel street), plus ``wrong_way_cost`` again on
+:data:`ROUTE_END` cells, whatever the heading: before a junction the route keeps
+to a lane connected to the route's next edge, as SUMO's strategic lane choice
+does, and enters the junction only from such a lane (a lane change there costs a
+few metres of those cells, a run along the unconnected lane all of its stretch;
+``off_route_cost`` is too cheap to pay for the S-curve of a lane change). Only
+the last stretch is marked (``sim/scene.py``), so a lane that does not lead on
+still serves to pass a parked car farther from the junction. Junction cells cost nothing: a
 turn through a junction has no single lane direction. A crossing move (heading
 perpendicular to the lane) costs nothing, so only the distance driven against a
 lane is paid.
@@ -40,8 +49,8 @@ no SUMO; ``sim/scene.py`` reads the lanes from a SUMO network.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, replace
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -52,7 +61,14 @@ from sumo_acodwa.planning.raster import TILE, TILE_MASK, TILE_SHIFT, GridSpec, T
 #: (more than ~107 deg off the lane's direction; a lane change at 45 deg is not)
 WRONG_WAY_COS = -0.3
 
-Lane = tuple[Sequence[Sequence[float]] | np.ndarray, float, bool]   # (centreline (K, 2) [m], width [m], on the route)
+#: the lane states of :attr:`LaneMap.on_route`: not a lane of the route's edges; one of them; one of them
+#: on its last stretch before a junction, where it does not lead on to the route's next edge
+OFF_ROUTE, ON_ROUTE, ROUTE_END = 0, 1, 2
+
+#: ``(centreline (K, 2) [m], width [m], on the route)``, or with a fourth item ``end_m`` [m]: the lane (on
+#: the route) does not lead on to the route's next edge, and its last ``end_m`` metres are :data:`ROUTE_END`
+Lane = (tuple[Sequence[Sequence[float]] | np.ndarray, float, bool]
+        | tuple[Sequence[Sequence[float]] | np.ndarray, float, bool, float])
 
 
 def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray | float,
@@ -61,7 +77,8 @@ def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray |
     """Extra cost [per metre] of moving with ``heading`` [rad] over cells of lane ``direction`` (NaN: no lane).
 
     ``wrong_way_cost`` where ``cos(heading - direction) < WRONG_WAY_COS``, plus
-    ``off_route_cost`` on lane cells not ``on_route``; 0 off the lanes; with ``slack``,
+    ``off_route_cost`` on lane cells not ``on_route`` (:data:`OFF_ROUTE`), plus ``wrong_way_cost`` on
+    :data:`ROUTE_END` cells (``on_route`` a bool array has none); 0 off the lanes; with ``slack``,
     ``half_width`` > 0 and ``side_opposed`` (a side of the car on a lane against ``heading``,
     :meth:`LaneMap.sides_opposed`), plus :func:`body_share` x ``body_cost`` there (module doc).
     Broadcasts.
@@ -70,8 +87,10 @@ def lane_cost(direction: np.ndarray, on_route: np.ndarray, heading: np.ndarray |
     lane = np.isfinite(d)
     with np.errstate(invalid="ignore"):
         wrong = lane & (np.cos(np.asarray(heading, float) - d) < WRONG_WAY_COS)
-    out = np.where(wrong, float(wrong_way_cost), 0.0) + np.where(lane & ~np.asarray(on_route, bool),
-                                                                 float(off_route_cost), 0.0)
+    state = np.asarray(on_route)
+    out = np.where(wrong, float(wrong_way_cost), 0.0) + np.where(lane & (state == OFF_ROUTE), float(off_route_cost), 0.0)
+    if state.dtype != bool:
+        out = out + np.where(lane & (state == ROUTE_END), float(wrong_way_cost), 0.0)
     if slack is not None and half_width > 0.0 and side_opposed is not None and body_cost > 0.0:
         out = out + float(body_cost) * np.where(lane & np.asarray(side_opposed, bool),
                                                 body_share(slack, half_width), 0.0)
@@ -88,14 +107,19 @@ def body_share(slack: np.ndarray, half_width: float) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class LaneMap:
-    """Per-cell lane direction [rad, ENU; NaN: no lane], route flag (bool) and slack [m; NaN: no lane,
-    or none given: no body term] of a grid.
+    """Per-cell lane direction [rad, ENU; NaN: no lane], route state (uint8: :data:`OFF_ROUTE`,
+    :data:`ON_ROUTE`, :data:`ROUTE_END`; a bool array given reads as the first two) and slack [m; NaN:
+    no lane, or none given: no body term] of a grid.
 
     Dense ``(ny, nx)`` arrays, or (``tiles`` given, as :meth:`from_lanes` builds it) tiles of
     ``TILE x TILE`` cells as the clearance field keeps them: ``direction`` and ``on_route`` are then
     ``(slots, TILE, TILE)``, ``tiles (nty, ntx)`` each tile's slot, 0 for the shared tile without a lane
     (NaN, False). So the lanes along a 2 km route cost their own cells, not the bounding box's.
     Read it through :meth:`cells_at` (any layout), or :meth:`dense`.
+
+    ``unconnected``: the route's lanes that do not lead on to the route's next edge, by the ids of the
+    network the map was read from (lane id -> that edge; ``sim/scene.py``); the planners do not read it
+    (their cells carry :data:`ROUTE_END`), the run's count of junction entries from such a lane does.
     """
 
     spec: GridSpec
@@ -103,10 +127,13 @@ class LaneMap:
     on_route: np.ndarray
     tiles: np.ndarray | None = None
     slack: np.ndarray | None = None
+    unconnected: Mapping[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         d = np.asarray(self.direction, float)
-        r = np.asarray(self.on_route, bool)
+        r = np.asarray(self.on_route)
+        if r.dtype != np.uint8 or r.max(initial=0) > ROUTE_END:
+            r = np.clip(np.asarray(r, np.int64), OFF_ROUTE, ROUTE_END).astype(np.uint8)
         if self.tiles is None:
             want: tuple = self.spec.shape
         else:
@@ -118,7 +145,7 @@ class LaneMap:
         if d.shape != want or r.shape != want:
             raise InputError(f"lane map arrays {d.shape} / {r.shape} do not match the grid {want}")
         object.__setattr__(self, "direction", d)
-        object.__setattr__(self, "on_route", r & np.isfinite(d))
+        object.__setattr__(self, "on_route", np.where(np.isfinite(d), r, np.uint8(OFF_ROUTE)))
         if self.slack is not None:
             k = np.asarray(self.slack, np.float32)   # metres to a few micrometres: half the memory
             if k.shape != want:
@@ -132,40 +159,42 @@ class LaneMap:
 
     # -- construction --------------------------------------------------------
     @staticmethod
-    def from_lanes(lanes: Iterable[Lane], spec: GridSpec, keep: np.ndarray | None = None) -> LaneMap:
-        """Rasterise lanes ``[(centreline (K, 2), width_m, on_route), ...]`` at the cell centres of ``spec``.
+    def from_lanes(lanes: Iterable[Lane], spec: GridSpec, keep: np.ndarray | None = None,
+                   unconnected: Mapping[str, str] | None = None, end_margin_m: float = 0.0) -> LaneMap:
+        """Rasterise lanes ``[(centreline (K, 2), width_m, on_route[, end_m]), ...]`` at the cell centres of
+        ``spec``.
 
         A centre is on a lane when it lies within half the width of one of the
         centreline's segments (a rectangle per segment, flat ends, as SUMO draws
         lanes) or of an inner joint (the round joint of a bend). It takes the
-        direction of the nearest such segment (of any lane), and its slack: that lane's half
-        width less the distance to the segment.
+        direction of the nearest such segment (of any lane), its state, and its slack: that lane's half
+        width less the distance to the segment. A lane on the route with ``end_m`` > 0 is
+        :data:`ROUTE_END` over its last ``end_m`` metres along the centreline (a vertex is put where that
+        stretch begins), :data:`ON_ROUTE` before; so are the :data:`ON_ROUTE` cells of other lanes within
+        ``end_margin_m`` [m] of that stretch (beside it: its ends stay flat), so that a car whose centre
+        keeps out of them keeps its body (half its width up to ``end_margin_m``) out of the lane too.
 
         The map is tiled: only tiles holding a lane cell are allocated, and with ``keep (nty, ntx)``
         bool (e.g. the tiles of the drivable area, :func:`~sumo_acodwa.planning.raster.tiled_mask`) only
         those of them; cells elsewhere read no lane. The values are those of a dense raster, cell for cell.
+        ``unconnected``: the map's :attr:`unconnected`.
         """
         nty, ntx = tile_counts(spec)
         tiles = np.zeros((nty, ntx), np.int64)
         cap, n = 16, 1
         best = np.full((cap, TILE, TILE), np.inf)
         direction = np.full((cap, TILE, TILE), np.nan)
-        on_route = np.zeros((cap, TILE, TILE), bool)
+        on_route = np.zeros((cap, TILE, TILE), np.uint8)
         slack = np.full((cap, TILE, TILE), np.nan, np.float32)
         xs, ys = spec.centres()
+        ends: list[tuple[np.ndarray, np.ndarray, float, tuple[bool, bool]]] = []
         for lane in lanes:
-            try:
-                centreline, width, route = lane
-                pts = np.asarray(centreline, float).reshape(-1, 2)
-                hw = 0.5 * float(width)
-            except (TypeError, ValueError):
-                raise InputError("lanes: a list of (centreline points (K, 2), width_m, on_route)") from None
-            if not (hw > 0 and np.isfinite(pts).all()):
-                raise InputError(f"lane width must be > 0 and points finite, got width {2 * hw}")
-            keep_pts = np.r_[True, np.any(np.abs(np.diff(pts, axis=0)) > 1e-9, axis=1)] if len(pts) else np.zeros(0, bool)
-            pts = pts[keep_pts]
+            pts, hw, states = _lane_segments(lane)
             for i in range(len(pts) - 1):
                 a, b = pts[i], pts[i + 1]
+                if states[i] == ROUTE_END and end_margin_m > 0.0:   # no round joint where the stretch begins
+                    ends.append((a, b, hw + float(end_margin_m), (i > 0 and states[i - 1] == ROUTE_END,
+                                                                  i < len(pts) - 2)))
                 lo, hi = np.minimum(a, b) - hw, np.maximum(a, b) + hw
                 rs, cs = spec.window(lo[0], lo[1], hi[0], hi[1])
                 if rs.stop <= rs.start or cs.stop <= cs.start:
@@ -197,7 +226,7 @@ class LaneMap:
                                 cap *= 2
                                 best = _grown(best, cap, np.inf)
                                 direction = _grown(direction, cap, np.nan)
-                                on_route = _grown(on_route, cap, False)
+                                on_route = _grown(on_route, cap, OFF_ROUTE)
                                 slack = _grown(slack, cap, np.nan)
                             slot, n = n, n + 1
                             tiles[tr, tcol] = slot
@@ -210,9 +239,12 @@ class LaneMap:
                             continue
                         sub[win] = dd[win]
                         direction[slot, ir, ic][win] = heading
-                        on_route[slot, ir, ic][win] = bool(route)
+                        on_route[slot, ir, ic][win] = states[i]
                         slack[slot, ir, ic][win] = hw - dd[win]
-        return LaneMap(spec, direction[:n].copy(), on_route[:n].copy(), tiles, slack[:n].copy())
+        for a, b, reach, joints in ends:
+            _mark_beside(spec, tiles, on_route, a, b, reach, joints)
+        return LaneMap(spec, direction[:n].copy(), on_route[:n].copy(), tiles, slack[:n].copy(),
+                       dict(unconnected or {}))
 
     @staticmethod
     def covering(lanes: Iterable[Lane], bbox: tuple[float, float, float, float], cell_m: float) -> LaneMap:
@@ -244,7 +276,8 @@ class LaneMap:
                      / max(self.spec.nx * self.spec.ny, 1))
 
     def cells_at(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Lane direction and route flag at world points ``(..., 2)`` (the cell holding each; NaN/False outside)."""
+        """Lane direction and route state at world points ``(..., 2)`` (the cell holding each; NaN/:data:`OFF_ROUTE`
+        outside)."""
         d, r, _ = self._at(np.asarray(xy, float), False)
         return d, r
 
@@ -266,7 +299,7 @@ class LaneMap:
             kk = tile_cells(self.tiles, self.spec.nx, r, c)
             d, rr = self.direction.reshape(-1)[kk], self.on_route.reshape(-1)[kk]
             sl = self.slack.reshape(-1)[kk] if want_slack and self.slack is not None else none
-        return np.where(ok, d, np.nan), np.where(ok, rr, False), np.where(ok, sl, np.nan)
+        return np.where(ok, d, np.nan), np.where(ok, rr, np.uint8(OFF_ROUTE)), np.where(ok, sl, np.nan)
 
     def cost_at(self, xy: np.ndarray, heading: np.ndarray | float, wrong_way_cost: float,
                 off_route_cost: float, half_width: float = 0.0, body_cost: float = 0.0) -> np.ndarray:
@@ -292,8 +325,11 @@ class LaneMap:
         return out
 
     def wrong_way(self, xy: np.ndarray, heading: np.ndarray | float) -> np.ndarray:
-        """Whether moving with ``heading`` at points ``(..., 2)`` is against the lane there (bool)."""
-        return self.cost_at(xy, heading, 1.0, 0.0) > 0.5
+        """Whether moving with ``heading`` at points ``(..., 2)`` is against the lane there (bool; the route
+        state plays no part)."""
+        d, _ = self.cells_at(np.asarray(xy, float))
+        with np.errstate(invalid="ignore"):
+            return np.isfinite(d) & (np.cos(np.asarray(heading, float) - d) < WRONG_WAY_COS)
 
     def resample(self, spec: GridSpec, slack: bool = True) -> LaneMap:
         """The map at the cell centres of another grid (the cell of this one holding each centre); with
@@ -302,7 +338,7 @@ class LaneMap:
             return self if slack or self.slack is None else replace(self, slack=None)
         xs, ys = spec.centres()
         d = np.empty(spec.shape)
-        r = np.empty(spec.shape, bool)
+        r = np.empty(spec.shape, np.uint8)
         sl = np.empty(spec.shape, np.float32) if slack and self.slack is not None else None
         step = max(1, (1 << 18) // max(spec.nx, 1))   # rows at a time: no box-sized temporaries
         for r0 in range(0, spec.ny, step):
@@ -310,7 +346,7 @@ class LaneMap:
             d[r0:r0 + step], r[r0:r0 + step], k = self._at(np.stack([gx, gy], -1), sl is not None)
             if sl is not None:
                 sl[r0:r0 + step] = k
-        return LaneMap(spec, d, r, slack=sl)
+        return LaneMap(spec, d, r, slack=sl, unconnected=self.unconnected)
 
     def flat(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(direction (N,), on_route (N,) uint8, slack (N,), geometry (x0, y0, cell, nx, ny, tile
@@ -319,13 +355,13 @@ class LaneMap:
         slack = self.slack if self.slack is not None else np.full(self.direction.shape, np.nan, np.float32)
         if self.tiles is None:
             d = TiledArray.of_dense(self.direction, self.spec, np.nan)
-            r = TiledArray.of_dense(self.on_route.astype(np.uint8), self.spec, 0)
+            r = TiledArray.of_dense(self.on_route, self.spec, 0)
             k = TiledArray.of_dense(slack, self.spec, np.nan)
             return (np.ascontiguousarray(d.flat), np.ascontiguousarray(r.flat), np.ascontiguousarray(k.flat),
                     d.geometry)
         t = TiledArray(self.spec, self.tiles, self.direction)
         return (np.ascontiguousarray(self.direction.reshape(-1)),
-                np.ascontiguousarray(self.on_route.reshape(-1).astype(np.uint8)),
+                np.ascontiguousarray(self.on_route.reshape(-1)),
                 np.ascontiguousarray(slack.reshape(-1)), t.geometry)
 
 
@@ -342,11 +378,70 @@ def wrong_way_length_m(lanes: LaneMap, poses: np.ndarray) -> float:
     return float(np.sum(step[lanes.wrong_way(p[:-1, :2], p[:-1, 2])]))
 
 
-def _grown(a: np.ndarray, n: int, fill: float | bool) -> np.ndarray:
+def _lane_segments(lane: Lane) -> tuple[np.ndarray, float, list[int]]:
+    """A :data:`Lane` checked: its centreline without repeated points, half its width [m] and its
+    segments' states (:func:`_segment_states`)."""
+    try:
+        centreline, width, route, *rest = lane
+        if len(rest) > 1:
+            raise ValueError
+        end_m = float(rest[0]) if rest else 0.0
+        pts = np.asarray(centreline, float).reshape(-1, 2)
+        hw = 0.5 * float(width)
+    except (TypeError, ValueError):
+        raise InputError("lanes: a list of (centreline points (K, 2), width_m, on_route[, end_m])") from None
+    if not (hw > 0 and np.isfinite(pts).all() and end_m >= 0.0):
+        raise InputError(f"lane width must be > 0, points finite and end_m >= 0, got width {2 * hw}, end_m {end_m}")
+    keep_pts = np.r_[True, np.any(np.abs(np.diff(pts, axis=0)) > 1e-9, axis=1)] if len(pts) else np.zeros(0, bool)
+    pts, states = _segment_states(pts[keep_pts], bool(route), end_m)
+    return pts, hw, states
+
+
+def _segment_states(pts: np.ndarray, route: bool, end_m: float) -> tuple[np.ndarray, list[int]]:
+    """The centreline ``pts (K, 2)`` (with a vertex where its last ``end_m`` [m] begin, unless one is
+    there) and each segment's state: :data:`OFF_ROUTE` off the route, else :data:`ROUTE_END` on that
+    last stretch and :data:`ON_ROUTE` before it."""
+    n = max(len(pts) - 1, 0)
+    if not route:
+        return pts, [OFF_ROUTE] * n
+    if end_m <= 0.0 or n == 0:
+        return pts, [ON_ROUTE] * n
+    s = np.r_[0.0, np.cumsum(np.hypot(*np.diff(pts, axis=0).T))]
+    s0 = s[-1] - end_m
+    i = int(np.searchsorted(s, s0, side="right")) - 1    # the segment holding s0 (-1: before the start)
+    if 0 <= i < n and s0 - s[i] > 1e-6 and s[i + 1] - s0 > 1e-6:
+        p = pts[i] + (pts[i + 1] - pts[i]) * ((s0 - s[i]) / (s[i + 1] - s[i]))
+        pts = np.insert(pts, i + 1, p, axis=0)
+        s = np.insert(s, i + 1, s0)
+    return pts, [ROUTE_END if s[j] >= s0 - 1e-6 else ON_ROUTE for j in range(len(pts) - 1)]
+
+
+def _grown(a: np.ndarray, n: int, fill: float) -> np.ndarray:
     """``a`` grown to ``n`` rows, the new ones ``fill``."""
     out = np.full((n,) + a.shape[1:], fill, a.dtype)
     out[:len(a)] = a
     return out
+
+
+def _mark_beside(spec: GridSpec, tiles: np.ndarray, on_route: np.ndarray, a: np.ndarray, b: np.ndarray,
+                 reach: float, joints: tuple[bool, bool]) -> None:
+    """Set the :data:`ON_ROUTE` cells within ``reach`` [m] of the segment a-b (:func:`_segment_cells`) to
+    :data:`ROUTE_END`, in the allocated tiles of a tiled ``on_route (slots, TILE, TILE)``."""
+    lo, hi = np.minimum(a, b) - reach, np.maximum(a, b) + reach
+    rs, cs = spec.window(lo[0], lo[1], hi[0], hi[1])
+    if rs.stop <= rs.start or cs.stop <= cs.start:
+        return
+    xs, ys = spec.centres()
+    for tr in range(rs.start >> TILE_SHIFT, ((rs.stop - 1) >> TILE_SHIFT) + 1):
+        r0, r1 = max(rs.start, tr << TILE_SHIFT), min(rs.stop, (tr + 1) << TILE_SHIFT)
+        for tcol in range(cs.start >> TILE_SHIFT, ((cs.stop - 1) >> TILE_SHIFT) + 1):
+            slot = int(tiles[tr, tcol])
+            if slot == 0:
+                continue
+            c0, c1 = max(cs.start, tcol << TILE_SHIFT), min(cs.stop, (tcol + 1) << TILE_SHIFT)
+            _, ins = _segment_cells(xs[c0:c1], ys[r0:r1], a, b, reach, joints)
+            sub = on_route[slot, r0 & TILE_MASK:(r0 & TILE_MASK) + (r1 - r0), c0 & TILE_MASK:(c0 & TILE_MASK) + (c1 - c0)]
+            sub[ins & (sub == ON_ROUTE)] = ROUTE_END
 
 
 def _segment_cells(xs: np.ndarray, ys: np.ndarray, a: np.ndarray, b: np.ndarray, hw: float,

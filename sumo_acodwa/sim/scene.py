@@ -35,7 +35,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import math
-from collections.abc import Collection, Iterable, Iterator
+from collections.abc import Collection, Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import Any, TypeAlias
 
@@ -48,7 +48,7 @@ from sumo_acodwa.drivable import DEFAULT_CLOSING_M, DrivableArea, lane_polygon
 from sumo_acodwa.errors import EgoNotFoundError, ScenarioError
 from sumo_acodwa.geometry import Disc, Polygon, Rect, ShapeSet
 from sumo_acodwa.planning.episode import exact_clearance  # noqa: F401 - its home was here (tests, callers)
-from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.lanes import Lane, LaneMap
 from sumo_acodwa.planning.raster import GridSpec, tiled_mask
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
 from sumo_acodwa.prediction import PathPrediction
@@ -228,11 +228,27 @@ def drivable_area(net_path: str | Path, net: SumoNet | None = None, route_edges:
 DEFAULT_LANE_CELL_M = 0.25
 
 
+#: how far ahead [s at the lane's speed limit] a lane that does not lead on to the route's next edge is
+#: marked before its junction (:data:`~sumo_acodwa.planning.lanes.ROUTE_END`): SUMO's LC2013 lane-change
+#: model plans a strategic change ``LOOK_FORWARD`` = 10 s at its look-ahead speed before the lane's end
+#: (``lcStrategic`` 1; twice that for a change to the left), 139 m at 50 km/h
+STRATEGIC_LOOK_AHEAD_S = 10.0
+#: how far [m] the ROUTE_END stretch reaches beside itself into the route's other lanes: a car up to 2 m
+#: wide whose centre keeps out of it keeps its body (and the front bumper, by which SUMO puts it on a
+#: lane) out of the lane that does not lead on, also where it turns towards the junction's exit
+ROUTE_END_MARGIN_M = 1.0
+
+
 def lane_map(net: SumoNet, route_edges: Iterable[str] | None, bbox: tuple[float, float, float, float] | GridSpec,
-             cell_m: float = DEFAULT_LANE_CELL_M, area: DrivableArea | None = None) -> LaneMap:
+             cell_m: float = DEFAULT_LANE_CELL_M, area: DrivableArea | None = None,
+             look_ahead_s: float = STRATEGIC_LOOK_AHEAD_S) -> LaneMap:
     """The lanes' travel directions over ``bbox`` (xmin, ymin, xmax, ymax) [m] at ``cell_m``, or over a
     given :class:`GridSpec`: every passenger lane of a normal edge of ``net`` (sumolib) that reaches the
-    box, the lanes of ``route_edges`` (edge ids; internal ones ignored) flagged as the route's.
+    box, the lanes of ``route_edges`` (edge ids in route order; internal ones ignored) flagged as the
+    route's; of those, a lane without a connection to the route's next edge
+    (:func:`route_lane_ends`) is :data:`~sumo_acodwa.planning.lanes.ROUTE_END` over its last
+    ``look_ahead_s`` x its speed limit (at most its length), the route's cells within
+    :data:`ROUTE_END_MARGIN_M` beside that stretch too, and the map's ``unconnected`` names it.
 
     Internal lanes are not drawn: junctions are cells without a direction (no lane term there).
     The map is tiled (:meth:`LaneMap.from_lanes`); with ``area`` (the run's drivable area) only the
@@ -243,8 +259,10 @@ def lane_map(net: SumoNet, route_edges: Iterable[str] | None, bbox: tuple[float,
     keep = None if area is None else tiled_mask(area, spec)[0] != 0
     x0, y0 = spec.x0, spec.y0
     x1, y1 = x0 + spec.nx * spec.cell, y0 + spec.ny * spec.cell
-    route = {e for e in (route_edges or ()) if not e.startswith(":")}
-    lanes = []
+    order = [e for e in (route_edges or ()) if not e.startswith(":")]
+    route = set(order)
+    ends = route_lane_ends(net, order)
+    lanes: list[Lane] = []
     for e in net.getEdges(withInternal=False):
         if e.getFunction() != "":
             continue
@@ -257,8 +275,28 @@ def lane_map(net: SumoNet, route_edges: Iterable[str] | None, bbox: tuple[float,
             lo, hi = pts.min(axis=0) - hw, pts.max(axis=0) + hw
             if hi[0] < x0 or hi[1] < y0 or lo[0] > x1 or lo[1] > y1 or len(pts) < 2:
                 continue
-            lanes.append((pts, 2.0 * hw, on))
-    return LaneMap.from_lanes(lanes, spec, keep)
+            if on and ln.getID() in ends:
+                lanes.append((pts, 2.0 * hw, on, look_ahead_s * float(ln.getSpeed())))
+            else:
+                lanes.append((pts, 2.0 * hw, on))
+    return LaneMap.from_lanes(lanes, spec, keep, unconnected=ends, end_margin_m=ROUTE_END_MARGIN_M)
+
+
+def route_lane_ends(net: SumoNet, route_edges: Sequence[str]) -> dict[str, str]:
+    """The passenger lanes of the route's edges (``route_edges``: ids in order, no internal ones) that
+    have no connection (sumolib ``lane.getOutgoing()``) to the route's next edge while another passenger
+    lane of their edge has one: lane id -> that next edge. An edge none of whose lanes leads on (a cut
+    network) marks none; the last edge has no next one."""
+    out: dict[str, str] = {}
+    for a, b in zip(route_edges, route_edges[1:]):
+        if a == b or not (net.hasEdge(a) and net.hasEdge(b)):
+            continue
+        lanes = [ln for ln in net.getEdge(a).getLanes() if ln.allows("passenger")]
+        leads = {ln.getID(): any(c.getToLane().getEdge().getID() == b and c.getToLane().allows("passenger")
+                                 for c in ln.getOutgoing()) for ln in lanes}
+        if any(leads.values()):
+            out.update((lid, b) for lid, ok in leads.items() if not ok)
+    return out
 
 
 def on_road_share(area: DrivableArea, rect: Rect) -> float:
