@@ -9,7 +9,8 @@ Moving into a cell costs its move length times ``1 + cost``; ACO (eqs 1 and 3) a
 :meth:`RouteGrid.move_costs`, so they prefer wide gaps and still find narrow ones. With a
 :class:`~sumo_acodwa.planning.lanes.LaneMap` the move also pays the lane term of
 :func:`~sumo_acodwa.planning.lanes.lane_cost` for its heading (against the lane, off the
-route), trapezoid rule as the clearance cost.
+route, on a route lane's last stretch where it does not lead on to the route's next edge:
+:data:`~sumo_acodwa.planning.lanes.ROUTE_END`), trapezoid rule as the clearance cost.
 
 The 8-neighbourhood moves (:data:`MOVES`, their lengths and headings) are the grid's; the
 operations on cell paths are :mod:`~sumo_acodwa.planning.paths`'.
