@@ -91,6 +91,12 @@ def _test_hook(run_id: str) -> None:
             os.kill(os.getpid(), signal.SIGKILL)
 
 
+def fleet_outcome(summaries: list[dict[str, Any]]) -> dict[str, int]:
+    """A fleet run's agents: how many, how many reached their goal, how many touched something."""
+    return {"agents": len(summaries), "agents_reached_goal": sum(s.get("end_reason") == "goal" for s in summaries),
+            "agents_contacts": sum(int(bool(int(s.get("collision") or 0))) for s in summaries)}
+
+
 def run_task(task: dict[str, Any], work: Path) -> dict[str, Any]:
     """Run one scenario in this process; never raises (a failure is a result)."""
     from sumo_acodwa.config import Config
@@ -98,11 +104,17 @@ def run_task(task: dict[str, Any], work: Path) -> dict[str, Any]:
     try:
         _test_hook(task["run_id"])
         cfg = Config().with_overrides(task["overrides"])
-        opts = RunOptions(Path(task["scenario"]), work, seed=int(task["seed"]), plot=bool(task["plot"]))
+        automate = {str(k): float(v) for k, v in (task.get("automate") or {}).items()}
+        opts = RunOptions(Path(task["scenario"]), work, seed=int(task["seed"]), plot=bool(task["plot"]),
+                          automate=automate)
         started = time.monotonic()
         res = run_scenario(opts, cfg)
         status = "failed" if res.summary.get("end_reason") == "error" else "ok"
         out = {"status": status, "error": res.error, "exit_code": res.exit_code, "summary": res.summary}
+        if automate:
+            out["fleet"] = fleet_outcome(res.summaries)
+            if not (work / "traffic.csv").is_file():   # the run's point: a run without it is no result
+                out["status"] = "failed"
         if "submitted_s" in task:   # the engine's clock (CLOCK_MONOTONIC: one per machine)
             out["startup_s"] = started - float(task["submitted_s"])
         return out

@@ -51,14 +51,23 @@ def warm_tasks(tasks: list[dict[str, Any]]) -> list[dict[str, Any]]:
         if key in seen:
             continue
         seen.add(key)
+        t = _most_automated(t, [u for u in tasks if u["overrides"] == t["overrides"]])
         over = dict(t["overrides"])
         cap = float(over.get("run.max_sim_time_s", 0) or 0)
         over["run.max_sim_time_s"] = min(cap, WARM_SIM_S) if cap > 0 else WARM_SIM_S
         out.append({"run_id": f"warm-{len(out)}", "scenario": t["scenario"], "overrides": over,
-                    "seed": t["seed"], "plot": False})
+                    "seed": t["seed"], "plot": False, "automate": dict(t.get("automate") or {})})
         if len(out) >= MAX_WARM:
             break
     return out
+
+
+def _most_automated(first: dict[str, Any], same: list[dict[str, Any]]) -> dict[str, Any]:
+    """Of a set-up's tasks, the first with the largest automated share (a share-0 run drives no
+    planner); ``first`` for runs without ``[automate]``."""
+    if not first.get("automate"):
+        return first
+    return max(same, key=lambda u: max((u.get("automate") or {0: 0.0}).values()))
 
 
 def _warm_up(tasks: list[dict[str, Any]]) -> None:

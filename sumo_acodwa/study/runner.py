@@ -4,6 +4,7 @@ Study directory::
 
     DIR/study.toml      the resolved study (every run with its id, seed, overrides)
     DIR/summary.csv     one row per run (see results.COLUMNS)
+    DIR/traffic.csv     with [automate]: every vehicle of every ok run (results.gather_traffic)
     DIR/runs/<run_id>/  the run's own outputs (steps.csv, summary.csv, config.toml,
                         trajectory.png, child.log, result.json)
     DIR/scenarios/      generated scenarios, one folder per layout
@@ -115,13 +116,28 @@ def _generate(study: Study, d: Path) -> dict[str, Path]:
             shutil.rmtree(tmp, ignore_errors=True)
             raise
         files[src.key] = final / rel
+    if study.automate is not None:
+        _check_generated_vtype(study, files)
     return files
+
+
+def _check_generated_vtype(study: Study, files: dict[str, Path]) -> None:
+    """The ``[automate]`` vType is one of every generated scenario's (spec.py checks the files)."""
+    from sumo_acodwa.scenario.files import fleet_sources
+    assert study.automate is not None
+    for src in study.scenarios:
+        if src.generated:
+            types = fleet_sources(files[src.key])[1]
+            if study.automate.vtype not in types:
+                raise StudyError(f"{study.path}: automate.vtype: {study.automate.vtype!r} is no vType of scenario "
+                                 f"{src.key} (its vTypes: {', '.join(sorted(types))})")
 
 
 def _task(run: RunSpec, scenario: Path, d: Path, study: Study) -> dict[str, Any]:
     return {"run_id": run.run_id, "scenario": str(scenario.resolve()), "overrides": dict(run.overrides),
             "seed": run.seed, "plot": study.plot, "timeout_s": study.timeout_s,
-            "run_dir": str((d / "runs" / run.run_id).resolve()), "label": run.label()}
+            "run_dir": str((d / "runs" / run.run_id).resolve()), "label": run.label(),
+            "automate": dict(run.automate)}
 
 
 def _clean_stale(runs_dir: Path) -> None:
@@ -207,6 +223,8 @@ def _run_locked(study: Study, d: Path, n_workers: int, engine: str, scheduler: s
                 eng.close()
             prog.finish()
             results.compact(summary, order)
+            if study.automate is not None:
+                results.gather_traffic(d)
         ids = set(order)
         res.reached_goal = sum(1 for r in results.latest_rows(summary).values()
                                if r["run_id"] in ids and r["status"] == "ok" and r.get("reached_goal") == "1")

@@ -30,7 +30,14 @@ A study is a TOML file::
     [overrides]                              # applied to every run (planners' own win)
     "run.max_sim_time_s" = 60
 
-Expansion is scenarios x planners x seeds. The k-th seed of the study is
+    [automate]                               # optional: a penetration-rate axis
+    vtype = "commuter"                       # a vType of every scenario's route or additional files
+    shares = [0, 0.1, 0.25, 0.5, 1.0]        # fractions of its vehicles the planner drives
+
+Expansion is scenarios x planners x seeds, and x shares with ``[automate]``: each run is then a
+fleet run (``run --automate VTYPE=SHARE``, :mod:`sumo_acodwa.sim.fleet`) whose vehicles of
+``vtype`` are automated when their share pick is below the share; share 0 automates none of
+them and still writes the traffic outputs (traffic.csv from SUMO's tripinfo), the baseline. The k-th seed of the study is
 ``study_seed * 1000 + k`` (SUMO's ``--seed`` and the planner's generator), the
 same for every scenario and planner so that runs pair up. A run's id is a hash
 of its scenario (path relative to the study, or the generate spec), its
@@ -64,7 +71,8 @@ LOCAL_PLANNERS = registry.LOCAL_NAMES
 GLOBAL_PLANNERS = registry.GLOBAL_NAMES
 
 _STUDY_KEYS = {"name", "out", "seed", "timeout_s", "repeats", "seeds", "plot", "description", "scenarios"}
-_TOP_KEYS = {"study", "scenarios", "planners", "overrides"}
+_TOP_KEYS = {"study", "scenarios", "planners", "overrides", "automate"}
+_AUTOMATE_KEYS = {"vtype", "shares"}
 _PLANNER_KEYS = {"name", "local_planner", "weights", "global_planner", "overrides"}
 _FILE_KEYS = {"file"}
 _GEN_KEYS = {"network", "density", "seeds", "seed_range", "allow_blocked"}
@@ -128,9 +136,25 @@ class RunSpec:
     """Every config override of this run (study-wide, then the planner's)."""
     seed_index: int
     seed: int
+    automate: Mapping[str, float] = field(default_factory=dict)
+    """{vType: share} of a fleet run (the study's ``[automate]``); empty: a run of the scenario's egos."""
+
+    @property
+    def share(self) -> float | None:
+        """The automated share of this run (None without ``[automate]``)."""
+        return next(iter(self.automate.values())) if self.automate else None
 
     def label(self) -> str:
-        return f"{self.source.key} / {self.planner.name} / seed {self.seed}"
+        share = f" / {next(iter(self.automate))} {self.share:g}" if self.automate else ""
+        return f"{self.source.key} / {self.planner.name}{share} / seed {self.seed}"
+
+
+@dataclass(frozen=True)
+class AutomateAxis:
+    """The study's ``[automate]`` table: one vType and the shares of it the planner drives."""
+
+    vtype: str
+    shares: tuple[float, ...]
 
 
 @dataclass
@@ -147,6 +171,7 @@ class Study:
     scenarios: list[ScenarioSource]
     planners: list[PlannerSetup]
     runs: list[RunSpec]
+    automate: AutomateAxis | None = None
 
 
 class _Ctx:
@@ -260,12 +285,14 @@ def parse_study(data: Mapping[str, Any], path: Path, ctx: _Ctx | None = None) ->
     if "scenarios" in st and "scenarios" in data:
         raise ctx.error("scenarios", "given both at the top level and in [study]")
     scen_where = "study.scenarios" if "scenarios" in st else "scenarios"
-    scenarios = _parse_scenarios(ctx, st.get("scenarios", data.get("scenarios")), scen_where, base)
+    axis = _parse_automate(ctx, data["automate"]) if "automate" in data else None
+    scenarios = _parse_scenarios(ctx, st.get("scenarios", data.get("scenarios")), scen_where, base,
+                                 fleet=axis is not None)
+    if axis is not None:
+        _check_vtype(ctx, axis, scenarios)
     overrides = _check_overrides(ctx, data.get("overrides", {}), "overrides")
     planners = _parse_planners(ctx, data.get("planners"))
 
-    runs: list[RunSpec] = []
-    seen: dict[str, str] = {}
     merged_of: list[dict[str, Any]] = []   # every override of each planner's runs
     for pi, pl in enumerate(planners):
         merged_of.append({**overrides, **pl.config_overrides()})
@@ -273,31 +300,82 @@ def parse_study(data: Mapping[str, Any], path: Path, ctx: _Ctx | None = None) ->
             Config().with_overrides(merged_of[pi])
         except ConfigError as exc:
             raise ctx.error(f"planners[{pi}]", f"with the study's [overrides]: {exc}") from None
+    runs = _expand(ctx, scenarios, planners, merged_of, axis, seed, repeats)
+    return Study(path, name, out, seed, float(timeout), repeats, plot, desc, overrides, scenarios, planners, runs,
+                 axis)
+
+
+def _expand(ctx: _Ctx, scenarios: list[ScenarioSource], planners: list[PlannerSetup],
+            merged_of: list[dict[str, Any]], axis: AutomateAxis | None, seed: int, repeats: int) -> list[RunSpec]:
+    """scenarios x planners x shares x seeds; an error if two set-ups give the same runs."""
+    runs: list[RunSpec] = []
+    seen: dict[str, str] = {}
+    automations: list[dict[str, float]] = [{axis.vtype: x} for x in axis.shares] if axis else [{}]
     for src in scenarios:
         for pi, (pl, merged) in enumerate(zip(planners, merged_of)):
-            for k in range(repeats):
-                s = seed * SEED_STRIDE + k
-                rid = run_id(src, merged, s)
-                if rid in seen:
-                    raise ctx.error(f"planners[{pi}]", f"runs the same set-up as {seen[rid]} (every run would be twice)")
-                seen[rid] = f"planner {pl.name!r}"
-                runs.append(RunSpec(rid, src, pl, merged, k, s))
-    return Study(path, name, out, seed, float(timeout), repeats, plot, desc, overrides, scenarios, planners, runs)
+            for auto in automations:
+                for k in range(repeats):
+                    s = seed * SEED_STRIDE + k
+                    rid = run_id(src, merged, s, auto)
+                    if rid in seen:
+                        raise ctx.error(f"planners[{pi}]",
+                                        f"runs the same set-up as {seen[rid]} (every run would be twice)")
+                    seen[rid] = f"planner {pl.name!r}"
+                    runs.append(RunSpec(rid, src, pl, merged, k, s, auto))
+    return runs
 
 
-def run_id(src: ScenarioSource, overrides: Mapping[str, Any], seed: int) -> str:
-    """Stable 12-hex-digit hash of what a run depends on."""
+def run_id(src: ScenarioSource, overrides: Mapping[str, Any], seed: int,
+           automate: Mapping[str, float] | None = None) -> str:
+    """Stable 12-hex-digit hash of what a run depends on (``automate`` only when given, so the runs
+    of a study without ``[automate]`` keep their ids)."""
     if src.generated:
         scen: Any = {"network": src.network, "density": src.density, "seed": src.layout_seed,
                      "allow_blocked": src.allow_blocked}
     else:
         scen = src.key
-    blob = json.dumps({"scenario": scen, "overrides": dict(sorted(overrides.items())), "seed": seed},
-                      sort_keys=True, separators=(",", ":"), default=list)
+    what: dict[str, Any] = {"scenario": scen, "overrides": dict(sorted(overrides.items())), "seed": seed}
+    if automate:
+        what["automate"] = dict(sorted(automate.items()))
+    blob = json.dumps(what, sort_keys=True, separators=(",", ":"), default=list)
     return hashlib.sha256(blob.encode()).hexdigest()[:12]
 
 
-def _parse_scenarios(ctx: _Ctx, raw: Any, where: str, base: Path) -> list[ScenarioSource]:
+def _parse_automate(ctx: _Ctx, raw: Any) -> AutomateAxis:
+    tbl = ctx.table(raw, "automate")
+    ctx.keys(tbl, _AUTOMATE_KEYS, "automate")
+    if "vtype" not in tbl:
+        raise ctx.error("automate.vtype", "missing (the id of the vType whose vehicles the planner drives)")
+    vtype = ctx.string(tbl["vtype"], "automate.vtype")
+    raw_shares = tbl.get("shares")
+    if raw_shares is None:
+        raise ctx.error("automate.shares", "missing (fractions of the vType's vehicles, e.g. [0, 0.25, 1.0])")
+    if not isinstance(raw_shares, list) or not raw_shares:
+        raise ctx.error("automate.shares", f"must be a non-empty list of fractions in [0, 1], not {raw_shares!r}")
+    shares: list[float] = []
+    for j, x in enumerate(raw_shares):
+        if isinstance(x, bool) or not isinstance(x, (int, float)) or not 0.0 <= x <= 1.0:
+            raise ctx.error(f"automate.shares[{j}]", f"{x!r}: must be a fraction in [0, 1] (0.25 = 25 %)")
+        if float(x) in shares:
+            raise ctx.error(f"automate.shares[{j}]", f"{x!r} is listed twice")
+        shares.append(float(x))
+    return AutomateAxis(vtype, tuple(shares))
+
+
+def _check_vtype(ctx: _Ctx, axis: AutomateAxis, scenarios: list[ScenarioSource]) -> None:
+    """Every scenario file defines the vType (generated scenarios are checked once written)."""
+    from sumo_acodwa.scenario.files import fleet_sources
+    for src in scenarios:
+        if src.file is None:
+            continue
+        types = fleet_sources(src.file)[1]
+        if axis.vtype not in types:
+            raise ctx.error("automate.vtype", f"{axis.vtype!r} is no vType of scenario {src.key} "
+                                              f"(its vTypes: {', '.join(sorted(types))})")
+
+
+def _parse_scenarios(ctx: _Ctx, raw: Any, where: str, base: Path, fleet: bool = False) -> list[ScenarioSource]:
+    """``fleet``: the runs automate a vType (``[automate]``): a scenario file needs no ego."""
     if raw is None:
         raise ctx.error("", "no scenarios (give scenarios = [\"path/to.sumocfg\", ...] or [[scenarios]] tables)")
     if not isinstance(raw, list) or not raw:
@@ -306,12 +384,12 @@ def _parse_scenarios(ctx: _Ctx, raw: Any, where: str, base: Path) -> list[Scenar
     for i, item in enumerate(raw):
         w = f"{where}[{i}]"
         if isinstance(item, str):
-            out.append(_file_source(ctx, item, w, base))
+            out.append(_file_source(ctx, item, w, base, fleet))
             continue
         tbl = ctx.table(item, w)
         if "file" in tbl:
             ctx.keys(tbl, _FILE_KEYS, w)
-            out.append(_file_source(ctx, tbl["file"], f"{w}.file", base))
+            out.append(_file_source(ctx, tbl["file"], f"{w}.file", base, fleet))
         elif "network" in tbl:
             ctx.keys(tbl, _GEN_KEYS, w)
             out.extend(_gen_sources(ctx, tbl, w, base))
@@ -325,7 +403,7 @@ def _parse_scenarios(ctx: _Ctx, raw: Any, where: str, base: Path) -> list[Scenar
     return out
 
 
-def _file_source(ctx: _Ctx, raw: Any, where: str, base: Path) -> ScenarioSource:
+def _file_source(ctx: _Ctx, raw: Any, where: str, base: Path, fleet: bool = False) -> ScenarioSource:
     from sumo_acodwa.scenario.files import read_scenario
     rel = ctx.string(raw, where)
     p = Path(rel)
@@ -333,7 +411,7 @@ def _file_source(ctx: _Ctx, raw: Any, where: str, base: Path) -> ScenarioSource:
     if not full.is_file():
         raise ctx.error(where, f"scenario file not found: {rel} (looked for {full})")
     try:
-        read_scenario(full)
+        read_scenario(full, None if fleet else "ego")
     except ScenarioError as exc:
         raise ctx.error(where, str(exc)) from None
     key = p.as_posix() if p.is_absolute() else Path(rel).as_posix()
@@ -421,15 +499,19 @@ def _parse_planners(ctx: _Ctx, raw: Any) -> list[PlannerSetup]:
 
 def resolved_toml(study: Study, out_dir: Path) -> str:
     """The expanded study: every planner, scenario and run with its id, seed and overrides."""
+    shares = f"{len(study.automate.shares)} shares x " if study.automate is not None else ""
     lines = [f"# Resolved study {study.name!r}, written by sumo_acodwa batch from {study.path.resolve()}",
              f"# {len(study.runs)} runs = {len(study.scenarios)} scenarios x {len(study.planners)} planners x "
-             f"{study.repeats} seeds; run seed = study seed * {SEED_STRIDE} + seed index", "",
+             f"{shares}{study.repeats} seeds; run seed = study seed * {SEED_STRIDE} + seed index", "",
              "[study]"]
     for k, v in (("name", study.name), ("source", str(study.path.resolve())), ("out", str(out_dir.resolve())),
                  ("seed", study.seed), ("repeats", study.repeats), ("timeout_s", study.timeout_s),
                  ("plot", study.plot), ("description", study.description), ("runs", len(study.runs))):
         lines.append(f"{k} = {toml_value(v)}")
     lines += ["", "[overrides]"] + [f"{json.dumps(k)} = {toml_value(v)}" for k, v in study.overrides.items()]
+    if study.automate is not None:
+        lines += ["", "[automate]", f"vtype = {toml_value(study.automate.vtype)}",
+                  f"shares = {toml_value(list(study.automate.shares))}"]
     for p in study.planners:
         lines += ["", "[[planners]]", f"name = {toml_value(p.name)}", f"local_planner = {toml_value(p.local_planner)}"]
         if p.weights is not None:
@@ -448,4 +530,6 @@ def resolved_toml(study: Study, out_dir: Path) -> str:
         lines += ["", "[[runs]]", f"run_id = {toml_value(r.run_id)}", f"scenario = {toml_value(r.source.key)}",
                   f"planner = {toml_value(r.planner.name)}", f"seed_index = {r.seed_index}", f"seed = {r.seed}",
                   f"overrides = {toml_value(dict(sorted(r.overrides.items())))}"]
+        if r.automate:
+            lines.append(f"automate = {toml_value(dict(r.automate))}")
     return "\n".join(lines) + "\n"
