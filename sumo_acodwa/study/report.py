@@ -13,6 +13,14 @@ Reads ``DIR/summary.csv`` (the last row of each run) and writes into ``DIR/repor
   clearance (``aco - dwa`` [m]); means with t intervals over the pairs.
 - ``report.md`` with both tables, and ``steps_vs_density.png``, ``success_vs_density.png``
   (the x axis is the scenario where a study has no generated densities).
+- With ``[automate]`` (a penetration-rate study): ``traffic.csv`` in the study directory (every
+  vehicle of every ok run, :func:`~sumo_acodwa.study.results.gather_traffic`) and
+  ``traffic_by_share.csv``, one row per scenario x planner x share x vehicle class
+  (``automated``, ``human``, ``all``): SUMO's travel time (tripinfo ``duration``), ``timeLoss`` and
+  ``waitingTime`` of the trips that finished, averaged per run and then over the runs (the seeds)
+  with a Student-t 95 % interval, the vehicles that departed and finished per run, and the
+  automated agents' outcomes (reached their goal, ended otherwise by reason, contacts); a table
+  of it in report.md.
 """
 
 from __future__ import annotations
@@ -53,7 +61,8 @@ def load_runs(study_dir: Path) -> pd.DataFrame:
     if not rows:
         raise StudyError(f"{path} holds no finished runs")
     df = pd.DataFrame(rows, columns=results.COLUMNS)
-    for c in ("steps", "path_length_m", "min_clearance_m", "mean_compute_ms", "seed", "sumo_collisions"):
+    for c in ("steps", "path_length_m", "min_clearance_m", "mean_compute_ms", "seed", "sumo_collisions", "agents",
+              "agents_reached_goal", "agents_contacts"):
         df[c] = pd.to_numeric(df[c], errors="coerce")
     for c in ("reached_goal", "collision"):
         df[c] = df[c].astype(str).eq("1")
@@ -259,8 +268,115 @@ COMPARE_OUT = (["scenario", "density", "aco_planner", "dwa_planner", "pairs"]
                   for s in ("_mean", "_ci_lo", "_ci_hi")])
 
 
+# --- traffic by automated share (studies with [automate]) ------------------------------------
+
+CLASSES = ("automated", "human", "all")
+TRAFFIC_MEANS = [("duration_s", "travel time [s]"), ("time_loss_s", "time loss [s]"),
+                 ("waiting_time_s", "waiting time [s]")]
+TRAFFIC_OUT = (["scenario", "planner", "automate_vtype", "share", "vehicle_class", "runs", "departed_per_run",
+                "finished_per_run"]
+               + [f"{c}{s}" for c, _ in TRAFFIC_MEANS for s in ("_mean", "_ci_lo", "_ci_hi", "_n")]
+               + ["agents", "agents_reached_goal", "agents_ended_otherwise", "agents_contacts"])
+
+
+def load_traffic(study_dir: Path) -> pd.DataFrame | None:
+    """The study's traffic.csv (gathered anew from the runs), numeric columns parsed; None when no
+    run wrote traffic."""
+    import pandas as pd
+    path = results.gather_traffic(study_dir)
+    if path is None:
+        return None
+    tr = pd.read_csv(path, dtype={"run_id": str, "scenario": str, "planner": str, "automate_vtype": str,
+                                  "id": str, "vtype": str})
+    for c in ("automated", "finished"):
+        tr[c] = tr[c].astype(str).isin(("1", "True", "true"))
+    return tr
+
+
+def _agent_ends(study_dir: Path, run_ids: list[str]) -> dict[str, int]:
+    """How the automated agents of these runs ended: {end_reason: count} (their summary.csv rows)."""
+    import csv
+    ends: dict[str, int] = {}
+    for rid in run_ids:
+        try:
+            with open(study_dir / "runs" / rid / "summary.csv", newline="", encoding="utf-8") as fh:
+                for row in csv.DictReader(fh):
+                    ends[row["end_reason"]] = ends.get(row["end_reason"], 0) + 1
+        except OSError:
+            continue
+    return ends
+
+
+def traffic_by_share(study_dir: Path, runs: pd.DataFrame, tr: pd.DataFrame) -> list[dict[str, Any]]:
+    """One dict per scenario x planner x share x vehicle class (see the module docstring). Each run
+    counts once: the mean over its finished trips of the class; the interval is over the runs."""
+    out = []
+    ok = runs[runs["status"] == "ok"].copy()
+    ok["share_f"] = _numeric(ok["share"])
+    for (scen, planner, share), cell in ok.groupby(["scenario", "planner", "share_f"], sort=True):
+        ids = list(cell["run_id"])
+        ends = _agent_ends(study_dir, ids)
+        reached = ends.get("goal", 0)
+        contacts = int(_numeric(cell["agents_contacts"]).fillna(0).sum())
+        for cls in CLASSES:
+            per_run: dict[str, list[float]] = {c: [] for c, _ in TRAFFIC_MEANS}
+            departed, finished = [], []
+            for rid in ids:
+                v = tr[tr["run_id"] == rid]
+                if cls != "all":
+                    v = v[v["automated"] == (cls == "automated")]
+                fin = v[v["finished"]]
+                departed.append(len(v))
+                finished.append(len(fin))
+                for c, _ in TRAFFIC_MEANS:
+                    if len(fin):
+                        per_run[c].append(float(fin[c].mean()))
+            row: dict[str, Any] = dict(
+                scenario=scen, planner=planner, automate_vtype=cell["automate_vtype"].iloc[0], share=float(share),
+                vehicle_class=cls, runs=len(ids), departed_per_run=sum(departed) / len(ids),
+                finished_per_run=sum(finished) / len(ids), agents=sum(ends.values()), agents_reached_goal=reached,
+                agents_ended_otherwise=", ".join(f"{n} {r}" for r, n in sorted(ends.items()) if r != "goal"),
+                agents_contacts=contacts)
+            for c, _ in TRAFFIC_MEANS:
+                m, lo, hi, n = mean_ci(per_run[c])
+                row.update({f"{c}_mean": m, f"{c}_ci_lo": lo, f"{c}_ci_hi": hi, f"{c}_n": n})
+            out.append(row)
+    return out
+
+
+def _numeric(col: Any) -> Any:
+    import pandas as pd
+    return pd.to_numeric(col, errors="coerce")
+
+
+def _traffic_markdown(rows: list[dict[str, Any]]) -> list[str]:
+    if not rows:
+        return []
+    vtype = rows[0]["automate_vtype"]
+    lines = ["", f"## Traffic by automated share of vType {vtype!r}", "",
+             "SUMO's tripinfo of every vehicle (`traffic.csv`): the mean over a run's finished trips of each "
+             "class, then the mean over the runs (seeds) with a 95 % t interval. Departed and finished are "
+             "vehicles per run; agents (all runs of the share): reached their goal / ended otherwise; "
+             "contacts by exact geometry.", "",
+             "| scenario | planner | share % | class | runs | departed | finished | travel time [s] | "
+             "time loss [s] | waiting time [s] | agents reached / other | contacts |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        agents = (f"{r['agents_reached_goal']} / {r['agents'] - r['agents_reached_goal']}"
+                  + (f" ({r['agents_ended_otherwise']})" if r["agents_ended_otherwise"] else "")
+                  if r["vehicle_class"] == "automated" else "")
+        contacts = str(r["agents_contacts"]) if r["vehicle_class"] == "automated" else ""
+        lines.append(
+            f"| {r['scenario']} | {r['planner']} | {100 * r['share']:g} | {r['vehicle_class']} | {r['runs']} | "
+            f"{r['departed_per_run']:.1f} | {r['finished_per_run']:.1f} | "
+            + " | ".join(_fmt(r[f"{c}_mean"], r[f"{c}_ci_lo"], r[f"{c}_ci_hi"], 1) for c, _ in TRAFFIC_MEANS)
+            + f" | {agents} | {contacts} |")
+    return lines
+
+
 def report(study_dir: str | Path) -> Path:
-    """Write DIR/report/ (report.csv, comparison.csv, report.md, plots); returns that folder."""
+    """Write DIR/report/ (report.csv, comparison.csv, report.md, plots; with traffic:
+    traffic_by_share.csv and DIR/traffic.csv); returns that folder."""
     d = Path(study_dir)
     df = load_runs(d)
     out = d / "report"
@@ -270,7 +386,13 @@ def report(study_dir: str | Path) -> Path:
     _write_csv(out / "report.csv", summ, SUMMARY_OUT)
     _write_csv(out / "comparison.csv", comp, COMPARE_OUT)
     plots = _plot(summ, out)
-    (out / "report.md").write_text(_markdown(d, df, summ, comp, plots), encoding="utf-8")
+    text = _markdown(d, df, summ, comp, plots)
+    tr = load_traffic(d) if (df["automate_vtype"].fillna("") != "").any() else None
+    if tr is not None:
+        rows = traffic_by_share(d, df, tr)
+        _write_csv(out / "traffic_by_share.csv", rows, TRAFFIC_OUT)
+        text += "\n".join(_traffic_markdown(rows)) + "\n"
+    (out / "report.md").write_text(text, encoding="utf-8")
     return out
 
 

@@ -25,11 +25,17 @@ from sumo_acodwa.study.spec import RunSpec
 STATUSES = ("ok", "failed", "timeout")
 STUDY_COLUMNS = [
     "run_id", "status", "error", "scenario", "network", "density", "layout_seed", "planner",
-    "local_planner", "global_planner", "weights", "overrides", "seed_index", "seed", "exit_code",
+    "local_planner", "global_planner", "weights", "automate_vtype", "share", "overrides", "seed_index", "seed",
+    "exit_code",
 ]
+FLEET_COLUMNS = ["agents", "agents_reached_goal", "agents_contacts"]
+"""A fleet run's agents (``[automate]`` studies; empty otherwise): made, reached their goal, touched something."""
 _FROM_RUN = [c for c in SUMMARY_COLUMNS if c not in ("planner", "global_planner", "weights", "seed")]
 # The run's own "scenario" is its name (the .sumocfg stem); the study's "scenario" is its key.
-COLUMNS = STUDY_COLUMNS + ["scenario_name" if c == "scenario" else c for c in _FROM_RUN] + ["run_wall_s"]
+COLUMNS = (STUDY_COLUMNS + ["scenario_name" if c == "scenario" else c for c in _FROM_RUN] + FLEET_COLUMNS
+           + ["run_wall_s"])
+TRAFFIC_RUN_COLUMNS = ["run_id", "scenario", "planner", "automate_vtype", "share", "seed_index", "seed"]
+"""The study-level traffic.csv: these columns of the run, then the run's traffic.csv row (sim/cosim.py)."""
 TIMING_COLUMNS = (*TIMING_SUMMARY_COLUMNS, "run_wall_s")
 """Columns that measure time on this machine: they differ between repeated runs of one study."""
 
@@ -43,13 +49,17 @@ def make_row(run: RunSpec, result: Mapping[str, Any]) -> dict[str, Any]:
         scenario=src.key, network=src.network or "", density="" if src.density is None else src.density,
         layout_seed="" if src.layout_seed is None else src.layout_seed, planner=run.planner.name,
         local_planner=cfg.planner.local_planner, global_planner=cfg.planner.global_planner,
-        weights=cfg.dwa.weights,
+        weights=cfg.dwa.weights, automate_vtype=next(iter(run.automate), ""),
+        share="" if run.share is None else run.share,
         overrides=json.dumps(dict(sorted(run.overrides.items())), sort_keys=True, separators=(",", ":")),
         seed_index=run.seed_index, seed=run.seed, exit_code=result.get("exit_code", ""),
         run_wall_s=result.get("run_wall_s", ""))
     summary = result.get("summary") or {}
     for c in _FROM_RUN:
         row["scenario_name" if c == "scenario" else c] = summary.get(c, "")
+    fleet = result.get("fleet") or {}
+    for c in FLEET_COLUMNS:
+        row[c] = fleet.get(c, "")
     if not row["scenario_name"]:
         row["scenario_name"] = Path(src.key).stem if not src.generated else src.dir_name
     return row
@@ -126,3 +136,24 @@ def read_run_dir(run_dir: Path) -> dict[str, Any] | None:
     status = "failed" if summ.get("end_reason") == "error" else "ok"
     return {"status": status, "error": "" if status == "ok" else "SUMO failed mid-run (recovered from summary.csv)",
             "exit_code": 0 if summ.get("end_reason") == "goal" else 1, "summary": summ, "recovered": True}
+
+
+def gather_traffic(study_dir: Path) -> Path | None:
+    """``DIR/traffic.csv``: every vehicle of every ok run's ``traffic.csv``, one row each, after the
+    run's TRAFFIC_RUN_COLUMNS (written atomically); None when no run wrote traffic."""
+    from sumo_acodwa.sim.cosim import TRAFFIC_COLUMNS
+    d = Path(study_dir)
+    rows = [r for r in latest_rows(d / "summary.csv").values() if r["status"] == "ok"]
+    lines: list[str] = []
+    for r in rows:
+        try:
+            text = (d / "runs" / r["run_id"] / "traffic.csv").read_text(encoding="utf-8")
+        except OSError:
+            continue
+        head = [r.get(c, "") for c in TRAFFIC_RUN_COLUMNS]
+        lines += [csv_line(head + [t.get(c, "") for c in TRAFFIC_COLUMNS]) for t in csv.DictReader(io.StringIO(text))]
+    if not lines and not any((d / "runs" / r["run_id"] / "traffic.csv").is_file() for r in rows):
+        return None
+    out = d / "traffic.csv"
+    write_text_atomic(out, csv_line(TRAFFIC_RUN_COLUMNS + TRAFFIC_COLUMNS) + "".join(lines))
+    return out
