@@ -31,7 +31,7 @@ def small_mixed(d: Path, end_s: int = 70, flow_end_s: int = 10) -> Path:
     cfg = (MIXED / "real_berlin_mixed.sumocfg").read_text()
     cfg = cfg.replace("../../networks/", f"{REPO.as_posix()}/networks/").replace(
         "../real_berlin/", f"{REPO.as_posix()}/scenarios/real_berlin/").replace(
-        '<end value="180"/>', f'<end value="{end_s}"/>')
+        '<end value="240"/>', f'<end value="{end_s}"/>')
     rou = re.sub(r'end="100"', f'end="{flow_end_s}"', (MIXED / "real_berlin_mixed.rou.xml").read_text())
     (d / "real_berlin_mixed.sumocfg").write_text(cfg)
     (d / "real_berlin_mixed.rou.xml").write_text(rou)
@@ -149,10 +149,11 @@ def test_small_penetration_study_traffic_by_share_and_class(tmp_path):
     assert {v["id"] for v in by_share[0.0] if v["automated"] == "1"} == set()
     assert {v["id"] for v in by_share[1.0] if v["automated"] == "1"} == {
         v["id"] for v in by_share[1.0] if v["vtype"] == "commuter"} == {"commuter.0", "commuter.1"}
-    # the first commuter finishes its 280 m before the end (70 s), driven by SUMO or by the planner
+    # a commuter finishes its 280 m before the end (70 s), driven by SUMO or by the planner
     for vs in by_share.values():
-        first = next(v for v in vs if v["id"] == "commuter.0")
-        assert first["finished"] == "1" and 15.0 < _num(first, "duration_s") < 70.0
+        done = [v for v in vs if v["vtype"] == "commuter" and v["finished"] == "1"]
+        assert done and all(15.0 < _num(v, "duration_s") < 70.0 for v in done)
+    assert 1 <= int(runs[1.0]["agents_reached_goal"]) <= 2
 
     out = report(d)
     with open(out / "traffic_by_share.csv", newline="") as fh:
@@ -164,10 +165,11 @@ def test_small_penetration_study_traffic_by_share_and_class(tmp_path):
     assert cell[(1.0, "automated")]["departed_per_run"] == "2.0"
     assert cell[(1.0, "automated")]["agents"] == "2" and cell[(1.0, "automated")]["agents_contacts"] == "0"
     assert cell[(0.0, "human")]["departed_per_run"] == "8.0" and cell[(1.0, "human")]["departed_per_run"] == "6.0"
-    for key in ((0.0, "human"), (0.0, "all"), (1.0, "automated"), (1.0, "all")):
+    for key in ((0.0, "human"), (0.0, "all"), (1.0, "automated"), (1.0, "human"), (1.0, "all")):
         m = float(cell[key]["duration_s_mean"])
         assert math.isfinite(m) and 15.0 < m < 70.0, key
-        assert float(cell[key]["time_loss_s_mean"]) >= 0.0
+        assert 0.0 <= float(cell[key]["time_loss_s_mean"]) < m, key
+        assert int(cell[key]["duration_s_n"]) == 1, key          # one run (seed) per share
     md = (out / "report.md").read_text()
     assert "## Traffic by automated share of vType 'commuter'" in md
-    assert md.count("| real_berlin_mixed | aco-dwa | ") == 6 or md.count("| aco-dwa | 100 | automated |") == 1
+    assert md.count("| aco-dwa | 100 | automated | 1 | 2.0 |") == 1 and md.count("| aco-dwa | 0 | human | 1 | 8.0 |") == 1

@@ -16,7 +16,7 @@ Reads ``DIR/summary.csv`` (the last row of each run) and writes into ``DIR/repor
 - With ``[automate]`` (a penetration-rate study): ``traffic.csv`` in the study directory (every
   vehicle of every ok run, :func:`~sumo_acodwa.study.results.gather_traffic`) and
   ``traffic_by_share.csv``, one row per scenario x planner x share x vehicle class
-  (``automated``, ``human``, ``all``): SUMO's travel time (tripinfo ``duration``), ``timeLoss`` and
+  (``automated``, ``human``, ``all``; the scenario by its name): SUMO's travel time (tripinfo ``duration``), ``timeLoss`` and
   ``waitingTime`` of the trips that finished, averaged per run and then over the runs (the seeds)
   with a Student-t 95 % interval, the vehicles that departed and finished per run, and the
   automated agents' outcomes (reached their goal, ended otherwise by reason, contacts); a table
@@ -250,7 +250,8 @@ def _plot(summ: list[dict[str, Any]], out: Path) -> list[str]:
             ax.set_ylim(-5, 105)
         ax.set_title(title, fontsize=10)
         ax.grid(alpha=0.3)
-        ax.legend(title="planner")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(title="planner")
         fig.tight_layout()
         fig.savefig(out / fname, dpi=110)
         plt.close(fig)
@@ -332,7 +333,7 @@ def traffic_by_share(study_dir: Path, runs: pd.DataFrame, tr: pd.DataFrame) -> l
                     if len(fin):
                         per_run[c].append(float(fin[c].mean()))
             row: dict[str, Any] = dict(
-                scenario=scen, planner=planner, automate_vtype=cell["automate_vtype"].iloc[0], share=float(share),
+                scenario=cell["scenario_name"].iloc[0] or scen, planner=planner, automate_vtype=cell["automate_vtype"].iloc[0], share=float(share),
                 vehicle_class=cls, runs=len(ids), departed_per_run=sum(departed) / len(ids),
                 finished_per_run=sum(finished) / len(ids), agents=sum(ends.values()), agents_reached_goal=reached,
                 agents_ended_otherwise=", ".join(f"{n} {r}" for r, n in sorted(ends.items()) if r != "goal"),
