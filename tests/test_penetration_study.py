@@ -15,6 +15,8 @@ import pytest
 
 from sumo_acodwa.errors import StudyError
 from sumo_acodwa.study import results
+from sumo_acodwa.study.engines import LocalEngine
+from sumo_acodwa.study.forkserver import warm_tasks
 from sumo_acodwa.study.report import TRAFFIC_OUT, report
 from sumo_acodwa.study.runner import run_study
 from sumo_acodwa.study.spec import load_study
@@ -55,6 +57,15 @@ def test_shipped_study_expands_shares_x_seeds():
     assert sorted({r.share for r in st.runs}) == [0.0, 0.1, 0.25, 0.5, 1.0]
     assert {r.seed for r in st.runs} == {29000, 29001, 29002}
     assert all(dict(r.automate) == {"commuter": r.share} for r in st.runs)
+
+
+def test_a_fleet_study_warms_up_with_nobody_automated():
+    """The fork server's warm-up of a fleet study drives no agent (an agent's replanning worker
+    would leave a thread, and a process with threads cannot fork); other studies' warm-ups keep theirs."""
+    tasks = [{"scenario": "s.sumocfg", "overrides": {"a": 1}, "seed": 7, "automate": {"commuter": x}} for x in (1.0, 0.5)]
+    warm = warm_tasks(tasks + [{"scenario": "s.sumocfg", "overrides": {"a": 2}, "seed": 7}])
+    assert [w["automate"] for w in warm] == [{"commuter": 0.0}, {}]
+    assert [w["overrides"]["run.max_sim_time_s"] for w in warm] == [4.0, 4.0]
 
 
 def test_runs_without_automate_keep_their_ids(tmp_path):
@@ -113,16 +124,18 @@ def _num(row: dict[str, str], col: str) -> float:
 
 @pytest.mark.sumo
 @pytest.mark.slow
-def test_small_penetration_study_traffic_by_share_and_class(tmp_path):
+def test_small_penetration_study_traffic_by_share_and_class(tmp_path, monkeypatch):
     """Shares 0 and 1 of the 2 commuters, one seed, on the local engine. The study's traffic.csv has
     every vehicle of both runs with the run's share: at share 0 no vehicle is automated (the human
     baseline still has its tripinfo rows), at share 1 every commuter is and nothing else; the
     numbers are finite and positive. The report's table has a row per share and class, the share-1
     automated row with both agents and no contacts."""
     study = write_study(tmp_path)
-    res = run_study(study, out=tmp_path / "out", engine="local", workers=2, fork=False)
+    monkeypatch.setattr(LocalEngine, "warm_wait_s", 300.0)   # the runs are forked from the warmed-up server
+    res = run_study(study, out=tmp_path / "out", engine="local", workers=2)
     assert res.all_ok, (tmp_path / "out" / "summary.csv").read_text()
     d = res.out_dir
+    assert "Traceback" not in (d / "forkserver.log").read_text()   # it warmed up and forked
     runs = {float(r["share"]): r for r in results.latest_rows(d / "summary.csv").values()}
     assert set(runs) == {0.0, 1.0}
     assert runs[0.0]["agents"] == "0" and runs[0.0]["end_reason"] == "no automated vehicle"

@@ -6,7 +6,8 @@ numba and libsumo and the planners, and loading the compiled kernels from numba'
 The engines (:class:`sumo_acodwa.study.engines.ForkServer`) start multiprocessing's
 ``forkserver`` with this module as its preload, so that the server pays that once: it
 imports everything, drives a few seconds of the study's first runs (one per planner set-up,
-outputs thrown away) so that every kernel those planners use is loaded, and then forks one
+outputs thrown away; a fleet study's with nobody automated, :func:`_no_agents`) so that every
+kernel those planners use is loaded, and then forks one
 child per run (:func:`sumo_acodwa.study.child.run_forked`). Each child is still a process
 of its own, a copy of the warmed-up one: a run that crashes, hangs or is killed takes
 nothing else with it, and its state starts from the same point as every other run's.
@@ -51,23 +52,21 @@ def warm_tasks(tasks: list[dict[str, Any]]) -> list[dict[str, Any]]:
         if key in seen:
             continue
         seen.add(key)
-        t = _most_automated(t, [u for u in tasks if u["overrides"] == t["overrides"]])
         over = dict(t["overrides"])
         cap = float(over.get("run.max_sim_time_s", 0) or 0)
         over["run.max_sim_time_s"] = min(cap, WARM_SIM_S) if cap > 0 else WARM_SIM_S
         out.append({"run_id": f"warm-{len(out)}", "scenario": t["scenario"], "overrides": over,
-                    "seed": t["seed"], "plot": False, "automate": dict(t.get("automate") or {})})
+                    "seed": t["seed"], "plot": False, "automate": _no_agents(t.get("automate") or {})})
         if len(out) >= MAX_WARM:
             break
     return out
 
 
-def _most_automated(first: dict[str, Any], same: list[dict[str, Any]]) -> dict[str, Any]:
-    """Of a set-up's tasks, the first with the largest automated share (a share-0 run drives no
-    planner); ``first`` for runs without ``[automate]``."""
-    if not first.get("automate"):
-        return first
-    return max(same, key=lambda u: max((u.get("automate") or {0: 0.0}).values()))
+def _no_agents(automate: dict[str, float]) -> dict[str, float]:
+    """A fleet run's warm-up automates nobody (share 0): it imports and starts SUMO as the runs do,
+    and leaves no thread behind (a fleet agent's replanning worker outlives the run, and a process
+    with threads cannot fork), so the server forks; the runs load the kernels themselves."""
+    return {k: 0.0 for k in automate}
 
 
 def _warm_up(tasks: list[dict[str, Any]]) -> None:
