@@ -5,7 +5,8 @@
                                    [--table docs/tables/penetration.md]
 
 Reads a study with ``[automate]`` (its summary.csv and every run's traffic.csv, SUMO's tripinfo):
-per share and vehicle class, the mean over each run's finished trips, then the mean over the runs
+per share and vehicle class, the mean over each run's trips (parked cars aside; a trip unfinished
+at the end counted until then, so a lower bound where not all finished), then the mean over the runs
 (the seeds) with a Student-t 95 % interval, as the study report's "Traffic by automated share"
 table (:func:`sumo_acodwa.study.report.traffic_by_share`). Draws two panels (travel time =
 tripinfo ``duration``, and ``timeLoss``) against the share in %, and writes the table as markdown.
@@ -61,8 +62,8 @@ def draw(rows: list[dict[str, Any]], out: Path) -> None:
         ax.grid(alpha=0.3)
     runs = max(r["runs"] for r in rows)
     axes[0].legend(fontsize=8)
-    fig.suptitle(f"{rows[0]['scenario']}: finished trips (SUMO tripinfo), mean over {runs} seeds "
-                 "with 95 % t intervals", fontsize=10)
+    fig.suptitle(f"{rows[0]['scenario']}: trips (SUMO tripinfo; unfinished ones counted to the end), mean over "
+                 f"{runs} seeds with 95 % t intervals", fontsize=10)
     fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=110)

@@ -174,15 +174,17 @@ def test_small_penetration_study_traffic_by_share_and_class(tmp_path, monkeypatc
     assert list(tab[0]) == TRAFFIC_OUT
     cell = {(float(r["share"]), r["vehicle_class"]): r for r in tab}
     assert set(cell) == {(s, c) for s in (0.0, 1.0) for c in ("automated", "human", "all")}
-    assert cell[(0.0, "automated")]["departed_per_run"] == "0.0" and cell[(0.0, "automated")]["duration_s_n"] == "0"
-    assert cell[(1.0, "automated")]["departed_per_run"] == "2.0"
+    assert cell[(0.0, "automated")]["trips_per_run"] == "0.0" and cell[(0.0, "automated")]["duration_s_n"] == "0"
+    assert cell[(1.0, "automated")]["trips_per_run"] == "2.0"
     assert cell[(1.0, "automated")]["agents"] == "2" and cell[(1.0, "automated")]["agents_contacts"] == "0"
-    assert cell[(0.0, "human")]["departed_per_run"] == "8.0" and cell[(1.0, "human")]["departed_per_run"] == "6.0"
+    # trips: the parked and stopped cars are none; 2 commuters and 1 background car at share 0
+    assert cell[(0.0, "human")]["trips_per_run"] == "3.0" and cell[(1.0, "human")]["trips_per_run"] == "1.0"
+    assert cell[(0.0, "all")]["trips_per_run"] == cell[(1.0, "all")]["trips_per_run"] == "3.0"
     for key in ((0.0, "human"), (0.0, "all"), (1.0, "automated"), (1.0, "human"), (1.0, "all")):
         m = float(cell[key]["duration_s_mean"])
-        assert math.isfinite(m) and 15.0 < m < 70.0, key
+        assert math.isfinite(m) and 15.0 < m <= 70.0 + 1e-6, key      # unfinished trips count to the end
         assert 0.0 <= float(cell[key]["time_loss_s_mean"]) < m, key
         assert int(cell[key]["duration_s_n"]) == 1, key          # one run (seed) per share
     md = (out / "report.md").read_text()
     assert "## Traffic by automated share of vType 'commuter'" in md
-    assert md.count("| aco-dwa | 100 | automated | 1 | 2.0 |") == 1 and md.count("| aco-dwa | 0 | human | 1 | 8.0 |") == 1
+    assert md.count("| aco-dwa | 100 | automated | 1 | 2.0 |") == 1 and md.count("| aco-dwa | 0 | human | 1 | 3.0 |") == 1

@@ -17,8 +17,10 @@ Reads ``DIR/summary.csv`` (the last row of each run) and writes into ``DIR/repor
   vehicle of every ok run, :func:`~sumo_acodwa.study.results.gather_traffic`) and
   ``traffic_by_share.csv``, one row per scenario x planner x share x vehicle class
   (``automated``, ``human``, ``all``; the scenario by its name): SUMO's travel time (tripinfo ``duration``), ``timeLoss`` and
-  ``waitingTime`` of the trips that finished, averaged per run and then over the runs (the seeds)
-  with a Student-t 95 % interval, the vehicles that departed and finished per run, and the
+  ``waitingTime`` of the trips (every vehicle but the parked and stopped cars, :func:`parked`; a
+  trip still under way at the end counted to the end, as tripinfo's unfinished output has it),
+  averaged per run and then over the runs (the seeds) with a Student-t 95 % interval, the trips
+  that started and finished per run, and the
   automated agents' outcomes (reached their goal, ended otherwise by reason, contacts); a table
   of it in report.md.
 """
@@ -274,7 +276,7 @@ COMPARE_OUT = (["scenario", "density", "aco_planner", "dwa_planner", "pairs"]
 CLASSES = ("automated", "human", "all")
 TRAFFIC_MEANS = [("duration_s", "travel time [s]"), ("time_loss_s", "time loss [s]"),
                  ("waiting_time_s", "waiting time [s]")]
-TRAFFIC_OUT = (["scenario", "planner", "automate_vtype", "share", "vehicle_class", "runs", "departed_per_run",
+TRAFFIC_OUT = (["scenario", "planner", "automate_vtype", "share", "vehicle_class", "runs", "trips_per_run",
                 "finished_per_run"]
                + [f"{c}{s}" for c, _ in TRAFFIC_MEANS for s in ("_mean", "_ci_lo", "_ci_hi", "_n")]
                + ["agents", "agents_reached_goal", "agents_ended_otherwise", "agents_contacts"])
@@ -294,6 +296,16 @@ def load_traffic(study_dir: Path) -> pd.DataFrame | None:
     return tr
 
 
+PARKED_STOP_FRACTION = 0.9
+"""A vehicle that did not finish and stood at its scheduled stops for at least this fraction of its
+time is a parked (or stopped) car, not a trip."""
+
+
+def parked(tr: pd.DataFrame) -> pd.Series:
+    """The rows of traffic.csv that are parked or stopped cars (PARKED_STOP_FRACTION)."""
+    return ~tr["finished"] & (tr["stop_time_s"].fillna(0.0) >= PARKED_STOP_FRACTION * tr["duration_s"])
+
+
 def _agent_ends(study_dir: Path, run_ids: list[str]) -> dict[str, int]:
     """How the automated agents of these runs ended: {end_reason: count} (their summary.csv rows)."""
     import csv
@@ -310,8 +322,10 @@ def _agent_ends(study_dir: Path, run_ids: list[str]) -> dict[str, int]:
 
 def traffic_by_share(study_dir: Path, runs: pd.DataFrame, tr: pd.DataFrame) -> list[dict[str, Any]]:
     """One dict per scenario x planner x share x vehicle class (see the module docstring). Each run
-    counts once: the mean over its finished trips of the class; the interval is over the runs."""
+    counts once: the mean over its trips of the class (every vehicle but the parked ones, a trip
+    still under way at the end counted to the end); the interval is over the runs."""
     out = []
+    trips = tr[~parked(tr)]
     ok = runs[runs["status"] == "ok"].copy()
     ok["share_f"] = _numeric(ok["share"])
     for (scen, planner, share), cell in ok.groupby(["scenario", "planner", "share_f"], sort=True):
@@ -321,21 +335,20 @@ def traffic_by_share(study_dir: Path, runs: pd.DataFrame, tr: pd.DataFrame) -> l
         contacts = int(_numeric(cell["agents_contacts"]).fillna(0).sum())
         for cls in CLASSES:
             per_run: dict[str, list[float]] = {c: [] for c, _ in TRAFFIC_MEANS}
-            departed, finished = [], []
+            n_trips, finished = [], []
             for rid in ids:
-                v = tr[tr["run_id"] == rid]
+                v = trips[trips["run_id"] == rid]
                 if cls != "all":
                     v = v[v["automated"] == (cls == "automated")]
-                fin = v[v["finished"]]
-                departed.append(len(v))
-                finished.append(len(fin))
+                n_trips.append(len(v))
+                finished.append(int(v["finished"].sum()))
                 for c, _ in TRAFFIC_MEANS:
-                    if len(fin):
-                        per_run[c].append(float(fin[c].mean()))
+                    if len(v):
+                        per_run[c].append(float(v[c].mean()))
             row: dict[str, Any] = dict(
-                scenario=cell["scenario_name"].iloc[0] or scen, planner=planner, automate_vtype=cell["automate_vtype"].iloc[0], share=float(share),
-                vehicle_class=cls, runs=len(ids), departed_per_run=sum(departed) / len(ids),
-                finished_per_run=sum(finished) / len(ids), agents=sum(ends.values()), agents_reached_goal=reached,
+                scenario=cell["scenario_name"].iloc[0] or scen, planner=planner,
+                automate_vtype=cell["automate_vtype"].iloc[0], share=float(share), vehicle_class=cls, runs=len(ids),
+                trips_per_run=sum(n_trips) / len(ids), finished_per_run=sum(finished) / len(ids), agents=sum(ends.values()), agents_reached_goal=reached,
                 agents_ended_otherwise=", ".join(f"{n} {r}" for r, n in sorted(ends.items()) if r != "goal"),
                 agents_contacts=contacts)
             for c, _ in TRAFFIC_MEANS:
@@ -355,11 +368,12 @@ def _traffic_markdown(rows: list[dict[str, Any]]) -> list[str]:
         return []
     vtype = rows[0]["automate_vtype"]
     lines = ["", f"## Traffic by automated share of vType {vtype!r}", "",
-             "SUMO's tripinfo of every vehicle (`traffic.csv`): the mean over a run's finished trips of each "
-             "class, then the mean over the runs (seeds) with a 95 % t interval. Departed and finished are "
-             "vehicles per run; agents (all runs of the share): reached their goal / ended otherwise; "
-             "contacts by exact geometry.", "",
-             "| scenario | planner | share % | class | runs | departed | finished | travel time [s] | "
+             "SUMO's tripinfo of every vehicle (`traffic.csv`): the mean over a run's trips of each class "
+             "(parked and stopped cars are no trips; a trip still under way at the end counts until then, so "
+             "where fewer finished than started the means are lower bounds), then the mean over the runs "
+             "(seeds) with a 95 % t interval. Trips and finished are per run; agents (all runs of the share): "
+             "reached their goal / ended otherwise; contacts by exact geometry.", "",
+             "| scenario | planner | share % | class | runs | trips | finished | travel time [s] | "
              "time loss [s] | waiting time [s] | agents reached / other | contacts |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -369,7 +383,7 @@ def _traffic_markdown(rows: list[dict[str, Any]]) -> list[str]:
         contacts = str(r["agents_contacts"]) if r["vehicle_class"] == "automated" else ""
         lines.append(
             f"| {r['scenario']} | {r['planner']} | {100 * r['share']:g} | {r['vehicle_class']} | {r['runs']} | "
-            f"{r['departed_per_run']:.1f} | {r['finished_per_run']:.1f} | "
+            f"{r['trips_per_run']:.1f} | {r['finished_per_run']:.1f} | "
             + " | ".join(_fmt(r[f"{c}_mean"], r[f"{c}_ci_lo"], r[f"{c}_ci_hi"], 1) for c, _ in TRAFFIC_MEANS)
             + f" | {agents} | {contacts} |")
     return lines
