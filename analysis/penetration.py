@@ -56,8 +56,12 @@ def draw(rows: list[dict[str, Any]], out: Path) -> None:
             lo = [m - r[f"{col}_ci_lo"] if not math.isnan(r[f"{col}_ci_lo"]) else 0.0 for m, r in zip(ys, pts)]
             hi = [r[f"{col}_ci_hi"] - m if not math.isnan(r[f"{col}_ci_hi"]) else 0.0 for m, r in zip(ys, pts)]
             ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=4, color=COLOURS[cls], label=LABELS[cls])
+        done = {r["share"]: r for r in rows if r["vehicle_class"] == "all"}   # below all finished: lower bounds
         ax.set_xticks([100 * s for s in shares])
-        ax.set_xlabel(f"automated share of vType {rows[0]['automate_vtype']!r} [%]")
+        ax.set_xticklabels([f"{100 * s:g}\n{done[s]['finished_per_run']:.3g}/{done[s]['trips_per_run']:.3g}"
+                            for s in shares], fontsize=8)
+        ax.set_xlabel(f"automated share of vType {rows[0]['automate_vtype']!r} [%]\n"
+                      "(below it: trips finished / started per run)")
         ax.set_ylabel(f"{label}, mean per run")
         ax.grid(alpha=0.3)
     runs = max(r["runs"] for r in rows)
