@@ -138,6 +138,7 @@ def test_small_penetration_study_traffic_by_share_and_class(tmp_path, monkeypatc
     assert "Traceback" not in (d / "forkserver.log").read_text()   # it warmed up and forked
     runs = {float(r["share"]): r for r in results.latest_rows(d / "summary.csv").values()}
     assert set(runs) == {0.0, 1.0}
+    assert res.agents == (int(runs[1.0]["agents_reached_goal"]), 2)
     assert runs[0.0]["agents"] == "0" and runs[0.0]["end_reason"] == "no automated vehicle"
     assert runs[1.0]["agents"] == "2" and runs[1.0]["agents_contacts"] == "0"
     assert {r["automate_vtype"] for r in runs.values()} == {"commuter"}

@@ -178,6 +178,9 @@ def _markdown(study_dir: Path, df: pd.DataFrame, summ: list[dict[str, Any]], com
              "Rates are over the ok runs; steps and path length over the runs that reached the goal; "
              "clearance and compute time over every ok run.", "",
              "## Per scenario and planner", "",
+             *(["A study with [automate] runs fleets: the columns of this table are each run's first automated "
+                "vehicle's; the traffic table below has every vehicle.", ""]
+               if (df["automate_vtype"].fillna("") != "").any() else []),
              "| scenario | density | planner | runs (ok/failed/timeout) | success % | collision % | steps | "
              "path length [m] | min clearance [m] | compute [ms/step] |",
              "|---|---|---|---|---|---|---|---|---|---|"]

@@ -50,6 +50,8 @@ class BatchResult:
     ran: list[str] = field(default_factory=list)
     """Run ids started by this batch."""
     reached_goal: int = 0
+    agents: tuple[int, int] | None = None
+    """A fleet study's (``[automate]``) agents in its ok runs: (reached their goal, all)."""
 
     @property
     def all_ok(self) -> bool:
@@ -226,8 +228,11 @@ def _run_locked(study: Study, d: Path, n_workers: int, engine: str, scheduler: s
             if study.automate is not None:
                 results.gather_traffic(d)
         ids = set(order)
-        res.reached_goal = sum(1 for r in results.latest_rows(summary).values()
-                               if r["run_id"] in ids and r["status"] == "ok" and r.get("reached_goal") == "1")
+        ok = [r for r in results.latest_rows(summary).values() if r["run_id"] in ids and r["status"] == "ok"]
+        res.reached_goal = sum(1 for r in ok if r.get("reached_goal") == "1")
+        if study.automate is not None:
+            res.agents = (sum(int(r.get("agents_reached_goal") or 0) for r in ok),
+                          sum(int(r.get("agents") or 0) for r in ok))
     return res
 
 
@@ -277,7 +282,9 @@ def batch_cli(args: argparse.Namespace) -> int:
         print("batch interrupted: finished runs are kept; run the same command again to resume", file=stream)
         raise
     c = res.counts
-    print(f"{res.total} runs: {c['ok']} ok ({res.reached_goal} reached the goal), {c['failed']} failed, "
+    reached = (f"{res.agents[0]} of {res.agents[1]} automated vehicles reached their goal" if res.agents is not None
+               else f"{res.reached_goal} reached the goal")
+    print(f"{res.total} runs: {c['ok']} ok ({reached}), {c['failed']} failed, "
           f"{c['timeout']} timeout; {len(res.ran)} run now, {res.skipped} already done")
     print(f"  results in {res.out_dir / 'summary.csv'}; tables and plots: python -m sumo_acodwa report {res.out_dir}")
     if c["failed"] or c["timeout"]:
