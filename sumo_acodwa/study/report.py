@@ -13,6 +13,16 @@ Reads ``DIR/summary.csv`` (the last row of each run) and writes into ``DIR/repor
   clearance (``aco - dwa`` [m]); means with t intervals over the pairs.
 - ``report.md`` with both tables, and ``steps_vs_density.png``, ``success_vs_density.png``
   (the x axis is the scenario where a study has no generated densities).
+- With ``[automate]`` (a penetration-rate study): ``traffic.csv`` in the study directory (every
+  vehicle of every ok run, :func:`~sumo_acodwa.study.results.gather_traffic`) and
+  ``traffic_by_share.csv``, one row per scenario x planner x share x vehicle class
+  (``automated``, ``human``, ``all``; the scenario by its name): SUMO's travel time (tripinfo ``duration``), ``timeLoss`` and
+  ``waitingTime`` of the trips (every vehicle but the parked and stopped cars, :func:`parked`; a
+  trip still under way at the end counted to the end, as tripinfo's unfinished output has it),
+  averaged per run and then over the runs (the seeds) with a Student-t 95 % interval, the trips
+  that started and finished per run, and the
+  automated agents' outcomes (reached their goal, ended otherwise by reason, contacts); a table
+  of it in report.md.
 """
 
 from __future__ import annotations
@@ -53,7 +63,8 @@ def load_runs(study_dir: Path) -> pd.DataFrame:
     if not rows:
         raise StudyError(f"{path} holds no finished runs")
     df = pd.DataFrame(rows, columns=results.COLUMNS)
-    for c in ("steps", "path_length_m", "min_clearance_m", "mean_compute_ms", "seed", "sumo_collisions"):
+    for c in ("steps", "path_length_m", "min_clearance_m", "mean_compute_ms", "seed", "sumo_collisions", "agents",
+              "agents_reached_goal", "agents_contacts"):
         df[c] = pd.to_numeric(df[c], errors="coerce")
     for c in ("reached_goal", "collision"):
         df[c] = df[c].astype(str).eq("1")
@@ -167,6 +178,9 @@ def _markdown(study_dir: Path, df: pd.DataFrame, summ: list[dict[str, Any]], com
              "Rates are over the ok runs; steps and path length over the runs that reached the goal; "
              "clearance and compute time over every ok run.", "",
              "## Per scenario and planner", "",
+             *(["A study with [automate] runs fleets: the columns of this table are each run's first automated "
+                "vehicle's; the traffic table below has every vehicle.", ""]
+               if (df["automate_vtype"].fillna("") != "").any() else []),
              "| scenario | density | planner | runs (ok/failed/timeout) | success % | collision % | steps | "
              "path length [m] | min clearance [m] | compute [ms/step] |",
              "|---|---|---|---|---|---|---|---|---|---|"]
@@ -241,7 +255,8 @@ def _plot(summ: list[dict[str, Any]], out: Path) -> list[str]:
             ax.set_ylim(-5, 105)
         ax.set_title(title, fontsize=10)
         ax.grid(alpha=0.3)
-        ax.legend(title="planner")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(title="planner")
         fig.tight_layout()
         fig.savefig(out / fname, dpi=110)
         plt.close(fig)
@@ -259,8 +274,127 @@ COMPARE_OUT = (["scenario", "density", "aco_planner", "dwa_planner", "pairs"]
                   for s in ("_mean", "_ci_lo", "_ci_hi")])
 
 
+# --- traffic by automated share (studies with [automate]) ------------------------------------
+
+CLASSES = ("automated", "human", "all")
+TRAFFIC_MEANS = [("duration_s", "travel time [s]"), ("time_loss_s", "time loss [s]"),
+                 ("waiting_time_s", "waiting time [s]")]
+TRAFFIC_OUT = (["scenario", "planner", "automate_vtype", "share", "vehicle_class", "runs", "trips_per_run",
+                "finished_per_run"]
+               + [f"{c}{s}" for c, _ in TRAFFIC_MEANS for s in ("_mean", "_ci_lo", "_ci_hi", "_n")]
+               + ["agents", "agents_reached_goal", "agents_ended_otherwise", "agents_contacts"])
+
+
+def load_traffic(study_dir: Path) -> pd.DataFrame | None:
+    """The study's traffic.csv (gathered anew from the runs), numeric columns parsed; None when no
+    run wrote traffic."""
+    import pandas as pd
+    path = results.gather_traffic(study_dir)
+    if path is None:
+        return None
+    tr = pd.read_csv(path, dtype={"run_id": str, "scenario": str, "planner": str, "automate_vtype": str,
+                                  "id": str, "vtype": str})
+    for c in ("automated", "finished"):
+        tr[c] = tr[c].astype(str).isin(("1", "True", "true"))
+    return tr
+
+
+PARKED_STOP_FRACTION = 0.9
+"""A vehicle that did not finish and stood at its scheduled stops for at least this fraction of its
+time is a parked (or stopped) car, not a trip."""
+
+
+def parked(tr: pd.DataFrame) -> pd.Series:
+    """The rows of traffic.csv that are parked or stopped cars (PARKED_STOP_FRACTION)."""
+    return ~tr["finished"] & (tr["stop_time_s"].fillna(0.0) >= PARKED_STOP_FRACTION * tr["duration_s"])
+
+
+def _agent_ends(study_dir: Path, run_ids: list[str]) -> dict[str, int]:
+    """How the automated agents of these runs ended: {end_reason: count} (their summary.csv rows)."""
+    import csv
+    ends: dict[str, int] = {}
+    for rid in run_ids:
+        try:
+            with open(study_dir / "runs" / rid / "summary.csv", newline="", encoding="utf-8") as fh:
+                for row in csv.DictReader(fh):
+                    ends[row["end_reason"]] = ends.get(row["end_reason"], 0) + 1
+        except OSError:
+            continue
+    return ends
+
+
+def traffic_by_share(study_dir: Path, runs: pd.DataFrame, tr: pd.DataFrame) -> list[dict[str, Any]]:
+    """One dict per scenario x planner x share x vehicle class (see the module docstring). Each run
+    counts once: the mean over its trips of the class (every vehicle but the parked ones, a trip
+    still under way at the end counted to the end); the interval is over the runs."""
+    out = []
+    trips = tr[~parked(tr)]
+    ok = runs[runs["status"] == "ok"].copy()
+    ok["share_f"] = _numeric(ok["share"])
+    for (scen, planner, share), cell in ok.groupby(["scenario", "planner", "share_f"], sort=True):
+        ids = list(cell["run_id"])
+        ends = _agent_ends(study_dir, ids)
+        reached = ends.get("goal", 0)
+        contacts = int(_numeric(cell["agents_contacts"]).fillna(0).sum())
+        for cls in CLASSES:
+            per_run: dict[str, list[float]] = {c: [] for c, _ in TRAFFIC_MEANS}
+            n_trips, finished = [], []
+            for rid in ids:
+                v = trips[trips["run_id"] == rid]
+                if cls != "all":
+                    v = v[v["automated"] == (cls == "automated")]
+                n_trips.append(len(v))
+                finished.append(int(v["finished"].sum()))
+                for c, _ in TRAFFIC_MEANS:
+                    if len(v):
+                        per_run[c].append(float(v[c].mean()))
+            row: dict[str, Any] = dict(
+                scenario=cell["scenario_name"].iloc[0] or scen, planner=planner,
+                automate_vtype=cell["automate_vtype"].iloc[0], share=float(share), vehicle_class=cls, runs=len(ids),
+                trips_per_run=sum(n_trips) / len(ids), finished_per_run=sum(finished) / len(ids), agents=sum(ends.values()), agents_reached_goal=reached,
+                agents_ended_otherwise=", ".join(f"{n} {r}" for r, n in sorted(ends.items()) if r != "goal"),
+                agents_contacts=contacts)
+            for c, _ in TRAFFIC_MEANS:
+                m, lo, hi, n = mean_ci(per_run[c])
+                row.update({f"{c}_mean": m, f"{c}_ci_lo": lo, f"{c}_ci_hi": hi, f"{c}_n": n})
+            out.append(row)
+    return out
+
+
+def _numeric(col: Any) -> Any:
+    import pandas as pd
+    return pd.to_numeric(col, errors="coerce")
+
+
+def _traffic_markdown(rows: list[dict[str, Any]]) -> list[str]:
+    if not rows:
+        return []
+    vtype = rows[0]["automate_vtype"]
+    lines = ["", f"## Traffic by automated share of vType {vtype!r}", "",
+             "SUMO's tripinfo of every vehicle (`traffic.csv`): the mean over a run's trips of each class "
+             "(parked and stopped cars are no trips; a trip still under way at the end counts until then, so "
+             "where fewer finished than started the means are lower bounds), then the mean over the runs "
+             "(seeds) with a 95 % t interval. Trips and finished are per run; agents (all runs of the share): "
+             "reached their goal / ended otherwise; contacts by exact geometry.", "",
+             "| scenario | planner | share % | class | runs | trips | finished | travel time [s] | "
+             "time loss [s] | waiting time [s] | agents reached / other | contacts |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        agents = (f"{r['agents_reached_goal']} / {r['agents'] - r['agents_reached_goal']}"
+                  + (f" ({r['agents_ended_otherwise']})" if r["agents_ended_otherwise"] else "")
+                  if r["vehicle_class"] == "automated" else "")
+        contacts = str(r["agents_contacts"]) if r["vehicle_class"] == "automated" else ""
+        lines.append(
+            f"| {r['scenario']} | {r['planner']} | {100 * r['share']:g} | {r['vehicle_class']} | {r['runs']} | "
+            f"{r['trips_per_run']:.1f} | {r['finished_per_run']:.1f} | "
+            + " | ".join(_fmt(r[f"{c}_mean"], r[f"{c}_ci_lo"], r[f"{c}_ci_hi"], 1) for c, _ in TRAFFIC_MEANS)
+            + f" | {agents} | {contacts} |")
+    return lines
+
+
 def report(study_dir: str | Path) -> Path:
-    """Write DIR/report/ (report.csv, comparison.csv, report.md, plots); returns that folder."""
+    """Write DIR/report/ (report.csv, comparison.csv, report.md, plots; with traffic:
+    traffic_by_share.csv and DIR/traffic.csv); returns that folder."""
     d = Path(study_dir)
     df = load_runs(d)
     out = d / "report"
@@ -270,7 +404,13 @@ def report(study_dir: str | Path) -> Path:
     _write_csv(out / "report.csv", summ, SUMMARY_OUT)
     _write_csv(out / "comparison.csv", comp, COMPARE_OUT)
     plots = _plot(summ, out)
-    (out / "report.md").write_text(_markdown(d, df, summ, comp, plots), encoding="utf-8")
+    text = _markdown(d, df, summ, comp, plots)
+    tr = load_traffic(d) if (df["automate_vtype"].fillna("") != "").any() else None
+    if tr is not None:
+        rows = traffic_by_share(d, df, tr)
+        _write_csv(out / "traffic_by_share.csv", rows, TRAFFIC_OUT)
+        text += "\n".join(_traffic_markdown(rows)) + "\n"
+    (out / "report.md").write_text(text, encoding="utf-8")
     return out
 
 

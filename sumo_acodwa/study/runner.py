@@ -4,6 +4,7 @@ Study directory::
 
     DIR/study.toml      the resolved study (every run with its id, seed, overrides)
     DIR/summary.csv     one row per run (see results.COLUMNS)
+    DIR/traffic.csv     with [automate]: every vehicle of every ok run (results.gather_traffic)
     DIR/runs/<run_id>/  the run's own outputs (steps.csv, summary.csv, config.toml,
                         trajectory.png, child.log, result.json)
     DIR/scenarios/      generated scenarios, one folder per layout
@@ -49,6 +50,8 @@ class BatchResult:
     ran: list[str] = field(default_factory=list)
     """Run ids started by this batch."""
     reached_goal: int = 0
+    agents: tuple[int, int] | None = None
+    """A fleet study's (``[automate]``) agents in its ok runs: (reached their goal, all)."""
 
     @property
     def all_ok(self) -> bool:
@@ -115,13 +118,28 @@ def _generate(study: Study, d: Path) -> dict[str, Path]:
             shutil.rmtree(tmp, ignore_errors=True)
             raise
         files[src.key] = final / rel
+    if study.automate is not None:
+        _check_generated_vtype(study, files)
     return files
+
+
+def _check_generated_vtype(study: Study, files: dict[str, Path]) -> None:
+    """The ``[automate]`` vType is one of every generated scenario's (spec.py checks the files)."""
+    from sumo_acodwa.scenario.files import fleet_sources
+    assert study.automate is not None
+    for src in study.scenarios:
+        if src.generated:
+            types = fleet_sources(files[src.key])[1]
+            if study.automate.vtype not in types:
+                raise StudyError(f"{study.path}: automate.vtype: {study.automate.vtype!r} is no vType of scenario "
+                                 f"{src.key} (its vTypes: {', '.join(sorted(types))})")
 
 
 def _task(run: RunSpec, scenario: Path, d: Path, study: Study) -> dict[str, Any]:
     return {"run_id": run.run_id, "scenario": str(scenario.resolve()), "overrides": dict(run.overrides),
             "seed": run.seed, "plot": study.plot, "timeout_s": study.timeout_s,
-            "run_dir": str((d / "runs" / run.run_id).resolve()), "label": run.label()}
+            "run_dir": str((d / "runs" / run.run_id).resolve()), "label": run.label(),
+            "automate": dict(run.automate)}
 
 
 def _clean_stale(runs_dir: Path) -> None:
@@ -207,9 +225,14 @@ def _run_locked(study: Study, d: Path, n_workers: int, engine: str, scheduler: s
                 eng.close()
             prog.finish()
             results.compact(summary, order)
+            if study.automate is not None:
+                results.gather_traffic(d)
         ids = set(order)
-        res.reached_goal = sum(1 for r in results.latest_rows(summary).values()
-                               if r["run_id"] in ids and r["status"] == "ok" and r.get("reached_goal") == "1")
+        ok = [r for r in results.latest_rows(summary).values() if r["run_id"] in ids and r["status"] == "ok"]
+        res.reached_goal = sum(1 for r in ok if r.get("reached_goal") == "1")
+        if study.automate is not None:
+            res.agents = (sum(int(r.get("agents_reached_goal") or 0) for r in ok),
+                          sum(int(r.get("agents") or 0) for r in ok))
     return res
 
 
@@ -259,7 +282,9 @@ def batch_cli(args: argparse.Namespace) -> int:
         print("batch interrupted: finished runs are kept; run the same command again to resume", file=stream)
         raise
     c = res.counts
-    print(f"{res.total} runs: {c['ok']} ok ({res.reached_goal} reached the goal), {c['failed']} failed, "
+    reached = (f"{res.agents[0]} of {res.agents[1]} automated vehicles reached their goal" if res.agents is not None
+               else f"{res.reached_goal} reached the goal")
+    print(f"{res.total} runs: {c['ok']} ok ({reached}), {c['failed']} failed, "
           f"{c['timeout']} timeout; {len(res.ran)} run now, {res.skipped} already done")
     print(f"  results in {res.out_dir / 'summary.csv'}; tables and plots: python -m sumo_acodwa report {res.out_dir}")
     if c["failed"] or c["timeout"]:
