@@ -180,6 +180,27 @@ def test_a_car_back_from_a_pass_with_its_side_over_the_line_slows_for_the_next_w
     assert line is not None
 
 
+def test_a_car_pulling_out_into_a_gap_is_not_stopped_halfway_when_a_car_appears():
+    """Let into a pass, the ego pulling out (its front over the centre line, its centre not yet) is committed:
+    a car appearing then would otherwise flip the gap to a wait and stand the ego across the line."""
+    lanes, route = street_lanes(), swerve_route()
+    parked = ShapeSet.from_shapes([Rect(75.0, -1.6, 0.0, L, 1.8, id="parked", kind="vehicle")])
+    keeper = GapKeeper(CFG)
+    st = stretches(route, lanes, HW - 0.3, 0.0, 200.0, 12.0)[0]
+    s0 = st.s_in - 12.0
+    assert keeper.hold(route, lanes, ShapeSet.empty(), s0, 1.0, L, HW, 13.89, pose=(s0, -1.6, 0.0),
+                       static=parked) is None
+    assert keeper.decision is not None and not keeper.decision.wait          # the gap is there: go
+    near = ShapeSet.from_shapes([car("onc", st.s_out + 15.0, 1.6, 13.9)])    # now a car comes
+    s1 = st.s_in - 8.0                                                       # turned out 0.35 rad at y = -1.0
+    pose = (s1, -1.0, 0.35)
+    assert keeper.hold(route, lanes, near, s1, 1.5, L, HW, 13.89, pose=pose, static=parked) is None
+    assert keeper.decision is None and keeper.wait_reason() == ""
+    # the same car seen by a keeper that had not let it go holds it (it stands in its lane)
+    fresh = GapKeeper(CFG)
+    assert fresh.hold(route, lanes, near, s0, 1.0, L, HW, 13.89, pose=(s0, -1.6, 0.0), static=parked) is not None
+
+
 def test_a_gap_wait_is_progress_until_its_limit():
     cfg = Config().with_overrides({"traffic.gap_acceptance": True, "traffic.gap_wait_max_s": 2.0,
                                    "run.stuck_time_s": 1.0})
@@ -233,3 +254,13 @@ def test_sumo_waits_behind_parked_cars_for_the_oncoming_car_then_passes(tmp_path
     # SUMO maps the ego onto the oncoming lane where its centre is over it: the pass, our lane map agrees
     west = [r for r in steps if r["lane"] == "west_0"]
     assert west and sum(r["in_oncoming"] == "1" for r in west) >= 0.95 * len(west)
+
+
+def test_the_two_way_street_profile_turns_on_the_keeper_and_the_lane_body_cost():
+    """examples/two_way_street.toml is a config `run --config` reads: the gap keeper on, the body kept out of
+    the oncoming lane except beside a blockage."""
+    from sumo_acodwa.config import load_config
+
+    cfg = load_config(Path(__file__).resolve().parents[1] / "examples" / "two_way_street.toml")
+    assert cfg.traffic.gap_acceptance and cfg.planner.lane_body_cost == 2.0
+    assert not Config().traffic.gap_acceptance and Config().planner.lane_body_cost == 0.0
