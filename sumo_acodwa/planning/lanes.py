@@ -118,8 +118,9 @@ class LaneMap:
     Read it through :meth:`cells_at` (any layout), or :meth:`dense`.
 
     ``unconnected``: the route's lanes that do not lead on to the route's next edge, by the ids of the
-    network the map was read from (lane id -> that edge; ``sim/scene.py``); the planners do not read it
-    (their cells carry :data:`ROUTE_END`), the run's count of junction entries from such a lane does.
+    network the map was read from (lane id -> that edge; ``sim/scene.py``), for a caller that asks which
+    lanes the map marks; the planners read the cells (:data:`ROUTE_END`), not this. The run's count of
+    junction entries from such a lane (``unconnected_entries``) is ``sim/watch.py``'s, from the network.
     """
 
     spec: GridSpec
