@@ -82,7 +82,7 @@ CENTRE_MARGIN_M, PULL_OUT_M = 0.6, 15.0
 #: length, HOLD_BACK_M and STAND_MARGIN_M [m] on end, or the two are one pass: with less there is no place
 #: to wait wholly in the own lane (the car stands turned, its nose over the centre line, and the oncoming
 #: car stops for it)
-STAND_SIDE_M, STAND_MARGIN_M = 0.0, 2.0
+STAND_SIDE_M, STAND_MARGIN_M = 0.0, 6.0
 
 
 @dataclass(frozen=True)
