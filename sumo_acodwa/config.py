@@ -218,9 +218,9 @@ class PlannerConfig:
                                "ego's SUMO route edges (junctions free), so the route keeps to them; 0 = off [-]")
     lane_body_cost: float = _f(0.0, 0.0, 1000.0, doc="with a lane map: extra route cost per metre, times the share of "
                                "the car's width over its lane's edge, where that side lies on a lane against the "
-                               "heading (the body over the oncoming lane; docs/algorithm.md). 0 = off, the default: "
-                               "at 2.0 the passes through the oncoming lane are as short as the blockages, but the "
-                               "main scenario takes 369 steps instead of 285 [-]")
+                               "heading (the body over the oncoming lane; docs/algorithm.md). 0 = off, the default; "
+                               "examples/two_way_street.toml sets 2.0 for one lane each way, where the passes through "
+                               "the oncoming lane then end with the blockages (docs/results.md section 7) [-]")
 
 
 @dataclass(frozen=True)
@@ -315,7 +315,9 @@ class TrafficConfig:
 
     gap_acceptance: bool = _f(False, doc="wait behind a blockage until the oncoming lane is free for the whole "
                               "pass (false, the default: enter the oncoming lane whenever the local planner finds "
-                              "room; on, it is not yet better on every street: docs/results.md section 7)")
+                              "room). examples/two_way_street.toml turns it on with planner.lane_body_cost for one "
+                              "lane each way; on two lanes each way it slows the shipped street (docs/results.md "
+                              "section 7)")
     gap_margin_s: float = _f(1.5, 0.0, 60.0, doc="time an oncoming vehicle must still need to reach the end of the "
                              "pass when the ego has finished it [s]")
     pass_speed_mps: float = _f(6.0, 0.5, 40.0, doc="the speed assumed for a pass through the oncoming lane "
