@@ -4,6 +4,7 @@ Run from the repository root (on a shared machine with ``nice -n 10``):
 
     python benchmarks/fleet.py --egos 1 10 50 100 --sim-s 10            # the table (markdown) on stdout
     python benchmarks/fleet.py --egos 10 --profile prof.out              # cProfile of one run
+    python benchmarks/fleet.py --egos 10 --profile prof.out --profile-setup   # and of its setup (prof.out.setup)
     PYTHONPATH=/tmp/main python benchmarks/fleet.py --egos 1 10 --agents # another checkout (no Fleet)
 
 The scenario is the shipped ``scenarios/real_berlin`` (its parked and stopped cars, cones and
@@ -18,7 +19,8 @@ every ego has planned its first route (the drivable areas, lane maps, first ACO 
 - ``rtf``: simulated seconds per wall second of the whole loop (the egos' steps and SUMO's);
 - ``egos``: the mean number of egos driving (an ego that reaches its goal leaves);
 - ``mean_ms``, ``p99_ms``, ``max_ms``: the controller's compute per ego step (``compute_ms`` of
-  steps.csv, replanning steps included);
+  steps.csv, replanning steps included); ``cruise_pct``: the share of those steps that cruised
+  (``recovery`` "cruise": planning/cruise.py);
 - ``agent_ms``: the wall time of all agents' steps per simulation step, ``sumo_ms`` SUMO's;
 - ``rss_mb``: the process's peak resident memory (numba and SUMO included);
 - ``ends``: how the egos' episodes stand at the end, ``contacts``: ``ego:what it touched`` of those
@@ -36,7 +38,9 @@ import resource
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIO = ROOT / "scenarios" / "real_berlin" / "real_berlin.sumocfg"
@@ -71,18 +75,16 @@ def routes(n: int, seed: int) -> list[tuple[list[str], float]]:
     return out
 
 
-def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | None) -> dict:
-    """One N: the run as the module doc says; returns its row."""
-    import libsumo
+def start(n: int, seed: int) -> list[str]:
+    """SUMO with the scenario and the ``n`` egos of :func:`routes` (libsumo); their ids."""
+    import libsumo as c
     import sumolib
 
     from sumo_acodwa.sim import backend as be
-    from sumo_acodwa.sim.agent import EgoAgent
 
     rts = routes(n, seed)
-    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(SCENARIO), *be.SUMO_DEFAULTS, "--seed", str(seed),
-                   "--no-warnings", "true"])
-    c = libsumo
+    c.start([sumolib.checkBinary("sumo"), "-c", str(SCENARIO), *be.SUMO_DEFAULTS, "--seed", str(seed),
+             "--no-warnings", "true"])
     c.vehicletype.copy("DEFAULT_VEHTYPE", TYPE)
     c.vehicletype.setLength(TYPE, 4.5)
     c.vehicletype.setWidth(TYPE, 1.8)
@@ -94,6 +96,13 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
         c.vehicle.add(vid, f"r_{vid}", typeID=TYPE, depart=f"{2.0 * i / max(n, 1):.1f}", departLane="best",
                       departPos=f"{pos:.1f}", departSpeed="0")
         ids.append(vid)
+    return ids
+
+
+def drivers(c: Any, ids: list[str], agents_mode: bool, seed: int) -> tuple[Callable[[], None], Callable[[], list]]:
+    """The egos' driver: a Fleet, or (``agents_mode``) a plain loop of EgoAgents; (step all, all agents)."""
+    from sumo_acodwa.sim.agent import EgoAgent
+
     if agents_mode:
         agent_list = [EgoAgent(c, vid) for vid in ids]
 
@@ -101,17 +110,21 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
             for a in agent_list:
                 a.step()
 
-        def all_agents() -> list:
-            return agent_list
-    else:
-        from sumo_acodwa.sim.fleet import Fleet
-        fleet = Fleet(c, automate={TYPE: 1.0}, seed=seed)
-        step_all = fleet.step
+        return step_all, lambda: agent_list
+    from sumo_acodwa.sim.fleet import Fleet
+    fleet = Fleet(c, automate={TYPE: 1.0}, seed=seed)
+    return fleet.step, lambda: fleet.agents
 
-        def all_agents() -> list:
-            return fleet.agents
 
+def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | None,
+          profile_setup: bool = False) -> dict:
+    """One N: the run as the module doc says; returns its row."""
+    import libsumo as c
+
+    step_all, all_agents = drivers(c, start(n, seed), agents_mode, seed)
     prof = cProfile.Profile() if profile else None
+    if prof is not None and profile_setup:
+        prof.enable()
     t0 = time.perf_counter()
     # setup: until every ego drives (or has ended), at most 60 simulated seconds
     while c.simulation.getTime() < 60.0:
@@ -123,9 +136,14 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
     setup_s = time.perf_counter() - t0
     t_start = c.simulation.getTime()
     compute: list[float] = []
+    cruised = 0
     driving: list[int] = []
     agent_s = sumo_s = 0.0
     seen = {id(a): len(a.stats.compute_ms) + len(a.stats.replan_ms) for a in all_agents()}
+    if prof is not None and profile_setup:
+        prof.disable()
+        prof.dump_stats(profile + ".setup")
+        prof = cProfile.Profile()
     if prof is not None:
         prof.enable()
     t1 = time.perf_counter()
@@ -141,6 +159,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
         for a in live:
             if a.last_row is not None and len(a.stats.compute_ms) + len(a.stats.replan_ms) > seen.get(id(a), 0):
                 compute.append(float(a.last_row["compute_ms"]))
+                cruised += a.last_row.get("recovery") == "cruise"
                 seen[id(a)] = len(a.stats.compute_ms) + len(a.stats.replan_ms)
     wall = time.perf_counter() - t1
     if prof is not None:
@@ -152,20 +171,21 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
         ends[a.end_reason or "driving"] = ends.get(a.end_reason or "driving", 0) + 1
     hits = [f"{a.ego_id}:{a.last_row.get('collision', '')}" for a in all_agents()
             if a.end_reason == "collision" and a.last_row is not None]
-    libsumo.close()
+    c.close()
     cs = sorted(compute)
     return dict(n=n, mode="agents" if agents_mode else "fleet", setup_s=round(setup_s, 1),
                 sim_s=round(len(driving) * 0.1, 1), wall_s=round(wall, 2), rtf=round(len(driving) * 0.1 / wall, 2),
                 egos=round(sum(driving) / steps, 1),
                 mean_ms=round(sum(cs) / len(cs), 2) if cs else math.nan,
                 p99_ms=round(cs[min(len(cs) - 1, int(0.99 * len(cs)))], 2) if cs else math.nan,
-                max_ms=round(cs[-1], 1) if cs else math.nan,
+                max_ms=round(cs[-1], 1) if cs else math.nan, cruise_pct=round(100.0 * cruised / max(len(cs), 1)),
                 agent_ms=round(1e3 * agent_s / steps, 1), sumo_ms=round(1e3 * sumo_s / steps, 1),
                 rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024), ends=ends,
                 contacts=" ".join(hits))
 
 
-COLUMNS = ("n", "mode", "setup_s", "sim_s", "wall_s", "rtf", "egos", "mean_ms", "p99_ms", "max_ms", "agent_ms",
+COLUMNS = ("n", "mode", "setup_s", "sim_s", "wall_s", "rtf", "egos", "mean_ms", "p99_ms", "max_ms", "cruise_pct",
+           "agent_ms",
            "sumo_ms", "rss_mb", "ends", "contacts")
 
 
@@ -176,10 +196,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--agents", action="store_true", help="a plain loop of EgoAgents (no Fleet)")
     ap.add_argument("--profile", help="cProfile the measured phase into this file (one N)")
+    ap.add_argument("--profile-setup", action="store_true", help="with --profile: the setup phase too, into FILE.setup")
     ap.add_argument("--child", type=int, help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child is not None:
-        print("ROW " + json.dumps(child(args.child, args.sim_s, args.seed, args.agents, args.profile)))
+        print("ROW " + json.dumps(child(args.child, args.sim_s, args.seed, args.agents, args.profile,
+                                             args.profile_setup)))
         return 0
     print("| " + " | ".join(COLUMNS) + " |")
     print("|" + "---|" * len(COLUMNS))
@@ -187,13 +209,14 @@ def main(argv: list[str] | None = None) -> int:
         cmd = [sys.executable, __file__, "--child", str(n), "--sim-s", str(args.sim_s), "--seed", str(args.seed)]
         cmd += ["--agents"] if args.agents else []
         cmd += ["--profile", args.profile] if args.profile else []
+        cmd += ["--profile-setup"] if args.profile_setup else []
         r = subprocess.run(cmd, capture_output=True, text=True)
         rows = [ln[4:] for ln in r.stdout.splitlines() if ln.startswith("ROW ")]
         if not rows:
             print(f"| {n} | failed: {r.stderr.strip()[-300:]} |")
             continue
         row = json.loads(rows[0])
-        print("| " + " | ".join(str(row[k]) for k in COLUMNS) + " |", flush=True)
+        print("| " + " | ".join(str(row.get(k, "")) for k in COLUMNS) + " |", flush=True)
     return 0
 
 

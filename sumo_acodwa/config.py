@@ -371,6 +371,24 @@ class MPPIConfig:
 
 
 @dataclass(frozen=True)
+class CruiseConfig:
+    """The cheap step of an ego with nothing near its route ahead (planning/cruise.py): pure pursuit
+    at the follower's speed, no dynamic-window evaluation."""
+
+    enabled: bool = _f(True, doc="cruise where the route's corridor ahead is clear; false: the local controller "
+                       "evaluates every step")
+    margin_m: float = _f(10.0, 0.0, 500.0, doc="the corridor reaches this far beyond what the car can cover in "
+                         "dwa.predict_time_s, so the full controller takes over before anything is in reach [m]")
+    lateral_margin_m: float = _f(1.0, 0.0, 10.0, doc="the car's body on the corridor keeps dwa.dist_threshold_m plus "
+                                 "this from every static obstacle [m]")
+    edge_margin_m: float = _f(0.2, 0.0, 10.0, doc="and map.min_clearance_m plus this from the road edge (a car in a "
+                              "3 m lane has about 0.6 m to its edges) [m]")
+    moving_margin_m: float = _f(1.0, 0.0, 20.0, doc="and dwa.dist_threshold_m plus this from every moving obstacle "
+                                "predicted over the horizon [m]")
+    max_deviation_m: float = _f(0.5, 0.0, 10.0, doc="cruise only this close to the route [m]")
+
+
+@dataclass(frozen=True)
 class Config:
     """All parameters of a run."""
 
@@ -387,6 +405,7 @@ class Config:
     rules: RulesConfig = field(default_factory=RulesConfig)
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
     mppi: MPPIConfig = field(default_factory=MPPIConfig)
+    cruise: CruiseConfig = field(default_factory=CruiseConfig)
 
     def __post_init__(self) -> None:
         for f in fields(self):

@@ -15,7 +15,9 @@
    replaces 5;
 5. the local controller (planning/control.py, named in sumo_acodwa/registry.py: the DWA with the
    colony's or fixed weights, pure pursuit, MPPI), which ends in the exact-geometry safety
-   filter (planning/safety.py).
+   filter (planning/safety.py); where nothing is near the route ahead, the cruise step
+   (planning/cruise.py: pure pursuit, no window evaluation; ``recovery`` "cruise" in the trace)
+   takes its place.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.control import ControlInput, LocalController
 from sumo_acodwa.planning.costmap import Costmap
+from sumo_acodwa.planning.cruise import CRUISE, cruise
 from sumo_acodwa.planning.endpoints import fit_endpoints
 from sumo_acodwa.planning.follower import route_follower
 from sumo_acodwa.planning.oncoming import GapKeeper
@@ -61,6 +64,7 @@ class Controller:
         self.gaps = GapKeeper(cfg.traffic)   # waits before a pass through the oncoming lane
         self.behaviour = RecoveryBehaviour(cfg.recovery, self.server, self.costmap, self._follow_recovery)
         self.local: LocalController = registry.local_planner(cfg.planner.local_planner, cfg)
+        self.cruise = cruise(cfg)   # the cheap step with nothing near the route ahead (None: off)
         self.first_route: Route | None = None
         self.routes_planned = 0
         self._blocked_at_plan: np.ndarray | None = None   # the route grid's lethal cells when the route was planned
@@ -182,12 +186,17 @@ class Controller:
         near_static = snap.static.subset(snap.static.near((ego.x, ego.y), reach)) if snap.static.n else snap.static
         # the route's caps (bends, narrow passages, the goal) and the rules hook: the lane's speed limit
         v_cap = min(fol.speed_cap(ego, snap.goal, veh, self.field), snap.speed_limit_mps)
-        res = self.local.compute(ControlInput(snap, moving, rect_dims(moving), traffic, near_static, self.field,
-                                              fol.route, fol.s, target, v_cap, self.gaps.passing(fol.s, ego.length),
-                                              veh, self.rng))
+        inp = ControlInput(snap, moving, rect_dims(moving), traffic, near_static, self.field, fol.route, fol.s,
+                           target, v_cap, self.gaps.passing(fol.s, ego.length), veh, self.rng)
+        # cruising (planning/cruise.py): nothing near the route ahead, the pure-pursuit step, no window
+        res = self.cruise.step(inp) if self.cruise is not None and not inp.passing and not self.gaps.wait_reason() \
+            and dev <= self.cfg.cruise.max_deviation_m else None
+        state = self.behaviour.state if res is None else CRUISE
+        if res is None:
+            res = self.local.compute(inp)
         x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, res.v, res.w, snap.dt)
         return Command(res.v, res.w, x, y, yaw, StepTrace(res.record, res.braking, replanned, target, fol.s, dev,
-                                                          self.behaviour.state, self.gaps.wait_reason()))
+                                                          state, self.gaps.wait_reason()))
 
     def _keep_route(self, snap: Snapshot, veh: VehicleConfig) -> tuple[bool, float]:
         """Adopt a replanned route that is due, rebuild the costmap when the static obstacles changed

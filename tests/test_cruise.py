@@ -1,0 +1,87 @@
+"""Cruising (planning/cruise.py): the pure-pursuit step where nothing is near the route ahead, in
+the kinematic closed loop; the full controller well before anything comes into the DWA's reach."""
+
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from sumo_acodwa.config import Config
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.kinematic import Field, run_closed_loop
+from sumo_acodwa.planning.controller import Controller
+from sumo_acodwa.planning.cruise import CRUISE
+
+ASTAR = {"planner.global_planner": "astar"}
+
+
+def _rows(path):
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _drive(tmp_path, static=(), moving=(), **over):
+    area = DrivableArea.box(0, -4, 160, 4)
+    f = Field(area, ShapeSet.from_shapes(list(static)), (6.0, 0.0, 0.0), (150.0, 0.0), 0, len(static), tuple(moving))
+    cfg = Config().with_overrides(ASTAR | over)
+    out = tmp_path / "steps.csv"
+    r = run_closed_loop(f, cfg, 0, steps_csv=out)
+    return r, _rows(out), cfg
+
+
+def test_open_road_cruises_to_the_goal_no_slower(tmp_path):
+    r, rows, _ = _drive(tmp_path)
+    off, rows_off, _ = _drive(tmp_path, **{"cruise.enabled": False})
+    assert r.reached and r.collisions == 0 and off.reached
+    cruised = [w for w in rows if w["recovery"] == CRUISE]
+    assert len(cruised) > 0.8 * len(rows)
+    assert all(int(w["n_candidates"]) == 1 for w in cruised)
+    assert not any(w["recovery"] == CRUISE for w in rows_off)
+    assert r.steps <= off.steps
+    assert max(float(w["speed_mps"]) for w in cruised) == pytest.approx(Config().vehicle.v_max_mps, abs=0.05)
+
+
+def test_static_obstacle_ahead_hands_over_before_reach(tmp_path):
+    cone = Rect(80.0, 2.0, 0.0, 1.0, 1.0, id="cone")     # beside the route's lane, 1.5 m of the car's side
+    r, rows, cfg = _drive(tmp_path, static=[cone])
+    assert r.reached and r.collisions == 0
+    T, margin = cfg.dwa.predict_time_s, cfg.cruise.margin_m
+    before = [w for w in rows if float(w["x_m"]) < 80.0]
+    assert any(w["recovery"] == CRUISE for w in before)        # cruised up to ...
+    for w in before:
+        if w["recovery"] == CRUISE:                             # ... well before the cone came into reach
+            gap = 79.5 - (float(w["x_m"]) + 0.5 * cfg.vehicle.length_m)
+            assert gap >= float(w["speed_mps"]) * T + margin - 1.0, w["time_s"]
+    near = [w for w in rows if 70.0 < float(w["x_m"]) < 80.5 + 0.5 * cfg.vehicle.length_m]   # up to beside it
+    assert near and not any(w["recovery"] == CRUISE for w in near)
+    assert any(w["recovery"] == CRUISE for w in rows if float(w["x_m"]) > 100.0)   # and after it
+
+
+def test_oncoming_car_in_the_lane_hands_over(tmp_path):
+    car = Rect(150.0, 0.0, math.pi, 4.5, 1.8, vx=-6.0, id="oncoming", kind="vehicle")
+    r, rows, cfg = _drive(tmp_path, moving=[car])
+    assert r.collisions == 0
+    ahead = 0
+    for k, w in enumerate(rows):
+        t = (k + 1) * 0.1
+        gap = (150.0 - 6.0 * t) - float(w["x_m"]) - cfg.vehicle.length_m
+        if w["recovery"] == CRUISE and gap > 0.0:             # while the car is still ahead
+            ahead += 1
+            # the car closes at both speeds: it is out of reach over the horizon and the margin
+            assert gap >= (float(w["speed_mps"]) + 6.0) * cfg.dwa.predict_time_s, w["time_s"]
+    assert ahead > 0 and any(w["recovery"] != CRUISE for w in rows)
+
+
+def test_dense_field_never_cruises(tmp_path):
+    cones = [Rect(30.0 + 6.0 * k, (-1.0) ** k * 2.2, 0.0, 0.8, 0.8, id=f"cone_{k}") for k in range(8)]
+    r, rows, _ = _drive(tmp_path, static=cones)
+    assert r.collisions == 0
+    among = [w for w in rows if 25.0 < float(w["x_m"]) < 75.0]
+    assert among and not any(w["recovery"] == CRUISE for w in among)
+
+
+def test_config_key_turns_it_off():
+    assert Controller(Config(), np.random.default_rng(0)).cruise is not None
+    assert Controller(Config().with_overrides({"cruise.enabled": False}), np.random.default_rng(0)).cruise is None
