@@ -154,6 +154,33 @@ def test_two_automated_vehicles_head_on_do_not_touch(tmp_path):
     assert 0.0 < min_pair < 1.5     # measured 0.82 m (1.63 m with traffic.gap_acceptance: east waits for west)
 
 
+@pytest.mark.sumo
+def test_a_flows_egos_share_lane_map_and_road_edge_field():
+    """fleet.sumocfg: the marked flow's 3 vehicles on one route build one lane map and one road-edge
+    field between them (SharedWorld), and each ego's static layer equals, bit for bit, one built
+    without sharing."""
+    from sumo_acodwa.planning.clearance_field import ClearanceField
+    c = _start(FLEET)
+    try:
+        fleet = Fleet(c)
+        while c.simulation.getTime() < 12.0 and sum(a.ctrl is not None for a in fleet.agents) < 3:
+            fleet.step()
+            c.simulationStep()
+        ags = [a for a in fleet.agents if a.ego_id.startswith("auto.")]
+        assert len(ags) == 3 and all(a.ctrl is not None and a.scene is not None for a in ags)
+        first = ags[0]
+        for a in ags[1:]:
+            assert a.scene.lanes is first.scene.lanes and a.scene.lanes is not None
+            assert a.ctrl.costmap._cache["edge"] is first.ctrl.costmap._cache["edge"]
+            cm, snap = a.ctrl.costmap, a.snap
+            own = ClearanceField.build(snap.area, snap.static, cm.map.field_cell_m,
+                                       cm.field_cap(a.ctrl.vehicle(snap)), cm.box, {})
+            assert np.array_equal(own.dist, a.ctrl.field.dist) and own.spec == a.ctrl.field.spec
+        fleet.close()
+    finally:
+        c.close()
+
+
 @pytest.mark.parametrize("args, pattern", [
     (["--automate", "bus"], r"^error: --automate bus: no vType 'bus' in the scenario's route and additional files"),
     (["--automate", "car=1.5"], r"^error: --automate 'car=1.5': the share must be a number in \[0, 1\]"),

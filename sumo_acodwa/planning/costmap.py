@@ -14,7 +14,8 @@ Nav2's layered costmap is the model; here the layers are:
 
 Moving obstacles are not rasterised: the local controllers predict them (their keep-out is the
 rollouts' clearance). The layers are rebuilt when ``snapshot.static_version`` changes; the
-per-obstacle patches of the static layer are cached across rebuilds.
+per-obstacle patches of the static layer are cached across rebuilds, and its road-edge field may
+be shared with the other egos planning on the same area and box (:meth:`Costmap.share`).
 """
 
 from __future__ import annotations
@@ -66,6 +67,7 @@ class Costmap:
         self.grid: RouteGrid | None = None
         self.version: int | None = None          # the static version the layers were built for
         self._cache: dict = {}                    # the static layer's road edge and per-obstacle patches
+        self._shared: dict | None = None          # the road-edge field of other egos on this area and box
 
     @classmethod
     def of(cls, cfg: Config, plan_box: tuple[float, float, float, float] | None = None) -> Costmap:
@@ -91,6 +93,13 @@ class Costmap:
         self._cache = {}
         self.version = None
 
+    def share(self, shared: dict) -> None:
+        """Read the static layer's road-edge field from ``shared``, a dict the caller keeps per planning
+        area and box for every ego planning there (a flow's vehicles on one route): the first build
+        fills it, later ones start from it instead of computing it again. The field is the same bit for
+        bit (ClearanceField.build keys the edge by grid, cap and area: on another it computes its own)."""
+        self._shared = shared
+
     def stale(self, snap: Snapshot) -> bool:
         """Whether the layers were built for other static obstacles than ``snap``'s."""
         return snap.static_version != self.version
@@ -100,8 +109,13 @@ class Costmap:
         m = self.map
         if self.box is None:
             self.box = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
+        sh = self._shared
+        if sh is not None and "edge" in sh and not self._cache:
+            self._cache.update(key=sh["key"], tiles=sh["tiles"], edge=sh["edge"], patches={})
         self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, self.field_cap(veh), self.box,
                                           self._cache)
+        if sh is not None and "edge" not in sh:
+            sh.update(key=self._cache["key"], tiles=self._cache["tiles"], edge=self._cache["edge"])
         lanes, pl = self.lane_layer(snap, veh), self.planner
         self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m(veh), self.comfort_m(veh),
                                          m.cost_scale, snap.lanes, pl.wrong_way_cost, pl.off_route_cost,

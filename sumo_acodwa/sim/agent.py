@@ -93,7 +93,9 @@ def backend_of(conn: Any) -> be.Backend:
 
 class SharedWorld:
     """What every ego on one SUMO connection reads once: the network (sumolib), the drivable areas
-    (per route corridor) and the POIs and polygons (:meth:`Scene.fixed`)."""
+    (per route corridor), the POIs and polygons (:meth:`Scene.fixed`), and per planning area and
+    box the lane map and the costmap's road-edge field (egos on one route, as a flow's vehicles,
+    build them once: :meth:`lanes`, :meth:`edge_field`)."""
 
     def __init__(self, net_file: str | Path) -> None:
         self.net_file = Path(net_file)
@@ -102,6 +104,8 @@ class SharedWorld:
         self.fixed: list | None = None   # POIs and polygons, read by the first Scene
         self.egos: set[str] = set()      # the vehicles the planner drives here (FootprintLeader leaves them alone)
         self._bounds: tuple[float, float, float, float] | None = None
+        self._lanes: dict[tuple, LaneMap | None] = {}
+        self._edges: dict[tuple, dict] = {}
 
     def road_bounds(self) -> tuple[float, float, float, float]:
         """x0, y0, x1, y1 [m] of every lane's (at its width) and junction's shape: no drivable point lies
@@ -125,6 +129,25 @@ class SharedWorld:
             self._areas[key] = drivable_area(self.net_file, self.net, route_edges=route_edges, margin_m=margin_m,
                                              every_edge=every_edge)
         return self._areas[key]
+
+
+    def lanes(self, route_edges: list[str], area: DrivableArea, plan_box: tuple[float, float, float, float] | None,
+              start: tuple[float, float], goal: tuple[float, float], cfg: Config) -> LaneMap | None:
+        """:func:`run_lane_map` of these arguments, made once (the map depends on the route's edges,
+        the area and the box; start and goal only where there is no box)."""
+        key = (tuple(route_edges), id(area), plan_box if plan_box is not None else (start, goal),
+               cfg.map.area_margin_m, cfg.planner.wrong_way_cost > 0.0 or cfg.planner.off_route_cost > 0.0)
+        if key not in self._lanes:
+            self._lanes[key] = run_lane_map(self.net, route_edges, area, plan_box, start, goal, cfg)
+        return self._lanes[key]
+
+    def edge_field(self, area: DrivableArea, plan_box: tuple[float, float, float, float] | None) -> dict | None:
+        """The dict the costmaps of the egos planning on ``area`` and ``plan_box`` share their road-edge
+        field through (:meth:`~sumo_acodwa.planning.costmap.Costmap.share`); None without a box (each
+        ego's box is then its own start and goal's)."""
+        if plan_box is None:
+            return None
+        return self._edges.setdefault((id(area), plan_box), {})
 
 
 _WORLDS: dict[int, tuple[Any, tuple, SharedWorld]] = {}
@@ -441,7 +464,7 @@ class EgoAgent:
             raise GoalError(f"goal ({goal[0]:.2f}, {goal[1]:.2f}) is {gap_m:.2f} m from the start ({sx:.2f}, {sy:.2f}) "
                             f"of {ego!r}, within planner.goal_tolerance_m = {cfg.planner.goal_tolerance_m:g} m: "
                             "nothing to drive; give a goal farther away")
-        scene.lanes = run_lane_map(net, route_edges, area, plan_box, (sx, sy), goal, cfg)
+        scene.lanes = world.lanes(route_edges, area, plan_box, (sx, sy), goal, cfg)
         self.goal, self.start, self.area, self._plan_box = goal, (sx, sy, syaw), area, plan_box
         self._world, self._route_edges = world, route_edges
         self._v = float(c.vehicle.getSpeed(ego))
@@ -469,8 +492,8 @@ class EgoAgent:
         area = self._world.area(self._route_edges, margin_m, every_edge=True)
         scene.set_area(area)
         self.area, self._plan_box = area, area.bounds()
-        scene.lanes = run_lane_map(self._world.net, self._route_edges, area, self._plan_box,
-                                   (self.start[0], self.start[1]), self.goal, self.cfg)
+        scene.lanes = self._world.lanes(self._route_edges, area, self._plan_box, (self.start[0], self.start[1]),
+                                        self.goal, self.cfg)
 
     def _widen_during_run(self, snap: Snapshot, ctrl: Controller) -> None:
         """The controller found its map no longer joins the ego and the goal (vehicles stopped across
@@ -483,6 +506,10 @@ class EgoAgent:
         self._widen(f"t={snap.time_s:.1f} s: no passage within the route's corridor any more", str(why))
         assert self._plan_box is not None
         ctrl.set_plan_box(self._plan_box)
+        assert self.area is not None
+        shared = self._world.edge_field(self.area, self._plan_box)
+        if shared is not None:
+            ctrl.costmap.share(shared)
 
     def _point(self, key: str, n: int) -> tuple[float, ...] | None:
         raw = self.conn.vehicle.getParameter(self.ego_id, key)
@@ -521,6 +548,10 @@ class EgoAgent:
         # network: a city's would cost the city's map)
         while True:
             self.ctrl = Controller(self.cfg, np.random.default_rng(self.seed), self._plan_box)
+            assert self.area is not None
+            shared = self._world.edge_field(self.area, self._plan_box)
+            if shared is not None:
+                self.ctrl.costmap.share(shared)
             snap = scene.snapshot(t, self._v, self._w, self._acc, self.goal, dt, ro.speed_limit_mps, ro.virtual)
             try:
                 self.ctrl.prepare(snap)  # GoalError / NoPathError: bad input, nothing has run yet
