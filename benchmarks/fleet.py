@@ -17,6 +17,8 @@ every ego has planned its first route (the drivable areas, lane maps, first ACO 
 ``--sim-s`` simulated seconds of driving, in which are measured
 
 - ``rtf``: simulated seconds per wall second of the whole loop (the egos' steps and SUMO's);
+  ``rtf_cpu``: per second of the process's CPU time (all its threads), and ``setup_cpu_s`` the
+  setup's: on a machine other jobs share, these move less with their load than the wall times;
 - ``egos``: the mean number of egos driving (an ego that reaches its goal leaves);
 - ``mean_ms``, ``p99_ms``, ``max_ms``: the controller's compute per ego step (``compute_ms`` of
   steps.csv, replanning steps included); ``cruise_pct``: the share of those steps that cruised
@@ -125,7 +127,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
     prof = cProfile.Profile() if profile else None
     if prof is not None and profile_setup:
         prof.enable()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     # setup: until every ego drives (or has ended), at most 60 simulated seconds
     while c.simulation.getTime() < 60.0:
         step_all()
@@ -133,7 +135,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
         if len(ags) == n and all(a.done or a._phase == "driving" for a in ags):
             break
         c.simulationStep()
-    setup_s = time.perf_counter() - t0
+    setup_s, setup_cpu = time.perf_counter() - t0, time.process_time() - c0
     t_start = c.simulation.getTime()
     compute: list[float] = []
     cruised = 0
@@ -146,7 +148,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
         prof = cProfile.Profile()
     if prof is not None:
         prof.enable()
-    t1 = time.perf_counter()
+    t1, c1 = time.perf_counter(), time.process_time()
     while c.simulation.getTime() < t_start + sim_s - 1e-9:
         s0 = time.perf_counter()
         c.simulationStep()
@@ -161,7 +163,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
                 compute.append(float(a.last_row["compute_ms"]))
                 cruised += a.last_row.get("recovery") == "cruise"
                 seen[id(a)] = len(a.stats.compute_ms) + len(a.stats.replan_ms)
-    wall = time.perf_counter() - t1
+    wall, cpu = time.perf_counter() - t1, time.process_time() - c1
     if prof is not None:
         prof.disable()
         prof.dump_stats(profile)
@@ -174,7 +176,8 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
     c.close()
     cs = sorted(compute)
     return dict(n=n, mode="agents" if agents_mode else "fleet", setup_s=round(setup_s, 1),
-                sim_s=round(len(driving) * 0.1, 1), wall_s=round(wall, 2), rtf=round(len(driving) * 0.1 / wall, 2),
+                setup_cpu_s=round(setup_cpu, 1), sim_s=round(len(driving) * 0.1, 1), wall_s=round(wall, 2),
+                rtf=round(len(driving) * 0.1 / wall, 2), rtf_cpu=round(len(driving) * 0.1 / max(cpu, 1e-9), 2),
                 egos=round(sum(driving) / steps, 1),
                 mean_ms=round(sum(cs) / len(cs), 2) if cs else math.nan,
                 p99_ms=round(cs[min(len(cs) - 1, int(0.99 * len(cs)))], 2) if cs else math.nan,
@@ -184,7 +187,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
                 contacts=" ".join(hits))
 
 
-COLUMNS = ("n", "mode", "setup_s", "sim_s", "wall_s", "rtf", "egos", "mean_ms", "p99_ms", "max_ms", "cruise_pct",
+COLUMNS = ("n", "mode", "setup_s", "setup_cpu_s", "sim_s", "wall_s", "rtf", "rtf_cpu", "egos", "mean_ms", "p99_ms", "max_ms", "cruise_pct",
            "agent_ms",
            "sumo_ms", "rss_mb", "ends", "contacts")
 
