@@ -34,7 +34,8 @@ vehicle yourself, before the next ``simulationStep()``: SUMO fails a step
 that has a subscription on a vehicle it no longer knows.
 
 Several agents on one connection share one reading of the static world
-(:class:`SharedWorld`: the network, POIs and polygons, drivable areas); each
+(:class:`SharedWorld`: the network, POIs and polygons, drivable areas, and for
+egos on one route the lane map and the costmap's road-edge field); each
 sees the other egos as moving vehicles through its context subscription.
 :class:`~sumo_acodwa.sim.fleet.Fleet` makes and ends the agents of every
 automated vehicle as it departs and leaves.
