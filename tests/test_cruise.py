@@ -85,3 +85,45 @@ def test_dense_field_never_cruises(tmp_path):
 def test_config_key_turns_it_off():
     assert Controller(Config(), np.random.default_rng(0)).cruise is not None
     assert Controller(Config().with_overrides({"cruise.enabled": False}), np.random.default_rng(0)).cruise is None
+
+
+def _input(moving=(), static=(), v=10.0):
+    """One step's ControlInput: the ego at x = 20 m, ``v`` [m/s], on a straight 200 m route of an 8 m road."""
+    from sumo_acodwa.planning.clearance_field import ClearanceField
+    from sumo_acodwa.planning.control import ControlInput
+    from sumo_acodwa.planning.route import Route
+    from sumo_acodwa.planning.world import EgoState, Snapshot
+    cfg = Config()
+    area = DrivableArea.box(0, -4, 220, 4)
+    st = ShapeSet.from_shapes(list(static))
+    field = ClearanceField.build(area, st, cfg.map.field_cell_m, 4.0)
+    route = Route(np.array([[0.0, 0.0], [200.0, 0.0]]), np.zeros((0, 2), int), 0.0, "test")
+    mv = ShapeSet.from_shapes(list(moving))
+    snap = Snapshot(0.0, EgoState(20.0, 0.0, 0.0, v, 0.0, 0.0, 4.5, 1.8), st, mv, area, (200.0, 0.0), 0.1)
+    return ControlInput(snap, mv, np.zeros((mv.n, 3)), mv, st, field, route, 20.0, (32.0, 0.0), 13.89, False,
+                        cfg.vehicle, np.random.default_rng(0)), cfg
+
+
+@pytest.mark.parametrize("what, clear", [
+    (Rect(-20.0, 0.0, 0.0, 4.5, 1.8, vx=10.0, id="follower_same_speed", kind="vehicle"), True),
+    (Rect(8.0, 0.0, 0.0, 4.5, 1.8, vx=10.0, id="follower_too_close_to_brake", kind="vehicle"), False),
+    (Rect(-10.0, 0.0, 0.0, 4.5, 1.8, vx=20.0, id="catching_up", kind="vehicle"), False),
+    (Rect(70.0, 0.0, 0.0, 4.5, 1.8, vx=0.0, id="standing_ahead", kind="vehicle"), False),
+    (Rect(120.0, 0.0, 0.0, 4.5, 1.8, vx=0.0, id="standing_beyond_reach", kind="vehicle"), True),
+    (Rect(90.0, 3.2, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_next_lane_close", kind="vehicle"), False),
+])
+def test_corridor_check_against_moving(what, clear):
+    """The corridor reaches 50.9 m ahead at 10 m/s (1.56 s accelerating to 13.89 m/s, then 1.44 s at
+    it, half the car, the 10 m margin). By prediction: a car following at the same speed 35 m back
+    stays behind where full braking would stop the ego, one 7.5 m back does not; one at 20 m/s from
+    30 m back reaches it; a car standing 50 m ahead is in reach, one 100 m ahead not; an oncoming car
+    1.4 m beside the corridor is within the moving margin."""
+    from sumo_acodwa.planning.cruise import cruise
+    inp, cfg = _input(moving=[what])
+    c = cruise(cfg)
+    assert c is not None
+    assert c.reach_m(10.0, inp) == pytest.approx(50.89, abs=0.01)
+    assert c.corridor_clear(inp) is clear
+    if clear:
+        res = c.step(inp)
+        assert res is not None and res.v == pytest.approx(10.25) and res.w == pytest.approx(0.0, abs=1e-9)

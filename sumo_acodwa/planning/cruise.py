@@ -13,7 +13,9 @@ those steps itself, in three parts:
    about 0.6 m to its edges; the route keeps the lane), and ``dwa.dist_threshold_m +
    cruise.moving_margin_m`` from every moving obstacle (the rules' stop lines and the gap
    keeper's hold among them) at every time of its prediction over that horizon and a second
-   more. Anything that could come into the DWA's reach therefore fails the check
+   more, on the stretch of the corridor the car could still occupy then (from where full
+   braking would stop it on: a vehicle following it does not take the car off the cruise, one
+   that would reach it braking does). Anything that could come into the DWA's reach therefore fails the check
    ``cruise.margin_m`` before it does, and the full controller takes the step;
 2. **the pure-pursuit law**: the arc through the follower's look-ahead point (curvature
    ``2 sin(alpha) / L``, planning/pursuit.py) at the follower's speed cap (bends, passages,
@@ -111,9 +113,13 @@ class Cruise:
         if not inp.moving.n:
             return True
         t = np.arange(0.0, self.dwa.predict_time_s + PREDICT_EXTRA_S + 1e-9, PREDICT_STEP_S)
-        flat = np.repeat(poses, len(t), axis=0)
-        tt = np.tile(t, len(poses))
-        d = inp.moving.rect_distance(flat, L, W, t=tt)
+        # at time t the car is at least as far as full braking takes it: the corridor behind that
+        # (a vehicle following it) is no longer its own
+        b = inp.veh.brake_decel_mps2
+        tb = np.minimum(t, max(ego.v, 0.0) / b)
+        own = s[:, None] >= inp.route_s + max(ego.v, 0.0) * tb[None, :] - 0.5 * b * tb[None, :] ** 2 - 1e-9
+        k, j = np.nonzero(own)
+        d = inp.moving.rect_distance(poses[k], L, W, t=t[j])
         return bool(d.min(initial=math.inf) >= self.dwa.dist_threshold_m + self.cfg.moving_margin_m)
 
     def command(self, inp: ControlInput) -> tuple[float, float, float]:
