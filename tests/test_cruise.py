@@ -127,3 +127,17 @@ def test_corridor_check_against_moving(what, clear):
     if clear:
         res = c.step(inp)
         assert res is not None and res.v == pytest.approx(10.25) and res.w == pytest.approx(0.0, abs=1e-9)
+
+
+def test_goal_in_reach_is_the_full_controllers():
+    """With the goal within the corridor's reach (50.9 m at 10 m/s) the stop there is the DWA's."""
+    from dataclasses import replace
+
+    from sumo_acodwa.planning.cruise import cruise
+    from sumo_acodwa.planning.route import Route
+    inp, cfg = _input()
+    c = cruise(cfg)
+    assert c is not None and c.corridor_clear(inp)
+    short = Route(np.array([[0.0, 0.0], [70.0, 0.0]]), np.zeros((0, 2), int), 0.0, "test")
+    assert not c.corridor_clear(replace(inp, route=short))
+    assert c.step(replace(inp, route=short)) is None

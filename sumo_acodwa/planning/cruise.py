@@ -5,7 +5,9 @@ dynamic window's evaluation (every candidate rolled out against the clearance fi
 predicted traffic) decides nothing the route does not already say. :class:`Cruise` takes
 those steps itself, in three parts:
 
-1. **the corridor check** (:meth:`Cruise.corridor_clear`): the car's body placed on the route
+1. **the corridor check** (:meth:`Cruise.corridor_clear`): the goal is farther than the reach
+   below (the stop at the goal, where the DWA's rollouts meet what lies beyond it, such as a dead
+   end, is the full controller's), and the car's body placed on the route
    from where it is to as far as it could drive within ``dwa.predict_time_s`` (accelerating,
    capped at ``vehicle.v_max_mps``) plus ``cruise.margin_m`` keeps, by exact geometry,
    ``dwa.dist_threshold_m + cruise.lateral_margin_m`` from every static obstacle,
@@ -91,10 +93,9 @@ class Cruise:
         """Whether the route's corridor ahead is clear of static and moving obstacles (module doc, 1)."""
         ego, route = inp.snap.ego, inp.route
         reach = self.reach_m(max(ego.v, 0.0), inp)
-        s1 = min(inp.route_s + reach, route.length_m)
-        s = np.arange(inp.route_s, s1 + 1e-9, CORRIDOR_STEP_M)
-        if len(s) == 0:
-            s = np.array([inp.route_s])
+        if inp.route_s + reach >= route.length_m:
+            return False          # the goal in reach: the stop there is the full controller's
+        s = np.arange(inp.route_s, inp.route_s + reach + 1e-9, CORRIDOR_STEP_M)
         pts = route.points_at(s)
         ahead = route.points_at(s + 0.5)
         behind = route.points_at(s - 0.5)
