@@ -36,7 +36,9 @@ def test_open_road_cruises_to_the_goal_no_slower(tmp_path):
     off, rows_off, _ = _drive(tmp_path, **{"cruise.enabled": False})
     assert r.reached and r.collisions == 0 and off.reached
     cruised = [w for w in rows if w["recovery"] == CRUISE]
-    assert len(cruised) > 0.8 * len(rows)
+    assert len(cruised) > 0.5 * len(rows)
+    # the last 50 m or so (the goal within the corridor's reach) are the DWA's
+    assert 150.0 - max(float(w["x_m"]) for w in cruised) > Config().dwa.predict_time_s * Config().vehicle.v_max_mps
     assert all(int(w["n_candidates"]) == 1 for w in cruised)
     assert not any(w["recovery"] == CRUISE for w in rows_off)
     assert r.steps <= off.steps
