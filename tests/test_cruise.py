@@ -23,8 +23,8 @@ def _rows(path):
 
 
 def _drive(tmp_path, static=(), moving=(), **over):
-    area = DrivableArea.box(0, -4, 160, 4)
-    f = Field(area, ShapeSet.from_shapes(list(static)), (6.0, 0.0, 0.0), (150.0, 0.0), 0, len(static), tuple(moving))
+    area = DrivableArea.box(0, -4, 260, 4)
+    f = Field(area, ShapeSet.from_shapes(list(static)), (6.0, 0.0, 0.0), (250.0, 0.0), 0, len(static), tuple(moving))
     cfg = Config().with_overrides(ASTAR | over)
     out = tmp_path / "steps.csv"
     r = run_closed_loop(f, cfg, 0, steps_csv=out)
@@ -38,7 +38,7 @@ def test_open_road_cruises_to_the_goal_no_slower(tmp_path):
     cruised = [w for w in rows if w["recovery"] == CRUISE]
     assert len(cruised) > 0.5 * len(rows)
     # the last 50 m or so (the goal within the corridor's reach) are the DWA's
-    assert 150.0 - max(float(w["x_m"]) for w in cruised) > Config().dwa.predict_time_s * Config().vehicle.v_max_mps
+    assert 250.0 - max(float(w["x_m"]) for w in cruised) > Config().dwa.predict_time_s * Config().vehicle.v_max_mps
     assert all(int(w["n_candidates"]) == 1 for w in cruised)
     assert not any(w["recovery"] == CRUISE for w in rows_off)
     assert r.steps <= off.steps
