@@ -386,6 +386,7 @@ class CruiseConfig:
     moving_margin_m: float = _f(1.0, 0.0, 20.0, doc="and dwa.dist_threshold_m plus this from every moving obstacle "
                                 "predicted over the horizon [m]")
     max_deviation_m: float = _f(0.5, 0.0, 10.0, doc="cruise only this close to the route [m]")
+    max_heading_error_rad: float = _f(0.1, 0.0, 3.2, doc="and with the heading this close to the route's [rad]")
 
 
 @dataclass(frozen=True)

@@ -32,7 +32,9 @@ those steps itself, in three parts:
 
 The controller (planning/controller.py) asks for a cruise step only when no recovery
 manoeuvre is in command, no pass through the oncoming lane is under way and the ego is within
-``cruise.max_deviation_m`` of its route; ``cruise.enabled = false`` turns it off.
+``cruise.max_deviation_m`` of its route; the corridor check also wants the car's heading within
+``cruise.max_heading_error_rad`` of the route's (turning onto the route, the DWA's heading term
+takes a tighter line than pursuit of the look-ahead point). ``cruise.enabled = false`` turns it off.
 """
 
 from __future__ import annotations
@@ -101,6 +103,8 @@ class Cruise:
         behind = route.points_at(s - 0.5)
         yaw = np.arctan2(ahead[:, 1] - behind[:, 1], ahead[:, 0] - behind[:, 0])
         poses = np.column_stack([pts, yaw])
+        if abs(math.remainder(ego.yaw - float(yaw[0]), math.tau)) > self.cfg.max_heading_error_rad:
+            return False          # still turning onto the route (a start, a lane change): the DWA's
         L, W = ego.length, ego.width
         static = inp.snap.static
         if static.n:
