@@ -123,6 +123,38 @@ def test_removed_vehicle_ends_its_agent_and_release_hands_back():
         c.close()
 
 
+@pytest.mark.sumo
+def test_an_internal_error_in_one_agents_planner_ends_that_agent_only(monkeypatch):
+    """A planner bug in one agent (a RuntimeError from its controller: measured, a Hybrid A* path under its
+    margin at 100 egos) ends that agent with end_reason "error" and the message, its vehicle standing where it
+    is; the other agents drive on."""
+    from sumo_acodwa.planning.controller import Controller
+
+    real = Controller.step
+    calls = {"n": 0}
+
+    def failing(self: Controller, snap):   # the second agent's controller fails at its 5th step
+        if len(fleet.agents) > 1 and self is fleet.agents[1].ctrl:
+            calls["n"] += 1
+            if calls["n"] == 5:
+                raise RuntimeError("hybrid A* path keeps only 0.109 m < margin 0.200 m")
+        return real(self, snap)
+
+    monkeypatch.setattr(Controller, "step", failing)
+    c = _start(FLEET)
+    try:
+        fleet = Fleet(c, _release_config())
+        while not fleet.done and c.simulation.getTime() < 40.0:
+            fleet.step()
+            c.simulationStep()
+        fleet.close()
+        ends = {a.ego_id: a.end_reason for a in fleet.agents}
+        assert ends["auto.1"] == "error" and ends["auto.0"] == "goal" and ends["auto.2"] not in ("collision", "error"), ends
+        assert "internal error: RuntimeError: hybrid A* path keeps only" in fleet.agents[1].error
+    finally:
+        c.close()
+
+
 def _release_config() -> Config:
     from dataclasses import replace
     cfg = Config()

@@ -156,6 +156,15 @@ class Fleet:
                 a.end_reason, a.error = "error", str(exc)   # step() has closed the agent
                 if vid in self._ids:
                     a.hand_back()
+            except RuntimeError as exc:
+                if isinstance(exc, self.b.error):
+                    raise                   # SUMO failed: the whole run ends (cosim.py)
+                # a planner bug in this agent (e.g. a Hybrid A* path under its margin): its summary row
+                # says so with end_reason "error", the vehicle stands where it is (as after a contact:
+                # SUMO's driver does not see the obstacles it was avoiding) and the other agents go on
+                log.error("%s: internal error in its planner: %s; it stands where it is", vid, exc)
+                a.abort("")
+                a.end_reason, a.error = "error", f"internal error: {type(exc).__name__}: {exc}"
             if a.done:
                 del self.active[vid]
 
