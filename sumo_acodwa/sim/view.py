@@ -37,7 +37,7 @@ def state_of(cmd: Command) -> str:
     tr = cmd.trace
     if tr.braking:
         return "braking"
-    if tr.recovery not in ("follow", ""):
+    if tr.recovery not in ("follow", "cruise", ""):   # cruise: the open-road step (planning/cruise.py)
         return "recovering"
     if tr.adapted:
         return "adapting"
