@@ -17,7 +17,7 @@ from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.hybrid_astar import _LOOKUP_SLACK_M, corridor_mask, cost_to_go_grid
 from sumo_acodwa.planning.hybrid_kernels import dijkstra
-from sumo_acodwa.planning.lanes import LaneMap, lane_cost
+from sumo_acodwa.planning.lanes import OFF_ROUTE, ROUTE_END, LaneMap, lane_cost
 from sumo_acodwa.planning.raster import TILE, GridSpec, TiledArray
 from sumo_acodwa.planning.route_grid import MOVE_HEADING, MOVE_LEN, MOVES, RouteGrid
 from sumo_acodwa.scenario.files import read_scenario
@@ -144,7 +144,9 @@ def test_lane_map_holds_the_area_and_equals_the_dense_raster(ingolstadt):
     ref_d, ref_r = dense_lanes(lanes, spec)
     d, r = full.dense()
     assert np.array_equal(np.isnan(d), np.isnan(ref_d)) and np.array_equal(d[~np.isnan(d)], ref_d[~np.isnan(ref_d)])
-    assert np.array_equal(r, ref_r)
+    # the reference knows a lane of the route or not; the map also marks the route lanes' last stretch
+    # before a junction they do not lead through (ROUTE_END: 737320747#4.146_4 here), all on the route
+    assert np.array_equal(r != OFF_ROUTE, ref_r) and (r == ROUTE_END).any()
     # on the area's cell centres the kept map reads what the full one reads
     road = area.rasterise(spec.x0, spec.y0, spec.cell, spec.nx, spec.ny)
     kd, kr = kept.dense()
