@@ -359,7 +359,6 @@ class GapKeeper:
             snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
         if self.decision is not None and self.decision.wait:
             snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, max(self.speed_cap(s_ego, ego.length), 1.0)))
-        if self.decision is not None and self.decision.wait:
             target = route.point_at(max(self.hold_s() - 1.0, s_ego))
         elif self.current is not None and s_ego >= self.current.s_in - 2.0 * ego.length:
             target = pass_target(route, s_ego, target, (ego.x, ego.y), field, need_m)
