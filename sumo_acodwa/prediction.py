@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -151,6 +151,11 @@ class PathPrediction:
                               self.chord[idx], self.s0[idx],
                               self.lat[idx], self.speed[idx], self.accel[idx], self.accel_s[idx],
                               self.v_max[idx], self.base[idx])
+
+    def braking(self, decel_mps2: float) -> PathPrediction:
+        """The same paths with every obstacle braking at ``decel_mps2`` [m/s^2] from now until it stands
+        (the stop a follower keeps room for: :func:`~sumo_acodwa.planning.dwa.leader_stops`)."""
+        return replace(self, accel=np.full(self.n, -abs(float(decel_mps2))), accel_s=np.full(self.n, math.inf))
 
     def concat(self, other: PathPrediction) -> PathPrediction:
         """Both in one, ``other``'s rows after these (polylines padded to one length)."""

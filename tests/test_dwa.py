@@ -288,3 +288,69 @@ def test_candidates_split_over_threads_give_the_clearance_of_one_thread_bit_for_
         r.close()
     assert beside.tobytes() == one[2] and parts_used == [1, 1] and not replan.working()
     assert values(4) == one and parts_used[-1] == 4      # and spread again once it is done
+
+
+def test_leader_stops_are_where_braking_at_the_limit_stands_them():
+    """Of the vehicles in motion only the one ahead going the ego's way is a leader; braking at 4.5 m/s^2
+    from 9 m/s it stands 9 m further on (v^2 / 2d), straight on without a path, along its path with one."""
+    from sumo_acodwa.prediction import PathPrediction
+    ego = EgoState(0.0, 0.0, 0.0, 8.0, 0.0)
+    shapes = [Rect(20.0, 0.0, 0.0, 4.5, 1.8, 9.0, 0.0, id="leader"),
+              Rect(40.0, 3.5, math.pi, 4.5, 1.8, -9.0, 0.0, id="oncoming"),
+              Rect(30.0, -10.0, 0.5 * math.pi, 4.5, 1.8, 0.0, 9.0, id="crossing"),
+              Rect(-15.0, 0.0, 0.0, 4.5, 1.8, 9.0, 0.0, id="behind"),
+              Rect(25.0, 3.5, 0.0, 4.5, 1.8, 0.05, 0.0, id="creeping")]
+    moving = ShapeSet.from_shapes(shapes)
+    dims = np.array([[s.yaw, s.length, s.width] for s in shapes])
+    got = dwa.leader_stops(moving, dims, ego, 4.5)
+    assert got is not None
+    stops, sdims = got
+    assert stops.n == 1 and stops.ids == ("stop:leader",)
+    assert stops.centre[0] == pytest.approx([29.0, 0.0])
+    assert np.hypot(*stops.vel[0]) == 0.0
+    assert sdims[0] == pytest.approx([0.0, 4.5, 1.8])
+    # on a path that bends left (radius 20 m) 5 m ahead of its front: the front stops 4 m into the bend,
+    # the rear 0.5 m before it; the centre half way, turned from rear to front (prediction.py)
+    bend = np.array([[10.0, 0.0], [27.25, 0.0]] + [[27.25 + 20 * math.sin(a), 20 - 20 * math.cos(a)]
+                                                   for a in np.linspace(0.0, 1.5, 151)[1:]])
+    paths = PathPrediction.build(moving.centre, [bend, None, None, None, None], [9.0, 9, 9, 9, 0.05],
+                                 [0.0] * 5, [13.9] * 5, dims[:, 0], dims[:, 1])
+    stops, sdims = dwa.leader_stops(moving.with_paths(paths), dims, ego, 4.5)
+    fx, fy = 27.25 + 20 * math.sin(0.2), 20 - 20 * math.cos(0.2)
+    assert stops.centre[0] == pytest.approx([0.5 * (fx + 26.75), 0.5 * fy], abs=0.02)
+    assert sdims[0, 0] == pytest.approx(math.atan2(fy, fx - 26.75), abs=0.005)
+    assert dwa.leader_stops(moving.subset([1, 2, 3, 4]), dims[1:], ego, 4.5) is None
+
+
+def test_follower_keeps_room_to_stop_behind_a_braking_leader():
+    """10 m/s, 2 m behind a car at 10 m/s: predicted at its speed the leader leaves the gap as it is,
+    so every speed clears it; braking at 4.5 m/s^2 it stands 11.1 m on, while the ego, braking one
+    period later, needs 12.1 m: keeping the speed is not admissible, slowing by one window's step is."""
+    area = DrivableArea.box(0.0, -6.0, 200.0, 6.0)
+    field = ClearanceField.build(area, ShapeSet.empty(), 0.1, 3.2)
+    cfg = Config()
+    veh, dc = cfg.vehicle, cfg.dwa
+    ego = EgoState(5.0, 0.0, 0.0, 10.0, 0.0, length=4.5, width=1.8)
+    leader = Rect(5.0 + 4.5 + 2.0, 0.0, 0.0, 4.5, 1.8, 10.0, 0.0, id="leader")
+    moving = ShapeSet.from_shapes([leader])
+    dims = np.array([[0.0, 4.5, 1.8]])
+
+    def run() -> dwa.Evaluation:
+        return dwa.evaluate(ego, field, moving, dims, (150.0, 0.0), 0.1, veh, dc, dc.heading_time_s, 2.0)
+
+    ev = run()
+    straight = np.abs(ev.w) < 1e-12
+    keep = straight & (ev.v > 9.9) & (ev.v <= 10.0)       # about the leader's speed, not faster
+    assert keep.sum() == 5
+    assert ev.clear[keep].min() > dc.dist_threshold_m          # the prediction alone is cleared
+    assert not ev.admissible[keep].any()
+    assert ev.admissible[straight & np.isclose(ev.v, ev.window.v_lo)].all()
+    assert ev.v[ev.admissible & straight].max() < 9.9         # (turning ones may steer out beside it)
+    # the same without leaders (no vehicle's heading within -1 rad of the ego's): keeping 10 m/s is admissible
+    import sumo_acodwa.planning.dwa as dwa_mod
+    old = dwa_mod.LEADER_YAW_RAD
+    try:
+        dwa_mod.LEADER_YAW_RAD = -1.0
+        assert run().admissible[keep].all()
+    finally:
+        dwa_mod.LEADER_YAW_RAD = old

@@ -34,7 +34,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from sumo_acodwa.config import DWAConfig, VehicleConfig
-from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.jit import kernel
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.footprint_clearance import (  # noqa: F401  (re-exported)
@@ -455,6 +455,7 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
                              obstacles if refine == "auto" else None, relevant, (cos_yaw, sin_yaw))
     clear, held = _moving_clearance(moving, moving_dims, poses, t, clear, length, width, dwa)
     t_free, adm = admissibility(clear, t, v, w, thr[:, 0], dt, veh)
+    adm &= _room_for_leaders(moving, moving_dims, ego, poses, t, clear, v, w, thr[:, 0], dt, veh, dwa)
     if held is not None:
         adm = _escape_moving(adm, held[0], held[1], thr, lo)
     raw = objective_terms(poses, t, clear, v, t_free, target, heading_time_s, dwa)
@@ -486,6 +487,66 @@ def _moving_clearance(moving: ShapeSet, moving_dims: np.ndarray, poses: np.ndarr
     held = np.concatenate([poses, np.repeat(poses[:, -1:, :], len(hold_t), axis=1)], axis=1)
     clear_held = moving_clearance(moving, moving_dims, held, all_t, length, width, dwa.clearance_cap_m)
     return np.minimum(clear, clear_held[:, :len(t)]), (clear_held, all_t)
+
+
+#: a moving vehicle whose heading [rad] is at most this far from the ego's, its centre ahead of the ego's,
+#: is a leader (:func:`leader_stops`); crossing and oncoming vehicles are not: their stops do not bound
+#: the ego's, and an oncoming car's stop in the lane the ego passes a parked car through would hold the
+#: ego back for a car that does not brake
+LEADER_YAW_RAD = math.radians(60.0)
+#: a vehicle slower than this [m/s] stands: eq 5 already checks it where it is (:func:`_moving_clearance`)
+STANDING_MPS = 0.1
+
+
+def leader_stops(moving: ShapeSet, moving_dims: np.ndarray, ego: EgoState,
+                 decel_mps2: float) -> tuple[ShapeSet, np.ndarray] | None:
+    """Where the vehicles ahead of the ego going its way (:data:`LEADER_YAW_RAD`) would stand if they
+    braked now at ``decel_mps2`` [m/s^2]: standing rectangles and their (yaw, length, width) ``(K, 3)``
+    (None without such a vehicle).
+
+    A leader is predicted at its speed (:mod:`sumo_acodwa.prediction`), and a follower that keeps clear
+    of that prediction alone may follow it at the distance threshold at any speed: when the leader
+    then brakes at its limit, the follower, braking as hard one control period later, closes the gap
+    by its speed times that period and runs into it. The car-following rule (Krauss; SUMO's safe
+    speed) keeps the room to stop behind the leader's stop: eq 5 with these rectangles as standing
+    obstacles. A leader on a path stops along it (:meth:`PathPrediction.braking
+    <sumo_acodwa.prediction.PathPrediction.braking>`), one without a path straight on.
+    """
+    if moving.n == 0:
+        return None
+    speed = np.hypot(moving.vel[:, 0], moving.vel[:, 1])
+    head = np.arctan2(moving.vel[:, 1], moving.vel[:, 0])
+    ahead = (moving.centre[:, 0] - ego.x) * math.cos(ego.yaw) + (moving.centre[:, 1] - ego.y) * math.sin(ego.yaw)
+    sel = np.flatnonzero((speed >= STANDING_MPS) & (ahead > 0.0)
+                         & (np.abs(wrap_angle(head - ego.yaw)) <= LEADER_YAW_RAD))
+    if len(sel) == 0:
+        return None
+    sub, dims, v = moving.subset(sel), moving_dims[sel], speed[sel]
+    d = np.abs(float(decel_mps2))
+    mo = np.zeros((len(sel), 3))
+    mo[:, :2] = sub.vel * (0.5 * v / d)[:, None]          # straight on: v^2 / (2 d) along the velocity
+    if sub.paths is not None and sub.paths.has.any():
+        braked = sub.paths.braking(d)
+        mo[braked.has] = braked.motion(np.array([float(v.max()) / d + 1.0]))[:, 0]
+    yaw = dims[:, 0] + mo[:, 2]
+    rects = [Rect(float(c[0] + m[0]), float(c[1] + m[1]), float(y), float(dm[1]), float(dm[2]),
+                  id=f"stop:{i}", kind="vehicle")
+             for c, m, y, dm, i in zip(sub.centre, mo, yaw, dims, sub.ids)]
+    return ShapeSet.from_shapes(rects), np.stack([yaw, dims[:, 1], dims[:, 2]], -1)
+
+
+def _room_for_leaders(moving: ShapeSet, moving_dims: np.ndarray, ego: EgoState, poses: np.ndarray, t: np.ndarray,
+                      clear: np.ndarray, v: np.ndarray, w: np.ndarray, thr: np.ndarray, dt: float,
+                      veh: VehicleConfig, dwa: DWAConfig) -> np.ndarray:
+    """``(C,)``: the candidates that, braking after one period (eq 5), stop short of every leader's stop
+    (:func:`leader_stops`, the leaders braking at the ego's own limit ``veh.decel_mps2``) by their
+    threshold ``thr (C,)``; ``clear (C, S)`` the clearance to everything else."""
+    stops = leader_stops(moving, moving_dims, ego, veh.decel_mps2)
+    if stops is None:
+        return np.ones(len(v), bool)
+    ghosts, dims = stops
+    c = np.minimum(clear, moving_clearance(ghosts, dims, poses, t, ego.length, ego.width, dwa.clearance_cap_m))
+    return admissibility(c, t, v, w, thr, dt, veh)[1]
 
 
 def _escape_moving(adm: np.ndarray, clear_held: np.ndarray, all_t: np.ndarray, thr: np.ndarray,
