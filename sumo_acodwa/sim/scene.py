@@ -20,7 +20,9 @@ Obstacles:
   lanes included) at its speed (its acceleration for :data:`ACCEL_HOLD_S`), its
   speed held within ``[0, allowed speed]``, front and rear on the path as SUMO
   puts them (:class:`~sumo_acodwa.prediction.PathPrediction`); a vehicle off the
-  lanes (a moveToXY'd car off the road) at constant velocity;
+  lanes (a moveToXY'd car off the road) at constant velocity, and so is an automated
+  vehicle that another scene of the simulation commanded backwards (SUMO reports it at
+  speed 0; :data:`_COMMANDED` has the signed speed);
 - the drivable area (:func:`drivable_area`) is the union of the network's lanes
   that allow passenger cars, their internal lanes and junction shapes, closed
   against SUMO's rounding slivers, optionally restricted to a corridor around
@@ -330,6 +332,13 @@ PATH_BACK_M = 5.0
 ACCEL_HOLD_S = 0.0
 
 
+#: the speeds [m/s, signed] each scene of a simulation commanded its vehicle in its last two steps, with
+#: the simulation times [s] of the commands (newest first), by connection (``id``) and vehicle: SUMO reports a vehicle that moveToXY moves backwards
+#: (a recovery backing up) at speed 0, so the cars behind it, reading SUMO, took it for standing while it
+#: backed into them (tests/test_fleet_queue.py); a scene reads a vehicle commanded to reverse from here
+_COMMANDED: dict[int, dict[str, tuple[float, float, float, float]]] = {}
+
+
 class LanePaths:
     """Moving vehicles' paths ahead along their lanes, ENU polylines [m], read from SUMO.
 
@@ -550,6 +559,7 @@ class Scene:
     def moving(self) -> ShapeSet:
         """Vehicles near the ego that are not stopped, with their velocities and paths ahead."""
         res = self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {}
+        reversing = self._reversing(res)
         rects, paths, speed, accel, v_max = [], [], [], [], []
         for vid, var in res.items():
             if vid == self.ego_id or vid in self.static_vehicles or vid in self.off_road_stopped:
@@ -557,12 +567,14 @@ class Scene:
             fx, fy = var[VAR_POSITION]
             L = float(var[VAR_LENGTH])
             cx, cy, yaw = front_to_centre(fx, fy, var[VAR_ANGLE], L)
-            v = float(var[VAR_SPEED])
+            v = reversing.get(vid, float(var[VAR_SPEED]))
             rects.append(Rect(cx, cy, yaw, L, float(var[VAR_WIDTH]), v * math.cos(yaw), v * math.sin(yaw),
                               id=vid, kind="vehicle"))
             allowed = float(var[VAR_ALLOWED_SPEED])
             ahead = max(v, allowed) * PATH_AHEAD_S + PATH_MIN_M
-            paths.append(self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead))
+            # a car backing up goes straight back, not along its lane
+            paths.append(None if v < 0.0 else
+                         self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead))
             speed.append(v)
             accel.append(float(var[VAR_ACCELERATION]))
             v_max.append(allowed)
@@ -573,6 +585,23 @@ class Scene:
         return shapes.with_paths(PathPrediction.build(shapes.centre, paths, speed, accel, v_max,
                                                       [r.yaw for r in rects], [r.length for r in rects],
                                                       ACCEL_HOLD_S))
+
+    def _reversing(self, res: dict) -> dict[str, float]:
+        """The vehicles among ``res`` (context results) that another scene of this simulation commanded
+        backwards in the last step, with that speed [m/s, < 0] (:data:`_COMMANDED`)."""
+        mine = _COMMANDED.get(id(self.c))
+        if not mine:
+            return {}
+        now, dt = float(self.c.simulation.getTime()), float(self.c.simulation.getDeltaT())
+        out = {}
+        for vid, (t, v, t_prev, v_prev) in mine.items():
+            if vid not in res or vid == self.ego_id:
+                continue
+            if not 0.0 < now - t <= dt + 1e-9:      # its scene has commanded it already in this step
+                t, v = t_prev, v_prev
+            if v < 0.0 and 0.0 < now - t <= dt + 1e-9:
+                out[vid] = v
+        return out
 
     def ego_pose(self) -> tuple[float, float, float]:
         """The ego's centre and ENU yaw as SUMO reports them."""
@@ -600,6 +629,9 @@ class Scene:
     def place(self, x: float, y: float, yaw: float, v: float) -> None:
         """Put the ego at a centre pose with a speed (takes effect at the next step)."""
         fx, fy, ang = centre_to_front(x, y, yaw, self.length)
+        mine = _COMMANDED.setdefault(id(self.c), {})
+        last = mine.get(self.ego_id, (math.nan, 0.0, math.nan, 0.0))
+        mine[self.ego_id] = (float(self.c.simulation.getTime()), float(v), last[0], last[1])
         self.c.vehicle.setSpeed(self.ego_id, max(0.0, v))
         self.c.vehicle.moveToXY(self.ego_id, "", -1, fx, fy, ang, keepRoute=KEEP_ROUTE_EXACT_OFFROAD)
 
@@ -609,6 +641,7 @@ class Scene:
     def remove_ego(self) -> None:
         """Remove the ego from SUMO and its context subscription with it (SUMO fails the next
         step on a subscription of a vehicle it no longer knows)."""
+        _COMMANDED.get(id(self.c), {}).pop(self.ego_id, None)
         errors = self.b.error if isinstance(self.b.error, tuple) else (self.b.error,)
         with contextlib.suppress(*errors):
             self.c.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE, self.context_radius_m)
