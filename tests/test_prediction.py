@@ -259,3 +259,15 @@ def test_a_sumo_vehicle_is_predicted_along_its_curved_lane_and_through_the_junct
     print(f"2 s ahead: along the lane {err_lane.max():.3f} m, straight {err_line.min():.2f}-{err_line.max():.2f} m; "
           f"from the junction {max(inside, default=np.nan):.3f} m ({len(inside)})")
     assert inside and max(inside) < 1.0          # from inside the junction onto the lane after it
+
+
+def test_braking_stops_each_obstacle_after_v2_over_2d_along_its_path():
+    """braking(d): 8 m/s at 4 m/s^2 stands after 2 s, 8 m on along its path (a straight one here and
+    round a right angle), then stays; the speeds and paths are the prediction's."""
+    centres = np.array([[0.0, 0.0], [0.0, 10.0]])
+    paths = [np.array([[-5.0, 0.0], [50.0, 0.0]]), np.array([[-5.0, 10.0], [3.0, 10.0], [3.0, -40.0]])]
+    pp = PathPrediction.build(centres, paths, [8.0, 8.0], [1.0, 0.0], [13.9, 13.9]).braking(4.0)
+    assert pp.accel == pytest.approx([-4.0, -4.0]) and pp.speed == pytest.approx([8.0, 8.0])
+    mo = pp.motion(np.array([1.0, 2.0, 5.0]))
+    assert mo[0, :, 0] == pytest.approx([6.0, 8.0, 8.0]) and mo[0, :, 1] == pytest.approx([0.0, 0.0, 0.0])
+    assert mo[1, 2, :2] == pytest.approx([3.0, -5.0])        # 3 m to the corner, 5 m down after it

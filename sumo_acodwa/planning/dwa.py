@@ -15,7 +15,8 @@ One control step:
    constant velocity: :meth:`ShapeSet.motion <sumo_acodwa.geometry.ShapeSet.motion>`).
 5. :func:`admissibility`: eq 5. A candidate is admissible when, braking at the
    limits after one control period, the car stops (along the same arc) before
-   the first sample whose clearance falls under the threshold.
+   the first sample whose clearance falls under the threshold, and short of where each
+   leader would stand if it braked now (:func:`leader_stops`, the car-following rule).
 6. :func:`objective_terms` and :func:`normalise_terms`: eq 8's heading,
    clearance and speed terms, each normalised to [0, 1] over the admissible set.
 
