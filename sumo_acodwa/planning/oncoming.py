@@ -110,8 +110,7 @@ def stretches(route: Route, lanes: LaneMap, half_width: float, s0: float, s1: fl
     opp = lanes.sides_opposed(pts, heading, half_width)
     if not opp.any():
         return []
-    edges = np.flatnonzero(np.diff(np.concatenate([[0], opp.astype(np.int8), [0]])))
-    runs = [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2])]
+    runs = list(zip(*(r.tolist() for r in _runs(opp))))
     centred = None
     if stand_m > 0.0 and centre_half_width is not None:
         centred = ~lanes.sides_opposed(pts, heading, centre_half_width)
@@ -127,12 +126,16 @@ def stretches(route: Route, lanes: LaneMap, half_width: float, s0: float, s1: fl
     return [Stretch(a, b) for a, b in out]
 
 
+def _runs(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The runs of True in ``flags``: their first indices and the indices just past their ends."""
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], flags.astype(np.int8), [0]])))
+    return edges[::2], edges[1::2]
+
+
 def _longest_run(flags: np.ndarray) -> int:
     """The length of the longest run of True in ``flags``."""
-    if not flags.any():
-        return 0
-    edges = np.flatnonzero(np.diff(np.concatenate([[0], flags.astype(np.int8), [0]])))
-    return int((edges[1::2] - edges[::2]).max())
+    a, b = _runs(flags)
+    return int((b - a).max()) if len(a) else 0
 
 
 def along_route(route: Route, xy: np.ndarray, yaw: np.ndarray, s0: float, s1: float,
