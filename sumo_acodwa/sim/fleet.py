@@ -156,9 +156,7 @@ class Fleet:
                 a.end_reason, a.error = "error", str(exc)   # step() has closed the agent
                 if vid in self._ids:
                     a.hand_back()
-            except RuntimeError as exc:
-                if isinstance(exc, self.b.error):
-                    raise                   # SUMO failed: the whole run ends (cosim.py)
+            except RuntimeError as exc:   # SUMO's errors (TraCIException, FatalTraCIError) are not RuntimeErrors
                 # a planner bug in this agent (e.g. a Hybrid A* path under its margin): its summary row
                 # says so with end_reason "error", the vehicle stands where it is (as after a contact:
                 # SUMO's driver does not see the obstacles it was avoiding) and the other agents go on
