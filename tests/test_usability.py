@@ -237,6 +237,35 @@ def test_run_seeds_two_scenarios_two_seeds(tmp_path):
     assert "Error" not in r.stderr, r.stderr
 
 
+def test_runs_side_by_side_into_one_folder_leave_each_other_alone(tmp_path):
+    """runSeeds.py --threads starts runs into one folder at once: each proves the folder writable with a
+    probe file of its own, so none removes another's probe (and reports the folder unwritable), nor a
+    file of the user's that happens to bear the probe's name."""
+    import threading
+
+    from sumo_acodwa.sim.cosim import prepare_out_dir
+    sub = tmp_path / "paper_3"
+    sub.mkdir()
+    mine = sub / ".write-test"
+    mine.write_text("the user's")
+    errors: list[Exception] = []
+
+    def runs(i: int) -> None:
+        for j in range(150):
+            try:
+                prepare_out_dir(tmp_path, f"paper_3/{i}.{j}.")
+            except Exception as exc:   # noqa: BLE001 - the test counts every failure
+                errors.append(exc)
+    threads = [threading.Thread(target=runs, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert errors == []
+    assert mine.read_text() == "the user's"
+    assert sorted(p.name for p in sub.iterdir()) == [".write-test"]
+
+
 # -- item 10: no silent overwrite; folder names from what differs ------------------------------------
 
 def test_default_out_dir_names_what_differs():

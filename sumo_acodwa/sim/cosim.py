@@ -26,6 +26,7 @@ import math
 import os
 import re
 import sys
+import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -159,9 +160,11 @@ def prepare_out_dir(path: Path, prefix: str = "", force: bool = False) -> list[P
     try:
         for f in folders:
             f.mkdir(parents=True, exist_ok=True)
-        probe = target / ".write-test"
-        probe.write_text("ok")
-        probe.unlink()
+        # a name of this process's own: runs started side by side into one folder (runSeeds.py --threads)
+        # would otherwise remove each other's probe and each report the folder unwritable
+        fd, probe = tempfile.mkstemp(prefix=".write-test.", dir=target)
+        os.close(fd)
+        os.unlink(probe)
     except OSError as exc:
         _remove([], created)    # a refused run leaves no empty folder behind
         what = f"--output-prefix {prefix!r}: " if prefix and target != folders[0] else ""
