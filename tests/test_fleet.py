@@ -91,6 +91,9 @@ def test_marked_flow_and_automate_share_are_driven_and_arrive(tmp_path):
     assert all(r["finished"] == "1" and r["vclass"] == "passenger" for r in traffic)
     human = next(r for r in traffic if r["id"] == "human.1")
     assert 5.0 < float(human["duration_s"]) < 15.0 and float(human["route_length_m"]) == pytest.approx(90.0)
+    # an agent's length is its driven path (SUMO's routeLength counts the lanes moveToXY mapped it to)
+    driven = {r["ego"]: float(r["path_length_m"]) for r in summary}
+    assert all(float(r["route_length_m"]) == pytest.approx(driven[r["id"]], abs=0.01) for r in traffic if r["id"] in driven)
 
 
 @pytest.mark.sumo

@@ -486,6 +486,12 @@ def _write_traffic(res: RunResult, opts: RunOptions, out: Path) -> None:
     src = src.parent / f"{pre}{src.name}"
     try:
         rows = tripinfo_rows(src, {s["ego"] for s in res.summaries}, res.vclass)
+        # SUMO's routeLength of a car placed by moveToXY counts the lanes it was mapped to, not the way it
+        # drove (901 m for 155 m driven on real_berlin_mixed): an agent's row gets its driven path
+        driven = {s["ego"]: s["path_length_m"] for s in res.summaries}
+        for r in rows:
+            if r["id"] in driven:
+                r["route_length_m"] = driven[r["id"]]
         w = RowWriter(out / f"{pre}traffic.csv", TRAFFIC_COLUMNS)
         for r in rows:
             w.write(r)
