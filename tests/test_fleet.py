@@ -229,3 +229,14 @@ def test_bad_automate_is_one_line_exit_2(tmp_path, args, pattern):
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and re.match(pattern, lines[0]), r.stderr
     assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.sumo
+def test_a_fleet_run_ends_at_sumos_end_option(tmp_path):
+    """SUMO's --end given after the scenario ends a fleet run there, agents still driving end "end_time"."""
+    res = run_scenario(RunOptions(FLEET, tmp_path / "o", plot=False, automate={"car": 0.25},
+                                  sumo_args=["--end", "4"]), Config())
+    assert res.summaries and all(s["end_reason"] == "end_time" for s in res.summaries)
+    assert max(float(s["sim_time_s"]) for s in res.summaries) <= 4.0 + 1e-6
+    traffic = list(csv.DictReader((tmp_path / "o" / "traffic.csv").open()))
+    assert traffic and not any(r["finished"] == "1" for r in traffic if r["automated"] == "1")

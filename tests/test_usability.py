@@ -186,6 +186,15 @@ def test_traci_prints_no_retrying(tmp_path):
     assert r.stdout.startswith("paper_3_fast: aco-dwa (astar route), seed 42: end_time")
 
 
+@pytest.mark.sumo
+def test_sumo_end_option_ends_the_run(tmp_path):
+    """SUMO's own --end after the scenario overrides the .sumocfg's (120 s on paper_3) for the run too."""
+    r = cli("run", str(P3F), "--no-plot", "--out", str(tmp_path / "o"), "--", "--end", "2.5")
+    assert r.returncode == 1, r.stderr
+    s = summary(tmp_path / "o" / "summary.csv")
+    assert s["end_reason"] == "end_time" and float(s["sim_time_s"]) == pytest.approx(2.5, abs=0.11)
+
+
 # -- item 6: near-misses of the plugin's own options ------------------------------------------------
 
 def test_near_miss_options_and_keys():

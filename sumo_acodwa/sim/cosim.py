@@ -351,11 +351,20 @@ def _remove(files: list[Path], folders: list[Path]) -> None:
             d.rmdir()
 
 
+def _end_time(b: be.Backend, scn: Scenario) -> float:
+    """The run's end [s]: SUMO's own ``--end`` as it started (the .sumocfg's, or one given after ``--``,
+    which overrides it), else the .sumocfg's, else none."""
+    end = float(b.conn.simulation.getEndTime())   # -1: no end set
+    if end >= 0.0:
+        return end
+    return scn.end_s if scn.end_s is not None else math.inf
+
+
 def _run(b: be.Backend, scn: Scenario, egos: list[EgoSpec], opts: RunOptions, cfg: Config, out: Path) -> RunResult:
     """The run: every ego's :class:`EgoAgent`, the loop, the summaries and pictures."""
     pre = opts.output_prefix
     multi = len(egos) > 1
-    end_s = scn.end_s if scn.end_s is not None else math.inf
+    end_s = _end_time(b, scn)
     agents = [EgoAgent(b, e.id, goal=opts.goal or e.point_param("goal", 2), config=cfg, seed=opts.seed,
                        start=start_pose_param(e), end_time_s=end_s, scenario=scn.name, net_file=scn.net,
                        draw=opts.gui, steps_csv=out / (f"{pre}steps.{e.id}.csv" if multi else f"{pre}steps.csv"))
@@ -428,7 +437,7 @@ def _run_fleet(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out:
     or no vehicle left); one long steps.csv, one summary row per agent."""
     pre = opts.output_prefix
     conn = b.conn
-    end_s = scn.end_s if scn.end_s is not None else math.inf
+    end_s = _end_time(b, scn)
     fleet = Fleet(b, cfg, opts.seed, automate=opts.automate, end_time_s=end_s, steps_csv=out / f"{pre}steps.csv",
                   scenario=scn.name, net_file=scn.net, draw=opts.gui)
     try:
