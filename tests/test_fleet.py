@@ -130,7 +130,7 @@ def test_removed_vehicle_ends_its_agent_and_release_hands_back():
 def test_an_internal_error_in_one_agents_planner_ends_that_agent_only(monkeypatch):
     """A planner bug in one agent (a RuntimeError from its controller: measured, a Hybrid A* path under its
     margin at 100 egos) ends that agent with end_reason "error" and the message, its vehicle standing where it
-    is; the other agents drive on."""
+    is (held there); the other agents drive on."""
     from sumo_acodwa.planning.controller import Controller
 
     real = Controller.step
@@ -152,8 +152,11 @@ def test_an_internal_error_in_one_agents_planner_ends_that_agent_only(monkeypatc
             c.simulationStep()
         fleet.close()
         ends = {a.ego_id: a.end_reason for a in fleet.agents}
-        assert ends["auto.1"] == "error" and ends["auto.0"] == "goal" and ends["auto.2"] not in ("collision", "error"), ends
+        # auto.1 stands held where it failed, near the start: auto.2, behind it, may not depart at all
+        assert ends["auto.1"] == "error" and ends["auto.0"] == "goal" and ends.get("auto.2") not in ("collision", "error"), ends
         assert "internal error: RuntimeError: hybrid A* path keeps only" in fleet.agents[1].error
+        failed = fleet.agents[1]
+        assert failed.standing is not None and c.vehicle.getSpeed("auto.1") == 0.0
     finally:
         c.close()
 
@@ -240,3 +243,37 @@ def test_a_fleet_run_ends_at_sumos_end_option(tmp_path):
     assert max(float(s["sim_time_s"]) for s in res.summaries) <= 4.0 + 1e-6
     traffic = list(csv.DictReader((tmp_path / "o" / "traffic.csv").open()))
     assert traffic and not any(r["finished"] == "1" for r in traffic if r["automated"] == "1")
+
+
+@pytest.mark.sumo
+def test_an_agent_that_ends_standing_is_held_at_its_pose():
+    """headon.sumocfg: east, turned out to pass the parked car, ends stuck; its vehicle stands where it
+    stopped, at its heading, for every later step (SUMO on its own turns a car it no longer moves to
+    its lane's direction about the front bumper, swinging the rear into whoever stands beside it)."""
+    c = _start(HEADON)
+    try:
+        fleet = Fleet(c)
+        east = None
+        while c.simulation.getTime() < 30.0:
+            fleet.step()
+            a = fleet.active.get("east")
+            if a is not None and a.snap is not None and abs(math.remainder(a.snap.ego.yaw, 2 * math.pi)) > 0.12:
+                east = a
+                break
+            c.simulationStep()
+        assert east is not None, "east never turned out"
+        east._finish("stuck")
+        assert east.done and east.standing is not None
+        fx, fy = c.vehicle.getPosition("east")
+        c.simulationStep()
+        angle = c.vehicle.getAngle("east")
+        assert abs(math.remainder(math.radians(90.0 - angle) - east.standing[2], 2 * math.pi)) < 1e-3
+        for _ in range(30):
+            fleet.step()
+            c.simulationStep()
+            assert c.vehicle.getAngle("east") == pytest.approx(angle, abs=0.01)
+            assert c.vehicle.getPosition("east") == pytest.approx((fx, fy), abs=0.01)
+            assert c.vehicle.getSpeed("east") == 0.0
+        fleet.close()
+    finally:
+        c.close()

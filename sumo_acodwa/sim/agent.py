@@ -272,6 +272,7 @@ class EgoAgent:
         self.end_reason = ""
         self.error = ""
         self.pending_move = False     # a last moveToXY (stop where it is) waits for the next simulation step
+        self.standing: tuple[float, float, float] | None = None   # the pose an ended vehicle is held at
         self.goal: tuple[float, float] | None = None
         self.start: tuple[float, float, float] | None = None
         self._settle_left = 0
@@ -326,8 +327,10 @@ class EgoAgent:
 
     # -- the episode ------------------------------------------------------------
     def step(self) -> None:
-        """One control step (module doc); does nothing once :attr:`done`."""
+        """One control step (module doc); once :attr:`done`, only holds a vehicle that ended standing
+        (:attr:`standing`) where it stopped."""
         if self.done:
+            self.keep_standing()
             return
         if self._phase == "waiting" and not self._present():
             self._await_entry()
@@ -658,11 +661,30 @@ class EgoAgent:
         elif scene is not None and reason != VEHICLE_LEFT:
             self._unsubscribe()
             if reason in ("collision", "stuck") and snap is not None:
-                e = snap.ego
-                scene.place(e.x, e.y, e.yaw, 0.0)
-                self._v = 0.0
-                self.pending_move = True
+                self.stand_still()
         self.close()
+
+    def stand_still(self) -> None:
+        """Stop the vehicle where it is and hold it there (:meth:`keep_standing`)."""
+        if self.scene is None or self.snap is None:
+            return
+        e = self.snap.ego
+        self.standing = (e.x, e.y, e.yaw)
+        self.scene.place(e.x, e.y, e.yaw, 0.0)
+        self._v = 0.0
+        self.pending_move = True
+
+    def keep_standing(self) -> None:
+        """Hold a vehicle that ended standing at its pose, once per simulation step: SUMO keeps a
+        ``moveToXY``'d car's heading only for the step it was moved, then turns it to its lane's
+        direction about its front bumper (on real_berlin_mixed an agent ended stuck at 34 deg to its
+        lane swung its rear 42 deg into the agent behind it). Ends when SUMO no longer has the vehicle."""
+        if self.standing is None or self.scene is None:
+            return
+        try:
+            self.scene.place(*self.standing, 0.0)
+        except self.b.error:
+            self.standing = None    # removed or arrived: nothing to hold
 
     def abort(self, error: str) -> None:
         """End the episode with ``end_reason`` "error" (SUMO failed, a file cannot be written, ...)."""

@@ -25,7 +25,9 @@ Each agent's goal is its vehicle's ``goal`` param, else the end of its route; it
 back to SUMO's driver (``run.at_goal``); a vehicle SUMO removes, teleports or lets arrive ends its
 agent with ``end_reason`` "vehicle left" and ``end_detail`` saying how. An agent whose vehicle
 cannot be planned for (a goal off the drivable area, no path) ends with ``end_reason`` "error"
-and its message, its vehicle handed back to SUMO; the other agents drive on.
+and its message, its vehicle handed back to SUMO; the other agents drive on. An agent that ends on a
+contact, stuck or on an internal error leaves its vehicle standing where it stopped, held at its pose
+every step (:meth:`EgoAgent.keep_standing`) until SUMO no longer has it.
 
 All agents share the connection's :class:`~sumo_acodwa.sim.agent.SharedWorld` (the network, POIs
 and polygons, the drivable areas) and see each other as moving vehicles. ``steps_csv``: every
@@ -109,6 +111,7 @@ class Fleet:
         self.writer = RowWriter(Path(steps_csv), FLEET_STEP_COLUMNS) if steps_csv is not None else None
         self.agents: list[EgoAgent] = []       # every agent made, in departure order
         self.active: dict[str, EgoAgent] = {}  # the agents still driving
+        self._standing: dict[str, EgoAgent] = {}   # ended agents whose vehicles stand where they stopped
         self._seen: set[str] = set()
         self._first = True
         self._ids: set[str] = set()
@@ -161,10 +164,18 @@ class Fleet:
                 # says so with end_reason "error", the vehicle stands where it is (as after a contact:
                 # SUMO's driver does not see the obstacles it was avoiding) and the other agents go on
                 log.error("%s: internal error in its planner: %s; it stands where it is", vid, exc)
+                a.stand_still()
                 a.abort("")
                 a.end_reason, a.error = "error", f"internal error: {type(exc).__name__}: {exc}"
             if a.done:
                 del self.active[vid]
+                if a.standing is not None:
+                    self._standing[vid] = a
+        for vid, a in list(self._standing.items()):   # ended standing: held where they stopped
+            if vid in self._ids and a.standing is not None:
+                a.keep_standing()
+            else:
+                del self._standing[vid]
 
     def _add(self, vid: str) -> None:
         a = EgoAgent(self.b, vid, config=self.cfg, seed=self.seed, end_time_s=self.end_time_s,
