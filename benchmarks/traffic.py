@@ -16,7 +16,7 @@ SUMO's own run of the field without the ego (:func:`free_flow_fcd`, the same ``-
 runs): a run that ends early shows no traffic after its end, and an ego that holds traffic up
 would make its own gaps.
 
-``--real`` adds the real-network scenarios with traffic (scenarios/real_*) as extra rows (no polite
+``--real`` adds the real-network routes with traffic (the scenarios/real_* with an ego) as extra rows (no polite
 pass: "n/a"). ``--base-rev REV`` also runs REV's code (``git archive`` into a temporary folder,
 run with ``--python``, default this interpreter) on the same files, rows marked ``code=REV``.
 
@@ -427,8 +427,10 @@ def main() -> None:
         with ThreadPoolExecutor(a.jobs) as ex:
             per = list(ex.map(lambda k: run_field(field_spec(k, a.seeds_from), root, planners, codes, a.limit_s), ks))
             if a.real:
+                # the real-network routes with an ego (real_berlin_mixed has none: a fleet study's street)
                 names = sorted(p.name for p in (ROOT / "scenarios").iterdir() if p.name.startswith("real_")
-                               and (p / f"{p.name}.sumocfg").exists())
+                               and (p / f"{p.name}.sumocfg").exists()
+                               and 'id="ego"' in (p / f"{p.name}.rou.xml").read_text())
                 per += list(ex.map(lambda n: run_real(n, root, planners, codes, a.limit_s), names))
         rows = [r for rs in per for r in rs]
     fields = len({r["field"] for r in rows})
