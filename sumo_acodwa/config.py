@@ -265,6 +265,11 @@ class RecoveryConfig:
                         "as planned before the local planner takes over again [m]")
     wait_near_m: float = _f(8.0, 0.0, 200.0, doc="with a moving vehicle this close, a stalled car waits first [m]")
     max_wait_s: float = _f(10.0, 0.0, 1000.0, doc="longest wait for traffic before replanning anyway [s]")
+    queue_gap_m: float = _f(6.0, 0.0, 100.0, doc="a car standing with a vehicle of the traffic standing at most this far "
+                            "ahead of its front, in its way and heading its way, waits in a queue: no stall "
+                            "(planning/queue.py) [m]")
+    queue_wait_max_s: float = _f(180.0, 0.0, 1e6, doc="queue waits count as progress up to this long in all; then a "
+                                 "car standing in a queue is stalled as any other [s]")
 
 
 @dataclass(frozen=True)

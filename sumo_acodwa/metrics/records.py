@@ -36,7 +36,7 @@ SUMMARY_COLUMNS = [
     "oscillations", "mean_compute_ms", "p95_compute_ms", "route_length_m", "aco_best_iteration",
     "sumo_collisions", "replans", "replan_total_ms", "dense_fraction", "adapted_fraction", "mean_speed_mps",
     "wall_time_s", "red_light_violations", "speed_excess_max_mps", "recoveries", "recovery_detail", "ego",
-    "end_detail", "wrong_way_m", "in_oncoming_s", "gap_wait_s", "standoff_s", "standoffs", "max_standoff_s",
+    "end_detail", "wrong_way_m", "in_oncoming_s", "gap_wait_s", "queue_wait_s", "standoff_s", "standoffs", "max_standoff_s",
     "hard_brakers", "unconnected_entries",
 ]
 

@@ -47,6 +47,7 @@ class RunLog:
         self.wrong_way_m = 0.0     # driven with the centre on a lane against the heading [m]
         self.in_oncoming_s = 0.0   # with a side of the body over such a lane [s]
         self.gap_wait_s = 0.0      # held for a gap in the oncoming traffic [s]
+        self.queue_wait_s = 0.0    # stood in a queue (planning/queue.py) [s]
         self._last_xy: tuple[float, float] | None = None
         self.standoff_steps = 0    # steps in which an oncoming vehicle stood in front of the ego in its lane
         self._spells: list[int] = []   # their spells of consecutive steps, the last one possibly still running
@@ -79,7 +80,9 @@ class RunLog:
             self.wrong_way_m += math.hypot(e.x - self._last_xy[0], e.y - self._last_xy[1])
         self._last_xy = (e.x, e.y)
         self.in_oncoming_s += snap.dt if row.get("in_oncoming") else 0.0
-        self.gap_wait_s += snap.dt if row.get("wait") else 0.0
+        wait = str(row.get("wait") or "")
+        self.gap_wait_s += snap.dt if wait.startswith("gap") else 0.0
+        self.queue_wait_s += snap.dt if wait.startswith("queue:") else 0.0
         self.stats.add(e.x, e.y, clear, compute_ms, tr.dense, tr.adapted, e.v, sumo_hit, tr.replanned)
         self.track.xy.append((e.x, e.y))
         self.track.speeds.append(e.v)
@@ -129,5 +132,5 @@ class RunLog:
             wall_time_s=wall_s, red_light_violations=self.red_violations,
             speed_excess_max_mps=max(excess, 0.0) if math.isfinite(excess) else math.nan,
             end_detail=end_detail, wrong_way_m=self.wrong_way_m, in_oncoming_s=self.in_oncoming_s,
-            gap_wait_s=self.gap_wait_s, **self.interaction(),
+            gap_wait_s=self.gap_wait_s, queue_wait_s=self.queue_wait_s, **self.interaction(),
             **self.stats.summary())

@@ -40,6 +40,7 @@ from sumo_acodwa.planning.endpoints import fit_endpoints
 from sumo_acodwa.planning.follower import route_follower
 from sumo_acodwa.planning.oncoming import GapKeeper
 from sumo_acodwa.planning.planners import Plan, PlannerServer, PlanRequest
+from sumo_acodwa.planning.queue import queue_leader
 from sumo_acodwa.planning.recovery import Recovery, RecoveryBehaviour
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.route_grid import RouteGrid
@@ -62,6 +63,7 @@ class Controller:
         self.server = PlannerServer.of(cfg, registry.global_planner(cfg.planner.global_planner, cfg))
         self.follower = route_follower(cfg)   # the route being followed and the progress along it
         self.gaps = GapKeeper(cfg.traffic)   # waits before a pass through the oncoming lane
+        self.queue_waited_s = 0.0            # time stood in queues (planning/queue.py) [s]
         self.behaviour = RecoveryBehaviour(cfg.recovery, self.server, self.costmap, self._follow_recovery)
         self.local: LocalController = registry.local_planner(cfg.planner.local_planner, cfg)
         self.cruise = cruise(cfg)   # the cheap step with nothing near the route ahead (None: off)
@@ -177,7 +179,9 @@ class Controller:
         need = 0.5 * veh.width_m + self.cfg.dwa.dist_threshold_m + 0.05   # the pass's line keeps the threshold
         snap, target = self.gaps.step(snap, fol.route, fol.s, fol.target(ego, self.grid, self.field), self.field, need)
         moving, traffic = self._moving(snap)
-        cmd = self.behaviour.step(snap, moving, traffic, fol, self._steps, veh, self.rng, replanned)
+        wait = self.gaps.wait_reason() or self._queue_wait(snap, traffic)
+        cmd = self.behaviour.step(snap, moving, traffic, fol, self._steps, veh, self.rng, replanned,
+                                  queued=wait.startswith("queue:"))
         replanned |= self.behaviour.route_changed
         if cmd is not None:
             return cmd
@@ -196,7 +200,19 @@ class Controller:
             res = self.local.compute(inp)
         x, y, yaw = dwa.arc_pose(ego.x, ego.y, ego.yaw, res.v, res.w, snap.dt)
         return Command(res.v, res.w, x, y, yaw, StepTrace(res.record, res.braking, replanned, target, fol.s, dev,
-                                                          state, self.gaps.wait_reason()))
+                                                          state, wait))
+
+    def _queue_wait(self, snap: Snapshot, traffic: ShapeSet) -> str:
+        """``queue:<vehicle>`` while the ego stands in a queue behind that vehicle (planning/queue.py),
+        within ``recovery.queue_wait_max_s`` of such waits in all; else ""."""
+        rc = self.cfg.recovery
+        if self.queue_waited_s >= rc.queue_wait_max_s or self.follower.route is None:
+            return ""
+        leader = queue_leader(self.follower.route, self.follower.s, snap.ego, traffic, rc.queue_gap_m)
+        if not leader:
+            return ""
+        self.queue_waited_s += snap.dt
+        return f"queue:{leader}"
 
     def _keep_route(self, snap: Snapshot, veh: VehicleConfig) -> tuple[bool, float]:
         """Adopt a replanned route that is due, rebuild the costmap when the static obstacles changed

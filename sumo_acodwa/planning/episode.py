@@ -71,7 +71,8 @@ class Termination:
       ``recovery.max_attempts``) do not count, and a recovery that gave up ends the episode at once;
     - gap wait: a wait before a pass through the oncoming lane for a gap in the oncoming traffic
       (planning/oncoming.py) counts as progress, but ``traffic.gap_wait_max_s`` of such waits in all
-      end the episode.
+      end the episode; a wait in a queue (planning/queue.py, bounded by the controller) counts as
+      progress.
     """
 
     def __init__(self, run: RunConfig, goal_tolerance_m: float, gap_wait_max_s: float, first: Snapshot,
@@ -116,7 +117,8 @@ class Termination:
         ``hits``: the obstacles the ego overlaps; ``holds``: the traffic rules holding the ego;
         ``recovery_state``: the controller's (planning/recovery.py); ``along``: the number of the
         route being followed and the ego's progress along it [m] (``Controller.progress``); ``wait``: the
-        controller's wait reason (``gap:VEHICLE`` while it waits for a gap in the oncoming traffic)."""
+        controller's wait reason (``gap:VEHICLE`` while it waits for a gap in the oncoming traffic,
+        ``queue:VEHICLE`` while it stands in a queue behind that vehicle)."""
         if hits:
             self.reason = COLLISION
             return self.reason
@@ -127,7 +129,7 @@ class Termination:
                 self._along = along                  # a new route: its progress counts from here
             elif along[1] > self._along[1] + self.stuck_progress_m:
                 self._along, driven = along, True
-        if wait:
+        if wait.startswith("gap"):
             self.gap_wait_s += snap.dt
             if self.gap_wait_s > self.gap_wait_max_s + _TIME_EPS_S:
                 self.reason = GAP_WAIT

@@ -343,9 +343,10 @@ class RecoveryBehaviour:
         return self.rec.state
 
     def step(self, snap: Snapshot, moving: ShapeSet, traffic: ShapeSet, follower: RouteFollower, step_no: int,
-             veh: VehicleConfig, rng: np.random.Generator, replanned: bool) -> Command | None:
-        """Advance the state machine; the manoeuvre's command while one is in command."""
-        self.route_changed = self._advance(snap, traffic, follower, step_no, veh, rng)
+             veh: VehicleConfig, rng: np.random.Generator, replanned: bool, queued: bool = False) -> Command | None:
+        """Advance the state machine; the manoeuvre's command while one is in command. ``queued``: the car
+        waits in a queue (planning/queue.py), which is no stall."""
+        self.route_changed = self._advance(snap, traffic, follower, step_no, veh, rng, queued)
         rec = self.rec
         if rec.state not in MANOEUVRE_STATES:
             return None
@@ -353,7 +354,7 @@ class RecoveryBehaviour:
         return manoeuvre_step(rec, snap, moving, follower.s, replanned or self.route_changed)
 
     def _advance(self, snap: Snapshot, traffic: ShapeSet, follower: RouteFollower, step_no: int,
-                 veh: VehicleConfig, rng: np.random.Generator) -> bool:
+                 veh: VehicleConfig, rng: np.random.Generator, queued: bool = False) -> bool:
         """The state machine's step; True when a recovery plan changed the route.
 
         An attempt asks the replanner for a drivable route from the pose with reverse (the car
@@ -363,7 +364,7 @@ class RecoveryBehaviour:
         if job is not None:
             return self._start(snap, traffic, job)
         rec.end_wait(snap.time_s)
-        held = bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any())
+        held = queued or (bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any()))
         if not rec.stalled(snap.time_s, follower.s, ego.v, held):
             return False
         if traffic_in_the_way(snap, traffic, follower, rec.cfg.wait_near_m) and rec.start_wait(snap.time_s, snap.dt):
