@@ -336,6 +336,9 @@ class TrafficConfig:
                         "driving at the lane's limit: one not yet seen may be there; the context subscription reaches "
                         "this far [m]")
     lateral_reach_m: float = _f(7.0, 0.5, 50.0, doc="vehicles within this of the route count as on the ego's street [m]")
+    lane_margin_m: float = _f(1.0, 0.0, 20.0, doc="a vehicle closes the gap only if its body comes within this of "
+                              "the depth the pass's body enters the oncoming lanes (measured from the centre line): "
+                              "a car in the outer oncoming lane of two does not, unless the pass enters that lane [m]")
     pass_moving_hold_s: float = _f(0.5, 0.0, 30.0, doc="during a pass the gap keeper has let the ego into, a "
                                    "rollout's end pose is held clear of moving vehicles this long (dwa.moving_hold_s "
                                    "elsewhere) [s]")

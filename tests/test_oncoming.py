@@ -21,6 +21,8 @@ from sumo_acodwa.planning.oncoming import (
     GapKeeper,
     along_route,
     decide,
+    depth_beyond_divide,
+    pass_depth,
     stretches,
     time_to_cover,
 )
@@ -95,6 +97,48 @@ def test_an_oncoming_car_too_near_makes_the_ego_wait_a_far_one_does_not():
     # a car standing in the oncoming lane within the stretch (a queue) blocks it
     queue = ShapeSet.from_shapes([car("queued", 0.5 * (st.s_in + st.s_out), 1.6, 0.0)])
     assert decide(st, route, queue, ego_s, 0.0, L, 13.89, CFG).blocker == "queued"
+
+
+def two_lane_street(length: float = 200.0) -> LaneMap:
+    """Two eastbound lanes (the ego's) centred on y = -1.6 and -4.8, two westbound on +1.6 and +4.8."""
+    lanes = [([(0.0, y), (length, y)], LANE_W, True) for y in (-1.6, -4.8)]
+    lanes += [([(length, y), (0.0, y)], LANE_W, False) for y in (1.6, 4.8)]
+    return LaneMap.from_lanes(lanes, GridSpec.covering(-1.0, -7.0, length + 1.0, 7.0, 0.25))
+
+
+def test_depth_beyond_the_divide_of_the_pass_and_of_each_oncoming_lane():
+    lanes = two_lane_street()
+    # the ego's body, centred 1.2 m over the centre line, reaches 2.1 m into the westbound lanes; in its lane, 0
+    near, deep = depth_beyond_divide(lanes, np.array([[50.0, 1.2], [50.0, -1.6]]), np.zeros(2), HW)
+    assert deep == pytest.approx([2.1, 0.0], abs=0.15) and near[1] == 0.0
+    # a westbound car keeps 0.7 m from the divide in the inner lane, 3.9 m in the outer; over the line, 0
+    near, _ = depth_beyond_divide(lanes, np.array([[80.0, 1.6], [80.0, 4.8], [80.0, 0.3]]), np.zeros(3), HW)
+    assert near == pytest.approx([0.7, 3.9, 0.0], abs=0.15)
+    # off the lanes: nothing to say
+    assert np.isnan(depth_beyond_divide(lanes, np.array([[80.0, 30.0]]), np.zeros(1), HW)[0][0])
+
+
+def test_only_a_car_in_an_oncoming_lane_the_pass_enters_closes_the_gap():
+    """Two lanes each way, a pass 1.2 m over the centre line (into the inner westbound lane): a car
+    coming in the outer westbound lane does not make the ego wait, the same car in the inner one does."""
+    lanes, route = two_lane_street(), swerve_route()
+    st = stretches(route, lanes, HW, 0.0, 200.0, 12.0)[0]
+    ego_s = st.s_in - 5.0
+    assert pass_depth(st, route, lanes, HW) == pytest.approx(2.1, abs=0.15)
+    for y, waits in ((4.8, False), (1.6, True)):
+        cars = ShapeSet.from_shapes([car("oncoming", st.s_out + 60.0, y, 13.9)])
+        dec = decide(st, route, cars, ego_s, 0.0, L, 13.89, CFG, lanes=lanes, half_width=HW)
+        assert dec.wait is waits, y
+        # without the lane map every car on the street counts
+        assert decide(st, route, cars, ego_s, 0.0, L, 13.89, CFG).wait
+    # a car in the outer lane drifting towards the inner one, within the margin of the pass's depth, counts
+    cars = ShapeSet.from_shapes([car("drifting", st.s_out + 60.0, 2.1 + HW + 0.5 * CFG.lane_margin_m, 13.9)])
+    assert decide(st, route, cars, ego_s, 0.0, L, 13.89, CFG, lanes=lanes, half_width=HW).wait
+    # a pass that takes the body into the outer oncoming lane too waits for a car there
+    deep_route = swerve_route(y_pass=4.0)
+    st = stretches(deep_route, lanes, HW, 0.0, 200.0, 12.0)[0]
+    cars = ShapeSet.from_shapes([car("outer", st.s_out + 60.0, 4.8, 13.9)])
+    assert decide(st, deep_route, cars, st.s_in - 5.0, 0.0, L, 13.89, CFG, lanes=lanes, half_width=HW).wait
 
 
 def test_beyond_sight_an_unseen_car_is_assumed():

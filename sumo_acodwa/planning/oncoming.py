@@ -22,7 +22,10 @@ straight line -- and an oncoming one (heading against the route) must still need
 ``traffic.gap_margin_s`` more than that to bring its front to the stretch's end plus
 ``traffic.exit_buffer_m`` plus its own way to a stop at ``traffic.oncoming_decel_mps2``
 (a driver meeting a car still half in their lane brakes for it). A vehicle standing in
-the stretch (a queue) blocks it.
+the stretch (a queue) blocks it. Only vehicles in the oncoming lanes the pass's body enters count:
+one whose body keeps more than ``traffic.lane_margin_m`` beyond the pass's depth from the divide
+between the two directions (:func:`depth_beyond_divide`, :func:`pass_depth`) drives in a lane the
+pass does not use (the outer oncoming lane of two).
 
 When the gap is not there, :meth:`GapKeeper.hold` returns a virtual standing obstacle
 across the road ``HOLD_BACK_M`` before the point where the route starts to leave its lane's
@@ -48,7 +51,7 @@ import numpy as np
 from sumo_acodwa.config import TrafficConfig
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.clearance_field import ClearanceField
-from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.world import Snapshot
 
@@ -178,6 +181,81 @@ def time_to_cover(v_allowed: np.ndarray, step_m: float, v0: float, accel: float)
     return t
 
 
+#: spacing [m] of the points sampled across a body and along its normal by :func:`depth_beyond_divide`
+ACROSS_STEP_M = 0.1
+#: how far [m] beyond a body's side :func:`depth_beyond_divide` looks for a lane of the other direction
+ACROSS_REACH_M = 8.0
+
+
+def depth_beyond_divide(lanes: LaneMap, xy: np.ndarray, heading: np.ndarray, half_width: np.ndarray | float,
+                        ) -> tuple[np.ndarray, np.ndarray]:
+    """How deep bodies centred at ``xy (K, 2)``, ``2 half_width`` wide across ``heading (K,)`` [rad], lie
+    beyond the divide between the lanes of ``heading``'s direction and those against it: over the
+    body's cross-section, a point on a lane against ``heading`` lies as deep as its distance along the
+    normal to the nearest lane with ``heading`` (within :data:`ACROSS_REACH_M` of the side; farther:
+    that far), one on a lane with ``heading`` at 0. ``(nearest, deepest)`` [m] per body: the least and
+    greatest depth of its points (NaN: no point of it on a lane).
+
+    For the ego heading along its route, ``deepest`` is how far its body enters the oncoming lanes;
+    for an oncoming vehicle, with ``heading`` its own reversed (the ego's direction), ``nearest`` is how
+    far from the divide its body keeps on its side of the road: a car in the inner oncoming lane of a
+    street with two lanes each way keeps about 0.7 m, one in the outer lane 3.9 m."""
+    xy = np.asarray(xy, float).reshape(-1, 2)
+    h = np.asarray(heading, float).reshape(-1)
+    hw = np.broadcast_to(np.asarray(half_width, float), h.shape)
+    k = len(h)
+    if k == 0:
+        return np.zeros(0), np.zeros(0)
+    reach = float(hw.max()) + ACROSS_REACH_M
+    u = np.arange(-reach, reach + 0.5 * ACROSS_STEP_M, ACROSS_STEP_M)                  # (U,)
+    n = np.stack([-np.sin(h), np.cos(h)], -1)                                          # (K, 2)
+    pts = xy[:, None, :] + u[None, :, None] * n[:, None, :]                            # (K, U, 2)
+    d, _ = lanes.cells_at(pts)
+    with np.errstate(invalid="ignore"):
+        c = np.cos(h[:, None] - d)
+        against = np.isfinite(d) & (c < WRONG_WAY_COS)
+        along = np.isfinite(d) & (c > -WRONG_WAY_COS)
+    # the body's samples: the distance along the normal from each to the nearest sample on a lane with the heading
+    b = np.flatnonzero(np.abs(u) <= float(hw.max()) + 1e-9)
+    gap = np.abs(u[b][:, None] - u[None, :])                                            # (B, U)
+    to_along = np.where(along[:, None, :], gap[None], ACROSS_REACH_M).min(axis=2)      # (K, B)
+    depth = np.where(against[:, b], to_along, 0.0)
+    body = (np.abs(u[b])[None, :] <= hw[:, None] + 1e-9) & (against[:, b] | along[:, b])
+    near = np.where(body, depth, np.inf).min(axis=1)
+    deep = np.where(body, depth, -np.inf).max(axis=1)
+    none = ~body.any(axis=1)
+    return np.where(none, np.nan, near), np.where(none, np.nan, deep)
+
+
+def _half_widths(shapes: ShapeSet, yaw: np.ndarray) -> np.ndarray:
+    """Half the extent [m] of each obstacle of ``shapes`` across its heading ``yaw (n,)`` (its convex
+    parts and discs)."""
+    hw = np.zeros(shapes.n)
+    if len(shapes.part_owner):
+        own = shapes.part_owner
+        nrm = np.stack([-np.sin(yaw[own]), np.cos(yaw[own])], -1)                     # (P, 2)
+        off = np.einsum("pvk,pk->pv", shapes.verts - shapes.centre[own][:, None, :], nrm)
+        np.maximum.at(hw, own, np.abs(off).max(axis=1))
+    if len(shapes.disc_owner):
+        own = shapes.disc_owner
+        nrm = np.stack([-np.sin(yaw[own]), np.cos(yaw[own])], -1)
+        off = np.abs(np.einsum("dk,dk->d", shapes.disc_c - shapes.centre[own], nrm)) + shapes.disc_r
+        np.maximum.at(hw, own, off)
+    return hw
+
+
+def pass_depth(stretch: Stretch, route: Route, lanes: LaneMap, half_width: float) -> float:
+    """How deep [m] beyond the divide the body of a car ``2 half_width`` wide, on the route at its
+    heading, enters the oncoming lanes in ``stretch`` at most (:func:`depth_beyond_divide`; NaN:
+    nowhere on a lane)."""
+    s = np.arange(stretch.s_in, stretch.s_out + 0.5 * STEP_M, STEP_M)
+    pts = route.points_at(s)
+    ahead = route.points_at(s + STEP_M)
+    heading = np.arctan2(ahead[:, 1] - pts[:, 1], ahead[:, 0] - pts[:, 0])
+    _, deep = depth_beyond_divide(lanes, pts, heading, half_width)
+    return float(np.nanmax(deep)) if np.isfinite(deep).any() else math.nan
+
+
 @dataclass(frozen=True)
 class GapDecision:
     """The gap check of the next stretch: ``wait`` with the vehicle that closes the gap (its id and
@@ -191,11 +269,16 @@ class GapDecision:
 
 
 def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_ego: float, ego_length: float,
-           v_limit: float, cfg: TrafficConfig, margin_s: float | None = None, sight_m: float = math.inf) -> GapDecision:
+           v_limit: float, cfg: TrafficConfig, margin_s: float | None = None, sight_m: float = math.inf,
+           lanes: LaneMap | None = None, half_width: float = 0.0) -> GapDecision:
     """Whether the ego, at arc length ``s_ego`` [m] and speed ``v_ego`` [m/s], must wait before
     ``stretch`` for the vehicles of ``traffic`` (module doc); ``margin_s`` [s] the time kept to the
     first oncoming vehicle (default ``cfg.gap_margin_s``); ``sight_m`` [m]: how far along the road
-    vehicles are seen (beyond it one is assumed at the lane's limit, at most :data:`PHANTOM_MPS`)."""
+    vehicles are seen (beyond it one is assumed at the lane's limit, at most :data:`PHANTOM_MPS`).
+    With ``lanes`` and ``half_width`` (half the ego's width [m]) a vehicle whose body keeps more than
+    ``cfg.lane_margin_m`` beyond the depth the pass's body enters the oncoming lanes (:func:`pass_depth`,
+    :func:`depth_beyond_divide`) does not close the gap: it drives in an oncoming lane the pass does not
+    use (the outer one of two)."""
     margin_s = cfg.gap_margin_s if margin_s is None else margin_s
     exit_s = stretch.s_out + 0.5 * ego_length
     s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
@@ -207,6 +290,14 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     speed = np.hypot(traffic.vel[:, 0], traffic.vel[:, 1])
     s_k, d_k, cos_k = along_route(route, traffic.centre, yaw, s_ego - 5.0, math.inf)
     near = (d_k <= cfg.lateral_reach_m) & (s_k > stretch.s_in - ego_length)
+    if lanes is not None and half_width > 0.0 and near.any():
+        depth = pass_depth(stretch, route, lanes, half_width)
+        if math.isfinite(depth):
+            idx = np.flatnonzero(near)
+            keep, _ = depth_beyond_divide(lanes, traffic.centre[idx], yaw[idx] + math.pi,
+                                          _half_widths(traffic, yaw)[idx])
+            # a vehicle not on a lane (in a junction) or nearer than the pass's depth and the margin counts
+            near[idx] = ~(keep > depth + cfg.lane_margin_m)
     reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
     worst, who = math.inf, ""
     if math.isfinite(sight_m):
@@ -231,8 +322,8 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         t_k = (front - exit_s - room) / max(u, 1e-6)
         if t_k < worst:
             worst, who = t_k, str(traffic.ids[k])
-    wait = worst < t_clear + margin_s
-    return GapDecision(stretch, wait, t_clear, who if wait else "", worst)
+    wait = bool(worst < t_clear + margin_s)
+    return GapDecision(stretch, wait, float(t_clear), who if wait else "", float(worst))
 
 
 def _beside_obstacle(route: Route, st: Stretch, static: ShapeSet, reach_m: float) -> bool:
@@ -318,7 +409,8 @@ class GapKeeper:
             self._committed = st   # pulling out for this stretch, a side well over the line: a wait now stands there
             return None
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
-                     margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m)
+                     margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
+                     half_width=half_width)
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
