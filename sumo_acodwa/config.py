@@ -322,7 +322,15 @@ class TrafficConfig:
                              "pass when the ego has finished it [s]")
     pass_speed_mps: float = _f(6.0, 0.5, 40.0, doc="the speed assumed for a pass through the oncoming lane "
                                "(the lane's limit if lower) [m/s]")
-    pass_accel_mps2: float = _f(2.0, 0.1, 10.0, doc="the acceleration assumed from the wait to the pass speed [m/s^2]")
+    pass_accel_mps2: float = _f(2.0, 0.1, 10.0, doc="the acceleration assumed from the wait to the pass speed, and the "
+                                "braking before a standing vehicle in the pass [m/s^2]")
+    pass_narrow_mps: float = _f(2.0, 0.1, 40.0, doc="the speed assumed where a pass is narrow (pass_narrow_m): the "
+                                "local planner creeps past a stopped car or a van standing well into the lane at "
+                                "1-2 m/s, and passes a row of parked cars at the kerb near pass_speed_mps [m/s]")
+    pass_narrow_m: float = _f(1.15, 0.0, 10.0, doc="a pass is narrow where a car centred in the free width of the road "
+                              "beside the obstacles keeps less than this to either side (a 2.1 m van 0.3 m left of its "
+                              "3.2 m lane's centre on a street of one lane each way leaves 0.8 m, a parked car at the "
+                              "kerb 1.4 m) [m]")
     wait_decel_mps2: float = _f(3.0, 0.1, 20.0, doc="the ego waits before a pass only if it can stop before it "
                                 "braking at most this; closer, it is committed [m/s^2]")
     exit_buffer_m: float = _f(6.0, 0.0, 100.0, doc="room kept between the end of the pass and an oncoming "

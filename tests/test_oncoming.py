@@ -22,7 +22,10 @@ from sumo_acodwa.planning.oncoming import (
     along_route,
     decide,
     depth_beyond_divide,
+    free_width,
+    narrow_parts,
     pass_depth,
+    pass_speeds,
     stretches,
     time_to_cover,
 )
@@ -139,6 +142,39 @@ def test_only_a_car_in_an_oncoming_lane_the_pass_enters_closes_the_gap():
     st = stretches(deep_route, lanes, HW, 0.0, 200.0, 12.0)[0]
     cars = ShapeSet.from_shapes([car("outer", st.s_out + 60.0, 4.8, 13.9)])
     assert decide(st, deep_route, cars, st.s_in - 5.0, 0.0, L, 13.89, CFG, lanes=lanes, half_width=HW).wait
+
+
+def test_the_pass_is_timed_slow_beside_a_van_and_at_speed_beside_parked_cars():
+    """A 2.1 m van 0.32 m left of the lane's centre leaves a car centred in the free width 0.8 m either
+    side: the pass is timed at ``pass_narrow_mps`` beside it, braking for it; a parked car at the kerb
+    leaves 1.4 m: at ``pass_speed_mps``. Only the first of a row's narrow parts is slow."""
+    lanes, route = street_lanes(), swerve_route()
+    st = stretches(route, lanes, HW, 0.0, 200.0, 12.0)[0]
+    van = ShapeSet.from_shapes([Rect(st.s_in + 8.0, -1.28, 0.0, 6.0, 2.1, 0.0, 0.0, id="van", kind="vehicle")])
+    parked = ShapeSet.from_shapes([Rect(st.s_in + 8.0, -2.25, 0.0, 4.5, 1.8, 0.0, 0.0, id="p", kind="vehicle")])
+    at = np.array([st.s_in + 8.0])
+    assert 0.5 * (free_width(route, lanes, van, at)[0] - 2 * HW) == pytest.approx(0.815, abs=0.1)
+    assert 0.5 * (free_width(route, lanes, parked, at)[0] - 2 * HW) == pytest.approx(1.375, abs=0.1)
+    (a, b), = narrow_parts(route, lanes, van, st, L, 2 * HW, CFG.pass_narrow_m)
+    assert a == pytest.approx(st.s_in + 5.0, abs=0.6) and b == pytest.approx(st.s_in + 11.0, abs=0.6)
+    assert narrow_parts(route, lanes, parked, st, L, 2 * HW, CFG.pass_narrow_m) == []
+    # from a stand 5 m before the stretch: 6 m/s in the open, down to 2 m/s beside the van, braking at 2 m/s^2
+    ego_s = st.s_in - 5.0
+    s = np.arange(ego_s, st.s_out + 0.5 * L, 0.5)
+    v = pass_speeds(s, st, 0.0, 13.89, CFG, [(a, b)])
+    assert v[(s >= a) & (s <= b)] == pytest.approx(2.0)
+    assert v[s > b + 0.5] == pytest.approx(6.0)
+    k = np.searchsorted(s, a - 4.0)
+    assert v[k] == pytest.approx(math.sqrt(2.0 ** 2 + 2 * 2.0 * (a - s[k])), abs=1e-6)
+    slow = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG, narrow=[(a, b)])
+    fast = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG)
+    assert slow.t_clear == pytest.approx(time_to_cover(v, 0.5, 0.0, CFG.pass_accel_mps2))
+    # 6 m at 2 m/s instead of at 6 m/s, the braking before and the acceleration after: about 3 s longer
+    assert 2.0 < slow.t_clear - fast.t_clear < 4.5
+    # a row: narrow parts 4 m apart are one row, timed slow beside its first car only
+    row = ShapeSet.from_shapes([Rect(st.s_in + 8.0 + 10.0 * i, -1.28, 0.0, 6.0, 2.1, 0.0, 0.0, id=f"v{i}",
+                                     kind="vehicle") for i in range(3)])
+    assert len(narrow_parts(route, lanes, row, st, L, 2 * HW, CFG.pass_narrow_m)) == 1
 
 
 def test_beyond_sight_an_unseen_car_is_assumed():

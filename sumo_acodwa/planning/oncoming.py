@@ -44,6 +44,7 @@ default (``traffic.gap_acceptance``): docs/results.md section 7 says why.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -185,6 +186,8 @@ def time_to_cover(v_allowed: np.ndarray, step_m: float, v0: float, accel: float)
 ACROSS_STEP_M = 0.1
 #: how far [m] beyond a body's side :func:`depth_beyond_divide` looks for a lane of the other direction
 ACROSS_REACH_M = 8.0
+#: narrow parts of a pass closer than this [m] are beside one row of obstacles (:func:`narrow_parts`)
+ROW_GAP_M = 10.0
 
 
 def depth_beyond_divide(lanes: LaneMap, xy: np.ndarray, heading: np.ndarray, half_width: np.ndarray | float,
@@ -244,6 +247,92 @@ def _half_widths(shapes: ShapeSet, yaw: np.ndarray) -> np.ndarray:
     return hw
 
 
+def _tangent(route: Route, s: np.ndarray) -> np.ndarray:
+    """The route's heading [rad] at arc lengths ``s``."""
+    s = np.clip(np.asarray(s, float), 0.0, max(route.length_m - STEP_M, 0.0))
+    a, b = route.points_at(s), route.points_at(s + STEP_M)
+    return np.arctan2(b[:, 1] - a[:, 1], b[:, 0] - a[:, 0])
+
+
+def free_width(route: Route, lanes: LaneMap, static: ShapeSet, s: np.ndarray) -> np.ndarray:
+    """The free width [m] of the road across the route at arc lengths ``s (N,)``: the run of the
+    route's normal, sampled every :data:`ACROSS_STEP_M`, on a lane (either direction) and outside every
+    static obstacle, that holds the route point or lies nearest to it (searched :data:`ACROSS_REACH_M`
+    either side)."""
+    s = np.asarray(s, float)
+    if len(s) == 0:
+        return np.zeros(0)
+    pts = route.points_at(s)
+    h = _tangent(route, s)
+    u = np.arange(-ACROSS_REACH_M, ACROSS_REACH_M + 0.5 * ACROSS_STEP_M, ACROSS_STEP_M)
+    n = np.stack([-np.sin(h), np.cos(h)], -1)
+    q = pts[:, None, :] + u[None, :, None] * n[:, None, :]                              # (N, U, 2)
+    d, _ = lanes.cells_at(q)
+    free = np.isfinite(d)
+    if static.n:
+        mid = pts[len(pts) // 2]
+        sub = static.near((float(mid[0]), float(mid[1])),
+                          0.5 * float(np.hypot(*(pts[-1] - pts[0]))) + ACROSS_REACH_M + 5.0)
+        if sub.any():
+            near = static.subset(sub)
+            free &= near.distance_to_points(q.reshape(-1, 2)).min(axis=1).reshape(free.shape) > 0.0
+    out = np.zeros(len(s))
+    centre = len(u) // 2
+    for i in range(len(s)):
+        a, b = _runs(free[i])
+        if not len(a):
+            continue
+        # the run holding the route point, else the nearest one
+        gap = np.where((a <= centre) & (b > centre), 0, np.minimum(np.abs(a - centre), np.abs(b - 1 - centre)))
+        j = int(np.argmin(gap))
+        out[i] = (b[j] - a[j]) * ACROSS_STEP_M
+    return out
+
+
+def narrow_parts(route: Route, lanes: LaneMap, static: ShapeSet, stretch: Stretch, ego_length: float,
+                 width: float, narrow_m: float) -> list[tuple[float, float]]:
+    """The route arc lengths ``(from, to)`` [m] in ``stretch`` (and half the car's length before it)
+    where a car ``width`` wide, centred in the free width (:func:`free_width`), would keep less than
+    ``narrow_m`` [m] to either side."""
+    s = np.arange(max(stretch.s_in - 0.5 * ego_length, 0.0), stretch.s_out + 0.5 * STEP_M, STEP_M)
+    return _parts(s, 0.5 * (free_width(route, lanes, static, s) - width) < narrow_m)
+
+
+def _parts(s: np.ndarray, flags: np.ndarray) -> list[tuple[float, float]]:
+    """The ``(first, last)`` values of ``s`` of each run of True in ``flags`` that begins more than
+    :data:`ROW_GAP_M` after the one before it ends: the narrow part beside the first obstacle of a row,
+    where the car swings out. Beside the next ones, lined up, the local planner drives on at speed (on
+    the tests' street of parked cars leaving 1.1 m either side: 1-2 m/s beside the first car, 9 m/s at
+    the row's end)."""
+    a, b = _runs(flags)
+    out: list[tuple[float, float]] = []
+    last = -math.inf
+    for i, j in zip(a, b):
+        if float(s[i]) - last > ROW_GAP_M:
+            out.append((float(s[i]), float(s[j - 1])))
+        last = float(s[j - 1])
+    return out
+
+
+def pass_speeds(s: np.ndarray, stretch: Stretch, v_ego: float, v_limit: float, cfg: TrafficConfig,
+                narrow: Sequence[tuple[float, float]] = ()) -> np.ndarray:
+    """The speeds [m/s] the pass is driven at, at route arc lengths ``s (N,)``: up to the stretch at the
+    ego's speed ``v_ego`` (it need not slow down before the pass), in it at ``traffic.pass_speed_mps``
+    (both at most the lane's limit ``v_limit``), and where the road beside the obstacles is narrow
+    (``narrow``: ``(from, to)`` arc lengths, :func:`narrow_parts`) at ``traffic.pass_narrow_mps``,
+    braking for it at ``traffic.pass_accel_mps2``: the local planner creeps past a stopped car or a
+    van standing well into the lane at 1-2 m/s (measured on the generated streets), and passes a
+    row of parked cars at the kerb near the pass speed."""
+    v_pass = max(min(cfg.pass_speed_mps, v_limit), 0.5)
+    v = np.where(s < stretch.s_in, max(min(v_ego, v_limit), v_pass), v_pass).astype(float)
+    v_slow = min(cfg.pass_narrow_mps, v_pass)
+    for rear, front in narrow:
+        v = np.where((s >= rear) & (s <= front), np.minimum(v, v_slow), v)
+        ahead = s < rear
+        v[ahead] = np.minimum(v[ahead], np.sqrt(v_slow * v_slow + 2.0 * cfg.pass_accel_mps2 * (rear - s[ahead])))
+    return v
+
+
 def pass_depth(stretch: Stretch, route: Route, lanes: LaneMap, half_width: float) -> float:
     """How deep [m] beyond the divide the body of a car ``2 half_width`` wide, on the route at its
     heading, enters the oncoming lanes in ``stretch`` at most (:func:`depth_beyond_divide`; NaN:
@@ -270,7 +359,8 @@ class GapDecision:
 
 def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_ego: float, ego_length: float,
            v_limit: float, cfg: TrafficConfig, margin_s: float | None = None, sight_m: float = math.inf,
-           lanes: LaneMap | None = None, half_width: float = 0.0) -> GapDecision:
+           lanes: LaneMap | None = None, half_width: float = 0.0,
+           narrow: Sequence[tuple[float, float]] = ()) -> GapDecision:
     """Whether the ego, at arc length ``s_ego`` [m] and speed ``v_ego`` [m/s], must wait before
     ``stretch`` for the vehicles of ``traffic`` (module doc); ``margin_s`` [s] the time kept to the
     first oncoming vehicle (default ``cfg.gap_margin_s``); ``sight_m`` [m]: how far along the road
@@ -278,24 +368,25 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     With ``lanes`` and ``half_width`` (half the ego's width [m]) a vehicle whose body keeps more than
     ``cfg.lane_margin_m`` beyond the depth the pass's body enters the oncoming lanes (:func:`pass_depth`,
     :func:`depth_beyond_divide`) does not close the gap: it drives in an oncoming lane the pass does not
-    use (the outer one of two)."""
+    use (the outer one of two). ``narrow``: where the pass is driven at ``cfg.pass_narrow_mps``
+    (:func:`pass_speeds`)."""
     margin_s = cfg.gap_margin_s if margin_s is None else margin_s
     exit_s = stretch.s_out + 0.5 * ego_length
-    s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
-    # up to the stretch at the speed it has (it need not slow down before the pass), in it at the pass speed
-    v_pass = max(min(cfg.pass_speed_mps, v_limit), 0.5)
-    v_way = np.where(s_way < stretch.s_in, max(min(v_ego, v_limit), v_pass), v_pass)
-    t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
     yaw = np.arctan2(traffic.vel[:, 1], traffic.vel[:, 0])
     speed = np.hypot(traffic.vel[:, 0], traffic.vel[:, 1])
     s_k, d_k, cos_k = along_route(route, traffic.centre, yaw, s_ego - 5.0, math.inf)
+    # the road's direction at each vehicle and its half extent across it
+    tangent = _tangent(route, s_k) if traffic.n else np.zeros(0)
+    half_wid = _half_widths(traffic, tangent)
+    s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
+    v_way = pass_speeds(s_way, stretch, v_ego, v_limit, cfg, narrow)
+    t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
     near = (d_k <= cfg.lateral_reach_m) & (s_k > stretch.s_in - ego_length)
     if lanes is not None and half_width > 0.0 and near.any():
         depth = pass_depth(stretch, route, lanes, half_width)
         if math.isfinite(depth):
             idx = np.flatnonzero(near)
-            keep, _ = depth_beyond_divide(lanes, traffic.centre[idx], yaw[idx] + math.pi,
-                                          _half_widths(traffic, yaw)[idx])
+            keep, _ = depth_beyond_divide(lanes, traffic.centre[idx], tangent[idx], half_wid[idx])
             # a vehicle not on a lane (in a junction) or nearer than the pass's depth and the margin counts
             near[idx] = ~(keep > depth + cfg.lane_margin_m)
     reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
@@ -370,6 +461,8 @@ class GapKeeper:
         self._committed: Stretch | None = None
         self.current: Stretch | None = None   # the next stretch, or the one the ego is in
         self._pull_out = math.nan              # where the route leaves its lane's centre for it [m]
+        self._narrow_key: tuple = ()
+        self._widths: dict[int, float] = {}    # free width [m] at route arc length index * STEP_M
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
@@ -410,7 +503,7 @@ class GapKeeper:
             return None
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
-                     half_width=half_width)
+                     half_width=half_width, narrow=self._narrow_parts(route, lanes, static, st, ego_length, half_width))
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
@@ -424,6 +517,22 @@ class GapKeeper:
             # would wait in that lane; the speed cap (:meth:`speed_cap`) slows it for the line ahead
             return None
         return hold_obstacle(route, self.hold_s(), dec.blocker or "oncoming")
+
+    def _narrow_parts(self, route: Route, lanes: LaneMap, static: ShapeSet | None, st: Stretch, ego_length: float,
+                      half_width: float) -> list[tuple[float, float]]:
+        """:func:`narrow_parts` of ``st`` (the free widths on a grid of the route's arc length, kept while the
+        route and the static obstacles stay)."""
+        if static is None:
+            return []
+        key = (id(route), id(static), static.n)
+        if self._narrow_key != key:
+            self._narrow_key, self._widths = key, {}
+        s = np.arange(math.floor(max(st.s_in - 0.5 * ego_length, 0.0) / STEP_M), math.floor(st.s_out / STEP_M) + 1)
+        todo = [int(i) for i in s if int(i) not in self._widths]
+        if todo:
+            self._widths.update(zip(todo, free_width(route, lanes, static, np.asarray(todo, float) * STEP_M).tolist()))
+        w = np.array([self._widths[int(i)] for i in s])
+        return _parts(s * STEP_M, 0.5 * (w - 2.0 * half_width) < self.cfg.pass_narrow_m)
 
     @staticmethod
     def _pull_out_s(route: Route, lanes: LaneMap, st: Stretch, half_width: float) -> float:
