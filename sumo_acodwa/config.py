@@ -327,7 +327,7 @@ class TrafficConfig:
     pass_narrow_mps: float = _f(2.0, 0.1, 40.0, doc="the speed assumed where a pass is narrow (pass_narrow_m): the "
                                 "local planner creeps past a stopped car or a van standing well into the lane at "
                                 "1-2 m/s, and passes a row of parked cars at the kerb near pass_speed_mps [m/s]")
-    pass_narrow_m: float = _f(1.15, 0.0, 10.0, doc="a pass is narrow where a car centred in the free width of the road "
+    pass_narrow_m: float = _f(1.25, 0.0, 10.0, doc="a pass is narrow where a car centred in the free width of the road "
                               "beside the obstacles keeps less than this to either side (a 2.1 m van 0.3 m left of its "
                               "3.2 m lane's centre on a street of one lane each way leaves 0.8 m, a parked car at the "
                               "kerb 1.4 m) [m]")

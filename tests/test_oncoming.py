@@ -162,14 +162,14 @@ def test_the_pass_is_timed_slow_beside_a_van_and_at_speed_beside_parked_cars():
     ego_s = st.s_in - 5.0
     s = np.arange(ego_s, st.s_out + 0.5 * L, 0.5)
     v = pass_speeds(s, st, 0.0, 13.89, CFG, [(a, b)])
-    assert v[(s >= a) & (s <= b)] == pytest.approx(2.0)
+    assert CFG.pass_narrow_mps == 2.0 and v[(s >= a) & (s <= b)] == pytest.approx(2.0)
     assert v[s > b + 0.5] == pytest.approx(6.0)
     k = np.searchsorted(s, a - 4.0)
     assert v[k] == pytest.approx(math.sqrt(2.0 ** 2 + 2 * 2.0 * (a - s[k])), abs=1e-6)
     slow = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG, narrow=[(a, b)])
     fast = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG)
     assert slow.t_clear == pytest.approx(time_to_cover(v, 0.5, 0.0, CFG.pass_accel_mps2))
-    # 6 m at 2 m/s instead of at 6 m/s, the braking before and the acceleration after: about 3 s longer
+    # 6.5 m at 2 m/s instead of at 6 m/s, the braking before and the acceleration after: about 3 s longer
     assert 2.0 < slow.t_clear - fast.t_clear < 4.5
     # a row: narrow parts 4 m apart are one row, timed slow beside its first car only
     row = ShapeSet.from_shapes([Rect(st.s_in + 8.0 + 10.0 * i, -1.28, 0.0, 6.0, 2.1, 0.0, 0.0, id=f"v{i}",

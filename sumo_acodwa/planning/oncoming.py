@@ -15,7 +15,9 @@ the car's side (a route drifting along the centre line with nothing beside it is
 stretches closer than ``traffic.merge_gap_m`` are one pass. Before the next stretch
 the ego needs the time to drive from where it is to the stretch's end plus half
 its length: up to the stretch at its speed, in it at ``traffic.pass_speed_mps``, accelerating at
-``traffic.pass_accel_mps2``. Every vehicle near the route (within
+``traffic.pass_accel_mps2``, and beside the first obstacle of a row where the road is narrow
+(:func:`narrow_parts`) at ``traffic.pass_narrow_mps``, as slowly as the local planner creeps past a
+van standing well into the lane. Every vehicle near the route (within
 ``traffic.lateral_reach_m``) is projected onto the route -- its position and speed
 measured along the road, so a car on a curve is followed round it rather than on a
 straight line -- and an oncoming one (heading against the route) must still need
