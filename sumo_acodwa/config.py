@@ -315,9 +315,8 @@ class TrafficConfig:
 
     gap_acceptance: bool = _f(False, doc="wait behind a blockage until the oncoming lane is free for the whole "
                               "pass (false, the default: enter the oncoming lane whenever the local planner finds "
-                              "room). examples/two_way_street.toml turns it on with planner.lane_body_cost for one "
-                              "lane each way; on two lanes each way it slows the shipped street (docs/results.md "
-                              "section 7)")
+                              "room). examples/two_way_street.toml turns it on with planner.lane_body_cost; "
+                              "docs/results.md section 7 says what each does and why neither is the default)")
     gap_margin_s: float = _f(1.5, 0.0, 60.0, doc="time an oncoming vehicle must still need to reach the end of the "
                              "pass when the ego has finished it [s]")
     pass_speed_mps: float = _f(6.0, 0.5, 40.0, doc="the speed assumed for a pass through the oncoming lane "
