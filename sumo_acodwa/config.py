@@ -320,14 +320,21 @@ class TrafficConfig:
 
     gap_acceptance: bool = _f(False, doc="wait behind a blockage until the oncoming lane is free for the whole "
                               "pass (false, the default: enter the oncoming lane whenever the local planner finds "
-                              "room). examples/two_way_street.toml turns it on with planner.lane_body_cost for one "
-                              "lane each way; on two lanes each way it slows the shipped street (docs/results.md "
-                              "section 7)")
+                              "room). examples/two_way_street.toml turns it on with planner.lane_body_cost; "
+                              "docs/results.md section 7 says what each does and why neither is the default)")
     gap_margin_s: float = _f(1.5, 0.0, 60.0, doc="time an oncoming vehicle must still need to reach the end of the "
                              "pass when the ego has finished it [s]")
     pass_speed_mps: float = _f(6.0, 0.5, 40.0, doc="the speed assumed for a pass through the oncoming lane "
                                "(the lane's limit if lower) [m/s]")
-    pass_accel_mps2: float = _f(2.0, 0.1, 10.0, doc="the acceleration assumed from the wait to the pass speed [m/s^2]")
+    pass_accel_mps2: float = _f(2.0, 0.1, 10.0, doc="the acceleration assumed from the wait to the pass speed, and the "
+                                "braking before a standing vehicle in the pass [m/s^2]")
+    pass_narrow_mps: float = _f(2.0, 0.1, 40.0, doc="the speed assumed where a pass is narrow (pass_narrow_m): the "
+                                "local planner creeps past a stopped car or a van standing well into the lane at "
+                                "1-2 m/s, and passes a row of parked cars at the kerb near pass_speed_mps [m/s]")
+    pass_narrow_m: float = _f(1.25, 0.0, 10.0, doc="a pass is narrow where a car centred in the free width of the road "
+                              "beside the obstacles keeps less than this to either side (a 2.1 m van 0.3 m left of its "
+                              "3.2 m lane's centre on a street of one lane each way leaves 0.8 m, a parked car at the "
+                              "kerb 1.4 m) [m]")
     wait_decel_mps2: float = _f(3.0, 0.1, 20.0, doc="the ego waits before a pass only if it can stop before it "
                                 "braking at most this; closer, it is committed [m/s^2]")
     exit_buffer_m: float = _f(6.0, 0.0, 100.0, doc="room kept between the end of the pass and an oncoming "
@@ -337,10 +344,14 @@ class TrafficConfig:
                                     "body over their lane: sim/footprint.py) [m/s^2]")
     merge_gap_m: float = _f(12.0, 0.0, 200.0, doc="stretches in the oncoming lane closer than this are passed as one "
                             "(a row of parked cars with short gaps between them) [m]")
-    sight_m: float = _f(250.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego, "
+    sight_m: float = _f(400.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego, "
                         "driving at the lane's limit: one not yet seen may be there; the context subscription reaches "
-                        "this far [m]")
+                        "this far. A pass of a 35 m row of parked cars from the wait point takes about 14 s; with "
+                        "250 m an unseen car at 50 km/h is at its end in 11 s, and the ego never went [m]")
     lateral_reach_m: float = _f(7.0, 0.5, 50.0, doc="vehicles within this of the route count as on the ego's street [m]")
+    lane_margin_m: float = _f(1.0, 0.0, 20.0, doc="a vehicle closes the gap only if its body comes within this of "
+                              "the depth the pass's body enters the oncoming lanes (measured from the centre line): "
+                              "a car in the outer oncoming lane of two does not, unless the pass enters that lane [m]")
     pass_moving_hold_s: float = _f(0.5, 0.0, 30.0, doc="during a pass the gap keeper has let the ego into, a "
                                    "rollout's end pose is held clear of moving vehicles this long (dwa.moving_hold_s "
                                    "elsewhere) [s]")

@@ -21,6 +21,11 @@ from sumo_acodwa.planning.oncoming import (
     GapKeeper,
     along_route,
     decide,
+    depth_beyond_divide,
+    free_width,
+    narrow_parts,
+    pass_depth,
+    pass_speeds,
     stretches,
     time_to_cover,
 )
@@ -95,6 +100,81 @@ def test_an_oncoming_car_too_near_makes_the_ego_wait_a_far_one_does_not():
     # a car standing in the oncoming lane within the stretch (a queue) blocks it
     queue = ShapeSet.from_shapes([car("queued", 0.5 * (st.s_in + st.s_out), 1.6, 0.0)])
     assert decide(st, route, queue, ego_s, 0.0, L, 13.89, CFG).blocker == "queued"
+
+
+def two_lane_street(length: float = 200.0) -> LaneMap:
+    """Two eastbound lanes (the ego's) centred on y = -1.6 and -4.8, two westbound on +1.6 and +4.8."""
+    lanes = [([(0.0, y), (length, y)], LANE_W, True) for y in (-1.6, -4.8)]
+    lanes += [([(length, y), (0.0, y)], LANE_W, False) for y in (1.6, 4.8)]
+    return LaneMap.from_lanes(lanes, GridSpec.covering(-1.0, -7.0, length + 1.0, 7.0, 0.25))
+
+
+def test_depth_beyond_the_divide_of_the_pass_and_of_each_oncoming_lane():
+    lanes = two_lane_street()
+    # the ego's body, centred 1.2 m over the centre line, reaches 2.1 m into the westbound lanes; in its lane, 0
+    near, deep = depth_beyond_divide(lanes, np.array([[50.0, 1.2], [50.0, -1.6]]), np.zeros(2), HW)
+    assert deep == pytest.approx([2.1, 0.0], abs=0.15) and near[1] == 0.0
+    # a westbound car keeps 0.7 m from the divide in the inner lane, 3.9 m in the outer; over the line, 0
+    near, _ = depth_beyond_divide(lanes, np.array([[80.0, 1.6], [80.0, 4.8], [80.0, 0.3]]), np.zeros(3), HW)
+    assert near == pytest.approx([0.7, 3.9, 0.0], abs=0.15)
+    # off the lanes: nothing to say
+    assert np.isnan(depth_beyond_divide(lanes, np.array([[80.0, 30.0]]), np.zeros(1), HW)[0][0])
+
+
+def test_only_a_car_in_an_oncoming_lane_the_pass_enters_closes_the_gap():
+    """Two lanes each way, a pass 1.2 m over the centre line (into the inner westbound lane): a car
+    coming in the outer westbound lane does not make the ego wait, the same car in the inner one does."""
+    lanes, route = two_lane_street(), swerve_route()
+    st = stretches(route, lanes, HW, 0.0, 200.0, 12.0)[0]
+    ego_s = st.s_in - 5.0
+    assert pass_depth(st, route, lanes, HW) == pytest.approx(2.1, abs=0.15)
+    for y, waits in ((4.8, False), (1.6, True)):
+        cars = ShapeSet.from_shapes([car("oncoming", st.s_out + 60.0, y, 13.9)])
+        dec = decide(st, route, cars, ego_s, 0.0, L, 13.89, CFG, lanes=lanes, half_width=HW)
+        assert dec.wait is waits, y
+        # without the lane map every car on the street counts
+        assert decide(st, route, cars, ego_s, 0.0, L, 13.89, CFG).wait
+    # a car in the outer lane drifting towards the inner one, within the margin of the pass's depth, counts
+    cars = ShapeSet.from_shapes([car("drifting", st.s_out + 60.0, 2.1 + HW + 0.5 * CFG.lane_margin_m, 13.9)])
+    assert decide(st, route, cars, ego_s, 0.0, L, 13.89, CFG, lanes=lanes, half_width=HW).wait
+    # a pass that takes the body into the outer oncoming lane too waits for a car there
+    deep_route = swerve_route(y_pass=4.0)
+    st = stretches(deep_route, lanes, HW, 0.0, 200.0, 12.0)[0]
+    cars = ShapeSet.from_shapes([car("outer", st.s_out + 60.0, 4.8, 13.9)])
+    assert decide(st, deep_route, cars, st.s_in - 5.0, 0.0, L, 13.89, CFG, lanes=lanes, half_width=HW).wait
+
+
+def test_the_pass_is_timed_slow_beside_a_van_and_at_speed_beside_parked_cars():
+    """A 2.1 m van 0.32 m left of the lane's centre leaves a car centred in the free width 0.8 m either
+    side: the pass is timed at ``pass_narrow_mps`` beside it, braking for it; a parked car at the kerb
+    leaves 1.4 m: at ``pass_speed_mps``. Only the first of a row's narrow parts is slow."""
+    lanes, route = street_lanes(), swerve_route()
+    st = stretches(route, lanes, HW, 0.0, 200.0, 12.0)[0]
+    van = ShapeSet.from_shapes([Rect(st.s_in + 8.0, -1.28, 0.0, 6.0, 2.1, 0.0, 0.0, id="van", kind="vehicle")])
+    parked = ShapeSet.from_shapes([Rect(st.s_in + 8.0, -2.25, 0.0, 4.5, 1.8, 0.0, 0.0, id="p", kind="vehicle")])
+    at = np.array([st.s_in + 8.0])
+    assert 0.5 * (free_width(route, lanes, van, at)[0] - 2 * HW) == pytest.approx(0.815, abs=0.1)
+    assert 0.5 * (free_width(route, lanes, parked, at)[0] - 2 * HW) == pytest.approx(1.375, abs=0.1)
+    (a, b), = narrow_parts(route, lanes, van, st, L, 2 * HW, CFG.pass_narrow_m)
+    assert a == pytest.approx(st.s_in + 5.0, abs=0.6) and b == pytest.approx(st.s_in + 11.0, abs=0.6)
+    assert narrow_parts(route, lanes, parked, st, L, 2 * HW, CFG.pass_narrow_m) == []
+    # from a stand 5 m before the stretch: 6 m/s in the open, down to 2 m/s beside the van, braking at 2 m/s^2
+    ego_s = st.s_in - 5.0
+    s = np.arange(ego_s, st.s_out + 0.5 * L, 0.5)
+    v = pass_speeds(s, st, 0.0, 13.89, CFG, [(a, b)])
+    assert CFG.pass_narrow_mps == 2.0 and v[(s >= a) & (s <= b)] == pytest.approx(2.0)
+    assert v[s > b + 0.5] == pytest.approx(6.0)
+    k = np.searchsorted(s, a - 4.0)
+    assert v[k] == pytest.approx(math.sqrt(2.0 ** 2 + 2 * 2.0 * (a - s[k])), abs=1e-6)
+    slow = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG, narrow=[(a, b)])
+    fast = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG)
+    assert slow.t_clear == pytest.approx(time_to_cover(v, 0.5, 0.0, CFG.pass_accel_mps2))
+    # 6.5 m at 2 m/s instead of at 6 m/s, the braking before and the acceleration after: about 3 s longer
+    assert 2.0 < slow.t_clear - fast.t_clear < 4.5
+    # a row: narrow parts 4 m apart are one row, timed slow beside its first car only
+    row = ShapeSet.from_shapes([Rect(st.s_in + 8.0 + 10.0 * i, -1.28, 0.0, 6.0, 2.1, 0.0, 0.0, id=f"v{i}",
+                                     kind="vehicle") for i in range(3)])
+    assert len(narrow_parts(route, lanes, row, st, L, 2 * HW, CFG.pass_narrow_m)) == 1
 
 
 def test_beyond_sight_an_unseen_car_is_assumed():
