@@ -23,6 +23,7 @@
 from __future__ import annotations
 
 import logging
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -40,7 +41,7 @@ from sumo_acodwa.planning.endpoints import fit_endpoints
 from sumo_acodwa.planning.follower import route_follower
 from sumo_acodwa.planning.oncoming import GapKeeper
 from sumo_acodwa.planning.planners import Plan, PlannerServer, PlanRequest
-from sumo_acodwa.planning.recovery import Recovery, RecoveryBehaviour
+from sumo_acodwa.planning.recovery import MANOEUVRE_STATES, Recovery, RecoveryBehaviour
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
@@ -175,12 +176,22 @@ class Controller:
         replanned, dev = self._keep_route(snap, veh)
         assert self.field is not None and self.grid is not None and fol.route is not None
         need = 0.5 * veh.width_m + self.cfg.dwa.dist_threshold_m + 0.05   # the pass's line keeps the threshold
-        snap, target = self.gaps.step(snap, fol.route, fol.s, fol.target(ego, self.grid, self.field), self.field, need)
+        rec = self.behaviour.rec
+        k_max = math.tan(veh.max_steer_rad) / veh.wheelbase_m if veh.curvature_limit else veh.w_max_radps
+        snap, target = self.gaps.step(snap, fol.route, fol.s, fol.target(ego, self.grid, self.field), self.field, need,
+                                      back_mps=rec.cfg.backup_speed_mps, k_max=k_max,
+                                      idle=rec.state not in MANOEUVRE_STATES)
+        back = self.gaps.take_return()
+        if back is not None and len(back) > 1 and rec.state not in MANOEUVRE_STATES:
+            # an aborted pass: the recovery's manoeuvre backs the car into its own lane (it yields to traffic)
+            log.info("t=%.1f s: pass aborted for %s: backing %.1f m into the own lane", snap.time_s,
+                     self.gaps.abort, 0.1 * (len(back) - 1))
+            rec.start_backup(back)
         moving, traffic = self._moving(snap)
         cmd = self.behaviour.step(snap, moving, traffic, fol, self._steps, veh, self.rng, replanned)
         replanned |= self.behaviour.route_changed
         if cmd is not None:
-            return cmd
+            return replace(cmd, trace=replace(cmd.trace, wait=self.gaps.abort and self.gaps.wait_reason()))
         # static obstacles the rollouts can reach, measured exactly where the raster bound is in doubt
         reach = abs(ego.v) * self.cfg.dwa.predict_time_s + ego.length + self.cfg.dwa.clearance_cap_m + 5.0
         near_static = snap.static.subset(snap.static.near((ego.x, ego.y), reach)) if snap.static.n else snap.static

@@ -48,9 +48,10 @@ import numpy as np
 from sumo_acodwa.config import TrafficConfig
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.footprint_clearance import exact_static_clearance
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.route import Route
-from sumo_acodwa.planning.world import Snapshot
+from sumo_acodwa.planning.world import EgoState, Snapshot
 
 #: the speed [m/s] of the oncoming vehicle assumed beyond sight where the lane's limit is not known (50 km/h)
 PHANTOM_MPS = 13.9
@@ -83,6 +84,13 @@ CENTRE_MARGIN_M, PULL_OUT_M = 0.6, 15.0
 #: to wait wholly in the own lane (the car stands turned, its nose over the centre line, and the oncoming
 #: car stops for it)
 STAND_SIDE_M, STAND_MARGIN_M = 0.0, 6.0
+#: an aborted pass backs the car at most this far [m] to bring its body back into its own lane
+ABORT_BACK_M = 12.0
+#: an aborted pass ends with the car's front at least this far [m] behind the blockage's first obstacle
+ABORT_GAP_M = 1.0
+#: the return of an aborted pass keeps this much [m] from the static obstacles and the road's edge, and its
+#: pure pursuit (reversing) aims this far [m] back along the route
+ABORT_CLEAR_M, ABORT_LOOK_M = 0.15, 4.0
 
 
 @dataclass(frozen=True)
@@ -256,6 +264,81 @@ def _body_over(lanes: LaneMap, pose: tuple[float, float, float], length: float, 
     return bool(lanes.sides_opposed(pts, np.array([yaw, yaw]), half_width + SIDE_MARGIN_M).any())
 
 
+def in_own_lane(lanes: LaneMap, pose: tuple[float, float, float], length: float, half_width: float,
+                margin: float = 0.0) -> bool:
+    """Whether the whole body of the car at ``pose`` (x, y, yaw) is off every lane against its heading:
+    both its sides, ``margin`` [m] wider, at its rear, centre and front."""
+    x, y, yaw = pose
+    u = 0.5 * length * np.array([-1.0, 0.0, 1.0])
+    pts = np.stack([x + u * math.cos(yaw), y + u * math.sin(yaw)], -1)
+    return not bool(lanes.sides_opposed(pts, np.full(3, yaw), half_width + margin).any())
+
+
+def blockage_start(route: Route, st: Stretch, static: ShapeSet, reach_m: float) -> float:
+    """The route arc length [m] of the nearest point of the first static obstacle within ``reach_m`` [m]
+    of the route beside ``st`` (from :data:`PULL_OUT_M` before it to its end); nan without one."""
+    if not static.n:
+        return math.nan
+    s0, s1 = max(st.s_in - PULL_OUT_M, 0.0), st.s_out
+    pts = route.points_at(np.arange(s0, s1 + STEP_M, STEP_M))
+    near = static.distance_to_points(pts).min(axis=0) <= reach_m          # (n,)
+    if not near.any():
+        return math.nan
+    idx = np.flatnonzero(near)
+    parts = np.isin(static.part_owner, idx)
+    xy = [static.verts[parts].reshape(-1, 2), static.disc_c[np.isin(static.disc_owner, idx)]]
+    r = np.concatenate([np.zeros(len(xy[0])), static.disc_r[np.isin(static.disc_owner, idx)]])
+    xy_all = np.concatenate(xy)
+    if not len(xy_all):
+        return math.nan
+    s_k, _, _ = along_route(route, xy_all, np.zeros(len(xy_all)), s0, s1)
+    return float((s_k - r).min())
+
+
+def return_path(route: Route, lanes: LaneMap, field: ClearanceField, static: ShapeSet, traffic: ShapeSet,
+                ego: EgoState, s_ego: float, front_max: float, back_mps: float, k_max: float) -> np.ndarray | None:
+    """The way back out of an aborted pass: poses ``(R, 3)`` 0.1 m apart from the car's pose (first) in
+    reverse, pure pursuit of the route :data:`ABORT_LOOK_M` behind (turning at most ``k_max`` [1/m]),
+    up to the first pose with the body wholly in the own lane (:func:`in_own_lane`, 0.1 m to spare) and
+    the front no farther along the route than ``front_max`` [m]; None when that takes more than
+    :data:`ABORT_BACK_M`, or a pose comes within :data:`ABORT_CLEAR_M` of a static obstacle or the road's
+    edge (or nearer than the car is now), or meets a vehicle as predicted (driven at ``back_mps`` [m/s],
+    grown 0.5 m a side)."""
+    ds, hw = 0.1, 0.5 * ego.width
+    x, y, yaw, s = ego.x, ego.y, ego.yaw, s_ego
+    out = [(x, y, yaw)]
+    done = False
+    for _ in range(int(ABORT_BACK_M / ds)):
+        if s + 0.5 * ego.length <= front_max and in_own_lane(lanes, (x, y, yaw), ego.length, hw, 0.1):
+            done = True
+            break
+        tx, ty = route.point_at(max(s - ABORT_LOOK_M, 0.0))
+        # the car backing up is a car driving forward with its heading turned round (yaw + pi)
+        alpha = math.atan2(ty - y, tx - x) - (yaw + math.pi)
+        k = min(max(2.0 * math.sin(alpha) / ABORT_LOOK_M, -k_max), k_max)
+        mid = yaw + 0.5 * k * ds
+        x, y, yaw = x - ds * math.cos(mid), y - ds * math.sin(mid), yaw + k * ds
+        s = route.project((x, y), s)[0]
+        out.append((x, y, yaw))
+    if not done:
+        return None
+    poses = np.array(out)
+    if len(poses) < 2:
+        return poses
+    if static.n:
+        near = static.subset(static.near((ego.x, ego.y), ABORT_BACK_M + ego.length))
+        clear = exact_static_clearance(field, near, poses, ego.length, ego.width)
+    else:
+        clear = np.full(len(poses), np.inf)
+    if (clear < min(float(clear[0]), ABORT_CLEAR_M) - 1e-3).any():
+        return None
+    if traffic.n:
+        t = np.arange(len(poses)) * ds / max(back_mps, 1e-3)
+        if traffic.rect_overlaps(poses, ego.length + 1.0, ego.width + 1.0, t=t).any():
+            return None
+    return poses
+
+
 def hold_obstacle(route: Route, s: float, what: str) -> Rect:
     """A standing virtual obstacle across the road at route arc length ``s`` [m]."""
     x, y = route.point_at(s)
@@ -279,6 +362,13 @@ class GapKeeper:
         self._committed: Stretch | None = None
         self.current: Stretch | None = None   # the next stretch, or the one the ego is in
         self._pull_out = math.nan              # where the route leaves its lane's centre for it [m]
+        #: while an aborted pass brings the car back into its own lane: the vehicle it makes way for
+        self.abort = ""
+        #: how often a pass was aborted so far
+        self.aborts = 0
+        self._aborted: Stretch | None = None  # the stretch of the last aborted pass, until it is passed
+        self._line_min = -math.inf            # after an abort the wait line stands no nearer than this [m]
+        self._return: np.ndarray | None = None   # the return's reverse poses, for the controller to drive
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
@@ -305,9 +395,12 @@ class GapKeeper:
             return None
         st = self.current = found[0]
         self._pull_out = self._pull_out_s(route, lanes, st, half_width)
+        aborted = self._aborted is not None and abs(self._aborted.s_in - st.s_in) < 2.0
+        if not aborted:
+            self._aborted, self._line_min = None, -math.inf
         if self._committed is not None and abs(self._committed.s_in - st.s_in) < 2.0:
             return None
-        if st.s_in <= s_ego:
+        if st.s_in <= s_ego and not aborted:
             self._committed = st   # already in it (the route was planned into it from where the ego stands)
             return None
         # a pass once begun keeps going unless a vehicle would now meet it (no margin): else a gap
@@ -322,6 +415,7 @@ class GapKeeper:
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
+            self._aborted, self._line_min = None, -math.inf
             return None
         self._committed = None
         self.decision = dec
@@ -348,15 +442,36 @@ class GapKeeper:
         return float(s[np.argmax(clear)]) if clear.any() else float(s[-1])
 
     def step(self, snap: Snapshot, route: Route, s_ego: float, target: tuple[float, float], field: ClearanceField,
-             need_m: float) -> tuple[Snapshot, tuple[float, float]]:
+             need_m: float, back_mps: float = 1.0, k_max: float = 0.2,
+             idle: bool = True) -> tuple[Snapshot, tuple[float, float]]:
         """The gap keeper's part of a control step: the snapshot with its hold among the virtual obstacles
         (before a pass without a gap in the oncoming traffic the ego stands in its own lane as at a stop
         line, and slows towards it; the recovery then does not count it as stalled), and the look-ahead
         point: the wait point in the own lane while held, :func:`pass_target` (``need_m``: the clearance
-        its line keeps) near and in a pass, else ``target``."""
+        its line keeps) near and in a pass, else ``target``.
+
+        In a pass it has been let into, the ego whose pass can no longer be completed before an oncoming
+        vehicle arrives aborts it while it still can get back (:meth:`check_abort`): a line across the road
+        just ahead of its front stops it, and standing (``idle``: no recovery manoeuvre under way),
+        :meth:`take_return` gives the reverse poses (driven at ``back_mps`` [m/s], turning at most
+        ``k_max`` [1/m]) that bring its body wholly back into its own lane behind the blockage. There
+        the return ends and the gap wait takes over."""
         ego = snap.ego
+        if self._aborted is not None:
+            # backing out of an aborted pass moved the car back along the route; its progress does not go back
+            s_ego = min(s_ego, route.project((ego.x, ego.y), s_ego)[0])
+        if self.abort and snap.lanes is not None and in_own_lane(snap.lanes, (ego.x, ego.y, ego.yaw), ego.length,
+                                                                 0.5 * ego.width):
+            # back in its own lane: the return is over, the wait line no nearer than its front
+            self.abort, self._return = "", None
+            self._line_min = s_ego + 0.5 * ego.length + 0.5 * HOLD_DEPTH_M + 0.5
+        if self.abort:
+            return self._returning(snap, route, s_ego, field, back_mps, k_max, idle)
         line = self.hold(route, snap.lanes, snap.moving, s_ego, ego.v, ego.length, 0.5 * ego.width,
                          snap.speed_limit_mps, self.cfg.sight_m, (ego.x, ego.y, ego.yaw), snap.static)
+        if line is None and self.check_abort(route, snap.lanes, snap.moving, s_ego, ego, snap.speed_limit_mps,
+                                             field, snap.static, self.cfg.sight_m, back_mps, k_max):
+            return self._returning(snap, route, s_ego, field, back_mps, k_max, idle)
         if line is not None:
             held = ShapeSet.from_shapes([line])
             snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
@@ -367,15 +482,72 @@ class GapKeeper:
             target = pass_target(route, s_ego, target, (ego.x, ego.y), field, need_m)
         return snap, target
 
+    def check_abort(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, ego: EgoState,
+                    v_limit: float, field: ClearanceField, static: ShapeSet, sight_m: float = math.inf,
+                    back_mps: float = 1.0, k_max: float = 0.2) -> bool:
+        """Whether the pass the ego is committed to is aborted now: :func:`decide` (no margin) finds a
+        vehicle in sight that arrives before the pass can be completed, and :func:`return_path` finds the
+        way back (reversing at most :data:`ABORT_BACK_M`, free of the static obstacles and of the traffic
+        as predicted) to a pose with the body wholly in the own lane and the front :data:`ABORT_GAP_M`
+        behind the blockage's first obstacle. Without that way the car is past the point of no return
+        and completes the pass. On an abort the keeper holds the car (the wait reason
+        ``gap_abort:<vehicle>``) and :meth:`take_return` has the poses."""
+        st = self._committed
+        if st is None or lanes is None or self.current is None or abs(st.s_in - self.current.s_in) >= 2.0:
+            return False
+        dec = decide(st, route, traffic, s_ego, ego.v, ego.length, v_limit, self.cfg, margin_s=0.0, sight_m=sight_m)
+        if not dec.wait or dec.blocker in ("", "unseen"):
+            return False   # the pass is completed in time (an unseen vehicle is a worst case, not one that came)
+        s_block = blockage_start(route, st, static, 0.5 * ego.width + BLOCKAGE_REACH_M)
+        if not math.isfinite(s_block) or s_ego - 0.5 * ego.length >= s_block:
+            return False   # its rear beside the blockage already: past the point of no return
+        # it stops first (the line ahead of its front), then backs: the way back is looked for from there
+        d = min(max(ego.v, 0.0) ** 2 / (2.0 * self.cfg.wait_decel_mps2), 10.0)
+        stand = replace(ego, x=ego.x + d * math.cos(ego.yaw), y=ego.y + d * math.sin(ego.yaw), v=0.0, w=0.0)
+        if s_ego + d - 0.5 * ego.length >= s_block or return_path(
+                route, lanes, field, static, traffic, stand, s_ego + d, s_block - ABORT_GAP_M, back_mps, k_max) is None:
+            return False
+        self.abort, self.aborts = dec.blocker, self.aborts + 1
+        self._aborted, self._committed, self.decision = st, None, dec
+        return True
+
+    def take_return(self) -> np.ndarray | None:
+        """The reverse poses ``(R, 3)`` of an abort's return decided this step (the first is where the car
+        stands), once; None without one."""
+        poses, self._return = self._return, None
+        return poses
+
+    def _returning(self, snap: Snapshot, route: Route, s_ego: float, field: ClearanceField, back_mps: float,
+                   k_max: float, idle: bool) -> tuple[Snapshot, tuple[float, float]]:
+        """A step of an abort's return (the car's body not yet wholly in its own lane): a line just beyond
+        the car's stopping point holds it; once it stands, and no recovery manoeuvre is under way, the way
+        back from where it stands (:meth:`take_return`)."""
+        ego = snap.ego
+        assert snap.lanes is not None and self._aborted is not None
+        self._return = None
+        if idle and abs(ego.v) <= 0.05:
+            s_block = blockage_start(route, self._aborted, snap.static, 0.5 * ego.width + BLOCKAGE_REACH_M)
+            if math.isfinite(s_block):
+                self._return = return_path(route, snap.lanes, field, snap.static, snap.moving, ego, s_ego,
+                                           s_block - ABORT_GAP_M, back_mps, k_max)
+        stop = max(ego.v, 0.0) ** 2 / (2.0 * self.cfg.wait_decel_mps2)
+        line = hold_obstacle(route, s_ego + 0.5 * ego.length + 1.5 + stop, self.abort)
+        held = ShapeSet.from_shapes([line])
+        snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
+        return snap, (ego.x, ego.y)
+
     def wait_reason(self) -> str:
-        """``gap:<vehicle>`` while the ego is held for that oncoming vehicle, else ""."""
+        """``gap_abort:<vehicle>`` while the ego backs out of a pass it aborted for that oncoming vehicle,
+        ``gap:<vehicle>`` while it is held for it, else ""."""
+        if self.abort:
+            return f"gap_abort:{self.abort}"
         dec = self.decision
         return f"gap:{dec.blocker or 'oncoming'}" if dec is not None and dec.wait else ""
 
     def hold_s(self) -> float:
         """The route arc length [m] of the hold's virtual obstacle (nan without a hold)."""
         dec = self.decision
-        return self._pull_out - HOLD_BACK_M if dec is not None and dec.wait else math.nan
+        return max(self._pull_out - HOLD_BACK_M, self._line_min) if dec is not None and dec.wait else math.nan
 
     def passing(self, s_ego: float, ego_length: float) -> bool:
         """Whether the ego, at arc length ``s_ego`` [m], is in a stretch it has been let into (its
