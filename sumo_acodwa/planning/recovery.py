@@ -64,6 +64,9 @@ YIELD_LOOK_S = 6.0
 #: traffic predicted this soon on the manoeuvre, where the car cannot stand clear of it, hands the
 #: car to the local planner, which has the moving-obstacle rules [s]
 HANDOVER_S = 3.0
+#: a vehicle driving against the car's heading within this [m] ahead of it, or one standing in a lane against
+#: its heading within ONCOMING_STANDING_M [m] ahead, is oncoming traffic the manoeuvre keeps out of the way of
+ONCOMING_REACH_M, ONCOMING_STANDING_M = 80.0, 25.0
 
 
 @dataclass
@@ -213,6 +216,54 @@ def _traffic_where_it_stands(moving: ShapeSet, snap: Snapshot, t: np.ndarray) ->
     return _traffic_near(moving, np.tile([ego.x, ego.y, ego.yaw], (len(t), 1)), t, ego.length, ego.width)
 
 
+def lane_depth(snap: Snapshot, poses: np.ndarray) -> np.ndarray:
+    """``(K,)``: how many of 15 points of the car's body (5 along it, both sides and the middle) lie on a
+    lane against its heading at each of ``poses (K, 3)`` (zeros without a lane map): how deep it
+    stands in an oncoming lane."""
+    poses = np.atleast_2d(np.asarray(poses, float))
+    if snap.lanes is None or not len(poses):
+        return np.zeros(len(poses), int)
+    ego = snap.ego
+    a = np.linspace(-0.5, 0.5, 5) * ego.length
+    b = np.array([-0.5, 0.0, 0.5]) * ego.width
+    u, v = (m.reshape(-1) for m in np.meshgrid(a, b))                    # (15,)
+    c, sn = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]
+    pts = np.stack([poses[:, :1] + u * c - v * sn, poses[:, 1:2] + u * sn + v * c], -1)   # (K, 15, 2)
+    return snap.lanes.wrong_way(pts, poses[:, 2:3]).sum(axis=1)
+
+
+def oncoming_traffic(snap: Snapshot, traffic: ShapeSet) -> bool:
+    """Whether oncoming traffic comes at the car: a vehicle ahead of it (within :data:`ONCOMING_REACH_M`)
+    driving against its heading, or one standing ahead (within :data:`ONCOMING_STANDING_M`) in a lane
+    against its heading (it waits for the car). A car in an oncoming lane in front of either is in
+    their way: the manoeuvre does not take it deeper into that lane, nor does the car wait there."""
+    ego = snap.ego
+    if snap.lanes is None or not traffic.n:
+        return False
+    d = traffic.centre - np.array([ego.x, ego.y])
+    ahead = d @ np.array([math.cos(ego.yaw), math.sin(ego.yaw)])
+    dist = np.hypot(d[:, 0], d[:, 1])
+    speed = np.hypot(traffic.vel[:, 0], traffic.vel[:, 1])
+    toward = (traffic.vel @ np.array([math.cos(ego.yaw), math.sin(ego.yaw)])) < -0.5 * speed
+    real = np.array([k != "virtual" for k in traffic.kinds], bool)    # not a stop line nor a gap hold
+    moving = real & (speed > STILL_MPS) & toward & (ahead > 0.0) & (dist <= ONCOMING_REACH_M)
+    still = real & (speed <= STILL_MPS) & (ahead > 0.0) & (dist <= ONCOMING_STANDING_M)
+    if still.any():
+        still[still] = snap.lanes.wrong_way(traffic.centre[still], ego.yaw)
+    return bool((moving | still).any())
+
+
+def lane_safe(snap: Snapshot, traffic: ShapeSet, poses: np.ndarray) -> np.ndarray:
+    """The manoeuvre's poses ``(R, 3)`` (the first where the car stands) up to the first that lies deeper in
+    an oncoming lane than the car stands now (:func:`lane_depth`) while oncoming traffic comes
+    (:func:`oncoming_traffic`); all of them without such traffic."""
+    if len(poses) < 2 or not oncoming_traffic(snap, traffic):
+        return poses
+    depth = lane_depth(snap, poses)
+    deeper = np.flatnonzero(depth > depth[0])
+    return poses[:deeper[0]] if len(deeper) else poses
+
+
 def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float, replanned: bool) -> Command | None:
     """Stand still while the recovery replan is computed (the plan starts from this pose). A
     moving vehicle predicted to come within 0.5 m of the car in the next
@@ -257,6 +308,15 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float,
                 log.info("t=%.1f s: traffic near the recovery manoeuvre: the local planner takes over", snap.time_s)
                 rec.resume(snap.time_s)
                 return None
+    if snap.lanes is not None and moving.n:
+        # the manoeuvre's next second takes the car deeper into an oncoming lane while traffic comes: the
+        # local planner takes over (it keeps to the lanes' rules) rather than back into that traffic
+        nxt = np.vstack([[ego.x, ego.y, ego.yaw], rec.ahead(np.arange(1, 5) * 0.25)])
+        if len(lane_safe(snap, moving, nxt)) < len(nxt):
+            log.info("t=%.1f s: the recovery manoeuvre would go deeper into an oncoming lane in front of traffic: "
+                     "the local planner takes over", snap.time_s)
+            rec.resume(snap.time_s)
+            return None
     if snap.static.n:
         # the poses were free when planned; a car that has stopped on them since (a new static
         # obstacle) ends the manoeuvre too, checked exactly over its next 1.5 s
@@ -366,7 +426,10 @@ class RecoveryBehaviour:
         held = bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any())
         if not rec.stalled(snap.time_s, follower.s, ego.v, held):
             return False
-        if traffic_in_the_way(snap, traffic, follower, rec.cfg.wait_near_m) and rec.start_wait(snap.time_s, snap.dt):
+        # no wait standing in an oncoming lane in front of traffic: an attempt may get the car out of its way
+        in_their_way = bool(lane_depth(snap, np.array([[ego.x, ego.y, ego.yaw]]))[0]) and oncoming_traffic(snap, traffic)
+        if not in_their_way and traffic_in_the_way(snap, traffic, follower, rec.cfg.wait_near_m) \
+                and rec.start_wait(snap.time_s, snap.dt):
             log.info("t=%.1f s: stalled with traffic near: waiting", snap.time_s)
             return False
         if self.server.busy:     # a route replan is on its way: it may end the stall
@@ -426,6 +489,8 @@ class RecoveryBehaviour:
             # straight, if that is free by exact geometry, and try again from there
             assert self.costmap.field is not None
             back = straight_backup(snap, self.costmap.field, traffic)
+            if back is not None and len(lane_safe(snap, traffic, back)) < len(back):
+                back = None   # backing into an oncoming lane in front of traffic
             if back is None:
                 rec.reason = f"no drivable path from the stalled pose, reverse allowed, nor room to back up ({exc})"
                 rec.resume(snap.time_s)
@@ -440,6 +505,11 @@ class RecoveryBehaviour:
         # the manoeuvre: the reverse poses, then the first recovery.track_m of the forward ones
         poses, dirs = manoeuvre(back, rest.poses if rest is not None else None, rec.cfg.track_m,
                                 rest.directions if rest is not None else None)
+        keep = len(lane_safe(snap, traffic, poses))
+        if keep < len(poses):
+            log.info("t=%.1f s: the recovery manoeuvre is cut after %d of %d poses: it would go deeper into "
+                     "an oncoming lane in front of traffic", snap.time_s, keep, len(poses))
+            poses, dirs = poses[:keep], dirs[:keep]
         if len(poses) > 1:
             rec.start_backup(poses, dirs)
         else:

@@ -1,0 +1,77 @@
+"""The recovery manoeuvre against the lane map (planning/recovery.py): it never takes the car deeper into an
+oncoming lane in front of traffic, and a car standing there does not wait for that traffic."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sumo_acodwa.config import Config
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.oncoming import hold_obstacle
+from sumo_acodwa.planning.raster import GridSpec
+from sumo_acodwa.planning.recovery import Recovery, backup_step, lane_depth, lane_safe, oncoming_traffic
+from sumo_acodwa.planning.route import Route
+from sumo_acodwa.planning.world import EgoState, Snapshot
+
+LANES = LaneMap.from_lanes([([(-20.0, -1.6), (200.0, -1.6)], 3.2, True), ([(200.0, 1.6), (-20.0, 1.6)], 3.2, False)],
+                           GridSpec.covering(-21.0, -4.0, 201.0, 4.0, 0.25))
+AREA = DrivableArea.from_lanes([([(-20.0, 0.0), (200.0, 0.0)], 6.4)])
+
+
+def snap_at(x: float, y: float, yaw: float, moving: ShapeSet) -> Snapshot:
+    return Snapshot(0.0, EgoState(x, y, yaw), ShapeSet.empty(), moving, AREA, (150.0, -1.6), lanes=LANES)
+
+
+def car(x: float, y: float, speed: float, yaw: float = math.pi, kind: str = "vehicle") -> ShapeSet:
+    return ShapeSet.from_shapes([Rect(x, y, yaw, 4.5, 1.8, speed * math.cos(yaw), speed * math.sin(yaw),
+                                      id="onc", kind=kind)])
+
+
+def test_lane_depth_counts_the_body_over_the_oncoming_lane():
+    snap = snap_at(10.0, -1.6, 0.0, ShapeSet.empty())
+    poses = np.array([[10.0, -1.6, 0.0], [10.0, -0.5, 0.0], [10.0, 0.3, 0.0], [10.0, 1.6, 0.0]])
+    # in its lane; one side (5 of 15 points) over the centre line; that side and the middle; all of it
+    assert lane_depth(snap, poses).tolist() == [0, 5, 10, 15]
+    # the same poses heading west are in the westbound lane's direction: the eastbound lane is the oncoming one
+    assert lane_depth(snap, poses * [1, 1, 0] + [0, 0, math.pi]).tolist() == [15, 10, 5, 0]
+
+
+def test_oncoming_traffic_is_a_car_coming_at_the_ego_or_standing_in_front_of_it_in_the_oncoming_lane():
+    assert oncoming_traffic(snap_at(10.0, -1.6, 0.0, car(60.0, 1.6, 13.9)), car(60.0, 1.6, 13.9))
+    assert not oncoming_traffic(snap_at(10.0, -1.6, 0.0, car(120.0, 1.6, 13.9)), car(120.0, 1.6, 13.9))  # too far
+    assert not oncoming_traffic(snap_at(10.0, -1.6, 0.0, car(-20.0, 1.6, 13.9)), car(-20.0, 1.6, 13.9))  # gone by
+    same = car(60.0, -1.6, 13.9, 0.0)                          # ahead in the ego's own lane, driving with it
+    assert not oncoming_traffic(snap_at(10.0, -1.6, 0.0, same), same)
+    standing = car(20.0, 1.6, 0.0)                             # waiting in the oncoming lane 10 m ahead
+    assert oncoming_traffic(snap_at(10.0, -1.6, 0.0, standing), standing)
+    parked = car(20.0, -1.6, 0.0, 0.0)                         # standing in the ego's own lane: not oncoming
+    assert not oncoming_traffic(snap_at(10.0, -1.6, 0.0, parked), parked)
+    # a virtual line (the gap keeper's hold, a stop line) is no traffic
+    line = ShapeSet.from_shapes([hold_obstacle(Route(np.array([[0.0, 0.0], [100.0, 0.0]]), np.zeros((0, 2)), 100.0,
+                                                     "t"), 15.0, "x")])
+    assert not oncoming_traffic(snap_at(10.0, -1.6, 0.0, line), line)
+
+
+def test_a_manoeuvre_is_cut_before_it_goes_deeper_into_the_oncoming_lane_in_front_of_traffic():
+    xs = np.arange(0.0, 8.01, 0.1)
+    out = np.stack([10.0 - xs, -1.6 + 0.25 * xs, np.zeros_like(xs)], 1)   # backing up and across the centre line
+    onc = car(60.0, 1.6, 13.9)
+    kept = lane_safe(snap_at(10.0, -1.6, 0.0, onc), onc, out)
+    assert 1 < len(kept) < len(out) and lane_depth(snap_at(10.0, -1.6, 0.0, onc), kept).max() == 0
+    assert len(lane_safe(snap_at(10.0, -1.6, 0.0, ShapeSet.empty()), ShapeSet.empty(), out)) == len(out)
+    back = out[::-1].copy()                                   # the other way: out of the oncoming lane, kept whole
+    assert len(lane_safe(snap_at(*back[0], onc), onc, back)) == len(back)
+    # driving it: the step that would take the car over the line hands it to the local planner (a car 67 m
+    # off at 10 m/s: beyond the manoeuvre's next 6 s, so no wait for it to pass)
+    rec = Recovery(Config().recovery)
+    rec.start_backup(out[25:])                                # 0.25 m short of a side over the line at the start
+    x, y, yaw = out[25]
+    onc = car(75.0, 1.6, 10.0)
+    assert backup_step(rec, snap_at(x, y, yaw, onc), onc, 0.0, False) is None and rec.state == "follow"
+    rec = Recovery(Config().recovery)
+    rec.start_backup(out[25:])
+    assert backup_step(rec, snap_at(x, y, yaw, ShapeSet.empty()), ShapeSet.empty(), 0.0, False) is not None
