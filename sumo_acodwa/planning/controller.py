@@ -10,7 +10,8 @@
    (planning/follower.py) tracks the progress along it and gives the look-ahead target and
    the speed caps of the route ahead;
 3. the gap keeper (planning/oncoming.py): a hold before a pass through the oncoming lane
-   without a gap in the oncoming traffic;
+   without a gap in the oncoming traffic, and the abort of a pass a newly seen oncoming vehicle
+   makes impossible to complete (the recovery's manoeuvre backs the car into its own lane);
 4. the recovery behaviour (planning/recovery.py) when the car stalls: its manoeuvre's command
    replaces 5;
 5. the local controller (planning/control.py, named in sumo_acodwa/registry.py: the DWA with the

@@ -106,7 +106,8 @@ class StepTrace:
     recovery manoeuvre commanded; ``braking``: no candidate passed the safety check; ``target``: the
     point the step aimed at; ``route_s_m``/``route_dev_m``: the ego's progress along the route and
     its distance from it [m]; ``recovery``: the recovery state (planning/recovery.py); ``wait``: why
-    the ego waits (``gap:<vehicle>`` for a gap in the oncoming traffic, planning/oncoming.py) or "";
+    the ego waits (``gap:<vehicle>`` for a gap in the oncoming traffic, ``gap_abort:<vehicle>`` while it
+    backs out of a pass that vehicle made it abort, planning/oncoming.py) or "";
     ``replan_wait_ms``: how long the step waited for the replan worker."""
 
     control: ControlRecord | None = None
