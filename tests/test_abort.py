@@ -151,3 +151,48 @@ def test_sumo_returns_to_its_own_lane_when_a_car_appears_mid_pass(tmp_path):
     # then it passes through the oncoming lane behind the car
     over = t[corners_y.max(axis=1) > 0.5]
     assert (over > gone).any()
+
+
+def test_the_keeper_step_stops_the_car_then_hands_the_way_back_and_drops_an_abort_without_one():
+    """Through GapKeeper.step: the abort puts a line across the road beyond the car's stopping point; once
+    the car stands the way back is handed out; standing without one (a car closed up behind) for
+    ABORT_GIVE_UP_S, the car completes the pass."""
+    from dataclasses import replace
+
+    from sumo_acodwa.planning.oncoming import ABORT_GIVE_UP_S
+    from sumo_acodwa.planning.world import Snapshot
+
+    st = stretches(ROUTE, LANES, HW - 0.3, 0.0, 200.0, 12.0)[0]
+    s1 = st.s_in - 2.0
+    area = DrivableArea.from_lanes([([(0.0, 0.0), (200.0, 0.0)], 6.4)])
+
+    def snap(t: float, v: float, moving: ShapeSet) -> Snapshot:
+        ego = replace(pose_on_route(s1), v=v)
+        return Snapshot(t, ego, PARKED, moving, area, (190.0, -1.6), lanes=LANES)
+
+    for behind, gives_up in ((ShapeSet.empty(), False), (None, True)):
+        keeper = committed_keeper(st.s_in - 3.0)
+        onc = oncoming(st.s_out + 40.0)
+        out, _ = keeper.step(snap(0.0, 2.0, onc), ROUTE, s1, (100.0, 1.2), FIELD, 1.3)
+        assert keeper.wait_reason() == "gap_abort:onc" and keeper.take_return() is None   # still moving
+        line = [r for r in out.virtual.ids if r.startswith("gap:")]
+        assert line == ["gap:onc"]
+        x_line = float(out.virtual.centre[out.virtual.ids.index("gap:onc"), 0])
+        front = pose_on_route(s1).x + 0.5 * L
+        assert front + 1.5 < x_line < front + 1.5 + 2.0 ** 2 / (2.0 * CFG.wait_decel_mps2) + 0.5
+        if behind is None:   # a car closes up behind the standing ego
+            x, y = ROUTE.point_at(s1 - 5.0)
+            onc = onc.concat(ShapeSet.from_shapes([Rect(x, y, 0.0, L, W, id="follower", kind="vehicle")]))
+        t, handed = 0.1, None
+        while t < ABORT_GIVE_UP_S + 0.5 and keeper.abort:
+            keeper.step(snap(t, 0.0, onc), ROUTE, s1, (100.0, 1.2), FIELD, 1.3)
+            handed = keeper.take_return()
+            if handed is not None:
+                break
+            t += 0.1
+        if gives_up:
+            assert handed is None and keeper.abort == "" and keeper.wait_reason() == ""
+            assert t == pytest.approx(ABORT_GIVE_UP_S + 0.1, abs=0.15)
+        else:
+            assert handed is not None and t == pytest.approx(0.1) and keeper.abort == "onc"
+            assert np.allclose(handed[0, :2], ROUTE.point_at(s1))

@@ -88,6 +88,8 @@ STAND_SIDE_M, STAND_MARGIN_M = 0.0, 6.0
 ABORT_BACK_M = 12.0
 #: an aborted pass ends with the car's front at least this far [m] behind the blockage's first obstacle
 ABORT_GAP_M = 1.0
+#: an aborted pass whose car stands this long [s] without a way back (a car closed up behind it) is completed
+ABORT_GIVE_UP_S = 3.0
 #: the return of an aborted pass keeps this much [m] from the static obstacles and the road's edge, and its
 #: pure pursuit (reversing) aims this far [m] back along the route
 ABORT_CLEAR_M, ABORT_LOOK_M = 0.15, 4.0
@@ -369,6 +371,7 @@ class GapKeeper:
         self._aborted: Stretch | None = None  # the stretch of the last aborted pass, until it is passed
         self._line_min = -math.inf            # after an abort the wait line stands no nearer than this [m]
         self._return: np.ndarray | None = None   # the return's reverse poses, for the controller to drive
+        self._no_way_since = math.nan         # since when [s] the car stands in a return without a way back
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
@@ -466,12 +469,16 @@ class GapKeeper:
             self.abort, self._return = "", None
             self._line_min = s_ego + 0.5 * ego.length + 0.5 * HOLD_DEPTH_M + 0.5
         if self.abort:
-            return self._returning(snap, route, s_ego, field, back_mps, k_max, idle)
+            out = self._returning(snap, route, s_ego, field, back_mps, k_max, idle)
+            if out is not None:
+                return out
         line = self.hold(route, snap.lanes, snap.moving, s_ego, ego.v, ego.length, 0.5 * ego.width,
                          snap.speed_limit_mps, self.cfg.sight_m, (ego.x, ego.y, ego.yaw), snap.static)
         if line is None and self.check_abort(route, snap.lanes, snap.moving, s_ego, ego, snap.speed_limit_mps,
                                              field, snap.static, self.cfg.sight_m, back_mps, k_max):
-            return self._returning(snap, route, s_ego, field, back_mps, k_max, idle)
+            out = self._returning(snap, route, s_ego, field, back_mps, k_max, idle)
+            assert out is not None
+            return out
         if line is not None:
             held = ShapeSet.from_shapes([line])
             snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
@@ -518,10 +525,12 @@ class GapKeeper:
         return poses
 
     def _returning(self, snap: Snapshot, route: Route, s_ego: float, field: ClearanceField, back_mps: float,
-                   k_max: float, idle: bool) -> tuple[Snapshot, tuple[float, float]]:
+                   k_max: float, idle: bool) -> tuple[Snapshot, tuple[float, float]] | None:
         """A step of an abort's return (the car's body not yet wholly in its own lane): a line just beyond
         the car's stopping point holds it; once it stands, and no recovery manoeuvre is under way, the way
-        back from where it stands (:meth:`take_return`)."""
+        back from where it stands (:meth:`take_return`). Standing without a way back for
+        :data:`ABORT_GIVE_UP_S` (a car has closed up behind it) the abort is dropped and the car completes
+        the pass: None."""
         ego = snap.ego
         assert snap.lanes is not None and self._aborted is not None
         self._return = None
@@ -530,11 +539,19 @@ class GapKeeper:
             if math.isfinite(s_block):
                 self._return = return_path(route, snap.lanes, field, snap.static, snap.moving, ego, s_ego,
                                            s_block - ABORT_GAP_M, back_mps, k_max)
+            if self._return is not None:
+                self._no_way_since = math.nan
+            elif math.isnan(self._no_way_since):
+                self._no_way_since = snap.time_s
+            elif snap.time_s - self._no_way_since >= ABORT_GIVE_UP_S:
+                self.abort, self._no_way_since = "", math.nan
+                self._committed, self._aborted, self.decision = self._aborted, None, None
+                return None
         stop = max(ego.v, 0.0) ** 2 / (2.0 * self.cfg.wait_decel_mps2)
-        line = hold_obstacle(route, s_ego + 0.5 * ego.length + 1.5 + stop, self.abort)
-        held = ShapeSet.from_shapes([line])
+        s_line = s_ego + 0.5 * ego.length + 1.5 + stop
+        held = ShapeSet.from_shapes([hold_obstacle(route, s_line, self.abort)])
         snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
-        return snap, (ego.x, ego.y)
+        return snap, route.point_at(s_line - 1.0)
 
     def wait_reason(self) -> str:
         """``gap_abort:<vehicle>`` while the ego backs out of a pass it aborted for that oncoming vehicle,
