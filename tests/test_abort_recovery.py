@@ -56,13 +56,15 @@ def test_oncoming_traffic_is_a_car_coming_at_the_ego_or_standing_in_front_of_it_
     assert not oncoming_traffic(snap_at(10.0, -1.6, 0.0, line), line)
 
 
-def test_a_manoeuvre_is_cut_before_it_goes_deeper_into_the_oncoming_lane_in_front_of_traffic():
+def test_a_manoeuvre_is_cut_before_it_backs_deeper_into_the_oncoming_lane_in_front_of_traffic():
     xs = np.arange(0.0, 8.01, 0.1)
     out = np.stack([10.0 - xs, -1.6 + 0.25 * xs, np.zeros_like(xs)], 1)   # backing up and across the centre line
     onc = car(60.0, 1.6, 13.9)
     kept = lane_safe(snap_at(10.0, -1.6, 0.0, onc), onc, out)
     assert 1 < len(kept) < len(out) and lane_depth(snap_at(10.0, -1.6, 0.0, onc), kept).max() == 0
     assert len(lane_safe(snap_at(10.0, -1.6, 0.0, ShapeSet.empty()), ShapeSet.empty(), out)) == len(out)
+    # the same poses driven forward (a pass, the local planner's and the gap keeper's to judge) are not cut
+    assert len(lane_safe(snap_at(10.0, -1.6, 0.0, onc), onc, out, np.ones(len(out)))) == len(out)
     back = out[::-1].copy()                                   # the other way: out of the oncoming lane, kept whole
     assert len(lane_safe(snap_at(*back[0], onc), onc, back)) == len(back)
     # driving it: the step that would take the car over the line hands it to the local planner (a car 67 m

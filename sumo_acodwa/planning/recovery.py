@@ -236,7 +236,7 @@ def oncoming_traffic(snap: Snapshot, traffic: ShapeSet) -> bool:
     """Whether oncoming traffic comes at the car: a vehicle ahead of it (within :data:`ONCOMING_REACH_M`)
     driving against its heading, or one standing ahead (within :data:`ONCOMING_STANDING_M`) in a lane
     against its heading (it waits for the car). A car in an oncoming lane in front of either is in
-    their way: the manoeuvre does not take it deeper into that lane, nor does the car wait there."""
+    their way: the manoeuvre does not back it deeper into that lane, nor does the car wait there."""
     ego = snap.ego
     if snap.lanes is None or not traffic.n:
         return False
@@ -253,14 +253,18 @@ def oncoming_traffic(snap: Snapshot, traffic: ShapeSet) -> bool:
     return bool((moving | still).any())
 
 
-def lane_safe(snap: Snapshot, traffic: ShapeSet, poses: np.ndarray) -> np.ndarray:
-    """The manoeuvre's poses ``(R, 3)`` (the first where the car stands) up to the first that lies deeper in
+def lane_safe(snap: Snapshot, traffic: ShapeSet, poses: np.ndarray, directions: np.ndarray | None = None) -> np.ndarray:
+    """The manoeuvre's poses ``(R, 3)`` (the first where the car stands) up to the first one reached in
+    reverse (``directions (R,)`` -1, the motion into each pose; default all reverse) that lies deeper in
     an oncoming lane than the car stands now (:func:`lane_depth`) while oncoming traffic comes
-    (:func:`oncoming_traffic`); all of them without such traffic."""
+    (:func:`oncoming_traffic`); all of them without such traffic. A forward leg into the oncoming lane is
+    the pass itself, the local planner's and the gap keeper's to judge, and is not cut: cut, the car
+    crept into the same place under the local planner and stalled there with its nose over the line."""
     if len(poses) < 2 or not oncoming_traffic(snap, traffic):
         return poses
     depth = lane_depth(snap, poses)
-    deeper = np.flatnonzero(depth > depth[0])
+    back = np.ones(len(poses), bool) if directions is None else np.asarray(directions) < 0
+    deeper = np.flatnonzero((depth > depth[0]) & back)
     return poses[:deeper[0]] if len(deeper) else poses
 
 
@@ -309,11 +313,11 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float,
                 rec.resume(snap.time_s)
                 return None
     if snap.lanes is not None and moving.n:
-        # the manoeuvre's next second takes the car deeper into an oncoming lane while traffic comes: the
+        # the manoeuvre's next second backs the car deeper into an oncoming lane while traffic comes: the
         # local planner takes over (it keeps to the lanes' rules) rather than back into that traffic
         nxt = np.vstack([[ego.x, ego.y, ego.yaw], rec.ahead(np.arange(1, 5) * 0.25)])
-        if len(lane_safe(snap, moving, nxt)) < len(nxt):
-            log.info("t=%.1f s: the recovery manoeuvre would go deeper into an oncoming lane in front of traffic: "
+        if rec.direction() < 0 and len(lane_safe(snap, moving, nxt)) < len(nxt):
+            log.info("t=%.1f s: the recovery manoeuvre would back deeper into an oncoming lane in front of traffic: "
                      "the local planner takes over", snap.time_s)
             rec.resume(snap.time_s)
             return None
@@ -505,9 +509,9 @@ class RecoveryBehaviour:
         # the manoeuvre: the reverse poses, then the first recovery.track_m of the forward ones
         poses, dirs = manoeuvre(back, rest.poses if rest is not None else None, rec.cfg.track_m,
                                 rest.directions if rest is not None else None)
-        keep = len(lane_safe(snap, traffic, poses))
+        keep = len(lane_safe(snap, traffic, poses, dirs))
         if keep < len(poses):
-            log.info("t=%.1f s: the recovery manoeuvre is cut after %d of %d poses: it would go deeper into "
+            log.info("t=%.1f s: the recovery manoeuvre is cut after %d of %d poses: it would back deeper into "
                      "an oncoming lane in front of traffic", snap.time_s, keep, len(poses))
             poses, dirs = poses[:keep], dirs[:keep]
         if len(poses) > 1:
