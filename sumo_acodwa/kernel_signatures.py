@@ -267,6 +267,9 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.sim.footprint._locate': (
         "(Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(bool, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), float64, float64, float64, int64, int64, float64, Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True))",
     ),
+    'sumo_acodwa.sim.footprint._lanes_within': (
+        "(float64, float64, Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), float64, float64, float64, int64, int64, float64, Array(int64, 1, 'C', False, aligned=True))",
+    ),
     'sumo_acodwa.sim.footprint._nearest_offset': (
         "(Array(float64, 2, 'C', False, aligned=True), int64, int64, float64, float64)",
     ),
@@ -413,6 +416,7 @@ COMPILE_S: dict[str, float] = {
     'sumo_acodwa.planning.weights._reward_and_deposit': 1.6,
     'sumo_acodwa.planning.weights._colony': 1.9,
     'sumo_acodwa.sim.footprint._locate': 1.01,
+    'sumo_acodwa.sim.footprint._lanes_within': 0.3,
     'sumo_acodwa.sim.footprint._nearest_offset': 0.0,
     'sumo_acodwa.sim.footprint._at_offset_2d': 0.0,
     'sumo_acodwa.sim.footprint._at_offset_3d': 0.0,

@@ -67,7 +67,7 @@ from sumo_acodwa.scenario.files import find_vehicle, parse_point
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.footprint import FootprintLeader
 from sumo_acodwa.sim.rules import Rules
-from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, drivable_area, lane_map, read_net
+from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, StepReads, drivable_area, lane_map, read_net
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 from sumo_acodwa.sim.view import GuiView
 from sumo_acodwa.sim.watch import Watch
@@ -108,6 +108,7 @@ class SharedWorld:
         self._bounds: tuple[float, float, float, float] | None = None
         self._lanes: dict[tuple, LaneMap | None] = {}
         self._edges: dict[tuple, dict] = {}
+        self.reads: StepReads | None = None   # the vehicles on lanes and edges, read once per step for all egos
 
     def road_bounds(self) -> tuple[float, float, float, float]:
         """x0, y0, x1, y1 [m] of every lane's (at its width) and junction's shape: no drivable point lies
@@ -452,11 +453,14 @@ class EgoAgent:
         self.scene = scene
         self.watch = Watch(scene, net)     # interaction with the traffic, per step (sim/watch.py)
         world.egos.add(ego)
+        if world.reads is None:
+            world.reads = StepReads(c)
+        world.reads.clear()   # an earlier simulation on this connection may have ended at this very time
         if cfg.run.traffic_sees_footprint:
             self.footprint = FootprintLeader(c, self.b.error, ego, net, scene.length, scene.width, world.egos,
-                                             cfg.vehicle.brake_decel_mps2)
+                                             cfg.vehicle.brake_decel_mps2, world.reads)
         # rules hook: the route as SUMO has it now (moveToXY off the lanes may replace it later)
-        self.rules = Rules(c, net, ego, route_edges, cfg, scene.length)
+        self.rules = Rules(c, net, ego, route_edges, cfg, scene.length, world.reads)
         if not (math.isfinite(sx) and math.isfinite(syaw)):
             px, py, pyaw = scene.ego_pose()
             sx, sy = (sx, sy) if math.isfinite(sx) else (px, py)
@@ -653,6 +657,8 @@ class EgoAgent:
         elif scene is not None and reason == "goal":
             self._subscribed = False
             scene.remove_ego()          # its subscription with it
+            if self._world.reads is not None:
+                self._world.reads.clear()   # SUMO has dropped it from its lanes now
         if reason in ("goal", VEHICLE_LEFT) and hasattr(self, "_world"):
             self._world.egos.discard(self.ego_id)   # gone, or SUMO's again: other egos' footprints may hold it
         elif scene is not None and reason != VEHICLE_LEFT:

@@ -33,6 +33,7 @@ from typing import Any
 import numpy as np
 
 from sumo_acodwa.jit import kernel
+from sumo_acodwa.sim.scene import StepReads
 
 #: a point of the ego counts as in a lane when it is within half a car's width plus this of the
 #: lane's centre line (where a car driving on that lane sweeps) [m]
@@ -149,6 +150,32 @@ class LaneLocator:
                 self.x0, self.y0, self.cell, self.nx, self.ny, self.reach, status, lane, pos, at)
         return status, lane, pos, at
 
+    def candidates(self, x: float, y: float) -> np.ndarray:
+        """The numbers of the lanes whose shape passes within ``reach`` of the point ``(x, y)`` (SUMO's
+        formulas, as :meth:`locate`'s): every lane SUMO's ``convertRoad`` can answer with a lane
+        position whose point lies within the band."""
+        out = np.empty(len(self.length), np.int64)
+        n = _lanes_within(float(x), float(y), self.pts, self.start, self.cell_start, self.cell_lanes, self.x0,
+                          self.y0, self.cell, self.nx, self.ny, self.reach, out)
+        return out[:n]
+
+    def lane_id(self, k: int) -> str:
+        """SUMO's id of lane number ``k``."""
+        return f"{self.edges[k]}_{int(self.index[k])}"
+
+
+_LOCATORS: dict[tuple[int, float], tuple[Any, LaneLocator]] = {}
+
+
+def shared_locator(net: Any, reach: float) -> LaneLocator:
+    """The :class:`LaneLocator` of a sumolib network and reach, made once per process (it reads only
+    the network: every ego on it shares one)."""
+    key = (id(net), float(reach))
+    hit = _LOCATORS.get(key)
+    if hit is None or hit[0] is not net:
+        hit = _LOCATORS[key] = (net, LaneLocator(net, reach))
+    return hit[1]
+
 
 def _length_3d(sh: np.ndarray) -> float:
     """PositionVector::length(): the 3D lengths of the segments added first to last."""
@@ -194,6 +221,28 @@ def _locate(points: np.ndarray, pts: np.ndarray, start: np.ndarray, factor: np.n
         status[k], lane_out[k], pos_out[k] = HERE, best, p
         if 0.0 <= p <= length[best]:                     # else convert2D refuses it ("Position on lane invalid")
             at_out[k, 0], at_out[k, 1] = _at_offset_3d(pts, start[best], start[best + 1], p * factor[best])
+
+
+@kernel
+def _lanes_within(px: float, py: float, pts: np.ndarray, start: np.ndarray, cell_start: np.ndarray,
+                  cell_lanes: np.ndarray, x0: float, y0: float, cell: float, nx: int, ny: int, reach: float,
+                  out: np.ndarray) -> int:
+    """:meth:`LaneLocator.candidates` into ``out``; how many."""
+    cx, cy = int(math.floor((px - x0) / cell)), int(math.floor((py - y0) / cell))
+    if cx < 0 or cy < 0 or cx >= nx or cy >= ny:
+        return 0
+    c = cy * nx + cx
+    n = 0
+    for j in range(cell_start[c], cell_start[c + 1]):
+        ln = cell_lanes[j]
+        a, b = start[ln], start[ln + 1]
+        if b - a < 2:
+            continue
+        qx, qy = _at_offset_2d(pts, a, b, _nearest_offset(pts, a, b, px, py))
+        if math.sqrt((px - qx) * (px - qx) + (py - qy) * (py - qy)) <= reach:
+            out[n] = ln
+            n += 1
+    return n
 
 
 @kernel
@@ -259,36 +308,48 @@ class FootprintLeader:
     it on (module doc); one per ego, :meth:`update` once per step after the ego's command."""
 
     def __init__(self, conn: Any, error: Any, ego_id: str, net: Any, length: float, width: float,
-                 egos: set[str] | None = None, ego_decel_mps2: float = 4.5) -> None:
+                 egos: set[str] | None = None, ego_decel_mps2: float = 4.5, reads: StepReads | None = None) -> None:
         """``net``: the sumolib network (lanes leading into a lane); ``egos``: the vehicles the
         planner drives (never held: their speed is the planner's); ``ego_decel_mps2``: the ego's
-        braking, for the way it still covers towards the held vehicles (:meth:`update`)."""
+        braking, for the way it still covers towards the held vehicles (:meth:`update`); ``reads``:
+        the vehicles on lanes as the agents of this connection share them per step (its own when None)."""
         self.c, self.error, self.ego_id, self.net = conn, error, ego_id, net
+        self.reads = reads if reads is not None else StepReads(conn)
+        self._feeding: dict[str, tuple[str, ...]] = {}   # lane -> it and the lanes leading into it
         self.length, self.width = length, width
         self.ego_decel_mps2 = float(ego_decel_mps2)
         self.egos = egos if egos is not None else {ego_id}
         self.dt_s = float(conn.simulation.getDeltaT())
         self.held: dict[str, float] = {}   # vehicle id -> the speed it is held to [m/s]
-        self.locator: LaneLocator | None = None   # made on the first step (the network's lanes)
+        self.locator: LaneLocator | None = None   # the network's shared one, from the first step on
         self.events = 0                      # steps in which some vehicle was held
+        self.asked = 0                       # points SUMO was asked about (convertRoad)
 
-    def covered(self, x: float, y: float, yaw: float) -> dict[str, float]:
-        """Lane id -> the lane position [m] of the first point of the ego's body in that lane's band."""
+    def covered(self, x: float, y: float, yaw: float, occupied_only: bool = False) -> dict[str, float]:
+        """Lane id -> the lane position [m] of the first point of the ego's body in that lane's band.
+
+        ``occupied_only``: the lanes a vehicle the ego may hold could be behind; a point SUMO would be
+        asked about is left out when no lane that may be its answer (:meth:`LaneLocator.candidates`)
+        nor a lane leading into one carries a vehicle other than the egos (SUMO's search costs half a
+        millisecond a point; such a point holds nobody whatever SUMO answers)."""
         out: dict[str, float] = {}
         band = 0.5 * CAR_WIDTH_M + BAND_MARGIN_M
         pts = footprint_points(x, y, yaw, self.length, self.width)
         if self.locator is None:
-            self.locator = LaneLocator(self.net, band + LOCATOR_SLACK_M)
+            self.locator = shared_locator(self.net, band + LOCATOR_SLACK_M)
         status, lanes, poss, ats = self.locator.locate(pts)
         for (px, py), st, k, pos, (cx, cy) in zip(pts.tolist(), status.tolist(), lanes.tolist(), poss.tolist(),
                                                   ats.tolist()):
             if st == FAR:
+                continue
+            if st == ASK and occupied_only and not self._occupied(px, py):
                 continue
             if st == HERE:
                 if math.isnan(cx):
                     continue
                 edge, idx = self.locator.edges[k], int(self.locator.index[k])
             else:
+                self.asked += 1
                 try:
                     edge, pos, idx = self.c.simulation.convertRoad(float(px), float(py), False, "passenger")
                     cx, cy = self.c.simulation.convert2D(edge, pos, idx)
@@ -300,21 +361,40 @@ class FootprintLeader:
             out[lane] = min(out.get(lane, math.inf), float(pos))
         return out
 
+    def _occupied(self, x: float, y: float) -> bool:
+        """Whether a vehicle other than the egos is on a lane that may be SUMO's answer for the point
+        ``(x, y)`` or on a lane leading into one (:meth:`covered`)."""
+        assert self.locator is not None
+        for k in self.locator.candidates(x, y).tolist():
+            for ln in self._feeding_lanes(self.locator.lane_id(k)):
+                if any(vid not in self.egos for vid in self.reads.lane_ids(ln)):
+                    return True
+        return False
+
+    def _incoming(self, lane: str) -> list:
+        try:
+            return list(self.net.getLane(lane).getIncoming())
+        except Exception:  # noqa: BLE001 - an internal lane sumolib does not know
+            return []
+
+    def _feeding_lanes(self, lane: str) -> tuple[str, ...]:
+        """``lane`` and the lanes leading into it (:meth:`_behind` looks on them), per lane once."""
+        got = self._feeding.get(lane)
+        if got is None:
+            got = self._feeding[lane] = (lane, *(up.getID() for up in self._incoming(lane)))
+        return got
+
     def _behind(self, lane: str, pos: float) -> list[tuple[str, float]]:
         """The vehicles behind ``pos`` on ``lane`` and on the lanes leading into it: (id, gap [m]
         from their front bumper to ``pos``)."""
         found = []
-        for vid in self.c.lane.getLastStepVehicleIDs(lane):
+        for vid in self.reads.lane_ids(lane):
             p = float(self.c.vehicle.getLanePosition(vid))
             if p < pos:
                 found.append((vid, pos - p))
-        try:
-            incoming = self.net.getLane(lane).getIncoming()
-        except Exception:  # noqa: BLE001 - an internal lane sumolib does not know
-            incoming = []
-        for up in incoming:
+        for up in self._incoming(lane):
             up_len = float(up.getLength())
-            for vid in self.c.lane.getLastStepVehicleIDs(up.getID()):
+            for vid in self.reads.lane_ids(up.getID()):
                 found.append((vid, pos + up_len - float(self.c.vehicle.getLanePosition(vid))))
         return found
 
@@ -331,18 +411,7 @@ class FootprintLeader:
         driving the lane's way at ``v``, away from them (stress field 1199: the ego drove against
         the oncoming lane its route used, the car braked only for where the ego was, and hit it
         when the ego had stopped in front of it)."""
-        veh = self.c.vehicle
-        want: dict[str, float] = {}
-        for lane, pos in self.covered(x, y, yaw).items():
-            closing = self._closing(lane, pos, yaw, v)
-            ego_way = closing * self.dt_s + closing * closing / (2.0 * self.ego_decel_mps2)
-            for vid, gap in self._behind(lane, pos):
-                if vid in self.egos:
-                    continue
-                free = gap - float(veh.getMinGap(vid)) - HOLD_EXTRA_M - ego_way
-                v_safe = math.sqrt(2.0 * float(veh.getDecel(vid)) * max(free, 0.0))
-                if v_safe < float(veh.getSpeed(vid)) + float(veh.getAccel(vid)) * self.dt_s:
-                    want[vid] = min(want.get(vid, math.inf), v_safe)
+        want = self.wanted(x, y, yaw, v)
         for vid in list(self.held):
             if vid not in want:
                 self._set(vid, -1.0)
@@ -352,6 +421,24 @@ class FootprintLeader:
             self.held[vid] = v
         self.events += bool(want)
         return len(want)
+
+    def wanted(self, x: float, y: float, yaw: float, v: float = 0.0, occupied_only: bool = True) -> dict[str, float]:
+        """The vehicles :meth:`update` holds at this pose and speed, with the speed [m/s] each is held
+        to (nothing is set); ``occupied_only`` as :meth:`covered`'s (the same holds either way)."""
+        veh = self.c.vehicle
+        self.reads.sync()
+        want: dict[str, float] = {}
+        for lane, pos in self.covered(x, y, yaw, occupied_only).items():
+            closing = self._closing(lane, pos, yaw, v)
+            ego_way = closing * self.dt_s + closing * closing / (2.0 * self.ego_decel_mps2)
+            for vid, gap in self._behind(lane, pos):
+                if vid in self.egos:
+                    continue
+                free = gap - float(veh.getMinGap(vid)) - HOLD_EXTRA_M - ego_way
+                v_safe = math.sqrt(2.0 * float(veh.getDecel(vid)) * max(free, 0.0))
+                if v_safe < float(veh.getSpeed(vid)) + float(veh.getAccel(vid)) * self.dt_s:
+                    want[vid] = min(want.get(vid, math.inf), v_safe)
+        return want
 
     def _closing(self, lane: str, pos: float, yaw: float, v: float) -> float:
         """How fast [m/s] the ego drives against ``lane``'s direction at ``pos`` (0 along it)."""

@@ -48,6 +48,7 @@ from shapely.geometry import LineString, Point
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import ScenarioError
 from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.sim.scene import StepReads
 
 log = logging.getLogger(__name__)
 
@@ -108,6 +109,8 @@ class _FoePath:
     e_in: float                   # conflict area along the ego's chain [m]
     e_out: float
     tls_index: int = -1
+    feeders: tuple[str, ...] | None = None   # the edges foes reach it over within feeders_reach_m
+    feeders_reach_m: float = math.nan
 
 
 @dataclass
@@ -192,12 +195,15 @@ class Rules:
 
     ``conn`` is the libsumo/traci connection, ``net`` the sumolib network read with internal lanes
     (:func:`sumo_acodwa.sim.scene.read_net`), ``route_edges`` the ego's route as SUMO had it when
-    the ego entered (before the first moveToXY).
+    the ego entered (before the first moveToXY). ``reads``: the vehicles on lanes and edges as the
+    agents of this connection share them per step (:class:`~sumo_acodwa.sim.scene.StepReads`; its
+    own when None).
     """
 
     def __init__(self, conn: Any, net: Any, ego_id: str, route_edges: list[str] | tuple[str, ...],
-                 cfg: Config | None = None, ego_length_m: float = 4.5) -> None:
+                 cfg: Config | None = None, ego_length_m: float = 4.5, reads: StepReads | None = None) -> None:
         self.c = conn
+        self.reads = reads if reads is not None else StepReads(conn)
         self.net = net
         self.ego_id = ego_id
         self.cfg = cfg or Config()
@@ -319,6 +325,7 @@ class Rules:
     # -- one step ----------------------------------------------------------------
     def update(self, time_s: float, x: float, y: float, yaw: float, v: float) -> RuleOutput:
         """The rules at the ego's centre pose ``(x, y, yaw)`` [m, rad] and speed ``v`` [m/s]."""
+        self.reads.sync()
         k, li = self._locate(x, y)
         self.k = k if self.k is None else max(self.k, k)
         if self.k != k:   # stayed on the later segment: use its nearest lane
@@ -550,25 +557,36 @@ class Rules:
         return d
 
     def _foe_candidates(self, fp: _FoePath, reach_m: float) -> set[str]:
-        """Vehicles on the foe lane's chain, on its edge and on the edges before it within ``reach_m``."""
+        """Vehicles on the foe lane's chain, on its edge and on the edges before it within ``reach_m``
+        (:meth:`_feeders`), read through the shared per-step reads."""
         ids: set[str] = set()
         for ln in fp.chain:
-            ids.update(self.c.lane.getLastStepVehicleIDs(ln))
+            ids.update(self.reads.lane_ids(ln))
         if fp.from_lane.startswith(":"):
-            ids.update(self.c.lane.getLastStepVehicleIDs(fp.from_lane))
+            ids.update(self.reads.lane_ids(fp.from_lane))
             return ids
+        for e in self._feeders(fp, reach_m):
+            ids.update(self.reads.edge_ids(e))
+        return ids
+
+    def _feeders(self, fp: _FoePath, reach_m: float) -> tuple[str, ...]:
+        """The foe lane's edge and the edges before it within ``reach_m`` (depth first from it, each
+        edge once, an edge's incoming edges while the way so far is shorter than ``reach_m``): the
+        network's, found once per foe path."""
+        if fp.feeders is not None and fp.feeders_reach_m == reach_m:
+            return fp.feeders
         frontier = [(self.net.getEdge(fp.from_edge), 0.0)]
-        seen = set()
+        seen: dict[str, None] = {}
         while frontier:
             e, dist = frontier.pop()
             if e.getID() in seen:
                 continue
-            seen.add(e.getID())
-            ids.update(self.c.edge.getLastStepVehicleIDs(e.getID()))
+            seen[e.getID()] = None
             dist += e.getLength()
             if dist < reach_m:
                 frontier.extend((pe, dist) for pe in e.getIncoming())
-        return ids
+        fp.feeders, fp.feeders_reach_m = tuple(seen), reach_m
+        return fp.feeders
 
     def _yield_rule(self, jn: _Junction, d_stop: float, v: float, from_lane: str, lane_limit: float) -> str:
         """'yield:NODE:FOE' when a foe with right of way is predicted in the conflict area while the

@@ -339,6 +339,49 @@ ACCEL_HOLD_S = 0.0
 _COMMANDED: dict[int, dict[str, tuple[float, float, float, float]]] = {}
 
 
+class StepReads:
+    """What the agents on one connection read of SUMO in one simulation step, read once for all of them:
+    the vehicles on a lane or an edge (``getLastStepVehicleIDs``), as a tuple in SUMO's order.
+
+    Every reader calls :meth:`sync` at the start of its step: the reads are kept while SUMO's time stays
+    the same (nothing an agent writes between two simulation steps, a ``moveToXY`` or ``setSpeed``,
+    changes them before the next step), and dropped when it has moved on. An agent that removes its
+    vehicle within the step calls :meth:`clear` (SUMO drops it from its lanes at once)."""
+
+    def __init__(self, conn: Connection) -> None:
+        self.c = conn
+        self.t = math.nan
+        self._lanes: dict[str, tuple[str, ...]] = {}
+        self._edges: dict[str, tuple[str, ...]] = {}
+
+    def sync(self) -> None:
+        """Keep the reads while SUMO's time is the one they were made at, else drop them."""
+        t = float(self.c.simulation.getTime())
+        if t != self.t:
+            self.clear()
+            self.t = t
+
+    def clear(self) -> None:
+        """Drop every read (the next :meth:`sync` reads afresh whatever the time)."""
+        self.t = math.nan
+        self._lanes.clear()
+        self._edges.clear()
+
+    def lane_ids(self, lane: str) -> tuple[str, ...]:
+        """``lane.getLastStepVehicleIDs(lane)``."""
+        got = self._lanes.get(lane)
+        if got is None:
+            got = self._lanes[lane] = tuple(self.c.lane.getLastStepVehicleIDs(lane))
+        return got
+
+    def edge_ids(self, edge: str) -> tuple[str, ...]:
+        """``edge.getLastStepVehicleIDs(edge)``."""
+        got = self._edges.get(edge)
+        if got is None:
+            got = self._edges[edge] = tuple(self.c.edge.getLastStepVehicleIDs(edge))
+        return got
+
+
 class LanePaths:
     """Moving vehicles' paths ahead along their lanes, ENU polylines [m], read from SUMO.
 
