@@ -35,8 +35,11 @@ that has a subscription on a vehicle it no longer knows.
 
 Several agents on one connection share one reading of the static world
 (:class:`SharedWorld`: the network, POIs and polygons, drivable areas, and for
-egos on one route the lane map and the costmap's road-edge field); each
-sees the other egos as moving vehicles through its context subscription.
+egos on one route the lane map and the costmap's road-edge field), the
+footprint hold's lane index, and once per simulation step the vehicles on the
+lanes and edges the rules and the footprint hold look at
+(:class:`~sumo_acodwa.sim.scene.StepReads`); each sees the other egos as
+moving vehicles through its context subscription.
 :class:`~sumo_acodwa.sim.fleet.Fleet` makes and ends the agents of every
 automated vehicle as it departs and leaves.
 """
@@ -97,7 +100,8 @@ class SharedWorld:
     """What every ego on one SUMO connection reads once: the network (sumolib), the drivable areas
     (per route corridor), the POIs and polygons (:meth:`Scene.fixed`), and per planning area and
     box the lane map and the costmap's road-edge field (egos on one route, as a flow's vehicles,
-    build them once: :meth:`lanes`, :meth:`edge_field`)."""
+    build them once: :meth:`lanes`, :meth:`edge_field`); and per simulation step the vehicles on
+    lanes and edges (:attr:`reads`)."""
 
     def __init__(self, net_file: str | Path) -> None:
         self.net_file = Path(net_file)

@@ -10,7 +10,9 @@ would see a car standing across their lane and stop.
 :class:`FootprintLeader` gives SUMO's drivers that sight: every step it samples the ego's
 rectangle (its outline every 0.5 m and its centre), maps each point to the lane SUMO
 finds for it (``simulation.convertRoad``'s answer; :class:`LaneLocator` computes it on the normal
-lanes, where SUMO's own search costs half a millisecond a point on a city network), and keeps the
+lanes, where SUMO's own search costs half a millisecond a point on a city network; a point SUMO
+would be asked about is left out when no vehicle other than the egos is on a lane near it or leading
+into one, as it can hold nobody), and keeps the
 points that lie inside the band a vehicle driving on that lane's centre sweeps (half a car's width
 plus :data:`BAND_MARGIN_M` from the centre line). On every such lane, a vehicle behind the nearest covered point (on the
 lane itself, or on a lane leading into it) gets the speed from which it can still stop before
