@@ -23,6 +23,9 @@ every ego has planned its first route (the drivable areas, lane maps, first ACO 
 - ``mean_ms``, ``p99_ms``, ``max_ms``: the controller's compute per ego step (``compute_ms`` of
   steps.csv, replanning steps included); ``cruise_pct``: the share of those steps that cruised
   (``recovery`` "cruise": planning/cruise.py);
+- ``declined``: of the steps the controller asked the cruise step for, how many it declined and why
+  (``Cruise.declined``: another vehicle or a rules' stop line in the corridor, the heading, the goal in
+  reach, ...; the three most frequent), each such step then paying for the window's evaluation;
 - ``agent_ms``: the wall time of all agents' steps per simulation step, ``sumo_ms`` SUMO's;
 - ``rss_mb``: the process's peak resident memory (numba and SUMO included);
 - ``ends``: how the egos' episodes stand at the end, ``contacts``: ``ego:what it touched`` of those
@@ -118,6 +121,17 @@ def drivers(c: Any, ids: list[str], agents_mode: bool, seed: int) -> tuple[Calla
     return fleet.step, lambda: fleet.agents
 
 
+def _declined(agents: list) -> dict[str, int]:
+    """The cruise steps the agents' controllers declined so far, by why (``Cruise.declined``; a
+    checkout without it: none)."""
+    out: dict[str, int] = {}
+    for a in agents:
+        cr = getattr(a.ctrl, "cruise", None) if a.ctrl is not None else None
+        for k, v in getattr(cr, "declined", {}).items():
+            out[k] = out.get(k, 0) + v
+    return out
+
+
 def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | None,
           profile_setup: bool = False) -> dict:
     """One N: the run as the module doc says; returns its row."""
@@ -142,6 +156,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
     driving: list[int] = []
     agent_s = sumo_s = 0.0
     seen = {id(a): len(a.stats.compute_ms) + len(a.stats.replan_ms) for a in all_agents()}
+    declined0 = _declined(all_agents())
     if prof is not None and profile_setup:
         prof.disable()
         prof.dump_stats(profile + ".setup")
@@ -164,6 +179,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
                 cruised += a.last_row.get("recovery") == "cruise"
                 seen[id(a)] = len(a.stats.compute_ms) + len(a.stats.replan_ms)
     wall, cpu = time.perf_counter() - t1, time.process_time() - c1
+    declined = {k: v - declined0.get(k, 0) for k, v in _declined(all_agents()).items()}
     if prof is not None:
         prof.disable()
         prof.dump_stats(profile)
@@ -182,13 +198,14 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
                 mean_ms=round(sum(cs) / len(cs), 2) if cs else math.nan,
                 p99_ms=round(cs[min(len(cs) - 1, int(0.99 * len(cs)))], 2) if cs else math.nan,
                 max_ms=round(cs[-1], 1) if cs else math.nan, cruise_pct=round(100.0 * cruised / max(len(cs), 1)),
+                declined=", ".join(f"{k} {v}" for k, v in sorted(declined.items(), key=lambda kv: -kv[1])[:3] if v),
                 agent_ms=round(1e3 * agent_s / steps, 1), sumo_ms=round(1e3 * sumo_s / steps, 1),
                 rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024), ends=ends,
                 contacts=" ".join(hits))
 
 
 COLUMNS = ("n", "mode", "setup_s", "setup_cpu_s", "sim_s", "wall_s", "rtf", "rtf_cpu", "egos", "mean_ms", "p99_ms", "max_ms", "cruise_pct",
-           "agent_ms",
+           "declined", "agent_ms",
            "sumo_ms", "rss_mb", "ends", "contacts")
 
 

@@ -143,3 +143,22 @@ def test_goal_in_reach_is_the_full_controllers():
     short = Route(np.array([[0.0, 0.0], [70.0, 0.0]]), np.zeros((0, 2), int), 0.0, "test")
     assert not c.corridor_clear(replace(inp, route=short))
     assert c.step(replace(inp, route=short)) is None
+
+
+def test_declined_steps_are_counted_by_why():
+    """A step the cruise declines is counted under its reason: a standing car ahead is a vehicle, a rules'
+    stop line (a virtual obstacle) a stop line, the goal in reach the goal; a cruised step under none."""
+    from dataclasses import replace
+
+    from sumo_acodwa.planning.cruise import DECLINED, cruise
+    from sumo_acodwa.planning.route import Route
+    inp, cfg = _input()
+    c = cruise(cfg)
+    assert c is not None and set(c.declined) == set(DECLINED)
+    assert c.step(inp) is not None and sum(c.declined.values()) == 0
+    car, _ = _input(moving=[Rect(70.0, 0.0, 0.0, 4.5, 1.8, id="standing_ahead", kind="vehicle")])
+    line, _ = _input(moving=[Rect(60.0, 0.0, 0.5 * np.pi, 8.0, 1.0, id="stop:red:J", kind="virtual")])
+    short = Route(np.array([[0.0, 0.0], [70.0, 0.0]]), np.zeros((0, 2), int), 0.0, "test")
+    for case in (car, line, line, replace(inp, route=short)):
+        assert c.step(case) is None
+    assert c.declined == dict.fromkeys(DECLINED, 0) | {"vehicle": 1, "stop line": 2, "goal": 1}

@@ -60,6 +60,10 @@ PREDICT_STEP_S = 0.5
 PREDICT_EXTRA_S = 1.0
 #: the value of steps.csv's ``recovery`` column on a cruise step
 CRUISE = "cruise"
+#: why a step asked for was not cruised (:attr:`Cruise.declined`): the goal in reach, the heading off the
+#: route's, a static obstacle, the road edge, a moving obstacle (a vehicle) or a stop line of the rules
+#: (a virtual obstacle) in the corridor, or the command's arc failed the safety check
+DECLINED = ("goal", "heading", "static", "edge", "vehicle", "stop line", "unsafe")
 
 
 @dataclass(frozen=True)
@@ -82,6 +86,8 @@ class Cruise:
         self.dwa = dwa_cfg
         self.min_clearance_m = min_clearance_m
         self.steps = 0          # cruise steps taken
+        self.declined = dict.fromkeys(DECLINED, 0)   # steps asked for and not cruised, by why (DECLINED)
+        self._why = ""
 
     def reach_m(self, v0: float, inp: ControlInput) -> float:
         """How far ahead of the car's centre the corridor reaches [m]: what the car covers in the DWA's
@@ -93,10 +99,15 @@ class Cruise:
 
     def corridor_clear(self, inp: ControlInput) -> bool:
         """Whether the route's corridor ahead is clear of static and moving obstacles (module doc, 1)."""
+        self._why = self._corridor(inp)
+        return not self._why
+
+    def _corridor(self, inp: ControlInput) -> str:
+        """:meth:`corridor_clear`: "" when clear, else why not (:data:`DECLINED`)."""
         ego, route = inp.snap.ego, inp.route
         reach = self.reach_m(max(ego.v, 0.0), inp)
         if inp.route_s + reach >= route.length_m:
-            return False          # the goal in reach: the stop there is the full controller's
+            return "goal"         # the goal in reach: the stop there is the full controller's
         s = np.arange(inp.route_s, inp.route_s + reach + 1e-9, CORRIDOR_STEP_M)
         pts = route.points_at(s)
         ahead = route.points_at(s + 0.5)
@@ -104,19 +115,19 @@ class Cruise:
         yaw = np.arctan2(ahead[:, 1] - behind[:, 1], ahead[:, 0] - behind[:, 0])
         poses = np.column_stack([pts, yaw])
         if abs(math.remainder(ego.yaw - float(yaw[0]), math.tau)) > self.cfg.max_heading_error_rad:
-            return False          # still turning onto the route (a start, a lane change): the DWA's
+            return "heading"      # still turning onto the route (a start, a lane change): the DWA's
         L, W = ego.length, ego.width
         static = inp.snap.static
         if static.n:
             static = static.subset(static.near((ego.x, ego.y), reach + L))
         if static.n and float(static.rect_distance(poses, L, W).min()) < \
                 self.dwa.dist_threshold_m + self.cfg.lateral_margin_m:
-            return False
+            return "static"
         if float(exact_static_clearance(inp.field, ShapeSet.empty(), poses, L, W).min()) < \
                 self.min_clearance_m + self.cfg.edge_margin_m:
-            return False
+            return "edge"
         if not inp.moving.n:
-            return True
+            return ""
         t = np.arange(0.0, self.dwa.predict_time_s + PREDICT_EXTRA_S + 1e-9, PREDICT_STEP_S)
         # at time t the car is at least as far as full braking takes it: the corridor behind that
         # (a vehicle following it) is no longer its own
@@ -125,7 +136,10 @@ class Cruise:
         own = s[:, None] >= inp.route_s + max(ego.v, 0.0) * tb[None, :] - 0.5 * b * tb[None, :] ** 2 - 1e-9
         k, j = np.nonzero(own)
         d = inp.moving.rect_distance(poses[k], L, W, t=t[j])
-        return bool(d.min(initial=math.inf) >= self.dwa.dist_threshold_m + self.cfg.moving_margin_m)
+        if d.min(initial=math.inf) >= self.dwa.dist_threshold_m + self.cfg.moving_margin_m:
+            return ""
+        nearest = int(np.argmin(d.reshape(len(k), -1).min(axis=0)))
+        return "stop line" if inp.moving.kinds[nearest] == "virtual" else "vehicle"
 
     def command(self, inp: ControlInput) -> tuple[float, float, float]:
         """The pure-pursuit command (module doc, 2): (v, w, curvature pursued)."""
@@ -156,9 +170,11 @@ class Cruise:
     def step(self, inp: ControlInput) -> ControlResult | None:
         """The cruise step's command, or None when the full controller must take the step."""
         if not self.corridor_clear(inp):
+            self.declined[self._why] += 1
             return None
         v, w, kappa = self.command(inp)
         if not self.safe(inp, v, w):
+            self.declined["unsafe"] += 1
             return None
         self.steps += 1
         return ControlResult(v, w, False, CruiseRecord(kappa))
