@@ -72,13 +72,12 @@ def test_shared_reads_are_sumos_and_follow_the_steps(berlin):
             reads.sync()                        # the same time: kept
         busy += sum(bool(reads.lane_ids(ln)) for ln in lanes)
     assert busy > 100                           # the lanes carried vehicles
-    # a vehicle removed within the step: dropped from SUMO's lanes at once, and from the reads on clear()
+    # a vehicle removed within the step: dropped from SUMO's lanes at once, and from the reads
     vid = next(v for v in c.vehicle.getIDList() if c.vehicle.getLaneID(v) in lanes)
     lane = c.vehicle.getLaneID(vid)
     assert vid in reads.lane_ids(lane)
     c.vehicle.remove(vid)
-    reads.clear()
-    reads.sync()
+    reads.sync()                                # the same time, one vehicle less: read afresh
     assert vid not in reads.lane_ids(lane) and reads.lane_ids(lane) == tuple(c.lane.getLastStepVehicleIDs(lane))
 
 

@@ -661,8 +661,6 @@ class EgoAgent:
         elif scene is not None and reason == "goal":
             self._subscribed = False
             scene.remove_ego()          # its subscription with it
-            if self._world.reads is not None:
-                self._world.reads.clear()   # SUMO has dropped it from its lanes now
         if reason in ("goal", VEHICLE_LEFT) and hasattr(self, "_world"):
             self._world.egos.discard(self.ego_id)   # gone, or SUMO's again: other egos' footprints may hold it
         elif scene is not None and reason != VEHICLE_LEFT:

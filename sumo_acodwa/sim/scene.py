@@ -343,27 +343,29 @@ class StepReads:
     """What the agents on one connection read of SUMO in one simulation step, read once for all of them:
     the vehicles on a lane or an edge (``getLastStepVehicleIDs``), as a tuple in SUMO's order.
 
-    Every reader calls :meth:`sync` at the start of its step: the reads are kept while SUMO's time stays
-    the same (nothing an agent writes between two simulation steps, a ``moveToXY`` or ``setSpeed``,
-    changes them before the next step), and dropped when it has moved on. An agent that removes its
-    vehicle within the step calls :meth:`clear` (SUMO drops it from its lanes at once)."""
+    Every reader calls :meth:`sync` at the start of its step: the reads are kept while SUMO's time and
+    its number of vehicles stay the same (nothing an agent writes between two simulation steps, a
+    ``moveToXY`` or ``setSpeed``, changes them before the next step; a vehicle removed within the step,
+    by its agent at the goal or by the user's script, leaves SUMO's lanes at once and the count with
+    it), and dropped when either has changed."""
 
     def __init__(self, conn: Connection) -> None:
         self.c = conn
-        self.t = math.nan
+        self.key: tuple[float, int] | None = None
         self._lanes: dict[str, tuple[str, ...]] = {}
         self._edges: dict[str, tuple[str, ...]] = {}
 
     def sync(self) -> None:
-        """Keep the reads while SUMO's time is the one they were made at, else drop them."""
-        t = float(self.c.simulation.getTime())
-        if t != self.t:
+        """Keep the reads while SUMO's time and number of vehicles are the ones they were made at, else
+        drop them."""
+        key = (float(self.c.simulation.getTime()), int(self.c.vehicle.getIDCount()))
+        if key != self.key:
             self.clear()
-            self.t = t
+            self.key = key
 
     def clear(self) -> None:
         """Drop every read (the next :meth:`sync` reads afresh whatever the time)."""
-        self.t = math.nan
+        self.key = None
         self._lanes.clear()
         self._edges.clear()
 
