@@ -6,6 +6,10 @@ Run from the repository root (on a shared machine with ``nice -n 10``):
     python benchmarks/fleet.py --egos 10 --profile prof.out              # cProfile of one run
     python benchmarks/fleet.py --egos 10 --profile prof.out --profile-setup   # and of its setup (prof.out.setup)
     PYTHONPATH=/tmp/main python benchmarks/fleet.py --egos 1 10 --agents # another checkout (no Fleet)
+    cd /tmp/main && PYTHONPATH=/tmp/main python benchmarks/fleet.py --egos 1 10 50   # its code, its script
+
+Compare two checkouts in one session, taking turns, by ``rtf_cpu``: the wall columns (``mean_ms``,
+``agent_ms``) move with the machine's load.
 
 The scenario is the shipped ``scenarios/real_berlin`` (its parked and stopped cars, cones and
 background flows on the Berlin DRT network, a cut of 550 x 490 m) with N extra vehicles of a vType
