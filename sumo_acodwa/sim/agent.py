@@ -35,8 +35,11 @@ that has a subscription on a vehicle it no longer knows.
 
 Several agents on one connection share one reading of the static world
 (:class:`SharedWorld`: the network, POIs and polygons, drivable areas, and for
-egos on one route the lane map and the costmap's road-edge field); each
-sees the other egos as moving vehicles through its context subscription.
+egos on one route the lane map and the costmap's road-edge field), the
+footprint hold's lane index, and once per simulation step the vehicles on the
+lanes and edges the rules and the footprint hold look at
+(:class:`~sumo_acodwa.sim.scene.StepReads`); each sees the other egos as
+moving vehicles through its context subscription.
 :class:`~sumo_acodwa.sim.fleet.Fleet` makes and ends the agents of every
 automated vehicle as it departs and leaves.
 """
@@ -67,7 +70,7 @@ from sumo_acodwa.scenario.files import find_vehicle, parse_point
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.footprint import FootprintLeader
 from sumo_acodwa.sim.rules import Rules
-from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, drivable_area, lane_map, read_net
+from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, StepReads, drivable_area, lane_map, read_net
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 from sumo_acodwa.sim.view import GuiView
 from sumo_acodwa.sim.watch import Watch
@@ -97,7 +100,8 @@ class SharedWorld:
     """What every ego on one SUMO connection reads once: the network (sumolib), the drivable areas
     (per route corridor), the POIs and polygons (:meth:`Scene.fixed`), and per planning area and
     box the lane map and the costmap's road-edge field (egos on one route, as a flow's vehicles,
-    build them once: :meth:`lanes`, :meth:`edge_field`)."""
+    build them once: :meth:`lanes`, :meth:`edge_field`); and per simulation step the vehicles on
+    lanes and edges (:attr:`reads`)."""
 
     def __init__(self, net_file: str | Path) -> None:
         self.net_file = Path(net_file)
@@ -108,6 +112,7 @@ class SharedWorld:
         self._bounds: tuple[float, float, float, float] | None = None
         self._lanes: dict[tuple, LaneMap | None] = {}
         self._edges: dict[tuple, dict] = {}
+        self.reads: StepReads | None = None   # the vehicles on lanes and edges, read once per step for all egos
 
     def road_bounds(self) -> tuple[float, float, float, float]:
         """x0, y0, x1, y1 [m] of every lane's (at its width) and junction's shape: no drivable point lies
@@ -455,11 +460,14 @@ class EgoAgent:
         self.scene = scene
         self.watch = Watch(scene, net)     # interaction with the traffic, per step (sim/watch.py)
         world.egos.add(ego)
+        if world.reads is None:
+            world.reads = StepReads(c)
+        world.reads.clear()   # an earlier simulation on this connection may have ended at this very time
         if cfg.run.traffic_sees_footprint:
             self.footprint = FootprintLeader(c, self.b.error, ego, net, scene.length, scene.width, world.egos,
-                                             cfg.vehicle.brake_decel_mps2)
+                                             cfg.vehicle.brake_decel_mps2, world.reads)
         # rules hook: the route as SUMO has it now (moveToXY off the lanes may replace it later)
-        self.rules = Rules(c, net, ego, route_edges, cfg, scene.length)
+        self.rules = Rules(c, net, ego, route_edges, cfg, scene.length, world.reads)
         if not (math.isfinite(sx) and math.isfinite(syaw)):
             px, py, pyaw = scene.ego_pose()
             sx, sy = (sx, sy) if math.isfinite(sx) else (px, py)

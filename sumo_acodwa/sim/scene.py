@@ -339,6 +339,51 @@ ACCEL_HOLD_S = 0.0
 _COMMANDED: dict[int, dict[str, tuple[float, float, float, float]]] = {}
 
 
+class StepReads:
+    """What the agents on one connection read of SUMO in one simulation step, read once for all of them:
+    the vehicles on a lane or an edge (``getLastStepVehicleIDs``), as a tuple in SUMO's order.
+
+    Every reader calls :meth:`sync` at the start of its step: the reads are kept while SUMO's time and
+    its number of vehicles stay the same (nothing an agent writes between two simulation steps, a
+    ``moveToXY`` or ``setSpeed``, changes them before the next step; a vehicle removed within the step,
+    by its agent at the goal or by the user's script, leaves SUMO's lanes at once and the count with
+    it), and dropped when either has changed."""
+
+    def __init__(self, conn: Connection) -> None:
+        self.c = conn
+        self.key: tuple[float, int] | None = None
+        self._lanes: dict[str, tuple[str, ...]] = {}
+        self._edges: dict[str, tuple[str, ...]] = {}
+
+    def sync(self) -> None:
+        """Keep the reads while SUMO's time and number of vehicles are the ones they were made at, else
+        drop them."""
+        key = (float(self.c.simulation.getTime()), int(self.c.vehicle.getIDCount()))
+        if key != self.key:
+            self.clear()
+            self.key = key
+
+    def clear(self) -> None:
+        """Drop every read (the next :meth:`sync` reads afresh whatever the time)."""
+        self.key = None
+        self._lanes.clear()
+        self._edges.clear()
+
+    def lane_ids(self, lane: str) -> tuple[str, ...]:
+        """``lane.getLastStepVehicleIDs(lane)``."""
+        got = self._lanes.get(lane)
+        if got is None:
+            got = self._lanes[lane] = tuple(self.c.lane.getLastStepVehicleIDs(lane))
+        return got
+
+    def edge_ids(self, edge: str) -> tuple[str, ...]:
+        """``edge.getLastStepVehicleIDs(edge)``."""
+        got = self._edges.get(edge)
+        if got is None:
+            got = self._edges[edge] = tuple(self.c.edge.getLastStepVehicleIDs(edge))
+        return got
+
+
 class LanePaths:
     """Moving vehicles' paths ahead along their lanes, ENU polylines [m], read from SUMO.
 
