@@ -12,8 +12,8 @@
 3. the gap keeper (planning/oncoming.py): a hold before a pass through the oncoming lane
    without a gap in the oncoming traffic, and the abort of a pass a newly seen oncoming vehicle
    makes impossible to complete (the recovery's manoeuvre backs the car into its own lane);
-4. the recovery behaviour (planning/recovery.py) when the car stalls: its manoeuvre's command
-   replaces 5;
+4. the recovery behaviour (planning/recovery.py) when the car stalls (standing in a queue behind a
+   vehicle of the traffic is no stall: planning/queue.py): its manoeuvre's command replaces 5;
 5. the local controller (planning/control.py, named in sumo_acodwa/registry.py: the DWA with the
    colony's or fixed weights, pure pursuit, MPPI), which ends in the exact-geometry safety
    filter (planning/safety.py); where nothing is near the route ahead, the cruise step
