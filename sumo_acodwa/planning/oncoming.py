@@ -94,6 +94,8 @@ STAND_SIDE_M, STAND_MARGIN_M = 0.0, 6.0
 ABORT_BACK_M = 12.0
 #: an aborted pass ends with the car's front at least this far [m] behind the blockage's first obstacle
 ABORT_GAP_M = 1.0
+#: an abort's stop line stands this far [m] beyond the car's front and its way to a stop at wait_decel_mps2
+ABORT_LINE_M = 1.5
 #: an aborted pass whose car stands this long [s] without a way back (a car closed up behind it) is completed
 ABORT_GIVE_UP_S = 3.0
 #: the return of an aborted pass keeps this much [m] from the static obstacles and the road's edge, and its
@@ -393,7 +395,11 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
     v_way = pass_speeds(s_way, stretch, v_ego, v_limit, cfg, narrow)
     t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
-    near = (d_k <= cfg.lateral_reach_m) & (s_k > stretch.s_in - ego_length)
+    reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
+    # a vehicle counts until it is a car's length behind the stretch's entry and its rear has gone by the
+    # ego's rear: a car pulling out swings its front corner over the centre line, beside one still there
+    near = (d_k <= cfg.lateral_reach_m) & ((s_k > stretch.s_in - ego_length)
+                                           | (s_k + reach_back > s_ego - 0.5 * ego_length))
     if lanes is not None and half_width > 0.0 and near.any():
         depth = pass_depth(stretch, route, lanes, half_width)
         if math.isfinite(depth):
@@ -401,7 +407,6 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
             keep, _ = depth_beyond_divide(lanes, traffic.centre[idx], tangent[idx], half_wid[idx])
             # a vehicle not on a lane (in a junction) or nearer than the pass's depth and the margin counts
             near[idx] = ~(keep > depth + cfg.lane_margin_m)
-    reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
     worst, who = math.inf, ""
     if math.isfinite(sight_m):
         # the first vehicle not yet in sight, at the lane's limit: a worst case already, so it is given
@@ -558,6 +563,7 @@ class GapKeeper:
         self._line_min = -math.inf            # after an abort the wait line stands no nearer than this [m]
         self._return: np.ndarray | None = None   # the return's reverse poses, for the controller to drive
         self._no_way_since = math.nan         # since when [s] the car stands in a return without a way back
+        self._abort_line = math.nan           # the route arc length [m] of an abort's stop line, fixed when decided
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
@@ -669,7 +675,7 @@ class GapKeeper:
         if self.abort and snap.lanes is not None and in_own_lane(snap.lanes, (ego.x, ego.y, ego.yaw), ego.length,
                                                                  0.5 * ego.width):
             # back in its own lane: the return is over, the wait line no nearer than its front
-            self.abort, self._return = "", None
+            self.abort, self._return, self._abort_line = "", None, math.nan
             self._line_min = s_ego + 0.5 * ego.length + 0.5 * HOLD_DEPTH_M + 0.5
         if self.abort:
             out = self._returning(snap, route, s_ego, field, back_mps, k_max, idle)
@@ -713,14 +719,17 @@ class GapKeeper:
         s_block = blockage_start(route, st, static, 0.5 * ego.width + BLOCKAGE_REACH_M)
         if not math.isfinite(s_block) or s_ego - 0.5 * ego.length >= s_block:
             return False   # its rear beside the blockage already: past the point of no return
-        # it stops first (the line ahead of its front), then backs: the way back is looked for from there
-        d = min(max(ego.v, 0.0) ** 2 / (2.0 * self.cfg.wait_decel_mps2), 10.0)
+        # it stops first (the line ahead of its front, braking at wait_decel_mps2: the line stays where it is
+        # put and the speed cap holds the car to that braking), then backs: the way back is looked for from
+        # there. Not capped: a stand assumed nearer than the car can stop aborts a pass it cannot abort
+        d = max(ego.v, 0.0) ** 2 / (2.0 * self.cfg.wait_decel_mps2)
         stand = replace(ego, x=ego.x + d * math.cos(ego.yaw), y=ego.y + d * math.sin(ego.yaw), v=0.0, w=0.0)
         if s_ego + d - 0.5 * ego.length >= s_block or return_path(
                 route, lanes, field, static, traffic, stand, s_ego + d, s_block - ABORT_GAP_M, back_mps, k_max) is None:
             return False
         self.abort, self.aborts = dec.blocker, self.aborts + 1
         self._aborted, self._committed, self.decision = st, None, dec
+        self._abort_line = s_ego + 0.5 * ego.length + ABORT_LINE_M + d
         return True
 
     def take_return(self) -> np.ndarray | None:
@@ -749,13 +758,24 @@ class GapKeeper:
             elif math.isnan(self._no_way_since):
                 self._no_way_since = snap.time_s
             elif snap.time_s - self._no_way_since >= ABORT_GIVE_UP_S:
-                self.abort, self._no_way_since = "", math.nan
+                self.abort, self._no_way_since, self._abort_line = "", math.nan, math.nan
                 self._committed, self._aborted, self.decision = self._aborted, None, None
                 return None
+        front = s_ego + 0.5 * ego.length
         stop = max(ego.v, 0.0) ** 2 / (2.0 * self.cfg.wait_decel_mps2)
-        s_line = s_ego + 0.5 * ego.length + 1.5 + stop
+        # the line stays where the abort put it (nearer once the car has braked harder): a line kept at the
+        # stopping distance ahead of the car recedes as it drives on, and the local planner, which can brake
+        # harder than wait_decel_mps2, keeps its speed towards it (field 99022: 7.3 to 8.9 m/s, on into the
+        # parked row)
+        s_line = front + ABORT_LINE_M + stop
+        if math.isfinite(self._abort_line):
+            s_line = max(min(s_line, self._abort_line), front + 0.5 * HOLD_DEPTH_M + 0.2)
         held = ShapeSet.from_shapes([hold_obstacle(route, s_line, self.abort)])
-        snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
+        # and the speed cap makes it brake for the line at least at wait_decel_mps2
+        room = max(s_line - 0.5 * HOLD_DEPTH_M - 1.0 - front, 0.0)
+        cap = max(math.sqrt(2.0 * self.cfg.wait_decel_mps2 * room), 0.5)
+        snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held,
+                       speed_limit_mps=min(snap.speed_limit_mps, cap))
         return snap, route.point_at(s_line - 1.0)
 
     def wait_reason(self) -> str:
