@@ -344,10 +344,12 @@ class TrafficConfig:
                                     "body over their lane: sim/footprint.py) [m/s^2]")
     merge_gap_m: float = _f(12.0, 0.0, 200.0, doc="stretches in the oncoming lane closer than this are passed as one "
                             "(a row of parked cars with short gaps between them) [m]")
-    sight_m: float = _f(400.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego, "
+    sight_m: float = _f(600.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego, "
                         "driving at the lane's limit: one not yet seen may be there; the context subscription reaches "
                         "this far. A pass of a 35 m row of parked cars from the wait point takes about 14 s; with "
-                        "250 m an unseen car at 50 km/h is at its end in 11 s, and the ego never went [m]")
+                        "250 m an unseen car at 50 km/h is at its end in 11 s, and the ego never went; with 400 m no "
+                        "pass longer than about 100 m (25 s from a stand) is ever taken, on an empty street too; a car "
+                        "that does come into sight aborts the pass while it can be aborted [m]")
     lateral_reach_m: float = _f(7.0, 0.5, 50.0, doc="vehicles within this of the route count as on the ego's street [m]")
     lane_margin_m: float = _f(1.0, 0.0, 20.0, doc="a vehicle closes the gap only if its body comes within this of "
                               "the depth the pass's body enters the oncoming lanes (measured from the centre line): "
