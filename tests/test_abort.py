@@ -196,3 +196,51 @@ def test_the_keeper_step_stops_the_car_then_hands_the_way_back_and_drops_an_abor
         else:
             assert handed is not None and t == pytest.approx(0.1) and keeper.abort == "onc"
             assert np.allclose(handed[0, :2], ROUTE.point_at(s1))
+
+
+def test_the_abort_line_stays_where_the_abort_put_it_and_the_speed_cap_brakes_for_it():
+    """A car that does not brake after the abort (the local planner keeps its speed) meets the line the
+    abort put down, not one that recedes with it (field 99022: a line at the stopping distance ahead of
+    the car moved on with it, and the car drove at 7-9 m/s into the parked row); the speed cap leaves it
+    the speed from which it stops before the line at wait_decel_mps2."""
+    from dataclasses import replace
+
+    from sumo_acodwa.planning.world import Snapshot
+
+    st = stretches(ROUTE, LANES, HW - 0.3, 0.0, 200.0, 12.0)[0]
+    area = DrivableArea.from_lanes([([(0.0, 0.0), (200.0, 0.0)], 6.4)])
+    keeper = committed_keeper(st.s_in - 3.0)
+    onc = oncoming(st.s_out + 40.0)
+    v = 5.0
+    xs, caps = [], []
+    for k in range(4):
+        s = st.s_in - 2.0 + 0.5 * k               # the car drives on at 5 m/s, 0.5 m a step
+        ego = replace(pose_on_route(s), v=v)
+        out, _ = keeper.step(Snapshot(0.1 * k, ego, PARKED, onc, area, (190.0, -1.6), lanes=LANES), ROUTE, s,
+                             (100.0, 1.2), FIELD, 1.3)
+        assert keeper.wait_reason() == "gap_abort:onc"
+        xs.append(float(out.virtual.centre[out.virtual.ids.index("gap:onc"), 0]))
+        caps.append(out.speed_limit_mps)
+    # where the abort put it: 1.5 m beyond the stop from 5 m/s at 3 m/s^2 (4.17 m) ahead of the front
+    s_line = st.s_in - 2.0 + 0.5 * L + 1.5 + v * v / (2.0 * CFG.wait_decel_mps2)
+    assert xs[0] == pytest.approx(ROUTE.point_at(s_line)[0], abs=0.05)
+    assert max(xs) - xs[0] < 1e-6                  # it does not move on with the car (2 m driven)
+    # the cap: the speed from which the car stops 1 m before the line's near face at wait_decel_mps2
+    front = st.s_in - 2.0 + 1.5 + 0.5 * L
+    room = s_line - 0.5 - 1.0 - front
+    assert caps[-1] == pytest.approx(math.sqrt(2.0 * CFG.wait_decel_mps2 * room), rel=0.05)
+    assert caps[0] == pytest.approx(v, rel=0.02) and caps[-1] < 0.85 * v
+
+
+def test_an_oncoming_car_counts_until_its_rear_has_gone_by_the_waiting_ego():
+    """The ego stands at a wait point 5 m before the stretch; an oncoming car already a car's length behind
+    the stretch's entry but still beside the ego keeps it waiting (pulling out swings its front corner over
+    the centre line beside the car); once the car's rear has gone by the ego's rear the pass may begin."""
+    from sumo_acodwa.planning.oncoming import decide
+
+    st = stretches(ROUTE, LANES, HW - 0.3, 0.0, 200.0, 12.0)[0]
+    s_w = st.s_in - 5.0
+    beside = decide(st, ROUTE, oncoming(st.s_in - L - 1.0), s_w, 0.0, L, 13.89, CFG, lanes=LANES, half_width=HW)
+    assert beside.wait and beside.blocker == "onc"
+    gone = decide(st, ROUTE, oncoming(s_w - L - 0.5), s_w, 0.0, L, 13.89, CFG, lanes=LANES, half_width=HW)
+    assert not gone.wait
