@@ -705,9 +705,11 @@ class GapKeeper:
         vehicle in sight that arrives before the pass can be completed, and :func:`return_path` finds the
         way back (reversing at most :data:`ABORT_BACK_M`, free of the static obstacles and of the traffic
         as predicted) to a pose with the body wholly in the own lane and the front :data:`ABORT_GAP_M`
-        behind the blockage's first obstacle. Without that way the car is past the point of no return
-        and completes the pass. On an abort the keeper holds the car (the wait reason
-        ``gap_abort:<vehicle>``) and :meth:`take_return` has the poses."""
+        behind the blockage's first obstacle, looked for from where the car stands after braking at
+        ``traffic.wait_decel_mps2`` (that distance, not capped: a car too fast to stop before the blockage
+        cannot abort). Without that way the car is past the point of no return and completes the pass. On
+        an abort the keeper holds the car at a line fixed :data:`ABORT_LINE_M` beyond that stand
+        (:meth:`_returning`; the wait reason ``gap_abort:<vehicle>``) and :meth:`take_return` has the poses."""
         st = self._committed
         if st is None or lanes is None or self.current is None or abs(st.s_in - self.current.s_in) >= 2.0:
             return False
@@ -740,8 +742,9 @@ class GapKeeper:
 
     def _returning(self, snap: Snapshot, route: Route, s_ego: float, field: ClearanceField, back_mps: float,
                    k_max: float, idle: bool) -> tuple[Snapshot, tuple[float, float]] | None:
-        """A step of an abort's return (the car's body not yet wholly in its own lane): a line just beyond
-        the car's stopping point holds it; once it stands, and no recovery manoeuvre is under way, the way
+        """A step of an abort's return (the car's body not yet wholly in its own lane): a line beyond the
+        car's stopping point holds it, where the abort put it (nearer once the car has braked harder), with
+        a speed cap from which the car stops before it at ``traffic.wait_decel_mps2``; once it stands, and no recovery manoeuvre is under way, the way
         back from where it stands (:meth:`take_return`). Standing without a way back for
         :data:`ABORT_GIVE_UP_S` (a car has closed up behind it) the abort is dropped and the car completes
         the pass: None."""
