@@ -140,6 +140,8 @@ class DWAConfig:
     osc_commit_steps: int = _f(15, 1, 1000, doc="steps the guard holds one turning direction")
     moving_hold_s: float = _f(3.0, 0.0, 30.0, doc="a rollout's end pose must stay clear of moving obstacles this much longer [s]")
     verify_candidates: int = _f(32, 1, 100000, doc="best candidates checked with exact geometry before one is sent")
+    escape_inside: bool = _f(True, doc="a car standing inside the distance threshold with no admissible candidate may "
+                             "take the candidates that bring it nearer to nothing (clearance non-decreasing, never a contact)")
 
 
 @dataclass(frozen=True)

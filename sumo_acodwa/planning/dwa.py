@@ -459,6 +459,8 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
     adm &= _room_for_leaders(moving, moving_dims, ego, poses, t, clear, v, w, thr[:, 0], dt, veh, dwa)
     if held is not None:
         adm = _escape_moving(adm, held[0], held[1], thr, lo)
+    if dwa.escape_inside and not adm.any() and win.v_lo <= 0.0 and current_clearance < dwa.dist_threshold_m:
+        adm = escape_inside(ego, field, obstacles, moving, moving_dims, poses, held, relevant, dwa.clearance_cap_m)
     raw = objective_terms(poses, t, clear, v, t_free, target, heading_time_s, dwa)
     floors = (dwa.floor_heading_rad, dwa.floor_dist_m, dwa.floor_speed_mps)
     return Evaluation(v, w, t, poses, clear, adm, t_free, raw, normalise_terms(raw, adm, dwa.normalisation, floors),
@@ -573,6 +575,57 @@ def _escape_moving(adm: np.ndarray, clear_held: np.ndarray, all_t: np.ndarray, t
         # (they turn away most), so the next windows can turn further
         return adm & (t_hit >= t_hit[adm].max() - 0.25)
     return adm
+
+
+#: the escape's tolerance [m]: a sample's clearance may lie this much under the one before it (rounding of
+#: the exact distances; a car driving along an obstacle keeps its clearance)
+ESCAPE_TOL_M = 1e-3
+
+
+def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | None, moving: ShapeSet,
+                  moving_dims: np.ndarray, poses: np.ndarray, held: tuple[np.ndarray, np.ndarray] | None,
+                  relevant: np.ndarray, cap: float) -> np.ndarray:
+    """``(C,)``: the candidates that get a car out that stands (or can stand within the control period)
+    inside the distance threshold with no admissible candidate, standing still included: a robot inside
+    its inflation, as Nav2's DWB meets it. The disc covers of :func:`moving_clearance` are conservative by
+    about 0.16 m a side for a 1.8 m car, so two cars 0.12 m apart read less than zero, and so does every
+    candidate: eq 5 admits none, the car would stand for good, and the queue behind it with it.
+
+    Admitted are the candidates that move and bring the car nearer to nothing up to their stopping time
+    (``relevant (C, S)``, eq 5's samples): the exact clearance to the static obstacles and to the vehicles
+    standing (``moving`` slower than :data:`STANDING_MPS`, as rectangles) never under the one before it,
+    from the pose it stands at on (less :data:`ESCAPE_TOL_M`), and above zero (no contact); and the
+    clearance to the vehicles in motion over the rollout and its held end pose (``held`` of
+    :func:`_moving_clearance`, up to ``cap``) never under what standing still would keep. The car drives
+    along or away from what it nearly touches until eq 5 admits candidates again; without such a
+    candidate none is admissible (it brakes; the recovery takes over)."""
+    C, S = poses.shape[:2]
+    out = np.hypot(poses[:, -1, 0] - ego.x, poses[:, -1, 1] - ego.y) > 1e-6     # it moves
+    near = obstacles if obstacles is not None else ShapeSet.from_shapes([])
+    still = np.hypot(moving.vel[:, 0], moving.vel[:, 1]) < STANDING_MPS
+    if moving.n and still.any():
+        st = moving.subset(still)
+        rects = [Rect(float(c[0]), float(c[1]), float(d[0]), float(d[1]), float(d[2]), id=f"still:{i}", kind="vehicle")
+                 for i, c, d in zip(st.ids, st.centre, moving_dims[np.flatnonzero(still)])]
+        near = near.concat(ShapeSet.from_shapes(rects)) if near.n else ShapeSet.from_shapes(rects)
+    # up to each candidate's stopping time (at least its first sample)
+    rel = relevant.copy()
+    rel[:, 0] = True
+    rows, cols = np.nonzero(rel & out[:, None])
+    clear = np.full((C, S + 1), np.nan)      # nan: not looked at (after the stopping time, or standing)
+    here = np.array([[ego.x, ego.y, ego.yaw]])
+    clear[:, 0] = exact_static_clearance(field, near, here, ego.length, ego.width)[0]
+    if len(rows):
+        clear[rows, cols + 1] = exact_static_clearance(field, near, poses[rows, cols], ego.length, ego.width)
+    # the samples looked at are each candidate's first ones: consecutive
+    ok = (np.diff(clear, axis=1) >= -ESCAPE_TOL_M) | np.isnan(clear[:, 1:])
+    out &= ok.all(axis=1) & (np.where(np.isnan(clear), 1.0, clear).min(axis=1) > 0.0)
+    if held is not None and out.any():
+        clear_held, all_t = held
+        stay = moving_clearance(moving.subset(~still), moving_dims[np.flatnonzero(~still)],
+                                np.repeat(here[:, None, :], len(all_t), axis=1), all_t, ego.length, ego.width, cap)
+        out &= clear_held.min(axis=1) >= float(stay.min()) - ESCAPE_TOL_M
+    return out
 
 
 def braking_command(v: float, w: float, veh: VehicleConfig, dt: float) -> tuple[float, float]:
