@@ -181,13 +181,18 @@ def standing(moving: ShapeSet) -> np.ndarray:
     return np.hypot(moving.vel[:, 0], moving.vel[:, 1]) <= STILL_MPS
 
 
-def _traffic_hits(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
+def _traffic_hits(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float,
+                  here: tuple[float, float, float] | None = None) -> np.ndarray:
     """``(T,)``: whether a moving obstacle, as predicted (along its lanes, else at constant velocity),
     overlaps the car's rectangle at each of ``poses (T, 3)`` after ``t (T,)`` [s], grown by 1 m (0.5 m a side) for a vehicle in
     motion and by :data:`STANDING_SIDE_M` a side for one standing still (:func:`standing`). A car
     standing still, waiting for the ego (SUMO's drivers brake for the ego's body,
     sim/footprint.py), is an obstacle the manoeuvre keeps clear of, not traffic to hand the car
-    back for: a handover would leave both waiting for each other."""
+    back for: a handover would leave both waiting for each other.
+
+    ``here``: the car's pose now. A standing vehicle the car, standing there, already comes within that
+    margin of (two cars 0.12 m apart) is met only where a pose gets nearer to it than the car is now
+    (exact distances): it does not come near, the car is near it, and the way out leads away from it."""
     hits = np.zeros(len(poses), bool)
     if not moving.n:
         return hits
@@ -196,13 +201,23 @@ def _traffic_hits(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: 
         hits |= moving.subset(~still).rect_overlaps(poses, length_m + 1.0, width_m + 1.0, t=t).any(axis=1)
     if still.any():
         grow = 2.0 * STANDING_SIDE_M
-        hits |= moving.subset(still).rect_overlaps(poses, length_m + grow, width_m + grow, t=t).any(axis=1)
+        st = moving.subset(still)
+        inside = np.zeros(st.n, bool)
+        if here is not None:
+            inside = st.rect_overlaps(np.array([here]), length_m + grow, width_m + grow).any(axis=0)
+        if (~inside).any():
+            hits |= st.subset(~inside).rect_overlaps(poses, length_m + grow, width_m + grow, t=t).any(axis=1)
+        if inside.any():
+            near = st.subset(inside)
+            now = near.rect_distance(np.array([here]), length_m, width_m)[0]
+            hits |= (near.rect_distance(poses, length_m, width_m, t=t) < now - 1e-3).any(axis=1)
     return hits
 
 
-def _traffic_near(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float) -> bool:
+def _traffic_near(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: float, width_m: float,
+                  here: tuple[float, float, float] | None = None) -> bool:
     """Whether :func:`_traffic_hits` finds any."""
-    return bool(_traffic_hits(moving, poses, t, length_m, width_m).any())
+    return bool(_traffic_hits(moving, poses, t, length_m, width_m, here).any())
 
 
 def _look_times(horizon_s: float) -> np.ndarray:
@@ -213,7 +228,8 @@ def _look_times(horizon_s: float) -> np.ndarray:
 def _traffic_where_it_stands(moving: ShapeSet, snap: Snapshot, t: np.ndarray) -> bool:
     """Whether traffic comes near the car standing where it is (:func:`_traffic_hits`) at ``t``."""
     ego = snap.ego
-    return _traffic_near(moving, np.tile([ego.x, ego.y, ego.yaw], (len(t), 1)), t, ego.length, ego.width)
+    return _traffic_near(moving, np.tile([ego.x, ego.y, ego.yaw], (len(t), 1)), t, ego.length, ego.width,
+                         (ego.x, ego.y, ego.yaw))
 
 
 def lane_depth(snap: Snapshot, poses: np.ndarray) -> np.ndarray:
@@ -298,7 +314,7 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float,
     ego, dt = snap.ego, snap.dt
     if moving.n:
         t = _look_times(YIELD_LOOK_S)
-        hits = _traffic_hits(moving, rec.ahead(t), t, ego.length, ego.width)
+        hits = _traffic_hits(moving, rec.ahead(t), t, ego.length, ego.width, (ego.x, ego.y, ego.yaw))
         if hits.any():
             if rec.yielded_s + dt <= rec.cfg.max_wait_s and not _traffic_where_it_stands(moving, snap, t):
                 # the way ahead meets traffic within YIELD_LOOK_S, where the car stands it does not:
@@ -543,17 +559,38 @@ def traffic_in_the_way(snap: Snapshot, traffic: ShapeSet, follower: RouteFollowe
     return bool((d - traffic.radius[moving] <= ego.width + 0.5).any())
 
 
+#: a standing vehicle grown for the way out (:func:`standing_traffic`) leaves the car at least this [m]
+START_KEEP_M = 0.04
+
+
 def standing_traffic(snap: Snapshot) -> ShapeSet:
     """The vehicles standing still (:func:`standing`) within 15 m of the ego, grown by
     :data:`STANDING_SIDE_M` a side: the way out planned around them keeps its margin beyond the
-    distance at which the manoeuvre would hand the car back for them (:func:`_traffic_near`)."""
+    distance at which the manoeuvre would hand the car back for them (:func:`_traffic_near`).
+
+    One that, grown so, would leave the car less than :data:`START_KEEP_M` (the car stands closer to it:
+    two cars 0.12 m apart) is grown by less, so that it leaves the car that much (its corners reach
+    ``sqrt 2`` times the growth further): grown by the full margin it would cover the car's own pose, and
+    the planner, whose start must keep its margin, would refuse the way out of exactly the place the car
+    is stuck in."""
     mv, ego = snap.moving, snap.ego
     if not mv.n:
         return mv
     keep = standing(mv) & mv.near((ego.x, ego.y), 15.0)
     if not keep.any():
         return mv.subset(keep)
-    grow = 2.0 * STANDING_SIDE_M
-    rects = [Rect(float(c[0]), float(c[1]), float(d[0]), float(d[1]) + grow, float(d[2]) + grow, id=str(i))
-             for i, c, d in zip(np.asarray(mv.ids)[keep], mv.centre[keep], rect_dims(mv.subset(keep)))]
-    return ShapeSet.from_shapes(rects)
+    sub = mv.subset(keep)
+    dims = rect_dims(sub)
+
+    def grown(side: np.ndarray) -> ShapeSet:
+        return ShapeSet.from_shapes([Rect(float(c[0]), float(c[1]), float(dm[0]), float(dm[1]) + 2.0 * g,
+                                          float(dm[2]) + 2.0 * g, id=str(i))
+                                     for i, c, dm, g in zip(np.asarray(sub.ids), sub.centre, dims, side)])
+    full = grown(np.full(sub.n, STANDING_SIDE_M))
+    here = np.array([[ego.x, ego.y, ego.yaw]])
+    close = full.rect_distance(here, ego.length, ego.width)[0] < START_KEEP_M
+    if not close.any():
+        return full
+    d = sub.rect_distance(here, ego.length, ego.width)[0]      # (n,) exact, ungrown
+    return grown(np.where(close, np.clip((d - START_KEEP_M) / math.sqrt(2.0), 0.0, STANDING_SIDE_M),
+                          STANDING_SIDE_M))
