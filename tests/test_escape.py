@@ -11,6 +11,7 @@ import numpy as np
 from sumo_acodwa.config import Config, weight_set
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.kinematic import Field, run_closed_loop
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.world import EgoState
@@ -82,3 +83,25 @@ def test_a_car_a_tenth_of_a_metre_from_a_standing_car_gets_out_never_nearer():
             out_at = k
     assert out_at is not None and out_at < 150              # out of the threshold within 15 s
     assert x > 4.0                                            # on its way to the goal
+
+
+def _side_by_side() -> Field:
+    """A car standing 0.1 m beside a standing car (on its right, 2 m further on), on an 8 m road; the
+    goal 53 m ahead."""
+    area = DrivableArea.box(0.0, -4.0, 80.0, 4.0)
+    car = Rect(22.0, 1.0 - W - 0.1, 0.0, L, W, 0.0, 0.0, id="other")
+    return Field(area, ShapeSet.empty(), (20.0, 1.0, 0.0), (75.0, 1.0), 0, 1, moving=(car,))
+
+
+def test_in_the_closed_loop_the_car_beside_a_standing_car_drives_out_alone():
+    """The DWA alone (the recovery off): without the escape the car stands where it is until the run
+    calls it stuck; with it, it drives along the standing car, never nearer than 0.1 m, and on to the
+    goal."""
+    base = {"planner.global_planner": "astar", "recovery.enabled": False}
+    stuck = run_closed_loop(_side_by_side(), Config().with_overrides({**base, "dwa.escape_inside": False}), 0,
+                            max_steps=600)
+    assert not stuck.reached and stuck.end_reason == "stuck"
+    assert np.allclose(stuck.poses[-1], [20.0, 1.0, 0.0])
+    r = run_closed_loop(_side_by_side(), Config().with_overrides(base), 0, max_steps=600)
+    assert r.reached and r.collisions == 0
+    assert r.min_clearance_m >= 0.1 - dwa.ESCAPE_TOL_M

@@ -280,3 +280,33 @@ def test_the_manoeuvre_waits_where_it_stands_clear_for_traffic_to_pass():
     rec.start_backup(poses, np.ones(len(poses)))
     rec.yielded_s = cfg.recovery.max_wait_s
     assert step(rec, 0.0, 45.0).v > 0.0
+
+
+def test_the_recovery_gets_a_car_out_from_0_1_m_beside_a_standing_car():
+    """The DWA's escape off (dwa.escape_inside), a car standing 0.1 m beside a standing car: the
+    recovery plans the way out from where it stands and drives it (the standing car, grown by the full
+    0.2 m a side, covered the start and the planner refused it; every plan was handed back for the car
+    it stands beside, 4 attempts, gave_up: measured with the growth and the check as they were)."""
+    area = DrivableArea.box(0.0, -4.0, 80.0, 4.0)
+    car = Rect(22.0, 1.0 - 1.8 - 0.1, 0.0, 4.5, 1.8, 0.0, 0.0, id="other")
+    f = Field(area, ShapeSet.empty(), (20.0, 1.0, 0.0), (75.0, 1.0), 0, 1, moving=(car,))
+    cfg = Config().with_overrides({**FAST, "dwa.escape_inside": False})
+    r = run_closed_loop(f, cfg, 0, max_steps=600)
+    assert r.reached and r.collisions == 0
+    assert r.min_clearance_m >= 0.1 - 1e-3
+
+
+def test_standing_traffic_leaves_the_car_its_start():
+    """A car 0.12 m from a standing one: grown for the way out, the standing car leaves the car at least
+    START_KEEP_M (grown by the full 0.2 m a side it overlapped the car's pose); one 1 m away is grown by
+    the full margin."""
+    from sumo_acodwa.planning.recovery import START_KEEP_M, STANDING_SIDE_M, standing_traffic
+    area = DrivableArea.box(0.0, -6.0, 60.0, 6.0)
+    near = Rect(20.0, -(1.8 + 0.12), 0.0, 4.5, 1.8, 0.0, 0.0, id="near")
+    far = Rect(20.0, 1.8 + 1.0, 0.0, 4.5, 1.8, 0.0, 0.0, id="far")
+    snap = Snapshot(0.0, EgoState(20.0, 0.0, 0.0), ShapeSet.empty(), ShapeSet.from_shapes([near, far]), area,
+                    (55.0, 0.0))
+    grown = standing_traffic(snap)
+    d = grown.rect_distance(np.array([[20.0, 0.0, 0.0]]), 4.5, 1.8)[0]
+    assert d[0] >= START_KEEP_M - 1e-9 and d[0] < 0.12
+    assert d[1] == pytest.approx(1.0 - STANDING_SIDE_M)
