@@ -1,6 +1,7 @@
 """Recovery (planning/recovery.py) and the no-passage message, in the kinematic closed loop (no SUMO)."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -10,6 +11,7 @@ from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.kinematic import Field, run_closed_loop
+from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.world import EgoState, Snapshot
 
@@ -310,3 +312,22 @@ def test_standing_traffic_leaves_the_car_its_start():
     d = grown.rect_distance(np.array([[20.0, 0.0, 0.0]]), 4.5, 1.8)[0]
     assert d[0] >= START_KEEP_M - 1e-9 and d[0] < 0.12
     assert d[1] == pytest.approx(1.0 - STANDING_SIDE_M)
+
+
+def test_straight_backup_from_beside_a_standing_car_keeps_the_manoeuvres_margin():
+    """A car 0.12 m beside a standing car, a third standing 0.53 m behind it: backing straight may come
+    within 0.2 m of the one behind and never nearer to the one beside (before: None, the car within
+    0.5 m of the one beside it at its first pose); a car in motion 0.3 m away still ends it there."""
+    from sumo_acodwa.planning.recovery import STANDING_SIDE_M, straight_backup
+    area = DrivableArea.box(0.0, -6.0, 60.0, 6.0)
+    field = ClearanceField.build(area, ShapeSet.empty(), 0.1, 3.2)
+    beside = Rect(20.0, -(1.8 + 0.12), 0.0, 4.5, 1.8, 0.0, 0.0, id="beside")
+    behind = Rect(20.0 - 4.5 - 0.53, 0.0, 0.0, 4.5, 1.8, 0.0, 0.0, id="behind")
+    traffic = ShapeSet.from_shapes([beside, behind])
+    snap = Snapshot(0.0, EgoState(20.0, 0.0, 0.0), ShapeSet.empty(), traffic, area, (55.0, 0.0))
+    back = straight_backup(snap, field, traffic)
+    assert back is not None and len(back) == 4                          # 0.3 m: 0.53 - 0.3 >= 0.2
+    d = traffic.rect_distance(back, 4.5, 1.8)
+    assert np.allclose(d[:, 0], 0.12) and d[:, 1].min() >= STANDING_SIDE_M
+    rolling = ShapeSet.from_shapes([beside, Rect(20.0, 1.8 + 0.3, 0.0, 4.5, 1.8, 2.0, 0.0, id="rolling")])
+    assert straight_backup(replace(snap, moving=rolling), field, rolling) is None

@@ -360,8 +360,13 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float,
 def straight_backup(snap: Snapshot, field: ClearanceField, traffic: ShapeSet,
                     length_m: float = 1.5) -> np.ndarray | None:
     """Poses ``(K, 3)`` of backing up straight by up to ``length_m`` where no pose overlaps a static
-    obstacle, leaves the drivable area or gets closer to the obstacles than the car is now; None
-    when not even 0.3 m is free."""
+    obstacle, leaves the drivable area or gets closer to the obstacles than the car is now, nor comes
+    within 0.5 m of the ``traffic``; None when not even 0.3 m is free.
+
+    Where the car already stands within 0.5 m of a vehicle standing (:func:`standing`; two cars 0.12 m
+    apart), that would end the way back at its first pose: then the car may come within
+    :data:`STANDING_SIDE_M` (the manoeuvre's margin) of the vehicles standing, and never nearer to one
+    than it is now (exact distances; a third car 0.53 m behind it let it back 0.3 m)."""
     ego = snap.ego
     d = np.arange(0.0, length_m + 1e-9, 0.1)
     poses = np.stack([ego.x - d * math.cos(ego.yaw), ego.y - d * math.sin(ego.yaw), np.full_like(d, ego.yaw)], -1)
@@ -370,7 +375,14 @@ def straight_backup(snap: Snapshot, field: ClearanceField, traffic: ShapeSet,
     clear = exact_static_clearance(field, near, poses, ego.length, ego.width)
     ok = (clear > 0.0) & (clear >= clear[0] - 1e-3)
     if traffic.n:
-        ok &= ~traffic.rect_overlaps(poses, ego.length + 1.0, ego.width + 1.0).any(axis=1)
+        grown = traffic.rect_overlaps(poses, ego.length + 1.0, ego.width + 1.0)       # (K, n)
+        close = standing(traffic)
+        if not (grown[0] & close).any():
+            close[:] = False
+        ok &= ~grown[:, ~close].any(axis=1)
+        if close.any():
+            d = traffic.subset(close).rect_distance(poses, ego.length, ego.width)    # (K, m) exact
+            ok &= (d >= np.minimum(d[0], STANDING_SIDE_M) - 1e-3).all(axis=1)
     k = int(np.argmin(ok)) if not ok.all() else len(ok)
     return poses[:k] if k >= 4 else None
 
