@@ -596,7 +596,8 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
     standing (``moving`` slower than :data:`STANDING_MPS`, as rectangles) never under the one before it,
     from the pose it stands at on (less :data:`ESCAPE_TOL_M`), and above zero (no contact); and the
     clearance to the vehicles in motion over the rollout and its held end pose (``held`` of
-    :func:`_moving_clearance`, up to ``cap``) never under what standing still would keep. The car drives
+    :func:`_moving_clearance`, up to ``cap``) at no sample time under what standing still would keep
+    then (a neighbour backing away at 1 m/s, predicted at the car, once let it creep 2 cm nearer). The car drives
     along or away from what it nearly touches until eq 5 admits candidates again; without such a
     candidate none is admissible (it brakes; the recovery takes over)."""
     C, S = poses.shape[:2]
@@ -624,7 +625,8 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
         clear_held, all_t = held
         stay = moving_clearance(moving.subset(~still), moving_dims[np.flatnonzero(~still)],
                                 np.repeat(here[:, None, :], len(all_t), axis=1), all_t, ego.length, ego.width, cap)
-        out &= clear_held.min(axis=1) >= float(stay.min()) - ESCAPE_TOL_M
+        # at every sample time at least as far from each of them as standing still would be
+        out &= (clear_held >= stay - ESCAPE_TOL_M).all(axis=1)
     return out
 
 
