@@ -302,7 +302,7 @@ def test_standing_traffic_leaves_the_car_its_start():
     """A car 0.12 m from a standing one: grown for the way out, the standing car leaves the car at least
     START_KEEP_M (grown by the full 0.2 m a side it overlapped the car's pose); one 1 m away is grown by
     the full margin."""
-    from sumo_acodwa.planning.recovery import START_KEEP_M, STANDING_SIDE_M, standing_traffic
+    from sumo_acodwa.planning.recovery import STANDING_SIDE_M, START_KEEP_M, standing_traffic
     area = DrivableArea.box(0.0, -6.0, 60.0, 6.0)
     near = Rect(20.0, -(1.8 + 0.12), 0.0, 4.5, 1.8, 0.0, 0.0, id="near")
     far = Rect(20.0, 1.8 + 1.0, 0.0, 4.5, 1.8, 0.0, 0.0, id="far")

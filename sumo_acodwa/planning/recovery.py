@@ -202,9 +202,8 @@ def _traffic_hits(moving: ShapeSet, poses: np.ndarray, t: np.ndarray, length_m: 
     if still.any():
         grow = 2.0 * STANDING_SIDE_M
         st = moving.subset(still)
-        inside = np.zeros(st.n, bool)
-        if here is not None:
-            inside = st.rect_overlaps(np.array([here]), length_m + grow, width_m + grow).any(axis=0)
+        inside = np.zeros(st.n, bool) if here is None else \
+            np.asarray(st.rect_overlaps(np.array([here]), length_m + grow, width_m + grow)[0], bool)
         if (~inside).any():
             hits |= st.subset(~inside).rect_overlaps(poses, length_m + grow, width_m + grow, t=t).any(axis=1)
         if inside.any():
