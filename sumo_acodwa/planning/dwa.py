@@ -602,7 +602,7 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
     candidate none is admissible (it brakes; the recovery takes over)."""
     C, S = poses.shape[:2]
     out = np.hypot(poses[:, -1, 0] - ego.x, poses[:, -1, 1] - ego.y) > 1e-6     # it moves
-    near = obstacles if obstacles is not None else ShapeSet.from_shapes([])
+    near = obstacles if obstacles is not None else ShapeSet.empty()
     still = np.hypot(moving.vel[:, 0], moving.vel[:, 1]) < STANDING_MPS
     if moving.n and still.any():
         st = moving.subset(still)
