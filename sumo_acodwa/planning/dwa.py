@@ -593,13 +593,14 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
 
     Admitted are the candidates that move and bring the car nearer to nothing up to their stopping time
     (``relevant (C, S)``, eq 5's samples): the exact clearance to the static obstacles and to the vehicles
-    standing (``moving`` slower than :data:`STANDING_MPS`, as rectangles) never under the one before it,
-    from the pose it stands at on (less :data:`ESCAPE_TOL_M`), and above zero (no contact); and the
+    standing (``moving`` slower than :data:`STANDING_MPS`, as rectangles) never under the sample before it
+    (less :data:`ESCAPE_TOL_M`) nor under what the car has where it stands, and above zero (no contact);
+    and the
     clearance to the vehicles in motion over the rollout and its held end pose (``held`` of
     :func:`_moving_clearance`, up to ``cap``) at no sample time under what standing still would keep
-    then (a neighbour backing away at 1 m/s, predicted at the car, once let it creep 2 cm nearer). The car drives
-    along or away from what it nearly touches until eq 5 admits candidates again; without such a
-    candidate none is admissible (it brakes; the recovery takes over)."""
+    then (a neighbour backing away at 1 m/s, predicted at the car, once let it creep 2 cm nearer). The
+    car drives along or away from what it nearly touches until eq 5 admits candidates again; without
+    such a candidate none is admissible (it brakes; the recovery takes over)."""
     C, S = poses.shape[:2]
     out = np.hypot(poses[:, -1, 0] - ego.x, poses[:, -1, 1] - ego.y) > 1e-6     # it moves
     near = obstacles if obstacles is not None else ShapeSet.empty()
@@ -618,8 +619,10 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
     clear[:, 0] = exact_static_clearance(field, near, here, ego.length, ego.width)[0]
     if len(rows):
         clear[rows, cols + 1] = exact_static_clearance(field, near, poses[rows, cols], ego.length, ego.width)
-    # the samples looked at are each candidate's first ones: consecutive
-    ok = (np.diff(clear, axis=1) >= -ESCAPE_TOL_M) | np.isnan(clear[:, 1:])
+    # the samples looked at are each candidate's first ones: consecutive; each keeps the one before it
+    # (less the tolerance) and what the car has now (less 0.1 mm: the tolerance, taken every step,
+    # would let a car drift nearer by a millimetre a step)
+    ok = (np.diff(clear, axis=1) >= -ESCAPE_TOL_M) & (clear[:, 1:] >= clear[:, :1] - 1e-4) | np.isnan(clear[:, 1:])
     out &= ok.all(axis=1) & (np.where(np.isnan(clear), 1.0, clear).min(axis=1) > 0.0)
     if held is not None and out.any():
         clear_held, all_t = held
