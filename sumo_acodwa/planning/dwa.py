@@ -594,8 +594,8 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
     Admitted are the candidates that move and bring the car nearer to nothing up to their stopping time
     (``relevant (C, S)``, eq 5's samples): the exact clearance to the static obstacles and to the vehicles
     standing (``moving`` slower than :data:`STANDING_MPS`, as rectangles) never under the sample before it
-    (less :data:`ESCAPE_TOL_M`) nor under what the car has where it stands, and above zero (no contact);
-    and the
+    (less :data:`ESCAPE_TOL_M`) nor under what the car has where it stands, and above zero (no contact),
+    nor the exact distance to any one of them within ``cap`` under what it is now; and the
     clearance to the vehicles in motion over the rollout and its held end pose (``held`` of
     :func:`_moving_clearance`, up to ``cap``) at no sample time under what standing still would keep
     then (a neighbour backing away at 1 m/s, predicted at the car, once let it creep 2 cm nearer). The
@@ -624,6 +624,16 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
     # would let a car drift nearer by a millimetre a step)
     ok = (np.diff(clear, axis=1) >= -ESCAPE_TOL_M) & (clear[:, 1:] >= clear[:, :1] - 1e-4) | np.isnan(clear[:, 1:])
     out &= ok.all(axis=1) & (np.where(np.isnan(clear), 1.0, clear).min(axis=1) > 0.0)
+    if near.n and out.any():
+        # nor nearer to any one of them within ``cap`` (the least clearance alone let a car escaping
+        # from a kerb close up on the car ahead, which then had no room to back up)
+        d_now = near.rect_distance(here, ego.length, ego.width)[0]
+        sel = np.flatnonzero(d_now < cap)
+        keep = out[rows]
+        if len(sel) and keep.any():
+            r, c = rows[keep], cols[keep]
+            d = near.subset(sel).rect_distance(poses[r, c], ego.length, ego.width)         # (P, m) exact
+            out[np.unique(r[(d < d_now[sel] - 1e-4).any(axis=1)])] = False
     if held is not None and out.any():
         clear_held, all_t = held
         stay = moving_clearance(moving.subset(~still), moving_dims[np.flatnonzero(~still)],
