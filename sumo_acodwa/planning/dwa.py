@@ -626,7 +626,7 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
     out &= ok.all(axis=1) & (np.where(np.isnan(clear), 1.0, clear).min(axis=1) > 0.0)
     if near.n and out.any():
         # nor nearer to any one of them within ``cap`` (the least clearance alone let a car escaping
-        # from a kerb close up on the car ahead, which then had no room to back up)
+        # from 0.14 m close up on the car ahead, which then had no room to back up)
         d_now = near.rect_distance(here, ego.length, ego.width)[0]
         sel = np.flatnonzero(d_now < cap)
         keep = out[rows]
