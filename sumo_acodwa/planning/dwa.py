@@ -460,7 +460,8 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
     if held is not None:
         adm = _escape_moving(adm, held[0], held[1], thr, lo)
     if dwa.escape_inside and not adm.any() and win.v_lo <= 0.0 and current_clearance < dwa.dist_threshold_m:
-        adm = escape_inside(ego, field, obstacles, moving, moving_dims, poses, held, relevant, dwa.clearance_cap_m)
+        adm = escape_inside(ego, field, obstacles, moving, moving_dims, poses, held, relevant, dwa.clearance_cap_m,
+                            dwa.dist_threshold_m)
     raw = objective_terms(poses, t, clear, v, t_free, target, heading_time_s, dwa)
     floors = (dwa.floor_heading_rad, dwa.floor_dist_m, dwa.floor_speed_mps)
     return Evaluation(v, w, t, poses, clear, adm, t_free, raw, normalise_terms(raw, adm, dwa.normalisation, floors),
@@ -584,7 +585,7 @@ ESCAPE_TOL_M = 1e-3
 
 def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | None, moving: ShapeSet,
                   moving_dims: np.ndarray, poses: np.ndarray, held: tuple[np.ndarray, np.ndarray] | None,
-                  relevant: np.ndarray, cap: float) -> np.ndarray:
+                  relevant: np.ndarray, cap: float, threshold: float) -> np.ndarray:
     """``(C,)``: the candidates that get a car out that stands (or can stand within the control period)
     inside the distance threshold with no admissible candidate, standing still included: a robot inside
     its inflation, as Nav2's DWB meets it. The disc covers of :func:`moving_clearance` are conservative by
@@ -595,7 +596,8 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
     (``relevant (C, S)``, eq 5's samples): the exact clearance to the static obstacles and to the vehicles
     standing (``moving`` slower than :data:`STANDING_MPS`, as rectangles) never under the sample before it
     (less :data:`ESCAPE_TOL_M`) nor under what the car has where it stands, and above zero (no contact),
-    nor the exact distance to any one of them within ``cap`` under what it is now; and the
+    nor the exact distance to any one of them within ``cap`` (nor to the road's edge within the distance
+    ``threshold``) under what it is now; and the
     clearance to the vehicles in motion over the rollout and its held end pose (``held`` of
     :func:`_moving_clearance`, up to ``cap``) at no sample time under what standing still would keep
     then (a neighbour backing away at 1 m/s, predicted at the car, once let it creep 2 cm nearer). The
@@ -634,6 +636,15 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
             r, c = rows[keep], cols[keep]
             d = near.subset(sel).rect_distance(poses[r, c], ego.length, ego.width)         # (P, m) exact
             out[np.unique(r[(d < d_now[sel] - 1e-4).any(axis=1)])] = False
+    if out.any():
+        # and the road's edge inside the threshold (a car the recovery had backed 0.3 m off a kerb drove
+        # back onto it; farther off, the edge's raster bound wiggles by centimetres along a straight edge)
+        edge = exact_static_clearance(field, ShapeSet.empty(), here, ego.length, ego.width)[0]
+        keep = out[rows]
+        if edge < threshold and keep.any():
+            r, c = rows[keep], cols[keep]
+            e = exact_static_clearance(field, ShapeSet.empty(), poses[r, c], ego.length, ego.width)
+            out[np.unique(r[e < edge - 1e-4])] = False
     if held is not None and out.any():
         clear_held, all_t = held
         stay = moving_clearance(moving.subset(~still), moving_dims[np.flatnonzero(~still)],
