@@ -352,10 +352,7 @@ def pass_depth(stretch: Stretch, route: Route, lanes: LaneMap, half_width: float
     heading, enters the oncoming lanes in ``stretch`` at most (:func:`depth_beyond_divide`; NaN:
     nowhere on a lane)."""
     s = np.arange(stretch.s_in, stretch.s_out + 0.5 * STEP_M, STEP_M)
-    pts = route.points_at(s)
-    ahead = route.points_at(s + STEP_M)
-    heading = np.arctan2(ahead[:, 1] - pts[:, 1], ahead[:, 0] - pts[:, 0])
-    _, deep = depth_beyond_divide(lanes, pts, heading, half_width)
+    _, deep = depth_beyond_divide(lanes, route.points_at(s), _tangent(route, s), half_width)
     return float(np.nanmax(deep)) if np.isfinite(deep).any() else math.nan
 
 
@@ -689,8 +686,7 @@ class GapKeeper:
             assert out is not None
             return out
         if line is not None:
-            held = ShapeSet.from_shapes([line])
-            snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
+            snap = _with_hold(snap, line)
         if self.decision is not None and self.decision.wait:
             snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, max(self.speed_cap(s_ego, ego.length), 1.0)))
             target = route.point_at(max(self.hold_s() - 1.0, s_ego))
@@ -773,12 +769,10 @@ class GapKeeper:
         s_line = front + ABORT_LINE_M + stop
         if math.isfinite(self._abort_line):
             s_line = max(min(s_line, self._abort_line), front + 0.5 * HOLD_DEPTH_M + 0.2)
-        held = ShapeSet.from_shapes([hold_obstacle(route, s_line, self.abort)])
         # and the speed cap makes it brake for the line at least at wait_decel_mps2
-        room = max(s_line - 0.5 * HOLD_DEPTH_M - 1.0 - front, 0.0)
-        cap = max(math.sqrt(2.0 * self.cfg.wait_decel_mps2 * room), 0.5)
-        snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held,
-                       speed_limit_mps=min(snap.speed_limit_mps, cap))
+        snap = _with_hold(snap, hold_obstacle(route, s_line, self.abort))
+        cap = max(_stop_speed(s_line, front, self.cfg.wait_decel_mps2), 0.5)
+        snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, cap))
         return snap, route.point_at(s_line - 1.0)
 
     def wait_reason(self) -> str:
@@ -808,8 +802,19 @@ class GapKeeper:
         dec = self.decision
         if dec is None or not dec.wait:
             return math.inf
-        d = self.hold_s() - (s_ego + 0.5 * ego_length) - 0.5 * HOLD_DEPTH_M - 1.0
-        return math.sqrt(2.0 * self.cfg.wait_decel_mps2 * max(d, 0.0))
+        return _stop_speed(self.hold_s(), s_ego + 0.5 * ego_length, self.cfg.wait_decel_mps2)
+
+
+def _stop_speed(line_s: float, front_s: float, decel: float) -> float:
+    """The speed [m/s] from which a car whose front is at route arc length ``front_s`` [m] stops, braking at
+    ``decel`` [m/s^2], a metre short of the hold line at ``line_s`` (:func:`hold_obstacle`)."""
+    return math.sqrt(2.0 * decel * max(line_s - front_s - 0.5 * HOLD_DEPTH_M - 1.0, 0.0))
+
+
+def _with_hold(snap: Snapshot, line: Rect) -> Snapshot:
+    """``snap`` with the hold line ``line`` among its virtual obstacles."""
+    held = ShapeSet.from_shapes([line])
+    return replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
 
 
 def pass_target(route: Route, s_ego: float, target: tuple[float, float], ego_xy: tuple[float, float],
