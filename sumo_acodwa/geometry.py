@@ -465,6 +465,17 @@ class ShapeSet:
                 float(allp[:, 0].max()), float(allp[:, 1].max()))
 
 
+def standing_rects(shapes: ShapeSet, dims: np.ndarray, grow_side: np.ndarray | float = 0.0,
+                   prefix: str = "") -> ShapeSet:
+    """Each obstacle of ``shapes`` as a standing rectangle: its centre, ``dims (n, 3)`` (yaw, length,
+    width; :func:`rect_dims`) grown by ``grow_side`` [m] a side (one for all, or ``(n,)``), its id after
+    ``prefix``."""
+    side = np.broadcast_to(np.asarray(grow_side, float), (shapes.n,))
+    return ShapeSet.from_shapes([Rect(float(c[0]), float(c[1]), float(d[0]), float(d[1]) + 2.0 * g,
+                                      float(d[2]) + 2.0 * g, id=f"{prefix}{i}")
+                                 for i, c, d, g in zip(shapes.ids, shapes.centre, dims, side)])
+
+
 def rect_dims(shapes: ShapeSet) -> np.ndarray:
     """(yaw, length, width) ``(n, 3)`` of each obstacle: exact for rectangles, a bounding square otherwise."""
     out = np.zeros((shapes.n, 3))

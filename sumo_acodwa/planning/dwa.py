@@ -35,7 +35,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from sumo_acodwa.config import DWAConfig, VehicleConfig
-from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.geometry import Rect, ShapeSet, standing_rects
 from sumo_acodwa.jit import kernel
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.footprint_clearance import (  # noqa: F401  (re-exported)
@@ -608,10 +608,8 @@ def escape_inside(ego: EgoState, field: ClearanceField, obstacles: ShapeSet | No
     near = obstacles if obstacles is not None else ShapeSet.empty()
     still = np.hypot(moving.vel[:, 0], moving.vel[:, 1]) < STANDING_MPS
     if moving.n and still.any():
-        st = moving.subset(still)
-        rects = [Rect(float(c[0]), float(c[1]), float(d[0]), float(d[1]), float(d[2]), id=f"still:{i}", kind="vehicle")
-                 for i, c, d in zip(st.ids, st.centre, moving_dims[np.flatnonzero(still)])]
-        near = near.concat(ShapeSet.from_shapes(rects)) if near.n else ShapeSet.from_shapes(rects)
+        rects = standing_rects(moving.subset(still), moving_dims[np.flatnonzero(still)], prefix="still:")
+        near = near.concat(rects) if near.n else rects
     # up to each candidate's stopping time (at least its first sample)
     rel = relevant.copy()
     rel[:, 0] = True

@@ -20,11 +20,10 @@ import numpy as np
 
 from sumo_acodwa.geometry import ShapeSet, rect_dims
 from sumo_acodwa.planning.oncoming import along_route
+from sumo_acodwa.planning.recovery import STILL_MPS, standing
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.world import EgoState
 
-#: at most this fast [m/s] the ego and its leader stand
-STANDING_MPS = 0.3
 #: the leader heads the route's way: the cosine of its heading against the route's tangent [-]
 SAME_WAY_COS = 0.7
 
@@ -33,11 +32,10 @@ def queue_leader(route: Route, s_ego: float, ego: EgoState, moving: ShapeSet, ga
     """The id of the vehicle of ``moving`` the ego, standing at route arc length ``s_ego`` [m], queues
     behind (module doc), or "": one standing, heading the route's way, its centre within the ego's
     width of the route, and its rear within ``gap_m`` [m] of the ego's front."""
-    if abs(ego.v) > STANDING_MPS or not moving.n:
+    if abs(ego.v) > STILL_MPS or not moving.n:
         return ""
-    speed = np.hypot(moving.vel[:, 0], moving.vel[:, 1])
     reach = ego.length + gap_m + 2.0 * float(moving.radius.max())
-    near = (speed <= STANDING_MPS) & moving.near((ego.x, ego.y), reach)
+    near = standing(moving) & moving.near((ego.x, ego.y), reach)
     if not near.any():
         return ""
     idx = np.flatnonzero(near)

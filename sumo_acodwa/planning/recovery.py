@@ -41,7 +41,7 @@ import numpy as np
 
 from sumo_acodwa.config import RecoveryConfig, VehicleConfig
 from sumo_acodwa.errors import NoPathError
-from sumo_acodwa.geometry import Rect, ShapeSet, rect_dims
+from sumo_acodwa.geometry import ShapeSet, rect_dims, standing_rects
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.costmap import Costmap
 from sumo_acodwa.planning.follower import RouteFollower
@@ -593,15 +593,11 @@ def standing_traffic(snap: Snapshot) -> ShapeSet:
     sub = mv.subset(keep)
     dims = rect_dims(sub)
 
-    def grown(side: np.ndarray) -> ShapeSet:
-        return ShapeSet.from_shapes([Rect(float(c[0]), float(c[1]), float(dm[0]), float(dm[1]) + 2.0 * g,
-                                          float(dm[2]) + 2.0 * g, id=str(i))
-                                     for i, c, dm, g in zip(np.asarray(sub.ids), sub.centre, dims, side)])
-    full = grown(np.full(sub.n, STANDING_SIDE_M))
+    full = standing_rects(sub, dims, STANDING_SIDE_M)
     here = np.array([[ego.x, ego.y, ego.yaw]])
     close = full.rect_distance(here, ego.length, ego.width)[0] < START_KEEP_M
     if not close.any():
         return full
     d = sub.rect_distance(here, ego.length, ego.width)[0]      # (n,) exact, ungrown
-    return grown(np.where(close, np.clip((d - START_KEEP_M) / math.sqrt(2.0), 0.0, STANDING_SIDE_M),
-                          STANDING_SIDE_M))
+    return standing_rects(sub, dims, np.where(close, np.clip((d - START_KEEP_M) / math.sqrt(2.0), 0.0, STANDING_SIDE_M),
+                                              STANDING_SIDE_M))
