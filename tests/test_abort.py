@@ -9,12 +9,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_oncoming import street_lanes, swerve_route
 
 from sumo_acodwa.config import Config, TrafficConfig
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.clearance_field import ClearanceField
-from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.oncoming import (
     ABORT_GAP_M,
     GapKeeper,
@@ -23,8 +23,6 @@ from sumo_acodwa.planning.oncoming import (
     return_path,
     stretches,
 )
-from sumo_acodwa.planning.raster import GridSpec
-from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.world import EgoState
 
 DATA = Path(__file__).resolve().parent / "data" / "abort"
@@ -32,11 +30,8 @@ L, W, HW = 4.5, 1.8, 0.9
 CFG = TrafficConfig(gap_acceptance=True)
 #: the street: the ego's lane centred on y = -1.6, the oncoming one on y = +1.6; the route swings out
 #: between x = 50 and 60 and back between 90 and 100, past cars parked at x 62.75-81.25
-LANES = LaneMap.from_lanes([([(0.0, -1.6), (200.0, -1.6)], 3.2, True), ([(200.0, 1.6), (0.0, 1.6)], 3.2, False)],
-                           GridSpec.covering(-1.0, -4.0, 201.0, 4.0, 0.25))
-X = np.arange(0.0, 200.0, 0.5)
-Y = -1.6 + 2.8 * np.minimum(np.clip((X - 50.0) / 10.0, 0.0, 1.0), np.clip((100.0 - X) / 10.0, 0.0, 1.0))
-ROUTE = Route(np.column_stack([X, Y]), np.zeros((0, 2)), 200.0, "test")
+LANES = street_lanes()
+ROUTE = swerve_route(60.0, 90.0)
 PARKED = ShapeSet.from_shapes([Rect(x, -1.6, 0.0, L, W, id=f"p{i}", kind="vehicle") for i, x in enumerate((65.0, 72.0, 79.0))])
 FIELD = ClearanceField.build(DrivableArea.from_lanes([([(0.0, 0.0), (200.0, 0.0)], 6.4)]), PARKED, 0.1, 3.2)
 
