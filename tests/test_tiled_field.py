@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import shapely
 
 from sumo_acodwa.geometry import Disc, ShapeSet
 from sumo_acodwa.planning.clearance_field import ClearanceField, capped_edt
@@ -41,14 +42,24 @@ def test_the_field_allocates_the_corridor_not_its_bounding_box(ingolstadt):
     # the tiles holding road: at least the road, at most a few times it, less than the corridor
     assert road <= f.cells_allocated <= 3.0 * road + TILE * TILE
     assert f.cells_allocated < 0.5 * corridor < 0.5 * s.nx * s.ny
-    # the values are the dense raster's, bit for bit: the road-edge EDT of the whole box
+    # the values are the exact distance from each on-road centre to the road edge (the area's boundary
+    # within the box of the field's inner cells: its outermost rows and columns are off the road), by
+    # shapely; on the road exactly where the scanline raster of the whole box has it
     inside = area.rasterise(s.x0, s.y0, s.cell, s.nx, s.ny)
+    inside[0, :] = inside[-1, :] = inside[:, 0] = inside[:, -1] = False
+    xs, ys = s.centres()
+    rr, cc = np.nonzero(inside)
+    inner = shapely.box(s.x0 + s.cell, s.y0 + s.cell, s.x0 + (s.nx - 1) * s.cell, s.y0 + (s.ny - 1) * s.cell)
+    exact = np.minimum(shapely.distance(shapely.points(xs[cc], ys[rr]), area.geom.intersection(inner).boundary), CAP_M)
+    edge = np.zeros((s.ny, s.nx))
+    edge[rr, cc] = exact
+    assert np.allclose(f.dense("edge"), edge, rtol=0.0, atol=1e-9)
+    # where a transform of the raster reads more than the road has (half a cell beside a straight edge,
+    # more at a narrow off-road wedge): the exact field is the only one the lookups' bounds hold on
     big = int(math.ceil(CAP_M / CELL_M))
-    edge = np.where(inside, np.maximum(capped_edt(~inside, big) * CELL_M - 0.5 * CELL_M, 0.0), 0.0)
-    edge = np.minimum(edge, CAP_M)
-    edge[0, :] = edge[-1, :] = edge[:, 0] = edge[:, -1] = 0.0
-    assert np.array_equal(f.dense("edge"), edge)
-    assert (f.dense("dist") <= edge).all() and f.dense("dist").min() == 0.0
+    raster = np.minimum(np.maximum(capped_edt(~inside, big) * CELL_M - 0.5 * CELL_M, 0.0), CAP_M)
+    assert (raster[rr, cc] - exact).max() > 0.05
+    assert (f.dense("dist") <= f.dense("edge")).all() and f.dense("dist").min() == 0.0
     # a point of the box whose tile holds no road (off the corridor) reads as blocked
     nty, ntx = f.tiles.shape
     empty = np.argwhere(f.tiles[:-1, :-1] == 0)

@@ -2,11 +2,11 @@
 
 The paper's "raster method", at ``map.field_cell_m`` (default 0.1 m). :class:`ClearanceField`
 holds, at each cell centre, the exact distance to the nearest static obstacle (computed from
-the shapes, not from a rasterised mask) and a distance to the road boundary (from a capped
-Euclidean distance transform of the off-road mask, :func:`_tiled_edt`, equal to scipy's
-:func:`capped_edt`). Values are capped. A lookup at any point returns a *lower bound* on the
-true clearance of that point: ``d(c) - |p - c|`` for the nearest centre ``c`` (the distance
-function is 1-Lipschitz). The arrays are stored in tiles (:mod:`~sumo_acodwa.planning.raster`).
+the shapes, not from a rasterised mask) and the exact distance to the road boundary (to the
+nearest segment of the drivable area's rings, :func:`_edge_field`). Values are capped. A lookup at
+any point returns a *lower bound* on the true clearance of that point: ``d(c) - |p - c|`` for the
+nearest centre ``c`` (the distance function is 1-Lipschitz, and ``d(c)`` is never above it). The
+arrays are stored in tiles (:mod:`~sumo_acodwa.planning.raster`).
 
 The clearance of the ego's rectangle along the rollouts, read from this field and refined
 exactly, is :mod:`~sumo_acodwa.planning.footprint_clearance`'s.
@@ -188,19 +188,168 @@ def _crossing(fq: np.ndarray, p: int, q: int, lo: int) -> float:
     return ((fq[q] + b * b) - (fq[p] + a * a)) / (2.0 * (b - a))
 
 
+def ring_segments(area: DrivableArea) -> np.ndarray:
+    """Every edge of every ring of the area's polygons (exteriors and holes), ``(E, 4)``: x0, y0, x1, y1 [m]."""
+    out = []
+    for poly in area.polygons():
+        if poly.is_empty:
+            continue
+        for ring in (poly.exterior, *poly.interiors):
+            c = np.asarray(ring.coords, float)[:, :2]
+            if len(c) >= 2:
+                out.append(np.concatenate([c[:-1], c[1:]], axis=1))
+    return np.ascontiguousarray(np.concatenate(out)) if out else np.zeros((0, 4))
+
+
+@kernel
+def _seg_point(px: float, py: float, seg: np.ndarray, i: int) -> float:
+    """Distance from a point to segment ``i`` of ``seg (E, 4)``."""
+    ax, ay, bx, by = seg[i, 0], seg[i, 1], seg[i, 2], seg[i, 3]
+    ex, ey = bx - ax, by - ay
+    L2 = ex * ex + ey * ey
+    t = 0.0 if L2 < 1e-18 else ((px - ax) * ex + (py - ay) * ey) / L2
+    t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
+    dx, dy = px - ax - t * ex, py - ay - t * ey
+    return math.sqrt(dx * dx + dy * dy)
+
+
+@kernel
+def _exact_edge(mask: np.ndarray, tiles: np.ndarray, nx: int, ny: int, x0: float, y0: float, cell: float,
+                seg: np.ndarray, upper: np.ndarray, bstart: np.ndarray, bitems: np.ndarray, out: np.ndarray) -> None:
+    """Into ``out`` (slots * TILE^2), at every on-road cell of an allocated tile, the exact distance [m] from
+    its centre to the road edge: the nearest segment of ``seg`` and the box of the field's inner cells
+    (its outermost rows and columns are off the road). ``upper``: an upper bound on it at each cell
+    (the distance to the nearest off-road centre), which limits the segments each tile visits;
+    ``bstart``/``bitems``: the segments in buckets of one tile each (every tile a segment's box meets)."""
+    nty = (ny + TILE_MASK) >> TILE_SHIFT
+    ntx = (nx + TILE_MASK) >> TILE_SHIFT
+    seen = np.zeros(seg.shape[0], np.int64)            # the tile that last listed each segment (+1)
+    cand = np.empty(seg.shape[0], np.int64)
+    cd = np.empty(seg.shape[0])
+    for tr in range(nty):
+        for tc in range(ntx):
+            slot = tiles[tr * ntx + tc]
+            if slot == 0:
+                continue
+            base = slot * TILE_CELLS
+            r = 0.0                                     # the farthest any cell of the tile needs to look
+            for k in range(TILE_CELLS):
+                if mask[base + k] != 0 and upper[base + k] > r:
+                    r = upper[base + k]
+            if r <= 0.0:
+                continue
+            n = _tile_candidates(tr, tc, nty, ntx, x0, y0, cell, r, seg, bstart, bitems, seen, cand, cd)
+            by = np.argsort(cd[:n])
+            _tile_exact(mask, base, tr, tc, nx, ny, x0, y0, cell, seg, upper, cand[:n][by], cd[:n][by], out)
+
+
+@kernel
+def _tile_candidates(tr: int, tc: int, nty: int, ntx: int, x0: float, y0: float, cell: float, r: float,
+                     seg: np.ndarray, bstart: np.ndarray, bitems: np.ndarray, seen: np.ndarray, cand: np.ndarray,
+                     cd: np.ndarray) -> int:
+    """The segments within ``r`` of tile ``(tr, tc)``: their indices into ``cand`` and their distances to
+    the tile's centre into ``cd``; returns how many. ``seen``: each segment's last tile (+1), so a
+    segment in several buckets is listed once."""
+    span = TILE * cell
+    cx = x0 + (tc + 0.5) * span
+    cy = y0 + (tr + 0.5) * span
+    hd = math.sqrt(0.5) * span                          # the tile's half diagonal
+    reach = int(math.ceil(r / span))
+    me = tr * ntx + tc + 1
+    n = 0
+    for qr in range(max(0, tr - reach), min(nty - 1, tr + reach) + 1):
+        for qc in range(max(0, tc - reach), min(ntx - 1, tc + reach) + 1):
+            b = qr * ntx + qc
+            for q in range(bstart[b], bstart[b + 1]):
+                i = bitems[q]
+                if seen[i] == me:
+                    continue
+                seen[i] = me
+                d = _seg_point(cx, cy, seg, i)
+                if d - hd <= r:
+                    cand[n] = i
+                    cd[n] = d
+                    n += 1
+    return n
+
+
+@kernel
+def _tile_exact(mask: np.ndarray, base: int, tr: int, tc: int, nx: int, ny: int, x0: float, y0: float, cell: float,
+                seg: np.ndarray, upper: np.ndarray, order: np.ndarray, od: np.ndarray, out: np.ndarray) -> None:
+    """The exact distance at each on-road cell of one tile (slot offset ``base``): the least of the box
+    of the inner cells, ``upper`` and the candidate segments ``order`` (by their distance ``od`` to the
+    tile's centre, so a cell stops at the first one that cannot be nearer)."""
+    span = TILE * cell
+    cx = x0 + (tc + 0.5) * span
+    cy = y0 + (tr + 0.5) * span
+    xa, xb = x0 + cell, x0 + (nx - 1) * cell           # the inner cells' box
+    ya, yb = y0 + cell, y0 + (ny - 1) * cell
+    for i0 in range(TILE):
+        row = (tr << TILE_SHIFT) + i0
+        if row >= ny:
+            break
+        py = y0 + (row + 0.5) * cell
+        for j0 in range(TILE):
+            col = (tc << TILE_SHIFT) + j0
+            if col >= nx:
+                break
+            k = base + (i0 << TILE_SHIFT) + j0
+            if mask[k] == 0:
+                continue
+            px = x0 + (col + 0.5) * cell
+            best = min(px - xa, xb - px, py - ya, yb - py, upper[k])
+            off = math.sqrt((px - cx) ** 2 + (py - cy) ** 2)
+            for m in range(order.shape[0]):
+                if od[m] - off >= best:                 # this and every later segment is farther
+                    break
+                d = _seg_point(px, py, seg, order[m])
+                if d < best:
+                    best = d
+            out[k] = max(best, 0.0)
+
+
+def _segment_buckets(seg: np.ndarray, spec: GridSpec) -> tuple[np.ndarray, np.ndarray]:
+    """The segments in buckets of one tile each: ``(starts (nty * ntx + 1,), items)``, a segment in every
+    tile its bounding box meets."""
+    nty, ntx = tile_counts(spec)
+    span = TILE * spec.cell
+    if len(seg) == 0:
+        return np.zeros(nty * ntx + 1, np.int64), np.zeros(0, np.int64)
+    lo = np.minimum(seg[:, :2], seg[:, 2:])
+    hi = np.maximum(seg[:, :2], seg[:, 2:])
+    c0 = np.clip(np.floor((lo[:, 0] - spec.x0) / span).astype(np.int64), 0, ntx - 1)
+    c1 = np.clip(np.floor((hi[:, 0] - spec.x0) / span).astype(np.int64), 0, ntx - 1)
+    r0 = np.clip(np.floor((lo[:, 1] - spec.y0) / span).astype(np.int64), 0, nty - 1)
+    r1 = np.clip(np.floor((hi[:, 1] - spec.y0) / span).astype(np.int64), 0, nty - 1)
+    nr, nc = r1 - r0 + 1, c1 - c0 + 1
+    cnt = nr * nc
+    item = np.repeat(np.arange(len(seg)), cnt)
+    j = np.arange(int(cnt.sum())) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+    key = (np.repeat(r0, cnt) + j // np.repeat(nc, cnt)) * ntx + np.repeat(c0, cnt) + j % np.repeat(nc, cnt)
+    order = np.argsort(key, kind="stable")
+    key, item = key[order], item[order]
+    return np.searchsorted(key, np.arange(nty * ntx + 1)).astype(np.int64), item.astype(np.int64)
+
+
 def _edge_field(area: DrivableArea, spec: GridSpec, cap_m: float) -> tuple[np.ndarray, np.ndarray]:
-    """Distance [m] from each cell centre to the road edge (0 off the road), capped by the EDT; in tiles:
+    """Distance [m] from each cell centre to the road edge (0 off the road), exact; in tiles:
     ``(tiles, edge (slots, TILE, TILE))``.
 
-    The on-road mask is the area's scanline raster (:meth:`DrivableArea.rasterise`); the
-    distance is scipy's capped EDT of it, computed only on the tiles that hold road.
+    The on-road mask is the area's scanline raster (:meth:`DrivableArea.rasterise`: a cell is on the
+    road when its centre is). At each on-road centre the value is the exact distance to the nearest
+    edge of the area's rings (:func:`ring_segments`), so it is never above the true distance: every
+    lookup's lower bound, and the Hybrid A*'s disc and boundary tests, hold against the polygon itself.
+    A distance transform of the off-road mask (:func:`_tiled_edt`) would read up to half a cell more
+    beside a straight edge and more at a narrow off-road wedge, whose tip holds no cell centre. That
+    transform (the distance to the nearest off-road centre, an upper bound on the exact one) only
+    limits how far each tile looks for segments.
 
-    The field's outermost rows and columns count as off the road: lookups beyond the field read them
-    (:meth:`ClearanceField.lookup`), so where the planning box cuts a road the edge field falls to 0
-    at the box as it does at a road edge. The field stays 1-Lipschitz, which the lookups' lower bounds
-    (and the Hybrid A*'s disc test) rely on: were the border zeroed after the distance transform, a road
-    running on across it would read its full width a cell inside the box, and a car whose axis lies
-    there would pass the disc test with its body beyond the box.
+    The field's outermost rows and columns count as off the road, a wall at the inner cells' box:
+    lookups beyond the field read them (:meth:`ClearanceField.lookup`), so where the planning box
+    cuts a road the edge field falls to 0 at the box as it does at a road edge, and stays the distance
+    to a set (1-Lipschitz): were the border zeroed after the fact, a road running on across it would
+    read its full width a cell inside the box, and a car whose axis lies there would pass the disc
+    test with its body beyond the box.
     """
     cell_m = spec.cell
     tiles, mask = tiled_mask(area, spec)
@@ -211,9 +360,13 @@ def _edge_field(area: DrivableArea, spec: GridSpec, cap_m: float) -> tuple[np.nd
     big = int(math.ceil(cap_m / cell_m)) + 1
     edt = np.zeros(mask.shape, np.float64)
     _tiled_edt(mask.reshape(-1), tiles.reshape(-1), spec.nx, spec.ny, big, edt.reshape(-1))
-    # distance to the nearest off-road centre, less half a cell: the road edge lies between
-    edge = edt * cell_m - 0.5 * cell_m
-    return tiles, np.where(mask != 0, np.maximum(edge, 0.0), 0.0)
+    upper = np.minimum(edt * cell_m, cap_m)    # the nearest off-road centre, capped: no nearer segment matters
+    seg = ring_segments(area)
+    bstart, bitems = _segment_buckets(seg, spec)
+    edge = np.zeros(mask.shape, np.float64)
+    _exact_edge(mask.reshape(-1), tiles.reshape(-1), nx, ny, spec.x0, spec.y0, cell_m, seg, upper.reshape(-1),
+                bstart, bitems, edge.reshape(-1))
+    return tiles, edge
 
 
 def _tile_windows(tiles: np.ndarray, rs: slice, cs: slice) -> Iterator[tuple[int, slice, slice, slice, slice]]:
