@@ -19,8 +19,10 @@ A* over continuous poses ``(x, y, heading)`` whose closed set is a lattice of
    Reeds-Shepp curve to the goal (:mod:`~sumo_acodwa.planning.analytic`) is
    tried; a free one ends the search.
 3. :func:`hybrid_astar` rebuilds the path at the check samples and verifies
-   it with exact geometry (``ShapeSet.rect_distance`` to the obstacles, the
-   field's road-edge part at the footprint boundary): ``min_clearance_m``.
+   it (:func:`path_clearance`): exact geometry to the obstacles (``ShapeSet.rect_distance``),
+   and to the road edge the bound the search's pose test decides on
+   (:func:`~sumo_acodwa.planning.hybrid_kernels.footprint_bound` on the field's exact
+   road-edge distances, never above the true clearance): ``min_clearance_m``.
 """
 
 from __future__ import annotations
@@ -40,7 +42,15 @@ from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.analytic import advance
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.footprint_clearance import footprint_points
-from sumo_acodwa.planning.hybrid_kernels import _coarse_any, _mark_disc_tiles, _stamp, dijkstra, pose_free, search
+from sumo_acodwa.planning.hybrid_kernels import (
+    _coarse_any,
+    _mark_disc_tiles,
+    _stamp,
+    dijkstra,
+    path_bounds,
+    pose_free,
+    search,
+)
 from sumo_acodwa.planning.lanes import WRONG_WAY_COS, LaneMap, lane_cost
 from sumo_acodwa.planning.raster import TILE, TILE_SHIFT, GridSpec, TiledArray, tile_counts
 from sumo_acodwa.planning.replan import HEURISTIC_CELLS, meter
@@ -51,7 +61,7 @@ log = logging.getLogger(__name__)
 #: array), or (points (K, 2), max_distance_m) around a polyline; None: anywhere
 Corridor: TypeAlias = "TiledArray | np.ndarray | tuple[npt.ArrayLike, float] | None"
 
-_LOOKUP_SLACK_M = 0.2   # true clearance - lower bound, at most (two half-diagonals of 0.1 m, edge EDT)
+_LOOKUP_SLACK_M = 0.2   # true clearance - lower bound, at most (two half-diagonals of 0.1 m: 0.14 m)
 
 
 @dataclass(frozen=True)
@@ -88,6 +98,8 @@ class Footprint:
     boundary_thr: float    # boundary points must read at least this [m]
     margin: float
     half_diag: float
+    half_step: float       # half the axis points' spacing [m]
+    spacing: float         # the boundary points' spacing [m]
 
     @staticmethod
     def of(length: float, width: float, margin: float) -> Footprint:
@@ -99,7 +111,7 @@ class Footprint:
         return Footprint(offs, math.hypot(0.5 * step, hw), min(hw, 0.5 * step),
                          math.hypot(0.5 * step, max(hw - margin, 0.0)), np.ascontiguousarray(fp),
                          math.sqrt(margin * margin + 0.25 * sp * sp), float(margin),
-                         math.hypot(0.5 * length, hw))
+                         math.hypot(0.5 * length, hw), 0.5 * step, sp)
 
 
 
@@ -353,23 +365,18 @@ def _sample_path(nodes: np.ndarray, parents: np.ndarray, end: int, ctypes: np.nd
 def path_clearance(field: ClearanceField, poses: np.ndarray, length_m: float, width_m: float,
                    obstacles: ShapeSet | None) -> np.ndarray:
     """Clearance [m] of the rectangle at each pose ``(N,)``: exact to the obstacles (``rect_distance``),
-    and the road-edge field (``field.edge``, or the whole field without obstacles) at the boundary points."""
-    fp, sp = footprint_points(length_m, width_m, 0.1)
+    and the road-edge field (``field.edge``, or the whole field without obstacles) by the bound the
+    search's pose test decides on (:func:`~sumo_acodwa.planning.hybrid_kernels.footprint_bound`): a
+    pose the search accepts reads at least its margin here. The field's cell values are never above the
+    true distances (exact at the centres), so neither is this bound above the rectangle's true distance."""
+    fpr = Footprint.of(length_m, width_m, 0.0)
     base = field.edge if (obstacles is not None and field.edge is not None) else field.dist
-    flat = base.reshape(-1)
     s = field.spec
-    m = np.empty(len(poses))
-    for i0 in range(0, len(poses), 1024):   # poses at a time: the footprint points of a 2 km path are many
-        P = poses[i0:i0 + 1024]
-        c = np.cos(P[:, 2])[:, None]
-        sn = np.sin(P[:, 2])[:, None]
-        px = P[:, 0, None] + c * fp[:, 0] - sn * fp[:, 1]
-        py = P[:, 1, None] + sn * fp[:, 0] + c * fp[:, 1]
-        fx, fy = (px - s.x0) / s.cell, (py - s.y0) / s.cell
-        ci = np.clip(np.floor(fx).astype(int), 0, s.nx - 1)
-        ri = np.clip(np.floor(fy).astype(int), 0, s.ny - 1)
-        m[i0:i0 + 1024] = (flat[field.cell_index(ri, ci)] - np.hypot(fx - ci - 0.5, fy - ri - 0.5) * s.cell).min(axis=1)
-    edge = np.where(m > 0.0, np.sqrt(np.maximum(m * m - 0.25 * sp * sp, 0.0)), m)
+    g = np.concatenate([[s.x0, s.y0, s.cell, s.nx, s.ny], field.tiles_flat]).astype(float)
+    P = np.ascontiguousarray(np.asarray(poses, float).reshape(-1, 3))
+    edge = np.empty(len(P))
+    path_bounds(np.ascontiguousarray(base.reshape(-1)), g, fpr.offs, fpr.outer, fpr.half_step, 0.5 * width_m,
+                fpr.boundary, fpr.spacing, P, edge)
     if obstacles is None or obstacles.n == 0:
         return edge
     out = edge.copy()
@@ -496,7 +503,8 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     # the clearance cost's reach: samples farther than this beyond the margin cost nothing
     reach = (max(cfg.clearance_reach_m, 0.0) if cfg.clearance_weight > 0.0 else 0.0) + 1e-9
     fpa = (fpr.offs, np.array([fpr.outer, fpr.inner, fpr.rho, fpr.boundary_thr, fpr.margin,
-                               0.5 * length_m, 0.5 * width_m, cfg.sample_spacing_m, reach]))
+                               0.5 * length_m, 0.5 * width_m, cfg.sample_spacing_m, reach,
+                               math.sqrt(2.0) * s.cell]))
     edge = field.edge if obstacles is not None else None
     use_exact = edge is not None
     eflat = np.ascontiguousarray(edge.reshape(-1)) if edge is not None else flat
@@ -555,8 +563,9 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     clear = path_clearance(field, poses, length_m, width_m, obstacles)
     mc = float(clear.min())
     # the search holds the margin at samples where no footprint point moves more than
-    # cfg.sample_spacing_m; between two of them the clearance can dip by half that move (runs show
-    # dips of about a millimetre); more than that would be a bug in the bounds, not a user error
+    # cfg.sample_spacing_m, by the bound path_clearance reads; between two of them the clearance can
+    # dip by half that move (runs show dips of about a millimetre); more than that would be a bug in
+    # the bounds, not a user error
     if mc < margin - 0.5 * cfg.sample_spacing_m - 1e-6:
         raise RuntimeError(f"hybrid A* path keeps only {mc:.3f} m < margin {margin:.3f} m")
     steps = np.hypot(*np.diff(poses[:, :2], axis=0).T)

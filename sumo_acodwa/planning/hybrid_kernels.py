@@ -40,7 +40,7 @@ warnings.filterwarnings("ignore", message="Code running in object mode won't all
 #: :attr:`~sumo_acodwa.planning.grid.TiledArray.geometry`)
 Tiled: TypeAlias = "tuple[np.ndarray, np.ndarray]"
 #: the pose check's footprint: the axis points' offsets (n,) and (outer, inner, rho, boundary threshold, margin,
-#: half length, half width, sample spacing, clearance reach)
+#: half length, half width, sample spacing, clearance reach, the lookups' slack)
 Footprint: TypeAlias = "tuple[np.ndarray, np.ndarray]"
 #: the obstacles in a bucket grid (:func:`~sumo_acodwa.planning.hybrid_astar.exact_buckets`): verts (P, V, 2),
 #: nverts (P,), discs (D, 3), the bucket grid (5,), bucket starts, items
@@ -192,13 +192,42 @@ def _boundary_clear(flat: np.ndarray, g: np.ndarray, bnd: np.ndarray, bthr: floa
 
 
 @kernel
+def footprint_bound(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, outer: float, half_step: float, hw: float,
+                    bnd: np.ndarray, spacing: float, x: float, y: float, th: float) -> float:
+    """The rectangle's clearance on the field (a lower bound on the true one wherever the field's
+    cell values are never above the true distance): the better of two bounds. The axis discs':
+    ``min d_k - outer``. The boundary points' (``bnd``, ``spacing`` apart): ``sqrt(m^2 - spacing^2 / 4)``
+    for their least reading ``m`` (every point of a side lies within ``spacing / 2`` of two of them),
+    valid only when ``min d_k > rho = hypot(half_step, hw - bb)`` rules out an obstacle wholly inside
+    the rectangle (its points lie deeper than ``bb`` inside, so within ``rho`` of an axis point).
+    :func:`pose_free` accepts a pose only when this reaches the margin (its ``rho`` is that of the
+    margin, never below this one), and the path's final check
+    (:func:`~sumo_acodwa.planning.hybrid_astar.path_clearance`) reads this same bound."""
+    c = math.cos(th)
+    s = math.sin(th)
+    D = _axis_min(flat, g, offs, x, y, c, s)
+    lb = D - outer
+    m = 1e18
+    for k in range(bnd.shape[0]):
+        bx = bnd[k, 0]
+        by = bnd[k, 1]
+        m = min(m, _lookup(flat, g, x + c * bx - s * by, y + s * bx + c * by))
+    bb = math.sqrt(max(m * m - 0.25 * spacing * spacing, 0.0)) if m > 0.0 else m
+    if D <= math.hypot(half_step, max(hw - bb, 0.0)):
+        return lb
+    return max(lb, bb)
+
+
+@kernel
 def pose_free(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, outer: float, inner: float, rho: float, bnd: np.ndarray,
               bthr: float, margin: float, x: float, y: float, th: float, use_exact: bool, eflat: np.ndarray, ex: Buckets,
               hl: float, hw: float) -> tuple[bool, float]:
     """(free, lb): whether the rectangle keeps ``margin``, and its axis-disc bound ``lb``.
 
-    With ``use_exact`` the ambiguous band is decided by the road-edge field ``eflat`` (bounds, as
-    below) and exact geometry against the obstacles; else by the boundary points on ``flat``.
+    The field's part is :func:`footprint_bound` >= ``margin``, tested cheaply: the axis discs first,
+    then the boundary points against ``bthr = sqrt(margin^2 + spacing^2 / 4)``, stopping at the first
+    point below it. With ``use_exact`` the ambiguous band is decided by the road-edge field ``eflat``
+    that way and by exact geometry against the obstacles; else by the boundary points on ``flat``.
     """
     c = math.cos(th)
     s = math.sin(th)
@@ -218,6 +247,15 @@ def pose_free(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, outer: float, i
     if D <= rho or not _boundary_clear(flat, g, bnd, bthr, x, y, c, s):
         return False, lb
     return True, max(lb, margin)
+
+
+@kernel
+def path_bounds(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, outer: float, half_step: float, hw: float,
+                bnd: np.ndarray, spacing: float, poses: np.ndarray, out: np.ndarray) -> None:
+    """:func:`footprint_bound` at every pose ``(N, 3)`` into ``out (N,)``."""
+    for i in range(poses.shape[0]):
+        out[i] = footprint_bound(flat, g, offs, outer, half_step, hw, bnd, spacing, poses[i, 0], poses[i, 1],
+                                 poses[i, 2])
 
 
 @kernel
@@ -370,14 +408,17 @@ def _arc_free(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, 
     """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th). ``mask``: (flat tiled
     corridor mask, its geometry), read when ``use_mask``.
 
-    No footprint point moves more than ``spacing = fpa[1][7]`` between two samples, and the
-    rectangle's clearance is 1-Lipschitz in that move; so a sample whose bound ``lb`` exceeds
-    ``margin + reach + k * spacing`` proves the next ``k`` samples free and beyond the clearance
-    cost's reach ``fpa[1][8]`` (their bounds could not change the arc's cost): they are only checked
-    against the corridor mask. In the open that skips most samples."""
+    No footprint point moves more than ``spacing = fpa[1][7]`` between two samples, and the axis
+    points' distances are 1-Lipschitz in that move; so a sample whose bound ``lb`` exceeds
+    ``margin + reach + slack + k * spacing`` proves the next ``k`` samples free and beyond the
+    clearance cost's reach ``fpa[1][8]`` (their bounds could not change the arc's cost): they are
+    only checked against the corridor mask. In the open that skips most samples. ``slack = fpa[1][9]``
+    (a cell's diagonal) is what a lookup can read below the true distance: so the bound the path's
+    final check reads at a skipped sample (:func:`footprint_bound`) still reaches the margin."""
     offs = fpa[0]
     outer, inner, rho, bthr, margin = fpa[1][0], fpa[1][1], fpa[1][2], fpa[1][3], fpa[1][4]
     hl, hw, spacing, reach = fpa[1][5], fpa[1][6], fpa[1][7], fpa[1][8]
+    slack = fpa[1][9]
     use_exact, eflat, ex_ = xb
     lbmin = 1e18
     ex, ey, eth = x, y, th
@@ -392,7 +433,7 @@ def _arc_free(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, 
             return False, lbmin, ex, ey, eth
         if lb < lbmin:
             lbmin = lb
-        spare = (lb - margin - reach) / spacing
+        spare = (lb - margin - reach - slack) / spacing
         k = int(spare) if spare > 0.0 else 0
         if k > n_sub - i:
             k = n_sub - i
