@@ -3,8 +3,9 @@
 For corridor_dense / corridor_very_dense (250 m) and the plaza (paper_3), reads the
 static obstacles through SUMO, builds the clearance field once, then times
 ``hybrid_astar`` at margins 0.2 and 0.4 m, forward only and with reverse, and the
-whole ``classify_passage`` (field build included). The first call compiles the
-numba kernels (cached on disk afterwards); it is run once before timing.
+whole ``classify_passage`` (field build included). The times are CPU seconds of this process
+(``time.process_time``: the machine is shared, wall time would time the others too). The first call
+compiles the numba kernels (cached on disk afterwards); it is run once before timing.
 
     python benchmarks/bench_hybrid.py [--repeat 3]
 """
@@ -51,10 +52,10 @@ def main() -> None:
     cfg = Config()
     for name in ("corridor_dense", "corridor_very_dense", "paper_3"):
         area, static, start, goal = load_field(name)
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         field = passage_field(area, static, start[:2], goal, 0.1, 30.0, 3.0)
-        t_field = time.perf_counter() - t0
-        print(f"{name}: {static.n} obstacles, field {field.spec.nx}x{field.spec.ny} built in {t_field:.2f} s")
+        t_field = time.process_time() - t0
+        print(f"{name}: {static.n} obstacles, field {field.spec.nx}x{field.spec.ny} built in {t_field:.2f} s CPU")
         for margin in (0.2, 0.4):
             for rev in (False, True):
                 with contextlib.suppress(NoPathError):
@@ -62,18 +63,18 @@ def main() -> None:
                 times = []
                 res = "no path"
                 for _ in range(args.repeat):
-                    t0 = time.perf_counter()
+                    t0 = time.process_time()
                     try:
                         p = hybrid_astar(field, start, goal, 4.5, 1.8, cfg.vehicle, cfg.hybrid, static, margin, rev)
                         res = (f"length {p.length_m:6.1f} m, min clearance {p.min_clearance_m:.3f} m, "
                                f"{p.expansions} expansions, {p.cusps} cusps")
                     except NoPathError as exc:
                         res = f"no path ({exc.detail})"
-                    times.append(time.perf_counter() - t0)
-                print(f"  margin {margin:.1f} reverse {str(rev):5}: median {statistics.median(times):.3f} s  {res}")
-        t0 = time.perf_counter()
+                    times.append(time.process_time() - t0)
+                print(f"  margin {margin:.1f} reverse {str(rev):5}: median {statistics.median(times):.3f} s CPU  {res}")
+        t0 = time.process_time()
         ps = classify_passage(area, static, start, goal)
-        print(f"  classify_passage: {ps.kind} in {time.perf_counter() - t0:.2f} s (field build included)")
+        print(f"  classify_passage: {ps.kind} in {time.process_time() - t0:.2f} s CPU (field build included)")
 
 
 if __name__ == "__main__":
