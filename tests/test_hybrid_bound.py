@@ -17,7 +17,13 @@ from sumo_acodwa.config import Config
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Disc, Rect, ShapeSet
 from sumo_acodwa.planning.clearance_field import ClearanceField
-from sumo_acodwa.planning.hybrid_astar import Footprint, exact_buckets, hybrid_astar, path_clearance
+from sumo_acodwa.planning.hybrid_astar import (
+    Footprint,
+    exact_buckets,
+    held_clearance,
+    hybrid_astar,
+    path_clearance,
+)
 from sumo_acodwa.planning.hybrid_kernels import pose_free
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.raster import GridSpec
@@ -166,8 +172,9 @@ def test_the_recovery_search_of_the_berlin_fleet_run_finds_a_path_that_keeps_its
     commuter.6's recovery plan at t = 198.1 s (margin 0.150 m, reverse on, the lane map). The search's
     pose test accepted pose 3038 of its path on the axis discs' bound (0.151 m) and the final check read
     the boundary points' (0.099 m; the exact clearance there is 0.276 m): "hybrid A* path keeps only
-    0.099 m < margin 0.150 m", an internal error. Both now read one bound: a path, every pose of which
-    keeps the margin by the check and by exact geometry (obstacles, and the road edge's segments)."""
+    0.099 m < margin 0.150 m", an internal error. Both now read one bound: a path whose every pose
+    keeps the margin by the check and, at the 200 poses nearest it, by exact geometry (the obstacles,
+    and the road edge's segments), where the bound is never above the exact value."""
     z, area, obstacles, lanes, field = load_case(Path(__file__).parent / "data" / "hybrid_bound"
                                                  / "berlin_commuter6_recovery.npz")
     cfg = Config()
@@ -180,13 +187,14 @@ def test_the_recovery_search_of_the_berlin_fleet_run_finds_a_path_that_keeps_its
                      off_route_cost=float(z["off_route"]), lane_body_cost=float(z["lane_body"]))
     assert np.hypot(*(p.poses[-1, :2] - z["goal"])) <= float(z["goal_tolerance"]) + 1e-6
     check = path_clearance(field, p.poses, L_, W_, obstacles)
-    assert check.min() >= margin - 1e-9 and p.min_clearance_m == check.min()
+    held = held_clearance(check, hyb.sample_spacing_m)
+    assert held.min() >= margin - 1e-9 and p.min_clearance_m == held.min()
     seg = boundary_segments(area, field)
     s = field.spec
     road = area.geom.intersection(shapely.box(s.x0 + s.cell, s.y0 + s.cell, s.x0 + (s.nx - 1) * s.cell,
                                               s.y0 + (s.ny - 1) * s.cell))
     shapely.prepare(road)
-    near = np.argsort(check)[:200]          # the poses nearest the margin by the check, exactly
+    near = np.argsort(check)[:200]          # the poses nearest the margin by the bound, exactly
     edge = np.array([exact_edge_clearance(p.poses[i], seg, lambda xy: shapely.contains_xy(road, *xy))
                      for i in near])
     assert edge.min() >= margin and obstacles.rect_distance(p.poses, L_, W_).min() >= margin - 1e-9

@@ -47,6 +47,7 @@ from sumo_acodwa.planning.hybrid_kernels import (
     _mark_disc_tiles,
     _stamp,
     dijkstra,
+    hold_lipschitz,
     path_bounds,
     pose_free,
     search,
@@ -392,6 +393,18 @@ def path_clearance(field: ClearanceField, poses: np.ndarray, length_m: float, wi
     return out
 
 
+def held_clearance(clear: np.ndarray, spacing_m: float) -> np.ndarray:
+    """A lower bound on the clearance at each of a path's samples ``(N,)`` from lower bounds at them
+    (``clear``, :func:`path_clearance`), no footprint point moving more than ``spacing_m`` from one
+    sample to the next: the clearance is 1-Lipschitz in that move, so a sample holds at least its
+    neighbour's bound less ``spacing_m`` per sample between them. That is how the search proves the
+    samples of an arc it skips (:func:`~sumo_acodwa.planning.hybrid_kernels._arc_free`); the field's
+    bound there can read up to a cell's diagonal less than at the sample that proved them."""
+    held = np.array(clear, float)
+    hold_lipschitz(held, float(spacing_m))
+    return held
+
+
 #: lane samples per metre of arc are one per this [m] (the lane map's cell is 0.25-0.5 m)
 LANE_SAMPLE_M = 0.25
 
@@ -503,8 +516,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     # the clearance cost's reach: samples farther than this beyond the margin cost nothing
     reach = (max(cfg.clearance_reach_m, 0.0) if cfg.clearance_weight > 0.0 else 0.0) + 1e-9
     fpa = (fpr.offs, np.array([fpr.outer, fpr.inner, fpr.rho, fpr.boundary_thr, fpr.margin,
-                               0.5 * length_m, 0.5 * width_m, cfg.sample_spacing_m, reach,
-                               math.sqrt(2.0) * s.cell]))
+                               0.5 * length_m, 0.5 * width_m, cfg.sample_spacing_m, reach]))
     edge = field.edge if obstacles is not None else None
     use_exact = edge is not None
     eflat = np.ascontiguousarray(edge.reshape(-1)) if edge is not None else flat
@@ -560,12 +572,12 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
         raise err((sx, sy), (gx, gy), f"hybrid A* ({why} after {expansions} expansions, "
                   f"margin {margin:.2f} m, reverse {'on' if rev else 'off'})")
     poses, dirs = _sample_path(nodes, parents, int(end), ctypes, clens, status == 2, cfg.step_m, ds, R)
-    clear = path_clearance(field, poses, length_m, width_m, obstacles)
+    clear = held_clearance(path_clearance(field, poses, length_m, width_m, obstacles), cfg.sample_spacing_m)
     mc = float(clear.min())
-    # the search holds the margin at samples where no footprint point moves more than
-    # cfg.sample_spacing_m, by the bound path_clearance reads; between two of them the clearance can
-    # dip by half that move (runs show dips of about a millimetre); more than that would be a bug in
-    # the bounds, not a user error
+    # the search holds the margin at the samples, by the bound path_clearance reads or (samples it
+    # skipped) by a sample before them, as held_clearance does; no footprint point moves more than
+    # cfg.sample_spacing_m between two of them, and the clearance can dip by half that move between
+    # (runs show dips of about a millimetre); more than that would be a bug in the bounds, not a user error
     if mc < margin - 0.5 * cfg.sample_spacing_m - 1e-6:
         raise RuntimeError(f"hybrid A* path keeps only {mc:.3f} m < margin {margin:.3f} m")
     steps = np.hypot(*np.diff(poses[:, :2], axis=0).T)

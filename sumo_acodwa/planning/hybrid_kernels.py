@@ -40,7 +40,7 @@ warnings.filterwarnings("ignore", message="Code running in object mode won't all
 #: :attr:`~sumo_acodwa.planning.grid.TiledArray.geometry`)
 Tiled: TypeAlias = "tuple[np.ndarray, np.ndarray]"
 #: the pose check's footprint: the axis points' offsets (n,) and (outer, inner, rho, boundary threshold, margin,
-#: half length, half width, sample spacing, clearance reach, the lookups' slack)
+#: half length, half width, sample spacing, clearance reach)
 Footprint: TypeAlias = "tuple[np.ndarray, np.ndarray]"
 #: the obstacles in a bucket grid (:func:`~sumo_acodwa.planning.hybrid_astar.exact_buckets`): verts (P, V, 2),
 #: nverts (P,), discs (D, 3), the bucket grid (5,), bucket starts, items
@@ -259,6 +259,16 @@ def path_bounds(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, outer: float,
 
 
 @kernel
+def hold_lipschitz(held: np.ndarray, step: float) -> None:
+    """In place: each value at least its neighbour's less ``step`` per place between them (a forward
+    and a backward pass)."""
+    for i in range(1, held.shape[0]):
+        held[i] = max(held[i], held[i - 1] - step)
+    for i in range(held.shape[0] - 2, -1, -1):
+        held[i] = max(held[i], held[i + 1] - step)
+
+
+@kernel
 def _mark_disc_tiles(sr: np.ndarray, sc: np.ndarray, R: int, nx: int, ny: int, ntx: int, keep: np.ndarray) -> None:
     """Mark (``keep``, flat over the tile index) every tile the box of radius ``R`` cells around a seed meets."""
     for k in range(sr.shape[0]):
@@ -408,17 +418,15 @@ def _arc_free(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, 
     """Check an arc at ``n_sub`` samples: (free, min axis lb, end x, y, th). ``mask``: (flat tiled
     corridor mask, its geometry), read when ``use_mask``.
 
-    No footprint point moves more than ``spacing = fpa[1][7]`` between two samples, and the axis
-    points' distances are 1-Lipschitz in that move; so a sample whose bound ``lb`` exceeds
-    ``margin + reach + slack + k * spacing`` proves the next ``k`` samples free and beyond the
-    clearance cost's reach ``fpa[1][8]`` (their bounds could not change the arc's cost): they are
-    only checked against the corridor mask. In the open that skips most samples. ``slack = fpa[1][9]``
-    (a cell's diagonal) is what a lookup can read below the true distance: so the bound the path's
-    final check reads at a skipped sample (:func:`footprint_bound`) still reaches the margin."""
+    No footprint point moves more than ``spacing = fpa[1][7]`` between two samples, and the
+    rectangle's clearance is 1-Lipschitz in that move; so a sample whose bound ``lb`` exceeds
+    ``margin + reach + k * spacing`` proves the next ``k`` samples free and beyond the clearance
+    cost's reach ``fpa[1][8]`` (their bounds could not change the arc's cost): they are only checked
+    against the corridor mask. In the open that skips most samples. The path's final check holds
+    them by the same step (:func:`~sumo_acodwa.planning.hybrid_astar.held_clearance`)."""
     offs = fpa[0]
     outer, inner, rho, bthr, margin = fpa[1][0], fpa[1][1], fpa[1][2], fpa[1][3], fpa[1][4]
     hl, hw, spacing, reach = fpa[1][5], fpa[1][6], fpa[1][7], fpa[1][8]
-    slack = fpa[1][9]
     use_exact, eflat, ex_ = xb
     lbmin = 1e18
     ex, ey, eth = x, y, th
@@ -433,7 +441,7 @@ def _arc_free(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, 
             return False, lbmin, ex, ey, eth
         if lb < lbmin:
             lbmin = lb
-        spare = (lb - margin - reach - slack) / spacing
+        spare = (lb - margin - reach) / spacing
         k = int(spare) if spare > 0.0 else 0
         if k > n_sub - i:
             k = n_sub - i
