@@ -22,7 +22,9 @@ Obstacles:
   puts them (:class:`~sumo_acodwa.prediction.PathPrediction`); a vehicle off the
   lanes (a moveToXY'd car off the road) at constant velocity, and so is an automated
   vehicle that another scene of the simulation commanded backwards (SUMO reports it at
-  speed 0; :data:`_COMMANDED` has the signed speed);
+  speed 0; :data:`_COMMANDED` has the signed speed); an automated vehicle that another scene
+  put off every lane is missing from SUMO's context results and is read by its own
+  variables (:data:`_COMMANDED`);
 - the drivable area (:func:`drivable_area`) is the union of the network's lanes
   that allow passenger cars, their internal lanes and junction shapes, closed
   against SUMO's rounding slivers, optionally restricted to a corridor around
@@ -39,7 +41,7 @@ import logging
 import math
 from collections.abc import Collection, Iterable, Iterator, Sequence
 from pathlib import Path
-from typing import Any, TypeAlias
+from typing import Any, NamedTuple, TypeAlias
 
 import numpy as np
 import shapely
@@ -332,11 +334,28 @@ PATH_BACK_M = 5.0
 ACCEL_HOLD_S = 0.0
 
 
-#: the speeds [m/s, signed] each scene of a simulation commanded its vehicle in its last two steps, with
-#: the simulation times [s] of the commands (newest first), by connection (``id``) and vehicle: SUMO reports a vehicle that moveToXY moves backwards
-#: (a recovery backing up) at speed 0, so the cars behind it, reading SUMO, took it for standing while it
-#: backed into them (tests/test_fleet_queue.py); a scene reads a vehicle commanded to reverse from here
-_COMMANDED: dict[int, dict[str, tuple[float, float, float, float]]] = {}
+class Commanded(NamedTuple):
+    """What a scene commanded its vehicle in its last two steps: the simulation times [s] of the
+    commands and the speeds [m/s, signed] (newest first), and the centre [m] of the newest."""
+
+    t: float
+    v: float
+    t_prev: float
+    v_prev: float
+    x: float
+    y: float
+
+
+#: every scene's last commands (:class:`Commanded`), by connection (``id``) and vehicle: the automated
+#: vehicles of a simulation, which SUMO's context subscriptions do not fully report.
+#: - SUMO reports a vehicle that moveToXY moves backwards (a recovery backing up) at speed 0, so the
+#:   cars behind it, reading SUMO, took it for standing while it backed into them
+#:   (tests/test_fleet_queue.py); a scene reads a vehicle commanded to reverse from here.
+#: - A vehicle moveToXY puts off every lane (lane "", a car turning wide in a junction, one pulled
+#:   beside the road) is in no other vehicle's context subscription results: an agent backed into
+#:   another standing 0.45 m behind it that way (tests/test_scene_offlane.py); a scene reads the
+#:   commanded vehicles near it that its subscription leaves out by their own variables.
+_COMMANDED: dict[int, dict[str, Commanded]] = {}
 
 
 class StepReads:
@@ -604,7 +623,8 @@ class Scene:
 
     def moving(self) -> ShapeSet:
         """Vehicles near the ego that are not stopped, with their velocities and paths ahead."""
-        res = self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {}
+        res = dict(self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {})
+        res.update(self._off_lanes(res))
         reversing = self._reversing(res)
         rects, paths, speed, accel, v_max = [], [], [], [], []
         for vid, var in res.items():
@@ -632,6 +652,32 @@ class Scene:
                                                       [r.yaw for r in rects], [r.length for r in rects],
                                                       ACCEL_HOLD_S))
 
+    def _off_lanes(self, res: dict) -> dict[str, dict[int, Any]]:
+        """The vehicles other scenes of this simulation command (:data:`_COMMANDED`) that are within
+        ``run.context_radius_m`` of the ego but missing from its context results ``res`` (moveToXY put
+        them off the lanes), with the context variables read one by one."""
+        mine = _COMMANDED.get(id(self.c))
+        if not mine or mine.keys() <= {self.ego_id}:
+            return {}
+        cx, cy, _ = self.ego_pose()
+        reach = self.context_radius_m + 10.0     # the commanded centre is a step old: room for a step's travel
+        out: dict[str, dict[int, Any]] = {}
+        get = self.c.vehicle
+        for vid, cmd in mine.items():
+            if vid in res or vid == self.ego_id or math.hypot(cmd.x - cx, cmd.y - cy) > reach:
+                continue
+            try:
+                fx, fy = get.getPosition(vid)
+                if math.hypot(fx - cx, fy - cy) > self.context_radius_m + 0.5 * float(get.getLength(vid)):
+                    continue
+                out[vid] = {VAR_POSITION: (fx, fy), VAR_ANGLE: get.getAngle(vid), VAR_SPEED: get.getSpeed(vid),
+                            VAR_LENGTH: get.getLength(vid), VAR_WIDTH: get.getWidth(vid),
+                            VAR_LANE_ID: get.getLaneID(vid), VAR_LANEPOSITION: get.getLanePosition(vid),
+                            VAR_ACCELERATION: get.getAcceleration(vid), VAR_ALLOWED_SPEED: get.getAllowedSpeed(vid)}
+            except self.b.error:       # it has left the simulation since its scene's last command
+                continue
+        return out
+
     def _reversing(self, res: dict) -> dict[str, float]:
         """The vehicles among ``res`` (context results) that another scene of this simulation commanded
         backwards in the last step, with that speed [m/s, < 0] (:data:`_COMMANDED`)."""
@@ -640,7 +686,7 @@ class Scene:
             return {}
         now, dt = float(self.c.simulation.getTime()), float(self.c.simulation.getDeltaT())
         out = {}
-        for vid, (t, v, t_prev, v_prev) in mine.items():
+        for vid, (t, v, t_prev, v_prev, _, _) in mine.items():
             if vid not in res or vid == self.ego_id:
                 continue
             if not 0.0 < now - t <= dt + 1e-9:      # its scene has commanded it already in this step
@@ -676,8 +722,9 @@ class Scene:
         """Put the ego at a centre pose with a speed (takes effect at the next step)."""
         fx, fy, ang = centre_to_front(x, y, yaw, self.length)
         mine = _COMMANDED.setdefault(id(self.c), {})
-        last = mine.get(self.ego_id, (math.nan, 0.0, math.nan, 0.0))
-        mine[self.ego_id] = (float(self.c.simulation.getTime()), float(v), last[0], last[1])
+        last = mine.get(self.ego_id)
+        mine[self.ego_id] = Commanded(float(self.c.simulation.getTime()), float(v),
+                                      last.t if last else math.nan, last.v if last else 0.0, x, y)
         self.c.vehicle.setSpeed(self.ego_id, max(0.0, v))
         self.c.vehicle.moveToXY(self.ego_id, "", -1, fx, fy, ang, keepRoute=KEEP_ROUTE_EXACT_OFFROAD)
 
