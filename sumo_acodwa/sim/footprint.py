@@ -22,7 +22,14 @@ drives against that lane, towards the vehicle (SUMO takes it for a leader drivin
 SUMO's speed mode still bounds the command by the
 vehicle's own car-following and deceleration, so it only ever slows the car
 down, never harder than the car can brake. The hold is released (``setSpeed(-1)``) as soon as
-the ego's body leaves that lane. ``run.traffic_sees_footprint = false`` switches it off (a
+the ego's body leaves that lane.
+
+SUMO's lane change is a jump sideways within one step, checked only against the vehicles SUMO has
+on the target lane: a car standing beside an ego whose body reaches into the car's neighbour lane
+(a queue across two lanes, an ego pulling out) jumped into it (the penetration study at 100 %).
+A vehicle on another lane of an edge whose lane the body covers, alongside the covered stretch
+(within :data:`KEEP_LANE_M`), therefore keeps its lane (lane change mode 0) until it is no longer
+alongside; its own mode is then given back. ``run.traffic_sees_footprint = false`` switches it off (a
 vehicle the user's script commands by ``setSpeed`` would otherwise lose its speed).
 """
 
@@ -45,6 +52,11 @@ BAND_MARGIN_M = 0.3
 HOLD_EXTRA_M = 3.0
 #: width assumed for the vehicles on a lane when the band is computed [m]
 CAR_WIDTH_M = 1.8
+#: a vehicle on another lane of an edge whose lane the ego's body covers keeps its lane while its
+#: front or rear is alongside the covered stretch or within this of it [m]
+KEEP_LANE_M = 5.0
+#: the lane change mode of a vehicle kept in its lane: no lane change of its own (SUMO's bits 0-9 off)
+LANE_CHANGE_MODE_KEEP = 0
 #: spacing of the sampled points along the ego's outline [m]
 SAMPLE_SPACING_M = 0.5
 #: :class:`LaneLocator` indexes the lanes this much beyond the band, so that a point it calls far
@@ -323,18 +335,27 @@ class FootprintLeader:
         self.egos = egos if egos is not None else {ego_id}
         self.dt_s = float(conn.simulation.getDeltaT())
         self.held: dict[str, float] = {}   # vehicle id -> the speed it is held to [m/s]
+        self.kept: dict[str, int] = {}     # vehicle id -> its lane change mode before it was kept in its lane
+        self._beside: set[str] = set()     # the vehicles beside the body at the last :meth:`wanted`
+        self._lanes_of: dict[str, int] = {}
         self.locator: LaneLocator | None = None   # the network's shared one, from the first step on
         self.events = 0                      # steps in which some vehicle was held
         self.asked = 0                       # points SUMO was asked about (convertRoad)
 
     def covered(self, x: float, y: float, yaw: float, occupied_only: bool = False) -> dict[str, float]:
-        """Lane id -> the lane position [m] of the first point of the ego's body in that lane's band.
+        """Lane id -> the lane position [m] of the first point of the ego's body in that lane's band
+        (:meth:`spans`' first)."""
+        return {lane: lo for lane, (lo, _) in self.spans(x, y, yaw, occupied_only).items()}
+
+    def spans(self, x: float, y: float, yaw: float, occupied_only: bool = False) -> dict[str, tuple[float, float]]:
+        """Lane id -> the lane positions [m] of the first and the last point of the ego's body in that
+        lane's band.
 
         ``occupied_only``: the lanes a vehicle the ego may hold could be behind; a point SUMO would be
         asked about is left out when no lane that may be its answer (:meth:`LaneLocator.candidates`)
         nor a lane leading into one carries a vehicle other than the egos (SUMO's search costs half a
         millisecond a point; such a point holds nobody whatever SUMO answers)."""
-        out: dict[str, float] = {}
+        out: dict[str, tuple[float, float]] = {}
         band = 0.5 * CAR_WIDTH_M + BAND_MARGIN_M
         pts = footprint_points(x, y, yaw, self.length, self.width)
         if self.locator is None:
@@ -360,7 +381,8 @@ class FootprintLeader:
             if math.hypot(px - cx, py - cy) > band:
                 continue
             lane = f"{edge}_{idx}"
-            out[lane] = min(out.get(lane, math.inf), float(pos))
+            lo, hi = out.get(lane, (math.inf, -math.inf))
+            out[lane] = (min(lo, float(pos)), max(hi, float(pos)))
         return out
 
     def _occupied(self, x: float, y: float) -> bool:
@@ -413,7 +435,7 @@ class FootprintLeader:
         driving the lane's way at ``v``, away from them (stress field 1199: the ego drove against
         the oncoming lane its route used, the car braked only for where the ego was, and hit it
         when the ego had stopped in front of it)."""
-        want = self.wanted(x, y, yaw, v)
+        want, beside = self.wanted(x, y, yaw, v), self._beside
         for vid in list(self.held):
             if vid not in want:
                 self._set(vid, -1.0)
@@ -421,6 +443,12 @@ class FootprintLeader:
         for vid, v in want.items():
             self._set(vid, v)
             self.held[vid] = v
+        for vid in [vid for vid in self.kept if vid not in beside]:
+            self._keep_lane(vid, self.kept.pop(vid))
+        for vid in beside - self.kept.keys():
+            with contextlib.suppress(self.error):   # the vehicle has left
+                self.kept[vid] = int(self.c.vehicle.getLaneChangeMode(vid))
+                self._keep_lane(vid, LANE_CHANGE_MODE_KEEP)
         self.events += bool(want)
         return len(want)
 
@@ -430,7 +458,9 @@ class FootprintLeader:
         veh = self.c.vehicle
         self.reads.sync()
         want: dict[str, float] = {}
-        for lane, pos in self.covered(x, y, yaw, occupied_only).items():
+        spans = self.spans(x, y, yaw, occupied_only)
+        self._beside = self._beside_body(spans)
+        for lane, (pos, _) in spans.items():
             closing = self._closing(lane, pos, yaw, v)
             ego_way = closing * self.dt_s + closing * closing / (2.0 * self.ego_decel_mps2)
             for vid, gap in self._behind(lane, pos):
@@ -441,6 +471,40 @@ class FootprintLeader:
                 if v_safe < float(veh.getSpeed(vid)) + float(veh.getAccel(vid)) * self.dt_s:
                     want[vid] = min(want.get(vid, math.inf), v_safe)
         return want
+
+    def _beside_body(self, spans: dict[str, tuple[float, float]]) -> set[str]:
+        """The vehicles (not egos) on another lane of an edge whose lane the ego's body covers
+        (``spans``, :meth:`spans`), alongside the covered stretch within :data:`KEEP_LANE_M`: SUMO's
+        lane change is one step's jump sideways, safe only against the vehicles it has on the target
+        lane, and the ego it has on one lane alone."""
+        out: set[str] = set()
+        for lane, (lo, hi) in spans.items():
+            edge, _, idx = lane.rpartition("_")
+            for k in range(self._lane_count(edge)):
+                if str(k) == idx:
+                    continue
+                for vid in self.reads.lane_ids(f"{edge}_{k}"):
+                    if vid in self.egos or vid in out:
+                        continue
+                    with contextlib.suppress(self.error):
+                        front = float(self.c.vehicle.getLanePosition(vid))
+                        if front >= lo - KEEP_LANE_M and front - float(self.c.vehicle.getLength(vid)) <= hi + KEEP_LANE_M:
+                            out.add(vid)
+        return out
+
+    def _lane_count(self, edge: str) -> int:
+        n = self._lanes_of.get(edge)
+        if n is None:
+            try:
+                n = int(self.c.edge.getLaneNumber(edge))
+            except self.error:
+                n = 0
+            self._lanes_of[edge] = n
+        return n
+
+    def _keep_lane(self, vid: str, mode: int) -> None:
+        with contextlib.suppress(self.error):   # the vehicle has left
+            self.c.vehicle.setLaneChangeMode(vid, mode)
 
     def _closing(self, lane: str, pos: float, yaw: float, v: float) -> float:
         """How fast [m/s] the ego drives against ``lane``'s direction at ``pos`` (0 along it)."""
@@ -457,6 +521,9 @@ class FootprintLeader:
         for vid in self.held:
             self._set(vid, -1.0)
         self.held.clear()
+        for vid, mode in self.kept.items():
+            self._keep_lane(vid, mode)
+        self.kept.clear()
 
     def _set(self, vid: str, v: float) -> None:
         with contextlib.suppress(self.error):   # the vehicle has left
