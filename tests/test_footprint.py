@@ -193,3 +193,57 @@ def test_the_lane_locator_gives_sumos_convert_road_on_the_normal_lanes(scenario)
         assert counts["here"] > 0.4 * len(pts) and counts["far"] > 0.1 * len(pts), counts
     finally:
         libsumo.close()
+
+
+def _beside_scenario(tmp: Path) -> Path:
+    (tmp / "b.rou.xml").write_text(
+        '<routes><vType id="car" length="4.5" width="1.8"/><route id="e" edges="east"/>'
+        '<vehicle id="ego" type="car" route="e" depart="0" departPos="100" departLane="0"/>'
+        '<vehicle id="blk2" type="car" route="e" depart="0" departPos="128" departLane="2">'
+        '<stop lane="east_2" endPos="128" duration="1000"/></vehicle>'
+        '<vehicle id="blk3" type="car" route="e" depart="0" departPos="128" departLane="3">'
+        '<stop lane="east_3" endPos="128" duration="1000"/></vehicle>'
+        '<vehicle id="side" type="car" route="e" depart="0" departPos="120" departLane="2" departSpeed="0"/>'
+        '</routes>')
+    cfg = tmp / "b.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{NET}"/><route-files value="b.rou.xml"/></input>'
+                   '<time><step-length value="0.1"/></time></configuration>')
+    return cfg
+
+
+@pytest.mark.parametrize("keep", [True, False])
+def test_a_car_beside_the_body_keeps_its_lane(tmp_path, keep):
+    """The ego stands with its centre 0.02 m inside east_0 (SUMO has it there) and its left side
+    0.88 m into east_1; beside it, in east_2, a car stands behind a stopped one (east_3 is shut too).
+    SUMO's driver jumps sideways into east_1, free as SUMO sees it, into the ego's body (exact
+    distance 0); with the footprint it keeps east_2 while it is alongside (its lane change mode 0),
+    and its own mode (1621) comes back once the ego has left."""
+    import libsumo
+    import sumolib
+    ego = (120.0, -10.52, 0.0)   # east_0 | east_1 at y = -10.5; east_1's band reaches y = -9.95
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(_beside_scenario(tmp_path)), *be.SUMO_DEFAULTS])
+    try:
+        libsumo.simulationStep()
+        leader = FootprintLeader(libsumo, libsumo.TraCIException, "ego", read_net(NET), L, W)
+        libsumo.vehicle.setSpeedMode("ego", 32)
+        least, lanes = math.inf, set()
+        for k in range(120):
+            pose = ego if k < 100 else (60.0, -12.25, 0.0)     # the ego leaves at 10 s
+            libsumo.vehicle.moveToXY("ego", "", -1, *centre_to_front(*pose, L), keepRoute=2)
+            libsumo.vehicle.setSpeed("ego", 0.0)
+            if keep:
+                leader.update(*pose)
+            libsumo.simulationStep()
+            if k < 100:
+                fx, fy = libsumo.vehicle.getPosition("side")
+                side = Rect(*front_to_centre(fx, fy, libsumo.vehicle.getAngle("side"), L), L, W)
+                least = min(least, float(ShapeSet.from_shapes([side]).rect_distance(np.array([ego]), L, W).min()))
+                lanes.add(libsumo.vehicle.getLaneID("side"))
+                assert libsumo.vehicle.getLaneID("ego") == "east_0"
+        if keep:
+            assert lanes == {"east_2"} and least > 3.0
+            assert libsumo.vehicle.getLaneChangeMode("side") == 1621 and not leader.kept
+        else:
+            assert "east_1" in lanes and least == 0.0
+    finally:
+        libsumo.close()
