@@ -247,3 +247,31 @@ def test_a_car_beside_the_body_keeps_its_lane(tmp_path, keep):
             assert "east_1" in lanes and least == 0.0
     finally:
         libsumo.close()
+
+
+def test_one_egos_release_does_not_undo_anothers_hold(tmp_path):
+    """Two egos' holds on one board: the oncoming car is held to the least speed either wants (0),
+    one ego letting it go leaves it held by the other, and it drives on only once neither holds it."""
+    import libsumo
+    import sumolib
+
+    from sumo_acodwa.sim.footprint import HoldBoard
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(_scenario(tmp_path)), *be.SUMO_DEFAULTS])
+    try:
+        board = HoldBoard(libsumo, libsumo.TraCIException)
+        for _ in range(10):
+            libsumo.simulationStep()
+        board.hold("a", "onc", 0.0)
+        board.hold("b", "onc", 5.0)
+        speeds = []
+        for k in range(60):
+            if k == 10:
+                board.release("b", "onc")     # b, later in the step, lets it go: a still holds it
+            if k == 40:
+                board.release("a", "onc")
+            libsumo.simulationStep()
+            speeds.append(libsumo.vehicle.getSpeed("onc"))
+        assert max(speeds[35:40]) == 0.0          # braked (4.5 m/s², 3.1 s from 13.89 m/s) to a stop and held there
+        assert speeds[-1] > 1.0 and "onc" not in board.speeds
+    finally:
+        libsumo.close()

@@ -68,7 +68,7 @@ from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, Snapshot
 from sumo_acodwa.scenario.files import find_vehicle, parse_point
 from sumo_acodwa.sim import backend as be
-from sumo_acodwa.sim.footprint import FootprintLeader
+from sumo_acodwa.sim.footprint import FootprintLeader, HoldBoard
 from sumo_acodwa.sim.rules import Rules
 from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, StepReads, drivable_area, lane_map, read_net
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
@@ -101,7 +101,7 @@ class SharedWorld:
     (per route corridor), the POIs and polygons (:meth:`Scene.fixed`), and per planning area and
     box the lane map and the costmap's road-edge field (egos on one route, as a flow's vehicles,
     build them once: :meth:`lanes`, :meth:`edge_field`); and per simulation step the vehicles on
-    lanes and edges (:attr:`reads`)."""
+    lanes and edges (:attr:`reads`); the footprint holds of all its egos (:attr:`holds`)."""
 
     def __init__(self, net_file: str | Path) -> None:
         self.net_file = Path(net_file)
@@ -113,6 +113,7 @@ class SharedWorld:
         self._lanes: dict[tuple, LaneMap | None] = {}
         self._edges: dict[tuple, dict] = {}
         self.reads: StepReads | None = None   # the vehicles on lanes and edges, read once per step for all egos
+        self.holds: HoldBoard | None = None   # what every ego's footprint hold wants of SUMO's vehicles
 
     def road_bounds(self) -> tuple[float, float, float, float]:
         """x0, y0, x1, y1 [m] of every lane's (at its width) and junction's shape: no drivable point lies
@@ -464,8 +465,10 @@ class EgoAgent:
             world.reads = StepReads(c)
         world.reads.clear()   # an earlier simulation on this connection may have ended at this very time
         if cfg.run.traffic_sees_footprint:
+            if world.holds is None:
+                world.holds = HoldBoard(c, self.b.error)
             self.footprint = FootprintLeader(c, self.b.error, ego, net, scene.length, scene.width, world.egos,
-                                             cfg.vehicle.brake_decel_mps2, world.reads)
+                                             cfg.vehicle.brake_decel_mps2, world.reads, world.holds)
         # rules hook: the route as SUMO has it now (moveToXY off the lanes may replace it later)
         self.rules = Rules(c, net, ego, route_edges, cfg, scene.length, world.reads)
         if not (math.isfinite(sx) and math.isfinite(syaw)):

@@ -317,25 +317,75 @@ def _at_offset_3d(pts: np.ndarray, a: int, b: int, pos: float) -> tuple[float, f
     return pts[b - 1, 0], pts[b - 1, 1]
 
 
+class HoldBoard:
+    """What the footprint holds of every ego on one connection want of SUMO's vehicles: a vehicle is
+    held to the least speed any ego wants of it and kept in its lane while any ego keeps it, and is
+    given back (``setSpeed(-1)``, its own lane change mode) only when none does. Each ego writing
+    SUMO's speed itself, one ego's release, later in the same step, undid another's hold: a car
+    pulled away into an agent standing across its lane (the penetration study at 100 %)."""
+
+    def __init__(self, conn: Any, error: Any) -> None:
+        self.c, self.error = conn, error
+        self.speeds: dict[str, dict[str, float]] = {}          # vehicle -> ego -> the speed it wants [m/s]
+        self.keeps: dict[str, tuple[int, set[str]]] = {}       # vehicle -> (its own lane change mode, the egos)
+
+    def hold(self, ego: str, vid: str, v: float) -> None:
+        self.speeds.setdefault(vid, {})[ego] = v
+        self._speed(vid)
+
+    def release(self, ego: str, vid: str) -> None:
+        want = self.speeds.get(vid)
+        if want is not None and want.pop(ego, None) is not None:
+            if not want:
+                del self.speeds[vid]
+            self._speed(vid)
+
+    def keep(self, ego: str, vid: str) -> None:
+        if vid in self.keeps:
+            self.keeps[vid][1].add(ego)
+            return
+        with contextlib.suppress(self.error):   # the vehicle has left
+            self.keeps[vid] = (int(self.c.vehicle.getLaneChangeMode(vid)), {ego})
+            self.c.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_KEEP)
+
+    def free(self, ego: str, vid: str) -> None:
+        got = self.keeps.get(vid)
+        if got is None:
+            return
+        got[1].discard(ego)
+        if not got[1]:
+            del self.keeps[vid]
+            with contextlib.suppress(self.error):
+                self.c.vehicle.setLaneChangeMode(vid, got[0])
+
+    def _speed(self, vid: str) -> None:
+        want = self.speeds.get(vid)
+        with contextlib.suppress(self.error):   # the vehicle has left
+            self.c.vehicle.setSpeed(vid, min(want.values()) if want else -1.0)
+
+
 class FootprintLeader:
     """Holds the SUMO vehicles that would drive into the ego's body on a lane SUMO does not put
     it on (module doc); one per ego, :meth:`update` once per step after the ego's command."""
 
     def __init__(self, conn: Any, error: Any, ego_id: str, net: Any, length: float, width: float,
-                 egos: set[str] | None = None, ego_decel_mps2: float = 4.5, reads: StepReads | None = None) -> None:
+                 egos: set[str] | None = None, ego_decel_mps2: float = 4.5, reads: StepReads | None = None,
+                 board: HoldBoard | None = None) -> None:
         """``net``: the sumolib network (lanes leading into a lane); ``egos``: the vehicles the
         planner drives (never held: their speed is the planner's); ``ego_decel_mps2``: the ego's
         braking, for the way it still covers towards the held vehicles (:meth:`update`); ``reads``:
-        the vehicles on lanes as the agents of this connection share them per step (its own when None)."""
+        the vehicles on lanes as the agents of this connection share them per step (its own when None);
+        ``board``: the holds of every ego of this connection (its own when None)."""
         self.c, self.error, self.ego_id, self.net = conn, error, ego_id, net
         self.reads = reads if reads is not None else StepReads(conn)
+        self.board = board if board is not None else HoldBoard(conn, error)
         self._feeding: dict[str, tuple[str, ...]] = {}   # lane -> it and the lanes leading into it
         self.length, self.width = length, width
         self.ego_decel_mps2 = float(ego_decel_mps2)
         self.egos = egos if egos is not None else {ego_id}
         self.dt_s = float(conn.simulation.getDeltaT())
         self.held: dict[str, float] = {}   # vehicle id -> the speed it is held to [m/s]
-        self.kept: dict[str, int] = {}     # vehicle id -> its lane change mode before it was kept in its lane
+        self.kept: set[str] = set()        # the vehicles this ego keeps in their lanes
         self._beside: set[str] = set()     # the vehicles beside the body at the last :meth:`wanted`
         self._lanes_of: dict[str, int] = {}
         self.locator: LaneLocator | None = None   # the network's shared one, from the first step on
@@ -435,20 +485,19 @@ class FootprintLeader:
         driving the lane's way at ``v``, away from them (stress field 1199: the ego drove against
         the oncoming lane its route used, the car braked only for where the ego was, and hit it
         when the ego had stopped in front of it)."""
-        want, beside = self.wanted(x, y, yaw, v), self._beside
+        want, beside, board = self.wanted(x, y, yaw, v), self._beside, self.board
         for vid in list(self.held):
             if vid not in want:
-                self._set(vid, -1.0)
+                board.release(self.ego_id, vid)
                 del self.held[vid]
         for vid, v in want.items():
-            self._set(vid, v)
+            board.hold(self.ego_id, vid, v)
             self.held[vid] = v
-        for vid in [vid for vid in self.kept if vid not in beside]:
-            self._keep_lane(vid, self.kept.pop(vid))
-        for vid in beside - self.kept.keys():
-            with contextlib.suppress(self.error):   # the vehicle has left
-                self.kept[vid] = int(self.c.vehicle.getLaneChangeMode(vid))
-                self._keep_lane(vid, LANE_CHANGE_MODE_KEEP)
+        for vid in self.kept - beside:
+            board.free(self.ego_id, vid)
+        for vid in beside - self.kept:
+            board.keep(self.ego_id, vid)
+        self.kept = beside
         self.events += bool(want)
         return len(want)
 
@@ -502,10 +551,6 @@ class FootprintLeader:
             self._lanes_of[edge] = n
         return n
 
-    def _keep_lane(self, vid: str, mode: int) -> None:
-        with contextlib.suppress(self.error):   # the vehicle has left
-            self.c.vehicle.setLaneChangeMode(vid, mode)
-
     def _closing(self, lane: str, pos: float, yaw: float, v: float) -> float:
         """How fast [m/s] the ego drives against ``lane``'s direction at ``pos`` (0 along it)."""
         if v <= 0.0:
@@ -519,12 +564,8 @@ class FootprintLeader:
     def release(self) -> None:
         """Give every held vehicle back to SUMO's own driving."""
         for vid in self.held:
-            self._set(vid, -1.0)
+            self.board.release(self.ego_id, vid)
         self.held.clear()
-        for vid, mode in self.kept.items():
-            self._keep_lane(vid, mode)
-        self.kept.clear()
-
-    def _set(self, vid: str, v: float) -> None:
-        with contextlib.suppress(self.error):   # the vehicle has left
-            self.c.vehicle.setSpeed(vid, v)
+        for vid in self.kept:
+            self.board.free(self.ego_id, vid)
+        self.kept = set()
