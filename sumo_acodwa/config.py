@@ -344,6 +344,11 @@ class TrafficConfig:
     oncoming_decel_mps2: float = _f(4.0, 0.1, 20.0, doc="an oncoming vehicle is left the way to a stop at this "
                                     "deceleration beyond the end of the pass (SUMO's drivers brake for the ego's "
                                     "body over their lane: sim/footprint.py) [m/s^2]")
+    row_by_row: bool = _f(False, doc="cut a blockage's stretch into one pass per row where two rows leave room to "
+                          "stand between them wholly in the own lane, each with its own gap decision, and look at the "
+                          "next pass's gap from inside the current one (the car pulls in between the rows and waits "
+                          "there when it is not there); the first wait line stands at most 9 m before the blockage "
+                          "(false, the default: one pass per stretch of the route; docs/results.md section 7 says why)")
     merge_gap_m: float = _f(12.0, 0.0, 200.0, doc="stretches in the oncoming lane closer than this are passed as one "
                             "(a row of parked cars with short gaps between them) [m]")
     sight_m: float = _f(600.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego, "

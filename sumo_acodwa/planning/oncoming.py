@@ -90,6 +90,31 @@ CENTRE_MARGIN_M, PULL_OUT_M = 0.6, 15.0
 #: to wait wholly in the own lane (the car stands turned, its nose over the centre line, and the oncoming
 #: car stops for it)
 STAND_SIDE_M, STAND_MARGIN_M = 0.0, 6.0
+#: rows of a blockage (its static obstacles beside a stretch, grouped along the route where less than
+#: ``TUCK_M`` apart): a pass ends ROW_TAIL_M [m] beyond a row's last obstacle, where the car's rear is back
+#: in its own lane (the routes and the local planner pull in within 4-6 m behind a parked car), and the
+#: next begins ROW_LEAD_M [m] before the next row's first obstacle (where its side crosses the centre line)
+ROW_TAIL_M, ROW_LEAD_M = 6.0, 4.0
+#: a car held before a pass aims at its own lane this far [m] ahead of its front, and at most as far beyond
+#: the wait line (the line stops it): aimed at a point just before the line, a car pulling in after a row
+#: turned towards it and stood there at 16 deg, its rear corner 0.7 m over the centre line (field 98008);
+#: aimed at a point far beyond, it converged on its lane too slowly to be in it at the line
+WAIT_AIM_M = 6.0
+#: a car that will pull in between two rows is slowed to TUCK_MPS [m/s] from TUCK_SLOW_M [m] before the
+#: end of the row it is passing
+TUCK_MPS, TUCK_SLOW_M = 5.0, 10.0
+#: a static obstacle within this [m] of the car's side on the route beside a stretch belongs to its
+#: blockage's rows (beside a parked row the route runs in the oncoming lane, 2-3 m off the cars)
+ROW_REACH_M = 3.5
+#: the wait line before a blockage stands at most this far [m] before its first obstacle: a route that leaves
+#: its lane's centre early (a gentle lane change, 20 m and more before a parked row on field 98030) would
+#: otherwise hold the car 40 m back, and the pass from there is too long for any gap at 700 veh/h
+WAIT_BACK_MAX_M = 9.0
+#: a car held before a pass aims at a point of its own lane where its sides keep this far [m] off the
+#: oncoming lane (the route there may already lean over the centre line): about its lane's centre (a
+#: 1.8 m car in a 3.2 m lane keeps 0.7 m), so that a car pulling in after a row, stopped by the wait
+#: line before it is straight, has no corner over the line (0.3 m left a rear corner 0.13 m over)
+OWN_LANE_SLACK_M = 0.6
 #: an aborted pass backs the car at most this far [m] to bring its body back into its own lane
 ABORT_BACK_M = 12.0
 #: an aborted pass ends with the car's front at least this far [m] behind the blockage's first obstacle
@@ -483,6 +508,74 @@ def blockage_start(route: Route, st: Stretch, static: ShapeSet, reach_m: float) 
     return float((s_k - r).min())
 
 
+def blockage_rows(route: Route, st: Stretch, static: ShapeSet, reach_m: float, tuck_m: float,
+                  ) -> list[tuple[float, float]]:
+    """The rows of the blockage beside ``st``: the route arc lengths ``(near, far)`` [m] of the static
+    obstacles within ``reach_m`` [m] of the route (from :data:`PULL_OUT_M` before ``st`` to its end),
+    grouped where the next one begins less than ``tuck_m`` [m] after the group's far end (a row of parked
+    cars 0.8-2.5 m apart is one row; two rows with room to stand between them are two)."""
+    if not static.n:
+        return []
+    s0, s1 = max(st.s_in - PULL_OUT_M, 0.0), st.s_out
+    pts = route.points_at(np.arange(s0, s1 + STEP_M, STEP_M))
+    near = static.distance_to_points(pts).min(axis=0) <= reach_m          # (n,)
+    spans = []
+    for i in np.flatnonzero(near):
+        verts = static.verts[static.part_owner == i].reshape(-1, 2) if len(static.part_owner) else np.zeros((0, 2))
+        dm = static.disc_owner == i if len(static.disc_owner) else np.zeros(0, bool)
+        xy = np.concatenate([verts, static.disc_c[dm]])
+        r = np.concatenate([np.zeros(len(verts)), static.disc_r[dm]])
+        if not len(xy):
+            continue
+        s_k, _, _ = along_route(route, xy, np.zeros(len(xy)), s0, s1 + PULL_OUT_M)
+        spans.append((float((s_k - r).min()), float((s_k + r).max())))
+    spans.sort()
+    rows: list[list[float]] = []
+    for a, b in spans:
+        if rows and a - rows[-1][1] < tuck_m:
+            rows[-1][1] = max(rows[-1][1], b)
+        else:
+            rows.append([a, b])
+    return [(a, b) for a, b in rows]
+
+
+def split_rows(st: Stretch, rows: Sequence[tuple[float, float]]) -> list[Stretch]:
+    """``st`` cut into one pass per row of its blockage (:func:`blockage_rows`): a pass ends
+    :data:`ROW_TAIL_M` beyond its row and the next begins :data:`ROW_LEAD_M` before its own (within
+    ``st``); ``[st]`` with one row or none."""
+    if len(rows) < 2:
+        return [st]
+    out = []
+    s_in = st.s_in
+    for (_, hi), (lo, _) in zip(rows[:-1], rows[1:]):
+        s_out = min(hi + ROW_TAIL_M, st.s_out)
+        if s_out > s_in:
+            out.append(Stretch(s_in, s_out))
+        s_in = max(lo - ROW_LEAD_M, s_out)
+    if st.s_out > s_in:
+        out.append(Stretch(s_in, st.s_out))
+    return out
+
+
+def own_lane_point(route: Route, lanes: LaneMap, s: float, half_width: float) -> tuple[float, float]:
+    """The point across the route at arc length ``s`` [m] (within :data:`ACROSS_REACH_M`) nearest to it
+    where a car ``2 half_width`` wide at the route's heading keeps both sides :data:`OWN_LANE_SLACK_M` off
+    every lane against it, its centre on a lane with it; the route point itself when that is one or none is."""
+    x, y = route.point_at(s)
+    h = float(_tangent(route, np.array([s]))[0])
+    u = np.arange(-ACROSS_REACH_M, ACROSS_REACH_M + 0.5 * ACROSS_STEP_M, ACROSS_STEP_M)
+    u = u[np.argsort(np.abs(u), kind="stable")]
+    pts = np.stack([x - u * math.sin(h), y + u * math.cos(h)], -1)
+    d, _ = lanes.cells_at(pts)
+    with np.errstate(invalid="ignore"):
+        along = np.isfinite(d) & (np.cos(h - d) > -WRONG_WAY_COS)
+    ok = along & ~lanes.sides_opposed(pts, np.full(len(u), h), half_width + OWN_LANE_SLACK_M)
+    if not ok.any():
+        return x, y
+    px, py = pts[int(np.argmax(ok))]
+    return float(px), float(py)
+
+
 def return_path(route: Route, lanes: LaneMap, field: ClearanceField, static: ShapeSet, traffic: ShapeSet,
                 ego: EgoState, s_ego: float, front_max: float, back_mps: float, k_max: float) -> np.ndarray | None:
     """The way back out of an aborted pass: poses ``(R, 3)`` 0.1 m apart from the car's pose (first) in
@@ -561,6 +654,13 @@ class GapKeeper:
         self._return: np.ndarray | None = None   # the return's reverse poses, for the controller to drive
         self._no_way_since = math.nan         # since when [s] the car stands in a return without a way back
         self._abort_line = math.nan           # the route arc length [m] of an abort's stop line, fixed when decided
+        #: the gap check of the pass after the one the ego is committed to (row by row), None without one
+        self._next: GapDecision | None = None
+        self._next_hold = math.nan            # its wait line [m]
+        self._tuck_from = math.nan            # where [m] the row before it ends: from there the car tucks in
+        self._tucking = False                 # this step the car tucks in between two rows for the next pass
+        self._ends_key = 0                    # the route the row ends below were read on
+        self._ends: list[float] = []          # the route arc lengths [m] of the ends of the rows seen on it
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
@@ -580,20 +680,34 @@ class GapKeeper:
         found = stretches(route, lanes, half_width + SIDE_MARGIN_M, max(s_ego - 0.5 * ego_length, 0.0),
                           s_ego + look + MAX_STRETCH_M, self.cfg.merge_gap_m,
                           stand_m=ego_length + HOLD_BACK_M + STAND_MARGIN_M, centre_half_width=half_width + STAND_SIDE_M)
-        found = [st for st in found if st.s_in <= s_ego + look and (static is None or _beside_obstacle(
-            route, st, static, half_width + BLOCKAGE_REACH_M))]
-        if not found:
+        found = [st for st in found if static is None or _beside_obstacle(route, st, static,
+                                                                          half_width + BLOCKAGE_REACH_M)]
+        if self.cfg.row_by_row:
+            # the passes are cut from every stretch read, so that the next one is known while the ego is in one
+            passes = [p for p in self._passes(route, lanes, static, found, ego_length, half_width)
+                      if p[0].s_out >= s_ego - 0.5 * ego_length]
+        else:
+            passes = [(st, self._pull_out_s(route, lanes, st, half_width), -math.inf) for st in found
+                      if st.s_in <= s_ego + look]
+        next_last, self._next = self._next, None
+        if not passes or passes[0][0].s_in > s_ego + look:
             self.current = None
             return None
-        st = self.current = found[0]
-        self._pull_out = self._pull_out_s(route, lanes, st, half_width)
+        st, pull_out, _ = passes[0]
+        self.current, self._pull_out = st, pull_out
+        if last is None and next_last is not None and abs(next_last.stretch.s_in - st.s_in) < 2.0:
+            last = next_last   # the pass looked at from the one before it: the same decision goes on
         aborted = self._aborted is not None and abs(self._aborted.s_in - st.s_in) < 2.0
         if not aborted:
             self._aborted, self._line_min = None, -math.inf
         if self._committed is not None and abs(self._committed.s_in - st.s_in) < 2.0:
+            self._look_next(passes, route, lanes, traffic, s_ego, v_ego, ego_length, half_width, v_limit, sight_m,
+                            static, next_last)
             return None
         if st.s_in <= s_ego and not aborted:
             self._committed = st   # already in it (the route was planned into it from where the ego stands)
+            self._look_next(passes, route, lanes, traffic, s_ego, v_ego, ego_length, half_width, v_limit, sight_m,
+                            static, next_last)
             return None
         # a pass once begun keeps going unless a vehicle would now meet it (no margin): else a gap
         # taken at the margin's edge flips back to a wait a step later, the car half turned out
@@ -601,6 +715,8 @@ class GapKeeper:
         over = pose is not None and _body_over(lanes, pose, ego_length, half_width)
         if over and (going or s_ego >= self._pull_out - HOLD_BACK_M):
             self._committed = st   # pulling out for this stretch, a side well over the line: a wait now stands there
+            self._look_next(passes, route, lanes, traffic, s_ego, v_ego, ego_length, half_width, v_limit, sight_m,
+                            static, next_last)
             return None
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
@@ -609,6 +725,8 @@ class GapKeeper:
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
             self._aborted, self._line_min = None, -math.inf
+            self._look_next(passes, route, lanes, traffic, s_ego, v_ego, ego_length, half_width, v_limit, sight_m,
+                            static, next_last)
             return None
         self._committed = None
         self.decision = dec
@@ -619,6 +737,60 @@ class GapKeeper:
             # would wait in that lane; the speed cap (:meth:`speed_cap`) slows it for the line ahead
             return None
         return hold_obstacle(route, self.hold_s(), dec.blocker or "oncoming")
+
+    def _passes(self, route: Route, lanes: LaneMap, static: ShapeSet | None, found: Sequence[Stretch],
+                ego_length: float, half_width: float) -> list[tuple[Stretch, float, float]]:
+        """The passes ahead, in order, each with where its car pulls out [m] (the wait line stands
+        :data:`HOLD_BACK_M` before it) and about where the row before it ends (the pass before it ends
+        :data:`ROW_TAIL_M` later; -inf for none): each stretch of ``found`` cut row by row
+        (:func:`blockage_rows`, :func:`split_rows`), where two rows leave room for the car to stand
+        between them wholly in its own lane, its rear ROW_TAIL_M beyond the first and its front stopped
+        before the next one's wait line. A pass beside static obstacles begins :data:`ROW_LEAD_M` before
+        its row, wherever the route leaves its lane; its wait line stands :data:`WAIT_BACK_MAX_M` before the
+        row, or nearer where the row before it leaves less room (the row ends seen are kept while the
+        route stays, so the line does not move once the ego has left that row behind). A stretch without
+        static obstacles near it pulls out where the route leaves its lane's centre."""
+        if self._ends_key != id(route):
+            self._ends_key, self._ends = id(route), []
+        out: list[tuple[Stretch, float, float]] = []
+        tuck = ROW_TAIL_M + ego_length + ROW_LEAD_M + HOLD_BACK_M + 0.5 * HOLD_DEPTH_M + 1.0
+        for st in found:
+            rows = blockage_rows(route, st, static, half_width + ROW_REACH_M, tuck) if static is not None else []
+            if not rows:
+                out.append((st, self._pull_out_s(route, lanes, st, half_width), -math.inf))
+                continue
+            for _, hi in rows:
+                if not any(abs(hi - e) < 2.0 for e in self._ends):
+                    self._ends.append(hi)
+            first = rows[0][0] - ROW_LEAD_M
+            parts = split_rows(Stretch(first, st.s_out), rows) if first < st.s_out else [st]
+            for part, (lo, _) in zip(parts, rows):
+                before = [e for e in self._ends if e < lo - 1.0]
+                prev = max(before) if before else -math.inf
+                # the car stands with its rear ROW_TAIL_M past the row before, its front stopped before the line
+                line = max(lo - WAIT_BACK_MAX_M, min(part.s_in - HOLD_BACK_M,
+                                                     prev + ROW_TAIL_M + ego_length + 0.5 * HOLD_DEPTH_M + 1.0))
+                out.append((part, min(line + HOLD_BACK_M, part.s_in), prev))
+        return out
+
+    def _look_next(self, passes: Sequence[tuple[Stretch, float, float]], route: Route, lanes: LaneMap,
+                   traffic: ShapeSet, s_ego: float, v_ego: float, ego_length: float, half_width: float,
+                   v_limit: float, sight_m: float, static: ShapeSet | None, last: GapDecision | None) -> None:
+        """In a pass it is committed to, the gap check of the next pass (the next row of the same blockage,
+        :meth:`_passes`, or the next blockage): while it says wait the car pulls in after the row and slows
+        for the next wait line (:meth:`step`), so that it can stop there (a car leaving a pass at 11 m/s
+        with the next line 15 m on cannot). A pass once let go keeps going unless a vehicle would now meet
+        it (no margin), as :meth:`hold`'s."""
+        self._next, self._next_hold, self._tuck_from = None, math.nan, math.nan
+        if not self.cfg.row_by_row or len(passes) < 2:
+            return
+        nxt, pull, row_end = passes[1]
+        going = last is not None and not last.wait and abs(last.stretch.s_in - nxt.s_in) < 2.0
+        self._next = decide(nxt, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
+                            margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
+                            half_width=half_width,
+                            narrow=self._narrow_parts(route, lanes, static, nxt, ego_length, half_width))
+        self._next_hold, self._tuck_from = pull - HOLD_BACK_M, row_end
 
     def _narrow_parts(self, route: Route, lanes: LaneMap, static: ShapeSet | None, st: Stretch, ego_length: float,
                       half_width: float) -> list[tuple[float, float]]:
@@ -666,6 +838,7 @@ class GapKeeper:
         ``k_max`` [1/m]) that bring its body wholly back into its own lane behind the blockage. There
         the return ends and the gap wait takes over."""
         ego = snap.ego
+        self._tucking = False
         if self._aborted is not None:
             # backing out of an aborted pass moved the car back along the route; its progress does not go back
             s_ego = min(s_ego, route.project((ego.x, ego.y), s_ego)[0])
@@ -687,12 +860,38 @@ class GapKeeper:
             return out
         if line is not None:
             snap = _with_hold(snap, line)
+        front = s_ego + 0.5 * ego.length
+        self._tucking = line is None and self._next is not None and self._next.wait and front >= self._tuck_from
+        if line is None and self._next is not None and self._next.wait and front >= self._tuck_from - TUCK_SLOW_M:
+            # the next pass held: slow in time to pull in behind the row (at 11.8 m/s off a row with the next
+            # one 24 m on, the car could not, and stood in the oncoming lane: field 98024)
+            cap = min(_stop_speed(self._next_hold, front, self.cfg.wait_decel_mps2), TUCK_MPS)
+            snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, max(cap, 1.0)))
         if self.decision is not None and self.decision.wait:
             snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, max(self.speed_cap(s_ego, ego.length), 1.0)))
-            target = route.point_at(max(self.hold_s() - 1.0, s_ego))
+            if self.cfg.row_by_row:
+                target = self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + WAIT_AIM_M,
+                                          0.5 * ego.width)
+            else:
+                target = route.point_at(max(self.hold_s() - 1.0, s_ego))
+        elif self._tucking and self._next is not None:
+            # past the row, the next one's gap not there: back into the own lane between the two, stopping
+            # before the next wait line (the line itself once the body is wholly in the own lane)
+            cap = _stop_speed(self._next_hold, front, self.cfg.wait_decel_mps2)
+            snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, max(cap, 1.0)))
+            if snap.lanes is not None and in_own_lane(snap.lanes, (ego.x, ego.y, ego.yaw), ego.length, 0.5 * ego.width):
+                snap = _with_hold(snap, hold_obstacle(route, self._next_hold, self._next.blocker or "oncoming"))
+            target = self._wait_point(route, snap.lanes, min(front, max(self._next_hold, s_ego)) + WAIT_AIM_M,
+                                      0.5 * ego.width)
         elif self.current is not None and s_ego >= self.current.s_in - 2.0 * ego.length:
             target = pass_target(route, s_ego, target, (ego.x, ego.y), field, need_m)
         return snap, target
+
+    @staticmethod
+    def _wait_point(route: Route, lanes: LaneMap | None, s: float, half_width: float) -> tuple[float, float]:
+        """The look-ahead point of a car held before a pass: in its own lane across the route at ``s``
+        [m] (:func:`own_lane_point`; the route there may lean over the centre line already)."""
+        return own_lane_point(route, lanes, s, half_width) if lanes is not None else route.point_at(s)
 
     def check_abort(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, ego: EgoState,
                     v_limit: float, field: ClearanceField, static: ShapeSet, sight_m: float = math.inf,
@@ -780,6 +979,8 @@ class GapKeeper:
         ``gap:<vehicle>`` while it is held for it, else ""."""
         if self.abort:
             return f"gap_abort:{self.abort}"
+        if self._tucking and self._next is not None:
+            return f"gap:{self._next.blocker or 'oncoming'}"
         dec = self.decision
         return f"gap:{dec.blocker or 'oncoming'}" if dec is not None and dec.wait else ""
 
