@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
-from sumo_acodwa.config import TrafficConfig
+import csv
+import json
+
+import pytest
+
+from sumo_acodwa.config import Config, TrafficConfig
 from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.oncoming import (
@@ -109,3 +114,35 @@ def test_the_first_wait_line_stands_near_the_blockage_however_early_the_route_le
     old = GapKeeper(TrafficConfig(gap_acceptance=True))
     assert old.hold(route, lanes, onc, s0, 5.0, L, HW, 13.89, pose=(s0, -1.6, 0.0), static=static) is not None
     assert old.hold_s() < 60.0 - WAIT_BACK_MAX_M - 5.0
+
+
+@pytest.mark.sumo
+def test_sumo_passes_row_by_row_waiting_between_the_rows_wholly_in_its_own_lane(tmp_path):
+    """A generated one-lane street (seed 98008, 350 veh/h oncoming): a stopped car, a van 38 m on, a parked row
+    27 m after that. With ``row_by_row`` the ego passes the first, pulls in behind it and waits for a gap with
+    its whole body in its own lane before the van, passes the van, waits again before the row, and reaches its
+    goal: no contact, no standoff (measured: waits of 10.5 s and 8.0 s between the bottlenecks, goal at 89 s).
+    Here the route itself comes back into the lane between the bottlenecks, so the keeper without
+    ``row_by_row`` waits there too (goal at 89.3 s); the cut of one stretch into rows is the unit tests' above."""
+    from sumo_acodwa.scenario.street import generate_street
+    from sumo_acodwa.sim.cosim import RunOptions, run_scenario
+
+    cfg = generate_street(98008, tmp_path / "scn", 1, False, 350.0, 0.0, ("parked", "stopped", "van", "cones"))
+    street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
+    kinds = [(b["kind"], b["from_m"], b["to_m"]) for b in street["bottlenecks"]]
+    assert [k for k, _, _ in kinds] == ["stopped", "van", "parked"]
+    out = tmp_path / "run"
+    res = run_scenario(RunOptions(cfg, out, plot=False, seed=98008),
+                       Config().with_overrides({"traffic.gap_acceptance": True, "planner.lane_body_cost": 2.0,
+                                                "traffic.row_by_row": True}))
+    assert res.summary["end_reason"] == "goal" and not res.summary["collision"]
+    assert res.summary["standoffs"] == 0
+    with open(out / "steps.csv", newline="") as fh:
+        steps = list(csv.DictReader(fh))
+    # the street's x is its lane's arc length (it starts at x = 0); the ego's front 10 m in at the start
+    stood = [r for r in steps if r["wait"].startswith("gap:") and float(r["speed_mps"]) < 0.05]
+    between = [[r for r in stood if kinds[k][2] < float(r["x_m"]) < kinds[k + 1][1]] for k in (0, 1)]
+    for rows in between:
+        assert 0.1 * len(rows) >= 3.0                  # it waited there for a gap, more than a moment
+        assert all(r["in_oncoming"] == "0" for r in rows)
+        assert all(float(r["y_m"]) < -1.0 for r in rows)   # about its lane's centre (y = -1.6), not the line
