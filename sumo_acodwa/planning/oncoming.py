@@ -41,6 +41,11 @@ car for the wait point ahead, so that it reaches its own lane able to stop there
 committed by its speed. Two passes between which the route does not keep the car wholly in its
 own lane for its length and a little more are one pass: between them is no place to wait. Off by
 default (``traffic.gap_acceptance``): docs/results.md section 7 says why.
+
+With ``traffic.row_by_row`` (off by default) a stretch is cut at the rows of its blockage instead
+(:func:`blockage_rows`, :func:`split_rows`): two rows with room between them for the car to stand
+wholly in its own lane are two passes, the next one's gap is checked from inside the current one, and
+when it is not there the car pulls in between the rows and waits there (:meth:`GapKeeper.step`).
 """
 
 from __future__ import annotations
