@@ -218,11 +218,11 @@ class PlannerConfig:
                                "free road; allowed, to pass an obstacle, but dear; 0 = off [-]")
     off_route_cost: float = _f(0.3, 0.0, 1000.0, doc="with a lane map: extra route cost per metre on lanes not of the "
                                "ego's SUMO route edges (junctions free), so the route keeps to them; 0 = off [-]")
-    lane_body_cost: float = _f(0.0, 0.0, 1000.0, doc="with a lane map: extra route cost per metre, times the share of "
+    lane_body_cost: float = _f(2.0, 0.0, 1000.0, doc="with a lane map: extra route cost per metre, times the share of "
                                "the car's width over its lane's edge, where that side lies on a lane against the "
-                               "heading (the body over the oncoming lane; docs/algorithm.md). 0 = off, the default; "
-                               "examples/two_way_street.toml sets 2.0 for one lane each way, where the passes through "
-                               "the oncoming lane then end with the blockages (docs/results.md section 7) [-]")
+                               "heading (the body over the oncoming lane; docs/algorithm.md): the passes through "
+                               "the oncoming lane end with the blockages (docs/results.md section 7). 0 = off "
+                               "(examples/free_lanes.toml) [-]")
 
 
 @dataclass(frozen=True)
@@ -320,10 +320,10 @@ class TrafficConfig:
 
     Not in the paper. Works on SUMO networks (it needs the lane map's directions)."""
 
-    gap_acceptance: bool = _f(False, doc="wait behind a blockage until the oncoming lane is free for the whole "
-                              "pass (false, the default: enter the oncoming lane whenever the local planner finds "
-                              "room). examples/two_way_street.toml turns it on with planner.lane_body_cost; "
-                              "docs/results.md section 7 says what each does and why neither is the default)")
+    gap_acceptance: bool = _f(True, doc="wait behind a blockage until the oncoming lane is free for the whole "
+                              "pass (false: enter the oncoming lane whenever the local planner finds room; "
+                              "examples/free_lanes.toml turns it off with planner.lane_body_cost; docs/results.md "
+                              "section 7 says what each does)")
     gap_margin_s: float = _f(1.5, 0.0, 60.0, doc="time an oncoming vehicle must still need to reach the end of the "
                              "pass when the ego has finished it [s]")
     pass_speed_mps: float = _f(6.0, 0.5, 40.0, doc="the speed assumed for a pass through the oncoming lane "

@@ -171,7 +171,7 @@ def _release_config() -> Config:
 def test_two_automated_vehicles_head_on_do_not_touch(tmp_path):
     """headon.sumocfg: east must pass the parked car over west's lane while west comes towards it;
     both reach their goals, and after every step the two rectangles (exact geometry) keep apart,
-    though they come within a car's width of each other."""
+    though they come within about a car's width of each other (east, the gap keeper on, waits for west)."""
     c = _start(HEADON)
     try:
         fleet = Fleet(c, steps_csv=tmp_path / "steps.csv")
@@ -189,7 +189,7 @@ def test_two_automated_vehicles_head_on_do_not_touch(tmp_path):
     finally:
         c.close()
     assert {a.ego_id: a.end_reason for a in fleet.agents} == {"east": "goal", "west": "goal"}
-    assert 0.0 < min_pair < 1.5     # measured 0.82 m (1.63 m with traffic.gap_acceptance: east waits for west)
+    assert 0.0 < min_pair < 2.0     # measured 1.70 m (0.82 m with traffic.gap_acceptance off)
 
 
 @pytest.mark.sumo

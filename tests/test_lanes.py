@@ -170,8 +170,8 @@ def test_the_body_over_the_lane_edge_pays_its_share_of_the_width():
 def test_a_route_started_on_the_lane_line_returns_into_its_lane():
     """The ego starts with its centre 0.3 m inside the line to the oncoming lane: with
     ``planner.lane_body_cost`` the drivable route pulls the whole car into its own lane (centre at
-    least 0.9 m inside the line) within 30 m. Without it (the default: the whole lane costs alike)
-    it drifts along the line (measured: up to 0.63 m from it, half the car over it)."""
+    least 0.9 m inside the line) within 30 m (the default, 2.0). Without it (0: the whole lane costs
+    alike) it drifts along the line (measured: up to 0.63 m from it, half the car over it)."""
     lanes = two_way(120.0)
     area = area_of(lanes)
     lm = LaneMap.covering(lanes, area.bounds(), 0.25)
@@ -182,7 +182,7 @@ def test_a_route_started_on_the_lane_line_returns_into_its_lane():
         return float(p[(p[:, 0] > 35.0) & (p[:, 0] < 105.0), 1].max())
 
     assert highest(ASTAR.with_overrides({"planner.lane_body_cost": 2.0})) <= -0.85
-    assert highest(ASTAR) > -0.85
+    assert highest(ASTAR.with_overrides({"planner.lane_body_cost": 0.0})) > -0.85
 
 
 def test_without_an_obstacle_the_route_never_uses_the_oncoming_lane():

@@ -221,9 +221,10 @@ def test_the_keeper_holds_before_the_stretch_then_lets_go_for_good():
     far = ShapeSet.from_shapes([Rect(150.0, -1.6, 0.0, L, 1.8, id="far", kind="vehicle")])
     assert GapKeeper(CFG).hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89, static=far) is None
     assert GapKeeper(CFG).hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89, static=parked) is not None
-    # without a lane map (free space, the paper's fields) there is nothing to keep; off (the default), nothing
+    # without a lane map (free space, the paper's fields) there is nothing to keep; off, nothing
     assert GapKeeper(CFG).hold(route, None, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89) is None
-    assert GapKeeper(TrafficConfig()).hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW, 13.89) is None
+    assert GapKeeper(TrafficConfig(gap_acceptance=False)).hold(route, lanes, oncoming, st.s_in - 20.0, 5.0, L, HW,
+                                                               13.89) is None
 
 
 def test_two_passes_without_room_to_stand_between_them_are_one():
@@ -336,11 +337,11 @@ def test_sumo_waits_behind_parked_cars_for_the_oncoming_car_then_passes(tmp_path
     assert west and sum(r["in_oncoming"] == "1" for r in west) >= 0.95 * len(west)
 
 
-def test_the_two_way_street_profile_turns_on_the_keeper_and_the_lane_body_cost():
-    """examples/two_way_street.toml is a config `run --config` reads: the gap keeper on, the body kept out of
-    the oncoming lane except beside a blockage."""
+def test_the_defaults_keep_to_the_own_lane_and_free_lanes_turns_both_off():
+    """By default the gap keeper is on and the route keeps the body out of the oncoming lane except beside a
+    blockage; examples/free_lanes.toml is a config `run --config` reads that turns both off."""
     from sumo_acodwa.config import load_config
 
-    cfg = load_config(Path(__file__).resolve().parents[1] / "examples" / "two_way_street.toml")
-    assert cfg.traffic.gap_acceptance and cfg.planner.lane_body_cost == 2.0
-    assert not Config().traffic.gap_acceptance and Config().planner.lane_body_cost == 0.0
+    cfg = load_config(Path(__file__).resolve().parents[1] / "examples" / "free_lanes.toml")
+    assert not cfg.traffic.gap_acceptance and cfg.planner.lane_body_cost == 0.0
+    assert Config().traffic.gap_acceptance and Config().planner.lane_body_cost == 2.0

@@ -13,6 +13,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from sumo_acodwa.config import Config
 from sumo_acodwa.metrics import interaction as ia
 from sumo_acodwa.metrics.run_log import RunLog
 from sumo_acodwa.sim import watch as W
@@ -120,15 +121,16 @@ def test_run_log_counts_spells_brakers_and_entries():
                                           unconnected_entries=0)
 
 
-def run_and_judge(cfg: Path, out: Path) -> tuple[dict, dict]:
-    """A run of ``cfg`` with SUMO's FCD output, its summary row and the FCD judge's verdict on it."""
-    from sumo_acodwa.config import Config
+def run_and_judge(cfg: Path, out: Path, cfg_run: Config | None = None) -> tuple[dict, dict]:
+    """A run of ``cfg`` (with ``cfg_run``, default the defaults) with SUMO's FCD output, its summary row and the
+    FCD judge's verdict on it."""
+    cfg_run = Config() if cfg_run is None else cfg_run
     from sumo_acodwa.sim.cosim import RunOptions, run_scenario
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import traffic as T
 
     res = run_scenario(RunOptions(cfg, out, plot=False, sumo_args=["--fcd-output", "fcd.xml.gz",
-                                                                   "--fcd-output.acceleration", "true"]), Config())
+                                                                   "--fcd-output.acceleration", "true"]), cfg_run)
     with open(out / "summary.csv", newline="") as fh:
         row = next(csv.DictReader(fh))
     assert all(float(row[k]) == pytest.approx(float(res.summary[k])) for k in COLUMNS)   # written as returned
@@ -140,8 +142,11 @@ def test_a_standoff_on_a_one_lane_street_agrees_with_the_fcd_judge(tmp_path):
     """One lane each way, 700 veh/h oncoming, vans and a row of parked cars (generate --network street
     --lanes 1 --moving 700 --mix parked,van --seed 11): the ego stands in the oncoming lane while an
     oncoming car stands in front of it (measured 7.2 s online, 7.1 s by the judge: in the first step the
-    oncoming car's speed is below 0.1 m/s to SUMO and 0.10 m/s in the FCD's two decimals)."""
-    s, j = run_and_judge(ROOT / "tests" / "data" / "standoff" / "street_1x1_straight_s11.sumocfg", tmp_path / "run")
+    oncoming car's speed is below 0.1 m/s to SUMO and 0.10 m/s in the FCD's two decimals). Without the gap
+    keeper and the lane body cost (``examples/free_lanes.toml``): with them the ego waits in its own lane."""
+    free = Config().with_overrides({"traffic.gap_acceptance": False, "planner.lane_body_cost": 0.0})
+    s, j = run_and_judge(ROOT / "tests" / "data" / "standoff" / "street_1x1_straight_s11.sumocfg", tmp_path / "run",
+                         free)
     assert s["standoffs"] >= 1 and s["standoffs"] == j["standoffs"]
     assert s["standoff_s"] > ia.STANDOFF_S
     assert s["standoff_s"] == pytest.approx(j["standoff_s"], abs=0.5)

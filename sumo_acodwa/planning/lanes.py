@@ -35,7 +35,7 @@ The car has a body: with ``half_width`` (half the car's width [m]) a centre clos
 than that to its lane's edge puts the body over the edge. Where a side of the car
 (the point ``half_width`` left or right of the centre) then lies on a lane against
 the heading -- the oncoming lane of a two-way street -- the motion pays
-``body_cost`` (``planner.lane_body_cost``; 0, off, by default) times the share of
+``body_cost`` (``planner.lane_body_cost``; 2.0 by default, 0 off) times the share of
 the car's width over the edge, ``clamp((half_width - slack) / width, 0, 1)``: 0
 for a car inside its lane, 0.5 with its centre on the centre line. A side over a
 lane of the same direction (a lane change) or off the road pays nothing. Without

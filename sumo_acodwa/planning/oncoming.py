@@ -39,8 +39,8 @@ well over an oncoming lane (back from the last pass) gets no line -- it would st
 oncoming traffic's way -- but the same decision, and while it says wait the speed cap slows the
 car for the wait point ahead, so that it reaches its own lane able to stop there rather than
 committed by its speed. Two passes between which the route does not keep the car wholly in its
-own lane for its length and a little more are one pass: between them is no place to wait. Off by
-default (``traffic.gap_acceptance``): docs/results.md section 7 says why.
+own lane for its length and a little more are one pass: between them is no place to wait. On by
+default (``traffic.gap_acceptance``): docs/results.md section 7 says what it does.
 
 With ``traffic.row_by_row`` (off by default) a stretch is cut at the rows of its blockage instead
 (:func:`blockage_rows`, :func:`split_rows`): two rows with room between them for the car to stand
