@@ -218,11 +218,11 @@ class PlannerConfig:
                                "free road; allowed, to pass an obstacle, but dear; 0 = off [-]")
     off_route_cost: float = _f(0.3, 0.0, 1000.0, doc="with a lane map: extra route cost per metre on lanes not of the "
                                "ego's SUMO route edges (junctions free), so the route keeps to them; 0 = off [-]")
-    lane_body_cost: float = _f(0.0, 0.0, 1000.0, doc="with a lane map: extra route cost per metre, times the share of "
+    lane_body_cost: float = _f(2.0, 0.0, 1000.0, doc="with a lane map: extra route cost per metre, times the share of "
                                "the car's width over its lane's edge, where that side lies on a lane against the "
-                               "heading (the body over the oncoming lane; docs/algorithm.md). 0 = off, the default; "
-                               "examples/two_way_street.toml sets 2.0 for one lane each way, where the passes through "
-                               "the oncoming lane then end with the blockages (docs/results.md section 7) [-]")
+                               "heading (the body over the oncoming lane; docs/algorithm.md): the passes through "
+                               "the oncoming lane end with the blockages (docs/results.md section 7). 0 = off "
+                               "(examples/free_lanes.toml) [-]")
 
 
 @dataclass(frozen=True)
@@ -320,10 +320,10 @@ class TrafficConfig:
 
     Not in the paper. Works on SUMO networks (it needs the lane map's directions)."""
 
-    gap_acceptance: bool = _f(False, doc="wait behind a blockage until the oncoming lane is free for the whole "
-                              "pass (false, the default: enter the oncoming lane whenever the local planner finds "
-                              "room). examples/two_way_street.toml turns it on with planner.lane_body_cost; "
-                              "docs/results.md section 7 says what each does and why neither is the default)")
+    gap_acceptance: bool = _f(True, doc="wait behind a blockage until the oncoming lane is free for the whole "
+                              "pass (false: enter the oncoming lane whenever the local planner finds room; "
+                              "examples/free_lanes.toml turns it off with planner.lane_body_cost; docs/results.md "
+                              "section 7 says what each does)")
     gap_margin_s: float = _f(1.5, 0.0, 60.0, doc="time an oncoming vehicle must still need to reach the end of the "
                              "pass when the ego has finished it [s]")
     pass_speed_mps: float = _f(6.0, 0.5, 40.0, doc="the speed assumed for a pass through the oncoming lane "
@@ -344,6 +344,11 @@ class TrafficConfig:
     oncoming_decel_mps2: float = _f(4.0, 0.1, 20.0, doc="an oncoming vehicle is left the way to a stop at this "
                                     "deceleration beyond the end of the pass (SUMO's drivers brake for the ego's "
                                     "body over their lane: sim/footprint.py) [m/s^2]")
+    row_by_row: bool = _f(False, doc="cut a blockage's stretch into one pass per row where two rows leave room to "
+                          "stand between them wholly in the own lane, each with its own gap decision, and look at the "
+                          "next pass's gap from inside the current one (the car pulls in between the rows and waits "
+                          "there when it is not there); the first wait line stands at most 9 m before the blockage "
+                          "(false, the default: one pass per stretch of the route; docs/results.md section 7 says why)")
     merge_gap_m: float = _f(12.0, 0.0, 200.0, doc="stretches in the oncoming lane closer than this are passed as one "
                             "(a row of parked cars with short gaps between them) [m]")
     sight_m: float = _f(600.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego, "
