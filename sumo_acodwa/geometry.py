@@ -201,7 +201,11 @@ class ShapeSet:
 
     @staticmethod
     def from_shapes(shapes: Iterable[Shape]) -> ShapeSet:
-        """Build from :class:`Rect`, :class:`Polygon` and :class:`Disc` objects."""
+        """Build from :class:`Rect`, :class:`Polygon` and :class:`Disc` objects (only rectangles, the
+        vehicles of a scene: :meth:`from_rects`, the same set without a loop per shape)."""
+        shapes = list(shapes)
+        if shapes and all(type(s) is Rect for s in shapes):
+            return ShapeSet.from_rects(shapes)      # type: ignore[arg-type]
         ids: list[str] = []
         kinds: list[str] = []
         vel: list[tuple[float, float]] = []
@@ -261,6 +265,36 @@ class ShapeSet:
             disc_owner=np.asarray(downer, int),
             centre=np.asarray(centre, float).reshape(-1, 2), radius=np.asarray(radius, float),
             _edge_ok=edge_ok,
+        )
+
+    @staticmethod
+    def from_rects(rects: Sequence[Rect]) -> ShapeSet:
+        """:meth:`from_shapes` of rectangles only, in arrays: each one convex part of its four
+        corners (:func:`rect_corners`' order, reversed where its length or width is negative), its
+        bounding circle about the corners' box centre."""
+        n = len(rects)
+        a = np.array([(r.cx, r.cy, r.yaw, r.length, r.width, r.vx, r.vy) for r in rects], float).reshape(n, 7)
+        c, s = np.cos(a[:, 2]), np.sin(a[:, 2])
+        lx = (0.5 * a[:, 3])[:, None] * np.array([1.0, -1.0, -1.0, 1.0])
+        ly = (0.5 * a[:, 4])[:, None] * np.array([1.0, 1.0, -1.0, -1.0])
+        verts = np.empty((n, 4, 2))
+        verts[..., 0] = a[:, 0, None] + c[:, None] * lx - s[:, None] * ly
+        verts[..., 1] = a[:, 1, None] + s[:, None] * lx + c[:, None] * ly
+        centre = 0.5 * (verts.min(axis=1) + verts.max(axis=1))
+        radius = np.max(np.hypot(verts[..., 0] - centre[:, None, 0], verts[..., 1] - centre[:, None, 1]), axis=1)
+        def signed_area() -> np.ndarray:
+            x, y = verts[..., 0], verts[..., 1]
+            return 0.5 * np.sum(x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y, axis=1)
+
+        flip = signed_area() < 0
+        verts[flip] = verts[flip, ::-1]
+        area = signed_area()
+        e = np.roll(verts, -1, axis=1) - verts
+        return ShapeSet(
+            ids=tuple(r.id or f"obstacle_{k}" for k, r in enumerate(rects)), kinds=tuple(r.kind for r in rects),
+            vel=a[:, 5:7].copy(), verts=verts, part_owner=np.arange(n), part_area=np.abs(area),
+            disc_c=np.zeros((0, 2)), disc_r=np.zeros(0), disc_owner=np.zeros(0, int),
+            centre=centre, radius=radius, _edge_ok=np.hypot(e[..., 0], e[..., 1]) > 1e-9,
         )
 
     @property
