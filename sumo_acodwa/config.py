@@ -409,6 +409,23 @@ class CruiseConfig:
                                 "predicted over the horizon [m]")
     max_deviation_m: float = _f(0.5, 0.0, 10.0, doc="cruise only this close to the route [m]")
     max_heading_error_rad: float = _f(0.1, 0.0, 3.2, doc="and with the heading this close to the route's [rad]")
+    follow: bool = _f(True, doc="cruise behind leaders too: vehicles ahead in the route's corridor heading its way and "
+                      "the rules' stop lines, at the speed of a car-following law (planning/cruise.py); false: any "
+                      "of them in the corridor hands the step to the local controller")
+    side_margin_m: float = _f(0.5, 0.0, 20.0, doc="with follow, a vehicle beside the lane, heading its way or the "
+                              "opposite way (the next lane's traffic), keeps dwa.dist_threshold_m plus this from "
+                              "the corridor, instead of moving_margin_m [m]")
+    follow_gap_m: float = _f(2.0, 0.0, 50.0, doc="the standstill gap to a leader beyond dwa.dist_threshold_m (IDM's "
+                             "s0) [m]")
+    stop_gap_m: float = _f(1.0, 0.0, 50.0, doc="the standstill gap to a rules' stop line beyond dwa.dist_threshold_m "
+                           "(IDM's s0 there) [m]")
+    follow_headway_s: float = _f(1.0, 0.0, 10.0, doc="the time gap kept to a leader (IDM's T) [s]")
+    follow_decel_mps2: float = _f(2.0, 0.0, 20.0, lo_open=True, doc="the strongest braking of a cruise step behind "
+                                  "a leader (IDM's comfortable b); a leader that needs more hands the step to the "
+                                  "local controller [m/s^2]")
+    leader_decel_mps2: float = _f(4.5, 0.0, 20.0, lo_open=True, doc="the braking assumed of a leader in the safe "
+                                  "speed (its worst case: the car stops behind it braking at vehicle.brake_decel_mps2 "
+                                  "after one period) [m/s^2]")
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ import pytest
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.drivable import DrivableArea
-from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.geometry import Rect, ShapeSet, rect_dims
 from sumo_acodwa.kinematic import Field, run_closed_loop
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.cruise import CRUISE
@@ -102,33 +102,55 @@ def _input(moving=(), static=(), v=10.0):
     route = Route(np.array([[0.0, 0.0], [200.0, 0.0]]), np.zeros((0, 2), int), 0.0, "test")
     mv = ShapeSet.from_shapes(list(moving))
     snap = Snapshot(0.0, EgoState(20.0, 0.0, 0.0, v, 0.0, 0.0, 4.5, 1.8), st, mv, area, (200.0, 0.0), 0.1)
-    return ControlInput(snap, mv, np.zeros((mv.n, 3)), mv, st, field, route, 20.0, (32.0, 0.0), 13.89, False,
+    return ControlInput(snap, mv, rect_dims(mv), mv, st, field, route, 20.0, (32.0, 0.0), 13.89, False,
                         cfg.vehicle, np.random.default_rng(0)), cfg
 
 
-@pytest.mark.parametrize("what, clear", [
-    (Rect(-20.0, 0.0, 0.0, 4.5, 1.8, vx=10.0, id="follower_same_speed", kind="vehicle"), True),
-    (Rect(8.0, 0.0, 0.0, 4.5, 1.8, vx=10.0, id="follower_too_close_to_brake", kind="vehicle"), False),
-    (Rect(-10.0, 0.0, 0.0, 4.5, 1.8, vx=20.0, id="catching_up", kind="vehicle"), False),
-    (Rect(70.0, 0.0, 0.0, 4.5, 1.8, vx=0.0, id="standing_ahead", kind="vehicle"), False),
-    (Rect(120.0, 0.0, 0.0, 4.5, 1.8, vx=0.0, id="standing_beyond_reach", kind="vehicle"), True),
-    (Rect(90.0, 3.2, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_next_lane_close", kind="vehicle"), False),
+@pytest.mark.parametrize("what, clear, leader", [
+    (Rect(-20.0, 0.0, 0.0, 4.5, 1.8, vx=10.0, id="follower_same_speed", kind="vehicle"), True, False),
+    (Rect(8.0, 0.0, 0.0, 4.5, 1.8, vx=10.0, id="follower_too_close_to_brake", kind="vehicle"), False, False),
+    (Rect(-10.0, 0.0, 0.0, 4.5, 1.8, vx=20.0, id="catching_up", kind="vehicle"), False, False),
+    (Rect(70.0, 0.0, 0.0, 4.5, 1.8, vx=0.0, id="standing_ahead", kind="vehicle"), False, True),
+    (Rect(50.0, 0.0, 0.0, 4.5, 1.8, vx=8.0, id="slower_ahead", kind="vehicle"), False, True),
+    (Rect(50.0, 1.2, 0.0, 4.5, 1.8, vx=8.0, id="slower_ahead_off_centre", kind="vehicle"), False, True),
+    (Rect(50.0, 2.5, 0.0, 4.5, 1.8, vx=8.0, id="slower_in_the_next_lane", kind="vehicle"), False, False),
+    (Rect(50.0, 0.0, 0.6, 4.5, 1.8, vx=8.0 * np.cos(0.6), vy=8.0 * np.sin(0.6), id="turning_off",
+          kind="vehicle"), False, False),
+    (Rect(120.0, 0.0, 0.0, 4.5, 1.8, vx=0.0, id="standing_beyond_reach", kind="vehicle"), True, False),
+    (Rect(90.0, 3.2, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_next_lane", kind="vehicle"), False, None),
+    (Rect(90.0, 2.6, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_next_lane_close", kind="vehicle"), False, False),
+    (Rect(60.0, 0.0, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_in_the_lane", kind="vehicle"), False, False),
+    (Rect(60.0, 2.5, -0.5 * np.pi, 4.5, 1.8, vy=-5.0, id="crossing", kind="vehicle"), False, False),
 ])
-def test_corridor_check_against_moving(what, clear):
+def test_corridor_check_against_moving(what, clear, leader):
     """The corridor reaches 50.9 m ahead at 10 m/s (1.56 s accelerating to 13.89 m/s, then 1.44 s at
     it, half the car, the 10 m margin). By prediction: a car following at the same speed 35 m back
     stays behind where full braking would stop the ego, one 7.5 m back does not; one at 20 m/s from
     30 m back reaches it; a car standing 50 m ahead is in reach, one 100 m ahead not; an oncoming car
-    1.4 m beside the corridor is within the moving margin."""
+    1.4 m beside the corridor is within the moving margin. Without ``cruise.follow`` every car in reach
+    declines; with it, those ahead in the lane heading its way (standing, or slower and 1.2 m off the
+    route's line) are leaders (``leader`` True) and the step cruises at the car-following speed, not
+    faster than the window's; the oncoming car 1.4 m beside passes beside (``leader`` None: cruised,
+    nothing followed); one the same way 0.7 m beside the corridor and an oncoming one 0.8 m beside
+    (both within ``dwa.dist_threshold_m + cruise.side_margin_m``), one turning off the route (0.6 rad),
+    one oncoming in the lane and one crossing it still decline."""
     from sumo_acodwa.planning.cruise import cruise
     inp, cfg = _input(moving=[what])
-    c = cruise(cfg)
+    c = cruise(cfg.with_overrides({"cruise.follow": False}))
     assert c is not None
     assert c.reach_m(10.0, inp) == pytest.approx(50.89, abs=0.01)
     assert c.corridor_clear(inp) is clear
     if clear:
         res = c.step(inp)
         assert res is not None and res.v == pytest.approx(10.25) and res.w == pytest.approx(0.0, abs=1e-9)
+    f = cruise(cfg)
+    cruises = clear or leader is not False
+    assert f is not None and f.corridor_clear(inp) is cruises
+    res = f.step(inp)
+    assert (res is not None) is cruises
+    if res is not None:
+        assert 10.0 - cfg.cruise.follow_decel_mps2 * 0.1 - 1e-9 <= res.v <= 10.25 + 1e-9
+    assert f.followed == int(leader is True)
 
 
 def test_goal_in_reach_is_the_full_controllers():
@@ -146,8 +168,10 @@ def test_goal_in_reach_is_the_full_controllers():
 
 
 def test_declined_steps_are_counted_by_why():
-    """A step the cruise declines is counted under its reason: a standing car ahead is a vehicle, a rules'
-    stop line (a virtual obstacle) a stop line, the goal in reach the goal; a cruised step under none."""
+    """A step the cruise declines is counted under its reason: a car in reach that is no leader (an
+    oncoming one) is a vehicle, a rules' stop line (a virtual obstacle) too close to stop at before it
+    braking at ``cruise.follow_decel_mps2`` a stop line, the goal in reach the goal; a cruised step
+    (behind a stop line it can stop at, too) under none."""
     from dataclasses import replace
 
     from sumo_acodwa.planning.cruise import DECLINED, cruise
@@ -156,9 +180,11 @@ def test_declined_steps_are_counted_by_why():
     c = cruise(cfg)
     assert c is not None and set(c.declined) == set(DECLINED)
     assert c.step(inp) is not None and sum(c.declined.values()) == 0
-    car, _ = _input(moving=[Rect(70.0, 0.0, 0.0, 4.5, 1.8, id="standing_ahead", kind="vehicle")])
+    car, _ = _input(moving=[Rect(70.0, 0.0, np.pi, 4.5, 1.8, vx=-5.0, id="oncoming", kind="vehicle")])
     line, _ = _input(moving=[Rect(60.0, 0.0, 0.5 * np.pi, 8.0, 1.0, id="stop:red:J", kind="virtual")])
+    close, _ = _input(moving=[Rect(30.0, 0.0, 0.5 * np.pi, 8.0, 1.0, id="stop:red:J", kind="virtual")])
     short = Route(np.array([[0.0, 0.0], [70.0, 0.0]]), np.zeros((0, 2), int), 0.0, "test")
-    for case in (car, line, line, replace(inp, route=short)):
+    assert c.step(line) is not None and c.followed == 1
+    for case in (car, close, close, replace(inp, route=short)):
         assert c.step(case) is None
     assert c.declined == dict.fromkeys(DECLINED, 0) | {"vehicle": 1, "stop line": 2, "goal": 1}

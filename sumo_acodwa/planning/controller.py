@@ -16,8 +16,9 @@
    vehicle of the traffic is no stall: planning/queue.py): its manoeuvre's command replaces 5;
 5. the local controller (planning/control.py, named in sumo_acodwa/registry.py: the DWA with the
    colony's or fixed weights, pure pursuit, MPPI), which ends in the exact-geometry safety
-   filter (planning/safety.py); where nothing is near the route ahead, the cruise step
-   (planning/cruise.py: pure pursuit, no window evaluation; ``recovery`` "cruise" in the trace)
+   filter (planning/safety.py); where nothing but leaders in the lane and the next lane's traffic is
+   near the route ahead, the cruise step (planning/cruise.py: pure pursuit at the follower's or a
+   car-following law's speed, no window evaluation; ``recovery`` "cruise" in the trace)
    takes its place.
 """
 
@@ -204,7 +205,7 @@ class Controller:
         v_cap = min(fol.speed_cap(ego, snap.goal, veh, self.field), snap.speed_limit_mps)
         inp = ControlInput(snap, moving, rect_dims(moving), traffic, near_static, self.field, fol.route, fol.s,
                            target, v_cap, self.gaps.passing(fol.s, ego.length), veh, self.rng)
-        # cruising (planning/cruise.py): nothing near the route ahead, the pure-pursuit step, no window
+        # cruising (planning/cruise.py): nothing near the route ahead but leaders and the next lane's traffic
         res = self.cruise.step(inp) if self.cruise is not None and not inp.passing and not self.gaps.wait_reason() \
             and dev <= self.cfg.cruise.max_deviation_m else None
         state = self.behaviour.state if res is None else CRUISE

@@ -1,9 +1,10 @@
-"""Cruising: the cheap control step of an ego with nothing near its route ahead.
+"""Cruising: the cheap control step of an ego in plain lane following.
 
-Most of a city ego's steps are plain lane following with no obstacle in reach, where the
-dynamic window's evaluation (every candidate rolled out against the clearance field and the
-predicted traffic) decides nothing the route does not already say. :class:`Cruise` takes
-those steps itself, in three parts:
+Most of a city ego's steps are lane following with nothing in reach but the car ahead in its lane,
+the traffic in the next lane and the rules' stop lines, where the dynamic window's evaluation (every
+candidate rolled out against the clearance field and the predicted traffic) decides nothing the
+route and a car-following law do not already say. :class:`Cruise` takes those steps itself, in
+three parts:
 
 1. **the corridor check** (:meth:`Cruise.corridor_clear`): the goal is farther than the reach
    below (the stop at the goal, where the DWA's rollouts meet what lies beyond it, such as a dead
@@ -17,24 +18,42 @@ those steps itself, in three parts:
    keeper's hold among them) at every time of its prediction over that horizon and a second
    more, on the stretch of the corridor the car could still occupy then (from where full
    braking would stop it on: a vehicle following it does not take the car off the cruise, one
-   that would reach it braking does). Anything that could come into the DWA's reach therefore fails the check
-   ``cruise.margin_m`` before it does, and the full controller takes the step;
-2. **the pure-pursuit law**: the arc through the follower's look-ahead point (curvature
-   ``2 sin(alpha) / L``, planning/pursuit.py) at the follower's speed cap (bends, passages,
-   the goal, the lane's limit), the speed and yaw rate moved towards them within one period of
-   the dynamic window (eq 6);
+   that would reach it braking does), **except leaders and the traffic beside**
+   (:meth:`Cruise.leaders`, with ``cruise.follow``): a *leader* is now in the lane (its centre
+   within the car's width of the route) heading the route's way (a stop line: standing across the
+   lane) and, at every predicted time, its rear ahead of the car's front, in the lane heading its
+   way or out of it (turning off, changing lanes ahead); *beside* is a vehicle that at every
+   predicted time is out of the lane heading the route's way or the opposite way (the next lane's
+   traffic, either direction) and keeps ``dwa.dist_threshold_m + cruise.side_margin_m`` from the
+   corridor. Anything else in reach -- an oncoming or crossing vehicle in or near the lane, one
+   merging in, a car backing up -- fails the check ``cruise.margin_m`` before it comes into the
+   DWA's reach, and the full controller takes the step;
+2. **the speed**: the follower's speed cap (bends, passages, the goal, the lane's limit) and, behind
+   leaders, the car-following law on the gap ``s`` from the car's front to each leader's rear
+   along the route less ``dwa.dist_threshold_m``, the leader's speed along the route ``v_l`` (0
+   for a stop line): IDM's interaction term (Treiber, Hennecke and Helbing 2000), the acceleration
+   ``a (1 - (s*/s)^2)`` with ``s* = s0 + v T + v (v - v_l) / (2 sqrt(a b))`` (``s0 =
+   cruise.follow_gap_m``, ``cruise.stop_gap_m`` before a stop line, ``T = cruise.follow_headway_s``, ``a = vehicle.accel_mps2``, ``b =
+   cruise.follow_decel_mps2``), braking at most ``b``, and never above the safe speed (Krauss;
+   SUMO's default car following): the speed from which, after one period and braking at
+   ``vehicle.brake_decel_mps2``, the car stops within ``s`` plus the leader's own stopping
+   distance braking at ``cruise.leader_decel_mps2``. A leader whose safe speed needs harder
+   braking than ``b`` hands the step to the full controller. The speed and yaw rate then move
+   towards the speed and the pure-pursuit arc through the follower's look-ahead point (curvature
+   ``2 sin(alpha) / L``, planning/pursuit.py) within one period of the dynamic window (eq 6);
 3. **the safety check**: that command's arc keeps the DWA's threshold (``dwa.dist_threshold_m``,
    or as the DWA does when the car is already closer, no closer than now, down to
    ``map.min_clearance_m``) from every static obstacle and the road edge, and
-   ``dwa.dist_threshold_m`` from every predicted moving obstacle, by exact geometry, up to one
-   period plus half its stopping time (the samples of eq 5's admissibility); else the full
-   controller takes the step.
+   ``dwa.dist_threshold_m`` from every predicted moving obstacle (leaders and the traffic beside
+   included), by exact geometry, up to one period plus half its stopping time (the samples of eq
+   5's admissibility); else the full controller takes the step.
 
 The controller (planning/controller.py) asks for a cruise step only when no recovery
-manoeuvre is in command, no pass through the oncoming lane is under way and the ego is within
-``cruise.max_deviation_m`` of its route; the corridor check also wants the car's heading within
-``cruise.max_heading_error_rad`` of the route's (turning onto the route, the DWA's heading term
-takes a tighter line than pursuit of the look-ahead point). ``cruise.enabled = false`` turns it off.
+manoeuvre is in command, no pass through the oncoming lane is under way or waited for, and the ego
+is within ``cruise.max_deviation_m`` of its route; the corridor check also wants the car's heading
+within ``cruise.max_heading_error_rad`` of the route's (turning onto the route, the DWA's heading
+term takes a tighter line than pursuit of the look-ahead point). ``cruise.enabled = false`` turns it
+off; ``cruise.follow = false`` leaves only the empty corridor to it.
 """
 
 from __future__ import annotations
@@ -50,6 +69,8 @@ from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.control import ControlInput, ControlResult
 from sumo_acodwa.planning.footprint_clearance import exact_static_clearance
+from sumo_acodwa.planning.oncoming import along_route
+from sumo_acodwa.planning.recovery import STILL_MPS
 from sumo_acodwa.planning.world import empty_row
 
 #: spacing of the body poses along the route's corridor [m]
@@ -60,6 +81,9 @@ PREDICT_STEP_S = 0.5
 PREDICT_EXTRA_S = 1.0
 #: the value of steps.csv's ``recovery`` column on a cruise step
 CRUISE = "cruise"
+#: a leader heads the route's way: the cosine of its heading against the route's tangent, at every
+#: predicted time, at least this [-] (about 26 degrees)
+LEADER_COS = 0.9
 #: why a step asked for was not cruised (:attr:`Cruise.declined`): the goal in reach, the heading off the
 #: route's, a static obstacle, the road edge, a moving obstacle (a vehicle) or a stop line of the rules
 #: (a virtual obstacle) in the corridor, or the command's arc failed the safety check
@@ -86,8 +110,10 @@ class Cruise:
         self.dwa = dwa_cfg
         self.min_clearance_m = min_clearance_m
         self.steps = 0          # cruise steps taken
+        self.followed = 0       # of them, steps behind a leader (module doc, 2)
         self.declined = dict.fromkeys(DECLINED, 0)   # steps asked for and not cruised, by why (DECLINED)
         self._why = ""
+        self._v_follow = math.inf   # the car-following speed of the step's leaders (inf: none) [m/s]
 
     def reach_m(self, v0: float, inp: ControlInput) -> float:
         """How far ahead of the car's centre the corridor reaches [m]: what the car covers in the DWA's
@@ -99,6 +125,7 @@ class Cruise:
 
     def corridor_clear(self, inp: ControlInput) -> bool:
         """Whether the route's corridor ahead is clear of static and moving obstacles (module doc, 1)."""
+        self._v_follow = math.inf
         self._why = self._corridor(inp)
         return not self._why
 
@@ -135,20 +162,105 @@ class Cruise:
         tb = np.minimum(t, max(ego.v, 0.0) / b)
         own = s[:, None] >= inp.route_s + max(ego.v, 0.0) * tb[None, :] - 0.5 * b * tb[None, :] ** 2 - 1e-9
         k, j = np.nonzero(own)
-        d = inp.moving.rect_distance(poses[k], L, W, t=t[j])
-        if d.min(initial=math.inf) >= self.dwa.dist_threshold_m + self.cfg.moving_margin_m:
+        d = inp.moving.rect_distance(poses[k], L, W, t=t[j]).reshape(len(k), -1).min(axis=0, initial=math.inf)
+        near = d < self.dwa.dist_threshold_m + self.cfg.moving_margin_m
+        if not near.any():
             return ""
-        nearest = int(np.argmin(d.reshape(len(k), -1).min(axis=0)))
+        if self.cfg.follow:
+            v = self.follow_speed(inp, np.flatnonzero(near), d[near], t, reach)
+            if v is not None:
+                self._v_follow = v
+                return ""
+        nearest = int(np.argmin(d))
         return "stop line" if inp.moving.kinds[nearest] == "virtual" else "vehicle"
 
+    def leaders(self, inp: ControlInput, idx: np.ndarray, d: np.ndarray, t: np.ndarray, reach: float,
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """When every obstacle ``idx`` of ``inp.moving`` (``d``: its distance from the corridor over the
+        horizon [m]) is a leader or passes beside (module doc, 2), the gap from the car's front to each
+        leader's rear along the route [m], its speed along the route [m/s], now, and whether it is a
+        vehicle (else a stop line); else None.
+
+        A leader: now, its centre within the car's width of the route (in the lane) and, a vehicle,
+        its heading within :data:`LEADER_COS` of the route's (a stop line, which may span the road,
+        stands across the lane: the route passes within half the car's width of its body); at
+        every time ``t`` of its prediction, its rear ahead of the car's front now (along the route, its
+        body's extent along the route's tangent), and in the lane heading the route's way, or out of it
+        (a leader turning off or changing lanes ahead of the car). Beside: a vehicle that at every
+        time is out of the lane heading the route's way or its opposite within :data:`LEADER_COS` (in
+        the next lane, either way), and keeps ``dwa.dist_threshold_m + cruise.side_margin_m`` from the
+        corridor."""
+        ego, route, mv = inp.snap.ego, inp.route, inp.moving
+        sub = mv.subset(idx)
+        dims = inp.moving_dims[idx]                                              # (m, 3) yaw, length, width
+        mo = sub.motion(t)                                                       # (m, T, 3)
+        xy = sub.centre[:, None, :] + mo[..., :2]
+        yaw = dims[:, None, 0] + mo[..., 2]
+        s1 = inp.route_s + reach + float(np.hypot(*sub.vel.T).max(initial=0.0)) * float(t[-1]) + \
+            float(dims[:, 1].max()) + 1.0
+        s_k, d_k, cos_k = (a.reshape(len(idx), len(t)) for a in
+                           along_route(route, xy.reshape(-1, 2), yaw.reshape(-1), inp.route_s, s1))
+        sin_k = np.sqrt(np.maximum(1.0 - cos_k ** 2, 0.0))
+        half = 0.5 * dims[:, None, 1] * np.abs(cos_k) + 0.5 * dims[:, None, 2] * sin_k   # along the route
+        gap = s_k - half - (inp.route_s + 0.5 * ego.length)
+        vehicle = np.array([kd != "virtual" for kd in sub.kinds])
+        inside = d_k <= ego.width
+        virtual = np.flatnonzero(~vehicle)
+        if len(virtual):       # a stop line spans the road: in the lane where the route crosses its body
+            on = sub.subset(virtual).distance_to_points(route.points_at(s_k[virtual, 0]))
+            inside[virtual] = (np.diagonal(on) <= 0.5 * ego.width)[:, None]
+        lead = (gap > 0.0) & (s_k < min(s1, route.length_m) - 1e-6) & inside[:, :1]
+        lead &= ~vehicle[:, None] | (cos_k >= LEADER_COS) | ~inside
+        # its speed along the route now: along its body's heading, projected on the route's tangent
+        speed = (sub.vel[:, 0] * np.cos(dims[:, 0]) + sub.vel[:, 1] * np.sin(dims[:, 0])) * cos_k[:, 0]
+        lead_k = lead.all(axis=1) & (~vehicle | (speed >= -STILL_MPS))    # (a car backing towards it is none)
+        side = vehicle & (~inside & (np.abs(cos_k) >= LEADER_COS)).all(axis=1) & \
+            (d >= self.dwa.dist_threshold_m + self.cfg.side_margin_m)
+        if not (lead_k | side).all():
+            return None
+        return gap[lead_k, 0], np.where(vehicle, np.maximum(speed, 0.0), 0.0)[lead_k], vehicle[lead_k]
+
+    def follow_speed(self, inp: ControlInput, idx: np.ndarray, d: np.ndarray, t: np.ndarray,
+                     reach: float) -> float | None:
+        """The speed for the next period behind the leaders among the obstacles ``idx`` of ``inp.moving``
+        (``d``: their distances from the corridor; module doc, 2; inf: none, all pass beside), or None
+        when one is neither a leader nor beside (:meth:`leaders`), a leader moving is already within
+        ``dwa.dist_threshold_m``, or one needs harder braking than ``cruise.follow_decel_mps2`` for the
+        safe speed."""
+        lead = self.leaders(inp, idx, d, t, reach)
+        if lead is None:
+            return None
+        gap, v_l, vehicle = lead
+        if not len(gap):
+            return math.inf
+        ego, veh, dt, c = inp.snap.ego, inp.veh, inp.snap.dt, self.cfg
+        v = max(ego.v, 0.0)
+        s = gap - self.dwa.dist_threshold_m       # the gap the law sees: the DWA's threshold is kept
+        if float(s.min()) <= 0.0:                 # stopped there already (by the DWA): stand, else the DWA's
+            return 0.0 if v <= c.follow_decel_mps2 * dt else None
+        # IDM's interaction term (Treiber et al. 2000): the desired gap s0 + v T + v dv / (2 sqrt(a b))
+        a, b = veh.accel_mps2, c.follow_decel_mps2
+        s0 = np.where(vehicle, c.follow_gap_m, c.stop_gap_m)
+        s_star = s0 + np.maximum(0.0, v * c.follow_headway_s + v * (v - v_l) / (2.0 * math.sqrt(a * b)))
+        acc = max(float((a * (1.0 - (s_star / s) ** 2)).min()), -b)
+        # the safe speed (Krauss): after one period at it and braking at the car's brake_decel, the car
+        # stops behind where the leader stops braking at leader_decel from now
+        be, bl = veh.brake_decel_mps2, c.leader_decel_mps2
+        v_safe = float((be * (-dt + np.sqrt(dt * dt + (2.0 * s + v_l * v_l / bl) / be))).min())
+        if v_safe < v - b * dt - 1e-9:
+            return None
+        return max(min(v + acc * dt, v_safe), 0.0)
+
     def command(self, inp: ControlInput) -> tuple[float, float, float]:
-        """The pure-pursuit command (module doc, 2): (v, w, curvature pursued)."""
+        """The command (module doc, 2): (v, w, curvature pursued); behind leaders, the speed of
+        :meth:`follow_speed` found by the last :meth:`corridor_clear`."""
         ego, veh, dt = inp.snap.ego, inp.veh, inp.snap.dt
         dx, dy = inp.target[0] - ego.x, inp.target[1] - ego.y
         ld = max(math.hypot(dx, dy), 1e-6)
         kappa = 2.0 * math.sin(math.atan2(dy, dx) - ego.yaw) / ld
         win = dwa.dynamic_window(ego.v, ego.w, veh, dt)
         v_want = min(veh.v_max_mps, inp.v_cap) if math.isfinite(inp.v_cap) else veh.v_max_mps
+        v_want = min(v_want, self._v_follow)    # behind leaders: the car-following law's
         v = min(max(v_want, win.v_lo), win.v_hi)
         w = min(max(kappa * v, win.w_lo), win.w_hi)
         return v, w, kappa
@@ -177,6 +289,7 @@ class Cruise:
             self.declined["unsafe"] += 1
             return None
         self.steps += 1
+        self.followed += math.isfinite(self._v_follow)
         return ControlResult(v, w, False, CruiseRecord(kappa))
 
 
