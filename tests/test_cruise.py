@@ -108,7 +108,7 @@ def _input(moving=(), static=(), v=10.0):
 
 @pytest.mark.parametrize("what, clear, leader", [
     (Rect(-20.0, 0.0, 0.0, 4.5, 1.8, vx=10.0, id="follower_same_speed", kind="vehicle"), True, False),
-    (Rect(8.0, 0.0, 0.0, 4.5, 1.8, vx=10.0, id="follower_too_close_to_brake", kind="vehicle"), False, False),
+    (Rect(8.0, 0.0, 0.0, 4.5, 1.8, vx=10.0, id="follower_too_close_to_brake", kind="vehicle"), False, None),
     (Rect(-10.0, 0.0, 0.0, 4.5, 1.8, vx=20.0, id="catching_up", kind="vehicle"), False, False),
     (Rect(70.0, 0.0, 0.0, 4.5, 1.8, vx=0.0, id="standing_ahead", kind="vehicle"), False, True),
     (Rect(50.0, 0.0, 0.0, 4.5, 1.8, vx=8.0, id="slower_ahead", kind="vehicle"), False, True),
@@ -130,8 +130,9 @@ def test_corridor_check_against_moving(what, clear, leader):
     1.4 m beside the corridor is within the moving margin. Without ``cruise.follow`` every car in reach
     declines; with it, those ahead in the lane heading its way (standing, or slower and 1.2 m off the
     route's line) are leaders (``leader`` True) and the step cruises at the car-following speed, not
-    faster than the window's; the oncoming car 1.4 m beside passes beside (``leader`` None: cruised,
-    nothing followed); one the same way 0.7 m beside the corridor and an oncoming one 0.8 m beside
+    faster than the window's; the oncoming car 1.4 m beside passes beside and the car 7.5 m back
+    follows at the ego's speed, its distance its own to keep (``leader`` None: cruised, nothing
+    followed), the one catching up still declines; one the same way 0.7 m beside the corridor and an oncoming one 0.8 m beside
     (both within ``dwa.dist_threshold_m + cruise.side_margin_m``), one turning off the route (0.6 rad),
     one oncoming in the lane and one crossing it still decline."""
     from sumo_acodwa.planning.cruise import cruise

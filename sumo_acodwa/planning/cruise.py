@@ -19,10 +19,12 @@ three parts:
    more, on the stretch of the corridor the car could still occupy then (from where full
    braking would stop it on: a vehicle following it does not take the car off the cruise, one
    that would reach it braking does), **except leaders and the traffic beside**
-   (:meth:`Cruise.leaders`, with ``cruise.follow``): a *leader* is now in the lane (its centre
-   within the car's width of the route) heading the route's way (a stop line: standing across the
-   lane) and, at every predicted time, its rear ahead of the car's front, in the lane heading its
-   way or out of it (turning off, changing lanes ahead); *beside* is a vehicle that at every
+   (:meth:`Cruise.leaders`, with ``cruise.follow``): a *leader* has, at every predicted time, its
+   rear ahead of the car's front, and is at some time in the lane (its centre within the car's
+   width of the route; a stop line: standing across the lane), heading the route's way while in it
+   (out of it: merging in from the next lane, changing lanes or turning off, ahead of the car); a
+   vehicle following the car in its lane that does not catch up with it at its speed is exempt too
+   (its distance is its own to keep); *beside* is a vehicle that at every
    predicted time is out of the lane heading the route's way or the opposite way (the next lane's
    traffic, either direction) and keeps ``dwa.dist_threshold_m + cruise.side_margin_m`` from the
    corridor. Anything else in reach -- an oncoming or crossing vehicle in or near the lane, one
@@ -181,15 +183,15 @@ class Cruise:
         leader's rear along the route [m], its speed along the route [m/s], now, and whether it is a
         vehicle (else a stop line); else None.
 
-        A leader: now, its centre within the car's width of the route (in the lane) and, a vehicle,
-        its heading within :data:`LEADER_COS` of the route's (a stop line, which may span the road,
-        stands across the lane: the route passes within half the car's width of its body); at
-        every time ``t`` of its prediction, its rear ahead of the car's front now (along the route, its
-        body's extent along the route's tangent), and in the lane heading the route's way, or out of it
-        (a leader turning off or changing lanes ahead of the car). Beside: a vehicle that at every
+        A leader: at every time ``t`` of its prediction, its rear ahead of the car's front now (along
+        the route, its body's extent along the route's tangent); at some time in the lane (its centre
+        within the car's width of the route; a stop line, which may span the road, where the route
+        passes within half the car's width of its body); and, a vehicle, while in the lane heading the
+        route's way within :data:`LEADER_COS` (one out of it: changing lanes or turning off ahead of the
+        car, or still in the next lane merging in ahead). Beside: a vehicle that at every
         time is out of the lane heading the route's way or its opposite within :data:`LEADER_COS` (in
         the next lane, either way), and keeps ``dwa.dist_threshold_m + cruise.side_margin_m`` from the
-        corridor."""
+        corridor; or a vehicle following the car (:meth:`_followers`), whose distance is its own to keep."""
         ego, route, mv = inp.snap.ego, inp.route, inp.moving
         sub = mv.subset(idx)
         dims = inp.moving_dims[idx]                                              # (m, 3) yaw, length, width
@@ -209,7 +211,7 @@ class Cruise:
         if len(virtual):       # a stop line spans the road: in the lane where the route crosses its body
             on = sub.subset(virtual).distance_to_points(route.points_at(s_k[virtual, 0]))
             inside[virtual] = (np.diagonal(on) <= 0.5 * ego.width)[:, None]
-        lead = (gap > 0.0) & (s_k < min(s1, route.length_m) - 1e-6) & inside[:, :1]
+        lead = (gap > 0.0) & (s_k < min(s1, route.length_m) - 1e-6) & inside.any(axis=1)[:, None]
         lead &= ~vehicle[:, None] | (cos_k >= LEADER_COS) | ~inside
         # its speed along the route now: along its body's heading, projected on the route's tangent
         speed = (sub.vel[:, 0] * np.cos(dims[:, 0]) + sub.vel[:, 1] * np.sin(dims[:, 0])) * cos_k[:, 0]
@@ -217,8 +219,28 @@ class Cruise:
         side = vehicle & (~inside & (np.abs(cos_k) >= LEADER_COS)).all(axis=1) & \
             (d >= self.dwa.dist_threshold_m + self.cfg.side_margin_m)
         if not (lead_k | side).all():
-            return None
+            side |= vehicle & self._followers(inp, sub, dims, xy, t)
+            if not (lead_k | side).all():
+                return None
         return gap[lead_k, 0], np.where(vehicle, np.maximum(speed, 0.0), 0.0)[lead_k], vehicle[lead_k]
+
+    @staticmethod
+    def _followers(inp: ControlInput, sub: ShapeSet, dims: np.ndarray, xy: np.ndarray, t: np.ndarray) -> np.ndarray:
+        """``(m,)``: which obstacles of ``sub`` (``dims (m, 3)``, predicted centres ``xy (m, T, 2)`` at
+        ``t``) follow the car: now behind it in its lane (centre within the car's width of its axis)
+        heading its way within :data:`LEADER_COS`, and at every time of their prediction with their
+        front behind the car's rear as the car drives on at its speed, straight (one that catches up
+        is none)."""
+        ego = inp.snap.ego
+        u = np.array([math.cos(ego.yaw), math.sin(ego.yaw)])
+        here = np.array([ego.x, ego.y])[None, None, :] + max(ego.v, 0.0) * t[None, :, None] * u[None, None, :]
+        rel = xy - here
+        lon = rel @ u
+        lat = rel @ np.array([-u[1], u[0]])
+        c = np.cos(dims[:, 0] - ego.yaw)
+        front = lon + 0.5 * dims[:, None, 1] * np.abs(c)[:, None] + 0.5 * dims[:, None, 2] * \
+            np.sqrt(np.maximum(1.0 - c ** 2, 0.0))[:, None]
+        return (np.abs(lat[:, 0]) <= ego.width) & (c >= LEADER_COS) & (front < -0.5 * ego.length).all(axis=1)
 
     def follow_speed(self, inp: ControlInput, idx: np.ndarray, d: np.ndarray, t: np.ndarray,
                      reach: float) -> float | None:
