@@ -211,7 +211,8 @@ class Cruise:
         if len(virtual):       # a stop line spans the road: in the lane where the route crosses its body
             on = sub.subset(virtual).distance_to_points(route.points_at(s_k[virtual, 0]))
             inside[virtual] = (np.diagonal(on) <= 0.5 * ego.width)[:, None]
-        lead = (gap > 0.0) & (s_k < min(s1, route.length_m) - 1e-6) & inside.any(axis=1)[:, None]
+        ever_inside: np.ndarray = inside.any(axis=1)
+        lead = (gap > 0.0) & (s_k < min(s1, route.length_m) - 1e-6) & ever_inside[:, None]
         lead &= ~vehicle[:, None] | (cos_k >= LEADER_COS) | ~inside
         # its speed along the route now: along its body's heading, projected on the route's tangent
         speed = (sub.vel[:, 0] * np.cos(dims[:, 0]) + sub.vel[:, 1] * np.sin(dims[:, 0])) * cos_k[:, 0]
