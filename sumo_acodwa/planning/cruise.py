@@ -206,12 +206,12 @@ class Cruise:
         half = 0.5 * dims[:, None, 1] * np.abs(cos_k) + 0.5 * dims[:, None, 2] * sin_k   # along the route
         gap = s_k - half - (inp.route_s + 0.5 * ego.length)
         vehicle = np.array([kd != "virtual" for kd in sub.kinds])
-        inside = d_k <= ego.width
+        inside = np.asarray(d_k <= ego.width)
         virtual = np.flatnonzero(~vehicle)
         if len(virtual):       # a stop line spans the road: in the lane where the route crosses its body
             on = sub.subset(virtual).distance_to_points(route.points_at(s_k[virtual, 0]))
             inside[virtual] = (np.diagonal(on) <= 0.5 * ego.width)[:, None]
-        ever_inside: np.ndarray = inside.any(axis=1)
+        ever_inside = np.asarray(inside.any(axis=1))
         lead = (gap > 0.0) & (s_k < min(s1, route.length_m) - 1e-6) & ever_inside[:, None]
         lead &= ~vehicle[:, None] | (cos_k >= LEADER_COS) | ~inside
         # its speed along the route now: along its body's heading, projected on the route's tangent
