@@ -514,11 +514,17 @@ def rect_dims(shapes: ShapeSet) -> np.ndarray:
     """(yaw, length, width) ``(n, 3)`` of each obstacle: exact for rectangles, a bounding square otherwise."""
     out = np.zeros((shapes.n, 3))
     out[:, 1] = out[:, 2] = 2.0 * shapes.radius
-    for p, k in enumerate(shapes.part_owner):
-        v = shapes.verts[p]
-        if np.sum(shapes.part_owner == k) == 1 and len(np.unique(v.round(9), axis=0)) == 4:
-            fl, rl, rr = v[0], v[1], v[2]
-            out[k] = (math.atan2(fl[1] - rl[1], fl[0] - rl[0]), math.dist(fl, rl), math.dist(rl, rr))
+    owner = shapes.part_owner
+    if not len(owner):
+        return out
+    # the obstacles of one part with four distinct vertices (rounded to 1e-9 m), in arrays
+    v = shapes.verts.round(9)
+    same = np.all(v[:, :, None, :] == v[:, None, :, :], axis=-1)                   # (P, V, V)
+    distinct = (~np.tril(same, -1).any(axis=2)).sum(axis=1)                        # (P,)
+    one = np.bincount(owner, minlength=shapes.n)[owner] == 1
+    for p in np.flatnonzero(one & (distinct == 4)):
+        fl, rl, rr = shapes.verts[p, 0].tolist(), shapes.verts[p, 1].tolist(), shapes.verts[p, 2].tolist()
+        out[owner[p]] = (math.atan2(fl[1] - rl[1], fl[0] - rl[0]), math.dist(fl, rl), math.dist(rl, rr))
     return out
 
 

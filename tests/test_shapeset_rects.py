@@ -2,6 +2,7 @@
 rectangle, the same arrays, bit for bit, as the general construction of :meth:`ShapeSet.from_shapes`."""
 
 import numpy as np
+import pytest
 
 from sumo_acodwa.geometry import Disc, Rect, ShapeSet
 
@@ -27,3 +28,21 @@ def test_rects_match_the_general_construction():
     assert np.array_equal(fast.rect_distance(poses, 4.5, 1.8, t=np.array([0.0, 1.0])),
                           loop.rect_distance(poses, 4.5, 1.8, t=np.array([0.0, 1.0])))
     assert ShapeSet.from_shapes([]).n == 0 and ShapeSet.from_rects([]).verts.shape == (0, 4, 2)
+
+
+def test_rect_dims_of_rectangles_and_the_rest():
+    """rect_dims: (yaw, length, width) of each rectangle (a one-part obstacle of four distinct
+    corners: a 4-gon too); a bounding square (twice the bounding radius) for a disc, a triangle, a
+    pentagon, a degenerate rectangle, a wall and a polygon of two parts."""
+    from sumo_acodwa.geometry import Polygon, rect_dims
+    shapes = [Rect(1.0, 2.0, 0.4, 4.5, 1.8), Rect(-3.0, 0.0, -2.0, 2.0, 5.0), Rect(0.0, 0.0, 0.3, 0.0, 2.0),
+              Disc(3.0, 3.0, 1.0), Polygon(((0, 0), (4, 0), (4, 2), (0, 2))), Polygon(((0, 0), (4, 0), (4, 2))),
+              Polygon(((0, 0), (4, 0), (5, 1), (4, 2), (0, 2))), Polygon(((0, 0), (4, 0), (4, 2)), filled=False),
+              Polygon(((0, 0), (4, 0), (4, 1), (1, 1), (1, 3), (0, 3)))]
+    ss = ShapeSet.from_shapes(shapes)
+    d = rect_dims(ss)
+    assert d[0] == pytest.approx([0.4, 4.5, 1.8]) and d[1] == pytest.approx([-2.0, 2.0, 5.0])
+    assert d[4] == pytest.approx([np.pi, 4.0, 2.0])                # the 4-gon, from its first corners
+    for k in (2, 3, 5, 6, 7, 8):
+        assert d[k, 1] == d[k, 2] == pytest.approx(2.0 * ss.radius[k]), k
+    assert rect_dims(ShapeSet.empty()).shape == (0, 3)
