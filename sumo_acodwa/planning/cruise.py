@@ -164,12 +164,21 @@ class Cruise:
         tb = np.minimum(t, max(ego.v, 0.0) / b)
         own = s[:, None] >= inp.route_s + max(ego.v, 0.0) * tb[None, :] - 0.5 * b * tb[None, :] ** 2 - 1e-9
         k, j = np.nonzero(own)
-        d = inp.moving.rect_distance(poses[k], L, W, t=t[j]).reshape(len(k), -1).min(axis=0, initial=math.inf)
-        near = d < self.dwa.dist_threshold_m + self.cfg.moving_margin_m
+        mv, limit = inp.moving, self.dwa.dist_threshold_m + self.cfg.moving_margin_m
+        # exact distances only of the obstacles whose bounding circle comes within the limit of the car's
+        # at some pose and time (the circles' gap bounds the bodies' from below)
+        mo = mv.motion(t)                                                            # (n, T, 3)
+        at = mv.centre[:, None, :] + mo[..., :2]
+        gap = np.hypot(poses[k, None, 0] - at[:, j, 0].T, poses[k, None, 1] - at[:, j, 1].T) - mv.radius[None]
+        cand = np.flatnonzero((gap < limit + 0.5 * math.hypot(L, W)).any(axis=0))
+        d = np.full(mv.n, math.inf)
+        if len(cand):
+            d[cand] = mv.subset(cand).rect_distance(poses[k], L, W, t=t[j]).min(axis=0)
+        near = d < limit
         if not near.any():
             return ""
         if self.cfg.follow:
-            v = self.follow_speed(inp, np.flatnonzero(near), d[near], t, reach)
+            v = self.follow_speed(inp, np.flatnonzero(near), d[near], t, reach, mo[near])
             if v is not None:
                 self._v_follow = v
                 return ""
@@ -177,7 +186,7 @@ class Cruise:
         return "stop line" if inp.moving.kinds[nearest] == "virtual" else "vehicle"
 
     def leaders(self, inp: ControlInput, idx: np.ndarray, d: np.ndarray, t: np.ndarray, reach: float,
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+                motion: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """When every obstacle ``idx`` of ``inp.moving`` (``d``: its distance from the corridor over the
         horizon [m]) is a leader or passes beside (module doc, 2), the gap from the car's front to each
         leader's rear along the route [m], its speed along the route [m/s], now, and whether it is a
@@ -191,11 +200,12 @@ class Cruise:
         car, or still in the next lane merging in ahead). Beside: a vehicle that at every
         time is out of the lane heading the route's way or its opposite within :data:`LEADER_COS` (in
         the next lane, either way), and keeps ``dwa.dist_threshold_m + cruise.side_margin_m`` from the
-        corridor; or a vehicle following the car (:meth:`_followers`), whose distance is its own to keep."""
+        corridor; or a vehicle following the car (:meth:`_followers`), whose distance is its own to keep.
+        ``motion``: their :meth:`~sumo_acodwa.geometry.ShapeSet.motion` at ``t`` when known."""
         ego, route, mv = inp.snap.ego, inp.route, inp.moving
         sub = mv.subset(idx)
         dims = inp.moving_dims[idx]                                              # (m, 3) yaw, length, width
-        mo = sub.motion(t)                                                       # (m, T, 3)
+        mo = sub.motion(t) if motion is None else motion                         # (m, T, 3)
         xy = sub.centre[:, None, :] + mo[..., :2]
         yaw = dims[:, None, 0] + mo[..., 2]
         s1 = inp.route_s + reach + float(np.hypot(*sub.vel.T).max(initial=0.0)) * float(t[-1]) + \
@@ -244,13 +254,13 @@ class Cruise:
         return (np.abs(lat[:, 0]) <= ego.width) & (c >= LEADER_COS) & (front < -0.5 * ego.length).all(axis=1)
 
     def follow_speed(self, inp: ControlInput, idx: np.ndarray, d: np.ndarray, t: np.ndarray,
-                     reach: float) -> float | None:
+                     reach: float, motion: np.ndarray | None = None) -> float | None:
         """The speed for the next period behind the leaders among the obstacles ``idx`` of ``inp.moving``
         (``d``: their distances from the corridor; module doc, 2; inf: none, all pass beside), or None
         when one is neither a leader nor beside (:meth:`leaders`), a leader moving is already within
         ``dwa.dist_threshold_m``, or one needs harder braking than ``cruise.follow_decel_mps2`` for the
         safe speed."""
-        lead = self.leaders(inp, idx, d, t, reach)
+        lead = self.leaders(inp, idx, d, t, reach, motion)
         if lead is None:
             return None
         gap, v_l, vehicle = lead
