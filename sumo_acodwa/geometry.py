@@ -169,6 +169,9 @@ def _points_in_convex(p: np.ndarray, poly: np.ndarray) -> np.ndarray:
 # ----------------------------------------------------------------------------- shape set
 
 
+_EMPTY: ShapeSet | None = None   # ShapeSet.empty()'s
+
+
 @dataclass(frozen=True)
 class ShapeSet:
     """Obstacles as convex parts and discs, with a velocity per obstacle.
@@ -197,7 +200,11 @@ class ShapeSet:
     # -- construction --------------------------------------------------------
     @staticmethod
     def empty() -> ShapeSet:
-        return ShapeSet.from_shapes([])
+        """The set of no obstacles (one instance: its arrays are all of size 0)."""
+        global _EMPTY
+        if _EMPTY is None:
+            _EMPTY = ShapeSet.from_shapes([])
+        return _EMPTY
 
     @staticmethod
     def from_shapes(shapes: Iterable[Shape]) -> ShapeSet:
