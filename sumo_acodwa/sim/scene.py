@@ -337,8 +337,6 @@ ACCEL_HOLD_S = 0.0
 #: (a recovery backing up) at speed 0, so the cars behind it, reading SUMO, took it for standing while it
 #: backed into them (tests/test_fleet_queue.py); a scene reads a vehicle commanded to reverse from here
 _COMMANDED: dict[int, dict[str, tuple[float, float, float, float]]] = {}
-#: per connection, per ego: the centre it was last placed at (x, y) [m] (Scene.place)
-_PLACED: dict[int, dict[str, tuple[float, float]]] = {}
 
 
 class StepReads:
@@ -519,7 +517,6 @@ class Scene:
         self._report_off_road()
         self.paths = LanePaths(self.c, self.b.error)
         _COMMANDED.get(id(self.c), {}).pop(ego_id, None)     # a command of an earlier run of this process
-        _PLACED.get(id(self.c), {}).pop(ego_id, None)
         self.c.vehicle.subscribeContext(ego_id, CMD_GET_VEHICLE_VARIABLE, context_radius_m, CONTEXT_VARS)
         self.c.vehicle.setSpeedMode(ego_id, SPEED_MODE_NO_CHECKS)
         self.c.vehicle.setLaneChangeMode(ego_id, LANE_CHANGE_MODE_NONE)
@@ -607,8 +604,7 @@ class Scene:
 
     def moving(self) -> ShapeSet:
         """Vehicles near the ego that are not stopped, with their velocities and paths ahead."""
-        res = dict(self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {})
-        res.update(self._off_lane_egos(res))
+        res = self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {}
         reversing = self._reversing(res)
         rects, paths, speed, accel, v_max = [], [], [], [], []
         for vid, var in res.items():
@@ -622,8 +618,8 @@ class Scene:
                               id=vid, kind="vehicle"))
             allowed = float(var[VAR_ALLOWED_SPEED])
             ahead = max(v, allowed) * PATH_AHEAD_S + PATH_MIN_M
-            # a car backing up goes straight back, not along its lane (and one off every lane: straight on)
-            paths.append(None if v < 0.0 or not var[VAR_LANE_ID] else
+            # a car backing up goes straight back, not along its lane
+            paths.append(None if v < 0.0 else
                          self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead))
             speed.append(v)
             accel.append(float(var[VAR_ACCELERATION]))
@@ -635,33 +631,6 @@ class Scene:
         return shapes.with_paths(PathPrediction.build(shapes.centre, paths, speed, accel, v_max,
                                                       [r.yaw for r in rects], [r.length for r in rects],
                                                       ACCEL_HOLD_S))
-
-    def _off_lane_egos(self, res: dict) -> dict[str, dict[int, Any]]:
-        """The other egos of this simulation (those a scene placed, :data:`_PLACED`) within the
-        context radius that ``res`` (context results) lacks, with the same variables read one by one.
-        SUMO's context subscription gathers vehicles by their lanes: an ego its scene placed off every
-        lane (``moveToXY`` off the road, its lane "") is in no lane's list, and without this its
-        neighbours would not see it (a standing one at a junction was run into). Where each ego was
-        placed last (:data:`_PLACED`) picks those near without asking SUMO."""
-        placed = _PLACED.get(id(self.c))
-        if not placed or self.ego_id not in placed or len(placed) == 1:
-            return {}
-        ex, ey = placed[self.ego_id]
-        out: dict[str, dict[int, Any]] = {}
-        v = self.c.vehicle
-        for vid, (x, y) in placed.items():
-            if vid == self.ego_id or vid in res or math.hypot(x - ex, y - ey) > self.context_radius_m:
-                continue
-            try:
-                lane = v.getLaneID(vid)
-                out[vid] = {VAR_POSITION: v.getPosition(vid), VAR_ANGLE: v.getAngle(vid), VAR_SPEED: v.getSpeed(vid),
-                            VAR_LENGTH: v.getLength(vid), VAR_WIDTH: v.getWidth(vid), VAR_LANE_ID: lane,
-                            VAR_LANEPOSITION: v.getLanePosition(vid) if lane else 0.0,
-                            VAR_ACCELERATION: v.getAcceleration(vid),
-                            VAR_ALLOWED_SPEED: v.getAllowedSpeed(vid) if lane else v.getMaxSpeed(vid)}
-            except self.b.error:      # it has left the simulation
-                continue
-        return out
 
     def _reversing(self, res: dict) -> dict[str, float]:
         """The vehicles among ``res`` (context results) that another scene of this simulation commanded
@@ -709,7 +678,6 @@ class Scene:
         mine = _COMMANDED.setdefault(id(self.c), {})
         last = mine.get(self.ego_id, (math.nan, 0.0, math.nan, 0.0))
         mine[self.ego_id] = (float(self.c.simulation.getTime()), float(v), last[0], last[1])
-        _PLACED.setdefault(id(self.c), {})[self.ego_id] = (float(x), float(y))
         self.c.vehicle.setSpeed(self.ego_id, max(0.0, v))
         self.c.vehicle.moveToXY(self.ego_id, "", -1, fx, fy, ang, keepRoute=KEEP_ROUTE_EXACT_OFFROAD)
 
@@ -720,7 +688,6 @@ class Scene:
         """Remove the ego from SUMO and its context subscription with it (SUMO fails the next
         step on a subscription of a vehicle it no longer knows)."""
         _COMMANDED.get(id(self.c), {}).pop(self.ego_id, None)
-        _PLACED.get(id(self.c), {}).pop(self.ego_id, None)
         errors = self.b.error if isinstance(self.b.error, tuple) else (self.b.error,)
         with contextlib.suppress(*errors):
             self.c.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE, self.context_radius_m)
