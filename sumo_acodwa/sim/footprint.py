@@ -27,9 +27,9 @@ the ego's body leaves that lane.
 SUMO's lane change is a jump sideways within one step, checked only against the vehicles SUMO has
 on the target lane: a car standing beside an ego whose body reaches into the car's neighbour lane
 (a queue across two lanes, an ego pulling out) jumped into it (the penetration study at 100 %).
-A vehicle on another lane of an edge whose lane the body covers, alongside the covered stretch
-(within :data:`KEEP_LANE_M`), therefore keeps its lane (lane change mode 0) until it is no longer
-alongside; its own mode is then given back. ``run.traffic_sees_footprint = false`` switches it off (a
+A vehicle on a neighbour lane of a lane the body covers but SUMO does not have the ego on, alongside
+the covered stretch (within :data:`KEEP_LANE_M`), therefore keeps its lane (lane change mode 0) until
+it is no longer alongside; its own mode is then given back. ``run.traffic_sees_footprint = false`` switches it off (a
 vehicle the user's script commands by ``setSpeed`` would otherwise lose its speed).
 """
 
@@ -522,15 +522,25 @@ class FootprintLeader:
         return want
 
     def _beside_body(self, spans: dict[str, tuple[float, float]]) -> set[str]:
-        """The vehicles (not egos) on another lane of an edge whose lane the ego's body covers
-        (``spans``, :meth:`spans`), alongside the covered stretch within :data:`KEEP_LANE_M`: SUMO's
-        lane change is one step's jump sideways, safe only against the vehicles it has on the target
-        lane, and the ego it has on one lane alone."""
+        """The vehicles (not egos) on a neighbour lane of a lane the ego's body covers (``spans``,
+        :meth:`spans`) other than the one SUMO has the ego on, alongside the covered stretch within
+        :data:`KEEP_LANE_M`: SUMO's lane change is one step's jump sideways, safe only against the
+        vehicles it has on the target lane, and the ego it has on one lane alone. The lane SUMO has the
+        ego on its lane change sees; the cars on that lane are not kept either (kept there, in the
+        penetration study at 50 % a car beside a straddling agent and the agents behind it waited for
+        each other at the junction: 1 of 7 agents reached the goal against 7 of 7), so a car on the
+        ego's SUMO lane may still jump into a neighbour lane its body covers."""
         out: set[str] = set()
+        try:
+            own = str(self.c.vehicle.getLaneID(self.ego_id))
+        except self.error:
+            own = ""
         for lane, (lo, hi) in spans.items():
+            if lane == own:
+                continue
             edge, _, idx = lane.rpartition("_")
-            for k in range(self._lane_count(edge)):
-                if str(k) == idx:
+            for k in (int(idx) - 1, int(idx) + 1):
+                if not 0 <= k < self._lane_count(edge) or f"{edge}_{k}" == own:
                     continue
                 for vid in self.reads.lane_ids(f"{edge}_{k}"):
                     if vid in self.egos or vid in out:
