@@ -133,12 +133,21 @@ ABORT_GIVE_UP_S = 3.0
 ABORT_CLEAR_M, ABORT_LOOK_M = 0.15, 4.0
 
 
+#: two stretches read at different steps whose starts lie this close [m] are one (:meth:`Stretch.same`)
+SAME_STRETCH_M = 2.0
+
+
 @dataclass(frozen=True)
 class Stretch:
     """Route arc lengths [m] where the car's body lies over an oncoming lane: from ``s_in`` to ``s_out``."""
 
     s_in: float
     s_out: float
+
+    def same(self, other: Stretch | None) -> bool:
+        """Whether ``other`` is this stretch as read at another step (its start within
+        :data:`SAME_STRETCH_M`: the route's samples move a little as the ego drives on)."""
+        return other is not None and abs(other.s_in - self.s_in) < SAME_STRETCH_M
 
 
 def stretches(route: Route, lanes: LaneMap, half_width: float, s0: float, s1: float,
@@ -700,28 +709,29 @@ class GapKeeper:
             return None
         st, pull_out, _ = passes[0]
         self.current, self._pull_out = st, pull_out
-        if last is None and next_last is not None and abs(next_last.stretch.s_in - st.s_in) < 2.0:
+        if last is None and next_last is not None and st.same(next_last.stretch):
             last = next_last   # the pass looked at from the one before it: the same decision goes on
-        aborted = self._aborted is not None and abs(self._aborted.s_in - st.s_in) < 2.0
-        if not aborted:
-            self._aborted, self._line_min = None, -math.inf
-        if self._committed is not None and abs(self._committed.s_in - st.s_in) < 2.0:
+
+        def look_next() -> None:   # committed to st: the next pass's gap, checked from inside this one
             self._look_next(passes, route, lanes, traffic, s_ego, v_ego, ego_length, half_width, v_limit, sight_m,
                             static, next_last)
+        aborted = st.same(self._aborted)
+        if not aborted:
+            self._aborted, self._line_min = None, -math.inf
+        if st.same(self._committed):
+            look_next()
             return None
         if st.s_in <= s_ego and not aborted:
             self._committed = st   # already in it (the route was planned into it from where the ego stands)
-            self._look_next(passes, route, lanes, traffic, s_ego, v_ego, ego_length, half_width, v_limit, sight_m,
-                            static, next_last)
+            look_next()
             return None
         # a pass once begun keeps going unless a vehicle would now meet it (no margin): else a gap
         # taken at the margin's edge flips back to a wait a step later, the car half turned out
-        going = last is not None and not last.wait and abs(last.stretch.s_in - st.s_in) < 2.0
+        going = last is not None and not last.wait and st.same(last.stretch)
         over = pose is not None and _body_over(lanes, pose, ego_length, half_width)
         if over and (going or s_ego >= self._pull_out - HOLD_BACK_M):
             self._committed = st   # pulling out for this stretch, a side well over the line: a wait now stands there
-            self._look_next(passes, route, lanes, traffic, s_ego, v_ego, ego_length, half_width, v_limit, sight_m,
-                            static, next_last)
+            look_next()
             return None
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
@@ -730,8 +740,7 @@ class GapKeeper:
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
             self._aborted, self._line_min = None, -math.inf
-            self._look_next(passes, route, lanes, traffic, s_ego, v_ego, ego_length, half_width, v_limit, sight_m,
-                            static, next_last)
+            look_next()
             return None
         self._committed = None
         self.decision = dec
@@ -790,7 +799,7 @@ class GapKeeper:
         if not self.cfg.row_by_row or len(passes) < 2:
             return
         nxt, pull, row_end = passes[1]
-        going = last is not None and not last.wait and abs(last.stretch.s_in - nxt.s_in) < 2.0
+        going = last is not None and not last.wait and nxt.same(last.stretch)
         self._next = decide(nxt, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                             margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
                             half_width=half_width,
