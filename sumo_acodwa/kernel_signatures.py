@@ -80,9 +80,6 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.planning.clearance_field._crossing': (
         "(Array(int64, 1, 'C', False, aligned=True), int64, int64, int64)",
     ),
-    'sumo_acodwa.planning.clearance_field._seg_point': (
-        "(float64, float64, Array(float64, 2, 'C', False, aligned=True), int64)",
-    ),
     'sumo_acodwa.planning.clearance_field._exact_edge': (
         "(Array(uint8, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, int64, float64, float64, float64, Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
     ),
@@ -379,7 +376,6 @@ COMPILE_S: dict[str, float] = {
     'sumo_acodwa.planning.clearance_field._envelope_row': 0.0,
     'sumo_acodwa.planning.clearance_field._lower_envelope': 0.0,
     'sumo_acodwa.planning.clearance_field._crossing': 0.0,
-    'sumo_acodwa.planning.clearance_field._seg_point': 0.14,
     'sumo_acodwa.planning.clearance_field._exact_edge': 3.43,
     'sumo_acodwa.planning.clearance_field._tile_candidates': 0.0,
     'sumo_acodwa.planning.clearance_field._tile_exact': 0.0,

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_acodwa.drivable import DrivableArea
-from sumo_acodwa.geometry import ShapeSet
+from sumo_acodwa.geometry import ShapeSet, _seg_distance
 from sumo_acodwa.jit import kernel
 from sumo_acodwa.planning.raster import (
     TILE,
@@ -202,18 +202,6 @@ def ring_segments(area: DrivableArea) -> np.ndarray:
 
 
 @kernel
-def _seg_point(px: float, py: float, seg: np.ndarray, i: int) -> float:
-    """Distance from a point to segment ``i`` of ``seg (E, 4)``."""
-    ax, ay, bx, by = seg[i, 0], seg[i, 1], seg[i, 2], seg[i, 3]
-    ex, ey = bx - ax, by - ay
-    L2 = ex * ex + ey * ey
-    t = 0.0 if L2 < 1e-18 else ((px - ax) * ex + (py - ay) * ey) / L2
-    t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
-    dx, dy = px - ax - t * ex, py - ay - t * ey
-    return math.sqrt(dx * dx + dy * dy)
-
-
-@kernel
 def _exact_edge(mask: np.ndarray, tiles: np.ndarray, nx: int, ny: int, x0: float, y0: float, cell: float,
                 seg: np.ndarray, upper: np.ndarray, bstart: np.ndarray, bitems: np.ndarray, out: np.ndarray) -> None:
     """Into ``out`` (slots * TILE^2), at every on-road cell of an allocated tile, the exact distance [m] from
@@ -265,7 +253,7 @@ def _tile_candidates(tr: int, tc: int, nty: int, ntx: int, x0: float, y0: float,
                 if seen[i] == me:
                     continue
                 seen[i] = me
-                d = _seg_point(cx, cy, seg, i)
+                d = _seg_distance(cx, cy, seg[i, 0], seg[i, 1], seg[i, 2], seg[i, 3])
                 if d - hd <= r:
                     cand[n] = i
                     cd[n] = d
@@ -302,7 +290,8 @@ def _tile_exact(mask: np.ndarray, base: int, tr: int, tc: int, nx: int, ny: int,
             for m in range(order.shape[0]):
                 if od[m] - off >= best:                 # this and every later segment is farther
                     break
-                d = _seg_point(px, py, seg, order[m])
+                g = order[m]
+                d = _seg_distance(px, py, seg[g, 0], seg[g, 1], seg[g, 2], seg[g, 3])
                 if d < best:
                     best = d
             out[k] = max(best, 0.0)
