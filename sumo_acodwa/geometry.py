@@ -81,13 +81,13 @@ Shape = Rect | Polygon | Disc
 
 
 def rect_corners(x: np.ndarray | float, y: np.ndarray | float, yaw: np.ndarray | float,
-                 length: float, width: float) -> np.ndarray:
-    """Corners of oriented rectangles, counter-clockwise, shape ``(..., 4, 2)``."""
+                 length: np.ndarray | float, width: np.ndarray | float) -> np.ndarray:
+    """Corners of oriented rectangles, counter-clockwise, shape ``(..., 4, 2)`` (a length and width
+    each, or one for all)."""
     x, y, yaw = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float), np.asarray(yaw, float))
     c, s = np.cos(yaw), np.sin(yaw)
-    hl, hw = 0.5 * length, 0.5 * width
-    lx = np.array([hl, -hl, -hl, hl])
-    ly = np.array([hw, hw, -hw, -hw])
+    lx = (0.5 * np.asarray(length, float))[..., None] * np.array([1.0, -1.0, -1.0, 1.0])
+    ly = (0.5 * np.asarray(width, float))[..., None] * np.array([1.0, 1.0, -1.0, -1.0])
     # front-left, rear-left, rear-right, front-right: counter-clockwise
     px = x[..., None] + c[..., None] * lx - s[..., None] * ly
     py = y[..., None] + s[..., None] * lx + c[..., None] * ly
@@ -281,12 +281,7 @@ class ShapeSet:
         bounding circle about the corners' box centre."""
         n = len(rects)
         a = np.array([(r.cx, r.cy, r.yaw, r.length, r.width, r.vx, r.vy) for r in rects], float).reshape(n, 7)
-        c, s = np.cos(a[:, 2]), np.sin(a[:, 2])
-        lx = (0.5 * a[:, 3])[:, None] * np.array([1.0, -1.0, -1.0, 1.0])
-        ly = (0.5 * a[:, 4])[:, None] * np.array([1.0, 1.0, -1.0, -1.0])
-        verts = np.empty((n, 4, 2))
-        verts[..., 0] = a[:, 0, None] + c[:, None] * lx - s[:, None] * ly
-        verts[..., 1] = a[:, 1, None] + s[:, None] * lx + c[:, None] * ly
+        verts = rect_corners(a[:, 0], a[:, 1], a[:, 2], a[:, 3], a[:, 4])
         centre = 0.5 * (verts.min(axis=1) + verts.max(axis=1))
         radius = np.max(np.hypot(verts[..., 0] - centre[:, None, 0], verts[..., 1] - centre[:, None, 1]), axis=1)
         def signed_area() -> np.ndarray:
