@@ -328,8 +328,20 @@ class HoldBoard:
         self.c, self.error = conn, error
         self.speeds: dict[str, dict[str, float]] = {}          # vehicle -> ego -> the speed it wants [m/s]
         self.keeps: dict[str, tuple[int, set[str]]] = {}       # vehicle -> (its own lane change mode, the egos)
+        self._time = -math.inf                                  # SUMO's time at the last write [s]
+
+    def _sync(self) -> None:
+        """Forget every hold when SUMO's time has gone back: a new simulation on this connection (the
+        board lives as long as its :class:`~sumo_acodwa.sim.agent.SharedWorld`, which outlives a
+        simulation of the same network), whose vehicles may carry the ids of the held ones."""
+        now = float(self.c.simulation.getTime())
+        if now < self._time:
+            self.speeds.clear()
+            self.keeps.clear()
+        self._time = now
 
     def hold(self, ego: str, vid: str, v: float) -> None:
+        self._sync()
         self.speeds.setdefault(vid, {})[ego] = v
         self._speed(vid)
 
@@ -341,6 +353,7 @@ class HoldBoard:
             self._speed(vid)
 
     def keep(self, ego: str, vid: str) -> None:
+        self._sync()
         if vid in self.keeps:
             self.keeps[vid][1].add(ego)
             return

@@ -535,7 +535,12 @@ class Scene:
         self._reported_off_road: set[str] = set()
         self._report_off_road()
         self.paths = LanePaths(self.c, self.b.error)
-        _COMMANDED.get(id(self.c), {}).pop(ego_id, None)     # a command of an earlier run of this process
+        # the commands of an earlier simulation on this connection (later than now: SUMO's time went
+        # back), this ego's own among them, would be read as this one's vehicles' (same ids)
+        now = float(self.c.simulation.getTime())
+        mine = _COMMANDED.get(id(self.c), {})
+        for vid in [v for v, cmd in mine.items() if v == ego_id or cmd.t > now]:
+            del mine[vid]
         self.c.vehicle.subscribeContext(ego_id, CMD_GET_VEHICLE_VARIABLE, context_radius_m, CONTEXT_VARS)
         self.c.vehicle.setSpeedMode(ego_id, SPEED_MODE_NO_CHECKS)
         self.c.vehicle.setLaneChangeMode(ego_id, LANE_CHANGE_MODE_NONE)
