@@ -38,3 +38,28 @@ def pytest_configure(config) -> None:
         return
     from sumo_acodwa.warmup import ensure_compiled
     ensure_compiled()
+
+
+@pytest.fixture(autouse=True)
+def _no_move_left_pending(monkeypatch):
+    """A test that closes libsumo with a ``moveToXY`` still pending fails: libsumo applies the move at
+    the first step of the next simulation in this process, to the vehicle of that id there, which
+    then vanishes (sim/scene.py, ``moves_pending``), so a later test in the same worker would fail for
+    this one's sake. Step once before closing."""
+    try:
+        import libsumo
+    except ImportError:
+        yield
+        return
+    from sumo_acodwa.sim.scene import moves_pending
+    left: list[float] = []
+    close = libsumo.close
+
+    def checked_close(*args, **kwargs):
+        if moves_pending(libsumo):
+            left.append(float(libsumo.simulation.getTime()))
+        return close(*args, **kwargs)
+
+    monkeypatch.setattr(libsumo, "close", checked_close)
+    yield
+    assert not left, f"libsumo closed at t={left} with a moveToXY pending: step once before closing"

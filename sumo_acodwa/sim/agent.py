@@ -70,7 +70,15 @@ from sumo_acodwa.scenario.files import find_vehicle, parse_point
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.footprint import FootprintLeader, HoldBoard
 from sumo_acodwa.sim.rules import Rules
-from sumo_acodwa.sim.scene import CMD_GET_VEHICLE_VARIABLE, Scene, StepReads, drivable_area, lane_map, read_net
+from sumo_acodwa.sim.scene import (
+    CMD_GET_VEHICLE_VARIABLE,
+    Scene,
+    StepReads,
+    drivable_area,
+    lane_map,
+    moves_pending,
+    read_net,
+)
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 from sumo_acodwa.sim.view import GuiView
 from sumo_acodwa.sim.watch import Watch
@@ -277,7 +285,6 @@ class EgoAgent:
         self.done = False
         self.end_reason = ""
         self.error = ""
-        self.pending_move = False     # a last moveToXY (stop where it is) waits for the next simulation step
         self.standing: tuple[float, float, float] | None = None   # the pose an ended vehicle is held at
         self.goal: tuple[float, float] | None = None
         self.start: tuple[float, float, float] | None = None
@@ -683,7 +690,12 @@ class EgoAgent:
         self.standing = (e.x, e.y, e.yaw)
         self.scene.place(e.x, e.y, e.yaw, 0.0)
         self._v = 0.0
-        self.pending_move = True
+
+    @property
+    def pending_move(self) -> bool:
+        """The agent's last move waits for the next simulation step: step once before closing SUMO
+        (:func:`~sumo_acodwa.sim.scene.moves_pending`)."""
+        return moves_pending(self.conn, self.ego_id)
 
     def keep_standing(self) -> None:
         """Hold a vehicle that ended standing at its pose, once per simulation step: SUMO keeps a

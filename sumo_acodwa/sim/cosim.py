@@ -50,7 +50,7 @@ from sumo_acodwa.scenario.files import EgoSpec, Scenario, automated_vehicles, fl
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.agent import EgoAgent, route_end, run_lane_map  # noqa: F401 - route_end, run_lane_map: API
 from sumo_acodwa.sim.fleet import Fleet
-from sumo_acodwa.sim.scene import Scene
+from sumo_acodwa.sim.scene import Scene, moves_pending
 from sumo_acodwa.sim.status import StatusLine
 from sumo_acodwa.warmup import ensure_compiled
 
@@ -397,9 +397,9 @@ def _loop(b: be.Backend, agents: list[EgoAgent], egos: list[EgoSpec], opts: RunO
                     raise EgoNotFoundError(f"vehicle {e.id!r} never entered the simulation (depart {e.depart_s:g} s)")
             be.step(b)
             status.update(conn.simulation.getTime(), agents)
-        if any(a.pending_move for a in agents):
-            be.step(b)   # the stopped egos' last move is applied: libsumo keeps a move still pending
-                         # at close into the next simulation
+        if moves_pending(conn):
+            be.step(b)   # the last moves are applied: libsumo keeps a move still pending at close
+                         # into the next simulation (sim/scene.py, moves_pending)
     except SimulationError as exc:
         for a in agents:
             a.abort(str(exc))
@@ -448,8 +448,8 @@ def _run_fleet(b: be.Backend, scn: Scenario, opts: RunOptions, cfg: Config, out:
             if fleet.done or conn.simulation.getTime() >= end_s - 1e-9:
                 break
             be.step(b)
-        if fleet.pending_move:
-            be.step(b)
+        if moves_pending(conn):
+            be.step(b)   # as _loop: the agents still driving at the end time have moved in this step
     except SimulationError as exc:
         fleet.abort(str(exc))
     finally:

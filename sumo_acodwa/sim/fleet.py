@@ -47,6 +47,7 @@ from sumo_acodwa.config import Config
 from sumo_acodwa.errors import InputError
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter
 from sumo_acodwa.sim.agent import AUTOMATED_PARAM, EgoAgent, backend_of
+from sumo_acodwa.sim.scene import moves_pending
 
 log = logging.getLogger(__name__)
 
@@ -191,8 +192,10 @@ class Fleet:
 
     @property
     def pending_move(self) -> bool:
-        """An ended agent's last move (stop where it is) waits for the next simulation step."""
-        return any(a.pending_move for a in self.agents)
+        """An agent's move waits for the next simulation step: step once before closing SUMO
+        (:func:`~sumo_acodwa.sim.scene.moves_pending`: libsumo would apply it to the vehicle of that
+        id in the next simulation of this process)."""
+        return moves_pending(self.conn)
 
     def abort(self, error: str) -> None:
         """End every active agent with ``end_reason`` "error" (SUMO failed, ...)."""

@@ -358,6 +358,25 @@ class Commanded(NamedTuple):
 _COMMANDED: dict[int, dict[str, Commanded]] = {}
 
 
+def moves_pending(conn: Connection, vid: str | None = None) -> bool:
+    """Whether a scene on ``conn`` has moved a vehicle (``vid``, or any) by ``moveToXY`` since SUMO's
+    last step: the move waits for the next one. libsumo keeps a move still pending when the
+    simulation is closed and applies it at the first step of the next simulation the process
+    starts, to the vehicle of that id there (SUMO 1.28: that vehicle vanished from the network, the
+    first of a flow queued behind a fleet run ended by ``--end``); step once before closing."""
+    mine = _COMMANDED.get(id(conn))
+    if not mine:
+        return False
+    try:
+        now = float(conn.simulation.getTime())
+    except Exception:  # noqa: BLE001 - no simulation running: nothing waits for a step
+        return False
+    if vid is not None:
+        got = mine.get(vid)
+        return got is not None and got.t == now
+    return any(c.t == now for c in mine.values())
+
+
 class StepReads:
     """What the agents on one connection read of SUMO in one simulation step, read once for all of them:
     the vehicles on a lane or an edge (``getLastStepVehicleIDs``), as a tuple in SUMO's order.

@@ -1,0 +1,70 @@
+"""Several simulations in one process (libsumo), against real SUMO: a run leaves nothing pending for
+the next one. libsumo keeps a ``moveToXY`` not yet applied when the simulation is closed and applies
+it at the first step of the next simulation, to the vehicle of that id there (sim/scene.py,
+``moves_pending``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from sumo_acodwa import Config
+from sumo_acodwa.sim import backend as be
+from sumo_acodwa.sim.cosim import RunOptions, run_scenario
+from sumo_acodwa.sim.scene import moves_pending
+
+DATA = Path(__file__).resolve().parent / "data" / "fleet"
+FLEET = DATA / "fleet.sumocfg"
+QUEUE = DATA / "queue.sumocfg"
+
+
+def _start(cfg_path: Path):
+    import libsumo
+    import sumolib
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(cfg_path), *be.SUMO_DEFAULTS, "--seed", "42"])
+    return libsumo
+
+
+def _ids_after_two_steps() -> tuple[str, ...]:
+    """queue.sumocfg's vehicles after two steps: its flow's first vehicle, auto.0, has departed."""
+    c = _start(QUEUE)
+    try:
+        c.simulationStep()
+        c.simulationStep()
+        return tuple(sorted(c.vehicle.getIDList()))
+    finally:
+        c.close()
+
+
+@pytest.mark.sumo
+def test_sumo_applies_a_pending_move_to_the_next_simulations_vehicle(monkeypatch):
+    """The SUMO behaviour the runs guard against: auto.0 moved and the simulation closed before the
+    next step, the next simulation's auto.0 is gone from the network after its first steps (with the
+    step before closing, it is there). Should a SUMO release stop doing this, this test says so."""
+    import sumo_acodwa.sim.scene as scene
+    monkeypatch.setattr(scene, "_COMMANDED", {})   # other tests' commands: the suite's guard reads them
+    for pending in (True, False):
+        c = _start(QUEUE)
+        for _ in range(5):
+            c.simulationStep()
+        x, y = c.vehicle.getPosition("auto.0")
+        c.vehicle.moveToXY("auto.0", "", 0, x + 1.0, y, 90.0, 2)
+        if not pending:
+            c.simulationStep()
+        c.close()
+        assert ("auto.0" in _ids_after_two_steps()) is (not pending)
+
+
+@pytest.mark.sumo
+def test_a_fleet_run_ended_by_its_end_time_leaves_no_move_for_the_next_simulation(tmp_path):
+    """A fleet run stopped by --end while its agents drive (they have just moved): run_scenario steps
+    once more before closing, so the next simulation's vehicles of the same ids are all there
+    (before, the queue's auto.0 vanished at its departure and its agent waited for it until the end)."""
+    res = run_scenario(RunOptions(FLEET, tmp_path / "o", plot=False, automate={"car": 0.25},
+                                  sumo_args=["--end", "4"]), Config())
+    assert {s["ego"] for s in res.summaries} >= {"auto.0"}
+    assert all(s["end_reason"] == "end_time" for s in res.summaries)
+    import libsumo
+    assert not moves_pending(libsumo)
+    assert _ids_after_two_steps() == ("auto.0", "block", "lead")
