@@ -29,7 +29,8 @@ on the target lane: a car standing beside an ego whose body reaches into the car
 (a queue across two lanes, an ego pulling out) jumped into it (the penetration study at 100 %).
 A vehicle on a neighbour lane of a lane the body covers but SUMO does not have the ego on, alongside
 the covered stretch (within :data:`KEEP_LANE_M`), therefore keeps its lane (lane change mode 0) until
-it is no longer alongside; its own mode is then given back. ``run.traffic_sees_footprint = false`` switches it off (a
+it is no longer alongside; its own mode is then given back. A vehicle on the lane SUMO has the ego on
+is kept only while its jump would land it in the covered stretch itself (:meth:`FootprintLeader._beside_body`). ``run.traffic_sees_footprint = false`` switches it off (a
 vehicle the user's script commands by ``setSpeed`` would otherwise lose its speed).
 """
 
@@ -55,6 +56,9 @@ CAR_WIDTH_M = 1.8
 #: a vehicle on another lane of an edge whose lane the ego's body covers keeps its lane while its
 #: front or rear is alongside the covered stretch or within this of it [m]
 KEEP_LANE_M = 5.0
+#: a vehicle on the lane SUMO has the ego on keeps it while its front, moved on by one step at its
+#: speed, and this reach or its rear the stretch of a neighbour lane the body covers [m]
+OWN_LANE_KEEP_M = 1.0
 #: the lane change mode of a vehicle kept in its lane: no lane change of its own (SUMO's bits 0-9 off)
 LANE_CHANGE_MODE_KEEP = 0
 #: spacing of the sampled points along the ego's outline [m]
@@ -538,11 +542,13 @@ class FootprintLeader:
         """The vehicles (not egos) on a neighbour lane of a lane the ego's body covers (``spans``,
         :meth:`spans`) other than the one SUMO has the ego on, alongside the covered stretch within
         :data:`KEEP_LANE_M`: SUMO's lane change is one step's jump sideways, safe only against the
-        vehicles it has on the target lane, and the ego it has on one lane alone. The lane SUMO has the
-        ego on its lane change sees; the cars on that lane are not kept either (kept there, in the
-        penetration study at 50 % a car beside a straddling agent and the agents behind it waited for
-        each other at the junction: 1 of 7 agents reached the goal against 7 of 7), so a car on the
-        ego's SUMO lane may still jump into a neighbour lane its body covers."""
+        vehicles it has on the target lane, and the ego it has on one lane alone. A car on the lane
+        SUMO has the ego on is kept only while the jump would land it in the covered stretch itself
+        (its front, one step on at its speed and :data:`OWN_LANE_KEEP_M` more, reaches the stretch and
+        its rear is not past it: in the penetration study at 100 %, seed 29000, such a car jumped from
+        the agent's SUMO lane into the neighbour lane its body covered): kept whenever it was within
+        :data:`KEEP_LANE_M`, a car beside a straddling agent and the agents behind it waited for each
+        other at the junction (the study at 50 %: 1 of 7 agents reached the goal against 7 of 7)."""
         out: set[str] = set()
         try:
             own = str(self.c.vehicle.getLaneID(self.ego_id))
@@ -553,14 +559,20 @@ class FootprintLeader:
                 continue
             edge, _, idx = lane.rpartition("_")
             for k in (int(idx) - 1, int(idx) + 1):
-                if not 0 <= k < self._lane_count(edge) or f"{edge}_{k}" == own:
+                if not 0 <= k < self._lane_count(edge):
                     continue
-                for vid in self.reads.lane_ids(f"{edge}_{k}"):
+                beside = f"{edge}_{k}"
+                for vid in self.reads.lane_ids(beside):
                     if vid in self.egos or vid in out:
                         continue
                     with contextlib.suppress(self.error):
                         front = float(self.c.vehicle.getLanePosition(vid))
-                        if front >= lo - KEEP_LANE_M and front - float(self.c.vehicle.getLength(vid)) <= hi + KEEP_LANE_M:
+                        rear = front - float(self.c.vehicle.getLength(vid))
+                        if beside == own:     # only while a jump would land it in the body itself
+                            reach = float(self.c.vehicle.getSpeed(vid)) * self.dt_s + OWN_LANE_KEEP_M
+                            if front + reach >= lo and rear <= hi:
+                                out.add(vid)
+                        elif front >= lo - KEEP_LANE_M and rear <= hi + KEEP_LANE_M:
                             out.add(vid)
         return out
 
