@@ -596,21 +596,28 @@ def _room_for_tile(best: np.ndarray, closed: np.ndarray, n_lt: int, lcap: int,
 
 @kernel
 def _arc_cost(par: np.ndarray, lb: Lanes, x: float, y: float, th: float, kind: int, d: float, Rk: float,
-              kap: float, kprev: float, turned: bool, lbmin: float, margin: float, kmax: float,
-              n_lane: int) -> float:
+              kap: float, kprev: float, turned: bool, kmax: float, n_lane: int) -> float:
     """The cost of the primitive from (x, y, th) in direction ``d`` (1 forward, -1 back) at curvature
-    ``kap`` (segment type ``kind``, radius ``Rk``): its length (times the reverse penalty backwards),
-    the steering and steering-change penalties (from ``kprev``), the direction change's (when
-    ``turned``), the lane term over ``n_lane`` samples, and the clearance term of its least bound
-    ``lbmin`` (``par`` as in :func:`search`)."""
+    ``kap`` (segment type ``kind``, radius ``Rk``) but its clearance term (:func:`_clearance_cost`):
+    its length (times the reverse penalty backwards), the steering and steering-change penalties (from
+    ``kprev``), the direction change's (when ``turned``) and the lane term over ``n_lane`` samples
+    (``par`` as in :func:`search`). Needs no check of the arc: :func:`_successor` reads it first."""
     step, rev_pen, dir_pen = par[0], par[2], par[3]
-    steer_pen, chg_pen, clear_w, clear_reach = par[4], par[5], par[6], par[7]
+    steer_pen, chg_pen = par[4], par[5]
     cost = step * (rev_pen if d < 0 else 1.0)
     cost += step * steer_pen * abs(kap) / kmax + step * chg_pen * abs(kap - kprev) / kmax
     if turned:
         cost += dir_pen
     if lb[0]:
         cost += step * _arc_lane(lb, x, y, th, kind, d * step, Rk, n_lane)
+    return cost
+
+
+@kernel
+def _clearance_cost(par: np.ndarray, cost: float, lbmin: float, margin: float) -> float:
+    """``cost`` (:func:`_arc_cost`) plus the clearance term of the arc's least bound ``lbmin``: never less
+    than ``cost``."""
+    step, clear_w, clear_reach = par[0], par[6], par[7]
     if clear_w > 0.0:
         room = lbmin - margin
         if clear_reach > 0.0 and room < clear_reach:
@@ -638,9 +645,10 @@ def _successor(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray,
         kind = 1 if kap > 0 else -1
         Rk = 1.0 / abs(kap)
     step = par[0]
-    ok, lbmin, nx_, ny_, nth = _arc_free(flat, g, fpa, bnd, x, y, th, kind, d * step, Rk, n_sub, mask, use_mask, xb)
-    if not ok:
-        return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
+    # the checks that need no arc check first (none of them depends on it): the arc's end (as
+    # _arc_free reaches it, the same arithmetic), its lattice cell, the heuristic there, and the cost
+    # but its clearance term, which only adds; then the arc check and that term
+    nx_, ny_, nth = advance(x, y, th, kind, d * step * n_sub / n_sub, Rk)
     jtile, jsub = _lattice_cell(lat, ltx, nx_, ny_, nth)
     if jtile < 0:
         return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
@@ -650,7 +658,13 @@ def _successor(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray,
     hv = _h_at(h, hg, nx_, ny_)
     if not math.isfinite(hv):
         return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
-    gn = gk + _arc_cost(par, lb, x, y, th, kind, d, Rk, kap, kprev, turned, lbmin, fpa[1][4], 1.0 / R, n_lane)
+    cost = _arc_cost(par, lb, x, y, th, kind, d, Rk, kap, kprev, turned, 1.0 / R, n_lane)
+    if jslot >= 0 and gk + cost >= best[jslot * per + jsub] - 1e-9:
+        return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
+    ok, lbmin, ex, ey, eth = _arc_free(flat, g, fpa, bnd, x, y, th, kind, d * step, Rk, n_sub, mask, use_mask, xb)
+    if not ok:
+        return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
+    gn = gk + _clearance_cost(par, cost, lbmin, fpa[1][4])
     if jslot >= 0 and gn >= best[jslot * per + jsub] - 1e-9:
         return False, -1, 0, nx_, ny_, nth, np.inf, np.inf
     return True, jtile, jsub, nx_, ny_, nth, hv, gn
