@@ -76,7 +76,7 @@ def test_a_run_on_a_cold_cache_compiles_ahead_and_then_nothing_itself(tmp_path):
     cmd = [sys.executable, "-m", "sumo_acodwa", "run", str(CORRIDOR), "--no-plot", "--force", "--out"]
     first = subprocess.run(cmd + [str(tmp_path / "first")], capture_output=True, text=True, env=env, timeout=600)
     assert first.returncode == 0, first.stderr
-    assert "goal after 367 steps" in first.stdout
+    assert "goal after 369 steps" in first.stdout
     note = re.search(r"note: compiling (\d+) of the planner's kernels .* on (\d+) process", first.stderr)
     assert note and int(note[1]) >= 70, first.stderr
     assert re.search(r"note: compiled in \d+ s\n", first.stderr), first.stderr
@@ -85,7 +85,7 @@ def test_a_run_on_a_cold_cache_compiles_ahead_and_then_nothing_itself(tmp_path):
     assert "[cache] data saved to" not in first.stdout
     again = subprocess.run(cmd + [str(tmp_path / "again")], capture_output=True, text=True, env=env, timeout=600)
     assert again.returncode == 0 and "note:" not in again.stderr, again.stderr
-    assert "goal after 367 steps" in again.stdout and "[cache] data saved to" not in again.stdout
+    assert "goal after 369 steps" in again.stdout and "[cache] data saved to" not in again.stdout
 
 
 def test_a_study_passes_the_compile_notes_on_and_says_nothing_on_a_warm_cache(tmp_path, monkeypatch):

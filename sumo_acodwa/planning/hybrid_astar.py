@@ -424,17 +424,9 @@ def lane_kernel_args(lanes: LaneMap | None, wrong_way_cost: float, off_route_cos
     return (True, d, r, lg, w, k)
 
 
-def guide_lane_rates(guide: np.ndarray, lanes: LaneMap, wrong_way_cost: float, off_route_cost: float,
-                     half_width: float = 0.0, body_cost: float = 0.0) -> np.ndarray:
+def guide_lane_rates(guide: np.ndarray, lanes: LaneMap, wrong_way_cost: float, off_route_cost: float) -> np.ndarray:
     """The mean lane term [per metre] of each segment of a guide polyline ``(K, 2)`` -> ``(K - 1,)``,
-    sampled every :data:`LANE_SAMPLE_M` with the segment's heading: what the arcs pay
-    (:func:`~sumo_acodwa.planning.hybrid_kernels._lane_rate`) driving along it, with ``half_width`` and
-    ``body_cost`` > 0 the car's body over an oncoming lane included.
-
-    Without the body the guide priced a pass through the oncoming lane below what the arcs pay there,
-    and the search, finding the pass dearer than its heuristic said, expanded every cheaper pose
-    behind it: on ``corridor_dense`` (``lane_body_cost`` 2.0) 60,190 expansions, with it 23,870 (8,475
-    without the body term at all)."""
+    sampled every :data:`LANE_SAMPLE_M` with the segment's heading."""
     g = np.asarray(guide, float).reshape(-1, 2)
     out = np.zeros(max(len(g) - 1, 0))
     for i, (a, b) in enumerate(zip(g[:-1], g[1:])):
@@ -444,7 +436,7 @@ def guide_lane_rates(guide: np.ndarray, lanes: LaneMap, wrong_way_cost: float, o
         t = (np.arange(max(1, int(math.ceil(L / LANE_SAMPLE_M)))) + 0.5) / max(1, int(math.ceil(L / LANE_SAMPLE_M)))
         pts = a + (b - a) * t[:, None]
         out[i] = float(lanes.cost_at(pts, math.atan2(b[1] - a[1], b[0] - a[0]), wrong_way_cost,
-                                     off_route_cost, half_width, body_cost).mean())
+                                     off_route_cost).mean())
     return out
 
 
@@ -547,8 +539,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     hspec, h = cost_to_go_grid(field, (gx, gy), 0.5 * width_m + margin, cfg.heuristic_cell_m,
                                goal_tolerance_m, mask, lane_rate)
     if guide is not None:
-        rate = (guide_lane_rates(guide, lanes, wrong_way_cost, off_route_cost, 0.5 * width_m, lane_body_cost)
-                if lanes is not None else None)
+        rate = guide_lane_rates(guide, lanes, wrong_way_cost, off_route_cost) if lanes is not None else None
         hr, hc, hk = h.cells()
         fin = np.isfinite(h.flat[hk])
         hr, hc, hk = hr[fin], hc[fin], hk[fin]
