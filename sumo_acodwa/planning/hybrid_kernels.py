@@ -12,7 +12,8 @@ margin from the boundary lies within ``rho = hypot(step / 2, w / 2 - margin)``
 of an axis point). ``benchmarks/bench_hybrid.py`` times it on ``scenarios/corridor_dense``;
 it makes a per-heading C-space unnecessary.
 
-Every kernel is a :func:`~sumo_acodwa.jit.kernel` (cached, ``nogil``): a planner running
+Every kernel is a :func:`~sumo_acodwa.jit.kernel` (cached, ``nogil``; the per-sample tests also inlined
+into their callers, :func:`_inline`): a planner running
 in a worker thread does not hold up the control loop (:mod:`~sumo_acodwa.planning.replan`).
 """
 
@@ -22,8 +23,10 @@ import heapq
 import math
 import time
 import warnings
+from collections.abc import Callable
 from typing import TypeAlias
 
+import numba
 import numpy as np
 from numba import objmode
 from numba.core.errors import NumbaWarning
@@ -52,7 +55,21 @@ Exact: TypeAlias = "tuple[bool, np.ndarray, Buckets]"
 Lanes: TypeAlias = "tuple[bool, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]"
 
 
-@kernel
+def _inline(fn: Callable) -> Callable:
+    """A kernel (:func:`~sumo_acodwa.jit.kernel`) that numba also inlines into the kernels calling it, its
+    IR in theirs: the pose and lane tests run at every sample of every arc, and as calls each took and
+    dropped a reference to each of the dozen arrays it is passed (numba's atomic reference counts: with
+    these tests as calls, 60 % of the search's CPU time by ``perf``). Inlined, the first route on
+    ``corridor_dense`` takes 0.93 s instead of 1.16, the same search bit for bit. Only these leaves: with
+    the arc check and the successor inlined too, 0.80 s, but the search's machine code grew from 2.0 to
+    5.7 MB and a run's peak memory by 13 MB."""
+    try:
+        return numba.njit(cache=True, nogil=True, inline="always")(fn)
+    except RuntimeError:   # numba: "cannot cache function ...: no locator available"
+        return numba.njit(nogil=True, inline="always")(fn)
+
+
+@_inline
 def _lookup(flat: np.ndarray, g: np.ndarray, px: float, py: float) -> float:
     """Lower bound on the clearance of a point (as ClearanceField.lookup_xy); g = x0, y0, cell, nx, ny and
     then the field's tile index (``ClearanceField.tiles_flat``, as floats)."""
@@ -170,7 +187,7 @@ def _exact_clear(ex: Buckets, x: float, y: float, th: float, hl: float, hw: floa
     return True
 
 
-@kernel
+@_inline
 def _axis_min(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, x: float, y: float, c: float, s: float) -> float:
     """The smallest field value at the points ``offs`` along the car's long axis."""
     D = 1e18
@@ -179,7 +196,7 @@ def _axis_min(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, x: float, y: fl
     return D
 
 
-@kernel
+@_inline
 def _boundary_clear(flat: np.ndarray, g: np.ndarray, bnd: np.ndarray, bthr: float, x: float, y: float, c: float,
                     s: float) -> bool:
     """Whether every boundary point of the footprint reads at least ``bthr`` on the field."""
@@ -218,7 +235,7 @@ def footprint_bound(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, outer: fl
     return max(lb, bb)
 
 
-@kernel
+@_inline
 def pose_free(flat: np.ndarray, g: np.ndarray, offs: np.ndarray, outer: float, inner: float, rho: float, bnd: np.ndarray,
               bthr: float, margin: float, x: float, y: float, th: float, use_exact: bool, eflat: np.ndarray, ex: Buckets,
               hl: float, hw: float) -> tuple[bool, float]:
@@ -321,7 +338,7 @@ def _coarse_any(mask: np.ndarray, mtiles: np.ndarray, nx: int, ny: int, crow: np
                         out[k] = 1
 
 
-@kernel
+@_inline
 def _tiled_index(tg: np.ndarray, r: int, c: int) -> int:
     """Flat index of in-grid cell ``(r, c)`` of a tiled array of geometry ``tg`` (see :func:`_tiled_at`)."""
     ntx = (int(tg[3]) + TILE_MASK) >> TILE_SHIFT
@@ -338,7 +355,7 @@ def _tiled_at(a: np.ndarray, tg: np.ndarray, r: int, c: int) -> float:
              + (c & TILE_MASK)]
 
 
-@kernel
+@_inline
 def _in_mask(mask: np.ndarray, mg: np.ndarray, x: float, y: float) -> bool:
     """Whether the tiled mask (flat ``mask``, geometry ``mg``) holds the point (False off its grid)."""
     cell = mg[2]
@@ -453,7 +470,7 @@ def _arc_free(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, 
     return True, lbmin, ex, ey, eth
 
 
-@kernel
+@_inline
 def _lane_rate(lb: Lanes, x: float, y: float, th: float) -> float:
     """The lane term [per metre] of the car at (x, y) heading ``th`` (lanes.lane_cost: the route state's
     term, its body over an oncoming lane included; 0 off the map)."""
@@ -484,7 +501,7 @@ def _lane_rate(lb: Lanes, x: float, y: float, th: float) -> float:
     return rate
 
 
-@kernel
+@_inline
 def _side_opposed(lg: np.ndarray, ldir: np.ndarray, lw: np.ndarray, x: float, y: float, th: float) -> bool:
     """Whether the point (x, y) lies on a lane against the heading ``th`` (lanes.LaneMap.sides_opposed)."""
     ci = int(math.floor((x - lg[0]) / lg[2]))
