@@ -245,7 +245,7 @@ def test_relieve_road_moves_the_edge_on_the_road_only():
     on = f.edge > 0
     assert on.sum() > 10000 and (~on).sum() > 1000
     assert np.allclose(r.edge[on], np.minimum(f.edge[on] + 0.25, 3.0)) and (r.edge[~on] == 0).all()
-    assert (r.obstacle == f.obstacle).all() and np.allclose(r.dist, np.minimum(r.obstacle, r.edge))
+    assert (r.obstacle == f.obstacle).all() and np.allclose(r.dist, np.minimum(r.obstacle_slots(), r.edge))
     assert relieve_road(f, 0.0) is f
     with pytest.raises(InputError):
         relieve_road(f, -0.1)

@@ -33,7 +33,6 @@ from sumo_acodwa.planning.raster import (
     tile_cells,
     tile_counts,
     tiled_mask,
-    zero_border,
 )
 
 
@@ -372,6 +371,29 @@ def _tile_windows(tiles: np.ndarray, rs: slice, cs: slice) -> Iterator[tuple[int
                    slice(r0 - rs.start, r1 - rs.start), slice(c0 - cs.start, c1 - cs.start))
 
 
+def _obstacle_part(tiles: np.ndarray, near: list, cap_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The obstacle part of a field with its own tile index: ``(obstacle, obstacle_tiles, reached)``,
+    ``obstacle`` ``(2 + len(reached), TILE, TILE)`` (slot 0 the zero tile, 0; slot 1 the cap; then the
+    tiles of ``tiles``' slots ``reached``, in order, the least of the patches ``near`` ((rows, cols,
+    distances) of one obstacle each) and the cap), ``obstacle_tiles`` ``(nty, ntx)``."""
+    hit = np.zeros(int(tiles.max()) + 1, bool)
+    for rs, cs, _ in near:
+        for slot, *_ in _tile_windows(tiles, rs, cs):
+            hit[slot] = True
+    hit[0] = False
+    reached = np.flatnonzero(hit)
+    own = np.ones(len(hit), np.int64)             # an on-road tile no obstacle reaches: the cap tile
+    own[0] = 0
+    own[reached] = 2 + np.arange(len(reached))
+    obst = np.full((2 + len(reached), TILE, TILE), cap_m, np.float64)
+    obst[0] = 0.0                                 # the zero tile: off the area, blocked
+    for rs, cs, d in near:
+        for slot, tr, tc, wr, wc in _tile_windows(tiles, rs, cs):
+            o = obst[own[slot]]
+            np.minimum(o[tr, tc], d[wr, wc], out=o[tr, tc])
+    return obst, own[tiles], reached
+
+
 def _tile_dense(a: np.ndarray, spec: GridSpec) -> tuple[np.ndarray, np.ndarray]:
     """A dense ``(ny, nx)`` array as tiles, every tile allocated: ``(tiles, (1 + nty * ntx, TILE, TILE))``."""
     nty, ntx = tile_counts(spec)
@@ -392,6 +414,13 @@ class ClearanceField:
     area in it: everything there reads 0, blocked). So a field along a 2 km route holds the road's
     cells, not its bounding box's. :meth:`dense` and :meth:`window` give ordinary ``(rows, cols)``
     arrays; given ``(ny, nx)`` arrays and no ``tiles`` the field tiles them itself (every tile kept).
+
+    ``dist`` and ``edge`` share ``tiles`` (the kernels read both through it). ``obstacle`` has its
+    own index where ``obstacle_tiles`` is given (:meth:`build`'s): slot 0 the zero tile, slot 1 one
+    tile at the cap for every on-road tile no obstacle reaches within the cap, the others one
+    tile each where one does; a street's parked cars touch a few tiles of its corridor, so the
+    obstacle part holds those, not a copy of the whole field. :meth:`part` reads one part as a
+    field, :meth:`obstacle_slots` gives it in ``tiles``' layout.
     """
 
     spec: GridSpec
@@ -400,9 +429,12 @@ class ClearanceField:
     cap_m: float
     edge: np.ndarray | None = None   # (slots, TILE, TILE) float, distance to the road edge (capped), None: not kept
     tiles: np.ndarray | None = None  # (nty, ntx) int64: each tile's slot (0: the zero tile)
+    obstacle_tiles: np.ndarray | None = None   # (nty, ntx) int64: each tile's slot in ``obstacle``; None: ``tiles``
 
     def __post_init__(self) -> None:
         if self.tiles is None:   # dense (ny, nx) arrays: tile them, every tile allocated
+            if self.obstacle_tiles is not None:
+                raise ValueError("ClearanceField: obstacle_tiles without tiles")
             for name in ("dist", "obstacle", "edge"):
                 a = getattr(self, name)
                 if a is not None:
@@ -416,8 +448,34 @@ class ClearanceField:
         return int(self.dist.size)
 
     def with_values(self, dist: np.ndarray, obstacle: np.ndarray, edge: np.ndarray | None) -> ClearanceField:
-        """A field on the same grid and tiles with other values (arrays in this field's tiled layout)."""
-        return ClearanceField(self.spec, dist, obstacle, self.cap_m, edge, self.tiles)
+        """A field on the same grid and tiles with other values (``dist`` and ``edge`` in this field's
+        tiled layout, ``obstacle`` in its obstacle part's: :attr:`obstacle_index`)."""
+        return ClearanceField(self.spec, dist, obstacle, self.cap_m, edge, self.tiles, self.obstacle_tiles)
+
+    @property
+    def obstacle_index(self) -> np.ndarray:
+        """The tile index of ``obstacle`` (its own, or ``tiles``)."""
+        return self.tile_slots if self.obstacle_tiles is None else self.obstacle_tiles
+
+    def obstacle_slots(self) -> np.ndarray:
+        """``obstacle`` in ``tiles``' layout, ``(slots, TILE, TILE)`` like ``dist`` (allocates it when the
+        obstacle part has its own index)."""
+        if self.obstacle_tiles is None:
+            return self.obstacle
+        tiles = self.tile_slots
+        on = tiles > 0
+        own = np.zeros(self.dist.shape[0], np.int64)
+        own[tiles[on]] = self.obstacle_tiles[on]
+        return self.obstacle[own]
+
+    def part(self, which: str) -> ClearanceField:
+        """A field reading one of the arrays (``"dist"``, ``"obstacle"``, ``"edge"``) as its whole
+        value (lookups of the obstacles or the road edge alone)."""
+        a = getattr(self, which)
+        if a is None:
+            raise ValueError(f"ClearanceField.part: the field keeps no {which!r}")
+        tiles = self.obstacle_index if which == "obstacle" else self.tile_slots
+        return ClearanceField(self.spec, a, a, self.cap_m, a, tiles)
 
     def window(self, rs: slice, cs: slice, which: str = "dist") -> np.ndarray:
         """``(rows, cols)`` array of the cells in the row and column slices (within the field) of one of
@@ -425,7 +483,8 @@ class ClearanceField:
         a = getattr(self, which)
         out = np.zeros((max(rs.stop - rs.start, 0), max(cs.stop - cs.start, 0)))
         if out.size:
-            for slot, tr, tc, wr, wc in _tile_windows(self.tile_slots, rs, cs):
+            for slot, tr, tc, wr, wc in _tile_windows(self.obstacle_index if which == "obstacle" else self.tile_slots,
+                                                      rs, cs):
                 out[wr, wc] = a[slot, tr, tc]
         return out
 
@@ -463,10 +522,9 @@ class ClearanceField:
             tiles, edge = _edge_field(area, spec, cap_m)
             cache.update(key=(spec, cap_m, id(area)), tiles=tiles, edge=edge, patches={})
         patches: dict = cache["patches"]
-        tiles = cache["tiles"]
+        tiles, edge = cache["tiles"], cache["edge"]
         xs, ys = spec.centres()
-        obst = np.full(cache["edge"].shape, cap_m, dtype=np.float64)
-        obst[0] = 0.0                      # the zero tile: off the area, blocked
+        near = []                          # the patches of the obstacles that reach an allocated tile
         used = set()
         for k in range(obstacles.n):
             one = obstacles.subset(np.array([k]))
@@ -483,15 +541,16 @@ class ClearanceField:
                     patch = (rs, cs, one.distance_to_points(pts)[:, 0].reshape(gx.shape))
                 patches[key] = patch
             if patches[key] is not None:
-                rs, cs, d = patches[key]
-                for slot, tr, tc, wr, wc in _tile_windows(tiles, rs, cs):
-                    np.minimum(obst[slot, tr, tc], d[wr, wc], out=obst[slot, tr, tc])
+                near.append(patches[key])
         for key in [k for k in patches if k not in used]:   # obstacles that have gone
             del patches[key]
-        edge = np.minimum(cache["edge"], cap_m)
-        zero_border(edge, tiles, spec)     # the border reads 0, so lookups off the field are blocked
-        dist = np.minimum(obst, edge)
-        return ClearanceField(spec, dist, np.minimum(obst, cap_m), float(cap_m), edge, tiles)
+        obst, obst_tiles, reached = _obstacle_part(tiles, near, cap_m)
+        # the road edge as _edge_field made it: at most cap_m (its upper bound is capped) and 0 on the
+        # border (the border is off its mask), so it is the field's edge as it is, shared with the cache
+        dist = edge.copy()
+        if len(reached):
+            dist[reached] = np.minimum(obst[2:], edge[reached])
+        return ClearanceField(spec, dist, obst, float(cap_m), edge, tiles, obst_tiles)
 
     def lookup(self, xy: np.ndarray) -> np.ndarray:
         """Lower bound [m] on the clearance of points ``(..., 2)``: ``d(c) - |p - c|``.

@@ -66,7 +66,7 @@ def relieve_road(field: ClearanceField, relief_m: float) -> ClearanceField:
         raise InputError("relieve_road: the field keeps no separate road-edge part")
     edge = np.where(field.edge > 0.0, np.minimum(field.edge + relief_m, field.cap_m), 0.0)
     zero_border(edge, field.tile_slots, field.spec)
-    return field.with_values(np.minimum(field.obstacle, edge), field.obstacle, edge)
+    return field.with_values(np.minimum(field.obstacle_slots(), edge), field.obstacle, edge)
 
 
 def road_margin(area: DrivableArea, start_pose: tuple[float, float, float], goal_xy: tuple[float, float],

@@ -146,8 +146,7 @@ class RouteGrid:
         graded = cost_scale > 0 and comfort > inflation_m
         f_obst = f_edge = None
         if graded and edge_comfort_m is not None and field.edge is not None:
-            f_obst = field.with_values(field.obstacle, field.obstacle, field.obstacle)
-            f_edge = field.with_values(field.edge, field.edge, field.edge)
+            f_obst, f_edge = field.part("obstacle"), field.part("edge")
             stretch = (comfort - inflation_m) / max(float(edge_comfort_m) - inflation_m, 1e-6)
         step = max(1, (1 << 18) // spec.nx)   # rows at a time: no box-sized temporaries beyond the grid's own
         for r0 in range(0, spec.ny, step):
