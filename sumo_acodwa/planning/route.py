@@ -12,7 +12,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass, field
-from typing import Protocol, cast
+from typing import Protocol
 
 import numpy as np
 
@@ -231,7 +231,7 @@ def narrowest_gap(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple
     ``fine_window_m`` before and after the coarse gap: a coarse cell's centre may miss a gap's
     middle by most of a cell, and the fine field's clearance is the one a car would have.
     """
-    cl = cast(np.ndarray, grid.clearance)   # set in RouteGrid.__post_init__
+    cl = grid.clearances()
     clear = np.where(np.isfinite(cl), cl, 1e9)
     s = grid.spec.to_cell(np.asarray(start_xy, float))
     g = grid.spec.to_cell(np.asarray(goal_xy, float))

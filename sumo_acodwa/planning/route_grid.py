@@ -21,6 +21,7 @@ Cells are indexed ``(row, col) = (iy, ix)``; world points are ``(x, y)`` [m].
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import cast
 
@@ -41,6 +42,16 @@ _MOVES = MOVES.astype(np.int64)   # the kernels' copies (frozen into the compile
 _MOVE_TABLE = _MOVE_TABLE.astype(np.int64)
 
 
+def _row_blocks(spec: GridSpec, xs: np.ndarray, ys: np.ndarray) -> Iterator[tuple[slice, np.ndarray, np.ndarray]]:
+    """``(rows, x, y)`` of the cell centres of the grid a block of rows at a time (no box-sized temporaries
+    beyond the grid's own arrays)."""
+    step = max(1, (1 << 18) // spec.nx)
+    for r0 in range(0, spec.ny, step):
+        rows = slice(r0, r0 + step)
+        gx, gy = np.meshgrid(xs, ys[rows])
+        yield rows, gx, gy
+
+
 def move_index(dr: np.ndarray, dc: np.ndarray) -> np.ndarray:
     """Index into MOVES of unit steps ``(dr, dc)`` (-1 for (0, 0))."""
     return _MOVE_TABLE[np.asarray(dr) + 1, np.asarray(dc) + 1]
@@ -53,7 +64,10 @@ class RouteGrid:
     ``blocked (ny, nx)`` bool: lethal cells; ``cost (ny, nx)`` float >= 0: the extra cost
     factor of entering a cell (0 = free space); ``clearance (ny, nx)``: the clearance
     lower bound [m] at each cell centre the grid was built from (inf for grids given
-    directly). ``inflation_m`` is the lethal distance (kept under its old name).
+    directly), or None for a grid built from a field (``source``), which reads it there when asked
+    (:meth:`clearances`: only the search for the narrowest gap of a refused route does, and the
+    grid does not keep a box-sized array for it). ``inflation_m`` is the lethal distance (kept
+    under its old name).
 
     ``lanes``: a lane map on this grid's spec (None: no lane term); ``wrong_way_cost`` and
     ``off_route_cost`` [per metre] weigh it (:func:`~sumo_acodwa.planning.lanes.lane_cost`);
@@ -72,14 +86,27 @@ class RouteGrid:
     off_route_cost: float = 0.0
     body_half_m: float = 0.0
     body_cost: float = 0.0
+    source: ClearanceField | None = None   # the fine field the grid was built from (its clearance's)
 
     def __post_init__(self) -> None:
         if self.cost is None:
             object.__setattr__(self, "cost", np.zeros(self.blocked.shape))
-        if self.clearance is None:
+        if self.clearance is None and self.source is None:
             object.__setattr__(self, "clearance", np.where(self.blocked, 0.0, np.inf))
         if self.lanes is not None:   # the slack only when the body term is charged
             object.__setattr__(self, "lanes", self.lanes.resample(self.spec, self.body_half_m > 0.0 and self.body_cost > 0.0))
+
+    def clearances(self) -> np.ndarray:
+        """``(ny, nx)``: the clearance lower bound [m] at each cell centre (``clearance``, or read from
+        ``source`` as :meth:`from_field` read it, the same values)."""
+        if self.clearance is not None:
+            return self.clearance
+        assert self.source is not None
+        out = np.empty(self.spec.shape)
+        xs, ys = self.spec.centres()
+        for rows, gx, gy in _row_blocks(self.spec, xs, ys):
+            out[rows] = self.source.lookup_xy(gx, gy)
+        return out
 
     def lane_costs(self) -> np.ndarray | None:
         """``(ny, nx, 8)`` float: the lane term [per cell length] of leaving or entering each cell by
@@ -140,7 +167,6 @@ class RouteGrid:
         spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)
         xs, ys = spec.centres()
         comfort = inflation_m if comfort_m is None else max(float(comfort_m), inflation_m)
-        clear = np.empty(spec.shape)
         blocked = np.empty(spec.shape, bool)
         cost = np.zeros(spec.shape)
         graded = cost_scale > 0 and comfort > inflation_m
@@ -148,12 +174,8 @@ class RouteGrid:
         if graded and edge_comfort_m is not None and field.edge is not None:
             f_obst, f_edge = field.part("obstacle"), field.part("edge")
             stretch = (comfort - inflation_m) / max(float(edge_comfort_m) - inflation_m, 1e-6)
-        step = max(1, (1 << 18) // spec.nx)   # rows at a time: no box-sized temporaries beyond the grid's own
-        for r0 in range(0, spec.ny, step):
-            rows = slice(r0, r0 + step)
-            gx, gy = np.meshgrid(xs, ys[rows])
+        for rows, gx, gy in _row_blocks(spec, xs, ys):
             c = field.lookup_xy(gx, gy)
-            clear[rows] = c
             b = c < inflation_m
             blocked[rows] = b
             if graded:
@@ -165,8 +187,8 @@ class RouteGrid:
                     d = np.minimum(d_obst, inflation_m + (d_edge - inflation_m) * stretch)
                 u = np.clip((comfort - d) / (comfort - inflation_m), 0.0, 1.0)
                 cost[rows] = np.where(b, 0.0, cost_scale * u * u)
-        return RouteGrid(spec, blocked, float(inflation_m), cost, clear, float(comfort), lanes,
-                         float(wrong_way_cost), float(off_route_cost), float(body_half_m), float(body_cost))
+        return RouteGrid(spec, blocked, float(inflation_m), cost, None, float(comfort), lanes,
+                         float(wrong_way_cost), float(off_route_cost), float(body_half_m), float(body_cost), field)
 
     @staticmethod
     def from_array(blocked: np.ndarray, cell_m: float = 1.0, x0: float = 0.0, y0: float = 0.0,
