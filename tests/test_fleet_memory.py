@@ -1,0 +1,99 @@
+"""What each ego of a fleet holds of the static world (issue 29, item 6), against real SUMO: the
+egos of one route read one road-edge array, each keeps its obstacle part only where obstacles
+reach, and every value the planners read equals one computed from the shapes for that ego alone."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sumo_acodwa import Fleet
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Disc, ShapeSet
+from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.raster import TILE
+from sumo_acodwa.planning.route_grid import RouteGrid
+from sumo_acodwa.sim import backend as be
+
+FLEET = Path(__file__).resolve().parent / "data" / "fleet" / "fleet.sumocfg"
+
+
+def _on_road_centres(f: ClearanceField) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(rows, cols, xy (K, 2))`` of every cell of the field's allocated tiles."""
+    tr, tc = np.nonzero(f.tile_slots)
+    i, j = np.meshgrid(np.arange(TILE), np.arange(TILE), indexing="ij")
+    r = (tr[:, None, None] * TILE + i).ravel()
+    c = (tc[:, None, None] * TILE + j).ravel()
+    ok = (r < f.spec.ny) & (c < f.spec.nx)
+    r, c = r[ok], c[ok]
+    xs, ys = f.spec.centres()
+    return r, c, np.stack([xs[c], ys[r]], -1)
+
+
+def test_obstacle_part_is_sparse_and_exact():
+    """A 40 x 8 m road with two obstacles: the obstacle part holds the zero tile, the cap tile and the
+    tiles the obstacles reach within the cap, no others; read back in the field's layout it is the
+    capped exact distance to the shapes at every cell centre of the road's tiles, and ``dist`` is the
+    least of it and the road edge, which is the cache's own array."""
+    area = DrivableArea.box(0.0, 0.0, 40.0, 8.0)
+    obst = ShapeSet.from_shapes([Disc(8.0, 4.0, 0.5), Disc(30.0, 2.0, 0.8)])
+    cache: dict = {}
+    f = ClearanceField.build(area, obst, 0.1, 2.0, None, cache)
+    assert f.edge is cache["edge"]
+    n_tiles = int((f.tile_slots > 0).sum())
+    reach = f.obstacle_index
+    assert 2 < f.obstacle.shape[0] < 0.5 * n_tiles + 2     # measured 15 of the 39 tiles, + 2
+    assert set(np.unique(reach[f.tile_slots > 0])) >= {1}  # tiles no obstacle reaches read the cap tile
+    assert (f.obstacle[1] == 2.0).all() and (f.obstacle[0] == 0.0).all()
+    r, c, xy = _on_road_centres(f)
+    exact = np.minimum(obst.distance_to_points(xy).min(axis=1), 2.0)
+    got = f.obstacle_slots()[f.tile_slots[r // TILE, c // TILE], r % TILE, c % TILE]
+    assert np.array_equal(got, exact)
+    assert np.array_equal(f.dense("obstacle")[r, c], exact)
+    assert np.array_equal(f.dist, np.minimum(f.obstacle_slots(), f.edge))
+    probe = np.array([[8.0, 5.2], [30.0, 4.0], [20.0, 4.0]])
+    assert np.allclose(f.part("obstacle").lookup(probe), [0.7, 1.2, 2.0], atol=0.08)
+
+
+@pytest.mark.sumo
+def test_a_flows_egos_read_one_road_edge_array_and_exact_values():
+    """fleet.sumocfg with a cone on the oncoming lane: the marked flow's 3 vehicles on one route: their
+    static layers' road edge is one array (not a copy each); each ego's obstacle part and ``dist``
+    equal the cone's exact distance (capped) at the centres, and its route grid's clearance (read from the field when asked) equals the
+    field's lookups at the grid's centres."""
+    import libsumo as c
+    import sumolib
+    c.start([sumolib.checkBinary("sumo"), "-c", str(FLEET), *be.SUMO_DEFAULTS, "--seed", "42"])
+    try:
+        c.poi.add("cone", 175.0, 2.6, (255, 80, 0, 255), width=0.6)
+        fleet = Fleet(c)
+        while c.simulation.getTime() < 12.0 and sum(a.ctrl is not None for a in fleet.agents) < 3:
+            fleet.step()
+            c.simulationStep()
+        ags = [a for a in fleet.agents if a.ego_id.startswith("auto.")]
+        assert len(ags) == 3 and all(a.ctrl is not None and a.snap is not None for a in ags)
+        fields = [a.ctrl.costmap.field for a in ags]
+        assert all(f is not None for f in fields)
+        assert fields[1].edge is fields[0].edge and fields[2].edge is fields[0].edge
+        for a, f in zip(ags, fields):
+            assert f is not None and f.edge is a.ctrl.costmap._cache["edge"]
+            cap = f.cap_m
+            r, cc, xy = _on_road_centres(f)
+            static = a.snap.static
+            assert list(static.ids) == ["cone"]
+            exact = np.minimum(static.distance_to_points(xy).min(axis=1), cap)
+            slot = f.tile_slots[r // TILE, cc // TILE]
+            assert np.array_equal(f.obstacle_slots()[slot, r % TILE, cc % TILE], exact)
+            assert np.array_equal(f.dist[slot, r % TILE, cc % TILE],
+                                  np.minimum(exact, f.edge[slot, r % TILE, cc % TILE]))
+            assert 2 < f.obstacle.shape[0] < 0.2 * f.dist.shape[0]
+            grid = a.ctrl.costmap.grid
+            assert isinstance(grid, RouteGrid) and grid.clearance is None and grid.source is f
+            xs, ys = grid.spec.centres()
+            gx, gy = np.meshgrid(xs, ys)
+            assert np.array_equal(grid.clearances(), f.lookup_xy(gx, gy))
+        fleet.close()
+    finally:
+        c.close()
