@@ -13,7 +13,8 @@ from sumo_acodwa import Fleet
 from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Disc, ShapeSet
 from sumo_acodwa.planning.clearance_field import ClearanceField
-from sumo_acodwa.planning.raster import TILE
+from sumo_acodwa.planning.lanes import LaneMap
+from sumo_acodwa.planning.raster import TILE, GridSpec, TiledArray
 from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.sim import backend as be
 
@@ -57,6 +58,33 @@ def test_obstacle_part_is_sparse_and_exact():
     assert np.allclose(f.part("obstacle").lookup(probe), [0.7, 1.2, 2.0], atol=0.08)
 
 
+def test_tiled_lane_map_resamples_tiled_with_the_dense_values():
+    """A two-way street and a crossing one, tiled at 0.25 m: resampled to a 0.5 m route grid it stays
+    tiled (the tiles holding a lane centre, fewer than the box's) with the values of the dense map's
+    resample, cell for cell, and a route grid reads the same move costs from either."""
+    lanes = [(np.array([[0.0, -1.6], [60.0, -1.6]]), 3.2, True, 20.0), (np.array([[60.0, 1.6], [0.0, 1.6]]), 3.2, False),
+             (np.array([[30.0, -40.0], [31.0, 40.0]]), 3.0, False)]
+    fine = GridSpec.covering(-2.0, -42.0, 62.0, 42.0, 0.25)
+    tiled = LaneMap.from_lanes(lanes, fine, end_margin_m=1.0)
+    dense = LaneMap(fine, *(TiledArray(fine, tiled.tiles, a).dense() for a in (tiled.direction, tiled.on_route)),
+                    slack=TiledArray(fine, tiled.tiles, tiled.slack).dense())
+    coarse = GridSpec(-1.9, -41.7, 0.5, 127, 167)
+    t, d = tiled.resample(coarse), dense.resample(coarse)
+    assert t.tiles is not None and d.tiles is None
+    assert int((t.tiles > 0).sum()) == 14 and t.tiles.size == 24      # the tiles the two streets cross
+    td, tr = t.dense()
+    assert np.array_equal(td, d.direction, equal_nan=True) and np.array_equal(tr, d.on_route)
+    assert np.array_equal(TiledArray(coarse, t.tiles, t.slack).dense(), d.slack, equal_nan=True)
+    blocked = np.zeros(coarse.shape, bool)
+    kw = dict(wrong_way_cost=2.0, off_route_cost=0.5, body_half_m=0.9, body_cost=2.0)
+    g_t, g_d = RouteGrid(coarse, blocked, 1.0, lanes=tiled, **kw), RouteGrid(coarse, blocked, 1.0, lanes=dense, **kw)
+    assert np.array_equal(g_t.move_costs(), g_d.move_costs())
+    rng = np.random.default_rng(3)
+    r, c, k = rng.integers(0, coarse.ny, 400), rng.integers(0, coarse.nx, 400), rng.integers(0, 8, 400)
+    assert np.array_equal(g_t.lane_move_cost(r, c, k), g_d.lane_move_cost(r, c, k))
+    assert g_t.segment_lane_cost((80, 10), (84, 100)) == g_d.segment_lane_cost((80, 10), (84, 100)) > 0.0
+
+
 @pytest.mark.sumo
 def test_a_flows_egos_read_one_road_edge_array_and_exact_values():
     """fleet.sumocfg with a cone on the oncoming lane: the marked flow's 3 vehicles on one route: their
@@ -91,6 +119,7 @@ def test_a_flows_egos_read_one_road_edge_array_and_exact_values():
             assert 2 < f.obstacle.shape[0] < 0.2 * f.dist.shape[0]
             grid = a.ctrl.costmap.grid
             assert isinstance(grid, RouteGrid) and grid.clearance is None and grid.source is f
+            assert grid.lanes is not None and grid.lanes.tiles is not None
             xs, ys = grid.spec.centres()
             gx, gy = np.meshgrid(xs, ys)
             assert np.array_equal(grid.clearances(), f.lookup_xy(gx, gy))

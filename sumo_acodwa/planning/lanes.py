@@ -334,20 +334,70 @@ class LaneMap:
 
     def resample(self, spec: GridSpec, slack: bool = True) -> LaneMap:
         """The map at the cell centres of another grid (the cell of this one holding each centre); with
-        ``slack`` False without the slack (a planner that does not charge the body)."""
+        ``slack`` False without the slack (a planner that does not charge the body). A tiled map gives a
+        tiled one (the tiles of ``spec`` holding a lane cell: the route grid's lanes cost the corridor's
+        cells, not its box's), a dense one a dense one; the values are the same cell for cell."""
         if spec == self.spec:
             return self if slack or self.slack is None else replace(self, slack=None)
+        want_slack = slack and self.slack is not None
+        if self.tiles is None:
+            xs, ys = spec.centres()
+            d = np.empty(spec.shape)
+            r = np.empty(spec.shape, np.uint8)
+            sl = np.empty(spec.shape, np.float32) if want_slack else None
+            step = max(1, (1 << 18) // max(spec.nx, 1))   # rows at a time: no box-sized temporaries
+            for r0 in range(0, spec.ny, step):
+                gx, gy = np.meshgrid(xs, ys[r0:r0 + step])
+                d[r0:r0 + step], r[r0:r0 + step], k = self._at(np.stack([gx, gy], -1), sl is not None)
+                if sl is not None:
+                    sl[r0:r0 + step] = k
+            return LaneMap(spec, d, r, slack=sl, unconnected=self.unconnected)
+        return self._resample_tiled(spec, want_slack)
+
+    def _resample_tiled(self, spec: GridSpec, want_slack: bool) -> LaneMap:
+        """:meth:`resample` of a tiled map: one row of tiles at a time, a tile kept where a centre is on a lane."""
         xs, ys = spec.centres()
-        d = np.empty(spec.shape)
-        r = np.empty(spec.shape, np.uint8)
-        sl = np.empty(spec.shape, np.float32) if slack and self.slack is not None else None
-        step = max(1, (1 << 18) // max(spec.nx, 1))   # rows at a time: no box-sized temporaries
-        for r0 in range(0, spec.ny, step):
-            gx, gy = np.meshgrid(xs, ys[r0:r0 + step])
-            d[r0:r0 + step], r[r0:r0 + step], k = self._at(np.stack([gx, gy], -1), sl is not None)
-            if sl is not None:
-                sl[r0:r0 + step] = k
-        return LaneMap(spec, d, r, slack=sl, unconnected=self.unconnected)
+        nty, ntx = tile_counts(spec)
+        tiles = np.zeros((nty, ntx), np.int64)
+        ds, rs, ks = [np.full((TILE, TILE), np.nan)], [np.zeros((TILE, TILE), np.uint8)], \
+            [np.full((TILE, TILE), np.nan, np.float32)]
+        for tr in range(nty):
+            r0 = tr << TILE_SHIFT
+            gx, gy = np.meshgrid(xs, ys[r0:r0 + TILE])
+            d, r, k = self._at(np.stack([gx, gy], -1), want_slack)
+            on = np.zeros(ntx * TILE, bool)          # the columns with a centre on a lane, by tile
+            on[:spec.nx] = np.isfinite(d).any(axis=0)
+            for tc in np.flatnonzero(on.reshape(ntx, TILE).any(axis=1)):
+                c0 = int(tc) << TILE_SHIFT
+                td = np.full((TILE, TILE), np.nan)
+                tk = np.full((TILE, TILE), np.nan, np.float32)
+                t_r = np.zeros((TILE, TILE), np.uint8)
+                h, w = d.shape[0], min(TILE, spec.nx - c0)
+                td[:h, :w], t_r[:h, :w], tk[:h, :w] = d[:, c0:c0 + w], r[:, c0:c0 + w], k[:, c0:c0 + w]
+                tiles[tr, tc] = len(ds)
+                ds.append(td)
+                rs.append(t_r)
+                ks.append(tk)
+        return LaneMap(spec, np.stack(ds), np.stack(rs), tiles, np.stack(ks) if want_slack else None,
+                       unconnected=self.unconnected)
+
+    def values(self, rows: np.ndarray | slice, cols: np.ndarray | slice,
+               want_slack: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """``(direction, on_route, slack or None)`` at cells ``(rows, cols)`` as ``array[rows, cols]`` of the
+        dense arrays reads them (index arrays broadcast together, or slices: the block), in any layout."""
+        if self.tiles is None:
+            return (self.direction[rows, cols], self.on_route[rows, cols],
+                    self.slack[rows, cols] if want_slack and self.slack is not None else None)
+        ny, nx = self.spec.shape
+        r = np.arange(ny)[rows] if isinstance(rows, slice) else np.asarray(rows)
+        c = np.arange(nx)[cols] if isinstance(cols, slice) else np.asarray(cols)
+        if isinstance(rows, slice) and isinstance(cols, slice):
+            r = r[:, None]
+        elif isinstance(rows, slice) or isinstance(cols, slice):
+            raise InputError("LaneMap.values: rows and cols must both be slices or both index arrays")
+        k = tile_cells(self.tiles, nx, *np.broadcast_arrays(r, c))
+        sl = self.slack.reshape(-1)[k] if want_slack and self.slack is not None else None
+        return self.direction.reshape(-1)[k], self.on_route.reshape(-1)[k], sl
 
     def flat(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(direction (N,), on_route (N,) uint8, slack (N,), geometry (x0, y0, cell, nx, ny, tile

@@ -129,10 +129,10 @@ class RouteGrid:
         within that of its lane's edge."""
         ln = self.lanes
         assert ln is not None
-        d, r = ln.direction[rows, cols], ln.on_route[rows, cols]
-        if ln.slack is None or self.body_half_m <= 0.0 or self.body_cost <= 0.0:
+        body = ln.slack is not None and self.body_half_m > 0.0 and self.body_cost > 0.0
+        d, r, sl = ln.values(rows, cols, body)
+        if sl is None:
             return lane_cost(d, r, heading, self.wrong_way_cost, self.off_route_cost)
-        sl = ln.slack[rows, cols]
         near = sl < self.body_half_m
         h = np.broadcast_to(np.asarray(heading, float), np.shape(d))
         opp = np.zeros(np.shape(d), bool)
