@@ -87,9 +87,9 @@ def test_tiled_lane_map_resamples_tiled_with_the_dense_values():
 
 @pytest.mark.sumo
 def test_a_flows_egos_read_one_road_edge_array_and_exact_values():
-    """fleet.sumocfg with a cone on the oncoming lane: the marked flow's 3 vehicles on one route: their
-    static layers' road edge is one array (not a copy each); each ego's obstacle part and ``dist``
-    equal the cone's exact distance (capped) at the centres, and its route grid's clearance (read from the field when asked) equals the
+    """fleet.sumocfg with a cone on the oncoming lane: the marked flow's 3 vehicles on one route, in one
+    static world, hold one static layer and one route grid (not a copy each); its obstacle part and
+    ``dist`` equal the cone's exact distance (capped) at the centres, and its route grid's clearance (read from the field when asked) equals the
     field's lookups at the grid's centres."""
     import libsumo as c
     import sumolib
@@ -105,6 +105,9 @@ def test_a_flows_egos_read_one_road_edge_array_and_exact_values():
         fields = [a.ctrl.costmap.field for a in ags]
         assert all(f is not None for f in fields)
         assert fields[1].edge is fields[0].edge and fields[2].edge is fields[0].edge
+        # one static world (the cone), one car size: one static layer and one route grid for the three
+        assert fields[1] is fields[0] and fields[2] is fields[0]
+        assert ags[1].ctrl.costmap.grid is ags[0].ctrl.costmap.grid is ags[2].ctrl.costmap.grid
         for a, f in zip(ags, fields):
             assert f is not None and f.edge is a.ctrl.costmap._cache["edge"]
             cap = f.cap_m

@@ -371,6 +371,16 @@ def _tile_windows(tiles: np.ndarray, rs: slice, cs: slice) -> Iterator[tuple[int
                    slice(r0 - rs.start, r1 - rs.start), slice(c0 - cs.start, c1 - cs.start))
 
 
+def obstacle_keys(obstacles: ShapeSet) -> list[tuple[bytes, bytes, bytes]]:
+    """One key per obstacle of the set, its shape's bytes (vertices, disc centre and radius): equal keys,
+    equal shapes (what :meth:`ClearanceField.build`'s per-obstacle patches are cached by)."""
+    out = []
+    for k in range(obstacles.n):
+        one = obstacles.subset(np.array([k]))
+        out.append((one.verts.tobytes(), one.disc_c.tobytes(), one.disc_r.tobytes()))
+    return out
+
+
 def _obstacle_part(tiles: np.ndarray, near: list, cap_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The obstacle part of a field with its own tile index: ``(obstacle, obstacle_tiles, reached)``,
     ``obstacle`` ``(2 + len(reached), TILE, TILE)`` (slot 0 the zero tile, 0; slot 1 the cap; then the
@@ -526,9 +536,7 @@ class ClearanceField:
         xs, ys = spec.centres()
         near = []                          # the patches of the obstacles that reach an allocated tile
         used = set()
-        for k in range(obstacles.n):
-            one = obstacles.subset(np.array([k]))
-            key = (one.verts.tobytes(), one.disc_c.tobytes(), one.disc_r.tobytes())
+        for k, key in enumerate(obstacle_keys(obstacles)):
             used.add(key)
             if key not in patches:
                 cx, cy = obstacles.centre[k]
@@ -538,6 +546,7 @@ class ClearanceField:
                 if rs.stop > rs.start and cs.stop > cs.start and any(True for _ in _tile_windows(tiles, rs, cs)):
                     gx, gy = np.meshgrid(xs[cs], ys[rs])
                     pts = np.stack([gx.ravel(), gy.ravel()], -1)
+                    one = obstacles.subset(np.array([k]))
                     patch = (rs, cs, one.distance_to_points(pts)[:, 0].reshape(gx.shape))
                 patches[key] = patch
             if patches[key] is not None:

@@ -14,12 +14,14 @@ Nav2's layered costmap is the model; here the layers are:
 
 Moving obstacles are not rasterised: the local controllers predict them (their keep-out is the
 rollouts' clearance). The layers are rebuilt when ``snapshot.static_version`` changes; the
-per-obstacle patches of the static layer are cached across rebuilds, and its road-edge field may
-be shared with the other egos planning on the same area and box (:meth:`Costmap.share`).
+per-obstacle patches of the static layer are cached across rebuilds, and its road-edge field, and the
+whole static layer and route grid of one set of static obstacles, may be shared with the other egos
+planning on the same area and box (:meth:`Costmap.share`).
 """
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,7 +29,7 @@ import numpy as np
 from sumo_acodwa.config import Config, MapConfig, PlannerConfig, VehicleConfig
 from sumo_acodwa.drivable import planning_bbox
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.clearance_field import ClearanceField, obstacle_keys
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.route_grid import RouteGrid
@@ -94,10 +96,14 @@ class Costmap:
         self.version = None
 
     def share(self, shared: dict) -> None:
-        """Read the static layer's road-edge field from ``shared``, a dict the caller keeps per planning
-        area and box for every ego planning there (a flow's vehicles on one route): the first build
-        fills it, later ones start from it instead of computing it again. The field is the same bit for
-        bit (ClearanceField.build keys the edge by grid, cap and area: on another it computes its own)."""
+        """Share the layers through ``shared``, a dict the caller keeps per planning area and box for
+        every ego planning there (a flow's vehicles on one route; the caller keeps the areas and lane
+        maps it hands out for as long as the dict): the road-edge field (the first build fills it, later
+        ones start from it instead of computing it again; ClearanceField.build keys it by grid, cap and
+        area, and on another computes its own), and while some ego holds them the whole static layer of
+        each set of static obstacles (the same shapes, in any order: the same field) and the route grid
+        on it for each car size and set of lane costs, so egos in the same static world hold one of each
+        instead of a copy each. Every layer is the one the ego would have built, bit for bit."""
         self._shared = shared
 
     def stale(self, snap: Snapshot) -> bool:
@@ -112,15 +118,34 @@ class Costmap:
         sh = self._shared
         if sh is not None and "edge" in sh and not self._cache:
             self._cache.update(key=sh["key"], tiles=sh["tiles"], edge=sh["edge"], patches={})
-        self.field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, self.field_cap(veh), self.box,
-                                          self._cache)
+        cap = self.field_cap(veh)
+        lanes, pl = self.lane_layer(snap, veh), self.planner
+        fkey = gkey = None
+        field = grid = None
+        if sh is not None:   # another ego on this area and box may have built these layers already
+            fkey = (m.field_cell_m, cap, self.box, id(snap.area), frozenset(obstacle_keys(snap.static)))
+            field = sh.setdefault("fields", weakref.WeakValueDictionary()).get(fkey)
+        if field is None:
+            field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self.box, self._cache)
+            if fkey is not None:
+                sh["fields"][fkey] = field
         if sh is not None and "edge" not in sh:
             sh.update(key=self._cache["key"], tiles=self._cache["tiles"], edge=self._cache["edge"])
-        lanes, pl = self.lane_layer(snap, veh), self.planner
-        self.grid = RouteGrid.from_field(self.field, m.route_cell_m, self.inflation_m(veh), self.comfort_m(veh),
-                                         m.cost_scale, snap.lanes, pl.wrong_way_cost, pl.off_route_cost,
-                                         lanes.edge_comfort_m if lanes is not None else None, 0.5 * veh.width_m,
-                                         pl.lane_body_cost)
+        if sh is not None:
+            gkey = (id(field), m.route_cell_m, self.inflation_m(veh), self.comfort_m(veh), m.cost_scale,
+                    id(snap.lanes), pl.wrong_way_cost, pl.off_route_cost,
+                    lanes.edge_comfort_m if lanes is not None else None, 0.5 * veh.width_m, pl.lane_body_cost)
+            grid = sh.setdefault("grids", weakref.WeakValueDictionary()).get(gkey)
+            if grid is not None and grid.source is not field:
+                grid = None
+        if grid is None:
+            grid = RouteGrid.from_field(field, m.route_cell_m, self.inflation_m(veh), self.comfort_m(veh),
+                                        m.cost_scale, snap.lanes, pl.wrong_way_cost, pl.off_route_cost,
+                                        lanes.edge_comfort_m if lanes is not None else None, 0.5 * veh.width_m,
+                                        pl.lane_body_cost)
+            if gkey is not None:
+                sh["grids"][gkey] = grid
+        self.field, self.grid = field, grid
         self.version = snap.static_version
 
     def lane_layer(self, snap: Snapshot, veh: VehicleConfig) -> LaneLayer | None:
