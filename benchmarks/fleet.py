@@ -5,6 +5,7 @@ Run from the repository root (on a shared machine with ``nice -n 10``):
     python benchmarks/fleet.py --egos 1 10 50 100 --sim-s 10            # the table (markdown) on stdout
     python benchmarks/fleet.py --egos 10 --profile prof.out              # cProfile of one run
     python benchmarks/fleet.py --egos 10 --profile prof.out --profile-setup   # and of its setup (prof.out.setup)
+    python benchmarks/fleet.py --egos 10 50 --per-route 5               # 5 egos on each route (as flows)
     PYTHONPATH=/tmp/main python benchmarks/fleet.py --egos 1 10 --agents # another checkout (no Fleet)
     cd /tmp/main && PYTHONPATH=/tmp/main python benchmarks/fleet.py --egos 1 10 50   # its code, its script
 
@@ -14,7 +15,8 @@ Compare two checkouts in one session, taking turns, by ``rtf_cpu``: the wall col
 The scenario is the shipped ``scenarios/real_berlin`` (its parked and stopped cars, cones and
 background flows on the Berlin DRT network, a cut of 550 x 490 m) with N extra vehicles of a vType
 ``bench_auto``, each on its own route of 150 to 700 m between random passenger edges (fixed by
-``--seed``; the egos on one start edge 20 m apart), departing in the first 2 s from 0 m/s. ``Fleet(conn, automate={"bench_auto": 1.0})`` drives them
+``--seed``; the egos on one start edge 20 m apart; ``--per-route K``: K egos on each route, as a
+flow's vehicles, which share their static layers), departing in the first 2 s from 0 m/s. ``Fleet(conn, automate={"bench_auto": 1.0})`` drives them
 (``--agents``: one ``EgoAgent`` per vehicle id in a plain loop, as any checkout can). Each N runs
 in its own process (its own peak RSS). Two phases are timed: ``setup`` -- from the start until
 every ego has planned its first route (the drivable areas, lane maps, first ACO routes); then
@@ -57,10 +59,11 @@ NET = ROOT / "networks" / "real_berlin" / "berlin.net.xml.gz"
 TYPE = "bench_auto"
 
 
-def routes(n: int, seed: int) -> list[tuple[list[str], float]]:
+def routes(n: int, seed: int, per_route: int = 1) -> list[tuple[list[str], float]]:
     """``n`` routes of 150 to 700 m between random passenger edges of the Berlin network (a cut of
     550 x 490 m), with their depart positions: the egos on one start edge 20 m apart, so that they
-    do not queue at one insertion point."""
+    do not queue at one insertion point. ``per_route``: each route is driven by that many egos (as a
+    flow's vehicles on one route), 20 m apart on its first edge; the first ``n`` of those."""
     import sumolib
     net = sumolib.net.readNet(str(NET))
     edges = [e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 40.0 and e.getFunction() == ""]
@@ -73,25 +76,25 @@ def routes(n: int, seed: int) -> list[tuple[list[str], float]]:
         a, b = rng.choice(edges), rng.choice(edges)
         k = taken.get(a.getID(), 0)
         pos = 10.0 + 20.0 * k
-        if a is b or pos > a.getLength() - 10.0:
+        if a is b or pos + 20.0 * (per_route - 1) > a.getLength() - 10.0:
             continue
         path, cost = net.getShortestPath(a, b, vClass="passenger")
         if path and 150.0 <= cost <= 700.0:
-            out.append(([e.getID() for e in path], pos))
-            taken[a.getID()] = k + 1
+            out.extend(([e.getID() for e in path], pos + 20.0 * j) for j in range(per_route))
+            taken[a.getID()] = k + per_route
     if len(out) < n:
         raise SystemExit(f"only {len(out)} routes of 150-700 m found for {n} egos")
-    return out
+    return out[:n]
 
 
-def start(n: int, seed: int) -> list[str]:
+def start(n: int, seed: int, per_route: int = 1) -> list[str]:
     """SUMO with the scenario and the ``n`` egos of :func:`routes` (libsumo); their ids."""
     import libsumo as c
     import sumolib
 
     from sumo_acodwa.sim import backend as be
 
-    rts = routes(n, seed)
+    rts = routes(n, seed, per_route)
     c.start([sumolib.checkBinary("sumo"), "-c", str(SCENARIO), *be.SUMO_DEFAULTS, "--seed", str(seed),
              "--no-warnings", "true"])
     c.vehicletype.copy("DEFAULT_VEHTYPE", TYPE)
@@ -137,11 +140,11 @@ def _declined(agents: list) -> dict[str, int]:
 
 
 def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | None,
-          profile_setup: bool = False) -> dict:
+          profile_setup: bool = False, per_route: int = 1) -> dict:
     """One N: the run as the module doc says; returns its row."""
     import libsumo as c
 
-    step_all, all_agents = drivers(c, start(n, seed), agents_mode, seed)
+    step_all, all_agents = drivers(c, start(n, seed, per_route), agents_mode, seed)
     prof = cProfile.Profile() if profile else None
     if prof is not None and profile_setup:
         prof.enable()
@@ -221,11 +224,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--agents", action="store_true", help="a plain loop of EgoAgents (no Fleet)")
     ap.add_argument("--profile", help="cProfile the measured phase into this file (one N)")
     ap.add_argument("--profile-setup", action="store_true", help="with --profile: the setup phase too, into FILE.setup")
+    ap.add_argument("--per-route", type=int, default=1,
+                    help="egos per route (a flow's vehicles on one route; 1: every ego its own route)")
     ap.add_argument("--child", type=int, help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child is not None:
         print("ROW " + json.dumps(child(args.child, args.sim_s, args.seed, args.agents, args.profile,
-                                             args.profile_setup)))
+                                             args.profile_setup, args.per_route)))
         return 0
     print("| " + " | ".join(COLUMNS) + " |")
     print("|" + "---|" * len(COLUMNS))
@@ -234,6 +239,7 @@ def main(argv: list[str] | None = None) -> int:
         cmd += ["--agents"] if args.agents else []
         cmd += ["--profile", args.profile] if args.profile else []
         cmd += ["--profile-setup"] if args.profile_setup else []
+        cmd += ["--per-route", str(args.per_route)] if args.per_route != 1 else []
         r = subprocess.run(cmd, capture_output=True, text=True)
         rows = [ln[4:] for ln in r.stdout.splitlines() if ln.startswith("ROW ")]
         if not rows:
