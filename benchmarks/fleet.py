@@ -63,7 +63,7 @@ def routes(n: int, seed: int, per_route: int = 1) -> list[tuple[list[str], float
     """``n`` routes of 150 to 700 m between random passenger edges of the Berlin network (a cut of
     550 x 490 m), with their depart positions: the egos on one start edge 20 m apart, so that they
     do not queue at one insertion point. ``per_route``: each route is driven by that many egos (as a
-    flow's vehicles on one route), 20 m apart on its first edge; the first ``n`` of those."""
+    flow's vehicles on one route), 10 m apart on its first edge; the first ``n`` of those."""
     import sumolib
     net = sumolib.net.readNet(str(NET))
     edges = [e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 40.0 and e.getFunction() == ""]
@@ -76,12 +76,12 @@ def routes(n: int, seed: int, per_route: int = 1) -> list[tuple[list[str], float
         a, b = rng.choice(edges), rng.choice(edges)
         k = taken.get(a.getID(), 0)
         pos = 10.0 + 20.0 * k
-        if a is b or pos + 20.0 * (per_route - 1) > a.getLength() - 10.0:
+        if a is b or pos + 10.0 * (per_route - 1) > a.getLength() - 10.0:
             continue
         path, cost = net.getShortestPath(a, b, vClass="passenger")
         if path and 150.0 <= cost <= 700.0:
-            out.extend(([e.getID() for e in path], pos + 20.0 * j) for j in range(per_route))
-            taken[a.getID()] = k + per_route
+            out.extend(([e.getID() for e in path], pos + 10.0 * j) for j in range(per_route))
+            taken[a.getID()] = k + (per_route + 1) // 2
     if len(out) < n:
         raise SystemExit(f"only {len(out)} routes of 150-700 m found for {n} egos")
     return out[:n]
