@@ -165,9 +165,8 @@ def test_lane_map_holds_the_area_and_equals_the_dense_raster(ingolstadt):
     ny, nx = grid.blocked.shape
     ok = grid.neighbour_table()
     c = np.pad(np.asarray(grid.cost, float), 1)
-    ln = grid.lanes
-    lc = lane_cost(ln.direction[..., None], ln.on_route[..., None], MOVE_HEADING, grid.wrong_way_cost,
-                   grid.off_route_cost)
+    gd, gr = grid.lanes.dense()      # the grid's lane layer (tiled as the map is) as (ny, nx) arrays
+    lc = lane_cost(gd[..., None], gr[..., None], MOVE_HEADING, grid.wrong_way_cost, grid.off_route_cost)
     lp = np.pad(lc, ((1, 1), (1, 1), (0, 0)))
     want = np.full((ny, nx, 8), np.inf)
     for k, (dr, dc) in enumerate(MOVES):
