@@ -127,7 +127,7 @@ class Costmap:
             field = sh.setdefault("fields", weakref.WeakValueDictionary()).get(fkey)
         if field is None:
             field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self.box, self._cache)
-            if fkey is not None:
+            if sh is not None:
                 sh["fields"][fkey] = field
         if sh is not None and "edge" not in sh:
             sh.update(key=self._cache["key"], tiles=self._cache["tiles"], edge=self._cache["edge"])
@@ -143,7 +143,7 @@ class Costmap:
                                         m.cost_scale, snap.lanes, pl.wrong_way_cost, pl.off_route_cost,
                                         lanes.edge_comfort_m if lanes is not None else None, 0.5 * veh.width_m,
                                         pl.lane_body_cost)
-            if gkey is not None:
+            if sh is not None:
                 sh["grids"][gkey] = grid
         self.field, self.grid = field, grid
         self.version = snap.static_version
