@@ -29,8 +29,9 @@ on the target lane: a car standing beside an ego whose body reaches into the car
 (a queue across two lanes, an ego pulling out) jumped into it (the penetration study at 100 %).
 A vehicle on a neighbour lane of a lane the body covers but SUMO does not have the ego on, alongside
 the covered stretch (within :data:`KEEP_LANE_M`), therefore keeps its lane (lane change mode 0) until
-it is no longer alongside; its own mode is then given back. A vehicle on the lane SUMO has the ego on
-is kept only while its jump would land it in the covered stretch itself (:meth:`FootprintLeader._beside_body`). ``run.traffic_sees_footprint = false`` switches it off (a
+it is no longer alongside; its own mode is then given back. A vehicle on the lane SUMO has the ego
+on is kept only while its jump would land it in the covered stretch itself
+(:meth:`FootprintLeader._beside_body`). ``run.traffic_sees_footprint = false`` switches it off (a
 vehicle the user's script commands by ``setSpeed`` would otherwise lose its speed).
 """
 
@@ -56,8 +57,9 @@ CAR_WIDTH_M = 1.8
 #: a vehicle on another lane of an edge whose lane the ego's body covers keeps its lane while its
 #: front or rear is alongside the covered stretch or within this of it [m]
 KEEP_LANE_M = 5.0
-#: a vehicle on the lane SUMO has the ego on keeps it while its front, moved on by one step at its
-#: speed, and this reach or its rear the stretch of a neighbour lane the body covers [m]
+#: a vehicle on the lane SUMO has the ego on keeps that lane while its front, one step on at its
+#: speed plus this, has reached the stretch of a neighbour lane the body covers and its rear is not
+#: past that stretch [m]
 OWN_LANE_KEEP_M = 1.0
 #: the lane change mode of a vehicle kept in its lane: no lane change of its own (SUMO's bits 0-9 off)
 LANE_CHANGE_MODE_KEEP = 0
