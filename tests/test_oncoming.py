@@ -16,8 +16,10 @@ from sumo_acodwa.planning.episode import GAP_WAIT, Termination
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.oncoming import (
     HOLD_BACK_M,
+    HOLD_DEPTH_M,
     STAND_MARGIN_M,
     STAND_SIDE_M,
+    STRAIGHTEN_GAP_M,
     GapKeeper,
     along_route,
     decide,
@@ -244,21 +246,39 @@ def test_two_passes_without_room_to_stand_between_them_are_one():
     assert len(stretches(shallow, lanes, HW - 0.3, 0.0, 190.0, **kw)) == 1
 
 
-def test_a_car_back_from_a_pass_with_its_side_over_the_line_slows_for_the_next_wait():
-    """Coming out of one pass with a side still over the centre line, the ego is not held by a line (it would
-    stand there in the oncoming lane) but it is told to wait and slowed so that it can stop at the next wait
-    point in its own lane, not committed to the next pass by its speed."""
+def test_a_car_back_from_a_pass_with_its_side_over_the_line_straightens_before_the_next_wait():
+    """Coming out of one pass with a side still over the centre line, the ego held for the next pass is not
+    stopped at the usual wait line (it would stand there turned, in the oncoming lane, and hold the oncoming
+    car) nor committed to the next pass: the line stands STRAIGHTEN_GAP_M before the blockage, the car is
+    slowed for it, aims at its own lane and waits there."""
     lanes, route = street_lanes(), swerve_route(100, 130)
     parked = ShapeSet.from_shapes([Rect(115.0, -1.6, 0.0, L, 1.8, id="parked", kind="vehicle")])
     oncoming = ShapeSet.from_shapes([car("onc", 180.0, 1.6, 13.9)])
     keeper = GapKeeper(CFG)
     s_ego, v = 70.0, 12.0                       # 20 m before the pass's wait point, at 12 m/s
+    usual = GapKeeper(CFG).hold(route, lanes, oncoming, s_ego, v, L, HW, 13.89, pose=(s_ego, -1.6, 0.0),
+                                static=parked)
+    assert usual is not None
     line = keeper.hold(route, lanes, oncoming, s_ego, v, L, HW, 13.89, pose=(s_ego, -0.4, 0.0), static=parked)
-    assert line is None and keeper.decision is not None and keeper.decision.wait
-    assert keeper.speed_cap(s_ego, L) < v       # it brakes for the wait point ahead
-    # wholly back in its lane it gets the line
-    line = keeper.hold(route, lanes, oncoming, s_ego, v, L, HW, 13.89, pose=(s_ego, -1.6, 0.0), static=parked)
-    assert line is not None
+    assert keeper.decision is not None and keeper.decision.wait and line is not None
+    # the parked car's rear at x = 112.75, the line's middle STRAIGHTEN_GAP_M and half its depth before it
+    assert line.cx == pytest.approx(112.75 - STRAIGHTEN_GAP_M - 0.5 * HOLD_DEPTH_M, abs=0.3) and line.cx > usual.cx
+    # slowed to stop before that line at wait_decel_mps2 (a metre short of it)
+    d = line.cx - (s_ego + 0.5 * L) - 0.5 * HOLD_DEPTH_M - 1.0
+    assert keeper.speed_cap(s_ego, L) == pytest.approx(math.sqrt(2.0 * CFG.wait_decel_mps2 * d), abs=0.2)
+    # a rear corner still over (turned back towards its lane) keeps that line
+    pose = (s_ego + 5.0, -1.0, -0.2)
+    line = keeper.hold(route, lanes, oncoming, s_ego + 5.0, 8.0, L, HW, 13.89, pose=pose, static=parked)
+    assert line is not None and line.cx == pytest.approx(112.75 - STRAIGHTEN_GAP_M - 0.5 * HOLD_DEPTH_M, abs=0.3)
+    # wholly back in its lane it keeps that line (it waits there, straight)
+    s1 = s_ego + 10.0
+    again = keeper.hold(route, lanes, oncoming, s1, 6.0, L, HW, 13.89, pose=(s1, -1.6, 0.0), static=parked)
+    assert again is not None and again.cx == pytest.approx(line.cx)
+    # its front at that line already: it is in the pass (committed), not held behind itself
+    late = GapKeeper(CFG)
+    s2 = 112.75 - STRAIGHTEN_GAP_M - 0.5 * L
+    assert late.hold(route, lanes, oncoming, s2, 3.0, L, HW, 13.89, pose=(s2, -0.4, 0.0), static=parked) is None
+    assert late.wait_reason() == ""
 
 
 def test_a_car_pulling_out_into_a_gap_is_not_stopped_halfway_when_a_car_appears():

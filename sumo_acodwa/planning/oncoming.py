@@ -120,6 +120,13 @@ WAIT_BACK_MAX_M = 9.0
 #: 1.8 m car in a 3.2 m lane keeps 0.7 m), so that a car pulling in after a row, stopped by the wait
 #: line before it is straight, has no corner over the line (0.3 m left a rear corner 0.13 m over)
 OWN_LANE_SLACK_M = 0.6
+#: a car held before a pass whose body is not wholly in its own lane (back from the last pass, a rear corner
+#: still over the centre line) may drive on up to this far [m] before the blockage's first obstacle to
+#: straighten into its lane: stopped at the usual wait line turned, a corner over the line, it held the
+#: oncoming car, which the keeper then waited for (field 94004: 220 s)
+STRAIGHTEN_GAP_M = 1.0
+#: the body counts as wholly in its own lane for the wait with both sides this far [m] off the oncoming lane
+STRAIGHT_SLACK_M = 0.1
 #: an aborted pass backs the car at most this far [m] to bring its body back into its own lane
 ABORT_BACK_M = 12.0
 #: an aborted pass ends with the car's front at least this far [m] behind the blockage's first obstacle
@@ -542,6 +549,10 @@ def blockage_rows(route: Route, st: Stretch, static: ShapeSet, reach_m: float, t
         if not len(xy):
             continue
         s_k, _, _ = along_route(route, xy, np.zeros(len(xy)), s0, s1 + PULL_OUT_M)
+        if float((s_k + r).max()) <= s0 + STEP_M:
+            # wholly behind the window's start (its projection clipped there): a row the car has passed,
+            # which would otherwise join the next row as one and put the pass's start behind the car
+            continue
         spans.append((float((s_k - r).min()), float((s_k + r).max())))
     spans.sort()
     rows: list[list[float]] = []
@@ -665,6 +676,9 @@ class GapKeeper:
         self.aborts = 0
         self._aborted: Stretch | None = None  # the stretch of the last aborted pass, until it is passed
         self._line_min = -math.inf            # after an abort the wait line stands no nearer than this [m]
+        #: held with its body not wholly in its own lane: the stretch and the line [m] at its blockage
+        self._straighten: tuple[Stretch, float] | None = None
+        self._line = math.nan                  # the hold line [m] decided this step
         self._return: np.ndarray | None = None   # the return's reverse poses, for the controller to drive
         self._no_way_since = math.nan         # since when [s] the car stands in a return without a way back
         self._abort_line = math.nan           # the route arc length [m] of an abort's stop line, fixed when decided
@@ -684,7 +698,7 @@ class GapKeeper:
         (it would wait there, in the oncoming traffic's way). ``static``: the static obstacles; with
         them, only a stretch that passes one (within :data:`BLOCKAGE_REACH_M` of the car's side) is a
         pass: a route drifting along the centre line with nothing beside it is not held."""
-        last, self.decision = self.decision, None
+        last, self.decision, self._line = self.decision, None, math.nan
         if not self.cfg.gap_acceptance or lanes is None:
             return None
         # look as far as the stop before a stretch can matter: the braking distance and a pass
@@ -729,8 +743,8 @@ class GapKeeper:
         # taken at the margin's edge flips back to a wait a step later, the car half turned out
         going = last is not None and not last.wait and st.same(last.stretch)
         over = pose is not None and _body_over(lanes, pose, ego_length, half_width)
-        if over and (going or s_ego >= self._pull_out - HOLD_BACK_M):
-            self._committed = st   # pulling out for this stretch, a side well over the line: a wait now stands there
+        if over and going:
+            self._committed = st   # pulling out for a pass it was let into, a side well over the line: go on
             look_next()
             return None
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
@@ -745,12 +759,41 @@ class GapKeeper:
         self._committed = None
         self.decision = dec
         if not dec.wait:
+            self._straighten = None
             return None
-        if over:
-            # a side well over an oncoming lane (back from the last pass): no line to stand at there, it
-            # would wait in that lane; the speed cap (:meth:`speed_cap`) slows it for the line ahead
+        line = self._wait_line(route, lanes, static, st, s_ego, ego_length, half_width, pose)
+        if not math.isfinite(line):
+            # its front at the line before the blockage already: it is in the pass
+            self._committed, self.decision = st, None
+            look_next()
             return None
-        return hold_obstacle(route, self.hold_s(), dec.blocker or "oncoming")
+        self._line = line
+        return hold_obstacle(route, line, dec.blocker or "oncoming")
+
+    def _wait_line(self, route: Route, lanes: LaneMap, static: ShapeSet | None, st: Stretch, s_ego: float,
+                   ego_length: float, half_width: float, pose: tuple[float, float, float] | None) -> float:
+        """The route arc length [m] of the hold line before ``st``: :data:`HOLD_BACK_M` before where the
+        route leaves its lane's centre for it (no nearer than an abort left it). A car held while its body
+        is not wholly in its own lane (back from the last pass with a side or a corner over the centre
+        line) gets its line :data:`STRAIGHTEN_GAP_M` before the blockage's first obstacle instead, kept
+        until the stretch is passed: it straightens into its lane, slowed for that line, and waits there.
+        nan when such a car's front is already at that line (it is in the pass)."""
+        line = max(self._pull_out - HOLD_BACK_M, self._line_min)
+        if self._straighten is not None and not st.same(self._straighten[0]):
+            self._straighten = None
+        if pose is None or static is None:
+            return line
+        if self._straighten is None:
+            if in_own_lane(lanes, pose, ego_length, half_width, STRAIGHT_SLACK_M):
+                return line
+            s_block = blockage_start(route, st, static, half_width + BLOCKAGE_REACH_M)
+            if not math.isfinite(s_block):
+                return line
+            self._straighten = (st, max(line, s_block - STRAIGHTEN_GAP_M - 0.5 * HOLD_DEPTH_M))
+        far = self._straighten[1]
+        if s_ego + 0.5 * ego_length + 0.5 * HOLD_DEPTH_M + 0.2 > far:
+            return math.nan
+        return far
 
     def _passes(self, route: Route, lanes: LaneMap, static: ShapeSet | None, found: Sequence[Stretch],
                 ego_length: float, half_width: float) -> list[tuple[Stretch, float, float]]:
@@ -882,8 +925,15 @@ class GapKeeper:
             cap = min(_stop_speed(self._next_hold, front, self.cfg.wait_decel_mps2), TUCK_MPS)
             snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, max(cap, 1.0)))
         if self.decision is not None and self.decision.wait:
-            snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, max(self.speed_cap(s_ego, ego.length), 1.0)))
+            cap = max(self.speed_cap(s_ego, ego.length), 1.0)
+            if self._straighten is not None:
+                cap = min(cap, TUCK_MPS)   # back into its lane at the speed of a car tucking in between two rows
+            snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, cap))
             if self.cfg.row_by_row:
+                target = self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + WAIT_AIM_M,
+                                          0.5 * ego.width)
+            elif self._straighten is not None:
+                # back from the last pass, not yet straight in its lane: aim at its own lane ahead
                 target = self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + WAIT_AIM_M,
                                           0.5 * ego.width)
             else:
@@ -1001,7 +1051,9 @@ class GapKeeper:
     def hold_s(self) -> float:
         """The route arc length [m] of the hold's virtual obstacle (nan without a hold)."""
         dec = self.decision
-        return max(self._pull_out - HOLD_BACK_M, self._line_min) if dec is not None and dec.wait else math.nan
+        if dec is None or not dec.wait:
+            return math.nan
+        return self._line if math.isfinite(self._line) else max(self._pull_out - HOLD_BACK_M, self._line_min)
 
     def passing(self, s_ego: float, ego_length: float) -> bool:
         """Whether the ego, at arc length ``s_ego`` [m], is in a stretch it has been let into (its
