@@ -65,6 +65,21 @@ def test_a_parked_row_is_one_row_and_rows_with_room_between_are_two():
     assert split_rows(Stretch(10.0, 20.0), rows[:1]) == [Stretch(10.0, 20.0)]
 
 
+def test_a_row_behind_the_stretch_does_not_join_the_next_row():
+    """Read from beside the end of row A (the stretch starting after it), the cars of A lie wholly behind the
+    window and are no row: projected onto its start they made a row there that joined row B 17.6 m on, and
+    the pass for B began behind the car, which was taken as already in it (field 94030, row by row)."""
+    lanes, route = out_route()
+    static, _, (b0, b1) = two_rows()
+    tuck = ROW_TAIL_M + L + ROW_LEAD_M + HOLD_BACK_M + 0.5 * HOLD_DEPTH_M + 1.0
+    # the window begins PULL_OUT_M (15 m) before the stretch: from x = 79, past row A's end (76.5)
+    rows = blockage_rows(route, Stretch(94.0, 120.0), static, HW + 3.5, tuck)
+    assert len(rows) == 1 and abs(rows[0][0] - b0) < 1.0 and abs(rows[0][1] - b1) < 2.0
+    # a car of A still reaching into the window stays one of its rows
+    rows = blockage_rows(route, Stretch(88.0, 120.0), static, HW + 3.5, tuck)
+    assert len(rows) == 2 and rows[0][1] == pytest.approx(76.5, abs=1.0)
+
+
 def test_the_gap_for_one_row_lets_the_ego_into_it_and_it_waits_between_the_rows():
     """An oncoming car leaves a gap long enough for row A but not for both: with ``row_by_row`` the ego
     goes for A, and in A it is told to wait before B, at a line between the rows where its whole body stands
