@@ -42,10 +42,12 @@ committed by its speed. Two passes between which the route does not keep the car
 own lane for its length and a little more are one pass: between them is no place to wait. On by
 default (``traffic.gap_acceptance``): docs/results.md section 7 says what it does.
 
+The next pass's gap is checked from inside the current one; when it is not there the car slows and
+pulls in behind the blockage, and a car held while its body is still over the centre line waits
+``STRAIGHTEN_GAP_M`` before the next blockage instead of at the usual line (:meth:`GapKeeper.step`).
 With ``traffic.row_by_row`` (off by default) a stretch is cut at the rows of its blockage instead
 (:func:`blockage_rows`, :func:`split_rows`): two rows with room between them for the car to stand
-wholly in its own lane are two passes, the next one's gap is checked from inside the current one, and
-when it is not there the car pulls in between the rows and waits there (:meth:`GapKeeper.step`).
+wholly in its own lane are two passes, and the car pulls in between the rows and waits there.
 """
 
 from __future__ import annotations
