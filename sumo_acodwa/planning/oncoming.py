@@ -774,6 +774,11 @@ class GapKeeper:
         line = self._wait_line(route, lanes, None if aborted else static, st, s_ego, v_ego, ego_length, half_width,
                                pose)
         if not math.isfinite(line):
+            if over:
+                # a side well over the line and too fast to stop before the blockage gently: no line (it would
+                # stand in the oncoming lane), the speed cap brakes it for the wait point (committed there, it
+                # drove on deeper into the pass before the abort stopped it, and stood there: field 95006)
+                return None
             # it cannot stop before the line before the blockage: it is in the pass
             self._committed, self.decision = st, None
             look_next()
