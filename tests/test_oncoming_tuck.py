@@ -23,7 +23,7 @@ def test_sumo_tucks_in_between_a_van_and_a_stopped_car_while_an_oncoming_car_pas
     over the centre line, the oncoming car stopped for it (SUMO's drivers brake for the ego's body,
     sim/footprint.py), and the keeper waited for that car until ``gap_wait_max_s`` (220 s); swerving back over
     the line on the way, it made an oncoming car brake at its limit. Now it reaches its goal (measured: at
-    81.6 s), waits before the stopped car with its whole body in its own lane, no standoff, no oncoming car
+    83.8 s, code e1cc4b9), waits before the stopped car with its whole body in its own lane, no standoff, no oncoming car
     braking at its limit, no contact."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import traffic as T
