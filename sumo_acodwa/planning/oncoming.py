@@ -34,8 +34,10 @@ across the road ``HOLD_BACK_M`` before the point where the route starts to leave
 centre for the stretch (as the traffic rules' stop lines are), so the
 local planner brings the car to a stand before it, in its own lane, and goes when the
 obstacle is lifted. Once the gap is there and the car can no longer stop before the
-entry braking at ``traffic.wait_decel_mps2``, it is committed to the pass. A car with a side
-well over an oncoming lane (back from the last pass) gets no line -- it would stand there, in the
+entry braking at ``traffic.wait_decel_mps2``, it is committed to the pass. A car held while its
+body is not wholly in its own lane (back from the last pass) gets its line ``STRAIGHTEN_GAP_M``
+before the blockage instead, slows and straightens into its lane; one with a side well over an
+oncoming lane that cannot stop gently before that line gets no line -- it would stand there, in the
 oncoming traffic's way -- but the same decision, and while it says wait the speed cap slows the
 car for the wait point ahead, so that it reaches its own lane able to stop there rather than
 committed by its speed. Two passes between which the route does not keep the car wholly in its
@@ -701,8 +703,10 @@ class GapKeeper:
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
              pose: tuple[float, float, float] | None = None, static: ShapeSet | None = None) -> Rect | None:
         """The virtual obstacle that holds the ego this step, or None (``sight_m``: :func:`decide`'s).
-        ``pose``: the ego's (x, y, yaw); a car whose body is over an oncoming lane now is never held
-        (it would wait there, in the oncoming traffic's way). ``static``: the static obstacles; with
+        ``pose``: the ego's (x, y, yaw); a car whose body is over an oncoming lane now is held at a line
+        before the blockage, where it can straighten into its lane (:meth:`_wait_line`), and not at all
+        when it cannot stop gently before that line with a side well over (it would wait there, in the
+        oncoming traffic's way). ``static``: the static obstacles; with
         them, only a stretch that passes one (within :data:`BLOCKAGE_REACH_M` of the car's side) is a
         pass: a route drifting along the centre line with nothing beside it is not held."""
         last, self.decision, self._line = self.decision, None, math.nan
