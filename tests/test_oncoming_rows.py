@@ -65,6 +65,21 @@ def test_a_parked_row_is_one_row_and_rows_with_room_between_are_two():
     assert split_rows(Stretch(10.0, 20.0), rows[:1]) == [Stretch(10.0, 20.0)]
 
 
+def test_a_row_behind_the_stretch_does_not_join_the_next_row():
+    """Read from beside the end of row A (the stretch starting after it), the cars of A lie wholly behind the
+    window and are no row: projected onto its start they made a row there that joined row B 17.6 m on, and
+    the pass for B began behind the car, which was taken as already in it (field 94030, row by row)."""
+    lanes, route = out_route()
+    static, _, (b0, b1) = two_rows()
+    tuck = ROW_TAIL_M + L + ROW_LEAD_M + HOLD_BACK_M + 0.5 * HOLD_DEPTH_M + 1.0
+    # the window begins PULL_OUT_M (15 m) before the stretch: from x = 79, past row A's end (76.5)
+    rows = blockage_rows(route, Stretch(94.0, 120.0), static, HW + 3.5, tuck)
+    assert len(rows) == 1 and abs(rows[0][0] - b0) < 1.0 and abs(rows[0][1] - b1) < 2.0
+    # a car of A still reaching into the window stays one of its rows
+    rows = blockage_rows(route, Stretch(88.0, 120.0), static, HW + 3.5, tuck)
+    assert len(rows) == 2 and rows[0][1] == pytest.approx(76.5, abs=1.0)
+
+
 def test_the_gap_for_one_row_lets_the_ego_into_it_and_it_waits_between_the_rows():
     """An oncoming car leaves a gap long enough for row A but not for both: with ``row_by_row`` the ego
     goes for A, and in A it is told to wait before B, at a line between the rows where its whole body stands
@@ -121,7 +136,8 @@ def test_sumo_passes_row_by_row_waiting_between_the_rows_wholly_in_its_own_lane(
     """A generated one-lane street (seed 98008, 350 veh/h oncoming): a stopped car, a van 38 m on, a parked row
     27 m after that. With ``row_by_row`` the ego passes the first, pulls in behind it and waits for a gap with
     its whole body in its own lane before the van, passes the van, waits again before the row, and reaches its
-    goal: no contact, no standoff (measured: waits of 10.5 s and 8.0 s between the bottlenecks, goal at 89 s).
+    goal: no contact, no standoff (measured: gap waits of 12.0 s and 11.9 s between the bottlenecks, 3.4 s and
+    5.3 s of them below 1 m/s: back from a pass it rolls on up to a line before the next blockage; goal at 89.8 s).
     Here the route itself comes back into the lane between the bottlenecks, so the keeper without
     ``row_by_row`` waits there too (goal at 89.3 s); the cut of one stretch into rows is the unit tests' above."""
     from sumo_acodwa.scenario.street import generate_street
@@ -140,7 +156,8 @@ def test_sumo_passes_row_by_row_waiting_between_the_rows_wholly_in_its_own_lane(
     with open(out / "steps.csv", newline="") as fh:
         steps = list(csv.DictReader(fh))
     # the street's x is its lane's arc length (it starts at x = 0); the ego's front 10 m in at the start
-    stood = [r for r in steps if r["wait"].startswith("gap:") and float(r["speed_mps"]) < 0.05]
+    # held below walking pace (it rolls up to its line slowly: back from a pass it may drive on to the blockage)
+    stood = [r for r in steps if r["wait"].startswith("gap:") and float(r["speed_mps"]) < 1.0]
     between = [[r for r in stood if kinds[k][2] < float(r["x_m"]) < kinds[k + 1][1]] for k in (0, 1)]
     for rows in between:
         assert 0.1 * len(rows) >= 3.0                  # it waited there for a gap, more than a moment
