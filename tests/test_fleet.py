@@ -193,6 +193,14 @@ def test_two_automated_vehicles_head_on_do_not_touch(tmp_path):
 
 
 @pytest.mark.sumo
+def flow_agents(c, fleet) -> list:
+    """Step fleet.sumocfg until its marked flow's 3 vehicles have planned (at most 12 s); their agents."""
+    while c.simulation.getTime() < 12.0 and sum(a.ctrl is not None for a in fleet.agents) < 3:
+        fleet.step()
+        c.simulationStep()
+    return [a for a in fleet.agents if a.ego_id.startswith("auto.")]
+
+
 def test_a_flows_egos_share_lane_map_and_road_edge_field():
     """fleet.sumocfg: the marked flow's 3 vehicles on one route build one lane map and one road-edge
     field between them (SharedWorld), and each ego's static layer equals, bit for bit, one built
@@ -201,10 +209,7 @@ def test_a_flows_egos_share_lane_map_and_road_edge_field():
     c = _start(FLEET)
     try:
         fleet = Fleet(c)
-        while c.simulation.getTime() < 12.0 and sum(a.ctrl is not None for a in fleet.agents) < 3:
-            fleet.step()
-            c.simulationStep()
-        ags = [a for a in fleet.agents if a.ego_id.startswith("auto.")]
+        ags = flow_agents(c, fleet)
         assert len(ags) == 3 and all(a.ctrl is not None and a.scene is not None for a in ags)
         first = ags[0]
         for a in ags[1:]:

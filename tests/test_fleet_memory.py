@@ -17,6 +17,7 @@ from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.raster import TILE, GridSpec, TiledArray
 from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.sim import backend as be
+from tests.test_fleet import flow_agents
 
 FLEET = Path(__file__).resolve().parent / "data" / "fleet" / "fleet.sumocfg"
 
@@ -97,10 +98,7 @@ def test_a_flows_egos_read_one_road_edge_array_and_exact_values():
     try:
         c.poi.add("cone", 175.0, 2.6, (255, 80, 0, 255), width=0.6)
         fleet = Fleet(c)
-        while c.simulation.getTime() < 12.0 and sum(a.ctrl is not None for a in fleet.agents) < 3:
-            fleet.step()
-            c.simulationStep()
-        ags = [a for a in fleet.agents if a.ego_id.startswith("auto.")]
+        ags = flow_agents(c, fleet)
         assert len(ags) == 3 and all(a.ctrl is not None and a.snap is not None for a in ags)
         fields = [a.ctrl.costmap.field for a in ags]
         assert all(f is not None for f in fields)
