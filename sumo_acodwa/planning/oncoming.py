@@ -929,11 +929,8 @@ class GapKeeper:
             if self._straighten is not None:
                 cap = min(cap, TUCK_MPS)   # back into its lane at the speed of a car tucking in between two rows
             snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, cap))
-            if self.cfg.row_by_row:
-                target = self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + WAIT_AIM_M,
-                                          0.5 * ego.width)
-            elif self._straighten is not None:
-                # back from the last pass, not yet straight in its lane: aim at its own lane ahead
+            if self.cfg.row_by_row or self._straighten is not None:
+                # between two rows, or back from the last pass not yet straight in its lane: aim at its own lane ahead
                 target = self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + WAIT_AIM_M,
                                           0.5 * ego.width)
             else:
