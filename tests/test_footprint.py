@@ -275,3 +275,50 @@ def test_one_egos_release_does_not_undo_anothers_hold(tmp_path):
         assert speeds[-1] > 1.0 and "onc" not in board.speeds
     finally:
         libsumo.close()
+
+
+
+def _own_lane_scenario(tmp: Path, front_m: float) -> Path:
+    (tmp / "o.rou.xml").write_text(
+        '<routes><vType id="car" length="4.5" width="1.8"/><route id="e" edges="east"/>'
+        '<vehicle id="ego" type="car" route="e" depart="0" departPos="160" departLane="1"/>'
+        f'<vehicle id="car" type="car" route="e" depart="0" departPos="{front_m}" departLane="1" departSpeed="0"/>'
+        '</routes>')
+    cfg = tmp / "o.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{NET}"/><route-files value="o.rou.xml"/></input>'
+                   '<time><step-length value="0.1"/></time></configuration>')
+    return cfg
+
+
+@pytest.mark.parametrize(("front_m", "kept"), [(117.5, True), (114.0, False)])
+def test_a_car_on_the_egos_own_lane_keeps_it_only_where_its_jump_lands_in_the_body(tmp_path, front_m, kept):
+    """The ego stands with its centre 0.05 m inside east_1 (SUMO has it there, by its front bumper)
+    and its right side 0.85 m into east_0, whose band it covers from x = 117.75 on. A car stands
+    behind it on east_1: with its front 0.25 m behind that stretch a jump to east_0 would put it into
+    the body, and it keeps its lane (mode 0) until the ego lets it go; 3.75 m behind, it keeps its own
+    mode (1621): kept there too, a car behind a straddling agent and the ones behind it waited for
+    each other (docs/algorithm.md)."""
+    import libsumo
+    import sumolib
+    ego = (120.0, -10.45, 0.0)
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(_own_lane_scenario(tmp_path, front_m)), *be.SUMO_DEFAULTS])
+    try:
+        libsumo.simulationStep()
+        leader = FootprintLeader(libsumo, libsumo.TraCIException, "ego", read_net(NET), L, W)
+        libsumo.vehicle.setSpeedMode("ego", 32)
+        for _ in range(3):
+            libsumo.vehicle.moveToXY("ego", "", -1, *centre_to_front(*ego, L), keepRoute=2)
+            libsumo.vehicle.setSpeed("ego", 0.0)
+            leader.update(*ego)
+            libsumo.simulationStep()
+        assert libsumo.vehicle.getLaneID("ego") == "east_1"
+        assert leader.spans(*ego)["east_0"][0] == pytest.approx(117.75, abs=0.3)
+        assert libsumo.vehicle.getLaneID("car") == "east_1"
+        assert libsumo.vehicle.getLanePosition("car") == pytest.approx(front_m, abs=0.05)
+        assert leader.kept == ({"car"} if kept else set())
+        assert libsumo.vehicle.getLaneChangeMode("car") == (0 if kept else 1621)
+        leader.release()
+        assert libsumo.vehicle.getLaneChangeMode("car") == 1621
+        libsumo.simulationStep()
+    finally:
+        libsumo.close()
