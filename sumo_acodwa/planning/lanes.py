@@ -55,7 +55,16 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from sumo_acodwa.errors import InputError
-from sumo_acodwa.planning.raster import TILE, TILE_MASK, TILE_SHIFT, GridSpec, TiledArray, tile_cells, tile_counts
+from sumo_acodwa.planning.raster import (
+    TILE,
+    TILE_MASK,
+    TILE_SHIFT,
+    GridSpec,
+    TiledArray,
+    row_blocks,
+    tile_cells,
+    tile_counts,
+)
 
 #: a motion counts as against the lane when cos(heading - lane direction) is below this [-]
 #: (more than ~107 deg off the lane's direction; a lane change at 45 deg is not)
@@ -341,16 +350,13 @@ class LaneMap:
             return self if slack or self.slack is None else replace(self, slack=None)
         want_slack = slack and self.slack is not None
         if self.tiles is None:
-            xs, ys = spec.centres()
             d = np.empty(spec.shape)
             r = np.empty(spec.shape, np.uint8)
             sl = np.empty(spec.shape, np.float32) if want_slack else None
-            step = max(1, (1 << 18) // max(spec.nx, 1))   # rows at a time: no box-sized temporaries
-            for r0 in range(0, spec.ny, step):
-                gx, gy = np.meshgrid(xs, ys[r0:r0 + step])
-                d[r0:r0 + step], r[r0:r0 + step], k = self._at(np.stack([gx, gy], -1), sl is not None)
+            for rows, gx, gy in row_blocks(spec):
+                d[rows], r[rows], k = self._at(np.stack([gx, gy], -1), sl is not None)
                 if sl is not None:
-                    sl[r0:r0 + step] = k
+                    sl[rows] = k
             return LaneMap(spec, d, r, slack=sl, unconnected=self.unconnected)
         return self._resample_tiled(spec, want_slack)
 

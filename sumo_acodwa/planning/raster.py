@@ -13,6 +13,7 @@ Cells are indexed ``(row, col) = (iy, ix)``; world points are ``(x, y)`` [m].
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -81,6 +82,17 @@ TILE_SHIFT = 5
 TILE = 1 << TILE_SHIFT
 TILE_MASK = TILE - 1
 TILE_CELLS = TILE * TILE
+
+
+def row_blocks(spec: GridSpec) -> Iterator[tuple[slice, np.ndarray, np.ndarray]]:
+    """``(rows, x, y)``: the cell centres of the grid, a block of rows at a time (``x``, ``y`` of shape
+    ``(rows, nx)``), so that a pass over a box-sized grid allocates no box-sized temporaries."""
+    xs, ys = spec.centres()
+    step = max(1, (1 << 18) // max(spec.nx, 1))
+    for r0 in range(0, spec.ny, step):
+        rows = slice(r0, r0 + step)
+        gx, gy = np.meshgrid(xs, ys[rows])
+        yield rows, gx, gy
 
 
 def tile_counts(spec: GridSpec) -> tuple[int, int]:

@@ -21,7 +21,6 @@ Cells are indexed ``(row, col) = (iy, ix)``; world points are ``(x, y)`` [m].
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import cast
 
@@ -29,7 +28,7 @@ import numpy as np
 
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.lanes import LaneMap, lane_cost
-from sumo_acodwa.planning.raster import GridSpec
+from sumo_acodwa.planning.raster import GridSpec, row_blocks
 
 # 8-neighbourhood as (drow, dcol); the first four are the axis moves.
 MOVES = np.array([(0, 1), (1, 0), (0, -1), (-1, 0), (1, 1), (1, -1), (-1, -1), (-1, 1)], int)
@@ -40,16 +39,6 @@ for _k, (_dr, _dc) in enumerate(MOVES):
     _MOVE_TABLE[_dr + 1, _dc + 1] = _k
 _MOVES = MOVES.astype(np.int64)   # the kernels' copies (frozen into the compiled code)
 _MOVE_TABLE = _MOVE_TABLE.astype(np.int64)
-
-
-def _row_blocks(spec: GridSpec, xs: np.ndarray, ys: np.ndarray) -> Iterator[tuple[slice, np.ndarray, np.ndarray]]:
-    """``(rows, x, y)`` of the cell centres of the grid a block of rows at a time (no box-sized temporaries
-    beyond the grid's own arrays)."""
-    step = max(1, (1 << 18) // spec.nx)
-    for r0 in range(0, spec.ny, step):
-        rows = slice(r0, r0 + step)
-        gx, gy = np.meshgrid(xs, ys[rows])
-        yield rows, gx, gy
 
 
 def move_index(dr: np.ndarray, dc: np.ndarray) -> np.ndarray:
@@ -103,8 +92,7 @@ class RouteGrid:
             return self.clearance
         assert self.source is not None
         out = np.empty(self.spec.shape)
-        xs, ys = self.spec.centres()
-        for rows, gx, gy in _row_blocks(self.spec, xs, ys):
+        for rows, gx, gy in row_blocks(self.spec):
             out[rows] = self.source.lookup_xy(gx, gy)
         return out
 
@@ -165,7 +153,6 @@ class RouteGrid:
         """
         f = field.spec
         spec = GridSpec.covering(f.x0, f.y0, f.x0 + f.nx * f.cell, f.y0 + f.ny * f.cell, cell_m)
-        xs, ys = spec.centres()
         comfort = inflation_m if comfort_m is None else max(float(comfort_m), inflation_m)
         blocked = np.empty(spec.shape, bool)
         cost = np.zeros(spec.shape)
@@ -174,7 +161,7 @@ class RouteGrid:
         if graded and edge_comfort_m is not None and field.edge is not None:
             f_obst, f_edge = field.part("obstacle"), field.part("edge")
             stretch = (comfort - inflation_m) / max(float(edge_comfort_m) - inflation_m, 1e-6)
-        for rows, gx, gy in _row_blocks(spec, xs, ys):
+        for rows, gx, gy in row_blocks(spec):
             c = field.lookup_xy(gx, gy)
             b = c < inflation_m
             blocked[rows] = b
