@@ -345,9 +345,9 @@ class TrafficConfig:
                                     "deceleration beyond the end of the pass (SUMO's drivers brake for the ego's "
                                     "body over their lane: sim/footprint.py) [m/s^2]")
     row_by_row: bool = _f(False, doc="cut a blockage's stretch into one pass per row where two rows leave room to "
-                          "stand between them wholly in the own lane, each with its own gap decision, and look at the "
-                          "next pass's gap from inside the current one (the car pulls in between the rows and waits "
-                          "there when it is not there); the first wait line stands at most 9 m before the blockage "
+                          "stand between them wholly in the own lane, each with its own gap decision (the next pass's gap "
+                          "is checked from inside the current one either way: the car pulls in between the rows and "
+                          "waits there when it is not there); the first wait line stands at most 9 m before the blockage "
                           "(false, the default: one pass per stretch of the route; docs/results.md section 7 says why)")
     merge_gap_m: float = _f(12.0, 0.0, 200.0, doc="stretches in the oncoming lane closer than this are passed as one "
                             "(a row of parked cars with short gaps between them) [m]")

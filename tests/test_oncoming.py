@@ -274,11 +274,17 @@ def test_a_car_back_from_a_pass_with_its_side_over_the_line_straightens_before_t
     s1 = s_ego + 10.0
     again = keeper.hold(route, lanes, oncoming, s1, 6.0, L, HW, 13.89, pose=(s1, -1.6, 0.0), static=parked)
     assert again is not None and again.cx == pytest.approx(line.cx)
-    # its front at that line already: it is in the pass (committed), not held behind itself
+    # too fast to stop before that line at wait_decel_mps2: with a rear corner over (centre and front in its
+    # lane) it is in the pass; with its side well over it gets no line (it would stand in the oncoming lane)
+    # but stays held, its speed capped for the wait point
     late = GapKeeper(CFG)
-    s2 = 112.75 - STRAIGHTEN_GAP_M - 0.5 * L
-    assert late.hold(route, lanes, oncoming, s2, 3.0, L, HW, 13.89, pose=(s2, -0.4, 0.0), static=parked) is None
+    s2, v2 = 85.0, 13.0                         # before the stretch, 28 m to a stop at wait_decel_mps2
+    pose = (s2, -1.0, -0.2)
+    assert late.hold(route, lanes, oncoming, s2, v2, L, HW, 13.89, pose=pose, static=parked) is None
     assert late.wait_reason() == ""
+    over = GapKeeper(CFG)
+    assert over.hold(route, lanes, oncoming, s2, v2, L, HW, 13.89, pose=(s2, -0.4, 0.0), static=parked) is None
+    assert over.wait_reason() == "gap:onc" and over.speed_cap(s2, L) < v2
 
 
 def test_a_car_pulling_out_into_a_gap_is_not_stopped_halfway_when_a_car_appears():

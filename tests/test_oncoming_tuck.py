@@ -23,7 +23,7 @@ def test_sumo_tucks_in_between_a_van_and_a_stopped_car_while_an_oncoming_car_pas
     over the centre line, the oncoming car stopped for it (SUMO's drivers brake for the ego's body,
     sim/footprint.py), and the keeper waited for that car until ``gap_wait_max_s`` (220 s); swerving back over
     the line on the way, it made an oncoming car brake at its limit. Now it reaches its goal (measured: at
-    81.6 s, code 1842231), waits before the stopped car with its whole body in its own lane, no standoff, no oncoming car
+    83.8 s, code e1cc4b9), waits before the stopped car with its whole body in its own lane, no standoff, no oncoming car
     braking at its limit, no contact."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import traffic as T
@@ -48,6 +48,7 @@ def test_sumo_tucks_in_between_a_van_and_a_stopped_car_while_an_oncoming_car_pas
             and float(r["speed_mps"]) < 0.5]
     assert 0.1 * len(held) >= 2.0                              # it waited there, more than a moment
     assert all(r["in_oncoming"] == "0" for r in held)          # wholly in its own lane
+    assert all(abs(float(r["yaw_rad"])) < 0.1 for r in held)   # straight, not turned back over the line
     m = T.judge_run(cfg, out)
     assert m["standoffs"] == 0 and not m["contacts_moving"] and not m["contacts_static"]
     assert m["hard_brakers_by_ego"] == []

@@ -34,18 +34,22 @@ across the road ``HOLD_BACK_M`` before the point where the route starts to leave
 centre for the stretch (as the traffic rules' stop lines are), so the
 local planner brings the car to a stand before it, in its own lane, and goes when the
 obstacle is lifted. Once the gap is there and the car can no longer stop before the
-entry braking at ``traffic.wait_decel_mps2``, it is committed to the pass. A car with a side
-well over an oncoming lane (back from the last pass) gets no line -- it would stand there, in the
+entry braking at ``traffic.wait_decel_mps2``, it is committed to the pass. A car held while its
+body is not wholly in its own lane (back from the last pass) gets its line ``STRAIGHTEN_GAP_M``
+before the blockage instead, slows and straightens into its lane; one with a side well over an
+oncoming lane that cannot stop gently before that line gets no line -- it would stand there, in the
 oncoming traffic's way -- but the same decision, and while it says wait the speed cap slows the
 car for the wait point ahead, so that it reaches its own lane able to stop there rather than
 committed by its speed. Two passes between which the route does not keep the car wholly in its
 own lane for its length and a little more are one pass: between them is no place to wait. On by
 default (``traffic.gap_acceptance``): docs/results.md section 7 says what it does.
 
+The next pass's gap is checked from inside the current one; when it is not there the car slows and
+pulls in behind the blockage, and a car held while its body is still over the centre line waits
+``STRAIGHTEN_GAP_M`` before the next blockage instead of at the usual line (:meth:`GapKeeper.step`).
 With ``traffic.row_by_row`` (off by default) a stretch is cut at the rows of its blockage instead
 (:func:`blockage_rows`, :func:`split_rows`): two rows with room between them for the car to stand
-wholly in its own lane are two passes, the next one's gap is checked from inside the current one, and
-when it is not there the car pulls in between the rows and waits there (:meth:`GapKeeper.step`).
+wholly in its own lane are two passes, and the car pulls in between the rows and waits there.
 """
 
 from __future__ import annotations
@@ -123,8 +127,13 @@ OWN_LANE_SLACK_M = 0.6
 #: a car held before a pass whose body is not wholly in its own lane (back from the last pass, a rear corner
 #: still over the centre line) may drive on up to this far [m] before the blockage's first obstacle to
 #: straighten into its lane: stopped at the usual wait line turned, a corner over the line, it held the
-#: oncoming car, which the keeper then waited for (field 94004: 220 s)
-STRAIGHTEN_GAP_M = 1.0
+#: oncoming car, which the keeper then waited for (field 94004: 220 s); with 1 m, on a curve (field 91026)
+#: it stood too close to the first parked car to pull out, and the recovery gave up
+STRAIGHTEN_GAP_M = 4.0
+#: such a car aims at its own lane WAIT_AIM_M ahead of its front, or as far as it drives in this long [s]
+STRAIGHTEN_AIM_S = 1.5
+#: and slows to TUCK_MPS by at most this much [m/s] a control step
+STRAIGHTEN_BRAKE_MPS = 0.25
 #: the body counts as wholly in its own lane for the wait with both sides this far [m] off the oncoming lane
 STRAIGHT_SLACK_M = 0.1
 #: an aborted pass backs the car at most this far [m] to bring its body back into its own lane
@@ -694,8 +703,10 @@ class GapKeeper:
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
              pose: tuple[float, float, float] | None = None, static: ShapeSet | None = None) -> Rect | None:
         """The virtual obstacle that holds the ego this step, or None (``sight_m``: :func:`decide`'s).
-        ``pose``: the ego's (x, y, yaw); a car whose body is over an oncoming lane now is never held
-        (it would wait there, in the oncoming traffic's way). ``static``: the static obstacles; with
+        ``pose``: the ego's (x, y, yaw); a car whose body is over an oncoming lane now is held at a line
+        before the blockage, where it can straighten into its lane (:meth:`_wait_line`), and not at all
+        when it cannot stop gently before that line with a side well over (it would wait there, in the
+        oncoming traffic's way). ``static``: the static obstacles; with
         them, only a stretch that passes one (within :data:`BLOCKAGE_REACH_M` of the car's side) is a
         pass: a route drifting along the centre line with nothing beside it is not held."""
         last, self.decision, self._line = self.decision, None, math.nan
@@ -715,8 +726,11 @@ class GapKeeper:
             passes = [p for p in self._passes(route, lanes, static, found, ego_length, half_width)
                       if p[0].s_out >= s_ego - 0.5 * ego_length]
         else:
-            passes = [(st, self._pull_out_s(route, lanes, st, half_width), -math.inf) for st in found
-                      if st.s_in <= s_ego + look]
+            # each with about where the blockage before it ends (its stretch ends ROW_TAIL_M later), for the
+            # tuck in between (:meth:`_look_next`)
+            passes = [(st, self._pull_out_s(route, lanes, st, half_width),
+                       found[k - 1].s_out - ROW_TAIL_M if k else -math.inf)
+                      for k, st in enumerate(found) if st.s_in <= s_ego + look]
         next_last, self._next = self._next, None
         if not passes or passes[0][0].s_in > s_ego + look:
             self.current = None
@@ -761,9 +775,15 @@ class GapKeeper:
         if not dec.wait:
             self._straighten = None
             return None
-        line = self._wait_line(route, lanes, static, st, s_ego, ego_length, half_width, pose)
+        line = self._wait_line(route, lanes, None if aborted else static, st, s_ego, v_ego, ego_length, half_width,
+                               pose)
         if not math.isfinite(line):
-            # its front at the line before the blockage already: it is in the pass
+            if over:
+                # a side well over the line and too fast to stop before the blockage gently: no line (it would
+                # stand in the oncoming lane), the speed cap brakes it for the wait point (committed there, it
+                # drove on deeper into the pass before the abort stopped it, and stood there: field 95006)
+                return None
+            # it cannot stop before the line before the blockage: it is in the pass
             self._committed, self.decision = st, None
             look_next()
             return None
@@ -771,13 +791,17 @@ class GapKeeper:
         return hold_obstacle(route, line, dec.blocker or "oncoming")
 
     def _wait_line(self, route: Route, lanes: LaneMap, static: ShapeSet | None, st: Stretch, s_ego: float,
-                   ego_length: float, half_width: float, pose: tuple[float, float, float] | None) -> float:
+                   v_ego: float, ego_length: float, half_width: float,
+                   pose: tuple[float, float, float] | None) -> float:
         """The route arc length [m] of the hold line before ``st``: :data:`HOLD_BACK_M` before where the
         route leaves its lane's centre for it (no nearer than an abort left it). A car held while its body
         is not wholly in its own lane (back from the last pass with a side or a corner over the centre
         line) gets its line :data:`STRAIGHTEN_GAP_M` before the blockage's first obstacle instead, kept
         until the stretch is passed: it straightens into its lane, slowed for that line, and waits there.
-        nan when such a car's front is already at that line (it is in the pass)."""
+        nan when such a car cannot stop before that line braking at ``traffic.wait_decel_mps2`` (it is in the
+        pass: held there from 11 m/s the local planner found no admissible arc, braked at its limit along the
+        one it had and stood turned towards the kerb, field 91026). Not after an abort (``static`` None: its
+        own line holds)."""
         line = max(self._pull_out - HOLD_BACK_M, self._line_min)
         if self._straighten is not None and not st.same(self._straighten[0]):
             self._straighten = None
@@ -791,7 +815,8 @@ class GapKeeper:
                 return line
             self._straighten = (st, max(line, s_block - STRAIGHTEN_GAP_M - 0.5 * HOLD_DEPTH_M))
         far = self._straighten[1]
-        if s_ego + 0.5 * ego_length + 0.5 * HOLD_DEPTH_M + 0.2 > far:
+        stop = max(v_ego, 0.0) ** 2 / (2.0 * self.cfg.wait_decel_mps2)
+        if s_ego + 0.5 * ego_length + stop > far - 0.5 * HOLD_DEPTH_M:
             return math.nan
         return far
 
@@ -839,7 +864,7 @@ class GapKeeper:
         with the next line 15 m on cannot). A pass once let go keeps going unless a vehicle would now meet
         it (no margin), as :meth:`hold`'s."""
         self._next, self._next_hold, self._tuck_from = None, math.nan, math.nan
-        if not self.cfg.row_by_row or len(passes) < 2:
+        if len(passes) < 2:
             return
         nxt, pull, row_end = passes[1]
         going = last is not None and not last.wait and nxt.same(last.stretch)
@@ -927,11 +952,17 @@ class GapKeeper:
         if self.decision is not None and self.decision.wait:
             cap = max(self.speed_cap(s_ego, ego.length), 1.0)
             if self._straighten is not None:
-                cap = min(cap, TUCK_MPS)   # back into its lane at the speed of a car tucking in between two rows
+                # back into its lane at the speed of a car tucking in between two rows, braked for gently: cut
+                # from 11 m/s to 5 at once, the car braked hard while turning back, swung 25 deg towards the
+                # kerb and stalled there (field 91026)
+                cap = min(cap, max(TUCK_MPS, ego.v - STRAIGHTEN_BRAKE_MPS))
             snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, cap))
             if self.cfg.row_by_row or self._straighten is not None:
-                # between two rows, or back from the last pass not yet straight in its lane: aim at its own lane ahead
-                target = self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + WAIT_AIM_M,
+                # between two rows, or back from the last pass not yet straight in its lane: aim at its own lane
+                # ahead, farther when fast (6 m ahead at 11 m/s it turned 25 deg towards the kerb and stalled
+                # there: field 91026)
+                aim = WAIT_AIM_M if self._straighten is None else max(WAIT_AIM_M, STRAIGHTEN_AIM_S * max(ego.v, 0.0))
+                target = self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + aim,
                                           0.5 * ego.width)
             else:
                 target = route.point_at(max(self.hold_s() - 1.0, s_ego))
