@@ -278,12 +278,12 @@ def test_one_egos_release_does_not_undo_anothers_hold(tmp_path):
 
 
 
-def _own_lane_scenario(tmp: Path, front_m: float) -> Path:
+def _own_lane_scenario(tmp: Path, front_m: float, speed: float = 0.0) -> Path:
     (tmp / "o.rou.xml").write_text(
         '<routes><vType id="car" length="4.5" width="1.8"/><route id="e" edges="east"/>'
         '<vehicle id="ego" type="car" route="e" depart="0" departPos="160" departLane="1"/>'
-        f'<vehicle id="car" type="car" route="e" depart="0" departPos="{front_m}" departLane="1" departSpeed="0"/>'
-        '</routes>')
+        f'<vehicle id="car" type="car" route="e" depart="0" departPos="{front_m}" departLane="1" '
+        f'departSpeed="{speed}"/></routes>')
     cfg = tmp / "o.sumocfg"
     cfg.write_text(f'<configuration><input><net-file value="{NET}"/><route-files value="o.rou.xml"/></input>'
                    '<time><step-length value="0.1"/></time></configuration>')
@@ -320,5 +320,38 @@ def test_a_car_on_the_egos_own_lane_keeps_it_only_where_its_jump_lands_in_the_bo
         leader.release()
         assert libsumo.vehicle.getLaneChangeMode("car") == 1621
         libsumo.simulationStep()
+    finally:
+        libsumo.close()
+
+
+def test_a_fast_car_on_the_egos_own_lane_keeps_it_where_it_could_not_stop_after_the_jump(tmp_path):
+    """As above, but the car drives at 12 m/s, its front 17 m behind the stretch of east_0 the ego's
+    body covers when the keep is checked: a jump there would put it in front of the body closer than
+    it can stop (16 m at 4.5 m/s^2, 18.2 m with the step and 1 m), and it keeps east_1 (mode 0); the one-step
+    reach alone (2.2 m)
+    let it jump (tests/test_stress.py field 3: such a car jumped 14 m before the body and hit it)."""
+    import libsumo
+    import sumolib
+    ego = (120.0, -10.45, 0.0)
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(_own_lane_scenario(tmp_path, 98.0, 12.0)),
+                   *be.SUMO_DEFAULTS])
+    try:
+        libsumo.simulationStep()
+        leader = FootprintLeader(libsumo, libsumo.TraCIException, "ego", read_net(NET), L, W)
+        libsumo.vehicle.setSpeedMode("ego", 32)
+        libsumo.vehicle.setLaneChangeMode("car", 0)        # no jump before the keep is looked at
+        libsumo.vehicle.setSpeedMode("car", 0)             # nor braking for the ego: 12 m/s on
+        libsumo.vehicle.setSpeed("car", 12.0)
+        for _ in range(2):
+            libsumo.vehicle.moveToXY("ego", "", -1, *centre_to_front(*ego, L), keepRoute=2)
+            libsumo.vehicle.setSpeed("ego", 0.0)
+            libsumo.simulationStep()
+        libsumo.vehicle.setLaneChangeMode("car", 1621)
+        lo = leader.spans(*ego)["east_0"][0]
+        gap = lo - libsumo.vehicle.getLanePosition("car")
+        assert libsumo.vehicle.getLaneID("car") == "east_1" and 16.5 < gap < 18.0
+        assert libsumo.vehicle.getSpeed("car") == pytest.approx(12.0, abs=0.1)
+        leader.update(*ego)
+        assert leader.kept == {"car"} and libsumo.vehicle.getLaneChangeMode("car") == 0
     finally:
         libsumo.close()

@@ -527,10 +527,10 @@ class FootprintLeader:
         self.reads.sync()
         want: dict[str, float] = {}
         spans = self.spans(x, y, yaw, occupied_only)
-        self._beside = self._beside_body(spans)
+        ways = {lane: self._ego_way(lane, pos, yaw, v) for lane, (pos, _) in spans.items()}
+        self._beside = self._beside_body(spans, ways)
         for lane, (pos, _) in spans.items():
-            closing = self._closing(lane, pos, yaw, v)
-            ego_way = closing * self.dt_s + closing * closing / (2.0 * self.ego_decel_mps2)
+            ego_way = ways[lane]
             for vid, gap in self._behind(lane, pos):
                 if vid in self.egos:
                     continue
@@ -540,7 +540,8 @@ class FootprintLeader:
                     want[vid] = min(want.get(vid, math.inf), v_safe)
         return want
 
-    def _beside_body(self, spans: dict[str, tuple[float, float]]) -> set[str]:
+    def _beside_body(self, spans: dict[str, tuple[float, float]],
+                     ego_way: dict[str, float] | None = None) -> set[str]:
         """The vehicles (not egos) on a neighbour lane of a lane the ego's body covers (``spans``,
         :meth:`spans`) other than the one SUMO has the ego on, alongside the covered stretch within
         :data:`KEEP_LANE_M`: SUMO's lane change is one step's jump sideways, safe only against the
@@ -550,7 +551,15 @@ class FootprintLeader:
         its rear is not past it: in the penetration study at 100 %, seed 29000, such a car jumped from
         the agent's SUMO lane into the neighbour lane its body covered): kept whenever it was within
         :data:`KEEP_LANE_M`, a car beside a straddling agent and the agents behind it waited for each
-        other at the junction (the study at 50 %: 1 of 7 agents reached the goal against 7 of 7)."""
+        other at the junction (the study at 50 %: 1 of 7 agents reached the goal against 7 of 7).
+
+        Either way the reach grows by the way the car needs to stop at its deceleration and, where the
+        ego drives against the covered lane (``ego_way``, :meth:`_ego_way`), the ego's own way to a stop:
+        a jump that lands the car in front of the body closer than both can stop is a jump into it
+        (tests/test_stress.py field 3: an oncoming car at 11 m/s behind an ego SUMO had on west_0 jumped
+        to west_1 14 m before the body's stretch there, the ego driving at it at 6 m/s, and hit it).
+        A standing car's reach is as before."""
+        ego_way = ego_way or {}
         out: set[str] = set()
         try:
             own = str(self.c.vehicle.getLaneID(self.ego_id))
@@ -559,6 +568,7 @@ class FootprintLeader:
         for lane, (lo, hi) in spans.items():
             if lane == own:
                 continue
+            way = ego_way.get(lane, 0.0)
             edge, _, idx = lane.rpartition("_")
             for k in (int(idx) - 1, int(idx) + 1):
                 if not 0 <= k < self._lane_count(edge):
@@ -570,11 +580,13 @@ class FootprintLeader:
                     with contextlib.suppress(self.error):
                         front = float(self.c.vehicle.getLanePosition(vid))
                         rear = front - float(self.c.vehicle.getLength(vid))
-                        if beside == own:     # only while a jump would land it in the body itself
-                            reach = float(self.c.vehicle.getSpeed(vid)) * self.dt_s + OWN_LANE_KEEP_M
+                        v_car = float(self.c.vehicle.getSpeed(vid))
+                        stop = v_car * v_car / (2.0 * float(self.c.vehicle.getDecel(vid))) + way if v_car > 0.0 else way
+                        if beside == own:     # only while a jump would land it in the body, or too close to stop
+                            reach = v_car * self.dt_s + OWN_LANE_KEEP_M + stop
                             if front + reach >= lo and rear <= hi:
                                 out.add(vid)
-                        elif front >= lo - KEEP_LANE_M and rear <= hi + KEEP_LANE_M:
+                        elif front >= lo - KEEP_LANE_M - stop and rear <= hi + KEEP_LANE_M:
                             out.add(vid)
         return out
 
@@ -587,6 +599,12 @@ class FootprintLeader:
                 n = 0
             self._lanes_of[edge] = n
         return n
+
+    def _ego_way(self, lane: str, pos: float, yaw: float, v: float) -> float:
+        """The ego's way [m] to a stop (one step, then braking at ``ego_decel_mps2``) towards the
+        vehicles behind ``pos`` on ``lane``: 0 unless it drives against that lane."""
+        closing = self._closing(lane, pos, yaw, v)
+        return closing * self.dt_s + closing * closing / (2.0 * self.ego_decel_mps2)
 
     def _closing(self, lane: str, pos: float, yaw: float, v: float) -> float:
         """How fast [m/s] the ego drives against ``lane``'s direction at ``pos`` (0 along it)."""
