@@ -113,7 +113,7 @@ class ACOResult:
 
 def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cfg: ACOConfig,
               rng: np.random.Generator, refine_top: int = 2, tau_init: Pheromone | None = None,
-              threads: int | None = None) -> ACOResult:
+              threads: int | None = None, move_costs: np.ndarray | None = None) -> ACOResult:
     """Run the colony from ``start`` to ``goal`` (row, col cells); raise NoPathError if unreachable.
 
     ``tau_init``: the starting pheromone (e.g. a previous run's ``ACOResult.tau`` on a grid of
@@ -125,6 +125,8 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
     in one (its work is metered as one thread walks it, and it leaves the other cores to the
     control loop), and so does a colony beside a running replan
     (:func:`~sumo_acodwa.jit.kernel_parts`).
+
+    ``move_costs``: ``grid.move_costs()`` if the caller has it (read, never written).
     """
     start = (int(start[0]), int(start[1]))
     goal = (int(goal[0]), int(goal[1]))
@@ -133,7 +135,8 @@ def aco_route(grid: RouteGrid, start: tuple[int, int], goal: tuple[int, int], cf
                           "the goal is not reachable on the inflated raster")
     ny, nx = grid.blocked.shape
     N = ny * nx
-    move_costs = grid.move_costs()
+    if move_costs is None:
+        move_costs = grid.move_costs()
     mc_dense = move_costs.reshape(N, 8)
     cells = np.flatnonzero(~grid.blocked.reshape(-1))        # the colony's cells: compact index -> flat
     compact = len(cells) < COMPACT_BELOW * N

@@ -68,8 +68,9 @@ class ColonySearch:
               warm: Pheromone | None) -> CellPath:
         if warm is not None and tuple(warm.shape) != grid.blocked.shape:
             warm = None    # laid on the map before the area grew
+        mc = grid.move_costs()
         try:
-            res = aco_route(grid, s, g, self.cfg, rng, tau_init=warm)
+            res = aco_route(grid, s, g, self.cfg, rng, tau_init=warm, move_costs=mc)
         except NoPathError as exc:
             if "no ant reached" not in str(exc):
                 raise
@@ -77,8 +78,8 @@ class ColonySearch:
             log.warning("no ant reached the goal %.0f m away in %d iterations: the colony again on a "
                         "pheromone trail along the A* route", path_length_cells(a_cells) * grid.spec.cell,
                         self.cfg.iterations)
-            res = aco_route(grid, s, g, self.cfg, rng, tau_init=trail_tau(grid, a_cells, self.cfg))
-        return CellPath(res.path, res.best_iteration, res.best_per_iteration * grid.spec.cell, res.tau)
+            res = aco_route(grid, s, g, self.cfg, rng, tau_init=trail_tau(grid, a_cells, self.cfg), move_costs=mc)
+        return CellPath(res.path, res.best_iteration, res.best_per_iteration * grid.spec.cell, res.tau, mc)
 
 
 # -- the planners' one signature ------------------------------------------------------

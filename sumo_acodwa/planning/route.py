@@ -111,12 +111,15 @@ def snap_free(grid: RouteGrid, xy: tuple[float, float], radius_m: float, what: s
 @dataclass(frozen=True)
 class CellPath:
     """A grid search's answer: the cell path ``(N, 2)`` from start to goal, and for the colony the
-    iteration that found it, the best length per iteration [m] and the pheromone it ended with."""
+    iteration that found it, the best length per iteration [m] and the pheromone it ended with;
+    ``move_costs``: the grid's :meth:`~RouteGrid.move_costs` if the search computed them (:func:`plan_route`
+    reads them for the loop removal instead of computing them again; not kept beyond it)."""
 
     cells: np.ndarray
     best_iteration: int = 0
     best_per_iteration_m: np.ndarray = field(default_factory=lambda: np.zeros(0))
     tau: Pheromone | None = None
+    move_costs: np.ndarray | None = None
 
 
 class GridSearch(Protocol):
@@ -139,7 +142,7 @@ def plan_route(grid: RouteGrid, start_xy: tuple[float, float], goal_xy: tuple[fl
         found = search.cells(grid, s, g, rng, warm)
     except NoPathError as exc:
         raise NoPathError(start_xy, goal_xy, str(exc).split(": ", 1)[-1]) from None
-    cells = remove_loops(found.cells, grid)
+    cells = remove_loops(found.cells, grid, found.move_costs)
     pruned = prune_line_of_sight(cells, grid)
     mid = grid.spec.to_world(pruned)
     pts = np.vstack([np.asarray(start_xy, float)[None], mid[1:-1] if len(mid) > 2 else np.zeros((0, 2)),
