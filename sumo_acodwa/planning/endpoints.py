@@ -8,7 +8,11 @@ fits there, a refusal when it fits nowhere.
 
 The measure is exact: the obstacles' distance to the rectangle (``ShapeSet.rect_distance``) and the
 distance of the rectangle's boundary points (0.1 m apart) to the drivable area's edge, negative
-beyond it; no raster.
+beyond it; no raster. :func:`fit_goal` reads the boundary points' distances (the costly part) only
+where they decide: not for a pose an obstacle already rules out, nor for one whose centre lies
+farther inside the area than half the rectangle's diagonal plus the clearance (every boundary
+point is then inside by at least the clearance), nor beyond the first pose that fits; the pose it
+returns and its message are those of measuring every pose.
 """
 
 from __future__ import annotations
@@ -34,6 +38,12 @@ START_EDGE_SLACK_M = 0.02
 #: the candidate centres of a goal lie on rings this far apart, and this far apart along each ring [m]
 GOAL_STEP_M = 0.1
 GOAL_HEADINGS = 36
+#: :func:`fit_goal` measures the boundary points of this many poses at a time, in order, up to the first
+#: that fits
+GOAL_POSE_BLOCK = 32
+#: a centre this much [m] beyond half the diagonal plus the clearance inside the area needs no boundary
+#: points (far above the distances' rounding)
+CERTAIN_M = 1e-9
 
 
 def _local(area: DrivableArea, xy: tuple[float, float], reach: float) -> shapely.Geometry:
@@ -48,15 +58,47 @@ def body_clearance(area: shapely.Geometry, static: ShapeSet, poses: np.ndarray, 
     that much), to the nearest static obstacle (0 on contact; inf without any), and the least of both.
     ``area``: a shapely geometry (the drivable area, or its part near the poses)."""
     poses = np.asarray(poses, float).reshape(-1, 3)
+    edge = _edge_clearance(area, poses, length_m, width_m)
+    obst = _obstacle_clearance(static, poses, length_m, width_m)
+    return np.minimum(edge, obst), edge, obst
+
+
+def _edge_clearance(area: shapely.Geometry, poses: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
+    """``(N,)``: :func:`body_clearance`'s ``edge`` of the rectangles at ``poses (N, 3)``."""
     fp, _ = footprint_points(length_m, width_m, 0.1)
     c, s = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]
     px = poses[:, 0, None] + c * fp[:, 0] - s * fp[:, 1]
     py = poses[:, 1, None] + s * fp[:, 0] + c * fp[:, 1]
     inside = shapely.contains_xy(area, px, py)
     d = shapely.distance(area.boundary, shapely.points(px, py))
-    edge = np.where(inside, d, -d).min(axis=1)
-    obst = static.rect_distance(poses, length_m, width_m).min(axis=1) if static.n else np.full(len(poses), np.inf)
-    return np.minimum(edge, obst), edge, obst
+    return np.asarray(np.where(inside, d, -d).min(axis=1), float)
+
+
+def _obstacle_clearance(static: ShapeSet, poses: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
+    """``(N,)``: :func:`body_clearance`'s ``obstacle`` of the rectangles at ``poses (N, 3)``."""
+    if not static.n:
+        return np.full(len(poses), np.inf)
+    return np.asarray(static.rect_distance(poses, length_m, width_m).min(axis=1), float)
+
+
+def _first_fit(local: shapely.Geometry, static: ShapeSet, P: np.ndarray, centre_edge: np.ndarray, length_m: float,
+               width_m: float, clearance_m: float) -> int:
+    """The first of the poses ``P (N, 3)`` whose rectangle keeps ``clearance_m`` (:func:`body_clearance`'s
+    least clearance at least that), -1 for none. ``centre_edge (N,)``: each centre's distance to the
+    area's edge (the centres inside the area). The boundary points are measured only for the poses the
+    obstacles leave and whose centre is not deep enough inside to decide (module doc), a block of
+    :data:`GOAL_POSE_BLOCK` at a time, in order."""
+    obst_ok = _obstacle_clearance(static, P, length_m, width_m) >= clearance_m
+    deep = centre_edge - 0.5 * math.hypot(length_m, width_m) >= clearance_m + CERTAIN_M
+    sure = np.flatnonzero(obst_ok & deep)
+    stop = int(sure[0]) if len(sure) else len(P)         # the first pose that fits without measuring
+    todo = np.flatnonzero(obst_ok[:stop] & ~deep[:stop])
+    for b in range(0, len(todo), GOAL_POSE_BLOCK):
+        idx = todo[b:b + GOAL_POSE_BLOCK]
+        fits = np.flatnonzero(_edge_clearance(local, P[idx], length_m, width_m) >= clearance_m)
+        if len(fits):
+            return int(idx[fits[0]])
+    return stop if stop < len(P) else -1
 
 
 def check_start(area: DrivableArea, static: ShapeSet, pose: tuple[float, float, float], length_m: float,
@@ -108,24 +150,24 @@ def fit_goal(area: DrivableArea, static: ShapeSet, goal: tuple[float, float], le
         x, y = gx + r * np.cos(a), gy + r * np.sin(a)
         # a centre nearer than half the width plus the clearance to the edge or an obstacle cannot fit
         keep = shapely.contains_xy(local, x, y)
-        keep &= shapely.distance(local.boundary, shapely.points(x, y)) >= 0.5 * width_m + clearance_m
+        d_edge = shapely.distance(local.boundary, shapely.points(x, y))
+        keep &= d_edge >= 0.5 * width_m + clearance_m
         if static.n:
             keep &= static.distance_to_points(np.stack([x, y], -1)).min(axis=1) >= 0.5 * width_m + clearance_m
         if not keep.any():
             if first is None:
                 first = "its centre is closer than half the car's width to the road edge or an obstacle"
             continue
-        x, y = x[keep], y[keep]
+        x, y, d_edge = x[keep], y[keep], d_edge[keep]
         H = headings(x, y)
         P = np.stack([np.repeat(x, H.shape[1]), np.repeat(y, H.shape[1]), H.reshape(-1)], -1)
-        cl, edge, obst = body_clearance(local, static, P, length_m, width_m)
-        ok = cl >= clearance_m
-        if ok.any():
-            k = int(np.flatnonzero(ok)[0])
+        k = _first_fit(local, static, P, np.repeat(d_edge, H.shape[1]), length_m, width_m, clearance_m)
+        if k >= 0:
             if r == 0.0:
                 return (gx, gy), float(P[k, 2]), ""
             return (float(P[k, 0]), float(P[k, 1])), float(P[k, 2]), first or ""
-        if first is None:
+        if first is None:   # what did not fit at the first centres tried: every pose measured
+            cl, edge, obst = body_clearance(local, static, P, length_m, width_m)
             k = int(np.argmax(cl))
             first = (f"at best the body keeps {cl[k]:.2f} m from the "
                      + ("road edge" if edge[k] <= obst[k] else "nearest obstacle"))
