@@ -18,6 +18,9 @@ from sumo_acodwa.errors import InputError
 from sumo_acodwa.jit import kernel
 from sumo_acodwa.planning.route_grid import _MOVE_TABLE, _MOVES, RouteGrid
 
+#: :func:`prune_line_of_sight` reads the lines from an anchor to this many later cells at once (with a lane map)
+SIGHT_BLOCK = 16
+
 
 def path_length_cells(path: np.ndarray) -> float:
     """Length of a cell path ``(N, 2)`` in cells (1 per axis move, sqrt 2 per diagonal)."""
@@ -165,13 +168,20 @@ def prune_line_of_sight(path: np.ndarray, grid: RouteGrid) -> np.ndarray:
     pre = grid.path_lane_costs(path)
     out = [int(keep[0])]
     for a_i, b_i in zip(keep[:-1], keep[1:]):
-        anchor = int(a_i)
-        for j in range(anchor + 2, int(b_i) + 1):
-            a, b = tuple(path[anchor]), tuple(path[j])
-            if grid.segment_lane_cost(a, b) > pre[j] - pre[anchor] + 1e-9 or not grid.line_of_sight(a, b):
-                anchor = j - 1
-                out.append(anchor)
-        out.append(int(b_i))
+        anchor, end = int(a_i), int(b_i)
+        j = anchor + 2
+        while j <= end:
+            # the lines from the anchor to the next few cells at once; the first that breaks is the next anchor
+            js = np.arange(j, min(end, j + SIGHT_BLOCK - 1) + 1)
+            cost, sight = grid.sight_lane_costs(tuple(path[anchor]), path[js])
+            bad = np.flatnonzero((cost > pre[js] - pre[anchor] + 1e-9) | ~sight)
+            if not len(bad):
+                j = int(js[-1]) + 1
+                continue
+            anchor = int(js[bad[0]]) - 1
+            out.append(anchor)
+            j = anchor + 2
+        out.append(end)
     return path[np.unique(out)]
 
 

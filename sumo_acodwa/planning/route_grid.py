@@ -246,6 +246,40 @@ class RouteGrid:
         rate = self._lane_rate(rows, cols, math.atan2(r1 - r0, c1 - c0))
         return float(length * rate.mean())
 
+    def sight_lane_costs(self, a: tuple[int, int], ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """For the straight segments from cell centre ``a`` to each of ``ends (J, 2)``: their lane terms
+        [cells] (:meth:`segment_lane_cost`) and whether each has line of sight (:meth:`line_of_sight`),
+        each ``(J,)``: the same values, read in one pass over all their samples."""
+        ends = np.asarray(ends, int).reshape(-1, 2)
+        r0, c0 = int(a[0]), int(a[1])
+        rows_l, cols_l, head_l, counts, lengths = [], [], [], [], []
+        for r1, c1 in ends.tolist():
+            length = math.hypot(r1 - r0, c1 - c0)
+            n = int(length * 20) + 2
+            t = np.linspace(0.0, 1.0, n)
+            rows_l.append(np.floor(r0 + (r1 - r0) * t + 0.5).astype(int))
+            cols_l.append(np.floor(c0 + (c1 - c0) * t + 0.5).astype(int))
+            head_l.append(np.full(n, math.atan2(r1 - r0, c1 - c0)))
+            counts.append(n)
+            lengths.append(length)
+        if not counts:
+            return np.zeros(0), np.zeros(0, bool)
+        rows, cols = np.concatenate(rows_l), np.concatenate(cols_l)
+        ny, nx = self.spec.ny, self.spec.nx
+        inside = (rows >= 0) & (cols >= 0) & (rows < ny) & (cols < nx)
+        rc, cc = np.clip(rows, 0, ny - 1), np.clip(cols, 0, nx - 1)
+        hit = self.blocked[rc, cc] | ~inside
+        rate = self._lane_rate(rc, cc, np.concatenate(head_l)) if self.lanes is not None else None
+        cost = np.zeros(len(counts))
+        sight = np.zeros(len(counts), bool)
+        o = 0
+        for i, n in enumerate(counts):
+            if rate is not None and lengths[i] > 0.0:
+                cost[i] = float(lengths[i] * rate[o:o + n].mean())
+            sight[i] = not bool(hit[o:o + n].any())
+            o += n
+        return cost, sight
+
     def path_lane_costs(self, path: np.ndarray) -> np.ndarray:
         """Cumulative lane term [cells] along a legal cell path ``(N, 2)`` (``(N,)``, starting at 0)."""
         p = np.asarray(path, int).reshape(-1, 2)
