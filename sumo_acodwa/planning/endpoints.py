@@ -11,7 +11,8 @@ distance of the rectangle's boundary points (0.1 m apart) to the drivable area's
 beyond it; no raster. :func:`fit_goal` reads the boundary points' distances (the costly part) only
 where they decide: not for a pose an obstacle already rules out, nor for one whose centre lies
 farther inside the area than half the rectangle's diagonal plus the clearance (every boundary
-point is then inside by at least the clearance), nor beyond the first pose that fits; the pose it
+point is then inside by at least the clearance), nor beyond the first pose that fits, and at first only every eighth of them and the corners (one of
+them too near the edge rules the pose out); the pose it
 returns and its message are those of measuring every pose.
 """
 
@@ -40,7 +41,10 @@ GOAL_STEP_M = 0.1
 GOAL_HEADINGS = 36
 #: :func:`fit_goal` measures the boundary points of this many poses at a time, in order, up to the first
 #: that fits
-GOAL_POSE_BLOCK = 32
+GOAL_POSE_BLOCK = 64
+#: :func:`fit_goal` first measures every this many-th boundary point (and the corners) of a pose: one of
+#: them too near the edge rules the pose out, the others then measure all of them
+SPARSE_EVERY = 8
 #: a centre this much [m] beyond half the diagonal plus the clearance inside the area needs no boundary
 #: points (far above the distances' rounding)
 CERTAIN_M = 1e-9
@@ -63,15 +67,27 @@ def body_clearance(area: shapely.Geometry, static: ShapeSet, poses: np.ndarray, 
     return np.minimum(edge, obst), edge, obst
 
 
-def _edge_clearance(area: shapely.Geometry, poses: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
-    """``(N,)``: :func:`body_clearance`'s ``edge`` of the rectangles at ``poses (N, 3)``."""
+def _edge_clearance(area: shapely.Geometry, poses: np.ndarray, length_m: float, width_m: float,
+                    every: int = 1) -> np.ndarray:
+    """``(N,)``: :func:`body_clearance`'s ``edge`` of the rectangles at ``poses (N, 3)``; with ``every`` > 1
+    the least of it over every ``every``-th of their boundary points and the corners only (never below
+    the edge of all of them: each point's distance is the same either way)."""
     fp, _ = footprint_points(length_m, width_m, 0.1)
+    if every > 1:
+        fp = fp[_sparse_points(len(fp), length_m, every)]
     c, s = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]
     px = poses[:, 0, None] + c * fp[:, 0] - s * fp[:, 1]
     py = poses[:, 1, None] + s * fp[:, 0] + c * fp[:, 1]
     inside = shapely.contains_xy(area, px, py)
     d = shapely.distance(area.boundary, shapely.points(px, py))
     return np.asarray(np.where(inside, d, -d).min(axis=1), float)
+
+
+def _sparse_points(n: int, length_m: float, every: int) -> np.ndarray:
+    """Indices of every ``every``-th of :func:`footprint_points`' ``n`` points and of its four corners
+    (the first and last of each long side, as it orders them)."""
+    nl = max(1, int(math.ceil(length_m / 0.1)))
+    return np.unique(np.concatenate([np.arange(0, n, every), [0, nl, nl + 1, 2 * nl + 1]]))
 
 
 def _obstacle_clearance(static: ShapeSet, poses: np.ndarray, length_m: float, width_m: float) -> np.ndarray:
@@ -95,6 +111,10 @@ def _first_fit(local: shapely.Geometry, static: ShapeSet, P: np.ndarray, centre_
     todo = np.flatnonzero(obst_ok[:stop] & ~deep[:stop])
     for b in range(0, len(todo), GOAL_POSE_BLOCK):
         idx = todo[b:b + GOAL_POSE_BLOCK]
+        # a pose one of whose sparse points is nearer the edge than the clearance (or beyond it) cannot fit
+        idx = idx[_edge_clearance(local, P[idx], length_m, width_m, SPARSE_EVERY) >= clearance_m]
+        if not len(idx):
+            continue
         fits = np.flatnonzero(_edge_clearance(local, P[idx], length_m, width_m) >= clearance_m)
         if len(fits):
             return int(idx[fits[0]])
