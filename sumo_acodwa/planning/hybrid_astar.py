@@ -273,7 +273,9 @@ def corridor_mask(field: ClearanceField, corridor: Corridor) -> TiledArray | Non
     nty, ntx = tile_counts(s)
     if len(rc) == 0:
         return TiledArray.of_tiles(s, np.zeros((nty, ntx), bool), np.uint8, 0)
-    key = np.unique(rc[:, 0].astype(np.int64) * s.nx + rc[:, 1])
+    seq = rc.astype(np.int64)
+    seq = seq[np.concatenate([[True], np.any(seq[1:] != seq[:-1], axis=1)])]   # the cells passed, in order
+    key = np.unique(seq[:, 0] * s.nx + seq[:, 1])
     sr, sc = key // s.nx, key % s.nx
     thr = reach + 0.5 * s.cell
     R = max(0, int(math.floor(thr / s.cell)) + 1)
@@ -282,8 +284,23 @@ def corridor_mask(field: ClearanceField, corridor: Corridor) -> TiledArray | Non
     keep = np.zeros(nty * ntx, bool)
     _mark_disc_tiles(sr, sc, R, s.nx, s.ny, ntx, keep)
     out = TiledArray.of_tiles(s, keep.reshape(nty, ntx), np.uint8, 0)
-    _stamp(sr, sc, dr[disc].astype(np.int64), dc[disc].astype(np.int64), out.tiles.reshape(-1), s.nx, s.ny,
+    tiles = out.tiles.reshape(-1)
+    # a cell passed next to the one before it adds only the part of its disc that one's does not hold
+    # (the crescent of that step); the others their whole disc: the same union, a few times R cells each
+    step = seq[1:] - seq[:-1]
+    near = np.concatenate([[False], np.abs(step).max(axis=1) <= 1])
+    whole = seq[~near]
+    _stamp(whole[:, 0], whole[:, 1], dr[disc].astype(np.int64), dc[disc].astype(np.int64), tiles, s.nx, s.ny,
            out.flat)
+    moved = seq[near]
+    mv = step[near[1:]]
+    pad = np.pad(disc, 1)
+    for mr, mc in {(int(a), int(b)) for a, b in mv}:
+        # the offsets o of the disc with o + (mr, mc) off it: not in the disc of the cell before
+        fresh = disc & ~pad[1 + mr:1 + mr + disc.shape[0], 1 + mc:1 + mc + disc.shape[1]]
+        at = moved[(mv[:, 0] == mr) & (mv[:, 1] == mc)]
+        _stamp(np.ascontiguousarray(at[:, 0]), np.ascontiguousarray(at[:, 1]), dr[fresh].astype(np.int64),
+               dc[fresh].astype(np.int64), tiles, s.nx, s.ny, out.flat)
     return out
 
 
