@@ -199,6 +199,7 @@ class RouteGrid:
         c = np.pad(np.asarray(self.cost, float), 1, constant_values=0.0)
         out = np.full((ny, nx, 8), np.inf)
         here = c[1:1 + ny, 1:1 + nx]
+        fr, fc = np.nonzero(~self.blocked) if self.lanes is not None else (None, None)
         for k, (dr, dc) in enumerate(MOVES):   # one move at a time: no (ny, nx, 8) temporaries
             ok = free[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]      # as neighbour_table()
             if dr != 0 and dc != 0:
@@ -207,7 +208,9 @@ class RouteGrid:
             tgt = c[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]
             extra = here + tgt
             if self.lanes is not None:
-                lk = self.lane_move_cost(slice(None), slice(None), k)
+                # the lane term at the free cells only: a move is allowed only between two of them
+                lk = np.zeros((ny, nx))
+                lk[fr, fc] = self.lane_move_cost(fr, fc, k)
                 lt = np.zeros((ny, nx))         # the target cell's lane term, 0 beyond the grid
                 lt[max(0, -dr):ny - max(0, dr), max(0, -dc):nx - max(0, dc)] = \
                     lk[max(0, dr):ny + min(0, dr), max(0, dc):nx + min(0, dc)]
