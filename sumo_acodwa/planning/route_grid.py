@@ -254,33 +254,36 @@ class RouteGrid:
         [cells] (:meth:`segment_lane_cost`) and whether each has line of sight (:meth:`line_of_sight`),
         each ``(J,)``: the same values, read in one pass over all their samples."""
         ends = np.asarray(ends, int).reshape(-1, 2)
-        r0, c0 = int(a[0]), int(a[1])
-        rows_l, cols_l, head_l, counts, lengths = [], [], [], [], []
-        for r1, c1 in ends.tolist():
-            length = math.hypot(r1 - r0, c1 - c0)
-            n = int(length * 20) + 2
-            t = np.linspace(0.0, 1.0, n)
-            rows_l.append(np.floor(r0 + (r1 - r0) * t + 0.5).astype(int))
-            cols_l.append(np.floor(c0 + (c1 - c0) * t + 0.5).astype(int))
-            head_l.append(np.full(n, math.atan2(r1 - r0, c1 - c0)))
-            counts.append(n)
-            lengths.append(length)
-        if not counts:
+        if not len(ends):
             return np.zeros(0), np.zeros(0, bool)
-        rows, cols = np.concatenate(rows_l), np.concatenate(cols_l)
+        r0, c0 = int(a[0]), int(a[1])
+        d = ends - np.array([r0, c0])
+        lengths = [math.hypot(dr, dc) for dr, dc in d.tolist()]
+        counts = np.array([int(length * 20) + 2 for length in lengths])
+        # np.linspace(0, 1, n) of each segment, as it computes it: i * (1 / (n - 1)), the last 1 exactly
+        seg = np.repeat(np.arange(len(counts)), counts)
+        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        i = np.arange(len(seg), dtype=float) - starts[seg]
+        t = i * (1.0 / (counts - 1.0))[seg]
+        t[starts + counts - 1] = 1.0
+        rows = np.floor(r0 + d[seg, 0].astype(float) * t + 0.5).astype(int)
+        cols = np.floor(c0 + d[seg, 1].astype(float) * t + 0.5).astype(int)
         ny, nx = self.spec.ny, self.spec.nx
         inside = (rows >= 0) & (cols >= 0) & (rows < ny) & (cols < nx)
         rc, cc = np.clip(rows, 0, ny - 1), np.clip(cols, 0, nx - 1)
-        hit = self.blocked[rc, cc] | ~inside
-        rate = self._lane_rate(rc, cc, np.concatenate(head_l)) if self.lanes is not None else None
+        sight = ~np.logical_or.reduceat(self.blocked[rc, cc] | ~inside, starts)
         cost = np.zeros(len(counts))
-        sight = np.zeros(len(counts), bool)
-        o = 0
-        for i, n in enumerate(counts):
-            if rate is not None and lengths[i] > 0.0:
-                cost[i] = float(lengths[i] * rate[o:o + n].mean())
-            sight[i] = not bool(hit[o:o + n].any())
-            o += n
+        if self.lanes is not None:
+            heading = np.array([math.atan2(dr, dc) for dr, dc in d.tolist()])
+            # a segment's samples fall in runs of one cell (20 a cell length): the rate (a function of the cell
+            # and the heading) read once a run, then repeated to every sample of it
+            head = np.ones(len(seg), bool)
+            head[1:] = (rc[1:] != rc[:-1]) | (cc[1:] != cc[:-1]) | (seg[1:] != seg[:-1])
+            at = np.flatnonzero(head)
+            rate = np.repeat(self._lane_rate(rc[at], cc[at], heading[seg[at]]), np.diff(np.append(at, len(seg))))
+            for k, (o, n) in enumerate(zip(starts.tolist(), counts.tolist())):
+                if lengths[k] > 0.0:
+                    cost[k] = float(lengths[k] * rate[o:o + n].mean())
         return cost, sight
 
     def path_lane_costs(self, path: np.ndarray) -> np.ndarray:
