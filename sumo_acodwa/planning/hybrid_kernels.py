@@ -60,9 +60,11 @@ def _inline(fn: Callable) -> Callable:
     IR in theirs: the pose and lane tests run at every sample of every arc, and as calls each took and
     dropped a reference to each of the dozen arrays it is passed (numba's atomic reference counts: with
     these tests as calls, 60 % of the search's CPU time by ``perf``). Inlined, the first route on
-    ``corridor_dense`` takes 0.93 s instead of 1.16, the same search bit for bit. Only these leaves: with
-    the arc check and the successor inlined too, 0.80 s, but the search's machine code grew from 2.0 to
-    5.7 MB and a run's peak memory by 13 MB."""
+    ``corridor_dense`` takes 0.93 s instead of 1.16, the same search bit for bit. Of the larger kernels only
+    :func:`_successor` (one call site, in :func:`search`, about 25 arrays passed at each of the search's
+    successors): the search on ``corridor_very_dense`` (``benchmarks/bench_hybrid.py``) takes 10-30 %
+    less CPU, the same expansions, its machine code 2.3 MB instead of 2.0. With the arc check inlined
+    too, the code grows to 5.7 MB and a run's peak memory by 13 MB."""
     try:
         return numba.njit(cache=True, nogil=True, inline="always")(fn)
     except RuntimeError:   # numba: "cannot cache function ...: no locator available"
@@ -644,7 +646,7 @@ def _clearance_cost(par: np.ndarray, cost: float, lbmin: float, margin: float) -
     return cost
 
 
-@kernel
+@_inline
 def _successor(flat: np.ndarray, g: np.ndarray, fpa: Footprint, bnd: np.ndarray, mask: Tiled, use_mask: bool,
                xb: Exact, lb: Lanes, h: np.ndarray, hg: np.ndarray, par: np.ndarray, lat: np.ndarray, ltx: int,
                tslot: np.ndarray, closed: np.ndarray, best: np.ndarray, per: int, R: float, n_sub: int, n_lane: int,
