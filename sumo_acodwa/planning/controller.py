@@ -42,7 +42,7 @@ from sumo_acodwa.planning.cruise import CRUISE, cruise
 from sumo_acodwa.planning.endpoints import fit_endpoints
 from sumo_acodwa.planning.follower import route_follower
 from sumo_acodwa.planning.oncoming import GapKeeper
-from sumo_acodwa.planning.planners import Plan, PlannerServer, PlanRequest
+from sumo_acodwa.planning.planners import Plan, PlannerServer, PlanRequest, SharedPlan, first_plan
 from sumo_acodwa.planning.queue import queue_leader
 from sumo_acodwa.planning.recovery import MANOEUVRE_STATES, Recovery, RecoveryBehaviour
 from sumo_acodwa.planning.route import Route
@@ -82,6 +82,7 @@ class Controller:
         self.goal: tuple[float, float] | None = None
         self._veh: VehicleConfig | None = None
         self._steps = 0                                                 # control steps so far
+        self._shared_plan: SharedPlan | None = None   # the first plan as other egos may share it (held)
 
     # -- what the caller reads ---------------------------------------------------
     @property
@@ -135,14 +136,17 @@ class Controller:
     # -- the first step ------------------------------------------------------------
     def prepare(self, snap: Snapshot) -> Route:
         """Check the endpoints (planning/endpoints.py: the goal may move to where the car's body fits),
-        build the costmap and plan the first route."""
+        build the costmap and plan the first route (or take the one an ego sharing the costmap planned
+        of the same problem: :func:`~sumo_acodwa.planning.planners.first_plan`)."""
         veh = self.vehicle(snap)
         snap = fit_endpoints(snap, self.cfg.planner.goal_tolerance_m, self.cfg.map.min_clearance_m)
         self.goal = snap.goal
         self.costmap.build(snap, veh)
         assert self.field is not None and self.grid is not None
         self.server.check_passage(snap, self.field, self.grid, veh)
-        self._adopt(self.server.plan(PlanRequest(snap, self.field, self.grid, veh, self.rng)), self.grid)
+        plan, self._shared_plan = first_plan(self.server, PlanRequest(snap, self.field, self.grid, veh, self.rng),
+                                             self.cfg, self.costmap.shared_plans())
+        self._adopt(plan, self.grid)
         assert self.route is not None
         return self.route
 

@@ -106,6 +106,13 @@ class Costmap:
         instead of a copy each. Every layer is the one the ego would have built, bit for bit."""
         self._shared = shared
 
+    def shared_plans(self) -> weakref.WeakValueDictionary | None:
+        """Where the egos sharing these layers (:meth:`share`) find each other's first plans
+        (:func:`~sumo_acodwa.planning.planners.first_plan`); None when the costmap shares nothing."""
+        if self._shared is None:
+            return None
+        return self._shared.setdefault("plans", weakref.WeakValueDictionary())
+
     def stale(self, snap: Snapshot) -> bool:
         """Whether the layers were built for other static obstacles than ``snap``'s."""
         return snap.static_version != self.version

@@ -21,7 +21,8 @@ from __future__ import annotations
 import contextlib
 import logging
 import math
-from collections.abc import Callable
+import weakref
+from collections.abc import Callable, MutableMapping
 from dataclasses import dataclass, replace
 from typing import Any, Protocol
 
@@ -32,7 +33,7 @@ from sumo_acodwa.errors import NoPathError, SearchLimitError
 from sumo_acodwa.planning import dwa
 from sumo_acodwa.planning.aco import Pheromone, aco_route, trail_tau
 from sumo_acodwa.planning.astar import astar, reachable
-from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.clearance_field import ClearanceField, obstacle_keys
 from sumo_acodwa.planning.paths import path_length_cells
 from sumo_acodwa.planning.replan import Job, Replanner
 from sumo_acodwa.planning.route import CellPath, Route, drivable_route, narrowest_gap, plan_route, snap_free
@@ -232,6 +233,65 @@ def astar_planner(cfg: Config) -> GridPlanner:
 def hybrid_planner(cfg: Config) -> HybridPlanner:
     """``hybrid-astar``: the Hybrid A* alone."""
     return HybridPlanner(Refiner.of(cfg))
+
+
+# -- a first plan shared -----------------------------------------------------------------
+@dataclass(eq=False)
+class SharedPlan:
+    """A first plan and what it was planned on (:func:`first_plan`): the layers (held weakly: the key
+    names them by ``id``, an entry is good only while they are the same objects) and the random
+    stream's state after it. The egos that adopted it hold it; it leaves the table with the last."""
+
+    plan: Plan
+    layers: tuple[weakref.ref, ...]
+    rng_after: dict
+
+    def fits(self, layers: tuple[Any, ...]) -> bool:
+        return len(layers) == len(self.layers) and all(r() is o for r, o in zip(self.layers, layers))
+
+
+def first_plan(server: PlannerServer, req: PlanRequest, cfg: Config,
+               plans: MutableMapping[tuple, SharedPlan] | None) -> tuple[Plan, SharedPlan | None]:
+    """The first plan of an ego, ``server.plan(req)``, or the one another ego made of exactly this
+    problem: the same route grid and static layer (the costmap shares those objects between egos in
+    the same static world, :meth:`~sumo_acodwa.planning.costmap.Costmap.share`), the same lane map,
+    static obstacles (in order), ego state, goal, car, configuration, passage finding and random
+    stream's state. The colony is seeded: its draws are a function of that state, and every input
+    of the planner is in the key, so the shared plan is the one this ego would have planned; its
+    stream is then set to where planning would have left it. (A flow's vehicles departing at one
+    place to one goal plan once.) The plan's arrays are made read-only: the egos share them.
+    ``plans``: the table (:meth:`~sumo_acodwa.planning.costmap.Costmap.shared_plans`; None: plan).
+    Returns the plan and the entry the ego holds (None without a table)."""
+    if plans is None:
+        return server.plan(req), None
+    snap = req.snap
+    layers = (req.grid, req.field) + ((snap.lanes,) if snap.lanes is not None else ())
+    key = (tuple(id(o) for o in layers), tuple(obstacle_keys(snap.static)), snap.ego, snap.goal, req.veh,
+           req.reverse, server.unresolved, cfg, repr(req.rng.bit_generator.state))
+    hit = plans.get(key)
+    if hit is not None and hit.fits(layers):
+        req.rng.bit_generator.state = hit.rng_after
+        log.info("first route shared with an ego that planned the same problem")
+        return hit.plan, hit
+    plan = server.plan(req)
+    _freeze(plan)
+    entry = SharedPlan(plan, tuple(weakref.ref(o) for o in layers), dict(req.rng.bit_generator.state))
+    plans[key] = entry
+    return plan, entry
+
+
+def _freeze(plan: Plan) -> None:
+    """Make the arrays of a plan's routes and warm start read-only (egos share them)."""
+    for route in (plan.route, plan.grid_route):
+        if route is None:
+            continue
+        for a in (route.waypoints, route.cells, route.curve, route.poses, route.directions, route.cum):
+            if isinstance(a, np.ndarray):
+                a.setflags(write=False)
+    warm = plan.warm
+    if isinstance(warm, Pheromone):
+        warm.cells.setflags(write=False)
+        warm.values.setflags(write=False)
 
 
 # -- the planner server ------------------------------------------------------------------

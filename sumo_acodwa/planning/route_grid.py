@@ -199,7 +199,7 @@ class RouteGrid:
         c = np.pad(np.asarray(self.cost, float), 1, constant_values=0.0)
         out = np.full((ny, nx, 8), np.inf)
         here = c[1:1 + ny, 1:1 + nx]
-        fr, fc = np.nonzero(~self.blocked) if self.lanes is not None else (None, None)
+        free_rc = np.nonzero(~self.blocked) if self.lanes is not None else None
         for k, (dr, dc) in enumerate(MOVES):   # one move at a time: no (ny, nx, 8) temporaries
             ok = free[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]      # as neighbour_table()
             if dr != 0 and dc != 0:
@@ -209,8 +209,9 @@ class RouteGrid:
             extra = here + tgt
             if self.lanes is not None:
                 # the lane term at the free cells only: a move is allowed only between two of them
+                assert free_rc is not None
                 lk = np.zeros((ny, nx))
-                lk[fr, fc] = self.lane_move_cost(fr, fc, k)
+                lk[free_rc] = self.lane_move_cost(free_rc[0], free_rc[1], k)
                 lt = np.zeros((ny, nx))         # the target cell's lane term, 0 beyond the grid
                 lt[max(0, -dr):ny - max(0, dr), max(0, -dc):nx - max(0, dc)] = \
                     lk[max(0, dr):ny + min(0, dr), max(0, dc):nx + min(0, dc)]
