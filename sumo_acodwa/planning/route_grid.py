@@ -199,6 +199,7 @@ class RouteGrid:
         c = np.pad(np.asarray(self.cost, float), 1, constant_values=0.0)
         out = np.full((ny, nx, 8), np.inf)
         here = c[1:1 + ny, 1:1 + nx]
+        free_rc = np.nonzero(~self.blocked) if self.lanes is not None else None
         for k, (dr, dc) in enumerate(MOVES):   # one move at a time: no (ny, nx, 8) temporaries
             ok = free[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]      # as neighbour_table()
             if dr != 0 and dc != 0:
@@ -207,7 +208,10 @@ class RouteGrid:
             tgt = c[1 + dr:1 + dr + ny, 1 + dc:1 + dc + nx]
             extra = here + tgt
             if self.lanes is not None:
-                lk = self.lane_move_cost(slice(None), slice(None), k)
+                # the lane term at the free cells only: a move is allowed only between two of them
+                assert free_rc is not None
+                lk = np.zeros((ny, nx))
+                lk[free_rc] = self.lane_move_cost(free_rc[0], free_rc[1], k)
                 lt = np.zeros((ny, nx))         # the target cell's lane term, 0 beyond the grid
                 lt[max(0, -dr):ny - max(0, dr), max(0, -dc):nx - max(0, dc)] = \
                     lk[max(0, dr):ny + min(0, dr), max(0, dc):nx + min(0, dc)]
@@ -245,6 +249,43 @@ class RouteGrid:
         cols = np.clip(np.floor(c0 + (c1 - c0) * t + 0.5).astype(int), 0, self.spec.nx - 1)
         rate = self._lane_rate(rows, cols, math.atan2(r1 - r0, c1 - c0))
         return float(length * rate.mean())
+
+    def sight_lane_costs(self, a: tuple[int, int], ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """For the straight segments from cell centre ``a`` to each of ``ends (J, 2)``: their lane terms
+        [cells] (:meth:`segment_lane_cost`) and whether each has line of sight (:meth:`line_of_sight`),
+        each ``(J,)``: the same values, read in one pass over all their samples."""
+        ends = np.asarray(ends, int).reshape(-1, 2)
+        if not len(ends):
+            return np.zeros(0), np.zeros(0, bool)
+        r0, c0 = int(a[0]), int(a[1])
+        d = ends - np.array([r0, c0])
+        lengths = [math.hypot(dr, dc) for dr, dc in d.tolist()]
+        counts = np.array([int(length * 20) + 2 for length in lengths])
+        # np.linspace(0, 1, n) of each segment, as it computes it: i * (1 / (n - 1)), the last 1 exactly
+        seg = np.repeat(np.arange(len(counts)), counts)
+        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        i = np.arange(len(seg), dtype=float) - starts[seg]
+        t = i * (1.0 / (counts - 1.0))[seg]
+        t[starts + counts - 1] = 1.0
+        rows = np.floor(r0 + d[seg, 0].astype(float) * t + 0.5).astype(int)
+        cols = np.floor(c0 + d[seg, 1].astype(float) * t + 0.5).astype(int)
+        ny, nx = self.spec.ny, self.spec.nx
+        inside = (rows >= 0) & (cols >= 0) & (rows < ny) & (cols < nx)
+        rc, cc = np.clip(rows, 0, ny - 1), np.clip(cols, 0, nx - 1)
+        sight = ~np.logical_or.reduceat(self.blocked[rc, cc] | ~inside, starts)
+        cost = np.zeros(len(counts))
+        if self.lanes is not None:
+            heading = np.array([math.atan2(dr, dc) for dr, dc in d.tolist()])
+            # a segment's samples fall in runs of one cell (20 a cell length): the rate (a function of the cell
+            # and the heading) read once a run, then repeated to every sample of it
+            head = np.ones(len(seg), bool)
+            head[1:] = (rc[1:] != rc[:-1]) | (cc[1:] != cc[:-1]) | (seg[1:] != seg[:-1])
+            at = np.flatnonzero(head)
+            rate = np.repeat(self._lane_rate(rc[at], cc[at], heading[seg[at]]), np.diff(np.append(at, len(seg))))
+            for k, (o, n) in enumerate(zip(starts.tolist(), counts.tolist())):
+                if lengths[k] > 0.0:
+                    cost[k] = float(lengths[k] * rate[o:o + n].mean())
+        return cost, sight
 
     def path_lane_costs(self, path: np.ndarray) -> np.ndarray:
         """Cumulative lane term [cells] along a legal cell path ``(N, 2)`` (``(N,)``, starting at 0)."""
