@@ -86,7 +86,23 @@ def centreline_cover(length: float, width: float) -> tuple[np.ndarray, float, fl
 # ----------------------------------------------------------------------------- the python side
 
 
-_ALL, _AUTO, _REFINE = 0, 1, 2   # the kernel's modes: refine="all", "auto", "auto" with the obstacles
+# the kernel's modes: refine="all", "auto", "auto" with the obstacles, and that where the exact clearance
+# cannot lift the finer bound (:func:`_exact_adds_nothing`)
+_ALL, _AUTO, _REFINE, _REFINE_FINE = 0, 1, 2, 3
+
+
+def _exact_adds_nothing(field: ClearanceField, obstacles: ShapeSet) -> bool:
+    """Without obstacle parts and discs, on a field whose values are its road edge's everywhere (no
+    obstacle reaches it), :func:`_exact` gives back the finer boundary bound it starts from, bit for
+    bit: it reads the same points of the same values (the road edge's fine bound) and the long axis
+    (under the bound already), and nothing else. So the exact step is left out."""
+    if obstacles.verts.shape[0] or len(obstacles.disc_r):
+        return False
+    if field.edge is None or field.edge is field.dist:
+        return True
+    # ClearanceField.build without an obstacle in reach: dist is the road edge's copy, the obstacle part
+    # the zero and the cap tile alone (and dist, the least of the two, the road edge: it is capped)
+    return field.obstacle_tiles is not None and field.obstacle.shape[0] <= 2
 
 
 class _Geometry:
@@ -180,6 +196,8 @@ def static_clearance(field: ClearanceField, poses: np.ndarray, length: float, wi
     poses = np.asarray(poses, float)
     C, S = poses.shape[:2]
     mode = _ALL if refine == "all" else (_REFINE if obstacles is not None else _AUTO)
+    if mode == _REFINE and obstacles is not None and _exact_adds_nothing(field, obstacles):
+        mode = _REFINE_FINE
     g = _Geometry(field, length, width, fp, spacing, obstacles)
     if yaw_trig is None:
         yaw_trig = (np.cos(poses[..., 2]), np.sin(poses[..., 2]))
@@ -328,10 +346,12 @@ def _static_rows(r0: int, dr: int, poses: np.ndarray, cs: np.ndarray, sn: np.nda
         row = out[ci]
         _bounded_row(row, ub0, px[ci], py[ci], cs[ci], sn[ci], thr[ci], exact_below[ci], mode, flat, grid, offs,
                      outer, inner, fp, q)
-        if mode != _REFINE:
+        if mode != _REFINE and mode != _REFINE_FINE:
             continue
         first = _refine_in_doubt(row, loss, loss0, loss1, px[ci], py[ci], cs[ci], sn[ci], thr[ci], relevant[ci],
                                  flat, grid, ffp, fq)
+        if mode == _REFINE_FINE:
+            continue
         _exact_in_doubt(row, first, px[ci], py[ci], cs[ci], sn[ci], thr[ci], relevant[ci], R, parts, discs, flat,
                         edge, grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok,
                         part_c, part_r, disc_c, disc_r)
