@@ -239,54 +239,18 @@ def _covers_distance(x: float, y: float, cy: float, sy: float, e_off: np.ndarray
 
 
 @kernel
-def _pose_boxes(poses: np.ndarray) -> np.ndarray:
-    """The box round every candidate's pose at each sample: ``(S, 4)`` of x and y, least and greatest."""
-    C, S = poses.shape[:2]
-    box = np.empty((S, 4))
-    for s in range(S):
-        box[s, 0], box[s, 1], box[s, 2], box[s, 3] = np.inf, -np.inf, np.inf, -np.inf
-        for c in range(C):
-            box[s, 0] = min(box[s, 0], poses[c, s, 0])
-            box[s, 1] = max(box[s, 1], poses[c, s, 0])
-            box[s, 2] = min(box[s, 2], poses[c, s, 1])
-            box[s, 3] = max(box[s, 3], poses[c, s, 1])
-    return box
-
-
-@kernel
-def _far_from_box(box: np.ndarray, s: int, ckx: float, cky: float, e_R: float, o_R: float, cap: float) -> bool:
-    """Whether an obstacle centred at ``(ckx, cky)`` is far, on one axis, from every pose of sample ``s``
-    (:func:`_pose_boxes`) by the pairs' first test (``max(|dx|, |dy|) - e_R - o_R > cap``): each pose's
-    offsets are at least the box's (rounded alike: the rounding keeps the order), so each pair would
-    be skipped by it."""
-    dx = max(box[s, 0] - ckx, ckx - box[s, 1], 0.0)
-    dy = max(box[s, 2] - cky, cky - box[s, 3], 0.0)
-    return max(dx, dy) - e_R - o_R > cap + 1e-6
-
-
-@kernel
 def _moving_pairs(poses: np.ndarray, t: np.ndarray, centre: np.ndarray, vel: np.ndarray, o_offs: np.ndarray,
                   o_n: np.ndarray, o_par: np.ndarray, e_off: np.ndarray, e_r: float, e_R: float, cap: float,
                   out: np.ndarray) -> None:
     """moving_clearance's pairs: each pose ``(C, S, 3)`` against each obstacle at the sample's time,
-    the disc covers' distance where the bounding circles come within ``cap``, into ``out``. An obstacle
-    far from every candidate's pose at a sample (:func:`_far_from_box`) is not paired at it."""
+    the disc covers' distance where the bounding circles come within ``cap``, into ``out``."""
     C, S = out.shape
-    K = centre.shape[0]
-    box = _pose_boxes(poses)
-    far = np.empty((S, K), np.bool_)
-    for s in range(S):
-        for k in range(K):
-            far[s, k] = _far_from_box(box, s, centre[k, 0] + t[s] * vel[k, 0], centre[k, 1] + t[s] * vel[k, 1],
-                                      e_R, o_par[k, 1], cap)
     for c in range(C):
         for s in range(S):
             x, y = poses[c, s, 0], poses[c, s, 1]
             trig = False
             cy, sy = 0.0, 0.0
-            for k in range(K):
-                if far[s, k]:
-                    continue
+            for k in range(centre.shape[0]):
                 ckx = centre[k, 0] + t[s] * vel[k, 0]
                 cky = centre[k, 1] + t[s] * vel[k, 1]
                 o_r, o_R, ok_c, ok_s = o_par[k, 0], o_par[k, 1], o_par[k, 2], o_par[k, 3]
@@ -305,22 +269,14 @@ def _moving_pairs_posed(poses: np.ndarray, cen: np.ndarray, axc: np.ndarray, axs
                         o_n: np.ndarray, o_rR: np.ndarray, e_off: np.ndarray, e_r: float, e_R: float, cap: float,
                         out: np.ndarray) -> None:
     """:func:`_moving_pairs` with each obstacle's centre ``cen (K, S, 2)`` and covering axis (cos
-    ``axc``, sin ``axs``, ``(K, S)``) given at every sample (the far ones not paired, as there)."""
+    ``axc``, sin ``axs``, ``(K, S)``) given at every sample."""
     C, S = out.shape
-    K = cen.shape[0]
-    box = _pose_boxes(poses)
-    far = np.empty((S, K), np.bool_)
-    for s in range(S):
-        for k in range(K):
-            far[s, k] = _far_from_box(box, s, cen[k, s, 0], cen[k, s, 1], e_R, o_rR[k, 1], cap)
     for c in range(C):
         for s in range(S):
             x, y = poses[c, s, 0], poses[c, s, 1]
             trig = False
             cy, sy = 0.0, 0.0
-            for k in range(K):
-                if far[s, k]:
-                    continue
+            for k in range(cen.shape[0]):
                 ckx, cky = cen[k, s, 0], cen[k, s, 1]
                 o_r, o_R, ok_c, ok_s = o_rR[k, 0], o_rR[k, 1], axc[k, s], axs[k, s]
                 if max(abs(x - ckx), abs(y - cky)) - e_R - o_R > cap + 1e-6 or \
