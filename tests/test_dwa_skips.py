@@ -1,6 +1,6 @@
-"""The DWA's clearances leave out work that cannot change them: the exact step where it cannot lift the
-finer bound (planning/footprint_clearance.py), the pairs of a moving obstacle far from every candidate
-(planning/dwa.py). Each against the full computation, value for value."""
+"""The DWA's static clearance leaves out the exact step where it cannot lift the finer bound
+(planning/footprint_clearance.py), against the full computation, value for value; the moving
+obstacles' clearance against its definition, pair by pair, obstacles near and far."""
 
 from __future__ import annotations
 
@@ -85,7 +85,7 @@ def _pairs_reference(moving: ShapeSet, dims: np.ndarray, poses: np.ndarray, t: n
     return out
 
 
-def test_moving_obstacles_far_from_every_candidate_are_not_paired_and_change_nothing():
+def test_moving_clearance_is_the_disc_covers_distance_of_every_pair_near_and_far():
     cfg = Config()
     veh, dc = cfg.vehicle, cfg.dwa
     win = dwa.dynamic_window(8.0, 0.0, veh, 0.1)
@@ -111,7 +111,7 @@ def test_moving_obstacles_far_from_every_candidate_are_not_paired_and_change_not
 
 
 def test_a_window_with_far_traffic_scores_as_without_it():
-    """The far obstacle of a DWA window: the evaluation is the one without it, array for array."""
+    """An obstacle far from every rollout: the window's evaluation is the one without it, array for array."""
     cfg = Config()
     veh, dc = cfg.vehicle, cfg.dwa
     area = DrivableArea.box(0.0, -6.0, 200.0, 6.0)
