@@ -11,7 +11,9 @@ Per pose, in one compiled pass over each candidate's samples:
 3. with the obstacles given, the samples that decide eq 5 and whose bound is under the
    candidate's threshold but whose exact clearance may not be: first a finer boundary bound,
    then, still in doubt, the exact clearance (:func:`exact_static_clearance`: SAT and
-   vertex-edge distances to the obstacles, a fine boundary bound to the road edge).
+   vertex-edge distances to the obstacles, a fine boundary bound to the road edge), left out where
+   it cannot lift the finer bound (no obstacles, a field no obstacle reaches:
+   :func:`_exact_adds_nothing`).
 
 A bound that is only needed as ``max(value, bound)`` stops reading boundary points once the
 smallest value read so far cannot lift it (the bound only falls as points are added), and the
