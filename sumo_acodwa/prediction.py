@@ -113,11 +113,12 @@ class PathPrediction:
     @staticmethod
     def build(centres: np.ndarray, paths: Sequence[np.ndarray | None], speed: Sequence[float],
               accel: Sequence[float], v_max: Sequence[float], yaws: Sequence[float] | None = None,
-              chords: Sequence[float] | None = None, accel_s: float = math.inf) -> PathPrediction:
+              chords: Sequence[float] | None = None,
+              accel_s: float | Sequence[float] = math.inf) -> PathPrediction:
         """Paths for obstacles with centres ``(n, 2)`` now: ``paths[k]`` a polyline ``(N_k, 2)`` [m]
         that passes by the centre within its first :data:`PROJECT_SEARCH_M` metres (None, or fewer
         than two distinct points: constant velocity), with the speed, acceleration (held ``accel_s`` [s]
-        at most) and top speed; ``yaws`` [rad]: the obstacles' yaw now (one more than
+        at most: one for all or one per obstacle) and top speed; ``yaws`` [rad]: the obstacles' yaw now (one more than
         :data:`MAX_YAW_OFF_RAD` off its path's heading keeps its velocity); ``chords`` (with ``yaws``):
         the vehicles' lengths [m]."""
         centres = np.asarray(centres, float).reshape(-1, 2)
@@ -141,7 +142,8 @@ class PathPrediction:
         if yaws is not None:
             has &= np.abs((yaw - base[:, 2] + np.pi) % (2.0 * np.pi) - np.pi) <= MAX_YAW_OFF_RAD
         return PathPrediction(has, pts, s, head, npts, chord, s0, lat, np.asarray(speed, float).reshape(n),
-                              np.asarray(accel, float).reshape(n), np.full(n, float(accel_s)),
+                              np.asarray(accel, float).reshape(n),
+                              np.broadcast_to(np.asarray(accel_s, float), (n,)).copy(),
                               np.asarray(v_max, float).reshape(n), base)
 
     def subset(self, idx: np.ndarray) -> PathPrediction:

@@ -23,6 +23,9 @@ Obstacles:
   lanes (a moveToXY'd car off the road) at constant velocity, and so is an automated
   vehicle that another scene of the simulation commanded backwards (SUMO reports it at
   speed 0; :data:`_COMMANDED` has the signed speed); an automated vehicle that another scene
+  commanded to brake harder than :data:`COMMANDED_BRAKE_MPS2` is predicted to keep braking at its
+  commanded rate until it stops (its planner brakes until a window admits a trajectory, not as
+  SUMO's driver does); an automated vehicle that another scene
   put off every lane is missing from SUMO's context results and is read by its own
   variables (:data:`_COMMANDED`);
 - the drivable area (:func:`drivable_area`) is the union of the network's lanes
@@ -332,6 +335,12 @@ PATH_BACK_M = 5.0
 #: and one braking, held to a stop, is a car the ego plans to drive around into its path; both made the
 #: ego stand aside for cars that were not coming (docs/results.md, section 7)
 ACCEL_HOLD_S = 0.0
+#: an automated vehicle that another scene of the simulation commanded to decelerate harder than this
+#: [m/s^2] in its last step is predicted braking at that rate, held for :data:`PATH_AHEAD_S`, until it
+#: stops. Its planner brakes like that while no window admits a trajectory; predicted at its speed it
+#: seemed to clear a junction it was stopping in, and the agent that planned to pass behind it ran
+#: into its side (benchmarks/fleet.py, 100 egos: auto_54 into auto_17)
+COMMANDED_BRAKE_MPS2 = 1.0
 
 
 class Commanded(NamedTuple):
@@ -649,8 +658,8 @@ class Scene:
         """Vehicles near the ego that are not stopped, with their velocities and paths ahead."""
         res = dict(self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {})
         res.update(self._off_lanes(res))
-        reversing = self._reversing(res)
-        rects, paths, speed, accel, v_max = [], [], [], [], []
+        reversing, braking = self._commanded_motion(res)
+        rects, paths, speed, accel, v_max, hold = [], [], [], [], [], []
         for vid, var in res.items():
             if vid == self.ego_id or vid in self.static_vehicles or vid in self.off_road_stopped:
                 continue
@@ -666,7 +675,12 @@ class Scene:
             paths.append(None if v < 0.0 else
                          self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead))
             speed.append(v)
-            accel.append(float(var[VAR_ACCELERATION]))
+            if vid in braking:
+                accel.append(braking[vid])
+                hold.append(PATH_AHEAD_S)
+            else:
+                accel.append(float(var[VAR_ACCELERATION]))
+                hold.append(ACCEL_HOLD_S)
             v_max.append(allowed)
         self.paths.forget(set(res))
         shapes = ShapeSet.from_shapes(rects)
@@ -674,7 +688,7 @@ class Scene:
             return shapes
         return shapes.with_paths(PathPrediction.build(shapes.centre, paths, speed, accel, v_max,
                                                       [r.yaw for r in rects], [r.length for r in rects],
-                                                      ACCEL_HOLD_S))
+                                                      hold))
 
     def _off_lanes(self, res: dict) -> dict[str, dict[int, Any]]:
         """The vehicles other scenes of this simulation command (:data:`_COMMANDED`) that are within
@@ -702,22 +716,29 @@ class Scene:
                 continue
         return out
 
-    def _reversing(self, res: dict) -> dict[str, float]:
-        """The vehicles among ``res`` (context results) that another scene of this simulation commanded
-        backwards in the last step, with that speed [m/s, < 0] (:data:`_COMMANDED`)."""
+    def _commanded_motion(self, res: dict) -> tuple[dict[str, float], dict[str, float]]:
+        """Of the vehicles among ``res`` (context results) that another scene of this simulation
+        commands (:data:`_COMMANDED`): those it commanded backwards in the last step, with that speed
+        [m/s, < 0], and those its last command brakes harder than :data:`COMMANDED_BRAKE_MPS2`, with
+        that deceleration [m/s^2, < 0]: ``(reversing, braking)``."""
         mine = _COMMANDED.get(id(self.c))
         if not mine:
-            return {}
+            return {}, {}
         now, dt = float(self.c.simulation.getTime()), float(self.c.simulation.getDeltaT())
-        out = {}
+        reversing, braking = {}, {}
         for vid, (t, v, t_prev, v_prev, _, _) in mine.items():
             if vid not in res or vid == self.ego_id:
                 continue
+            # its latest change of speed, whether its scene has commanded it in this step yet or not
+            if 0.0 < t - t_prev <= dt + 1e-9 and 0.0 <= now - t <= dt + 1e-9:
+                a = (v - v_prev) / (t - t_prev)
+                if a < -COMMANDED_BRAKE_MPS2 and v_prev > 0.0:
+                    braking[vid] = a
             if not 0.0 < now - t <= dt + 1e-9:      # its scene has commanded it already in this step
                 t, v = t_prev, v_prev
             if v < 0.0 and 0.0 < now - t <= dt + 1e-9:
-                out[vid] = v
-        return out
+                reversing[vid] = v
+        return reversing, braking
 
     def ego_pose(self) -> tuple[float, float, float]:
         """The ego's centre and ENU yaw as SUMO reports them."""
