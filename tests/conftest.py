@@ -63,3 +63,23 @@ def _no_move_left_pending(monkeypatch):
     monkeypatch.setattr(libsumo, "close", checked_close)
     yield
     assert not left, f"libsumo closed at t={left} with a moveToXY pending: step once before closing"
+
+
+@pytest.fixture
+def queue_scenes():
+    """tests/data/fleet/queue.sumocfg in SUMO at 3 s, with a scene for auto.0 and one for auto.1 (context
+    radius 60 m) on the two-way street's drivable area: ``(backend, scene of auto.0, scene of auto.1)``."""
+    from pathlib import Path
+
+    from sumo_acodwa.sim import backend as be
+    from sumo_acodwa.sim.scene import Scene, drivable_area
+
+    data = Path(__file__).resolve().parent / "data"
+    b = be.start(["-c", str(data / "fleet" / "queue.sumocfg"), *be.SUMO_DEFAULTS])
+    try:
+        for _ in range(30):
+            b.conn.simulationStep()
+        area = drivable_area(str(data / "lanes" / "twoway.net.xml"))
+        yield b, Scene(b, "auto.0", area, 60.0), Scene(b, "auto.1", area, 60.0)
+    finally:
+        b.close()
