@@ -236,24 +236,15 @@ class RouteGrid:
 
     def segment_lane_cost(self, a: tuple[int, int], b: tuple[int, int]) -> float:
         """The lane term [cells] of the straight segment between two cell centres: its length times the
-        mean lane term of its heading at the samples :meth:`line_of_sight` checks (0 without a lane map)."""
-        if self.lanes is None:
-            return 0.0
-        (r0, c0), (r1, c1) = a, b
-        length = math.hypot(r1 - r0, c1 - c0)
-        if length == 0.0:
-            return 0.0
-        n = int(length * 20) + 2
-        t = np.linspace(0.0, 1.0, n)
-        rows = np.clip(np.floor(r0 + (r1 - r0) * t + 0.5).astype(int), 0, self.spec.ny - 1)
-        cols = np.clip(np.floor(c0 + (c1 - c0) * t + 0.5).astype(int), 0, self.spec.nx - 1)
-        rate = self._lane_rate(rows, cols, math.atan2(r1 - r0, c1 - c0))
-        return float(length * rate.mean())
+        mean lane term of its heading at the samples :meth:`line_of_sight` checks (0 without a lane map;
+        :meth:`sight_lane_costs` of the one segment)."""
+        return float(self.sight_lane_costs(a, np.array([b]))[0][0])
 
     def sight_lane_costs(self, a: tuple[int, int], ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """For the straight segments from cell centre ``a`` to each of ``ends (J, 2)``: their lane terms
-        [cells] (:meth:`segment_lane_cost`) and whether each has line of sight (:meth:`line_of_sight`),
-        each ``(J,)``: the same values, read in one pass over all their samples."""
+        [cells] (each segment's length times the mean lane term of its heading at the samples
+        :meth:`line_of_sight` checks, 0 without a lane map) and whether each has line of sight
+        (:meth:`line_of_sight`), each ``(J,)``, read in one pass over all their samples."""
         ends = np.asarray(ends, int).reshape(-1, 2)
         if not len(ends):
             return np.zeros(0), np.zeros(0, bool)
