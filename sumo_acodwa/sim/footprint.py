@@ -558,7 +558,7 @@ class FootprintLeader:
         a jump that lands the car in front of the body closer than both can stop is a jump into it
         (tests/test_stress.py field 3: an oncoming car at 11 m/s behind an ego SUMO had on west_0 jumped
         to west_1 14 m before the body's stretch there, the ego driving at it at 6 m/s, and hit it).
-        A standing car's reach is as before."""
+        A standing car's reach grows by the ego's way alone."""
         ego_way = ego_way or {}
         out: set[str] = set()
         try:
@@ -581,7 +581,8 @@ class FootprintLeader:
                         front = float(self.c.vehicle.getLanePosition(vid))
                         rear = front - float(self.c.vehicle.getLength(vid))
                         v_car = float(self.c.vehicle.getSpeed(vid))
-                        stop = v_car * v_car / (2.0 * float(self.c.vehicle.getDecel(vid))) + way if v_car > 0.0 else way
+                        brake = v_car * v_car / (2.0 * float(self.c.vehicle.getDecel(vid))) if v_car > 0.0 else 0.0
+                        stop = brake + way
                         if beside == own:     # only while a jump would land it in the body, or too close to stop
                             reach = v_car * self.dt_s + OWN_LANE_KEEP_M + stop
                             if front + reach >= lo and rear <= hi:
