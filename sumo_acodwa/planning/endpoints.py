@@ -11,9 +11,9 @@ distance of the rectangle's boundary points (0.1 m apart) to the drivable area's
 beyond it; no raster. :func:`fit_goal` reads the boundary points' distances (the costly part) only
 where they decide: not for a pose an obstacle already rules out, nor for one whose centre lies
 farther inside the area than half the rectangle's diagonal plus the clearance (every boundary
-point is then inside by at least the clearance), nor beyond the first pose that fits, and at first only every eighth of them and the corners (one of
-them too near the edge rules the pose out); the pose it
-returns and its message are those of measuring every pose.
+point is then inside by at least the clearance), nor beyond the first pose that fits, and at first
+only every eighth of them and the corners (one of them too near the edge rules the pose out); the
+pose it returns and its message are those of measuring every pose.
 """
 
 from __future__ import annotations
