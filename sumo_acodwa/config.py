@@ -290,6 +290,10 @@ class RunConfig:
                                       "maps its front bumper to, brake for it as for a standing leader (sim/footprint.py)")
     at_goal: str = _f("remove", choices=("remove", "release"), doc="at its goal the ego leaves the network "
                       "(remove), or is handed back to SUMO's driver and drives on along its route (release)")
+    on_stuck: str = _f("remove", choices=("remove", "release", "hold"), doc="an ego that ends stuck (or gap_wait) "
+                       "leaves the network, as SUMO's time-to-teleport takes a stuck car out of the way (remove), is "
+                       "handed back to SUMO's driver (release: it does not see POIs), or stands where it stopped "
+                       "until the end (hold: it blocks every car behind it); summary.csv's end_detail says which")
 
 
 @dataclass(frozen=True)

@@ -252,12 +252,13 @@ def test_a_fleet_run_ends_at_sumos_end_option(tmp_path):
 
 @pytest.mark.sumo
 def test_an_agent_that_ends_standing_is_held_at_its_pose():
-    """headon.sumocfg: east, turned out to pass the parked car, ends stuck; its vehicle stands where it
-    stopped, at its heading, for every later step (SUMO on its own turns a car it no longer moves to
-    its lane's direction about the front bumper, swinging the rear into whoever stands beside it)."""
+    """headon.sumocfg: east, turned out to pass the parked car, ends stuck with ``run.on_stuck = "hold"``;
+    its vehicle stands where it stopped, at its heading, for every later step (SUMO on its own turns a
+    car it no longer moves to its lane's direction about the front bumper, swinging the rear into
+    whoever stands beside it)."""
     c = _start(HEADON)
     try:
-        fleet = Fleet(c)
+        fleet = Fleet(c, Config().with_overrides({"run.on_stuck": "hold"}))
         east = None
         while c.simulation.getTime() < 30.0:
             fleet.step()

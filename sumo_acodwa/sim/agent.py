@@ -25,8 +25,9 @@ and acceleration.
 
 At its end the agent cleans up: the context subscription is removed, the CSV
 closed; at the goal the vehicle is removed (``run.at_goal = "remove"``) or
-handed back to SUMO's driver (``"release"``), after a contact or when stuck it
-stands still where it is. A vehicle that leaves (removed by the user's
+handed back to SUMO's driver (``"release"``); after a contact it stands still
+where it is, and when stuck it leaves the network, is handed back to SUMO's driver
+or stands still (``run.on_stuck`` "remove", "release" or "hold"). A vehicle that leaves (removed by the user's
 script or by SUMO, teleported, or arrived) ends the agent with ``end_reason ==
 "vehicle left"`` and says how in :attr:`EgoAgent.end_detail`;
 call :meth:`EgoAgent.step` (or :meth:`EgoAgent.close`) after removing a
@@ -63,7 +64,7 @@ from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputE
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
 from sumo_acodwa.metrics.run_log import RunLog, Track
 from sumo_acodwa.planning.controller import Controller
-from sumo_acodwa.planning.episode import Termination, exact_clearance, step_row
+from sumo_acodwa.planning.episode import COLLISION, GAP_WAIT, STUCK, Termination, exact_clearance, step_row
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import Command, Snapshot
 from sumo_acodwa.scenario.files import find_vehicle, parse_point
@@ -663,8 +664,10 @@ class EgoAgent:
     # -- the end ----------------------------------------------------------------
     def _finish(self, reason: str) -> None:
         """End the episode: at the goal the vehicle is removed (or handed back to SUMO:
-        ``run.at_goal``), after a contact or when stuck it stops where it is (applied by the next
-        simulation step); then :meth:`close`."""
+        ``run.at_goal``); stuck (or out of gap-wait time) it is removed, handed back to SUMO or
+        stops where it is (``run.on_stuck``; ``end_detail`` "removed" or "released" for the first
+        two), and after a contact it stops where it is (applied by the next simulation step); then
+        :meth:`close`."""
         self.end_reason = reason
         scene, snap = self.scene, self.snap
         if scene is not None and reason == "goal" and self.cfg.run.at_goal == "release":
@@ -674,11 +677,21 @@ class EgoAgent:
         elif scene is not None and reason == "goal":
             self._subscribed = False
             scene.remove_ego()          # its subscription with it
-        if reason in ("goal", VEHICLE_LEFT) and hasattr(self, "_world"):
+        on_stuck = self.cfg.run.on_stuck if reason in (STUCK, GAP_WAIT) and scene is not None else "hold"
+        if on_stuck == "remove":
+            assert scene is not None
+            self._subscribed = False
+            scene.remove_ego()
+            self.end_detail = "removed"
+        elif on_stuck == "release":
+            self._unsubscribe()
+            self.hand_back()
+            self.end_detail = "released"
+        if (reason in ("goal", VEHICLE_LEFT) or on_stuck != "hold") and hasattr(self, "_world"):
             self._world.egos.discard(self.ego_id)   # gone, or SUMO's again: other egos' footprints may hold it
         elif scene is not None and reason != VEHICLE_LEFT:
             self._unsubscribe()
-            if reason in ("collision", "stuck") and snap is not None:
+            if reason in (COLLISION, STUCK) and snap is not None:
                 self.stand_still()
         self.close()
 

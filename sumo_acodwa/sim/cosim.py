@@ -48,7 +48,7 @@ from sumo_acodwa.metrics.records import RowWriter, write_summaries, write_text_a
 from sumo_acodwa.paramdoc import differences, documented_toml
 from sumo_acodwa.scenario.files import EgoSpec, Scenario, automated_vehicles, fleet_sources, read_scenario
 from sumo_acodwa.sim import backend as be
-from sumo_acodwa.sim.agent import EgoAgent, route_end, run_lane_map  # noqa: F401 - route_end, run_lane_map: API
+from sumo_acodwa.sim.agent import VEHICLE_LEFT, EgoAgent, route_end, run_lane_map  # noqa: F401 - route_end, run_lane_map: API
 from sumo_acodwa.sim.fleet import Fleet
 from sumo_acodwa.sim.scene import Scene, moves_pending
 from sumo_acodwa.sim.status import StatusLine
@@ -498,9 +498,15 @@ def _write_traffic(res: RunResult, opts: RunOptions, out: Path) -> None:
         # SUMO's routeLength of a car placed by moveToXY counts the lanes it was mapped to, not the way it
         # drove (901 m for 155 m driven on real_berlin_mixed): an agent's row gets its driven path
         driven = {s["ego"]: s["path_length_m"] for s in res.summaries}
+        # an agent that ended stuck and was taken off the network (run.on_stuck = "remove") did not
+        # finish its trip, though tripinfo writes it as arrived (vaporized "traci") where it was removed
+        gone = {s["ego"] for s in res.summaries if s.get("end_detail") == "removed" and s["end_reason"] != "goal"
+                and s["end_reason"] != VEHICLE_LEFT}
         for r in rows:
             if r["id"] in driven:
                 r["route_length_m"] = driven[r["id"]]
+            if r["id"] in gone:
+                r["finished"], r["arrival_s"] = False, math.nan
         w = RowWriter(out / f"{pre}traffic.csv", TRAFFIC_COLUMNS)
         for r in rows:
             w.write(r)

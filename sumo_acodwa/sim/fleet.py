@@ -25,9 +25,13 @@ Each agent's goal is its vehicle's ``goal`` param, else the end of its route; it
 back to SUMO's driver (``run.at_goal``); a vehicle SUMO removes, teleports or lets arrive ends its
 agent with ``end_reason`` "vehicle left" and ``end_detail`` saying how. An agent whose vehicle
 cannot be planned for (a goal off the drivable area, no path) ends with ``end_reason`` "error"
-and its message, its vehicle handed back to SUMO; the other agents drive on. An agent that ends on a
-contact, stuck or on an internal error leaves its vehicle standing where it stopped, held at its pose
-every step (:meth:`EgoAgent.keep_standing`) until SUMO no longer has it.
+and its message, its vehicle handed back to SUMO; the other agents drive on. An agent that ends
+stuck (or out of its gap-wait time) takes its vehicle out of the way, as SUMO's time-to-teleport
+does with a stuck car: by default it leaves the network (``run.on_stuck = "remove"``, ``end_detail``
+"removed"), else it is handed back to SUMO's driver ("release") or stands where it stopped ("hold"):
+one stuck agent held there holds every car queued behind it until the end. An agent that ends on a
+contact or on an internal error (or stuck, with "hold") leaves its vehicle standing where it stopped,
+held at its pose every step (:meth:`EgoAgent.keep_standing`) until SUMO no longer has it.
 
 All agents share the connection's :class:`~sumo_acodwa.sim.agent.SharedWorld` (the network, POIs
 and polygons, the drivable areas) and see each other as moving vehicles. ``steps_csv``: every
