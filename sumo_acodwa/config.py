@@ -272,6 +272,9 @@ class RecoveryConfig:
                             "(planning/queue.py) [m]")
     queue_wait_max_s: float = _f(180.0, 0.0, 1e6, doc="queue waits count as progress up to this long in all; then a "
                                  "car standing in a queue is stalled as any other [s]")
+    yield_max_s: float = _f(30.0, 0.0, 1e6, doc="a car stalled in a mutual wait with another agent of this planner "
+                            "that goes first backs out of its way and stands (wait yield:<agent>, counted as progress, "
+                            "no attempt spent) up to this long in all; 0: never yields (planning/recovery.py) [s]")
 
 
 @dataclass(frozen=True)

@@ -44,7 +44,7 @@ from sumo_acodwa.planning.follower import route_follower
 from sumo_acodwa.planning.oncoming import GapKeeper
 from sumo_acodwa.planning.planners import Plan, PlannerServer, PlanRequest, SharedPlan, first_plan
 from sumo_acodwa.planning.queue import queue_leader
-from sumo_acodwa.planning.recovery import MANOEUVRE_STATES, Recovery, RecoveryBehaviour
+from sumo_acodwa.planning.recovery import COMMANDING_STATES, Recovery, RecoveryBehaviour
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.route_grid import RouteGrid
 from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
@@ -188,9 +188,9 @@ class Controller:
         k_max = math.tan(veh.max_steer_rad) / veh.wheelbase_m if veh.curvature_limit else veh.w_max_radps
         snap, target = self.gaps.step(snap, fol.route, fol.s, fol.target(ego, self.grid, self.field), self.field, need,
                                       back_mps=rec.cfg.backup_speed_mps, k_max=k_max,
-                                      idle=rec.state not in MANOEUVRE_STATES)
+                                      idle=rec.state not in COMMANDING_STATES)
         back = self.gaps.take_return()
-        if back is not None and len(back) > 1 and rec.state not in MANOEUVRE_STATES:
+        if back is not None and len(back) > 1 and rec.state not in COMMANDING_STATES:
             # an aborted pass: the recovery's manoeuvre backs the car into its own lane (it yields to traffic)
             log.info("t=%.1f s: pass aborted for %s: backing %.1f m into the own lane", snap.time_s,
                      self.gaps.abort, 0.1 * (len(back) - 1))
@@ -201,7 +201,7 @@ class Controller:
                                   queued=wait.startswith("queue:"))
         replanned |= self.behaviour.route_changed
         if cmd is not None:
-            return replace(cmd, trace=replace(cmd.trace, wait=self.gaps.abort and self.gaps.wait_reason()))
+            return replace(cmd, trace=replace(cmd.trace, wait=(self.gaps.abort and self.gaps.wait_reason()) or cmd.trace.wait))
         # static obstacles the rollouts can reach, measured exactly where the raster bound is in doubt
         reach = abs(ego.v) * self.cfg.dwa.predict_time_s + ego.length + self.cfg.dwa.clearance_cap_m + 5.0
         near_static = snap.static.subset(snap.static.near((ego.x, ego.y), reach)) if snap.static.n else snap.static

@@ -41,7 +41,7 @@ import numpy as np
 
 from sumo_acodwa.config import RecoveryConfig, VehicleConfig
 from sumo_acodwa.errors import NoPathError
-from sumo_acodwa.geometry import ShapeSet, rect_dims, standing_rects
+from sumo_acodwa.geometry import Rect, ShapeSet, rect_dims, standing_rects
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.costmap import Costmap
 from sumo_acodwa.planning.follower import RouteFollower
@@ -54,7 +54,10 @@ from sumo_acodwa.planning.world import Command, Snapshot, StepTrace
 log = logging.getLogger(__name__)
 
 FOLLOW, WAIT, PLAN, BACKUP, TRACK, GAVE_UP = "follow", "wait", "plan", "backup", "track", "gave_up"
+YIELD = "yield"   # the car stands back for another agent of this planner that goes first (yield_to_peer)
 MANOEUVRE_STATES = (PLAN, BACKUP, TRACK)   # the car moves (or holds) on the recovery's orders, not the route's
+#: the states in which the recovery, not the local planner, commands the car
+COMMANDING_STATES = (*MANOEUVRE_STATES, YIELD)
 STILL_MPS = 0.3      # a vehicle at most this fast stands still (it may be waiting for the ego)
 STANDING_SIDE_M = 0.2   # the manoeuvre keeps this much from a standing vehicle on every side [m]
 #: the manoeuvre's next this many seconds are checked against moving traffic (its prediction): a
@@ -67,6 +70,18 @@ HANDOVER_S = 3.0
 #: a vehicle driving against the car's heading within this [m] ahead of it, or one standing in a lane against
 #: its heading within ONCOMING_STANDING_M [m] ahead, is oncoming traffic the manoeuvre keeps out of the way of
 ONCOMING_REACH_M, ONCOMING_STANDING_M = 80.0, 25.0
+#: a peer (another agent of this planner) standing at most this far from the stalled car [m], by exact
+#: geometry, may be in a mutual wait with it (:func:`yield_to_peer`)
+PEER_NEAR_M = 1.0
+#: a car's way, for the mutual-wait rule: its rectangle stretched this far ahead of its front [m]
+PEER_WAY_M = 2.0
+#: a car whose rectangle stretched this far ahead [m] meets a static obstacle is held by it (it cannot go
+#: first however the peer stands)
+PEER_BLOCKED_M = 1.0
+#: fronts nearer than this along the pair's mean heading [m] are level: the smaller id goes first
+PEER_LEVEL_M = 0.5
+#: the yielding car backs straight up by at most this [m] to take its body out of the peer's way
+PEER_PULLBACK_M = 1.5
 
 
 @dataclass
@@ -88,6 +103,9 @@ class Recovery:
     _odo_at_attempt: float = 0.0
     _last_t: float | None = None
     yielded_s: float = 0.0       # this manoeuvre's waits for traffic to pass [s]
+    peer: str = ""               # the peer the car yields to (state YIELD, or backing up before it)
+    peer_waited_s: float = 0.0   # time yielded to peers in all (recovery.yield_max_s) [s]
+    _then_yield: bool = False    # the manoeuvre driven is the pull-back before a yield
 
     def stalled(self, time_s: float, s_route: float, v: float, held_by_rules: bool) -> bool:
         """Whether the car, following, has made no progress for ``stall_s`` (the timer restarts
@@ -128,6 +146,19 @@ class Recovery:
         self.attempts += 1
         self._odo_at_attempt = self._odo_m
         return True
+
+    def start_yield(self, peer: str, back: np.ndarray | None) -> None:
+        """Yield to ``peer``: back up along the poses ``back (K, 3)`` first (None: no room), then stand."""
+        self.peer = peer
+        if back is not None and len(back) > 1:
+            self.start_backup(back)
+            self._then_yield = True
+        else:
+            self.state = YIELD
+
+    def wait_reason(self) -> str:
+        """``yield:<peer>`` while the car yields to that peer (pulling back or standing), else ""."""
+        return f"yield:{self.peer}" if self.peer and (self.state == YIELD or self._then_yield) else ""
 
     def start_plan(self) -> None:
         """Hold still while the attempt's replan is computed."""
@@ -173,6 +204,15 @@ class Recovery:
         self.state = FOLLOW
         self._since = time_s
         self._best_s = -math.inf
+        self.peer, self._then_yield = "", False
+
+    def end_manoeuvre(self, time_s: float) -> None:
+        """The manoeuvre's last pose is reached: follow again, or stand yielding after a pull-back."""
+        if self._then_yield:
+            self._then_yield = False
+            self.state = YIELD
+        else:
+            self.resume(time_s)
 
 
 # -- the manoeuvre's steps -------------------------------------------------------
@@ -298,7 +338,8 @@ def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float, r
 def _stand(rec: Recovery, snap: Snapshot, route_s: float, replanned: bool) -> Command:
     """Stand still where the car is, in the recovery's current state."""
     ego = snap.ego
-    trace = StepTrace(replanned=replanned, target=(ego.x, ego.y), route_s_m=route_s, recovery=rec.state)
+    trace = StepTrace(replanned=replanned, target=(ego.x, ego.y), route_s_m=route_s, recovery=rec.state,
+                      wait=rec.wait_reason())
     return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
 
 
@@ -349,10 +390,10 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float,
     sign = rec.direction()
     state = rec.state
     if last:
-        rec.resume(snap.time_s)
+        rec.end_manoeuvre(snap.time_s)
     d = math.hypot(x - ego.x, y - ego.y)
     dyaw = (yaw - ego.yaw + math.pi) % (2 * math.pi) - math.pi
-    trace = StepTrace(replanned=replanned, target=(x, y), route_s_m=route_s, recovery=state)
+    trace = StepTrace(replanned=replanned, target=(x, y), route_s_m=route_s, recovery=state, wait=rec.wait_reason())
     return Command(sign * d / dt, dyaw / dt, x, y, yaw, trace)
 
 
@@ -412,6 +453,133 @@ def manoeuvre(back: np.ndarray, rest_poses: np.ndarray | None, track_m: float,
     return poses, dirs
 
 
+# -- two agents of this planner that wait for each other --------------------------
+def _stretched(pose: tuple[float, float, float], length: float, reach: float) -> tuple[np.ndarray, float]:
+    """The pose ``(1, 3)`` and length of a car's rectangle stretched ``reach`` [m] ahead of its front."""
+    x, y, yaw = pose
+    return np.array([[x + 0.5 * reach * math.cos(yaw), y + 0.5 * reach * math.sin(yaw), yaw]]), length + reach
+
+
+def held_ahead(static: ShapeSet, pose: tuple[float, float, float], length: float, width: float) -> bool:
+    """Whether a static obstacle stands within :data:`PEER_BLOCKED_M` ahead of a car's front (its rectangle
+    stretched so far meets one): that car cannot go first, whoever yields to it."""
+    if not static.n:
+        return False
+    p, L = _stretched(pose, length, PEER_BLOCKED_M)
+    near = static.near(pose[:2], L + 1.0)
+    return bool(near.any() and static.subset(near).rect_overlaps(p, L, width)[0].any())
+
+
+def goes_first(a: tuple[str, tuple[float, float, float], float, float], b: tuple[str, tuple[float, float, float], float, float],
+               static: ShapeSet) -> bool:
+    """Whether car ``a`` goes before car ``b`` (each ``(id, centre pose, length, width)``) when they wait for
+    each other: a deterministic order both compute alike from what both see. The one a static obstacle holds
+    (:func:`held_ahead`: it stands behind a stopped car and must merge out) yields to the one whose way is
+    free; else the one whose front is ahead along their mean heading goes (the one ahead at a merge); fronts
+    level within :data:`PEER_LEVEL_M`, the smaller id goes."""
+    ha, hb = held_ahead(static, a[1], a[2], a[3]), held_ahead(static, b[1], b[2], b[3])
+    if ha != hb:
+        return hb
+    ya, yb = a[1][2], b[1][2]
+    u = np.array([math.cos(ya) + math.cos(yb), math.sin(ya) + math.sin(yb)])
+    if float(np.hypot(*u)) > 1e-6:
+        fa = np.array(a[1][:2]) + 0.5 * a[2] * np.array([math.cos(ya), math.sin(ya)])
+        fb = np.array(b[1][:2]) + 0.5 * b[2] * np.array([math.cos(yb), math.sin(yb)])
+        ahead = float((fa - fb) @ u) / float(np.hypot(*u))
+        if abs(ahead) > PEER_LEVEL_M:
+            return ahead > 0.0
+    return a[0] < b[0]
+
+
+def _way_poses(snap: Snapshot, follower: RouteFollower | None) -> np.ndarray:
+    """The car's way for the mutual-wait rule: its centre poses ``(K, 3)`` along the route's next
+    :data:`PEER_WAY_M`, and its rectangle's pose stretched so far ahead along its heading (the route of a
+    car standing askew may not lie where its body points)."""
+    ego = snap.ego
+    poses = [_stretched((ego.x, ego.y, ego.yaw), ego.length, PEER_WAY_M)[0]]
+    if follower is not None and follower.route is not None and follower.route.length_m > 0:
+        route = follower.route
+        s = follower.s + np.arange(0.0, PEER_WAY_M + 0.5 + 1e-9, 0.5)
+        pts = route.points_at(np.append(s, s[-1] + 0.5))
+        d = np.diff(pts, axis=0)
+        yaw = np.arctan2(d[:, 1], d[:, 0])
+        ok = np.hypot(d[:, 0], d[:, 1]) > 1e-6
+        if ok.any():
+            poses.append(np.column_stack([pts[:-1][ok], yaw[ok]]))
+    return np.vstack(poses)
+
+
+def yield_to_peer(snap: Snapshot, traffic: ShapeSet, follower: RouteFollower | None = None) -> str:
+    """The peer the stalled car yields to in a mutual wait, or "".
+
+    A peer (``snap.peers``: another agent of this planner, running this rule too) standing still within
+    :data:`PEER_NEAR_M` of the car, in the car's way (its rectangle on the route's next :data:`PEER_WAY_M`,
+    or stretched so far ahead, grown by :data:`STANDING_SIDE_M` a side) while the car stands in the peer's
+    (the peer's rectangle stretched :data:`PEER_WAY_M` ahead meets the car's, grown so): the two wait for
+    each other, and neither waiting, replanning nor creeping ends it (on real_berlin_mixed one, behind a
+    stopped car with its nose over the line, held the one beside it in the through lane until both ran out
+    of time). :func:`goes_first` says which goes; the other yields."""
+    if not snap.peers or not traffic.n:
+        return ""
+    ego = snap.ego
+    here = np.array([[ego.x, ego.y, ego.yaw]])
+    cand = np.array([i in snap.peers for i in traffic.ids], bool) & standing(traffic) & \
+        traffic.near((ego.x, ego.y), ego.length + PEER_NEAR_M + 1.0)
+    if not cand.any():
+        return ""
+    sub = traffic.subset(cand)
+    dist = sub.rect_distance(here, ego.length, ego.width)[0]
+    dims = rect_dims(sub)
+    way = _way_poses(snap, follower)
+    grow = 2.0 * STANDING_SIDE_M
+    me = ShapeSet.from_rects([Rect(ego.x, ego.y, ego.yaw, ego.length + grow, ego.width + grow, id="ego")])
+    mine = ("", (ego.x, ego.y, ego.yaw), ego.length, ego.width)
+    for k in np.argsort(dist):
+        if dist[k] > PEER_NEAR_M:
+            break
+        pid = str(sub.ids[k])
+        one = sub.subset(np.arange(sub.n) == k)
+        if not one.rect_overlaps(way, ego.length, ego.width + grow).any():
+            continue          # not in the car's way
+        ppose = (float(sub.centre[k, 0]), float(sub.centre[k, 1]), float(dims[k, 0]))
+        pw, pl = _stretched(ppose, float(dims[k, 1]), PEER_WAY_M)
+        if not me.rect_overlaps(pw, pl, float(dims[k, 2]))[0, 0]:
+            continue          # the car is not in its way: it waits for something else
+        if not goes_first((snap.ego_id, mine[1], mine[2], mine[3]), (pid, ppose, float(dims[k, 1]), float(dims[k, 2])),
+                          snap.static):
+            return pid
+    return ""
+
+
+def _without_peer(moving: ShapeSet, snap: Snapshot, peer: str) -> ShapeSet:
+    """``moving`` without the vehicle ``peer`` unless it closes on the car (its velocity towards the car)."""
+    if not moving.n:
+        return moving
+    drop = np.array([i == peer for i in moving.ids], bool)
+    if drop.any():
+        k = int(np.flatnonzero(drop)[0])
+        ego = snap.ego
+        if float(moving.vel[k] @ (np.array([ego.x, ego.y]) - moving.centre[k])) > 0.0:
+            return moving
+    return moving.subset(~drop) if drop.any() else moving
+
+
+def peer_clear(snap: Snapshot, traffic: ShapeSet, peer: str) -> bool:
+    """Whether the peer the car yields to is out of its way: gone, more than :data:`PEER_NEAR_M` +
+    :data:`PEER_WAY_M` away, or its rear past the car's front."""
+    ego = snap.ego
+    hit = np.flatnonzero(np.array([i == peer for i in traffic.ids], bool)) if traffic.n else np.zeros(0, int)
+    if not len(hit):
+        return True
+    one = traffic.subset(np.arange(traffic.n) == hit[0])
+    d = float(one.rect_distance(np.array([[ego.x, ego.y, ego.yaw]]), ego.length, ego.width)[0, 0])
+    if d > PEER_NEAR_M + PEER_WAY_M:
+        return True
+    dims = rect_dims(one)[0]
+    ahead = float((one.centre[0] - np.array([ego.x, ego.y])) @ np.array([math.cos(ego.yaw), math.sin(ego.yaw)]))
+    return ahead - 0.5 * float(dims[1]) > 0.5 * ego.length
+
+
 # -- the behaviour ---------------------------------------------------------------
 class RecoveryBehaviour:
     """Nav2's recovery behaviour for one ego: it watches for a stall and, on one, waits for traffic
@@ -428,6 +596,8 @@ class RecoveryBehaviour:
         self.costmap = costmap
         self.on_route = on_route
         self.route_changed = False
+        self._peer_since: float | None = None      # since when the peer yielded to has not moved [s]
+        self._peer_at: np.ndarray | None = None    # where it stood then
 
     @property
     def state(self) -> str:
@@ -439,10 +609,42 @@ class RecoveryBehaviour:
         waits in a queue (planning/queue.py), which is no stall."""
         self.route_changed = self._advance(snap, traffic, follower, step_no, veh, rng, queued)
         rec = self.rec
+        if rec.state == YIELD:
+            return _stand(rec, snap, follower.s, replanned or self.route_changed)
         if rec.state not in MANOEUVRE_STATES:
             return None
+        if rec.wait_reason():
+            # pulling back for a peer that goes first: it creeps on past the car, which backs away from it
+            # (a handover for it would give the car back to the local planner, which creeps into its way)
+            moving = _without_peer(moving, snap, rec.peer)
         manoeuvre_step = hold_step if rec.state == PLAN else backup_step
         return manoeuvre_step(rec, snap, moving, follower.s, replanned or self.route_changed)
+
+    def _yielding(self, snap: Snapshot, traffic: ShapeSet) -> bool:
+        """While the car yields to a peer (pulling back, then standing): count the time; stand until the
+        peer is out of the way (:func:`peer_clear`), has not moved for ``2 stall_s`` (it waits for something
+        else) or ``recovery.yield_max_s`` of yields in all are used up, then follow again."""
+        rec = self.rec
+        if not rec.wait_reason():
+            return False
+        rec.peer_waited_s += snap.dt
+        if rec.state != YIELD:
+            return True          # pulling back: the manoeuvre's own checks apply
+        hit: np.ndarray = np.flatnonzero(np.array([i == rec.peer for i in traffic.ids], bool)) if traffic.n else np.zeros(0, int)
+        moved = bool(len(hit)) and self._peer_at is not None and \
+            float(np.hypot(*(traffic.centre[hit[0]] - self._peer_at))) > 0.5
+        if moved or self._peer_since is None:
+            self._peer_since = snap.time_s
+            self._peer_at = traffic.centre[hit[0]].copy() if len(hit) else None
+        idle = snap.time_s - self._peer_since >= 2.0 * rec.cfg.stall_s
+        if peer_clear(snap, traffic, rec.peer) or idle or rec.peer_waited_s >= rec.cfg.yield_max_s:
+            log.info("t=%.1f s: yielding to %s ends (%s)", snap.time_s, rec.peer,
+                     "it is out of the way" if not idle and rec.peer_waited_s < rec.cfg.yield_max_s
+                     else "it does not move" if idle else "recovery.yield_max_s")
+            rec.resume(snap.time_s)
+            self._peer_since = self._peer_at = None
+            return False
+        return True
 
     def _advance(self, snap: Snapshot, traffic: ShapeSet, follower: RouteFollower, step_no: int,
                  veh: VehicleConfig, rng: np.random.Generator, queued: bool = False) -> bool:
@@ -454,9 +656,25 @@ class RecoveryBehaviour:
         job = self.server.due(step_no, "recovery")
         if job is not None:
             return self._start(snap, traffic, job)
+        if self._yielding(snap, traffic):
+            return False
         rec.end_wait(snap.time_s)
         held = queued or (bool(snap.virtual.n) and bool(snap.virtual.near((ego.x, ego.y), ego.length + 10.0).any()))
         if not rec.stalled(snap.time_s, follower.s, ego.v, held):
+            return False
+        peer = yield_to_peer(snap, traffic, follower) if rec.peer_waited_s < rec.cfg.yield_max_s else ""
+        if peer:
+            # a mutual wait with an agent that goes first: take the body out of its way (back straight up,
+            # if free) and stand until it has passed; no attempt is spent, and the run's stuck clock counts
+            # the wait (its reason yield:<peer>) as progress, up to recovery.yield_max_s in all
+            assert self.costmap.field is not None
+            back = straight_backup(snap, self.costmap.field, traffic, PEER_PULLBACK_M)
+            if back is not None and len(lane_safe(snap, traffic, back)) < len(back):
+                back = None
+            log.info("t=%.1f s: stalled in a mutual wait with %s, which goes first: yielding (%s)", snap.time_s, peer,
+                     f"backing up {0.1 * (len(back) - 1):.1f} m first" if back is not None else "no room to back up")
+            rec.start_yield(peer, back)
+            self._peer_since = self._peer_at = None
             return False
         # no wait standing in an oncoming lane in front of traffic: an attempt may get the car out of its way
         in_their_way = bool(lane_depth(snap, np.array([[ego.x, ego.y, ego.yaw]]))[0]) and oncoming_traffic(snap, traffic)

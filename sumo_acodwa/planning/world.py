@@ -8,6 +8,7 @@ back. Poses are geometric centres with ENU yaw [rad]; speeds in m/s and rad/s.
 from __future__ import annotations
 
 import math
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -56,6 +57,11 @@ class Snapshot:
     (:class:`~sumo_acodwa.planning.lanes.LaneMap`); the route planners then pay for
     driving against a lane and off the route (``planner.wrong_way_cost``,
     ``planner.off_route_cost``). None: free space, as in the paper.
+
+    ``peers``: the ids of the vehicles of ``moving`` that other egos drive with this planner
+    (a fleet's agents): they run the same rules, so two of them that block each other can
+    agree who goes first (planning/recovery.py, :func:`~sumo_acodwa.planning.recovery.yield_to_peer`);
+    ``ego_id``: the ego's own id (the order's last tie-breaker).
     """
 
     time_s: float
@@ -69,6 +75,8 @@ class Snapshot:
     speed_limit_mps: float = math.inf
     virtual: ShapeSet = field(default_factory=ShapeSet.empty)
     lanes: LaneMap | None = None
+    peers: AbstractSet[str] = frozenset()
+    ego_id: str = ""
 
 
 #: the steps.csv columns a controller's record fills (docs/outputs.md); a controller without a

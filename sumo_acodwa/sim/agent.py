@@ -469,6 +469,7 @@ class EgoAgent:
         self.scene = scene
         self.watch = Watch(scene, net)     # interaction with the traffic, per step (sim/watch.py)
         world.egos.add(ego)
+        scene.peers = world.egos     # the other egos are this planner's too (recovery's yield rule)
         if world.reads is None:
             world.reads = StepReads(c)
         world.reads.clear()   # an earlier simulation on this connection may have ended at this very time

@@ -43,6 +43,7 @@ import contextlib
 import logging
 import math
 from collections.abc import Collection, Iterable, Iterator, Sequence
+from collections.abc import Set as AbstractSet
 from pathlib import Path
 from typing import Any, NamedTuple, TypeAlias
 
@@ -554,6 +555,8 @@ class Scene:
         self.static_vehicles: dict[str, Rect] = {}
         self.off_road_stopped: set[str] = set()  # stopped vehicles beside the road: not obstacles
         self.static_version = 0
+        #: the vehicles other egos of this planner drive (a fleet's agents; the snapshot's ``peers``)
+        self.peers: AbstractSet[str] = frozenset()
         self._static_cache: ShapeSet | None = None
         self.lanes: LaneMap | None = None   # the run's lane map, passed into every snapshot
         self.fixed = self._read_pois_polygons() if fixed is None else fixed
@@ -760,7 +763,7 @@ class Scene:
         ego = EgoState(x, y, yaw, v, w, accel, self.length, self.width)
         return Snapshot(time_s, ego, self.static(), self.moving(), self.area, goal, dt, self.static_version,
                         speed_limit_mps, virtual if virtual is not None else ShapeSet.empty(),
-                        lanes if lanes is not None else self.lanes)
+                        lanes if lanes is not None else self.lanes, self.peers, self.ego_id)
 
     # -- writing -------------------------------------------------------------
     def place(self, x: float, y: float, yaw: float, v: float) -> None:
