@@ -1,4 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
+<!-- merge: a van stands in the right lane AB_0 (front at x = 100); agent a stands behind it with its front-right corner
+     0.28 m from the van's rear, turned 0.3 rad left, its nose 1.1 m over the lane line; agent b stands beside it in AB_1,
+     its front 1.0 m behind a's, 0.11 m from a's side: a cannot go round the van past b, and b cannot pass a's nose
+     without leaving the road. Both drive to (180, -1.6) in AB_1. -->
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
     <vType id="auto" length="4.5" width="1.8" maxSpeed="13.89" accel="2.5" decel="4.5" vClass="passenger" speedFactor="1" color="0,200,0">
         <param key="acodwa" value="1"/>
