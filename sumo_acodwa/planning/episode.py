@@ -71,8 +71,9 @@ class Termination:
       ``recovery.max_attempts``) do not count, and a recovery that gave up ends the episode at once;
     - gap wait: a wait before a pass through the oncoming lane for a gap in the oncoming traffic
       (planning/oncoming.py) counts as progress, but ``traffic.gap_wait_max_s`` of such waits in all
-      end the episode; a wait in a queue (planning/queue.py, bounded by the controller) counts as
-      progress.
+      end the episode; a wait in a queue (planning/queue.py, bounded by the controller) and a yield to
+      another agent in a mutual wait (planning/recovery.py, bounded by ``recovery.yield_max_s``) count
+      as progress.
     """
 
     def __init__(self, run: RunConfig, goal_tolerance_m: float, gap_wait_max_s: float, first: Snapshot,
@@ -118,7 +119,8 @@ class Termination:
         ``recovery_state``: the controller's (planning/recovery.py); ``along``: the number of the
         route being followed and the ego's progress along it [m] (``Controller.progress``); ``wait``: the
         controller's wait reason (``gap:VEHICLE`` while it waits for a gap in the oncoming traffic,
-        ``queue:VEHICLE`` while it stands in a queue behind that vehicle)."""
+        ``queue:VEHICLE`` while it stands in a queue behind that vehicle, ``yield:AGENT`` while it yields to
+        that agent)."""
         if hits:
             self.reason = COLLISION
             return self.reason

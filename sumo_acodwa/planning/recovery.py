@@ -20,6 +20,11 @@ A small state machine whose state appears in every step's trace:
   then ``track``s the route's first ``recovery.track_m`` forward exactly as planned (the DWA,
   which aims at a look-ahead point, cuts the corners of a path threaded through a narrow gap
   and stalls there again); then ``follow`` resumes on the rest;
+- on a stall in a mutual wait with a peer (another agent of this planner, ``Snapshot.peers``) that
+  goes first (:func:`yield_to_peer`, :func:`goes_first`: a deterministic order both compute alike):
+  ``yield``: back straight out of its way (:func:`straight_backup`, up to :data:`PEER_PULLBACK_M`)
+  and stand until it has passed, ``recovery.yield_max_s`` in all, with no attempt spent (wait
+  reason ``yield:<peer>``, which the run's stuck rule counts as progress);
 - after ``max_attempts`` attempts: ``gave_up``, with the reason of the last failure. An
   attempt that gets the car on (``reset_after_m`` driven after it) gives the budget back: a
   field with several narrow places may need an attempt at each of them.
