@@ -12,8 +12,10 @@ import numpy as np
 import pytest
 
 from sumo_acodwa import Fleet
+from sumo_acodwa.drivable import DrivableArea
 from sumo_acodwa.geometry import Rect, ShapeSet
-from sumo_acodwa.planning.recovery import goes_first
+from sumo_acodwa.planning.recovery import goes_first, yield_to_peer
+from sumo_acodwa.planning.world import EgoState, Snapshot
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.scene import front_to_centre
 
@@ -54,6 +56,28 @@ def test_goes_first_is_one_order_for_both():
     assert goes_first(ahead, behind, none) and not goes_first(behind, ahead, none)     # ahead, not the id
     level = ("y", (95.2, -4.8, 0.0), 4.5, 1.8)
     assert goes_first(level, ahead, none) and not goes_first(ahead, level, none)       # level: the smaller id
+
+
+def test_yield_to_peer_only_in_a_mutual_wait_and_only_the_one_that_does_not_go_first():
+    """merge.sumocfg's poses, no SUMO: a (held by the van) yields to b, b yields to nobody; b as a vehicle
+    SUMO drives (not in ``peers``), or b standing behind a rather than beside it (a queue: a is not in
+    its way), is no mutual wait."""
+    van = ShapeSet.from_rects([Rect(97.0, -4.8, 0.0, 6.0, 2.2, id="van")])
+    area = DrivableArea.box(0.0, -6.4, 200.0, 0.0)
+    a = EgoState(91.3, -3.615, 0.3)
+    b = EgoState(90.2, -1.3, 0.0)
+
+    def snap(me: str, ego: EgoState, other: str, o: EgoState, peers=frozenset({"a", "b"}), static=van) -> Snapshot:
+        traffic = ShapeSet.from_rects([Rect(o.x, o.y, o.yaw, o.length, o.width, id=other)])
+        return Snapshot(10.0, ego, static, traffic, area, (180.0, -1.6), peers=peers, ego_id=me)
+
+    assert yield_to_peer(snap("a", a, "b", b), snap("a", a, "b", b).moving) == "b"
+    assert yield_to_peer(snap("b", b, "a", a), snap("b", b, "a", a).moving) == ""
+    human = snap("a", a, "b", b, peers=frozenset({"a"}))
+    assert yield_to_peer(human, human.moving) == ""
+    behind = EgoState(91.3 - 5.2 * math.cos(0.3), -3.615 - 5.2 * math.sin(0.3), 0.3)   # 0.7 m behind a
+    q = snap("q", behind, "a", a, static=ShapeSet.empty())     # without the van a, ahead, would go first
+    assert yield_to_peer(q, q.moving) == ""
 
 
 @pytest.mark.sumo
