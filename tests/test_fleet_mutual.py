@@ -78,6 +78,9 @@ def test_yield_to_peer_only_in_a_mutual_wait_and_only_the_one_that_does_not_go_f
     behind = EgoState(91.3 - 5.2 * math.cos(0.3), -3.615 - 5.2 * math.sin(0.3), 0.3)   # 0.7 m behind a
     q = snap("q", behind, "a", a, static=ShapeSet.empty())     # without the van a, ahead, would go first
     assert yield_to_peer(q, q.moving) == ""
+    facing = EgoState(a.x, a.y, a.yaw + math.pi)                 # a turned to face q: each in the other's way
+    q = snap("q", behind, "a", facing, static=ShapeSet.empty())
+    assert yield_to_peer(q, q.moving) == "a"                      # head to head, level: the smaller id goes
 
 
 @pytest.mark.sumo
