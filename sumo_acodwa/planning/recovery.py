@@ -538,7 +538,7 @@ def yield_to_peer(snap: Snapshot, traffic: ShapeSet, follower: RouteFollower | N
     way = _way_poses(snap, follower)
     grow = 2.0 * STANDING_SIDE_M
     me = ShapeSet.from_rects([Rect(ego.x, ego.y, ego.yaw, ego.length + grow, ego.width + grow, id="ego")])
-    mine = ("", (ego.x, ego.y, ego.yaw), ego.length, ego.width)
+    mine = (snap.ego_id, (ego.x, ego.y, ego.yaw), ego.length, ego.width)
     for k in np.argsort(dist):
         if dist[k] > PEER_NEAR_M:
             break
@@ -550,8 +550,7 @@ def yield_to_peer(snap: Snapshot, traffic: ShapeSet, follower: RouteFollower | N
         pw, pl = _stretched(ppose, float(dims[k, 1]), PEER_WAY_M)
         if not me.rect_overlaps(pw, pl, float(dims[k, 2]))[0, 0]:
             continue          # the car is not in its way: it waits for something else
-        if not goes_first((snap.ego_id, mine[1], mine[2], mine[3]), (pid, ppose, float(dims[k, 1]), float(dims[k, 2])),
-                          snap.static):
+        if not goes_first(mine, (pid, ppose, float(dims[k, 1]), float(dims[k, 2])), snap.static):
             return pid
     return ""
 
