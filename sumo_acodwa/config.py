@@ -272,6 +272,9 @@ class RecoveryConfig:
                             "(planning/queue.py) [m]")
     queue_wait_max_s: float = _f(180.0, 0.0, 1e6, doc="queue waits count as progress up to this long in all; then a "
                                  "car standing in a queue is stalled as any other [s]")
+    yield_max_s: float = _f(30.0, 0.0, 1e6, doc="a car stalled in a mutual wait with another agent of this planner "
+                            "that goes first backs out of its way and stands (wait yield:<agent>, counted as progress, "
+                            "no attempt spent) up to this long in all; 0: never yields (planning/recovery.py) [s]")
 
 
 @dataclass(frozen=True)
@@ -290,6 +293,10 @@ class RunConfig:
                                       "maps its front bumper to, brake for it as for a standing leader (sim/footprint.py)")
     at_goal: str = _f("remove", choices=("remove", "release"), doc="at its goal the ego leaves the network "
                       "(remove), or is handed back to SUMO's driver and drives on along its route (release)")
+    on_stuck: str = _f("remove", choices=("remove", "release", "hold"), doc="an ego that ends stuck (or gap_wait) "
+                       "leaves the network, as SUMO's time-to-teleport takes a stuck car out of the way (remove), is "
+                       "handed back to SUMO's driver (release: it does not see POIs), or stands where it stopped "
+                       "until the end (hold: it blocks every car behind it); summary.csv's end_detail says which")
 
 
 @dataclass(frozen=True)
