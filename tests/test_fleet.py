@@ -218,7 +218,7 @@ def test_a_flows_egos_share_lane_map_and_road_edge_field():
             cm, snap = a.ctrl.costmap, a.snap
             own = ClearanceField.build(snap.area, snap.static, cm.map.field_cell_m,
                                        cm.field_cap(a.ctrl.vehicle(snap)), cm.box, {})
-            assert np.array_equal(own.dist, a.ctrl.field.dist) and own.spec == a.ctrl.field.spec
+            assert np.array_equal(own.dist_slots(), a.ctrl.field.dist_slots()) and own.spec == a.ctrl.field.spec
         fleet.close()
     finally:
         c.close()

@@ -38,7 +38,8 @@ def test_obstacle_part_is_sparse_and_exact():
     """A 40 x 8 m road with two obstacles: the obstacle part holds the zero tile, the cap tile and the
     tiles the obstacles reach within the cap, no others; read back in the field's layout it is the
     capped exact distance to the shapes at every cell centre of the road's tiles, and ``dist`` is the
-    least of it and the road edge, which is the cache's own array."""
+    least of it and the road edge, which is the cache's own array: the first part of ``dist``'s, which
+    holds after it only the tiles the obstacles reach."""
     area = DrivableArea.box(0.0, 0.0, 40.0, 8.0)
     obst = ShapeSet.from_shapes([Disc(8.0, 4.0, 0.5), Disc(30.0, 2.0, 0.8)])
     cache: dict = {}
@@ -54,7 +55,12 @@ def test_obstacle_part_is_sparse_and_exact():
     got = f.obstacle_slots()[f.tile_slots[r // TILE, c // TILE], r % TILE, c % TILE]
     assert np.array_equal(got, exact)
     assert np.array_equal(f.dense("obstacle")[r, c], exact)
-    assert np.array_equal(f.dist, np.minimum(f.obstacle_slots(), f.edge))
+    assert np.array_equal(f.dist_slots(), np.minimum(f.obstacle_slots(), f.edge))
+    # one array for both: the road edge's tiles, then one tile for each tile an obstacle reaches
+    assert f.dist.shape[0] == f.edge.shape[0] + f.obstacle.shape[0] - 2 and np.shares_memory(f.dist, f.edge)
+    assert np.array_equal(f.dist[:f.edge.shape[0]], f.edge)
+    assert np.array_equal(f.lookup(probe := np.array([[8.0, 5.2], [30.0, 4.0], [20.0, 4.0]])),
+                          ClearanceField(f.spec, f.dist_slots(), f.obstacle_slots(), 2.0, f.edge, f.tiles).lookup(probe))
     probe = np.array([[8.0, 5.2], [30.0, 4.0], [20.0, 4.0]])
     assert np.allclose(f.part("obstacle").lookup(probe), [0.7, 1.2, 2.0], atol=0.08)
 
@@ -115,9 +121,10 @@ def test_a_flows_egos_read_one_road_edge_array_and_exact_values():
             exact = np.minimum(static.distance_to_points(xy).min(axis=1), cap)
             slot = f.tile_slots[r // TILE, cc // TILE]
             assert np.array_equal(f.obstacle_slots()[slot, r % TILE, cc % TILE], exact)
-            assert np.array_equal(f.dist[slot, r % TILE, cc % TILE],
+            assert np.array_equal(f.dist_slots()[slot, r % TILE, cc % TILE],
                                   np.minimum(exact, f.edge[slot, r % TILE, cc % TILE]))
-            assert 2 < f.obstacle.shape[0] < 0.2 * f.dist.shape[0]
+            assert 2 < f.obstacle.shape[0] < 0.2 * f.edge.shape[0]
+            assert np.shares_memory(f.dist, f.edge) and f.dist.shape[0] == f.edge.shape[0] + f.obstacle.shape[0] - 2
             grid = a.ctrl.costmap.grid
             assert isinstance(grid, RouteGrid) and grid.clearance is None and grid.source is f
             assert grid.lanes is not None and grid.lanes.tiles is not None

@@ -126,7 +126,7 @@ def test_the_field_and_both_bounds_never_exceed_the_exact_distance_and_the_searc
         # poses near the road edge and the obstacles: where the bounds decide
         poses = np.column_stack([rng.uniform(6, 34, 250), rng.uniform(-4, 6, 250), rng.uniform(-0.6, 0.6, 250)])
         g = np.concatenate([[s.x0, s.y0, s.cell, s.nx, s.ny], f.tiles_flat]).astype(float)
-        flat, eflat = f.flat, f.edge_flat
+        flat, eflat = np.ascontiguousarray(f.dist_slots().reshape(-1)), f.edge_flat   # both in g's tile index
         ex = exact_buckets(f, obstacles)
         edge_only = ClearanceField(s, f.edge, f.edge, f.cap_m, f.edge, f.tiles)
         edge_b = path_clearance(edge_only, poses, L, W, None)

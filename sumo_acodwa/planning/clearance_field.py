@@ -425,26 +425,31 @@ class ClearanceField:
     cells, not its bounding box's. :meth:`dense` and :meth:`window` give ordinary ``(rows, cols)``
     arrays; given ``(ny, nx)`` arrays and no ``tiles`` the field tiles them itself (every tile kept).
 
-    ``dist`` and ``edge`` share ``tiles`` (the kernels read both through it). ``obstacle`` has its
-    own index where ``obstacle_tiles`` is given (:meth:`build`'s): slot 0 the zero tile, slot 1 one
-    tile at the cap for every on-road tile no obstacle reaches within the cap, the others one
-    tile each where one does; a street's parked cars touch a few tiles of its corridor, so the
-    obstacle part holds those, not a copy of the whole field. :meth:`part` reads one part as a
-    field, :meth:`obstacle_slots` gives it in ``tiles``' layout.
+    ``edge`` is read through ``tiles``; ``dist`` through ``dist_tiles`` where given, else ``tiles``.
+    :meth:`build` gives ``dist`` its own index: ``dist`` differs from the road edge only where an
+    obstacle comes within the cap, so its array is the road edge's tiles followed by one tile for
+    each tile an obstacle reaches, and ``edge`` is a view of its first part (one array per field,
+    not a road-edge array and a copy of it). ``obstacle`` has its own index where
+    ``obstacle_tiles`` is given (:meth:`build`'s): slot 0 the zero tile, slot 1 one tile at the cap
+    for every on-road tile no obstacle reaches within the cap, the others one tile each where one
+    does; a street's parked cars touch a few tiles of its corridor, so the obstacle part holds
+    those, not a copy of the whole field. :meth:`part` reads one part as a field,
+    :meth:`obstacle_slots` and :meth:`dist_slots` give those parts in ``tiles``' layout.
     """
 
     spec: GridSpec
-    dist: np.ndarray      # (slots, TILE, TILE) float, min of the two below
+    dist: np.ndarray      # (slots, TILE, TILE) float, min of the two below (slots of ``dist_index``)
     obstacle: np.ndarray  # (slots, TILE, TILE) float, exact distance to the nearest static obstacle (capped)
     cap_m: float
     edge: np.ndarray | None = None   # (slots, TILE, TILE) float, distance to the road edge (capped), None: not kept
     tiles: np.ndarray | None = None  # (nty, ntx) int64: each tile's slot (0: the zero tile)
     obstacle_tiles: np.ndarray | None = None   # (nty, ntx) int64: each tile's slot in ``obstacle``; None: ``tiles``
+    dist_tiles: np.ndarray | None = None       # (nty, ntx) int64: each tile's slot in ``dist``; None: ``tiles``
 
     def __post_init__(self) -> None:
         if self.tiles is None:   # dense (ny, nx) arrays: tile them, every tile allocated
-            if self.obstacle_tiles is not None:
-                raise ValueError("ClearanceField: obstacle_tiles without tiles")
+            if self.obstacle_tiles is not None or self.dist_tiles is not None:
+                raise ValueError("ClearanceField: obstacle_tiles or dist_tiles without tiles")
             for name in ("dist", "obstacle", "edge"):
                 a = getattr(self, name)
                 if a is not None:
@@ -454,13 +459,25 @@ class ClearanceField:
 
     @property
     def cells_allocated(self) -> int:
-        """Cells [-] held per array (the allocated tiles', the zero tile's included)."""
-        return int(self.dist.size)
+        """Cells [-] of the grid's allocated tiles (the zero tile's included): what ``edge`` holds."""
+        return (int(self.tile_slots.max(initial=0)) + 1) * TILE_CELLS
 
     def with_values(self, dist: np.ndarray, obstacle: np.ndarray, edge: np.ndarray | None) -> ClearanceField:
         """A field on the same grid and tiles with other values (``dist`` and ``edge`` in this field's
-        tiled layout, ``obstacle`` in its obstacle part's: :attr:`obstacle_index`)."""
+        tiled layout, ``tiles``, ``obstacle`` in its obstacle part's: :attr:`obstacle_index`)."""
         return ClearanceField(self.spec, dist, obstacle, self.cap_m, edge, self.tiles, self.obstacle_tiles)
+
+    @property
+    def dist_index(self) -> np.ndarray:
+        """The tile index of ``dist`` (its own, or ``tiles``)."""
+        return self.tile_slots if self.dist_tiles is None else self.dist_tiles
+
+    def dist_slots(self) -> np.ndarray:
+        """``dist`` in ``tiles``' layout, ``(slots, TILE, TILE)`` like ``edge`` (allocates it when ``dist``
+        has its own index)."""
+        if self.dist_tiles is None:
+            return self.dist
+        return self.dist[_slot_map(self.tile_slots, self.dist_tiles)]
 
     @property
     def obstacle_index(self) -> np.ndarray:
@@ -472,11 +489,7 @@ class ClearanceField:
         obstacle part has its own index)."""
         if self.obstacle_tiles is None:
             return self.obstacle
-        tiles = self.tile_slots
-        on = tiles > 0
-        own = np.zeros(self.dist.shape[0], np.int64)
-        own[tiles[on]] = self.obstacle_tiles[on]
-        return self.obstacle[own]
+        return self.obstacle[_slot_map(self.tile_slots, self.obstacle_tiles)]
 
     def part(self, which: str) -> ClearanceField:
         """A field reading one of the arrays (``"dist"``, ``"obstacle"``, ``"edge"``) as its whole
@@ -484,8 +497,10 @@ class ClearanceField:
         a = getattr(self, which)
         if a is None:
             raise ValueError(f"ClearanceField.part: the field keeps no {which!r}")
-        tiles = self.obstacle_index if which == "obstacle" else self.tile_slots
-        return ClearanceField(self.spec, a, a, self.cap_m, a, tiles)
+        return ClearanceField(self.spec, a, a, self.cap_m, a, self._index_of(which))
+
+    def _index_of(self, which: str) -> np.ndarray:
+        return self.obstacle_index if which == "obstacle" else (self.dist_index if which == "dist" else self.tile_slots)
 
     def window(self, rs: slice, cs: slice, which: str = "dist") -> np.ndarray:
         """``(rows, cols)`` array of the cells in the row and column slices (within the field) of one of
@@ -493,8 +508,7 @@ class ClearanceField:
         a = getattr(self, which)
         out = np.zeros((max(rs.stop - rs.start, 0), max(cs.stop - cs.start, 0)))
         if out.size:
-            for slot, tr, tc, wr, wc in _tile_windows(self.obstacle_index if which == "obstacle" else self.tile_slots,
-                                                      rs, cs):
+            for slot, tr, tc, wr, wc in _tile_windows(self._index_of(which), rs, cs):
                 out[wr, wc] = a[slot, tr, tc]
         return out
 
@@ -509,8 +523,8 @@ class ClearanceField:
         return self.window(slice(0, self.spec.ny), slice(0, self.spec.nx), which)
 
     def cell_index(self, r: np.ndarray, c: np.ndarray) -> np.ndarray:
-        """Indices into the flat arrays (:attr:`flat`) of cells ``(r, c)`` (in the field)."""
-        return tile_cells(self.tile_slots, self.spec.nx, r, c)
+        """Indices into the flat ``dist`` (:attr:`flat`) of cells ``(r, c)`` (in the field)."""
+        return tile_cells(self.dist_index, self.spec.nx, r, c)
 
     @staticmethod
     def build(area: DrivableArea, obstacles: ShapeSet, cell_m: float, cap_m: float,
@@ -555,11 +569,21 @@ class ClearanceField:
             del patches[key]
         obst, obst_tiles, reached = _obstacle_part(tiles, near, cap_m)
         # the road edge as _edge_field made it: at most cap_m (its upper bound is capped) and 0 on the
-        # border (the border is off its mask), so it is the field's edge as it is, shared with the cache
-        dist = edge.copy()
-        if len(reached):
-            dist[reached] = np.minimum(obst[2:], edge[reached])
-        return ClearanceField(spec, dist, obst, float(cap_m), edge, tiles, obst_tiles)
+        # border (the border is off its mask), so it is the field's edge as it is, shared with the cache;
+        # where no obstacle reaches, dist is that edge: one array, the road edge's tiles and then the
+        # tiles obstacles reach, and the edge (in the cache too) a view of its first part, so that the
+        # field and the cache hold one copy of the road edge
+        if not len(reached):
+            return ClearanceField(spec, edge, obst, float(cap_m), edge, tiles, obst_tiles)
+        n = edge.shape[0]
+        both = np.empty((n + len(reached), TILE, TILE), np.float64)
+        both[:n] = edge
+        np.minimum(obst[2:], edge[reached], out=both[n:])
+        own = np.arange(n, dtype=np.int64)
+        own[reached] = n + np.arange(len(reached))
+        edge = both[:n]
+        cache["edge"] = edge
+        return ClearanceField(spec, both, obst, float(cap_m), edge, tiles, obst_tiles, own[tiles])
 
     def lookup(self, xy: np.ndarray) -> np.ndarray:
         """Lower bound [m] on the clearance of points ``(..., 2)``: ``d(c) - |p - c|``.
@@ -574,13 +598,14 @@ class ClearanceField:
         x, y = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(y, np.float64))
         s = self.spec
         out = np.empty(x.shape)
-        _lookup_many(self.flat, self.tiles_flat, s.x0, s.y0, 1.0 / s.cell, s.cell, s.nx, s.ny, x.reshape(-1),
+        _lookup_many(self.flat, self.dist_tiles_flat, s.x0, s.y0, 1.0 / s.cell, s.cell, s.nx, s.ny, x.reshape(-1),
                      y.reshape(-1), out.reshape(-1))
         return out
 
     @property
     def flat(self) -> np.ndarray:
-        """``dist`` as one C-contiguous row (what the kernels read, see :func:`field_lookup`)."""
+        """``dist`` as one C-contiguous row (what the kernels read, see :func:`field_lookup`, with
+        :attr:`dist_tiles_flat`)."""
         return _flat_view(self.dist)
 
     @property
@@ -590,8 +615,21 @@ class ClearanceField:
 
     @property
     def tiles_flat(self) -> np.ndarray:
-        """The tile index as one C-contiguous int64 row (the kernels' ``tiles``)."""
+        """The tile index as one C-contiguous int64 row (the kernels' ``tiles``; ``edge``'s)."""
         return np.ascontiguousarray(self.tiles, np.int64).reshape(-1)
+
+    @property
+    def dist_tiles_flat(self) -> np.ndarray:
+        """``dist``'s tile index (:attr:`dist_index`) as one C-contiguous int64 row."""
+        return np.ascontiguousarray(self.dist_index, np.int64).reshape(-1)
+
+
+def _slot_map(tiles: np.ndarray, other: np.ndarray) -> np.ndarray:
+    """Per slot of ``tiles``, the slot the same tile has in another index ``other`` (0 for the zero tile)."""
+    on = tiles > 0
+    own = np.zeros(int(tiles.max(initial=0)) + 1, np.int64)
+    own[tiles[on]] = other[on]
+    return own
 
 
 def _flat_view(a: np.ndarray) -> np.ndarray:

@@ -133,9 +133,12 @@ class Costmap:
             fkey = (m.field_cell_m, cap, self.box, id(snap.area), frozenset(obstacle_keys(snap.static)))
             field = sh.setdefault("fields", weakref.WeakValueDictionary()).get(fkey)
         if field is None:
+            edge0 = self._cache.get("edge")
             field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self.box, self._cache)
             if sh is not None:
                 sh["fields"][fkey] = field
+                if sh.get("edge") is edge0 and edge0 is not None:   # the build moved the edge into its field
+                    sh["edge"] = self._cache["edge"]
         if sh is not None and "edge" not in sh:
             sh.update(key=self._cache["key"], tiles=self._cache["tiles"], edge=self._cache["edge"])
         if sh is not None:

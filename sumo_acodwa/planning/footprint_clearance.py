@@ -113,7 +113,9 @@ class _Geometry:
     def __init__(self, field: ClearanceField, length: float, width: float, fp: np.ndarray, spacing: float,
                  obstacles: ShapeSet | None) -> None:
         s = field.spec
-        self.grid = (float(s.x0), float(s.y0), 1.0 / s.cell, float(s.cell), int(s.nx), int(s.ny), field.tiles_flat)
+        box = (float(s.x0), float(s.y0), 1.0 / s.cell, float(s.cell), int(s.nx), int(s.ny))
+        self.grid = (*box, field.dist_tiles_flat)     # dist's index (ClearanceField.dist_index)
+        self.egrid = (*box, field.tiles_flat)         # the road edge's
         self.flat, self.edge = field.flat, field.edge_flat
         self.cap = float(field.cap_m)
         self.cell_loss = s.cell * 0.7072          # a lookup loses at most a cell's half diagonal
@@ -137,7 +139,7 @@ class _Geometry:
         self.disc_r = np.ascontiguousarray(ob.disc_r, np.float64)
 
     def args(self) -> tuple:
-        return (self.flat, self.edge, self.grid, self.cap, self.cell_loss, self.offs, self.outer, self.inner,
+        return (self.flat, self.edge, self.grid, self.egrid, self.cap, self.cell_loss, self.offs, self.outer, self.inner,
                 self.half, self.fp, self.q, self.ffp, self.fsp, self.fq, self.verts, self.edge_ok, self.part_c,
                 self.part_r, self.disc_c, self.disc_r)
 
@@ -259,7 +261,7 @@ def _boundary_bound(flat: np.ndarray, grid: Grid, x: float, y: float, c: float, 
 
 @kernel
 def _exact(x: float, y: float, c: float, s: float, floor: float, R: np.ndarray, parts: np.ndarray, n_parts: int,
-           discs: np.ndarray, n_discs: int, flat: np.ndarray, edge: np.ndarray, grid: Grid, cap: float,
+           discs: np.ndarray, n_discs: int, flat: np.ndarray, edge: np.ndarray, grid: Grid, egrid: Grid, cap: float,
            cell_loss: float, offs: np.ndarray, outer: float, inner: float, half: Half, fp: np.ndarray, q: float,
            ffp: np.ndarray, fsp: float, fq: float, verts: np.ndarray, edge_ok: np.ndarray, part_c: np.ndarray,
            part_r: np.ndarray, disc_c: np.ndarray, disc_r: np.ndarray) -> float:
@@ -288,17 +290,17 @@ def _exact(x: float, y: float, c: float, s: float, floor: float, R: np.ndarray, 
         if a <= floor:
             return floor
     # the road edge: the long-axis bound, lifted by the boundary points where positive
-    lb0 = _centreline(edge, grid, x, y, c, s, offs) - outer
+    lb0 = _centreline(edge, egrid, x, y, c, s, offs) - outer
     if lb0 > 0.0 and lb0 < a:
-        e = _boundary_bound(edge, grid, x, y, c, s, ffp, fq, max(lb0, floor))
+        e = _boundary_bound(edge, egrid, x, y, c, s, ffp, fq, max(lb0, floor))
         return max(floor, min(a, e))
     return max(floor, min(a, lb0))
 
 
 @kernel
 def _exact_many(poses: np.ndarray, cs: np.ndarray, sn: np.ndarray, out: np.ndarray, flat: np.ndarray, edge: np.ndarray,
-                grid: Grid, cap: float, cell_loss: float, offs: np.ndarray, outer: float, inner: float, half: Half,
-                fp: np.ndarray, q: float, ffp: np.ndarray, fsp: float, fq: float, verts: np.ndarray,
+                grid: Grid, egrid: Grid, cap: float, cell_loss: float, offs: np.ndarray, outer: float, inner: float,
+                half: Half, fp: np.ndarray, q: float, ffp: np.ndarray, fsp: float, fq: float, verts: np.ndarray,
                 edge_ok: np.ndarray, part_c: np.ndarray, part_r: np.ndarray, disc_c: np.ndarray,
                 disc_r: np.ndarray) -> None:
     """:func:`_exact` of every pose ``(K, 3)`` (cos ``cs``, sin ``sn`` of its yaw) against every obstacle, into ``out``."""
@@ -306,7 +308,7 @@ def _exact_many(poses: np.ndarray, cs: np.ndarray, sn: np.ndarray, out: np.ndarr
     parts, discs = np.arange(verts.shape[0]), np.arange(disc_c.shape[0])
     for k in range(poses.shape[0]):
         out[k] = _exact(poses[k, 0], poses[k, 1], cs[k], sn[k], -np.inf, R, parts, len(parts), discs, len(discs), flat,
-                        edge, grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok,
+                        edge, grid, egrid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok,
                         part_c, part_r, disc_c, disc_r)
 
 
@@ -328,8 +330,8 @@ def _within_box(centre: np.ndarray, radius: np.ndarray, x_lo: float, x_hi: float
 @kernel
 def _static_rows(r0: int, dr: int, poses: np.ndarray, cs: np.ndarray, sn: np.ndarray, thr: np.ndarray,
                  exact_below: np.ndarray, relevant: np.ndarray, mode: int, out: np.ndarray, flat: np.ndarray,
-                 edge: np.ndarray, grid: Grid, cap: float, cell_loss: float, offs: np.ndarray, outer: float,
-                 inner: float, half: Half, fp: np.ndarray, q: float, ffp: np.ndarray, fsp: float, fq: float,
+                 edge: np.ndarray, grid: Grid, egrid: Grid, cap: float, cell_loss: float, offs: np.ndarray,
+                 outer: float, inner: float, half: Half, fp: np.ndarray, q: float, ffp: np.ndarray, fsp: float, fq: float,
                  verts: np.ndarray, edge_ok: np.ndarray, part_c: np.ndarray, part_r: np.ndarray, disc_c: np.ndarray,
                  disc_r: np.ndarray) -> None:
     """static_clearance, one candidate (row of samples) at a time: rows ``r0, r0 + dr, ...``: the raster
@@ -355,7 +357,7 @@ def _static_rows(r0: int, dr: int, poses: np.ndarray, cs: np.ndarray, sn: np.nda
         if mode == _REFINE_FINE:
             continue
         _exact_in_doubt(row, first, px[ci], py[ci], cs[ci], sn[ci], thr[ci], relevant[ci], R, parts, discs, flat,
-                        edge, grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok,
+                        edge, grid, egrid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok,
                         part_c, part_r, disc_c, disc_r)
 
 
@@ -410,7 +412,8 @@ def _refine_in_doubt(row: np.ndarray, loss: np.ndarray, loss0: float, loss1: flo
 @kernel
 def _exact_in_doubt(row: np.ndarray, first: int, px: np.ndarray, py: np.ndarray, cs: np.ndarray, sn: np.ndarray,
                     t: float, relevant: np.ndarray, R: np.ndarray, parts: np.ndarray, discs: np.ndarray,
-                    flat: np.ndarray, edge: np.ndarray, grid: Grid, cap: float, cell_loss: float, offs: np.ndarray,
+                    flat: np.ndarray, edge: np.ndarray, grid: Grid, egrid: Grid, cap: float, cell_loss: float,
+                    offs: np.ndarray,
                     outer: float, inner: float, half: Half, fp: np.ndarray, q: float, ffp: np.ndarray, fsp: float,
                     fq: float, verts: np.ndarray, edge_ok: np.ndarray, part_c: np.ndarray, part_r: np.ndarray,
                     disc_c: np.ndarray, disc_r: np.ndarray) -> None:
@@ -431,5 +434,5 @@ def _exact_in_doubt(row: np.ndarray, first: int, px: np.ndarray, py: np.ndarray,
     for si in range(first):
         if row[si] < t and relevant[si]:
             row[si] = _exact(px[si], py[si], cs[si], sn[si], row[si], R, parts, n_parts, discs, n_discs, flat, edge,
-                             grid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok,
+                             grid, egrid, cap, cell_loss, offs, outer, inner, half, fp, q, ffp, fsp, fq, verts, edge_ok,
                              part_c, part_r, disc_c, disc_r)

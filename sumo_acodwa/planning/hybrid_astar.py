@@ -388,7 +388,7 @@ def path_clearance(field: ClearanceField, poses: np.ndarray, length_m: float, wi
     pose the search accepts reads at least its margin here. The field's cell values are never above the
     true distances (exact at the centres), so neither is this bound above the rectangle's true distance."""
     fpr = Footprint.of(length_m, width_m, 0.0)
-    base = field.edge if (obstacles is not None and field.edge is not None) else field.dist
+    base = field.edge if (obstacles is not None and field.edge is not None) else field.dist_slots()
     s = field.spec
     g = np.concatenate([[s.x0, s.y0, s.cell, s.nx, s.ny], field.tiles_flat]).astype(float)
     P = np.ascontiguousarray(np.asarray(poses, float).reshape(-1, 3))
@@ -527,7 +527,7 @@ def hybrid_astar(field: ClearanceField, start: tuple[float, float, float],
     gth = float(goal[2]) if len(goal) == 3 else 0.0
     R = turning_radius(veh)
     fpr = Footprint.of(length_m, width_m, margin)
-    flat = np.ascontiguousarray(field.dist.reshape(-1))
+    flat = np.ascontiguousarray(field.dist_slots().reshape(-1))   # in the tile index of g, the road edge's
     s = field.spec
     g = np.concatenate([[s.x0, s.y0, s.cell, s.nx, s.ny], field.tiles_flat]).astype(float)   # + the tile index
     # the clearance cost's reach: samples farther than this beyond the margin cost nothing
