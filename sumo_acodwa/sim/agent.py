@@ -338,6 +338,11 @@ class EgoAgent:
         """Whether the vehicle has not entered the simulation yet."""
         return self._phase == "waiting" and not self.done
 
+    @property
+    def driving(self) -> bool:
+        """Whether the agent has planned its first route and drives (not yet done)."""
+        return self._phase == "driving" and not self.done
+
     # -- the episode ------------------------------------------------------------
     def step(self) -> None:
         """One control step (module doc); once :attr:`done`, only holds a vehicle that ended standing

@@ -47,6 +47,7 @@ from sumo_acodwa.config import Config
 from sumo_acodwa.errors import InputError
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter
 from sumo_acodwa.sim.agent import AUTOMATED_PARAM, EgoAgent, backend_of
+from sumo_acodwa.sim.memory import release_freed
 from sumo_acodwa.sim.scene import moves_pending
 
 log = logging.getLogger(__name__)
@@ -152,6 +153,7 @@ class Fleet:
                 self.vclass[vtype] = c.vehicletype.getVehicleClass(vtype)
             if self.automated(vid):
                 self._add(vid)
+        setting_up = sum(not a.driving for a in self.active.values())
         for vid, a in list(self.active.items()):
             try:
                 a.step()
@@ -172,6 +174,8 @@ class Fleet:
                 del self.active[vid]
                 if a.standing is not None:
                     self._standing[vid] = a
+        if setting_up and sum(not a.driving for a in self.active.values()) < setting_up:
+            release_freed()   # an agent's first route freed its temporaries (sim/memory.py)
         for vid, a in list(self._standing.items()):   # ended standing: held where they stopped
             if vid in self._ids and a.standing is not None:
                 a.keep_standing()
