@@ -154,7 +154,7 @@ class Controller:
         """Make ``plan`` (planned on ``grid``) the one followed."""
         self.follower.follow(plan.route)
         self.server.adopt(plan)
-        self._blocked_at_plan = grid.blocked.copy()
+        self._blocked_at_plan = grid.blocked   # a grid's cells are never changed (a rebuild makes a new grid)
         self.routes_planned += 1
         if self.first_route is None:
             self.first_route = plan.route
