@@ -454,11 +454,21 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
     relevant = t[None, :] <= (dt + 0.5 * stop_time(v, w, veh))[:, None] + t[0] + 1e-9
     clear = static_clearance(field, poses, length, width, fp, sp, thr, exact_below, refine,
                              obstacles if refine == "auto" else None, relevant, (cos_yaw, sin_yaw))
+    gaps = None
+    if dwa.rear_gap_decel_mps2 > 0.0 and moving.n:
+        # vehicles coming from behind its way: gap acceptance instead of their prediction through the ego
+        rear = rear_traffic(moving, moving_dims, ego)
+        if rear.any():
+            gaps = rear_gaps(moving.subset(rear), moving_dims[rear], ego, poses, t, v, dwa)
+            moving, moving_dims = moving.subset(~rear), moving_dims[~rear]
+    clear_static = clear
     clear, held = _moving_clearance(moving, moving_dims, poses, t, clear, length, width, dwa)
     t_free, adm = admissibility(clear, t, v, w, thr[:, 0], dt, veh)
     adm &= _room_for_leaders(moving, moving_dims, ego, poses, t, clear, v, w, thr[:, 0], dt, veh, dwa)
+    if gaps is not None:
+        adm = _gap_accepted(adm, gaps)
     if held is not None:
-        adm = _escape_moving(adm, held[0], held[1], thr, lo)
+        adm = _escape_moving(adm, held[0], held[1], thr, lo, clear_static)
     if dwa.escape_inside and not adm.any() and win.v_lo <= 0.0 and current_clearance < dwa.dist_threshold_m:
         adm = escape_inside(ego, field, obstacles, moving, moving_dims, poses, held, relevant, dwa.clearance_cap_m,
                             dwa.dist_threshold_m)
@@ -553,24 +563,160 @@ def _room_for_leaders(moving: ShapeSet, moving_dims: np.ndarray, ego: EgoState, 
     return admissibility(c, t, v, w, thr, dt, veh)[1]
 
 
+#: the path a vehicle from behind sweeps (:func:`rear_gaps`): its width plus this either side [m]
+REAR_SIDE_M = 0.2
+#: the spacing [m] of the points along a vehicle's predicted path in :func:`rear_gaps`
+REAR_PATH_STEP_M = 1.0
+
+
+def rear_traffic(moving: ShapeSet, moving_dims: np.ndarray, ego: EgoState) -> np.ndarray:
+    """``(K,)`` bool: the vehicles coming from behind the ego its way: in motion (:data:`STANDING_MPS`),
+    heading within :data:`LEADER_YAW_RAD` of the ego's, their front behind the ego's rear along the ego's
+    heading (a vehicle beside the ego is none: it is predicted as every other)."""
+    if moving.n == 0:
+        return np.zeros(0, bool)
+    speed = np.hypot(moving.vel[:, 0], moving.vel[:, 1])
+    head = np.arctan2(moving.vel[:, 1], moving.vel[:, 0])
+    fx = moving.centre[:, 0] + 0.5 * moving_dims[:, 1] * np.cos(head)
+    fy = moving.centre[:, 1] + 0.5 * moving_dims[:, 1] * np.sin(head)
+    front = (fx - ego.x) * math.cos(ego.yaw) + (fy - ego.y) * math.sin(ego.yaw)
+    return (speed >= STANDING_MPS) & (np.abs(wrap_angle(head - ego.yaw)) <= LEADER_YAW_RAD) \
+        & (front < -0.5 * ego.length)
+
+
+def rear_gaps(rear: ShapeSet, rear_dims: np.ndarray, ego: EgoState, poses: np.ndarray, t: np.ndarray,
+              v: np.ndarray, dwa: DWAConfig) -> np.ndarray:
+    """Gap acceptance for the vehicles coming from behind (:func:`rear_traffic`): the slack [m] of each
+    candidate ``(C,)`` (inf: it enters no vehicle's path in front of it).
+
+    Each vehicle is predicted along its path (or straight on) at its speed ``v_f``; its path, ``w/2 +``
+    :data:`REAR_SIDE_M` either side of its centre, is where it drives. A candidate that puts a point of the
+    body into that path ahead of the vehicle's rear (at the first sample that does: it enters the vehicle's
+    lane in front of it) needs the gap ``g`` from the vehicle's front to that point then to hold what the
+    vehicle needs to stay behind the ego, braking, MOBIL's safety criterion for the new follower and
+    SUMO's Krauss safe gap: ``g >= v_f tau + (v_f^2 - v_e^2) / (2 b) + m`` (at least ``m``), ``v_e`` the
+    candidate's speed along the vehicle's path, ``b = dwa.rear_gap_decel_mps2`` (a comfortable braking),
+    ``tau = dwa.rear_gap_reaction_s``, ``m = dwa.rear_gap_margin_m``; the slack is ``g`` less that. A vehicle whose path the body is in already (the ego is in its lane in
+    front of it) sets no condition: it is its driver's to keep its distance, as SUMO's drivers do behind a
+    leader."""
+    C = poses.shape[0]
+    slack = np.full(C, np.inf)
+    if rear.n == 0:
+        return slack
+    b = dwa.rear_gap_decel_mps2
+    speed = np.hypot(rear.vel[:, 0], rear.vel[:, 1])
+    far = speed * dwa.rear_gap_reaction_s + speed * speed / (2.0 * b) + dwa.rear_gap_margin_m
+    dtp = REAR_PATH_STEP_M / float(speed.max())
+    t_end = float(t[-1]) + float(np.max((far + rear_dims[:, 1] + ego.length) / speed)) + dtp
+    tau = np.arange(0.0, t_end + dtp, dtp)
+    path = rear.centre[:, None, :] + rear.motion(tau)[..., :2]                  # (K, M, 2)
+    fp = np.ascontiguousarray(footprint_points(ego.length, ego.width, 1.0)[0], np.float64)
+    here = np.array([[[ego.x, ego.y, ego.yaw]]])
+    poses, t, v = (np.ascontiguousarray(a, np.float64) for a in (poses, t, v))
+    for k in range(rear.n):
+        vk = float(speed[k])
+        args = (np.ascontiguousarray(path[k]), dtp, vk, float(rear_dims[k, 1]), 0.5 * float(rear_dims[k, 2]) + REAR_SIDE_M,
+                fp)
+        g_now = np.full(1, np.inf)
+        _rear_gap_kernel(here, np.zeros(1), np.zeros(1), *args, g_now, np.zeros(1))
+        if np.isfinite(g_now[0]):
+            continue          # the body is in its path already: its driver keeps the distance
+        g, ve = np.full(C, np.inf), np.zeros(C)
+        _rear_gap_kernel(poses, t, v, *args, g, ve)
+        ok = np.isfinite(g)
+        m = dwa.rear_gap_margin_m
+        need = np.maximum(m, vk * dwa.rear_gap_reaction_s + (vk * vk - ve * ve) / (2.0 * b) + m)
+        slack = np.minimum(slack, np.where(ok, g - need, np.inf))
+    return slack
+
+
+@kernel
+def _rear_gap_kernel(poses: np.ndarray, t: np.ndarray, v: np.ndarray, path: np.ndarray, dtp: float, vk: float,
+                     lk: float, half: float, fp: np.ndarray, gap: np.ndarray, along_v: np.ndarray) -> None:
+    """:func:`rear_gaps` for one vehicle on its path ``path (M, 2)`` (its centre every ``dtp`` seconds at
+    speed ``vk``, length ``lk``, ``half`` the path's half width): per candidate, at the first sample whose
+    body points ``fp (F, 2)`` lie in the path ahead of the vehicle's rear, the gap from its front [m] into
+    ``gap`` (it stays inf for a candidate that enters no path) and the candidate's speed along the path
+    into ``along_v``."""
+    C, S = poses.shape[0], poses.shape[1]
+    M = path.shape[0]
+    for c in range(C):
+        for s in range(S):
+            x, y, yaw = poses[c, s, 0], poses[c, s, 1], poses[c, s, 2]
+            # the path's segment nearest the pose's centre (the first and last go on straight)
+            best, bi = np.inf, 0
+            for m in range(M - 1):
+                dx, dy = path[m + 1, 0] - path[m, 0], path[m + 1, 1] - path[m, 1]
+                l2 = dx * dx + dy * dy
+                if l2 < 1e-12:
+                    continue
+                u = min(max(((x - path[m, 0]) * dx + (y - path[m, 1]) * dy) / l2, 0.0), 1.0)
+                d = (x - path[m, 0] - u * dx) ** 2 + (y - path[m, 1] - u * dy) ** 2
+                if d < best:
+                    best, bi = d, m
+            if not np.isfinite(best):
+                continue
+            dx, dy = path[bi + 1, 0] - path[bi, 0], path[bi + 1, 1] - path[bi, 1]
+            seg = math.hypot(dx, dy)
+            ux, uy = dx / seg, dy / seg
+            ox, oy = path[bi, 0], path[bi, 1]
+            cy, sy = math.cos(yaw), math.sin(yaw)
+            g = np.inf
+            for j in range(fp.shape[0]):
+                px = x + cy * fp[j, 0] - sy * fp[j, 1]
+                py = y + sy * fp[j, 0] + cy * fp[j, 1]
+                if abs(-(px - ox) * uy + (py - oy) * ux) >= half:
+                    continue
+                along = (px - ox) * ux + (py - oy) * uy
+                gj = vk * ((bi + along / seg) * dtp - t[s]) - 0.5 * lk    # from the vehicle's front [m]
+                if gj >= -lk:     # (behind its rear the ego follows it)
+                    g = min(g, gj)
+            if np.isfinite(g):
+                gap[c] = g
+                along_v[c] = max(0.0, v[c] * (cy * ux + sy * uy))
+                break
+
+
+def _gap_accepted(adm: np.ndarray, comfort: np.ndarray) -> np.ndarray:
+    """Eq 5's admissible set ``adm (C,)`` restricted to the candidates whose gaps to the vehicles from
+    behind hold at their comfortable braking (:func:`rear_gaps`). When none does (a vehicle came into sight
+    as the car pulled out past a parked car, too late to stop short of it without entering its path), none
+    is admissible: the car brakes (planning/safety.py), as a driver does who sees a car coming in the
+    mirror, rather than cutting in at that car's hard braking."""
+    return adm & (comfort >= 0.0)
+
+
 def _escape_moving(adm: np.ndarray, clear_held: np.ndarray, all_t: np.ndarray, thr: np.ndarray,
-                   lo: float) -> np.ndarray:
+                   lo: float, clear_static: np.ndarray | None = None) -> np.ndarray:
     """Eq 5's admissible set ``adm (C,)`` restricted for the obstacles in motion (``clear_held``,
     ``all_t`` of :func:`_moving_clearance`; ``thr (C, 1)`` each candidate's threshold, ``lo`` the
-    hard minimum): braking does not keep a car that drives at the ego away."""
+    hard minimum): braking does not keep a car that drives at the ego away.
+
+    An escape is a way the car can drive: with ``clear_static (C, S)`` (the clearance bound to the static
+    obstacles and the road's edge over the rollout; the end pose's over the hold) a candidate whose arc
+    runs off the road or into a parked car within the horizon is hit there as by a vehicle. Without it,
+    a car pulling out past a parked car, whose every arc crosses the centre line within the horizon,
+    found "clear" only the arcs that cross the oncoming lanes before the oncoming car comes and end
+    beyond the kerb, and took them step after step into the oncoming lanes (traffic field 89029)."""
     hit = clear_held < thr
+    worst_static = np.zeros(len(adm))
+    if clear_static is not None:
+        H = clear_held.shape[1] - clear_static.shape[1]
+        st = np.concatenate([clear_static, np.repeat(clear_static[:, -1:], H, axis=1)], axis=1)
+        hit |= st < 0.0
+        worst_static = st.min(axis=1)
     t_hit = np.where(hit.any(axis=1), all_t[np.argmax(hit, axis=1)], np.inf)
     # the least clearance to the moving obstacles over the rollout and the held end pose
     worst = clear_held.min(axis=1)
     if (adm & np.isinf(t_hit)).any():
         # some candidates stay clear of every moving obstacle's predicted path over the whole
-        # horizon: only those
+        # horizon (and on the road): only those
         return adm & np.isinf(t_hit)
-    if (adm & (worst >= lo)).any():
+    if (adm & (worst >= lo) & (worst_static >= 0.0)).any():
         # none keeps the threshold, some keep the hard minimum: those, closer but no contact
         # (a car creeping across a lane into an approaching car's path at 0.05 m/s kept its
         # contact as late as standing did, and standing kept 0.38 m: dynamic, 2026-12-15)
-        return adm & (worst >= lo)
+        return adm & (worst >= lo) & (worst_static >= 0.0)
     if adm.any():
         # no escape within one window: keep the candidates that put the contact off longest
         # (they turn away most), so the next windows can turn further
