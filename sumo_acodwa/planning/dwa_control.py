@@ -150,9 +150,15 @@ def guarded(ev: dwa.Evaluation, guard: dwa.OscillationGuard) -> dwa.Evaluation:
 def safe_command(ev: dwa.Evaluation, scores: np.ndarray, inp: ControlInput, cfg: DWAConfig) -> tuple[float, float, bool]:
     """The best-scored candidate of ``ev`` that exact geometry confirms (planning/safety.py), or the
     emergency braking command: (v, w, braking)."""
-    k = safety.select(ev, scores, inp.snap, inp.moving, inp.veh, cfg.verify_candidates)
+    moving, mdims = inp.moving, inp.moving_dims
+    if cfg.rear_gap_decel_mps2 > 0.0 and moving.n:
+        # a vehicle coming from behind its way is its driver's to keep clear of, as in the window (dwa.rear_gaps):
+        # braking away from its prediction through the car would steer into the next lane or the oncoming one
+        keep = ~dwa.rear_traffic(moving, mdims, inp.snap.ego)
+        moving, mdims = moving.subset(keep), mdims[keep]
+    k = safety.select(ev, scores, inp.snap, moving, inp.veh, cfg.verify_candidates)
     if k < 0:
-        v, w = safety.emergency(ev, inp.snap, inp.moving, inp.moving_dims, inp.veh, inp.field, cfg)
+        v, w = safety.emergency(ev, inp.snap, moving, mdims, inp.veh, inp.field, cfg)
         return v, w, True
     return float(ev.v[k]), float(ev.w[k]), False
 
