@@ -142,14 +142,15 @@ class DWAConfig:
     verify_candidates: int = _f(32, 1, 100000, doc="best candidates checked with exact geometry before one is sent")
     escape_inside: bool = _f(True, doc="a car standing inside the distance threshold with no admissible candidate may "
                              "take the candidates that bring it nearer to nothing (clearance non-decreasing, never a contact)")
-    rear_gap_decel_mps2: float = _f(2.5, 0.0, 20.0, doc="gap acceptance for a vehicle coming from behind the ego's way: "
-                                    "a candidate that puts the body into its path is admissible only where it could "
+    rear_gap_decel_mps2: float = _f(4.0, 0.0, 20.0, doc="gap acceptance for a vehicle coming from behind the ego's way: "
+                                    "a candidate that puts the body into its lane is admissible only where it could "
                                     "stay behind braking at this deceleration (its reaction, its stopping distance less "
-                                    "the ego's and rear_gap_margin_m within the gap); the vehicle is no reason to escape "
-                                    "either way, and a vehicle behind the ego in its path is its own driver's; 0 disables "
-                                    "(every vehicle is predicted at its speed through the ego) [m/s^2]")
-    rear_gap_reaction_s: float = _f(1.0, 0.0, 10.0, doc="the reaction time of a vehicle from behind in the gap "
-                                    "acceptance (dwa.rear_gap_decel_mps2; SUMO's default tau) [s]")
+                                    "the ego's and rear_gap_margin_m within the gap; MOBIL's safe braking, 4 m/s^2); "
+                                    "the vehicle is no reason to escape either way, and a vehicle behind the ego in its "
+                                    "lane is its own driver's; 0 disables (every vehicle is predicted at its speed "
+                                    "through the ego) [m/s^2]")
+    rear_gap_reaction_s: float = _f(0.5, 0.0, 10.0, doc="the reaction time of a vehicle from behind in the gap "
+                                    "acceptance (dwa.rear_gap_decel_mps2) [s]")
     rear_gap_margin_m: float = _f(2.5, 0.0, 50.0, doc="the gap a vehicle from behind keeps to the ego when it has "
                                   "braked (dwa.rear_gap_decel_mps2; SUMO's default minGap) [m]")
 

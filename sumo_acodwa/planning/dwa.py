@@ -563,8 +563,9 @@ def _room_for_leaders(moving: ShapeSet, moving_dims: np.ndarray, ego: EgoState, 
     return admissibility(c, t, v, w, thr, dt, veh)[1]
 
 
-#: the path a vehicle from behind sweeps (:func:`rear_gaps`): its width plus this either side [m]
-REAR_SIDE_M = 0.2
+#: the lane a vehicle from behind drives in (:func:`rear_gaps`): its width plus this either side [m] (a 3.2 m
+#: lane for a 1.8 m car: SUMO's drivers brake for the ego's body over their lane, not only in their way)
+REAR_SIDE_M = 0.7
 #: the spacing [m] of the points along a vehicle's predicted path in :func:`rear_gaps`
 REAR_PATH_STEP_M = 1.0
 
@@ -586,23 +587,27 @@ def rear_traffic(moving: ShapeSet, moving_dims: np.ndarray, ego: EgoState) -> np
 
 def rear_gaps(rear: ShapeSet, rear_dims: np.ndarray, ego: EgoState, poses: np.ndarray, t: np.ndarray,
               v: np.ndarray, dwa: DWAConfig) -> np.ndarray:
-    """Gap acceptance for the vehicles coming from behind (:func:`rear_traffic`): the slack [m] of each
-    candidate ``(C,)`` (inf: it enters no vehicle's path in front of it).
+    """``(C,)`` bool: the candidates the vehicles coming from behind (:func:`rear_traffic`) accept in front
+    of them.
 
-    Each vehicle is predicted along its path (or straight on) at its speed ``v_f``; its path, ``w/2 +``
-    :data:`REAR_SIDE_M` either side of its centre, is where it drives. A candidate that puts a point of the
-    body into that path ahead of the vehicle's rear (at the first sample that does: it enters the vehicle's
-    lane in front of it) needs the gap ``g`` from the vehicle's front to that point then to hold what the
-    vehicle needs to stay behind the ego, braking, MOBIL's safety criterion for the new follower and
-    SUMO's Krauss safe gap: ``g >= v_f tau + (v_f^2 - v_e^2) / (2 b) + m`` (at least ``m``), ``v_e`` the
-    candidate's speed along the vehicle's path, ``b = dwa.rear_gap_decel_mps2`` (a comfortable braking),
-    ``tau = dwa.rear_gap_reaction_s``, ``m = dwa.rear_gap_margin_m``; the slack is ``g`` less that. A vehicle whose path the body is in already (the ego is in its lane in
-    front of it) sets no condition: it is its driver's to keep its distance, as SUMO's drivers do behind a
-    leader."""
+    Each vehicle is predicted along its path (or straight on) at its speed ``v_f``; its lane is the strip
+    ``w/2 +`` :data:`REAR_SIDE_M` either side of its centre's path. A candidate that puts a point of the
+    body into that lane ahead of the vehicle's rear (at the first sample that does: it enters the lane in
+    front of the vehicle) is accepted when the gap ``g`` from the vehicle's front to that point then holds
+    what the vehicle needs to stay behind the ego braking comfortably, MOBIL's safety criterion for the new
+    follower and SUMO's Krauss safe gap: ``g >= v_f tau + (v_f^2 - v_e^2) / (2 b) + m`` (at least ``m``),
+    ``v_e`` the candidate's speed along the vehicle's path, ``b = dwa.rear_gap_decel_mps2``, ``tau =
+    dwa.rear_gap_reaction_s``, ``m = dwa.rear_gap_margin_m``.
+
+    A car with part of its body over that lane already (a lane change begun before the vehicle came into
+    sight) is also accepted on candidates that go no deeper into it over the whole rollout: without the
+    gap it stays or pulls back, and the vehicle passes. A car with its centre in that lane is in front of the vehicle in its
+    lane: the vehicle sets no condition, it is its driver's to keep the distance, as SUMO's drivers do
+    behind a leader."""
     C = poses.shape[0]
-    slack = np.full(C, np.inf)
+    ok = np.ones(C, bool)
     if rear.n == 0:
-        return slack
+        return ok
     b = dwa.rear_gap_decel_mps2
     speed = np.hypot(rear.vel[:, 0], rear.vel[:, 1])
     far = speed * dwa.rear_gap_reaction_s + speed * speed / (2.0 * b) + dwa.rear_gap_margin_m
@@ -613,31 +618,36 @@ def rear_gaps(rear: ShapeSet, rear_dims: np.ndarray, ego: EgoState, poses: np.nd
     fp = np.ascontiguousarray(footprint_points(ego.length, ego.width, 1.0)[0], np.float64)
     here = np.array([[[ego.x, ego.y, ego.yaw]]])
     poses, t, v = (np.ascontiguousarray(a, np.float64) for a in (poses, t, v))
+    m = dwa.rear_gap_margin_m
     for k in range(rear.n):
         vk = float(speed[k])
-        args = (np.ascontiguousarray(path[k]), dtp, vk, float(rear_dims[k, 1]), 0.5 * float(rear_dims[k, 2]) + REAR_SIDE_M,
-                fp)
-        g_now = np.full(1, np.inf)
-        _rear_gap_kernel(here, np.zeros(1), np.zeros(1), *args, g_now, np.zeros(1))
-        if np.isfinite(g_now[0]):
-            continue          # the body is in its path already: its driver keeps the distance
-        g, ve = np.full(C, np.inf), np.zeros(C)
-        _rear_gap_kernel(poses, t, v, *args, g, ve)
-        ok = np.isfinite(g)
-        m = dwa.rear_gap_margin_m
+        args = (np.ascontiguousarray(path[k]), dtp, vk, float(rear_dims[k, 1]), 0.5 * float(rear_dims[k, 2])
+                + REAR_SIDE_M, fp)
+        now = np.full((4, 1), np.nan)
+        _rear_gap_kernel(here, np.zeros(1), np.zeros(1), *args, now)
+        if now[3, 0] > 0.0:
+            continue          # its centre in the lane: in front of it, its driver keeps the distance
+        out = np.full((4, C), np.nan)
+        _rear_gap_kernel(poses, t, v, *args, out)
+        gap, ve, depth = out[0], out[1], out[2]
+        enters = np.isfinite(gap)
         need = np.maximum(m, vk * dwa.rear_gap_reaction_s + (vk * vk - ve * ve) / (2.0 * b) + m)
-        slack = np.minimum(slack, np.where(ok, g - need, np.inf))
-    return slack
+        fine = ~enters | (np.where(enters, gap, 0.0) >= need)
+        if np.isfinite(now[2, 0]):    # partly in its lane already: or no deeper
+            fine |= np.where(np.isfinite(depth), depth, 0.0) <= now[2, 0] + 1e-3
+        ok &= fine
+    return ok
 
 
 @kernel
 def _rear_gap_kernel(poses: np.ndarray, t: np.ndarray, v: np.ndarray, path: np.ndarray, dtp: float, vk: float,
-                     lk: float, half: float, fp: np.ndarray, gap: np.ndarray, along_v: np.ndarray) -> None:
+                     lk: float, half: float, fp: np.ndarray, out: np.ndarray) -> None:
     """:func:`rear_gaps` for one vehicle on its path ``path (M, 2)`` (its centre every ``dtp`` seconds at
-    speed ``vk``, length ``lk``, ``half`` the path's half width): per candidate, at the first sample whose
-    body points ``fp (F, 2)`` lie in the path ahead of the vehicle's rear, the gap from its front [m] into
-    ``gap`` (it stays inf for a candidate that enters no path) and the candidate's speed along the path
-    into ``along_v``."""
+    speed ``vk``, length ``lk``; ``half`` the lane's half width). Per candidate ``c`` into ``out[:, c]``
+    (nan where none): at the first sample whose body points ``fp (F, 2)`` lie in the lane ahead of the
+    vehicle's rear, the gap from its front [m] (row 0) and the candidate's speed along the path (row 1);
+    the deepest any point lies inside the lane's edge over all samples (row 2); 1 where the pose's centre
+    lies in the lane at the first sample (row 3)."""
     C, S = poses.shape[0], poses.shape[1]
     M = path.shape[0]
     for c in range(C):
@@ -660,30 +670,35 @@ def _rear_gap_kernel(poses: np.ndarray, t: np.ndarray, v: np.ndarray, path: np.n
             seg = math.hypot(dx, dy)
             ux, uy = dx / seg, dy / seg
             ox, oy = path[bi, 0], path[bi, 1]
+            if s == 0 and abs(-(x - ox) * uy + (y - oy) * ux) < half:
+                out[3, c] = 1.0
             cy, sy = math.cos(yaw), math.sin(yaw)
-            g = np.inf
+            g, deep = np.inf, -np.inf
             for j in range(fp.shape[0]):
                 px = x + cy * fp[j, 0] - sy * fp[j, 1]
                 py = y + sy * fp[j, 0] + cy * fp[j, 1]
-                if abs(-(px - ox) * uy + (py - oy) * ux) >= half:
+                inside = half - abs(-(px - ox) * uy + (py - oy) * ux)
+                if inside <= 0.0:
                     continue
                 along = (px - ox) * ux + (py - oy) * uy
                 gj = vk * ((bi + along / seg) * dtp - t[s]) - 0.5 * lk    # from the vehicle's front [m]
                 if gj >= -lk:     # (behind its rear the ego follows it)
                     g = min(g, gj)
+                    deep = max(deep, inside)
             if np.isfinite(g):
-                gap[c] = g
-                along_v[c] = max(0.0, v[c] * (cy * ux + sy * uy))
-                break
+                if np.isnan(out[0, c]):
+                    out[0, c] = g
+                    out[1, c] = max(0.0, v[c] * (cy * ux + sy * uy))
+                if np.isnan(out[2, c]) or deep > out[2, c]:
+                    out[2, c] = deep
 
 
-def _gap_accepted(adm: np.ndarray, comfort: np.ndarray) -> np.ndarray:
-    """Eq 5's admissible set ``adm (C,)`` restricted to the candidates whose gaps to the vehicles from
-    behind hold at their comfortable braking (:func:`rear_gaps`). When none does (a vehicle came into sight
-    as the car pulled out past a parked car, too late to stop short of it without entering its path), none
-    is admissible: the car brakes (planning/safety.py), as a driver does who sees a car coming in the
-    mirror, rather than cutting in at that car's hard braking."""
-    return adm & (comfort >= 0.0)
+def _gap_accepted(adm: np.ndarray, accepted: np.ndarray) -> np.ndarray:
+    """Eq 5's admissible set ``adm (C,)`` restricted to the candidates the vehicles from behind accept
+    (:func:`rear_gaps`). When none is (a vehicle came into sight as the car pulled out past a parked car,
+    too late to stop short of its lane), none is admissible: the car brakes (planning/safety.py), as a
+    driver does who sees a car coming in the mirror, rather than cutting in at that car's hard braking."""
+    return adm & accepted
 
 
 def _escape_moving(adm: np.ndarray, clear_held: np.ndarray, all_t: np.ndarray, thr: np.ndarray,

@@ -1,0 +1,162 @@
+"""Vehicles coming from behind (planning/dwa.py: :func:`~sumo_acodwa.planning.dwa.rear_traffic`,
+:func:`~sumo_acodwa.planning.dwa.rear_gaps`): gap acceptance before the ego's body enters their lane, no
+escape from their prediction through the ego; the escape from moving vehicles keeps to the road."""
+
+from __future__ import annotations
+
+import csv
+import gzip
+import math
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sumo_acodwa.config import Config
+from sumo_acodwa.drivable import DrivableArea
+from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.planning import dwa
+from sumo_acodwa.planning.clearance_field import ClearanceField
+from sumo_acodwa.planning.world import EgoState
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "tests" / "data" / "follower"
+L, W = 4.5, 1.8
+
+
+def _car(vid: str, x: float, y: float, speed: float, yaw: float = 0.0) -> Rect:
+    return Rect(x, y, yaw, L, W, speed * math.cos(yaw), speed * math.sin(yaw), id=vid, kind="vehicle")
+
+
+def _rollouts(ego: EgoState, v: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    t = np.linspace(0.1, 3.0, 30)
+    return dwa.rollout_poses(ego.x, ego.y, ego.yaw, v, w, t), t
+
+
+def test_who_comes_from_behind():
+    """Behind the ego its way and moving: a car 30 m back in the next lane, one in the ego's lane; not a car
+    beside the ego, an oncoming one, nor one standing."""
+    ego = EgoState(50.0, -4.8, 0.0, 5.0, 0.0, length=L, width=W)
+    cars = [_car("next", 20.0, -1.6, 14.0), _car("own", 40.0, -4.8, 10.0), _car("beside", 48.0, -1.6, 14.0),
+            _car("oncoming", 20.0, 1.6, 14.0, math.pi), _car("standing", 30.0, -1.6, 0.0)]
+    moving = ShapeSet.from_shapes(cars)
+    assert dwa.rear_traffic(moving, np.array([[c.yaw, L, W] for c in cars]), ego).tolist() == \
+        [True, True, False, False, False]
+
+
+def test_a_lane_change_needs_the_gap_the_car_from_behind_brakes_in():
+    """The ego at 5 m/s in the outer lane (y = -4.8), a car in the inner lane (y = -1.6) at 14 m/s: the
+    candidates that turn into the inner lane are accepted only when the car is far enough back to stay
+    behind braking at dwa.rear_gap_decel_mps2 (about 14 * 0.5 + (14^2 - 5^2) / 8 + 2.5 = 31 m from its
+    front to the ego's body); keeping the lane is accepted always; with the ego's centre in the inner lane
+    the car is its driver's, nothing is refused."""
+    cfg = Config().dwa
+    ego = EgoState(50.0, -4.8, 0.0, 5.0, 0.0, length=L, width=W)
+    v = np.full(3, 5.0)
+    w = np.array([0.0, 0.25, 0.5])              # straight on, gently and sharply towards the inner lane
+    poses, t = _rollouts(ego, v, w)
+    assert poses[0, :, 1].max() < -4.7 and poses[1:, -1, 1].min() > -3.2   # the turns reach the inner lane
+
+    def accepted(x_rear: float, ego_: EgoState = ego, poses_: np.ndarray = poses) -> list[bool]:
+        rear = ShapeSet.from_shapes([_car("r", x_rear, -1.6, 14.0)])
+        return dwa.rear_gaps(rear, np.array([[0.0, L, W]]), ego_, poses_, t, v, cfg).tolist()
+
+    assert accepted(20.0) == [True, False, False]          # 30 m back: it would brake harder than 4 m/s^2
+    assert accepted(-30.0) == [True, True, True]           # 80 m back: room to spare
+    # the ego in the inner lane already, the car behind it there: its driver keeps the distance
+    inner = EgoState(50.0, -1.8, 0.0, 5.0, 0.0, length=L, width=W)
+    p_in, _ = _rollouts(inner, v, -w)
+    assert accepted(40.0, inner, p_in) == [True, True, True]
+
+
+def test_a_car_from_behind_in_the_lane_leaves_the_window_as_it_is():
+    """A two-way street of two lanes each way, the ego in the inner lane at 6 m/s, a car coming up behind it
+    in that lane at 14 m/s, 10 m from its rear: it is the follower's to brake (SUMO's drivers do). The window
+    is the one without that car: the same admissible set, and the best arc stays in the lane."""
+    cfg = Config()
+    area = DrivableArea.box(-20.0, -6.4, 200.0, 6.4)
+    field = ClearanceField.build(area, ShapeSet.empty(), 0.1, 3.2)
+    ego = EgoState(50.0, -1.6, 0.0, 6.0, 0.0, length=L, width=W)
+
+    def ev(moving: ShapeSet) -> dwa.Evaluation:
+        dims = np.array([[0.0, L, W]] * moving.n).reshape(-1, 3)
+        return dwa.evaluate(ego, field, moving, dims, (80.0, -1.6), 0.1, cfg.vehicle, cfg.dwa,
+                            cfg.dwa.heading_time_s, 3.0, min_clearance=cfg.map.min_clearance_m,
+                            obstacles=ShapeSet.empty())
+
+    behind = ev(ShapeSet.from_shapes([_car("behind", 35.0, -1.6, 14.0)]))
+    alone = ev(ShapeSet.empty())
+    assert np.array_equal(behind.admissible, alone.admissible) and behind.admissible.any()
+    best = int(np.argmax(behind.scores(np.array([0.6, 0.25, 0.15]))))
+    assert np.abs(behind.poses[best, :, 1] + 1.6).max() < 1.0          # the chosen arc stays in the lane
+
+
+def test_an_escape_does_not_run_off_the_road():
+    """Every arc of the window crosses the line where the moving car's path lies: the ones that cross it
+    before the car comes and end beyond the road's edge are no escape (field 89029: taken step after step,
+    they led across both oncoming lanes); with the static clearance in the hit test they are hit there."""
+    adm = np.ones(3, bool)
+    all_t = np.linspace(0.1, 6.0, 60)
+    thr = np.full((3, 1), 0.5)
+    held = np.full((3, 60), 3.0)
+    held[0, 20:] = 0.0                # arc 0: in the car's path from 2 s on (the gentle one)
+    held[1, 35:] = 0.0                # arc 1: from 3.5 s on
+    static = np.full((3, 30), 2.0)    # arc 2: clear of the car, off the road from 1.5 s on
+    static[2, 15:] = -0.5
+    assert dwa._escape_moving(adm, held, all_t, thr, 0.2).tolist() == [False, False, True]
+    # with the road: nothing clears both; the one that puts the contact off longest
+    assert dwa._escape_moving(adm, held, all_t, thr, 0.2, static).tolist() == [False, True, False]
+
+
+def _fcd(path: Path) -> dict[str, list[tuple[float, float, float, float, float]]]:
+    """Per vehicle: (time, x, y, speed, angle [deg]) of SUMO's FCD output (front bumper positions)."""
+    out: dict[str, list[tuple[float, float, float, float, float]]] = {}
+    with gzip.open(path) as fh:
+        for _, el in ET.iterparse(fh):
+            if el.tag == "timestep":
+                t = float(el.get("time"))
+                for v in el:
+                    out.setdefault(v.get("id"), []).append((t, float(v.get("x")), float(v.get("y")),
+                                                            float(v.get("speed")), float(v.get("angle"))))
+                el.clear()
+    return out
+
+
+@pytest.mark.sumo
+def test_sumo_a_car_from_behind_as_the_ego_pulls_out_past_parked_cars(tmp_path):
+    """Two lanes each way, three cars parked in the ego's outer lane; as the ego pulls out past them, a
+    car comes into sight 40 m behind in the inner lane at the speed limit, and an oncoming car approaches
+    in the inner oncoming lane. The ego stays out of the oncoming lanes throughout, touches nothing, goes
+    into the inner lane only when the car from behind is not driving up on it, and reaches the goal. On
+    main's code (ff4adf5) the escape from that car's prediction through the ego (and the oncoming car's)
+    took the ego 4.3 m across the centre line, 5.5 s in the oncoming lanes."""
+    from sumo_acodwa.sim.cosim import RunOptions, run_scenario
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from traffic import judge_run
+
+    out = tmp_path / "run"
+    out.mkdir()
+    res = run_scenario(RunOptions(DATA / "street2.sumocfg", out, plot=False,
+                                  sumo_args=["--fcd-output", str(out / "fcd.xml.gz"), "--fcd-output.acceleration",
+                                             "true"]), Config())
+    assert res.summary["end_reason"] == "goal" and not res.summary["collision"]
+    with open(out / "steps.csv", newline="") as fh:
+        steps = list(csv.DictReader(fh))
+    assert all(r["in_oncoming"] == "0" and r["wrong_way"] == "0" for r in steps)
+    for r in steps:      # the whole body on the own side of the centre line (y = 0)
+        x, y, yaw = float(r["x_m"]), float(r["y_m"]), float(r["yaw_rad"])
+        corners = y + np.array([1, 1, -1, -1]) * 0.5 * L * math.sin(yaw) \
+            + np.array([1, -1, 1, -1]) * 0.5 * W * math.cos(yaw)
+        assert corners.max() < 0.0
+    fcd = _fcd(out / "fcd.xml.gz")
+    fast = {round(t, 1): (x, s) for t, x, _, s, _ in fcd["fast"]}
+    # the first step with the centre in the inner lane (over y = -3.2): the car from behind ahead of the ego,
+    # standing, or far enough back to brake comfortably (main's code: 21 m at 12.9 m/s)
+    first = next(r for r in steps if float(r["y_m"]) > -3.2)
+    t, x = round(float(first["time_s"]), 1), float(first["x_m"])
+    xf, vf = fast[t]
+    assert xf > x or vf < 1.0 or (x - 0.5 * L) - xf > 25.0
+    j = judge_run(DATA / "street2.sumocfg", out)      # exact geometry against SUMO's FCD, moving cars included
+    assert not j["contacts_moving"] and not j["contacts_static"] and j["in_oncoming_s"] == 0.0
