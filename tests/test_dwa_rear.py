@@ -96,14 +96,14 @@ def test_a_car_from_behind_in_the_lane_leaves_the_window_as_it_is():
 def test_an_escape_does_not_run_off_the_road():
     """Every arc of the window crosses the line where the moving car's path lies: the ones that cross it
     before the car comes and end beyond the road's edge are no escape (field 89029: taken step after step,
-    they led across both oncoming lanes); with the static clearance in the hit test they are hit there."""
+    they led across both oncoming lanes); with the road in the hit test they are hit there."""
     adm = np.ones(3, bool)
     all_t = np.linspace(0.1, 6.0, 60)
     thr = np.full((3, 1), 0.5)
     held = np.full((3, 60), 3.0)
     held[0, 20:] = 0.0                # arc 0: in the car's path from 2 s on (the gentle one)
     held[1, 35:] = 0.0                # arc 1: from 3.5 s on
-    static = np.full((3, 30), 2.0)    # arc 2: clear of the car, off the road from 1.5 s on
+    static = np.full((3, 30), 2.0)    # arc 2: clear of the car, its body over the road's edge from 1.5 s on
     static[2, 15:] = -0.5
     assert dwa._escape_moving(adm, held, all_t, thr, 0.2).tolist() == [False, False, True]
     # with the road: nothing clears both; the one that puts the contact off longest

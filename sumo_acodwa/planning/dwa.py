@@ -45,6 +45,7 @@ from sumo_acodwa.planning.footprint_clearance import (  # noqa: F401  (re-export
     footprint_points,
     static_clearance,
 )
+from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.world import EgoState
 
 
@@ -421,13 +422,15 @@ class Evaluation:
 def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims: np.ndarray,
              target: tuple[float, float], dt: float, veh: VehicleConfig, dwa: DWAConfig, heading_time_s: float,
              current_clearance: float, v_cap: float | None = None, refine: str = "auto",
-             min_clearance: float | None = None, obstacles: ShapeSet | None = None) -> Evaluation:
+             min_clearance: float | None = None, obstacles: ShapeSet | None = None,
+             lanes: LaneMap | None = None) -> Evaluation:
     """Score every candidate of the dynamic window (the vectorised hot path).
 
     ``ego``: the pose, speed, yaw rate and footprint the window starts from; ``moving``,
     ``moving_dims``: the moving obstacles and their (yaw, length, width) ``(n, 3)``;
     ``current_clearance``: the ego's clearance now [m]; ``v_cap``: a speed cap [m/s] on the
-    window; ``obstacles``: the static obstacles for the exact refinement (``refine="auto"``).
+    window; ``obstacles``: the static obstacles for the exact refinement (``refine="auto"``); ``lanes``: the
+    lanes' directions, for the escape from moving obstacles (:func:`_escape_moving`; None: not lane-aware).
 
     Each candidate keeps :func:`clearance_thresholds` of its speed: the distance threshold
     at speed, down to ``min_clearance`` (default: the threshold, no creeping) when creeping.
@@ -461,14 +464,13 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
         if rear.any():
             gaps = rear_gaps(moving.subset(rear), moving_dims[rear], ego, poses, t, v, dwa)
             moving, moving_dims = moving.subset(~rear), moving_dims[~rear]
-    clear_static = clear
     clear, held = _moving_clearance(moving, moving_dims, poses, t, clear, length, width, dwa)
     t_free, adm = admissibility(clear, t, v, w, thr[:, 0], dt, veh)
     adm &= _room_for_leaders(moving, moving_dims, ego, poses, t, clear, v, w, thr[:, 0], dt, veh, dwa)
     if gaps is not None:
         adm = _gap_accepted(adm, gaps)
     if held is not None:
-        adm = _escape_moving(adm, held[0], held[1], thr, lo, clear_static)
+        adm = _escape_moving(adm, held[0], held[1], thr, lo, _escape_road(ego, field, lanes, poses))
     if dwa.escape_inside and not adm.any() and win.v_lo <= 0.0 and current_clearance < dwa.dist_threshold_m:
         adm = escape_inside(ego, field, obstacles, moving, moving_dims, poses, held, relevant, dwa.clearance_cap_m,
                             dwa.dist_threshold_m)
@@ -701,15 +703,40 @@ def _gap_accepted(adm: np.ndarray, accepted: np.ndarray) -> np.ndarray:
     return adm & accepted
 
 
+#: an escape's arc (:func:`_escape_moving`) runs off the road where the road edge's distance field at the car's
+#: centre is under half its width less this [m]: its side that far over the edge (the field's bound at a point
+#: is a few centimetres low). Parked cars do not count: an arc back into the own lane that runs into the row
+#: it passes within the horizon is the way back, which the car steers along later (with them, the car passing
+#: a row in the oncoming lane found no escape back and stood in front of the oncoming car, field 89028)
+ESCAPE_BODY_OVER_M = 0.2
+
+
+def _escape_road(ego: EgoState, field: ClearanceField, lanes: LaneMap | None, poses: np.ndarray) -> np.ndarray | None:
+    """``(C, S)``, under zero where a rollout's pose is no way for an escape (:func:`_escape_moving`) to go:
+    its body over the road's edge (:data:`ESCAPE_BODY_OVER_M`), or, for a car with no side over a lane
+    against its heading now, a side over one (an oncoming lane: the car would meet its traffic head on,
+    and the gap keeper, planning/oncoming.py, decides when it may go there; the caller leaves ``lanes``
+    out in a pass it has allowed). None when neither is known."""
+    out = None
+    if field.edge is not None:
+        out = field.part("edge").lookup(poses[..., :2]) - (0.5 * ego.width - ESCAPE_BODY_OVER_M)
+    if lanes is not None and not lanes.sides_opposed(np.array([ego.x, ego.y]), ego.yaw, 0.5 * ego.width):
+        opp = lanes.sides_opposed(poses[..., :2], poses[..., 2], 0.5 * ego.width)
+        if opp.any():
+            out = np.where(opp, -1.0, np.inf if out is None else out)
+    return out
+
+
 def _escape_moving(adm: np.ndarray, clear_held: np.ndarray, all_t: np.ndarray, thr: np.ndarray,
                    lo: float, clear_static: np.ndarray | None = None) -> np.ndarray:
     """Eq 5's admissible set ``adm (C,)`` restricted for the obstacles in motion (``clear_held``,
     ``all_t`` of :func:`_moving_clearance`; ``thr (C, 1)`` each candidate's threshold, ``lo`` the
     hard minimum): braking does not keep a car that drives at the ego away.
 
-    An escape is a way the car can drive: with ``clear_static (C, S)`` (the clearance bound to the static
-    obstacles and the road's edge over the rollout; the end pose's over the hold) a candidate whose arc
-    runs off the road or into a parked car within the horizon is hit there as by a vehicle. Without it,
+    An escape is a way the car can drive: with ``clear_static (C, S)`` (under zero where the rollout's pose
+    has the body over the road's edge, :data:`ESCAPE_BODY_OVER_M`; the end pose's over the hold) a
+    candidate whose arc runs off the road, or into an oncoming lane from the own lanes, within the horizon is
+    hit there as by a vehicle (:func:`_escape_road`). Without it,
     a car pulling out past a parked car, whose every arc crosses the centre line within the horizon,
     found "clear" only the arcs that cross the oncoming lanes before the oncoming car comes and end
     beyond the kerb, and took them step after step into the oncoming lanes (traffic field 89029)."""

@@ -135,7 +135,8 @@ def window(inp: ControlInput, cfg: DWAConfig, min_clearance_m: float, pass_movin
         dcfg = replace(dcfg, moving_hold_s=min(dcfg.moving_hold_s, pass_moving_hold_s))
     return dwa.evaluate(ego, inp.field, inp.moving, inp.moving_dims, inp.target, snap.dt, inp.veh, dcfg,
                         cfg.heading_time_s, c_now, inp.v_cap if math.isfinite(inp.v_cap) else None,
-                        min_clearance=min_clearance_m, obstacles=inp.near_static)
+                        min_clearance=min_clearance_m, obstacles=inp.near_static,
+                        lanes=None if inp.passing else snap.lanes)
 
 
 def guarded(ev: dwa.Evaluation, guard: dwa.OscillationGuard) -> dwa.Evaluation:
