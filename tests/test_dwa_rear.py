@@ -160,3 +160,20 @@ def test_sumo_a_car_from_behind_as_the_ego_pulls_out_past_parked_cars(tmp_path):
     assert xf > x or vf < 1.0 or (x - 0.5 * L) - xf > 25.0
     j = judge_run(DATA / "street2.sumocfg", out)      # exact geometry against SUMO's FCD, moving cars included
     assert not j["contacts_moving"] and not j["contacts_static"] and j["in_oncoming_s"] == 0.0
+
+
+def test_the_escape_road_keeps_out_of_the_oncoming_lanes_from_the_own_lanes():
+    """A two-lane street each way (the ego's lanes at y < 0, the oncoming ones at y > 0): an arc's pose with a
+    side over an oncoming lane is no escape for a car in its own lanes, nor is one over the road's edge; for a
+    car already over the oncoming lane (passing) the oncoming lanes are no bar."""
+    from sumo_acodwa.planning.lanes import LaneMap
+    from sumo_acodwa.planning.raster import GridSpec
+    lanes = LaneMap.from_lanes([([(0.0, -4.8), (200.0, -4.8)], 3.2, True), ([(0.0, -1.6), (200.0, -1.6)], 3.2, True),
+                                ([(200.0, 1.6), (0.0, 1.6)], 3.2, False), ([(200.0, 4.8), (0.0, 4.8)], 3.2, False)],
+                               GridSpec.covering(-1.0, -7.0, 201.0, 7.0, 0.25))
+    field = ClearanceField.build(DrivableArea.box(-20.0, -6.4, 220.0, 6.4), ShapeSet.empty(), 0.1, 3.2)
+    poses = np.array([[[60.0, -1.6, 0.0], [60.0, 1.6, 0.0], [60.0, 6.2, 0.0]]])   # own lane, oncoming, kerb
+    own = dwa._escape_road(EgoState(50.0, -1.6, 0.0, 5.0, 0.0, length=L, width=W), field, lanes, poses)
+    assert own is not None and (own[0] < 0.0).tolist() == [False, True, True]
+    passing = dwa._escape_road(EgoState(50.0, 1.6, 0.0, 5.0, 0.0, length=L, width=W), field, lanes, poses)
+    assert passing is not None and (passing[0] < 0.0).tolist() == [False, False, True]
