@@ -713,18 +713,39 @@ ESCAPE_BODY_OVER_M = 0.2
 
 def _escape_road(ego: EgoState, field: ClearanceField, lanes: LaneMap | None, poses: np.ndarray) -> np.ndarray | None:
     """``(C, S)``, under zero where a rollout's pose is no way for an escape (:func:`_escape_moving`) to go:
-    its body over the road's edge (:data:`ESCAPE_BODY_OVER_M`), or, for a car with no side over a lane
-    against its heading now, a side over one (an oncoming lane: the car would meet its traffic head on,
+    its body over the road's edge (:data:`ESCAPE_BODY_OVER_M`), or, for a car in its own lanes with another
+    of its direction beside it (:func:`_own_lane_beside`), a side over a lane against its heading (an oncoming lane: the car would meet its traffic head on,
     and the gap keeper, planning/oncoming.py, decides when it may go there; the caller leaves ``lanes``
     out in a pass it has allowed). None when neither is known."""
     out = None
     if field.edge is not None:
         out = field.part("edge").lookup(poses[..., :2]) - (0.5 * ego.width - ESCAPE_BODY_OVER_M)
-    if lanes is not None and not lanes.sides_opposed(np.array([ego.x, ego.y]), ego.yaw, 0.5 * ego.width):
+    if lanes is not None and _own_lane_beside(ego, lanes):
         opp = lanes.sides_opposed(poses[..., :2], poses[..., 2], 0.5 * ego.width)
         if opp.any():
             out = np.where(opp, -1.0, np.inf if out is None else out)
     return out
+
+
+#: how far beside the ego's centre [m] :func:`_own_lane_beside` looks for a lane of its direction (a lane's width)
+BESIDE_M = 3.2
+
+
+def _own_lane_beside(ego: EgoState, lanes: LaneMap) -> bool:
+    """Whether the car, no corner of it over a lane against its heading, has a lane of its own direction
+    :data:`BESIDE_M` to its left or right (a street of two lanes or more each way: an escape has a lane of
+    its own to go to). On a street of one lane each way the oncoming lane is the only way round a parked
+    row, which the gap keeper times; barring it there left a car that had pulled out to pass standing
+    200 s with its nose over the centre line (field 89022)."""
+    c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+    u, n = np.array([c, s]), np.array([-s, c])
+    here = np.array([ego.x, ego.y])
+    ends = here + np.outer([0.5 * ego.length, 0.0, -0.5 * ego.length], u)    # the sides at the front, middle, rear
+    if lanes.sides_opposed(ends, ego.yaw, 0.5 * ego.width).any():
+        return False
+    d, _ = lanes.cells_at(np.stack([here + BESIDE_M * n, here - BESIDE_M * n]))
+    with np.errstate(invalid="ignore"):
+        return bool((np.isfinite(d) & (np.cos(d - ego.yaw) > math.cos(LEADER_YAW_RAD))).any())
 
 
 def _escape_moving(adm: np.ndarray, clear_held: np.ndarray, all_t: np.ndarray, thr: np.ndarray,
