@@ -96,14 +96,15 @@ def test_a_car_from_behind_in_the_lane_leaves_the_window_as_it_is():
 def test_an_escape_does_not_run_off_the_road():
     """Every arc of the window crosses the line where the moving car's path lies: the ones that cross it
     before the car comes and end beyond the road's edge are no escape (field 89029: taken step after step,
-    they led across both oncoming lanes); with the road in the hit test they are hit there."""
+    they led across both oncoming lanes); with the way to go in the hit test (:func:`_escape_road`: no
+    oncoming lane from the own lanes) they are hit there."""
     adm = np.ones(3, bool)
     all_t = np.linspace(0.1, 6.0, 60)
     thr = np.full((3, 1), 0.5)
     held = np.full((3, 60), 3.0)
     held[0, 20:] = 0.0                # arc 0: in the car's path from 2 s on (the gentle one)
     held[1, 35:] = 0.0                # arc 1: from 3.5 s on
-    static = np.full((3, 30), 2.0)    # arc 2: clear of the car, its body over the road's edge from 1.5 s on
+    static = np.full((3, 30), 2.0)    # arc 2: clear of the car, over an oncoming lane from 1.5 s on
     static[2, 15:] = -0.5
     assert dwa._escape_moving(adm, held, all_t, thr, 0.2).tolist() == [False, False, True]
     # with the road: nothing clears both; the one that puts the contact off longest
@@ -164,16 +165,18 @@ def test_sumo_a_car_from_behind_as_the_ego_pulls_out_past_parked_cars(tmp_path):
 
 def test_the_escape_road_keeps_out_of_the_oncoming_lanes_from_the_own_lanes():
     """A two-lane street each way (the ego's lanes at y < 0, the oncoming ones at y > 0): an arc's pose with a
-    side over an oncoming lane is no escape for a car in its own lanes, nor is one over the road's edge; for a
-    car already over the oncoming lane (passing) the oncoming lanes are no bar."""
+    side over an oncoming lane is no escape for a car in its own lanes (one over the road's edge is: a swerve
+    round a car driving at the ego leaves a narrow road within the horizon); for a car already over the
+    oncoming lane (passing) the oncoming lanes are no bar; on one lane each way neither."""
     from sumo_acodwa.planning.lanes import LaneMap
     from sumo_acodwa.planning.raster import GridSpec
     lanes = LaneMap.from_lanes([([(0.0, -4.8), (200.0, -4.8)], 3.2, True), ([(0.0, -1.6), (200.0, -1.6)], 3.2, True),
                                 ([(200.0, 1.6), (0.0, 1.6)], 3.2, False), ([(200.0, 4.8), (0.0, 4.8)], 3.2, False)],
                                GridSpec.covering(-1.0, -7.0, 201.0, 7.0, 0.25))
-    field = ClearanceField.build(DrivableArea.box(-20.0, -6.4, 220.0, 6.4), ShapeSet.empty(), 0.1, 3.2)
-    poses = np.array([[[60.0, -1.6, 0.0], [60.0, 1.6, 0.0], [60.0, 6.2, 0.0]]])   # own lane, oncoming, kerb
-    own = dwa._escape_road(EgoState(50.0, -1.6, 0.0, 5.0, 0.0, length=L, width=W), field, lanes, poses)
-    assert own is not None and (own[0] < 0.0).tolist() == [False, True, True]
-    passing = dwa._escape_road(EgoState(50.0, 1.6, 0.0, 5.0, 0.0, length=L, width=W), field, lanes, poses)
-    assert passing is not None and (passing[0] < 0.0).tolist() == [False, False, True]
+    poses = np.array([[[60.0, -1.6, 0.0], [60.0, 1.6, 0.0], [60.0, 8.0, 0.0]]])   # own lane, oncoming, off the road
+    own = dwa._escape_road(EgoState(50.0, -1.6, 0.0, 5.0, 0.0, length=L, width=W), lanes, poses)
+    assert own is not None and (own[0] < 0.0).tolist() == [False, True, False]
+    assert dwa._escape_road(EgoState(50.0, 1.6, 0.0, 5.0, 0.0, length=L, width=W), lanes, poses) is None
+    one = LaneMap.from_lanes([([(0.0, -1.6), (200.0, -1.6)], 3.2, True), ([(200.0, 1.6), (0.0, 1.6)], 3.2, False)],
+                             GridSpec.covering(-1.0, -4.0, 201.0, 4.0, 0.25))
+    assert dwa._escape_road(EgoState(50.0, -1.6, 0.0, 5.0, 0.0, length=L, width=W), one, poses) is None

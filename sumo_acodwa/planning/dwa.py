@@ -470,7 +470,7 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
     if gaps is not None:
         adm = _gap_accepted(adm, gaps)
     if held is not None:
-        adm = _escape_moving(adm, held[0], held[1], thr, lo, _escape_road(ego, field, lanes, poses))
+        adm = _escape_moving(adm, held[0], held[1], thr, lo, _escape_road(ego, lanes, poses))
     if dwa.escape_inside and not adm.any() and win.v_lo <= 0.0 and current_clearance < dwa.dist_threshold_m:
         adm = escape_inside(ego, field, obstacles, moving, moving_dims, poses, held, relevant, dwa.clearance_cap_m,
                             dwa.dist_threshold_m)
@@ -703,28 +703,20 @@ def _gap_accepted(adm: np.ndarray, accepted: np.ndarray) -> np.ndarray:
     return adm & accepted
 
 
-#: an escape's arc (:func:`_escape_moving`) runs off the road where the road edge's distance field at the car's
-#: centre is under half its width less this [m]: its side that far over the edge (the field's bound at a point
-#: is a few centimetres low). Parked cars do not count: an arc back into the own lane that runs into the row
-#: it passes within the horizon is the way back, which the car steers along later (with them, the car passing
-#: a row in the oncoming lane found no escape back and stood in front of the oncoming car, field 89028)
-ESCAPE_BODY_OVER_M = 0.2
-
-
-def _escape_road(ego: EgoState, field: ClearanceField, lanes: LaneMap | None, poses: np.ndarray) -> np.ndarray | None:
+def _escape_road(ego: EgoState, lanes: LaneMap | None, poses: np.ndarray) -> np.ndarray | None:
     """``(C, S)``, under zero where a rollout's pose is no way for an escape (:func:`_escape_moving`) to go:
-    its body over the road's edge (:data:`ESCAPE_BODY_OVER_M`), or, for a car in its own lanes with another
-    of its direction beside it (:func:`_own_lane_beside`), a side over a lane against its heading (an oncoming lane: the car would meet its traffic head on,
-    and the gap keeper, planning/oncoming.py, decides when it may go there; the caller leaves ``lanes``
-    out in a pass it has allowed). None when neither is known."""
-    out = None
-    if field.edge is not None:
-        out = field.part("edge").lookup(poses[..., :2]) - (0.5 * ego.width - ESCAPE_BODY_OVER_M)
-    if lanes is not None and _own_lane_beside(ego, lanes):
-        opp = lanes.sides_opposed(poses[..., :2], poses[..., 2], 0.5 * ego.width)
-        if opp.any():
-            out = np.where(opp, -1.0, np.inf if out is None else out)
-    return out
+    for a car in its own lanes with another of its direction beside it (:func:`_own_lane_beside`), a side
+    over a lane against its heading (an oncoming lane: the car would meet its traffic head on, and the gap
+    keeper, planning/oncoming.py, decides when it may go there; the caller leaves ``lanes`` out in a pass
+    it has allowed). None where that does not apply.
+
+    The road's edge is no bar: an arc that swerves round a car driving at the ego leaves a narrow road
+    within the horizon, and the car steers back along the road later (with the edge in the hit test the
+    escape kept the arc straight into an oncoming car on an 8 m road: tests/test_cruise.py)."""
+    if lanes is None or not _own_lane_beside(ego, lanes):
+        return None
+    opp = lanes.sides_opposed(poses[..., :2], poses[..., 2], 0.5 * ego.width)
+    return np.where(opp, -1.0, np.inf) if opp.any() else None
 
 
 #: how far beside the ego's centre [m] :func:`_own_lane_beside` looks for a lane of its direction (a lane's width)
@@ -755,9 +747,8 @@ def _escape_moving(adm: np.ndarray, clear_held: np.ndarray, all_t: np.ndarray, t
     hard minimum): braking does not keep a car that drives at the ego away.
 
     An escape is a way the car can drive: with ``clear_static (C, S)`` (under zero where the rollout's pose
-    has the body over the road's edge, :data:`ESCAPE_BODY_OVER_M`; the end pose's over the hold) a
-    candidate whose arc runs off the road, or into an oncoming lane from the own lanes, within the horizon is
-    hit there as by a vehicle (:func:`_escape_road`). Without it,
+    is no way to go, :func:`_escape_road`; the end pose's over the hold) a candidate whose arc runs from the
+    own lanes into an oncoming lane within the horizon is hit there as by a vehicle. Without it,
     a car pulling out past a parked car, whose every arc crosses the centre line within the horizon,
     found "clear" only the arcs that cross the oncoming lanes before the oncoming car comes and end
     beyond the kerb, and took them step after step into the oncoming lanes (traffic field 89029)."""
