@@ -105,7 +105,9 @@ def free_flow_fcd(cfg: Path, seed: int, out: Path) -> Path:
     """SUMO alone on the field without the ego (its ``<vehicle id="ego">`` left out of the route file),
     the same ``--seed``, to the scenario's end: the oncoming flow as it runs when nobody disturbs it.
     The departures are the runs' too (checked on four fields' 40 oncoming vehicles: the same vehicles,
-    on the same lanes, at the same times but two 0.1 s later or earlier)."""
+    on the same lanes, at the same times but two 0.1 s later or earlier), and so are the speed factors:
+    the generator gives the ego its own (``speedFactor="1"``), and SUMO draws the others' in the same
+    order with the ego as without (tests/test_street.py)."""
     import re
 
     import sumolib

@@ -120,3 +120,33 @@ def test_bad_street_options_exit_2_with_one_line(tmp_path):
     one(subprocess.run([sys.executable, "-m", "sumo_acodwa", "generate", "--network", "corridor", *out],
                        capture_output=True, text=True, cwd=ROOT, timeout=120),
         r"^error: generate: --density is required \(sparse, dense, very_dense or obstacles per 1000 m\^2\)$")
+
+
+def test_the_field_without_the_ego_runs_the_same_traffic(tmp_path):
+    """The free-flow run that judges a polite pass (benchmarks/traffic.py ``free_flow_fcd``: the route file
+    without the ego) has every other vehicle depart at the time and with the speed factor it has with the
+    ego: the ego draws no speed factor from SUMO's stream (drawing one, it shifted every later vehicle's:
+    on this field oncoming.2 drove 15.0 m/s with the ego, 12.9 without)."""
+    import re
+
+    from sumo_acodwa.sim import backend as be
+    assert cli("--moving", "700", "--seed", "89014", "--out", str(tmp_path)).returncode == 0
+    cfg = next(tmp_path.glob("*.sumocfg"))
+    rou = next(tmp_path.glob("*.rou.xml"))
+    (tmp_path / "no_ego.rou.xml").write_text(
+        re.sub(r'\s*<vehicle id="ego".*?</vehicle>', "", rou.read_text(), count=1, flags=re.S))
+    runs = []
+    for r in (rou, tmp_path / "no_ego.rou.xml"):
+        b = be.start(["-c", str(cfg), "-r", str(r), "--seed", "89014", *be.SUMO_DEFAULTS])
+        try:
+            seen: dict[str, tuple[float, float]] = {}
+            for _ in range(600):
+                be.step(b)
+                for vid in b.conn.simulation.getDepartedIDList():
+                    seen[vid] = (round(b.conn.simulation.getTime(), 1), round(b.conn.vehicle.getSpeedFactor(vid), 6))
+        finally:
+            b.close()
+        runs.append({k: v for k, v in seen.items() if k.startswith("oncoming")})
+    with_ego, without = runs
+    assert len(with_ego) >= 10
+    assert with_ego == without

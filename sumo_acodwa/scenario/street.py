@@ -37,7 +37,10 @@ already on the street at the start, spaced by exponential gaps drawn from the se
 ``oncoming_car``: they keep their lane, so the lane they depart on is the lane they pass the
 bottlenecks in); with
 ``following_vph`` a flow on ``fwd`` from :data:`FOLLOW_BEGIN_S`, behind the ego. SUMO's drivers
-ignore POIs: following traffic drives through cones.
+ignore POIs: following traffic drives through cones. The ego's ``speedFactor`` is given (1): SUMO draws
+each vehicle's speed factor from one stream in the order the vehicles are built, so an ego drawing one
+would shift every later vehicle's, and the field without the ego (the free-flow run that says whether a
+polite pass exists) would run other speeds (on field 89014 `oncoming.2` at 12.9 m/s against 15.0 with it).
 
 Unless ``allow_blocked``, the field is redrawn until
 :func:`~sumo_acodwa.planning.passage.classify_passage` finds it comfortable, as every generated
@@ -279,7 +282,9 @@ def _routes_xml(head: str, lay: g.RouteLayout, pieces: list[Piece], lanes: int, 
              '    <vType id="traffic_car" length="4.5" width="1.8" vClass="passenger" color="200,200,200"/>',
              '    <route id="r_ego" edges="fwd"/>', '    <route id="r_fwd" edges="fwd"/>',
              '    <route id="r_back" edges="back"/>',
-             f'    <vehicle id="ego" type="ego_type" route="r_ego" depart="0.00" departLane="{ego.index}" '
+             # speedFactor given: the ego draws none from SUMO's stream, so every later vehicle draws the speed
+             # factor it draws without the ego (the free-flow run that judges a polite pass, benchmarks/traffic.py)
+             f'    <vehicle id="ego" type="ego_type" route="r_ego" depart="0.00" departLane="{ego.index}" speedFactor="1" '
              f'departPos="{lay.depart_pos:.2f}" departPosLat="0.00" departSpeed="2.78">\n'
              f'        <param key="start" value="{sx:.2f},{sy:.2f},{sa:.2f}"/>\n'
              f'        <param key="goal" value="{lay.goal[0]:.2f},{lay.goal[1]:.2f}"/>\n'
