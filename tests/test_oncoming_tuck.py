@@ -17,13 +17,14 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.mark.sumo
 def test_sumo_tucks_in_between_a_van_and_a_stopped_car_while_an_oncoming_car_passes(tmp_path):
-    """Fresh field 94004 of benchmarks/traffic.py (one lane each way, 150 veh/h oncoming): a van, a stopped car
+    """The street of field 94004 of benchmarks/traffic.py (one lane each way) with 350 veh/h oncoming (at the
+    field's 150 veh/h the traffic down the street's approach leaves the gap there): a van, a stopped car
     40 m on, a van 29 m after that. Coming out of the first van's pass the next pass is held for an oncoming
     car. Held at the usual wait line while still turned back, the car stood there with a rear corner 0.5 m
     over the centre line, the oncoming car stopped for it (SUMO's drivers brake for the ego's body,
     sim/footprint.py), and the keeper waited for that car until ``gap_wait_max_s`` (220 s); swerving back over
-    the line on the way, it made an oncoming car brake at its limit. Now it reaches its goal (measured: at
-    83.8 s, code e1cc4b9), waits before the stopped car with its whole body in its own lane, no standoff, no oncoming car
+    the line on the way, it made an oncoming car brake at its limit. It reaches its goal (measured: at 97.8 s),
+    waits before the stopped car with its whole body in its own lane (46.8 s), no standoff, no oncoming car
     braking at its limit, no contact."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import traffic as T
@@ -31,7 +32,7 @@ def test_sumo_tucks_in_between_a_van_and_a_stopped_car_while_an_oncoming_car_pas
     from sumo_acodwa.scenario.street import generate_street
     from sumo_acodwa.sim.cosim import RunOptions, run_scenario
 
-    cfg = generate_street(94004, tmp_path / "scn", 1, False, 150.0, 0.0, ("parked", "stopped", "van", "cones"))
+    cfg = generate_street(94004, tmp_path / "scn", 1, False, 350.0, 0.0, ("parked", "stopped", "van", "cones"))
     street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
     kinds = [(b["kind"], b["from_m"], b["to_m"]) for b in street["bottlenecks"]]
     assert [k for k, _, _ in kinds] == ["van", "stopped", "van"]

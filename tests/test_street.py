@@ -101,7 +101,8 @@ def test_street_loads_in_sumo_as_drawn(tmp_path):
                     lanes_seen[vid.split("_")[0].split(".")[0]].add(c.vehicle.getRoadID(vid))
     finally:
         b.close()
-    assert lanes_seen == {"oncoming": {"back"}, "following": {"fwd"}}
+    # the oncoming traffic comes down its approach (back_in, beyond the street's end) through B onto back
+    assert lanes_seen == {"oncoming": {"back_in", ":B_0", "back"}, "following": {"fwd"}}
 
 
 def test_bad_street_options_exit_2_with_one_line(tmp_path):
@@ -150,3 +151,35 @@ def test_the_field_without_the_ego_runs_the_same_traffic(tmp_path):
     with_ego, without = runs
     assert len(with_ego) >= 10
     assert with_ego == without
+
+
+def test_oncoming_traffic_comes_down_an_approach_in_sight(tmp_path):
+    """The oncoming flow departs at the far end of a 300 m approach (``back_in``) beyond the street's end,
+    and the approach holds its share of vehicles at the start: every oncoming vehicle that enters the
+    street (``back``) has been on the network, within the gap keeper's sight of anywhere on the street,
+    for the approach's length at its speed (departing on ``back`` itself, the flow's cars appeared 35-70 m
+    in front of an ego coming off the last row and braked at their limit for it: field 89028)."""
+    from sumo_acodwa.sim import backend as be
+    assert cli("--moving", "700", "--seed", "89028", "--out", str(tmp_path)).returncode == 0
+    cfg = next(tmp_path.glob("*.sumocfg"))
+    b = be.start(["-c", str(cfg), "--seed", "89028", *be.SUMO_DEFAULTS])
+    try:
+        c = b.conn
+        be.step(b)
+        on_approach_at_start = [v for v in c.vehicle.getIDList() if c.vehicle.getRoadID(v) == "back_in"]
+        seen: dict[str, float] = {}
+        entered: dict[str, float] = {}
+        for _ in range(900):
+            be.step(b)
+            t = c.simulation.getTime()
+            for v in c.vehicle.getIDList():
+                if v.startswith("oncoming"):
+                    seen.setdefault(v, t)
+                    if c.vehicle.getRoadID(v) == "back":
+                        entered.setdefault(v, t)
+    finally:
+        b.close()
+    flow = [v for v in entered if not v.startswith("oncoming_seed")]
+    assert len(on_approach_at_start) >= 2 and len(flow) >= 8
+    # 300 m at 13.89 m/s or a little faster (speed factors up to 1.2): at least 17 s on the approach
+    assert min(entered[v] - seen[v] for v in flow) >= 17.0

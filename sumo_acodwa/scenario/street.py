@@ -31,9 +31,13 @@ lane-stopped vehicles (so SUMO's drivers queue behind them and collision-check t
 On one lane each way every bottleneck needs the oncoming lane (``needs_oncoming`` in the JSON);
 on two lanes only the ``van``.
 
-**Traffic**: ``oncoming_vph`` vehicles per hour on ``back`` (a flow whose departures are a
-Poisson process, ``period="exp(rate)"``, drawn by SUMO's ``--seed``; lane random), and as many
-already on the street at the start, spaced by exponential gaps drawn from the seed (type
+**Traffic**: ``oncoming_vph`` vehicles per hour down ``back`` (a flow whose departures are a
+Poisson process, ``period="exp(rate)"``, drawn by SUMO's ``--seed``; lane random). The flow departs
+at the far end of ``back_in``, an approach :data:`APPROACH_M` long going straight on from the street's
+end (node ``B``), so that every oncoming vehicle is on the network, within the gap keeper's sight,
+before it reaches the street: departing on ``back`` itself, cars appeared 35-70 m in front of an ego
+coming off the last row and braked at their limit for it. As many vehicles as the flow holds are on
+the street and on the approach at the start, spaced by exponential gaps drawn from the seed (type
 ``oncoming_car``: they keep their lane, so the lane they depart on is the lane they pass the
 bottlenecks in); with
 ``following_vph`` a flow on ``fwd`` from :data:`FOLLOW_BEGIN_S`, behind the ego. SUMO's drivers
@@ -88,6 +92,7 @@ GAP_M = (20.0, 45.0)           # free street between bottlenecks [m]
 #: (measured on 1x1 streets: the search ends at the first obstacle, "search space exhausted")
 ROAD_MARGIN_M = 0.3
 DEPART_POS_M = 10.0            # the ego's front bumper on fwd_0 at the start [m]
+APPROACH_M = 300.0             # the oncoming traffic's approach (edge back_in) beyond the street's end [m]
 FOLLOW_BEGIN_S = 4.0           # following traffic departs from this time [s]
 MAX_VPH = 2000.0
 
@@ -133,14 +138,21 @@ def build_net(out: Path, name: str, lanes: int, shape: list[tuple[float, float]]
     (ax, ay), (bx, by) = shape[0], shape[-1]
     fwd = " ".join(f"{x:.2f},{y:.2f}" for x, y in shape)
     back = " ".join(f"{x:.2f},{y:.2f}" for x, y in reversed(shape))
+    # the approach goes straight on from B along the street's last heading
+    (px, py) = shape[-2]
+    h = math.atan2(by - py, bx - px)
+    cx, cy = bx + APPROACH_M * math.cos(h), by + APPROACH_M * math.sin(h)
     nod = ('<nodes>\n'
            f'    <node id="A" x="{ax:.2f}" y="{ay:.2f}" type="dead_end"/>\n'
-           f'    <node id="B" x="{bx:.2f}" y="{by:.2f}" type="dead_end"/>\n</nodes>\n')
+           f'    <node id="B" x="{bx:.2f}" y="{by:.2f}" type="priority"/>\n'
+           f'    <node id="C" x="{cx:.2f}" y="{cy:.2f}" type="dead_end"/>\n</nodes>\n')
     edg = ('<edges>\n'
            f'    <edge id="fwd" from="A" to="B" numLanes="{lanes}" speed="{SPEED_MPS}" width="{LANE_W_M:.2f}" '
            f'priority="1" shape="{fwd}"/>\n'
            f'    <edge id="back" from="B" to="A" numLanes="{lanes}" speed="{SPEED_MPS}" width="{LANE_W_M:.2f}" '
-           f'priority="1" shape="{back}"/>\n</edges>\n')
+           f'priority="1" shape="{back}"/>\n'
+           f'    <edge id="back_in" from="C" to="B" numLanes="{lanes}" speed="{SPEED_MPS}" width="{LANE_W_M:.2f}" '
+           'priority="1"/>\n</edges>\n')
     net = out / f"{name}.net.xml"
     with tempfile.TemporaryDirectory(prefix="street-") as tmp:
         t = Path(tmp)
@@ -266,7 +278,7 @@ def _shapes(pieces: list[Piece], slots: dict[int, g.Slot]) -> ShapeSet:
 # ----------------------------------------------------------------------------- XML
 
 
-def _routes_xml(head: str, lay: g.RouteLayout, pieces: list[Piece], lanes: int, seeded: list[tuple[int, float]],
+def _routes_xml(head: str, lay: g.RouteLayout, pieces: list[Piece], lanes: int, seeded: list[tuple[int, float, str]],
                 oncoming_vph: float, following_vph: float, end_s: float) -> str:
     ego = lay.ego_lane
     sx, sy, sa = lay.start
@@ -281,7 +293,7 @@ def _routes_xml(head: str, lay: g.RouteLayout, pieces: list[Piece], lanes: int, 
              'lcKeepRight="0" lcSpeedGain="0"/>',
              '    <vType id="traffic_car" length="4.5" width="1.8" vClass="passenger" color="200,200,200"/>',
              '    <route id="r_ego" edges="fwd"/>', '    <route id="r_fwd" edges="fwd"/>',
-             '    <route id="r_back" edges="back"/>',
+             '    <route id="r_back" edges="back_in back"/>', '    <route id="r_back_street" edges="back"/>',
              # speedFactor given: the ego draws none from SUMO's stream, so every later vehicle draws the speed
              # factor it draws without the ego (the free-flow run that judges a polite pass, benchmarks/traffic.py)
              f'    <vehicle id="ego" type="ego_type" route="r_ego" depart="0.00" departLane="{ego.index}" speedFactor="1" '
@@ -298,8 +310,8 @@ def _routes_xml(head: str, lay: g.RouteLayout, pieces: list[Piece], lanes: int, 
                      f'departPos="{p.pos:.2f}" departPosLat="{p.lat:.2f}" departSpeed="0.00">\n'
                      f'        <stop lane="fwd_{p.lane}" startPos="{p.pos - L:.2f}" endPos="{p.pos:.2f}" '
                      'duration="100000"/>\n    </vehicle>')
-    for k, (lane, pos) in enumerate(seeded):
-        lines.append(f'    <vehicle id="oncoming_seed_{k}" type="oncoming_car" route="r_back" depart="0.00" '
+    for k, (lane, pos, route) in enumerate(seeded):
+        lines.append(f'    <vehicle id="oncoming_seed_{k}" type="oncoming_car" route="{route}" depart="0.00" '
                      f'departLane="{lane}" departPos="{pos:.2f}" departSpeed="max"/>')
     rnd = ' departLane="random"' if lanes > 1 else ' departLane="0"'
     if oncoming_vph > 0:
@@ -398,7 +410,10 @@ def generate_street(seed: int, out_dir: Path | str, lanes: int = 1, curved: bool
         raise NoPathError(lay.start[:2], lay.goal, f"no passable street in {max_draws} draws (seed {seed}); "
                           "use --allow-blocked")
     pieces = [p for b in bns for p in b.pieces]
-    seeded = _seeded_oncoming(rng, lane_len, lanes, oncoming_vph)
+    # on the street and on its approach
+    approach_len = min(ln.getLength() for ln in net.getEdge("back_in").getLanes())
+    seeded = [(lane, pos, "r_back_street") for lane, pos in _seeded_oncoming(rng, lane_len, lanes, oncoming_vph)]
+    seeded += [(lane, pos, "r_back") for lane, pos in _seeded_oncoming(rng, approach_len, lanes, oncoming_vph)]
     end_s = 300.0
     head = (f"{name}: generated by sumo_acodwa generate (network street), {lanes} lane(s) each way, "
             f"{f'arc radius {radius:.0f} m' if radius else 'straight'}, {length:.0f} m, {len(bns)} bottlenecks "
@@ -412,6 +427,7 @@ def generate_street(seed: int, out_dir: Path | str, lanes: int = 1, curved: bool
     info = {"name": name, "seed": seed, "lanes": lanes, "curved": curved, "length_m": length, "radius_m": radius,
             "turn": turn, "oncoming_vph": oncoming_vph, "following_vph": following_vph, "end_s": end_s,
             "lane_width_m": LANE_W_M, "speed_mps": SPEED_MPS, "ego_edge": "fwd", "oncoming_edge": "back",
+            "approach_edge": "back_in", "approach_m": APPROACH_M,
             "bottlenecks": [{k: v for k, v in asdict(b).items() if k != "pieces"} | {"n": len(b.pieces)}
                             for b in bns]}
     (out / f"{name}.street.json").write_text(json.dumps(info, indent=1, sort_keys=True) + "\n", encoding="utf-8")
