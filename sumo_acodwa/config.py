@@ -330,13 +330,21 @@ class TrafficConfig:
                                "(the lane's limit if lower) [m/s]")
     pass_accel_mps2: float = _f(2.0, 0.1, 10.0, doc="the acceleration assumed from the wait to the pass speed, and the "
                                 "braking before a standing vehicle in the pass [m/s^2]")
-    pass_narrow_mps: float = _f(2.0, 0.1, 40.0, doc="the speed assumed where a pass is narrow (pass_narrow_m): the "
-                                "local planner creeps past a stopped car or a van standing well into the lane at "
-                                "1-2 m/s, and passes a row of parked cars at the kerb near pass_speed_mps [m/s]")
+    pass_narrow_mps: float = _f(2.0, 0.1, 40.0, doc="the speed assumed where a pass is narrow (pass_narrow_m), and "
+                                "where the car swings out round the blockage's first obstacle at less than that speed: "
+                                "the local planner creeps past a stopped car or a van standing well into the lane at "
+                                "1-2 m/s, swings out behind a parked row from its wait at about 2 m/s, and passes a "
+                                "row of parked cars at the kerb near pass_speed_mps [m/s]")
     pass_narrow_m: float = _f(1.25, 0.0, 10.0, doc="a pass is narrow where a car centred in the free width of the road "
                               "beside the obstacles keeps less than this to either side (a 2.1 m van 0.3 m left of its "
                               "3.2 m lane's centre on a street of one lane each way leaves 0.8 m, a parked car at the "
                               "kerb 1.4 m) [m]")
+    return_s: float = _f(0.0, 0.0, 10.0, doc="the ego's body is taken to be back in its own lane this long after the "
+                         "route's end of the pass, at the speed it leaves the pass at: the room an oncoming vehicle is left "
+                         "is counted from there (the body gets back 8-34 m after the blockage at 6-14 m/s) [s]")
+    oncoming_reaction_s: float = _f(0.0, 0.0, 10.0, doc="an oncoming vehicle is left its speed times this on top of its "
+                                    "way to a stop (SUMO's drivers keep a safe gap of v tau + v^2 / 2b, tau 1 s: nearer "
+                                    "to the ego's body over their lane they brake at their limit) [s]")
     wait_decel_mps2: float = _f(3.0, 0.1, 20.0, doc="the ego waits before a pass only if it can stop before it "
                                 "braking at most this; closer, it is committed [m/s^2]")
     exit_buffer_m: float = _f(6.0, 0.0, 100.0, doc="room kept between the end of the pass and an oncoming "

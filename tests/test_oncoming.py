@@ -94,7 +94,7 @@ def test_an_oncoming_car_too_near_makes_the_ego_wait_a_far_one_does_not():
         np.full(len(np.arange(ego_s, st.s_out + 0.5 * L, 0.5)), CFG.pass_speed_mps), 0.5, 0.0, CFG.pass_accel_mps2))
     near = decide(st, route, ShapeSet.from_shapes([car("near", st.s_out + 60.0, 1.6, 13.9)]), ego_s, 0.0, L, 13.89, CFG)
     assert near.wait and near.blocker == "near" and near.t_blocker < near.t_clear
-    far = decide(st, route, ShapeSet.from_shapes([car("far", st.s_out + 190.0, 1.6, 13.9)]), ego_s, 0.0, L, 13.89, CFG)
+    far = decide(st, route, ShapeSet.from_shapes([car("far", st.s_out + 230.0, 1.6, 13.9)]), ego_s, 0.0, L, 13.89, CFG)
     assert not far.wait and far.t_blocker > far.t_clear + CFG.gap_margin_s
     # a car with the ego (behind it, or ahead in its lane) is not oncoming; a car already behind the ego is gone
     same = ShapeSet.from_shapes([car("behind", ego_s - 20.0, -1.6, 13.9, 0.0), car("passed", ego_s - 10.0, 1.6, 13.9)])
@@ -177,6 +177,28 @@ def test_the_pass_is_timed_slow_beside_a_van_and_at_speed_beside_parked_cars():
     row = ShapeSet.from_shapes([Rect(st.s_in + 8.0 + 10.0 * i, -1.28, 0.0, 6.0, 2.1, 0.0, 0.0, id=f"v{i}",
                                      kind="vehicle") for i in range(3)])
     assert len(narrow_parts(route, lanes, row, st, L, 2 * HW, CFG.pass_narrow_m)) == 1
+
+
+
+def test_an_oncoming_car_beyond_the_routes_end_counts():
+    """The route ends at the goal; an oncoming car beyond it, on the road that goes on, is measured along
+    the line of the route's last tangent: 150 m past the pass's end (50 m beyond the route's end) it
+    makes the ego wait, as it would 50 m before the end (measured from the route's last point alone it
+    lay 50 m off the street and did not count). One beside the line but off the road does not count."""
+    lanes, route = street_lanes(), swerve_route()
+    st = stretches(route, lanes, HW, 0.0, 200.0, 12.0)[0]
+    ego_s = st.s_in - 5.0
+    assert st.s_out + 150.0 > route.length_m + 45.0
+    beyond = decide(st, route, ShapeSet.from_shapes([car("beyond", st.s_out + 150.0, 1.6, 13.9)]), ego_s, 0.0, L,
+                    13.89, CFG)
+    assert beyond.wait and beyond.blocker == "beyond"
+    # its time: (150 m less the half car, the exit buffer and its way to a stop) at 13.9 m/s, less its half length
+    room = CFG.exit_buffer_m + 13.9 ** 2 / (2.0 * CFG.oncoming_decel_mps2)
+    r = float(ShapeSet.from_shapes([car("x", 0.0, 0.0, 0.0)]).radius[0])
+    assert beyond.t_blocker == pytest.approx((150.0 - 0.5 * L - r - room) / 13.9, abs=0.1)
+    aside = decide(st, route, ShapeSet.from_shapes([car("aside", st.s_out + 150.0, 40.0, 13.9)]), ego_s, 0.0, L,
+                   13.89, CFG)
+    assert not aside.wait
 
 
 def test_beyond_sight_an_unseen_car_is_assumed():

@@ -151,6 +151,10 @@ ABORT_CLEAR_M, ABORT_LOOK_M = 0.15, 4.0
 
 #: two stretches read at different steps whose starts lie this close [m] are one (:meth:`Stretch.same`)
 SAME_STRETCH_M = 2.0
+#: the swing-out round a blockage's first obstacle (:meth:`GapKeeper.swing_out`) ends this far [m] past the
+#: obstacle's nearest point along the route: there the car is lined up beside it and speeds up (field 89014:
+#: 2 m/s up to 0.7 m before the parked row, 5 m/s 4 m on)
+SWING_ON_M = 1.0
 
 
 @dataclass(frozen=True)
@@ -234,6 +238,41 @@ def along_route(route: Route, xy: np.ndarray, yaw: np.ndarray, s0: float, s1: fl
     rows = np.arange(k)
     tangent = np.arctan2(ab[j, 1], ab[j, 0])
     return s[j] + u[rows, j] * seg[j], d[rows, j], np.cos(yaw - tangent)
+
+
+#: beyond the route's end a vehicle counts within ``lateral_reach_m`` plus this share of its distance past the
+#: end squared [1/m] of the end's tangent line: a road bending at a radius of 1 / (2 * this) or more
+BEYOND_BEND_PER_M = 1.0 / 200.0
+
+
+def beyond_end(route: Route, xy: np.ndarray, yaw: np.ndarray, s: np.ndarray, d: np.ndarray, cos: np.ndarray,
+               reach_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`along_route`'s ``(s, d, cos)`` with the vehicles beyond the route's end measured along the
+    line of its last tangent: its arc length plus the distance along that line, the distance off it and
+    the cosine of the heading against it, for those that lie ahead of the end within ``reach_m`` of the
+    line (plus :data:`BEYOND_BEND_PER_M` times the distance along squared: the road may bend). The route
+    ends at the goal, and an oncoming car beyond it (the road goes on) is on its way to the pass: measured
+    from the route's last point alone it lay off the street until it was 7 m from the goal, and it met
+    the ego coming off the last row of a street (field 89028)."""
+    if len(xy) == 0 or route.length_m < STEP_M:
+        return s, d, cos
+    end = route.length_m
+    tail = (s >= end - STEP_M) & (d > reach_m)
+    if not tail.any():
+        return s, d, cos
+    a = np.asarray(route.point_at(end))
+    h = float(_tangent(route, np.array([end - STEP_M]))[0])
+    t = np.array([math.cos(h), math.sin(h)])
+    rel = xy[tail] - a[None, :]
+    along = rel @ t
+    across = np.abs(rel[:, 0] * t[1] - rel[:, 1] * t[0])
+    ok = (along > 0.0) & (across <= reach_m + BEYOND_BEND_PER_M * along * along)
+    idx = np.flatnonzero(tail)[ok]
+    s, d, cos = s.copy(), d.copy(), cos.copy()
+    s[idx] = end + along[ok]
+    d[idx] = np.minimum(across[ok], reach_m)
+    cos[idx] = np.cos(yaw[idx] - h)
+    return s, d, cos
 
 
 def time_to_cover(v_allowed: np.ndarray, step_m: float, v0: float, accel: float) -> float:
@@ -384,18 +423,25 @@ def _parts(s: np.ndarray, flags: np.ndarray) -> list[tuple[float, float]]:
 
 
 def pass_speeds(s: np.ndarray, stretch: Stretch, v_ego: float, v_limit: float, cfg: TrafficConfig,
-                narrow: Sequence[tuple[float, float]] = ()) -> np.ndarray:
+                narrow: Sequence[tuple[float, float]] = (), swing: tuple[float, float] | None = None) -> np.ndarray:
     """The speeds [m/s] the pass is driven at, at route arc lengths ``s (N,)``: up to the stretch at the
     ego's speed ``v_ego`` (it need not slow down before the pass), in it at ``traffic.pass_speed_mps``
     (both at most the lane's limit ``v_limit``), and where the road beside the obstacles is narrow
     (``narrow``: ``(from, to)`` arc lengths, :func:`narrow_parts`) at ``traffic.pass_narrow_mps``,
     braking for it at ``traffic.pass_accel_mps2``: the local planner creeps past a stopped car or a
     van standing well into the lane at 1-2 m/s (measured on the generated streets), and passes a
-    row of parked cars at the kerb near the pass speed."""
+    row of parked cars at the kerb near the pass speed. ``swing``: ``(from, to)`` [m], where the car
+    swings out round the blockage's first obstacle (:meth:`GapKeeper.swing_out`), driven at
+    ``traffic.pass_narrow_mps`` or the ego's speed if that is more (up to the pass speed): from its wait
+    the local planner turns out behind a parked row at about 2 m/s (7.5 m in 4 s on field 89014, timed
+    at the pass speed 2.9 s) and is up to speed only once lined up beside it."""
     v_pass = max(min(cfg.pass_speed_mps, v_limit), 0.5)
     v = np.where(s < stretch.s_in, max(min(v_ego, v_limit), v_pass), v_pass).astype(float)
     v_slow = min(cfg.pass_narrow_mps, v_pass)
-    for rear, front in narrow:
+    parts = [(rear, front, v_slow) for rear, front in narrow]
+    if swing is not None:
+        parts.append((swing[0], swing[1], max(v_slow, min(v_ego, v_pass))))
+    for rear, front, v_slow in parts:
         v = np.where((s >= rear) & (s <= front), np.minimum(v, v_slow), v)
         ahead = s < rear
         v[ahead] = np.minimum(v[ahead], np.sqrt(v_slow * v_slow + 2.0 * cfg.pass_accel_mps2 * (rear - s[ahead])))
@@ -426,7 +472,7 @@ class GapDecision:
 def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_ego: float, ego_length: float,
            v_limit: float, cfg: TrafficConfig, margin_s: float | None = None, sight_m: float = math.inf,
            lanes: LaneMap | None = None, half_width: float = 0.0,
-           narrow: Sequence[tuple[float, float]] = ()) -> GapDecision:
+           narrow: Sequence[tuple[float, float]] = (), swing: tuple[float, float] | None = None) -> GapDecision:
     """Whether the ego, at arc length ``s_ego`` [m] and speed ``v_ego`` [m/s], must wait before
     ``stretch`` for the vehicles of ``traffic`` (module doc); ``margin_s`` [s] the time kept to the
     first oncoming vehicle (default ``cfg.gap_margin_s``); ``sight_m`` [m]: how far along the road
@@ -434,19 +480,29 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     With ``lanes`` and ``half_width`` (half the ego's width [m]) a vehicle whose body keeps more than
     ``cfg.lane_margin_m`` beyond the depth the pass's body enters the oncoming lanes (:func:`pass_depth`,
     :func:`depth_beyond_divide`) does not close the gap: it drives in an oncoming lane the pass does not
-    use (the outer one of two). ``narrow``: where the pass is driven at ``cfg.pass_narrow_mps``
-    (:func:`pass_speeds`)."""
+    use (the outer one of two). ``narrow``, ``swing``: where the pass is driven slowly (:func:`pass_speeds`).
+
+    The room an oncoming vehicle is left is counted from where the ego's body is back in its own lane:
+    ``cfg.return_s`` after the route's end of the pass, that much farther at the speed the pass ends at
+    (the local planner pulls the body back in behind the route, 8-34 m after the blockage at 6-14 m/s);
+    the room is ``cfg.exit_buffer_m`` plus its speed times ``cfg.oncoming_reaction_s`` and its way to a
+    stop at ``cfg.oncoming_decel_mps2`` (SUMO's driver brakes at its limit when the body over its lane is
+    nearer than its safe gap, ``v tau + v^2 / 2b``). ``t_blocker`` is on the ego's clock to the route's
+    end (the return's time taken off), comparable with ``t_clear``."""
     margin_s = cfg.gap_margin_s if margin_s is None else margin_s
     exit_s = stretch.s_out + 0.5 * ego_length
     yaw = np.arctan2(traffic.vel[:, 1], traffic.vel[:, 0])
     speed = np.hypot(traffic.vel[:, 0], traffic.vel[:, 1])
     s_k, d_k, cos_k = along_route(route, traffic.centre, yaw, s_ego - 5.0, math.inf)
+    s_k, d_k, cos_k = beyond_end(route, traffic.centre, yaw, s_k, d_k, cos_k, cfg.lateral_reach_m)
     # the road's direction at each vehicle and its half extent across it
     tangent = _tangent(route, s_k) if traffic.n else np.zeros(0)
     half_wid = _half_widths(traffic, tangent)
     s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
-    v_way = pass_speeds(s_way, stretch, v_ego, v_limit, cfg, narrow)
+    v_way = pass_speeds(s_way, stretch, v_ego, v_limit, cfg, narrow, swing)
     t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
+    # where the body is back in its lane, and how much later than the route's end
+    back_m = cfg.return_s * float(v_way[-1] if len(v_way) else max(v_ego, 0.0))
     reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
     # a vehicle counts until it is a car's length behind the stretch's entry and its rear has gone by the
     # ego's rear: a car pulling out swings its front corner over the centre line, beside one still there
@@ -464,6 +520,7 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         # the first vehicle not yet in sight, at the lane's limit: a worst case already, so it is given
         # no margin on top (with one, a 32 m pass on an empty street waited for good)
         u = min(v_limit, PHANTOM_MPS) if math.isfinite(v_limit) else PHANTOM_MPS
+        # (and left the room to stop beyond the route's end of the pass only: a worst case does not brake late)
         worst = (s_ego + sight_m - exit_s - cfg.exit_buffer_m - u * u / (2.0 * cfg.oncoming_decel_mps2)) / u
         worst += margin_s
         who = "unseen"
@@ -478,12 +535,17 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         if cos_k[k] > ONCOMING_COS:
             continue   # driving with the ego, or across
         u = float(-cos_k[k] * speed[k])   # its speed towards the ego along the road
-        room = cfg.exit_buffer_m + u * u / (2.0 * cfg.oncoming_decel_mps2)
-        t_k = (front - exit_s - room) / max(u, 1e-6)
+        t_k = (front - exit_s - back_m - _room(u, cfg)) / max(u, 1e-6) - cfg.return_s
         if t_k < worst:
             worst, who = t_k, str(traffic.ids[k])
     wait = bool(worst < t_clear + margin_s)
     return GapDecision(stretch, wait, float(t_clear), who if wait else "", float(worst))
+
+
+def _room(u: float, cfg: TrafficConfig) -> float:
+    """The room [m] an oncoming vehicle at ``u`` [m/s] is left beyond where the ego's body is back in its
+    lane (:func:`decide`)."""
+    return cfg.exit_buffer_m + u * cfg.oncoming_reaction_s + u * u / (2.0 * cfg.oncoming_decel_mps2)
 
 
 def _beside_obstacle(route: Route, st: Stretch, static: ShapeSet, reach_m: float) -> bool:
@@ -698,6 +760,8 @@ class GapKeeper:
         self._tucking = False                 # this step the car tucks in between two rows for the next pass
         self._ends_key = 0                    # the route the row ends below were read on
         self._ends: list[float] = []          # the route arc lengths [m] of the ends of the rows seen on it
+        self._swing_key: tuple = ()           # the route, obstacles and stretch the swing-out point was read on
+        self._swing_s = math.nan              # its blockage's first obstacle's nearest point [m] (swing_out)
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
@@ -763,7 +827,8 @@ class GapKeeper:
             return None
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
-                     half_width=half_width, narrow=self._narrow_parts(route, lanes, static, st, ego_length, half_width))
+                     half_width=half_width, narrow=self._narrow_parts(route, lanes, static, st, ego_length, half_width),
+                     swing=self.swing_out(route, static, st, s_ego, half_width))
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
@@ -871,7 +936,8 @@ class GapKeeper:
         self._next = decide(nxt, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                             margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
                             half_width=half_width,
-                            narrow=self._narrow_parts(route, lanes, static, nxt, ego_length, half_width))
+                            narrow=self._narrow_parts(route, lanes, static, nxt, ego_length, half_width),
+                            swing=self.swing_out(route, static, nxt, s_ego, half_width))
         self._next_hold, self._tuck_from = pull - HOLD_BACK_M, row_end
 
     def _narrow_parts(self, route: Route, lanes: LaneMap, static: ShapeSet | None, st: Stretch, ego_length: float,
@@ -889,6 +955,23 @@ class GapKeeper:
             self._widths.update(zip(todo, free_width(route, lanes, static, np.asarray(todo, float) * STEP_M).tolist()))
         w = np.array([self._widths[int(i)] for i in s])
         return _parts(s * STEP_M, 0.5 * (w - 2.0 * half_width) < self.cfg.pass_narrow_m)
+
+    def swing_out(self, route: Route, static: ShapeSet | None, st: Stretch, s_ego: float,
+                  half_width: float) -> tuple[float, float] | None:
+        """Where [m] the car swings out round the first obstacle of ``st``'s blockage: from
+        :data:`PULL_OUT_M` before the obstacle's nearest point along the route (:func:`blockage_start`) to
+        :data:`SWING_ON_M` beyond it; None once the car's centre is past that point, or without one
+        (kept per stretch while the route and the static obstacles stay)."""
+        if static is None or not static.n:
+            return None
+        key = (id(route), id(static), static.n, round(st.s_in / SAME_STRETCH_M))
+        if self._swing_key != key:
+            self._swing_key = key
+            self._swing_s = blockage_start(route, st, static, half_width + BLOCKAGE_REACH_M)
+        s_block = self._swing_s
+        if not math.isfinite(s_block) or s_ego >= s_block:
+            return None
+        return s_block - PULL_OUT_M, s_block + SWING_ON_M
 
     @staticmethod
     def _pull_out_s(route: Route, lanes: LaneMap, st: Stretch, half_width: float) -> float:
@@ -1002,7 +1085,8 @@ class GapKeeper:
             return False
         half = 0.5 * ego.width
         dec = decide(st, route, traffic, s_ego, ego.v, ego.length, v_limit, self.cfg, margin_s=0.0, sight_m=sight_m,
-                     lanes=lanes, half_width=half, narrow=self._narrow_parts(route, lanes, static, st, ego.length, half))
+                     lanes=lanes, half_width=half, narrow=self._narrow_parts(route, lanes, static, st, ego.length, half),
+                     swing=self.swing_out(route, static, st, s_ego, half))
         if not dec.wait or dec.blocker in ("", "unseen"):
             return False   # the pass is completed in time (an unseen vehicle is a worst case, not one that came)
         s_block = blockage_start(route, st, static, 0.5 * ego.width + BLOCKAGE_REACH_M)
