@@ -17,10 +17,12 @@ the ego needs the time to drive from where it is to the stretch's end plus half
 its length: up to the stretch at its speed, in it at ``traffic.pass_speed_mps``, accelerating at
 ``traffic.pass_accel_mps2``, and beside the first obstacle of a row where the road is narrow
 (:func:`narrow_parts`) at ``traffic.pass_narrow_mps``, as slowly as the local planner creeps past a
-van standing well into the lane. Every vehicle near the route (within
+van standing well into the lane, and so is the swing-out round the blockage's first obstacle
+(:meth:`GapKeeper.swing_out`; at the ego's speed if that is more). Every vehicle near the route (within
 ``traffic.lateral_reach_m``) is projected onto the route -- its position and speed
 measured along the road, so a car on a curve is followed round it rather than on a
-straight line -- and an oncoming one (heading against the route) must still need
+straight line; beyond the route's end (the goal) along the line of its last tangent (:func:`beyond_end`)
+-- and an oncoming one (heading against the route) must still need
 ``traffic.gap_margin_s`` more than that to bring its front to the stretch's end plus
 ``traffic.exit_buffer_m`` plus its own way to a stop at ``traffic.oncoming_decel_mps2``
 (a driver meeting a car still half in their lane brakes for it). A vehicle standing in

@@ -1,0 +1,48 @@
+"""An oncoming car beyond the goal: the gap keeper measures it along the road that goes on past the route's
+end (planning/oncoming.py ``beyond_end``; real SUMO)."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import pytest
+
+from sumo_acodwa.config import Config
+
+
+@pytest.mark.sumo
+def test_sumo_waits_for_a_car_coming_down_the_street_beyond_the_goal(tmp_path):
+    """Field 89028 of benchmarks/traffic.py (one lane each way, 700 veh/h oncoming down the street's
+    approach; three parked rows, the last ending 50 m before the goal, which lies 6.5 m before the street's
+    end). After the first row the next pass is held for the cars coming down the street beyond the goal,
+    and the ego waits for them before the second row with its whole body in its own lane. Measured from the
+    route's last point alone those cars lay off the street until they were 7 m from the goal: the ego went
+    into the second row at 51.6 s in front of one, which stopped 0.46 m from it for 52 s (a standoff), and
+    the run ended stuck."""
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    import traffic as T
+
+    from sumo_acodwa.scenario.street import generate_street
+    from sumo_acodwa.sim.cosim import RunOptions, run_scenario
+
+    cfg = generate_street(89028, tmp_path / "scn", 1, False, 700.0, 0.0, ("parked",))
+    street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
+    rows = [(b["from_m"], b["to_m"]) for b in street["bottlenecks"]]
+    assert len(rows) == 3
+    out = tmp_path / "run"
+    res = run_scenario(RunOptions(cfg, out, plot=False, seed=89028,
+                                  sumo_args=["--end", "70", "--fcd-output", str(out / "fcd.xml.gz"),
+                                             "--fcd-output.acceleration", "true"]), Config())
+    assert not res.summary["collision"]
+    with open(out / "steps.csv", newline="") as fh:
+        steps = list(csv.DictReader(fh))
+    # past the first row by 52 s, then held before the second, wholly in its own lane, to the end (70 s)
+    late = [r for r in steps if float(r["time_s"]) >= 60.0]
+    assert late and all(r["wait"].startswith("gap:oncoming") for r in late)
+    assert all(rows[0][1] < float(r["x_m"]) < rows[1][0] and r["in_oncoming"] == "0" for r in late)
+    m = T.judge_run(cfg, out)
+    assert m["standoffs"] == 0 and not m["contacts_moving"] and not m["contacts_static"]
+    assert m["hard_brakers_by_ego"] == []
