@@ -201,6 +201,33 @@ def test_an_oncoming_car_beyond_the_routes_end_counts():
     assert not aside.wait
 
 
+
+def test_the_swing_out_behind_a_parked_row_is_timed_slow_from_a_stand():
+    """From its wait the local planner swings out behind a parked row at the kerb at about 2 m/s until it is
+    lined up beside the first car (field 89014: 7.5 m in 4 s): the keeper times the 15 m before the row's
+    first obstacle and 1 m past it at ``pass_narrow_mps`` (a car already faster at its own speed, up to
+    the pass speed), then accelerates to the pass speed; the parked row itself is not narrow."""
+    lanes, route = street_lanes(), swerve_route(y_pass=0.8)   # beside the row 2.15 m off the car (centre to side)
+    st = stretches(route, lanes, HW, 0.0, 200.0, 12.0)[0]
+    first = st.s_in + 8.0
+    parked = ShapeSet.from_shapes([Rect(first + 2.25, -2.25, 0.0, 4.5, 1.8, 0.0, 0.0, id="p", kind="vehicle")])
+    keeper = GapKeeper(CFG)
+    swing = keeper.swing_out(route, parked, st, st.s_in - 5.0, HW)
+    assert swing is not None and swing[1] == pytest.approx(first + 1.0, abs=0.3)
+    assert swing[0] == pytest.approx(swing[1] - 16.0)
+    assert keeper.swing_out(route, parked, st, first + 0.5, HW) is None          # past it: lined up beside it
+    ego_s = st.s_in - 5.0
+    s = np.arange(ego_s, st.s_out + 0.5 * L, 0.5)
+    v = pass_speeds(s, st, 0.0, 13.89, CFG, (), swing)
+    assert v[s <= swing[1]] == pytest.approx(2.0)
+    assert v[s > swing[1] + 10.0] == pytest.approx(6.0)
+    assert pass_speeds(s, st, 4.0, 13.89, CFG, (), swing)[s <= swing[1]] == pytest.approx(4.0)
+    slow = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG, swing=swing)
+    fast = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG)
+    # the 14 m to the car's side at 2 m/s (7 s) instead of accelerating to 6 m/s (3.8 s), and slower up to speed after
+    assert 3.5 < slow.t_clear - fast.t_clear < 5.5
+
+
 def test_beyond_sight_an_unseen_car_is_assumed():
     route = swerve_route()
     st = stretches(route, street_lanes(), HW, 0.0, 200.0, 12.0)[0]
