@@ -199,6 +199,14 @@ def test_an_oncoming_car_beyond_the_routes_end_counts():
     aside = decide(st, route, ShapeSet.from_shapes([car("aside", st.s_out + 150.0, 40.0, 13.9)]), ego_s, 0.0, L,
                    13.89, CFG)
     assert not aside.wait
+    # beyond the street's end the oncoming lane comes in alone (an approach, no lane of the ego's way beside it):
+    # the lane test that leaves out a car in an outer oncoming lane does not leave it out
+    spec = GridSpec.covering(-1.0, -4.0, 301.0, 4.0, 0.25)
+    approach = LaneMap.from_lanes([([(0.0, -1.6), (200.0, -1.6)], LANE_W, True),
+                                   ([(300.0, 1.6), (0.0, 1.6)], LANE_W, False)], spec)
+    seen = decide(st, route, ShapeSet.from_shapes([car("beyond", st.s_out + 150.0, 1.6, 13.9)]), ego_s, 0.0, L,
+                  13.89, CFG, lanes=approach, half_width=HW)
+    assert seen.wait and seen.blocker == "beyond"
 
 
 

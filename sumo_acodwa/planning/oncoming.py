@@ -515,8 +515,11 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         if math.isfinite(depth):
             idx = np.flatnonzero(near)
             keep, _ = depth_beyond_divide(lanes, traffic.centre[idx], tangent[idx], half_wid[idx])
-            # a vehicle not on a lane (in a junction) or nearer than the pass's depth and the margin counts
-            near[idx] = ~(keep > depth + cfg.lane_margin_m)
+            # a vehicle not on a lane (in a junction) or nearer than the pass's depth and the margin counts, and
+            # so does one with no lane of the ego's direction within reach beside it (keep at its cap): the road
+            # beyond the street's end, where the oncoming lanes come in alone (read as an outer lane, a car
+            # coming down it was ignored until it reached the street: field 89012)
+            near[idx] = ~(keep > depth + cfg.lane_margin_m) | (keep >= ACROSS_REACH_M - 1e-6)
     worst, who = math.inf, ""
     if math.isfinite(sight_m):
         # the first vehicle not yet in sight, at the lane's limit: a worst case already, so it is given
