@@ -182,7 +182,9 @@ def stretches(route: Route, lanes: LaneMap, half_width: float, s0: float, s1: fl
     s1 = min(s1, route.length_m)
     if s1 - s0 < STEP_M:
         return []
-    s = np.arange(s0, s1, STEP_M)
+    # on a fixed grid of arc lengths: samples that move with the ego flip a borderline merge from one step to the
+    # next (one row or three rows read as one pass, 22 m or 125 m, on field 89024)
+    s = np.arange(math.floor(s0 / STEP_M) * STEP_M, s1, STEP_M)
     pts = route.points_at(s)
     ahead = route.points_at(s + STEP_M)
     heading = np.arctan2(ahead[:, 1] - pts[:, 1], ahead[:, 0] - pts[:, 0])
