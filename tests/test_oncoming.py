@@ -236,6 +236,18 @@ def test_the_swing_out_behind_a_parked_row_is_timed_slow_from_a_stand():
     assert 3.5 < slow.t_clear - fast.t_clear < 5.5
 
 
+
+def test_stretches_are_read_on_a_fixed_grid_whatever_the_window_start():
+    """The route ahead is sampled at fixed arc lengths: read from windows starting 0.1-0.4 m apart (the ego
+    moves on between steps) the same stretches come out, to the sample (read from the window's start, the
+    sample phase moved with the ego and a borderline merge flipped: a 22 m pass read 125 m 2 s later)."""
+    lanes, route = street_lanes(), swerve_route()
+    ref = stretches(route, lanes, HW, 10.0, 200.0, 12.0)
+    for s0 in (10.1, 10.25, 10.4):
+        assert stretches(route, lanes, HW, s0, 200.0, 12.0) == ref
+    assert all(abs(v / 0.5 - round(v / 0.5)) < 1e-9 for st in ref for v in (st.s_in, st.s_out))
+
+
 def test_beyond_sight_an_unseen_car_is_assumed():
     route = swerve_route()
     st = stretches(route, street_lanes(), HW, 0.0, 200.0, 12.0)[0]
