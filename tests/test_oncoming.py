@@ -94,7 +94,7 @@ def test_an_oncoming_car_too_near_makes_the_ego_wait_a_far_one_does_not():
         np.full(len(np.arange(ego_s, st.s_out + 0.5 * L, 0.5)), CFG.pass_speed_mps), 0.5, 0.0, CFG.pass_accel_mps2))
     near = decide(st, route, ShapeSet.from_shapes([car("near", st.s_out + 60.0, 1.6, 13.9)]), ego_s, 0.0, L, 13.89, CFG)
     assert near.wait and near.blocker == "near" and near.t_blocker < near.t_clear
-    far = decide(st, route, ShapeSet.from_shapes([car("far", st.s_out + 190.0, 1.6, 13.9)]), ego_s, 0.0, L, 13.89, CFG)
+    far = decide(st, route, ShapeSet.from_shapes([car("far", st.s_out + 230.0, 1.6, 13.9)]), ego_s, 0.0, L, 13.89, CFG)
     assert not far.wait and far.t_blocker > far.t_clear + CFG.gap_margin_s
     # a car with the ego (behind it, or ahead in its lane) is not oncoming; a car already behind the ego is gone
     same = ShapeSet.from_shapes([car("behind", ego_s - 20.0, -1.6, 13.9, 0.0), car("passed", ego_s - 10.0, 1.6, 13.9)])
@@ -177,6 +177,75 @@ def test_the_pass_is_timed_slow_beside_a_van_and_at_speed_beside_parked_cars():
     row = ShapeSet.from_shapes([Rect(st.s_in + 8.0 + 10.0 * i, -1.28, 0.0, 6.0, 2.1, 0.0, 0.0, id=f"v{i}",
                                      kind="vehicle") for i in range(3)])
     assert len(narrow_parts(route, lanes, row, st, L, 2 * HW, CFG.pass_narrow_m)) == 1
+
+
+
+def test_an_oncoming_car_beyond_the_routes_end_counts():
+    """The route ends at the goal; an oncoming car beyond it, on the road that goes on, is measured along
+    the line of the route's last tangent: 150 m past the pass's end (50 m beyond the route's end) it
+    makes the ego wait, as it would 50 m before the end (measured from the route's last point alone it
+    lay 50 m off the street and did not count). One beside the line but off the road does not count."""
+    lanes, route = street_lanes(), swerve_route()
+    st = stretches(route, lanes, HW, 0.0, 200.0, 12.0)[0]
+    ego_s = st.s_in - 5.0
+    assert st.s_out + 150.0 > route.length_m + 45.0
+    beyond = decide(st, route, ShapeSet.from_shapes([car("beyond", st.s_out + 150.0, 1.6, 13.9)]), ego_s, 0.0, L,
+                    13.89, CFG)
+    assert beyond.wait and beyond.blocker == "beyond"
+    # its time: (150 m less the half car, the exit buffer and its way to a stop) at 13.9 m/s, less its half length
+    room = CFG.exit_buffer_m + 13.9 ** 2 / (2.0 * CFG.oncoming_decel_mps2)
+    r = float(ShapeSet.from_shapes([car("x", 0.0, 0.0, 0.0)]).radius[0])
+    assert beyond.t_blocker == pytest.approx((150.0 - 0.5 * L - r - room) / 13.9, abs=0.1)
+    aside = decide(st, route, ShapeSet.from_shapes([car("aside", st.s_out + 150.0, 40.0, 13.9)]), ego_s, 0.0, L,
+                   13.89, CFG)
+    assert not aside.wait
+    # beyond the street's end the oncoming lane comes in alone (an approach, no lane of the ego's way beside it):
+    # the lane test that leaves out a car in an outer oncoming lane does not leave it out
+    spec = GridSpec.covering(-1.0, -4.0, 301.0, 4.0, 0.25)
+    approach = LaneMap.from_lanes([([(0.0, -1.6), (200.0, -1.6)], LANE_W, True),
+                                   ([(300.0, 1.6), (0.0, 1.6)], LANE_W, False)], spec)
+    seen = decide(st, route, ShapeSet.from_shapes([car("beyond", st.s_out + 150.0, 1.6, 13.9)]), ego_s, 0.0, L,
+                  13.89, CFG, lanes=approach, half_width=HW)
+    assert seen.wait and seen.blocker == "beyond"
+
+
+
+def test_the_swing_out_behind_a_parked_row_is_timed_slow_from_a_stand():
+    """From its wait the local planner swings out behind a parked row at the kerb at about 2 m/s until it is
+    lined up beside the first car (field 89014: 7.5 m in 4 s): the keeper times the 15 m before the row's
+    first obstacle and 1 m past it at ``pass_narrow_mps`` (a car already faster at its own speed, up to
+    the pass speed), then accelerates to the pass speed; the parked row itself is not narrow."""
+    lanes, route = street_lanes(), swerve_route(y_pass=0.8)   # beside the row 2.15 m off the car (centre to side)
+    st = stretches(route, lanes, HW, 0.0, 200.0, 12.0)[0]
+    first = st.s_in + 8.0
+    parked = ShapeSet.from_shapes([Rect(first + 2.25, -2.25, 0.0, 4.5, 1.8, 0.0, 0.0, id="p", kind="vehicle")])
+    keeper = GapKeeper(CFG)
+    swing = keeper.swing_out(route, parked, st, st.s_in - 5.0, HW)
+    assert swing is not None and swing[1] == pytest.approx(first + 1.0, abs=0.3)
+    assert swing[0] == pytest.approx(swing[1] - 16.0)
+    assert keeper.swing_out(route, parked, st, first + 0.5, HW) is None          # past it: lined up beside it
+    ego_s = st.s_in - 5.0
+    s = np.arange(ego_s, st.s_out + 0.5 * L, 0.5)
+    v = pass_speeds(s, st, 0.0, 13.89, CFG, (), swing)
+    assert v[s <= swing[1]] == pytest.approx(2.0)
+    assert v[s > swing[1] + 10.0] == pytest.approx(6.0)
+    assert pass_speeds(s, st, 4.0, 13.89, CFG, (), swing)[s <= swing[1]] == pytest.approx(4.0)
+    slow = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG, swing=swing)
+    fast = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG)
+    # the 14 m to the car's side at 2 m/s (7 s) instead of accelerating to 6 m/s (3.8 s), and slower up to speed after
+    assert 3.5 < slow.t_clear - fast.t_clear < 5.5
+
+
+
+def test_stretches_are_read_on_a_fixed_grid_whatever_the_window_start():
+    """The route ahead is sampled at fixed arc lengths: read from windows starting 0.1-0.4 m apart (the ego
+    moves on between steps) the same stretches come out, to the sample (read from the window's start, the
+    sample phase moved with the ego and a borderline merge flipped: a 22 m pass read 125 m 2 s later)."""
+    lanes, route = street_lanes(), swerve_route()
+    ref = stretches(route, lanes, HW, 10.0, 200.0, 12.0)
+    for s0 in (10.1, 10.25, 10.4):
+        assert stretches(route, lanes, HW, s0, 200.0, 12.0) == ref
+    assert all(abs(v / 0.5 - round(v / 0.5)) < 1e-9 for st in ref for v in (st.s_in, st.s_out))
 
 
 def test_beyond_sight_an_unseen_car_is_assumed():
