@@ -3,6 +3,13 @@
 Run from the repository root: ``python scenarios/street_build.py``. Deterministic: the same files
 come out each time (``sumo_acodwa.scenario.street``; the same as
 ``python -m sumo_acodwa generate --network street ...`` with the options below, under a fixed name).
+
+The shipped files are the generator's streets before it gave the ego its own speed factor and the
+oncoming flow its approach edge (``back_in``): the shipped scenarios' results in docs/results.md are
+theirs. Written anew they differ (street_one_lane_parked's ego then waits for the flow it sees coming
+down the approach: 1486 steps to its goal instead of 318, 0 contacts; street_one_lane_quiet 334
+instead of 265, street_two_lane_curved 771 instead of 617; code ``aac6cf6``), so they are kept as they
+are until their results are measured anew.
 """
 
 from __future__ import annotations
