@@ -325,6 +325,9 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.planning.dwa._moving_pairs_posed': (
         "(Array(float64, 3, 'C', False, aligned=True), Array(float64, 3, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, float64, float64, Array(float64, 2, 'C', False, aligned=True))",
     ),
+    'sumo_acodwa.planning.dwa._rear_gap_kernel': (
+        "(Array(float64, 3, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), float64, float64, float64, float64, Array(float64, 2, 'C', True, aligned=True), Array(float64, 2, 'C', False, aligned=True))",
+    ),
     'sumo_acodwa.planning.weights._crossing_scan': (
         "(Array(float64, 3, 'C', False, aligned=True), Array(float64, 3, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), Array(bool, 1, 'C', False, aligned=True))",
     ),
