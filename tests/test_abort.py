@@ -69,9 +69,11 @@ def test_the_keeper_aborts_a_pass_a_car_appears_in_while_it_can_get_back():
     assert keeper.check_abort(ROUTE, LANES, oncoming(st.s_out + 40.0), s1, ego, 13.89, FIELD, PARKED)
     assert keeper.abort == "onc" and keeper.wait_reason() == "gap_abort:onc" and keeper.aborts == 1
     assert not keeper.passing(ego.x, L)
-    # the same car 190 m past the end leaves time to complete the pass: no abort
+    # the same car 300 m past the end (beyond the route's end, seen along its last tangent) leaves time to
+    # complete the pass, swung out at 2 m/s round the first parked car and then at 6 m/s: no abort (at 150-220 m
+    # the keeper aborts)
     keeper = committed_keeper(s0)
-    assert not keeper.check_abort(ROUTE, LANES, oncoming(st.s_out + 190.0), s1, ego, 13.89, FIELD, PARKED)
+    assert not keeper.check_abort(ROUTE, LANES, oncoming(st.s_out + 300.0), s1, ego, 13.89, FIELD, PARKED)
     assert keeper.wait_reason() == "" and keeper.aborts == 0
     # an unseen car (beyond sight, a worst case assumed) does not abort a pass under way
     assert not keeper.check_abort(ROUTE, LANES, ShapeSet.empty(), s1, ego, 13.89, FIELD, PARKED, sight_m=60.0)
