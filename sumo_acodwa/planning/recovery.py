@@ -555,27 +555,30 @@ def yield_to_peer(snap: Snapshot, traffic: ShapeSet, follower: RouteFollower | N
     return ""
 
 
+def _index_of(shapes: ShapeSet, vid: str) -> int | None:
+    """The index in ``shapes`` of the (first) obstacle of id ``vid``; None when it has none."""
+    return next((k for k, i in enumerate(shapes.ids) if i == vid), None)
+
+
 def _without_peer(moving: ShapeSet, snap: Snapshot, peer: str) -> ShapeSet:
     """``moving`` without the vehicle ``peer`` unless it closes on the car (its velocity towards the car)."""
-    if not moving.n:
+    k = _index_of(moving, peer)
+    if k is None:
         return moving
-    drop = np.array([i == peer for i in moving.ids], bool)
-    if drop.any():
-        k = int(np.flatnonzero(drop)[0])
-        ego = snap.ego
-        if float(moving.vel[k] @ (np.array([ego.x, ego.y]) - moving.centre[k])) > 0.0:
-            return moving
-    return moving.subset(~drop) if drop.any() else moving
+    ego = snap.ego
+    if float(moving.vel[k] @ (np.array([ego.x, ego.y]) - moving.centre[k])) > 0.0:
+        return moving
+    return moving.subset(np.array([i != peer for i in moving.ids], bool))
 
 
 def peer_clear(snap: Snapshot, traffic: ShapeSet, peer: str) -> bool:
     """Whether the peer the car yields to is out of its way: gone, more than :data:`PEER_NEAR_M` +
     :data:`PEER_WAY_M` away, or its rear past the car's front."""
     ego = snap.ego
-    hit = np.flatnonzero(np.array([i == peer for i in traffic.ids], bool)) if traffic.n else np.zeros(0, int)
-    if not len(hit):
+    k = _index_of(traffic, peer)
+    if k is None:
         return True
-    one = traffic.subset(np.arange(traffic.n) == hit[0])
+    one = traffic.subset(np.arange(traffic.n) == k)
     d = float(one.rect_distance(np.array([[ego.x, ego.y, ego.yaw]]), ego.length, ego.width)[0, 0])
     if d > PEER_NEAR_M + PEER_WAY_M:
         return True
@@ -634,12 +637,12 @@ class RecoveryBehaviour:
         rec.peer_waited_s += snap.dt
         if rec.state != YIELD:
             return True          # pulling back: the manoeuvre's own checks apply
-        hit: np.ndarray = np.flatnonzero(np.array([i == rec.peer for i in traffic.ids], bool)) if traffic.n else np.zeros(0, int)
-        moved = bool(len(hit)) and self._peer_at is not None and \
-            float(np.hypot(*(traffic.centre[hit[0]] - self._peer_at))) > 0.5
+        k = _index_of(traffic, rec.peer)
+        moved = k is not None and self._peer_at is not None and \
+            float(np.hypot(*(traffic.centre[k] - self._peer_at))) > 0.5
         if moved or self._peer_since is None:
             self._peer_since = snap.time_s
-            self._peer_at = traffic.centre[hit[0]].copy() if len(hit) else None
+            self._peer_at = traffic.centre[k].copy() if k is not None else None
         idle = snap.time_s - self._peer_since >= 2.0 * rec.cfg.stall_s
         if peer_clear(snap, traffic, rec.peer) or idle or rec.peer_waited_s >= rec.cfg.yield_max_s:
             log.info("t=%.1f s: yielding to %s ends (%s)", snap.time_s, rec.peer,
