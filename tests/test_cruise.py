@@ -115,12 +115,16 @@ def _input(moving=(), static=(), v=10.0):
     (Rect(50.0, 1.2, 0.0, 4.5, 1.8, vx=8.0, id="slower_ahead_off_centre", kind="vehicle"), False, True),
     (Rect(50.0, 2.5, 0.0, 4.5, 1.8, vx=8.0, id="slower_in_the_next_lane", kind="vehicle"), False, False),
     (Rect(50.0, 0.0, 0.6, 4.5, 1.8, vx=8.0 * np.cos(0.6), vy=8.0 * np.sin(0.6), id="turning_off",
+          kind="vehicle"), False, None),
+    (Rect(36.0, 0.0, 0.6, 4.5, 1.8, vx=3.0 * np.cos(0.6), vy=3.0 * np.sin(0.6), id="turning_off_slowly",
           kind="vehicle"), False, False),
     (Rect(120.0, 0.0, 0.0, 4.5, 1.8, vx=0.0, id="standing_beyond_reach", kind="vehicle"), True, False),
     (Rect(90.0, 3.2, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_next_lane", kind="vehicle"), False, None),
     (Rect(90.0, 2.6, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_next_lane_close", kind="vehicle"), False, False),
     (Rect(60.0, 0.0, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_in_the_lane", kind="vehicle"), False, False),
-    (Rect(60.0, 2.5, -0.5 * np.pi, 4.5, 1.8, vy=-5.0, id="crossing", kind="vehicle"), False, False),
+    (Rect(60.0, 2.5, -0.5 * np.pi, 4.5, 1.8, vy=-5.0, id="crossing_before", kind="vehicle"), False, None),
+    (Rect(50.0, 10.0, -0.5 * np.pi, 4.5, 1.8, vy=-5.0, id="crossing_when_there", kind="vehicle"), False, False),
+    (Rect(45.0, 4.0, -0.5 * np.pi, 4.5, 1.8, id="standing_at_the_lane", kind="vehicle"), False, False),
 ])
 def test_corridor_check_against_moving(what, clear, leader):
     """The corridor reaches 50.9 m ahead at 10 m/s (1.56 s accelerating to 13.89 m/s, then 1.44 s at
@@ -133,8 +137,11 @@ def test_corridor_check_against_moving(what, clear, leader):
     faster than the window's; the oncoming car 1.4 m beside passes beside and the car 7.5 m back
     follows at the ego's speed, its distance its own to keep (``leader`` None: cruised, nothing
     followed), the one catching up still declines; one the same way 0.7 m beside the corridor and an oncoming one 0.8 m beside
-    (both within ``dwa.dist_threshold_m + cruise.side_margin_m``), one turning off the route (0.6 rad),
-    one oncoming in the lane and one crossing it still decline."""
+    (both within ``dwa.dist_threshold_m + cruise.side_margin_m``) and one oncoming in the lane still decline.
+    A car turning off the route ahead at 8 m/s (0.6 rad), or crossing the lane 40 m ahead within half a
+    second, keeps 1.5 m from wherever the ego can be by then (clear of the car: cruised, nothing
+    followed); one turning off at 3 m/s 16 m ahead, one crossing 30 m ahead in 2 s (when the ego can be
+    there) and one standing across the lane's edge 25 m ahead decline."""
     from sumo_acodwa.planning.cruise import cruise
     inp, cfg = _input(moving=[what])
     c = cruise(cfg.with_overrides({"cruise.follow": False}))

@@ -27,9 +27,14 @@ three parts:
    (its distance is its own to keep); *beside* is a vehicle that at every
    predicted time is out of the lane heading the route's way or the opposite way (the next lane's
    traffic, either direction) and keeps ``dwa.dist_threshold_m + cruise.side_margin_m`` from the
-   corridor. Anything else in reach -- an oncoming or crossing vehicle in or near the lane, one
-   merging in, a car backing up -- fails the check ``cruise.margin_m`` before it comes into the
-   DWA's reach, and the full controller takes the step;
+   corridor; *clear of the car* is a vehicle that at every predicted time keeps ``dwa.dist_threshold_m +
+   cruise.moving_margin_m`` from the stretch of the corridor the car can occupy at that time (from
+   where full braking stops it to where accelerating takes it within that time, plus half its
+   length and ``cruise.margin_m``): one crossing the lane, or turning off it, ahead of the car
+   before the car can get there. Anything else in reach -- an oncoming or crossing vehicle in or
+   near the lane where the car can be when it is there, one merging in, a car backing up -- fails
+   the check ``cruise.margin_m`` before it comes into the DWA's reach, and the full controller
+   takes the step;
 2. **the speed**: the follower's speed cap (bends, passages, the goal, the lane's limit) and, behind
    leaders, the car-following law on the gap ``s`` from the car's front to each leader's rear
    along the route less ``dwa.dist_threshold_m``, the leader's speed along the route ``v_l`` (0
@@ -117,13 +122,16 @@ class Cruise:
         self._why = ""
         self._v_follow = math.inf   # the car-following speed of the step's leaders (inf: none) [m/s]
 
-    def reach_m(self, v0: float, inp: ControlInput) -> float:
+    def reach_m(self, v0: float, inp: ControlInput, t: np.ndarray | float | None = None) -> Any:
         """How far ahead of the car's centre the corridor reaches [m]: what the car covers in the DWA's
-        horizon accelerating from ``v0`` (capped at its top speed), half its length, the margin."""
-        veh, T = inp.veh, self.dwa.predict_time_s
-        t_up = max(0.0, min(T, (veh.v_max_mps - v0) / veh.accel_mps2))
-        d = v0 * t_up + 0.5 * veh.accel_mps2 * t_up * t_up + max(v0 + veh.accel_mps2 * t_up, 0.0) * (T - t_up)
-        return d + 0.5 * inp.snap.ego.length + self.cfg.margin_m
+        horizon accelerating from ``v0`` (capped at its top speed), half its length, the margin.
+        ``t`` [s]: the same within each of these times instead of the horizon (an array for an array)."""
+        veh = inp.veh
+        T = np.asarray(self.dwa.predict_time_s if t is None else t, float)
+        t_up = np.clip((veh.v_max_mps - v0) / veh.accel_mps2, 0.0, T)
+        d = v0 * t_up + 0.5 * veh.accel_mps2 * t_up * t_up + np.maximum(v0 + veh.accel_mps2 * t_up, 0.0) * (T - t_up)
+        out = d + 0.5 * inp.snap.ego.length + self.cfg.margin_m
+        return float(out) if out.ndim == 0 else out
 
     def corridor_clear(self, inp: ControlInput) -> bool:
         """Whether the route's corridor ahead is clear of static and moving obstacles (module doc, 1)."""
@@ -172,13 +180,18 @@ class Cruise:
         gap = np.hypot(poses[k, None, 0] - at[:, j, 0].T, poses[k, None, 1] - at[:, j, 1].T) - mv.radius[None]
         cand = np.flatnonzero((gap < limit + 0.5 * math.hypot(L, W)).any(axis=0))
         d = np.full(mv.n, math.inf)
+        d_env = np.full(mv.n, math.inf)   # the same, only where the car can have got to by then
         if len(cand):
-            d[cand] = mv.subset(cand).rect_distance(poses[k], L, W, t=t[j]).min(axis=0)
+            pair = mv.subset(cand).rect_distance(poses[k], L, W, t=t[j])              # (pairs, m)
+            d[cand] = pair.min(axis=0)
+            env = s[k] <= inp.route_s + self.reach_m(max(ego.v, 0.0), inp, t[j]) + 1e-9
+            if env.any():
+                d_env[cand] = pair[env].min(axis=0)
         near = d < limit
         if not near.any():
             return ""
         if self.cfg.follow:
-            v = self.follow_speed(inp, np.flatnonzero(near), d[near], t, reach, mo[near])
+            v = self.follow_speed(inp, np.flatnonzero(near), d[near], t, reach, mo[near], d_env[near])
             if v is not None:
                 self._v_follow = v
                 return ""
@@ -186,7 +199,8 @@ class Cruise:
         return "stop line" if inp.moving.kinds[nearest] == "virtual" else "vehicle"
 
     def leaders(self, inp: ControlInput, idx: np.ndarray, d: np.ndarray, t: np.ndarray, reach: float,
-                motion: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+                motion: np.ndarray | None = None, d_env: np.ndarray | None = None,
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """When every obstacle ``idx`` of ``inp.moving`` (``d``: its distance from the corridor over the
         horizon [m]) is a leader or passes beside (module doc, 2), the gap from the car's front to each
         leader's rear along the route [m], its speed along the route [m/s], now, and whether it is a
@@ -201,6 +215,11 @@ class Cruise:
         time is out of the lane heading the route's way or its opposite within :data:`LEADER_COS` (in
         the next lane, either way), and keeps ``dwa.dist_threshold_m + cruise.side_margin_m`` from the
         corridor; or a vehicle following the car (:meth:`_followers`), whose distance is its own to keep.
+        Clear of the car: a vehicle that is neither but keeps ``dwa.dist_threshold_m +
+        cruise.moving_margin_m`` at every time of its prediction from the stretch of the corridor the car
+        can occupy then (``d_env``: that distance [m]; the stretch from where full braking stops the car
+        to where accelerating takes it, :meth:`reach_m` at that time: a car crossing the lane, or turning
+        across it, ahead of the car before the car can get there, or after it has passed).
         ``motion``: their :meth:`~sumo_acodwa.geometry.ShapeSet.motion` at ``t`` when known."""
         ego, route, mv = inp.snap.ego, inp.route, inp.moving
         sub = mv.subset(idx)
@@ -231,6 +250,8 @@ class Cruise:
             (d >= self.dwa.dist_threshold_m + self.cfg.side_margin_m)
         if not (lead_k | side).all():
             side |= vehicle & self._followers(inp, sub, dims, xy, t)
+            if d_env is not None:
+                side |= vehicle & (d_env >= self.dwa.dist_threshold_m + self.cfg.moving_margin_m)
             if not (lead_k | side).all():
                 return None
         return gap[lead_k, 0], np.where(vehicle, np.maximum(speed, 0.0), 0.0)[lead_k], vehicle[lead_k]
@@ -254,13 +275,14 @@ class Cruise:
         return (np.abs(lat[:, 0]) <= ego.width) & (c >= LEADER_COS) & (front < -0.5 * ego.length).all(axis=1)
 
     def follow_speed(self, inp: ControlInput, idx: np.ndarray, d: np.ndarray, t: np.ndarray,
-                     reach: float, motion: np.ndarray | None = None) -> float | None:
+                     reach: float, motion: np.ndarray | None = None, d_env: np.ndarray | None = None,
+                     ) -> float | None:
         """The speed for the next period behind the leaders among the obstacles ``idx`` of ``inp.moving``
         (``d``: their distances from the corridor; module doc, 2; inf: none, all pass beside), or None
         when one is neither a leader nor beside (:meth:`leaders`), a leader moving is already within
         ``dwa.dist_threshold_m``, or one needs harder braking than ``cruise.follow_decel_mps2`` for the
         safe speed."""
-        lead = self.leaders(inp, idx, d, t, reach, motion)
+        lead = self.leaders(inp, idx, d, t, reach, motion, d_env)
         if lead is None:
             return None
         gap, v_l, vehicle = lead
