@@ -123,7 +123,7 @@ def _input(moving=(), static=(), v=10.0):
     (Rect(90.0, 2.6, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_next_lane_close", kind="vehicle"), False, False),
     (Rect(60.0, 0.0, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_in_the_lane", kind="vehicle"), False, False),
     (Rect(60.0, 2.5, -0.5 * np.pi, 4.5, 1.8, vy=-5.0, id="crossing_before", kind="vehicle"), False, None),
-    (Rect(50.0, 10.0, -0.5 * np.pi, 4.5, 1.8, vy=-5.0, id="crossing_when_there", kind="vehicle"), False, False),
+    (Rect(50.0, 10.0, -0.5 * np.pi, 4.5, 1.8, vy=-5.0, id="crossing_when_there", kind="vehicle"), False, True),
     (Rect(45.0, 4.0, -0.5 * np.pi, 4.5, 1.8, id="standing_at_the_lane", kind="vehicle"), False, False),
 ])
 def test_corridor_check_against_moving(what, clear, leader):
@@ -140,8 +140,10 @@ def test_corridor_check_against_moving(what, clear, leader):
     (both within ``dwa.dist_threshold_m + cruise.side_margin_m``) and one oncoming in the lane still decline.
     A car turning off the route ahead at 8 m/s (0.6 rad), or crossing the lane 40 m ahead within half a
     second, keeps 1.5 m from wherever the ego can be by then (clear of the car: cruised, nothing
-    followed); one turning off at 3 m/s 16 m ahead, one crossing 30 m ahead in 2 s (when the ego can be
-    there) and one standing across the lane's edge 25 m ahead decline."""
+    followed); one crossing 30 m ahead in 2 s, when the ego can be there, is followed as a leader
+    standing in the lane (about 0 m/s along it); one turning off at 3 m/s 16 m ahead (its safe speed
+    needs harder braking than ``cruise.follow_decel_mps2``) and one standing at the lane's edge 25 m
+    ahead, never in the lane, decline."""
     from sumo_acodwa.planning.cruise import cruise
     inp, cfg = _input(moving=[what])
     c = cruise(cfg.with_overrides({"cruise.follow": False}))

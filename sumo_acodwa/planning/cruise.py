@@ -31,10 +31,13 @@ three parts:
    cruise.moving_margin_m`` from the stretch of the corridor the car can occupy at that time (from
    where full braking stops it to where accelerating takes it within that time, plus half its
    length and ``cruise.margin_m``): one crossing the lane, or turning off it, ahead of the car
-   before the car can get there. Anything else in reach -- an oncoming or crossing vehicle in or
-   near the lane where the car can be when it is there, one merging in, a car backing up -- fails
-   the check ``cruise.margin_m`` before it comes into the DWA's reach, and the full controller
-   takes the step;
+   before the car can get there; a vehicle crossing the lane ahead, or turning into it, that is not
+   clear of the car is a leader but for its heading (its rear ahead of the car's front at every
+   predicted time, in the lane at some time, at no time in it heading within 26 degrees of the
+   opposite way), followed at its speed along the route (about 0 crossing). Anything else in reach
+   -- an oncoming vehicle in or near the lane, one cutting in beside or behind the car's front, one
+   standing beside the lane too close to the corridor, a car backing up -- fails the check
+   ``cruise.margin_m`` before it comes into the DWA's reach, and the full controller takes the step;
 2. **the speed**: the follower's speed cap (bends, passages, the goal, the lane's limit) and, behind
    leaders, the car-following law on the gap ``s`` from the car's front to each leader's rear
    along the route less ``dwa.dist_threshold_m``, the leader's speed along the route ``v_l`` (0
@@ -219,7 +222,11 @@ class Cruise:
         cruise.moving_margin_m`` at every time of its prediction from the stretch of the corridor the car
         can occupy then (``d_env``: that distance [m]; the stretch from where full braking stops the car
         to where accelerating takes it, :meth:`reach_m` at that time: a car crossing the lane, or turning
-        across it, ahead of the car before the car can get there, or after it has passed).
+        across it, ahead of the car before the car can get there, or after it has passed). With
+        ``d_env``, a vehicle neither clear nor beside that is a leader but for its heading in the lane
+        (crossing it or turning into it ahead, at any heading but within :data:`LEADER_COS` of the
+        opposite one) is a leader too: its speed along the route is that of its heading projected on it
+        (about 0 for one crossing), so the law stops the car before it.
         ``motion``: their :meth:`~sumo_acodwa.geometry.ShapeSet.motion` at ``t`` when known."""
         ego, route, mv = inp.snap.ego, inp.route, inp.moving
         sub = mv.subset(idx)
@@ -241,17 +248,21 @@ class Cruise:
             on = sub.subset(virtual).distance_to_points(route.points_at(s_k[virtual, 0]))
             inside[virtual] = (np.diagonal(on) <= 0.5 * ego.width)[:, None]
         ever_inside = np.asarray(inside.any(axis=1))
-        lead = (gap > 0.0) & (s_k < min(s1, route.length_m) - 1e-6) & ever_inside[:, None]
-        lead &= ~vehicle[:, None] | (cos_k >= LEADER_COS) | ~inside
+        ahead = (gap > 0.0) & (s_k < min(s1, route.length_m) - 1e-6) & ever_inside[:, None]
+        lead = ahead & (~vehicle[:, None] | (cos_k >= LEADER_COS) | ~inside)
         # its speed along the route now: along its body's heading, projected on the route's tangent
         speed = (sub.vel[:, 0] * np.cos(dims[:, 0]) + sub.vel[:, 1] * np.sin(dims[:, 0])) * cos_k[:, 0]
-        lead_k = lead.all(axis=1) & (~vehicle | (speed >= -STILL_MPS))    # (a car backing towards it is none)
+        forward = ~vehicle | (speed >= -STILL_MPS)                          # (a car backing towards it is none)
+        lead_k = lead.all(axis=1) & forward
         side = vehicle & (~inside & (np.abs(cos_k) >= LEADER_COS)).all(axis=1) & \
             (d >= self.dwa.dist_threshold_m + self.cfg.side_margin_m)
         if not (lead_k | side).all():
             side |= vehicle & self._followers(inp, sub, dims, xy, t)
             if d_env is not None:
                 side |= vehicle & (d_env >= self.dwa.dist_threshold_m + self.cfg.moving_margin_m)
+                # crossing or turning in the lane ahead where the car can be by then: followed as the
+                # obstacle it is along the lane (its speed along the route), not oncoming while in it
+                lead_k |= ~side & vehicle & (ahead & ((cos_k > -LEADER_COS) | ~inside)).all(axis=1) & forward
             if not (lead_k | side).all():
                 return None
         return gap[lead_k, 0], np.where(vehicle, np.maximum(speed, 0.0), 0.0)[lead_k], vehicle[lead_k]
