@@ -73,6 +73,7 @@ from sumo_acodwa.sim.footprint import FootprintLeader, HoldBoard
 from sumo_acodwa.sim.rules import Rules
 from sumo_acodwa.sim.scene import (
     CMD_GET_VEHICLE_VARIABLE,
+    LanePaths,
     Scene,
     StepReads,
     drivable_area,
@@ -110,7 +111,8 @@ class SharedWorld:
     (per route corridor), the POIs and polygons (:meth:`Scene.fixed`), and per planning area and
     box the lane map and the costmap's road-edge field (egos on one route, as a flow's vehicles,
     build them once: :meth:`lanes`, :meth:`edge_field`); and per simulation step the vehicles on
-    lanes and edges (:attr:`reads`); the footprint holds of all its egos (:attr:`holds`)."""
+    lanes and edges (:attr:`reads`) and the moving vehicles' paths along their lanes (:attr:`paths`);
+    the footprint holds of all its egos (:attr:`holds`)."""
 
     def __init__(self, net_file: str | Path) -> None:
         self.net_file = Path(net_file)
@@ -123,6 +125,7 @@ class SharedWorld:
         self._edges: dict[tuple, dict] = {}
         self.reads: StepReads | None = None   # the vehicles on lanes and edges, read once per step for all egos
         self.holds: HoldBoard | None = None   # what every ego's footprint hold wants of SUMO's vehicles
+        self.paths: LanePaths | None = None   # the vehicles' paths along their lanes, made once per step for all egos
 
     def road_bounds(self) -> tuple[float, float, float, float]:
         """x0, y0, x1, y1 [m] of every lane's (at its width) and junction's shape: no drivable point lies
@@ -468,7 +471,9 @@ class EgoAgent:
             log.info("start or goal off the route's corridor: planning on the whole network")
             area, plan_box = world.area(None, cfg.map.area_margin_m), None
         resize_ego(c, ego, cfg)
-        scene = Scene(self.b, ego, area, context_radius(cfg), fixed=world.fixed)
+        if world.paths is None:
+            world.paths = LanePaths(c, self.b.error)
+        scene = Scene(self.b, ego, area, context_radius(cfg), fixed=world.fixed, paths=world.paths)
         world.fixed = scene.fixed
         self._subscribed = True
         self.scene = scene

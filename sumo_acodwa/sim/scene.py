@@ -440,6 +440,11 @@ class LanePaths:
     internal lane, then the lane it leads to). Lane shapes are cached by lane id, a vehicle's
     joined lanes by (vehicle, lane): SUMO is asked again only when a vehicle enters another lane.
     Lane positions are SUMO's (along the lane's length) and scaled to the shape's own length.
+
+    The scenes of one simulation share one (:class:`~sumo_acodwa.sim.agent.SharedWorld`): within a
+    simulation step (:meth:`sync`: SUMO's time and number of vehicles) a vehicle's path at its
+    lane, position and reach is made once for all of them, and a vehicle's joined lanes are dropped
+    at the next step when no scene listed it among its vehicles (:meth:`forget`) in this one.
     """
 
     def __init__(self, conn: Connection, error: type[BaseException] | tuple[type[BaseException], ...]) -> None:
@@ -447,6 +452,26 @@ class LanePaths:
         self.error = error
         self._shapes: dict[str, tuple[np.ndarray, float]] = {}
         self._joined: dict[str, tuple[str, np.ndarray, np.ndarray, float, bool]] = {}
+        self._key: tuple[float, int] | None = None
+        self._memo: dict[tuple[str, str, float, float, float], np.ndarray | None] = {}
+        self._keep: set[str] | None = None     # the vehicles the scenes listed in this step (None: none yet)
+
+    def sync(self) -> None:
+        """At a new simulation step (SUMO's time or number of vehicles changed): drop the last step's
+        paths, and the joined lanes of the vehicles no scene listed in it (:meth:`forget`; all of them
+        when the time went back: another simulation on this connection, whose ids may be reused)."""
+        key = (float(self.c.simulation.getTime()), int(self.c.vehicle.getIDCount()))
+        if key == self._key:
+            return
+        rewound = self._key is not None and key[0] < self._key[0]   # another simulation on this connection
+        self._key = key
+        self._memo.clear()
+        if rewound:
+            self._joined.clear()
+        elif self._keep is not None:
+            for vid in [v for v in self._joined if v not in self._keep]:
+                del self._joined[vid]
+        self._keep = None
 
     def _shape(self, lane: str) -> tuple[np.ndarray, float]:
         """A lane's shape ``(N, 2)`` and the scale [-] from SUMO's lane positions to its shape's length."""
@@ -519,6 +544,13 @@ class LanePaths:
         None off the lanes."""
         if not lane:
             return None
+        key = (vid, lane, lane_pos_m, length_m, ahead_m)
+        if key in self._memo:
+            return self._memo[key]
+        out = self._memo[key] = self._path(vid, lane, lane_pos_m, length_m, ahead_m)
+        return out
+
+    def _path(self, vid: str, lane: str, lane_pos_m: float, length_m: float, ahead_m: float) -> np.ndarray | None:
         try:
             pts, s, scale = self._join(vid, lane, self._shape(lane)[1] * lane_pos_m + ahead_m)
         except self.error:
@@ -530,21 +562,24 @@ class LanePaths:
         q1 = min(front + ahead_m, float(s[-1]))
         inner = (s > q0) & (s < q1)
         q = np.concatenate([[q0], s[inner], [q1]])
-        return np.stack([np.interp(q, s, pts[:, 0]), np.interp(q, s, pts[:, 1])], -1)
+        out = np.stack([np.interp(q, s, pts[:, 0]), np.interp(q, s, pts[:, 1])], -1)
+        out.flags.writeable = False    # shared by the scenes of this step
+        return out
 
     def forget(self, keep: set[str]) -> None:
-        """Drop the joined lanes of the vehicles not in ``keep``."""
-        for vid in [v for v in self._joined if v not in keep]:
-            del self._joined[vid]
+        """Keep the joined lanes of the vehicles in ``keep`` beyond this step (those no scene lists
+        are dropped at the next :meth:`sync`)."""
+        self._keep = set(keep) if self._keep is None else self._keep | keep
 
 
 class Scene:
     """Reads the world around the ego from SUMO and writes the ego's commands back."""
 
     def __init__(self, backend: Backend, ego_id: str, area: DrivableArea, context_radius_m: float,
-                 fixed: list | None = None) -> None:
+                 fixed: list | None = None, paths: LanePaths | None = None) -> None:
         """``fixed``: the POIs and polygons as another scene of this simulation has read them
-        (:attr:`fixed`); read from SUMO when None."""
+        (:attr:`fixed`); read from SUMO when None. ``paths``: the vehicles' paths the scenes of this
+        simulation share (:class:`LanePaths`); a scene's own when None."""
         self.b = backend
         self.c = backend.conn
         self.ego_id = ego_id
@@ -565,7 +600,7 @@ class Scene:
                 self._add_stopped(vid)
         self._reported_off_road: set[str] = set()
         self._report_off_road()
-        self.paths = LanePaths(self.c, self.b.error)
+        self.paths = paths if paths is not None else LanePaths(self.c, self.b.error)
         # the commands of an earlier simulation on this connection (later than now: SUMO's time went
         # back), this ego's own among them, would be read as this one's vehicles' (same ids)
         now = float(self.c.simulation.getTime())
@@ -660,6 +695,7 @@ class Scene:
     def moving(self) -> ShapeSet:
         """Vehicles near the ego that are not stopped, with their velocities and paths ahead."""
         res = dict(self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {})
+        self.paths.sync()
         res.update(self._off_lanes(res))
         reversing, braking = self._commanded_motion(res)
         rects, paths, speed, accel, v_max, hold = [], [], [], [], [], []
