@@ -116,3 +116,53 @@ def test_red_light_stop_line_is_a_standing_leader():
                if b["recovery"] == CRUISE]
     assert max(braking) <= cfg.cruise.follow_decel_mps2 + 1e-6
     assert any(f >= stop_x for f in front)
+
+
+CROSSING = DATA / "fleet" / "crossing.sumocfg"
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("speed", [10.0, 3.0])
+def test_car_crossing_the_junction_ahead(speed):
+    """crossing.sumocfg: the automated vehicle drives the main road at up to 13.89 m/s while a car SUMO
+    drives (right of way ignored: speed mode 0) crosses the junction ahead of it on the minor road at
+    ``speed``. At 10 m/s it is through the ego's lane (t = 2 to 3.5 s) while the ego is still 40 to 55 m
+    back, where it could not be by then: the car is clear of the ego (planning/cruise.py, module doc 1)
+    and every step from the start until the goal comes in reach cruises, none declined for a vehicle,
+    at full speed. At 3 m/s it reaches the ego's lane about when the ego could: the steps it is in reach
+    of are followed or the DWA's, and the ego keeps ``dwa.dist_threshold_m`` from it by exact geometry;
+    both reach the goal without a contact."""
+    import libsumo as c
+    import sumolib
+    cfg = Config()
+    c.start([sumolib.checkBinary("sumo"), "-c", str(CROSSING), *be.SUMO_DEFAULTS, "--seed", "42"])
+    try:
+        fleet = Fleet(c)
+        rows, gaps = [], []
+        while not fleet.done and c.simulation.getTime() < 40.0:
+            fleet.step()
+            ids = c.vehicle.getIDList()
+            if "cross" in ids:
+                c.vehicle.setSpeedMode("cross", 0)
+                c.vehicle.setSpeed("cross", speed)
+            a = fleet.active.get("auto")
+            if a is not None and a.last_row is not None:
+                rows.append(dict(a.last_row))
+            c.simulationStep()
+            ids = c.vehicle.getIDList()
+            if "auto" in ids and "cross" in ids:
+                r = _rect(c, "auto")
+                gaps.append(float(ShapeSet.from_shapes([_rect(c, "cross")]).rect_distance(
+                    np.array([[r.cx, r.cy, r.yaw]]), r.length, r.width)[0, 0]))
+        agent = fleet.agents[0]
+        fleet.close()
+    finally:
+        c.close()
+    assert agent.end_reason == "goal" and not any(r["collision"] for r in rows)
+    cr = agent.ctrl.cruise
+    assert cr is not None and min(gaps) >= cfg.dwa.dist_threshold_m
+    if speed == 10.0:
+        assert cr.declined["vehicle"] == 0, cr.declined
+        before_goal = [r for r in rows if float(r["dist_to_goal_m"]) > 70.0]
+        assert len(before_goal) > 60 and all(r["recovery"] == CRUISE for r in before_goal)
+        assert min(float(r["speed_mps"]) for r in before_goal) >= 10.0
