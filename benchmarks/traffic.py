@@ -124,23 +124,89 @@ def free_flow_fcd(cfg: Path, seed: int, out: Path) -> Path:
     return fcd
 
 
-def street_polite_pass(fcd, street: dict, net) -> tuple[bool, list[dict]]:
-    """Polite pass on a generated street: the oncoming vehicles in the lane next to the centre line
-    (``back_<lanes-1>``; they keep their lanes), from their first FCD row at their highest speed."""
+def street_polite_pass(fcd, street: dict, net, scenario_dir: Path | None = None) -> tuple[bool, list[dict]]:
+    """Polite pass on a generated street (:func:`~sumo_acodwa.metrics.interaction.polite_pass`): the oncoming
+    vehicles in the lane next to the centre line (``back_<lanes-1>``; they keep their lanes) along their FCD
+    rows there (SUMO's drivers dawdle: at their highest speed from their first row, a car was put 3 s
+    early at the end of the street on field 88028), with their vType's decel and minGap; the ego's length, width and accel
+    from its vType; each bottleneck's free width (:func:`free_widths`) from ``scenario_dir``'s files."""
+    import xml.etree.ElementTree as ET
+
+    import numpy as np
+
     from sumo_acodwa.metrics import interaction as ia
     inner = f"{street['oncoming_edge']}_{street['lanes'] - 1}"
     L = float(net.getLane(inner).getLength())
-    first: dict[str, tuple[float, float]] = {}
-    vmax: dict[str, float] = defaultdict(float)
-    for t, vid, lane, pos, sp in zip(fcd.t, fcd.vid, fcd.lane, fcd.pos, fcd.speed):
-        if lane != inner:
-            continue
-        first.setdefault(vid, (float(t), L - float(pos)))
-        vmax[vid] = max(vmax[vid], float(sp))
-    onc = [ia.Oncoming(t0, s0, vmax[v]) for v, (t0, s0) in first.items()]
-    need = [(b["from_m"], b["to_m"]) for b in street["bottlenecks"] if b["needs_oncoming"]]
+    rows: dict[str, list[tuple[float, float, float]]] = defaultdict(list)
+    vtype: dict[str, str] = {}
+    for t, vid, lane, pos, sp, vt in zip(fcd.t, fcd.vid, fcd.lane, fcd.pos, fcd.speed, fcd.vtype):
+        if lane == inner:
+            rows[vid].append((float(t), L - float(pos), float(sp)))
+            vtype.setdefault(vid, str(vt))
+    types: dict[str, dict[str, str]] = {}
+    if scenario_dir is not None:
+        for rou in scenario_dir.glob("*.rou.xml"):
+            types |= {el.get("id", ""): el.attrib for el in ET.parse(str(rou)).getroot().iter("vType")}
+
+    def num(vt: str, key: str, default: float) -> float:
+        return float(types.get(vt, {}).get(key, default))
+    onc = []
+    for vid, r in rows.items():
+        a = np.array(r)
+        vt = vtype[vid]
+        onc.append(ia.Oncoming(float(a[0, 0]), float(a[0, 1]), float(a[:, 2].max()), num(vt, "length", 4.5),
+                               num(vt, "decel", 4.5), num(vt, "minGap", 2.5), (a[:, 0], a[:, 1], a[:, 2])))
+    widths = free_widths(scenario_dir, street, net) if scenario_dir is not None else {}
+    need = [ia.Bottleneck(b["from_m"], b["to_m"], widths.get(k, math.inf))
+            for k, b in enumerate(street["bottlenecks"]) if b["needs_oncoming"]]
     from sumo_acodwa.scenario.street import DEPART_POS_M
-    return ia.polite_pass(onc, need, DEPART_POS_M, float(street["end_s"]))
+    ego = "ego_type"
+    return ia.polite_pass(onc, need, DEPART_POS_M, float(street["end_s"]), ego_length_m=num(ego, "length", 4.5),
+                          ego_width_m=num(ego, "width", 1.8), ego_accel_mps2=num(ego, "accel", 2.6))
+
+
+def free_widths(scenario_dir: Path, street: dict, net) -> dict[int, float]:
+    """Per bottleneck (index in ``street["bottlenecks"]``) the least free width [m] of the road beside its
+    obstacles: from the edge of the obstacle that reaches farthest towards the centre line to the far edge
+    of the oncoming lane next to it. Stopped vehicles from the route file (``<stop>`` on the ego's edge,
+    ``departPosLat`` and their vType's width), cones from the additional file (their distance from the
+    ego's inner lane's centreline)."""
+    import xml.etree.ElementTree as ET
+
+    import numpy as np
+
+    from sumo_acodwa.metrics import interaction as ia
+    W = float(street["lane_width_m"])
+    lanes = int(street["lanes"])
+    edge = street["ego_edge"]
+    spans: list[tuple[float, float, float]] = []       # (from, to, depth right of the centre line of its left edge)
+    for rou in scenario_dir.glob("*.rou.xml"):
+        root = ET.parse(str(rou)).getroot()
+        widths = {el.get("id", ""): float(el.get("width", "1.8")) for el in root.iter("vType")}
+        for veh in root.iter("vehicle"):
+            stop = veh.find("stop")
+            if stop is None or not stop.get("lane", "").startswith(f"{edge}_"):
+                continue
+            i = int(stop.get("lane", "").rsplit("_", 1)[1])
+            lat = float(veh.get("departPosLat", "0"))
+            d = (lanes - 1 - i + 0.5) * W - lat - 0.5 * widths.get(veh.get("type", ""), 1.8)
+            spans.append((float(stop.get("startPos", "0")), float(stop.get("endPos", "0")), d))
+    ref = np.array([p[:2] for p in net.getLane(f"{edge}_{lanes - 1}").getShape()])
+    for add in scenario_dir.glob("*.add.xml"):
+        for poi in ET.parse(str(add)).getroot().iter("poi"):
+            x, y, r = float(poi.get("x", "0")), float(poi.get("y", "0")), 0.5 * float(poi.get("width", "0.6"))
+            s = float(ia.along(ref, np.array([x]), np.array([y]))[0])
+            k = min(max(int(np.searchsorted(np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(ref, axis=0).T))]), s))
+                        - 1, 0), len(ref) - 2)
+            t = ref[k + 1] - ref[k]
+            left = float(t[0] * (y - ref[k][1]) - t[1] * (x - ref[k][0])) / max(float(np.hypot(*t)), 1e-9)
+            spans.append((s - r, s + r, 0.5 * W - left - r))
+    out = {}
+    for k, b in enumerate(street["bottlenecks"]):
+        d = [dd for a, z, dd in spans if z >= b["from_m"] - 0.5 and a <= b["to_m"] + 0.5]
+        if d:
+            out[k] = W + min(d)
+    return out
 
 
 def run_and_judge(cfg: Path, out: Path, planner: str, seed: int, limit_s: float, python: str | None,
@@ -212,7 +278,7 @@ def field_polite_pass(cfg: Path, seed: int, street: dict, out: Path) -> bool:
     from sumo_acodwa.scenario.files import read_scenario
     scn = read_scenario(cfg)
     fcd = ia.read_fcd(free_flow_fcd(cfg, seed, out), scn.step_length_s)
-    ok, detail = street_polite_pass(fcd, street, sumolib.net.readNet(str(scn.net)))
+    ok, detail = street_polite_pass(fcd, street, sumolib.net.readNet(str(scn.net)), cfg.parent)
     (out / "polite_pass.json").write_text(json.dumps({"polite_pass": ok, "bottlenecks": detail}, indent=1))
     return ok
 

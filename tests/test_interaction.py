@@ -143,21 +143,52 @@ def test_lanes_and_vtypes_of_a_shipped_street():
     assert (vt["obstacle_van"].length, vt["obstacle_van"].width) == (6.0, 2.1) and vt["oncoming_car"].decel == 4.5
 
 
-def test_polite_pass_takes_the_first_gap_long_enough():
-    # bottleneck 50-70 m: the ego holds the oncoming lane over [40, 79.5] for 39.5 / 5 + 3 = 10.9 s, and can
-    # be there at 3.0 s (30 m at 10 m/s from its start at 10 m)
-    a = ia.Oncoming(0.0, 100.0, 10.0)      # in the stretch 2.05-6.45 s
-    b = ia.Oncoming(10.0, 250.0, 10.0)     # 27.05-31.45 s
+def test_pass_time_from_a_stand():
+    assert ia.pass_time(5.0, 2.5, 5.0) == pytest.approx(2.0)          # the ramp to 5 m/s is 5 m long
+    assert ia.pass_time(1.25, 2.5, 5.0) == pytest.approx(1.0)         # still accelerating
+    assert ia.pass_time(35.5, 2.5, 5.0) == pytest.approx(8.1)         # 2 s of ramp, 30.5 m at 5 m/s
+
+
+def test_polite_pass_is_a_kinematic_pass_from_a_stand():
+    # bottleneck 50-70 m: the ego waits with its front at 44 m, from a stand at 2.5 m/s^2 up to 5 m/s until
+    # its front is at 79.5 m (rear 5 m past 70): 8.1 s; it can be there at 3.4 s (34 m at 10 m/s from 10 m).
+    # An oncoming car at 10 m/s (decel 4.5, minGap 2.5) must have its rear past 44 m when the ego leaves or,
+    # when the pass ends, its front 100 / 9 + 2.5 = 13.61 m beyond 79.5 m
+    a = ia.Oncoming(0.0, 100.0, 10.0)      # its rear past 44 m at 6.05 s
+    b = ia.Oncoming(10.0, 250.0, 10.0)     # at 93.11 m at 25.69 s: the ego leaves by 17.59 s, or after 31.05 s
     ok, info = ia.polite_pass([a, b], [(50.0, 70.0)], 10.0, 300.0)
-    assert ok and info[0]["need_s"] == pytest.approx(10.9) and info[0]["pass_at_s"] == pytest.approx(6.45)
-    c = ia.Oncoming(5.0, 200.0, 10.0)      # 17.05-21.45 s: the spells left are 10.6 and 5.6 s, then after 31.45 s
+    assert ok and info[0]["need_s"] == pytest.approx(8.1) and info[0]["pass_at_s"] == pytest.approx(6.05)
+    assert info[0]["longest_window_s"] == pytest.approx(300.0 - 8.1 - 31.05)
+    c = ia.Oncoming(5.0, 200.0, 10.0)      # the ego leaves by 7.59 s, or after 21.05 s: 1.54 s of window left
     ok, info = ia.polite_pass([a, b, c], [(50.0, 70.0)], 10.0, 40.0)
-    assert not ok and info[0]["pass_at_s"] is None and info[0]["longest_gap_s"] == pytest.approx(10.6)
-    ok, info = ia.polite_pass([a, b, c], [(50.0, 70.0)], 10.0, 300.0)
-    assert ok and info[0]["pass_at_s"] == pytest.approx(31.45)
-    # two bottlenecks in order: the second from when the first is passed (10.9 - 3 s) plus 30.5 m at 10 m/s
+    assert ok and info[0]["pass_at_s"] == pytest.approx(6.05) and info[0]["longest_window_s"] == pytest.approx(1.54)
+    ok, info = ia.polite_pass([a, b, c], [(50.0, 70.0)], 10.0, 14.0)   # the pass must be over by 14 s
+    assert not ok and info[0]["pass_at_s"] is None
+    # a harder-braking oncoming car needs less room: decel 9 leaves 100 / 18 + 2.5 = 8.06 m, so c lets the ego
+    # leave until 8.14 s
+    c9 = ia.Oncoming(5.0, 200.0, 10.0, decel=9.0)
+    ok, info = ia.polite_pass([a, b, c9], [(50.0, 70.0)], 10.0, 40.0)
+    assert info[0]["longest_window_s"] == pytest.approx(5.0 + (200.0 - 79.5 - 100.0 / 18.0 - 2.5) / 10.0 - 8.1 - 6.05,
+                                                        abs=0.01)
+    # beside a stopped car leaving 0.9 m either side of the ego the pass is driven at 2 m/s: 0.8 s of ramp,
+    # 34.7 m at 2 m/s
+    ok, info = ia.polite_pass([], [ia.Bottleneck(50.0, 70.0, free_m=3.6)], 10.0, 300.0)
+    assert ok and info[0]["narrow"] and info[0]["need_s"] == pytest.approx(18.15)
+    # two bottlenecks in order: the second (front 114 -> 139.5 m, 6.1 s) from when the first is over (3.4 +
+    # 8.1 s) plus 34.5 m at 10 m/s
     ok, info = ia.polite_pass([], [(50.0, 70.0), (120.0, 130.0)], 10.0, 300.0)
-    assert ok and [i["pass_at_s"] for i in info] == pytest.approx([3.0, 13.95])
+    assert ok and [i["pass_at_s"] for i in info] == pytest.approx([3.4, 14.95])
+    assert info[1]["need_s"] == pytest.approx(6.1)
+
+
+def test_oncoming_along_its_track():
+    # FCD rows: 100 m at 0 s, 90 m at 1 s, 85 m at 2 s (it slowed down), then the track ends
+    o = ia.Oncoming(0.0, 100.0, 10.0, track=(np.array([0.0, 1.0, 2.0]), np.array([100.0, 90.0, 85.0]),
+                                             np.array([10.0, 5.0, 5.0])))
+    assert o.time_at(95.0) == pytest.approx(0.5) and o.time_at(85.0) == pytest.approx(2.0)
+    assert o.time_at(87.5) == pytest.approx(1.5) and o.time_at(80.0) == math.inf
+    assert o.time_at(120.0) == pytest.approx(-2.0)      # before its first row: back along v
+    assert o.speed_at(87.0) == 5.0 and o.speed_at(99.0) == 5.0 and o.speed_at(101.0) == 10.0
 
 
 def test_unconnected_junction_entries():

@@ -27,9 +27,12 @@ def test_polite_pass_on_the_free_flow_of_a_shipped_street(tmp_path):
     street = json.loads((d / "street_one_lane_parked.street.json").read_text())
     assert T.field_polite_pass(d / "street_one_lane_parked.sumocfg", 42, street, tmp_path)
     info = json.loads((tmp_path / "polite_pass.json").read_text())["bottlenecks"]
-    # the parked row 37.16-72.45 m: the oncoming lane over [27.16, 81.95] m, 54.79 m / 5 m/s + 3 s
-    assert [(b["from_m"], b["to_m"], b["need_s"]) for b in info] == [(37.16, 72.45, 13.96)]
-    assert info[0]["longest_gap_s"] == pytest.approx(40.51) and info[0]["pass_at_s"] == pytest.approx(5.55)
+    # the parked row 37.16-72.45 m at the kerb (0.65 m right of the lane's centre): 1.35 m of the ego's lane and
+    # the oncoming lane free beside it, 4.55 m; from a stand with the front at 31.16 m until it is at 81.95 m,
+    # 2 s to 5 m/s at the ego's 2.5 m/s^2 and 45.79 m at 5 m/s
+    assert [(b["from_m"], b["to_m"], b["free_m"], b["narrow"], b["need_s"]) for b in info] == \
+        [(37.16, 72.45, 4.55, False, 11.16)]
+    assert info[0]["longest_window_s"] == pytest.approx(27.92) and info[0]["pass_at_s"] == pytest.approx(5.29)
     from sumo_acodwa.metrics.interaction import read_fcd
     f = read_fcd(tmp_path / "fcd.xml.gz")
     vids = {str(v) for v in f.vid}

@@ -36,8 +36,10 @@ The per-step tests (:func:`standing_in_front`, :func:`braking_at_limit`, :func:`
 :func:`body_in_oncoming`) take arrays of one step or of many; ``sim/watch.py`` applies the same ones
 to what SUMO gives during a run, so a run's ``summary.csv`` and this judgement of its FCD agree.
 
-:func:`polite_pass` says whether the oncoming flow leaves a gap long enough at every bottleneck
-that needs the oncoming lane, in order, from free-flow crossing times.
+:func:`polite_pass` says whether the oncoming flow leaves a gap at every bottleneck that needs the
+oncoming lane, in order, for a kinematic pass from a stand (the ego's vType's acceleration, the speed
+the local planner passes at beside the obstacles) that no oncoming vehicle has to brake for (its way to a
+stop at its vType's decel plus its minGap), from where SUMO's run without the ego has the oncoming cars.
 """
 
 from __future__ import annotations
@@ -518,61 +520,125 @@ def judge(fcd: Fcd, ego: EgoTrack, vtypes: dict[str, VType], lanes: LaneSet, sta
 @dataclass(frozen=True)
 class Oncoming:
     """An oncoming vehicle as the flow would bring it without the ego: at time ``t0`` its front
-    bumper at ``s0`` along the ego's lane (decreasing as it drives), speed ``v`` [m/s], body ``length``."""
+    bumper at ``s0`` along the ego's lane (decreasing as it drives), speed ``v`` [m/s], body ``length``,
+    its vType's ``decel`` (comfortable braking) [m/s^2] and ``min_gap`` [m] (SUMO's defaults). With
+    ``track`` (times, fronts along the ego's lane, speeds: its FCD rows, in time order) it is where the
+    track has it; else it drives on at ``v``."""
 
     t0: float
     s0: float
     v: float
     length: float = 4.5
+    decel: float = 4.5
+    min_gap: float = 2.5
+    track: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+
+    def time_at(self, s: float) -> float:
+        """When [s] its front reaches ``s`` [m] (before its first row: back along ``v``)."""
+        if self.track is None or s >= self.s0:
+            return self.t0 + (self.s0 - s) / self.v
+        t, ss, _ = self.track
+        i = int(np.searchsorted(-ss, -s))        # the first row at or past s
+        if i >= len(ss):
+            return math.inf                      # not there before the track ends
+        if i == 0 or ss[i - 1] == ss[i]:
+            return float(t[i])
+        u = (ss[i - 1] - s) / (ss[i - 1] - ss[i])
+        return float(t[i - 1] + u * (t[i] - t[i - 1]))
+
+    def speed_at(self, s: float) -> float:
+        """Its speed [m/s] where its front is at ``s`` [m]."""
+        if self.track is None or s >= self.s0:
+            return self.v
+        _, ss, v = self.track
+        i = min(int(np.searchsorted(-ss, -s)), len(ss) - 1)
+        return float(v[i])
 
 
-PASS_SPEED_MPS = 5.0     # nominal speed of a pass through the oncoming lane [m/s]
+@dataclass(frozen=True)
+class Bottleneck:
+    """A bottleneck that needs the oncoming lane: ``from_m``..``to_m`` along the ego's lane and the
+    least free width [m] of the road beside its obstacles (inf: not known)."""
+
+    from_m: float
+    to_m: float
+    free_m: float = math.inf
+
+
+PASS_SPEED_MPS = 5.0     # the speed the ego passes a blockage at, from a stand [m/s]
+NARROW_MPS = 2.0         # ... where the road beside it leaves less than NARROW_M either side of the ego [m/s]
+NARROW_M = 1.25          # [m]
 CRUISE_MPS = 10.0        # nominal speed between bottlenecks [m/s]
-PULL_OUT_M = 10.0        # the ego enters the oncoming lane this far before a bottleneck [m]
-PULL_IN_M = 5.0          # and is back this far past it (plus its own length) [m]
-PASS_MARGIN_S = 3.0      # the gap must exceed the pass by this [s]
+WAIT_GAP_M = 6.0         # the ego waits with its front this far behind a bottleneck's first obstacle [m]
+PULL_IN_M = 5.0          # and is back wholly in its own lane with its rear this far past the last one [m]
 
 
-def polite_pass(oncoming: list[Oncoming], bottlenecks: list[tuple[float, float]], ego_s0: float, end_s: float,
-                ego_length_m: float = 4.5) -> tuple[bool, list[dict]]:
-    """Whether a pass exists at every bottleneck ``(from_m, to_m)`` (along the ego's lane, those that
-    need the oncoming lane, in order) that no oncoming vehicle has to brake for.
+def pass_time(dist_m: float, accel_mps2: float, speed_mps: float) -> float:
+    """Time [s] to drive ``dist_m`` from a stand, accelerating at ``accel_mps2`` up to ``speed_mps``."""
+    ramp = speed_mps * speed_mps / (2.0 * accel_mps2)
+    if dist_m <= ramp:
+        return math.sqrt(2.0 * dist_m / accel_mps2)
+    return speed_mps / accel_mps2 + (dist_m - ramp) / speed_mps
 
-    The ego holds the oncoming lane over ``[from - PULL_OUT_M, to + PULL_IN_M + ego length]`` for
-    ``T = that length / PASS_SPEED_MPS + PASS_MARGIN_S``. An oncoming vehicle is in that stretch from
-    when its front reaches its far end until its rear leaves the near end (free flow: ``s0 - v (t - t0)``).
-    From the time the ego can first be there (CRUISE_MPS from ``ego_s0``, or when it has passed the
-    previous bottleneck), the earliest free spell of length ``T`` before ``end_s`` is taken. Returns
-    ``(every bottleneck has one, [per bottleneck: need_s, longest_gap_s, pass_at_s or None])``."""
+
+def polite_pass(oncoming: list[Oncoming], bottlenecks: list[Bottleneck | tuple[float, float]], ego_s0: float,
+                end_s: float, ego_length_m: float = 4.5, ego_width_m: float = 1.8,
+                ego_accel_mps2: float = 2.5) -> tuple[bool, list[dict]]:
+    """Whether a pass exists at every bottleneck (along the ego's lane, those that need the oncoming lane,
+    in order) that no oncoming vehicle has to brake for: a kinematic pass from a stand.
+
+    The ego stands with its front :data:`WAIT_GAP_M` before the bottleneck (room to swing out round its
+    first obstacle) and drives, from a stand at its vType's acceleration up to :data:`PASS_SPEED_MPS`
+    (:data:`NARROW_MPS` where the free width beside the obstacles leaves less than :data:`NARROW_M` either
+    side of its body: the local planner creeps past a stopped car or a van standing well into the lane,
+    a parked row from a stand it passes at about 4-4.5 m/s on average, about this model's), until its rear
+    is :data:`PULL_IN_M` past the last obstacle, back in its own lane: ``T`` = :func:`pass_time`. Its body
+    is taken to be in the oncoming lane all that time. It may leave at ``t`` when every oncoming vehicle
+    (where its FCD track has it, :meth:`Oncoming.time_at`) either has its rear past the ego's front at ``t`` or, at
+    ``t + T``, still has its front its way to a stop at its ``decel`` plus its ``min_gap`` beyond the ego's
+    front (so it need not brake at all: the gap shrinks all through the pass, least at its end). From the
+    time the ego can first be at its wait (:data:`CRUISE_MPS` from ``ego_s0``, or ``T`` after it left the
+    wait of the previous bottleneck and on at CRUISE_MPS), the earliest such ``t`` with ``t + T <= end_s``
+    is taken. A car that comes to a gap rolling needs less; a pass that exists from a stand exists.
+    Returns ``(every bottleneck has one, [per bottleneck: need_s (T), longest_window_s (the longest spell
+    of times it may leave), pass_at_s or None])``."""
     ready = 0.0
     s_prev = ego_s0
     ok = True
     info = []
-    for lo, hi in bottlenecks:
-        a, b = lo - PULL_OUT_M, hi + PULL_IN_M + ego_length_m
-        need = (b - a) / PASS_SPEED_MPS + PASS_MARGIN_S
-        ready += max(a - s_prev, 0.0) / CRUISE_MPS
+    for bn in bottlenecks:
+        b = bn if isinstance(bn, Bottleneck) else Bottleneck(*bn)
+        w, e = b.from_m - WAIT_GAP_M, b.to_m + PULL_IN_M + ego_length_m
+        narrow = 0.5 * (b.free_m - ego_width_m) < NARROW_M
+        T = pass_time(e - w, ego_accel_mps2, NARROW_MPS if narrow else PASS_SPEED_MPS)
+        ready += max(w - s_prev, 0.0) / CRUISE_MPS
         busy = []
         for o in oncoming:
-            if o.v <= 0 or o.s0 + o.length < a:
-                continue                          # already past the stretch's near end
-            t_in = o.t0 + max(o.s0 - b, 0.0) / o.v
-            t_out = o.t0 + (o.s0 - a + o.length) / o.v
-            busy.append((t_in, t_out))
+            if o.v <= 0:
+                continue
+            gone = o.time_at(w - o.length)                      # its rear past the ego's front at the wait
+            # leaving later, it would have to brake (its speed where it is then)
+            u = o.speed_at(e + o.v * o.v / (2.0 * o.decel) + o.min_gap)
+            late = o.time_at(e + u * u / (2.0 * o.decel) + o.min_gap) - T
+            if gone > late:
+                busy.append((late, gone))
         busy.sort()
         free, t = [], ready
-        for t_in, t_out in busy:
-            if t_in > t:
-                free.append((t, t_in))
-            t = max(t, t_out)
+        for lo, hi in busy:
+            if lo > t:
+                free.append((t, lo))
+            t = max(t, hi)
         free.append((t, math.inf))
-        longest = max((min(e, end_s) - s for s, e in free), default=0.0)
-        at = next((s for s, e in free if min(e, end_s) - s >= need), None)
-        info.append({"from_m": lo, "to_m": hi, "need_s": round(need, 2), "longest_gap_s": round(longest, 2),
+        last = end_s - T                                         # the pass over by the scenario's end
+        spans = [(a, min(z, last)) for a, z in free if min(z, last) >= a]
+        longest = max((z - a for a, z in spans), default=0.0)
+        at = spans[0][0] if spans else None
+        info.append({"from_m": b.from_m, "to_m": b.to_m, "free_m": round(b.free_m, 2), "narrow": bool(narrow),
+                     "need_s": round(T, 2), "longest_window_s": round(min(longest, 1e6), 2),
                      "pass_at_s": None if at is None else round(at, 2)})
         if at is None:
             ok = False
             break
-        ready = at + need - PASS_MARGIN_S
-        s_prev = b
+        ready = at + T
+        s_prev = e
     return ok, info
