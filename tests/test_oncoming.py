@@ -104,6 +104,29 @@ def test_an_oncoming_car_too_near_makes_the_ego_wait_a_far_one_does_not():
     assert decide(st, route, queue, ego_s, 0.0, L, 13.89, CFG).blocker == "queued"
 
 
+def test_an_oncoming_car_that_goes_by_before_the_ego_reaches_the_stretch_does_not_hold_it():
+    """The ego stands 8 m before the stretch: from a stand its front needs about 2.4 s to the stretch's entry.
+    An oncoming car whose rear passes the ego's rear before then is gone by when the body comes over its
+    lane; held for it until its rear had passed the ego's rear, the ego lost the start of every gap at
+    700 veh/h (field 88012: a 14 s gap behind a car, passed in 9.9 s, not taken)."""
+    route = swerve_route()
+    st = stretches(route, street_lanes(), HW, 0.0, 200.0, 12.0)[0]
+    ego_s = st.s_in - 8.0
+    t_in = time_to_cover(np.full(len(np.arange(ego_s, st.s_in - 0.5 * L, 0.5)), CFG.pass_speed_mps), 0.5, 0.0,
+                         CFG.pass_accel_mps2)
+    assert 2.0 < t_in < 3.0
+    for rear_ahead in (1.0, 12.0, 13.9 * t_in - 1.0):   # its rear this far ahead of the ego's rear [m]
+        x = ego_s - 0.5 * L + rear_ahead - 0.5 * L
+        by = ShapeSet.from_shapes([car("by", x, 1.6, 13.9)])
+        assert not decide(st, route, by, ego_s, 0.0, L, 13.89, CFG, gone_by=True).wait, rear_ahead
+        # not for a car that is not wholly in its own lane: it counts until its rear has gone by the ego's
+        assert decide(st, route, by, ego_s, 0.0, L, 13.89, CFG).wait, rear_ahead
+    # one that has not gone by then holds it
+    x = ego_s - 0.5 * L + 13.9 * t_in + 3.0 - 0.5 * L
+    assert decide(st, route, ShapeSet.from_shapes([car("by", x, 1.6, 13.9)]), ego_s, 0.0, L, 13.89, CFG,
+                  gone_by=True).wait
+
+
 def two_lane_street(length: float = 200.0) -> LaneMap:
     """Two eastbound lanes (the ego's) centred on y = -1.6 and -4.8, two westbound on +1.6 and +4.8."""
     lanes = [([(0.0, y), (length, y)], LANE_W, True) for y in (-1.6, -4.8)]
@@ -413,8 +436,9 @@ def test_sumo_waits_behind_parked_cars_for_the_oncoming_car_then_passes(tmp_path
         assert x < 70.5 - 0.5 * L                      # behind the first parked car
         corners_y = y + np.array([1, 1, -1, -1]) * 0.5 * L * math.sin(yaw) + np.array([1, -1, 1, -1]) * HW * math.cos(yaw)
         assert corners_y.max() <= 0.0                  # the whole body in the own lane (the centre line at y = 0)
-    # it slows towards the wait point as to a stop line (measured: 6.0 m/s down to 0.54 m/s when onc.0 went by)
-    assert min(float(r["speed_mps"]) for r in waits) < 1.0
+    # it slows towards the wait point as to a stop line, and goes once onc.0 will have gone by before its front
+    # reaches the pass (measured: 6.0 m/s down to 2.05 m/s; held until onc.0 had passed its rear, to 0.54 m/s)
+    assert min(float(r["speed_mps"]) for r in waits) < 3.0
     moved_after = [r for r in steps if float(r["time_s"]) > float(waits[-1]["time_s"]) and float(r["y_m"]) > 0.0]
     assert moved_after                                  # the pass through the oncoming lane came after the wait
     # the outputs say where it drove: never over the oncoming lane while it waited, over it in the pass,

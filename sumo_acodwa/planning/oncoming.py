@@ -25,7 +25,8 @@ straight line; beyond the route's end (the goal) along the line of its last tang
 -- and an oncoming one (heading against the route) must still need
 ``traffic.gap_margin_s`` more than that to bring its front to the stretch's end plus
 ``traffic.exit_buffer_m`` plus its own way to a stop at ``traffic.oncoming_decel_mps2``
-(a driver meeting a car still half in their lane brakes for it). A vehicle standing in
+(a driver meeting a car still half in their lane brakes for it); for a car wholly in its own lane, one
+whose rear passes the ego's rear before the ego's front reaches the stretch has gone by. A vehicle standing in
 the stretch (a queue) blocks it. Only vehicles in the oncoming lanes the pass's body enters count:
 one whose body keeps more than ``traffic.lane_margin_m`` beyond the pass's depth from the divide
 between the two directions (:func:`depth_beyond_divide`, :func:`pass_depth`) drives in a lane the
@@ -476,7 +477,8 @@ class GapDecision:
 def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_ego: float, ego_length: float,
            v_limit: float, cfg: TrafficConfig, margin_s: float | None = None, sight_m: float = math.inf,
            lanes: LaneMap | None = None, half_width: float = 0.0,
-           narrow: Sequence[tuple[float, float]] = (), swing: tuple[float, float] | None = None) -> GapDecision:
+           narrow: Sequence[tuple[float, float]] = (), swing: tuple[float, float] | None = None,
+           gone_by: bool = False) -> GapDecision:
     """Whether the ego, at arc length ``s_ego`` [m] and speed ``v_ego`` [m/s], must wait before
     ``stretch`` for the vehicles of ``traffic`` (module doc); ``margin_s`` [s] the time kept to the
     first oncoming vehicle (default ``cfg.gap_margin_s``); ``sight_m`` [m]: how far along the road
@@ -485,6 +487,9 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     ``cfg.lane_margin_m`` beyond the depth the pass's body enters the oncoming lanes (:func:`pass_depth`,
     :func:`depth_beyond_divide`) does not close the gap: it drives in an oncoming lane the pass does not
     use (the outer one of two). ``narrow``, ``swing``: where the pass is driven slowly (:func:`pass_speeds`).
+    ``gone_by`` (for an ego wholly in its own lane): an oncoming vehicle whose rear passes the ego's rear
+    before the ego's front, driven so, reaches the stretch's entry does not count (it has gone by before the
+    body is over its lane); else it counts until its rear has gone by the ego's rear.
 
     The room an oncoming vehicle is left is counted from where the ego's body is back in its own lane:
     ``cfg.return_s`` after the route's end of the pass, that much farther at the speed the pass ends at
@@ -505,6 +510,10 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
     v_way = pass_speeds(s_way, stretch, v_ego, v_limit, cfg, narrow, swing)
     t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
+    # the time the ego's front needs to the stretch's entry: an oncoming vehicle whose rear has passed the ego's
+    # rear (where it is now) by then has gone by before the body is over its lane
+    t_in = time_to_cover(v_way[:int(np.searchsorted(s_way, stretch.s_in - 0.5 * ego_length))], STEP_M, v_ego,
+                         cfg.pass_accel_mps2)
     # where the body is back in its lane, and how much later than the route's end
     back_m = cfg.return_s * float(v_way[-1] if len(v_way) else max(v_ego, 0.0))
     reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
@@ -542,6 +551,8 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         if cos_k[k] > ONCOMING_COS:
             continue   # driving with the ego, or across
         u = float(-cos_k[k] * speed[k])   # its speed towards the ego along the road
+        if gone_by and float(s_k[k] + reach_back[k]) - u * t_in < s_ego - 0.5 * ego_length:
+            continue   # it will have gone by
         t_k = (front - exit_s - back_m - _room(u, cfg)) / max(u, 1e-6) - cfg.return_s
         if t_k < worst:
             worst, who = t_k, str(traffic.ids[k])
@@ -835,7 +846,8 @@ class GapKeeper:
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
                      half_width=half_width, narrow=self._narrow_parts(route, lanes, static, st, ego_length, half_width),
-                     swing=self.swing_out(route, static, st, s_ego, half_width))
+                     swing=self.swing_out(route, static, st, s_ego, half_width),
+                     gone_by=pose is not None and in_own_lane(lanes, pose, ego_length, half_width, STRAIGHT_SLACK_M))
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
@@ -1078,7 +1090,8 @@ class GapKeeper:
     def check_abort(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, ego: EgoState,
                     v_limit: float, field: ClearanceField, static: ShapeSet, sight_m: float = math.inf,
                     back_mps: float = 1.0, k_max: float = 0.2) -> bool:
-        """Whether the pass the ego is committed to is aborted now: :func:`decide` (no margin) finds a
+        """Whether the pass the ego is committed to is aborted now: :func:`decide` (no margin; a vehicle that
+        goes by before the ego's front reaches the stretch does not count, as when the pass was let go) finds a
         vehicle in sight that arrives before the pass can be completed, and :func:`return_path` finds the
         way back (reversing at most :data:`ABORT_BACK_M`, free of the static obstacles and of the traffic
         as predicted) to a pose with the body wholly in the own lane and the front :data:`ABORT_GAP_M`
@@ -1093,7 +1106,7 @@ class GapKeeper:
         half = 0.5 * ego.width
         dec = decide(st, route, traffic, s_ego, ego.v, ego.length, v_limit, self.cfg, margin_s=0.0, sight_m=sight_m,
                      lanes=lanes, half_width=half, narrow=self._narrow_parts(route, lanes, static, st, ego.length, half),
-                     swing=self.swing_out(route, static, st, s_ego, half))
+                     swing=self.swing_out(route, static, st, s_ego, half), gone_by=True)
         if not dec.wait or dec.blocker in ("", "unseen"):
             return False   # the pass is completed in time (an unseen vehicle is a worst case, not one that came)
         s_block = blockage_start(route, st, static, 0.5 * ego.width + BLOCKAGE_REACH_M)
