@@ -53,3 +53,21 @@ def test_table_counts_reached_where_a_polite_pass_exists():
     assert line == ("| 1 | 350.0 | aco-dwa | head | 3 | 1/3 | 1/2 | 0 / 1 / 0 | 1 / 0 | 2 (1) | 11.5 | 2 (1) | "
                     "5 / 20 | 3 / 3 | 4 / 40 | 0 | goal 1, stuck 2 |")
     assert len(T.failures(rows).splitlines()) == 2
+
+
+@pytest.mark.sumo
+def test_free_widths_beside_parked_stopped_and_cones(tmp_path):
+    """The free width beside each bottleneck of a generated one-lane street (seed 88012): from the obstacle's
+    edge nearest the centre line to the far edge of the 3.2 m oncoming lane. The parked row at the kerb (0.65 m
+    right of its lane's centre, 1.8 m wide) leaves 3.2 + 1.6 + 0.65 - 0.9 = 4.55 m; the stopped car 0.16 m left
+    of its lane's centre 3.2 + 1.6 - 0.16 - 0.9 = 3.74 m; the cones (0.3 m radius) reaching y = -0.78
+    (0.82 m left of the lane's centre) 3.2 + 0.78 - 0.3 = 3.68 m. A car centred there keeps (3.68 - 1.8) / 2 =
+    0.94 m either side: the polite pass is driven at 2 m/s beside it (the second closure, to y = -1.47, leaves 4.37 m)."""
+    import sumolib
+
+    from sumo_acodwa.scenario.street import generate_street
+    cfg = generate_street(88012, tmp_path, 1, False, 700.0, 0.0, ("parked", "stopped", "van", "cones"))
+    street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
+    assert [b["kind"] for b in street["bottlenecks"]] == ["parked", "stopped", "cones", "cones"]
+    w = T.free_widths(cfg.parent, street, sumolib.net.readNet(str(next(cfg.parent.glob("*.net.xml")))))
+    assert [round(w[k], 2) for k in range(4)] == [4.55, 3.74, 3.68, 4.37]
