@@ -1,0 +1,47 @@
+"""The gap behind an oncoming car is taken from its start: the car has gone by before the ego's body is over
+its lane (planning/oncoming.py, ``decide(gone_by=True)``)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+from sumo_acodwa.config import Config
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+
+
+@pytest.mark.sumo
+def test_sumo_takes_the_gap_behind_a_car_that_goes_by_before_the_pass(tmp_path):
+    """Field 88012 of benchmarks/traffic.py (one lane each way, 700 veh/h): past the parked row the ego waits
+    behind a stopped car (97.2-101.7 m along the street) from about 24 s. A 14 s gap follows oncoming.5 at
+    about 67 s; the ego passes the stopped car in about 10 s from its wait. Held until the car before the gap
+    had passed its rear, it started 2-3 s into the gap, too late for it, and waited to 177 s; going when that
+    car will have gone by before its front reaches the pass, it is past the stopped car by 90 s, with no
+    contact, standoff or oncoming car braking for it."""
+    import traffic as T
+
+    from sumo_acodwa.scenario.street import generate_street
+    from sumo_acodwa.sim.cosim import RunOptions, run_scenario
+
+    cfg = generate_street(88012, tmp_path / "scn", 1, False, 700.0, 0.0, ("parked", "stopped", "van", "cones"))
+    street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
+    stopped = street["bottlenecks"][1]
+    assert stopped["kind"] == "stopped" and (stopped["from_m"], stopped["to_m"]) == (97.2, 101.7)
+    out = tmp_path / "run"
+    res = run_scenario(RunOptions(cfg, out, plot=False, seed=88012,
+                                  sumo_args=["--end", "90", "--fcd-output", str(out / "fcd.xml.gz"),
+                                             "--fcd-output.acceleration", "true"]), Config())
+    assert not res.summary["collision"]
+    with open(out / "steps.csv", newline="") as fh:
+        steps = list(csv.DictReader(fh))
+    # the street is straight along x from 0: the ego's rear past the stopped car, back in its lane, by the end
+    last = steps[-1]
+    assert float(last["x_m"]) - 2.25 > stopped["to_m"] and last["in_oncoming"] == "0"
+    m = T.judge_run(cfg, out)
+    assert m["standoffs"] == 0 and not m["contacts_moving"] and not m["contacts_static"]
+    assert m["hard_brakers_by_ego"] == []
