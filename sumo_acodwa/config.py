@@ -375,6 +375,12 @@ class TrafficConfig:
                           "is checked from inside the current one either way: the car pulls in between the rows and "
                           "waits there when it is not there); the first wait line stands at most 9 m before the blockage "
                           "(false, the default: one pass per stretch of the route; docs/results.md section 7 says why)")
+    gone_by: bool = _f(False, doc="an ego wholly in its own lane lets an oncoming vehicle count as gone by once its rear "
+                       "will have passed the ego's rear before the ego's front reaches the pass (driven as the pass is "
+                       "timed), so it leaves at the start of the gap behind it (false, the default: the vehicle counts "
+                       "until its rear has passed the ego's rear; with true the local planner turned out 0.2 rad with a "
+                       "front corner over the centre line beside the car going by, 0.46 m from it at 13 m/s: "
+                       "docs/results.md section 7)")
     merge_gap_m: float = _f(12.0, 0.0, 200.0, doc="stretches in the oncoming lane closer than this are passed as one "
                             "(a row of parked cars with short gaps between them) [m]")
     sight_m: float = _f(600.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego, "

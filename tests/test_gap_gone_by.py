@@ -1,5 +1,5 @@
-"""The gap behind an oncoming car is taken from its start: the car has gone by before the ego's body is over
-its lane (planning/oncoming.py, ``decide(gone_by=True)``)."""
+"""With ``traffic.gone_by`` the gap behind an oncoming car is taken from its start: the car has gone by before
+the ego's body is over its lane (planning/oncoming.py, ``decide(gone_by=True)``; off by default)."""
 
 from __future__ import annotations
 
@@ -16,13 +16,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
 
 @pytest.mark.sumo
-def test_sumo_takes_the_gap_behind_a_car_that_goes_by_before_the_pass(tmp_path):
+def test_sumo_takes_the_gap_behind_a_car_that_goes_by_before_the_pass_with_gone_by(tmp_path):
     """Field 88012 of benchmarks/traffic.py (one lane each way, 700 veh/h): past the parked row the ego waits
     behind a stopped car (97.2-101.7 m along the street) from about 24 s. A 14 s gap follows oncoming.5 at
     about 67 s; the ego passes the stopped car in about 10 s from its wait. Held until the car before the gap
-    had passed its rear, it started 2-3 s into the gap, too late for it, and waited to 177 s; going when that
-    car will have gone by before its front reaches the pass, it is past the stopped car by 90 s, with no
-    contact, standoff or oncoming car braking for it."""
+    had passed its rear (the default), it starts 2-3 s into the gap, too late for it, and waits to 177 s; with
+    ``traffic.gone_by``, going when that car will have gone by before its front reaches the pass, it is past
+    the stopped car by 90 s, with no contact, standoff or oncoming car braking for it."""
     import traffic as T
 
     from sumo_acodwa.scenario.street import generate_street
@@ -35,7 +35,8 @@ def test_sumo_takes_the_gap_behind_a_car_that_goes_by_before_the_pass(tmp_path):
     out = tmp_path / "run"
     res = run_scenario(RunOptions(cfg, out, plot=False, seed=88012,
                                   sumo_args=["--end", "90", "--fcd-output", str(out / "fcd.xml.gz"),
-                                             "--fcd-output.acceleration", "true"]), Config())
+                                             "--fcd-output.acceleration", "true"]),
+                       Config().with_overrides({"traffic.gone_by": True}))
     assert not res.summary["collision"]
     with open(out / "steps.csv", newline="") as fh:
         steps = list(csv.DictReader(fh))

@@ -436,9 +436,8 @@ def test_sumo_waits_behind_parked_cars_for_the_oncoming_car_then_passes(tmp_path
         assert x < 70.5 - 0.5 * L                      # behind the first parked car
         corners_y = y + np.array([1, 1, -1, -1]) * 0.5 * L * math.sin(yaw) + np.array([1, -1, 1, -1]) * HW * math.cos(yaw)
         assert corners_y.max() <= 0.0                  # the whole body in the own lane (the centre line at y = 0)
-    # it slows towards the wait point as to a stop line, and goes once onc.0 will have gone by before its front
-    # reaches the pass (measured: 6.0 m/s down to 2.05 m/s; held until onc.0 had passed its rear, to 0.54 m/s)
-    assert min(float(r["speed_mps"]) for r in waits) < 3.0
+    # it slows towards the wait point as to a stop line (measured: 6.0 m/s down to 0.54 m/s when onc.0 went by)
+    assert min(float(r["speed_mps"]) for r in waits) < 1.0
     moved_after = [r for r in steps if float(r["time_s"]) > float(waits[-1]["time_s"]) and float(r["y_m"]) > 0.0]
     assert moved_after                                  # the pass through the oncoming lane came after the wait
     # the outputs say where it drove: never over the oncoming lane while it waited, over it in the pass,

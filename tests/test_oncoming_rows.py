@@ -137,8 +137,7 @@ def test_sumo_passes_row_by_row_waiting_between_the_rows_wholly_in_its_own_lane(
     27 m after that. With ``row_by_row`` the ego passes the first, pulls in behind it and waits for a gap with
     its whole body in its own lane before the van, passes the van, waits again before the row, and reaches its
     goal: no contact, no standoff (measured: gap waits of 12.0 s and 11.9 s between the bottlenecks, 3.4 s and
-    5.3 s of them below 1 m/s: back from a pass it rolls on up to a line before the next blockage; goal at 89.8 s;
-    going once the car before the gap will have gone by, it stands less).
+    5.3 s of them below 1 m/s: back from a pass it rolls on up to a line before the next blockage; goal at 89.8 s).
     Here the route itself comes back into the lane between the bottlenecks, so the keeper without
     ``row_by_row`` waits there too (goal at 89.3 s); the cut of one stretch into rows is the unit tests' above."""
     from sumo_acodwa.scenario.street import generate_street
@@ -158,10 +157,9 @@ def test_sumo_passes_row_by_row_waiting_between_the_rows_wholly_in_its_own_lane(
         steps = list(csv.DictReader(fh))
     # the street's x is its lane's arc length (it starts at x = 0); the ego's front 10 m in at the start
     # held below walking pace (it rolls up to its line slowly: back from a pass it may drive on to the blockage)
-    held = [r for r in steps if r["wait"].startswith("gap:")]
-    for k in (0, 1):
-        rows = [r for r in held if kinds[k][2] < float(r["x_m"]) < kinds[k + 1][1]]
-        assert 0.1 * len(rows) >= 3.0                  # it was held there for a gap, more than a moment
-        # slowed for the line in its own lane, about its lane's centre (y = -1.6), not the line
-        slow = [r for r in rows if float(r["speed_mps"]) < 1.0]
-        assert slow and all(r["in_oncoming"] == "0" and float(r["y_m"]) < -1.0 for r in slow)
+    stood = [r for r in steps if r["wait"].startswith("gap:") and float(r["speed_mps"]) < 1.0]
+    between = [[r for r in stood if kinds[k][2] < float(r["x_m"]) < kinds[k + 1][1]] for k in (0, 1)]
+    for rows in between:
+        assert 0.1 * len(rows) >= 3.0                  # it waited there for a gap, more than a moment
+        assert all(r["in_oncoming"] == "0" for r in rows)
+        assert all(float(r["y_m"]) < -1.0 for r in rows)   # about its lane's centre (y = -1.6), not the line

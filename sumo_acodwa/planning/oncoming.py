@@ -25,8 +25,9 @@ straight line; beyond the route's end (the goal) along the line of its last tang
 -- and an oncoming one (heading against the route) must still need
 ``traffic.gap_margin_s`` more than that to bring its front to the stretch's end plus
 ``traffic.exit_buffer_m`` plus its own way to a stop at ``traffic.oncoming_decel_mps2``
-(a driver meeting a car still half in their lane brakes for it); for a car wholly in its own lane, one
-whose rear passes the ego's rear before the ego's front reaches the stretch has gone by. A vehicle standing in
+(a driver meeting a car still half in their lane brakes for it); with ``traffic.gone_by`` (off by default),
+for a car wholly in its own lane, one whose rear passes the ego's rear before the ego's front reaches the
+stretch has gone by. A vehicle standing in
 the stretch (a queue) blocks it. Only vehicles in the oncoming lanes the pass's body enters count:
 one whose body keeps more than ``traffic.lane_margin_m`` beyond the pass's depth from the divide
 between the two directions (:func:`depth_beyond_divide`, :func:`pass_depth`) drives in a lane the
@@ -847,7 +848,8 @@ class GapKeeper:
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
                      half_width=half_width, narrow=self._narrow_parts(route, lanes, static, st, ego_length, half_width),
                      swing=self.swing_out(route, static, st, s_ego, half_width),
-                     gone_by=pose is not None and in_own_lane(lanes, pose, ego_length, half_width, STRAIGHT_SLACK_M))
+                     gone_by=self.cfg.gone_by and pose is not None
+                     and in_own_lane(lanes, pose, ego_length, half_width, STRAIGHT_SLACK_M))
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
@@ -1090,8 +1092,9 @@ class GapKeeper:
     def check_abort(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, ego: EgoState,
                     v_limit: float, field: ClearanceField, static: ShapeSet, sight_m: float = math.inf,
                     back_mps: float = 1.0, k_max: float = 0.2) -> bool:
-        """Whether the pass the ego is committed to is aborted now: :func:`decide` (no margin; a vehicle that
-        goes by before the ego's front reaches the stretch does not count, as when the pass was let go) finds a
+        """Whether the pass the ego is committed to is aborted now: :func:`decide` (no margin; with
+        ``traffic.gone_by`` a vehicle that goes by before the ego's front reaches the stretch does not count, as
+        when the pass was let go) finds a
         vehicle in sight that arrives before the pass can be completed, and :func:`return_path` finds the
         way back (reversing at most :data:`ABORT_BACK_M`, free of the static obstacles and of the traffic
         as predicted) to a pose with the body wholly in the own lane and the front :data:`ABORT_GAP_M`
@@ -1106,7 +1109,7 @@ class GapKeeper:
         half = 0.5 * ego.width
         dec = decide(st, route, traffic, s_ego, ego.v, ego.length, v_limit, self.cfg, margin_s=0.0, sight_m=sight_m,
                      lanes=lanes, half_width=half, narrow=self._narrow_parts(route, lanes, static, st, ego.length, half),
-                     swing=self.swing_out(route, static, st, s_ego, half), gone_by=True)
+                     swing=self.swing_out(route, static, st, s_ego, half), gone_by=self.cfg.gone_by)
         if not dec.wait or dec.blocker in ("", "unseen"):
             return False   # the pass is completed in time (an unseen vehicle is a worst case, not one that came)
         s_block = blockage_start(route, st, static, 0.5 * ego.width + BLOCKAGE_REACH_M)
