@@ -127,6 +127,19 @@ class Controller:
         self.costmap.set_box(plan_box)
         self.no_passage = None
 
+    def published_path(self, ahead_m: float) -> np.ndarray | None:
+        """The way this car tells the other agents of a fleet it will drive: its route's points ``(N, 2)``
+        every metre from 2 m behind its progress to ``ahead_m`` [m] beyond (None before it has a route).
+        They predict it along this rather than along the lane SUMO puts it on (sim/scene.py)."""
+        route = self.follower.route
+        if route is None or route.length_m <= 0.0:
+            return None
+        s0 = max(self.follower.s - 2.0, 0.0)
+        s1 = min(self.follower.s + ahead_m, route.length_m)
+        if s1 - s0 < 1.0:
+            return None
+        return route.points_at(np.append(np.arange(s0, s1, 1.0), s1))
+
     def vehicle(self, snap: Snapshot) -> VehicleConfig:
         """The vehicle limits for the snapshot's ego size."""
         if self._veh is None or self._veh.length_m != snap.ego.length or self._veh.width_m != snap.ego.width:

@@ -73,6 +73,8 @@ from sumo_acodwa.sim.footprint import FootprintLeader, HoldBoard
 from sumo_acodwa.sim.rules import Rules
 from sumo_acodwa.sim.scene import (
     CMD_GET_VEHICLE_VARIABLE,
+    PATH_AHEAD_S,
+    PATH_MIN_M,
     LanePaths,
     Scene,
     StepReads,
@@ -126,6 +128,7 @@ class SharedWorld:
         self.reads: StepReads | None = None   # the vehicles on lanes and edges, read once per step for all egos
         self.holds: HoldBoard | None = None   # what every ego's footprint hold wants of SUMO's vehicles
         self.paths: LanePaths | None = None   # the vehicles' paths along their lanes, made once per step for all egos
+        self.ways: dict[str, np.ndarray] = {}  # the way each ego published at its last step (Scene.peer_ways)
 
     def road_bounds(self) -> tuple[float, float, float, float]:
         """x0, y0, x1, y1 [m] of every lane's (at its width) and junction's shape: no drivable point lies
@@ -480,6 +483,7 @@ class EgoAgent:
         self.watch = Watch(scene, net)     # interaction with the traffic, per step (sim/watch.py)
         world.egos.add(ego)
         scene.peers = world.egos     # the other egos are this planner's too (recovery's yield rule)
+        scene.peer_ways = world.ways   # and they are predicted along the ways they publish
         if world.reads is None:
             world.reads = StepReads(c)
         world.reads.clear()   # an earlier simulation on this connection may have ended at this very time
@@ -607,6 +611,21 @@ class EgoAgent:
         self.term = Termination.of(self.cfg, snap, self.end_time_s)
         self._phase = "driving"
 
+    def _publish(self, ctrl: Any) -> None:
+        """Tell the other egos of this simulation the way this one will drive (its route ahead,
+        ``Controller.published_path``): they predict it along that, not along the lane SUMO maps it on
+        (moveToXY puts a car turning in a junction on whichever internal lane lies nearest, a U-turn's among
+        them: two agents meeting in a Berlin junction each predicted the other turning away, and touched)."""
+        world = getattr(self, "_world", None)
+        publish = getattr(ctrl, "published_path", None)
+        if world is None or publish is None or len(world.egos) < 2:
+            return
+        way = publish(PATH_MIN_M + PATH_AHEAD_S * self.cfg.vehicle.v_max_mps)
+        if way is None:
+            world.ways.pop(self.ego_id, None)
+        else:
+            world.ways[self.ego_id] = way
+
     def _act(self) -> None:
         """The goal and the end time, else the next command (moveToXY)."""
         snap, ctrl, scene = self.snap, self.ctrl, self.scene
@@ -617,6 +636,7 @@ class EgoAgent:
             return
         t0 = time.perf_counter()
         cmd = ctrl.step(snap)
+        self._publish(ctrl)
         if ctrl.no_passage is not None:
             self._widen_during_run(snap, ctrl)
         self._compute_ms = 1e3 * (time.perf_counter() - t0)
@@ -700,6 +720,7 @@ class EgoAgent:
             self.end_detail = "released"
         if (reason in ("goal", VEHICLE_LEFT) or on_stuck != "hold") and hasattr(self, "_world"):
             self._world.egos.discard(self.ego_id)   # gone, or SUMO's again: other egos' footprints may hold it
+            self._world.ways.pop(self.ego_id, None)
         elif scene is not None and reason != VEHICLE_LEFT:
             self._unsubscribe()
             if reason in (COLLISION, STUCK) and snap is not None:

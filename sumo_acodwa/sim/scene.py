@@ -42,7 +42,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import math
-from collections.abc import Collection, Iterable, Iterator, Sequence
+from collections.abc import Collection, Iterable, Iterator, Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from pathlib import Path
 from typing import Any, NamedTuple, TypeAlias
@@ -592,6 +592,8 @@ class Scene:
         self.static_version = 0
         #: the vehicles other egos of this planner drive (a fleet's agents; the snapshot's ``peers``)
         self.peers: AbstractSet[str] = frozenset()
+        #: the ways they publish (:meth:`~sumo_acodwa.sim.agent.EgoAgent._publish`): each is predicted along its own
+        self.peer_ways: Mapping[str, np.ndarray] = {}
         self._static_cache: ShapeSet | None = None
         self.lanes: LaneMap | None = None   # the run's lane map, passed into every snapshot
         self.fixed = self._read_pois_polygons() if fixed is None else fixed
@@ -710,8 +712,9 @@ class Scene:
                               id=vid, kind="vehicle"))
             allowed = float(var[VAR_ALLOWED_SPEED])
             ahead = max(v, allowed) * PATH_AHEAD_S + PATH_MIN_M
-            # a car backing up goes straight back, not along its lane
-            paths.append(None if v < 0.0 else
+            # a car backing up goes straight back, not along its lane; another ego along the way it published
+            own = self.peer_ways.get(vid)
+            paths.append(None if v < 0.0 else own if own is not None else
                          self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead))
             speed.append(v)
             if vid in braking:
