@@ -615,7 +615,8 @@ class EgoAgent:
         """Tell the other egos of this simulation the way this one will drive (its route ahead,
         ``Controller.published_path``): they predict it along that, not along the lane SUMO maps it on
         (moveToXY puts a car turning in a junction on whichever internal lane lies nearest, a U-turn's among
-        them: two agents meeting in a Berlin junction each predicted the other turning away, and touched)."""
+        them: in a Berlin junction an agent predicted another, put on a U-turn's lanes, turning away, and the
+        two touched)."""
         world = getattr(self, "_world", None)
         publish = getattr(ctrl, "published_path", None)
         if world is None or publish is None or len(world.egos) < 2:
