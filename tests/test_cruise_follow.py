@@ -28,6 +28,38 @@ def _rect(c, vid: str) -> Rect:
     return Rect(cx, cy, yaw, L, float(c.vehicle.getWidth(vid)), id=vid)
 
 
+def _drive(cfg_path: Path, other: str, end_s: float, other_speed: float | None = None) -> tuple:
+    """The fleet of ``cfg_path`` (its one agent "auto") until it is done or ``end_s``: the agent, its steps'
+    rows, and (time, exact distance to ``other``, the agent's speed) after each step. With ``other_speed``
+    SUMO drives ``other`` at that speed, its right of way ignored (speed mode 0)."""
+    import libsumo as c
+    import sumolib
+    c.start([sumolib.checkBinary("sumo"), "-c", str(cfg_path), *be.SUMO_DEFAULTS, "--seed", "42"])
+    try:
+        fleet = Fleet(c)
+        rows, gaps = [], []
+        while not fleet.done and c.simulation.getTime() < end_s:
+            fleet.step()
+            if other_speed is not None and other in c.vehicle.getIDList():
+                c.vehicle.setSpeedMode(other, 0)
+                c.vehicle.setSpeed(other, other_speed)
+            a = fleet.active.get("auto")
+            if a is not None and a.last_row is not None:
+                rows.append(dict(a.last_row))
+            c.simulationStep()
+            ids = c.vehicle.getIDList()
+            if "auto" in ids and other in ids:
+                r = _rect(c, "auto")
+                d = ShapeSet.from_shapes([_rect(c, other)]).rect_distance(np.array([[r.cx, r.cy, r.yaw]]),
+                                                                          r.length, r.width)[0, 0]
+                gaps.append((float(c.simulation.getTime()), float(d), float(c.vehicle.getSpeed("auto"))))
+        agent = fleet.agents[0]
+        fleet.close()
+    finally:
+        c.close()
+    return agent, rows, gaps
+
+
 @pytest.mark.sumo
 def test_ego_behind_a_slower_car_cruises_following_it():
     """follow.sumocfg: the automated vehicle closes from 8 m/s on a car SUMO drives at 6 m/s 40 m ahead
@@ -35,29 +67,8 @@ def test_ego_behind_a_slower_car_cruises_following_it():
     car (``Cruise.followed``; the oncoming car passes beside), settles at the car's speed and IDM's gap, keeps at least ``cruise.follow_gap_m`` from it
     by exact geometry, never brakes harder than ``cruise.follow_decel_mps2`` on a cruise step nor than
     ``vehicle.brake_decel_mps2`` on any, and reaches the end of the street."""
-    import libsumo as c
-    import sumolib
     cfg = Config()
-    c.start([sumolib.checkBinary("sumo"), "-c", str(FOLLOW), *be.SUMO_DEFAULTS, "--seed", "42"])
-    try:
-        fleet = Fleet(c)
-        gaps, rows = [], []
-        while not fleet.done and c.simulation.getTime() < 60.0:
-            fleet.step()
-            a = fleet.active.get("auto")
-            if a is not None and a.last_row is not None:
-                rows.append(dict(a.last_row))
-            c.simulationStep()
-            ids = c.vehicle.getIDList()
-            if "auto" in ids and "lead" in ids:
-                r = _rect(c, "auto")
-                d = ShapeSet.from_shapes([_rect(c, "lead")]).rect_distance(np.array([[r.cx, r.cy, r.yaw]]),
-                                                                           r.length, r.width)[0, 0]
-                gaps.append((float(c.simulation.getTime()), float(d), float(c.vehicle.getSpeed("auto"))))
-        agent = fleet.agents[0]
-        fleet.close()
-    finally:
-        c.close()
+    agent, rows, gaps = _drive(FOLLOW, "lead", 60.0)
     assert agent.ego_id == "auto" and agent.end_reason == "goal"
     cr = agent.ctrl.cruise
     assert cr is not None
@@ -132,32 +143,9 @@ def test_car_crossing_the_junction_ahead(speed):
     at full speed. At 3 m/s it reaches the ego's lane about when the ego could: the steps it is in reach
     of are followed or the DWA's, and the ego keeps ``dwa.dist_threshold_m`` from it by exact geometry;
     both reach the goal without a contact."""
-    import libsumo as c
-    import sumolib
     cfg = Config()
-    c.start([sumolib.checkBinary("sumo"), "-c", str(CROSSING), *be.SUMO_DEFAULTS, "--seed", "42"])
-    try:
-        fleet = Fleet(c)
-        rows, gaps = [], []
-        while not fleet.done and c.simulation.getTime() < 40.0:
-            fleet.step()
-            ids = c.vehicle.getIDList()
-            if "cross" in ids:
-                c.vehicle.setSpeedMode("cross", 0)
-                c.vehicle.setSpeed("cross", speed)
-            a = fleet.active.get("auto")
-            if a is not None and a.last_row is not None:
-                rows.append(dict(a.last_row))
-            c.simulationStep()
-            ids = c.vehicle.getIDList()
-            if "auto" in ids and "cross" in ids:
-                r = _rect(c, "auto")
-                gaps.append(float(ShapeSet.from_shapes([_rect(c, "cross")]).rect_distance(
-                    np.array([[r.cx, r.cy, r.yaw]]), r.length, r.width)[0, 0]))
-        agent = fleet.agents[0]
-        fleet.close()
-    finally:
-        c.close()
+    agent, rows, tracked = _drive(CROSSING, "cross", 40.0, speed)
+    gaps = [d for _, d, _ in tracked]
     assert agent.end_reason == "goal" and not any(r["collision"] for r in rows)
     cr = agent.ctrl.cruise
     assert cr is not None and min(gaps) >= cfg.dwa.dist_threshold_m
