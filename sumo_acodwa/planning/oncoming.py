@@ -514,7 +514,7 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     # the time the ego's front needs to the stretch's entry: an oncoming vehicle whose rear has passed the ego's
     # rear (where it is now) by then has gone by before the body is over its lane
     t_in = time_to_cover(v_way[:int(np.searchsorted(s_way, stretch.s_in - 0.5 * ego_length))], STEP_M, v_ego,
-                         cfg.pass_accel_mps2)
+                         cfg.pass_accel_mps2) if gone_by else math.inf
     # where the body is back in its lane, and how much later than the route's end
     back_m = cfg.return_s * float(v_way[-1] if len(v_way) else max(v_ego, 0.0))
     reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
