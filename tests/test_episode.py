@@ -52,6 +52,11 @@ def test_holds_and_manoeuvres_stop_the_stuck_clock_and_giving_up_ends_at_once():
     assert next(k for k in range(11, 200) if term.after_step(_snap(k * 0.1, 0.0), ())) == 30
     term = Termination.of(cfg, _snap(0.0, 0.0))
     assert term.after_step(_snap(0.1, 0.0), (), recovery_state=GAVE_UP) == STUCK
+    # at once even while a gap wait or a red light holds the car (both count as progress otherwise)
+    term = Termination.of(cfg, _snap(0.0, 0.0))
+    assert term.after_step(_snap(0.1, 0.0), (), wait="gap:oncoming.6", recovery_state=GAVE_UP) == STUCK
+    term = Termination.of(cfg, _snap(0.0, 0.0))
+    assert term.after_step(_snap(0.1, 0.0), (), holds=("red",), recovery_state=GAVE_UP) == STUCK
 
 
 

@@ -136,11 +136,15 @@ class Termination:
             if self.gap_wait_s > self.gap_wait_max_s + _TIME_EPS_S:
                 self.reason = GAP_WAIT
                 return self.reason
-        if d_now < self.best_d_m - self.stuck_progress_m or holds or driven or wait:
+        if recovery_state == GAVE_UP:
+            # at once, whatever else holds the car: a car that gave up but was held by a gap wait crept on
+            # under the local planner into the oncoming lane and was hit there (field 86041)
+            self.reason = STUCK
+        elif d_now < self.best_d_m - self.stuck_progress_m or holds or driven or wait:
             self.best_d_m, self.best_t_s = min(self.best_d_m, d_now), t
         elif recovery_state in MANOEUVRE_STATES:
             self.best_t_s += snap.dt
-        elif t - self.best_t_s >= self.stuck_time_s - _TIME_EPS_S or recovery_state == GAVE_UP:
+        elif t - self.best_t_s >= self.stuck_time_s - _TIME_EPS_S:
             self.reason = STUCK
         return self.reason
 
