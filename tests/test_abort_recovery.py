@@ -13,7 +13,7 @@ from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.oncoming import hold_obstacle
 from sumo_acodwa.planning.raster import GridSpec
-from sumo_acodwa.planning.recovery import Recovery, backup_step, lane_depth, lane_safe, oncoming_traffic
+from sumo_acodwa.planning.recovery import Recovery, backup_step, entry_blocker, lane_depth, lane_safe, oncoming_traffic
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.world import EgoState, Snapshot
 
@@ -77,3 +77,42 @@ def test_a_manoeuvre_is_cut_before_it_backs_deeper_into_the_oncoming_lane_in_fro
     rec = Recovery(Config().recovery)
     rec.start_backup(out[25:])
     assert backup_step(rec, snap_at(x, y, yaw, ShapeSet.empty()), ShapeSet.empty(), 0.0, False) is not None
+
+
+def _leg_out() -> np.ndarray:
+    """A recovery's way out forward round a van: from the own lane's centre over the centre line in 8 m,
+    then 7 m on wholly in the oncoming lane (15.6 m of arc, 15.6 s at the manoeuvre's 1 m/s)."""
+    xs = np.arange(0.0, 15.01, 0.1)
+    ys = -1.6 + 3.2 * np.clip(xs / 8.0, 0.0, 1.0)
+    return np.stack([10.0 + xs, ys, np.zeros_like(xs)], 1)
+
+
+def test_a_way_out_into_the_oncoming_lane_waits_in_the_own_lane_for_the_whole_gap():
+    cfg = Config()
+    leg = _leg_out()
+    rec = Recovery(cfg.recovery, traffic=cfg.traffic)
+    rec.start_backup(leg, np.ones(len(leg)))
+    far = car(250.0, 1.6, 13.9)     # 240 m off: 17 s away, beyond the look of 6 s, within the leg's 15 s
+    snap = snap_at(10.0, -1.6, 0.0, far)
+    assert entry_blocker(rec, snap) == "onc"
+    cmd = backup_step(rec, snap, far, 0.0, False)
+    assert cmd is not None and cmd.v == 0.0 and cmd.trace.wait == "gap:onc" and rec.state == "track"
+    # without the entry check (traffic None: traffic.gap_acceptance off) the car drives out, as it did and the
+    # car coming down the lane braked at its limit (fields 86041, 86165)
+    bare = Recovery(cfg.recovery)
+    bare.start_backup(leg, np.ones(len(leg)))
+    cmd = backup_step(bare, snap, far, 0.0, False)
+    assert cmd is not None and cmd.v > 0.5
+    # a car so far that the leg (15.6 s), 4 s on top for the rest of the pass and 2 s margin, is over before it
+    # comes within its room to stop (6 m + 13.9^2 / 8 = 30.2 m) of the car's front grown by 0.5 m: go. At
+    # 21.6 s the car stands at 25 m, its front and margin at 27.75 m, so the room ends at 57.9 m; the other's
+    # front, from x, is at x - 2.25 - 13.9 * 21.6 = x - 302.5: go from x = 360.4 m
+    for x_far, wait in ((600.0, False), (362.0, False), (358.0, True)):
+        onc = car(x_far, 1.6, 13.9)
+        assert bool(entry_blocker(rec, snap_at(10.0, -1.6, 0.0, onc))) is wait, x_far
+    # a car gone by, one in the own direction ahead, a car standing far ahead: no wait for them
+    for other in (car(-10.0, 1.6, 13.9), car(80.0, -1.6, 13.9, 0.0), car(200.0, 1.6, 0.0)):
+        assert entry_blocker(rec, snap_at(10.0, -1.6, 0.0, other)) == ""
+    # already over the centre line, the leg is the way out of the oncoming lane: not held here
+    rec.start_backup(leg[40:], np.ones(len(leg) - 40))
+    assert entry_blocker(rec, snap_at(*leg[40], far)) == ""

@@ -67,7 +67,8 @@ class Controller:
         self.follower = route_follower(cfg)   # the route being followed and the progress along it
         self.gaps = GapKeeper(cfg.traffic)   # waits before a pass through the oncoming lane
         self.queue_waited_s = 0.0            # time stood in queues (planning/queue.py) [s]
-        self.behaviour = RecoveryBehaviour(cfg.recovery, self.server, self.costmap, self._follow_recovery)
+        self.behaviour = RecoveryBehaviour(cfg.recovery, self.server, self.costmap, self._follow_recovery,
+                                           cfg.traffic if cfg.traffic.gap_acceptance else None)
         self.local: LocalController = registry.local_planner(cfg.planner.local_planner, cfg)
         self.cruise = cruise(cfg)   # the cheap step with nothing near the route ahead (None: off)
         self.first_route: Route | None = None

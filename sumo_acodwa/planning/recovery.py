@@ -44,7 +44,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from sumo_acodwa.config import RecoveryConfig, VehicleConfig
+from sumo_acodwa.config import RecoveryConfig, TrafficConfig, VehicleConfig
 from sumo_acodwa.errors import NoPathError
 from sumo_acodwa.geometry import Rect, ShapeSet, rect_dims, standing_rects
 from sumo_acodwa.planning.clearance_field import ClearanceField
@@ -87,6 +87,13 @@ PEER_BLOCKED_M = 1.0
 PEER_LEVEL_M = 0.5
 #: the yielding car backs straight up by at most this [m] to take its body out of the peer's way
 PEER_PULLBACK_M = 1.5
+#: a forward leg of the manoeuvre from the car's own lane into an oncoming lane waits for the oncoming traffic
+#: (:func:`entry_blocker`) over the time the leg keeps a side of the car in that lane and ENTRY_MARGIN_S [s]
+#: more; a leg that ends there counts ENTRY_TAIL_S [s] on top (the local planner drives the rest of the pass;
+#: 4 s at 3 m/s is about the half of a van the leg does not take the car past)
+ENTRY_MARGIN_S, ENTRY_TAIL_S = 2.0, 4.0
+#: the leg ahead is looked at for at most this long [s] (15 m of ``recovery.track_m`` at 1 m/s take 15 s)
+ENTRY_LOOK_MAX_S = 30.0
 
 
 @dataclass
@@ -111,6 +118,10 @@ class Recovery:
     peer: str = ""               # the peer the car yields to (state YIELD, or backing up before it)
     peer_waited_s: float = 0.0   # time yielded to peers in all (recovery.yield_max_s) [s]
     _then_yield: bool = False    # the manoeuvre driven is the pull-back before a yield
+    #: the room oncoming vehicles are left (the gap keeper's, ``traffic``: :func:`oncoming_room`); None: no
+    #: entry check (:func:`entry_blocker`)
+    traffic: TrafficConfig | None = None
+    gap_for: str = ""            # the oncoming vehicle the manoeuvre stands for before entering its lane
 
     def stalled(self, time_s: float, s_route: float, v: float, held_by_rules: bool) -> bool:
         """Whether the car, following, has made no progress for ``stall_s`` (the timer restarts
@@ -162,8 +173,12 @@ class Recovery:
             self.state = YIELD
 
     def wait_reason(self) -> str:
-        """``yield:<peer>`` while the car yields to that peer (pulling back or standing), else ""."""
-        return f"yield:{self.peer}" if self.peer and (self.state == YIELD or self._then_yield) else ""
+        """``yield:<peer>`` while the car yields to that peer (pulling back or standing), ``gap:<vehicle>``
+        while the manoeuvre stands before entering the oncoming lane for that vehicle (:func:`entry_blocker`),
+        else ""."""
+        if self.peer and (self.state == YIELD or self._then_yield):
+            return f"yield:{self.peer}"
+        return f"gap:{self.gap_for}" if self.gap_for and self.state in MANOEUVRE_STATES else ""
 
     def start_plan(self) -> None:
         """Hold still while the attempt's replan is computed."""
@@ -177,6 +192,7 @@ class Recovery:
         self._dir = -np.ones(len(poses)) if directions is None else np.asarray(directions, float)
         self._at = 0.0
         self.yielded_s = 0.0
+        self.gap_for = ""
         self.state = BACKUP if self._dir[min(1, len(self._dir) - 1)] < 0 else TRACK
 
     def direction(self) -> float:
@@ -191,6 +207,10 @@ class Recovery:
         a, b = self._back[k], self._back[k + 1]
         dyaw = (b[2] - a[2] + math.pi) % (2 * math.pi) - math.pi
         return float(a[0] + u * (b[0] - a[0])), float(a[1] + u * (b[1] - a[1])), float(a[2] + u * dyaw), k
+
+    def remaining_m(self) -> float:
+        """How much of the manoeuvre is still to drive [m]."""
+        return float(self._back_s[-1]) - self._at
 
     def ahead(self, times: np.ndarray) -> np.ndarray:
         """The manoeuvre's poses ``(T, 3)`` after ``times`` [s] from now (the last pose held)."""
@@ -210,6 +230,7 @@ class Recovery:
         self._since = time_s
         self._best_s = -math.inf
         self.peer, self._then_yield = "", False
+        self.gap_for = ""
 
     def end_manoeuvre(self, time_s: float) -> None:
         """The manoeuvre's last pose is reached: follow again, or stand yielding after a pull-back."""
@@ -276,6 +297,19 @@ def _traffic_where_it_stands(moving: ShapeSet, snap: Snapshot, t: np.ndarray) ->
                          (ego.x, ego.y, ego.yaw))
 
 
+def _run_into(moving: ShapeSet, snap: Snapshot, t: np.ndarray) -> bool:
+    """Whether a vehicle in motion, as predicted, overlaps the car's own rectangle standing where it is
+    at ``t`` (no margin: one passing close by the standing car, as a car in the next lane of the car's
+    direction passes one turned out towards the oncoming lane, does not)."""
+    ego = snap.ego
+    real = np.array([k != "virtual" for k in moving.kinds], bool) & ~standing(moving) if moving.n \
+        else np.zeros(0, bool)
+    if not real.any():
+        return False
+    here = np.tile([ego.x, ego.y, ego.yaw], (len(t), 1))
+    return bool(np.asarray(moving.subset(real).rect_overlaps(here, ego.length, ego.width, t=t), bool).any())
+
+
 def lane_depth(snap: Snapshot, poses: np.ndarray) -> np.ndarray:
     """``(K,)``: how many of 15 points of the car's body (5 along it, both sides and the middle) lie on a
     lane against its heading at each of ``poses (K, 3)`` (zeros without a lane map): how deep it
@@ -328,6 +362,60 @@ def lane_safe(snap: Snapshot, traffic: ShapeSet, poses: np.ndarray, directions: 
     return poses[:deeper[0]] if len(deeper) else poses
 
 
+def oncoming_room(u: float, cfg: TrafficConfig) -> float:
+    """The room [m] an oncoming vehicle at ``u`` [m/s] is left before the car's body: the gap keeper's
+    (planning/oncoming.py, ``decide``): ``traffic.exit_buffer_m``, its speed times
+    ``traffic.oncoming_reaction_s`` and its way to a stop at ``traffic.oncoming_decel_mps2``."""
+    return cfg.exit_buffer_m + u * cfg.oncoming_reaction_s + u * u / (2.0 * cfg.oncoming_decel_mps2)
+
+
+def entry_blocker(rec: Recovery, snap: Snapshot) -> str:
+    """The oncoming vehicle for which the manoeuvre's forward leg ahead must not leave the car's own lane
+    yet, or "": the gap acceptance of the gap keeper (planning/oncoming.py) for the recovery's way out.
+
+    Asked where the car stands with its body wholly out of the lanes against its heading
+    (:func:`lane_depth` 0) and the leg ahead, driven at ``recovery.backup_speed_mps``, takes a side of it
+    into one. Of all the vehicles the snapshot holds (``snap.moving``: as far as the gap keeper looks,
+    ``traffic.sight_m``, not only those the local planner reaches), none coming against the car's heading
+    may come, as predicted (along its lanes), within its room to stop (:func:`oncoming_room` at its speed)
+    of the car's front at the leg's poses (the rectangle grown by 0.5 m a side, as :func:`_traffic_hits`),
+    over the time until the leg's last pose in such a lane (:data:`ENTRY_TAIL_S` more where the leg ends
+    there) and :data:`ENTRY_MARGIN_S` on top. A
+    car that crept out at 1 m/s on a look of :data:`YIELD_LOOK_S` held the oncoming lane for 8 s and more
+    while a car at 13 m/s came down it, which braked at its limit (fields 86041, 86165)."""
+    ego, cfg, moving = snap.ego, rec.traffic, snap.moving
+    if cfg is None or snap.lanes is None or not moving.n or rec.direction() < 0:
+        return ""
+    speed = np.hypot(moving.vel[:, 0], moving.vel[:, 1])
+    head = np.array([math.cos(ego.yaw), math.sin(ego.yaw)])
+    real = np.array([k != "virtual" for k in moving.kinds], bool)
+    # coming against the car's heading, and not yet past its rear (a car beside it still meets the leg's
+    # first poses, which turn out towards its lane)
+    toward = real & (speed > STILL_MPS) & ((moving.vel @ head) < -0.5 * speed) \
+        & ((moving.centre - np.array([ego.x, ego.y])) @ head + moving.radius > -0.5 * ego.length)
+    if not toward.any() or lane_depth(snap, np.array([[ego.x, ego.y, ego.yaw]]))[0] > 0:
+        return ""
+    span = rec.remaining_m() / rec.cfg.backup_speed_mps
+    t = _look_times(min(span + ENTRY_TAIL_S + ENTRY_MARGIN_S, ENTRY_LOOK_MAX_S))
+    poses = rec.ahead(t)
+    inside = lane_depth(snap, poses) > 0
+    if not inside.any():
+        return ""
+    last = float(t[np.flatnonzero(inside)[-1]])
+    if last >= span:
+        last = span + ENTRY_TAIL_S          # the leg ends in the oncoming lane
+    keep = t <= last + ENTRY_MARGIN_S
+    for k in np.flatnonzero(toward):
+        room = oncoming_room(float(speed[k]), cfg)
+        p = poses[keep].copy()      # the rectangle stretched forward by the room
+        p[:, 0] += 0.5 * room * np.cos(p[:, 2])
+        p[:, 1] += 0.5 * room * np.sin(p[:, 2])
+        one = moving.subset(np.arange(moving.n) == k)
+        if np.asarray(one.rect_overlaps(p, ego.length + 1.0 + room, ego.width + 1.0, t=t[keep]), bool).any():
+            return str(moving.ids[k])
+    return ""
+
+
 def hold_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float, replanned: bool) -> Command | None:
     """Stand still while the recovery replan is computed (the plan starts from this pose). A
     moving vehicle predicted to come within 0.5 m of the car in the next
@@ -357,6 +445,15 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float,
     rules for moving obstacles, takes over; so does a
     static obstacle that has appeared on its next 1.5 s (a car stopped there since the plan)."""
     ego, dt = snap.ego, snap.dt
+    who = entry_blocker(rec, snap)
+    if who and not _run_into(moving, snap, _look_times(HANDOVER_S)):
+        # the leg ahead takes the car into the oncoming lane: it waits in its own lane for the gap (a wait
+        # for a gap, bounded by traffic.gap_wait_max_s as the gap keeper's)
+        if rec.gap_for != who:
+            log.info("t=%.1f s: the recovery manoeuvre waits in the own lane for a gap (%s)", snap.time_s, who)
+        rec.gap_for = who
+        return _stand(rec, snap, route_s, replanned)
+    rec.gap_for = ""
     if moving.n:
         t = _look_times(YIELD_LOOK_S)
         hits = _traffic_hits(moving, rec.ahead(t), t, ego.length, ego.width, (ego.x, ego.y, ego.yaw))
@@ -597,8 +694,8 @@ class RecoveryBehaviour:
     ``on_route``, the controller's)."""
 
     def __init__(self, cfg: RecoveryConfig, server: PlannerServer, costmap: Costmap,
-                 on_route: Callable[[Route], None]) -> None:
-        self.rec = Recovery(cfg)
+                 on_route: Callable[[Route], None], traffic: TrafficConfig | None = None) -> None:
+        self.rec = Recovery(cfg, traffic=traffic)
         self.server = server
         self.costmap = costmap
         self.on_route = on_route
