@@ -180,3 +180,47 @@ def test_the_escape_road_keeps_out_of_the_oncoming_lanes_from_the_own_lanes():
     one = LaneMap.from_lanes([([(0.0, -1.6), (200.0, -1.6)], 3.2, True), ([(200.0, 1.6), (0.0, 1.6)], 3.2, False)],
                              GridSpec.covering(-1.0, -4.0, 201.0, 4.0, 0.25))
     assert dwa._escape_road(EgoState(50.0, -1.6, 0.0, 5.0, 0.0, length=L, width=W), one, poses) is None
+    # with keep_lane (no pass near) the oncoming lane is no escape on one lane each way too: for a car in its
+    # own lane, no side over it; for one 0.6 m over the centre line, no side deeper than that (a pose 0.5 m
+    # over is free, one 0.8 m over is not); for one with its centre over it, no bar (it must get back)
+    kept = dwa._escape_road(EgoState(50.0, -1.6, 0.0, 5.0, 0.0, length=L, width=W), one, poses, keep_lane=True)
+    assert kept is not None and (kept[0] < 0.0).tolist() == [False, True, False]
+    over = np.array([[[60.0, -0.4, 0.0], [60.0, -0.1, 0.0], [60.0, 1.6, 0.0]]])
+    part = dwa._escape_road(EgoState(50.0, -0.3, 0.0, 5.0, 0.0, length=L, width=W), one, over, keep_lane=True)
+    assert part is not None and (part[0] < 0.0).tolist() == [False, True, True]
+    assert dwa._escape_road(EgoState(50.0, 0.3, 0.0, 5.0, 0.0, length=L, width=W), one, poses, keep_lane=True) is None
+
+
+def test_back_in_its_lane_after_a_pass_the_car_does_not_swing_back_over_the_centre_line():
+    """Field 86184 at 140.1 s: one lane each way (3.2 m), the ego back from a pass at 8.8 m/s, 0.72 m left of
+    its lane's centre (its left side just over the centre line), still turned 0.12 rad towards the kerb and
+    turning left at 0.07 rad/s; an oncoming car 64 m ahead at 14.2 m/s in its lane. Braking on the window's
+    arcs that turn less than 0.077 rad/s meets the kerb; the constant-curvature rollouts of those between
+    meet the oncoming car at 2.7 s, and only the sharpest left turn crosses its lane before it comes and reads
+    clear: the car took it, swung back over the centre line, and the oncoming car braked at its limit. With
+    ``keep_lane`` (no pass near) going deeper over the centre line is no escape: no arc clears both, and the
+    escape keeps the gentlest, which stays in the lane."""
+    from sumo_acodwa.planning.lanes import LaneMap
+    from sumo_acodwa.planning.raster import GridSpec
+    cfg = Config()
+    one = LaneMap.from_lanes([([(0.0, -1.6), (300.0, -1.6)], 3.2, True), ([(300.0, 1.6), (0.0, 1.6)], 3.2, False)],
+                             GridSpec.covering(-1.0, -4.0, 301.0, 4.0, 0.25))
+    area = DrivableArea.from_lanes([([(0.0, 0.0), (300.0, 0.0)], 6.4)])
+    field = ClearanceField.build(area, ShapeSet.empty(), 0.1, cfg.dwa.clearance_cap_m)
+    ego = EgoState(100.0, -0.878, -0.1156, 8.79, 0.068, length=L, width=W)
+    onc = ShapeSet.from_shapes([_car("onc", 164.1, 1.6, 14.16, math.pi)])
+    dims = np.array([[math.pi, L, W]])
+
+    def ev(keep: bool) -> dwa.Evaluation:
+        return dwa.evaluate(ego, field, onc, dims, (113.19, -1.615), 0.1, cfg.vehicle, cfg.dwa,
+                            cfg.dwa.heading_time_s, 1.09, 13.89, min_clearance=cfg.map.min_clearance_m,
+                            obstacles=ShapeSet.empty(), lanes=one, keep_lane=keep)
+
+    bare, kept = ev(False), ev(True)
+    assert bare.admissible.any() and kept.admissible.any()
+    # without: only the window's sharpest left turn, whose arc is over the oncoming lane within 2 s
+    assert bare.w[bare.admissible].min() > 0.25
+    assert bare.poses[bare.admissible][:, bare.t <= 2.0, 1].max() > 1.0
+    # with: the gentlest of those the kerb allows, which keeps the car's centre in its lane over the next 2 s
+    assert kept.w[kept.admissible].max() < 0.1
+    assert kept.poses[kept.admissible][:, kept.t <= 2.0, 1].max() < -0.9

@@ -49,7 +49,9 @@ class ControlInput:
     the route to follow and the ego's arc length on it [m]; ``target``: the route follower's
     look-ahead point; ``v_cap``: the speed cap of the route ahead and the rules [m/s] (inf: none);
     ``passing``: the gap keeper has found the time to finish a pass through the oncoming lane;
-    ``veh``: the vehicle limits for the ego's size; ``rng``: the run's random stream."""
+    ``veh``: the vehicle limits for the ego's size; ``rng``: the run's random stream; ``keep_lane``: the gap
+    keeper sees no pass through the oncoming lane within its look, so the car keeps to its own lanes
+    (the DWA's escape from moving obstacles does not go into an oncoming lane: dwa._escape_road)."""
 
     snap: Snapshot
     moving: ShapeSet
@@ -64,6 +66,7 @@ class ControlInput:
     passing: bool
     veh: VehicleConfig
     rng: np.random.Generator
+    keep_lane: bool = False
 
 
 @dataclass(frozen=True)

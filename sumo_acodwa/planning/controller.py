@@ -221,8 +221,10 @@ class Controller:
         near_static = snap.static.subset(snap.static.near((ego.x, ego.y), reach)) if snap.static.n else snap.static
         # the route's caps (bends, narrow passages, the goal) and the rules hook: the lane's speed limit
         v_cap = min(fol.speed_cap(ego, snap.goal, veh, self.field), snap.speed_limit_mps)
+        # no pass through the oncoming lane within the gap keeper's look: the car keeps to its own lanes
+        keep_lane = self.cfg.traffic.gap_acceptance and self.gaps.current is None
         inp = ControlInput(snap, moving, rect_dims(moving), traffic, near_static, self.field, fol.route, fol.s,
-                           target, v_cap, self.gaps.passing(fol.s, ego.length), veh, self.rng)
+                           target, v_cap, self.gaps.passing(fol.s, ego.length), veh, self.rng, keep_lane)
         # cruising (planning/cruise.py): nothing near the route ahead but leaders and the next lane's traffic
         res = self.cruise.step(inp) if self.cruise is not None and not inp.passing and not self.gaps.wait_reason() \
             and dev <= self.cfg.cruise.max_deviation_m else None

@@ -423,14 +423,16 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
              target: tuple[float, float], dt: float, veh: VehicleConfig, dwa: DWAConfig, heading_time_s: float,
              current_clearance: float, v_cap: float | None = None, refine: str = "auto",
              min_clearance: float | None = None, obstacles: ShapeSet | None = None,
-             lanes: LaneMap | None = None) -> Evaluation:
+             lanes: LaneMap | None = None, keep_lane: bool = False) -> Evaluation:
     """Score every candidate of the dynamic window (the vectorised hot path).
 
     ``ego``: the pose, speed, yaw rate and footprint the window starts from; ``moving``,
     ``moving_dims``: the moving obstacles and their (yaw, length, width) ``(n, 3)``;
     ``current_clearance``: the ego's clearance now [m]; ``v_cap``: a speed cap [m/s] on the
     window; ``obstacles``: the static obstacles for the exact refinement (``refine="auto"``); ``lanes``: the
-    lanes' directions, for the escape from moving obstacles (:func:`_escape_moving`; None: not lane-aware).
+    lanes' directions, for the escape from moving obstacles (:func:`_escape_moving`; None: not lane-aware);
+    ``keep_lane``: no pass through the oncoming lane is near, so an oncoming lane is no way for that escape
+    to go even without a lane of the car's direction beside it (:func:`_escape_road`).
 
     Each candidate keeps :func:`clearance_thresholds` of its speed: the distance threshold
     at speed, down to ``min_clearance`` (default: the threshold, no creeping) when creeping.
@@ -470,7 +472,7 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
     if gaps is not None:
         adm = _gap_accepted(adm, gaps)
     if held is not None:
-        adm = _escape_moving(adm, held[0], held[1], thr, lo, _escape_road(ego, lanes, poses))
+        adm = _escape_moving(adm, held[0], held[1], thr, lo, _escape_road(ego, lanes, poses, keep_lane))
     if dwa.escape_inside and not adm.any() and win.v_lo <= 0.0 and current_clearance < dwa.dist_threshold_m:
         adm = escape_inside(ego, field, obstacles, moving, moving_dims, poses, held, relevant, dwa.clearance_cap_m,
                             dwa.dist_threshold_m)
@@ -703,24 +705,68 @@ def _gap_accepted(adm: np.ndarray, accepted: np.ndarray) -> np.ndarray:
     return adm & accepted
 
 
-def _escape_road(ego: EgoState, lanes: LaneMap | None, poses: np.ndarray) -> np.ndarray | None:
+def _escape_road(ego: EgoState, lanes: LaneMap | None, poses: np.ndarray, keep_lane: bool = False) -> np.ndarray | None:
     """``(C, S)``, under zero where a rollout's pose is no way for an escape (:func:`_escape_moving`) to go:
-    for a car in its own lanes with another of its direction beside it (:func:`_own_lane_beside`), a side
-    over a lane against its heading (an oncoming lane: the car would meet its traffic head on, and the gap
-    keeper, planning/oncoming.py, decides when it may go there; the caller leaves ``lanes`` out in a pass
-    it has allowed). None where that does not apply.
+    for a car in its own lanes with another of its direction beside it (:func:`_own_lane_beside`), or with
+    ``keep_lane`` (no pass through the oncoming lane near: the caller's) with its centre in its own lanes, a
+    side deeper over a lane against its heading than the car's is now (:func:`_own_half_width`; for a car in
+    its own lanes, any side over such a lane) (an oncoming lane: the car would meet
+    its traffic head on, and the gap keeper, planning/oncoming.py, decides when it may go there; the caller
+    leaves ``lanes`` out in a pass it has allowed). None where that does not apply.
+
+    With ``keep_lane`` on a street of one lane each way: a car back in its lane after a pass at 9 m/s, still
+    turned 0.12 rad towards the kerb, its left side 2 cm over the centre line, had no arc admissible but the
+    window's sharpest one towards the centre line (braking on those turning less met the kerb, and those
+    between met the oncoming car at 2.7 s), which the constant-curvature rollout carries across the oncoming
+    lane before the oncoming car got there: it found that arc "clear", swung back over the centre line and
+    the oncoming car braked at its limit (field 86184). With the bar, no arc clears both, and the escape
+    keeps those that put the contact off longest: the gentle ones.
 
     The road's edge is no bar: an arc that swerves round a car driving at the ego leaves a narrow road
     within the horizon, and the car steers back along the road later (with the edge in the hit test the
     escape kept the arc straight into an oncoming car on an 8 m road: tests/test_cruise.py)."""
-    if lanes is None or not _own_lane_beside(ego, lanes):
+    if lanes is None:
         return None
-    opp = lanes.sides_opposed(poses[..., :2], poses[..., 2], 0.5 * ego.width)
+    half = 0.5 * ego.width
+    if keep_lane:
+        half = _own_half_width(ego, lanes)   # a car a few cm over the centre line: no deeper than now
+        if half <= 0.0:
+            return None
+    elif not _own_lane_beside(ego, lanes):
+        return None
+    opp = lanes.sides_opposed(poses[..., :2], poses[..., 2], half)
     return np.where(opp, -1.0, np.inf) if opp.any() else None
 
 
 #: how far beside the ego's centre [m] :func:`_own_lane_beside` looks for a lane of its direction (a lane's width)
 BESIDE_M = 3.2
+
+
+def _in_own_lanes(ego: EgoState, lanes: LaneMap, half_width: float | None = None) -> bool:
+    """Whether no side of the car (``half_width`` from its axis, default half its width), at its front, middle
+    and rear, is over a lane against its heading."""
+    u = np.array([math.cos(ego.yaw), math.sin(ego.yaw)])
+    ends = np.array([ego.x, ego.y]) + np.outer([0.5 * ego.length, 0.0, -0.5 * ego.length], u)
+    half = 0.5 * ego.width if half_width is None else half_width
+    return not bool(lanes.sides_opposed(ends, ego.yaw, half).any())
+
+
+#: the step [m] in which :func:`_own_half_width` reads how far the car is over an oncoming lane
+OWN_HALF_STEP_M = 0.05
+
+
+def _own_half_width(ego: EgoState, lanes: LaneMap) -> float:
+    """Half the car's width [m] where it is wholly in its own lanes; else the largest distance from its axis,
+    in steps of :data:`OWN_HALF_STEP_M` less a step, at which its sides (front, middle, rear) are not over a
+    lane against its heading (0 when even its axis is): the bar of :func:`_escape_road` then keeps the car
+    from going deeper, not from where it is."""
+    half = 0.5 * ego.width
+    if _in_own_lanes(ego, lanes, half):
+        return half
+    for h in np.arange(half - OWN_HALF_STEP_M, 0.0, -OWN_HALF_STEP_M):
+        if _in_own_lanes(ego, lanes, float(h)):
+            return float(h) - OWN_HALF_STEP_M
+    return 0.0
 
 
 def _own_lane_beside(ego: EgoState, lanes: LaneMap) -> bool:
@@ -729,12 +775,10 @@ def _own_lane_beside(ego: EgoState, lanes: LaneMap) -> bool:
     its own to go to). On a street of one lane each way the oncoming lane is the only way round a parked
     row, which the gap keeper times; barring it there left a car that had pulled out to pass standing
     200 s with its nose over the centre line (field 89022)."""
-    c, s = math.cos(ego.yaw), math.sin(ego.yaw)
-    u, n = np.array([c, s]), np.array([-s, c])
-    here = np.array([ego.x, ego.y])
-    ends = here + np.outer([0.5 * ego.length, 0.0, -0.5 * ego.length], u)    # the sides at the front, middle, rear
-    if lanes.sides_opposed(ends, ego.yaw, 0.5 * ego.width).any():
+    if not _in_own_lanes(ego, lanes):
         return False
+    c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+    here, n = np.array([ego.x, ego.y]), np.array([-s, c])
     d, _ = lanes.cells_at(np.stack([here + BESIDE_M * n, here - BESIDE_M * n]))
     with np.errstate(invalid="ignore"):
         return bool((np.isfinite(d) & (np.cos(d - ego.yaw) > math.cos(LEADER_YAW_RAD))).any())

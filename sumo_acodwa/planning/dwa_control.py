@@ -136,7 +136,7 @@ def window(inp: ControlInput, cfg: DWAConfig, min_clearance_m: float, pass_movin
     return dwa.evaluate(ego, inp.field, inp.moving, inp.moving_dims, inp.target, snap.dt, inp.veh, dcfg,
                         cfg.heading_time_s, c_now, inp.v_cap if math.isfinite(inp.v_cap) else None,
                         min_clearance=min_clearance_m, obstacles=inp.near_static,
-                        lanes=None if inp.passing else snap.lanes)
+                        lanes=None if inp.passing else snap.lanes, keep_lane=inp.keep_lane)
 
 
 def guarded(ev: dwa.Evaluation, guard: dwa.OscillationGuard) -> dwa.Evaluation:
