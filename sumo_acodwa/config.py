@@ -396,8 +396,9 @@ class TrafficConfig:
     pass_moving_hold_s: float = _f(0.5, 0.0, 30.0, doc="during a pass the gap keeper has let the ego into, a "
                                    "rollout's end pose is held clear of moving vehicles this long (dwa.moving_hold_s "
                                    "elsewhere) [s]")
-    gap_wait_max_s: float = _f(240.0, 0.0, 1e6, lo_open=True, doc="end the run (end_reason 'gap wait') after waiting "
-                               "this long in all for a gap in the oncoming traffic [s]")
+    gap_wait_max_s: float = _f(600.0, 0.0, 1e6, lo_open=True, doc="end the run (end_reason 'gap wait') after waiting "
+                               "this long in all for a gap in the oncoming traffic (10 minutes: longer than the "
+                               "generated streets' 300 s, so a gap late in a run is still taken) [s]")
 
 
 @dataclass(frozen=True)
