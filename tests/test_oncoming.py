@@ -20,6 +20,7 @@ from sumo_acodwa.planning.oncoming import (
     STAND_MARGIN_M,
     STAND_SIDE_M,
     STRAIGHTEN_GAP_M,
+    SWING_RUN_M,
     GapKeeper,
     along_route,
     decide,
@@ -236,8 +237,10 @@ def test_an_oncoming_car_beyond_the_routes_end_counts():
 def test_the_swing_out_behind_a_parked_row_is_timed_slow_from_a_stand():
     """From its wait the local planner swings out behind a parked row at the kerb at about 2 m/s until it is
     lined up beside the first car (field 89014: 7.5 m in 4 s): the keeper times the 15 m before the row's
-    first obstacle and 1 m past it at ``pass_narrow_mps`` (a car already faster at its own speed, up to
-    the pass speed), then accelerates to the pass speed; the parked row itself is not narrow."""
+    first obstacle and 1 m past it at ``pass_narrow_mps`` from the usual wait (its centre SWING_RUN_M
+    before the swing-out's end), from farther back at the speed that takes the same time over the longer
+    run (a car already faster at its own speed, up to the pass speed), then accelerates to the pass speed;
+    the parked row itself is not narrow."""
     lanes, route = street_lanes(), swerve_route(y_pass=0.8)   # beside the row 2.15 m off the car (centre to side)
     st = stretches(route, lanes, HW, 0.0, 200.0, 12.0)[0]
     first = st.s_in + 8.0
@@ -247,7 +250,7 @@ def test_the_swing_out_behind_a_parked_row_is_timed_slow_from_a_stand():
     assert swing is not None and swing[1] == pytest.approx(first + 1.0, abs=0.3)
     assert swing[0] == pytest.approx(swing[1] - 16.0)
     assert keeper.swing_out(route, parked, st, first + 0.5, HW) is None          # past it: lined up beside it
-    ego_s = st.s_in - 5.0
+    ego_s = swing[1] - SWING_RUN_M   # the usual wait
     s = np.arange(ego_s, st.s_out + 0.5 * L, 0.5)
     v = pass_speeds(s, st, 0.0, 13.89, CFG, (), swing)
     assert v[s <= swing[1]] == pytest.approx(2.0)
@@ -255,8 +258,16 @@ def test_the_swing_out_behind_a_parked_row_is_timed_slow_from_a_stand():
     assert pass_speeds(s, st, 4.0, 13.89, CFG, (), swing)[s <= swing[1]] == pytest.approx(4.0)
     slow = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG, swing=swing)
     fast = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG)
-    # the 14 m to the car's side at 2 m/s (7 s) instead of accelerating to 6 m/s (3.8 s), and slower up to speed after
-    assert 3.5 < slow.t_clear - fast.t_clear < 5.5
+    # the 10 m to the car's side at 2 m/s (5 s) instead of accelerating to 6 m/s (3.2 s), and slower up to speed after
+    assert 2.0 < slow.t_clear - fast.t_clear < 4.0
+    # from 14 m back (a car waiting farther back, as on the curved streets): the swing-out at 2.8 m/s, in 5 s too
+    back = swing[1] - 14.0
+    s = np.arange(back, st.s_out + 0.5 * L, 0.5)
+    v = pass_speeds(s, st, 0.0, 13.89, CFG, (), swing)
+    assert v[s <= swing[1]] == pytest.approx(2.0 * 14.0 / SWING_RUN_M)
+    far = decide(st, route, ShapeSet.empty(), back, 0.0, L, 13.89, CFG, swing=swing)
+    assert far.t_clear < slow.t_clear + 4.0 / 6.0 + 1.0   # about the 4 m more at the pass speed, not at 2 m/s
+    assert far.t_clear > decide(st, route, ShapeSet.empty(), back, 0.0, L, 13.89, CFG).t_clear + 1.0
 
 
 

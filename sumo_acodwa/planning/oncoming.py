@@ -159,6 +159,10 @@ SAME_STRETCH_M = 2.0
 #: obstacle's nearest point along the route: there the car is lined up beside it and speeds up (field 89014:
 #: 2 m/s up to 0.7 m before the parked row, 5 m/s 4 m on)
 SWING_ON_M = 1.0
+#: the run [m] of the car's centre from its usual wait (its front 6-8 m behind the blockage's first obstacle)
+#: to the swing-out's end: over it the local planner swings out at about ``traffic.pass_narrow_mps``; from
+#: farther back it turns out over the longer run in about the same time, faster (:func:`pass_speeds`)
+SWING_RUN_M = 10.0
 
 
 @dataclass(frozen=True)
@@ -440,13 +444,20 @@ def pass_speeds(s: np.ndarray, stretch: Stretch, v_ego: float, v_limit: float, c
     swings out round the blockage's first obstacle (:meth:`GapKeeper.swing_out`), driven at
     ``traffic.pass_narrow_mps`` or the ego's speed if that is more (up to the pass speed): from its wait
     the local planner turns out behind a parked row at about 2 m/s (7.5 m in 4 s on field 89014, timed
-    at the pass speed 2.9 s) and is up to speed only once lined up beside it."""
+    at the pass speed 2.9 s) and is up to speed only once lined up beside it. The swing-out is a move
+    across the road of about a lane's width that takes about the same time whatever the run-up: a car
+    whose centre (``s[0]``, where it stands) is more than :data:`SWING_RUN_M` before the swing-out's end
+    drives it at ``traffic.pass_narrow_mps`` times its run over SWING_RUN_M (up to the pass speed; on the
+    200 streets of seeds 86000 the front covered 6-8 m from a stand to 1 m past the first obstacle in
+    2.2-4.9 s, 10-17 m in 3.0-5.8 s: at 2 m/s throughout, 12-17 m took 6-8.5 s)."""
     v_pass = max(min(cfg.pass_speed_mps, v_limit), 0.5)
     v = np.where(s < stretch.s_in, max(min(v_ego, v_limit), v_pass), v_pass).astype(float)
     v_slow = min(cfg.pass_narrow_mps, v_pass)
     parts = [(rear, front, v_slow) for rear, front in narrow]
     if swing is not None:
-        parts.append((swing[0], swing[1], max(v_slow, min(v_ego, v_pass))))
+        run = swing[1] - float(s[0]) if len(s) else 0.0
+        v_swing = min(v_pass, v_slow * max(run, 0.0) / SWING_RUN_M)
+        parts.append((swing[0], swing[1], max(v_slow, min(v_ego, v_pass), v_swing)))
     for rear, front, v_slow in parts:
         v = np.where((s >= rear) & (s <= front), np.minimum(v, v_slow), v)
         ahead = s < rear
