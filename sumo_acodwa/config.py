@@ -370,12 +370,12 @@ class TrafficConfig:
     oncoming_decel_mps2: float = _f(4.0, 0.1, 20.0, doc="an oncoming vehicle is left the way to a stop at this "
                                     "deceleration beyond the end of the pass (SUMO's drivers brake for the ego's "
                                     "body over their lane: sim/footprint.py) [m/s^2]")
-    row_by_row: bool = _f(True, doc="cut a blockage's stretch into one pass per row where two rows leave room to "
+    row_by_row: bool = _f(False, doc="cut a blockage's stretch into one pass per row where two rows leave room to "
                           "stand between them wholly in the own lane, each with its own gap decision (the next pass's gap "
                           "is checked from inside the current one either way: the car pulls in between the rows and "
                           "waits there when it is not there); the first wait line stands at most 9 m before the blockage "
-                          "(false: one pass per stretch of the route, two rows between which the route lingers over the "
-                          "centre line timed as one long pass; docs/results.md section 7 says what each does)")
+                          "(false, the default: one pass per stretch of the route, two rows between which the route "
+                          "lingers over the centre line timed as one long pass; docs/results.md section 7 says why)")
     gone_by: bool = _f(False, doc="an ego wholly in its own lane lets an oncoming vehicle count as gone by once its rear "
                        "will have passed the ego's rear before the ego's front reaches the pass (driven as the pass is "
                        "timed), so it leaves at the start of the gap behind it (false, the default: the vehicle counts "

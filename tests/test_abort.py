@@ -27,8 +27,8 @@ from sumo_acodwa.planning.world import EgoState
 
 DATA = Path(__file__).resolve().parent / "data" / "abort"
 L, W, HW = 4.5, 1.8, 0.9
-#: one pass per stretch of the route: these poses are placed against the stretch's start (cut row by row, the
-#: default, the pass begins ROW_LEAD_M before its row instead; the abort is the same either way)
+#: one pass per stretch of the route: these poses are placed against the stretch's start (cut row by row the
+#: pass begins ROW_LEAD_M before its row instead; the abort is the same either way)
 CFG = TrafficConfig(gap_acceptance=True, row_by_row=False)
 #: the street: the ego's lane centred on y = -1.6, the oncoming one on y = +1.6; the route swings out
 #: between x = 50 and 60 and back between 90 and 100, past cars parked at x 62.75-81.25
