@@ -261,13 +261,21 @@ def test_the_swing_out_behind_a_parked_row_is_timed_slow_from_a_stand():
     # the 10 m to the car's side at 2 m/s (5 s) instead of accelerating to 6 m/s (3.2 s), and slower up to speed after
     assert 2.0 < slow.t_clear - fast.t_clear < 4.0
     # from 14 m back (a car waiting farther back, as on the curved streets): the swing-out at 2.8 m/s, in 5 s too
+    # (only for a car wholly in its own lane, ``run_up``: one turned out after an abort creeps on, timed at 2 m/s)
     back = swing[1] - 14.0
     s = np.arange(back, st.s_out + 0.5 * L, 0.5)
-    v = pass_speeds(s, st, 0.0, 13.89, CFG, (), swing)
-    assert v[s <= swing[1]] == pytest.approx(2.0 * 14.0 / SWING_RUN_M)
-    far = decide(st, route, ShapeSet.empty(), back, 0.0, L, 13.89, CFG, swing=swing)
+    assert pass_speeds(s, st, 0.0, 13.89, CFG, (), swing, run_up=True)[s <= swing[1]] == pytest.approx(2.0 * 14.0 / SWING_RUN_M)
+    assert pass_speeds(s, st, 0.0, 13.89, CFG, (), swing)[s <= swing[1]] == pytest.approx(2.0)
+    assert pass_speeds(np.arange(ego_s, st.s_out, 0.5), st, 0.0, 13.89, CFG, (), swing, run_up=True)[0] == 2.0
+    far = decide(st, route, ShapeSet.empty(), back, 0.0, L, 13.89, CFG, swing=swing, run_up=True)
     assert far.t_clear < slow.t_clear + 4.0 / 6.0 + 1.0   # about the 4 m more at the pass speed, not at 2 m/s
     assert far.t_clear > decide(st, route, ShapeSet.empty(), back, 0.0, L, 13.89, CFG).t_clear + 1.0
+    assert decide(st, route, ShapeSet.empty(), back, 0.0, L, 13.89, CFG, swing=swing).t_clear > far.t_clear + 1.5
+    # the keeper lets a car standing there in its own lane run up, and times it so
+    keeper = GapKeeper(CFG)
+    keeper.hold(route, lanes, ShapeSet.empty(), back, 0.0, L, HW, 13.89, pose=(back, -1.6, 0.0), static=parked)
+    assert keeper.decision is not None and keeper.decision.t_clear < far.t_clear + 0.5
+    assert keeper.decision.t_clear < decide(st, route, ShapeSet.empty(), back, 0.0, L, 13.89, CFG, swing=swing).t_clear - 1.0
 
 
 

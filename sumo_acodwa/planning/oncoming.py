@@ -433,7 +433,8 @@ def _parts(s: np.ndarray, flags: np.ndarray) -> list[tuple[float, float]]:
 
 
 def pass_speeds(s: np.ndarray, stretch: Stretch, v_ego: float, v_limit: float, cfg: TrafficConfig,
-                narrow: Sequence[tuple[float, float]] = (), swing: tuple[float, float] | None = None) -> np.ndarray:
+                narrow: Sequence[tuple[float, float]] = (), swing: tuple[float, float] | None = None,
+                run_up: bool = False) -> np.ndarray:
     """The speeds [m/s] the pass is driven at, at route arc lengths ``s (N,)``: up to the stretch at the
     ego's speed ``v_ego`` (it need not slow down before the pass), in it at ``traffic.pass_speed_mps``
     (both at most the lane's limit ``v_limit``), and where the road beside the obstacles is narrow
@@ -449,14 +450,17 @@ def pass_speeds(s: np.ndarray, stretch: Stretch, v_ego: float, v_limit: float, c
     whose centre (``s[0]``, where it stands) is more than :data:`SWING_RUN_M` before the swing-out's end
     drives it at ``traffic.pass_narrow_mps`` times its run over SWING_RUN_M (up to the pass speed; on the
     200 streets of seeds 86000 the front covered 6-8 m from a stand to 1 m past the first obstacle in
-    2.2-4.9 s, 10-17 m in 3.0-5.8 s: at 2 m/s throughout, 12-17 m took 6-8.5 s)."""
+    2.2-4.9 s, 10-17 m in 3.0-5.8 s: at 2 m/s throughout, 12-17 m took 6-8.5 s). Only with ``run_up``
+    (a car wholly in its own lane): one already turned out, back from an aborted pass with a corner over the
+    line, creeps on beside a van at 1.2 m/s (field 83042; timed faster, an oncoming car passed it 0.45 m
+    off)."""
     v_pass = max(min(cfg.pass_speed_mps, v_limit), 0.5)
     v = np.where(s < stretch.s_in, max(min(v_ego, v_limit), v_pass), v_pass).astype(float)
     v_slow = min(cfg.pass_narrow_mps, v_pass)
     parts = [(rear, front, v_slow) for rear, front in narrow]
     if swing is not None:
         run = swing[1] - float(s[0]) if len(s) else 0.0
-        v_swing = min(v_pass, v_slow * max(run, 0.0) / SWING_RUN_M)
+        v_swing = min(v_pass, v_slow * max(run, 0.0) / SWING_RUN_M) if run_up else 0.0
         parts.append((swing[0], swing[1], max(v_slow, min(v_ego, v_pass), v_swing)))
     for rear, front, v_slow in parts:
         v = np.where((s >= rear) & (s <= front), np.minimum(v, v_slow), v)
@@ -490,7 +494,7 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
            v_limit: float, cfg: TrafficConfig, margin_s: float | None = None, sight_m: float = math.inf,
            lanes: LaneMap | None = None, half_width: float = 0.0,
            narrow: Sequence[tuple[float, float]] = (), swing: tuple[float, float] | None = None,
-           gone_by: bool = False) -> GapDecision:
+           gone_by: bool = False, run_up: bool = False) -> GapDecision:
     """Whether the ego, at arc length ``s_ego`` [m] and speed ``v_ego`` [m/s], must wait before
     ``stretch`` for the vehicles of ``traffic`` (module doc); ``margin_s`` [s] the time kept to the
     first oncoming vehicle (default ``cfg.gap_margin_s``); ``sight_m`` [m]: how far along the road
@@ -498,7 +502,8 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     With ``lanes`` and ``half_width`` (half the ego's width [m]) a vehicle whose body keeps more than
     ``cfg.lane_margin_m`` beyond the depth the pass's body enters the oncoming lanes (:func:`pass_depth`,
     :func:`depth_beyond_divide`) does not close the gap: it drives in an oncoming lane the pass does not
-    use (the outer one of two). ``narrow``, ``swing``: where the pass is driven slowly (:func:`pass_speeds`).
+    use (the outer one of two). ``narrow``, ``swing``, ``run_up``: where the pass is driven slowly
+    (:func:`pass_speeds`).
     ``gone_by`` (for an ego wholly in its own lane): an oncoming vehicle whose rear passes the ego's rear
     before the ego's front, driven so, reaches the stretch's entry does not count (it has gone by before the
     body is over its lane); else it counts until its rear has gone by the ego's rear.
@@ -520,7 +525,7 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     tangent = _tangent(route, s_k) if traffic.n else np.zeros(0)
     half_wid = _half_widths(traffic, tangent)
     s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
-    v_way = pass_speeds(s_way, stretch, v_ego, v_limit, cfg, narrow, swing)
+    v_way = pass_speeds(s_way, stretch, v_ego, v_limit, cfg, narrow, swing, run_up)
     t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
     # the time the ego's front needs to the stretch's entry: an oncoming vehicle whose rear has passed the ego's
     # rear (where it is now) by then has gone by before the body is over its lane
@@ -855,12 +860,12 @@ class GapKeeper:
             self._committed = st   # pulling out for a pass it was let into, a side well over the line: go on
             look_next()
             return None
+        own = pose is not None and in_own_lane(lanes, pose, ego_length, half_width, STRAIGHT_SLACK_M)
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
                      half_width=half_width, narrow=self._narrow_parts(route, lanes, static, st, ego_length, half_width),
                      swing=self.swing_out(route, static, st, s_ego, half_width),
-                     gone_by=self.cfg.gone_by and pose is not None
-                     and in_own_lane(lanes, pose, ego_length, half_width, STRAIGHT_SLACK_M))
+                     gone_by=self.cfg.gone_by and own, run_up=own and not aborted)
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
