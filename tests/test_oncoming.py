@@ -266,6 +266,10 @@ def test_the_swing_out_behind_a_parked_row_is_timed_slow_from_a_stand():
     s = np.arange(back, st.s_out + 0.5 * L, 0.5)
     assert pass_speeds(s, st, 0.0, 13.89, CFG, (), swing, run_up=True)[s <= swing[1]] == pytest.approx(2.0 * 14.0 / SWING_RUN_M)
     assert pass_speeds(s, st, 0.0, 13.89, CFG, (), swing)[s <= swing[1]] == pytest.approx(2.0)
+    # from farther back than the swing-out's start, its run in it: 16 m, at most 3.2 m/s
+    s = np.arange(swing[0] - 20.0, st.s_out + 0.5 * L, 0.5)
+    v = pass_speeds(s, st, 0.0, 13.89, CFG, (), swing, run_up=True)
+    assert v[(s >= swing[0]) & (s <= swing[1])] == pytest.approx(2.0 * 16.0 / SWING_RUN_M)
     assert pass_speeds(np.arange(ego_s, st.s_out, 0.5), st, 0.0, 13.89, CFG, (), swing, run_up=True)[0] == 2.0
     far = decide(st, route, ShapeSet.empty(), back, 0.0, L, 13.89, CFG, swing=swing, run_up=True)
     assert far.t_clear < slow.t_clear + 4.0 / 6.0 + 1.0   # about the 4 m more at the pass speed, not at 2 m/s

@@ -448,7 +448,9 @@ def pass_speeds(s: np.ndarray, stretch: Stretch, v_ego: float, v_limit: float, c
     at the pass speed 2.9 s) and is up to speed only once lined up beside it. The swing-out is a move
     across the road of about a lane's width that takes about the same time whatever the run-up: a car
     whose centre (``s[0]``, where it stands) is more than :data:`SWING_RUN_M` before the swing-out's end
-    drives it at ``traffic.pass_narrow_mps`` times its run over SWING_RUN_M (up to the pass speed; on the
+    drives it at ``traffic.pass_narrow_mps`` times its run in it over SWING_RUN_M (the run from where it
+    stands or from the swing-out's start, whichever is nearer: at most 1.6 times; from 37 m back, timed at
+    the pass speed, the car on field 83042 crept past the van at 1-2 m/s and aborted the pass; on the
     200 streets of seeds 86000 the front covered 6-8 m from a stand to 1 m past the first obstacle in
     2.2-4.9 s, 10-17 m in 3.0-5.8 s: at 2 m/s throughout, 12-17 m took 6-8.5 s). Only with ``run_up``
     (a car wholly in its own lane): one already turned out, back from an aborted pass with a corner over the
@@ -459,7 +461,7 @@ def pass_speeds(s: np.ndarray, stretch: Stretch, v_ego: float, v_limit: float, c
     v_slow = min(cfg.pass_narrow_mps, v_pass)
     parts = [(rear, front, v_slow) for rear, front in narrow]
     if swing is not None:
-        run = swing[1] - float(s[0]) if len(s) else 0.0
+        run = swing[1] - max(float(s[0]), swing[0]) if len(s) else 0.0
         v_swing = min(v_pass, v_slow * max(run, 0.0) / SWING_RUN_M) if run_up else 0.0
         parts.append((swing[0], swing[1], max(v_slow, min(v_ego, v_pass), v_swing)))
     for rear, front, v_slow in parts:
