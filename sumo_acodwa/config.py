@@ -374,7 +374,8 @@ class TrafficConfig:
                           "stand between them wholly in the own lane, each with its own gap decision (the next pass's gap "
                           "is checked from inside the current one either way: the car pulls in between the rows and "
                           "waits there when it is not there); the first wait line stands at most 9 m before the blockage "
-                          "(false, the default: one pass per stretch of the route; docs/results.md section 7 says why)")
+                          "(false, the default: one pass per stretch of the route, two rows between which the route "
+                          "lingers over the centre line timed as one long pass; docs/results.md section 7 says why)")
     gone_by: bool = _f(False, doc="an ego wholly in its own lane lets an oncoming vehicle count as gone by once its rear "
                        "will have passed the ego's rear before the ego's front reaches the pass (driven as the pass is "
                        "timed), so it leaves at the start of the gap behind it (false, the default: the vehicle counts "
