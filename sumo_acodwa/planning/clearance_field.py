@@ -457,6 +457,7 @@ class EdgeTiles:
         self._at: dict[tuple[int, int], list[int]] = {}        # lattice tile -> its shared slots
         self._lock = threading.Lock()
         self.shared = 0                      # tiles a field took from the pool instead of adding its own
+        self.worst_m = 0.0                   # the largest difference [m] of such a tile from the field's own
 
     @staticmethod
     def for_bounds(bounds: tuple[float, float, float, float], cell_m: float,
@@ -487,8 +488,9 @@ class EdgeTiles:
     @property
     def tiles_in_use(self) -> int:
         """Slots [-] holding a tile (the zero tile's included)."""
-        self._drain()
-        return self._next - len(self._free)
+        with self._lock:
+            self._drain()
+            return self._next - len(self._free)
 
     def _drain(self) -> None:
         while self._freed:
@@ -527,17 +529,20 @@ class EdgeTiles:
         own = tiles[tr, tc]
         out = np.zeros_like(tiles)
         with self._lock:
+            self._drain()                    # (a slot whose last field has gone is no candidate)
             new = []
             for k in range(len(own)):
                 key = (int(tr[k]) + org[0], int(tc[k]) + org[1])
                 v = edge[own[k]]
-                got = 0
+                got, diff = 0, 0.0
                 for s in self._at.get(key, ()):
-                    if np.abs(self.data[s] - v).max() <= SHARE_TOL_M:
+                    diff = float(np.abs(self.data[s] - v).max())
+                    if diff <= SHARE_TOL_M:
                         got = s
                         break
                 if got:
                     self.shared += 1
+                    self.worst_m = max(self.worst_m, diff)
                     self._refs[got] += 1
                     out[tr[k], tc[k]] = got
                 else:
@@ -704,15 +709,15 @@ class ClearanceField:
         else:
             spec = pool.covering(xmin - cell_m, ymin - cell_m, xmax + cell_m, ymax + cell_m)
         cache = {} if cache is None else cache
-        key = (spec, cap_m, id(area), id(pool))
-        if cache.get("key") != key:
+        field_key = (spec, cap_m, id(area), id(pool))
+        if cache.get("key") != field_key:
             cache.clear()
             tiles, edge = _edge_field(area, spec, cap_m)
             held = pool.adopt(spec, tiles, edge) if pool is not None else None
             if held is not None:
                 assert pool is not None
                 tiles, edge = held, pool.data
-            cache.update(key=key, tiles=tiles, edge=edge, patches={}, pool=pool if held is not None else None)
+            cache.update(key=field_key, tiles=tiles, edge=edge, patches={}, pool=pool if held is not None else None)
         patches: dict = cache["patches"]
         tiles, edge = cache["tiles"], cache["edge"]
         xs, ys = spec.centres()
