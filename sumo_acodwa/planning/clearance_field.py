@@ -10,6 +10,9 @@ arrays are stored in tiles (:mod:`~sumo_acodwa.planning.raster`).
 
 The clearance of the ego's rectangle along the rollouts, read from this field and refined
 exactly, is :mod:`~sumo_acodwa.planning.footprint_clearance`'s.
+
+A fleet's egos hold their road-edge tiles once (:class:`EdgeTiles`): their grids start on one
+lattice, and each keeps, of every tile it computes, the copy the pool holds there when it is the same.
 """
 
 from __future__ import annotations

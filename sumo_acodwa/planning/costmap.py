@@ -16,7 +16,8 @@ Moving obstacles are not rasterised: the local controllers predict them (their k
 rollouts' clearance). The layers are rebuilt when ``snapshot.static_version`` changes; the
 per-obstacle patches of the static layer are cached across rebuilds, and its road-edge field, and the
 whole static layer and route grid of one set of static obstacles, may be shared with the other egos
-planning on the same area and box (:meth:`Costmap.share`).
+planning on the same area and box (:meth:`Costmap.share`); a fleet's egos on any area and box share the
+road edge's tiles (its :class:`~sumo_acodwa.planning.clearance_field.EdgeTiles`).
 """
 
 from __future__ import annotations

@@ -34,7 +34,10 @@ contact or on an internal error (or stuck, with "hold") leaves its vehicle stand
 held at its pose every step (:meth:`EgoAgent.keep_standing`) until SUMO no longer has it.
 
 All agents share the connection's :class:`~sumo_acodwa.sim.agent.SharedWorld` (the network, POIs
-and polygons, the drivable areas) and see each other as moving vehicles. ``steps_csv``: every
+and polygons, the drivable areas), the fleet's road-edge tiles (:attr:`Fleet.edge_tiles`, made for the
+network's bounds with the first agent: each agent's static layer holds its road edge there, a tile two
+agents' corridors have alike once; planning/clearance_field.py ``EdgeTiles``) and see each other as
+moving vehicles. ``steps_csv``: every
 agent's rows in one file, with an ``ego_id`` column first (docs/outputs.md).
 """
 
