@@ -17,10 +17,11 @@ background flows on the Berlin DRT network, a cut of 550 x 490 m) with N extra v
 ``bench_auto``, each on its own route of 150 to 700 m between random passenger edges (fixed by
 ``--seed``; the egos on one start edge 20 m apart; by default only routes that never drive a street
 back the way they came, so that each goal lies ahead along the streets: half the shortest paths
-between random edges turn round and come back along a street they drove, and an ego whose goal lies
-back along the street it starts on turns there and drives off its route rather than round the block,
-which measures the benchmark's routes, not the planner; ``--routes any`` keeps them, as the tables in
-docs/results.md before ``--routes`` were measured; ``--per-route K``: K egos on each route, as a
+between random edges (49 of seed 1's 100) turn round and come back along a street they drove, where
+an ego drives off its route towards the goal rather than round the block and the cruise is not asked
+(at 100 egos 15 % of the steps cruised on such routes, 30 % on these), which measures the benchmark's
+routes, not the planner; ``--routes any`` keeps them, as the tables in docs/results.md before
+``--routes`` were measured; ``--per-route K``: K egos on each route, as a
 flow's vehicles, which share their static layers), departing in the first 2 s from 0 m/s. ``Fleet(conn, automate={"bench_auto": 1.0})`` drives them
 (``--agents``: one ``EgoAgent`` per vehicle id in a plain loop, as any checkout can). Each N runs
 in its own process (its own peak RSS). Two phases are timed: ``setup`` -- from the start until
