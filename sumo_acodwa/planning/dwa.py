@@ -707,12 +707,12 @@ def _gap_accepted(adm: np.ndarray, accepted: np.ndarray) -> np.ndarray:
 
 def _escape_road(ego: EgoState, lanes: LaneMap | None, poses: np.ndarray, keep_lane: bool = False) -> np.ndarray | None:
     """``(C, S)``, under zero where a rollout's pose is no way for an escape (:func:`_escape_moving`) to go:
-    for a car in its own lanes with another of its direction beside it (:func:`_own_lane_beside`), or with
-    ``keep_lane`` (no pass through the oncoming lane near: the caller's) with its centre in its own lanes, a
-    side deeper over a lane against its heading than the car's is now (:func:`_own_half_width`; for a car in
-    its own lanes, any side over such a lane) (an oncoming lane: the car would meet
-    its traffic head on, and the gap keeper, planning/oncoming.py, decides when it may go there; the caller
-    leaves ``lanes`` out in a pass it has allowed). None where that does not apply.
+    a side over a lane against its heading (an oncoming lane: the car would meet its traffic head on, and
+    the gap keeper, planning/oncoming.py, decides when it may go there; the caller leaves ``lanes`` out in a
+    pass it has allowed). It applies to a car in its own lanes with another of its direction beside it
+    (:func:`_own_lane_beside`), and with ``keep_lane`` (the caller's: no pass through the oncoming lane near)
+    to a car with its centre in its own lanes, for which a side counts as over only where it lies deeper
+    over such a lane than the car's sides are now (:func:`_own_half_width`). None where it does not apply.
 
     With ``keep_lane`` on a street of one lane each way: a car back in its lane after a pass at 9 m/s, still
     turned 0.12 rad towards the kerb, its left side 2 cm over the centre line, had no arc admissible but the
