@@ -161,7 +161,13 @@ class Costmap:
                     id(snap.lanes), pl.wrong_way_cost, pl.off_route_cost,
                     lanes.edge_comfort_m if lanes is not None else None, 0.5 * veh.width_m, pl.lane_body_cost)
             grid = sh.setdefault("grids", weakref.WeakValueDictionary()).get(gkey)
-            if grid is not None and grid.source is not field:
+            # the key holds the lane map's id only, and the grid a resampled copy: a lane map of another
+            # route (another simulation on this network) that has died may leave its id to this one, and its
+            # grid, with that route's lane costs, was taken (a test's ego then planned along the oncoming
+            # lane, in one order of the suite only); the grid's lane map must be this very one
+            made_for = sh.setdefault("grid_lanes", {}).get(gkey)
+            if grid is not None and (grid.source is not field
+                                     or (made_for() if made_for is not None else None) is not snap.lanes):
                 grid = None
         if grid is None:
             grid = RouteGrid.from_field(field, m.route_cell_m, self.inflation_m(veh), self.comfort_m(veh),
@@ -170,6 +176,7 @@ class Costmap:
                                         pl.lane_body_cost)
             if sh is not None:
                 sh["grids"][gkey] = grid
+                sh["grid_lanes"][gkey] = weakref.ref(snap.lanes) if snap.lanes is not None else (lambda: None)
         self.field, self.grid = field, grid
         self.version = snap.static_version
 
