@@ -16,7 +16,9 @@ A small state machine whose state appears in every step's trace:
   exact geometry against the static obstacles; a moving vehicle predicted on its next
   :data:`YIELD_LOOK_S` makes the car wait where it stands, if it stands clear of it, until that
   vehicle has passed; one predicted within :data:`HANDOVER_S` that it cannot stand clear of hands
-  the car back to the local planner, which has the moving-obstacle rules), and
+  the car back to the local planner, which has the moving-obstacle rules; a forward leg from the own
+  lane into an oncoming lane waits there for a gap in the oncoming traffic long enough for the whole leg,
+  :func:`entry_blocker`), and
   then ``track``s the route's first ``recovery.track_m`` forward exactly as planned (the DWA,
   which aims at a look-ahead point, cuts the corners of a path threaded through a narrow gap
   and stalls there again); then ``follow`` resumes on the rest;
@@ -443,7 +445,9 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float,
     clear of it there (at most ``max_wait_s`` per manoeuvre); else, predicted within
     :data:`HANDOVER_S`, it ends the manoeuvre: None, and the local planner, which has the
     rules for moving obstacles, takes over; so does a
-    static obstacle that has appeared on its next 1.5 s (a car stopped there since the plan)."""
+    static obstacle that has appeared on its next 1.5 s (a car stopped there since the plan). Before a
+    forward leg from the own lane into an oncoming lane the car stands (a gap wait) while
+    :func:`entry_blocker` names an oncoming vehicle, unless a vehicle in motion would run into it there."""
     ego, dt = snap.ego, snap.dt
     who = entry_blocker(rec, snap)
     if who and not _run_into(moving, snap, _look_times(HANDOVER_S)):
