@@ -147,9 +147,8 @@ class Costmap:
                     lanes.edge_comfort_m if lanes is not None else None, 0.5 * veh.width_m, pl.lane_body_cost)
             grid = sh.setdefault("grids", weakref.WeakValueDictionary()).get(gkey)
             # the key holds the lane map's id only, and the grid a resampled copy: a lane map of another
-            # route (another simulation on this network) that has died may leave its id to this one, and its
-            # grid, with that route's lane costs, was taken (a test's ego then planned along the oncoming
-            # lane, in one order of the suite only); the grid's lane map must be this very one
+            # route (another simulation on this network) that has died may leave its id to this one, whose
+            # grid has that route's lane costs; the grid's lane map must be this very one
             made_for = sh.setdefault("grid_lanes", {}).get(gkey)
             if grid is not None and (grid.source is not field
                                      or (made_for() if made_for is not None else None) is not snap.lanes):
