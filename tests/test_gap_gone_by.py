@@ -3,7 +3,6 @@ the ego's body is over its lane (planning/oncoming.py, ``decide(gone_by=True)``;
 
 from __future__ import annotations
 
-import csv
 import json
 import sys
 from pathlib import Path
@@ -24,22 +23,17 @@ def test_sumo_takes_the_gap_behind_a_car_that_goes_by_before_the_pass_with_gone_
     ``traffic.gone_by``, going when that car will have gone by before its front reaches the pass, it is past
     the stopped car by 90 s, with no contact, standoff or oncoming car braking for it."""
     import traffic as T
+    from street_runs import drive_street
 
     from sumo_acodwa.scenario.street import generate_street
-    from sumo_acodwa.sim.cosim import RunOptions, run_scenario
 
     cfg = generate_street(88012, tmp_path / "scn", 1, False, 700.0, 0.0, ("parked", "stopped", "van", "cones"))
     street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
     stopped = street["bottlenecks"][1]
     assert stopped["kind"] == "stopped" and (stopped["from_m"], stopped["to_m"]) == (97.2, 101.7)
     out = tmp_path / "run"
-    res = run_scenario(RunOptions(cfg, out, plot=False, seed=88012,
-                                  sumo_args=["--end", "90", "--fcd-output", str(out / "fcd.xml.gz"),
-                                             "--fcd-output.acceleration", "true"]),
-                       Config().with_overrides({"traffic.gone_by": True}))
+    res, steps = drive_street(cfg, out, 88012, 90.0, Config().with_overrides({"traffic.gone_by": True}))
     assert not res.summary["collision"]
-    with open(out / "steps.csv", newline="") as fh:
-        steps = list(csv.DictReader(fh))
     # the street is straight along x from 0: the ego's rear past the stopped car, back in its lane, by the end
     last = steps[-1]
     assert float(last["x_m"]) - 2.25 > stopped["to_m"] and last["in_oncoming"] == "0"

@@ -4,15 +4,12 @@ blockage's first obstacle, so it takes gaps it can pass in."""
 
 from __future__ import annotations
 
-import csv
 import json
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
-
-from sumo_acodwa.config import Config
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
@@ -27,10 +24,10 @@ def test_sumo_takes_a_gap_on_a_curved_street_from_a_wait_far_behind_the_van(tmp_
     0.8 m to every moving car (measured: rear past the stopped car at 64.8 s, back in its lane 16 m on at 69.8 s, least gap 1.0 m)."""
     import sumolib
     import traffic as T
+    from street_runs import drive_street
 
     from sumo_acodwa.metrics import interaction as ia
     from sumo_acodwa.scenario.street import generate_street
-    from sumo_acodwa.sim.cosim import RunOptions, run_scenario
 
     cfg = generate_street(83010, tmp_path / "scn", 1, True, 350.0, 0.0, ("parked", "stopped", "van", "cones"))
     street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
@@ -38,12 +35,8 @@ def test_sumo_takes_a_gap_on_a_curved_street_from_a_wait_far_behind_the_van(tmp_
     assert street["curved"] and (van["kind"], van["from_m"]) == ("van", 40.1)
     assert (stopped["kind"], stopped["to_m"]) == ("stopped", 74.18)
     out = tmp_path / "run"
-    res = run_scenario(RunOptions(cfg, out, plot=False, seed=83010,
-                                  sumo_args=["--end", "72", "--fcd-output", str(out / "fcd.xml.gz"),
-                                             "--fcd-output.acceleration", "true"]), Config())
+    res, steps = drive_street(cfg, out, 83010, 72.0)
     assert not res.summary["collision"]
-    with open(out / "steps.csv", newline="") as fh:
-        steps = list(csv.DictReader(fh))
     net = sumolib.net.readNet(str(next(cfg.parent.glob("*.net.xml"))))
     ref = np.array([p[:2] for p in net.getLane(f"{street['ego_edge']}_0").getShape()])
     rear = ia.along(ref, np.array([float(r["x_m"]) for r in steps]), np.array([float(r["y_m"]) for r in steps])) - 2.25

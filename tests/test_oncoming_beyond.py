@@ -3,12 +3,9 @@ end (planning/oncoming.py ``beyond_end``; real SUMO)."""
 
 from __future__ import annotations
 
-import csv
 import json
 
 import pytest
-
-from sumo_acodwa.config import Config
 
 
 @pytest.mark.sumo
@@ -24,21 +21,17 @@ def test_sumo_waits_for_a_car_coming_down_the_street_beyond_the_goal(tmp_path):
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
     import traffic as T
+    from street_runs import drive_street
 
     from sumo_acodwa.scenario.street import generate_street
-    from sumo_acodwa.sim.cosim import RunOptions, run_scenario
 
     cfg = generate_street(89028, tmp_path / "scn", 1, False, 700.0, 0.0, ("parked",))
     street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
     rows = [(b["from_m"], b["to_m"]) for b in street["bottlenecks"]]
     assert len(rows) == 3
     out = tmp_path / "run"
-    res = run_scenario(RunOptions(cfg, out, plot=False, seed=89028,
-                                  sumo_args=["--end", "70", "--fcd-output", str(out / "fcd.xml.gz"),
-                                             "--fcd-output.acceleration", "true"]), Config())
+    res, steps = drive_street(cfg, out, 89028, 70.0)
     assert not res.summary["collision"]
-    with open(out / "steps.csv", newline="") as fh:
-        steps = list(csv.DictReader(fh))
     # past the first row by 52 s, then held before the second, wholly in its own lane, to the end (70 s)
     late = [r for r in steps if float(r["time_s"]) >= 60.0]
     assert late and all(r["wait"].startswith("gap:oncoming") for r in late)

@@ -3,14 +3,11 @@ lane, and goes when the gap comes (planning/oncoming.py ``GapKeeper``; real SUMO
 
 from __future__ import annotations
 
-import csv
 import json
 import sys
 from pathlib import Path
 
 import pytest
-
-from sumo_acodwa.config import Config
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -28,22 +25,18 @@ def test_sumo_tucks_in_between_a_van_and_a_stopped_car_while_an_oncoming_car_pas
     braking at its limit, no contact."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import traffic as T
+    from street_runs import drive_street
 
     from sumo_acodwa.scenario.street import generate_street
-    from sumo_acodwa.sim.cosim import RunOptions, run_scenario
 
     cfg = generate_street(94004, tmp_path / "scn", 1, False, 350.0, 0.0, ("parked", "stopped", "van", "cones"))
     street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
     kinds = [(b["kind"], b["from_m"], b["to_m"]) for b in street["bottlenecks"]]
     assert [k for k, _, _ in kinds] == ["van", "stopped", "van"]
     out = tmp_path / "run"
-    res = run_scenario(RunOptions(cfg, out, plot=False, seed=94004,
-                                  sumo_args=["--fcd-output", str(out / "fcd.xml.gz"),
-                                             "--fcd-output.acceleration", "true"]), Config())
+    res, steps = drive_street(cfg, out, 94004)
     assert res.summary["end_reason"] == "goal" and not res.summary["collision"]
     assert res.summary["standoffs"] == 0
-    with open(out / "steps.csv", newline="") as fh:
-        steps = list(csv.DictReader(fh))
     # the street's x is its lane's arc length; the waits after the first van, before the stopped car
     held = [r for r in steps if r["wait"].startswith("gap:") and kinds[0][2] < float(r["x_m"]) < kinds[1][1]
             and float(r["speed_mps"]) < 0.5]
