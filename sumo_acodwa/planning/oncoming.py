@@ -572,16 +572,17 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         u = float(-cos_k[k] * speed[k])   # its speed towards the ego along the road
         if gone_by and float(s_k[k] + reach_back[k]) - u * t_in < s_ego - 0.5 * ego_length:
             continue   # it will have gone by
-        t_k = (front - exit_s - back_m - _room(u, cfg)) / max(u, 1e-6) - cfg.return_s
+        t_k = (front - exit_s - back_m - oncoming_room(u, cfg)) / max(u, 1e-6) - cfg.return_s
         if t_k < worst:
             worst, who = t_k, str(traffic.ids[k])
     wait = bool(worst < t_clear + margin_s)
     return GapDecision(stretch, wait, float(t_clear), who if wait else "", float(worst))
 
 
-def _room(u: float, cfg: TrafficConfig) -> float:
+def oncoming_room(u: float, cfg: TrafficConfig) -> float:
     """The room [m] an oncoming vehicle at ``u`` [m/s] is left beyond where the ego's body is back in its
-    lane (:func:`decide`)."""
+    lane (:func:`decide`; the recovery's way out into the oncoming lane leaves it the same,
+    planning/recovery.py ``entry_blocker``)."""
     return cfg.exit_buffer_m + u * cfg.oncoming_reaction_s + u * u / (2.0 * cfg.oncoming_decel_mps2)
 
 

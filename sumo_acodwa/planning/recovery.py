@@ -53,6 +53,7 @@ from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.costmap import Costmap
 from sumo_acodwa.planning.follower import RouteFollower
 from sumo_acodwa.planning.footprint_clearance import exact_static_clearance
+from sumo_acodwa.planning.oncoming import oncoming_room
 from sumo_acodwa.planning.planners import PlannerServer, PlanRequest
 from sumo_acodwa.planning.replan import Job
 from sumo_acodwa.planning.route import Route, arc_lengths, reverse_lead
@@ -362,13 +363,6 @@ def lane_safe(snap: Snapshot, traffic: ShapeSet, poses: np.ndarray, directions: 
     back = np.ones(len(poses), bool) if directions is None else np.asarray(directions) < 0
     deeper = np.flatnonzero((depth > depth[0]) & back)
     return poses[:deeper[0]] if len(deeper) else poses
-
-
-def oncoming_room(u: float, cfg: TrafficConfig) -> float:
-    """The room [m] an oncoming vehicle at ``u`` [m/s] is left before the car's body: the gap keeper's
-    (planning/oncoming.py, ``decide``): ``traffic.exit_buffer_m``, its speed times
-    ``traffic.oncoming_reaction_s`` and its way to a stop at ``traffic.oncoming_decel_mps2``."""
-    return cfg.exit_buffer_m + u * cfg.oncoming_reaction_s + u * u / (2.0 * cfg.oncoming_decel_mps2)
 
 
 def entry_blocker(rec: Recovery, snap: Snapshot) -> str:
