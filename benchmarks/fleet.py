@@ -15,7 +15,13 @@ Compare two checkouts in one session, taking turns, by ``rtf_cpu``: the wall col
 The scenario is the shipped ``scenarios/real_berlin`` (its parked and stopped cars, cones and
 background flows on the Berlin DRT network, a cut of 550 x 490 m) with N extra vehicles of a vType
 ``bench_auto``, each on its own route of 150 to 700 m between random passenger edges (fixed by
-``--seed``; the egos on one start edge 20 m apart; ``--per-route K``: K egos on each route, as a
+``--seed``; the egos on one start edge 20 m apart; by default only routes that never drive a street
+back the way they came, so that each goal lies ahead along the streets: half the shortest paths
+between random edges (49 of seed 1's 100) turn round and come back along a street they drove, where
+an ego drives off its route towards the goal rather than round the block and the cruise is not asked
+(at 100 egos 15 % of the steps cruised on such routes, 30 % on these), which measures the benchmark's
+routes, not the planner; ``--routes any`` keeps them, as the tables in docs/results.md before
+``--routes`` were measured; ``--per-route K``: K egos on each route, as a
 flow's vehicles, which share their static layers), departing in the first 2 s from 0 m/s. ``Fleet(conn, automate={"bench_auto": 1.0})`` drives them
 (``--agents``: one ``EgoAgent`` per vehicle id in a plain loop, as any checkout can). Each N runs
 in its own process (its own peak RSS). Two phases are timed: ``setup`` -- from the start until
@@ -34,6 +40,9 @@ every ego has planned its first route (the drivable areas, lane maps, first ACO 
   reach, ...; the three most frequent), each such step then paying for the window's evaluation;
 - ``agent_ms``: the wall time of all agents' steps per simulation step, ``sumo_ms`` SUMO's;
 - ``rss_mb``: the process's peak resident memory (numba and SUMO included);
+- ``edge_tiles``: the fleet's road-edge tiles at the end (``EdgeTiles``: the tiles held, 8 KiB each, the
+  number of times an ego's field took a tile the pool held instead of adding its own, and the largest
+  difference of such a tile from the ego's own values); empty for a checkout without it;
 - ``ends``: how the egos' episodes stand at the end, ``contacts``: ``ego:what it touched`` of those
   that ended on a contact (exact geometry).
 """
@@ -59,11 +68,14 @@ NET = ROOT / "networks" / "real_berlin" / "berlin.net.xml.gz"
 TYPE = "bench_auto"
 
 
-def routes(n: int, seed: int, per_route: int = 1) -> list[tuple[list[str], float]]:
+def routes(n: int, seed: int, per_route: int = 1, ahead: bool = True) -> list[tuple[list[str], float]]:
     """``n`` routes of 150 to 700 m between random passenger edges of the Berlin network (a cut of
     550 x 490 m), with their depart positions: the egos on one start edge 20 m apart, so that they
     do not queue at one insertion point. ``per_route``: each route is driven by that many egos (as a
-    flow's vehicles on one route), 10 m apart on its first edge; the first ``n`` of those."""
+    flow's vehicles on one route), 10 m apart on its first edge; the first ``n`` of those. ``ahead``:
+    only routes that never drive a street back the way they came (no edge whose reverse, the edge
+    between the same junctions the other way, is on the route too): on such a route the goal lies
+    ahead along the streets, not back along the street the ego stands on."""
     import sumolib
     net = sumolib.net.readNet(str(NET))
     edges = [e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 40.0 and e.getFunction() == ""]
@@ -79,6 +91,10 @@ def routes(n: int, seed: int, per_route: int = 1) -> list[tuple[list[str], float
         if a is b or pos + 10.0 * (per_route - 1) > a.getLength() - 10.0:
             continue
         path, cost = net.getShortestPath(a, b, vClass="passenger")
+        if path and ahead:
+            ends = {(e.getFromNode().getID(), e.getToNode().getID()) for e in path}
+            if any((t, f) in ends for f, t in ends):
+                continue
         if path and 150.0 <= cost <= 700.0:
             out.extend(([e.getID() for e in path], pos + 10.0 * j) for j in range(per_route))
             taken[a.getID()] = k + (per_route + 1) // 2
@@ -87,14 +103,14 @@ def routes(n: int, seed: int, per_route: int = 1) -> list[tuple[list[str], float
     return out[:n]
 
 
-def start(n: int, seed: int, per_route: int = 1) -> list[str]:
+def start(n: int, seed: int, per_route: int = 1, ahead: bool = True) -> list[str]:
     """SUMO with the scenario and the ``n`` egos of :func:`routes` (libsumo); their ids."""
     import libsumo as c
     import sumolib
 
     from sumo_acodwa.sim import backend as be
 
-    rts = routes(n, seed, per_route)
+    rts = routes(n, seed, per_route, ahead)
     c.start([sumolib.checkBinary("sumo"), "-c", str(SCENARIO), *be.SUMO_DEFAULTS, "--seed", str(seed),
              "--no-warnings", "true"])
     c.vehicletype.copy("DEFAULT_VEHTYPE", TYPE)
@@ -140,11 +156,11 @@ def _declined(agents: list) -> dict[str, int]:
 
 
 def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | None,
-          profile_setup: bool = False, per_route: int = 1) -> dict:
+          profile_setup: bool = False, per_route: int = 1, ahead: bool = True) -> dict:
     """One N: the run as the module doc says; returns its row."""
     import libsumo as c
 
-    step_all, all_agents = drivers(c, start(n, seed, per_route), agents_mode, seed)
+    step_all, all_agents = drivers(c, start(n, seed, per_route, ahead), agents_mode, seed)
     prof = cProfile.Profile() if profile else None
     if prof is not None and profile_setup:
         prof.enable()
@@ -196,6 +212,8 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
         ends[a.end_reason or "driving"] = ends.get(a.end_reason or "driving", 0) + 1
     hits = [f"{a.ego_id}:{a.last_row.get('collision', '')}" for a in all_agents()
             if a.end_reason == "collision" and a.last_row is not None]
+    pool = next((a.edge_tiles for a in all_agents() if getattr(a, "edge_tiles", None) is not None), None)
+    edge_tiles = "" if pool is None else f"{pool.tiles_in_use} ({pool.shared} taken, {pool.worst_m:.0e} m)"
     c.close()
     cs = sorted(compute)
     return dict(n=n, mode="agents" if agents_mode else "fleet", setup_s=round(setup_s, 1),
@@ -207,13 +225,13 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
                 max_ms=round(cs[-1], 1) if cs else math.nan, cruise_pct=round(100.0 * cruised / max(len(cs), 1)),
                 declined=", ".join(f"{k} {v}" for k, v in sorted(declined.items(), key=lambda kv: -kv[1])[:3] if v),
                 agent_ms=round(1e3 * agent_s / steps, 1), sumo_ms=round(1e3 * sumo_s / steps, 1),
-                rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024), ends=ends,
+                rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024), edge_tiles=edge_tiles, ends=ends,
                 contacts=" ".join(hits))
 
 
 COLUMNS = ("n", "mode", "setup_s", "setup_cpu_s", "sim_s", "wall_s", "rtf", "rtf_cpu", "egos", "mean_ms", "p99_ms", "max_ms", "cruise_pct",
            "declined", "agent_ms",
-           "sumo_ms", "rss_mb", "ends", "contacts")
+           "sumo_ms", "rss_mb", "edge_tiles", "ends", "contacts")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -226,11 +244,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--profile-setup", action="store_true", help="with --profile: the setup phase too, into FILE.setup")
     ap.add_argument("--per-route", type=int, default=1,
                     help="egos per route (a flow's vehicles on one route; 1: every ego its own route)")
+    ap.add_argument("--routes", choices=("ahead", "any"), default="ahead",
+                    help="ahead: routes that never drive a street back the way they came (default); any: every "
+                         "shortest path of 150-700 m (a goal may lie back along the start street)")
     ap.add_argument("--child", type=int, help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child is not None:
         print("ROW " + json.dumps(child(args.child, args.sim_s, args.seed, args.agents, args.profile,
-                                             args.profile_setup, args.per_route)))
+                                             args.profile_setup, args.per_route, args.routes == "ahead")))
         return 0
     print("| " + " | ".join(COLUMNS) + " |")
     print("|" + "---|" * len(COLUMNS))
@@ -240,6 +261,7 @@ def main(argv: list[str] | None = None) -> int:
         cmd += ["--profile", args.profile] if args.profile else []
         cmd += ["--profile-setup"] if args.profile_setup else []
         cmd += ["--per-route", str(args.per_route)] if args.per_route != 1 else []
+        cmd += ["--routes", args.routes]
         r = subprocess.run(cmd, capture_output=True, text=True)
         rows = [ln[4:] for ln in r.stdout.splitlines() if ln.startswith("ROW ")]
         if not rows:

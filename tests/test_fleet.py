@@ -204,8 +204,8 @@ def flow_agents(c, fleet) -> list:
 def test_a_flows_egos_share_lane_map_and_road_edge_field():
     """fleet.sumocfg: the marked flow's 3 vehicles on one route build one lane map and one road-edge
     field between them (SharedWorld), and each ego's static layer equals, bit for bit, one built
-    without sharing."""
-    from sumo_acodwa.planning.clearance_field import ClearanceField
+    without sharing on the fleet's lattice of tiles."""
+    from sumo_acodwa.planning.clearance_field import ClearanceField, EdgeTiles
     c = _start(FLEET)
     try:
         fleet = Fleet(c)
@@ -216,9 +216,16 @@ def test_a_flows_egos_share_lane_map_and_road_edge_field():
             assert a.scene.lanes is first.scene.lanes and a.scene.lanes is not None
             assert a.ctrl.costmap._cache["edge"] is first.ctrl.costmap._cache["edge"]
             cm, snap = a.ctrl.costmap, a.snap
+            # built alone on the fleet's lattice (a pool of its own): the same grid and values, bit for bit
+            # (one route: one road edge, the pool's tiles are this ego's own)
+            pool = a.edge_tiles
+            assert pool is not None and cm.pool is pool
+            alone = EdgeTiles(pool.x0, pool.y0, pool.cell, 4096)
             own = ClearanceField.build(snap.area, snap.static, cm.map.field_cell_m,
-                                       cm.field_cap(a.ctrl.vehicle(snap)), cm.box, {})
-            assert np.array_equal(own.dist_slots(), a.ctrl.field.dist_slots()) and own.spec == a.ctrl.field.spec
+                                       cm.field_cap(a.ctrl.vehicle(snap)), cm.box, {}, alone)
+            assert own.spec == a.ctrl.field.spec
+            for which in ("dist", "edge", "obstacle"):
+                assert np.array_equal(own.dense(which), a.ctrl.field.dense(which))
         fleet.close()
     finally:
         c.close()

@@ -123,8 +123,11 @@ def test_a_flows_egos_read_one_road_edge_array_and_exact_values():
             assert np.array_equal(f.obstacle_slots()[slot, r % TILE, cc % TILE], exact)
             assert np.array_equal(f.dist_slots()[slot, r % TILE, cc % TILE],
                                   np.minimum(exact, f.edge[slot, r % TILE, cc % TILE]))
-            assert 2 < f.obstacle.shape[0] < 0.2 * f.edge.shape[0]
-            assert np.shares_memory(f.dist, f.edge) and f.dist.shape[0] == f.edge.shape[0] + f.obstacle.shape[0] - 2
+            assert 2 < f.obstacle.shape[0] < 0.2 * int((f.tile_slots > 0).sum())
+            # the fleet's road-edge tiles hold the road edge and, in tiles of this field's own, dist where
+            # the cone reaches (as many as the obstacle part's tiles but the zero and the cap tile)
+            assert a.edge_tiles is not None and f.edge is a.edge_tiles.data and np.shares_memory(f.dist, f.edge)
+            assert int((f.dist_index != f.tile_slots).sum()) == f.obstacle.shape[0] - 2
             grid = a.ctrl.costmap.grid
             assert isinstance(grid, RouteGrid) and grid.clearance is None and grid.source is f
             assert grid.lanes is not None and grid.lanes.tiles is not None

@@ -15,7 +15,7 @@ from sumo_acodwa.sim import backend as be
 QUEUE = Path(__file__).resolve().parent / "data" / "fleet" / "queue.sumocfg"
 
 
-def _run(on_stuck: str, until_s: float = 45.0) -> tuple[Fleet, dict[str, tuple[float, float]], list[str]]:
+def _run(on_stuck: str, until_s: float = 55.0) -> tuple[Fleet, dict[str, tuple[float, float]], list[str]]:
     """queue.sumocfg: the first automated vehicle ``auto.0``, standing in the queue behind the car that
     stops, ends "stuck" (as the run's stuck rule ends it); the fleet drives on to ``until_s``. The fleet,
     where ``auto.0`` was at the last step it was in the simulation, and the steps it was seen after."""

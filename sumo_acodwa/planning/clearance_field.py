@@ -10,11 +10,17 @@ arrays are stored in tiles (:mod:`~sumo_acodwa.planning.raster`).
 
 The clearance of the ego's rectangle along the rollouts, read from this field and refined
 exactly, is :mod:`~sumo_acodwa.planning.footprint_clearance`'s.
+
+A fleet's egos hold their road-edge tiles once (:class:`EdgeTiles`): their grids start on one
+lattice, and each keeps, of every tile it computes, the copy the pool holds there when it is the same.
 """
 
 from __future__ import annotations
 
+import collections
 import math
+import threading
+import weakref
 from collections.abc import Iterator
 from dataclasses import dataclass
 
@@ -415,6 +421,161 @@ def _tile_dense(a: np.ndarray, spec: GridSpec) -> tuple[np.ndarray, np.ndarray]:
     return tiles, out
 
 
+#: how far [m] a shared road-edge tile may differ from the one an ego computes itself and still be shared
+#: (:class:`EdgeTiles`): the cell centres of grids with other origins on one lattice differ in their last
+#: bits, and so do the distances computed from them (measured: at most a few 1e-13 m)
+SHARE_TOL_M = 1e-9
+#: the most tiles an :class:`EdgeTiles` holds (its array is reserved, not filled: 8 KiB a tile of address
+#: space, memory only for the tiles written)
+POOL_MAX_TILES = 1 << 17
+
+
+class EdgeTiles:
+    """The road-edge tiles of many egos' fields on one network, held once: a fleet's egos each plan on
+    their own route's corridor and box, whose road-edge fields (:func:`_edge_field`) agree wherever
+    their drivable areas do, which along shared streets is most of each.
+
+    The fields built with it (:meth:`ClearanceField.build`'s ``pool``) lie on one lattice of tiles
+    (:meth:`covering`: a field's grid starts on a tile corner of the lattice, its box widened to it by
+    less than a tile on the low sides), and read their road edge and their ``dist`` from :attr:`data`,
+    one array: each field computes its road edge as it would alone, then keeps of every tile the copy
+    the pool already holds at that place of the lattice when it equals its own to :data:`SHARE_TOL_M`,
+    else adds its own (:meth:`adopt`); a tile goes when the last field reading it has gone. The tiles
+    obstacles reach (``dist`` below the road edge) are each field's own, in the same array.
+
+    :attr:`data` is reserved at its full size (``capacity`` tiles, zeros: the pages are the system's
+    until written), so the fields' arrays never move; when it is full a field is built on its own
+    arrays, as without a pool."""
+
+    def __init__(self, x0: float, y0: float, cell_m: float, capacity: int) -> None:
+        self.x0, self.y0, self.cell = float(x0), float(y0), float(cell_m)
+        self.span = TILE * self.cell
+        self.capacity = int(max(capacity, 2))
+        self.data = np.zeros((self.capacity, TILE, TILE), np.float64)   # slot 0: the zero tile
+        self._next = 1                       # slots below are in use or on the free list
+        self._free: list[int] = []
+        self._freed: collections.deque = collections.deque()   # released by finalisers, any thread
+        self._refs = np.zeros(self.capacity, np.int32)         # fields' road edges reading each slot
+        self._place: dict[int, tuple[int, int]] = {}           # a shared slot's lattice tile
+        self._at: dict[tuple[int, int], list[int]] = {}        # lattice tile -> its shared slots
+        self._lock = threading.Lock()
+        self.shared = 0                      # tiles a field took from the pool instead of adding its own
+        self.worst_m = 0.0                   # the largest difference [m] of such a tile from the field's own
+
+    @staticmethod
+    def for_bounds(bounds: tuple[float, float, float, float], cell_m: float,
+                   max_tiles: int = POOL_MAX_TILES) -> EdgeTiles:
+        """A pool for the fields of a network within ``bounds`` (x0, y0, x1, y1) [m]: four tiles for
+        each tile of the bounds (variants where areas differ, and obstacle tiles), at most ``max_tiles``."""
+        span = TILE * cell_m
+        n = (math.ceil((bounds[2] - bounds[0]) / span) + 2) * (math.ceil((bounds[3] - bounds[1]) / span) + 2)
+        return EdgeTiles(bounds[0] - span, bounds[1] - span, cell_m, min(4 * n + 64, max_tiles))
+
+    def covering(self, xmin: float, ymin: float, xmax: float, ymax: float) -> GridSpec:
+        """:meth:`GridSpec.covering` of the box from the lattice's tile corner at or below its lower-left one."""
+        kx = math.floor((xmin - self.x0) / self.span)
+        ky = math.floor((ymin - self.y0) / self.span)
+        x0, y0 = self.x0 + kx * self.span, self.y0 + ky * self.span
+        return GridSpec(x0, y0, self.cell, max(1, math.ceil((xmax - x0) / self.cell)),
+                        max(1, math.ceil((ymax - y0) / self.cell)))
+
+    def origin_tile(self, spec: GridSpec) -> tuple[int, int] | None:
+        """The lattice tile ``(row, col)`` of ``spec``'s first tile; None when it is not on the lattice."""
+        if spec.cell != self.cell:
+            return None
+        kx, ky = round((spec.x0 - self.x0) / self.span), round((spec.y0 - self.y0) / self.span)
+        if abs(self.x0 + kx * self.span - spec.x0) > 1e-6 or abs(self.y0 + ky * self.span - spec.y0) > 1e-6:
+            return None
+        return ky, kx
+
+    @property
+    def tiles_in_use(self) -> int:
+        """Slots [-] holding a tile (the zero tile's included)."""
+        with self._lock:
+            self._drain()
+            return self._next - len(self._free)
+
+    def _drain(self) -> None:
+        while self._freed:
+            kind, slots = self._freed.popleft()
+            for s in slots:
+                s = int(s)
+                if kind == "edge":
+                    self._refs[s] -= 1
+                    if self._refs[s] > 0:
+                        continue
+                    at = self._at.get(self._place.pop(s))
+                    if at is not None and s in at:
+                        at.remove(s)
+                self._free.append(s)
+
+    def _alloc(self, n: int) -> np.ndarray | None:
+        """``n`` free slots (under the lock), None when the pool has not that many."""
+        self._drain()
+        if n > len(self._free) + self.capacity - self._next:
+            return None
+        take = [self._free.pop() for _ in range(min(n, len(self._free)))]
+        rest = n - len(take)
+        out = np.array(take + list(range(self._next, self._next + rest)), np.int64)
+        self._next += rest
+        return out
+
+    def adopt(self, spec: GridSpec, tiles: np.ndarray, edge: np.ndarray) -> np.ndarray | None:
+        """The road edge ``edge`` (slots of ``tiles``, as :func:`_edge_field` made it on ``spec``) in the
+        pool: the tile index of its tiles in :attr:`data` (each the pool's copy where it equals this one to
+        :data:`SHARE_TOL_M`, else this one, added); None when ``spec`` is off the lattice or the pool is
+        full. The slots are released when the returned index is garbage."""
+        org = self.origin_tile(spec)
+        if org is None:
+            return None
+        tr, tc = np.nonzero(tiles)
+        own = tiles[tr, tc]
+        out = np.zeros_like(tiles)
+        with self._lock:
+            self._drain()                    # (a slot whose last field has gone is no candidate)
+            new = []
+            for k in range(len(own)):
+                key = (int(tr[k]) + org[0], int(tc[k]) + org[1])
+                v = edge[own[k]]
+                got, diff = 0, 0.0
+                for s in self._at.get(key, ()):
+                    diff = float(np.abs(self.data[s] - v).max())
+                    if diff <= SHARE_TOL_M:
+                        got = s
+                        break
+                if got:
+                    self.shared += 1
+                    self.worst_m = max(self.worst_m, diff)
+                    self._refs[got] += 1
+                    out[tr[k], tc[k]] = got
+                else:
+                    new.append(k)
+            slots = self._alloc(len(new))
+            if slots is None:
+                for s in out[out > 0]:
+                    self._refs[s] -= 1      # nothing was taken: the counts as before
+                return None
+            for k, s in zip(new, slots):
+                key = (int(tr[k]) + org[0], int(tc[k]) + org[1])
+                self.data[s] = edge[own[k]]
+                self._refs[s] = 1
+                self._place[int(s)] = key
+                self._at.setdefault(key, []).append(int(s))
+                out[tr[k], tc[k]] = s
+        weakref.finalize(out, self._freed.append, ("edge", out[out > 0].copy()))
+        return out
+
+    def own_tiles(self, n: int) -> np.ndarray | None:
+        """``n`` slots of :attr:`data` for one field's own tiles (not shared); None when the pool is full.
+        The caller ties them to an object with :meth:`release_with`."""
+        with self._lock:
+            return self._alloc(n)
+
+    def release_with(self, obj: object, slots: np.ndarray) -> None:
+        """Free ``slots`` (of :meth:`own_tiles`) when ``obj`` is garbage."""
+        weakref.finalize(obj, self._freed.append, ("own", np.asarray(slots).copy()))
+
+
 @dataclass(frozen=True)
 class ClearanceField:
     """Distance [m] from each fine cell centre to static obstacles and the road boundary (capped).
@@ -459,8 +620,9 @@ class ClearanceField:
 
     @property
     def cells_allocated(self) -> int:
-        """Cells [-] of the grid's allocated tiles (the zero tile's included): what ``edge`` holds."""
-        return (int(self.tile_slots.max(initial=0)) + 1) * TILE_CELLS
+        """Cells [-] of the grid's allocated tiles (the zero tile's included): what ``edge`` holds of this field."""
+        t = self.tile_slots
+        return (len(np.unique(t[t > 0])) + 1) * TILE_CELLS
 
     def with_values(self, dist: np.ndarray, obstacle: np.ndarray, edge: np.ndarray | None) -> ClearanceField:
         """A field on the same grid and tiles with other values (``dist`` and ``edge`` in this field's
@@ -477,7 +639,7 @@ class ClearanceField:
         has its own index)."""
         if self.dist_tiles is None:
             return self.dist
-        return self.dist[_slot_map(self.tile_slots, self.dist_tiles)]
+        return _in_layout(self.dist, self.tile_slots, self.dist_tiles)
 
     @property
     def obstacle_index(self) -> np.ndarray:
@@ -489,7 +651,7 @@ class ClearanceField:
         obstacle part has its own index)."""
         if self.obstacle_tiles is None:
             return self.obstacle
-        return self.obstacle[_slot_map(self.tile_slots, self.obstacle_tiles)]
+        return _in_layout(self.obstacle, self.tile_slots, self.obstacle_tiles)
 
     def part(self, which: str) -> ClearanceField:
         """A field reading one of the arrays (``"dist"``, ``"obstacle"``, ``"edge"``) as its whole
@@ -528,23 +690,37 @@ class ClearanceField:
 
     @staticmethod
     def build(area: DrivableArea, obstacles: ShapeSet, cell_m: float, cap_m: float,
-              bbox: tuple[float, float, float, float] | None = None, cache: dict | None = None) -> ClearanceField:
+              bbox: tuple[float, float, float, float] | None = None, cache: dict | None = None,
+              pool: EdgeTiles | None = None) -> ClearanceField:
         """Field over ``bbox`` (default: the drivable area's bounds) at ``cell_m``.
 
         Only the tiles holding a centre of the drivable area are computed and stored; the values
         there are those of the whole box's raster and EDT, bit for bit.
         ``cache`` (a dict the caller keeps) holds the road-edge field and each obstacle's
         distance patch, so rebuilding after a few obstacles changed recomputes only theirs.
+        ``pool`` (of the same cell): the grid starts on its lattice and the road edge, and the tiles
+        obstacles reach, are held in its array (:class:`EdgeTiles`; its road-edge values equal this
+        field's own build on that grid to :data:`SHARE_TOL_M`).
         """
         if bbox is None:
             bbox = area.bounds()
         xmin, ymin, xmax, ymax = bbox
-        spec = GridSpec.covering(xmin - cell_m, ymin - cell_m, xmax + cell_m, ymax + cell_m, cell_m)
+        if pool is not None and pool.cell != cell_m:
+            pool = None
+        if pool is None:
+            spec = GridSpec.covering(xmin - cell_m, ymin - cell_m, xmax + cell_m, ymax + cell_m, cell_m)
+        else:
+            spec = pool.covering(xmin - cell_m, ymin - cell_m, xmax + cell_m, ymax + cell_m)
         cache = {} if cache is None else cache
-        if cache.get("key") != (spec, cap_m, id(area)):
+        field_key = (spec, cap_m, id(area), id(pool))
+        if cache.get("key") != field_key:
             cache.clear()
             tiles, edge = _edge_field(area, spec, cap_m)
-            cache.update(key=(spec, cap_m, id(area)), tiles=tiles, edge=edge, patches={})
+            held = pool.adopt(spec, tiles, edge) if pool is not None else None
+            if held is not None:
+                assert pool is not None
+                tiles, edge = held, pool.data
+            cache.update(key=field_key, tiles=tiles, edge=edge, patches={}, pool=pool if held is not None else None)
         patches: dict = cache["patches"]
         tiles, edge = cache["tiles"], cache["edge"]
         xs, ys = spec.centres()
@@ -575,6 +751,19 @@ class ClearanceField:
         # field and the cache hold one copy of the road edge
         if not len(reached):
             return ClearanceField(spec, edge, obst, float(cap_m), edge, tiles, obst_tiles)
+        held_by: EdgeTiles | None = cache.get("pool")
+        if held_by is not None:   # the tiles obstacles reach: this field's own, in the pool's array
+            slots = held_by.own_tiles(len(reached))
+            if slots is not None:
+                held_by.data[slots] = np.minimum(obst[2:], edge[reached])
+                dist_tiles = tiles.copy()
+                hit = np.isin(tiles, reached)
+                dist_tiles[hit] = slots[np.searchsorted(reached, tiles[hit])]
+                held_by.release_with(dist_tiles, slots)
+                return ClearanceField(spec, edge[:], obst, float(cap_m), edge, tiles, obst_tiles, dist_tiles)
+            tiles, edge = _own_copy(tiles, edge)   # the pool is full: this field on its own arrays
+            cache.update(tiles=tiles, edge=edge, pool=None)
+            obst, obst_tiles, reached = _obstacle_part(tiles, near, cap_m)
         n = edge.shape[0]
         both = np.empty((n + len(reached), TILE, TILE), np.float64)
         both[:n] = edge
@@ -622,6 +811,29 @@ class ClearanceField:
     def dist_tiles_flat(self) -> np.ndarray:
         """``dist``'s tile index (:attr:`dist_index`) as one C-contiguous int64 row."""
         return np.ascontiguousarray(self.dist_index, np.int64).reshape(-1)
+
+
+def _in_layout(a: np.ndarray, tiles: np.ndarray, other: np.ndarray) -> np.ndarray:
+    """``a`` (read through the index ``other``) in the layout of ``tiles``: slot ``s`` of the result holds
+    the tile that has slot ``s`` in ``tiles``. On a pool's index (slots spread over its array) the result
+    is the pool's length but zeros (pages never written) except at this field's slots."""
+    sm = _slot_map(tiles, other)
+    used = np.unique(tiles[tiles > 0])
+    if len(sm) <= 2 * len(used) + 64:
+        return a[sm]
+    out = np.zeros((len(sm), TILE, TILE), a.dtype)
+    out[used] = a[sm[used]]
+    return out
+
+
+def _own_copy(tiles: np.ndarray, data: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The tiles of index ``tiles`` in ``data`` (a pool's) as an index and array of their own, in row-major order."""
+    on = tiles > 0
+    out = np.zeros_like(tiles)
+    out[on] = np.arange(1, int(on.sum()) + 1)
+    own = np.zeros((int(on.sum()) + 1, TILE, TILE), np.float64)
+    own[1:] = data[tiles[on]]
+    return out, own
 
 
 def _slot_map(tiles: np.ndarray, other: np.ndarray) -> np.ndarray:

@@ -16,7 +16,8 @@ Moving obstacles are not rasterised: the local controllers predict them (their k
 rollouts' clearance). The layers are rebuilt when ``snapshot.static_version`` changes; the
 per-obstacle patches of the static layer are cached across rebuilds, and its road-edge field, and the
 whole static layer and route grid of one set of static obstacles, may be shared with the other egos
-planning on the same area and box (:meth:`Costmap.share`).
+planning on the same area and box (:meth:`Costmap.share`); a fleet's egos on any area and box share the
+road edge's tiles (its :class:`~sumo_acodwa.planning.clearance_field.EdgeTiles`).
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ import numpy as np
 from sumo_acodwa.config import Config, MapConfig, PlannerConfig, VehicleConfig
 from sumo_acodwa.drivable import planning_bbox
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning.clearance_field import ClearanceField, obstacle_keys
+from sumo_acodwa.planning.clearance_field import ClearanceField, EdgeTiles, obstacle_keys
 from sumo_acodwa.planning.lanes import LaneMap
 from sumo_acodwa.planning.route import Route
 from sumo_acodwa.planning.route_grid import RouteGrid
@@ -70,6 +71,7 @@ class Costmap:
         self.version: int | None = None          # the static version the layers were built for
         self._cache: dict = {}                    # the static layer's road edge and per-obstacle patches
         self._shared: dict | None = None          # the road-edge field of other egos on this area and box
+        self.pool: EdgeTiles | None = None         # the road-edge tiles of every ego on this network (share)
 
     @classmethod
     def of(cls, cfg: Config, plan_box: tuple[float, float, float, float] | None = None) -> Costmap:
@@ -95,7 +97,7 @@ class Costmap:
         self._cache = {}
         self.version = None
 
-    def share(self, shared: dict) -> None:
+    def share(self, shared: dict, pool: EdgeTiles | None = None) -> None:
         """Share the layers through ``shared``, a dict the caller keeps per planning area and box for
         every ego planning there (a flow's vehicles on one route; the caller keeps the areas and lane
         maps it hands out for as long as the dict): the road-edge field (the first build fills it, later
@@ -103,8 +105,19 @@ class Costmap:
         area, and on another computes its own), and while some ego holds them the whole static layer of
         each set of static obstacles (the same shapes, in any order: the same field) and the route grid
         on it for each car size and set of lane costs, so egos in the same static world hold one of each
-        instead of a copy each. Every layer is the one the ego would have built, bit for bit."""
+        instead of a copy each. Every layer is the one the ego would have built, bit for bit.
+
+        ``pool``: the road-edge tiles of every ego on the network, whatever its area and box
+        (:class:`~sumo_acodwa.planning.clearance_field.EdgeTiles`): the static layer's grid starts on
+        the pool's lattice (its box widened by less than a tile, 3.2 m at 0.1 m cells, on the low
+        sides) and holds the road edge in the pool's array, each tile the pool's copy wherever the
+        ego's own equals it (to ``SHARE_TOL_M``, float rounding), so egos on crossing and shared streets
+        hold those tiles once."""
         self._shared = shared
+        if pool is not self.pool:
+            self.pool = pool
+            self._cache = {}
+            self.version = None
 
     def shared_plans(self) -> weakref.WeakValueDictionary | None:
         """Where the egos sharing these layers (:meth:`share`) find each other's first plans
@@ -124,23 +137,25 @@ class Costmap:
             self.box = planning_bbox(snap.area.bounds(), (snap.ego.x, snap.ego.y), snap.goal, m.area_margin_m)
         sh = self._shared
         if sh is not None and "edge" in sh and not self._cache:
-            self._cache.update(key=sh["key"], tiles=sh["tiles"], edge=sh["edge"], patches={})
+            self._cache.update(key=sh["key"], tiles=sh["tiles"], edge=sh["edge"], pool=sh.get("pool"), patches={})
         cap = self.field_cap(veh)
         lanes, pl = self.lane_layer(snap, veh), self.planner
         fkey = gkey = None
         field = grid = None
         if sh is not None:   # another ego on this area and box may have built these layers already
-            fkey = (m.field_cell_m, cap, self.box, id(snap.area), frozenset(obstacle_keys(snap.static)))
+            fkey = (m.field_cell_m, cap, self.box, id(snap.area), id(self.pool),
+                    frozenset(obstacle_keys(snap.static)))
             field = sh.setdefault("fields", weakref.WeakValueDictionary()).get(fkey)
         if field is None:
             edge0 = self._cache.get("edge")
-            field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self.box, self._cache)
+            field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self.box, self._cache, self.pool)
             if sh is not None:
                 sh["fields"][fkey] = field
                 if sh.get("edge") is edge0 and edge0 is not None:   # the build moved the edge into its field
                     sh["edge"] = self._cache["edge"]
         if sh is not None and "edge" not in sh:
-            sh.update(key=self._cache["key"], tiles=self._cache["tiles"], edge=self._cache["edge"])
+            sh.update(key=self._cache["key"], tiles=self._cache["tiles"], edge=self._cache["edge"],
+                      pool=self._cache.get("pool"))
         if sh is not None:
             gkey = (id(field), m.route_cell_m, self.inflation_m(veh), self.comfort_m(veh), m.cost_scale,
                     id(snap.lanes), pl.wrong_way_cost, pl.off_route_cost,
@@ -180,7 +195,8 @@ class Costmap:
     def static_with(self, snap: Snapshot, veh: VehicleConfig, static: ShapeSet, cache: dict) -> ClearanceField:
         """A static layer of the obstacles ``static`` on this box, built on ``cache`` (:meth:`cache_copy`)."""
         assert self.box is not None
-        return ClearanceField.build(snap.area, static, self.map.field_cell_m, self.field_cap(veh), self.box, cache)
+        return ClearanceField.build(snap.area, static, self.map.field_cell_m, self.field_cap(veh), self.box, cache,
+                                    self.pool)
 
     def route_blocked(self, route: Route, s_from: float, blocked_at_plan: np.ndarray | None) -> bool:
         """Whether ``route`` beyond ``s_from`` (and the car's cell) crosses a cell of the route grid

@@ -63,6 +63,7 @@ from sumo_acodwa.drivable import DrivableArea, planning_bbox
 from sumo_acodwa.errors import EgoNotFoundError, GoalError, NoPathError, OutputError, ScenarioError
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter, RunStats
 from sumo_acodwa.metrics.run_log import RunLog, Track
+from sumo_acodwa.planning.clearance_field import EdgeTiles
 from sumo_acodwa.planning.controller import Controller
 from sumo_acodwa.planning.episode import COLLISION, GAP_WAIT, STUCK, Termination, exact_clearance, step_row
 from sumo_acodwa.planning.lanes import LaneMap
@@ -307,6 +308,8 @@ class EgoAgent:
         self.snap: Snapshot | None = None
         self.last_row: dict[str, Any] | None = None
         self.log = RunLog()            # the summary's statistics and the plot's track
+        #: the road-edge tiles its static layer shares with other egos' on the network (a Fleet's: Costmap.share)
+        self.edge_tiles: EdgeTiles | None = None
         self._phase = "waiting"      # waiting -> placed -> driving
         self._writer: RowWriter | None = None
         self._shared_writer = steps_writer
@@ -550,7 +553,7 @@ class EgoAgent:
         assert self.area is not None
         shared = self._world.edge_field(self.area, self._plan_box)
         if shared is not None:
-            ctrl.costmap.share(shared)
+            ctrl.costmap.share(shared, self.edge_tiles)
 
     def _point(self, key: str, n: int) -> tuple[float, ...] | None:
         raw = self.conn.vehicle.getParameter(self.ego_id, key)
@@ -592,7 +595,7 @@ class EgoAgent:
             assert self.area is not None
             shared = self._world.edge_field(self.area, self._plan_box)
             if shared is not None:
-                self.ctrl.costmap.share(shared)
+                self.ctrl.costmap.share(shared, self.edge_tiles)
             snap = scene.snapshot(t, self._v, self._w, self._acc, self.goal, dt, ro.speed_limit_mps, ro.virtual)
             try:
                 self.ctrl.prepare(snap)  # GoalError / NoPathError: bad input, nothing has run yet

@@ -34,7 +34,10 @@ contact or on an internal error (or stuck, with "hold") leaves its vehicle stand
 held at its pose every step (:meth:`EgoAgent.keep_standing`) until SUMO no longer has it.
 
 All agents share the connection's :class:`~sumo_acodwa.sim.agent.SharedWorld` (the network, POIs
-and polygons, the drivable areas) and see each other as moving vehicles. ``steps_csv``: every
+and polygons, the drivable areas), the fleet's road-edge tiles (:attr:`Fleet.edge_tiles`, made for the
+network's bounds with the first agent: each agent's static layer holds its road edge there, a tile two
+agents' corridors have alike once; planning/clearance_field.py ``EdgeTiles``) and see each other as
+moving vehicles. ``steps_csv``: every
 agent's rows in one file, with an ``ego_id`` column first (docs/outputs.md).
 """
 
@@ -50,7 +53,8 @@ from typing import Any
 from sumo_acodwa.config import Config
 from sumo_acodwa.errors import InputError
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter
-from sumo_acodwa.sim.agent import AUTOMATED_PARAM, EgoAgent, backend_of
+from sumo_acodwa.planning.clearance_field import EdgeTiles
+from sumo_acodwa.sim.agent import AUTOMATED_PARAM, EgoAgent, backend_of, shared_world
 from sumo_acodwa.sim.memory import release_freed
 from sumo_acodwa.sim.scene import moves_pending
 
@@ -123,6 +127,7 @@ class Fleet:
         self._ids: set[str] = set()
         self._type_marked: dict[str, bool] = {}
         self.vclass: dict[str, str] = {}      # the vClass of every vType that departed
+        self.edge_tiles: EdgeTiles | None = None   # the road edge the agents' static layers share (_add)
 
     # -- which vehicles ---------------------------------------------------------
     def automated(self, vid: str) -> bool:
@@ -190,6 +195,10 @@ class Fleet:
         a = EgoAgent(self.b, vid, config=self.cfg, seed=self.seed, end_time_s=self.end_time_s,
                      scenario=self.scenario, net_file=self.net_file, draw=self.draw, steps_writer=self.writer)
         a.present_ids = lambda: self._ids
+        if self.edge_tiles is None:
+            world = shared_world(self.b, self.net_file)
+            self.edge_tiles = EdgeTiles.for_bounds(world.road_bounds(), self.cfg.map.field_cell_m)
+        a.edge_tiles = self.edge_tiles
         self.agents.append(a)
         self.active[vid] = a
 
