@@ -91,3 +91,38 @@ def test_two_egos_on_crossing_routes_read_one_tile_where_they_cross():
         fleet.close()
     finally:
         c.close()
+
+
+def test_egos_with_and_without_the_pool_on_one_shared_dict_each_get_their_own_road_edge():
+    """The dict egos on one area and box share their layers through (``Costmap.share``) is used, in turn,
+    by an ego alone (no pool), one of a fleet (the pool), one alone again and the fleet's: each one's clearance
+    field is the one it builds unshared (the road edge of a pool's lattice on a box of its own is not
+    an ego's without it), and the dict holds the key, tiles and edge of one build."""
+    from sumo_acodwa.config import Config
+    from sumo_acodwa.planning.costmap import Costmap
+    from sumo_acodwa.planning.world import EgoState, Snapshot
+    cfg = Config()
+    area = DrivableArea.box(0.0, -3.2, 80.0, 3.2)
+    obst = ShapeSet.from_shapes([Disc(40.0, 1.6, 0.5)])
+    snap = Snapshot(0.0, EgoState(5.0, -1.6, 0.0, 0.0, 0.0, 0.0, 4.5, 1.8), obst, ShapeSet.empty(), area,
+                    (75.0, -1.6), 0.1)
+    box = (0.0, -3.2, 80.0, 3.2)
+    pool = EdgeTiles.for_bounds((-11.37, -9.91, 90.0, 10.0), cfg.map.field_cell_m)
+
+    def built(shared: dict | None, with_pool: EdgeTiles | None) -> ClearanceField:
+        cm = Costmap.of(cfg, box)
+        cm.share({} if shared is None else shared, with_pool)   # a dict of its own: unshared
+        cm.build(snap, cfg.vehicle)
+        assert cm.field is not None
+        return cm.field
+
+    own_pool, own_alone = built(None, pool), built(None, None)
+    assert own_pool.spec != own_alone.spec        # the lattice moves the pool's grid
+    sh: dict = {}
+    held = []   # the fleet's egos stay alive, the lone ones' runs end (their fields go)
+    for with_pool, own in ((None, own_alone), (pool, own_pool), (None, own_alone), (pool, own_pool)):
+        got = built(sh, with_pool)
+        if with_pool is not None:
+            held.append(got)
+        assert got.spec == own.spec and np.abs(got.dense("dist") - own.dense("dist")).max() <= SHARE_TOL_M
+        assert sh["key"][-1] == id(sh["pool"]) or sh["pool"] is None

@@ -151,8 +151,11 @@ class Costmap:
             field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self.box, self._cache, self.pool)
             if sh is not None:
                 sh["fields"][fkey] = field
-                if sh.get("edge") is edge0 and edge0 is not None:   # the build moved the edge into its field
-                    sh["edge"] = self._cache["edge"]
+                if sh.get("edge") is edge0 and edge0 is not None:
+                    # the build moved the edge into its field, or (made for another pool, or none) built its
+                    # own: the dict holds the four of one build, never one build's key with another's edge
+                    sh.update(key=self._cache["key"], tiles=self._cache["tiles"], edge=self._cache["edge"],
+                              pool=self._cache.get("pool"))
         if sh is not None and "edge" not in sh:
             sh.update(key=self._cache["key"], tiles=self._cache["tiles"], edge=self._cache["edge"],
                       pool=self._cache.get("pool"))
