@@ -68,3 +68,28 @@ def test_a_fleet_run_ended_by_its_end_time_leaves_no_move_for_the_next_simulatio
     import libsumo
     assert not moves_pending(libsumo)
     assert _ids_after_two_steps() == ("auto.0", "block", "lead")
+
+
+@pytest.mark.sumo
+def test_the_next_simulation_on_the_same_network_gets_a_shared_world_of_its_own(tmp_path):
+    """A fleet run on fleet.sumocfg ended by --end leaves its agents in its SharedWorld (egos, their ways);
+    queue.sumocfg, on the same network with no POIs or polygons, started in the same process, gets a new
+    world (SUMO's time went back), empty of them, which its own egos then share for the whole run."""
+    import libsumo
+
+    from sumo_acodwa.sim.agent import _WORLDS, backend_of, shared_world
+    run_scenario(RunOptions(FLEET, tmp_path / "o", plot=False, automate={"car": 0.25},
+                            sumo_args=["--end", "4"]), Config())
+    old = _WORLDS[id(libsumo)][2]
+    assert "auto.0" in old.egos
+    c = _start(QUEUE)
+    try:
+        b = backend_of(c)
+        new = shared_world(b)
+        assert new is not old and not new.egos and not new.ways
+        assert new.net_file.resolve() == old.net_file.resolve()
+        for _ in range(20):
+            c.simulationStep()
+        assert shared_world(b) is new          # later in the same simulation: the same world
+    finally:
+        c.close()

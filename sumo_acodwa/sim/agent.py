@@ -130,6 +130,7 @@ class SharedWorld:
         self.holds: HoldBoard | None = None   # what every ego's footprint hold wants of SUMO's vehicles
         self.paths: LanePaths | None = None   # the vehicles' paths along their lanes, made once per step for all egos
         self.ways: dict[str, np.ndarray] = {}  # the way each ego published at its last step (Scene.peer_ways)
+        self.t_seen = -math.inf   # SUMO's latest time an ego here was set up or stepped at (shared_world)
 
     def road_bounds(self) -> tuple[float, float, float, float]:
         """x0, y0, x1, y1 [m] of every lane's (at its width) and junction's shape: no drivable point lies
@@ -184,7 +185,10 @@ WIDEN = 4.0
 
 def shared_world(b: be.Backend, net_file: str | Path | None = None) -> SharedWorld:
     """The :class:`SharedWorld` of this connection (made on first use; a new one for a new
-    simulation: another network or other POIs and polygons)."""
+    simulation: another network, other POIs and polygons, or SUMO's time earlier than the latest an
+    ego of the world was stepped at, which is another simulation on the same connection, as libsumo's
+    ``close`` and ``start`` again in one process make: its egos, their ways and holds, and the layers
+    keyed by the ids of objects of the last one, are not this one's)."""
     c = b.conn
     if net_file is None:
         try:
@@ -193,10 +197,13 @@ def shared_world(b: be.Backend, net_file: str | Path | None = None) -> SharedWor
             raise ScenarioError(f"SUMO does not name its net-file ({exc}); pass net_file=") from None
     key = (str(Path(net_file).resolve()), tuple(c.poi.getIDList()),
            tuple(p for p in c.polygon.getIDList() if not p.startswith(DRAWN_PREFIX)))
+    now = float(c.simulation.getTime())
     hit = _WORLDS.get(id(c))
-    if hit is not None and hit[0] is c and hit[1] == key:
+    if hit is not None and hit[0] is c and hit[1] == key and now >= hit[2].t_seen:
+        hit[2].t_seen = now
         return hit[2]
     world = SharedWorld(net_file)
+    world.t_seen = now
     _WORLDS[id(c)] = (c, key, world)
     return world
 
@@ -658,7 +665,9 @@ class EgoAgent:
         assert scene is not None and ctrl is not None and rules is not None and cmd is not None and goal is not None
         dt = self._dt()
         scene.update_static()
-        t = self.conn.simulation.getTime() - dt   # FCD's label for the state after the step
+        now = float(self.conn.simulation.getTime())
+        self._world.t_seen = max(self._world.t_seen, now)   # this simulation's (shared_world)
+        t = now - dt   # FCD's label for the state after the step
         self._acc = (cmd.v - self._v) / dt
         self._v, self._w = cmd.v, cmd.w
         v = self._v
