@@ -382,6 +382,12 @@ class TrafficConfig:
                        "until its rear has passed the ego's rear; with true the local planner turned out 0.2 rad with a "
                        "front corner over the centre line beside the car going by, 0.46 m from it at 13 m/s: "
                        "docs/results.md section 7)")
+    gone_by_margin_m: float = _f(0.4, 0.0, 2.0, doc="with gone_by: an oncoming vehicle counts as gone by only if its "
+                                 "rear will have passed the ego's front before the body, driven along the route as the "
+                                 "pass is timed, comes within this of the oncoming lanes, and until it has the ego's body "
+                                 "is kept this far off them (a standing virtual wall along the divide); only an ego whose "
+                                 "body keeps this now. A car centred in its 3.2 m lane keeps 0.7 m from the divide, so "
+                                 "the vehicle going by keeps this plus about 0.7 m from the ego [m]")
     merge_gap_m: float = _f(12.0, 0.0, 200.0, doc="stretches in the oncoming lane closer than this are passed as one "
                             "(a row of parked cars with short gaps between them) [m]")
     sight_m: float = _f(600.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego, "

@@ -159,6 +159,15 @@ SAME_STRETCH_M = 2.0
 #: obstacle's nearest point along the route: there the car is lined up beside it and speeds up (field 89014:
 #: 2 m/s up to 0.7 m before the parked row, 5 m/s 4 m on)
 SWING_ON_M = 1.0
+#: with ``traffic.gone_by`` an oncoming vehicle counts as gone by when its rear will be this far [m] past the
+#: ego's front at the moment the body comes within ``traffic.gone_by_margin_m`` of its lane
+GONE_BY_LEAD_M = 1.0
+#: the wall that keeps the body ``traffic.gone_by_margin_m`` off the oncoming lanes while a vehicle counted as
+#: gone by is still beside it stands this much [m] nearer the ego than that (the clearance the local planner
+#: keeps to a standing obstacle when it creeps: ``map.min_clearance_m``); its pieces' length along the road and
+#: depth across it [m], and how far [m] beyond the ego's front and its way to a stop at ``traffic.wait_decel_mps2`` it reaches
+WALL_KEEP_M, WALL_PIECE_M, WALL_DEPTH_M, WALL_AHEAD_M = 0.6, 2.0, 0.4, 6.0
+
 #: the run [m] of the car's centre from its usual wait (its front 6-8 m behind the blockage's first obstacle)
 #: to the swing-out's end: over it the local planner swings out at about ``traffic.pass_narrow_mps``; from
 #: farther back it turns out over the longer run in about the same time, faster (:func:`pass_speeds`)
@@ -348,6 +357,29 @@ def depth_beyond_divide(lanes: LaneMap, xy: np.ndarray, heading: np.ndarray, hal
     return np.where(none, np.nan, near), np.where(none, np.nan, deep)
 
 
+def divide_offsets(route: Route, lanes: LaneMap, s: np.ndarray, u_from: float) -> tuple[np.ndarray, np.ndarray]:
+    """Where the divide between the route's direction and the lanes against it lies across the route at arc
+    lengths ``s (N,)``, looked for from ``u_from`` [m] (the ego's offset from the route, left positive): the
+    signed offset [m] of the first point on a lane against the route's heading nearest to ``u_from`` along the
+    normal (sampled every :data:`ACROSS_STEP_M` within :data:`ACROSS_REACH_M`), less half a sample, and the side
+    it lies on (+1 left, -1 right); nan and 0 where none is."""
+    s = np.asarray(s, float)
+    if len(s) == 0:
+        return np.zeros(0), np.zeros(0)
+    pts, h = route.points_at(s), _tangent(route, s)
+    u = u_from + np.arange(-ACROSS_REACH_M, ACROSS_REACH_M + 0.5 * ACROSS_STEP_M, ACROSS_STEP_M)
+    n = np.stack([-np.sin(h), np.cos(h)], -1)
+    d, _ = lanes.cells_at(pts[:, None, :] + u[None, :, None] * n[:, None, :])
+    with np.errstate(invalid="ignore"):
+        against = np.isfinite(d) & (np.cos(h[:, None] - d) < WRONG_WAY_COS)
+    dist = np.where(against, np.abs(u - u_from)[None, :], np.inf)
+    j = np.argmin(dist, axis=1)
+    rows = np.arange(len(s))
+    ok = np.isfinite(dist[rows, j])
+    sign = np.where(ok, np.sign(u[j] - u_from), 0.0)
+    return np.where(ok, u[j] - sign * 0.5 * ACROSS_STEP_M, np.nan), sign
+
+
 def _half_widths(shapes: ShapeSet, yaw: np.ndarray) -> np.ndarray:
     """Half the extent [m] of each obstacle of ``shapes`` across its heading ``yaw (n,)`` (its convex
     parts and discs)."""
@@ -490,6 +522,10 @@ class GapDecision:
     t_clear: float
     blocker: str = ""
     t_blocker: float = math.inf
+    #: with ``traffic.gone_by``: the oncoming vehicles counted as gone by (their rear past the ego's front before
+    #: its body comes within ``traffic.gone_by_margin_m`` of the oncoming lanes); :meth:`GapKeeper.step` keeps
+    #: the body that far off them until each has passed the ego's front
+    gone: tuple[str, ...] = ()
 
 
 def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_ego: float, ego_length: float,
@@ -529,10 +565,11 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
     v_way = pass_speeds(s_way, stretch, v_ego, v_limit, cfg, narrow, swing, run_up)
     t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
-    # the time the ego's front needs to the stretch's entry: an oncoming vehicle whose rear has passed the ego's
-    # rear (where it is now) by then has gone by before the body is over its lane
-    t_in = time_to_cover(v_way[:int(np.searchsorted(s_way, stretch.s_in - 0.5 * ego_length))], STEP_M, v_ego,
-                         cfg.pass_accel_mps2) if gone_by else math.inf
+    # with gone_by: the time and the front's arc length at which the body, driven along the route so, first comes
+    # within gone_by_margin_m of an oncoming lane; an oncoming vehicle whose rear has passed the ego's front by then
+    # has gone by (GapKeeper.step keeps the body that far off the oncoming lanes until it has)
+    t_sw, front_sw = swing_time(route, lanes, s_way, v_way, v_ego, ego_length, half_width, cfg) \
+        if gone_by and lanes is not None else (-math.inf, -math.inf)
     # where the body is back in its lane, and how much later than the route's end
     back_m = cfg.return_s * float(v_way[-1] if len(v_way) else max(v_ego, 0.0))
     reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
@@ -551,6 +588,7 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
             # coming down it was ignored until it reached the street: field 89012)
             near[idx] = ~(keep > depth + cfg.lane_margin_m) | (keep >= ACROSS_REACH_M - 1e-6)
     worst, who = math.inf, ""
+    gone: list[str] = []
     if math.isfinite(sight_m):
         # the first vehicle not yet in sight, at the lane's limit: a worst case already, so it is given
         # no margin on top (with one, a 32 m pass on an empty street waited for good)
@@ -570,13 +608,33 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         if cos_k[k] > ONCOMING_COS:
             continue   # driving with the ego, or across
         u = float(-cos_k[k] * speed[k])   # its speed towards the ego along the road
-        if gone_by and float(s_k[k] + reach_back[k]) - u * t_in < s_ego - 0.5 * ego_length:
+        if 0.0 < t_sw < math.inf and float(s_k[k] + reach_back[k]) - u * t_sw < front_sw - GONE_BY_LEAD_M:
+            gone.append(str(traffic.ids[k]))
             continue   # it will have gone by
         t_k = (front - exit_s - back_m - oncoming_room(u, cfg)) / max(u, 1e-6) - cfg.return_s
         if t_k < worst:
             worst, who = t_k, str(traffic.ids[k])
     wait = bool(worst < t_clear + margin_s)
-    return GapDecision(stretch, wait, float(t_clear), who if wait else "", float(worst))
+    return GapDecision(stretch, wait, float(t_clear), who if wait else "", float(worst), tuple(gone))
+
+
+def swing_time(route: Route, lanes: LaneMap, s_way: np.ndarray, v_way: np.ndarray, v_ego: float, ego_length: float,
+               half_width: float, cfg: TrafficConfig) -> tuple[float, float]:
+    """When the ego's body, its centre driven along the route's arc lengths ``s_way`` at the speeds ``v_way``
+    (:func:`pass_speeds`) at the route's heading, first comes within ``traffic.gone_by_margin_m`` of a lane
+    against it (a side at its centre or its front): the time [s] from now and the arc length [m] of its front
+    then; ``(0, front now)`` when it is that near already, ``(inf, inf)`` when it never is."""
+    if len(s_way) == 0:
+        return math.inf, math.inf
+    h = _tangent(route, s_way)
+    near = np.zeros(len(s_way), bool)
+    for ahead in (0.0, 0.5 * ego_length):
+        near |= lanes.sides_opposed(route.points_at(s_way + ahead), h if ahead == 0.0 else
+                                    _tangent(route, s_way + ahead), half_width + cfg.gone_by_margin_m)
+    if not near.any():
+        return math.inf, math.inf
+    i = int(np.argmax(near))
+    return time_to_cover(v_way[:i], STEP_M, v_ego, cfg.pass_accel_mps2), float(s_way[i]) + 0.5 * ego_length
 
 
 def oncoming_room(u: float, cfg: TrafficConfig) -> float:
@@ -800,6 +858,9 @@ class GapKeeper:
         self._ends: list[float] = []          # the route arc lengths [m] of the ends of the rows seen on it
         self._swing_key: tuple = ()           # the route, obstacles and stretch the swing-out point was read on
         self._swing_s = math.nan              # its blockage's first obstacle's nearest point [m] (swing_out)
+        #: with ``traffic.gone_by``: the oncoming vehicles a pass was let go past as gone by, until each has
+        #: passed the ego's front (:meth:`_gone_wall`)
+        self.gone: set[str] = set()
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
@@ -864,11 +925,16 @@ class GapKeeper:
             look_next()
             return None
         own = pose is not None and in_own_lane(lanes, pose, ego_length, half_width, STRAIGHT_SLACK_M)
+        # gone by only for a body that keeps the margin now: the wall (_gone_wall) keeps it there
+        clear = own and self.cfg.gone_by and pose is not None and \
+            in_own_lane(lanes, pose, ego_length, half_width, self.cfg.gone_by_margin_m)
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
                      half_width=half_width, narrow=self._narrow_parts(route, lanes, static, st, ego_length, half_width),
                      swing=self.swing_out(route, static, st, s_ego, half_width),
-                     gone_by=self.cfg.gone_by and own, run_up=own and not aborted)
+                     gone_by=clear, run_up=own and not aborted)
+        if not dec.wait:
+            self.gone.update(dec.gone)
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
@@ -1044,6 +1110,13 @@ class GapKeeper:
         the return ends and the gap wait takes over."""
         ego = snap.ego
         self._tucking = False
+        walled = False
+        if self.gone:
+            wall = self._gone_wall(snap, route, s_ego)
+            if wall:
+                held = ShapeSet.from_shapes(wall)
+                snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
+                walled = True
         if self._aborted is not None:
             # backing out of an aborted pass moved the car back along the route; its progress does not go back
             s_ego = min(s_ego, route.project((ego.x, ego.y), s_ego)[0])
@@ -1098,9 +1171,58 @@ class GapKeeper:
                 snap = _with_hold(snap, hold_obstacle(route, self._next_hold, self._next.blocker or "oncoming"))
             target = self._wait_point(route, snap.lanes, min(front, max(self._next_hold, s_ego)) + WAIT_AIM_M,
                                       0.5 * ego.width)
+        elif walled:
+            # the wall stands: the car rolls on straight in its own lane (aimed at the oncoming lane, it turned
+            # towards the wall and crept at 0.2 m/s until the car went by: field 88012)
+            target = self._wait_point(route, snap.lanes, front + WAIT_AIM_M + STRAIGHTEN_AIM_S * max(ego.v, 0.0),
+                                      0.5 * ego.width)
         elif self.current is not None and s_ego >= self.current.s_in - 2.0 * ego.length:
             target = pass_target(route, s_ego, target, (ego.x, ego.y), field, need_m)
         return snap, target
+
+    def _gone_wall(self, snap: Snapshot, route: Route, s_ego: float) -> list[Rect]:
+        """While a vehicle the pass was let go past as gone by (:func:`decide`, ``traffic.gone_by``) has its rear
+        ahead of the ego's front: standing virtual pieces along the divide between the ego's lane and the
+        oncoming lanes (:func:`divide_offsets`), from behind the ego to :data:`WALL_AHEAD_M` beyond its front
+        and its way to a stop, their near face ``traffic.gone_by_margin_m`` less :data:`WALL_KEEP_M` off the
+        divide on the ego's side: the local planner, which keeps at least that to a standing obstacle, cannot
+        turn the body out nearer the oncoming lane than the margin before the vehicle has passed its front
+        (it turned out at once, a front corner 0.2 m over the centre line beside the car going by at 13 m/s).
+        :attr:`gone` keeps only the vehicles still ahead of the front (one out of sight or off the street is
+        dropped); none: no wall."""
+        ego, mv = snap.ego, snap.moving
+        front = s_ego + 0.5 * ego.length
+        still: set[str] = set()
+        if mv.n:
+            idx = np.array([j for j, v in enumerate(mv.ids) if str(v) in self.gone], int)
+            if len(idx):
+                yaw = np.arctan2(mv.vel[idx, 1], mv.vel[idx, 0])
+                s_k, d_k, _ = along_route(route, mv.centre[idx], yaw, s_ego - 2.0 * ego.length, s_ego + MAX_STRETCH_M)
+                rear = s_k + mv.radius[idx]
+                still = {str(mv.ids[j]) for j, r, d in zip(idx, rear, d_k)
+                         if r >= front and d <= self.cfg.lateral_reach_m}
+        self.gone = still
+        if not still or snap.lanes is None:
+            return []
+        stop = max(ego.v, 0.0) ** 2 / (2.0 * self.cfg.wait_decel_mps2)
+        s = np.arange(s_ego - 0.5 * ego.length - WALL_PIECE_M, front + WALL_AHEAD_M + stop + WALL_PIECE_M,
+                      WALL_PIECE_M) + 0.5 * WALL_PIECE_M
+        s = s[(s >= 0.0) & (s <= route.length_m)]
+        # the ego's offset across the route, where it is: the divide is looked for from there
+        _, off, _ = along_route(route, np.array([[ego.x, ego.y]]), np.array([ego.yaw]), s_ego - 5.0, s_ego + 5.0)
+        rx, ry = route.point_at(min(max(s_ego, 0.0), route.length_m))
+        h0 = float(_tangent(route, np.array([s_ego]))[0])
+        side = (ego.x - rx) * -math.sin(h0) + (ego.y - ry) * math.cos(h0)
+        u_ego = math.copysign(float(off[0]), side)
+        u_div, sign = divide_offsets(route, snap.lanes, s, u_ego)
+        face = self.cfg.gone_by_margin_m - WALL_KEEP_M
+        pts, h = route.points_at(s), _tangent(route, s)
+        out = []
+        for k in np.flatnonzero(np.isfinite(u_div)):
+            u = u_div[k] - sign[k] * face + sign[k] * 0.5 * WALL_DEPTH_M
+            out.append(Rect(float(pts[k, 0] - u * math.sin(h[k])), float(pts[k, 1] + u * math.cos(h[k])), float(h[k]),
+                            WALL_PIECE_M, WALL_DEPTH_M, 0.0, 0.0, id="gone:" + "+".join(sorted(still)), kind="virtual"))
+        return out
 
     @staticmethod
     def _wait_point(route: Route, lanes: LaneMap | None, s: float, half_width: float) -> tuple[float, float]:
@@ -1128,7 +1250,10 @@ class GapKeeper:
         half = 0.5 * ego.width
         dec = decide(st, route, traffic, s_ego, ego.v, ego.length, v_limit, self.cfg, margin_s=0.0, sight_m=sight_m,
                      lanes=lanes, half_width=half, narrow=self._narrow_parts(route, lanes, static, st, ego.length, half),
-                     swing=self.swing_out(route, static, st, s_ego, half), gone_by=self.cfg.gone_by)
+                     swing=self.swing_out(route, static, st, s_ego, half),
+                     gone_by=self.cfg.gone_by and in_own_lane(lanes, (ego.x, ego.y, ego.yaw), ego.length, half,
+                                                              self.cfg.gone_by_margin_m))
+        self.gone.update(dec.gone)
         if not dec.wait or dec.blocker in ("", "unseen"):
             return False   # the pass is completed in time (an unseen vehicle is a worst case, not one that came)
         s_block = blockage_start(route, st, static, 0.5 * ego.width + BLOCKAGE_REACH_M)
