@@ -1110,13 +1110,7 @@ class GapKeeper:
         the return ends and the gap wait takes over."""
         ego = snap.ego
         self._tucking = False
-        walled = False
-        if self.gone:
-            wall = self._gone_wall(snap, route, s_ego)
-            if wall:
-                held = ShapeSet.from_shapes(wall)
-                snap = replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
-                walled = True
+        snap, walled = self._with_gone_wall(snap, route, s_ego)
         if self._aborted is not None:
             # backing out of an aborted pass moved the car back along the route; its progress does not go back
             s_ego = min(s_ego, route.project((ego.x, ego.y), s_ego)[0])
@@ -1179,6 +1173,14 @@ class GapKeeper:
         elif self.current is not None and s_ego >= self.current.s_in - 2.0 * ego.length:
             target = pass_target(route, s_ego, target, (ego.x, ego.y), field, need_m)
         return snap, target
+
+    def _with_gone_wall(self, snap: Snapshot, route: Route, s_ego: float) -> tuple[Snapshot, bool]:
+        """``snap`` with :meth:`_gone_wall` among its virtual obstacles, and whether there is one."""
+        wall = self._gone_wall(snap, route, s_ego) if self.gone else []
+        if not wall:
+            return snap, False
+        held = ShapeSet.from_shapes(wall)
+        return replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held), True
 
     def _gone_wall(self, snap: Snapshot, route: Route, s_ego: float) -> list[Rect]:
         """While a vehicle the pass was let go past as gone by (:func:`decide`, ``traffic.gone_by``) has its rear
