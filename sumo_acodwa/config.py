@@ -377,17 +377,17 @@ class TrafficConfig:
                           "(false, the default: one pass per stretch of the route, two rows between which the route "
                           "lingers over the centre line timed as one long pass; docs/results.md section 7 says why)")
     gone_by: bool = _f(False, doc="an ego wholly in its own lane lets an oncoming vehicle count as gone by once its rear "
-                       "will have passed the ego's rear before the ego's front reaches the pass (driven as the pass is "
-                       "timed), so it leaves at the start of the gap behind it (false, the default: the vehicle counts "
-                       "until its rear has passed the ego's rear; with true the local planner turned out 0.2 rad with a "
-                       "front corner over the centre line beside the car going by, 0.46 m from it at 13 m/s: "
-                       "docs/results.md section 7)")
+                       "will have passed the ego's front before the body nears the oncoming lanes (gone_by_margin_m), "
+                       "and rolls on in its lane beside it until it has, so that it leaves at the start of the gap "
+                       "behind it (false, the default: the vehicle counts until its rear has passed the ego's rear; "
+                       "docs/results.md section 7 says what each does)")
     gone_by_margin_m: float = _f(0.4, 0.0, 2.0, doc="with gone_by: an oncoming vehicle counts as gone by only if its "
                                  "rear will have passed the ego's front before the body, driven along the route as the "
-                                 "pass is timed, comes within this of the oncoming lanes, and until it has the ego's body "
-                                 "is kept this far off them (a standing virtual wall along the divide); only an ego whose "
-                                 "body keeps this now. A car centred in its 3.2 m lane keeps 0.7 m from the divide, so "
-                                 "the vehicle going by keeps this plus about 0.7 m from the ego [m]")
+                                 "pass is timed, comes within this of the oncoming lanes, and only for an ego whose body "
+                                 "keeps this now; until the vehicle has passed the ego's front a standing virtual wall "
+                                 "along the divide keeps the body about this far off the oncoming lanes at speed (about "
+                                 "0.2 m creeping). A car centred in its 3.2 m lane keeps 0.7 m from the divide, so the "
+                                 "vehicle going by keeps about this plus 0.7 m from the ego [m]")
     merge_gap_m: float = _f(12.0, 0.0, 200.0, doc="stretches in the oncoming lane closer than this are passed as one "
                             "(a row of parked cars with short gaps between them) [m]")
     sight_m: float = _f(600.0, 0.0, 5000.0, doc="an oncoming vehicle is assumed just beyond this distance from the ego, "

@@ -105,29 +105,6 @@ def test_an_oncoming_car_too_near_makes_the_ego_wait_a_far_one_does_not():
     assert decide(st, route, queue, ego_s, 0.0, L, 13.89, CFG).blocker == "queued"
 
 
-def test_an_oncoming_car_that_goes_by_before_the_ego_reaches_the_stretch_does_not_hold_it():
-    """The ego stands 8 m before the stretch: from a stand its front needs about 2.4 s to the stretch's entry.
-    An oncoming car whose rear passes the ego's rear before then is gone by when the body comes over its
-    lane; held for it until its rear had passed the ego's rear, the ego lost the start of every gap at
-    700 veh/h (field 88012: a 14 s gap behind a car, passed in 9.9 s, not taken)."""
-    route = swerve_route()
-    st = stretches(route, street_lanes(), HW, 0.0, 200.0, 12.0)[0]
-    ego_s = st.s_in - 8.0
-    t_in = time_to_cover(np.full(len(np.arange(ego_s, st.s_in - 0.5 * L, 0.5)), CFG.pass_speed_mps), 0.5, 0.0,
-                         CFG.pass_accel_mps2)
-    assert 2.0 < t_in < 3.0
-    for rear_ahead in (1.0, 12.0, 13.9 * t_in - 1.0):   # its rear this far ahead of the ego's rear [m]
-        x = ego_s - 0.5 * L + rear_ahead - 0.5 * L
-        by = ShapeSet.from_shapes([car("by", x, 1.6, 13.9)])
-        assert not decide(st, route, by, ego_s, 0.0, L, 13.89, CFG, gone_by=True).wait, rear_ahead
-        # not for a car that is not wholly in its own lane: it counts until its rear has gone by the ego's
-        assert decide(st, route, by, ego_s, 0.0, L, 13.89, CFG).wait, rear_ahead
-    # one that has not gone by then holds it
-    x = ego_s - 0.5 * L + 13.9 * t_in + 3.0 - 0.5 * L
-    assert decide(st, route, ShapeSet.from_shapes([car("by", x, 1.6, 13.9)]), ego_s, 0.0, L, 13.89, CFG,
-                  gone_by=True).wait
-
-
 def two_lane_street(length: float = 200.0) -> LaneMap:
     """Two eastbound lanes (the ego's) centred on y = -1.6 and -4.8, two westbound on +1.6 and +4.8."""
     lanes = [([(0.0, y), (length, y)], LANE_W, True) for y in (-1.6, -4.8)]

@@ -26,8 +26,9 @@ straight line; beyond the route's end (the goal) along the line of its last tang
 ``traffic.gap_margin_s`` more than that to bring its front to the stretch's end plus
 ``traffic.exit_buffer_m`` plus its own way to a stop at ``traffic.oncoming_decel_mps2``
 (a driver meeting a car still half in their lane brakes for it); with ``traffic.gone_by`` (off by default),
-for a car wholly in its own lane, one whose rear passes the ego's rear before the ego's front reaches the
-stretch has gone by. A vehicle standing in
+for a car whose body keeps ``traffic.gone_by_margin_m`` off the oncoming lanes, one whose rear will have passed
+the ego's front before the body, driven along the route, comes that near them has gone by, and a wall along
+the divide keeps the body off them until it has (:func:`swing_time`, :meth:`GapKeeper._gone_wall`). A vehicle standing in
 the stretch (a queue) blocks it. Only vehicles in the oncoming lanes the pass's body enters count:
 one whose body keeps more than ``traffic.lane_margin_m`` beyond the pass's depth from the divide
 between the two directions (:func:`depth_beyond_divide`, :func:`pass_depth`) drives in a lane the
@@ -162,10 +163,14 @@ SWING_ON_M = 1.0
 #: with ``traffic.gone_by`` an oncoming vehicle counts as gone by when its rear will be this far [m] past the
 #: ego's front at the moment the body comes within ``traffic.gone_by_margin_m`` of its lane
 GONE_BY_LEAD_M = 1.0
-#: the wall that keeps the body ``traffic.gone_by_margin_m`` off the oncoming lanes while a vehicle counted as
-#: gone by is still beside it stands this much [m] nearer the ego than that (the clearance the local planner
-#: keeps to a standing obstacle when it creeps: ``map.min_clearance_m``); its pieces' length along the road and
-#: depth across it [m], and how far [m] beyond the ego's front and its way to a stop at ``traffic.wait_decel_mps2`` it reaches
+#: while a vehicle counted as gone by is still ahead of the ego's front a wall of standing virtual pieces lies along
+#: the divide, its near face this less ``traffic.gone_by_margin_m`` [m] beyond it in the oncoming lane (0.2 m): the
+#: local planner keeps dwa.dist_threshold_m (0.5 m) to it at speed, as measured by its disc cover, which takes the
+#: ego about 0.2 m wider than it is, so the body keeps about the margin from the divide while it rolls on (with the
+#: face nearer, the car in its lane was already nearer than the threshold, kept to its clearance less 2 cm, and
+#: crept at 0.2 m/s: field 88012); creeping, at map.min_clearance_m (0.2 m), about 0.2 m. The pieces' length
+#: along the road and depth across it [m], and how far [m] beyond the ego's front and its way to a stop at
+#: ``traffic.wait_decel_mps2`` the wall reaches
 WALL_KEEP_M, WALL_PIECE_M, WALL_DEPTH_M, WALL_AHEAD_M = 0.6, 2.0, 0.4, 6.0
 
 #: the run [m] of the car's centre from its usual wait (its front 6-8 m behind the blockage's first obstacle)
@@ -542,9 +547,11 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     :func:`depth_beyond_divide`) does not close the gap: it drives in an oncoming lane the pass does not
     use (the outer one of two). ``narrow``, ``swing``, ``run_up``: where the pass is driven slowly
     (:func:`pass_speeds`).
-    ``gone_by`` (for an ego wholly in its own lane): an oncoming vehicle whose rear passes the ego's rear
-    before the ego's front, driven so, reaches the stretch's entry does not count (it has gone by before the
-    body is over its lane); else it counts until its rear has gone by the ego's rear.
+    ``gone_by`` (for an ego whose body keeps ``cfg.gone_by_margin_m`` off the oncoming lanes, with ``lanes``): an
+    oncoming vehicle whose rear will be :data:`GONE_BY_LEAD_M` past the ego's front when the body, driven so,
+    first comes within that margin of them (:func:`swing_time`; a body that near already: none) does not count
+    and is named in ``gone`` (the keeper keeps the body off the oncoming lanes until it has gone by the front:
+    :meth:`GapKeeper._gone_wall`); else it counts until its rear has gone by the ego's rear.
 
     The room an oncoming vehicle is left is counted from where the ego's body is back in its own lane:
     ``cfg.return_s`` after the route's end of the pass, that much farther at the speed the pass ends at
@@ -1186,10 +1193,11 @@ class GapKeeper:
         """While a vehicle the pass was let go past as gone by (:func:`decide`, ``traffic.gone_by``) has its rear
         ahead of the ego's front: standing virtual pieces along the divide between the ego's lane and the
         oncoming lanes (:func:`divide_offsets`), from behind the ego to :data:`WALL_AHEAD_M` beyond its front
-        and its way to a stop, their near face ``traffic.gone_by_margin_m`` less :data:`WALL_KEEP_M` off the
-        divide on the ego's side: the local planner, which keeps at least that to a standing obstacle, cannot
-        turn the body out nearer the oncoming lane than the margin before the vehicle has passed its front
-        (it turned out at once, a front corner 0.2 m over the centre line beside the car going by at 13 m/s).
+        and its way to a stop, their near face :data:`WALL_KEEP_M` less ``traffic.gone_by_margin_m`` beyond the
+        divide: the local planner, which keeps its distance threshold to a standing obstacle at speed, cannot
+        turn the body out much nearer the oncoming lane than the margin before the vehicle has passed its front
+        (without the wall it turned out at once, a front corner 0.2 m over the centre line beside the car going
+        by at 13 m/s: field 84028). Meanwhile :meth:`step` aims the car along its own lane.
         :attr:`gone` keeps only the vehicles still ahead of the front (one out of sight or off the street is
         dropped); none: no wall."""
         ego, mv = snap.ego, snap.moving
@@ -1236,8 +1244,8 @@ class GapKeeper:
                     v_limit: float, field: ClearanceField, static: ShapeSet, sight_m: float = math.inf,
                     back_mps: float = 1.0, k_max: float = 0.2) -> bool:
         """Whether the pass the ego is committed to is aborted now: :func:`decide` (no margin; with
-        ``traffic.gone_by`` a vehicle that goes by before the ego's front reaches the stretch does not count, as
-        when the pass was let go) finds a
+        ``traffic.gone_by`` and the body still ``traffic.gone_by_margin_m`` off the oncoming lanes, a vehicle that goes
+        by before the body comes that near them does not count, as when the pass was let go) finds a
         vehicle in sight that arrives before the pass can be completed, and :func:`return_path` finds the
         way back (reversing at most :data:`ABORT_BACK_M`, free of the static obstacles and of the traffic
         as predicted) to a pose with the body wholly in the own lane and the front :data:`ABORT_GAP_M`
