@@ -99,3 +99,19 @@ def test_the_wall_keeps_the_body_off_the_oncoming_lane_until_the_car_has_passed_
     # the car's rear 0.5 m behind the ego's front: no wall, the car forgotten
     out, _ = step(45.0 + 0.5 * L - 0.5 - R)
     assert out.virtual.n == 0 and keeper.gone == set()
+
+
+def test_a_car_let_go_past_no_longer_counts_once_its_rear_has_passed_the_front():
+    """Once the wall has lifted (the car's rear behind the ego's front) the car turns out behind it, its body no
+    longer the margin off the oncoming lane, so :func:`decide` is asked without ``gone_by``: a car let go past
+    for this stretch (``let_go``) whose rear is behind the ego's front does not count, where any other car counts
+    until its rear has passed the ego's rear."""
+    st = stretches(ROUTE, LANES, HW - 0.3, 0.0, 200.0, 12.0)[0]
+    beside = ShapeSet.from_shapes([car("by", 45.0 + 0.5 * L - 0.5 - R, 1.6, V)])   # its rear 0.5 m behind the front
+    assert decide(st, ROUTE, beside, 45.0, 0.0, L, 13.89, CFG, lanes=LANES, half_width=HW).wait
+    assert not decide(st, ROUTE, beside, 45.0, 0.0, L, 13.89, CFG, lanes=LANES, half_width=HW,
+                      let_go=frozenset({"by"})).wait
+    # its rear still ahead of the front: it counts
+    ahead = ShapeSet.from_shapes([car("by", 45.0 + 0.5 * L + 0.5 - R, 1.6, V)])
+    assert decide(st, ROUTE, ahead, 45.0, 0.0, L, 13.89, CFG, lanes=LANES, half_width=HW,
+                  let_go=frozenset({"by"})).wait

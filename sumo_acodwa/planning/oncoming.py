@@ -537,7 +537,7 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
            v_limit: float, cfg: TrafficConfig, margin_s: float | None = None, sight_m: float = math.inf,
            lanes: LaneMap | None = None, half_width: float = 0.0,
            narrow: Sequence[tuple[float, float]] = (), swing: tuple[float, float] | None = None,
-           gone_by: bool = False, run_up: bool = False) -> GapDecision:
+           gone_by: bool = False, run_up: bool = False, let_go: frozenset[str] = frozenset()) -> GapDecision:
     """Whether the ego, at arc length ``s_ego`` [m] and speed ``v_ego`` [m/s], must wait before
     ``stretch`` for the vehicles of ``traffic`` (module doc); ``margin_s`` [s] the time kept to the
     first oncoming vehicle (default ``cfg.gap_margin_s``); ``sight_m`` [m]: how far along the road
@@ -551,7 +551,10 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     oncoming vehicle whose rear will be :data:`GONE_BY_LEAD_M` past the ego's front when the body, driven so,
     first comes within that margin of them (:func:`swing_time`; a body that near already: none) does not count
     and is named in ``gone`` (the keeper keeps the body off the oncoming lanes until it has gone by the front:
-    :meth:`GapKeeper._gone_wall`); else it counts until its rear has gone by the ego's rear.
+    :meth:`GapKeeper._gone_wall`); else it counts until its rear has gone by the ego's rear. ``let_go``: the
+    vehicles already counted as gone by for this stretch: one whose rear has passed the ego's front does not count
+    (the wall has lifted and the car turns out behind it; counted again until its rear passed the ego's rear, the
+    car was held for 0.1-0.7 s while rolling at 1.6 m/s: field 81012).
 
     The room an oncoming vehicle is left is counted from where the ego's body is back in its own lane:
     ``cfg.return_s`` after the route's end of the pass, that much farther at the speed the pass ends at
@@ -615,6 +618,8 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         if cos_k[k] > ONCOMING_COS:
             continue   # driving with the ego, or across
         u = float(-cos_k[k] * speed[k])   # its speed towards the ego along the road
+        if str(traffic.ids[k]) in let_go and float(s_k[k] + reach_back[k]) < s_ego + 0.5 * ego_length:
+            continue   # let go past as gone by, and it has gone by the front
         if 0.0 < t_sw < math.inf and float(s_k[k] + reach_back[k]) - u * t_sw < front_sw - GONE_BY_LEAD_M:
             gone.append(str(traffic.ids[k]))
             continue   # it will have gone by
@@ -868,6 +873,8 @@ class GapKeeper:
         #: with ``traffic.gone_by``: the oncoming vehicles a pass was let go past as gone by, until each has
         #: passed the ego's front (:meth:`_gone_wall`)
         self.gone: set[str] = set()
+        self._let_go: set[str] = set()        # every vehicle counted as gone by for the stretch below
+        self._let_go_st: Stretch | None = None
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
@@ -913,6 +920,7 @@ class GapKeeper:
         def look_next() -> None:   # committed to st: the next pass's gap, checked from inside this one
             self._look_next(passes, route, lanes, traffic, s_ego, v_ego, ego_length, half_width, v_limit, sight_m,
                             static, next_last)
+        let_go = self._let_go_for(st)
         aborted = st.same(self._aborted)
         if not aborted:
             self._aborted, self._line_min = None, -math.inf
@@ -939,9 +947,10 @@ class GapKeeper:
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
                      half_width=half_width, narrow=self._narrow_parts(route, lanes, static, st, ego_length, half_width),
                      swing=self.swing_out(route, static, st, s_ego, half_width),
-                     gone_by=clear, run_up=own and not aborted)
+                     gone_by=clear, run_up=own and not aborted, let_go=let_go)
         if not dec.wait:
             self.gone.update(dec.gone)
+            self._let_go.update(dec.gone)
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
@@ -967,6 +976,12 @@ class GapKeeper:
             return None
         self._line = line
         return hold_obstacle(route, line, dec.blocker or "oncoming")
+
+    def _let_go_for(self, st: Stretch) -> frozenset[str]:
+        """The vehicles counted as gone by for ``st`` so far (none for a stretch other than the last one's)."""
+        if not st.same(self._let_go_st):
+            self._let_go, self._let_go_st = set(), st
+        return frozenset(self._let_go)
 
     def _wait_line(self, route: Route, lanes: LaneMap, static: ShapeSet | None, st: Stretch, s_ego: float,
                    v_ego: float, ego_length: float, half_width: float,
@@ -1262,7 +1277,8 @@ class GapKeeper:
                      lanes=lanes, half_width=half, narrow=self._narrow_parts(route, lanes, static, st, ego.length, half),
                      swing=self.swing_out(route, static, st, s_ego, half),
                      gone_by=self.cfg.gone_by and in_own_lane(lanes, (ego.x, ego.y, ego.yaw), ego.length, half,
-                                                              self.cfg.gone_by_margin_m))
+                                                              self.cfg.gone_by_margin_m),
+                     let_go=frozenset(self._let_go) if st.same(self._let_go_st) else frozenset())
         self.gone.update(dec.gone)
         if not dec.wait or dec.blocker in ("", "unseen"):
             return False   # the pass is completed in time (an unseen vehicle is a worst case, not one that came)
