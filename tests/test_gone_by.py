@@ -101,17 +101,21 @@ def test_the_wall_keeps_the_body_off_the_oncoming_lane_until_the_car_has_passed_
     assert out.virtual.n == 0 and keeper.gone == set()
 
 
-def test_a_car_let_go_past_no_longer_counts_once_its_rear_has_passed_the_front():
-    """Once the wall has lifted (the car's rear behind the ego's front) the car turns out behind it, its body no
-    longer the margin off the oncoming lane, so :func:`decide` is asked without ``gone_by``: a car let go past
-    for this stretch (``let_go``) whose rear is behind the ego's front does not count, where any other car counts
-    until its rear has passed the ego's rear."""
+def test_a_car_let_go_past_counts_no_more_but_the_pass_waits_for_it_to_pass_the_front():
+    """A car let go past for this stretch (``let_go``) is not counted again: the wall keeps the body off its lane
+    until it has passed the ego's front. Asked again without ``gone_by`` (the body turned out behind it, or its
+    timing changed while the ego rolls), the car counted until its rear passed the ego's rear and the decision
+    flipped to wait. Where its rear is still ahead of the front the pass is timed later by the time it needs to
+    pass the front: 10 m ahead of a standing ego's front at 13.9 m/s, 0.72 s (asked without gone_by, no swing
+    time to take it from), so a next car that leaves the pass just its time plus the margin holds it."""
     st = stretches(ROUTE, LANES, HW - 0.3, 0.0, 200.0, 12.0)[0]
-    beside = ShapeSet.from_shapes([car("by", 45.0 + 0.5 * L - 0.5 - R, 1.6, V)])   # its rear 0.5 m behind the front
+    front = 45.0 + 0.5 * L
+    beside = ShapeSet.from_shapes([car("by", front - 0.5 - R, 1.6, V)])   # its rear 0.5 m behind the front
     assert decide(st, ROUTE, beside, 45.0, 0.0, L, 13.89, CFG, lanes=LANES, half_width=HW).wait
     assert not decide(st, ROUTE, beside, 45.0, 0.0, L, 13.89, CFG, lanes=LANES, half_width=HW,
                       let_go=frozenset({"by"})).wait
-    # its rear still ahead of the front: it counts
-    ahead = ShapeSet.from_shapes([car("by", 45.0 + 0.5 * L + 0.5 - R, 1.6, V)])
-    assert decide(st, ROUTE, ahead, 45.0, 0.0, L, 13.89, CFG, lanes=LANES, half_width=HW,
-                  let_go=frozenset({"by"})).wait
+    # (the ego 15 m farther back, the car on the straight before the route's ramp, its arc length its x)
+    ahead = ShapeSet.from_shapes([car("by", 30.0 + 0.5 * L + 10.0 - R, 1.6, V)])
+    free = decide(st, ROUTE, ShapeSet.empty(), 30.0, 0.0, L, 13.89, CFG, lanes=LANES, half_width=HW)
+    late = decide(st, ROUTE, ahead, 30.0, 0.0, L, 13.89, CFG, lanes=LANES, half_width=HW, let_go=frozenset({"by"}))
+    assert not late.wait and late.t_clear == pytest.approx(free.t_clear + 10.0 / V, abs=1e-6)

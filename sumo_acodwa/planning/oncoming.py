@@ -552,9 +552,10 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     first comes within that margin of them (:func:`swing_time`; a body that near already: none) does not count
     and is named in ``gone`` (the keeper keeps the body off the oncoming lanes until it has gone by the front:
     :meth:`GapKeeper._gone_wall`); else it counts until its rear has gone by the ego's rear. ``let_go``: the
-    vehicles already counted as gone by for this stretch: one whose rear has passed the ego's front does not count
-    (the wall has lifted and the car turns out behind it; counted again until its rear passed the ego's rear, the
-    car was held for 0.1-0.7 s while rolling at 1.6 m/s: field 81012).
+    vehicles already counted as gone by for this stretch do not count again (the wall keeps the body off their lane
+    until each has passed the ego's front; counted again, the decision flipped to wait and back while the car
+    rolled at 1.6 m/s: field 81012), but the pass is timed that much later where one's rear will pass the ego's
+    front, closing at its speed and the ego's, after the body was timed to near its lane.
 
     The room an oncoming vehicle is left is counted from where the ego's body is back in its own lane:
     ``cfg.return_s`` after the route's end of the pass, that much farther at the speed the pass ends at
@@ -599,6 +600,7 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
             near[idx] = ~(keep > depth + cfg.lane_margin_m) | (keep >= ACROSS_REACH_M - 1e-6)
     worst, who = math.inf, ""
     gone: list[str] = []
+    delay = 0.0   # how much later [s] than timed the swing-out can begin (a car let go past still ahead of the front)
     if math.isfinite(sight_m):
         # the first vehicle not yet in sight, at the lane's limit: a worst case already, so it is given
         # no margin on top (with one, a 32 m pass on an empty street waited for good)
@@ -618,14 +620,20 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         if cos_k[k] > ONCOMING_COS:
             continue   # driving with the ego, or across
         u = float(-cos_k[k] * speed[k])   # its speed towards the ego along the road
-        if str(traffic.ids[k]) in let_go and float(s_k[k] + reach_back[k]) < s_ego + 0.5 * ego_length:
-            continue   # let go past as gone by, and it has gone by the front
+        if str(traffic.ids[k]) in let_go:
+            # let go past as gone by: the wall keeps the body off its lane until its rear has passed the ego's
+            # front, so the swing-out, timed from t_sw, waits for that
+            rear = float(s_k[k] + reach_back[k]) - (s_ego + 0.5 * ego_length)
+            if rear > 0.0:
+                delay = max(delay, rear / max(u + max(v_ego, 0.0), 1e-6) - max(t_sw, 0.0))
+            continue
         if 0.0 < t_sw < math.inf and float(s_k[k] + reach_back[k]) - u * t_sw < front_sw - GONE_BY_LEAD_M:
             gone.append(str(traffic.ids[k]))
             continue   # it will have gone by
         t_k = (front - exit_s - back_m - oncoming_room(u, cfg)) / max(u, 1e-6) - cfg.return_s
         if t_k < worst:
             worst, who = t_k, str(traffic.ids[k])
+    t_clear += delay
     wait = bool(worst < t_clear + margin_s)
     return GapDecision(stretch, wait, float(t_clear), who if wait else "", float(worst), tuple(gone))
 
