@@ -26,8 +26,9 @@ straight line; beyond the route's end (the goal) along the line of its last tang
 ``traffic.gap_margin_s`` more than that to bring its front to the stretch's end plus
 ``traffic.exit_buffer_m`` plus its own way to a stop at ``traffic.oncoming_decel_mps2``
 (a driver meeting a car still half in their lane brakes for it); with ``traffic.gone_by`` (off by default),
-for a car wholly in its own lane, one whose rear passes the ego's rear before the ego's front reaches the
-stretch has gone by. A vehicle standing in
+for a car whose body keeps ``traffic.gone_by_margin_m`` off the oncoming lanes, one whose rear will have passed
+the ego's front before the body, driven along the route, comes that near them has gone by, and a wall along
+the divide keeps the body off them until it has (:func:`swing_time`, :meth:`GapKeeper._gone_wall`). A vehicle standing in
 the stretch (a queue) blocks it. Only vehicles in the oncoming lanes the pass's body enters count:
 one whose body keeps more than ``traffic.lane_margin_m`` beyond the pass's depth from the divide
 between the two directions (:func:`depth_beyond_divide`, :func:`pass_depth`) drives in a lane the
@@ -159,6 +160,19 @@ SAME_STRETCH_M = 2.0
 #: obstacle's nearest point along the route: there the car is lined up beside it and speeds up (field 89014:
 #: 2 m/s up to 0.7 m before the parked row, 5 m/s 4 m on)
 SWING_ON_M = 1.0
+#: with ``traffic.gone_by`` an oncoming vehicle counts as gone by when its rear will be this far [m] past the
+#: ego's front at the moment the body comes within ``traffic.gone_by_margin_m`` of its lane
+GONE_BY_LEAD_M = 1.0
+#: while a vehicle counted as gone by is still ahead of the ego's front a wall of standing virtual pieces lies along
+#: the divide, its near face this less ``traffic.gone_by_margin_m`` [m] beyond it in the oncoming lane (0.2 m): the
+#: local planner keeps dwa.dist_threshold_m (0.5 m) to it at speed, as measured by its disc cover, which takes the
+#: ego about 0.2 m wider than it is, so the body keeps about the margin from the divide while it rolls on (with the
+#: face nearer, the car in its lane was already nearer than the threshold, kept to its clearance less 2 cm, and
+#: crept at 0.2 m/s: field 88012); creeping, at map.min_clearance_m (0.2 m), about 0.2 m. The pieces' length
+#: along the road and depth across it [m], and how far [m] beyond the ego's front and its way to a stop at
+#: ``traffic.wait_decel_mps2`` the wall reaches
+WALL_KEEP_M, WALL_PIECE_M, WALL_DEPTH_M, WALL_AHEAD_M = 0.6, 2.0, 0.4, 6.0
+
 #: the run [m] of the car's centre from its usual wait (its front 6-8 m behind the blockage's first obstacle)
 #: to the swing-out's end: over it the local planner swings out at about ``traffic.pass_narrow_mps``; from
 #: farther back it turns out over the longer run in about the same time, faster (:func:`pass_speeds`)
@@ -348,6 +362,29 @@ def depth_beyond_divide(lanes: LaneMap, xy: np.ndarray, heading: np.ndarray, hal
     return np.where(none, np.nan, near), np.where(none, np.nan, deep)
 
 
+def divide_offsets(route: Route, lanes: LaneMap, s: np.ndarray, u_from: float) -> tuple[np.ndarray, np.ndarray]:
+    """Where the divide between the route's direction and the lanes against it lies across the route at arc
+    lengths ``s (N,)``, looked for from ``u_from`` [m] (the ego's offset from the route, left positive): the
+    signed offset [m] of the first point on a lane against the route's heading nearest to ``u_from`` along the
+    normal (sampled every :data:`ACROSS_STEP_M` within :data:`ACROSS_REACH_M`), less half a sample, and the side
+    it lies on (+1 left, -1 right); nan and 0 where none is."""
+    s = np.asarray(s, float)
+    if len(s) == 0:
+        return np.zeros(0), np.zeros(0)
+    pts, h = route.points_at(s), _tangent(route, s)
+    u = u_from + np.arange(-ACROSS_REACH_M, ACROSS_REACH_M + 0.5 * ACROSS_STEP_M, ACROSS_STEP_M)
+    n = np.stack([-np.sin(h), np.cos(h)], -1)
+    d, _ = lanes.cells_at(pts[:, None, :] + u[None, :, None] * n[:, None, :])
+    with np.errstate(invalid="ignore"):
+        against = np.isfinite(d) & (np.cos(h[:, None] - d) < WRONG_WAY_COS)
+    dist = np.where(against, np.abs(u - u_from)[None, :], np.inf)
+    j = np.argmin(dist, axis=1)
+    rows = np.arange(len(s))
+    ok = np.isfinite(dist[rows, j])
+    sign = np.where(ok, np.sign(u[j] - u_from), 0.0)
+    return np.where(ok, u[j] - sign * 0.5 * ACROSS_STEP_M, np.nan), sign
+
+
 def _half_widths(shapes: ShapeSet, yaw: np.ndarray) -> np.ndarray:
     """Half the extent [m] of each obstacle of ``shapes`` across its heading ``yaw (n,)`` (its convex
     parts and discs)."""
@@ -490,13 +527,17 @@ class GapDecision:
     t_clear: float
     blocker: str = ""
     t_blocker: float = math.inf
+    #: with ``traffic.gone_by``: the oncoming vehicles counted as gone by (their rear past the ego's front before
+    #: its body comes within ``traffic.gone_by_margin_m`` of the oncoming lanes); :meth:`GapKeeper.step` keeps
+    #: the body that far off them until each has passed the ego's front
+    gone: tuple[str, ...] = ()
 
 
 def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_ego: float, ego_length: float,
            v_limit: float, cfg: TrafficConfig, margin_s: float | None = None, sight_m: float = math.inf,
            lanes: LaneMap | None = None, half_width: float = 0.0,
            narrow: Sequence[tuple[float, float]] = (), swing: tuple[float, float] | None = None,
-           gone_by: bool = False, run_up: bool = False) -> GapDecision:
+           gone_by: bool = False, run_up: bool = False, let_go: frozenset[str] = frozenset()) -> GapDecision:
     """Whether the ego, at arc length ``s_ego`` [m] and speed ``v_ego`` [m/s], must wait before
     ``stretch`` for the vehicles of ``traffic`` (module doc); ``margin_s`` [s] the time kept to the
     first oncoming vehicle (default ``cfg.gap_margin_s``); ``sight_m`` [m]: how far along the road
@@ -506,9 +547,15 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     :func:`depth_beyond_divide`) does not close the gap: it drives in an oncoming lane the pass does not
     use (the outer one of two). ``narrow``, ``swing``, ``run_up``: where the pass is driven slowly
     (:func:`pass_speeds`).
-    ``gone_by`` (for an ego wholly in its own lane): an oncoming vehicle whose rear passes the ego's rear
-    before the ego's front, driven so, reaches the stretch's entry does not count (it has gone by before the
-    body is over its lane); else it counts until its rear has gone by the ego's rear.
+    ``gone_by`` (for an ego whose body keeps ``cfg.gone_by_margin_m`` off the oncoming lanes, with ``lanes``): an
+    oncoming vehicle whose rear will be :data:`GONE_BY_LEAD_M` past the ego's front when the body, driven so,
+    first comes within that margin of them (:func:`swing_time`; a body that near already: none) does not count
+    and is named in ``gone`` (the keeper keeps the body off the oncoming lanes until it has gone by the front:
+    :meth:`GapKeeper._gone_wall`); else it counts until its rear has gone by the ego's rear. ``let_go``: the
+    vehicles already counted as gone by for this stretch do not count again (the wall keeps the body off their lane
+    until each has passed the ego's front; counted again, the decision flipped to wait and back while the car
+    rolled at 1.6 m/s: field 81012), but the pass is timed that much later where one's rear will pass the ego's
+    front, closing at its speed and the ego's, after the body was timed to near its lane.
 
     The room an oncoming vehicle is left is counted from where the ego's body is back in its own lane:
     ``cfg.return_s`` after the route's end of the pass, that much farther at the speed the pass ends at
@@ -529,10 +576,11 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     s_way = np.arange(s_ego, max(exit_s, s_ego), STEP_M)
     v_way = pass_speeds(s_way, stretch, v_ego, v_limit, cfg, narrow, swing, run_up)
     t_clear = time_to_cover(v_way, STEP_M, v_ego, cfg.pass_accel_mps2)
-    # the time the ego's front needs to the stretch's entry: an oncoming vehicle whose rear has passed the ego's
-    # rear (where it is now) by then has gone by before the body is over its lane
-    t_in = time_to_cover(v_way[:int(np.searchsorted(s_way, stretch.s_in - 0.5 * ego_length))], STEP_M, v_ego,
-                         cfg.pass_accel_mps2) if gone_by else math.inf
+    # with gone_by: the time and the front's arc length at which the body, driven along the route so, first comes
+    # within gone_by_margin_m of an oncoming lane; an oncoming vehicle whose rear has passed the ego's front by then
+    # has gone by (GapKeeper.step keeps the body that far off the oncoming lanes until it has)
+    t_sw, front_sw = swing_time(route, lanes, s_way, v_way, v_ego, ego_length, half_width, cfg) \
+        if gone_by and lanes is not None else (-math.inf, -math.inf)
     # where the body is back in its lane, and how much later than the route's end
     back_m = cfg.return_s * float(v_way[-1] if len(v_way) else max(v_ego, 0.0))
     reach_back = traffic.radius   # the front of vehicle k lies about this nearer the ego than its centre
@@ -551,6 +599,8 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
             # coming down it was ignored until it reached the street: field 89012)
             near[idx] = ~(keep > depth + cfg.lane_margin_m) | (keep >= ACROSS_REACH_M - 1e-6)
     worst, who = math.inf, ""
+    gone: list[str] = []
+    delay = 0.0   # how much later [s] than timed the swing-out can begin (a car let go past still ahead of the front)
     if math.isfinite(sight_m):
         # the first vehicle not yet in sight, at the lane's limit: a worst case already, so it is given
         # no margin on top (with one, a 32 m pass on an empty street waited for good)
@@ -570,13 +620,41 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         if cos_k[k] > ONCOMING_COS:
             continue   # driving with the ego, or across
         u = float(-cos_k[k] * speed[k])   # its speed towards the ego along the road
-        if gone_by and float(s_k[k] + reach_back[k]) - u * t_in < s_ego - 0.5 * ego_length:
+        if str(traffic.ids[k]) in let_go:
+            # let go past as gone by: the wall keeps the body off its lane until its rear has passed the ego's
+            # front, so the swing-out, timed from t_sw, waits for that
+            rear = float(s_k[k] + reach_back[k]) - (s_ego + 0.5 * ego_length)
+            if rear > 0.0:
+                delay = max(delay, rear / max(u + max(v_ego, 0.0), 1e-6) - max(t_sw, 0.0))
+            continue
+        if 0.0 < t_sw < math.inf and float(s_k[k] + reach_back[k]) - u * t_sw < front_sw - GONE_BY_LEAD_M:
+            gone.append(str(traffic.ids[k]))
             continue   # it will have gone by
         t_k = (front - exit_s - back_m - oncoming_room(u, cfg)) / max(u, 1e-6) - cfg.return_s
         if t_k < worst:
             worst, who = t_k, str(traffic.ids[k])
+    t_clear += delay
     wait = bool(worst < t_clear + margin_s)
-    return GapDecision(stretch, wait, float(t_clear), who if wait else "", float(worst))
+    return GapDecision(stretch, wait, float(t_clear), who if wait else "", float(worst), tuple(gone))
+
+
+def swing_time(route: Route, lanes: LaneMap, s_way: np.ndarray, v_way: np.ndarray, v_ego: float, ego_length: float,
+               half_width: float, cfg: TrafficConfig) -> tuple[float, float]:
+    """When the ego's body, its centre driven along the route's arc lengths ``s_way`` at the speeds ``v_way``
+    (:func:`pass_speeds`) at the route's heading, first comes within ``traffic.gone_by_margin_m`` of a lane
+    against it (a side at its centre or its front): the time [s] from now and the arc length [m] of its front
+    then; ``(0, front now)`` when it is that near already, ``(inf, inf)`` when it never is."""
+    if len(s_way) == 0:
+        return math.inf, math.inf
+    h = _tangent(route, s_way)
+    near = np.zeros(len(s_way), bool)
+    for ahead in (0.0, 0.5 * ego_length):
+        near |= lanes.sides_opposed(route.points_at(s_way + ahead), h if ahead == 0.0 else
+                                    _tangent(route, s_way + ahead), half_width + cfg.gone_by_margin_m)
+    if not near.any():
+        return math.inf, math.inf
+    i = int(np.argmax(near))
+    return time_to_cover(v_way[:i], STEP_M, v_ego, cfg.pass_accel_mps2), float(s_way[i]) + 0.5 * ego_length
 
 
 def oncoming_room(u: float, cfg: TrafficConfig) -> float:
@@ -800,6 +878,11 @@ class GapKeeper:
         self._ends: list[float] = []          # the route arc lengths [m] of the ends of the rows seen on it
         self._swing_key: tuple = ()           # the route, obstacles and stretch the swing-out point was read on
         self._swing_s = math.nan              # its blockage's first obstacle's nearest point [m] (swing_out)
+        #: with ``traffic.gone_by``: the oncoming vehicles a pass was let go past as gone by, until each has
+        #: passed the ego's front (:meth:`_gone_wall`)
+        self.gone: set[str] = set()
+        self._let_go: set[str] = set()        # every vehicle counted as gone by for the stretch below
+        self._let_go_st: Stretch | None = None
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
@@ -845,6 +928,7 @@ class GapKeeper:
         def look_next() -> None:   # committed to st: the next pass's gap, checked from inside this one
             self._look_next(passes, route, lanes, traffic, s_ego, v_ego, ego_length, half_width, v_limit, sight_m,
                             static, next_last)
+        let_go = self._let_go_for(st)
         aborted = st.same(self._aborted)
         if not aborted:
             self._aborted, self._line_min = None, -math.inf
@@ -864,11 +948,17 @@ class GapKeeper:
             look_next()
             return None
         own = pose is not None and in_own_lane(lanes, pose, ego_length, half_width, STRAIGHT_SLACK_M)
+        # gone by only for a body that keeps the margin now: the wall (_gone_wall) keeps it there
+        clear = own and self.cfg.gone_by and pose is not None and \
+            in_own_lane(lanes, pose, ego_length, half_width, self.cfg.gone_by_margin_m)
         dec = decide(st, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
                      half_width=half_width, narrow=self._narrow_parts(route, lanes, static, st, ego_length, half_width),
                      swing=self.swing_out(route, static, st, s_ego, half_width),
-                     gone_by=self.cfg.gone_by and own, run_up=own and not aborted)
+                     gone_by=clear, run_up=own and not aborted, let_go=let_go)
+        if not dec.wait:
+            self.gone.update(dec.gone)
+            self._let_go.update(dec.gone)
         stop_need = v_ego * v_ego / (2.0 * self.cfg.wait_decel_mps2)
         if not dec.wait and st.s_in - (s_ego + 0.5 * ego_length) < stop_need:
             self._committed = st   # the gap is there and stopping before the stretch is no longer gentle: go
@@ -894,6 +984,12 @@ class GapKeeper:
             return None
         self._line = line
         return hold_obstacle(route, line, dec.blocker or "oncoming")
+
+    def _let_go_for(self, st: Stretch) -> frozenset[str]:
+        """The vehicles counted as gone by for ``st`` so far (none for a stretch other than the last one's)."""
+        if not st.same(self._let_go_st):
+            self._let_go, self._let_go_st = set(), st
+        return frozenset(self._let_go)
 
     def _wait_line(self, route: Route, lanes: LaneMap, static: ShapeSet | None, st: Stretch, s_ego: float,
                    v_ego: float, ego_length: float, half_width: float,
@@ -1044,6 +1140,7 @@ class GapKeeper:
         the return ends and the gap wait takes over."""
         ego = snap.ego
         self._tucking = False
+        snap, walled = self._with_gone_wall(snap, route, s_ego)
         if self._aborted is not None:
             # backing out of an aborted pass moved the car back along the route; its progress does not go back
             s_ego = min(s_ego, route.project((ego.x, ego.y), s_ego)[0])
@@ -1098,9 +1195,67 @@ class GapKeeper:
                 snap = _with_hold(snap, hold_obstacle(route, self._next_hold, self._next.blocker or "oncoming"))
             target = self._wait_point(route, snap.lanes, min(front, max(self._next_hold, s_ego)) + WAIT_AIM_M,
                                       0.5 * ego.width)
+        elif walled:
+            # the wall stands: the car rolls on straight in its own lane (aimed at the oncoming lane, it turned
+            # towards the wall and crept at 0.2 m/s until the car went by: field 88012)
+            target = self._wait_point(route, snap.lanes, front + WAIT_AIM_M + STRAIGHTEN_AIM_S * max(ego.v, 0.0),
+                                      0.5 * ego.width)
         elif self.current is not None and s_ego >= self.current.s_in - 2.0 * ego.length:
             target = pass_target(route, s_ego, target, (ego.x, ego.y), field, need_m)
         return snap, target
+
+    def _with_gone_wall(self, snap: Snapshot, route: Route, s_ego: float) -> tuple[Snapshot, bool]:
+        """``snap`` with :meth:`_gone_wall` among its virtual obstacles, and whether there is one."""
+        wall = self._gone_wall(snap, route, s_ego) if self.gone else []
+        if not wall:
+            return snap, False
+        held = ShapeSet.from_shapes(wall)
+        return replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held), True
+
+    def _gone_wall(self, snap: Snapshot, route: Route, s_ego: float) -> list[Rect]:
+        """While a vehicle the pass was let go past as gone by (:func:`decide`, ``traffic.gone_by``) has its rear
+        ahead of the ego's front: standing virtual pieces along the divide between the ego's lane and the
+        oncoming lanes (:func:`divide_offsets`), from behind the ego to :data:`WALL_AHEAD_M` beyond its front
+        and its way to a stop, their near face :data:`WALL_KEEP_M` less ``traffic.gone_by_margin_m`` beyond the
+        divide: the local planner, which keeps its distance threshold to a standing obstacle at speed, cannot
+        turn the body out much nearer the oncoming lane than the margin before the vehicle has passed its front
+        (without the wall it turned out at once, a front corner 0.2 m over the centre line beside the car going
+        by at 13 m/s: field 84028). Meanwhile :meth:`step` aims the car along its own lane.
+        :attr:`gone` keeps only the vehicles still ahead of the front (one out of sight or off the street is
+        dropped); none: no wall."""
+        ego, mv = snap.ego, snap.moving
+        front = s_ego + 0.5 * ego.length
+        still: set[str] = set()
+        if mv.n:
+            idx = np.array([j for j, v in enumerate(mv.ids) if str(v) in self.gone], int)
+            if len(idx):
+                yaw = np.arctan2(mv.vel[idx, 1], mv.vel[idx, 0])
+                s_k, d_k, _ = along_route(route, mv.centre[idx], yaw, s_ego - 2.0 * ego.length, s_ego + MAX_STRETCH_M)
+                rear = s_k + mv.radius[idx]
+                still = {str(mv.ids[j]) for j, r, d in zip(idx, rear, d_k)
+                         if r >= front and d <= self.cfg.lateral_reach_m}
+        self.gone = still
+        if not still or snap.lanes is None:
+            return []
+        stop = max(ego.v, 0.0) ** 2 / (2.0 * self.cfg.wait_decel_mps2)
+        s = np.arange(s_ego - 0.5 * ego.length - WALL_PIECE_M, front + WALL_AHEAD_M + stop + WALL_PIECE_M,
+                      WALL_PIECE_M) + 0.5 * WALL_PIECE_M
+        s = s[(s >= 0.0) & (s <= route.length_m)]
+        # the ego's offset across the route, where it is: the divide is looked for from there
+        _, off, _ = along_route(route, np.array([[ego.x, ego.y]]), np.array([ego.yaw]), s_ego - 5.0, s_ego + 5.0)
+        rx, ry = route.point_at(min(max(s_ego, 0.0), route.length_m))
+        h0 = float(_tangent(route, np.array([s_ego]))[0])
+        side = (ego.x - rx) * -math.sin(h0) + (ego.y - ry) * math.cos(h0)
+        u_ego = math.copysign(float(off[0]), side)
+        u_div, sign = divide_offsets(route, snap.lanes, s, u_ego)
+        face = self.cfg.gone_by_margin_m - WALL_KEEP_M
+        pts, h = route.points_at(s), _tangent(route, s)
+        out = []
+        for k in np.flatnonzero(np.isfinite(u_div)):
+            u = u_div[k] - sign[k] * face + sign[k] * 0.5 * WALL_DEPTH_M
+            out.append(Rect(float(pts[k, 0] - u * math.sin(h[k])), float(pts[k, 1] + u * math.cos(h[k])), float(h[k]),
+                            WALL_PIECE_M, WALL_DEPTH_M, 0.0, 0.0, id="gone:" + "+".join(sorted(still)), kind="virtual"))
+        return out
 
     @staticmethod
     def _wait_point(route: Route, lanes: LaneMap | None, s: float, half_width: float) -> tuple[float, float]:
@@ -1112,8 +1267,8 @@ class GapKeeper:
                     v_limit: float, field: ClearanceField, static: ShapeSet, sight_m: float = math.inf,
                     back_mps: float = 1.0, k_max: float = 0.2) -> bool:
         """Whether the pass the ego is committed to is aborted now: :func:`decide` (no margin; with
-        ``traffic.gone_by`` a vehicle that goes by before the ego's front reaches the stretch does not count, as
-        when the pass was let go) finds a
+        ``traffic.gone_by`` and the body still ``traffic.gone_by_margin_m`` off the oncoming lanes, a vehicle that goes
+        by before the body comes that near them does not count, as when the pass was let go) finds a
         vehicle in sight that arrives before the pass can be completed, and :func:`return_path` finds the
         way back (reversing at most :data:`ABORT_BACK_M`, free of the static obstacles and of the traffic
         as predicted) to a pose with the body wholly in the own lane and the front :data:`ABORT_GAP_M`
@@ -1128,7 +1283,11 @@ class GapKeeper:
         half = 0.5 * ego.width
         dec = decide(st, route, traffic, s_ego, ego.v, ego.length, v_limit, self.cfg, margin_s=0.0, sight_m=sight_m,
                      lanes=lanes, half_width=half, narrow=self._narrow_parts(route, lanes, static, st, ego.length, half),
-                     swing=self.swing_out(route, static, st, s_ego, half), gone_by=self.cfg.gone_by)
+                     swing=self.swing_out(route, static, st, s_ego, half),
+                     gone_by=self.cfg.gone_by and in_own_lane(lanes, (ego.x, ego.y, ego.yaw), ego.length, half,
+                                                              self.cfg.gone_by_margin_m),
+                     let_go=frozenset(self._let_go) if st.same(self._let_go_st) else frozenset())
+        self.gone.update(dec.gone)
         if not dec.wait or dec.blocker in ("", "unseen"):
             return False   # the pass is completed in time (an unseen vehicle is a worst case, not one that came)
         s_block = blockage_start(route, st, static, 0.5 * ego.width + BLOCKAGE_REACH_M)
