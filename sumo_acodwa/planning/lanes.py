@@ -120,6 +120,11 @@ class LaneMap:
     :data:`ON_ROUTE`, :data:`ROUTE_END`; a bool array given reads as the first two) and slack [m; NaN:
     no lane, or none given: no body term] of a grid.
 
+    ``direction`` is held as :attr:`dir_codes` (uint16, uint32 beyond 65,534 headings; 0: no lane) into
+    :attr:`headings` (float64; ``headings[0]`` NaN): a lane cell's direction is one of its lane segments'
+    headings, so a map of a few hundred segments stores 2 bytes a cell instead of 8 and reads the float64
+    values it was given, bit for bit. ``direction`` gives the float64 array (allocated at each read).
+
     Dense ``(ny, nx)`` arrays, or (``tiles`` given, as :meth:`from_lanes` builds it) tiles of
     ``TILE x TILE`` cells as the clearance field keeps them: ``direction`` and ``on_route`` are then
     ``(slots, TILE, TILE)``, ``tiles (nty, ntx)`` each tile's slot, 0 for the shared tile without a lane
@@ -140,7 +145,7 @@ class LaneMap:
     unconnected: Mapping[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        d = np.asarray(self.direction, float)
+        d = self.direction            # the given values (encoded by the setter), as float64
         r = np.asarray(self.on_route)
         if r.dtype != np.uint8 or r.max(initial=0) > ROUTE_END:
             r = np.clip(np.asarray(r, np.int64), OFF_ROUTE, ROUTE_END).astype(np.uint8)
@@ -154,7 +159,6 @@ class LaneMap:
             want = (max(int(t.max(initial=0)) + 1, 1), TILE, TILE)
         if d.shape != want or r.shape != want:
             raise InputError(f"lane map arrays {d.shape} / {r.shape} do not match the grid {want}")
-        object.__setattr__(self, "direction", d)
         object.__setattr__(self, "on_route", np.where(np.isfinite(d), r, np.uint8(OFF_ROUTE)))
         if self.slack is not None:
             k = np.asarray(self.slack, np.float32)   # metres to a few micrometres: half the memory
@@ -165,7 +169,22 @@ class LaneMap:
     @property
     def cells_allocated(self) -> int:
         """Cells [-] held per array."""
-        return int(self.direction.size)
+        return int(self.dir_codes.size)
+
+    @property
+    def dir_codes(self) -> np.ndarray:
+        """The directions' codes into :attr:`headings` (the shape of ``direction``; 0: no lane)."""
+        return self._dir_codes    # type: ignore[attr-defined,no-any-return]   # set by the direction setter
+
+    @property
+    def headings(self) -> np.ndarray:
+        """``(H + 1,)`` float64: NaN, then the distinct directions [rad] the map holds (by their bits)."""
+        return self._headings     # type: ignore[attr-defined,no-any-return]
+
+    def _dir(self, k: np.ndarray | tuple) -> np.ndarray:
+        """The directions [rad] of the cells ``k`` indexes (a flat index into a tiled map, an index of a dense one)."""
+        codes = self.dir_codes.reshape(-1) if self.tiles is not None and not isinstance(k, tuple) else self.dir_codes
+        return self.headings[codes[k]]
 
     # -- construction --------------------------------------------------------
     @staticmethod
@@ -276,13 +295,13 @@ class LaneMap:
     def lane(self) -> np.ndarray:
         """``(ny, nx)`` bool: the cell centre lies on a lane."""
         if self.tiles is None:
-            return np.isfinite(self.direction)
-        return TiledArray(self.spec, self.tiles, np.isfinite(self.direction)).dense()
+            return self.dir_codes != 0
+        return TiledArray(self.spec, self.tiles, self.dir_codes != 0).dense()
 
     @property
     def lane_share(self) -> float:
         """The share [-] of the grid's cells on a lane (without allocating the box)."""
-        return float(np.isfinite(self.direction[1:] if self.tiles is not None else self.direction).sum()
+        return float(np.count_nonzero(self.dir_codes[1:] if self.tiles is not None else self.dir_codes)
                      / max(self.spec.nx * self.spec.ny, 1))
 
     def cells_at(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -303,11 +322,11 @@ class LaneMap:
         none = np.full(ok.shape, np.nan)
         if self.tiles is None:
             k = (r, c)
-            d, rr = self.direction[k], self.on_route[k]
+            d, rr = self._dir(k), self.on_route[k]
             sl = self.slack[k] if want_slack and self.slack is not None else none
         else:
             kk = tile_cells(self.tiles, self.spec.nx, r, c)
-            d, rr = self.direction.reshape(-1)[kk], self.on_route.reshape(-1)[kk]
+            d, rr = self._dir(kk), self.on_route.reshape(-1)[kk]
             sl = self.slack.reshape(-1)[kk] if want_slack and self.slack is not None else none
         return np.where(ok, d, np.nan), np.where(ok, rr, np.uint8(OFF_ROUTE)), np.where(ok, sl, np.nan)
 
@@ -392,7 +411,7 @@ class LaneMap:
         """``(direction, on_route, slack or None)`` at cells ``(rows, cols)`` as ``array[rows, cols]`` of the
         dense arrays reads them (index arrays broadcast together, or slices: the block), in any layout."""
         if self.tiles is None:
-            return (self.direction[rows, cols], self.on_route[rows, cols],
+            return (self.headings[self.dir_codes[rows, cols]], self.on_route[rows, cols],
                     self.slack[rows, cols] if want_slack and self.slack is not None else None)
         ny, nx = self.spec.shape
         r = np.arange(ny)[rows] if isinstance(rows, slice) else np.asarray(rows)
@@ -403,23 +422,42 @@ class LaneMap:
             raise InputError("LaneMap.values: rows and cols must both be slices or both index arrays")
         k = tile_cells(self.tiles, nx, *np.broadcast_arrays(r, c))
         sl = self.slack.reshape(-1)[k] if want_slack and self.slack is not None else None
-        return self.direction.reshape(-1)[k], self.on_route.reshape(-1)[k], sl
+        return self._dir(k), self.on_route.reshape(-1)[k], sl
 
     def flat(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(direction (N,), on_route (N,) uint8, slack (N,), geometry (x0, y0, cell, nx, ny, tile
         slots...))`` for the numba kernels, tiled (a dense map is tiled here, every tile kept); the
         slack is NaN throughout in a map without it."""
-        slack = self.slack if self.slack is not None else np.full(self.direction.shape, np.nan, np.float32)
+        slack = self.slack if self.slack is not None else np.full(self.dir_codes.shape, np.nan, np.float32)
         if self.tiles is None:
             d = TiledArray.of_dense(self.direction, self.spec, np.nan)
             r = TiledArray.of_dense(self.on_route, self.spec, 0)
             k = TiledArray.of_dense(slack, self.spec, np.nan)
             return (np.ascontiguousarray(d.flat), np.ascontiguousarray(r.flat), np.ascontiguousarray(k.flat),
                     d.geometry)
-        t = TiledArray(self.spec, self.tiles, self.direction)
-        return (np.ascontiguousarray(self.direction.reshape(-1)),
+        t = TiledArray(self.spec, self.tiles, self.dir_codes)
+        return (self.headings[self.dir_codes.reshape(-1)],
                 np.ascontiguousarray(self.on_route.reshape(-1)),
                 np.ascontiguousarray(slack.reshape(-1)), t.geometry)
+
+
+def _get_direction(self: LaneMap) -> np.ndarray:
+    return self.headings[self.dir_codes]
+
+
+def _set_direction(self: LaneMap, value: np.ndarray) -> None:
+    """Store ``direction`` as codes into a table of its distinct values (by their bits: -0.0 stays -0.0)."""
+    d = np.asarray(value, float)
+    finite = np.isfinite(d)
+    bits, inverse = np.unique(d[finite].view(np.int64), return_inverse=True)
+    codes = np.zeros(d.shape, np.uint16 if len(bits) < np.iinfo(np.uint16).max else np.uint32)
+    codes[finite] = inverse.reshape(-1) + 1
+    object.__setattr__(self, "_dir_codes", codes)
+    object.__setattr__(self, "_headings", np.concatenate([[np.nan], bits.view(np.float64)]))
+
+
+# ``direction`` is a dataclass field (the constructor's argument) held through this property's codes
+LaneMap.direction = property(_get_direction, _set_direction)   # type: ignore[assignment,method-assign]
 
 
 def wrong_way_length_m(lanes: LaneMap, poses: np.ndarray) -> float:

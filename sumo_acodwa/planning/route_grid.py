@@ -28,7 +28,7 @@ import numpy as np
 
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.lanes import LaneMap, lane_cost
-from sumo_acodwa.planning.raster import GridSpec, row_blocks
+from sumo_acodwa.planning.raster import TILE, GridSpec, TiledArray, row_blocks, tile_counts
 
 # 8-neighbourhood as (drow, dcol); the first four are the axis moves.
 MOVES = np.array([(0, 1), (1, 0), (0, -1), (-1, 0), (1, 1), (1, -1), (-1, -1), (-1, 1)], int)
@@ -57,6 +57,11 @@ class RouteGrid:
     (:meth:`clearances`: only the search for the narrowest gap of a refused route does, and the
     grid does not keep a box-sized array for it). ``inflation_m`` is the lethal distance (kept
     under its old name).
+
+    ``cost`` is held in tiles of ``TILE x TILE`` cells, only those with a cell whose cost is not 0 (a
+    corridor's box is mostly off the road, blocked at cost 0, or free and far from anything): reading
+    ``cost`` gives the dense float64 array, its values as given (allocated at each read; :meth:`cost_at`
+    reads cells).
 
     ``lanes``: a lane map on this grid's spec (None: no lane term); ``wrong_way_cost`` and
     ``off_route_cost`` [per metre] weigh it (:func:`~sumo_acodwa.planning.lanes.lane_cost`);
@@ -226,9 +231,8 @@ class RouteGrid:
             return 0.0
         d = np.diff(p, axis=0)
         k = move_index(d[:, 0], d[:, 1])
-        cost = cast(np.ndarray, self.cost)   # set in __post_init__
-        a = cost[p[:-1, 0], p[:-1, 1]]
-        b = cost[p[1:, 0], p[1:, 1]]
+        a = self.cost_at(p[:-1, 0], p[:-1, 1])
+        b = self.cost_at(p[1:, 0], p[1:, 1])
         if self.lanes is not None:
             a = a + self.lane_move_cost(p[:-1, 0], p[:-1, 1], k)
             b = b + self.lane_move_cost(p[1:, 0], p[1:, 1], k)
@@ -288,6 +292,11 @@ class RouteGrid:
         step = MOVE_LEN[k] * 0.5 * (self.lane_move_cost(p[:-1, 0], p[:-1, 1], k)
                                     + self.lane_move_cost(p[1:, 0], p[1:, 1], k))
         return np.concatenate([[0.0], np.cumsum(step)])
+
+    def cost_at(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        """``cost`` at in-grid cells ``(rows, cols)`` (index arrays), without the dense array."""
+        t = cast(TiledArray, self._cost_tiles)   # type: ignore[attr-defined]   # set by the cost setter
+        return t.at(np.asarray(rows), np.asarray(cols))
 
     @property
     def free(self) -> np.ndarray:
@@ -352,3 +361,31 @@ class RouteGrid:
             free = np.flatnonzero(~hit)
             hit = hit[free[0]:] if len(free) else hit[:0]
         return not bool(hit.any())
+
+
+def _get_cost(self: RouteGrid) -> np.ndarray | None:
+    t = self._cost_tiles    # type: ignore[attr-defined]
+    return None if t is None else t.dense()
+
+
+def _set_cost(self: RouteGrid, value: np.ndarray | None) -> None:
+    """Store ``cost`` in the tiles that hold a value other than 0 (by its bits: -0.0 is kept)."""
+    if value is None:
+        object.__setattr__(self, "_cost_tiles", None)
+        return
+    a = np.asarray(value, float)
+    spec = self.spec
+    if a.shape != spec.shape:
+        raise ValueError(f"route grid cost {a.shape} does not match the grid {spec.shape}")
+    nty, ntx = tile_counts(spec)
+    pad = np.zeros((nty * TILE, ntx * TILE))
+    pad[:spec.ny, :spec.nx] = a
+    blocks = pad.reshape(nty, TILE, ntx, TILE).transpose(0, 2, 1, 3)
+    keep = (blocks.view(np.int64) != 0).any(axis=(2, 3))
+    t = TiledArray.of_tiles(spec, keep, np.float64, 0.0)
+    t.data[1:] = blocks[keep]
+    object.__setattr__(self, "_cost_tiles", t)
+
+
+# ``cost`` is a dataclass field (the constructor's argument) held through this property's tiles
+RouteGrid.cost = property(_get_cost, _set_cost)   # type: ignore[assignment,method-assign]
