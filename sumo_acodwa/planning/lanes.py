@@ -174,12 +174,12 @@ class LaneMap:
     @property
     def dir_codes(self) -> np.ndarray:
         """The directions' codes into :attr:`headings` (the shape of ``direction``; 0: no lane)."""
-        return self._dir_codes    # type: ignore[attr-defined,no-any-return]   # set by the direction setter
+        return self._dir_codes    # type: ignore[attr-defined]   # set by the direction setter
 
     @property
     def headings(self) -> np.ndarray:
         """``(H + 1,)`` float64: NaN, then the distinct directions [rad] the map holds (by their bits)."""
-        return self._headings     # type: ignore[attr-defined,no-any-return]
+        return self._headings     # type: ignore[attr-defined]
 
     def _dir(self, k: np.ndarray | tuple) -> np.ndarray:
         """The directions [rad] of the cells ``k`` indexes (a flat index into a tiled map, an index of a dense one)."""
@@ -457,7 +457,7 @@ def _set_direction(self: LaneMap, value: np.ndarray) -> None:
 
 
 # ``direction`` is a dataclass field (the constructor's argument) held through this property's codes
-LaneMap.direction = property(_get_direction, _set_direction)   # type: ignore[assignment,method-assign]
+LaneMap.direction = property(_get_direction, _set_direction)   # type: ignore[assignment]
 
 
 def wrong_way_length_m(lanes: LaneMap, poses: np.ndarray) -> float:

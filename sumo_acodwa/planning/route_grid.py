@@ -388,4 +388,4 @@ def _set_cost(self: RouteGrid, value: np.ndarray | None) -> None:
 
 
 # ``cost`` is a dataclass field (the constructor's argument) held through this property's tiles
-RouteGrid.cost = property(_get_cost, _set_cost)   # type: ignore[assignment,method-assign]
+RouteGrid.cost = property(_get_cost, _set_cost)   # type: ignore[assignment]
