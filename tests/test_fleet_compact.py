@@ -124,3 +124,35 @@ def test_a_fleets_lane_maps_and_grids_hold_codes_and_tiles():
         fleet.close()
     finally:
         c.close()
+
+
+def test_sides_opposed_reads_as_two_cells_at_reads():
+    """``sides_opposed`` reads both sides in one pass without the route state: on a tiled and a dense map
+    of a bent two-way street and a crossing one, at points in and round the grid, in shapes (K,) and
+    (C, S), it gives what reading each side's direction with ``cells_at`` gives."""
+    lanes = [(np.array([[0.0, -1.6], [200.0, -1.6], [260.0, 40.0]]), 3.2, True, 20.0),
+             (np.array([[260.0, 43.2], [200.0, 1.6], [0.0, 1.6]]), 3.2, False),
+             (np.array([[100.0, -80.0], [101.0, 80.0]]), 3.0, False)]
+    spec = GridSpec.covering(-2.0, -82.0, 262.0, 82.0, 0.5)
+    tiled = LaneMap.from_lanes(lanes, spec)
+    d, r = tiled.dense()
+    dense = LaneMap(spec, d, r)
+    rng = np.random.default_rng(4)
+
+    def by_cells(m: LaneMap, xy: np.ndarray, h: np.ndarray | float, half: float) -> np.ndarray:
+        h = np.broadcast_to(np.asarray(h, float), xy.shape[:-1])
+        n = np.stack([-np.sin(h), np.cos(h)], -1) * half
+        out = np.zeros(xy.shape[:-1], bool)
+        for side in (xy + n, xy - n):
+            dd, _ = m.cells_at(side)
+            with np.errstate(invalid="ignore"):
+                out |= np.isfinite(dd) & (np.cos(h - dd) < -0.3)
+        return out
+
+    for m in (tiled, dense):
+        xy = rng.uniform([-10.0, -90.0], [270.0, 90.0], (5000, 2))
+        h = rng.uniform(-4.0, 4.0, 5000)
+        got = m.sides_opposed(xy, h, 0.9)
+        assert np.array_equal(got, by_cells(m, xy, h, 0.9)) and 50 < got.sum() < 4950
+        grid = rng.uniform([-10.0, -90.0], [270.0, 90.0], (40, 30, 2))
+        assert np.array_equal(m.sides_opposed(grid, 2.9, 1.2), by_cells(m, grid, 2.9, 1.2))

@@ -345,13 +345,26 @@ class LaneMap:
         of its centre) on a lane against that heading (bool; False off the lanes)."""
         xy = np.asarray(xy, float)
         h = np.broadcast_to(np.asarray(heading, float), xy.shape[:-1])
-        n = np.stack([-np.sin(h), np.cos(h)], -1) * float(half_width)
-        out = np.zeros(xy.shape[:-1], bool)
-        for side in (xy + n, xy - n):
-            d, _ = self.cells_at(side)
-            with np.errstate(invalid="ignore"):
-                out |= np.isfinite(d) & (np.cos(h - d) < WRONG_WAY_COS)
-        return out
+        nx, ny = -np.sin(h) * float(half_width), np.cos(h) * float(half_width)
+        x, y = xy[..., 0], xy[..., 1]
+        d = self._dir_xy(np.stack([x + nx, x - nx]), np.stack([y + ny, y - ny]))   # left, right: one read
+        with np.errstate(invalid="ignore"):
+            opp = np.isfinite(d) & (np.cos(h - d) < WRONG_WAY_COS)
+        return opp[0] | opp[1]
+
+    def _dir_xy(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """The direction [rad] at world points ``(x, y)`` as :meth:`cells_at` reads it (NaN outside), without
+        the route state: what :meth:`sides_opposed` asks for thousands of points a step."""
+        s = self.spec
+        col = np.floor((x - s.x0) / s.cell).astype(int)     # GridSpec.to_cell's arithmetic
+        row = np.floor((y - s.y0) / s.cell).astype(int)
+        ok = (row >= 0) & (row < s.ny) & (col >= 0) & (col < s.nx)
+        r, c = np.where(ok, row, 0), np.where(ok, col, 0)
+        if self.tiles is None:
+            codes = self.dir_codes[r, c]
+        else:
+            codes = self.dir_codes.reshape(-1)[tile_cells(self.tiles, s.nx, r, c)]
+        return self.headings[np.where(ok, codes, 0)]      # code 0 reads NaN
 
     def wrong_way(self, xy: np.ndarray, heading: np.ndarray | float) -> np.ndarray:
         """Whether moving with ``heading`` at points ``(..., 2)`` is against the lane there (bool; the route
