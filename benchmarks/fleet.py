@@ -39,7 +39,7 @@ every ego has planned its first route (the drivable areas, lane maps, first ACO 
   (``Cruise.declined``: another vehicle or a rules' stop line in the corridor, the heading, the goal in
   reach, ...; the three most frequent), each such step then paying for the window's evaluation;
 - ``agent_ms``: the wall time of all agents' steps per simulation step, ``sumo_ms`` SUMO's;
-- ``rss_mb``: the process's peak resident memory (numba and SUMO included);
+- ``rss_mb``: the process's peak resident memory in MiB (``ru_maxrss`` / 1024; numba and SUMO included);
 - ``edge_tiles``: the fleet's road-edge tiles at the end (``EdgeTiles``: the tiles held, 8 KiB each, the
   number of times an ego's field took a tile the pool held instead of adding its own, and the largest
   difference of such a tile from the ego's own values); empty for a checkout without it;
