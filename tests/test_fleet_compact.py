@@ -93,11 +93,11 @@ def test_route_grid_cost_keeps_its_non_zero_tiles_and_values():
 
 @pytest.mark.sumo
 def test_a_fleets_lane_maps_and_grids_hold_codes_and_tiles():
-    """fleet.sumocfg's marked flow (3 vehicles, one route) with a cone on the oncoming lane: each ego's lane map and its route grid's
-    hold uint16 codes into its two headings (a straight two-way street), the grid's cost only the
-    two tiles round the cone (11 cells; the road edge's cost is 0 at the 0.5 m cells' centres of its 3.2 m lanes); the
-    grid's lanes read the lane map's directions at the grid's cell centres, bit for bit, and the Hybrid
-    A*'s flat copy is the map's direction."""
+    """fleet.sumocfg's marked flow (3 vehicles, one route) with a cone on the oncoming lane: each ego's
+    lane map and its route grid's hold uint16 codes into its two headings (a straight two-way street),
+    the grid's cost only the two tiles round the cone (11 cells not 0; without the cone every cell of
+    this street's grid costs 0, measured); the grid's lanes read the lane map's directions at the
+    grid's cell centres, bit for bit, and the Hybrid A*'s flat copy is the map's direction."""
     import libsumo as c
     import sumolib
     c.start([sumolib.checkBinary("sumo"), "-c", str(FLEET), *be.SUMO_DEFAULTS, "--seed", "42"])
