@@ -314,20 +314,24 @@ class LaneMap:
         """The slack [m] at world points ``(..., 2)`` (NaN off the lanes, outside, or in a map without it)."""
         return self._at(np.asarray(xy, float), True)[2]
 
-    def _at(self, xy: np.ndarray, want_slack: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _cells(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray | tuple]:
+        """The cells holding world points ``xy (..., 2)``: whether each lies on the grid, and the index the
+        arrays are read at (``(rows, cols)`` of a dense map, flat of a tiled one; cell 0 for a point off it)."""
         rc = self.spec.to_cell(xy)
         ok = self.spec.inside(rc)
         r = np.where(ok, rc[..., 0], 0)
         c = np.where(ok, rc[..., 1], 0)
+        return ok, ((r, c) if self.tiles is None else tile_cells(self.tiles, self.spec.nx, r, c))
+
+    def _at(self, xy: np.ndarray, want_slack: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        ok, k = self._cells(xy)
         none = np.full(ok.shape, np.nan)
         if self.tiles is None:
-            k = (r, c)
             d, rr = self._dir(k), self.on_route[k]
             sl = self.slack[k] if want_slack and self.slack is not None else none
         else:
-            kk = tile_cells(self.tiles, self.spec.nx, r, c)
-            d, rr = self._dir(kk), self.on_route.reshape(-1)[kk]
-            sl = self.slack.reshape(-1)[kk] if want_slack and self.slack is not None else none
+            d, rr = self._dir(k), self.on_route.reshape(-1)[k]
+            sl = self.slack.reshape(-1)[k] if want_slack and self.slack is not None else none
         return np.where(ok, d, np.nan), np.where(ok, rr, np.uint8(OFF_ROUTE)), np.where(ok, sl, np.nan)
 
     def cost_at(self, xy: np.ndarray, heading: np.ndarray | float, wrong_way_cost: float,
@@ -346,25 +350,12 @@ class LaneMap:
         xy = np.asarray(xy, float)
         h = np.broadcast_to(np.asarray(heading, float), xy.shape[:-1])
         nx, ny = -np.sin(h) * float(half_width), np.cos(h) * float(half_width)
-        x, y = xy[..., 0], xy[..., 1]
-        d = self._dir_xy(np.stack([x + nx, x - nx]), np.stack([y + ny, y - ny]))   # left, right: one read
+        n = np.stack([nx, ny], -1)
+        ok, k = self._cells(np.stack([xy + n, xy - n]))   # left, right: one read, without the route state
+        d = np.where(ok, self._dir(k), np.nan)
         with np.errstate(invalid="ignore"):
             opp = np.isfinite(d) & (np.cos(h - d) < WRONG_WAY_COS)
         return opp[0] | opp[1]
-
-    def _dir_xy(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """The direction [rad] at world points ``(x, y)`` as :meth:`cells_at` reads it (NaN outside), without
-        the route state: what :meth:`sides_opposed` asks for thousands of points a step."""
-        s = self.spec
-        col = np.floor((x - s.x0) / s.cell).astype(int)     # GridSpec.to_cell's arithmetic
-        row = np.floor((y - s.y0) / s.cell).astype(int)
-        ok = (row >= 0) & (row < s.ny) & (col >= 0) & (col < s.nx)
-        r, c = np.where(ok, row, 0), np.where(ok, col, 0)
-        if self.tiles is None:
-            codes = self.dir_codes[r, c]
-        else:
-            codes = self.dir_codes.reshape(-1)[tile_cells(self.tiles, s.nx, r, c)]
-        return self.headings[np.where(ok, codes, 0)]      # code 0 reads NaN
 
     def wrong_way(self, xy: np.ndarray, heading: np.ndarray | float) -> np.ndarray:
         """Whether moving with ``heading`` at points ``(..., 2)`` is against the lane there (bool; the route
