@@ -146,17 +146,16 @@ class Costmap:
             fkey = (m.field_cell_m, cap, self.box, id(snap.area), id(self.pool),
                     frozenset(obstacle_keys(snap.static)))
             field = sh.setdefault("fields", weakref.WeakValueDictionary()).get(fkey)
+        replaced = False   # the build replaced the edge the dict holds
         if field is None:
             edge0 = self._cache.get("edge")
             field = ClearanceField.build(snap.area, snap.static, m.field_cell_m, cap, self.box, self._cache, self.pool)
             if sh is not None:
                 sh["fields"][fkey] = field
-                if sh.get("edge") is edge0 and edge0 is not None:
-                    # the build moved the edge into its field, or (made for another pool, or none) built its
-                    # own: the dict holds the four of one build, never one build's key with another's edge
-                    sh.update(key=self._cache["key"], tiles=self._cache["tiles"], edge=self._cache["edge"],
-                              pool=self._cache.get("pool"))
-        if sh is not None and "edge" not in sh:
+                # it moved the edge into its field, or (made for another pool, or none) built its own
+                replaced = edge0 is not None and sh.get("edge") is edge0
+        if sh is not None and (replaced or "edge" not in sh):
+            # the dict holds the four of one build, never one build's key with another's edge
             sh.update(key=self._cache["key"], tiles=self._cache["tiles"], edge=self._cache["edge"],
                       pool=self._cache.get("pool"))
         if sh is not None:
