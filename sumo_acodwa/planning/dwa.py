@@ -921,6 +921,50 @@ def braking_rollouts(x: float, y: float, yaw: float, v0: float, curvatures: np.n
     return arc_poses(x, y, yaw, np.broadcast_to(s, (len(curvatures), len(s))), curvatures[:, None] * s[None, :])
 
 
+def steering_stops(x: float, y: float, yaw: float, v0: float, w0: float, curvatures: np.ndarray, t: np.ndarray,
+                   veh: VehicleConfig, step_s: float = 0.02) -> np.ndarray:
+    """Poses ``(K, S, 3)`` at times ``t (S,)`` of emergency stops that steer: full braking from ``v0``
+    while the yaw rate moves from ``w0`` towards ``curvature * v`` at ``dw_max_radps2`` (and within
+    ``w_max_radps``), for each target curvature ``(K,)``.
+
+    A constant-curvature arc from a car turning hard keeps turning however it brakes; the car can
+    straighten or steer back within a few tenths of a second, and these stops say where that takes it
+    (Euler steps of ``step_s`` at the midpoint heading; the target ``w0 / v0`` is the current arc).
+    """
+    b = veh.brake_decel_mps2
+    k = np.asarray(curvatures, np.float64)
+    t = np.asarray(t, np.float64)
+    n = max(1, int(math.ceil(float(t.max()) / step_s - 1e-9)))
+    h = float(t.max()) / n
+    px = np.full(len(k), x)
+    py = np.full(len(k), y)
+    pa = np.full(len(k), yaw)
+    w = np.full(len(k), w0)
+    dw = veh.dw_max_radps2 * h
+    grid = np.empty((n + 1, len(k), 3))
+    grid[0, :, 0], grid[0, :, 1], grid[0, :, 2] = px, py, pa
+    for i in range(n):
+        v_a = max(0.0, v0 - b * i * h)
+        v_b = max(0.0, v0 - b * (i + 1) * h)
+        want = np.clip(k * v_b, -veh.w_max_radps, veh.w_max_radps)
+        w_b = w + np.clip(want - w, -dw, dw)
+        if v_b <= 0.0:
+            w_b = np.zeros_like(w_b)
+        mid = pa + 0.25 * (w + w_b) * h
+        ds = 0.5 * (v_a + v_b) * h
+        px = px + ds * np.cos(mid)
+        py = py + ds * np.sin(mid)
+        pa = pa + 0.5 * (w + w_b) * h
+        w = w_b
+        grid[i + 1, :, 0], grid[i + 1, :, 1], grid[i + 1, :, 2] = px, py, pa
+    # the samples at t, linear between the steps' poses
+    f = t / h
+    i0 = np.minimum(np.floor(f).astype(np.int64), n - 1)
+    a = (f - i0)[None, :, None]
+    g = np.transpose(grid, (1, 0, 2))                            # (K, n+1, 3)
+    return g[:, i0] * (1.0 - a) + g[:, i0 + 1] * a
+
+
 def arc_pose(x: float, y: float, yaw: float, v: float, w: float, t: float) -> tuple[float, float, float]:
     """The pose after ``t`` seconds at constant ``(v, w)``."""
     p = rollout_poses(x, y, yaw, np.array([v]), np.array([w]), np.array([t]))[0, 0]

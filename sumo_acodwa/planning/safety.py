@@ -9,11 +9,13 @@ longest).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from sumo_acodwa.config import DWAConfig, VehicleConfig
 from sumo_acodwa.geometry import ShapeSet
-from sumo_acodwa.planning import dwa
+from sumo_acodwa.planning import dwa, oncoming
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.world import Snapshot
 
@@ -71,28 +73,130 @@ def emergency(ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.nd
     and steering away can. On a road with lanes, among the arcs that touch nothing the car
     prefers one that stops with its whole body in lanes of its own direction: a car stopped
     over the oncoming lane blocks the traffic it is meant to let by.
+
+    The arcs are the window's curvatures, held while braking. A car turning hard has only
+    arcs that keep turning that way (the window spans one period's yaw acceleration), and
+    braking along any of them can carry it across the oncoming lanes: where none of them
+    touches nothing and stops in its own lanes, the car also weighs stops that steer while
+    braking (:func:`dwa.steering_stops`, to every curvature it can take), and takes the one
+    that touches nothing and ends least deep over the oncoming lanes (:func:`_steered_stop`).
     """
     ego = snap.ego
     vb, wb = dwa.braking_command(ego.v, ego.w, veh, snap.dt)
     if ego.v < 1e-3:
         return vb, wb
     curv = np.unique(np.concatenate([[ego.w / ego.v], np.unique(ev.w) / ego.v]))
-    fp, sp = dwa.footprint_points(ego.length, ego.width, cfg.footprint_spacing_m)
     poses = dwa.braking_rollouts(ego.x, ego.y, ego.yaw, ego.v, curv, ev.t, veh)
-    clear = dwa.static_clearance(field, poses, ego.length, ego.width, fp, sp, 0.0, 0.0)
-    if moving.n:
-        clear = np.minimum(clear, dwa.moving_clearance(moving, mdims, poses, ev.t, ego.length, ego.width,
-                                                       cfg.clearance_cap_m))
-    bad = clear <= 0.0
-    t_hit = np.where(bad.any(axis=1), ev.t[np.argmax(bad, axis=1)], np.inf)
+    t_hit = _first_touch(poses, ev.t, snap, moving, mdims, field, cfg)
     cur = int(np.argmin(np.abs(curv - ego.w / ego.v)))
     best = cur if t_hit[cur] >= t_hit.max() else int(np.argmax(t_hit))
-    if snap.lanes is not None and np.isinf(t_hit[best]):
-        best = _own_lane_stop(snap, poses, t_hit, curv, best)
-    w = float(curv[best] * vb)
+    k_best = float(curv[best])
+    if snap.lanes is not None:
+        if np.isinf(t_hit[best]):
+            best = _own_lane_stop(snap, poses, t_hit, curv, best)
+            k_best = float(curv[best])
+        end = poses[best, -1]
+        if not (np.isinf(t_hit[best]) and not snap.lanes.sides_opposed(end[:2], end[2], 0.5 * ego.width)):
+            k_best = _steered_stop(snap, veh, ev.t, moving, field, k_best, bool(np.isinf(t_hit[best])))
+    w = float(k_best * vb)
     lo = max(-veh.w_max_radps, ego.w - veh.dw_max_radps2 * snap.dt)
     hi = min(veh.w_max_radps, ego.w + veh.dw_max_radps2 * snap.dt)
     return vb, min(max(w, lo), hi)
+
+
+#: target curvatures of the steering stops, as fractions of the largest the car can take
+STEER_FRACTIONS = np.linspace(-1.0, 1.0, 17)
+#: a stop no deeper than this [m] over the oncoming lanes counts as in the car's own lanes
+OWN_LANE_SLACK_M = 0.05
+
+
+def _first_touch(poses: np.ndarray, t: np.ndarray, snap: Snapshot, moving: ShapeSet, mdims: np.ndarray,
+                 field: ClearanceField, cfg: DWAConfig) -> np.ndarray:
+    """The time [s] each braking rollout ``poses (K, S, 3)`` at ``t (S,)`` first touches an obstacle (inf: never)."""
+    ego = snap.ego
+    fp, sp = dwa.footprint_points(ego.length, ego.width, cfg.footprint_spacing_m)
+    clear = dwa.static_clearance(field, poses, ego.length, ego.width, fp, sp, 0.0, 0.0)
+    if moving.n:
+        clear = np.minimum(clear, dwa.moving_clearance(moving, mdims, poses, t, ego.length, ego.width,
+                                                       cfg.clearance_cap_m))
+    bad = clear <= 0.0
+    return np.where(bad.any(axis=1), t[np.argmax(bad, axis=1)], np.inf)
+
+
+def _steered_stop(snap: Snapshot, veh: VehicleConfig, t: np.ndarray, moving: ShapeSet, field: ClearanceField,
+                  k_arc: float, arc_free: bool) -> float:
+    """The target curvature of the steering stop to brake along instead of the arc of curvature ``k_arc``
+    (``arc_free``: that arc touches nothing): among the stops that touch nothing, the one whose body ends least
+    deep over the oncoming lanes (within :data:`OWN_LANE_SLACK_M`, the one nearest ``k_arc``), if it ends less
+    deep than the arc's; ``k_arc`` when none does better."""
+    assert snap.lanes is not None
+    ego = snap.ego
+    if veh.curvature_limit:
+        k_max = math.tan(veh.max_steer_rad) / veh.wheelbase_m
+    else:
+        k_max = veh.w_max_radps / max(ego.v, 1e-3)
+    k = np.append(STEER_FRACTIONS * k_max, k_arc)
+    poses = dwa.steering_stops(ego.x, ego.y, ego.yaw, ego.v, ego.w, k, t, veh)
+    free = ~_touches(poses, t, snap, moving, field)
+    if not free[:-1].any():
+        return k_arc
+    depth = _depth_over(snap, poses[:, -1])
+    depth = np.where(depth <= OWN_LANE_SLACK_M, 0.0, depth)
+    arc_depth = depth[-1] if arc_free else math.inf
+    cand = np.flatnonzero(free[:-1])
+    least = float(depth[cand].min())
+    if least >= arc_depth:
+        return k_arc
+    pick = cand[depth[cand] <= least + 1e-9]
+    return float(k[pick[np.argmin(np.abs(k[pick] - k_arc))]])
+
+
+#: the steering stops keep this much [m] more than contact from every obstacle (exact geometry)
+STOP_MARGIN_M = 0.1
+#: spacing [m] of the points round the body at which the steering stops read the clearance field
+EDGE_SPACING_M = 0.2
+
+
+def _touches(poses: np.ndarray, t: np.ndarray, snap: Snapshot, moving: ShapeSet, field: ClearanceField) -> np.ndarray:
+    """Whether each stop ``poses (K, S, 3)`` at ``t (S,)`` comes within :data:`STOP_MARGIN_M` of a static
+    obstacle, of the road's edge, or of a moving obstacle where it is predicted at that time: exact rectangles,
+    as :func:`verify`'s, and the clearance field at points :data:`EDGE_SPACING_M` apart round the body (a line
+    of the road edge through the body passes that close to one of them)."""
+    ego = snap.ego
+    flat = poses.reshape(-1, 3)
+    tt = np.broadcast_to(t, poses.shape[:2]).reshape(-1)
+    L, W = ego.length + 2.0 * STOP_MARGIN_M, ego.width + 2.0 * STOP_MARGIN_M
+    reach = float(np.hypot(flat[:, 0] - ego.x, flat[:, 1] - ego.y).max()) + ego.length + 2.0
+    static = snap.static.subset(snap.static.near((ego.x, ego.y), reach)) if snap.static.n else snap.static
+    hit = np.zeros(len(flat), bool)
+    if static.n:
+        hit |= static.rect_overlaps(flat, L, W).any(axis=1)
+    if moving.n:
+        hit |= moving.rect_overlaps(flat, L, W, t=tt).any(axis=1)
+    fp, _ = dwa.footprint_points(ego.length, ego.width, EDGE_SPACING_M)
+    c, s = np.cos(flat[:, 2])[:, None], np.sin(flat[:, 2])[:, None]
+    px = flat[:, 0:1] + c * fp[None, :, 0] - s * fp[None, :, 1]
+    py = flat[:, 1:2] + s * fp[None, :, 0] + c * fp[None, :, 1]
+    hit |= field.lookup_xy(px, py).min(axis=1) < STOP_MARGIN_M
+    return np.asarray(hit.reshape(poses.shape[:2]).any(axis=1))
+
+
+def _depth_over(snap: Snapshot, end: np.ndarray) -> np.ndarray:
+    """How deep [m] the car's body at poses ``end (K, 3)`` lies over lanes against the direction of the lane
+    it drives in now: the deepest of its corners and side midpoints (:func:`oncoming.depth_beyond_divide` of
+    each point, with the direction of the car's lane)."""
+    assert snap.lanes is not None
+    ego = snap.ego
+    d, _ = snap.lanes.cells_at(np.array([[ego.x, ego.y]]))
+    heading = float(d[0]) if np.isfinite(d[0]) else ego.yaw
+    hl, hw = 0.5 * ego.length, 0.5 * ego.width
+    a = np.array([[hl, hw], [hl, -hw], [0.0, hw], [0.0, -hw], [-hl, hw], [-hl, -hw]])      # (P, 2) body frame
+    c, s = np.cos(end[:, 2]), np.sin(end[:, 2])
+    px = end[:, None, 0] + c[:, None] * a[None, :, 0] - s[:, None] * a[None, :, 1]
+    py = end[:, None, 1] + s[:, None] * a[None, :, 0] + c[:, None] * a[None, :, 1]
+    pts = np.stack([px, py], -1).reshape(-1, 2)
+    _, deep = oncoming.depth_beyond_divide(snap.lanes, pts, np.full(len(pts), heading), 0.0)
+    return np.nan_to_num(deep, nan=0.0).reshape(len(end), -1).max(axis=1)
 
 
 def _own_lane_stop(snap: Snapshot, poses: np.ndarray, t_hit: np.ndarray, curv: np.ndarray, best: int) -> int:
