@@ -79,7 +79,10 @@ def emergency(ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.nd
     braking along any of them can carry it across the oncoming lanes: where none of them
     touches nothing and stops in its own lanes, the car also weighs stops that steer while
     braking (:func:`dwa.steering_stops`, to every curvature it can take), and takes the one
-    that touches nothing and ends least deep over the oncoming lanes (:func:`_steered_stop`).
+    that touches nothing and ends least deep over the oncoming lanes (:func:`_steered_stop`):
+    where every arc touches something, or where the free one stops over the oncoming lanes with
+    traffic about. With nothing moving near, a car stopping over the centre line in a pass blocks
+    no one, and steering it back would only bring it nearer the parked cars it passes.
     """
     ego = snap.ego
     vb, wb = dwa.braking_command(ego.v, ego.w, veh, snap.dt)
@@ -96,8 +99,9 @@ def emergency(ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.nd
             best = _own_lane_stop(snap, poses, t_hit, curv, best)
             k_best = float(curv[best])
         end = poses[best, -1]
-        if not (np.isinf(t_hit[best]) and not snap.lanes.sides_opposed(end[:2], end[2], 0.5 * ego.width)):
-            k_best = _steered_stop(snap, veh, ev.t, moving, field, k_best, bool(np.isinf(t_hit[best])))
+        free = bool(np.isinf(t_hit[best]))
+        if not free or (moving.n and snap.lanes.sides_opposed(end[:2], end[2], 0.5 * ego.width)):
+            k_best = _steered_stop(snap, veh, ev.t, moving, field, k_best, free)
     w = float(k_best * vb)
     lo = max(-veh.w_max_radps, ego.w - veh.dw_max_radps2 * snap.dt)
     hi = min(veh.w_max_radps, ego.w + veh.dw_max_radps2 * snap.dt)
