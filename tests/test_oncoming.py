@@ -463,3 +463,30 @@ def test_the_defaults_keep_to_the_own_lane_and_free_lanes_turns_both_off():
     cfg = load_config(Path(__file__).resolve().parents[1] / "examples" / "free_lanes.toml")
     assert not cfg.traffic.gap_acceptance and cfg.planner.lane_body_cost == 0.0
     assert Config().traffic.gap_acceptance and Config().planner.lane_body_cost == 2.0
+
+
+def test_a_car_held_far_before_the_line_aims_along_its_route_not_at_the_line():
+    """Held for a pass 40 m on, the car aims at its route's own look-ahead point: aimed at the line, it cut
+    the route's lane change round cones in its lane and met the cones' taper head on (field 79005); within
+    the look-ahead of the line it aims at the line."""
+    from sumo_acodwa.planning.clearance_field import ClearanceField
+    lanes, route = street_lanes(), swerve_route()
+    area = DrivableArea.from_lanes([([(0.0, -1.6), (200.0, -1.6)], LANE_W), ([(200.0, 1.6), (0.0, 1.6)], LANE_W)])
+    field = ClearanceField.build(area, ShapeSet.empty(), 0.1, 3.2)
+    st = stretches(route, lanes, HW - 0.3, 0.0, 200.0, 12.0)[0]
+    oncoming = ShapeSet.from_shapes([car("onc", st.s_out + 40.0, 1.6, 13.9)])
+    keeper = GapKeeper(CFG)
+    s_ego = st.s_in - 40.0
+    ego = EgoState(s_ego, -1.6, 0.0, 5.0, 0.0)
+    parked = ShapeSet.from_shapes([Rect(75.0, -1.6, 0.0, L, 1.8, id="parked", kind="vehicle")])
+    snap = Snapshot(0.0, ego, parked, oncoming, area, (190.0, -1.6), lanes=lanes)
+    ahead = route.point_at(s_ego + 10.0)
+    _, target = keeper.step(snap, route, s_ego, ahead, field, 0.5)
+    assert keeper.decision is not None and keeper.decision.wait
+    assert keeper.hold_s() - 1.0 > s_ego + 10.0            # the line lies beyond the look-ahead point
+    assert target == pytest.approx(ahead)
+    # the look-ahead point beyond the line: the line's point instead
+    line_s = keeper.hold_s()
+    _, target = keeper.step(snap, route, s_ego, route.point_at(line_s + 5.0), field, 0.5)
+    assert keeper.decision.wait and keeper.hold_s() == pytest.approx(line_s)
+    assert target == pytest.approx(route.point_at(line_s - 1.0))

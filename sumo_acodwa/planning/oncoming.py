@@ -1185,7 +1185,13 @@ class GapKeeper:
                 target = self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + aim,
                                           0.5 * ego.width)
             else:
-                target = route.point_at(max(self.hold_s() - 1.0, s_ego))
+                # the route's own look-ahead point, no farther than the line: aimed at a line 40 m on, the car
+                # cut the route's lane change round cones in its lane and met the cones' taper head on
+                # (field 79005)
+                s_line = max(self.hold_s() - 1.0, s_ego)
+                reach = math.hypot(target[0] - ego.x, target[1] - ego.y) + 10.0
+                if route.project(target, s_ego, max(reach, 30.0))[0] > s_line:
+                    target = route.point_at(s_line)
         elif self._tucking and self._next is not None:
             # past the row, the next one's gap not there: back into the own lane between the two, stopping
             # before the next wait line (the line itself once the body is wholly in the own lane)
