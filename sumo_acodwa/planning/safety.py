@@ -140,6 +140,9 @@ def _steered_stop(snap: Snapshot, veh: VehicleConfig, t: np.ndarray, moving: Sha
     else:
         k_max = veh.w_max_radps / max(ego.v, 1e-3)
     k = np.append(STEER_FRACTIONS * k_max, k_arc)
+    stop = float(dwa.stop_time(np.array(ego.v), np.array(ego.w), veh))
+    if stop > t[-1]:
+        t = np.append(t, stop)            # to the stand, where the depth over the oncoming lanes is read
     poses = dwa.steering_stops(ego.x, ego.y, ego.yaw, ego.v, ego.w, k, t, veh)
     free = ~_touches(poses, t, snap, moving, field)
     if not free[:-1].any():
