@@ -105,6 +105,22 @@ def test_an_oncoming_car_too_near_makes_the_ego_wait_a_far_one_does_not():
     assert decide(st, route, queue, ego_s, 0.0, L, 13.89, CFG).blocker == "queued"
 
 
+def test_a_car_a_pass_was_aborted_for_closes_the_gap_until_it_has_gone_by():
+    """A car the ego aborted a pass for, braked by the ego's body and driving on at 3 m/s 90 m off, is timed
+    far off at that speed (the gap looks open); held for (``hold_for``), it closes the gap until its rear has
+    passed the ego's rear (field 77012: the ego went again, turned out, and stood 110 s over the line)."""
+    route = swerve_route()
+    st = stretches(route, street_lanes(), HW, 0.0, 200.0, 12.0)[0]
+    ego_s = st.s_in - 5.0
+    slow = ShapeSet.from_shapes([car("onc", st.s_out + 90.0, 1.6, 3.0)])
+    assert not decide(st, route, slow, ego_s, 0.0, L, 13.89, CFG).wait
+    held = decide(st, route, slow, ego_s, 0.0, L, 13.89, CFG, hold_for=frozenset({"onc"}))
+    assert held.wait and held.blocker == "onc"
+    # once its rear is behind the ego's rear it no longer counts, held for or not
+    passed = ShapeSet.from_shapes([car("onc", ego_s - 10.0, 1.6, 13.9)])
+    assert not decide(st, route, passed, ego_s, 0.0, L, 13.89, CFG, hold_for=frozenset({"onc"})).wait
+
+
 def two_lane_street(length: float = 200.0) -> LaneMap:
     """Two eastbound lanes (the ego's) centred on y = -1.6 and -4.8, two westbound on +1.6 and +4.8."""
     lanes = [([(0.0, y), (length, y)], LANE_W, True) for y in (-1.6, -4.8)]

@@ -537,7 +537,8 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
            v_limit: float, cfg: TrafficConfig, margin_s: float | None = None, sight_m: float = math.inf,
            lanes: LaneMap | None = None, half_width: float = 0.0,
            narrow: Sequence[tuple[float, float]] = (), swing: tuple[float, float] | None = None,
-           gone_by: bool = False, run_up: bool = False, let_go: frozenset[str] = frozenset()) -> GapDecision:
+           gone_by: bool = False, run_up: bool = False, let_go: frozenset[str] = frozenset(),
+           hold_for: frozenset[str] = frozenset()) -> GapDecision:
     """Whether the ego, at arc length ``s_ego`` [m] and speed ``v_ego`` [m/s], must wait before
     ``stretch`` for the vehicles of ``traffic`` (module doc); ``margin_s`` [s] the time kept to the
     first oncoming vehicle (default ``cfg.gap_margin_s``); ``sight_m`` [m]: how far along the road
@@ -555,7 +556,11 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
     vehicles already counted as gone by for this stretch do not count again (the wall keeps the body off their lane
     until each has passed the ego's front; counted again, the decision flipped to wait and back while the car
     rolled at 1.6 m/s: field 81012), but the pass is timed that much later where one's rear will pass the ego's
-    front, closing at its speed and the ego's, after the body was timed to near its lane.
+    front, closing at its speed and the ego's, after the body was timed to near its lane. ``hold_for``: vehicles
+    that close the gap whenever they count at all, until their rear has gone by the ego's rear: those a pass of this
+    stretch was aborted for. Braked by the ego's body in their lane, they drive on slowly at first; timed at that
+    speed, the car went again into the gap it had just left, turned out, and stood there 110 s with the oncoming
+    cars passing 0.33 m off its corner (field 77012).
 
     The room an oncoming vehicle is left is counted from where the ego's body is back in its own lane:
     ``cfg.return_s`` after the route's end of the pass, that much farther at the speed the pass ends at
@@ -620,6 +625,9 @@ def decide(stretch: Stretch, route: Route, traffic: ShapeSet, s_ego: float, v_eg
         if cos_k[k] > ONCOMING_COS:
             continue   # driving with the ego, or across
         u = float(-cos_k[k] * speed[k])   # its speed towards the ego along the road
+        if str(traffic.ids[k]) in hold_for:
+            worst, who = -math.inf, str(traffic.ids[k])
+            break
         if str(traffic.ids[k]) in let_go:
             # let go past as gone by: the wall keeps the body off its lane until its rear has passed the ego's
             # front, so the swing-out, timed from t_sw, waits for that
@@ -862,6 +870,7 @@ class GapKeeper:
         #: how often a pass was aborted so far
         self.aborts = 0
         self._aborted: Stretch | None = None  # the stretch of the last aborted pass, until it is passed
+        self._abort_for: set[str] = set()     # the vehicles its passes were aborted for (decide's hold_for)
         self._line_min = -math.inf            # after an abort the wait line stands no nearer than this [m]
         #: held with its body not wholly in its own lane: the stretch and the line [m] at its blockage
         self._straighten: tuple[Stretch, float] | None = None
@@ -932,6 +941,7 @@ class GapKeeper:
         aborted = st.same(self._aborted)
         if not aborted:
             self._aborted, self._line_min = None, -math.inf
+            self._abort_for = set()
         if st.same(self._committed):
             look_next()
             return None
@@ -955,7 +965,8 @@ class GapKeeper:
                      margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
                      half_width=half_width, narrow=self._narrow_parts(route, lanes, static, st, ego_length, half_width),
                      swing=self.swing_out(route, static, st, s_ego, half_width),
-                     gone_by=clear, run_up=own and not aborted, let_go=let_go)
+                     gone_by=clear, run_up=own and not aborted, let_go=let_go,
+                     hold_for=frozenset(self._abort_for) if aborted else frozenset())
         if not dec.wait:
             self.gone.update(dec.gone)
             self._let_go.update(dec.gone)
@@ -1177,21 +1188,7 @@ class GapKeeper:
                 # kerb and stalled there (field 91026)
                 cap = min(cap, max(TUCK_MPS, ego.v - STRAIGHTEN_BRAKE_MPS))
             snap = replace(snap, speed_limit_mps=min(snap.speed_limit_mps, cap))
-            if self.cfg.row_by_row or self._straighten is not None:
-                # between two rows, or back from the last pass not yet straight in its lane: aim at its own lane
-                # ahead, farther when fast (6 m ahead at 11 m/s it turned 25 deg towards the kerb and stalled
-                # there: field 91026)
-                aim = WAIT_AIM_M if self._straighten is None else max(WAIT_AIM_M, STRAIGHTEN_AIM_S * max(ego.v, 0.0))
-                target = self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + aim,
-                                          0.5 * ego.width)
-            else:
-                # the route's own look-ahead point, no farther than the line: aimed at a line 40 m on, the car
-                # cut the route's lane change round cones in its lane and met the cones' taper head on
-                # (field 79005)
-                s_line = max(self.hold_s() - 1.0, s_ego)
-                reach = math.hypot(target[0] - ego.x, target[1] - ego.y) + 10.0
-                if route.project(target, s_ego, max(reach, 30.0))[0] > s_line:
-                    target = route.point_at(s_line)
+            target = self._held_target(snap, route, s_ego, target)
         elif self._tucking and self._next is not None:
             # past the row, the next one's gap not there: back into the own lane between the two, stopping
             # before the next wait line (the line itself once the body is wholly in the own lane)
@@ -1209,6 +1206,24 @@ class GapKeeper:
         elif self.current is not None and s_ego >= self.current.s_in - 2.0 * ego.length:
             target = pass_target(route, s_ego, target, (ego.x, ego.y), field, need_m)
         return snap, target
+
+    def _held_target(self, snap: Snapshot, route: Route, s_ego: float, target: tuple[float, float]) -> tuple[float, float]:
+        """The look-ahead point of a car held for a pass (``target``: the route follower's)."""
+        ego = snap.ego
+        if self.cfg.row_by_row or self._straighten is not None:
+            # between two rows, or back from the last pass not yet straight in its lane: aim at its own lane
+            # ahead, farther when fast (6 m ahead at 11 m/s it turned 25 deg towards the kerb and stalled
+            # there: field 91026)
+            aim = WAIT_AIM_M if self._straighten is None else max(WAIT_AIM_M, STRAIGHTEN_AIM_S * max(ego.v, 0.0))
+            front = s_ego + 0.5 * ego.length
+            return self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + aim, 0.5 * ego.width)
+        # the route's own look-ahead point, no farther than the line: aimed at a line 40 m on, the car cut the
+        # route's lane change round cones in its lane and met the cones' taper head on (field 79005)
+        s_line = max(self.hold_s() - 1.0, s_ego)
+        reach = math.hypot(target[0] - ego.x, target[1] - ego.y) + 10.0
+        if route.project(target, s_ego, max(reach, 30.0))[0] > s_line:
+            return route.point_at(s_line)
+        return target
 
     def _with_gone_wall(self, snap: Snapshot, route: Route, s_ego: float) -> tuple[Snapshot, bool]:
         """``snap`` with :meth:`_gone_wall` among its virtual obstacles, and whether there is one."""
@@ -1308,6 +1323,9 @@ class GapKeeper:
                 route, lanes, field, static, traffic, stand, s_ego + d, s_block - ABORT_GAP_M, back_mps, k_max) is None:
             return False
         self.abort, self.aborts = dec.blocker, self.aborts + 1
+        if not st.same(self._aborted):
+            self._abort_for = set()
+        self._abort_for.add(dec.blocker)
         self._aborted, self._committed, self.decision = st, None, dec
         self._abort_line = s_ego + 0.5 * ego.length + ABORT_LINE_M + d
         return True
