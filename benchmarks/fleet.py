@@ -44,13 +44,17 @@ every ego has planned its first route (the drivable areas, lane maps, first ACO 
   number of times an ego's field took a tile the pool held instead of adding its own, and the largest
   difference of such a tile from the ego's own values); empty for a checkout without it;
 - ``ends``: how the egos' episodes stand at the end, ``contacts``: ``ego:what it touched`` of those
-  that ended on a contact (exact geometry).
+  that ended on a contact (exact geometry);
+- ``poses``: a digest of every measured ego step's pose, speed and command (steps.csv's ``x_m``, ``y_m``,
+  ``yaw_rad``, ``speed_mps``, ``cmd_x_m``, ``cmd_y_m``, by ego and time): two checkouts with the same
+  digest drove the same run, step for step (a speed-up that keeps the decisions keeps it).
 """
 
 from __future__ import annotations
 
 import argparse
 import cProfile
+import hashlib
 import json
 import math
 import random
@@ -179,6 +183,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
     driving: list[int] = []
     agent_s = sumo_s = 0.0
     seen = {id(a): len(a.stats.compute_ms) + len(a.stats.replan_ms) for a in all_agents()}
+    digest = hashlib.sha1()
     declined0 = _declined(all_agents())
     if prof is not None and profile_setup:
         prof.disable()
@@ -200,6 +205,9 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
             if a.last_row is not None and len(a.stats.compute_ms) + len(a.stats.replan_ms) > seen.get(id(a), 0):
                 compute.append(float(a.last_row["compute_ms"]))
                 cruised += a.last_row.get("recovery") == "cruise"
+                r = a.last_row
+                digest.update(repr((a.ego_id, r.get("time_s"), r.get("x_m"), r.get("y_m"), r.get("yaw_rad"),
+                                    r.get("speed_mps"), r.get("cmd_x_m"), r.get("cmd_y_m"))).encode())
                 seen[id(a)] = len(a.stats.compute_ms) + len(a.stats.replan_ms)
     wall, cpu = time.perf_counter() - t1, time.process_time() - c1
     declined = {k: v - declined0.get(k, 0) for k, v in _declined(all_agents()).items()}
@@ -226,12 +234,12 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
                 declined=", ".join(f"{k} {v}" for k, v in sorted(declined.items(), key=lambda kv: -kv[1])[:3] if v),
                 agent_ms=round(1e3 * agent_s / steps, 1), sumo_ms=round(1e3 * sumo_s / steps, 1),
                 rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024), edge_tiles=edge_tiles, ends=ends,
-                contacts=" ".join(hits))
+                contacts=" ".join(hits), poses=digest.hexdigest()[:10])
 
 
 COLUMNS = ("n", "mode", "setup_s", "setup_cpu_s", "sim_s", "wall_s", "rtf", "rtf_cpu", "egos", "mean_ms", "p99_ms", "max_ms", "cruise_pct",
            "declined", "agent_ms",
-           "sumo_ms", "rss_mb", "edge_tiles", "ends", "contacts")
+           "sumo_ms", "rss_mb", "edge_tiles", "ends", "contacts", "poses")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -289,3 +289,33 @@ def test_an_emergency_stop_prefers_to_end_with_the_body_in_the_own_lane():
         stop = dwa.braking_rollouts(ego.x, ego.y, ego.yaw, ego.v, np.array([w / v if v else 0.0]),
                                     np.linspace(0.0, 3.0, 31), cfg.vehicle)[0, -1]
         assert not lm.sides_opposed(stop[None, :2], stop[2], 0.9).any()
+
+
+def test_directions_are_read_in_one_compiled_pass_with_the_values_of_the_cells():
+    """``LaneMap.directions_at`` (the compiled read ``sides_opposed`` uses) gives ``cells_at``'s direction bit
+    for bit, on a tiled map and its dense copy, at points on the lanes, beside them, off the grid and on the
+    cells' borders; and ``sides_opposed`` stays the test of each side against the lane read there."""
+    lanes = two_way(40.0) + [([(20.0, -8.0), (20.0, 8.0)], LANE_W, False)]   # a crossing street
+    tiled = LaneMap.covering(lanes, (-5.0, -9.0, 45.0, 9.0), 0.1)
+    assert tiled.tiles is not None
+    dense = LaneMap(tiled.spec, *tiled.dense())
+    assert dense.tiles is None
+    rng = np.random.default_rng(3)
+    pts = np.column_stack([rng.uniform(-8.0, 48.0, 20000), rng.uniform(-12.0, 12.0, 20000)])
+    pts[:2000] = np.round(pts[:2000], 1)           # on the cells' borders
+    pts[2000:2010] = [[np.nan, 0.0], [-5.0, -9.0], [45.0, 9.0], [-5.0 - 1e-12, 0.0], [1e9, 0.0],
+                      [-1e9, 0.0], [0.0, np.inf], [10.0, -1.75], [20.0, 0.0], [44.9999, 8.9999]]
+    for lm in (tiled, dense):
+        d_ref, _ = lm.cells_at(pts)
+        d = lm.directions_at(pts.reshape(100, 200, 2))
+        assert d.shape == (100, 200)
+        assert np.array_equal(d.reshape(-1), d_ref, equal_nan=True)
+        assert np.isfinite(d_ref).sum() > 3000 and np.isnan(d_ref).sum() > 3000
+    h = rng.uniform(-math.pi, math.pi, len(pts))
+    n = np.column_stack([-np.sin(h), np.cos(h)]) * 0.9
+    ref = np.zeros(len(pts), bool)
+    for side in (pts + n, pts - n):
+        d_side, _ = tiled.cells_at(side)
+        with np.errstate(invalid="ignore"):
+            ref |= np.isfinite(d_side) & (np.cos(h - d_side) < -0.3)
+    assert np.array_equal(tiled.sides_opposed(pts, h, 0.9), ref) and 1000 < ref.sum() < len(pts) - 1000

@@ -55,8 +55,10 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from sumo_acodwa.errors import InputError
+from sumo_acodwa.jit import kernel
 from sumo_acodwa.planning.raster import (
     TILE,
+    TILE_CELLS,
     TILE_MASK,
     TILE_SHIFT,
     GridSpec,
@@ -348,19 +350,38 @@ class LaneMap:
         """Whether a car at ``xy (..., 2)`` heading ``heading`` has a side (``half_width`` [m] left or right
         of its centre) on a lane against that heading (bool; False off the lanes)."""
         xy = np.asarray(xy, float)
-        h = np.broadcast_to(np.asarray(heading, float), xy.shape[:-1])
-        nx, ny = -np.sin(h) * float(half_width), np.cos(h) * float(half_width)
-        n = np.stack([nx, ny], -1)
-        ok, k = self._cells(np.stack([xy + n, xy - n]))   # left, right: one read, without the route state
-        d = np.where(ok, self._dir(k), np.nan)
-        with np.errstate(invalid="ignore"):
-            opp = np.isfinite(d) & (np.cos(h - d) < WRONG_WAY_COS)
-        return opp[0] | opp[1]
+        shape = xy.shape[:-1]
+        h = np.ascontiguousarray(np.broadcast_to(np.asarray(heading, float), shape)).reshape(-1)
+        sp = self.spec
+        tiles = self.tiles.reshape(-1) if self.tiles is not None else _NO_TILES
+        opp = _sides_opposed(np.ascontiguousarray(xy.reshape(-1, 2)), np.cos(h), np.sin(h), float(half_width), float(sp.x0),
+                             float(sp.y0), float(sp.cell), int(sp.nx), int(sp.ny), tiles, self.tiles is not None,
+                             self.dir_codes.reshape(-1), self._heading_cos_sin(), WRONG_WAY_COS)
+        return opp.reshape(shape)
+
+    def _heading_cos_sin(self) -> np.ndarray:
+        """``(H + 1, 2)``: the cosine and sine of each of :attr:`headings` (NaN for code 0), made once a map."""
+        cs = self.__dict__.get("_cos_sin")
+        if cs is None:
+            cs = np.ascontiguousarray(np.column_stack([np.cos(self.headings), np.sin(self.headings)]))
+            object.__setattr__(self, "_cos_sin", cs)
+        return cs
+
+    def directions_at(self, xy: np.ndarray) -> np.ndarray:
+        """The lane direction [rad] at world points ``xy (..., 2)`` (the cell holding each; NaN off the
+        lanes or the grid): :meth:`cells_at`'s direction, read in one compiled pass (the same values)."""
+        xy = np.asarray(xy, float)
+        flat = np.ascontiguousarray(xy.reshape(-1, 2))
+        sp = self.spec
+        tiles = self.tiles.reshape(-1) if self.tiles is not None else _NO_TILES
+        out = _directions_at(flat, float(sp.x0), float(sp.y0), float(sp.cell), int(sp.nx), int(sp.ny),
+                             tiles, self.tiles is not None, self.dir_codes.reshape(-1), self.headings)
+        return out.reshape(xy.shape[:-1])
 
     def wrong_way(self, xy: np.ndarray, heading: np.ndarray | float) -> np.ndarray:
         """Whether moving with ``heading`` at points ``(..., 2)`` is against the lane there (bool; the route
         state plays no part)."""
-        d, _ = self.cells_at(np.asarray(xy, float))
+        d = self.directions_at(xy)
         with np.errstate(invalid="ignore"):
             return np.isfinite(d) & (np.cos(np.asarray(heading, float) - d) < WRONG_WAY_COS)
 
@@ -443,6 +464,61 @@ class LaneMap:
         return (self.headings[self.dir_codes.reshape(-1)],
                 np.ascontiguousarray(self.on_route.reshape(-1)),
                 np.ascontiguousarray(slack.reshape(-1)), t.geometry)
+
+
+#: the tile index :func:`_directions_at` is given for a dense map
+_NO_TILES = np.zeros(1, np.int64)
+
+
+@kernel
+def _flat_cell(x: float, y: float, x0: float, y0: float, cell: float, nx: int, ny: int, tiles: np.ndarray,
+               tiled: bool) -> int:
+    """The index into a lane map's flat arrays of the cell holding ``(x, y)``, -1 off the grid: the cell as
+    ``GridSpec.to_cell`` finds it (the floor of the offset over the cell), its index as
+    :func:`~sumo_acodwa.planning.raster.tile_cells` gives it (``tiled``) or the dense array's."""
+    fc = np.floor((x - x0) / cell)
+    fr = np.floor((y - y0) / cell)
+    if not (fc >= 0.0 and fr >= 0.0 and fc < nx and fr < ny):
+        return -1
+    c, r = int(fc), int(fr)
+    if not tiled:
+        return r * nx + c
+    ntx = (nx + TILE_MASK) >> TILE_SHIFT
+    return tiles[(r >> TILE_SHIFT) * ntx + (c >> TILE_SHIFT)] * TILE_CELLS + ((r & TILE_MASK) << TILE_SHIFT) + \
+        (c & TILE_MASK)
+
+
+@kernel
+def _directions_at(xy: np.ndarray, x0: float, y0: float, cell: float, nx: int, ny: int, tiles: np.ndarray,
+                   tiled: bool, codes: np.ndarray, headings: np.ndarray) -> np.ndarray:
+    """:meth:`LaneMap.directions_at` of points ``xy (N, 2)`` (:func:`_flat_cell`); NaN off the grid."""
+    out = np.empty(xy.shape[0])
+    for i in range(xy.shape[0]):
+        k = _flat_cell(xy[i, 0], xy[i, 1], x0, y0, cell, nx, ny, tiles, tiled)
+        out[i] = np.nan if k < 0 else headings[codes[k]]
+    return out
+
+
+@kernel
+def _sides_opposed(xy: np.ndarray, cos_h: np.ndarray, sin_h: np.ndarray, half: float, x0: float, y0: float,
+                   cell: float, nx: int, ny: int, tiles: np.ndarray, tiled: bool, codes: np.ndarray,
+                   cos_sin: np.ndarray, wrong_cos: float) -> np.ndarray:
+    """:meth:`LaneMap.sides_opposed` of points ``xy (N, 2)`` with their headings' cosines and sines: each
+    side's point (``half`` left and right) read as :func:`_directions_at` reads it, against the heading
+    where ``cos(h - d) < wrong_cos``, as ``cos h cos d + sin h sin d`` (``d``'s from the map's table)."""
+    out = np.zeros(xy.shape[0], np.bool_)
+    for i in range(xy.shape[0]):
+        ch, sh = cos_h[i], sin_h[i]
+        for side in (1.0, -1.0):
+            k = _flat_cell(xy[i, 0] - side * sh * half, xy[i, 1] + side * ch * half, x0, y0, cell, nx, ny,
+                           tiles, tiled)
+            if k < 0:
+                continue
+            code = codes[k]
+            if code != 0 and ch * cos_sin[code, 0] + sh * cos_sin[code, 1] < wrong_cos:
+                out[i] = True
+                break
+    return out
 
 
 def _get_direction(self: LaneMap) -> np.ndarray:
