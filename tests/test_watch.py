@@ -51,7 +51,8 @@ def fake_watch(monkeypatch, res: dict, static: set[str] = frozenset(), decel: fl
     monkeypatch.setattr(W, "network_lanes", lambda net: (LANES, boxes))
     vehicle = SimpleNamespace(getContextSubscriptionResults=lambda ego: res, getDecel=lambda vid: decel)
     scene = SimpleNamespace(c=SimpleNamespace(vehicle=vehicle), b=SimpleNamespace(error=RuntimeError), ego_id="ego",
-                            static_vehicles={v: None for v in static}, off_road_stopped=set(), length=4.5, width=1.8)
+                            static_vehicles={v: None for v in static}, off_road_stopped=set(), length=4.5, width=1.8,
+                            context=lambda: res)
     return W.Watch(scene, None)  # type: ignore[arg-type]
 
 

@@ -149,9 +149,7 @@ class Cruise:
         if inp.route_s + reach >= route.length_m:
             return "goal"         # the goal in reach: the stop there is the full controller's
         s = np.arange(inp.route_s, inp.route_s + reach + 1e-9, CORRIDOR_STEP_M)
-        pts = route.points_at(s)
-        ahead = route.points_at(s + 0.5)
-        behind = route.points_at(s - 0.5)
+        pts, ahead, behind = np.split(route.points_at(np.concatenate([s, s + 0.5, s - 0.5])), 3)   # one read
         yaw = np.arctan2(ahead[:, 1] - behind[:, 1], ahead[:, 0] - behind[:, 0])
         poses = np.column_stack([pts, yaw])
         if abs(math.remainder(ego.yaw - float(yaw[0]), math.tau)) > self.cfg.max_heading_error_rad:

@@ -609,6 +609,7 @@ class Scene:
         mine = _COMMANDED.get(id(self.c), {})
         for vid in [v for v, cmd in mine.items() if v == ego_id or cmd.t > now]:
             del mine[vid]
+        self._context: tuple[float, Mapping[str, dict[int, Any]]] | None = None   # (SUMO's time, results)
         self.c.vehicle.subscribeContext(ego_id, CMD_GET_VEHICLE_VARIABLE, context_radius_m, CONTEXT_VARS)
         self.c.vehicle.setSpeedMode(ego_id, SPEED_MODE_NO_CHECKS)
         self.c.vehicle.setLaneChangeMode(ego_id, LANE_CHANGE_MODE_NONE)
@@ -694,9 +695,19 @@ class Scene:
             self._static_cache = ShapeSet.from_shapes(list(self.static_vehicles.values()) + self.fixed)
         return self._static_cache
 
+    def context(self) -> Mapping[str, dict[int, Any]]:
+        """The ego's context subscription results (the vehicles within ``run.context_radius_m``, their
+        :data:`CONTEXT_VARS`), read from SUMO once a simulation step for every reader of this scene (the
+        moving vehicles, the watch): SUMO makes them at its step, so they stay the same until the next
+        (at 100 egos each read converts about 100 vehicles' variables). Not to be changed by the reader."""
+        now = float(self.c.simulation.getTime())
+        if self._context is None or self._context[0] != now:
+            self._context = (now, self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {})
+        return self._context[1]
+
     def moving(self) -> ShapeSet:
         """Vehicles near the ego that are not stopped, with their velocities and paths ahead."""
-        res = dict(self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {})
+        res = dict(self.context())
         self.paths.sync()
         res.update(self._off_lanes(res))
         reversing, braking = self._commanded_motion(res)

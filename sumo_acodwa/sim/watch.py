@@ -135,7 +135,7 @@ class Watch:
         """The step SUMO has just made, with the ego's centre and ENU yaw [rad] and the lane SUMO has it on."""
         sc = self.scene
         entry = self._entry(self._own_lane(lane_id, x, y, yaw))
-        res = sc.c.vehicle.getContextSubscriptionResults(sc.ego_id) or {}
+        res = sc.context()
         skip = sc.static_vehicles.keys() | sc.off_road_stopped
         # only a vehicle that stands or brakes can be either (most steps have none)
         ids = [v for v, w in res.items() if (w[VAR_SPEED] < ia.STOPPED_MPS or w[VAR_ACCELERATION] < 0.0)
