@@ -43,6 +43,7 @@ MODULES = (
     "sumo_acodwa.prediction",
     "sumo_acodwa.geometry",
     "sumo_acodwa.planning.raster",
+    "sumo_acodwa.planning.lanes",
     "sumo_acodwa.planning.clearance_field",
     "sumo_acodwa.planning.paths",
     "sumo_acodwa.planning.astar",

@@ -348,15 +348,19 @@ class LaneMap:
 
     def sides_opposed(self, xy: np.ndarray, heading: np.ndarray | float, half_width: float) -> np.ndarray:
         """Whether a car at ``xy (..., 2)`` heading ``heading`` has a side (``half_width`` [m] left or right
-        of its centre) on a lane against that heading (bool; False off the lanes)."""
+        of its centre) on a lane against that heading (bool; False off the lanes): the cell holding each side's
+        point as :meth:`cells_at` finds it, its direction ``d`` against the heading where ``cos(h - d) <
+        WRONG_WAY_COS``, read in one compiled pass (:func:`_sides_opposed`; the escape's lane bar of every DWA
+        window and the gap keeper's stretches ask it for thousands of points a step)."""
         xy = np.asarray(xy, float)
         shape = xy.shape[:-1]
         h = np.ascontiguousarray(np.broadcast_to(np.asarray(heading, float), shape)).reshape(-1)
         sp = self.spec
         tiles = self.tiles.reshape(-1) if self.tiles is not None else _NO_TILES
-        opp = _sides_opposed(np.ascontiguousarray(xy.reshape(-1, 2)), np.cos(h), np.sin(h), float(half_width), float(sp.x0),
-                             float(sp.y0), float(sp.cell), int(sp.nx), int(sp.ny), tiles, self.tiles is not None,
-                             self.dir_codes.reshape(-1), self._heading_cos_sin(), WRONG_WAY_COS)
+        opp = _sides_opposed(np.ascontiguousarray(xy.reshape(-1, 2)), np.cos(h), np.sin(h), float(half_width),
+                             float(sp.x0), float(sp.y0), float(sp.cell), int(sp.nx), int(sp.ny), tiles,
+                             self.tiles is not None, self.dir_codes.reshape(-1), self._heading_cos_sin(),
+                             WRONG_WAY_COS)
         return opp.reshape(shape)
 
     def _heading_cos_sin(self) -> np.ndarray:
@@ -534,6 +538,7 @@ def _set_direction(self: LaneMap, value: np.ndarray) -> None:
     codes[finite] = inverse.reshape(-1) + 1
     object.__setattr__(self, "_dir_codes", codes)
     object.__setattr__(self, "_headings", np.concatenate([[np.nan], bits.view(np.float64)]))
+    self.__dict__.pop("_cos_sin", None)      # LaneMap._heading_cos_sin's table of the headings before
 
 
 # ``direction`` is a dataclass field (the constructor's argument) held through this property's codes
