@@ -29,8 +29,9 @@ every ego has planned its first route (the drivable areas, lane maps, first ACO 
 ``--sim-s`` simulated seconds of driving, in which are measured
 
 - ``rtf``: simulated seconds per wall second of the whole loop (the egos' steps and SUMO's);
-  ``rtf_cpu``: per second of the process's CPU time (all its threads), and ``setup_cpu_s`` the
-  setup's: on a machine other jobs share, these move less with their load than the wall times;
+  ``rtf_cpu``: per second of the process's CPU time (all its threads), ``cpu_s`` that CPU time [s]
+  (``rtf_cpu`` rounds to 0.04 at 100 egos), and ``setup_cpu_s`` the setup's: on a machine other jobs
+  share, these move less with their load than the wall times;
 - ``egos``: the mean number of egos driving (an ego that reaches its goal leaves);
 - ``mean_ms``, ``p99_ms``, ``max_ms``: the controller's compute per ego step (``compute_ms`` of
   steps.csv, replanning steps included); ``cruise_pct``: the share of those steps that cruised
@@ -226,7 +227,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
     cs = sorted(compute)
     return dict(n=n, mode="agents" if agents_mode else "fleet", setup_s=round(setup_s, 1),
                 setup_cpu_s=round(setup_cpu, 1), sim_s=round(len(driving) * 0.1, 1), wall_s=round(wall, 2),
-                rtf=round(len(driving) * 0.1 / wall, 2), rtf_cpu=round(len(driving) * 0.1 / max(cpu, 1e-9), 2),
+                rtf=round(len(driving) * 0.1 / wall, 2), rtf_cpu=round(len(driving) * 0.1 / max(cpu, 1e-9), 2), cpu_s=round(cpu, 1),
                 egos=round(sum(driving) / steps, 1),
                 mean_ms=round(sum(cs) / len(cs), 2) if cs else math.nan,
                 p99_ms=round(cs[min(len(cs) - 1, int(0.99 * len(cs)))], 2) if cs else math.nan,
@@ -237,7 +238,7 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
                 contacts=" ".join(hits), poses=digest.hexdigest()[:10])
 
 
-COLUMNS = ("n", "mode", "setup_s", "setup_cpu_s", "sim_s", "wall_s", "rtf", "rtf_cpu", "egos", "mean_ms", "p99_ms", "max_ms", "cruise_pct",
+COLUMNS = ("n", "mode", "setup_s", "setup_cpu_s", "sim_s", "wall_s", "rtf", "rtf_cpu", "cpu_s", "egos", "mean_ms", "p99_ms", "max_ms", "cruise_pct",
            "declined", "agent_ms",
            "sumo_ms", "rss_mb", "edge_tiles", "ends", "contacts", "poses")
 
