@@ -306,7 +306,8 @@ def test_directions_are_read_in_one_compiled_pass_with_the_values_of_the_cells()
     pts[2000:2010] = [[np.nan, 0.0], [-5.0, -9.0], [45.0, 9.0], [-5.0 - 1e-12, 0.0], [1e9, 0.0],
                       [-1e9, 0.0], [0.0, np.inf], [10.0, -1.75], [20.0, 0.0], [44.9999, 8.9999]]
     for lm in (tiled, dense):
-        d_ref, _ = lm.cells_at(pts)
+        with np.errstate(invalid="ignore"):          # numpy's cast of the NaN and infinite points' cells
+            d_ref, _ = lm.cells_at(pts)
         d = lm.directions_at(pts.reshape(100, 200, 2))
         assert d.shape == (100, 200)
         assert np.array_equal(d.reshape(-1), d_ref, equal_nan=True)
@@ -315,7 +316,7 @@ def test_directions_are_read_in_one_compiled_pass_with_the_values_of_the_cells()
     n = np.column_stack([-np.sin(h), np.cos(h)]) * 0.9
     ref = np.zeros(len(pts), bool)
     for side in (pts + n, pts - n):
-        d_side, _ = tiled.cells_at(side)
         with np.errstate(invalid="ignore"):
+            d_side, _ = tiled.cells_at(side)
             ref |= np.isfinite(d_side) & (np.cos(h - d_side) < -0.3)
     assert np.array_equal(tiled.sides_opposed(pts, h, 0.9), ref) and 1000 < ref.sum() < len(pts) - 1000
