@@ -60,6 +60,15 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     'sumo_acodwa.planning.raster._zero_border': (
         "(Array(float64, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, int64)",
     ),
+    'sumo_acodwa.planning.lanes._flat_cell': (
+        "(float64, float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True), bool)",
+    ),
+    'sumo_acodwa.planning.lanes._directions_at': (
+        "(Array(float64, 2, 'C', False, aligned=True), float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True), bool, Array(uint16, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True))",
+    ),
+    'sumo_acodwa.planning.lanes._sides_opposed': (
+        "(Array(float64, 2, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), Array(float64, 1, 'C', False, aligned=True), float64, float64, float64, float64, int64, int64, Array(int64, 1, 'C', False, aligned=True), bool, Array(uint16, 1, 'C', False, aligned=True), Array(float64, 2, 'C', False, aligned=True), float64)",
+    ),
     'sumo_acodwa.planning.clearance_field._tiled_edt': (
         "(Array(uint8, 1, 'C', False, aligned=True), Array(int64, 1, 'C', False, aligned=True), int64, int64, int64, Array(float64, 1, 'C', False, aligned=True))",
     ),
@@ -376,6 +385,9 @@ COMPILE_S: dict[str, float] = {
     'sumo_acodwa.planning.raster._mark_tiles': 0.09,
     'sumo_acodwa.planning.raster._fill_spans': 0.08,
     'sumo_acodwa.planning.raster._zero_border': 0.16,
+    'sumo_acodwa.planning.lanes._flat_cell': 0.11,
+    'sumo_acodwa.planning.lanes._directions_at': 0.24,
+    'sumo_acodwa.planning.lanes._sides_opposed': 0.28,
     'sumo_acodwa.planning.clearance_field._tiled_edt': 1.12,
     'sumo_acodwa.planning.clearance_field._column_distances': 0.0,
     'sumo_acodwa.planning.clearance_field._sweep_column': 0.0,
@@ -460,6 +472,7 @@ COMPILE_S: dict[str, float] = {
     'sumo_acodwa.planning.dwa._covers_distance': 0.09,
     'sumo_acodwa.planning.dwa._moving_pairs': 0.2,
     'sumo_acodwa.planning.dwa._moving_pairs_posed': 0.46,
+    'sumo_acodwa.planning.dwa._rear_gap_kernel': 0.69,
     'sumo_acodwa.planning.weights._crossing_scan': 0.18,
     'sumo_acodwa.planning.weights._reward_and_deposit': 0.76,
     'sumo_acodwa.planning.weights._colony': 1.26,
