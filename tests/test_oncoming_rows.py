@@ -35,14 +35,15 @@ def parked(x0: float, n: int, gap: float = 1.5, tag: str = "p") -> list[Rect]:
 
 
 def two_rows() -> tuple[ShapeSet, tuple[float, float], tuple[float, float]]:
-    """Row A: 3 cars from x = 60 (to 76.5); row B: 3 cars from x = 101.5 (to 118), 25 m after A."""
-    a, b = parked(60.0, 3, tag="a"), parked(101.5, 3, tag="b")
-    return ShapeSet.from_shapes(a + b), (60.0, 76.5), (101.5, 118.0)
+    """Row A: 3 cars from x = 60 (to 76.5); row B: 3 cars from x = 108.5 (to 125), 32 m after A (room to tuck
+    in: :func:`test_the_room_between_two_rows_holds_the_swing_in_the_stand_and_the_swing_out`)."""
+    a, b = parked(60.0, 3, tag="a"), parked(108.5, 3, tag="b")
+    return ShapeSet.from_shapes(a + b), (60.0, 76.5), (108.5, 125.0)
 
 
 def out_route() -> tuple[LaneMap, object]:
     """A route that swings out before row A and comes back only after row B (it never returns between)."""
-    return street_lanes(), swerve_route(60.0, 118.0, 1.0)
+    return street_lanes(), swerve_route(60.0, 125.0, 1.0)
 
 
 def test_a_parked_row_is_one_row_and_rows_with_room_between_are_two():
@@ -56,8 +57,8 @@ def test_a_parked_row_is_one_row_and_rows_with_room_between_are_two():
     assert abs(rows[0][0] - a0) < 1.0 and abs(rows[0][1] - a1) < 1.0
     # route arc lengths: on the ramp back into the lane the arc runs a little longer than x
     assert abs(rows[1][0] - b0) < 1.0 and abs(rows[1][1] - b1) < 2.0
-    # 25 m between them is room to stand; with the threshold above it, one row
-    assert len(blockage_rows(route, st[0], static, HW + 3.5, 26.0)) == 1
+    # 32 m between them is room to stand; with the threshold above it, one row
+    assert len(blockage_rows(route, st[0], static, HW + 3.5, 33.0)) == 1
     parts = split_rows(st[0], rows)
     assert len(parts) == 2
     assert abs(parts[0].s_out - (a1 + ROW_TAIL_M)) < 1.0 and abs(parts[1].s_in - (b0 - ROW_LEAD_M)) < 1.0
@@ -73,17 +74,17 @@ def test_a_row_behind_the_stretch_does_not_join_the_next_row():
     static, _, (b0, b1) = two_rows()
     tuck = ROW_TAIL_M + L + ROW_LEAD_M + HOLD_BACK_M + 0.5 * HOLD_DEPTH_M + 1.0
     # the window begins PULL_OUT_M (15 m) before the stretch: from x = 79, past row A's end (76.5)
-    rows = blockage_rows(route, Stretch(94.0, 120.0), static, HW + 3.5, tuck)
+    rows = blockage_rows(route, Stretch(94.0, 127.0), static, HW + 3.5, tuck)
     assert len(rows) == 1 and abs(rows[0][0] - b0) < 1.0 and abs(rows[0][1] - b1) < 2.0
     # a car of A still reaching into the window stays one of its rows
-    rows = blockage_rows(route, Stretch(88.0, 120.0), static, HW + 3.5, tuck)
+    rows = blockage_rows(route, Stretch(88.0, 127.0), static, HW + 3.5, tuck)
     assert len(rows) == 2 and rows[0][1] == pytest.approx(76.5, abs=1.0)
 
 
 def test_the_gap_for_one_row_lets_the_ego_into_it_and_it_waits_between_the_rows():
     """An oncoming car leaves a gap long enough for row A but not for both: with ``row_by_row`` the ego
     goes for A, and in A it is told to wait before B, at a line between the rows where its whole body stands
-    ROW_TAIL_M past A; without it the whole 58 m is one pass and the ego waits before A."""
+    ROW_TAIL_M past A; without it the whole 65 m is one pass and the ego waits before A."""
     lanes, route = out_route()
     static, (a0, a1), (b0, _) = two_rows()
     onc = ShapeSet.from_shapes([car("onc", 195.0, 1.6, 5.0)])   # slow, at the end of the street

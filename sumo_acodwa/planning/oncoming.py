@@ -751,6 +751,111 @@ def blockage_rows(route: Route, st: Stretch, static: ShapeSet, reach_m: float, t
     return [(a, b) for a, b in rows]
 
 
+#: a car tucked in between two rows stands with both sides this far [m] off the oncoming lane at least
+TUCK_KEEP_M = 0.2
+#: the tightest curvature [1/m] the local planner turns at the defaults (vehicle.max_steer_rad 0.5 over a
+#: 2.7 m wheelbase: tan(0.5) / 2.7), and at 5 m/s its yaw-rate limit (1 rad/s) allows the same
+TUCK_K_MAX = 0.2
+#: the room [m] the swing out to the next row takes from a stand: the front stands where the usual wait puts
+#: it, a metre and half the hold line's depth before a line ROW_LEAD_M + HOLD_BACK_M before the row (7.5 m;
+#: from there the local planner swings out round parked rows, vans and stopped cars: docs/results.md section 7)
+TUCK_OUT_M = ROW_LEAD_M + HOLD_BACK_M + 0.5 * HOLD_DEPTH_M + 1.0
+
+
+def tuck_swing_m(d_in: float, ego_length: float, curvature: float = 0.0) -> float:
+    """The run [m] along the own lane over which a car ``d_in`` [m] across from the point where it stands
+    in its own lane (:func:`own_lane_point`) swings in, straight in that lane: about its lane's centre, both
+    sides within ``OWN_LANE_SLACK_M - TUCK_KEEP_M`` of where they keep :data:`OWN_LANE_SLACK_M` off the
+    oncoming lane, on a lane of ``curvature`` [1/m].
+
+    The keeper aims the tucking car at its own lane :data:`WAIT_AIM_M` ahead of its front, so the local
+    planner follows it as a pure pursuit with a look-ahead of ``l = WAIT_AIM_M + ego_length / 2`` from the
+    centre: for a small heading error the offset ``y`` obeys ``y'' + 2 y' / l + 2 y / l^2 = 0`` along the
+    road and shrinks as ``exp(-x / l)`` (measured on field 86136: 3.2 m down to 0.76 m over 13.5 m, an ``l``
+    of 9.4 m against 8.25 m here), so it is within ``tol`` after ``l ln(d_in / tol)``. The car's turning limit
+    bounds it from below: two opposite arcs of curvature ``k`` shift it ``d_in`` over
+    ``2 sqrt(d_in / k - d_in^2 / 4)``, where ``k`` is :data:`TUCK_K_MAX` less the lane's curvature (turning into
+    a bend takes that much of it). With a 3.2 m lane and a 4.5 m car, ``d_in`` 3.2 m takes 17.2 m (the arcs
+    7.3 m), 2.5 m takes 15.1 m."""
+    tol = OWN_LANE_SLACK_M - TUCK_KEEP_M
+    if d_in <= tol:
+        return 0.0
+    pursuit = (WAIT_AIM_M + 0.5 * ego_length) * math.log(d_in / tol)
+    k = max(TUCK_K_MAX - abs(curvature), 1e-3)
+    arcs = 2.0 * math.sqrt(max(d_in / k - 0.25 * d_in * d_in, 0.0))
+    return max(pursuit, arcs)
+
+
+def tuck_fits(route: Route, lanes: LaneMap, hi: float, lo: float, ego_length: float, half_width: float) -> bool:
+    """Whether a car of ``ego_length`` and ``2 half_width`` [m] can pull in between a row ending at route arc
+    length ``hi`` [m] and the next beginning at ``lo`` [m] and wait there, wholly in its own lane, for the
+    next pass (:func:`merge_tight_rows`). Measured along the own lane (the points :func:`own_lane_point`
+    finds across the route, on the lane map's geometry: on a bend the own lane runs longer or shorter than
+    the route over the centre line), the room between the rows must hold, one after the other:
+
+    - the car itself, its rear past the first row's end (turned in earlier, its rear corner cuts in towards
+      the row, and the local planner keeps it off it: the swing begins there);
+    - the swing in (:func:`tuck_swing_m`), from the route's offset beside the row's last car length (the
+      farthest, where the car leaves the row) to its own lane, with the lane's curvature over the room;
+    - :data:`TUCK_OUT_M`: the front stops where the usual wait line leaves it, and swings out from there.
+
+    And every stand in between (the car may be stopped anywhere from straight in its lane to that line)
+    must be wholly in the own lane with :data:`TUCK_KEEP_M` to spare (:func:`in_own_lane`): the car
+    straight along its lane's direction there, centred where :func:`own_lane_point` puts it. On a bend a
+    straight car's ends lie off the arc by its sagitta, ``ego_length^2 kappa / 8``, towards the outside,
+    which the stand checks see. Where any of it fails the two rows are one pass: the car tucked in after the
+    first would stand turned, a corner over the centre line, in the way of the oncoming car it waits for
+    (field 86046: 22 m between a stopped car and a van on a curve, 207.7 s; 86136, 20.6 m between cones and
+    a van, an oncoming car 0.48 m off the turned car)."""
+    if lo - hi < ego_length + TUCK_OUT_M:
+        return False
+    s = np.arange(hi, lo + 0.5 * STEP_M, STEP_M)
+    own = np.array([own_lane_point(route, lanes, float(v), half_width) for v in s])
+    d, _ = lanes.cells_at(own)
+    ok = np.isfinite(d)
+    if ok.sum() < 2:
+        return False
+    # the points' steps along the lane's direction: across it they jitter by the search's 0.1 m
+    dd = np.where(ok, d, np.interp(np.arange(len(d)), np.flatnonzero(ok), d[ok]))
+    step = np.diff(own, axis=0)
+    mid = dd[:-1] + 0.5 * np.angle(np.exp(1j * (dd[1:] - dd[:-1])))
+    room = float(np.abs(step[:, 0] * np.cos(mid) + step[:, 1] * np.sin(mid)).sum())
+    turn = np.unwrap(d[ok])
+    kappa = abs(float(turn[-1] - turn[0])) / room
+    # the car's offset as it leaves the row: the route's beside the row's last car length, at its farthest
+    sb = np.arange(max(hi - ego_length, 0.0), hi + 0.5 * STEP_M, STEP_M)
+    far = route.points_at(sb)
+    at = np.array([own_lane_point(route, lanes, float(v), half_width) for v in sb])
+    d_in = float(np.hypot(*(far - at).T).max())
+    need = ego_length + tuck_swing_m(d_in, ego_length, kappa) + TUCK_OUT_M
+    if room < need:
+        return False
+    # the stands, every metre: from straight in the lane to the line, in route arc lengths
+    f = room / max(lo - hi, 1e-9)
+    first = hi + (ego_length + tuck_swing_m(d_in, ego_length, kappa) - 0.5 * ego_length) / f
+    last = lo - (TUCK_OUT_M + 0.5 * ego_length) / f
+    for sc in np.arange(first, last + 1e-6, 1.0):
+        px, py = own_lane_point(route, lanes, float(sc), half_width)
+        dc, _ = lanes.cells_at(np.array([[px, py]]))
+        if not np.isfinite(dc[0]) or not in_own_lane(lanes, (px, py, float(dc[0])), ego_length, half_width,
+                                                      TUCK_KEEP_M):
+            return False
+    return True
+
+
+def merge_tight_rows(route: Route, lanes: LaneMap, rows: Sequence[tuple[float, float]], ego_length: float,
+                     half_width: float) -> list[tuple[float, float]]:
+    """``rows`` (:func:`blockage_rows`) with every two next to each other between which the car cannot tuck in
+    (:func:`tuck_fits`) made one: they are passed as one."""
+    out: list[list[float]] = []
+    for a, b in rows:
+        if out and not tuck_fits(route, lanes, out[-1][1], a, ego_length, half_width):
+            out[-1][1] = max(out[-1][1], b)
+        else:
+            out.append([a, b])
+    return [(a, b) for a, b in out]
+
+
 def split_rows(st: Stretch, rows: Sequence[tuple[float, float]]) -> list[Stretch]:
     """``st`` cut into one pass per row of its blockage (:func:`blockage_rows`): a pass ends
     :data:`ROW_TAIL_M` beyond its row and the next begins :data:`ROW_LEAD_M` before its own (within
@@ -1039,6 +1144,7 @@ class GapKeeper:
         tuck = ROW_TAIL_M + ego_length + ROW_LEAD_M + HOLD_BACK_M + 0.5 * HOLD_DEPTH_M + 1.0
         for st in found:
             rows = blockage_rows(route, st, static, half_width + ROW_REACH_M, tuck) if static is not None else []
+            rows = merge_tight_rows(route, lanes, rows, ego_length, half_width)
             if not rows:
                 out.append((st, self._pull_out_s(route, lanes, st, half_width), -math.inf))
                 continue
