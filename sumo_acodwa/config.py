@@ -370,8 +370,9 @@ class TrafficConfig:
     oncoming_decel_mps2: float = _f(4.0, 0.1, 20.0, doc="an oncoming vehicle is left the way to a stop at this "
                                     "deceleration beyond the end of the pass (SUMO's drivers brake for the ego's "
                                     "body over their lane: sim/footprint.py) [m/s^2]")
-    row_by_row: bool = _f(False, doc="cut a blockage's stretch into one pass per row where two rows leave room to "
-                          "stand between them wholly in the own lane, each with its own gap decision (the next pass's gap "
+    row_by_row: bool = _f(False, doc="cut a blockage's stretch into one pass per row where the own lane between two "
+                          "rows holds the swing in, a stand wholly in the lane and the swing out (27-29 m with a "
+                          "4.5 m car; planning/oncoming.py tuck_fits), each with its own gap decision (the next pass's gap "
                           "is checked from inside the current one either way: the car pulls in between the rows and "
                           "waits there when it is not there); the first wait line stands at most 9 m before the blockage "
                           "(false, the default: one pass per stretch of the route, two rows between which the route "
