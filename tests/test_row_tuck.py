@@ -3,6 +3,7 @@ lane, holds the swing in, a stand wholly in the own lane and the swing out (plan
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -16,6 +17,7 @@ from sumo_acodwa.planning.oncoming import (
     TUCK_OUT_M,
     WAIT_AIM_M,
     GapKeeper,
+    in_own_lane,
     tuck_fits,
     tuck_swing_m,
 )
@@ -100,3 +102,46 @@ def test_rows_too_close_to_tuck_in_between_are_one_pass_for_the_keeper():
         keeper.hold(route, lanes, onc, s0, 0.0, L, HW, 13.89, pose=(s0, -1.6, 0.0), static=static)
         assert keeper.current is not None
         assert (keeper.current.s_out < b0) == two, (b0, keeper.current)
+
+
+@pytest.mark.sumo
+def test_sumo_a_stopped_car_and_a_van_too_close_on_a_curve_are_one_pass_for_the_keeper(tmp_path):
+    """Field 46 of benchmarks/traffic.py on seeds 86000 (one lane each way, curved, 700 veh/h): a stopped car at
+    49.8-54.3 m and a van at 76.1-82.1 m, about 21 m of own lane between them where the 4.5 m car needs 28 m to
+    tuck in (its route 2.9 m off its own lane's point beside the stopped car: 4.5 + 8.25 ln(2.9 / 0.4) + 7.5).
+    Cut there (``row_by_row`` without the room check, 18 m enough), the car passed the stopped car, was held
+    before the van, stood from 90 s turned 0.2 rad against its lane, a corner over the centre line, and
+    oncoming.9 braked at its limit and stood nose to it for 207.7 s. With the check, on the lane map and route
+    the agent builds in SUMO, the two are one pass of more than their 32 m, and the car waits for its gap
+    before the stopped car, wholly in its own lane (over the whole 300 s on that field, docs/results.md
+    section 7; here the first 12 s)."""
+    import libsumo
+    import sumolib
+
+    from sumo_acodwa.config import Config
+    from sumo_acodwa.scenario.street import generate_street
+    from sumo_acodwa.sim import backend as be
+    from sumo_acodwa.sim.agent import EgoAgent
+
+    cfg = generate_street(86046, tmp_path / "scn", 1, True, 700.0, 0.0, ("van", "stopped"))
+    street = json.loads(next(cfg.parent.glob("*.street.json")).read_text())
+    (k0, a0, a1), (k1, b0, b1) = [(b["kind"], b["from_m"], b["to_m"]) for b in street["bottlenecks"][:2]]
+    assert (k0, k1) == ("stopped", "van") and b0 - a1 < 22.0
+    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(cfg), *be.SUMO_DEFAULTS, "--seed", "86046"])
+    try:
+        agent = EgoAgent(libsumo, "ego", config=Config().with_overrides({"traffic.row_by_row": True}), seed=86046)
+        spans, stood = [], []
+        while not agent.done and libsumo.simulation.getTime() < 12.0:
+            agent.step()
+            libsumo.simulationStep()
+            ctrl, snap = agent.ctrl, agent.snap
+            if ctrl is None or snap is None or snap.lanes is None or ctrl.gaps.current is None:
+                continue
+            spans.append(ctrl.gaps.current.s_out - ctrl.gaps.current.s_in)
+            e = snap.ego
+            if abs(e.v) < 0.3:
+                stood.append(in_own_lane(snap.lanes, (e.x, e.y, e.yaw), e.length, 0.5 * e.width))
+    finally:
+        libsumo.close()
+    assert spans and min(spans) > b1 - a0                 # one pass over both, from the first stretch read
+    assert stood and all(stood)                           # held, and wholly in its own lane
