@@ -53,8 +53,9 @@ The next pass's gap is checked from inside the current one; when it is not there
 pulls in behind the blockage, and a car held while its body is still over the centre line waits
 ``STRAIGHTEN_GAP_M`` before the next blockage instead of at the usual line (:meth:`GapKeeper.step`).
 With ``traffic.row_by_row`` (off by default) a stretch is cut at the rows of its blockage instead
-(:func:`blockage_rows`, :func:`split_rows`): two rows with room between them for the car to stand
-wholly in its own lane are two passes, and the car pulls in between the rows and waits there.
+(:func:`blockage_rows`, :func:`split_rows`): two rows between which the own lane holds the car's swing in, a
+stand wholly in its lane and the swing out again (:func:`tuck_fits`) are two passes, and the car pulls in
+between the rows and waits there; closer rows stay one pass (:func:`merge_tight_rows`).
 """
 
 from __future__ import annotations
@@ -1131,9 +1132,8 @@ class GapKeeper:
         """The passes ahead, in order, each with where its car pulls out [m] (the wait line stands
         :data:`HOLD_BACK_M` before it) and about where the row before it ends (the pass before it ends
         :data:`ROW_TAIL_M` later; -inf for none): each stretch of ``found`` cut row by row
-        (:func:`blockage_rows`, :func:`split_rows`), where two rows leave room for the car to stand
-        between them wholly in its own lane, its rear ROW_TAIL_M beyond the first and its front stopped
-        before the next one's wait line. A pass beside static obstacles begins :data:`ROW_LEAD_M` before
+        (:func:`blockage_rows`, :func:`split_rows`), where the own lane between two rows holds the car's
+        swing in, its stand wholly in the lane and the swing out (:func:`merge_tight_rows`). A pass beside static obstacles begins :data:`ROW_LEAD_M` before
         its row, wherever the route leaves its lane; its wait line stands :data:`WAIT_BACK_MAX_M` before the
         row, or nearer where the row before it leaves less room (the row ends seen are kept while the
         route stays, so the line does not move once the ego has left that row behind). A stretch without
