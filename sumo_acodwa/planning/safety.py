@@ -80,9 +80,12 @@ def emergency(ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.nd
     touches nothing and stops in its own lanes, the car also weighs stops that steer while
     braking (:func:`dwa.steering_stops`, to every curvature it can take), and takes the one
     that touches nothing and ends least deep over the oncoming lanes (:func:`_steered_stop`):
-    where every arc touches something, or where the free one stops over the oncoming lanes with
-    traffic about. With nothing moving near, a car stopping over the centre line in a pass blocks
-    no one, and steering it back would only bring it nearer the parked cars it passes.
+    where a vehicle comes towards the car (:func:`_oncoming`) and every arc touches something, or the
+    free one stops over the oncoming lanes. With nothing coming, a car stopping over the centre line
+    in a pass blocks no one, and steering it back would only bring it nearer the parked cars it
+    passes; and behind a braking leader the steering stops, which take every vehicle at its speed,
+    would steer round it where the window's arcs brake for it (an automated vehicle queued behind
+    another came within 0.11 m of it: tests/test_fleet_queue.py).
     """
     ego = snap.ego
     vb, wb = dwa.braking_command(ego.v, ego.w, veh, snap.dt)
@@ -100,12 +103,27 @@ def emergency(ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.nd
             k_best = float(curv[best])
         end = poses[best, -1]
         free = bool(np.isinf(t_hit[best]))
-        if not free or (moving.n and snap.lanes.sides_opposed(end[:2], end[2], 0.5 * ego.width)):
+        if _oncoming(moving, ego.yaw) and (not free or snap.lanes.sides_opposed(end[:2], end[2], 0.5 * ego.width)):
             k_best = _steered_stop(snap, veh, ev.t, moving, field, k_best, free)
     w = float(k_best * vb)
     lo = max(-veh.w_max_radps, ego.w - veh.dw_max_radps2 * snap.dt)
     hi = min(veh.w_max_radps, ego.w + veh.dw_max_radps2 * snap.dt)
     return vb, min(max(w, lo), hi)
+
+
+#: a moving vehicle heading more than this [rad] off the ego's heading comes towards it (the steering stops' trigger)
+ONCOMING_YAW_RAD = math.radians(120.0)
+
+
+def _oncoming(moving: ShapeSet, yaw: float) -> bool:
+    """Whether a vehicle of ``moving`` drives towards a car heading ``yaw``: more than :data:`ONCOMING_YAW_RAD`
+    off its heading, at more than 0.1 m/s."""
+    if not moving.n:
+        return False
+    v = moving.vel
+    going = np.hypot(v[:, 0], v[:, 1]) > 0.1
+    return bool((going & ((v[:, 0] * math.cos(yaw) + v[:, 1] * math.sin(yaw))
+                          < math.cos(ONCOMING_YAW_RAD) * np.hypot(v[:, 0], v[:, 1]))).any())
 
 
 #: target curvatures of the steering stops, as fractions of the largest the car can take
