@@ -79,3 +79,15 @@ def test_a_car_turning_hard_towards_an_oncoming_car_steers_back_while_it_brakes(
     ev0 = dwa.evaluate(ego, field, ShapeSet.empty(), np.zeros((0, 3)), (70.0, -1.6), 0.1, veh, cfg.dwa, 1.0, 3.0)
     v0, w0 = safety.emergency(ev0, calm, ShapeSet.empty(), np.zeros((0, 3)), veh, field, cfg.dwa)
     assert w0 == pytest.approx(dwa.braking_command(ego.v, ego.w, veh, 0.1)[0] * ego.w / ego.v, abs=1e-9)
+
+
+def test_the_depth_over_the_oncoming_lanes_is_read_for_the_car_s_own_direction_even_from_over_the_line():
+    """A car with its centre already over the centre line (the lane under it runs against it): a stop back in
+    its lanes ends 0 m deep, one in the oncoming lane as deep as its far side lies beyond the line."""
+    lm, area = _street()
+    for y in (-2.0, 1.0):                                   # centre in its own lane, then over the line
+        snap = Snapshot(0.0, EgoState(40.0, y, 0.0, 5.0, 0.0), ShapeSet.empty(), ShapeSet.empty(), area,
+                        (110.0, -1.6), lanes=lm)
+        depth = safety._depth_over(snap, np.array([[46.0, -1.6, 0.0], [46.0, 1.6, 0.0]]))
+        assert depth[0] == pytest.approx(0.0, abs=0.05)
+        assert depth[1] == pytest.approx(1.6 + 0.9, abs=0.15)

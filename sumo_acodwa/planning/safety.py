@@ -76,12 +76,11 @@ def emergency(ev: dwa.Evaluation, snap: Snapshot, moving: ShapeSet, mdims: np.nd
 
     The arcs are the window's curvatures, held while braking. A car turning hard has only
     arcs that keep turning that way (the window spans one period's yaw acceleration), and
-    braking along any of them can carry it across the oncoming lanes: where none of them
-    touches nothing and stops in its own lanes, the car also weighs stops that steer while
-    braking (:func:`dwa.steering_stops`, to every curvature it can take), and takes the one
-    that touches nothing and ends least deep over the oncoming lanes (:func:`_steered_stop`):
-    where a vehicle comes towards the car (:func:`_oncoming`) and every arc touches something, or the
-    free one stops over the oncoming lanes. With nothing coming, a car stopping over the centre line
+    braking along any of them can carry it across the oncoming lanes. So where a vehicle comes
+    towards the car (:func:`_oncoming`) and every arc touches something, or the free one stops
+    over the oncoming lanes, the car also weighs stops that steer while braking
+    (:func:`dwa.steering_stops`, to every curvature it can take) and takes the one that touches
+    nothing and ends least deep over the oncoming lanes (:func:`_steered_stop`). With nothing coming, a car stopping over the centre line
     in a pass blocks no one, and steering it back would only bring it nearer the parked cars it
     passes; and behind a braking leader the steering stops, which take every vehicle at its speed,
     would steer round it where the window's arcs brake for it (an automated vehicle queued behind
@@ -207,13 +206,15 @@ def _touches(poses: np.ndarray, t: np.ndarray, snap: Snapshot, moving: ShapeSet,
 
 
 def _depth_over(snap: Snapshot, end: np.ndarray) -> np.ndarray:
-    """How deep [m] the car's body at poses ``end (K, 3)`` lies over lanes against the direction of the lane
-    it drives in now: the deepest of its corners and side midpoints (:func:`oncoming.depth_beyond_divide` of
-    each point, with the direction of the car's lane)."""
+    """How deep [m] the car's body at poses ``end (K, 3)`` lies over lanes against its direction: the deepest of
+    its corners and side midpoints (:func:`oncoming.depth_beyond_divide` of each point, with the direction of
+    the lane under the car now, turned round where that lane runs against the car's heading)."""
     assert snap.lanes is not None
     ego = snap.ego
     d, _ = snap.lanes.cells_at(np.array([[ego.x, ego.y]]))
     heading = float(d[0]) if np.isfinite(d[0]) else ego.yaw
+    if math.cos(heading - ego.yaw) < 0.0:
+        heading += math.pi   # its centre over the oncoming lane already: the direction it drives is the other one
     hl, hw = 0.5 * ego.length, 0.5 * ego.width
     a = np.array([[hl, hw], [hl, -hw], [0.0, hw], [0.0, -hw], [-hl, hw], [-hl, -hw]])      # (P, 2) body frame
     c, s = np.cos(end[:, 2]), np.sin(end[:, 2])
