@@ -58,12 +58,12 @@ from sumo_acodwa.errors import InputError
 from sumo_acodwa.jit import kernel
 from sumo_acodwa.planning.raster import (
     TILE,
-    TILE_CELLS,
     TILE_MASK,
     TILE_SHIFT,
     GridSpec,
     TiledArray,
     row_blocks,
+    tile_cell,
     tile_cells,
     tile_counts,
 )
@@ -487,9 +487,7 @@ def _flat_cell(x: float, y: float, x0: float, y0: float, cell: float, nx: int, n
     c, r = int(fc), int(fr)
     if not tiled:
         return r * nx + c
-    ntx = (nx + TILE_MASK) >> TILE_SHIFT
-    return tiles[(r >> TILE_SHIFT) * ntx + (c >> TILE_SHIFT)] * TILE_CELLS + ((r & TILE_MASK) << TILE_SHIFT) + \
-        (c & TILE_MASK)
+    return tile_cell(tiles, nx, r, c)
 
 
 @kernel
