@@ -836,12 +836,12 @@ def tuck_fits(route: Route, lanes: LaneMap, hi: float, lo: float, ego_length: fl
     far = route.points_at(sb)
     at = np.array([own_lane_point(route, lanes, float(v), half_width) for v in sb])
     d_in = float(np.hypot(*(far - at).T).max())
-    need = ego_length + tuck_swing_m(d_in, ego_length, kappa) + TUCK_OUT_M
-    if room < need:
+    swing = tuck_swing_m(d_in, ego_length, kappa)
+    if room < ego_length + swing + TUCK_OUT_M:
         return False
     # the stands, every metre: from straight in the lane to the line, in route arc lengths
     f = room / max(lo - hi, 1e-9)
-    first = hi + (ego_length + tuck_swing_m(d_in, ego_length, kappa) - 0.5 * ego_length) / f
+    first = hi + (ego_length + swing - 0.5 * ego_length) / f
     last = lo - (TUCK_OUT_M + 0.5 * ego_length) / f
     for sc in np.arange(first, last + 1e-6, 1.0):
         px, py = own_lane_point(route, lanes, float(sc), half_width)

@@ -120,9 +120,9 @@ def _oncoming(moving: ShapeSet, yaw: float) -> bool:
     if not moving.n:
         return False
     v = moving.vel
-    going = np.hypot(v[:, 0], v[:, 1]) > 0.1
-    return bool((going & ((v[:, 0] * math.cos(yaw) + v[:, 1] * math.sin(yaw))
-                          < math.cos(ONCOMING_YAW_RAD) * np.hypot(v[:, 0], v[:, 1]))).any())
+    speed = np.hypot(v[:, 0], v[:, 1])
+    along = v[:, 0] * math.cos(yaw) + v[:, 1] * math.sin(yaw)
+    return bool(((speed > 0.1) & (along < math.cos(ONCOMING_YAW_RAD) * speed)).any())
 
 
 #: target curvatures of the steering stops, as fractions of the largest the car can take
