@@ -50,8 +50,9 @@ own lane for its length and a little more are one pass: between them is no place
 default (``traffic.gap_acceptance``): docs/results.md section 7 says what it does.
 
 The next pass's gap is checked from inside the current one; when it is not there the car slows and
-pulls in behind the blockage, and a car held while its body is still over the centre line waits
-``STRAIGHTEN_GAP_M`` before the next blockage instead of at the usual line (:meth:`GapKeeper.step`).
+pulls in behind the blockage, towards a line no nearer than ``STRAIGHTEN_GAP_M`` before the next blockage,
+and a car held while its body is still over the centre line waits there instead of at the usual line
+(:meth:`GapKeeper.step`).
 With ``traffic.row_by_row`` (off by default) a stretch is cut at the rows of its blockage instead
 (:func:`blockage_rows`, :func:`split_rows`): two rows between which the own lane holds the car's swing in, a
 stand wholly in its lane and the swing out again (:func:`tuck_fits`) are two passes, and the car pulls in
@@ -1186,12 +1187,19 @@ class GapKeeper:
             return
         nxt, pull, row_end = passes[1]
         going = last is not None and not last.wait and nxt.same(last.stretch)
+        sw = self.swing_out(route, static, nxt, s_ego, half_width)
         self._next = decide(nxt, route, traffic, s_ego, v_ego, ego_length, v_limit, self.cfg,
                             margin_s=0.0 if going else self.cfg.gap_margin_s, sight_m=sight_m, lanes=lanes,
                             half_width=half_width,
-                            narrow=self._narrow_parts(route, lanes, static, nxt, ego_length, half_width),
-                            swing=self.swing_out(route, static, nxt, s_ego, half_width))
+                            narrow=self._narrow_parts(route, lanes, static, nxt, ego_length, half_width), swing=sw)
         self._next_hold, self._tuck_from = pull - HOLD_BACK_M, row_end
+        if not self.cfg.row_by_row and sw is not None:
+            # the car pulls in from the pass it is in, its body over the line: it stops no nearer than it may to
+            # straighten (:meth:`_wait_line`). Where the route between the two never comes back to its lane's
+            # centre, the usual line stood PULL_OUT_M before the next stretch, within a metre of the front: the
+            # car crawled at 1 m/s towards it, turned, a rear corner over the line, and the oncoming car braked
+            # at its limit (field 77012)
+            self._next_hold = max(self._next_hold, sw[0] + PULL_OUT_M - STRAIGHTEN_GAP_M - 0.5 * HOLD_DEPTH_M)
 
     def _narrow_parts(self, route: Route, lanes: LaneMap, static: ShapeSet | None, st: Stretch, ego_length: float,
                       half_width: float) -> list[tuple[float, float]]:
