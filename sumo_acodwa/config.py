@@ -251,6 +251,11 @@ class HybridConfig:
     steer_change_penalty: float = _f(1.0, 0.0, 100.0, doc="extra cost per metre of a change of curvature, times |dk| R")
     clearance_weight: float = _f(1.0, 0.0, 100.0, doc="extra cost per metre driven with no clearance beyond the margin")
     clearance_reach_m: float = _f(1.0, 0.0, 20.0, doc="beyond the margin, the clearance cost falls linearly to 0 here [m]")
+    lane_clearance_floor: bool = _f(False, doc="with a lane map: the clearance cost at the margin is at least the lane "
+                                    "term's most a metre (planner.wrong_way_cost + planner.lane_body_cost / 2), so the "
+                                    "route past a van keeps dwa.dist_threshold_m (docs/algorithm.md 'Lanes and "
+                                    "directions'); off: the passes it frees cost gaps and brought oncoming cars to "
+                                    "brake on fresh streets (docs/results.md section 7)")
     analytic_every: int = _f(5, 1, 100000, doc="try the analytic (Dubins / Reeds-Shepp) expansion every N expansions")
     analytic_near_m: float = _f(12.0, 0.0, 1000.0, doc="and at every expansion this close to the goal [m]")
     max_expansions: int = _f(200000, 100, 100000000, doc="give up (NoPathError) after this many expansions")

@@ -30,8 +30,6 @@ def test_sumo_after_an_abort_waits_in_its_own_lane_until_that_car_has_gone_by(tm
     abort = [k for k, r in enumerate(steps) if r["wait"] == "gap_abort:oncoming.3"]
     assert abort, "the pass is aborted for oncoming.3"
     after = steps[abort[-1] + 1:]
-    # the return ends with its last reversing step (its label may clear a step before the car stands)
-    after = after[next(k for k, r in enumerate(after) if r["recovery"] != "backup"):]
     # from the end of the return it waits for oncoming.3 without moving on, and stands with its body wholly
     # in its own lane (the left front corner short of the centre line, y = 0) until it has gone
     until = next(k for k, r in enumerate(after) if r["wait"] not in ("", "gap:oncoming.3"))
@@ -40,6 +38,5 @@ def test_sumo_after_an_abort_waits_in_its_own_lane_until_that_car_has_gone_by(tm
     for r in held:
         y, yaw = float(r["y_m"]), float(r["yaw_rad"])
         corner = y + 2.25 * math.sin(yaw) + 0.9 * math.cos(yaw)
-        assert corner < 0.0, (r["time_s"], corner)           # measured -0.05 m at most (-0.07 m with the
-        # Hybrid A*'s clearance term at 1 a metre, whose last reversing step came 1.5 s later)
+        assert corner < 0.0, (r["time_s"], corner)           # measured -0.07 m at most
         assert float(r["speed_mps"]) < 0.8

@@ -19,11 +19,9 @@ def test_sumo_takes_a_gap_on_a_curved_street_from_a_wait_far_behind_the_van(tmp_
     """Field 10 of benchmarks/traffic.py on seeds 83000 (one lane each way, curved, 350 veh/h): a van
     (40.1-46.1 m along the ego's lane) and a stopped car 23 m on (69.7-74.2 m), passed as one. The ego waits
     about 11 m behind the van, and the keeper timed the 16 m swing-out from there at 2 m/s: it let every gap
-    go until 196 s (main's code, `098cd6c`). Timed from the run-up it goes at about 56 s and is past both,
-    back in its own lane, by 76 s, with no contact, no standoff, no oncoming car braking for it and at least
-    0.8 m to every moving car (measured: rear past the stopped car at 72.7 s, back in its lane at 74.2 s, least
-    gap 1.10 m; with the Hybrid A*'s clearance term at 1 a metre under the distance threshold, whose route
-    swung out later and nearer the van, it waited 5 m nearer the van and was back in its lane before 72 s)."""
+    go until 196 s (main's code, `098cd6c`). Timed from the run-up it goes at about 60 s and is past both,
+    back in its own lane, by 72 s, with no contact, no standoff, no oncoming car braking for it and at least
+    0.8 m to every moving car (measured: rear past the stopped car at 64.8 s, back in its lane 16 m on at 69.8 s, least gap 1.0 m)."""
     import sumolib
     import traffic as T
     from street_runs import drive_street
@@ -37,7 +35,7 @@ def test_sumo_takes_a_gap_on_a_curved_street_from_a_wait_far_behind_the_van(tmp_
     assert street["curved"] and (van["kind"], van["from_m"]) == ("van", 40.1)
     assert (stopped["kind"], stopped["to_m"]) == ("stopped", 74.18)
     out = tmp_path / "run"
-    res, steps = drive_street(cfg, out, 83010, 76.0)
+    res, steps = drive_street(cfg, out, 83010, 72.0)
     assert not res.summary["collision"]
     net = sumolib.net.readNet(str(next(cfg.parent.glob("*.net.xml"))))
     ref = np.array([p[:2] for p in net.getLane(f"{street['ego_edge']}_0").getShape()])

@@ -1,11 +1,12 @@
-"""The drivable route past a double-parked van on one 3.2 m lane each way keeps the local planner's
-clearance at speed (planning/planners.py ``Refiner``: under ``dwa.dist_threshold_m`` the Hybrid A*'s
-clearance term costs at least what the lane term can charge a metre).
+"""With ``hybrid.lane_clearance_floor`` the drivable route past a double-parked van on one 3.2 m lane each
+way keeps the local planner's clearance at speed (planning/planners.py ``Refiner``: at the margin the
+Hybrid A*'s clearance term costs at least the most the lane term charges a metre).
 
 Plain-data street (no SUMO), the generator's van (6.0 x 2.1 m, its centre -0.2 to +0.4 m left of the
 lane centre: docs/results.md section 7): with the clearance term at 1 per metre the route's swing round the
 van's rear corner came 0.26 m (van 0.1 m left) and 0.30 m (0.4 m left) from it, under the 0.5 m the DWA
-keeps at speed, and the car crept past (fields 79013, 93014).
+keeps at speed, and the car crept past (fields 79013, 93014). It is off by default (docs/results.md
+section 7, "The route past a van").
 """
 
 from __future__ import annotations
@@ -37,14 +38,15 @@ def test_the_route_past_a_van_keeps_the_clearance_the_local_planner_passes_at(va
     area = area_of(lanes)
     lm = LaneMap.covering(lanes, area.bounds(), 0.25)
     van = ShapeSet.from_shapes([Rect(VAN_X, -0.5 * LANE_W + van_left_m, 0.0, VAN_L, VAN_W, id="van")])
-    _, route = plan(area, van, (10.0, -0.5 * LANE_W, 0.0), (110.0, -0.5 * LANE_W), lm, Config())
+    cfg = Config().with_overrides({"hybrid.lane_clearance_floor": True})
+    _, route = plan(area, van, (10.0, -0.5 * LANE_W, 0.0), (110.0, -0.5 * LANE_W), lm, cfg)
     p = route.poses
     beside = p[np.abs(p[:, 0] - VAN_X) < 0.5 * (VAN_L + CAR_L)]     # the car's body alongside the van's
     least = min(exact_clearance(van, ShapeSet.empty(), tuple(q), CAR_L, CAR_W)[0] for q in beside)
-    # measured 0.67 m and 0.66 m (0.26 m and 0.30 m with the clearance term at 1 per metre)
-    assert least >= Config().dwa.dist_threshold_m + 0.1
+    # measured 0.67 m and 0.66 m (0.26 m and 0.30 m without the floor: the clearance term at 1 a metre)
+    assert least >= cfg.dwa.dist_threshold_m + 0.1
     # the pass stays a pass: measured 12.3 m and 16.0 m with the centre over the line, for a 6 m van
-    # (12.1 m and 12.3 m before); back in its own lane, body and all, 12 m past the van
+    # (12.1 m and 12.3 m without the floor); back in its own lane, body and all, 12 m past the van
     assert wrong_way_length_m(lm, p) <= VAN_L + 12.0
     after = p[p[:, 0] > VAN_X + 0.5 * VAN_L + 12.0]
     assert (after[:, 1] < -0.5 * CAR_W).all()

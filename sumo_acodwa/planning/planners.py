@@ -147,15 +147,16 @@ class Refiner:
         hcfg, pl = self.hybrid, self.planner
         if snap.lanes is not None:
             # on a road with lanes the clearance cost ends at the distance threshold: a car centred in
-            # a 3.2 m lane (0.7 m to the edge) is not pushed onto the centre line. Under it, a metre
-            # costs at least the most the lane term charges one (wrong way, and half the body over the
-            # line with the centre on it): the term's step at the centre line would otherwise buy a
-            # shallower pass, or a shorter swing round a van's corner, with the clearance the local
-            # planner needs at speed
+            # a 3.2 m lane (0.7 m to the edge) is not pushed onto the centre line
             hcfg = replace(hcfg, clearance_reach_m=min(hcfg.clearance_reach_m,
-                                                       max(self.dist_threshold_m - margin, 0.0)),
-                           clearance_weight=max(hcfg.clearance_weight,
-                                                pl.wrong_way_cost + 0.5 * pl.lane_body_cost))
+                                                       max(self.dist_threshold_m - margin, 0.0)))
+            if hcfg.lane_clearance_floor:
+                # at the margin a metre costs at least the most the lane term charges one (wrong way, and
+                # half the body over the line with the centre on it): the term's step at the centre line
+                # then never buys a shallower pass, or a shorter swing round a van's corner, with the
+                # clearance the local planner needs at speed
+                hcfg = replace(hcfg, clearance_weight=max(hcfg.clearance_weight,
+                                                          pl.wrong_way_cost + 0.5 * pl.lane_body_cost))
 
         def plan(route: Route | None, corridor_m: float, guide: np.ndarray | None = None) -> Route:
             return drivable_route(route, field, snap.static, pose, snap.goal, ego.length, ego.width, veh,
