@@ -133,7 +133,7 @@ def test_the_hold_without_the_empty_lanes_points_holds_the_same(berlin):
     for _ in range(80):
         c.simulationStep()
         present = set(c.vehicle.getIDList())
-        for vid in [v for v in present if v.startswith("car")][:12]:
+        for vid in sorted(v for v in present if v.startswith("car"))[:12]:   # sorted: a set's order is the hash seed's
             lead = leaders.get(vid)
             if lead is None:
                 lead = leaders[vid] = FootprintLeader(c, c.TraCIException, vid, net, c.vehicle.getLength(vid),
@@ -152,4 +152,4 @@ def test_the_hold_without_the_empty_lanes_points_holds_the_same(berlin):
             nonempty += bool(full)
     assert same > 500 and nonempty > 5          # vehicles were held
     assert asked_all > 200                      # the cars crossed junctions (SUMO asked)
-    assert asked_some < 0.6 * asked_all         # and many of those questions were left out (40 % asked)
+    assert asked_some < 0.6 * asked_all         # and many of those questions were left out (35 % asked)
