@@ -71,6 +71,7 @@ from sumo_acodwa.planning.world import Command, Snapshot
 from sumo_acodwa.scenario.files import find_vehicle, parse_point
 from sumo_acodwa.sim import backend as be
 from sumo_acodwa.sim.footprint import FootprintLeader, HoldBoard
+from sumo_acodwa.sim.rows import VehicleRows
 from sumo_acodwa.sim.rules import Rules
 from sumo_acodwa.sim.scene import (
     CMD_GET_VEHICLE_VARIABLE,
@@ -129,6 +130,7 @@ class SharedWorld:
         self.reads: StepReads | None = None   # the vehicles on lanes and edges, read once per step for all egos
         self.holds: HoldBoard | None = None   # what every ego's footprint hold wants of SUMO's vehicles
         self.paths: LanePaths | None = None   # the vehicles' paths along their lanes, made once per step for all egos
+        self.rows = VehicleRows()   # the moving vehicles' rows, made once per step for the egos that see them alike
         self.ways: dict[str, np.ndarray] = {}  # the way each ego published at its last step (Scene.peer_ways)
         self.t_seen = -math.inf   # SUMO's latest time an ego here was set up or stepped at (shared_world)
 
@@ -486,7 +488,7 @@ class EgoAgent:
         resize_ego(c, ego, cfg)
         if world.paths is None:
             world.paths = LanePaths(c, self.b.error)
-        scene = Scene(self.b, ego, area, context_radius(cfg), fixed=world.fixed, paths=world.paths)
+        scene = Scene(self.b, ego, area, context_radius(cfg), fixed=world.fixed, paths=world.paths, rows=world.rows)
         world.fixed = scene.fixed
         self._subscribed = True
         self.scene = scene

@@ -59,8 +59,8 @@ from sumo_acodwa.planning.episode import exact_clearance  # noqa: F401 - its hom
 from sumo_acodwa.planning.lanes import Lane, LaneMap
 from sumo_acodwa.planning.raster import GridSpec, tiled_mask
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
-from sumo_acodwa.prediction import PathPrediction
 from sumo_acodwa.sim.backend import Backend
+from sumo_acodwa.sim.rows import RowInput, VehicleRows
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 
 #: sumolib ships no type information: a network read by :func:`read_net` (``sumolib.net.Net``) and its
@@ -456,13 +456,14 @@ class LanePaths:
         self._memo: dict[tuple[str, str, float, float, float], np.ndarray | None] = {}
         self._keep: set[str] | None = None     # the vehicles the scenes listed in this step (None: none yet)
 
-    def sync(self) -> None:
+    def sync(self) -> tuple[float, int]:
         """At a new simulation step (SUMO's time or number of vehicles changed): drop the last step's
         paths, and the joined lanes of the vehicles no scene listed in it (:meth:`forget`; all of them
-        when the time went back: another simulation on this connection, whose ids may be reused)."""
+        when the time went back: another simulation on this connection, whose ids may be reused).
+        The step's key (SUMO's time, its number of vehicles)."""
         key = (float(self.c.simulation.getTime()), int(self.c.vehicle.getIDCount()))
         if key == self._key:
-            return
+            return key
         rewound = self._key is not None and key[0] < self._key[0]   # another simulation on this connection
         self._key = key
         self._memo.clear()
@@ -472,6 +473,7 @@ class LanePaths:
             for vid in [v for v in self._joined if v not in self._keep]:
                 del self._joined[vid]
         self._keep = None
+        return key
 
     def _shape(self, lane: str) -> tuple[np.ndarray, float]:
         """A lane's shape ``(N, 2)`` and the scale [-] from SUMO's lane positions to its shape's length."""
@@ -576,10 +578,12 @@ class Scene:
     """Reads the world around the ego from SUMO and writes the ego's commands back."""
 
     def __init__(self, backend: Backend, ego_id: str, area: DrivableArea, context_radius_m: float,
-                 fixed: list | None = None, paths: LanePaths | None = None) -> None:
+                 fixed: list | None = None, paths: LanePaths | None = None, rows: VehicleRows | None = None) -> None:
         """``fixed``: the POIs and polygons as another scene of this simulation has read them
         (:attr:`fixed`); read from SUMO when None. ``paths``: the vehicles' paths the scenes of this
-        simulation share (:class:`LanePaths`); a scene's own when None."""
+        simulation share (:class:`LanePaths`); ``rows``: their moving vehicles' rows
+        (:class:`~sumo_acodwa.sim.rows.VehicleRows`, made once a step for the scenes that read them
+        alike); each a scene's own when None."""
         self.b = backend
         self.c = backend.conn
         self.ego_id = ego_id
@@ -603,6 +607,7 @@ class Scene:
         self._reported_off_road: set[str] = set()
         self._report_off_road()
         self.paths = paths if paths is not None else LanePaths(self.c, self.b.error)
+        self.rows = rows if rows is not None else VehicleRows()
         # the commands of an earlier simulation on this connection (later than now: SUMO's time went
         # back), this ego's own among them, would be read as this one's vehicles' (same ids)
         now = float(self.c.simulation.getTime())
@@ -708,10 +713,10 @@ class Scene:
     def moving(self) -> ShapeSet:
         """Vehicles near the ego that are not stopped, with their velocities and paths ahead."""
         res = dict(self.context())
-        self.paths.sync()
+        self.rows.sync(self.paths.sync())
         res.update(self._off_lanes(res))
         reversing, braking = self._commanded_motion(res)
-        rects, paths, speed, accel, v_max, hold = [], [], [], [], [], []
+        rows: list[RowInput] = []
         for vid, var in res.items():
             if vid == self.ego_id or vid in self.static_vehicles or vid in self.off_road_stopped:
                 continue
@@ -719,29 +724,17 @@ class Scene:
             L = float(var[VAR_LENGTH])
             cx, cy, yaw = front_to_centre(fx, fy, var[VAR_ANGLE], L)
             v = reversing.get(vid, float(var[VAR_SPEED]))
-            rects.append(Rect(cx, cy, yaw, L, float(var[VAR_WIDTH]), v * math.cos(yaw), v * math.sin(yaw),
-                              id=vid, kind="vehicle"))
             allowed = float(var[VAR_ALLOWED_SPEED])
             ahead = max(v, allowed) * PATH_AHEAD_S + PATH_MIN_M
             # a car backing up goes straight back, not along its lane; another ego along the way it published
             own = self.peer_ways.get(vid)
-            paths.append(None if v < 0.0 else own if own is not None else
-                         self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead))
-            speed.append(v)
-            if vid in braking:
-                accel.append(braking[vid])
-                hold.append(PATH_AHEAD_S)
-            else:
-                accel.append(float(var[VAR_ACCELERATION]))
-                hold.append(ACCEL_HOLD_S)
-            v_max.append(allowed)
+            path = None if v < 0.0 else own if own is not None else \
+                self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead)
+            accel, hold = (braking[vid], PATH_AHEAD_S) if vid in braking else \
+                (float(var[VAR_ACCELERATION]), ACCEL_HOLD_S)
+            rows.append(RowInput(vid, cx, cy, yaw, L, float(var[VAR_WIDTH]), v, accel, hold, allowed, path))
         self.paths.forget(set(res))
-        shapes = ShapeSet.from_shapes(rects)
-        if not any(p is not None for p in paths):
-            return shapes
-        return shapes.with_paths(PathPrediction.build(shapes.centre, paths, speed, accel, v_max,
-                                                      [r.yaw for r in rects], [r.length for r in rects],
-                                                      hold))
+        return self.rows.shapes(rows)
 
     def _off_lanes(self, res: dict) -> dict[str, dict[int, Any]]:
         """The vehicles other scenes of this simulation command (:data:`_COMMANDED`) that are within
