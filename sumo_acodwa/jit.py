@@ -66,6 +66,16 @@ def kernel(fn: Callable) -> Callable:
         return numba.njit(nogil=True)(fn)
 
 
+def inline_kernel(fn: Callable) -> Callable:
+    """:func:`kernel` that numba also inlines into the kernels calling it (its IR in theirs): a helper
+    called at every sample of a loop, which as a call would take and drop a reference to each array
+    it is passed (numba's atomic reference counts)."""
+    try:
+        return numba.njit(cache=True, nogil=True, inline="always")(fn)
+    except RuntimeError:   # numba: "cannot cache function ...: no locator available"
+        return numba.njit(nogil=True, inline="always")(fn)
+
+
 #: the environment variables that choose :func:`threads`, the first set wins
 THREAD_VARIABLES = ("SUMO_ACODWA_THREADS", "SUMO_ACODWA_ACO_THREADS")
 

@@ -224,3 +224,83 @@ def test_back_in_its_lane_after_a_pass_the_car_does_not_swing_back_over_the_cent
     # with: the gentlest of those the kerb allows, which keeps the car's centre in its lane over the next 2 s
     assert kept.w[kept.admissible].max() < 0.1
     assert kept.poses[kept.admissible][:, kept.t <= 2.0, 1].max() < -0.9
+
+
+def _rear_gap_scan(poses, t, v, path, dtp, vk, lk, half, fp, out):
+    """The rear gaps' kernel as a scan of every segment of the path at every sample (plain Python): the
+    reference for the kernel's bounded search."""
+    for c in range(poses.shape[0]):
+        for s in range(poses.shape[1]):
+            x, y, yaw = poses[c, s]
+            best, bi = math.inf, 0
+            for m in range(len(path) - 1):
+                dx, dy = path[m + 1] - path[m]
+                l2 = dx * dx + dy * dy
+                if l2 < 1e-12:
+                    continue
+                u = min(max(((x - path[m, 0]) * dx + (y - path[m, 1]) * dy) / l2, 0.0), 1.0)
+                d = (x - path[m, 0] - u * dx) ** 2 + (y - path[m, 1] - u * dy) ** 2
+                if d < best:
+                    best, bi = d, m
+            if not math.isfinite(best):
+                continue
+            dx, dy = path[bi + 1] - path[bi]
+            seg = math.hypot(dx, dy)
+            ux, uy = dx / seg, dy / seg
+            ox, oy = path[bi]
+            if s == 0 and abs(-(x - ox) * uy + (y - oy) * ux) < half:
+                out[3, c] = 1.0
+            g, deep = math.inf, -math.inf
+            for fx, fy in fp:
+                px = x + math.cos(yaw) * fx - math.sin(yaw) * fy
+                py = y + math.sin(yaw) * fx + math.cos(yaw) * fy
+                inside = half - abs(-(px - ox) * uy + (py - oy) * ux)
+                if inside <= 0.0:
+                    continue
+                gj = vk * ((bi + ((px - ox) * ux + (py - oy) * uy) / seg) * dtp - t[s]) - 0.5 * lk
+                if gj >= -lk:
+                    g, deep = min(g, gj), max(deep, inside)
+            if math.isfinite(g):
+                if math.isnan(out[0, c]):
+                    out[0, c] = g
+                    out[1, c] = max(0.0, v[c] * (math.cos(yaw) * ux + math.sin(yaw) * uy))
+                if math.isnan(out[2, c]) or deep > out[2, c]:
+                    out[2, c] = deep
+
+
+@pytest.mark.parametrize("shape", ["straight", "bend", "u_turn", "repeats"])
+def test_the_rear_gap_kernel_finds_the_segments_a_scan_of_all_finds(shape):
+    """The kernel's nearest segment (started from a rollout's sample before, blocks of segments passed over
+    by their bounding circles) is a full scan's, first of equals: on a straight path (ties between
+    collinear segments' ends), a bend, a U-turn coming back beside its start, and a path with repeated
+    points (zero-length segments); every output equal to the scan's, bit for bit, nan for nan, over
+    rollouts of a window from poses in and beside the path."""
+    rng = np.random.default_rng(7)
+    dtp, vk = 0.1, 10.0
+    k = np.arange(70)
+    if shape == "straight":
+        path = np.column_stack([k * 1.0, np.zeros(70)])
+    elif shape == "bend":
+        a = k * 0.02
+        path = np.column_stack([40.0 * np.sin(a), 40.0 * (1.0 - np.cos(a))])
+    elif shape == "u_turn":
+        a = np.minimum(k * 0.08, math.pi)
+        path = np.column_stack([np.where(k * 0.08 < math.pi, 8.0 * np.sin(a), -(k * 0.08 - math.pi) * 8.0),
+                                8.0 * (1.0 - np.cos(a))])
+    else:
+        path = np.repeat(np.column_stack([k[:35] * 2.0, 0.1 * k[:35]]), 2, axis=0)
+    fp = np.ascontiguousarray(dwa.footprint_points(L, W, 1.0)[0], np.float64)
+    t = np.linspace(0.1, 3.0, 16)
+    checked = 0
+    for x0, y0 in [(5.0, 0.3), (20.0, 3.2), (-4.0, 1.0), (30.0, 8.0), (3.0, 14.0)]:
+        yaw0 = float(rng.uniform(-0.5, 0.5))
+        v = np.repeat(np.linspace(0.0, 12.0, 6), 5)
+        w = np.tile(np.linspace(-0.6, 0.6, 5), 6)
+        poses = np.ascontiguousarray(dwa.rollout_poses(x0, y0, yaw0, v, w, t), np.float64)
+        args = (poses, t, v.astype(float), np.ascontiguousarray(path, np.float64), dtp, vk, L, 0.5 * W + 0.7, fp)
+        got, want = np.full((4, len(v)), np.nan), np.full((4, len(v)), np.nan)
+        dwa._rear_gap_kernel(*args, got)
+        _rear_gap_scan(*args, want)
+        assert np.array_equal(got, want, equal_nan=True), (x0, y0)
+        checked += int(np.isfinite(want[0]).sum())
+    assert checked > 0

@@ -36,7 +36,7 @@ import numpy as np
 
 from sumo_acodwa.config import DWAConfig, VehicleConfig
 from sumo_acodwa.geometry import Rect, ShapeSet, standing_rects
-from sumo_acodwa.jit import kernel
+from sumo_acodwa.jit import inline_kernel, kernel
 from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.footprint_clearance import (  # noqa: F401  (re-exported)
     FINE_SPACING_M,
@@ -643,6 +643,10 @@ def rear_gaps(rear: ShapeSet, rear_dims: np.ndarray, ego: EgoState, poses: np.nd
     return ok
 
 
+#: :func:`_rear_gap_kernel` bounds its path's segments in blocks of this many [-]
+REAR_BLOCK = 8
+
+
 @kernel
 def _rear_gap_kernel(poses: np.ndarray, t: np.ndarray, v: np.ndarray, path: np.ndarray, dtp: float, vk: float,
                      lk: float, half: float, fp: np.ndarray, out: np.ndarray) -> None:
@@ -651,31 +655,35 @@ def _rear_gap_kernel(poses: np.ndarray, t: np.ndarray, v: np.ndarray, path: np.n
     (nan where none): at the first sample whose body points ``fp (F, 2)`` lie in the lane ahead of the
     vehicle's rear, the gap from its front [m] (row 0) and the candidate's speed along the path (row 1);
     the deepest any point lies inside the lane's edge over all samples (row 2); 1 where the pose's centre
-    lies in the lane at the first sample (row 3)."""
+    lies in the lane at the first sample (row 3).
+
+    A sample's lane is that of the path's segment nearest the pose's centre (:func:`_nearest_segment`).
+    A pose whose centre lies farther from that segment's line than the lane's half width and the body's
+    reach has no point in the lane and is passed over."""
     C, S = poses.shape[0], poses.shape[1]
-    M = path.shape[0]
+    nb = (path.shape[0] - 1 + REAR_BLOCK - 1) // REAR_BLOCK
+    circles = np.empty((max(nb, 1), 3))
+    _segment_blocks(path, circles)
+    reach = 0.0                          # the body points' farthest from its centre [m]
+    for j in range(fp.shape[0]):
+        reach = max(reach, math.hypot(fp[j, 0], fp[j, 1]))
     for c in range(C):
+        prev = -1                        # the segment nearest the sample before (-1: none yet)
         for s in range(S):
             x, y, yaw = poses[c, s, 0], poses[c, s, 1], poses[c, s, 2]
-            # the path's segment nearest the pose's centre (the first and last go on straight)
-            best, bi = np.inf, 0
-            for m in range(M - 1):
-                dx, dy = path[m + 1, 0] - path[m, 0], path[m + 1, 1] - path[m, 1]
-                l2 = dx * dx + dy * dy
-                if l2 < 1e-12:
-                    continue
-                u = min(max(((x - path[m, 0]) * dx + (y - path[m, 1]) * dy) / l2, 0.0), 1.0)
-                d = (x - path[m, 0] - u * dx) ** 2 + (y - path[m, 1] - u * dy) ** 2
-                if d < best:
-                    best, bi = d, m
-            if not np.isfinite(best):
+            bi = _nearest_segment(path, circles, nb, x, y, prev)
+            if bi < 0:
                 continue
+            prev = bi
             dx, dy = path[bi + 1, 0] - path[bi, 0], path[bi + 1, 1] - path[bi, 1]
             seg = math.hypot(dx, dy)
             ux, uy = dx / seg, dy / seg
             ox, oy = path[bi, 0], path[bi, 1]
-            if s == 0 and abs(-(x - ox) * uy + (y - oy) * ux) < half:
+            lat = -(x - ox) * uy + (y - oy) * ux
+            if s == 0 and abs(lat) < half:
                 out[3, c] = 1.0
+            if abs(lat) > half + reach + 1e-9:
+                continue                 # no body point in the lane
             cy, sy = math.cos(yaw), math.sin(yaw)
             g, deep = np.inf, -np.inf
             for j in range(fp.shape[0]):
@@ -695,6 +703,54 @@ def _rear_gap_kernel(poses: np.ndarray, t: np.ndarray, v: np.ndarray, path: np.n
                     out[1, c] = max(0.0, v[c] * (cy * ux + sy * uy))
                 if np.isnan(out[2, c]) or deep > out[2, c]:
                     out[2, c] = deep
+
+
+@inline_kernel
+def _segment_blocks(path: np.ndarray, out: np.ndarray) -> None:
+    """The bounding circle of each block of :data:`REAR_BLOCK` segments of ``path (M, 2)`` into ``out (B,
+    3)``: centre [m] (its points' box centre) and radius [m], padded for rounding."""
+    nseg = path.shape[0] - 1
+    for b in range((nseg + REAR_BLOCK - 1) // REAR_BLOCK):
+        lo, hi = b * REAR_BLOCK, min(b * REAR_BLOCK + REAR_BLOCK, nseg)
+        x0, x1, y0, y1 = path[lo, 0], path[lo, 0], path[lo, 1], path[lo, 1]
+        for m in range(lo, hi + 1):
+            x0, x1 = min(x0, path[m, 0]), max(x1, path[m, 0])
+            y0, y1 = min(y0, path[m, 1]), max(y1, path[m, 1])
+        bx, by, r = 0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.0
+        for m in range(lo, hi + 1):
+            r = max(r, math.hypot(path[m, 0] - bx, path[m, 1] - by))
+        out[b, 0], out[b, 1], out[b, 2] = bx, by, r * (1.0 + 1e-9) + 1e-9
+
+
+@inline_kernel
+def _nearest_segment(path: np.ndarray, circles: np.ndarray, nb: int, x: float, y: float, prev: int) -> int:
+    """The segment of ``path (M, 2)`` nearest ``(x, y)`` (the first of them in a tie; segments shorter
+    than 1e-6 m left out; -1: none). The search starts from segment ``prev`` (the one nearest a
+    rollout's sample before: it moves little between samples; -1: none) and passes over a block of
+    :data:`REAR_BLOCK` segments whose bounding circle (``circles (nb, 3)``, :func:`_segment_blocks`)
+    lies farther than the best so far: the segment a scan of them all finds (at 30 egos it reads one
+    segment in 50-70)."""
+    nseg = path.shape[0] - 1
+    best, bi = np.inf, -1
+    if prev >= 0:
+        dx, dy = path[prev + 1, 0] - path[prev, 0], path[prev + 1, 1] - path[prev, 1]
+        u = min(max(((x - path[prev, 0]) * dx + (y - path[prev, 1]) * dy) / (dx * dx + dy * dy), 0.0), 1.0)
+        best, bi = (x - path[prev, 0] - u * dx) ** 2 + (y - path[prev, 1] - u * dy) ** 2, prev
+    for b in range(nb):
+        if bi >= 0:
+            far = math.sqrt(best) * (1.0 + 1e-9) + 1e-9 + circles[b, 2]
+            if (x - circles[b, 0]) ** 2 + (y - circles[b, 1]) ** 2 > far * far:
+                continue                 # every segment of the block farther than the best
+        for m in range(b * REAR_BLOCK, min(b * REAR_BLOCK + REAR_BLOCK, nseg)):
+            dx, dy = path[m + 1, 0] - path[m, 0], path[m + 1, 1] - path[m, 1]
+            l2 = dx * dx + dy * dy
+            if l2 < 1e-12:
+                continue
+            u = min(max(((x - path[m, 0]) * dx + (y - path[m, 1]) * dy) / l2, 0.0), 1.0)
+            d = (x - path[m, 0] - u * dx) ** 2 + (y - path[m, 1] - u * dy) ** 2
+            if d < best or (d == best and m < bi):
+                best, bi = d, m
+    return bi
 
 
 def _gap_accepted(adm: np.ndarray, accepted: np.ndarray) -> np.ndarray:
