@@ -239,19 +239,44 @@ def _covers_distance(x: float, y: float, cy: float, sy: float, e_off: np.ndarray
     return d
 
 
+@inline_kernel
+def _sample_box(poses: np.ndarray, s: int) -> tuple[float, float, float, float]:
+    """The box ``x0, y0, x1, y1`` [m] of every candidate's pose at sample ``s`` of ``poses (C, S, 3)``."""
+    x0, y0 = np.inf, np.inf
+    x1, y1 = -np.inf, -np.inf
+    for c in range(poses.shape[0]):
+        x0, x1 = min(x0, poses[c, s, 0]), max(x1, poses[c, s, 0])
+        y0, y1 = min(y0, poses[c, s, 1]), max(y1, poses[c, s, 1])
+    return x0, y0, x1, y1
+
+
 @kernel
 def _moving_pairs(poses: np.ndarray, t: np.ndarray, centre: np.ndarray, vel: np.ndarray, o_offs: np.ndarray,
                   o_n: np.ndarray, o_par: np.ndarray, e_off: np.ndarray, e_r: float, e_R: float, cap: float,
                   out: np.ndarray) -> None:
     """moving_clearance's pairs: each pose ``(C, S, 3)`` against each obstacle at the sample's time,
-    the disc covers' distance where the bounding circles come within ``cap``, into ``out``."""
+    the disc covers' distance where the bounding circles come within ``cap``, into ``out``. An obstacle
+    that at a sample lies beyond that on one axis from the box of all candidates' poses then (at 100
+    egos most of the hundred an ego sees) is passed over for all of them at once: each pose lies in the
+    box, so the pose's own test (the first below) would pass it over too."""
     C, S = out.shape
-    for c in range(C):
-        for s in range(S):
+    near = np.empty(centre.shape[0], np.int64)
+    for s in range(S):
+        x0, y0, x1, y1 = _sample_box(poses, s)
+        n = 0
+        for k in range(centre.shape[0]):
+            ckx = centre[k, 0] + t[s] * vel[k, 0]
+            cky = centre[k, 1] + t[s] * vel[k, 1]
+            if max(x0 - ckx, ckx - x1, y0 - cky, cky - y1) - e_R - o_par[k, 1] > cap + 1e-6:
+                continue
+            near[n] = k
+            n += 1
+        for c in range(C if n else 0):
             x, y = poses[c, s, 0], poses[c, s, 1]
             trig = False
             cy, sy = 0.0, 0.0
-            for k in range(centre.shape[0]):
+            for q in range(n):
+                k = near[q]
                 ckx = centre[k, 0] + t[s] * vel[k, 0]
                 cky = centre[k, 1] + t[s] * vel[k, 1]
                 o_r, o_R, ok_c, ok_s = o_par[k, 0], o_par[k, 1], o_par[k, 2], o_par[k, 3]
@@ -272,12 +297,22 @@ def _moving_pairs_posed(poses: np.ndarray, cen: np.ndarray, axc: np.ndarray, axs
     """:func:`_moving_pairs` with each obstacle's centre ``cen (K, S, 2)`` and covering axis (cos
     ``axc``, sin ``axs``, ``(K, S)``) given at every sample."""
     C, S = out.shape
-    for c in range(C):
-        for s in range(S):
+    near = np.empty(cen.shape[0], np.int64)
+    for s in range(S):
+        x0, y0, x1, y1 = _sample_box(poses, s)
+        n = 0
+        for k in range(cen.shape[0]):
+            ckx, cky = cen[k, s, 0], cen[k, s, 1]
+            if max(x0 - ckx, ckx - x1, y0 - cky, cky - y1) - e_R - o_rR[k, 1] > cap + 1e-6:
+                continue
+            near[n] = k
+            n += 1
+        for c in range(C if n else 0):
             x, y = poses[c, s, 0], poses[c, s, 1]
             trig = False
             cy, sy = 0.0, 0.0
-            for k in range(cen.shape[0]):
+            for q in range(n):
+                k = near[q]
                 ckx, cky = cen[k, s, 0], cen[k, s, 1]
                 o_r, o_R, ok_c, ok_s = o_rR[k, 0], o_rR[k, 1], axc[k, s], axs[k, s]
                 if max(abs(x - ckx), abs(y - cky)) - e_R - o_R > cap + 1e-6 or \
