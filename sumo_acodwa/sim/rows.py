@@ -70,7 +70,8 @@ class VehicleRows:
         """The moving set of ``rows``, in their order: equal, array for array, to
         ``ShapeSet.from_rects`` of their rectangles with ``PathPrediction.build`` of their paths
         (without paths when none has one), but for the paths' padding (a row's points beyond its own
-        are its last point repeated, however many)."""
+        are its last point repeated, however many). Not to be changed by the reader: its arrays may be
+        another scene's of the step too."""
         if not rows:
             return ShapeSet.from_shapes([])
         got: list[tuple[ShapeSet, int] | None] = []
