@@ -10,7 +10,7 @@ where another ego's scene has changed them since: an ego that published a new wa
 (:attr:`~sumo_acodwa.sim.scene.Scene.peer_ways`) or a new command (its braking or backing) earlier in
 the same step (the agents step in turn). A row is therefore kept by its inputs, the path by identity
 (the step's :class:`~sumo_acodwa.sim.scene.LanePaths` memo gives one array a vehicle and reach; a
-published way is its own array), and a scene takes the rows it needs from the sets made so far in
+published way is its own array), and a scene takes the rows it needs from the set of the rows made so far in
 the step, the missing ones made in one batch: at 100 egos each ego sees about 100 vehicles, each
 made about twice a step instead of a hundred times.
 """
@@ -51,19 +51,21 @@ class RowInput(NamedTuple):
 
 class VehicleRows:
     """Rows of one simulation step (module doc): :meth:`sync` at each scene's read, :meth:`shapes`
-    for its vehicles."""
+    for its vehicles. The step's rows are one set, the rows each scene made appended to it."""
 
     def __init__(self) -> None:
         self._key: Hashable | None = None
-        # vid -> (its inputs but the path, the path, the set holding its row, the row's index there)
-        self._rows: dict[str, tuple[tuple, np.ndarray | None, ShapeSet, int]] = {}
+        self._table: ShapeSet | None = None      # every row made in the step, in the order made
+        # vid -> (its inputs but the path, the path, its latest row's index in the table)
+        self._rows: dict[str, tuple[tuple, np.ndarray | None, int]] = {}
         self.made = 0     # rows made (misses), for the benchmark's and tests' counts
-        self.taken = 0    # rows taken from a set made earlier in the step
+        self.taken = 0    # rows taken from the step's set, made by a scene before
 
     def sync(self, key: Hashable) -> None:
         """Drop the rows of another simulation step (``key``: SUMO's time and vehicle count)."""
         if key != self._key:
             self._key = key
+            self._table = None
             self._rows.clear()
 
     def shapes(self, rows: Sequence[RowInput]) -> ShapeSet:
@@ -74,28 +76,25 @@ class VehicleRows:
         another scene's of the step too."""
         if not rows:
             return ShapeSet.from_shapes([])
-        got: list[tuple[ShapeSet, int] | None] = []
-        miss: list[RowInput] = []
-        for r in rows:
-            k = r.key()
+        idx = np.empty(len(rows), np.int64)
+        miss: list[int] = []
+        for i, r in enumerate(rows):
             old = self._rows.get(r.vid)
-            if old is not None and old[1] is r.path and old[0] == k:
-                got.append((old[2], old[3]))
+            if old is not None and old[1] is r.path and old[0] == r.key():
+                idx[i] = old[2]
             else:
-                got.append(None)
-                miss.append(r)
+                miss.append(i)
         self.made += len(miss)
         self.taken += len(rows) - len(miss)
         if miss:
-            new = _build(miss)
-            j = 0
-            for i, r in enumerate(rows):
-                if got[i] is None:
-                    got[i] = (new, j)
-                    self._rows[r.vid] = (r.key(), r.path, new, j)
-                    j += 1
-        pairs = [g for g in got if g is not None]
-        out = _gather(pairs)
+            new = _build([rows[i] for i in miss])
+            first = 0 if self._table is None else self._table.n
+            self._table = new if self._table is None else self._table.concat(new)
+            for j, i in enumerate(miss):
+                idx[i] = first + j
+                self._rows[rows[i].vid] = (rows[i].key(), rows[i].path, first + j)
+        assert self._table is not None
+        out = _take(self._table, idx)
         if all(r.path is None for r in rows):
             return replace(out, paths=None)
         return out
@@ -112,33 +111,14 @@ def _build(rows: Sequence[RowInput]) -> ShapeSet:
                                                   [r.hold_s for r in rows]))
 
 
-def _gather(pairs: Sequence[tuple[ShapeSet, int]]) -> ShapeSet:
-    """The rows ``(set, index)`` in this order, as one set (of :func:`_build`'s sets: one part a row,
+def _take(table: ShapeSet, idx: np.ndarray) -> ShapeSet:
+    """The rows ``idx`` of the step's set (of :func:`_build`'s sets one after another: one part a row,
     part ``k`` row ``k``'s, as :meth:`~sumo_acodwa.geometry.ShapeSet.from_rects` makes them)."""
-    sets: list[ShapeSet] = []
-    start: dict[int, int] = {}        # id(set) -> its first row in the sets one after another
-    n = 0
-    for s, _ in pairs:
-        if id(s) not in start:
-            start[id(s)] = n
-            n += s.n
-            sets.append(s)
-    idx = np.fromiter((start[id(s)] + i for s, i in pairs), np.int64, len(pairs))
-    if len(sets) == 1:
-        one = sets[0]
-        if len(idx) == one.n and bool((idx == np.arange(one.n)).all()):
-            return one
-    def cat(name: str) -> np.ndarray:
-        a = [getattr(s, name) for s in sets]
-        return (a[0] if len(a) == 1 else np.concatenate(a))[idx]
-
-    paths = sets[0].paths
-    for s in sets[1:]:
-        assert paths is not None and s.paths is not None
-        paths = paths.concat(s.paths)
-    assert paths is not None
-    ids = sum((s.ids for s in sets), ())
-    return ShapeSet(ids=tuple(ids[i] for i in idx), kinds=("vehicle",) * len(idx), vel=cat("vel"),
-                    verts=cat("verts"), part_owner=np.arange(len(idx)), part_area=cat("part_area"),
+    if len(idx) == table.n and bool((idx == np.arange(table.n)).all()):
+        return table
+    assert table.paths is not None
+    return ShapeSet(ids=tuple(table.ids[i] for i in idx), kinds=("vehicle",) * len(idx), vel=table.vel[idx],
+                    verts=table.verts[idx], part_owner=np.arange(len(idx)), part_area=table.part_area[idx],
                     disc_c=np.zeros((0, 2)), disc_r=np.zeros(0), disc_owner=np.zeros(0, int),
-                    centre=cat("centre"), radius=cat("radius"), _edge_ok=cat("_edge_ok"), paths=paths.subset(idx))
+                    centre=table.centre[idx], radius=table.radius[idx], _edge_ok=table._edge_ok[idx],
+                    paths=table.paths.subset(idx))
