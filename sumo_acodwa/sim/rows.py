@@ -117,8 +117,13 @@ def _take(table: ShapeSet, idx: np.ndarray) -> ShapeSet:
     if len(idx) == table.n and bool((idx == np.arange(table.n)).all()):
         return table
     assert table.paths is not None
+    paths = table.paths.subset(idx)
+    n = max(2, int(paths.npts.max(initial=0)))     # padded to its own rows' longest path, not the step's
+    if n < paths.pts.shape[1]:
+        paths = replace(paths, pts=np.ascontiguousarray(paths.pts[:, :n]), s=np.ascontiguousarray(paths.s[:, :n]),
+                        head=np.ascontiguousarray(paths.head[:, :n]))
     return ShapeSet(ids=tuple(table.ids[i] for i in idx), kinds=("vehicle",) * len(idx), vel=table.vel[idx],
                     verts=table.verts[idx], part_owner=np.arange(len(idx)), part_area=table.part_area[idx],
                     disc_c=np.zeros((0, 2)), disc_r=np.zeros(0), disc_owner=np.zeros(0, int),
                     centre=table.centre[idx], radius=table.radius[idx], _edge_ok=table._edge_ok[idx],
-                    paths=table.paths.subset(idx))
+                    paths=paths)
