@@ -28,11 +28,10 @@ def test_every_module_with_kernels_is_listed_and_the_record_fits_the_kernels():
     ds = kernels.dispatchers()
     assert len(ds) >= 80
     assert set(SIGNATURES) <= set(ds)
-    # all but kernels called only from other kernels have a signature; those numba inlines into their callers
-    # (jit.inline_kernel) are compiled only there and never need one
+    # all but kernels called only from other kernels have a signature; one numba inlines into its callers
+    # (jit.inline_kernel) and that no code outside a kernel calls is compiled only there and needs none
     inlined = {q for q, d in ds.items() if d.targetoptions.get("inline") == "always"}
-    assert not inlined & set(SIGNATURES)
-    assert len([q for q in ds if SIGNATURES.get(q)]) >= len(set(ds) - inlined) - 3
+    assert len([q for q in ds if not SIGNATURES.get(q) and q not in inlined]) <= 3
     names = kernels._type_names()
     for qual, sigs in SIGNATURES.items():
         n_args = len(inspect.signature(ds[qual].py_func).parameters)
