@@ -1132,7 +1132,7 @@ class GapKeeper:
             s_block = blockage_start(route, st, static, half_width + BLOCKAGE_REACH_M)
             if not math.isfinite(s_block):
                 return line
-            self._straighten = (st, max(line, s_block - STRAIGHTEN_GAP_M - 0.5 * HOLD_DEPTH_M))
+            self._straighten = (st, max(line, straighten_line(s_block)))
         far = self._straighten[1]
         stop = max(v_ego, 0.0) ** 2 / (2.0 * self.cfg.wait_decel_mps2)
         if s_ego + 0.5 * ego_length + stop > far - 0.5 * HOLD_DEPTH_M:
@@ -1199,7 +1199,7 @@ class GapKeeper:
             # centre, the usual line stood PULL_OUT_M before the next stretch, within a metre of the front: the
             # car crawled at 1 m/s towards it, turned, a rear corner over the line, and the oncoming car braked
             # at its limit (field 77012)
-            self._next_hold = max(self._next_hold, sw[0] + PULL_OUT_M - STRAIGHTEN_GAP_M - 0.5 * HOLD_DEPTH_M)
+            self._next_hold = max(self._next_hold, straighten_line(sw[0] + PULL_OUT_M))
 
     def _narrow_parts(self, route: Route, lanes: LaneMap, static: ShapeSet | None, st: Stretch, ego_length: float,
                       half_width: float) -> list[tuple[float, float]]:
@@ -1521,6 +1521,13 @@ class GapKeeper:
         if dec is None or not dec.wait:
             return math.inf
         return _stop_speed(self.hold_s(), s_ego + 0.5 * ego_length, self.cfg.wait_decel_mps2)
+
+
+def straighten_line(s_block: float) -> float:
+    """The route arc length [m] of the hold line of a car not yet straight in its own lane before a blockage
+    whose first obstacle's nearest point lies at ``s_block`` [m]: its face towards the blockage
+    :data:`STRAIGHTEN_GAP_M` before it (:meth:`GapKeeper._wait_line`, and the tucking car's line of :meth:`GapKeeper._look_next`)."""
+    return s_block - STRAIGHTEN_GAP_M - 0.5 * HOLD_DEPTH_M
 
 
 def _stop_speed(line_s: float, front_s: float, decel: float) -> float:
