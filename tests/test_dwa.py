@@ -98,6 +98,7 @@ def ref_evaluate(field, x, y, yaw, v0, w0, target, dt, veh: VehicleConfig, cfg: 
         if v < 1e-9:
             dist = 0.0   # standing still has no free arc
         rows.append((v, w, poses, min(clear), t_free, adm, heading, dist, thr))
+    rows = ref_curvature_dist(rows, cfg, times[-1])
     raw = np.array([[r[6], r[7], r[0]] for r in rows])
     adm = np.array([r[5] for r in rows])
     floors = (cfg.floor_heading_rad, cfg.floor_dist_m, cfg.floor_speed_mps)
@@ -109,6 +110,19 @@ def ref_evaluate(field, x, y, yaw, v0, w0, target, dt, veh: VehicleConfig, cfg: 
             if span > 1e-12:
                 terms[:, j] = [min(max((val - lo) / span, 0.0), 1.0) for val in raw[:, j]]
     return rows, raw, adm, terms
+
+
+def ref_curvature_dist(rows, cfg: DWAConfig, horizon: float):
+    """Fox et al.'s free distance belongs to the curvature: a forward arc clear through the horizon takes
+    the least free distance of the hit forward arcs of nearly its curvature, at least its own reach."""
+    tol, out = cfg.dist_curvature_tol, list(rows)
+    for i, (v, w, *_rest) in enumerate(rows):
+        if v <= 1e-9 or not math.isinf(rows[i][4]) or tol <= 0.0:
+            continue
+        near = [r[0] * r[4] for r in rows if r[0] > 1e-9 and math.isfinite(r[4]) and abs(r[1] / r[0] - w / v) <= tol]
+        if near:
+            out[i] = rows[i][:7] + (min(max(min(near), v * horizon), cfg.dist_cap_m),) + rows[i][8:]
+    return out
 
 
 def _world(seed: int):

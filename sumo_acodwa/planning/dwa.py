@@ -367,7 +367,8 @@ def wrap_angle(a: np.ndarray | float) -> np.ndarray:
 
 
 def objective_terms(poses: np.ndarray, t: np.ndarray, clear: np.ndarray, v: np.ndarray, t_free: np.ndarray,
-                    target: tuple[float, float], heading_time_s: float, dwa: DWAConfig) -> np.ndarray:
+                    target: tuple[float, float], heading_time_s: float, dwa: DWAConfig,
+                    w: np.ndarray | None = None) -> np.ndarray:
     """Eq 8's raw terms ``(C, 3)``: heading, dist, speed.
 
     heading = pi - |angle between the heading at ``heading_time_s`` and the bearing
@@ -377,7 +378,9 @@ def objective_terms(poses: np.ndarray, t: np.ndarray, clear: np.ndarray, v: np.n
     ``dist_cap_m`` (the cap when nothing is hit within the horizon; 0 for standing
     still, which has no arc: scoring it the cap made standing the best choice in
     front of every gap, the local minimum at v = 0 where the car stood with
-    hundreds of admissible candidates that made progress);
+    hundreds of admissible candidates that made progress). With the yaw rates ``w`` and
+    ``dwa.dist_curvature_tol`` > 0, the distance belongs to the arc's curvature, as in Fox et al.,
+    not to its horizon (:func:`curvature_free_distance`);
     ``"clearance"``: the smallest clearance along the rollout, capped at
     ``clearance_cap_m``. speed = v [m/s].
     """
@@ -390,8 +393,41 @@ def objective_terms(poses: np.ndarray, t: np.ndarray, clear: np.ndarray, v: np.n
     else:
         dist = np.where(np.isfinite(t_free), np.minimum(np.abs(v) * np.where(np.isfinite(t_free), t_free, 0.0),
                                                         dwa.dist_cap_m), dwa.dist_cap_m)
+        if w is not None and dwa.dist_curvature_tol > 0.0:
+            dist = curvature_free_distance(dist, v, w, t_free, float(t[-1]), dwa.dist_curvature_tol, dwa.dist_cap_m)
         dist = np.where(np.abs(v) < 1e-9, 0.0, dist)
     return np.stack([heading, dist, v], axis=1)
+
+
+def curvature_free_distance(dist: np.ndarray, v: np.ndarray, w: np.ndarray, t_free: np.ndarray, horizon_s: float,
+                            tol: float, cap: float) -> np.ndarray:
+    """The free distances ``dist (C,)`` with each forward arc that stays clear through its horizon given
+    the least free distance of the hit forward arcs whose curvature ``w / v`` lies within ``tol`` [1/m]
+    of its own, but no less than its own reach ``v * horizon_s`` and no more than ``cap`` [m].
+
+    Arcs of one curvature run along one path whatever their speed; a slow one merely ends its
+    horizon sooner. Scoring the cap for it, and ``v * t_free`` for a faster arc of that path that
+    reaches the obstacle, made the slowest arcs short of an obstacle the best by the whole of the
+    dist term: beside a van, a car swinging out round it crept at 1-2 m/s with every arc admissible.
+    An arc with no hit arc of its curvature keeps the cap."""
+    fwd = v > 1e-9
+    hit = fwd & np.isfinite(t_free)
+    free = fwd & ~np.isfinite(t_free)
+    if not hit.any() or not free.any():
+        return dist
+    kap = np.where(fwd, w / np.where(fwd, v, 1.0), 0.0)
+    order = np.argsort(kap[hit], kind="stable")
+    kh = kap[hit][order]
+    dh = np.append((v * np.where(hit, t_free, 0.0))[hit][order], np.inf)    # the inf: an index past the end
+    fi = np.flatnonzero(free)
+    lo = np.searchsorted(kh, kap[fi] - tol, side="left")
+    hi = np.searchsorted(kh, kap[fi] + tol, side="right")
+    # the least over each [lo, hi): the even entries of reduceat over the interleaved bounds
+    least = np.minimum.reduceat(dh, np.stack([lo, hi], axis=1).ravel())[::2]
+    near = hi > lo
+    out = dist.copy()
+    out[fi[near]] = np.clip(np.maximum(least[near], v[fi[near]] * horizon_s), None, cap)
+    return out
 
 
 def normalise_terms(raw: np.ndarray, admissible: np.ndarray, mode: str = "minmax",
@@ -511,7 +547,7 @@ def evaluate(ego: EgoState, field: ClearanceField, moving: ShapeSet, moving_dims
     if dwa.escape_inside and not adm.any() and win.v_lo <= 0.0 and current_clearance < dwa.dist_threshold_m:
         adm = escape_inside(ego, field, obstacles, moving, moving_dims, poses, held, relevant, dwa.clearance_cap_m,
                             dwa.dist_threshold_m)
-    raw = objective_terms(poses, t, clear, v, t_free, target, heading_time_s, dwa)
+    raw = objective_terms(poses, t, clear, v, t_free, target, heading_time_s, dwa, w)
     floors = (dwa.floor_heading_rad, dwa.floor_dist_m, dwa.floor_speed_mps)
     return Evaluation(v, w, t, poses, clear, adm, t_free, raw, normalise_terms(raw, adm, dwa.normalisation, floors),
                       threshold, win, dwa.normalisation, floors, thr[:, 0])
