@@ -127,10 +127,11 @@ class DWAConfig:
     dist_term: str = _f("free-distance", choices=("free-distance", "clearance"),
                         doc="eq 8 dist: arc length before contact (Fox et al.) or smallest clearance along the rollout")
     dist_cap_m: float = _f(50.0, 0.1, 500.0, doc="cap of the free-distance dist term [m]")
-    dist_curvature_tol: float = _f(0.01, 0.0, 1.0, doc="the free-distance dist term belongs to the arc's curvature: "
-                                   "an arc clear through its horizon takes the least free distance of the hit arcs "
-                                   "within this of its curvature, at least its own reach (Fox et al.); 0: the cap, "
-                                   "whatever the arcs of its curvature hit [1/m]")
+    dist_curvature_tol: float = _f(0.0, 0.0, 1.0, doc="> 0: the free-distance dist term belongs to the arc's "
+                                   "curvature (Fox et al.): an arc clear through its horizon takes the least free "
+                                   "distance of the hit arcs within this of its curvature, at least its own reach, "
+                                   "not the cap; 0.01 ends the creep round a van but drives faster into junctions "
+                                   "and passes (off: docs/results.md section 7, 'Why the swing-out creeps') [1/m]")
     clearance_cap_m: float = _f(3.0, 0.1, 50.0, doc="cap of the clearance dist term, and of the clearance field [m]")
     normalisation: str = _f("minmax", choices=("minmax", "max"), doc="eq 8 terms: min-max over the admissible set (with floors), or / max")
     floor_heading_rad: float = _f(0.2, 0.0, 10.0, doc="smallest heading spread mapped onto [0, 1] [rad]")

@@ -134,11 +134,11 @@ def _world(seed: int):
     return area, static, ClearanceField.build(area, static, 0.1, 3.2)
 
 
-@pytest.mark.parametrize("seed", range(6))
-def test_vectorised_rollouts_match_scalar_reference(seed):
+@pytest.mark.parametrize("seed,tol", [(s, 0.0) for s in range(6)] + [(s, 0.01) for s in range(3)])
+def test_vectorised_rollouts_match_scalar_reference(seed, tol):
     area, static, field = _world(seed)
     rng = np.random.default_rng(100 + seed)
-    cfg = Config()
+    cfg = Config().with_overrides({"dwa.dist_curvature_tol": tol})
     veh, dc = cfg.vehicle, cfg.dwa
     x, y, yaw = rng.uniform(3, 20), rng.uniform(-4, 4), rng.uniform(-0.6, 0.6)
     v0, w0 = rng.uniform(0, 10), rng.uniform(-0.6, 0.6)

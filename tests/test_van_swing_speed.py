@@ -1,6 +1,6 @@
-"""The swing-out round a double-parked van at speed: the DWA's free distance belongs to the arc's curvature
-(``dwa.curvature_free_distance``), so the slow arcs that end their horizon short of the van no longer
-outscore the faster arcs of the same path that reach it."""
+"""The swing-out round a double-parked van at speed with ``dwa.dist_curvature_tol`` (off by default): the DWA's
+free distance belongs to the arc's curvature (``dwa.curvature_free_distance``), so the slow arcs that end their
+horizon short of the van no longer outscore the faster arcs of the same path that reach it."""
 
 from __future__ import annotations
 
@@ -34,15 +34,15 @@ def test_a_slow_arc_takes_the_free_distance_of_its_curvature_not_the_cap():
     assert d == pytest.approx([50.0, 50.0, 50.0, 7.2])
     # no hit arc at all: nothing changes
     assert _dist([3.4, 3.6], [0.1, 0.1], [np.inf, np.inf]) == pytest.approx([50.0, 50.0])
-    assert Config().dwa.dist_curvature_tol == 0.01
+    assert Config().dwa.dist_curvature_tol == 0.0     # off by default (docs/results.md section 7)
 
 
 @pytest.mark.sumo
 def test_sumo_swings_out_round_two_vans_at_speed_and_reaches_the_goal(tmp_path):
     """Field 14 of benchmarks/traffic.py on seeds 93000 (one lane each way, curved, 700 veh/h): vans at
     40.8-46.8 m and 77.7-83.7 m along the ego's lane, a polite pass exists. With the free distance of the
-    horizon, the swing-out from the wait behind the first van slowed to 1.6 m/s with every arc admissible,
-    the pass took longer than the gap and the car waited for one to the end time (`212abcc`). Now it waits
+    horizon (the default, tol 0), the swing-out from the wait behind the first van slows to 1.6 m/s with every
+    arc admissible, the pass takes longer than the gap and the car waits for one to the end time. With it, it waits
     in its lane, goes about 28 s in, passes both vans at 5-10 m/s and is at its goal at 55 s (measured:
     55.3 s, least gap to a moving car 1.18 m, 10.8 s in the oncoming lane)."""
     import sumolib
@@ -57,7 +57,7 @@ def test_sumo_swings_out_round_two_vans_at_speed_and_reaches_the_goal(tmp_path):
     first, second = street["bottlenecks"]
     assert (first["kind"], first["from_m"], second["kind"], second["to_m"]) == ("van", 40.8, "van", 83.66)
     out = tmp_path / "run"
-    res, steps = drive_street(cfg, out, 93014, 65.0)
+    res, steps = drive_street(cfg, out, 93014, 65.0, Config().with_overrides({"dwa.dist_curvature_tol": 0.01}))
     assert res.summary["end_reason"] == "goal" and not res.summary["collision"]
     net = sumolib.net.readNet(str(next(cfg.parent.glob("*.net.xml"))))
     ref = np.array([p[:2] for p in net.getLane(f"{street['ego_edge']}_0").getShape()])

@@ -407,9 +407,9 @@ def curvature_free_distance(dist: np.ndarray, v: np.ndarray, w: np.ndarray, t_fr
 
     Arcs of one curvature run along one path whatever their speed; a slow one merely ends its
     horizon sooner. Scoring the cap for it, and ``v * t_free`` for a faster arc of that path that
-    reaches the obstacle, made the slowest arcs short of an obstacle the best by the whole of the
-    dist term: beside a van, a car swinging out round it crept at 1-2 m/s with every arc admissible.
-    An arc with no hit arc of its curvature keeps the cap."""
+    reaches the obstacle (``tol`` 0, the default), makes the slowest arcs short of an obstacle the best
+    by the whole of the dist term: beside a van, a car swinging out round it creeps at 1-2 m/s with
+    every arc admissible. An arc with no hit arc of its curvature keeps the cap."""
     fwd = v > 1e-9
     hit = fwd & np.isfinite(t_free)
     free = fwd & ~np.isfinite(t_free)
