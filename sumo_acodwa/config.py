@@ -349,10 +349,12 @@ class TrafficConfig:
                               "section 7 says what each does)")
     gap_margin_s: float = _f(1.5, 0.0, 60.0, doc="time an oncoming vehicle must still need to reach the end of the "
                              "pass when the ego has finished it [s]")
-    pass_speed_mps: float = _f(6.0, 0.5, 40.0, doc="the speed assumed for a pass through the oncoming lane "
-                               "(the lane's limit if lower) [m/s]")
-    pass_accel_mps2: float = _f(2.0, 0.1, 10.0, doc="the acceleration assumed from the wait to the pass speed, and the "
-                                "braking before a standing vehicle in the pass [m/s^2]")
+    pass_speed_mps: float = _f(8.0, 0.5, 40.0, doc="the speed assumed for a pass through the oncoming lane "
+                               "(the lane's limit if lower): once lined up beside a parked row at the kerb the local "
+                               "planner speeds up at its limit to 10-12 m/s (fields 75022 and 75030) [m/s]")
+    pass_accel_mps2: float = _f(2.5, 0.1, 10.0, doc="the acceleration assumed from the wait to the pass speed, and the "
+                                "braking before a standing vehicle in the pass: the local planner's, "
+                                "vehicle.accel_mps2 at the defaults [m/s^2]")
     pass_narrow_mps: float = _f(2.0, 0.1, 40.0, doc="the speed assumed where a pass is narrow (pass_narrow_m), and "
                                 "where the car swings out round the blockage's first obstacle at less than that speed: "
                                 "the local planner creeps past a stopped car or a van standing well into the lane at "

@@ -322,6 +322,8 @@ ACROSS_STEP_M = 0.1
 ACROSS_REACH_M = 8.0
 #: narrow parts of a pass closer than this [m] are beside one row of obstacles (:func:`narrow_parts`)
 ROW_GAP_M = 10.0
+#: narrow runs of one row that span less than this [m] are no narrow part (:func:`_parts`)
+NARROW_MIN_M = 1.0
 
 
 def depth_beyond_divide(lanes: LaneMap, xy: np.ndarray, heading: np.ndarray, half_width: np.ndarray | float,
@@ -460,15 +462,18 @@ def _parts(s: np.ndarray, flags: np.ndarray) -> list[tuple[float, float]]:
     :data:`ROW_GAP_M` after the one before it ends: the narrow part beside the first obstacle of a row,
     where the car swings out. Beside the next ones, lined up, the local planner drives on at speed (on
     the tests' street of parked cars leaving 1.1 m either side: 1-2 m/s beside the first car, 9 m/s at
-    the row's end)."""
+    the row's end). A row whose narrow runs (those less than ROW_GAP_M apart) span less than
+    :data:`NARROW_MIN_M` is none: no obstacle stands into the road there, the free width dips under the
+    threshold at a sample or two where the route's normal meets a parked car's corner (field 75030: one
+    0.5 m sample 13 m into a row at the kerb leaving 1.4 m either side, timed at 2 m/s, 1.3 s of the pass)."""
     a, b = _runs(flags)
-    out: list[tuple[float, float]] = []
-    last = -math.inf
+    groups: list[list[float]] = []
     for i, j in zip(a, b):
-        if float(s[i]) - last > ROW_GAP_M:
-            out.append((float(s[i]), float(s[j - 1])))
-        last = float(s[j - 1])
-    return out
+        if groups and float(s[i]) - groups[-1][2] <= ROW_GAP_M:
+            groups[-1][2] = float(s[j - 1])
+        else:
+            groups.append([float(s[i]), float(s[j - 1]), float(s[j - 1])])
+    return [(lo, hi) for lo, hi, end in groups if end - lo >= NARROW_MIN_M]
 
 
 def pass_speeds(s: np.ndarray, stretch: Stretch, v_ego: float, v_limit: float, cfg: TrafficConfig,
