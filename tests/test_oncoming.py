@@ -177,24 +177,48 @@ def test_the_pass_is_timed_slow_beside_a_van_and_at_speed_beside_parked_cars():
     (a, b), = narrow_parts(route, lanes, van, st, L, 2 * HW, CFG.pass_narrow_m)
     assert a == pytest.approx(st.s_in + 5.0, abs=0.6) and b == pytest.approx(st.s_in + 11.0, abs=0.6)
     assert narrow_parts(route, lanes, parked, st, L, 2 * HW, CFG.pass_narrow_m) == []
-    # from a stand 5 m before the stretch: 6 m/s in the open, down to 2 m/s beside the van, braking at 2 m/s^2
+    # from a stand 5 m before the stretch: the pass speed in the open, down to 2 m/s beside the van, braking at
+    # pass_accel_mps2
     ego_s = st.s_in - 5.0
     s = np.arange(ego_s, st.s_out + 0.5 * L, 0.5)
     v = pass_speeds(s, st, 0.0, 13.89, CFG, [(a, b)])
     assert CFG.pass_narrow_mps == 2.0 and v[(s >= a) & (s <= b)] == pytest.approx(2.0)
-    assert v[s > b + 0.5] == pytest.approx(6.0)
+    assert CFG.pass_speed_mps == 8.0 and v[s > b + 0.5] == pytest.approx(8.0)
     k = np.searchsorted(s, a - 4.0)
-    assert v[k] == pytest.approx(math.sqrt(2.0 ** 2 + 2 * 2.0 * (a - s[k])), abs=1e-6)
+    assert v[k] == pytest.approx(math.sqrt(2.0 ** 2 + 2 * CFG.pass_accel_mps2 * (a - s[k])), abs=1e-6)
     slow = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG, narrow=[(a, b)])
     fast = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG)
     assert slow.t_clear == pytest.approx(time_to_cover(v, 0.5, 0.0, CFG.pass_accel_mps2))
-    # 6.5 m at 2 m/s instead of at 6 m/s, the braking before and the acceleration after: about 3 s longer
+    # 6.5 m at 2 m/s instead of at 8 m/s, the braking before and the acceleration after: about 3 s longer
     assert 2.0 < slow.t_clear - fast.t_clear < 4.5
     # a row: narrow parts 4 m apart are one row, timed slow beside its first car only
     row = ShapeSet.from_shapes([Rect(st.s_in + 8.0 + 10.0 * i, -1.28, 0.0, 6.0, 2.1, 0.0, 0.0, id=f"v{i}",
                                      kind="vehicle") for i in range(3)])
     assert len(narrow_parts(route, lanes, row, st, L, 2 * HW, CFG.pass_narrow_m)) == 1
 
+
+def test_a_hole_in_the_lane_map_along_the_divide_is_road():
+    """On a curve the lane map leaves cells along the divide that neither lane's polygon covers (field 75030:
+    0.2-0.3 m at a few lane positions); the free width across the route is the road's all the same, so a
+    parked car at the kerb is no narrow part (cut at the hole the free width read one lane's width, 3.0 m, and
+    the pass was timed at ``pass_narrow_mps`` there). A median 1 m wide is no hole: the free width stops at it."""
+    route = swerve_route()
+    st = stretches(route, street_lanes(), HW, 0.0, 200.0, 12.0)[0]
+    spec = GridSpec.covering(-1.0, -4.0, 201.0, 4.0, 0.25)
+
+    def split(gap: float) -> LaneMap:   # the two lanes, ``gap`` [m] apart at the divide
+        w = LANE_W - 0.5 * gap
+        return LaneMap.from_lanes([([(0.0, -0.5 * (gap + w)), (200.0, -0.5 * (gap + w))], w, True),
+                                   ([(200.0, 0.5 * (gap + w)), (0.0, 0.5 * (gap + w))], w, False)], spec)
+    seam, median = split(0.3), split(1.0)
+    mid = np.array([0.0, 0.0])
+    assert not np.isfinite(seam.cells_at(mid[None])[0][0]) and not np.isfinite(median.cells_at(mid[None])[0][0])
+    parked = ShapeSet.from_shapes([Rect(st.s_in + 8.0, -2.25, 0.0, 4.5, 1.8, 0.0, 0.0, id="p", kind="vehicle")])
+    at = np.array([st.s_in + 8.0])
+    # from the parked car's side (1.35 m right of the divide) to the far edge of the oncoming lane
+    assert free_width(route, seam, parked, at)[0] == pytest.approx(1.35 + 0.15 + (LANE_W - 0.15), abs=0.15)
+    assert narrow_parts(route, seam, parked, st, L, 2 * HW, CFG.pass_narrow_m) == []
+    assert free_width(route, median, parked, at)[0] == pytest.approx(LANE_W - 0.5, abs=0.15)
 
 
 def test_an_oncoming_car_beyond_the_routes_end_counts():
@@ -247,11 +271,11 @@ def test_the_swing_out_behind_a_parked_row_is_timed_slow_from_a_stand():
     s = np.arange(ego_s, st.s_out + 0.5 * L, 0.5)
     v = pass_speeds(s, st, 0.0, 13.89, CFG, (), swing)
     assert v[s <= swing[1]] == pytest.approx(2.0)
-    assert v[s > swing[1] + 10.0] == pytest.approx(6.0)
+    assert v[s > swing[1] + 12.0] == pytest.approx(CFG.pass_speed_mps)
     assert pass_speeds(s, st, 4.0, 13.89, CFG, (), swing)[s <= swing[1]] == pytest.approx(4.0)
     slow = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG, swing=swing)
     fast = decide(st, route, ShapeSet.empty(), ego_s, 0.0, L, 13.89, CFG)
-    # the 10 m to the car's side at 2 m/s (5 s) instead of accelerating to 6 m/s (3.2 s), and slower up to speed after
+    # the 10 m to the car's side at 2 m/s (5 s) instead of accelerating to 8 m/s (2.8 s), and slower up to speed after
     assert 2.0 < slow.t_clear - fast.t_clear < 4.0
     # from 14 m back (a car waiting farther back, as on the curved streets): the swing-out at 2.8 m/s, in 5 s too
     # (only for a car wholly in its own lane, ``run_up``: one turned out after an abort creeps on, timed at 2 m/s)

@@ -322,8 +322,9 @@ ACROSS_STEP_M = 0.1
 ACROSS_REACH_M = 8.0
 #: narrow parts of a pass closer than this [m] are beside one row of obstacles (:func:`narrow_parts`)
 ROW_GAP_M = 10.0
-#: narrow runs of one row that span less than this [m] are no narrow part (:func:`_parts`)
-NARROW_MIN_M = 1.0
+#: a gap in the lane map across the road of at most this many of its cells between two lanes is road
+#: (:func:`free_width`)
+LANE_HOLE_CELLS = 2
 
 
 def depth_beyond_divide(lanes: LaneMap, xy: np.ndarray, heading: np.ndarray, half_width: np.ndarray | float,
@@ -413,11 +414,24 @@ def _tangent(route: Route, s: np.ndarray) -> np.ndarray:
     return np.arctan2(b[:, 1] - a[:, 1], b[:, 0] - a[:, 0])
 
 
+def _bridge_holes(on: np.ndarray, k: int) -> np.ndarray:
+    """``on (N, U)`` with every run of False of at most ``k`` samples between two True samples of its row made
+    True."""
+    u = np.arange(on.shape[1])
+    prev = np.maximum.accumulate(np.where(on, u, -1), axis=1)
+    nxt = np.minimum.accumulate(np.where(on, u, on.shape[1])[:, ::-1], axis=1)[:, ::-1]
+    return on | ((prev >= 0) & (nxt < on.shape[1]) & (nxt - prev - 1 <= k))
+
+
 def free_width(route: Route, lanes: LaneMap, static: ShapeSet, s: np.ndarray) -> np.ndarray:
     """The free width [m] of the road across the route at arc lengths ``s (N,)``: the run of the
     route's normal, sampled every :data:`ACROSS_STEP_M`, on a lane (either direction) and outside every
     static obstacle, that holds the route point or lies nearest to it (searched :data:`ACROSS_REACH_M`
-    either side)."""
+    either side). A hole in the lane map between two lanes of at most :data:`LANE_HOLE_CELLS` of its cells is
+    road: on a curve the cells whose centres neither lane's polygon covers at a joint of their shapes lie along
+    the divide (field 75030: a cell of 0.25 m at lane positions 31 m and 46 m), and cut there the free width read one
+    lane's width, 3.0-3.3 m against 4.4-4.5 m, at four samples beside its two rows of parked cars at the kerb,
+    each a narrow part timed at ``traffic.pass_narrow_mps``."""
     s = np.asarray(s, float)
     if len(s) == 0:
         return np.zeros(0)
@@ -427,7 +441,7 @@ def free_width(route: Route, lanes: LaneMap, static: ShapeSet, s: np.ndarray) ->
     n = np.stack([-np.sin(h), np.cos(h)], -1)
     q = pts[:, None, :] + u[None, :, None] * n[:, None, :]                              # (N, U, 2)
     d, _ = lanes.cells_at(q)
-    free = np.isfinite(d)
+    free = _bridge_holes(np.isfinite(d), int(math.ceil((LANE_HOLE_CELLS * lanes.spec.cell + ACROSS_STEP_M) / ACROSS_STEP_M)))
     if static.n:
         mid = pts[len(pts) // 2]
         sub = static.near((float(mid[0]), float(mid[1])),
@@ -462,18 +476,15 @@ def _parts(s: np.ndarray, flags: np.ndarray) -> list[tuple[float, float]]:
     :data:`ROW_GAP_M` after the one before it ends: the narrow part beside the first obstacle of a row,
     where the car swings out. Beside the next ones, lined up, the local planner drives on at speed (on
     the tests' street of parked cars leaving 1.1 m either side: 1-2 m/s beside the first car, 9 m/s at
-    the row's end). A row whose narrow runs (those less than ROW_GAP_M apart) span less than
-    :data:`NARROW_MIN_M` is none: no obstacle stands into the road there, the free width dips under the
-    threshold at a sample or two where the route's normal meets a parked car's corner (field 75030: one
-    0.5 m sample 13 m into a row at the kerb leaving 1.4 m either side, timed at 2 m/s, 1.3 s of the pass)."""
+    the row's end)."""
     a, b = _runs(flags)
-    groups: list[list[float]] = []
+    out: list[tuple[float, float]] = []
+    last = -math.inf
     for i, j in zip(a, b):
-        if groups and float(s[i]) - groups[-1][2] <= ROW_GAP_M:
-            groups[-1][2] = float(s[j - 1])
-        else:
-            groups.append([float(s[i]), float(s[j - 1]), float(s[j - 1])])
-    return [(lo, hi) for lo, hi, end in groups if end - lo >= NARROW_MIN_M]
+        if float(s[i]) - last > ROW_GAP_M:
+            out.append((float(s[i]), float(s[j - 1])))
+        last = float(s[j - 1])
+    return out
 
 
 def pass_speeds(s: np.ndarray, stretch: Stretch, v_ego: float, v_limit: float, cfg: TrafficConfig,
