@@ -166,6 +166,7 @@ class Cruise:
             return "edge"
         if not inp.moving.n:
             return ""
+        s, poses = self._before_stop_line(inp, s, pts, poses)
         t = np.arange(0.0, self.dwa.predict_time_s + PREDICT_EXTRA_S + 1e-9, PREDICT_STEP_S)
         # at time t the car is at least as far as full braking takes it: the corridor behind that
         # (a vehicle following it) is no longer its own
@@ -198,6 +199,25 @@ class Cruise:
                 return ""
         nearest = int(np.argmin(d))
         return "stop line" if inp.moving.kinds[nearest] == "virtual" else "vehicle"
+
+    @staticmethod
+    def _before_stop_line(inp: ControlInput, s: np.ndarray, pts: np.ndarray,
+                          poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The corridor's arc positions ``s (K,)`` and poses ``(K, 3)`` up to the first standing virtual
+        obstacle the route runs through (``pts (K, 2)``, the route's points at ``s``, within half the car's
+        width of its body: a stop line, a yield line, a gap hold): the car stops before it, so a vehicle
+        beyond it (one with right of way crossing the junction the car yields at) is none of the car's, while
+        one that comes towards the car over it meets the corridor before it. The pose at the line itself
+        stays, so the line is a leader to follow."""
+        mv = inp.moving
+        line = np.array([k == "virtual" for k in mv.kinds], bool) & ~np.hypot(mv.vel[:, 0], mv.vel[:, 1]).astype(bool)
+        if not line.any():
+            return s, poses
+        hit = np.flatnonzero((mv.subset(np.flatnonzero(line)).distance_to_points(pts) <= 0.5 * inp.snap.ego.width)
+                             .any(axis=1))
+        if not len(hit):
+            return s, poses
+        return s[:hit[0] + 1], poses[:hit[0] + 1]
 
     def leaders(self, inp: ControlInput, idx: np.ndarray, d: np.ndarray, t: np.ndarray, reach: float,
                 motion: np.ndarray | None = None, d_env: np.ndarray | None = None,

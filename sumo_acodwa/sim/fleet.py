@@ -55,6 +55,7 @@ from sumo_acodwa.errors import InputError
 from sumo_acodwa.metrics.records import STEP_COLUMNS, RowWriter
 from sumo_acodwa.planning.clearance_field import EdgeTiles
 from sumo_acodwa.sim.agent import AUTOMATED_PARAM, EgoAgent, backend_of, shared_world
+from sumo_acodwa.sim.fleet_junction import Crossings
 from sumo_acodwa.sim.memory import release_freed
 from sumo_acodwa.sim.scene import moves_pending
 
@@ -128,6 +129,9 @@ class Fleet:
         self._type_marked: dict[str, bool] = {}
         self.vclass: dict[str, str] = {}      # the vClass of every vType that departed
         self.edge_tiles: EdgeTiles | None = None   # the road edge the agents' static layers share (_add)
+        #: who goes when two agents approach a junction on conflicting links (sim/fleet_junction.py);
+        #: None with ``rules.enabled = false``
+        self.crossings = Crossings(self.conn, self.cfg) if self.cfg.rules.enabled else None
 
     # -- which vehicles ---------------------------------------------------------
     def automated(self, vid: str) -> bool:
@@ -163,6 +167,7 @@ class Fleet:
             if self.automated(vid):
                 self._add(vid)
         setting_up = sum(not a.driving for a in self.active.values())
+        self._crossings()
         for vid, a in list(self.active.items()):
             try:
                 a.step()
@@ -190,6 +195,17 @@ class Fleet:
                 a.keep_standing()
             else:
                 del self._standing[vid]
+
+    def _crossings(self) -> None:
+        """Who yields to whom at junctions this step (:class:`~sumo_acodwa.sim.fleet_junction.Crossings`),
+        handed to every agent's scene before the agents step."""
+        if self.crossings is None:
+            return
+        agents = list(self.active.values())
+        self.crossings.update(agents if len(agents) > 1 else [], shared_world(self.b, self.net_file).net)
+        for a in agents:
+            if a.scene is not None:
+                a.scene.yields = self.crossings.lines
 
     def _add(self, vid: str) -> None:
         a = EgoAgent(self.b, vid, config=self.cfg, seed=self.seed, end_time_s=self.end_time_s,

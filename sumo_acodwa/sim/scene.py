@@ -598,6 +598,10 @@ class Scene:
         self.peers: AbstractSet[str] = frozenset()
         #: the ways they publish (:meth:`~sumo_acodwa.sim.agent.EgoAgent._publish`): each is predicted along its own
         self.peer_ways: Mapping[str, np.ndarray] = {}
+        #: the agents that yield at a junction this step, by id (a fleet's ``Crossings.lines``,
+        #: sim/fleet_junction.py): this scene's own yield line joins its snapshot's virtual obstacles,
+        #: another agent's is predicted braking to a stop at its line
+        self.yields: Mapping[str, Any] = {}
         self._static_cache: ShapeSet | None = None
         self.lanes: LaneMap | None = None   # the run's lane map, passed into every snapshot
         self.fixed = self._read_pois_polygons() if fixed is None else fixed
@@ -732,6 +736,11 @@ class Scene:
                 self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead)
             accel, hold = (braking[vid], PATH_AHEAD_S) if vid in braking else \
                 (float(var[VAR_ACCELERATION]), ACCEL_HOLD_S)
+            held = self.yields.get(vid)
+            if held is not None and v > 0.0:   # it yields at a junction: it brakes to a stop at its line
+                stop = -v * v / (2.0 * max(held.d_m, 0.1))
+                if hold != PATH_AHEAD_S or stop < accel:
+                    accel, hold = stop, PATH_AHEAD_S
             rows.append(RowInput(vid, cx, cy, yaw, L, float(var[VAR_WIDTH]), v, accel, hold, allowed, path))
         self.paths.forget(set(res))
         return self.rows.shapes(rows)
@@ -804,6 +813,10 @@ class Scene:
         ``lanes`` a lane map (default the scene's ``lanes``, :func:`lane_map`)."""
         x, y, yaw = self.ego_pose()
         ego = EgoState(x, y, yaw, v, w, accel, self.length, self.width)
+        held = self.yields.get(self.ego_id)
+        if held is not None:   # it yields at a junction (sim/fleet_junction.py): its line stands as a stop line
+            line = ShapeSet.from_shapes([held.line])
+            virtual = virtual.concat(line) if virtual is not None and virtual.n else line
         return Snapshot(time_s, ego, self.static(), self.moving(), self.area, goal, dt, self.static_version,
                         speed_limit_mps, virtual if virtual is not None else ShapeSet.empty(),
                         lanes if lanes is not None else self.lanes, self.peers, self.ego_id)
