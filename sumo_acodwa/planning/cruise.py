@@ -190,6 +190,8 @@ class Cruise:
             if env.any():
                 d_env[cand] = pair[env].min(axis=0)
         near = d < limit
+        if inp.snap.passing:     # peers on ways through the junction the network lets both use: the safety check's
+            near &= np.array([i not in inp.snap.passing for i in mv.ids], bool)
         if not near.any():
             return ""
         if self.cfg.follow:

@@ -62,6 +62,11 @@ class Snapshot:
     (a fleet's agents): they run the same rules, so two of them that block each other can
     agree who goes first (planning/recovery.py, :func:`~sumo_acodwa.planning.recovery.yield_to_peer`);
     ``ego_id``: the ego's own id (the order's last tie-breaker).
+
+    ``passing``: the peers that go through the junction the ego comes to next, at about the time it does,
+    on a way the network lets both use at once (two right turns from opposite approaches, say): each
+    keeps its own way, so the cruise's corridor check leaves them to its safety check
+    (planning/cruise.py; sim/fleet_junction.py decides).
     """
 
     time_s: float
@@ -77,6 +82,7 @@ class Snapshot:
     lanes: LaneMap | None = None
     peers: AbstractSet[str] = frozenset()
     ego_id: str = ""
+    passing: AbstractSet[str] = frozenset()
 
 
 #: the steps.csv columns a controller's record fills (docs/outputs.md); a controller without a

@@ -205,7 +205,7 @@ class Fleet:
         self.crossings.update(agents if len(agents) > 1 else [], shared_world(self.b, self.net_file).net)
         for a in agents:
             if a.scene is not None:
-                a.scene.yields = self.crossings.lines
+                a.scene.yields, a.scene.passing = self.crossings.lines, self.crossings.passing
 
     def _add(self, vid: str) -> None:
         a = EgoAgent(self.b, vid, config=self.cfg, seed=self.seed, end_time_s=self.end_time_s,

@@ -83,6 +83,8 @@ class Crossings:
         self.c = conn
         self.cfg = cfg
         self.lines: dict[str, Yield] = {}
+        #: the agents each passes at the junction it comes to next, on links that are not foes (module doc)
+        self.passing: dict[str, frozenset[str]] = {}
         self._pairs: dict[frozenset[str], tuple[str, str, str]] = {}   # {a, b}: (node, goes, yields)
         self._foes: dict[tuple[str, str, str, str], tuple[bool, int]] = {}
         self.decided = 0   # pairs decided so far (a new decision each time a pair starts)
@@ -92,6 +94,7 @@ class Crossings:
         after the last simulation step)."""
         app = {a.ego_id: ap for a in agents if (ap := self._approach(a, net)) is not None}
         lines: dict[str, Yield] = {}
+        passing: dict[str, set[str]] = {}
         keep: dict[frozenset[str], tuple[str, str, str]] = {}
         by_node: dict[str, list[_Approach]] = {}
         for ap in app.values():
@@ -105,6 +108,9 @@ class Crossings:
                     pair = frozenset((a.vid, b.vid))
                     d = self._decide(n, a, b, self._pairs.get(pair))
                     if d is None:
+                        if self._pass(n, a, b):
+                            passing.setdefault(a.vid, set()).add(b.vid)
+                            passing.setdefault(b.vid, set()).add(a.vid)
                         continue
                     keep[pair] = d
                     go, y = app[d[1]], app[d[2]]
@@ -115,6 +121,8 @@ class Crossings:
         self._pairs = keep
         self.lines.clear()     # one mapping for the agents' scenes to read (Scene.yields)
         self.lines.update(lines)
+        self.passing.clear()   # (Scene.passing)
+        self.passing.update((k, frozenset(v)) for k, v in passing.items())
 
     def _decide(self, node: Any, a: _Approach, b: _Approach,
                 was: tuple[str, str, str] | None) -> tuple[str, str, str] | None:
@@ -142,6 +150,18 @@ class Crossings:
                 return None                  # neither can stop: each window handles the other
         return a.node, go.vid, y.vid
 
+    def _pass(self, node: Any, a: _Approach, b: _Approach) -> bool:
+        """Whether ``a`` and ``b`` go through ``node`` at overlapping times on links of which none is a foe of
+        another (each may go as the other does: module doc), neither held by a red light."""
+        g = self.cfg.rules.yield_gap_s
+        if a.red or b.red or a.t_in - g >= b.t_out or b.t_in - g >= a.t_out:
+            return False
+        ends = {(cn.getFrom().getID(), cn.getTo().getID()) for cn in a.conns}
+        froms, tos = {f for f, _ in ends}, {t for _, t in ends}
+        if any(cn.getFrom().getID() in froms or cn.getTo().getID() in tos for cn in b.conns):
+            return False     # one road in or out: one follows the other, or they run side by side (the cruise's own)
+        return self._rank(node, a, b) is None
+
     def _rank(self, node: Any, a: _Approach, b: _Approach) -> int | None:
         """+1: ``a``'s links have right of way over ``b``'s, -1 the other way, 0 neither; None: no link
         of ``a`` is a foe of one of ``b``'s."""
@@ -154,7 +174,7 @@ class Crossings:
                 if hit is None:
                     ia, ib = node.getLinkIndex(ca), node.getLinkIndex(cb)
                     if ia < 0 or ib < 0:
-                        hit = (False, 0)
+                        hit = (True, 0)    # not in the node's request: taken as crossing, neither ranked
                     else:
                         crossing = node.areFoes(ia, ib) or node.areFoes(ib, ia) or \
                             ca.getToLane().getID() == cb.getToLane().getID()

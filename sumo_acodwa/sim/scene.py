@@ -602,6 +602,9 @@ class Scene:
         #: sim/fleet_junction.py): this scene's own yield line joins its snapshot's virtual obstacles,
         #: another agent's is predicted braking to a stop at its line
         self.yields: Mapping[str, Any] = {}
+        #: the peers each agent passes at its next junction on links the network lets both use at once
+        #: (``Crossings.passing``; the snapshot's ``passing``)
+        self.passing: Mapping[str, AbstractSet[str]] = {}
         self._static_cache: ShapeSet | None = None
         self.lanes: LaneMap | None = None   # the run's lane map, passed into every snapshot
         self.fixed = self._read_pois_polygons() if fixed is None else fixed
@@ -819,7 +822,8 @@ class Scene:
             virtual = virtual.concat(line) if virtual is not None and virtual.n else line
         return Snapshot(time_s, ego, self.static(), self.moving(), self.area, goal, dt, self.static_version,
                         speed_limit_mps, virtual if virtual is not None else ShapeSet.empty(),
-                        lanes if lanes is not None else self.lanes, self.peers, self.ego_id)
+                        lanes if lanes is not None else self.lanes, self.peers, self.ego_id,
+                        self.passing.get(self.ego_id, frozenset()))
 
     # -- writing -------------------------------------------------------------
     def place(self, x: float, y: float, yaw: float, v: float) -> None:
