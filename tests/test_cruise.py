@@ -198,3 +198,36 @@ def test_declined_steps_are_counted_by_why():
     for case in (car, close, close, replace(inp, route=short)):
         assert c.step(case) is None
     assert c.declined == dict.fromkeys(DECLINED, 0) | {"vehicle": 1, "stop line": 2, "goal": 1}
+
+
+def test_corridor_ends_at_a_stop_line_it_follows():
+    """A stop line across the lane 30 m ahead (its near face at x = 49.5): a car standing in the lane beyond it,
+    facing the ego (front at x = 53.75), is none of the ego's, which stops before the line: the step cruises,
+    following the line. The same car driving towards the ego at 8 m/s comes over the line into the corridor
+    before it: declined (counted under the nearest obstacle, the line)."""
+    from sumo_acodwa.planning.cruise import cruise
+    line = Rect(50.0, 0.0, 0.5 * np.pi, 8.0, 1.0, id="stop:yield:J", kind="virtual")
+    standing, cfg = _input(moving=[line, Rect(56.0, 0.0, np.pi, 4.5, 1.8, id="beyond", kind="vehicle")])
+    c = cruise(cfg)
+    assert c is not None and c.step(standing) is not None and c.followed == 1
+    coming, _ = _input(moving=[line, Rect(56.0, 0.0, np.pi, 4.5, 1.8, vx=-8.0, id="beyond", kind="vehicle")])
+    assert c.step(coming) is None and sum(c.declined.values()) == 1
+
+
+def test_passing_peer_is_left_to_the_safety_check():
+    """An oncoming car 0.8 m beside the corridor (within ``dwa.dist_threshold_m + cruise.side_margin_m``) declines
+    the step; the same car as a peer the ego passes at a junction on links the network lets both use
+    (``Snapshot.passing``, sim/fleet_junction.py) is left to the safety check, which the command's arc keeps
+    (0.8 m > ``dwa.dist_threshold_m``): cruised. One in the lane stays unsafe even when passing."""
+    from dataclasses import replace
+
+    from sumo_acodwa.planning.cruise import cruise
+    beside = Rect(90.0, 2.6, np.pi, 4.5, 1.8, vx=-10.0, id="peer", kind="vehicle")
+    inp, cfg = _input(moving=[beside])
+    c = cruise(cfg)
+    assert c is not None and c.step(inp) is None and c.declined["vehicle"] == 1
+    passing = replace(inp, snap=replace(inp.snap, passing=frozenset({"peer"})))
+    assert c.step(passing) is not None
+    ahead, _ = _input(moving=[Rect(36.0, 0.0, np.pi, 4.5, 1.8, vx=-10.0, id="peer", kind="vehicle")])
+    assert c.step(replace(ahead, snap=replace(ahead.snap, passing=frozenset({"peer"})))) is None
+    assert c.declined["unsafe"] == 1
