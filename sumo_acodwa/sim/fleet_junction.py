@@ -19,10 +19,20 @@ A yielder must be able to stop at its line braking at most ``cruise.follow_decel
 longer can has committed and goes, and the other yields if it still can (else neither does, and each
 agent's window handles the other as before). A pair's decision holds until the one going has left the
 junction or no longer approaches it (so a yielder that slows down does not undo its own yield), and is
-dropped when either link shows red (the rules hold that one) or either agent ends.
+dropped when the one going stands short of the junction (held by a light, a queue or a yield of its own:
+the other may go, as the rules let a car go past a standing foe), when either link shows red (the rules
+hold that one) or when either agent ends. A pair whose links are not foes, from different roads into
+different roads (two right turns from opposite approaches), both go: each is among the other's
+:attr:`Crossings.passing`, which its snapshot carries (``Snapshot.passing``) and the cruise's corridor
+check leaves to its safety check. Two agents on one road in or out (one following the other, side by
+side) are never passing.
 
-Only sim/ reads the network: the planner is handed a standing obstacle (the yield line) and, for the
-others, the yielder's braking.
+Only sim/ reads the network: the planner is handed a standing obstacle (the yield line), for the others
+the yielder's braking, and the ids of the peers it passes.
+
+Measured (docs/results.md, section 7): tests/data/fleet/junction.sumocfg, the car with right of way cruises
+every step at its top speed through the junction (main's code: 13 steps declined, slowed to 13.3 m/s);
+the 50-ego fleet benchmark, 54 % of the steps cruised against 42 %.
 """
 
 from __future__ import annotations
@@ -117,7 +127,10 @@ class Crossings:
                     held = lines.get(y.vid)
                     if held is None or go.t_in < app[held.to].t_in:
                         lines[y.vid] = Yield(y.line, y.d_m - self.cfg.rules.stop_line_offset_m, go.vid, node)
-        self.decided += sum(p not in self._pairs for p in keep)
+        for p, (at, goes, yields) in keep.items():
+            if p not in self._pairs:
+                self.decided += 1
+                log.debug("%s yields to %s at %s", yields, goes, at)
         self._pairs = keep
         self.lines.clear()     # one mapping for the agents' scenes to read (Scene.yields)
         self.lines.update(lines)
