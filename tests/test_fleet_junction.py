@@ -90,3 +90,57 @@ def test_the_car_with_right_of_way_goes_first_and_both_cruise():
     assert min(float(r["speed_mps"]) for r in held) < 6.0
     assert max(float(r["y_m"]) for r in held) + 2.25 < -11.0
     assert yielded == {("minor", "major")} and decided == 1
+
+
+BERLIN = Path(__file__).resolve().parent.parent / "scenarios" / "real_berlin" / "real_berlin.sumocfg"
+#: two routes of the fleet benchmark's seed 1 (``auto_3``, ``auto_7``): right turns at node 1560592828 from
+#: opposite approaches (links "m", not foes), the one into the street the other comes out of
+RIGHT_TURNS = {"auto_3": ["24733698#0", "71028777#0", "71028777#2", "142575692#3", "142575692#5", "142575692#6"],
+               "auto_7": ["-71028777#0", "24733698#1", "143308546#6", "143308546#7"]}
+
+
+@pytest.mark.sumo
+def test_agents_passing_at_a_junction_on_links_that_are_not_foes():
+    """real_berlin with two agents of the fleet benchmark (seed 1) that turn right at node 1560592828 from
+    opposite approaches and pass each other there: each is among the other's passing peers
+    (``Crossings.passing``: links that are not foes, from different roads into different roads), neither
+    yields, and the cruise leaves the other to its safety check. The steps its corridor check declined for a
+    vehicle in the first 20 s: at most 10 each (8 and 5; main's code, which found each one's predicted body
+    within ``dwa.dist_threshold_m + cruise.moving_margin_m`` of the other's corridor: 29 and 19, though their
+    bodies never came within 9 m); the two keep ``dwa.dist_threshold_m`` from each other by exact geometry, no
+    contact."""
+    import libsumo as c
+    import sumolib
+
+    from sumo_acodwa.config import Config
+    c.start([sumolib.checkBinary("sumo"), "-c", str(BERLIN), *be.SUMO_DEFAULTS, "--seed", "1", "--no-warnings", "true"])
+    try:
+        c.vehicletype.copy("DEFAULT_VEHTYPE", "auto")
+        c.vehicletype.setLength("auto", 4.5)
+        c.vehicletype.setWidth("auto", 1.8)
+        c.vehicletype.setMaxSpeed("auto", 13.89)
+        for vid, depart in (("auto_3", "0.6"), ("auto_7", "1.4")):
+            c.route.add(f"r_{vid}", RIGHT_TURNS[vid])
+            c.vehicle.add(vid, f"r_{vid}", typeID="auto", depart=depart, departLane="best", departPos="10.0",
+                          departSpeed="0")
+        fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
+        gaps, passed, yielded, hits = [], set(), set(), 0
+        while c.simulation.getTime() < 20.0:
+            fleet.step()
+            crossings = getattr(fleet, "crossings", None)
+            if crossings is not None:
+                passed.update((k, p) for k, v in crossings.passing.items() for p in v)
+                yielded.update(crossings.lines)
+            hits += sum(bool(a.last_row and a.last_row["collision"]) for a in fleet.active.values())
+            c.simulationStep()
+            if {"auto_3", "auto_7"} <= set(c.vehicle.getIDList()):
+                a, b = _rect(c, "auto_3"), _rect(c, "auto_7")
+                gaps.append(float(ShapeSet.from_shapes([b]).rect_distance(np.array([[a.cx, a.cy, a.yaw]]),
+                                                                         a.length, a.width)[0, 0]))
+        declined = {a.ego_id: dict(a.ctrl.cruise.declined) for a in fleet.agents if a.ctrl is not None}
+        fleet.close()
+    finally:
+        c.close()
+    assert hits == 0 and min(gaps) >= Config().dwa.dist_threshold_m, min(gaps)
+    assert all(d["vehicle"] <= 10 for d in declined.values()) and len(declined) == 2, declined
+    assert passed == {("auto_3", "auto_7"), ("auto_7", "auto_3")} and not yielded
