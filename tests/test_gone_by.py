@@ -25,7 +25,8 @@ from sumo_acodwa.planning.oncoming import (
 )
 from sumo_acodwa.planning.world import EgoState, Snapshot
 
-CFG = TrafficConfig(gap_acceptance=True, gone_by=True)
+# the swing's times below are worked out for a pass from a stand at 2 m/s^2 up to 6 m/s (the defaults are 2.5 and 8)
+CFG = TrafficConfig(gap_acceptance=True, gone_by=True, pass_speed_mps=6.0, pass_accel_mps2=2.0)
 LANES, ROUTE = street_lanes(), swerve_route()   # the route leaves y = -1.6 at x = 50, y = 1.2 from x = 60
 V = 13.9                                       # the oncoming car's speed [m/s]
 R = math.hypot(0.5 * L, 0.9)                   # how far its rear lies behind its centre, as the keeper reads it [m]
