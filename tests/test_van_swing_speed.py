@@ -40,11 +40,11 @@ def test_a_slow_arc_takes_the_free_distance_of_its_curvature_not_the_cap():
 @pytest.mark.sumo
 def test_sumo_swings_out_round_two_vans_at_speed_and_reaches_the_goal(tmp_path):
     """Field 14 of benchmarks/traffic.py on seeds 93000 (one lane each way, curved, 700 veh/h): vans at
-    40.8-46.8 m and 77.7-83.7 m along the ego's lane, a polite pass exists. With the free distance of the
-    horizon (the default, tol 0), the swing-out from the wait behind the first van slows to 1.6 m/s with every
-    arc admissible, the pass takes longer than the gap and the car waits for one to the end time. With it, it waits
-    in its lane, goes about 28 s in, passes both vans at 5-10 m/s and is at its goal at 55 s (measured:
-    55.3 s, least gap to a moving car 1.18 m, 10.8 s in the oncoming lane)."""
+    40.8-46.8 m and 77.7-83.7 m along the ego's lane, a polite pass exists. With the curvature's free distance
+    the car waits in its lane, goes about 28 s in, passes both vans at 5-10 m/s and is at its goal at 55 s
+    (measured: 55.3 s; from beside the first van's rear to past the second van's front 7.9 s at 5.9 m/s mean;
+    least gap to a moving car 1.18 m). With the default (tol 0) it goes about 34 s in and takes 9.9 s there at
+    4.7 m/s mean (goal at 64.7 s)."""
     import sumolib
     import traffic as T
     from street_runs import drive_street
@@ -68,8 +68,8 @@ def test_sumo_swings_out_round_two_vans_at_speed_and_reaches_the_goal(tmp_path):
     assert any(r["wait"].startswith("gap:") and r["in_oncoming"] == "0" and float(r["speed_mps"]) < 0.1 for r in steps)
     # from beside the first van's rear to past the second van's front: at speed, not creeping
     beside = (s + 2.25 > first["from_m"]) & (s - 2.25 < second["to_m"])
-    assert beside.any() and float(np.mean(v[beside])) > 4.0
-    assert float(t[beside][-1] - t[beside][0]) < 12.0
+    assert beside.any() and float(np.mean(v[beside])) > 5.3
+    assert float(t[beside][-1] - t[beside][0]) < 9.0
     m = T.judge_run(cfg, out)
     assert m["standoffs"] == 0 and not m["contacts_moving"] and not m["contacts_static"]
     assert m["hard_brakers_by_ego"] == [] and m["min_gap_moving_m"] >= 0.8
