@@ -44,7 +44,7 @@ from typing import Any
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.geometry import Rect
-from sumo_acodwa.sim.rules import RED, STANDING_MPS, STOP_LINE_DEPTH_M, travel_time_s
+from sumo_acodwa.sim.rules import RED, STANDING_MPS, relevant_links, stop_line, travel_time_s
 
 log = logging.getLogger(__name__)
 
@@ -226,7 +226,7 @@ class Crossings:
             if d > APPROACH_M:
                 return None
             lane = str(self.c.vehicle.getLaneID(a.ego_id))     # present: its pose was read above
-            conns = [cn for cn in jn.conns if cn.getFromLane().getID() == lane] or list(jn.conns)
+            conns = relevant_links(jn, lane)
             veh = self.cfg.vehicle
             lim = max(float(rules.segments[jseg].limit_mps), 1.0)
             v_max = min(veh.v_max_mps, lim if math.isfinite(lim) else veh.v_max_mps)
@@ -237,15 +237,9 @@ class Crossings:
                 red = bool(letters) and all(x in RED for x in letters)
             return _Approach(a.ego_id, jn.node, conns, d, travel_time_s(d, v, veh.accel_mps2, v_max),
                              travel_time_s(d + through, v, veh.accel_mps2, v_max), v,
-                             v * v / (2.0 * self.cfg.cruise.follow_decel_mps2), self._line(jn), red, through)
+                             v * v / (2.0 * self.cfg.cruise.follow_decel_mps2),
+                             stop_line(jn, self.cfg.rules.stop_line_offset_m, f"yield:{jn.node}"), red, through)
         return None
-
-    def _line(self, jn: Any) -> Rect:
-        """The yield line of the junction ``jn`` (sim/rules.py's stop line there)."""
-        cx, cy, yaw, depth, width = jn.stop_rect
-        shift = 0.5 * depth - self.cfg.rules.stop_line_offset_m
-        return Rect(cx + shift * math.cos(yaw), cy + shift * math.sin(yaw), yaw + 0.5 * math.pi, width,
-                    STOP_LINE_DEPTH_M, 0.0, 0.0, id=f"stop:yield:{jn.node}", kind="virtual")
 
 
 __all__ = ["Crossings", "Yield", "APPROACH_M"]

@@ -179,6 +179,22 @@ def _length(shape: np.ndarray) -> float:
     return float(np.hypot(*np.diff(shape, axis=0).T).sum()) if len(shape) > 1 else 0.0
 
 
+def stop_line(jn: _Junction, offset_m: float, reason: str) -> Rect:
+    """The virtual stop line of junction ``jn``, ``offset_m`` [m] before its real line, named ``stop:REASON``
+    (the rules' lines, and a fleet's yield lines, sim/fleet_junction.py)."""
+    cx, cy, yaw, depth, width = jn.stop_rect
+    shift = 0.5 * depth - offset_m
+    # the rectangle's length runs across the road: the planner covers obstacles by discs
+    # along their length axis, each as wide as the obstacle (dwa.disc_cover)
+    return Rect(cx + shift * math.cos(yaw), cy + shift * math.sin(yaw), yaw + 0.5 * math.pi, width, depth,
+                0.0, 0.0, id=f"stop:{reason}", kind="virtual")
+
+
+def relevant_links(jn: _Junction, from_lane: str) -> list:
+    """The links of junction ``jn`` from the lane ``from_lane``, or all of them when none is."""
+    return [c for c in jn.conns if c.getFromLane().getID() == from_lane] or list(jn.conns)
+
+
 def travel_time_s(dist_m: float, v0: float, accel: float, v_max: float) -> float:
     """Time [s] to cover ``dist_m`` from speed ``v0`` accelerating at ``accel`` up to ``v_max``."""
     if dist_m <= 0:
@@ -377,17 +393,11 @@ class Rules:
                           tuple(holds))
 
     def _stop_line(self, jn: _Junction, reason: str) -> Rect:
-        cx, cy, yaw, depth, width = jn.stop_rect
-        shift = 0.5 * depth - self.rc.stop_line_offset_m
-        # the rectangle's length runs across the road: the planner covers obstacles by discs
-        # along their length axis, each as wide as the obstacle (dwa.disc_cover)
-        return Rect(cx + shift * math.cos(yaw), cy + shift * math.sin(yaw), yaw + 0.5 * math.pi, width, depth,
-                    0.0, 0.0, id=f"stop:{reason}", kind="virtual")
+        return stop_line(jn, self.rc.stop_line_offset_m, reason)
 
     # -- signals -----------------------------------------------------------------
     def _relevant(self, jn: _Junction, from_lane: str) -> list:
-        mine = [c for c in jn.conns if c.getFromLane().getID() == from_lane]
-        return mine or jn.conns
+        return relevant_links(jn, from_lane)
 
     def _ever_green(self, tls: str) -> set[int]:
         """Link indices the active program of ``tls`` shows green in some phase (cached per
