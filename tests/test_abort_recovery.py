@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from sumo_acodwa.config import Config
 from sumo_acodwa.drivable import DrivableArea
@@ -113,6 +114,39 @@ def test_a_way_out_into_the_oncoming_lane_waits_in_the_own_lane_for_the_whole_ga
     # a car gone by, one in the own direction ahead, a car standing far ahead: no wait for them
     for other in (car(-10.0, 1.6, 13.9), car(80.0, -1.6, 13.9, 0.0), car(200.0, 1.6, 0.0)):
         assert entry_blocker(rec, snap_at(10.0, -1.6, 0.0, other)) == ""
-    # already over the centre line, the leg is the way out of the oncoming lane: not held here
+    # standing half over the centre line (an emergency stop at a van's corner), the leg ahead still takes the
+    # car deeper into the oncoming lane: held as from the own lane
     rec.start_backup(leg[40:], np.ones(len(leg) - 40))
-    assert entry_blocker(rec, snap_at(*leg[40], far)) == ""
+    assert 0 < lane_depth(snap_at(*leg[40], far), leg[40:41])[0] < 15
+    assert entry_blocker(rec, snap_at(*leg[40], far)) == "onc"
+    # wholly in the oncoming lane, the leg keeps the depth it has: the way on (or out), not held here
+    rec.start_backup(leg[90:], np.ones(len(leg) - 90))
+    assert entry_blocker(rec, snap_at(*leg[90], far)) == ""
+    # the way back into the own lane, driven forward: the depth only falls, not held
+    home = np.stack([leg[:, 0], leg[::-1, 1], leg[:, 2]], 1)       # from the oncoming lane's centre to the own
+    rec.start_backup(home, np.ones(len(home)))
+    assert lane_depth(snap_at(*home[0], far), home[:1])[0] == 15 and lane_depth(snap_at(*home[-1], far), home[-1:])[0] == 0
+    assert entry_blocker(rec, snap_at(*home[0], far)) == ""
+
+
+def test_a_back_out_holds_the_look_ahead_at_its_end_then_drives_back_and_on():
+    """:meth:`Recovery.back_out`: the reverse out of the oncoming lane, forward again to where the car stood,
+    then the rest of the manoeuvre; while it backs out, the look ahead ends where the car will wait."""
+    cfg = Config()
+    leg = _leg_out()[40:]
+    rec = Recovery(cfg.recovery, traffic=cfg.traffic)
+    rec.start_backup(leg, np.ones(len(leg)))
+    x, y, yaw = leg[0]
+    back = np.stack([x - np.arange(0.0, 2.01, 0.1), np.full(21, y), np.zeros(21)], 1)
+    rec.back_out(back)
+    assert rec.backed_out and rec.state == "backup" and rec.direction() < 0
+    assert rec.remaining_m() == pytest.approx(2.0 + 2.0 + float(np.hypot(*np.diff(leg[:, :2], axis=0).T).sum()))
+    far = rec.ahead(np.array([0.5, 1.0, 10.0]))
+    assert far[:, 0] == pytest.approx([x - 0.5, x - 1.0, x - 2.0])      # held at the back-out's end
+    for _ in range(20):
+        rec.backup_pose(0.1)
+    assert rec.direction() > 0 and rec.ahead(np.array([2.0]))[0, 0] == pytest.approx(x)   # back where it stood
+    # the rest is the manoeuvre as it was
+    plain = Recovery(cfg.recovery, traffic=cfg.traffic)
+    plain.start_backup(leg, np.ones(len(leg)))
+    assert rec.ahead(np.array([4.0, 30.0])) == pytest.approx(plain.ahead(np.array([2.0, 28.0])), abs=1e-9)

@@ -97,6 +97,10 @@ PEER_PULLBACK_M = 1.5
 ENTRY_MARGIN_S, ENTRY_TAIL_S = 2.0, 4.0
 #: the leg ahead is looked at for at most this long [s] (15 m of ``recovery.track_m`` at 1 m/s take 15 s)
 ENTRY_LOOK_MAX_S = 30.0
+#: a car standing with a side over the centre line before a leg deeper into the oncoming lane, with oncoming
+#: traffic it must wait for, backs straight out by up to BACK_OUT_M [m] (RecoveryBehaviour._back_out), to
+#: BACK_OUT_MARGIN_M [m] past its first pose wholly in its own lanes
+BACK_OUT_M, BACK_OUT_MARGIN_M = 4.0, 0.3
 
 
 @dataclass
@@ -125,6 +129,8 @@ class Recovery:
     #: entry check (:func:`entry_blocker`)
     traffic: TrafficConfig | None = None
     gap_for: str = ""            # the oncoming vehicle the manoeuvre stands for before entering its lane
+    backed_out: bool = False     # this manoeuvre starts with a back-out of the oncoming lane (back_out)
+    _hold_s: float = -1.0        # where the back-out ends along the manoeuvre [m] (-1: none)
 
     def stalled(self, time_s: float, s_route: float, v: float, held_by_rules: bool) -> bool:
         """Whether the car, following, has made no progress for ``stall_s`` (the timer restarts
@@ -196,7 +202,21 @@ class Recovery:
         self._at = 0.0
         self.yielded_s = 0.0
         self.gap_for = ""
+        self.backed_out = False
+        self._hold_s = -1.0
         self.state = BACKUP if self._dir[min(1, len(self._dir) - 1)] < 0 else TRACK
+
+    def back_out(self, back: np.ndarray) -> None:
+        """Put a straight reverse ``back (K, 3)`` (its first pose where the car stands) and the way forward
+        again to where it stands before the rest of the manoeuvre: the car waits for the gap at the end of
+        ``back``, with its body out of the oncoming lane (or less deep in it), rather than with its nose over
+        the centre line in front of the traffic it waits for."""
+        k = int(np.clip(np.searchsorted(self._back_s, self._at, side="right") - 1, 0, len(self._back) - 2))
+        poses = np.vstack([back, back[-2::-1], self._back[k + 1:]])
+        dirs = np.concatenate([-np.ones(len(back)), np.ones(len(back) - 1), self._dir[k + 1:]])
+        self.start_backup(poses, dirs)
+        self.backed_out = True
+        self._hold_s = float(self._back_s[len(back) - 1])
 
     def direction(self) -> float:
         """+1 / -1: the motion of the manoeuvre's current segment."""
@@ -216,8 +236,9 @@ class Recovery:
         return float(self._back_s[-1]) - self._at
 
     def ahead(self, times: np.ndarray) -> np.ndarray:
-        """The manoeuvre's poses ``(T, 3)`` after ``times`` [s] from now (the last pose held)."""
-        end = float(self._back_s[-1])
+        """The manoeuvre's poses ``(T, 3)`` after ``times`` [s] from now (the last pose held; during a
+        back-out its end, where the car waits for the gap: the way on is looked at again from there)."""
+        end = self._hold_s if 0.0 <= self._at < self._hold_s else float(self._back_s[-1])
         return np.array([self._pose_at(min(self._at + self.cfg.backup_speed_mps * t, end))[:3] for t in times])
 
     def backup_pose(self, dt: float) -> tuple[float, float, float, bool]:
@@ -369,9 +390,11 @@ def entry_blocker(rec: Recovery, snap: Snapshot) -> str:
     """The oncoming vehicle for which the manoeuvre's forward leg ahead must not leave the car's own lane
     yet, or "": the gap acceptance of the gap keeper (planning/oncoming.py) for the recovery's way out.
 
-    Asked where the car stands with its body wholly out of the lanes against its heading
-    (:func:`lane_depth` 0) and the leg ahead, driven at ``recovery.backup_speed_mps``, takes a side of it
-    into one. Of all the vehicles the snapshot holds (``snap.moving``: as far as the gap keeper looks,
+    Asked where the leg ahead, driven at ``recovery.backup_speed_mps``, takes the car deeper into a lane
+    against its heading than it stands now (:func:`lane_depth`): from its own lane, or from a stand with its
+    nose over the centre line (an emergency stop at a van's corner; :meth:`RecoveryBehaviour.step` backs it
+    out first where it can). A leg that keeps or lessens the depth (the way out of that lane) is not held. Of
+    all the vehicles the snapshot holds (``snap.moving``: as far as the gap keeper looks,
     ``traffic.sight_m``, not only those the local planner reaches), none coming against the car's heading
     may come, as predicted (along its lanes), within its room to stop (:func:`oncoming_room` at its speed)
     of the car's front at the leg's poses (the rectangle grown by 0.5 m a side, as :func:`_traffic_hits`),
@@ -389,12 +412,12 @@ def entry_blocker(rec: Recovery, snap: Snapshot) -> str:
     # first poses, which turn out towards its lane)
     toward = real & (speed > STILL_MPS) & ((moving.vel @ head) < -0.5 * speed) \
         & ((moving.centre - np.array([ego.x, ego.y])) @ head + moving.radius > -0.5 * ego.length)
-    if not toward.any() or lane_depth(snap, np.array([[ego.x, ego.y, ego.yaw]]))[0] > 0:
+    if not toward.any():
         return ""
     span = rec.remaining_m() / rec.cfg.backup_speed_mps
     t = _look_times(min(span + ENTRY_TAIL_S + ENTRY_MARGIN_S, ENTRY_LOOK_MAX_S))
     poses = rec.ahead(t)
-    inside = lane_depth(snap, poses) > 0
+    inside = lane_depth(snap, poses) > lane_depth(snap, np.array([[ego.x, ego.y, ego.yaw]]))[0]
     if not inside.any():
         return ""
     last = float(t[np.flatnonzero(inside)[-1]])
@@ -719,8 +742,38 @@ class RecoveryBehaviour:
             # pulling back for a peer that goes first: it creeps on past the car, which backs away from it
             # (a handover for it would give the car back to the local planner, which creeps into its way)
             moving = _without_peer(moving, snap, rec.peer)
+        if rec.state != PLAN and not rec.backed_out and rec.direction() > 0:
+            self._back_out(snap, traffic)
         manoeuvre_step = hold_step if rec.state == PLAN else backup_step
         return manoeuvre_step(rec, snap, moving, follower.s, replanned or self.route_changed)
+
+    def _back_out(self, snap: Snapshot, traffic: ShapeSet) -> None:
+        """Before a forward leg that would take a car standing with a side over the centre line deeper into the
+        oncoming lane while an oncoming vehicle comes (:func:`entry_blocker`): back it straight out of that
+        lane first (:func:`straight_backup`, up to :data:`BACK_OUT_M`, to the first pose wholly in its own
+        lanes and :data:`BACK_OUT_MARGIN_M` on, else to its least depth), so that it waits for the gap there.
+        An emergency stop at a van's corner left a car standing 0.7 m over the line; the manoeuvre drove on
+        into the oncoming lane at 1 m/s with a car 68 m off at 13.6 m/s, which braked at its limit (77009)."""
+        rec, ego = self.rec, snap.ego
+        here = np.array([[ego.x, ego.y, ego.yaw]])
+        if self.costmap.field is None or not lane_depth(snap, here)[0] or not entry_blocker(rec, snap):
+            return
+        back = straight_backup(snap, self.costmap.field, traffic, BACK_OUT_M)
+        if back is None:
+            return
+        depth = lane_depth(snap, back)
+        out = np.flatnonzero(depth == 0)
+        if len(out):
+            end = min(len(back) - 1, int(out[0]) + round(BACK_OUT_MARGIN_M / 0.1))
+        else:
+            end = int(np.argmin(depth))
+            if depth[end] >= depth[0]:
+                return
+        if end < 3:
+            return
+        log.info("t=%.1f s: standing %d/15 over the centre line before a leg into the oncoming lane: backing out "
+                 "%.1f m to wait for the gap", snap.time_s, int(depth[0]), 0.1 * end)
+        rec.back_out(back[:end + 1])
 
     def _yielding(self, snap: Snapshot, traffic: ShapeSet) -> bool:
         """While the car yields to a peer (pulling back, then standing): count the time; stand until the
