@@ -22,12 +22,14 @@ def test_paths_made_once_a_step_equal_unshared_ones():
     """fleet.sumocfg: three automated vehicles east, three cars SUMO drives west on one street, 12 s.
     Every agent's scene reads the fleet's one :class:`LanePaths`; in each step, every path it handed an
     agent equals, point for point, the one a new :class:`LanePaths` reads from SUMO for the same vehicle,
-    lane, position and reach in that step (still in the simulation); and it made fewer paths than the agents asked for (one per
-    vehicle a step, however many agents see it)."""
+    lane, position and reach in that step (still in the simulation); and it made each path once a step, however many
+    agents see the vehicle (the agents' scenes ask for a vehicle's path only when its row's inputs are new in the
+    step: ``VehicleRows.row_of``, so they ask for fewer paths than they see vehicles)."""
     import libsumo as c
     import sumolib
     c.start([sumolib.checkBinary("sumo"), "-c", str(FLEET), *be.SUMO_DEFAULTS, "--seed", "42"])
-    asked = made = compared = 0
+    asked = made = compared = seen = 0
+    keyed: set[tuple] = set()
     try:
         fleet = Fleet(c)
         shared: LanePaths | None = None
@@ -45,15 +47,17 @@ def test_paths_made_once_a_step_equal_unshared_ones():
                     made += 1
                     return _make(*args)
 
-                def counted_path(*args, _path=path):
+                def counted_path(*args, _path=path, _paths=shared):
                     nonlocal asked
                     asked += 1
                     out = _path(*args)
                     calls.append((args, out))
+                    keyed.add((_paths._key, args))   # (a vehicle removed within the step: a new step key)
                     return out
 
                 shared._path, shared.path = counted_make, counted_path
             assert all(s.paths is shared for s in scenes)
+            seen += sum(len(s.context()) for s in scenes)
             fresh = LanePaths(c, fleet.b.error)
             present = set(c.vehicle.getIDList())      # (an agent at its goal has removed its vehicle)
             for args, out in calls:
@@ -71,4 +75,4 @@ def test_paths_made_once_a_step_equal_unshared_ones():
     finally:
         c.close()
     assert compared >= 200 and shared is not None
-    assert 0 < made < asked, (made, asked)
+    assert 0 < made == len(keyed) <= asked < seen, (made, len(keyed), asked, seen)

@@ -13,6 +13,12 @@ the same step (the agents step in turn). A row is therefore kept by its inputs, 
 published way is its own array), and a scene takes the rows it needs from the set of the rows made so far in
 the step, the missing ones made in one batch: at 100 egos each ego sees about 100 vehicles, each
 made about twice a step instead of a hundred times.
+
+A row's inputs are themselves kept for the step (:meth:`VehicleRows.row_of`, :meth:`VehicleRows.keep`) with
+what another scene can change of them within it: the vehicle's last command (its object), its published way
+(its array) and the distance to its yield line. A scene that finds those unchanged takes the row's inputs, the
+same object, instead of making them from its context results again, and the set's row of that object is
+taken without comparing its inputs.
 """
 
 from __future__ import annotations
@@ -56,8 +62,10 @@ class VehicleRows:
     def __init__(self) -> None:
         self._key: Hashable | None = None
         self._table: ShapeSet | None = None      # every row made in the step, in the order made
-        # vid -> (its inputs but the path, the path, its latest row's index in the table)
-        self._rows: dict[str, tuple[tuple, np.ndarray | None, int]] = {}
+        # vid -> (its inputs but the path, the path, its latest row's index in the table, those inputs)
+        self._rows: dict[str, tuple[tuple, np.ndarray | None, int, RowInput]] = {}
+        # vid -> (its last command, its published way, its yield line's distance, its row's inputs) of the step
+        self._inputs: dict[str, tuple[object, object, float | None, RowInput]] = {}
         self.made = 0     # rows made (misses), for the benchmark's and tests' counts
         self.taken = 0    # rows taken from the step's set, made by a scene before
 
@@ -67,6 +75,21 @@ class VehicleRows:
             self._key = key
             self._table = None
             self._rows.clear()
+            self._inputs.clear()
+
+    def row_of(self, vid: str, cmd: object, way: object, d_held: float | None) -> RowInput | None:
+        """The inputs of vehicle ``vid``'s row a scene made in this step (:meth:`keep`) with the same last
+        command ``cmd`` and published way ``way`` (the same objects: a scene makes new ones) and the same
+        distance to its yield line ``d_held`` [m] (None: none), else None."""
+        hit = self._inputs.get(vid)
+        if hit is not None and hit[0] is cmd and hit[1] is way and hit[2] == d_held:
+            return hit[3]
+        return None
+
+    def keep(self, vid: str, cmd: object, way: object, d_held: float | None, row: RowInput) -> RowInput:
+        """Keep ``row``, the inputs made of ``cmd``, ``way`` and ``d_held`` (:meth:`row_of`), for the step; ``row``."""
+        self._inputs[vid] = (cmd, way, d_held, row)
+        return row
 
     def shapes(self, rows: Sequence[RowInput]) -> ShapeSet:
         """The moving set of ``rows``, in their order: equal, array for array, to
@@ -80,7 +103,7 @@ class VehicleRows:
         miss: list[int] = []
         for i, r in enumerate(rows):
             old = self._rows.get(r.vid)
-            if old is not None and old[1] is r.path and old[0] == r.key():
+            if old is not None and (old[3] is r or (old[1] is r.path and old[0] == r.key())):
                 idx[i] = old[2]
             else:
                 miss.append(i)
@@ -92,7 +115,7 @@ class VehicleRows:
             self._table = new if self._table is None else self._table.concat(new)
             for j, i in enumerate(miss):
                 idx[i] = first + j
-                self._rows[rows[i].vid] = (rows[i].key(), rows[i].path, first + j)
+                self._rows[rows[i].vid] = (rows[i].key(), rows[i].path, first + j, rows[i])
         assert self._table is not None
         out = _take(self._table, idx)
         if all(r.path is None for r in rows):

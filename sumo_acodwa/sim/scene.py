@@ -368,6 +368,26 @@ class Commanded(NamedTuple):
 _COMMANDED: dict[int, dict[str, Commanded]] = {}
 
 
+def _commanded_motion(cmd: Commanded | None, now: float, dt: float) -> tuple[float | None, float | None]:
+    """Of a vehicle another scene of this simulation commands (its last :class:`Commanded`, or None):
+    the speed [m/s, < 0] when that scene commanded it backwards in the last step, and the deceleration
+    [m/s^2, < 0] when its last command brakes harder than :data:`COMMANDED_BRAKE_MPS2`; each None
+    otherwise, at SUMO's time ``now`` [s] with step ``dt`` [s]: ``(reversing, braking)``."""
+    if cmd is None:
+        return None, None
+    t, v, t_prev, v_prev = cmd.t, cmd.v, cmd.t_prev, cmd.v_prev
+    braking = None
+    # its latest change of speed, whether its scene has commanded it in this step yet or not
+    if 0.0 < t - t_prev <= dt + 1e-9 and 0.0 <= now - t <= dt + 1e-9:
+        a = (v - v_prev) / (t - t_prev)
+        if a < -COMMANDED_BRAKE_MPS2 and v_prev > 0.0:
+            braking = a
+    if not 0.0 < now - t <= dt + 1e-9:      # its scene has commanded it already in this step
+        t, v = t_prev, v_prev
+    reversing = v if v < 0.0 and 0.0 < now - t <= dt + 1e-9 else None
+    return reversing, braking
+
+
 def moves_pending(conn: Connection, vid: str | None = None) -> bool:
     """Whether a scene on ``conn`` has moved a vehicle (``vid``, or any) by ``moveToXY`` since SUMO's
     last step: the move waits for the next one. libsumo keeps a move still pending when the
@@ -718,35 +738,57 @@ class Scene:
         return self._context[1]
 
     def moving(self) -> ShapeSet:
-        """Vehicles near the ego that are not stopped, with their velocities and paths ahead."""
+        """Vehicles near the ego that are not stopped, with their velocities and paths ahead.
+
+        A vehicle's row (:class:`~sumo_acodwa.sim.rows.RowInput`) is made from SUMO's values of the step
+        and three things other scenes of the simulation change within it: its last command
+        (:data:`_COMMANDED`: backing, braking), the way it published (:attr:`peer_ways`) and its yield
+        (:attr:`yields`). The fleet's :class:`~sumo_acodwa.sim.rows.VehicleRows` keeps each vehicle's row of the
+        step with those three (:meth:`~sumo_acodwa.sim.rows.VehicleRows.row_of`): a scene that finds them
+        unchanged takes the row made by an earlier one instead of making it again from the context results
+        (at 100 egos each ego sees about 100 vehicles, of which one or two have stepped since the last scene)."""
         res = dict(self.context())
         self.rows.sync(self.paths.sync())
         res.update(self._off_lanes(res))
-        reversing, braking = self._commanded_motion(res)
+        mine = _COMMANDED.get(id(self.c), {})
+        ways, yields, skip = self.peer_ways, self.yields, self.static_vehicles
+        now, dt = float(self.c.simulation.getTime()), float(self.c.simulation.getDeltaT())
+        row_of, keep = self.rows.row_of, self.rows.keep
         rows: list[RowInput] = []
         for vid, var in res.items():
-            if vid == self.ego_id or vid in self.static_vehicles or vid in self.off_road_stopped:
+            if vid == self.ego_id or vid in skip or vid in self.off_road_stopped:
                 continue
-            fx, fy = var[VAR_POSITION]
-            L = float(var[VAR_LENGTH])
-            cx, cy, yaw = front_to_centre(fx, fy, var[VAR_ANGLE], L)
-            v = reversing.get(vid, float(var[VAR_SPEED]))
-            allowed = float(var[VAR_ALLOWED_SPEED])
-            ahead = max(v, allowed) * PATH_AHEAD_S + PATH_MIN_M
-            # a car backing up goes straight back, not along its lane; another ego along the way it published
-            own = self.peer_ways.get(vid)
-            path = None if v < 0.0 else own if own is not None else \
-                self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead)
-            accel, hold = (braking[vid], PATH_AHEAD_S) if vid in braking else \
-                (float(var[VAR_ACCELERATION]), ACCEL_HOLD_S)
-            held = self.yields.get(vid)
-            if held is not None and v > 0.0:   # it yields at a junction: it brakes to a stop at its line
-                stop = -v * v / (2.0 * max(held.d_m, 0.1))
-                if hold != PATH_AHEAD_S or stop < accel:
-                    accel, hold = stop, PATH_AHEAD_S
-            rows.append(RowInput(vid, cx, cy, yaw, L, float(var[VAR_WIDTH]), v, accel, hold, allowed, path))
+            cmd, own, held = mine.get(vid), ways.get(vid), yields.get(vid)
+            d_held = None if held is None else held.d_m
+            r = row_of(vid, cmd, own, d_held)
+            if r is None:
+                r = keep(vid, cmd, own, d_held, self._row(vid, var, cmd, own, d_held, now, dt))
+            rows.append(r)
         self.paths.forget(set(res))
         return self.rows.shapes(rows)
+
+    def _row(self, vid: str, var: Mapping[int, Any], cmd: Commanded | None, own: np.ndarray | None,
+             d_held: float | None, now: float, dt: float) -> RowInput:
+        """The row of vehicle ``vid`` from its context variables ``var``, its last command ``cmd`` (another
+        scene's, or None), the way it published ``own`` (or None) and the distance to its yield line
+        ``d_held`` [m] (or None), at SUMO's time ``now`` [s] with step ``dt`` [s]."""
+        fx, fy = var[VAR_POSITION]
+        L = float(var[VAR_LENGTH])
+        cx, cy, yaw = front_to_centre(fx, fy, var[VAR_ANGLE], L)
+        reversing, braking = _commanded_motion(cmd, now, dt)
+        v = float(var[VAR_SPEED]) if reversing is None else reversing
+        allowed = float(var[VAR_ALLOWED_SPEED])
+        ahead = max(v, allowed) * PATH_AHEAD_S + PATH_MIN_M
+        # a car backing up goes straight back, not along its lane; another ego along the way it published
+        path = None if v < 0.0 else own if own is not None else \
+            self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead)
+        accel, hold = (braking, PATH_AHEAD_S) if braking is not None else \
+            (float(var[VAR_ACCELERATION]), ACCEL_HOLD_S)
+        if d_held is not None and v > 0.0:   # it yields at a junction: it brakes to a stop at its line
+            stop = -v * v / (2.0 * max(d_held, 0.1))
+            if hold != PATH_AHEAD_S or stop < accel:
+                accel, hold = stop, PATH_AHEAD_S
+        return RowInput(vid, cx, cy, yaw, L, float(var[VAR_WIDTH]), v, accel, hold, allowed, path)
 
     def _off_lanes(self, res: dict) -> dict[str, dict[int, Any]]:
         """The vehicles other scenes of this simulation command (:data:`_COMMANDED`) that are within
@@ -773,30 +815,6 @@ class Scene:
             except self.b.error:       # it has left the simulation since its scene's last command
                 continue
         return out
-
-    def _commanded_motion(self, res: dict) -> tuple[dict[str, float], dict[str, float]]:
-        """Of the vehicles among ``res`` (context results) that another scene of this simulation
-        commands (:data:`_COMMANDED`): those it commanded backwards in the last step, with that speed
-        [m/s, < 0], and those its last command brakes harder than :data:`COMMANDED_BRAKE_MPS2`, with
-        that deceleration [m/s^2, < 0]: ``(reversing, braking)``."""
-        mine = _COMMANDED.get(id(self.c))
-        if not mine:
-            return {}, {}
-        now, dt = float(self.c.simulation.getTime()), float(self.c.simulation.getDeltaT())
-        reversing, braking = {}, {}
-        for vid, (t, v, t_prev, v_prev, _, _) in mine.items():
-            if vid not in res or vid == self.ego_id:
-                continue
-            # its latest change of speed, whether its scene has commanded it in this step yet or not
-            if 0.0 < t - t_prev <= dt + 1e-9 and 0.0 <= now - t <= dt + 1e-9:
-                a = (v - v_prev) / (t - t_prev)
-                if a < -COMMANDED_BRAKE_MPS2 and v_prev > 0.0:
-                    braking[vid] = a
-            if not 0.0 < now - t <= dt + 1e-9:      # its scene has commanded it already in this step
-                t, v = t_prev, v_prev
-            if v < 0.0 and 0.0 < now - t <= dt + 1e-9:
-                reversing[vid] = v
-        return reversing, braking
 
     def ego_pose(self) -> tuple[float, float, float]:
         """The ego's centre and ENU yaw as SUMO reports them."""
