@@ -57,7 +57,7 @@ from sumo_acodwa.planning.clearance_field import EdgeTiles
 from sumo_acodwa.sim.agent import AUTOMATED_PARAM, EgoAgent, backend_of, shared_world
 from sumo_acodwa.sim.fleet_junction import Crossings
 from sumo_acodwa.sim.memory import release_freed
-from sumo_acodwa.sim.scene import moves_pending
+from sumo_acodwa.sim.scene import StepVehicles, moves_pending
 
 log = logging.getLogger(__name__)
 
@@ -132,6 +132,8 @@ class Fleet:
         #: who goes when two agents approach a junction on conflicting links (sim/fleet_junction.py);
         #: None with ``rules.enabled = false``
         self.crossings = Crossings(self.conn, self.cfg) if self.cfg.rules.enabled else None
+        #: the variables of the vehicles the agents see, read from SUMO once a step for all (sim/scene.py)
+        self.vehicles = StepVehicles(self.conn, self.b.error)
 
     # -- which vehicles ---------------------------------------------------------
     def automated(self, vid: str) -> bool:
@@ -167,6 +169,7 @@ class Fleet:
             if self.automated(vid):
                 self._add(vid)
         setting_up = sum(not a.driving for a in self.active.values())
+        self._share_vehicles()
         self._crossings()
         for vid, a in list(self.active.items()):
             try:
@@ -195,6 +198,18 @@ class Fleet:
                 a.keep_standing()
             else:
                 del self._standing[vid]
+
+    def _share_vehicles(self) -> None:
+        """Every agent's scene reads the vehicles' variables from :attr:`vehicles` (a scene made in the last
+        step from now on), read and subscribed before any agent acts in this step."""
+        scenes = [a.scene for a in self.active.values() if a.scene is not None]
+        for sc in scenes:
+            if sc.vehicles is None:
+                try:
+                    sc.share_vehicles(self.vehicles)
+                except self.b.error:   # its vehicle has left: its agent ends in its step
+                    continue
+        self.vehicles.sync([sc for sc in scenes if sc.vehicles is self.vehicles])
 
     def _crossings(self) -> None:
         """Who yields to whom at junctions this step (:class:`~sumo_acodwa.sim.fleet_junction.Crossings`),
@@ -248,6 +263,7 @@ class Fleet:
                 a.end_reason = "end_time"
             a.close()
         self.active.clear()
+        self.vehicles.close()
         if self.writer is not None:
             self.writer.close()
             self.writer = None

@@ -81,6 +81,8 @@ VAR_LANE_ID, VAR_LANEPOSITION, VAR_ACCELERATION, VAR_ALLOWED_SPEED = 0x51, 0x56,
 CONTEXT_VARS = [VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_LENGTH, VAR_WIDTH, VAR_LANE_ID, VAR_LANEPOSITION,
                 VAR_ACCELERATION, VAR_ALLOWED_SPEED]
 CMD_GET_VEHICLE_VARIABLE = 0xA4
+#: a context subscription of this variable alone gives the ids of the vehicles in range and no value
+TRACI_ID_LIST = 0x00
 SPEED_MODE_NO_CHECKS = 32
 LANE_CHANGE_MODE_NONE = 0
 KEEP_ROUTE_EXACT_OFFROAD = 2
@@ -452,6 +454,109 @@ class StepReads:
         return got
 
 
+class StepVehicles:
+    """The context variables (:data:`CONTEXT_VARS`) of every vehicle the scenes of a fleet see, read from
+    SUMO once a simulation step for all of them (:class:`~sumo_acodwa.sim.fleet.Fleet`,
+    :meth:`Scene.share_vehicles`).
+
+    A scene's own context subscription gives SUMO's vehicles in range (:attr:`Scene.context_radius_m`) with
+    their variables: SUMO evaluates each variable of each vehicle for each ego at every step, and the
+    results are converted for each ego again (at 100 egos about 100 vehicles each: 55 ms of SUMO's step and
+    36 ms of reading a step in ``benchmarks/fleet.py``'s scenario). A scene that shares this subscribes the
+    ids alone (the same vehicles in SUMO's order, its set of ids in range: 13 ms and 5 ms a step there) and
+    takes each vehicle's variables from here: one context subscription of a junction whose range holds every
+    scene's (a vertex ``v`` of the junction's shape, the range ``max |v - e| + r`` over the egos' positions
+    ``e`` and ranges ``r``: a vehicle within ``r`` of an ego is within that of the vertex, so of the shape;
+    SUMO gathers the vehicles of both the same way), evaluated by SUMO at the same point of its step, read once
+    a step. Its range only grows (by :data:`RANGE_GROWTH` when it must), each time re-subscribed at the
+    fleet's step's start (:meth:`sync`), before any agent acts in it: the values are the step's end's still.
+    A vehicle in a scene's ids that the junction's results miss is read by its own variables. Vehicles are
+    not subscribed one by one: SUMO 1.28 fails the next step after ``vehicle.remove`` of a vehicle that has
+    a subscription of its own."""
+
+    def __init__(self, conn: Connection, error: type[BaseException] | tuple[type[BaseException], ...]) -> None:
+        self.c = conn
+        self.error = error
+        self._time: float | None = None
+        self._vars: Mapping[str, dict[int, Any]] = {}
+        self._anchor: tuple[str, float, float] | None = None    # the junction and its shape's first vertex
+        self.range_m = 0.0     # the junction's context range now [m] (0: none)
+
+    def _anchor_of(self) -> tuple[str, float, float] | None:
+        if self._anchor is None:
+            for jid in self.c.junction.getIDList():
+                shape = self.c.junction.getShape(jid)
+                if not jid.startswith(":") and shape:
+                    self._anchor = (jid, float(shape[0][0]), float(shape[0][1]))
+                    break
+        return self._anchor
+
+    def sync(self, scenes: Sequence[Scene] = ()) -> None:
+        """At a new simulation step: the junction's results; with ``scenes`` (those that share this, at the
+        fleet's step's start): its range grown where one of their ranges leaves it, and their context
+        results read."""
+        now = float(self.c.simulation.getTime())
+        anchor = self._anchor_of() if scenes else self._anchor
+        if anchor is not None and scenes:
+            jid, vx, vy = anchor
+            need = 0.0
+            for sc in scenes:
+                with contextlib.suppress(*_errors(self.error)):
+                    fx, fy = self.c.vehicle.getPosition(sc.ego_id)
+                    need = max(need, math.hypot(fx - vx, fy - vy) + sc.context_radius_m + RANGE_SLACK_M)
+            if need > self.range_m:
+                if self.range_m > 0.0:
+                    self.c.junction.unsubscribeContext(jid, CMD_GET_VEHICLE_VARIABLE, self.range_m)
+                self.range_m = RANGE_GROWTH * need
+                self.c.junction.subscribeContext(jid, CMD_GET_VEHICLE_VARIABLE, self.range_m, CONTEXT_VARS)
+                self._time = None      # its results now (the same step's values)
+        if now != self._time:
+            self._time = now
+            self._vars = (self.c.junction.getContextSubscriptionResults(anchor[0]) or {}) \
+                if anchor is not None and self.range_m > 0.0 else {}
+        for sc in scenes:
+            with contextlib.suppress(*_errors(self.error)):
+                sc.context()
+
+    def of(self, ids: Iterable[str]) -> dict[str, dict[int, Any]]:
+        """The variables of the vehicles ``ids`` (a scene's ids in range), in their order; one the
+        junction's results miss read by its own variables, one SUMO no longer knows left out."""
+        self.sync()
+        out: dict[str, dict[int, Any]] = {}
+        got, get = self._vars, self.c.vehicle
+        for vid in ids:
+            var = got.get(vid)
+            if var is None:
+                try:
+                    var = {VAR_POSITION: get.getPosition(vid), VAR_ANGLE: get.getAngle(vid),
+                           VAR_SPEED: get.getSpeed(vid), VAR_LENGTH: get.getLength(vid), VAR_WIDTH: get.getWidth(vid),
+                           VAR_LANE_ID: get.getLaneID(vid), VAR_LANEPOSITION: get.getLanePosition(vid),
+                           VAR_ACCELERATION: get.getAcceleration(vid), VAR_ALLOWED_SPEED: get.getAllowedSpeed(vid)}
+                except self.error:
+                    continue
+            out[vid] = var
+        return out
+
+    def close(self) -> None:
+        """End the junction's subscription (SUMO no longer gathers its vehicles)."""
+        if self._anchor is not None and self.range_m > 0.0:
+            with contextlib.suppress(*_errors(self.error)):
+                self.c.junction.unsubscribeContext(self._anchor[0], CMD_GET_VEHICLE_VARIABLE, self.range_m)
+        self.range_m, self._time, self._vars = 0.0, None, {}
+
+
+#: the junction's range [m] is grown to this times what the scenes need when it must grow (re-subscribing
+#: makes SUMO gather and evaluate its vehicles once more)
+RANGE_GROWTH = 1.25
+#: and that holds this much [m] on top of each scene's range (SUMO's boxes of lanes are single precision)
+RANGE_SLACK_M = 10.0
+
+
+def _errors(error: type[BaseException] | tuple[type[BaseException], ...]) -> tuple[type[BaseException], ...]:
+    return error if isinstance(error, tuple) else (error,)
+
+
+
 class LanePaths:
     """Moving vehicles' paths ahead along their lanes, ENU polylines [m], read from SUMO.
 
@@ -642,6 +747,8 @@ class Scene:
         for vid in [v for v, cmd in mine.items() if v == ego_id or cmd.t > now]:
             del mine[vid]
         self._context: tuple[float, Mapping[str, dict[int, Any]]] | None = None   # (SUMO's time, results)
+        #: the fleet's vehicle variables of the step this scene reads (:meth:`share_vehicles`), or None: its own
+        self.vehicles: StepVehicles | None = None
         self.c.vehicle.subscribeContext(ego_id, CMD_GET_VEHICLE_VARIABLE, context_radius_m, CONTEXT_VARS)
         self.c.vehicle.setSpeedMode(ego_id, SPEED_MODE_NO_CHECKS)
         self.c.vehicle.setLaneChangeMode(ego_id, LANE_CHANGE_MODE_NONE)
@@ -734,8 +841,20 @@ class Scene:
         (at 100 egos each read converts about 100 vehicles' variables). Not to be changed by the reader."""
         now = float(self.c.simulation.getTime())
         if self._context is None or self._context[0] != now:
-            self._context = (now, self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {})
+            res = self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {}
+            self._context = (now, res if self.vehicles is None else self.vehicles.of(res))
         return self._context[1]
+
+    def share_vehicles(self, vehicles: StepVehicles) -> None:
+        """Read the context's variables from ``vehicles`` (the fleet's, :class:`StepVehicles`) from now on:
+        the context subscription asks SUMO for the ids in range alone (the same vehicles in the same order,
+        their variables the shared subscriptions' values of the same step)."""
+        if self.vehicles is vehicles:
+            return
+        cmd, r = CMD_GET_VEHICLE_VARIABLE, self.context_radius_m
+        self.c.vehicle.unsubscribeContext(self.ego_id, cmd, r)   # (a new one of the same range adds its variables)
+        self.c.vehicle.subscribeContext(self.ego_id, cmd, r, [TRACI_ID_LIST])
+        self.vehicles, self._context = vehicles, None
 
     def moving(self) -> ShapeSet:
         """Vehicles near the ego that are not stopped, with their velocities and paths ahead.
@@ -861,7 +980,7 @@ class Scene:
         """Remove the ego from SUMO and its context subscription with it (SUMO fails the next
         step on a subscription of a vehicle it no longer knows)."""
         _COMMANDED.get(id(self.c), {}).pop(self.ego_id, None)
-        errors = self.b.error if isinstance(self.b.error, tuple) else (self.b.error,)
+        errors = _errors(self.b.error)
         with contextlib.suppress(*errors):
             self.c.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE, self.context_radius_m)
         with contextlib.suppress(*errors):
