@@ -70,31 +70,6 @@ def travel(t: np.ndarray, speed: np.ndarray, accel: np.ndarray, v_max: np.ndarra
     return s + v_end * (t - tc)
 
 
-#: what :func:`reach_bound` adds for the rounding of the poses it bounds [m]
-REACH_SLACK_M = 1e-6
-
-
-def reach_bound(paths: PathPrediction | None, vel: np.ndarray, t_s: float) -> np.ndarray:
-    """``(n,)`` [m]: no obstacle's centre moves farther than this from where it is now within ``t_s`` [s]
-    (``paths``: the set's path predictions, or None; ``vel (n, 2)``: its velocities [m/s]), so no point of
-    its body leaves the disc of its bounding radius grown by it (the body turns about its centre).
-
-    Along a path: the front (with a chord also the rear) runs along the polyline, straight on beyond
-    its ends, by the distance :func:`travel` gives, which never decreases with the time; a point at arc
-    position ``q`` on the polyline moves at most as far as ``q`` does, so the centre (the point itself, or
-    half way between front and rear) moves at most ``travel(t_s)``, and its lateral offset ``lat`` turns
-    with the heading by at most ``2 |lat|`` more. Without a path: ``|vel| t_s``. :data:`REACH_SLACK_M` on
-    top covers the rounding of the poses computed."""
-    vel = np.asarray(vel, float).reshape(-1, 2)
-    out = np.hypot(vel[:, 0], vel[:, 1]) * max(float(t_s), 0.0)
-    if paths is not None and paths.has.any():
-        rows = np.flatnonzero(paths.has)
-        ds = travel(np.array([max(float(t_s), 0.0)]), paths.speed[rows], paths.accel[rows], paths.v_max[rows],
-                    paths.accel_s[rows])[:, 0]
-        out[rows] = ds + 2.0 * np.abs(paths.lat[rows])
-    return out + REACH_SLACK_M
-
-
 @dataclass(frozen=True)
 class PathPrediction:
     """Paths ahead of ``n`` obstacles (``has`` false: none, constant velocity).

@@ -82,7 +82,6 @@ from sumo_acodwa.planning.footprint_clearance import exact_static_clearance
 from sumo_acodwa.planning.oncoming import along_route
 from sumo_acodwa.planning.recovery import STILL_MPS
 from sumo_acodwa.planning.world import empty_row
-from sumo_acodwa.prediction import reach_bound
 
 #: spacing of the body poses along the route's corridor [m]
 CORRIDOR_STEP_M = 1.0
@@ -177,16 +176,11 @@ class Cruise:
         k, j = np.nonzero(own)
         mv, limit = inp.moving, self.dwa.dist_threshold_m + self.cfg.moving_margin_m
         # exact distances only of the obstacles whose bounding circle comes within the limit of the car's
-        # at some pose and time (the circles' gap bounds the bodies' from below); predicted only those whose
-        # circle, grown by how far it can move by the last time (reach_bound), comes that near a pose
-        reach_k = reach_bound(mv.paths, mv.vel, float(t[-1]))
-        kept = np.flatnonzero(self._near_poses(mv, poses, reach_k) < limit + 0.5 * math.hypot(L, W))
-        sub = mv if len(kept) == mv.n else mv.subset(kept)
-        mo = sub.motion(t)                                                           # (m, T, 3)
-        at = sub.centre[:, None, :] + mo[..., :2]
-        gap = np.hypot(poses[k, None, 0] - at[:, j, 0].T, poses[k, None, 1] - at[:, j, 1].T) - sub.radius[None]
-        hit = np.flatnonzero((gap < limit + 0.5 * math.hypot(L, W)).any(axis=0))
-        cand = kept[hit]
+        # at some pose and time (the circles' gap bounds the bodies' from below)
+        mo = mv.motion(t)                                                            # (n, T, 3)
+        at = mv.centre[:, None, :] + mo[..., :2]
+        gap = np.hypot(poses[k, None, 0] - at[:, j, 0].T, poses[k, None, 1] - at[:, j, 1].T) - mv.radius[None]
+        cand = np.flatnonzero((gap < limit + 0.5 * math.hypot(L, W)).any(axis=0))
         d = np.full(mv.n, math.inf)
         d_env = np.full(mv.n, math.inf)   # the same, only where the car can have got to by then
         if len(cand):
@@ -201,20 +195,12 @@ class Cruise:
         if not near.any():
             return ""
         if self.cfg.follow:
-            idx = np.flatnonzero(near)
-            v = self.follow_speed(inp, idx, d[near], t, reach, mo[np.searchsorted(kept, idx)], d_env[near])
+            v = self.follow_speed(inp, np.flatnonzero(near), d[near], t, reach, mo[near], d_env[near])
             if v is not None:
                 self._v_follow = v
                 return ""
         nearest = int(np.argmin(d))
         return "stop line" if inp.moving.kinds[nearest] == "virtual" else "vehicle"
-
-    @staticmethod
-    def _near_poses(mv: ShapeSet, poses: np.ndarray, reach_k: np.ndarray) -> np.ndarray:
-        """``(n,)`` [m]: a lower bound of the gap between each obstacle's bounding circle, wherever it moves
-        within ``reach_k (n,)`` [m] of its centre, and the nearest of the car's centres at ``poses (K, 3)``."""
-        d = np.hypot(poses[:, None, 0] - mv.centre[None, :, 0], poses[:, None, 1] - mv.centre[None, :, 1])
-        return d.min(axis=0) - mv.radius - reach_k
 
     @staticmethod
     def _before_stop_line(inp: ControlInput, s: np.ndarray, pts: np.ndarray,
