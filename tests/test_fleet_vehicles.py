@@ -52,6 +52,8 @@ def _run(share: bool, remove_at: float = -1.0) -> tuple[list[Any], list[Any], in
                 assert any(v == "human.0" for _, _, ctx in contexts[-3:] for v, _ in ctx)
                 c.vehicle.remove("human.0")
             c.simulationStep()
+        # every vehicle an agent read came from the junction's results, none by its own variables
+        assert fleet.vehicles.read_alone == 0 and (fleet.vehicles.range_m > 0.0) is share
         fleet.close()
         if fleet.pending_move:
             c.simulationStep()

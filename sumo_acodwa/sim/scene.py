@@ -15,7 +15,8 @@ Obstacles:
 - every other vehicle near the ego (the other automated vehicles of a fleet among
   them) comes through a context subscription of radius ``run.context_radius_m``
   with position, angle, speed, size, lane, lane position, acceleration and allowed
-  speed, and is predicted along its lanes (:class:`LanePaths`: its lane's shape
+  speed (in a fleet the subscription gives the ids alone and one subscription for all egos
+  the variables: :class:`StepVehicles`), and is predicted along its lanes (:class:`LanePaths`: its lane's shape
   from where it is, then the lanes SUMO's driver will take, internal junction
   lanes included) at its speed (its acceleration for :data:`ACCEL_HOLD_S`), its
   speed held within ``[0, allowed speed]``, front and rear on the path as SUMO
@@ -481,6 +482,7 @@ class StepVehicles:
         self._vars: Mapping[str, dict[int, Any]] = {}
         self._anchor: tuple[str, float, float] | None = None    # the junction and its shape's first vertex
         self.range_m = 0.0     # the junction's context range now [m] (0: none)
+        self.read_alone = 0    # vehicles read by their own variables, the junction's results missing them (tests)
 
     def _anchor_of(self) -> tuple[str, float, float] | None:
         if self._anchor is None:
@@ -534,6 +536,7 @@ class StepVehicles:
                            VAR_ACCELERATION: get.getAcceleration(vid), VAR_ALLOWED_SPEED: get.getAllowedSpeed(vid)}
                 except self.error:
                     continue
+                self.read_alone += 1
             out[vid] = var
         return out
 
