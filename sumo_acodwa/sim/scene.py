@@ -15,7 +15,8 @@ Obstacles:
 - every other vehicle near the ego (the other automated vehicles of a fleet among
   them) comes through a context subscription of radius ``run.context_radius_m``
   with position, angle, speed, size, lane, lane position, acceleration and allowed
-  speed, and is predicted along its lanes (:class:`LanePaths`: its lane's shape
+  speed (in a fleet the subscription gives the ids alone and one subscription for all egos
+  the variables: :class:`StepVehicles`), and is predicted along its lanes (:class:`LanePaths`: its lane's shape
   from where it is, then the lanes SUMO's driver will take, internal junction
   lanes included) at its speed (its acceleration for :data:`ACCEL_HOLD_S`), its
   speed held within ``[0, allowed speed]``, front and rear on the path as SUMO
@@ -81,6 +82,8 @@ VAR_LANE_ID, VAR_LANEPOSITION, VAR_ACCELERATION, VAR_ALLOWED_SPEED = 0x51, 0x56,
 CONTEXT_VARS = [VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_LENGTH, VAR_WIDTH, VAR_LANE_ID, VAR_LANEPOSITION,
                 VAR_ACCELERATION, VAR_ALLOWED_SPEED]
 CMD_GET_VEHICLE_VARIABLE = 0xA4
+#: a context subscription of this variable alone gives the ids of the vehicles in range and no value
+TRACI_ID_LIST = 0x00
 SPEED_MODE_NO_CHECKS = 32
 LANE_CHANGE_MODE_NONE = 0
 KEEP_ROUTE_EXACT_OFFROAD = 2
@@ -368,6 +371,26 @@ class Commanded(NamedTuple):
 _COMMANDED: dict[int, dict[str, Commanded]] = {}
 
 
+def _commanded_motion(cmd: Commanded | None, now: float, dt: float) -> tuple[float | None, float | None]:
+    """Of a vehicle another scene of this simulation commands (its last :class:`Commanded`, or None):
+    the speed [m/s, < 0] when that scene commanded it backwards in the last step, and the deceleration
+    [m/s^2, < 0] when its last command brakes harder than :data:`COMMANDED_BRAKE_MPS2`; each None
+    otherwise, at SUMO's time ``now`` [s] with step ``dt`` [s]: ``(reversing, braking)``."""
+    if cmd is None:
+        return None, None
+    t, v, t_prev, v_prev = cmd.t, cmd.v, cmd.t_prev, cmd.v_prev
+    braking = None
+    # its latest change of speed, whether its scene has commanded it in this step yet or not
+    if 0.0 < t - t_prev <= dt + 1e-9 and 0.0 <= now - t <= dt + 1e-9:
+        a = (v - v_prev) / (t - t_prev)
+        if a < -COMMANDED_BRAKE_MPS2 and v_prev > 0.0:
+            braking = a
+    if not 0.0 < now - t <= dt + 1e-9:      # its scene has commanded it already in this step
+        t, v = t_prev, v_prev
+    reversing = v if v < 0.0 and 0.0 < now - t <= dt + 1e-9 else None
+    return reversing, braking
+
+
 def moves_pending(conn: Connection, vid: str | None = None) -> bool:
     """Whether a scene on ``conn`` has moved a vehicle (``vid``, or any) by ``moveToXY`` since SUMO's
     last step: the move waits for the next one. libsumo keeps a move still pending when the
@@ -430,6 +453,111 @@ class StepReads:
         if got is None:
             got = self._edges[edge] = tuple(self.c.edge.getLastStepVehicleIDs(edge))
         return got
+
+
+class StepVehicles:
+    """The context variables (:data:`CONTEXT_VARS`) of every vehicle the scenes of a fleet see, read from
+    SUMO once a simulation step for all of them (:class:`~sumo_acodwa.sim.fleet.Fleet`,
+    :meth:`Scene.share_vehicles`).
+
+    A scene's own context subscription gives SUMO's vehicles in range (:attr:`Scene.context_radius_m`) with
+    their variables: SUMO evaluates each variable of each vehicle for each ego at every step, and the
+    results are converted for each ego again (at 100 egos about 100 vehicles each: 55 ms of SUMO's step and
+    36 ms of reading a step in ``benchmarks/fleet.py``'s scenario). A scene that shares this subscribes the
+    ids alone (the same vehicles in SUMO's order, its set of ids in range: 13 ms and 5 ms a step there) and
+    takes each vehicle's variables from here: one context subscription of a junction whose range holds every
+    scene's (a vertex ``v`` of the junction's shape, the range ``max |v - e| + r`` over the egos' positions
+    ``e`` and ranges ``r``: a vehicle within ``r`` of an ego is within that of the vertex, so of the shape;
+    SUMO gathers the vehicles of both the same way), evaluated by SUMO at the same point of its step, read once
+    a step. Its range only grows (by :data:`RANGE_GROWTH` when it must), each time re-subscribed at the
+    fleet's step's start (:meth:`sync`), before any agent acts in it: the values are the step's end's still.
+    A vehicle in a scene's ids that the junction's results miss is read by its own variables. Vehicles are
+    not subscribed one by one: SUMO 1.28 fails the next step after ``vehicle.remove`` of a vehicle that has
+    a subscription of its own."""
+
+    def __init__(self, conn: Connection, error: type[BaseException] | tuple[type[BaseException], ...]) -> None:
+        self.c = conn
+        self.error = error
+        self._time: float | None = None
+        self._vars: Mapping[str, dict[int, Any]] = {}
+        self._anchor: tuple[str, float, float] | None = None    # the junction and its shape's first vertex
+        self.range_m = 0.0     # the junction's context range now [m] (0: none)
+        self.read_alone = 0    # vehicles read by their own variables, the junction's results missing them (tests)
+
+    def _anchor_of(self) -> tuple[str, float, float] | None:
+        if self._anchor is None:
+            for jid in self.c.junction.getIDList():
+                shape = self.c.junction.getShape(jid)
+                if not jid.startswith(":") and shape:
+                    self._anchor = (jid, float(shape[0][0]), float(shape[0][1]))
+                    break
+        return self._anchor
+
+    def sync(self, scenes: Sequence[Scene] = ()) -> None:
+        """At a new simulation step: the junction's results; with ``scenes`` (those that share this, at the
+        fleet's step's start): its range grown where one of their ranges leaves it, and their context
+        results read."""
+        now = float(self.c.simulation.getTime())
+        anchor = self._anchor_of() if scenes else self._anchor
+        if anchor is not None and scenes:
+            jid, vx, vy = anchor
+            need = 0.0
+            for sc in scenes:
+                with contextlib.suppress(*_errors(self.error)):
+                    fx, fy = self.c.vehicle.getPosition(sc.ego_id)
+                    need = max(need, math.hypot(fx - vx, fy - vy) + sc.context_radius_m + RANGE_SLACK_M)
+            if need > self.range_m:
+                if self.range_m > 0.0:
+                    self.c.junction.unsubscribeContext(jid, CMD_GET_VEHICLE_VARIABLE, self.range_m)
+                self.range_m = RANGE_GROWTH * need
+                self.c.junction.subscribeContext(jid, CMD_GET_VEHICLE_VARIABLE, self.range_m, CONTEXT_VARS)
+                self._time = None      # its results now (the same step's values)
+        if now != self._time:
+            self._time = now
+            self._vars = (self.c.junction.getContextSubscriptionResults(anchor[0]) or {}) \
+                if anchor is not None and self.range_m > 0.0 else {}
+        for sc in scenes:
+            with contextlib.suppress(*_errors(self.error)):
+                sc.context()
+
+    def of(self, ids: Iterable[str]) -> dict[str, dict[int, Any]]:
+        """The variables of the vehicles ``ids`` (a scene's ids in range), in their order; one the
+        junction's results miss read by its own variables, one SUMO no longer knows left out."""
+        self.sync()
+        out: dict[str, dict[int, Any]] = {}
+        got, get = self._vars, self.c.vehicle
+        for vid in ids:
+            var = got.get(vid)
+            if var is None:
+                try:
+                    var = {VAR_POSITION: get.getPosition(vid), VAR_ANGLE: get.getAngle(vid),
+                           VAR_SPEED: get.getSpeed(vid), VAR_LENGTH: get.getLength(vid), VAR_WIDTH: get.getWidth(vid),
+                           VAR_LANE_ID: get.getLaneID(vid), VAR_LANEPOSITION: get.getLanePosition(vid),
+                           VAR_ACCELERATION: get.getAcceleration(vid), VAR_ALLOWED_SPEED: get.getAllowedSpeed(vid)}
+                except self.error:
+                    continue
+                self.read_alone += 1
+            out[vid] = var
+        return out
+
+    def close(self) -> None:
+        """End the junction's subscription (SUMO no longer gathers its vehicles)."""
+        if self._anchor is not None and self.range_m > 0.0:
+            with contextlib.suppress(*_errors(self.error)):
+                self.c.junction.unsubscribeContext(self._anchor[0], CMD_GET_VEHICLE_VARIABLE, self.range_m)
+        self.range_m, self._time, self._vars = 0.0, None, {}
+
+
+#: the junction's range [m] is grown to this times what the scenes need when it must grow (re-subscribing
+#: makes SUMO gather and evaluate its vehicles once more)
+RANGE_GROWTH = 1.25
+#: and that holds this much [m] on top of each scene's range (SUMO's boxes of lanes are single precision)
+RANGE_SLACK_M = 10.0
+
+
+def _errors(error: type[BaseException] | tuple[type[BaseException], ...]) -> tuple[type[BaseException], ...]:
+    return error if isinstance(error, tuple) else (error,)
+
 
 
 class LanePaths:
@@ -622,6 +750,8 @@ class Scene:
         for vid in [v for v, cmd in mine.items() if v == ego_id or cmd.t > now]:
             del mine[vid]
         self._context: tuple[float, Mapping[str, dict[int, Any]]] | None = None   # (SUMO's time, results)
+        #: the fleet's vehicle variables of the step this scene reads (:meth:`share_vehicles`), or None: its own
+        self.vehicles: StepVehicles | None = None
         self.c.vehicle.subscribeContext(ego_id, CMD_GET_VEHICLE_VARIABLE, context_radius_m, CONTEXT_VARS)
         self.c.vehicle.setSpeedMode(ego_id, SPEED_MODE_NO_CHECKS)
         self.c.vehicle.setLaneChangeMode(ego_id, LANE_CHANGE_MODE_NONE)
@@ -714,39 +844,73 @@ class Scene:
         (at 100 egos each read converts about 100 vehicles' variables). Not to be changed by the reader."""
         now = float(self.c.simulation.getTime())
         if self._context is None or self._context[0] != now:
-            self._context = (now, self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {})
+            res = self.c.vehicle.getContextSubscriptionResults(self.ego_id) or {}
+            self._context = (now, res if self.vehicles is None else self.vehicles.of(res))
         return self._context[1]
 
+    def share_vehicles(self, vehicles: StepVehicles) -> None:
+        """Read the context's variables from ``vehicles`` (the fleet's, :class:`StepVehicles`) from now on:
+        the context subscription asks SUMO for the ids in range alone (the same vehicles in the same order,
+        their variables the shared subscriptions' values of the same step)."""
+        if self.vehicles is vehicles:
+            return
+        cmd, r = CMD_GET_VEHICLE_VARIABLE, self.context_radius_m
+        self.c.vehicle.unsubscribeContext(self.ego_id, cmd, r)   # (a new one of the same range adds its variables)
+        self.c.vehicle.subscribeContext(self.ego_id, cmd, r, [TRACI_ID_LIST])
+        self.vehicles, self._context = vehicles, None
+
     def moving(self) -> ShapeSet:
-        """Vehicles near the ego that are not stopped, with their velocities and paths ahead."""
+        """Vehicles near the ego that are not stopped, with their velocities and paths ahead.
+
+        A vehicle's row (:class:`~sumo_acodwa.sim.rows.RowInput`) is made from SUMO's values of the step
+        and three things other scenes of the simulation change within it: its last command
+        (:data:`_COMMANDED`: backing, braking), the way it published (:attr:`peer_ways`) and its yield
+        (:attr:`yields`). The fleet's :class:`~sumo_acodwa.sim.rows.VehicleRows` keeps each vehicle's row of the
+        step with those three (:meth:`~sumo_acodwa.sim.rows.VehicleRows.row_of`): a scene that finds them
+        unchanged takes the row made by an earlier one instead of making it again from the context results
+        (at 100 egos each ego sees about 100 vehicles, of which one or two have stepped since the last scene)."""
         res = dict(self.context())
         self.rows.sync(self.paths.sync())
         res.update(self._off_lanes(res))
-        reversing, braking = self._commanded_motion(res)
+        mine = _COMMANDED.get(id(self.c), {})
+        ways, yields, skip = self.peer_ways, self.yields, self.static_vehicles
+        now, dt = float(self.c.simulation.getTime()), float(self.c.simulation.getDeltaT())
+        row_of, keep = self.rows.row_of, self.rows.keep
         rows: list[RowInput] = []
         for vid, var in res.items():
-            if vid == self.ego_id or vid in self.static_vehicles or vid in self.off_road_stopped:
+            if vid == self.ego_id or vid in skip or vid in self.off_road_stopped:
                 continue
-            fx, fy = var[VAR_POSITION]
-            L = float(var[VAR_LENGTH])
-            cx, cy, yaw = front_to_centre(fx, fy, var[VAR_ANGLE], L)
-            v = reversing.get(vid, float(var[VAR_SPEED]))
-            allowed = float(var[VAR_ALLOWED_SPEED])
-            ahead = max(v, allowed) * PATH_AHEAD_S + PATH_MIN_M
-            # a car backing up goes straight back, not along its lane; another ego along the way it published
-            own = self.peer_ways.get(vid)
-            path = None if v < 0.0 else own if own is not None else \
-                self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead)
-            accel, hold = (braking[vid], PATH_AHEAD_S) if vid in braking else \
-                (float(var[VAR_ACCELERATION]), ACCEL_HOLD_S)
-            held = self.yields.get(vid)
-            if held is not None and v > 0.0:   # it yields at a junction: it brakes to a stop at its line
-                stop = -v * v / (2.0 * max(held.d_m, 0.1))
-                if hold != PATH_AHEAD_S or stop < accel:
-                    accel, hold = stop, PATH_AHEAD_S
-            rows.append(RowInput(vid, cx, cy, yaw, L, float(var[VAR_WIDTH]), v, accel, hold, allowed, path))
+            cmd, own, held = mine.get(vid), ways.get(vid), yields.get(vid)
+            d_held = None if held is None else held.d_m
+            r = row_of(vid, cmd, own, d_held)
+            if r is None:
+                r = keep(vid, cmd, own, d_held, self._row(vid, var, cmd, own, d_held, now, dt))
+            rows.append(r)
         self.paths.forget(set(res))
         return self.rows.shapes(rows)
+
+    def _row(self, vid: str, var: Mapping[int, Any], cmd: Commanded | None, own: np.ndarray | None,
+             d_held: float | None, now: float, dt: float) -> RowInput:
+        """The row of vehicle ``vid`` from its context variables ``var``, its last command ``cmd`` (another
+        scene's, or None), the way it published ``own`` (or None) and the distance to its yield line
+        ``d_held`` [m] (or None), at SUMO's time ``now`` [s] with step ``dt`` [s]."""
+        fx, fy = var[VAR_POSITION]
+        L = float(var[VAR_LENGTH])
+        cx, cy, yaw = front_to_centre(fx, fy, var[VAR_ANGLE], L)
+        reversing, braking = _commanded_motion(cmd, now, dt)
+        v = float(var[VAR_SPEED]) if reversing is None else reversing
+        allowed = float(var[VAR_ALLOWED_SPEED])
+        ahead = max(v, allowed) * PATH_AHEAD_S + PATH_MIN_M
+        # a car backing up goes straight back, not along its lane; another ego along the way it published
+        path = None if v < 0.0 else own if own is not None else \
+            self.paths.path(vid, str(var[VAR_LANE_ID]), float(var[VAR_LANEPOSITION]), L, ahead)
+        accel, hold = (braking, PATH_AHEAD_S) if braking is not None else \
+            (float(var[VAR_ACCELERATION]), ACCEL_HOLD_S)
+        if d_held is not None and v > 0.0:   # it yields at a junction: it brakes to a stop at its line
+            stop = -v * v / (2.0 * max(d_held, 0.1))
+            if hold != PATH_AHEAD_S or stop < accel:
+                accel, hold = stop, PATH_AHEAD_S
+        return RowInput(vid, cx, cy, yaw, L, float(var[VAR_WIDTH]), v, accel, hold, allowed, path)
 
     def _off_lanes(self, res: dict) -> dict[str, dict[int, Any]]:
         """The vehicles other scenes of this simulation command (:data:`_COMMANDED`) that are within
@@ -773,30 +937,6 @@ class Scene:
             except self.b.error:       # it has left the simulation since its scene's last command
                 continue
         return out
-
-    def _commanded_motion(self, res: dict) -> tuple[dict[str, float], dict[str, float]]:
-        """Of the vehicles among ``res`` (context results) that another scene of this simulation
-        commands (:data:`_COMMANDED`): those it commanded backwards in the last step, with that speed
-        [m/s, < 0], and those its last command brakes harder than :data:`COMMANDED_BRAKE_MPS2`, with
-        that deceleration [m/s^2, < 0]: ``(reversing, braking)``."""
-        mine = _COMMANDED.get(id(self.c))
-        if not mine:
-            return {}, {}
-        now, dt = float(self.c.simulation.getTime()), float(self.c.simulation.getDeltaT())
-        reversing, braking = {}, {}
-        for vid, (t, v, t_prev, v_prev, _, _) in mine.items():
-            if vid not in res or vid == self.ego_id:
-                continue
-            # its latest change of speed, whether its scene has commanded it in this step yet or not
-            if 0.0 < t - t_prev <= dt + 1e-9 and 0.0 <= now - t <= dt + 1e-9:
-                a = (v - v_prev) / (t - t_prev)
-                if a < -COMMANDED_BRAKE_MPS2 and v_prev > 0.0:
-                    braking[vid] = a
-            if not 0.0 < now - t <= dt + 1e-9:      # its scene has commanded it already in this step
-                t, v = t_prev, v_prev
-            if v < 0.0 and 0.0 < now - t <= dt + 1e-9:
-                reversing[vid] = v
-        return reversing, braking
 
     def ego_pose(self) -> tuple[float, float, float]:
         """The ego's centre and ENU yaw as SUMO reports them."""
@@ -843,7 +983,7 @@ class Scene:
         """Remove the ego from SUMO and its context subscription with it (SUMO fails the next
         step on a subscription of a vehicle it no longer knows)."""
         _COMMANDED.get(id(self.c), {}).pop(self.ego_id, None)
-        errors = self.b.error if isinstance(self.b.error, tuple) else (self.b.error,)
+        errors = _errors(self.b.error)
         with contextlib.suppress(*errors):
             self.c.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE, self.context_radius_m)
         with contextlib.suppress(*errors):
