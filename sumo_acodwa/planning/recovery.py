@@ -752,7 +752,7 @@ class RecoveryBehaviour:
         oncoming lane while an oncoming vehicle comes (:func:`entry_blocker`): back it straight out of that
         lane first (:func:`straight_backup`, up to :data:`BACK_OUT_M`, to the first pose wholly in its own
         lanes and :data:`BACK_OUT_MARGIN_M` on, else to its least depth), so that it waits for the gap there.
-        An emergency stop at a van's corner left a car standing 0.7 m over the line; the manoeuvre drove on
+        An emergency stop at a van's corner left a car with its front corner 0.75 m over the line; the manoeuvre drove on
         into the oncoming lane at 1 m/s with a car 68 m off at 13.6 m/s, which braked at its limit (77009)."""
         rec, ego = self.rec, snap.ego
         here = np.array([[ego.x, ego.y, ego.yaw]])
