@@ -530,10 +530,7 @@ class StepVehicles:
             var = got.get(vid)
             if var is None:
                 try:
-                    var = {VAR_POSITION: get.getPosition(vid), VAR_ANGLE: get.getAngle(vid),
-                           VAR_SPEED: get.getSpeed(vid), VAR_LENGTH: get.getLength(vid), VAR_WIDTH: get.getWidth(vid),
-                           VAR_LANE_ID: get.getLaneID(vid), VAR_LANEPOSITION: get.getLanePosition(vid),
-                           VAR_ACCELERATION: get.getAcceleration(vid), VAR_ALLOWED_SPEED: get.getAllowedSpeed(vid)}
+                    var = context_vars(get, vid)
                 except self.error:
                     continue
                 self.read_alone += 1
@@ -558,6 +555,15 @@ RANGE_SLACK_M = 10.0
 def _errors(error: type[BaseException] | tuple[type[BaseException], ...]) -> tuple[type[BaseException], ...]:
     return error if isinstance(error, tuple) else (error,)
 
+
+def context_vars(vehicle: Any, vid: str, position: tuple[float, float] | None = None) -> dict[int, Any]:
+    """Vehicle ``vid``'s :data:`CONTEXT_VARS` read one by one from the vehicle domain ``vehicle``
+    (``position``: its position, read already), keyed as a context subscription's results are."""
+    return {VAR_POSITION: vehicle.getPosition(vid) if position is None else position,
+            VAR_ANGLE: vehicle.getAngle(vid), VAR_SPEED: vehicle.getSpeed(vid), VAR_LENGTH: vehicle.getLength(vid),
+            VAR_WIDTH: vehicle.getWidth(vid), VAR_LANE_ID: vehicle.getLaneID(vid),
+            VAR_LANEPOSITION: vehicle.getLanePosition(vid), VAR_ACCELERATION: vehicle.getAcceleration(vid),
+            VAR_ALLOWED_SPEED: vehicle.getAllowedSpeed(vid)}
 
 
 class LanePaths:
@@ -930,10 +936,7 @@ class Scene:
                 fx, fy = get.getPosition(vid)
                 if math.hypot(fx - cx, fy - cy) > self.context_radius_m + 0.5 * float(get.getLength(vid)):
                     continue
-                out[vid] = {VAR_POSITION: (fx, fy), VAR_ANGLE: get.getAngle(vid), VAR_SPEED: get.getSpeed(vid),
-                            VAR_LENGTH: get.getLength(vid), VAR_WIDTH: get.getWidth(vid),
-                            VAR_LANE_ID: get.getLaneID(vid), VAR_LANEPOSITION: get.getLanePosition(vid),
-                            VAR_ACCELERATION: get.getAcceleration(vid), VAR_ALLOWED_SPEED: get.getAllowedSpeed(vid)}
+                out[vid] = context_vars(get, vid, (fx, fy))
             except self.b.error:       # it has left the simulation since its scene's last command
                 continue
         return out
