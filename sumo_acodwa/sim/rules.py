@@ -382,7 +382,7 @@ class Rules:
             jn.prev_d_m = d_stop
             if reason and d_stop > 0.0:
                 holds.append(reason)
-                lines.append(self._stop_line(jn, reason))
+                lines.append(stop_line(jn, self.rc.stop_line_offset_m, reason))
                 if reason.startswith(("red:", "yellow:")):   # approach a held signal braking gently
                     d_line = max(d_stop - self.rc.stop_line_offset_m, 0.0)
                     cap = min(cap, math.sqrt(2.0 * self.rc.yellow_decel_mps2 * d_line))
@@ -392,13 +392,7 @@ class Rules:
         return RuleOutput(cap, ShapeSet.from_shapes(lines), lane.getID() if lane else "", lane_limit, crossed,
                           tuple(holds))
 
-    def _stop_line(self, jn: _Junction, reason: str) -> Rect:
-        return stop_line(jn, self.rc.stop_line_offset_m, reason)
-
     # -- signals -----------------------------------------------------------------
-    def _relevant(self, jn: _Junction, from_lane: str) -> list:
-        return relevant_links(jn, from_lane)
-
     def _ever_green(self, tls: str) -> set[int]:
         """Link indices the active program of ``tls`` shows green in some phase (cached per
         program); warns once per program about the ego's links it never shows green."""
@@ -421,7 +415,7 @@ class Rules:
     def _signalised(self, jn: _Junction, from_lane: str) -> list:
         """The links the ego may use here whose signal ever shows them green."""
         green = self._ever_green(jn.tls)
-        return [c for c in self._relevant(jn, from_lane) if c.getTLLinkIndex() in green]
+        return [c for c in relevant_links(jn, from_lane) if c.getTLLinkIndex() in green]
 
     def _tls_letter(self, jn: _Junction, from_lane: str, mode: str) -> str:
         """The signal letter for the ego: for deciding the most restrictive of the links it may
@@ -467,7 +461,7 @@ class Rules:
             if x in "GO" or jn.committed:
                 return ""
         else:
-            if all(c.getState() in MAJOR for c in self._relevant(jn, from_lane)):
+            if all(c.getState() in MAJOR for c in relevant_links(jn, from_lane)):
                 return ""
         return self._yield_rule(jn, d_stop, v, from_lane, lane_limit)
 
