@@ -455,7 +455,8 @@ def _stand(rec: Recovery, snap: Snapshot, route_s: float, replanned: bool) -> Co
     return Command(0.0, 0.0, ego.x, ego.y, ego.yaw, trace)
 
 
-def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float, replanned: bool) -> Command | None:
+def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float, replanned: bool,
+                who: str | None = None) -> Command | None:
     """One step of the recovery manoeuvre along the recovery route's poses (free of static
     obstacles by construction). A moving vehicle predicted to come within
     0.5 m of the manoeuvre's next :data:`YIELD_LOOK_S` holds the car where it stands, if it is
@@ -464,9 +465,11 @@ def backup_step(rec: Recovery, snap: Snapshot, moving: ShapeSet, route_s: float,
     rules for moving obstacles, takes over; so does a
     static obstacle that has appeared on its next 1.5 s (a car stopped there since the plan). Before a
     forward leg from the own lane into an oncoming lane the car stands (a gap wait) while
-    :func:`entry_blocker` names an oncoming vehicle, unless a vehicle in motion would run into it there."""
+    :func:`entry_blocker` names an oncoming vehicle (``who``: its answer for this step, if asked already),
+    unless a vehicle in motion would run into it there."""
     ego, dt = snap.ego, snap.dt
-    who = entry_blocker(rec, snap)
+    if who is None:
+        who = entry_blocker(rec, snap)
     if who and not _run_into(moving, snap, _look_times(HANDOVER_S)):
         # the leg ahead takes the car into the oncoming lane: it waits in its own lane for the gap (a wait
         # for a gap, bounded by traffic.gap_wait_max_s as the gap keeper's)
@@ -742,25 +745,28 @@ class RecoveryBehaviour:
             # pulling back for a peer that goes first: it creeps on past the car, which backs away from it
             # (a handover for it would give the car back to the local planner, which creeps into its way)
             moving = _without_peer(moving, snap, rec.peer)
-        if rec.state != PLAN and not rec.backed_out and rec.direction() > 0:
-            self._back_out(snap, traffic)
-        manoeuvre_step = hold_step if rec.state == PLAN else backup_step
-        return manoeuvre_step(rec, snap, moving, follower.s, replanned or self.route_changed)
+        if rec.state == PLAN:
+            return hold_step(rec, snap, moving, follower.s, replanned or self.route_changed)
+        who = entry_blocker(rec, snap)
+        if who and not rec.backed_out and self._back_out(snap, traffic):
+            who = ""      # the back-out's reverse leg comes first: no entry to hold (entry_blocker's answer too)
+        return backup_step(rec, snap, moving, follower.s, replanned or self.route_changed, who)
 
-    def _back_out(self, snap: Snapshot, traffic: ShapeSet) -> None:
+    def _back_out(self, snap: Snapshot, traffic: ShapeSet) -> bool:
         """Before a forward leg that would take a car standing with a side over the centre line deeper into the
-        oncoming lane while an oncoming vehicle comes (:func:`entry_blocker`): back it straight out of that
-        lane first (:func:`straight_backup`, up to :data:`BACK_OUT_M`, to the first pose wholly in its own
-        lanes and :data:`BACK_OUT_MARGIN_M` on, else to its least depth), so that it waits for the gap there.
+        oncoming lane while an oncoming vehicle comes (:func:`entry_blocker` names one; the caller asks): back it
+        straight out of that lane first (:func:`straight_backup`, up to :data:`BACK_OUT_M`, to the first pose
+        wholly in its own lanes and :data:`BACK_OUT_MARGIN_M` on, else to its least depth), so that it waits for
+        the gap there; whether it does.
         An emergency stop at a van's corner left a car with its front corner 0.75 m over the line; the manoeuvre drove on
         into the oncoming lane at 1 m/s with a car 68 m off at 13.6 m/s, which braked at its limit (77009)."""
         rec, ego = self.rec, snap.ego
         here = np.array([[ego.x, ego.y, ego.yaw]])
-        if self.costmap.field is None or not lane_depth(snap, here)[0] or not entry_blocker(rec, snap):
-            return
+        if self.costmap.field is None or not lane_depth(snap, here)[0]:
+            return False
         back = straight_backup(snap, self.costmap.field, traffic, BACK_OUT_M)
         if back is None:
-            return
+            return False
         depth = lane_depth(snap, back)
         out = np.flatnonzero(depth == 0)
         if len(out):
@@ -768,12 +774,13 @@ class RecoveryBehaviour:
         else:
             end = int(np.argmin(depth))
             if depth[end] >= depth[0]:
-                return
+                return False
         if end < 3:
-            return
+            return False
         log.info("t=%.1f s: standing %d/15 over the centre line before a leg into the oncoming lane: backing out "
                  "%.1f m to wait for the gap", snap.time_s, int(depth[0]), 0.1 * end)
         rec.back_out(back[:end + 1])
+        return True
 
     def _yielding(self, snap: Snapshot, traffic: ShapeSet) -> bool:
         """While the car yields to a peer (pulling back, then standing): count the time; stand until the
