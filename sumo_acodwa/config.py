@@ -416,6 +416,13 @@ class TrafficConfig:
     pass_moving_hold_s: float = _f(0.5, 0.0, 30.0, doc="during a pass the gap keeper has let the ego into, a "
                                    "rollout's end pose is held clear of moving vehicles this long (dwa.moving_hold_s "
                                    "elsewhere) [s]")
+    pass_from_pull_out: bool = _f(True, doc="a pass the gap keeper lets the ego into starts where the route leaves "
+                                  "its lane's centre for it (the swing-out), not at the stretch's entry: from there "
+                                  "the local controller drives it as a pass (pass_moving_hold_s, no lane bar on the "
+                                  "escape from moving vehicles, no cruise)")
+    depth_wall: bool = _f(True, doc="in a pass, while an oncoming vehicle drives in a lane beyond the pass's depth (the "
+                          "outer oncoming lane of two, which the gap decision leaves out: lane_margin_m), a virtual wall "
+                          "lane_margin_m beyond that depth keeps the local controller's arcs out of that lane")
     gap_wait_max_s: float = _f(600.0, 0.0, 1e6, lo_open=True, doc="end the run (end_reason 'gap wait') after waiting "
                                "this long in all for a gap in the oncoming traffic (10 minutes: longer than the "
                                "generated streets' 300 s, so a gap late in a run is still taken) [s]")

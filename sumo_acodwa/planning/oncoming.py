@@ -174,6 +174,14 @@ GONE_BY_LEAD_M = 1.0
 #: along the road and depth across it [m], and how far [m] beyond the ego's front and its way to a stop at
 #: ``traffic.wait_decel_mps2`` the wall reaches
 WALL_KEEP_M, WALL_PIECE_M, WALL_DEPTH_M, WALL_AHEAD_M = 0.6, 2.0, 0.4, 6.0
+#: in a pass, the wall beyond the pass's depth (:meth:`GapKeeper._depth_wall`) reaches at most this far [m] beyond
+#: the ego's front (the local planner's horizon at the pass's speeds), and it stands while an oncoming vehicle in a
+#: lane beyond that depth is within this [m] beyond the stretch's end
+DEPTH_WALL_AHEAD_M, DEPTH_WALL_SIGHT_M = 30.0, 150.0
+#: a piece of that wall stands only where this much [m] of oncoming lane lies beyond it (a lane a car can drive in);
+#: a body already deeper than the wall's face keeps this [m] to it (dwa.dist_threshold_m, 0.5 m, and the disc
+#: cover's 0.2 m, with 0.2 m to spare: nearer, every arc fell under the threshold at once)
+DEPTH_WALL_ROOM_M, DEPTH_WALL_KEEP_M = 1.5, 0.9
 
 #: the run [m] of the car's centre from its usual wait (its front 6-8 m behind the blockage's first obstacle)
 #: to the swing-out's end: over it the local planner swings out at about ``traffic.pass_narrow_mps``; from
@@ -388,6 +396,35 @@ def divide_offsets(route: Route, lanes: LaneMap, s: np.ndarray, u_from: float) -
     ok = np.isfinite(dist[rows, j])
     sign = np.where(ok, np.sign(u[j] - u_from), 0.0)
     return np.where(ok, u[j] - sign * 0.5 * ACROSS_STEP_M, np.nan), sign
+
+
+def divide_across(route: Route, lanes: LaneMap, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where the divide between the lanes of the route's direction and those against it lies across the route
+    at arc lengths ``s (N,)``, wherever the route point itself lies (in its own lane or over the centre line in a
+    pass): the signed offset [m] (left positive) of the border between two neighbouring samples along the normal
+    (every :data:`ACROSS_STEP_M` within :data:`ACROSS_REACH_M`), the one on a lane of the route's direction and
+    the other on a lane against it, nearest the route, and the side the lanes against it lie on (+1 left, -1
+    right); nan and 0 where no such border is (a median or a junction between the two)."""
+    s = np.asarray(s, float)
+    if len(s) == 0:
+        return np.zeros(0), np.zeros(0)
+    pts, h = route.points_at(s), _tangent(route, s)
+    u = np.arange(-ACROSS_REACH_M, ACROSS_REACH_M + 0.5 * ACROSS_STEP_M, ACROSS_STEP_M)
+    n = np.stack([-np.sin(h), np.cos(h)], -1)
+    d, _ = lanes.cells_at(pts[:, None, :] + u[None, :, None] * n[:, None, :])
+    with np.errstate(invalid="ignore"):
+        c = np.cos(h[:, None] - d)
+        against = np.isfinite(d) & (c < WRONG_WAY_COS)
+        along = np.isfinite(d) & (c > -WRONG_WAY_COS)
+    left = along[:, :-1] & against[:, 1:]    # the lanes against the route's way to the left of the border
+    right = against[:, :-1] & along[:, 1:]
+    mid = 0.5 * (u[:-1] + u[1:])
+    dist = np.where(left | right, np.abs(mid)[None, :], np.inf)
+    j = np.argmin(dist, axis=1)
+    rows = np.arange(len(s))
+    ok = np.isfinite(dist[rows, j])
+    sign = np.where(ok, np.where(left[rows, j], 1.0, -1.0), 0.0)
+    return np.where(ok, mid[j], np.nan), sign
 
 
 def _half_widths(shapes: ShapeSet, yaw: np.ndarray) -> np.ndarray:
@@ -1015,6 +1052,11 @@ class GapKeeper:
         self.gone: set[str] = set()
         self._let_go: set[str] = set()        # every vehicle counted as gone by for the stretch below
         self._let_go_st: Stretch | None = None
+        #: in a pass, the oncoming vehicles in a lane beyond the pass's depth it keeps its body off (:meth:`_depth_wall`)
+        self.outer: set[str] = set()
+        self._depth_key: tuple = ()            # the route, lanes and stretch (end, start) the pass's depth was read on
+        self._depth = math.nan                 # that depth [m] (pass_depth)
+        self._face = math.inf                  # the depth wall's face beyond the divide [m], for that stretch
 
     def hold(self, route: Route, lanes: LaneMap | None, traffic: ShapeSet, s_ego: float, v_ego: float,
              ego_length: float, half_width: float, v_limit: float, sight_m: float = math.inf,
@@ -1301,8 +1343,7 @@ class GapKeeper:
             out = self._returning(snap, route, s_ego, field, back_mps, k_max, idle)
             assert out is not None
             return out
-        if line is not None:
-            snap = _with_hold(snap, line)
+        snap = _with_hold(snap, line) if line is not None else self._with_depth_wall(snap, route, s_ego)
         front = s_ego + 0.5 * ego.length
         self._tucking = line is None and self._next is not None and self._next.wait and front >= self._tuck_from
         if line is None and self._next is not None and self._next.wait and front >= self._tuck_from - TUCK_SLOW_M:
@@ -1407,6 +1448,87 @@ class GapKeeper:
             out.append(Rect(float(pts[k, 0] - u * math.sin(h[k])), float(pts[k, 1] + u * math.cos(h[k])), float(h[k]),
                             WALL_PIECE_M, WALL_DEPTH_M, 0.0, 0.0, id="gone:" + "+".join(sorted(still)), kind="virtual"))
         return out
+
+    def _with_depth_wall(self, snap: Snapshot, route: Route, s_ego: float) -> Snapshot:
+        """``snap`` with :meth:`_depth_wall` among its virtual obstacles."""
+        wall = self._depth_wall(snap, route, s_ego)
+        if not wall:
+            return snap
+        held = ShapeSet.from_shapes(wall)
+        return replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
+
+    def _depth_wall(self, snap: Snapshot, route: Route, s_ego: float) -> list[Rect]:
+        """In a pass (:meth:`passing`), while an oncoming vehicle drives in a lane beyond the pass's depth -- one
+        :func:`decide` leaves out, its body keeping more than ``traffic.lane_margin_m`` beyond the depth the pass's
+        body enters the oncoming lanes (the outer oncoming lane of two) -- and its rear is ahead of the ego's rear:
+        standing virtual pieces along the road, their near face ``traffic.lane_margin_m`` beyond that depth from
+        the divide (:func:`divide_across`), from behind the ego to the stretch's end (at most
+        :data:`DEPTH_WALL_AHEAD_M` beyond its front), where at least :data:`DEPTH_WALL_ROOM_M` of oncoming lane lies
+        beyond the face (on a street of one lane each way the lane ends there, and the road edge bounds the body).
+        The gap was judged for the lanes the route's body enters; the local planner, which has no lane bar in a
+        pass, held its 0.45 rad swing-out past the route's turn back and took the body 4.7 m over the centre line
+        into the outer lane, where a car the decision had left out braked at its limit and stood 7.7 s nose to
+        nose with it (field 77009). A body already deeper than the face keeps :data:`DEPTH_WALL_KEEP_M` to the
+        wall, and the wall never moves out again for this stretch: it follows the body back to the face.
+        :attr:`outer` names those vehicles; none: no wall (``traffic.depth_wall`` off: never)."""
+        self.outer = set()
+        ego, mv, st = snap.ego, snap.moving, self.current
+        if not self.cfg.depth_wall or st is None or snap.lanes is None or not mv.n \
+                or not self.passing(s_ego, ego.length):
+            return []
+        half = 0.5 * ego.width
+        # the depth of what is left of the stretch ahead (its start moves on with the ego's rear); the face's
+        # ratchet holds for the pass (its end)
+        key = (id(route), id(snap.lanes), round(st.s_out / SAME_STRETCH_M))
+        if self._depth_key[:3] != key:
+            self._face = math.inf
+        if self._depth_key != key + (round(st.s_in / SAME_STRETCH_M),):
+            self._depth_key, self._depth = key + (round(st.s_in / SAME_STRETCH_M),), pass_depth(st, route, snap.lanes,
+                                                                                             half)
+        depth = self._depth
+        if not math.isfinite(depth):
+            return []
+        yaw = np.arctan2(mv.vel[:, 1], mv.vel[:, 0])
+        speed = np.hypot(mv.vel[:, 0], mv.vel[:, 1])
+        s_k, d_k, cos_k = along_route(route, mv.centre, yaw, s_ego - ego.length - 2.0 * self.cfg.lateral_reach_m,
+                                      st.s_out + DEPTH_WALL_SIGHT_M)
+        # across the whole street: the route runs in the ego's outer lane beyond the pass, farther from the outer
+        # oncoming lane than traffic.lateral_reach_m
+        near = (d_k <= 2.0 * self.cfg.lateral_reach_m) & (cos_k <= ONCOMING_COS) & (speed >= STANDING_MPS) \
+            & (s_k + mv.radius > s_ego - 0.5 * ego.length)
+        if not near.any():
+            return []
+        idx = np.flatnonzero(near)
+        keep, _ = depth_beyond_divide(snap.lanes, mv.centre[idx], _tangent(route, s_k[idx]),
+                                      _half_widths(mv, yaw)[idx])
+        beyond = (keep > depth + self.cfg.lane_margin_m) & (keep < ACROSS_REACH_M - 1e-6)
+        if not beyond.any():
+            return []
+        self.outer = {str(mv.ids[j]) for j in idx[beyond]}
+        # the body's depth now, at its rear, centre and front across the road's heading there
+        h0 = float(_tangent(route, np.array([s_ego]))[0])
+        ax = 0.5 * ego.length * np.array([-1.0, 0.0, 1.0])
+        body = np.stack([ego.x + ax * math.cos(ego.yaw), ego.y + ax * math.sin(ego.yaw)], -1)
+        _, deep = depth_beyond_divide(snap.lanes, body, np.full(3, h0), half)
+        now = float(np.nanmax(deep)) if np.isfinite(deep).any() else 0.0
+        self._face = min(self._face, max(depth + self.cfg.lane_margin_m, now + DEPTH_WALL_KEEP_M))
+        front = s_ego + 0.5 * ego.length
+        end = min(st.s_out + 0.5 * ego.length, front + DEPTH_WALL_AHEAD_M)
+        s = np.arange(s_ego - 0.5 * ego.length - WALL_PIECE_M, end + WALL_PIECE_M, WALL_PIECE_M) + 0.5 * WALL_PIECE_M
+        s = s[(s >= 0.0) & (s <= route.length_m)]
+        u_div, sign = divide_across(route, snap.lanes, s)
+        u = u_div + sign * (self._face + 0.5 * WALL_DEPTH_M)
+        pts, h = route.points_at(s), _tangent(route, s)
+        nx, ny = -np.sin(h), np.cos(h)
+        # oncoming lane beyond the face
+        room = u + sign * (0.5 * WALL_DEPTH_M + DEPTH_WALL_ROOM_M)
+        d, _ = snap.lanes.cells_at(np.stack([pts[:, 0] + room * nx, pts[:, 1] + room * ny], -1))
+        with np.errstate(invalid="ignore"):
+            lane_beyond = np.isfinite(d) & (np.cos(h - d) < WRONG_WAY_COS)
+        name = "depth:" + "+".join(sorted(self.outer))
+        return [Rect(float(pts[k, 0] + u[k] * nx[k]), float(pts[k, 1] + u[k] * ny[k]), float(h[k]),
+                     WALL_PIECE_M, WALL_DEPTH_M, 0.0, 0.0, id=name, kind="virtual")
+                for k in np.flatnonzero(np.isfinite(u) & lane_beyond)]
 
     @staticmethod
     def _wait_point(route: Route, lanes: LaneMap | None, s: float, half_width: float) -> tuple[float, float]:
@@ -1523,12 +1645,22 @@ class GapKeeper:
         return self._line if math.isfinite(self._line) else max(self._pull_out - HOLD_BACK_M, self._line_min)
 
     def passing(self, s_ego: float, ego_length: float) -> bool:
-        """Whether the ego, at arc length ``s_ego`` [m], is in a stretch it has been let into (its
-        front past the entry, its rear not yet past the end)."""
+        """Whether the ego, at arc length ``s_ego`` [m], is in a stretch it has been let into: its front past
+        the entry (with ``traffic.pass_from_pull_out``, past where the route leaves its lane's centre for it,
+        the swing-out), its rear not yet past the end.
+
+        From the entry alone, a car swinging out from its own lane on a street of two lanes each way had
+        its window's arcs over the centre line barred for the escape from moving vehicles (dwa._escape_road)
+        up to the entry: 786 of 900 at once on field 77009, leaving those towards the van it swung out
+        round, and it braked at its limit 0.21 m from the van, its nose over the line, the car behind it
+        braking at its limit too."""
         st = self.current
         if st is None or (self.decision is not None and self.decision.wait):
             return False
-        return st.s_in - 0.5 * ego_length <= s_ego <= st.s_out + 0.5 * ego_length
+        start = st.s_in
+        if self.cfg.pass_from_pull_out and math.isfinite(self._pull_out):
+            start = min(start, self._pull_out)
+        return start - 0.5 * ego_length <= s_ego <= st.s_out + 0.5 * ego_length
 
     def speed_cap(self, s_ego: float, ego_length: float) -> float:
         """The speed [m/s] from which the ego still stops before a held stretch braking at
