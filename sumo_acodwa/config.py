@@ -420,6 +420,9 @@ class TrafficConfig:
                                   "its lane's centre for it (the swing-out), not at the stretch's entry: from there "
                                   "the local controller drives it as a pass (pass_moving_hold_s, no lane bar on the "
                                   "escape from moving vehicles, no cruise)")
+    wait_back_max_m: float = _f(9.0, 0.0, 100.0, doc="a car held before a pass waits no farther than this before the "
+                                "blockage's first obstacle, however early the route leaves its lane's centre for it "
+                                "(aimed along its own lane meanwhile); 0: at the route's pull-out [m]")
     depth_wall: bool = _f(True, doc="in a pass, while an oncoming vehicle drives in a lane beyond the pass's depth (the "
                           "outer oncoming lane of two, which the gap decision leaves out: lane_margin_m), a virtual wall "
                           "lane_margin_m beyond that depth keeps the local controller's arcs out of that lane")

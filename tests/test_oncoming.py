@@ -508,14 +508,16 @@ def test_the_defaults_keep_to_the_own_lane_and_free_lanes_turns_both_off():
 def test_a_car_held_far_before_the_line_aims_along_its_route_not_at_the_line():
     """Held for a pass 40 m on, the car aims at its route's own look-ahead point: aimed at the line, it cut
     the route's lane change round cones in its lane and met the cones' taper head on (field 79005); within
-    the look-ahead of the line it aims at the line."""
+    the look-ahead of the line it aims at the line. (The route leaves its lane 22 m before the parked car, so the
+    keeper's default line would stand ``traffic.wait_back_max_m`` before the car, the car aimed along its own lane:
+    tests/test_wait_near.py; here the line at the route's pull-out.)"""
     from sumo_acodwa.planning.clearance_field import ClearanceField
     lanes, route = street_lanes(), swerve_route()
     area = DrivableArea.from_lanes([([(0.0, -1.6), (200.0, -1.6)], LANE_W), ([(200.0, 1.6), (0.0, 1.6)], LANE_W)])
     field = ClearanceField.build(area, ShapeSet.empty(), 0.1, 3.2)
     st = stretches(route, lanes, HW - 0.3, 0.0, 200.0, 12.0)[0]
     oncoming = ShapeSet.from_shapes([car("onc", st.s_out + 40.0, 1.6, 13.9)])
-    keeper = GapKeeper(CFG)
+    keeper = GapKeeper(TrafficConfig(gap_acceptance=True, wait_back_max_m=0.0))
     s_ego = st.s_in - 40.0
     ego = EgoState(s_ego, -1.6, 0.0, 5.0, 0.0)
     parked = ShapeSet.from_shapes([Rect(75.0, -1.6, 0.0, L, 1.8, id="parked", kind="vehicle")])

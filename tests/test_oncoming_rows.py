@@ -118,7 +118,8 @@ def test_the_gap_for_one_row_lets_the_ego_into_it_and_it_waits_between_the_rows(
 
 def test_the_first_wait_line_stands_near_the_blockage_however_early_the_route_leaves_its_lane():
     """A route leaning over the centre line 25 m before the row (a gentle lane change) held the car 40 m back;
-    with ``row_by_row`` the line stands WAIT_BACK_MAX_M before the row's first car."""
+    with ``row_by_row`` the line stands WAIT_BACK_MAX_M before the row's first car, and without it
+    ``traffic.wait_back_max_m`` (the same 9 m) before it; with that 0 it stands at the route's pull-out."""
     lanes = street_lanes()
     route = swerve_route(45.0, 80.0, 1.0)               # over the line from x = 40, the row begins at 60
     static = ShapeSet.from_shapes(parked(60.0, 3))
@@ -127,7 +128,10 @@ def test_the_first_wait_line_stands_near_the_blockage_however_early_the_route_le
     keeper = GapKeeper(ROWS)
     line = keeper.hold(route, lanes, onc, s0, 5.0, L, HW, 13.89, pose=(s0, -1.6, 0.0), static=static)
     assert line is not None and abs(keeper.hold_s() - (60.0 - WAIT_BACK_MAX_M)) < 0.5
-    old = GapKeeper(TrafficConfig(gap_acceptance=True, row_by_row=False))
+    one = GapKeeper(TrafficConfig(gap_acceptance=True, row_by_row=False))
+    assert one.hold(route, lanes, onc, s0, 5.0, L, HW, 13.89, pose=(s0, -1.6, 0.0), static=static) is not None
+    assert abs(one.hold_s() - (60.0 - WAIT_BACK_MAX_M)) < 0.5
+    old = GapKeeper(TrafficConfig(gap_acceptance=True, row_by_row=False, wait_back_max_m=0.0))
     assert old.hold(route, lanes, onc, s0, 5.0, L, HW, 13.89, pose=(s0, -1.6, 0.0), static=static) is not None
     assert old.hold_s() < 60.0 - WAIT_BACK_MAX_M - 5.0
 

@@ -122,7 +122,8 @@ TUCK_MPS, TUCK_SLOW_M = 5.0, 10.0
 #: a static obstacle within this [m] of the car's side on the route beside a stretch belongs to its
 #: blockage's rows (beside a parked row the route runs in the oncoming lane, 2-3 m off the cars)
 ROW_REACH_M = 3.5
-#: the wait line before a blockage stands at most this far [m] before its first obstacle: a route that leaves
+#: with ``traffic.row_by_row`` the wait line before a row stands at most this far [m] before its first obstacle (else
+#: ``traffic.wait_back_max_m``, the same 9 m by default, caps it before a blockage): a route that leaves
 #: its lane's centre early (a gentle lane change, 20 m and more before a parked row on field 98030) would
 #: otherwise hold the car 40 m back, and the pass from there is too long for any gap at 700 veh/h
 WAIT_BACK_MAX_M = 9.0
@@ -1035,6 +1036,7 @@ class GapKeeper:
         #: held with its body not wholly in its own lane: the stretch and the line [m] at its blockage
         self._straighten: tuple[Stretch, float] | None = None
         self._line = math.nan                  # the hold line [m] decided this step
+        self._near = False                     # it stands traffic.wait_back_max_m before the blockage (_wait_line)
         self._return: np.ndarray | None = None   # the return's reverse poses, for the controller to drive
         self._no_way_since = math.nan         # since when [s] the car stands in a return without a way back
         self._abort_line = math.nan           # the route arc length [m] of an abort's stop line, fixed when decided
@@ -1171,7 +1173,10 @@ class GapKeeper:
                    v_ego: float, ego_length: float, half_width: float,
                    pose: tuple[float, float, float] | None) -> float:
         """The route arc length [m] of the hold line before ``st``: :data:`HOLD_BACK_M` before where the
-        route leaves its lane's centre for it (no nearer than an abort left it). A car held while its body
+        route leaves its lane's centre for it (no nearer than an abort left it), and no farther than
+        ``traffic.wait_back_max_m`` before the blockage's first obstacle for a car wholly in its own lane (a route
+        leaving its lane early held the car 28 m back, field 69014; it is then aimed along its own lane,
+        :meth:`_held_target`). A car held while its body
         is not wholly in its own lane (back from the last pass with a side or a corner over the centre
         line) gets its line :data:`STRAIGHTEN_GAP_M` before the blockage's first obstacle instead, kept
         until the stretch is passed: it straightens into its lane, slowed for that line, and waits there.
@@ -1180,12 +1185,19 @@ class GapKeeper:
         one it had and stood turned towards the kerb, field 91026). Not after an abort (``static`` None: its
         own line holds)."""
         line = max(self._pull_out - HOLD_BACK_M, self._line_min)
+        self._near = False
         if self._straighten is not None and not st.same(self._straighten[0]):
             self._straighten = None
         if pose is None or static is None:
             return line
         if self._straighten is None:
             if in_own_lane(lanes, pose, ego_length, half_width, STRAIGHT_SLACK_M):
+                near = self._block_s(route, static, st, half_width) - self.cfg.wait_back_max_m
+                if self.cfg.wait_back_max_m > 0.0 and near > line:
+                    # the route leaves its lane's centre early (a long diagonal to the pass): the car waits
+                    # nearer the blockage, aimed along its own lane (:meth:`_held_target`)
+                    self._near = True
+                    return near
                 return line
             s_block = blockage_start(route, st, static, half_width + BLOCKAGE_REACH_M)
             if not math.isfinite(s_block):
@@ -1281,16 +1293,21 @@ class GapKeeper:
         :data:`PULL_OUT_M` before the obstacle's nearest point along the route (:func:`blockage_start`) to
         :data:`SWING_ON_M` beyond it; None once the car's centre is past that point, or without one
         (kept per stretch while the route and the static obstacles stay)."""
-        if static is None or not static.n:
+        s_block = self._block_s(route, static, st, half_width)
+        if not math.isfinite(s_block) or s_ego >= s_block:
             return None
+        return s_block - PULL_OUT_M, s_block + SWING_ON_M
+
+    def _block_s(self, route: Route, static: ShapeSet | None, st: Stretch, half_width: float) -> float:
+        """:func:`blockage_start` of ``st`` (nan without static obstacles), kept per stretch while the route and
+        the static obstacles stay."""
+        if static is None or not static.n:
+            return math.nan
         key = (id(route), id(static), static.n, round(st.s_in / SAME_STRETCH_M))
         if self._swing_key != key:
             self._swing_key = key
             self._swing_s = blockage_start(route, st, static, half_width + BLOCKAGE_REACH_M)
-        s_block = self._swing_s
-        if not math.isfinite(s_block) or s_ego >= s_block:
-            return None
-        return s_block - PULL_OUT_M, s_block + SWING_ON_M
+        return self._swing_s
 
     @staticmethod
     def _pull_out_s(route: Route, lanes: LaneMap, st: Stretch, half_width: float) -> float:
@@ -1381,9 +1398,9 @@ class GapKeeper:
     def _held_target(self, snap: Snapshot, route: Route, s_ego: float, target: tuple[float, float]) -> tuple[float, float]:
         """The look-ahead point of a car held for a pass (``target``: the route follower's)."""
         ego = snap.ego
-        if self.cfg.row_by_row or self._straighten is not None:
-            # between two rows, or back from the last pass not yet straight in its lane: aim at its own lane
-            # ahead, farther when fast (6 m ahead at 11 m/s it turned 25 deg towards the kerb and stalled
+        if self.cfg.row_by_row or self._straighten is not None or self._near:
+            # between two rows, back from the last pass not yet straight in its lane, or held nearer the blockage
+            # than where the route leaves its lane: aim at its own lane ahead, farther when fast (6 m ahead at 11 m/s it turned 25 deg towards the kerb and stalled
             # there: field 91026)
             aim = WAIT_AIM_M if self._straighten is None else max(WAIT_AIM_M, STRAIGHTEN_AIM_S * max(ego.v, 0.0))
             front = s_ego + 0.5 * ego.length
