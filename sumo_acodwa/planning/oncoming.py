@@ -1400,8 +1400,8 @@ class GapKeeper:
         ego = snap.ego
         if self.cfg.row_by_row or self._straighten is not None or self._near:
             # between two rows, back from the last pass not yet straight in its lane, or held nearer the blockage
-            # than where the route leaves its lane: aim at its own lane ahead, farther when fast (6 m ahead at 11 m/s it turned 25 deg towards the kerb and stalled
-            # there: field 91026)
+            # than where the route leaves its lane: aim at its own lane ahead, farther when fast (6 m ahead at
+            # 11 m/s it turned 25 deg towards the kerb and stalled there: field 91026)
             aim = WAIT_AIM_M if self._straighten is None else max(WAIT_AIM_M, STRAIGHTEN_AIM_S * max(ego.v, 0.0))
             front = s_ego + 0.5 * ego.length
             return self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + aim, 0.5 * ego.width)
