@@ -30,8 +30,8 @@ def test_sumo_swings_out_round_the_van_through_the_inner_oncoming_lane_only(tmp_
     Driven as a pass only from the stretch's entry, the swing-out's arcs over the centre line were barred by the
     escape from moving vehicles, and the car braked at its limit before the van (tests/test_back_out.py has that
     run). Driven as a pass from the pull-out without the depth wall, the window held its 0.45 rad swing past the
-    route's turn back and took the body 4.7 m over the line into the outer lane, where `oncoming_seed_1` braked at
-    its limit and stood 7.7 s in front of it. Now the body stays within the inner oncoming lane (measured at most
+    route's turn back and took the body 4.9 m over the line into the outer lane, where `oncoming_seed_1` braked at
+    its limit. Now the body stays within the inner oncoming lane (measured at most
     about 2 m over the line), no oncoming car brakes at its limit, and the car is at its goal in about 36 s."""
     import traffic as T
     from street_runs import drive_street

@@ -1483,9 +1483,8 @@ class GapKeeper:
         :data:`DEPTH_WALL_AHEAD_M` beyond its front), where at least :data:`DEPTH_WALL_ROOM_M` of oncoming lane lies
         beyond the face (on a street of one lane each way the lane ends there, and the road edge bounds the body).
         The gap was judged for the lanes the route's body enters; the local planner, which has no lane bar in a
-        pass, held its 0.45 rad swing-out past the route's turn back and took the body 4.7 m over the centre line
-        into the outer lane, where a car the decision had left out braked at its limit and stood 7.7 s nose to
-        nose with it (field 77009). A body already deeper than the face keeps :data:`DEPTH_WALL_KEEP_M` to the
+        pass, held its 0.45 rad swing-out past the route's turn back and took the body 4.9 m over the centre line
+        into the outer lane, where a car the decision had left out braked at its limit (field 77009). A body already deeper than the face keeps :data:`DEPTH_WALL_KEEP_M` to the
         wall, and the wall never moves out again for this stretch: it follows the body back to the face.
         :attr:`outer` names those vehicles; none: no wall (``traffic.depth_wall`` off: never)."""
         self.outer = set()
