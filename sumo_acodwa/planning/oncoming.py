@@ -1416,10 +1416,7 @@ class GapKeeper:
     def _with_gone_wall(self, snap: Snapshot, route: Route, s_ego: float) -> tuple[Snapshot, bool]:
         """``snap`` with :meth:`_gone_wall` among its virtual obstacles, and whether there is one."""
         wall = self._gone_wall(snap, route, s_ego) if self.gone else []
-        if not wall:
-            return snap, False
-        held = ShapeSet.from_shapes(wall)
-        return replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held), True
+        return _with_hold(snap, *wall), bool(wall)
 
     def _gone_wall(self, snap: Snapshot, route: Route, s_ego: float) -> list[Rect]:
         """While a vehicle the pass was let go past as gone by (:func:`decide`, ``traffic.gone_by``) has its rear
@@ -1468,11 +1465,7 @@ class GapKeeper:
 
     def _with_depth_wall(self, snap: Snapshot, route: Route, s_ego: float) -> Snapshot:
         """``snap`` with :meth:`_depth_wall` among its virtual obstacles."""
-        wall = self._depth_wall(snap, route, s_ego)
-        if not wall:
-            return snap
-        held = ShapeSet.from_shapes(wall)
-        return replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
+        return _with_hold(snap, *self._depth_wall(snap, route, s_ego))
 
     def _depth_wall(self, snap: Snapshot, route: Route, s_ego: float) -> list[Rect]:
         """In a pass (:meth:`passing`), while an oncoming vehicle drives in a lane beyond the pass's depth -- one
@@ -1700,9 +1693,11 @@ def _stop_speed(line_s: float, front_s: float, decel: float) -> float:
     return math.sqrt(2.0 * decel * max(line_s - front_s - 0.5 * HOLD_DEPTH_M - 1.0, 0.0))
 
 
-def _with_hold(snap: Snapshot, line: Rect) -> Snapshot:
-    """``snap`` with the hold line ``line`` among its virtual obstacles."""
-    held = ShapeSet.from_shapes([line])
+def _with_hold(snap: Snapshot, *pieces: Rect) -> Snapshot:
+    """``snap`` with the hold line (or a wall's ``pieces``) among its virtual obstacles."""
+    if not pieces:
+        return snap
+    held = ShapeSet.from_shapes(list(pieces))
     return replace(snap, virtual=snap.virtual.concat(held) if snap.virtual.n else held)
 
 
