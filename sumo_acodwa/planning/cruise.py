@@ -12,8 +12,12 @@ three parts:
    from where it is to as far as it could drive within ``dwa.predict_time_s`` (accelerating,
    capped at ``vehicle.v_max_mps``) plus ``cruise.margin_m`` keeps, by exact geometry,
    ``dwa.dist_threshold_m + cruise.lateral_margin_m`` from every static obstacle,
-   ``map.min_clearance_m + cruise.edge_margin_m`` from the road edge (a car in a 3 m lane has
-   about 0.6 m to its edges; the route keeps the lane), and ``dwa.dist_threshold_m +
+   ``map.min_clearance_m + cruise.edge_margin_m`` from the road edge where the car can get to
+   before it could stop (:meth:`Cruise.stop_reach_m`: one period and full braking at
+   ``vehicle.brake_decel_mps2``, half its length, ``cruise.margin_m``; a car in a 3 m lane has
+   about 0.6 m to its edges, the route keeps the lane, and a tight spot farther on is the full
+   controller's when it comes that near, the follower's bend and passage caps slowing the car for
+   it meanwhile), and ``dwa.dist_threshold_m +
    cruise.moving_margin_m`` from every moving obstacle (the rules' stop lines and the gap
    keeper's hold among them) at every time of its prediction over that horizon and a second
    more, on the stretch of the corridor the car could still occupy then (from where full
@@ -56,7 +60,11 @@ three parts:
    ``map.min_clearance_m``) from every static obstacle and the road edge, and
    ``dwa.dist_threshold_m`` from every predicted moving obstacle (leaders and the traffic beside
    included), by exact geometry, up to one period plus half its stopping time (the samples of eq
-   5's admissibility); else the full controller takes the step.
+   5's admissibility). Where pure pursuit of the look-ahead point fails it (at a corner its arc
+   cuts the inside edge: the look-ahead point lies round the bend), the pursuit of route points
+   nearer along the route (:data:`NEARER` of the look-ahead point's distance, no nearer than
+   :data:`NEARER_MIN_M`), a tighter tracking of the route's own curve, each with the same check;
+   the first that passes is commanded, else the full controller takes the step.
 
 The controller (planning/controller.py) asks for a cruise step only when no recovery
 manoeuvre is in command, no pass through the oncoming lane is under way or waited for, and the ego
@@ -69,6 +77,7 @@ off; ``cruise.follow = false`` leaves only the empty corridor to it.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -89,6 +98,11 @@ CORRIDOR_STEP_M = 1.0
 PREDICT_STEP_S = 0.5
 #: the moving obstacles are predicted this much beyond ``dwa.predict_time_s`` [s]
 PREDICT_EXTRA_S = 1.0
+#: where pursuit of the look-ahead point fails the safety check (at a corner its arc cuts the inside
+#: edge), the route points pursued instead: at these fractions of the look-ahead point's distance [-]
+NEARER = (0.5, 0.25)
+#: and no nearer than this [m]
+NEARER_MIN_M = 3.0
 #: the value of steps.csv's ``recovery`` column on a cruise step
 CRUISE = "cruise"
 #: a leader heads the route's way: the cosine of its heading against the route's tangent, at every
@@ -121,6 +135,7 @@ class Cruise:
         self.min_clearance_m = min_clearance_m
         self.steps = 0          # cruise steps taken
         self.followed = 0       # of them, steps behind a leader (module doc, 2)
+        self.nearer = 0         # of them, steps pursuing a nearer route point (module doc, 3)
         self.declined = dict.fromkeys(DECLINED, 0)   # steps asked for and not cruised, by why (DECLINED)
         self._why = ""
         self._v_follow = math.inf   # the car-following speed of the step's leaders (inf: none) [m/s]
@@ -135,6 +150,11 @@ class Cruise:
         d = v0 * t_up + 0.5 * veh.accel_mps2 * t_up * t_up + np.maximum(v0 + veh.accel_mps2 * t_up, 0.0) * (T - t_up)
         out = d + 0.5 * inp.snap.ego.length + self.cfg.margin_m
         return float(out) if out.ndim == 0 else out
+
+    def stop_reach_m(self, v0: float, inp: ControlInput) -> float:
+        """How far ahead of the car's centre it can still get before it stops [m]: one period at ``v0`` and
+        full braking (``vehicle.brake_decel_mps2``, eq 5's), half its length, ``cruise.margin_m``."""
+        return v0 * inp.snap.dt + 0.5 * v0 * v0 / inp.veh.brake_decel_mps2 + 0.5 * inp.snap.ego.length + self.cfg.margin_m
 
     def corridor_clear(self, inp: ControlInput) -> bool:
         """Whether the route's corridor ahead is clear of static and moving obstacles (module doc, 1)."""
@@ -161,7 +181,10 @@ class Cruise:
         if static.n and float(static.rect_distance(poses, L, W).min()) < \
                 self.dwa.dist_threshold_m + self.cfg.lateral_margin_m:
             return "static"
-        if float(exact_static_clearance(inp.field, ShapeSet.empty(), poses, L, W).min()) < \
+        # the road edge only where the car can still get to before it could stop: beyond, the route's narrow
+        # spots are the full controller's once they come that near (a bend's cap slows the car for them)
+        k_edge = int(np.searchsorted(s, inp.route_s + self.stop_reach_m(max(ego.v, 0.0), inp), side="right"))
+        if float(exact_static_clearance(inp.field, ShapeSet.empty(), poses[:max(k_edge, 1)], L, W).min()) < \
                 self.min_clearance_m + self.cfg.edge_margin_m:
             return "edge"
         if not inp.moving.n:
@@ -337,11 +360,13 @@ class Cruise:
             return None
         return max(min(v + acc * dt, v_safe), 0.0)
 
-    def command(self, inp: ControlInput) -> tuple[float, float, float]:
+    def command(self, inp: ControlInput, target: tuple[float, float] | None = None) -> tuple[float, float, float]:
         """The command (module doc, 2): (v, w, curvature pursued); behind leaders, the speed of
-        :meth:`follow_speed` found by the last :meth:`corridor_clear`."""
+        :meth:`follow_speed` found by the last :meth:`corridor_clear`. ``target``: the point pursued
+        (default the follower's look-ahead point)."""
         ego, veh, dt = inp.snap.ego, inp.veh, inp.snap.dt
-        dx, dy = inp.target[0] - ego.x, inp.target[1] - ego.y
+        tx, ty = inp.target if target is None else target
+        dx, dy = tx - ego.x, ty - ego.y
         ld = max(math.hypot(dx, dy), 1e-6)
         kappa = 2.0 * math.sin(math.atan2(dy, dx) - ego.yaw) / ld
         win = dwa.dynamic_window(ego.v, ego.w, veh, dt)
@@ -350,6 +375,17 @@ class Cruise:
         v = min(max(v_want, win.v_lo), win.v_hi)
         w = min(max(kappa * v, win.w_lo), win.w_hi)
         return v, w, kappa
+
+    def _nearer(self, inp: ControlInput) -> Iterator[tuple[float, float, float]]:
+        """The commands pursuing route points nearer than the look-ahead point (module doc, 3): at
+        :data:`NEARER` of its distance ahead along the route, no nearer than :data:`NEARER_MIN_M`."""
+        ego = inp.snap.ego
+        ld = math.hypot(inp.target[0] - ego.x, inp.target[1] - ego.y)
+        for f in NEARER:
+            la = max(f * ld, NEARER_MIN_M)
+            if la >= ld:
+                return
+            yield self.command(inp, inp.route.point_at(inp.route_s + la))
 
     def safe(self, inp: ControlInput, v: float, w: float) -> bool:
         """Whether the arc of ``(v, w)`` keeps ``dwa.dist_threshold_m`` from everything up to one period
@@ -372,8 +408,12 @@ class Cruise:
             return None
         v, w, kappa = self.command(inp)
         if not self.safe(inp, v, w):
-            self.declined["unsafe"] += 1
-            return None
+            cmd = next((c for c in self._nearer(inp) if self.safe(inp, c[0], c[1])), None)
+            if cmd is None:
+                self.declined["unsafe"] += 1
+                return None
+            v, w, kappa = cmd
+            self.nearer += 1
         self.steps += 1
         self.followed += math.isfinite(self._v_follow)
         return ControlResult(v, w, False, CruiseRecord(kappa))
