@@ -31,7 +31,9 @@ three parts:
    (its distance is its own to keep); *beside* is a vehicle that at every
    predicted time is out of the lane heading the route's way or the opposite way (the next lane's
    traffic, either direction) and keeps ``dwa.dist_threshold_m + cruise.side_margin_m`` from the
-   corridor; *clear of the car* is a vehicle that at every predicted time keeps ``dwa.dist_threshold_m +
+   corridor, or, keeping its lane (its centre at no predicted time nearer the route than now less
+   :data:`SIDE_KEEP_M`: not closing in), ``dwa.dist_threshold_m`` beyond the car's own distance
+   from the route (an oncoming car in its lane of a narrow street); *clear of the car* is a vehicle that at every predicted time keeps ``dwa.dist_threshold_m +
    cruise.moving_margin_m`` from the stretch of the corridor the car can occupy at that time (from
    where full braking stops it to where accelerating takes it within that time, plus half its
    length and ``cruise.margin_m``): one crossing the lane, or turning off it, ahead of the car
@@ -103,6 +105,8 @@ PREDICT_EXTRA_S = 1.0
 NEARER = (0.5, 0.25)
 #: and no nearer than this [m]
 NEARER_MIN_M = 3.0
+#: a vehicle beside the lane keeps its lane: its centre at no predicted time nearer the route than now less this [m]
+SIDE_KEEP_M = 0.1
 #: the value of steps.csv's ``recovery`` column on a cruise step
 CRUISE = "cruise"
 #: a leader heads the route's way: the cosine of its heading against the route's tangent, at every
@@ -297,8 +301,13 @@ class Cruise:
         speed = (sub.vel[:, 0] * np.cos(dims[:, 0]) + sub.vel[:, 1] * np.sin(dims[:, 0])) * cos_k[:, 0]
         forward = ~vehicle | (speed >= -STILL_MPS)                          # (a car backing towards it is none)
         lead_k = lead.all(axis=1) & forward
+        # beside: out of the lane at every time, either way along it, side_margin_m beyond the threshold from the
+        # corridor; one that keeps its distance from the route (its lane: at no time nearer than now less
+        # SIDE_KEEP_M) only the threshold beyond the car's own distance from the route
+        keeps = (d_k >= d_k[:, :1] - SIDE_KEEP_M).all(axis=1)
+        dev = math.hypot(*(np.array([ego.x, ego.y]) - route.points_at(np.array([inp.route_s]))[0]))
         side = vehicle & (~inside & (np.abs(cos_k) >= LEADER_COS)).all(axis=1) & \
-            (d >= self.dwa.dist_threshold_m + self.cfg.side_margin_m)
+            ((d >= self.dwa.dist_threshold_m + self.cfg.side_margin_m) | (keeps & (d >= self.dwa.dist_threshold_m + dev)))
         if not (lead_k | side).all():
             side |= vehicle & self._followers(inp, sub, dims, xy, t)
             if d_env is not None:
