@@ -113,14 +113,17 @@ def _input(moving=(), static=(), v=10.0):
     (Rect(70.0, 0.0, 0.0, 4.5, 1.8, vx=0.0, id="standing_ahead", kind="vehicle"), False, True),
     (Rect(50.0, 0.0, 0.0, 4.5, 1.8, vx=8.0, id="slower_ahead", kind="vehicle"), False, True),
     (Rect(50.0, 1.2, 0.0, 4.5, 1.8, vx=8.0, id="slower_ahead_off_centre", kind="vehicle"), False, True),
-    (Rect(50.0, 2.5, 0.0, 4.5, 1.8, vx=8.0, id="slower_in_the_next_lane", kind="vehicle"), False, False),
+    (Rect(50.0, 2.5, 0.0, 4.5, 1.8, vx=8.0, id="slower_in_the_next_lane", kind="vehicle"), False, None),
+    (Rect(50.0, 2.75, 0.0, 4.5, 1.8, vx=8.0, vy=-0.05, id="closing_in_from_the_next_lane", kind="vehicle"), False,
+     False),
     (Rect(50.0, 0.0, 0.6, 4.5, 1.8, vx=8.0 * np.cos(0.6), vy=8.0 * np.sin(0.6), id="turning_off",
           kind="vehicle"), False, None),
     (Rect(36.0, 0.0, 0.6, 4.5, 1.8, vx=3.0 * np.cos(0.6), vy=3.0 * np.sin(0.6), id="turning_off_slowly",
           kind="vehicle"), False, False),
     (Rect(120.0, 0.0, 0.0, 4.5, 1.8, vx=0.0, id="standing_beyond_reach", kind="vehicle"), True, False),
     (Rect(90.0, 3.2, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_next_lane", kind="vehicle"), False, None),
-    (Rect(90.0, 2.6, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_next_lane_close", kind="vehicle"), False, False),
+    (Rect(90.0, 2.6, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_next_lane_close", kind="vehicle"), False, None),
+    (Rect(90.0, 2.6, np.pi, 4.5, 1.8, vx=-10.0, vy=-0.05, id="oncoming_closing_in", kind="vehicle"), False, False),
     (Rect(60.0, 0.0, np.pi, 4.5, 1.8, vx=-10.0, id="oncoming_in_the_lane", kind="vehicle"), False, False),
     (Rect(60.0, 2.5, -0.5 * np.pi, 4.5, 1.8, vy=-5.0, id="crossing_before", kind="vehicle"), False, None),
     (Rect(50.0, 10.0, -0.5 * np.pi, 4.5, 1.8, vy=-5.0, id="crossing_when_there", kind="vehicle"), False, True),
@@ -136,8 +139,10 @@ def test_corridor_check_against_moving(what, clear, leader):
     route's line) are leaders (``leader`` True) and the step cruises at the car-following speed, not
     faster than the window's; the oncoming car 1.4 m beside passes beside and the car 7.5 m back
     follows at the ego's speed, its distance its own to keep (``leader`` None: cruised, nothing
-    followed), the one catching up still declines; one the same way 0.7 m beside the corridor and an oncoming one 0.8 m beside
-    (both within ``dwa.dist_threshold_m + cruise.side_margin_m``) and one oncoming in the lane still decline.
+    followed), the one catching up still declines; one the same way 0.7 m beside the corridor and an oncoming one 0.8 m
+    beside (both within ``dwa.dist_threshold_m + cruise.side_margin_m``) keep their lanes, so they pass beside with
+    ``dwa.dist_threshold_m`` (the ego on its route); the same closing in on the lane by 0.2 m over the prediction
+    (0.95 m and 0.8 m beside now) and one oncoming in the lane still decline.
     A car turning off the route ahead at 8 m/s (0.6 rad), or crossing the lane 40 m ahead within half a
     second, keeps 1.5 m from wherever the ego can be by then (clear of the car: cruised, nothing
     followed); one crossing 30 m ahead in 2 s, when the ego can be there, is followed as a leader
@@ -215,14 +220,14 @@ def test_corridor_ends_at_a_stop_line_it_follows():
 
 
 def test_passing_peer_is_left_to_the_safety_check():
-    """An oncoming car 0.8 m beside the corridor (within ``dwa.dist_threshold_m + cruise.side_margin_m``) declines
-    the step; the same car as a peer the ego passes at a junction on links the network lets both use
+    """An oncoming car 0.8 m beside the corridor (within ``dwa.dist_threshold_m + cruise.side_margin_m``) closing in
+    on the lane declines the step; the same car as a peer the ego passes at a junction on links the network lets both use
     (``Snapshot.passing``, sim/fleet_junction.py) is left to the safety check, which the command's arc keeps
     (0.8 m > ``dwa.dist_threshold_m``): cruised. One in the lane stays unsafe even when passing."""
     from dataclasses import replace
 
     from sumo_acodwa.planning.cruise import cruise
-    beside = Rect(90.0, 2.6, np.pi, 4.5, 1.8, vx=-10.0, id="peer", kind="vehicle")
+    beside = Rect(90.0, 2.6, np.pi, 4.5, 1.8, vx=-10.0, vy=-0.05, id="peer", kind="vehicle")
     inp, cfg = _input(moving=[beside])
     c = cruise(cfg)
     assert c is not None and c.step(inp) is None and c.declined["vehicle"] == 1
