@@ -33,8 +33,8 @@ three parts:
    traffic, either direction) and keeps ``dwa.dist_threshold_m + cruise.side_margin_m`` from the
    corridor, or, keeping its lane (its centre at no predicted time nearer the route than now less
    :data:`SIDE_KEEP_M`: not closing in), ``dwa.dist_threshold_m`` beyond the car's own distance
-   from the route (an oncoming car in its lane of a narrow street); *clear of the car* is a vehicle that at every predicted time keeps ``dwa.dist_threshold_m +
-   cruise.moving_margin_m`` from the stretch of the corridor the car can occupy at that time (from
+   from the route (an oncoming car in its lane of a narrow street); *clear of the car* is a
+   vehicle that at every predicted time keeps ``dwa.dist_threshold_m + cruise.moving_margin_m`` from the stretch of the corridor the car can occupy at that time (from
    where full braking stops it to where accelerating takes it within that time, plus half its
    length and ``cruise.margin_m``): one crossing the lane, or turning off it, ahead of the car
    before the car can get there; a vehicle crossing the lane ahead, or turning into it, that is not
