@@ -51,14 +51,19 @@ def _no_move_left_pending(monkeypatch):
     except ImportError:
         yield
         return
-    from sumo_acodwa.sim.scene import moves_pending
+    from sumo_acodwa.sim.scene import forget_commands, moves_pending
     left: list[float] = []
     close = libsumo.close
 
     def checked_close(*args, **kwargs):
         if moves_pending(libsumo):
             left.append(float(libsumo.simulation.getTime()))
-        return close(*args, **kwargs)
+        try:
+            return close(*args, **kwargs)
+        finally:
+            # the scenes' last commands are this simulation's: a test closing libsumo itself left them, and a
+            # later test's simulation in this worker found one at its own t = 0.1 s and was failed here
+            forget_commands(libsumo)
 
     monkeypatch.setattr(libsumo, "close", checked_close)
     yield

@@ -93,3 +93,50 @@ def test_the_next_simulation_on_the_same_network_gets_a_shared_world_of_its_own(
         assert shared_world(b) is new          # later in the same simulation: the same world
     finally:
         c.close()
+
+
+@pytest.mark.sumo
+def test_a_closed_simulations_commands_are_not_the_next_ones():
+    """A scene's last command is kept by connection, and libsumo is one module for every simulation: a move
+    commanded at t = 0.1 s and stepped (nothing pending at the close) was read in the next simulation, at its own
+    t = 0.1 s, as a move pending there (tests/test_real_networks.py's gzipped-network test failed the suite's
+    guard for another test's command in its xdist worker). Closing forgets them: ``Backend.close`` and, for a
+    script that closes libsumo itself, ``forget_commands``."""
+    import sumo_acodwa.sim.scene as scene
+
+    for close in ("backend", "script"):
+        b = be.start(["-c", str(QUEUE), *be.SUMO_DEFAULTS, "--seed", "42"])
+        c = b.conn
+        c.simulationStep()                                       # t = 0.1 s
+        scene._COMMANDED.setdefault(id(c), {})["auto.x"] = scene.Commanded(0.1, 1.0, 0.0, 0.0, 0.0, 0.0)
+        assert moves_pending(c)
+        c.simulationStep()                                       # applied
+        assert not moves_pending(c)
+        if close == "backend":
+            b.close()
+        else:
+            b._closed = True
+            c.close()              # the suite's guard (tests/conftest.py) forgets them, as a script would
+            scene.forget_commands(c)
+        assert id(c) not in scene._COMMANDED
+        c2 = _start(QUEUE)
+        try:
+            c2.simulationStep()                                  # t = 0.1 s again
+            assert not moves_pending(c2)
+        finally:
+            c2.simulationStep()
+            c2.close()
+
+
+def test_backend_close_forgets_its_connections_commands():
+    """``Backend.close`` itself forgets (in the suite libsumo's close is wrapped by the guard, which forgets too)."""
+    import sumo_acodwa.sim.scene as scene
+
+    class Conn:
+        def close(self) -> None:
+            pass
+
+    conn = Conn()
+    scene._COMMANDED[id(conn)] = {"auto.x": scene.Commanded(0.1, 1.0, 0.0, 0.0, 0.0, 0.0)}
+    be.Backend(conn, RuntimeError, "stub").close()
+    assert id(conn) not in scene._COMMANDED

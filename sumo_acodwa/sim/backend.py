@@ -138,6 +138,8 @@ class Backend:
             self.conn.close()
         except Exception:  # noqa: BLE001 - closing a dead SUMO must not mask the real error
             log.debug("closing SUMO failed", exc_info=True)
+        from sumo_acodwa.sim.scene import forget_commands  # (scene imports this module)
+        forget_commands(self.conn)
         if isinstance(self._filter, _FilteredStderr):
             self._filter.restore()
         elif isinstance(self._filter, StderrPump):

@@ -391,6 +391,15 @@ def _commanded_motion(cmd: Commanded | None, now: float, dt: float) -> tuple[flo
     return reversing, braking
 
 
+def forget_commands(conn: Connection) -> None:
+    """Drop the scenes' last commands on ``conn`` (:data:`_COMMANDED`): its simulation has closed. They are kept
+    by connection, and libsumo is one module for every simulation a process runs, so a command of the last
+    simulation read at the same time in the next one (a move at t = 0.1 s there) was taken for a move pending
+    there, or for a vehicle another scene commands. :meth:`Backend.close <sumo_acodwa.sim.backend.Backend.close>`
+    calls it; a script that closes libsumo itself and starts another simulation in the process calls it too."""
+    _COMMANDED.pop(id(conn), None)
+
+
 def moves_pending(conn: Connection, vid: str | None = None) -> bool:
     """Whether a scene on ``conn`` has moved a vehicle (``vid``, or any) by ``moveToXY`` since SUMO's
     last step: the move waits for the next one. libsumo keeps a move still pending when the
