@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -35,6 +36,24 @@ ROUTES = {"auto_2": ["142575693#5", "143308546#13", "143308546#14", "143308546#1
 LENGTH, WIDTH = 4.5, 1.8
 
 
+def _start_berlin(routes: dict[str, list[str]], depart_s) -> Any:
+    """libsumo on real_berlin (seed 1) with the vType ``auto`` and a vehicle of it on each of ``routes``, departing
+    at ``depart_s(vid)`` [s], 10 m along its first edge, from a stand."""
+    import libsumo as c
+    import sumolib
+
+    c.start([sumolib.checkBinary("sumo"), "-c", str(BERLIN), *be.SUMO_DEFAULTS, "--seed", "1", "--no-warnings", "true"])
+    c.vehicletype.copy("DEFAULT_VEHTYPE", "auto")
+    c.vehicletype.setLength("auto", LENGTH)
+    c.vehicletype.setWidth("auto", WIDTH)
+    c.vehicletype.setMaxSpeed("auto", 13.89)
+    for vid, edges in routes.items():
+        c.route.add(f"r_{vid}", edges)
+        c.vehicle.add(vid, f"r_{vid}", typeID="auto", depart=f"{depart_s(vid):.1f}", departLane="best",
+                      departPos="10.0", departSpeed="0")
+    return c
+
+
 @pytest.mark.sumo
 def test_the_cruise_takes_corners_and_far_tight_spots_and_declines_near_ones():
     """25 simulated seconds. ``auto_2``'s right turn: the cruise declines at most 2 steps for the safety check
@@ -43,20 +62,9 @@ def test_the_cruise_takes_corners_and_far_tight_spots_and_declines_near_ones():
     spot within the stop reach still declined (at least 3 steps for the road edge). No contact; every step's body
     keeps ``map.min_clearance_m`` from the road edge, every cruised step 0.45 m (the corner's edges on the
     DWA's steps of main's code: 0.20 m)."""
-    import libsumo as c
-    import sumolib
-
     cfg = Config()
-    c.start([sumolib.checkBinary("sumo"), "-c", str(BERLIN), *be.SUMO_DEFAULTS, "--seed", "1", "--no-warnings", "true"])
+    c = _start_berlin(ROUTES, lambda vid: 0.0)
     try:
-        c.vehicletype.copy("DEFAULT_VEHTYPE", "auto")
-        c.vehicletype.setLength("auto", LENGTH)
-        c.vehicletype.setWidth("auto", WIDTH)
-        c.vehicletype.setMaxSpeed("auto", 13.89)
-        for vid, edges in ROUTES.items():
-            c.route.add(f"r_{vid}", edges)
-            c.vehicle.add(vid, f"r_{vid}", typeID="auto", depart="0.0", departLane="best", departPos="10.0",
-                          departSpeed="0")
         fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
         edge: dict[str, list[tuple[float, bool]]] = {vid: [] for vid in ROUTES}
         hits = 0
@@ -113,9 +121,6 @@ def test_an_oncoming_car_keeping_its_lane_passes_beside_and_one_closing_in_does_
     margin: 63) and keep ``dwa.dist_threshold_m`` from each other by exact geometry. SUMO's ``ego`` closing in on
     ``auto_5``'s lane from beside it is still none: at least 3 of ``auto_5``'s steps are declined for it alone
     (the same vehicles without it pass). No contact."""
-    import libsumo as c
-    import sumolib
-
     from sumo_acodwa.planning.cruise import Cruise
 
     orig = Cruise.leaders
@@ -133,16 +138,8 @@ def test_an_oncoming_car_keeping_its_lane_passes_beside_and_one_closing_in_does_
 
     monkeypatch.setattr(Cruise, "leaders", spy)
     cfg = Config()
-    c.start([sumolib.checkBinary("sumo"), "-c", str(BERLIN), *be.SUMO_DEFAULTS, "--seed", "1", "--no-warnings", "true"])
+    c = _start_berlin(ONCOMING, lambda vid: 0.2 * int(vid[-1]))
     try:
-        c.vehicletype.copy("DEFAULT_VEHTYPE", "auto")
-        c.vehicletype.setLength("auto", LENGTH)
-        c.vehicletype.setWidth("auto", WIDTH)
-        c.vehicletype.setMaxSpeed("auto", 13.89)
-        for vid, edges in ONCOMING.items():
-            c.route.add(f"r_{vid}", edges)
-            c.vehicle.add(vid, f"r_{vid}", typeID="auto", depart=f"{0.2 * int(vid[-1]):.1f}", departLane="best",
-                          departPos="10.0", departSpeed="0")
         fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
         gaps, hits = [], 0
         while c.simulation.getTime() < 15.0:
