@@ -114,6 +114,19 @@ class _FilteredStderr:
         os.close(self.saved)
 
 
+#: called with the connection after every :meth:`Backend.close` (sim/scene.py forgets its scenes' last commands
+#: there: :func:`~sumo_acodwa.sim.scene.forget_commands`); registered by the modules that keep state per connection,
+#: so that this module imports none of them
+_ON_CLOSE: list[Callable[[Any], None]] = []
+
+
+def on_close(hook: Callable[[Any], None]) -> Callable[[Any], None]:
+    """Register ``hook(conn)`` to run after every :meth:`Backend.close`; returns it."""
+    if hook not in _ON_CLOSE:
+        _ON_CLOSE.append(hook)
+    return hook
+
+
 @dataclass
 class Backend:
     """A running SUMO: ``conn`` is the libsumo or traci module, ``error`` its exception class."""
@@ -138,8 +151,8 @@ class Backend:
             self.conn.close()
         except Exception:  # noqa: BLE001 - closing a dead SUMO must not mask the real error
             log.debug("closing SUMO failed", exc_info=True)
-        from sumo_acodwa.sim.scene import forget_commands  # (scene imports this module)
-        forget_commands(self.conn)
+        for hook in _ON_CLOSE:
+            hook(self.conn)
         if isinstance(self._filter, _FilteredStderr):
             self._filter.restore()
         elif isinstance(self._filter, StderrPump):

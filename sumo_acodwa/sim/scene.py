@@ -60,7 +60,7 @@ from sumo_acodwa.planning.episode import exact_clearance  # noqa: F401 - its hom
 from sumo_acodwa.planning.lanes import Lane, LaneMap
 from sumo_acodwa.planning.raster import GridSpec, tiled_mask
 from sumo_acodwa.planning.world import Command, EgoState, Snapshot
-from sumo_acodwa.sim.backend import Backend
+from sumo_acodwa.sim.backend import Backend, on_close
 from sumo_acodwa.sim.rows import RowInput, VehicleRows
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 
@@ -391,6 +391,7 @@ def _commanded_motion(cmd: Commanded | None, now: float, dt: float) -> tuple[flo
     return reversing, braking
 
 
+@on_close
 def forget_commands(conn: Connection) -> None:
     """Drop the scenes' last commands on ``conn`` (:data:`_COMMANDED`): its simulation has closed. They are kept
     by connection, and libsumo is one module for every simulation a process runs, so a command of the last
