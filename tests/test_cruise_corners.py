@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from sumo_bodies import body_gap
 
 from sumo_acodwa import Fleet
 from sumo_acodwa.config import Config
@@ -105,14 +106,6 @@ ONCOMING = {"auto_1": ["71028777#0", "71028777#2", "142575693#3", "142575693#4",
             "auto_7": ["-71028777#0", "24733698#1", "143308546#6", "143308546#7"]}
 
 
-def _rect(c, vid: str):
-    from sumo_acodwa.geometry import Rect
-    from sumo_acodwa.sim.scene import front_to_centre
-    fx, fy = c.vehicle.getPosition(vid)
-    cx, cy, yaw = front_to_centre(fx, fy, c.vehicle.getAngle(vid), LENGTH)
-    return Rect(cx, cy, yaw, LENGTH, WIDTH, id=vid)
-
-
 @pytest.mark.sumo
 def test_an_oncoming_car_keeping_its_lane_passes_beside_and_one_closing_in_does_not(monkeypatch):
     """15 simulated seconds. ``auto_1`` and ``auto_7`` pass each other oncoming, their bodies 0.5-1.0 m from each
@@ -147,9 +140,7 @@ def test_an_oncoming_car_keeping_its_lane_passes_beside_and_one_closing_in_does_
             hits += sum(bool(a.last_row and a.last_row["collision"]) for a in fleet.active.values())
             c.simulationStep()
             if {"auto_1", "auto_7"} <= set(c.vehicle.getIDList()):
-                a, b = _rect(c, "auto_1"), _rect(c, "auto_7")
-                gaps.append(float(ShapeSet.from_shapes([b]).rect_distance(np.array([[a.cx, a.cy, a.yaw]]),
-                                                                         a.length, a.width)[0, 0]))
+                gaps.append(body_gap(c, "auto_1", "auto_7"))
         declined = {a.ego_id: dict(a.ctrl.cruise.declined) for a in fleet.agents if a.ctrl is not None}
         fleet.close()
     finally:

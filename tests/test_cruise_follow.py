@@ -7,25 +7,16 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import numpy as np
 import pytest
+from sumo_bodies import body_gap
 
 from sumo_acodwa import Fleet
 from sumo_acodwa.config import Config
-from sumo_acodwa.geometry import Rect, ShapeSet
 from sumo_acodwa.planning.cruise import CRUISE
 from sumo_acodwa.sim import backend as be
-from sumo_acodwa.sim.scene import front_to_centre
 
 DATA = Path(__file__).resolve().parent / "data"
 FOLLOW = DATA / "fleet" / "follow.sumocfg"
-
-
-def _rect(c, vid: str) -> Rect:
-    fx, fy = c.vehicle.getPosition(vid)
-    L = float(c.vehicle.getLength(vid))
-    cx, cy, yaw = front_to_centre(fx, fy, c.vehicle.getAngle(vid), L)
-    return Rect(cx, cy, yaw, L, float(c.vehicle.getWidth(vid)), id=vid)
 
 
 def _drive(cfg_path: Path, other: str, end_s: float, other_speed: float | None = None) -> tuple:
@@ -49,10 +40,8 @@ def _drive(cfg_path: Path, other: str, end_s: float, other_speed: float | None =
             c.simulationStep()
             ids = c.vehicle.getIDList()
             if "auto" in ids and other in ids:
-                r = _rect(c, "auto")
-                d = ShapeSet.from_shapes([_rect(c, other)]).rect_distance(np.array([[r.cx, r.cy, r.yaw]]),
-                                                                          r.length, r.width)[0, 0]
-                gaps.append((float(c.simulation.getTime()), float(d), float(c.vehicle.getSpeed("auto"))))
+                gaps.append((float(c.simulation.getTime()), body_gap(c, "auto", other),
+                             float(c.vehicle.getSpeed("auto"))))
         agent = fleet.agents[0]
         fleet.close()
     finally:

@@ -9,24 +9,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from sumo_bodies import body, body_gap
 
 from sumo_acodwa import Fleet
-from sumo_acodwa.geometry import Rect, ShapeSet
+from sumo_acodwa.geometry import Rect
 from sumo_acodwa.planning.cruise import CRUISE
 from sumo_acodwa.sim import backend as be
-from sumo_acodwa.sim.scene import front_to_centre
 
 JUNCTION = Path(__file__).resolve().parent / "data" / "fleet" / "junction.sumocfg"
 #: the minor road's lanes x in [3.5, 7.0] (S2C_0, C2N_0), the main road's y in [-7.0, -3.5] (W2C_0, C2E_0)
 MINOR_LANE_X = (3.5, 7.0)
 MAIN_LANE_Y = (-7.0, -3.5)
-
-
-def _rect(c, vid: str) -> Rect:
-    fx, fy = c.vehicle.getPosition(vid)
-    L = float(c.vehicle.getLength(vid))
-    cx, cy, yaw = front_to_centre(fx, fy, c.vehicle.getAngle(vid), L)
-    return Rect(cx, cy, yaw, L, float(c.vehicle.getWidth(vid)), id=vid)
 
 
 def _corners(r: Rect) -> np.ndarray:
@@ -61,9 +54,8 @@ def test_the_car_with_right_of_way_goes_first_and_both_cruise():
             c.simulationStep()
             ids, t = c.vehicle.getIDList(), float(c.simulation.getTime())
             if "major" in ids and "minor" in ids:
-                ma, mi = _rect(c, "major"), _rect(c, "minor")
-                gaps.append(float(ShapeSet.from_shapes([mi]).rect_distance(np.array([[ma.cx, ma.cy, ma.yaw]]),
-                                                                          ma.length, ma.width)[0, 0]))
+                ma, mi = body(c, "major"), body(c, "minor")
+                gaps.append(body_gap(c, "major", "minor"))
                 if math.isinf(major_out_s) and _corners(ma)[:, 0].min() > MINOR_LANE_X[1]:
                     major_out_s = t
                 if math.isinf(minor_in_s) and _corners(mi)[:, 1].max() > MAIN_LANE_Y[0]:
@@ -134,9 +126,7 @@ def test_agents_passing_at_a_junction_on_links_that_are_not_foes():
             hits += sum(bool(a.last_row and a.last_row["collision"]) for a in fleet.active.values())
             c.simulationStep()
             if {"auto_3", "auto_7"} <= set(c.vehicle.getIDList()):
-                a, b = _rect(c, "auto_3"), _rect(c, "auto_7")
-                gaps.append(float(ShapeSet.from_shapes([b]).rect_distance(np.array([[a.cx, a.cy, a.yaw]]),
-                                                                         a.length, a.width)[0, 0]))
+                gaps.append(body_gap(c, "auto_3", "auto_7"))
         declined = {a.ego_id: dict(a.ctrl.cruise.declined) for a in fleet.agents if a.ctrl is not None}
         fleet.close()
     finally:
