@@ -376,6 +376,17 @@ def depth_beyond_divide(lanes: LaneMap, xy: np.ndarray, heading: np.ndarray, hal
     return np.where(none, np.nan, near), np.where(none, np.nan, deep)
 
 
+def _across(route: Route, lanes: LaneMap, s: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Across the route at arc lengths ``s (N,)``, at the offsets ``u (U,)`` [m] along its normal (left positive):
+    whether each point lies on a lane against the route's heading and on one with it, ``(N, U)`` each."""
+    pts, h = route.points_at(s), _tangent(route, s)
+    n = np.stack([-np.sin(h), np.cos(h)], -1)
+    d, _ = lanes.cells_at(pts[:, None, :] + u[None, :, None] * n[:, None, :])
+    with np.errstate(invalid="ignore"):
+        c = np.cos(h[:, None] - d)
+        return np.isfinite(d) & (c < WRONG_WAY_COS), np.isfinite(d) & (c > -WRONG_WAY_COS)
+
+
 def divide_offsets(route: Route, lanes: LaneMap, s: np.ndarray, u_from: float) -> tuple[np.ndarray, np.ndarray]:
     """Where the divide between the route's direction and the lanes against it lies across the route at arc
     lengths ``s (N,)``, looked for from ``u_from`` [m] (the ego's offset from the route, left positive): the
@@ -385,12 +396,8 @@ def divide_offsets(route: Route, lanes: LaneMap, s: np.ndarray, u_from: float) -
     s = np.asarray(s, float)
     if len(s) == 0:
         return np.zeros(0), np.zeros(0)
-    pts, h = route.points_at(s), _tangent(route, s)
     u = u_from + np.arange(-ACROSS_REACH_M, ACROSS_REACH_M + 0.5 * ACROSS_STEP_M, ACROSS_STEP_M)
-    n = np.stack([-np.sin(h), np.cos(h)], -1)
-    d, _ = lanes.cells_at(pts[:, None, :] + u[None, :, None] * n[:, None, :])
-    with np.errstate(invalid="ignore"):
-        against = np.isfinite(d) & (np.cos(h[:, None] - d) < WRONG_WAY_COS)
+    against, _ = _across(route, lanes, s, u)
     dist = np.where(against, np.abs(u - u_from)[None, :], np.inf)
     j = np.argmin(dist, axis=1)
     rows = np.arange(len(s))
@@ -409,14 +416,8 @@ def divide_across(route: Route, lanes: LaneMap, s: np.ndarray) -> tuple[np.ndarr
     s = np.asarray(s, float)
     if len(s) == 0:
         return np.zeros(0), np.zeros(0)
-    pts, h = route.points_at(s), _tangent(route, s)
     u = np.arange(-ACROSS_REACH_M, ACROSS_REACH_M + 0.5 * ACROSS_STEP_M, ACROSS_STEP_M)
-    n = np.stack([-np.sin(h), np.cos(h)], -1)
-    d, _ = lanes.cells_at(pts[:, None, :] + u[None, :, None] * n[:, None, :])
-    with np.errstate(invalid="ignore"):
-        c = np.cos(h[:, None] - d)
-        against = np.isfinite(d) & (c < WRONG_WAY_COS)
-        along = np.isfinite(d) & (c > -WRONG_WAY_COS)
+    against, along = _across(route, lanes, s, u)
     left = along[:, :-1] & against[:, 1:]    # the lanes against the route's way to the left of the border
     right = against[:, :-1] & along[:, 1:]
     mid = 0.5 * (u[:-1] + u[1:])
