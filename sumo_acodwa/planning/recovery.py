@@ -53,7 +53,7 @@ from sumo_acodwa.planning.clearance_field import ClearanceField
 from sumo_acodwa.planning.costmap import Costmap
 from sumo_acodwa.planning.follower import RouteFollower
 from sumo_acodwa.planning.footprint_clearance import exact_static_clearance
-from sumo_acodwa.planning.oncoming import oncoming_room
+from sumo_acodwa.planning.oncoming import ACROSS_STEP_M, depth_beyond_divide, oncoming_room
 from sumo_acodwa.planning.planners import PlannerServer, PlanRequest
 from sumo_acodwa.planning.replan import Job
 from sumo_acodwa.planning.route import Route, arc_lengths, reverse_lead
@@ -97,6 +97,9 @@ PEER_PULLBACK_M = 1.5
 ENTRY_MARGIN_S, ENTRY_TAIL_S = 2.0, 4.0
 #: the leg ahead is looked at for at most this long [s] (15 m of ``recovery.track_m`` at 1 m/s take 15 s)
 ENTRY_LOOK_MAX_S = 30.0
+#: a reverse pose is deeper in an oncoming lane than the car stands only where its body reaches more than this
+#: farther beyond the divide (:func:`body_depth`; the divide is read every ACROSS_STEP_M across the road) [m]
+DEEPER_M = 1.5 * ACROSS_STEP_M
 #: a car standing with a side over the centre line before a leg deeper into the oncoming lane, with oncoming
 #: traffic it must wait for, backs straight out by up to BACK_OUT_M [m] (RecoveryBehaviour._back_out), to
 #: BACK_OUT_MARGIN_M [m] past its first pose wholly in its own lanes
@@ -374,16 +377,40 @@ def oncoming_traffic(snap: Snapshot, traffic: ShapeSet) -> bool:
 def lane_safe(snap: Snapshot, traffic: ShapeSet, poses: np.ndarray, directions: np.ndarray | None = None) -> np.ndarray:
     """The manoeuvre's poses ``(R, 3)`` (the first where the car stands) up to the first one reached in
     reverse (``directions (R,)`` -1, the motion into each pose; default all reverse) that lies deeper in
-    an oncoming lane than the car stands now (:func:`lane_depth`) while oncoming traffic comes
-    (:func:`oncoming_traffic`); all of them without such traffic. A forward leg into the oncoming lane is
+    an oncoming lane than the car stands now while oncoming traffic comes (:func:`oncoming_traffic`): its
+    body reaching more than :data:`DEEPER_M` farther beyond the divide (:func:`body_depth`), or any of it
+    on such a lane (:func:`lane_depth`) where none is now; all of them without such traffic. A forward leg into the oncoming lane is
     the pass itself, the local planner's and the gap keeper's to judge, and is not cut: cut, the car
     crept into the same place under the local planner and stalled there with its nose over the line."""
     if len(poses) < 2 or not oncoming_traffic(snap, traffic):
         return poses
-    depth = lane_depth(snap, poses)
     back = np.ones(len(poses), bool) if directions is None else np.asarray(directions) < 0
-    deeper = np.flatnonzero((depth > depth[0]) & back)
+    # deeper: the body reaches farther beyond the divide (a count of the body's points on such lanes
+    # jitters by one as a car backs along a bend at an angle to it: 3, 4, 3, 3, 4 over 1 s of an abort's
+    # return on field 67038, and the return was cut at its first pose, again every step, while the car stood
+    # in the oncoming lane); from its own lane, any point of the body on one
+    count = lane_depth(snap, poses)
+    reach = body_depth(snap, poses)
+    deeper = np.flatnonzero(back & ((reach > reach[0] + DEEPER_M) | ((count[0] == 0) & (count > 0))))
     return poses[:deeper[0]] if len(deeper) else poses
+
+
+def body_depth(snap: Snapshot, poses: np.ndarray) -> np.ndarray:
+    """``(K,)`` [m]: how far beyond the divide to the lanes against its heading the car's body reaches at each
+    of ``poses (K, 3)``, over its cross-sections at the rear, the middle and the front
+    (:func:`~sumo_acodwa.planning.oncoming.depth_beyond_divide`; 0 where it keeps to lanes of its heading or
+    off the lanes, zeros without a lane map)."""
+    poses = np.atleast_2d(np.asarray(poses, float))
+    if snap.lanes is None or not len(poses):
+        return np.zeros(len(poses))
+    ego = snap.ego
+    c, sn = np.cos(poses[:, 2]), np.sin(poses[:, 2])
+    out = np.zeros(len(poses))
+    for a in (-0.5 * ego.length, 0.0, 0.5 * ego.length):
+        xy = np.stack([poses[:, 0] + a * c, poses[:, 1] + a * sn], -1)
+        _, deep = depth_beyond_divide(snap.lanes, xy, poses[:, 2], 0.5 * ego.width)
+        out = np.maximum(out, np.nan_to_num(deep, nan=0.0))
+    return out
 
 
 def entry_blocker(rec: Recovery, snap: Snapshot) -> str:
