@@ -41,3 +41,24 @@ def test_sumo_changes_lane_for_cones_without_entering_the_oncoming_lanes(tmp_pat
     m = T.judge_run(cfg, out)
     assert not m["contacts_moving"] and not m["contacts_static"] and m["hard_brakers_by_ego"] == []
     assert m["min_gap_moving_m"] >= 0.8          # measured 0.81 m
+
+
+@pytest.mark.sumo
+def test_sumo_held_row_by_row_changes_lane_for_cones_at_speed(tmp_path):
+    """The same street with ``traffic.row_by_row``: the car is held for the vans' row from 2.3 s while it changes
+    lanes round the cones at 7-8 m/s, aimed at its own lane. Aimed 6 m ahead of its front, the local planner braked
+    for the near aim and the car stopped beside the cones' taper between its two lanes (x 38 m, y -3.3 m) and
+    backed up; aimed as far as it drives in 1.5 s (planning/oncoming.py ``_held_target``) it drives on past them."""
+    from street_runs import drive_street
+
+    from sumo_acodwa.config import Config
+    from sumo_acodwa.scenario.street import generate_street
+
+    cfg = generate_street(79005, tmp_path / "scn", 2, False, 150.0, 150.0, ("parked", "stopped", "van", "cones"))
+    res, steps = drive_street(cfg, tmp_path / "run", 79005, 9.0, Config().with_overrides({"traffic.row_by_row": True}))
+    assert not res.summary["collision"]
+    assert any(r["wait"] == "gap:oncoming_seed_0" for r in steps if float(r["time_s"]) < 4.0)   # held meanwhile
+    past = [r for r in steps if float(r["x_m"]) - 2.25 <= 51.85]                  # until its front is past the cones
+    assert float(steps[-1]["x_m"]) - 2.25 > 51.85 and float(past[-1]["time_s"]) <= 7.5   # measured 6.8 s
+    assert all(r["in_oncoming"] == "0" and r["lane"] in ("fwd_0", "fwd_1") for r in past)
+    assert min(float(r["speed_mps"]) for r in past[20:]) > 4.0                    # measured 6.4 m/s: no stop beside the taper

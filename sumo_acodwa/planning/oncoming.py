@@ -138,7 +138,7 @@ OWN_LANE_SLACK_M = 0.6
 #: oncoming car, which the keeper then waited for (field 94004: 220 s); with 1 m, on a curve (field 91026)
 #: it stood too close to the first parked car to pull out, and the recovery gave up
 STRAIGHTEN_GAP_M = 4.0
-#: such a car aims at its own lane WAIT_AIM_M ahead of its front, or as far as it drives in this long [s]
+#: a held car aimed at its own lane aims WAIT_AIM_M ahead of its front, or as far as it drives in this long [s]
 STRAIGHTEN_AIM_S = 1.5
 #: and slows to TUCK_MPS by at most this much [m/s] a control step
 STRAIGHTEN_BRAKE_MPS = 0.25
@@ -1402,8 +1402,10 @@ class GapKeeper:
         if self.cfg.row_by_row or self._straighten is not None or self._near:
             # between two rows, back from the last pass not yet straight in its lane, or held nearer the blockage
             # than where the route leaves its lane: aim at its own lane ahead, farther when fast (6 m ahead at
-            # 11 m/s it turned 25 deg towards the kerb and stalled there: field 91026)
-            aim = WAIT_AIM_M if self._straighten is None else max(WAIT_AIM_M, STRAIGHTEN_AIM_S * max(ego.v, 0.0))
+            # 11 m/s it turned 25 deg towards the kerb and stalled there: field 91026; held for a pass 30 m on
+            # while it changed lanes round cones at 7 m/s, the local planner braked for the near aim and the car
+            # stopped beside the cones' taper between its two lanes: field 79005 with row_by_row)
+            aim = max(WAIT_AIM_M, STRAIGHTEN_AIM_S * max(ego.v, 0.0))
             front = s_ego + 0.5 * ego.length
             return self._wait_point(route, snap.lanes, min(front, max(self.hold_s(), s_ego)) + aim, 0.5 * ego.width)
         # the route's own look-ahead point, no farther than the line: aimed at a line 40 m on, the car cut the
