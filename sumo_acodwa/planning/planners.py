@@ -213,8 +213,71 @@ class GridPlanner:
             try:
                 route = self.refiner.drivable(req, grid_route)
             except NoPathError as exc:
-                log.info("no drivable path along the grid route (%s); following its waypoints", exc)
+                route = self._unrefined(req, grid_route, exc)
         return Plan(route, grid_route, grid_route.tau)
+
+    @staticmethod
+    def _unrefined(req: PlanRequest, grid_route: Route, exc: NoPathError) -> Route:
+        """The route followed where the Hybrid A* finds no way along ``grid_route``: the centre line of
+        the ego's route in the network (:func:`lane_route`), driven as a car drives it from its pose;
+        else (no such line, or the ego or the goal not on it) the grid route's waypoints, which carry
+        no heading and may start the other way to the car's."""
+        snap = req.snap
+        ego = snap.ego
+        lanes = None if snap.route_path is None else lane_route(snap.route_path, (ego.x, ego.y, ego.yaw), snap.goal,
+                                                                grid_route)
+        if lanes is not None:
+            log.warning("%sno drivable path along the grid route (%s); following the route's lanes (%.1f m)",
+                        f"{snap.ego_id}: " if snap.ego_id else "", exc, lanes.length_m)
+            return lanes
+        wp = grid_route.waypoints
+        turn = abs(math.remainder(math.atan2(wp[1, 1] - wp[0, 1], wp[1, 0] - wp[0, 0]) - ego.yaw, math.tau)) \
+            if len(wp) > 1 else 0.0
+        log.warning("%sno drivable path along the grid route (%s); following its waypoints (they start %.2f rad "
+                    "off the car's heading)", f"{snap.ego_id}: " if snap.ego_id else "", exc, turn)
+        return grid_route
+
+
+#: how far [m] the ego's centre and the goal may lie from the route's centre line for :func:`lane_route`
+#: to follow it: a car in any lane of a three-lane edge whose centre line is its outer lane's
+LANE_ROUTE_REACH_M = 8.0
+
+
+def lane_route(path: np.ndarray, pose: tuple[float, float, float], goal: tuple[float, float],
+               grid_route: Route, reach_m: float = LANE_ROUTE_REACH_M) -> Route | None:
+    """A route along ``path`` (the centre line of the ego's route in the network, in driving order:
+    the snapshot's ``route_path``) from the car's pose to the goal: from the car's centre to the
+    line's first point beyond its projection, the line's points on to the goal's projection, the
+    goal. The car's projection is the nearest point of a segment heading within 90 deg of the car's
+    heading (on a street it drives back along the other way, its own lane, not the one beside), the
+    goal's the nearest beyond it, each within ``reach_m``; None where either lies farther (the car off
+    its route, a goal not on it). The route's planner name is ``grid_route``'s with ``+lanes``."""
+    x, y, yaw = pose
+    a, b = path[:-1], path[1:]
+    ab = b - a
+    seg = np.hypot(ab[:, 0], ab[:, 1])
+    if len(seg) == 0:
+        return None
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+
+    def project(p: tuple[float, float], ok: np.ndarray) -> tuple[float, float]:
+        t = np.clip(((p[0] - a[:, 0]) * ab[:, 0] + (p[1] - a[:, 1]) * ab[:, 1]) / np.maximum(seg * seg, 1e-12), 0.0, 1.0)
+        d = np.hypot(a[:, 0] + t * ab[:, 0] - p[0], a[:, 1] + t * ab[:, 1] - p[1])
+        d = np.where(ok, d, np.inf)
+        k = int(np.argmin(d))
+        return float(cum[k] + t[k] * seg[k]), float(d[k])
+
+    along = ab[:, 0] * math.cos(yaw) + ab[:, 1] * math.sin(yaw) > 0.0
+    s0, d0 = project((x, y), along & (seg > 1e-9))
+    if d0 > reach_m:
+        return None
+    s1, d1 = project(goal, cum[1:] > s0 + 1.0)
+    if d1 > reach_m or s1 <= s0:
+        return None
+    inner = path[(cum > s0 + 1.0) & (cum < s1 - 0.5)]
+    pts = np.vstack([np.array([[x, y]]), inner, np.asarray(goal, float)[None]])
+    return Route(pts, np.zeros((0, 2), np.int64), grid_route.grid_length_m, f"{grid_route.planner}+lanes",
+                 grid_route.best_iteration, grid_route.curve, tau=grid_route.tau)
 
 
 class HybridPlanner:
@@ -262,8 +325,8 @@ def first_plan(server: PlannerServer, req: PlanRequest, cfg: Config,
     """The first plan of an ego, ``server.plan(req)``, or the one another ego made of exactly this
     problem: the same route grid and static layer (the costmap shares those objects between egos in
     the same static world, :meth:`~sumo_acodwa.planning.costmap.Costmap.share`), the same lane map,
-    static obstacles (in order), ego state, goal, car, configuration, passage finding and random
-    stream's state. The colony is seeded: its draws are a function of that state, and every input
+    static obstacles (in order), ego state, goal, route centre line, car, configuration, passage
+    finding and random stream's state. The colony is seeded: its draws are a function of that state, and every input
     of the planner is in the key, so the shared plan is the one this ego would have planned; its
     stream is then set to where planning would have left it. (A flow's vehicles departing at one
     place to one goal plan once.) The plan's arrays are made read-only: the egos share them.
@@ -274,7 +337,8 @@ def first_plan(server: PlannerServer, req: PlanRequest, cfg: Config,
     snap = req.snap
     layers = (req.grid, req.field) + ((snap.lanes,) if snap.lanes is not None else ())
     key = (tuple(id(o) for o in layers), tuple(obstacle_keys(snap.static)), snap.ego, snap.goal, req.veh,
-           req.reverse, server.unresolved, cfg, repr(req.rng.bit_generator.state))
+           req.reverse, server.unresolved, cfg, repr(req.rng.bit_generator.state),
+           None if snap.route_path is None else snap.route_path.tobytes())
     hit = plans.get(key)
     if hit is not None and hit.fits(layers):
         req.rng.bit_generator.state = hit.rng_after

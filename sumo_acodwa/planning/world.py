@@ -67,6 +67,11 @@ class Snapshot:
     on a way the network lets both use at once (two right turns from opposite approaches, say): each
     keeps its own way, so the cruise's corridor check leaves them to its safety check
     (planning/cruise.py; sim/fleet_junction.py decides).
+
+    ``route_path`` (optional): the centre line ``(N, 2)`` [m] of the lanes the ego's route in the network
+    drives, in driving order (SUMO's route: the start lane, the lanes its connections lead to and the
+    junctions' internal lanes between them). Where the Hybrid A* finds no way along the grid route, the
+    route planners follow it instead (planning/planners.py, :func:`~sumo_acodwa.planning.planners.lane_route`).
     """
 
     time_s: float
@@ -83,6 +88,7 @@ class Snapshot:
     peers: AbstractSet[str] = frozenset()
     ego_id: str = ""
     passing: AbstractSet[str] = frozenset()
+    route_path: np.ndarray | None = None
 
 
 #: the steps.csv columns a controller's record fills (docs/outputs.md); a controller without a

@@ -84,6 +84,7 @@ from sumo_acodwa.sim.scene import (
     lane_map,
     moves_pending,
     read_net,
+    route_centreline,
 )
 from sumo_acodwa.sim.view import PREFIX as DRAWN_PREFIX
 from sumo_acodwa.sim.view import GuiView
@@ -518,6 +519,7 @@ class EgoAgent:
                             f"of {ego!r}, within planner.goal_tolerance_m = {cfg.planner.goal_tolerance_m:g} m: "
                             "nothing to drive; give a goal farther away")
         scene.lanes = world.lanes(route_edges, area, plan_box, (sx, sy), goal, cfg)
+        scene.route_path = route_centreline(net, route_edges, c.vehicle.getLaneID(ego))
         self.goal, self.start, self.area, self._plan_box = goal, (sx, sy, syaw), area, plan_box
         self._world, self._route_edges = world, route_edges
         self._v = float(c.vehicle.getSpeed(ego))

@@ -293,6 +293,61 @@ def lane_map(net: SumoNet, route_edges: Iterable[str] | None, bbox: tuple[float,
     return LaneMap.from_lanes(lanes, spec, keep, unconnected=ends, end_margin_m=ROUTE_END_MARGIN_M)
 
 
+def route_centreline(net: SumoNet, route_edges: Sequence[str], start_lane: str = "") -> np.ndarray | None:
+    """The centre line ``(N, 2)`` [m] of the lanes a SUMO vehicle on ``route_edges`` (edge ids in order;
+    internal ones ignored) drives, in driving order: from ``start_lane`` (its lane now; else the first
+    edge's lane that leads on), on each edge the lane the connection from the lane before leads to where
+    that lane leads on to the route's next edge (else the one nearest it by index that does, the lane
+    change SUMO's driver would make), and the junctions' internal lanes of each connection, a
+    connection's chain of internal lanes followed to the next edge. None where no passenger lane of an
+    edge leads on to the next (a cut network) or an edge is not in ``net`` (sumolib, read with its
+    internal lanes: :func:`read_net`)."""
+    order = [e for e in route_edges if not e.startswith(":")]
+    if not order or not all(net.hasEdge(e) for e in order):
+        return None
+    pts: list[np.ndarray] = []
+    prev: Any = None    # the lane the last connection led to
+    for i, eid in enumerate(order):
+        lanes = [ln for ln in net.getEdge(eid).getLanes() if ln.allows("passenger")]
+        nxt = net.getEdge(order[i + 1]) if i + 1 < len(order) else None
+        leads = [ln for ln in lanes if nxt is None or any(c.getToLane().getEdge() is nxt
+                                                          and c.getToLane().allows("passenger")
+                                                          for c in ln.getOutgoing())]
+        if not leads:
+            return None
+        want = prev if prev is not None else next((ln for ln in lanes if ln.getID() == start_lane), None)
+        if want is not None and want in leads:
+            lane = want
+        else:
+            at = want.getIndex() if want is not None else leads[0].getIndex()
+            lane = min(leads, key=lambda ln: abs(ln.getIndex() - at))
+        shape = np.asarray(lane.getShape(), float)[:, :2]
+        if want is not None and lane is not want and want in lanes and len(shape) > 1:
+            # the change from the lane entered: from its start across to the lane's next point
+            shape = np.vstack([np.asarray(want.getShape(), dtype=float)[:1, :2], shape[1:]])
+        pts.append(shape)
+        if nxt is None:
+            break
+        conns = [c for c in lane.getOutgoing() if c.getToLane().getEdge() is nxt and c.getToLane().allows("passenger")]
+        conn = min(conns, key=lambda c: abs(c.getToLane().getIndex() - lane.getIndex()))
+        via = conn.getViaLaneID()
+        for _ in range(8):    # a connection's internal lanes (an internal junction splits one in two)
+            if not via:
+                break
+            try:
+                inner = net.getLane(via)
+            except (KeyError, ValueError):    # a net read without internal lanes
+                break
+            pts.append(np.asarray(inner.getShape(), float)[:, :2])
+            on = [c for c in inner.getOutgoing() if c.getToLane().getID().startswith(":")]
+            via = on[0].getToLane().getID() if on else ""
+        prev = conn.getToLane()
+    path = np.vstack(pts)
+    keep = np.ones(len(path), bool)
+    keep[1:] = np.hypot(*np.diff(path, axis=0).T) > 1e-6    # the shapes' shared end points once
+    return path[keep]
+
+
 def route_lane_ends(net: SumoNet, route_edges: Sequence[str]) -> dict[str, str]:
     """The passenger lanes of the route's edges (``route_edges``: ids in order, no internal ones) that
     have no connection (sumolib ``lane.getOutgoing()``) to the route's next edge while another passenger
@@ -751,6 +806,8 @@ class Scene:
         self.passing: Mapping[str, AbstractSet[str]] = {}
         self._static_cache: ShapeSet | None = None
         self.lanes: LaneMap | None = None   # the run's lane map, passed into every snapshot
+        #: the centre line of the ego's SUMO route (:func:`route_centreline`), passed into every snapshot
+        self.route_path: np.ndarray | None = None
         self.fixed = self._read_pois_polygons() if fixed is None else fixed
         for vid in self.c.vehicle.getIDList():
             if vid != ego_id and self.c.vehicle.getStopState(vid) & 1:
@@ -976,7 +1033,7 @@ class Scene:
         return Snapshot(time_s, ego, self.static(), self.moving(), self.area, goal, dt, self.static_version,
                         speed_limit_mps, virtual if virtual is not None else ShapeSet.empty(),
                         lanes if lanes is not None else self.lanes, self.peers, self.ego_id,
-                        self.passing.get(self.ego_id, frozenset()))
+                        self.passing.get(self.ego_id, frozenset()), self.route_path)
 
     # -- writing -------------------------------------------------------------
     def place(self, x: float, y: float, yaw: float, v: float) -> None:

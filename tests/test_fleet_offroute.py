@@ -1,0 +1,98 @@
+"""An ego whose goal lies behind it, reached by driving on round its SUMO route, where the Hybrid A* finds
+no way: it follows its route's lanes from its pose, as a car does (planning/planners.py, ``lane_route``)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sumo_acodwa.planning.planners import lane_route
+from sumo_acodwa.planning.route import Route
+from sumo_acodwa.sim import backend as be
+
+BERLIN = Path(__file__).resolve().parent.parent / "scenarios" / "real_berlin" / "real_berlin.sumocfg"
+#: the fleet benchmark's ``auto_4`` (seed 1): north-west on a dual carriageway, a U-turn through the
+#: turnaround of cluster_1789928382_... at its end, back south-east on the other carriageway; its goal (the
+#: route's end) 95 m behind the car and 9 m to the side
+UTURN = ["142575692#6", "142575693#0", "142575693#1", "142575693#2"]
+
+
+def _grid_route(pts: np.ndarray) -> Route:
+    return Route(pts, np.zeros((0, 2), np.int64), 10.0, "aco")
+
+
+def test_lane_route_starts_along_the_car_and_ends_at_the_goal():
+    """A U-shaped centre line (north 40 m, across 10 m, south 40 m): a car on the south-bound leg projects on
+    it (its heading's), not on the north-bound one 10 m beside; the route starts at the car's centre, runs
+    along the line and ends at the goal; a car or a goal beyond the reach gives None."""
+    path = np.array([[0.0, 0.0], [0.0, 40.0], [10.0, 40.0], [10.0, 0.0]])
+    grid = _grid_route(np.array([[0.0, 5.0], [10.0, 5.0]]))
+    r = lane_route(path, (0.5, 5.0, math.pi / 2), (10.0, 3.0), grid)
+    assert r is not None and r.planner == "aco+lanes"
+    np.testing.assert_allclose(r.waypoints, [[0.5, 5.0], [0.0, 40.0], [10.0, 40.0], [10.0, 3.0]])
+    assert math.isclose(r.length_m, math.hypot(0.5, 35.0) + 10.0 + 37.0)
+    # on the south-bound leg heading south: from there on, the north-bound leg beside it is behind
+    r = lane_route(path, (10.0, 30.0, -math.pi / 2), (10.0, 3.0), grid)
+    assert r is not None
+    np.testing.assert_allclose(r.waypoints, [[10.0, 30.0], [10.0, 3.0]])
+    assert lane_route(path, (20.0, 5.0, math.pi / 2), (10.0, 3.0), grid) is None   # the car 20 m off the line
+    assert lane_route(path, (0.5, 5.0, math.pi / 2), (30.0, 3.0), grid) is None    # the goal off it
+
+
+@pytest.mark.sumo
+def test_goal_behind_the_car_is_reached_along_the_route_not_backwards():
+    """real_berlin with the fleet benchmark's ``auto_4`` alone: the Hybrid A* (reverse off) finds no way to
+    the goal (the turnaround at the carriageway's end is tighter than the car's turning circle), and the
+    first route follows the route's lanes from the car's pose (planner ``aco+lanes``; its first leg within
+    0.1 rad of the car's heading; main's followed the colony's waypoints, which start at -1.18 rad, straight
+    back through the car: the car drove away from them, 5 m off after 10 s). In the first 10 s of driving the
+    car stays within 0.5 m of the route (``cruise.max_deviation_m``), drives more than 40 m along it towards
+    the turnaround and cruises most steps; no contact."""
+    import libsumo as c
+    import sumolib
+
+    from sumo_acodwa import Fleet
+    c.start([sumolib.checkBinary("sumo"), "-c", str(BERLIN), *be.SUMO_DEFAULTS, "--seed", "1", "--no-warnings", "true"])
+    try:
+        c.vehicletype.copy("DEFAULT_VEHTYPE", "auto")
+        c.vehicletype.setLength("auto", 4.5)
+        c.vehicletype.setWidth("auto", 1.8)
+        c.vehicletype.setMaxSpeed("auto", 13.89)
+        c.route.add("r_auto_4", UTURN)
+        c.vehicle.add("auto_4", "r_auto_4", typeID="auto", depart="0.8", departLane="best", departPos="10.0",
+                      departSpeed="0")
+        fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
+        rows: list[dict] = []
+        devs: list[float] = []
+        t_drive = None
+        while c.simulation.getTime() < 40.0:
+            fleet.step()
+            ags = fleet.agents
+            if ags and ags[0]._phase == "driving":
+                a = ags[0]
+                t_drive = c.simulation.getTime() if t_drive is None else t_drive
+                if a.last_row is not None and (not rows or rows[-1] is not a.last_row):
+                    rows.append(a.last_row)
+                    devs.append(float(a._cmd.trace.route_dev_m))
+            c.simulationStep()
+            if t_drive is not None and c.simulation.getTime() > t_drive + 10.0:
+                break
+        agent = fleet.agents[0]
+        first = agent.ctrl.first_route
+        start = agent.start
+        fleet.close()
+    finally:
+        c.close()
+    wp = first.waypoints
+    lead = math.atan2(wp[1, 1] - wp[0, 1], wp[1, 0] - wp[0, 0])
+    assert abs(math.remainder(lead - start[2], math.tau)) < 0.1, (first.planner, lead)
+    assert len(rows) >= 95 and max(devs) < 0.5, max(devs)
+    assert first.planner.endswith("+lanes"), first.planner
+    travelled = math.hypot(rows[-1]["x_m"] - start[0], rows[-1]["y_m"] - start[1])
+    heading = math.atan2(rows[-1]["y_m"] - start[1], rows[-1]["x_m"] - start[0])
+    assert travelled > 40.0 and abs(math.remainder(heading - start[2], math.tau)) < 0.1, (travelled, heading)
+    assert sum(r["recovery"] == "cruise" for r in rows) > len(rows) // 2
+    assert not any(r["collision"] for r in rows)
