@@ -47,10 +47,11 @@ def test_goal_behind_the_car_is_reached_along_the_route_not_backwards():
     """real_berlin with the fleet benchmark's ``auto_4`` alone: the Hybrid A* (reverse off) finds no way to
     the goal (the turnaround at the carriageway's end is tighter than the car's turning circle), and the
     first route follows the route's lanes from the car's pose (planner ``aco+lanes``; its first leg within
-    0.1 rad of the car's heading; main's followed the colony's waypoints, which start at -1.18 rad, straight
-    back through the car: the car drove away from them, 5 m off after 10 s). In the first 10 s of driving the
-    car stays within 0.5 m of the route (``cruise.max_deviation_m``), drives more than 40 m along it towards
-    the turnaround and cruises most steps; no contact."""
+    0.1 rad of the car's heading; the colony's waypoints start at -1.10 rad, straight back through the car,
+    and a car following them drove away from them: up to 13.0 m off in its first 10 s, 9.0 m at their end, 28 m
+    from its start, no step cruised). In the first 10 s of driving the car stays within 0.5 m of the route
+    (``cruise.max_deviation_m``; 0.05 m), drives more than 80 m along it towards the turnaround (91 m) and
+    cruises most steps (76 of 100); no contact."""
     import libsumo as c
     import sumolib
 
@@ -93,6 +94,6 @@ def test_goal_behind_the_car_is_reached_along_the_route_not_backwards():
     assert first.planner.endswith("+lanes"), first.planner
     travelled = math.hypot(rows[-1]["x_m"] - start[0], rows[-1]["y_m"] - start[1])
     heading = math.atan2(rows[-1]["y_m"] - start[1], rows[-1]["x_m"] - start[0])
-    assert travelled > 40.0 and abs(math.remainder(heading - start[2], math.tau)) < 0.1, (travelled, heading)
+    assert travelled > 80.0 and abs(math.remainder(heading - start[2], math.tau)) < 0.1, (travelled, heading)
     assert sum(r["recovery"] == "cruise" for r in rows) > len(rows) // 2
     assert not any(r["collision"] for r in rows)
