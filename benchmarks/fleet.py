@@ -47,7 +47,9 @@ every ego has planned its first route (the drivable areas, lane maps, first ACO 
 - ``ends``: how the egos' episodes stand at the end, ``contacts``: ``ego:what it touched`` of those
   that ended on a contact (exact geometry);
 - ``dev_mean_m``: the driving egos' mean distance from the route they follow at the end (their last
-  step's ``route_dev_m``), ``off_route``: ``ego:metres`` of those more than 1 m from it;
+  step's ``route_dev_m``), ``off_route``: ``ego:metres`` of those more than 1 m from it; ``lanes_first``: the
+  egos whose first route follows their SUMO route's lanes (``+lanes``: the Hybrid A* found no way along the
+  grid route, planning/planners.py);
 - ``poses``: a digest of every measured ego step's pose, speed and command (steps.csv's ``x_m``, ``y_m``,
   ``yaw_rad``, ``speed_mps``, ``cmd_x_m``, ``cmd_y_m``, by ego and time): two checkouts with the same
   digest drove the same run, step for step (a speed-up that keeps the decisions keeps it).
@@ -227,6 +229,9 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
     devs = {a.ego_id: float(a._cmd.trace.route_dev_m) for a in all_agents()
             if not a.done and getattr(a, "_cmd", None) is not None}
     off = sorted(((v, k) for k, v in devs.items() if v > 1.0), reverse=True)
+    # the egos whose first route follows their route's lanes (the Hybrid A* found no way along the grid route)
+    lanes_first = [a.ego_id for a in all_agents() if a.ctrl is not None and a.ctrl.first_route is not None
+                   and a.ctrl.first_route.planner.endswith("+lanes")]
     pool = next((a.edge_tiles for a in all_agents() if getattr(a, "edge_tiles", None) is not None), None)
     edge_tiles = "" if pool is None else f"{pool.tiles_in_use} ({pool.shared} taken, {pool.worst_m:.0e} m)"
     c.close()
@@ -243,12 +248,13 @@ def child(n: int, sim_s: float, seed: int, agents_mode: bool, profile: str | Non
                 rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024), edge_tiles=edge_tiles, ends=ends,
                 contacts=" ".join(hits), poses=digest.hexdigest()[:10],
                 dev_mean_m=round(sum(devs.values()) / len(devs), 2) if devs else math.nan,
-                off_route=" ".join(f"{k}:{v:.1f}" for v, k in off))
+                off_route=" ".join(f"{k}:{v:.1f}" for v, k in off), lanes_first=" ".join(lanes_first))
 
 
 COLUMNS = ("n", "mode", "setup_s", "setup_cpu_s", "sim_s", "wall_s", "rtf", "rtf_cpu", "cpu_s", "egos", "mean_ms", "p99_ms", "max_ms", "cruise_pct",
            "declined", "agent_ms",
-           "sumo_ms", "rss_mb", "edge_tiles", "ends", "contacts", "poses", "dev_mean_m", "off_route")
+           "sumo_ms", "rss_mb", "edge_tiles", "ends", "contacts", "poses", "dev_mean_m", "off_route",
+           "lanes_first")
 
 
 def main(argv: list[str] | None = None) -> int:
