@@ -42,6 +42,31 @@ def test_lane_route_starts_along_the_car_and_ends_at_the_goal():
     assert lane_route(path, (0.5, 5.0, math.pi / 2), (30.0, 3.0), grid) is None    # the goal off it
 
 
+def test_unrefined_grid_route_starting_behind_the_car_gives_way_to_the_lanes():
+    """Where the Hybrid A* finds no way: a grid route that starts behind the car (its first 5 m more than 90 deg
+    off the car's heading) is replaced by the route's lanes; one that starts ahead of it is followed (it keeps
+    round the obstacles the lanes' centres run through), as is one behind the car without a centre line."""
+    from dataclasses import replace
+
+    from sumo_acodwa.drivable import DrivableArea
+    from sumo_acodwa.errors import NoPathError
+    from sumo_acodwa.geometry import ShapeSet
+    from sumo_acodwa.planning.planners import GridPlanner, PlanRequest, start_turn
+    from sumo_acodwa.planning.world import EgoState, Snapshot
+    path = np.array([[0.0, 0.0], [0.0, 40.0], [10.0, 40.0], [10.0, 0.0]])
+    snap = Snapshot(0.0, EgoState(0.0, 5.0, math.pi / 2), ShapeSet.empty(), ShapeSet.empty(),
+                    DrivableArea.box(-5.0, -5.0, 15.0, 45.0), (10.0, 3.0), route_path=path)
+    req = PlanRequest(snap, None, None, None, None)   # type: ignore[arg-type]
+    exc = NoPathError((0.0, 5.0), (10.0, 3.0), "hybrid A* (search space exhausted)")
+    back = _grid_route(np.array([[0.0, 5.0], [0.0, 2.0], [10.0, 2.0], [10.0, 3.0]]))
+    ahead = _grid_route(np.array([[0.0, 5.0], [1.0, 20.0], [10.0, 38.0], [10.0, 3.0]]))
+    assert start_turn(back, math.pi / 2) > 2.5 and start_turn(ahead, math.pi / 2) < 0.1
+    assert GridPlanner._unrefined(req, back, exc).planner == "aco+lanes"
+    assert GridPlanner._unrefined(req, ahead, exc) is ahead
+    bare = replace(req, snap=replace(snap, route_path=None))
+    assert GridPlanner._unrefined(bare, back, exc) is back
+
+
 @pytest.mark.sumo
 def test_goal_behind_the_car_is_reached_along_the_route_not_backwards():
     """real_berlin with the fleet benchmark's ``auto_4`` alone: the Hybrid A* (reverse off) finds no way to

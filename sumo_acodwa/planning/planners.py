@@ -218,29 +218,46 @@ class GridPlanner:
 
     @staticmethod
     def _unrefined(req: PlanRequest, grid_route: Route, exc: NoPathError) -> Route:
-        """The route followed where the Hybrid A* finds no way along ``grid_route``: the centre line of
-        the ego's route in the network (:func:`lane_route`), driven as a car drives it from its pose;
-        else (no such line, or the ego or the goal not on it) the grid route's waypoints, which carry
-        no heading and may start the other way to the car's."""
+        """The route followed where the Hybrid A* finds no way along ``grid_route``. The grid route has no
+        heading: where it starts more than 90 deg off the car's (:data:`LANE_ROUTE_TURN_RAD`; the car cannot
+        turn on the spot, a goal behind it), the centre line of the ego's route in the network
+        (:func:`lane_route`), driven from the car's pose as a car drives it; else, or without such a line
+        (free space, the car or the goal off it), the grid route's waypoints, which keep round the
+        obstacles the lanes' centres run through."""
         snap = req.snap
         ego = snap.ego
-        lanes = None if snap.route_path is None else lane_route(snap.route_path, (ego.x, ego.y, ego.yaw), snap.goal,
-                                                                grid_route)
-        if lanes is not None:
-            log.warning("%sno drivable path along the grid route (%s); following the route's lanes (%.1f m)",
-                        f"{snap.ego_id}: " if snap.ego_id else "", exc, lanes.length_m)
-            return lanes
-        wp = grid_route.waypoints
-        turn = abs(math.remainder(math.atan2(wp[1, 1] - wp[0, 1], wp[1, 0] - wp[0, 0]) - ego.yaw, math.tau)) \
-            if len(wp) > 1 else 0.0
-        log.warning("%sno drivable path along the grid route (%s); following its waypoints (they start %.2f rad "
-                    "off the car's heading)", f"{snap.ego_id}: " if snap.ego_id else "", exc, turn)
+        who = f"{snap.ego_id}: " if snap.ego_id else ""
+        turn = start_turn(grid_route, ego.yaw)
+        if turn > LANE_ROUTE_TURN_RAD and snap.route_path is not None:
+            lanes = lane_route(snap.route_path, (ego.x, ego.y, ego.yaw), snap.goal, grid_route)
+            if lanes is not None:
+                log.warning("%sno drivable path along the grid route (%s), which starts %.2f rad off the car's "
+                            "heading; following the route's lanes (%.1f m)", who, exc, turn, lanes.length_m)
+                return lanes
+        # a start behind the car, with no lanes to follow instead, is worth a warning
+        log.log(logging.WARNING if turn > LANE_ROUTE_TURN_RAD else logging.INFO,
+                "%sno drivable path along the grid route (%s); following its waypoints (they start %.2f rad off the "
+                "car's heading)", who, exc, turn)
         return grid_route
 
 
 #: how far [m] the ego's centre and the goal may lie from the route's centre line for :func:`lane_route`
 #: to follow it: a car in any lane of a three-lane edge whose centre line is its outer lane's
 LANE_ROUTE_REACH_M = 8.0
+#: an unrefined grid route that starts more than this off the car's heading [rad] (:func:`start_turn`)
+#: is not followed where the route's lanes can be: it starts behind the car
+LANE_ROUTE_TURN_RAD = 0.5 * math.pi
+#: the start direction of a route (:func:`start_turn`): towards its point this far along [m]
+START_LEG_M = 5.0
+
+
+def start_turn(route: Route, yaw: float) -> float:
+    """How far [rad] the direction from ``route``'s start to its point :data:`START_LEG_M` along (its
+    end if shorter) lies off the heading ``yaw``; 0 for a route without length."""
+    if route.length_m <= 1e-9:
+        return 0.0
+    (x0, y0), (x1, y1) = route.points_at(np.array([0.0, min(START_LEG_M, route.length_m)]))
+    return abs(math.remainder(math.atan2(y1 - y0, x1 - x0) - yaw, math.tau))
 
 
 def lane_route(path: np.ndarray, pose: tuple[float, float, float], goal: tuple[float, float],
