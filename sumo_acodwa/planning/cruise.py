@@ -72,9 +72,7 @@ The controller (planning/controller.py) asks for a cruise step only when no reco
 manoeuvre is in command, no pass through the oncoming lane is under way or waited for, and the ego
 is within ``cruise.max_deviation_m`` of its route; the corridor check also wants the car's heading
 within ``cruise.max_heading_error_rad`` of the route's (turning onto the route, the DWA's heading
-term takes a tighter line than pursuit of the look-ahead point), unless the car stands (at most
-``STILL_MPS``) and the car-following law holds it there (speed 0 behind a stop line or a leader): then
-the step stays, whatever the heading, and is cruised if the standing arc passes the safety check. ``cruise.enabled = false`` turns it
+term takes a tighter line than pursuit of the look-ahead point). ``cruise.enabled = false`` turns it
 off; ``cruise.follow = false`` leaves only the empty corridor to it.
 """
 
@@ -145,7 +143,6 @@ class Cruise:
         self.declined = dict.fromkeys(DECLINED, 0)   # steps asked for and not cruised, by why (DECLINED)
         self._why = ""
         self._v_follow = math.inf   # the car-following speed of the step's leaders (inf: none) [m/s]
-        self._turned = False        # the car stands with its heading off the route's (corridor_clear)
 
     def reach_m(self, v0: float, inp: ControlInput, t: np.ndarray | float | None = None) -> Any:
         """How far ahead of the car's centre the corridor reaches [m]: what the car covers in the DWA's
@@ -166,12 +163,8 @@ class Cruise:
     def corridor_clear(self, inp: ControlInput) -> bool:
         """Whether the route's corridor ahead is clear of static and moving obstacles (module doc, 1)."""
         self._v_follow = math.inf
-        self._turned = False
-        why = self._corridor(inp)
-        if self._turned and (why or self._v_follow != 0.0):
-            why = "heading"    # standing off the route's heading, free to go: the DWA's turn onto the route
-        self._why = why
-        return not why
+        self._why = self._corridor(inp)
+        return not self._why
 
     def _corridor(self, inp: ControlInput) -> str:
         """:meth:`corridor_clear`: "" when clear, else why not (:data:`DECLINED`)."""
@@ -184,9 +177,7 @@ class Cruise:
         yaw = np.arctan2(ahead[:, 1] - behind[:, 1], ahead[:, 0] - behind[:, 0])
         poses = np.column_stack([pts, yaw])
         if abs(math.remainder(ego.yaw - float(yaw[0]), math.tau)) > self.cfg.max_heading_error_rad:
-            if ego.v > STILL_MPS or not inp.moving.n:
-                return "heading"      # still turning onto the route (a start, a lane change): the DWA's
-            self._turned = True       # standing: cruised only if held where it stands (corridor_clear)
+            return "heading"      # still turning onto the route (a start, a lane change): the DWA's
         L, W = ego.length, ego.width
         static = inp.snap.static
         if static.n:
