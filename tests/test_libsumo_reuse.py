@@ -140,3 +140,35 @@ def test_backend_close_forgets_its_connections_commands():
     scene._COMMANDED[id(conn)] = {"auto.x": scene.Commanded(0.1, 1.0, 0.0, 0.0, 0.0, 0.0)}
     be.Backend(conn, RuntimeError, "stub").close()
     assert id(conn) not in scene._COMMANDED
+
+
+@pytest.mark.sumo
+def test_closing_an_agent_forgets_its_last_command_unless_its_move_is_pending():
+    """A script's agent closed after a simulation step leaves no command behind for the next simulation the
+    process runs (its last move at t = 0.3 s read there at its own t = 0.3 s as pending, or as a vehicle another
+    scene commands); one closed with its move still pending keeps it, so that ``pending_move`` still asks for the
+    step that applies it."""
+    import sumo_acodwa.sim.scene as scene
+    from sumo_acodwa import EgoAgent
+
+    c = _start(Path(__file__).resolve().parents[1] / "scenarios" / "corridor_dense" / "corridor_dense.sumocfg")
+    try:
+        agent = EgoAgent(c, "ego", config=Config())
+        while c.simulation.getTime() < 0.25 or agent.waiting:
+            agent.step()
+            c.simulationStep()
+        agent.step()                                   # a move commanded, not yet stepped
+        assert agent.pending_move and "ego" in scene._COMMANDED.get(id(c), {})
+        c.simulationStep()
+        assert not agent.pending_move and "ego" in scene._COMMANDED.get(id(c), {})
+        agent.close()
+        assert "ego" not in scene._COMMANDED.get(id(c), {})
+
+        other = EgoAgent(c, "ego", config=Config())
+        other.step()                                   # it takes the vehicle over and moves it
+        assert other.pending_move
+        other.close()
+        assert other.pending_move and "ego" in scene._COMMANDED.get(id(c), {})
+        c.simulationStep()
+    finally:
+        c.close()

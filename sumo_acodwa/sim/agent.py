@@ -798,9 +798,12 @@ class EgoAgent:
                 log.debug("unsubscribing %s failed", self.ego_id, exc_info=True)
 
     def close(self) -> None:
-        """Release the vehicle: remove the subscription, close the CSV; :attr:`done` from now on
-        (``end_reason`` "closed" unless the episode had ended)."""
+        """Release the vehicle: remove the subscription, close the CSV, forget its last command unless that
+        move is still pending (:attr:`pending_move`: the caller steps once more, and the backend's close forgets
+        it); :attr:`done` from now on (``end_reason`` "closed" unless the episode had ended)."""
         self._unsubscribe()
+        if self.scene is not None and not self.pending_move:
+            self.scene.forget_command()
         if self.footprint is not None:
             self.footprint.release()
         if self.view is not None:

@@ -1049,10 +1049,20 @@ class Scene:
     def command(self, cmd: Command) -> None:
         self.place(cmd.x, cmd.y, cmd.yaw, cmd.v)
 
+    def forget_command(self) -> None:
+        """Drop the ego's last command (:data:`_COMMANDED`): its vehicle is removed, or its agent closed with no
+        move pending. Kept, a script's next simulation in the same process read it at the same time there, for
+        a vehicle of that id (:func:`forget_commands` drops all of a connection's when the backend closes it)."""
+        mine = _COMMANDED.get(id(self.c))
+        if mine is not None:
+            mine.pop(self.ego_id, None)
+            if not mine:
+                del _COMMANDED[id(self.c)]
+
     def remove_ego(self) -> None:
         """Remove the ego from SUMO and its context subscription with it (SUMO fails the next
         step on a subscription of a vehicle it no longer knows)."""
-        _COMMANDED.get(id(self.c), {}).pop(self.ego_id, None)
+        self.forget_command()
         errors = _errors(self.b.error)
         with contextlib.suppress(*errors):
             self.c.vehicle.unsubscribeContext(self.ego_id, CMD_GET_VEHICLE_VARIABLE, self.context_radius_m)
