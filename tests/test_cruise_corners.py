@@ -10,11 +10,10 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
-from typing import Any
 
 import numpy as np
 import pytest
+from berlin_autos import LENGTH, WIDTH, start_berlin
 from sumo_bodies import body_gap
 
 from sumo_acodwa import Fleet
@@ -22,9 +21,7 @@ from sumo_acodwa.config import Config
 from sumo_acodwa.geometry import ShapeSet
 from sumo_acodwa.planning.cruise import CRUISE
 from sumo_acodwa.planning.footprint_clearance import exact_static_clearance
-from sumo_acodwa.sim import backend as be
 
-BERLIN = Path(__file__).resolve().parent.parent / "scenarios" / "real_berlin" / "real_berlin.sumocfg"
 #: the fleet benchmark's routes (seed 1) ``auto_2`` (a right turn at about (1213, 578)), ``auto_6`` (the route's
 #: body 0.31-0.39 m from the road edge at (1169, 670), 25-51 m ahead while the car drives up to a red light short
 #: of it) and ``auto_8`` (its body at the road edge at about (1460, 706), at its goal's approach)
@@ -34,25 +31,6 @@ ROUTES = {"auto_2": ["142575693#5", "143308546#13", "143308546#14", "143308546#1
                      "143308546#15", "143308542#3", "143308542#4", "143308542#6", "143308542#7", "143308542#8",
                      "-142575674#5"],
           "auto_8": ["143308542#8", "-142575674#5"]}
-LENGTH, WIDTH = 4.5, 1.8
-
-
-def _start_berlin(routes: dict[str, list[str]], depart_s) -> Any:
-    """libsumo on real_berlin (seed 1) with the vType ``auto`` and a vehicle of it on each of ``routes``, departing
-    at ``depart_s(vid)`` [s], 10 m along its first edge, from a stand."""
-    import libsumo as c
-    import sumolib
-
-    c.start([sumolib.checkBinary("sumo"), "-c", str(BERLIN), *be.SUMO_DEFAULTS, "--seed", "1", "--no-warnings", "true"])
-    c.vehicletype.copy("DEFAULT_VEHTYPE", "auto")
-    c.vehicletype.setLength("auto", LENGTH)
-    c.vehicletype.setWidth("auto", WIDTH)
-    c.vehicletype.setMaxSpeed("auto", 13.89)
-    for vid, edges in routes.items():
-        c.route.add(f"r_{vid}", edges)
-        c.vehicle.add(vid, f"r_{vid}", typeID="auto", depart=f"{depart_s(vid):.1f}", departLane="best",
-                      departPos="10.0", departSpeed="0")
-    return c
 
 
 @pytest.mark.sumo
@@ -64,7 +42,7 @@ def test_the_cruise_takes_corners_and_far_tight_spots_and_declines_near_ones():
     keeps ``map.min_clearance_m`` from the road edge, every cruised step 0.45 m (the corner's edges on the
     DWA's steps of main's code: 0.20 m)."""
     cfg = Config()
-    c = _start_berlin(ROUTES, lambda vid: 0.0)
+    c = start_berlin(ROUTES, lambda vid: 0.0)
     try:
         fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
         edge: dict[str, list[tuple[float, bool]]] = {vid: [] for vid in ROUTES}
@@ -131,7 +109,7 @@ def test_an_oncoming_car_keeping_its_lane_passes_beside_and_one_closing_in_does_
 
     monkeypatch.setattr(Cruise, "leaders", spy)
     cfg = Config()
-    c = _start_berlin(ONCOMING, lambda vid: 0.2 * int(vid[-1]))
+    c = start_berlin(ONCOMING, lambda vid: 0.2 * int(vid[-1]))
     try:
         fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
         gaps, hits = [], 0

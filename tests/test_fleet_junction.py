@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from berlin_autos import start_berlin
 from sumo_bodies import body, body_gap
 
 from sumo_acodwa import Fleet
@@ -84,7 +85,6 @@ def test_the_car_with_right_of_way_goes_first_and_both_cruise():
     assert yielded == {("minor", "major")} and decided == 1
 
 
-BERLIN = Path(__file__).resolve().parent.parent / "scenarios" / "real_berlin" / "real_berlin.sumocfg"
 #: two routes of the fleet benchmark's seed 1 (``auto_3``, ``auto_7``): right turns at node 1560592828 from
 #: opposite approaches (links "m", not foes), the one into the street the other comes out of
 RIGHT_TURNS = {"auto_3": ["24733698#0", "71028777#0", "71028777#2", "142575692#3", "142575692#5", "142575692#6"],
@@ -101,20 +101,9 @@ def test_agents_passing_at_a_junction_on_links_that_are_not_foes():
     within ``dwa.dist_threshold_m + cruise.moving_margin_m`` of the other's corridor: 29 and 19, though their
     bodies never came within 9 m); the two keep ``dwa.dist_threshold_m`` from each other by exact geometry, no
     contact."""
-    import libsumo as c
-    import sumolib
-
     from sumo_acodwa.config import Config
-    c.start([sumolib.checkBinary("sumo"), "-c", str(BERLIN), *be.SUMO_DEFAULTS, "--seed", "1", "--no-warnings", "true"])
+    c = start_berlin({vid: RIGHT_TURNS[vid] for vid in ("auto_3", "auto_7")}, {"auto_3": 0.6, "auto_7": 1.4}.__getitem__)
     try:
-        c.vehicletype.copy("DEFAULT_VEHTYPE", "auto")
-        c.vehicletype.setLength("auto", 4.5)
-        c.vehicletype.setWidth("auto", 1.8)
-        c.vehicletype.setMaxSpeed("auto", 13.89)
-        for vid, depart in (("auto_3", "0.6"), ("auto_7", "1.4")):
-            c.route.add(f"r_{vid}", RIGHT_TURNS[vid])
-            c.vehicle.add(vid, f"r_{vid}", typeID="auto", depart=depart, departLane="best", departPos="10.0",
-                          departSpeed="0")
         fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
         gaps, passed, yielded, hits = [], set(), set(), 0
         while c.simulation.getTime() < 20.0:

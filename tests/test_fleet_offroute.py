@@ -4,16 +4,14 @@ no way: it follows its route's lanes from its pose, as a car does (planning/plan
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from berlin_autos import start_berlin
 
 from sumo_acodwa.planning.planners import lane_route
 from sumo_acodwa.planning.route import Route
-from sumo_acodwa.sim import backend as be
 
-BERLIN = Path(__file__).resolve().parent.parent / "scenarios" / "real_berlin" / "real_berlin.sumocfg"
 #: the fleet benchmark's ``auto_4`` (seed 1): north-west on a dual carriageway, a U-turn through the
 #: turnaround of cluster_1789928382_... at its end, back south-east on the other carriageway; its goal (the
 #: route's end) 95 m behind the car and 9 m to the side
@@ -77,19 +75,9 @@ def test_goal_behind_the_car_is_reached_along_the_route_not_backwards():
     from its start, no step cruised). In the first 10 s of driving the car stays within 0.5 m of the route
     (``cruise.max_deviation_m``; 0.05 m), drives more than 80 m along it towards the turnaround (91 m) and
     cruises most steps (76 of 100); no contact."""
-    import libsumo as c
-    import sumolib
-
     from sumo_acodwa import Fleet
-    c.start([sumolib.checkBinary("sumo"), "-c", str(BERLIN), *be.SUMO_DEFAULTS, "--seed", "1", "--no-warnings", "true"])
+    c = start_berlin({"auto_4": UTURN}, lambda vid: 0.8)
     try:
-        c.vehicletype.copy("DEFAULT_VEHTYPE", "auto")
-        c.vehicletype.setLength("auto", 4.5)
-        c.vehicletype.setWidth("auto", 1.8)
-        c.vehicletype.setMaxSpeed("auto", 13.89)
-        c.route.add("r_auto_4", UTURN)
-        c.vehicle.add("auto_4", "r_auto_4", typeID="auto", depart="0.8", departLane="best", departPos="10.0",
-                      departSpeed="0")
         fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
         rows: list[dict] = []
         devs: list[float] = []
