@@ -28,3 +28,28 @@ def start_berlin(routes: dict[str, list[str]], depart_s: Callable[[str], float])
         c.vehicle.add(vid, f"r_{vid}", typeID="auto", depart=f"{depart_s(vid):.1f}", departLane="best",
                       departPos="10.0", departSpeed="0")
     return c
+
+
+def drive_pair(c: Any, pair: tuple[str, str], until_s: float,
+               each: Callable[[Any], None] | None = None) -> tuple[list[float], int, dict[str, dict[str, int]]]:
+    """A fleet (every ``auto`` automated, seed 1) driven on connection ``c`` to ``until_s`` [s], closed after:
+    the exact gaps between the two vehicles of ``pair`` after each step both are in, the agents' steps with a
+    contact, and each agent's cruise declines by reason. ``each(fleet)`` runs after every fleet step."""
+    from sumo_bodies import body_gap
+
+    from sumo_acodwa import Fleet
+
+    fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
+    gaps: list[float] = []
+    hits = 0
+    while c.simulation.getTime() < until_s:
+        fleet.step()
+        if each is not None:
+            each(fleet)
+        hits += sum(bool(a.last_row and a.last_row["collision"]) for a in fleet.active.values())
+        c.simulationStep()
+        if set(pair) <= set(c.vehicle.getIDList()):
+            gaps.append(body_gap(c, *pair))
+    declined = {a.ego_id: dict(a.ctrl.cruise.declined) for a in fleet.agents if a.ctrl is not None}
+    fleet.close()
+    return gaps, hits, declined

@@ -13,8 +13,7 @@ import math
 
 import numpy as np
 import pytest
-from berlin_autos import LENGTH, WIDTH, start_berlin
-from sumo_bodies import body_gap
+from berlin_autos import LENGTH, WIDTH, drive_pair, start_berlin
 
 from sumo_acodwa import Fleet
 from sumo_acodwa.config import Config
@@ -111,16 +110,7 @@ def test_an_oncoming_car_keeping_its_lane_passes_beside_and_one_closing_in_does_
     cfg = Config()
     c = start_berlin(ONCOMING, lambda vid: 0.2 * int(vid[-1]))
     try:
-        fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
-        gaps, hits = [], 0
-        while c.simulation.getTime() < 15.0:
-            fleet.step()
-            hits += sum(bool(a.last_row and a.last_row["collision"]) for a in fleet.active.values())
-            c.simulationStep()
-            if {"auto_1", "auto_7"} <= set(c.vehicle.getIDList()):
-                gaps.append(body_gap(c, "auto_1", "auto_7"))
-        declined = {a.ego_id: dict(a.ctrl.cruise.declined) for a in fleet.agents if a.ctrl is not None}
-        fleet.close()
+        gaps, hits, declined = drive_pair(c, ("auto_1", "auto_7"), 15.0)
     finally:
         c.close()
     assert hits == 0 and len(gaps) > 100

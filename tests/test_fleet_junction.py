@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from berlin_autos import start_berlin
+from berlin_autos import drive_pair, start_berlin
 from sumo_bodies import body, body_gap
 
 from sumo_acodwa import Fleet
@@ -103,21 +103,16 @@ def test_agents_passing_at_a_junction_on_links_that_are_not_foes():
     contact."""
     from sumo_acodwa.config import Config
     c = start_berlin({vid: RIGHT_TURNS[vid] for vid in ("auto_3", "auto_7")}, {"auto_3": 0.6, "auto_7": 1.4}.__getitem__)
+    passed: set[tuple[str, str]] = set()
+    yielded: set = set()
+
+    def crossings_seen(fleet) -> None:
+        crossings = getattr(fleet, "crossings", None)
+        if crossings is not None:
+            passed.update((k, p) for k, v in crossings.passing.items() for p in v)
+            yielded.update(crossings.lines)
     try:
-        fleet = Fleet(c, automate={"auto": 1.0}, seed=1)
-        gaps, passed, yielded, hits = [], set(), set(), 0
-        while c.simulation.getTime() < 20.0:
-            fleet.step()
-            crossings = getattr(fleet, "crossings", None)
-            if crossings is not None:
-                passed.update((k, p) for k, v in crossings.passing.items() for p in v)
-                yielded.update(crossings.lines)
-            hits += sum(bool(a.last_row and a.last_row["collision"]) for a in fleet.active.values())
-            c.simulationStep()
-            if {"auto_3", "auto_7"} <= set(c.vehicle.getIDList()):
-                gaps.append(body_gap(c, "auto_3", "auto_7"))
-        declined = {a.ego_id: dict(a.ctrl.cruise.declined) for a in fleet.agents if a.ctrl is not None}
-        fleet.close()
+        gaps, hits, declined = drive_pair(c, ("auto_3", "auto_7"), 20.0, crossings_seen)
     finally:
         c.close()
     assert hits == 0 and min(gaps) >= Config().dwa.dist_threshold_m, min(gaps)
